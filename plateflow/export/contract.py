@@ -22,6 +22,7 @@ from pathlib import Path
 
 from plateflow.errors import PlatformError
 from plateflow.export.actions import Lowered
+from plateflow.export.emit import audit
 from plateflow.export.ledger import compare_ledgers
 from plateflow.export.lowering import lower
 from plateflow.export.plan import Plan, prepare
@@ -51,6 +52,8 @@ class RobotBackend(ABC):
     kind: str
     """The ``backend.kind`` of the platform files this backend serves."""
     suffix: str = ".py"
+    imports: tuple[str, ...] = ()
+    """The only modules a script of this backend may import (checked by ``emit.audit``)."""
 
     @abstractmethod
     def render(self, plan: Plan, lowered: Lowered, levels: dict[tuple[str, str], float]
@@ -112,6 +115,7 @@ def build_export(protocol: StructuredProtocol, layout: PlateLayout, platform: st
     lowered, levels = lower(plan)
     writer = backend_for(plan.backend.kind)
     script = writer.render(plan, lowered, levels)
+    audit(script, imports=writer.imports, where=f"the {plan.platform.id} script")
     result = ExportResult(platform_id=plan.platform.id, backend=plan.backend.kind,
                           script=script, plan=plan, lowered=lowered, levels=levels)
     if verify:

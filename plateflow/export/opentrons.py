@@ -6,25 +6,28 @@ definitions, the pipette set chosen for the volumes, the Temperature Module and
 Heater-Shaker for incubation and shaking, the Flex gripper and Absorbance Plate Reader
 where the platform has them, and ``protocol.pause`` for what the robot cannot do.
 
-:func:`simulate_script` runs a script through ``opentrons.simulate`` in this process
-(Opentrons is imported once, with its config folder kept out of the user's home unless
-``OT_API_CONFIG_DIR`` is set), and :func:`ledger_from_runlog` rebuilds the per-well
-ledger from its run log for the cross-check.
+:func:`simulate_script` runs a script through ``opentrons.simulate`` in a fenced child
+process (:mod:`plateflow.export.sandbox`; Opentrons' config folder is kept out of the
+user's home unless ``OT_API_CONFIG_DIR`` is set) and returns its liquid events as plain
+data; :func:`ledger_from_events` rebuilds the per-well ledger from them for the
+cross-check.  Every value in a script is written through :mod:`plateflow.export.emit`.
 """
 
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import io
 import os
-import tempfile
 from functools import lru_cache
 from typing import Any
 
 from plateflow.errors import PlatformError, SimulationError
 from plateflow.export import actions as act
+from plateflow.export import emit, sandbox
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
+from plateflow.export.emit import boolean, comment, docstring, integer, literal, number
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
 from plateflow.export.report import deck_lines, load_lines
@@ -50,17 +53,17 @@ def _module_kind(load_name: str) -> str:
                         "(temperature module, heater-shaker, absorbance reader)")
 
 
-def _ident(text: str) -> str:
-    cleaned = "".join(ch if ch.isalnum() else "_" for ch in text.lower()).strip("_")
-    return cleaned if cleaned and not cleaned[0].isdigit() else f"p_{cleaned}"
+_RESERVED = frozenset({"protocol", "protocol_api", "plate", "run", "metadata", "requirements",
+                       "previous"})
+"""Names the script itself defines; a platform key that spells one gets a prefix."""
 
 
-def _num(value: float) -> str:
-    return f"{value:.6g}" if value != int(value) else f"{int(value)}"
-
-
-def _str(text: str) -> str:
-    return repr(text)
+def _var(name: str) -> str:
+    """The script variable for a platform key (labware, module, pipette)."""
+    var = emit.ident(name)
+    if var in _RESERVED or var.startswith(("tips_", "liquid_")):
+        var = f"lw_{var}"
+    return var
 
 
 class _Writer:
@@ -68,9 +71,9 @@ class _Writer:
         self.plan, self.lowered, self.levels = plan, lowered, levels
         self.backend = plan.backend
         self.lines: list[str] = []
-        self.pipettes = {p.name: _ident(p.name) for p in plan.pipettes.pipettes}
+        self.pipettes = {p.name: _var(p.name) for p in plan.pipettes.pipettes}
         self.racks: dict[int, str] = {}
-        self.modules = {name: _ident(name) for name in lowered.modules_used}
+        self.modules = {name: _var(name) for name in lowered.modules_used}
 
     def line(self, text: str = "", depth: int = 1) -> None:
         self.lines.append(("    " * depth + text) if text else "")
@@ -89,15 +92,14 @@ class _Writer:
         if self.lowered.warnings:
             doc += ["", "Warnings:", *(f"  {w}" for w in self.lowered.warnings)]
         summary = f"{len(plan.sequence.commands)} plateflow commands on {plan.platform.id}"
-        body = "\n".join(doc).replace('"""', "'''").replace("\\", "/")
-        self.lines += [f'"""{body}\n"""', "", "from opentrons import protocol_api", "",
+        self.lines += [docstring(doc), "", "from opentrons import protocol_api", "",
                        "metadata = {",
-                       f"    \"protocolName\": {_str(title[:80])},",
+                       f"    \"protocolName\": {literal(title[:80])},",
                        "    \"author\": \"plateflow\",",
-                       f"    \"description\": {_str(summary)},",
+                       f"    \"description\": {literal(summary)},",
                        "}",
-                       f"requirements = {{\"robotType\": {_str(backend.robot)}, "
-                       f"\"apiLevel\": {_str(backend.api_level)}}}", "", "",
+                       f"requirements = {{\"robotType\": {literal(backend.robot)}, "
+                       f"\"apiLevel\": {literal(backend.api_level)}}}", "", "",
                        "def run(protocol: protocol_api.ProtocolContext) -> None:"]
 
     def deck(self) -> None:
@@ -106,23 +108,23 @@ class _Writer:
         for name in sorted(self.lowered.modules_used):
             module = backend.modules[name]
             var = self.modules[name]
-            self.line(f"{var} = protocol.load_module({_str(module.load_name)}, "
-                      f"{_str(module.location)})")
+            self.line(f"{var} = protocol.load_module({literal(module.load_name)}, "
+                      f"{literal(module.location)})")
             if module.adapter:
-                self.line(f"{var}_adapter = {var}.load_adapter({_str(module.adapter)})")
+                self.line(f"{var}_adapter = {var}.load_adapter({literal(module.adapter)})")
             if _module_kind(module.load_name) == "heater_shaker":
                 self.line(f"{var}.close_labware_latch()  # pipettes may pass it only latched")
             if _module_kind(module.load_name) == "absorbance_reader":
                 self.line(f"{var}.close_lid()")
         if backend.trash:
-            self.line(f"protocol.load_trash_bin({_str(backend.trash)})")
+            self.line(f"protocol.load_trash_bin({literal(backend.trash)})")
         plate = backend.plates[self.plan.layout.plate.size]
-        self.line(f"plate = protocol.load_labware({_str(plate.load_name)}, "
-                  f"{_str(plate.location)}, label={_str(plate.label or 'sample plate')})")
+        self.line(f"plate = protocol.load_labware({literal(plate.load_name)}, "
+                  f"{literal(plate.location)}, label={literal(plate.label or 'sample plate')})")
         for key in sorted(self.lowered.labware_used):
             placement = backend.labware[key]
-            self.line(f"{_ident(key)} = protocol.load_labware({_str(placement.load_name)}, "
-                      f"{_str(placement.location)}, label={_str(placement.label or key)})")
+            self.line(f"{_var(key)} = protocol.load_labware({literal(placement.load_name)}, "
+                      f"{literal(placement.location)}, label={literal(placement.label or key)})")
         for pipette in self.plan.pipettes.pipettes:
             racks = self.lowered.racks.get(pipette.name)
             if not racks:
@@ -132,10 +134,10 @@ class _Writer:
                 var = f"tips_{rack + 1}"
                 self.racks[rack] = var
                 names.append(var)
-                self.line(f"{var} = protocol.load_labware({_str(pipette.tip_rack)}, "
-                          f"{_str(backend.tip_locations[rack])})")
+                self.line(f"{var} = protocol.load_labware({literal(pipette.tip_rack)}, "
+                          f"{literal(backend.tip_locations[rack])})")
             self.line(f"{self.pipettes[pipette.name]} = protocol.load_instrument("
-                      f"{_str(pipette.name)}, {_str(pipette.mount)}, "
+                      f"{literal(pipette.name)}, {literal(pipette.mount)}, "
                       f"tip_racks=[{', '.join(names)}])")
 
     def liquids(self) -> None:
@@ -144,26 +146,26 @@ class _Writer:
         self.line()
         self.line("# What to load, as the Opentrons App shows it.")
         loads = self.plan.simulation.bill_of_materials.reservoirs
-        for number, load in enumerate(loads):
+        for index, load in enumerate(loads):
             labware, well = backend.position(load.position)
-            var = f"liquid_{number + 1}"
-            self.line(f"{var} = protocol.define_liquid({_str(load.liquid)}, description="
-                      f"{_str(f'reservoir position {load.position}')}, display_color="
-                      f"{_str(_COLORS[number % len(_COLORS)])})")
-            self.line(f"{_ident(labware)}[{_str(well)}].load_liquid({var}, "
-                      f"{_num(round(self.levels[(labware, well)], 3))})")
+            var = f"liquid_{index + 1}"
+            self.line(f"{var} = protocol.define_liquid({literal(load.liquid)}, description="
+                      f"{literal(f'reservoir position {load.position}')}, display_color="
+                      f"{literal(_COLORS[index % len(_COLORS)])})")
+            self.line(f"{_var(labware)}[{literal(well)}].load_liquid({var}, "
+                      f"{number(round(self.levels[(labware, well)], 3))})")
         preloaded = self.plan.sequence.preloaded
         if preloaded:
             self.line("previous = protocol.define_liquid(\"previous solution\", description="
                       "\"in the wells before the run\", display_color=\"#aaaaaa\")")
             for well, volume in preloaded.items():
-                self.line(f"plate[{_str(well)}].load_liquid(previous, {_num(volume)})")
+                self.line(f"plate[{literal(well)}].load_liquid(previous, {number(volume)})")
 
     # --- actions --------------------------------------------------------------------------
 
     def where(self, labware: str, wells: tuple[str, ...]) -> str:
-        var = "plate" if labware == PLATE else _ident(labware)
-        return f"{var}[{_str(wells[0])}]"
+        var = "plate" if labware == PLATE else _var(labware)
+        return f"{var}[{literal(wells[0])}]"
 
     def target(self, target: str) -> str:
         if target == "offdeck":
@@ -172,7 +174,7 @@ class _Writer:
             name = target[len("module:"):]
             module = self.backend.modules[name]
             return f"{self.modules[name]}_adapter" if module.adapter else self.modules[name]
-        return _str(target)
+        return literal(target)
 
     def move(self, action: act.MovePlate, current: str) -> None:
         before, after = [], []
@@ -191,11 +193,11 @@ class _Writer:
                 before.append(f"{var}.open_lid()")
                 after.append(f"{var}.close_lid()")
         if action.message:
-            self.line(f"protocol.comment({_str(action.message)})")
+            self.line(f"protocol.comment({literal(action.message)})")
         for text in before:
             self.line(text)
         self.line(f"protocol.move_labware(plate, {self.target(action.target)}, "
-                  f"use_gripper={action.gripper})")
+                  f"use_gripper={boolean(action.gripper)})")
         for text in after:
             self.line(text)
 
@@ -215,8 +217,8 @@ class _Writer:
         for action in self.lowered.actions:
             if isinstance(action, act.StepHeader):
                 self.line()
-                self.line(f"# {action.text}")
-                self.line(f"protocol.comment({_str(action.text)})")
+                self.line(comment(action.text))
+                self.line(f"protocol.comment({literal(action.text)})")
                 continue
             self.action(action, current)
             if isinstance(action, act.MovePlate):
@@ -225,26 +227,26 @@ class _Writer:
     def action(self, a: act.Action, current: str) -> None:  # noqa: C901 - one case per action
         if isinstance(a, act.PickUpTips):
             self.line(f"{self.pipettes[a.pipette]}.pick_up_tip({self.racks[a.rack]}"
-                      f"[{_str(a.wells[0])}])")
+                      f"[{literal(a.wells[0])}])")
         elif isinstance(a, act.DropTips):
             self.line(f"{self.pipettes[a.pipette]}.drop_tip()")
         elif isinstance(a, act.Aspirate):
-            self.line(f"{self.pipettes[a.pipette]}.aspirate({_num(a.volume_ul)}, "
+            self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, "
                       f"{self.where(a.labware, a.wells)})")
         elif isinstance(a, act.Dispense):
-            self.line(f"{self.pipettes[a.pipette]}.dispense({_num(a.volume_ul)}, "
+            self.line(f"{self.pipettes[a.pipette]}.dispense({number(a.volume_ul)}, "
                       f"{self.where(a.labware, a.wells)})")
         elif isinstance(a, act.Mix):
-            self.line(f"{self.pipettes[a.pipette]}.mix({a.cycles}, {_num(a.volume_ul)}, "
-                      f"{self.where(a.labware, a.wells)})")
+            self.line(f"{self.pipettes[a.pipette]}.mix({integer(a.cycles)}, "
+                      f"{number(a.volume_ul)}, {self.where(a.labware, a.wells)})")
         elif isinstance(a, act.MovePlate):
             self.move(a, current)
         elif isinstance(a, act.SetTemperature):
             var = self.modules[a.module]
             if _module_kind(self.backend.modules[a.module].load_name) == "heater_shaker":
-                self.line(f"{var}.set_and_wait_for_temperature({_num(a.celsius)})")
+                self.line(f"{var}.set_and_wait_for_temperature({number(a.celsius)})")
             else:
-                self.line(f"{var}.set_temperature({_num(a.celsius)})")
+                self.line(f"{var}.set_temperature({number(a.celsius)})")
         elif isinstance(a, act.StopTemperature):
             var = self.modules[a.module]
             if _module_kind(self.backend.modules[a.module].load_name) == "heater_shaker":
@@ -252,20 +254,21 @@ class _Writer:
             else:
                 self.line(f"{var}.deactivate()")
         elif isinstance(a, act.Shake):
-            self.line(f"{self.modules[a.module]}.set_and_wait_for_shake_speed({_num(a.rpm)})")
+            self.line(f"{self.modules[a.module]}.set_and_wait_for_shake_speed({number(a.rpm)})")
         elif isinstance(a, act.StopShaking):
             self.line(f"{self.modules[a.module]}.deactivate_shaker()")
         elif isinstance(a, act.Delay):
-            self.line(f"protocol.delay(seconds={_num(a.seconds)}, msg={_str(a.message)})")
+            self.line(f"protocol.delay(seconds={number(a.seconds)}, msg={literal(a.message)})")
         elif isinstance(a, act.Pause):
-            self.line(f"protocol.pause({_str(a.message)})")
+            self.line(f"protocol.pause({literal(a.message)})")
         elif isinstance(a, act.Read):
-            self.line(f"{self.modules[a.module]}.read()  # {a.spec.describe()}")
+            self.line(f"{self.modules[a.module]}.read()  {comment(a.spec.describe())}")
         elif isinstance(a, act.ResetTips):
             for rack in self.lowered.racks[a.pipette]:
                 self.line(f"{self.racks[rack]}.reset()")
         elif isinstance(a, act.RefillSource):
-            self.line(f"# the user has filled {a.labware} {a.well} to {_num(a.volume_ul)} µL")
+            self.line(comment(f"the user has filled {a.labware} {a.well} to "
+                                   f"{number(a.volume_ul)} µL"))
         else:  # pragma: no cover - every action type is handled above
             raise PlatformError(f"the Opentrons backend cannot write {type(a).__name__}")
 
@@ -283,13 +286,14 @@ def render(plan: Plan, lowered: Lowered, levels: dict[tuple[str, str], float]) -
 # --- running Opentrons' own simulator ------------------------------------------------------
 
 @lru_cache(maxsize=1)
-def _simulate_module() -> Any:
-    """Import ``opentrons.simulate`` once (about 3 s), its config kept out of ``~/.opentrons``."""
+def simulate_module() -> Any:
+    """Import ``opentrons.simulate`` once (about 3 s), its config kept out of ``~/.opentrons``.
+
+    Called in the sandbox child (:mod:`plateflow.export.sandbox_child`), never in the
+    plateflow process that wrote the script.
+    """
     if "OT_API_CONFIG_DIR" not in os.environ:
-        home = os.environ.get("PLATEFLOW_HOME") or os.path.join(
-            tempfile.gettempdir(), "plateflow-opentrons")
-        os.environ["OT_API_CONFIG_DIR"] = os.path.join(home, "opentrons")
-        os.makedirs(os.environ["OT_API_CONFIG_DIR"], exist_ok=True)
+        os.environ["OT_API_CONFIG_DIR"] = sandbox.config_dir()
     try:
         # Opentrons prints config notices while importing; they are no business of ours.
         with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(
@@ -302,13 +306,23 @@ def _simulate_module() -> Any:
     return simulate_module
 
 
-def simulate_script(text: str, name: str = "protocol.py") -> list[dict[str, Any]]:
-    """Run a protocol through ``opentrons.simulate``; its run log, or a SimulationError."""
-    module = _simulate_module()
+def simulate_script(text: str) -> list[dict[str, Any]]:
+    """Run a protocol through ``opentrons.simulate`` in the sandbox; its liquid events.
+
+    Each event is ``{"kind": "aspirate"|"dispense", "mount", "labware", "wells",
+    "volume"}`` (one well per nozzle) or ``{"kind": "drop", "mount", "channels"}``.
+    Raises SimulationError with Opentrons' own message when it refuses the script.
+    """
+    if importlib.util.find_spec("opentrons") is None:
+        raise PlatformError("the Opentrons simulator is not installed: pip install "
+                            "'plateflow[robots]' (opentrons==8.8.*)")
+    return sandbox.run_script("opentrons", text)["events"]
+
+
+def run_and_collect(module: Any, text: str) -> list[dict[str, Any]]:
+    """Simulate ``text`` with ``module`` (``opentrons.simulate``) here; its liquid events."""
     try:
-        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(
-                io.StringIO()):
-            runlog, _ = module.simulate(io.StringIO(text), file_name=name)
+        runlog, _ = module.simulate(io.StringIO(text), file_name="protocol.py")
     except Exception as exc:  # Opentrons raises many types; its message is the point
         detail = str(exc)
         marker = "detail='"
@@ -316,7 +330,7 @@ def simulate_script(text: str, name: str = "protocol.py") -> list[dict[str, Any]
             detail = detail.split(marker, 1)[1].split("', errorInfo", 1)[0]
         raise SimulationError(f"opentrons.simulate rejects the exported script: "
                               f"{type(exc).__name__}: {detail[:600]}") from None
-    return runlog
+    return _runlog_events(runlog)
 
 
 def _well_boxes(labware: Any) -> list[tuple[str, float, float, float, float]]:
@@ -362,22 +376,15 @@ def _channel_wells(location: Any, channels: int,
     return found
 
 
-def ledger_from_runlog(runlog: list[dict[str, Any]], plan: Plan) -> dict[str, WellLedger]:
-    """Per-well ledger of the sample plate from an ``opentrons.simulate`` run log.
+def _runlog_events(runlog: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """The liquid events of an ``opentrons.simulate`` run log, as plain data.
 
     The run log names, for every aspirate and dispense, the pipette, the volume per
     nozzle and the well of the first nozzle; the other nozzles' wells follow from the
     labware geometry.  Entries nested under a ``mix`` are skipped: a mix moves no
     liquid in or out of a well.
     """
-    backend = plan.backend
-    plate_label = backend.plates[plan.layout.plate.size].label or "sample plate"
-    by_label = {(placement.label or key): key for key, placement in backend.labware.items()}
-    sources: dict[Place, str] = {}
-    for position, liquid in plan.sequence.reservoirs.items():
-        sources[backend.position(position)] = liquid
-    fold = LedgerFold(sources=sources, preloaded=dict(plan.sequence.preloaded),
-                      preloaded_liquids=dict(plan.sequence.preloaded_liquids))
+    events: list[dict[str, Any]] = []
     mixing_below: int | None = None
     geometry: dict[tuple[int, str], list[tuple[str, float, float, float, float]]] = {}
     for entry in runlog:
@@ -391,25 +398,46 @@ def ledger_from_runlog(runlog: list[dict[str, Any]], plan: Plan) -> dict[str, We
             continue
         instrument = payload.get("instrument")
         if text.startswith("Dropping tip"):
-            for k in range(instrument.channels):
-                fold.drop((instrument.mount, k))
+            events.append({"kind": "drop", "mount": instrument.mount,
+                           "channels": instrument.channels})
             continue
         if not text.startswith(("Aspirating", "Dispensing")):
             continue
         location = payload["location"]
-        labware = location.labware.as_well().parent.name
+        events.append({"kind": "aspirate" if text.startswith("Aspirating") else "dispense",
+                       "mount": instrument.mount,
+                       "labware": location.labware.as_well().parent.name,
+                       "wells": _channel_wells(location, instrument.channels, geometry),
+                       "volume": float(payload["volume"])})
+    return events
+
+
+def ledger_from_events(events: list[dict[str, Any]], plan: Plan) -> dict[str, WellLedger]:
+    """Per-well ledger of the sample plate from the liquid events of a simulation."""
+    backend = plan.backend
+    plate_label = backend.plates[plan.layout.plate.size].label or "sample plate"
+    by_label = {(placement.label or key): key for key, placement in backend.labware.items()}
+    sources: dict[Place, str] = {}
+    for position, liquid in plan.sequence.reservoirs.items():
+        sources[backend.position(position)] = liquid
+    fold = LedgerFold(sources=sources, preloaded=dict(plan.sequence.preloaded),
+                      preloaded_liquids=dict(plan.sequence.preloaded_liquids))
+    for event in events:
+        if event["kind"] == "drop":
+            for k in range(event["channels"]):
+                fold.drop((event["mount"], k))
+            continue
+        labware = event["labware"]
         key = PLATE if labware == plate_label else by_label.get(labware)
         if key is None:
             raise SimulationError(f"the run log names labware {labware!r}, which the deck map "
                                   "does not have")
-        volume = float(payload["volume"])
-        wells = _channel_wells(location, instrument.channels, geometry)
-        for k, well in enumerate(wells):
-            tip = (instrument.mount, k)
-            if text.startswith("Aspirating"):
-                fold.aspirate(tip, (key, well), volume)
+        for k, well in enumerate(event["wells"]):
+            tip = (event["mount"], k)
+            if event["kind"] == "aspirate":
+                fold.aspirate(tip, (key, well), event["volume"])
             else:
-                fold.dispense(tip, (key, well), volume)
+                fold.dispense(tip, (key, well), event["volume"])
     return fold.result()
 
 
@@ -418,15 +446,16 @@ class OpentronsBackend(RobotBackend):
 
     kind = "opentrons"
     suffix = ".py"
+    imports = ("opentrons",)
 
     def render(self, plan: Plan, lowered: Lowered, levels: dict[tuple[str, str], float]
                ) -> str:
         return render(plan, lowered, levels)
 
     def replay(self, script: str, plan: Plan) -> Replay:
-        runlog = simulate_script(script)
-        return Replay(simulator="opentrons.simulate", ledger=ledger_from_runlog(runlog, plan),
-                      log_lines=len(runlog))
+        events = simulate_script(script)
+        return Replay(simulator="opentrons.simulate", ledger=ledger_from_events(events, plan),
+                      log_lines=len(events))
 
 
 register(OpentronsBackend())

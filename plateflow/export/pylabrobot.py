@@ -6,8 +6,9 @@ script simulates on its own (``LiquidHandlerChatterboxBackend``) and drives a ro
 when given its backend.  What this deck has no module for (heating, shaking, reading)
 is a pause for the user.
 
-:func:`replay` runs the written script in this process on the simulating backend with
-PyLabRobot's tip and volume tracking on, so PyLabRobot itself refuses a missing tip, a
+:func:`replay` runs the written script in a fenced child process
+(:mod:`plateflow.export.sandbox`) on the simulating backend with PyLabRobot's tip and
+volume tracking on, so PyLabRobot itself refuses a missing tip, a
 second tip, an overfilled well or tip, or aspirating more than a well holds.  The
 ledger is rebuilt from its volume trackers: every change of a well's or a tip's volume,
 in order, paired into aspirate (well down, tip up) and dispense (well up, tip down).
@@ -16,15 +17,16 @@ in order, paired into aspirate (well down, tip up) and dispense (well up, tip do
 from __future__ import annotations
 
 import asyncio
-import contextlib
-import io
+import importlib.util
 from collections.abc import Callable
 from typing import Any
 
 from plateflow.errors import PlatformError, SimulationError
 from plateflow.export import actions as act
+from plateflow.export import sandbox
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
+from plateflow.export.emit import comment, docstring, integer, literal, number, symbol
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
 from plateflow.export.report import deck_lines, load_lines
@@ -38,10 +40,6 @@ CHANNELS = 8
 
 def _channels(count: int) -> str:
     return repr(list(range(count)))
-
-
-def _num(value: float) -> str:
-    return f"{value:.6g}" if value != int(value) else f"{int(value)}"
 
 
 class _Writer:
@@ -67,7 +65,7 @@ class _Writer:
         names |= {p.tip_rack for p in self.plan.pipettes.pipettes}
         names |= {lw.load_name for key, lw in self.backend.labware.items()
                   if key in self.lowered.labware_used or lw.location.startswith("rails:")}
-        return sorted(names)
+        return sorted(symbol(name, "PyLabRobot resource") for name in names)
 
     def header(self) -> None:
         plan = self.plan
@@ -81,8 +79,7 @@ class _Writer:
                "pylabrobot.liquid_handling.backends: then it waits and asks at each pause."]
         if self.lowered.warnings:
             doc += ["", "Warnings:", *(f"  {w}" for w in self.lowered.warnings)]
-        body = "\n".join(doc).replace('"""', "'''").replace("\\", "/")
-        self.lines += [f'"""{body}\n"""', "", "import asyncio", "",
+        self.lines += [docstring(doc), "", "import asyncio", "",
                        "from pylabrobot.liquid_handling import LiquidHandler",
                        "from pylabrobot.liquid_handling.backends import "
                        "LiquidHandlerChatterboxBackend",
@@ -91,12 +88,12 @@ class _Writer:
                        "    set_tip_tracking,", "    set_volume_tracking,", ")",
                        f"from pylabrobot.resources.hamilton import {DECKS[self.backend.robot]}",
                        "", f"CHANNELS = {CHANNELS}"]
-        loads = [f"    ({key!r}, {well!r}, {_num(round(volume, 3))}),"
+        loads = [f"    ({literal(key)}, {literal(well)}, {number(round(volume, 3))}),"
                  for (key, well), volume in sorted(self.levels.items()) if volume > 0]
         self.lines += ["LOAD = [  # (labware, well, µL) to fill before the run", *loads, "]"]
         preloaded = plan.sequence.preloaded
         self.lines.append("PRELOADED = {  # µL the user left in plate wells")
-        self.lines += [f"    {well!r}: {_num(v)}," for well, v in preloaded.items()]
+        self.lines += [f"    {literal(well)}: {number(v)}," for well, v in preloaded.items()]
         self.lines += ["}", ""]
 
     def deck(self) -> None:
@@ -109,10 +106,11 @@ class _Writer:
         placed = []
         for key, placement in backend.labware.items():
             if placement.location.startswith("rails:"):
-                self.out(f"lw[{key!r}] = {placement.load_name}(name={(placement.label or key)!r})",
+                factory = symbol(placement.load_name, "PyLabRobot resource")
+                self.out(f"lw[{literal(key)}] = {factory}(name={literal(placement.label or key)})",
                          1)
-                self.out(f"deck.assign_child_resource(lw[{key!r}], "
-                         f"rails={int(placement.location.split(':', 1)[1])})", 1)
+                rails = integer(int(placement.location.split(":", 1)[1]))
+                self.out(f"deck.assign_child_resource(lw[{literal(key)}], rails={rails})", 1)
             elif key in self.lowered.labware_used:
                 placed.append((key, placement.load_name, placement.label or key,
                                placement.location))
@@ -124,7 +122,8 @@ class _Writer:
                                backend.tip_locations[rack]))
         for key, factory, label, location in placed:
             carrier, spot = self._spot(location)
-            self.out(f"lw[{carrier!r}][{spot}] = lw[{key!r}] = {factory}(name={label!r})", 1)
+            self.out(f"lw[{literal(carrier)}][{integer(spot)}] = lw[{literal(key)}] = "
+                     f"{symbol(factory, 'PyLabRobot resource')}(name={literal(label)})", 1)
         self.out("return deck, lw", 1)
         self.out()
         self.out()
@@ -173,8 +172,8 @@ class _Writer:
         return carrier, int(spot)
 
     def where(self, labware: str, wells: tuple[str, ...]) -> str:
-        names = ", ".join(repr(w) for w in wells)
-        return f"at(lw[{labware!r}], {names})"
+        names = ", ".join(literal(w) for w in wells)
+        return f"at(lw[{literal(labware)}], {names})"
 
     def run(self) -> None:
         self.out("async def run(lh, lw, pause=ask, wait=asyncio.sleep):")
@@ -182,7 +181,7 @@ class _Writer:
         for action in self.lowered.actions:
             if isinstance(action, act.StepHeader):
                 self.out()
-                self.out(f"# {action.text}", 1)
+                self.out(comment(action.text), 1)
                 continue
             self.action(action)
         self.out()
@@ -209,8 +208,8 @@ class _Writer:
 
     def action(self, a: act.Action) -> None:  # noqa: C901 - one case per action
         if isinstance(a, act.PickUpTips):
-            names = ", ".join(repr(w) for w in a.wells)
-            self.out(f"await lh.pick_up_tips(spots(lw['tips_{a.rack + 1}'], {names}), "
+            names = ", ".join(literal(w) for w in a.wells)
+            self.out(f"await lh.pick_up_tips(spots(lw['tips_{integer(a.rack + 1)}'], {names}), "
                      f"use_channels={_channels(len(a.wells))})", 1)
         elif isinstance(a, act.DropTips):
             channels = self.plan.pipettes.pipettes
@@ -223,23 +222,23 @@ class _Writer:
             # default "wide" spread wants more room than a 71 mm trough has for eight).
             spread = ', spread="tight"' if count > 1 and len(set(a.wells)) == 1 else ""
             self.out(f"await lh.{verb}({self.where(a.labware, a.wells)}, "
-                     f"vols=[{_num(a.volume_ul)}] * {count}, use_channels={_channels(count)}"
+                     f"vols=[{number(a.volume_ul)}] * {count}, use_channels={_channels(count)}"
                      f"{spread})", 1)
         elif isinstance(a, act.Mix):
-            self.out(f"await mix(lh, {self.where(a.labware, a.wells)}, {_num(a.volume_ul)}, "
-                     f"{a.cycles}, {_channels(len(a.wells))})", 1)
+            self.out(f"await mix(lh, {self.where(a.labware, a.wells)}, {number(a.volume_ul)}, "
+                     f"{integer(a.cycles)}, {_channels(len(a.wells))})", 1)
         elif isinstance(a, act.MovePlate):
-            self.out(f"await pause({a.message or 'Move the plate to ' + a.target!r})", 1)
+            self.out(f"await pause({literal(a.message or 'Move the plate to ' + a.target)})", 1)
         elif isinstance(a, act.Delay):
-            self.out(f"await wait({_num(a.seconds)})  # {a.message}", 1)
+            self.out(f"await wait({number(a.seconds)})  {comment(a.message)}", 1)
         elif isinstance(a, act.Pause):
-            self.out(f"await pause({a.message!r})", 1)
+            self.out(f"await pause({literal(a.message)})", 1)
         elif isinstance(a, act.ResetTips):
             for rack in self.lowered.racks[a.pipette]:
                 self.out(f"lw['tips_{rack + 1}'].fill()", 1)
         elif isinstance(a, act.RefillSource):
-            self.out(f"container(lw[{a.labware!r}], {a.well!r}).tracker.set_volume("
-                     f"{_num(a.volume_ul)})  # refilled by the user", 1)
+            self.out(f"container(lw[{literal(a.labware)}], {literal(a.well)}).tracker.set_volume("
+                     f"{number(a.volume_ul)})  # refilled by the user", 1)
         else:
             raise PlatformError(f"the PyLabRobot backend cannot write {type(a).__name__} "
                                 "(this deck has no modules)")
@@ -321,19 +320,31 @@ def _fold(events: list[tuple[str, Any, float]], fold: LedgerFold) -> None:
             fold.drop(where)
 
 
-def replay(script: str, plan: Plan) -> tuple[dict[str, WellLedger], int]:
-    """Run ``script`` on PyLabRobot's simulating backend; the ledger and the event count."""
+def import_simulator() -> None:
+    """Import PyLabRobot's simulating parts, or say how to install them."""
     try:
-        from pylabrobot.liquid_handling import LiquidHandler
-        from pylabrobot.liquid_handling.backends import LiquidHandlerChatterboxBackend
-        from pylabrobot.resources import tip_tracker, volume_tracker
+        import pylabrobot.liquid_handling  # noqa: F401
+        import pylabrobot.liquid_handling.backends  # noqa: F401
+        import pylabrobot.resources  # noqa: F401
     except ImportError as exc:
         raise PlatformError("PyLabRobot is not installed: pip install 'plateflow[robots]' "
                             f"({exc})") from None
+
+
+def run_and_collect(script: str) -> list[list[Any]]:
+    """Run ``script`` here on PyLabRobot's simulating backend; its volume events as data.
+
+    Called in the sandbox child (:mod:`plateflow.export.sandbox_child`), never in the
+    plateflow process that wrote the script.  Each event is ``["well", [labware, well],
+    delta]``, ``["tip", channel, delta]`` or ``["drop", channel, 0]``.
+    """
+    from pylabrobot.liquid_handling import LiquidHandler
+    from pylabrobot.liquid_handling.backends import LiquidHandlerChatterboxBackend
+    from pylabrobot.resources import tip_tracker, volume_tracker
+
     namespace: dict[str, Any] = {"__name__": "plateflow_pylabrobot_replay"}
-    exec(compile(script, "protocol.py", "exec"), namespace)  # noqa: S102 - our own script
+    exec(compile(script, "protocol.py", "exec"), namespace)  # noqa: S102 - in the sandbox
     tap = _Tap()
-    pauses: list[str] = []
     original_mix = namespace["mix"]
 
     async def mix(*args: Any, **kwargs: Any) -> None:
@@ -344,13 +355,12 @@ def replay(script: str, plan: Plan) -> tuple[dict[str, WellLedger], int]:
             tap.mixing -= 1
 
     async def pause(message: str) -> None:
-        pauses.append(message)
+        return None
 
     async def wait(seconds: float) -> None:
         return None  # a simulation skips waiting, as opentrons.simulate does
 
     namespace["mix"] = mix
-    was_tips, was_volumes = tip_tracker.does_tip_tracking(), volume_tracker.does_volume_tracking()
 
     async def go() -> None:
         deck, lw = namespace["build_deck"]()
@@ -377,22 +387,29 @@ def replay(script: str, plan: Plan) -> tuple[dict[str, WellLedger], int]:
     tip_tracker.set_tip_tracking(True)
     volume_tracker.set_volume_tracking(True)
     try:
-        with contextlib.redirect_stdout(io.StringIO()):
-            asyncio.run(go())
+        asyncio.run(go())
     except SimulationError:
         raise
     except Exception as exc:  # PyLabRobot's own refusals: NoTipError, TooLittleLiquidError ...
         raise SimulationError(f"PyLabRobot rejects the exported script: {type(exc).__name__}: "
                               f"{str(exc)[:400]}") from None
-    finally:
-        tip_tracker.set_tip_tracking(was_tips)
-        volume_tracker.set_volume_tracking(was_volumes)
+    return [[kind, list(where) if isinstance(where, tuple) else where, delta]
+            for kind, where, delta in tap.events]
+
+
+def replay(script: str, plan: Plan) -> tuple[dict[str, WellLedger], int]:
+    """Run ``script`` on PyLabRobot's simulating backend in the sandbox; ledger and event count."""
+    if importlib.util.find_spec("pylabrobot") is None:
+        raise PlatformError("PyLabRobot is not installed: pip install 'plateflow[robots]'")
+    raw = sandbox.run_script("pylabrobot", script)["events"]
+    events = [(kind, tuple(where) if isinstance(where, list) else where, float(delta))
+              for kind, where, delta in raw]
     backend = plan.backend
     sources = {backend.position(p): liquid for p, liquid in plan.sequence.reservoirs.items()}
     fold = LedgerFold(sources=sources, preloaded=dict(plan.sequence.preloaded),
                       preloaded_liquids=dict(plan.sequence.preloaded_liquids))
-    _fold(tap.events, fold)
-    return fold.result(), len(tap.events)
+    _fold(events, fold)
+    return fold.result(), len(events)
 
 
 class PyLabRobotBackend(RobotBackend):
@@ -400,6 +417,7 @@ class PyLabRobotBackend(RobotBackend):
 
     kind = "pylabrobot"
     suffix = ".py"
+    imports = ("asyncio", "pylabrobot")
 
     def render(self, plan: Plan, lowered: Lowered, levels: dict[tuple[str, str], float]
                ) -> str:

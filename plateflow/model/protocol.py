@@ -14,6 +14,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from plateflow.model.names import OneLine
 from plateflow.model.quantities import Amount, Range
 
 SCHEMA_VERSION = "1.0"
@@ -62,7 +63,7 @@ class DispenseStep(_Step):
     """
 
     op: Literal["dispense"] = "dispense"
-    reagent: str
+    reagent: OneLine
     volume_ul: Amount | None = None
     reservoir: int | None = Field(default=None, ge=1)
     target: Target = "all"
@@ -73,7 +74,7 @@ class TransferStep(_Step):
     """Move liquid between wells of the plate: ``sources[i]`` -> ``targets[i]``."""
 
     op: Literal["transfer"] = "transfer"
-    reagent: str = ""
+    reagent: OneLine = ""
     volume_ul: Amount | None = None
     sources: list[str] = Field(default_factory=list)
     targets: list[str] = Field(default_factory=list)
@@ -96,7 +97,7 @@ class WashStep(_Step):
     op: Literal["wash"] = "wash"
     repeats: int = Field(default=1, ge=1)
     volume_ul: Amount | None = None
-    reagent: str = "wash buffer"
+    reagent: OneLine = "wash buffer"
     reservoir: int | None = Field(default=None, ge=1)
     target: Target = "all"
 
@@ -184,7 +185,7 @@ class ReservoirAssignment(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     reservoir: int = Field(ge=1)
-    reagent: str
+    reagent: OneLine
     role: Literal["wash", "reagent"] = "reagent"
 
 
@@ -194,7 +195,7 @@ class StructuredProtocol(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     schema_version: str = SCHEMA_VERSION
-    kit_title: str = ""
+    kit_title: OneLine = ""
     manual: list[ManualStep] = Field(default_factory=list)
     instrument: list[InstrumentStep] = Field(default_factory=list)
     reservoirs: list[ReservoirAssignment] = Field(default_factory=list)

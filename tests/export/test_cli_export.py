@@ -102,3 +102,18 @@ def test_translate_for_a_robot_writes_its_script_after_validation(tmp_path, repo
     script = out / "opentrons-flex.py"
     assert f"exported {script}" in result.output
     assert "requirements = {\"robotType\": 'Flex'" in script.read_text()
+
+
+@pytest.mark.parametrize("breaker", ["\n", "\r", "\u2028"])
+def test_a_reagent_name_that_would_break_out_of_the_script_is_refused_before_export(
+        tmp_path, breaker):
+    marker = tmp_path / "ran"
+    name = f"buffer{breaker}import pathlib; pathlib.Path({str(marker)!r}).touch()"
+    structured = write_protocol(tmp_path / "s.json", {**DISPENSE, "reagent": name})
+    out = tmp_path / "protocol.py"
+    result = runner.invoke(app, ["export", str(structured), "-p", "opentrons-ot2",
+                                 "-o", str(out)])
+    assert result.exit_code == 2, result.output
+    assert "one line of printable text" in result.output
+    assert "step 1" in result.output or "instrument" in result.output
+    assert not out.exists() and not marker.exists()

@@ -124,7 +124,7 @@ def test_a_changed_volume_in_an_opentrons_script_is_caught_by_the_ledger_compari
     tampered, count = re.subn(r"dispense\(50, plate\['A2'\]\)", "dispense(40, plate['A2'])",
                               result.script, count=1)
     assert count == 1
-    ledger = ot.ledger_from_runlog(ot.simulate_script(tampered), result.plan)
+    ledger = ot.ledger_from_events(ot.simulate_script(tampered), result.plan)
     problems = compare_ledgers(result.plan.simulation.wells, ledger, name="opentrons")
     # The 8-channel pipette at A2 serves column 2: exactly those wells differ.
     assert problems and all(re.match(r"well [A-H]2\b", p) for p in problems)
