@@ -28,7 +28,8 @@ app = typer.Typer(
 def _register() -> None:
     # Imported for their side effect of adding commands to ``app``; the order here is the
     # order ``plateflow --help`` lists them in (the whole job first, then its stages).
-    for name in ("translate", "parse", "compile", "export", "serve", "runs", "eval", "analyze"):
+    for name in ("translate", "parse", "compile", "export", "serve", "runs", "eval", "analyze",
+                 "verify_bench"):
         importlib.import_module(f"plateflow.cli.cmd_{name}")
 
 
