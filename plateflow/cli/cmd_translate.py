@@ -50,14 +50,20 @@ def translate(
         False, "--allow-self-validation",
         help="Allow the validator to be the same model as the parser."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress lines."),
+    assay: str | None = typer.Option(
+        None, "--assay", help="Assay family whose checks apply (e.g. sandwich_elisa, "
+        "competitive_elisa, bca, bradford, cell_based); default: recognised from the text."),
+    accept_warnings: bool = typer.Option(
+        False, "--accept-warnings", help="Acknowledge every warning of a NEEDS REVIEW run "
+        "(after reading them) so that it is released like a VERIFIED one."),
 ) -> None:
     """Translate a protocol into a verified robot command sequence.
 
     Each attempt parses, compiles, simulates and validates; findings go back to the parser.
 
-    Exit status 0 only when the result passed validation; outputs then go to OUT.
-
-    A failing run writes its last attempt to OUT/unverified/, marked NOT VERIFIED.
+    Outcomes: VERIFIED (exit 0; outputs in OUT), NEEDS REVIEW (only warnings: exit 3,
+    outputs in OUT/unverified/ until --accept-warnings acknowledges them), REFUSED (exit 1;
+    the last attempt goes to OUT/unverified/ for review only).
 
     Examples:
 
@@ -103,32 +109,59 @@ def translate(
     if not quiet:
         typer.echo(f"translating {name}: parser {parser}, validator {validator} "
                    f"(+ symbolic), platform {robot.id}", err=True)
+    if assay is not None:
+        from plateflow.assays import family
+
+        try:
+            family(assay)
+        except ValueError as exc:
+            raise InputError(f"--assay: {exc}") from None
     record = run_loop(
         text, plate, robot, parser=parser, validator=validator, attempts=attempts,
         store=run_store, mapping=mapping, tip_policy=tip_policy, samples=samples,  # type: ignore[arg-type]
         config=settings, allow_self_validation=allow_self_validation, protocol_name=name,
-        progress=show,
+        progress=show, assay=assay,
     )
+    from plateflow.loop.outcome import record_outcome, warnings_of
+    from plateflow.model.outcome import Outcome
+
+    outcome = record_outcome(record)
+    if outcome is Outcome.NEEDS_REVIEW and accept_warnings:
+        record.acknowledged = warnings_of(record)
+        record.notes.append(f"{len(record.acknowledged)} warning(s) acknowledged with "
+                            "--accept-warnings")
+        if run_store is not None:
+            run_store.save_run(record)
     written = write_outputs(record, out, run_store.path if run_store else None)
-    released = release(record, out) if record.passed else []
+    released = release(record, out)
     _summary(record, written.folder, released, run_store.path if run_store else None)
-    if not record.passed:
-        raise typer.Exit(code=1)
+    if outcome is not Outcome.VERIFIED and not (outcome is Outcome.NEEDS_REVIEW
+                                                and accept_warnings):
+        raise typer.Exit(code=outcome.exit_code)
 
 
 def _summary(record, folder: Path, released: list[Path], store: Path | None) -> None:
+    from plateflow.loop.outcome import record_outcome, releasable
+    from plateflow.model.outcome import Outcome
+
     final = record.final
     lines = []
-    if record.passed:
-        lines.append(f"PASSED ({record.outcome}) - verified outputs in {folder}/")
+    outcome = record_outcome(record)
+    if outcome is Outcome.VERIFIED:
+        lines.append(f"VERIFIED ({record.outcome}) - outputs in {folder}/")
+    elif outcome is Outcome.NEEDS_REVIEW:
+        state = ("warnings acknowledged, outputs in" if releasable(record)
+                 else "read each warning; --accept-warnings releases it. Written to")
+        lines.append(f"NEEDS REVIEW ({record.outcome}) - {state} {folder}/")
     else:
-        lines.append(f"NOT VERIFIED ({record.outcome}) - last attempt written to {folder}/ "
+        lines.append(f"REFUSED ({record.outcome}) - last attempt written to {folder}/ "
                      "for review only")
     if record.error:
         lines.append(f"  stopped: {record.error}")
     for attempt in record.attempts:
         lines.append(f"  {attempt.summary()}")
-        for finding in [f for f in attempt.findings if f.severity == "error"][:5]:
+        # every finding at once, errors first (one numbering: steps as structured.txt prints)
+        for finding in sorted(attempt.findings, key=lambda f: f.severity != "error"):
             lines.append(f"      {finding.line()}")
         lat = attempt.latency
         lines.append(f"      time: parse {lat.parse_s:.2f} s, compile {lat.compile_s:.2f} s, "
@@ -146,6 +179,13 @@ def _summary(record, folder: Path, released: list[Path], store: Path | None) -> 
         cost = record.cost_usd()
         lines.append(f"  tokens: {usage.input_tokens} in, {usage.output_tokens} out"
                      + (f", about ${cost:.4f}" if cost is not None else ""))
+    if final is not None and final.verdict is not None:
+        for note in final.verdict.notes:
+            if note.startswith(("assay family", "assumption")):
+                lines.append(f"  {note}")
+        if final.protocol is not None:
+            for warning in final.protocol.warnings:
+                lines.append(f"  parse warning: {warning}")
     for note in record.notes:
         lines.append(f"  note: {note}")
     for path in released:

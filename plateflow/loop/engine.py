@@ -27,6 +27,7 @@ from plateflow.agents.factory import build_direct_mapper, build_llm_validator, b
 from plateflow.agents.parser_agent import ParserAgent
 from plateflow.agents.spec import ProviderSpec, parse_spec
 from plateflow.errors import InputError, PlateflowError, ProviderError
+from plateflow.loop.outcome import record_outcome
 from plateflow.loop.record import (
     FINAL_FAIL,
     AttemptRecord,
@@ -37,6 +38,7 @@ from plateflow.loop.record import (
 )
 from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout, default_layout
+from plateflow.model.outcome import Outcome
 from plateflow.model.platform import Platform, load_platform
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.validate.findings import Finding, Location, Verdict, render_feedback
@@ -141,6 +143,7 @@ class _Loop:
                 break
         if not record.passed:
             record.outcome = FINAL_FAIL
+        record.verification = record_outcome(record)
         record.finished_at = now_iso()
         return record
 
@@ -307,6 +310,7 @@ def translate(
     protocol_name: str = "",
     progress: Callable[[Progress], None] | None = None,
     symbolic: SymbolicValidator | None = None,
+    assay: str | None = None,
 ) -> RunRecord:
     """Translate ``text`` through the dual-agent loop and return the run record.
 
@@ -314,7 +318,8 @@ def translate(
     ready members (a :class:`ParserAgent`, a :class:`DirectMapper` for
     ``mapping="direct"``, a :class:`Validator`).  ``validator="rules"`` (or None) runs
     the symbolic validator alone; it runs in every case.  ``store`` is a
-    :class:`plateflow.store.RunStore` (or None to keep nothing).  ``tip_policy`` and
+    :class:`plateflow.store.RunStore` (or None to keep nothing).  ``assay`` names the
+    assay family whose checks apply (None: recognised from the text).  ``tip_policy`` and
     ``samples`` (``"auto"``, ``"robot"`` or ``"manual"``: who dispenses the layout's
     standards and samples) go to :func:`plateflow.compile.compile_protocol`.  Raises
     :class:`InputError` for bad arguments (attempts out of range, self-validation
@@ -372,7 +377,8 @@ def translate(
     if store is not None:
         store.save_run(record)
     loop = _Loop(text, plate, robot, member, llm_validator,
-                 symbolic or SymbolicValidator(robot), mapping, tip_policy, config, record,
+                 symbolic or SymbolicValidator(robot, assay=assay), mapping, tip_policy,
+                 config, record,
                  store, progress, samples=samples)
     try:
         loop.run()
@@ -381,6 +387,7 @@ def translate(
             record.finished_at = now_iso()
             record.outcome = record.outcome or FINAL_FAIL
             record.error = record.error or "interrupted before the loop finished"
+            record.verification = Outcome.REFUSED
         if store is not None:
             store.save_run(record)
     return record

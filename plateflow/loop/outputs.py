@@ -1,6 +1,7 @@
 """Writing a run's results to a folder, verified or plainly marked as not verified.
 
-A passing run writes into ``DIR``; a failing one writes into ``DIR/unverified/`` with
+A releasable run (VERIFIED, or NEEDS REVIEW with every warning acknowledged) writes
+into ``DIR``; any other run writes into ``DIR/unverified/`` with
 a ``NOT_VERIFIED.txt`` notice and every file headed "NOT VERIFIED", so nothing
 unverified can be mistaken for a releasable result.  Results of an earlier run with
 the other status are removed from the folder first (only files of ours, by name),
@@ -15,8 +16,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from plateflow.fileio import write_atomic
+from plateflow.loop.outcome import record_outcome, releasable, warnings_of
 from plateflow.loop.record import AttemptRecord, RunRecord
 from plateflow.model.commands import CommandSequence, command_label
+from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
 
@@ -33,10 +36,40 @@ class WrittenOutputs:
 
 
 def _banner(record: RunRecord) -> str:
-    if record.passed:
+    outcome = record_outcome(record)
+    if outcome is Outcome.VERIFIED:
         return f"# plateflow run {record.id}: VERIFIED ({record.outcome})\n"
-    return (f"# plateflow run {record.id}: NOT VERIFIED ({record.outcome}) - do not run this "
+    if outcome is Outcome.NEEDS_REVIEW:
+        count = len(warnings_of(record))
+        state = "acknowledged" if releasable(record) else "not acknowledged"
+        return (f"# plateflow run {record.id}: NEEDS REVIEW - {count} warning(s), {state}; "
+                "read the Review section of structured.txt before running it\n")
+    return (f"# plateflow run {record.id}: REFUSED ({record.outcome}) - do not run this "
             "on a robot\n")
+
+
+def review_text(record: RunRecord) -> str:
+    """The findings and assumptions of the final attempt, for people (1-based steps)."""
+    final = record.final
+    if final is None:
+        return ""
+    lines = [f"Review: {record_outcome(record).label}"]
+    notes = final.verdict.notes if final.verdict else []
+    lines += [f"  {n}" for n in notes if n.startswith("assay family")]
+    for severity, title in (("error", "Errors"), ("warning", "Warnings (acknowledge each)")):
+        items = [f for f in final.findings if f.severity == severity]
+        if items:
+            lines.append(f"{title}:")
+            lines += [f"  - {f.line()}" for f in items]
+    assumed = [n for n in notes if n.startswith("assumption")]
+    if assumed:
+        lines.append("Assumptions (values the text leaves out):")
+        lines += [f"  - {n}" for n in assumed]
+    unused = [n for n in notes if n.startswith("not used")]
+    if unused:
+        lines.append("Quantities of notes and MANUAL items no step uses:")
+        lines += [f"  - {n}" for n in unused]
+    return "\n".join(lines) + "\n"
 
 
 def _tagged(protocol: StructuredProtocol) -> str | None:
@@ -97,7 +130,7 @@ def validation_report(record: RunRecord) -> dict:
             "attempt": attempt.number, "passed": attempt.passed,
             "failed_stage": attempt.failed_stage, "error": attempt.error,
             "schema_failures": attempt.schema_failures,
-            "findings": [f.model_dump(mode="json") for f in attempt.findings],
+            "findings": [_finding_json(f) for f in attempt.findings],
             "validators": attempt.verdict.validators if attempt.verdict else [],
             "notes": attempt.verdict.notes if attempt.verdict else [],
             "latency_s": attempt.latency.model_dump(),
@@ -105,8 +138,20 @@ def validation_report(record: RunRecord) -> dict:
         }
 
     return {"run_id": record.id, "passed": record.passed, "outcome": record.outcome,
+            "verification": record_outcome(record).value,
+            "acknowledged": record.acknowledged,
             "parser": record.parser, "validator": record.validator, "error": record.error,
             "notes": record.notes, "attempts": [one(a) for a in record.attempts]}
+
+
+def _finding_json(finding) -> dict:  # noqa: ANN001 - a Finding
+    """A finding with its step and command also counted from 1, as the listings print."""
+    data = finding.model_dump(mode="json")
+    where = data["location"]
+    where["step_number"] = where["step"] + 1 if where.get("step") is not None else None
+    where["command_number"] = (where["command"] + 1 if where.get("command") is not None
+                               else None)
+    return data
 
 
 def _clear(folder: Path) -> None:
@@ -118,8 +163,9 @@ def write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None = No
                   ) -> WrittenOutputs:
     """Write the final attempt's results (see the module doc); returns what was written."""
     out_dir = Path(out_dir)
-    target = out_dir if record.passed else out_dir / UNVERIFIED_DIR
-    if record.passed:
+    released = releasable(record)
+    target = out_dir if released else out_dir / UNVERIFIED_DIR
+    if released:
         stale = out_dir / UNVERIFIED_DIR
         if stale.is_dir():
             _clear(stale)
@@ -129,7 +175,7 @@ def write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None = No
         _clear(out_dir)
     if target.is_dir():
         _clear(target)
-    written = WrittenOutputs(folder=target, verified=record.passed)
+    written = WrittenOutputs(folder=target, verified=released)
     banner = _banner(record)
 
     def put(name: str, text: str) -> None:
@@ -138,22 +184,25 @@ def write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None = No
         written.files.append(path)
 
     final = record.final
-    if not record.passed:
-        put("NOT_VERIFIED.txt", banner + "\nThis run did not pass validation"
+    if not released:
+        what = ("has warnings nobody acknowledged" if record.passed
+                else "did not pass validation")
+        put("NOT_VERIFIED.txt", banner + f"\nThis run {what}"
             + (f" ({record.error})" if record.error else "") + ".\nThe files here show the "
             "last attempt for review only. See validation.json for the findings.\n")
     if final is not None and final.protocol is not None:
         put("structured.json", final.protocol.model_dump_json(indent=2) + "\n")
         tagged = _tagged(final.protocol)
         if tagged is not None:
-            put("structured.txt", banner + "\n" + tagged.rstrip() + "\n")
+            put("structured.txt", banner + "\n" + tagged.rstrip() + "\n\n"
+                + review_text(record))
     if final is not None and final.sequence is not None:
         put("commands.json", final.sequence.model_dump_json(indent=2) + "\n")
         put("commands.txt", banner + "\n" + rule_trace(final.protocol, final.sequence))
     if final is not None and final.simulation is not None:
         sim = final.simulation
         put("bom.json", json.dumps({
-            "verified": record.passed,
+            "verified": released,
             "bill_of_materials": sim.bill_of_materials.model_dump(mode="json"),
             "estimated_time_s": sim.estimated_time_s,
         }, indent=2, ensure_ascii=False) + "\n")
@@ -161,7 +210,8 @@ def write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None = No
     put("validation.json", json.dumps(validation_report(record), indent=2,
                                       ensure_ascii=False) + "\n")
     manifest = {
-        "run_id": record.id, "verified": record.passed, "outcome": record.outcome,
+        "run_id": record.id, "verified": released, "outcome": record.outcome,
+        "verification": record_outcome(record).value,
         "created_at": record.created_at, "finished_at": record.finished_at,
         "protocol_name": record.protocol_name, "protocol_sha256": record.protocol_sha256,
         "parser": record.parser, "validator": record.validator, "mapping": record.mapping,

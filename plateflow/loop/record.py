@@ -16,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from plateflow.agents.base import CallRecord, Usage
 from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout
+from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.findings import Finding, Verdict
@@ -117,6 +118,12 @@ class RunRecord(BaseModel):
     attempts: list[AttemptRecord] = Field(default_factory=list)
     outcome: str | None = Field(default=None, description='"1st pass" ... or "final fail".')
     passed: bool = False
+    verification: Outcome | None = Field(
+        default=None, description="VERIFIED, NEEDS REVIEW or REFUSED (plateflow.model.outcome); "
+        "None for a run recorded before the three outcomes existed.")
+    acknowledged: list[str] = Field(
+        default_factory=list, description="The warnings a person acknowledged to release a "
+        "NEEDS REVIEW run (their lines).")
     error: str | None = Field(default=None, description="Why the run stopped early, if it did.")
     notes: list[str] = Field(default_factory=list)
 

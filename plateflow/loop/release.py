@@ -1,8 +1,9 @@
 """The release hook: what happens to a *verified* result after it is written.
 
 Robot backends (e.g. an Opentrons protocol export) register a hook for their platform
-id; ``plateflow translate`` calls :func:`release` after a run passed and after the
-verified outputs were written.  A run that did not pass is never released.  Hooks are
+id; ``plateflow translate`` calls :func:`release` after the outputs were written.
+Only a VERIFIED run, or a NEEDS REVIEW run whose every warning was acknowledged, is
+released; a REFUSED run never is.  Hooks are
 looked up by the run's platform id; ``plateflow.export`` is imported first so that it
 can register its hooks without the loop knowing about it.
 """
@@ -35,8 +36,11 @@ def release_hook(platform_id: str) -> ReleaseHook | None:
 
 
 def release(record: RunRecord, out_dir: Path) -> list[Path]:
-    """Run the platform's hook for a verified run; nothing (and no hook) for a failed one."""
-    if not record.passed:
+    """Run the platform's hook for a VERIFIED run (or a NEEDS REVIEW run whose warnings
+    were all acknowledged); nothing, and no hook, for any other run."""
+    from plateflow.loop.outcome import releasable
+
+    if not releasable(record):
         return []
     hook = release_hook(record.platform)
     return list(hook(record, Path(out_dir))) if hook is not None else []

@@ -27,6 +27,7 @@ class Location(BaseModel):
     step: int | None = Field(default=None, ge=0, description="0-based instrument step.")
     command: int | None = Field(default=None, ge=0, description="0-based command index.")
     line: int | None = Field(default=None, ge=1, description="1-based line of the text.")
+    wells: list[str] = Field(default_factory=list, description="Wells the finding names.")
 
     def __str__(self) -> str:
         parts = []
@@ -36,6 +37,10 @@ class Location(BaseModel):
             parts.append(f"command #{self.command + 1}")
         if self.line is not None:
             parts.append(f"line {self.line}")
+        if self.wells:
+            shown = ", ".join(self.wells[:8]) + (f" (+{len(self.wells) - 8})"
+                                                  if len(self.wells) > 8 else "")
+            parts.append(f"wells {shown}")
         return ", ".join(parts) if parts else "protocol"
 
 
@@ -49,6 +54,8 @@ class Finding(BaseModel):
     message: str
     fix: str = ""
     severity: Severity = "error"
+    check: str = Field(default="", description="The check's id (docs/verification.md), "
+                       'e.g. "assay.read_last"; empty for the older coverage checks.')
     source: str = Field(
         default="symbolic",
         description='Who found it: "symbolic", "compiler", "simulator", "parser", or '
@@ -57,7 +64,7 @@ class Finding(BaseModel):
 
     def line(self) -> str:
         """One human line, e.g. ``[parameter_accuracy] step [3]: ... -> fix: ...``."""
-        text = f"[{self.criterion}] {self.location}: {self.message}"
+        text = f"[{self.check or self.criterion}] {self.location}: {self.message}"
         if self.fix:
             text += f" -> fix: {self.fix}"
         if self.severity == "warning":

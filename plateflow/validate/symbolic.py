@@ -6,6 +6,11 @@
 2. Order (execution order): :mod:`plateflow.validate.order`.
 3. Physics: the simulator must accept the sequence; its rejection becomes a
    finding that names the command and says how to fix it.
+4. Source accounting over the raw text (:mod:`plateflow.validate.accounting`).
+5. Layout coverage from the simulator's well ledgers (:mod:`plateflow.validate.layout_cover`).
+6. Assay logic of the recognised (or given) family (:mod:`plateflow.validate.assay`).
+
+The checks and their ids are listed in ``docs/verification.md``.
 
 Platform defaults the compiler assumed (``sequence.assumptions``) become notes, never
 findings: they are technique, shown for review, not errors.
@@ -22,8 +27,11 @@ from plateflow.model.commands import CommandSequence
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
+from plateflow.validate.accounting import check_accounting
+from plateflow.validate.assay import AssayChecks
 from plateflow.validate.coverage import check_command_coverage, check_coverage
 from plateflow.validate.findings import Finding, Location, Verdict
+from plateflow.validate.layout_cover import check_layout
 from plateflow.validate.order import check_command_order, check_step_order
 from plateflow.validate.subject import Subject
 
@@ -64,8 +72,15 @@ class SymbolicValidator:
     name = "symbolic"
 
     def __init__(self, platform: Platform,
-                 reference: Callable[[str], StructuredProtocol] | None = None) -> None:
+                 reference: Callable[[str], StructuredProtocol] | None = None,
+                 assay: str | None = None) -> None:
+        """``assay`` names the assay family (``--assay``); None recognises it from the text."""
         self.platform = platform
+        self.assay = assay
+        if assay is not None:
+            from plateflow.assays import family
+
+            family(assay)  # an unknown name fails here, before any run
         self._reference = reference or _default_reference
         self._cache: dict[str, StructuredProtocol | None] = {}
 
@@ -77,6 +92,12 @@ class SymbolicValidator:
             except InputError:
                 self._cache[text] = None
         return self._cache[text]
+
+    def family(self, text: str):  # noqa: ANN201 - plateflow.assays.Family
+        """The assay family: the one given, else the one recognised in ``text``."""
+        from plateflow.assays import family, recognise
+
+        return family(self.assay) if self.assay else recognise(text)[0]
 
     def validate(self, subject: Subject) -> Verdict:
         findings: list[Finding] = []
@@ -95,6 +116,17 @@ class SymbolicValidator:
             findings += check_command_coverage(subject.text, reference, subject.sequence)
         findings += check_command_order(subject.sequence, self.platform, protocol)
         findings += simulation_findings(subject.simulation)
+        family = self.family(subject.text)
+        notes.append(f"assay family: {family.name}"
+                     + (" (given)" if self.assay else " (recognised from the text)"))
+        if protocol is not None:
+            accounted, unused = check_accounting(subject.text, protocol)
+            findings += accounted
+            notes += unused
+            findings += AssayChecks(family, subject.text).run(protocol)
+        findings += check_layout(subject.layout, protocol, subject.simulation,
+                                 samples_added=family.samples_added,
+                                 text_names_samples=_names_samples(subject.text))
         notes += assumption_notes(subject.sequence)
         return Verdict.from_findings(findings, self.name, notes)
 
@@ -108,3 +140,11 @@ def _uncompiled_steps(protocol: StructuredProtocol, subject: Subject) -> list[Fi
                 fix="check that the step is meant for the robot", source="compiler")
         for i, step in enumerate(protocol.instrument) if i not in used
     ]
+
+
+def _names_samples(text: str) -> bool:
+    """Whether the text speaks of standards, samples, calibrators or controls at all."""
+    from plateflow.assays import mentions
+
+    return any(mentions(text, w) for w in ("standard", "sample", "calibra", "control",
+                                           "specimen", "serum", "plasma", "lysate"))

@@ -1,0 +1,20 @@
+id: competitive_elisa
+name: competitive ELISA
+recognise:
+  competitive: 4
+  competition: 2
+  compete: 2
+  nsb: 2
+  b0: 2
+  inversely proportional: 3
+  tracer: 1
+  elisa: 1
+layers: true
+samples_added: true   # true: the protocol itself pipettes standards and samples into the plate
+needs_read: true
+checks: [read_present, read_last, binding_incubation, wash_between_layers, substrate_then_stop_or_read,
+         stop_read_no_empty, chemistry_wavelength, ranges, overnight_covered]
+ranges:
+  temperature_c: [2, 40]
+  duration_s: [1, 259200]
+  shake_rpm: [50, 1500]

@@ -1,0 +1,21 @@
+id: sandwich_elisa
+name: sandwich ELISA
+# Words that point to this family, with a weight each; the family with the highest sum wins.
+recognise:
+  sandwich: 3
+  capture antibody: 3
+  detection antibody: 2
+  biotinylated: 1
+  streptavidin: 1
+  elisa: 1
+  pre-coated: 1
+  precoated: 1
+layers: true          # binding layers separated by washes (ELISA-like)
+samples_added: true   # true: the protocol itself pipettes standards and samples into the plate
+needs_read: true
+checks: [read_present, read_last, binding_incubation, wash_between_layers, substrate_then_stop_or_read,
+         stop_read_no_empty, chemistry_wavelength, ranges, overnight_covered]
+ranges:
+  temperature_c: [2, 40]
+  duration_s: [1, 259200]
+  shake_rpm: [50, 1500]

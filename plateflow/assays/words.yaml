@@ -1,0 +1,20 @@
+# Words the source accounting uses to tell a procedure sentence (something done to the
+# plate) from a note or a preparation step.  Matched at the start of a word, case folded.
+plate_verbs: [add, dispense, pipet, pipette, incubat, wash, aspirat, decant, read, measur,
+              shake, shaking, transfer, pause, fill, load, discard, remove, tap, blot, flick,
+              seal, cover, stop, empty, invert, record, dry, leave]
+# A sentence that starts with one of these and names no plate word is preparation.
+prep_verbs: [dilute, prepare, reconstitute, dissolve, store, mix, bring, thaw, make, centrifug,
+             vortex, warm, equilibrat, allow, keep, aliquot, combine, spin, freeze, heat,
+             dissolv, weigh, filter, label]
+plate_words: [well, plate, strip, microplate]
+# A sentence that starts with (or contains) one of these is advice, not a step.
+note_starts: [note, caution, warning, tip, important, "do not", "don't", never, avoid, if,
+              optional, alternatively, stable, expir, storage, "should not", "must not",
+              "for example", "e.g", typically, usually, "the kit", this, these, each kit,
+              "in this protocol", "it is"]
+# Continuation words: a line ending in one of these is hard-wrapped into the next line.
+continuation: [at, for, with, of, to, and, or, in, on, by, from, the, a, an, into, per,
+               than, then, until, about, approximately, each, all]
+# A sentence containing one of these anywhere is about keeping reagents, not a step.
+note_words: [store, stored, storage, "shelf life", expir, stable for]

@@ -1,0 +1,286 @@
+"""Source accounting: every quantity of a procedure sentence of the *raw* text is used.
+
+The text the user gave is split into sentences here, independently of the parser, with
+hard-wrapped lines joined again (a line ending "... incubate for 60 minutes at" goes on
+with the next one), so a line the parser lost cannot hide.  A *procedure* sentence is
+one with a plate verb (``plateflow/assays/words.yaml``) that is neither advice ("Do not
+...") nor preparation ("Dilute ... in tubes").  Each volume, time, temperature, speed,
+wavelength and repeat count of such a sentence must be the value of some instrument
+step (or, except for wavelengths, belong to a sentence that became a MANUAL item); the
+rest are findings:
+
+* ``source.qualifier_ignored`` (error): a step made from this very sentence lacks the
+  value or has another (the 37 °C, the 500 rpm, the "on a shaker" of an incubation);
+* ``source.unused_quantity`` (warning): no step uses the value.
+
+Quantities of notes and preparation sentences are listed as notes ("not used").
+The quantity readers are :mod:`plateflow.parse.quantities` (read-only use).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+from typing import Any
+
+import yaml
+
+from plateflow.assays import mentions
+from plateflow.model.protocol import StructuredProtocol
+from plateflow.model.quantities import Range, resolve
+from plateflow.validate.findings import Finding, Location
+
+KIND_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
+    "volume": {"dispense": ("volume_ul",), "transfer": ("volume_ul",), "wash": ("volume_ul",),
+               "remove": ("volume_ul",)},
+    "duration": {"incubate": ("duration_s",), "shake": ("duration_s",)},
+    "temperature": {"incubate": ("temperature_c",)},
+    "speed": {"incubate": ("shake_rpm",), "shake": ("speed_rpm",)},
+    "wavelength": {"read": ("wavelength_nm", "reference_nm", "excitation_nm", "emission_nm")},
+    "repeats": {"wash": ("repeats",)},
+}
+UNITS = {"volume": "µL", "duration": "s", "temperature": "°C", "speed": "rpm",
+         "wavelength": "nm", "repeats": "x"}
+
+
+@cache
+def _words() -> dict[str, tuple[str, ...]]:
+    text = (resources.files("plateflow.assays") / "words.yaml").read_text("utf-8")
+    return {k: tuple(str(w).lower() for w in v) for k, v in yaml.safe_load(text).items()}
+
+
+@dataclass
+class Sentence:
+    """One sentence of the raw text: its text and the 1-based lines it spans."""
+
+    text: str
+    first_line: int
+    last_line: int
+
+    def covers(self, line: int | None) -> bool:
+        return line is not None and self.first_line <= line <= self.last_line
+
+
+_LIST_MARK = re.compile(r"^\s*(?:[-*•#>]|\d+[.)]\s|\d+\.\d+\s|[a-z][.)]\s|step\s+\d+)", re.I)
+_SPLIT = re.compile(r"(?<=[.!?;])\s+(?=[A-Z(\d])")
+
+
+def sentences(text: str) -> list[Sentence]:
+    """The sentences of ``text`` with their line spans (hard-wrapped lines joined)."""
+    units: list[tuple[str, int, int]] = []
+    continuation = _words()["continuation"]
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line:
+            units.append(("", number, number))
+            continue
+        if units and units[-1][0]:
+            previous, first, _ = units[-1]
+            last_word = previous.rsplit(None, 1)[-1].lower().strip(",")
+            ends = previous.rstrip()[-1:] in ".!?:;"
+            joins = not ends and (line[:1].islower() or last_word in continuation
+                                  or previous.rstrip().endswith(","))
+            if joins and not (_LIST_MARK.match(line) and last_word not in continuation):
+                units[-1] = (previous + " " + line, first, number)
+                continue
+        units.append((line, number, number))
+    out: list[Sentence] = []
+    for unit, first, last in units:
+        if not unit:
+            continue
+        for part in _SPLIT.split(unit):
+            if part.strip():
+                out.append(Sentence(part.strip(), first, last))
+    return out
+
+
+def is_procedure(sentence: str) -> bool:
+    """A sentence that does something to the plate (see the module doc)."""
+    words = _words()
+    low = sentence.lower().lstrip("-*•#>0123456789.)( \t[]")
+    if any(low.startswith(w) for w in words["note_starts"]):
+        return False
+    if any(mentions(low, w) for w in words["note_words"]):
+        return False
+    if not any(mentions(low, v) for v in words["plate_verbs"]):
+        return False
+    first = low.split(None, 1)[0] if low.split() else ""
+    if any(first.startswith(v) for v in words["prep_verbs"]):
+        return any(mentions(low, w) for w in words["plate_words"])
+    return True
+
+
+MAX_WELL_UL = 3000.0
+"""No microplate well holds more: a larger volume is a bottle or a tube (preparation)."""
+_STRENGTH = re.compile(r"\s*(?:\w+\s+)?(?:buffer|concentrat|solution|pbs|tbs|stock|dilut)")
+_STRENGTH_BEFORE = re.compile(r"(?:buffer|pbs|tbs|solution|concentrate|reagent)[\s(]*$")
+
+
+def _is_strength(sentence: str, found: Any) -> bool:
+    """'1X wash buffer', 'Wash Buffer 1X', '(25X)': a concentration, not a count."""
+    if not found.text.strip().lower().endswith(("x", "×")):
+        return False
+    after, before = sentence[found.end:found.end + 20].lower(), \
+        sentence[max(0, found.start - 20):found.start].lower()
+    return bool(_STRENGTH.match(after) or _STRENGTH_BEFORE.search(before)
+                or "(" in before[-2:] or found.value == 1)
+
+
+def _found(sentence: str) -> list[Any]:
+    from plateflow.parse import quantities as q
+
+    hits = (q.find_volumes(sentence) + q.find_durations(sentence)
+            + q.find_temperatures(sentence) + q.find_speeds(sentence)
+            + q.find_wavelengths(sentence) + q.find_repeats(sentence))
+    out = []
+    for hit in hits:
+        if hit.kind not in KIND_FIELDS:
+            continue
+        if hit.kind == "volume" and (hit.per == "other" or max(_points(hit.value)) > MAX_WELL_UL):
+            continue
+        if hit.kind == "repeats" and _is_strength(sentence, hit):
+            continue
+        out.append(hit)
+    return out
+
+
+def _points(value: Any) -> list[float]:
+    if value is None:
+        return []
+    if isinstance(value, list):
+        return [float(v) for v in value]
+    if isinstance(value, Range):
+        return [p for p in (value.min, value.max, value.nominal) if p is not None]
+    return [float(value)]
+
+
+def _close(a: float, b: float) -> bool:
+    return abs(a - b) <= 1e-6 * max(abs(a), abs(b), 1.0)
+
+
+def _matches(found: Any, stated: Any) -> bool:
+    """Whether a step's value is the text's quantity (a hedged range: either end)."""
+    if stated is None:
+        return False
+    wanted = found.value
+    if isinstance(wanted, Range):
+        if wanted.label == "room temperature":
+            return any(18.0 <= p <= 25.0 for p in _points(stated))
+        if isinstance(stated, Range):  # "overnight (12-16 h)": the ranges overlap
+            return stated.min <= wanted.max + 1e-9 and wanted.min <= stated.max + 1e-9
+        return any(wanted.min - 1e-9 <= p <= wanted.max + 1e-9 for p in _points(stated))
+    options = [float(wanted), *[float(a) for a in found.alternatives]]
+    if found.kind == "repeats" and found.role == "more":  # "3 more times" = 4 in all
+        options.append(float(wanted) + 1)
+    return any(_close(o, p) for o in options for p in _points(stated))
+
+
+def _values(protocol: StructuredProtocol, kind: str) -> list[Any]:
+    """Every value the steps give a kind (consecutive washes' repeats summed too)."""
+    out: list[Any] = []
+    fields = KIND_FIELDS[kind]
+    run = 0
+    for step in protocol.instrument:
+        for name in fields.get(step.op, ()):
+            out.append(getattr(step, name, None))
+        if kind == "repeats":
+            if step.op == "wash":
+                run += step.repeats
+                out += [run, step.repeats + 1]  # "wash, then repeat twice" = 3 in all
+            else:
+                run = 0
+    if kind == "temperature":  # an incubation with no temperature runs at room temperature
+        out += [22.0 for s in protocol.instrument if s.op == "incubate" and s.temperature_c is None]
+    return [v for v in out if v is not None]
+
+
+def _manual_lines(protocol: StructuredProtocol) -> list[str]:
+    return [m.text.lower() for m in protocol.manual]
+
+
+def _in_manual(sentence: Sentence, manual: Iterable[str]) -> bool:
+    low = sentence.text.lower()
+    return any(len(m) >= 12 and (m[:40] in low or low[:40] in m) for m in manual)
+
+
+def _describe(found: Any) -> str:
+    return found.text.strip() or f"{resolve(found.value):g} {UNITS[found.kind]}"
+
+
+def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Finding], list[str]]:
+    """Findings for unused quantities of procedure sentences, and notes for the others."""
+    findings: list[Finding] = []
+    notes: list[str] = []
+    manual = _manual_lines(protocol)
+    values = {kind: _values(protocol, kind) for kind in KIND_FIELDS}
+    steps = list(protocol.instrument)
+    for sentence in sentences(text):
+        hits = _found(sentence.text)
+        procedure = is_procedure(sentence.text)
+        own = [(i, s) for i, s in enumerate(steps)
+               if s.span is not None and sentence.covers(s.span.line)]
+        if procedure:
+            findings += _shaking_ignored(sentence, own)
+        if not hits:
+            continue
+        in_manual = _in_manual(sentence, manual)
+        for found in hits:
+            if any(_matches(found, v) for v in values[found.kind]):
+                continue
+            shown = _describe(found)
+            if not procedure or (in_manual and found.kind != "wavelength"):
+                where = "a MANUAL item" if in_manual else "a note"
+                notes.append(f"not used by a step (line {sentence.first_line}, {where}): {shown}")
+                continue
+            if found.kind == "duration" and own and all(s.op == "read" for _, s in own):
+                continue  # a reader's integration time ("1 s per well")
+            # A step made from this sentence that lacks the value ignored it (error); one
+            # that has another value may have read a different one of several (warning).
+            takers = [(i, s) for i, s in own if s.op in KIND_FIELDS[found.kind]
+                      and all(getattr(s, f, None) in (None, [])
+                              for f in KIND_FIELDS[found.kind][s.op])]
+            quote = sentence.text if len(sentence.text) <= 90 else sentence.text[:87] + "..."
+            if takers:
+                index, step = takers[0]
+                findings.append(Finding(
+                    criterion="parameter_accuracy", check="source.qualifier_ignored",
+                    severity="error", source="accounting",
+                    location=Location(step=index, line=sentence.first_line),
+                    message=f"'{shown}' in '{quote}' is not what step [{index + 1}] "
+                            f"({step.op}) does",
+                    fix=f"write '{shown}' in the same sentence as the {step.op}, on one line, "
+                        "or correct the value in the text"))
+            else:
+                findings.append(Finding(
+                    criterion="completeness", check="source.unused_quantity",
+                    severity="warning", source="accounting",
+                    location=Location(line=sentence.first_line),
+                    message=f"'{shown}' in '{quote}' is used by no step",
+                    fix="write this as an instruction of its own (one line, e.g. 'Incubate 30 "
+                        "min at 37 °C'), or remove it from the procedure if it is not a step"))
+    return findings, notes
+
+
+def _shaking_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Finding]:
+    low = sentence.text.lower()
+    if not re.search(r"\b(shak(er|ing|en)|orbital)\b", low) or re.search(
+            r"\b(without|no|do not|don't|not)\s+(shak|agitat)", low):
+        return []
+    incubations = [(i, s) for i, s in own if s.op == "incubate"]
+    if not incubations or any(s.op == "shake" for _, s in own):
+        return []
+    if any(s.shake_rpm is not None for _, s in incubations):
+        return []
+    index, _ = incubations[0]
+    # No speed in the text: the user must say how fast (a warning); a stated speed the
+    # step lacks is an error of the quantity check above.
+    return [Finding(
+        criterion="parameter_accuracy", check="source.shaking_ignored", severity="warning",
+        source="accounting", location=Location(step=index, line=sentence.first_line),
+        message=f"the text says the plate is shaken, but step [{index + 1}] is a static "
+                "incubation",
+        fix="give the shaking speed in the sentence, e.g. 'incubate 2 h at room temperature "
+            "on a shaker at 500 rpm'")]

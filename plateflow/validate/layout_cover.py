@@ -1,0 +1,157 @@
+"""Layout coverage: every used well gets what the protocol says its role gets, once.
+
+Read from the simulator's well ledgers (what really reached each well) and the
+layout's roles:
+
+* ``layout.no_sample`` (error): a used standard, sample, blank or control well never
+  receives its own liquid (the standard curve or a sample would be missing);
+* ``layout.twice`` (error): a well receives its own liquid from two steps, or the
+  liquid of another layout well (QC wells filled twice, standards mixed up);
+* ``layout.excluded`` (error): a step whose sentence excludes a group ("excluding the
+  NSB wells", "except the blanks") reaches wells of that group;
+* ``layout.only`` (error): a step "to the B0 wells only" reaches other wells.
+
+A default layout (the user gave none) is not checked: its wells have no roles.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from plateflow.model.layout import SAMPLE_LIKE_ROLES, PlateLayout, WellRole
+from plateflow.model.protocol import StructuredProtocol
+from plateflow.simulate.result import SimulationResult
+from plateflow.validate.findings import Finding, Location
+
+# Words that name a role's wells in an exclusion ("except the standard wells").
+ROLE_WORDS: dict[str, WellRole] = {
+    "blank": WellRole.BLANK, "standard": WellRole.CALIBRANT, "calibrant": WellRole.CALIBRANT,
+    "calibrator": WellRole.CALIBRANT, "sample": WellRole.SAMPLE, "control": WellRole.CONTROL,
+}
+_EXCLUDE = re.compile(
+    r"\b(?:except(?:\s+for)?|excluding|exclude|but\s+not(?:\s+(?:to|in))?|other\s+than|"
+    r"not\s+(?:to|in|into))\s+(?:the\s+|any\s+)?([\w-]+(?:\s+and\s+[\w-]+)?)", re.I)
+_ONLY = re.compile(r"\b(?:to|in|into)\s+(?:the\s+)?([\w-]+)\s+wells?\s+only\b|"
+                   r"\bonly\s+(?:to|in|into)\s+(?:the\s+)?([\w-]+)\s+wells?\b", re.I)
+
+
+def _group(layout: PlateLayout, word: str) -> list[str]:
+    """The wells a word names: a role ("blank") or a named subgroup ("NSB", "B0")."""
+    key = word.lower().rstrip("s")
+    if key in ROLE_WORDS:
+        return layout.wells_with_role(ROLE_WORDS[key])
+    named = [w.well for w in layout.wells
+             if w.sample and w.sample.lower().rstrip("s") == key]
+    return named
+
+
+def _groups(layout: PlateLayout, phrase: str) -> list[str]:
+    wells: list[str] = []
+    for word in re.split(r"\s+and\s+", phrase):
+        wells += _group(layout, word)
+    return wells
+
+
+def _short(wells: list[str]) -> list[str]:
+    return list(dict.fromkeys(wells))
+
+
+def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
+                 simulation: SimulationResult, samples_added: bool = True,
+                 text_names_samples: bool = True) -> list[Finding]:
+    """The findings of the module doc (none for a default layout or a rejected run).
+
+    ``samples_added``: the assay family pipettes standards and samples into the plate
+    (ELISA, protein assays).  Otherwise (cells already in the wells, plain dispensing) a
+    well without its own liquid is a finding only when the run has a layout dispense.
+    """
+    if layout.is_default or not simulation.ok:
+        return []
+    layout_dispense = protocol is not None and any(
+        getattr(s, "from_layout", False) for s in protocol.instrument)
+    # The family adds samples, and the text speaks of them (a plain dye dispense on a
+    # layout with sample wells adds none); or the run itself has a layout dispense.
+    samples_added = layout_dispense or (samples_added and text_names_samples)
+    findings: list[Finding] = []
+    own_liquid = {w.well: w.liquid() for w in layout.wells if w.role in SAMPLE_LIKE_ROLES}
+    layout_liquids = set(own_liquid.values())
+    missing: list[str] = []
+    twice: list[str] = []
+    foreign: list[str] = []
+    for well, liquid in own_liquid.items():
+        ledger = simulation.wells.get(well)
+        adds = [e for e in (ledger.entries if ledger else []) if e.kind == "add"]
+        steps = {e.step for e in adds if e.liquid == liquid}
+        if not steps:
+            missing.append(well)
+        elif len(steps) > 1:
+            twice.append(well)
+        if any(e.liquid in layout_liquids and e.liquid != liquid for e in adds):
+            foreign.append(well)
+    if missing and samples_added:
+        findings.append(Finding(
+            criterion="completeness", check="layout.no_sample", source="layout",
+            location=Location(wells=missing),
+            message=f"{len(missing)} standard/sample/blank/control well(s) never receive "
+                    "their own liquid",
+            fix="add the instruction that puts standards and samples in their wells (e.g. "
+                "'Add 100 µL of standard or sample to each well'), check its spelling, or mark "
+                "these wells empty in the layout"))
+    if twice:
+        findings.append(Finding(
+            criterion="completeness", check="layout.twice", source="layout",
+            location=Location(wells=twice),
+            message=f"{len(twice)} well(s) receive their standard/sample in two steps",
+            fix="keep one addition of the standards and samples in the text, or aim the second "
+                "one at other wells"))
+    if foreign:
+        findings.append(Finding(
+            criterion="completeness", check="layout.twice", source="layout",
+            location=Location(wells=foreign),
+            message=f"{len(foreign)} well(s) receive the standard/sample meant for other wells",
+            fix="aim each addition at its own group of wells in the text (e.g. 'to the "
+                "standard wells'), or correct the layout"))
+    if protocol is not None:
+        findings += _exclusions(layout, protocol, simulation)
+    return findings
+
+
+def _reached(simulation: SimulationResult, step: int) -> list[str]:
+    return [well for well, ledger in simulation.wells.items()
+            if any(e.kind == "add" and e.step == step for e in ledger.entries)]
+
+
+def _exclusions(layout: PlateLayout, protocol: StructuredProtocol,
+                simulation: SimulationResult) -> list[Finding]:
+    out: list[Finding] = []
+    order = layout.plate.order()
+    for index, step in enumerate(protocol.instrument):
+        span: Any = step.span
+        if span is None or step.op not in ("dispense", "transfer"):
+            continue
+        reached = set(_reached(simulation, index))
+        excluded: list[str] = []
+        for match in _EXCLUDE.finditer(span.text):
+            excluded += [w for w in _groups(layout, match.group(1)) if w in reached]
+        if excluded:
+            wells = sorted(_short(excluded), key=order.__getitem__)
+            out.append(Finding(
+                criterion="completeness", check="layout.excluded", source="layout",
+                location=Location(step=index, line=span.line, wells=wells),
+                message=f"step [{index + 1}] ({step.op}) reaches wells its sentence excludes",
+                fix="name the wells the addition goes to (e.g. 'to all wells except the NSB "
+                    "wells') and give those wells their role in the layout"))
+        for match in _ONLY.finditer(span.text):
+            group = set(_groups(layout, match.group(1) or match.group(2)))
+            if not group:
+                continue
+            outside = sorted(reached - group, key=order.__getitem__)
+            if outside:
+                out.append(Finding(
+                    criterion="completeness", check="layout.only", source="layout",
+                    location=Location(step=index, line=span.line, wells=outside),
+                    message=f"step [{index + 1}] ({step.op}) is meant for the "
+                            f"{match.group(1) or match.group(2)} wells only but reaches others",
+                    fix="give those wells their role (or subgroup name) in the layout"))
+    return out
