@@ -53,6 +53,17 @@ def _groups(layout: PlateLayout, phrase: str) -> list[str]:
     return wells
 
 
+SAMPLE_WORDS = ("standard", "sample", "calibra", "control", "specimen", "serum", "plasma",
+                "lysate", "unknown", "blank")
+
+
+def _sample_like(liquid: str) -> bool:
+    """A reservoir liquid that is itself a sample ("plasma diluted 1:50")."""
+    from plateflow.assays import mentions
+
+    return any(mentions(liquid, w) for w in SAMPLE_WORDS)
+
+
 def _short(wells: list[str]) -> list[str]:
     return list(dict.fromkeys(wells))
 
@@ -83,7 +94,7 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
         ledger = simulation.wells.get(well)
         adds = [e for e in (ledger.entries if ledger else []) if e.kind == "add"]
         steps = {e.step for e in adds if e.liquid == liquid}
-        if not steps:
+        if not steps and not any(_sample_like(e.liquid) for e in adds):
             missing.append(well)
         elif len(steps) > 1:
             twice.append(well)
