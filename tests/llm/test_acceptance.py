@@ -27,7 +27,7 @@ def test_examples_pass_offline_on_the_first_attempt(name: str, tmp_path: Path,
         "translate", str(EXAMPLES / f"{name}.txt"),
         "--layout", str(EXAMPLES / f"{name}_layout.csv"), "-o", str(out)])
     assert result.exit_code == 0, result.output
-    assert "PASSED (1st pass)" in result.stdout
+    assert "VERIFIED (1st pass)" in result.stdout
     assert json.loads((out / "run.json").read_text())["verified"] is True
 
 

@@ -40,7 +40,7 @@ def test_offline_translate_writes_verified_outputs(env, fig5_text) -> None:
     out = env / "out"
     result = invoke("translate", str(protocol), "--layout", str(layout), "-o", str(out))
     assert result.exit_code == 0, result.output
-    assert "PASSED (1st pass)" in result.stdout
+    assert "VERIFIED (1st pass)" in result.stdout
     assert {"structured.json", "structured.txt", "commands.json", "commands.txt",
             "validation.json", "bom.json", "bom.txt", "run.json"} <= files(out)
     assert not (out / "unverified").exists()
@@ -84,7 +84,7 @@ def test_llm_parser_over_http_corrects_itself(env, fig5_text, fig5_truth) -> Non
                         str(env / "out"))
         bodies = server.bodies
     assert result.exit_code == 0, result.output
-    assert "PASSED (2nd pass)" in result.stdout and "duration_s" in result.stdout
+    assert "VERIFIED (2nd pass)" in result.stdout and "duration_s" in result.stdout
     assert len(bodies) == 2 and "<review>" in bodies[1]["messages"][-1]["content"]
     run_id = RunStore(store).list_runs()[0].id
 
