@@ -154,8 +154,8 @@ def _summary(record, folder: Path, released: list[Path], store: Path | None) -> 
                  else "read each warning; --accept-warnings releases it. Written to")
         lines.append(f"NEEDS REVIEW ({record.outcome}) - {state} {folder}/")
     else:
-        lines.append(f"REFUSED ({record.outcome}) - NOT VERIFIED, last attempt written to {folder}/ "
-                     "for review only")
+        lines.append(f"REFUSED ({record.outcome}) - NOT VERIFIED, last attempt written to "
+                     f"{folder}/ for review only")
     if record.error:
         lines.append(f"  stopped: {record.error}")
     for attempt in record.attempts:
