@@ -23,7 +23,7 @@ from pydantic import BaseModel, ConfigDict
 
 from plateflow.errors import InputError, PlateflowError
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
-from plateflow.store.schema import DDL, SCHEMA_VERSION
+from plateflow.store.schema import ADDED_COLUMNS, DDL, SCHEMA_VERSION
 
 BUSY_TIMEOUT_S = 30.0
 
@@ -55,6 +55,7 @@ class RunSummary(BaseModel):
     attempts_used: int
     error: str | None
     approved: bool = False
+    verification: str | None = None
 
 
 class Artifact(BaseModel):
@@ -91,6 +92,10 @@ class RunStore:
             with self._connect() as db:
                 db.execute("PRAGMA journal_mode=WAL")
                 db.executescript(DDL)
+                for table, column, kind in ADDED_COLUMNS:
+                    have = {r[1] for r in db.execute(f"PRAGMA table_info({table})")}
+                    if column not in have:
+                        db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
                 db.execute("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema', ?)",
                            (str(SCHEMA_VERSION),))
                 found = db.execute("SELECT value FROM meta WHERE key='schema'").fetchone()[0]
@@ -148,6 +153,7 @@ class RunStore:
             "call_params_json": json.dumps(record.call_params),
             "attempts_max": record.attempts_max, "attempts_used": len(record.attempts),
             "outcome": record.outcome, "passed": int(record.passed), "error": record.error,
+            "verification": record.verification.value if record.verification else None,
             "input_tokens": usage.input_tokens, "output_tokens": usage.output_tokens,
             "cost_usd": record.cost_usd(),
             "record_json": record.model_dump_json(exclude={"attempts"}),
@@ -228,13 +234,14 @@ class RunStore:
             "SELECT id, created_at, protocol_name, protocol_sha256, parser, validator, mapping, "
             "outcome, passed, attempts_used, error, "
             "EXISTS (SELECT 1 FROM approvals a WHERE a.run_id = runs.id "
-            "AND a.decision = 'approved') "
+            "AND a.decision = 'approved'), verification "
             f"FROM runs {clause} ORDER BY created_at DESC, id DESC LIMIT ?"
         )
         with self._connect() as db:
             rows = db.execute(query, (*args, max(1, limit))).fetchall()
         keys = ("id", "created_at", "protocol_name", "protocol_sha256", "parser", "validator",
-                "mapping", "outcome", "passed", "attempts_used", "error", "approved")
+                "mapping", "outcome", "passed", "attempts_used", "error", "approved",
+                "verification")
         return [RunSummary(**dict(zip(keys, row, strict=True))) for row in rows]
 
     def delete_run(self, run_id: str) -> None:
@@ -274,16 +281,23 @@ class RunStore:
     # --- approvals ----------------------------------------------------------------------
 
     def approve(self, run_id: str, approver: str, *, note: str = "",
-                decision: Literal["approved", "rejected"] = "approved") -> Approval:
-        """Record who approved (or rejected) a run; only a verified run can be approved."""
+                decision: Literal["approved", "rejected"] = "approved",
+                acknowledge_warnings: bool = False) -> Approval:
+        """Record who approved (or rejected) a run; only a verified run can be approved,
+        and a NEEDS REVIEW run only with ``acknowledge_warnings`` (its warnings read)."""
         if not approver.strip():
             raise InputError("an approval needs the approver's name")
         with self._write() as db:
             full = self._resolve_id(db, run_id)
-            (passed,) = db.execute("SELECT passed FROM runs WHERE id = ?", (full,)).fetchone()
+            passed, verification = db.execute(
+                "SELECT passed, verification FROM runs WHERE id = ?", (full,)).fetchone()
             if decision == "approved" and not passed:
                 raise InputError(f"run {full} did not pass validation: only a verified run can "
                                  "be approved for execution")
+            if decision == "approved" and verification == "needs_review" \
+                    and not acknowledge_warnings:
+                raise InputError(f"run {full} NEEDS REVIEW: read its warnings and approve with "
+                                 "the acknowledgement of each of them")
             stamp = now_iso()
             cursor = db.execute(
                 "INSERT INTO approvals (run_id, approver, decision, note, approved_at) "

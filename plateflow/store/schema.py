@@ -13,6 +13,10 @@ from __future__ import annotations
 
 SCHEMA_VERSION = 1
 
+ADDED_COLUMNS = (("runs", "verification", "TEXT"),)
+"""Columns added after a table was first created (added on open when missing):
+``runs.verification`` is the run's outcome, verified / needs_review / refused."""
+
 DDL = """
 CREATE TABLE IF NOT EXISTS meta (
     key   TEXT PRIMARY KEY,
@@ -42,6 +46,7 @@ CREATE TABLE IF NOT EXISTS runs (
     attempts_used      INTEGER NOT NULL DEFAULT 0,
     outcome            TEXT,
     passed             INTEGER NOT NULL DEFAULT 0,
+    verification       TEXT,
     error              TEXT,
     input_tokens       INTEGER NOT NULL DEFAULT 0,
     output_tokens      INTEGER NOT NULL DEFAULT 0,
