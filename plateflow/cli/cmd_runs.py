@@ -156,6 +156,9 @@ def approve_run(
     by: str = typer.Option(..., "--by", help="Who approves."),
     note: str = typer.Option("", "--note"),
     reject: bool = typer.Option(False, "--reject", help="Record a rejection instead."),
+    acknowledge_warnings: bool = typer.Option(
+        False, "--acknowledge-warnings", help="Needed to approve a NEEDS REVIEW run: you read "
+        "each of its warnings ('plateflow runs show ID')."),
     store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
 ) -> None:
     """Record that a person approved a verified run for execution (or rejected it).
@@ -163,6 +166,7 @@ def approve_run(
     Example: plateflow runs approve 20261213-214512 --by "J. Doe"
     """
     approval = _open(store).approve(run_id, by, note=note,
-                                    decision="rejected" if reject else "approved")
+                                    decision="rejected" if reject else "approved",
+                                    acknowledge_warnings=acknowledge_warnings)
     typer.echo(f"run {approval.run_id} {approval.decision} by {approval.approver} at "
                f"{approval.approved_at}")

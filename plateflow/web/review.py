@@ -148,11 +148,29 @@ def reservoirs_view(protocol: StructuredProtocol) -> list[dict]:
 
 def finding_view(finding: Any) -> dict:
     """A validator finding for the page (location as people read it: 1-based)."""
+    step = finding.location.step
     return {
         "criterion": finding.criterion, "severity": finding.severity,
         "location": str(finding.location), "message": finding.message,
         "fix": finding.fix, "source": finding.source,
+        "check": getattr(finding, "check", ""),
+        "step_number": step + 1 if step is not None else None,
+        "line": finding.location.line, "wells": list(getattr(finding.location, "wells", [])),
     }
+
+
+def verification_view(record: Any) -> dict:
+    """The run's outcome for the review: VERIFIED / NEEDS REVIEW / REFUSED, the warnings
+    an approval must acknowledge, and the assay family the checks used."""
+    from plateflow.loop.outcome import record_outcome, releasable, warnings_of
+
+    outcome = record_outcome(record)
+    final = record.final
+    notes = final.verdict.notes if final is not None and final.verdict is not None else []
+    family = next((n.split(": ", 1)[1] for n in notes if n.startswith("assay family")), "")
+    return {"outcome": outcome.value, "label": outcome.label, "family": family,
+            "to_acknowledge": warnings_of(record), "acknowledged": list(record.acknowledged),
+            "releasable": releasable(record)}
 
 
 def assumptions_view(sequence: CommandSequence | None) -> list[dict]:
