@@ -53,6 +53,12 @@ def translate(
     assay: str | None = typer.Option(
         None, "--assay", help="Assay family whose checks apply (e.g. sandwich_elisa, "
         "competitive_elisa, bca, bradford, cell_based); default: recognised from the text."),
+    settings_given: list[str] = typer.Option(
+        [], "--set", help="A value the text leaves out, STEP.PARAMETER=VALUE with the step as "
+        "structured.txt numbers it: '3.volume=100 uL', '5.time=30 min', '5.temperature=37 C'. "
+        "Recorded as your value, shown beside the step. Repeatable."),
+    params: Path | None = typer.Option(
+        None, "--params", help="A file of such values, one STEP.PARAMETER = VALUE per line."),
     accept_warnings: bool = typer.Option(
         False, "--accept-warnings", help="Acknowledge every warning of a NEEDS REVIEW run "
         "(after reading them) so that it is released like a VERIFIED one."),
@@ -109,6 +115,10 @@ def translate(
     if not quiet:
         typer.echo(f"translating {name}: parser {parser}, validator {validator} "
                    f"(+ symbolic), platform {robot.id}", err=True)
+    from plateflow.loop.overrides import parse_setting, read_params_file
+
+    user_values = read_params_file(params) if params is not None else []
+    user_values += [parse_setting(item) for item in settings_given]
     if assay is not None:
         from plateflow.assays import family
 
@@ -120,7 +130,7 @@ def translate(
         text, plate, robot, parser=parser, validator=validator, attempts=attempts,
         store=run_store, mapping=mapping, tip_policy=tip_policy, samples=samples,  # type: ignore[arg-type]
         config=settings, allow_self_validation=allow_self_validation, protocol_name=name,
-        progress=show, assay=assay,
+        progress=show, assay=assay, user_values=user_values,
     )
     from plateflow.loop.outcome import record_outcome, warnings_of
     from plateflow.model.outcome import Outcome
@@ -163,6 +173,9 @@ def _summary(record, folder: Path, released: list[Path], store: Path | None) -> 
         # every finding at once, errors first (one numbering: steps as structured.txt prints)
         for finding in sorted(attempt.findings, key=lambda f: f.severity != "error"):
             lines.append(f"      {finding.line()}")
+            hint = _set_hint(finding)
+            if hint:
+                lines.append(f"        or, without editing the text: {hint}")
         lat = attempt.latency
         lines.append(f"      time: parse {lat.parse_s:.2f} s, compile {lat.compile_s:.2f} s, "
                      f"simulate {lat.simulate_s:.2f} s, validate {lat.validate_s:.2f} s")
@@ -186,6 +199,8 @@ def _summary(record, folder: Path, released: list[Path], store: Path | None) -> 
         if final.protocol is not None:
             for warning in final.protocol.warnings:
                 lines.append(f"  parse warning: {warning}")
+    for given in record.user_values:
+        lines.append(f"  your value: {given}")
     for note in record.notes:
         lines.append(f"  note: {note}")
     for path in released:
@@ -193,3 +208,18 @@ def _summary(record, folder: Path, released: list[Path], store: Path | None) -> 
     if store is not None:
         lines.append(f"  run {record.id} saved in {store}")
     typer.echo("\n".join(lines))
+
+
+_MISSING = {"volume": "volume=100 uL", "duration": "time=30 min", "wavelength": "wavelength=450 nm"}
+
+
+def _set_hint(finding) -> str:  # noqa: ANN001 - a Finding
+    """For 'no ... volume/duration/wavelength is given': the --set that supplies it."""
+    step = finding.location.step
+    if step is None or finding.source != "compiler" or " is given" not in finding.message:
+        return ""
+    for word, example in _MISSING.items():
+        if f"no {word}" in finding.message or f"{word} is given" in finding.message \
+                or (word == "duration" and "no incubation duration" in finding.message):
+            return f"--set '{step + 1}.{example}' (your value, recorded as yours)"
+    return ""

@@ -28,6 +28,8 @@ from plateflow.agents.parser_agent import ParserAgent
 from plateflow.agents.spec import ProviderSpec, parse_spec
 from plateflow.errors import InputError, PlateflowError, ProviderError
 from plateflow.loop.outcome import record_outcome
+from plateflow.loop.overrides import UserValue, field_of
+from plateflow.loop.overrides import apply as apply_user_values
 from plateflow.loop.record import (
     FINAL_FAIL,
     AttemptRecord,
@@ -104,8 +106,9 @@ class _Loop:
                  llm_validator: Validator | None, symbolic: SymbolicValidator,
                  mapping: Mapping, tip_policy: str, config: AgentConfig, record: RunRecord,
                  store: Any, progress: Callable[[Progress], None] | None,
-                 samples: str = "auto") -> None:
+                 samples: str = "auto", user_values: list[UserValue] | None = None) -> None:
         self.text, self.layout, self.platform = text, layout, platform
+        self.user_values = list(user_values or [])
         self.parser, self.llm_validator, self.symbolic = parser, llm_validator, symbolic
         self.mapping, self.tip_policy, self.config = mapping, tip_policy, config
         self.samples = samples
@@ -203,6 +206,18 @@ class _Loop:
             self._price(attempt)
             return fatal
         # 2. compile
+        if self.mapping == "rules" and self.user_values:
+            assert attempt.protocol is not None
+            try:
+                self.record.user_values = apply_user_values(attempt.protocol, self.user_values)
+            except InputError as exc:
+                attempt.failed_stage, attempt.error = "parse", str(exc)
+                attempt.findings.append(Finding(
+                    criterion="completeness", source="user", message=str(exc),
+                    fix="correct the --set/--params value (steps as structured.txt numbers "
+                        "them)"))
+                self.record.error = str(exc)
+                return True
         if self.mapping == "rules":
             assert attempt.protocol is not None
             self.say(n, "compile", f"{len(attempt.protocol.instrument)} instrument steps")
@@ -259,6 +274,8 @@ class _Loop:
                 self.record.error = str(exc)
                 stop = True
             attempt.calls += getattr(self.llm_validator, "last_calls", [])
+        if self.user_values and attempt.protocol is not None:
+            verdict = _own_values(verdict, self.user_values, attempt.protocol)
         attempt.latency.validate_s = time.perf_counter() - started
         attempt.validator_usage = _usage([c for c in attempt.calls
                                           if c.purpose.startswith("validate")])
@@ -293,6 +310,24 @@ class _Loop:
         attempt.cost_usd = sum(known) if known else None
 
 
+def _own_values(verdict: Verdict, values: list[UserValue],
+                protocol: StructuredProtocol) -> Verdict:
+    """A user-given value is not 'invented': its 'not stated in the text' finding becomes
+    a note saying whose value it is (a different value the text states stays an error)."""
+    given = {(v.step - 1, field_of(v, protocol)) for v in values}
+    kept, notes = [], list(verdict.notes)
+    for finding in verdict.findings:
+        step = finding.location.step
+        field = next((f for s, f in given if s == step and f and finding.message.startswith(
+            f"{f} ") and "not stated anywhere" in finding.message), None)
+        if field is not None:
+            notes.append(f"step [{step + 1}] {field}: value given by the user")
+            continue
+        kept.append(finding)
+    return Verdict(passed=not any(f.severity == "error" for f in kept), findings=kept,
+                   validators=verdict.validators, notes=notes)
+
+
 def translate(
     text: str,
     layout: PlateLayout | None = None,
@@ -311,6 +346,7 @@ def translate(
     progress: Callable[[Progress], None] | None = None,
     symbolic: SymbolicValidator | None = None,
     assay: str | None = None,
+    user_values: list[UserValue] | None = None,
 ) -> RunRecord:
     """Translate ``text`` through the dual-agent loop and return the run record.
 
@@ -319,7 +355,9 @@ def translate(
     ``mapping="direct"``, a :class:`Validator`).  ``validator="rules"`` (or None) runs
     the symbolic validator alone; it runs in every case.  ``store`` is a
     :class:`plateflow.store.RunStore` (or None to keep nothing).  ``assay`` names the
-    assay family whose checks apply (None: recognised from the text).  ``tip_policy`` and
+    assay family whose checks apply (None: recognised from the text).  ``user_values``
+    (:mod:`plateflow.loop.overrides`) are values the text leaves out, set on the parsed
+    steps before compiling and kept in the record.  ``tip_policy`` and
     ``samples`` (``"auto"``, ``"robot"`` or ``"manual"``: who dispenses the layout's
     standards and samples) go to :func:`plateflow.compile.compile_protocol`.  Raises
     :class:`InputError` for bad arguments (attempts out of range, self-validation
@@ -379,7 +417,7 @@ def translate(
     loop = _Loop(text, plate, robot, member, llm_validator,
                  symbolic or SymbolicValidator(robot, assay=assay), mapping, tip_policy,
                  config, record,
-                 store, progress, samples=samples)
+                 store, progress, samples=samples, user_values=user_values)
     try:
         loop.run()
     finally:

@@ -61,6 +61,9 @@ def review_text(record: RunRecord) -> str:
         if items:
             lines.append(f"{title}:")
             lines += [f"  - {f.line()}" for f in items]
+    if record.user_values:
+        lines.append("Values you gave (not in the text):")
+        lines += [f"  - {v}" for v in record.user_values]
     assumed = [n for n in notes if n.startswith("assumption")]
     if assumed:
         lines.append("Assumptions (values the text leaves out):")

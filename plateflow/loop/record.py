@@ -121,6 +121,9 @@ class RunRecord(BaseModel):
     verification: Outcome | None = Field(
         default=None, description="VERIFIED, NEEDS REVIEW or REFUSED (plateflow.model.outcome); "
         "None for a run recorded before the three outcomes existed.")
+    user_values: list[str] = Field(
+        default_factory=list, description="Values the user gave for steps (--set/--params), "
+        "as 'step [3] volume = 100 uL (given by the user)'.")
     acknowledged: list[str] = Field(
         default_factory=list, description="The warnings a person acknowledged to release a "
         "NEEDS REVIEW run (their lines).")
