@@ -7,6 +7,7 @@ import pytest
 hypothesis = pytest.importorskip("hypothesis")
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
+from verify_cases import GOOD, sample_layout  # noqa: E402
 
 from plateflow.compile import compile_protocol  # noqa: E402
 from plateflow.model.outcome import Outcome  # noqa: E402
@@ -15,14 +16,13 @@ from plateflow.parse import parse_protocol  # noqa: E402
 from plateflow.simulate import simulate  # noqa: E402
 from plateflow.validate.subject import Subject  # noqa: E402
 from plateflow.validate.symbolic import SymbolicValidator  # noqa: E402
-from tests.validate.test_verification import GOOD, _layout  # noqa: E402
 
 PLATFORM = load_platform("bioforge")
 VALIDATOR = SymbolicValidator(PLATFORM)
 
 
 def outcome_of(protocol) -> Outcome:  # noqa: ANN001
-    layout = _layout()
+    layout = sample_layout()
     try:
         sequence = compile_protocol(protocol, layout, PLATFORM)
     except Exception:  # the compiler refuses it: certainly not VERIFIED

@@ -3,40 +3,11 @@
 from __future__ import annotations
 
 import pytest
+from verify_cases import GOOD, run, sample_layout
 
-from plateflow.loop import translate
-from plateflow.loop.outcome import record_outcome
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.outcome import Outcome
 from plateflow.validate.accounting import is_procedure, sentences
-
-GOOD = """Sandwich ELISA for a test cytokine with capture antibody pre-coated strips.
-1. Add 100 µL of standard or sample to each well.
-2. Incubate for 2 hours at room temperature.
-3. Wash the wells 4 times with 300 µL of wash buffer.
-4. Add 100 µL of biotinylated detection antibody to each well.
-5. Incubate for 1 hour at room temperature.
-6. Wash the wells 4 times with 300 µL of wash buffer.
-7. Add 100 µL of TMB substrate to each well.
-8. Incubate for 15 minutes at room temperature in the dark.
-9. Add 50 µL of stop solution to each well.
-10. Read the absorbance at 450 nm.
-"""
-
-
-def _layout() -> PlateLayout:
-    wells = [WellAssignment(well=f"A{i}", role=WellRole.CALIBRANT, level=i) for i in (1, 2, 3)]
-    wells += [WellAssignment(well=f"B{i}", role=WellRole.SAMPLE, sample=f"S{i}")
-              for i in (1, 2, 3)]
-    wells.append(WellAssignment(well="C1", role=WellRole.BLANK))
-    return PlateLayout(wells=wells)
-
-
-def run(text: str, layout: PlateLayout | None = None, **kw):
-    record = translate(text, layout or _layout(), attempts=1, **kw)
-    final = record.final
-    checks = {f.check for f in final.findings} if final else set()
-    return record_outcome(record), checks, record
 
 
 def test_correct_protocol_is_verified() -> None:
@@ -89,13 +60,12 @@ def test_standards_never_dispensed_are_refused(typo: str) -> None:
 
 
 def test_excluded_wells_get_nothing() -> None:
-    layout = _layout()
-    layout = PlateLayout(wells=[*layout.wells,
+    plate = PlateLayout(wells=[*sample_layout().wells,
                                 WellAssignment(well="D1", role=WellRole.CONTROL, sample="NSB")])
     text = GOOD.replace("4. Add 100 µL of biotinylated detection antibody to each well.",
                         "4. Add 100 µL of biotinylated detection antibody to each well, "
                         "excluding the NSB wells.")
-    outcome, checks, record = run(text, layout)
+    outcome, checks, record = run(text, plate)
     reached = record.final.simulation.wells["D1"].entries
     got_antibody = any(e.kind == "add" and "antibody" in e.liquid.lower() for e in reached)
     assert not got_antibody or "layout.excluded" in checks

@@ -1,0 +1,10 @@
+"""The helper module of this folder (verify_cases) on sys.path (--import-mode=importlib)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+if str(HERE) not in sys.path:
+    sys.path.insert(0, str(HERE))
