@@ -42,9 +42,12 @@ def _banner(record: RunRecord) -> str:
     if outcome is Outcome.NEEDS_REVIEW:
         count = len(warnings_of(record))
         state = "acknowledged" if releasable(record) else "not acknowledged"
-        return (f"# plateflow run {record.id}: NEEDS REVIEW - {count} warning(s), {state}; "
+        verified = "" if releasable(record) else " (NOT VERIFIED)"
+        return (f"# plateflow run {record.id}: NEEDS REVIEW{verified} - {count} warning(s), "
+                f"{state}; "
                 "read the Review section of structured.txt before running it\n")
-    return (f"# plateflow run {record.id}: REFUSED ({record.outcome}) - do not run this "
+    return (f"# plateflow run {record.id}: REFUSED - NOT VERIFIED ({record.outcome}) - do not "
+            "run this "
             "on a robot\n")
 
 
