@@ -106,6 +106,36 @@ class AssayChecks:
                 "step if it is clean-up after the measurement", "error" if severe else "warning"))
         return out
 
+    def check_read_needs_liquid(self, steps: Sequence[Any]) -> list[Finding]:
+        """A read of emptied wells measures nothing: something must be added after the
+        last wash or removal that comes before the read."""
+        out = []
+        emptied: int | None = None
+        for i, step in enumerate(steps):
+            if step.op in EMPTYING_OPS:
+                emptied = i
+            elif step.op in ("dispense", "transfer"):
+                emptied = None
+            elif step.op == "read" and emptied is not None:
+                out.append(_finding(
+                    "read_needs_liquid", "execution_order", steps[emptied], emptied,
+                    f"{_label(steps[emptied], emptied)} empties the wells and nothing is added "
+                    f"before the read of step [{i + 1}]",
+                    "remove the emptying step before the read, or state what is added after "
+                    "it (e.g. the substrate or the solubilising solution)"))
+                emptied = None
+        return out
+
+    def check_incubation_present(self, steps: Sequence[Any]) -> list[Finding]:
+        """An assay of the family develops over time: at least one incubation."""
+        if not steps or any(s.op == "incubate" for s in steps):
+            return []
+        return [_finding(
+            "incubation_present", "completeness", None, None,
+            f"a {self.family.name} needs at least one incubation, and the run has none",
+            "state the incubation (time and temperature) as its own instruction, e.g. "
+            "'Incubate 30 minutes at 37 °C'")]
+
     # -- substrate, stop, read ---------------------------------------------------------
     def check_substrate_then_stop_or_read(self, steps: Sequence[Any]) -> list[Finding]:
         out = []

@@ -130,3 +130,45 @@ def test_every_finding_has_what_a_user_needs() -> None:
         assert finding.fix and "JSON" not in finding.fix
         assert finding.location.step is not None or finding.location.wells
         assert finding.location.line is not None or finding.location.wells
+
+
+BCA = """BCA protein assay written for a test.
+1. Add 25 µL of standard or sample to each well.
+2. Add 200 µL of BCA working reagent to each well.
+3. Incubate the plate for 30 minutes at 37 °C.
+4. Read the absorbance at 562 nm.
+"""
+
+
+def test_the_bca_protocol_is_verified() -> None:
+    outcome, checks, _ = run(BCA)
+    assert outcome is Outcome.VERIFIED, checks
+
+
+@pytest.mark.parametrize("emptying", [
+    "3b. Remove the liquid from all wells.", "3b. Aspirate every well.",
+    "3b. Wash the wells once with 200 µL of PBS.",
+])
+def test_a_read_of_emptied_wells(emptying: str) -> None:
+    outcome, checks, _ = run(BCA.replace("4. Read", f"{emptying}\n4. Read"))
+    assert outcome is Outcome.REFUSED
+    assert "assay.read_needs_liquid" in checks
+
+
+def test_a_bca_without_its_incubation() -> None:
+    outcome, checks, _ = run(BCA.replace("3. Incubate the plate for 30 minutes at 37 °C.\n", ""))
+    assert outcome is Outcome.REFUSED
+    assert "assay.incubation_present" in checks
+
+
+@pytest.mark.parametrize("wrapped", [
+    "3. Incubate the plate for 30 minutes at\n37 °C.\n",
+    "3. Cover the plate and incubate it at\n37 °C for 30 minutes.\n",
+    "3. Incubate the plate for\n30 minutes at 37 °C.\n",
+])
+def test_a_wrapped_37_degree_step_is_kept_or_flagged(wrapped: str) -> None:
+    outcome, checks, record = run(BCA.replace("3. Incubate the plate for 30 minutes at 37 °C.\n",
+                                              wrapped))
+    warm = any(s.op == "incubate" and s.temperature_c == 37
+               for s in record.final.protocol.instrument)
+    assert warm or outcome is not Outcome.VERIFIED
