@@ -169,7 +169,17 @@ def _summary(record, folder: Path, released: list[Path], store: Path | None) -> 
     if record.error:
         lines.append(f"  stopped: {record.error}")
     for attempt in record.attempts:
-        lines.append(f"  {attempt.summary()}")
+        errors = sum(1 for f in attempt.findings if f.severity == "error")
+        warned = len(attempt.findings) - errors
+        if attempt.passed:
+            lines.append(f"  attempt {attempt.number}: passed"
+                         + (f" with {warned} warning(s)" if warned else ""))
+        elif attempt.findings:  # listed one by one below
+            lines.append(f"  attempt {attempt.number}: failed at "
+                         f"{attempt.failed_stage or 'validate'} ({errors} error(s), "
+                         f"{warned} warning(s)):")
+        else:
+            lines.append(f"  {attempt.summary()}")
         # every finding at once, errors first (one numbering: steps as structured.txt prints)
         for finding in sorted(attempt.findings, key=lambda f: f.severity != "error"):
             lines.append(f"      {finding.line()}")

@@ -222,8 +222,8 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
         procedure = is_procedure(sentence.text)
         own = [(i, s) for i, s in enumerate(steps)
                if s.span is not None and sentence.covers(s.span.line)]
-        if procedure:
-            findings += _shaking_ignored(sentence, own)
+        if procedure and not any(h.kind == "speed" for h in hits):
+            findings += _shaking_ignored(sentence, own)  # a stated speed is checked below
         if not hits:
             continue
         in_manual = _in_manual(sentence, manual)
@@ -251,8 +251,11 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
                     location=Location(step=index, line=sentence.first_line),
                     message=f"'{shown}' in '{quote}' is not what step [{index + 1}] "
                             f"({step.op}) does",
-                    fix=f"write '{shown}' in the same sentence as the {step.op}, on one line, "
-                        "or correct the value in the text"))
+                    fix=(f"join lines {sentence.first_line}-{sentence.last_line}: the "
+                         f"sentence is broken over them and '{shown}' was lost"
+                         if sentence.last_line > sentence.first_line else
+                         f"write '{shown}' right after the {step.op} verb (e.g. 'Incubate 1 h "
+                         "at 37 °C at 500 rpm'), or correct the value in the text")))
             else:
                 findings.append(Finding(
                     criterion="completeness", check="source.unused_quantity",

@@ -151,8 +151,9 @@ def _exclusions(layout: PlateLayout, protocol: StructuredProtocol,
                 criterion="completeness", check="layout.excluded", source="layout",
                 location=Location(step=index, line=span.line, wells=wells),
                 message=f"step [{index + 1}] ({step.op}) reaches wells its sentence excludes",
-                fix="name the wells the addition goes to (e.g. 'to all wells except the NSB "
-                    "wells') and give those wells their role in the layout"))
+                fix="the exclusion was not applied: name the wells the addition goes to "
+                    "instead (e.g. 'to the standard and sample wells'), and check that the "
+                    "excluded wells have their role or name in the layout"))
         for match in _ONLY.finditer(span.text):
             group = set(_groups(layout, match.group(1) or match.group(2)))
             if not group:
