@@ -11,7 +11,10 @@ rest are findings:
 
 * ``source.qualifier_ignored`` (error): a step made from this very sentence lacks the
   value or has another (the 37 °C, the 500 rpm, the "on a shaker" of an incubation);
-* ``source.unused_quantity`` (warning): no step uses the value.
+* ``source.unused_quantity`` (warning): no step uses the value;
+* ``source.sentence_dropped`` (warning): a procedure sentence with quantities that no
+  step comes from (by the steps' source lines) and that is no MANUAL item: its values
+  are not matched against other steps, where they could agree by chance.
 
 Quantities of notes and preparation sentences are listed as notes ("not used").
 The quantity readers are :mod:`plateflow.parse.quantities` (read-only use).
@@ -115,6 +118,7 @@ def is_procedure(sentence: str) -> bool:
 
 MAX_WELL_UL = 3000.0
 """No microplate well holds more: a larger volume is a bottle or a tube (preparation)."""
+_VOLUME_AFTER = re.compile(r"\s*(?:ml|µl|μl|ul|l)\b", re.I)
 _STRENGTH = re.compile(r"\s*(?:\w+\s+)?(?:buffer|concentrat|solution|pbs|tbs|stock|dilut)")
 _STRENGTH_BEFORE = re.compile(r"(?:buffer|pbs|tbs|solution|concentrate|reagent)[\s(]*$")
 
@@ -141,8 +145,12 @@ def _found(sentence: str) -> list[Any]:
             continue
         if hit.kind == "volume" and (hit.per == "other" or max(_points(hit.value)) > MAX_WELL_UL):
             continue
-        if hit.kind == "repeats" and _is_strength(sentence, hit):
-            continue
+        if hit.kind == "repeats" and (_is_strength(sentence, hit) or _VOLUME_AFTER.match(
+                sentence[hit.end:hit.end + 6])):
+            continue  # "1X buffer", "a total of 5 ml"
+        if hit.kind == "duration" and hit.text.rstrip().endswith(("'", "′")) and \
+                sentence[hit.end:hit.end + 1] in (",", "-") + tuple("0123456789"):
+            continue  # a chemical locant (3,3',5,5'-tetramethylbenzidine), not minutes
         out.append(hit)
     return out
 
@@ -217,6 +225,7 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
     manual = _manual_lines(protocol)
     values = {kind: _values(protocol, kind) for kind in KIND_FIELDS}
     steps = list(protocol.instrument)
+    spans = any(s.span is not None for s in steps)  # an LLM protocol may carry none
     for sentence in sentences(text):
         hits = _found(sentence.text)
         procedure = is_procedure(sentence.text)
@@ -227,6 +236,12 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
         if not hits:
             continue
         in_manual = _in_manual(sentence, manual)
+        if procedure and not own and not in_manual and spans and _must_own(sentence, hits,
+                                                                           protocol):
+            # Nothing was made of this sentence: its values may match other steps by
+            # chance ("100 µL" of another addition), so they cannot vouch for it.
+            findings.append(_dropped(sentence, hits))
+            continue
         for found in hits:
             if any(_matches(found, v) for v in values[found.kind]):
                 continue
@@ -265,6 +280,35 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
                     fix="write this as an instruction of its own (one line, e.g. 'Incubate 30 "
                         "min at 37 °C'), or remove it from the procedure if it is not a step"))
     return findings, notes
+
+
+def _must_own(sentence: Sentence, hits: list[Any], protocol: StructuredProtocol) -> bool:
+    """Whether a sentence needs a step of its own to be accounted for.
+
+    Only additions and incubations do (a volume or a time): their values agree with
+    other steps by chance too easily.  A wavelength, a temperature or a count alone is
+    matched against all steps; "repeat ..." sentences and unrolled washes ("Wash
+    (2/3)") are folded into the wash they repeat.
+    """
+    if mentions(sentence.text, "repeat") or mentions(sentence.text, "again"):
+        return False
+    unrolled = [h for h in hits if h.kind == "repeats" and h.role == "unrolled"]
+    if unrolled:
+        most = max((s.repeats for s in protocol.instrument if s.op == "wash"), default=0)
+        if most >= max(int(resolve(h.value) or 0) for h in unrolled):
+            return False
+    return any(h.kind in ("volume", "duration") for h in hits)
+
+
+def _dropped(sentence: Sentence, hits: list[Any]) -> Finding:
+    quote = sentence.text if len(sentence.text) <= 90 else sentence.text[:87] + "..."
+    shown = ", ".join(_describe(h) for h in hits)
+    return Finding(
+        criterion="completeness", check="source.sentence_dropped", severity="warning",
+        source="accounting", location=Location(line=sentence.first_line),
+        message=f"the procedure sentence '{quote}' ({shown}) became no step",
+        fix="write it as one instruction on its own line (e.g. 'Add 100 µL of X to each "
+            "well'), or move it out of the procedure if it is a note")
 
 
 def _shaking_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Finding]:

@@ -172,3 +172,26 @@ def test_a_wrapped_37_degree_step_is_kept_or_flagged(wrapped: str) -> None:
     warm = any(s.op == "incubate" and s.temperature_c == 37
                for s in record.final.protocol.instrument)
     assert warm or outcome is not Outcome.VERIFIED
+
+
+@pytest.mark.parametrize("line", [
+    "4. Add 100 µL of biotinylated detection antibody to each well.\n",
+    "7. Add 100 µL of TMB substrate to each well.\n",
+    "5. Incubate for 1 hour at room temperature.\n",
+])
+def test_a_sentence_no_step_comes_from_is_found(line: str) -> None:
+    """Its '100 µL' or '1 hour' agrees with other steps by chance; it still needs a step."""
+    from plateflow.model.protocol import StructuredProtocol
+    from plateflow.parse import parse_protocol
+    from plateflow.validate.accounting import check_accounting
+
+    protocol = parse_protocol(GOOD)
+    number = int(line.split(".")[0])
+    kept = [s for s in protocol.instrument if s.span is None or s.span.line != number + 1]
+    assert len(kept) == len(protocol.instrument) - 1
+    damaged = StructuredProtocol(**{**protocol.model_dump(), "instrument": []})
+    damaged.instrument = kept
+    findings, _ = check_accounting(GOOD, damaged)
+    dropped = [f for f in findings if f.check == "source.sentence_dropped"]
+    assert [f.location.line for f in dropped] == [number + 1]
+    assert not check_accounting(GOOD, protocol)[0]
