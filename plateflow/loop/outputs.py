@@ -71,6 +71,9 @@ def review_text(record: RunRecord) -> str:
     if assumed:
         lines.append("Assumptions (values the text leaves out):")
         lines += [f"  - {n}" for n in assumed]
+    if final.protocol is not None and final.protocol.warnings:
+        lines.append("Parse warnings:")
+        lines += [f"  - {w}" for w in final.protocol.warnings]
     unused = [n for n in notes if n.startswith("not used")]
     if unused:
         lines.append("Quantities of notes and MANUAL items no step uses:")

@@ -26,8 +26,8 @@ class Rejection(BaseModel):
     rule: str = Field(default="", description="Compiler rule id the command carries.")
 
     def message(self) -> str:
-        """One line fit for a terminal: ``command 12 (ASPIRATE, step 2): reason``."""
-        where = f"command {self.index} ({self.op}"
+        """One line fit for a terminal: ``command 12 (ASPIRATE, step 2): reason`` (1-based)."""
+        where = f"command {self.index + 1} ({self.op}"  # 1-based, as commands.txt numbers them
         if self.step is not None:
             where += f", step {self.step + 1}"
         return f"{where}): {self.reason}"
