@@ -66,7 +66,8 @@ def test_a_broken_sequence_is_rejected_with_exit_1(compiled):
     broken.write_text(json.dumps(data))
     result = run("simulate", str(broken))
     assert result.exit_code == 1
-    assert "rejected: command 1 (ASPIRATE, step 1)" in result.output
+    # the second command, numbered from 1 as commands.txt numbers it
+    assert "rejected: command 2 (ASPIRATE, step 1)" in result.output
     assert "without a tip" in result.output
     assert "Traceback" not in result.output
 
