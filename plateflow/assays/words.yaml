@@ -18,3 +18,7 @@ continuation: [at, for, with, of, to, and, or, in, on, by, from, the, a, an, int
                than, then, until, about, approximately, each, all]
 # A sentence containing one of these anywhere is about keeping reagents, not a step.
 note_words: [store, stored, storage, "shelf life", expir, stable for]
+# Words that say an incubation is heated although no temperature (with its unit) is
+# read: the incubation must then have a temperature above room temperature.
+heated: ["heated plate", "heating plate", "heat block", "heating block", "incubator",
+         "water bath", "thermoshaker", "thermomixer", "heated lid", "on the heater"]

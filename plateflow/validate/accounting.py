@@ -12,6 +12,9 @@ rest are findings:
 * ``source.qualifier_ignored`` (error): a step made from this very sentence lacks the
   value or has another (the 37 °C, the 500 rpm, the "on a shaker" of an incubation);
 * ``source.unused_quantity`` (warning): no step uses the value;
+* ``source.shaking_ignored`` / ``source.heating_ignored`` (warnings): the sentence says
+  the plate is shaken or heated, with no speed or temperature read, and its incubation
+  is static or at room temperature;
 * ``source.sentence_dropped`` (warning): a procedure sentence with quantities that no
   step comes from (by the steps' source lines) and that is no MANUAL item: its values
   are not matched against other steps, where they could agree by chance.
@@ -233,6 +236,8 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
                if s.span is not None and sentence.covers(s.span.line)]
         if procedure and not any(h.kind == "speed" for h in hits):
             findings += _shaking_ignored(sentence, own)  # a stated speed is checked below
+        if procedure and not any(h.kind == "temperature" for h in hits):
+            findings += _heating_ignored(sentence, own)
         if not hits:
             continue
         in_manual = _in_manual(sentence, manual)
@@ -309,6 +314,24 @@ def _dropped(sentence: Sentence, hits: list[Any]) -> Finding:
         message=f"the procedure sentence '{quote}' ({shown}) became no step",
         fix="write it as one instruction on its own line (e.g. 'Add 100 µL of X to each "
             "well'), or move it out of the procedure if it is a note")
+
+
+def _heating_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Finding]:
+    if not any(mentions(sentence.text, w) for w in _words()["heated"]):
+        return []
+    incubations = [(i, s) for i, s in own if s.op == "incubate"]
+    unheated = [(i, s) for i, s in incubations
+                if not any(p > 25.0 for p in _points(s.temperature_c))]
+    if not incubations or len(unheated) < len(incubations):
+        return []
+    index, _ = unheated[0]
+    return [Finding(
+        criterion="parameter_accuracy", check="source.heating_ignored", severity="warning",
+        source="accounting", location=Location(step=index, line=sentence.first_line),
+        message=f"the text puts the plate on a heater or in an incubator, but step "
+                f"[{index + 1}] has no temperature above room temperature",
+        fix="write the temperature with its unit in the sentence, e.g. 'incubate 20 min at "
+            "37 °C'")]
 
 
 def _shaking_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Finding]:

@@ -195,3 +195,18 @@ def test_a_sentence_no_step_comes_from_is_found(line: str) -> None:
     dropped = [f for f in findings if f.check == "source.sentence_dropped"]
     assert [f.location.line for f in dropped] == [number + 1]
     assert not check_accounting(GOOD, protocol)[0]
+
+
+@pytest.mark.parametrize("heated", [
+    "5. Incubate for 1 hour,\n37 on the heated plate.",
+    "5. Incubate for 1 hour in the incubator.",
+    "5. Place the plate on the heat block for 1 hour.",
+])
+def test_heating_without_a_temperature_is_not_verified(heated: str) -> None:
+    text = GOOD.replace("5. Incubate for 1 hour at room temperature.", heated)
+    outcome, checks, record = run(text)
+    warm = any(s.op == "incubate" and s.temperature_c is not None
+               and not hasattr(s.temperature_c, "label") and float(s.temperature_c) > 25
+               for s in record.final.protocol.instrument)
+    if not warm:
+        assert outcome is not Outcome.VERIFIED
