@@ -141,6 +141,8 @@ def _exclusions(layout: PlateLayout, protocol: StructuredProtocol,
         span: Any = step.span
         if span is None or step.op not in ("dispense", "transfer"):
             continue
+        if not (_EXCLUDE.search(span.text) or _ONLY.search(span.text)):
+            continue  # most steps: no ledger walk
         reached = set(_reached(simulation, index))
         excluded: list[str] = []
         for match in _EXCLUDE.finditer(span.text):
