@@ -120,23 +120,42 @@ def mentions(text: str, word: str) -> bool:
     return _word_re(word.lower()).search(text.lower()) is not None
 
 
+@cache
+def _any_re(words: tuple[str, ...]) -> re.Pattern[str]:
+    # One pattern for a word list (longest first, so "capture antibody" beats "capture").
+    ordered = sorted({w.lower() for w in words}, key=len, reverse=True)
+    return re.compile(r"(?<![a-z0-9])(?:" + "|".join(map(re.escape, ordered)) + ")")
+
+
+def mentions_any(text: str, words: tuple[str, ...]) -> bool:
+    """Whether any of ``words`` starts a word of ``text`` (one regex per word list)."""
+    return bool(words) and _any_re(words).search(text.lower()) is not None
+
+
 def count(text: str, word: str) -> int:
     return len(_word_re(word.lower()).findall(text.lower()))
 
 
+@cache
 def reagent_role(name: str) -> str:
     """The role of a reagent name ("" when no word of roles.yaml occurs in it)."""
     for role, words in roles().items():
-        if any(mentions(name, w) for w in words):
+        if mentions_any(name, words):
             return role
     return ""
 
 
 def recognise(text: str) -> tuple[Family, dict[str, float]]:
     """The family whose words weigh most in ``text`` (generic when none occurs)."""
+    low = text.lower()
+    words = tuple({w for f in families().values() for w in f.recognise})
+    found: dict[str, int] = {}
+    for word in words:  # only the words that occur at all are counted exactly
+        if word in low:
+            found[word] = len(_word_re(word).findall(low))
     scores: dict[str, float] = {}
     for family in families().values():
-        scores[family.id] = sum(w * min(count(text, word), 3)
+        scores[family.id] = sum(w * min(found.get(word, 0), 3)
                                 for word, w in family.recognise.items())
     best = max(scores, key=lambda k: (scores[k], k != GENERIC))
     if scores[best] <= 0:
@@ -159,4 +178,4 @@ def family(name: str) -> Family:
 
 def recognised_chemistries(text: str) -> list[Chemistry]:
     """The chemistries whose words occur in ``text``."""
-    return [c for c in chemistries() if any(mentions(text, w) for w in c.words)]
+    return [c for c in chemistries() if mentions_any(text, c.words)]

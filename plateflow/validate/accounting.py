@@ -34,7 +34,7 @@ from typing import Any
 
 import yaml
 
-from plateflow.assays import mentions
+from plateflow.assays import mentions, mentions_any
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
 from plateflow.validate.findings import Finding, Location
@@ -109,13 +109,13 @@ def is_procedure(sentence: str) -> bool:
     low = sentence.lower().lstrip("-*•#>0123456789.)( \t[]")
     if any(low.startswith(w) for w in words["note_starts"]):
         return False
-    if any(mentions(low, w) for w in words["note_words"]):
+    if mentions_any(low, words["note_words"]):
         return False
-    if not any(mentions(low, v) for v in words["plate_verbs"]):
+    if not mentions_any(low, words["plate_verbs"]):
         return False
     first = low.split(None, 1)[0] if low.split() else ""
-    if any(first.startswith(v) for v in words["prep_verbs"]):
-        return any(mentions(low, w) for w in words["plate_words"])
+    if first.startswith(words["prep_verbs"]):
+        return mentions_any(low, words["plate_words"])
     return True
 
 
@@ -317,7 +317,7 @@ def _dropped(sentence: Sentence, hits: list[Any]) -> Finding:
 
 
 def _heating_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Finding]:
-    if not any(mentions(sentence.text, w) for w in _words()["heated"]):
+    if not mentions_any(sentence.text, _words()["heated"]):
         return []
     incubations = [(i, s) for i, s in own if s.op == "incubate"]
     unheated = [(i, s) for i, s in incubations

@@ -17,6 +17,7 @@ A default layout (the user gave none) is not checked: its wells have no roles.
 from __future__ import annotations
 
 import re
+from functools import cache
 from typing import Any
 
 from plateflow.model.layout import SAMPLE_LIKE_ROLES, PlateLayout, WellRole
@@ -57,11 +58,12 @@ SAMPLE_WORDS = ("standard", "sample", "calibra", "control", "specimen", "serum",
                 "lysate", "unknown", "blank")
 
 
+@cache
 def _sample_like(liquid: str) -> bool:
     """A reservoir liquid that is itself a sample ("plasma diluted 1:50")."""
-    from plateflow.assays import mentions
+    from plateflow.assays import mentions_any
 
-    return any(mentions(liquid, w) for w in SAMPLE_WORDS)
+    return mentions_any(liquid, SAMPLE_WORDS)
 
 
 def _short(wells: list[str]) -> list[str]:
