@@ -1,12 +1,19 @@
-"""Writing result files so that a crash never leaves a half-written one behind."""
+"""File input and output shared by the library and the CLI.
+
+Result files are written so that a crash never leaves a half-written one behind; input
+JSON is parsed so that hostile or broken input is refused with one clear reason.
+"""
 
 from __future__ import annotations
 
+import json
+import math
 import os
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import Any
 
 
 @contextmanager
@@ -34,3 +41,67 @@ def write_atomic(path: Path, text: str) -> None:
     """Write UTF-8 text to ``path`` atomically (see :func:`atomic_output`)."""
     with atomic_output(Path(path)) as tmp:
         tmp.write_text(text, encoding="utf-8")
+
+
+MAX_JSON_DEPTH = 64
+"""Deepest nesting accepted in an input JSON file (plateflow's own files nest < 10 deep);
+deeper input would exhaust Python's recursion limit instead of being refused clearly."""
+
+
+class JSONInputError(ValueError):
+    """Input JSON that plateflow refuses; the message says where and why (no file name)."""
+
+
+def _too_deep(text: str, limit: int) -> bool:
+    """True when brackets outside strings nest deeper than ``limit`` (one linear scan)."""
+    depth = 0
+    in_string = escaped = False
+    for char in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif char == "\\":
+                escaped = True
+            elif char == '"':
+                in_string = False
+        elif char == '"':
+            in_string = True
+        elif char in "[{":
+            depth += 1
+            if depth > limit:
+                return True
+        elif char in "]}":
+            depth -= 1
+    return False
+
+
+def loads_strict(text: str, max_depth: int = MAX_JSON_DEPTH) -> Any:
+    """Parse JSON input, refusing what would break or poison a run.
+
+    Refused, each with a :class:`JSONInputError` naming the line where JSON gives one:
+    invalid JSON, nesting deeper than ``max_depth``, ``NaN``/``Infinity`` and numbers too
+    large for a float (``1e400``), which Python's json would otherwise accept as infinite.
+    """
+    if _too_deep(text, max_depth):
+        raise JSONInputError(f"it nests deeper than {max_depth} levels")
+
+    def constant(name: str) -> float:
+        raise JSONInputError(f"{name} is not a number plateflow accepts (give a finite value)")
+
+    def finite(token: str) -> float:
+        value = float(token)
+        if not math.isfinite(value):
+            raise JSONInputError(f"the number {token[:40]} is too large to be a quantity")
+        return value
+
+    def whole(token: str) -> int:
+        if len(token.lstrip("-")) > 18:
+            raise JSONInputError(f"the number {token[:40]} is too large to be a quantity")
+        return int(token)
+
+    try:
+        return json.loads(text, parse_constant=constant, parse_float=finite, parse_int=whole)
+    except json.JSONDecodeError as exc:
+        raise JSONInputError(f"not valid JSON: line {exc.lineno}: {exc.msg}") from None
+    except RecursionError:
+        raise JSONInputError(f"it nests deeper than {max_depth} levels") from None

@@ -1,13 +1,73 @@
-"""Shared test fixtures. Each area keeps its own tests (and conftest) in its folder."""
+"""Shared test fixtures and the rule for optional extras.
+
+Each area keeps its own tests (and conftest) in its folder.
+
+A test module (or conftest) that imports a module of an optional extra that is not
+installed (numpy, hypothesis, httpx, fastapi, opentrons ...) is reported as *skipped*,
+naming the extra to install, instead of a collection error; so is a test that fails
+because such a module is missing at run time.  README's test command installs the
+``dev`` extra; ``.ci/run`` installs ``all`` and sets ``CI=true``, and there a missing
+module stays a failure (CI must not skip silently).
+"""
 
 from __future__ import annotations
 
+import os
+import re
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
 SHARED_BENCHMARK = REPO.parent / "shared" / "benchmark" / "dev"
+
+EXTRAS = {
+    "numpy": "analysis", "scipy": "analysis", "matplotlib": "analysis", "openpyxl": "analysis",
+    "hypothesis": "dev", "playwright": "dev", "httpx": "dev",
+    "openai": "llm", "anthropic": "llm", "httpx2": "llm",
+    "fastapi": "web", "uvicorn": "web", "multipart": "web", "starlette": "web",
+    "opentrons": "robots", "pylabrobot": "robots", "llama_cpp": "llamacpp",
+}
+"""Top-level module -> the pyproject extra that provides it."""
+
+_MISSING = re.compile(r"No module named '([\w.]+)'")
+
+
+def _skip_reason(text: str) -> str | None:
+    """'needs ...' when ``text`` reports a missing module of an optional extra, else None."""
+    if os.environ.get("CI") == "true":
+        return None
+    match = _MISSING.search(text)
+    if match is None:
+        return None
+    module = match.group(1).split(".")[0]
+    extra = EXTRAS.get(module)
+    if extra is None:
+        return None  # a missing module that no extra provides is a real error
+    return f"needs {module}: pip install -e '.[{extra}]'"
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_make_collect_report(collector: pytest.Collector):
+    report = yield
+    if report.failed:
+        reason = _skip_reason(str(report.longrepr))
+        if reason is not None:
+            report.outcome = "skipped"
+            report.longrepr = (str(collector.path), 0, f"Skipped: {reason}")
+    return report
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
+    report = yield
+    excinfo = call.excinfo
+    if report.failed and excinfo is not None and excinfo.errisinstance(ModuleNotFoundError):
+        reason = _skip_reason(str(excinfo.value))
+        if reason is not None:
+            report.outcome = "skipped"
+            report.longrepr = (str(item.path), item.location[1] or 0, f"Skipped: {reason}")
+    return report
 
 
 @pytest.fixture

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from plateflow.cli.common import guarded
+from plateflow.cli.common import guarded, needs_extra
 from plateflow.cli.main import app
 from plateflow.errors import InputError
 from plateflow.model.analysis import AssayKind, ModelChoice
@@ -104,10 +104,14 @@ def analyze(
       plateflow analyze reads.csv -l layout.csv --run 3f2a
         (keeps the result with run 3f2a; 'plateflow runs' lists runs)
     """
-    # Imported here so that other plateflow commands do not pay for numpy/scipy/matplotlib.
-    from plateflow.analysis.pipeline import analyze as run_analysis
-    from plateflow.analysis.reads import read_plate
-    from plateflow.analysis.report import markdown_report, write_report
+    # Imported here so that other plateflow commands do not pay for numpy/scipy/matplotlib;
+    # without the extra this is one line naming it, not a traceback.
+    with needs_extra("plateflow analyze"):
+        import matplotlib  # noqa: F401  (the plots; checked before any work is done)
+
+        from plateflow.analysis.pipeline import analyze as run_analysis
+        from plateflow.analysis.reads import read_plate
+        from plateflow.analysis.report import markdown_report, write_report
     from plateflow.model.layout_io import read_layout
 
     factors = parse_dilutions(dilution or [])

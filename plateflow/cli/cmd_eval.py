@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from plateflow.cli.common import guarded
+from plateflow.cli.common import STORE_HELP, guarded, needs_extra, store_note
 from plateflow.cli.main import app
 
 SPECS = ("rules (offline), openai:MODEL, anthropic:MODEL, openai-compatible:URL#MODEL, "
@@ -39,9 +39,8 @@ def eval_command(
         "to one endpoint (overrides [client] min_interval_s)."),
     out: Path = typer.Option(Path("eval-out"), "--out", "-o", help="Folder for results.json "
                              "and the report."),
-    store: Path | None = typer.Option(None, "--store", help="Run store (SQLite) that makes the "
-                                      "sweep resumable. Default: $PLATEFLOW_HOME/runs.sqlite "
-                                      "or ~/.plateflow/runs.sqlite."),
+    store: Path | None = typer.Option(None, "--store", help="Makes the sweep resumable. "
+                                      + STORE_HELP),
     platform: str = typer.Option("bioforge", "--platform", "-p", help="Robot platform id or "
                                  "YAML file."),
     case: list[str] = typer.Option([], "--case", help="Only these case ids (repeatable)."),
@@ -66,7 +65,7 @@ def eval_command(
 
       plateflow eval benchmarks/elisa --parser rules --validator rules
 
-      plateflow eval ../shared/benchmark/dev --out eval-dev
+      plateflow eval benchmarks/elisa --out eval-elisa
 
       plateflow eval benchmarks/elisa --parser rules,openai:gpt-4.1 -j 4 --min-interval 1
 
@@ -84,16 +83,23 @@ def eval_command(
         TimeElapsedColumn,
     )
 
-    from plateflow.agents.config import load_config
     from plateflow.errors import InputError
-    from plateflow.evaluation.cases import load_cases
-    from plateflow.evaluation.report import write_report, write_results
-    from plateflow.evaluation.sweep import Sweep, measurement_site, plan
+
+    with needs_extra("plateflow eval"):
+        from plateflow.agents.config import load_config
+        from plateflow.evaluation.cases import load_cases
+        from plateflow.evaluation.report import report_available, write_report, write_results
+        from plateflow.evaluation.sweep import Sweep, measurement_site, plan
     from plateflow.model.platform import load_platform
     from plateflow.store import RunStore
 
     if not 1 <= attempts <= 10:
         raise InputError(f"--attempts must be between 1 and 10 (got {attempts})")
+    if not no_report:
+        # Said before a sweep of hours, not after it.
+        missing = report_available()
+        if missing is not None:
+            raise InputError(missing)
     robot = load_platform(platform)
     settings = load_config(config)
     if min_interval is not None:
@@ -110,8 +116,9 @@ def eval_command(
     todo, done = sweep.pending()
     failures: list[str] = []
     if not quiet:
+        typer.echo(store_note(store), err=True)
         typer.echo(f"{len(combos)} combinations ({len(cases)} cases); {len(done)} already "
-                   f"done in {run_store.path}, {len(todo)} to run", err=True)
+                   f"done, {len(todo)} to run", err=True)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
                TimeElapsedColumn())
     with Progress(*columns, disable=quiet, transient=False) as bar:
@@ -161,5 +168,5 @@ def report_command(
     """
     from plateflow.evaluation.report import write_report
 
-    written = write_report(out_dir)
+    written = write_report(out_dir)  # a missing matplotlib is one InputError line
     typer.echo(f"report: {written['markdown']} and {written['html']}")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from plateflow.cli.common import guarded, read_text_file
+from plateflow.cli.common import STORE_HELP, check_out_folder, guarded, read_text_file
 from plateflow.cli.main import app
 from plateflow.errors import InputError
 
@@ -23,6 +23,9 @@ def translate(
     layout: Path | None = typer.Option(
         None, "--layout", "-l", help="Plate layout (.csv or .json). Default: every well of a "
         "96-well plate is one pooled sample."),
+    plate_size: int | None = typer.Option(
+        None, "--plate", help="Plate size: 96, 384 or 1536. A layout well off that plate is "
+        "an error. Default: 96, or the layout JSON's own plate."),
     parser: str = typer.Option("rules", "--parser", help=f"Parser Agent: {SPEC_HELP}."),
     validator: str = typer.Option(
         "rules", "--validator", help=f"LLM Validation Agent added to the symbolic checks "
@@ -39,9 +42,7 @@ def translate(
     samples: str = typer.Option(
         "auto", "--samples", help="Who dispenses the layout's standards and samples: robot, "
         "manual (you pipette them at a pause) or auto (robot when they fit the reservoirs)."),
-    store: Path | None = typer.Option(
-        None, "--store", help="Run store (SQLite). Default: $PLATEFLOW_HOME/runs.sqlite or "
-        "~/.plateflow/runs.sqlite."),
+    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
     no_store: bool = typer.Option(False, "--no-store", help="Keep no record of this run."),
     config: Path | None = typer.Option(
         None, "--config", help="Model config (TOML). Default: $PLATEFLOW_CONFIG or "
@@ -85,8 +86,17 @@ def translate(
 
     if mapping not in ("rules", "direct"):
         raise InputError(f"--mapping must be rules or direct (got {mapping!r})")
+    if plate_size not in (None, 96, 384, 1536):
+        raise InputError(f"--plate {plate_size}: use 96, 384 or 1536")
+    check_out_folder(out)  # before the run, not after it
     text = read_text_file(protocol)
-    plate = read_layout(layout) if layout is not None else None
+    plate = None
+    if layout is not None:
+        plate = read_layout(layout, size=plate_size)  # type: ignore[arg-type]
+    elif plate_size not in (None, 96):
+        from plateflow.model.layout import default_layout
+
+        plate = default_layout(plate_size)  # type: ignore[arg-type]
     robot = load_platform(platform)
     settings = load_config(config)
     run_store = None
@@ -110,7 +120,9 @@ def translate(
         progress=show,
     )
     written = write_outputs(record, out, run_store.path if run_store else None)
-    released = release(record, out) if record.passed else []
+    # Only a robot with a backend has anything to release; others skip importing the export
+    # package (a third of a verified run's start-up).
+    released = release(record, out) if record.passed and robot.backend is not None else []
     _summary(record, written.folder, released, run_store.path if run_store else None)
     if not record.passed:
         raise typer.Exit(code=1)

@@ -1,13 +1,62 @@
-"""Entry point of the ``plateflow`` command; each subcommand lives in its own module."""
+"""Entry point of the ``plateflow`` command; each subcommand lives in its own module.
+
+Start-up is kept short: a command's module (and whatever it imports) is loaded only when
+that command runs, and ``plateflow --help`` loads none of them.  The table below is the
+list ``--help`` prints; a test checks that it matches each command's own docstring.
+"""
 
 from __future__ import annotations
 
 import importlib
+from typing import Any
 
 import typer
+from typer.core import TyperGroup
+
+COMMANDS: dict[str, tuple[str, str]] = {
+    "translate": ("translate", "Translate a protocol into a verified robot command sequence."),
+    "parse": ("parse", "Parse a natural-language protocol into a structured protocol, "
+              "offline."),
+    "score": ("parse", "Score a parser on benchmark cases (docs/benchmark-format.md): per "
+              "case, per op, and the mean."),
+    "compile": ("compile", "Compile a structured protocol into the robot's command sequence."),
+    "simulate": ("compile", "Run a command sequence on the digital twin and report what "
+                 "would happen."),
+    "export": ("export", "Write a robot script for a structured protocol: Opentrons or "
+               "PyLabRobot."),
+    "serve": ("serve", "Start the web app: paste a protocol, lay out the plate, review and "
+              "approve."),
+    "eval": ("eval", "Measure parsers and validators on a benchmark: Parameter Accuracy, "
+             "passes, latency."),
+    "report": ("eval", "Redraw the evaluation report of a sweep folder from its results.json."),
+    "analyze": ("analyze", "Fit the calibrants of a read plate and report each sample's "
+                "concentration."),
+    "runs": ("runs", "Look at past translation runs kept in the run store (SQLite)."),
+}
+"""Command name -> (module ``plateflow.cli.cmd_<module>``, the line ``--help`` shows)."""
+
+
+class LazyGroup(TyperGroup):
+    """A command group that imports a command's module only when it is asked for."""
+
+    def list_commands(self, ctx: Any) -> list[str]:
+        return list(COMMANDS)
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        command = self.commands.get(cmd_name)
+        if command is None and cmd_name in COMMANDS:
+            command = self.commands[cmd_name] = _load(cmd_name)
+        return command
+
+    def format_commands(self, ctx: Any, formatter: Any) -> None:
+        # The short help comes from the table: listing the commands imports none of them.
+        with formatter.section("Commands"):
+            formatter.write_dl([(name, text) for name, (_, text) in COMMANDS.items()])
+
 
 app = typer.Typer(
     name="plateflow",
+    cls=LazyGroup,
     help=(
         "Turn a natural-language microplate protocol (ELISA, Bradford, BCA, dispensing) and a "
         "plate layout into a verified command sequence for a lab robot.\n\n"
@@ -17,19 +66,40 @@ app = typer.Typer(
         "Step by step: 'parse' (text -> structured protocol), 'compile' (-> commands), "
         "'simulate' (digital twin check), 'export' (Opentrons / PyLabRobot script). "
         "Around them: 'serve' (web app), 'eval'/'report' (benchmarks), 'analyze' (plate-reader "
-        "data), 'runs' (the run store). Every command has --help with examples."
+        "data), 'runs' (the run store). Every command has --help with examples.\n\n"
+        "Runs are recorded in a run store: by default ~/.plateflow/runs.sqlite, shared by every "
+        "checkout on this machine; set PLATEFLOW_HOME=DIR (store DIR/runs.sqlite) or pass "
+        "--store PATH to a command to use another, or --no-store to keep no record."
     ),
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    # Plain help for the top level: rich's help renderer alone costs more than the whole
+    # start-up budget of ``plateflow --help``.  Each command's own --help stays rich.
+    rich_markup_mode=None,
 )
 
 
-def _register() -> None:
-    # Imported for their side effect of adding commands to ``app``; the order here is the
-    # order ``plateflow --help`` lists them in (the whole job first, then its stages).
-    for name in ("translate", "parse", "compile", "export", "serve", "runs", "eval", "analyze"):
-        importlib.import_module(f"plateflow.cli.cmd_{name}")
+@app.callback()
+def _main() -> None:
+    # A callback makes typer build a group even before any command module is imported.
+    pass
 
 
-_register()
+def _load(name: str) -> Any:
+    """Import the module of command ``name`` and build its click command."""
+    from typer.main import get_command_from_info, get_group_from_info
+
+    module, _ = COMMANDS[name]
+    importlib.import_module(f"plateflow.cli.cmd_{module}")
+    for info in app.registered_commands:
+        callback = info.callback
+        found = info.name or (callback.__name__.replace("_", "-") if callback else None)
+        if found == name:
+            return get_command_from_info(info, pretty_exceptions_short=True,
+                                         rich_markup_mode="rich")
+    for group in app.registered_groups:
+        if group.name == name:
+            return get_group_from_info(group, pretty_exceptions_short=True,
+                                       rich_markup_mode="rich", suggest_commands=True)
+    raise LookupError(f"plateflow.cli.cmd_{module} does not define the command {name!r}")

@@ -14,7 +14,6 @@ from pathlib import Path
 from typing import Any
 
 from plateflow.errors import InputError
-from plateflow.evaluation.plots import FIGURES, short_name, write_figures
 from plateflow.evaluation.summary import (
     CATEGORIES,
     MISS_COLUMNS,
@@ -31,6 +30,35 @@ FIGURE_TITLES = {
     "fig8": "Fig. 8 - pass decomposition per parser, one panel per validator",
     "fig9": "Fig. 9 - accuracy against latency; rule-based against direct mapping",
 }
+
+
+def _plots():
+    """The figure module, imported on first use: results.json needs no matplotlib, and a
+    missing one is one line naming the extra rather than a traceback."""
+    try:
+        from plateflow.evaluation import plots
+    except ModuleNotFoundError as exc:
+        if (exc.name or "").split(".")[0] not in ("matplotlib", "numpy"):
+            raise
+        raise InputError(
+            f"the evaluation report draws its figures with matplotlib ({exc.name} is not "
+            "installed): pip install 'plateflow[analysis]', or pass --no-report to write "
+            "results.json only") from None
+    return plots
+
+
+def short_name(spec: str) -> str:
+    """A parser/validator spec as a short label (see :func:`plots.short_name`)."""
+    return _plots().short_name(spec)
+
+
+def report_available() -> str | None:
+    """None when :func:`write_report` can run here, else the one-line reason."""
+    try:
+        _plots()
+    except InputError as exc:
+        return str(exc)
+    return None
 
 
 def write_results(out_dir: Path, rows: list[dict[str, Any]], meta: dict[str, Any]) -> Path:
@@ -193,7 +221,8 @@ def write_report(out_dir: Path) -> dict[str, Path]:
         raise InputError(f"{out_dir / RESULTS_FILE} holds no results: the sweep finished "
                          "no case (see its error messages)")
     groups = summarize(rows)
-    figures = write_figures(groups, out_dir)
+    plots = _plots()
+    figures = plots.write_figures(groups, out_dir)
     facts = _facts(data, groups)
     tables = [("Summary per parser x validator", _summary_table(groups)),
               ("Misses per operation (final attempt; structured layer, then command layer)",
@@ -210,7 +239,8 @@ def write_report(out_dir: Path) -> dict[str, Path]:
         md += ["", f"## {title}", "", _md_table(head, body)]
     md += ["", "## Figures", ""]
     for key in figures:
-        md += [f"### {FIGURE_TITLES[key]}", "", f"![{FIGURE_TITLES[key]}]({FIGURES[key]})", ""]
+        title = FIGURE_TITLES[key]
+        md += [f"### {title}", "", f"![{title}]({plots.FIGURES[key]})", ""]
     for title, (head, body) in tables[1:]:
         md += [f"## {title}", "", _md_table(head, body), ""]
     md_path = out_dir / "report.md"
@@ -231,7 +261,7 @@ def write_report(out_dir: Path) -> dict[str, Path]:
     parts.append("<h2>Figures</h2>")
     for key in figures:
         parts.append(f"<h3>{html.escape(FIGURE_TITLES[key])}</h3>"
-                     f"<img src='{FIGURES[key]}' alt='{html.escape(FIGURE_TITLES[key])}'>")
+                     f"<img src='{plots.FIGURES[key]}' alt='{html.escape(FIGURE_TITLES[key])}'>")
     for title, (head, body) in tables[1:]:
         parts.append(f"<h2>{html.escape(title)}</h2>{_html_table(head, body)}")
     parts.append("</body></html>")

@@ -15,12 +15,14 @@ from __future__ import annotations
 
 import csv
 import io
-import json
+import math
+import re
 from pathlib import Path
 
 from pydantic import ValidationError
 
 from plateflow.errors import LayoutError
+from plateflow.fileio import JSONInputError, loads_strict
 from plateflow.model.layout import (
     PlateFormat,
     PlateLayout,
@@ -50,51 +52,135 @@ def _role(text: str, line: int) -> WellRole:
     return _ROLE_ALIASES[key]
 
 
+MAX_WHOLE = 1_000_000
+"""Largest level or replicate number accepted (a 1536-well plate has 1536 wells)."""
+
+MAX_LAYOUT_BYTES = 5_000_000
+"""A full 1536-well layout is about 80 kB; far larger files are refused, not parsed."""
+
+_PLATE_LINE = re.compile(r"^#\s*plate\s*[:=]?\s*(\d+)(?:\s*-?\s*wells?)?\s*$", re.IGNORECASE)
+"""A comment line declaring the plate, e.g. ``# plate: 384``."""
+
+
 def _number(text: str, line: int, column: str, kind: type) -> float | int | None:
     text = text.strip()
     if not text:
         return None
     try:
-        value = kind(float(text)) if kind is int else float(text)
+        value = float(text)
     except ValueError:
-        raise LayoutError(f"line {line}: {column} '{text}' is not a number") from None
-    if kind is int and float(text) != int(float(text)):
-        raise LayoutError(f"line {line}: {column} '{text}' must be a whole number")
+        raise LayoutError(f"line {line}: {column} '{text[:40]}' is not a number") from None
+    if not math.isfinite(value):
+        raise LayoutError(f"line {line}: {column} '{text[:40]}' is not a finite number")
+    if kind is int:
+        if value != int(value):
+            raise LayoutError(f"line {line}: {column} '{text[:40]}' must be a whole number")
+        if abs(value) > MAX_WHOLE:
+            raise LayoutError(f"line {line}: {column} '{text[:40]}' is too large (at most "
+                              f"{MAX_WHOLE})")
+        return int(value)
     return value
 
 
-def _infer_size(wells: list[str]) -> PlateSize:
-    for size in (96, 384, 1536):
-        plate = PlateFormat(size=size)
+def _header_line(text: str) -> str:
+    return next((ln for ln in text.splitlines() if ln.strip() and not ln.lstrip()
+                 .startswith("#")), "")
+
+
+def _delimiter(header: str) -> str:
+    """Comma, or the semicolon / tab that spreadsheets in some locales write instead."""
+    if "," in header:
+        return ","
+    if ";" in header:
+        return ";"
+    return "\t" if "\t" in header else ","
+
+
+def _rows(text: str, delimiter: str) -> list[tuple[int, list[str]]]:
+    """(line number, cells) of every non-blank row; LayoutError names the line of a broken
+    one (an unclosed quote, a cell over the csv module's limit, a cell spanning lines)."""
+    reader = csv.reader(io.StringIO(text, newline=""), delimiter=delimiter, strict=True)
+    rows: list[tuple[int, list[str]]] = []
+    start = 1
+    while True:
         try:
-            for well in wells:
-                plate.position(well)
+            row = next(reader)
+        except StopIteration:
+            return rows
+        except csv.Error as exc:
+            reason = str(exc)
+            if "field larger than field limit" in reason:
+                reason = f"a cell is longer than {csv.field_size_limit():,} characters"
+            elif "end of data" in reason or "EOF" in reason:
+                reason = 'a quote (") opened on this line is never closed'
+            raise LayoutError(f"line {start}: {reason}") from None
+        if any("\n" in cell or "\r" in cell for cell in row):
+            raise LayoutError(f'line {start}: a quote (") opened on this line is closed only on '
+                              f"line {reader.line_num}: close it on the same line")
+        if any(cell.strip() for cell in row):
+            rows.append((start, row))
+        start = reader.line_num + 1
+
+
+def _declared_size(rows: list[tuple[int, list[str]]], delimiter: str) -> PlateSize | None:
+    for line, row in rows:
+        if row[0].lstrip().startswith("#"):
+            match = _PLATE_LINE.match(delimiter.join(row).strip().rstrip(delimiter).strip())
+            if match:
+                size = int(match.group(1))
+                if size not in (96, 384, 1536):
+                    raise LayoutError(f"line {line}: plate {size}: use 96, 384 or 1536")
+                return size  # type: ignore[return-value]
+    return None
+
+
+def _fits_bigger(well: str) -> bool:
+    for bigger in (384, 1536):
+        try:
+            PlateFormat(size=bigger).position(well)  # type: ignore[arg-type]
         except LayoutError:
             continue
-        return size  # type: ignore[return-value]
-    return 1536
+        return True
+    return False
 
 
 def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -> PlateLayout:
-    """Parse the CSV layout format; ``size`` is inferred from the wells when not given."""
+    """Parse the CSV layout format.
+
+    The plate is ``size`` when given, else the one a comment line declares (``# plate:
+    384``), else 96.  A well off that plate is an error naming its line: a stray ``A13``
+    never turns a 96-well layout into a 384-well one.  Other ``#`` lines are comments;
+    ``;`` or tab may replace the comma (as the header line shows).
+    """
+    text = text.lstrip("\ufeff")
     if not text.strip():
         raise LayoutError(
             "the layout is empty: expected a header 'well,role,...' and one row a well"
         )
-    reader = csv.reader(io.StringIO(text.lstrip("\ufeff")))
-    rows = [(i + 1, row) for i, row in enumerate(reader) if any(cell.strip() for cell in row)]
+    delimiter = _delimiter(_header_line(text))
+    all_rows = _rows(text, delimiter)
+    declared = _declared_size(all_rows, delimiter)
+    if size is not None and declared is not None and size != declared:
+        raise LayoutError(f"the layout declares a {declared}-well plate but a {size}-well "
+                          "plate was asked for: make them agree")
+    rows = [(line, row) for line, row in all_rows if not row[0].lstrip().startswith("#")]
+    if not rows:
+        raise LayoutError("the layout has no header: expected 'well,role,...' on its first line")
     header = [cell.strip().lower() for cell in rows[0][1]]
     if "well" not in header or "role" not in header:
         raise LayoutError(
             f"line {rows[0][0]}: the header must name at least 'well' and 'role' columns "
-            f"(found {', '.join(header) or 'nothing'})"
+            f"(found {', '.join(h[:40] for h in header) or 'nothing'})"
         )
     unknown = [h for h in header if h not in CSV_COLUMNS]
     if unknown:
         raise LayoutError(
-            f"line {rows[0][0]}: unknown column(s) {', '.join(unknown)} "
+            f"line {rows[0][0]}: unknown column(s) {', '.join(h[:40] for h in unknown)} "
             f"(allowed: {', '.join(CSV_COLUMNS)})"
         )
+    repeated = sorted({h for h in header if header.count(h) > 1})
+    if repeated:
+        raise LayoutError(f"line {rows[0][0]}: column(s) {', '.join(repeated)} appear twice")
     index = {name: header.index(name) for name in header}
     records: list[tuple[int, dict[str, str]]] = []
     for line, row in rows[1:]:
@@ -110,14 +196,22 @@ def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -
             f"the layout lists no wells: add one row per used well under the header on line "
             f"{rows[0][0]}, e.g. 'A1,sample'"
         )
-    plate = PlateFormat(size=size or _infer_size([c["well"] for _, c in records]))
+    chosen = size or declared
+    plate = PlateFormat(size=chosen or 96)
     wells: list[WellAssignment] = []
     seen: dict[str, int] = {}
     for line, cells in records:
+        written = cells["well"]
         try:
-            well = plate.normalize(cells["well"])
+            if len(written) > 8:
+                raise LayoutError(f"'{written[:20]}...' is not a well name")
+            well = plate.normalize(written)
         except LayoutError as exc:
-            raise LayoutError(f"line {line}: {exc}") from None
+            hint = ""
+            if chosen is None and len(written) <= 8 and _fits_bigger(written):
+                hint = (" (for a bigger plate pass --plate 384 or 1536, or put a line "
+                        "'# plate: 384' in the file)")
+            raise LayoutError(f"line {line}: {exc}{hint}") from None
         if well in seen:
             raise LayoutError(f"line {line}: duplicate well {well} (first on line {seen[well]})")
         seen[well] = line
@@ -144,6 +238,8 @@ def layout_to_csv(layout: PlateLayout) -> str:
     """The layout in the CSV format above (used wells only, plate order)."""
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
+    if layout.plate.size != 96:
+        out.write(f"# plate: {layout.plate.size}\n")
     writer.writerow(CSV_COLUMNS)
     order = {name: i for i, name in enumerate(layout.plate.wells())}
     for item in sorted(layout.wells, key=lambda w: order[w.well]):
@@ -157,34 +253,52 @@ def layout_to_csv(layout: PlateLayout) -> str:
     return out.getvalue()
 
 
-def parse_layout_json(text: str, name: str = "") -> PlateLayout:
+def parse_layout_json(text: str, name: str = "", size: PlateSize | None = None) -> PlateLayout:
+    """Parse a layout JSON (the :class:`PlateLayout` model); ``size``, when given, must be
+    the file's plate."""
     try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise LayoutError(f"layout JSON, line {exc.lineno}: {exc.msg}") from None
+        data = loads_strict(text)
+    except JSONInputError as exc:
+        raise LayoutError(f"layout JSON: {exc}") from None
     try:
         layout = PlateLayout.model_validate(data)
     except ValidationError as exc:
         problem = exc.errors()[0]
         where = ".".join(str(p) for p in problem["loc"])
         raise LayoutError(f"layout JSON: {where}: {problem['msg']}") from None
+    if size is not None and layout.plate.size != size:
+        raise LayoutError(f"layout JSON: its plate has {layout.plate.size} wells but a "
+                          f"{size}-well plate was asked for")
     if name and not layout.name:
         layout.name = name
     return layout
 
 
 def read_layout(path: str | Path, size: PlateSize | None = None) -> PlateLayout:
-    """Read a layout from a ``.csv`` or ``.json`` file."""
+    """Read a layout from a ``.csv`` or ``.json`` file (see :func:`parse_layout_csv`)."""
     path = Path(path)
+    if path.is_dir():
+        raise LayoutError(f"layout {path} is a folder: give the layout's .csv or .json file")
     try:
+        if path.stat().st_size > MAX_LAYOUT_BYTES:
+            raise LayoutError(f"layout file {path} is larger than {MAX_LAYOUT_BYTES // 10**6} "
+                              "MB: a layout has one short row per well")
         text = path.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
         raise LayoutError(f"layout file {path} does not exist") from None
-    except UnicodeDecodeError:
-        raise LayoutError(f"layout file {path} is not UTF-8 text") from None
-    if path.suffix.lower() == ".json":
-        return parse_layout_json(text, name=path.stem)
-    return parse_layout_csv(text, size=size, name=path.stem)
+    except UnicodeDecodeError as exc:
+        raise LayoutError(f"layout file {path} is not UTF-8 text (byte {exc.start}): save it "
+                          "as UTF-8 CSV") from None
+    except OSError as exc:
+        raise LayoutError(f"cannot read layout file {path}: {exc.strerror}") from None
+    if "\x00" in text[:8192]:
+        raise LayoutError(f"layout file {path} is binary, not a CSV or JSON text file")
+    try:
+        if path.suffix.lower() == ".json":
+            return parse_layout_json(text, name=path.stem, size=size)
+        return parse_layout_csv(text, size=size, name=path.stem)
+    except LayoutError as exc:
+        raise LayoutError(f"layout {path.name}: {exc}") from None
 
 
 def write_layout(layout: PlateLayout, path: str | Path) -> None:

@@ -20,10 +20,12 @@ handled by a real units library rather than a hand-written table.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import pint
 from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+if TYPE_CHECKING:
+    import pint
 
 ROOM_TEMPERATURE_C = 20.0
 """The value the robot uses for "room temperature" (the paper's choice)."""
@@ -85,7 +87,10 @@ def is_room_temperature(value: float | Range | None) -> bool:
 
 @lru_cache(maxsize=1)
 def units() -> pint.UnitRegistry:
-    """The shared pint registry (creating one costs ~100 ms, so it is made once)."""
+    """The shared pint registry (importing pint and building one costs ~0.3-0.5 s, so it is
+    made once, and only for a unit outside :data:`_FACTORS`)."""
+    import pint
+
     registry = pint.UnitRegistry()
     registry.define("rpm = revolution / minute")
     return registry
@@ -103,19 +108,45 @@ _UNIT_ALIASES = {
     "min": "minute", "mins": "minute", "minute": "minute", "minutes": "minute",
     "h": "hour", "hr": "hour", "hrs": "hour", "hour": "hour", "hours": "hour",
     "d": "day", "day": "day", "days": "day",
+    "wk": "week", "wks": "week", "week": "week", "weeks": "week",
+    "ms": "millisecond", "msec": "millisecond", "millisecond": "millisecond",
+    "milliseconds": "millisecond",
+    "cl": "centiliter", "cL": "centiliter", "dl": "deciliter", "dL": "deciliter",
     "nm": "nanometer", "rpm": "rpm",
 }
 
 _TARGET = {"volume": "microliter", "time": "second", "length": "nanometer", "speed": "rpm"}
 
+_FACTORS: dict[str, tuple[str, float]] = {
+    "microliter": ("volume", 1.0), "milliliter": ("volume", 1e3), "liter": ("volume", 1e6),
+    "nanoliter": ("volume", 1e-3),
+    "second": ("time", 1.0), "minute": ("time", 60.0), "hour": ("time", 3600.0),
+    "day": ("time", 86400.0), "week": ("time", 604800.0), "millisecond": ("time", 1e-3),
+    "centiliter": ("volume", 1e4), "deciliter": ("volume", 1e5),
+    "nanometer": ("length", 1.0), "rpm": ("speed", 1.0),
+}
+"""The units protocols use, as (kind, factor to the fixed unit of that kind).
 
-def to_unit(value: float, unit: str, kind: str) -> float:
+These exact SI factors spare a translation pint's start-up; any other unit goes to pint, and
+a test checks every entry against pint."""
+
+
+def to_unit(value: float, unit: str, kind: str, *, table_only: bool = False) -> float:
     """Convert ``value`` in ``unit`` (as written in a protocol) to the fixed unit of ``kind``.
 
     ``kind`` is one of ``volume`` (µL), ``time`` (s), ``length`` (nm) or ``speed`` (rpm).
     Raises :class:`ValueError` for an unknown unit or one of the wrong dimension.
+    ``table_only`` answers from the table of protocol units alone, never starting pint: for
+    callers that ask about arbitrary words ("is 'Standard' a unit?").
     """
     name = _UNIT_ALIASES.get(unit, _UNIT_ALIASES.get(unit.lower(), unit.lower()))
+    known = _FACTORS.get(name)
+    if known is not None:
+        if known[0] != kind:
+            raise ValueError(f"cannot read {value} {unit!r} as a {kind}")
+        return float(value) * known[1]
+    if table_only:
+        raise ValueError(f"{unit!r} is not a {kind} unit plateflow knows")
     registry = units()
     try:
         quantity = registry.Quantity(value, name)

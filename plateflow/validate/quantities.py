@@ -116,7 +116,7 @@ def _unit_kind(token: str) -> tuple[str, float, float] | None:
         return ("°C", 5.0 / 9.0, -32.0 * 5.0 / 9.0)
     for kind, unit in (("volume", "µL"), ("time", "s")):
         try:
-            return (unit, to_unit(1.0, word, kind), 0.0)
+            return (unit, to_unit(1.0, word, kind, table_only=True), 0.0)
         except ValueError:
             continue
     return None

@@ -5,12 +5,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-import numpy as np
 import pytest
 import typer
 
 from plateflow.model.analysis import PlateReads
 from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
+
+np = pytest.importorskip("numpy", reason="the analysis tests need pip install -e '.[analysis]'")
 
 ELISA_STANDARDS = [1000, 500, 250, 125, 62.5, 31.25, 15.625, 0]
 TRUE_4PL = (0.04, 1.2, 200.0, 2.6)  # a, b, c, d: rises from 0.04 to 2.6

@@ -61,9 +61,12 @@ def test_csv_reads_roles_levels_and_samples():
     assert layout.select("all") == ["A1", "A3", "B1", "B2", "H12"]
 
 
-def test_only_well_and_role_are_required_and_size_is_inferred():
-    layout = parse_layout_csv("role,well\nsample,P24\n")
+def test_only_well_and_role_are_required_and_a_bigger_plate_is_declared():
+    layout = parse_layout_csv("# plate: 384\nrole,well\nsample,P24\n")
     assert layout.plate.size == 384 and layout.wells[0].well == "P24"
+    assert parse_layout_csv("role,well\nsample,P24\n", size=384).plate.size == 384
+    with pytest.raises(LayoutError, match="line 2: unknown well P24 on a 96-well plate"):
+        parse_layout_csv("role,well\nsample,P24\n")
 
 
 @pytest.mark.parametrize(("text", "words"), [

@@ -16,8 +16,9 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
-import httpx
 import pytest
+
+httpx = pytest.importorskip("httpx", reason="the web tests need pip install -e '.[web,dev]'")
 
 REPO = Path(__file__).resolve().parents[2]
 CHROMIUM = os.environ.get("PLATEFLOW_CHROMIUM", "/usr/bin/chromium")
