@@ -52,39 +52,15 @@ class JSONInputError(ValueError):
     """Input JSON that plateflow refuses; the message says where and why (no file name)."""
 
 
-def _too_deep(text: str, limit: int) -> bool:
-    """True when brackets outside strings nest deeper than ``limit`` (one linear scan)."""
-    depth = 0
-    in_string = escaped = False
-    for char in text:
-        if in_string:
-            if escaped:
-                escaped = False
-            elif char == "\\":
-                escaped = True
-            elif char == '"':
-                in_string = False
-        elif char == '"':
-            in_string = True
-        elif char in "[{":
-            depth += 1
-            if depth > limit:
-                return True
-        elif char in "]}":
-            depth -= 1
-    return False
-
-
 def loads_strict(text: str, max_depth: int = MAX_JSON_DEPTH) -> Any:
     """Parse JSON input, refusing what would break or poison a run.
 
     Refused, each with a :class:`JSONInputError` naming the line where JSON gives one:
     invalid JSON, nesting deeper than ``max_depth``, ``NaN``/``Infinity`` and numbers too
     large for a float (``1e400``), which Python's json would otherwise accept as infinite.
+    Nesting is checked after parsing (json's own recursion guard stops a pathological file
+    first), so plateflow's multi-megabyte command files pay no extra scan.
     """
-    if _too_deep(text, max_depth):
-        raise JSONInputError(f"it nests deeper than {max_depth} levels")
-
     def constant(name: str) -> float:
         raise JSONInputError(f"{name} is not a number plateflow accepts (give a finite value)")
 
@@ -100,8 +76,28 @@ def loads_strict(text: str, max_depth: int = MAX_JSON_DEPTH) -> Any:
         return int(token)
 
     try:
-        return json.loads(text, parse_constant=constant, parse_float=finite, parse_int=whole)
+        data = json.loads(text, parse_constant=constant, parse_float=finite, parse_int=whole)
     except json.JSONDecodeError as exc:
         raise JSONInputError(f"not valid JSON: line {exc.lineno}: {exc.msg}") from None
     except RecursionError:
         raise JSONInputError(f"it nests deeper than {max_depth} levels") from None
+    if _depth(data, max_depth) > max_depth:
+        raise JSONInputError(f"it nests deeper than {max_depth} levels")
+    return data
+
+
+def _depth(data: Any, limit: int) -> int:
+    """Nesting depth of parsed JSON, stopping once it passes ``limit`` (no recursion)."""
+    deepest = 0
+    stack = [(data, 1)]
+    while stack:
+        item, level = stack.pop()
+        if isinstance(item, dict):
+            item = list(item.values())
+        if isinstance(item, list):
+            deepest = max(deepest, level)
+            if deepest > limit:
+                return deepest
+            stack.extend((child, level + 1) for child in item
+                         if isinstance(child, dict | list))
+    return deepest

@@ -132,6 +132,9 @@ def _text_rows(path: Path) -> list[Row]:
             break
         except UnicodeDecodeError:
             continue
+    else:
+        raise InputError(f"reads file {path} is neither UTF-8 nor Windows-1252 text: export "
+                         "it again as CSV (UTF-8)")
     return _split_text(text, str(path))
 
 

@@ -7,7 +7,13 @@ from pathlib import Path
 import typer
 from pydantic import ValidationError
 
-from plateflow.cli.common import guarded, read_text_file, write_atomic
+from plateflow.cli.common import (
+    check_out_folder,
+    guarded,
+    load_json_text,
+    read_text_file,
+    write_atomic,
+)
 from plateflow.cli.main import app
 from plateflow.errors import InputError, PlateflowError
 
@@ -44,35 +50,26 @@ def _validation_message(exc: ValidationError, what: str, path: Path, data: objec
 
 def load_structured(path: Path):
     """Read a structured-protocol JSON file, with errors that name the step and field."""
-    import json
-
     from plateflow.model.protocol import StructuredProtocol
 
     text = read_text_file(path, what="structured protocol")
+    # Strict JSON first: NaN, Infinity, 1e400 and absurd nesting are one clear line.
+    data = load_json_text(text, "structured protocol", path)
     try:
-        return StructuredProtocol.model_validate_json(text)
+        return StructuredProtocol.model_validate(data)
     except ValidationError as exc:
-        try:
-            data = json.loads(text)
-        except ValueError:
-            data = None
         raise InputError(_validation_message(exc, "structured protocol", path, data)) from None
 
 
 def load_commands(path: Path):
     """Read a CommandSequence JSON file, with errors that name the command and field."""
-    import json
-
     from plateflow.model.commands import CommandSequence
 
     text = read_text_file(path, what="command sequence", limit=COMMANDS_LIMIT)
+    data = load_json_text(text, "command sequence", path)
     try:
-        return CommandSequence.model_validate_json(text)
+        return CommandSequence.model_validate(data)
     except ValidationError as exc:
-        try:
-            data = json.loads(text)
-        except ValueError:
-            data = None
         raise InputError(_validation_message(exc, "command sequence", path, data)) from None
 
 
@@ -96,8 +93,8 @@ def compile_command(
         None, "--layout", "-l", help="Plate layout (.csv or .json). Without it every well of "
         "the plate is one pooled sample (see --plate)."),
     plate: int | None = typer.Option(
-        None, "--plate", help="Plate size: 96, 384 or 1536. Default: inferred from the "
-        "layout's well names (the smallest plate they fit), 96 without a layout."),
+        None, "--plate", help="Plate size: 96, 384 or 1536. Default: the plate the layout "
+        "declares ('# plate: 384' line, or its JSON), else 96; a well off it is an error."),
     platform: str = typer.Option("bioforge", "--platform", "-p",
                                  help="Robot: a bundled platform id or a platform YAML file."),
     tip_policy: str = typer.Option(
@@ -150,24 +147,20 @@ def compile_command(
         raise InputError(f"unknown tip policy {tip_policy!r}: use {', '.join(TIP_POLICIES)}")
     if samples not in SAMPLE_MODES:
         raise InputError(f"--samples {samples!r}: use {', '.join(SAMPLE_MODES)}")
-    protocol = load_structured(structured)
-    robot = load_platform(platform)
     if plate not in (None, 96, 384, 1536):
         raise InputError(f"--plate {plate}: use 96, 384 or 1536")
+    check_out_folder(out)  # before any work
+    protocol = load_structured(structured)
+    robot = load_platform(platform)
     if layout is None:
         plate_layout = default_layout(plate or 96)  # type: ignore[arg-type]
         typer.echo(f"no --layout given: using the default layout (every well of a "
                    f"{plate or 96}-well plate is one pooled sample)", err=True)
     else:
         plate_layout = read_layout(layout, size=plate)  # type: ignore[arg-type]
-        if plate is None and plate_layout.plate.size != 96:
-            typer.echo(f"the layout's wells need a {plate_layout.plate.size}-well plate "
-                       "(pass --plate to say which plate you mean)", err=True)
     sequence = compile_protocol(protocol, plate_layout, robot, tip_policy=tip_policy,  # type: ignore[arg-type]
                                 samples=samples)  # type: ignore[arg-type]
     listing = format_listing(protocol, sequence)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {out} is a file, not a folder")
     try:
         write_atomic(out / "commands.json", sequence_json(sequence))
         write_atomic(out / "commands.txt", listing)

@@ -104,9 +104,12 @@ def test_bad_layout_and_platform_and_policy(tmp_path, examples_dir):
     result = run("compile", structured, "-l", str(layout), "--plate", "96", "-o", str(tmp_path))
     assert result.exit_code == 2, result.output
     assert "line 3: unknown well A13 on a 96-well plate" in result.output
-    # Without --plate, A13 makes it a 384-well plate, and the user is told so.
+    # Without --plate the plate is still 96 wells: A13 is an error naming the line, and the
+    # message says how to ask for a bigger plate (never a silent switch to 384).
     result = run("compile", structured, "-l", str(layout), "-o", str(tmp_path))
-    assert "need a 384-well plate" in result.output
+    assert result.exit_code == 2, result.output
+    assert "line 3: unknown well A13 on a 96-well plate" in result.output
+    assert "--plate 384" in result.output
     result = run("compile", structured, "--platform", "nosuchbot", "-o", str(tmp_path))
     assert result.exit_code == 2 and "unknown platform 'nosuchbot'" in result.output
     result = run("compile", structured, "--tip-policy", "sometimes", "-o", str(tmp_path))
