@@ -127,7 +127,7 @@ def score_command(
     parser: str = typer.Option("rules", "--parser", help="Parser spec to score (rules)."),
     as_json: bool = typer.Option(False, "--json", help="Print all case scores as JSON."),
 ) -> None:
-    """Score a parser on benchmark cases (FORMAT.md v1): per case, per op, and the mean.
+    """Score a parser on benchmark cases (docs/benchmark-format.md): per case, per op, and the mean.
 
     Each case's text is parsed, converted to the prediction format and aligned with
     the expected steps; a case scores max(C - P, 0) / T. A case with no expected
@@ -136,7 +136,7 @@ def score_command(
 
     Examples:
 
-      plateflow score ../shared/benchmark/dev
+      plateflow score benchmarks/elisa
 
       plateflow score benchmarks/elisa --parser rules
 
