@@ -19,10 +19,13 @@ handled by a real units library rather than a hand-written table.
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 from typing import TYPE_CHECKING, Annotated
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from plateflow.errors import InputError
 
 if TYPE_CHECKING:
     import pint
@@ -75,8 +78,15 @@ def resolve(value: float | Range | None) -> float | None:
     if value is None:
         return None
     if isinstance(value, Range):
-        return value.nominal if value.nominal is not None else value.min
-    return float(value)
+        number = value.nominal if value.nominal is not None else value.min
+    else:
+        number = float(value)
+    if not math.isfinite(number):
+        # A robot cannot execute "inf"; refusing here keeps it out of every command and file
+        # (a number beyond 1.8e308 in the text becomes inf when read).
+        raise InputError(f"a stated quantity is not a finite number ({number}): the text gives "
+                         "a value too large to use; state the real value")
+    return number
 
 
 def is_room_temperature(value: float | Range | None) -> bool:

@@ -157,3 +157,19 @@ def test_a_reads_file_in_an_unknown_encoding_is_one_line(tmp_path):
     layout = tmp_path / "l.csv"
     layout.write_text("well,role\nA1,sample\nA2,sample\n", encoding="utf-8")
     assert_one_line_error(run("analyze", reads, "-l", layout), "reads file", "UTF-8")
+
+
+@pytest.mark.parametrize("sentence", [
+    "Incubate for {n} minutes at 37 °C.",
+    "Add {n} µL of sample to each well.",
+])
+def test_a_number_too_large_for_a_float_is_refused_and_never_written(tmp_path, sentence):
+    text = tmp_path / "p.txt"
+    text.write_text("Add 50 µL of sample to each well.\n" + sentence.format(n="9" * 400)
+                    + "\nRead the absorbance at 450 nm.\n", encoding="utf-8")
+    result = run("translate", text, "-o", tmp_path / "out", "--no-store", "-q", "-n", "1")
+    assert result.exit_code == 1, result.output
+    assert "not a finite number" in result.output
+    for written in (tmp_path / "out").rglob("*.json"):
+        body = written.read_text(encoding="utf-8")
+        assert "Infinity" not in body and "NaN" not in body, written.name
