@@ -1,0 +1,91 @@
+"""Benchmark: start-up of the ``plateflow`` command, against ``python -c pass`` in the same run.
+
+Each round runs, in a fresh interpreter: ``python -c pass`` (the floor any Python command
+pays), ``plateflow --help``, and ``plateflow translate`` of the bundled kit-manual example
+with its layout (offline parser and validator, a throw-away run store and output folder).
+Rounds interleave the three so that load on a shared machine hits them alike; the figures
+are medians of wall-clock seconds, with the same figure minus the ``python -c pass`` floor,
+and the median CPU seconds (user + system) of the child process, which swings far less
+than wall time when other work shares the CPUs (wall time then includes waiting for a CPU).
+
+Targets (issue 15): ``--help`` <= 0.15 s and ``translate`` <= 0.3 s.
+
+    python bench/bench_cli.py             # 15 rounds
+    python bench/bench_cli.py --rounds 5
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+EXAMPLE = REPO / "examples" / "elisa_kit_manual.txt"
+LAYOUT = REPO / "examples" / "elisa_kit_manual_layout.csv"
+CLI = "from plateflow.cli.main import app; app()"
+
+
+def _child_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def timed(args: list[str], env: dict[str, str]) -> tuple[float, float]:
+    """(wall seconds, CPU seconds) of one run of ``args``."""
+    cpu = _child_cpu()
+    started = time.perf_counter()
+    done = subprocess.run(args, cwd=REPO, env=env, capture_output=True, text=True)
+    elapsed = time.perf_counter() - started
+    if done.returncode != 0:
+        raise SystemExit(f"{' '.join(args[:4])} ... failed ({done.returncode}):\n"
+                         f"{done.stdout}{done.stderr}")
+    return elapsed, _child_cpu() - cpu
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=15)
+    rounds = parser.parse_args().rounds
+    with tempfile.TemporaryDirectory() as tmp:
+        env = {**os.environ, "PLATEFLOW_HOME": tmp, "PYTHONDONTWRITEBYTECODE": "0"}
+        commands = {
+            "python -c pass": [sys.executable, "-c", "pass"],
+            "plateflow --help": [sys.executable, "-c", CLI, "--help"],
+            "plateflow translate": [sys.executable, "-c", CLI, "translate", str(EXAMPLE),
+                                    "-l", str(LAYOUT), "-o", str(Path(tmp) / "out"), "-q",
+                                    "--store", str(Path(tmp) / "runs.sqlite")],
+        }
+        for args in commands.values():  # warm the bytecode caches once
+            timed(args, env)
+        times: dict[str, list[float]] = {name: [] for name in commands}
+        cpus: dict[str, list[float]] = {name: [] for name in commands}
+        for _ in range(rounds):
+            for name, args in commands.items():
+                wall, cpu = timed(args, env)
+                times[name].append(wall)
+                cpus[name].append(cpu)
+    floor = statistics.median(times["python -c pass"])
+    cpu_floor = statistics.median(cpus["python -c pass"])
+    targets = {"plateflow --help": 0.15, "plateflow translate": 0.30}
+    print(f"{rounds} rounds, medians (s); python {sys.version.split()[0]}, "
+          f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}")
+    print(f"{'command':<22}{'wall':>8}{'- floor':>9}{'best':>8}{'cpu':>8}{'- floor':>9}"
+          f"{'target':>8}")
+    for name, values in times.items():
+        median = statistics.median(values)
+        cpu = statistics.median(cpus[name])
+        target = targets.get(name)
+        print(f"{name:<22}{median:>8.3f}{median - floor:>9.3f}{min(values):>8.3f}"
+              f"{cpu:>8.3f}{cpu - cpu_floor:>9.3f}"
+              f"{'' if target is None else f'{target:.2f}':>8}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,142 @@
+"""Benchmark: in-process ``translate`` of a full-plate ELISA, its output files and its store row.
+
+For a 96-well and a 1536-well plate (every well used: a blank, seven calibrant levels and
+four samples), times, as medians of CPU and wall seconds:
+
+* ``pipeline``: :func:`plateflow.loop.translate` (parse, compile, simulate, validate),
+  offline parser and validator, no store;
+* ``outputs``: :func:`plateflow.loop.outputs.write_outputs` of that run;
+* ``store``: :meth:`plateflow.store.RunStore.save_run` of that run into a fresh SQLite file,
+  and the bytes the run adds to it (the row size; issue 15 wants a compressed copy, not a
+  row that grows with every command).
+
+Targets (issue 15): pipeline <= 20 ms at 96 wells; pipeline + outputs + store <= 200 ms at
+1536 wells.  CPU time (this process only) is the steadier figure on a shared machine.
+
+    python bench/bench_translate.py            # 15 repeats at 96 wells, 5 at 1536
+    python bench/bench_translate.py --quick    # 3 and 1
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from plateflow.loop import translate
+from plateflow.loop.outputs import write_outputs
+from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
+from plateflow.model.platform import load_platform
+from plateflow.store import RunStore
+
+# Plate size -> (sample µL, reagent µL, wash µL)
+VOLUMES = {96: (100, 100, 300), 1536: (4, 4, 10)}
+
+PROTOCOL = """\
+Full-plate sandwich ELISA (benchmark text written for plateflow)
+
+Add {sample} µL of each standard, blank and sample to the wells.
+Cover the plate and incubate for 2 hours at room temperature.
+Aspirate and wash the wells 4 times with {wash} µL of Wash Buffer.
+Add {reagent} µL of Detection Antibody to each well.
+Incubate for 1 hour at room temperature.
+Aspirate and wash 4 times with {wash} µL of Wash Buffer.
+Add {reagent} µL of Streptavidin-HRP to each well and incubate for 30 minutes.
+Wash 4 times with {wash} µL of Wash Buffer.
+Add {reagent} µL of TMB Substrate to each well. Incubate for 15 minutes in the dark.
+Add {reagent} µL of Stop Solution to each well.
+Read the absorbance at 450 nm within 30 minutes.
+"""
+
+
+def full_layout(size: int) -> PlateLayout:
+    """Every well used: blank + 7 calibrant levels down columns 1-2, 4 samples elsewhere."""
+    plate = PlateFormat(size=size)  # type: ignore[arg-type]
+    wells = []
+    for r, row in enumerate(plate.row_names()):
+        for c in range(1, plate.columns + 1):
+            well = f"{row}{c}"
+            if c <= 2:
+                level = r % 8
+                wells.append(WellAssignment(well=well, role=WellRole.BLANK) if level == 0 else
+                             WellAssignment(well=well, role=WellRole.CALIBRANT, level=level,
+                                            concentration=1000 / 2 ** (level - 1)))
+            else:
+                wells.append(WellAssignment(well=well, role=WellRole.SAMPLE,
+                                            sample=f"S{1 + r * 4 // plate.rows}"))
+    return PlateLayout(plate=plate, wells=wells, name=f"bench {size}")
+
+
+def measure(func: Callable[[], object], repeats: int) -> tuple[float, float, object]:
+    """(median CPU s, median wall s, last result) of ``repeats`` calls."""
+    cpu, wall, result = [], [], None
+    for _ in range(repeats):
+        c0, w0 = time.process_time(), time.perf_counter()
+        result = func()
+        cpu.append(time.process_time() - c0)
+        wall.append(time.perf_counter() - w0)
+    return statistics.median(cpu), statistics.median(wall), result
+
+
+def bench_size(size: int, robot, repeats: int) -> str:
+    """One table row for a full ``size``-well plate."""
+    sample, reagent, wash = VOLUMES[size]
+    text = PROTOCOL.format(sample=sample, reagent=reagent, wash=wash)
+    layout = full_layout(size)
+
+    def run():
+        return translate(text, layout, robot, store=None, attempts=1, samples="manual")
+
+    run()  # warm the caches (platform, regexes, well names) once
+    p_cpu, p_wall, record = measure(run, repeats)
+    if not record.passed:  # type: ignore[union-attr]
+        raise SystemExit(f"{size}-well run did not pass: {record.error}")  # type: ignore
+    sizes: list[int] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        o_cpu, o_wall, _ = measure(lambda: write_outputs(record, Path(tmp) / "out"), repeats)
+        count = iter(range(repeats))
+
+        def save() -> None:
+            # What the loop does with a store: the run, then each attempt.
+            path = Path(tmp) / f"runs{next(count)}.sqlite"
+            store = RunStore(path)
+            before = _db_bytes(path)
+            store.save_run(record)
+            for attempt in record.attempts:  # type: ignore[union-attr]
+                store.save_attempt(record.id, attempt)  # type: ignore[union-attr]
+            sizes.append(_db_bytes(path) - before)
+
+        s_cpu, s_wall, _ = measure(save, repeats)
+    commands = len(record.final.sequence.commands)  # type: ignore[union-attr]
+    return (f"{size:>6} {commands:>9} {_pair(p_cpu, p_wall)} {_pair(o_cpu, o_wall)} "
+            f"{_pair(s_cpu, s_wall)} {_pair(p_cpu + o_cpu + s_cpu, p_wall + o_wall + s_wall)} "
+            f"{statistics.median(sizes) / 1024:>8.0f} kB")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true")
+    quick = parser.parse_args().quick
+    robot = load_platform("bioforge")
+    print(f"medians in ms (cpu / wall); {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}")
+    print(f"{'plate':>6} {'commands':>9} {'pipeline':>15} {'outputs':>15} {'store':>15} "
+          f"{'all in':>15} {'store row':>10}")
+    for size in VOLUMES:
+        repeats = (3 if size == 96 else 1) if quick else (15 if size == 96 else 5)
+        print(bench_size(size, robot, repeats))
+
+
+def _db_bytes(path: Path) -> int:
+    return sum(p.stat().st_size for p in path.parent.glob(path.name + "*"))
+
+
+def _pair(cpu: float, wall: float) -> str:
+    return f"{cpu * 1000:>7.1f}/{wall * 1000:<7.1f}"
+
+
+if __name__ == "__main__":
+    main()
