@@ -5,8 +5,9 @@ Order of allocation, so that a user's mapping is never moved:
 1. the wash liquid goes to the platform's wash position (fed from a bottle);
 2. positions the protocol names (its reservoir map, a step's ``reservoir``);
 3. reagents without a position, next free position in order of first use;
-4. sample-like liquids (blanks, calibrant levels, samples, controls, from the layout),
-   each its own position, in plate order.
+4. sample-like liquids from the layout, each its own position, in the order a person
+   loads them: calibrants from the highest concentration (or level 1) down, then blanks,
+   samples and controls, each group in plate order (:func:`sample_order`).
 
 With ``samples="manual"`` the sample-like liquids take no position (the user pipettes
 them); with ``"auto"`` they do only when every liquid fits, and otherwise go to the user
@@ -40,6 +41,28 @@ def layout_liquids(ctx: CompileContext, wells: list[str]) -> dict[str, list[str]
             )
         liquids.setdefault(item.liquid(), []).append(well)
     return liquids
+
+
+_GROUP = {WellRole.CALIBRANT: 0, WellRole.BLANK: 1, WellRole.SAMPLE: 2, WellRole.CONTROL: 3}
+
+
+def sample_order(ctx: CompileContext, liquids: dict[str, list[str]]) -> list[str]:
+    """The layout liquids of one step in loading order (see the module doc).
+
+    Calibrants come highest first, by concentration when the layout gives one, else by
+    level (level 1 is the highest); the sort is stable, so ties keep plate order.
+    """
+    def rank(item: tuple[str, list[str]]) -> tuple[int, float, float]:
+        first = ctx.layout.get(item[1][0])
+        assert first is not None  # layout_liquids only returns wells with a role
+        if first.role is WellRole.CALIBRANT:
+            concentration = first.concentration
+            level = first.level
+            return (0, -concentration if concentration is not None else 0.0,
+                    float(level) if level is not None else 0.0)
+        return (_GROUP.get(first.role, 4), 0.0, 0.0)
+
+    return [name for name, _ in sorted(liquids.items(), key=rank)]
 
 
 def allocate(ctx: CompileContext) -> None:
@@ -107,7 +130,7 @@ def allocate(ctx: CompileContext) -> None:
     for index, step in enumerate(steps):
         if isinstance(step, DispenseStep) and step.from_layout:
             ctx.step = index
-            for liquid in layout_liquids(ctx, ctx.select(step.target)):
+            for liquid in sample_order(ctx, layout_liquids(ctx, ctx.select(step.target))):
                 wanted.append((liquid, index, True))
 
     order: dict[str, tuple[str, int, bool]] = {}  # key -> (spelling, first step, sample-like)

@@ -81,7 +81,7 @@ def bom_text(simulation: SimulationResult) -> str:
     lines = ["Bill of materials", "", "Reservoir  Liquid                         Load (µL)  "
              "Drawn (µL)  Dead (µL)"]
     for load in bom.reservoirs:
-        lines.append(f"{load.position:>9}  {load.liquid[:30]:<30} {load.load_ul:>9.0f}  "
+        lines.append(f"{load.position:>9}  {load.liquid:<30} {load.load_ul:>9.0f}  "
                      f"{load.drawn_ul:>10.0f}  {load.dead_volume_ul:>9.0f}")
     lines.append("")
     for tip, count in bom.tips.items():
