@@ -41,7 +41,8 @@ def parse_command(
         None, "--layout", "-l", help="Plate layout (.csv/.json) to check the steps against."),
     as_json: bool = typer.Option(False, "--json", help="Print the structured protocol JSON."),
     fmt: str = typer.Option("tagged", "--format", "-f",
-                            help="tagged (default), json, or bench (the FORMAT.md prediction)."),
+                            help="tagged (default), json, or bench (the benchmark prediction, see "
+                            "docs/benchmark-format.md)."),
     parser: str = typer.Option("rules", "--parser", help="Parser spec (default: rules, offline)."),
     out: Path | None = typer.Option(None, "--out", "-o",
                                     help="Write the output to this file instead of stdout."),

@@ -192,9 +192,9 @@ def _facts(data: dict[str, Any], groups: list[GroupSummary]) -> list[tuple[str, 
 
 NOTES = [
     "Parameter Accuracy (PA) = (max(C_struct - P_struct, 0) + max(C_seq - P_seq, 0)) / "
-    "(T_struct + T_seq), see docs/metrics.md. The structured layer is the FORMAT.md score "
-    "(the same code as 'plateflow score'); the command layer compares command blocks with "
-    "the compiler's output for the expected steps on the case layout.",
+    "(T_struct + T_seq), see docs/metrics.md. The structured layer is the score of "
+    "docs/benchmark-format.md (the same code as 'plateflow score'); the command layer "
+    "compares command blocks with the compiler's output for the expected steps on the case layout.",
     "'w/o regen' is the accuracy of attempt 1's output whatever the validator said; "
     "'attempt k' is the accuracy of what the loop holds after at most k attempts (it "
     "stops at the first pass). A deterministic parser (the offline rules) is not "
