@@ -5,9 +5,10 @@ Each area keeps its own tests (and conftest) in its folder.
 A test module (or conftest) that imports a module of an optional extra that is not
 installed (numpy, hypothesis, httpx, fastapi, opentrons ...) is reported as *skipped*,
 naming the extra to install, instead of a collection error; so is a test that fails
-because such a module is missing at run time.  README's test command installs the
-``dev`` extra; ``.ci/run`` installs ``all`` and sets ``CI=true``, and there a missing
-module stays a failure (CI must not skip silently).
+because such a module is missing at run time, or because the plateflow command it runs
+stopped with plateflow's one-line "... is not installed: pip install 'plateflow[X]'".
+README's test command installs the ``dev`` extra; ``.ci/run`` installs ``all`` and sets
+``CI=true``, and there a missing module stays a failure (CI must not skip silently).
 """
 
 from __future__ import annotations
@@ -31,6 +32,9 @@ EXTRAS = {
 """Top-level module -> the pyproject extra that provides it."""
 
 _MISSING = re.compile(r"No module named '([\w.]+)'")
+_PLATEFLOW_SAYS_MISSING = re.compile(
+    r"\((\w+) is not installed\): pip install 'plateflow\[(\w+)\]'")
+"""plateflow's own one-line error for a missing extra (a CLI test whose command needs it)."""
 
 
 def _skip_reason(text: str) -> str | None:
@@ -62,11 +66,18 @@ def pytest_make_collect_report(collector: pytest.Collector):
 def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
     report = yield
     excinfo = call.excinfo
-    if report.failed and excinfo is not None and excinfo.errisinstance(ModuleNotFoundError):
+    if not report.failed or excinfo is None or os.environ.get("CI") == "true":
+        return report
+    reason = None
+    if excinfo.errisinstance(ModuleNotFoundError):
         reason = _skip_reason(str(excinfo.value))
-        if reason is not None:
-            report.outcome = "skipped"
-            report.longrepr = (str(item.path), item.location[1] or 0, f"Skipped: {reason}")
+    else:
+        said = _PLATEFLOW_SAYS_MISSING.search(str(report.longrepr))
+        if said is not None and said.group(1) in EXTRAS:
+            reason = f"needs {said.group(1)}: pip install -e '.[{said.group(2)}]'"
+    if reason is not None:
+        report.outcome = "skipped"
+        report.longrepr = (str(item.path), item.location[1] or 0, f"Skipped: {reason}")
     return report
 
 

@@ -161,9 +161,10 @@ def test_sample_like_dispense_draws_each_liquid_from_its_own_position(bioforge):
     sequence, result = compiled(steps, layout, bioforge,
                                 protocol={"reservoirs": [ReservoirAssignment(reservoir=3,
                                                                              reagent="TMB")]})
-    # The mapped reagent keeps its position; layout liquids follow in plate order.
+    # The mapped reagent keeps its position; layout liquids follow in loading order
+    # (calibrants, then blanks, then samples), whatever their plate order.
     # (No wash step, so position 1, the wash position, is free for a layout liquid.)
-    assert sequence.reservoirs == {1: "blank", 2: "calibrant 1", 3: "TMB", 4: "sample S1"}
+    assert sequence.reservoirs == {1: "calibrant 1", 2: "blank", 3: "TMB", 4: "sample S1"}
     assert result.wells["A3"].contents == {"calibrant 1": 50.0, "TMB": 100.0}
     step0 = [c for c in sequence.commands if c.step == 0]
     # S1 fills B1-B4 with the 4-channel head; every liquid has its own tips.
