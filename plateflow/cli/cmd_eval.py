@@ -95,11 +95,6 @@ def eval_command(
 
     if not 1 <= attempts <= 10:
         raise InputError(f"--attempts must be between 1 and 10 (got {attempts})")
-    if not no_report:
-        # Said before a sweep of hours, not after it.
-        missing = report_available()
-        if missing is not None:
-            raise InputError(missing)
     robot = load_platform(platform)
     settings = load_config(config)
     if min_interval is not None:
@@ -111,6 +106,11 @@ def eval_command(
         raise InputError(f"{cases_dir} holds no scorable case (all are marked EXCLUDE)")
     combos = plan(_split(parser), _split(validator), cases, attempts=attempts,
                   mappings=_split(mapping), platform=robot.id)
+    if not no_report:
+        # Said once the arguments are known to be good, and before a sweep of hours.
+        missing = report_available()
+        if missing is not None:
+            raise InputError(missing)
     run_store = RunStore(store)
     sweep = Sweep(combos, robot, run_store, settings, concurrency=concurrency)
     todo, done = sweep.pending()

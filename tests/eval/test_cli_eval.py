@@ -35,6 +35,7 @@ def _eval_keys(store_path: Path) -> dict[str, list[str]]:
 
 def test_sigkill_halfway_then_rerun_finishes_without_recomputing(bundled: Path,
                                                                   tmp_path: Path):
+    pytest.importorskip("matplotlib", reason="the report needs pip install -e '.[analysis]'")
     store_path, out = tmp_path / "runs.sqlite", tmp_path / "out"
     args = [*EVAL, str(bundled), "--parser", "rules", "--validator", "rules", "--store",
             str(store_path), "--out", str(out), "--quiet"]

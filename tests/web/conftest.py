@@ -18,6 +18,8 @@ from pathlib import Path
 
 import pytest
 
+# The web app is the 'web' extra: without fastapi none of these tests can say anything.
+pytest.importorskip("fastapi", reason="the web tests need pip install -e '.[web,dev]'")
 httpx = pytest.importorskip("httpx", reason="the web tests need pip install -e '.[web,dev]'")
 
 REPO = Path(__file__).resolve().parents[2]
