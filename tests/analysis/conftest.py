@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import pytest
 import typer
@@ -11,7 +13,21 @@ import typer
 from plateflow.model.analysis import PlateReads
 from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
 
-np = pytest.importorskip("numpy", reason="the analysis tests need pip install -e '.[analysis]'")
+try:
+    import numpy as np
+except ModuleNotFoundError:  # the 'analysis' extra; every test here is skipped without it
+    np = None  # type: ignore[assignment]
+
+HERE = Path(__file__).resolve().parent
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    if np is not None or os.environ.get("CI") == "true":
+        return  # in CI a missing extra fails loudly instead
+    skip = pytest.mark.skip(reason="numpy not installed: pip install -e '.[analysis]'")
+    for item in items:
+        if HERE in item.path.parents:
+            item.add_marker(skip)
 
 ELISA_STANDARDS = [1000, 500, 250, 125, 62.5, 31.25, 15.625, 0]
 TRUE_4PL = (0.04, 1.2, 200.0, 2.6)  # a, b, c, d: rises from 0.04 to 2.6

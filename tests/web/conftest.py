@@ -7,6 +7,7 @@ missing browser is a failure.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import shutil
 import socket
@@ -18,9 +19,24 @@ from pathlib import Path
 
 import pytest
 
-# The web app is the 'web' extra: without fastapi none of these tests can say anything.
-pytest.importorskip("fastapi", reason="the web tests need pip install -e '.[web,dev]'")
-httpx = pytest.importorskip("httpx", reason="the web tests need pip install -e '.[web,dev]'")
+try:
+    import httpx
+except ModuleNotFoundError:  # the 'dev' extra; every test here is skipped without it
+    httpx = None  # type: ignore[assignment]
+
+HERE = Path(__file__).resolve().parent
+MISSING = [m for m in ("fastapi", "httpx") if importlib.util.find_spec(m) is None]
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    # The web app is the 'web' extra: without fastapi none of these tests can say anything.
+    if not MISSING or os.environ.get("CI") == "true":
+        return  # in CI a missing extra fails loudly instead
+    skip = pytest.mark.skip(reason=f"{', '.join(MISSING)} not installed: "
+                            "pip install -e '.[web,dev]'")
+    for item in items:
+        if HERE in item.path.parents:
+            item.add_marker(skip)
 
 REPO = Path(__file__).resolve().parents[2]
 CHROMIUM = os.environ.get("PLATEFLOW_CHROMIUM", "/usr/bin/chromium")
