@@ -12,6 +12,8 @@ Targets (issue 15): ``--help`` <= 0.15 s and ``translate`` <= 0.3 s.
 
     python bench/bench_cli.py             # 15 rounds
     python bench/bench_cli.py --rounds 5
+    python bench/bench_cli.py --baseline /tmp/pf-base   # also time another checkout's code
+                                                         # (e.g. git archive of main), paired
 """
 
 from __future__ import annotations
@@ -38,10 +40,12 @@ def _child_cpu() -> float:
 
 
 def timed(args: list[str], env: dict[str, str]) -> tuple[float, float]:
-    """(wall seconds, CPU seconds) of one run of ``args``."""
+    """(wall seconds, CPU seconds) of one run of ``args``, in the checkout ``env`` names
+    (``python -c`` puts the working folder first on the import path)."""
     cpu = _child_cpu()
     started = time.perf_counter()
-    done = subprocess.run(args, cwd=REPO, env=env, capture_output=True, text=True)
+    done = subprocess.run(args, cwd=env["PYTHONPATH"], env=env, capture_output=True,
+                          text=True)
     elapsed = time.perf_counter() - started
     if done.returncode != 0:
         raise SystemExit(f"{' '.join(args[:4])} ... failed ({done.returncode}):\n"
@@ -52,9 +56,12 @@ def timed(args: list[str], env: dict[str, str]) -> tuple[float, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=15)
-    rounds = parser.parse_args().rounds
+    parser.add_argument("--baseline", type=Path, default=None,
+                        help="a checkout whose plateflow is timed the same way, round by round")
+    options = parser.parse_args()
+    rounds = options.rounds
     with tempfile.TemporaryDirectory() as tmp:
-        env = {**os.environ, "PLATEFLOW_HOME": tmp, "PYTHONDONTWRITEBYTECODE": "0"}
+        env = {**os.environ, "PLATEFLOW_HOME": tmp, "PYTHONPATH": str(REPO)}
         commands = {
             "python -c pass": [sys.executable, "-c", "pass"],
             "plateflow --help": [sys.executable, "-c", CLI, "--help"],
@@ -62,13 +69,19 @@ def main() -> None:
                                     "-l", str(LAYOUT), "-o", str(Path(tmp) / "out"), "-q",
                                     "--store", str(Path(tmp) / "runs.sqlite")],
         }
-        for args in commands.values():  # warm the bytecode caches once
-            timed(args, env)
+        envs = {name: env for name in commands}
+        if options.baseline is not None:
+            base_env = {**env, "PYTHONPATH": str(options.baseline.resolve())}
+            for name in [n for n in commands if n.startswith("plateflow")]:
+                commands[f"{name} (baseline)"] = commands[name]
+                envs[f"{name} (baseline)"] = base_env
+        for name, args in commands.items():  # warm the bytecode caches once
+            timed(args, envs[name])
         times: dict[str, list[float]] = {name: [] for name in commands}
         cpus: dict[str, list[float]] = {name: [] for name in commands}
         for _ in range(rounds):
             for name, args in commands.items():
-                wall, cpu = timed(args, env)
+                wall, cpu = timed(args, envs[name])
                 times[name].append(wall)
                 cpus[name].append(cpu)
     floor = statistics.median(times["python -c pass"])
@@ -76,13 +89,13 @@ def main() -> None:
     targets = {"plateflow --help": 0.15, "plateflow translate": 0.30}
     print(f"{rounds} rounds, medians (s); python {sys.version.split()[0]}, "
           f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}")
-    print(f"{'command':<22}{'wall':>8}{'- floor':>9}{'best':>8}{'cpu':>8}{'- floor':>9}"
+    print(f"{'command':<33}{'wall':>8}{'- floor':>9}{'best':>8}{'cpu':>8}{'- floor':>9}"
           f"{'target':>8}")
     for name, values in times.items():
         median = statistics.median(values)
         cpu = statistics.median(cpus[name])
         target = targets.get(name)
-        print(f"{name:<22}{median:>8.3f}{median - floor:>9.3f}{min(values):>8.3f}"
+        print(f"{name:<33}{median:>8.3f}{median - floor:>9.3f}{min(values):>8.3f}"
               f"{cpu:>8.3f}{cpu - cpu_floor:>9.3f}"
               f"{'' if target is None else f'{target:.2f}':>8}")
 
