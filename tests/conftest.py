@@ -33,7 +33,7 @@ EXTRAS = {
 
 _MISSING = re.compile(r"No module named '([\w.]+)'")
 _PLATEFLOW_SAYS_MISSING = re.compile(
-    r"\((\w+) is (?:not installed|missing)\): pip install 'plateflow\[(\w+)\]'")
+    r"(\w+)(?: package)? is (?:not installed|missing)\)?: pip install 'plateflow\[(\w+)\]'")
 """plateflow's own one-line error for a missing extra (a CLI test whose command needs it)."""
 
 
