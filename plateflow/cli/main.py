@@ -32,8 +32,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "analyze": ("analyze", "Fit the calibrants of a read plate and report each sample's "
                 "concentration."),
     "runs": ("runs", "Look at past translation runs kept in the run store (SQLite)."),
-    "verify-bench": ("verify_bench", "Translate every benchmark case and set each outcome "
-                     "beside its score: verified runs that are wrong, right runs refused."),
+    "verify-bench": ("verify_bench", "Translate every case offline and set its outcome "
+                     "beside its benchmark score."),
 }
 """Command name -> (module ``plateflow.cli.cmd_<module>``, the line ``--help`` shows)."""
 

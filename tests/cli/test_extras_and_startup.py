@@ -102,7 +102,7 @@ def test_translate_on_the_reference_robot_loads_neither_pint_nor_export(tmp_path
         code="print('LOADED', sorted(m for m in sys.modules if m in ('pint', "
              "'plateflow.export', 'plateflow.web', 'numpy')), file=sys.stderr)")
     assert result.returncode == 0, result.stdout + result.stderr
-    assert "PASSED" in result.stdout
+    assert result.stdout.startswith("VERIFIED")
     assert "LOADED []" in result.stderr
 
 
