@@ -15,8 +15,9 @@ from typing import Any
 
 from plateflow.agents.base import Message, Reply, Usage, decode_json
 from plateflow.agents.config import AgentConfig
-from plateflow.agents.retry import Failure, call_with_retries, classify_status
+from plateflow.agents.retry import CallBudget, Failure, call_with_retries, classify_status
 from plateflow.agents.spec import ProviderSpec
+from plateflow.agents.transport import endpoint_of, sdk_http_client
 from plateflow.errors import ProviderError
 
 
@@ -67,19 +68,29 @@ class AnthropicProvider:
                 "the config file (~/.plateflow/config.toml or $PLATEFLOW_CONFIG)"
             )
         self._sdk_version = anthropic.__version__
+        self._httpx: Any = None
+        if http_client is None:
+            http_client, self._httpx = sdk_http_client(anthropic.DefaultHttpxClient)
         self._client = anthropic.Anthropic(
             api_key=key,
-            base_url=spec.base_url,
+            base_url=spec.base_url,  # None: $ANTHROPIC_BASE_URL or the SDK default
             timeout=self.config.client.timeout_s,
             max_retries=0,  # retries are ours (agents.retry), so each one is counted
             http_client=http_client,
         )
+        self.endpoint = endpoint_of(self._client)  # what provenance records: the real URL
+
+    def _timeout(self, budget: CallBudget) -> Any:
+        connect, read = budget.try_timeout()
+        if self._httpx is None:  # a caller's own client (tests): a plain number
+            return read
+        return self._httpx.Timeout(read, connect=connect)
 
     def info(self) -> dict[str, Any]:
         return {
             "provider": "anthropic",
             "model": self.spec.model,
-            "endpoint": self.spec.endpoint,
+            "endpoint": self.endpoint,
             "sdk": "anthropic",
             "sdk_version": self._sdk_version,
         }
@@ -104,6 +115,7 @@ class AnthropicProvider:
         params: dict[str, Any] = {"max_tokens": call.max_tokens}
         unsent = [k for k in ("temperature", "top_p", "seed") if getattr(call, k) is not None]
         started = time.perf_counter()
+        budget = CallBudget(self.config.client)
         response, tries = call_with_retries(
             lambda: self._client.messages.create(
                 model=self.spec.model,
@@ -112,12 +124,14 @@ class AnthropicProvider:
                 tools=[tool],  # type: ignore[list-item]
                 tool_choice={"type": "tool", "name": name},
                 max_tokens=call.max_tokens,
+                timeout=self._timeout(budget),
             ),
             self.config.client,
             classify_anthropic_error,
             what=str(self.spec),
-            endpoint=self.spec.endpoint,
+            endpoint=self.endpoint,
             sleep=self._sleep,
+            budget=budget,
         )
         latency = time.perf_counter() - started
         sent = {**params, "not_sent": unsent} if unsent else params

@@ -15,8 +15,10 @@ Example::
     seed = 7
 
     [client]
-    timeout_s = 120
-    retries = 3            # extra tries after the first, on timeouts, 429 and 5xx
+    timeout_s = 45         # read timeout: longest wait for the server's answer
+    connect_timeout_s = 5  # an unreachable server is given up on this fast
+    budget_s = 55          # the whole call, retries included, never takes longer
+    retries = 2            # extra tries after the first, on timeouts, 429 and 5xx
     backoff_s = 2.0        # first wait; doubles each retry, capped by backoff_max_s
     backoff_max_s = 30
     min_interval_s = 1.0   # rate limit: at least this long between calls to one endpoint
@@ -24,6 +26,11 @@ Example::
 
     [keys]                 # optional; the environment wins (OPENAI_API_KEY, ANTHROPIC_API_KEY)
     openai = "sk-..."
+    openai_compatible = "..."                       # sent only to this URL:
+    openai_compatible_url = "http://127.0.0.1:8080/v1"
+
+    [server]               # plateflow serve: the only model specs the web app accepts
+    models = ["openai:gpt-4.1", "openai-compatible:http://127.0.0.1:8080/v1#qwen2.5"]
 
     [prices."openai:gpt-4.1"]   # USD per million tokens, for cost estimates
     input = 2.0
@@ -31,7 +38,10 @@ Example::
 
 API keys come from the environment (``OPENAI_API_KEY``, ``ANTHROPIC_API_KEY``,
 ``OPENAI_COMPATIBLE_API_KEY``) or the ``[keys]`` table, never from the command line.
-They are held as secrets: no dump, repr or log of a config shows them.
+They are held as secrets: no dump, repr or log of a config shows them, and every key
+handed out is remembered by :mod:`plateflow.agents.redact` so no error text carries it.
+A key for an OpenAI-compatible server is bound to one URL (``OPENAI_COMPATIBLE_BASE_URL``
+or ``[keys] openai_compatible_url``): a spec naming any other URL is sent no key.
 """
 
 from __future__ import annotations
@@ -42,6 +52,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, ConfigDict, Field, SecretStr, ValidationError
 
+from plateflow.agents.redact import remember_secret
 from plateflow.errors import InputError
 
 
@@ -61,8 +72,12 @@ class ClientPolicy(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    timeout_s: float = Field(default=120.0, gt=0)
-    retries: int = Field(default=3, ge=0, le=10)
+    timeout_s: float = Field(default=45.0, gt=0, description="Read timeout (seconds).")
+    connect_timeout_s: float = Field(default=5.0, gt=0, description="Connect timeout.")
+    budget_s: float = Field(default=55.0, gt=0, description=(
+        "Most seconds one model call may take, all its retries included: a server that "
+        "never answers is given up on within this."))
+    retries: int = Field(default=2, ge=0, le=10)
     backoff_s: float = Field(default=2.0, ge=0)
     backoff_max_s: float = Field(default=30.0, ge=0)
     min_interval_s: float = Field(default=0.0, ge=0)
@@ -84,6 +99,19 @@ class Keys(BaseModel):
     openai: SecretStr | None = None
     anthropic: SecretStr | None = None
     openai_compatible: SecretStr | None = None
+    openai_compatible_url: str | None = Field(
+        default=None, description="The one URL the openai_compatible key is sent to.")
+
+
+class ServerSettings(BaseModel):
+    """``[server]``: what ``plateflow serve`` offers and admits (see plateflow.web)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    models: list[str] = Field(default_factory=list, description=(
+        "Model specs the web app accepts for parser and validator ('rules' always)."))
+    max_queue: int | None = Field(default=None, ge=0, le=1000)
+    per_client: int | None = Field(default=None, ge=1, le=100)
 
 
 _KEY_ENV = {
@@ -91,6 +119,18 @@ _KEY_ENV = {
     "anthropic": "ANTHROPIC_API_KEY",
     "openai-compatible": "OPENAI_COMPATIBLE_API_KEY",
 }
+_COMPATIBLE_URL_ENV = "OPENAI_COMPATIBLE_BASE_URL"
+
+
+def _same_url(a: str | None, b: str | None) -> bool:
+    """Two base URLs name the same endpoint (case of scheme and host, trailing slash)."""
+    if not a or not b:
+        return False
+    from urllib.parse import urlsplit
+
+    pa, pb = urlsplit(a.strip()), urlsplit(b.strip())
+    return (pa.scheme.lower(), (pa.netloc or "").lower(), pa.path.rstrip("/")) == \
+        (pb.scheme.lower(), (pb.netloc or "").lower(), pb.path.rstrip("/"))
 
 
 class AgentConfig(BaseModel):
@@ -101,16 +141,40 @@ class AgentConfig(BaseModel):
     call: CallParams = Field(default_factory=CallParams)
     client: ClientPolicy = Field(default_factory=ClientPolicy)
     prices: dict[str, Price] = Field(default_factory=dict)
+    server: ServerSettings = Field(default_factory=ServerSettings, exclude=True)
     keys: Keys = Field(default_factory=Keys, exclude=True, repr=False)
     source: str = Field(default="defaults", description="The file this came from.")
 
-    def api_key(self, kind: str) -> str | None:
-        """The key for a provider kind: environment first, then the config file."""
+    def api_key(self, kind: str, base_url: str | None = None) -> str | None:
+        """The key for a provider kind: environment first, then the config file.
+
+        For ``openai-compatible`` the key is returned only when ``base_url`` is the URL
+        the key is bound to (a request-chosen URL never receives it); see
+        :meth:`key_url`.
+        """
+        key = self._raw_key(kind)
+        if key and kind == "openai-compatible" and not _same_url(base_url, self.key_url()):
+            return None
+        remember_secret(key)
+        return key
+
+    def has_key(self, kind: str) -> bool:
+        """Whether a key for ``kind`` is configured at all (the key itself stays here)."""
+        key = self._raw_key(kind)
+        remember_secret(key)
+        return bool(key)
+
+    def key_url(self) -> str | None:
+        """The URL the OpenAI-compatible key is bound to, if any."""
+        url = os.environ.get(_COMPATIBLE_URL_ENV, "").strip() or self.keys.openai_compatible_url
+        return url.strip() if url else None
+
+    def _raw_key(self, kind: str) -> str | None:
         env = _KEY_ENV.get(kind)
         if env and os.environ.get(env, "").strip():
             return os.environ[env].strip()
         secret = getattr(self.keys, kind.replace("-", "_"), None)
-        return secret.get_secret_value() if secret is not None else None
+        return secret.get_secret_value() if isinstance(secret, SecretStr) else None
 
     def price(self, spec: str) -> Price | None:
         return self.prices.get(spec)

@@ -14,12 +14,14 @@ from typing import Any
 from plateflow.agents.base import Message, Reply, Usage, decode_json
 from plateflow.agents.config import AgentConfig
 from plateflow.agents.retry import (
+    CallBudget,
     Failure,
     ProviderCallFailed,
     call_with_retries,
     classify_status,
 )
 from plateflow.agents.spec import ProviderSpec
+from plateflow.agents.transport import check_reachable, endpoint_of, sdk_http_client
 from plateflow.errors import ProviderError
 
 # Local servers accept any key; the SDK insists on one being set.
@@ -82,7 +84,8 @@ class OpenAIProvider:
         self.spec = spec
         self.config = config or AgentConfig()
         self._sleep = sleep
-        key = self.config.api_key(spec.kind)
+        # A compatible server's key is bound to its URL: any other URL gets the placeholder.
+        key = self.config.api_key(spec.kind, spec.base_url)
         if not key:
             if spec.kind == "openai":
                 raise ProviderError(
@@ -93,19 +96,33 @@ class OpenAIProvider:
         self._sdk_version = openai.__version__
         # OpenAI's API always takes json_schema; a compatible server is probed once.
         self._format: str | None = "json_schema" if spec.kind == "openai" else None
+        self._httpx: Any = None
+        if http_client is None:
+            http_client, self._httpx = sdk_http_client(openai.DefaultHttpxClient)
+        policy = self.config.client
         self._client = openai.OpenAI(
             api_key=key,
-            base_url=spec.base_url,  # None: the SDK default (api.openai.com)
-            timeout=self.config.client.timeout_s,
+            base_url=spec.base_url,  # None: $OPENAI_BASE_URL or the SDK default
+            timeout=policy.timeout_s,
             max_retries=0,  # retries are ours (agents.retry), so each one is counted
             http_client=http_client,
         )
+        self.endpoint = endpoint_of(self._client)  # what provenance records: the real URL
+        if spec.kind == "openai-compatible" and self._httpx is not None:
+            # Before anything is stored: a server that is not running is a setup error.
+            check_reachable(self.endpoint, policy.connect_timeout_s, str(spec))
+
+    def _timeout(self, budget: CallBudget) -> Any:
+        connect, read = budget.try_timeout()
+        if self._httpx is None:  # a caller's own client (tests): a plain number
+            return read
+        return self._httpx.Timeout(read, connect=connect)
 
     def info(self) -> dict[str, Any]:
         return {
             "provider": self.spec.kind,
             "model": self.spec.model,
-            "endpoint": self.spec.endpoint,
+            "endpoint": self.endpoint,
             "sdk": "openai",
             "sdk_version": self._sdk_version,
         }
@@ -150,19 +167,22 @@ class OpenAIProvider:
         started = time.perf_counter()
         styles = [self._format] if self._format else list(FORMATS)
         spent = 0  # tries used on a response_format the server turned down
+        budget = CallBudget(self.config.client)
         for style in styles:
             try:
                 response, tries = call_with_retries(
                     lambda style=style: self._client.chat.completions.create(
                         model=self.spec.model, messages=messages,  # type: ignore[arg-type]
                         response_format=self._response_format(style, name, schema),  # type: ignore[arg-type]
+                        timeout=self._timeout(budget),
                         **params,
                     ),
                     self.config.client,
                     classify_openai_error,
                     what=str(self.spec),
-                    endpoint=self.spec.endpoint,
+                    endpoint=self.endpoint,
                     sleep=self._sleep,
+                    budget=budget,
                 )
             except ProviderCallFailed as exc:
                 if UNSUPPORTED_FORMAT in str(exc) and style != styles[-1]:
@@ -180,7 +200,7 @@ class OpenAIProvider:
         if not hasattr(response, "choices"):
             # The SDK hands back the raw body when it is not JSON (e.g. a proxy's HTML page).
             raise ProviderCallFailed(
-                f"{self.spec}: the server at {self.spec.endpoint} answered with something that "
+                f"{self.spec}: the server at {self.endpoint} answered with something that "
                 f"is not a chat completion: {_short(str(response), 120)!r}; check the URL",
                 kind="fatal", tries=tries)
         usage = None

@@ -6,6 +6,13 @@ better by asking again, so it fails at once.  When the retries are spent the cal
 fails with :class:`ProviderCallFailed`, which the loop records as such.  The SDKs'
 own retry loops are switched off (``max_retries=0``) so that this policy, the one in
 the config file, is the only one and every try is counted.
+
+Every call has a time budget (``[client] budget_s``, 55 s by default): each try is
+given at most the time left (:meth:`CallBudget.try_timeout`), and no retry starts
+that could not finish inside it, so a server that never answers costs under a
+minute, not ``timeout x tries``.  Failure messages pass through
+:func:`plateflow.agents.redact.redact` when they are made: nothing downstream (store,
+files, console, web) ever sees a key a server echoed back.
 """
 
 from __future__ import annotations
@@ -17,6 +24,7 @@ from dataclasses import dataclass
 from typing import Literal, TypeVar
 
 from plateflow.agents.config import ClientPolicy
+from plateflow.agents.redact import redact
 from plateflow.errors import ProviderError
 
 T = TypeVar("T")
@@ -41,9 +49,30 @@ class ProviderCallFailed(ProviderError):
     """A model call failed for good; ``kind`` and ``tries`` say how."""
 
     def __init__(self, message: str, kind: FailureKind, tries: int) -> None:
-        super().__init__(message)
+        super().__init__(redact(message))  # the provider boundary: no key gets past here
         self.kind = kind
         self.tries = tries
+
+
+class CallBudget:
+    """The time one model call may still spend, retries included."""
+
+    MIN_TRY_S = 1.0
+    """A retry needs at least this long left to be worth starting."""
+
+    def __init__(self, policy: ClientPolicy, clock: Callable[[], float] = time.monotonic
+                 ) -> None:
+        self.policy = policy
+        self._clock = clock
+        self.deadline = clock() + policy.budget_s
+
+    def left(self) -> float:
+        return max(0.0, self.deadline - self._clock())
+
+    def try_timeout(self) -> tuple[float, float]:
+        """(connect, read) seconds for the next try: the policy's, cut to the time left."""
+        left = max(self.MIN_TRY_S, self.left())
+        return min(self.policy.connect_timeout_s, left), min(self.policy.timeout_s, left)
 
 
 _ADVICE: dict[str, str] = {
@@ -112,13 +141,17 @@ def call_with_retries(
     what: str,
     endpoint: str = "",
     sleep: Callable[[float], None] = time.sleep,
+    budget: CallBudget | None = None,
 ) -> tuple[T, int]:
     """Run ``call`` with the policy's retries; returns (result, tries).
 
     ``classify`` maps a provider exception to a :class:`Failure` (None: not a provider
     error, re-raised unchanged).  Raises :class:`ProviderCallFailed` when a fatal
-    failure occurs or the retries are spent.
+    failure occurs, the retries are spent or the next retry would overrun ``budget``
+    (made from the policy when not given; the provider uses the same one to size each
+    try's timeout).
     """
+    budget = budget or CallBudget(policy)
     tries = 0
     while True:
         tries += 1
@@ -130,12 +163,16 @@ def call_with_retries(
             if failure is None:
                 raise
         retries_done = tries - 1
-        if not failure.retryable or retries_done >= policy.retries:
+        delay = backoff_delay(policy, tries, failure)
+        out_of_time = budget.left() < delay + CallBudget.MIN_TRY_S
+        if not failure.retryable or retries_done >= policy.retries or out_of_time:
             spent = "" if not failure.retryable else f" after {tries} tries"
+            if failure.retryable and out_of_time and retries_done < policy.retries:
+                spent += f" (the call's budget of {policy.budget_s:g} s is spent)"
             raise ProviderCallFailed(
                 f"{what}: {failure.kind.replace('_', ' ')}{spent}: {failure.message}; "
                 f"{_ADVICE[failure.kind]}",
                 kind=failure.kind,
                 tries=tries,
             ) from None
-        sleep(backoff_delay(policy, tries, failure))
+        sleep(delay)

@@ -134,3 +134,76 @@ class FakeChatServer:
     def __exit__(self, *exc: Any) -> None:
         self._server.shutdown()
         self._server.server_close()
+
+
+class HostileServer:
+    """A loopback HTTP server that misbehaves in one scripted way, for the security tests.
+
+    ``mode``:
+      * ``"echo"``: answers 400 with an error body quoting the request's headers (the
+        Authorization header included), as a debugging proxy does;
+      * ``"silent"``: accepts the connection and reads the request, never answers;
+      * ``"trickle"``: sends the status line and headers, then one body byte every
+        ``interval`` seconds, for ever.
+    ``seen`` keeps the Authorization header of every request.
+    """
+
+    def __init__(self, mode: str, interval: float = 0.3) -> None:
+        import threading
+        import time
+        from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+
+        seen: list[str] = []
+        self.seen = seen
+        stop = threading.Event()
+        self._stop = stop
+
+        class Handler(BaseHTTPRequestHandler):
+            def do_POST(self) -> None:  # noqa: N802 - http.server API
+                length = int(self.headers.get("content-length", 0))
+                self.rfile.read(length)
+                seen.append(self.headers.get("authorization", ""))
+                if mode == "echo":
+                    echoed = "; ".join(f"{k}: {v}" for k, v in self.headers.items())
+                    data = json.dumps({"error": {"message": f"bad request, you sent {echoed}",
+                                                 "type": "invalid_request"}}).encode()
+                    self.send_response(400)
+                    self.send_header("content-type", "application/json")
+                    self.send_header("content-length", str(len(data)))
+                    self.end_headers()
+                    self.wfile.write(data)
+                    return
+                if mode == "trickle":
+                    self.send_response(200)
+                    self.send_header("content-type", "application/json")
+                    self.send_header("content-length", "1000000")
+                    self.end_headers()
+                    while not stop.wait(interval):
+                        try:
+                            self.wfile.write(b" ")
+                            self.wfile.flush()
+                        except OSError:
+                            return
+                    return
+                stop.wait(60)  # silent: hold the connection, answer nothing
+
+            def log_message(self, *args: Any) -> None:
+                pass
+
+        self._server = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self._server.daemon_threads = True
+        self._thread = threading.Thread(target=self._server.serve_forever, daemon=True)
+        self._time = time
+
+    @property
+    def url(self) -> str:
+        return f"http://127.0.0.1:{self._server.server_address[1]}/v1"
+
+    def __enter__(self) -> HostileServer:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self._stop.set()
+        self._server.shutdown()
+        self._server.server_close()

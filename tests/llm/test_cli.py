@@ -110,14 +110,16 @@ def test_llm_parser_over_http_corrects_itself(env, fig5_text, fig5_truth) -> Non
     (["--parser", "gpt-4"], "unknown model spec"),
     (["--attempts", "0"], "between 1 and 10"),
     (["--mapping", "magic"], "rules or direct"),
-    (["--parser", "openai-compatible:http://127.0.0.1:9/v1#m", "--validator",
-      "openai-compatible:http://127.0.0.1:9/v1#m"], "same model as the parser"),
+    (["--parser", "openai-compatible:{url}#m", "--validator",
+      "openai-compatible:{url}#m"], "same model as the parser"),
     (["--platform", "no-such-robot"], "unknown platform"),
 ])
 def test_bad_options_fail_with_a_message(env, fig5_text, args, message) -> None:
     protocol = env / "p.txt"
     protocol.write_text(fig5_text)
-    result = invoke("translate", str(protocol), "--no-store", *args)
+    with FakeChatServer([]) as server:  # reachable, so the option check is what refuses
+        result = invoke("translate", str(protocol), "--no-store",
+                        *[a.format(url=server.url) for a in args])
     assert result.exit_code == 2 and message in result.output
     assert "Traceback" not in result.output
 

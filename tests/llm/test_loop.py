@@ -10,6 +10,7 @@ import copy
 import json
 
 import pytest
+from llm_http_fakes import FakeChatServer
 from llm_scripted import ScriptedProvider
 
 from plateflow.agents.config import AgentConfig, ClientPolicy
@@ -161,9 +162,10 @@ def test_invented_wells_and_volumes_are_rejected_with_reasons(
 
 def test_self_validation_is_refused_unless_allowed(fig5_text, fig5_layout, fig5_truth,
                                                    platform) -> None:
-    same = "openai-compatible:http://127.0.0.1:9/v1#same-model"
-    with pytest.raises(InputError, match="same model as the parser"):
-        translate(fig5_text, fig5_layout, platform, parser=same, validator=same)
+    with FakeChatServer([]) as server:  # reachable: the pairing check is what refuses
+        same = f"openai-compatible:{server.url}#same-model"
+        with pytest.raises(InputError, match="same model as the parser"):
+            translate(fig5_text, fig5_layout, platform, parser=same, validator=same)
     agent = parser([fig5_truth], platform)
     validator = LLMValidator(ScriptedProvider([{"passed": True, "findings": []}],
                                               model="scripted-parser"))

@@ -167,11 +167,14 @@ def test_real_local_http_server_with_retries() -> None:
 def test_connection_refused_on_a_real_port() -> None:
     import socket
 
+    from plateflow.agents.transport import ServerUnreachable
+
     with socket.socket() as probe:  # a port nobody listens on
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
     config = AgentConfig(client=ClientPolicy(retries=1, backoff_s=0, timeout_s=2))
-    with pytest.raises(ProviderCallFailed) as info:
-        make_provider(f"openai-compatible:http://127.0.0.1:{port}/v1#m", config) \
-            .complete_json("s", "u", SCHEMA)
-    assert info.value.kind == "connection" and info.value.tries == 2
+    url = f"http://127.0.0.1:{port}/v1"
+    with pytest.raises(ServerUnreachable) as info:  # found when the provider is made
+        make_provider(f"openai-compatible:{url}#m", config)
+    assert url in str(info.value) and "start the model server" in str(info.value)
+    assert info.value.exit_code == 2
