@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict
 
 from plateflow.errors import InputError, PlateflowError
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
+from plateflow.store import liveness
 from plateflow.store.schema import DDL, SCHEMA_VERSION
 
 BUSY_TIMEOUT_S = 30.0
@@ -30,6 +31,12 @@ BUSY_TIMEOUT_S = 30.0
 
 class StoreError(PlateflowError):
     """The run store cannot be opened or written."""
+
+
+def like_prefix(prefix: str) -> str:
+    """A LIKE pattern matching values that start with ``prefix`` literally (ESCAPE '\\')."""
+    escaped = prefix.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
+    return escaped + "%"
 
 
 def default_store_path() -> Path:
@@ -91,9 +98,11 @@ class RunStore:
             with self._connect() as db:
                 db.execute("PRAGMA journal_mode=WAL")
                 db.executescript(DDL)
+                db.executescript(liveness.DDL)
                 db.execute("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema', ?)",
                            (str(SCHEMA_VERSION),))
                 found = db.execute("SELECT value FROM meta WHERE key='schema'").fetchone()[0]
+            self.recover()  # runs and jobs a killed process left "running"
         except (OSError, sqlite3.Error) as exc:
             raise StoreError(
                 f"cannot open the run store {self.path}: {exc} (pass --store PATH or set "
@@ -127,6 +136,15 @@ class RunStore:
         except sqlite3.Error as exc:
             raise StoreError(f"cannot write the run store {self.path}: {exc}") from None
 
+    def recover(self) -> list[str]:
+        """Mark runs and web jobs whose process is gone as interrupted; the run ids.
+
+        Runs on every open; the web app also calls it when a worker process ended.
+        """
+        with self._write() as db:
+            liveness.mark_interrupted_jobs(db)
+            return liveness.mark_interrupted_runs(db)
+
     # --- runs ---------------------------------------------------------------------------
 
     def save_run(self, record: RunRecord) -> None:
@@ -158,6 +176,7 @@ class RunStore:
         with self._write() as db:
             db.execute(f"INSERT INTO runs ({columns}) VALUES ({marks}) "
                        f"ON CONFLICT(id) DO UPDATE SET {updates}", row)
+            liveness.track_owner(db, record.id, finished=record.finished_at is not None)
 
     def save_attempt(self, run_id: str, attempt: AttemptRecord) -> None:
         usage_in = sum(u.input_tokens for u in (attempt.parser_usage, attempt.validator_usage)
@@ -179,8 +198,8 @@ class RunStore:
             )
 
     def _resolve_id(self, db: sqlite3.Connection, run_id: str) -> str:
-        rows = db.execute("SELECT id FROM runs WHERE id = ? OR id LIKE ? ORDER BY id LIMIT 3",
-                          (run_id, f"{run_id}%")).fetchall()
+        rows = db.execute("SELECT id FROM runs WHERE id = ? OR id LIKE ? ESCAPE '\\' "
+                          "ORDER BY id LIMIT 3", (run_id, like_prefix(run_id))).fetchall()
         exact = [r[0] for r in rows if r[0] == run_id]
         if exact:
             return exact[0]
@@ -218,8 +237,8 @@ class RunStore:
             where.append("passed = ?")
             args.append(int(passed))
         if protocol_sha256:
-            where.append("protocol_sha256 LIKE ?")
-            args.append(f"{protocol_sha256}%")
+            where.append("protocol_sha256 LIKE ? ESCAPE '\\'")
+            args.append(like_prefix(protocol_sha256))
         if parser:
             where.append("parser = ?")
             args.append(parser)
