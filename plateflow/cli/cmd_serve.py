@@ -41,6 +41,21 @@ def serve(
     store: Path | None = typer.Option(None, "--store", help="SQLite run store (default: "
                                       "$PLATEFLOW_HOME/runs.sqlite or ~/.plateflow/runs.sqlite)."),
     platform: str = typer.Option("bioforge", help="Platform id or YAML file for the compiler."),
+    model: list[str] = typer.Option(
+        [], "--model", "-m", help="A model spec the page may use as parser or validator "
+        "(repeat for more). Only these (and rules) are accepted. Default: "
+        "$PLATEFLOW_SERVE_MODELS (comma-separated), then [server] models in the config "
+        "file, then openai:gpt-4.1 / anthropic:claude-sonnet-4-6 if their key is set."),
+    workers: int = typer.Option(2, "--workers", min=1, max=32,
+                                help="Translations run at once (one worker process each)."),
+    max_queue: int | None = typer.Option(None, "--max-queue", min=0, max=1000,
+                                         help="Translations that may wait (default 8); "
+                                         "more get HTTP 503."),
+    per_client: int | None = typer.Option(None, "--per-client", min=1, max=100,
+                                          help="Unfinished translations per client address "
+                                          "(default 2); more get HTTP 429."),
+    config: Path | None = typer.Option(None, "--config", help="Model config (TOML). Default: "
+                                       "$PLATEFLOW_CONFIG or ~/.plateflow/config.toml."),
     log_level: str = typer.Option("warning", help="uvicorn log level."),
 ) -> None:
     """Start the web app: paste a protocol, lay out the plate, review and approve.
@@ -51,8 +66,11 @@ def serve(
 
       plateflow serve --port 8080 --store runs.sqlite
 
+      plateflow serve -m openai:gpt-4.1 -m openai-compatible:http://127.0.0.1:8080/v1#qwen2.5
+
     Everything runs locally; API keys for LLM parsers are read from this server's
-    environment (OPENAI_API_KEY, ANTHROPIC_API_KEY) and never sent to the page.
+    environment (OPENAI_API_KEY, ANTHROPIC_API_KEY) and never sent to the page. A
+    request can only name a model from the allow-list (--model). See docs/security.md.
     """
     try:
         import uvicorn
@@ -66,7 +84,13 @@ def serve(
     if allowed is None:
         typer.echo(f"warning: binding {host}: anyone who can reach this address can use the app "
                    "(there is no login)", err=True)
-    application = create_app(store_path=store, platform=platform, allowed_hosts=allowed)
+    from plateflow.agents.config import load_config
+
+    application = create_app(store_path=store, platform=platform, allowed_hosts=allowed,
+                             models=model or None, max_jobs=workers, max_queue=max_queue,
+                             per_client=per_client, config=load_config(config))
+    offered = application.state.settings.models
+    typer.echo(f"models offered: {', '.join(offered)}", err=True)
     if port == 0:
         port = _free_port(host)
     typer.echo(f"plateflow web app on http://{host}:{port} (Ctrl+C to stop)", err=True)

@@ -145,6 +145,16 @@ class RunStore:
             liveness.mark_interrupted_jobs(db)
             return liveness.mark_interrupted_runs(db)
 
+    def save_job(self, **fields: Any) -> None:
+        """Record a web job's state (see :func:`plateflow.store.liveness.save_job`)."""
+        with self._write() as db:
+            liveness.save_job(db, **fields)
+
+    def get_job(self, job_id: str) -> dict | None:
+        """A web job as last recorded, or None."""
+        with self._connect() as db:
+            return liveness.load_job(db, job_id)
+
     # --- runs ---------------------------------------------------------------------------
 
     def save_run(self, record: RunRecord) -> None:

@@ -3,7 +3,8 @@
 The attempt loop itself is :func:`plateflow.loop.translate`; this module only
 validates the request, hands the work to the job manager and reports progress.
 API keys stay on the server: the page learns which providers are configured,
-never a key.
+never a key.  Parser and validator must be on the server's allow-list
+(:mod:`plateflow.web.models`): a request never chooses an endpoint, a key or a file.
 """
 
 from __future__ import annotations
@@ -13,43 +14,24 @@ from functools import partial
 from fastapi import APIRouter, HTTPException, Query, Request
 from pydantic import BaseModel, ConfigDict, Field
 
-from plateflow.agents.spec import parse_spec
 from plateflow.cli.common import MAX_INPUT_BYTES
 from plateflow.errors import InputError
 from plateflow.loop import MAX_ATTEMPTS
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import load_platform
-from plateflow.web.pipeline import run_translation
+from plateflow.web.jobs import JobRefused
+from plateflow.web.models import NotAllowed, check_allowed, describe
 
 router = APIRouter(prefix="/api", tags=["translate"])
-
-SUGGESTED_LLMS = (("openai", "openai:gpt-4.1"), ("anthropic", "anthropic:claude-sonnet-4-6"))
-
-
-def _key_configured(kind: str) -> bool:
-    # Only whether a key exists is ever computed here; the key itself never leaves the server.
-    try:
-        from plateflow.agents.config import load_config
-
-        return bool(load_config().api_key(kind))
-    except Exception:  # no or a broken config file: treat the provider as not configured
-        return False
-
-
-def provider_options() -> list[dict]:
-    """The choices offered for parser and validator: offline rules first, LLMs if keyed."""
-    options = [{"id": "rules", "label": "rules (offline)", "available": True}]
-    for kind, spec in SUGGESTED_LLMS:
-        options.append({"id": spec, "label": spec, "available": _key_configured(kind)})
-    return options
 
 
 @router.get("/options")
 def options(request: Request) -> dict:
-    """What the page needs to draw its controls: platform, providers, defaults, limits."""
+    """What the page needs to draw its controls: platform, the allowed models, limits."""
     settings = request.app.state.settings
     platform = load_platform(settings.platform)
-    providers = provider_options()
+    # Whether a key exists is computed here; the key itself never leaves the server.
+    providers = describe(settings.models, request.app.state.config)
     return {
         "platform": {"id": platform.id, "name": platform.name},
         "parsers": providers,
@@ -87,13 +69,21 @@ def _check_text(text: str) -> None:
 def start_translation(body: TranslateRequest, request: Request) -> dict:
     """Start the attempt loop in the background; poll ``/api/jobs/{id}`` for progress."""
     _check_text(body.text)
-    parse_spec(body.parser)  # a bad spec is refused now, not in the background
-    parse_spec(body.validator)
     settings = request.app.state.settings
-    work = partial(run_translation, text=body.text, layout=body.layout, parser=body.parser,
-                   validator=body.validator, attempts=body.attempts, name=body.name,
-                   store_path=settings.store_path, platform=settings.platform)
-    return request.app.state.jobs.submit("translate", work)
+    try:  # a bad or unlisted spec is refused now, not in the background
+        parser = check_allowed(body.parser, settings.models, "parser")
+        validator = check_allowed(body.validator, settings.models, "validator")
+    except NotAllowed as exc:
+        raise HTTPException(400, str(exc)) from None
+    work = partial(request.app.state.translation_work, text=body.text, layout=body.layout,
+                   parser=parser, validator=validator, attempts=body.attempts,
+                   name=body.name, store_path=settings.store_path, platform=settings.platform)
+    client = request.client.host if request.client else ""
+    try:
+        return request.app.state.jobs.submit("translate", work, client=client)
+    except JobRefused as exc:
+        raise HTTPException(exc.status, str(exc),
+                            headers={"retry-after": str(exc.retry_after_s)}) from None
 
 
 @router.get("/jobs/{job_id}")

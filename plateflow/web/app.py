@@ -3,7 +3,9 @@
 One page (``static/index.html`` with plain JS and CSS, no CDN, no build step)
 talks to JSON endpoints split by concern: ``api_translate`` (attempt loop as a
 background job), ``api_layout`` (plate-layout editor), ``api_runs`` (run
-history, review, approval, downloads).
+history, review, approval, downloads).  The interactive API docs (Swagger) are
+off: they load from a CDN, which the page's own policy forbids; the schema stays
+at ``/api/openapi.json``.  docs/security.md describes the defences.
 """
 
 from __future__ import annotations
@@ -19,10 +21,19 @@ from fastapi.staticfiles import StaticFiles
 from starlette.middleware.trustedhost import TrustedHostMiddleware
 
 from plateflow import __version__
+from plateflow.agents.config import AgentConfig, load_config
 from plateflow.model.platform import load_platform
 from plateflow.web import api_layout, api_runs, api_translate, error_handlers
 from plateflow.web.jobs import JobManager
-from plateflow.web.limits import MAX_BODY_BYTES, BodySizeLimit, SecurityHeaders
+from plateflow.web.limits import (
+    MAX_BODY_BYTES,
+    BodySizeLimit,
+    CatchErrors,
+    SameOrigin,
+    SecurityHeaders,
+)
+from plateflow.web.models import allowed_models
+from plateflow.web.pipeline import run_translation
 
 STATIC_DIR = Path(__file__).resolve().parent / "static"
 
@@ -35,16 +46,24 @@ class Settings:
     platform: str
     max_body_bytes: int
     max_jobs: int
+    models: tuple[str, ...] = ("rules",)
 
 
 def create_app(store_path: str | Path | None = None, *, platform: str = "bioforge",
                max_body_bytes: int = MAX_BODY_BYTES, max_jobs: int = 2,
-               allowed_hosts: list[str] | None = None) -> FastAPI:
+               allowed_hosts: list[str] | None = None, models: list[str] | None = None,
+               max_queue: int | None = None, per_client: int | None = None,
+               config: AgentConfig | None = None) -> FastAPI:
     """Build the web app.
 
     ``store_path`` is the SQLite run store (default: the store's own default,
     ``$PLATEFLOW_HOME/runs.sqlite`` or ``~/.plateflow/runs.sqlite``).
-    ``max_jobs`` translations run at once; more wait in a queue.
+    ``max_jobs`` translations run at once, each in its own worker process; at most
+    ``max_queue`` more wait (default 8), and one client may have ``per_client``
+    (default 2) unfinished; beyond that requests get 503 or 429.
+    ``models`` is the allow-list of parser/validator specs (see
+    :mod:`plateflow.web.models`; default: ``$PLATEFLOW_SERVE_MODELS``, then the
+    config file's ``[server] models``).  ``config`` defaults to :func:`load_config`.
     ``allowed_hosts`` restricts the Host header (``plateflow serve`` passes the
     loopback names, which blocks DNS-rebinding pages from reaching the API).
 
@@ -59,13 +78,21 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
         yield
         app.state.jobs.shutdown()  # running jobs stop at their next cancellation check
 
-    app = FastAPI(title="plateflow", version=__version__, docs_url="/api/docs",
+    config = config or load_config()
+    server = config.server
+    app = FastAPI(title="plateflow", version=__version__, docs_url=None,
                   redoc_url=None, openapi_url="/api/openapi.json", lifespan=lifespan)
     app.state.settings = Settings(
         store_path=Path(store_path) if store_path is not None else None,
         platform=platform, max_body_bytes=max_body_bytes, max_jobs=max_jobs,
+        models=allowed_models(models, config),
     )
-    app.state.jobs = JobManager(max_workers=max_jobs)
+    app.state.config = config
+    app.state.translation_work = run_translation  # what a job runs (a seam for tests)
+    app.state.jobs = JobManager(
+        max_workers=max_jobs, isolation="process", store_path=store_path,
+        max_queue=max_queue if max_queue is not None else (server.max_queue or 8),
+        per_client=per_client if per_client is not None else (server.per_client or 2))
     error_handlers.install(app)
     app.include_router(api_layout.router)
     app.include_router(api_translate.router)
@@ -78,7 +105,10 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
     app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
 
     # The last added runs first: security headers wrap every response (refusals included),
-    # the size limit runs before anything reads the body.
+    # the size limit runs before anything reads the body, the origin check before any
+    # state changes, and CatchErrors answers a bug with a 500 that keeps the connection.
+    app.add_middleware(CatchErrors)
+    app.add_middleware(SameOrigin)
     if allowed_hosts:
         app.add_middleware(TrustedHostMiddleware, allowed_hosts=allowed_hosts)
     app.add_middleware(BodySizeLimit, max_bytes=max_body_bytes)

@@ -1,13 +1,30 @@
-"""Background jobs: long translations run in worker threads, the page polls them by id.
+"""Background jobs: translations run in worker processes, the page polls them by id.
 
-A job reports progress as a list of events (one per attempt of the loop) and can
-be cancelled.  Cancelling is cooperative: the job's work function checks
-:meth:`JobContext.raise_if_cancelled` at safe points (between attempts), so a
-cancelled run never leaves a half-written record behind.
+Why processes: a translation is CPU work in Python (parsing, compiling, simulating).
+In a thread it would share the server's interpreter lock, so one slow or hostile
+protocol could stop the server answering every other request.  Each job therefore
+runs in its own child process (forked from a preloaded fork server, so starting one
+costs milliseconds), and the server's thread only relays its progress.
+
+Admission control: at most ``max_workers`` jobs run at once, at most ``max_queue``
+wait, and one client (its address) may have at most ``per_client`` unfinished jobs;
+beyond that :meth:`JobManager.submit` raises :class:`JobRefused` (HTTP 503 or 429).
+
+A job reports progress as a list of events and can be cancelled.  Cancelling is
+cooperative first (the work checks :meth:`JobContext.raise_if_cancelled` between
+stages, so the run is saved as interrupted) and forced after ``cancel_grace_s``
+(the worker is killed; the store then marks its run interrupted).  Every job is
+also a row of the run store's ``jobs`` table, so a server restarted after a crash
+shows the jobs it lost as interrupted instead of forgetting them.
+
+``isolation="thread"`` runs work functions in threads of this process (for work
+that cannot be pickled, e.g. tests' closures); the web app uses processes.
 """
 
 from __future__ import annotations
 
+import logging
+import multiprocessing
 import threading
 import time
 import uuid
@@ -15,29 +32,45 @@ from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from typing import Literal
+from datetime import datetime
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Literal
 
 from plateflow.errors import PlateflowError
 
-Status = Literal["queued", "running", "done", "failed", "cancelled"]
-FINISHED: tuple[Status, ...] = ("done", "failed", "cancelled")
+Status = Literal["queued", "running", "done", "failed", "cancelled", "interrupted"]
+FINISHED: tuple[Status, ...] = ("done", "failed", "cancelled", "interrupted")
 
 KEEP_FINISHED = 50
-"""Finished jobs kept in memory for polling; older ones are dropped (runs stay in the store)."""
+"""Finished jobs kept in memory for polling; older ones are read back from the store."""
+
+log = logging.getLogger("plateflow.web")
 
 
 class JobCancelled(Exception):
     """Raised inside a job's work function when the user cancelled it."""
 
 
+class JobRefused(Exception):
+    """The job was not admitted: ``status`` is 429 (this client) or 503 (the server)."""
+
+    def __init__(self, status: int, message: str, retry_after_s: int = 10) -> None:
+        super().__init__(message)
+        self.status = status
+        self.retry_after_s = retry_after_s
+
+
 @dataclass
 class Job:
     id: str
     kind: str
+    client: str = ""
     status: Status = "queued"
     events: list[dict] = field(default_factory=list)
     result: dict | None = None
     error: dict | None = None
+    run_id: str | None = None
     created: float = field(default_factory=time.time)
     finished: float | None = None
     cancel_requested: threading.Event = field(default_factory=threading.Event)
@@ -47,7 +80,7 @@ class Job:
         return {
             "id": self.id, "kind": self.kind, "status": self.status,
             "events": self.events[since:], "event_count": len(self.events),
-            "result": self.result, "error": self.error,
+            "result": self.result, "error": self.error, "run_id": self.run_id,
             "created": self.created, "finished": self.finished,
             "cancel_requested": self.cancel_requested.is_set(),
         }
@@ -69,6 +102,11 @@ class JobContext:
         with self._lock:
             self._job.events.append(event)
 
+    def run_started(self, run_id: str) -> None:
+        """The run the job is writing (so the job row can point to it)."""
+        with self._lock:
+            self._job.run_id = run_id
+
     def cancelled(self) -> bool:
         return self._job.cancel_requested.is_set()
 
@@ -77,52 +115,212 @@ class JobContext:
             raise JobCancelled
 
 
-Work = Callable[[JobContext], dict]
+class _ChildContext:
+    """:class:`JobContext` inside a worker process: events go to the server by pipe."""
+
+    def __init__(self, job_id: str, conn: Any, cancel: Any) -> None:
+        self._job_id, self._conn, self._cancel = job_id, conn, cancel
+
+    @property
+    def job_id(self) -> str:
+        return self._job_id
+
+    def progress(self, event: dict) -> None:
+        self._conn.send(("event", event))
+
+    def run_started(self, run_id: str) -> None:
+        self._conn.send(("run", run_id))
+
+    def cancelled(self) -> bool:
+        return bool(self._cancel.is_set())
+
+    def raise_if_cancelled(self) -> None:
+        if self.cancelled():
+            raise JobCancelled
+
+
+Work = Callable[[Any], dict]
+
+
+def _outcome(work: Work, context: Any, job_id: str) -> tuple[Status, dict | None, dict | None]:
+    """Run ``work`` and turn what happened into (status, result, error)."""
+    try:
+        result = work(context)
+    except JobCancelled:
+        return "cancelled", None, None
+    except PlateflowError as exc:
+        from plateflow.web.error_handlers import error_payload
+
+        return "failed", None, error_payload(exc)["error"]
+    except Exception as exc:  # a bug: keep the server alive, report it short
+        log.exception("job %s failed", job_id)
+        return "failed", None, {"kind": "InternalError",
+                                "message": f"internal error ({type(exc).__name__}); "
+                                           "see the server log"}
+    return "done", result, None
+
+
+def _child_main(work: Work, job_id: str, conn: Any, cancel: Any) -> None:
+    """Entry point of a worker process: run the work, send its outcome, exit."""
+    status, result, error = _outcome(work, _ChildContext(job_id, conn, cancel), job_id)
+    try:
+        conn.send(("end", (status, result, error)))
+    finally:
+        conn.close()
+
+
+@lru_cache(maxsize=1)
+def _mp_context() -> Any:
+    """A fork server with the pipeline preloaded (spawn where there is no fork server)."""
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(["plateflow.web.pipeline", "plateflow.loop"])
+    return context
+
+
+def _iso(stamp: float | None) -> str | None:
+    return None if stamp is None else datetime.fromtimestamp(stamp).astimezone().isoformat()
 
 
 class JobManager:
-    """Runs work functions in a bounded thread pool and keeps their state for polling."""
+    """Runs work functions with admission control and keeps their state for polling."""
 
-    def __init__(self, max_workers: int = 2) -> None:
+    def __init__(self, max_workers: int = 2, *, max_queue: int = 8, per_client: int = 2,
+                 isolation: Literal["process", "thread"] = "thread",
+                 store_path: str | Path | None = None, cancel_grace_s: float = 5.0,
+                 max_job_s: float = 1800.0) -> None:
         self._pool = ThreadPoolExecutor(max_workers=max_workers, thread_name_prefix="plateflow-job")
         self._jobs: OrderedDict[str, Job] = OrderedDict()
         self._lock = threading.Lock()
+        self.max_workers, self.max_queue, self.per_client = max_workers, max_queue, per_client
+        self.isolation = isolation
+        self.cancel_grace_s, self.max_job_s = cancel_grace_s, max_job_s
+        self._store: Any = None
+        if store_path is not None or isolation == "process":
+            from plateflow.store import RunStore
 
-    def submit(self, kind: str, work: Work) -> dict:
-        job = Job(id=uuid.uuid4().hex[:12], kind=kind)
+            self._store = RunStore(store_path)  # opening it marks a dead server's jobs
+
+    # --- admission ------------------------------------------------------------------------
+
+    def submit(self, kind: str, work: Work, client: str = "") -> dict:
+        """Queue ``work``; raises :class:`JobRefused` when the queue or the client is full."""
+        job = Job(id=uuid.uuid4().hex[:12], kind=kind, client=client)
         with self._lock:
+            unfinished = [j for j in self._jobs.values() if j.status not in FINISHED]
+            mine = [j for j in unfinished if j.client == client]
+            queued = [j for j in unfinished if j.status == "queued"]
+            if len(mine) >= self.per_client:
+                raise JobRefused(429, f"this client already has {len(mine)} translations "
+                                      f"queued or running (at most {self.per_client}): wait "
+                                      "for one to finish or cancel it")
+            if len(unfinished) >= self.max_workers and len(queued) >= self.max_queue:
+                raise JobRefused(503, f"the server is busy ({len(unfinished)} translations "
+                                      f"queued or running): try again in a minute", 30)
             self._jobs[job.id] = job
             self._evict()
+        self._persist(job)
         self._pool.submit(self._run, job, work)
         return job.snapshot()
 
+    # --- running ----------------------------------------------------------------------------
+
     def _run(self, job: Job, work: Work) -> None:
-        context = JobContext(job, self._lock)
         with self._lock:
             if job.cancel_requested.is_set():
                 job.status, job.finished = "cancelled", time.time()
-                return
-            job.status = "running"
+            else:
+                job.status = "running"
+        if job.status == "cancelled":
+            self._persist(job)
+            return
+        self._persist(job)
         try:
-            result = work(context)
-        except JobCancelled:
-            outcome: tuple[Status, dict | None, dict | None] = ("cancelled", None, None)
-        except PlateflowError as exc:
-            from plateflow.web.error_handlers import error_payload
-
-            outcome = ("failed", None, error_payload(exc)["error"])
-        except Exception as exc:  # a bug: keep the server alive, report it short
-            import logging
-
-            logging.getLogger("plateflow.web").exception("job %s failed", job.id)
-            outcome = ("failed", None, {"kind": "InternalError",
-                                        "message": f"internal error ({type(exc).__name__}); "
-                                                   "see the server log"})
-        else:
-            outcome = ("done", result, None)
+            if self.isolation == "process":
+                outcome = self._run_in_process(job, work)
+            else:
+                outcome = _outcome(work, JobContext(job, self._lock), job.id)
+        except Exception as exc:  # starting the worker failed (e.g. work not picklable)
+            log.exception("job %s could not start", job.id)
+            outcome = ("failed", None, {"kind": "InternalError", "message": (
+                f"the translation could not start ({type(exc).__name__}); see the server log")})
         with self._lock:
             job.status, job.result, job.error = outcome
             job.finished = time.time()
+        self._persist(job)
+
+    def _run_in_process(self, job: Job, work: Work) -> tuple[Status, dict | None, dict | None]:
+        context = _mp_context()
+        receiver, sender = context.Pipe(duplex=False)
+        cancel = context.Event()
+        process = context.Process(target=_child_main, args=(work, job.id, sender, cancel),
+                                  name=f"plateflow-job-{job.id}", daemon=True)
+        process.start()
+        sender.close()
+        started = time.monotonic()
+        cancel_sent: float | None = None
+        outcome: tuple[Status, dict | None, dict | None] | None = None
+        timed_out = False
+        try:
+            while outcome is None:
+                if job.cancel_requested.is_set() and cancel_sent is None:
+                    cancel.set()
+                    cancel_sent = time.monotonic()
+                overdue = cancel_sent is not None and \
+                    time.monotonic() - cancel_sent > self.cancel_grace_s
+                timed_out = time.monotonic() - started > self.max_job_s
+                if overdue or timed_out:
+                    process.kill()  # cooperative cancel did not land: stop it for good
+                    break
+                try:
+                    if not receiver.poll(0.1):
+                        if not process.is_alive() and not receiver.poll(0):
+                            break
+                        continue
+                    kind, payload = receiver.recv()
+                except (EOFError, OSError):
+                    break  # the worker ended without saying how
+                if kind == "event":
+                    with self._lock:
+                        job.events.append(payload)
+                elif kind == "run":
+                    with self._lock:
+                        job.run_id = payload
+                    self._persist(job)
+                else:
+                    outcome = payload
+        finally:
+            receiver.close()
+            process.join(timeout=10)
+            if process.is_alive():
+                process.kill()
+                process.join(timeout=10)
+            if self._store is not None and outcome is None:
+                self._store.recover()  # the killed worker's run becomes "interrupted"
+        if outcome is not None:
+            return outcome
+        if job.cancel_requested.is_set():
+            return "cancelled", None, None
+        if timed_out:
+            return "failed", None, {"kind": "Timeout", "message": (
+                f"the translation ran longer than {self.max_job_s:g} s and was stopped")}
+        return "failed", None, {"kind": "InternalError", "message": (
+            f"the worker process ended without a result (exit code {process.exitcode}); "
+            "see the server log")}
+
+    # --- state -------------------------------------------------------------------------------
+
+    def _persist(self, job: Job) -> None:
+        if self._store is None:
+            return
+        try:
+            self._store.save_job(job_id=job.id, kind=job.kind, status=job.status,
+                                 client=job.client, created_at=_iso(job.created) or "",
+                                 finished_at=_iso(job.finished), run_id=job.run_id,
+                                 error=job.error)
+        except PlateflowError:  # a busy or broken store must not fail the job itself
+            log.exception("job %s: could not record its state", job.id)
 
     def _evict(self) -> None:
         finished = [j for j in self._jobs.values() if j.status in FINISHED]
@@ -130,9 +328,20 @@ class JobManager:
             del self._jobs[job.id]
 
     def get(self, job_id: str, since: int = 0) -> dict | None:
+        """A job's snapshot: in memory while recent, else as the store recorded it."""
         with self._lock:
             job = self._jobs.get(job_id)
-            return job.snapshot(since) if job else None
+            if job is not None:
+                return job.snapshot(since)
+        if self._store is None:
+            return None
+        stored = self._store.get_job(job_id)
+        if stored is None:
+            return None
+        return {"id": stored["id"], "kind": stored["kind"], "status": stored["status"],
+                "events": [], "event_count": 0, "result": None, "error": stored["error"],
+                "run_id": stored["run_id"], "created": stored["created_at"],
+                "finished": stored["finished_at"], "cancel_requested": False}
 
     def cancel(self, job_id: str) -> dict | None:
         """Ask a job to stop; a queued job never starts, a running one stops at its next check."""
@@ -144,7 +353,9 @@ class JobManager:
                 job.cancel_requested.set()
                 if job.status == "queued":
                     job.status, job.finished = "cancelled", time.time()
-            return job.snapshot()
+            snapshot = job.snapshot()
+        self._persist(job)
+        return snapshot
 
     def wait(self, job_id: str, timeout: float = 30.0) -> dict | None:
         """Block until the job finished (for tests and the CLI); returns its snapshot."""
@@ -157,7 +368,15 @@ class JobManager:
         return self.get(job_id)
 
     def shutdown(self) -> None:
+        """Stop: cancel every job; the ones that did not finish are recorded as interrupted."""
         with self._lock:
             for job in self._jobs.values():
                 job.cancel_requested.set()
+            unfinished = [j for j in self._jobs.values() if j.status not in FINISHED]
+            for job in unfinished:
+                job.status, job.finished = "interrupted", time.time()
+                job.error = {"kind": "Interrupted",
+                             "message": "the server stopped before this job finished"}
+        for job in unfinished:
+            self._persist(job)
         self._pool.shutdown(wait=False, cancel_futures=True)

@@ -1,9 +1,19 @@
-"""Request size limit and security headers, as plain ASGI middleware.
+"""Request size limit, same-origin check, error catching and security headers (ASGI).
 
 The size limit is enforced twice: a declared ``Content-Length`` above the limit is
 refused before anything is read, and a streamed body (no or a lying length) is
-counted while it arrives and cut off at the limit, so no request can make the
-server buffer more than ``max_bytes``.
+read here, counted while it arrives, and refused with 413 the moment it passes the
+limit, before the application sees any of it (so the answer is 413, not the
+framework's 400 for a body it could not read), and no request makes the server
+buffer more than ``max_bytes``.
+
+Requests that change state (POST, PUT, PATCH, DELETE) must come from the page
+itself: a browser marks a request from another site with ``Sec-Fetch-Site`` and an
+``Origin`` naming that site, and :class:`SameOrigin` refuses those with 403 (a
+script or curl sends neither and is let through: it is not a victim's browser).
+
+:class:`CatchErrors` turns a bug into a short JSON 500 itself, so the server keeps
+the connection open (a 500 that escapes to the server closes it).
 
 The headers make the page refuse anything but its own assets: even if some
 user text were ever inserted as markup, the Content-Security-Policy forbids
@@ -39,10 +49,6 @@ SECURITY_HEADERS = [
 ]
 
 
-class _TooLarge(Exception):
-    pass
-
-
 def _error_body(limit: int) -> bytes:
     message = (
         f"the request is larger than {limit / 1e6:.1f} MB: paste the protocol section only "
@@ -71,29 +77,24 @@ class BodySizeLimit:
             if too_big:
                 await self._refuse(send)
                 return
+        # Read the whole body first (at most max_bytes), then hand it on in one piece.
+        chunks: list[bytes] = []
         received = 0
-        started = False
-
-        async def counting_receive() -> Message:
-            nonlocal received
+        while True:
             message = await receive()
-            if message["type"] == "http.request":
-                received += len(message.get("body", b""))
-                if received > self.max_bytes:
-                    raise _TooLarge
-            return message
-
-        async def tracking_send(message: Message) -> None:
-            nonlocal started
-            if message["type"] == "http.response.start":
-                started = True
-            await send(message)
-
-        try:
-            await self.app(scope, counting_receive, tracking_send)
-        except _TooLarge:
-            if not started:
+            if message["type"] != "http.request":  # the client went away
+                await self.app(scope, _replay([message], receive), send)
+                return
+            body = message.get("body", b"")
+            received += len(body)
+            if received > self.max_bytes:
                 await self._refuse(send)
+                return
+            chunks.append(body)
+            if not message.get("more_body"):
+                break
+        whole = {"type": "http.request", "body": b"".join(chunks), "more_body": False}
+        await self.app(scope, _replay([whole], receive), send)
 
     async def _refuse(self, send: Send) -> None:
         body = _error_body(self.max_bytes)
@@ -103,6 +104,90 @@ class BodySizeLimit:
                         (b"content-length", str(len(body)).encode()), *SECURITY_HEADERS],
         })
         await send({"type": "http.response.body", "body": body})
+
+
+def _replay(messages: list[Message], receive: Receive) -> Receive:
+    """A receive that first hands out ``messages``, then defers to the real one."""
+    pending = list(messages)
+
+    async def replayed() -> Message:
+        if pending:
+            return pending.pop(0)
+        return await receive()
+
+    return replayed
+
+
+async def _send_json(send: Send, status: int, kind: str, message: str) -> None:
+    body = json.dumps({"error": {"kind": kind, "message": message}}).encode()
+    await send({"type": "http.response.start", "status": status,
+                "headers": [(b"content-type", b"application/json"),
+                            (b"content-length", str(len(body)).encode())]})
+    await send({"type": "http.response.body", "body": body})
+
+
+UNSAFE_METHODS = frozenset({"POST", "PUT", "PATCH", "DELETE"})
+CROSS_SITE_REFUSAL = ("this request came from another web site: the plateflow page must be "
+                      "used from its own address (open it there and try again)")
+
+
+def cross_site(headers: dict[bytes, bytes]) -> bool:
+    """Whether a browser says the request comes from a page of another origin."""
+    fetch_site = headers.get(b"sec-fetch-site", b"").decode("latin-1").lower()
+    if fetch_site and fetch_site not in ("same-origin", "none"):
+        return True
+    origin = headers.get(b"origin")
+    if origin is None:
+        return False
+    from urllib.parse import urlsplit
+
+    origin_host = urlsplit(origin.decode("latin-1")).netloc.lower()
+    host = headers.get(b"host", b"").decode("latin-1").lower()
+    return not origin_host or origin_host != host  # "null" origins are refused too
+
+
+class SameOrigin:
+    """Refuse state-changing requests a browser sent from another site (HTTP 403)."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "http" and scope.get("method", "GET").upper() in UNSAFE_METHODS \
+                and cross_site(dict(scope.get("headers") or [])):
+            await _send_json(send, 403, "Forbidden", CROSS_SITE_REFUSAL)
+            return
+        await self.app(scope, receive, send)
+
+
+class CatchErrors:
+    """Answer an unexpected exception with a JSON 500 here, keeping the connection open."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        started = False
+
+        async def tracking_send(message: Message) -> None:
+            nonlocal started
+            if message["type"] == "http.response.start":
+                started = True
+            await send(message)
+
+        try:
+            await self.app(scope, receive, tracking_send)
+        except Exception as exc:
+            import logging
+
+            logging.getLogger("plateflow.web").exception("unhandled error")
+            if started:  # half a response went out: only closing can end it
+                raise
+            await _send_json(send, 500, "InternalError",
+                             f"internal error ({type(exc).__name__}); see the server log")
 
 
 class SecurityHeaders:

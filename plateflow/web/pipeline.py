@@ -75,6 +75,8 @@ class ReportingStore:
         self.run_id: str | None = None
 
     def save_run(self, record: RunRecord) -> None:
+        if self.run_id is None:
+            self._context.run_started(record.id)
         self.run_id = record.id
         self._store.save_run(record)
 

@@ -20,6 +20,12 @@ import httpx
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+# --import-mode=importlib keeps test folders off sys.path; the job worker processes must
+# import this folder's helper module (web_workers), so it goes on the path (the fork
+# server the workers come from inherits it).
+if str(HERE) not in sys.path:
+    sys.path.insert(0, str(HERE))
 CHROMIUM = os.environ.get("PLATEFLOW_CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync", "--no-first-run"]

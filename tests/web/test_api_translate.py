@@ -110,7 +110,13 @@ def test_a_protocol_over_the_size_limit_is_refused(client):
     assert response.status_code == 413
 
 
-def test_concurrent_translations_each_get_their_own_complete_run(client, store_path):
+def test_concurrent_translations_each_get_their_own_complete_run(store_path):
+    from fastapi.testclient import TestClient
+
+    from plateflow.web.app import create_app
+
+    # Seven at once from one client: this test raises the per-client limit.
+    client = TestClient(create_app(store_path=store_path, per_client=10, max_queue=10))
     bodies = [{"text": SHORT_ELISA + f"Note {i}: batch {i}.\n", "name": f"batch-{i}"}
               for i in range(6)]
     bodies.append({"text": IMPOSSIBLE, "name": "overfill"})
@@ -138,36 +144,17 @@ def test_concurrent_translations_each_get_their_own_complete_run(client, store_p
     assert len({j["result"]["run_id"] for j in jobs.values()}) == len(bodies)
 
 
-def test_cancel_stops_a_slow_run_between_stages_and_keeps_it_marked(client, store_path,
-                                                                    monkeypatch):
-    """The parser is the real offline parser behind a delay (a test double for a slow LLM)."""
-    import plateflow.loop as loop
-    from plateflow.agents.factory import build_parser
-    from plateflow.agents.spec import parse_spec
-    from plateflow.model.platform import load_platform
+def test_cancel_stops_a_slow_run_between_stages_and_keeps_it_marked(client, store_path):
+    """The parser is the real offline parser behind a delay (a test double for a slow LLM),
+    running in the job's worker process."""
+    import web_workers
 
-    real_translate = loop.translate
-    parsing = threading.Event()
-
-    class SlowRulesParser:
-        name = "rules (delayed by the test)"
-        deterministic = True
-
-        def __init__(self):
-            self.inner = build_parser(parse_spec("rules"), load_platform("bioforge"), None)
-
-        def parse(self, *args, **kwargs):
-            parsing.set()
-            time.sleep(1.0)
-            return self.inner.parse(*args, **kwargs)
-
-    def slow_translate(*args, **kwargs):
-        kwargs["parser"] = SlowRulesParser()
-        return real_translate(*args, **kwargs)
-
-    monkeypatch.setattr(loop, "translate", slow_translate)
+    client.app.state.translation_work = web_workers.slow_translation
     started = client.post("/api/translate", json={"text": SHORT_ELISA}).json()
-    assert parsing.wait(10)
+    deadline = time.monotonic() + 30
+    while not client.get(f"/api/jobs/{started['id']}").json()["events"]:
+        assert time.monotonic() < deadline, "the worker never started parsing"
+        time.sleep(0.05)
     cancelled = client.post(f"/api/jobs/{started['id']}/cancel").json()
     assert cancelled["cancel_requested"]
     deadline = time.monotonic() + 20

@@ -74,8 +74,9 @@ def test_page_loads_only_local_assets_and_never_uses_inner_html():
     assert "http://" not in script and "https://" not in script
 
 
-def test_options_name_providers_but_never_send_keys(client, monkeypatch):
+def test_options_name_providers_but_never_send_keys(store_path, monkeypatch):
     monkeypatch.setenv("OPENAI_API_KEY", "sk-test-secret-123")
+    client = TestClient(create_app(store_path=store_path))  # the key is there at start
     data = client.get("/api/options")
     assert "sk-test-secret-123" not in data.text
     openai = next(p for p in data.json()["parsers"] if p["id"].startswith("openai:"))
