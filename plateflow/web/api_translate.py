@@ -77,7 +77,8 @@ def start_translation(body: TranslateRequest, request: Request) -> dict:
         raise HTTPException(400, str(exc)) from None
     work = partial(request.app.state.translation_work, text=body.text, layout=body.layout,
                    parser=parser, validator=validator, attempts=body.attempts,
-                   name=body.name, store_path=settings.store_path, platform=settings.platform)
+                   name=body.name, store_path=settings.store_path, platform=settings.platform,
+                   config=request.app.state.config)
     client = request.client.host if request.client else ""
     try:
         return request.app.state.jobs.submit("translate", work, client=client)

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import logging
 import multiprocessing
+import os
 import threading
 import time
 import uuid
@@ -160,8 +161,15 @@ def _outcome(work: Work, context: Any, job_id: str) -> tuple[Status, dict | None
     return "done", result, None
 
 
-def _child_main(work: Work, job_id: str, conn: Any, cancel: Any) -> None:
-    """Entry point of a worker process: run the work, send its outcome, exit."""
+def _child_main(work: Work, job_id: str, conn: Any, cancel: Any,
+                environ: dict[str, str]) -> None:
+    """Entry point of a worker process: run the work, send its outcome, exit.
+
+    The fork server was started once, with the environment of that moment; the job
+    gets the server's environment of now (keys, base URLs), as a thread would.
+    """
+    os.environ.clear()
+    os.environ.update(environ)
     status, result, error = _outcome(work, _ChildContext(job_id, conn, cancel), job_id)
     try:
         conn.send(("end", (status, result, error)))
@@ -254,7 +262,8 @@ class JobManager:
         context = _mp_context()
         receiver, sender = context.Pipe(duplex=False)
         cancel = context.Event()
-        process = context.Process(target=_child_main, args=(work, job.id, sender, cancel),
+        process = context.Process(target=_child_main, args=(work, job.id, sender, cancel,
+                                                             dict(os.environ)),
                                   name=f"plateflow-job-{job.id}", daemon=True)
         process.start()
         sender.close()

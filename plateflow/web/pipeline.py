@@ -216,7 +216,7 @@ def protocol_name_for(text: str, given: str = "") -> str:
 
 def run_translation(context: JobContext, *, text: str, layout: PlateLayout | None,
                     parser: str, validator: str, attempts: int, name: str,
-                    store_path: Any, platform: str) -> dict:
+                    store_path: Any, platform: str, config: Any = None) -> dict:
     """The background job: the real attempt loop with progress, cancel and the run store."""
     from plateflow.loop import translate
 
@@ -231,5 +231,5 @@ def run_translation(context: JobContext, *, text: str, layout: PlateLayout | Non
     context.raise_if_cancelled()
     record = translate(text, layout, platform, parser=parser, validator=validator,
                        attempts=attempts, store=reporting, progress=progress,
-                       protocol_name=protocol_name_for(text, name))
+                       protocol_name=protocol_name_for(text, name), config=config)
     return run_view(record, store.approvals(record.id))

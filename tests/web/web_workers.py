@@ -13,7 +13,7 @@ from typing import Any
 from plateflow.web.pipeline import run_translation
 
 
-def hold_the_interpreter(context: Any, *, terms: int = 30_000_000) -> dict:
+def hold_the_interpreter(context: Any, *, terms: int = 30_000_000, **_: Any) -> dict:
     """One long C-level loop that never releases the GIL (like a runaway regex)."""
     started = time.monotonic()
     total = sum(range(terms))
@@ -50,7 +50,7 @@ def slow_translation(context: Any, **kwargs: Any) -> dict:
     return run_translation(context, **kwargs)
 
 
-def sleeper(context: Any, *, seconds: float = 30.0) -> dict:
+def sleeper(context: Any, *, seconds: float = 30.0, **_: Any) -> dict:
     """Ignores cancel requests: only the forced stop ends it."""
     time.sleep(seconds)
     return {"slept": seconds}
