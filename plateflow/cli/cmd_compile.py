@@ -9,7 +9,7 @@ from pydantic import ValidationError
 
 from plateflow.cli.common import guarded, read_text_file, write_atomic
 from plateflow.cli.main import app
-from plateflow.errors import InputError, PlateflowError
+from plateflow.errors import InputError
 
 COMMANDS_LIMIT = 50_000_000
 """A compiled 1536-well run is a few MB; refuse command files far beyond that."""
@@ -214,18 +214,17 @@ def simulate_command(
 
       plateflow simulate out/commands.json --json > simulation.json
     """
-    from plateflow.model.platform import load_platform
+    from plateflow.model.platform import bundled_platforms, load_platform
     from plateflow.simulate import simulate
     from plateflow.simulate.summary import format_summary
 
     sequence = load_commands(commands)
-    try:
-        robot = load_platform(platform or sequence.platform)
-    except PlateflowError as exc:
-        if platform:
-            raise
-        raise InputError(f"the sequence was compiled for platform {sequence.platform!r}, which "
-                         f"is not bundled: pass --platform with its YAML file ({exc})") from None
+    # The file's platform field is data, not a path: only a bundled id is looked up.
+    if not platform and sequence.platform not in bundled_platforms():
+        raise InputError(f"{commands}: the sequence was compiled for platform "
+                         f"{sequence.platform!r}, which is not bundled ("
+                         f"{', '.join(bundled_platforms())}): pass --platform with its YAML file")
+    robot = load_platform(platform or sequence.platform)
     result = simulate(sequence, robot)
     if as_json:
         typer.echo(result.model_dump_json(indent=1))
