@@ -183,7 +183,15 @@ def test_gets_are_answered_while_a_translation_holds_its_interpreter(store_path)
             latencies.append(time.monotonic() - started)
         connection.request("GET", f"/api/jobs/{job_id}")
         status = json.loads(connection.getresponse().read())["status"]
+        deadline = time.monotonic() + 120
+        while True:  # the hostile work itself ran (and finished) in the worker
+            connection.request("GET", f"/api/jobs/{job_id}")
+            job = json.loads(connection.getresponse().read())
+            if job["status"] != "running" or time.monotonic() > deadline:
+                break
+            time.sleep(0.1)
         connection.close()
+    assert job["status"] == "done" and job["result"]["total"] > 0, job
     # Had the translation shared the server's interpreter, the GETs would have waited
     # for it to finish; they were all answered while it still ran.
     assert status == "running", (status, latencies)
