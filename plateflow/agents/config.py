@@ -18,6 +18,7 @@ Example::
     timeout_s = 45         # read timeout: longest wait for the server's answer
     connect_timeout_s = 5  # an unreachable server is given up on this fast
     budget_s = 55          # the whole call, retries included, never takes longer
+                           # (default 55, or timeout_s + connect_timeout_s if larger)
     retries = 2            # extra tries after the first, on timeouts, 429 and 5xx
     backoff_s = 2.0        # first wait; doubles each retry, capped by backoff_max_s
     backoff_max_s = 30
@@ -67,6 +68,10 @@ class CallParams(BaseModel):
     seed: int | None = 0
 
 
+DEFAULT_BUDGET_S = 55.0
+"""A model call (all its tries) gives up within this by default: under a minute."""
+
+
 class ClientPolicy(BaseModel):
     """How calls are made: timeout, bounded retries with backoff, rate limit, repairs."""
 
@@ -74,14 +79,22 @@ class ClientPolicy(BaseModel):
 
     timeout_s: float = Field(default=45.0, gt=0, description="Read timeout (seconds).")
     connect_timeout_s: float = Field(default=5.0, gt=0, description="Connect timeout.")
-    budget_s: float = Field(default=55.0, gt=0, description=(
+    budget_s: float | None = Field(default=None, gt=0, description=(
         "Most seconds one model call may take, all its retries included: a server that "
-        "never answers is given up on within this."))
+        "never answers is given up on within this. Default: 55 s, or one whole try "
+        "(connect + read timeout) when timeout_s is set higher."))
     retries: int = Field(default=2, ge=0, le=10)
     backoff_s: float = Field(default=2.0, ge=0)
     backoff_max_s: float = Field(default=30.0, ge=0)
     min_interval_s: float = Field(default=0.0, ge=0)
     schema_repairs: int = Field(default=2, ge=0, le=5)
+
+    @property
+    def call_budget_s(self) -> float:
+        """The budget in force: ``budget_s``, else 55 s or one whole try if longer."""
+        if self.budget_s is not None:
+            return self.budget_s
+        return max(DEFAULT_BUDGET_S, self.timeout_s + self.connect_timeout_s)
 
 
 class Price(BaseModel):

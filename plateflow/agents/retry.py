@@ -64,7 +64,7 @@ class CallBudget:
                  ) -> None:
         self.policy = policy
         self._clock = clock
-        self.deadline = clock() + policy.budget_s
+        self.deadline = clock() + policy.call_budget_s
 
     def left(self) -> float:
         return max(0.0, self.deadline - self._clock())
@@ -168,7 +168,7 @@ def call_with_retries(
         if not failure.retryable or retries_done >= policy.retries or out_of_time:
             spent = "" if not failure.retryable else f" after {tries} tries"
             if failure.retryable and out_of_time and retries_done < policy.retries:
-                spent += f" (the call's budget of {policy.budget_s:g} s is spent)"
+                spent += f" (the call's budget of {policy.call_budget_s:g} s is spent)"
             raise ProviderCallFailed(
                 f"{what}: {failure.kind.replace('_', ' ')}{spent}: {failure.message}; "
                 f"{_ADVICE[failure.kind]}",

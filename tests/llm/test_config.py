@@ -24,7 +24,7 @@ def test_defaults_without_a_file(monkeypatch: pytest.MonkeyPatch, tmp_path: Path
     assert config.source == "defaults"
     assert config.call.temperature == 0.0 and config.client.retries == 2
     # A server that never answers is given up on in under a minute, all tries included.
-    assert config.client.budget_s < 60 and config.client.connect_timeout_s <= 5
+    assert config.client.call_budget_s < 60 and config.client.connect_timeout_s <= 5
 
 
 def test_file_values_and_precedence(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
