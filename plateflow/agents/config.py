@@ -18,7 +18,7 @@ Example::
     timeout_s = 45         # read timeout: longest wait for the server's answer
     connect_timeout_s = 5  # an unreachable server is given up on this fast
     budget_s = 55          # the whole call, retries included, never takes longer
-                           # (default 55, or timeout_s + connect_timeout_s if larger)
+                           # (default 55; all tries in full if timeout_s/retries is set)
     retries = 2            # extra tries after the first, on timeouts, 429 and 5xx
     backoff_s = 2.0        # first wait; doubles each retry, capped by backoff_max_s
     backoff_max_s = 30
@@ -81,8 +81,8 @@ class ClientPolicy(BaseModel):
     connect_timeout_s: float = Field(default=5.0, gt=0, description="Connect timeout.")
     budget_s: float | None = Field(default=None, gt=0, description=(
         "Most seconds one model call may take, all its retries included: a server that "
-        "never answers is given up on within this. Default: 55 s, or one whole try "
-        "(connect + read timeout) when timeout_s is set higher."))
+        "never answers is given up on within this. Default: 55 s, or all the tries in "
+        "full when timeout_s or retries is set."))
     retries: int = Field(default=2, ge=0, le=10)
     backoff_s: float = Field(default=2.0, ge=0)
     backoff_max_s: float = Field(default=30.0, ge=0)
@@ -91,10 +91,16 @@ class ClientPolicy(BaseModel):
 
     @property
     def call_budget_s(self) -> float:
-        """The budget in force: ``budget_s``, else 55 s or one whole try if longer."""
+        """The budget in force: ``budget_s`` if given; else 55 s with the default timeouts,
+        or every configured try in full when ``timeout_s`` or ``retries`` was set (an
+        operator who asks for 4 tries of 240 s gets them)."""
         if self.budget_s is not None:
             return self.budget_s
-        return max(DEFAULT_BUDGET_S, self.timeout_s + self.connect_timeout_s)
+        if self.model_fields_set & {"timeout_s", "connect_timeout_s", "retries"}:
+            waits = sum(min(self.backoff_s * 2 ** n, self.backoff_max_s)
+                        for n in range(self.retries))
+            return (self.retries + 1) * (self.timeout_s + self.connect_timeout_s) + waits
+        return DEFAULT_BUDGET_S
 
 
 class Price(BaseModel):
