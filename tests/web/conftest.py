@@ -7,6 +7,7 @@ missing browser is a failure.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import shutil
 import socket
@@ -16,8 +17,26 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
-import httpx
 import pytest
+
+try:
+    import httpx
+except ModuleNotFoundError:  # the 'dev' extra; every test here is skipped without it
+    httpx = None  # type: ignore[assignment]
+
+HERE = Path(__file__).resolve().parent
+MISSING = [m for m in ("fastapi", "httpx") if importlib.util.find_spec(m) is None]
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    # The web app is the 'web' extra: without fastapi none of these tests can say anything.
+    if not MISSING or os.environ.get("CI") == "true":
+        return  # in CI a missing extra fails loudly instead
+    skip = pytest.mark.skip(reason=f"{', '.join(MISSING)} not installed: "
+                            "pip install -e '.[web,dev]'")
+    for item in items:
+        if HERE in item.path.parents:
+            item.add_marker(skip)
 
 REPO = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
