@@ -64,7 +64,7 @@ def serve(app):  # -> (server, port)
 
 
 def gets(port: int, count: int, timeout: float) -> list[float]:
-    """GET latencies; a GET with no answer within ``timeout`` ends the series (as inf)."""
+    """GET latencies; a GET without an answer in ``timeout`` ends the series (as inf)."""
     connection = http.client.HTTPConnection("127.0.0.1", port, timeout=timeout)
     times = []
     for _ in range(count):
@@ -72,8 +72,8 @@ def gets(port: int, count: int, timeout: float) -> list[float]:
         try:
             connection.request("GET", "/api/runs?limit=5")
             connection.getresponse().read()
-        except TimeoutError:
-            times.append(float("inf"))
+        except (TimeoutError, ConnectionError, http.client.HTTPException):
+            times.append(float("inf"))  # no answer (or the connection dropped)
             break
         times.append(time.perf_counter() - started)
     connection.close()
