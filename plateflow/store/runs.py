@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict
 
 from plateflow.errors import InputError, PlateflowError
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
+from plateflow.store import liveness
 from plateflow.store.schema import ADDED_COLUMNS, DDL, SCHEMA_VERSION
 
 BUSY_TIMEOUT_S = 30.0
@@ -30,6 +31,12 @@ BUSY_TIMEOUT_S = 30.0
 
 class StoreError(PlateflowError):
     """The run store cannot be opened or written."""
+
+
+def like_prefix(prefix: str) -> str:
+    """A LIKE pattern matching values that start with ``prefix`` literally (ESCAPE '\\')."""
+    escaped = prefix.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
+    return escaped + "%"
 
 
 def default_store_path() -> Path:
@@ -96,9 +103,11 @@ class RunStore:
                     have = {r[1] for r in db.execute(f"PRAGMA table_info({table})")}
                     if column not in have:
                         db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
+                db.executescript(liveness.DDL)
                 db.execute("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema', ?)",
                            (str(SCHEMA_VERSION),))
                 found = db.execute("SELECT value FROM meta WHERE key='schema'").fetchone()[0]
+            self.recover()  # runs and jobs a killed process left "running"
         except (OSError, sqlite3.Error) as exc:
             raise StoreError(
                 f"cannot open the run store {self.path}: {exc} (pass --store PATH or set "
@@ -132,6 +141,25 @@ class RunStore:
         except sqlite3.Error as exc:
             raise StoreError(f"cannot write the run store {self.path}: {exc}") from None
 
+    def recover(self) -> list[str]:
+        """Mark runs and web jobs whose process is gone as interrupted; the run ids.
+
+        Runs on every open; the web app also calls it when a worker process ended.
+        """
+        with self._write() as db:
+            liveness.mark_interrupted_jobs(db)
+            return liveness.mark_interrupted_runs(db)
+
+    def save_job(self, **fields: Any) -> None:
+        """Record a web job's state (see :func:`plateflow.store.liveness.save_job`)."""
+        with self._write() as db:
+            liveness.save_job(db, **fields)
+
+    def get_job(self, job_id: str) -> dict | None:
+        """A web job as last recorded, or None."""
+        with self._connect() as db:
+            return liveness.load_job(db, job_id)
+
     # --- runs ---------------------------------------------------------------------------
 
     def save_run(self, record: RunRecord) -> None:
@@ -164,6 +192,7 @@ class RunStore:
         with self._write() as db:
             db.execute(f"INSERT INTO runs ({columns}) VALUES ({marks}) "
                        f"ON CONFLICT(id) DO UPDATE SET {updates}", row)
+            liveness.track_owner(db, record.id, finished=record.finished_at is not None)
 
     def save_attempt(self, run_id: str, attempt: AttemptRecord) -> None:
         usage_in = sum(u.input_tokens for u in (attempt.parser_usage, attempt.validator_usage)
@@ -185,8 +214,8 @@ class RunStore:
             )
 
     def _resolve_id(self, db: sqlite3.Connection, run_id: str) -> str:
-        rows = db.execute("SELECT id FROM runs WHERE id = ? OR id LIKE ? ORDER BY id LIMIT 3",
-                          (run_id, f"{run_id}%")).fetchall()
+        rows = db.execute("SELECT id FROM runs WHERE id = ? OR id LIKE ? ESCAPE '\\' "
+                          "ORDER BY id LIMIT 3", (run_id, like_prefix(run_id))).fetchall()
         exact = [r[0] for r in rows if r[0] == run_id]
         if exact:
             return exact[0]
@@ -224,8 +253,8 @@ class RunStore:
             where.append("passed = ?")
             args.append(int(passed))
         if protocol_sha256:
-            where.append("protocol_sha256 LIKE ?")
-            args.append(f"{protocol_sha256}%")
+            where.append("protocol_sha256 LIKE ? ESCAPE '\\'")
+            args.append(like_prefix(protocol_sha256))
         if parser:
             where.append("parser = ?")
             args.append(parser)
