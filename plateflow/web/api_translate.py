@@ -69,6 +69,9 @@ class TranslateRequest(BaseModel):
     validator: str = Field(default="rules", max_length=500)
     attempts: int = Field(default=3, ge=1, le=MAX_ATTEMPTS)
     name: str = Field(default="", max_length=200, description="e.g. the uploaded file's name.")
+    values: list[str] = Field(default_factory=list, max_length=100, description=(
+        "Values the text leaves out, as `translate --set`: '3.volume=100 uL'."))
+    edited_from: str = Field(default="", max_length=80, description="The run this one redoes.")
 
 
 def _check_text(text: str) -> None:
@@ -89,10 +92,14 @@ def start_translation(body: TranslateRequest, request: Request) -> dict:
     _check_text(body.text)
     parse_spec(body.parser)  # a bad spec is refused now, not in the background
     parse_spec(body.validator)
+    from plateflow.loop.overrides import parse_setting
+
+    user_values = [parse_setting(v) for v in body.values]  # a bad setting is refused now
     settings = request.app.state.settings
     work = partial(run_translation, text=body.text, layout=body.layout, parser=body.parser,
                    validator=body.validator, attempts=body.attempts, name=body.name,
-                   store_path=settings.store_path, platform=settings.platform)
+                   store_path=settings.store_path, platform=settings.platform,
+                   user_values=user_values, edited_from=body.edited_from)
     return request.app.state.jobs.submit("translate", work)
 
 

@@ -20,7 +20,7 @@ from starlette.middleware.trustedhost import TrustedHostMiddleware
 
 from plateflow import __version__
 from plateflow.model.platform import load_platform
-from plateflow.web import api_layout, api_runs, api_translate, error_handlers
+from plateflow.web import api_layout, api_review, api_runs, api_translate, error_handlers
 from plateflow.web.jobs import JobManager
 from plateflow.web.limits import MAX_BODY_BYTES, BodySizeLimit, SecurityHeaders
 
@@ -69,6 +69,7 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
     error_handlers.install(app)
     app.include_router(api_layout.router)
     app.include_router(api_translate.router)
+    app.include_router(api_review.router)  # long polling of jobs
     app.include_router(api_runs.router)
 
     @app.api_route("/", methods=["GET", "HEAD"], include_in_schema=False)

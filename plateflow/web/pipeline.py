@@ -28,6 +28,7 @@ from plateflow.web.review import (
     reservoirs_view,
     simulation_view,
     steps_view,
+    verification_view,
 )
 
 
@@ -104,10 +105,13 @@ def downloads(record: RunRecord) -> list[dict]:
     Robot scripts (Opentrons, PyLabRobot) are offered for a verified run only: they
     are what a robot would execute.
     """
+    from plateflow.loop.outcome import releasable
+
     final = record.final
     if final is None:
         return []
-    status = "verified" if record.passed else "UNVERIFIED"
+    released = releasable(record)  # VERIFIED, or NEEDS REVIEW with its warnings acknowledged
+    status = "verified" if released else "UNVERIFIED"
     names = []
     for name, label in DOWNLOADS:
         if name.startswith("commands") and final.sequence is None:
@@ -115,13 +119,13 @@ def downloads(record: RunRecord) -> list[dict]:
         if name == "structured.json" and final.protocol is None:
             continue
         names.append((name, label))
-    if record.passed and final.protocol is not None:
+    if released and final.protocol is not None:
         names += [(f"robot-{pid}.py", f"{label} script") for pid, label in ROBOTS.items()]
     links = []
     for name, label in names:
         stem, _, ext = name.partition(".")
         links.append({
-            "name": name, "verified": record.passed,
+            "name": name, "verified": released,
             "label": label,
             "filename": f"{record.id}-{stem}-{status}" + (f".{ext}" if ext else ""),
             "url": f"/api/runs/{record.id}/download/{name}",
@@ -175,6 +179,7 @@ def run_view(record: RunRecord, approvals: list[Approval]) -> dict:
         "kit_title": protocol.kit_title if protocol else "",
         "outcome": record.outcome or "running",
         "passed": record.passed,
+        "verification": verification_view(record),
         "error": record.error,
         "notes": record.notes,
         "parser": record.parser,
@@ -214,7 +219,8 @@ def protocol_name_for(text: str, given: str = "") -> str:
 
 def run_translation(context: JobContext, *, text: str, layout: PlateLayout | None,
                     parser: str, validator: str, attempts: int, name: str,
-                    store_path: Any, platform: str) -> dict:
+                    store_path: Any, platform: str, user_values: list | None = None,
+                    edited_from: str = "") -> dict:
     """The background job: the real attempt loop with progress, cancel and the run store."""
     from plateflow.loop import translate
 
@@ -229,5 +235,7 @@ def run_translation(context: JobContext, *, text: str, layout: PlateLayout | Non
     context.raise_if_cancelled()
     record = translate(text, layout, platform, parser=parser, validator=validator,
                        attempts=attempts, store=reporting, progress=progress,
-                       protocol_name=protocol_name_for(text, name))
+                       protocol_name=protocol_name_for(text, name), user_values=user_values)
+    if edited_from:  # the new run is linked to the one it was edited from
+        store.attach(record.id, "edited_from", {"run_id": edited_from}, created_by="web")
     return run_view(record, store.approvals(record.id))

@@ -7,15 +7,28 @@ verified, so a printed report of a failed run cannot pass for a releasable one.
 
 from __future__ import annotations
 
+from plateflow.loop.outcome import record_outcome, releasable
 from plateflow.loop.outputs import bom_text, rule_trace, validation_report
 from plateflow.loop.record import RunRecord
 from plateflow.store import Approval
 
 
-def report_markdown(record: RunRecord, approvals: list[Approval]) -> str:
+def _place(key: str, value: object) -> str:
+    """A finding's location part as people read it: steps and commands 1-based, wells listed."""
+    if isinstance(value, list):
+        return f"{key} {', '.join(map(str, value))}"
+    if key in ("step", "command") and isinstance(value, int):
+        return f"{key} {value + 1}"
+    return f"{key} {value}"
+
+
+def report_markdown(record: RunRecord, approvals: list[Approval],
+                    details: list[dict] | None = None) -> str:
     """The report: status, provenance, attempts with findings, materials, commands, approvals."""
     final = record.final
-    status = "VERIFIED" if record.passed else "NOT VERIFIED - do not run this on a robot"
+    outcome = record_outcome(record)
+    status = (outcome.label if releasable(record)
+              else f"NOT VERIFIED ({outcome.label}) - do not run this on a robot")
     lines = [f"# plateflow run {record.id}: {status}", ""]
     protocol = final.protocol if final else None
     lines += [
@@ -36,6 +49,11 @@ def report_markdown(record: RunRecord, approvals: list[Approval]) -> str:
     lines += ["", "## Approval", ""]
     lines += [f"- Approved by {a.approver} at {a.approved_at}" + (f": {a.note}" if a.note else "")
               for a in approved] or ["- Not approved."]
+    for detail in details or []:  # what a web approval named: outcome, digest, warnings read
+        lines.append(f"- {detail['by']} approved outcome {detail['outcome']} of plan sha256 "
+                     f"{detail['digest']}" + (f", acknowledging {len(detail['acknowledged'])} "
+                                              "warning(s):" if detail["acknowledged"] else ""))
+        lines += [f"  - {w}" for w in detail["acknowledged"]]
     lines += ["", "## Attempts", ""]
     for attempt in validation_report(record)["attempts"]:
         head = "passed" if attempt["passed"] else f"failed at {attempt['failed_stage']}"
@@ -44,8 +62,8 @@ def report_markdown(record: RunRecord, approvals: list[Approval]) -> str:
             lines.append(f"\n{attempt['error']}")
         for finding in attempt["findings"]:
             where = finding.get("location") or {}
-            spot = ", ".join(f"{k} {v + 1 if k != 'line' else v}" for k, v in where.items()
-                             if v is not None) or "protocol"
+            spot = ", ".join(_place(k, v) for k, v in where.items()
+                             if v not in (None, [])) or "protocol"
             fix = f" Fix: {finding['fix']}" if finding.get("fix") else ""
             lines.append(f"- {finding['severity']} [{finding['criterion']}] {spot}: "
                          f"{finding['message']}.{fix}")

@@ -19,6 +19,7 @@ from plateflow.model.platform import load_platform
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate import simulate
 from plateflow.store import RunStore
+from plateflow.validate.findings import Finding, Location
 
 TEXT = "Wash 4 times with 300 µL. Add 100 µL <b>detection</b> antibody to each well.\n"
 
@@ -33,9 +34,12 @@ def make_run(repo, store_path):
     simulation = simulate(sequence, platform)
     store = RunStore(store_path)
 
-    def make(run_id: str, passed: bool) -> RunRecord:
+    def make(run_id: str, passed: bool, warnings: tuple[str, ...] = ()) -> RunRecord:
+        findings = [Finding(criterion="parameter_accuracy", severity="warning", message=w,
+                            check="source.unused_quantity", location=Location(step=1, line=1))
+                    for w in warnings]
         attempt = AttemptRecord(number=1, passed=passed, protocol=protocol, sequence=sequence,
-                                simulation=simulation,
+                                simulation=simulation, findings=findings,
                                 failed_stage=None if passed else "validate")
         record = RunRecord(id=run_id, protocol_text=TEXT, protocol_sha256=sha256_text(TEXT),
                            layout=layout, platform="bioforge", parser="rules",
@@ -78,18 +82,76 @@ def test_review_has_steps_commands_with_rules_bom_time_and_deck(client, make_run
     assert reservoir[1] == loads[1]["liquid"]
 
 
-def test_approve_records_who_and_when_and_only_for_a_passed_run(client, make_run, store_path):
+def approve(client, path_id: str, by: str = "Dr. Kim", **changes):
+    """Approve as the page does: with the run id and the digest the review showed."""
+    view = client.get(f"/api/runs/{path_id}").json()
+    body = {"by": by, "run_id": view["run_id"], "digest": view["digest"],
+            "acknowledged": view["verification"]["to_acknowledge"], **changes}
+    return client.post(f"/api/runs/{path_id}/approve", json=body)
+
+
+def test_approve_records_who_when_outcome_and_digest_only_for_a_passed_run(
+        client, make_run, store_path):
     make_run("run-ok", passed=True)
     make_run("run-bad", passed=False)
-    refused = client.post("/api/runs/run-bad/approve", json={"by": "Dr. Kim"})
-    assert refused.status_code == 422
-    assert "did not pass" in refused.json()["error"]["message"]
-    assert client.post("/api/runs/run-ok/approve", json={"by": ""}).status_code == 422
-    approved = client.post("/api/runs/run-ok/approve", json={"by": "Dr. Kim"}).json()
+    refused = approve(client, "run-bad")
+    assert refused.status_code == 409
+    assert "REFUSED" in refused.json()["error"]["message"]
+    assert approve(client, "run-ok", by="").status_code == 422
+    approved = approve(client, "run-ok").json()
     assert approved["approval"]["by"] == "Dr. Kim" and approved["approval"]["at"]
     stored = RunStore(store_path).approvals("run-ok")
     assert [(a.approver, a.decision) for a in stored] == [("Dr. Kim", "approved")]
     assert RunStore(store_path).approvals("run-bad") == []
+    [detail] = approved["approvals"]
+    assert detail["outcome"] == "verified" and detail["digest"] == approved["digest"]
+    assert detail["by"] == "Dr. Kim" and detail["at"] == stored[0].approved_at
+
+
+def test_the_digest_is_the_sha256_of_commands_json_as_written(client, make_run, tmp_path):
+    import hashlib
+
+    from plateflow.loop.outputs import write_outputs
+
+    record = make_run("run-ok", passed=True)
+    digest = client.get("/api/runs/run-ok").json()["digest"]
+    written = {p.name: p for p in write_outputs(record, tmp_path).files}
+    assert digest == hashlib.sha256(written["commands.json"].read_bytes()).hexdigest()
+    assert client.get("/api/runs/run-ok").json()["digest"] == digest  # kept, not recomputed
+
+
+@pytest.mark.parametrize("change", [
+    {"run_id": "run-other"},            # the page showed another run
+    {"digest": "0" * 64},               # the page showed another plan
+    {"digest": "f" * 64, "run_id": "run-ok"},
+])
+def test_an_approval_for_another_run_or_plan_is_refused(client, make_run, store_path, change):
+    make_run("run-ok", passed=True)
+    make_run("run-other", passed=True)
+    refused = approve(client, "run-ok", **change)
+    assert refused.status_code == 409
+    assert "reload the review" in refused.json()["error"]["message"]
+    assert RunStore(store_path).approvals("run-ok") == []
+
+
+def test_a_needs_review_run_is_approved_only_with_each_warning_acknowledged(
+        client, make_run, store_path):
+    make_run("run-warn", passed=True, warnings=("the 37 C is not used", "no shaking read"))
+    view = client.get("/api/runs/run-warn").json()
+    assert view["verification"]["outcome"] == "needs_review"
+    assert len(view["verification"]["to_acknowledge"]) == 2
+    assert not view["releasable"] and not any(d["verified"] for d in view["downloads"])
+    some = approve(client, "run-warn", acknowledged=view["verification"]["to_acknowledge"][:1])
+    assert some.status_code == 409 and "1 not acknowledged" in some.json()["error"]["message"]
+    assert RunStore(store_path).approvals("run-warn") == []
+    approved = approve(client, "run-warn").json()
+    [detail] = approved["approvals"]
+    assert detail["outcome"] == "needs_review"
+    assert detail["acknowledged"] == view["verification"]["to_acknowledge"]
+    assert approved["releasable"] and all(d["verified"] for d in approved["downloads"])
+    assert client.get("/api/runs/run-warn/download/robot-opentrons-ot2.py").status_code == 200
+    report = client.get("/api/runs/run-warn/download/report.md").text
+    assert "acknowledging 2 warning(s)" in report and approved["digest"] in report
 
 
 def test_downloads_are_verified_only_for_a_passed_run(client, make_run):

@@ -1,0 +1,36 @@
+"""Long polling of a translation job: the page waits for news instead of polling on a timer.
+
+``GET /api/jobs/{id}/wait?since=N`` answers as soon as the job has more than ``N``
+events or has finished, and at the latest after ``timeout`` seconds with what it has.
+The wait is an ``async`` sleep loop, so a waiting page holds no worker thread.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import time
+
+from fastapi import APIRouter, HTTPException, Query, Request
+
+from plateflow.web.jobs import FINISHED
+
+router = APIRouter(prefix="/api", tags=["translate"])
+
+TICK_S = 0.03
+"""How often a waiting request looks at its job: the latency it adds at most."""
+
+
+@router.get("/jobs/{job_id}/wait")
+async def wait_job(job_id: str, request: Request, since: int = Query(0, ge=0),
+                   timeout: float = Query(20.0, ge=0, le=60)) -> dict:
+    """The job's snapshot once it has news after ``since`` events (or finished, or timed out)."""
+    jobs = request.app.state.jobs
+    deadline = time.monotonic() + timeout
+    while True:
+        snapshot = jobs.get(job_id, since)
+        if snapshot is None:
+            raise HTTPException(404, f"no job {job_id} (jobs are kept while the server runs)")
+        if (snapshot["events"] or snapshot["status"] in FINISHED
+                or time.monotonic() >= deadline or await request.is_disconnected()):
+            return snapshot
+        await asyncio.sleep(TICK_S)
