@@ -23,7 +23,7 @@ from plateflow.store import RunStore
 from plateflow.web.pipeline import ROBOTS, run_view
 from plateflow.web.plan_digest import APPROVAL_ARTIFACT, approval_records, plan_digest
 from plateflow.web.report import report_markdown
-from plateflow.web.review import verification_view
+from plateflow.web.review import by_hand_view, verification_view
 
 router = APIRouter(prefix="/api/runs", tags=["runs"])
 
@@ -63,6 +63,8 @@ def review_view(store: RunStore, record: RunRecord) -> dict:
     view["digest"] = plan_digest(store, record)
     view["approvals"] = approval_records(store, record.id)
     view["user_values"] = list(record.user_values)
+    final = record.final
+    view["by_hand"] = by_hand_view(final.sequence if final else None)
     view["source"] = {
         "text": record.protocol_text, "name": record.protocol_name,
         "layout": record.layout.model_dump(mode="json"), "parser": record.parser,

@@ -7,6 +7,7 @@ pre-rendered as markup: the page puts every string in with ``textContent``.
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from pydantic import BaseModel
@@ -228,3 +229,35 @@ def steps_view(text: str, protocol: StructuredProtocol | None,
 def instrument_view(protocol: StructuredProtocol) -> list[dict]:
     return [{"index": i, "op": s.op, "summary": step_summary(s)}
             for i, s in enumerate(protocol.instrument)]
+
+
+BY_HAND_SOURCE = "samples by hand"
+"""``Assumption.source`` the compiler gives a dispense a person does (compile/manual.py)."""
+
+
+def by_hand_view(sequence: CommandSequence | None) -> dict:
+    """What a person pipettes in a run the robot cannot do alone: the messages (a banner and
+    lines of "Manual steps (yours)") and the liquids with their wells and volumes (for the
+    bill of materials), from the preloaded wells and the pauses' additions."""
+    if sequence is None:
+        return {"steps": [], "liquids": []}
+    steps = [{"step": a.step, "message": a.message} for a in sequence.assumptions
+             if a.source == BY_HAND_SOURCE]
+    totals: dict[str, dict] = {}
+
+    def add(liquid: str, well: str, volume: float) -> None:
+        item = totals.setdefault(liquid, {"liquid": liquid, "wells": 0, "volume_ul": 0.0})
+        item["wells"] += 1
+        item["volume_ul"] += volume
+
+    for well, volume in sequence.preloaded.items():
+        liquid = sequence.preloaded_liquids.get(well)
+        if liquid:  # a plain preloaded volume (no liquid named) is not a person's pipetting
+            add(liquid, well, volume)
+    for command in sequence.commands:
+        for item in getattr(command, "adds", None) or []:
+            add(item.liquid, item.well, item.volume_ul)
+    def natural(item: dict) -> list:  # "sample S2" before "sample S10"
+        return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", item["liquid"])]
+
+    return {"steps": steps, "liquids": sorted(totals.values(), key=natural)}
