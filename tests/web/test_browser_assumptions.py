@@ -18,12 +18,13 @@ PLAIN = ("Plain read check\n"
 def review_of(page, text: str) -> None:
     page.click("#tab-protocol")
     page.fill("#protocol-text", text)
+    before = page.text_content("#review-title")
     turns = page.locator("#thread .turn.final").count()
     page.click("#translate")
     page.wait_for_function(
         f"document.querySelectorAll('#thread .turn.final').length > {turns}", timeout=60_000)
-    page.locator("#thread .turn.final").last.locator("button", has_text="Open review").click()
-    page.wait_for_selector("#verdict [data-verdict]")
+    page.wait_for_function(f"document.querySelector('#review-title').textContent !== {before!r}")
+    page.wait_for_selector("#view-review.active #verdict [data-verdict]")  # opens by itself
 
 
 def test_review_shows_assumptions_and_hides_the_box_without_them(page):

@@ -26,7 +26,7 @@ def plate_state(page) -> dict[str, tuple[str, str]]:
     found = page.eval_on_selector_all(
         ".well.blank, .well.calibrant, .well.sample, .well.control",
         """nodes => Object.fromEntries(nodes.map(n => [n.dataset.well,
-              [n.className.replace('well', '').replace('selecting', '').trim(),
+              [['blank', 'calibrant', 'sample', 'control'].find(r => n.classList.contains(r)),
                (n.querySelector('.lbl') || {}).textContent || '']]))""")
     return {well: tuple(cell) for well, cell in found.items()}
 

@@ -21,6 +21,9 @@ def translate(page, text: str) -> None:
     page.wait_for_function(
         f"document.querySelectorAll('#thread .turn.final, #thread .turn.failed').length > {turns}",
         timeout=60_000)
+    if page.locator("#thread .turn.final").count() > turns:  # the review opens by itself
+        page.wait_for_selector("#view-review.active #verdict [data-outcome]")
+        page.click("#tab-protocol")
 
 
 def test_bundled_elisa_translates_passes_and_is_approved(page, repo: Path, screenshots: Path):
@@ -31,7 +34,7 @@ def test_bundled_elisa_translates_passes_and_is_approved(page, repo: Path, scree
     translate(page, text)
 
     final = page.locator("#thread .turn.final").last
-    assert final.locator(".badge").text_content() == "1st pass"
+    assert final.locator(".badge:not([data-outcome])").text_content() == "1st pass"
     attempt = page.locator("#thread .turn.attempt").last
     titles = attempt.locator(".section-title").all_text_contents()
     assert any(t.startswith("MANUAL") for t in titles)
@@ -81,7 +84,7 @@ def test_a_protocol_with_markup_renders_as_text(page, screenshots: Path):
 def test_an_impossible_volume_shows_the_rejection(page, screenshots: Path):
     translate(page, IMPOSSIBLE)
     final = page.locator("#thread .turn.final").last
-    assert final.locator(".badge").text_content() == "final fail"
+    assert final.locator(".badge:not([data-outcome])").text_content() == "final fail"
     finding = page.locator("#thread .turn.attempt").last.locator(".findings li").first
     assert "500" in finding.text_content()
     final.locator("button", has_text="Open review").click()

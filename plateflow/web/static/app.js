@@ -13,8 +13,18 @@ const state = {
   drag: null,             // {anchor:[r,c], current:[r,c]} while the mouse is down on the grid
   job: null,              // id of the running translation
   seenEvents: 0,
-  run: null,              // the run shown in the review
+  run: null,              // the run shown in the review: changes only when the user asks
+  submitting: false,      // a Translate request is on its way (a double click starts one job)
+  pinned: false,          // the user opened another run while the job runs: keep showing it
+  editedFrom: "",         // the run whose text and layout the editor holds, if any
+  values: [],             // values the text leaves out, as `translate --set` settings
+  undo: [], redo: [],     // layout views before / after each change of the plate
+  cursor: [0, 0],         // the keyboard's well on the plate
+  anchor: null,           // shift-selection start on the plate
+  selection: [],          // wells selected by keyboard or header, waiting for Enter
 };
+const JOB_KEY = "plateflow.job";
+const DRAFT_KEY = "plateflow.draft";
 
 /* ---------- small helpers ---------- */
 
@@ -90,11 +100,44 @@ function volume(ul) {
 
 /* ---------- views ---------- */
 
-function switchView(name) {
-  document.querySelectorAll(".tab").forEach((t) => t.classList.toggle("active", t.dataset.view === name));
+// The URL names what is shown (#/protocol, #/layout, #/review/ID, #/runs, #/runs/ID to
+// edit an earlier run), so Back and Forward move between views and a reload returns.
+function showView(name) {
+  document.querySelectorAll(".tab").forEach((t) => {
+    const on = t.dataset.view === name;
+    t.classList.toggle("active", on);
+    t.setAttribute("aria-selected", on ? "true" : "false");
+    t.tabIndex = on ? 0 : -1;
+  });
   document.querySelectorAll(".view").forEach((v) => v.classList.toggle("active", v.dataset.view === name));
   if (name === "runs") loadRuns().catch(showError);
   if (name === "layout") requestAnimationFrame(drawGroups);
+}
+
+function hashFor(name) {
+  if (name === "review" && state.run) return `#/review/${encodeURIComponent(state.run.run_id)}`;
+  return `#/${name}`;
+}
+
+function switchView(name) { navigate(hashFor(name)); }
+
+function navigate(hash) {
+  if (location.hash === hash) route();
+  else location.hash = hash;  // a history entry; hashchange routes
+}
+
+async function route() {
+  const [view, rawId] = location.hash.replace(/^#\/?/, "").split("/");
+  const id = rawId ? decodeURIComponent(rawId) : "";
+  if (view === "review" && id) {
+    if (!state.run || state.run.run_id !== id) await openRun(id, { route: false });
+    showView("review");
+  } else if (view === "runs" && id) {
+    await editRun(id);
+    showView("protocol");
+  } else {
+    showView(["protocol", "layout", "review", "runs"].includes(view) ? view : "protocol");
+  }
 }
 
 /* ---------- 1. protocol chat ---------- */
@@ -134,6 +177,51 @@ async function loadProtocolFile(event) {
   $("protocol-text").value = await file.text();
   state.protocolName = file.name;
   updateSize();
+  saveDraft();
+}
+
+function saveDraft() {
+  const view = state.layouts[state.size];
+  const draft = { text: $("protocol-text").value, name: state.protocolName || "",
+    parser: $("parser").value, validator: $("validator").value, attempts: $("attempts").value,
+    layout: view && Object.keys(view.cells).length ? view.layout : null, size: state.size,
+    editedFrom: state.editedFrom, values: state.values };
+  try { localStorage.setItem(DRAFT_KEY, JSON.stringify(draft)); } catch (err) { /* private mode: no draft */ }
+}
+
+async function restoreDraft() {
+  let draft = null;
+  try { draft = JSON.parse(localStorage.getItem(DRAFT_KEY) || "null"); } catch (err) { draft = null; }
+  if (!draft) return false;
+  await loadInputs({ text: draft.text, name: draft.name, parser: draft.parser, validator: draft.validator,
+    attempts: draft.attempts, layout: draft.layout, size: draft.size }, draft.editedFrom, draft.values);
+  return true;
+}
+
+// Put a run's inputs (or a saved draft) into the editor: text, options and the drawn layout.
+async function loadInputs(src, editedFrom, values) {
+  $("protocol-text").value = src.text || "";
+  state.protocolName = src.name || "";
+  const pick = (id, value) => { if (value && [...$(id).options].some((o) => o.value === String(value) && !o.disabled)) $(id).value = String(value); };
+  pick("parser", src.parser); pick("validator", src.validator); pick("attempts", src.attempts);
+  state.editedFrom = editedFrom || "";
+  state.values = values || [];
+  if (src.layout && (src.layout.wells || []).length) {
+    setLayout(await api("POST", "/api/layout/view", { layout: src.layout }), "layout of the earlier run");
+  } else {
+    setLayout(await api("POST", "/api/layout/empty", { size: src.size || (src.layout && src.layout.plate ? src.layout.plate.size : 96) }));
+  }
+  updateSize();
+  renderEditing();
+}
+
+function renderEditing() {
+  const box = $("editing");
+  box.hidden = !state.editedFrom && !state.values.length;
+  clear(box);
+  if (state.editedFrom) box.append(el("span", { text: `Editing a copy of run ${state.editedFrom}: Translate makes a new run linked to it. ` }));
+  if (state.values.length) box.append(el("span", { text: `Your values: ${state.values.join("; ")}. ` }));
+  box.append(el("button", { class: "link", text: "start fresh", attrs: { type: "button" }, on: { click: () => { state.editedFrom = ""; state.values = []; renderEditing(); saveDraft(); } } }));
 }
 
 function currentLayout() {
@@ -160,7 +248,7 @@ function userTurn(text, parser, validator) {
   const preview = text.length > 1200 ? text.slice(0, 1200) + "\n…" : text;
   return el("div", { class: "turn user" },
     el("div", { class: "turn-head" }, "You", el("span", { class: "muted", text: `parser ${parser} · validator ${validator} · layout: ${layoutSummary()}` })),
-    el("pre", { class: "protocol-echo", text: preview }));
+    el("pre", { class: "protocol-echo", text: preview, attrs: { tabindex: "0" } }));
 }
 
 function findingList(findings) {
@@ -179,7 +267,7 @@ function attemptTurn(event) {
     el("div", { class: "turn-head" }, `Attempt ${event.number}`, badge,
       el("span", { class: "muted", text: event.parser ? `parser ${event.parser}` : "" })));
   if (event.feedback) {
-    turn.append(el("details", { class: "feedback" }, el("summary", { text: "validator feedback given to this attempt" }), el("pre", { text: event.feedback })));
+    turn.append(el("details", { class: "feedback" }, el("summary", { text: "validator feedback given to this attempt" }), el("pre", { text: event.feedback, attrs: { tabindex: "0" } })));
   }
   if (event.kit_title) turn.append(el("div", { class: "section-title", text: "KIT_TITLE" }), el("div", { text: event.kit_title }));
   if (event.manual) {
@@ -193,7 +281,7 @@ function attemptTurn(event) {
         el("li", {}, el("span", { class: "op", text: s.op }), s.summary))));
   }
   if (event.tagged) {
-    turn.append(el("details", { class: "tagged" }, el("summary", { text: "tagged text (<KIT_TITLE> / <MANUAL> / <INSTRUMENT>)" }), el("pre", { text: event.tagged })));
+    turn.append(el("details", { class: "tagged" }, el("summary", { text: "tagged text (<KIT_TITLE> / <MANUAL> / <INSTRUMENT>)" }), el("pre", { text: event.tagged, attrs: { tabindex: "0" } })));
   }
   if (event.simulation) {
     const sim = event.simulation;
@@ -211,33 +299,65 @@ function attemptTurn(event) {
   return turn;
 }
 
+const OUTCOME = {
+  verified: { cls: "ok", mark: "✔", text: "verified: review and approve before running" },
+  needs_review: { cls: "warn", mark: "⚠", text: "needs review: acknowledge each warning to approve" },
+  refused: { cls: "bad", mark: "✖", text: "refused: nothing can be approved; fix what it lists" },
+};
+function outcomeOf(run) {
+  const v = run.verification || {};
+  const key = v.outcome || (run.passed ? "verified" : "refused");
+  return { key, label: v.label || key.replace("_", " ").toUpperCase(), ...(OUTCOME[key] || OUTCOME.refused) };
+}
+
 function finalTurn(run) {
-  const ok = run.passed;
-  return el("div", { class: "turn final" },
+  const o = outcomeOf(run);
+  return el("div", { class: "turn final", attrs: { "data-run": run.run_id } },
     el("div", { class: "turn-head" }, "Result",
-      el("span", { class: `badge ${ok ? "ok" : "bad"}`, text: run.outcome }),
-      el("span", { class: "muted", text: ok ? "verified: review and approve before running" : "not verified: nothing can be approved" })),
+      el("span", { class: `badge ${o.cls}`, text: run.outcome }),
+      el("span", { class: `badge ${o.cls}`, attrs: { "data-outcome": o.key }, text: o.label }),
+      el("span", { class: "muted", text: `run ${run.run_id}: ${o.text}` })),
     run.error ? el("div", { class: "run-error", text: run.error }) : null,
     (run.notes || []).length ? el("ul", { class: "notes" }, run.notes.map((n) => el("li", { text: n }))) : null,
-    el("button", { class: "primary", text: "Open review", on: { click: () => { renderReview(run); switchView("review"); } } }));
+    el("button", { class: "primary", text: "Open review", attrs: { "aria-label": `Open review of run ${run.run_id}` },
+      on: { click: guard(() => openRun(run.run_id)) } }));
 }
 
 async function translate() {
+  if (state.submitting || state.job) return;  // one job per click, however fast the clicks
   const text = $("protocol-text").value;
   if (!text.trim()) throw new ApiError("InputError", "the protocol is empty: paste a procedure or load a text file");
   const body = {
     text, layout: currentLayout(), parser: $("parser").value, validator: $("validator").value,
     attempts: Number($("attempts").value), name: state.protocolName || "",
+    values: state.values, edited_from: state.editedFrom,
   };
-  const job = await api("POST", "/api/translate", body);
+  state.submitting = true;
+  $("translate").disabled = true;
+  let job;
+  try {
+    job = await api("POST", "/api/translate", body);
+  } catch (err) {
+    $("translate").disabled = false;
+    throw err;
+  } finally {
+    state.submitting = false;
+  }
   addTurn(userTurn(text, body.parser, body.validator));
-  state.job = job.id;
+  startFollowing(job.id);
+  $("progress").focus();  // the keyboard stays where the news appears
+}
+
+function startFollowing(id) {
+  state.job = id;
   state.seenEvents = 0;
   state.stage = null;
+  state.pinned = false;
+  try { sessionStorage.setItem(JOB_KEY, id); } catch (err) { /* no storage: no reattach */ }
   $("translate").disabled = true;
   $("cancel").disabled = false;
   setProgress("queued…", true);
-  poll(job.id);
+  follow(id);
 }
 
 function setProgress(text, running) {
@@ -246,32 +366,41 @@ function setProgress(text, running) {
   p.classList.toggle("running", !!running);
 }
 
-async function poll(id) {
+// Long polling: the server answers as soon as the job has news, so nothing waits on a timer.
+async function follow(id) {
   let job;
-  try {
-    job = await api("GET", `/api/jobs/${encodeURIComponent(id)}?since=${state.seenEvents}`);
-  } catch (err) {
-    finishJob(); showError(err); return;
-  }
-  let stage = null;
-  for (const event of job.events) {
-    if (event.type === "attempt") addTurn(attemptTurn(event));
-    if (event.type === "stage") stage = event;
-  }
-  state.seenEvents = job.event_count;
-  if (stage) state.stage = stage;
-  if (job.status === "queued" || job.status === "running") {
+  for (;;) {
+    try {
+      job = await api("GET", `/api/jobs/${encodeURIComponent(id)}/wait?since=${state.seenEvents}&timeout=20`);
+    } catch (err) {
+      finishJob(); showError(err); return;
+    }
+    let stage = null;
+    for (const event of job.events) {
+      if (event.type === "attempt") addTurn(attemptTurn(event));
+      if (event.type === "stage") stage = event;
+    }
+    state.seenEvents = job.event_count;
+    if (stage) state.stage = stage;
+    if (job.status !== "queued" && job.status !== "running") break;
     const s = state.stage;
     const text = s ? `attempt ${s.attempt} · ${s.stage}: ${s.message}` : "queued…";
     setProgress(job.cancel_requested ? "cancelling…" : text, true);
-    setTimeout(() => poll(id), 400);
-    return;
   }
   finishJob();
   if (job.status === "done") {
-    setProgress(`done: ${job.result.outcome}`);
-    addTurn(finalTurn(job.result));
-    renderReview(job.result);
+    const run = await api("GET", `/api/runs/${encodeURIComponent(job.result.run_id)}`);
+    setProgress(`done: run ${run.run_id} ${outcomeOf(run).label}`);
+    addTurn(finalTurn(run));
+    if (state.pinned && state.run && state.run.run_id !== run.run_id) {
+      // The reviewer opened another run meanwhile: the review keeps showing it.
+      addTurn(el("div", { class: "turn note", attrs: { role: "status" }, text: `The review still shows run ${state.run.run_id}, which you opened; open run ${run.run_id} with its button.` }));
+    } else {
+      state.editedFrom = ""; state.values = []; renderEditing(); saveDraft();
+      renderReview(run);
+      navigate(hashFor("review"));
+      focusReview();
+    }
   } else if (job.status === "cancelled") {
     setProgress("cancelled");
     addTurn(el("div", { class: "turn cancelled" }, el("div", { class: "turn-head" }, "Cancelled", el("span", { class: "badge warn", text: "stopped" }))));
@@ -284,6 +413,7 @@ async function poll(id) {
 
 function finishJob() {
   state.job = null;
+  try { sessionStorage.removeItem(JOB_KEY); } catch (err) { /* nothing kept */ }
   $("translate").disabled = false;
   $("cancel").disabled = true;
 }
@@ -317,13 +447,39 @@ async function assignWells(wells) {
   if (!wells.length) return;
   const view = state.layouts[state.size];
   const next = await api("POST", "/api/layout/assign", { layout: view.layout, wells, assignment: assignment() });
-  setLayout(next);
+  changeLayout(next, `${wells.length} well${wells.length > 1 ? "s" : ""} set to ${state.role} (Ctrl+Z undoes)`);
 }
+
+// A change the user makes: kept for undo (Ctrl+Z) and redo (Ctrl+Shift+Z or Ctrl+Y).
+function changeLayout(view, message) {
+  const before = state.layouts[state.size];
+  if (before) state.undo.push(before);
+  if (state.undo.length > 100) state.undo.shift();
+  state.redo = [];
+  setLayout(view, message);
+}
+
+function undoLayout(redo) {
+  const from = redo ? state.redo : state.undo, to = redo ? state.undo : state.redo;
+  const view = from.pop();
+  if (!view) { setStatus(redo ? "nothing to redo" : "nothing to undo"); return; }
+  to.push(state.layouts[state.size]);
+  setLayout(view, redo ? "redone" : "undone");
+}
+
+function setStatus(text) { $("layout-status").textContent = text; }
 
 function setLayout(view, message) {
   state.size = view.size;
   state.layouts[view.size] = view;
-  document.querySelectorAll("#plate-size button").forEach((b) => b.classList.toggle("on", Number(b.dataset.size) === view.size));
+  document.querySelectorAll("#plate-size button").forEach((b) => {
+    const on = Number(b.dataset.size) === view.size;
+    b.classList.toggle("on", on);
+    b.setAttribute("aria-pressed", on ? "true" : "false");
+  });
+  $("undo").disabled = !state.undo.length;
+  $("redo").disabled = !state.redo.length;
+  saveDraft();
   renderPlate();
   const used = Object.keys(view.cells).length;
   // Every layout liquid takes a reservoir position beside the protocol's own reagents.
@@ -343,10 +499,12 @@ function groupText(groups, width) {
 function renderPlate() {
   const view = state.layouts[state.size];
   const plate = clear($("plate"));
+  state.cursor = [Math.min(state.cursor[0], view.rows.length - 1), Math.min(state.cursor[1], view.columns - 1)];
   plate.dataset.size = view.size;
   plate.style.setProperty("--cols", view.columns);
   $("layout-title").textContent = `${view.size}-well plate` + (view.layout.name ? ` · ${view.layout.name}` : "");
-  plate.append(el("div", { class: "hdr corner", title: "select the whole plate", text: "✱", on: { click: guard(() => assignWells(allWells(view))) } }));
+  // The corner only selects: the whole plate is assigned with Enter or "Assign selection".
+  plate.append(el("div", { class: "hdr corner", title: "select the whole plate", text: "✱", on: { click: () => select(allWells(view)) } }));
   for (let c = 1; c <= view.columns; c++) {
     plate.append(el("div", { class: "hdr col-hdr", text: c, title: `column ${c}`, attrs: { "data-col": c },
       on: { click: guard(() => assignWells(view.rows.map((r) => r + c))) } }));
@@ -357,7 +515,8 @@ function renderPlate() {
     for (let c = 1; c <= view.columns; c++) {
       const name = r + c;
       const cell = view.cells[name];
-      const well = el("div", { class: "well" + (cell ? " " + cell.role : ""), attrs: { "data-well": name, "data-r": ri, "data-c": c - 1 } });
+      const picked = state.selection.includes(name), here = state.cursor[0] === ri && state.cursor[1] === c - 1;
+      const well = el("div", { class: "well" + (cell ? " " + cell.role : "") + (picked ? " selected" : "") + (here ? " cursor" : ""), attrs: { "data-well": name, "data-r": ri, "data-c": c - 1 } });
       if (cell) {
         well.append(el("span", { class: "lbl", text: cell.label }));
         if (cell.replicate && view.size === 96) well.append(el("span", { class: "rep", text: `r${cell.replicate}` }));
@@ -369,7 +528,70 @@ function renderPlate() {
     }
   });
   renderLegend(view);
+  renderInspector();
   requestAnimationFrame(drawGroups);
+}
+
+function select(wells) {
+  state.selection = wells;
+  document.querySelectorAll(".well").forEach((w) => w.classList.toggle("selected", wells.includes(w.dataset.well)));
+  $("assign-selection").disabled = !wells.length;
+  setStatus(wells.length ? `${wells.length} wells selected: Enter or “Assign selection” sets them to ${state.role}` : "selection cleared");
+}
+
+function cursorWell() {
+  const view = state.layouts[state.size];
+  return view.rows[state.cursor[0]] + (state.cursor[1] + 1);
+}
+
+// What one well holds: the inspector beside the plate (and its live text for screen readers).
+function renderInspector() {
+  const view = state.layouts[state.size];
+  const name = cursorWell();
+  const cell = view.cells[name];
+  const box = clear($("inspector"));
+  box.append(el("dt", { text: "well" }), el("dd", { text: name }));
+  const rows = cell ? [["role", cell.role], ["liquid", cell.liquid], ["label", cell.label],
+    ["concentration", cell.concentration ?? "–"], ["replicate", cell.replicate ?? "–"]] : [["role", "empty"]];
+  for (const [k, v] of rows) box.append(el("dt", { text: k }), el("dd", { text: v }));
+  document.querySelectorAll(".well.cursor").forEach((w) => w.classList.remove("cursor"));
+  const node = document.querySelector(`.well[data-well="${name}"]`);
+  if (node) node.classList.add("cursor");
+}
+
+function plateKey(event) {
+  const view = state.layouts[state.size];
+  const key = event.key;
+  const moves = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] };
+  if ((event.ctrlKey || event.metaKey) && key.toLowerCase() === "z") { event.preventDefault(); undoLayout(event.shiftKey); return; }
+  if ((event.ctrlKey || event.metaKey) && key.toLowerCase() === "y") { event.preventDefault(); undoLayout(true); return; }
+  if (moves[key]) {
+    event.preventDefault();
+    const [dr, dc] = moves[key];
+    if (event.shiftKey && !state.anchor) state.anchor = state.cursor.slice();
+    if (!event.shiftKey) state.anchor = null;
+    state.cursor = [Math.max(0, Math.min(view.rows.length - 1, state.cursor[0] + dr)),
+      Math.max(0, Math.min(view.columns - 1, state.cursor[1] + dc))];
+    if (state.anchor) {
+      state.drag = { anchor: state.anchor, current: state.cursor };
+      const wells = dragWells();
+      state.drag = null;
+      select(wells);
+    } else if (state.selection.length) {
+      select([]);
+    }
+    renderInspector();
+    const cell = view.cells[cursorWell()];
+    $("plate-live").textContent = `${cursorWell()}: ${cell ? cell.label : "empty"}`;
+  } else if (key === "Enter" || key === " ") {
+    event.preventDefault();
+    const wells = state.selection.length ? state.selection : [cursorWell()];
+    state.anchor = null;
+    guard(async () => { await assignWells(wells); select([]); })();
+  } else if (key === "Escape") {
+    state.anchor = null;
+    select([]);
+  }
 }
 
 function allWells(view) {
@@ -452,14 +674,19 @@ function setupPlateMouse() {
   document.addEventListener("mouseup", () => {
     if (!state.drag) return;
     const wells = dragWells();
+    state.cursor = state.drag.current.slice();
     state.drag = null;
     guard(() => assignWells(wells))();
   });
+  plate.addEventListener("keydown", plateKey);
 }
 
 function setRole(role) {
   state.role = role;
-  document.querySelectorAll("#roles .role").forEach((b) => b.classList.toggle("on", b.dataset.role === role));
+  document.querySelectorAll("#roles .role").forEach((b) => {
+    b.classList.toggle("on", b.dataset.role === role);
+    b.setAttribute("aria-pressed", b.dataset.role === role ? "true" : "false");
+  });
   document.querySelectorAll(".fields[data-for]").forEach((f) => { f.hidden = !f.dataset.for.split(" ").includes(role); });
   if (role === "control" && !$("prefix").value) $("prefix").placeholder = "QC";
   if (role === "sample") $("prefix").placeholder = "S";
@@ -478,7 +705,7 @@ async function applyPreset() {
     replicates: Math.min(3, Number($("replicates").value) || 2), top_concentration: num("concentration"),
     dilution: num("dilution") || 2,
   };
-  setLayout(await api("POST", "/api/layout/preset", body));
+  changeLayout(await api("POST", "/api/layout/preset", body), "preset applied (Ctrl+Z undoes)");
 }
 
 async function exportLayout() {
@@ -495,11 +722,11 @@ async function importLayout(event) {
   if (file.size > 500000) throw new ApiError("LayoutError", `${file.name} is too large for a layout (${(file.size / 1e6).toFixed(1)} MB)`);
   const csv = await file.text();
   const view = await api("POST", "/api/layout/import", { csv, name: file.name.replace(/\.csv$/i, "") });
-  setLayout(view, `imported ${file.name}: ${Object.keys(view.cells).length} wells`);
+  changeLayout(view, `imported ${file.name}: ${Object.keys(view.cells).length} wells`);
 }
 
 async function clearLayout() {
-  setLayout(await api("POST", "/api/layout/empty", { size: state.size }), "plate cleared");
+  changeLayout(await api("POST", "/api/layout/empty", { size: state.size }), "plate cleared (Ctrl+Z undoes)");
 }
 
 /* ---------- 3. review ---------- */
@@ -520,7 +747,7 @@ function commandBlock(step, rejection) {
   if (!step.commands.length) {
     return el("div", { class: "nosource", text: state.run && state.run.compiled === false ? "not compiled: the compiler refused the protocol (see the verdict)" : "no robot commands (manual or merged step)" });
   }
-  return el("ol", { class: "cmds", attrs: { "data-step": step.index } }, step.commands.map((c) =>
+  return el("ol", { class: "cmds", attrs: { "data-step": step.index, tabindex: "0", "aria-label": `robot commands of step ${typeof step.index === "number" ? step.index + 1 : step.index}` } }, step.commands.map((c) =>
     el("li", { class: rejection && rejection.index === c.index ? "bad" : "", title: `command ${c.index + 1}` },
       el("span", { class: "rule", text: c.rule || "—" }), c.label)));
 }
@@ -536,7 +763,10 @@ function renderVerdict(run) {
   const box = clear($("verdict"));
   const v = run.verdict;
   if (!v) { box.append(el("span", { class: "big bad", text: "NOT SIMULATED" })); return; }
-  box.append(el("span", { class: `big ${run.passed ? "ok" : "bad"}`, attrs: { "data-verdict": run.passed ? "passed" : "failed" }, text: run.passed ? "✔ PASSED" : v.ok ? "✖ NOT VERIFIED" : "✖ REJECTED" }));
+  const o = outcomeOf(run);
+  const text = o.key !== "refused" ? `${o.mark} ${o.label}` : v.ok ? "✖ REFUSED" : "✖ REJECTED";
+  box.append(el("span", { class: `big ${o.cls}`, attrs: { "data-verdict": run.passed ? "passed" : "failed", "data-outcome": o.key }, text }));
+  if ((run.verification || {}).family) box.append(el("span", { class: "family", text: `assay family: ${run.verification.family}` }));
   if (v.rejection) {
     box.append(el("span", { class: "reason", text: rejectionText(v.rejection) }));
   } else if (!run.passed) {
@@ -549,7 +779,8 @@ function renderVerdict(run) {
 // verdict so the reviewer checks them before approving.
 function renderAssumptions(run) {
   const box = clear($("assumptions"));
-  const items = run.assumptions || [];
+  // A dispense a person does is not an assumption: it is the banner and a manual step.
+  const items = (run.assumptions || []).filter((a) => a.source !== "samples by hand");
   box.hidden = !items.length;
   if (!items.length) return;
   box.append(el("div", { class: "title", text: `Assumptions (${items.length}): values the protocol does not state exactly` }),
@@ -557,12 +788,108 @@ function renderAssumptions(run) {
       el("span", { class: "source", text: a.source }), a.message))));
 }
 
+function renderByHand(run) {
+  const box = clear($("by-hand"));
+  const hand = run.by_hand || { steps: [], liquids: [] };
+  box.hidden = !hand.steps.length;
+  if (!hand.steps.length) return;
+  const wells = hand.liquids.reduce((n, l) => n + l.wells, 0);
+  box.append(el("strong", { text: `You pipette in this run: ${hand.liquids.length} liquids into ${wells} wells by hand. ` }),
+    el("ul", {}, hand.steps.map((h) => el("li", { text: h.message }))),
+    el("span", { text: "They are listed under “Manual steps (yours)” and in the bill of materials." }));
+}
+
+function sourceLine(run, line) {
+  const lines = ((run.source || {}).text || "").split("\n");
+  return line && line <= lines.length ? lines[line - 1] : "";
+}
+
+// Every finding of the final attempt: check id, step, line (quoted), wells and the fix.
+function renderFindings(run) {
+  const box = clear($("review-findings"));
+  const last = (run.attempts || [])[run.attempts.length - 1];
+  const findings = last ? last.findings : [];
+  const toAck = (run.verification || {}).to_acknowledge || [];
+  const acked = new Set((run.verification || {}).acknowledged || []);
+  box.hidden = !findings.length && !toAck.length;
+  if (box.hidden) return;
+  box.append(el("h2", { text: `Findings (${findings.length})` }));
+  box.append(el("ul", { class: "findings" }, findings.map((f) => {
+    const quote = sourceLine(run, f.line);
+    return el("li", { class: f.severity === "error" ? "error" : "", attrs: { "data-check": f.check || f.criterion } },
+      el("span", { class: "where", text: [f.severity, f.check || f.criterion, f.step_number ? `step ${f.step_number}` : "", f.line ? `line ${f.line}` : "", (f.wells || []).length ? `wells ${f.wells.join(" ")}` : ""].filter(Boolean).join(" · ") }),
+      f.message, f.fix ? el("span", { class: "fix", text: ` Fix: ${f.fix}` }) : null,
+      quote ? el("div", { class: "quote" }, el("span", { class: "muted", text: `line ${f.line}: ` }), el("mark", { text: quote })) : null);
+  })));
+  if (toAck.length) {
+    box.append(el("fieldset", { class: "ack" }, el("legend", { text: "Acknowledge each warning to approve" }),
+      toAck.map((w, i) => el("label", { class: "ack-item" },
+        el("input", { attrs: { type: "checkbox", "data-warning": String(i), ...(acked.has(w) ? { checked: "", disabled: "" } : {}) }, on: { change: updateApprove } }), w))));
+  }
+}
+
+function acknowledged() {
+  const toAck = ((state.run || {}).verification || {}).to_acknowledge || [];
+  return [...document.querySelectorAll("#review-findings input[data-warning]")].filter((c) => c.checked).map((c) => toAck[Number(c.dataset.warning)]);
+}
+
+function updateApprove() {
+  const run = state.run;
+  if (!run) return;
+  const o = outcomeOf(run);
+  const toAck = (run.verification || {}).to_acknowledge || [];
+  const ready = o.key === "verified" || (o.key === "needs_review" && acknowledged().length === toAck.length);
+  const approve = $("approve");
+  approve.disabled = !!run.approval || o.key === "refused" || !ready || !run.digest;
+  approve.title = o.key === "refused" ? "a REFUSED run cannot be approved" : ready ? "" : "acknowledge each warning first";
+}
+
+function renderValuesForm(run) {
+  const step = clear($("value-step"));
+  for (const s of run.steps || []) step.append(el("option", { attrs: { value: String(s.index + 1) }, text: `#${s.index + 1} ${s.op}: ${s.summary}` }));
+  $("values-box").hidden = !(run.steps || []).length;
+  renderValueList();
+}
+
+function renderValueList() {
+  const list = clear($("value-list"));
+  for (const [i, v] of state.values.entries()) {
+    list.append(el("li", {}, v, el("button", { class: "link", text: "remove", attrs: { type: "button", "aria-label": `remove ${v}` }, on: { click: () => { state.values.splice(i, 1); renderValueList(); } } })));
+  }
+  $("values-rerun").disabled = !state.values.length;
+}
+
+function addValue() {
+  const value = $("value-text").value.trim();
+  if (!value) throw new ApiError("InputError", "type the value with its unit, e.g. 100 uL, 30 min, 37 C");
+  state.values.push(`${$("value-step").value}.${$("value-param").value}=${value}`);
+  $("value-text").value = "";
+  renderValueList();
+}
+
+async function rerunWithValues() {
+  const values = state.values.slice();
+  await editRun(state.run.run_id);
+  state.values = values;
+  renderEditing();
+  navigate("#/protocol");
+  await translate();
+}
+
+function focusReview() {
+  requestAnimationFrame(() => $("review-title").focus());
+}
+
 function renderReview(run) {
   state.run = run;
   $("review-empty").hidden = true;
   $("review").hidden = false;
+  $("review-title").textContent = `Review of run ${run.run_id}` + (run.protocol_name ? ` · ${run.protocol_name}` : "");
   renderVerdict(run);
+  renderByHand(run);
   renderAssumptions(run);
+  renderFindings(run);
+  renderValuesForm(run);
   const figures = clear($("figures"));
   const fig = (label, value) => figures.append(el("div", {}, el("dt", { text: label }), el("dd", { text: value, title: String(value) })));
   fig("outcome", run.outcome);
@@ -570,15 +897,16 @@ function renderReview(run) {
   fig("est. run time", duration(run.estimated_time_s));
   fig("commands", run.command_count ?? "–");
   fig("tips", run.bom ? run.bom.tips : "–");
-  const approve = $("approve");
-  approve.disabled = !run.passed || !!run.approval;
-  approve.title = run.passed ? "" : "only a run that passed can be approved";
+  fig("plan sha256", run.digest ? run.digest.slice(0, 12) : "–");
+  updateApprove();
+  const o = outcomeOf(run);
+  const detail = (run.approvals || [])[run.approvals.length - 1];
   $("approval").textContent = run.approval
-    ? `approved by ${run.approval.by} on ${new Date(run.approval.at).toLocaleString()}`
-    : run.passed ? "not approved yet" : "cannot be approved: the run did not pass";
+    ? `approved by ${run.approval.by} on ${new Date(run.approval.at).toLocaleString()}` + (detail ? ` (${detail.outcome.replace("_", " ")}, plan ${detail.digest.slice(0, 12)}${detail.acknowledged.length ? `, ${detail.acknowledged.length} warning(s) acknowledged` : ""})` : "")
+    : o.key === "refused" ? "cannot be approved: the run is REFUSED" : "not approved yet";
   const downloads = clear($("downloads"));
   if ((run.downloads || []).length) {
-    downloads.append(el("span", { class: "dl-title", text: run.passed ? "Download (verified):" : "Download draft (NOT verified, for review only):" }));
+    downloads.append(el("span", { class: "dl-title", text: run.releasable ?? run.passed ? "Download (verified):" : "Download draft (NOT verified, for review only):" }));
   }
   for (const d of run.downloads || []) {
     downloads.append(el("a", { class: d.verified ? "verified" : "unverified", text: d.label, attrs: { href: d.url, download: d.filename, "data-name": d.name },
@@ -602,17 +930,25 @@ function renderReview(run) {
       el("div", {}, el("span", { class: "op", text: "set-up" }), "commands of no single step"),
       el("div"), commandBlock({ index: "other", commands: run.other_commands }, rejection)));
   }
-  renderBom(run.bom);
+  renderBom(run.bom, run.by_hand);
   renderDeck(run.deck);
   const manual = clear($("manual"));
+  for (const h of (run.by_hand || {}).steps || []) manual.append(el("li", { class: "by-hand", text: `By hand (step ${h.step + 1}): ${h.message}` }));
   for (const m of run.manual || []) manual.append(el("li", { text: m.text }));
   for (const r of run.reservoirs || []) manual.append(el("li", { text: `Load reservoir ${r.position}: ${r.reagent}${r.role === "wash" ? " (wash)" : ""}` }));
   if (!manual.children.length) manual.append(el("li", { class: "muted", text: "none" }));
 }
 
-function renderBom(bom) {
+function renderBom(bom, hand) {
   const box = clear($("bom"));
   if (!bom) { box.append(el("p", { class: "muted", text: "not simulated: the protocol was not compiled" })); return; }
+  const liquids = (hand || {}).liquids || [];
+  if (liquids.length) {
+    box.append(el("div", { class: "table-wrap", attrs: { tabindex: "0", role: "region", "aria-label": "liquids you pipette by hand" } }, el("table", { class: "table bom by-hand" },
+      el("caption", { text: "Pipetted by you (not in the reservoir)" }),
+      el("thead", {}, el("tr", {}, el("th", { text: "Liquid" }), el("th", { text: "Wells" }), el("th", { text: "Volume" }))),
+      el("tbody", {}, liquids.map((l) => el("tr", {}, el("td", { text: l.liquid }), el("td", { class: "num", text: l.wells }), el("td", { class: "num", text: volume(l.volume_ul) })))))));
+  }
   const body = el("tbody", {}, bom.reservoirs.map((r) => el("tr", {},
     el("td", { class: "num", text: r.position }), el("td", { text: r.liquid }), el("td", { class: "num", text: volume(r.volume_ul) }))));
   box.append(el("table", { class: "table bom" }, el("thead", {}, el("tr", {}, el("th", { text: "Res." }), el("th", { text: "Load" }), el("th", { text: "Volume" }))), body));
@@ -668,7 +1004,9 @@ async function approveRun() {
   const run = state.run;
   const by = $("approver").value.trim();
   if (!by) throw new ApiError("InputError", "type your name in “Approved by” first: the run store records who approved");
-  const updated = await api("POST", `/api/runs/${encodeURIComponent(run.run_id)}/approve`, { by });
+  // The request names what the page shows: the server refuses it for another run or plan.
+  const updated = await api("POST", `/api/runs/${encodeURIComponent(run.run_id)}/approve`,
+    { by, run_id: run.run_id, digest: run.digest, acknowledged: acknowledged() });
   renderReview(updated);
 }
 
@@ -682,23 +1020,70 @@ async function loadRuns() {
     body.append(el("tr", { attrs: { "data-run": r.run_id } },
       el("td", { text: new Date(r.created).toLocaleString() }),
       el("td", { class: "name", text: r.name || "pasted text", title: `parser ${r.parser} · validator ${r.validator}` }),
-      el("td", {}, el("span", { class: `badge ${r.passed ? "ok" : "bad"}`, text: r.outcome })),
+      el("td", {}, el("span", { class: `badge ${OUTCOME[r.verification] ? OUTCOME[r.verification].cls : r.passed ? "ok" : "bad"}`, text: r.verification ? r.verification.replace("_", " ") : r.outcome })),
       el("td", { text: r.approved ? "approved" : "—" }),
-      el("td", {}, el("button", { text: "Open", on: { click: guard(() => openRun(r.run_id)) } }))));
+      el("td", { class: "actions" },
+        el("button", { text: "Open", attrs: { type: "button", "aria-label": `Open review of run ${r.run_id} (${r.name || "pasted text"})` }, on: { click: guard(() => openRun(r.run_id)) } }),
+        el("button", { text: "Edit", attrs: { type: "button", "aria-label": `Edit and translate again run ${r.run_id} (${r.name || "pasted text"})` }, on: { click: () => navigate(`#/runs/${encodeURIComponent(r.run_id)}`) } }))));
   }
 }
 
-async function openRun(id) {
-  renderReview(await api("GET", `/api/runs/${encodeURIComponent(id)}`));
-  switchView("review");
+// Opening a run is the user's choice: while a job runs, its result will not replace it.
+async function openRun(id, options) {
+  const run = await api("GET", `/api/runs/${encodeURIComponent(id)}`);
+  if (state.job) state.pinned = true;
+  renderReview(run);
+  if (!options || options.route !== false) navigate(hashFor("review"));
+  focusReview();
+}
+
+async function editRun(id) {
+  const run = state.run && state.run.run_id === id ? state.run : await api("GET", `/api/runs/${encodeURIComponent(id)}`);
+  await loadInputs(run.source, run.run_id, []);
+  saveDraft();
 }
 
 /* ---------- start ---------- */
 
+function tabKeys(event) {
+  const tabs = [...document.querySelectorAll(".tab")];
+  const i = tabs.indexOf(event.target);
+  const step = { ArrowRight: 1, ArrowLeft: -1 }[event.key];
+  if (i < 0 || !step) return;
+  const next = tabs[(i + step + tabs.length) % tabs.length];
+  next.focus();
+  switchView(next.dataset.view);
+}
+
+// After a reload: the draft comes back, and a job still running is followed again.
+async function reattach() {
+  let id = null;
+  try { id = sessionStorage.getItem(JOB_KEY); } catch (err) { id = null; }
+  if (!id) return;
+  let job;
+  try {
+    job = await api("GET", `/api/jobs/${encodeURIComponent(id)}`);
+  } catch (err) {
+    finishJob();  // the server restarted: the run, if it finished, is in Runs
+    return;
+  }
+  addTurn(el("div", { class: "turn note", attrs: { role: "status" }, text: `Reconnected to the translation started before the reload (job ${id}).` }));
+  startFollowing(job.id);
+}
+
 function start() {
   document.querySelectorAll(".tab").forEach((t) => t.addEventListener("click", () => switchView(t.dataset.view)));
+  $("tabs").addEventListener("keydown", tabKeys);
+  window.addEventListener("hashchange", guard(route));
+  $("undo").addEventListener("click", () => undoLayout(false));
+  $("redo").addEventListener("click", () => undoLayout(true));
+  $("assign-selection").addEventListener("click", guard(async () => { await assignWells(state.selection); select([]); }));
+  $("value-add").addEventListener("click", guard(addValue));
+  $("values-rerun").addEventListener("click", guard(rerunWithValues));
+  $("edit-run").addEventListener("click", () => { if (state.run) navigate(`#/runs/${encodeURIComponent(state.run.run_id)}`); });
+  for (const id of ["parser", "validator", "attempts"]) $(id).addEventListener("change", saveDraft);
   $("error-close").addEventListener("click", clearError);
-  $("protocol-text").addEventListener("input", () => { state.protocolName = ""; updateSize(); });
+  $("protocol-text").addEventListener("input", () => { state.protocolName = ""; updateSize(); saveDraft(); });
   $("protocol-file").addEventListener("change", guard(loadProtocolFile));
   $("translate").addEventListener("click", guard(translate));
   $("cancel").addEventListener("click", guard(cancelJob));
@@ -717,7 +1102,9 @@ function start() {
   setRole("calibrant");
   guard(async () => {
     await loadOptions();
-    setLayout(await api("POST", "/api/layout/empty", { size: 96 }));
+    if (!(await restoreDraft())) setLayout(await api("POST", "/api/layout/empty", { size: 96 }));
+    await route();
+    await reattach();
     document.body.dataset.ready = "true";
   })();
 }
