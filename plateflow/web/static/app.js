@@ -399,6 +399,7 @@ async function follow(id) {
     } else {
       state.editedFrom = ""; state.values = []; renderEditing(); saveDraft();
       renderReview(run);
+      showView("review");  // shown now, so that focus can land in it
       navigate(hashFor("review"));
       focusReview();
     }
@@ -1034,6 +1035,7 @@ async function openRun(id, options) {
   const run = await api("GET", `/api/runs/${encodeURIComponent(id)}`);
   if (state.job) state.pinned = true;
   renderReview(run);
+  showView("review");
   if (!options || options.route !== false) navigate(hashFor("review"));
   focusReview();
 }
