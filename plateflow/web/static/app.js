@@ -458,7 +458,8 @@ function changeLayout(view, message) {
   if (before) state.undo.push(before);
   if (state.undo.length > 100) state.undo.shift();
   state.redo = [];
-  setLayout(view, message);
+  setLayout(view);  // the status keeps its reservoir warning; the change is said after it
+  if (message) $("layout-status").textContent += ` · ${message}`;
 }
 
 function undoLayout(redo) {

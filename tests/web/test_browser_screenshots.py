@@ -1,0 +1,45 @@
+"""Screenshots of every view at 800 and 1280 px for docs/screenshots/ (PLATEFLOW_DOC_SHOTS=1).
+
+They are for people to look at, not assertions; the test only checks that each view
+fits the window's width.  Without the variable they go to the artifacts folder.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.parametrize("width", [800, 1280])
+def test_screenshots_of_every_view(browser, live_server, repo: Path, screenshots: Path, width):
+    folder = REPO / "docs" / "screenshots" if os.environ.get("PLATEFLOW_DOC_SHOTS") \
+        else screenshots
+    context = browser.new_context(viewport={"width": width, "height": 800}, bypass_csp=True)
+    page = context.new_page()
+    page.goto(live_server + "/")
+    page.wait_for_selector("body[data-ready=true]")
+    page.click("#tab-layout")
+    page.click("#apply-preset")
+    page.wait_for_selector(".well.sample")
+    page.screenshot(path=str(folder / f"web-layout-{width}.png"))
+    page.click("#tab-protocol")
+    page.fill("#protocol-text", (repo / "examples" / "elisa_kit_manual.txt").read_text(
+        encoding="utf-8"))
+    page.click("#translate")
+    page.wait_for_selector("#view-review.active #verdict [data-outcome]", timeout=60_000)
+    page.screenshot(path=str(folder / f"web-review-{width}.png"))
+    page.click("#tab-protocol")
+    page.screenshot(path=str(folder / f"web-protocol-{width}.png"))
+    page.click("#tab-runs")
+    page.wait_for_selector("#runs-body tr")
+    page.screenshot(path=str(folder / f"web-runs-{width}.png"))
+    for view in ("protocol", "layout", "review", "runs"):
+        page.click(f"#tab-{view}")
+        assert page.evaluate("document.documentElement.scrollWidth - innerWidth") <= 1, view
+    context.close()
