@@ -51,6 +51,9 @@ class TranslateRequest(BaseModel):
     validator: str = Field(default="rules", max_length=500)
     attempts: int = Field(default=3, ge=1, le=MAX_ATTEMPTS)
     name: str = Field(default="", max_length=200, description="e.g. the uploaded file's name.")
+    values: list[str] = Field(default_factory=list, max_length=100, description=(
+        "Values the text leaves out, as `translate --set`: '3.volume=100 uL'."))
+    edited_from: str = Field(default="", max_length=80, description="The run this one redoes.")
 
 
 def _check_text(text: str) -> None:
@@ -75,10 +78,14 @@ def start_translation(body: TranslateRequest, request: Request) -> dict:
         validator = check_allowed(body.validator, settings.models, "validator")
     except NotAllowed as exc:
         raise HTTPException(400, str(exc)) from None
+    from plateflow.loop.overrides import parse_setting
+
+    user_values = [parse_setting(v) for v in body.values]  # a bad setting is refused now
     work = partial(request.app.state.translation_work, text=body.text, layout=body.layout,
                    parser=parser, validator=validator, attempts=body.attempts,
                    name=body.name, store_path=settings.store_path, platform=settings.platform,
-                   config=request.app.state.config)
+                   config=request.app.state.config, user_values=user_values,
+                   edited_from=body.edited_from)
     client = request.client.host if request.client else ""
     try:
         return request.app.state.jobs.submit("translate", work, client=client)
