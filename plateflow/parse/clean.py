@@ -19,8 +19,10 @@ _EMPHASIS = re.compile(r"(\*\*|__|\*|`+)(?=\S)(.+?)(?<=\S)\1")
 _UNDERSCORE = re.compile(r"(?<![\w_])_(?=\S)([^_]+?)(?<=\S)_(?![\w_])")
 _STRAY_MARK = re.compile(r"(?<![\w*])\*+|\*+(?![\w*])|`+")
 _HTML = re.compile(r"</?[a-zA-Z][^>]{0,40}>")
-_CAMEL_GLUE = re.compile(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2,}|[A-Z]{2,}))")
-_CAMEL_WORD = re.compile(r"[A-Za-z]*[a-z]{3}[A-Z](?:[a-z]{2,}|[A-Z]{2,})[A-Za-z]*")
+_CAMEL_GLUE = re.compile(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2}|[A-Z]{2}))")
+_LETTER_RUN = re.compile(r"[A-Za-z]+")
+"""One maximal run of letters: each character is looked at once (a pattern that looks for the
+camel point inside ``[A-Za-z]*`` retries from every letter and takes quadratic time)."""
 _RST_MATH = re.compile(r":math:`([^`]*)`(?:\\ )?")
 _MATH_SYMBOLS = {"\\mu": "µ", "^{\\circ}": "°", "\\circ": "°", "^\\circ": "°", "\\times": "x",
                  "\\pm": "±", "\\le": "≤", "\\ge": "≥", "\\degree": "°"}
@@ -109,11 +111,15 @@ def _split_camel(text: str, vocab: Counter[str] | None) -> str:
     """
     def split(match: re.Match) -> str:
         word = match.group(0)
+        if len(word) < 6 or not _CAMEL_GLUE.search(word):
+            return word
         if vocab is not None and vocab.get(word.lower(), 0) > 1:
             return word
         return _CAMEL_GLUE.sub(" ", word)
 
-    return _CAMEL_WORD.sub(split, text)
+    if not _CAMEL_GLUE.search(text):
+        return text
+    return _LETTER_RUN.sub(split, text)
 
 
 def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:

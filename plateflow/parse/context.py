@@ -54,6 +54,18 @@ class ParseContext:
     manual: list[ManualStep] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     manual_keys: set[str] = field(default_factory=set)
+    by_start: dict[int, list[Draft]] = field(default_factory=dict)
+    """The drafts of each source offset, so that "did this sentence make a step" is one
+    look-up, not a scan of every draft so far (which made long texts quadratic)."""
+
+    def add_draft(self, draft: Draft) -> None:
+        """Append ``draft`` (the only way drafts are added while reading)."""
+        self.drafts.append(draft)
+        self.by_start.setdefault(draft.span.start, []).append(draft)
+
+    def drafts_at(self, start: int) -> list[Draft]:
+        """The drafts made so far from the sentence that starts at offset ``start``."""
+        return self.by_start.get(start, [])
 
     def warn(self, message: str) -> None:
         if message not in self.warnings:

@@ -44,7 +44,15 @@ def parse_protocol(text: str) -> StructuredProtocol:
     segmented = segment(text)
     vocab = vocabulary(text)
     ctx = ParseContext()
-    reader = SentenceReader(ctx, lambda raw: clean_inline(raw, vocab))
+    cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
+
+    def clean(raw: str) -> str:
+        text = cleaned.get(raw)
+        if text is None:
+            text = cleaned[raw] = clean_inline(raw, vocab)
+        return text
+
+    reader = SentenceReader(ctx, clean)
     # the first list item: prose paragraphs above a numbered procedure introduce it
     reader.first_list_block = next((s.block for s in segmented.sentences if s.kind == "list"),
                                    None)

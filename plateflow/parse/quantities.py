@@ -136,6 +136,9 @@ _CAPACITY_BEFORE = re.compile(
     r"tipracks?|tips|\d+[- ]?well\s+(?:plates?|reservoirs?)|reservoirs?|troughs?)\s*$", re.I)
 """Volumes that size labware, not liquid: "300 µL tips", "Micropipette 20-200 µl",
 "NEST 12 Well Reservoir 15 mL", "96 Well Plate 360 µL Flat"."""
+_CAPACITY_WORDS = ("pip", "channel", "tip", "well", "reservoir", "trough")
+"""Every _CAPACITY_BEFORE match holds one of these (a cheap test before the search)."""
+
 
 
 @lru_cache(maxsize=256)
@@ -204,15 +207,19 @@ def _find_volumes(text: str) -> tuple[Found, ...]:
         if isinstance(value, float) and value <= 0:
             continue
         rest = text[match.end():match.end() + 40]
-        per = ""
-        if _PER_WELL_RE.match(rest) and not _FINAL_VOLUME_BEFORE.search(
-                text[max(0, match.start() - 30):match.start()]):
-            per = "well"
         before = text[max(0, match.start() - 30):match.start()]
-        if _FINAL_VOLUME_BEFORE.search(before):
+        low_before = before.lower()
+        # the look-behind patterns try every start in the window: test their words first
+        final = ("final" in low_before or "total" in low_before) and bool(
+            _FINAL_VOLUME_BEFORE.search(before))
+        per = ""
+        if final:
             per = "other"  # "so the final volume is 100 µl in each well": a total, not an addition
-        elif _PER_OTHER_RE.match(rest) or _CAPACITY_AFTER.match(rest) or \
-                _CAPACITY_BEFORE.search(before):
+        elif _PER_WELL_RE.match(rest):
+            per = "well"
+        if not final and (_PER_OTHER_RE.match(rest) or _CAPACITY_AFTER.match(rest) or (
+                any(word in low_before for word in _CAPACITY_WORDS)
+                and _CAPACITY_BEFORE.search(before))):
             per = "other"
         hits.append(Found("volume", value, match.start(), match.end(), match.group(0).strip(),
                           unit, (match.group("hedge") or "").strip(), alts, per))

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.memo import short_text_cache
 from plateflow.parse.quantities import find_volumes
 
 _PAREN = re.compile(r"\([^()]*\)|\[[^\[\]]*\]")
@@ -118,6 +119,7 @@ def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
     return text
 
 
+@short_text_cache()
 def clean_phrase(text: str) -> str:
     """A reagent phrase without leading volumes, determiners, concentrations or tails."""
     text = text.strip().lstrip(":;,.->→ ").strip().strip("\"'")
@@ -215,6 +217,7 @@ def _singular(word: str) -> str:
     return word
 
 
+@short_text_cache()
 def reagent_key(name: str) -> str:
     """Identity of a liquid across spellings ("1X Wash Buffer" = "diluted wash buffers").
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import bisect
 import re
+import string
 from dataclasses import dataclass, field
 
 from plateflow.parse.verbs import clause_verb, is_verb_start
@@ -71,8 +72,10 @@ _ABBREVIATIONS = frozenset({
 _SENTENCE_END = re.compile(
     r"(?<=[.!?])[\"')\]]*\s+(?=[\"'(\[]*[A-Z0-9•*]|$)"
     r"|(?<=[a-z]{2}[.!?])(?=[A-Z][a-z])"
-    r"|\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:)"
+    r"|(?<!\s)\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:)"
 )
+"""Where a sentence may end.  Each run of spaces is entered only at its start (the
+look-behinds), so a long run of spaces costs one scan, not one per space."""
 _GLUED_VERB = re.compile(
     r"(?<=[a-z0-9)\]])\s+(?=(?:Add|Coat|Remove|Wash|Incubate|Aspirate|Pipette|Dispense|Read|"
     r"Block|Mix|Shake|Seal|Cover|Dilute|Prepare|Transfer|Discard|Decant|Dump|Repeat|Stop)\s+"
@@ -421,16 +424,41 @@ def _aside_blocks(text: str, blocks: list) -> set[int]:
     return inside
 
 
+_WINDOW = 80
+"""Characters before a sentence end that decide whether it is an abbreviation or an initial."""
+
+
+def _trailing_word(before: str) -> str:
+    """The abbreviation candidate ending ``before``: ``"e.g"`` of ``"... e.g."``, else ''.
+
+    The longest tail of ASCII letters and dots that starts with a letter and ends with a
+    dot, without that final dot (what ``([A-Za-z][A-Za-z.]*)\\.$`` finds, in one backward scan).
+    """
+    if not before.endswith("."):
+        return ""
+    k = len(before) - 1
+    while k > 0 and (before[k - 1] == "." or before[k - 1] in string.ascii_letters):
+        k -= 1
+    while k < len(before) - 1 and before[k] == ".":
+        k += 1
+    return before[k:-1] if k < len(before) - 1 else ""
+
+
 def _split_sentences(raw: str) -> list[tuple[int, int]]:
     """Sentence boundaries inside one block, respecting abbreviations and decimals."""
     cuts = [0]
     for match in _SENTENCE_END.finditer(raw):
         position = match.start()
-        before = raw[:position].rstrip("\"')] ")
-        word = re.search(r"([A-Za-z][A-Za-z.]*)\.$", before)
-        if word and word.group(1).lower().rstrip(".") in _ABBREVIATIONS:
+        # only the word before the cut matters: look at a bounded window, never the whole
+        # prefix (re-reading the prefix for every sentence end is quadratic in the block)
+        window_start = max(0, position - _WINDOW)
+        before = raw[window_start:position].rstrip("\"')] ")
+        word = _trailing_word(before)
+        if word and word.lower().rstrip(".") in _ABBREVIATIONS:
             continue
-        if re.search(r"(?:^|[\s(])[A-Z]\.$", before):
+        if len(before) >= 2 and before[-1] == "." and "A" <= before[-2] <= "Z" and (
+                (len(before) == 2 and window_start == 0) or
+                (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
             continue  # an initial ("M. Fitzpatrick")
         cuts.append(match.end() if match.end() > position else position)
     for match in _GLUED_VERB.finditer(raw):

@@ -221,6 +221,21 @@ _VOLUME_HINT = re.compile(
     r"(?P<name>\w[\w .µμ-]{2,60}?)\s*\(\s*(?P<v>\d+(?:\.\d+)?)\s*(?:µ|μ|u)[lL]\s*(?:per|/|a|an)\s*"
     r"(?:sample|well|test|reaction|assay)\s*\)", re.I)
 """'11 mL luciferase reagent (100 µL per sample)': the per-well volume of a reagent."""
+_VOLUME_HINT_TAIL = re.compile(
+    r"\(\s*\d+(?:\.\d+)?\s*(?:µ|μ|u)[lL]\s*(?:per|/|a|an)\s*(?:sample|well|test|reaction|assay)\s*\)",
+    re.I)
+"""The bracket of a _VOLUME_HINT alone: found first, so that the name is only looked for in
+the few characters before it (the lazy name tried from every letter is quadratic-like)."""
+
+
+def _volume_hints(text: str):
+    """The _VOLUME_HINT matches of ``text``, each searched in a bounded window."""
+    done = 0
+    for tail in _VOLUME_HINT_TAIL.finditer(text):
+        hint = _VOLUME_HINT.search(text, max(done, tail.start() - 80), tail.end())
+        if hint is not None:
+            done = hint.end()
+            yield hint
 _REPEAT_FOR = re.compile(
     r"^\s*(?:(?:the|these|this|those)\s+)?(?:above\s+|previous\s+|same\s+)?"
     r"(?:steps?|procedure|process)?\s*(?:\d+|and|&|,|-|\s)*?\s*(?:for|with)\s+"
@@ -428,7 +443,7 @@ class SentenceReader:
         previous, self.previous_text = getattr(self, "previous_text", ""), text
         if len(text) >= 20 and previous.lower().endswith(text.lower()):
             return  # a step title repeated as its body ("Pour X, fill and add" / "Fill and add")
-        for hint in _VOLUME_HINT.finditer(text):
+        for hint in _volume_hints(text):
             # "prepare 12 mL detection mix (100 µL per well)": the name follows the quantity
             name = clean_phrase(re.sub(r"^\s*(?:[A-Za-z]+\s+){1,3}(?=\d)", "", hint.group("name")))
             if name and is_reagent_phrase(name):
@@ -497,8 +512,8 @@ class SentenceReader:
         if self.manual_here:
             # a sentence that mixes plate work and preparation lists only the preparation
             self._add_manual("; ".join(self.manual_parts) if produced else text)
-        if not any(isinstance(d.step, ReadStep) for d in ctx.drafts
-                   if d.span.start == sentence.start) and ctx.plate_phase:
+        if not any(isinstance(d.step, ReadStep) for d in ctx.drafts_at(sentence.start)) \
+                and ctx.plate_phase:
             measured = _MEASURED.search(text)
             if measured and find_wavelengths(measured.group(0)):
                 step, named = build_read(measured.group(0))  # "... absorbance measured at 540 nm"
@@ -649,7 +664,7 @@ class SentenceReader:
         draft = Draft(step=step, span=self.span, clause=clause,
                       plate_cue=bool(PLATE_RE.search(_mask_parens(clause))),
                       block=self.sentence.block, **flags)
-        self.ctx.drafts.append(draft)
+        self.ctx.add_draft(draft)
         self.ctx.tube_context = False
         return draft
 
@@ -1306,7 +1321,7 @@ class SentenceReader:
         masked = _mask_parens(text)
         if find_volumes(masked) and PLATE_RE.search(masked) and not re.match(
                 r"^\s*(?:a\s+)?total\b", text, re.I):
-            if any(d.span.start == self.sentence.start for d in self.ctx.drafts):
+            if self.ctx.drafts_at(self.sentence.start):
                 return
             self.ctx.warn(f"line {self.sentence.line}: this sentence names a volume and the "
                           f"plate but was not read as a step: '{_short(text)}' (write it as an "

@@ -9,9 +9,12 @@ lemma to an action that the step builder turns into instrument or manual work.
 
 from __future__ import annotations
 
+import itertools
 import re
 from dataclasses import dataclass
 from functools import lru_cache
+
+from plateflow.parse.memo import short_text_cache
 
 ACTIONS: dict[str, str] = {
     # liquid into the wells
@@ -212,7 +215,7 @@ def lemma(word: str) -> str | None:
     return None
 
 
-@dataclass
+@dataclass(frozen=True)
 class VerbHit:
     """The verb that starts a clause: its lemma, where the object text begins, and the form."""
 
@@ -230,6 +233,7 @@ _OF_THE_PLATE = re.compile(
     r"\s+of\s+(?:the\s+)?(?:elisa\s+|micro)?(?:plates?|wells?|strips?)\b", re.I)
 """'Washing of plate 3 times': a step named by its noun, done to the plate."""
 _WORD = re.compile(r"[A-Za-z][A-Za-z'-]*|&")
+_LABWARE_NEXT = re.compile(r"\s+(?:the\s+|a\s+)?\d+\s*[- ]?\s*wells?\b", re.I)
 _LEAD = re.compile(
     r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+)+",
     re.I,
@@ -255,8 +259,13 @@ def is_imperative(words: list[str], index: int) -> bool:
     return follower not in NOUN_FOLLOWERS
 
 
+@short_text_cache()
 def clause_verb(clause: str) -> VerbHit | None:
     """Find the verb that starts ``clause`` (after markers, adverbs and a subject)."""
+    return _clause_verb(clause)
+
+
+def _clause_verb(clause: str) -> VerbHit | None:
     lead = _LEAD.match(clause)
     offset = lead.end() if lead else 0
     subject = _SUBJECTS.match(clause[offset:])
@@ -264,8 +273,10 @@ def clause_verb(clause: str) -> VerbHit | None:
     if subject:
         offset += subject.end()
         form = "subject"
-    words = _words(clause[offset:])
+    # the verb is among the first four words; is_imperative looks three words further
+    words = list(itertools.islice(_WORD.finditer(clause, offset), 8))
     texts = [w.group(0) for w in words]
+    offset = 0  # the matches hold offsets into the whole clause
     for index, match in enumerate(words[:4]):
         word = match.group(0)
         if word.lower() in ADVERBS:
@@ -274,7 +285,7 @@ def clause_verb(clause: str) -> VerbHit | None:
         if low in NOMINALS:
             follower = texts[index + 1].lower() if index + 1 < len(texts) else ""
             after = clause[offset + match.end():offset + match.end() + 2]
-            plate_object = _OF_THE_PLATE.match(clause[offset + match.end():])
+            plate_object = _OF_THE_PLATE.match(clause, match.end())
             if follower in _NOMINAL_NOUNS and not after.startswith(":") and not plate_object:
                 break  # "Absorbance is read ...": a noun; the passive search below decides
             return VerbHit(lemma(NOMINALS[low]) or NOMINALS[low], offset + match.start(),
@@ -292,17 +303,18 @@ def clause_verb(clause: str) -> VerbHit | None:
             if not re.match(r"\s+(?:\d|the\b|a\b|an\b|all\b|each\b|with\b|in\b|at\b|for\b|to\b|"
                             r"into\b|on\b|overnight\b|[xX×]\d|twice|three|four|five)", after):
                 return None
-        labware_next = re.match(r"\s+(?:the\s+|a\s+)?\d+\s*[- ]?\s*wells?\b",
-                                clause[offset + match.end():], re.I)
+        labware_next = _LABWARE_NEXT.match(clause, match.end())
         if not labware_next and not is_imperative(texts, index):
             return None  # ("Put 96 well plate in the reader": "well" names the plate type)
-        if base in {"pipette", "pipet"} and _PIPETTE_NOUN.match(clause[offset + match.end():]):
+        if base in {"pipette", "pipet"} and _PIPETTE_NOUN.match(clause, match.end()):
             return None  # "tiprack, pipette, and labware", "pipette tips": the instrument
         # "Remove plate sealer", "Tap out", "shake out" keep their particle for the builder
         return VerbHit(base, offset + match.start(), offset + match.end(), form)
     first = None
+    # one search for a subordinating word, not one per passive over the text before it
+    subordinate = _SUBORDINATE_BEFORE.search(clause)
     for passive in _PASSIVE.finditer(clause):
-        if _SUBORDINATE_BEFORE.search(clause[:passive.start()]):
+        if subordinate is not None and subordinate.end() <= passive.start():
             continue  # "... when the detection antibody is added": a condition, not the step
         first = first or passive
         base = lemma(passive.group("verb"))

@@ -1,0 +1,126 @@
+"""The parser takes linear time on hostile text (issue 12, point 3): <= 1 s per 50 kB.
+
+A regex with nested or overlapping quantifiers, or a loop that re-reads the text before
+each sentence end, turns a short hostile post into minutes of CPU.  These tests build
+50 kB texts from runs of one hostile unit (letters, digits, spaces, separators, repeated
+units ...) and bound the parse time.  The bound is the generous one the issue asks for,
+on CPU time of this process so that other jobs on a shared machine do not fail it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import time
+
+import pytest
+from hypothesis import HealthCheck, example, given, settings
+from hypothesis import strategies as st
+
+from plateflow.errors import InputError
+from plateflow.parse import parse_protocol
+from plateflow.parse.clean import clean_inline
+from plateflow.parse.segment import segment
+
+SIZE = 50_000
+LIMIT_S = 1.0
+
+_FRAGMENTS = st.sampled_from([
+    "x", "A", "aB", "abcDef", "1", "1.", "1,5", " ", "\t", "\n", ".", ",", ";", ":", "-", "/",
+    "|", "(", ")", "*", "_", "<a", "&deg;", "µL", "10 µL ", "10µL", "ml", "min", "h", "°C",
+    "nm", "rpm", "±", "x3", "wells ", "A1-H12 ", "1:1000", "µg/mL",
+])
+"""Letters, digits, spaces, separators, markup and units: what one hostile line is made of."""
+
+HOSTILE = st.lists(_FRAGMENTS, min_size=1, max_size=4).map("".join)
+"""One hostile unit: up to four fragments glued, to be repeated to 50 kB."""
+
+
+def _fill(unit: str, size: int = SIZE) -> str:
+    return (unit * (size // len(unit) + 1))[:size]
+
+
+def _cpu_seconds(function, *args) -> float:
+    start = time.process_time()
+    with contextlib.suppress(InputError):  # a refusal is an answer too; as quick
+        function(*args)
+    return time.process_time() - start
+
+
+def setup_module() -> None:
+    """The first parse of a process loads the unit registry and compiles the patterns."""
+    parse_protocol("Add 100 µL of buffer to each well.")
+
+
+def _within_limit(function, text: str, limit_s: float) -> bool:
+    """One run within the limit, or a second one: a busy machine can slow one run down,
+    a quadratic pattern slows both."""
+    return _cpu_seconds(function, text) <= limit_s or _cpu_seconds(function, text) <= limit_s
+
+
+LINEAR = settings(max_examples=10, deadline=None,
+                  suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+
+
+@LINEAR
+@given(HOSTILE)
+@example("x")  # one 50 kB word: the camel-case split retried from every letter
+@example("A")
+@example(" ")  # a run of spaces: the sentence-end pattern retried from every space
+@example("10 µL ")  # thousands of volumes in one sentence
+@example("1")
+@example("*a")
+def test_parse_is_fast_on_50_kb_of_a_repeated_hostile_unit(unit):
+    text = _fill(unit)
+    assert _within_limit(parse_protocol, text, LIMIT_S), repr(unit)
+
+
+@LINEAR
+@given(HOSTILE)
+@example("x")
+@example("aaaB")
+@example(" ")
+def test_clean_and_segment_are_fast_on_one_50_kb_line(unit):
+    text = _fill(unit)
+    assert _within_limit(clean_inline, text, LIMIT_S / 4), repr(unit)
+    assert _within_limit(segment, text, LIMIT_S / 4), repr(unit)
+
+
+@pytest.mark.parametrize("unit", [
+    "Add 10 uL.Wash.",  # glued sentences: the text before each end was re-read for each end
+    "1. Wash 3 times.\n",  # thousands of list items: each looked up among all drafts so far
+    "Wash. ",
+    "Add 5 µL to each well. ",
+])
+def test_a_flood_of_tiny_sentences_stays_within_two_seconds_per_50_kb(unit):
+    """Thousands of real (tiny) steps: each costs the reader its fixed per-sentence work
+    (about 0.1 ms), so 8,000 of them take longer than one 50 kB line; linear all the same."""
+    assert _within_limit(parse_protocol, _fill(unit), 2 * LIMIT_S), repr(unit)
+
+
+def test_parse_time_grows_linearly_with_text_length():
+    """100 x the text takes at most about 100 x the time (with room for timer noise)."""
+    unit = "Add 10 µL to each well. Wash 3 times.\n"
+    small, large = _fill(unit, 500), _fill(unit, 50_000)
+    _cpu_seconds(parse_protocol, small)  # warm-up: imports and the unit registry
+    t_small = min(_cpu_seconds(parse_protocol, small) for _ in range(5))
+    t_large = _cpu_seconds(parse_protocol, large)
+    assert t_large <= max(200 * t_small, 0.05), (t_small, t_large)
+
+
+def test_camel_case_glue_is_still_split_and_names_kept():
+    """The linear rewrite keeps what the old pattern did: split glue, keep product names."""
+    assert clean_inline("Add the substrateAnd wait") == "Add the substrate And wait"
+    assert clean_inline("wash the wellsThen read") == "wash the wells Then read"
+    text = "Add PicoGreen reagent. Read the PicoGreen signal."
+    assert "PicoGreen" in clean_inline(text, vocab={"picogreen": 2})
+
+
+def test_abbreviations_and_initials_still_do_not_end_sentences():
+    cases = {
+        "Dilute the serum, e.g. 1:100 in buffer. Add it to the plate.": 2,
+        "Use approx. 50 µL per well. Then wash.": 2,
+        "The method of J. Smith is used. Add 10 µL.": 2,
+        "Add 100 µL. Wash 3 times. Read at 450 nm.": 3,
+    }
+    for text, count in cases.items():
+        assert len(segment(f"Procedure\n\n{text}").sentences) == count, text
