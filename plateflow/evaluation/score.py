@@ -1,12 +1,13 @@
-"""The benchmark score of FORMAT.md v1: normalization, alignment, T/C/P, per-op misses.
+"""The benchmark score of FORMAT.md v1.1: normalization, alignment, T/C/P, per-op misses.
 
 This is the one implementation of the structured-layer score; ``plateflow score``,
 the evaluation harness (:mod:`plateflow.evaluation.metrics`) and reports all call it.
 
-* :func:`normalize` applies the format's five rules to a list of steps (expected and
-  predicted alike): unknown ops dropped, a remove before a wash dropped, wash liquid
-  added then removed becomes a wash, consecutive washes of one volume merge (repeats
-  add up), consecutive sample-like dispenses of one volume merge.
+* :func:`normalize` applies the format's six rules, in the v1.1 order, to a list of steps
+  (expected and predicted alike): unknown ops dropped, wash liquid added then removed
+  becomes a wash, a remove before a wash dropped, consecutive washes of one volume and
+  the same wells merge (repeats add up), consecutive sample-like dispenses of one volume
+  merge, and a merged step's ``wells`` is the union of its parts' wells.
 * :func:`score_case` aligns the two lists in order with a dynamic program that
   maximizes the credit C (ties: the smaller penalty P), a pair needing the same op;
   a pair earns 1 plus 1 per expected parameter the prediction satisfies; every
@@ -20,7 +21,8 @@ the evaluation harness (:mod:`plateflow.evaluation.metrics`) and reports all cal
 Values: an expected number must be matched within relative 1e-6, a list of numbers
 by any one of them, ``{"min": A, "max": B}`` by a value inside, ``"RT"`` by 18-25 °C,
 phrase lists by a predicted text containing one phrase (case, white space and
-hyphens folded).  A predicted list satisfies an expectation when all its elements
+hyphens folded), ``wells`` by a predicted list naming exactly the same set of wells
+(order ignored, ``A01`` = ``A1``; a written range ``B2-G11`` is its rectangle).  A predicted list satisfies an expectation when all its elements
 do; a predicted range when both its ends do.
 """
 
@@ -35,10 +37,10 @@ from typing import Any
 from plateflow.model.scoring import CaseScore, OpMisses, ScoreSummary
 
 OP_PARAMS: dict[str, tuple[str, ...]] = {
-    "dispense": ("reagent", "volume_ul"),
-    "transfer": ("reagent", "volume_ul"),
-    "remove": (),
-    "wash": ("repeats", "volume_ul", "reagent"),
+    "dispense": ("reagent", "volume_ul", "wells"),
+    "transfer": ("reagent", "volume_ul", "wells"),
+    "remove": ("wells",),
+    "wash": ("repeats", "volume_ul", "reagent", "wells"),
     "incubate": ("duration_s", "temperature_c", "shake_rpm"),
     "shake": ("duration_s", "speed_rpm"),
     "read": ("mode", "wavelength_nm", "reference_nm", "excitation_nm", "emission_nm"),
@@ -77,6 +79,52 @@ def _sample_like(value: Any) -> bool:
 def stated(step: dict[str, Any], param: str) -> bool:
     """True when ``step`` gives ``param`` a value."""
     return param in step and step[param] is not None
+
+
+_WELL_NAME = re.compile(r"\s*([A-Za-z]{1,2})0*(\d{1,2})\s*")
+_WELL_SPAN = re.compile(r"\s*([A-Za-z])0*(\d{1,2})\s*[-–:]\s*([A-Za-z])0*(\d{1,2})\s*")
+
+
+def well_set(value: Any) -> frozenset[str] | None:
+    """The wells a ``wells`` value names, as canonical names ("A01" -> "A1"); None if unreadable.
+
+    Elements are well names or written ranges ("B2-G11": rows B-G x columns 2-11).
+    """
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, list):
+        return None
+    wells: set[str] = set()
+    for item in value:
+        if not isinstance(item, str):
+            return None
+        span = _WELL_SPAN.fullmatch(item)
+        if span:
+            r1, r2 = sorted((span.group(1).upper(), span.group(3).upper()))
+            c1, c2 = sorted((int(span.group(2)), int(span.group(4))))
+            wells.update(f"{chr(r)}{c}" for r in range(ord(r1), ord(r2) + 1)
+                         for c in range(c1, c2 + 1))
+            continue
+        name = _WELL_NAME.fullmatch(item)
+        if not name:
+            return None
+        wells.add(f"{name.group(1).upper()}{int(name.group(2))}")
+    return frozenset(wells)
+
+
+def _union_wells(a: Any, b: Any) -> list[str] | None:
+    """Rule 6: the wells of a merged step (unstated on both sides stays unstated)."""
+    if a is None and b is None:
+        return None
+    left, right = well_set(a) or frozenset(), well_set(b) or frozenset()
+    return sorted(left | right, key=lambda w: (w[0], int(w[1:])) if w[1:].isdigit() else (w, 0))
+
+
+def _same_wells(a: dict[str, Any], b: dict[str, Any]) -> bool:
+    """Rule 4's condition on wells: equal, or not stated on one side."""
+    if not stated(a, "wells") or not stated(b, "wells"):
+        return True
+    return well_set(a["wells"]) == well_set(b["wells"])
 
 
 def _params(step: dict[str, Any]) -> list[str]:
@@ -130,12 +178,10 @@ def _join_reagents(a: Any, b: Any) -> Any:
 
 
 def normalize(steps: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """The format's normalization rules 1-5, in order, on a copy of ``steps``."""
+    """The format's normalization rules 1-6, in the v1.1 order, on a copy of ``steps``."""
     out = [dict(s) for s in steps if isinstance(s, dict) and s.get("op") in OP_PARAMS]
-    # 2. a remove directly followed by a wash is dropped
-    out = [s for i, s in enumerate(out)
-           if not (s["op"] == "remove" and i + 1 < len(out) and out[i + 1]["op"] == "wash")]
-    # 3. wash liquid dispensed, then removed, is one wash
+    # 2. wash liquid dispensed, then removed, is one wash (v1.1: before rule 3, so that
+    #    "remove, then dispense wash buffer and remove it" is one wash, as written)
     folded: list[dict[str, Any]] = []
     index = 0
     while index < len(out):
@@ -143,28 +189,34 @@ def normalize(steps: list[dict[str, Any]]) -> list[dict[str, Any]]:
         if (step["op"] == "dispense" and _mentions(step.get("reagent"), "wash")
                 and index + 1 < len(out) and out[index + 1]["op"] == "remove"):
             wash = {"op": "wash", "repeats": 1, "reagent": step.get("reagent")}
-            if stated(step, "volume_ul"):
-                wash["volume_ul"] = step["volume_ul"]
+            for param in ("volume_ul", "wells"):
+                if stated(step, param):
+                    wash[param] = step[param]
             folded.append(wash)
             index += 2
             continue
         folded.append(step)
         index += 1
-    # 4. consecutive washes of equal (or unstated) volume merge
+    # 3. a remove directly followed by a wash is dropped
+    folded = [s for i, s in enumerate(folded)
+              if not (s["op"] == "remove" and i + 1 < len(folded)
+                      and folded[i + 1]["op"] == "wash")]
+    # 4. consecutive washes of equal (or unstated) volume and wells merge (6: wells unite)
     merged: list[dict[str, Any]] = []
     for step in folded:
         last = merged[-1] if merged else None
         if step["op"] == "wash" and last is not None and last["op"] == "wash" and (
                 not stated(step, "volume_ul") or not stated(last, "volume_ul")
-                or step["volume_ul"] == last["volume_ul"]):
+                or step["volume_ul"] == last["volume_ul"]) and _same_wells(last, step):
             last["repeats"] = _add_counts(last.get("repeats"), step.get("repeats"))
+            _merge_wells(last, step)
             if not stated(last, "volume_ul") and stated(step, "volume_ul"):
                 last["volume_ul"] = step["volume_ul"]
             if stated(step, "reagent"):
                 last["reagent"] = _join_reagents(last.get("reagent"), step["reagent"])
             continue
         merged.append(step)
-    # 5. consecutive sample-like dispenses of one volume merge
+    # 5. consecutive sample-like dispenses of one volume merge (6: their wells unite)
     result: list[dict[str, Any]] = []
     for step in merged:
         last = result[-1] if result else None
@@ -172,9 +224,17 @@ def normalize(steps: list[dict[str, Any]]) -> list[dict[str, Any]]:
                 and step.get("volume_ul") == last.get("volume_ul")
                 and _sample_like(step.get("reagent")) and _sample_like(last.get("reagent"))):
             last["reagent"] = _join_reagents(last.get("reagent"), step.get("reagent"))
+            _merge_wells(last, step)
             continue
         result.append(step)
     return result
+
+
+def _merge_wells(last: dict[str, Any], step: dict[str, Any]) -> None:
+    """Rule 6: ``last`` absorbs ``step``; its wells become the union of both."""
+    wells = _union_wells(last.get("wells"), step.get("wells"))
+    if wells is not None:
+        last["wells"] = wells
 
 
 # --- value matching -----------------------------------------------------------------------
@@ -215,6 +275,9 @@ def satisfies(param: str, expected: Any, predicted: Any) -> bool:
     """Whether a predicted value satisfies an expected one (see the module doc)."""
     if predicted is None:
         return False
+    if param == "wells":
+        wanted, named = well_set(expected), well_set(predicted)
+        return wanted is not None and named is not None and wanted == named
     if param in PHRASE_PARAMS:
         if isinstance(predicted, list):
             predicted = " ".join(str(p) for p in predicted)
