@@ -22,8 +22,9 @@ Values: an expected number must be matched within relative 1e-6, a list of numbe
 by any one of them, ``{"min": A, "max": B}`` by a value inside, ``"RT"`` by 18-25 °C,
 phrase lists by a predicted text containing one phrase (case, white space and
 hyphens folded), ``wells`` by a predicted list naming exactly the same set of wells
-(order ignored, ``A01`` = ``A1``; a written range ``B2-G11`` is its rectangle).  A predicted list satisfies an expectation when all its elements
-do; a predicted range when both its ends do.
+(order ignored, ``A01`` = ``A1``; a written range ``B2-G11`` is its rectangle).  A
+predicted list satisfies an expectation when all its elements do; a predicted range
+when both its ends do.
 """
 
 from __future__ import annotations
