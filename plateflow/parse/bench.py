@@ -3,7 +3,8 @@
 The format (``shared/benchmark/FORMAT.md``) wants plain numbers in fixed units, the
 reagent as text and only its seven operations: ranges are resolved to the robot's
 number by :func:`plateflow.model.quantities.resolve`, room temperature becomes
-20 °C, and lid steps are dropped.
+20 °C, and lid steps are dropped.  A step aimed at explicit wells carries them as
+``"wells"`` (FORMAT.md v1.1; for a transfer, its destination wells).
 """
 
 from __future__ import annotations
@@ -58,7 +59,18 @@ def step_to_bench(step) -> dict[str, Any] | None:
         _put(out, "emission_nm", step.emission_nm)
     else:
         return None
+    wells = _explicit_wells(step)
+    if wells:
+        out["wells"] = wells
     return out
+
+
+def _explicit_wells(step) -> list[str]:
+    """FORMAT.md v1.1 ``wells``: a step's explicit wells (a transfer's destinations)."""
+    if isinstance(step, TransferStep):
+        return list(step.targets)
+    target = getattr(step, "target", None)
+    return list(target) if isinstance(target, list) else []
 
 
 def to_bench(protocol: StructuredProtocol) -> dict[str, list[dict[str, Any]]]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from plateflow.model.protocol import InstrumentStep, ManualStep, Span
+from plateflow.parse.wells import GRIDS, Grid
 
 
 @dataclass
@@ -54,6 +55,9 @@ class ParseContext:
     manual: list[ManualStep] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     manual_keys: set[str] = field(default_factory=set)
+    grid: Grid = GRIDS[96]  # the plate the text works on ("a 384-well plate")
+    last_wells: list[str] = field(default_factory=list)  # the explicit wells of the last step
+    named_wells: set[str] = field(default_factory=set)  # every well a step named so far
     by_start: dict[int, list[Draft]] = field(default_factory=dict)
     """The drafts of each source offset, so that "did this sentence make a step" is one
     look-up, not a scan of every draft so far (which made long texts quadratic)."""

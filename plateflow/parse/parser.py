@@ -18,6 +18,7 @@ from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
+from plateflow.parse.wells import plate_grid
 
 MAX_TEXT_CHARS = 1_000_000
 """Texts above this are refused: a protocol is a few kB (the CLI refuses 1 MB files too)."""
@@ -43,7 +44,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     segmented = segment(text)
     vocab = vocabulary(text)
-    ctx = ParseContext()
+    ctx = ParseContext(grid=plate_grid(text))
     cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
 
     def clean(raw: str) -> str:

@@ -42,6 +42,11 @@ _TEMPERATURE_HINT = re.compile(
 _WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex", re.I)
 
 
+def may_hold_quantity(text: str) -> bool:
+    """Cheap test: could ``text`` state a time or a temperature ("overnight", "RT", "on ice")?"""
+    return bool(_DURATION_HINT.search(text) or _TEMPERATURE_HINT.search(text))
+
+
 @dataclass
 class Found:
     """One quantity found in a clause; ``value`` is in the fixed unit of its kind."""

@@ -33,7 +33,8 @@ from plateflow.model.protocol import (
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.reagents import is_generic, reagent_key
-from plateflow.parse.steps import explicit_wells, read_mode
+from plateflow.parse.steps import read_mode
+from plateflow.parse.wells import explicit_wells
 
 _LIQUID = (DispenseStep, RemoveStep, WashStep, TransferStep)
 

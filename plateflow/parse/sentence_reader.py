@@ -45,6 +45,7 @@ from plateflow.parse.quantities import (
     find_temperatures,
     find_volumes,
     find_wavelengths,
+    may_hold_quantity,
 )
 from plateflow.parse.reagents import (
     SAMPLE_WORDS,
@@ -67,11 +68,11 @@ from plateflow.parse.steps import (
     build_transfer,
     build_wash,
     extend_serial,
-    line_wells,
 )
 from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sentences
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
+from plateflow.parse.wells import line_wells, well_reference
 
 _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -294,6 +295,21 @@ def destination(obj: str) -> str:
     return dest
 
 
+_DIGIT = re.compile(r"\d")
+_INERT_CHARS = 16
+
+
+def _inert(text: str) -> bool:
+    """A fragment with no letter ("1", "--"), or a short one with no number, verb, time,
+    temperature, plate word or colon ("x", "ab"): it says nothing the reader uses, so it
+    costs nothing (a flood of them otherwise costs the full reading of a sentence each)."""
+    if not any(c.isalpha() for c in text):
+        return True  # "1", "12.5", "--": no unit, no word, nothing to read
+    return (len(text) <= _INERT_CHARS and ":" not in text and not _DIGIT.search(text)
+            and clause_verb(text) is None and not may_hold_quantity(text)
+            and not PLATE_RE.search(text))
+
+
 def _quantities(text: str) -> list[StatedQuantity]:
     found: list[StatedQuantity] = []
     for hit in find_volumes(text):
@@ -438,7 +454,7 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = terse_to_prose(text)
-        if not text:
+        if not text or _inert(text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
         if len(text) >= 20 and previous.lower().endswith(text.lower()):
@@ -660,6 +676,11 @@ class SentenceReader:
 
     def _emit(self, step, clause: str, **flags) -> Draft:
         step.span = self.span
+        if isinstance(step, DispenseStep | RemoveStep | WashStep):
+            self._aim(step, clause)
+        elif isinstance(step, TransferStep) and step.targets:
+            self.ctx.last_wells = list(step.targets)
+            self.ctx.named_wells.update(step.targets)
         flags.setdefault("title", getattr(self, "title", False))
         draft = Draft(step=step, span=self.span, clause=clause,
                       plate_cue=bool(PLATE_RE.search(_mask_parens(clause))),
@@ -667,6 +688,28 @@ class SentenceReader:
         self.ctx.add_draft(draft)
         self.ctx.tube_context = False
         return draft
+
+    def _aim(self, step, clause: str) -> None:
+        """Explicit wells of a step: named ("wells B2-G11", "row B", "columns 1-2") or
+        referred to ("the same wells": the last step's; "the remaining wells": the plate's
+        wells no step named yet)."""
+        ctx = self.ctx
+        wells = step.target if isinstance(step.target, list) else []
+        if not wells:
+            where = _mask_parens(clause)
+            if isinstance(step, DispenseStep):
+                where = destination(where) or where
+            wells = line_wells(where, ctx.grid)
+            reference = well_reference(where) if not wells else None
+            if reference == "same":
+                wells = list(ctx.last_wells)
+            elif reference == "remaining" and ctx.named_wells:
+                wells = [w for w in ctx.grid.wells() if w not in ctx.named_wells]
+        wells = [w for w in wells if ctx.grid.holds(w)]
+        if wells:
+            step.target = wells
+            ctx.last_wells = wells
+            ctx.named_wells.update(wells)
 
     def _on_plate(self, clause: str) -> bool:
         """Waiting/mixing/emptying/reading only make sense once liquid is on the plate."""

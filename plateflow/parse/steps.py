@@ -31,6 +31,7 @@ from plateflow.parse.quantities import (
     overnight_or_hours,
 )
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase, sample_like_target
+from plateflow.parse.wells import line_wells
 
 LONG_SHAKE_S = 300.0
 """A shake of five minutes or more is an incubation on the shaker (benchmark convention)."""
@@ -47,8 +48,6 @@ _UNCOVERED = re.compile(r"\buncovered\b|\bwithout\s+(?:a\s+|the\s+)?(?:lid|cover
 _ALTERNATIVE = re.compile(
     r"\s+or\s+(?=(?:at|for|overnight|\d|room|rt\b|on\b|in\s+the|alternatively|ambient))", re.I)
 _UNTIL = re.compile(r"\s+(?:or\s+)?until\b.*$", re.I)
-_WELL_ID = r"[A-Pa-p](?:[1-9]|1[0-9]|2[0-4])(?![0-9])"
-_WELL_RANGE = re.compile(rf"({_WELL_ID})\s*(?:-|–|to|:)\s*({_WELL_ID})|({_WELL_ID})")
 
 
 def _volume(clause: str, hits: list[Found] | None = None) -> Found | None:
@@ -99,72 +98,13 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     if target and reagent and not _FORMAT_SAMPLE_WORDS.search(reagent):
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({_GROUP_NOUN[target]})"
-    wells = explicit_wells(destination)
+    wells = line_wells(destination)
     step = DispenseStep(
         reagent=name, volume_ul=hit.value if hit else None,
         target=wells if wells else (target or "all"), from_layout=target is not None,
         warnings=warnings,
     )
     return step
-
-
-def explicit_wells(text: str) -> list[str]:
-    """Wells named in a destination ("wells A1, A2", "A1-A12", "B3 to B6"), row-major order."""
-    if not re.search(rf"\bwells?\s+{_WELL_ID}|(?<![\w/]){_WELL_ID}\s*(?:-|–|to|,|and)\s*"
-                     rf"{_WELL_ID}", text):
-        return []
-    wells: list[str] = []
-    for match in _WELL_RANGE.finditer(text):
-        if match.group(3):
-            wells.append(match.group(3).upper())
-            continue
-        first, last = match.group(1).upper(), match.group(2).upper()
-        r1, c1, r2, c2 = first[0], int(first[1:]), last[0], int(last[1:])
-        if r1 == r2:
-            step = 1 if c2 >= c1 else -1
-            wells += [f"{r1}{c}" for c in range(c1, c2 + step, step)]
-        elif c1 == c2:
-            step = 1 if ord(r2) >= ord(r1) else -1
-            wells += [f"{chr(r)}{c1}" for r in range(ord(r1), ord(r2) + step, step)]
-        else:
-            wells += [first, last]
-    seen: list[str] = []
-    for well in wells:
-        if well not in seen:
-            seen.append(well)
-    return seen
-
-
-PLATE_ROWS = "ABCDEFGH"
-"""Rows a column names when the text gives no plate format (the 96-well plate)."""
-
-_LINE = re.compile(
-    r"\b(?:(?P<col>columns?|cols?\.?)\s+(?P<c>\d{1,2})(?:\s*(?:-|–|to|through|and)\s*"
-    r"(?P<c2>\d{1,2}))?|(?P<row>rows?)\s+(?P<r>[A-P])\b(?:\s*(?:-|–|to|through|and)\s*"
-    r"(?P<r2>[A-P])\b)?)", re.I)
-
-
-def line_wells(text: str) -> list[str]:
-    """Wells of the columns or rows a text names: "column 1" -> A1..H1, "row B" -> B1..B12.
-
-    Explicit well names win (see :func:`explicit_wells`); a 96-well plate is assumed
-    for whole columns and rows, the format the text almost always means.
-    """
-    wells = explicit_wells(text)
-    if wells:
-        return wells
-    out: list[str] = []
-    for match in _LINE.finditer(text):
-        if match.group("col"):
-            first = int(match.group("c"))
-            last = int(match.group("c2") or first)
-            for column in range(first, last + 1):
-                out += [f"{row}{column}" for row in PLATE_ROWS]
-        else:
-            first, last = match.group("r").upper(), (match.group("r2") or match.group("r")).upper()
-            for row in range(ord(first), ord(last) + 1):
-                out += [f"{chr(row)}{column}" for column in range(1, 13)]
-    return out
 
 
 def shift_wells(wells: list[str], rows: int, columns: int) -> list[str] | None:

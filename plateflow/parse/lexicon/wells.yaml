@@ -1,0 +1,33 @@
+# Phrases that point at plate wells without naming them, lower case, one per line.
+# A new way of saying it is a line here (with a test sentence), not a new pattern.
+same_wells:        # the wells the previous step aimed at
+  - the same wells
+  - the same well
+  - same wells
+  - these wells
+  - those wells
+  - these same wells
+  - each of these wells
+  - the wells above
+  - the wells just filled
+  - dieselben vertiefungen
+  - denselben vertiefungen
+  - les mêmes puits
+  - ces puits
+  - los mismos pocillos
+  - estos pocillos
+remaining_wells:   # every well of the plate that no earlier step named
+  - the remaining wells
+  - remaining wells
+  - all remaining wells
+  - all other wells
+  - the other wells
+  - the rest of the wells
+  - the rest of the plate
+  - every other well
+  - restlichen vertiefungen
+  - übrigen vertiefungen
+  - puits restants
+  - autres puits
+  - pocillos restantes
+  - demás pocillos

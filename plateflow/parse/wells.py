@@ -1,0 +1,130 @@
+"""Explicit well targets: names, ranges, rows, columns, "the same wells", "the remaining wells".
+
+Robot-style protocols say where a liquid goes: "to wells B2-G11" (the rectangle of rows
+B-G x columns 2-11), "C1-C6", "row B", "columns 1-2", "to the same wells" (the wells of
+the step before) or "to the remaining wells" (the plate's wells that no step named).
+The phrases of the last two kinds are words in ``lexicon/wells.yaml``; the plate's
+size comes from the text ("a 384-well plate"), a 96-well plate when it says none.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+
+import yaml
+
+_WELL_ID = r"[A-Pa-p](?:[1-9]|1[0-9]|2[0-4])(?![0-9])"
+_WELL_RANGE = re.compile(
+    rf"(?<![\w/])({_WELL_ID})\s*(?:-|–|to|through|:)\s*({_WELL_ID})(?![A-Za-z])|"
+    rf"(?<![\w/])({_WELL_ID})(?![A-Za-z])")
+_NAMES_GATE = re.compile(rf"\bwells?\s+{_WELL_ID}|(?<![\w/]){_WELL_ID}\s*(?:-|–|to|through|,|"
+                         rf"and|:)\s*{_WELL_ID}")
+"""Well names count only after "well(s)" or in a range or list: a lone "H2" may be H2O."""
+_LINE = re.compile(
+    r"\b(?:(?P<col>columns?|cols?\.?)\s+(?P<c>\d{1,2})(?:\s*(?:-|–|to|through|and|&)\s*"
+    r"(?P<c2>\d{1,2}))?|(?P<row>rows?)\s+(?P<r>[A-P])\b(?:\s*(?:-|–|to|through|and|&)\s*"
+    r"(?P<r2>[A-P])\b)?)", re.I)
+_PLATE_SIZE = re.compile(r"\b(96|384|1536)[\s-]?(?:well|wells)\b", re.I)
+
+
+@dataclass(frozen=True)
+class Grid:
+    """The rows and columns of the plate the text works on."""
+
+    rows: int = 8
+    columns: int = 12
+
+    def row_letters(self) -> str:
+        return "ABCDEFGHIJKLMNOP"[: self.rows]
+
+    def wells(self) -> list[str]:
+        """Every well, row-major (A1, A2, ... A12, B1 ...)."""
+        return [f"{r}{c}" for r in self.row_letters() for c in range(1, self.columns + 1)]
+
+    def holds(self, well: str) -> bool:
+        return well[0] in self.row_letters() and 1 <= int(well[1:]) <= self.columns
+
+
+GRIDS = {96: Grid(8, 12), 384: Grid(16, 24), 1536: Grid(32, 48)}
+
+
+def plate_grid(text: str) -> Grid:
+    """The plate a protocol text names first ("in a 384-well plate"); 96 wells if none."""
+    match = _PLATE_SIZE.search(text)
+    return GRIDS[int(match.group(1))] if match else GRIDS[96]
+
+
+def _unique(wells: list[str]) -> list[str]:
+    return list(dict.fromkeys(wells))
+
+
+def explicit_wells(text: str) -> list[str]:
+    """Wells named in a text ("wells A1, A2", "A1-A12", "B2 to G11"), in the order written.
+
+    A range between two wells of one row or column is that line; any other range is the
+    rectangle between its corners (FORMAT.md: ``A1-H8`` is 64 wells).
+    """
+    if not _NAMES_GATE.search(text):
+        return []
+    wells: list[str] = []
+    for match in _WELL_RANGE.finditer(text):
+        if match.group(3):
+            wells.append(match.group(3).upper())
+            continue
+        first, last = match.group(1).upper(), match.group(2).upper()
+        r1, r2 = ord(first[0]), ord(last[0])
+        c1, c2 = int(first[1:]), int(last[1:])
+        row_step = 1 if r2 >= r1 else -1
+        col_step = 1 if c2 >= c1 else -1
+        wells += [f"{chr(r)}{c}" for r in range(r1, r2 + row_step, row_step)
+                  for c in range(c1, c2 + col_step, col_step)]
+    return _unique(wells)
+
+
+def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
+    """Wells a text names: explicit names first, else whole columns and rows of ``grid``.
+
+    "column 1" -> A1..H1, "columns 1-2", "row B" -> B1..B12, "rows A and B".
+    """
+    wells = explicit_wells(text)
+    if wells:
+        return wells
+    out: list[str] = []
+    letters = grid.row_letters()
+    for match in _LINE.finditer(text):
+        if match.group("col"):
+            first, last = int(match.group("c")), int(match.group("c2") or match.group("c"))
+            for column in range(min(first, last), max(first, last) + 1):
+                if 1 <= column <= grid.columns:
+                    out += [f"{row}{column}" for row in letters]
+        else:
+            first, last = match.group("r").upper(), (match.group("r2") or match.group("r")).upper()
+            for row in range(ord(min(first, last)), ord(max(first, last)) + 1):
+                if chr(row) in letters:
+                    out += [f"{chr(row)}{column}" for column in range(1, grid.columns + 1)]
+    return _unique(out)
+
+
+@cache
+def _reference_patterns() -> dict[str, re.Pattern[str]]:
+    data = yaml.safe_load(
+        resources.files("plateflow.parse").joinpath("lexicon/wells.yaml").read_text("utf-8"))
+    patterns = {}
+    for kind in ("same_wells", "remaining_wells"):
+        phrases = sorted(data[kind], key=len, reverse=True)
+        words = "|".join(r"\s+".join(map(re.escape, p.split())) for p in phrases)
+        patterns[kind] = re.compile(rf"(?<!\w)(?:{words})(?!\w)", re.I)
+    return patterns
+
+
+def well_reference(text: str) -> str | None:
+    """``"same"`` for "to the same wells", ``"remaining"`` for "the remaining wells", else None."""
+    patterns = _reference_patterns()
+    if patterns["same_wells"].search(text):
+        return "same"
+    if patterns["remaining_wells"].search(text):
+        return "remaining"
+    return None
