@@ -31,6 +31,10 @@ _LIGATURE_GAP = re.compile(r"(?<![A-Za-z])(f[il]|ff[il]?)\s(?=[a-z]{2,})")
 _OCR_MICRO = re.compile(r"(?<=\d)\s?[\^|](?=[lL]\b)")
 _LOST_MICRO = re.compile(r"(?<=\d)[ \t\u00a0]{2,}(?=[lL](?![A-Za-z]))")
 _DIGIT_GLUE = re.compile(r"(?<=\d[xX])(?=[A-Z][a-z])")
+_TOLERANCE = re.compile(
+    r"(?<![\d.,])(\d+(?:[.,]\d+)?)\s*(?:±|\+\s?/\s?-|\+-)\s*\d+(?:[.,]\d+)?(?![\d.,])")
+"""A value with its tolerance, "500 ± 50 rpm", "37 +/- 1 °C": the value is what is meant.
+(Entered only at the start of a number, so a long run of digits is scanned once.)"""
 _SPACES = re.compile(r"[ \t\u00a0\u2000-\u200a\u202f\u205f\u3000]+")
 _ZERO_WIDTH = re.compile(r"[\u200b-\u200d\ufeff]")
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
@@ -148,6 +152,8 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
             text = _UNDERSCORE.sub(r"\1", text)
         text = _STRAY_MARK.sub("", text)
     text = text.translate(_QUOTES)
+    if "±" in text or "+/" in text or "+-" in text:
+        text = _TOLERANCE.sub(r"\1", text)
     text = _split_camel(text, vocab)
     text = _DIGIT_GLUE.sub(" ", text)
     if vocab is not None:

@@ -67,6 +67,11 @@ class ParseContext:
         self.drafts.append(draft)
         self.by_start.setdefault(draft.span.start, []).append(draft)
 
+    def remove_draft(self, draft: Draft) -> None:
+        """Drop ``draft`` (folded into another step of its sentence)."""
+        self.drafts.remove(draft)
+        self.by_start[draft.span.start].remove(draft)
+
     def drafts_at(self, start: int) -> list[Draft]:
         """The drafts made so far from the sentence that starts at offset ``start``."""
         return self.by_start.get(start, [])

@@ -39,6 +39,8 @@ from plateflow.parse.clauses import (
     split_clauses,
 )
 from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.incubation import shaking_of_the_sentence
+from plateflow.parse.labware import is_labware, strip_fronted_instrument
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -453,7 +455,7 @@ class SentenceReader:
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = terse_to_prose(text)
+        text = strip_fronted_instrument(terse_to_prose(text))
         if not text or _inert(text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
@@ -535,6 +537,8 @@ class SentenceReader:
                 step, named = build_read(measured.group(0))  # "... absorbance measured at 540 nm"
                 self._emit(step, measured.group(0), mode_named=named)
                 produced = True
+        if produced:
+            shaking_of_the_sentence(ctx, text, sentence.start)
         if not produced:
             self._late_volume(text, sentence)
         if not produced and not self.manual_here:
@@ -779,6 +783,9 @@ class SentenceReader:
         if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
             source = ""
         reagent = clean_phrase(source)
+        if reagent and is_labware(reagent) and not find_volumes(clause):
+            self._manual_clause(verb, obj, clause)  # "Load a 384-well plate": the deck, no liquid
+            return False
         pickup = self.pickup if not find_volumes(clause) else None
         if pickup and (not reagent or is_generic(reagent)):
             clause = f"{pickup}, {clause}"

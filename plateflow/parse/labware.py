@@ -1,0 +1,47 @@
+"""Labware and pipettes in the text: context for the robot, never a liquid to dispense.
+
+"Load a 384-well plate on slot 1", "Mount the P20 single-channel pipette" and "Using the
+P300 multichannel, add ..." describe the deck; the names are words in
+``lexicon/labware.yaml``.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+import yaml
+
+
+@cache
+def _lexicon() -> dict[str, re.Pattern[str]]:
+    data = yaml.safe_load(
+        resources.files("plateflow.parse").joinpath("lexicon/labware.yaml").read_text("utf-8"))
+    nouns = "|".join(r"[\s-]+".join(map(re.escape, n.split()))
+                     for n in sorted(set(data["nouns"]), key=len, reverse=True))
+    models = "|".join(data["models"])
+    fronted = "|".join(r"\s+".join(map(re.escape, f.split()))
+                       for f in sorted(data["fronted"], key=len, reverse=True))
+    return {
+        # the phrase ends with a labware noun or names a pipette model
+        "labware": re.compile(rf"(?:(?<![\w-])(?:{nouns})\s*$|(?<!\w)(?:{models})(?!\w))", re.I),
+        "fronted": re.compile(rf"^\s*(?:{fronted})\s+(?P<what>[^,;:]{{1,80}}?)\s*,\s*", re.I),
+    }
+
+
+def is_labware(phrase: str) -> bool:
+    """True when ``phrase`` names labware or a pipette, not a liquid."""
+    text = phrase.strip().rstrip(".;,")
+    return bool(text) and bool(_lexicon()["labware"].search(text))
+
+
+def strip_fronted_instrument(text: str) -> str:
+    """"Using the P300 multichannel, add 20 µL ..." -> "add 20 µL ..." (the tool is context).
+
+    Only an opening phrase that names labware goes; "With gentle agitation, ..." stays.
+    """
+    match = _lexicon()["fronted"].match(text)
+    if match and is_labware(match.group("what")):
+        return text[match.end():]
+    return text

@@ -1,0 +1,66 @@
+# Labware and instrument names: never a liquid, whatever verb comes before them.
+# Lower case; a phrase whose last words are one of these names labware ("a Corning
+# 384-well flat-bottom plate", "the P300 multichannel pipette").
+nouns:
+  - plate
+  - plates
+  - microplate
+  - microplates
+  - microtiter plate
+  - strip plate
+  - deep-well plate
+  - deepwell plate
+  - reservoir
+  - reservoirs
+  - trough
+  - tip rack
+  - tip racks
+  - tiprack
+  - tipracks
+  - tips
+  - pipette
+  - pipettes
+  - pipettor
+  - multichannel
+  - multi-channel
+  - single-channel
+  - single channel
+  - 8-channel
+  - tube rack
+  - tuberack
+  - rack
+  - module
+  - temperature module
+  - magnetic module
+  - heater-shaker
+  - thermocycler
+  - adapter
+  - deck
+  - slot
+  - gripper
+  - labware
+  - lid
+  # de / fr / es
+  - platte
+  - mikrotiterplatte
+  - pipette
+  - plaque
+  - microplaque
+  - placa
+  - microplaca
+  - pipeta
+models:            # pipette model tokens, matched as whole words
+  - "p\\d{2,4}"
+  - "p\\s\\d{2,4}"
+  - "gen2"
+fronted:           # words that open an instrument phrase before the verb: "Using the P20, add ..."
+  - using
+  - with
+  - employing
+  - by means of
+  - mit
+  - avec
+  - à l'aide de
+  - con
+  - usando
+  - utilizando

@@ -1,0 +1,87 @@
+"""Robot-oriented text (issue 13): labware and pipettes are context, tolerances are the
+value, and shaking stated anywhere in a sentence belongs to its incubation."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.model.protocol import DispenseStep, IncubateStep, ShakeStep
+from plateflow.parse import parse_protocol
+from plateflow.parse.labware import is_labware
+
+TITLE = "Assay\n\n"
+FIRST = "Add 5 µL of sample to each well.\n"
+
+
+def _steps(text: str):
+    return parse_protocol(TITLE + text).instrument
+
+
+@pytest.mark.parametrize("setup", [
+    "Load a Corning 384-well flat-bottom plate into slot 3.",
+    "Place the 96 well plate on the temperature module.",
+    "Put a new tip rack in slot 4.",
+    "Load the P300 multichannel pipette on the left mount.",
+])
+def test_labware_set_up_is_no_dispense(setup):
+    steps = _steps(f"{setup}\nAdd 20 µL of buffer to each well.")
+    assert [s.reagent for s in steps if isinstance(s, DispenseStep)] == ["buffer"]
+
+
+@pytest.mark.parametrize("text, reagent, wells", [
+    ("Using the P300 multichannel, add 20 µL of buffer to each well.", "buffer", None),
+    ("With the P20 single-channel pipette, dispense 5 µL of sample into wells A1-A3.", "sample",
+     ["A1", "A2", "A3"]),
+    ("Using a multichannel pipette, add 100 µL of TMB to each well.", "TMB", None),
+])
+def test_an_opening_instrument_phrase_leaves_the_step(text, reagent, wells):
+    (step,) = _steps(text)
+    assert isinstance(step, DispenseStep) and step.reagent == reagent
+    assert step.target == (wells or "all")
+
+
+@pytest.mark.parametrize("phrase, labware", [
+    ("a Corning 384-well flat-bottom plate", True), ("the P300 multichannel pipette", True),
+    ("P20", True), ("the 12 well reservoir", True), ("stop solution", False),
+    ("plate sealer", False), ("wash buffer", False), ("detection reagent", False),
+])
+def test_labware_names_come_from_the_word_table(phrase, labware):
+    assert is_labware(phrase) is labware
+
+
+@pytest.mark.parametrize("text, field, value", [
+    ("Incubate 1 h at 37 ± 1 °C on a shaker at 500 ± 50 rpm.", "shake_rpm", 500),
+    ("Incubate 1 h at 37 ± 1 °C on a shaker at 500 ± 50 rpm.", "temperature_c", 37),
+    ("Incubate for 30 ± 5 min.", "duration_s", 1800),
+    ("Incubate 2 h at 25+-2 °C with shaking at 450 ± 25 rpm.", "temperature_c", 25),
+    ("Incubate 2 h at 25+-2 °C with shaking at 450 +/- 25 rpm.", "shake_rpm", 450),
+])
+def test_a_tolerance_is_not_the_value(text, field, value):
+    incubation = next(s for s in _steps(FIRST + text) if isinstance(s, IncubateStep))
+    assert getattr(incubation, field) == value
+
+
+def test_a_volume_with_a_tolerance_keeps_its_liquid():
+    (step,) = _steps("Add 100 ± 5 µL of buffer to each well.")
+    assert step.volume_ul == 100 and step.reagent == "buffer"
+
+
+@pytest.mark.parametrize("text, rpm", [
+    ("On an orbital shaker (450 rpm), incubate the plate for 2 h at room temperature.", 450),
+    ("Incubate for 1 hour at 37 °C and shake at 700 rpm.", 700),
+    ("Cover the plate, place it on a plate shaker set to 600 rpm and incubate 45 min.", 600),
+    ("With gentle agitation, incubate the plate for 1 h at 25 °C.", None),
+])
+def test_shaking_anywhere_in_the_sentence_belongs_to_its_incubation(text, rpm):
+    steps = _steps(FIRST + text)
+    assert not any(isinstance(s, ShakeStep) for s in steps)
+    (incubation,) = [s for s in steps if isinstance(s, IncubateStep)]
+    assert incubation.shake_rpm == rpm
+    if rpm is None:
+        assert any("shaking speed" in w for w in incubation.warnings)
+
+
+def test_no_shaking_stays_no_shaking():
+    steps = _steps(FIRST + "Incubate 1 h at 25 °C without shaking.")
+    (incubation,) = [s for s in steps if isinstance(s, IncubateStep)]
+    assert incubation.shake_rpm is None and not incubation.warnings
