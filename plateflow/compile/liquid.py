@@ -27,6 +27,7 @@ from plateflow.compile.grouping import (
     plan_blocks,
 )
 from plateflow.compile.manual import dispense_by_hand
+from plateflow.compile.mixing import fresh_tips, mix_group
 from plateflow.compile.reservoirs import layout_liquids, liquid_key
 from plateflow.compile.transport import ready_to_pipette
 from plateflow.errors import LayoutError, PlatformError
@@ -174,6 +175,8 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
             for index, group in enumerate(groups):
                 if index:
                     tips.between_groups(ctx, head, liquid)
+                    if step.mix_cycles:
+                        fresh_tips(ctx, head, liquid)  # never back to the reservoir after a mix
                 if any(ctx.volume(w) > EPSILON for w in group):
                     tips.dirty(ctx, head)
                 plate = PlateWells(wells=group)
@@ -182,6 +185,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                     ctx.emit(Dispense, rules.DISPENSE, dest=plate, volume_ul=part)
                 for well in group:
                     ctx.add(well, volume)
+                mix_group(ctx, head, group, step.mix_cycles)
             tips.end_block(ctx, head)
 
 

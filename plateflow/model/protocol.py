@@ -67,6 +67,9 @@ class DispenseStep(_Step):
     reservoir: int | None = Field(default=None, ge=1)
     target: Target = "all"
     from_layout: bool = False
+    mix_cycles: int = Field(
+        default=0, ge=0,
+        description="Pipette-mix cycles in each well right after dispensing, with the same tip.")
 
 
 class TransferStep(_Step):

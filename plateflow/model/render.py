@@ -109,7 +109,8 @@ def step_text(step) -> str:
             else ""
         where = f" (reservoir {step.reservoir})" if step.reservoir and not step.from_layout \
             else ""
-        return f"Add {volume}{step.reagent} to {_target(step.target)}{where}."
+        mix = (f", then mix by pipetting {step.mix_cycles} times" if step.mix_cycles else "")
+        return f"Add {volume}{step.reagent} to {_target(step.target)}{where}{mix}."
     if isinstance(step, TransferStep):
         volume = f"{amount(step.volume_ul, 'volume')} " if step.volume_ul is not None else ""
         mix = f", mixing {step.mix_cycles} times" if step.mix_cycles else ""

@@ -41,6 +41,7 @@ from plateflow.parse.clauses import (
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.incubation import shaking_of_the_sentence
 from plateflow.parse.labware import is_labware, strip_fronted_instrument
+from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -537,6 +538,7 @@ class SentenceReader:
                 step, named = build_read(measured.group(0))  # "... absorbance measured at 540 nm"
                 self._emit(step, measured.group(0), mode_named=named)
                 produced = True
+        mix_after_dispense(ctx, text, sentence.start)
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
         if not produced:

@@ -1,0 +1,33 @@
+"""Rule 2.1 (dispense), its mixing part: pipette-mix the wells just filled, same tips.
+
+A dispense with ``mix_cycles`` aspirates and dispenses in each group of wells right
+after filling it, with the tips that dispensed; those tips then carry the wells'
+contents, so they are marked dirty and the next group starts with fresh tips (a tip that
+mixed never goes back into the reservoir).
+"""
+
+from __future__ import annotations
+
+from plateflow.compile import rules, tips
+from plateflow.compile.context import EPSILON, CompileContext
+from plateflow.model.commands import Mix, PlateWells
+from plateflow.model.platform import Head
+
+
+def mix_group(ctx: CompileContext, head: Head, group: list[str], cycles: int) -> None:
+    """Mix ``cycles`` times in ``group`` with the tips on ``head`` (at most what the wells hold)."""
+    held = min(ctx.volume(w) for w in group)
+    volume = min(held, ctx.tip_capacity)
+    if cycles <= 0 or volume <= EPSILON:
+        return
+    ctx.emit(Mix, rules.DISPENSE, location=PlateWells(wells=group), volume_ul=volume,
+             cycles=cycles)
+    tips.dirty(ctx, head)
+
+
+def fresh_tips(ctx: CompileContext, head: Head, liquid: str) -> None:
+    """Replace tips that mixed in wells before they draw from the reservoir again."""
+    held = ctx.held.get(head.name)
+    if held is not None and not held.clean:
+        tips.eject(ctx, head)
+        tips.install(ctx, head, liquid)

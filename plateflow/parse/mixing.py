@@ -1,0 +1,73 @@
+"""Mixing by pipetting: cycles in the wells a dispense just filled, with the same tip.
+
+"Add 50 µL X to each well and mix by pipetting up and down 3 times", "Mix gently by
+pipetting." after a dispense: the dispense (or transfer) mixes its wells
+(``mix_cycles``); it is not a shake of the plate.  The words are in
+``lexicon/mixing.yaml``.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+import yaml
+
+from plateflow.model.protocol import DispenseStep, ShakeStep, TransferStep
+from plateflow.model.quantities import resolve
+from plateflow.parse.context import ParseContext
+from plateflow.parse.quantities import find_repeats
+
+
+def _alternation(phrases: list[str]) -> str:
+    return "|".join(r"[\s-]+".join(map(re.escape, p.split()))
+                    for p in sorted(set(phrases), key=len, reverse=True))
+
+
+@cache
+def _lexicon() -> tuple[re.Pattern[str], int]:
+    data = yaml.safe_load(
+        resources.files("plateflow.parse").joinpath("lexicon/mixing.yaml").read_text("utf-8"))
+    verbs, means, alone = (_alternation(data[k]) for k in ("verbs", "means", "alone"))
+    pattern = re.compile(
+        rf"(?<!\w)(?:(?:{verbs})(?!\w)[^.;]{{0,40}}?(?<!\w)(?:{means})(?!\w)|(?:{alone})(?!\w))",
+        re.I)
+    return pattern, int(data["default_cycles"])
+
+
+_DENIED = re.compile(r"\s*(?:\?|[-–,:]?\s*(?:no|not|never)\b)", re.I)
+_NOT_BEFORE = re.compile(r"\b(?:not|never|no|avoid|without|instead\s+of)\b[\w\s]*$", re.I)
+
+
+def pipette_mixing(text: str) -> re.Match[str] | None:
+    """Where ``text`` says to mix by pipetting, or None."""
+    return _lexicon()[0].search(text)
+
+
+def mix_after_dispense(ctx: ParseContext, text: str, start: int) -> None:
+    """Give the dispense (or transfer) of this sentence, else of the step before, the
+    pipette mixing that the sentence at ``start`` states; drop a shake read from it."""
+    found = pipette_mixing(text)
+    if found is None or _DENIED.match(text, found.end()) or _NOT_BEFORE.search(
+            text, max(0, found.start() - 12), found.start()):
+        return  # "pipette up and down? no - shake the plate", "do not mix by pipetting"
+    here = ctx.drafts_at(start)
+    for draft in [d for d in here if isinstance(d.step, ShakeStep)]:
+        if pipette_mixing(draft.clause):
+            ctx.remove_draft(draft)  # "mix by pipetting" is no shake of the plate
+    pours = [d for d in here if isinstance(d.step, DispenseStep | TransferStep)]
+    if not pours and ctx.drafts and isinstance(ctx.drafts[-1].step, DispenseStep | TransferStep):
+        pours = [ctx.drafts[-1]]  # "Mix by pipetting up and down." after "Add ..."
+    if not pours:
+        return
+    step = pours[-1].step
+    if step.mix_cycles:
+        return  # the builder read the count already ("transfer ..., mix 5 times")
+    counts = [h for h in find_repeats(text[found.start():]) if h.role in {"plain", ""}]
+    cycles = int(resolve(counts[0].value) or 0) if counts else 0
+    if cycles <= 0:
+        cycles = _lexicon()[1]
+        step.warnings.append(f"mixing by pipetting: the number of cycles is not stated; "
+                             f"{cycles} assumed")
+    step.mix_cycles = cycles
