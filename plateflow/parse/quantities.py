@@ -35,7 +35,7 @@ OVERNIGHT = Range(min=28800, max=86400, label="overnight")
 # Cheap tests that a clause may hold a quantity of a kind; the full patterns are costly.
 _VOLUME_HINT = re.compile(r"[lL](?![a-zA-Z])|lit(?:re|er)", re.I)
 _DURATION_HINT = re.compile(
-    r"\d\s*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|(?<![A-Za-z])ON\b|"
+    r"\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|(?<![A-Za-z])ON\b|"
     r"half", re.I)
 _TEMPERATURE_HINT = re.compile(
     r"[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|ambient|\bice\b", re.I)
@@ -118,7 +118,7 @@ _VOLUME_UNIT = (
 )
 _VOLUME_RE = re.compile(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
-    rf"(?:(?P<ua>{_VOLUME_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?(?P<unit>{_VOLUME_UNIT})(?![A-Za-z])(?!\s*/\s*(?:µ|μ|m)?[lL]\b)"
+    rf"(?:(?P<ua>{_VOLUME_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_VOLUME_UNIT})(?![A-Za-z])(?!\s*/\s*(?:µ|μ|m)?[lL]\b)"
     rf"{_POST}"
 )
 _PER_WELL_RE = re.compile(
@@ -239,7 +239,7 @@ _DURATION_UNIT = (
 )
 _DURATION_RE = re.compile(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
-    rf"(?:(?P<ua>{_DURATION_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?(?P<unit>{_DURATION_UNIT})(?![A-Za-z])(?!\s*/\s*\w)"
+    rf"(?:(?P<ua>{_DURATION_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_DURATION_UNIT})(?![A-Za-z])(?!\s*/\s*\w)"
     rf"{_POST}",
     re.I,
 )

@@ -54,6 +54,16 @@ _NOTE_LABEL = re.compile(
     r"(?:\s+(?:on|to|for)\s+(?:step\s*)?\d{1,2})?\s*[:.)\]!-]",
     re.I,
 )
+_CAPS_LABEL = re.compile(r"^\s*(?:NOTES?|N\.?B\.?|TIPS?|CAUTION|WARNING|IMPORTANT|HINT|REMARKS?)\s+"
+                         r"(?=[A-Z(\"'‘“])")
+"""A label in capitals with no punctuation: "NOTES This is your blank." (case matters)."""
+
+
+def _note_label(text: str) -> re.Match[str] | None:
+    """The note label that opens ``text`` ("Note:", "NB.", "NOTES This ..."), or None."""
+    return _NOTE_LABEL.match(text) or _CAPS_LABEL.match(text)
+
+
 _TERMINAL = re.compile(r"[.!?;:]\s*$")
 _JOINERS = frozenset({
     "of", "to", "the", "a", "an", "and", "or", "with", "in", "at", "for", "per", "by", "from",
@@ -132,7 +142,7 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
     """A short line with no sentence punctuation that is followed by a break or a list."""
     stripped = line.strip().strip("*_#").strip()
     if not stripped or len(stripped) > 70 or re.search(r"[.;,!?]\s*$", stripped) or \
-            _NOTE_LABEL.match(line.replace("*", "")):
+            _note_label(line.replace("*", "")):
         return False
     if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
                  r"(?<![A-Za-z])(?:OD|A)\d{3}\b", stripped):
@@ -162,8 +172,8 @@ def _should_join(previous: str, current: str) -> bool:
     cur = current.lstrip()
     if not prev or not cur:
         return False
-    if _TERMINAL.search(prev):
-        return False
+    if _TERMINAL.search(prev) or _note_label(cur):
+        return False  # a note never continues the step above it, whatever word ends it
     last = re.sub(r"^\W+|\W+$", "", prev.split()[-1].lower())
     if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
             prev.count("(") > prev.count(")"):
@@ -173,12 +183,12 @@ def _should_join(previous: str, current: str) -> bool:
     if cur[0] in "=)]%,;:/×" or (cur[0] in "+–" and not _LIST_MARK.match(cur)):
         return True  # "concentration" / "= 600 pg/mL), in duplicate": no sentence starts so
     if not cur[0].islower() and len(prev) >= 45 and (cur[0].isupper() or cur[0].isdigit()) \
-            and not _NOTE_LABEL.match(cur) and not _LIST_MARK.match(cur) \
+            and not _note_label(cur) and not _LIST_MARK.match(cur) \
             and not is_verb_start(cur) and not _KEY_VALUE.match(cur) \
             and re.match(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])", cur):
         # a PDF line wrapped mid-sentence: "... 400 µL Wash" / "Buffer per well with ..."
         return True
-    if not cur[0].islower() or _NOTE_LABEL.match(cur):
+    if not cur[0].islower() or _note_label(cur):
         return False
     # a lower-case line after a long one is wrapped prose; after a short one it is the next
     # line of a terse note ("wash x3 PBST" / "blk: 200 ul ..."), unless it cannot start one
@@ -351,7 +361,7 @@ def segment(text: str) -> Segmented:
             kv_line = current_kind == "list" and indented and _KEY_VALUE.match(body) and \
                 _KEY_VALUE.match(text[current[0][0]:current[0][1]])
             if _should_join(previous, body) or kv_line or (
-                    current_kind == "list" and indented and not _NOTE_LABEL.match(body)):
+                    current_kind == "list" and indented and not _note_label(body)):
                 current.append((line.start, line.end))
                 continue
         current = [(line.start + len(body) - len(body.lstrip()), line.end)]
@@ -376,7 +386,7 @@ def segment(text: str) -> Segmented:
             sentences.append(Sentence(raw, number, begin, finish, block_index, "kv",
                                       block_heading, cells, first_in_block=True))
             continue
-        block_note = bool(_NOTE_LABEL.match(raw)) or block_index in asides
+        block_note = bool(_note_label(raw)) or block_index in asides
         in_note = False  # "... Note: for 384-well plates use 25 µl. Add 5 µl per well." is all note
         first = True
         for piece_start, piece_end in _split_sentences(raw):
@@ -387,10 +397,10 @@ def segment(text: str) -> Segmented:
                 continue
             absolute = begin + piece_start + lead
             number = bisect.bisect_right(starts, absolute)
-            in_note = in_note or (not first and bool(_NOTE_LABEL.match(piece)))
+            in_note = in_note or (not first and bool(_note_label(piece)))
             sentences.append(Sentence(
                 piece, number, absolute, absolute + len(piece), block_index, kind,
-                block_heading, note=block_note or in_note or bool(_NOTE_LABEL.match(piece)),
+                block_heading, note=block_note or in_note or bool(_note_label(piece)),
                 first_in_block=first, mark=marks.get(block_index, "")))
             first = False
     return Segmented(title, title_line, sentences, headings)

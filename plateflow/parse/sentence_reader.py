@@ -59,6 +59,7 @@ from plateflow.parse.reagents import (
     resolve_generic,
     sample_like_target,
 )
+from plateflow.parse.roles import name_role
 from plateflow.parse.sections import _SECTION_MATERIALS, section_kind
 from plateflow.parse.segment import Sentence
 from plateflow.parse.steps import (
@@ -376,6 +377,7 @@ class SentenceReader:
                 return
             if sentence.note and section != "none":
                 self._order_note(self.clean(sentence.raw), sentence)
+                name_role(ctx, self.clean(sentence.raw))
             if sentence.note or section == "none":
                 return
             if sentence.kind == "kv":
@@ -457,7 +459,7 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = strip_fronted_instrument(terse_to_prose(text))
-        if not text or _inert(text):
+        if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
         if len(text) >= 20 and previous.lower().endswith(text.lower()):
