@@ -11,6 +11,10 @@ from __future__ import annotations
 import html
 import re
 from collections import Counter
+from functools import cache
+from importlib import resources
+
+import yaml
 
 _MD_LINK = re.compile(r"\[([^\]]*)\]\([^)]*\)")
 _RST_LINK = re.compile(r"`([^`<]*?)\s*<[^>]*>`_{1,2}")
@@ -63,6 +67,28 @@ _REAL_COMPOUNDS = frozenset({
     "photo", "insoluble", "incomplete", "inactive", "inactivated", "indirect", "invalid",
     "eachother", "allotment", "tubeless", "template", "withhold", "withstand", "notwithstanding",
 })
+
+
+@cache
+def _spelling() -> tuple[re.Pattern[str], dict[str, str]]:
+    table = yaml.safe_load(
+        resources.files("plateflow.parse").joinpath("lexicon/spelling.yaml").read_text("utf-8"))
+    words = {k.lower(): v for k, v in table.items() if v}
+    pattern = re.compile(r"(?<![\w-])(?:" + "|".join(map(re.escape, sorted(words, key=len,
+                                                                            reverse=True)))
+                         + r")(?![\w-])", re.I)
+    return pattern, words
+
+
+def correct_spelling(text: str) -> str:
+    """Known misspellings ("Adde", "standarts") replaced by their words (lexicon/spelling.yaml)."""
+    pattern, words = _spelling()
+
+    def fix(match: re.Match) -> str:
+        word = words[match.group(0).lower()]
+        return word[:1].upper() + word[1:] if match.group(0)[:1].isupper() else word
+
+    return pattern.sub(fix, text)
 
 
 def vocabulary(text: str) -> Counter[str]:
@@ -151,7 +177,7 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
         if "_" in text:
             text = _UNDERSCORE.sub(r"\1", text)
         text = _STRAY_MARK.sub("", text)
-    text = text.translate(_QUOTES)
+    text = correct_spelling(text.translate(_QUOTES))
     if "±" in text or "+/" in text or "+-" in text:
         text = _TOLERANCE.sub(r"\1", text)
     text = _split_camel(text, vocab)

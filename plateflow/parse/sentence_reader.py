@@ -75,7 +75,7 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sentences
 from plateflow.parse.terse import terse_to_prose
-from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
+from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb, lemma
 from plateflow.parse.wells import line_wells, well_reference
 
 _IN_THE_PLATE = re.compile(
@@ -299,6 +299,21 @@ def destination(obj: str) -> str:
     return dest
 
 
+_VERB_PAIR = re.compile(r"^(\s*)([A-Za-z]+)\s+(?:and|or|&|/)\s+([A-Za-z]+)\b")
+
+
+def _one_action(text: str) -> str:
+    """"Rinse and wash the plate 5 times", "Cover or seal the plate": two verbs of one
+    action sharing their object are that action once, not two steps."""
+    pair = _VERB_PAIR.match(text)
+    if pair:
+        first, second = lemma(pair.group(2)), lemma(pair.group(3))
+        if first and second and first != second and ACTIONS.get(first) and \
+                ACTIONS.get(first) == ACTIONS.get(second):
+            return f"{pair.group(1)}{pair.group(3)}{text[pair.end():]}"
+    return text
+
+
 _DIGIT = re.compile(r"\d")
 _INERT_CHARS = 16
 
@@ -458,7 +473,7 @@ class SentenceReader:
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = strip_fronted_instrument(terse_to_prose(text))
+        text = _one_action(strip_fronted_instrument(terse_to_prose(text)))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
