@@ -31,6 +31,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.merge_wells import merge_split_targets
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.reagents import is_generic, reagent_key
 from plateflow.parse.steps import read_mode
@@ -503,6 +504,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     drafts = absorb_removes(drafts)
     drafts = merge_washes(drafts)
     drafts = apply_order_notes(drafts, ctx)
+    drafts = merge_split_targets(drafts)
     apply_pending_references(drafts, ctx)
     infer_read_modes(drafts, text)
     for draft in drafts:

@@ -299,6 +299,10 @@ def destination(obj: str) -> str:
     return dest
 
 
+_FROM_SOURCE = re.compile(r"\bfrom\b(.{0,120}?)(?:\bto\b|\binto\b|\bonto\b|$)", re.I)
+_OFF_PLATE_SOURCE = re.compile(r"\b(?:reservoirs?|troughs?|tubes?|tube\s*racks?|racks?|bottles?|"
+                               r"vials?|falcons?|eppendorfs?|stock)\b", re.I)
+"""Where a transfer draws from when it is a dispense: labware off the assay plate."""
 _VERB_PAIR = re.compile(r"^(\s*)([A-Za-z]+)\s+(?:and|or|&|/)\s+([A-Za-z]+)\b")
 
 
@@ -939,6 +943,10 @@ class SentenceReader:
         in_plate = re.search(
             r"\bfrom\s+(?:the\s+)?(?:each\s+)?(?:wells?|columns?|rows?|[A-P]\d{1,2})\b|"
             r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low)
+        source = _FROM_SOURCE.search(clause)
+        if source and _OFF_PLATE_SOURCE.search(source.group(1)):
+            # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense
+            return self._do_dispense(verb, clause, obj, reagent_text, section)
         before = self.text[:self.text.find(clause)] if clause in self.text else ""
         named_wells = bool(line_wells(destination(obj))) and bool(line_wells(before))
         if (in_plate or named_wells) and self.ctx.plate_phase:

@@ -85,3 +85,40 @@ def test_no_shaking_stays_no_shaking():
     steps = _steps(FIRST + "Incubate 1 h at 25 °C without shaking.")
     (incubation,) = [s for s in steps if isinstance(s, IncubateStep)]
     assert incubation.shake_rpm is None and not incubation.warnings
+
+
+@pytest.mark.parametrize("text, reagent, wells", [
+    ("Transfer 270 µL of dilution buffer from column 1 of the 12 well reservoir to wells A1-H1.",
+     "dilution buffer", 8),
+    ("Transfer 50 µL of TMB from the reservoir into all wells.", "TMB", None),
+    ("Transfer 14 µL of positive control from A2 on tube rack 1 to well G3.", "positive control",
+     1),
+    ("Move 30 µl of calibrator from the stock tube into wells C1 and C2.", "calibrator", 2),
+])
+def test_a_transfer_from_a_reservoir_or_tube_is_a_dispense(text, reagent, wells):
+    (step,) = _steps(text)
+    assert isinstance(step, DispenseStep) and step.reagent.startswith(reagent)
+    assert (len(step.target) if isinstance(step.target, list) else None) == wells
+
+
+def test_a_transfer_between_plate_wells_stays_a_transfer():
+    steps = _steps("Add 100 µL of sample to wells A1-A12.\n"
+                   "Transfer 50 µL from wells A1-A12 to wells B1-B12.")
+    assert steps[-1].op == "transfer"
+
+
+@pytest.mark.parametrize("unit", [
+    "Transfer 50 µL of stop solution to all wells in column {}.",
+    "Add 50 µl stop solution to column {}.",
+    "Dispense 50 µL of stop solution into the wells of column {}.",
+])
+def test_one_dispense_written_column_by_column_is_one_step(unit):
+    text = "Add 100 µL of sample to each well.\n" + "\n".join(unit.format(c) for c in (1, 2, 3))
+    steps = _steps(text)
+    assert len(steps) == 2 and len(steps[1].target) == 24
+
+
+def test_different_liquids_column_by_column_stay_apart():
+    steps = _steps("Add 100 µL of sample to each well.\nAdd 50 µL of buffer A to column 1.\n"
+                   "Add 50 µL of buffer B to column 2.")
+    assert len(steps) == 3
