@@ -14,6 +14,7 @@ from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.context import ParseContext
+from plateflow.parse.language import text_language, to_english
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.segment import segment
@@ -46,11 +47,12 @@ def parse_protocol(text: str) -> StructuredProtocol:
     vocab = vocabulary(text)
     ctx = ParseContext(grid=plate_grid(text))
     cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
+    lang = text_language(text)
 
     def clean(raw: str) -> str:
         text = cleaned.get(raw)
         if text is None:
-            text = cleaned[raw] = clean_inline(raw, vocab)
+            text = cleaned[raw] = to_english(clean_inline(raw, vocab), lang)
         return text
 
     reader = SentenceReader(ctx, clean)
