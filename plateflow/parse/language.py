@@ -48,7 +48,7 @@ _ENGLISH = frozenset({"the", "and", "to", "of", "each", "well", "wells", "with",
 
 def text_language(text: str) -> str:
     """``"de"``, ``"fr"``, ``"es"`` when the text is mostly in that language, else ``"en"``."""
-    counts = Counter(w.lower() for w in _WORD.findall(text[:20000]))
+    counts = Counter(w.lower() for w in _WORD.findall(text[:6000]))
     english = sum(counts[w] for w in _ENGLISH)
     best, score = "en", english
     for lang, table in _tables().items():

@@ -333,6 +333,14 @@ def _inert(text: str) -> bool:
             and not PLATE_RE.search(text))
 
 
+_CONCENTRATION = re.compile(
+    r"(?<![\d.,])\d[\d.,]*\s*(?:[-–]\s*\d[\d.,]*\s*)?(?:[munpfµμ]?g|[munpµμ]?M|U|IU|EU)\s*/\s*"
+    r"[munpµμ]?[lL]\b")
+"""A concentration ("10 µg/mL"); entered only at the start of a number (a run of digits is
+scanned once, not once per digit)."""
+_DILUTION = re.compile(r"\b1\s*:\s*[\d,]+\b|\b\d+(?:\.\d+)?[- ]fold\b|\b1/\d{2,}\b")
+
+
 def _quantities(text: str) -> list[StatedQuantity]:
     found: list[StatedQuantity] = []
     for hit in find_volumes(text):
@@ -342,10 +350,9 @@ def _quantities(text: str) -> list[StatedQuantity]:
     for hit in find_temperatures(text):
         found.append(StatedQuantity(kind="temperature", text=hit.text, value=hit.value,
                                     unit="°C"))
-    for match in re.finditer(r"\d[\d.,]*\s*(?:[-–]\s*\d[\d.,]*\s*)?(?:[munpfµμ]?g|[munpµμ]?M|U|"
-                             r"IU|EU)\s*/\s*[munpµμ]?[lL]\b", text):
+    for match in _CONCENTRATION.finditer(text):
         found.append(StatedQuantity(kind="concentration", text=match.group(0)))
-    for match in re.finditer(r"\b1\s*:\s*[\d,]+\b|\b\d+(?:\.\d+)?[- ]fold\b|\b1/\d{2,}\b", text):
+    for match in _DILUTION.finditer(text):
         found.append(StatedQuantity(kind="dilution", text=match.group(0)))
     return found
 
