@@ -41,6 +41,7 @@ from plateflow.parse.clauses import (
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.incubation import shaking_of_the_sentence
 from plateflow.parse.labware import is_labware, strip_fronted_instrument
+from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.quantities import (
     find_durations,
@@ -484,7 +485,7 @@ class SentenceReader:
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = _one_action(strip_fronted_instrument(terse_to_prose(text)))
+        text = plain_step(_one_action(strip_fronted_instrument(terse_to_prose(text))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text

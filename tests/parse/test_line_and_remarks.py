@@ -61,3 +61,26 @@ def test_a_hyphenated_incubation_in_prose_is_read():
                    "at 1000 rpm.")
     incubation = next(s for s in steps if isinstance(s, IncubateStep))
     assert incubation.duration_s == 3600 and incubation.shake_rpm == 1000
+
+
+@pytest.mark.parametrize("text, op, field, value", [
+    ("Perform a 30 min incubation at 37 °C.", "incubate", "duration_s", 1800),
+    ("Carry out three washes with 200 µL PBS.", "wash", "repeats", 3),
+    ("The plate then undergoes a 2-hour incubation at room temperature.", "incubate",
+     "duration_s", 7200),
+    ("Perform 4 wash cycles with 300 µL buffer.", "wash", "repeats", 4),
+    ("Allow a 10 minute incubation in the dark.", "incubate", "dark", True),
+])
+def test_a_light_verb_with_a_step_noun_is_that_step(text, op, field, value):
+    steps = _steps("Add 50 µL of beads to each well.\n" + text)
+    assert [s.op for s in steps] == ["dispense", op]
+    assert getattr(steps[1], field) == value
+
+
+@pytest.mark.parametrize("text", [
+    "Do not wash.", "Allow the wash buffer to sit in the wells for 10 s.",
+    "Never perform an incubation longer than 2 h.",
+])
+def test_a_denied_or_nominal_use_is_no_light_verb_step(text):
+    from plateflow.parse.light_verbs import plain_step
+    assert plain_step(text) == text

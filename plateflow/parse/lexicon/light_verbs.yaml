@@ -1,0 +1,41 @@
+# "Perform a 30 min incubation", "Carry out three washes", "The samples undergo a 60-min
+# incubation": a verb that only carries a step noun. The step is the noun's verb.
+light_verbs:
+  - perform
+  - performs
+  - carry out
+  - carries out
+  - conduct
+  - conducts
+  - do
+  - does
+  - run
+  - runs
+  - undergo
+  - undergoes
+  - complete
+  - completes
+  - give
+  - gives
+  - apply
+  - allow
+  - allows
+nouns:             # step noun (singular and plural) -> the verb that does it
+  incubation: incubate
+  incubations: incubate
+  wash: wash
+  washes: wash
+  washing: wash
+  washing step: wash
+  washing steps: wash
+  wash step: wash
+  wash steps: wash
+  wash cycle: wash
+  wash cycles: wash
+  rinse: rinse
+  rinses: rinse
+  reading: read
+  read: read
+  measurement: read
+  shake: shake
+  shaking: shake
