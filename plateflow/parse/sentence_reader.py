@@ -60,6 +60,7 @@ from plateflow.parse.reagents import (
     resolve_generic,
     sample_like_target,
 )
+from plateflow.parse.references import note_step_number, repeated_drafts
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import _SECTION_MATERIALS, section_kind
 from plateflow.parse.segment import Sentence
@@ -390,6 +391,7 @@ class SentenceReader:
         ctx = self.ctx
         section = section_kind(sentence.heading)
         self.sentence = sentence
+        note_step_number(ctx, sentence.mark, sentence.block)
         self.span = Span(line=sentence.line, start=sentence.start, end=sentence.end,
                          text=sentence.raw)
         if sentence.kind == "table":
@@ -1056,6 +1058,13 @@ class SentenceReader:
 
     def _do_repeat(self, verb, clause, obj, reagent_text, section) -> bool:
         ctx = self.ctx
+        again = repeated_drafts(ctx, clause, self.sentence.block)
+        if again:
+            for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order
+                step = draft.step.model_copy(deep=True)
+                step.warnings = [*step.warnings, f"repeats line {draft.span.line}"]
+                self._emit(step, clause)
+            return True
         last = next((d for d in reversed(ctx.drafts)
                      if not isinstance(d.step, RemoveStep | LidStep)), None)
         if last is not None and isinstance(last.step, TransferStep):

@@ -1,0 +1,57 @@
+"""Steps that refer to other steps by number: "Repeat steps 4-6", "repeat step 3 twice".
+
+The reader records which list item each step number opens (:func:`note_step_number`);
+:func:`repeat_steps` copies the plate steps of the named items, in their order, once per
+repeat.  A repeat over space ("repeat step 29 for all columns") is not a repeat in time
+and is left to the other rules.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.quantities import find_repeats
+
+_STEP_RANGE = re.compile(
+    r"\bsteps?\s*#?\s*(?P<a>\d{1,3})(?:\.\d+)?(?:\s*(?:-|–|to|through|and|&)\s*(?:step\s*)?"
+    r"(?P<b>\d{1,3})(?:\.\d+)?)?\b", re.I)
+_OVER_SPACE = re.compile(r"\bfor\s+(?:all|each|every|the\s+(?:remaining|other|rest))\b|"
+                         r"\bfor\s+the\s+(?:next|other)\s+(?:columns?|rows?|wells?|plates?)\b",
+                         re.I)
+_MORE_ROUNDS = re.compile(r"\b(\d{1,2}|one|two|three|four|five)\s+(?:more|additional|further)\s+"
+                          r"(?:rounds?|cycles?|times|repeats?|repetitions?)\b", re.I)
+_NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
+_MARK_NUMBER = re.compile(r"^(?:step\s*)?(\d{1,3})[.):]?$", re.I)
+
+
+def note_step_number(ctx: ParseContext, mark: str, block: int) -> None:
+    """Remember that list item ``mark`` ("4.", "Step 4") is block ``block``."""
+    found = _MARK_NUMBER.match(mark.strip()) if mark else None
+    if found:
+        ctx.step_blocks[int(found.group(1))] = block  # the latest list with that number
+
+
+def repeated_drafts(ctx: ParseContext, clause: str, current_block: int) -> list[Draft] | None:
+    """The drafts to run again for "repeat steps N-M" (times the repeat count), or None."""
+    match = _STEP_RANGE.search(clause)
+    if match is None or _OVER_SPACE.search(clause):
+        return None
+    first = int(match.group("a"))
+    last = int(match.group("b") or first)
+    if last < first or last - first > 20:
+        return None
+    blocks = [ctx.step_blocks.get(n) for n in range(first, last + 1)]
+    if any(b is None or b == current_block for b in blocks):
+        return None
+    chosen = [d for d in ctx.drafts if d.block in set(blocks)]
+    if not chosen:
+        return None
+    # "repeat steps 2-3 twice", "for 2 more washes, steps 7 and 8 are repeated"
+    counts = [h for h in find_repeats(clause) if h.role in {"plain", "more"}
+              and not (match.start() <= h.start < match.end())]
+    times = int(counts[0].value) if counts and isinstance(counts[0].value, float) else 1
+    rounds = _MORE_ROUNDS.search(clause)
+    if not counts and rounds:
+        times = _NUMBER_WORDS.get(rounds.group(1).lower()) or int(rounds.group(1))
+    return chosen * max(1, min(times, 10))

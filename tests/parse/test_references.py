@@ -1,0 +1,38 @@
+"""Steps that refer to numbered steps (issue 13): "repeat steps 2-3", "repeat step 3 twice",
+"for 2 more washes, steps 7 and 8 are repeated"; a repeat over columns is no repeat in time."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.parse import parse_protocol
+
+HEAD = ("Assay\n\n1. Add 100 µL of sample to each well.\n2. Incubate 30 min at 37 °C.\n"
+        "3. Add 50 µL of reagent to each well.\n")
+
+
+def _ops(text: str) -> list[tuple]:
+    steps = parse_protocol(HEAD + text + "\n9. Read at 450 nm.").instrument
+    return [(s.op, getattr(s, "volume_ul", None) or getattr(s, "duration_s", None))
+            for s in steps]
+
+
+@pytest.mark.parametrize("reference, times", [
+    ("4. Repeat steps 2-3.", 1),
+    ("4. Repeat steps 2 and 3 twice.", 2),
+    ("4. Steps 2 to 3 are repeated 3 times.", 3),
+    ("4. For 2 more rounds, step 2 and step 3 are repeated.", 2),
+])
+def test_repeat_steps_runs_those_steps_again(reference, times):
+    once = [("incubate", 1800), ("dispense", 50)]
+    assert _ops(reference) == [("dispense", 100), *once, *(once * times), ("read", None)]
+
+
+def test_a_repeat_over_columns_is_not_a_repeat_in_time():
+    ops = _ops("4. Repeat step 3 for all columns of the plate.")
+    assert ops.count(("dispense", 50)) == 1
+
+
+def test_a_reference_to_an_unknown_step_copies_nothing():
+    ops = _ops("4. Repeat steps 12-14.")
+    assert ops.count(("incubate", 1800)) == 1
