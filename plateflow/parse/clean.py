@@ -23,6 +23,8 @@ _EMPHASIS = re.compile(r"(\*\*|__|\*|`+)(?=\S)(.+?)(?<=\S)\1")
 _UNDERSCORE = re.compile(r"(?<![\w_])_(?=\S)([^_]+?)(?<=\S)_(?![\w_])")
 _STRAY_MARK = re.compile(r"(?<![\w*])\*+|\*+(?![\w*])|`+")
 _HTML = re.compile(r"</?[a-zA-Z][^>]{0,40}>")
+_INLINE_TAG = re.compile(r"</?(?:sub|sup|i|b|em|strong|small|span)>", re.I)
+"""Tags inside a word ("H<sub>2</sub>SO<sub>4</sub>"): removed without a space."""
 _CAMEL_GLUE = re.compile(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2}|[A-Z]{2}))")
 _LETTER_RUN = re.compile(r"[A-Za-z]+")
 """One maximal run of letters: each character is looked at once (a pattern that looks for the
@@ -168,7 +170,7 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
     if "http" in text or "www." in text:
         text = _URL.sub("", text)
     if "<" in text:
-        text = _HTML.sub(" ", text)
+        text = _HTML.sub(" ", _INLINE_TAG.sub("", text))
     if "&" in text and ";" in text:
         text = html.unescape(text)  # "37&deg;C", "&micro;L" from web pages
     if "*" in text or "_" in text or "`" in text:

@@ -84,6 +84,10 @@ _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
     r"\s*,", re.I)
 """A sentence that opens by naming the plate as the place of its work."""
+_IN_A_VESSEL = re.compile(
+    r"^\s*(?:in|into)\s+(?:a|an|the|each|your|one)\s+[^,;.]{0,40}?\b(?:tubes?|falcons?|vials?|"
+    r"flasks?|bottles?|beakers?|cylinders?|eppendorfs?|cuvettes?)\s*,", re.I)
+"""A sentence that opens by naming a tube, flask or cuvette as the place of its work."""
 PLATE_RE = re.compile(r"\b(?:wells?|plates?|microplates?|strips?|microtit(?:er|re)|titer\s+plate|"
                       r"microwells?|stripwells?|columns?\s+\d{1,2}|rows?\s+[A-P])\b", re.I)
 _TUBE_RE = re.compile(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylinders?|"
@@ -551,6 +555,10 @@ class SentenceReader:
             # "In a clear 96-well plate, add 10 µL ...": what follows happens in the wells
             ctx.plate_mentioned = True
             ctx.tube_context = False
+        elif _IN_A_VESSEL.match(_mask_parens(text)):
+            self._add_manual(text)  # "In a 15 mL falcon tube, add 245 µL oil ...": bench work
+            ctx.tube_context = True
+            return
         produced = False
         clauses = [text] if _WASH_LABEL.match(text) else _fold_wash_details(
             _share_wash_object(split_clauses(text)))
@@ -952,6 +960,8 @@ class SentenceReader:
             return self._do_place("place", clause, obj, reagent_text, section)
         in_plate = re.search(
             r"\bfrom\s+(?:the\s+)?(?:each\s+)?(?:wells?|columns?|rows?|[A-P]\d{1,2})\b|"
+            r"\bfrom\s+(?:the|this|that|each)\s+(?:assay\s+|first\s+|original\s+)?"
+            r"(?:micro)?(?:plate|wells?)\b|"
             r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low)
         source = _FROM_SOURCE.search(clause)
         if source and _OFF_PLATE_SOURCE.search(source.group(1)):
@@ -1081,6 +1091,9 @@ class SentenceReader:
                 and not last.step.from_layout:
             # "Repeat steps 7 and 8 for dilution tube #8-#1": the same dispense, another liquid
             liquid = clean_phrase(other.group("what"))
+            if _TUBE_RE.search(liquid) and not PLATE_RE.search(liquid):
+                self._add_manual(clause)  # "Repeat this process for tubes 3 through 6"
+                return True
             if liquid and is_reagent_phrase(liquid):
                 step = last.step.model_copy(deep=True)
                 step.reagent, step.target, step.warnings = liquid, "all", [

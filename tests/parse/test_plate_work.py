@@ -1,0 +1,54 @@
+"""What is plate work (issue 13): a sentence opened by a tube, flask or cuvette is bench
+work; inline HTML tags stay inside their words; a transfer from the plate to a new plate
+is a transfer; "repeat this for tubes 3-6" is tube work."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.model.protocol import DispenseStep, TransferStep
+from plateflow.parse import parse_protocol
+from plateflow.parse.clean import clean_inline
+
+TITLE = "Assay\n\n"
+
+
+def _protocol(text: str):
+    return parse_protocol(TITLE + text)
+
+
+@pytest.mark.parametrize("first", [
+    "In a 15 mL labelled falcon tube, add 245 µL of oil to 14.7 mL of solvent.",
+    "In a clean glass vial, add 100 µl of the extract and 1 mL of hexane.",
+    "Into each cuvette, pipette 50 µL of reagent.",
+])
+def test_a_sentence_opened_by_a_vessel_is_bench_work(first):
+    protocol = _protocol(f"{first}\nAdd 100 µL of sample to each well of the plate.")
+    assert [s.reagent for s in protocol.instrument if isinstance(s, DispenseStep)] == ["sample"]
+    assert protocol.manual
+
+
+@pytest.mark.parametrize("raw, clean", [
+    ("Add 100 µL H<sub>2</sub>SO<sub>4</sub> to each well", "Add 100 µL H2SO4 to each well"),
+    ("50 µL of CH<sub>3</sub>OH", "50 µL of CH3OH"),
+    ("Ca<sup>2+</sup> buffer <b>only</b>", "Ca2+ buffer only"),
+])
+def test_inline_tags_stay_inside_their_words(raw, clean):
+    assert clean_inline(raw) == clean
+
+
+@pytest.mark.parametrize("text", [
+    "Transfer 75 µL of each sample from the microplate to a new 96-well plate.",
+    "Transfer 50 µl from the assay plate into a fresh plate.",
+    "Transfer 100 µL of the mixture from each well to a new plate.",
+])
+def test_a_transfer_from_the_plate_to_a_new_plate_is_a_transfer(text):
+    protocol = _protocol(f"Add 100 µL of sample to each well.\n{text}")
+    assert isinstance(protocol.instrument[-1], TransferStep)
+
+
+def test_repeat_for_tubes_is_tube_work():
+    protocol = _protocol("Add 100 µL of sample to each well.\n"
+                         "Add 160 µL of NaCl to tube 2.\nRepeat this process for tubes 3 through 6.")
+    dispenses = [s for s in protocol.instrument if isinstance(s, DispenseStep)]
+    assert not any("tube" in s.reagent for s in dispenses)
