@@ -48,7 +48,7 @@ def test_a_transfer_from_the_plate_to_a_new_plate_is_a_transfer(text):
 
 
 def test_repeat_for_tubes_is_tube_work():
-    protocol = _protocol("Add 100 µL of sample to each well.\n"
-                         "Add 160 µL of NaCl to tube 2.\nRepeat this process for tubes 3 through 6.")
+    protocol = _protocol("Add 100 µL of sample to each well.\nAdd 160 µL of NaCl to tube 2.\n"
+                         "Repeat this process for tubes 3 through 6.")
     dispenses = [s for s in protocol.instrument if isinstance(s, DispenseStep)]
     assert not any("tube" in s.reagent for s in dispenses)
