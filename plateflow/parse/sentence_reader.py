@@ -305,6 +305,22 @@ def destination(obj: str) -> str:
     return dest
 
 
+_TOOL_TAIL = re.compile(r"^(?P<head>.*?)\s*\b(?:with|using|by)\s+(?P<tool>[^,;]{1,60})$", re.I)
+_REPLICATES = re.compile(r"^(?:(?:or|and|in)\s+)*(?:duplicates?|triplicates?|quadruplicates?|"
+                         r"replicates?|singlicates?|parallel)\b", re.I)
+
+
+def _without_tool(reagent: str) -> str:
+    """A reagent phrase without the tool that dispenses it or a replicate fragment:
+    "coating solution with multipipetter" -> "coating solution"; "or quadruplicate" -> ""."""
+    if _REPLICATES.match(reagent):
+        return ""
+    tail = _TOOL_TAIL.match(reagent)
+    if tail and is_labware(tail.group("tool")):
+        return tail.group("head").strip(" ,")
+    return reagent
+
+
 _FROM_SOURCE = re.compile(r"\bfrom\b(.{0,120}?)(?:\bto\b|\binto\b|\bonto\b|$)", re.I)
 _OFF_PLATE_SOURCE = re.compile(r"\b(?:reservoirs?|troughs?|tubes?|tube\s*racks?|racks?|bottles?|"
                                r"vials?|falcons?|eppendorfs?|stock)\b", re.I)
@@ -823,7 +839,7 @@ class SentenceReader:
             source = inside.group(1) if inside else ""
         if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
             source = ""
-        reagent = clean_phrase(source)
+        reagent = _without_tool(clean_phrase(source))
         if reagent and is_labware(reagent) and not find_volumes(clause):
             self._manual_clause(verb, obj, clause)  # "Load a 384-well plate": the deck, no liquid
             return False
@@ -949,7 +965,10 @@ class SentenceReader:
                 return False  # "Place the plate on a shaker and shake for 1 hr": one step
             return self._do_shake("shake", clause, obj, reagent_text, section)
         if re.search(r"incubator|oven|water\s*bath", low) or (
-                find_durations(clause) and find_temperatures(clause) and PLATE_RE.search(low)):
+                find_durations(clause) and find_temperatures(clause) and (
+                    PLATE_RE.search(low) or (self.ctx.plate_phase and not _TUBE_RE.search(low)
+                                             and not self.ctx.tube_context))):
+            # "cover, and place at 4 °C overnight" after a plate step: the plate waits there
             return self._do_incubate("incubate", clause, obj, reagent_text, section)
         self._manual_clause(verb, obj, clause)
         return False

@@ -52,3 +52,36 @@ def test_repeat_for_tubes_is_tube_work():
                          "Repeat this process for tubes 3 through 6.")
     dispenses = [s for s in protocol.instrument if isinstance(s, DispenseStep)]
     assert not any("tube" in s.reagent for s in dispenses)
+
+
+@pytest.mark.parametrize("text, reagent", [
+    ("Add coating solution (100 µl/well) with multipipetter to the wells.", "coating solution"),
+    ("Add 50 µl of substrate using a repeater pipette to each well.", "substrate"),
+    ("Add 100 µL of TMB with the plate washer to all wells.", "TMB"),
+])
+def test_the_tool_that_dispenses_is_no_part_of_the_liquid(text, reagent):
+    (step,) = _protocol(text).instrument
+    assert step.reagent == reagent
+
+
+@pytest.mark.parametrize("second", [
+    "Coat in triplicate or quadruplicate.", "Add in duplicate.", "Pipette in triplicate.",
+])
+def test_a_replicate_fragment_is_never_a_reagent(second):
+    protocol = _protocol(f"Add 100 µL of coating solution to each well. {second}")
+    assert not any("plicate" in s.reagent for s in protocol.instrument
+                   if isinstance(s, DispenseStep))
+
+
+@pytest.mark.parametrize("text, seconds, celsius", [
+    ("Add 100 µL of coating solution to each well, cover, and place at 4 °C overnight.",
+     None, 4),
+    ("Add 100 µl/well of blocking buffer, cover and place at 4°C for 4 hrs.", 14400, 4),
+    ("Add 50 µL of cells to each well and put at 37 °C for 30 min.", 1800, 37),
+])
+def test_placing_the_plate_at_a_temperature_for_a_time_is_an_incubation(text, seconds, celsius):
+    steps = _protocol(text).instrument
+    assert [s.op for s in steps] == ["dispense", "incubate"]
+    assert steps[1].temperature_c == celsius
+    if seconds:
+        assert steps[1].duration_s == seconds

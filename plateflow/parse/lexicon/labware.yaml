@@ -21,6 +21,15 @@ nouns:
   - pipette
   - pipettes
   - pipettor
+  - pipetter
+  - multipipetter
+  - multipipette
+  - multistepper
+  - repeater
+  - repeating pipette
+  - dispenser
+  - washer
+  - plate washer
   - multichannel
   - multi-channel
   - single-channel
