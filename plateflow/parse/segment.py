@@ -33,6 +33,11 @@ _GENERIC_HEADING = re.compile(
 _QUANTITY_START = re.compile(
     r"^\s*(?:0\.\d+|\d+[.,]\d+)\s*(?:%|[µμu]?[lL]\b|m[lLgM]\b|[µμun]g\b|mM\b|M\b|°|x\s?g\b|rpm\b|"
     r"nm\b|min\b|h\b)")
+_QUANTITY_LINE = re.compile(
+    r"^\s*\d+(?:[.,]\d+)?\s*(?:[°º˚]\s*C\b|C\b|%|[µμu][lL]\b|m[lL]\b|[µμunp]g(?:/m[lL])?\b|mM\b|"
+    r"x\s?g\b|rpm\b|nm\b|min(?:utes?|s)?\b|h(?:ours?|rs?)?\b|sec(?:onds?)?\b)")
+"""A line that opens with a quantity ("2.5 hours ...", "37.5 C ...", "15.6 pg/mL"): in a
+hard-wrapped paragraph it is the end of the sentence above, never a step of its own."""
 _BOLD_LINE = re.compile(r"^\s*(\*\*|__)(?P<text>[^*_]{2,60}?)\1\s*:?\s*$")
 _CHECKBOX = re.compile(r"^\s*\[[ xX✓✔-]?\]\s*")
 _QUOTE_MARK = re.compile(r"^\s*(?:>\s*)+")
@@ -174,6 +179,8 @@ def _should_join(previous: str, current: str) -> bool:
         return False
     if _TERMINAL.search(prev) or _note_label(cur):
         return False  # a note never continues the step above it, whatever word ends it
+    if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
+        return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
     last = re.sub(r"^\W+|\W+$", "", prev.split()[-1].lower())
     if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
             prev.count("(") > prev.count(")"):
@@ -312,7 +319,7 @@ def segment(text: str) -> Segmented:
             set_heading(bold.group("text").strip(), bold=True)
             continue
         mark = _LIST_MARK.match(body)
-        if mark and _QUANTITY_START.match(body):
+        if mark and (_QUANTITY_START.match(body) or _QUANTITY_LINE.match(body)):
             mark = None  # "0.1 % Tween 20 (PBST)." continues a sentence, it is no item "0.1"
         item = body[mark.end():].strip() if mark else ""
         item_bold = _BOLD_LINE.match(re.sub(r"<[^>]{0,80}>", "", item)) if mark else None

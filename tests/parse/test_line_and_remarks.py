@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 
 from plateflow.model.protocol import DispenseStep, IncubateStep
+from plateflow.model.quantities import resolve
 from plateflow.parse import parse_protocol
 from plateflow.parse.quantities import find_durations, find_volumes
 
@@ -84,3 +85,19 @@ def test_a_light_verb_with_a_step_noun_is_that_step(text, op, field, value):
 def test_a_denied_or_nominal_use_is_no_light_verb_step(text):
     from plateflow.parse.light_verbs import plain_step
     assert plain_step(text) == text
+
+
+@pytest.mark.parametrize("text, seconds, celsius", [
+    ("Add 100 µL of sample to each well and incubate the plate on the bench\n"
+     "2.5 hours at room temperature.", 9000, 20),
+    ("Add 100 µL of sample to each well, cover and incubate in the incubator at\n"
+     "37.5 C for one hour.", 3600, 37.5),
+    ("1. Add 100 µL of sample to each well and let the plate stand on the bench\n"
+     "30 min at room temperature.", 1800, 20),
+])
+def test_a_wrapped_line_that_opens_with_a_quantity_continues_its_sentence(text, seconds,
+                                                                          celsius):
+    steps = _steps(text + "\n2. Read at 450 nm.")
+    assert [s.op for s in steps] == ["dispense", "incubate", "read"]
+    assert steps[1].duration_s == seconds
+    assert resolve(steps[1].temperature_c) == celsius
