@@ -54,10 +54,10 @@ def setup_module() -> None:
     parse_protocol("Add 100 µL of buffer to each well.")
 
 
-def _within_limit(function, text: str, limit_s: float) -> bool:
-    """One run within the limit, or a second one: a busy machine can slow one run down,
-    a quadratic pattern slows both."""
-    return _cpu_seconds(function, text) <= limit_s or _cpu_seconds(function, text) <= limit_s
+def _within_limit(function, text: str, limit_s: float, tries: int = 3) -> bool:
+    """One of up to ``tries`` runs within the limit: a busy shared machine can slow a run
+    down (CPU time too, through shared caches); a quadratic pattern slows every run."""
+    return any(_cpu_seconds(function, text) <= limit_s for _ in range(tries))
 
 
 LINEAR = settings(max_examples=10, deadline=None,
