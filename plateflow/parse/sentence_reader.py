@@ -39,6 +39,12 @@ from plateflow.parse.clauses import (
     split_clauses,
 )
 from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.fragments import (
+    FROM_SOURCE,
+    OFF_PLATE_SOURCE,
+    one_action,
+    without_tool,
+)
 from plateflow.parse.incubation import shaking_of_the_sentence
 from plateflow.parse.labware import is_labware, strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
@@ -77,7 +83,7 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sentences
 from plateflow.parse.terse import terse_to_prose
-from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb, lemma
+from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.wells import line_wells, well_reference
 
 _IN_THE_PLATE = re.compile(
@@ -305,41 +311,6 @@ def destination(obj: str) -> str:
     return dest
 
 
-_TOOL_TAIL = re.compile(r"^(?P<head>.*?)\s*\b(?:with|using|by)\s+(?P<tool>[^,;]{1,60})$", re.I)
-_REPLICATES = re.compile(r"^(?:(?:or|and|in)\s+)*(?:duplicates?|triplicates?|quadruplicates?|"
-                         r"replicates?|singlicates?|parallel)\b", re.I)
-
-
-def _without_tool(reagent: str) -> str:
-    """A reagent phrase without the tool that dispenses it or a replicate fragment:
-    "coating solution with multipipetter" -> "coating solution"; "or quadruplicate" -> ""."""
-    if _REPLICATES.match(reagent):
-        return ""
-    tail = _TOOL_TAIL.match(reagent)
-    if tail and is_labware(tail.group("tool")):
-        return tail.group("head").strip(" ,")
-    return reagent
-
-
-_FROM_SOURCE = re.compile(r"\bfrom\b(.{0,120}?)(?:\bto\b|\binto\b|\bonto\b|$)", re.I)
-_OFF_PLATE_SOURCE = re.compile(r"\b(?:reservoirs?|troughs?|tubes?|tube\s*racks?|racks?|bottles?|"
-                               r"vials?|falcons?|eppendorfs?|stock)\b", re.I)
-"""Where a transfer draws from when it is a dispense: labware off the assay plate."""
-_VERB_PAIR = re.compile(r"^(\s*)([A-Za-z]+)\s+(?:and|or|&|/)\s+([A-Za-z]+)\b")
-
-
-def _one_action(text: str) -> str:
-    """"Rinse and wash the plate 5 times", "Cover or seal the plate": two verbs of one
-    action sharing their object are that action once, not two steps."""
-    pair = _VERB_PAIR.match(text)
-    if pair:
-        first, second = lemma(pair.group(2)), lemma(pair.group(3))
-        if first and second and first != second and ACTIONS.get(first) and \
-                ACTIONS.get(first) == ACTIONS.get(second):
-            return f"{pair.group(1)}{pair.group(3)}{text[pair.end():]}"
-    return text
-
-
 _DIGIT = re.compile(r"\d")
 _INERT_CHARS = 16
 
@@ -507,7 +478,7 @@ class SentenceReader:
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = plain_step(_one_action(strip_fronted_instrument(terse_to_prose(text))))
+        text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
@@ -839,7 +810,7 @@ class SentenceReader:
             source = inside.group(1) if inside else ""
         if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
             source = ""
-        reagent = _without_tool(clean_phrase(source))
+        reagent = without_tool(clean_phrase(source))
         if reagent and is_labware(reagent) and not find_volumes(clause):
             self._manual_clause(verb, obj, clause)  # "Load a 384-well plate": the deck, no liquid
             return False
@@ -982,8 +953,8 @@ class SentenceReader:
             r"\bfrom\s+(?:the|this|that|each)\s+(?:assay\s+|first\s+|original\s+)?"
             r"(?:micro)?(?:plate|wells?)\b|"
             r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low)
-        source = _FROM_SOURCE.search(clause)
-        if source and _OFF_PLATE_SOURCE.search(source.group(1)):
+        source = FROM_SOURCE.search(clause)
+        if source and OFF_PLATE_SOURCE.search(source.group(1)):
             # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense
             return self._do_dispense(verb, clause, obj, reagent_text, section)
         before = self.text[:self.text.find(clause)] if clause in self.text else ""

@@ -1,0 +1,47 @@
+"""Clause fragments that are no part of a step's liquid or that change its verb.
+
+"coating solution with multipipetter" (the tool), "or quadruplicate" (a replicate note),
+"rinse and wash the plate" (two verbs of one action), "from column 1 of the reservoir"
+(a transfer that is a dispense).
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.parse.labware import is_labware
+from plateflow.parse.verbs import ACTIONS, lemma
+
+_TOOL_TAIL = re.compile(r"^(?P<head>.*?)\s*\b(?:with|using|by)\s+(?P<tool>[^,;]{1,60})$", re.I)
+_REPLICATES = re.compile(r"^(?:(?:or|and|in)\s+)*(?:duplicates?|triplicates?|quadruplicates?|"
+                         r"replicates?|singlicates?|parallel)\b", re.I)
+
+
+def without_tool(reagent: str) -> str:
+    """A reagent phrase without the tool that dispenses it or a replicate fragment:
+    "coating solution with multipipetter" -> "coating solution"; "or quadruplicate" -> ""."""
+    if _REPLICATES.match(reagent):
+        return ""
+    tail = _TOOL_TAIL.match(reagent)
+    if tail and is_labware(tail.group("tool")):
+        return tail.group("head").strip(" ,")
+    return reagent
+
+
+FROM_SOURCE = re.compile(r"\bfrom\b(.{0,120}?)(?:\bto\b|\binto\b|\bonto\b|$)", re.I)
+OFF_PLATE_SOURCE = re.compile(r"\b(?:reservoirs?|troughs?|tubes?|tube\s*racks?|racks?|bottles?|"
+                               r"vials?|falcons?|eppendorfs?|stock)\b", re.I)
+"""Where a transfer draws from when it is a dispense: labware off the assay plate."""
+_VERB_PAIR = re.compile(r"^(\s*)([A-Za-z]+)\s+(?:and|or|&|/)\s+([A-Za-z]+)\b")
+
+
+def one_action(text: str) -> str:
+    """"Rinse and wash the plate 5 times", "Cover or seal the plate": two verbs of one
+    action sharing their object are that action once, not two steps."""
+    pair = _VERB_PAIR.match(text)
+    if pair:
+        first, second = lemma(pair.group(2)), lemma(pair.group(3))
+        if first and second and first != second and ACTIONS.get(first) and \
+                ACTIONS.get(first) == ACTIONS.get(second):
+            return f"{pair.group(1)}{pair.group(3)}{text[pair.end():]}"
+    return text
