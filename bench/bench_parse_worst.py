@@ -3,7 +3,7 @@
 Each generator repeats one hostile pattern (a run of letters, digits, spaces, separators,
 repeated units, glued sentences ...) to a given size.  The parse must stay linear: a
 text 100 times longer may take at most about 100 times as long, and 50 kB of any of
-them must parse in at most 1 s.  Prints, per generator, the median time at the small
+them must parse in at most 1 s.  Prints, per generator, the median CPU time at the small
 size and at 100 x that size, the ratio, and then the worst case.
 
     python bench/bench_parse_worst.py                  # 500 B vs 50 kB, 3 runs each
@@ -74,14 +74,16 @@ def _alarm(*_args: object) -> None:
 
 
 def parse_seconds(text: str, limit_s: int = 60) -> float:
-    """Wall seconds to parse ``text`` (refusals count as parses); ``inf`` past ``limit_s``."""
+    """CPU seconds of this process to parse ``text`` (refusals count as parses); ``inf`` past
+    ``limit_s`` of wall time.  CPU time, because wall time on a shared machine mostly
+    measures the other jobs."""
     signal.signal(signal.SIGALRM, _alarm)
     signal.alarm(limit_s)
-    start = time.perf_counter()
+    start = time.process_time()
     try:
         with contextlib.suppress(InputError):
             parse_protocol(text)
-        return time.perf_counter() - start
+        return time.process_time() - start
     except _Timeout:
         return float("inf")
     finally:
