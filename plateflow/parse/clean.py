@@ -11,6 +11,10 @@ from __future__ import annotations
 import html
 import re
 from collections import Counter
+from functools import cache
+from importlib import resources
+
+import yaml
 
 _MD_LINK = re.compile(r"\[([^\]]*)\]\([^)]*\)")
 _RST_LINK = re.compile(r"`([^`<]*?)\s*<[^>]*>`_{1,2}")
@@ -19,8 +23,12 @@ _EMPHASIS = re.compile(r"(\*\*|__|\*|`+)(?=\S)(.+?)(?<=\S)\1")
 _UNDERSCORE = re.compile(r"(?<![\w_])_(?=\S)([^_]+?)(?<=\S)_(?![\w_])")
 _STRAY_MARK = re.compile(r"(?<![\w*])\*+|\*+(?![\w*])|`+")
 _HTML = re.compile(r"</?[a-zA-Z][^>]{0,40}>")
-_CAMEL_GLUE = re.compile(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2,}|[A-Z]{2,}))")
-_CAMEL_WORD = re.compile(r"[A-Za-z]*[a-z]{3}[A-Z](?:[a-z]{2,}|[A-Z]{2,})[A-Za-z]*")
+_INLINE_TAG = re.compile(r"</?(?:sub|sup|i|b|em|strong|small|span)>", re.I)
+"""Tags inside a word ("H<sub>2</sub>SO<sub>4</sub>"): removed without a space."""
+_CAMEL_GLUE = re.compile(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2}|[A-Z]{2}))")
+_LETTER_RUN = re.compile(r"[A-Za-z]+")
+"""One maximal run of letters: each character is looked at once (a pattern that looks for the
+camel point inside ``[A-Za-z]*`` retries from every letter and takes quadratic time)."""
 _RST_MATH = re.compile(r":math:`([^`]*)`(?:\\ )?")
 _MATH_SYMBOLS = {"\\mu": "µ", "^{\\circ}": "°", "\\circ": "°", "^\\circ": "°", "\\times": "x",
                  "\\pm": "±", "\\le": "≤", "\\ge": "≥", "\\degree": "°"}
@@ -29,6 +37,10 @@ _LIGATURE_GAP = re.compile(r"(?<![A-Za-z])(f[il]|ff[il]?)\s(?=[a-z]{2,})")
 _OCR_MICRO = re.compile(r"(?<=\d)\s?[\^|](?=[lL]\b)")
 _LOST_MICRO = re.compile(r"(?<=\d)[ \t\u00a0]{2,}(?=[lL](?![A-Za-z]))")
 _DIGIT_GLUE = re.compile(r"(?<=\d[xX])(?=[A-Z][a-z])")
+_TOLERANCE = re.compile(
+    r"(?<![\d.,])(\d+(?:[.,]\d+)?)\s*(?:±|\+\s?/\s?-|\+-)\s*\d+(?:[.,]\d+)?(?![\d.,])")
+"""A value with its tolerance, "500 ± 50 rpm", "37 +/- 1 °C": the value is what is meant.
+(Entered only at the start of a number, so a long run of digits is scanned once.)"""
 _SPACES = re.compile(r"[ \t\u00a0\u2000-\u200a\u202f\u205f\u3000]+")
 _ZERO_WIDTH = re.compile(r"[\u200b-\u200d\ufeff]")
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
@@ -57,6 +69,28 @@ _REAL_COMPOUNDS = frozenset({
     "photo", "insoluble", "incomplete", "inactive", "inactivated", "indirect", "invalid",
     "eachother", "allotment", "tubeless", "template", "withhold", "withstand", "notwithstanding",
 })
+
+
+@cache
+def _spelling() -> tuple[re.Pattern[str], dict[str, str]]:
+    table = yaml.safe_load(
+        resources.files("plateflow.parse").joinpath("lexicon/spelling.yaml").read_text("utf-8"))
+    words = {k.lower(): v for k, v in table.items() if v}
+    pattern = re.compile(r"(?<![\w-])(?:" + "|".join(map(re.escape, sorted(words, key=len,
+                                                                            reverse=True)))
+                         + r")(?![\w-])", re.I)
+    return pattern, words
+
+
+def correct_spelling(text: str) -> str:
+    """Known misspellings ("Adde", "standarts") replaced by their words (lexicon/spelling.yaml)."""
+    pattern, words = _spelling()
+
+    def fix(match: re.Match) -> str:
+        word = words[match.group(0).lower()]
+        return word[:1].upper() + word[1:] if match.group(0)[:1].isupper() else word
+
+    return pattern.sub(fix, text)
 
 
 def vocabulary(text: str) -> Counter[str]:
@@ -109,11 +143,15 @@ def _split_camel(text: str, vocab: Counter[str] | None) -> str:
     """
     def split(match: re.Match) -> str:
         word = match.group(0)
+        if len(word) < 6 or not _CAMEL_GLUE.search(word):
+            return word
         if vocab is not None and vocab.get(word.lower(), 0) > 1:
             return word
         return _CAMEL_GLUE.sub(" ", word)
 
-    return _CAMEL_WORD.sub(split, text)
+    if not _CAMEL_GLUE.search(text):
+        return text
+    return _LETTER_RUN.sub(split, text)
 
 
 def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
@@ -132,7 +170,7 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
     if "http" in text or "www." in text:
         text = _URL.sub("", text)
     if "<" in text:
-        text = _HTML.sub(" ", text)
+        text = _HTML.sub(" ", _INLINE_TAG.sub("", text))
     if "&" in text and ";" in text:
         text = html.unescape(text)  # "37&deg;C", "&micro;L" from web pages
     if "*" in text or "_" in text or "`" in text:
@@ -141,7 +179,9 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
         if "_" in text:
             text = _UNDERSCORE.sub(r"\1", text)
         text = _STRAY_MARK.sub("", text)
-    text = text.translate(_QUOTES)
+    text = correct_spelling(text.translate(_QUOTES))
+    if "±" in text or "+/" in text or "+-" in text:
+        text = _TOLERANCE.sub(r"\1", text)
     text = _split_camel(text, vocab)
     text = _DIGIT_GLUE.sub(" ", text)
     if vocab is not None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from plateflow.model.protocol import InstrumentStep, ManualStep, Span
+from plateflow.parse.wells import GRIDS, Grid
 
 
 @dataclass
@@ -54,6 +55,27 @@ class ParseContext:
     manual: list[ManualStep] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     manual_keys: set[str] = field(default_factory=set)
+    grid: Grid = GRIDS[96]  # the plate the text works on ("a 384-well plate")
+    last_wells: list[str] = field(default_factory=list)  # the explicit wells of the last step
+    named_wells: set[str] = field(default_factory=set)  # every well a step named so far
+    step_blocks: dict[int, int] = field(default_factory=dict)  # list number -> its block
+    by_start: dict[int, list[Draft]] = field(default_factory=dict)
+    """The drafts of each source offset, so that "did this sentence make a step" is one
+    look-up, not a scan of every draft so far (which made long texts quadratic)."""
+
+    def add_draft(self, draft: Draft) -> None:
+        """Append ``draft`` (the only way drafts are added while reading)."""
+        self.drafts.append(draft)
+        self.by_start.setdefault(draft.span.start, []).append(draft)
+
+    def remove_draft(self, draft: Draft) -> None:
+        """Drop ``draft`` (folded into another step of its sentence)."""
+        self.drafts.remove(draft)
+        self.by_start[draft.span.start].remove(draft)
+
+    def drafts_at(self, start: int) -> list[Draft]:
+        """The drafts made so far from the sentence that starts at offset ``start``."""
+        return self.by_start.get(start, [])
 
     def warn(self, message: str) -> None:
         if message not in self.warnings:

@@ -14,10 +14,12 @@ from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.context import ParseContext
+from plateflow.parse.language import text_language, to_english
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
+from plateflow.parse.wells import plate_grid
 
 MAX_TEXT_CHARS = 1_000_000
 """Texts above this are refused: a protocol is a few kB (the CLI refuses 1 MB files too)."""
@@ -43,8 +45,17 @@ def parse_protocol(text: str) -> StructuredProtocol:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     segmented = segment(text)
     vocab = vocabulary(text)
-    ctx = ParseContext()
-    reader = SentenceReader(ctx, lambda raw: clean_inline(raw, vocab))
+    ctx = ParseContext(grid=plate_grid(text))
+    cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
+    lang = text_language(text)
+
+    def clean(raw: str) -> str:
+        text = cleaned.get(raw)
+        if text is None:
+            text = cleaned[raw] = to_english(clean_inline(raw, vocab), lang)
+        return text
+
+    reader = SentenceReader(ctx, clean)
     # the first list item: prose paragraphs above a numbered procedure introduce it
     reader.first_list_block = next((s.block for s in segmented.sentences if s.kind == "list"),
                                    None)

@@ -35,11 +35,16 @@ OVERNIGHT = Range(min=28800, max=86400, label="overnight")
 # Cheap tests that a clause may hold a quantity of a kind; the full patterns are costly.
 _VOLUME_HINT = re.compile(r"[lL](?![a-zA-Z])|lit(?:re|er)", re.I)
 _DURATION_HINT = re.compile(
-    r"\d\s*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|(?<![A-Za-z])ON\b|"
+    r"\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|(?<![A-Za-z])ON\b|"
     r"half", re.I)
 _TEMPERATURE_HINT = re.compile(
     r"[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|ambient|\bice\b", re.I)
 _WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex", re.I)
+
+
+def may_hold_quantity(text: str) -> bool:
+    """Cheap test: could ``text`` state a time or a temperature ("overnight", "RT", "on ice")?"""
+    return bool(_DURATION_HINT.search(text) or _TEMPERATURE_HINT.search(text))
 
 
 @dataclass
@@ -113,7 +118,7 @@ _VOLUME_UNIT = (
 )
 _VOLUME_RE = re.compile(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
-    rf"(?:(?P<ua>{_VOLUME_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?(?P<unit>{_VOLUME_UNIT})(?![A-Za-z])(?!\s*/\s*(?:µ|μ|m)?[lL]\b)"
+    rf"(?:(?P<ua>{_VOLUME_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_VOLUME_UNIT})(?![A-Za-z])(?!\s*/\s*(?:µ|μ|m)?[lL]\b)"
     rf"{_POST}"
 )
 _PER_WELL_RE = re.compile(
@@ -136,6 +141,9 @@ _CAPACITY_BEFORE = re.compile(
     r"tipracks?|tips|\d+[- ]?well\s+(?:plates?|reservoirs?)|reservoirs?|troughs?)\s*$", re.I)
 """Volumes that size labware, not liquid: "300 µL tips", "Micropipette 20-200 µl",
 "NEST 12 Well Reservoir 15 mL", "96 Well Plate 360 µL Flat"."""
+_CAPACITY_WORDS = ("pip", "channel", "tip", "well", "reservoir", "trough")
+"""Every _CAPACITY_BEFORE match holds one of these (a cheap test before the search)."""
+
 
 
 @lru_cache(maxsize=256)
@@ -204,15 +212,19 @@ def _find_volumes(text: str) -> tuple[Found, ...]:
         if isinstance(value, float) and value <= 0:
             continue
         rest = text[match.end():match.end() + 40]
-        per = ""
-        if _PER_WELL_RE.match(rest) and not _FINAL_VOLUME_BEFORE.search(
-                text[max(0, match.start() - 30):match.start()]):
-            per = "well"
         before = text[max(0, match.start() - 30):match.start()]
-        if _FINAL_VOLUME_BEFORE.search(before):
+        low_before = before.lower()
+        # the look-behind patterns try every start in the window: test their words first
+        final = ("final" in low_before or "total" in low_before) and bool(
+            _FINAL_VOLUME_BEFORE.search(before))
+        per = ""
+        if final:
             per = "other"  # "so the final volume is 100 µl in each well": a total, not an addition
-        elif _PER_OTHER_RE.match(rest) or _CAPACITY_AFTER.match(rest) or \
-                _CAPACITY_BEFORE.search(before):
+        elif _PER_WELL_RE.match(rest):
+            per = "well"
+        if not final and (_PER_OTHER_RE.match(rest) or _CAPACITY_AFTER.match(rest) or (
+                any(word in low_before for word in _CAPACITY_WORDS)
+                and _CAPACITY_BEFORE.search(before))):
             per = "other"
         hits.append(Found("volume", value, match.start(), match.end(), match.group(0).strip(),
                           unit, (match.group("hedge") or "").strip(), alts, per))
@@ -227,7 +239,7 @@ _DURATION_UNIT = (
 )
 _DURATION_RE = re.compile(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
-    rf"(?:(?P<ua>{_DURATION_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?(?P<unit>{_DURATION_UNIT})(?![A-Za-z])(?!\s*/\s*\w)"
+    rf"(?:(?P<ua>{_DURATION_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_DURATION_UNIT})(?![A-Za-z])(?!\s*/\s*\w)"
     rf"{_POST}",
     re.I,
 )

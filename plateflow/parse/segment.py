@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import bisect
 import re
+import string
 from dataclasses import dataclass, field
 
 from plateflow.parse.verbs import clause_verb, is_verb_start
@@ -32,6 +33,11 @@ _GENERIC_HEADING = re.compile(
 _QUANTITY_START = re.compile(
     r"^\s*(?:0\.\d+|\d+[.,]\d+)\s*(?:%|[µμu]?[lL]\b|m[lLgM]\b|[µμun]g\b|mM\b|M\b|°|x\s?g\b|rpm\b|"
     r"nm\b|min\b|h\b)")
+_QUANTITY_LINE = re.compile(
+    r"^\s*\d+(?:[.,]\d+)?\s*(?:[°º˚]\s*C\b|C\b|%|[µμu][lL]\b|m[lL]\b|[µμunp]g(?:/m[lL])?\b|mM\b|"
+    r"x\s?g\b|rpm\b|nm\b|min(?:utes?|s)?\b|h(?:ours?|rs?)?\b|sec(?:onds?)?\b)")
+"""A line that opens with a quantity ("2.5 hours ...", "37.5 C ...", "15.6 pg/mL"): in a
+hard-wrapped paragraph it is the end of the sentence above, never a step of its own."""
 _BOLD_LINE = re.compile(r"^\s*(\*\*|__)(?P<text>[^*_]{2,60}?)\1\s*:?\s*$")
 _CHECKBOX = re.compile(r"^\s*\[[ xX✓✔-]?\]\s*")
 _QUOTE_MARK = re.compile(r"^\s*(?:>\s*)+")
@@ -53,6 +59,16 @@ _NOTE_LABEL = re.compile(
     r"(?:\s+(?:on|to|for)\s+(?:step\s*)?\d{1,2})?\s*[:.)\]!-]",
     re.I,
 )
+_CAPS_LABEL = re.compile(r"^\s*(?:NOTES?|N\.?B\.?|TIPS?|CAUTION|WARNING|IMPORTANT|HINT|REMARKS?)\s+"
+                         r"(?=[A-Z(\"'‘“])")
+"""A label in capitals with no punctuation: "NOTES This is your blank." (case matters)."""
+
+
+def _note_label(text: str) -> re.Match[str] | None:
+    """The note label that opens ``text`` ("Note:", "NB.", "NOTES This ..."), or None."""
+    return _NOTE_LABEL.match(text) or _CAPS_LABEL.match(text)
+
+
 _TERMINAL = re.compile(r"[.!?;:]\s*$")
 _JOINERS = frozenset({
     "of", "to", "the", "a", "an", "and", "or", "with", "in", "at", "for", "per", "by", "from",
@@ -71,8 +87,10 @@ _ABBREVIATIONS = frozenset({
 _SENTENCE_END = re.compile(
     r"(?<=[.!?])[\"')\]]*\s+(?=[\"'(\[]*[A-Z0-9•*]|$)"
     r"|(?<=[a-z]{2}[.!?])(?=[A-Z][a-z])"
-    r"|\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:)"
+    r"|(?<!\s)\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:)"
 )
+"""Where a sentence may end.  Each run of spaces is entered only at its start (the
+look-behinds), so a long run of spaces costs one scan, not one per space."""
 _GLUED_VERB = re.compile(
     r"(?<=[a-z0-9)\]])\s+(?=(?:Add|Coat|Remove|Wash|Incubate|Aspirate|Pipette|Dispense|Read|"
     r"Block|Mix|Shake|Seal|Cover|Dilute|Prepare|Transfer|Discard|Decant|Dump|Repeat|Stop)\s+"
@@ -129,7 +147,7 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
     """A short line with no sentence punctuation that is followed by a break or a list."""
     stripped = line.strip().strip("*_#").strip()
     if not stripped or len(stripped) > 70 or re.search(r"[.;,!?]\s*$", stripped) or \
-            _NOTE_LABEL.match(line.replace("*", "")):
+            _note_label(line.replace("*", "")):
         return False
     if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
                  r"(?<![A-Za-z])(?:OD|A)\d{3}\b", stripped):
@@ -159,8 +177,10 @@ def _should_join(previous: str, current: str) -> bool:
     cur = current.lstrip()
     if not prev or not cur:
         return False
-    if _TERMINAL.search(prev):
-        return False
+    if _TERMINAL.search(prev) or _note_label(cur):
+        return False  # a note never continues the step above it, whatever word ends it
+    if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
+        return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
     last = re.sub(r"^\W+|\W+$", "", prev.split()[-1].lower())
     if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
             prev.count("(") > prev.count(")"):
@@ -170,12 +190,12 @@ def _should_join(previous: str, current: str) -> bool:
     if cur[0] in "=)]%,;:/×" or (cur[0] in "+–" and not _LIST_MARK.match(cur)):
         return True  # "concentration" / "= 600 pg/mL), in duplicate": no sentence starts so
     if not cur[0].islower() and len(prev) >= 45 and (cur[0].isupper() or cur[0].isdigit()) \
-            and not _NOTE_LABEL.match(cur) and not _LIST_MARK.match(cur) \
+            and not _note_label(cur) and not _LIST_MARK.match(cur) \
             and not is_verb_start(cur) and not _KEY_VALUE.match(cur) \
             and re.match(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])", cur):
         # a PDF line wrapped mid-sentence: "... 400 µL Wash" / "Buffer per well with ..."
         return True
-    if not cur[0].islower() or _NOTE_LABEL.match(cur):
+    if not cur[0].islower() or _note_label(cur):
         return False
     # a lower-case line after a long one is wrapped prose; after a short one it is the next
     # line of a terse note ("wash x3 PBST" / "blk: 200 ul ..."), unless it cannot start one
@@ -299,7 +319,7 @@ def segment(text: str) -> Segmented:
             set_heading(bold.group("text").strip(), bold=True)
             continue
         mark = _LIST_MARK.match(body)
-        if mark and _QUANTITY_START.match(body):
+        if mark and (_QUANTITY_START.match(body) or _QUANTITY_LINE.match(body)):
             mark = None  # "0.1 % Tween 20 (PBST)." continues a sentence, it is no item "0.1"
         item = body[mark.end():].strip() if mark else ""
         item_bold = _BOLD_LINE.match(re.sub(r"<[^>]{0,80}>", "", item)) if mark else None
@@ -348,7 +368,7 @@ def segment(text: str) -> Segmented:
             kv_line = current_kind == "list" and indented and _KEY_VALUE.match(body) and \
                 _KEY_VALUE.match(text[current[0][0]:current[0][1]])
             if _should_join(previous, body) or kv_line or (
-                    current_kind == "list" and indented and not _NOTE_LABEL.match(body)):
+                    current_kind == "list" and indented and not _note_label(body)):
                 current.append((line.start, line.end))
                 continue
         current = [(line.start + len(body) - len(body.lstrip()), line.end)]
@@ -373,7 +393,7 @@ def segment(text: str) -> Segmented:
             sentences.append(Sentence(raw, number, begin, finish, block_index, "kv",
                                       block_heading, cells, first_in_block=True))
             continue
-        block_note = bool(_NOTE_LABEL.match(raw)) or block_index in asides
+        block_note = bool(_note_label(raw)) or block_index in asides
         in_note = False  # "... Note: for 384-well plates use 25 µl. Add 5 µl per well." is all note
         first = True
         for piece_start, piece_end in _split_sentences(raw):
@@ -384,10 +404,10 @@ def segment(text: str) -> Segmented:
                 continue
             absolute = begin + piece_start + lead
             number = bisect.bisect_right(starts, absolute)
-            in_note = in_note or (not first and bool(_NOTE_LABEL.match(piece)))
+            in_note = in_note or (not first and bool(_note_label(piece)))
             sentences.append(Sentence(
                 piece, number, absolute, absolute + len(piece), block_index, kind,
-                block_heading, note=block_note or in_note or bool(_NOTE_LABEL.match(piece)),
+                block_heading, note=block_note or in_note or bool(_note_label(piece)),
                 first_in_block=first, mark=marks.get(block_index, "")))
             first = False
     return Segmented(title, title_line, sentences, headings)
@@ -421,16 +441,41 @@ def _aside_blocks(text: str, blocks: list) -> set[int]:
     return inside
 
 
+_WINDOW = 80
+"""Characters before a sentence end that decide whether it is an abbreviation or an initial."""
+
+
+def _trailing_word(before: str) -> str:
+    """The abbreviation candidate ending ``before``: ``"e.g"`` of ``"... e.g."``, else ''.
+
+    The longest tail of ASCII letters and dots that starts with a letter and ends with a
+    dot, without that final dot (what ``([A-Za-z][A-Za-z.]*)\\.$`` finds, in one backward scan).
+    """
+    if not before.endswith("."):
+        return ""
+    k = len(before) - 1
+    while k > 0 and (before[k - 1] == "." or before[k - 1] in string.ascii_letters):
+        k -= 1
+    while k < len(before) - 1 and before[k] == ".":
+        k += 1
+    return before[k:-1] if k < len(before) - 1 else ""
+
+
 def _split_sentences(raw: str) -> list[tuple[int, int]]:
     """Sentence boundaries inside one block, respecting abbreviations and decimals."""
     cuts = [0]
     for match in _SENTENCE_END.finditer(raw):
         position = match.start()
-        before = raw[:position].rstrip("\"')] ")
-        word = re.search(r"([A-Za-z][A-Za-z.]*)\.$", before)
-        if word and word.group(1).lower().rstrip(".") in _ABBREVIATIONS:
+        # only the word before the cut matters: look at a bounded window, never the whole
+        # prefix (re-reading the prefix for every sentence end is quadratic in the block)
+        window_start = max(0, position - _WINDOW)
+        before = raw[window_start:position].rstrip("\"')] ")
+        word = _trailing_word(before)
+        if word and word.lower().rstrip(".") in _ABBREVIATIONS:
             continue
-        if re.search(r"(?:^|[\s(])[A-Z]\.$", before):
+        if len(before) >= 2 and before[-1] == "." and "A" <= before[-2] <= "Z" and (
+                (len(before) == 2 and window_start == 0) or
+                (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
             continue  # an initial ("M. Fitzpatrick")
         cuts.append(match.end() if match.end() > position else position)
     for match in _GLUED_VERB.finditer(raw):

@@ -39,12 +39,23 @@ from plateflow.parse.clauses import (
     split_clauses,
 )
 from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.fragments import (
+    FROM_SOURCE,
+    OFF_PLATE_SOURCE,
+    one_action,
+    without_tool,
+)
+from plateflow.parse.incubation import shaking_of_the_sentence
+from plateflow.parse.labware import is_labware, strip_fronted_instrument
+from plateflow.parse.light_verbs import plain_step
+from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
     find_temperatures,
     find_volumes,
     find_wavelengths,
+    may_hold_quantity,
 )
 from plateflow.parse.reagents import (
     SAMPLE_WORDS,
@@ -55,6 +66,8 @@ from plateflow.parse.reagents import (
     resolve_generic,
     sample_like_target,
 )
+from plateflow.parse.references import note_step_number, repeated_drafts
+from plateflow.parse.roles import name_role
 from plateflow.parse.sections import _SECTION_MATERIALS, section_kind
 from plateflow.parse.segment import Sentence
 from plateflow.parse.steps import (
@@ -67,16 +80,20 @@ from plateflow.parse.steps import (
     build_transfer,
     build_wash,
     extend_serial,
-    line_wells,
 )
 from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sentences
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
+from plateflow.parse.wells import line_wells, well_reference
 
 _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
     r"\s*,", re.I)
 """A sentence that opens by naming the plate as the place of its work."""
+_IN_A_VESSEL = re.compile(
+    r"^\s*(?:in|into)\s+(?:a|an|the|each|your|one)\s+[^,;.]{0,40}?\b(?:tubes?|falcons?|vials?|"
+    r"flasks?|bottles?|beakers?|cylinders?|eppendorfs?|cuvettes?)\s*,", re.I)
+"""A sentence that opens by naming a tube, flask or cuvette as the place of its work."""
 PLATE_RE = re.compile(r"\b(?:wells?|plates?|microplates?|strips?|microtit(?:er|re)|titer\s+plate|"
                       r"microwells?|stripwells?|columns?\s+\d{1,2}|rows?\s+[A-P])\b", re.I)
 _TUBE_RE = re.compile(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylinders?|"
@@ -221,6 +238,21 @@ _VOLUME_HINT = re.compile(
     r"(?P<name>\w[\w .µμ-]{2,60}?)\s*\(\s*(?P<v>\d+(?:\.\d+)?)\s*(?:µ|μ|u)[lL]\s*(?:per|/|a|an)\s*"
     r"(?:sample|well|test|reaction|assay)\s*\)", re.I)
 """'11 mL luciferase reagent (100 µL per sample)': the per-well volume of a reagent."""
+_VOLUME_HINT_TAIL = re.compile(
+    r"\(\s*\d+(?:\.\d+)?\s*(?:µ|μ|u)[lL]\s*(?:per|/|a|an)\s*(?:sample|well|test|reaction|assay)\s*\)",
+    re.I)
+"""The bracket of a _VOLUME_HINT alone: found first, so that the name is only looked for in
+the few characters before it (the lazy name tried from every letter is quadratic-like)."""
+
+
+def _volume_hints(text: str):
+    """The _VOLUME_HINT matches of ``text``, each searched in a bounded window."""
+    done = 0
+    for tail in _VOLUME_HINT_TAIL.finditer(text):
+        hint = _VOLUME_HINT.search(text, max(done, tail.start() - 80), tail.end())
+        if hint is not None:
+            done = hint.end()
+            yield hint
 _REPEAT_FOR = re.compile(
     r"^\s*(?:(?:the|these|this|those)\s+)?(?:above\s+|previous\s+|same\s+)?"
     r"(?:steps?|procedure|process)?\s*(?:\d+|and|&|,|-|\s)*?\s*(?:for|with)\s+"
@@ -279,6 +311,29 @@ def destination(obj: str) -> str:
     return dest
 
 
+_DIGIT = re.compile(r"\d")
+_INERT_CHARS = 16
+
+
+def _inert(text: str) -> bool:
+    """A fragment with no letter ("1", "--"), or a short one with no number, verb, time,
+    temperature, plate word or colon ("x", "ab"): it says nothing the reader uses, so it
+    costs nothing (a flood of them otherwise costs the full reading of a sentence each)."""
+    if not any(c.isalpha() for c in text):
+        return True  # "1", "12.5", "--": no unit, no word, nothing to read
+    return (len(text) <= _INERT_CHARS and ":" not in text and not _DIGIT.search(text)
+            and clause_verb(text) is None and not may_hold_quantity(text)
+            and not PLATE_RE.search(text))
+
+
+_CONCENTRATION = re.compile(
+    r"(?<![\d.,])\d[\d.,]*\s*(?:[-–]\s*\d[\d.,]*\s*)?(?:[munpfµμ]?g|[munpµμ]?M|U|IU|EU)\s*/\s*"
+    r"[munpµμ]?[lL]\b")
+"""A concentration ("10 µg/mL"); entered only at the start of a number (a run of digits is
+scanned once, not once per digit)."""
+_DILUTION = re.compile(r"\b1\s*:\s*[\d,]+\b|\b\d+(?:\.\d+)?[- ]fold\b|\b1/\d{2,}\b")
+
+
 def _quantities(text: str) -> list[StatedQuantity]:
     found: list[StatedQuantity] = []
     for hit in find_volumes(text):
@@ -288,10 +343,9 @@ def _quantities(text: str) -> list[StatedQuantity]:
     for hit in find_temperatures(text):
         found.append(StatedQuantity(kind="temperature", text=hit.text, value=hit.value,
                                     unit="°C"))
-    for match in re.finditer(r"\d[\d.,]*\s*(?:[-–]\s*\d[\d.,]*\s*)?(?:[munpfµμ]?g|[munpµμ]?M|U|"
-                             r"IU|EU)\s*/\s*[munpµμ]?[lL]\b", text):
+    for match in _CONCENTRATION.finditer(text):
         found.append(StatedQuantity(kind="concentration", text=match.group(0)))
-    for match in re.finditer(r"\b1\s*:\s*[\d,]+\b|\b\d+(?:\.\d+)?[- ]fold\b|\b1/\d{2,}\b", text):
+    for match in _DILUTION.finditer(text):
         found.append(StatedQuantity(kind="dilution", text=match.group(0)))
     return found
 
@@ -328,6 +382,7 @@ class SentenceReader:
         ctx = self.ctx
         section = section_kind(sentence.heading)
         self.sentence = sentence
+        note_step_number(ctx, sentence.mark, sentence.block)
         self.span = Span(line=sentence.line, start=sentence.start, end=sentence.end,
                          text=sentence.raw)
         if sentence.kind == "table":
@@ -342,6 +397,7 @@ class SentenceReader:
                 return
             if sentence.note and section != "none":
                 self._order_note(self.clean(sentence.raw), sentence)
+                name_role(ctx, self.clean(sentence.raw))
             if sentence.note or section == "none":
                 return
             if sentence.kind == "kv":
@@ -422,13 +478,13 @@ class SentenceReader:
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = terse_to_prose(text)
-        if not text:
+        text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
+        if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
         if len(text) >= 20 and previous.lower().endswith(text.lower()):
             return  # a step title repeated as its body ("Pour X, fill and add" / "Fill and add")
-        for hint in _VOLUME_HINT.finditer(text):
+        for hint in _volume_hints(text):
             # "prepare 12 mL detection mix (100 µL per well)": the name follows the quantity
             name = clean_phrase(re.sub(r"^\s*(?:[A-Za-z]+\s+){1,3}(?=\d)", "", hint.group("name")))
             if name and is_reagent_phrase(name):
@@ -486,6 +542,10 @@ class SentenceReader:
             # "In a clear 96-well plate, add 10 µL ...": what follows happens in the wells
             ctx.plate_mentioned = True
             ctx.tube_context = False
+        elif _IN_A_VESSEL.match(_mask_parens(text)):
+            self._add_manual(text)  # "In a 15 mL falcon tube, add 245 µL oil ...": bench work
+            ctx.tube_context = True
+            return
         produced = False
         clauses = [text] if _WASH_LABEL.match(text) else _fold_wash_details(
             _share_wash_object(split_clauses(text)))
@@ -497,13 +557,16 @@ class SentenceReader:
         if self.manual_here:
             # a sentence that mixes plate work and preparation lists only the preparation
             self._add_manual("; ".join(self.manual_parts) if produced else text)
-        if not any(isinstance(d.step, ReadStep) for d in ctx.drafts
-                   if d.span.start == sentence.start) and ctx.plate_phase:
+        if not any(isinstance(d.step, ReadStep) for d in ctx.drafts_at(sentence.start)) \
+                and ctx.plate_phase:
             measured = _MEASURED.search(text)
             if measured and find_wavelengths(measured.group(0)):
                 step, named = build_read(measured.group(0))  # "... absorbance measured at 540 nm"
                 self._emit(step, measured.group(0), mode_named=named)
                 produced = True
+        mix_after_dispense(ctx, text, sentence.start)
+        if produced:
+            shaking_of_the_sentence(ctx, text, sentence.start)
         if not produced:
             self._late_volume(text, sentence)
         if not produced and not self.manual_here:
@@ -645,13 +708,40 @@ class SentenceReader:
 
     def _emit(self, step, clause: str, **flags) -> Draft:
         step.span = self.span
+        if isinstance(step, DispenseStep | RemoveStep | WashStep):
+            self._aim(step, clause)
+        elif isinstance(step, TransferStep) and step.targets:
+            self.ctx.last_wells = list(step.targets)
+            self.ctx.named_wells.update(step.targets)
         flags.setdefault("title", getattr(self, "title", False))
         draft = Draft(step=step, span=self.span, clause=clause,
                       plate_cue=bool(PLATE_RE.search(_mask_parens(clause))),
                       block=self.sentence.block, **flags)
-        self.ctx.drafts.append(draft)
+        self.ctx.add_draft(draft)
         self.ctx.tube_context = False
         return draft
+
+    def _aim(self, step, clause: str) -> None:
+        """Explicit wells of a step: named ("wells B2-G11", "row B", "columns 1-2") or
+        referred to ("the same wells": the last step's; "the remaining wells": the plate's
+        wells no step named yet)."""
+        ctx = self.ctx
+        wells = step.target if isinstance(step.target, list) else []
+        if not wells:
+            where = _mask_parens(clause)
+            if isinstance(step, DispenseStep):
+                where = destination(where) or where
+            wells = line_wells(where, ctx.grid)
+            reference = well_reference(where) if not wells else None
+            if reference == "same":
+                wells = list(ctx.last_wells)
+            elif reference == "remaining" and ctx.named_wells:
+                wells = [w for w in ctx.grid.wells() if w not in ctx.named_wells]
+        wells = [w for w in wells if ctx.grid.holds(w)]
+        if wells:
+            step.target = wells
+            ctx.last_wells = wells
+            ctx.named_wells.update(wells)
 
     def _on_plate(self, clause: str) -> bool:
         """Waiting/mixing/emptying/reading only make sense once liquid is on the plate."""
@@ -720,7 +810,10 @@ class SentenceReader:
             source = inside.group(1) if inside else ""
         if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
             source = ""
-        reagent = clean_phrase(source)
+        reagent = without_tool(clean_phrase(source))
+        if reagent and is_labware(reagent) and not find_volumes(clause):
+            self._manual_clause(verb, obj, clause)  # "Load a 384-well plate": the deck, no liquid
+            return False
         pickup = self.pickup if not find_volumes(clause) else None
         if pickup and (not reagent or is_generic(reagent)):
             clause = f"{pickup}, {clause}"
@@ -843,7 +936,10 @@ class SentenceReader:
                 return False  # "Place the plate on a shaker and shake for 1 hr": one step
             return self._do_shake("shake", clause, obj, reagent_text, section)
         if re.search(r"incubator|oven|water\s*bath", low) or (
-                find_durations(clause) and find_temperatures(clause) and PLATE_RE.search(low)):
+                find_durations(clause) and find_temperatures(clause) and (
+                    PLATE_RE.search(low) or (self.ctx.plate_phase and not _TUBE_RE.search(low)
+                                             and not self.ctx.tube_context))):
+            # "cover, and place at 4 °C overnight" after a plate step: the plate waits there
             return self._do_incubate("incubate", clause, obj, reagent_text, section)
         self._manual_clause(verb, obj, clause)
         return False
@@ -854,7 +950,13 @@ class SentenceReader:
             return self._do_place("place", clause, obj, reagent_text, section)
         in_plate = re.search(
             r"\bfrom\s+(?:the\s+)?(?:each\s+)?(?:wells?|columns?|rows?|[A-P]\d{1,2})\b|"
+            r"\bfrom\s+(?:the|this|that|each)\s+(?:assay\s+|first\s+|original\s+)?"
+            r"(?:micro)?(?:plate|wells?)\b|"
             r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low)
+        source = FROM_SOURCE.search(clause)
+        if source and OFF_PLATE_SOURCE.search(source.group(1)):
+            # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense
+            return self._do_dispense(verb, clause, obj, reagent_text, section)
         before = self.text[:self.text.find(clause)] if clause in self.text else ""
         named_wells = bool(line_wells(destination(obj))) and bool(line_wells(before))
         if (in_plate or named_wells) and self.ctx.plate_phase:
@@ -956,6 +1058,13 @@ class SentenceReader:
 
     def _do_repeat(self, verb, clause, obj, reagent_text, section) -> bool:
         ctx = self.ctx
+        again = repeated_drafts(ctx, clause, self.sentence.block)
+        if again:
+            for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order
+                step = draft.step.model_copy(deep=True)
+                step.warnings = [*step.warnings, f"repeats line {draft.span.line}"]
+                self._emit(step, clause)
+            return True
         last = next((d for d in reversed(ctx.drafts)
                      if not isinstance(d.step, RemoveStep | LidStep)), None)
         if last is not None and isinstance(last.step, TransferStep):
@@ -972,6 +1081,9 @@ class SentenceReader:
                 and not last.step.from_layout:
             # "Repeat steps 7 and 8 for dilution tube #8-#1": the same dispense, another liquid
             liquid = clean_phrase(other.group("what"))
+            if _TUBE_RE.search(liquid) and not PLATE_RE.search(liquid):
+                self._add_manual(clause)  # "Repeat this process for tubes 3 through 6"
+                return True
             if liquid and is_reagent_phrase(liquid):
                 step = last.step.model_copy(deep=True)
                 step.reagent, step.target, step.warnings = liquid, "all", [
@@ -1306,7 +1418,7 @@ class SentenceReader:
         masked = _mask_parens(text)
         if find_volumes(masked) and PLATE_RE.search(masked) and not re.match(
                 r"^\s*(?:a\s+)?total\b", text, re.I):
-            if any(d.span.start == self.sentence.start for d in self.ctx.drafts):
+            if self.ctx.drafts_at(self.sentence.start):
                 return
             self.ctx.warn(f"line {self.sentence.line}: this sentence names a volume and the "
                           f"plate but was not read as a step: '{_short(text)}' (write it as an "
