@@ -12,6 +12,7 @@ step; :mod:`~plateflow.compile.trace` prints the rule-assignment table.
 from plateflow.compile.compiler import (
     SAMPLE_MODES,
     TIP_POLICIES,
+    WASH_POLICIES,
     SampleMode,
     TipPolicy,
     compile_protocol,
@@ -25,7 +26,8 @@ from plateflow.compile.trace import (
 )
 
 __all__ = [
-    "SAMPLE_MODES", "TIP_POLICIES", "RuleRow", "SampleMode", "TipPolicy", "compile_protocol",
+    "SAMPLE_MODES", "TIP_POLICIES", "RuleRow", "SampleMode", "TipPolicy", "WASH_POLICIES",
+    "compile_protocol",
     "format_assumptions",
     "format_listing", "format_rule_table", "rule_table",
 ]

@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from plateflow.compile import environment, liquid, tips
+from plateflow.compile import environment, liquid, tips, wash
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
 from plateflow.errors import CompileError
@@ -23,6 +23,8 @@ TIP_POLICIES: tuple[str, ...] = ("per-liquid", "per-well", "reuse")
 SampleMode = Literal["robot", "manual", "auto"]
 SAMPLE_MODES: tuple[str, ...] = ("auto", "robot", "manual")
 
+WASH_POLICIES: tuple[str, ...] = ("hygienic", "seed")
+
 
 def compile_protocol(
     protocol: StructuredProtocol,
@@ -31,6 +33,7 @@ def compile_protocol(
     *,
     tip_policy: TipPolicy = "per-liquid",
     samples: SampleMode = "auto",
+    wash_policy: str | None = None,
 ) -> CommandSequence:
     """Compile a structured protocol into the platform's command sequence.
 
@@ -39,6 +42,12 @@ def compile_protocol(
     tips per head per liquid per step, as the paper's Fig. 5), ``"per-well"``
     (fresh tips for every group) or ``"reuse"`` (keep tips across steps for the
     same liquid while they only touched empty wells).
+
+    ``wash_policy`` (default: the platform's ``wash_policy``) is ``"hygienic"``: each wash
+    cycle fills every target well from above with tips that stay clean, then empties them
+    with separate tips (both parked in the rack between cycles); or ``"seed"``: the paper's
+    Fig. 5, every head block runs all its cycles with one tip set, which the simulator
+    lists as tip hygiene warnings.
 
     Handling values the protocol leaves out (wash volume, shake speed and time, the
     temperature and lid of an incubation) come from ``platform.defaults`` and are listed
@@ -63,6 +72,10 @@ def compile_protocol(
     if tip_policy not in TIP_POLICIES:
         raise CompileError(
             f"unknown tip policy {tip_policy!r}: use one of {', '.join(TIP_POLICIES)}")
+    wash_policy = wash_policy or platform.wash_policy
+    if wash_policy not in WASH_POLICIES:
+        raise CompileError(
+            f"unknown wash policy {wash_policy!r}: use one of {', '.join(WASH_POLICIES)}")
     if samples not in SAMPLE_MODES:
         raise CompileError(
             f"unknown samples mode {samples!r}: use one of {', '.join(SAMPLE_MODES)}")
@@ -74,7 +87,7 @@ def compile_protocol(
     if not protocol.instrument:
         raise CompileError("the protocol has no INSTRUMENT steps: there is nothing to compile")
     ctx = CompileContext(protocol=protocol, layout=layout, platform=platform,
-                         tip_policy=tip_policy, samples=samples)
+                         tip_policy=tip_policy, samples=samples, wash_policy=wash_policy)
     with gc_paused():
         allocate(ctx)
         for index, step in enumerate(protocol.instrument):
@@ -92,6 +105,7 @@ def compile_protocol(
             "preloaded": dict(ctx.preloaded),
             "preloaded_liquids": dict(ctx.preloaded_liquids),
             "assumptions": ctx.assumptions,
+            "wash_policy": wash_policy,
         })
     except ValidationError as exc:  # a compiler bug, not a user error: say so plainly
         problem = exc.errors()[0]
@@ -108,7 +122,7 @@ def compile_protocol(
 _TIERS: dict[str, Callable[[CompileContext, Any], None]] = {
     "dispense": liquid.dispense,
     "remove": liquid.remove,
-    "wash": liquid.wash,
+    "wash": wash.wash,
     "transfer": liquid.transfer,
     "incubate": environment.incubate,
     "shake": environment.shake,

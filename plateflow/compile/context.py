@@ -61,6 +61,10 @@ class HeldTips:
 
     liquid: str
     clean: bool = True
+    tips: list[int] = field(default_factory=list)
+    """The rack indices of the tips (for parking them and picking them up again)."""
+    role: str = ""
+    """A wash's tip set ("fill" or "empty") that is parked between cycles; "" otherwise."""
 
 
 @dataclass
@@ -71,6 +75,8 @@ class CompileContext:
     layout: PlateLayout
     platform: Platform
     tip_policy: str
+    wash_policy: str = "hygienic"
+    """``hygienic`` (plate-wide cycles, clean fill tips, separate emptying tips) or ``seed``."""
     commands: list[Any] = field(default_factory=list)
     step: int = 0
     volumes: dict[str, float] = field(default_factory=dict)
@@ -81,6 +87,8 @@ class CompileContext:
     active_head: str | None = None
     held: dict[str, HeldTips] = field(default_factory=dict)
     next_tip: int = 0
+    parked: dict[tuple[str, str], list[int]] = field(default_factory=dict)
+    """(head, wash tip role) -> the tips of that set parked in the rack during a wash."""
     positions: dict[str, int] = field(default_factory=dict)
     """Liquid key (lower case) -> reservoir position."""
     reservoirs: dict[int, str] = field(default_factory=dict)

@@ -1,15 +1,13 @@
-"""Tier 2 of the compiler: dispense, remove, wash and transfer (rules 2.1 to 2.4).
+"""Tier 2 of the compiler: dispense, remove and transfer (rules 2.1, 2.2, 2.4).
 
 * dispense: ASPIRATE(reservoir) -> DISPENSE(plate) per group;
 * remove: ASPIRATE(plate, what the wells hold) -> DISPENSE(solution waste);
-* wash, n cycles: [ASPIRATE(wash position) -> DISPENSE(plate) -> ASPIRATE(plate) ->
-  DISPENSE(waste)] per group per cycle, emptying the wells first if they hold liquid;
+* wash: see :mod:`plateflow.compile.wash`;
 * transfer: ASPIRATE(source wells) -> DISPENSE(target wells), then MIX if asked.
 
 A volume above the tip's capacity is split into equal trips.  Volumes are per
-well (per channel); hedged amounts become one number through ``resolve()``.  A wash
-that states no volume uses the platform's default (recorded as an assumption); a
-dispense or transfer without a volume is an error.
+well (per channel); hedged amounts become one number through ``resolve()``.  A dispense
+or transfer without a volume is an error.
 """
 
 from __future__ import annotations
@@ -39,7 +37,7 @@ from plateflow.model.commands import (
     SolutionWaste,
 )
 from plateflow.model.platform import Head
-from plateflow.model.protocol import DispenseStep, RemoveStep, TransferStep, WashStep
+from plateflow.model.protocol import DispenseStep, RemoveStep, TransferStep
 from plateflow.model.quantities import Range, resolve
 
 _WASTE = SolutionWaste()
@@ -73,25 +71,7 @@ def _short(reagent: str) -> str:
     return reagent if reagent and len(reagent) <= 40 else "the reagent"
 
 
-def wash_volume(ctx: CompileContext, step: WashStep) -> float:
-    """The wash volume per well: as stated, else the platform's default for this plate."""
-    volume = resolve(step.volume_ul)
-    if volume is not None:
-        if volume <= 0:
-            raise ctx.fail(f"the wash volume is {volume:g} µL: it must be more than 0")
-        return volume
-    volume = ctx.platform.defaults.wash_volume(ctx.plate_size)
-    if volume is None:
-        raise ctx.fail(
-            f"no wash volume is given and platform {ctx.platform.id} has no default for "
-            f"{ctx.plate_size}-well plates: state it in the text (e.g. 'wash 3 times with "
-            f"300 µL') or add defaults.wash_volume_ul.{ctx.plate_size} to the platform file")
-    ctx.assume("volume_ul", volume, "µL",
-               f"volume not stated, used the platform default {volume:g} µL")
-    return volume
-
-
-def _blocks(ctx: CompileContext, wells: list[str]) -> list[tuple[Head, list[list[str]]]]:
+def head_blocks(ctx: CompileContext, wells: list[str]) -> list[tuple[Head, list[list[str]]]]:
     # ELISA steps target the same wells again and again (every wash, every reagent), and
     # the grouping depends on nothing else: plan each well set once per compilation.
     key = tuple(wells)
@@ -114,7 +94,7 @@ def _check_fill(ctx: CompileContext, wells: list[str], volume: float) -> None:
                 f"plate's {capacity:g} µL: lower the volume or remove liquid first")
 
 
-def _draw(ctx: CompileContext, position: int, liquid: str, volume: float, channels: int,
+def draw_from(ctx: CompileContext, position: int, liquid: str, volume: float, channels: int,
           rule: str) -> None:
     """ASPIRATE from a reservoir position, refusing to draw more than it can be loaded with."""
     drawn = ctx.drawn.get(position, 0.0) + volume * channels
@@ -132,7 +112,7 @@ def _draw(ctx: CompileContext, position: int, liquid: str, volume: float, channe
     ctx.emit(Aspirate, rule, source=source, volume_ul=volume, liquid=liquid)
 
 
-def _to_waste(ctx: CompileContext, volume: float, channels: int, rule: str) -> None:
+def to_waste(ctx: CompileContext, volume: float, channels: int, rule: str) -> None:
     ctx.waste += volume * channels
     capacity = ctx.platform.solution_waste_capacity_ul
     if ctx.waste > capacity + EPSILON:
@@ -141,13 +121,13 @@ def _to_waste(ctx: CompileContext, volume: float, channels: int, rule: str) -> N
     ctx.emit(Dispense, rule, dest=_WASTE, volume_ul=volume)
 
 
-def _empty(ctx: CompileContext, group: list[str], volume: float, rule: str,
+def empty_group(ctx: CompileContext, group: list[str], volume: float, rule: str,
            plate: PlateWells | None = None) -> None:
     """Take ``volume`` out of every well of ``group`` into the solution waste."""
     plate = plate or PlateWells(wells=group)
     for part in trips(volume, ctx.tip_capacity):
         ctx.emit(Aspirate, rule, source=plate, volume_ul=part)
-        _to_waste(ctx, part, len(group), rule)
+        to_waste(ctx, part, len(group), rule)
     for well in group:
         ctx.take(well, volume)
 
@@ -169,23 +149,27 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
     ready_to_pipette(ctx)
     for liquid, targets in liquids.items():
         position = ctx.positions[liquid_key(liquid)]
-        for head, groups in _blocks(ctx, targets):
+        for head, groups in head_blocks(ctx, targets):
             tips.begin_block(ctx, head, liquid)
             for index, group in enumerate(groups):
                 if index:
                     tips.between_groups(ctx, head, liquid)
-                if any(ctx.volume(w) > EPSILON for w in group):
-                    tips.dirty(ctx, head)
+                # Into liquid the tip goes no lower than the top of the well, so that it
+                # comes back to the source clean (a later trip lands on the first one).
+                above = any(ctx.volume(w) > EPSILON for w in group)
+                if above:
+                    tips.dirty(ctx, head)  # 'reuse' keeps only tips that met empty wells
                 plate = PlateWells(wells=group)
                 for part in trips(volume, ctx.tip_capacity):
-                    _draw(ctx, position, liquid, part, len(group), rules.DISPENSE)
-                    ctx.emit(Dispense, rules.DISPENSE, dest=plate, volume_ul=part)
+                    draw_from(ctx, position, liquid, part, len(group), rules.DISPENSE)
+                    ctx.emit(Dispense, rules.DISPENSE, dest=plate, volume_ul=part, above=above)
+                    above = True
                 for well in group:
                     ctx.add(well, volume)
             tips.end_block(ctx, head)
 
 
-def _by_volume(ctx: CompileContext, wells: list[str], volumes: dict[str, float]
+def blocks_by_volume(ctx: CompileContext, wells: list[str], volumes: dict[str, float]
                ) -> list[tuple[Head, list[list[str]]]]:
     """Head blocks for wells that may hold different volumes (a group needs one volume)."""
     classes: dict[float, list[str]] = defaultdict(list)
@@ -193,7 +177,7 @@ def _by_volume(ctx: CompileContext, wells: list[str], volumes: dict[str, float]
         classes[round(volumes[well], 6)].append(well)
     blocks: dict[str, tuple[Head, list[list[str]]]] = {}
     for members in classes.values():
-        for head, groups in _blocks(ctx, members):
+        for head, groups in head_blocks(ctx, members):
             blocks.setdefault(head.name, (head, []))[1].extend(groups)
     # Widest head first, as for a single liquid.
     return sorted(blocks.values(), key=lambda block: -block[0].channels)
@@ -228,49 +212,13 @@ def remove(ctx: CompileContext, step: RemoveStep) -> None:
     if not takes:
         return
     ready_to_pipette(ctx)
-    for head, groups in _by_volume(ctx, list(takes), takes):
+    for head, groups in blocks_by_volume(ctx, list(takes), takes):
         tips.begin_block(ctx, head, "")
         for index, group in enumerate(groups):
             if index:
                 tips.between_groups(ctx, head, "")
             tips.dirty(ctx, head)
-            _empty(ctx, group, takes[group[0]], rules.REMOVE)
-        tips.end_block(ctx, head)
-
-
-def wash(ctx: CompileContext, step: WashStep) -> None:
-    """Rule 2.3: ``repeats`` cycles of fill from the wash position and empty to waste."""
-    volume = wash_volume(ctx, step)
-    if volume > ctx.well_capacity + EPSILON:
-        raise ctx.fail(f"{volume:g} µL of wash liquid does not fit a {ctx.plate_size}-well "
-                       f"plate's {ctx.well_capacity:g} µL wells: lower the wash volume")
-    wells = ctx.select(step.target)
-    held = {w: ctx.volume(w) for w in wells}
-    position = ctx.positions[liquid_key(step.reagent)]
-    parts = trips(volume, ctx.tip_capacity)
-    ready_to_pipette(ctx)
-    for head, groups in _by_volume(ctx, wells, held):
-        tips.begin_block(ctx, head, step.reagent)
-        for index, group in enumerate(groups):
-            if index:
-                tips.between_groups(ctx, head, step.reagent)
-            tips.dirty(ctx, head)
-            plate = PlateWells(wells=group)
-            if held[group[0]] > EPSILON:
-                _empty(ctx, group, held[group[0]], rules.WASH, plate)
-            channels = len(group)
-            for _ in range(step.repeats):
-                for part in parts:
-                    _draw(ctx, position, step.reagent, part, channels, rules.WASH)
-                    ctx.emit(Dispense, rules.WASH, dest=plate, volume_ul=part)
-                for part in parts:
-                    ctx.emit(Aspirate, rules.WASH, source=plate, volume_ul=part)
-                    _to_waste(ctx, part, channels, rules.WASH)
-            # Each cycle fills and empties again: the wells end empty (and were checked to
-            # take the wash volume above).
-            for well in group:
-                ctx.volumes[well] = 0.0
-                ctx.touched.add(well)
+            empty_group(ctx, group, takes[group[0]], rules.REMOVE)
         tips.end_block(ctx, head)
 
 

@@ -45,7 +45,7 @@ def install(ctx: CompileContext, head: Head, liquid: str) -> None:
     tips = list(range(ctx.next_tip, ctx.next_tip + head.channels))
     ctx.next_tip += head.channels
     ctx.emit(Install, rules.TIP_INSTALL, tips=tips)
-    ctx.held[head.name] = HeldTips(liquid=liquid)
+    ctx.held[head.name] = HeldTips(liquid=liquid, tips=tips)
 
 
 def eject(ctx: CompileContext, head: Head) -> None:
@@ -88,6 +88,43 @@ def dirty(ctx: CompileContext, head: Head) -> None:
     held = ctx.held.get(head.name)
     if held is not None:
         held.clean = False
+
+
+def use_set(ctx: CompileContext, head: Head, role: str, liquid: str) -> None:
+    """Put the wash tip set ``role`` ("fill" or "empty") on ``head``.
+
+    Another set on the head is parked in its rack spots; the wanted set is picked up
+    again where it was parked, or taken fresh.  Fill tips only ever touch the wash
+    liquid (they dispense from above), emptying tips only wells and the waste, so
+    neither carries one into the other.
+    """
+    select_head(ctx, head)
+    held = ctx.held.get(head.name)
+    if held is not None:
+        if held.role == role:
+            return
+        if held.role:
+            ctx.emit(Eject, rules.TIP_EJECT, park=True)
+            ctx.parked[(head.name, held.role)] = held.tips
+            ctx.held.pop(head.name)
+        else:
+            eject(ctx, head)
+    parked = ctx.parked.pop((head.name, role), None)
+    if parked is None:
+        install(ctx, head, liquid)
+        ctx.held[head.name].role = role
+        return
+    ctx.emit(Install, rules.TIP_INSTALL, tips=parked)
+    ctx.held[head.name] = HeldTips(liquid=liquid, clean=role == "fill", tips=parked,
+                                   role=role)
+
+
+def end_sets(ctx: CompileContext) -> None:
+    """After a wash: drop the sets still on a head; parked ones stay (used) in the rack."""
+    for name, held in list(ctx.held.items()):
+        if held.role:
+            eject(ctx, ctx.head(name))
+    ctx.parked.clear()
 
 
 def flush(ctx: CompileContext) -> None:

@@ -39,6 +39,8 @@ class PickUpTips(Action):
 @dataclass(frozen=True)
 class DropTips(Action):
     pipette: str
+    park: bool = False
+    """Put the tips back in the spots they came from (picked up again later)."""
 
 
 @dataclass(frozen=True)
@@ -56,6 +58,8 @@ class Dispense(Action):
     labware: str
     wells: tuple[str, ...]
     volume_ul: float
+    above: bool = False
+    """From the top of the well, above the liquid (the tip stays clean)."""
 
 
 @dataclass(frozen=True)

@@ -65,6 +65,8 @@ class _Lowering:
         self.heating: str | None = None
         self.shaking: str | None = None
         self.read_on_deck: dict[int, ReadSpec] = {}
+        self.spots: dict[tuple[int, ...], tuple[int, tuple[str, ...]]] = {}
+        """Compiler tip indices -> (rack, spots) they were picked up from (for parking)."""
         self.cursors = self._plan_tips()
         self._fill_sources()
 
@@ -80,9 +82,11 @@ class _Lowering:
 
     def _plan_tips(self) -> dict[str, TipCursor]:
         needs: dict[str, tuple[int, int]] = {}
+        seen: set[tuple[int, ...]] = set()
         for index, (command, channels) in enumerate(
                 zip(self.sequence.commands, self.channels, strict=True)):
-            if isinstance(command, cmd.Install):
+            if isinstance(command, cmd.Install) and tuple(command.tips) not in seen:
+                seen.add(tuple(command.tips))
                 spec = self.pipette(channels, index)
                 count = needs.get(spec.name, (channels, 0))[1]
                 needs[spec.name] = (channels, count + 1)
@@ -262,6 +266,11 @@ class _Lowering:
             return  # the pipette follows from the channel count of each command
         if isinstance(c, cmd.Install):
             spec = self.pipette(channels, index)
+            parked = self.spots.get(tuple(c.tips))
+            if parked is not None:  # tips parked in their rack spots: the same ones again
+                self.emit(act.PickUpTips(step=step, rule=rule, pipette=spec.name,
+                                         rack=parked[0], wells=parked[1]))
+                return
             cursor = self.cursors[spec.name]
             if cursor.exhausted():
                 places = ", ".join(self.backend.tip_locations[r] for r in cursor.racks)
@@ -269,12 +278,14 @@ class _Lowering:
                            "full ones.")
                 self.emit(act.ResetTips(step=step, rule=rule, pipette=spec.name))
                 cursor.swap()
+                self.spots.clear()  # parked tips went with the old racks
             rack, spots = cursor.take()
+            self.spots[tuple(c.tips)] = (rack, spots)
             self.emit(act.PickUpTips(step=step, rule=rule, pipette=spec.name, rack=rack,
                                      wells=spots))
         elif isinstance(c, cmd.Eject):
             self.emit(act.DropTips(step=step, rule=rule,
-                                   pipette=self.pipette(channels, index).name))
+                                   pipette=self.pipette(channels, index).name, park=c.park))
         elif isinstance(c, cmd.Aspirate):
             spec = self.pipette(channels, index)
             self._check_here(c, index)
@@ -298,7 +309,8 @@ class _Lowering:
             else:
                 raise self.fail(c, index, "dispensing into a reservoir would contaminate it")
             self.emit(act.Dispense(step=step, rule=rule, pipette=spec.name, labware=labware,
-                                   wells=wells, volume_ul=c.volume_ul))
+                                   wells=wells, volume_ul=c.volume_ul,
+                                   above=c.above and labware == PLATE))
         elif isinstance(c, cmd.Mix):
             spec = self.pipette(channels, index)
             self._check_here(c, index)

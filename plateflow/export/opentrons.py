@@ -229,13 +229,16 @@ class _Writer:
             self.line(f"{self.pipettes[a.pipette]}.pick_up_tip({self.racks[a.rack]}"
                       f"[{literal(a.wells[0])}])")
         elif isinstance(a, act.DropTips):
-            self.line(f"{self.pipettes[a.pipette]}.drop_tip()")
+            verb = "return_tip" if a.park else "drop_tip"  # park: back to its rack spots
+            self.line(f"{self.pipettes[a.pipette]}.{verb}()")
         elif isinstance(a, act.Aspirate):
             self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, "
                       f"{self.where(a.labware, a.wells)})")
         elif isinstance(a, act.Dispense):
+            # Into liquid from the top of the well: the tip comes back clean.
+            top = ".top()" if a.above else ""
             self.line(f"{self.pipettes[a.pipette]}.dispense({number(a.volume_ul)}, "
-                      f"{self.where(a.labware, a.wells)})")
+                      f"{self.where(a.labware, a.wells)}{top})")
         elif isinstance(a, act.Mix):
             self.line(f"{self.pipettes[a.pipette]}.mix({integer(a.cycles)}, "
                       f"{number(a.volume_ul)}, {self.where(a.labware, a.wells)})")

@@ -142,6 +142,10 @@ class _Writer:
             "def at(labware, *wells):",
             "    return [container(labware, w) for w in wells]",
             "", "",
+            "def tops(wells):",
+            '    """Liquid heights at the rim: dispense from above what the wells hold."""',
+            "    return [w.get_size_z() for w in wells]",
+            "", "",
             "def spots(rack, *names):",
             "    return [rack.get_item(n) for n in names]",
             "", "",
@@ -214,13 +218,16 @@ class _Writer:
         elif isinstance(a, act.DropTips):
             channels = self.plan.pipettes.pipettes
             count = next(p.channels for p in channels if p.name == a.pipette)
-            self.out(f"await lh.discard_tips(use_channels={_channels(count)})", 1)
+            verb = "return_tips" if a.park else "discard_tips"  # park: back to its spots
+            self.out(f"await lh.{verb}(use_channels={_channels(count)})", 1)
         elif isinstance(a, act.Aspirate | act.Dispense):
             verb = "aspirate" if isinstance(a, act.Aspirate) else "dispense"
             count = len(a.wells)
             # Several channels in one trough: packed at their 9 mm pitch (PyLabRobot's
             # default "wide" spread wants more room than a 71 mm trough has for eight).
             spread = ', spread="tight"' if count > 1 and len(set(a.wells)) == 1 else ""
+            if isinstance(a, act.Dispense) and a.above:
+                spread += f", liquid_height=tops({self.where(a.labware, a.wells)})"
             self.out(f"await lh.{verb}({self.where(a.labware, a.wells)}, "
                      f"vols=[{number(a.volume_ul)}] * {count}, use_channels={_channels(count)}"
                      f"{spread})", 1)

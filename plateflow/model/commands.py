@@ -86,7 +86,11 @@ class SelectChannels(_Command):
 
 
 class Install(_Command):
-    """Pick up one tip per active channel from the tip rack (positions in rack order)."""
+    """Pick up one tip per active channel from the tip rack (positions in rack order).
+
+    A tip is new, or one a ``EJECT(park=True)`` put back in its rack spot; a parked tip
+    keeps what it touched (the simulator's tip hygiene follows it back onto the head).
+    """
 
     module: Literal["liquid_handler"] = "liquid_handler"
     op: Literal["INSTALL"] = "INSTALL"
@@ -106,6 +110,10 @@ class Dispense(_Command):
     op: Literal["DISPENSE"] = "DISPENSE"
     dest: LiquidLocation
     volume_ul: float = Field(gt=0, description="Volume per channel.")
+    above: bool = Field(
+        default=False,
+        description="Dispense from the top of the well, above what it holds: the tip does "
+        "not touch the well's contents (and may go back to a shared source).")
 
 
 class Mix(_Command):
@@ -117,10 +125,14 @@ class Mix(_Command):
 
 
 class Eject(_Command):
-    """Drop the attached tips into the tip waste."""
+    """Drop the attached tips into the tip waste, or park them back in their rack spots."""
 
     module: Literal["liquid_handler"] = "liquid_handler"
     op: Literal["EJECT"] = "EJECT"
+    park: bool = Field(
+        default=False,
+        description="Put the (empty) tips back where they were picked up, for a later "
+        "INSTALL of the same tips (a wash's fill and empty tips between cycles).")
 
 
 class Trans(_Command):
@@ -308,6 +320,12 @@ class CommandSequence(BaseModel):
         "and the compiler filled in, one per step and parameter, each with its reason.",
     )
 
+    wash_policy: Literal["hygienic", "seed"] = Field(
+        default="hygienic",
+        description="How the washes were planned: 'hygienic' (every tip hygiene breach is a "
+        "rejection) or 'seed' (the paper's Fig. 5 wash, whose tips go back to the wash "
+        "liquid after the waste: the simulator lists each such return as a warning).")
+
     def preloaded_liquid(self, well: str) -> str:
         """The liquid name a preloaded volume in ``well`` has in ledgers."""
         return self.preloaded_liquids.get(well, PRELOADED_LIQUID)
@@ -329,6 +347,10 @@ def command_label(command: BaseModel) -> str:
             parts.append(f"{key}={value['deck']}/{value['slot']}")
         elif key == "volume_ul":
             parts.append(f"{value:g} µL")
+        elif value is True and key in ("above", "park"):
+            parts.append("from above" if key == "above" else "park")
+        elif value is False:
+            continue
         elif key == "adds" and value:
             parts.append(f"by hand into {len(value)} well{'s' if len(value) > 1 else ''}")
         elif value in (None, [], ""):

@@ -205,6 +205,11 @@ class Platform(BaseModel):
         default_factory=TechniqueDefaults,
         description="Handling technique for values a protocol leaves out (never chemistry).",
     )
+    wash_policy: Literal["hygienic", "seed"] = Field(
+        default="hygienic",
+        description="How a wash is planned unless the caller says: 'hygienic' (a plate "
+        "operation, fill tips that stay clean, separate emptying tips) or 'seed' (the "
+        "paper's Fig. 5: each head block runs all its cycles with one tip set).")
     backend: BackendSpec | None = Field(
         default=None,
         description="For a real robot driven by its own software: its deck map (plateflow.export).",

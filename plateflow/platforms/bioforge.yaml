@@ -5,6 +5,10 @@
 id: bioforge
 name: Reference robot (main deck + analyzer deck, 4-channel and 1-channel heads)
 kind: reference
+# The paper's Fig. 5 wash (one tip set per head block, back to the wash trough after the
+# waste) is reproduced exactly here; the simulator lists its tip returns as warnings.
+# Compile with wash_policy="hygienic" for the plate-wide wash every other robot uses.
+wash_policy: seed
 
 decks:
   main:

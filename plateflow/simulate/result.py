@@ -121,3 +121,12 @@ class SimulationResult(BaseModel):
     estimated_time_s: float = 0.0
     plate_location: str = Field(default="", description='Where the plate ended, "deck/slot".')
     lid_on: bool = False
+    longest_empty_s: float = Field(
+        default=0.0, description="Longest time (s) a well that held liquid stood empty before "
+        "its next addition: during a wash and between the last wash and the next reagent.")
+    longest_empty_well: str = Field(default="", description="The well of longest_empty_s.")
+    longest_empty_step: int | None = Field(
+        default=None, description="Step (0-based) of the addition that ended that interval.")
+    warnings: list[str] = Field(
+        default_factory=list, description="What runs but is not good practice (tip hygiene "
+        "under the seed wash policy), one line each.")

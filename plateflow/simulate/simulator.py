@@ -22,6 +22,8 @@ from plateflow.model.commands import (
 )
 from plateflow.model.layout import PlateFormat
 from plateflow.model.platform import Platform
+from plateflow.simulate import hygiene
+from plateflow.simulate.hygiene import HygieneError
 from plateflow.simulate.result import LedgerEntry, Rejection, SimulationResult
 from plateflow.simulate.state import TOLERANCE, RobotState, Vessel
 
@@ -51,6 +53,7 @@ def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:
     commands = sequence.commands
     try:
         state = RobotState.initial(platform, sequence.plate_size, sequence.reservoirs)
+        state.wash_policy = sequence.wash_policy
         _preload(state, sequence)
     except (PlatformError, Rejected) as exc:
         first = commands[0] if commands else None
@@ -60,7 +63,7 @@ def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:
     for index, command in enumerate(commands):
         try:
             _HANDLERS[command.op](state, command, index)
-        except Rejected as exc:
+        except (Rejected, HygieneError) as exc:
             rejection = Rejection(index=index, op=command.op, reason=str(exc),
                                   step=command.step, rule=command.rule)
             return _result(state, rejection, index)
@@ -101,6 +104,9 @@ def _result(state: RobotState, rejection: Rejection | None, run: int) -> Simulat
             "solution_waste_ul": state.waste_ul,
         },
         "estimated_time_s": state.time_s, "plate_location": where, "lid_on": state.lid_on,
+        "longest_empty_s": state.longest_dry[0], "longest_empty_well": state.longest_dry[1],
+        "longest_empty_step": state.longest_dry[2],
+        "warnings": hygiene.hygiene_warnings(state),
     })
 
 
@@ -185,11 +191,12 @@ def _install(state: RobotState, command: Any, index: int) -> None:
             raise Rejected(f"out of tips: tip {tip} does not exist (the platform holds "
                            f"{available} tips, 0 to {available - 1}); use fewer tips or "
                            "refill the racks in a separate run")
-        if tip in state.used_tips:
+        if tip in state.used_tips and tip not in state.parked:
             raise Rejected(f"tip {tip} was already used: take an unused tip")
     if len(set(command.tips)) != len(command.tips):
         raise Rejected("INSTALL names the same tip twice")
     state.used_tips.update(command.tips)
+    state.parked.difference_update(command.tips)
     head.tips = list(command.tips)
     head.contents = [Vessel() for _ in command.tips]
 
@@ -198,6 +205,11 @@ def _eject(state: RobotState, command: Any, index: int) -> None:
     head = _active(state)
     if head.tips is None:
         raise Rejected(f"EJECT without tips on the {head.head.name} head: nothing to eject")
+    if command.park:
+        if any(tip.volume > TOLERANCE for tip in head.contents):
+            raise Rejected("EJECT park with liquid in the tips: dispense it first (only "
+                           "empty tips go back into the rack)")
+        state.parked.update(head.tips)
     head.tips = None
     head.contents = []
 
@@ -269,6 +281,7 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
     kind = source.kind
     if kind == "reservoir":
         liquid = _draw(state, source.position, volume * len(tips), command.liquid)
+        hygiene.check_source(state, head.tips, source.position, liquid, index)
         for tip in tips:
             tip.add_liquid(liquid, volume)
     elif kind == "plate":
@@ -278,11 +291,15 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
                 raise Rejected(f"well {well} holds {vessel.volume:g} µL, less than the "
                                f"{volume:g} µL to aspirate: aspirate what it holds")
         step = command.step
-        for vessel, tip in zip(vessels, tips, strict=True):
+        end = state.end_of("ASPIRATE")
+        for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             taken = vessel.pour(tip, volume)
             entries = vessel.entries
             for liquid, amount in taken.items():
                 entries.append(LedgerEntry(index, step, "remove", liquid, amount))
+            if vessel.volume <= TOLERANCE:
+                hygiene.emptied(state, well, end)
+        hygiene.touch(state, head.tips, f"the contents of well {wells[0]}", index)
     else:
         raise Rejected("cannot aspirate from the solution waste: aspirate from a reservoir "
                        "position or plate wells")
@@ -329,12 +346,19 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
                                f"µL, more than the {state.well_capacity:g} µL of a "
                                f"{state.plate.size}-well plate well; lower the volume")
         step = command.step
-        for vessel, tip in zip(vessels, head.contents, strict=True):
+        end = state.end_of("DISPENSE")
+        if not command.above and any(v.volume > TOLERANCE for v in vessels):
+            into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
+            hygiene.touch(state, head.tips, f"the liquid in well {into} (dispensed from "
+                          "below its surface)", index)
+        for well, vessel, tip in zip(wells, vessels, head.contents, strict=True):
+            hygiene.refilled(state, well, end, step)
             parts = tip.pour(vessel, volume)
             entries = vessel.entries
             for liquid, amount in parts.items():
                 entries.append(LedgerEntry(index, step, "add", liquid, amount))
     elif kind == "waste":
+        hygiene.touch(state, head.tips, "the solution waste", index)
         for tip in head.contents:
             tip.drain(volume)
         state.waste_ul += volume * len(head.contents)
@@ -360,6 +384,7 @@ def _mix(state: RobotState, command: Any, index: int) -> None:
         if held + TOLERANCE < command.volume_ul:
             raise Rejected(f"well {well} holds {held:g} µL, less than the {command.volume_ul:g} "
                            "µL mix volume: mix at most what the well holds")
+    hygiene.touch(state, head.tips, f"the contents of well {wells[0]} (mixing)", index)
 
 
 # --- plate moves and lid ------------------------------------------------------------------
@@ -528,6 +553,7 @@ def _pause(state: RobotState, command: Any, index: int) -> None:
                            f"{vessel.volume + add.volume_ul:g} µL, more than its "
                            f"{state.well_capacity:g} µL: lower the volume")
         parts = {add.liquid: add.volume_ul}
+        hygiene.refilled(state, well, state.time_s, command.step)
         vessel.add(parts, add.volume_ul)
         state.record(well, index, command.step, "add", parts)
 

@@ -154,6 +154,20 @@ class RobotState:
         field(default_factory=dict))
     centres: dict[str, tuple[float, float]] = field(default_factory=dict)
     """Well -> deck coordinates of its centre (``centre``)."""
+    durations: dict[str, float] = field(default_factory=dict)
+    """The platform's seconds per command op (the run clock advances after each)."""
+    parked: set[int] = field(default_factory=set)
+    """Used tips put back in their rack spots (``EJECT park``), which INSTALL may take."""
+    tip_dirt: dict[int, tuple[str, int]] = field(default_factory=dict)
+    """Tip -> what it first touched besides a source liquid, and the command index."""
+    wash_policy: str = "hygienic"
+    """The sequence's wash policy: under ``seed`` dirty tips in a source are warnings."""
+    source_returns: dict[tuple[int, str], list[int]] = field(default_factory=dict)
+    """(position, liquid) -> [dirty-tip aspirations, first command index] (seed policy)."""
+    empty_since: dict[str, float] = field(default_factory=dict)
+    """Well -> run time (s) it was emptied, until its next addition."""
+    longest_dry: tuple[float, str, int | None] = (0.0, "", None)
+    """Longest dry interval so far: seconds, well, step of the addition that ended it."""
 
     @classmethod
     def initial(cls, platform: Platform, plate_size: int, reservoirs: dict[int, str]
@@ -171,6 +185,7 @@ class RobotState:
             lid_at=platform.lid_holder(home.deck),
             heads={h.name: HeadState(head=h) for h in platform.handlers.liquid_handler.heads},
             reservoir_liquid=dict(reservoirs),
+            durations=platform.durations_s,
         )
         state.place_plate(home)  # PlatformError for a home slot the decks lack
         return state
@@ -186,6 +201,10 @@ class RobotState:
     @property
     def lid_on(self) -> bool:
         return self.lid_at is None
+
+    def end_of(self, op: str) -> float:
+        """Run time (s) at the end of a command ``op`` that starts now."""
+        return self.time_s + self.durations.get(op, 0.0)
 
     def head(self) -> HeadState | None:
         return self.current

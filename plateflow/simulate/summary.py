@@ -37,6 +37,16 @@ def format_bill_of_materials(result: SimulationResult) -> str:
     return "\n".join(lines)
 
 
+def dry_line(result: SimulationResult) -> str:
+    """``Longest empty-well time: 2 min 34 s (A1, until step 4)`` or that no well dried."""
+    if not result.longest_empty_well:
+        return "Longest empty-well time: 0 s (no well stands empty between additions)"
+    until = (f", until step {result.longest_empty_step + 1}"
+             if result.longest_empty_step is not None else "")
+    return (f"Longest empty-well time: {format_duration(result.longest_empty_s)} "
+            f"({result.longest_empty_well}{until})")
+
+
 def format_summary(result: SimulationResult, sequence: CommandSequence) -> str:
     """The run summary: verdict, wells, time, bill of materials and the defaults assumed."""
     if not result.ok and result.rejection is not None:
@@ -48,10 +58,14 @@ def format_summary(result: SimulationResult, sequence: CommandSequence) -> str:
         f"OK: all {result.commands_run} commands are possible on platform {sequence.platform}",
         f"Wells touched: {len(result.wells)} of a {sequence.plate_size}-well plate ({span})",
         f"Estimated run time: {format_duration(result.estimated_time_s)}",
+        dry_line(result),
         f"Plate ends at {result.plate_location}, lid {'on' if result.lid_on else 'off'}",
         "",
         format_bill_of_materials(result),
     ]
+    if result.warnings:
+        lines += ["", f"Warnings ({len(result.warnings)}):"]
+        lines += [f"  {w}" for w in result.warnings]
     if sequence.assumptions:
         count = len(sequence.assumptions)
         defaults_only = all(a.source == "platform default" for a in sequence.assumptions)

@@ -39,9 +39,10 @@ def examples_dir() -> Path:
 def sequence_of():
     """Build a CommandSequence from command models (for hand-written, broken programs)."""
 
-    def build(*commands, reservoirs=None, plate_size=96, preloaded=None) -> CommandSequence:
+    def build(*commands, reservoirs=None, plate_size=96, preloaded=None,
+              wash_policy="hygienic") -> CommandSequence:
         return CommandSequence(platform="bioforge", plate_size=plate_size,
                                commands=list(commands), reservoirs=reservoirs or {},
-                               preloaded=preloaded or {})
+                               preloaded=preloaded or {}, wash_policy=wash_policy)
 
     return build

@@ -176,7 +176,8 @@ def test_reservoir_over_capacity_is_rejected_at_the_draw_that_exceeds_it(
     commands = [Select4Channel(), Install(tips=[0, 1, 2, 3])]
     for _ in range(49):
         commands += [res(300), Dispense(dest=SolutionWaste(), volume_ul=300)]
-    result = simulate(sequence_of(*commands, reservoirs=RES), bioforge)
+    # Back to the source after the waste: only the seed wash policy lets that run.
+    result = simulate(sequence_of(*commands, reservoirs=RES, wash_policy="seed"), bioforge)
     _rejected(result, 2 + 48 * 2, "ASPIRATE", "over capacity", "60000")
 
 

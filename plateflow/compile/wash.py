@@ -1,0 +1,126 @@
+"""Tier 2 of the compiler: the wash (rule 2.3), a plate operation.
+
+Two policies (``CompileContext.wash_policy``, from the platform's ``wash_policy``):
+
+* ``hygienic`` (default): the wells are emptied first if they hold liquid; then per
+  cycle every target well is filled (by whole head groups: a column for an 8-channel
+  pipette, a group of 4 on the reference robot, then single wells), and then every
+  well is emptied.  Filling dispenses from above the liquid, so the fill tips touch
+  only the wash liquid and may go back to it; emptying has its own tips, which touch
+  wells and the waste and never a source.  Both sets are parked in their rack spots
+  between cycles (``EJECT(park=True)`` and ``INSTALL`` of the same tips).  Each well
+  stands empty for about one pass over the plate, not for the whole wash.
+* ``seed``: the paper's Fig. 5: each head block runs all its cycles, group by group,
+  ``[ASPIRATE(wash) -> DISPENSE(plate) -> ASPIRATE(plate) -> DISPENSE(waste)]``, with
+  one tip set per head block.  Those tips return to the wash liquid after the waste:
+  the simulator lists it as a tip hygiene warning.
+
+A wash that states no volume uses the platform's default (an assumption).
+"""
+
+from __future__ import annotations
+
+from plateflow.compile import rules, tips
+from plateflow.compile.context import EPSILON, CompileContext
+from plateflow.compile.liquid import (
+    blocks_by_volume,
+    draw_from,
+    empty_group,
+    head_blocks,
+    to_waste,
+    trips,
+)
+from plateflow.compile.reservoirs import liquid_key
+from plateflow.compile.transport import ready_to_pipette
+from plateflow.model.commands import Aspirate, Dispense, PlateWells
+from plateflow.model.protocol import WashStep
+from plateflow.model.quantities import resolve
+
+
+def wash_volume(ctx: CompileContext, step: WashStep) -> float:
+    """The wash volume per well: as stated, else the platform's default for this plate."""
+    volume = resolve(step.volume_ul)
+    if volume is not None:
+        if volume <= 0:
+            raise ctx.fail(f"the wash volume is {volume:g} µL: it must be more than 0")
+        return volume
+    volume = ctx.platform.defaults.wash_volume(ctx.plate_size)
+    if volume is None:
+        raise ctx.fail(
+            f"no wash volume is given and platform {ctx.platform.id} has no default for "
+            f"{ctx.plate_size}-well plates: state it in the text (e.g. 'wash 3 times with "
+            f"300 µL') or add defaults.wash_volume_ul.{ctx.plate_size} to the platform file")
+    ctx.assume("volume_ul", volume, "µL",
+               f"volume not stated, used the platform default {volume:g} µL")
+    return volume
+
+
+def wash(ctx: CompileContext, step: WashStep) -> None:
+    """Rule 2.3: ``repeats`` cycles of fill from the wash position and empty to waste."""
+    volume = wash_volume(ctx, step)
+    if volume > ctx.well_capacity + EPSILON:
+        raise ctx.fail(f"{volume:g} µL of wash liquid does not fit a {ctx.plate_size}-well "
+                       f"plate's {ctx.well_capacity:g} µL wells: lower the wash volume")
+    wells = ctx.select(step.target)
+    held = {w: ctx.volume(w) for w in wells}
+    ready_to_pipette(ctx)
+    if ctx.wash_policy == "seed":
+        _seed(ctx, step, wells, held, volume)
+    else:
+        _hygienic(ctx, step, wells, held, volume)
+    # Each cycle fills and empties again: the wells end empty.
+    for well in wells:
+        ctx.volumes[well] = 0.0
+        ctx.touched.add(well)
+
+
+def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[str, float],
+              volume: float) -> None:
+    full = [w for w in wells if held[w] > EPSILON]
+    if full:
+        for head, groups in blocks_by_volume(ctx, full, held):
+            tips.use_set(ctx, head, "empty", "")
+            for group in groups:
+                empty_group(ctx, group, held[group[0]], rules.WASH)
+    position = ctx.positions[liquid_key(step.reagent)]
+    parts = trips(volume, ctx.tip_capacity)
+    blocks = head_blocks(ctx, wells)
+    for _ in range(step.repeats):
+        for head, groups in blocks:
+            tips.use_set(ctx, head, "fill", step.reagent)
+            for group in groups:
+                plate = PlateWells(wells=group)
+                for part in parts:
+                    draw_from(ctx, position, step.reagent, part, len(group), rules.WASH)
+                    ctx.emit(Dispense, rules.WASH, dest=plate, volume_ul=part, above=True)
+                for well in group:
+                    ctx.add(well, volume)
+        for head, groups in blocks:
+            tips.use_set(ctx, head, "empty", "")
+            for group in groups:
+                empty_group(ctx, group, volume, rules.WASH)
+    tips.end_sets(ctx)
+
+
+def _seed(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[str, float],
+          volume: float) -> None:
+    position = ctx.positions[liquid_key(step.reagent)]
+    parts = trips(volume, ctx.tip_capacity)
+    for head, groups in blocks_by_volume(ctx, wells, held):
+        tips.begin_block(ctx, head, step.reagent)
+        for index, group in enumerate(groups):
+            if index:
+                tips.between_groups(ctx, head, step.reagent)
+            tips.dirty(ctx, head)
+            plate = PlateWells(wells=group)
+            if held[group[0]] > EPSILON:
+                empty_group(ctx, group, held[group[0]], rules.WASH, plate)
+            channels = len(group)
+            for _ in range(step.repeats):
+                for part in parts:
+                    draw_from(ctx, position, step.reagent, part, channels, rules.WASH)
+                    ctx.emit(Dispense, rules.WASH, dest=plate, volume_ul=part)
+                for part in parts:
+                    ctx.emit(Aspirate, rules.WASH, source=plate, volume_ul=part)
+                    to_waste(ctx, part, channels, rules.WASH)
+        tips.end_block(ctx, head)

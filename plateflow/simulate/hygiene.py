@@ -1,0 +1,70 @@
+"""Tip hygiene and dry wells: what the simulator tracks beyond volumes.
+
+Tip hygiene: every tip remembers the first thing it touched besides a clean source
+liquid: the contents of plate wells (aspirating from them, mixing in them, or
+dispensing into liquid from below its surface) or the solution waste.  Such a tip
+may not aspirate from a reservoir position again, a shared source every later well
+draws from.  A sequence planned with the ``seed`` wash policy (the paper's Fig. 5)
+does this on purpose; there each return is counted and reported as a warning
+instead of a rejection.
+
+Dry wells: a well that held liquid and was emptied stands dry until the next
+addition; the longest such time (on the run clock, command durations included) is
+part of the result, because wells of an ELISA must not dry between steps.
+"""
+
+from __future__ import annotations
+
+from plateflow.simulate.state import RobotState
+
+
+class HygieneError(Exception):
+    """A tip that touched wells or the waste would go back into a shared source."""
+
+
+def touch(state: RobotState, tips: list[int], what: str, index: int) -> None:
+    """The ``tips`` touched ``what`` (well contents, the waste) at command ``index``."""
+    dirt = state.tip_dirt
+    for tip in tips:
+        if tip not in dirt:
+            dirt[tip] = (what, index)
+
+
+def check_source(state: RobotState, tips: list[int], position: int, liquid: str,
+                 index: int) -> None:
+    """Refuse (or, under the seed wash policy, count) a dirty tip entering a reservoir."""
+    dirt = state.tip_dirt
+    dirty = next((tip for tip in tips if tip in dirt), None)
+    if dirty is None:
+        return
+    what, where = dirt[dirty]
+    if state.wash_policy == "seed":
+        seen = state.source_returns.setdefault((position, liquid), [0, index])
+        seen[0] += 1
+        return
+    raise HygieneError(
+        f"tip hygiene: tip {dirty} touched {what} (command {where}) and would go back into "
+        f"reservoir {position} ({liquid}), a shared source: take fresh tips, dispense into "
+        "liquid from above (DISPENSE above=true), and empty wells with tips that never "
+        "return to a source")
+
+
+def hygiene_warnings(state: RobotState) -> list[str]:
+    """One line per reservoir position that dirty tips went back into (seed policy)."""
+    return [f"tip hygiene (seed wash policy): {count} aspiration(s) from reservoir "
+            f"{position} ({liquid}) with tips that had touched the waste or well contents, "
+            f"first at command {first}: compile with the hygienic wash policy, whose fill "
+            "tips stay clean and whose emptying tips never return to a source"
+            for (position, liquid), (count, first) in sorted(state.source_returns.items())]
+
+
+def emptied(state: RobotState, well: str, at: float) -> None:
+    """``well`` holds nothing any more at run time ``at`` (s)."""
+    state.empty_since[well] = at
+
+
+def refilled(state: RobotState, well: str, at: float, step: int | None) -> None:
+    """Liquid goes into ``well`` at ``at``: close its dry interval, keep the longest."""
+    since = state.empty_since.pop(well, None)
+    if since is not None and at - since > state.longest_dry[0]:
+        state.longest_dry = (at - since, well, step)
