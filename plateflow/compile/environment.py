@@ -146,10 +146,18 @@ def _drop_shaking(ctx: CompileContext, stated: float | Range, rpm: float | Range
                "drop the temperature to shake at room temperature)", source=LIMIT_SOURCE)
 
 
-def _cover_by_default(ctx: CompileContext, temperature: float | None) -> bool:
+def _cover_by_default(ctx: CompileContext, temperature: float | None,
+                      seconds: float = 0.0) -> bool:
     """Whether the lid policy covers an incubation whose text says nothing about a lid."""
     policy = ctx.platform.defaults.incubation_lid
     heated = temperature is not None and temperature > ROOM_TEMPERATURE_RANGE[1]
+    overnight = ctx.platform.walk_away.cover_after_s
+    if not ctx.lid_on and overnight is not None and seconds >= overnight:
+        ctx.assume("covered", "on", "",
+                   f"lid not stated, covered the plate for an incubation of "
+                   f"{seconds / 3600:g} h (at least {overnight / 3600:g} h: against "
+                   "evaporation)")
+        return True
     if ctx.lid_on or not (policy == "cover-all" or (policy == "cover-heated" and heated)):
         return False
     reason = "above room temperature" if policy == "cover-heated" else "during incubations"
@@ -171,7 +179,7 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
     shaken = step.shake_rpm
     if shaken is not None and (stated is None or _at_room_temperature(stated)):
         rpm = _speed(ctx, shaken, "shake_rpm")
-        if step.covered or (step.covered is None and _cover_by_default(ctx, None)):
+        if step.covered or (step.covered is None and _cover_by_default(ctx, None, seconds)):
             lid_on(ctx)
         _shake(ctx, seconds, rpm, rules.INCUBATE)
         return
@@ -180,14 +188,21 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
         heat = _shaker_heat(ctx, stated)
         if heat is not None:
             rpm = _speed(ctx, shaken, "shake_rpm")
-            if step.covered or (step.covered is None and _cover_by_default(ctx, heat)):
+            if step.covered or (step.covered is None and _cover_by_default(ctx, heat, seconds)):
                 lid_on(ctx)
             _shake(ctx, seconds, rpm, rules.INCUBATE, temperature=heat)
             return
         _drop_shaking(ctx, stated, shaken)
     temperature = (within(ctx, stated, _heater_limits(ctx), "temperature_c")
                    if stated is not None else None)
-    if step.covered or (step.covered is None and _cover_by_default(ctx, temperature)):
+    if (temperature is not None and ctx.platform.walk_away.room_temperature_on_deck
+            and _at_room_temperature(temperature)):
+        ctx.assume("temperature_c", temperature, "°C",
+                   f"{temperature:g} °C is room temperature: the plate stays on the deck "
+                   "(no temperature module, no plate move)")
+        temperature = None
+    if step.covered or (step.covered is None and _cover_by_default(ctx, temperature,
+                                                                   seconds)):
         lid_on(ctx)
     if temperature is None:
         ctx.emit(Wait, rules.INCUBATE, seconds=seconds)

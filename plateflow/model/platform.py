@@ -177,6 +177,22 @@ class ReaderModule(BaseModel):
     slot: SlotRef = SlotRef(deck="analyzer", slot="plate_reader")
 
 
+class WalkAway(BaseModel):
+    """How a robot keeps a run going without the user (all off: the paper's robot)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    room_temperature_on_deck: bool = Field(
+        default=False,
+        description="An incubation at room temperature stays where the plate is: a "
+        "temperature module holds 20 °C no better than the room, and moving the plate onto "
+        "it is a user intervention on a robot without a gripper.")
+    cover_after_s: float | None = Field(
+        default=None, gt=0,
+        description="Incubations at least this long (overnight) are covered against "
+        "evaporation when the text says nothing about a lid.")
+
+
 class Modules(BaseModel):
     heating_plate: HeatingPlate
     shaker: ShakerModule
@@ -210,6 +226,7 @@ class Platform(BaseModel):
         description="How a wash is planned unless the caller says: 'hygienic' (a plate "
         "operation, fill tips that stay clean, separate emptying tips) or 'seed' (the "
         "paper's Fig. 5: each head block runs all its cycles with one tip set).")
+    walk_away: WalkAway = Field(default_factory=WalkAway)
     backend: BackendSpec | None = Field(
         default=None,
         description="For a real robot driven by its own software: its deck map (plateflow.export).",

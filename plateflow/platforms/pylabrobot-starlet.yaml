@@ -68,6 +68,13 @@ reservoir:
 
 solution_waste_capacity_ul: 2000000   # emptied at pauses, see above
 
+# Walk-away: a room-temperature incubation stays on the deck (a temperature module holds
+# 20 °C no better than the room, and a plate move costs a user step); incubations of 8 h or
+# more (overnight) are covered when the text says nothing about a lid.
+walk_away:
+  room_temperature_on_deck: true
+  cover_after_s: 28800
+
 modules:
   heating_plate: {min_c: 4, max_c: 95, slot: {deck: main, slot: heating_plate}}
   shaker: {min_rpm: 100, max_rpm: 3000, heated: true, slot: {deck: main, slot: shaker}}
