@@ -19,6 +19,7 @@ import contextlib
 import importlib.util
 import io
 import os
+import re
 from functools import lru_cache
 from typing import Any
 
@@ -38,6 +39,12 @@ CHANNEL_SPACING_MM = 9.0
 
 _COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
            "#7f7f7f", "#bcbd22", "#17becf"]
+
+
+def read_export_name(title: str, step: int | None) -> str:
+    """A file base name for a read's CSV files: the protocol's title and the step number."""
+    slug = re.sub(r"[^a-z0-9]+", "_", title.lower()).strip("_")[:40].strip("_") or "plateflow"
+    return f"{slug}_step{(step or 0) + 1}"
 
 
 def _module_kind(load_name: str) -> str:
@@ -86,7 +93,9 @@ class _Writer:
         doc = [f"{title}: Opentrons {backend.robot} protocol written by plateflow.", "",
                "Deck:", *(f"  {line}" for line in deck_lines(plan, self.lowered)), "",
                "Load before the run:", *(f"  {line}" for line in load_lines(plan, self.levels)),
-               "", f"Pipettes: {plan.pipettes.label}."]
+               "", f"Pipettes: {plan.pipettes.label}.",
+               f"Plan digest: {plan.sequence.digest()} (the command sequence this script "
+               "lowers, as in plateflow's run summary for this robot)."]
         if self.lowered.pauses:
             doc += ["", f"The run pauses {len(self.lowered.pauses)} time(s) for the user."]
         if self.lowered.warnings:
@@ -265,7 +274,11 @@ class _Writer:
         elif isinstance(a, act.Pause):
             self.line(f"protocol.pause({literal(a.message)})")
         elif isinstance(a, act.Read):
-            self.line(f"{self.modules[a.module]}.read()  {comment(a.spec.describe())}")
+            # The measurement is saved as CSV files on the robot (one per wavelength, in
+            # the run's files in the Opentrons App); read() without a name keeps nothing.
+            name = read_export_name(self.plan.protocol.kit_title, a.step)
+            self.line(f"{self.modules[a.module]}.read(export_filename={literal(name)})  "
+                      f"{comment(a.spec.describe())}")
         elif isinstance(a, act.ResetTips):
             for rack in self.lowered.racks[a.pipette]:
                 self.line(f"{self.racks[rack]}.reset()")

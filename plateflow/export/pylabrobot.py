@@ -76,7 +76,9 @@ class _Writer:
                *(f"  {x}" for x in load_lines(plan, self.levels)), "",
                "Run as is to simulate (LiquidHandlerChatterboxBackend: pauses printed, waits",
                "skipped); on the robot call main(STARBackend()), STARBackend from",
-               "pylabrobot.liquid_handling.backends: then it waits and asks at each pause."]
+               "pylabrobot.liquid_handling.backends: then it waits and asks at each pause.",
+               "", f"Plan digest: {plan.sequence.digest()} (the command sequence this script "
+               "lowers, as in plateflow's run summary for this robot)."]
         if self.lowered.warnings:
             doc += ["", "Warnings:", *(f"  {w}" for w in self.lowered.warnings)]
         self.lines += [docstring(doc), "", "import asyncio", "",

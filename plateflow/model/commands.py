@@ -15,6 +15,7 @@ one per active channel), a reservoir position, or the solution waste.
 
 from __future__ import annotations
 
+import hashlib
 from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
@@ -325,6 +326,13 @@ class CommandSequence(BaseModel):
         description="How the washes were planned: 'hygienic' (every tip hygiene breach is a "
         "rejection) or 'seed' (the paper's Fig. 5 wash, whose tips go back to the wash "
         "liquid after the waste: the simulator lists each such return as a warning).")
+
+    def digest(self) -> str:
+        """A short fingerprint of the plan: the same for the same commands, reservoirs and
+        starting state, so the review, the bill of materials and every script exported
+        from this sequence can be matched (12 hex digits of SHA-256 over its JSON)."""
+        data = self.model_dump_json(exclude={"assumptions"}).encode("utf-8")
+        return hashlib.sha256(data).hexdigest()[:12]
 
     def preloaded_liquid(self, well: str) -> str:
         """The liquid name a preloaded volume in ``well`` has in ledgers."""

@@ -119,7 +119,7 @@ durations_s:
 backend:
   kind: opentrons
   robot: Flex
-  api_level: "2.21"
+  api_level: "2.23"
   gripper: true
   trash: A3
   plates:

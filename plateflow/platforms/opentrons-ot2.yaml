@@ -116,7 +116,7 @@ durations_s:
 backend:
   kind: opentrons
   robot: OT-2
-  api_level: "2.20"
+  api_level: "2.23"
   gripper: false
   plates:
     96:  {load_name: corning_96_wellplate_360ul_flat, location: "2", label: sample plate, well_capacity_ul: 360}

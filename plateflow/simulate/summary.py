@@ -60,6 +60,7 @@ def format_summary(result: SimulationResult, sequence: CommandSequence) -> str:
         f"Estimated run time: {format_duration(result.estimated_time_s)}",
         dry_line(result),
         f"Plate ends at {result.plate_location}, lid {'on' if result.lid_on else 'off'}",
+        f"Plan digest: {sequence.digest()}",
         "",
         format_bill_of_materials(result),
     ]
