@@ -50,6 +50,8 @@ class Aspirate(Action):
     wells: tuple[str, ...]
     volume_ul: float
     """Per channel."""
+    kind: str = "aqueous"
+    """Liquid-handling kind (:mod:`plateflow.export.handling`): rates, height."""
 
 
 @dataclass(frozen=True)
@@ -60,6 +62,8 @@ class Dispense(Action):
     volume_ul: float
     above: bool = False
     """From the top of the well, above the liquid (the tip stays clean)."""
+    kind: str = "aqueous"
+    """Liquid-handling kind of what the tips hold: rates, blow-out."""
 
 
 @dataclass(frozen=True)

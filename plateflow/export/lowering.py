@@ -11,10 +11,12 @@ plate carried to the bench, a read the deck has no reader for, a refill.
 
 from __future__ import annotations
 
+from plateflow.compile import rules
 from plateflow.compile.grouping import head_stride, is_head_group
 from plateflow.errors import CompileError, PlatformError
 from plateflow.export import actions as act
 from plateflow.export.actions import PLATE, Lowered, ReadSpec
+from plateflow.export.handling import DEFAULT_KIND, EMPTYING, handling_table
 from plateflow.export.plan import Plan, head_channels
 from plateflow.export.tips import TipCursor, plan_racks
 from plateflow.model import commands as cmd
@@ -65,6 +67,9 @@ class _Lowering:
         self.heating: str | None = None
         self.shaking: str | None = None
         self.read_on_deck: dict[int, ReadSpec] = {}
+        self.handling = handling_table()
+        self.holding: dict[str, str] = {}
+        """Pipette -> liquid-handling kind of what it last aspirated."""
         self.spots: dict[tuple[int, ...], tuple[int, tuple[str, ...]]] = {}
         """Compiler tip indices -> (rack, spots) they were picked up from (for parking)."""
         self.cursors = self._plan_tips()
@@ -292,12 +297,17 @@ class _Lowering:
             if isinstance(c.source, cmd.ReservoirPosition):
                 labware, wells = self._source(c, index, c.source.position, channels,
                                               c.volume_ul)
+                kind = self.handling.kind_of(
+                    self.sequence.reservoirs.get(c.source.position, c.liquid))
             elif isinstance(c.source, cmd.PlateWells):
                 labware, wells = PLATE, self._plate_wells(c, index, c.source.wells, channels)
+                emptying = rule in (rules.REMOVE, rules.WASH)  # out of the wells, to waste
+                kind = EMPTYING if emptying else DEFAULT_KIND
             else:
                 raise self.fail(c, index, "cannot aspirate from the solution waste")
+            self.holding[spec.name] = kind
             self.emit(act.Aspirate(step=step, rule=rule, pipette=spec.name, labware=labware,
-                                   wells=wells, volume_ul=c.volume_ul))
+                                   wells=wells, volume_ul=c.volume_ul, kind=kind))
         elif isinstance(c, cmd.Dispense):
             spec = self.pipette(channels, index)
             self._check_here(c, index)
@@ -308,9 +318,11 @@ class _Lowering:
                 wells = (well,) * channels
             else:
                 raise self.fail(c, index, "dispensing into a reservoir would contaminate it")
+            # Into the waste from its top too: emptying tips stay out of what it collects.
+            above = c.above or isinstance(c.dest, cmd.SolutionWaste)
             self.emit(act.Dispense(step=step, rule=rule, pipette=spec.name, labware=labware,
-                                   wells=wells, volume_ul=c.volume_ul,
-                                   above=c.above and labware == PLATE))
+                                   wells=wells, volume_ul=c.volume_ul, above=above,
+                                   kind=self.holding.get(spec.name, DEFAULT_KIND)))
         elif isinstance(c, cmd.Mix):
             spec = self.pipette(channels, index)
             self._check_here(c, index)

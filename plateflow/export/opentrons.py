@@ -29,6 +29,7 @@ from plateflow.export import emit, sandbox
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import boolean, comment, docstring, integer, literal, number
+from plateflow.export.handling import Handling, handling_table
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
 from plateflow.export.report import deck_lines, load_lines
@@ -81,6 +82,8 @@ class _Writer:
         self.pipettes = {p.name: _var(p.name) for p in plan.pipettes.pipettes}
         self.racks: dict[int, str] = {}
         self.modules = {name: _var(name) for name in lowered.modules_used}
+        self.current_rates: dict[str, tuple[float, float]] = {}
+        """Pipette -> the fractions of its default flow rates it is set to."""
 
     def line(self, text: str = "", depth: int = 1) -> None:
         self.lines.append(("    " * depth + text) if text else "")
@@ -134,6 +137,7 @@ class _Writer:
             placement = backend.labware[key]
             self.line(f"{_var(key)} = protocol.load_labware({literal(placement.load_name)}, "
                       f"{literal(placement.location)}, label={literal(placement.label or key)})")
+        self.line("default_rates = {}")
         for pipette in self.plan.pipettes.pipettes:
             racks = self.lowered.racks.get(pipette.name)
             if not racks:
@@ -145,9 +149,13 @@ class _Writer:
                 names.append(var)
                 self.line(f"{var} = protocol.load_labware({literal(pipette.tip_rack)}, "
                           f"{literal(backend.tip_locations[rack])})")
-            self.line(f"{self.pipettes[pipette.name]} = protocol.load_instrument("
+            var = self.pipettes[pipette.name]
+            self.line(f"{var} = protocol.load_instrument("
                       f"{literal(pipette.name)}, {literal(pipette.mount)}, "
                       f"tip_racks=[{', '.join(names)}])")
+            # Its own default rates: the liquid-handling table scales them per liquid kind.
+            self.line(f"default_rates[{literal(pipette.name)}] = ({var}.flow_rate.aspirate, "
+                      f"{var}.flow_rate.dispense)")
 
     def liquids(self) -> None:
         """Name every liquid for the Opentrons App's deck view, with the volume to load."""
@@ -171,6 +179,19 @@ class _Writer:
                 self.line(f"plate[{literal(well)}].load_liquid(previous, {number(volume)})")
 
     # --- actions --------------------------------------------------------------------------
+
+    def rates(self, pipette: str, kind: str) -> Handling:
+        """Set ``pipette``'s flow rates for liquid ``kind`` where they change; its settings."""
+        handling = handling_table().of(kind)
+        wanted = (handling.aspirate_rate, handling.dispense_rate)
+        if self.current_rates.get(pipette, (1.0, 1.0)) != wanted:
+            var, key = self.pipettes[pipette], literal(pipette)
+            self.line(f"{var}.flow_rate.aspirate = default_rates[{key}][0] * "
+                      f"{number(wanted[0])}  {comment(kind)}")
+            self.line(f"{var}.flow_rate.dispense = default_rates[{key}][1] * "
+                      f"{number(wanted[1])}")
+            self.current_rates[pipette] = wanted
+        return handling
 
     def where(self, labware: str, wells: tuple[str, ...]) -> str:
         var = "plate" if labware == PLATE else _var(labware)
@@ -241,13 +262,19 @@ class _Writer:
             verb = "return_tip" if a.park else "drop_tip"  # park: back to its rack spots
             self.line(f"{self.pipettes[a.pipette]}.{verb}()")
         elif isinstance(a, act.Aspirate):
-            self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, "
-                      f"{self.where(a.labware, a.wells)})")
+            handling = self.rates(a.pipette, a.kind)
+            where = self.where(a.labware, a.wells)
+            if a.labware == PLATE:
+                where += f".bottom({number(handling.aspirate_height_mm)})"
+            self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, {where})")
         elif isinstance(a, act.Dispense):
             # Into liquid from the top of the well: the tip comes back clean.
+            handling = self.rates(a.pipette, a.kind)
             top = ".top()" if a.above else ""
             self.line(f"{self.pipettes[a.pipette]}.dispense({number(a.volume_ul)}, "
                       f"{self.where(a.labware, a.wells)}{top})")
+            if a.above and handling.blow_out:  # no drop left on the tip, from the rim
+                self.line(f"{self.pipettes[a.pipette]}.blow_out()")
         elif isinstance(a, act.Mix):
             self.line(f"{self.pipettes[a.pipette]}.mix({integer(a.cycles)}, "
                       f"{number(a.volume_ul)}, {self.where(a.labware, a.wells)})")

@@ -27,6 +27,7 @@ from plateflow.export import sandbox
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import comment, docstring, integer, literal, number, symbol
+from plateflow.export.handling import handling_table
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
 from plateflow.export.report import deck_lines, load_lines
@@ -228,8 +229,17 @@ class _Writer:
             # Several channels in one trough: packed at their 9 mm pitch (PyLabRobot's
             # default "wide" spread wants more room than a 71 mm trough has for eight).
             spread = ', spread="tight"' if count > 1 and len(set(a.wells)) == 1 else ""
+            table = handling_table()
+            handling = table.of(a.kind)
+            rate = handling.aspirate_rate if isinstance(a, act.Aspirate) else \
+                handling.dispense_rate
+            if rate != 1.0:  # PyLabRobot takes absolute rates (µL/s)
+                spread += f", flow_rates=[{number(rate * table.pylabrobot_flow_ul_s)}] * {count}"
             if isinstance(a, act.Dispense) and a.above:
                 spread += f", liquid_height=tops({self.where(a.labware, a.wells)})"
+            elif isinstance(a, act.Aspirate) and a.labware == PLATE:
+                spread += (f", liquid_height=[{number(handling.aspirate_height_mm)}] * "
+                           f"{count}")
             self.out(f"await lh.{verb}({self.where(a.labware, a.wells)}, "
                      f"vols=[{number(a.volume_ul)}] * {count}, use_channels={_channels(count)}"
                      f"{spread})", 1)

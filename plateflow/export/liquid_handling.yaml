@@ -1,0 +1,28 @@
+# Liquid-handling settings per kind of liquid, for the robot scripts plateflow writes.
+#
+# A liquid's kind comes from words in its name (whole words, case-insensitive; the first
+# kind that matches wins, else "aqueous"). Emptying wells (a remove, the emptying half of a
+# wash) has its own kind. Rates are fractions of each pipette's own default flow rate (so
+# one table serves a p20, a p300 and a 1000 uL channel); heights are mm above the well
+# bottom where the tip aspirates from a plate well.
+kinds:
+  - kind: viscous
+    words: [glycerol, glycerin, serum, plasma, blood, viscous, oil, sucrose, peg]
+  - kind: wash
+    words: [wash, pbst, tbst, washing]
+  - kind: foaming
+    words: [detergent, triton, sds, tween, surfactant, lysis]
+
+settings:
+  aqueous:  {aspirate_rate: 1.0, dispense_rate: 1.0, blow_out: false, aspirate_height_mm: 1.0}
+  # Wash fills go in from the rim: a blow-out leaves no drop on the tip.
+  wash:     {aspirate_rate: 1.0, dispense_rate: 1.0, blow_out: true, aspirate_height_mm: 1.0}
+  # Slow both ways, so that the tip fills and empties completely.
+  viscous:  {aspirate_rate: 0.3, dispense_rate: 0.3, blow_out: true, aspirate_height_mm: 1.0}
+  # Slow dispensing keeps foam down.
+  foaming:  {aspirate_rate: 0.5, dispense_rate: 0.3, blow_out: false, aspirate_height_mm: 1.0}
+  # Slow, close to the bottom: take what the well holds without scratching its coating.
+  emptying: {aspirate_rate: 0.5, dispense_rate: 1.0, blow_out: true, aspirate_height_mm: 0.5}
+
+# PyLabRobot takes absolute rates: a fraction above times this (uL/s).
+pylabrobot_flow_ul_s: 100

@@ -1,0 +1,71 @@
+"""Liquid-handling settings from data: kinds of liquid by their names, and what each needs."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from plateflow.export import build_export
+from plateflow.export.handling import EMPTYING, handling_table
+from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
+from plateflow.model.protocol import StructuredProtocol
+
+
+@pytest.mark.parametrize(("name", "kind"), [
+    ("Wash Buffer (1x)", "wash"), ("PBST", "wash"), ("washing solution", "wash"),
+    ("50% glycerol stock", "viscous"), ("diluted human serum", "viscous"),
+    ("EDTA plasma", "viscous"),
+    ("lysis buffer", "foaming"), ("1% SDS in water", "foaming"),
+    ("Triton X-100 solution", "foaming"),
+    ("TMB substrate", "aqueous"), ("stop solution", "aqueous"), ("Sample", "aqueous"),
+])
+def test_a_liquid_kind_comes_from_words_in_its_name(name, kind):
+    assert handling_table().kind_of(name) == kind
+
+
+def test_every_kind_has_settings_and_emptying_is_slow_and_low():
+    table = handling_table()
+    for entry in table.kinds:
+        assert table.of(entry.kind) is table.settings[entry.kind]
+    emptying = table.of(EMPTYING)
+    assert emptying.aspirate_rate < 1 and emptying.aspirate_height_mm < table.of(
+        "aqueous").aspirate_height_mm
+
+
+def _protocol() -> tuple[StructuredProtocol, PlateLayout]:
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE, sample="s")
+                                for c in (1, 2) for r in "ABCDEFGH"])
+    protocol = StructuredProtocol.model_validate({"kit_title": "handling", "instrument": [
+        {"op": "dispense", "reagent": "glycerol blocking mix", "volume_ul": 100},
+        {"op": "wash", "repeats": 2, "volume_ul": 250, "reagent": "PBST"},
+        {"op": "dispense", "reagent": "substrate", "volume_ul": 100}]})
+    return protocol, layout
+
+
+def test_the_opentrons_script_sets_rates_heights_and_blow_outs_per_kind():
+    script = build_export(*_protocol(), "opentrons-ot2").script
+    assert re.search(r"flow_rate\.aspirate = default_rates\[.+\]\[0\] \* 0\.3  # viscous",
+                     script)
+    assert re.search(r"flow_rate\.aspirate = default_rates\[.+\]\[0\] \* 0\.5  # emptying",
+                     script)
+    assert re.search(r"\.aspirate\(\d+, plate\[.+\]\.bottom\(0\.5\)\)", script)
+    fill = re.search(r"\.dispense\(250, plate\[.+\]\.top\(\)\)\n\s+(\w+)\.blow_out\(\)", script)
+    assert fill is not None
+    # Back to the defaults for the plain substrate.
+    assert re.search(r"flow_rate\.aspirate = default_rates\[.+\]\[0\] \* 1  # aqueous", script)
+
+
+def test_the_pylabrobot_script_sets_rates_and_liquid_heights():
+    script = build_export(*_protocol(), "pylabrobot-starlet").script
+    assert "flow_rates=[30] *" in script  # viscous: 0.3 x 100 µL/s
+    assert re.search(r"await lh\.aspirate\(at\(lw\['plate'\].+liquid_height=\[0\.5\] \* \d",
+                     script)
+
+
+@pytest.mark.robots
+@pytest.mark.parametrize("platform_id", ["opentrons-ot2", "opentrons-flex",
+                                         "pylabrobot-starlet"])
+def test_the_settings_run_on_the_robot_simulators_with_agreeing_ledgers(platform_id):
+    result = build_export(*_protocol(), platform_id, verify=True)
+    assert result.replay is not None and result.replay.differences == []
