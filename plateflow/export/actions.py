@@ -178,6 +178,13 @@ class StepHeader:
     text: str
 
 
+@dataclass(frozen=True)
+class MoveLid(Action):
+    """The gripper puts the plate's lid on (``on``) or takes it off to its waiting spot."""
+
+    on: bool
+
+
 @dataclass
 class Lowered:
     """The whole run on one robot: actions in order, plus what the user must know."""
@@ -187,5 +194,7 @@ class Lowered:
     pauses: list[str] = field(default_factory=list)
     modules_used: set[str] = field(default_factory=set)
     labware_used: set[str] = field(default_factory=set)
+    lid_moves: int = 0
+    """MoveLid actions: the lid is on the deck (backend ``lids``) and in the deck map."""
     racks: dict[str, list[int]] = field(default_factory=dict)
     """Pipette name -> indices into ``backend.tip_locations`` it draws tips from."""

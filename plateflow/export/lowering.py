@@ -335,10 +335,14 @@ class _Lowering:
             self._move(c, index, OFFDECK, c.source)
         elif isinstance(c, cmd.Put):
             self._move(c, index, self._target(c.dest), c.dest)
-        elif isinstance(c, cmd.CapOpen):
-            self.pause(c, "Take the lid off the plate.")
-        elif isinstance(c, cmd.CapClose):
-            self.pause(c, "Put the lid on the plate.")
+        elif isinstance(c, cmd.CapOpen | cmd.CapClose):
+            on = isinstance(c, cmd.CapClose)
+            if self._gripper_lid():
+                self.out.lid_moves += 1
+                self.emit(act.MoveLid(step=step, rule=rule, on=on))
+            else:
+                self.pause(c, "Put the lid on the plate." if on else
+                           "Take the lid off the plate.")
         elif isinstance(c, cmd.TempPlateOn):
             self._heat(c, index, c.temperature_c)
         elif isinstance(c, cmd.TempPlateOff):
@@ -385,6 +389,11 @@ class _Lowering:
             return  # the reader's door opens and closes with the plate moves
         else:  # pragma: no cover - every command type is handled above
             raise self.fail(c, index, "this command has no translation for this robot")
+
+    def _gripper_lid(self) -> bool:
+        """Whether the gripper handles the lid: a lid on the deck, the plate on the robot."""
+        return (self.backend.gripper and self.plan.layout.plate.size in self.backend.lids
+                and self.plate_at != OFFDECK)
 
     def _check_here(self, c: cmd.BaseModel, index: int) -> None:
         # plateflow's simulator already refuses pipetting off the pipetting slot; the

@@ -133,6 +133,10 @@ class _Writer:
         plate = backend.plates[self.plan.layout.plate.size]
         self.line(f"plate = protocol.load_labware({literal(plate.load_name)}, "
                   f"{literal(plate.location)}, label={literal(plate.label or 'sample plate')})")
+        if self.lowered.lid_moves:  # the gripper puts it on and takes it off (API 2.23)
+            lid = backend.lids[self.plan.layout.plate.size]
+            self.line(f"protocol.load_lid_stack({literal(lid.load_name)}, "
+                      f"{literal(lid.location)}, quantity=1)")
         for key in sorted(self.lowered.labware_used):
             placement = backend.labware[key]
             self.line(f"{_var(key)} = protocol.load_labware({literal(placement.load_name)}, "
@@ -300,6 +304,12 @@ class _Writer:
             self.line(f"protocol.delay(seconds={number(a.seconds)}, msg={literal(a.message)})")
         elif isinstance(a, act.Pause):
             self.line(f"protocol.pause({literal(a.message)})")
+        elif isinstance(a, act.MoveLid):
+            spot = literal(self.backend.lids[self.plan.layout.plate.size].location)
+            if a.on:
+                self.line(f"protocol.move_lid({spot}, plate, use_gripper=True)")
+            else:
+                self.line(f"protocol.move_lid(plate, {spot}, use_gripper=True)")
         elif isinstance(a, act.Read):
             # The measurement is saved as CSV files on the robot (one per wavelength, in
             # the run's files in the Opentrons App); read() without a name keeps nothing.

@@ -248,6 +248,9 @@ class _Writer:
                      f"{integer(a.cycles)}, {_channels(len(a.wells))})", 1)
         elif isinstance(a, act.MovePlate):
             self.out(f"await pause({literal(a.message or 'Move the plate to ' + a.target)})", 1)
+        elif isinstance(a, act.MoveLid):
+            text = "Put the lid on the plate." if a.on else "Take the lid off the plate."
+            self.out(f"await pause({literal(text)})", 1)
         elif isinstance(a, act.Delay):
             self.out(f"await wait({number(a.seconds)})  {comment(a.message)}", 1)
         elif isinstance(a, act.Pause):

@@ -22,6 +22,10 @@ def deck_lines(plan: Plan, lowered: Lowered) -> list[str]:
     for key, placement in backend.labware.items():
         if key in lowered.labware_used or placement.location.startswith("rails:"):
             rows.append((placement.location, f"{placement.label or key} ({placement.load_name})"))
+    if lowered.lid_moves:
+        lid = backend.lids[plan.layout.plate.size]
+        rows.append((lid.location, f"{lid.label or 'plate lid'} ({lid.load_name}), off the "
+                     "plate until the gripper puts it on"))
     for pipette, racks in lowered.racks.items():
         spec = next(p for p in plan.pipettes.pipettes if p.name == pipette)
         for rack in racks:

@@ -98,6 +98,10 @@ class BackendSpec(BaseModel):
         description="The sample plate's labware, by plate size (96, 384)."
     )
     labware: dict[str, LabwarePlacement] = Field(default_factory=dict)
+    lids: dict[int, LabwarePlacement] = Field(
+        default_factory=dict,
+        description="By plate size: a lid the gripper puts on and takes off the sample plate "
+        "(Opentrons API 2.23 move_lid); its location is where it waits while off.")
     positions: list[str] = Field(
         description='Reservoir position 1, 2, ... as "labware/WELL" in this list\'s order.'
     )

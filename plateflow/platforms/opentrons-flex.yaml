@@ -125,6 +125,10 @@ backend:
   plates:
     96:  {load_name: corning_96_wellplate_360ul_flat, location: D2, label: sample plate, well_capacity_ul: 360}
     384: {load_name: corning_384_wellplate_112ul_flat, location: D2, label: sample plate, well_capacity_ul: 112}
+  # The plate's lid waits on staging slot C4; the gripper puts it on and takes it off
+  # (API 2.23 move_lid), so covered incubations need no user.
+  lids:
+    96: {load_name: corning_96_wellplate_360ul_lid, location: C4, label: plate lid}
   labware:
     wash:     {load_name: nest_1_reservoir_290ml, location: B2, label: wash reservoir, well_capacity_ul: 290000, dead_volume_ul: 10000, multichannel: true}
     reagents: {load_name: nest_12_reservoir_15ml, location: C2, label: reagent reservoir, well_capacity_ul: 15000, dead_volume_ul: 1000, multichannel: true}

@@ -89,3 +89,27 @@ def test_one_digest_names_the_plan_in_the_summary_and_the_scripts(ot2):
     assert again.sequence.digest() == digest
     other = prepare(*full_plate_elisa(volume=90), "opentrons-ot2")
     assert other.sequence.digest() != digest
+
+
+def _covered() -> tuple[StructuredProtocol, PlateLayout]:
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}1", role=WellRole.SAMPLE, sample="s")
+                                for r in ROWS])
+    protocol = StructuredProtocol.model_validate({"kit_title": "covered", "instrument": [
+        {"op": "dispense", "reagent": "antibody", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 3600, "covered": True},
+        {"op": "dispense", "reagent": "substrate", "volume_ul": 100}]})
+    return protocol, layout
+
+
+def test_the_flex_gripper_puts_the_lid_on_and_takes_it_off():
+    result = build_export(*_covered(), "opentrons-flex")
+    script = result.script
+    assert re.search(r"load_lid_stack\(['\"]corning_96_wellplate_360ul_lid['\"]", script)
+    on = re.search(r"move_lid\(['\"]C4['\"], plate, use_gripper=True\)", script)
+    off = re.search(r"move_lid\(plate, ['\"]C4['\"], use_gripper=True\)", script)
+    assert on and off and on.start() < off.start()
+    assert not any("lid" in p.lower() for p in result.lowered.pauses)
+    # The OT-2 has no gripper: the user does it at a pause.
+    ot2 = build_export(*_covered(), "opentrons-ot2")
+    assert "move_lid" not in ot2.script
+    assert any("lid" in p.lower() for p in ot2.lowered.pauses)
