@@ -116,6 +116,8 @@ class MovePlate(Action):
 class SetTemperature(Action):
     module: str
     celsius: float
+    preheat: bool = False
+    """Only start heating (or cooling) and go on: the module is ready when the plate comes."""
 
 
 @dataclass(frozen=True)

@@ -226,7 +226,25 @@ class _Lowering:
                         act.StepHeader(step=step,
                                        text=describe_step(step, protocol.instrument[step])))
             self._lower(index, command)
+        self._preheat()
         return self.out
+
+    def _preheat(self) -> None:
+        """Start every module's first temperature at the start of the run, without waiting.
+
+        A module then is at temperature when the plate first comes to it instead of the
+        run standing still while it heats; the later set-and-wait returns at once.
+        """
+        first: dict[str, act.SetTemperature] = {}
+        for action in self.out.actions:
+            if isinstance(action, act.SetTemperature) and action.module not in first:
+                first[action.module] = action
+        at = next((i for i, a in enumerate(self.out.actions)
+                   if not isinstance(a, act.StepHeader)), 0)
+        for module, action in first.items():
+            self.out.actions.insert(at, act.SetTemperature(
+                step=action.step, rule=action.rule, module=module, celsius=action.celsius,
+                preheat=True))
 
     def _plan_reads(self) -> None:
         """Which moves into an on-deck reader lead to a read that reader can do."""

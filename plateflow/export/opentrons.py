@@ -284,6 +284,11 @@ class _Writer:
                       f"{number(a.volume_ul)}, {self.where(a.labware, a.wells)})")
         elif isinstance(a, act.MovePlate):
             self.move(a, current)
+        elif isinstance(a, act.SetTemperature) and a.preheat:
+            var = self.modules[a.module]
+            shaker = _module_kind(self.backend.modules[a.module].load_name) == "heater_shaker"
+            verb = "set_target_temperature" if shaker else "start_set_temperature"
+            self.line(f"{var}.{verb}({number(a.celsius)})  # pre-heated: ready when needed")
         elif isinstance(a, act.SetTemperature):
             var = self.modules[a.module]
             if _module_kind(self.backend.modules[a.module].load_name) == "heater_shaker":

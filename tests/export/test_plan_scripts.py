@@ -113,3 +113,19 @@ def test_the_flex_gripper_puts_the_lid_on_and_takes_it_off():
     ot2 = build_export(*_covered(), "opentrons-ot2")
     assert "move_lid" not in ot2.script
     assert any("lid" in p.lower() for p in ot2.lowered.pauses)
+
+
+def test_a_module_is_pre_heated_at_the_start_of_the_run(ot2):
+    script = ot2.script
+    start = script.index("set_target_temperature(37)")
+    assert start < script.index(".pick_up_tip(")  # before any pipetting
+    assert start < script.index("set_and_wait_for_temperature(37)")
+    flex = build_export(*_warm_on_the_temperature_module(), "opentrons-flex").script
+    assert flex.index("start_set_temperature(30)") < flex.index(".pick_up_tip(")
+    assert flex.index(".pick_up_tip(") < flex.index(".set_temperature(30)")
+
+
+def _warm_on_the_temperature_module() -> tuple[StructuredProtocol, PlateLayout]:
+    protocol, layout = _covered()
+    protocol.instrument[1].temperature_c = 30
+    return protocol, layout
