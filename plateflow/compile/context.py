@@ -126,6 +126,16 @@ class CompileContext:
     def well_capacity(self) -> float:
         return self.platform.well_capacity(self.plate_size)
 
+    def capacity(self, head: Head) -> float:
+        """µL one tip of ``head`` holds (a head's own pipette, else the platform's tips)."""
+        return head.tip_capacity_ul or self.platform.tips.capacity_ul
+
+    def active_capacity(self) -> float:
+        """µL one tip of the active head holds."""
+        if self.active_head is None:
+            return self.platform.tips.capacity_ul
+        return self.capacity(self.head(self.active_head))
+
     @property
     def tip_capacity(self) -> float:
         return self.platform.tips.capacity_ul

@@ -103,19 +103,29 @@ def is_head_group(wells: list[str], plate: PlateFormat, axis: Axis, stride: int)
     return True
 
 
+def too_small_for(head: Head, volume: float | None) -> bool:
+    """Whether ``volume`` is below what ``head`` pipettes accurately (its ``min_ul``)."""
+    return volume is not None and head.min_ul is not None and volume < head.min_ul - 1e-9
+
+
 def plan_blocks(
-    wells: Iterable[str], platform: Platform, plate: PlateFormat
+    wells: Iterable[str], platform: Platform, plate: PlateFormat,
+    volume: float | None = None,
 ) -> list[tuple[Head, list[list[str]]]]:
     """Head blocks for wells that take one liquid: widest-head groups first, then singles.
 
     Each block is ``(head, groups)``; the block of single wells uses the platform's
-    1-channel head.  Raises :class:`PlatformError` when single wells remain but the
-    platform has no 1-channel head.
+    1-channel head.  A ``volume`` below the wide head's ``min_ul`` goes to the 1-channel
+    head well by well (when that head takes it).  Raises :class:`PlatformError` when
+    single wells remain but the platform has no 1-channel head.
     """
     handler = platform.handlers.liquid_handler
     wide, single = handler.widest_head(), handler.single_head()
     ordered = list(wells)
     stride = head_stride(wide, platform, plate.size) if wide.channels > 1 else None
+    if (stride is not None and single is not None and too_small_for(wide, volume)
+            and not too_small_for(single, volume)):
+        stride = None  # the wide pipette cannot take this volume: one well at a time
     if stride is None:
         groups = group_wells(ordered, 1, plate=plate)
         multi: list[list[str]] = []

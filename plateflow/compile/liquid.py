@@ -23,6 +23,7 @@ from plateflow.compile.grouping import (
     head_stride,
     is_head_group,
     plan_blocks,
+    too_small_for,
 )
 from plateflow.compile.manual import dispense_by_hand
 from plateflow.compile.reservoirs import layout_liquids, liquid_key
@@ -71,14 +72,18 @@ def _short(reagent: str) -> str:
     return reagent if reagent and len(reagent) <= 40 else "the reagent"
 
 
-def head_blocks(ctx: CompileContext, wells: list[str]) -> list[tuple[Head, list[list[str]]]]:
+def head_blocks(ctx: CompileContext, wells: list[str], volume: float | None = None
+                ) -> list[tuple[Head, list[list[str]]]]:
+    """Head blocks for ``wells``; a ``volume`` too small for the wide head goes to singles."""
     # ELISA steps target the same wells again and again (every wash, every reagent), and
     # the grouping depends on nothing else: plan each well set once per compilation.
-    key = tuple(wells)
+    wide = ctx.platform.handlers.liquid_handler.widest_head()
+    key = (tuple(wells), too_small_for(wide, volume))
     blocks = ctx.blocks.get(key)
     if blocks is None:
         try:
-            blocks = ctx.blocks[key] = plan_blocks(wells, ctx.platform, ctx.layout.plate)
+            blocks = ctx.blocks[key] = plan_blocks(wells, ctx.platform, ctx.layout.plate,
+                                                   volume)
         except PlatformError as exc:
             raise ctx.fail(str(exc)) from None
     return blocks
@@ -125,7 +130,7 @@ def empty_group(ctx: CompileContext, group: list[str], volume: float, rule: str,
            plate: PlateWells | None = None) -> None:
     """Take ``volume`` out of every well of ``group`` into the solution waste."""
     plate = plate or PlateWells(wells=group)
-    for part in trips(volume, ctx.tip_capacity):
+    for part in trips(volume, ctx.active_capacity()):
         ctx.emit(Aspirate, rule, source=plate, volume_ul=part)
         to_waste(ctx, part, len(group), rule)
     for well in group:
@@ -149,7 +154,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
     ready_to_pipette(ctx)
     for liquid, targets in liquids.items():
         position = ctx.positions[liquid_key(liquid)]
-        for head, groups in head_blocks(ctx, targets):
+        for head, groups in head_blocks(ctx, targets, volume):
             tips.begin_block(ctx, head, liquid)
             for index, group in enumerate(groups):
                 if index:
@@ -160,7 +165,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                 if above:
                     tips.dirty(ctx, head)  # 'reuse' keeps only tips that met empty wells
                 plate = PlateWells(wells=group)
-                for part in trips(volume, ctx.tip_capacity):
+                for part in trips(volume, ctx.capacity(head)):
                     draw_from(ctx, position, liquid, part, len(group), rules.DISPENSE)
                     ctx.emit(Dispense, rules.DISPENSE, dest=plate, volume_ul=part, above=above)
                     above = True
@@ -177,7 +182,7 @@ def blocks_by_volume(ctx: CompileContext, wells: list[str], volumes: dict[str, f
         classes[round(volumes[well], 6)].append(well)
     blocks: dict[str, tuple[Head, list[list[str]]]] = {}
     for members in classes.values():
-        for head, groups in head_blocks(ctx, members):
+        for head, groups in head_blocks(ctx, members, volumes[members[0]]):
             blocks.setdefault(head.name, (head, []))[1].extend(groups)
     # Widest head first, as for a single liquid.
     return sorted(blocks.values(), key=lambda block: -block[0].channels)
@@ -222,7 +227,7 @@ def remove(ctx: CompileContext, step: RemoveStep) -> None:
         tips.end_block(ctx, head)
 
 
-def _transfer_groups(ctx: CompileContext, pairs: list[tuple[str, str]]
+def _transfer_groups(ctx: CompileContext, pairs: list[tuple[str, str]], volume: float
                      ) -> list[tuple[Head, list[tuple[list[str], list[str]]]]]:
     """Pair groups for the widest head where both sources and targets line up, else singles."""
     handler = ctx.platform.handlers.liquid_handler
@@ -234,7 +239,8 @@ def _transfer_groups(ctx: CompileContext, pairs: list[tuple[str, str]]
     multi: list[tuple[list[str], list[str]]] = []
     rest = list(pairs)
     distinct = len({s for s, _ in pairs}) == len(pairs) == len({t for _, t in pairs})
-    if stride is not None and not chained and distinct:
+    fits = not too_small_for(wide, volume) or single is None or too_small_for(single, volume)
+    if stride is not None and not chained and distinct and fits:
         target_of = dict(pairs)
         axis = head_axis(wide)
         taken: set[str] = set()
@@ -283,12 +289,12 @@ def transfer(ctx: CompileContext, step: TransferStep) -> None:
             raise ctx.fail(f"well {target} would hold {shadow[target]:g} µL, more than its "
                            f"{ctx.well_capacity:g} µL")
     ready_to_pipette(ctx)
-    for head, groups in _transfer_groups(ctx, pairs):
+    for head, groups in _transfer_groups(ctx, pairs, volume):
         tips.select_head(ctx, head)
         for sources, targets in groups:
             tips.begin_block(ctx, head, f"transfer {','.join(sources)}")
             tips.dirty(ctx, head)
-            for part in trips(volume, ctx.tip_capacity):
+            for part in trips(volume, ctx.capacity(head)):
                 ctx.emit(Aspirate, rules.TRANSFER, source=PlateWells(wells=sources),
                          volume_ul=part)
                 ctx.emit(Dispense, rules.TRANSFER, dest=PlateWells(wells=targets),
@@ -297,7 +303,7 @@ def transfer(ctx: CompileContext, step: TransferStep) -> None:
                 ctx.take(source, volume)
                 ctx.add(target, volume)
             if step.mix_cycles:
-                mix_volume = min(volume, ctx.tip_capacity)
+                mix_volume = min(volume, ctx.capacity(head))
                 ctx.emit(Mix, rules.TRANSFER, location=PlateWells(wells=targets),
                          volume_ul=mix_volume, cycles=step.mix_cycles)
             tips.eject(ctx, head)

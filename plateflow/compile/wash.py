@@ -83,11 +83,11 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
             for group in groups:
                 empty_group(ctx, group, held[group[0]], rules.WASH)
     position = ctx.positions[liquid_key(step.reagent)]
-    parts = trips(volume, ctx.tip_capacity)
-    blocks = head_blocks(ctx, wells)
+    blocks = head_blocks(ctx, wells, volume)
     for _ in range(step.repeats):
         for head, groups in blocks:
             tips.use_set(ctx, head, "fill", step.reagent)
+            parts = trips(volume, ctx.capacity(head))
             for group in groups:
                 plate = PlateWells(wells=group)
                 for part in parts:
@@ -105,9 +105,9 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
 def _seed(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[str, float],
           volume: float) -> None:
     position = ctx.positions[liquid_key(step.reagent)]
-    parts = trips(volume, ctx.tip_capacity)
     for head, groups in blocks_by_volume(ctx, wells, held):
         tips.begin_block(ctx, head, step.reagent)
+        parts = trips(volume, ctx.capacity(head))
         for index, group in enumerate(groups):
             if index:
                 tips.between_groups(ctx, head, step.reagent)

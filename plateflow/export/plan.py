@@ -4,9 +4,11 @@ The shared compiler (:func:`plateflow.compile.compile_protocol`) does the five r
 tiers against the robot's platform file; only three things are decided here, because
 they depend on the real robot rather than on the plan:
 
-* the pipette set, picked from the volumes (the first set in the platform file whose
-  smallest volume is no larger than the smallest volume the run pipettes; its tip
-  size sets where the compiler splits a volume into trips);
+* the pipette set, picked from the volumes: the first set in the platform file with
+  which no pipette is given a volume below its minimum.  Each head pipettes with its
+  own pipette (its tip size sets the trips, its minimum sends smaller volumes from the
+  multi-channel head to the single one), so a p300 multi beside a p20 single keeps the
+  columns while the p20 takes the small volumes well by well;
 * liquids an 8-channel pipette draws are moved to trough positions (a reservoir map
   entry, the compiler's own mechanism), since eight tips do not fit into one tube;
 * plateflow's simulator must accept the sequence, or the export stops with its reason.
@@ -87,15 +89,23 @@ def load_export_platform(spec: str | Path) -> Platform:
 
 def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
     """The platform as the compiler must see it with this pipette set's tips mounted."""
-    heads = platform.handlers.liquid_handler.heads
-    for head in heads:
-        if pipettes.for_channels(head.channels) is None:
+    handler = platform.handlers.liquid_handler
+    heads = []
+    for head in handler.heads:
+        spec = pipettes.for_channels(head.channels)
+        if spec is None:
             raise PlatformError(
                 f"platform {platform.id}: pipette set {pipettes.label!r} has no "
                 f"{head.channels}-channel pipette for head {head.name!r}")
+        # Each head pipettes with its own pipette: its tips, its smallest volume.
+        heads.append(head.model_copy(update={
+            "tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
+            "min_ul": spec.min_ul}))
     tips = Tips(capacity_ul=pipettes.tip_capacity_ul, racks=platform.tips.racks,
                 rows=platform.tips.rows, columns=platform.tips.columns)
-    return platform.model_copy(update={"tips": tips})
+    handlers = platform.handlers.model_copy(update={
+        "liquid_handler": handler.model_copy(update={"heads": heads})})
+    return platform.model_copy(update={"tips": tips, "handlers": handlers})
 
 
 def head_channels(sequence: CommandSequence) -> list[int]:
@@ -113,10 +123,15 @@ def head_channels(sequence: CommandSequence) -> list[int]:
     return counts
 
 
-def _smallest_volume(sequence: CommandSequence) -> tuple[float, int | None] | None:
-    volumes = [(c.volume_ul, c.step) for c in sequence.commands
-               if isinstance(c, Aspirate | Dispense | Mix)]
-    return min(volumes, key=lambda v: v[0]) if volumes else None
+def _too_small(sequence: CommandSequence, pipettes: PipetteSet
+               ) -> tuple[float, int | None] | None:
+    """The first volume below the minimum of the pipette that would pipette it, if any."""
+    for command, channels in zip(sequence.commands, head_channels(sequence), strict=True):
+        if isinstance(command, Aspirate | Dispense | Mix):
+            spec = pipettes.for_channels(channels)
+            if spec is not None and command.volume_ul < spec.min_ul - 1e-9:
+                return command.volume_ul, command.step
+    return None
 
 
 def _multichannel_liquids(sequence: CommandSequence, backend: BackendSpec
@@ -265,16 +280,21 @@ def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: st
             f"platform {base.id} has no {layout.plate.size}-well plate labware (it knows "
             f"{', '.join(str(s) for s in sorted(backend.plates))}-well plates)")
     too_small: tuple[float, int | None, PipetteSet] | None = None
+    candidates: list[tuple[PipetteSet, Platform, StructuredProtocol, CommandSequence,
+                           list[str], SimulationResult]] = []
     for pipettes in backend.pipette_sets:
         platform = with_pipettes(base, pipettes)
         used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy)
-        smallest = _smallest_volume(sequence)
-        if smallest is not None and smallest[0] < pipettes.min_ul - 1e-9:
+        smallest = _too_small(sequence, pipettes)
+        if smallest is not None:
             if too_small is None:
                 too_small = (smallest[0], smallest[1], pipettes)
             continue
-        break
-    else:
+        candidates.append((pipettes, platform, used, sequence, notes,
+                           simulate(sequence, platform)))
+        if too_small is None:
+            break  # the first set takes every volume: it is the one to mount
+    if not candidates:
         assert too_small is not None
         volume, step, _ = too_small
         where = f"step {step + 1}: " if step is not None else ""
@@ -283,7 +303,11 @@ def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: st
             f"{where}{volume:g} µL is below the smallest volume any pipette set of platform "
             f"{base.id} handles ({sets}): raise the volume or use a platform with a smaller "
             "pipette", step=step)
-    result = simulate(sequence, platform)
+    # Of the sets that take the small volumes, the one whose run is quickest (a p20
+    # single beside a p300 multi, unless whole columns need the small volume).
+    runnable = [c for c in candidates if c[5].ok] or candidates
+    pipettes, platform, used, sequence, notes, result = min(
+        runnable, key=lambda c: c[5].estimated_time_s)
     if not result.ok:
         assert result.rejection is not None
         raise SimulationError(

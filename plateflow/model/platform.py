@@ -62,6 +62,14 @@ class Head(BaseModel):
         description="How the channels line up on the plate; by default a column for 8 or "
         "more channels, a row otherwise.",
     )
+    tip_capacity_ul: float | None = Field(
+        default=None, gt=0,
+        description="µL one tip of this head holds (its pipette's maximum); default: the "
+        "platform's tips.capacity_ul.")
+    min_ul: float | None = Field(
+        default=None, gt=0,
+        description="Smallest volume this head pipettes accurately: a smaller volume goes to "
+        "another head (e.g. a p20 single beside a p300 multi).")
 
     def line_axis(self) -> Literal["row", "column"]:
         """The plate direction the channels line up along (see ``axis``)."""

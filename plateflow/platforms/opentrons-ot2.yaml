@@ -156,6 +156,13 @@ backend:
       pipettes:
         - {name: p300_multi_gen2,  mount: left,  channels: 8, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
         - {name: p300_single_gen2, mount: right, channels: 1, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
+    # Volumes under 20 uL: the p20 single takes them well by well while the p300 multi
+    # keeps the columns (washes, reagents); the p20 pair only when columns need < 20 uL.
+    - label: p300 multi + p20 single GEN2 (columns 20-300 uL, single wells 1-20 uL)
+      tip_capacity_ul: 300
+      pipettes:
+        - {name: p300_multi_gen2,  mount: left,  channels: 8, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
+        - {name: p20_single_gen2,  mount: right, channels: 1, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul}
     - label: p20 GEN2 pair (1-20 uL)
       tip_capacity_ul: 20
       pipettes:

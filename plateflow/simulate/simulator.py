@@ -270,13 +270,13 @@ def _in_line(state: RobotState, wells: list[str]) -> bool:
 def _aspirate(state: RobotState, command: Any, index: int) -> None:
     head = _armed(state, "aspirate")
     volume = command.volume_ul
-    capacity = state.tip_capacity + TOLERANCE
+    size = head.head.tip_capacity_ul or state.tip_capacity  # the head's own pipette's tips
+    capacity = size + TOLERANCE
     tips = head.contents
     for tip in tips:
         if tip.volume + volume > capacity:
             raise Rejected(f"aspirating {volume:g} µL would put {tip.volume + volume:g} µL in a "
-                           f"{state.platform.tips.capacity_ul:g} µL tip: split the volume into "
-                           "several trips")
+                           f"{size:g} µL tip: split the volume into several trips")
     source = command.source
     kind = source.kind
     if kind == "reservoir":
@@ -374,7 +374,7 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
 def _mix(state: RobotState, command: Any, index: int) -> None:
     head = _armed(state, "mix")
     wells, vessels = _plate_wells(state, command.location, head.head.channels, "mix")
-    capacity = state.platform.tips.capacity_ul
+    capacity = head.head.tip_capacity_ul or state.platform.tips.capacity_ul
     for tip in head.contents:
         if tip.volume + command.volume_ul > capacity + TOLERANCE:
             raise Rejected(f"mixing {command.volume_ul:g} µL does not fit the {capacity:g} µL "

@@ -134,9 +134,12 @@ def test_a_shaken_incubation_at_37_c_heats_the_heater_shaker():
     kinds = [type(a).__name__ for a in result.lowered.actions
              if isinstance(a, act.SetTemperature | act.Shake | act.Delay | act.StopShaking
                            | act.StopTemperature)]
-    assert kinds == ["SetTemperature", "Shake", "Delay", "StopShaking", "StopTemperature"]
-    (heat,) = actions_of(result, act.SetTemperature)
-    assert heat.module == "shaker" and heat.celsius == 37
+    # The first is the pre-heat at the start of the run; the second waits at the step.
+    assert kinds == ["SetTemperature", "SetTemperature", "Shake", "Delay", "StopShaking",
+                     "StopTemperature"]
+    preheat, heat = actions_of(result, act.SetTemperature)
+    assert preheat.preheat and not heat.preheat
+    assert heat.module == preheat.module == "shaker" and heat.celsius == 37
     assert "shaker.set_and_wait_for_temperature(37)" in result.script
 
 
