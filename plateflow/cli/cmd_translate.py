@@ -50,14 +50,26 @@ def translate(
         False, "--allow-self-validation",
         help="Allow the validator to be the same model as the parser."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress lines."),
+    assay: str | None = typer.Option(
+        None, "--assay", help="Assay family whose checks apply (e.g. sandwich_elisa, "
+        "competitive_elisa, bca, bradford, cell_based); default: recognised from the text."),
+    settings_given: list[str] = typer.Option(
+        [], "--set", help="A value the text leaves out, STEP.PARAMETER=VALUE with the step as "
+        "structured.txt numbers it: '3.volume=100 uL', '5.time=30 min', '5.temperature=37 C'. "
+        "Recorded as your value, shown beside the step. Repeatable."),
+    params: Path | None = typer.Option(
+        None, "--params", help="A file of such values, one STEP.PARAMETER = VALUE per line."),
+    accept_warnings: bool = typer.Option(
+        False, "--accept-warnings", help="Acknowledge every warning of a NEEDS REVIEW run "
+        "(after reading them) so that it is released like a VERIFIED one."),
 ) -> None:
     """Translate a protocol into a verified robot command sequence.
 
     Each attempt parses, compiles, simulates and validates; findings go back to the parser.
 
-    Exit status 0 only when the result passed validation; outputs then go to OUT.
-
-    A failing run writes its last attempt to OUT/unverified/, marked NOT VERIFIED.
+    Outcomes: VERIFIED (exit 0; outputs in OUT), NEEDS REVIEW (only warnings: exit 3,
+    outputs in OUT/unverified/ until --accept-warnings acknowledges them), REFUSED (exit 1;
+    the last attempt goes to OUT/unverified/ for review only).
 
     Examples:
 
@@ -103,33 +115,77 @@ def translate(
     if not quiet:
         typer.echo(f"translating {name}: parser {parser}, validator {validator} "
                    f"(+ symbolic), platform {robot.id}", err=True)
+    from plateflow.loop.overrides import parse_setting, read_params_file
+
+    user_values = read_params_file(params) if params is not None else []
+    user_values += [parse_setting(item) for item in settings_given]
+    if assay is not None:
+        from plateflow.assays import family
+
+        try:
+            family(assay)
+        except ValueError as exc:
+            raise InputError(f"--assay: {exc}") from None
     record = run_loop(
         text, plate, robot, parser=parser, validator=validator, attempts=attempts,
         store=run_store, mapping=mapping, tip_policy=tip_policy, samples=samples,  # type: ignore[arg-type]
         config=settings, allow_self_validation=allow_self_validation, protocol_name=name,
-        progress=show,
+        progress=show, assay=assay, user_values=user_values,
     )
+    from plateflow.loop.outcome import record_outcome, warnings_of
+    from plateflow.model.outcome import Outcome
+
+    outcome = record_outcome(record)
+    if outcome is Outcome.NEEDS_REVIEW and accept_warnings:
+        record.acknowledged = warnings_of(record)
+        record.notes.append(f"{len(record.acknowledged)} warning(s) acknowledged with "
+                            "--accept-warnings")
+        if run_store is not None:
+            run_store.save_run(record)
     written = write_outputs(record, out, run_store.path if run_store else None)
-    released = release(record, out) if record.passed else []
+    released = release(record, out)
     _summary(record, written.folder, released, run_store.path if run_store else None)
-    if not record.passed:
-        raise typer.Exit(code=1)
+    if outcome is not Outcome.VERIFIED and not (outcome is Outcome.NEEDS_REVIEW
+                                                and accept_warnings):
+        raise typer.Exit(code=outcome.exit_code)
 
 
 def _summary(record, folder: Path, released: list[Path], store: Path | None) -> None:
+    from plateflow.loop.outcome import record_outcome, releasable
+    from plateflow.model.outcome import Outcome
+
     final = record.final
     lines = []
-    if record.passed:
-        lines.append(f"PASSED ({record.outcome}) - verified outputs in {folder}/")
+    outcome = record_outcome(record)
+    if outcome is Outcome.VERIFIED:
+        lines.append(f"VERIFIED ({record.outcome}) - outputs in {folder}/")
+    elif outcome is Outcome.NEEDS_REVIEW:
+        state = ("warnings acknowledged, outputs in" if releasable(record)
+                 else "read each warning; --accept-warnings releases it. Written to")
+        lines.append(f"NEEDS REVIEW ({record.outcome}) - {state} {folder}/")
     else:
-        lines.append(f"NOT VERIFIED ({record.outcome}) - last attempt written to {folder}/ "
-                     "for review only")
+        lines.append(f"REFUSED ({record.outcome}) - NOT VERIFIED, last attempt written to "
+                     f"{folder}/ for review only")
     if record.error:
         lines.append(f"  stopped: {record.error}")
     for attempt in record.attempts:
-        lines.append(f"  {attempt.summary()}")
-        for finding in [f for f in attempt.findings if f.severity == "error"][:5]:
+        errors = sum(1 for f in attempt.findings if f.severity == "error")
+        warned = len(attempt.findings) - errors
+        if attempt.passed:
+            lines.append(f"  attempt {attempt.number}: passed"
+                         + (f" with {warned} warning(s)" if warned else ""))
+        elif attempt.findings:  # listed one by one below
+            lines.append(f"  attempt {attempt.number}: failed at "
+                         f"{attempt.failed_stage or 'validate'} ({errors} error(s), "
+                         f"{warned} warning(s)):")
+        else:
+            lines.append(f"  {attempt.summary()}")
+        # every finding at once, errors first (one numbering: steps as structured.txt prints)
+        for finding in sorted(attempt.findings, key=lambda f: f.severity != "error"):
             lines.append(f"      {finding.line()}")
+            hint = _set_hint(finding)
+            if hint:
+                lines.append(f"        or, without editing the text: {hint}")
         lat = attempt.latency
         lines.append(f"      time: parse {lat.parse_s:.2f} s, compile {lat.compile_s:.2f} s, "
                      f"simulate {lat.simulate_s:.2f} s, validate {lat.validate_s:.2f} s")
@@ -146,6 +202,15 @@ def _summary(record, folder: Path, released: list[Path], store: Path | None) -> 
         cost = record.cost_usd()
         lines.append(f"  tokens: {usage.input_tokens} in, {usage.output_tokens} out"
                      + (f", about ${cost:.4f}" if cost is not None else ""))
+    if final is not None and final.verdict is not None:
+        for note in final.verdict.notes:
+            if note.startswith(("assay family", "assumption")):
+                lines.append(f"  {note}")
+        if final.protocol is not None:
+            for warning in final.protocol.warnings:
+                lines.append(f"  parse warning: {warning}")
+    for given in record.user_values:
+        lines.append(f"  your value: {given}")
     for note in record.notes:
         lines.append(f"  note: {note}")
     for path in released:
@@ -153,3 +218,18 @@ def _summary(record, folder: Path, released: list[Path], store: Path | None) -> 
     if store is not None:
         lines.append(f"  run {record.id} saved in {store}")
     typer.echo("\n".join(lines))
+
+
+_MISSING = {"volume": "volume=100 uL", "duration": "time=30 min", "wavelength": "wavelength=450 nm"}
+
+
+def _set_hint(finding) -> str:  # noqa: ANN001 - a Finding
+    """For 'no ... volume/duration/wavelength is given': the --set that supplies it."""
+    step = finding.location.step
+    if step is None or finding.source != "compiler" or " is given" not in finding.message:
+        return ""
+    for word, example in _MISSING.items():
+        if f"no {word}" in finding.message or f"{word} is given" in finding.message \
+                or (word == "duration" and "no incubation duration" in finding.message):
+            return f"--set '{step + 1}.{example}' (your value, recorded as yours)"
+    return ""
