@@ -43,8 +43,9 @@ def check_source(state: RobotState, tips: list[int], position: int, liquid: str,
         seen[0] += 1
         return
     raise HygieneError(
-        f"tip hygiene: tip {dirty} touched {what} (command {where}) and would go back into "
-        f"reservoir {position} ({liquid}), a shared source: take fresh tips, dispense into "
+        f"tip hygiene: tip {dirty} touched {what} (command {where + 1}, counted from 1) and "
+        f"would go back into reservoir {position} ({liquid}), a shared source: take fresh "
+        "tips, dispense into "
         "liquid from above (DISPENSE above=true), and empty wells with tips that never "
         "return to a source")
 
@@ -53,7 +54,7 @@ def hygiene_warnings(state: RobotState) -> list[str]:
     """One line per reservoir position that dirty tips went back into (seed policy)."""
     return [f"tip hygiene (seed wash policy): {count} aspiration(s) from reservoir "
             f"{position} ({liquid}) with tips that had touched the waste or well contents, "
-            f"first at command {first}: compile with the hygienic wash policy, whose fill "
+            f"first at command {first + 1}: compile with the hygienic wash policy, whose fill "
             "tips stay clean and whose emptying tips never return to a source"
             for (position, liquid), (count, first) in sorted(state.source_returns.items())]
 
