@@ -53,7 +53,10 @@ def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:
     commands = sequence.commands
     try:
         state = RobotState.initial(platform, sequence.plate_size, sequence.reservoirs)
-        state.wash_policy = sequence.wash_policy
+        # A sequence that does not say how its washes were planned (written by hand or by
+        # a model) is judged by the platform's own policy.
+        state.wash_policy = (sequence.wash_policy if "wash_policy" in sequence.model_fields_set
+                             else platform.wash_policy)
         _preload(state, sequence)
     except (PlatformError, Rejected) as exc:
         first = commands[0] if commands else None

@@ -123,3 +123,16 @@ def test_compiled_dispenses_into_liquid_go_from_above(bioforge):
     plate = [c for c in sequence.commands if c.op == "DISPENSE" and c.dest.kind == "plate"]
     assert {c.above for c in plate if c.step == 0} == {False}  # empty wells
     assert {c.above for c in plate if c.step == 1} == {True}  # into the substrate
+
+
+def test_a_sequence_that_names_no_wash_policy_gets_the_platforms(bioforge):
+    from plateflow.model.commands import CommandSequence
+    from plateflow.model.platform import load_platform
+
+    cycle = [draw(100), into("A1", 100), out_of("A1", 100),
+             Dispense(dest=SolutionWaste(), volume_ul=100), draw(100)]
+    unsaid = CommandSequence(platform="bioforge", commands=[*start(), *cycle], reservoirs=RES)
+    result = simulate(unsaid, bioforge)  # the reference robot's policy is seed
+    assert result.ok and len(result.warnings) == 1
+    hygienic = load_platform("bioforge").model_copy(update={"wash_policy": "hygienic"})
+    assert not simulate(unsaid, hygienic).ok
