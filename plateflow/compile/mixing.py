@@ -17,7 +17,7 @@ from plateflow.model.platform import Head
 def mix_group(ctx: CompileContext, head: Head, group: list[str], cycles: int) -> None:
     """Mix ``cycles`` times in ``group`` with the tips on ``head`` (at most what the wells hold)."""
     held = min(ctx.volume(w) for w in group)
-    volume = min(held, ctx.tip_capacity)
+    volume = min(held, ctx.capacity(head))
     if cycles <= 0 or volume <= EPSILON:
         return
     ctx.emit(Mix, rules.DISPENSE, location=PlateWells(wells=group), volume_ul=volume,

@@ -39,6 +39,8 @@ class PickUpTips(Action):
 @dataclass(frozen=True)
 class DropTips(Action):
     pipette: str
+    park: bool = False
+    """Put the tips back in the spots they came from (picked up again later)."""
 
 
 @dataclass(frozen=True)
@@ -48,6 +50,8 @@ class Aspirate(Action):
     wells: tuple[str, ...]
     volume_ul: float
     """Per channel."""
+    kind: str = "aqueous"
+    """Liquid-handling kind (:mod:`plateflow.export.handling`): rates, height."""
 
 
 @dataclass(frozen=True)
@@ -56,6 +60,10 @@ class Dispense(Action):
     labware: str
     wells: tuple[str, ...]
     volume_ul: float
+    above: bool = False
+    """From the top of the well, above the liquid (the tip stays clean)."""
+    kind: str = "aqueous"
+    """Liquid-handling kind of what the tips hold: rates, blow-out."""
 
 
 @dataclass(frozen=True)
@@ -108,6 +116,8 @@ class MovePlate(Action):
 class SetTemperature(Action):
     module: str
     celsius: float
+    preheat: bool = False
+    """Only start heating (or cooling) and go on: the module is ready when the plate comes."""
 
 
 @dataclass(frozen=True)
@@ -170,6 +180,13 @@ class StepHeader:
     text: str
 
 
+@dataclass(frozen=True)
+class MoveLid(Action):
+    """The gripper puts the plate's lid on (``on``) or takes it off to its waiting spot."""
+
+    on: bool
+
+
 @dataclass
 class Lowered:
     """The whole run on one robot: actions in order, plus what the user must know."""
@@ -179,5 +196,7 @@ class Lowered:
     pauses: list[str] = field(default_factory=list)
     modules_used: set[str] = field(default_factory=set)
     labware_used: set[str] = field(default_factory=set)
+    lid_moves: int = 0
+    """MoveLid actions: the lid is on the deck (backend ``lids``) and in the deck map."""
     racks: dict[str, list[int]] = field(default_factory=dict)
     """Pipette name -> indices into ``backend.tip_locations`` it draws tips from."""

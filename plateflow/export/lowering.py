@@ -11,10 +11,12 @@ plate carried to the bench, a read the deck has no reader for, a refill.
 
 from __future__ import annotations
 
+from plateflow.compile import rules
 from plateflow.compile.grouping import head_stride, is_head_group
 from plateflow.errors import CompileError, PlatformError
 from plateflow.export import actions as act
 from plateflow.export.actions import PLATE, Lowered, ReadSpec
+from plateflow.export.handling import DEFAULT_KIND, EMPTYING, handling_table
 from plateflow.export.plan import Plan, head_channels
 from plateflow.export.tips import TipCursor, plan_racks
 from plateflow.model import commands as cmd
@@ -65,6 +67,11 @@ class _Lowering:
         self.heating: str | None = None
         self.shaking: str | None = None
         self.read_on_deck: dict[int, ReadSpec] = {}
+        self.handling = handling_table()
+        self.holding: dict[str, str] = {}
+        """Pipette -> liquid-handling kind of what it last aspirated."""
+        self.spots: dict[tuple[int, ...], tuple[int, tuple[str, ...]]] = {}
+        """Compiler tip indices -> (rack, spots) they were picked up from (for parking)."""
         self.cursors = self._plan_tips()
         self._fill_sources()
 
@@ -80,9 +87,11 @@ class _Lowering:
 
     def _plan_tips(self) -> dict[str, TipCursor]:
         needs: dict[str, tuple[int, int]] = {}
+        seen: set[tuple[int, ...]] = set()
         for index, (command, channels) in enumerate(
                 zip(self.sequence.commands, self.channels, strict=True)):
-            if isinstance(command, cmd.Install):
+            if isinstance(command, cmd.Install) and tuple(command.tips) not in seen:
+                seen.add(tuple(command.tips))
                 spec = self.pipette(channels, index)
                 count = needs.get(spec.name, (channels, 0))[1]
                 needs[spec.name] = (channels, count + 1)
@@ -217,7 +226,25 @@ class _Lowering:
                         act.StepHeader(step=step,
                                        text=describe_step(step, protocol.instrument[step])))
             self._lower(index, command)
+        self._preheat()
         return self.out
+
+    def _preheat(self) -> None:
+        """Start every module's first temperature at the start of the run, without waiting.
+
+        A module then is at temperature when the plate first comes to it instead of the
+        run standing still while it heats; the later set-and-wait returns at once.
+        """
+        first: dict[str, act.SetTemperature] = {}
+        for action in self.out.actions:
+            if isinstance(action, act.SetTemperature) and action.module not in first:
+                first[action.module] = action
+        at = next((i for i, a in enumerate(self.out.actions)
+                   if not isinstance(a, act.StepHeader)), 0)
+        for module, action in first.items():
+            self.out.actions.insert(at, act.SetTemperature(
+                step=action.step, rule=action.rule, module=module, celsius=action.celsius,
+                preheat=True))
 
     def _plan_reads(self) -> None:
         """Which moves into an on-deck reader lead to a read that reader can do."""
@@ -262,6 +289,11 @@ class _Lowering:
             return  # the pipette follows from the channel count of each command
         if isinstance(c, cmd.Install):
             spec = self.pipette(channels, index)
+            parked = self.spots.get(tuple(c.tips))
+            if parked is not None:  # tips parked in their rack spots: the same ones again
+                self.emit(act.PickUpTips(step=step, rule=rule, pipette=spec.name,
+                                         rack=parked[0], wells=parked[1]))
+                return
             cursor = self.cursors[spec.name]
             if cursor.exhausted():
                 places = ", ".join(self.backend.tip_locations[r] for r in cursor.racks)
@@ -269,24 +301,31 @@ class _Lowering:
                            "full ones.")
                 self.emit(act.ResetTips(step=step, rule=rule, pipette=spec.name))
                 cursor.swap()
+                self.spots.clear()  # parked tips went with the old racks
             rack, spots = cursor.take()
+            self.spots[tuple(c.tips)] = (rack, spots)
             self.emit(act.PickUpTips(step=step, rule=rule, pipette=spec.name, rack=rack,
                                      wells=spots))
         elif isinstance(c, cmd.Eject):
             self.emit(act.DropTips(step=step, rule=rule,
-                                   pipette=self.pipette(channels, index).name))
+                                   pipette=self.pipette(channels, index).name, park=c.park))
         elif isinstance(c, cmd.Aspirate):
             spec = self.pipette(channels, index)
             self._check_here(c, index)
             if isinstance(c.source, cmd.ReservoirPosition):
                 labware, wells = self._source(c, index, c.source.position, channels,
                                               c.volume_ul)
+                kind = self.handling.kind_of(
+                    self.sequence.reservoirs.get(c.source.position, c.liquid))
             elif isinstance(c.source, cmd.PlateWells):
                 labware, wells = PLATE, self._plate_wells(c, index, c.source.wells, channels)
+                emptying = rule in (rules.REMOVE, rules.WASH)  # out of the wells, to waste
+                kind = EMPTYING if emptying else DEFAULT_KIND
             else:
                 raise self.fail(c, index, "cannot aspirate from the solution waste")
+            self.holding[spec.name] = kind
             self.emit(act.Aspirate(step=step, rule=rule, pipette=spec.name, labware=labware,
-                                   wells=wells, volume_ul=c.volume_ul))
+                                   wells=wells, volume_ul=c.volume_ul, kind=kind))
         elif isinstance(c, cmd.Dispense):
             spec = self.pipette(channels, index)
             self._check_here(c, index)
@@ -297,8 +336,11 @@ class _Lowering:
                 wells = (well,) * channels
             else:
                 raise self.fail(c, index, "dispensing into a reservoir would contaminate it")
+            # Into the waste from its top too: emptying tips stay out of what it collects.
+            above = c.above or isinstance(c.dest, cmd.SolutionWaste)
             self.emit(act.Dispense(step=step, rule=rule, pipette=spec.name, labware=labware,
-                                   wells=wells, volume_ul=c.volume_ul))
+                                   wells=wells, volume_ul=c.volume_ul, above=above,
+                                   kind=self.holding.get(spec.name, DEFAULT_KIND)))
         elif isinstance(c, cmd.Mix):
             spec = self.pipette(channels, index)
             self._check_here(c, index)
@@ -311,10 +353,14 @@ class _Lowering:
             self._move(c, index, OFFDECK, c.source)
         elif isinstance(c, cmd.Put):
             self._move(c, index, self._target(c.dest), c.dest)
-        elif isinstance(c, cmd.CapOpen):
-            self.pause(c, "Take the lid off the plate.")
-        elif isinstance(c, cmd.CapClose):
-            self.pause(c, "Put the lid on the plate.")
+        elif isinstance(c, cmd.CapOpen | cmd.CapClose):
+            on = isinstance(c, cmd.CapClose)
+            if self._gripper_lid():
+                self.out.lid_moves += 1
+                self.emit(act.MoveLid(step=step, rule=rule, on=on))
+            else:
+                self.pause(c, "Put the lid on the plate." if on else
+                           "Take the lid off the plate.")
         elif isinstance(c, cmd.TempPlateOn):
             self._heat(c, index, c.temperature_c)
         elif isinstance(c, cmd.TempPlateOff):
@@ -361,6 +407,11 @@ class _Lowering:
             return  # the reader's door opens and closes with the plate moves
         else:  # pragma: no cover - every command type is handled above
             raise self.fail(c, index, "this command has no translation for this robot")
+
+    def _gripper_lid(self) -> bool:
+        """Whether the gripper handles the lid: a lid on the deck, the plate on the robot."""
+        return (self.backend.gripper and self.plan.layout.plate.size in self.backend.lids
+                and self.plate_at != OFFDECK)
 
     def _check_here(self, c: cmd.BaseModel, index: int) -> None:
         # plateflow's simulator already refuses pipetting off the pipetting slot; the

@@ -19,6 +19,7 @@ import contextlib
 import importlib.util
 import io
 import os
+import re
 from functools import lru_cache
 from typing import Any
 
@@ -28,6 +29,7 @@ from plateflow.export import emit, sandbox
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import boolean, comment, docstring, integer, literal, number
+from plateflow.export.handling import Handling, handling_table
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
 from plateflow.export.report import deck_lines, load_lines
@@ -38,6 +40,12 @@ CHANNEL_SPACING_MM = 9.0
 
 _COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
            "#7f7f7f", "#bcbd22", "#17becf"]
+
+
+def read_export_name(title: str, step: int | None) -> str:
+    """A file base name for a read's CSV files: the protocol's title and the step number."""
+    slug = re.sub(r"[^a-z0-9]+", "_", title.lower()).strip("_")[:40].strip("_") or "plateflow"
+    return f"{slug}_step{(step or 0) + 1}"
 
 
 def _module_kind(load_name: str) -> str:
@@ -74,6 +82,8 @@ class _Writer:
         self.pipettes = {p.name: _var(p.name) for p in plan.pipettes.pipettes}
         self.racks: dict[int, str] = {}
         self.modules = {name: _var(name) for name in lowered.modules_used}
+        self.current_rates: dict[str, tuple[float, float]] = {}
+        """Pipette -> the fractions of its default flow rates it is set to."""
 
     def line(self, text: str = "", depth: int = 1) -> None:
         self.lines.append(("    " * depth + text) if text else "")
@@ -86,7 +96,9 @@ class _Writer:
         doc = [f"{title}: Opentrons {backend.robot} protocol written by plateflow.", "",
                "Deck:", *(f"  {line}" for line in deck_lines(plan, self.lowered)), "",
                "Load before the run:", *(f"  {line}" for line in load_lines(plan, self.levels)),
-               "", f"Pipettes: {plan.pipettes.label}."]
+               "", f"Pipettes: {plan.pipettes.label}.",
+               f"Plan digest: {plan.sequence.digest()} (the command sequence this script "
+               "lowers, as in plateflow's run summary for this robot)."]
         if self.lowered.pauses:
             doc += ["", f"The run pauses {len(self.lowered.pauses)} time(s) for the user."]
         if self.lowered.warnings:
@@ -121,10 +133,15 @@ class _Writer:
         plate = backend.plates[self.plan.layout.plate.size]
         self.line(f"plate = protocol.load_labware({literal(plate.load_name)}, "
                   f"{literal(plate.location)}, label={literal(plate.label or 'sample plate')})")
+        if self.lowered.lid_moves:  # the gripper puts it on and takes it off (API 2.23)
+            lid = backend.lids[self.plan.layout.plate.size]
+            self.line(f"protocol.load_lid_stack({literal(lid.load_name)}, "
+                      f"{literal(lid.location)}, quantity=1)")
         for key in sorted(self.lowered.labware_used):
             placement = backend.labware[key]
             self.line(f"{_var(key)} = protocol.load_labware({literal(placement.load_name)}, "
                       f"{literal(placement.location)}, label={literal(placement.label or key)})")
+        self.line("default_rates = {}")
         for pipette in self.plan.pipettes.pipettes:
             racks = self.lowered.racks.get(pipette.name)
             if not racks:
@@ -136,9 +153,13 @@ class _Writer:
                 names.append(var)
                 self.line(f"{var} = protocol.load_labware({literal(pipette.tip_rack)}, "
                           f"{literal(backend.tip_locations[rack])})")
-            self.line(f"{self.pipettes[pipette.name]} = protocol.load_instrument("
+            var = self.pipettes[pipette.name]
+            self.line(f"{var} = protocol.load_instrument("
                       f"{literal(pipette.name)}, {literal(pipette.mount)}, "
                       f"tip_racks=[{', '.join(names)}])")
+            # Its own default rates: the liquid-handling table scales them per liquid kind.
+            self.line(f"default_rates[{literal(pipette.name)}] = ({var}.flow_rate.aspirate, "
+                      f"{var}.flow_rate.dispense)")
 
     def liquids(self) -> None:
         """Name every liquid for the Opentrons App's deck view, with the volume to load."""
@@ -162,6 +183,19 @@ class _Writer:
                 self.line(f"plate[{literal(well)}].load_liquid(previous, {number(volume)})")
 
     # --- actions --------------------------------------------------------------------------
+
+    def rates(self, pipette: str, kind: str) -> Handling:
+        """Set ``pipette``'s flow rates for liquid ``kind`` where they change; its settings."""
+        handling = handling_table().of(kind)
+        wanted = (handling.aspirate_rate, handling.dispense_rate)
+        if self.current_rates.get(pipette, (1.0, 1.0)) != wanted:
+            var, key = self.pipettes[pipette], literal(pipette)
+            self.line(f"{var}.flow_rate.aspirate = default_rates[{key}][0] * "
+                      f"{number(wanted[0])}  {comment(kind)}")
+            self.line(f"{var}.flow_rate.dispense = default_rates[{key}][1] * "
+                      f"{number(wanted[1])}")
+            self.current_rates[pipette] = wanted
+        return handling
 
     def where(self, labware: str, wells: tuple[str, ...]) -> str:
         var = "plate" if labware == PLATE else _var(labware)
@@ -229,18 +263,32 @@ class _Writer:
             self.line(f"{self.pipettes[a.pipette]}.pick_up_tip({self.racks[a.rack]}"
                       f"[{literal(a.wells[0])}])")
         elif isinstance(a, act.DropTips):
-            self.line(f"{self.pipettes[a.pipette]}.drop_tip()")
+            verb = "return_tip" if a.park else "drop_tip"  # park: back to its rack spots
+            self.line(f"{self.pipettes[a.pipette]}.{verb}()")
         elif isinstance(a, act.Aspirate):
-            self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, "
-                      f"{self.where(a.labware, a.wells)})")
+            handling = self.rates(a.pipette, a.kind)
+            where = self.where(a.labware, a.wells)
+            if a.labware == PLATE:
+                where += f".bottom({number(handling.aspirate_height_mm)})"
+            self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, {where})")
         elif isinstance(a, act.Dispense):
+            # Into liquid from the top of the well: the tip comes back clean.
+            handling = self.rates(a.pipette, a.kind)
+            top = ".top()" if a.above else ""
             self.line(f"{self.pipettes[a.pipette]}.dispense({number(a.volume_ul)}, "
-                      f"{self.where(a.labware, a.wells)})")
+                      f"{self.where(a.labware, a.wells)}{top})")
+            if a.above and handling.blow_out:  # no drop left on the tip, from the rim
+                self.line(f"{self.pipettes[a.pipette]}.blow_out()")
         elif isinstance(a, act.Mix):
             self.line(f"{self.pipettes[a.pipette]}.mix({integer(a.cycles)}, "
                       f"{number(a.volume_ul)}, {self.where(a.labware, a.wells)})")
         elif isinstance(a, act.MovePlate):
             self.move(a, current)
+        elif isinstance(a, act.SetTemperature) and a.preheat:
+            var = self.modules[a.module]
+            shaker = _module_kind(self.backend.modules[a.module].load_name) == "heater_shaker"
+            verb = "set_target_temperature" if shaker else "start_set_temperature"
+            self.line(f"{var}.{verb}({number(a.celsius)})  # pre-heated: ready when needed")
         elif isinstance(a, act.SetTemperature):
             var = self.modules[a.module]
             if _module_kind(self.backend.modules[a.module].load_name) == "heater_shaker":
@@ -261,8 +309,18 @@ class _Writer:
             self.line(f"protocol.delay(seconds={number(a.seconds)}, msg={literal(a.message)})")
         elif isinstance(a, act.Pause):
             self.line(f"protocol.pause({literal(a.message)})")
+        elif isinstance(a, act.MoveLid):
+            spot = literal(self.backend.lids[self.plan.layout.plate.size].location)
+            if a.on:
+                self.line(f"protocol.move_lid({spot}, plate, use_gripper=True)")
+            else:
+                self.line(f"protocol.move_lid(plate, {spot}, use_gripper=True)")
         elif isinstance(a, act.Read):
-            self.line(f"{self.modules[a.module]}.read()  {comment(a.spec.describe())}")
+            # The measurement is saved as CSV files on the robot (one per wavelength, in
+            # the run's files in the Opentrons App); read() without a name keeps nothing.
+            name = read_export_name(self.plan.protocol.kit_title, a.step)
+            self.line(f"{self.modules[a.module]}.read(export_filename={literal(name)})  "
+                      f"{comment(a.spec.describe())}")
         elif isinstance(a, act.ResetTips):
             for rack in self.lowered.racks[a.pipette]:
                 self.line(f"{self.racks[rack]}.reset()")

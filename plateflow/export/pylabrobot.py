@@ -27,6 +27,7 @@ from plateflow.export import sandbox
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import comment, docstring, integer, literal, number, symbol
+from plateflow.export.handling import handling_table
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
 from plateflow.export.report import deck_lines, load_lines
@@ -76,7 +77,9 @@ class _Writer:
                *(f"  {x}" for x in load_lines(plan, self.levels)), "",
                "Run as is to simulate (LiquidHandlerChatterboxBackend: pauses printed, waits",
                "skipped); on the robot call main(STARBackend()), STARBackend from",
-               "pylabrobot.liquid_handling.backends: then it waits and asks at each pause."]
+               "pylabrobot.liquid_handling.backends: then it waits and asks at each pause.",
+               "", f"Plan digest: {plan.sequence.digest()} (the command sequence this script "
+               "lowers, as in plateflow's run summary for this robot)."]
         if self.lowered.warnings:
             doc += ["", "Warnings:", *(f"  {w}" for w in self.lowered.warnings)]
         self.lines += [docstring(doc), "", "import asyncio", "",
@@ -141,6 +144,10 @@ class _Writer:
             "", "",
             "def at(labware, *wells):",
             "    return [container(labware, w) for w in wells]",
+            "", "",
+            "def tops(wells):",
+            '    """Liquid heights at the rim: dispense from above what the wells hold."""',
+            "    return [w.get_size_z() for w in wells]",
             "", "",
             "def spots(rack, *names):",
             "    return [rack.get_item(n) for n in names]",
@@ -214,13 +221,25 @@ class _Writer:
         elif isinstance(a, act.DropTips):
             channels = self.plan.pipettes.pipettes
             count = next(p.channels for p in channels if p.name == a.pipette)
-            self.out(f"await lh.discard_tips(use_channels={_channels(count)})", 1)
+            verb = "return_tips" if a.park else "discard_tips"  # park: back to its spots
+            self.out(f"await lh.{verb}(use_channels={_channels(count)})", 1)
         elif isinstance(a, act.Aspirate | act.Dispense):
             verb = "aspirate" if isinstance(a, act.Aspirate) else "dispense"
             count = len(a.wells)
             # Several channels in one trough: packed at their 9 mm pitch (PyLabRobot's
             # default "wide" spread wants more room than a 71 mm trough has for eight).
             spread = ', spread="tight"' if count > 1 and len(set(a.wells)) == 1 else ""
+            table = handling_table()
+            handling = table.of(a.kind)
+            rate = handling.aspirate_rate if isinstance(a, act.Aspirate) else \
+                handling.dispense_rate
+            if rate != 1.0:  # PyLabRobot takes absolute rates (µL/s)
+                spread += f", flow_rates=[{number(rate * table.pylabrobot_flow_ul_s)}] * {count}"
+            if isinstance(a, act.Dispense) and a.above:
+                spread += f", liquid_height=tops({self.where(a.labware, a.wells)})"
+            elif isinstance(a, act.Aspirate) and a.labware == PLATE:
+                spread += (f", liquid_height=[{number(handling.aspirate_height_mm)}] * "
+                           f"{count}")
             self.out(f"await lh.{verb}({self.where(a.labware, a.wells)}, "
                      f"vols=[{number(a.volume_ul)}] * {count}, use_channels={_channels(count)}"
                      f"{spread})", 1)
@@ -229,6 +248,9 @@ class _Writer:
                      f"{integer(a.cycles)}, {_channels(len(a.wells))})", 1)
         elif isinstance(a, act.MovePlate):
             self.out(f"await pause({literal(a.message or 'Move the plate to ' + a.target)})", 1)
+        elif isinstance(a, act.MoveLid):
+            text = "Put the lid on the plate." if a.on else "Take the lid off the plate."
+            self.out(f"await pause({literal(text)})", 1)
         elif isinstance(a, act.Delay):
             self.out(f"await wait({number(a.seconds)})  {comment(a.message)}", 1)
         elif isinstance(a, act.Pause):

@@ -74,6 +74,13 @@ reservoir:
 
 solution_waste_capacity_ul: 2000000   # emptied at pauses, see above
 
+# Walk-away: a room-temperature incubation stays on the deck (a temperature module holds
+# 20 °C no better than the room, and a plate move costs a user step); incubations of 8 h or
+# more (overnight) are covered when the text says nothing about a lid.
+walk_away:
+  room_temperature_on_deck: true
+  cover_after_s: 28800
+
 modules:
   heating_plate: {min_c: 4, max_c: 95, slot: {deck: main, slot: heating_plate}}
   shaker: {min_rpm: 200, max_rpm: 3000, heated: true, min_c: 37, max_c: 95, slot: {deck: main, slot: shaker}}
@@ -112,12 +119,16 @@ durations_s:
 backend:
   kind: opentrons
   robot: Flex
-  api_level: "2.21"
+  api_level: "2.23"
   gripper: true
   trash: A3
   plates:
     96:  {load_name: corning_96_wellplate_360ul_flat, location: D2, label: sample plate, well_capacity_ul: 360}
     384: {load_name: corning_384_wellplate_112ul_flat, location: D2, label: sample plate, well_capacity_ul: 112}
+  # The plate's lid waits on staging slot C4; the gripper puts it on and takes it off
+  # (API 2.23 move_lid), so covered incubations need no user.
+  lids:
+    96: {load_name: corning_96_wellplate_360ul_lid, location: C4, label: plate lid}
   labware:
     wash:     {load_name: nest_1_reservoir_290ml, location: B2, label: wash reservoir, well_capacity_ul: 290000, dead_volume_ul: 10000, multichannel: true}
     reagents: {load_name: nest_12_reservoir_15ml, location: C2, label: reagent reservoir, well_capacity_ul: 15000, dead_volume_ul: 1000, multichannel: true}
@@ -154,6 +165,13 @@ backend:
       pipettes:
         - {name: flex_8channel_1000, mount: left,  channels: 8, min_ul: 5, max_ul: 1000, tip_rack: opentrons_flex_96_tiprack_1000ul}
         - {name: flex_1channel_1000, mount: right, channels: 1, min_ul: 5, max_ul: 1000, tip_rack: opentrons_flex_96_tiprack_1000ul}
+    # Volumes under 5 uL: the 50 uL single takes them well by well, the 1000 uL 8-channel
+    # keeps the columns.
+    - label: Flex 1000 uL 8-channel + 50 uL 1-channel (columns 5-1000 uL, single wells 1-50 uL)
+      tip_capacity_ul: 1000
+      pipettes:
+        - {name: flex_8channel_1000, mount: left,  channels: 8, min_ul: 5, max_ul: 1000, tip_rack: opentrons_flex_96_tiprack_1000ul}
+        - {name: flex_1channel_50,   mount: right, channels: 1, min_ul: 1, max_ul: 50, tip_rack: opentrons_flex_96_tiprack_50ul}
     - label: Flex 50 uL pair (1-50 uL)
       tip_capacity_ul: 50
       pipettes:

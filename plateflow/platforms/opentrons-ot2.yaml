@@ -73,6 +73,13 @@ reservoir:
 
 solution_waste_capacity_ul: 2000000   # emptied at pauses, see above
 
+# Walk-away: a room-temperature incubation stays on the deck (a temperature module holds
+# 20 °C no better than the room, and a plate move costs a user step); incubations of 8 h or
+# more (overnight) are covered when the text says nothing about a lid.
+walk_away:
+  room_temperature_on_deck: true
+  cover_after_s: 28800
+
 modules:
   heating_plate: {min_c: 4, max_c: 95, slot: {deck: main, slot: heating_plate}}
   shaker: {min_rpm: 200, max_rpm: 3000, heated: true, min_c: 37, max_c: 95, slot: {deck: main, slot: shaker}}
@@ -109,7 +116,7 @@ durations_s:
 backend:
   kind: opentrons
   robot: OT-2
-  api_level: "2.20"
+  api_level: "2.23"
   gripper: false
   plates:
     96:  {load_name: corning_96_wellplate_360ul_flat, location: "2", label: sample plate, well_capacity_ul: 360}
@@ -149,6 +156,13 @@ backend:
       pipettes:
         - {name: p300_multi_gen2,  mount: left,  channels: 8, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
         - {name: p300_single_gen2, mount: right, channels: 1, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
+    # Volumes under 20 uL: the p20 single takes them well by well while the p300 multi
+    # keeps the columns (washes, reagents); the p20 pair only when columns need < 20 uL.
+    - label: p300 multi + p20 single GEN2 (columns 20-300 uL, single wells 1-20 uL)
+      tip_capacity_ul: 300
+      pipettes:
+        - {name: p300_multi_gen2,  mount: left,  channels: 8, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
+        - {name: p20_single_gen2,  mount: right, channels: 1, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul}
     - label: p20 GEN2 pair (1-20 uL)
       tip_capacity_ul: 20
       pipettes:
