@@ -24,38 +24,16 @@ from pathlib import Path
 
 os.environ.setdefault("OT_API_CONFIG_DIR", tempfile.mkdtemp(prefix="plateflow-ot-"))
 
+from bench_cases import full_plate_elisa  # noqa: E402
+
 from plateflow.export import EXPORT_PLATFORMS, build_export  # noqa: E402
 from plateflow.export.contract import backend_for  # noqa: E402
 from plateflow.export.ledger import compare_ledgers  # noqa: E402
-from plateflow.export.opentrons import _simulate_module  # noqa: E402
-from plateflow.model.layout import PlateLayout, WellAssignment, WellRole  # noqa: E402
+from plateflow.model.layout import PlateLayout  # noqa: E402
 from plateflow.model.layout_io import read_layout  # noqa: E402
 from plateflow.model.protocol import StructuredProtocol  # noqa: E402
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
-
-
-def full_plate_elisa() -> tuple[StructuredProtocol, PlateLayout]:
-    """Calibrants in columns 1-2 (8 levels), 40 duplicate samples: 8-channel and single."""
-    wells = []
-    for i, row in enumerate("ABCDEFGH"):
-        wells += [WellAssignment(well=f"{row}{c}", role=WellRole.CALIBRANT, level=i + 1)
-                  for c in (1, 2)]
-    for column in range(3, 13):
-        wells += [WellAssignment(well=f"{row}{column}", role=WellRole.SAMPLE,
-                                 sample=f"S{(column - 3) * 4 + i // 2 + 1}")
-                  for i, row in enumerate("ABCDEFGH")]
-    wash = {"op": "wash", "repeats": 4, "volume_ul": 300}
-    protocol = StructuredProtocol.model_validate({"kit_title": "full-plate ELISA", "instrument": [
-        {"op": "dispense", "reagent": "sample", "from_layout": True, "volume_ul": 100},
-        {"op": "incubate", "duration_s": 7200, "temperature_c": 37, "shake_rpm": 500}, wash,
-        {"op": "dispense", "reagent": "detection antibody", "volume_ul": 100},
-        {"op": "incubate", "duration_s": 3600}, wash,
-        {"op": "dispense", "reagent": "TMB substrate", "volume_ul": 100},
-        {"op": "incubate", "duration_s": 1800},
-        {"op": "dispense", "reagent": "stop solution", "volume_ul": 50},
-        {"op": "read", "wavelength_nm": 450}]})
-    return protocol, PlateLayout(wells=wells, name="full plate")
 
 
 def cases() -> dict[str, tuple[StructuredProtocol, PlateLayout]]:
@@ -80,9 +58,8 @@ def main() -> int:
     parser.add_argument("--quick", action="store_true", help="one repeat")
     args = parser.parse_args()
     repeats = 1 if args.quick else 5
-    wall = time.perf_counter()
-    _simulate_module()
-    print(f"import opentrons.simulate: {time.perf_counter() - wall:.2f} s (once per process)")
+    # Each replay starts a fenced child process (plateflow.export.sandbox) that imports the
+    # robot software itself, so the replay times include that start-up (seconds).
     print(f"{'case':8} {'platform':19} {'export ms':>10} {'(cpu)':>7} {'replay s':>9} "
           f"{'(cpu)':>7} {'lines':>6} {'events':>7}  ledgers")
     for name, (protocol, layout) in cases().items():

@@ -31,12 +31,14 @@ from pathlib import Path
 
 os.environ.setdefault("OT_API_CONFIG_DIR", tempfile.mkdtemp(prefix="plateflow-ot-"))
 
+from bench_cases import full_plate_elisa  # noqa: E402
+
 from plateflow.compile import compile_protocol  # noqa: E402
 from plateflow.errors import PlateflowError  # noqa: E402
 from plateflow.export.lowering import lower  # noqa: E402
 from plateflow.export.plan import prepare  # noqa: E402
 from plateflow.model.commands import CommandSequence, Wait  # noqa: E402
-from plateflow.model.layout import PlateLayout, WellAssignment, WellRole  # noqa: E402
+from plateflow.model.layout import PlateLayout  # noqa: E402
 from plateflow.model.layout_io import read_layout  # noqa: E402
 from plateflow.model.platform import Platform, load_platform  # noqa: E402
 from plateflow.model.protocol import StructuredProtocol  # noqa: E402
@@ -47,29 +49,6 @@ EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 PLATFORMS = ("opentrons-ot2", "opentrons-flex", "pylabrobot-starlet", "bioforge")
 LIQUID_OPS = {"ASPIRATE", "DISPENSE", "MIX", "INSTALL", "EJECT", "SELECT_4_CHANNEL",
               "SELECT_1_CHANNEL", "SELECT_HEAD"}
-
-
-def full_plate_elisa() -> tuple[StructuredProtocol, PlateLayout]:
-    """Calibrants in columns 1-2 (8 levels), 40 duplicate samples, two 4x washes."""
-    wells = []
-    for i, row in enumerate("ABCDEFGH"):
-        wells += [WellAssignment(well=f"{row}{c}", role=WellRole.CALIBRANT, level=i + 1)
-                  for c in (1, 2)]
-    for column in range(3, 13):
-        wells += [WellAssignment(well=f"{row}{column}", role=WellRole.SAMPLE,
-                                 sample=f"S{(column - 3) * 4 + i // 2 + 1}")
-                  for i, row in enumerate("ABCDEFGH")]
-    wash = {"op": "wash", "repeats": 4, "volume_ul": 300}
-    protocol = StructuredProtocol.model_validate({"kit_title": "full-plate ELISA", "instrument": [
-        {"op": "dispense", "reagent": "sample", "from_layout": True, "volume_ul": 100},
-        {"op": "incubate", "duration_s": 7200, "temperature_c": 37, "shake_rpm": 500}, wash,
-        {"op": "dispense", "reagent": "detection antibody", "volume_ul": 100},
-        {"op": "incubate", "duration_s": 3600}, wash,
-        {"op": "dispense", "reagent": "TMB substrate", "volume_ul": 100},
-        {"op": "incubate", "duration_s": 1800},
-        {"op": "dispense", "reagent": "stop solution", "volume_ul": 50},
-        {"op": "read", "wavelength_nm": 450}]})
-    return protocol, PlateLayout(wells=wells, name="full plate")
 
 
 def cases() -> dict[str, tuple[StructuredProtocol, PlateLayout]]:
