@@ -12,6 +12,7 @@ import os
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
+from glob import escape as glob_escape
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +24,9 @@ def atomic_output(path: Path) -> Iterator[Path]:
     On any error the temporary file is removed and ``path`` is left as it was.
     """
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    _sweep_stale(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.{os.getpid()}.",
+                               suffix=".tmp")
     os.close(fd)
     try:
         yield Path(tmp)
@@ -35,6 +38,30 @@ def atomic_output(path: Path) -> Iterator[Path]:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # exists, but is another user's
+        return True
+    return True
+
+
+def _sweep_stale(path: Path) -> None:
+    """Remove temporary files a killed writer of ``path`` left (their pid is gone).
+
+    A process killed between writing its temporary file and renaming it (kill -9, a
+    power cut) cannot clean up; the next writer of the same file does, so a result
+    folder never keeps ``.NAME.PID.XXXX.tmp`` leftovers.
+    """
+    prefix = f".{path.name}."
+    for leftover in path.parent.glob(f"{glob_escape(prefix)}*.tmp"):
+        pid_text = leftover.name[len(prefix):].split(".", 1)[0]
+        if pid_text.isdigit() and int(pid_text) != os.getpid() and not _alive(int(pid_text)):
+            leftover.unlink(missing_ok=True)
 
 
 def write_atomic(path: Path, text: str) -> None:
