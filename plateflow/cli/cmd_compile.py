@@ -100,6 +100,11 @@ def compile_command(
     tip_policy: str = typer.Option(
         "per-liquid", "--tip-policy", help="per-liquid (one set of tips per head, liquid and "
         "step), per-well (fresh tips every group) or reuse (keep clean tips across steps)."),
+    wash_policy: str = typer.Option(
+        "", "--wash-policy", help="hygienic (every platform's default: each cycle fills all "
+        "target wells from above with clean tips, then empties them with separate tips) or "
+        "seed (the design paper's Fig. 5 wash: one tip set per head block, back to the wash "
+        "trough; reported as a hygiene warning)."),
     samples: str = typer.Option(
         "auto", "--samples", help="Who dispenses the layout's standards, samples, blanks and "
         "controls: robot (each from its own reservoir position), manual (you pipette them; "
@@ -123,6 +128,8 @@ def compile_command(
     Examples:
 
       plateflow compile examples/fig5_structured.json --layout examples/fig5_layout.csv -o out/
+
+      plateflow compile examples/fig5_structured.json -l examples/fig5_layout.csv --wash-policy seed
 
       plateflow compile structured.json --plate 384 --tip-policy per-well -o out/
 
@@ -159,7 +166,7 @@ def compile_command(
     else:
         plate_layout = read_layout(layout, size=plate)  # type: ignore[arg-type]
     sequence = compile_protocol(protocol, plate_layout, robot, tip_policy=tip_policy,  # type: ignore[arg-type]
-                                samples=samples)  # type: ignore[arg-type]
+                                samples=samples, wash_policy=wash_policy or None)  # type: ignore[arg-type]
     listing = format_listing(protocol, sequence)
     try:
         write_atomic(out / "commands.json", sequence_json(sequence))

@@ -5,10 +5,12 @@
 id: bioforge
 name: Reference robot (main deck + analyzer deck, 4-channel and 1-channel heads)
 kind: reference
-# The paper's Fig. 5 wash (one tip set per head block, back to the wash trough after the
-# waste) is reproduced exactly here; the simulator lists its tip returns as warnings.
-# Compile with wash_policy="hygienic" for the plate-wide wash every other robot uses.
-wash_policy: seed
+# Washes are hygienic by default, as on every robot: each cycle fills all target wells from
+# above with tips that touch only wash liquid, then empties them with separate tips. The
+# paper's Fig. 5 wash (one tip set per head block, back to the wash trough after the waste)
+# stays reproducible as wash_policy "seed" (plateflow compile --wash-policy seed); the
+# simulator lists its tip returns as hygiene warnings.
+wash_policy: hygienic
 
 decks:
   main:

@@ -21,7 +21,8 @@ def run(*args: str):
 def compiled(tmp_path, examples_dir):
     out = tmp_path / "out"
     result = run("compile", str(examples_dir / "fig5_structured.json"),
-                 "--layout", str(examples_dir / "fig5_layout.csv"), "-o", str(out))
+                 "--layout", str(examples_dir / "fig5_layout.csv"), "--wash-policy", "seed",
+                 "-o", str(out))
     assert result.exit_code == 0, result.output
     return out, result
 

@@ -217,7 +217,7 @@ def test_running_out_of_tips_is_a_compile_error(bioforge):
     steps = [WashStep(repeats=1, volume_ul=100)] * 5
     with pytest.raises(CompileError, match="tips") as info:
         compile_protocol(StructuredProtocol(instrument=steps), layout, bioforge,
-                         tip_policy="per-well")
+                         tip_policy="per-well", wash_policy="seed")
     assert info.value.step == 4  # 96 tips a step, 384 in the racks: the fifth runs out
 
 

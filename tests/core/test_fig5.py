@@ -33,7 +33,7 @@ def test_fig5_example_has_the_five_steps_of_the_figure(fig5_protocol, fig5_layou
 
 def test_liquid_steps_are_a_4_channel_block_then_a_1_channel_block(
         fig5_protocol, fig5_layout, bioforge):
-    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge)
+    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="seed")
     steps = _steps(sequence)
     group_row = [["A1", "A2", "A3", "A4"], ["A5", "A6", "A7", "A8"]]
     singles = [["B1"], ["C1"], ["D1"]]
@@ -55,7 +55,7 @@ def test_liquid_steps_are_a_4_channel_block_then_a_1_channel_block(
 
 
 def test_wash_is_four_fill_and_empty_cycles_per_group(fig5_protocol, fig5_layout, bioforge):
-    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge)
+    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="seed")
     four, one = _blocks(_steps(sequence)[1])
     body = four[2:-1]  # between INSTALL and EJECT
     cycle = [("ASPIRATE", "reservoir"), ("DISPENSE", "plate"), ("ASPIRATE", "plate"),
@@ -67,7 +67,7 @@ def test_wash_is_four_fill_and_empty_cycles_per_group(fig5_protocol, fig5_layout
 
 
 def test_remove_takes_what_the_wells_hold_to_waste(fig5_protocol, fig5_layout, bioforge):
-    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge)
+    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="seed")
     remove = _steps(sequence)[0]
     assert all(c.rule in {"1.1 well grouping", "3.1 tip install", "2.2 remove",
                           "3.2 tip eject"} for c in remove)
@@ -80,7 +80,7 @@ def test_remove_takes_what_the_wells_hold_to_waste(fig5_protocol, fig5_layout, b
 
 def test_incubate_goes_to_the_heating_plate_at_20_for_7200_s(
         fig5_protocol, fig5_layout, bioforge):
-    incubate = _steps(compile_protocol(fig5_protocol, fig5_layout, bioforge))[3]
+    incubate = _steps(compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="seed"))[3]
     ops = [c.op for c in incubate]
     assert ops[:4] == ["TRANS", "TEMPPLATE_ON", "WAIT", "TRANS"]
     there, on, wait, back = incubate[:4]
@@ -91,7 +91,7 @@ def test_incubate_goes_to_the_heating_plate_at_20_for_7200_s(
 
 
 def test_read_path_goes_through_the_three_handlers(fig5_protocol, fig5_layout, bioforge):
-    read = _steps(compile_protocol(fig5_protocol, fig5_layout, bioforge))[4]
+    read = _steps(compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="seed"))[4]
     trace = [(c.op, c.module) for c in read]
     assert trace == [
         ("CAP_CLOSE", "liquid_handler"),
@@ -113,7 +113,7 @@ def test_read_path_goes_through_the_three_handlers(fig5_protocol, fig5_layout, b
 
 def test_fig5_simulates_cleanly_with_the_expected_bill_of_materials(
         fig5_protocol, fig5_layout, bioforge):
-    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge)
+    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="seed")
     result = simulate(sequence, bioforge)
     assert result.ok, result.rejection
     loads = {r.position: r for r in result.bill_of_materials.reservoirs}
@@ -127,7 +127,7 @@ def test_fig5_simulates_cleanly_with_the_expected_bill_of_materials(
 
 
 def test_rule_table_matches_the_figure(fig5_protocol, fig5_layout, bioforge):
-    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge)
+    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="seed")
     rows = rule_table(fig5_protocol, sequence)
     assert [r.op for r in rows] == ["remove", "wash", "dispense", "incubate", "read"]
     assert "2.2 remove" in rows[0].rules and "3.1 tip install" in rows[0].rules

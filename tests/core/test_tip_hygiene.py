@@ -132,7 +132,7 @@ def test_a_sequence_that_names_no_wash_policy_gets_the_platforms(bioforge):
     cycle = [draw(100), into("A1", 100), out_of("A1", 100),
              Dispense(dest=SolutionWaste(), volume_ul=100), draw(100)]
     unsaid = CommandSequence(platform="bioforge", commands=[*start(), *cycle], reservoirs=RES)
-    result = simulate(unsaid, bioforge)  # the reference robot's policy is seed
+    assert not simulate(unsaid, bioforge).ok  # the reference robot's policy is hygienic
+    seed = load_platform("bioforge").model_copy(update={"wash_policy": "seed"})
+    result = simulate(unsaid, seed)
     assert result.ok and len(result.warnings) == 1
-    hygienic = load_platform("bioforge").model_copy(update={"wash_policy": "hygienic"})
-    assert not simulate(unsaid, hygienic).ok

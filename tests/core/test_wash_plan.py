@@ -123,13 +123,13 @@ def test_fill_tips_only_meet_the_wash_liquid_and_each_set_is_parked_between_cycl
 
 def test_the_seed_policy_is_the_papers_wash_and_is_reported(fig5_protocol, fig5_layout,
                                                             bioforge):
-    assert bioforge.wash_policy == "seed"
-    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge)
+    assert bioforge.wash_policy == "hygienic"  # the default everywhere; seed is asked for
+    sequence = compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="seed")
     result = simulate(sequence, bioforge)
     assert result.ok
     assert len(result.warnings) == 1 and "seed wash policy" in result.warnings[0]
     assert "Warnings (1):" in format_summary(result, sequence)
-    hygienic = compile_protocol(fig5_protocol, fig5_layout, bioforge, wash_policy="hygienic")
+    hygienic = compile_protocol(fig5_protocol, fig5_layout, bioforge)
     clean = simulate(hygienic, bioforge)
     assert clean.ok and clean.warnings == []
     assert clean.longest_empty_s < result.longest_empty_s
