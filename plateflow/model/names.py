@@ -19,11 +19,22 @@ _LABELS = {"\n": "a line break", "\r": "a carriage return", "\t": "a tab",
            "\u2029": "a Unicode paragraph separator", "\x85": "a next-line character"}
 
 
+_REFUSED_CATEGORIES = frozenset({"Cc", "Cs", "Zl", "Zp"})
+"""Controls, lone surrogates and the line/paragraph separators: each can end a line."""
+
+_BIDI_CONTROLS = frozenset("\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
+"""Direction overrides and isolates: they make text read differently from what it holds.
+
+Other format characters (a soft hyphen from a PDF, a zero-width joiner in an emoji) and
+code points this Python does not know are left alone: they end no line, and the
+emitter escapes or blanks them wherever a name lands in generated code."""
+
+
 def first_bad_character(text: str) -> tuple[int, str] | None:
     """(0-based index, description) of the first character a name may not hold."""
     for index, ch in enumerate(text):
         category = unicodedata.category(ch)
-        if category[0] == "C" or category in ("Zl", "Zp"):
+        if category in _REFUSED_CATEGORIES or ch in _BIDI_CONTROLS:
             label = _LABELS.get(ch) or unicodedata.name(ch, "a control character").lower()
             return index, f"{label} (U+{ord(ch):04X})"
     return None

@@ -81,6 +81,7 @@ def test_a_name_with_a_line_break_or_control_character_is_refused_by_the_model(n
 
 
 @pytest.mark.parametrize("name", ['anti-IL-6 "clone 5"', "O'Brien's buffer", "C:\\dye",
-                                  "TMB (3,3',5,5'-tetramethylbenzidine)", "Lösung B"])
+                                  "TMB (3,3',5,5'-tetramethylbenzidine)", "Lösung B",
+                                  "anti\u00adbody", "dye \U00018cd6"])
 def test_names_with_quotes_backslashes_and_accents_are_real_names(name):
     assert check_one_line(name) == name
