@@ -16,10 +16,13 @@ from importlib import resources
 
 import yaml
 
-_MD_LINK = re.compile(r"\[([^\]]*)\]\([^)]*\)")
-_RST_LINK = re.compile(r"`([^`<]*?)\s*<[^>]*>`_{1,2}")
+_MD_LINK = re.compile(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
+"""A markdown link, its text kept; both parts bounded so that unclosed ones stay linear."""
+_RST_LINK = re.compile(r"`([^`<]*?)\s*<[^>`]{0,300}>`_{1,2}")
 _URL = re.compile(r"https?://\S+|www\.\S+")
-_EMPHASIS = re.compile(r"(\*\*|__|\*|`+)(?=\S)(.+?)(?<=\S)\1")
+_EMPHASIS = re.compile(r"(\*\*|__|\*|`{1,3})(?=\S)(.{1,120}?)(?<=\S)\1")
+"""Markdown emphasis. Its span is bounded: unbounded, a line of '*' after spaces made every
+star scan to the end of the line (quadratic)."""
 _UNDERSCORE = re.compile(r"(?<![\w_])_(?=\S)([^_]+?)(?<=\S)_(?![\w_])")
 _STRAY_MARK = re.compile(r"(?<![\w*])\*+|\*+(?![\w*])|`+")
 _HTML = re.compile(r"</?[a-zA-Z][^>]{0,40}>")

@@ -27,7 +27,7 @@ LIMIT_S = 1.0
 _FRAGMENTS = st.sampled_from([
     "x", "A", "aB", "abcDef", "1", "1.", "1,5", " ", "\t", ".", ",", ";", ":", "-", "/",
     "|", "(", ")", "*", "_", "<a", "&deg;", "µL", "10 µL ", "10µL", "ml", "min", "h", "°C",
-    "nm", "rpm", "±", "x3", "wells ", "A1-H12 ", "1:1000", "µg/mL",
+    "nm", "rpm", "±", "x3", "wells ", "A1-H12 ", "1:1000", "µg/mL", "`", "[", "](",
 ])
 """Letters, digits, spaces, separators, markup and units: what one hostile line is made of."""
 LINES_LIMIT_S = 3.0
@@ -82,6 +82,10 @@ def test_parse_is_fast_on_50_kb_of_a_repeated_hostile_unit(unit):
 @example("x")
 @example("aaaB")
 @example(" ")
+@example("10 µL *")  # markdown emphasis that never closes: each star scanned to the end
+@example("`<a")  # a reStructuredText link that never closes
+@example("``")
+@example("[a](")  # a markdown link that never closes
 def test_clean_and_segment_are_fast_on_one_50_kb_line(unit):
     text = _fill(unit)
     assert _within_limit(clean_inline, text, LIMIT_S / 4), repr(unit)
