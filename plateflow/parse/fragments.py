@@ -1,6 +1,6 @@
 """Clause fragments that are no part of a step's liquid or that change its verb.
 
-"coating solution with multipipetter" (the tool), "or quadruplicate" (a replicate note),
+"blocking buffer with a multipipetter" (the tool), "or quadruplicate" (a replicate note),
 "rinse and wash the plate" (two verbs of one action), "from column 1 of the reservoir"
 (a transfer that is a dispense).
 """
@@ -19,7 +19,7 @@ _REPLICATES = re.compile(r"^(?:(?:or|and|in)\s+)*(?:duplicates?|triplicates?|qua
 
 def without_tool(reagent: str) -> str:
     """A reagent phrase without the tool that dispenses it or a replicate fragment:
-    "coating solution with multipipetter" -> "coating solution"; "or quadruplicate" -> ""."""
+    "blocking buffer with a multipipetter" -> "blocking buffer"; "or quadruplicate" -> ""."""
     if _REPLICATES.match(reagent):
         return ""
     tail = _TOOL_TAIL.match(reagent)

@@ -1,5 +1,5 @@
 """A step said with a light verb and a step noun: "Perform a 30 min incubation at 37 °C",
-"Carry out three washes with 200 µL PBS", "The samples undergo a 60-min incubation".
+"Carry out three washes with 200 µL PBS", "The wells undergo a 45-min incubation".
 
 :func:`plain_step` rewrites such a sentence to the noun's verb ("Incubate 30 min at 37 °C",
 "Wash three times with 200 µL PBS") so the usual builders read it.  The words are in

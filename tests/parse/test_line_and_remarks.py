@@ -58,10 +58,10 @@ def test_a_remark_names_the_role_of_the_liquid_just_added(text, role):
 
 
 def test_a_hyphenated_incubation_in_prose_is_read():
-    steps = _steps("Add 50 µL of beads to each well.\nThe samples undergo a 60-min incubation "
-                   "at 1000 rpm.")
+    steps = _steps("Add 40 µL of capture beads to each well.\nThe wells then undergo a 45-min "
+                   "incubation at 800 rpm.")
     incubation = next(s for s in steps if isinstance(s, IncubateStep))
-    assert incubation.duration_s == 3600 and incubation.shake_rpm == 1000
+    assert incubation.duration_s == 2700 and incubation.shake_rpm == 800
 
 
 @pytest.mark.parametrize("text, op, field, value", [

@@ -18,7 +18,7 @@ def _protocol(text: str):
 
 
 @pytest.mark.parametrize("first", [
-    "In a 15 mL labelled falcon tube, add 245 µL of oil to 14.7 mL of solvent.",
+    "In a 50 mL conical tube, add 120 µL of glycerol to 9.8 mL of water.",
     "In a clean glass vial, add 100 µl of the extract and 1 mL of hexane.",
     "Into each cuvette, pipette 50 µL of reagent.",
 ])
@@ -55,7 +55,7 @@ def test_repeat_for_tubes_is_tube_work():
 
 
 @pytest.mark.parametrize("text, reagent", [
-    ("Add coating solution (100 µl/well) with multipipetter to the wells.", "coating solution"),
+    ("Add blocking buffer (150 µl/well) with a multipipetter to the wells.", "blocking buffer"),
     ("Add 50 µl of substrate using a repeater pipette to each well.", "substrate"),
     ("Add 100 µL of TMB with the plate washer to all wells.", "TMB"),
 ])

@@ -88,8 +88,8 @@ def test_no_shaking_stays_no_shaking():
 
 
 @pytest.mark.parametrize("text, reagent, wells", [
-    ("Transfer 270 µL of dilution buffer from column 1 of the 12 well reservoir to wells A1-H1.",
-     "dilution buffer", 8),
+    ("Transfer 180 µL of assay diluent out of column 3 of the 12-well reservoir into wells A1-H1.",
+     "assay diluent", 8),
     ("Transfer 50 µL of TMB from the reservoir into all wells.", "TMB", None),
     ("Transfer 14 µL of positive control from A2 on tube rack 1 to well G3.", "positive control",
      1),

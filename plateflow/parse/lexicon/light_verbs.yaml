@@ -1,4 +1,4 @@
-# "Perform a 30 min incubation", "Carry out three washes", "The samples undergo a 60-min
+# "Perform a 30 min incubation", "Carry out three washes", "The wells undergo a 45-min
 # incubation": a verb that only carries a step noun. The step is the noun's verb.
 light_verbs:
   - perform
