@@ -1,4 +1,4 @@
-"""Model specs as parser specs of :func:`plateflow.parse.get_parser`.
+"""Model specs as parser specs of :func:`plateflow.parsers.get_parser`.
 
 ``get_parser("openai:gpt-4.1")`` (used by scoring and the evaluation) returns a plain
 ``text -> StructuredProtocol`` callable: one Parser Agent call with schema repairs,

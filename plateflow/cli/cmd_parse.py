@@ -65,7 +65,8 @@ def parse_command(
       cat notes.txt | plateflow parse - --layout examples/elisa_kit_manual_layout.csv
     """
     from plateflow.model.render import render_tagged
-    from plateflow.parse import get_parser, to_bench
+    from plateflow.parse import to_bench
+    from plateflow.parsers import get_parser
 
     fmt = "json" if as_json else fmt.lower()
     if fmt not in FORMATS:
@@ -144,7 +145,8 @@ def score_command(
       plateflow score benchmarks/elisa --json > scores.json
     """
     from plateflow.evaluation.score import score_dir
-    from plateflow.parse import get_parser, to_bench
+    from plateflow.parse import to_bench
+    from plateflow.parsers import get_parser
 
     if not cases_dir.is_dir():
         raise InputError(f"cases folder {cases_dir} does not exist")

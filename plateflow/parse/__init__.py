@@ -2,7 +2,8 @@
 
 Public API: :func:`parse_protocol`, :func:`to_bench` (the benchmark prediction
 format) and :func:`get_parser` / :func:`register_parser` (parser specs such as
-``rules``, extended by the model-based parsers).
+``rules``).  The model-based specs are added by :mod:`plateflow.agents`, which this
+package never imports: :func:`plateflow.parsers.get_parser` knows them all.
 """
 
 from plateflow.parse.bench import to_bench

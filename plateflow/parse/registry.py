@@ -1,7 +1,9 @@
 """Parser specs: ``rules`` (this package) and whatever other parsers register themselves.
 
 ``plateflow score --parser SPEC`` and the translation loop get a parser through
-:func:`get_parser`.  A spec is ``NAME`` or ``NAME:ARGUMENT`` (e.g. ``openai:gpt-4o``);
+:func:`plateflow.parsers.get_parser`, which also loads the model-based specs of
+:mod:`plateflow.agents`; this module never imports the agents (they import the parser).
+A spec is ``NAME`` or ``NAME:ARGUMENT`` (e.g. ``openai:gpt-4o``);
 the part before the colon picks a factory registered with :func:`register_parser`,
 which receives the whole spec and returns a ``Callable[[str], StructuredProtocol]``.
 """
@@ -29,30 +31,19 @@ def parser_names() -> list[str]:
     return sorted(_FACTORIES, key=lambda n: (n != "rules", n))
 
 
+def known_parser(name: str) -> bool:
+    """Whether a spec name (the part before the colon) is registered."""
+    return name.strip().lower() in _FACTORIES
+
+
 def get_parser(spec: str = "rules") -> Parser:
     """The parser a spec names; raises InputError naming the known specs otherwise."""
     name = (spec or "rules").split(":", 1)[0].strip().lower()
     factory = _FACTORIES.get(name)
-    if factory is None and name != "rules":
-        _load_model_parsers()
-        factory = _FACTORIES.get(name)
     if factory is None:
         known = ", ".join(parser_names())
         raise InputError(f"unknown parser '{spec}' (known: {known})")
     return factory(spec)
-
-
-def _load_model_parsers() -> None:
-    """Register the model-based specs (``openai:...`` ...) on first use.
-
-    Imported lazily so that the offline path never loads the agents package; the
-    import itself needs no LLM SDK (providers import theirs when a call is made),
-    and a broken optional install only leaves those specs unknown.
-    """
-    try:
-        import plateflow.agents  # noqa: F401  (registers its parser specs)
-    except ImportError:
-        return
 
 
 def _rules(spec: str) -> Parser:

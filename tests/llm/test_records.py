@@ -10,7 +10,7 @@ from plateflow.agents.config import AgentConfig, ClientPolicy, Price
 from plateflow.agents.parser_agent import LLMParser
 from plateflow.compile import compile_protocol
 from plateflow.loop import outcome_name, translate
-from plateflow.parse import get_parser
+from plateflow.parsers import get_parser
 from plateflow.simulate import simulate
 from plateflow.store import RunStore
 from plateflow.validate.llm_validator import command_listing, review_message

@@ -129,8 +129,8 @@ def test_seeding_cells_into_the_plate_is_a_dispense():
     assert isinstance(found[-1], ReadStep)
 
 
-def test_get_parser_finds_model_specs_without_importing_agents_first():
-    code = ("from plateflow.parse import get_parser\nfrom plateflow.errors import InputError\n"
+def test_parsers_get_parser_finds_model_specs_without_importing_agents_first():
+    code = ("from plateflow.parsers import get_parser\nfrom plateflow.errors import InputError\n"
             "try:\n    get_parser('openai:some-model')\nexcept InputError as e:\n"
             "    print('UNKNOWN', e)\nexcept Exception as e:\n"
             "    print('KNOWN', type(e).__name__)\nelse:\n    print('KNOWN')\n")
