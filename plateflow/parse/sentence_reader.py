@@ -57,6 +57,12 @@ from plateflow.parse.quantities import (
     find_wavelengths,
     may_hold_quantity,
 )
+from plateflow.parse.read_cycles import (
+    cycle_steps,
+    is_passive_read,
+    is_reading_object,
+    read_times,
+)
 from plateflow.parse.reagents import (
     SAMPLE_WORDS,
     clean_phrase,
@@ -571,6 +577,9 @@ class SentenceReader:
             self._late_volume(text, sentence)
         if not produced and not self.manual_here:
             self._verbless(text)
+        temps = find_temperatures(text)
+        if temps:  # "The heat block is set to 37 °C." holds for the waits of the same item
+            self.block_temperature = (sentence.block, temps[0].value)
         if PLATE_RE.search(_mask_parens(text)) and not self.manual_here:
             ctx.tube_context = False
             ctx.plate_mentioned = True
@@ -659,6 +668,9 @@ class SentenceReader:
                 and not _TUBE_RE.search(obj):
             # "Culture cells for the desired exposure period": the plate waits in the incubator
             return self._do_incubate("incubate", full, obj, reagent_text, section)
+        if is_passive_read(hit.subject, verb) if hit.form == "passive" else \
+                is_reading_object(obj, verb):
+            return self._do_read("read", full, obj, full, section)  # "readings are taken at"
         if verb == "take" and hit.form == "subject" and re.match(r"\s*it\b", clause, re.I):
             return self._do_take(verb, full, obj, reagent_text, section)  # "it takes 15-45 min"
         if verb == "continue" and ctx.drafts and isinstance(ctx.drafts[-1].step, TransferStep):
@@ -1256,6 +1268,16 @@ class SentenceReader:
             r"\b(?:subtract|correct|reference|correction)\w*\b", c, re.I) and find_wavelengths(c)]
         text = clause + "".join(f"; reference {w.text} nm" for c in extra
                                 for w in find_wavelengths(c))
+        waits = read_times(clause)
+        if waits:
+            # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's) temperature
+            temps = find_temperatures(clause)
+            held = getattr(self, "block_temperature", None)
+            temp = temps[0].value if temps else held[1] if held and held[0] == \
+                self.sentence.block else None
+            for step, named in cycle_steps(text, waits, temp):
+                self._emit(step, clause, mode_named=named)
+            return True
         program = _READER_PROGRAM.search(clause)
         if program and find_temperatures(program.group(0)):
             # "read in a reader with a program that incubates with shaking at 28C and measures

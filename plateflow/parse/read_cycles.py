@@ -1,0 +1,105 @@
+"""Repeated reads: "read at 15, 30, 45 and 60 min", "measure every 10 min for 1 h".
+
+A read stated at several time points is a cycle of waits and reads on the plate: the
+plate waits until the first time point, is read, waits until the next one, and so on.
+:func:`read_times` turns such a statement into the waits before each read (seconds, a
+first time point of 0 is a read with no wait).  A kinetic read that the reader runs by
+itself ("kinetic mode", "a reader program that ... every 30 s") stays one read, and
+a statement of more than :data:`MAX_READS` reads is left to the reader too.
+
+The sentence that states read cycles can say what they are in the passive ("readings
+are taken at ...", "the absorbance is recorded after ..."): :func:`is_passive_read`
+recognizes a reading noun as the subject of such a verb.
+"""
+
+from __future__ import annotations
+
+import re
+
+MAX_READS = 12
+"""More time points than this is a kinetic run for the reader, not steps of the protocol."""
+
+_UNIT_SECONDS = {"s": 1, "sec": 1, "secs": 1, "second": 1, "seconds": 1,
+                 "min": 60, "mins": 60, "minute": 60, "minutes": 60,
+                 "h": 3600, "hr": 3600, "hrs": 3600, "hour": 3600, "hours": 3600}
+_UNIT = r"(?:seconds?|secs?|minutes?|mins?|hours?|hrs?|min|s|h)\b"
+_NUMBER = r"\d+(?:\.\d+)?"
+_SEP = r"\s*(?:,\s*and|,|and|&)\s*"
+_AT_TIMES = re.compile(
+    rf"\b(?:at|after)\s+(?:time\s+points?\s+(?:of\s+)?)?(?P<list>{_NUMBER}"
+    rf"(?:\s*{_UNIT})?(?:{_SEP}{_NUMBER}(?:\s*{_UNIT})?)*{_SEP}{_NUMBER})"
+    rf"\s*(?P<unit>{_UNIT})", re.I)
+_EVERY = re.compile(
+    rf"\b(?:every|each)\s+(?P<n>{_NUMBER})?\s*(?P<unit>{_UNIT})\s+"
+    rf"(?:for|over|during|up\s+to|until)\s+(?:a\s+total\s+of\s+|the\s+next\s+)?"
+    rf"(?P<total>{_NUMBER})\s*(?P<tunit>{_UNIT})\b", re.I)
+_INTERVALS = re.compile(
+    rf"\bat\s+(?P<n>{_NUMBER})\s*[- ]?\s*(?P<unit>{_UNIT})\s+intervals?\s+"
+    rf"(?:for|over|during|up\s+to)\s+(?:a\s+total\s+of\s+)?(?P<total>{_NUMBER})\s*"
+    rf"(?P<tunit>{_UNIT})\b", re.I)
+_KINETIC = re.compile(r"\bkinetic\w*|\breader\s+program|\bprogram(?:med)?\s+to\b", re.I)
+_READING_SUBJECT = re.compile(
+    r"\b(?:readings?|reads?|measurements?|absorbances?|fluorescences?|luminescences?|"
+    r"OD\s*\d*|optical\s+densit(?:y|ies)|signals?|emissions?)\s*$", re.I)
+_PASSIVE_READ_VERBS = frozenset({"take", "record", "make", "perform", "do", "collect",
+                                 "acquire", "obtain", "read", "measure", "detect"})
+
+
+def _seconds(value: str, unit: str) -> float:
+    key = unit.lower()
+    return float(value) * _UNIT_SECONDS.get(key, _UNIT_SECONDS.get(key.rstrip("s"), 60))
+
+
+def read_times(clause: str) -> list[float]:
+    """The waits (s) before each read of a read stated at several time points; [] for one read.
+
+    "at 15, 30, 45 and 60 min" -> [900, 900, 900, 900]; "at 0, 10 and 20 min" ->
+    [0, 600, 600]; "every 15 min for 1 h" -> four waits of 900 s.
+    """
+    if _KINETIC.search(clause):
+        return []
+    match = _AT_TIMES.search(clause)
+    if match:
+        unit = match.group("unit")
+        points = [_seconds(v, unit) for v in re.findall(_NUMBER, match.group("list"))]
+        if len(points) < 2 or any(b <= a for a, b in zip(points, points[1:], strict=False)):
+            return []  # "at 450 and 630 nm" never gets here (a unit of time is required)
+        waits = [points[0]] + [b - a for a, b in zip(points, points[1:], strict=False)]
+        return waits if len(waits) <= MAX_READS else []
+    match = _EVERY.search(clause) or _INTERVALS.search(clause)
+    if match:
+        step = _seconds(match.group("n") or "1", match.group("unit"))
+        total = _seconds(match.group("total"), match.group("tunit"))
+        count = round(total / step) if step else 0
+        if 2 <= count <= MAX_READS and abs(count * step - total) < 1e-6:
+            return [step] * count
+    return []
+
+
+def is_passive_read(subject: str, verb: str) -> bool:
+    """ "The fluorescence readings are taken ...", "Absorbance was recorded ...": a read."""
+    return verb in _PASSIVE_READ_VERBS and bool(_READING_SUBJECT.search(subject.strip(" ,")))
+
+
+def is_reading_object(obj: str, verb: str) -> bool:
+    """ "Take OD 600 readings ...", "make fluorescence measurements ...": the object is a read."""
+    head = re.split(r"\s+(?:at|after|every|each|in|on|with|from|of|using)\b", obj.strip(),
+                    maxsplit=1)[0]
+    return verb in _PASSIVE_READ_VERBS and bool(_READING_SUBJECT.search(head.strip(" ,.")))
+
+
+def cycle_steps(read_text: str, waits: list[float],
+                temperature: float | None) -> list[tuple[object, bool]]:
+    """The incubate/read steps of a read at several time points (the waits of read_times).
+
+    Each step comes with whether it names its mode (a read's ``mode_named`` flag).
+    """
+    from plateflow.model.protocol import IncubateStep
+    from plateflow.parse.steps import build_read
+
+    steps: list[tuple[object, bool]] = []
+    for wait in waits:
+        if wait > 0:
+            steps.append((IncubateStep(duration_s=wait, temperature_c=temperature), True))
+        steps.append(build_read(read_text))
+    return steps
