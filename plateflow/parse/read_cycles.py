@@ -43,6 +43,8 @@ _READING_SUBJECT = re.compile(
     r"OD\s*\d*|optical\s+densit(?:y|ies)|signals?|emissions?)\s*$", re.I)
 _PASSIVE_READ_VERBS = frozenset({"take", "record", "make", "perform", "do", "collect",
                                  "acquire", "obtain", "read", "measure", "detect"})
+_TAKE_VERBS = frozenset({"take", "make", "perform", "collect", "acquire", "obtain"})
+"""Verbs whose object can be the read itself: "take readings", "perform the measurements"."""
 
 
 def _seconds(value: str, unit: str) -> float:
@@ -85,7 +87,9 @@ def is_reading_object(obj: str, verb: str) -> bool:
     """ "Take OD 600 readings ...", "make fluorescence measurements ...": the object is a read."""
     head = re.split(r"\s+(?:at|after|every|each|in|on|with|from|of|using)\b", obj.strip(),
                     maxsplit=1)[0]
-    return verb in _PASSIVE_READ_VERBS and bool(_READING_SUBJECT.search(head.strip(" ,.")))
+    if verb not in _TAKE_VERBS or re.match(r"(?:not|no|never)\b", head, re.I):
+        return False  # "Do not read at 405 nm" is no read at all
+    return bool(_READING_SUBJECT.search(head.strip(" ,.")))
 
 
 def cycle_steps(read_text: str, waits: list[float],

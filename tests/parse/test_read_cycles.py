@@ -71,3 +71,20 @@ def test_time_points_add_up(points):
     text = "read at " + ", ".join(str(p) for p in points[:-1]) + f" and {points[-1]} min"
     waits = read_times(text)
     assert len(waits) == len(points) and sum(waits) == points[-1] * 60
+
+
+@pytest.mark.parametrize("obj, verb, expected", [
+    ("OD 600 readings every hour", "take", True),
+    ("the fluorescence measurements at 5 min", "perform", True),
+    ("not read at 405 nm", "do", False),
+    ("the plate out of the reader", "take", False),
+])
+def test_reading_objects(obj, verb, expected):
+    from plateflow.parse.read_cycles import is_reading_object
+
+    assert is_reading_object(obj, verb) is expected
+
+
+def test_a_negated_read_beside_a_read_is_no_read():
+    steps = _steps("2. Read at 490 nm. (Do not read at 630 nm.)")
+    assert [s.wavelength_nm for s in steps if isinstance(s, ReadStep)] == [490.0]
