@@ -49,6 +49,7 @@ from plateflow.parse.incubation import shaking_of_the_sentence
 from plateflow.parse.labware import is_labware, strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
+from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -286,6 +287,9 @@ _USE_TO = re.compile(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
 _PLATE_INTO_READER = re.compile(
     r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
     r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer)\b", re.I)
+_DECK_HOLD = re.compile(
+    r"\b(?:temperature|heat(?:er|ing)?|thermo|cold)\s*[- ]?(?:deck|module|block)|"
+    r"\b(?:deck|slot)\s*\d*\b", re.I)
 _PRIOR_WORK = re.compile(
     r"\b(?:the\s+(?:day|night|week)\s+before|the\s+previous\s+(?:day|night)|previously|"
     r"beforehand|yesterday|earlier|in\s+advance|already)\b", re.I)
@@ -485,6 +489,7 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
+        text = purpose_step(verbal_step(text))  # "Removal of X from the wells" -> "Remove X ..."
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
@@ -1363,6 +1368,9 @@ class SentenceReader:
             if temperatures and not durations and not re.search(
                     r"incubat|shak|heat|plate|rpm|dark|cover|seal|lid", clause, re.I):
                 return False
+            if temperatures and not durations and _DECK_HOLD.search(clause) and not re.search(
+                    r"incubat|shak|rpm|dark", clause, re.I):
+                return False  # "plate back on the temperature module, kept at 23 °C": deck state
             if re.search(r"\bshak|\bmix|orbital|agitat", clause, re.I) and not temperatures:
                 self._emit(build_shake(clause), clause)  # "orbital shake 30 s at 300 rpm"
                 return True

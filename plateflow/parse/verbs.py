@@ -229,6 +229,7 @@ class VerbHit:
 _SUBORDINATE_BEFORE = re.compile(
     r"\b(?:when|whenever|if|once|while|because|since|until|whereas|although|though|"
     r"after|before|as\s+soon\s+as|unless)\b", re.I)
+_RELATIVE_BEFORE = re.compile(r"\b(?:that|which|who)\s+$", re.I)
 _OF_THE_PLATE = re.compile(
     r"\s+of\s+(?:the\s+)?(?:elisa\s+|micro)?(?:plates?|wells?|strips?)\b", re.I)
 """'Washing of plate 3 times': a step named by its noun, done to the plate."""
@@ -316,6 +317,8 @@ def _clause_verb(clause: str) -> VerbHit | None:
     for passive in _PASSIVE.finditer(clause):
         if subordinate is not None and subordinate.end() <= passive.start():
             continue  # "... when the detection antibody is added": a condition, not the step
+        if _RELATIVE_BEFORE.search(clause, max(0, passive.start() - 8), passive.start()):
+            continue  # "the plate that is kept on the deck": a relative clause, not the step
         first = first or passive
         base = lemma(passive.group("verb"))
         if base and base in ACTIONS:

@@ -1,0 +1,64 @@
+"""Steps written as action nouns: "Removal of the medium from the wells" is "Remove the medium
+from the wells"; "put the plate on the block for addition of the inhibitor" ends in an addition.
+
+Robot reports and methods sections often name each step by its noun ("Dilution of the
+stock ...", "Addition of 50 µL ..."). :func:`verbal_step` rewrites a sentence that starts
+with such a noun and ``of`` to the noun's verb, so the usual builders read it and the usual
+rules decide plate work or preparation; :func:`purpose_step` turns a trailing purpose
+("... for the addition of X") into a clause of its own.  The words are in
+``lexicon/nominal_steps.yaml``.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+import yaml
+
+
+def _alternation(words) -> str:
+    return "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
+
+
+@cache
+def _lexicon() -> tuple[re.Pattern[str], dict[str, str], re.Pattern[str], dict[str, str]]:
+    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/nominal_steps.yaml").read_text("utf-8"))
+    nouns = {k.lower(): v for k, v in data["nouns"].items()}
+    purposes = {k.lower(): v for k, v in data["purpose_nouns"].items()}
+    lead = re.compile(
+        rf"^(?P<lead>\s*(?:(?:then|next|finally|subsequently|afterwards|first)\s*,?\s+)?)"
+        rf"(?:the\s+)?(?P<noun>{_alternation(nouns)})\s+of\s+(?=\S)", re.I)
+    purpose = re.compile(
+        rf"\s*,?\s+(?:for|before)\s+(?:the\s+)?(?P<noun>{_alternation(purposes)})\s+of\s+"
+        rf"(?P<what>[^.;]{{2,160}}?)\s*(?P<end>[.;]?\s*)$", re.I)
+    return lead, nouns, purpose, purposes
+
+
+def verbal_step(text: str) -> str:
+    """``text`` with a leading "<action noun> of ..." rewritten to the verb (else unchanged)."""
+    lead, nouns, _, _ = _lexicon()
+    match = lead.match(text)
+    if match is None:
+        return text
+    verb = nouns[match.group("noun").lower()]
+    return f"{match.group('lead')}{verb.capitalize()} {text[match.end():]}"
+
+
+def purpose_step(text: str) -> str:
+    """ "Put the plate back on the deck for addition of X" -> "..., then add X" (else unchanged).
+
+    Only a sentence whose own verb does not already name that step: "Add X for the addition
+    of Y" is left alone.
+    """
+    _, _, purpose, purposes = _lexicon()
+    match = purpose.search(text)
+    if match is None:
+        return text
+    verb = purposes[match.group("noun").lower()]
+    head = text[:match.start()]
+    if re.match(rf"\s*(?:\w+\s+){{0,2}}?{verb}\w*\b", head, re.I):
+        return text
+    return f"{head}, then {verb} {match.group('what')}{match.group('end') or '.'}"
