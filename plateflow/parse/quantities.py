@@ -414,8 +414,8 @@ def _find_temperatures(text: str, bare_at: bool = False) -> tuple[Found, ...]:
             value = _temperature_span(a, b)
         else:
             value = hedged("temperature", a, match.group("hedge") or "")
-        if isinstance(value, float) and not -90 <= value <= 150:
-            continue
+        # a stated temperature is kept whatever its value ("incubate at 500 °C"): the
+        # compiler's module limits refuse it with a message that names it (issue 15)
         hits.append(Found("temperature", value, match.start(), match.end(),
                           match.group(0).strip(), "C", (match.group("hedge") or "").strip(),
                           alts))

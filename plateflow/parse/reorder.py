@@ -235,8 +235,15 @@ def merge_reads(drafts: list[Draft]) -> list[Draft]:
         step = draft.step
         if isinstance(step, ReadStep) and out and isinstance(out[-1].step, ReadStep):
             last = out[-1].step
-            if last.wavelength_nm is None or step.wavelength_nm is None or \
-                    last.wavelength_nm == step.wavelength_nm:
+            # the same read in two steps of the text is two reads: only a read that adds
+            # nothing, or one restated in the same step, merges (issue 15: nothing merged)
+            waves = (last.wavelength_nm, last.excitation_nm, last.emission_nm)
+            if last.wavelength_nm is None or step.wavelength_nm is None or (
+                    last.wavelength_nm == step.wavelength_nm and out[-1].block == draft.block):
+                if out[-1].block != draft.block and waves == (
+                        step.wavelength_nm, step.excitation_nm, step.emission_nm) and any(waves):
+                    out.append(draft)  # the same fluorescence read stated twice
+                    continue
                 if last.wavelength_nm is None:
                     last.wavelength_nm = step.wavelength_nm
                 for ref in step.reference_nm:

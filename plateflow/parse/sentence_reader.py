@@ -482,7 +482,8 @@ class SentenceReader:
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
-        if len(text) >= 20 and previous.lower().endswith(text.lower()):
+        if len(text) >= 20 and len(previous) > len(text) and \
+                previous.lower().endswith(text.lower()):  # an instruction stated twice is two
             return  # a step title repeated as its body ("Pour X, fill and add" / "Fill and add")
         for hint in _volume_hints(text):
             # "prepare 12 mL detection mix (100 µL per well)": the name follows the quantity

@@ -60,7 +60,13 @@ def _volume(clause: str, hits: list[Found] | None = None) -> Found | None:
         return per_well[0]
     if plausible and re.search(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b", clause, re.I):
         return plausible[0]
-    return plausible[0] if plausible else None
+    if plausible:
+        return plausible[0]
+    if re.search(r"/\s*well\b|\bper\s+well\b|\b(?:each|every)\s+well\b", clause, re.I):
+        # a per-well volume no well holds ("add 5000 µL to each well") is kept, so that the
+        # compiler refuses it naming the volume, instead of "no volume is given"
+        return next((h for h in hits if h.per != "other"), None)
+    return None
 
 
 def _volume_warnings(hit: Found | None, hits: list[Found], what: str) -> list[str]:
