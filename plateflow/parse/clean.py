@@ -39,7 +39,9 @@ _LIGATURE_GAP = re.compile(r"(?<![A-Za-z])(f[il]|ff[il]?)\s(?=[a-z]{2,})")
 """PDF text splits words at a lost fi/fl ligature: "fi nal volume", "fl uorometer"."""
 _OCR_MICRO = re.compile(r"(?<=\d)\s?[\^|](?=[lL]\b)")
 _LOST_MICRO = re.compile(r"(?<=\d)[ \t\u00a0]{2,}(?=[lL](?![A-Za-z]))")
-_DIGIT_GLUE = re.compile(r"(?<=\d[xX])(?=[A-Z][a-z])")
+_DIGIT_GLUE = re.compile(
+    r"(?<=\d[xX])(?=[A-Z][a-z])|(?<=\d[xX×])(?=\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b)")
+"""Glue after a count: "3xPBS", and "4x200ul" (four times 200 µL: the count, then the volume)."""
 _TOLERANCE = re.compile(
     r"(?<![\d.,])(\d+(?:[.,]\d+)?)\s*(?:±|\+\s?/\s?-|\+-)\s*\d+(?:[.,]\d+)?(?![\d.,])")
 """A value with its tolerance, "500 ± 50 rpm", "37 +/- 1 °C": the value is what is meant.

@@ -45,3 +45,14 @@ def strip_fronted_instrument(text: str) -> str:
     if match and is_labware(match.group("what")):
         return text[match.end():]
     return text
+
+
+_TRAILING_MANNER = re.compile(
+    r"(?:\s*,?\s*(?:over\s?night|o/n|(?:in\s+(?:the\s+)?)?(?:usual|standard|normal)\s+(?:manner|way)|"
+    r"as\s+usual|at\s+\S+\s*°?\s*C|for\s+\S+\s+\w+|at\s+room\s+temperature))+\s*$", re.I)
+
+
+def names_only_labware(phrase: str) -> bool:
+    """"Nunc plates overnight, in usual manner": the object of "coat" is the labware, with
+    when and how; the liquid is not named."""
+    return is_labware(_TRAILING_MANNER.sub("", phrase.strip().rstrip(".;,")))

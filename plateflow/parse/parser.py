@@ -19,6 +19,7 @@ from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
+from plateflow.parse.unglue import unglue
 from plateflow.parse.wells import plate_grid
 
 MAX_TEXT_CHARS = 1_000_000
@@ -43,6 +44,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "(pass the protocol section only)")
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
+    text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     segmented = segment(text)
     vocab = vocabulary(text)
     ctx = ParseContext(grid=plate_grid(text))

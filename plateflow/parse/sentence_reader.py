@@ -46,7 +46,7 @@ from plateflow.parse.fragments import (
     without_tool,
 )
 from plateflow.parse.incubation import shaking_of_the_sentence
-from plateflow.parse.labware import is_labware, strip_fronted_instrument
+from plateflow.parse.labware import is_labware, names_only_labware, strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.quantities import (
@@ -812,6 +812,8 @@ class SentenceReader:
         if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
             source = ""
         reagent = without_tool(clean_phrase(source))
+        if kind == "coat" and reagent and names_only_labware(reagent):
+            reagent = ""  # "Coat the plates overnight": the plate is coated, its liquid unnamed
         if reagent and is_labware(reagent) and not find_volumes(clause):
             self._manual_clause(verb, obj, clause)  # "Load a 384-well plate": the deck, no liquid
             return False
@@ -843,6 +845,8 @@ class SentenceReader:
                 reagent = "blocking buffer"
             elif kind == "stop":
                 reagent = "stop solution"
+            elif kind == "coat":
+                reagent = "coating solution"
         if re.search(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", clause, re.I):
             kind = "stop" if kind == "dispense" else kind
         if kind == "dispense" and _STOP_REAGENT.search(reagent) and "stop" not in reagent.lower():

@@ -8,6 +8,8 @@ nouns:
   - microplates
   - microtiter plate
   - strip plate
+  - strips
+  - microwell strips
   - deep-well plate
   - deepwell plate
   - reservoir
