@@ -142,8 +142,9 @@ def clean_phrase(text: str) -> str:
         masked = quoted.group(1)
     padded = " " + masked
     cut = _CUT.search(padded)
-    while cut and cut.start() == 0 and re.match(r"\s+(?:diluted|prepared|made|freshly)\b",
-                                                 cut.group(0), re.I):
+    while cut and re.fullmatch(r"(?:\s+\w+ly)?", padded[:cut.start()], re.I) and re.match(
+            r"\s+(?:diluted|prepared|made|freshly)\b", cut.group(0), re.I):
+        # "the (serially) diluted protein": the participle opens the name, it cuts no tail
         cut = _CUT.search(padded, cut.end())
     if cut:
         masked = padded[:cut.start()]

@@ -85,6 +85,7 @@ from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sente
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.wells import line_wells, well_reference
+from plateflow.parse.word_order import by_adding, incubated_liquid, verb_then_destination
 
 _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -479,6 +480,7 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
+        text = by_adding(verb_then_destination(text))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
@@ -1119,6 +1121,9 @@ class SentenceReader:
     # --- wait, mix ----------------------------------------------------------------------------
 
     def _do_incubate(self, verb, clause, obj, reagent_text, section) -> bool:
+        liquid = incubated_liquid(obj) if verb == "incubate" else None
+        if liquid:  # "Incubate 100 µL of antigen in each well overnight": added, then a wait
+            return self._do_dispense("add", clause, obj, liquid, section)
         inside = re.match(r"^\s*(?:the\s+(?:micro)?plates?\s+|wells\s+)?(?:in|with)\s+(.+)$",
                           obj, re.I)
         if inside and verb == "incubate" and not _INCUBATE_PLACE.match(inside.group(1)) and (

@@ -1,0 +1,63 @@
+"""Word orders that put a step's parts where the reader does not look for them.
+
+* the destination between the verb and its liquid: "Add to each well, 100 µL of X and
+  incubate ..." is "Add 100 µL of X to each well and incubate ...";
+* a volume of liquid that is incubated in the wells: "Incubate 100 µL aliquots of the antigen
+  in a 96-well plate overnight" puts the liquid in the wells, then waits;
+* "start the reaction by adding 100 µL of X": the liquid is what is added.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.parse.clauses import _mask_parens
+from plateflow.parse.numbers import NUMBER
+
+_VOLUME = rf"{NUMBER}\s*(?:µ|μ|u|m)[lL]\b"
+_VERB_THEN_DESTINATION = re.compile(
+    r"^\s*(?P<verb>add|dispense|pipette|pipet|load|transfer)\s+"
+    r"(?P<dest>(?:to|into|in)\s+(?:each|all|every|the)\b[^.;:,]{0,60}?\bwells?)\s*,?\s+"
+    rf"(?P<rest>(?:(?:an?\s+)?(?:aliquots?\s+of\s+)?){_VOLUME}.*)$", re.I | re.S)
+_LIQUID_END = re.compile(r"\s*,|\s+(?:and|then|which|that|before|after|followed)\b", re.I)
+
+_INCUBATED_VOLUME = re.compile(
+    rf"^\s*(?:(?:an?\s+)?aliquots?\s+of\s+)?(?P<volume>{_VOLUME})\s*(?:aliquots?\s+)?(?:of\s+)?"
+    r"(?P<liquid>(?:(?!\b(?:in|into|on|at|for|overnight)\b)[^,;])+?)"
+    r"(?=\s+(?:in|into|on|at|for|overnight)\b|\s*[,;]|\s*$)", re.I)
+_IN_WELLS = re.compile(r"\b(?:in|into)\s+(?:the\s+|each\s+|all\s+|a\s+|an\s+)?"
+                       r"(?:[\w-]+\s+){0,4}?(?:wells?|(?:micro)?plates?|strips?)\b", re.I)
+
+_BY_ADDING = re.compile(
+    r"^\s*(?:(?:now|then|immediately|next),?\s+)?(?:start|initiate|begin|trigger|develop)\s+(?:the\s+)?(?:\w+\s+){0,2}?"
+    r"(?:reactions?|colou?r|signal|assay)\s+(?:immediately\s+)?by\s+(?:adding|dispensing|"
+    r"pipetting)\s+(?P<rest>.+)$", re.I | re.S)
+
+
+def verb_then_destination(text: str) -> str:
+    """"Add to each well, 100 µL of X, which ..." -> "Add 100 µL of X to each well, which ..."."""
+    match = _VERB_THEN_DESTINATION.match(text)
+    if not match:
+        return text
+    rest = match.group("rest")
+    end = _LIQUID_END.search(_mask_parens(rest))
+    cut = end.start() if end else len(rest.rstrip(" ."))
+    return f"{match.group('verb')} {rest[:cut]} {match.group('dest')}{rest[cut:]}"
+
+
+def incubated_liquid(obj: str) -> str | None:
+    """The liquid of "incubate 100 µL of X in the wells ...", or None for a plain wait.
+
+    Only a volume that opens the object and a place in the wells or the plate make it an
+    addition: "incubate 1 h at 37 °C" and "incubate the tubes with 100 µL" do not.
+    """
+    match = _INCUBATED_VOLUME.match(obj)
+    if not match or not _IN_WELLS.search(_mask_parens(obj)):
+        return None
+    return f"{match.group('volume')} {match.group('liquid').strip()}"
+
+
+def by_adding(text: str) -> str:
+    """"Initiate the reaction by adding 100 µL of X to the wells" -> "Add 100 µL of X to ..."."""
+    match = _BY_ADDING.match(text)
+    return f"Add {match.group('rest')}" if match else text
