@@ -414,8 +414,8 @@ def _find_temperatures(text: str, bare_at: bool = False) -> tuple[Found, ...]:
             value = _temperature_span(a, b)
         else:
             value = hedged("temperature", a, match.group("hedge") or "")
-        if isinstance(value, float) and not -90 <= value <= 150:
-            continue
+        # a stated temperature is kept whatever its value ("incubate at 500 °C"): the
+        # compiler's module limits refuse it with a message that names it (issue 15)
         hits.append(Found("temperature", value, match.start(), match.end(),
                           match.group(0).strip(), "C", (match.group("hedge") or "").strip(),
                           alts))
@@ -476,7 +476,7 @@ _COUNT_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, 
                 "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
 _TIMES_AFTER = (
     r"(?=\s*(?:with|by|using|in\b|for|each|per|and|then|after|times?|total|washes|rinses|"
-    r"cycles|\(|,|\.|;|:|$|\d+\s*(?:min|s\b|sec)))"
+    r"cycles|\(|,|\.|;|:|$|\d+\s*(?:min|s\b|sec)|\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b))"
 )
 _REPEAT_PATTERNS = [
     ("total", re.compile(

@@ -46,7 +46,7 @@ from plateflow.parse.fragments import (
     without_tool,
 )
 from plateflow.parse.incubation import shaking_of_the_sentence
-from plateflow.parse.labware import is_labware, strip_fronted_instrument
+from plateflow.parse.labware import is_labware, names_only_labware, strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
@@ -92,6 +92,7 @@ from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sente
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.wells import line_wells, well_reference
+from plateflow.parse.word_order import by_adding, incubated_liquid, verb_then_destination
 
 _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -489,11 +490,13 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
-        text = purpose_step(verbal_step(text))  # "Removal of X from the wells" -> "Remove X ..."
+        # "Removal of X from the wells" -> "Remove X ..."; "Add to each well, V of X" -> "Add V of X to each well"
+        text = by_adding(verb_then_destination(purpose_step(verbal_step(text))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
-        if len(text) >= 20 and previous.lower().endswith(text.lower()):
+        if len(text) >= 20 and len(previous) > len(text) and \
+                previous.lower().endswith(text.lower()):  # an instruction stated twice is two
             return  # a step title repeated as its body ("Pour X, fill and add" / "Fill and add")
         for hint in _volume_hints(text):
             # "prepare 12 mL detection mix (100 µL per well)": the name follows the quantity
@@ -828,6 +831,8 @@ class SentenceReader:
         if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
             source = ""
         reagent = without_tool(clean_phrase(source))
+        if kind == "coat" and reagent and names_only_labware(reagent):
+            reagent = ""  # "Coat the plates overnight": the plate is coated, its liquid unnamed
         if reagent and is_labware(reagent) and not find_volumes(clause):
             self._manual_clause(verb, obj, clause)  # "Load a 384-well plate": the deck, no liquid
             return False
@@ -859,6 +864,8 @@ class SentenceReader:
                 reagent = "blocking buffer"
             elif kind == "stop":
                 reagent = "stop solution"
+            elif kind == "coat":
+                reagent = "coating solution"
         if re.search(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", clause, re.I):
             kind = "stop" if kind == "dispense" else kind
         if kind == "dispense" and _STOP_REAGENT.search(reagent) and "stop" not in reagent.lower():
@@ -1131,6 +1138,9 @@ class SentenceReader:
     # --- wait, mix ----------------------------------------------------------------------------
 
     def _do_incubate(self, verb, clause, obj, reagent_text, section) -> bool:
+        liquid = incubated_liquid(obj) if verb == "incubate" else None
+        if liquid:  # "Incubate 100 µL of antigen in each well overnight": added, then a wait
+            return self._do_dispense("add", clause, obj, liquid, section)
         inside = re.match(r"^\s*(?:the\s+(?:micro)?plates?\s+|wells\s+)?(?:in|with)\s+(.+)$",
                           obj, re.I)
         if inside and verb == "incubate" and not _INCUBATE_PLACE.match(inside.group(1)) and (
