@@ -490,7 +490,7 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
-        # "Removal of X from the wells" -> "Remove X ..."; "Add to each well, V of X" -> "Add V of X ..."
+        # nominal steps ("Removal of X ...") and fronted destinations ("Add to each well, V of X")
         text = by_adding(verb_then_destination(purpose_step(verbal_step(text))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
