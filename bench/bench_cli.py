@@ -10,6 +10,11 @@ than wall time when other work shares the CPUs (wall time then includes waiting 
 
 Targets (issue 15): ``--help`` <= 0.15 s and ``translate`` <= 0.3 s.
 
+Bytecode: an installed plateflow has its ``.pyc`` files, so the children may write and
+read them, in a throw-away cache folder (``PYTHONPYCACHEPREFIX``) even where the shell
+sets ``PYTHONDONTWRITEBYTECODE``; ``--no-bytecode`` times compiling every module from
+source in every run instead (the figure such a shell gives).
+
     python bench/bench_cli.py             # 15 rounds
     python bench/bench_cli.py --rounds 5
     python bench/bench_cli.py --baseline /tmp/pf-base   # also time another checkout's code
@@ -56,12 +61,19 @@ def timed(args: list[str], env: dict[str, str]) -> tuple[float, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=15)
+    parser.add_argument("--no-bytecode", action="store_true",
+                        help="compile from source in every run (no .pyc cache)")
     parser.add_argument("--baseline", type=Path, default=None,
                         help="a checkout whose plateflow is timed the same way, round by round")
     options = parser.parse_args()
     rounds = options.rounds
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "PLATEFLOW_HOME": tmp, "PYTHONPATH": str(REPO)}
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        if options.no_bytecode:
+            env["PYTHONDONTWRITEBYTECODE"] = "1"
+        else:
+            env["PYTHONPYCACHEPREFIX"] = str(Path(tmp) / "pycache")
         commands = {
             "python -c pass": [sys.executable, "-c", "pass"],
             "plateflow --help": [sys.executable, "-c", CLI, "--help"],
@@ -88,7 +100,8 @@ def main() -> None:
     cpu_floor = statistics.median(cpus["python -c pass"])
     targets = {"plateflow --help": 0.15, "plateflow translate": 0.30}
     print(f"{rounds} rounds, medians (s); python {sys.version.split()[0]}, "
-          f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}")
+          f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}, "
+          f"{'no bytecode cache' if options.no_bytecode else 'bytecode cached'}")
     print(f"{'command':<33}{'wall':>8}{'- floor':>9}{'best':>8}{'cpu':>8}{'- floor':>9}"
           f"{'target':>8}")
     for name, values in times.items():

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from importlib import resources
 
-import yaml
+from plateflow.yamlio import safe_load
 
 GENERIC = "generic"
 DATA_FILES = ("chemistry.yaml", "roles.yaml", "words.yaml")
@@ -59,7 +59,7 @@ class Chemistry:
 
 def _read(name: str) -> dict:
     text = (resources.files("plateflow.assays") / name).read_text("utf-8")
-    data = yaml.safe_load(text)
+    data = safe_load(text)
     if not isinstance(data, dict):
         raise ValueError(f"plateflow/assays/{name} is not a mapping")
     return data

@@ -13,8 +13,9 @@ import re
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field
+
+from plateflow.yamlio import safe_load
 
 EMPTYING = "emptying"
 """The kind of liquid taken out of plate wells into the waste."""
@@ -65,7 +66,7 @@ class HandlingTable(BaseModel):
 def handling_table() -> HandlingTable:
     """The bundled table (``liquid_handling.yaml``), validated once."""
     path = Path(__file__).with_name("liquid_handling.yaml")
-    table = HandlingTable.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
+    table = HandlingTable.model_validate(safe_load(path.read_text(encoding="utf-8")))
     missing = {e.kind for e in table.kinds} - set(table.settings) | (
         {DEFAULT_KIND, EMPTYING} - set(table.settings))
     if missing:

@@ -24,7 +24,7 @@ from plateflow.agents.base import CallRecord, Usage
 from plateflow.agents.config import AgentConfig
 from plateflow.agents.direct_mapping import DirectMapper
 from plateflow.agents.factory import build_direct_mapper, build_llm_validator, build_parser
-from plateflow.agents.parser_agent import ParserAgent
+from plateflow.agents.parser_agent import ParserAgent, RulesParser
 from plateflow.agents.spec import ProviderSpec, parse_spec
 from plateflow.errors import InputError, PlateflowError, ProviderError
 from plateflow.loop.outcome import record_outcome
@@ -186,6 +186,9 @@ class _Loop:
                 attempt.schema_failures = parsed.schema_failures
                 attempt.protocol = parsed.protocol
                 produced = parsed.protocol is not None
+                if parsed.protocol is not None and isinstance(self.parser, RulesParser):
+                    # The validator's reference is this same offline parse: no second parse.
+                    self.symbolic.prime(self.text, parsed.protocol.model_copy(deep=True))
         except PlateflowError as exc:
             # The offline parser reads no protocol (InputError): nothing to retry.
             outcome_error, fatal, produced = str(exc), True, False

@@ -339,12 +339,37 @@ class CommandSequence(BaseModel):
         return self.preloaded_liquids.get(well, PRELOADED_LIQUID)
 
 
+_LABEL_FIELDS: dict[type, tuple[str, ...]] = {}
+"""Per command type, the fields a listing shows, in declaration order."""
+
+
 def command_label(command: BaseModel) -> str:
-    """Short text for listings, e.g. ``ASPIRATE(reservoir 2, 100 µL)``."""
+    """Short text for listings, e.g. ``ASPIRATE(reservoir 2, 100 µL)``.
+
+    Reads the fields directly instead of dumping the whole command: a 1536-well plan
+    lists ~24,000 commands, and a dump per command was most of writing commands.txt.
+    """
     op = command.op  # type: ignore[attr-defined]
-    data = command.model_dump(exclude={"module", "op", "step", "rule"})
+    fields = command.__dict__
     parts = []
-    for key, value in data.items():
+    names = _LABEL_FIELDS.get(type(command))
+    if names is None:
+        names = _LABEL_FIELDS[type(command)] = tuple(
+            n for n in type(command).model_fields if n not in ("module", "op", "step", "rule"))
+    for key in names:
+        value = fields[key]
+        # The locations most commands hold, read as they are; anything else as dumped.
+        if isinstance(value, PlateWells):
+            parts.append("plate " + ",".join(value.wells))
+            continue
+        if isinstance(value, ReservoirPosition):
+            parts.append(f"reservoir {value.position}")
+            continue
+        if isinstance(value, SlotRef):
+            parts.append(f"{key}={value.deck}/{value.slot}")
+            continue
+        if isinstance(value, BaseModel):
+            value = value.model_dump()
         if isinstance(value, dict) and value.get("kind") == "plate":
             parts.append("plate " + ",".join(value["wells"]))
         elif isinstance(value, dict) and value.get("kind") == "reservoir":

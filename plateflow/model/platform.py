@@ -13,13 +13,13 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from plateflow.errors import PlatformError
 from plateflow.model.backend import BackendSpec
 from plateflow.model.commands import SlotRef
 from plateflow.model.technique import TechniqueDefaults
+from plateflow.yamlio import YAMLError, safe_load
 
 PLATFORM_DIR = Path(__file__).resolve().parent.parent / "platforms"
 
@@ -311,12 +311,12 @@ class Platform(BaseModel):
 @lru_cache(maxsize=16)
 def _load_cached(path: str) -> Platform:
     try:
-        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+        data = safe_load(Path(path).read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise PlatformError(f"platform file {path} does not exist") from None
     except UnicodeDecodeError:
         raise PlatformError(f"platform file {path} is not UTF-8 text") from None
-    except yaml.YAMLError as exc:
+    except YAMLError as exc:
         raise PlatformError(f"platform file {path} is not valid YAML: {exc}") from None
     if not isinstance(data, dict):
         raise PlatformError(f"platform file {path} must be a YAML mapping (id, name, decks, ...)")

@@ -14,7 +14,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
-import yaml
+from plateflow.yamlio import safe_load
 
 _MD_LINK = re.compile(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
 """A markdown link, its text kept; both parts bounded so that unclosed ones stay linear."""
@@ -80,7 +80,7 @@ _REAL_COMPOUNDS = frozenset({
 
 @cache
 def _spelling() -> tuple[re.Pattern[str], dict[str, str]]:
-    table = yaml.safe_load(
+    table = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/spelling.yaml").read_text("utf-8"))
     words = {k.lower(): v for k, v in table.items() if v}
     pattern = re.compile(r"(?<![\w-])(?:" + "|".join(map(re.escape, sorted(words, key=len,

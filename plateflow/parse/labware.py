@@ -11,12 +11,12 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
+from plateflow.yamlio import safe_load
 
 
 @cache
 def _lexicon() -> dict[str, re.Pattern[str]]:
-    data = yaml.safe_load(
+    data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/labware.yaml").read_text("utf-8"))
     nouns = "|".join(r"[\s-]+".join(map(re.escape, n.split()))
                      for n in sorted(set(data["nouns"]), key=len, reverse=True))

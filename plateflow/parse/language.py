@@ -13,7 +13,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
-import yaml
+from plateflow.yamlio import safe_load
 
 _WORD = re.compile(r"[^\W\d_]+(?:'[^\W\d_]*)?")
 _DECIMAL_COMMA = re.compile(r"(?<![\d,])(\d+),(\d{1,3})(?![\d,])")
@@ -25,7 +25,7 @@ _NUMBER_SUFFIX = re.compile(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 
 @cache
 def _tables() -> dict[str, dict]:
-    data = yaml.safe_load(
+    data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/languages.yaml").read_text("utf-8"))
     tables = {}
     for lang, table in data.items():

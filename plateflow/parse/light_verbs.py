@@ -12,7 +12,7 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
+from plateflow.yamlio import safe_load
 
 
 def _alternation(phrases) -> str:
@@ -22,7 +22,7 @@ def _alternation(phrases) -> str:
 
 @cache
 def _lexicon() -> tuple[re.Pattern[str], dict[str, str]]:
-    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+    data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/light_verbs.yaml").read_text("utf-8"))
     nouns = {" ".join(k.split()): v for k, v in data["nouns"].items()}
     pattern = re.compile(

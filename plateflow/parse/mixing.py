@@ -12,12 +12,11 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.model.protocol import DispenseStep, ShakeStep, TransferStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
 from plateflow.parse.quantities import find_repeats
+from plateflow.yamlio import safe_load
 
 
 def _alternation(phrases: list[str]) -> str:
@@ -27,7 +26,7 @@ def _alternation(phrases: list[str]) -> str:
 
 @cache
 def _lexicon() -> tuple[re.Pattern[str], int]:
-    data = yaml.safe_load(
+    data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/mixing.yaml").read_text("utf-8"))
     verbs, means, alone = (_alternation(data[k]) for k in ("verbs", "means", "alone"))
     pattern = re.compile(

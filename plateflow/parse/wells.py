@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 
-import yaml
+from plateflow.yamlio import safe_load
 
 _WELL_ID = r"[A-Pa-p](?:[1-9]|1[0-9]|2[0-4])(?![0-9])"
 _WELL_RANGE = re.compile(
@@ -110,7 +110,7 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
 
 @cache
 def _reference_patterns() -> dict[str, re.Pattern[str]]:
-    data = yaml.safe_load(
+    data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/wells.yaml").read_text("utf-8"))
     patterns = {}
     for kind in ("same_wells", "remaining_wells"):

@@ -24,6 +24,7 @@ from pydantic import BaseModel, ConfigDict
 from plateflow.errors import InputError, PlateflowError
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
 from plateflow.store import liveness
+from plateflow.store.compress import pack, unpack
 from plateflow.store.schema import ADDED_COLUMNS, DDL, SCHEMA_VERSION
 
 BUSY_TIMEOUT_S = 30.0
@@ -210,7 +211,8 @@ class RunStore:
                  json.dumps([f.model_dump(mode="json") for f in attempt.findings]),
                  attempt.latency.parse_s, attempt.latency.compile_s,
                  attempt.latency.simulate_s, attempt.latency.validate_s,
-                 usage_in, usage_out, attempt.cost_usd, attempt.model_dump_json()),
+                 usage_in, usage_out, attempt.cost_usd,
+                 pack(attempt.model_dump_json())),  # compressed: it grows with the plan
             )
 
     def _resolve_id(self, db: sqlite3.Connection, run_id: str) -> str:
@@ -238,7 +240,7 @@ class RunStore:
             attempts = [row[0] for row in db.execute(
                 "SELECT record_json FROM attempts WHERE run_id = ? ORDER BY number", (full,))]
         record = RunRecord.model_validate_json(data)
-        record.attempts = [AttemptRecord.model_validate_json(a) for a in attempts]
+        record.attempts = [AttemptRecord.model_validate_json(unpack(a)) for a in attempts]
         return record
 
     def list_runs(self, *, limit: int = 20, outcome: str | None = None,

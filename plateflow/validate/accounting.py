@@ -32,12 +32,11 @@ from functools import cache
 from importlib import resources
 from typing import Any
 
-import yaml
-
 from plateflow.assays import mentions, mentions_any
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
 from plateflow.validate.findings import Finding, Location
+from plateflow.yamlio import safe_load
 
 KIND_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
     "volume": {"dispense": ("volume_ul",), "transfer": ("volume_ul",), "wash": ("volume_ul",),
@@ -55,7 +54,7 @@ UNITS = {"volume": "µL", "duration": "s", "temperature": "°C", "speed": "rpm",
 @cache
 def _words() -> dict[str, tuple[str, ...]]:
     text = (resources.files("plateflow.assays") / "words.yaml").read_text("utf-8")
-    return {k: tuple(str(w).lower() for w in v) for k, v in yaml.safe_load(text).items()}
+    return {k: tuple(str(w).lower() for w in v) for k, v in safe_load(text).items()}
 
 
 @dataclass

@@ -84,6 +84,18 @@ class SymbolicValidator:
         self._reference = reference or _default_reference
         self._cache: dict[str, StructuredProtocol | None] = {}
 
+    def prime(self, text: str, parsed: StructuredProtocol) -> None:
+        """Take ``parsed`` as the offline parse of ``text`` (the loop's own rules parse).
+
+        The reference is the offline parser's reading of the text; when the loop's parser
+        is that same parser, parsing the text again would give the same protocol at the
+        cost of a second parse.  Only the default reference is primed (a caller's own
+        reference function is always asked), and the caller hands over a copy it will not
+        change (user values are set on the loop's protocol, never on the reference).
+        """
+        if self._reference is _default_reference:
+            self._cache.setdefault(text, parsed)
+
     def reference(self, text: str) -> StructuredProtocol | None:
         """The offline parse of ``text`` (None when the offline parser finds no protocol)."""
         if text not in self._cache:
