@@ -110,6 +110,11 @@ class Handlers(BaseModel):
 
 class Tips(BaseModel):
     capacity_ul: float = Field(gt=0)
+    min_volume_ul: float | None = Field(
+        default=None, gt=0,
+        description="Smallest volume the pipette delivers with these tips; a step that "
+        "pipettes less is refused (plateflow/validate/limits.py).  Default: the smallest "
+        "pipette of the platform's backend, else plateflow's floor (validate/limits.yaml).")
     racks: int = Field(ge=1)
     rows: int = Field(ge=1)
     columns: int = Field(ge=1)

@@ -58,6 +58,7 @@ handlers:
 
 tips:
   capacity_ul: 300
+  min_volume_ul: 1         # smallest volume the pipette delivers (validate/limits.py)
   racks: 4                 # racks stacked on the tip-rack fixture, swapped automatically
   rows: 8
   columns: 12

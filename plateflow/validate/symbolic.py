@@ -7,8 +7,10 @@
 3. Physics: the simulator must accept the sequence; its rejection becomes a
    finding that names the command and says how to fix it.
 4. Source accounting over the raw text (:mod:`plateflow.validate.accounting`).
-5. Layout coverage from the simulator's well ledgers (:mod:`plateflow.validate.layout_cover`).
-6. Assay logic of the recognised (or given) family (:mod:`plateflow.validate.assay`).
+5. Limits: volumes below the pipette's minimum, times beyond any plate protocol
+   (:mod:`plateflow.validate.limits`).
+6. Layout coverage from the simulator's well ledgers (:mod:`plateflow.validate.layout_cover`).
+7. Assay logic of the recognised (or given) family (:mod:`plateflow.validate.assay`).
 
 The checks and their ids are listed in ``docs/verification.md``.
 
@@ -32,6 +34,7 @@ from plateflow.validate.assay import AssayChecks
 from plateflow.validate.coverage import check_command_coverage, check_coverage
 from plateflow.validate.findings import Finding, Location, Verdict
 from plateflow.validate.layout_cover import check_layout
+from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
 from plateflow.validate.subject import Subject
 
@@ -127,6 +130,7 @@ class SymbolicValidator:
         elif reference is not None:
             findings += check_command_coverage(subject.text, reference, subject.sequence)
         findings += check_command_order(subject.sequence, self.platform, protocol)
+        findings += check_limits(protocol, subject.sequence, self.platform)
         findings += simulation_findings(subject.simulation)
         family = self.family(subject.text)
         notes.append(f"assay family: {family.name}"

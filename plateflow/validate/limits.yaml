@@ -1,0 +1,11 @@
+# Bounds on stated values that no assay family, platform or wording may pass
+# (plateflow/validate/limits.py).  Volumes in microlitres, durations in seconds.
+
+# The smallest volume a platform pipettes when its file states none (no tips.min_volume_ul,
+# no pipette set, no head minimum): below about 1 µL an air-displacement pipette does not
+# deliver a known amount.
+min_volume_ul: 1
+
+# The longest single step of a plate protocol: cell-based assays culture for days, nothing
+# on a plate robot runs for weeks.  Beyond this a time is a wrong unit or a typo.
+max_duration_s: 1209600   # 14 days
