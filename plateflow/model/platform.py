@@ -13,13 +13,13 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from plateflow.errors import PlatformError
 from plateflow.model.backend import BackendSpec
 from plateflow.model.commands import SlotRef
 from plateflow.model.technique import TechniqueDefaults
+from plateflow.yamlio import YAMLError, safe_load
 
 PLATFORM_DIR = Path(__file__).resolve().parent.parent / "platforms"
 
@@ -110,6 +110,11 @@ class Handlers(BaseModel):
 
 class Tips(BaseModel):
     capacity_ul: float = Field(gt=0)
+    min_volume_ul: float | None = Field(
+        default=None, gt=0,
+        description="Smallest volume the pipette delivers with these tips; a step that "
+        "pipettes less is refused (plateflow/validate/limits.py).  Default: the smallest "
+        "pipette of the platform's backend, else plateflow's floor (validate/limits.yaml).")
     racks: int = Field(ge=1)
     rows: int = Field(ge=1)
     columns: int = Field(ge=1)
@@ -311,12 +316,12 @@ class Platform(BaseModel):
 @lru_cache(maxsize=16)
 def _load_cached(path: str) -> Platform:
     try:
-        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+        data = safe_load(Path(path).read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise PlatformError(f"platform file {path} does not exist") from None
     except UnicodeDecodeError:
         raise PlatformError(f"platform file {path} is not UTF-8 text") from None
-    except yaml.YAMLError as exc:
+    except YAMLError as exc:
         raise PlatformError(f"platform file {path} is not valid YAML: {exc}") from None
     if not isinstance(data, dict):
         raise PlatformError(f"platform file {path} must be a YAML mapping (id, name, decks, ...)")
