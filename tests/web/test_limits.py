@@ -67,11 +67,23 @@ def test_page_loads_only_local_assets_and_never_uses_inner_html():
     html = (STATIC_DIR / "index.html").read_text(encoding="utf-8")
     for url in re.findall(r'(?:src|href)="([^"]+)"', html):
         assert url.startswith(("/static/", "data:")), url
-    script = (STATIC_DIR / "app.js").read_text(encoding="utf-8")
-    code = re.sub(r"/\*.*?\*/|//[^\n]*", "", script, flags=re.S)  # comments may name them
-    assert ".innerHTML" not in code and "outerHTML" not in code
-    assert "insertAdjacentHTML" not in code and "document.write" not in code
-    assert "http://" not in script and "https://" not in script
+    scripts = sorted((STATIC_DIR / "js").glob("*.js"))
+    assert scripts
+    for path in scripts:
+        script = path.read_text(encoding="utf-8")
+        code = re.sub(r"/\*.*?\*/|//[^\n]*", "", script, flags=re.S)  # comments may name them
+        assert ".innerHTML" not in code and "outerHTML" not in code, path.name
+        assert "insertAdjacentHTML" not in code and "document.write" not in code, path.name
+        assert "http://" not in script and "https://" not in script, path.name
+
+
+def test_the_page_loads_every_script_once_and_core_first():
+    html = (STATIC_DIR / "index.html").read_text(encoding="utf-8")
+    loaded = re.findall(r'<script src="/static/js/([^"]+)" defer></script>', html)
+    on_disk = sorted(p.name for p in (STATIC_DIR / "js").glob("*.js"))
+    assert sorted(loaded) == on_disk  # a file left out would fail only when its code runs
+    assert len(set(loaded)) == len(loaded)
+    assert loaded[0] == "core.js"  # the shared state and helpers every other script uses
 
 
 def test_options_name_providers_but_never_send_keys(store_path, monkeypatch):
