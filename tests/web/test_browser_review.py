@@ -39,29 +39,42 @@ def run_count(live_server: str) -> int:
 
 # --- 1. review integrity ----------------------------------------------------------------
 
-@pytest.mark.skip(reason="flaky: fails 4 of 5 runs on its own (the held long polls never bring "
-                  "the 'new run waits' note); to be fixed before this test gates again")
-def test_an_opened_earlier_run_is_not_replaced_when_a_job_finishes(page, live_server):
+# The user opens an earlier run (a) before the answer to Translate is back, (b) while the
+# job runs: either way the job's result must not replace the review. The held requests make
+# each moment certain (the flaky form of this test waited only for the disabled button, so
+# it tested (a) or (b) by chance, and (a) replaced the review).
+@pytest.mark.parametrize("held_url", ["**/api/translate", "**/api/jobs/*/wait*"],
+                         ids=["before-the-job-starts", "while-the-job-runs"])
+def test_an_opened_earlier_run_is_not_replaced_when_a_job_finishes(page, live_server, held_url):
     first = run_to_review(page, SHORT)
     held: list = []
 
-    def hold(route) -> None:  # the job's news waits until the test lets it through
+    def hold(route) -> None:  # the request waits until the test lets it through
         held.append(route)
 
-    page.route("**/api/jobs/*/wait*", hold)
+    page.route(held_url, hold)
     page.click("#tab-protocol")
     page.fill("#protocol-text", OTHER)
     page.click("#translate")
     page.wait_for_function("document.querySelector('#translate').disabled")
+    if "wait" in held_url:
+        page.wait_for_function("sessionStorage.getItem('plateflow.job')")  # the job is followed
     page.goto(page.url.split("#")[0] + f"#/review/{first}")  # same page: a hash change
     page.wait_for_function(f"location.hash === '#/review/{first}'")
     assert first in page.text_content("#review-title")
+    for _ in range(100):  # the held request has reached the route (it may still be on its way)
+        if held:
+            break
+        page.wait_for_timeout(50)
+    assert held, f"no request to {held_url} was made"
     for route in held:
         route.continue_()
-    page.unroute("**/api/jobs/*/wait*", hold)
+    page.unroute(held_url, hold)
     page.wait_for_selector("#thread .turn.note", state="attached", timeout=60_000)
+    assert "still shows run " + first in page.text_content("#thread .turn.note")
     assert first in page.text_content("#review-title")  # still the run the user opened
     assert page.evaluate("location.hash") == f"#/review/{first}"
+    assert page.is_enabled("#translate")  # the job is over; only the review stayed
 
 
 def test_approval_names_run_and_digest_and_a_stale_digest_is_refused(page, live_server):

@@ -17,7 +17,7 @@ const state = {
   seenEvents: 0,
   run: null,              // the run shown in the review: changes only when the user asks
   submitting: false,      // a Translate request is on its way (a double click starts one job)
-  pinned: false,          // the user opened another run while the job runs: keep showing it
+  pinned: false,          // the user chose a review after Translate: the job's result must not replace it
   editedFrom: "",         // the run whose text and layout the editor holds, if any
   values: [],             // values the text leaves out, as `translate --set` settings
   undo: [], redo: [],     // layout views before / after each change of the plate
@@ -45,6 +45,11 @@ function el(tag, props, ...children) {
   return node;
 }
 const $ = (id) => document.getElementById(id);
+// A translation is on its way from the click on Translate (the request not answered
+// yet) to its last event; a review the user opens in that time stays on screen.
+function jobPending() { return !!(state.submitting || state.job); }
+function pinReview() { if (jobPending()) state.pinned = true; }
+
 function clear(node) { while (node.firstChild) node.removeChild(node.firstChild); return node; }
 
 class ApiError extends Error {

@@ -13,6 +13,7 @@ async function translate() {
     values: state.values, edited_from: state.editedFrom,
   };
   state.submitting = true;
+  state.pinned = false;  // a new job: its result opens unless the user opens a review meanwhile
   $("translate").disabled = true;
   let job;
   try {
@@ -32,7 +33,6 @@ function startFollowing(id) {
   state.job = id;
   state.seenEvents = 0;
   state.stage = null;
-  state.pinned = false;
   try { sessionStorage.setItem(JOB_KEY, id); } catch (err) { /* no storage: no reattach */ }
   $("translate").disabled = true;
   $("cancel").disabled = false;
@@ -118,5 +118,8 @@ async function reattach() {
     return;
   }
   addTurn(el("div", { class: "turn note", attrs: { role: "status" }, text: `Reconnected to the translation started before the reload (job ${id}).` }));
+  // A review on screen at the reload was one the user chose while the job ran (a job's
+  // result only opens at its end): it stays, as it would have without the reload.
+  if (/^#\/review\/./.test(location.hash)) state.pinned = true;
   startFollowing(job.id);
 }

@@ -36,7 +36,7 @@ async function route() {
   const [view, rawId] = location.hash.replace(/^#\/?/, "").split("/");
   const id = rawId ? decodeURIComponent(rawId) : "";
   if (view === "review" && id) {
-    if (state.job) state.pinned = true;  // the user chose this review while a job runs
+    pinReview();  // the user chose this review while a job is on its way
     if (!state.run || state.run.run_id !== id) await openRun(id, { route: false });
     showView("review");
   } else if (view === "runs" && id) {

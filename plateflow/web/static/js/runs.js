@@ -24,7 +24,7 @@ async function loadRuns() {
 // Opening a run is the user's choice: while a job runs, its result will not replace it.
 async function openRun(id, options) {
   const run = await api("GET", `/api/runs/${encodeURIComponent(id)}`);
-  if (state.job) state.pinned = true;
+  pinReview();
   renderReview(run);
   showView("review");
   if (!options || options.route !== false) navigate(hashFor("review"));
