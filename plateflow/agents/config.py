@@ -133,6 +133,15 @@ class ServerSettings(BaseModel):
     per_client: int | None = Field(default=None, ge=1, le=100)
 
 
+class StoreSettings(BaseModel):
+    """``[store]``: where runs are kept (read by :mod:`plateflow.store.location`)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    url: str | None = Field(default=None, description=(
+        "Run store: a SQLite path, sqlite:///PATH or postgresql://USER@HOST/DB."))
+
+
 _KEY_ENV = {
     "openai": "OPENAI_API_KEY",
     "anthropic": "ANTHROPIC_API_KEY",
@@ -161,6 +170,7 @@ class AgentConfig(BaseModel):
     client: ClientPolicy = Field(default_factory=ClientPolicy)
     prices: dict[str, Price] = Field(default_factory=dict)
     server: ServerSettings = Field(default_factory=ServerSettings, exclude=True)
+    store: StoreSettings = Field(default_factory=StoreSettings, exclude=True)
     keys: Keys = Field(default_factory=Keys, exclude=True, repr=False)
     source: str = Field(default="defaults", description="The file this came from.")
 

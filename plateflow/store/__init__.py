@@ -1,4 +1,4 @@
-"""The local run store (SQLite): runs, attempts, artifacts, approvals."""
+"""The run store (SQLite or PostgreSQL): runs, attempts, artifacts, approvals, web jobs."""
 
 from plateflow.store.runs import (
     Approval,
@@ -7,6 +7,8 @@ from plateflow.store.runs import (
     RunSummary,
     StoreError,
     default_store_path,
+    default_store_url,
 )
 
-__all__ = ["Approval", "Artifact", "RunStore", "RunSummary", "StoreError", "default_store_path"]
+__all__ = ["Approval", "Artifact", "RunStore", "RunSummary", "StoreError", "default_store_path",
+           "default_store_url"]

@@ -20,10 +20,13 @@ from __future__ import annotations
 import json
 import os
 import socket
-import sqlite3
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 from plateflow.loop.record import now_iso
+
+if TYPE_CHECKING:
+    from plateflow.store.backend import Connection
 
 INTERRUPTED = "interrupted"
 
@@ -87,7 +90,7 @@ def alive(host: str, pid: int, started: str) -> bool:
     return not (started and current and current != started)  # a reused pid is not the owner
 
 
-def track_owner(db: sqlite3.Connection, run_id: str, finished: bool) -> None:
+def track_owner(db: Connection, run_id: str, finished: bool) -> None:
     """Record this process as the owner of an unfinished run; forget it once finished."""
     if finished:
         db.execute("DELETE FROM run_owners WHERE run_id = ?", (run_id,))
@@ -98,7 +101,7 @@ def track_owner(db: sqlite3.Connection, run_id: str, finished: bool) -> None:
                "started=excluded.started", (run_id, host, pid, started))
 
 
-def mark_interrupted_runs(db: sqlite3.Connection) -> list[str]:
+def mark_interrupted_runs(db: Connection) -> list[str]:
     """Mark unfinished runs whose owning process is gone as interrupted; their ids."""
     rows = db.execute(
         "SELECT r.id, o.host, o.pid, o.started FROM runs r LEFT JOIN run_owners o "
@@ -106,57 +109,97 @@ def mark_interrupted_runs(db: sqlite3.Connection) -> list[str]:
     dead = [run_id for run_id, host, pid, started in rows
             if host is None or not alive(host, pid, started)]
     stamp = now_iso()
+    message = ("interrupted: the process running it ended before the run finished "
+               "(killed or crashed); translate the protocol again")
+    marked = []
     for run_id in dead:
-        message = ("interrupted: the process running it ended before the run finished "
-                   "(killed or crashed); translate the protocol again")
+        # The record JSON is edited here, not with SQLite's json_set, so that the same
+        # code runs on PostgreSQL; FOR UPDATE (PostgreSQL) keeps a concurrent recovery
+        # or a late save of the same run from interleaving with this one.
+        lock = " FOR UPDATE" if db.dialect == "postgresql" else ""
+        row = db.execute("SELECT record_json FROM runs WHERE id = ? AND finished_at IS NULL"
+                         + lock, (run_id,)).fetchone()
+        if row is None:
+            continue  # finished (or marked by another process) since the first look
+        record = json.loads(row[0])
+        record.update(finished_at=stamp, outcome=INTERRUPTED)
+        record["error"] = record.get("error") or message
         db.execute(
             "UPDATE runs SET finished_at = ?, outcome = ?, error = COALESCE(error, ?), "
-            "record_json = json_set(record_json, '$.finished_at', ?, '$.outcome', ?, "
-            "'$.error', COALESCE(json_extract(record_json, '$.error'), ?)) "
-            "WHERE id = ? AND finished_at IS NULL",
-            (stamp, INTERRUPTED, message, stamp, INTERRUPTED, message, run_id))
+            "record_json = ? WHERE id = ? AND finished_at IS NULL",
+            (stamp, INTERRUPTED, message, json.dumps(record), run_id))
         db.execute("DELETE FROM run_owners WHERE run_id = ?", (run_id,))
-    return dead
+        marked.append(run_id)
+    return marked
 
 
 # --- web jobs -------------------------------------------------------------------------------
 
-def save_job(db: sqlite3.Connection, *, job_id: str, kind: str, status: str, client: str,
+def save_job(db: Connection, *, job_id: str, kind: str, status: str, client: str,
              created_at: str, finished_at: str | None, run_id: str | None,
-             error: dict | None) -> None:
-    """Insert or update one web job's row (owned by this process)."""
+             error: dict | None, result: dict | None = None,
+             events: list[dict] | None = None) -> None:
+    """Insert or update one web job's row (owned by this process).
+
+    The result and events are kept too, so that any server process sharing the
+    store answers a poll of the job (several ``uvicorn`` workers on PostgreSQL).
+    """
     host, pid, started = me()
     db.execute(
         "INSERT INTO jobs (id, kind, status, client, created_at, finished_at, run_id, "
-        "error_json, host, pid, started) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
+        "error_json, result_json, events_json, host, pid, started) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
         "ON CONFLICT(id) DO UPDATE SET status=excluded.status, "
         "finished_at=excluded.finished_at, run_id=COALESCE(excluded.run_id, jobs.run_id), "
-        "error_json=excluded.error_json",
+        "error_json=excluded.error_json, result_json=excluded.result_json, "
+        "events_json=excluded.events_json",
         (job_id, kind, status, client, created_at, finished_at, run_id,
-         json.dumps(error) if error is not None else None, host, pid, started))
+         json.dumps(error) if error is not None else None,
+         json.dumps(result) if result is not None else None,
+         json.dumps(events or []), host, pid, started))
 
 
-def load_job(db: sqlite3.Connection, job_id: str) -> dict | None:
+def load_job(db: Connection, job_id: str) -> dict | None:
     """A stored job as the job API shows it, or None."""
-    row = db.execute("SELECT id, kind, status, created_at, finished_at, run_id, error_json "
-                     "FROM jobs WHERE id = ?", (job_id,)).fetchone()
+    row = db.execute("SELECT id, kind, status, created_at, finished_at, run_id, error_json, "
+                     "result_json, events_json, cancel_requested FROM jobs WHERE id = ?",
+                     (job_id,)).fetchone()
     if row is None:
         return None
     return {"id": row[0], "kind": row[1], "status": row[2], "created_at": row[3],
             "finished_at": row[4], "run_id": row[5],
-            "error": json.loads(row[6]) if row[6] else None}
+            "error": json.loads(row[6]) if row[6] else None,
+            "result": json.loads(row[7]) if row[7] else None,
+            "events": json.loads(row[8]) if row[8] else [],
+            "cancel_requested": bool(row[9])}
 
 
-def mark_interrupted_jobs(db: sqlite3.Connection) -> list[str]:
-    """Queued or running jobs of a server process that is gone become interrupted."""
+def request_cancel(db: Connection, job_id: str) -> bool:
+    """Flag an unfinished job for cancelling (its server process polls the flag)."""
+    cursor = db.execute("UPDATE jobs SET cancel_requested = 1 WHERE id = ? "
+                        "AND finished_at IS NULL", (job_id,))
+    return bool(cursor.rowcount)
+
+
+def mark_interrupted_jobs(db: Connection) -> list[str]:
+    """Queued or running jobs of a server process that is gone become interrupted.
+
+    Each update names the owner it found dead, so two processes recovering at once
+    (or a job another process just took over) never mark a live job.
+    """
     rows = db.execute("SELECT id, host, pid, started FROM jobs WHERE finished_at IS NULL"
                       ).fetchall()
-    dead = [job_id for job_id, host, pid, started in rows if not alive(host, pid, started)]
+    dead = [(job_id, host, pid) for job_id, host, pid, started in rows
+            if not alive(host, pid, started)]
     error = json.dumps({"kind": "Interrupted", "message": (
         "the server stopped before this job finished (restart or crash); start the "
         "translation again")})
     stamp = now_iso()
-    for job_id in dead:
-        db.execute("UPDATE jobs SET status = ?, finished_at = ?, error_json = ? WHERE id = ?",
-                   (INTERRUPTED, stamp, error, job_id))
-    return dead
+    marked = []
+    for job_id, host, pid in dead:
+        cursor = db.execute("UPDATE jobs SET status = ?, finished_at = ?, error_json = ? "
+                            "WHERE id = ? AND finished_at IS NULL AND host = ? AND pid = ?",
+                            (INTERRUPTED, stamp, error, job_id, host, pid))
+        if cursor.rowcount:
+            marked.append(job_id)
+    return marked

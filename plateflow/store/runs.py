@@ -1,145 +1,118 @@
-"""The SQLite run store: every translation run, its attempts, artifacts and approvals.
+"""The run store: every translation run, its attempts, artifacts, approvals and web jobs.
 
-Safe for concurrent writers (the web app and an evaluation sweep write at once, from
-threads or processes): the database runs in WAL mode, every operation opens its own
-short-lived connection with a busy timeout, and each write is one ``BEGIN
-IMMEDIATE`` transaction, so writers queue instead of failing.
-
-Path, in order: the ``path`` argument (``--store PATH``), ``$PLATEFLOW_HOME/runs.sqlite``,
+One API over two databases, chosen by a URL (see :mod:`plateflow.store.backend`):
+a path or ``sqlite:///PATH`` is a SQLite file, ``postgresql://USER@HOST/DB`` a
+PostgreSQL database.  Where, in order: the ``location`` argument (``--store URL``),
+``$PLATEFLOW_STORE``, ``[store] url`` in the config file, ``$PLATEFLOW_HOME/runs.sqlite``,
 ``~/.plateflow/runs.sqlite``.
+
+Safe for concurrent writers (the web app's server and worker processes and an
+evaluation sweep write at once): every operation opens its own short-lived
+connection and each write is one transaction.  SQLite runs in WAL mode with a busy
+timeout and takes the write lock at the start (writers queue instead of failing);
+PostgreSQL needs no more than its row locks.  The schema is brought up to date on
+open by numbered migrations (:mod:`plateflow.store.migrations`).
 """
 
 from __future__ import annotations
 
 import json
 import os
-import sqlite3
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict
-
-from plateflow.errors import InputError, PlateflowError
+from plateflow.errors import InputError
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
-from plateflow.store import liveness
-from plateflow.store.schema import ADDED_COLUMNS, DDL, SCHEMA_VERSION
+from plateflow.store import liveness, migrations
+from plateflow.store.backend import (
+    Connection,
+    StoreError,
+    StoreTarget,
+    connect,
+    db_errors,
+    parse_store_url,
+    transaction,
+)
+from plateflow.store.location import (
+    default_store_path,
+    default_store_url,
+    like_prefix,
+)
+from plateflow.store.models import Approval, Artifact, RunSummary
 
-BUSY_TIMEOUT_S = 30.0
-
-
-class StoreError(PlateflowError):
-    """The run store cannot be opened or written."""
-
-
-def like_prefix(prefix: str) -> str:
-    """A LIKE pattern matching values that start with ``prefix`` literally (ESCAPE '\\')."""
-    escaped = prefix.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
-    return escaped + "%"
-
-
-def default_store_path() -> Path:
-    home = os.environ.get("PLATEFLOW_HOME")
-    base = Path(home) if home else Path.home() / ".plateflow"
-    return base / "runs.sqlite"
-
-
-class RunSummary(BaseModel):
-    """One line of ``plateflow runs list``."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    id: str
-    created_at: str
-    protocol_name: str
-    protocol_sha256: str
-    parser: str
-    validator: str
-    mapping: str
-    outcome: str | None
-    passed: bool
-    attempts_used: int
-    error: str | None
-    approved: bool = False
-    verification: str | None = None
-
-
-class Artifact(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-    id: int
-    run_id: str
-    attempt: int | None
-    name: str
-    kind: str
-    created_by: str
-    created_at: str
-    data: Any
-
-
-class Approval(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-    id: int
-    run_id: str
-    approver: str
-    decision: Literal["approved", "rejected"]
-    note: str
-    approved_at: str
+__all__ = ["Approval", "Artifact", "RunStore", "RunSummary", "StoreError",
+           "default_store_path", "default_store_url"]
 
 
 class RunStore:
-    """Open (and create if needed) the store at ``path``."""
+    """Open (and create or migrate if needed) the store at ``location``.
 
-    def __init__(self, path: str | Path | None = None) -> None:
-        self.path = Path(path) if path else default_store_path()
+    ``location`` is a path, ``sqlite:///PATH`` or ``postgresql://...`` (default:
+    :func:`default_store_url`).  ``path`` is the SQLite file (None on PostgreSQL),
+    ``location`` the display form (a PostgreSQL URL without its password).
+
+    Other modules that keep their own tables in the store use the connection
+    contract: ``with store.connect() as db`` (autocommit reads) and ``with
+    store.write() as db`` (one transaction, committed on exit, rolled back on an
+    exception) yield a :class:`~plateflow.store.backend.Connection` whose
+    ``db.execute(sql, params)`` takes ``?`` placeholders on both databases and
+    returns a cursor (``fetchone``/``fetchall``/iteration/``rowcount``);
+    ``db.insert_id(sql, params)`` runs an INSERT and returns the new ``id``;
+    ``db.script(ddl)`` runs DDL written for SQLite on either.  Write portable SQL
+    (``ON CONFLICT``, not ``INSERT OR REPLACE``; no ``PRAGMA``).  Their tables are
+    created by a numbered migration in :mod:`plateflow.store.migrations`.
+    """
+
+    def __init__(self, location: str | os.PathLike[str] | None = None) -> None:
+        self.target: StoreTarget = parse_store_url(
+            location if location is not None else default_store_url())
+        self.path: Path | None = self.target.path
+        self.location = self.target.display
+        self.dialect = self.target.dialect
         try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            with self._connect() as db:
-                db.execute("PRAGMA journal_mode=WAL")
-                db.executescript(DDL)
-                for table, column, kind in ADDED_COLUMNS:
-                    have = {r[1] for r in db.execute(f"PRAGMA table_info({table})")}
-                    if column not in have:
-                        db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
-                db.executescript(liveness.DDL)
-                db.execute("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema', ?)",
-                           (str(SCHEMA_VERSION),))
-                found = db.execute("SELECT value FROM meta WHERE key='schema'").fetchone()[0]
+            if self.path is not None:
+                self.path.parent.mkdir(parents=True, exist_ok=True)
+                with connect(self.target) as db:
+                    db.execute("PRAGMA journal_mode=WAL")
+            migrations.migrate(self.target)
             self.recover()  # runs and jobs a killed process left "running"
-        except (OSError, sqlite3.Error) as exc:
-            raise StoreError(
-                f"cannot open the run store {self.path}: {exc} (pass --store PATH or set "
-                "$PLATEFLOW_HOME to a writable folder)"
-            ) from None
-        if int(found) > SCHEMA_VERSION:
-            raise StoreError(f"run store {self.path} has schema {found}, newer than this "
-                             f"plateflow ({SCHEMA_VERSION}): upgrade plateflow")
+        except StoreError:
+            raise
+        except (OSError, *db_errors()) as exc:
+            hint = ("pass --store PATH or set $PLATEFLOW_HOME to a writable folder"
+                    if self.path is not None else
+                    "check the server is running, the URL, and that the user may create "
+                    "tables in that database")
+            raise StoreError(f"cannot open the run store {self.location}: "
+                             f"{_first_line(exc)} ({hint})") from None
+
+    def __repr__(self) -> str:
+        return f"RunStore({self.location!r})"
 
     @contextmanager
-    def _connect(self) -> Iterator[sqlite3.Connection]:
-        db = sqlite3.connect(self.path, timeout=BUSY_TIMEOUT_S, isolation_level=None)
+    def connect(self) -> Iterator[Connection]:
+        """A connection for reads (autocommit); see the class docstring."""
         try:
-            db.execute(f"PRAGMA busy_timeout={int(BUSY_TIMEOUT_S * 1000)}")
-            db.execute("PRAGMA foreign_keys=ON")
-            yield db
-        finally:
-            db.close()
+            with connect(self.target) as db:
+                yield db
+        except db_errors() as exc:
+            raise StoreError(f"cannot read the run store {self.location}: "
+                             f"{_first_line(exc)}") from None
 
     @contextmanager
-    def _write(self) -> Iterator[sqlite3.Connection]:
+    def write(self) -> Iterator[Connection]:
+        """A connection inside one transaction; see the class docstring."""
         try:
-            with self._connect() as db:
-                db.execute("BEGIN IMMEDIATE")
-                try:
-                    yield db
-                except BaseException:
-                    db.execute("ROLLBACK")
-                    raise
-                db.execute("COMMIT")
-        except sqlite3.Error as exc:
-            raise StoreError(f"cannot write the run store {self.path}: {exc}") from None
+            with transaction(self.target) as db:
+                yield db
+        except db_errors() as exc:
+            raise StoreError(f"cannot write the run store {self.location}: "
+                             f"{_first_line(exc)}") from None
+
+    _connect = connect  # the names modules and tests used before the contract
+    _write = write
 
     def recover(self) -> list[str]:
         """Mark runs and web jobs whose process is gone as interrupted; the run ids.
@@ -159,6 +132,11 @@ class RunStore:
         """A web job as last recorded, or None."""
         with self._connect() as db:
             return liveness.load_job(db, job_id)
+
+    def request_cancel(self, job_id: str) -> bool:
+        """Ask whichever server process runs the job to cancel it; False if finished."""
+        with self._write() as db:
+            return liveness.request_cancel(db, job_id)
 
     # --- runs ---------------------------------------------------------------------------
 
@@ -187,11 +165,11 @@ class RunStore:
             "record_json": record.model_dump_json(exclude={"attempts"}),
         }
         columns = ", ".join(row)
-        marks = ", ".join(f":{k}" for k in row)
+        marks = ", ".join("?" for _ in row)
         updates = ", ".join(f"{k}=excluded.{k}" for k in row if k != "id")
         with self._write() as db:
             db.execute(f"INSERT INTO runs ({columns}) VALUES ({marks}) "
-                       f"ON CONFLICT(id) DO UPDATE SET {updates}", row)
+                       f"ON CONFLICT(id) DO UPDATE SET {updates}", tuple(row.values()))
             liveness.track_owner(db, record.id, finished=record.finished_at is not None)
 
     def save_attempt(self, run_id: str, attempt: AttemptRecord) -> None:
@@ -201,10 +179,12 @@ class RunStore:
                         if u is not None)
         with self._write() as db:
             db.execute(
-                "INSERT OR REPLACE INTO attempts (run_id, number, started_at, passed, "
+                "INSERT INTO attempts (run_id, number, started_at, passed, "
                 "failed_stage, error, findings_json, parse_s, compile_s, simulate_s, "
                 "validate_s, input_tokens, output_tokens, cost_usd, record_json) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
+                "ON CONFLICT (run_id, number) DO UPDATE SET " + ", ".join(
+                    f"{c}=excluded.{c}" for c in _ATTEMPT_UPDATE),
                 (run_id, attempt.number, attempt.started_at, int(attempt.passed),
                  attempt.failed_stage, attempt.error,
                  json.dumps([f.model_dump(mode="json") for f in attempt.findings]),
@@ -213,14 +193,14 @@ class RunStore:
                  usage_in, usage_out, attempt.cost_usd, attempt.model_dump_json()),
             )
 
-    def _resolve_id(self, db: sqlite3.Connection, run_id: str) -> str:
+    def _resolve_id(self, db: Connection, run_id: str) -> str:
         rows = db.execute("SELECT id FROM runs WHERE id = ? OR id LIKE ? ESCAPE '\\' "
                           "ORDER BY id LIMIT 3", (run_id, like_prefix(run_id))).fetchall()
         exact = [r[0] for r in rows if r[0] == run_id]
         if exact:
             return exact[0]
         if not rows:
-            raise InputError(f"no run {run_id!r} in {self.path} (see 'plateflow runs list')")
+            raise InputError(f"no run {run_id!r} in {self.location} (see 'plateflow runs list')")
         if len(rows) > 1:
             raise InputError(f"run id {run_id!r} is ambiguous: give more characters")
         return rows[0][0]
@@ -288,11 +268,10 @@ class RunStore:
             raise InputError(f"artifact {name!r} is not JSON-serializable: {exc}") from None
         with self._write() as db:
             full = self._resolve_id(db, run_id)
-            cursor = db.execute(
+            return db.insert_id(
                 "INSERT INTO artifacts (run_id, attempt, name, kind, created_by, created_at, "
                 "data_json) VALUES (?, ?, ?, ?, ?, ?, ?)",
                 (full, attempt, name, kind, created_by, now_iso(), payload))
-            return int(cursor.lastrowid or 0)
 
     def artifacts(self, run_id: str, name: str | None = None) -> list[Artifact]:
         with self._connect() as db:
@@ -328,10 +307,10 @@ class RunStore:
                 raise InputError(f"run {full} NEEDS REVIEW: read its warnings and approve with "
                                  "the acknowledgement of each of them")
             stamp = now_iso()
-            cursor = db.execute(
+            new_id = db.insert_id(
                 "INSERT INTO approvals (run_id, approver, decision, note, approved_at) "
                 "VALUES (?, ?, ?, ?, ?)", (full, approver.strip(), decision, note, stamp))
-            return Approval(id=int(cursor.lastrowid or 0), run_id=full,
+            return Approval(id=new_id, run_id=full,
                             approver=approver.strip(), decision=decision, note=note,
                             approved_at=stamp)
 
@@ -342,3 +321,14 @@ class RunStore:
                               "approvals WHERE run_id = ? ORDER BY id", (full,)).fetchall()
         return [Approval(id=r[0], run_id=r[1], approver=r[2], decision=r[3], note=r[4],
                          approved_at=r[5]) for r in rows]
+
+
+_ATTEMPT_UPDATE = ("started_at", "passed", "failed_stage", "error", "findings_json", "parse_s",
+                   "compile_s", "simulate_s", "validate_s", "input_tokens", "output_tokens",
+                   "cost_usd", "record_json")
+
+
+def _first_line(exc: BaseException) -> str:
+    """A database error's message, first line only (psycopg adds context lines)."""
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
