@@ -56,9 +56,9 @@ def analyze(
     run: Annotated[str | None, typer.Option(
         "--run", help="Store the JSON result with this run (id or unique prefix).",
     )] = None,
-    store: Annotated[Path | None, typer.Option(
-        "--store", help="Run store file (default $PLATEFLOW_HOME/runs.sqlite or "
-        "~/.plateflow/runs.sqlite).",
+    store: Annotated[str | None, typer.Option(
+        "--store", help="Run store: a SQLite file or postgresql:// URL (default "
+        "$PLATEFLOW_STORE, [store] url, $PLATEFLOW_HOME/runs.sqlite, ~/.plateflow/runs.sqlite).",
     )] = None,
     cv_threshold: Annotated[float, typer.Option(
         "--cv-threshold", help="Flag replicate groups whose CV (%) is above this.",

@@ -39,7 +39,7 @@ def eval_command(
         "to one endpoint (overrides [client] min_interval_s)."),
     out: Path = typer.Option(Path("eval-out"), "--out", "-o", help="Folder for results.json "
                              "and the report."),
-    store: Path | None = typer.Option(None, "--store", help="Makes the sweep resumable. "
+    store: str | None = typer.Option(None, "--store", help="Makes the sweep resumable. "
                                       + STORE_HELP),
     platform: str = typer.Option("bioforge", "--platform", "-p", help="Robot platform id or "
                                  "YAML file."),
@@ -134,7 +134,7 @@ def eval_command(
     meta = {
         "cases_dir": str(cases_dir), "platform": robot.id, "attempts": attempts,
         "command": "plateflow " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
-        "store": str(run_store.path), "site": measurement_site(),
+        "store": run_store.location, "site": measurement_site(),
         "notes": [*note, *[f"not finished (retried on the next run): {f}" for f in failures]],
     }
     results = write_results(out, rows, meta)

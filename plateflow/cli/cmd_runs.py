@@ -7,31 +7,34 @@ from pathlib import Path
 
 import typer
 
-from plateflow.cli.common import guarded, write_atomic
+from plateflow.cli.common import STORE_HELP, guarded, write_atomic
 from plateflow.cli.main import app
 
 runs_app = typer.Typer(
     name="runs",
     help=(
-        "Look at past translation runs kept in the run store (SQLite).\n\n"
+        "Look at past translation runs kept in the run store (SQLite or PostgreSQL).\n\n"
         "Examples:\n\n"
         "  plateflow runs list\n\n"
         "  plateflow runs show 20261213-214512 --calls\n\n"
         "  plateflow runs export 20261213-214512 -o again/\n\n"
-        "The store is --store PATH, else $PLATEFLOW_HOME/runs.sqlite, else "
-        "~/.plateflow/runs.sqlite. A run id may be shortened to any unique prefix."
+        "The store is --store PATH or URL (postgresql://USER@HOST/DB), else "
+        "$PLATEFLOW_STORE, else [store] url in the config file, else "
+        "$PLATEFLOW_HOME/runs.sqlite, else ~/.plateflow/runs.sqlite. A run id may be "
+        "shortened to any unique prefix."
     ),
     no_args_is_help=True,
 )
 app.add_typer(runs_app, name="runs")
 
-STORE_HELP = "Run store (SQLite). Default: $PLATEFLOW_HOME/runs.sqlite or ~/.plateflow/runs.sqlite."
 
 
-def _open(store: Path | None):
+def _open(store: str | None):
     from plateflow.store import RunStore
+    from plateflow.store.backend import parse_store_url
 
-    if store is not None and not Path(store).exists():
+    target = parse_store_url(store) if store is not None else None
+    if target is not None and target.path is not None and not target.path.exists():
         from plateflow.errors import InputError
 
         raise InputError(f"run store {store} does not exist (runs are saved by 'plateflow "
@@ -42,7 +45,7 @@ def _open(store: Path | None):
 @runs_app.command("list")
 @guarded
 def list_runs(
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
     limit: int = typer.Option(20, "--limit", "-n", help="How many (newest first)."),
     outcome: str | None = typer.Option(None, "--outcome",
                                        help='Only this outcome, e.g. "final fail".'),
@@ -74,7 +77,7 @@ def list_runs(
 @guarded
 def show_run(
     run_id: str = typer.Argument(..., help="Run id or a unique prefix."),
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
     calls: bool = typer.Option(False, "--calls", help="Also print every model call."),
     as_json: bool = typer.Option(False, "--json", help="The full record as JSON."),
 ) -> None:
@@ -129,7 +132,7 @@ def show_run(
 def export_run(
     run_id: str = typer.Argument(..., help="Run id or a unique prefix."),
     out: Path = typer.Option(..., "--out", "-o", help="Output folder."),
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
 ) -> None:
     """Write a stored run's outputs again (as translate wrote them) plus record.json.
 
@@ -159,7 +162,7 @@ def approve_run(
     acknowledge_warnings: bool = typer.Option(
         False, "--acknowledge-warnings", help="Needed to approve a NEEDS REVIEW run: you read "
         "each of its warnings ('plateflow runs show ID')."),
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
 ) -> None:
     """Record that a person approved a verified run for execution (or rejected it).
 

@@ -38,8 +38,9 @@ def serve(
     host: str = typer.Option("127.0.0.1", help="Address to bind; keep the default unless "
                              "others must reach the page (there is no login)."),
     port: int = typer.Option(8000, min=0, max=65535, help="TCP port (0 picks a free one)."),
-    store: Path | None = typer.Option(None, "--store", help="SQLite run store (default: "
-                                      "$PLATEFLOW_HOME/runs.sqlite or ~/.plateflow/runs.sqlite)."),
+    store: str | None = typer.Option(None, "--store", help="Run store: a SQLite file or "
+                                      "postgresql://USER@HOST/DB (default: $PLATEFLOW_STORE, "
+                                      "[store] url, $PLATEFLOW_HOME/runs.sqlite)."),
     platform: str = typer.Option("bioforge", help="Platform id or YAML file for the compiler."),
     model: list[str] = typer.Option(
         [], "--model", "-m", help="A model spec the page may use as parser or validator "

@@ -42,7 +42,7 @@ def translate(
     samples: str = typer.Option(
         "auto", "--samples", help="Who dispenses the layout's standards and samples: robot, "
         "manual (you pipette them at a pause) or auto (robot when they fit the reservoirs)."),
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
     no_store: bool = typer.Option(False, "--no-store", help="Keep no record of this run."),
     config: Path | None = typer.Option(
         None, "--config", help="Model config (TOML). Default: $PLATEFLOW_CONFIG or "
@@ -152,17 +152,17 @@ def translate(
                             "--accept-warnings")
         if run_store is not None:
             run_store.save_run(record)
-    written = write_outputs(record, out, run_store.path if run_store else None)
+    written = write_outputs(record, out, run_store.location if run_store else None)
     # Only a robot with a backend has anything to release; others skip importing the export
     # package (a third of a verified run's start-up).
     released = release(record, out) if robot.backend is not None else []
-    _summary(record, written.folder, released, run_store.path if run_store else None)
+    _summary(record, written.folder, released, run_store.location if run_store else None)
     if outcome is not Outcome.VERIFIED and not (outcome is Outcome.NEEDS_REVIEW
                                                 and accept_warnings):
         raise typer.Exit(code=outcome.exit_code)
 
 
-def _summary(record, folder: Path, released: list[Path], store: Path | None) -> None:
+def _summary(record, folder: Path, released: list[Path], store: str | None) -> None:
     from plateflow.loop.outcome import record_outcome, releasable
     from plateflow.model.outcome import Outcome
 

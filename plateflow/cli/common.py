@@ -26,9 +26,10 @@ F = TypeVar("F", bound=Callable[..., Any])
 MAX_INPUT_BYTES = 1_000_000
 """Protocol texts above this size are refused (a kit manual is a few kB)."""
 
-STORE_HELP = ("Run store (SQLite). Default: $PLATEFLOW_HOME/runs.sqlite, else "
-              "~/.plateflow/runs.sqlite, which every checkout and user session on this "
-              "machine shares.")
+STORE_HELP = ("Run store: a SQLite file, sqlite:///PATH or postgresql://USER@HOST/DB. Default: "
+              "$PLATEFLOW_STORE, else [store] url in the config file, else "
+              "$PLATEFLOW_HOME/runs.sqlite, else ~/.plateflow/runs.sqlite, which every "
+              "checkout and user session on this machine shares.")
 
 EXTRA_OF_MODULE = {
     "numpy": "analysis", "scipy": "analysis", "matplotlib": "analysis", "openpyxl": "analysis",
@@ -149,21 +150,26 @@ def check_out_file(out: Path, example: str = "protocol.py") -> None:
         raise InputError(f"--out {out}: {parent} is a file, not a folder")
 
 
-def store_note(path: Path | None) -> str:
+def store_note(path: str | Path | None) -> str:
     """One line saying which run store a command uses and how to choose another."""
     import os
 
     from plateflow.store import default_store_path
+    from plateflow.store.backend import parse_store_url
+    from plateflow.store.location import configured_store_url
 
     if path is not None:
-        return f"run store: {path} (--store)"
+        return f"run store: {parse_store_url(path).display} (--store)"
+    configured = configured_store_url()
+    if configured is not None:
+        return f"run store: {parse_store_url(configured[0]).display} ({configured[1]})"
     if os.environ.get("PLATEFLOW_HOME"):
         return f"run store: {default_store_path()} ($PLATEFLOW_HOME)"
     return (f"run store: {default_store_path()} (the default, shared on this machine; "
-            "set PLATEFLOW_HOME or pass --store for another)")
+            "set PLATEFLOW_STORE or PLATEFLOW_HOME, or pass --store, for another)")
 
 
-def open_store(path: Path | None, quiet: bool = False):
+def open_store(path: str | Path | None, quiet: bool = False):
     """Open the run store, printing its path once (on stderr) unless ``quiet``."""
     from plateflow.store import RunStore
 

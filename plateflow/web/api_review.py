@@ -18,6 +18,8 @@ router = APIRouter(prefix="/api", tags=["translate"])
 
 TICK_S = 0.03
 """How often a waiting request looks at its job: the latency it adds at most."""
+REMOTE_TICK_S = 0.25
+"""The same for a job another server process runs (each look is a read of the store)."""
 
 
 @router.get("/jobs/{job_id}/wait")
@@ -33,4 +35,4 @@ async def wait_job(job_id: str, request: Request, since: int = Query(0, ge=0),
         if (snapshot["events"] or snapshot["status"] in FINISHED
                 or time.monotonic() >= deadline or await request.is_disconnected()):
             return snapshot
-        await asyncio.sleep(TICK_S)
+        await asyncio.sleep(TICK_S if jobs.is_local(job_id) else REMOTE_TICK_S)

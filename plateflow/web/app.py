@@ -42,7 +42,7 @@ STATIC_DIR = Path(__file__).resolve().parent / "static"
 class Settings:
     """Server-side configuration; nothing here is ever sent to the page."""
 
-    store_path: Path | None
+    store_path: str | Path | None
     platform: str
     max_body_bytes: int
     max_jobs: int
@@ -56,8 +56,8 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
                config: AgentConfig | None = None) -> FastAPI:
     """Build the web app.
 
-    ``store_path`` is the SQLite run store (default: the store's own default,
-    ``$PLATEFLOW_HOME/runs.sqlite`` or ``~/.plateflow/runs.sqlite``).
+    ``store_path`` is the run store: a SQLite path or a ``postgresql://`` URL (default:
+    the store's own, see :func:`plateflow.store.default_store_url`).
     ``max_jobs`` translations run at once, each in its own worker process; at most
     ``max_queue`` more wait (default 8), and one client may have ``per_client``
     (default 2) unfinished; beyond that requests get 503 or 429.
@@ -83,7 +83,7 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
     app = FastAPI(title="plateflow", version=__version__, docs_url=None,
                   redoc_url=None, openapi_url="/api/openapi.json", lifespan=lifespan)
     app.state.settings = Settings(
-        store_path=Path(store_path) if store_path is not None else None,
+        store_path=store_path,
         platform=platform, max_body_bytes=max_body_bytes, max_jobs=max_jobs,
         models=allowed_models(models, config),
     )

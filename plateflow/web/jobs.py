@@ -33,12 +33,12 @@ from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from datetime import datetime
 from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
 from plateflow.errors import PlateflowError
+from plateflow.web import job_rows
 
 Status = Literal["queued", "running", "done", "failed", "cancelled", "interrupted"]
 FINISHED: tuple[Status, ...] = ("done", "failed", "cancelled", "interrupted")
@@ -187,10 +187,6 @@ def _mp_context() -> Any:
     return context
 
 
-def _iso(stamp: float | None) -> str | None:
-    return None if stamp is None else datetime.fromtimestamp(stamp).astimezone().isoformat()
-
-
 class JobManager:
     """Runs work functions with admission control and keeps their state for polling."""
 
@@ -271,8 +267,13 @@ class JobManager:
         cancel_sent: float | None = None
         outcome: tuple[Status, dict | None, dict | None] | None = None
         timed_out = False
+        next_flag_check = time.monotonic() + job_rows.CANCEL_POLL_S
         try:
             while outcome is None:
+                if cancel_sent is None and time.monotonic() >= next_flag_check:
+                    next_flag_check = time.monotonic() + job_rows.CANCEL_POLL_S
+                    if self._cancel_flagged(job.id):  # asked of another server process
+                        job.cancel_requested.set()
                 if job.cancel_requested.is_set() and cancel_sent is None:
                     cancel.set()
                     cancel_sent = time.monotonic()
@@ -293,6 +294,7 @@ class JobManager:
                 if kind == "event":
                     with self._lock:
                         job.events.append(payload)
+                    self._persist(job)  # another server process may be answering its polls
                 elif kind == "run":
                     with self._lock:
                         job.run_id = payload
@@ -321,15 +323,18 @@ class JobManager:
     # --- state -------------------------------------------------------------------------------
 
     def _persist(self, job: Job) -> None:
-        if self._store is None:
-            return
-        try:
-            self._store.save_job(job_id=job.id, kind=job.kind, status=job.status,
-                                 client=job.client, created_at=_iso(job.created) or "",
-                                 finished_at=_iso(job.finished), run_id=job.run_id,
-                                 error=job.error)
-        except PlateflowError:  # a busy or broken store must not fail the job itself
-            log.exception("job %s: could not record its state", job.id)
+        if self._store is not None:
+            with self._lock:
+                events = list(job.events)
+            job_rows.persist(self._store, job, events)
+
+    def _cancel_flagged(self, job_id: str) -> bool:
+        return self._store is not None and job_rows.cancel_flagged(self._store, job_id)
+
+    def is_local(self, job_id: str) -> bool:
+        """Whether this process runs (or ran recently) the job, so it answers from memory."""
+        with self._lock:
+            return job_id in self._jobs
 
     def _evict(self) -> None:
         finished = [j for j in self._jobs.values() if j.status in FINISHED]
@@ -347,17 +352,18 @@ class JobManager:
         stored = self._store.get_job(job_id)
         if stored is None:
             return None
-        return {"id": stored["id"], "kind": stored["kind"], "status": stored["status"],
-                "events": [], "event_count": 0, "result": None, "error": stored["error"],
-                "run_id": stored["run_id"], "created": stored["created_at"],
-                "finished": stored["finished_at"], "cancel_requested": False}
+        return job_rows.snapshot(stored, since)  # another server process's job, or a lost one
 
     def cancel(self, job_id: str) -> dict | None:
         """Ask a job to stop; a queued job never starts, a running one stops at its next check."""
         with self._lock:
             job = self._jobs.get(job_id)
-            if job is None:
+        if job is None:  # maybe another server process's: flag it in the shared row
+            if self._store is None or self.get(job_id) is None:
                 return None
+            job_rows.request_cancel(self._store, job_id)
+            return self.get(job_id)
+        with self._lock:
             if job.status not in FINISHED:
                 job.cancel_requested.set()
                 if job.status == "queued":
