@@ -92,3 +92,46 @@ def shared_dev() -> Path:
     if not SHARED_BENCHMARK.is_dir():
         pytest.skip("../shared/benchmark/dev is not present")
     return SHARED_BENCHMARK
+
+
+# --- the run store on both databases ---------------------------------------------------------
+
+def _pg_unavailable(reason: str) -> None:
+    """Skip a PostgreSQL test where no server is given; on CI (``CI=true``) fail instead."""
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"PostgreSQL store tests must run on CI: {reason}")
+    pytest.skip(f"no PostgreSQL server: {reason} (start one with: "
+                "export PLATEFLOW_TEST_PG_URL=$(.ci/postgres))")
+
+
+@pytest.fixture
+def pg_url():
+    """A PostgreSQL store URL in a fresh schema of ``$PLATEFLOW_TEST_PG_URL``'s database,
+    dropped after the test."""
+    import uuid
+
+    base = os.environ.get("PLATEFLOW_TEST_PG_URL", "").strip()
+    if not base:
+        _pg_unavailable("PLATEFLOW_TEST_PG_URL is not set")
+    try:
+        import psycopg
+    except ModuleNotFoundError:
+        _pg_unavailable("psycopg is not installed: pip install -e '.[postgres]'")
+    schema = f"test_{uuid.uuid4().hex[:12]}"
+    try:
+        with psycopg.connect(base, autocommit=True, connect_timeout=5) as db:
+            db.execute(f"CREATE SCHEMA {schema}")
+    except psycopg.Error as exc:
+        _pg_unavailable(f"{base} is not reachable ({str(exc).strip().splitlines()[0]})")
+    joiner = "&" if "?" in base else "?"
+    yield f"{base}{joiner}options=-csearch_path%3D{schema}"
+    with psycopg.connect(base, autocommit=True, connect_timeout=5) as db:
+        db.execute(f"DROP SCHEMA {schema} CASCADE")
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def store_url(request: pytest.FixtureRequest, tmp_path: Path) -> str:
+    """A fresh, empty run store on each database: a SQLite file, then PostgreSQL."""
+    if request.param == "sqlite":
+        return str(tmp_path / "runs.sqlite")
+    return request.getfixturevalue("pg_url")
