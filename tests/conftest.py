@@ -28,6 +28,7 @@ EXTRAS = {
     "openai": "llm", "anthropic": "llm", "httpx2": "llm",
     "fastapi": "web", "uvicorn": "web", "multipart": "web", "starlette": "web",
     "opentrons": "robots", "pylabrobot": "robots", "llama_cpp": "llamacpp",
+    "psycopg": "postgres",
 }
 """Top-level module -> the pyproject extra that provides it."""
 

@@ -48,7 +48,11 @@ def serve(
         "$PLATEFLOW_SERVE_MODELS (comma-separated), then [server] models in the config "
         "file, then openai:gpt-4.1 / anthropic:claude-sonnet-4-6 if their key is set."),
     workers: int = typer.Option(2, "--workers", min=1, max=32,
-                                help="Translations run at once (one worker process each)."),
+                                help="Translations run at once per server process (one "
+                                "worker process each)."),
+    processes: int = typer.Option(1, "--processes", min=1, max=32,
+                                  help="Server processes (uvicorn workers) sharing the store; "
+                                  "more than 1 wants a PostgreSQL store (see docs/deploy.md)."),
     max_queue: int | None = typer.Option(None, "--max-queue", min=0, max=1000,
                                          help="Translations that may wait (default 8); "
                                          "more get HTTP 503."),
@@ -68,6 +72,8 @@ def serve(
       plateflow serve --port 8080 --store runs.sqlite
 
       plateflow serve -m openai:gpt-4.1 -m openai-compatible:http://127.0.0.1:8080/v1#qwen2.5
+
+      plateflow serve --processes 4 --store postgresql://plateflow@db.lab/plateflow
 
     Everything runs locally; API keys for LLM parsers are read from this server's
     environment (OPENAI_API_KEY, ANTHROPIC_API_KEY) and never sent to the page. A
@@ -95,4 +101,22 @@ def serve(
     if port == 0:
         port = _free_port(host)
     typer.echo(f"plateflow web app on http://{host}:{port} (Ctrl+C to stop)", err=True)
-    uvicorn.run(application, host=host, port=port, log_level=log_level)
+    if processes == 1:
+        uvicorn.run(application, host=host, port=port, log_level=log_level)
+        return
+    import os
+
+    from plateflow.store import default_store_url
+    from plateflow.store.backend import parse_store_url
+    from plateflow.web.factory import ENV, settings_env
+
+    if parse_store_url(store or default_store_url()).dialect == "sqlite":
+        typer.echo(f"note: {processes} server processes share one SQLite file; their writes "
+                   "queue on its lock (a PostgreSQL store scales further)", err=True)
+    # Each process builds its own app (uvicorn imports the factory in every worker).
+    os.environ[ENV] = settings_env(
+        config=str(config) if config else None, store_path=store, platform=platform,
+        allowed_hosts=allowed, models=model or None, max_jobs=workers, max_queue=max_queue,
+        per_client=per_client)
+    uvicorn.run("plateflow.web.factory:app_from_env", factory=True, workers=processes,
+                host=host, port=port, log_level=log_level)

@@ -90,9 +90,11 @@ class Job:
 class JobContext:
     """What a work function sees of its job: progress reporting and the cancel flag."""
 
-    def __init__(self, job: Job, lock: threading.Lock) -> None:
+    def __init__(self, job: Job, lock: threading.Lock,
+                 on_event: Callable[[Job], None] | None = None) -> None:
         self._job = job
         self._lock = lock
+        self._on_event = on_event  # writes the job's row, for other server processes
 
     @property
     def job_id(self) -> str:
@@ -102,6 +104,8 @@ class JobContext:
         """Append one progress event (e.g. an attempt that finished)."""
         with self._lock:
             self._job.events.append(event)
+        if self._on_event is not None:
+            self._on_event(self._job)
 
     def run_started(self, run_id: str) -> None:
         """The run the job is writing (so the job row can point to it)."""
@@ -244,7 +248,7 @@ class JobManager:
             if self.isolation == "process":
                 outcome = self._run_in_process(job, work)
             else:
-                outcome = _outcome(work, JobContext(job, self._lock), job.id)
+                outcome = _outcome(work, JobContext(job, self._lock, self._persist), job.id)
         except Exception as exc:  # starting the worker failed (e.g. work not picklable)
             log.exception("job %s could not start", job.id)
             outcome = ("failed", None, {"kind": "InternalError", "message": (

@@ -62,7 +62,11 @@ def home(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
 
 
 @pytest.fixture
-def store_path(home: Path) -> Path:
+def store_path(home: Path, request: pytest.FixtureRequest) -> Path | str:
+    """The app's run store: a SQLite file; with ``PLATEFLOW_TEST_WEB_STORE=postgresql`` a
+    fresh PostgreSQL schema instead (``.ci/run`` runs the store-using web tests both ways)."""
+    if os.environ.get("PLATEFLOW_TEST_WEB_STORE") == "postgresql":
+        return request.getfixturevalue("pg_url")
     return home / "runs.sqlite"
 
 
