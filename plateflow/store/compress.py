@@ -5,17 +5,20 @@ JSON for a 1536-well plate, growing with every command.  Stored as zlib-compress
 bytes it is ~40 times smaller (a plan repeats the same few command shapes), and
 compressing at level 1 costs less than writing the uncompressed text did.
 
-Rows written before compression hold the JSON as text; :func:`unpack` reads both, so
-an old store needs no migration.
+The packed copy is text (a marker, then base64 of the zlib stream), so the same TEXT
+column holds it on SQLite and PostgreSQL.  Rows written before compression hold the
+JSON itself; :func:`unpack` reads both, so an old store needs no migration.
 """
 
 from __future__ import annotations
 
+import base64
+import binascii
 import zlib
 
 from plateflow.errors import PlateflowError
 
-MAGIC = b"PFZ1"
+MAGIC = "PFZ1:"
 """Marks a packed value (and its format) so it is never mistaken for plain JSON bytes."""
 
 LEVEL = 1
@@ -26,21 +29,20 @@ class CorruptRecordError(PlateflowError):
     """A stored compressed record cannot be read back."""
 
 
-def pack(text: str) -> bytes:
-    """The JSON ``text`` as compressed bytes for a BLOB value."""
-    return MAGIC + zlib.compress(text.encode("utf-8"), LEVEL)
+def pack(text: str) -> str:
+    """The JSON ``text`` as a compressed, base64-encoded text value."""
+    return MAGIC + base64.b64encode(zlib.compress(text.encode("utf-8"), LEVEL)).decode("ascii")
 
 
 def unpack(value: str | bytes | memoryview) -> str:
     """The JSON text of a stored value: a packed copy, or text from an older row."""
-    if isinstance(value, str):
+    if not isinstance(value, str):
+        value = bytes(value).decode("utf-8", errors="strict")
+    if not value.startswith(MAGIC):
         return value
-    data = bytes(value)
-    if not data.startswith(MAGIC):
-        return data.decode("utf-8", errors="strict")
     try:
-        return zlib.decompress(data[len(MAGIC):]).decode("utf-8")
-    except (zlib.error, UnicodeDecodeError) as exc:
+        return zlib.decompress(base64.b64decode(value[len(MAGIC):], validate=True)).decode("utf-8")
+    except (zlib.error, binascii.Error, UnicodeDecodeError) as exc:
         raise CorruptRecordError(
             f"a stored record is damaged ({exc}): the run store file was changed outside "
             "plateflow; restore it from a backup or remove that run") from None

@@ -177,7 +177,7 @@ def test_the_stored_attempt_is_compressed_and_reads_back_the_same(record, tmp_pa
     with sqlite3.connect(store.path) as db:
         (raw,) = db.execute("SELECT record_json FROM attempts").fetchone()
     text = record.attempts[0].model_dump_json()
-    assert isinstance(raw, bytes) and len(raw) * 10 < len(text)
+    assert isinstance(raw, str) and raw.startswith("PFZ1:") and len(raw) * 10 < len(text)
     again = store.get_run(record.id)
     assert again.attempts[0].model_dump_json() == text
 
@@ -205,7 +205,7 @@ def test_pack_round_trips(text: str) -> None:
 
 def test_a_damaged_packed_value_is_one_clear_error() -> None:
     with pytest.raises(CorruptRecordError, match="damaged"):
-        unpack(pack("{}")[:-3] + b"xyz")
+        unpack(pack("{}")[:-3] + "xyz")
 
 
 @pytest.mark.parametrize("path", sorted(
