@@ -24,6 +24,7 @@ from pydantic import BaseModel, ConfigDict
 from plateflow.errors import InputError, PlateflowError
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
 from plateflow.store import liveness
+from plateflow.store.accounts import create_tables as create_account_tables
 from plateflow.store.schema import ADDED_COLUMNS, DDL, SCHEMA_VERSION
 
 BUSY_TIMEOUT_S = 30.0
@@ -104,6 +105,7 @@ class RunStore:
                     if column not in have:
                         db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
                 db.executescript(liveness.DDL)
+                create_account_tables(db)  # users, sessions, tokens, audit, sign-offs
                 db.execute("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema', ?)",
                            (str(SCHEMA_VERSION),))
                 found = db.execute("SELECT value FROM meta WHERE key='schema'").fetchone()[0]

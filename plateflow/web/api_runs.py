@@ -20,10 +20,13 @@ from plateflow.loop.outputs import write_outputs
 from plateflow.loop.record import RunRecord, now_iso
 from plateflow.model.outcome import Outcome
 from plateflow.store import RunStore
+from plateflow.store import audit as audit_log
+from plateflow.web.identity import audit, get_store
 from plateflow.web.pipeline import ROBOTS, run_view
 from plateflow.web.plan_digest import APPROVAL_ARTIFACT, approval_records, plan_digest
 from plateflow.web.report import report_markdown
 from plateflow.web.review import by_hand_view, verification_view
+from plateflow.web.signoff import approved_runs, check_not_author, signer, signoff_view
 
 router = APIRouter(prefix="/api/runs", tags=["runs"])
 
@@ -32,19 +35,12 @@ MEDIA = {".json": "application/json",
          ".txt": "text/plain; charset=utf-8"}
 
 
-def get_store(request: Request) -> RunStore:
-    """The app's run store, opened once (it opens a short connection per operation)."""
-    state = request.app.state
-    if getattr(state, "store", None) is None:
-        state.store = RunStore(state.settings.store_path)
-    return state.store
-
-
 class ApproveRequest(BaseModel):
     """An approval names what the reviewer saw: the run and the digest of its plan."""
 
     model_config = ConfigDict(extra="forbid")
-    by: str = Field(min_length=1, max_length=80, description="Who approves.")
+    by: str = Field(default="", max_length=80, description=(
+        "Who approves (single-user server; with accounts the signed-in account signs)."))
     note: str = Field(default="", max_length=2000)
     run_id: str = Field(min_length=1, max_length=80, description="The run the page showed.")
     digest: str = Field(min_length=64, max_length=64,
@@ -54,7 +50,7 @@ class ApproveRequest(BaseModel):
         description="Each warning of a NEEDS REVIEW run, as the page listed it.")
 
 
-def review_view(store: RunStore, record: RunRecord) -> dict:
+def review_view(store: RunStore, record: RunRecord, request: Request | None = None) -> dict:
     """The run view plus what a review needs to be trusted and redone: the outcome with the
     warnings to acknowledge, the plan digest, the approvals' details and the run's inputs."""
     view = run_view(record, store.approvals(record.id))
@@ -70,16 +66,17 @@ def review_view(store: RunStore, record: RunRecord) -> dict:
         "layout": record.layout.model_dump(mode="json"), "parser": record.parser,
         "validator": record.validator, "attempts": record.attempts_max,
     }
-    return view
+    return view if request is None else signoff_view(request, record.id, view)
 
 
 @router.get("")
 def list_runs(request: Request, limit: int = Query(50, ge=1, le=500)) -> dict:
     """Newest runs first."""
     runs = get_store(request).list_runs(limit=limit)
+    signed = approved_runs(request, [r.id for r in runs])  # a revoked approval is no approval
     return {"runs": [
         {"run_id": r.id, "created": r.created_at, "name": r.protocol_name, "outcome":
-         r.outcome or "running", "passed": r.passed, "approved": r.approved,
+         r.outcome or "running", "passed": r.passed, "approved": signed.get(r.id, r.approved),
          "verification": r.verification,
          "parser": r.parser, "validator": r.validator, "attempts": r.attempts_used,
          "error": r.error}
@@ -90,7 +87,7 @@ def list_runs(request: Request, limit: int = Query(50, ge=1, le=500)) -> dict:
 def get_run(run_id: str, request: Request) -> dict:
     """Everything the review shows of one run (``run_id`` may be a unique prefix)."""
     store = get_store(request)
-    return review_view(store, store.get_run(run_id))
+    return review_view(store, store.get_run(run_id), request)
 
 
 def _refuse(message: str) -> None:
@@ -101,9 +98,11 @@ def _refuse(message: str) -> None:
 def approve_run(run_id: str, body: ApproveRequest, request: Request) -> dict:
     """Record who approved the run, when, its outcome, each acknowledged warning and the
     plan digest; refused when the run or the digest is not the one the page showed, when
-    the run is REFUSED, and when a NEEDS REVIEW warning was not acknowledged."""
+    the run is REFUSED, when a NEEDS REVIEW warning was not acknowledged, when it has a live
+    approval already, and (with accounts) when the signer made the run."""
     store = get_store(request)
     record = store.get_run(run_id)
+    name, role, authenticated = signer(request, body.by)
     if body.run_id != record.id:
         _refuse(f"the approval names run {body.run_id} but was sent for run {record.id}: "
                 "reload the review and approve the run it shows")
@@ -119,16 +118,77 @@ def approve_run(run_id: str, body: ApproveRequest, request: Request) -> dict:
     if outcome is Outcome.NEEDS_REVIEW and missing:
         _refuse(f"run {record.id} NEEDS REVIEW: acknowledge each warning before approving "
                 f"({len(missing)} not acknowledged, first: {missing[0]})")
-    approval = store.approve(record.id, body.by, note=body.note,
+    live = audit_log.live_approval(store, record.id)
+    if live is not None:
+        _refuse(f"run {record.id} is approved already (by {live.account} at {live.at}): "
+                "revoke that approval first to sign it again")
+    check_not_author(request, record.id, name)
+    approval = store.approve(record.id, name, note=body.note,
                              acknowledge_warnings=outcome is Outcome.NEEDS_REVIEW)
+    signed = audit_log.sign(store, record.id, "approved", name, role=role,
+                            authenticated=authenticated, digest=digest, outcome=outcome.value,
+                            acknowledged=warnings, reason=body.note)
+    audit(request, "approve", record.id, f"signoff {signed.id}, {outcome.value}, plan "
+          f"{digest[:12]}, {len(warnings)} warning(s) acknowledged", who=name)
     if warnings:
         record.acknowledged = sorted(set(record.acknowledged) | set(warnings))
         store.save_run(record)
     store.attach(record.id, APPROVAL_ARTIFACT, {
         "by": approval.approver, "at": approval.approved_at or now_iso(),
         "outcome": outcome.value, "acknowledged": warnings, "digest": digest,
-        "approval_id": approval.id, "note": body.note}, created_by="web")
-    return review_view(store, store.get_run(record.id))
+        "approval_id": approval.id, "note": body.note, "signoff_id": signed.id,
+        "authenticated": authenticated}, created_by="web")
+    return review_view(store, store.get_run(record.id), request)
+
+
+class ReasonRequest(BaseModel):
+    """A rejection or a revocation: the run the page showed and why."""
+
+    model_config = ConfigDict(extra="forbid")
+    by: str = Field(default="", max_length=80, description="Who (single-user server only).")
+    run_id: str = Field(min_length=1, max_length=80)
+    reason: str = Field(min_length=1, max_length=2000)
+    signoff_id: str = Field(default="", max_length=40,
+                            description="The approval a revocation withdraws.")
+
+
+def _reasoned(run_id: str, body: ReasonRequest, request: Request) -> tuple:
+    store = get_store(request)
+    record = store.get_run(run_id)
+    if body.run_id != record.id:
+        _refuse(f"the request names run {body.run_id} but was sent for run {record.id}: "
+                "reload the review")
+    if not body.reason.strip():
+        raise HTTPException(400, "give a reason: the audit trail records why")
+    return store, record, signer(request, body.by)
+
+
+@router.post("/{run_id}/reject")
+def reject_run(run_id: str, body: ReasonRequest, request: Request) -> dict:
+    """Record that a reviewer rejected the run, with the reason."""
+    store, record, (name, role, authenticated) = _reasoned(run_id, body, request)
+    signed = audit_log.sign(store, record.id, "rejected", name, role=role,
+                            authenticated=authenticated, digest=plan_digest(store, record) or "",
+                            outcome=record_outcome(record).value, reason=body.reason)
+    store.approve(record.id, name, note=body.reason, decision="rejected")
+    audit(request, "reject", record.id, f"signoff {signed.id}: {body.reason}", who=name)
+    return review_view(store, store.get_run(record.id), request)
+
+
+@router.post("/{run_id}/revoke")
+def revoke_approval(run_id: str, body: ReasonRequest, request: Request) -> dict:
+    """Withdraw the run's live approval by a later record (the approval itself stays)."""
+    store, record, (name, role, authenticated) = _reasoned(run_id, body, request)
+    live = audit_log.live_approval(store, record.id)
+    if live is None:
+        _refuse(f"run {record.id} has no live approval to revoke")
+    target = body.signoff_id or live.id
+    signed = audit_log.sign(store, record.id, "revoked", name, role=role,
+                            authenticated=authenticated, digest=live.digest,
+                            outcome=live.outcome, reason=body.reason, revokes=target)
+    audit(request, "revoke", record.id, f"signoff {signed.id} revokes {target}: {body.reason}",
+          who=name)
+    return review_view(store, store.get_run(record.id), request)
 
 
 @router.get("/{run_id}/download/{name}")
@@ -139,12 +199,20 @@ def download(run_id: str, name: str, request: Request) -> Response:
     status = "verified" if releasable(record) else "UNVERIFIED"
     stem, _, ext = name.rpartition(".")
     filename = f"{record.id}-{stem}-{status}.{ext}"
+    robot = name.startswith("robot-") and name.endswith(".py")
+    response = _download(store, record, name, filename, robot)
+    audit(request, "export" if robot else "download", record.id, f"{name} ({status})")
+    return response
+
+
+def _download(store: RunStore, record: RunRecord, name: str, filename: str,
+              robot: bool) -> Response:
     if name == "report.md":
         text = report_markdown(record, store.approvals(record.id),
                                approval_records(store, record.id))
         return _file(text.encode("utf-8"), filename)
     with tempfile.TemporaryDirectory(prefix="plateflow-web-") as folder:
-        if name.startswith("robot-") and name.endswith(".py"):
+        if robot:
             return _robot_script(record, name.removeprefix("robot-").removesuffix(".py"),
                                  Path(folder))
         written = write_outputs(record, Path(folder))

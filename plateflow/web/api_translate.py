@@ -19,6 +19,7 @@ from plateflow.errors import InputError
 from plateflow.loop import MAX_ATTEMPTS
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import load_platform
+from plateflow.web.identity import actor, authored_work
 from plateflow.web.jobs import JobRefused
 from plateflow.web.models import NotAllowed, check_allowed, describe
 
@@ -81,12 +82,14 @@ def start_translation(body: TranslateRequest, request: Request) -> dict:
     from plateflow.loop.overrides import parse_setting
 
     user_values = [parse_setting(v) for v in body.values]  # a bad setting is refused now
-    work = partial(request.app.state.translation_work, text=body.text, layout=body.layout,
-                   parser=parser, validator=validator, attempts=body.attempts,
-                   name=body.name, store_path=settings.store_path, platform=settings.platform,
+    client = request.client.host if request.client else ""
+    # The run's author is recorded by the worker as soon as the run has its id.
+    work = partial(authored_work, work=request.app.state.translation_work,
+                   actor_name=actor(request), client=client, store_path=settings.store_path,
+                   text=body.text, layout=body.layout, parser=parser, validator=validator,
+                   attempts=body.attempts, name=body.name, platform=settings.platform,
                    config=request.app.state.config, user_values=user_values,
                    edited_from=body.edited_from)
-    client = request.client.host if request.client else ""
     try:
         return request.app.state.jobs.submit("translate", work, client=client)
     except JobRefused as exc:

@@ -23,7 +23,16 @@ from starlette.middleware.trustedhost import TrustedHostMiddleware
 from plateflow import __version__
 from plateflow.agents.config import AgentConfig, load_config
 from plateflow.model.platform import load_platform
-from plateflow.web import api_layout, api_review, api_runs, api_translate, error_handlers
+from plateflow.web import (
+    api_admin,
+    api_auth,
+    api_layout,
+    api_review,
+    api_runs,
+    api_translate,
+    error_handlers,
+)
+from plateflow.web.access import AccessControl
 from plateflow.web.jobs import JobManager
 from plateflow.web.limits import (
     MAX_BODY_BYTES,
@@ -47,13 +56,16 @@ class Settings:
     max_body_bytes: int
     max_jobs: int
     models: tuple[str, ...] = ("rules",)
+    accounts: bool = False
+    cookie_secure: bool | None = None
 
 
 def create_app(store_path: str | Path | None = None, *, platform: str = "bioforge",
                max_body_bytes: int = MAX_BODY_BYTES, max_jobs: int = 2,
                allowed_hosts: list[str] | None = None, models: list[str] | None = None,
                max_queue: int | None = None, per_client: int | None = None,
-               config: AgentConfig | None = None) -> FastAPI:
+               config: AgentConfig | None = None, accounts: bool = False,
+               cookie_secure: bool | None = None) -> FastAPI:
     """Build the web app.
 
     ``store_path`` is the SQLite run store (default: the store's own default,
@@ -66,6 +78,9 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
     config file's ``[server] models``).  ``config`` defaults to :func:`load_config`.
     ``allowed_hosts`` restricts the Host header (``plateflow serve`` passes the
     loopback names, which blocks DNS-rebinding pages from reaching the API).
+    ``accounts`` turns on login, roles and CSRF (:mod:`plateflow.web.access`; a shared
+    server); ``cookie_secure`` forces the cookies' Secure flag on or off (default: on
+    when the request came over https).
 
     Example::
 
@@ -85,7 +100,7 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
     app.state.settings = Settings(
         store_path=Path(store_path) if store_path is not None else None,
         platform=platform, max_body_bytes=max_body_bytes, max_jobs=max_jobs,
-        models=allowed_models(models, config),
+        models=allowed_models(models, config), accounts=accounts, cookie_secure=cookie_secure,
     )
     app.state.config = config
     app.state.translation_work = run_translation  # what a job runs (a seam for tests)
@@ -98,6 +113,8 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
     app.include_router(api_translate.router)
     app.include_router(api_review.router)  # long polling of jobs
     app.include_router(api_runs.router)
+    app.include_router(api_auth.router)
+    app.include_router(api_admin.router)
 
     @app.api_route("/", methods=["GET", "HEAD"], include_in_schema=False)
     def index() -> FileResponse:
@@ -107,7 +124,9 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
 
     # The last added runs first: security headers wrap every response (refusals included),
     # the size limit runs before anything reads the body, the origin check before any
-    # state changes, and CatchErrors answers a bug with a 500 that keeps the connection.
+    # state changes, and CatchErrors answers a bug with a 500 that keeps the connection;
+    # AccessControl (login, role, CSRF) sits inside all of them, just before the routes.
+    app.add_middleware(AccessControl)
     app.add_middleware(CatchErrors)
     app.add_middleware(SameOrigin)
     if allowed_hosts:
