@@ -27,7 +27,7 @@ EXTRAS = {
     "hypothesis": "dev", "playwright": "dev", "httpx": "dev",
     "openai": "llm", "anthropic": "llm", "httpx2": "llm",
     "fastapi": "web", "uvicorn": "web", "multipart": "web", "starlette": "web",
-    "opentrons": "robots", "pylabrobot": "robots", "llama_cpp": "llamacpp",
+    "opentrons": "robots", "pylabrobot": "robots", "llama_cpp": "llamacpp", "argon2": "lab",
 }
 """Top-level module -> the pyproject extra that provides it."""
 

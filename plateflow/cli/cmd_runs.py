@@ -121,7 +121,29 @@ def show_run(
     for approval in runs.approvals(record.id):
         lines.append(f"  {approval.decision} by {approval.approver} at {approval.approved_at}"
                      + (f": {approval.note}" if approval.note else ""))
+    lines += _audit_lines(runs, record.id)
     typer.echo("\n".join(lines))
+
+
+def _audit_lines(runs, run_id: str) -> list[str]:
+    """The run's sign-offs and audit events (who made, approved, exported it, and when)."""
+    from plateflow.store import audit
+
+    lines = []
+    for item in audit.signoffs(runs, run_id):
+        signed = "signed in" if item.authenticated else "typed name"
+        what = f"revokes {item.revokes}" if item.decision == "revoked" else \
+            f"{item.outcome}, plan {item.digest[:12] or '-'}"
+        lines.append(f"  sign-off {item.id} {item.decision} by {item.account} ({signed}) at "
+                     f"{item.at}: {what}" + (f"; {item.reason}" if item.reason else "")
+                     + (f"; acknowledged {len(item.acknowledged)} warning(s)"
+                        if item.acknowledged else ""))
+    events = audit.events(runs, obj=run_id)
+    if events:
+        lines.append("  audit trail:")
+    for event in events:
+        lines.append(f"    {event.at}  {event.actor:<16} {event.kind:<9} {event.detail}")
+    return lines
 
 
 @runs_app.command("export")
@@ -165,8 +187,18 @@ def approve_run(
 
     Example: plateflow runs approve 20261213-214512 --by "J. Doe"
     """
-    approval = _open(store).approve(run_id, by, note=note,
-                                    decision="rejected" if reject else "approved",
-                                    acknowledge_warnings=acknowledge_warnings)
+    from plateflow.store import audit
+
+    runs = _open(store)
+    decision = "rejected" if reject else "approved"
+    approval = runs.approve(run_id, by, note=note, decision=decision,
+                            acknowledge_warnings=acknowledge_warnings)
+    # The sign-off names a typed name (not an account): a shared server signs with accounts.
+    record = runs.get_run(approval.run_id)
+    signed = audit.sign(runs, approval.run_id, decision, approval.approver,
+                        outcome=record.verification.value if record.verification else "",
+                        reason=note or ("rejected on the command line" if reject else ""))
+    audit.record(runs, "reject" if reject else "approve", approval.approver, approval.run_id,
+                 f"signoff {signed.id} (command line)")
     typer.echo(f"run {approval.run_id} {approval.decision} by {approval.approver} at "
                f"{approval.approved_at}")

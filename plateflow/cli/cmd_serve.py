@@ -35,8 +35,8 @@ def _free_port(host: str) -> int:
 @app.command()
 @guarded
 def serve(
-    host: str = typer.Option("127.0.0.1", help="Address to bind; keep the default unless "
-                             "others must reach the page (there is no login)."),
+    host: str = typer.Option("127.0.0.1", help="Address to bind; any but loopback needs "
+                             "accounts (login, roles): see 'plateflow users'."),
     port: int = typer.Option(8000, min=0, max=65535, help="TCP port (0 picks a free one)."),
     store: Path | None = typer.Option(None, "--store", help="SQLite run store (default: "
                                       "$PLATEFLOW_HOME/runs.sqlite or ~/.plateflow/runs.sqlite)."),
@@ -57,6 +57,16 @@ def serve(
     config: Path | None = typer.Option(None, "--config", help="Model config (TOML). Default: "
                                        "$PLATEFLOW_CONFIG or ~/.plateflow/config.toml."),
     log_level: str = typer.Option("warning", help="uvicorn log level."),
+    accounts: bool | None = typer.Option(
+        None, "--accounts/--no-accounts", help="Require login (accounts of the run store). "
+        "Default: on for any address but loopback, where it cannot be turned off."),
+    cookie_secure: bool | None = typer.Option(
+        None, "--cookie-secure/--no-cookie-secure", help="Secure flag of the login cookies. "
+        "Default: on when the request came over https (behind a TLS proxy, run with "
+        "--forwarded-allow-ips so the scheme is known, or pass --cookie-secure)."),
+    forwarded_allow_ips: str | None = typer.Option(
+        None, "--forwarded-allow-ips", help="The TLS proxy's address whose X-Forwarded-Proto "
+        "and -For headers are trusted (uvicorn's option of the same name)."),
 ) -> None:
     """Start the web app: paste a protocol, lay out the plate, review and approve.
 
@@ -81,17 +91,38 @@ def serve(
             f"the web app needs its extras ({exc.name} is missing): pip install 'plateflow[web]'"
         ) from None
     allowed = LOOPBACK_NAMES if _is_loopback(host) else None
-    if allowed is None:
-        typer.echo(f"warning: binding {host}: anyone who can reach this address can use the app "
-                   "(there is no login)", err=True)
+    if allowed is None and accounts is False:
+        raise InputError(f"binding {host} without accounts would let anyone who reaches it "
+                         "approve runs: drop --no-accounts (see 'plateflow users --help')")
+    with_accounts = accounts if accounts is not None else allowed is None
+    if with_accounts:
+        _check_first_admin(host, store)
     from plateflow.agents.config import load_config
 
     application = create_app(store_path=store, platform=platform, allowed_hosts=allowed,
                              models=model or None, max_jobs=workers, max_queue=max_queue,
-                             per_client=per_client, config=load_config(config))
+                             per_client=per_client, config=load_config(config),
+                             accounts=with_accounts, cookie_secure=cookie_secure)
     offered = application.state.settings.models
     typer.echo(f"models offered: {', '.join(offered)}", err=True)
     if port == 0:
         port = _free_port(host)
-    typer.echo(f"plateflow web app on http://{host}:{port} (Ctrl+C to stop)", err=True)
-    uvicorn.run(application, host=host, port=port, log_level=log_level)
+    typer.echo(f"plateflow web app on http://{host}:{port} "
+               f"({'accounts: sign in at /login' if with_accounts else 'single user'}; "
+               "Ctrl+C to stop)", err=True)
+    proxy = {"proxy_headers": True, "forwarded_allow_ips": forwarded_allow_ips} \
+        if forwarded_allow_ips else {}
+    uvicorn.run(application, host=host, port=port, log_level=log_level, **proxy)
+
+
+def _check_first_admin(host: str, store: Path | None) -> None:
+    """Refuse to serve with accounts while the store has no admin (nobody could sign in)."""
+    from plateflow.store import RunStore
+    from plateflow.store.accounts import has_admin
+
+    runs = RunStore(store)
+    if not has_admin(runs):
+        where = f" --store {store}" if store else ""
+        raise InputError(f"serving on {host} needs accounts and {runs.path} has no admin: "
+                         f"create the first one with 'plateflow users add NAME --role "
+                         f"admin{where}', then start again")

@@ -35,6 +35,7 @@ EXTRA_OF_MODULE = {
     "fastapi": "web", "uvicorn": "web", "multipart": "web", "starlette": "web",
     "openai": "llm", "anthropic": "llm", "httpx": "llm", "httpx2": "llm",
     "opentrons": "robots", "pylabrobot": "robots", "llama_cpp": "llamacpp",
+    "argon2": "lab",
 }
 """Top-level module -> the pyproject extra that installs it (for one-line errors)."""
 

@@ -32,6 +32,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "analyze": ("analyze", "Fit the calibrants of a read plate and report each sample's "
                 "concentration."),
     "runs": ("runs", "Look at past translation runs kept in the run store (SQLite)."),
+    "users": ("users", "Manage the accounts of a shared plateflow server: add, list, API "
+              "tokens."),
     "verify-bench": ("verify_bench", "Translate every case offline and set its outcome "
                      "beside its benchmark score."),
 }

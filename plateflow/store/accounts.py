@@ -146,12 +146,17 @@ class User(BaseModel):
         return not self.disabled and ROLES.index(self.role) >= ROLES.index(role)
 
 
+HASHER_OPTIONS: dict[str, int] = {}
+"""argon2 cost parameters (empty: argon2-cffi's defaults, RFC 9106's low-memory profile);
+the tests lower them, a verify takes the cost stored in the hash itself."""
+
+
 def _hasher() -> Any:
     try:
         from argon2 import PasswordHasher
     except ImportError:
         raise InputError("accounts need argon2-cffi: pip install 'plateflow[lab]'") from None
-    return PasswordHasher()
+    return PasswordHasher(**HASHER_OPTIONS)
 
 
 def check_name(name: str) -> str:
