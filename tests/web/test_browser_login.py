@@ -1,0 +1,127 @@
+"""Browser test of a shared server: an author signs in and translates, a reviewer approves.
+
+A real ``plateflow serve --accounts`` (loopback, so the test needs no other address)
+with two accounts made by ``plateflow users add``; two browser contexts, so each
+account has its own cookies.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+ACCOUNTS = {"ada": ("admin", "ada-admin-secret"), "ann": ("author", "ann-author-secret"),
+            "rex": ("reviewer", "rex-reviewer-secret")}
+
+
+@pytest.fixture(scope="module")
+def shared_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    import httpx
+    from conftest import REPO, _free_port
+
+    home = tmp_path_factory.mktemp("shared-home")
+    store = home / "lab.sqlite"
+    env = {**os.environ, "PLATEFLOW_HOME": str(home)}
+    for key in ("OPENAI_API_KEY", "ANTHROPIC_API_KEY", "PLATEFLOW_CONFIG"):
+        env.pop(key, None)
+    cli = [sys.executable, "-c", "from plateflow.cli.main import app; app()"]
+    for name, (role, password) in ACCOUNTS.items():
+        made = subprocess.run([*cli, "users", "add", name, "--role", role, "--password-stdin",
+                               "--store", str(store)], input=password + "\n", text=True,
+                              capture_output=True, cwd=REPO, env=env, timeout=60)
+        assert made.returncode == 0, made.stderr
+    port = _free_port()
+    log = (home / "serve.log").open("w")
+    process = subprocess.Popen([*cli, "serve", "--accounts", "--port", str(port), "--store",
+                                str(store)], cwd=REPO, env=env, stdout=log,
+                               stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 30
+    while True:
+        try:
+            if httpx.get(url + "/api/me", timeout=1).status_code == 200:
+                break
+        except httpx.HTTPError:
+            pass
+        if process.poll() is not None or time.monotonic() > deadline:
+            process.kill()
+            log.close()
+            pytest.fail("plateflow serve did not start:\n" + (home / "serve.log").read_text())
+        time.sleep(0.2)
+    yield url
+    process.terminate()
+    try:
+        process.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        process.kill()
+    log.close()
+
+
+def _sign_in(browser, url: str, name: str):
+    context = browser.new_context(viewport={"width": 1280, "height": 800}, bypass_csp=True)
+    page = context.new_page()
+    errors: list[str] = []
+    page.on("pageerror", lambda exc: errors.append(str(exc)))
+    page.goto(url + "/")
+    page.wait_for_url("**/login")  # anonymous: sent to the sign-in page
+    page.wait_for_selector("body[data-ready=true]")
+    page.fill("#login-name", name)
+    page.fill("#login-password", ACCOUNTS[name][1])
+    page.click("#login-submit")
+    page.wait_for_url(url + "/")
+    page.wait_for_selector("body[data-ready=true]", timeout=15_000)
+    page.wait_for_selector("#account-name")
+    assert page.text_content("#account-name") == f"{name} · {ACCOUNTS[name][0]}"
+    return context, page, errors
+
+
+def test_author_translates_and_a_reviewer_approves(browser, shared_server: str, repo: Path,
+                                                   screenshots: Path):
+    context, page, errors = _sign_in(browser, shared_server, "ann")
+    page.click("#tab-protocol")
+    page.fill("#protocol-text", (repo / "examples" / "elisa_kit_manual.txt").read_text(
+        encoding="utf-8"))
+    page.click("#translate")
+    page.wait_for_selector("#view-review.active #verdict [data-outcome]", timeout=60_000)
+    run_id = page.evaluate("state.run.run_id")
+    assert page.input_value("#approver") == "ann" and page.is_editable("#approver") is False
+    page.click("#approve")  # an author may not approve: the server says so
+    page.wait_for_selector("#error-panel:not([hidden])")
+    assert "needs the reviewer role" in page.text_content("#error-message")
+    assert page.locator("#audit-link").count() == 0  # the audit view is for reviewers
+    context.close()
+    assert not errors, errors
+
+    context, page, errors = _sign_in(browser, shared_server, "rex")
+    page.click("#tab-runs")
+    page.wait_for_selector(f'#runs-body tr[data-run="{run_id}"]')
+    page.click(f'#runs-body tr[data-run="{run_id}"] button:has-text("Open")')
+    page.wait_for_selector('#verdict [data-verdict="passed"]')
+    assert page.input_value("#approver") == "rex"
+    page.click("#approve")
+    page.wait_for_function("document.querySelector('#approval').textContent.includes('rex')")
+    assert page.is_disabled("#approve")
+    page.screenshot(path=str(screenshots / "approved-by-reviewer.png"))
+
+    page.click("#audit-link")
+    page.wait_for_url("**/audit")
+    page.wait_for_selector("body[data-ready=true]")
+    rows = page.locator("#audit-table tbody tr").all_text_contents()
+    assert any("ann" in r and "translate" in r and run_id in r for r in rows)
+    assert any("rex" in r and "approve" in r and run_id in r for r in rows)
+    assert "intact" in page.text_content("#audit-chain")
+    page.screenshot(path=str(screenshots / "audit-trail.png"))
+    page.goto(shared_server + "/")
+    page.wait_for_selector("#sign-out")
+    page.click("#sign-out")
+    page.wait_for_url("**/login")
+    context.close()
+    assert not errors, errors
