@@ -80,9 +80,16 @@ def _jobs_shared(db: Connection) -> None:
     add_column(db, "jobs", "cancel_requested", "INTEGER NOT NULL DEFAULT 0")
 
 
+def _accounts(db: Connection) -> None:
+    from plateflow.store.accounts import create_tables
+
+    create_tables(db)  # users, sessions, API tokens, settings, audit trail, sign-offs
+
+
 MIGRATIONS: tuple[Migration, ...] = (
     Migration(1, "runs, attempts, artifacts, approvals, run owners and web jobs", _baseline),
     Migration(2, "web jobs keep their result, events and cancel request", _jobs_shared),
+    Migration(3, "accounts, sessions, API tokens, audit trail and sign-offs", _accounts),
 )
 LATEST = MIGRATIONS[-1].number
 

@@ -27,7 +27,7 @@ from plateflow.errors import InputError
 
 ENV = "PLATEFLOW_SERVE_SETTINGS"
 KEYS = ("store_path", "platform", "allowed_hosts", "models", "max_jobs", "max_queue",
-        "per_client")
+        "per_client", "accounts", "cookie_secure")
 
 
 def settings_env(config: str | None = None, **settings: Any) -> str:
