@@ -18,7 +18,7 @@ from importlib import resources
 import yaml
 
 GENERIC = "generic"
-DATA_FILES = ("chemistry.yaml", "roles.yaml", "words.yaml")
+DATA_FILES = ("chemistry.yaml", "roles.yaml", "words.yaml", "reagent_care.yaml")
 """The files of this package that are not assay families."""
 
 

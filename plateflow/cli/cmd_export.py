@@ -14,15 +14,17 @@ from plateflow.errors import InputError
 @app.command("export")
 @guarded
 def export_command(
-    structured: Path = typer.Argument(..., help="Structured protocol JSON (from 'parse')."),
+    structured: Path | None = typer.Argument(
+        None, help="Structured protocol JSON (from 'parse'); not with --run."),
     layout: Path | None = typer.Option(
         None, "--layout", "-l", help="Plate layout (.csv or .json). Without it every well of "
         "the plate is one pooled sample (see --plate)."),
     plate: int | None = typer.Option(
         None, "--plate", help="Plate size without a layout: 96 or 384 (default 96)."),
-    platform: str = typer.Option(
-        "opentrons-ot2", "--platform", "-p", help="Robot: opentrons-ot2, opentrons-flex, "
-        "pylabrobot-starlet, or a platform YAML file with a backend section."),
+    platform: str | None = typer.Option(
+        None, "--platform", "-p", help="Robot: opentrons-ot2 (default), opentrons-flex, "
+        "pylabrobot-starlet, or a platform YAML file with a backend section; with --run the "
+        "run's own platform."),
     out: Path = typer.Option(..., "--out", "-o", help="Script to write, e.g. protocol.py."),
     tip_policy: str = typer.Option(
         "per-liquid", "--tip-policy", help="per-liquid, per-well or reuse (as for compile)."),
@@ -30,6 +32,11 @@ def export_command(
         True, "--verify/--no-verify", help="Run the script on the robot software's own "
         "simulator (opentrons.simulate, PyLabRobot) and compare its per-well ledger with "
         "plateflow's before writing. Needs pip install 'plateflow[robots]'."),
+    run: str | None = typer.Option(
+        None, "--run", help="Export a stored run's reviewed plan (its command list as "
+        "stored, same digest), if it is VERIFIED or an approved NEEDS REVIEW run."),
+    store: Path | None = typer.Option(
+        None, "--store", help="Run store for --run (default: as for 'plateflow runs')."),
 ) -> None:
     """Write a robot script for a structured protocol: Opentrons or PyLabRobot.
 
@@ -51,12 +58,14 @@ def export_command(
 
       plateflow export structured.json -p pylabrobot-starlet -o starlet.py
 
+      plateflow export --run 20261213-214512 -o ot2.py
+
     Then run opentrons_simulate ot2.py, or python starlet.py (a simulation).
     """
     from plateflow.cli.cmd_compile import load_structured
     from plateflow.compile import TIP_POLICIES
     from plateflow.export import build_export
-    from plateflow.export.report import comment_block
+    from plateflow.export.report import comment_block, pause_line
     from plateflow.model.layout import default_layout
     from plateflow.model.layout_io import read_layout
 
@@ -67,15 +76,30 @@ def export_command(
     if out.exists() and out.is_dir():
         raise InputError(f"--out {out} is a folder: give the script's file name, e.g. "
                          f"{out / 'protocol.py'}")
-    protocol = load_structured(structured)
-    if layout is None:
-        plate_layout = default_layout(plate or 96)  # type: ignore[arg-type]
-        typer.echo(f"no --layout given: every well of a {plate or 96}-well plate is one pooled "
-                   "sample", err=True)
+    if run is not None:
+        if structured is not None or layout is not None:
+            raise InputError("--run exports the stored run's own protocol and layout: give "
+                             "no structured file or --layout with it")
+        from plateflow.cli.export_run import stored_plan
+
+        protocol, plate_layout, sequence, platform, outcome = stored_plan(run, store, platform)
+        result = build_export(protocol, plate_layout, platform, verify=verify,
+                              sequence=sequence, outcome=outcome)
     else:
-        plate_layout = read_layout(layout, size=plate)  # type: ignore[arg-type]
-    result = build_export(protocol, plate_layout, platform, tip_policy=tip_policy,
-                          verify=verify)
+        if structured is None:
+            raise InputError("give a structured protocol JSON (from 'plateflow parse') or "
+                             "--run ID")
+        from plateflow.cli.export_run import judged
+
+        protocol = load_structured(structured)
+        if layout is None:
+            plate_layout = default_layout(plate or 96)  # type: ignore[arg-type]
+            typer.echo(f"no --layout given: every well of a {plate or 96}-well plate is one "
+                       "pooled sample", err=True)
+        else:
+            plate_layout = read_layout(layout, size=plate)  # type: ignore[arg-type]
+        result = build_export(protocol, plate_layout, platform or "opentrons-ot2",
+                              tip_policy=tip_policy, verify=verify, outcome=judged)
     replay = result.replay
     if replay is not None and not replay.agrees:
         from plateflow.errors import SimulationError
@@ -94,8 +118,8 @@ def export_command(
                f"{plan.pipettes.label}")
     typer.echo("deck:\n" + comment_block(result.deck(), "  "))
     typer.echo("load before the run:\n" + comment_block(result.loads(), "  "))
-    if result.lowered.pauses:
-        typer.echo(f"the run pauses {len(result.lowered.pauses)} time(s) for the user")
+    typer.echo(f"plan digest {plan.sequence.digest()}, outcome {plan.outcome}")
+    typer.echo(pause_line(result.lowered.pauses))
     for warning in result.warnings:
         typer.echo(f"warning: {warning}", err=True)
     if replay is not None:

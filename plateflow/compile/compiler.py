@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from plateflow.compile import environment, liquid, tips, wash
+from plateflow.compile import care, environment, liquid, tips, wash
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
 from plateflow.errors import CompileError
@@ -90,6 +90,7 @@ def compile_protocol(
                          tip_policy=tip_policy, samples=samples, wash_policy=wash_policy)
     with gc_paused():
         allocate(ctx)
+        ctx.care = care.reagent_care(protocol)
         for index, step in enumerate(protocol.instrument):
             ctx.step = index
             _TIERS[step.op](ctx, step)
@@ -106,6 +107,7 @@ def compile_protocol(
             "preloaded_liquids": dict(ctx.preloaded_liquids),
             "assumptions": ctx.assumptions,
             "wash_policy": wash_policy,
+            "late_loads": dict(sorted(ctx.late_loads.items())),
         })
     except ValidationError as exc:  # a compiler bug, not a user error: say so plainly
         problem = exc.errors()[0]

@@ -113,6 +113,10 @@ class CompileContext:
     """Well -> the liquid the user pipetted there before the run (with ``preloaded``)."""
     manual_dispenses: int = 0
     """Sample-like dispenses done by hand so far (only the first can be before the start)."""
+    care: dict[str, str] = field(default_factory=dict)
+    """Liquid key -> why it is loaded at a pause before its step (kept cold or dark)."""
+    late_loads: dict[int, str] = field(default_factory=dict)
+    """Reservoir position -> why it was loaded at a pause before its step (so far)."""
 
     def __post_init__(self) -> None:
         if self.plate_at is None:

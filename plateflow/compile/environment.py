@@ -24,6 +24,7 @@ duration or a read without a wavelength is a CompileError asking for the value.
 from __future__ import annotations
 
 from plateflow.compile import rules
+from plateflow.compile.care import cover_in_the_dark
 from plateflow.compile.context import CompileContext
 from plateflow.compile.limits import LIMIT_SOURCE, Limits, choose, within
 from plateflow.compile.limits import stated as stated_text
@@ -177,9 +178,13 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
     seconds = _incubation_duration(ctx, step.duration_s)
     stated = _stated_temperature(ctx, step)
     shaken = step.shake_rpm
+    # In the dark: covered against light (unless the text says uncovered: a dark room).
+    covered = step.covered
+    if step.dark and covered is None and cover_in_the_dark(ctx):
+        covered = True
     if shaken is not None and (stated is None or _at_room_temperature(stated)):
         rpm = _speed(ctx, shaken, "shake_rpm")
-        if step.covered or (step.covered is None and _cover_by_default(ctx, None, seconds)):
+        if covered or (covered is None and _cover_by_default(ctx, None, seconds)):
             lid_on(ctx)
         _shake(ctx, seconds, rpm, rules.INCUBATE)
         return
@@ -188,7 +193,7 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
         heat = _shaker_heat(ctx, stated)
         if heat is not None:
             rpm = _speed(ctx, shaken, "shake_rpm")
-            if step.covered or (step.covered is None and _cover_by_default(ctx, heat, seconds)):
+            if covered or (covered is None and _cover_by_default(ctx, heat, seconds)):
                 lid_on(ctx)
             _shake(ctx, seconds, rpm, rules.INCUBATE, temperature=heat)
             return
@@ -201,7 +206,7 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
                    f"{temperature:g} °C is room temperature: the plate stays on the deck "
                    "(no temperature module, no plate move)")
         temperature = None
-    if step.covered or (step.covered is None and _cover_by_default(ctx, temperature,
+    if covered or (covered is None and _cover_by_default(ctx, temperature,
                                                                    seconds)):
         lid_on(ctx)
     if temperature is None:

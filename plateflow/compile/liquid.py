@@ -16,6 +16,7 @@ import math
 from collections import defaultdict
 
 from plateflow.compile import rules, tips
+from plateflow.compile.care import load_before
 from plateflow.compile.context import EPSILON, CompileContext
 from plateflow.compile.grouping import (
     group_wells,
@@ -153,6 +154,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
         return
     liquids = layout_liquids(ctx, wells) if step.from_layout else {step.reagent: wells}
     ready_to_pipette(ctx)
+    load_before(ctx, step)  # a reagent kept cold or dark comes onto the deck only now
     for liquid, targets in liquids.items():
         position = ctx.positions[liquid_key(liquid)]
         for head, groups in head_blocks(ctx, targets, volume):

@@ -9,11 +9,13 @@ Two policies (``CompileContext.wash_policy``, from the platform's ``wash_policy`
   only the wash liquid and may go back to it; emptying has its own tips, which touch
   wells and the waste and never a source.  Both sets are parked in their rack spots
   between cycles (``EJECT(park=True)`` and ``INSTALL`` of the same tips).  Each well
-  stands empty for about one pass over the plate, not for the whole wash.
+  stands empty for about one pass over the plate, not for the whole wash.  A soak
+  (``WashStep.soak_s``) is a wait with every well full, after the cycle's last fill.
 * ``seed``: the paper's Fig. 5: each head block runs all its cycles, group by group,
   ``[ASPIRATE(wash) -> DISPENSE(plate) -> ASPIRATE(plate) -> DISPENSE(waste)]``, with
-  one tip set per head block.  Those tips return to the wash liquid after the waste:
-  the simulator lists it as a tip hygiene warning.
+  one tip set per head block (a soak waits after each group's fill).  Those tips
+  return to the wash liquid after the waste: the simulator lists it as a tip hygiene
+  warning.
 
 A wash that states no volume uses the platform's default (an assumption).
 """
@@ -32,7 +34,7 @@ from plateflow.compile.liquid import (
 )
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.compile.transport import ready_to_pipette
-from plateflow.model.commands import Aspirate, Dispense, PlateWells
+from plateflow.model.commands import Aspirate, Dispense, PlateWells, Wait
 from plateflow.model.protocol import WashStep
 from plateflow.model.quantities import resolve
 
@@ -84,6 +86,7 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
                 empty_group(ctx, group, held[group[0]], rules.WASH)
     position = ctx.positions[liquid_key(step.reagent)]
     blocks = head_blocks(ctx, wells, volume)
+    soak = soak_seconds(ctx, step)
     for _ in range(step.repeats):
         for head, groups in blocks:
             tips.use_set(ctx, head, "fill", step.reagent)
@@ -95,6 +98,7 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
                     ctx.emit(Dispense, rules.WASH, dest=plate, volume_ul=part, above=True)
                 for well in group:
                     ctx.add(well, volume)
+        _soak(ctx, soak)
         for head, groups in blocks:
             tips.use_set(ctx, head, "empty", "")
             for group in groups:
@@ -102,9 +106,27 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
     tips.end_sets(ctx)
 
 
+def soak_seconds(ctx: CompileContext, step: WashStep) -> float:
+    """The soak of each cycle (0 when the text states none)."""
+    soak = resolve(step.soak_s)
+    if soak is None:
+        return 0.0
+    if soak < 0:
+        raise ctx.fail(f"the wash soak is {soak:g} s: it must be 0 or more")
+    return soak
+
+
+def _soak(ctx: CompileContext, seconds: float) -> None:
+    """The wash liquid stands in the filled wells (after the last fill of the cycle, so
+    that every well soaks at least that long) before they are emptied."""
+    if seconds > 0:
+        ctx.emit(Wait, rules.WASH, seconds=seconds)
+
+
 def _seed(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[str, float],
           volume: float) -> None:
     position = ctx.positions[liquid_key(step.reagent)]
+    soak = soak_seconds(ctx, step)
     for head, groups in blocks_by_volume(ctx, wells, held):
         tips.begin_block(ctx, head, step.reagent)
         parts = trips(volume, ctx.capacity(head))
@@ -120,6 +142,7 @@ def _seed(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[str,
                 for part in parts:
                     draw_from(ctx, position, step.reagent, part, channels, rules.WASH)
                     ctx.emit(Dispense, rules.WASH, dest=plate, volume_ul=part)
+                _soak(ctx, soak)
                 for part in parts:
                     ctx.emit(Aspirate, rules.WASH, source=plate, volume_ul=part)
                     to_waste(ctx, part, channels, rules.WASH)

@@ -17,6 +17,7 @@ optionally replay and cross-check the ledgers.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -25,8 +26,9 @@ from plateflow.export.actions import Lowered
 from plateflow.export.emit import audit
 from plateflow.export.ledger import compare_ledgers
 from plateflow.export.lowering import lower
-from plateflow.export.plan import Plan, prepare
+from plateflow.export.plan import Plan, plan_from_sequence, prepare
 from plateflow.export.report import deck_lines, load_lines
+from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate import WellLedger
@@ -105,13 +107,21 @@ def backend_for(kind: str) -> RobotBackend:
 
 
 def build_export(protocol: StructuredProtocol, layout: PlateLayout, platform: str | Path, *,
-                 tip_policy: str = "per-liquid", verify: bool = False) -> ExportResult:
+                 tip_policy: str = "per-liquid", verify: bool = False,
+                 sequence: CommandSequence | None = None,
+                 outcome: str | Callable[[Plan], str] = "") -> ExportResult:
     """Compile, simulate, lower and render for a robot; with ``verify``, also replay.
 
-    Raises a PlateflowError (naming the step or command) when plateflow's simulator, the
-    robot's limits, or, with ``verify``, the robot's own simulator refuse the run.
+    With ``sequence`` (a stored run's reviewed commands) nothing is re-planned: that
+    sequence is lowered, so the script carries its digest.  ``outcome`` is the
+    verification outcome the header states, or a function of the plan that gives it
+    (and may raise to refuse the plan before anything is rendered).  Raises a
+    PlateflowError (naming the step or command) when plateflow's simulator, the robot's limits, or, with ``verify``,
+    the robot's own simulator refuse the run.
     """
-    plan = prepare(protocol, layout, platform, tip_policy=tip_policy)
+    plan = (plan_from_sequence(protocol, layout, platform, sequence) if sequence is not None
+            else prepare(protocol, layout, platform, tip_policy=tip_policy))
+    plan.outcome = outcome(plan) if callable(outcome) else outcome
     lowered, levels = lower(plan)
     writer = backend_for(plan.backend.kind)
     script = writer.render(plan, lowered, levels)

@@ -11,6 +11,8 @@ plate carried to the bench, a read the deck has no reader for, a refill.
 
 from __future__ import annotations
 
+import re
+
 from plateflow.compile import rules
 from plateflow.compile.grouping import head_stride, is_head_group
 from plateflow.errors import CompileError, PlatformError
@@ -359,7 +361,8 @@ class _Lowering:
                 self.out.lid_moves += 1
                 self.emit(act.MoveLid(step=step, rule=rule, on=on))
             else:
-                self.pause(c, "Put the lid on the plate." if on else
+                self.pause(c, self._dark_cover() if on and self._dark(step) else
+                           "Put the lid on the plate." if on else
                            "Take the lid off the plate.")
         elif isinstance(c, cmd.TempPlateOn):
             self._heat(c, index, c.temperature_c)
@@ -393,7 +396,7 @@ class _Lowering:
                                 "them reservoir positions (pool samples or use fewer levels), "
                                 "or dispense them all in one step before the robot touches "
                                 "their wells")
-            self.pause(c, c.message)
+            self.pause(c, self._place_names(c.message))
         elif isinstance(c, cmd.AnalyzerStart):
             spec = ReadSpec(mode=c.mode, wavelength_nm=c.wavelength_nm,
                             reference_nm=tuple(c.reference_nm), excitation_nm=c.excitation_nm,
@@ -407,6 +410,30 @@ class _Lowering:
             return  # the reader's door opens and closes with the plate moves
         else:  # pragma: no cover - every command type is handled above
             raise self.fail(c, index, "this command has no translation for this robot")
+
+    def _place_names(self, message: str) -> str:
+        """"reservoir position 3" in a pause: the deck's "reagent reservoir A2 (position 3)"."""
+        def name(match: re.Match[str]) -> str:
+            position = int(match.group(1))
+            try:
+                labware, well = self.backend.position(position)
+            except (IndexError, KeyError, ValueError):
+                return match.group(0)
+            label = self.backend.labware[labware].label or labware
+            return f"{label} {well} (position {position})"
+
+        return re.sub(r"\breservoir position (\d+)\b", name, message)
+
+    def _dark(self, step: int | None) -> bool:
+        """Whether ``step`` is an incubation in the dark."""
+        steps = self.plan.protocol.instrument
+        return step is not None and step < len(steps) and bool(getattr(steps[step], "dark",
+                                                                        False))
+
+    @staticmethod
+    def _dark_cover() -> str:
+        return ("Cover the plate against light with an opaque lid or aluminium foil (the next "
+                "incubation is in the dark).")
 
     def _gripper_lid(self) -> bool:
         """Whether the gripper handles the lid: a lid on the deck, the plate on the robot."""

@@ -32,7 +32,7 @@ from plateflow.export.emit import boolean, comment, docstring, integer, literal,
 from plateflow.export.handling import Handling, handling_table
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
-from plateflow.export.report import deck_lines, load_lines
+from plateflow.export.report import deck_lines, load_lines, plan_lines
 from plateflow.simulate import WellLedger
 
 CHANNEL_SPACING_MM = 9.0
@@ -97,10 +97,7 @@ class _Writer:
                "Deck:", *(f"  {line}" for line in deck_lines(plan, self.lowered)), "",
                "Load before the run:", *(f"  {line}" for line in load_lines(plan, self.levels)),
                "", f"Pipettes: {plan.pipettes.label}.",
-               f"Plan digest: {plan.sequence.digest()} (the command sequence this script "
-               "lowers, as in plateflow's run summary for this robot)."]
-        if self.lowered.pauses:
-            doc += ["", f"The run pauses {len(self.lowered.pauses)} time(s) for the user."]
+               *plan_lines(plan, self.lowered)]
         if self.lowered.warnings:
             doc += ["", "Warnings:", *(f"  {w}" for w in self.lowered.warnings)]
         summary = f"{len(plan.sequence.commands)} plateflow commands on {plan.platform.id}"
@@ -170,8 +167,10 @@ class _Writer:
         for index, load in enumerate(loads):
             labware, well = backend.position(load.position)
             var = f"liquid_{index + 1}"
+            where = f"reservoir position {load.position}" + (
+                ", loaded at the pause before its step" if load.loaded_at_pause else "")
             self.line(f"{var} = protocol.define_liquid({literal(load.liquid)}, description="
-                      f"{literal(f'reservoir position {load.position}')}, display_color="
+                      f"{literal(where)}, display_color="
                       f"{literal(_COLORS[index % len(_COLORS)])})")
             self.line(f"{_var(labware)}[{literal(well)}].load_liquid({var}, "
                       f"{number(round(self.levels[(labware, well)], 3))})")

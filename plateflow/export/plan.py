@@ -53,6 +53,8 @@ class Plan:
     sequence: CommandSequence
     simulation: SimulationResult
     warnings: list[str] = field(default_factory=list)
+    outcome: str = ""
+    """The verification outcome the script header states (VERIFIED, NEEDS REVIEW ...)."""
 
 
 def export_platforms() -> list[str]:
@@ -320,3 +322,44 @@ def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: st
             f"{too_small[2].label}, so {pipettes.label} is mounted")
     return Plan(protocol=used, layout=layout, platform=platform, backend=backend,
                 pipettes=pipettes, sequence=sequence, simulation=result, warnings=warnings)
+
+
+def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
+                       platform_spec: str | Path, sequence: CommandSequence) -> Plan:
+    """A plan for a sequence compiled before (a stored, reviewed run): not re-planned.
+
+    The pipette set is the first of the platform file under which plateflow's simulator
+    accepts the commands as they are, every volume is within its pipettes' range and
+    every liquid an 8-channel pipette draws sits in a trough; the digest stays the
+    stored one.  Raises a PlateflowError naming why no set fits.
+    """
+    base = load_export_platform(platform_spec)
+    backend = base.backend
+    assert backend is not None
+    if sequence.platform != base.id:
+        raise PlatformError(f"the stored plan was made for platform {sequence.platform}, not "
+                            f"{base.id}: export it for {sequence.platform}")
+    if layout.plate.size not in backend.plates:
+        raise PlatformError(f"platform {base.id} has no {layout.plate.size}-well plate labware")
+    reasons: list[str] = []
+    for pipettes in backend.pipette_sets:
+        platform = with_pipettes(base, pipettes)
+        small = _too_small(sequence, pipettes)
+        if small is not None:
+            reasons.append(f"{pipettes.label}: {small[0]:g} µL is below its minimum")
+            continue
+        misplaced, _ = _multichannel_liquids(sequence, backend)
+        if misplaced:
+            reasons.append(f"{pipettes.label}: the 8-channel pipette draws "
+                           f"{misplaced[0][0]!r} from a tube")
+            continue
+        result = simulate(sequence, platform)
+        if not result.ok:
+            assert result.rejection is not None
+            reasons.append(f"{pipettes.label}: {result.rejection.message()}")
+            continue
+        return Plan(protocol=protocol, layout=layout, platform=platform, backend=backend,
+                    pipettes=pipettes, sequence=sequence, simulation=result)
+    raise CompileError(f"the stored plan (digest {sequence.digest()}) cannot be lowered onto "
+                       f"{base.id} as it is ({'; '.join(reasons)}): translate the protocol "
+                       f"again for {base.id}")

@@ -30,7 +30,7 @@ from plateflow.export.emit import comment, docstring, integer, literal, number, 
 from plateflow.export.handling import handling_table
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
-from plateflow.export.report import deck_lines, load_lines
+from plateflow.export.report import deck_lines, load_lines, plan_lines
 from plateflow.simulate import WellLedger
 
 DECKS = {"STARLet": "STARLetDeck", "STAR": "STARDeck"}
@@ -78,8 +78,7 @@ class _Writer:
                "Run as is to simulate (LiquidHandlerChatterboxBackend: pauses printed, waits",
                "skipped); on the robot call main(STARBackend()), STARBackend from",
                "pylabrobot.liquid_handling.backends: then it waits and asks at each pause.",
-               "", f"Plan digest: {plan.sequence.digest()} (the command sequence this script "
-               "lowers, as in plateflow's run summary for this robot)."]
+               "", *plan_lines(plan, self.lowered)]
         if self.lowered.warnings:
             doc += ["", "Warnings:", *(f"  {w}" for w in self.lowered.warnings)]
         self.lines += [docstring(doc), "", "import asyncio", "",

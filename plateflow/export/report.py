@@ -54,6 +54,8 @@ def load_lines(plan: Plan, levels: dict[tuple[str, str], float]) -> list[str]:
         amount = levels.get((labware, well), load.load_ul)
         note = "" if amount + 1e-6 >= load.drawn_ul + placement.dead_volume_ul else (
             f" (the run draws {_volume(load.drawn_ul)}: refill when asked)")
+        if load.loaded_at_pause:  # kept cold or dark: onto the deck at its pause only
+            note += f" - load it at the pause before its step ({load.loaded_at_pause})"
         lines.append(f"{placement.label or labware} {well}: {_volume(amount)} {load.liquid} "
                      f"(position {load.position}){note}")
     preloaded = plan.sequence.preloaded
@@ -61,6 +63,50 @@ def load_lines(plan: Plan, levels: dict[tuple[str, str], float]) -> list[str]:
         wells = ", ".join(sorted(preloaded, key=plan.layout.plate.wells().index))
         volume = max(preloaded.values())
         lines.append(f"sample plate: the previous solution (up to {_volume(volume)}) in {wells}")
+    return lines
+
+
+_PAUSE_KINDS = (
+    ("lid", ("Put the lid", "Take the lid", "Cover the plate")),
+    ("plate move", ("Take the plate", "Put the plate", "Move the plate", "Stop shaking")),
+    ("reagent load", ("Load ",)),
+    ("read", ("Read the plate",)),
+    ("incubation or shaking by hand", ("Keep the plate", "Shake the plate")),
+    ("tip rack", ("Replace the empty",)),
+    ("refill or emptying", ("Refill", "Empty the")),
+    ("pipetting by hand", ("Pipette",)),
+)
+
+
+def pause_line(pauses: list[str]) -> str:
+    """``The run pauses 3 time(s) for the user (2 lid, 1 plate move)``: what each is for.
+
+    A pause that merges several requests (``... Then: ...``) counts once, under each of
+    its kinds; without a gripper every lid and plate move is such a request.
+    """
+    if not pauses:
+        return "The run does not pause for the user."
+    counts: dict[str, int] = {}
+    for message in pauses:
+        parts = [p.strip() for p in message.split("Then:")]
+        kinds = []
+        for part in parts:
+            kind = next((k for k, starts in _PAUSE_KINDS if part.startswith(starts)), "other")
+            if kind not in kinds:
+                kinds.append(kind)
+        for kind in kinds:
+            counts[kind] = counts.get(kind, 0) + 1
+    detail = ", ".join(f"{n} {kind}" for kind, n in counts.items())
+    return f"The run pauses {len(pauses)} time(s) for the user ({detail})."
+
+
+def plan_lines(plan: Plan, lowered: Lowered) -> list[str]:
+    """The header's plan identity: digest, verification outcome, user interventions."""
+    lines = [f"Plan digest: {plan.sequence.digest()} (the command sequence this script "
+             "lowers, as in plateflow's run summary for this robot)."]
+    if plan.outcome:
+        lines.append(f"Outcome: {plan.outcome}.")
+    lines.append(pause_line(lowered.pauses))
     return lines
 
 

@@ -321,6 +321,11 @@ class CommandSequence(BaseModel):
         "and the compiler filled in, one per step and parameter, each with its reason.",
     )
 
+    late_loads: dict[int, str] = Field(
+        default_factory=dict,
+        description="Reservoir position -> why the user loads it at a pause just before the "
+        "step that first uses it, not before the run (a reagent kept cold or dark).")
+
     wash_policy: Literal["hygienic", "seed"] = Field(
         default="hygienic",
         description="How the washes were planned: 'hygienic' (every tip hygiene breach is a "

@@ -103,6 +103,10 @@ class WashStep(_Step):
     reagent: OneLine = "wash buffer"
     reservoir: int | None = Field(default=None, ge=1)
     target: Target = "all"
+    soak_s: Amount | None = Field(
+        default=None,
+        description="Seconds the wash liquid stands in the wells in each cycle before they are "
+                    "emptied (\"soak 30 s\", \"let stand 1 min between washes\").")
 
 
 class IncubateStep(_Step):

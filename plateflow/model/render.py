@@ -126,7 +126,9 @@ def step_text(step) -> str:
             else ""
         where = f" (reservoir {step.reservoir})" if step.reservoir else ""
         times = "once" if step.repeats == 1 else f"{step.repeats} times"
-        return f"Wash {_target(step.target)} {times} with{volume} {step.reagent}{where}."
+        soak = (f", soaking {amount(step.soak_s, 'duration')} each cycle"
+                if step.soak_s is not None else "")
+        return f"Wash {_target(step.target)} {times} with{volume} {step.reagent}{where}{soak}."
     if isinstance(step, IncubateStep):
         parts = ["Incubate the plate"]
         if step.duration_s is not None:

@@ -102,6 +102,8 @@ def apply_wash_counts(drafts: list[Draft]) -> list[Draft]:
             continue
         if draft.inherit and last_wash is not None and not find_repeats(draft.clause):
             step.repeats = last_wash.repeats
+        if draft.inherit and last_wash is not None and step.soak_s is None:
+            step.soak_s = last_wash.soak_s
         if last_wash is not None and not draft.detail:
             if step.volume_ul is None and last_wash.volume_ul is not None:
                 step.volume_ul = last_wash.volume_ul

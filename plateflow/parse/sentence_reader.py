@@ -70,6 +70,7 @@ from plateflow.parse.references import note_step_number, repeated_drafts
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import _SECTION_MATERIALS, section_kind
 from plateflow.parse.segment import Sentence
+from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     SHAKING,
     build_dispense,
@@ -498,6 +499,8 @@ class SentenceReader:
         if re.search(r"\breservoir", text, re.I):
             for match in _RESERVOIR_ITEM.finditer(text):
                 ctx.explicit_reservoirs.setdefault(int(match.group(1)), match.group(2).strip())
+        if soak_of_last_wash(ctx, text):
+            return  # "Let the wash buffer stand 1 min": the soak of the wash before
         if _WASH_DETAIL.match(text):
             return  # "After the last wash, invert and blot": part of the wash
         if _DESCRIPTIVE.match(text):
@@ -582,7 +585,7 @@ class SentenceReader:
     def _clause(self, clause: str, section: str) -> bool:
         """Interpret one clause; True when it produced an instrument step."""
         ctx = self.ctx
-        if _WASH_DETAIL.match(clause):
+        if _WASH_DETAIL.match(clause) or soak_of_last_wash(ctx, clause):
             return False
         prefix = ""
         sub = _LEADING_SUB.match(clause)

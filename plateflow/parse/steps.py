@@ -31,6 +31,7 @@ from plateflow.parse.quantities import (
     overnight_or_hours,
 )
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase, sample_like_target
+from plateflow.parse.soak import find_soak, strip_soak
 from plateflow.parse.wells import line_wells
 
 LONG_SHAKE_S = 300.0
@@ -260,10 +261,12 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
                  r"same\s+way|as\s+previously)\b", clause, re.I) and not repeats:
         info["inherit"] = True
     volume = _volume(clause)
-    reagent = wash_reagent(clause)
+    reagent = wash_reagent(strip_soak(clause))
+    soak = find_soak(clause)
     step = WashStep(repeats=max(1, int(resolve(count) or 1)),
                     volume_ul=volume.value if volume else None,
-                    reagent=reagent or "wash buffer", warnings=warnings)
+                    reagent=reagent or "wash buffer", warnings=warnings,
+                    soak_s=soak[0] if soak else None)
     info["named"] = bool(reagent)
     return step, info
 

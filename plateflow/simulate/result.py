@@ -88,6 +88,9 @@ class ReservoirLoad(BaseModel):
     dead_volume_ul: float = Field(description="Left behind, unreachable by the tips.")
     load_ul: float = Field(description="drawn + dead volume: what to pour in.")
     capacity_ul: float
+    loaded_at_pause: str = Field(
+        default="", description="Why this position is loaded at a pause just before the step "
+        "that first uses it, not before the run (kept cold or dark); empty: before the run.")
 
 
 class BillOfMaterials(BaseModel):

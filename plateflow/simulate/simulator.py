@@ -46,7 +46,11 @@ def simulate(sequence: CommandSequence, platform: Platform) -> SimulationResult:
     says how to fix it.  Never raises for a bad sequence.
     """
     with gc_paused():
-        return _fold(sequence, platform)
+        result = _fold(sequence, platform)
+    for load in result.bill_of_materials.reservoirs:  # loaded at a pause, not before the run
+        if load.position in sequence.late_loads:
+            load.loaded_at_pause = sequence.late_loads[load.position]
+    return result
 
 
 def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:

@@ -27,8 +27,10 @@ def format_bill_of_materials(result: SimulationResult) -> str:
     bom = result.bill_of_materials
     lines = ["Reservoir  Liquid                         Load (drawn + dead volume)"]
     for load in bom.reservoirs:
+        late = (f"  at the pause before its step ({load.loaded_at_pause})"
+                if load.loaded_at_pause else "")
         lines.append(f"{load.position:>9}  {load.liquid[:30]:<30} {_ul(load.load_ul):>10} "
-                     f"({_ul(load.drawn_ul)} + {_ul(load.dead_volume_ul)})")
+                     f"({_ul(load.drawn_ul)} + {_ul(load.dead_volume_ul)}){late}")
     if not bom.reservoirs:
         lines.append("        -  (nothing is drawn from the reservoir)")
     for kind, count in bom.tips.items():

@@ -1,0 +1,110 @@
+"""Reagents kept cold or dark until their step, and incubations in the dark (tier 2/5).
+
+A light-sensitive substrate (TMB, pNPP, luminol ...: ``assays/reagent_care.yaml``) or a
+reagent the user's preparation steps say to keep on ice / at 4 °C / away from light
+must not stand on the open deck for the whole run.  The compiler gives its reservoir
+position no load before the run: a PAUSE just before the step that first dispenses it
+asks the user to load it then, an assumption line says so on the console, and
+``CommandSequence.late_loads`` carries the reason into the bill of materials.
+
+An incubation "in the dark" covers the plate (CAP_CLOSE; where the robot has no lid
+handling the export turns it into a pause that tells the user to cover the plate with
+an opaque lid or foil).
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+import yaml
+
+from plateflow.compile import rules
+from plateflow.compile.context import CompileContext
+from plateflow.compile.reservoirs import liquid_key
+from plateflow.model.commands import Pause
+from plateflow.model.protocol import DispenseStep, StructuredProtocol
+
+CARE_SOURCE = "reagent care"
+"""``Assumption.source`` of a reagent loaded at a pause and of a dark incubation's cover."""
+
+LIGHT = "light-sensitive, kept in the dark until this step"
+COLD = "kept cold, on ice or at 4 °C, until this step"
+
+
+def _cues(phrases: list[str]) -> re.Pattern[str]:
+    """One pattern for the cue phrases; "…" in a phrase stands for up to 40 characters."""
+    parts = [r".{0,40}?".join(re.escape(" ".join(piece.split())) for piece in p.split("…"))
+             for p in phrases]
+    return re.compile("|".join(parts), re.I)
+
+
+@cache
+def _table() -> tuple[re.Pattern[str], re.Pattern[str], re.Pattern[str]]:
+    data = yaml.safe_load((resources.files("plateflow.assays") / "reagent_care.yaml")
+                          .read_text("utf-8"))
+    words = "|".join(re.escape(w) for w in sorted(data["light"], key=len, reverse=True))
+    return (re.compile(rf"(?<![a-z0-9])(?:{words})", re.I), _cues(data["cold_cues"]),
+            _cues(data["dark_cues"]))
+
+
+def _mentions(text: str, reagent: str) -> bool:
+    """Whether a preparation sentence names ``reagent`` (all its words, or its last one
+    when that is specific: "the conjugate" names "HRP conjugate")."""
+    words = [w for w in re.findall(r"[a-z0-9]+", reagent.lower()) if len(w) > 2]
+    if not words:
+        return False
+    found = set(re.findall(r"[a-z0-9]+", text.lower()))
+    return all(w in found for w in words) or (
+        words[-1] in found and words[-1] not in {"buffer", "solution", "reagent"})
+
+
+def reagent_care(protocol: StructuredProtocol) -> dict[str, str]:
+    """liquid key -> why that dispensed reagent is loaded at a pause before its step."""
+    light, cold_cues, dark_cues = _table()
+    reagents = {liquid_key(s.reagent): s.reagent for s in protocol.instrument
+                if isinstance(s, DispenseStep) and not s.from_layout}
+    care: dict[str, str] = {}
+    for key, name in reagents.items():
+        if light.search(name):
+            care[key] = LIGHT
+    for manual in protocol.manual:
+        text = " ".join(manual.text.lower().split())
+        cold = bool(cold_cues.search(text))
+        dark = bool(dark_cues.search(text))
+        if not (cold or dark):
+            continue
+        for key, name in reagents.items():
+            if _mentions(text, name):
+                reasons = [r for r in (care.get(key),) if r]
+                if cold and COLD not in reasons:
+                    reasons.append(COLD)
+                if dark and LIGHT not in reasons:
+                    reasons.append(LIGHT)
+                care[key] = "; ".join(reasons)
+    return care
+
+
+def load_before(ctx: CompileContext, step: DispenseStep) -> None:
+    """At the first dispense of a reagent kept cold or dark: a PAUSE to load it now."""
+    key = liquid_key(step.reagent)
+    reason = ctx.care.get(key)
+    position = ctx.positions.get(key)
+    if step.from_layout or reason is None or position is None or position in ctx.late_loads:
+        return
+    ctx.late_loads[position] = reason
+    ctx.emit(Pause, rules.DISPENSE,
+             message=f"Load {step.reagent} into reservoir position {position} now ({reason}; "
+                     "the volume is in the bill of materials), then continue")
+    ctx.assume("late_load", position, "",
+               f"{step.reagent} is loaded into position {position} at a pause just before this "
+               f"step, not before the run ({reason})", source=CARE_SOURCE)
+
+
+def cover_in_the_dark(ctx: CompileContext) -> bool:
+    """An incubation in the dark: record that the plate is covered against light."""
+    ctx.assume("covered", "on", "",
+               "incubated in the dark: the plate is covered (use an opaque lid or foil)",
+               source=CARE_SOURCE)
+    return True

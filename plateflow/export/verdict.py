@@ -1,0 +1,41 @@
+"""The verification outcome of a plan exported from a structured protocol.
+
+``plateflow export structured.json`` has no source text, so the checks that compare
+against it (coverage, accounting) cannot run; the others do, as in ``translate``: step
+and command order, the simulator's verdict, the assay family's checks and the layout.
+The script header states the outcome; a REFUSED plan is not written.
+"""
+
+from __future__ import annotations
+
+from plateflow.export.plan import Plan
+from plateflow.model.outcome import Outcome
+from plateflow.model.render import render_tagged
+from plateflow.validate.findings import Verdict
+from plateflow.validate.subject import Subject
+from plateflow.validate.symbolic import SymbolicValidator
+
+
+def judge(plan: Plan) -> Verdict:
+    """The symbolic checks that need no source text, on the plan as it will be lowered."""
+    validator = SymbolicValidator(plan.platform, reference=lambda _text: None)
+    subject = Subject(text=render_tagged(plan.protocol), layout=plan.layout,
+                      protocol=plan.protocol, sequence=plan.sequence,
+                      simulation=plan.simulation)
+    verdict = validator.validate(subject)
+    # The rendered text is no source: what it would say about sentences is about itself.
+    kept = [f for f in verdict.findings if not (f.check or "").startswith("source.")]
+    return Verdict.from_findings(kept, verdict.validators[0] if verdict.validators else
+                                 "symbolic", verdict.notes)
+
+
+def outcome_line(verdict: Verdict) -> tuple[Outcome, str]:
+    """(outcome, ``NEEDS REVIEW (2 warnings: ...)``) for the header and the console."""
+    outcome = Outcome.from_severities(f.severity for f in verdict.findings)
+    if outcome is Outcome.VERIFIED:
+        return outcome, f"{outcome.label} (plateflow's checks without the source text)"
+    worst = verdict.errors or verdict.warnings
+    count = len(worst)
+    kind = "error" if verdict.errors else "warning"
+    return outcome, (f"{outcome.label} ({count} {kind}{'s' if count > 1 else ''}; first: "
+                     f"{worst[0].line()})")

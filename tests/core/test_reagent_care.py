@@ -1,0 +1,108 @@
+"""Reagents kept cold or dark are loaded at a pause just before their step; a dark
+incubation covers the plate (or asks the user to, where the robot handles no lid)."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.compile import compile_protocol
+from plateflow.compile.care import reagent_care
+from plateflow.model.commands import CapClose, Pause
+from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
+from plateflow.model.platform import load_platform
+from plateflow.model.protocol import StructuredProtocol
+from plateflow.simulate import simulate
+from plateflow.simulate.summary import format_summary
+
+WELLS = ["A1", "B1", "C1", "D1"]
+
+
+def layout() -> PlateLayout:
+    return PlateLayout(wells=[WellAssignment(well=w, role=WellRole.SAMPLE, sample="pool")
+                              for w in WELLS])
+
+
+def protocol(substrate: str = "TMB substrate", manual: list[str] | None = None,
+             dark: bool = False, covered: bool | None = None) -> StructuredProtocol:
+    return StructuredProtocol.model_validate({
+        "manual": [{"text": t, "section": "reagent preparation"} for t in manual or []],
+        "instrument": [
+            {"op": "dispense", "reagent": "detection antibody", "volume_ul": 100},
+            {"op": "incubate", "duration_s": 1800},
+            {"op": "wash", "repeats": 2, "volume_ul": 250},
+            {"op": "dispense", "reagent": substrate, "volume_ul": 100},
+            {"op": "incubate", "duration_s": 900, "dark": dark, "covered": covered},
+            {"op": "read", "wavelength_nm": 450}]})
+
+
+def pauses(sequence) -> list[tuple[int, str]]:
+    return [(c.step, c.message) for c in sequence.commands if isinstance(c, Pause)]
+
+
+@pytest.mark.parametrize("substrate", ["TMB substrate", "pNPP solution", "luminol reagent",
+                                       "Amplex Red mix"])
+def test_a_light_sensitive_substrate_is_loaded_at_a_pause_before_its_step(substrate):
+    robot = load_platform("opentrons-ot2")
+    sequence = compile_protocol(protocol(substrate), layout(), robot)
+    position = sequence.reservoirs and next(p for p, liquid in sequence.reservoirs.items()
+                                            if liquid == substrate)
+    found = pauses(sequence)
+    assert [step for step, _ in found] == [3]
+    assert f"Load {substrate} into reservoir position {position} now" in found[0][1]
+    first_draw = next(i for i, c in enumerate(sequence.commands) if c.op == "ASPIRATE"
+                      and getattr(c.source, "position", None) == position)
+    pause_at = next(i for i, c in enumerate(sequence.commands) if isinstance(c, Pause))
+    assert pause_at < first_draw  # on the deck only from the pause on
+    assert "light-sensitive" in sequence.late_loads[position]
+    assert any(a.parameter == "late_load" and "light-sensitive" in a.message
+               for a in sequence.assumptions)
+    result = simulate(sequence, robot)
+    assert result.ok
+    load = result.bill_of_materials.load_for(position)
+    assert load is not None and "light-sensitive" in load.loaded_at_pause
+    assert "at the pause before its step (light-sensitive" in format_summary(result, sequence)
+
+
+@pytest.mark.parametrize("sentence", [
+    "Dilute the detection antibody 1:500 and keep it on ice until use.",
+    "Store the diluted detection antibody at 4 °C until use.",
+    "Prepare the detection antibody fresh and keep chilled.",
+])
+def test_a_reagent_the_preparation_keeps_cold_is_loaded_at_its_step(sentence):
+    care = reagent_care(protocol("stop-free developer", [sentence]))
+    assert "kept cold" in care["detection antibody"]
+    sequence = compile_protocol(protocol("stop-free developer", [sentence]), layout(),
+                                load_platform("bioforge"))
+    assert [step for step, _ in pauses(sequence)] == [0]
+    assert "kept cold" in pauses(sequence)[0][1]
+
+
+def test_a_protected_from_light_note_holds_back_that_reagent():
+    care = reagent_care(protocol("color developer", ["Protect the color developer from light."]))
+    assert care == {"color developer": "light-sensitive, kept in the dark until this step"}
+
+
+def test_plain_reagents_stay_loaded_before_the_run():
+    sequence = compile_protocol(protocol("stop-free developer",
+                                         ["Dilute the detection antibody 1:500 in buffer."]),
+                                layout(), load_platform("bioforge"))
+    assert pauses(sequence) == [] and sequence.late_loads == {}
+
+
+@pytest.mark.parametrize("platform", ["bioforge", "opentrons-ot2", "opentrons-flex"])
+def test_a_dark_incubation_covers_the_plate(platform):
+    robot = load_platform(platform)
+    plain = compile_protocol(protocol("developer"), layout(), robot)
+    dark = compile_protocol(protocol("developer", dark=True), layout(), robot)
+    def closes(sequence):
+        return [c.step for c in sequence.commands if isinstance(c, CapClose)]
+    assert 4 not in closes(plain)
+    assert 4 in closes(dark)
+    assert any("in the dark" in a.message for a in dark.assumptions)
+    assert simulate(dark, robot).ok
+
+
+def test_uncovered_in_the_dark_is_left_uncovered():
+    robot = load_platform("bioforge")
+    sequence = compile_protocol(protocol("developer", dark=True, covered=False), layout(), robot)
+    assert 4 not in [c.step for c in sequence.commands if isinstance(c, CapClose)]
