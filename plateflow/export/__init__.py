@@ -17,6 +17,7 @@ from plateflow.export.contract import ExportResult, Replay, RobotBackend, build_
 from plateflow.export.ledger import compare_ledgers
 from plateflow.export.plan import export_platforms
 from plateflow.fileio import write_atomic
+from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout
 from plateflow.model.protocol import StructuredProtocol
 
@@ -26,15 +27,19 @@ EXPORT_PLATFORMS: tuple[str, ...] = ("opentrons-ot2", "opentrons-flex", "pylabro
 
 def export_protocol(protocol: StructuredProtocol, layout: PlateLayout, platform_id: str | Path,
                     out_path: str | Path, *, tip_policy: str = "per-liquid",
-                    verify: bool = False) -> Path:
+                    verify: bool = False, sequence: CommandSequence | None = None,
+                    outcome: str = "") -> Path:
     """Write the robot script for ``protocol`` on ``layout`` to ``out_path``; return the path.
 
     ``platform_id`` is one of :data:`EXPORT_PLATFORMS` or a platform YAML path.  Raises a
     :class:`~plateflow.errors.PlateflowError` (and writes nothing) when the run cannot
     be done; with ``verify`` the script must also pass the robot's own simulator and
-    its per-well ledger must agree with plateflow's.
+    its per-well ledger must agree with plateflow's.  With ``sequence`` (a reviewed run's
+    commands) that plan is lowered as it is, not planned again; ``outcome`` goes into the
+    script header.
     """
-    result = build_export(protocol, layout, platform_id, tip_policy=tip_policy, verify=verify)
+    result = build_export(protocol, layout, platform_id, tip_policy=tip_policy, verify=verify,
+                          sequence=sequence, outcome=outcome)
     if result.replay is not None and not result.replay.agrees:
         from plateflow.errors import SimulationError
 

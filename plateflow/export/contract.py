@@ -116,8 +116,8 @@ def build_export(protocol: StructuredProtocol, layout: PlateLayout, platform: st
     sequence is lowered, so the script carries its digest.  ``outcome`` is the
     verification outcome the header states, or a function of the plan that gives it
     (and may raise to refuse the plan before anything is rendered).  Raises a
-    PlateflowError (naming the step or command) when plateflow's simulator, the robot's limits, or, with ``verify``,
-    the robot's own simulator refuse the run.
+    PlateflowError (naming the step or command) when plateflow's simulator, the robot's
+    limits, or, with ``verify``, the robot's own simulator refuse the run.
     """
     plan = (plan_from_sequence(protocol, layout, platform, sequence) if sequence is not None
             else prepare(protocol, layout, platform, tip_policy=tip_policy))

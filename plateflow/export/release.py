@@ -26,11 +26,22 @@ def _hook(platform_id: str):
         backend = load_export_platform(platform_id).backend
         assert backend is not None
         verify = importlib.util.find_spec(ROBOT_SOFTWARE[backend.kind]) is not None
+        # The reviewed commands themselves, not a new plan: the script carries the run's
+        # digest, volumes and positions (a run of another platform is planned anew).
+        sequence = final.sequence if (final.sequence is not None
+                                      and final.sequence.platform == platform_id) else None
         path = export_protocol(final.protocol, record.layout, platform_id,
                                Path(out_dir) / f"{platform_id}.py",
-                               tip_policy=record.tip_policy, verify=verify)
+                               tip_policy=record.tip_policy, verify=verify, sequence=sequence,
+                               outcome=_outcome(record))
         return [path]
     return write
+
+
+def _outcome(record: Any) -> str:
+    from plateflow.loop.outcome import record_outcome
+
+    return f"{record_outcome(record).label}, run {record.id}"
 
 
 def register_hooks(platform_ids: tuple[str, ...]) -> None:

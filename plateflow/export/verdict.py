@@ -1,8 +1,9 @@
 """The verification outcome of a plan exported from a structured protocol.
 
 ``plateflow export structured.json`` has no source text, so the checks that compare
-against it (coverage, accounting) cannot run; the others do, as in ``translate``: step
-and command order, the simulator's verdict, the assay family's checks and the layout.
+against it (coverage, accounting) cannot run, nor can the assay family be recognised;
+the others do, as in ``translate``: step and command order, the simulator's verdict, the
+generic assay checks and the layout.
 The script header states the outcome; a REFUSED plan is not written.
 """
 
@@ -18,7 +19,9 @@ from plateflow.validate.symbolic import SymbolicValidator
 
 def judge(plan: Plan) -> Verdict:
     """The symbolic checks that need no source text, on the plan as it will be lowered."""
-    validator = SymbolicValidator(plan.platform, reference=lambda _text: None)
+    # The assay family cannot be recognised without the source: the generic one's checks
+    # (read after liquid, read last, wavelength for the chemistry, ranges) apply.
+    validator = SymbolicValidator(plan.platform, reference=lambda _text: None, assay="generic")
     subject = Subject(text=render_tagged(plan.protocol), layout=plan.layout,
                       protocol=plan.protocol, sequence=plan.sequence,
                       simulation=plan.simulation)

@@ -167,8 +167,13 @@ def _robot_script(record: RunRecord, platform_id: str, folder: Path) -> Response
                                  f"{', '.join(ROBOTS)})")
     from plateflow.export import export_protocol
 
+    # The reviewed commands, not a new plan (same digest, volumes and positions).
+    sequence = final.sequence if (final.sequence is not None
+                                  and final.sequence.platform == platform_id) else None
     path = export_protocol(final.protocol, record.layout, platform_id,
-                           folder / f"{platform_id}.py", tip_policy=record.tip_policy)
+                           folder / f"{platform_id}.py", tip_policy=record.tip_policy,
+                           sequence=sequence,
+                           outcome=f"{record_outcome(record).label}, run {record.id}")
     return _file(path.read_bytes(), f"{record.id}-{platform_id}-verified.py")
 
 
