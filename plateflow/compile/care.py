@@ -95,8 +95,8 @@ def load_before(ctx: CompileContext, step: DispenseStep) -> None:
         return
     ctx.late_loads[position] = reason
     ctx.emit(Pause, rules.DISPENSE,
-             message=f"Load {step.reagent} into reservoir position {position} now ({reason}; "
-                     "the volume is in the bill of materials), then continue")
+             message=f"Load {step.reagent} into reservoir position {position} now ({reason}), "
+                     "then continue")
     ctx.assume("late_load", position, "",
                f"{step.reagent} is loaded into position {position} at a pause just before this "
                f"step, not before the run ({reason})", source=CARE_SOURCE)

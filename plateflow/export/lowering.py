@@ -412,7 +412,7 @@ class _Lowering:
             raise self.fail(c, index, "this command has no translation for this robot")
 
     def _place_names(self, message: str) -> str:
-        """"reservoir position 3" in a pause: the deck's "reagent reservoir A2 (position 3)"."""
+        """"reservoir position 3" in a pause: "reagent reservoir A2 (position 3: 3 mL)"."""
         def name(match: re.Match[str]) -> str:
             position = int(match.group(1))
             try:
@@ -420,7 +420,9 @@ class _Lowering:
             except (IndexError, KeyError, ValueError):
                 return match.group(0)
             label = self.backend.labware[labware].label or labware
-            return f"{label} {well} (position {position})"
+            level = self.levels.get((labware, well), 0.0)  # before its first draw: the load
+            amount = f"{level / 1000:.3g} mL" if level >= 1000 else f"{level:.4g} µL"
+            return f"{label} {well} (position {position}: {amount})"
 
         return re.sub(r"\breservoir position (\d+)\b", name, message)
 

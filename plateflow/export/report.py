@@ -24,8 +24,12 @@ def deck_lines(plan: Plan, lowered: Lowered) -> list[str]:
             rows.append((placement.location, f"{placement.label or key} ({placement.load_name})"))
     if lowered.lid_moves:
         lid = backend.lids[plan.layout.plate.size]
+        dark = [i + 1 for i, step in enumerate(plan.protocol.instrument)
+                if getattr(step, "dark", False)]
+        opaque = (f"; an opaque (black) lid, since step {', '.join(map(str, dark))} incubates "
+                  "in the dark" if dark else "")
         rows.append((lid.location, f"{lid.label or 'plate lid'} ({lid.load_name}), off the "
-                     "plate until the gripper puts it on"))
+                     f"plate until the gripper puts it on{opaque}"))
     for pipette, racks in lowered.racks.items():
         spec = next(p for p in plan.pipettes.pipettes if p.name == pipette)
         for rack in racks:

@@ -1,0 +1,55 @@
+"""Reagents kept cold or dark and dark incubations, as the robot scripts say them."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.export.lowering import lower
+from plateflow.export.plan import prepare
+from plateflow.export.report import deck_lines, load_lines
+from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
+from plateflow.model.protocol import StructuredProtocol
+
+
+def plan_for(platform: str):
+    protocol = StructuredProtocol.model_validate({"instrument": [
+        {"op": "dispense", "reagent": "conjugate", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 1800},
+        {"op": "wash", "repeats": 2, "volume_ul": 250},
+        {"op": "dispense", "reagent": "TMB substrate", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 900, "dark": True},
+        {"op": "dispense", "reagent": "stop solution", "volume_ul": 50},
+        {"op": "read", "wavelength_nm": 450}]})
+    layout = PlateLayout(wells=[WellAssignment(well=w, role=WellRole.SAMPLE, sample="pool")
+                                for w in ("A1", "B1", "C1")])
+    return prepare(protocol, layout, platform)
+
+
+@pytest.mark.parametrize("platform", ["opentrons-ot2", "opentrons-flex", "pylabrobot-starlet"])
+def test_the_substrate_is_loaded_at_a_pause_that_names_its_place_and_volume(platform):
+    plan = plan_for(platform)
+    lowered, levels = lower(plan)
+    loads = [p for p in lowered.pauses if p.startswith("Load TMB substrate into ")]
+    assert len(loads) == 1
+    position = next(p for p, liquid in plan.sequence.reservoirs.items()
+                    if liquid == "TMB substrate")
+    labware, well = plan.backend.position(position)
+    label = plan.backend.labware[labware].label or labware
+    assert f"{label} {well} (position {position}: " in loads[0]
+    assert "light-sensitive" in loads[0]
+    line = next(x for x in load_lines(plan, levels) if "TMB substrate" in x)
+    assert "load it at the pause before its step" in line
+
+
+def test_without_a_gripper_the_dark_incubation_asks_for_an_opaque_cover():
+    lowered, _ = lower(plan_for("opentrons-ot2"))
+    assert any("opaque lid or aluminium foil" in p for p in lowered.pauses)
+
+
+def test_with_a_gripper_the_lid_is_listed_as_opaque():
+    plan = plan_for("opentrons-flex")
+    lowered, _ = lower(plan)
+    assert lowered.lid_moves
+    assert not any("opaque lid or aluminium foil" in p for p in lowered.pauses)
+    assert any("opaque (black) lid, since step 5 incubates in the dark" in x
+               for x in deck_lines(plan, lowered))
