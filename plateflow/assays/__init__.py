@@ -18,7 +18,7 @@ from importlib import resources
 from plateflow.yamlio import safe_load
 
 GENERIC = "generic"
-DATA_FILES = ("chemistry.yaml", "roles.yaml", "words.yaml")
+DATA_FILES = ("chemistry.yaml", "roles.yaml", "words.yaml", "reagent_care.yaml")
 """The files of this package that are not assay families."""
 
 
