@@ -23,7 +23,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict
 
-from plateflow.errors import InputError
+from plateflow.errors import InputError, PlateflowError
 from plateflow.store.accounts import reader, sha256, writer
 
 KINDS: tuple[str, ...] = (
@@ -65,16 +65,36 @@ def record(store: Any, kind: str, actor: str, obj: str = "", detail: str = "",
     """Append one event; ``kind`` must be one of :data:`KINDS`."""
     if kind not in KINDS:
         raise InputError(f"audit event kind {kind!r} is not one of {', '.join(KINDS)}")
-    event_id, at = secrets.token_hex(8), _stamp()
-    with writer(store) as db:
-        last = db.execute("SELECT seq, sha256 FROM audit_events ORDER BY seq DESC LIMIT 1"
-                          ).fetchone()
-        seq, prev = (int(last[0]) + 1, last[1]) if last else (1, GENESIS)
-        fields = (seq, event_id, at, actor, kind, obj, detail[:2000], client)
-        db.execute("INSERT INTO audit_events (seq, id, at, actor, kind, object, detail, client, "
-                   "prev_sha256, sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                   (*fields, prev, _chain_hash(prev, fields)))
-    return AuditEvent(**dict(zip(COLUMNS, fields, strict=True)))
+    for attempt in range(RACE_RETRIES):
+        event_id, at = secrets.token_hex(8), _stamp()
+        try:
+            with writer(store) as db:
+                last = db.execute("SELECT seq, sha256 FROM audit_events ORDER BY seq DESC "
+                                  "LIMIT 1").fetchone()
+                seq, prev = (int(last[0]) + 1, last[1]) if last else (1, GENESIS)
+                fields = (seq, event_id, at, actor, kind, obj, detail[:2000], client)
+                db.execute("INSERT INTO audit_events (seq, id, at, actor, kind, object, detail, "
+                           "client, prev_sha256, sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                           (*fields, prev, _chain_hash(prev, fields)))
+        except PlateflowError as exc:
+            # SQLite's write lock serialises writers; a database without one (PostgreSQL)
+            # lets two writers take the same seq, and the UNIQUE column refuses the second:
+            # it tries again on the new end of the chain.
+            if isinstance(exc, InputError) or attempt == RACE_RETRIES - 1:
+                raise
+            continue
+        return AuditEvent(**dict(zip(COLUMNS, fields, strict=True)))
+    raise AssertionError("unreachable")
+
+
+RACE_RETRIES = 5
+
+
+def failed_logins(store: Any, name: str, since: str) -> int:
+    """How many failed sign-ins named ``name`` since the ISO time ``since``."""
+    with reader(store) as db:
+        return int(db.execute("SELECT COUNT(*) FROM audit_events WHERE object = ? AND "
+                              "kind = 'login_failed' AND at > ?", (name, since)).fetchone()[0])
 
 
 def events(store: Any, *, obj: str | None = None, kind: str | None = None,

@@ -10,16 +10,23 @@ against the session's own token on the server.
 from __future__ import annotations
 
 import secrets
+from datetime import timedelta
 
 from fastapi import APIRouter, HTTPException, Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.store import accounts
+from plateflow.store import audit as audit_log
 from plateflow.web.access import CSRF_COOKIE, SESSION_COOKIE
 from plateflow.web.identity import account, accounts_on, audit, get_store
 
 router = APIRouter(tags=["accounts"])
+
+MAX_FAILED_LOGINS = 10
+LOCKOUT_MINUTES = 15
+"""After this many failed sign-ins as one name within the window, that name is refused
+(HTTP 429) until the window has passed: a password cannot be guessed at line speed."""
 
 
 def _static(name: str) -> FileResponse:
@@ -74,6 +81,13 @@ def login(body: LoginRequest, request: Request) -> Response:
     if not accounts_on(request):
         raise _no_accounts()
     store = get_store(request)
+    name = body.name[:64]
+    window_start = accounts.iso(accounts.now() - timedelta(minutes=LOCKOUT_MINUTES))
+    if audit_log.failed_logins(store, name, window_start) >= MAX_FAILED_LOGINS:
+        # Counted in the store, so every server process sees the same count.
+        raise HTTPException(429, f"too many failed sign-ins as {name}: wait "
+                                 f"{LOCKOUT_MINUTES} minutes or ask an admin",
+                            headers={"retry-after": str(LOCKOUT_MINUTES * 60)})
     user = accounts.check_password(store, body.name, body.password)
     if user is None:
         audit(request, "login_failed", body.name[:64], "wrong name or password",

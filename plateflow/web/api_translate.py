@@ -19,7 +19,7 @@ from plateflow.errors import InputError
 from plateflow.loop import MAX_ATTEMPTS
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import load_platform
-from plateflow.web.identity import actor, authored_work
+from plateflow.web.identity import account, actor, authored_work
 from plateflow.web.jobs import JobRefused
 from plateflow.web.models import NotAllowed, check_allowed, describe
 
@@ -90,8 +90,11 @@ def start_translation(body: TranslateRequest, request: Request) -> dict:
                    attempts=body.attempts, name=body.name, platform=settings.platform,
                    config=request.app.state.config, user_values=user_values,
                    edited_from=body.edited_from)
+    # Per-client limits count accounts on a shared server (behind a proxy, one address).
+    user = account(request)
     try:
-        return request.app.state.jobs.submit("translate", work, client=client)
+        return request.app.state.jobs.submit(
+            "translate", work, client=f"account:{user.name}" if user else client)
     except JobRefused as exc:
         raise HTTPException(exc.status, str(exc),
                             headers={"retry-after": str(exc.retry_after_s)}) from None

@@ -219,3 +219,40 @@ def test_serving_on_a_shared_address_needs_the_first_admin(home, tmp_path):
     short = runner.invoke(app, ["users", "add", "bo", "--password-stdin", "--store",
                                 str(store)], input="short\n")
     assert short.exit_code == 2 and "at least" in short.output
+
+
+def test_repeated_failed_sign_ins_lock_the_name_for_a_while(shared, monkeypatch):
+    from plateflow.web import api_auth
+
+    client, store = shared
+    monkeypatch.setattr(api_auth, "MAX_FAILED_LOGINS", 3)
+    for _ in range(3):
+        assert login(client, "rex", "guessed-password").status_code == 401
+    locked = login(client, "rex")  # even the right password waits
+    assert locked.status_code == 429 and "too many failed sign-ins as rex" in locked.text
+    assert int(locked.headers["retry-after"]) > 0
+    assert login(client, "ann").status_code == 200  # other names are not locked
+    with store._write() as db:  # the window passes
+        db.execute("UPDATE audit_events SET at = '2000-01-01T00:00:00+00:00'")
+    assert login(client, "rex").status_code == 200
+
+
+def test_translation_limits_count_accounts_not_the_proxys_address(store_path):
+    from functools import partial
+
+    import web_workers
+    from fastapi.testclient import TestClient
+
+    from plateflow.web.app import create_app
+
+    add_accounts(RunStore(store_path))
+    app = create_app(store_path=store_path, accounts=True, per_client=1, max_jobs=2)
+    app.state.translation_work = partial(web_workers.sleeper, seconds=2)
+    with TestClient(app) as client:  # every request comes from the same address
+        body = {"text": "Add 50 µL of buffer to each well."}
+        login(client, "ann")
+        assert client.post("/api/translate", json=body, headers=csrf(client)).status_code == 202
+        second = client.post("/api/translate", json=body, headers=csrf(client))
+        assert second.status_code == 429
+        login(client, "rex")
+        assert client.post("/api/translate", json=body, headers=csrf(client)).status_code == 202
