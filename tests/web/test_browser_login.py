@@ -18,6 +18,25 @@ import pytest
 
 pytestmark = pytest.mark.browser
 
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+
+def check_axe(page, view: str) -> None:
+    """axe-core on the page when it is installed (CI installs it; see test_browser_axe)."""
+    for candidate in (os.environ.get("PLATEFLOW_AXE", ""),
+                      REPO_ROOT / "node_modules" / "axe-core" / "axe.min.js"):
+        if candidate and Path(candidate).is_file():
+            break
+    else:
+        return
+    if not page.evaluate("typeof window.axe !== 'undefined'"):
+        page.add_script_tag(path=str(candidate))
+    result = page.evaluate("axe.run(document, {resultTypes: ['violations']})")
+    problems = [f"{v['id']}: {v['help']} -> {[n['target'] for n in v['nodes'][:3]]}"
+                for v in result["violations"]]
+    assert not problems, f"axe on the {view}:\n" + "\n".join(problems)
+
+
 ACCOUNTS = {"ada": ("admin", "ada-admin-secret"), "ann": ("author", "ann-author-secret"),
             "rex": ("reviewer", "rex-reviewer-secret")}
 
@@ -73,6 +92,7 @@ def _sign_in(browser, url: str, name: str):
     page.goto(url + "/")
     page.wait_for_url("**/login")  # anonymous: sent to the sign-in page
     page.wait_for_selector("body[data-ready=true]")
+    check_axe(page, "login page")
     page.fill("#login-name", name)
     page.fill("#login-password", ACCOUNTS[name][1])
     page.click("#login-submit")
@@ -109,6 +129,7 @@ def test_author_translates_and_a_reviewer_approves(browser, shared_server: str, 
     page.click("#approve")
     page.wait_for_function("document.querySelector('#approval').textContent.includes('rex')")
     assert page.is_disabled("#approve")
+    check_axe(page, "review with the sign-off controls")
     page.screenshot(path=str(screenshots / "approved-by-reviewer.png"))
 
     page.click("#audit-link")
@@ -118,6 +139,7 @@ def test_author_translates_and_a_reviewer_approves(browser, shared_server: str, 
     assert any("ann" in r and "translate" in r and run_id in r for r in rows)
     assert any("rex" in r and "approve" in r and run_id in r for r in rows)
     assert "intact" in page.text_content("#audit-chain")
+    check_axe(page, "audit view")
     page.screenshot(path=str(screenshots / "audit-trail.png"))
     page.goto(shared_server + "/")
     page.wait_for_selector("#sign-out")
