@@ -251,13 +251,15 @@ def start_session(store: Any, name: str, hours: int = SESSION_HOURS) -> tuple[st
 
 def session_user(store: Any, session_id: str) -> tuple[User, str] | None:
     """The account and CSRF token of a live session, or None (unknown or expired)."""
-    with reader(store) as db:
-        row = db.execute("SELECT user_name, csrf, expires_at FROM sessions WHERE id_sha256 = ?",
+    with reader(store) as db:  # one query: this runs on every request of a session
+        row = db.execute("SELECT s.csrf, s.expires_at, u.name, u.role, u.created_at, "
+                         "u.created_by, u.disabled FROM sessions s JOIN users u ON "
+                         "u.name = s.user_name WHERE s.id_sha256 = ?",
                          (sha256(session_id),)).fetchone()
-    if row is None or row[2] < iso(now()):
+    if row is None or row[1] < iso(now()):
         return None
-    user = get_user(store, row[0])
-    return (user, row[1]) if user is not None and not user.disabled else None
+    user = _user(row[2:])
+    return None if user.disabled else (user, row[0])
 
 
 def end_session(store: Any, session_id: str) -> None:
@@ -283,10 +285,11 @@ def add_token(store: Any, name: str, label: str = "") -> str:
 def token_user(store: Any, token: str) -> User | None:
     """The account an API token belongs to, or None (unknown, revoked, disabled account)."""
     with reader(store) as db:
-        row = db.execute("SELECT user_name FROM api_tokens WHERE token_sha256 = ? AND "
-                         "revoked = 0", (sha256(token),)).fetchone()
-    user = get_user(store, row[0]) if row else None
-    return user if user is not None and not user.disabled else None
+        row = db.execute("SELECT u.name, u.role, u.created_at, u.created_by, u.disabled FROM "
+                         "api_tokens t JOIN users u ON u.name = t.user_name WHERE "
+                         "t.token_sha256 = ? AND t.revoked = 0", (sha256(token),)).fetchone()
+    user = _user(row) if row else None
+    return None if user is None or user.disabled else user
 
 
 def token_count(store: Any, name: str) -> int:
