@@ -38,8 +38,9 @@ def serve(
     host: str = typer.Option("127.0.0.1", help="Address to bind; any but loopback needs "
                              "accounts (login, roles): see 'plateflow users'."),
     port: int = typer.Option(8000, min=0, max=65535, help="TCP port (0 picks a free one)."),
-    store: Path | None = typer.Option(None, "--store", help="SQLite run store (default: "
-                                      "$PLATEFLOW_HOME/runs.sqlite or ~/.plateflow/runs.sqlite)."),
+    store: str | None = typer.Option(None, "--store", help="Run store: a SQLite file or "
+                                      "postgresql://USER@HOST/DB (default: $PLATEFLOW_STORE, "
+                                      "[store] url, $PLATEFLOW_HOME/runs.sqlite)."),
     platform: str = typer.Option("bioforge", help="Platform id or YAML file for the compiler."),
     model: list[str] = typer.Option(
         [], "--model", "-m", help="A model spec the page may use as parser or validator "
@@ -47,7 +48,11 @@ def serve(
         "$PLATEFLOW_SERVE_MODELS (comma-separated), then [server] models in the config "
         "file, then openai:gpt-4.1 / anthropic:claude-sonnet-4-6 if their key is set."),
     workers: int = typer.Option(2, "--workers", min=1, max=32,
-                                help="Translations run at once (one worker process each)."),
+                                help="Translations run at once per server process (one "
+                                "worker process each)."),
+    processes: int = typer.Option(1, "--processes", min=1, max=32,
+                                  help="Server processes (uvicorn workers) sharing the store; "
+                                  "more than 1 wants a PostgreSQL store (see docs/deploy.md)."),
     max_queue: int | None = typer.Option(None, "--max-queue", min=0, max=1000,
                                          help="Translations that may wait (default 8); "
                                          "more get HTTP 503."),
@@ -77,6 +82,8 @@ def serve(
       plateflow serve --port 8080 --store runs.sqlite
 
       plateflow serve -m openai:gpt-4.1 -m openai-compatible:http://127.0.0.1:8080/v1#qwen2.5
+
+      plateflow serve --processes 4 --store postgresql://plateflow@db.lab/plateflow
 
     Everything runs locally; API keys for LLM parsers are read from this server's
     environment (OPENAI_API_KEY, ANTHROPIC_API_KEY) and never sent to the page. A
@@ -112,10 +119,28 @@ def serve(
                "Ctrl+C to stop)", err=True)
     proxy = {"proxy_headers": True, "forwarded_allow_ips": forwarded_allow_ips} \
         if forwarded_allow_ips else {}
-    uvicorn.run(application, host=host, port=port, log_level=log_level, **proxy)
+    if processes == 1:
+        uvicorn.run(application, host=host, port=port, log_level=log_level, **proxy)
+        return
+    import os
+
+    from plateflow.store import default_store_url
+    from plateflow.store.backend import parse_store_url
+    from plateflow.web.factory import ENV, settings_env
+
+    if parse_store_url(store or default_store_url()).dialect == "sqlite":
+        typer.echo(f"note: {processes} server processes share one SQLite file; their writes "
+                   "queue on its lock (a PostgreSQL store scales further)", err=True)
+    # Each process builds its own app (uvicorn imports the factory in every worker).
+    os.environ[ENV] = settings_env(
+        config=str(config) if config else None, store_path=store, platform=platform,
+        allowed_hosts=allowed, models=model or None, max_jobs=workers, max_queue=max_queue,
+        per_client=per_client, accounts=with_accounts, cookie_secure=cookie_secure)
+    uvicorn.run("plateflow.web.factory:app_from_env", factory=True, workers=processes,
+                host=host, port=port, log_level=log_level, **proxy)
 
 
-def _check_first_admin(host: str, store: Path | None) -> None:
+def _check_first_admin(host: str, store: str | None) -> None:
     """Refuse to serve with accounts while the store has no admin (nobody could sign in)."""
     from plateflow.store import RunStore
     from plateflow.store.accounts import has_admin
@@ -123,6 +148,6 @@ def _check_first_admin(host: str, store: Path | None) -> None:
     runs = RunStore(store)
     if not has_admin(runs):
         where = f" --store {store}" if store else ""
-        raise InputError(f"serving on {host} needs accounts and {runs.path} has no admin: "
-                         f"create the first one with 'plateflow users add NAME --role "
+        raise InputError(f"serving on {host} needs accounts and {runs.target.display} has no "
+                         f"admin: create the first one with 'plateflow users add NAME --role "
                          f"admin{where}', then start again")

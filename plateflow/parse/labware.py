@@ -11,12 +11,12 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
+from plateflow.yamlio import safe_load
 
 
 @cache
 def _lexicon() -> dict[str, re.Pattern[str]]:
-    data = yaml.safe_load(
+    data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/labware.yaml").read_text("utf-8"))
     nouns = "|".join(r"[\s-]+".join(map(re.escape, n.split()))
                      for n in sorted(set(data["nouns"]), key=len, reverse=True))
@@ -45,3 +45,14 @@ def strip_fronted_instrument(text: str) -> str:
     if match and is_labware(match.group("what")):
         return text[match.end():]
     return text
+
+
+_TRAILING_MANNER = re.compile(
+    r"(?:\s*,?\s*(?:over\s?night|o/n|(?:in\s+(?:the\s+)?)?(?:usual|standard|normal)\s+(?:manner|way)|"
+    r"as\s+usual|at\s+\S+\s*°?\s*C|for\s+\S+\s+\w+|at\s+room\s+temperature))+\s*$", re.I)
+
+
+def names_only_labware(phrase: str) -> bool:
+    """"Nunc plates overnight, in usual manner": the object of "coat" is the labware, with
+    when and how; the liquid is not named."""
+    return is_labware(_TRAILING_MANNER.sub("", phrase.strip().rstrip(".;,")))

@@ -46,9 +46,10 @@ from plateflow.parse.fragments import (
     without_tool,
 )
 from plateflow.parse.incubation import shaking_of_the_sentence
-from plateflow.parse.labware import is_labware, strip_fronted_instrument
+from plateflow.parse.labware import is_labware, names_only_labware, strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
+from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -56,6 +57,12 @@ from plateflow.parse.quantities import (
     find_volumes,
     find_wavelengths,
     may_hold_quantity,
+)
+from plateflow.parse.read_cycles import (
+    cycle_steps,
+    is_passive_read,
+    is_reading_object,
+    read_times,
 )
 from plateflow.parse.reagents import (
     SAMPLE_WORDS,
@@ -85,6 +92,7 @@ from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sente
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.wells import line_wells, well_reference
+from plateflow.parse.word_order import by_adding, incubated_liquid, verb_then_destination
 
 _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -280,6 +288,9 @@ _USE_TO = re.compile(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
 _PLATE_INTO_READER = re.compile(
     r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
     r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer)\b", re.I)
+_DECK_HOLD = re.compile(
+    r"\b(?:temperature|heat(?:er|ing)?|thermo|cold)\s*[- ]?(?:deck|module|block)|"
+    r"\b(?:deck|slot)\s*\d*\b", re.I)
 _PRIOR_WORK = re.compile(
     r"\b(?:the\s+(?:day|night|week)\s+before|the\s+previous\s+(?:day|night)|previously|"
     r"beforehand|yesterday|earlier|in\s+advance|already)\b", re.I)
@@ -479,10 +490,13 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
+        # nominal steps ("Removal of X ...") and fronted destinations ("Add to each well, V of X")
+        text = by_adding(verb_then_destination(purpose_step(verbal_step(text))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
-        if len(text) >= 20 and previous.lower().endswith(text.lower()):
+        if len(text) >= 20 and len(previous) > len(text) and \
+                previous.lower().endswith(text.lower()):  # an instruction stated twice is two
             return  # a step title repeated as its body ("Pour X, fill and add" / "Fill and add")
         for hint in _volume_hints(text):
             # "prepare 12 mL detection mix (100 µL per well)": the name follows the quantity
@@ -571,6 +585,9 @@ class SentenceReader:
             self._late_volume(text, sentence)
         if not produced and not self.manual_here:
             self._verbless(text)
+        temps = find_temperatures(text)
+        if temps:  # "The heat block is set to 37 °C." holds for the waits of the same item
+            self.block_temperature = (sentence.block, temps[0].value)
         if PLATE_RE.search(_mask_parens(text)) and not self.manual_here:
             ctx.tube_context = False
             ctx.plate_mentioned = True
@@ -659,6 +676,9 @@ class SentenceReader:
                 and not _TUBE_RE.search(obj):
             # "Culture cells for the desired exposure period": the plate waits in the incubator
             return self._do_incubate("incubate", full, obj, reagent_text, section)
+        if is_passive_read(hit.subject, verb) if hit.form == "passive" else \
+                is_reading_object(obj, verb):
+            return self._do_read("read", full, obj, full, section)  # "readings are taken at"
         if verb == "take" and hit.form == "subject" and re.match(r"\s*it\b", clause, re.I):
             return self._do_take(verb, full, obj, reagent_text, section)  # "it takes 15-45 min"
         if verb == "continue" and ctx.drafts and isinstance(ctx.drafts[-1].step, TransferStep):
@@ -811,6 +831,8 @@ class SentenceReader:
         if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
             source = ""
         reagent = without_tool(clean_phrase(source))
+        if kind == "coat" and reagent and names_only_labware(reagent):
+            reagent = ""  # "Coat the plates overnight": the plate is coated, its liquid unnamed
         if reagent and is_labware(reagent) and not find_volumes(clause):
             self._manual_clause(verb, obj, clause)  # "Load a 384-well plate": the deck, no liquid
             return False
@@ -842,6 +864,8 @@ class SentenceReader:
                 reagent = "blocking buffer"
             elif kind == "stop":
                 reagent = "stop solution"
+            elif kind == "coat":
+                reagent = "coating solution"
         if re.search(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", clause, re.I):
             kind = "stop" if kind == "dispense" else kind
         if kind == "dispense" and _STOP_REAGENT.search(reagent) and "stop" not in reagent.lower():
@@ -1114,6 +1138,9 @@ class SentenceReader:
     # --- wait, mix ----------------------------------------------------------------------------
 
     def _do_incubate(self, verb, clause, obj, reagent_text, section) -> bool:
+        liquid = incubated_liquid(obj) if verb == "incubate" else None
+        if liquid:  # "Incubate 100 µL of antigen in each well overnight": added, then a wait
+            return self._do_dispense("add", clause, obj, liquid, section)
         inside = re.match(r"^\s*(?:the\s+(?:micro)?plates?\s+|wells\s+)?(?:in|with)\s+(.+)$",
                           obj, re.I)
         if inside and verb == "incubate" and not _INCUBATE_PLACE.match(inside.group(1)) and (
@@ -1256,6 +1283,16 @@ class SentenceReader:
             r"\b(?:subtract|correct|reference|correction)\w*\b", c, re.I) and find_wavelengths(c)]
         text = clause + "".join(f"; reference {w.text} nm" for c in extra
                                 for w in find_wavelengths(c))
+        waits = read_times(clause)
+        if waits:
+            # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's) temperature
+            temps = find_temperatures(clause)
+            held = getattr(self, "block_temperature", None)
+            temp = temps[0].value if temps else held[1] if held and held[0] == \
+                self.sentence.block else None
+            for step, named in cycle_steps(text, waits, temp):
+                self._emit(step, clause, mode_named=named)
+            return True
         program = _READER_PROGRAM.search(clause)
         if program and find_temperatures(program.group(0)):
             # "read in a reader with a program that incubates with shaking at 28C and measures
@@ -1341,6 +1378,9 @@ class SentenceReader:
             if temperatures and not durations and not re.search(
                     r"incubat|shak|heat|plate|rpm|dark|cover|seal|lid", clause, re.I):
                 return False
+            if temperatures and not durations and _DECK_HOLD.search(clause) and not re.search(
+                    r"incubat|shak|rpm|dark", clause, re.I):
+                return False  # "plate back on the temperature module, kept at 23 °C": deck state
             if re.search(r"\bshak|\bmix|orbital|agitat", clause, re.I) and not temperatures:
                 self._emit(build_shake(clause), clause)  # "orbital shake 30 s at 300 rpm"
                 return True

@@ -33,6 +33,8 @@ KINDS: tuple[str, ...] = (
 """Every kind of audit event (one per thing a quality system asks about)."""
 
 GENESIS = "0" * 64
+_PG_AUDIT_LOCK = 5_148_260_418  # the advisory lock audit writers share on PostgreSQL
+
 COLUMNS = ("seq", "id", "at", "actor", "kind", "object", "detail", "client")
 
 
@@ -69,6 +71,10 @@ def record(store: Any, kind: str, actor: str, obj: str = "", detail: str = "",
         event_id, at = secrets.token_hex(8), _stamp()
         try:
             with writer(store) as db:
+                if getattr(db, "dialect", "sqlite") == "postgresql":
+                    # Server processes append at once: queue them on one lock for the
+                    # chain's tail (SQLite's write transaction already does).
+                    db.execute("SELECT pg_advisory_xact_lock(?)", (_PG_AUDIT_LOCK,))
                 last = db.execute("SELECT seq, sha256 FROM audit_events ORDER BY seq DESC "
                                   "LIMIT 1").fetchone()
                 seq, prev = (int(last[0]) + 1, last[1]) if last else (1, GENESIS)
@@ -77,9 +83,8 @@ def record(store: Any, kind: str, actor: str, obj: str = "", detail: str = "",
                            "client, prev_sha256, sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                            (*fields, prev, _chain_hash(prev, fields)))
         except PlateflowError as exc:
-            # SQLite's write lock serialises writers; a database without one (PostgreSQL)
-            # lets two writers take the same seq, and the UNIQUE column refuses the second:
-            # it tries again on the new end of the chain.
+            # The UNIQUE seq is the backstop: a writer that lost a race for its place (a
+            # database without the lock above) tries again on the new end of the chain.
             if isinstance(exc, InputError) or attempt == RACE_RETRIES - 1:
                 raise
             continue
