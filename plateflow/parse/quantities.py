@@ -216,7 +216,9 @@ def _find_volumes(text: str) -> tuple[Found, ...]:
         low_before = before.lower()
         # the look-behind patterns try every start in the window: test their words first
         final = ("final" in low_before or "total" in low_before) and bool(
-            _FINAL_VOLUME_BEFORE.search(before))
+            _FINAL_VOLUME_BEFORE.search(before)) and not re.match(
+                r"\s*of\s+(?!(?:the\s+)?(?:wells?|reaction|mixture|solution)\b)[A-Za-z]", rest)
+        # ("aliquot a total volume of 5 µL of the samples": the amount of a liquid added)
         per = ""
         if final:
             per = "other"  # "so the final volume is 100 µl in each well": a total, not an addition

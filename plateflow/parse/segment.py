@@ -94,8 +94,10 @@ look-behinds), so a long run of spaces costs one scan, not one per space."""
 _GLUED_VERB = re.compile(
     r"(?<=[a-z0-9)\]])\s+(?=(?:Add|Coat|Remove|Wash|Incubate|Aspirate|Pipette|Dispense|Read|"
     r"Block|Mix|Shake|Seal|Cover|Dilute|Prepare|Transfer|Discard|Decant|Dump|Repeat|Stop)\s+"
-    r"(?:the|a|an|each|all|\d))"
+    r"(?:(?:the|a|an|each|all)\b|\d))"
 )
+"""A verb in capitals that starts a glued sentence: "... overnight Add the ..." (the article
+is a whole word: "Master Mix according to" is no new sentence)."""
 
 
 @dataclass

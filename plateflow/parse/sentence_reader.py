@@ -20,6 +20,7 @@ import re
 
 from plateflow.model.protocol import (
     DispenseStep,
+    IncubateStep,
     LidStep,
     ManualStep,
     ReadStep,
@@ -85,7 +86,12 @@ from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sente
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.wells import line_wells, well_reference
-from plateflow.parse.word_order import by_adding, incubated_liquid, verb_then_destination
+from plateflow.parse.word_order import (
+    by_adding,
+    incubated_liquid,
+    verb_then_destination,
+    wait_before,
+)
 
 _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -212,6 +218,7 @@ _INTO_VOLUME_OF = re.compile(
     r"^\s*(?P<v>\d+(?:\.\d+)?\s*(?:µl|μl|ul|uL|µL|μL|microlit(?:er|re)s?))\s+(?:of\s+)?"
     r"(?P<liquid>[^,;.()]+?)\s*(?=$|[,;.])", re.I)
 """A destination that is a stated volume of a liquid already in the well."""
+_RECIPE_TABLE = re.compile(r"\b(?:table\s+below|following\s+table|as\s+follows)\b", re.I)
 _FRONTED_DESTINATION = re.compile(
     r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
     r"(?P<verb>add|dispense|pipette|pipet|load)\s+(?P<rest>[^;]+)$", re.I)
@@ -548,6 +555,7 @@ class SentenceReader:
         elif _IN_A_VESSEL.match(_mask_parens(text)):
             self._add_manual(text)  # "In a 15 mL falcon tube, add 245 µL oil ...": bench work
             ctx.tube_context = True
+            self.recipe_rows = bool(_RECIPE_TABLE.search(text))
             return
         produced = False
         clauses = [text] if _WASH_LABEL.match(text) else _fold_wash_details(
@@ -560,6 +568,10 @@ class SentenceReader:
         if self.manual_here:
             # a sentence that mixes plate work and preparation lists only the preparation
             self._add_manual("; ".join(self.manual_parts) if produced else text)
+        # "prepare the mix according to the table below": the verbless rows that follow are
+        # its recipe, not plate work
+        self.recipe_rows = bool(self.manual_here and not produced and _RECIPE_TABLE.search(
+            text)) or (getattr(self, "recipe_rows", False) and clause_verb(text) is None)
         if not any(isinstance(d.step, ReadStep) for d in ctx.drafts_at(sentence.start)) \
                 and ctx.plate_phase:
             measured = _MEASURED.search(text)
@@ -1272,6 +1284,13 @@ class SentenceReader:
             # A600 every 30 min": the plate waits in the reader, then is read
             self._emit(build_incubate(program.group(0), shaken=bool(SHAKING.search(
                 program.group(0)))), clause)
+        wait = wait_before(self.text)
+        if wait and not any(isinstance(d.step, IncubateStep)
+                            for d in self.ctx.drafts_at(self.sentence.start)):
+            incubation = build_incubate(wait)
+            last = self.ctx.drafts[-1].step if self.ctx.drafts else None
+            if not (isinstance(last, IncubateStep) and last.duration_s == incubation.duration_s):
+                self._emit(incubation, clause)  # "read after 5 min": wait, then read
         step, named = build_read(text)
         self._emit(step, clause, mode_named=named)
         return True
@@ -1318,7 +1337,10 @@ class SentenceReader:
         preparation sections, and never for descriptive text (modal verbs, storage).
         """
         ctx = self.ctx
-        if section in {"manual", "manual_tag"} or self.manual_here:
+        heading = self.sentence.heading or ""
+        if section in {"manual", "manual_tag"} or self.manual_here or getattr(
+                self, "recipe_rows", False) or (_RECIPE_TABLE.search(heading) and re.search(
+                    r"\b(?:prepar\w*|make|mak\w+|combin\w*|mix|tubes?|vials?)\b", heading, re.I)):
             return False  # "we prepare 600 µL, a 100 µL extra": quantities of the preparation
         masked = _mask_parens(clause)
         if _MODAL.search(masked) or _TUBE_CUES.search(masked) or (

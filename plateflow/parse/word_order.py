@@ -4,7 +4,8 @@
   incubate ..." is "Add 100 µL of X to each well and incubate ...";
 * a volume of liquid that is incubated in the wells: "Incubate 100 µL aliquots of the antigen
   in a 96-well plate overnight" puts the liquid in the wells, then waits;
-* "start the reaction by adding 100 µL of X": the liquid is what is added.
+* "start the reaction by adding 100 µL of X": the liquid is what is added;
+* "read the plate after 5 minutes": the plate waits, then is read.
 """
 
 from __future__ import annotations
@@ -61,3 +62,19 @@ def by_adding(text: str) -> str:
     """"Initiate the reaction by adding 100 µL of X to the wells" -> "Add 100 µL of X to ..."."""
     match = _BY_ADDING.match(text)
     return f"Add {match.group('rest')}" if match else text
+
+
+_AFTER_WAIT = re.compile(
+    r"\bafter\s+(?:an?\s+(?:further|additional)\s+|another\s+|exactly\s+)?"
+    rf"(?P<wait>{NUMBER}\s*(?:-\s*{NUMBER}\s*)?(?:min(?:ute)?s?|h(?:ou)?rs?|h|sec(?:ond)?s?|s)\b)",
+    re.I)
+
+
+def wait_before(text: str) -> str | None:
+    """The wait of "read the plate after 5 minutes" / "after 20 min, measure ...", or None.
+
+    "Read within 30 min after adding the stop solution" is a deadline, not a wait: only a
+    duration right after "after" counts.
+    """
+    match = _AFTER_WAIT.search(text)
+    return match.group("wait") if match else None
