@@ -31,6 +31,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import resolve
+from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
     _colon_list,
     _fold_wash_details,
@@ -106,6 +107,9 @@ PLATE_RE = re.compile(r"\b(?:wells?|plates?|microplates?|strips?|microtit(?:er|r
 _TUBE_RE = re.compile(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylinders?|"
                       r"falcons?|eppendorfs?|cuvettes?|\bjars?|troughs?|reservoirs?|pellets?|\btrays?|"
                       r"\bbeads\b|\bcolumn\s+of\s+resin)\b", re.I)
+_PLATE_INSTRUMENT = re.compile(
+    r"\b(?:micro)?plate[\s-]+(?:shakers?|readers?|washers?|sealers?|rotators?|mixers?|"
+    r"centrifuges?|incubators?|hotel)\b", re.I)
 _TUBE_CUES = re.compile(r"vortex|by\s+inversion|invert(?:ing)?\s+(?:the\s+)?tubes?|centrifug|"
                         r"\d\s*[x×]\s*g\b|\bx\s?g\b|"
                         r"microfuge|pellet|\bspin\b", re.I)
@@ -490,6 +494,9 @@ class SentenceReader:
         text = by_adding(verb_then_destination(text))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
+        if is_calculation(text):
+            self._add_manual(text)  # a worked calculation: listed for the reader, no step
+            return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
         if len(text) >= 20 and len(previous) > len(text) and \
                 previous.lower().endswith(text.lower()):  # an instruction stated twice is two
@@ -761,7 +768,8 @@ class SentenceReader:
     def _on_plate(self, clause: str) -> bool:
         """Waiting/mixing/emptying/reading only make sense once liquid is on the plate."""
         ctx = self.ctx
-        masked = _mask_parens(clause)
+        # "shake on the plate shaker": an instrument's name says nothing of where the liquid is
+        masked = _PLATE_INSTRUMENT.sub(" ", _mask_parens(clause))
         if _TUBE_RE.search(masked) and not PLATE_RE.search(masked):
             return False
         if ctx.tube_context and not PLATE_RE.search(masked):
@@ -778,6 +786,10 @@ class SentenceReader:
         plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause))
         tube = bool(_TUBE_RE.search(dest_masked) or _TUBE_CUES.search(masked)
                     or _NOT_WELL_VOLUME.search(masked))
+        if not dest.strip():
+            # "Add 400 µL of X and 200 µL of Y to each sample tube": the destination is shared
+            shared = _RESERVOIR_NAME.sub(" reservoir", destination(_mask_parens(self.text)))
+            tube = tube or bool(_TUBE_RE.search(shared) and not PLATE_RE.search(shared))
         small_volume = any((resolve(v.value) or 0) <= 300 for v in find_volumes(dest))
         if not plate and ((_LIQUID_DESTINATION.match(dest_masked) and not small_volume)
                           or _MIX_RATIO.search(masked)):
