@@ -20,6 +20,7 @@ import re
 
 from plateflow.model.protocol import (
     DispenseStep,
+    IncubateStep,
     LidStep,
     ManualStep,
     ReadStep,
@@ -30,6 +31,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import resolve
+from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
     _colon_list,
     _fold_wash_details,
@@ -93,7 +95,12 @@ from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sente
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.wells import line_wells, well_reference
-from plateflow.parse.word_order import by_adding, incubated_liquid, verb_then_destination
+from plateflow.parse.word_order import (
+    by_adding,
+    incubated_liquid,
+    verb_then_destination,
+    wait_before,
+)
 
 _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -108,6 +115,9 @@ PLATE_RE = re.compile(r"\b(?:wells?|plates?|microplates?|strips?|microtit(?:er|r
 _TUBE_RE = re.compile(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylinders?|"
                       r"falcons?|eppendorfs?|cuvettes?|\bjars?|troughs?|reservoirs?|pellets?|\btrays?|"
                       r"\bbeads\b|\bcolumn\s+of\s+resin)\b", re.I)
+_PLATE_INSTRUMENT = re.compile(
+    r"\b(?:micro)?plate[\s-]+(?:shakers?|readers?|washers?|sealers?|rotators?|mixers?|"
+    r"centrifuges?|incubators?|hotel)\b", re.I)
 _TUBE_CUES = re.compile(r"vortex|by\s+inversion|invert(?:ing)?\s+(?:the\s+)?tubes?|centrifug|"
                         r"\d\s*[x×]\s*g\b|\bx\s?g\b|"
                         r"microfuge|pellet|\bspin\b", re.I)
@@ -220,6 +230,7 @@ _INTO_VOLUME_OF = re.compile(
     r"^\s*(?P<v>\d+(?:\.\d+)?\s*(?:µl|μl|ul|uL|µL|μL|microlit(?:er|re)s?))\s+(?:of\s+)?"
     r"(?P<liquid>[^,;.()]+?)\s*(?=$|[,;.])", re.I)
 """A destination that is a stated volume of a liquid already in the well."""
+_RECIPE_TABLE = re.compile(r"\b(?:table\s+below|following\s+table|as\s+follows)\b", re.I)
 _FRONTED_DESTINATION = re.compile(
     r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
     r"(?P<verb>add|dispense|pipette|pipet|load)\s+(?P<rest>[^;]+)$", re.I)
@@ -495,6 +506,9 @@ class SentenceReader:
         text = by_adding(verb_then_destination(purpose_step(verbal_step(text))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
+        if is_calculation(text):
+            self._add_manual(text)  # a worked calculation: listed for the reader, no step
+            return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
         if len(text) >= 20 and len(previous) > len(text) and \
                 previous.lower().endswith(text.lower()):  # an instruction stated twice is two
@@ -562,6 +576,7 @@ class SentenceReader:
         elif _IN_A_VESSEL.match(_mask_parens(text)):
             self._add_manual(text)  # "In a 15 mL falcon tube, add 245 µL oil ...": bench work
             ctx.tube_context = True
+            self.recipe_rows = bool(_RECIPE_TABLE.search(text))
             return
         produced = False
         clauses = [text] if _WASH_LABEL.match(text) else _fold_wash_details(
@@ -574,6 +589,10 @@ class SentenceReader:
         if self.manual_here:
             # a sentence that mixes plate work and preparation lists only the preparation
             self._add_manual("; ".join(self.manual_parts) if produced else text)
+        # "prepare the mix according to the table below": the verbless rows that follow are
+        # its recipe, not plate work
+        self.recipe_rows = bool(self.manual_here and not produced and _RECIPE_TABLE.search(
+            text)) or (getattr(self, "recipe_rows", False) and clause_verb(text) is None)
         if not any(isinstance(d.step, ReadStep) for d in ctx.drafts_at(sentence.start)) \
                 and ctx.plate_phase:
             measured = _MEASURED.search(text)
@@ -769,7 +788,8 @@ class SentenceReader:
     def _on_plate(self, clause: str) -> bool:
         """Waiting/mixing/emptying/reading only make sense once liquid is on the plate."""
         ctx = self.ctx
-        masked = _mask_parens(clause)
+        # "shake on the plate shaker": an instrument's name says nothing of where the liquid is
+        masked = _PLATE_INSTRUMENT.sub(" ", _mask_parens(clause))
         if _TUBE_RE.search(masked) and not PLATE_RE.search(masked):
             return False
         if ctx.tube_context and not PLATE_RE.search(masked):
@@ -786,6 +806,10 @@ class SentenceReader:
         plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause))
         tube = bool(_TUBE_RE.search(dest_masked) or _TUBE_CUES.search(masked)
                     or _NOT_WELL_VOLUME.search(masked))
+        if not dest.strip():
+            # "Add 400 µL of X and 200 µL of Y to each sample tube": the destination is shared
+            shared = _RESERVOIR_NAME.sub(" reservoir", destination(_mask_parens(self.text)))
+            tube = tube or bool(_TUBE_RE.search(shared) and not PLATE_RE.search(shared))
         small_volume = any((resolve(v.value) or 0) <= 300 for v in find_volumes(dest))
         if not plate and ((_LIQUID_DESTINATION.match(dest_masked) and not small_volume)
                           or _MIX_RATIO.search(masked)):
@@ -1302,6 +1326,13 @@ class SentenceReader:
             # A600 every 30 min": the plate waits in the reader, then is read
             self._emit(build_incubate(program.group(0), shaken=bool(SHAKING.search(
                 program.group(0)))), clause)
+        wait = wait_before(self.text)
+        if wait and not any(isinstance(d.step, IncubateStep)
+                            for d in self.ctx.drafts_at(self.sentence.start)):
+            incubation = build_incubate(wait)
+            last = self.ctx.drafts[-1].step if self.ctx.drafts else None
+            if not (isinstance(last, IncubateStep) and last.duration_s == incubation.duration_s):
+                self._emit(incubation, clause)  # "read after 5 min": wait, then read
         step, named = build_read(text)
         self._emit(step, clause, mode_named=named)
         return True
@@ -1348,7 +1379,10 @@ class SentenceReader:
         preparation sections, and never for descriptive text (modal verbs, storage).
         """
         ctx = self.ctx
-        if section in {"manual", "manual_tag"} or self.manual_here:
+        heading = self.sentence.heading or ""
+        if section in {"manual", "manual_tag"} or self.manual_here or getattr(
+                self, "recipe_rows", False) or (_RECIPE_TABLE.search(heading) and re.search(
+                    r"\b(?:prepar\w*|make|mak\w+|combin\w*|mix|tubes?|vials?)\b", heading, re.I)):
             return False  # "we prepare 600 µL, a 100 µL extra": quantities of the preparation
         masked = _mask_parens(clause)
         if _MODAL.search(masked) or _TUBE_CUES.search(masked) or (
