@@ -291,7 +291,8 @@ _READER_PROGRAM = re.compile(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures
 _USE_TO = re.compile(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
 _PLATE_INTO_READER = re.compile(
     r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
-    r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer)\b", re.I)
+    r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer|luminex|bio-?plex|"
+    r"magpix|flexmap|bead\s+(?:array\s+)?analy[sz]er)\b", re.I)
 _PRIOR_WORK = re.compile(
     r"\b(?:the\s+(?:day|night|week)\s+before|the\s+previous\s+(?:day|night)|previously|"
     r"beforehand|yesterday|earlier|in\s+advance|already)\b", re.I)
@@ -672,6 +673,12 @@ class SentenceReader:
             name = clean_phrase(_DOWN_THE_PLATE.split(obj)[0])
             step = build_transfer(full, name if name and is_reagent_phrase(name) else last)
             self._emit(step, full)
+            return True
+        if verb == "resuspend" and ctx.plate_phase and SHAKING.search(obj) and not re.search(
+                r"tubes?|vials?|flasks?|falcons?|eppendorfs?|bottles?", obj, re.I) and \
+                find_durations(obj) and not ctx.tube_context:
+            # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
+            self._emit(build_shake(full), full)
             return True
         if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and re.match(
                 r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I):

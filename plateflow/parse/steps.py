@@ -218,6 +218,11 @@ _WASH_FILLER = frozenset({
 })
 
 
+_DOCUMENT_PART = re.compile(r"\b(?:section|chapter|instructions?|manual|insert|page|appendix|"
+                            r"protocol|datasheet)\s*\d*\s*$", re.I)
+""""... as listed in the Plate Washing section": a part of the document, not a liquid."""
+
+
 def _wash_reagent_after_preposition(clause: str) -> str:
     match = re.search(r"\b(?:with|using|in|by\s+adding)\s+(.+)$", clause, re.I)
     while match:
@@ -233,7 +238,7 @@ def _wash_reagent_after_preposition(clause: str) -> str:
                           r"pipette|manifold|squirt)", phrase, re.I)
         wells = re.fullmatch(r"(?:each|every|all)?\s*(?:wells?|plates?)", phrase, re.I)
         station = re.search(r"\b(?:washer|washing\s+station|station|program|machine)\b", phrase,
-                            re.I)
+                            re.I) or _DOCUMENT_PART.search(phrase)
         if phrase and not device and not wells and not station and is_reagent_phrase(phrase):
             return phrase
         match = re.search(r"\b(?:with|using|in|by\s+adding)\s+(.+)$",
@@ -326,7 +331,9 @@ def build_shake(clause: str) -> ShakeStep | IncubateStep:
                      speed_rpm=speeds[0].value if speeds else None)
 
 
-_FLUORESCENCE = re.compile(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b", re.I)
+_FLUORESCENCE = re.compile(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b|"
+                           r"luminex|bio-?plex|magpix|flexmap|\bxmap\b|\bmfi\b", re.I)
+"""Bead-array analyzers (Luminex, Bio-Plex, MAGPIX) read fluorescence."""
 _LUMINESCENCE = re.compile(r"lumines|luminometer|\brlu\b|chemilumin|glow|lucifer|nanoluc", re.I)
 _ABSORBANCE = re.compile(r"absorb|abosorb|absorp|\bOD\b|optical\s+density|colou?rimetric|"
                          r"(?<![A-Za-z])A\d{3}\b|spectrophotomet", re.I)
