@@ -15,6 +15,7 @@ from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.context import ParseContext
 from plateflow.parse.language import text_language, to_english
+from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.segment import segment
@@ -64,6 +65,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     for sentence in segmented.sentences:
         reader.read(sentence)
     drafts = finalize(ctx, text)
+    fill_read_wavelengths(drafts, text)
     instrument = [draft.step for draft in drafts]
     if not instrument and not ctx.manual:
         raise InputError(

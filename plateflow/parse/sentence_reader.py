@@ -90,6 +90,7 @@ from plateflow.parse.wells import line_wells, well_reference
 from plateflow.parse.word_order import (
     by_adding,
     incubated_liquid,
+    robot_prompt,
     verb_then_destination,
     wait_before,
 )
@@ -492,7 +493,7 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
-        text = by_adding(verb_then_destination(text))
+        text = by_adding(verb_then_destination(robot_prompt(text)))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         if is_calculation(text):
@@ -990,7 +991,10 @@ class SentenceReader:
             r"\bfrom\s+(?:the\s+)?(?:each\s+)?(?:wells?|columns?|rows?|[A-P]\d{1,2})\b|"
             r"\bfrom\s+(?:the|this|that|each)\s+(?:assay\s+|first\s+|original\s+)?"
             r"(?:micro)?(?:plate|wells?)\b|"
-            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low)
+            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low) or \
+            re.search(r"\b(?:in|of)\s+(?:each|every|all(?:\s+the)?|the)\s+wells?\b", reagent_text,
+                      re.I)
+        # ("the supernatant in each well is transferred to the final plate": well to well)
         source = FROM_SOURCE.search(clause)
         if source and OFF_PLATE_SOURCE.search(source.group(1)):
             # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense

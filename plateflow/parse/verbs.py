@@ -305,7 +305,9 @@ def _clause_verb(clause: str) -> VerbHit | None:
                 return None
         labware_next = _LABWARE_NEXT.match(clause, match.end())
         if not labware_next and not is_imperative(texts, index):
-            return None  # ("Put 96 well plate in the reader": "well" names the plate type)
+            # ("Put 96 well plate in the reader": "well" names the plate type); a noun that
+            # looks like a verb may open a passive: "Stop Solution (50 µL) is added ..."
+            break
         if base in {"pipette", "pipet"} and _PIPETTE_NOUN.match(clause, match.end()):
             return None  # "tiprack, pipette, and labware", "pipette tips": the instrument
         # "Remove plate sealer", "Tap out", "shake out" keep their particle for the builder

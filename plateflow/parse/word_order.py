@@ -5,7 +5,10 @@
 * a volume of liquid that is incubated in the wells: "Incubate 100 µL aliquots of the antigen
   in a 96-well plate overnight" puts the liquid in the wells, then waits;
 * "start the reaction by adding 100 µL of X": the liquid is what is added;
-* "read the plate after 5 minutes": the plate waits, then is read.
+* "read the plate after 5 minutes": the plate waits, then is read;
+* robot texts: "User is prompted to move the plate to a microplate reader" is a read, and
+  "place the working plate pre-loaded with samples (100 µL per sample)" puts the samples in
+  the wells.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ import re
 
 from plateflow.parse.clauses import _mask_parens
 from plateflow.parse.numbers import NUMBER
+from plateflow.parse.quantities import find_volumes
 
 _VOLUME = rf"{NUMBER}\s*(?:µ|μ|u|m)[lL]\b"
 _VERB_THEN_DESTINATION = re.compile(
@@ -78,3 +82,49 @@ def wait_before(text: str) -> str | None:
     """
     match = _AFTER_WAIT.search(text)
     return match.group("wait") if match else None
+
+
+_PROMPTED = re.compile(
+    r"^\s*(?:the\s+)?(?:user|operator|you)\s+(?:is|are|will\s+be|gets?)\s+(?:prompted|asked|"
+    r"instructed|told|reminded)\s+to\s+(?P<rest>.+)$", re.I | re.S)
+_TO_READER = re.compile(
+    r"^\s*(?:move|take|bring|carry|transfer|place|put|load)\s+(?:the\s+|your\s+)?"
+    r"(?:[\w-]+\s+){0,3}?(?:micro)?plates?\s+(?:to|into|onto|in|on)\s+(?:a|the|your)\s+"
+    r"(?:[\w-]+\s+){0,2}?(?:plate\s+)?(?:reader|luminometer|spectrophotometer|fluorometer)\b"
+    r"(?P<rest>.*)$", re.I | re.S)
+_TO_MODULE = re.compile(
+    r"^\s*(?:move|bring|carry|return|relocate)\s+(?:the\s+|your\s+)?(?:[\w-]+\s+){0,3}?"
+    r"(?:micro)?plates?\s+(?:back\s+)?(?:to|onto|on)\s+(?:the\s+|a\s+)?(?:[\w-]+\s+){0,3}?"
+    r"(?:modules?|slot\s*\d*|deck|magnets?|positions?|adapters?)\b", re.I)
+_PRELOADED = re.compile(
+    r"\b(?:micro)?plates?\s*,?\s+(?:that\s+is\s+|already\s+)?(?:pre-?loaded|pre-?filled)\s+with\s+"
+    r"(?P<what>(?:(?!\s(?:on|onto|in|into|at)\s+(?:the|a|an|slot)\b)[^,;.])+(?:\.\d[^,;.]*)*)",
+    re.I)
+
+
+def robot_prompt(text: str) -> str:
+    """What a robot text prompts the user to do, as an instruction of its own.
+
+    "User is prompted to move the FINAL plate to a microplate reader" -> "Read the plate.";
+    "... place the working plate pre-loaded with samples (100 µL per sample) ..." -> "Add
+    100 µL of samples to each well." (the liquid already in the wells when the run starts).
+    """
+    prompted = _PROMPTED.match(text)
+    if prompted:
+        text = prompted.group("rest")
+        text = text[:1].upper() + text[1:]
+    if _TO_MODULE.match(text) and not re.search(r"\d\s*(?:min|h\b|hours?|s\b|sec|rpm)", text):
+        return ""  # "Move the plate to the Heater-Shaker Module": where it stands, no step
+    reader = _TO_READER.match(text)
+    if reader:
+        return f"Read the plate{reader.group('rest')}"
+    loaded = _PRELOADED.search(text)
+    if loaded:
+        what = loaded.group("what")
+        volumes = find_volumes(what)
+        if volumes:
+            rest = what[:volumes[0].start] + what[volumes[0].end:]
+            liquid = re.sub(r"\s*\([^()]*\)|\s+", " ", rest)
+            liquid = re.sub(r"^\s*(?:of\s+)|\s*\(\s*\)|\s*(?:per\s+\w+)\s*$", "", liquid).strip()
+            return f"Add {volumes[0].text} of {liquid} to each well."
+    return text
