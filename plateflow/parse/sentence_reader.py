@@ -98,6 +98,7 @@ from plateflow.parse.wells import line_wells, well_reference
 from plateflow.parse.word_order import (
     by_adding,
     incubated_liquid,
+    robot_prompt,
     verb_then_destination,
     wait_before,
 )
@@ -299,7 +300,8 @@ _READER_PROGRAM = re.compile(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures
 _USE_TO = re.compile(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
 _PLATE_INTO_READER = re.compile(
     r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
-    r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer)\b", re.I)
+    r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer|luminex|bio-?plex|"
+    r"magpix|flexmap|bead\s+(?:array\s+)?analy[sz]er)\b", re.I)
 _DECK_HOLD = re.compile(
     r"\b(?:temperature|heat(?:er|ing)?|thermo|cold)\s*[- ]?(?:deck|module|block)|"
     r"\b(?:deck|slot)\s*\d*\b", re.I)
@@ -502,8 +504,8 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
-        # nominal steps ("Removal of X ...") and fronted destinations ("Add to each well, V of X")
-        text = by_adding(verb_then_destination(purpose_step(verbal_step(text))))
+        # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
+        text = by_adding(verb_then_destination(robot_prompt(purpose_step(verbal_step(text)))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         if is_calculation(text):
@@ -689,6 +691,12 @@ class SentenceReader:
             name = clean_phrase(_DOWN_THE_PLATE.split(obj)[0])
             step = build_transfer(full, name if name and is_reagent_phrase(name) else last)
             self._emit(step, full)
+            return True
+        if verb == "resuspend" and ctx.plate_phase and SHAKING.search(obj) and not re.search(
+                r"tubes?|vials?|flasks?|falcons?|eppendorfs?|bottles?", obj, re.I) and \
+                find_durations(obj) and not ctx.tube_context:
+            # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
+            self._emit(build_shake(full), full)
             return True
         if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and re.match(
                 r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I):
@@ -1003,7 +1011,10 @@ class SentenceReader:
             r"\bfrom\s+(?:the\s+)?(?:each\s+)?(?:wells?|columns?|rows?|[A-P]\d{1,2})\b|"
             r"\bfrom\s+(?:the|this|that|each)\s+(?:assay\s+|first\s+|original\s+)?"
             r"(?:micro)?(?:plate|wells?)\b|"
-            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low)
+            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low) or \
+            re.search(r"\b(?:in|of)\s+(?:each|every|all(?:\s+the)?|the)\s+wells?\b", reagent_text,
+                      re.I)
+        # ("the supernatant in each well is transferred to the final plate": well to well)
         source = FROM_SOURCE.search(clause)
         if source and OFF_PLATE_SOURCE.search(source.group(1)):
             # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense
