@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import socket
 import statistics
 import subprocess
@@ -123,8 +124,8 @@ def _start_server(args: argparse.Namespace, port: int, log: Path) -> subprocess.
                "--workers", str(args.workers), "--max-queue", "1000",
                "--per-client", "100"]
     process = subprocess.Popen(command, cwd=REPO, env=env, stdout=log.open("w"),
-                               stderr=subprocess.STDOUT)
-    deadline = time.monotonic() + 60
+                               stderr=subprocess.STDOUT, start_new_session=True)
+    deadline = time.monotonic() + 180  # P processes import the app on a busy machine
     while time.monotonic() < deadline:
         try:
             if httpx.get(f"http://127.0.0.1:{port}/api/options", timeout=1).status_code == 200:
@@ -134,8 +135,19 @@ def _start_server(args: argparse.Namespace, port: int, log: Path) -> subprocess.
         if process.poll() is not None:
             break
         time.sleep(0.3)
-    process.kill()
+    _stop(process)
     sys.exit("the server did not start:\n" + log.read_text())
+
+
+def _stop(process: subprocess.Popen) -> None:
+    """Stop the server and its worker processes (its own process group)."""
+    try:
+        os.killpg(process.pid, signal.SIGTERM)
+        process.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
 
 
 def _runs_in_store(store: str, ids: set[str]) -> int:
@@ -174,8 +186,7 @@ def main() -> None:
                 thread.join()
         finally:
             wall = time.monotonic() - started
-            server.terminate()
-            server.wait(timeout=30)
+            _stop(server)
     total = args.clients * args.translations
     stored = _runs_in_store(args.store, tally.run_ids)
     lat = sorted(tally.latencies) or [0.0]

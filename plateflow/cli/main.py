@@ -31,7 +31,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "report": ("eval", "Redraw the evaluation report of a sweep folder from its results.json."),
     "analyze": ("analyze", "Fit the calibrants of a read plate and report each sample's "
                 "concentration."),
-    "runs": ("runs", "Look at past translation runs kept in the run store (SQLite)."),
+    "runs": ("runs", "Look at past translation runs kept in the run store (SQLite or "
+                      "PostgreSQL)."),
     "verify-bench": ("verify_bench", "Translate every case offline and set its outcome "
                      "beside its benchmark score."),
 }

@@ -146,6 +146,7 @@ def test_the_connection_contract(store_url: str) -> None:
                           ("%",)).fetchall()
         assert [tuple(r) for r in rows] == [("50% ok?", 0.5), ("it's fine", None)]
         assert db.dialect == ("sqlite" if "://" not in store_url else "postgresql")
+        assert tuple(db.execute("SELECT '50% ?', 100 % 7").fetchone()) == ("50% ?", 2)
     with pytest.raises(StoreError, match="cannot write the run store"), store.write() as db:
         db.execute("INSERT INTO notes (body) VALUES (?)", (None,))  # NOT NULL
 
