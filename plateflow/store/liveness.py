@@ -138,7 +138,7 @@ def mark_interrupted_runs(db: Connection) -> list[str]:
 def save_job(db: Connection, *, job_id: str, kind: str, status: str, client: str,
              created_at: str, finished_at: str | None, run_id: str | None,
              error: dict | None, result: dict | None = None,
-             events: list[dict] | None = None) -> None:
+             events: list[dict] | None = None, payload: dict | None = None) -> None:
     """Insert or update one web job's row (owned by this process).
 
     The result and events are kept too, so that any server process sharing the
@@ -147,16 +147,19 @@ def save_job(db: Connection, *, job_id: str, kind: str, status: str, client: str
     host, pid, started = me()
     db.execute(
         "INSERT INTO jobs (id, kind, status, client, created_at, finished_at, run_id, "
-        "error_json, result_json, events_json, host, pid, started) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
+        "error_json, result_json, events_json, payload_json, host, pid, started) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
         "ON CONFLICT(id) DO UPDATE SET status=excluded.status, "
         "finished_at=excluded.finished_at, run_id=COALESCE(excluded.run_id, jobs.run_id), "
         "error_json=excluded.error_json, result_json=excluded.result_json, "
-        "events_json=excluded.events_json",
+        "events_json=excluded.events_json, "
+        "payload_json=COALESCE(excluded.payload_json, jobs.payload_json), "
+        "host=excluded.host, pid=excluded.pid, started=excluded.started",
         (job_id, kind, status, client, created_at, finished_at, run_id,
          json.dumps(error) if error is not None else None,
          json.dumps(result) if result is not None else None,
-         json.dumps(events or []), host, pid, started))
+         json.dumps(events or []), json.dumps(payload) if payload is not None else None,
+         host, pid, started))
 
 
 def load_job(db: Connection, job_id: str) -> dict | None:

@@ -80,9 +80,16 @@ def _jobs_shared(db: Connection) -> None:
     add_column(db, "jobs", "cancel_requested", "INTEGER NOT NULL DEFAULT 0")
 
 
+def _jobs_payload(db: Connection) -> None:
+    # A queued job keeps its request, so another server process can start it when the
+    # one that admitted it stops (see plateflow.store.queue).
+    add_column(db, "jobs", "payload_json", "TEXT")
+
+
 MIGRATIONS: tuple[Migration, ...] = (
     Migration(1, "runs, attempts, artifacts, approvals, run owners and web jobs", _baseline),
     Migration(2, "web jobs keep their result, events and cancel request", _jobs_shared),
+    Migration(3, "queued web jobs keep their request", _jobs_payload),
 )
 LATEST = MIGRATIONS[-1].number
 

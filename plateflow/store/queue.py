@@ -23,11 +23,6 @@ if TYPE_CHECKING:
 UNOWNED_PID = 0
 
 
-def save_payload(db: Connection, job_id: str, payload: dict) -> None:
-    """Keep what a queued job needs to be started by another process."""
-    db.execute("UPDATE jobs SET payload_json = ? WHERE id = ?", (json.dumps(payload), job_id))
-
-
 def release(db: Connection, job_id: str) -> bool:
     """Give up a queued job so another process may claim it; False if it is not queued
     (started, finished) or has no payload to start it from."""

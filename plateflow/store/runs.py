@@ -25,7 +25,7 @@ from typing import Any, Literal
 
 from plateflow.errors import InputError
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
-from plateflow.store import liveness, migrations
+from plateflow.store import liveness, migrations, queue
 from plateflow.store.backend import (
     Connection,
     StoreError,
@@ -120,6 +120,7 @@ class RunStore:
         Runs on every open; the web app also calls it when a worker process ended.
         """
         with self._write() as db:
+            queue.release_dead(db)  # queued jobs another process may start: not lost
             liveness.mark_interrupted_jobs(db)
             return liveness.mark_interrupted_runs(db)
 
@@ -132,6 +133,18 @@ class RunStore:
         """A web job as last recorded, or None."""
         with self._connect() as db:
             return liveness.load_job(db, job_id)
+
+    def release_job(self, job_id: str) -> bool:
+        """Give a queued job (with its request kept) to any server process sharing the
+        store; False if it started or finished (see :mod:`plateflow.store.queue`)."""
+        with self._write() as db:
+            return queue.release(db, job_id)
+
+    def claim_job(self) -> dict | None:
+        """Take the oldest released job for this process (id, kind, client, created_at,
+        payload), or None; two processes never get the same job."""
+        with self._write() as db:
+            return queue.claim(db)
 
     def request_cancel(self, job_id: str) -> bool:
         """Ask whichever server process runs the job to cancel it; False if finished."""

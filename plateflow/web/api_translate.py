@@ -68,27 +68,44 @@ def _check_text(text: str) -> None:
                          f"{MAX_INPUT_BYTES / 1e6:.1f} MB (paste the protocol section only)")
 
 
-@router.post("/translate", status_code=202)
-def start_translation(body: TranslateRequest, request: Request) -> dict:
-    """Start the attempt loop in the background; poll ``/api/jobs/{id}`` for progress."""
+def translation_work(app, body: TranslateRequest):
+    """The job's work for a translation request; raises :class:`NotAllowed` or
+    :class:`InputError` for a request this server refuses."""
     _check_text(body.text)
-    settings = request.app.state.settings
-    try:  # a bad or unlisted spec is refused now, not in the background
-        parser = check_allowed(body.parser, settings.models, "parser")
-        validator = check_allowed(body.validator, settings.models, "validator")
-    except NotAllowed as exc:
-        raise HTTPException(400, str(exc)) from None
+    settings = app.state.settings
+    parser = check_allowed(body.parser, settings.models, "parser")
+    validator = check_allowed(body.validator, settings.models, "validator")
     from plateflow.loop.overrides import parse_setting
 
     user_values = [parse_setting(v) for v in body.values]  # a bad setting is refused now
-    work = partial(request.app.state.translation_work, text=body.text, layout=body.layout,
+    return partial(app.state.translation_work, text=body.text, layout=body.layout,
                    parser=parser, validator=validator, attempts=body.attempts,
                    name=body.name, store_path=settings.store_path, platform=settings.platform,
-                   config=request.app.state.config, user_values=user_values,
+                   config=app.state.config, user_values=user_values,
                    edited_from=body.edited_from)
+
+
+def rebuild_work(app, kind: str, payload: dict):
+    """A stored request made into work again (a job another server process admitted)."""
+    if kind != "translate":
+        raise InputError(f"this server does not run {kind!r} jobs")
+    try:
+        return translation_work(app, TranslateRequest.model_validate(payload))
+    except NotAllowed as exc:  # e.g. this process offers other models
+        raise InputError(str(exc)) from None
+
+
+@router.post("/translate", status_code=202)
+def start_translation(body: TranslateRequest, request: Request) -> dict:
+    """Start the attempt loop in the background; poll ``/api/jobs/{id}`` for progress."""
+    try:  # a bad or unlisted spec is refused now, not in the background
+        work = translation_work(request.app, body)
+    except NotAllowed as exc:
+        raise HTTPException(400, str(exc)) from None
     client = request.client.host if request.client else ""
     try:
-        return request.app.state.jobs.submit("translate", work, client=client)
+        return request.app.state.jobs.submit("translate", work, client=client,
+                                             payload=body.model_dump(mode="json"))
     except JobRefused as exc:
         raise HTTPException(exc.status, str(exc),
                             headers={"retry-after": str(exc.retry_after_s)}) from None

@@ -92,7 +92,8 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
     app.state.jobs = JobManager(
         max_workers=max_jobs, isolation="process", store_path=store_path,
         max_queue=max_queue if max_queue is not None else (server.max_queue or 8),
-        per_client=per_client if per_client is not None else (server.per_client or 2))
+        per_client=per_client if per_client is not None else (server.per_client or 2),
+        rebuild=lambda kind, payload: api_translate.rebuild_work(app, kind, payload))
     error_handlers.install(app)
     app.include_router(api_layout.router)
     app.include_router(api_translate.router)

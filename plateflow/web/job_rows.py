@@ -11,11 +11,14 @@ process reads every :data:`CANCEL_POLL_S`.
 from __future__ import annotations
 
 import logging
+import time
 from datetime import datetime
 from typing import Any
 
 from plateflow.errors import PlateflowError
 
+CLAIM_POLL_S = 2.0
+"""How often a server process with a free worker looks for jobs other processes gave up."""
 CANCEL_POLL_S = 1.0
 """How often a running job's row is read for a cancel asked of another server process."""
 
@@ -31,7 +34,8 @@ def persist(store: Any, job: Any, events: list[dict]) -> None:
     try:
         store.save_job(job_id=job.id, kind=job.kind, status=job.status, client=job.client,
                        created_at=_iso(job.created) or "", finished_at=_iso(job.finished),
-                       run_id=job.run_id, error=job.error, result=job.result, events=events)
+                       run_id=job.run_id, error=job.error, result=job.result, events=events,
+                       payload=job.payload)
     except PlateflowError:
         log.exception("job %s: could not record its state", job.id)
 
@@ -60,3 +64,36 @@ def snapshot(stored: dict, since: int = 0) -> dict:
             "result": stored["result"], "error": stored["error"], "run_id": stored["run_id"],
             "created": stored["created_at"], "finished": stored["finished_at"],
             "cancel_requested": stored["cancel_requested"]}
+
+
+def timestamp(iso: str) -> float:
+    """A stored ISO time as the job's ``created`` (seconds since the epoch)."""
+    try:
+        return datetime.fromisoformat(iso).timestamp()
+    except ValueError:
+        return time.time()
+
+
+def release(store: Any, job_id: str) -> bool:
+    """Hand a queued job over to the other server processes; False when that failed."""
+    try:
+        return bool(store.release_job(job_id))
+    except PlateflowError:
+        log.exception("job %s: could not release it", job_id)
+        return False
+
+
+def claim_loop(manager: Any) -> None:
+    """Background thread of a manager that can rebuild work: start released jobs."""
+    while not manager._closing.wait(CLAIM_POLL_S):
+        while manager.has_capacity() and not manager._closing.is_set():
+            try:
+                claimed = manager._store.claim_job()
+            except PlateflowError:
+                log.exception("could not look for released jobs")
+                break
+            if claimed is None:
+                break
+            log.info("job %s: started here, released by a stopped server process",
+                     claimed["id"])
+            manager.adopt(claimed)

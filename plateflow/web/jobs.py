@@ -24,7 +24,6 @@ that cannot be pickled, e.g. tests' closures); the web app uses processes.
 from __future__ import annotations
 
 import logging
-import multiprocessing
 import os
 import threading
 import time
@@ -33,24 +32,26 @@ from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
 from plateflow.errors import PlateflowError
 from plateflow.web import job_rows
+from plateflow.web.job_process import (
+    JobCancelled,
+    Status,
+    Work,
+    _child_main,
+    _mp_context,
+    _outcome,
+)
 
-Status = Literal["queued", "running", "done", "failed", "cancelled", "interrupted"]
 FINISHED: tuple[Status, ...] = ("done", "failed", "cancelled", "interrupted")
 
 KEEP_FINISHED = 50
 """Finished jobs kept in memory for polling; older ones are read back from the store."""
 
 log = logging.getLogger("plateflow.web")
-
-
-class JobCancelled(Exception):
-    """Raised inside a job's work function when the user cancelled it."""
 
 
 class JobRefused(Exception):
@@ -73,6 +74,7 @@ class Job:
     error: dict | None = None
     run_id: str | None = None
     created: float = field(default_factory=time.time)
+    payload: dict | None = None  # the request, kept in the row so another process can start it
     finished: float | None = None
     cancel_requested: threading.Event = field(default_factory=threading.Event)
 
@@ -120,84 +122,17 @@ class JobContext:
             raise JobCancelled
 
 
-class _ChildContext:
-    """:class:`JobContext` inside a worker process: events go to the server by pipe."""
-
-    def __init__(self, job_id: str, conn: Any, cancel: Any) -> None:
-        self._job_id, self._conn, self._cancel = job_id, conn, cancel
-
-    @property
-    def job_id(self) -> str:
-        return self._job_id
-
-    def progress(self, event: dict) -> None:
-        self._conn.send(("event", event))
-
-    def run_started(self, run_id: str) -> None:
-        self._conn.send(("run", run_id))
-
-    def cancelled(self) -> bool:
-        return bool(self._cancel.is_set())
-
-    def raise_if_cancelled(self) -> None:
-        if self.cancelled():
-            raise JobCancelled
-
-
-Work = Callable[[Any], dict]
-
-
-def _outcome(work: Work, context: Any, job_id: str) -> tuple[Status, dict | None, dict | None]:
-    """Run ``work`` and turn what happened into (status, result, error)."""
-    try:
-        result = work(context)
-    except JobCancelled:
-        return "cancelled", None, None
-    except PlateflowError as exc:
-        from plateflow.web.error_handlers import error_payload
-
-        return "failed", None, error_payload(exc)["error"]
-    except Exception as exc:  # a bug: keep the server alive, report it short
-        log.exception("job %s failed", job_id)
-        return "failed", None, {"kind": "InternalError",
-                                "message": f"internal error ({type(exc).__name__}); "
-                                           "see the server log"}
-    return "done", result, None
-
-
-def _child_main(work: Work, job_id: str, conn: Any, cancel: Any,
-                environ: dict[str, str]) -> None:
-    """Entry point of a worker process: run the work, send its outcome, exit.
-
-    The fork server was started once, with the environment of that moment; the job
-    gets the server's environment of now (keys, base URLs), as a thread would.
-    """
-    os.environ.clear()
-    os.environ.update(environ)
-    status, result, error = _outcome(work, _ChildContext(job_id, conn, cancel), job_id)
-    try:
-        conn.send(("end", (status, result, error)))
-    finally:
-        conn.close()
-
-
-@lru_cache(maxsize=1)
-def _mp_context() -> Any:
-    """A fork server with the pipeline preloaded (spawn where there is no fork server)."""
-    if "forkserver" not in multiprocessing.get_all_start_methods():
-        return multiprocessing.get_context("spawn")
-    context = multiprocessing.get_context("forkserver")
-    context.set_forkserver_preload(["plateflow.web.pipeline", "plateflow.loop"])
-    return context
-
-
 class JobManager:
     """Runs work functions with admission control and keeps their state for polling."""
 
     def __init__(self, max_workers: int = 2, *, max_queue: int = 8, per_client: int = 2,
                  isolation: Literal["process", "thread"] = "thread",
                  store_path: str | Path | None = None, cancel_grace_s: float = 5.0,
-                 max_job_s: float = 1800.0) -> None:
+                 max_job_s: float = 1800.0,
+                 rebuild: Callable[[str, dict], Work] | None = None) -> None:
+        """``rebuild(kind, payload)`` turns a job's stored request back into its work: with
+        it, this manager also starts queued jobs other server processes gave up (their
+        process stopped), see :mod:`plateflow.store.queue`."""
         self._pool = ThreadPoolExecutor(max_workers=max_workers, thread_name_prefix="plateflow-job")
         self._jobs: OrderedDict[str, Job] = OrderedDict()
         self._lock = threading.Lock()
@@ -209,12 +144,20 @@ class JobManager:
             from plateflow.store import RunStore
 
             self._store = RunStore(store_path)  # opening it marks a dead server's jobs
+        self._rebuild = rebuild
+        self._closing = threading.Event()
+        if rebuild is not None and self._store is not None:
+            threading.Thread(target=job_rows.claim_loop, args=(self,), daemon=True,
+                             name="plateflow-claim").start()
 
     # --- admission ------------------------------------------------------------------------
 
-    def submit(self, kind: str, work: Work, client: str = "") -> dict:
-        """Queue ``work``; raises :class:`JobRefused` when the queue or the client is full."""
-        job = Job(id=uuid.uuid4().hex[:12], kind=kind, client=client)
+    def submit(self, kind: str, work: Work, client: str = "",
+               payload: dict | None = None) -> dict:
+        """Queue ``work``; raises :class:`JobRefused` when the queue or the client is full.
+
+        ``payload`` (JSON) is the request ``rebuild`` makes the work from again."""
+        job = Job(id=uuid.uuid4().hex[:12], kind=kind, client=client, payload=payload)
         with self._lock:
             unfinished = [j for j in self._jobs.values() if j.status not in FINISHED]
             mine = [j for j in unfinished if j.client == client]
@@ -236,6 +179,8 @@ class JobManager:
 
     def _run(self, job: Job, work: Work) -> None:
         with self._lock:
+            if job.status != "queued":
+                return  # released to another server process at shutdown
             if job.cancel_requested.is_set():
                 job.status, job.finished = "cancelled", time.time()
             else:
@@ -386,16 +331,53 @@ class JobManager:
             time.sleep(0.02)
         return self.get(job_id)
 
-    def shutdown(self) -> None:
-        """Stop: cancel every job; the ones that did not finish are recorded as interrupted."""
+    def has_capacity(self) -> bool:
+        """Whether a worker is free (no job of this process waits for one)."""
         with self._lock:
-            for job in self._jobs.values():
-                job.cancel_requested.set()
+            return sum(j.status not in FINISHED for j in self._jobs.values()) < self.max_workers
+
+    def adopt(self, claimed: dict) -> None:
+        """Run a job claimed from the store (another process admitted it)."""
+        job = Job(id=claimed["id"], kind=claimed["kind"], client=claimed["client"],
+                  created=job_rows.timestamp(claimed["created_at"]),
+                  payload=claimed["payload"])
+        with self._lock:
+            self._jobs[job.id] = job
+            self._evict()
+        try:
+            work = self._rebuild(job.kind, job.payload or {}) if self._rebuild else None
+        except PlateflowError as exc:
+            work, job.error = None, {"kind": type(exc).__name__, "message": str(exc)}
+        if work is None:
+            with self._lock:
+                job.status, job.finished = "failed", time.time()
+                job.error = job.error or {"kind": "InternalError",
+                                          "message": "this server cannot start the job"}
+            self._persist(job)
+            return
+        self._persist(job)
+        self._pool.submit(self._run, job, work)
+
+    def shutdown(self) -> None:
+        """Stop: cancel every job; the ones that did not finish are recorded as interrupted,
+        except queued ones with their request, which any other server process may start."""
+        self._closing.set()
+        with self._lock:
             unfinished = [j for j in self._jobs.values() if j.status not in FINISHED]
+            handoff = [j for j in unfinished if j.status == "queued" and j.payload is not None
+                       and self._store is not None]
+            for job in handoff:
+                job.status = "released"  # _run leaves it alone from now on
+            for job in unfinished:
+                if job not in handoff:
+                    job.cancel_requested.set()
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        released = {j.id for j in handoff if job_rows.release(self._store, j.id)}
+        with self._lock:
+            unfinished = [j for j in unfinished if j.id not in released]
             for job in unfinished:
                 job.status, job.finished = "interrupted", time.time()
                 job.error = {"kind": "Interrupted",
                              "message": "the server stopped before this job finished"}
         for job in unfinished:
             self._persist(job)
-        self._pool.shutdown(wait=False, cancel_futures=True)

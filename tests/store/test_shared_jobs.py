@@ -105,3 +105,90 @@ def test_runs_written_by_many_processes_at_once_all_land(store_url: str) -> None
     with store.connect() as db:
         ids = [r[0] for r in db.execute("SELECT id FROM artifacts ORDER BY id")]
     assert len(ids) == len(set(ids)) == 60
+
+
+def _rebuild_quick(kind: str, payload: dict):
+    assert kind == "translate" and payload["text"]
+    return _quick_work
+
+
+def test_a_queued_job_of_a_stopped_process_runs_in_another(store_url: str) -> None:
+    stopping = JobManager(max_workers=1, max_queue=5, per_client=5, store_path=store_url)
+    busy = stopping.submit("translate", _slow_work, payload={"text": "the busy one"})
+    waiting = stopping.submit("translate", _slow_work, payload={"text": "Add 50 uL."})
+    no_payload = stopping.submit("translate", _slow_work)
+    assert stopping.get(waiting["id"])["status"] == "queued"
+    stopping.shutdown()
+    other = JobManager(store_path=store_url, rebuild=_rebuild_quick)
+    seen = other.wait(waiting["id"], timeout=20)
+    assert other.is_local(waiting["id"]) and seen["status"] == "done"
+    assert seen["result"]["verified"] is True
+    # a job without its request cannot move; the running one is not run twice
+    assert other.get(no_payload["id"])["status"] == INTERRUPTED
+    assert other.get(busy["id"])["status"] in (INTERRUPTED, "cancelled")
+    other.shutdown()
+
+
+def test_a_queued_job_of_a_killed_process_is_started_by_the_next(store_url: str) -> None:
+    script = textwrap.dedent("""
+        import os, signal, sys, time
+        sys.path.insert(0, "tests/store")
+        from test_shared_jobs import _slow_work
+        from plateflow.store import RunStore
+        from plateflow.web.jobs import JobManager
+        jobs = JobManager(max_workers=1, store_path=sys.argv[1])
+        first = jobs.submit("translate", _slow_work, payload={"text": "first"})
+        second = jobs.submit("translate", _slow_work, payload={"text": "second"})
+        while not RunStore(sys.argv[1]).get_job(first["id"])["events"]:
+            time.sleep(0.01)
+        print(first["id"], second["id"], flush=True)
+        os.kill(os.getpid(), signal.SIGKILL)
+    """)
+    done = subprocess.run([sys.executable, "-c", script, store_url], cwd=REPO, timeout=60,
+                          env={**os.environ, "PYTHONPATH": str(REPO)},
+                          capture_output=True, text=True)
+    assert done.returncode == -signal.SIGKILL, done.stderr
+    first, second = done.stdout.split()
+    restarted = JobManager(store_path=store_url, rebuild=_rebuild_quick)
+    assert restarted.get(first)["status"] == INTERRUPTED  # it had started: not run again
+    assert restarted.wait(second, timeout=20)["status"] == "done"
+    restarted.shutdown()
+
+
+def _claim_all(url: str) -> list[str]:
+    store, got = RunStore(url), []
+    while (claimed := store.claim_job()) is not None:
+        got.append(claimed["id"])
+    return got
+
+
+def test_two_processes_never_claim_the_same_job(store_url: str) -> None:
+    store = RunStore(store_url)
+    ids = [f"job-{n:03d}" for n in range(30)]
+    for n, job_id in enumerate(ids):
+        store.save_job(job_id=job_id, kind="translate", status="queued", client="",
+                       created_at=f"2026-05-01T00:00:{n:02d}+00:00", finished_at=None,
+                       run_id=None, error=None, payload={"text": job_id})
+        assert store.release_job(job_id)
+    with multiprocessing.get_context("spawn").Pool(4) as pool:
+        claimed = [job for got in pool.map(_claim_all, [store_url] * 4) for job in got]
+    assert sorted(claimed) == ids  # each exactly once
+    assert store.claim_job() is None
+    assert not store.release_job("job-000") or store.get_job("job-000")["status"] == "queued"
+
+
+def test_the_web_app_rebuilds_a_stored_translation_request(tmp_path) -> None:
+    import pytest
+
+    from plateflow.errors import InputError
+    from plateflow.web.app import create_app
+
+    app = create_app(store_path=tmp_path / "runs.sqlite")
+    work = app.state.jobs._rebuild("translate", {"text": "Add 50 uL of buffer to A1.",
+                                                 "parser": "rules", "validator": "rules"})
+    assert work.keywords["text"] == "Add 50 uL of buffer to A1."
+    with pytest.raises(InputError, match="is not offered by this server"):
+        app.state.jobs._rebuild("translate", {"text": "x", "parser": "openai:gpt-x"})
+    with pytest.raises(InputError, match="does not run 'export' jobs"):
+        app.state.jobs._rebuild("export", {})
+    app.state.jobs.shutdown()

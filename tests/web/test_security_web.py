@@ -198,7 +198,8 @@ def test_gets_are_answered_while_a_translation_holds_its_interpreter(store_path)
     assert max(latencies) < 5.0, latencies
 
 
-def test_a_restart_shows_the_jobs_a_killed_server_lost_as_interrupted(store_path):
+def test_a_restart_shows_the_running_job_a_killed_server_lost_and_starts_its_queued_one(
+        store_path):
     script = f"""
 import os, signal, sys
 sys.path.insert(0, {str(Path(__file__).parent)!r})
@@ -219,11 +220,17 @@ os.kill(os.getpid(), signal.SIGKILL)
     assert result.returncode == -signal.SIGKILL, result.stderr
     running, queued = result.stdout.split()
     client = TestClient(create_app(store_path=store_path))
-    for job_id in (running, queued):
-        job = client.get(f"/api/jobs/{job_id}")
-        assert job.status_code == 200, job.text
-        assert job.json()["status"] == "interrupted"
-        assert "server stopped" in job.json()["error"]["message"]
+    job = client.get(f"/api/jobs/{running}")
+    assert job.status_code == 200, job.text
+    assert job.json()["status"] == "interrupted"
+    assert "server stopped" in job.json()["error"]["message"]
+    # The queued one had not started: the restarted server starts it from its stored request.
+    deadline = time.monotonic() + 60
+    while (job := client.get(f"/api/jobs/{queued}").json())["status"] in ("queued", "running"):
+        assert time.monotonic() < deadline, job
+        time.sleep(0.1)
+    assert job["status"] == "done" and job["result"]["run_id"], job
+    client.app.state.jobs.shutdown()
 
 
 # --- point 6: the smaller ones ------------------------------------------------------------------
