@@ -19,6 +19,8 @@ from plateflow.errors import PlateflowError
 
 CLAIM_POLL_S = 2.0
 """How often a server process with a free worker looks for jobs other processes gave up."""
+RECOVER_EVERY_S = 15.0
+"""How often it also looks for server processes that died (every store open does too)."""
 CANCEL_POLL_S = 1.0
 """How often a running job's row is read for a cancel asked of another server process."""
 
@@ -84,8 +86,16 @@ def release(store: Any, job_id: str) -> bool:
 
 
 def claim_loop(manager: Any) -> None:
-    """Background thread of a manager that can rebuild work: start released jobs."""
+    """Background thread of a manager that can rebuild work: start released jobs, and now
+    and then look for server processes that died (their queued jobs are released then)."""
+    next_recovery = time.monotonic() + RECOVER_EVERY_S
     while not manager._closing.wait(CLAIM_POLL_S):
+        if time.monotonic() >= next_recovery:
+            next_recovery = time.monotonic() + RECOVER_EVERY_S
+            try:
+                manager._store.recover()
+            except PlateflowError:
+                log.exception("could not look for the jobs of stopped server processes")
         while manager.has_capacity() and not manager._closing.is_set():
             try:
                 claimed = manager._store.claim_job()
