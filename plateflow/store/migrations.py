@@ -80,6 +80,12 @@ def _jobs_shared(db: Connection) -> None:
     add_column(db, "jobs", "cancel_requested", "INTEGER NOT NULL DEFAULT 0")
 
 
+def _jobs_payload(db: Connection) -> None:
+    # A queued job keeps its request, so another server process can start it when the
+    # one that admitted it stops (see plateflow.store.queue).
+    add_column(db, "jobs", "payload_json", "TEXT")
+
+
 def _accounts(db: Connection) -> None:
     from plateflow.store.accounts import create_tables
 
@@ -89,7 +95,8 @@ def _accounts(db: Connection) -> None:
 MIGRATIONS: tuple[Migration, ...] = (
     Migration(1, "runs, attempts, artifacts, approvals, run owners and web jobs", _baseline),
     Migration(2, "web jobs keep their result, events and cancel request", _jobs_shared),
-    Migration(3, "accounts, sessions, API tokens, audit trail and sign-offs", _accounts),
+    Migration(3, "queued web jobs keep their request", _jobs_payload),
+    Migration(4, "accounts, sessions, API tokens, audit trail and sign-offs", _accounts),
 )
 LATEST = MIGRATIONS[-1].number
 

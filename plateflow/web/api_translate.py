@@ -69,32 +69,54 @@ def _check_text(text: str) -> None:
                          f"{MAX_INPUT_BYTES / 1e6:.1f} MB (paste the protocol section only)")
 
 
-@router.post("/translate", status_code=202)
-def start_translation(body: TranslateRequest, request: Request) -> dict:
-    """Start the attempt loop in the background; poll ``/api/jobs/{id}`` for progress."""
+def translation_work(app, body: TranslateRequest, *, actor_name: str = "", client: str = ""):
+    """The job's work for a translation request; raises :class:`NotAllowed` or
+    :class:`InputError` for a request this server refuses."""
     _check_text(body.text)
-    settings = request.app.state.settings
-    try:  # a bad or unlisted spec is refused now, not in the background
-        parser = check_allowed(body.parser, settings.models, "parser")
-        validator = check_allowed(body.validator, settings.models, "validator")
-    except NotAllowed as exc:
-        raise HTTPException(400, str(exc)) from None
+    settings = app.state.settings
+    parser = check_allowed(body.parser, settings.models, "parser")
+    validator = check_allowed(body.validator, settings.models, "validator")
     from plateflow.loop.overrides import parse_setting
 
     user_values = [parse_setting(v) for v in body.values]  # a bad setting is refused now
-    client = request.client.host if request.client else ""
-    # The run's author is recorded by the worker as soon as the run has its id.
-    work = partial(authored_work, work=request.app.state.translation_work,
-                   actor_name=actor(request), client=client, store_path=settings.store_path,
-                   text=body.text, layout=body.layout, parser=parser, validator=validator,
+    return partial(authored_work, work=app.state.translation_work, actor_name=actor_name,
+                   client=client, store_path=settings.store_path, text=body.text,
+                   layout=body.layout, parser=parser, validator=validator,
                    attempts=body.attempts, name=body.name, platform=settings.platform,
-                   config=request.app.state.config, user_values=user_values,
+                   config=app.state.config, user_values=user_values,
                    edited_from=body.edited_from)
+
+
+def rebuild_work(app, kind: str, payload: dict):
+    """A stored request made into work again (a job another server process admitted);
+    the payload carries the request and who made it (``_actor``, ``_client``)."""
+    if kind != "translate":
+        raise InputError(f"this server does not run {kind!r} jobs")
+    request = dict(payload)
+    actor_name, client = str(request.pop("_actor", "")), str(request.pop("_client", ""))
+    try:
+        return translation_work(app, TranslateRequest.model_validate(request),
+                                actor_name=actor_name, client=client)
+    except NotAllowed as exc:  # e.g. this process offers other models
+        raise InputError(str(exc)) from None
+
+
+@router.post("/translate", status_code=202)
+def start_translation(body: TranslateRequest, request: Request) -> dict:
+    """Start the attempt loop in the background; poll ``/api/jobs/{id}`` for progress."""
+    client = request.client.host if request.client else ""
+    actor_name = actor(request)
+    try:  # a bad or unlisted spec is refused now, not in the background
+        # The run's author is recorded by the worker as soon as the run has its id.
+        work = translation_work(request.app, body, actor_name=actor_name, client=client)
+    except NotAllowed as exc:
+        raise HTTPException(400, str(exc)) from None
     # Per-client limits count accounts on a shared server (behind a proxy, one address).
     user = account(request)
     try:
         return request.app.state.jobs.submit(
-            "translate", work, client=f"account:{user.name}" if user else client)
+            "translate", work, client=f"account:{user.name}" if user else client,
+            payload={**body.model_dump(mode="json"), "_actor": actor_name, "_client": client})
     except JobRefused as exc:
         raise HTTPException(exc.status, str(exc),
                             headers={"retry-after": str(exc.retry_after_s)}) from None
