@@ -42,7 +42,7 @@ from plateflow.validate.findings import Finding, Location
 KIND_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
     "volume": {"dispense": ("volume_ul",), "transfer": ("volume_ul",), "wash": ("volume_ul",),
                "remove": ("volume_ul",)},
-    "duration": {"incubate": ("duration_s",), "shake": ("duration_s",)},
+    "duration": {"incubate": ("duration_s",), "shake": ("duration_s",), "wash": ("soak_s",)},
     "temperature": {"incubate": ("temperature_c",)},
     "speed": {"incubate": ("shake_rpm",), "shake": ("speed_rpm",)},
     "wavelength": {"read": ("wavelength_nm", "reference_nm", "excitation_nm", "emission_nm")},

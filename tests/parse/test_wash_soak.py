@@ -68,3 +68,15 @@ def test_a_wash_as_before_keeps_the_soak():
     found = washes("Wash 3 times with PBST, soaking 30 s each time.\nAdd 100 µL of biotin "
                    "antibody to each well.\nWash as before.")
     assert [w.soak_s for w in found] == [30, 30]
+
+
+@pytest.mark.parametrize("text", [
+    "Wash 3 times with 300 µL PBST. Let the wash buffer stand 1 min each time.",
+    "Wash 4 times with 300 µL wash buffer; leave for 2 minutes between washes.",
+])
+def test_the_soak_time_is_used_by_the_wash_not_flagged_as_unused(text):
+    from plateflow.validate.accounting import check_accounting
+
+    source = BEFORE + text + AFTER
+    findings, _ = check_accounting(source, parse_protocol(source))
+    assert not [f for f in findings if f.check == "source.unused_quantity"]
