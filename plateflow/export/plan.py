@@ -240,13 +240,14 @@ def _tubes_for_samples(protocol: StructuredProtocol, layout: PlateLayout,
 
 
 def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
-             backend: BackendSpec, tip_policy: str) -> tuple[StructuredProtocol,
-                                                             CommandSequence, list[str]]:
+             backend: BackendSpec, tip_policy: str, samples: str = "auto"
+             ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
     notes: list[str] = []
     moved = 0
     for _ in range(MAX_PINNING_ROUNDS):
         # Freed troughs take the next layout liquids on recompiling: repeat until settled.
-        sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy)  # type: ignore[arg-type]
+        sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
+                                    samples=samples)  # type: ignore[arg-type]
         protocol, count = _tubes_for_samples(protocol, layout, sequence, backend)
         if not count:
             break
@@ -255,7 +256,8 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
         notes.append(f"{moved} layout liquid(s) drawn one well at a time go to tubes, not "
                      "troughs, to save their dead volume")
     for _ in range(MAX_PINNING_ROUNDS):
-        sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy)  # type: ignore[arg-type]
+        sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
+                                    samples=samples)  # type: ignore[arg-type]
         draws, multichannel = _multichannel_liquids(sequence, backend)
         if not draws:
             return protocol, sequence, notes
@@ -274,7 +276,18 @@ def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: st
 
     Nothing is written: a rejected protocol never gets as far as a script.
     """
-    base = load_export_platform(platform_spec)
+    return prepare_on(protocol, layout, load_export_platform(platform_spec),
+                      tip_policy=tip_policy)
+
+
+def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform, *,
+               tip_policy: str = "per-liquid", samples: str = "auto",
+               check: bool = True) -> Plan:
+    """:func:`prepare` for a loaded platform (with a backend section), e.g. the one
+    ``plateflow translate`` runs on, so that the reviewed plan is the exported one.
+
+    With ``check=False`` a plan plateflow's simulator rejects is returned (its
+    ``simulation`` says why) instead of raising: the translate loop reports it."""
     backend = base.backend
     assert backend is not None
     if layout.plate.size not in backend.plates:
@@ -286,7 +299,8 @@ def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: st
                            list[str], SimulationResult]] = []
     for pipettes in backend.pipette_sets:
         platform = with_pipettes(base, pipettes)
-        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy)
+        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
+                                         samples)
         smallest = _too_small(sequence, pipettes)
         if smallest is not None:
             if too_small is None:
@@ -310,7 +324,8 @@ def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: st
     runnable = [c for c in candidates if c[5].ok] or candidates
     pipettes, platform, used, sequence, notes, result = min(
         runnable, key=lambda c: c[5].estimated_time_s)
-    if not result.ok:
+    sequence.pipettes = pipettes.label  # part of the digest: the set the plan was made for
+    if not result.ok and check:
         assert result.rejection is not None
         raise SimulationError(
             f"plateflow's simulator rejects the run on {base.id}, so no script is written: "
@@ -342,7 +357,9 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
     if layout.plate.size not in backend.plates:
         raise PlatformError(f"platform {base.id} has no {layout.plate.size}-well plate labware")
     reasons: list[str] = []
-    for pipettes in backend.pipette_sets:
+    sets = [p for p in backend.pipette_sets if p.label == sequence.pipettes] or \
+        backend.pipette_sets  # the set the plan was made for, when it says
+    for pipettes in sets:
         platform = with_pipettes(base, pipettes)
         small = _too_small(sequence, pipettes)
         if small is not None:

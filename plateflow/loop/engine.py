@@ -108,6 +108,7 @@ class _Loop:
                  store: Any, progress: Callable[[Progress], None] | None,
                  samples: str = "auto", user_values: list[UserValue] | None = None) -> None:
         self.text, self.layout, self.platform = text, layout, platform
+        self.mounted: Platform | None = None  # a robot's platform with the plan's pipettes
         self.user_values = list(user_values or [])
         self.parser, self.llm_validator, self.symbolic = parser, llm_validator, symbolic
         self.mapping, self.tip_policy, self.config = mapping, tip_policy, config
@@ -225,10 +226,20 @@ class _Loop:
             try:
                 from plateflow.compile import compile_protocol
 
-                attempt.sequence = compile_protocol(attempt.protocol, self.layout,
-                                                    self.platform,
-                                                    tip_policy=self.tip_policy,  # type: ignore[arg-type]
-                                                    samples=self.samples)  # type: ignore[arg-type]
+                if self.platform.backend is not None:
+                    # A robot: plan as its export does (pipette set, troughs and tubes), so
+                    # that the reviewed sequence is the one its script lowers.
+                    from plateflow.export.plan import prepare_on
+
+                    plan = prepare_on(attempt.protocol, self.layout, self.platform,
+                                      tip_policy=self.tip_policy, samples=self.samples,
+                                      check=False)
+                    attempt.sequence, self.mounted = plan.sequence, plan.platform
+                else:
+                    attempt.sequence = compile_protocol(attempt.protocol, self.layout,
+                                                        self.platform,
+                                                        tip_policy=self.tip_policy,  # type: ignore[arg-type]
+                                                        samples=self.samples)  # type: ignore[arg-type]
             except PlateflowError as exc:
                 step = getattr(exc, "step", None)
                 attempt.failed_stage, attempt.error = "compile", str(exc)
@@ -251,7 +262,7 @@ class _Loop:
         try:
             from plateflow.simulate import simulate
 
-            attempt.simulation = simulate(attempt.sequence, self.platform)
+            attempt.simulation = simulate(attempt.sequence, self.mounted or self.platform)
         except Exception as exc:  # the simulator never raises for a bad sequence
             return self._internal(attempt, "simulate", exc, started)
         attempt.latency.simulate_s = time.perf_counter() - started

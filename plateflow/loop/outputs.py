@@ -118,13 +118,17 @@ def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -
     return "\n".join(parts) + "\n"
 
 
-def bom_text(simulation: SimulationResult) -> str:
+def bom_text(simulation: SimulationResult, digest: str = "") -> str:
     bom = simulation.bill_of_materials
-    lines = ["Bill of materials", "", "Reservoir  Liquid                         Load (µL)  "
-             "Drawn (µL)  Dead (µL)"]
+    lines = ["Bill of materials", ""]
+    if digest:  # the same digest as the review and every robot script of this plan
+        lines += [f"Plan digest: {digest}", ""]
+    lines.append("Reservoir  Liquid                         Load (µL)  Drawn (µL)  Dead (µL)")
     for load in bom.reservoirs:
+        late = (f"  load at the pause before its step ({load.loaded_at_pause})"
+                if load.loaded_at_pause else "")
         lines.append(f"{load.position:>9}  {load.liquid:<30} {load.load_ul:>9.0f}  "
-                     f"{load.drawn_ul:>10.0f}  {load.dead_volume_ul:>9.0f}")
+                     f"{load.drawn_ul:>10.0f}  {load.dead_volume_ul:>9.0f}{late}")
     lines.append("")
     for tip, count in bom.tips.items():
         lines.append(f"Tips: {count} x {tip}")
@@ -215,7 +219,8 @@ def write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None = No
             "bill_of_materials": sim.bill_of_materials.model_dump(mode="json"),
             "estimated_time_s": sim.estimated_time_s,
         }, indent=2, ensure_ascii=False) + "\n")
-        put("bom.txt", banner + "\n" + bom_text(sim))
+        put("bom.txt", banner + "\n" + bom_text(
+            sim, final.sequence.digest() if final.sequence is not None else ""))
     put("validation.json", json.dumps(validation_report(record), indent=2,
                                       ensure_ascii=False) + "\n")
     manifest = {

@@ -321,6 +321,9 @@ class CommandSequence(BaseModel):
         "and the compiler filled in, one per step and parameter, each with its reason.",
     )
 
+    pipettes: str = Field(
+        default="", description="The robot's pipette set the plan was made for (its label, "
+        "for a robot export); empty: the platform's own heads and tips.")
     late_loads: dict[int, str] = Field(
         default_factory=dict,
         description="Reservoir position -> why the user loads it at a pause just before the "

@@ -94,13 +94,12 @@ def _result(state: RobotState, rejection: Rejection | None, run: int) -> Simulat
             "contents": contents,
             "entries": history,
         }
-    grid = state.platform.reservoir
-    loads = [
-        {"position": p, "liquid": state.reservoir_liquid.get(p, ""), "drawn_ul": drawn,
-         "dead_volume_ul": grid.dead_volume_ul, "load_ul": drawn + grid.dead_volume_ul,
-         "capacity_ul": grid.capacity(p)}
-        for p, drawn in sorted(state.drawn.items())
-    ]
+    loads = []
+    for p, drawn in sorted(state.drawn.items()):
+        dead, capacity = _source_well(state.platform, p)
+        loads.append({"position": p, "liquid": state.reservoir_liquid.get(p, ""),
+                      "drawn_ul": drawn, "dead_volume_ul": dead, "load_ul": drawn + dead,
+                      "capacity_ul": capacity})
     tip_type = f"{state.platform.tips.capacity_ul:g} µL tip"
     where = f"{state.plate_at.deck}/{state.plate_at.slot}" if state.plate_at else "transporter"
     return SimulationResult.model_validate({
@@ -115,6 +114,20 @@ def _result(state: RobotState, rejection: Rejection | None, run: int) -> Simulat
         "longest_empty_step": state.longest_dry[2],
         "warnings": hygiene.hygiene_warnings(state),
     })
+
+
+def _source_well(platform: Platform, position: int) -> tuple[float, float]:
+    """(dead volume, capacity) of a reservoir position: on a robot, of the labware its
+    backend maps it to (a tube loses less than a trough), so that the bill of materials
+    is what the robot script's header asks for."""
+    grid = platform.reservoir
+    backend = platform.backend
+    if backend is not None and 0 < position <= len(backend.positions):
+        placement = backend.labware.get(backend.position(position)[0])
+        if placement is not None:
+            return (placement.dead_volume_ul,
+                    placement.well_capacity_ul or grid.capacity(position))
+    return grid.dead_volume_ul, grid.capacity(position)
 
 
 def _preload(state: RobotState, sequence: CommandSequence) -> None:
