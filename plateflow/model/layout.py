@@ -11,11 +11,12 @@ from __future__ import annotations
 import re
 from enum import StrEnum
 from functools import cached_property
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
 
 from plateflow.errors import LayoutError
+from plateflow.model.names import check_one_line
 
 PlateSize = Literal[96, 384, 1536]
 
@@ -117,6 +118,29 @@ class WellRole(StrEnum):
 
 SAMPLE_LIKE_ROLES = (WellRole.BLANK, WellRole.CALIBRANT, WellRole.SAMPLE, WellRole.CONTROL)
 
+BUILTIN_TARGETS = ("all", "sample_like", "standards", "samples", "blanks", "controls")
+"""The well groups every layout has (from the roles); a named group may not take these names."""
+
+MAX_GROUP_NAME = 40
+
+
+def check_group_name(name: str) -> str:
+    """A well group's name (NSB, B0, QC1, "high control" ...) stripped, or ValueError saying
+    why it cannot be one: empty, too long, not one line, or a built-in target's name."""
+    name = check_one_line(name).strip()
+    if not name:
+        raise ValueError("a well group needs a name, e.g. NSB, B0 or QC1")
+    if len(name) > MAX_GROUP_NAME:
+        raise ValueError(f"the group name '{name[:20]}...' is longer than {MAX_GROUP_NAME} "
+                         "characters: use a short name such as NSB, B0 or QC1")
+    if name.lower() in BUILTIN_TARGETS:
+        raise ValueError(f"'{name}' already names the wells of a role in every layout "
+                         f"({', '.join(BUILTIN_TARGETS)}): choose another group name")
+    return name
+
+
+GroupName = Annotated[str, AfterValidator(check_group_name)]
+
 
 class WellAssignment(BaseModel):
     """What one well holds in the experiment."""
@@ -129,6 +153,16 @@ class WellAssignment(BaseModel):
     concentration: float | None = Field(default=None, ge=0)
     sample: str | None = Field(default=None, description="Sample (or control) identifier.")
     replicate: int | None = Field(default=None, ge=1)
+    group: GroupName | None = Field(
+        default=None, description="A named well group the protocol text can aim at "
+        "('NSB', 'B0', 'QC1'); one group a well.  The liquid still comes from the role.")
+
+    @model_validator(mode="after")
+    def _group_needs_a_role(self) -> WellAssignment:
+        if self.group is not None and self.role is WellRole.EMPTY:
+            raise ValueError(f"well {self.well} is empty but named in group '{self.group}': "
+                             "an empty well receives nothing, give it a role or no group")
+        return self
 
     def liquid(self) -> str:
         """The name of the liquid that goes in this well for a sample-like dispense.
@@ -202,8 +236,28 @@ class PlateLayout(BaseModel):
         chosen = [w.well for w in self.wells if w.role in roles]
         return sorted(chosen, key=order.__getitem__)
 
+    def groups(self) -> dict[str, list[str]]:
+        """The layout's named well groups: name -> wells in plate order, the groups in the
+        plate order of their first well."""
+        order = self.plate.order()
+        named: dict[str, list[str]] = {}
+        for item in sorted(self.wells, key=lambda w: order[w.well]):
+            if item.group is not None:
+                named.setdefault(item.group, []).append(item.well)
+        return named
+
+    def group(self, name: str) -> list[str] | None:
+        """Wells of the named group ``name`` (any letter case: a text writes "nsb wells"),
+        or None when the layout has no such group."""
+        key = name.strip().casefold()
+        for group, wells in self.groups().items():
+            if group.casefold() == key:
+                return wells
+        return None
+
     def select(self, target: str | list[str]) -> list[str]:
-        """Resolve a step's target (a named group or a list of wells) to well names."""
+        """Resolve a step's target (a built-in or named group, or a list of wells) to well
+        names."""
         if isinstance(target, list):
             return [self.plate.normalize(w) for w in target]
         groups = {
@@ -215,7 +269,11 @@ class PlateLayout(BaseModel):
             "controls": lambda: self.wells_with_role(WellRole.CONTROL),
         }
         if target not in groups:
-            raise LayoutError(f"unknown well group '{target}' (use one of {', '.join(groups)})")
+            named = self.group(target)
+            if named is not None:
+                return named
+            names = [*groups, *self.groups()]
+            raise LayoutError(f"unknown well group '{target}' (use one of {', '.join(names)})")
         return groups[target]()
 
 

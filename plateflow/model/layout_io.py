@@ -8,7 +8,9 @@ CSV format (one header row, one row per used well)::
     A3,sample,,,S1,1
 
 Only ``well`` and ``role`` are required. ``standard``/``std`` are accepted for
-``calibrant``. JSON is the :class:`PlateLayout` model dumped as JSON.
+``calibrant``. An optional ``group`` column names well groups the protocol can aim at
+(``NSB``, ``B0``, ``QC1``); it is written only when a well has one. JSON is the
+:class:`PlateLayout` model dumped as JSON.
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ from plateflow.model.layout import (
     WellRole,
 )
 
-CSV_COLUMNS = ("well", "role", "level", "concentration", "sample", "replicate")
+CSV_COLUMNS = ("well", "role", "level", "concentration", "sample", "replicate", "group")
 
 _ROLE_ALIASES = {
     "blank": WellRole.BLANK, "blk": WellRole.BLANK, "zero": WellRole.BLANK,
@@ -225,12 +227,15 @@ def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -
                                           "concentration", float),
                     sample=cells.get("sample") or None,
                     replicate=_number(cells.get("replicate", ""), line, "replicate", int),
+                    group=cells.get("group") or None,
                 )
             )
         except ValidationError as exc:
             problem = exc.errors()[0]
             field = ".".join(str(p) for p in problem["loc"])
-            raise LayoutError(f"line {line} (well {well}): {field}: {problem['msg']}") from None
+            message = problem["msg"].removeprefix("Value error, ")
+            raise LayoutError(f"line {line} (well {well}): "
+                              f"{field + ': ' if field else ''}{message}") from None
     return PlateLayout(plate=plate, wells=wells, name=name)
 
 
@@ -240,16 +245,19 @@ def layout_to_csv(layout: PlateLayout) -> str:
     writer = csv.writer(out, lineterminator="\n")
     if layout.plate.size != 96:
         out.write(f"# plate: {layout.plate.size}\n")
-    writer.writerow(CSV_COLUMNS)
+    # The group column only when a well has one: a layout without groups reads as before.
+    grouped = any(item.group is not None for item in layout.wells)
+    writer.writerow(CSV_COLUMNS if grouped else CSV_COLUMNS[:-1])
     order = {name: i for i, name in enumerate(layout.plate.wells())}
     for item in sorted(layout.wells, key=lambda w: order[w.well]):
-        writer.writerow([
+        row = [
             item.well, item.role.value,
             "" if item.level is None else item.level,
             "" if item.concentration is None else repr(item.concentration).removesuffix(".0"),
             item.sample or "",
             "" if item.replicate is None else item.replicate,
-        ])
+        ]
+        writer.writerow([*row, item.group or ""] if grouped else row)
     return out.getvalue()
 
 

@@ -12,10 +12,10 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.compile.grouping import group_wells, head_axis, head_stride
 from plateflow.errors import LayoutError
-from plateflow.model.layout import PlateFormat, PlateLayout, PlateSize, WellRole
+from plateflow.model.layout import MAX_GROUP_NAME, PlateFormat, PlateLayout, PlateSize, WellRole
 from plateflow.model.layout_io import layout_to_csv, parse_layout_csv
 from plateflow.model.platform import Platform, load_platform
-from plateflow.web.layout_edit import Assignment, Preset, assign, preset_layout
+from plateflow.web.layout_edit import Assignment, Preset, assign, name_group, preset_layout
 
 router = APIRouter(prefix="/api/layout", tags=["layout"])
 
@@ -27,6 +27,13 @@ class AssignRequest(BaseModel):
     layout: PlateLayout
     wells: list[str] = Field(max_length=MAX_WELLS)
     assignment: Assignment
+
+
+class GroupRequest(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    layout: PlateLayout
+    wells: list[str] = Field(max_length=MAX_WELLS)
+    name: str = Field(default="", max_length=MAX_GROUP_NAME + 20)  # "" takes wells out
 
 
 class ImportRequest(BaseModel):
@@ -98,6 +105,7 @@ def layout_view(layout: PlateLayout, platform: Platform) -> dict:
             "liquid": item.liquid(),
             "replicate": item.replicate,
             "concentration": item.concentration,
+            "group": item.group,
         }
     plate = layout.plate
     head = platform.handlers.liquid_handler.widest_head()
@@ -114,6 +122,7 @@ def layout_view(layout: PlateLayout, platform: Platform) -> dict:
         "stride": head_stride(head, platform, plate.size) or 1,
         "groups": head_groups(layout.used_wells(), plate, platform),
         "liquid_groups": liquid_groups(layout, platform),
+        "named_groups": layout.groups(),
     }
 
 
@@ -132,6 +141,13 @@ def empty(body: EmptyRequest, request: Request) -> dict:
 def assign_wells(body: AssignRequest, request: Request) -> dict:
     """Set the selected wells to a role, numbering levels, ids and replicates."""
     layout = assign(body.layout, body.wells, body.assignment)
+    return layout_view(layout, _platform(request))
+
+
+@router.post("/group")
+def group(body: GroupRequest, request: Request) -> dict:
+    """Put the selected wells in a named group (NSB, B0, QC1 ...); an empty name ungroups."""
+    layout = name_group(body.layout, body.wells, body.name)
     return layout_view(layout, _platform(request))
 
 

@@ -16,6 +16,9 @@ Rules:
   ids, blanks all share the one blank liquid.
 * Replicate numbers are 1..n per liquid in plate order, recomputed for every
   liquid the edit touched (imported numbering of other liquids is kept).
+* A named well group (NSB, B0, QC1 ...) is a label beside the role: giving a well a
+  new role keeps its group, emptying it drops the group, and naming wells that hold
+  nothing is refused (an empty well receives nothing a step could aim at).
 """
 
 from __future__ import annotations
@@ -26,7 +29,14 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.errors import LayoutError
-from plateflow.model.layout import PlateFormat, PlateLayout, PlateSize, WellAssignment, WellRole
+from plateflow.model.layout import (
+    PlateFormat,
+    PlateLayout,
+    PlateSize,
+    WellAssignment,
+    WellRole,
+    check_group_name,
+)
 
 Direction = Literal["across", "down"]
 
@@ -119,6 +129,7 @@ def assign(layout: PlateLayout, wells: list[str], spec: Assignment) -> PlateLayo
     selected = {plate.normalize(w) for w in wells}
     kept = [item.model_copy() for item in layout.wells if item.well not in selected]
     touched = {item.liquid() for item in layout.wells if item.well in selected}
+    groups = {item.well: item.group for item in layout.wells if item.well in selected}
     new: list[WellAssignment] = []
     if spec.role is not WellRole.EMPTY:
         level = spec.level_start or _next_level(kept)
@@ -129,7 +140,7 @@ def assign(layout: PlateLayout, wells: list[str], spec: Assignment) -> PlateLayo
         concentration = None if spec.concentration is None else float(f"{spec.concentration:.6g}")
         for group in split_groups(plate, sorted(selected), spec.replicates, spec.direction):
             for well in group:
-                item = WellAssignment(well=well, role=spec.role)
+                item = WellAssignment(well=well, role=spec.role, group=groups.get(well))
                 if spec.role is WellRole.CALIBRANT:
                     item.level = level
                     item.concentration = concentration
@@ -144,6 +155,34 @@ def assign(layout: PlateLayout, wells: list[str], spec: Assignment) -> PlateLayo
     wells_out = kept + new
     touched |= {item.liquid() for item in new}
     renumber(wells_out, plate, touched)
+    return PlateLayout(plate=plate, wells=wells_out, name=layout.name)
+
+
+def name_group(layout: PlateLayout, wells: list[str], name: str) -> PlateLayout:
+    """A new layout with ``wells`` in the named group ``name`` (moved from any other group);
+    an empty ``name`` takes the wells out of their groups.
+
+    Raises :class:`LayoutError` for a name that cannot be a group or for selected wells
+    that hold nothing yet.
+    """
+    plate = layout.plate
+    if not wells:
+        raise LayoutError("no wells selected: select the wells of the group on the plate first")
+    selected = {plate.normalize(w) for w in wells}
+    group: str | None = None
+    if name.strip():
+        try:
+            group = check_group_name(name)
+        except ValueError as exc:
+            raise LayoutError(str(exc)) from None
+    held = {item.well for item in layout.wells if item.role is not WellRole.EMPTY}
+    bare = sorted(selected - held, key=plate.order().__getitem__)
+    if group is not None and bare:
+        shown = ", ".join(bare[:6]) + (f" and {len(bare) - 6} more" if len(bare) > 6 else "")
+        raise LayoutError(f"{shown} hold nothing yet: assign them a role (blank, calibrant, "
+                          f"sample or control) before naming them '{group}'")
+    wells_out = [item.model_copy(update={"group": group}) if item.well in selected
+                 else item.model_copy() for item in layout.wells]
     return PlateLayout(plate=plate, wells=wells_out, name=layout.name)
 
 

@@ -82,3 +82,26 @@ def test_export_filename_cannot_inject_headers(client):
     response = client.post("/api/layout/export", json={"layout": layout})
     assert "set-cookie" not in response.headers
     assert response.headers["content-disposition"] == 'attachment; filename="xSet-Cookieab.csv"'
+
+
+def test_a_named_group_is_kept_in_the_layout_and_exported(client):
+    view = _preset(client, levels=7, samples=4)
+    named = client.post("/api/layout/group", json={
+        "layout": view["layout"], "wells": ["H1", "h2"], "name": "NSB"})
+    assert named.status_code == 200, named.text
+    data = named.json()
+    assert data["named_groups"] == {"NSB": ["H1", "H2"]}
+    assert data["cells"]["H1"]["group"] == "NSB" and data["cells"]["A1"]["group"] is None
+    csv = client.post("/api/layout/export", json={"layout": data["layout"]}).text
+    assert parse_layout_csv(csv).groups() == {"NSB": ["H1", "H2"]}
+    again = client.post("/api/layout/import", json={"csv": csv}).json()
+    assert again["named_groups"] == {"NSB": ["H1", "H2"]}
+
+
+def test_naming_empty_wells_is_refused_with_one_line(client):
+    view = _preset(client, levels=7, samples=4)
+    refused = client.post("/api/layout/group", json={
+        "layout": view["layout"], "wells": ["G12", "H12"], "name": "QC1"})
+    assert refused.status_code in (400, 422)
+    error = refused.json()["error"]
+    assert error["kind"] == "LayoutError" and "G12, H12 hold nothing yet" in error["message"]

@@ -98,3 +98,72 @@ def test_a_bad_csv_shows_the_error_panel(page, tmp_path: Path):
     page.set_input_files("#layout-file", str(bad))
     page.wait_for_selector("#error-panel:not([hidden])")
     assert "duplicate well A1" in page.text_content("#error-message")
+
+
+def test_named_groups_are_drawn_listed_exported_and_undone(page, tmp_path: Path,
+                                                          screenshots: Path):
+    page.click("#tab-layout")
+    page.click("#apply-preset")
+    page.wait_for_selector('.well.blank[data-well="H1"]')
+    page.click('#drag-mode [data-mode="select"]')
+    assert page.get_attribute('#drag-mode [data-mode="select"]', "aria-pressed") == "true"
+    drag(page, "H1", "H2")  # selects only: the blanks stay blanks
+    assert page.locator("#plate .well.selected").count() == 2
+    assert plate_state(page)["H1"] == ("blank", "B")
+    page.fill("#group-name", "NSB")
+    page.click("#name-group")
+    page.wait_for_selector('.well.grouped[data-well="H2"] .gname')
+    assert page.text_content('.well[data-well="H1"] .gname') == "NSB"
+    assert "NSB" in page.text_content("#group-list") and "H1 H2" in page.text_content("#group-list")
+    page.click('.row-hdr[data-row="A"]')  # selects the row in this mode
+    page.fill("#group-name", "B0")
+    page.keyboard.press("Enter")
+    page.wait_for_function("document.querySelectorAll('#plate .well.grouped').length === 14")
+    page.screenshot(path=str(screenshots / "layout-groups.png"))
+    with page.expect_download() as download_info:
+        page.click("#export-layout")
+    saved = tmp_path / "groups.csv"
+    download_info.value.save_as(saved)
+    layout = parse_layout_csv(saved.read_text(encoding="utf-8"))
+    assert layout.groups()["NSB"] == ["H1", "H2"] and len(layout.groups()["B0"]) == 12
+    page.focus("#plate")
+    page.keyboard.press("Control+z")
+    page.wait_for_function("document.querySelectorAll('#plate .well.grouped').length === 2")
+    # Naming a well that holds nothing is refused with one line, nothing changes.
+    page.click("#clear-layout")
+    page.wait_for_function("document.querySelectorAll('#plate .well.grouped').length === 0")
+    page.click('.col-hdr[data-col="5"]')
+    page.fill("#group-name", "QC1")
+    page.click("#name-group")
+    page.wait_for_selector("#error-panel:not([hidden])")
+    assert "hold nothing yet" in page.text_content("#error-message")
+
+
+def test_a_finger_drag_assigns_the_wells_it_crosses(browser, live_server: str):
+    context = browser.new_context(viewport={"width": 800, "height": 1000}, has_touch=True,
+                                  is_mobile=False, bypass_csp=True)
+    page = context.new_page()
+    page.goto(live_server + "/")
+    page.wait_for_selector("body[data-ready=true]")
+    page.click("#tab-layout")
+    page.click('#roles [data-role="sample"]')
+    page.select_option("#replicates", "1")
+    page.locator('.well[data-well="C4"]').scroll_into_view_if_needed()
+    scrolled = page.evaluate("scrollY")
+    start = page.locator('.well[data-well="B2"]').bounding_box()
+    end = page.locator('.well[data-well="C4"]').bounding_box()
+    cdp = context.new_cdp_session(page)
+
+    def touch(kind: str, box: dict | None) -> None:
+        points = [] if box is None else [{"x": box["x"] + box["width"] / 2,
+                                          "y": box["y"] + box["height"] / 2}]
+        cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": points})
+
+    touch("touchStart", start)
+    for i in range(1, 6):  # the finger slides over the plate to C4
+        touch("touchMove", {k: start[k] + (end[k] - start[k]) * i / 5 for k in start})
+    touch("touchEnd", None)
+    page.wait_for_function("document.querySelectorAll('#plate .well.sample').length === 6")
+    assert sorted(plate_state(page)) == ["B2", "B3", "B4", "C2", "C3", "C4"]
+    assert page.evaluate("scrollY") == scrolled  # the finger drew; the page did not scroll
+    context.close()

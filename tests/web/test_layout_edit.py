@@ -11,7 +11,14 @@ from hypothesis import strategies as st
 from plateflow.errors import LayoutError
 from plateflow.model.layout import PlateFormat, PlateLayout, WellRole
 from plateflow.model.layout_io import layout_to_csv, parse_layout_csv
-from plateflow.web.layout_edit import Assignment, Preset, assign, preset_layout, split_groups
+from plateflow.web.layout_edit import (
+    Assignment,
+    Preset,
+    assign,
+    name_group,
+    preset_layout,
+    split_groups,
+)
 
 PLATE = PlateFormat(size=96)
 
@@ -128,3 +135,42 @@ def test_edited_layouts_survive_the_csv_format(edits):
         layout = assign(layout, wells, Assignment(role=role, replicates=2, concentration=50))
     again = parse_layout_csv(layout_to_csv(layout), size=96)
     assert {w.well: w for w in again.wells} == {w.well: w for w in layout.wells}
+
+
+# --- named well groups ----------------------------------------------------------------
+
+def _ladder() -> PlateLayout:
+    return preset_layout(Preset(levels=7, samples=4))
+
+
+def test_naming_wells_puts_them_in_a_group_and_moves_them_from_another():
+    layout = name_group(_ladder(), ["H1", "H2"], "NSB")
+    assert layout.groups() == {"NSB": ["H1", "H2"]}
+    layout = name_group(layout, ["H2", "A1"], " B0 ")
+    assert layout.groups() == {"B0": ["A1", "H2"], "NSB": ["H1"]}
+    assert name_group(layout, ["A1", "H2"], "").groups() == {"NSB": ["H1"]}  # ungroup
+
+
+def test_a_new_role_keeps_the_group_and_emptying_a_well_drops_it():
+    layout = name_group(_ladder(), ["A3", "A4"], "QC1")
+    relabelled = assign(layout, ["A3", "A4"], Assignment(role=WellRole.CONTROL, prefix="QC"))
+    assert relabelled.groups() == {"QC1": ["A3", "A4"]}
+    assert relabelled.get("A3").role is WellRole.CONTROL
+    assert assign(layout, ["A3"], Assignment(role=WellRole.EMPTY)).groups() == {"QC1": ["A4"]}
+
+
+@pytest.mark.parametrize("wells, name, message", [
+    (["G12"], "NSB", "G12 hold nothing yet: assign them a role"),
+    ([], "NSB", "no wells selected"),
+    (["A1"], "samples", "already names the wells of a role"),
+    (["A1"], "a\tb", "a tab"),
+])
+def test_what_cannot_be_named_says_why(wells, name, message):
+    with pytest.raises(LayoutError, match=message):
+        name_group(_ladder(), wells, name)
+
+
+def test_naming_leaves_the_given_layout_unchanged():
+    layout = _ladder()
+    name_group(layout, ["A1"], "NSB")
+    assert layout.groups() == {}

@@ -24,6 +24,7 @@ const state = {
   cursor: [0, 0],         // the keyboard's well on the plate
   anchor: null,           // shift-selection start on the plate
   selection: [],          // wells selected by keyboard or header, waiting for Enter
+  dragMode: "assign",     // what a drag over wells does: assign the role, or select
 };
 const JOB_KEY = "plateflow.job";
 const DRAFT_KEY = "plateflow.draft";

@@ -15,11 +15,11 @@ function renderPlate() {
   plate.append(el("div", { class: "hdr corner", title: "select the whole plate", text: "✱", on: { click: () => select(allWells(view)) } }));
   for (let c = 1; c <= view.columns; c++) {
     plate.append(el("div", { class: "hdr col-hdr", text: c, title: `column ${c}`, attrs: { "data-col": c },
-      on: { click: guard(() => assignWells(view.rows.map((r) => r + c))) } }));
+      on: { click: guard(() => headerPick(view.rows.map((r) => r + c))) } }));
   }
   view.rows.forEach((r, ri) => {
     plate.append(el("div", { class: "hdr row-hdr", text: r, title: `row ${r}`, attrs: { "data-row": r },
-      on: { click: guard(() => assignWells(Array.from({ length: view.columns }, (_, i) => r + (i + 1)))) } }));
+      on: { click: guard(() => headerPick(Array.from({ length: view.columns }, (_, i) => r + (i + 1)))) } }));
     for (let c = 1; c <= view.columns; c++) {
       const name = r + c;
       const cell = view.cells[name];
@@ -28,7 +28,11 @@ function renderPlate() {
       if (cell) {
         well.append(el("span", { class: "lbl", text: cell.label }));
         if (cell.replicate && view.size === 96) well.append(el("span", { class: "rep", text: `r${cell.replicate}` }));
-        well.title = `${name}: ${cell.liquid}` + (cell.concentration !== null ? ` (${cell.concentration})` : "") + (cell.replicate ? `, replicate ${cell.replicate}` : "");
+        if (cell.group) {
+          well.classList.add("grouped");
+          if (view.size === 96) well.append(el("span", { class: "gname", text: cell.group }));
+        }
+        well.title = `${name}: ${cell.liquid}` + (cell.concentration !== null ? ` (${cell.concentration})` : "") + (cell.replicate ? `, replicate ${cell.replicate}` : "") + (cell.group ? `, group ${cell.group}` : "");
       } else {
         well.title = `${name}: empty`;
       }
@@ -36,14 +40,27 @@ function renderPlate() {
     }
   });
   renderLegend(view);
+  renderGroups(view);
+  selectionButtons();
   renderInspector();
   requestAnimationFrame(drawGroups);
 }
 
+// A row or column header assigns it, or selects it while dragging selects.
+function headerPick(wells) {
+  if (state.dragMode === "select") { select(wells); return; }
+  return assignWells(wells);
+}
+
+function selectionButtons() {
+  const none = !state.selection.length;
+  for (const id of ["assign-selection", "name-group", "ungroup"]) $(id).disabled = none;
+}
+
 function select(wells) {
   state.selection = wells;
-  document.querySelectorAll(".well").forEach((w) => w.classList.toggle("selected", wells.includes(w.dataset.well)));
-  $("assign-selection").disabled = !wells.length;
+  $("plate").querySelectorAll(".well").forEach((w) => w.classList.toggle("selected", wells.includes(w.dataset.well)));
+  selectionButtons();
   setStatus(wells.length ? `${wells.length} wells selected: Enter or “Assign selection” sets them to ${state.role}` : "selection cleared");
 }
 
@@ -61,9 +78,10 @@ function renderInspector() {
   box.append(el("dt", { text: "well" }), el("dd", { text: name }));
   const rows = cell ? [["role", cell.role], ["liquid", cell.liquid], ["label", cell.label],
     ["concentration", cell.concentration ?? "–"], ["replicate", cell.replicate ?? "–"]] : [["role", "empty"]];
+  if (cell) rows.push(["group", cell.group || "–"]);
   for (const [k, v] of rows) box.append(el("dt", { text: k }), el("dd", { text: v }));
-  document.querySelectorAll(".well.cursor").forEach((w) => w.classList.remove("cursor"));
-  const node = document.querySelector(`.well[data-well="${name}"]`);
+  $("plate").querySelectorAll(".well.cursor").forEach((w) => w.classList.remove("cursor"));
+  const node = $("plate").querySelector(`.well[data-well="${name}"]`);
   if (node) node.classList.add("cursor");
 }
 
@@ -126,7 +144,7 @@ function drawGroups() {
     if (view.stride > 1 && group.length > 1) {
       // Channels land every stride-th well: ring each well instead of one box over the gaps.
       for (const w of group) {
-        const node = document.querySelector(`.well[data-well="${w}"]`);
+        const node = $("plate").querySelector(`.well[data-well="${w}"]`);
         if (!node) continue;
         const r = node.getBoundingClientRect();
         const ring = el("div", { class: "grp" });
@@ -135,7 +153,7 @@ function drawGroups() {
       }
       continue;
     }
-    const rects = group.map((w) => document.querySelector(`.well[data-well="${w}"]`)).filter(Boolean).map((n) => n.getBoundingClientRect());
+    const rects = group.map((w) => $("plate").querySelector(`.well[data-well="${w}"]`)).filter(Boolean).map((n) => n.getBoundingClientRect());
     if (!rects.length) continue;
     const left = Math.min(...rects.map((r) => r.left)), top = Math.min(...rects.map((r) => r.top));
     const right = Math.max(...rects.map((r) => r.right)), bottom = Math.max(...rects.map((r) => r.bottom));
@@ -157,34 +175,44 @@ function dragWells() {
 
 function markSelection() {
   const chosen = new Set(state.drag ? dragWells() : []);
-  document.querySelectorAll(".well").forEach((w) => w.classList.toggle("selecting", chosen.has(w.dataset.well)));
+  $("plate").querySelectorAll(".well").forEach((w) => w.classList.toggle("selecting", chosen.has(w.dataset.well)));
 }
 
-function wellAt(event) {
-  const node = event.target.closest ? event.target.closest(".well") : null;
-  return node ? [Number(node.dataset.r), Number(node.dataset.c)] : null;
+function wellAt(node) {
+  const well = node && node.closest ? node.closest("#plate .well") : null;
+  return well ? [Number(well.dataset.r), Number(well.dataset.c)] : null;
 }
 
-function setupPlateMouse() {
+// Pointer events: one code path for mouse, pen and touch. A touch pointer stays captured
+// by the well it started on, so the well under the finger is looked up by position.
+// A drag assigns the toolbar's role, or only selects (Shift, or "Drag selects").
+function setupPlatePointer() {
   const plate = $("plate");
-  plate.addEventListener("mousedown", (event) => {
-    const at = wellAt(event);
-    if (!at || event.button !== 0) return;
+  plate.addEventListener("pointerdown", (event) => {
+    const at = wellAt(event.target);
+    if (!at || (event.pointerType === "mouse" && event.button !== 0)) return;
     event.preventDefault();
-    state.drag = { anchor: at, current: at };
+    state.drag = { anchor: at, current: at, select: event.shiftKey || state.dragMode === "select" };
     markSelection();
   });
-  plate.addEventListener("mouseover", (event) => {
+  document.addEventListener("pointermove", (event) => {
     if (!state.drag) return;
-    const at = wellAt(event);
-    if (at) { state.drag.current = at; markSelection(); }
+    const at = wellAt(document.elementFromPoint(event.clientX, event.clientY));
+    if (at && (at[0] !== state.drag.current[0] || at[1] !== state.drag.current[1])) {
+      state.drag.current = at;
+      markSelection();
+    }
   });
-  document.addEventListener("mouseup", () => {
+  document.addEventListener("pointerup", () => {
     if (!state.drag) return;
     const wells = dragWells();
+    const selectOnly = state.drag.select;
     state.cursor = state.drag.current.slice();
     state.drag = null;
+    markSelection();
+    if (selectOnly) { select(wells); renderInspector(); return; }
     guard(() => assignWells(wells))();
   });
+  document.addEventListener("pointercancel", () => { state.drag = null; markSelection(); });
   plate.addEventListener("keydown", plateKey);
 }

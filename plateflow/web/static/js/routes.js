@@ -86,7 +86,8 @@ function start() {
   $("approve").addEventListener("click", guard(approveRun));
   $("refresh-runs").addEventListener("click", guard(loadRuns));
   window.addEventListener("resize", () => requestAnimationFrame(drawGroups));
-  setupPlateMouse();
+  setupPlatePointer();
+  setupGroups();
   setRole("calibrant");
   guard(async () => {
     await loadOptions();
