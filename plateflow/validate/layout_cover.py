@@ -42,6 +42,9 @@ def _group(layout: PlateLayout, word: str) -> list[str]:
     key = word.lower().rstrip("s")
     if key in ROLE_WORDS:
         return layout.wells_with_role(ROLE_WORDS[key])
+    grouped = layout.group(word) or layout.group(key)  # a named group of the layout
+    if grouped:
+        return grouped
     named = [w.well for w in layout.wells
              if w.sample and w.sample.lower().rstrip("s") == key]
     return named

@@ -1,4 +1,5 @@
-"""Long polling of a translation job: the page waits for news instead of polling on a timer.
+"""Long polling of a translation job (the page waits for news instead of polling on a
+timer), and one well of a run for the review's inspector.
 
 ``GET /api/jobs/{id}/wait?since=N`` answers as soon as the job has more than ``N``
 events or has finished, and at the latest after ``timeout`` seconds with what it has.
@@ -13,6 +14,7 @@ import time
 from fastapi import APIRouter, HTTPException, Query, Request
 
 from plateflow.web.jobs import FINISHED
+from plateflow.web.review import well_history
 
 router = APIRouter(prefix="/api", tags=["translate"])
 
@@ -34,3 +36,11 @@ async def wait_job(job_id: str, request: Request, since: int = Query(0, ge=0),
                 or time.monotonic() >= deadline or await request.is_disconnected()):
             return snapshot
         await asyncio.sleep(TICK_S)
+
+
+@router.get("/runs/{run_id}/wells/{well}")
+def run_well(run_id: str, well: str, request: Request) -> dict:
+    """What the layout puts in ``well`` and the liquids it receives over the run."""
+    from plateflow.web.api_runs import get_store  # the app's one store (no import circle)
+
+    return well_history(get_store(request).get_run(run_id), well)

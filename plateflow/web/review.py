@@ -261,3 +261,55 @@ def by_hand_view(sequence: CommandSequence | None) -> dict:
         return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", item["liquid"])]
 
     return {"steps": steps, "liquids": sorted(totals.values(), key=natural)}
+
+
+def well_history(record: Any, well: str) -> dict:
+    """One well of a run for the review's inspector: what the layout puts there and every
+    liquid it receives or loses over the run (the simulator's ledger), one line per step,
+    kind and liquid, in run order (step None: in the plate before the run).  ``by_hand``
+    marks what a person pipettes (a named liquid in the plate before the run, or an
+    addition during a pause)."""
+    layout = record.layout
+    name = layout.plate.normalize(well)  # LayoutError names a well off the plate
+    item = layout.get(name)
+    final = record.final
+    protocol = final.protocol if final else None
+    sequence = final.sequence if final else None
+    simulation = final.simulation if final else None
+    ledger = simulation.wells.get(name) if simulation is not None else None
+    lines: dict[tuple, dict] = {}
+    for entry in ledger.entries if ledger is not None else []:
+        command = sequence.commands[entry.index] if (
+            sequence is not None and 0 <= entry.index < len(sequence.commands)) else None
+        # A volume in the plate before the run is a person's work only when it is a named
+        # liquid (standards, samples by hand); a plain one is what an earlier stage left.
+        by_hand = (entry.index < 0 and sequence is not None
+                   and name in sequence.preloaded_liquids) or (
+                       command is not None and command.op == "PAUSE")
+        key = (entry.step, entry.kind, entry.liquid, by_hand)
+        line = lines.get(key)
+        if line is None:
+            op = ""
+            if protocol is not None and entry.step is not None \
+                    and 0 <= entry.step < len(protocol.instrument):
+                op = protocol.instrument[entry.step].op
+            line = lines[key] = {
+                "step": None if entry.step is None else entry.step + 1, "op": op,
+                "kind": entry.kind, "liquid": entry.liquid, "volume_ul": 0.0, "times": 0,
+                "by_hand": by_hand, "first_command": entry.index + 1 if entry.index >= 0 else None}
+        line["volume_ul"] = round(line["volume_ul"] + entry.volume_ul, 6)
+        line["times"] += 1
+    return {
+        "well": name,
+        "role": item.role.value if item is not None else "empty",
+        "liquid": item.liquid() if item is not None else "",
+        "level": item.level if item is not None else None,
+        "concentration": item.concentration if item is not None else None,
+        "sample": item.sample if item is not None else None,
+        "replicate": item.replicate if item is not None else None,
+        "group": item.group if item is not None else None,
+        "simulated": simulation is not None,
+        "final_volume_ul": ledger.final_volume_ul if ledger is not None else 0.0,
+        "contents": dict(ledger.contents) if ledger is not None else {},
+        "movements": list(lines.values()),
+    }

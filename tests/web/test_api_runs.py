@@ -193,3 +193,27 @@ def test_unknown_run_is_a_clear_error(client):
     response = client.get("/api/runs/does-not-exist")
     assert response.status_code == 422
     assert "no run" in response.json()["error"]["message"]
+
+
+def test_a_wells_history_lists_what_it_receives_step_by_step(client, make_run):
+    make_run("run-wells", passed=True)
+    well = client.get("/api/runs/run-wells/wells/a01").json()  # any spelling of the name
+    assert well["well"] == "A1" and well["role"] == "calibrant" and well["level"] == 1
+    moves = well["movements"]
+    assert moves[0]["step"] is None and moves[0]["liquid"] == "previous solution"  # preloaded
+    steps = [m["step"] for m in moves[1:]]
+    assert steps == sorted(steps)  # run order
+    washes = [m for m in moves if m["op"] == "wash" and m["kind"] == "add"]
+    assert washes and washes[0]["times"] == 4 and washes[0]["volume_ul"] == 4 * 300
+    antibody = [m for m in moves if m["liquid"] == "Detection Antibody"]
+    assert antibody and antibody[0]["kind"] == "add" and antibody[0]["step"] == 3
+    assert well["contents"] and well["final_volume_ul"] == sum(well["contents"].values())
+    assert not any(m["by_hand"] for m in moves)
+
+
+def test_a_well_off_the_plate_or_unused_says_so(client, make_run):
+    make_run("run-wells", passed=True)
+    off = client.get("/api/runs/run-wells/wells/Q40")
+    assert off.status_code == 422 and "unknown well Q40" in off.json()["error"]["message"]
+    unused = client.get("/api/runs/run-wells/wells/H12").json()
+    assert unused["role"] == "empty" and unused["movements"] == []

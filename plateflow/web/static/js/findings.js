@@ -94,7 +94,10 @@ function renderFindings(run) {
     return el("li", { class: f.severity === "error" ? "error" : "", attrs: { "data-check": f.check || f.criterion } },
       el("span", { class: "where", text: [f.severity, f.check || f.criterion, f.step_number ? `step ${f.step_number}` : "", f.line ? `line ${f.line}` : "", (f.wells || []).length ? `wells ${f.wells.join(" ")}` : ""].filter(Boolean).join(" · ") }),
       f.message, f.fix ? el("span", { class: "fix", text: ` Fix: ${f.fix}` }) : null,
-      quote ? el("div", { class: "quote" }, el("span", { class: "muted", text: `line ${f.line}: ` }), el("mark", { text: quote })) : null);
+      quote ? el("div", { class: "quote" }, el("span", { class: "muted", text: `line ${f.line}: ` }), el("mark", { text: quote })) : null,
+      (f.wells || []).length ? el("button", { class: "link show-wells", text: `show ${f.wells.length === 1 ? "the well" : `the ${f.wells.length} wells`} on the plate`,
+        attrs: { type: "button", "aria-pressed": "false" },
+        on: { click: (event) => showFindingWells(event.target.closest("li"), f.wells) } }) : null);
   })));
   if (toAck.length) {
     box.append(el("fieldset", { class: "ack" }, el("legend", { text: "Acknowledge each warning to approve" }),

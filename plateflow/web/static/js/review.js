@@ -16,6 +16,7 @@ function renderReview(run) {
   renderByHand(run);
   renderAssumptions(run);
   renderFindings(run);
+  guard(() => renderRunPlate(run))();
   renderValuesForm(run);
   const figures = clear($("figures"));
   const fig = (label, value) => figures.append(el("div", {}, el("dt", { text: label }), el("dd", { text: value, title: String(value) })));

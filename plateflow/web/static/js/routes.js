@@ -88,6 +88,7 @@ function start() {
   window.addEventListener("resize", () => requestAnimationFrame(drawGroups));
   setupPlatePointer();
   setupGroups();
+  setupRunPlate();
   setRole("calibrant");
   guard(async () => {
     await loadOptions();
