@@ -107,6 +107,11 @@ def test_named_groups_are_drawn_listed_exported_and_undone(page, tmp_path: Path,
     page.wait_for_selector('.well.blank[data-well="H1"]')
     page.click('#drag-mode [data-mode="select"]')
     assert page.get_attribute('#drag-mode [data-mode="select"]', "aria-pressed") == "true"
+    page.click('#plate .well[data-well="A1"]')
+    page.click('#plate .well[data-well="B2"]', modifiers=["Shift"])  # extends from A1
+    assert sorted(page.eval_on_selector_all("#plate .well.selected",
+                                            "ns => ns.map(n => n.dataset.well)")) == [
+        "A1", "A2", "B1", "B2"]
     drag(page, "H1", "H2")  # selects only: the blanks stay blanks
     assert page.locator("#plate .well.selected").count() == 2
     assert plate_state(page)["H1"] == ("blank", "B")

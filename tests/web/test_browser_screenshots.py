@@ -27,6 +27,15 @@ def test_screenshots_of_every_view(browser, live_server, repo: Path, screenshots
     page.click("#tab-layout")
     page.click("#apply-preset")
     page.wait_for_selector(".well.sample")
+    page.click('#drag-mode [data-mode="select"]')  # a named group on the blanks
+    page.click('#plate .well[data-well="H1"]')
+    page.keyboard.down("Shift")
+    page.click('#plate .well[data-well="H2"]')
+    page.keyboard.up("Shift")
+    page.fill("#group-name", "NSB")
+    page.click("#name-group")
+    page.wait_for_selector('#plate .well.grouped[data-well="H2"]')
+    page.click('#drag-mode [data-mode="assign"]')
     page.screenshot(path=str(folder / f"web-layout-{width}.png"))
     page.click("#tab-protocol")
     page.fill("#protocol-text", (repo / "examples" / "elisa_kit_manual.txt").read_text(
@@ -34,6 +43,10 @@ def test_screenshots_of_every_view(browser, live_server, repo: Path, screenshots
     page.click("#translate")
     page.wait_for_selector("#view-review.active #verdict [data-outcome]", timeout=60_000)
     page.screenshot(path=str(folder / f"web-review-{width}.png"))
+    page.click('#run-plate .mwell[data-well="H1"]')  # the well inspector of the review
+    page.wait_for_selector("#run-well table.well-moves")
+    page.evaluate("document.querySelector('#run-plate-card').scrollIntoView({block: 'start'})")
+    page.screenshot(path=str(folder / f"web-review-plate-{width}.png"))
     page.click("#tab-protocol")
     page.screenshot(path=str(folder / f"web-protocol-{width}.png"))
     page.click("#tab-runs")

@@ -192,7 +192,9 @@ function setupPlatePointer() {
     const at = wellAt(event.target);
     if (!at || (event.pointerType === "mouse" && event.button !== 0)) return;
     event.preventDefault();
-    state.drag = { anchor: at, current: at, select: event.shiftKey || state.dragMode === "select" };
+    // Shift+click extends from the well the cursor is on, as in a spreadsheet.
+    const anchor = event.shiftKey ? state.cursor.slice() : at;
+    state.drag = { anchor, current: at, select: event.shiftKey || state.dragMode === "select" };
     markSelection();
   });
   document.addEventListener("pointermove", (event) => {
