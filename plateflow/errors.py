@@ -45,3 +45,29 @@ class SimulationError(PlateflowError):
 
 class ProviderError(PlateflowError):
     """A model provider failed (timeout, HTTP error, refused or malformed reply)."""
+
+
+_PYDANTIC_PREFIXES = ("Value error, ", "Assertion failed, ")
+"""What pydantic puts before the message of a ValueError/AssertionError raised in a
+validator: noise to a user, whose message already says what is wrong."""
+
+
+def problem_message(problem: dict) -> str:  # pydantic's ErrorDetails is a TypedDict
+    """The text of one pydantic error (an item of ``ValidationError.errors()``), without
+    pydantic's "Value error, " prefix; every place that shows such an error uses this."""
+    message = str(problem.get("msg", "invalid value"))
+    for prefix in _PYDANTIC_PREFIXES:
+        if message.startswith(prefix):
+            return message[len(prefix):]
+    return message
+
+
+class ModelServerError(ProviderError):
+    """The model server gave no answer at all to a run's first call (wrong URL or model,
+    refused key, no server behind the port): a setup problem, not a translation outcome.
+
+    The loop raises it instead of recording a failed attempt; the run is not kept in the
+    store, and the CLI exits with the usage/environment code (2).
+    """
+
+    exit_code = 2

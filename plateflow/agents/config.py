@@ -54,7 +54,7 @@ from pathlib import Path
 from pydantic import BaseModel, ConfigDict, Field, SecretStr, ValidationError
 
 from plateflow.agents.redact import remember_secret
-from plateflow.errors import InputError
+from plateflow.errors import InputError, problem_message
 
 
 class CallParams(BaseModel):
@@ -239,4 +239,4 @@ def load_config(path: str | Path | None = None) -> AgentConfig:
         problem = exc.errors()[0]
         where = ".".join(str(p) for p in problem["loc"])
         # Never echo the offending value: it may be a key.
-        raise InputError(f"config file {file}: [{where}] {problem['msg']}") from None
+        raise InputError(f"config file {file}: [{where}] {problem_message(problem)}") from None

@@ -19,6 +19,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from plateflow.agents.base import CallRecord, Reply
 from plateflow.agents.prompting import compact_json, parser_system_prompt, parser_user_message
 from plateflow.agents.repair import ModelAgent, ask_with_repairs
+from plateflow.errors import problem_message
 from plateflow.model.layout import PlateLayout
 from plateflow.model.protocol import StructuredProtocol, protocol_json_schema
 
@@ -54,7 +55,7 @@ def schema_problem(exc: ValidationError, limit: int = 8) -> str:
     parts = []
     for err in errors[:limit]:
         where = ".".join(str(p) for p in err["loc"]) or "(top level)"
-        parts.append(f"{where}: {err['msg']}")
+        parts.append(f"{where}: {problem_message(err)}")
     more = f" (and {len(errors) - limit} more)" if len(errors) > limit else ""
     return f"{len(errors)} schema error(s): " + "; ".join(parts) + more
 

@@ -15,7 +15,7 @@ from plateflow.cli.common import (
     write_atomic,
 )
 from plateflow.cli.main import app
-from plateflow.errors import InputError
+from plateflow.errors import InputError, problem_message
 
 COMMANDS_LIMIT = 50_000_000
 """A compiled 1536-well run is a few MB; refuse command files far beyond that."""
@@ -38,14 +38,14 @@ def _where(loc: tuple, items: list | None, label: str) -> str:
 def _validation_message(exc: ValidationError, what: str, path: Path, data: object) -> str:
     problem = exc.errors()[0]
     if problem["type"] == "json_invalid":
-        return f"{what} {path} is not valid JSON: {problem['msg']}"
+        return f"{what} {path} is not valid JSON: {problem_message(problem)}"
     loc = tuple(problem["loc"])
     items = None
     if isinstance(data, dict) and loc and isinstance(data.get(loc[0]), list):
         items = data[loc[0]]
     label = "step" if loc[:1] == ("instrument",) else "command"
     more = f" (and {exc.error_count() - 1} more)" if exc.error_count() > 1 else ""
-    return f"{what} {path}: {_where(loc, items, label)}: {problem['msg']}{more}"
+    return f"{what} {path}: {_where(loc, items, label)}: {problem_message(problem)}{more}"
 
 
 def load_structured(path: Path):

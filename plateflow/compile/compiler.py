@@ -10,7 +10,7 @@ from pydantic import ValidationError
 from plateflow.compile import environment, liquid, tips, wash
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
-from plateflow.errors import CompileError
+from plateflow.errors import CompileError, problem_message
 from plateflow.gcpause import gc_paused
 from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout
@@ -111,7 +111,7 @@ def compile_protocol(
         problem = exc.errors()[0]
         raise CompileError(
             "the compiler produced an invalid sequence (a plateflow bug, please report it): "
-            f"{'.'.join(str(p) for p in problem['loc'])}: {problem['msg']}") from None
+            f"{'.'.join(str(p) for p in problem['loc'])}: {problem_message(problem)}") from None
     # The commands are model instances already (validated as built, or built trusted by
     # ctx.emit): validating the list again would only re-check each one's type, which
     # costs a Python-level isinstance per command.

@@ -26,7 +26,7 @@ from plateflow.agents.direct_mapping import DirectMapper
 from plateflow.agents.factory import build_direct_mapper, build_llm_validator, build_parser
 from plateflow.agents.parser_agent import ParserAgent, RulesParser
 from plateflow.agents.spec import ProviderSpec, parse_spec
-from plateflow.errors import InputError, PlateflowError, ProviderError
+from plateflow.errors import InputError, ModelServerError, PlateflowError, ProviderError
 from plateflow.loop.outcome import record_outcome
 from plateflow.loop.overrides import UserValue, field_of
 from plateflow.loop.overrides import apply as apply_user_values
@@ -94,6 +94,12 @@ def _version() -> str:
         return ""
 
 
+def _never_answered(calls: list[CallRecord]) -> bool:
+    """Whether every call of the attempt failed in transport, without one reply: the
+    server (or the URL, model or key) is wrong, not the answer."""
+    return bool(calls) and all(c.error and not c.reply and not c.model for c in calls)
+
+
 def new_run_id() -> str:
     """Sortable and unique: ``20261213-214512-3f9a1c``."""
     return f"{datetime.now():%Y%m%d-%H%M%S}-{uuid.uuid4().hex[:6]}"
@@ -150,6 +156,11 @@ class _Loop:
         record.finished_at = now_iso()
         return record
 
+    def _server_message(self, role: str, error: str | None) -> str:
+        endpoint = self.record.providers.get(role, {}).get("endpoint") or "(SDK default)"
+        return (f"the {role} model server at {endpoint} answered no call, so nothing was "
+                f"translated and no run is kept: {error}")
+
     def _note_snapshots(self, attempt: AttemptRecord) -> None:
         """The model snapshot that answered (the server's name for it), once per role."""
         for role, is_role in (("parser", lambda c: not c.purpose.startswith("validate")),
@@ -195,6 +206,8 @@ class _Loop:
         attempt.latency.parse_s = time.perf_counter() - started
         attempt.parser_usage = _usage(attempt.calls)
         if not produced:
+            if fatal and n == 1 and _never_answered(attempt.calls):
+                raise ModelServerError(self._server_message("parser", outcome_error))
             what = "command list" if self.mapping == "direct" else "structured protocol"
             attempt.failed_stage, attempt.error = "parse", outcome_error
             attempt.findings.append(Finding(
@@ -202,7 +215,8 @@ class _Loop:
                 message=f"no usable {what}: {outcome_error}",
                 fix="check that the text is a plate protocol (see the message)"
                 if getattr(self.parser, "deterministic", False)
-                else "answer with one JSON object that fits the schema"))
+                else "fix what the message names (server, model, key), then run again"
+                if fatal else "answer with one JSON object that fits the schema"))
             self.say(n, "parse", f"failed: {outcome_error}")
             if fatal:
                 self.record.error = outcome_error
@@ -423,6 +437,11 @@ def translate(
                  store, progress, samples=samples, user_values=user_values)
     try:
         loop.run()
+    except ModelServerError:
+        if store is not None:  # a setup problem is no translation outcome: keep nothing
+            store.delete_run(record.id)
+            store = None
+        raise
     finally:
         if record.finished_at is None:  # interrupted: keep what was done, marked as such
             record.finished_at = now_iso()

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from plateflow.errors import LayoutError
+from plateflow.errors import LayoutError, problem_message
 from plateflow.fileio import JSONInputError, loads_strict
 from plateflow.model.layout import (
     PlateFormat,
@@ -230,7 +230,8 @@ def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -
         except ValidationError as exc:
             problem = exc.errors()[0]
             field = ".".join(str(p) for p in problem["loc"])
-            raise LayoutError(f"line {line} (well {well}): {field}: {problem['msg']}") from None
+            raise LayoutError(
+                f"line {line} (well {well}): {field}: {problem_message(problem)}") from None
     return PlateLayout(plate=plate, wells=wells, name=name)
 
 
@@ -265,7 +266,7 @@ def parse_layout_json(text: str, name: str = "", size: PlateSize | None = None) 
     except ValidationError as exc:
         problem = exc.errors()[0]
         where = ".".join(str(p) for p in problem["loc"])
-        raise LayoutError(f"layout JSON: {where}: {problem['msg']}") from None
+        raise LayoutError(f"layout JSON: {where}: {problem_message(problem)}") from None
     if size is not None and layout.plate.size != size:
         raise LayoutError(f"layout JSON: its plate has {layout.plate.size} wells but a "
                           f"{size}-well plate was asked for")

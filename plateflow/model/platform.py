@@ -15,7 +15,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from plateflow.errors import PlatformError
+from plateflow.errors import PlatformError, problem_message
 from plateflow.model.backend import BackendSpec
 from plateflow.model.commands import SlotRef
 from plateflow.model.technique import TechniqueDefaults
@@ -330,7 +330,7 @@ def _load_cached(path: str) -> Platform:
     except ValidationError as exc:
         problem = exc.errors()[0]
         where = ".".join(str(p) for p in problem["loc"]) or "top level"
-        raise PlatformError(f"platform file {path}: {where}: {problem['msg']}") from None
+        raise PlatformError(f"platform file {path}: {where}: {problem_message(problem)}") from None
     except PlatformError as exc:  # a cross-reference check: say which file
         raise PlatformError(f"platform file {path}: {exc}") from None
 

@@ -14,7 +14,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from plateflow.errors import CompileError, PlateflowError, SimulationError
+from plateflow.errors import CompileError, PlateflowError, SimulationError, problem_message
 
 log = logging.getLogger("plateflow.web")
 
@@ -33,7 +33,7 @@ def _validation_message(exc: RequestValidationError) -> str:
     parts = []
     for problem in exc.errors()[:3]:
         where = ".".join(str(p) for p in problem.get("loc", ()) if p != "body") or "request"
-        parts.append(f"{where}: {problem.get('msg', 'invalid')}")
+        parts.append(f"{where}: {problem_message(problem)}")
     return "invalid request: " + "; ".join(parts)
 
 
