@@ -14,13 +14,9 @@ the same outage, and the record says what happened.
 from __future__ import annotations
 
 import time
-import uuid
 from collections.abc import Callable
-from dataclasses import dataclass
-from datetime import datetime
 from typing import Any, Literal
 
-from plateflow.agents.base import CallRecord, Usage
 from plateflow.agents.config import AgentConfig
 from plateflow.agents.direct_mapping import DirectMapper
 from plateflow.agents.factory import build_direct_mapper, build_llm_validator, build_parser
@@ -28,7 +24,7 @@ from plateflow.agents.parser_agent import ParserAgent, RulesParser
 from plateflow.agents.spec import ProviderSpec, parse_spec
 from plateflow.errors import InputError, ModelServerError, PlateflowError, ProviderError
 from plateflow.loop.outcome import record_outcome
-from plateflow.loop.overrides import UserValue, field_of
+from plateflow.loop.overrides import UserValue
 from plateflow.loop.overrides import apply as apply_user_values
 from plateflow.loop.record import (
     FINAL_FAIL,
@@ -37,6 +33,16 @@ from plateflow.loop.record import (
     now_iso,
     outcome_name,
     sha256_text,
+)
+from plateflow.loop.support import (
+    Progress,
+    cost_of,
+    never_answered,
+    new_run_id,
+    own_values,
+    plateflow_version,
+    spec_of,
+    usage_of,
 )
 from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout, default_layout
@@ -51,58 +57,6 @@ from plateflow.validate.symbolic import SymbolicValidator
 
 Mapping = Literal["rules", "direct"]
 MAX_ATTEMPTS = 10
-
-
-@dataclass(frozen=True)
-class Progress:
-    """A progress event for a CLI or web client: attempt number, stage, a short message."""
-
-    attempt: int
-    stage: str
-    message: str
-
-
-def _spec_of(member: Any) -> ProviderSpec | None:
-    provider = getattr(member, "provider", None)
-    spec = getattr(provider, "spec", None)
-    return spec if isinstance(spec, ProviderSpec) else None
-
-
-def _usage(calls: list[CallRecord]) -> Usage | None:
-    reported = [c.usage for c in calls if c.usage is not None]
-    if not reported:
-        return None
-    total = Usage()
-    for usage in reported:
-        total = total + usage
-    return total
-
-
-def _cost(config: AgentConfig, spec: str, usage: Usage | None) -> float | None:
-    price = config.price(spec)
-    if usage is None or price is None:
-        return None
-    return (usage.input_tokens * price.input + usage.output_tokens * price.output) / 1e6
-
-
-def _version() -> str:
-    try:
-        from importlib.metadata import version
-
-        return version("plateflow")
-    except Exception:  # not installed as a distribution (e.g. run from a checkout)
-        return ""
-
-
-def _never_answered(calls: list[CallRecord]) -> bool:
-    """Whether every call of the attempt failed in transport, without one reply: the
-    server (or the URL, model or key) is wrong, not the answer."""
-    return bool(calls) and all(c.error and not c.reply and not c.model for c in calls)
-
-
-def new_run_id() -> str:
-    """Sortable and unique: ``20261213-214512-3f9a1c``."""
-    return f"{datetime.now():%Y%m%d-%H%M%S}-{uuid.uuid4().hex[:6]}"
 
 
 class _Loop:
@@ -204,9 +158,9 @@ class _Loop:
             # The offline parser reads no protocol (InputError): nothing to retry.
             outcome_error, fatal, produced = str(exc), True, False
         attempt.latency.parse_s = time.perf_counter() - started
-        attempt.parser_usage = _usage(attempt.calls)
+        attempt.parser_usage = usage_of(attempt.calls)
         if not produced:
-            if fatal and n == 1 and _never_answered(attempt.calls):
+            if fatal and n == 1 and never_answered(attempt.calls):
                 raise ModelServerError(self._server_message("parser", outcome_error))
             what = "command list" if self.mapping == "direct" else "structured protocol"
             attempt.failed_stage, attempt.error = "parse", outcome_error
@@ -292,9 +246,9 @@ class _Loop:
                 stop = True
             attempt.calls += getattr(self.llm_validator, "last_calls", [])
         if self.user_values and attempt.protocol is not None:
-            verdict = _own_values(verdict, self.user_values, attempt.protocol)
+            verdict = own_values(verdict, self.user_values, attempt.protocol)
         attempt.latency.validate_s = time.perf_counter() - started
-        attempt.validator_usage = _usage([c for c in attempt.calls
+        attempt.validator_usage = usage_of([c for c in attempt.calls
                                           if c.purpose.startswith("validate")])
         attempt.verdict = verdict
         attempt.findings += verdict.findings
@@ -321,28 +275,10 @@ class _Loop:
         return True
 
     def _price(self, attempt: AttemptRecord) -> None:
-        parts = [_cost(self.config, self.record.parser, attempt.parser_usage),
-                 _cost(self.config, self.record.validator, attempt.validator_usage)]
+        parts = [cost_of(self.config, self.record.parser, attempt.parser_usage),
+                 cost_of(self.config, self.record.validator, attempt.validator_usage)]
         known = [p for p in parts if p is not None]
         attempt.cost_usd = sum(known) if known else None
-
-
-def _own_values(verdict: Verdict, values: list[UserValue],
-                protocol: StructuredProtocol) -> Verdict:
-    """A user-given value is not 'invented': its 'not stated in the text' finding becomes
-    a note saying whose value it is (a different value the text states stays an error)."""
-    given = {(v.step - 1, field_of(v, protocol)) for v in values}
-    kept, notes = [], list(verdict.notes)
-    for finding in verdict.findings:
-        step = finding.location.step
-        field = next((f for s, f in given if s == step and f and finding.message.startswith(
-            f"{f} ") and "not stated anywhere" in finding.message), None)
-        if field is not None:
-            notes.append(f"step [{step + 1}] {field}: value given by the user")
-            continue
-        kept.append(finding)
-    return Verdict(passed=not any(f.severity == "error" for f in kept), findings=kept,
-                   validators=verdict.validators, notes=notes)
 
 
 def translate(
@@ -399,7 +335,7 @@ def translate(
         member: Any = (build_direct_mapper(parser_spec, robot, config) if mapping == "direct"
                        else build_parser(parser_spec, robot, config))
     else:
-        member, parser_spec = parser, _spec_of(parser) or ProviderSpec(kind="rules")
+        member, parser_spec = parser, spec_of(parser) or ProviderSpec(kind="rules")
         if mapping == "direct" and not isinstance(parser, DirectMapper) \
                 and not hasattr(parser, "map"):
             raise InputError("mapping='direct' needs a direct mapper as the parser")
@@ -407,7 +343,7 @@ def translate(
         validator_spec = parse_spec(validator or "rules")
         llm_validator = build_llm_validator(validator_spec, config)
     else:
-        llm_validator, validator_spec = validator, _spec_of(validator)
+        llm_validator, validator_spec = validator, spec_of(validator)
     note = check_pairing(parser_spec, validator_spec, allow=allow_self_validation)
 
     parser_name = getattr(member, "name", str(parser_spec))
@@ -426,7 +362,7 @@ def translate(
         protocol_sha256=sha256_text(text), layout=plate, platform=robot.id,
         parser=parser_name, validator=validator_name, mapping=mapping,
         tip_policy=tip_policy, samples=samples, attempts_max=attempts, providers=providers,
-        call_params=config.public(), plateflow_version=_version(),
+        call_params=config.public(), plateflow_version=plateflow_version(),
         notes=[note] if note else [],
     )
     if store is not None:
