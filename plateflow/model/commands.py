@@ -358,27 +358,37 @@ def command_label(command: BaseModel) -> str:
             n for n in type(command).model_fields if n not in ("module", "op", "step", "rule"))
     for key in names:
         value = fields[key]
-        # The locations most commands hold, read as they are; anything else as dumped.
-        if isinstance(value, PlateWells):
+        kind = type(value)
+        # The locations most commands hold, read as they are (by exact type: a subclass
+        # takes the general way below); anything else as model_dump gives it.
+        if kind is PlateWells:
             parts.append("plate " + ",".join(value.wells))
             continue
-        if isinstance(value, ReservoirPosition):
+        if kind is ReservoirPosition:
             parts.append(f"reservoir {value.position}")
             continue
-        if isinstance(value, SlotRef):
+        if kind is SolutionWaste:
+            parts.append("waste")
+            continue
+        if kind is SlotRef:
             parts.append(f"{key}={value.deck}/{value.slot}")
             continue
         if isinstance(value, BaseModel):
             value = value.model_dump()
-        if isinstance(value, dict) and value.get("kind") == "plate":
-            parts.append("plate " + ",".join(value["wells"]))
-        elif isinstance(value, dict) and value.get("kind") == "reservoir":
-            parts.append(f"reservoir {value['position']}")
-        elif isinstance(value, dict) and value.get("kind") == "waste":
-            parts.append("waste")
-        elif isinstance(value, dict) and "deck" in value:
-            parts.append(f"{key}={value['deck']}/{value['slot']}")
-        elif key == "volume_ul":
+        if isinstance(value, dict):
+            if value.get("kind") == "plate":
+                parts.append("plate " + ",".join(value["wells"]))
+                continue
+            if value.get("kind") == "reservoir":
+                parts.append(f"reservoir {value['position']}")
+                continue
+            if value.get("kind") == "waste":
+                parts.append("waste")
+                continue
+            if "deck" in value:
+                parts.append(f"{key}={value['deck']}/{value['slot']}")
+                continue
+        if key == "volume_ul":
             parts.append(f"{value:g} µL")
         elif value is True and key in ("above", "park"):
             parts.append("from above" if key == "above" else "park")
