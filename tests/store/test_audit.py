@@ -16,8 +16,9 @@ from plateflow.store import RunStore, accounts, audit
 
 
 @pytest.fixture
-def store(tmp_path: Path) -> RunStore:
-    return RunStore(tmp_path / "runs.sqlite")
+def store(store_url: str) -> RunStore:
+    """A fresh store on each database (SQLite, then PostgreSQL where one is given)."""
+    return RunStore(store_url)
 
 
 def test_each_kind_is_recorded_with_actor_time_object_and_detail(store):
@@ -43,10 +44,10 @@ def test_an_unknown_kind_is_refused(store):
 def test_an_edit_behind_plateflows_back_breaks_the_chain(store):
     for kind in ("login", "translate", "approve", "logout"):
         audit.record(store, kind, "ann", "run-1")
-    with store._write() as db:
+    with store.write() as db:
         db.execute("UPDATE audit_events SET actor = 'mallory' WHERE seq = 3")
     assert audit.verify_chain(store) == [3]
-    with store._write() as db:
+    with store.write() as db:
         db.execute("DELETE FROM audit_events WHERE seq = 2")
     assert 3 in audit.verify_chain(store)
 
@@ -120,9 +121,9 @@ def test_signoffs_are_appended_and_a_revocation_names_the_live_approval(store):
         audit.sign(store, "run-1", "rejected", "rex")
 
 
-def test_reopening_the_store_keeps_the_trail_and_goes_on_with_the_chain(store, tmp_path):
+def test_reopening_the_store_keeps_the_trail_and_goes_on_with_the_chain(store, store_url):
     audit.record(store, "translate", "ann", "run-9")
-    again = RunStore(tmp_path / "runs.sqlite")  # create_tables runs again on every open
+    again = RunStore(store_url)
     audit.record(again, "approve", "rex", "run-9")
     assert [(e.seq, e.kind) for e in audit.events(again)] == [(1, "translate"), (2, "approve")]
     assert audit.verify_chain(again) == []

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 pytest.importorskip("argon2")
@@ -15,13 +13,14 @@ FAST = {"time_cost": 1, "memory_cost": 1024, "parallelism": 1}
 
 
 @pytest.fixture
-def store(tmp_path: Path, monkeypatch) -> RunStore:
+def store(store_url: str, monkeypatch) -> RunStore:
+    """A fresh store on each database (SQLite, then PostgreSQL where one is given)."""
     monkeypatch.setattr(accounts, "HASHER_OPTIONS", FAST)
-    return RunStore(tmp_path / "runs.sqlite")
+    return RunStore(store_url)
 
 
 def _column(store: RunStore, sql: str) -> list:
-    with store._connect() as db:
+    with store.connect() as db:
         return [row[0] for row in db.execute(sql)]
 
 
@@ -79,7 +78,7 @@ def test_a_disabled_account_loses_its_session_and_tokens(store):
     accounts.add_user(store, "ann", "author", "ann-password-1")
     session, _ = accounts.start_session(store, "ann")
     token = accounts.add_token(store, "ann", "ci")
-    with store._write() as db:
+    with store.write() as db:
         db.execute("UPDATE users SET disabled = 1 WHERE name = 'ann'")
     assert accounts.session_user(store, session) is None
     assert accounts.token_user(store, token) is None

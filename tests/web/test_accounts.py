@@ -180,7 +180,7 @@ def test_an_api_token_works_without_cookie_or_csrf_and_is_stored_hashed(shared):
     assert client.get("/api/admin/users", headers=bearer).status_code == 403  # rex's role
     assert client.get("/api/runs", headers={"authorization": "Bearer pf_wrong"}
                       ).status_code == 401
-    with store._connect() as db:
+    with store.connect() as db:
         stored = [r[0] for r in db.execute("SELECT token_sha256 FROM api_tokens")]
     assert token not in stored and accounts.sha256(token) in stored
 
@@ -232,7 +232,7 @@ def test_repeated_failed_sign_ins_lock_the_name_for_a_while(shared, monkeypatch)
     assert locked.status_code == 429 and "too many failed sign-ins as rex" in locked.text
     assert int(locked.headers["retry-after"]) > 0
     assert login(client, "ann").status_code == 200  # other names are not locked
-    with store._write() as db:  # the window passes
+    with store.write() as db:  # the window passes
         db.execute("UPDATE audit_events SET at = '2000-01-01T00:00:00+00:00'")
     assert login(client, "rex").status_code == 200
 
