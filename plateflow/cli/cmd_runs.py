@@ -190,9 +190,15 @@ def approve_run(
 
     Example: plateflow runs approve 20261213-214512 --by "J. Doe"
     """
+    from plateflow.errors import InputError
     from plateflow.store import audit
+    from plateflow.store.accounts import has_admin
 
     runs = _open(store)
+    if has_admin(runs):  # a lab's shared store: an approval is signed by an account
+        raise InputError(f"{runs.location} has accounts: a typed name cannot sign here; approve "
+                         "in the web app as a reviewer, or with a reviewer's API token: "
+                         "POST /api/runs/ID/approve (see docs/deploy.md)")
     decision = "rejected" if reject else "approved"
     approval = runs.approve(run_id, by, note=note, decision=decision,
                             acknowledge_warnings=acknowledge_warnings)

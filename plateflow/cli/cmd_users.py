@@ -82,7 +82,7 @@ def add_user(
     user = accounts.add_user(runs, name, role, _read_password(name, password_stdin),
                              by=_cli_actor())
     audit.record(runs, "user_add", _cli_actor(), user.name, f"role {user.role}")
-    typer.echo(f"account {user.name} ({user.role}) added to {runs.path}")
+    typer.echo(f"account {user.name} ({user.role}) added to {runs.location}")
 
 
 @users_app.command("list")
@@ -104,7 +104,7 @@ def list_users(
             typer.echo(user.model_dump_json())
         return
     if not users:
-        typer.echo(f"no accounts in {runs.path}: add the first admin with "
+        typer.echo(f"no accounts in {runs.location}: add the first admin with "
                    "'plateflow users add NAME --role admin'")
         return
     typer.echo(f"{'name':<20} {'role':<9} {'tokens':>6}  created")

@@ -256,3 +256,18 @@ def test_translation_limits_count_accounts_not_the_proxys_address(store_path):
         assert second.status_code == 429
         login(client, "rex")
         assert client.post("/api/translate", json=body, headers=csrf(client)).status_code == 202
+
+
+def test_a_typed_name_cannot_sign_in_a_store_with_accounts(shared, store_path):
+    from typer.testing import CliRunner
+
+    from plateflow.cli.main import app
+    from plateflow.store import audit
+
+    _, store = shared
+    make_run(store, "run-cli", "ann")
+    result = CliRunner().invoke(app, ["runs", "approve", "run-cli", "--by", "rex", "--store",
+                                      str(store_path)])
+    assert result.exit_code == 2
+    assert "has accounts: a typed name cannot sign here" in result.output
+    assert audit.signoffs(store, "run-cli") == [] and store.approvals("run-cli") == []
