@@ -233,8 +233,9 @@ def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -
         except ValidationError as exc:
             problem = exc.errors()[0]
             field = ".".join(str(p) for p in problem["loc"])
-            raise LayoutError(f"line {line} (well {well}): "
-                              f"{field + ': ' if field else ''}{problem_message(problem)}") from None
+            where = f"{field}: " if field else ""
+            raise LayoutError(
+                f"line {line} (well {well}): {where}{problem_message(problem)}") from None
     return PlateLayout(plate=plate, wells=wells, name=name)
 
 
