@@ -96,6 +96,7 @@ _TO_MODULE = re.compile(
     r"^\s*(?:move|bring|carry|return|relocate)\s+(?:the\s+|your\s+)?(?:[\w-]+\s+){0,3}?"
     r"(?:micro)?plates?\s+(?:back\s+)?(?:to|onto|on)\s+(?:the\s+|a\s+)?(?:[\w-]+\s+){0,3}?"
     r"(?:modules?|slot\s*\d*|deck|magnets?|positions?|adapters?)\b", re.I)
+_THEN = re.compile(r",?\s+(?:and\s+)?then\s+(?P<rest>\S.*)$", re.I | re.S)
 _PRELOADED = re.compile(
     r"\b(?:micro)?plates?\s*,?\s+(?:that\s+is\s+|already\s+)?(?:pre-?loaded|pre-?filled)\s+with\s+"
     r"(?P<what>(?:(?!\s(?:on|onto|in|into|at)\s+(?:the|a|an|slot)\b)[^,;.])+(?:\.\d[^,;.]*)*)",
@@ -114,7 +115,10 @@ def robot_prompt(text: str) -> str:
         text = prompted.group("rest")
         text = text[:1].upper() + text[1:]
     if _TO_MODULE.match(text) and not re.search(r"\d\s*(?:min|h\b|hours?|s\b|sec|rpm)", text):
-        return ""  # "Move the plate to the Heater-Shaker Module": where it stands, no step
+        # "Move the plate to the Heater-Shaker Module": where it stands, no step; what
+        # follows it ("..., then add X") is a step of its own.
+        then = _THEN.search(text)
+        return then.group("rest")[:1].upper() + then.group("rest")[1:] if then else ""
     reader = _TO_READER.match(text)
     if reader:
         return f"Read the plate{reader.group('rest')}"
