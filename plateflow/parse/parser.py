@@ -19,6 +19,7 @@ from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
+from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.wells import plate_grid
 
 MAX_TEXT_CHARS = 1_000_000
@@ -59,6 +60,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     # the first list item: prose paragraphs above a numbered procedure introduce it
     reader.first_list_block = next((s.block for s in segmented.sentences if s.kind == "list"),
                                    None)
+    reader.summary_lines = summary_lines(segmented)
     for sentence in segmented.sentences:
         reader.read(sentence)
     drafts = finalize(ctx, text)

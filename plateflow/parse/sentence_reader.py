@@ -74,6 +74,7 @@ from plateflow.parse.reagents import (
     sample_like_target,
 )
 from plateflow.parse.references import note_step_number, repeated_drafts
+from plateflow.parse.robot_pause import is_plain_wait, pause_purpose
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import _SECTION_MATERIALS, section_kind
 from plateflow.parse.segment import Sentence
@@ -384,6 +385,7 @@ class SentenceReader:
         self.ctx = ctx
         self.clean = vocab_clean
         self.released_heading: str | None = None
+        self.summary_lines: tuple[int, int] | None = None  # see parse.summary_sections
 
     # --- entry point --------------------------------------------------------------------
 
@@ -391,6 +393,9 @@ class SentenceReader:
         """Interpret one sentence (or table row, or key-value block) of the source."""
         ctx = self.ctx
         section = section_kind(sentence.heading)
+        summary = self.summary_lines
+        if summary and summary[0] <= sentence.line < summary[1] and section == "normal":
+            section = "none"  # "Description" above the "Process" list tells the same run
         self.sentence = sentence
         note_step_number(ctx, sentence.mark, sentence.block)
         self.span = Span(line=sentence.line, start=sentence.start, end=sentence.end,
@@ -1186,6 +1191,24 @@ class SentenceReader:
             return self._do_incubate("incubate", clause, obj, reagent_text, section)
         self._manual_clause(verb, obj, clause)
         return False
+
+    def _do_pause(self, verb, clause, obj, reagent_text, section) -> bool:
+        """ "The robot pauses 35 min for the user to incubate the plate": the purpose is the step.
+
+        Removing leftover liquid during a pause right after a wash is the wash's blotting.
+        """
+        purpose = pause_purpose(obj)
+        if purpose is None:
+            if is_plain_wait(obj) and find_durations(obj) and self.ctx.plate_phase:
+                return self._do_incubate("incubate", clause, obj, reagent_text, section)
+            return False
+        what, when = purpose
+        hit = clause_verb(what)
+        last = self.ctx.drafts[-1].step if self.ctx.drafts else None
+        if hit is None or (isinstance(last, WashStep) and ACTIONS.get(hit.lemma) in {
+                "remove", "tap"}):
+            return False
+        return self._clause(f"{what} {when}".strip(), section)
 
     def _do_agitate(self, verb, clause, obj, reagent_text, section) -> bool:
         return self._do_shake(verb, clause, obj, reagent_text, section)

@@ -46,7 +46,7 @@ ACTIONS: dict[str, str] = {
     "determine": "record", "throw": "remove", "hold": "incubate", "move": "place",
     "transport": "place", "strike": "tap",
     "knock": "tap", "bang": "tap", "slap": "tap", "top": "dispense", "blk": "block",
-    "inc": "incubate", "incub": "incubate", "asp": "remove", "take": "take",
+    "inc": "incubate", "incub": "incubate", "asp": "remove", "take": "take", "pause": "pause",
 }
 """Lemma -> action for verbs that can name plate work (whether they do depends on context)."""
 
