@@ -35,6 +35,7 @@ from plateflow.parse.merge_wells import merge_split_targets
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.reagents import is_generic, reagent_key
 from plateflow.parse.steps import read_mode
+from plateflow.parse.wash_cycles import fold_named_washes
 from plateflow.parse.wells import explicit_wells
 
 _LIQUID = (DispenseStep, RemoveStep, WashStep, TransferStep)
@@ -490,7 +491,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     """Run all passes in order; returns the final drafts."""
     drafts = drop_titles(ctx.drafts)
     drafts = target_serial_discards(drafts)
-    drafts = fold_rinses(drafts)
+    drafts = fold_named_washes(fold_rinses(drafts))
     apply_volume_hints(drafts, ctx)
     drafts = fold_wash_dispenses(drafts)
     drafts = apply_wash_counts(drafts)

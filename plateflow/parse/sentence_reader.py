@@ -92,6 +92,7 @@ from plateflow.parse.steps import (
 from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sentences
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
+from plateflow.parse.vessels import is_replicate_note, is_vessel_work
 from plateflow.parse.wells import line_wells, well_reference
 
 _IN_THE_PLATE = re.compile(
@@ -558,6 +559,13 @@ class SentenceReader:
             # "In a clear 96-well plate, add 10 µL ...": what follows happens in the wells
             ctx.plate_mentioned = True
             ctx.tube_context = False
+        elif is_vessel_work(_mask_parens(text)) or (
+                getattr(self, "vessel_block", None) == sentence.block
+                and not PLATE_RE.search(_mask_parens(text))):
+            self.vessel_block = sentence.block  # "cells in the T75 flask": bench work
+            self._add_manual(text)
+            ctx.tube_context = True
+            return
         elif _IN_A_VESSEL.match(_mask_parens(text)):
             self._add_manual(text)  # "In a 15 mL falcon tube, add 245 µL oil ...": bench work
             ctx.tube_context = True
@@ -710,7 +718,9 @@ class SentenceReader:
             ctx.tube_context = True
         if verb in {"dilute", "prepare", "reconstitute", "make", "thaw", "mix", "dissolve",
                     "combine", "warm", "equilibrate", "bring"}:
-            phrase = clean_phrase(re.sub(r"^\s*(?:up\s+)?", "", obj))
+            # "Dissolve/dilute X", "Dilute 7.5% BSA to 1%": the liquid without verb or strength
+            phrase = clean_phrase(re.sub(
+                r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?", "", obj))
             phrase = re.sub(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", "", phrase,
                             flags=re.I).strip(" ,")
             if phrase and is_reagent_phrase(phrase) and not is_generic(phrase) and not re.match(
@@ -897,6 +907,8 @@ class SentenceReader:
         return True
 
     def _do_coat(self, verb, clause, obj, reagent_text, section) -> bool:
+        if is_replicate_note(obj):
+            return False  # "Coat in triplicate": the replicates of the dispense just read
         return self._do_dispense(verb, clause, obj, reagent_text, section, kind="coat")
 
     def _do_block(self, verb, clause, obj, reagent_text, section) -> bool:
@@ -1185,7 +1197,8 @@ class SentenceReader:
                      r"stand\s+at\s+room)", obj, re.I):
             self._manual_clause(verb, obj, clause)
             return False
-        if re.search(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle)\b", obj,
+        if re.search(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle|dry|"
+                     r"air[- ]dry|solubili[sz]e|dissolve|stain|bind|adhere|attach)\b", obj,
                      re.I) or re.match(r"^\s*(?:the\s+)?(?:micro)?plates?\s+(?:to\s+)?(?:cool|warm|"
                                        r"equilibrate|come|return)", obj, re.I):
             return self._do_incubate("incubate", clause, obj, reagent_text, section)

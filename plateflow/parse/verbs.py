@@ -47,6 +47,7 @@ ACTIONS: dict[str, str] = {
     "transport": "place", "strike": "tap",
     "knock": "tap", "bang": "tap", "slap": "tap", "top": "dispense", "blk": "block",
     "inc": "incubate", "incub": "incubate", "asp": "remove", "take": "take", "pause": "pause",
+    "pull": "remove",
 }
 """Lemma -> action for verbs that can name plate work (whether they do depends on context)."""
 

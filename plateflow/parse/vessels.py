@@ -1,0 +1,30 @@
+"""Work in a culture vessel (a flask or dish) is bench work, even next to plate steps.
+
+"Pull off the medium from the cells in the T75 flask and add fresh medium", "wash the dish
+with PBS, add trypsin for 2 min": cells are made ready in their own vessel before they go
+onto the plate.  :func:`is_vessel_work` says whether a sentence works in such a vessel and
+not in the plate; the sentences after it in the same paragraph that name no plate
+("Return to the incubator for 30 min") belong to the same vessel work.
+"""
+
+from __future__ import annotations
+
+import re
+
+_CULTURE_VESSEL = re.compile(
+    r"\b(?:T[- ]?(?:25|75|150|175|225)(?:\s*cm2?)?\b|(?:culture\s+|tissue\s+culture\s+)?flasks?\b|"
+    r"(?:petri|culture|cell\s+culture)\s+dish(?:es)?\b|\bdish(?:es)?\b)", re.I)
+_PLATE = re.compile(r"\b(?:wells?|(?:micro)?plates?|strips?)\b", re.I)
+_REPLICATE_NOTE = re.compile(
+    r"^\s*(?:(?:in|as)\s+)?(?:single(?:ts?)?|duplicates?|triplicates?|quadruplicates?|"
+    r"replicates?)(?:\s+or\s+(?:duplicate|triplicate|quadruplicate)s?)?\s*[.;]?\s*$", re.I)
+
+
+def is_vessel_work(text: str) -> bool:
+    """A sentence that works in a flask or culture dish and names no well or plate."""
+    return bool(_CULTURE_VESSEL.search(text)) and not _PLATE.search(text)
+
+
+def is_replicate_note(obj: str) -> bool:
+    """ "Coat in triplicate or quadruplicate": how many wells, said after the dispense."""
+    return bool(_REPLICATE_NOTE.match(obj))
