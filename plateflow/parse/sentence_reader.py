@@ -289,6 +289,11 @@ _USE_TO = re.compile(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
 _PLATE_INTO_READER = re.compile(
     r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
     r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer)\b", re.I)
+_FOR_EACH_WELL = re.compile(
+    r"^\s*for\s+(?:every|each)\s+(?:used\s+)?wells?\b[^,();]{0,80}(?:\([^()]{0,120}\))?\s*,\s*"
+    r"(?P<rest>[a-z].*)$", re.I | re.S)
+_TIME_OF_A_TASK = re.compile(r"\bto\s+(?:read|scan|measure|warm\s+up|start(?:\s+up)?|boot|"
+                             r"load|finish|complete|run)\b", re.I)
 _DECK_HOLD = re.compile(
     r"\b(?:temperature|heat(?:er|ing)?|thermo|cold)\s*[- ]?(?:deck|module|block)|"
     r"\b(?:deck|slot)\s*\d*\b", re.I)
@@ -541,6 +546,10 @@ class SentenceReader:
         self.pickup = block_pickup[1] if block_pickup and block_pickup[0] == sentence.block \
             else None
         self.group = ""
+        each = _FOR_EACH_WELL.match(text)
+        if each:
+            # "For each well that is used (standards and samples), pipette 200 µL of X"
+            text = f"{each.group('rest').rstrip(' .')} to each well."
         group = _FOR_EVERY.match(text)
         if group:
             self.group = group.group("who")
@@ -1336,7 +1345,8 @@ class SentenceReader:
         """"Take the lid off" (lid), "it takes 15 to 45 minutes" (a wait), else manual."""
         if _LID_WORDS.search(obj):
             return self._do_uncover(verb, clause, obj, reagent_text, section)
-        if find_durations(clause) and not find_volumes(clause) and self.ctx.plate_phase:
+        if find_durations(clause) and not find_volumes(clause) and self.ctx.plate_phase \
+                and not _TIME_OF_A_TASK.search(clause):  # "it takes a minute to read": no wait
             self._emit(build_incubate(clause), clause)
             return True
         self._manual_clause(verb, obj, clause)
