@@ -40,9 +40,24 @@ _DENIED = re.compile(r"\s*(?:\?|[-–,:]?\s*(?:no|not|never)\b)", re.I)
 _NOT_BEFORE = re.compile(r"\b(?:not|never|no|avoid|without|instead\s+of)\b[\w\s]*$", re.I)
 
 
+_COUNTED_MIX = re.compile(
+    r"(?<!\w)mix(?:es|ed|ing)?\s+(?:(?:the\s+)?(?:wells?|contents?|solution|it|them)\s+)?"
+    r"\d+(?:\s*[-–]\s*\d+)?\s*(?:times|x)(?!\w)", re.I)
+_NOT_PIPETTE = re.compile(r"shak|vortex|orbital|\brpm\b|invert|inversion|tap|swirl|rock|"
+                          r"plate\s+mixer|thermomixer", re.I)
+
+
 def pipette_mixing(text: str) -> re.Match[str] | None:
-    """Where ``text`` says to mix by pipetting, or None."""
-    return _lexicon()[0].search(text)
+    """Where ``text`` says to mix by pipetting, or None.
+
+    Besides the lexicon's phrases, a mix counted in cycles ("..., mix 5 times") in a
+    sentence that names no shaker, vortex or tapping is pipette mixing: a plate shake is
+    stated by its time and speed, never by a count.
+    """
+    found = _lexicon()[0].search(text)
+    if found is None and not _NOT_PIPETTE.search(text):
+        found = _COUNTED_MIX.search(text)
+    return found
 
 
 def mix_after_dispense(ctx: ParseContext, text: str, start: int) -> None:
