@@ -76,6 +76,7 @@ from plateflow.parse.reagents import (
     sample_like_target,
 )
 from plateflow.parse.references import note_step_number, repeated_drafts
+from plateflow.parse.robot_pause import is_plain_wait, pause_purpose
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import _SECTION_MATERIALS, section_kind
 from plateflow.parse.segment import Sentence
@@ -94,6 +95,7 @@ from plateflow.parse.steps import (
 from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sentences
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
+from plateflow.parse.vessels import is_replicate_note, is_vessel_work
 from plateflow.parse.wells import line_wells, well_reference
 from plateflow.parse.word_order import (
     by_adding,
@@ -302,6 +304,11 @@ _PLATE_INTO_READER = re.compile(
     r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
     r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer|luminex|bio-?plex|"
     r"magpix|flexmap|bead\s+(?:array\s+)?analy[sz]er)\b", re.I)
+_FOR_EACH_WELL = re.compile(
+    r"^\s*for\s+(?:every|each)\s+(?:used\s+)?wells?\b[^,();]{0,80}(?:\([^()]{0,120}\))?\s*,\s*"
+    r"(?P<rest>[a-z].*)$", re.I | re.S)
+_TIME_OF_A_TASK = re.compile(r"\bto\s+(?:read|scan|measure|warm\s+up|start(?:\s+up)?|boot|"
+                             r"load|finish|complete|run)\b", re.I)
 _DECK_HOLD = re.compile(
     r"\b(?:temperature|heat(?:er|ing)?|thermo|cold)\s*[- ]?(?:deck|module|block)|"
     r"\b(?:deck|slot)\s*\d*\b", re.I)
@@ -399,6 +406,7 @@ class SentenceReader:
         self.ctx = ctx
         self.clean = vocab_clean
         self.released_heading: str | None = None
+        self.summary_lines: tuple[int, int] | None = None  # see parse.summary_sections
 
     # --- entry point --------------------------------------------------------------------
 
@@ -406,6 +414,9 @@ class SentenceReader:
         """Interpret one sentence (or table row, or key-value block) of the source."""
         ctx = self.ctx
         section = section_kind(sentence.heading)
+        summary = self.summary_lines
+        if summary and summary[0] <= sentence.line < summary[1] and section == "normal":
+            section = "none"  # "Description" above the "Process" list tells the same run
         self.sentence = sentence
         note_step_number(ctx, sentence.mark, sentence.block)
         self.span = Span(line=sentence.line, start=sentence.start, end=sentence.end,
@@ -557,6 +568,10 @@ class SentenceReader:
         self.pickup = block_pickup[1] if block_pickup and block_pickup[0] == sentence.block \
             else None
         self.group = ""
+        each = _FOR_EACH_WELL.match(text)
+        if each:
+            # "For each well that is used (standards and samples), pipette 200 µL of X"
+            text = f"{each.group('rest').rstrip(' .')} to each well."
         group = _FOR_EVERY.match(text)
         if group:
             self.group = group.group("who")
@@ -575,6 +590,13 @@ class SentenceReader:
             # "In a clear 96-well plate, add 10 µL ...": what follows happens in the wells
             ctx.plate_mentioned = True
             ctx.tube_context = False
+        elif is_vessel_work(_mask_parens(text)) or (
+                getattr(self, "vessel_block", None) == sentence.block
+                and not PLATE_RE.search(_mask_parens(text))):
+            self.vessel_block = sentence.block  # "cells in the T75 flask": bench work
+            self._add_manual(text)
+            ctx.tube_context = True
+            return
         elif _IN_A_VESSEL.match(_mask_parens(text)):
             self._add_manual(text)  # "In a 15 mL falcon tube, add 245 µL oil ...": bench work
             ctx.tube_context = True
@@ -738,7 +760,9 @@ class SentenceReader:
             ctx.tube_context = True
         if verb in {"dilute", "prepare", "reconstitute", "make", "thaw", "mix", "dissolve",
                     "combine", "warm", "equilibrate", "bring"}:
-            phrase = clean_phrase(re.sub(r"^\s*(?:up\s+)?", "", obj))
+            # "Dissolve/dilute X", "Dilute 7.5% BSA to 1%": the liquid without verb or strength
+            phrase = clean_phrase(re.sub(
+                r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?", "", obj))
             phrase = re.sub(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", "", phrase,
                             flags=re.I).strip(" ,")
             if phrase and is_reagent_phrase(phrase) and not is_generic(phrase) and not re.match(
@@ -934,6 +958,8 @@ class SentenceReader:
         return True
 
     def _do_coat(self, verb, clause, obj, reagent_text, section) -> bool:
+        if is_replicate_note(obj):
+            return False  # "Coat in triplicate": the replicates of the dispense just read
         return self._do_dispense(verb, clause, obj, reagent_text, section, kind="coat")
 
     def _do_block(self, verb, clause, obj, reagent_text, section) -> bool:
@@ -1228,12 +1254,31 @@ class SentenceReader:
                      r"stand\s+at\s+room)", obj, re.I):
             self._manual_clause(verb, obj, clause)
             return False
-        if re.search(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle)\b", obj,
+        if re.search(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle|dry|"
+                     r"air[- ]dry|solubili[sz]e|dissolve|stain|bind|adhere|attach)\b", obj,
                      re.I) or re.match(r"^\s*(?:the\s+)?(?:micro)?plates?\s+(?:to\s+)?(?:cool|warm|"
                                        r"equilibrate|come|return)", obj, re.I):
             return self._do_incubate("incubate", clause, obj, reagent_text, section)
         self._manual_clause(verb, obj, clause)
         return False
+
+    def _do_pause(self, verb, clause, obj, reagent_text, section) -> bool:
+        """ "The robot pauses 35 min for the user to incubate the plate": the purpose is the step.
+
+        Removing leftover liquid during a pause right after a wash is the wash's blotting.
+        """
+        purpose = pause_purpose(obj)
+        if purpose is None:
+            if is_plain_wait(obj) and find_durations(obj) and self.ctx.plate_phase:
+                return self._do_incubate("incubate", clause, obj, reagent_text, section)
+            return False
+        what, when = purpose
+        hit = clause_verb(what)
+        last = self.ctx.drafts[-1].step if self.ctx.drafts else None
+        if hit is None or (isinstance(last, WashStep) and ACTIONS.get(hit.lemma) in {
+                "remove", "tap"}):
+            return False
+        return self._clause(f"{what} {when}".strip(), section)
 
     def _do_agitate(self, verb, clause, obj, reagent_text, section) -> bool:
         return self._do_shake(verb, clause, obj, reagent_text, section)
@@ -1355,7 +1400,8 @@ class SentenceReader:
         """"Take the lid off" (lid), "it takes 15 to 45 minutes" (a wait), else manual."""
         if _LID_WORDS.search(obj):
             return self._do_uncover(verb, clause, obj, reagent_text, section)
-        if find_durations(clause) and not find_volumes(clause) and self.ctx.plate_phase:
+        if find_durations(clause) and not find_volumes(clause) and self.ctx.plate_phase \
+                and not _TIME_OF_A_TASK.search(clause):  # "it takes a minute to read": no wait
             self._emit(build_incubate(clause), clause)
             return True
         self._manual_clause(verb, obj, clause)
