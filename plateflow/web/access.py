@@ -36,7 +36,7 @@ CSRF_HEADER = "x-csrf-token"
 
 ACCESS: dict[str, str] = {
     # pages and assets
-    "GET /": "author", "GET /login": "public", "GET /audit": "reviewer",
+    "GET /": "author", "GET /login": "public", "GET /audit": "reviewer", "GET /admin": "admin",
     "GET /static": "public", "GET /api/openapi.json": "author",
     # accounts
     "POST /api/login": "public", "POST /api/logout": "author", "GET /api/me": "public",
@@ -60,7 +60,7 @@ ACCESS: dict[str, str] = {
 }
 """``"METHOD /route/template"`` -> the least role (``public``: no login); HEAD is GET."""
 
-PAGES = frozenset({"/", "/audit"})
+PAGES = frozenset({"/", "/audit", "/admin"})
 """Routes a browser navigates to: an anonymous visit is sent to the login page."""
 
 
@@ -166,7 +166,9 @@ class AccessControl:
         rule = ACCESS.get(rule_key(method, template)) if template else None
         request = Request(scope)
         unsafe = method in UNSAFE_METHODS
-        user, csrf = identify(get_store(request), request)
+        # Static assets are for everyone: no store lookup for each script and picture.
+        user, csrf = (None, None) if template == "/static" else identify(get_store(request),
+                                                                         request)
         if rule == "public":
             state["account"] = user  # /api/me tells the page who is signed in
             if unsafe and not _same(request.headers.get(CSRF_HEADER),

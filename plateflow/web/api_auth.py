@@ -69,6 +69,12 @@ def audit_page() -> FileResponse:
     return _static("audit.html")
 
 
+@router.api_route("/admin", methods=["GET", "HEAD"], include_in_schema=False)
+def admin_page() -> FileResponse:
+    """The accounts view (admins): users, API tokens, the self-approval setting."""
+    return _static("admin.html")
+
+
 class LoginRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
     name: str = Field(min_length=1, max_length=64)

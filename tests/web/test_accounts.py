@@ -61,7 +61,7 @@ def test_anonymous_is_refused_everywhere_but_login_and_static(shared):
         path = _concrete(template)
         response = client.request(method, path, json={} if method == "POST" else None,
                                   follow_redirects=False)
-        if template in ("/", "/audit"):  # a page: the browser is sent to the login form
+        if template in ("/", "/audit", "/admin"):  # a page: the browser is sent to the login form
             assert response.status_code == 303 and response.headers["location"] == "/login"
         else:
             assert response.status_code == 401, (method, path, response.text)
@@ -151,10 +151,13 @@ def test_roles_each_see_what_they_may(shared):
         assert denied.status_code == 403 and "ann is author" in denied.json()["error"]["message"]
     login(client, "rex")
     assert client.get("/api/audit").status_code == 200
+    assert client.get("/audit").status_code == 200
+    assert client.get("/admin").status_code == 403
     assert client.get("/api/admin/users").status_code == 403
     assert client.post("/api/admin/users", json={"name": "eve", "password": "x" * 12},
                        headers=csrf(client)).status_code == 403
     login(client, "ada")
+    assert "Add an account" in client.get("/admin").text
     users = {u["name"]: u["role"] for u in client.get("/api/admin/users").json()["users"]}
     assert users == {"ada": "admin", "ann": "author", "rex": "reviewer", "rae": "reviewer"}
     added = client.post("/api/admin/users", json={"name": "eve", "role": "reviewer",

@@ -39,6 +39,7 @@ def check_axe(page, view: str) -> None:
 
 ACCOUNTS = {"ada": ("admin", "ada-admin-secret"), "ann": ("author", "ann-author-secret"),
             "rex": ("reviewer", "rex-reviewer-secret")}
+ADDED = {"cleo": ("reviewer", "cleo-reviewer-secret")}  # made on the admin page
 
 
 @pytest.fixture(scope="module")
@@ -94,12 +95,13 @@ def _sign_in(browser, url: str, name: str):
     page.wait_for_selector("body[data-ready=true]")
     check_axe(page, "login page")
     page.fill("#login-name", name)
-    page.fill("#login-password", ACCOUNTS[name][1])
+    role, password = {**ACCOUNTS, **ADDED}[name]
+    page.fill("#login-password", password)
     page.click("#login-submit")
     page.wait_for_url(url + "/")
     page.wait_for_selector("body[data-ready=true]", timeout=15_000)
     page.wait_for_selector("#account-name")
-    assert page.text_content("#account-name") == f"{name} · {ACCOUNTS[name][0]}"
+    assert page.text_content("#account-name") == f"{name} · {role}"
     return context, page, errors
 
 
@@ -147,3 +149,29 @@ def test_author_translates_and_a_reviewer_approves(browser, shared_server: str, 
     page.wait_for_url("**/login")
     context.close()
     assert not errors, errors
+
+
+def test_an_admin_adds_an_account_makes_a_token_and_allows_self_approval(
+        browser, shared_server: str, screenshots: Path):
+    context, page, errors = _sign_in(browser, shared_server, "ada")
+    page.click("#admin-link")
+    page.wait_for_url("**/admin")
+    page.wait_for_selector("body[data-ready=true]")
+    assert page.locator("#users-table tbody tr").count() == len(ACCOUNTS)
+    page.fill("#new-name", "cleo")
+    page.select_option("#new-role", "reviewer")
+    page.fill("#new-password", "cleo-reviewer-secret")
+    page.click("#add-user button[type=submit]")
+    page.wait_for_selector('#users-table tr[data-user="cleo"]')
+    page.click('#users-table tr[data-user="cleo"] button')
+    page.wait_for_function("document.querySelector('#token-once').textContent.includes('pf_')")
+    page.check("#self-approval")
+    page.wait_for_function(
+        "document.querySelector('#admin-status').textContent === 'self-approval allowed'")
+    check_axe(page, "admin view")
+    page.screenshot(path=str(screenshots / "admin-accounts.png"))
+    context.close()
+    assert not errors, errors
+    # The new account signs in with the password the admin gave it.
+    context, page, errors = _sign_in(browser, shared_server, "cleo")
+    context.close()

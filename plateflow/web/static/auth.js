@@ -97,6 +97,7 @@
     const bar = node("div", { class: "account", id: "account" });
     bar.append(node("span", { id: "account-name" }, `${me.name} · ${me.role}`));
     if (["reviewer", "admin"].includes(me.role)) bar.append(node("a", { href: "/audit", id: "audit-link" }, "Audit trail"));
+    if (me.role === "admin") bar.append(node("a", { href: "/admin", id: "admin-link" }, "Accounts"));
     const out = node("button", { type: "button", class: "link", id: "sign-out" }, "Sign out");
     out.addEventListener("click", async () => {
       await fetch("/api/logout", { method: "POST" });
