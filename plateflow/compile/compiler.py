@@ -7,10 +7,10 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from plateflow.compile import environment, liquid, tips, wash
+from plateflow.compile import care, environment, liquid, tips, wash
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
-from plateflow.errors import CompileError
+from plateflow.errors import CompileError, problem_message
 from plateflow.gcpause import gc_paused
 from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout
@@ -90,6 +90,7 @@ def compile_protocol(
                          tip_policy=tip_policy, samples=samples, wash_policy=wash_policy)
     with gc_paused():
         allocate(ctx)
+        ctx.care = care.reagent_care(protocol)
         for index, step in enumerate(protocol.instrument):
             ctx.step = index
             _TIERS[step.op](ctx, step)
@@ -106,12 +107,13 @@ def compile_protocol(
             "preloaded_liquids": dict(ctx.preloaded_liquids),
             "assumptions": ctx.assumptions,
             "wash_policy": wash_policy,
+            "late_loads": dict(sorted(ctx.late_loads.items())),
         })
     except ValidationError as exc:  # a compiler bug, not a user error: say so plainly
         problem = exc.errors()[0]
         raise CompileError(
             "the compiler produced an invalid sequence (a plateflow bug, please report it): "
-            f"{'.'.join(str(p) for p in problem['loc'])}: {problem['msg']}") from None
+            f"{'.'.join(str(p) for p in problem['loc'])}: {problem_message(problem)}") from None
     # The commands are model instances already (validated as built, or built trusted by
     # ctx.emit): validating the list again would only re-check each one's type, which
     # costs a Python-level isinstance per command.

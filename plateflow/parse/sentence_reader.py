@@ -20,6 +20,7 @@ import re
 
 from plateflow.model.protocol import (
     DispenseStep,
+    IncubateStep,
     LidStep,
     ManualStep,
     ReadStep,
@@ -30,6 +31,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import resolve
+from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
     _colon_list,
     _fold_wash_details,
@@ -77,6 +79,7 @@ from plateflow.parse.references import note_step_number, repeated_drafts
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import _SECTION_MATERIALS, section_kind
 from plateflow.parse.segment import Sentence
+from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     SHAKING,
     build_dispense,
@@ -92,7 +95,13 @@ from plateflow.parse.tables import _column_roles, _row_sentence, key_value_sente
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.wells import line_wells, well_reference
-from plateflow.parse.word_order import by_adding, incubated_liquid, verb_then_destination
+from plateflow.parse.word_order import (
+    by_adding,
+    incubated_liquid,
+    robot_prompt,
+    verb_then_destination,
+    wait_before,
+)
 
 _IN_THE_PLATE = re.compile(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -107,6 +116,9 @@ PLATE_RE = re.compile(r"\b(?:wells?|plates?|microplates?|strips?|microtit(?:er|r
 _TUBE_RE = re.compile(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylinders?|"
                       r"falcons?|eppendorfs?|cuvettes?|\bjars?|troughs?|reservoirs?|pellets?|\btrays?|"
                       r"\bbeads\b|\bcolumn\s+of\s+resin)\b", re.I)
+_PLATE_INSTRUMENT = re.compile(
+    r"\b(?:micro)?plate[\s-]+(?:shakers?|readers?|washers?|sealers?|rotators?|mixers?|"
+    r"centrifuges?|incubators?|hotel)\b", re.I)
 _TUBE_CUES = re.compile(r"vortex|by\s+inversion|invert(?:ing)?\s+(?:the\s+)?tubes?|centrifug|"
                         r"\d\s*[x×]\s*g\b|\bx\s?g\b|"
                         r"microfuge|pellet|\bspin\b", re.I)
@@ -219,6 +231,7 @@ _INTO_VOLUME_OF = re.compile(
     r"^\s*(?P<v>\d+(?:\.\d+)?\s*(?:µl|μl|ul|uL|µL|μL|microlit(?:er|re)s?))\s+(?:of\s+)?"
     r"(?P<liquid>[^,;.()]+?)\s*(?=$|[,;.])", re.I)
 """A destination that is a stated volume of a liquid already in the well."""
+_RECIPE_TABLE = re.compile(r"\b(?:table\s+below|following\s+table|as\s+follows)\b", re.I)
 _FRONTED_DESTINATION = re.compile(
     r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
     r"(?P<verb>add|dispense|pipette|pipet|load)\s+(?P<rest>[^;]+)$", re.I)
@@ -287,7 +300,8 @@ _READER_PROGRAM = re.compile(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures
 _USE_TO = re.compile(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
 _PLATE_INTO_READER = re.compile(
     r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
-    r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer)\b", re.I)
+    r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer|luminex|bio-?plex|"
+    r"magpix|flexmap|bead\s+(?:array\s+)?analy[sz]er)\b", re.I)
 _DECK_HOLD = re.compile(
     r"\b(?:temperature|heat(?:er|ing)?|thermo|cold)\s*[- ]?(?:deck|module|block)|"
     r"\b(?:deck|slot)\s*\d*\b", re.I)
@@ -490,9 +504,12 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
-        # nominal steps ("Removal of X ...") and fronted destinations ("Add to each well, V of X")
-        text = by_adding(verb_then_destination(purpose_step(verbal_step(text))))
+        # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
+        text = by_adding(verb_then_destination(robot_prompt(purpose_step(verbal_step(text)))))
         if not text or _inert(text) or name_role(self.ctx, text):
+            return
+        if is_calculation(text):
+            self._add_manual(text)  # a worked calculation: listed for the reader, no step
             return
         previous, self.previous_text = getattr(self, "previous_text", ""), text
         if len(text) >= 20 and len(previous) > len(text) and \
@@ -512,6 +529,8 @@ class SentenceReader:
         if re.search(r"\breservoir", text, re.I):
             for match in _RESERVOIR_ITEM.finditer(text):
                 ctx.explicit_reservoirs.setdefault(int(match.group(1)), match.group(2).strip())
+        if soak_of_last_wash(ctx, text):
+            return  # "Let the wash buffer stand 1 min": the soak of the wash before
         if _WASH_DETAIL.match(text):
             return  # "After the last wash, invert and blot": part of the wash
         if _DESCRIPTIVE.match(text):
@@ -559,6 +578,7 @@ class SentenceReader:
         elif _IN_A_VESSEL.match(_mask_parens(text)):
             self._add_manual(text)  # "In a 15 mL falcon tube, add 245 µL oil ...": bench work
             ctx.tube_context = True
+            self.recipe_rows = bool(_RECIPE_TABLE.search(text))
             return
         produced = False
         clauses = [text] if _WASH_LABEL.match(text) else _fold_wash_details(
@@ -571,6 +591,10 @@ class SentenceReader:
         if self.manual_here:
             # a sentence that mixes plate work and preparation lists only the preparation
             self._add_manual("; ".join(self.manual_parts) if produced else text)
+        # "prepare the mix according to the table below": the verbless rows that follow are
+        # its recipe, not plate work
+        self.recipe_rows = bool(self.manual_here and not produced and _RECIPE_TABLE.search(
+            text)) or (getattr(self, "recipe_rows", False) and clause_verb(text) is None)
         if not any(isinstance(d.step, ReadStep) for d in ctx.drafts_at(sentence.start)) \
                 and ctx.plate_phase:
             measured = _MEASURED.search(text)
@@ -599,7 +623,7 @@ class SentenceReader:
     def _clause(self, clause: str, section: str) -> bool:
         """Interpret one clause; True when it produced an instrument step."""
         ctx = self.ctx
-        if _WASH_DETAIL.match(clause):
+        if _WASH_DETAIL.match(clause) or soak_of_last_wash(ctx, clause):
             return False
         prefix = ""
         sub = _LEADING_SUB.match(clause)
@@ -667,6 +691,12 @@ class SentenceReader:
             name = clean_phrase(_DOWN_THE_PLATE.split(obj)[0])
             step = build_transfer(full, name if name and is_reagent_phrase(name) else last)
             self._emit(step, full)
+            return True
+        if verb == "resuspend" and ctx.plate_phase and SHAKING.search(obj) and not re.search(
+                r"tubes?|vials?|flasks?|falcons?|eppendorfs?|bottles?", obj, re.I) and \
+                find_durations(obj) and not ctx.tube_context:
+            # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
+            self._emit(build_shake(full), full)
             return True
         if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and re.match(
                 r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I):
@@ -766,7 +796,8 @@ class SentenceReader:
     def _on_plate(self, clause: str) -> bool:
         """Waiting/mixing/emptying/reading only make sense once liquid is on the plate."""
         ctx = self.ctx
-        masked = _mask_parens(clause)
+        # "shake on the plate shaker": an instrument's name says nothing of where the liquid is
+        masked = _PLATE_INSTRUMENT.sub(" ", _mask_parens(clause))
         if _TUBE_RE.search(masked) and not PLATE_RE.search(masked):
             return False
         if ctx.tube_context and not PLATE_RE.search(masked):
@@ -783,6 +814,10 @@ class SentenceReader:
         plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause))
         tube = bool(_TUBE_RE.search(dest_masked) or _TUBE_CUES.search(masked)
                     or _NOT_WELL_VOLUME.search(masked))
+        if not dest.strip():
+            # "Add 400 µL of X and 200 µL of Y to each sample tube": the destination is shared
+            shared = _RESERVOIR_NAME.sub(" reservoir", destination(_mask_parens(self.text)))
+            tube = tube or bool(_TUBE_RE.search(shared) and not PLATE_RE.search(shared))
         small_volume = any((resolve(v.value) or 0) <= 300 for v in find_volumes(dest))
         if not plate and ((_LIQUID_DESTINATION.match(dest_masked) and not small_volume)
                           or _MIX_RATIO.search(masked)):
@@ -976,7 +1011,10 @@ class SentenceReader:
             r"\bfrom\s+(?:the\s+)?(?:each\s+)?(?:wells?|columns?|rows?|[A-P]\d{1,2})\b|"
             r"\bfrom\s+(?:the|this|that|each)\s+(?:assay\s+|first\s+|original\s+)?"
             r"(?:micro)?(?:plate|wells?)\b|"
-            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low)
+            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low) or \
+            re.search(r"\b(?:in|of)\s+(?:each|every|all(?:\s+the)?|the)\s+wells?\b", reagent_text,
+                      re.I)
+        # ("the supernatant in each well is transferred to the final plate": well to well)
         source = FROM_SOURCE.search(clause)
         if source and OFF_PLATE_SOURCE.search(source.group(1)):
             # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense
@@ -1299,6 +1337,13 @@ class SentenceReader:
             # A600 every 30 min": the plate waits in the reader, then is read
             self._emit(build_incubate(program.group(0), shaken=bool(SHAKING.search(
                 program.group(0)))), clause)
+        wait = wait_before(self.text)
+        if wait and not any(isinstance(d.step, IncubateStep)
+                            for d in self.ctx.drafts_at(self.sentence.start)):
+            incubation = build_incubate(wait)
+            last = self.ctx.drafts[-1].step if self.ctx.drafts else None
+            if not (isinstance(last, IncubateStep) and last.duration_s == incubation.duration_s):
+                self._emit(incubation, clause)  # "read after 5 min": wait, then read
         step, named = build_read(text)
         self._emit(step, clause, mode_named=named)
         return True
@@ -1345,7 +1390,10 @@ class SentenceReader:
         preparation sections, and never for descriptive text (modal verbs, storage).
         """
         ctx = self.ctx
-        if section in {"manual", "manual_tag"} or self.manual_here:
+        heading = self.sentence.heading or ""
+        if section in {"manual", "manual_tag"} or self.manual_here or getattr(
+                self, "recipe_rows", False) or (_RECIPE_TABLE.search(heading) and re.search(
+                    r"\b(?:prepar\w*|make|mak\w+|combin\w*|mix|tubes?|vials?)\b", heading, re.I)):
             return False  # "we prepare 600 µL, a 100 µL extra": quantities of the preparation
         masked = _mask_parens(clause)
         if _MODAL.search(masked) or _TUBE_CUES.search(masked) or (

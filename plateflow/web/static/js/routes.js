@@ -86,7 +86,9 @@ function start() {
   $("approve").addEventListener("click", guard(approveRun));
   $("refresh-runs").addEventListener("click", guard(loadRuns));
   window.addEventListener("resize", () => requestAnimationFrame(drawGroups));
-  setupPlateMouse();
+  setupPlatePointer();
+  setupGroups();
+  setupRunPlate();
   setRole("calibrant");
   guard(async () => {
     await loadOptions();
