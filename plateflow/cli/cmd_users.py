@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import getpass
 import sys
-from pathlib import Path
 
 import typer
 
@@ -20,6 +19,7 @@ users_app = typer.Typer(
         "  plateflow users add ben --role reviewer --password-stdin < pw.txt\n\n"
         "  plateflow users token ci-bot --label nightly   # printed once, stored hashed\n\n"
         "  plateflow users list\n\n"
+        "  plateflow users disable ben                   # sessions end, tokens stop\n\n"
         "Roles: author (translate, edit), reviewer (also approve, reject, revoke), admin "
         "(also users and settings). The accounts live in the run store (--store PATH, "
         "else $PLATEFLOW_HOME/runs.sqlite, else ~/.plateflow/runs.sqlite): start "
@@ -32,7 +32,7 @@ app.add_typer(users_app, name="users")
 STORE_HELP = "Run store holding the accounts (the one 'plateflow serve --store' uses)."
 
 
-def _store(path: Path | None):
+def _store(path: str | None):
     from plateflow.store import RunStore
 
     return RunStore(path)
@@ -68,7 +68,7 @@ def add_user(
     password_stdin: bool = typer.Option(False, "--password-stdin",
                                         help="Read the password from standard input's first "
                                         "line instead of asking twice."),
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
 ) -> None:
     """Add an account (the password is kept as an argon2id hash).
 
@@ -88,7 +88,7 @@ def add_user(
 @users_app.command("list")
 @guarded
 def list_users(
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
     as_json: bool = typer.Option(False, "--json", help="JSON lines instead of a table."),
 ) -> None:
     """List the accounts with their role and live API tokens.
@@ -119,7 +119,7 @@ def list_users(
 def add_token(
     name: str = typer.Argument(..., help="The account the token acts as."),
     label: str = typer.Option("", "--label", help="What the token is for (shown in lists)."),
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
 ) -> None:
     """Make an API token for scripts: printed once, stored as its hash.
 
@@ -136,13 +136,50 @@ def add_token(
                "...')", err=True)
 
 
+@users_app.command("disable")
+@guarded
+def disable_user(
+    name: str = typer.Argument(..., help="The account to disable."),
+    enable: bool = typer.Option(False, "--enable", help="Enable it again instead."),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
+) -> None:
+    """Disable an account (its sessions end now, its tokens stop working), or --enable it.
+
+    Example: plateflow users disable ben
+    """
+    from plateflow.store import accounts, audit
+
+    runs = _store(store)
+    accounts.set_disabled(runs, name, not enable)
+    audit.record(runs, "user_enable" if enable else "user_disable", _cli_actor(), name)
+    typer.echo(f"account {name} {'enabled' if enable else 'disabled'}")
+
+
+@users_app.command("revoke-tokens")
+@guarded
+def revoke_tokens(
+    name: str = typer.Argument(..., help="The account whose API tokens stop working."),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
+) -> None:
+    """Revoke every API token of an account (make a new one with 'users token').
+
+    Example: plateflow users revoke-tokens ci-bot
+    """
+    from plateflow.store import accounts, audit
+
+    runs = _store(store)
+    count = accounts.revoke_tokens(runs, name)
+    audit.record(runs, "token_revoke", _cli_actor(), name, f"{count} token(s)")
+    typer.echo(f"{count} API token(s) of {name} revoked")
+
+
 @users_app.command("settings")
 @guarded
 def settings(
     self_approval: bool | None = typer.Option(
         None, "--self-approval/--no-self-approval",
         help="Whether the author of a run may approve it (default: no)."),
-    store: Path | None = typer.Option(None, "--store", help=STORE_HELP),
+    store: str | None = typer.Option(None, "--store", help=STORE_HELP),
 ) -> None:
     """Show or change the server's account settings.
 

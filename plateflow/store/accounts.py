@@ -234,6 +234,32 @@ def check_password(store: Any, name: str, password: str) -> User | None:
     return get_user(store, name)
 
 
+def set_disabled(store: Any, name: str, disabled: bool) -> None:
+    """Disable (or enable again) an account; disabling also ends its sessions at once.
+
+    Its API tokens stop working while it is disabled (they name a disabled account)."""
+    with writer(store) as db:
+        row = db.execute("SELECT role FROM users WHERE name = ?", (name,)).fetchone()
+        if row is None:
+            raise InputError(f"no account {name} (see 'plateflow users list')")
+        other_admins = db.execute("SELECT COUNT(*) FROM users WHERE role = 'admin' AND "
+                                  "disabled = 0 AND name <> ?", (name,)).fetchone()[0]
+        if disabled and row[0] == "admin" and not other_admins:
+            raise InputError(f"{name} is the last enabled admin: add another admin first")
+        db.execute("UPDATE users SET disabled = ? WHERE name = ?", (int(disabled), name))
+        if disabled:
+            db.execute("DELETE FROM sessions WHERE user_name = ?", (name,))
+
+
+def revoke_tokens(store: Any, name: str) -> int:
+    """Revoke every live API token of ``name``; how many were revoked."""
+    with writer(store) as db:
+        count = int(db.execute("SELECT COUNT(*) FROM api_tokens WHERE user_name = ? AND "
+                               "revoked = 0", (name,)).fetchone()[0])
+        db.execute("UPDATE api_tokens SET revoked = 1 WHERE user_name = ?", (name,))
+    return count
+
+
 # --- sessions ---------------------------------------------------------------------------
 
 

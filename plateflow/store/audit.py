@@ -28,7 +28,8 @@ from plateflow.store.accounts import reader, sha256, writer
 
 KINDS: tuple[str, ...] = (
     "login", "login_failed", "logout", "translate", "edit", "approve", "reject", "revoke",
-    "export", "download", "user_add", "token_add", "settings",
+    "export", "download", "user_add", "token_add", "settings", "user_disable", "user_enable",
+    "token_revoke",
 )
 """Every kind of audit event (one per thing a quality system asks about)."""
 

@@ -103,3 +103,29 @@ def test_self_approval_is_off_until_an_admin_turns_it_on(store):
     assert accounts.self_approval_allowed(store)
     accounts.set_self_approval(store, False)
     assert not accounts.self_approval_allowed(store)
+
+
+def test_disabling_ends_sessions_at_once_and_enabling_restores_the_account(store):
+    accounts.add_user(store, "ada", "admin", "ada-password-1")
+    accounts.add_user(store, "ben", "reviewer", "ben-password-1")
+    session, _ = accounts.start_session(store, "ben")
+    token = accounts.add_token(store, "ben")
+    accounts.set_disabled(store, "ben", True)
+    assert accounts.session_user(store, session) is None
+    assert accounts.token_user(store, token) is None
+    accounts.set_disabled(store, "ben", False)
+    assert accounts.session_user(store, session) is None  # ended, not paused
+    assert accounts.token_user(store, token).name == "ben"  # a token comes back with it
+    with pytest.raises(InputError, match="last enabled admin"):
+        accounts.set_disabled(store, "ada", True)
+    with pytest.raises(InputError, match="no account"):
+        accounts.set_disabled(store, "nobody", True)
+
+
+def test_revoking_tokens_stops_each_of_them(store):
+    accounts.add_user(store, "bot", "author", "bot-password-1")
+    tokens = [accounts.add_token(store, "bot", f"t{n}") for n in range(3)]
+    assert accounts.revoke_tokens(store, "bot") == 3
+    assert all(accounts.token_user(store, t) is None for t in tokens)
+    assert accounts.token_count(store, "bot") == 0
+    assert accounts.revoke_tokens(store, "bot") == 0

@@ -222,6 +222,11 @@ def test_serving_on_a_shared_address_needs_the_first_admin(home, tmp_path):
     short = runner.invoke(app, ["users", "add", "bo", "--password-stdin", "--store",
                                 str(store)], input="short\n")
     assert short.exit_code == 2 and "at least" in short.output
+    last = runner.invoke(app, ["users", "disable", "ada", "--store", str(store)])
+    assert last.exit_code == 2 and "last enabled admin" in last.output
+    revoked = runner.invoke(app, ["users", "revoke-tokens", "ada", "--store", str(store)])
+    assert revoked.exit_code == 0 and "1 API token(s) of ada revoked" in revoked.output
+    assert accounts.token_user(RunStore(store), token.output.splitlines()[0]) is None
 
 
 def test_repeated_failed_sign_ins_lock_the_name_for_a_while(shared, monkeypatch):
