@@ -61,7 +61,7 @@ def test_anonymous_is_refused_everywhere_but_login_and_static(shared):
         path = _concrete(template)
         response = client.request(method, path, json={} if method == "POST" else None,
                                   follow_redirects=False)
-        if template in ("/", "/audit"):  # a page: the browser is sent to the login form
+        if template in ("/", "/audit", "/admin"):  # a page: the browser is sent to the login form
             assert response.status_code == 303 and response.headers["location"] == "/login"
         else:
             assert response.status_code == 401, (method, path, response.text)
@@ -151,10 +151,13 @@ def test_roles_each_see_what_they_may(shared):
         assert denied.status_code == 403 and "ann is author" in denied.json()["error"]["message"]
     login(client, "rex")
     assert client.get("/api/audit").status_code == 200
+    assert client.get("/audit").status_code == 200
+    assert client.get("/admin").status_code == 403
     assert client.get("/api/admin/users").status_code == 403
     assert client.post("/api/admin/users", json={"name": "eve", "password": "x" * 12},
                        headers=csrf(client)).status_code == 403
     login(client, "ada")
+    assert "Add an account" in client.get("/admin").text
     users = {u["name"]: u["role"] for u in client.get("/api/admin/users").json()["users"]}
     assert users == {"ada": "admin", "ann": "author", "rex": "reviewer", "rae": "reviewer"}
     added = client.post("/api/admin/users", json={"name": "eve", "role": "reviewer",
@@ -219,6 +222,11 @@ def test_serving_on_a_shared_address_needs_the_first_admin(home, tmp_path):
     short = runner.invoke(app, ["users", "add", "bo", "--password-stdin", "--store",
                                 str(store)], input="short\n")
     assert short.exit_code == 2 and "at least" in short.output
+    last = runner.invoke(app, ["users", "disable", "ada", "--store", str(store)])
+    assert last.exit_code == 2 and "last enabled admin" in last.output
+    revoked = runner.invoke(app, ["users", "revoke-tokens", "ada", "--store", str(store)])
+    assert revoked.exit_code == 0 and "1 API token(s) of ada revoked" in revoked.output
+    assert accounts.token_user(RunStore(store), token.output.splitlines()[0]) is None
 
 
 def test_repeated_failed_sign_ins_lock_the_name_for_a_while(shared, monkeypatch):
