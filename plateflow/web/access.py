@@ -50,7 +50,7 @@ ACCESS: dict[str, str] = {
     "POST /api/layout/empty": "author", "POST /api/layout/assign": "author",
     "POST /api/layout/preset": "author", "POST /api/layout/view": "author",
     "POST /api/layout/import": "author", "POST /api/layout/export": "author",
-    "POST /api/layout/group": "author", "GET /api/runs/{run_id}/wells/{well}": "author",
+    "POST /api/layout/group": "author",
     # runs: reading is for every account, signing for reviewers
     "GET /api/runs": "author", "GET /api/runs/{run_id}": "author",
     "GET /api/runs/{run_id}/download/{name}": "author",
