@@ -8,6 +8,7 @@ itself is always one of the shared models of :mod:`plateflow.model.protocol`.
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, field
 
 from plateflow.model.protocol import InstrumentStep, ManualStep, Span
@@ -56,6 +57,7 @@ class ParseContext:
     warnings: list[str] = field(default_factory=list)
     manual_keys: set[str] = field(default_factory=set)
     grid: Grid = GRIDS[96]  # the plate the text works on ("a 384-well plate")
+    words: Counter[str] = field(default_factory=Counter)  # the text's lower-case word counts
     last_wells: list[str] = field(default_factory=list)  # the explicit wells of the last step
     named_wells: set[str] = field(default_factory=set)  # every well a step named so far
     step_blocks: dict[int, int] = field(default_factory=dict)  # list number -> its block

@@ -48,7 +48,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     segmented = segment(text)
     vocab = vocabulary(text)
-    ctx = ParseContext(grid=plate_grid(text))
+    ctx = ParseContext(grid=plate_grid(text), words=vocab)
     cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
     lang = text_language(text)
 

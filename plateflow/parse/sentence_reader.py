@@ -31,6 +31,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import resolve
+from plateflow.parse.abbreviations import expand_abbreviation
 from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
     _colon_list,
@@ -1504,7 +1505,7 @@ class SentenceReader:
                 break
         if not unit or not numbers or not (ctx.table_dispense or ctx.plate_phase):
             return None
-        reagent = clean_phrase(re.sub(r"\(.*?\)", "", label))
+        reagent = expand_abbreviation(clean_phrase(re.sub(r"\(.*?\)", "", label)), ctx.words)
         positive = [n for n in numbers if n > 0]
         target = sample_like_target(reagent)
         step = DispenseStep(reagent=reagent or "unnamed reagent",
