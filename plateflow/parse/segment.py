@@ -85,11 +85,12 @@ _ABBREVIATIONS = frozenset({
     "min.", "sect", "sec", "approx.",
 })
 _SENTENCE_END = re.compile(
-    r"(?<=[.!?])[\"')\]]*\s+(?=[\"'(\[]*[A-Z0-9•*]|$)"
+    r"(?<=[.!?])[\"')\]]*\s+(?=[\"'(\[]*[A-Z0-9•*]|$)|(?<=[.!?])[*_]{1,3}\s+(?=[\"'(\[*_]*[A-Z0-9])"
     r"|(?<=[a-z]{2}[.!?])(?=[A-Z][a-z])"
     r"|(?<!\s)\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:)"
 )
-"""Where a sentence may end.  Each run of spaces is entered only at its start (the
+"""Where a sentence may end (also after emphasis that closes on the period: "**plate.** For").
+Each run of spaces is entered only at its start (the
 look-behinds), so a long run of spaces costs one scan, not one per space."""
 _GLUED_VERB = re.compile(
     r"(?<=[a-z0-9)\]])\s+(?=(?:Add|Coat|Remove|Wash|Incubate|Aspirate|Pipette|Dispense|Read|"

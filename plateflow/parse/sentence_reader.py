@@ -90,6 +90,7 @@ from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.wells import line_wells, well_reference
 from plateflow.parse.word_order import (
     by_adding,
+    for_each_well,
     incubated_liquid,
     robot_prompt,
     verb_then_destination,
@@ -224,6 +225,10 @@ _INTO_VOLUME_OF = re.compile(
     r"^\s*(?P<v>\d+(?:\.\d+)?\s*(?:µl|μl|ul|uL|µL|μL|microlit(?:er|re)s?))\s+(?:of\s+)?"
     r"(?P<liquid>[^,;.()]+?)\s*(?=$|[,;.])", re.I)
 """A destination that is a stated volume of a liquid already in the well."""
+_INSTRUMENT_TIME = re.compile(
+    r"\bto\s+(?:read|run|measure|scan|start(?:\s+up)?|warm\s+up|boot|load|finish|complete|"
+    r"process|analy[sz]e|initiali[sz]e)\b", re.I)
+""""it takes less than a minute to read": how long the instrument works, not a wait."""
 _RECIPE_TABLE = re.compile(r"\b(?:table\s+below|following\s+table|as\s+follows)\b", re.I)
 _FRONTED_DESTINATION = re.compile(
     r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
@@ -494,7 +499,7 @@ class SentenceReader:
         ctx = self.ctx
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
-        text = by_adding(verb_then_destination(robot_prompt(text)))
+        text = by_adding(verb_then_destination(for_each_well(robot_prompt(text))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         if is_calculation(text):
@@ -1326,7 +1331,8 @@ class SentenceReader:
         """"Take the lid off" (lid), "it takes 15 to 45 minutes" (a wait), else manual."""
         if _LID_WORDS.search(obj):
             return self._do_uncover(verb, clause, obj, reagent_text, section)
-        if find_durations(clause) and not find_volumes(clause) and self.ctx.plate_phase:
+        if find_durations(clause) and not find_volumes(clause) and self.ctx.plate_phase and \
+                not _INSTRUMENT_TIME.search(clause):
             self._emit(build_incubate(clause), clause)
             return True
         self._manual_clause(verb, obj, clause)

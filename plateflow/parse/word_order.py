@@ -128,3 +128,18 @@ def robot_prompt(text: str) -> str:
             liquid = re.sub(r"^\s*(?:of\s+)|\s*\(\s*\)|\s*(?:per\s+\w+)\s*$", "", liquid).strip()
             return f"Add {volumes[0].text} of {liquid} to each well."
     return text
+
+
+_FOR_EACH_WELL = re.compile(
+    r"^\s*for\s+(?:each|every|all(?:\s+the)?)\s+wells?\b(?P<who>[^,]{0,120}?(?:\([^()]*\))?"
+    r"[^,(]{0,40}),\s*(?P<rest>(?:add|pipette|pipet|dispense|load|transfer)\b.+)$", re.I | re.S)
+
+
+def for_each_well(text: str) -> str:
+    """"For each well that is going to be used (standards and samples), pipette 200 µL of X"
+    -> "pipette 200 µL of X to each well that is going to be used (...)"."""
+    match = _FOR_EACH_WELL.match(text)
+    if not match:
+        return text
+    rest = match.group("rest").rstrip(" .")
+    return f"{rest} to each well{match.group('who')}."
