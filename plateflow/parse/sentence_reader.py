@@ -31,6 +31,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import resolve
+from plateflow.parse.abbreviations import expand_abbreviation
 from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
     _colon_list,
@@ -99,6 +100,7 @@ from plateflow.parse.vessels import is_replicate_note, is_vessel_work
 from plateflow.parse.wells import line_wells, well_reference
 from plateflow.parse.word_order import (
     by_adding,
+    for_each_well,
     incubated_liquid,
     robot_prompt,
     verb_then_destination,
@@ -233,6 +235,10 @@ _INTO_VOLUME_OF = re.compile(
     r"^\s*(?P<v>\d+(?:\.\d+)?\s*(?:µl|μl|ul|uL|µL|μL|microlit(?:er|re)s?))\s+(?:of\s+)?"
     r"(?P<liquid>[^,;.()]+?)\s*(?=$|[,;.])", re.I)
 """A destination that is a stated volume of a liquid already in the well."""
+_INSTRUMENT_TIME = re.compile(
+    r"\bto\s+(?:read|run|measure|scan|start(?:\s+up)?|warm\s+up|boot|load|finish|complete|"
+    r"process|analy[sz]e|initiali[sz]e)\b", re.I)
+""""it takes less than a minute to read": how long the instrument works, not a wait."""
 _RECIPE_TABLE = re.compile(r"\b(?:table\s+below|following\s+table|as\s+follows)\b", re.I)
 _FRONTED_DESTINATION = re.compile(
     r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
@@ -516,7 +522,8 @@ class SentenceReader:
         sentence = self.sentence
         text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
-        text = by_adding(verb_then_destination(robot_prompt(purpose_step(verbal_step(text)))))
+        text = by_adding(verb_then_destination(for_each_well(robot_prompt(
+            purpose_step(verbal_step(text))))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
         if is_calculation(text):
@@ -1401,7 +1408,7 @@ class SentenceReader:
         if _LID_WORDS.search(obj):
             return self._do_uncover(verb, clause, obj, reagent_text, section)
         if find_durations(clause) and not find_volumes(clause) and self.ctx.plate_phase \
-                and not _TIME_OF_A_TASK.search(clause):  # "it takes a minute to read": no wait
+                and not _TIME_OF_A_TASK.search(clause) and not _INSTRUMENT_TIME.search(clause):
             self._emit(build_incubate(clause), clause)
             return True
         self._manual_clause(verb, obj, clause)
@@ -1583,7 +1590,7 @@ class SentenceReader:
                 break
         if not unit or not numbers or not (ctx.table_dispense or ctx.plate_phase):
             return None
-        reagent = clean_phrase(re.sub(r"\(.*?\)", "", label))
+        reagent = expand_abbreviation(clean_phrase(re.sub(r"\(.*?\)", "", label)), ctx.words)
         positive = [n for n in numbers if n > 0]
         target = sample_like_target(reagent)
         step = DispenseStep(reagent=reagent or "unnamed reagent",
