@@ -11,7 +11,9 @@ process reads every :data:`CANCEL_POLL_S`.
 from __future__ import annotations
 
 import logging
+import threading
 import time
+from collections.abc import Callable
 from datetime import datetime
 from typing import Any
 
@@ -85,25 +87,32 @@ def release(store: Any, job_id: str) -> bool:
         return False
 
 
-def claim_loop(manager: Any) -> None:
+def claim_loop(ref: Callable[[], Any], closing: threading.Event) -> None:
     """Background thread of a manager that can rebuild work: start released jobs, and now
-    and then look for server processes that died (their queued jobs are released then)."""
+    and then look for server processes that died (their queued jobs are released then).
+
+    ``ref`` is a weak reference: the thread ends with its manager (an app never shut
+    down, as in tests) instead of keeping it alive."""
     next_recovery = time.monotonic() + RECOVER_EVERY_S
-    while not manager._closing.wait(CLAIM_POLL_S):
+    while not closing.wait(CLAIM_POLL_S):
+        manager = ref()
+        if manager is None:
+            return
         if time.monotonic() >= next_recovery:
             next_recovery = time.monotonic() + RECOVER_EVERY_S
             try:
                 manager._store.recover()
             except PlateflowError:
-                log.exception("could not look for the jobs of stopped server processes")
-        while manager.has_capacity() and not manager._closing.is_set():
+                log.warning("could not look for the jobs of stopped server processes")
+        while manager.has_capacity() and not closing.is_set():
             try:
                 claimed = manager._store.claim_job()
-            except PlateflowError:
-                log.exception("could not look for released jobs")
+            except PlateflowError as exc:
+                log.warning("could not look for released jobs: %s", exc)
                 break
             if claimed is None:
                 break
             log.info("job %s: started here, released by a stopped server process",
                      claimed["id"])
             manager.adopt(claimed)
+        del manager

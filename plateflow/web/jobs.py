@@ -28,6 +28,7 @@ import os
 import threading
 import time
 import uuid
+import weakref
 from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -147,7 +148,8 @@ class JobManager:
         self._rebuild = rebuild
         self._closing = threading.Event()
         if rebuild is not None and self._store is not None:
-            threading.Thread(target=job_rows.claim_loop, args=(self,), daemon=True,
+            threading.Thread(target=job_rows.claim_loop,
+                             args=(weakref.ref(self), self._closing), daemon=True,
                              name="plateflow-claim").start()
 
     # --- admission ------------------------------------------------------------------------

@@ -211,6 +211,9 @@ client = TestClient(create_app(store_path={str(store_path)!r}, max_jobs=1, per_c
 client.app.state.translation_work = partial(web_workers.sleeper, seconds=3)
 ids = [client.post("/api/translate", json={{"text": "Add 1 uL."}}).json()["id"]
        for _ in range(2)]
+import time
+while client.get(f"/api/jobs/{{ids[0]}}").json()["status"] != "running":
+    time.sleep(0.02)  # the first has started, the second waits for the one worker
 print(" ".join(ids), flush=True)
 os.kill(os.getpid(), signal.SIGKILL)
 """
