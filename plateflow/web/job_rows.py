@@ -39,7 +39,8 @@ def persist(store: Any, job: Any, events: list[dict]) -> None:
         store.save_job(job_id=job.id, kind=job.kind, status=job.status, client=job.client,
                        created_at=_iso(job.created) or "", finished_at=_iso(job.finished),
                        run_id=job.run_id, error=job.error, result=job.result, events=events,
-                       payload=job.payload)
+                       # the request (up to the 1 MB text) once; later writes keep it
+                       payload=job.payload if job.status == "queued" else None)
     except PlateflowError:
         log.exception("job %s: could not record its state", job.id)
 
