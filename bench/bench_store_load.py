@@ -120,6 +120,7 @@ def _start_server(args: argparse.Namespace, port: int, log: Path) -> subprocess.
     env = {**os.environ, "PYTHONPATH": str(REPO)}
     env.pop("PLATEFLOW_CONFIG", None)
     command = [sys.executable, "-m", "plateflow", "serve", "--port", str(port),
+               "--log-level", "info" if args.log else "warning",
                "--store", args.store, "--processes", str(args.processes),
                "--workers", str(args.workers), "--max-queue", "1000",
                "--per-client", "100"]
@@ -166,6 +167,7 @@ def main() -> None:
     parser.add_argument("--translations", type=int, default=50, help="per client")
     parser.add_argument("--processes", type=int, default=4, help="server processes")
     parser.add_argument("--workers", type=int, default=2, help="translations per process")
+    parser.add_argument("--log", help="keep the server's log in this file")
     args = parser.parse_args()
     if not args.store:
         sys.exit("give --store URL or set PLATEFLOW_TEST_PG_URL (e.g. $(.ci/postgres))")
@@ -173,7 +175,8 @@ def main() -> None:
             "parser": "rules", "validator": "rules", "attempts": 1}
     port = _free_port()
     with tempfile.TemporaryDirectory() as tmp:
-        server = _start_server(args, port, Path(tmp) / "serve.log")
+        log = Path(args.log) if args.log else Path(tmp) / "serve.log"
+        server = _start_server(args, port, log)
         tally = Tally()
         started = time.monotonic()
         try:
