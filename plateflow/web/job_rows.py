@@ -11,7 +11,9 @@ process reads every :data:`CANCEL_POLL_S`.
 from __future__ import annotations
 
 import logging
+import threading
 import time
+from collections.abc import Callable
 from datetime import datetime
 from typing import Any
 
@@ -37,7 +39,8 @@ def persist(store: Any, job: Any, events: list[dict]) -> None:
         store.save_job(job_id=job.id, kind=job.kind, status=job.status, client=job.client,
                        created_at=_iso(job.created) or "", finished_at=_iso(job.finished),
                        run_id=job.run_id, error=job.error, result=job.result, events=events,
-                       payload=job.payload)
+                       # the request (up to the 1 MB text) once; later writes keep it
+                       payload=job.payload if job.status == "queued" else None)
     except PlateflowError:
         log.exception("job %s: could not record its state", job.id)
 
@@ -85,25 +88,32 @@ def release(store: Any, job_id: str) -> bool:
         return False
 
 
-def claim_loop(manager: Any) -> None:
+def claim_loop(ref: Callable[[], Any], closing: threading.Event) -> None:
     """Background thread of a manager that can rebuild work: start released jobs, and now
-    and then look for server processes that died (their queued jobs are released then)."""
+    and then look for server processes that died (their queued jobs are released then).
+
+    ``ref`` is a weak reference: the thread ends with its manager (an app never shut
+    down, as in tests) instead of keeping it alive."""
     next_recovery = time.monotonic() + RECOVER_EVERY_S
-    while not manager._closing.wait(CLAIM_POLL_S):
+    while not closing.wait(CLAIM_POLL_S):
+        manager = ref()
+        if manager is None:
+            return
         if time.monotonic() >= next_recovery:
             next_recovery = time.monotonic() + RECOVER_EVERY_S
             try:
                 manager._store.recover()
             except PlateflowError:
-                log.exception("could not look for the jobs of stopped server processes")
-        while manager.has_capacity() and not manager._closing.is_set():
+                log.warning("could not look for the jobs of stopped server processes")
+        while manager.has_capacity() and not closing.is_set():
             try:
                 claimed = manager._store.claim_job()
-            except PlateflowError:
-                log.exception("could not look for released jobs")
+            except PlateflowError as exc:
+                log.warning("could not look for released jobs: %s", exc)
                 break
             if claimed is None:
                 break
             log.info("job %s: started here, released by a stopped server process",
                      claimed["id"])
             manager.adopt(claimed)
+        del manager
