@@ -1,7 +1,7 @@
 # Reagents that must not stand on the deck for the whole run: the robot loads them at a
 # pause just before the step that first dispenses them (a console line, a pause in the
 # run and a note in the bill of materials say so).  Lower case; a reagent matches when
-# its name contains one of the words (start of a word).
+# its name contains one of the words as a whole word (or its plural).
 #
 # light: light-sensitive chromogenic, fluorogenic and luminescent substrates.
 light:
@@ -18,8 +18,10 @@ light:
   - amplex
   - resazurin
   - alamar
+  - alamarblue
   - dab
   - chromogen
+  - chromogenic
   - quantablu
   - fluorogenic
 # Cues in the user's preparation steps (MANUAL) that a reagent named in the same

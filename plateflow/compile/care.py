@@ -45,7 +45,8 @@ def _table() -> tuple[re.Pattern[str], re.Pattern[str], re.Pattern[str]]:
     data = yaml.safe_load((resources.files("plateflow.assays") / "reagent_care.yaml")
                           .read_text("utf-8"))
     words = "|".join(re.escape(w) for w in sorted(data["light"], key=len, reverse=True))
-    return (re.compile(rf"(?<![a-z0-9])(?:{words})", re.I), _cues(data["cold_cues"]),
+    # whole words (a plural too): "ECL reagent", not "eclipse"
+    return (re.compile(rf"(?<![a-z0-9])(?:{words})s?(?![a-z])", re.I), _cues(data["cold_cues"]),
             _cues(data["dark_cues"]))
 
 

@@ -106,3 +106,11 @@ def test_uncovered_in_the_dark_is_left_uncovered():
     robot = load_platform("bioforge")
     sequence = compile_protocol(protocol("developer", dark=True, covered=False), layout(), robot)
     assert 4 not in [c.step for c in sequence.commands if isinstance(c, CapClose)]
+
+
+@pytest.mark.parametrize("name, light", [("ECL reagent", True), ("eclipse buffer", False),
+                                         ("dabco mountant", False), ("AlamarBlue", True),
+                                         ("HRP conjugate", False)])
+def test_light_sensitive_names_are_whole_words(name, light):
+    care = reagent_care(protocol(name))
+    assert (" ".join(name.lower().split()) in care) is light
