@@ -12,8 +12,9 @@ platform (the three robot exports and the bioforge reference robot), prints:
   here from the simulator's per-well ledger and the platform's command durations, so
   that it is independent of the simulator's own figure;
 * ``tips``: tips used;
-* ``pauses``: user interventions (pauses of the lowered robot script; PAUSE commands
-  on the reference robot).
+* ``pauses``: user interventions (pauses of the lowered robot script and the plate moves
+  it leaves to the user, for which the script stops too; PAUSE commands on the reference
+  robot).
 
     python bench/bench_plans.py               # all cases
     python bench/bench_plans.py -k elisa96    # cases whose name contains elisa96
@@ -109,7 +110,7 @@ def measure(protocol: StructuredProtocol, layout: PlateLayout, platform_id: str)
         plan = prepare(protocol, layout, platform_id)
         platform, sequence, result = plan.platform, plan.sequence, plan.simulation
         lowered, _ = lower(plan)
-        pauses = len(lowered.pauses)
+        pauses = len(lowered.pauses) + len(lowered.hand_moves)  # a move by hand stops it too
     if not result.ok:
         raise PlateflowError(result.rejection.message() if result.rejection else "rejected")
     times = command_times(sequence, platform)

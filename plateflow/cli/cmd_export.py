@@ -119,7 +119,7 @@ def export_command(
     typer.echo("deck:\n" + comment_block(result.deck(), "  "))
     typer.echo("load before the run:\n" + comment_block(result.loads(), "  "))
     typer.echo(f"plan digest {plan.sequence.digest()}, outcome {plan.outcome}")
-    typer.echo(pause_line(result.lowered.pauses))
+    typer.echo(pause_line(result.lowered.pauses, result.lowered.hand_moves))
     for warning in result.warnings:
         typer.echo(f"warning: {warning}", err=True)
     if replay is not None:

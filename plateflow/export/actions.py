@@ -194,6 +194,9 @@ class Lowered:
     actions: list[Action | StepHeader] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     pauses: list[str] = field(default_factory=list)
+    hand_moves: list[str] = field(default_factory=list)
+    """Plate moves the user makes (no gripper, or off the deck): the script stops for
+    each (Opentrons' ``move_labware(use_gripper=False)``, PyLabRobot's pause)."""
     modules_used: set[str] = field(default_factory=set)
     labware_used: set[str] = field(default_factory=set)
     lid_moves: int = 0

@@ -127,6 +127,8 @@ class _Lowering:
         self.out.actions.append(action)
         if isinstance(action, act.Pause):
             self.out.pauses.append(action.message)
+        elif isinstance(action, act.MovePlate) and not action.gripper:
+            self.out.hand_moves.append(action.message)
 
     def pause(self, command: cmd.BaseModel, message: str) -> None:
         """A pause; consecutive pauses merge into one, so the user is asked once."""

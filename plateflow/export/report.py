@@ -82,15 +82,18 @@ _PAUSE_KINDS = (
 )
 
 
-def pause_line(pauses: list[str]) -> str:
+def pause_line(pauses: list[str], hand_moves: list[str] | tuple[str, ...] = ()) -> str:
     """``The run pauses 3 time(s) for the user (2 lid, 1 plate move)``: what each is for.
 
     A pause that merges several requests (``... Then: ...``) counts once, under each of
-    its kinds; without a gripper every lid and plate move is such a request.
+    its kinds; without a gripper every lid and plate move is such a request, and each
+    plate move by hand (``hand_moves``) stops the script too.
     """
-    if not pauses:
+    if not pauses and not hand_moves:
         return "The run does not pause for the user."
     counts: dict[str, int] = {}
+    if hand_moves:
+        counts["plate move by hand"] = len(hand_moves)
     for message in pauses:
         parts = [p.strip() for p in message.split("Then:")]
         kinds = []
@@ -101,7 +104,8 @@ def pause_line(pauses: list[str]) -> str:
         for kind in kinds:
             counts[kind] = counts.get(kind, 0) + 1
     detail = ", ".join(f"{n} {kind}" for kind, n in counts.items())
-    return f"The run pauses {len(pauses)} time(s) for the user ({detail})."
+    total = len(pauses) + len(hand_moves)
+    return f"The run pauses {total} time(s) for the user ({detail})."
 
 
 def plan_lines(plan: Plan, lowered: Lowered) -> list[str]:
@@ -110,7 +114,7 @@ def plan_lines(plan: Plan, lowered: Lowered) -> list[str]:
              "lowers, as in plateflow's run summary for this robot)."]
     if plan.outcome:
         lines.append(f"Outcome: {plan.outcome}.")
-    lines.append(pause_line(lowered.pauses))
+    lines.append(pause_line(lowered.pauses, lowered.hand_moves))
     return lines
 
 

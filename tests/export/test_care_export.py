@@ -53,3 +53,15 @@ def test_with_a_gripper_the_lid_is_listed_as_opaque():
     assert not any("opaque lid or aluminium foil" in p for p in lowered.pauses)
     assert any("opaque (black) lid, since step 5 incubates in the dark" in x
                for x in deck_lines(plan, lowered))
+
+
+def test_plate_moves_by_hand_count_as_pauses_in_the_header():
+    from plateflow.export.report import plan_lines
+
+    plan = plan_for("opentrons-ot2")
+    lowered, _ = lower(plan)
+    assert lowered.hand_moves  # the OT-2 has no gripper: the read is on the bench
+    line = plan_lines(plan, lowered)[-1]
+    total = len(lowered.pauses) + len(lowered.hand_moves)
+    assert line.startswith(f"The run pauses {total} time(s) for the user (")
+    assert f"{len(lowered.hand_moves)} plate move by hand" in line

@@ -84,7 +84,7 @@ def test_a_structured_export_states_its_outcome_and_pauses(tmp_path):
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
     assert "Outcome: VERIFIED (plateflow's checks without the source text)." in text
-    assert re.search(r"The run pauses \d+ time\(s\) for the user \(\d+ lid", text)
+    assert re.search(r"The run pauses \d+ time\(s\) for the user \(.*\d+ lid", text)
 
 
 def test_a_structured_export_of_a_refused_plan_writes_nothing(tmp_path):
@@ -110,3 +110,8 @@ def test_a_structured_export_of_a_refused_plan_writes_nothing(tmp_path):
 ])
 def test_the_pause_line_counts_each_kind(pauses, expected):
     assert pause_line(pauses) == expected
+
+
+def test_the_pause_line_counts_plate_moves_by_hand():
+    assert pause_line(["Put the lid on the plate."], ["Take the plate off the robot."]) == (
+        "The run pauses 2 time(s) for the user (1 plate move by hand, 1 lid).")
