@@ -14,6 +14,8 @@ capacities, tips left); these rules name ordering mistakes as such.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from plateflow.model.commands import CommandSequence, PlateWells, SlotRef
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import StructuredProtocol
@@ -127,20 +129,42 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
                     report("plate", index, step, f"command #{index + 1} ({op}) pipettes into "
                            f"the plate while it is on {plate or 'the transporter'}",
                            f"move the plate back to {_slot(platform.home)} first")
-                for well in location.wells:
-                    held = volume.get(well, 0.0)
-                    if step in wash_steps and op == "DISPENSE":
-                        touched = wash_touched.setdefault(step, set())
-                        if well not in touched and held > 1e-6:
-                            report("wash", index, step,
-                                   f"wash step [{step + 1}] fills well {well} (command "
-                                   f"#{index + 1}) while it still holds {held:g} µL",
-                                   "empty the wells (aspirate to waste) before the first fill "
-                                   "of a wash")
-                    if step in wash_steps:
-                        wash_touched.setdefault(step, set()).add(well)
-                    if op == "DISPENSE":
-                        volume[well] = held + command.volume_ul  # type: ignore[attr-defined]
-                    elif op == "ASPIRATE":
-                        volume[well] = max(0.0, held - command.volume_ul)  # type: ignore[attr-defined]
+                _pour(op, command, step, location.wells, volume,
+                      wash_touched.setdefault(step, set()) if step in wash_steps else None,
+                      lambda well, held, i=index, st=step: report(
+                          "wash", i, st,
+                          f"wash step [{st + 1}] fills well {well} (command #{i + 1}) while it "
+                          f"still holds {held:g} µL",
+                          "empty the wells (aspirate to waste) before the first fill of a "
+                          "wash"))
     return findings
+
+
+def _pour(op: str, command: object, step: int | None, wells: list[str],
+          volume: dict[str, float], touched: set[str] | None,
+          full: Callable[[str, float], None]) -> None:
+    """Follow one liquid command's effect on the wells' volumes; ``touched`` (the wells a
+    wash step reached so far, None outside a wash) calls ``full`` for a well a wash's
+    first fill finds still holding liquid.  One pass per command over its wells, with the
+    per-op work decided once (a 1536-well plan runs tens of thousands of these)."""
+    if op == "DISPENSE":
+        added = command.volume_ul  # type: ignore[attr-defined]
+        if touched is None:
+            for well in wells:
+                volume[well] = volume.get(well, 0.0) + added
+            return
+        for well in wells:
+            held = volume.get(well, 0.0)
+            if well not in touched and held > 1e-6:
+                full(well, held)
+            touched.add(well)
+            volume[well] = held + added
+    elif op == "ASPIRATE":
+        taken = command.volume_ul  # type: ignore[attr-defined]
+        if touched is not None:
+            touched.update(wells)
+        for well in wells:
+            left = volume.get(well, 0.0) - taken
+            volume[well] = left if left > 0.0 else 0.0
+    elif touched is not None:  # MIX in a wash: the wells count as reached
+        touched.update(wells)
