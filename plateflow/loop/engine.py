@@ -8,7 +8,9 @@ or a kill still leaves the attempts made so far on record.
 
 The symbolic validator always runs; an LLM validator adds its findings.  A failure of
 the model transport (retries spent) stops the run: asking again at once would meet
-the same outage, and the record says what happened.
+the same outage, and the record says what happened.  A server that answers none of
+the first attempt's calls is a setup problem, not a translation: the loop raises
+:class:`~plateflow.errors.ModelServerError` and keeps no run.
 """
 
 from __future__ import annotations
