@@ -110,7 +110,7 @@ def read_text_file(path: Path, what: str = "protocol", limit: int = MAX_INPUT_BY
             raise InputError(f"cannot read {what} file {path}: {exc.strerror}") from None
     if len(data) > limit:
         raise InputError(f"{what} input is larger than {limit / 1e6:.1f} MB")
-    if b"\x00" in data[:8192]:
+    if b"\x00" in data:  # anywhere: PostgreSQL text cannot hold NUL either
         raise InputError(f"{what} file {path} is binary, not text (save it as plain UTF-8 text)")
     try:
         text = data.decode("utf-8-sig")

@@ -61,7 +61,7 @@ def _check_text(text: str) -> None:
     # The same refusals as the CLI's read_text_file, for text that arrives in a request.
     if not text.strip():
         raise InputError("the protocol is empty: paste the procedure of a kit manual")
-    if "\x00" in text[:8192]:
+    if "\x00" in text:  # anywhere: PostgreSQL text cannot hold NUL either
         raise InputError("the protocol contains NUL bytes: it is binary, not text")
     size = len(text.encode("utf-8"))
     if size > MAX_INPUT_BYTES:

@@ -173,3 +173,13 @@ def test_a_number_too_large_for_a_float_is_refused_and_never_written(tmp_path, s
     for written in (tmp_path / "out").rglob("*.json"):
         body = written.read_text(encoding="utf-8")
         assert "Infinity" not in body and "NaN" not in body, written.name
+
+
+def test_a_nul_byte_anywhere_in_the_protocol_is_one_line(tmp_path):
+    # Past the first 8 kB too: the run store (PostgreSQL text above all) cannot hold NUL.
+    text = PROTOCOL.read_text(encoding="utf-8")
+    protocol = tmp_path / "protocol.txt"
+    protocol.write_bytes((text + "\n" + "Note: keep the plate covered. " * 400 + "\x00").encode())
+    assert_one_line_error(run("translate", protocol, "-o", tmp_path / "o", "--no-store", "-q"),
+                          "binary")
+    assert not (tmp_path / "o").exists()

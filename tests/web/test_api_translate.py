@@ -90,6 +90,7 @@ def test_bad_requests_are_refused_before_any_job_starts(client):
     cases = [
         ({"text": "   "}, "empty"),
         ({"text": "a\x00b"}, "binary"),
+        ({"text": "Add 100 µL of buffer to each well. " * 300 + "\x00"}, "binary"),  # past 8 kB
         ({"text": "Add 100 µL.", "parser": "gpt-5"}, "unknown model spec"),
         ({"text": "Add 100 µL.", "attempts": 0}, "attempts"),
         ({"text": "Add 100 µL.", "layout": {"plate": {"size": 96},
