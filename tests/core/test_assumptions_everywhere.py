@@ -10,7 +10,7 @@ from plateflow.loop.outputs import rule_trace, write_outputs
 from plateflow.model.protocol import DispenseStep, StructuredProtocol, WashStep
 
 SHAKEN = ("Shaken incubation check\n"
-          "1. Add 100 µL of TMB substrate to each well.\n"
+          "1. Add 100 µL of colour developer to each well.\n"
           "2. Incubate for 30 minutes at 37 °C with shaking at 500 rpm.\n"
           "3. Read the absorbance at 450 nm.\n")
 
@@ -41,7 +41,7 @@ def test_a_trace_without_assumptions_has_no_block(bioforge):
     from plateflow.model.layout import default_layout
 
     protocol = StructuredProtocol(instrument=[WashStep(repeats=1, volume_ul=200),
-                                              DispenseStep(reagent="TMB", volume_ul=50)])
+                                              DispenseStep(reagent="blue dye", volume_ul=50)])
     sequence = compile_protocol(protocol, default_layout(), bioforge)
     assert sequence.assumptions == []
     assert rule_trace(protocol, sequence).startswith("Rule assignment")

@@ -34,7 +34,7 @@ PROTOCOL = StructuredProtocol(instrument=[
     DispenseStep(reagent="detection antibody", volume_ul=100),
     IncubateStep(duration_s=3600, temperature_c=37),
     WashStep(repeats=3),
-    DispenseStep(reagent="TMB", volume_ul=100),
+    DispenseStep(reagent="developer", volume_ul=100),
     ShakeStep(),
     ReadStep(wavelength_nm=450),
 ])
@@ -97,7 +97,7 @@ def test_simulate_summary_without_assumptions_has_no_such_section(bioforge):
 
 
 def test_the_symbolic_validator_notes_assumptions_and_never_fails_on_them(bioforge):
-    text = ("Add 100 µL of TMB substrate to each well. Shake the plate. "
+    text = ("Add 100 µL of colour developer to each well. Shake the plate. "
             "Incubate for 15 minutes. Read the absorbance at 450 nm.")
     from plateflow.parse import parse_protocol
 

@@ -56,7 +56,7 @@ ELISA = StructuredProtocol(instrument=[
                  target="sample_like"),
     IncubateStep(duration_s=3600, temperature_c=37),
     WashStep(repeats=3, volume_ul=300),
-    DispenseStep(reagent="TMB", volume_ul=100),
+    DispenseStep(reagent="developer", volume_ul=100),
     ReadStep(wavelength_nm=450),
 ])
 
@@ -65,7 +65,7 @@ SAMPLES_FIRST = StructuredProtocol(instrument=[
     DispenseStep(reagent="samples", volume_ul=100, from_layout=True, target="samples"),
     IncubateStep(duration_s=3600),
     WashStep(repeats=3, volume_ul=300),
-    DispenseStep(reagent="TMB", volume_ul=100),
+    DispenseStep(reagent="developer", volume_ul=100),
     ReadStep(wavelength_nm=450),
 ])
 
@@ -89,7 +89,7 @@ def test_robot_mode_still_refuses_a_full_plate_and_names_the_options(bioforge):
 
 def test_auto_hands_a_full_plate_to_the_user_and_says_why(bioforge):
     sequence, result = checked(ELISA, full_plate(), bioforge)
-    assert sequence.reservoirs == {1: "wash buffer", 2: "TMB"}
+    assert sequence.reservoirs == {1: "wash buffer", 2: "developer"}
     # No pipetting for step 2: one PAUSE that carries what the user adds, because the wash
     # of step 1 used the wells first (so they cannot be preloaded before the run).
     step2 = [c for c in sequence.commands if c.step == 1]
@@ -110,7 +110,7 @@ def test_auto_hands_a_full_plate_to_the_user_and_says_why(bioforge):
           if e.liquid == "calibrant 2"]
     assert a3[0] == (index, "add", 100.0)
     assert [kind for _, kind, _ in a3] == ["add", "remove"]  # emptied by the wash of step 4
-    assert result.wells["H12"].contents == {"TMB": 100.0}
+    assert result.wells["H12"].contents == {"developer": 100.0}
     assert "Assumptions: " in format_listing(ELISA, sequence)
 
 
@@ -221,8 +221,11 @@ def test_translate_takes_samples_through_the_loop(tmp_path, bioforge):
     (pause,) = [c for c in sequence.commands if c.op == "PAUSE" and c.adds]
     assert {a.well for a in pause.adds} == set(layout.used_wells())
     robot = translate(text, layout, bioforge, attempts=1)
-    assert robot.samples == "auto" and not any(c.op == "PAUSE"
+    # no by-hand pipetting pause; the only pause loads the light-sensitive TMB at its step
+    assert robot.samples == "auto" and not any(c.op == "PAUSE" and c.adds
                                                for c in robot.final.sequence.commands)
+    assert [c.message.split(" into ")[0] for c in robot.final.sequence.commands
+            if c.op == "PAUSE"] == ["Load TMB Substrate"]
     with pytest.raises(InputError, match="unknown samples mode"):
         translate(text, layout, bioforge, samples="hand")
 
