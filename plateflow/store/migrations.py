@@ -92,11 +92,18 @@ def _accounts(db: Connection) -> None:
     create_tables(db)  # users, sessions, API tokens, settings, audit trail, sign-offs
 
 
+def _templates(db: Connection) -> None:
+    from plateflow.store.templates import create_tables
+
+    create_tables(db)  # named protocol + layout templates of the web page
+
+
 MIGRATIONS: tuple[Migration, ...] = (
     Migration(1, "runs, attempts, artifacts, approvals, run owners and web jobs", _baseline),
     Migration(2, "web jobs keep their result, events and cancel request", _jobs_shared),
     Migration(3, "queued web jobs keep their request", _jobs_payload),
     Migration(4, "accounts, sessions, API tokens, audit trail and sign-offs", _accounts),
+    Migration(5, "named protocol and layout templates", _templates),
 )
 LATEST = MIGRATIONS[-1].number
 

@@ -51,6 +51,10 @@ ACCESS: dict[str, str] = {
     "POST /api/layout/preset": "author", "POST /api/layout/view": "author",
     "POST /api/layout/import": "author", "POST /api/layout/export": "author",
     "POST /api/layout/group": "author", "GET /api/runs/{run_id}/wells/{well}": "author",
+    # templates (each account's own) and the bundled examples
+    "GET /api/templates": "author", "POST /api/templates": "author",
+    "GET /api/templates/{template_id}": "author", "DELETE /api/templates/{template_id}": "author",
+    "GET /api/examples": "author", "GET /api/examples/{name}": "author",
     # runs: reading is for every account, signing for reviewers
     "GET /api/runs": "author", "GET /api/runs/{run_id}": "author",
     "GET /api/runs/{run_id}/download/{name}": "author",

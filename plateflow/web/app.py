@@ -29,6 +29,7 @@ from plateflow.web import (
     api_layout,
     api_review,
     api_runs,
+    api_templates,
     api_translate,
     error_handlers,
 )
@@ -114,6 +115,7 @@ def create_app(store_path: str | Path | None = None, *, platform: str = "bioforg
     app.include_router(api_translate.router)
     app.include_router(api_review.router)  # long polling of jobs
     app.include_router(api_runs.router)
+    app.include_router(api_templates.router)
     app.include_router(api_auth.router)
     app.include_router(api_admin.router)
 
