@@ -89,12 +89,14 @@ function start() {
   setupPlatePointer();
   setupGroups();
   setupRunPlate();
+  setupTemplates();
   setRole("calibrant");
   guard(async () => {
     await loadOptions();
     if (!(await restoreDraft())) setLayout(await api("POST", "/api/layout/empty", { size: 96 }));
     await route();
     await reattach();
+    await Promise.all([loadExamples(), loadTemplates()]);
     document.body.dataset.ready = "true";
   })();
 }
