@@ -23,7 +23,8 @@ def _axe(page, view: str) -> None:
         return  # test_browser_axe says why it skips
     page.add_script_tag(path=str(script))
     result = page.evaluate("axe.run(document, {resultTypes: ['violations']})")
-    problems = [f"{v['id']}: {v['help']} -> {v['nodes'][0]['target']}" for v in result["violations"]]
+    problems = [f"{v['id']}: {v['help']} -> {v['nodes'][0]['target']}"
+                for v in result["violations"]]
     assert not problems, f"axe on {view}:\n" + "\n".join(problems)
 
 
