@@ -18,6 +18,7 @@ function renderReview(run) {
   renderFindings(run);
   guard(() => renderRunPlate(run))();
   renderValuesForm(run);
+  renderUserValues(run);
   const figures = clear($("figures"));
   const fig = (label, value) => figures.append(el("div", {}, el("dt", { text: label }), el("dd", { text: value, title: String(value) })));
   fig("outcome", run.outcome);
@@ -121,4 +122,14 @@ async function approveRun() {
   const updated = await api("POST", `/api/runs/${encodeURIComponent(run.run_id)}/approve`,
     { by, run_id: run.run_id, digest: run.digest, acknowledged: acknowledged() });
   renderReview(updated);
+}
+
+// Values the reviewer typed in (translate --set): recorded with the run as theirs, and
+// shown apart from what the text says so that nobody takes them for the kit's.
+function renderUserValues(run) {
+  const given = run.user_values || [];
+  const box = clear($("user-values"));
+  box.hidden = !given.length;
+  if (!given.length) return;
+  box.append(el("strong", { text: "Values you set (not in the text): " }), given.join("; "));
 }
