@@ -51,6 +51,7 @@ ACCESS: dict[str, str] = {
     "POST /api/layout/preset": "author", "POST /api/layout/view": "author",
     "POST /api/layout/import": "author", "POST /api/layout/export": "author",
     "POST /api/layout/group": "author", "GET /api/runs/{run_id}/wells/{well}": "author",
+    "GET /api/runs/{run_id}/timeline": "author",
     # templates (each account's own) and the bundled examples
     "GET /api/templates": "author", "POST /api/templates": "author",
     "GET /api/templates/{template_id}": "author", "DELETE /api/templates/{template_id}": "author",

@@ -15,6 +15,7 @@ from fastapi import APIRouter, HTTPException, Query, Request
 
 from plateflow.web.jobs import FINISHED
 from plateflow.web.review import well_history
+from plateflow.web.timeline import plate_timeline
 
 router = APIRouter(prefix="/api", tags=["translate"])
 
@@ -46,3 +47,11 @@ def run_well(run_id: str, well: str, request: Request) -> dict:
     from plateflow.web.api_runs import get_store  # the app's one store (no import circle)
 
     return well_history(get_store(request).get_run(run_id), well)
+
+
+@router.get("/runs/{run_id}/timeline")
+def run_timeline(run_id: str, request: Request) -> dict:
+    """The µL each well holds after each instrument step (the review's step timeline)."""
+    from plateflow.web.api_runs import get_store
+
+    return plate_timeline(get_store(request).get_run(run_id))

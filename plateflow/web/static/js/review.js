@@ -16,7 +16,7 @@ function renderReview(run) {
   renderByHand(run);
   renderAssumptions(run);
   renderFindings(run);
-  guard(() => renderRunPlate(run))();
+  guard(async () => { await renderRunPlate(run); await loadTimeline(run); })();
   renderValuesForm(run);
   renderUserValues(run);
   const figures = clear($("figures"));

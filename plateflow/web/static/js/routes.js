@@ -90,6 +90,7 @@ function start() {
   setupGroups();
   setupRunPlate();
   setupTemplates();
+  setupTimeline();
   setRole("calibrant");
   guard(async () => {
     await loadOptions();
