@@ -24,6 +24,9 @@ def test_screenshots_of_every_view(browser, live_server, repo: Path, screenshots
     page = context.new_page()
     page.goto(live_server + "/")
     page.wait_for_selector("body[data-ready=true]")
+    page.wait_for_selector("#example-list button")  # the empty page: try an example
+    page.locator("#examples").scroll_into_view_if_needed()
+    page.screenshot(path=str(folder / f"web-start-{width}.png"))
     page.click("#tab-layout")
     page.click("#apply-preset")
     page.wait_for_selector(".well.sample")
@@ -46,8 +49,17 @@ def test_screenshots_of_every_view(browser, live_server, repo: Path, screenshots
     page.click('#run-plate .mwell[data-well="H1"]')  # the well inspector of the review
     page.wait_for_selector("#run-well table.well-moves")
     page.evaluate("document.querySelector('#run-plate-card').scrollIntoView({block: 'start'})")
+    page.focus("#timeline-step")  # the step timeline, half way through the run
+    for _ in range(6):
+        page.keyboard.press("ArrowLeft")
     page.screenshot(path=str(folder / f"web-review-plate-{width}.png"))
     page.click("#tab-protocol")
+    page.fill("#template-name", "Leptin ELISA, 7 levels")
+    page.click("#save-template")
+    if page.text_content("#save-template") == "Replace template":  # the other width's
+        page.click("#save-template")
+    page.wait_for_function("document.querySelector('#template-status').textContent"
+                           ".match(/^(saved|replaced)/)")
     page.screenshot(path=str(folder / f"web-protocol-{width}.png"))
     page.click("#tab-runs")
     page.wait_for_selector("#runs-body tr")

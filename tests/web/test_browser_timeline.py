@@ -28,6 +28,8 @@ def test_the_timeline_fills_the_wells_step_by_step_by_keyboard(page):
     page.click("#translate")
     page.wait_for_selector("#view-review.active #timeline:not([hidden])", timeout=60_000)
     assert page.eval_on_selector("#timeline-step", "e => e.value === e.max")  # the end first
+    assert "move the slider" in page.text_content("#timeline-label")
+    assert not page.locator("#run-plate.timeline-on").count()  # the roles, until it moves
     page.focus("#timeline-step")
     page.keyboard.press("Home")
     assert page.text_content("#timeline-label").startswith("before the run")

@@ -20,9 +20,11 @@ async function loadTimeline(run) {
   timeline.most = Math.max(1, ...Object.values(data.wells).flat());
   const slider = $("timeline-step");
   slider.max = String(data.points.length - 1);
-  slider.value = slider.max;  // the plate at the end of the run first
+  slider.value = slider.max;
   box.hidden = false;
-  drawTimeline();
+  // The roles stay drawn until the slider is moved: at the end of most runs every used
+  // well is full, and the fill would hide which well is which.
+  $("timeline-label").textContent = `${data.points.length - 1} steps: move the slider (or use the arrow keys) to fill each well with what it holds after a step`;
 }
 
 function drawTimeline() {
