@@ -26,7 +26,8 @@ def _layout_warnings(protocol, layout_path: Path) -> list[str]:
              "blanks": WellRole.BLANK, "controls": WellRole.CONTROL}
     out = []
     for index, step in enumerate(protocol.instrument, start=1):
-        if isinstance(step, DispenseStep) and step.from_layout and step.target in needs \
+        if isinstance(step, DispenseStep) and step.from_layout and isinstance(step.target, str) \
+                and step.target in needs \
                 and needs[step.target] not in roles:
             out.append(f"step {index} (dispense {step.reagent}): the layout {layout_path.name} "
                        f"has no {needs[step.target].value} wells")

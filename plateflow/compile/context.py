@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
 
+from plateflow.compile.group_targets import resolve_selection
 from plateflow.errors import CompileError, LayoutError
 from plateflow.model.commands import (
     Aspirate,
@@ -27,6 +28,7 @@ from plateflow.model.commands import (
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import Head, Platform
 from plateflow.model.protocol import StructuredProtocol
+from plateflow.model.selection import WellSelection
 from plateflow.model.trusted import trusted_factory
 
 EPSILON = 1e-6
@@ -179,10 +181,15 @@ class CompileContext:
             step=self.step, parameter=parameter, value=value, unit=unit, source=source,
             message=text))
 
-    def select(self, target: str | list[str]) -> list[str]:
+    def select(self, target: str | list[str] | WellSelection) -> list[str]:
         """The wells a step's target names, in plate order; an error names the step."""
         try:
-            wells = self.layout.select(target)
+            if isinstance(target, WellSelection):
+                if self.layout.is_default:
+                    return self._default_selection(target)
+                wells = resolve_selection(self.layout, target)
+            else:
+                wells = self.layout.select(target)
         except LayoutError as exc:
             raise self.fail(str(exc)) from None
         if not wells and isinstance(target, str) and self.layout.is_default:
@@ -201,6 +208,16 @@ class CompileContext:
                 f"{fix}, or target other wells")
         order = self._order
         return sorted(dict.fromkeys(wells), key=order.__getitem__)
+
+    def _default_selection(self, target: WellSelection) -> list[str]:
+        # No layout given: as for a role target, nobody said where the NSB or B0 wells
+        # are, so the step applies to the whole pooled plate (an assumption).
+        if target.include:
+            self.assume("target", "all", "",
+                        f"no layout given: {target.describe()} applied to all wells (give a "
+                        "layout with those groups to target them alone)",
+                        source=DEFAULT_LAYOUT_SOURCE)
+        return self.layout.used_wells()
 
     @cached_property
     def _order(self) -> dict[str, int]:

@@ -148,7 +148,9 @@ def format_assumptions(sequence: CommandSequence) -> str:
 
 def _target(step) -> str:
     target = step.target
-    return target if isinstance(target, str) else f"{len(target)} wells"
+    if isinstance(target, str):
+        return target
+    return f"{len(target)} wells" if isinstance(target, list) else target.describe()
 
 
 def format_rule_table(rows: list[RuleRow]) -> str:

@@ -16,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from plateflow.model.names import OneLine
 from plateflow.model.quantities import Amount, Range
+from plateflow.model.selection import WellSelection
 
 SCHEMA_VERSION = "1.0"
 
@@ -32,8 +33,10 @@ TargetName = Literal["all", "standards", "samples", "blanks", "controls", "sampl
 whose liquid comes from the layout (blanks, calibrants, samples, controls).
 """
 
-Target = TargetName | list[str]
-"""Either a named group or an explicit list of well names such as ``["A1", "A2"]``."""
+Target = TargetName | list[str] | WellSelection
+"""A named group, an explicit list of well names such as ``["A1", "A2"]``, or a
+:class:`WellSelection` of layout groups and roles ("the NSB wells", "every well except the
+B0 wells")."""
 
 
 class Span(BaseModel):
@@ -238,5 +241,5 @@ __all__ = [
     "OPS", "SCHEMA_VERSION", "Amount", "DispenseStep", "IncubateStep", "InstrumentStep",
     "LidStep", "ManualStep", "Op", "Range", "ReadStep", "RemoveStep", "ReservoirAssignment",
     "ShakeStep", "Span", "StatedQuantity", "StructuredProtocol", "Target", "TransferStep",
-    "WashStep", "protocol_json_schema",
+    "WashStep", "WellSelection", "protocol_json_schema",
 ]

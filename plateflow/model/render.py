@@ -25,6 +25,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import Range
+from plateflow.model.selection import WellSelection
 
 _GROUP_WELLS = {
     "all": "all wells", "standards": "the standard wells", "samples": "the sample wells",
@@ -97,6 +98,8 @@ def amount(value: float | Range | None, kind: str) -> str:
 
 
 def _target(target) -> str:
+    if isinstance(target, WellSelection):
+        return target.describe()
     if isinstance(target, list):
         return "wells " + ", ".join(target)
     return _GROUP_WELLS.get(target, "all wells")

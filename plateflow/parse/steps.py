@@ -20,6 +20,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import Range, resolve
+from plateflow.parse.group_targets import chosen_name, named_groups
 from plateflow.parse.quantities import (
     Found,
     find_durations,
@@ -106,9 +107,13 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({_GROUP_NOUN[target]})"
     wells = line_wells(destination)
+    chosen = None if wells else named_groups(reagent, destination, target is not None)
+    if chosen is not None:  # "into the NSB wells", "to every well except the B0 wells"
+        name = chosen_name(reagent, name, chosen)
     step = DispenseStep(
         reagent=name, volume_ul=hit.value if hit else None,
-        target=wells if wells else (target or "all"), from_layout=target is not None,
+        target=chosen.selection if chosen else (wells if wells else (target or "all")),
+        from_layout=chosen.from_layout if chosen else target is not None,
         warnings=warnings,
     )
     return step

@@ -1,0 +1,70 @@
+"""A step target that names layout groups and roles, and may leave some out.
+
+"into the NSB wells", "to the standard, zero standard and sample wells", "to every well
+except the NSB wells": a :class:`WellSelection` keeps the names the text uses (roles such
+as ``standards``, or layout group names such as ``NSB``, ``B0``), and the compiler
+resolves them against the layout (compile/group_targets.py), refusing a name the layout
+does not have instead of falling back to every well.
+"""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+ROLE_TARGETS = ("all", "sample_like", "standards", "samples", "blanks", "controls")
+"""Names every layout resolves from its roles (the built-in targets)."""
+
+
+def _clean(names: list[str]) -> list[str]:
+    out: list[str] = []
+    for name in names:
+        name = " ".join(str(name).split())
+        if not name:
+            raise ValueError("a well-selection name is empty: name a role (standards, "
+                             "samples, blanks, controls) or a layout group (NSB, B0 ...)")
+        if name not in out:
+            out.append(name)
+    return out
+
+
+class WellSelection(BaseModel):
+    """Wells named by roles and layout groups: ``include`` minus ``exclude``.
+
+    ``include`` empty means every used well ("every well except the NSB wells").
+    ``fallback`` maps a group name to the role used when the layout has no such group
+    ("zero standard" is group ``B0``, else the control wells).
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    include: list[str] = Field(default_factory=list)
+    exclude: list[str] = Field(default_factory=list)
+    fallback: dict[str, str] = Field(
+        default_factory=dict,
+        description="Group name -> role target used when the layout has no group of that "
+                    "name (e.g. {'B0': 'controls'}).")
+    phrase: str = Field(default="", description="The destination as the text words it.")
+
+    @field_validator("include", "exclude")
+    @classmethod
+    def _names(cls, value: list[str]) -> list[str]:
+        return _clean(value)
+
+    def describe(self) -> str:
+        """The selection in words: "the NSB wells", "all wells except the NSB wells"."""
+        text = f"the {_words(self.include)} wells" if self.include else "all wells"
+        if self.exclude:
+            text += f" except the {_words(self.exclude)} wells"
+        return text
+
+
+_NOUN = {"standards": "standard", "samples": "sample", "blanks": "blank",
+         "controls": "control", "sample_like": "standard and sample", "all": "used"}
+
+
+def _words(names: list[str]) -> str:
+    words = [_NOUN.get(n, n) for n in names]
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+
+
+__all__ = ["ROLE_TARGETS", "WellSelection"]

@@ -1,0 +1,177 @@
+"""Destinations that name layout groups: "into the NSB wells", "to every well except the
+blanks", "to the standard, zero standard and sample wells".
+
+The words live in ``lexicon/groups.yaml``; this module only splits a destination into
+names and builds a :class:`WellSelection` (the compiler resolves it against the layout).
+A destination made only of words the table does not know gives None, so that the other
+rules of the parser decide (and the verifier's destination check looks at the result).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+
+from plateflow.model.selection import WellSelection
+from plateflow.yamlio import safe_load
+
+
+@cache
+def _table() -> dict:
+    text = resources.files("plateflow.parse").joinpath("lexicon/groups.yaml").read_text("utf-8")
+    return safe_load(text)
+
+
+@cache
+def _names() -> dict[str, tuple[str, str | None]]:
+    """word -> (selection name, fallback role) for every group and role word."""
+    table = _table()
+    out: dict[str, tuple[str, str | None]] = {}
+    for role, words in table["roles"].items():
+        for word in words:
+            out[word] = (role, None)
+    for group, spec in table["groups"].items():
+        for word in spec["words"]:
+            out[str(word).lower()] = (group, spec.get("fallback"))
+    return out
+
+
+def _alternation(words) -> str:
+    return "|".join(re.escape(str(w)).replace(r"\ ", r"\s+")
+                    for w in sorted(words, key=lambda w: -len(str(w))))
+
+
+@cache
+def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
+    table = _table()
+    item = rf"(?:{_alternation(_names())})"
+    sep = r"(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|\s*/\s*)"
+    filler = r"(?:(?:the|each|all|every|of|designated|respective)\s+)*"
+    listed = rf"{filler}{item}(?:s)?(?:{sep}{filler}{item}(?:s)?)*"
+    named = re.compile(rf"\b(?P<list>{listed})\s+wells?\b", re.I)
+    every = _alternation(table["every"])
+    leave = _alternation(table["except"])
+    excluded = re.compile(
+        rf"\b(?:{every})\s+(?:the\s+)?(?:other\s+)?wells?\s*,?\s+(?:{leave})\s+(?:in\s+|to\s+)?"
+        rf"(?P<list>{listed})(?:\s+wells?)?\b", re.I)
+    return named, excluded
+
+
+def _split(listed: str) -> list[tuple[str, str | None]]:
+    names = _names()
+    parts = re.split(r"\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|\s*/\s*", listed)
+    out: list[tuple[str, str | None]] = []
+    for part in parts:
+        word = re.sub(r"^(?:(?:the|each|all|every|of|designated|respective)\s+)+", "",
+                      part.strip(), flags=re.I)
+        word = " ".join(word.lower().split())
+        hit = names.get(word) or (names.get(word[:-1]) if word.endswith("s") else None)
+        if hit is None:
+            return []
+        if hit not in out:
+            out.append(hit)
+    return out
+
+
+def _selection(include: list[tuple[str, str | None]], exclude: list[tuple[str, str | None]],
+               phrase: str) -> WellSelection:
+    fallback = {n: f for n, f in include + exclude if f}
+    return WellSelection(include=[n for n, _ in include], exclude=[n for n, _ in exclude],
+                         fallback=fallback, phrase=" ".join(phrase.split()))
+
+
+def _is_group(pair: tuple[str, str | None]) -> bool:
+    return pair[0] in _table()["groups"]
+
+
+def group_selection(destination: str) -> WellSelection | str | None:
+    """The wells a destination names, when it names groups or leaves some out.
+
+    A selection for "every well except the X wells" and for a list that names a layout
+    group (NSB, B0, TA) or several roles; a built-in target for one role; None when the
+    destination names no group the table knows (the caller's other rules decide).
+    """
+    named, excluded = _patterns()
+    leave = excluded.search(destination)
+    if leave:
+        out = _split(leave.group("list"))
+        if out:
+            return _selection([], out, leave.group(0))
+    match = named.search(destination)
+    if not match:
+        return None
+    include = _split(match.group("list"))
+    if not include:
+        return None
+    if len(include) == 1 and not _is_group(include[0]):
+        return include[0][0]
+    return _selection(include, [], match.group(0))
+
+
+def reagent_selection(reagent: str) -> WellSelection | None:
+    """The groups a layout dispense's liquid names when one of them is a layout group:
+    "each standard, the zero standard and each sample" -> standards, B0, samples (the
+    NSB wells, named nowhere, get nothing).  None when no layout group is named."""
+    names = _names()
+    text = re.sub(r"\([^()]*\)", " ", reagent)
+    found: list[tuple[int, tuple[str, str | None]]] = []
+    taken: list[tuple[int, int]] = []
+    for word in sorted(names, key=len, reverse=True):
+        pattern = r"\b" + _alternation([word]) + r"s?\b"
+        for hit in re.finditer(pattern, text, re.I):
+            if any(a < hit.end() and hit.start() < b for a, b in taken):
+                continue
+            taken.append((hit.start(), hit.end()))
+            found.append((hit.start(), names[word]))
+    pairs: list[tuple[str, str | None]] = []
+    for _, pair in sorted(found):
+        if pair not in pairs:
+            pairs.append(pair)
+    if not any(_is_group(p) for p in pairs):
+        return None
+    return _selection(pairs, [], reagent)
+
+
+
+
+@dataclass
+class Chosen:
+    """A dispense's destination as a selection, and whether its liquid is the layout's."""
+
+    selection: WellSelection
+    from_layout: bool
+
+
+def _only_blanks(selection: WellSelection) -> bool:
+    return bool(selection.include) and all(
+        name == "blanks" or selection.fallback.get(name) == "blanks"
+        for name in selection.include)
+
+
+def named_groups(reagent: str, destination: str, layout_liquid: bool) -> Chosen | None:
+    """The selection of a dispense whose destination (or, for the layout's own liquids,
+    whose liquid) names layout groups or leaves some out; None where the old rules decide.
+
+    ``layout_liquid``: the reagent is the layout's own liquid (standards, samples); a
+    reservoir liquid ("assay buffer into the NSB wells") stays a reservoir liquid.
+    """
+    selection = group_selection(destination)
+    if not isinstance(selection, WellSelection):
+        selection = reagent_selection(reagent) if layout_liquid else None
+        return Chosen(selection, True) if selection is not None else None
+    return Chosen(selection, layout_liquid)
+
+
+def chosen_name(reagent: str, name: str, chosen: Chosen) -> str:
+    """The liquid's name: "Assay Buffer (blank)" for a reservoir liquid that is the blank
+    wells' own (drawn from a reservoir by the robot), so that coverage sees those wells
+    receive their liquid."""
+    if not chosen.from_layout and _only_blanks(chosen.selection) and reagent \
+            and not re.search(r"blank", name, re.I):
+        return f"{name} (blank)"
+    return name
+
+
+__all__ = ["Chosen", "chosen_name", "group_selection", "named_groups", "reagent_selection"]

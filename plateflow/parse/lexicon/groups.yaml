@@ -1,0 +1,28 @@
+# Words a protocol uses for groups of plate wells, lower case.  A destination such as
+# "into the NSB wells" or "to the standard, zero standard and sample wells" becomes a
+# selection of these names; the compiler resolves each against the layout: its named
+# group first (CSV column `group`), else the role given as `fallback`.
+# A new way of naming a group is a word here (with a test sentence), not a new pattern.
+groups:
+  NSB:
+    fallback: blanks
+    words: [nsb, non-specific binding, nonspecific binding, non specific binding,
+            non-specific-binding]
+  B0:
+    fallback: controls
+    words: [b0, b₀, zero standard, zero calibrator, zero-standard, "0 standard",
+            maximum binding, max binding, maximum-binding]
+  TA:
+    words: [ta, total activity, total-activity]
+  Blank:
+    fallback: blanks
+    words: [substrate blank, reagent blank]
+roles:             # the built-in targets every layout has (from the roles)
+  standards: [standard, standards, calibrator, calibrators, calibrant, calibrants, std, stds]
+  samples: [sample, samples, unknown, unknowns, specimen, specimens, test sample, test samples]
+  blanks: [blank, blanks]
+  controls: [control, controls, qc, qcs, quality control]
+every:             # "every well except ...": the whole used plate
+  [every, all, all the, all of the, each, all other, every other, all used, all remaining]
+except:            # words that leave groups out of "every well"
+  [except, except for, excluding, but, but not, other than, apart from, save for, bar]
