@@ -13,28 +13,31 @@ from plateflow.model.layout import PlateLayout
 from plateflow.model.selection import ROLE_TARGETS, WellSelection
 
 
-def _role(layout: PlateLayout, role: str) -> list[str]:
-    return layout.select(role) if role in ROLE_TARGETS else []
-
-
 def _name_wells(layout: PlateLayout, selection: WellSelection, name: str) -> list[str]:
     if name in ROLE_TARGETS:
         return layout.select(name)
     named = layout.group(name)
     if named:
         return named
-    return _role(layout, selection.fallback.get(name, ""))
+    key = name.casefold()  # the older way to name a subgroup: the sample column ("NSB")
+    named = [w.well for w in layout.wells if w.sample and w.sample.casefold() == key]
+    if named:
+        return named
+    for role in selection.fallback.get(name, []):
+        if role in ROLE_TARGETS and (wells := layout.select(role)):
+            return wells
+    return []
 
 
 def _missing(layout: PlateLayout, selection: WellSelection, name: str) -> LayoutError:
-    fallback = selection.fallback.get(name)
-    also = f" nor {fallback} wells" if fallback else ""
+    fallback = selection.fallback.get(name, [])
+    also = f" nor {' nor '.join(fallback)} wells" if fallback else ""
     phrase = f" ('{selection.phrase}')" if selection.phrase else ""
     if name in ROLE_TARGETS:
         fix = f"mark the {name} in the layout (column role)"
     else:
         fix = (f"add a group column with {name} to the layout for those wells (CSV column "
-               f"'group')" + (f", or give them the role {fallback.rstrip('s')}"
+               f"'group')" + (f", or give them the role {fallback[0].rstrip('s')}"
                               if fallback else ""))
     known = ", ".join(layout.groups()) or "none"
     return LayoutError(f"the destination{phrase} names the {name} wells, and layout "

@@ -31,18 +31,19 @@ class WellSelection(BaseModel):
     """Wells named by roles and layout groups: ``include`` minus ``exclude``.
 
     ``include`` empty means every used well ("every well except the NSB wells").
-    ``fallback`` maps a group name to the role used when the layout has no such group
-    ("zero standard" is group ``B0``, else the control wells).
+    ``fallback`` maps a group name to the roles tried when the layout has no such group
+    ("zero standard" is group ``B0``, else the control wells, else the blanks).
     """
 
     model_config = ConfigDict(extra="forbid")
 
     include: list[str] = Field(default_factory=list)
     exclude: list[str] = Field(default_factory=list)
-    fallback: dict[str, str] = Field(
+    fallback: dict[str, list[str]] = Field(
         default_factory=dict,
-        description="Group name -> role target used when the layout has no group of that "
-                    "name (e.g. {'B0': 'controls'}).")
+        description="Group name -> role targets tried in turn when the layout has no group "
+                    "of that name (e.g. {'B0': ['controls', 'blanks']}: a sandwich kit's "
+                    "zero standard is its blank).")
     phrase: str = Field(default="", description="The destination as the text words it.")
 
     @field_validator("include", "exclude")

@@ -17,6 +17,9 @@ from importlib import resources
 from plateflow.model.selection import WellSelection
 from plateflow.yamlio import safe_load
 
+Named = tuple[str, tuple[str, ...]]
+"""A selection name ("NSB", "standards") and the roles it falls back to."""
+
 
 @cache
 def _table() -> dict:
@@ -25,16 +28,16 @@ def _table() -> dict:
 
 
 @cache
-def _names() -> dict[str, tuple[str, str | None]]:
+def _names() -> dict[str, Named]:
     """word -> (selection name, fallback role) for every group and role word."""
     table = _table()
-    out: dict[str, tuple[str, str | None]] = {}
+    out: dict[str, Named] = {}
     for role, words in table["roles"].items():
         for word in words:
-            out[word] = (role, None)
+            out[word] = (role, ())
     for group, spec in table["groups"].items():
         for word in spec["words"]:
-            out[str(word).lower()] = (group, spec.get("fallback"))
+            out[str(word).lower()] = (group, tuple(spec.get("fallback") or ()))
     return out
 
 
@@ -59,10 +62,10 @@ def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     return named, excluded
 
 
-def _split(listed: str) -> list[tuple[str, str | None]]:
+def _split(listed: str) -> list[Named]:
     names = _names()
     parts = re.split(r"\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|\s*/\s*", listed)
-    out: list[tuple[str, str | None]] = []
+    out: list[Named] = []
     for part in parts:
         word = re.sub(r"^(?:(?:the|each|all|every|of|designated|respective)\s+)+", "",
                       part.strip(), flags=re.I)
@@ -75,14 +78,14 @@ def _split(listed: str) -> list[tuple[str, str | None]]:
     return out
 
 
-def _selection(include: list[tuple[str, str | None]], exclude: list[tuple[str, str | None]],
+def _selection(include: list[Named], exclude: list[Named],
                phrase: str) -> WellSelection:
-    fallback = {n: f for n, f in include + exclude if f}
+    fallback = {n: list(f) for n, f in include + exclude if f}
     return WellSelection(include=[n for n, _ in include], exclude=[n for n, _ in exclude],
                          fallback=fallback, phrase=" ".join(phrase.split()))
 
 
-def _is_group(pair: tuple[str, str | None]) -> bool:
+def _is_group(pair: Named) -> bool:
     return pair[0] in _table()["groups"]
 
 
@@ -116,7 +119,7 @@ def reagent_selection(reagent: str) -> WellSelection | None:
     NSB wells, named nowhere, get nothing).  None when no layout group is named."""
     names = _names()
     text = re.sub(r"\([^()]*\)", " ", reagent)
-    found: list[tuple[int, tuple[str, str | None]]] = []
+    found: list[tuple[int, Named]] = []
     taken: list[tuple[int, int]] = []
     for word in sorted(names, key=len, reverse=True):
         pattern = r"\b" + _alternation([word]) + r"s?\b"
@@ -125,7 +128,7 @@ def reagent_selection(reagent: str) -> WellSelection | None:
                 continue
             taken.append((hit.start(), hit.end()))
             found.append((hit.start(), names[word]))
-    pairs: list[tuple[str, str | None]] = []
+    pairs: list[Named] = []
     for _, pair in sorted(found):
         if pair not in pairs:
             pairs.append(pair)
@@ -146,22 +149,25 @@ class Chosen:
 
 def _only_blanks(selection: WellSelection) -> bool:
     return bool(selection.include) and all(
-        name == "blanks" or selection.fallback.get(name) == "blanks"
+        name == "blanks" or selection.fallback.get(name) == ["blanks"]
         for name in selection.include)
 
 
-def named_groups(reagent: str, destination: str, layout_liquid: bool) -> Chosen | None:
+def named_groups(reagent: str, destination: str, layout_liquid: bool,
+                 names_layout_liquid: bool) -> Chosen | None:
     """The selection of a dispense whose destination (or, for the layout's own liquids,
     whose liquid) names layout groups or leaves some out; None where the old rules decide.
 
-    ``layout_liquid``: the reagent is the layout's own liquid (standards, samples); a
-    reservoir liquid ("assay buffer into the NSB wells") stays a reservoir liquid.
+    ``layout_liquid``: the other rules take the liquid for the layout's own (from its
+    name or its destination); ``names_layout_liquid``: its name alone says so (standards,
+    samples).  A destination selection goes by the name alone: a reservoir liquid ("assay
+    buffer into the NSB wells", "antiserum to the calibrator and B0 wells") stays one.
     """
     selection = group_selection(destination)
     if not isinstance(selection, WellSelection):
         selection = reagent_selection(reagent) if layout_liquid else None
         return Chosen(selection, True) if selection is not None else None
-    return Chosen(selection, layout_liquid)
+    return Chosen(selection, names_layout_liquid)
 
 
 def chosen_name(reagent: str, name: str, chosen: Chosen) -> str:

@@ -107,7 +107,8 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({_GROUP_NOUN[target]})"
     wells = line_wells(destination)
-    chosen = None if wells else named_groups(reagent, destination, target is not None)
+    chosen = None if wells else named_groups(
+        reagent, destination, target is not None, sample_like_target(reagent) is not None)
     if chosen is not None:  # "into the NSB wells", "to every well except the B0 wells"
         name = chosen_name(reagent, name, chosen)
     step = DispenseStep(

@@ -9,7 +9,9 @@ layout's roles:
   liquid of another layout well (QC wells filled twice, standards mixed up);
 * ``layout.excluded`` (error): a step whose sentence excludes a group ("excluding the
   NSB wells", "except the blanks") reaches wells of that group;
-* ``layout.only`` (error): a step "to the B0 wells only" reaches other wells.
+* ``layout.only`` (error): a step "to the B0 wells only" reaches other wells;
+* ``layout.destination``: a step whose sentence names some wells reaches every well
+  (:mod:`plateflow.validate.destination_check`).
 
 A default layout (the user gave none) is not checked: its wells have no roles.
 """
@@ -23,6 +25,7 @@ from typing import Any
 from plateflow.model.layout import SAMPLE_LIKE_ROLES, PlateLayout, WellRole
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
+from plateflow.validate.destination_check import check_destinations
 from plateflow.validate.findings import Finding, Location
 
 # Words that name a role's wells in an exclusion ("except the standard wells").
@@ -130,6 +133,9 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
                 "standard wells'), or correct the layout"))
     if protocol is not None:
         findings += _exclusions(layout, protocol, simulation)
+        flagged = frozenset(f.location.step for f in findings
+                            if f.check in ("layout.excluded", "layout.only"))
+        findings += check_destinations(layout, protocol, simulation, flagged)
     return findings
 
 

@@ -1,21 +1,21 @@
 # Words a protocol uses for groups of plate wells, lower case.  A destination such as
 # "into the NSB wells" or "to the standard, zero standard and sample wells" becomes a
 # selection of these names; the compiler resolves each against the layout: its named
-# group first (CSV column `group`), else the role given as `fallback`.
+# group first (CSV column `group`), else the roles given as `fallback`, in turn.
 # A new way of naming a group is a word here (with a test sentence), not a new pattern.
 groups:
   NSB:
-    fallback: blanks
+    fallback: [blanks]
     words: [nsb, non-specific binding, nonspecific binding, non specific binding,
             non-specific-binding]
-  B0:
-    fallback: controls
+  B0:              # competitive kits: maximum binding; sandwich kits: the blank
+    fallback: [controls, blanks]
     words: [b0, b₀, zero standard, zero calibrator, zero-standard, "0 standard",
             maximum binding, max binding, maximum-binding]
   TA:
     words: [ta, total activity, total-activity]
   Blank:
-    fallback: blanks
+    fallback: [blanks]
     words: [substrate blank, reagent blank]
 roles:             # the built-in targets every layout has (from the roles)
   standards: [standard, standards, calibrator, calibrators, calibrant, calibrants, std, stds]

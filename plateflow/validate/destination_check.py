@@ -1,0 +1,120 @@
+"""Destination check: a dispense whose sentence names some wells must not reach them all.
+
+The safety net under the parser (offline rules or an LLM): when a step's source
+sentence aims at a restricted destination ("into the NSB wells", "to wells B2-G11",
+"to row B", "to every well except the B0 wells") and the compiled step reaches every
+used well of the layout, the run is not what the text says:
+
+* ``layout.destination`` (error): the phrase resolves to wells of the layout (a named
+  group, its role fallback, explicit wells, rows or columns, or an exclusion) and the
+  step reaches others too;
+* ``layout.destination`` (warning): the phrase names a role ("to the sample wells") or
+  a group the layout does not have ("the QC1 wells"): plateflow cannot tell which wells
+  are meant, a person must look (or add a group column to the layout).
+
+A default layout (no roles), a rejected simulation and a sentence that several steps
+share ("... to the NSB wells and TMB to every well") are not checked.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from plateflow.compile.group_targets import resolve_selection
+from plateflow.errors import LayoutError
+from plateflow.model.layout import PlateLayout
+from plateflow.model.protocol import StructuredProtocol
+from plateflow.model.selection import WellSelection
+from plateflow.parse.group_targets import group_selection
+from plateflow.parse.wells import line_wells
+from plateflow.simulate.result import SimulationResult
+from plateflow.validate.findings import Finding, Location
+
+_EVERY = re.compile(r"\b(?:all|every|each)\s+(?:of\s+)?(?:the\s+)?(?:used\s+|other\s+)?wells?\b",
+                    re.I)
+_LINES = re.compile(r"\b(?:to|into|in|onto)\s+(?:the\s+)?(?:wells?\s+[A-P]\d{1,2}\b|"
+                    r"rows?\s+[A-P]\b|columns?\s+\d{1,2}\b)[^.;]*", re.I)
+_CODE = re.compile(r"\b(?:to|into|in)\s+(?:the\s+|each\s+)?(?P<name>[A-Z][A-Z0-9]*\d[A-Z0-9]*|"
+                   r"[A-Z]{2,6})\s+wells?\b")
+"""A group code the lexicon does not know ("the QC1 wells", "the HPC wells")."""
+
+
+def _shared_spans(protocol: StructuredProtocol) -> set[tuple[int, int]]:
+    seen: dict[tuple[int, int], int] = {}
+    for step in protocol.instrument:
+        if step.span is not None:
+            key = (step.span.start, step.span.end)
+            seen[key] = seen.get(key, 0) + 1
+    return {key for key, count in seen.items() if count > 1}
+
+
+def _named(text: str, layout: PlateLayout) -> tuple[str, list[str] | None, bool]:
+    """(phrase, wells it names or None when unknown, whether only roles name them)."""
+    lines = _LINES.search(text)
+    if lines:
+        wells = [w for w in line_wells(lines.group(0)) if layout.get(w)]
+        return " ".join(lines.group(0).split()), wells, False
+    chosen = group_selection(text)
+    if isinstance(chosen, str):
+        chosen = WellSelection(include=[chosen], phrase=f"the {chosen} wells")
+    if isinstance(chosen, WellSelection):
+        if chosen.include and _EVERY.search(text[:text.lower().find(
+                chosen.phrase.split()[0].lower())]):
+            return "", None, True  # "to all wells, including the blank wells"
+        roles_only = not chosen.exclude and all(
+            n in ("standards", "samples", "blanks", "controls") for n in chosen.include)
+        try:
+            return chosen.phrase, resolve_selection(layout, chosen), roles_only
+        except LayoutError:
+            return chosen.phrase, None, roles_only
+    code = _CODE.search(text)
+    if code:
+        return " ".join(code.group(0).split()[1:]), layout.group(code.group("name")), False
+    return "", None, True
+
+
+def _reached(simulation: SimulationResult, step: int) -> set[str]:
+    return {well for well, ledger in simulation.wells.items()
+            if any(e.kind == "add" and e.step == step for e in ledger.entries)}
+
+
+def check_destinations(layout: PlateLayout, protocol: StructuredProtocol,
+                       simulation: SimulationResult,
+                       flagged: frozenset[int] = frozenset()) -> list[Finding]:
+    """The findings of the module doc; ``flagged``: steps another layout check names."""
+    if layout.is_default or not simulation.ok:
+        return []
+    used = set(layout.used_wells())
+    shared = _shared_spans(protocol)
+    order = layout.plate.order()
+    out: list[Finding] = []
+    for index, step in enumerate(protocol.instrument):
+        span: Any = step.span
+        if step.op != "dispense" or span is None or index in flagged \
+                or (span.start, span.end) in shared or "well" not in span.text.lower():
+            continue
+        reached = _reached(simulation, index)
+        if not used or not used <= reached:
+            continue  # the step does not reach every well: its own target was applied
+        phrase, named, roles_only = _named(span.text, layout)
+        if not phrase or (named is not None and set(named) >= used):
+            continue
+        where = Location(step=index, line=span.line, wells=sorted(
+            (reached - set(named)) if named else reached, key=order.__getitem__))
+        certain = named is not None and not roles_only
+        out.append(Finding(
+            criterion="completeness", check="layout.destination", source="layout",
+            severity="error" if certain else "warning", location=where,
+            message=f"step [{index + 1}] ({step.op}) reaches every used well of the layout, "
+                    f"but its sentence names '{phrase}'"
+                    + (f" ({len(named)} well(s))" if named else ""),
+            fix="aim the step at the wells the sentence names (e.g. 'to the NSB wells'), and "
+                "give those wells their role or a group column in the layout (CSV column "
+                "'group')" if certain else
+                "check which wells the sentence means: name them in the layout (CSV column "
+                "'group', e.g. NSB, B0) or in the text (e.g. 'wells H1-H2')"))
+    return out
+
+
+__all__ = ["check_destinations"]
