@@ -1,0 +1,124 @@
+"""The destination check: a step whose sentence names some wells must not reach them all,
+whichever parser made it (here a careless one that aims every dispense at all wells)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+from verify_cases import run
+
+from plateflow.agents.parser_agent import ParseOutcome, RulesParser
+from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
+from plateflow.model.layout_io import parse_layout_csv
+from plateflow.model.outcome import Outcome
+from plateflow.model.protocol import DispenseStep, StructuredProtocol
+
+
+class CarelessParser(RulesParser):
+    """The rules parser, then every reservoir dispense widened to all wells."""
+
+    name = "careless"
+
+    def parse(self, text: str, layout: PlateLayout, **kw: Any) -> ParseOutcome:
+        protocol: StructuredProtocol = super().parse(text, layout, **kw).protocol
+        for step in protocol.instrument:
+            if isinstance(step, DispenseStep) and not step.from_layout:
+                step.target = "all"
+        return ParseOutcome(protocol=protocol)
+
+
+LAYOUT = ("well,role,level,sample,group\n"
+          "A1,calibrant,1,,\nA2,calibrant,1,,\nB1,calibrant,2,,\nB2,calibrant,2,,\n"
+          "C1,control,,,B0\nC2,control,,,B0\nD1,blank,,,NSB\nD2,blank,,,NSB\n"
+          "E1,sample,,U1,\nE2,sample,,U1,\nF1,sample,,U2,\nF2,sample,,U2,\n")
+
+# A competitive assay of our own: NSB wells get buffer, not the binding antibody.
+TEXT = """Competitive EIA for a small-molecule hormone on anti-rabbit IgG coated strips.
+1. Add 60 µL of {buffer_line}
+2. Add 40 µL of each calibrator, the zero standard and each unknown to the designated wells.
+3. Add 40 µL of hormone-peroxidase tracer to each well.
+4. Add 40 µL of rabbit antiserum {antiserum_line}
+5. Incubate for 2 hours at room temperature on a plate shaker at 500 rpm.
+6. Wash the wells 3 times with 300 µL of wash buffer.
+7. Add 150 µL of TMB substrate to each well.
+8. Incubate for 20 minutes at room temperature in the dark.
+9. Add 50 µL of stop solution to each well.
+10. Read the absorbance at 450 nm.
+"""
+BUFFERS = ["dilution buffer into the NSB wells.",
+           "dilution buffer to the non-specific binding wells.",
+           "dilution buffer in each of the NSB wells."]
+ANTISERA = ["to every well except the NSB wells.",
+            "to all wells but the NSB wells.",
+            "to the calibrator, B0 and unknown wells."]
+
+
+def _text(buffer_line: str, antiserum_line: str) -> str:
+    return TEXT.format(buffer_line=buffer_line, antiserum_line=antiserum_line)
+
+
+def _added(record, step: int) -> set[str]:
+    return {w for w, ledger in record.final.simulation.wells.items()
+            if any(e.kind == "add" and e.step == step for e in ledger.entries)}
+
+
+@pytest.mark.parametrize("buffer_line, antiserum_line", list(zip(BUFFERS, ANTISERA,
+                                                                   strict=True)))
+def test_the_rules_parser_sends_each_liquid_to_the_wells_named(buffer_line, antiserum_line):
+    outcome, checks, record = run(_text(buffer_line, antiserum_line), parse_layout_csv(LAYOUT))
+    assert _added(record, 0) == {"D1", "D2"}
+    assert _added(record, 1) == {"A1", "A2", "B1", "B2", "C1", "C2", "E1", "E2", "F1", "F2"}
+    assert _added(record, 3) == _added(record, 1)  # the NSB wells get no antiserum
+    assert outcome is Outcome.VERIFIED, checks
+
+
+@pytest.mark.parametrize("buffer_line", BUFFERS)
+def test_a_careless_parse_that_fills_every_well_is_refused_naming_step_phrase_wells(
+        buffer_line):
+    outcome, checks, record = run(_text(buffer_line, ANTISERA[0]), parse_layout_csv(LAYOUT),
+                                  parser=CarelessParser())
+    assert outcome is Outcome.REFUSED and "layout.destination" in checks
+    finding = next(f for f in record.final.findings
+                   if f.check == "layout.destination" and f.location.step == 0)
+    assert finding.severity == "error" and "NSB" in finding.message
+    assert "D1" not in finding.location.wells and "A1" in finding.location.wells
+
+
+@pytest.mark.parametrize("sentence", [
+    "3. Add 40 µL of tracer to wells A1-C2.",
+    "3. Add 40 µL of tracer to rows A and B.",
+    "3. Add 40 µL of tracer into column 1.",
+])
+def test_explicit_wells_rows_and_columns_are_restricted_destinations(sentence):
+    text = _text(BUFFERS[0], ANTISERA[0]).replace(
+        "3. Add 40 µL of hormone-peroxidase tracer to each well.", sentence)
+    outcome, checks, record = run(text, parse_layout_csv(LAYOUT), parser=CarelessParser())
+    assert outcome is Outcome.REFUSED
+    steps = {f.location.step for f in record.final.findings if f.check == "layout.destination"}
+    assert 2 in steps
+
+
+@pytest.mark.parametrize("sentence", [
+    "7. Add 150 µL of TMB substrate to all wells, including the NSB wells.",
+    "7. Add 150 µL of TMB substrate to every well.",
+    "7. Add 150 µL of TMB substrate to the wells.",
+])
+def test_every_well_named_as_every_well_is_no_finding(sentence):
+    text = _text(BUFFERS[0], ANTISERA[0]).replace(
+        "7. Add 150 µL of TMB substrate to each well.", sentence)
+    _, _, record = run(text, parse_layout_csv(LAYOUT))
+    assert not [f for f in record.final.findings
+                if f.check == "layout.destination" and f.location.step == 6]
+
+
+def test_a_group_the_layout_does_not_have_is_a_doubt_for_a_person():
+    layout = PlateLayout(wells=[WellAssignment(well="A1", role=WellRole.CALIBRANT),
+                                WellAssignment(well="B1", role=WellRole.SAMPLE),
+                                WellAssignment(well="C1", role=WellRole.CONTROL)])
+    text = ("1. Add 100 µL of standard or sample to each well.\n"
+            "2. Add 50 µL of enhancer to the HPC wells.\n3. Read the absorbance at 450 nm.\n")
+    outcome, checks, record = run(text, layout, parser=CarelessParser())
+    finding = next(f for f in record.final.findings if f.check == "layout.destination")
+    assert finding.severity == "warning" and "HPC" in finding.message
+    assert outcome is not Outcome.VERIFIED
