@@ -40,6 +40,9 @@ _CODE = re.compile(r"\b(?:to|into|in)\s+(?:the\s+|each\s+)?(?P<name>[A-Z][A-Z0-9
 """A group code the lexicon does not know ("the QC1 wells", "the HPC wells")."""
 
 
+_PLACE = re.compile(r"\b(?:wells?|rows?|columns?)\b", re.I)
+
+
 def _shared_spans(protocol: StructuredProtocol) -> set[tuple[int, int]]:
     seen: dict[tuple[int, int], int] = {}
     for step in protocol.instrument:
@@ -92,7 +95,7 @@ def check_destinations(layout: PlateLayout, protocol: StructuredProtocol,
     for index, step in enumerate(protocol.instrument):
         span: Any = step.span
         if step.op != "dispense" or span is None or index in flagged \
-                or (span.start, span.end) in shared or "well" not in span.text.lower():
+                or (span.start, span.end) in shared or not _PLACE.search(span.text):
             continue
         reached = _reached(simulation, index)
         if not used or not used <= reached:

@@ -81,7 +81,8 @@ def test_a_careless_parse_that_fills_every_well_is_refused_naming_step_phrase_we
     assert outcome is Outcome.REFUSED and "layout.destination" in checks
     finding = next(f for f in record.final.findings
                    if f.check == "layout.destination" and f.location.step == 0)
-    assert finding.severity == "error" and "NSB" in finding.message
+    assert finding.severity == "error" and buffer_line.split(" the ")[-1].rstrip(".") \
+        in finding.message
     assert "D1" not in finding.location.wells and "A1" in finding.location.wells
 
 
