@@ -181,13 +181,15 @@ def test_a_layout_the_robot_cannot_hold_shows_a_by_hand_banner_manual_steps_and_
 
 # --- 4. 800 px --------------------------------------------------------------------------
 
-@pytest.mark.parametrize("width", [360, 800])
+@pytest.mark.parametrize("width", [360, 800, 1920])
 def test_narrow_screens_keep_tabs_plate_and_review_usable(browser, live_server, width,
                                                           repo: Path):
     context = browser.new_context(viewport={"width": width, "height": 900}, bypass_csp=True)
     page = context.new_page()
     page.goto(live_server + "/")
     page.wait_for_selector("body[data-ready=true]")
+    page.wait_for_selector("#example-list button")  # the empty page with its examples
+    assert page.evaluate("document.documentElement.scrollWidth - innerWidth") <= 1
     page.click("#tab-runs")  # reachable, not cut off
     assert page.locator("#view-runs").is_visible()
     page.click("#tab-layout")
