@@ -125,14 +125,15 @@ def test_an_echoed_key_is_in_no_job_run_list_or_report(store_path, monkeypatch):
         assert started.status_code == 202, started.text
         job = wait_job(client, started.json()["id"])
         assert server.seen == [f"Bearer {KEY}"]  # the key went out and came back
-    served_texts = [json.dumps(job)]
-    run_id = job["result"]["run_id"]
-    served_texts.append(client.get(f"/api/runs/{run_id}").text)
-    served_texts.append(client.get("/api/runs").text)
-    for name in ("report.md", "commands.json", "structured.json", "commands.txt"):
-        response = client.get(f"/api/runs/{run_id}/download/{name}")
-        if response.status_code == 200:
-            served_texts.append(response.text)
+    served_texts = [json.dumps(job), client.get("/api/runs").text]
+    # A server that answered no call keeps no run (issue 15): the job's error says why.
+    run_id = (job.get("result") or {}).get("run_id") or job.get("run_id")
+    if run_id:
+        served_texts.append(client.get(f"/api/runs/{run_id}").text)
+        for name in ("report.md", "commands.json", "structured.json", "commands.txt"):
+            response = client.get(f"/api/runs/{run_id}/download/{name}")
+            if response.status_code == 200:
+                served_texts.append(response.text)
     assert any("you sent" in text for text in served_texts)  # the error is shown ...
     for text in served_texts:
         assert KEY not in text  # ... without the key
