@@ -3,9 +3,13 @@
 A light-sensitive substrate (TMB, pNPP, luminol ...: ``assays/reagent_care.yaml``) or a
 reagent the user's preparation steps say to keep on ice / at 4 °C / away from light
 must not stand on the open deck for the whole run.  The compiler gives its reservoir
-position no load before the run: a PAUSE just before the step that first dispenses it
-asks the user to load it then, an assumption line says so on the console, and
-``CommandSequence.late_loads`` carries the reason into the bill of materials.
+position no load before the run: a PAUSE asks the user to load it, an assumption line
+says so on the console, and ``CommandSequence.late_loads`` carries the reason into the
+bill of materials.  The pause never comes between a wash (or an emptying) and the
+addition that refills the wells: an open-ended wait for a person there would let the
+washed wells dry.  It goes before those washes, at the start of the incubation before
+them when there is one (the wells hold liquid, and the incubation is timed from the
+moment the user continues).
 
 An incubation "in the dark" covers the plate (CAP_CLOSE; where the robot has no lid
 handling the export turns it into a pause that tells the user to cover the plate with
@@ -87,20 +91,53 @@ def reagent_care(protocol: StructuredProtocol) -> dict[str, str]:
     return care
 
 
-def load_before(ctx: CompileContext, step: DispenseStep) -> None:
-    """At the first dispense of a reagent kept cold or dark: a PAUSE to load it now."""
+_EMPTYING = frozenset({"wash", "remove"})
+"""Operations that leave the wells empty until the next addition."""
+
+
+def load_points(protocol: StructuredProtocol, care: dict[str, str]) -> dict[int, list[int]]:
+    """step index -> the dispense steps whose reagent is loaded at a pause before it.
+
+    A reagent kept cold or dark is loaded before the first step that dispenses it, moved
+    back over the washes and emptyings just before that step, and over the incubation
+    before those (see the module docstring).
+    """
+    steps = protocol.instrument
+    points: dict[int, list[int]] = {}
+    seen: set[str] = set()
+    for index, step in enumerate(steps):
+        if not isinstance(step, DispenseStep) or step.from_layout:
+            continue
+        key = liquid_key(step.reagent)
+        if key not in care or key in seen:
+            continue
+        seen.add(key)
+        at = index
+        while at > 0 and steps[at - 1].op in _EMPTYING:
+            at -= 1
+        if at < index and at > 0 and steps[at - 1].op == "incubate":
+            at -= 1
+        points.setdefault(at, []).append(index)
+    return points
+
+
+def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = None) -> None:
+    """A PAUSE to load the reagent of ``step`` (kept cold or dark) now, once per position;
+    ``for_step`` is the index of that dispense when the pause comes earlier."""
     key = liquid_key(step.reagent)
     reason = ctx.care.get(key)
     position = ctx.positions.get(key)
     if step.from_layout or reason is None or position is None or position in ctx.late_loads:
         return
     ctx.late_loads[position] = reason
+    when = "this step" if for_step in (None, ctx.step) else \
+        f"this step, ahead of step {for_step + 1} that adds it (no wait after a wash)"
     ctx.emit(Pause, rules.DISPENSE,
              message=f"Load {step.reagent} into reservoir position {position} now ({reason}), "
                      "then continue")
     ctx.assume("late_load", position, "",
-               f"{step.reagent} is loaded into position {position} at a pause just before this "
-               f"step, not before the run ({reason})", source=CARE_SOURCE)
+               f"{step.reagent} is loaded into position {position} at a pause before {when}, "
+               f"not before the run ({reason})", source=CARE_SOURCE)
 
 
 def cover_in_the_dark(ctx: CompileContext) -> bool:

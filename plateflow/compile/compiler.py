@@ -91,8 +91,11 @@ def compile_protocol(
     with gc_paused():
         allocate(ctx)
         ctx.care = care.reagent_care(protocol)
+        loads = care.load_points(protocol, ctx.care)
         for index, step in enumerate(protocol.instrument):
             ctx.step = index
+            for later in loads.get(index, ()):  # a reagent kept cold or dark, loaded now
+                care.load_before(ctx, protocol.instrument[later], for_step=later)
             _TIERS[step.op](ctx, step)
         ctx.step = len(protocol.instrument) - 1
         tips.flush(ctx)

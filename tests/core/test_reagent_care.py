@@ -47,7 +47,7 @@ def test_a_light_sensitive_substrate_is_loaded_at_a_pause_before_its_step(substr
     position = sequence.reservoirs and next(p for p, liquid in sequence.reservoirs.items()
                                             if liquid == substrate)
     found = pauses(sequence)
-    assert [step for step, _ in found] == [3]
+    assert [step for step, _ in found] == [1]  # at the incubation before the wash (see below)
     assert f"Load {substrate} into reservoir position {position} now" in found[0][1]
     first_draw = next(i for i, c in enumerate(sequence.commands) if c.op == "ASPIRATE"
                       and getattr(c.source, "position", None) == position)
@@ -114,3 +114,35 @@ def test_uncovered_in_the_dark_is_left_uncovered():
 def test_light_sensitive_names_are_whole_words(name, light):
     care = reagent_care(protocol(name))
     assert (" ".join(name.lower().split()) in care) is light
+
+
+def _care_protocol(steps: list[dict]) -> StructuredProtocol:
+    return StructuredProtocol.model_validate({"instrument": steps})
+
+
+ANTIBODY = {"op": "dispense", "reagent": "detection antibody", "volume_ul": 100}
+TMB = {"op": "dispense", "reagent": "TMB substrate", "volume_ul": 100}
+WASH = {"op": "wash", "repeats": 3, "volume_ul": 300}
+EMPTY = {"op": "remove", "volume_ul": 100}
+WAIT = {"op": "incubate", "duration_s": 1200}
+READ = {"op": "read", "wavelength_nm": 450}
+
+
+@pytest.mark.parametrize("steps, at", [
+    ([ANTIBODY, WAIT, WASH, TMB, READ], 1),          # the incubation before the washes
+    ([ANTIBODY, WAIT, WASH, WASH, TMB, READ], 1),    # over two wash steps
+    ([ANTIBODY, EMPTY, TMB, READ], 1),               # no incubation: before the emptying
+    ([ANTIBODY, WAIT, TMB, READ], 2),                # no wash: just before the addition
+])
+def test_no_pause_for_a_person_stands_between_a_wash_and_the_refill(steps, at):
+    robot = load_platform("opentrons-ot2")
+    sequence = compile_protocol(_care_protocol(steps), layout(), robot)
+    assert [step for step, _ in pauses(sequence)] == [at]
+    commands = sequence.commands
+    pause = next(i for i, c in enumerate(commands) if isinstance(c, Pause))
+    first_tmb = next(i for i, c in enumerate(commands)
+                     if c.step == steps.index(TMB) and c.op == "DISPENSE")
+    emptied = [i for i, c in enumerate(commands) if c.step < steps.index(TMB)
+               and steps[c.step]["op"] in ("wash", "remove") and not isinstance(c, Pause)]
+    assert all(pause < i for i in emptied) and pause < first_tmb
+    assert simulate(sequence, robot).ok

@@ -7,11 +7,11 @@ import pytest
 pytestmark = pytest.mark.browser
 
 SHAKEN = ("Shaken incubation check\n"
-          "1. Add 100 µL of TMB substrate to each well.\n"
+          "1. Add 100 µL of colour developer to each well.\n"
           "2. Incubate for 30 minutes at 37 °C with shaking at 500 rpm.\n"
           "3. Read the absorbance at 450 nm.\n")
 PLAIN = ("Plain read check\n"
-         "1. Add 100 µL of TMB substrate to each well.\n"
+         "1. Add 100 µL of colour developer to each well.\n"
          "2. Wash 2 times with 200 µL of wash buffer.\n")
 
 
