@@ -136,6 +136,9 @@ class CallRecord(BaseModel):
     reply: str = ""
     problem: str | None = Field(default=None, description="Why the reply was not usable.")
     error: str | None = Field(default=None, description="Transport failure, if the call failed.")
+    error_kind: str = Field(
+        default="", description='Its kind: "connection", "timeout", "rate_limit", "server" or '
+        '"fatal" (a refused key, an unknown model or URL); "" for none or unknown.')
     latency_s: float = 0.0
     usage: Usage | None = None
     tries: int = 1

@@ -61,6 +61,7 @@ def ask_with_repairs(
         except ProviderError as exc:
             result.calls.append(CallRecord(purpose=purpose, spec=spec, system=system,
                                            user=message, error=str(exc),
+                                           error_kind=getattr(exc, "kind", ""),
                                            tries=getattr(exc, "tries", 1)))
             result.error, result.fatal = str(exc), True
             return result

@@ -57,10 +57,16 @@ def plateflow_version() -> str:
         return ""
 
 
+SETUP_FAILURES = frozenset({"connection", "fatal"})
+"""Failure kinds that say the server (URL, model, key) is wrong or absent; a timeout, a
+5xx or a rate limit comes from a server that is there, and the run is an outcome."""
+
+
 def never_answered(calls: list[CallRecord]) -> bool:
-    """Whether every call of the attempt failed in transport, without one reply: the
-    server (or the URL, model or key) is wrong, not the answer."""
-    return bool(calls) and all(c.error and not c.reply and not c.model for c in calls)
+    """Whether every call of the attempt failed for a setup reason (see SETUP_FAILURES),
+    without one reply: the server, the URL, the model or the key is wrong, not the answer."""
+    return bool(calls) and all(c.error and c.error_kind in SETUP_FAILURES and not c.reply
+                               and not c.model for c in calls)
 
 
 def new_run_id() -> str:

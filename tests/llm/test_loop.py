@@ -129,15 +129,14 @@ def test_unusable_replies_fail_the_attempt_and_the_next_recovers(
 
 def test_transport_failure_is_recorded_and_stops_the_run(fig5_text, fig5_layout, platform,
                                                          store_path) -> None:
-    # The server answered once (an unusable reply), then failed: a run that happened.
     failure = ProviderCallFailed("scripted: server after 4 tries: HTTP 503", kind="server",
                                  tries=4)
-    agent = parser(["not json at all", failure], platform, schema_repairs=0)
+    agent = parser([failure], platform)
     record = translate(fig5_text, fig5_layout, platform, parser=agent,
                        store=RunStore(store_path))
-    assert record.outcome == "final fail" and len(record.attempts) == 2
+    assert record.outcome == "final fail" and len(record.attempts) == 1
     assert "HTTP 503" in record.error
-    call = record.attempts[1].calls[0]
+    call = record.attempts[0].calls[0]
     assert call.error and call.tries == 4
     assert RunStore(store_path).get_run(record.id).error == record.error
 
@@ -146,10 +145,10 @@ def test_a_server_that_never_answers_is_a_setup_error_not_a_run(fig5_text, fig5_
                                                                 platform, store_path) -> None:
     from plateflow.errors import ModelServerError
 
-    failure = ProviderCallFailed("scripted: server after 4 tries: HTTP 503", kind="server",
-                                 tries=4)
+    failure = ProviderCallFailed("scripted: connection after 4 tries: Connection reset",
+                                 kind="connection", tries=4)
     store = RunStore(store_path)
-    with pytest.raises(ModelServerError, match="HTTP 503"):
+    with pytest.raises(ModelServerError, match="Connection reset"):
         translate(fig5_text, fig5_layout, platform, parser=parser([failure], platform),
                   store=store)
     assert store.list_runs() == []

@@ -43,24 +43,36 @@ class _Agent:
         return {"provider": "scripted", "model": "none", "endpoint": "http://127.0.0.1:9/v1"}
 
 
-def _dead(error: str = "scripted: connection after 3 tries: refused") -> ParseOutcome:
-    return ParseOutcome(error=error, fatal=True,
-                        calls=[CallRecord(purpose="parse", spec="scripted", error=error)])
+def _dead(error: str = "scripted: connection after 3 tries: refused",
+          kind: str = "connection") -> ParseOutcome:
+    return ParseOutcome(error=error, fatal=True, calls=[
+        CallRecord(purpose="parse", spec="scripted", error=error, error_kind=kind)])
 
 
-@pytest.mark.parametrize("error", [
-    "scripted: connection after 3 tries: Connection reset by peer",
-    "scripted: fatal: HTTP 404: not found (unknown model or URL: check the model spec)",
-    "scripted: timeout after 2 tries: the server did not answer in time",
+@pytest.mark.parametrize("error, kind", [
+    ("scripted: connection after 3 tries: Connection reset by peer", "connection"),
+    ("scripted: fatal: HTTP 404: not found (unknown model or URL: check the model spec)",
+     "fatal"),
+    ("scripted: fatal: HTTP 401: (the API key was refused)", "fatal"),
 ])
-def test_no_answer_at_all_raises_and_keeps_no_run(tmp_path, error: str) -> None:
+def test_no_answer_at_all_raises_and_keeps_no_run(tmp_path, error: str, kind: str) -> None:
     store = RunStore(tmp_path / "runs.sqlite")
     with pytest.raises(ModelServerError) as caught:
-        translate(TEXT, None, "bioforge", parser=_Agent(_dead(error)), store=store)
+        translate(TEXT, None, "bioforge", parser=_Agent(_dead(error, kind)), store=store)
     message = str(caught.value)
     assert "http://127.0.0.1:9/v1" in message and error in message
     assert caught.value.exit_code == 2
     assert store.list_runs() == []
+
+
+@pytest.mark.parametrize("kind", ["timeout", "server", "rate_limit"])
+def test_a_server_that_is_there_but_slow_or_failing_gives_a_recorded_run(tmp_path,
+                                                                         kind: str) -> None:
+    """A timeout, a 5xx or a rate limit comes from a running server: an outcome."""
+    store = RunStore(tmp_path / "runs.sqlite")
+    record = translate(TEXT, None, "bioforge", store=store,
+                       parser=_Agent(_dead(f"scripted: {kind} after 2 tries", kind)))
+    assert record.outcome == "final fail" and [r.id for r in store.list_runs()] == [record.id]
 
 
 def test_a_server_that_answered_once_gives_a_recorded_failed_run(tmp_path) -> None:
