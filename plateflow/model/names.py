@@ -22,8 +22,10 @@ _LABELS = {"\n": "a line break", "\r": "a carriage return", "\t": "a tab",
 _REFUSED_CATEGORIES = frozenset({"Cc", "Cs", "Zl", "Zp"})
 """Controls, lone surrogates and the line/paragraph separators: each can end a line."""
 
-_BIDI_CONTROLS = frozenset("\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
-"""Direction overrides and isolates: they make text read differently from what it holds.
+_BIDI_CONTROLS = frozenset("\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069"
+                           "\u200e\u200f\u061c")
+"""Direction overrides, isolates and marks (LRM, RLM, ALM): they make text read
+differently from what it holds.
 
 Other format characters (a soft hyphen from a PDF, a zero-width joiner in an emoji) and
 code points this Python does not know are left alone: they end no line, and the

@@ -18,6 +18,9 @@ from plateflow.parse import parse_protocol
     ("Pipette 100 µL stop\x1b solution into each well.", "solution"),
     ("Add 75 µL of sub\u202estrate to each well.", "substrate"),
     ("Add 20 µL enzyme\x07mix to all wells.", "mix"),
+    ("Add 30 µL of wash\u200ebuffer B to every well.", "buffer"),
+    ("Dispense 40 µL blocking\u200f solution into each well.", "solution"),
+    ("Add 60 µL of tracer\u061c mix to each well.", "mix"),
 ])
 def test_a_name_written_with_invisible_characters_is_read_as_plain_words(text, word):
     protocol = parse_protocol(text)
