@@ -2,7 +2,8 @@
 
 "On an orbital shaker (450 rpm), incubate for 2 h", "Incubate 1 h at 37 °C and shake at
 700 rpm", "place it on a shaker set to 600 rpm and incubate 45 min": the shaking belongs
-to the incubation of the same sentence.  A shake with no time of its own beside an
+to the incubation of the same sentence.  So does darkness: "37 °C 2 h, protect from light",
+"Incubate 20 min at RT, foil-wrapped" put that incubation in the dark.  A shake with no time of its own beside an
 incubation is that incubation's shaking, not a step of its own.
 """
 
@@ -13,7 +14,7 @@ import re
 from plateflow.model.protocol import IncubateStep, ShakeStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.quantities import find_speeds
-from plateflow.parse.steps import SHAKING
+from plateflow.parse.steps import DARK, SHAKING
 
 _NO_SHAKING = re.compile(r"\b(?:no|without|not)\s+(?:\w+\s+)?(?:shak|agitat|mixing)", re.I)
 
@@ -37,3 +38,29 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
             step.warnings = [w for w in step.warnings if not w.startswith("shaking speed")]
     for draft in loose:
         ctx.remove_draft(draft)
+
+
+_NOT_DARK = re.compile(r"\b(?:no\s+need|not\s+necessary|need\s+not|needn't|don't|do\s+not)\b[^.;]{0,25}"
+                       r"(?:dark|light|foil)", re.I)
+_DARK_FILLER = re.compile(r"\b(?:and|then|keep|kept|keeping|store|the|plate|it|always|please|"
+                          r"wells?|in|be|must|should|while|incubating|incubation|during)\b", re.I)
+
+
+def is_darkness_note(clause: str) -> bool:
+    """True for a clause that only says to keep the plate dark ("protect from light",
+    "keep dark", "foil-wrapped"): a detail of an incubation, not preparation."""
+    if not DARK.search(clause):
+        return False
+    rest = _DARK_FILLER.sub(" ", DARK.sub(" ", clause))
+    return not re.search(r"[A-Za-z]{2,}", rest)
+
+
+def darkness_of_the_sentence(ctx: ParseContext, text: str, start: int,
+                             notes: list[str]) -> list[str]:
+    """Put the incubation read from the sentence at ``start`` in the dark when the sentence
+    says so anywhere; returns ``notes`` less the clauses that only said that."""
+    incubations = [d.step for d in ctx.drafts_at(start) if isinstance(d.step, IncubateStep)]
+    if not incubations or not DARK.search(text) or _NOT_DARK.search(text):
+        return notes
+    incubations[-1].dark = True
+    return [note for note in notes if not is_darkness_note(note)]

@@ -39,7 +39,7 @@ _DURATION_HINT = re.compile(
     r"half", re.I)
 _TEMPERATURE_HINT = re.compile(
     r"[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|ambient|\bice\b", re.I)
-_WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex", re.I)
+_WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
 
 
 def may_hold_quantity(text: str) -> bool:
@@ -606,6 +606,13 @@ _EXEM_RE = re.compile(r"(?:ex(?:citation)?\s*/\s*em(?:ission)?)\s*[:=]?\s*(?P<a>
                       r"(?:nm)?\s*/"
                       r"\s*(?P<b>\d{3})", re.I)
 
+_BARE_ROLE_RE = re.compile(
+    r"(?<![A-Za-z])(?P<role>excitation|emission|exc|ex|em|λ\s?ex|λ\s?em)\.?\s*"
+    r"(?:wavelength\s*)?(?:at|of|=|:)?\s*(?P<n>\d{3})(?!\d|\.\d|\s*(?:[µμumn]?[lL]\b|%|[mµu]g\b|"
+    r"s\b|sec|min|h\b|°|rpm|x\b|nm\s*/))", re.I)
+"""A fluorescence wavelength with no unit, named by its role: "ex 560 / em 590",
+"excitation 544, emission 590" (a reader's settings, always in nm)."""
+
 
 def find_wavelengths(text: str) -> list[Found]:
     """Wavelengths in nm with their role: ``450 nm``, ``A410``, ``OD450``, ``450 and 590 nm``,
@@ -623,6 +630,13 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
             value = float(match.group(name))
             hits.append(Found("wavelength", value, match.start(name), match.end(name),
                               match.group(name), "nm", role=role))
+    for match in _BARE_ROLE_RE.finditer(text):
+        value = float(match.group("n"))
+        if 200 <= value <= 1000 and not any(h.start <= match.start("n") < h.end for h in hits):
+            role = "emission" if match.group("role").lower().lstrip("λ ").startswith("em") \
+                else "excitation"
+            hits.append(Found("wavelength", value, match.start("n"), match.end("n"),
+                              match.group("n"), "nm", role=role))
     seen = {(h.start, h.end) for h in hits}
     for match in _WL_LIST_RE.finditer(text):
         for number in re.finditer(_WL, match.group("list")):

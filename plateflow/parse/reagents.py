@@ -240,6 +240,13 @@ def reagent_key(name: str) -> str:
 _ASSAY_REAGENT = re.compile(r"\b(?:reagents?|substrates?|conjugates?|antibod(?:y|ies)|detection|"
                             r"stop|dyes?|developer|chromogen|tmb)\b", re.I)
 """Names of assay liquids that come from a reservoir, whichever wells they go to."""
+
+
+def is_assay_reagent(reagent: str) -> bool:
+    """True for an assay liquid drawn from a reservoir (substrate, conjugate, dye...), not a
+    layout liquid, whichever wells it goes to."""
+    text = _SAMPLE_NOT.sub(" ", reagent)
+    return bool(_ASSAY_REAGENT.search(text)) and not SAMPLE_WORDS.search(text)
 _OTHER_WELLS = re.compile(r"\b(?:cell|cells|treated|test|experimental|assay|reaction)\s+wells?\b",
                           re.I)
 """Wells that are no layout group of standards, samples, blanks or controls."""

@@ -48,7 +48,7 @@ from plateflow.parse.fragments import (
     one_action,
     without_tool,
 )
-from plateflow.parse.incubation import shaking_of_the_sentence
+from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import is_labware, names_only_labware, strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
@@ -76,6 +76,8 @@ from plateflow.parse.reagents import (
     resolve_generic,
     sample_like_target,
 )
+from plateflow.parse.per_layout import per_map
+from plateflow.parse.read_settings import settings_warning
 from plateflow.parse.references import note_step_number, repeated_drafts
 from plateflow.parse.robot_pause import is_plain_wait, pause_purpose
 from plateflow.parse.roles import name_role
@@ -617,6 +619,10 @@ class SentenceReader:
         self.title = _is_title(text, sentence)
         for clause in clauses:
             produced |= self._clause(clause, section)
+        if produced:  # "37 °C 2 h, protect from light": the darkness of that incubation
+            self.manual_parts = darkness_of_the_sentence(ctx, text, sentence.start,
+                                                         self.manual_parts)
+            self.manual_here = self.manual_here and bool(self.manual_parts)
         if self.manual_here:
             # a sentence that mixes plate work and preparation lists only the preparation
             self._add_manual("; ".join(self.manual_parts) if produced else text)
@@ -842,7 +848,8 @@ class SentenceReader:
         masked = _mask_parens(clause)
         # "a NEST 12 Well Reservoir" is a reservoir, whatever its name says about wells
         dest_masked = _RESERVOIR_NAME.sub(" reservoir", _mask_parens(dest))
-        plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause))
+        plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause)
+                     or line_wells(dest_masked) or per_map(masked))
         tube = bool(_TUBE_RE.search(dest_masked) or _TUBE_CUES.search(masked)
                     or _NOT_WELL_VOLUME.search(masked))
         if not dest.strip():
@@ -1373,6 +1380,10 @@ class SentenceReader:
             r"\b(?:subtract|correct|reference|correction)\w*\b", c, re.I) and find_wavelengths(c)]
         text = clause + "".join(f"; reference {w.text} nm" for c in extra
                                 for w in find_wavelengths(c))
+        # "read the plate, excitation 544, emission 590": the roles stated in other clauses
+        text += "".join(f"; {w.role} {w.text} nm" for c in getattr(self, "clauses", [])
+                        if c != clause and c not in extra for w in find_wavelengths(c)
+                        if w.role in {"excitation", "emission"})
         waits = read_times(clause)
         if waits:
             # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's) temperature
@@ -1397,6 +1408,9 @@ class SentenceReader:
             if not (isinstance(last, IncubateStep) and last.duration_s == incubation.duration_s):
                 self._emit(incubation, clause)  # "read after 5 min": wait, then read
         step, named = build_read(text)
+        settings = settings_warning(getattr(self, "text", clause))
+        if settings:  # "bottom read, gain 60": no field holds them; the person sets them
+            step.warnings.append(settings)
         self._emit(step, clause, mode_named=named)
         return True
 

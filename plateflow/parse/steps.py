@@ -31,7 +31,10 @@ from plateflow.parse.quantities import (
     find_wavelengths,
     overnight_or_hours,
 )
-from plateflow.parse.reagents import clean_phrase, is_reagent_phrase, sample_like_target
+from plateflow.parse.per_layout import per_designated_wells, per_map
+from plateflow.parse.reagents import (
+    clean_phrase, is_assay_reagent, is_reagent_phrase, sample_like_target,
+)
 from plateflow.parse.soak import find_soak, strip_soak
 from plateflow.parse.wells import line_wells
 
@@ -42,8 +45,11 @@ WELL_VOLUME_LIMIT_UL = 1000.0
 """Volumes above this cannot be per-well volumes of a microplate (they are per plate/tube)."""
 
 SHAKING = re.compile(r"shak|agitat|rotat|orbital|rocking|rocker|\bplatform\b|\bmixing\b", re.I)
-_DARK = re.compile(r"\bdark\b|protect\w*\s+from\s+(?:the\s+)?light|away\s+from\s+light|"
-                   r"\bin\s+foil\b|light[- ]protected", re.I)
+DARK = re.compile(r"\bdark\b|protect\w*\s+from\s+(?:the\s+)?light|away\s+from\s+light|"
+                  r"\bin\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil\b|foil[- ]?(?:wrapped|covered)|"
+                  r"(?:wrapped|covered)\s+(?:in|with)\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil|"
+                  r"light[- ](?:protected|tight|proof)|shield\w*\s+from\s+light", re.I)
+"""Words that put an incubation in the dark (also "keep dark", "foil-wrapped")."""
 _COVER = re.compile(r"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|adhesive\s+film)\b",
                     re.I)
 _UNCOVERED = re.compile(r"\buncovered\b|\bwithout\s+(?:a\s+|the\s+)?(?:lid|cover|seal)", re.I)
@@ -117,6 +123,12 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
         from_layout=chosen.from_layout if chosen else target is not None,
         warnings=warnings,
     )
+    if not step.from_layout and (per_map(clause) or (
+            per_designated_wells(destination or clause) and not is_assay_reagent(reagent))):
+        # "100 µL compound dilutions to B2-G11 per map": each well's own liquid, no trough
+        step.from_layout = True
+        if step.target == "all" and not wells:
+            step.target = "sample_like"
     return step
 
 
@@ -323,7 +335,7 @@ def build_incubate(clause: str, shaken: bool = False) -> IncubateStep:
         temperature_c=temperature.value if temperature else None,
         shake_rpm=speed,
         covered=False if _UNCOVERED.search(text) else True if _COVER.search(text) else None,
-        dark=bool(_DARK.search(text)),
+        dark=bool(DARK.search(text)),
         warnings=warnings,
     )
 

@@ -1,0 +1,48 @@
+"""Dispenses whose liquid comes from the plate layout, said in words.
+
+"Add 100 µL compound dilutions to B2-G11 per map", "pipette 5 µL of each standard and
+lysate according to the plate map", "as laid out in the layout", "into the designated
+wells": each well receives its own liquid from the layout (``DispenseStep.from_layout``),
+never one reservoir trough for all of them.  The phrases are data
+(``lexicon/per_layout.yaml``).
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+import yaml
+
+
+def _alternation(phrases: list[str]) -> str:
+    return "|".join(r"[\s-]+".join(map(re.escape, p.split()))
+                    for p in sorted(set(phrases), key=len, reverse=True))
+
+
+@cache
+def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
+    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/per_layout.yaml").read_text("utf-8"))
+    lead, noun = _alternation(data["map_lead"]), _alternation(data["map_noun"])
+    alone, wells = _alternation(data["standalone"]), _alternation(data["wells"])
+    by_map = re.compile(
+        rf"(?<!\w)(?:(?:{lead})\s+(?:the\s+|our\s+|your\s+|this\s+)?(?:plate\s+)?(?:{noun})|"
+        rf"{alone})(?!\w)", re.I)
+    return by_map, re.compile(rf"(?<!\w)(?:{wells})(?!\w)", re.I)
+
+
+def per_map(text: str) -> bool:
+    """True when ``text`` says its liquids go where the plate map puts them."""
+    return bool(_patterns()[0].search(text))
+
+
+def per_designated_wells(text: str) -> bool:
+    """True when ``text`` sends its liquid "into the designated wells"."""
+    return bool(_patterns()[1].search(text))
+
+
+def strip_per_map(text: str) -> str:
+    """``text`` without its "per map" phrase (it names no liquid and no wells)."""
+    return re.sub(r"\s{2,}", " ", _patterns()[0].sub(" ", text)).strip(" ,;")
