@@ -2,9 +2,10 @@
 
 "On an orbital shaker (450 rpm), incubate for 2 h", "Incubate 1 h at 37 °C and shake at
 700 rpm", "place it on a shaker set to 600 rpm and incubate 45 min": the shaking belongs
-to the incubation of the same sentence.  So does darkness: "37 °C 2 h, protect from light",
-"Incubate 20 min at RT, foil-wrapped" put that incubation in the dark.  A shake with no time of its own beside an
-incubation is that incubation's shaking, not a step of its own.
+to the incubation of the same sentence.  So does darkness: "37 °C 2 h, protect from
+light", "Incubate 20 min at RT, foil-wrapped" put that incubation in the dark.  A shake
+with no time of its own beside an incubation is that incubation's shaking, not a step of
+its own.
 """
 
 from __future__ import annotations
@@ -40,8 +41,9 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
         ctx.remove_draft(draft)
 
 
-_NOT_DARK = re.compile(r"\b(?:no\s+need|not\s+necessary|need\s+not|needn't|don't|do\s+not)\b[^.;]{0,25}"
-                       r"(?:dark|light|foil)", re.I)
+_NOT_DARK = re.compile(
+    r"\b(?:no\s+need|not\s+necessary|need\s+not|needn't|don't|do\s+not)\b[^.;]{0,25}"
+    r"(?:dark|light|foil)", re.I)
 _DARK_FILLER = re.compile(r"\b(?:and|then|keep|kept|keeping|store|the|plate|it|always|please|"
                           r"wells?|in|be|must|should|while|incubating|incubation|during)\b", re.I)
 

@@ -53,6 +53,7 @@ from plateflow.parse.labware import is_labware, names_only_labware, strip_fronte
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
+from plateflow.parse.per_layout import per_map
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -67,6 +68,7 @@ from plateflow.parse.read_cycles import (
     is_reading_object,
     read_times,
 )
+from plateflow.parse.read_settings import settings_warning
 from plateflow.parse.reagents import (
     SAMPLE_WORDS,
     clean_phrase,
@@ -76,8 +78,6 @@ from plateflow.parse.reagents import (
     resolve_generic,
     sample_like_target,
 )
-from plateflow.parse.per_layout import per_map
-from plateflow.parse.read_settings import settings_warning
 from plateflow.parse.references import note_step_number, repeated_drafts
 from plateflow.parse.robot_pause import is_plain_wait, pause_purpose
 from plateflow.parse.roles import name_role

@@ -21,6 +21,7 @@ from plateflow.model.protocol import (
 )
 from plateflow.model.quantities import Range, resolve
 from plateflow.parse.group_targets import chosen_name, named_groups
+from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.quantities import (
     Found,
     find_durations,
@@ -31,9 +32,11 @@ from plateflow.parse.quantities import (
     find_wavelengths,
     overnight_or_hours,
 )
-from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.reagents import (
-    clean_phrase, is_assay_reagent, is_reagent_phrase, sample_like_target,
+    clean_phrase,
+    is_assay_reagent,
+    is_reagent_phrase,
+    sample_like_target,
 )
 from plateflow.parse.soak import find_soak, strip_soak
 from plateflow.parse.wells import line_wells
