@@ -51,6 +51,31 @@ def _colon_list(text: str) -> list[str] | None:
     return pieces if len(pieces) >= 2 else None
 
 
+_FRONTED_CONTEXT = re.compile(r"^(?P<head>[^:;]{8,200}?)\s*:\s+(?P<tail>\S.*)$", re.S)
+
+
+def fronted_context(text: str) -> tuple[str, str] | None:
+    """ "We usually set this up in a clear plate at room temperature: put 5 µL ... ":
+    (context, instruction) when a clause that gives no instruction of its own (no
+    imperative verb, no volume) stands before a colon and an imperative plate action
+    follows it; None otherwise.  The instruction is read as a step, never the whole
+    sentence as a note because of its preface."""
+    match = _FRONTED_CONTEXT.match(text)
+    if not match:
+        return None
+    head, tail = match.group("head"), match.group("tail")
+    if find_volumes(head):
+        return None  # "Load 10 µL per well: ..." is an instruction with its list
+    said = clause_verb(head)
+    if said is not None and said.form == "imperative":
+        return None  # "Prepare the wash buffer: dilute ..." is an instruction of its own
+    hit = clause_verb(tail)
+    if hit is None or hit.form != "imperative" or hit.start > 12 \
+            or ACTIONS.get(hit.lemma) is None or hit.lemma in MANUAL_VERBS:
+        return None
+    return head, tail
+
+
 def _share_wash_object(clauses: list[str]) -> list[str]:
     """ "Rinse and flick the wells 5 times with water": both verbs share one object.
 

@@ -119,6 +119,12 @@ def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
     return text
 
 
+_AFTER_VOLUME_HEDGE = re.compile(
+    r"^\s*,?\s*(?:or\s+so|or\s+thereabouts|or\s+more|or\s+less|more\s+or\s+less|"
+    r"give\s+or\s+take|-?ish|\(?\s*approx(?:imately|\.)?\s*\)?|roughly|at\s+most|at\s+least)\b\s*,?", re.I)
+"""A hedge after the volume ("250 µL or so of dye"): it names no liquid."""
+
+
 @short_text_cache()
 def clean_phrase(text: str) -> str:
     """A reagent phrase without leading volumes, determiners, concentrations or tails."""
@@ -128,7 +134,7 @@ def clean_phrase(text: str) -> str:
     for _ in range(2):
         volumes = [v for v in find_volumes(masked) if v.start <= 2]
         if volumes:
-            masked = masked[volumes[0].end:]
+            masked = _AFTER_VOLUME_HEDGE.sub("", masked[volumes[0].end:])
             tail = _PER_WELL_TAIL.match(masked)
             if tail:
                 masked = masked[tail.end():]

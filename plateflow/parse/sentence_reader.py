@@ -38,6 +38,7 @@ from plateflow.parse.clauses import (
     _fold_wash_details,
     _mask_parens,
     _share_wash_object,
+    fronted_context,
     is_base_verb_start,
     split_clauses,
 )
@@ -568,6 +569,13 @@ class SentenceReader:
             for piece in listed:
                 self._process(piece, section)
             return
+        context = fronted_context(text)
+        if context is not None:
+            # "We usually set this up in a clear plate at RT: put ...": the preface is context
+            # (the plate it names holds what follows); the instruction after it is the step
+            if PLATE_RE.search(_mask_parens(context[0])):
+                ctx.plate_mentioned, ctx.tube_context = True, False
+            text = context[1]
         self.manual_here = False
         self.manual_parts: list[str] = []
         self.plate_dispense_here = False
@@ -1511,11 +1519,17 @@ class SentenceReader:
             return False  # prose without an instruction verb: reported, not guessed
         before = re.sub(r"^\s*(?:then|next|first|finally|after\s+that|afterwards|and)\b[\s,]*",
                         "", clause[:volume.start], flags=re.I).strip(" ,;:-")
-        label = clause[:volume.start].rstrip().endswith(":")
+        # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
+        # the wells, the liquid follows the volume
+        label = clause[:volume.start].rstrip().endswith((":", "=", "→", "->"))
         if before and not label and re.search(r"[A-Za-z]{2}", before):
             reagent = clean_phrase(before)
         else:
             reagent = clean_phrase(clause[volume.start:])
+            if label:
+                # "= 200 µL PBS only, evaporation barrier, no cells": the liquid, not remarks
+                reagent = re.sub(r"\s*\([^)]*\)|\s+only$", "",
+                                 re.split(r"\s*[,;]\s*", reagent)[0], flags=re.I).strip()
             if label and before and not reagent:
                 reagent = clean_phrase(before)
         reservoir = _RESERVOIR.search(clause)

@@ -24,9 +24,11 @@ _NAMES_GATE = re.compile(rf"\bwells?\s+{_WELL_ID}|(?<![\w/]){_WELL_ID}\s*(?:-|�
                          rf"and|:)\s*{_WELL_ID}")
 """Well names count only after "well(s)" or in a range or list: a lone "H2" may be H2O."""
 _LINE = re.compile(
-    r"\b(?:(?P<col>columns?|cols?\.?)\s+(?P<c>\d{1,2})(?:\s*(?:-|–|to|through|and|&)\s*"
-    r"(?P<c2>\d{1,2}))?|(?P<row>rows?)\s+(?P<r>[A-P])\b(?:\s*(?:-|–|to|through|and|&)\s*"
+    r"\b(?:(?P<col>columns?|cols?\.?)\s+(?P<c>\d{1,2})(?:\s*(?P<cj>-|–|to|through|and|&)\s*"
+    r"(?P<c2>\d{1,2}))?|(?P<row>rows?)\s+(?P<r>[A-P])\b(?:\s*(?P<rj>-|–|to|through|and|&)\s*"
     r"(?P<r2>[A-P])\b)?)", re.I)
+_PAIR = frozenset({"and", "&"})
+"""Joiners of two lines, not a range: "columns 1 and 12" is the two edge columns."""
 _PLATE_SIZE = re.compile(r"\b(96|384|1536)[\s-]?(?:well|wells)\b", re.I)
 
 
@@ -97,14 +99,23 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     for match in _LINE.finditer(text):
         if match.group("col"):
             first, last = int(match.group("c")), int(match.group("c2") or match.group("c"))
-            for column in range(min(first, last), max(first, last) + 1):
+            columns = (first, last) if (match.group("cj") or "").lower() in _PAIR else \
+                range(min(first, last), max(first, last) + 1)
+            for column in columns:
                 if 1 <= column <= grid.columns:
                     out += [f"{row}{column}" for row in letters]
         else:
             first, last = match.group("r").upper(), (match.group("r2") or match.group("r")).upper()
-            for row in range(ord(min(first, last)), ord(max(first, last)) + 1):
+            rows = (ord(first), ord(last)) if (match.group("rj") or "").lower() in _PAIR else \
+                range(ord(min(first, last)), ord(max(first, last)) + 1)
+            for row in rows:
                 if chr(row) in letters:
                     out += [f"{chr(row)}{column}" for column in range(1, grid.columns + 1)]
+    if not out and _reference_patterns()["edge_wells"].search(text):
+        # "edge wells = 150 µL water": the outer ring (an evaporation barrier, usually)
+        last_row = letters[-1]
+        out = [w for w in grid.wells() if w[0] in (letters[0], last_row)
+               or int(w[1:]) in (1, grid.columns)]
     return _unique(out)
 
 
@@ -113,7 +124,7 @@ def _reference_patterns() -> dict[str, re.Pattern[str]]:
     data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/wells.yaml").read_text("utf-8"))
     patterns = {}
-    for kind in ("same_wells", "remaining_wells"):
+    for kind in ("same_wells", "remaining_wells", "edge_wells"):
         phrases = sorted(data[kind], key=len, reverse=True)
         words = "|".join(r"\s+".join(map(re.escape, p.split())) for p in phrases)
         patterns[kind] = re.compile(rf"(?<!\w)(?:{words})(?!\w)", re.I)

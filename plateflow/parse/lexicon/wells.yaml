@@ -31,3 +31,14 @@ remaining_wells:   # every well of the plate that no earlier step named
   - autres puits
   - pocillos restantes
   - demás pocillos
+edge_wells:        # the outer ring of the plate (first and last row and column)
+  - outer wells
+  - the outer wells
+  - outermost wells
+  - edge wells
+  - the edge wells
+  - perimeter wells
+  - border wells
+  - wells on the edge
+  - wells around the edge
+  - the plate edge
