@@ -121,7 +121,8 @@ def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
 
 _AFTER_VOLUME_HEDGE = re.compile(
     r"^\s*,?\s*(?:or\s+so|or\s+thereabouts|or\s+more|or\s+less|more\s+or\s+less|"
-    r"give\s+or\s+take|-?ish|\(?\s*approx(?:imately|\.)?\s*\)?|roughly|at\s+most|at\s+least)\b\s*,?", re.I)
+    r"give\s+or\s+take|-?ish|\(?\s*approx(?:imately|\.)?\s*\)?|roughly|at\s+most|at\s+least)"
+    r"\b\s*,?", re.I)
 """A hedge after the volume ("250 µL or so of dye"): it names no liquid."""
 
 
