@@ -15,7 +15,7 @@ import re
 from plateflow.model.protocol import IncubateStep, ShakeStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.quantities import find_speeds
-from plateflow.parse.steps import DARK, SHAKING
+from plateflow.parse.steps import DARK, NOT_DARK, SHAKING
 
 _NO_SHAKING = re.compile(r"\b(?:no|without|not)\s+(?:\w+\s+)?(?:shak|agitat|mixing)", re.I)
 
@@ -41,9 +41,6 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
         ctx.remove_draft(draft)
 
 
-_NOT_DARK = re.compile(
-    r"\b(?:no\s+need|not\s+necessary|need\s+not|needn't|don't|do\s+not)\b[^.;]{0,25}"
-    r"(?:dark|light|foil)", re.I)
 _DARK_FILLER = re.compile(r"\b(?:and|then|keep|kept|keeping|store|the|plate|it|always|please|"
                           r"wells?|in|be|must|should|while|incubating|incubation|during)\b", re.I)
 
@@ -62,7 +59,7 @@ def darkness_of_the_sentence(ctx: ParseContext, text: str, start: int,
     """Put the incubation read from the sentence at ``start`` in the dark when the sentence
     says so anywhere; returns ``notes`` less the clauses that only said that."""
     incubations = [d.step for d in ctx.drafts_at(start) if isinstance(d.step, IncubateStep)]
-    if not incubations or not DARK.search(text) or _NOT_DARK.search(text):
+    if not incubations or not DARK.search(text) or NOT_DARK.search(text):
         return notes
     incubations[-1].dark = True
     return [note for note in notes if not is_darkness_note(note)]

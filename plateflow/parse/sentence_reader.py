@@ -1373,7 +1373,8 @@ class SentenceReader:
         if re.search(r"\b(?:instructions?|manual|certificate|protocol|datasheet|insert|label|"
                      r"section|sds|msds)\b", low):
             return False
-        if verb != "read" and not _READ_CUES.search(clause):
+        if verb != "read" and not _READ_CUES.search(clause) and not any(
+                w.role in {"excitation", "emission"} for w in find_wavelengths(clause)):
             self._manual_clause(verb, obj, clause)
             return False
         if verb in {"record", "quantify", "monitor"} and not re.search(
@@ -1514,14 +1515,15 @@ class SentenceReader:
 
     def _implicit_dispense(self, clause: str, volume) -> bool:
         ctx = self.ctx
-        if re.match(r"^\s*(?:the|this|these|those|it|they|we|you|i|there|he|she|our|my)\b",
-                    clause, re.I):
-            return False  # prose without an instruction verb: reported, not guessed
         before = re.sub(r"^\s*(?:then|next|first|finally|after\s+that|afterwards|and)\b[\s,]*",
                         "", clause[:volume.start], flags=re.I).strip(" ,;:-")
         # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
         # the wells, the liquid follows the volume
         label = clause[:volume.start].rstrip().endswith((":", "=", "→", "->"))
+        described = label and bool(line_wells(before.rstrip("=→>- ")))
+        if re.match(r"^\s*(?:the|this|these|those|it|they|we|you|i|there|he|she|our|my)\b",
+                    clause, re.I) and not described:
+            return False  # prose without an instruction verb: reported, not guessed
         if before and not label and re.search(r"[A-Za-z]{2}", before):
             reagent = clean_phrase(before)
         else:
@@ -1543,7 +1545,8 @@ class SentenceReader:
         if not reagent and self.group:
             reagent = self.group
         reagent = resolve_generic(reagent, ctx.subject)
-        step = build_dispense(clause, reagent, destination(clause) or clause, ctx.subject)
+        where = before if described else destination(clause) or clause
+        step = build_dispense(clause, reagent, where, ctx.subject)
         if reservoir and not step.from_layout:
             step.reservoir = int(reservoir.group(1))
         self._emit(step, clause)

@@ -53,6 +53,10 @@ DARK = re.compile(r"\bdark\b|protect\w*\s+from\s+(?:the\s+)?light|away\s+from\s+
                   r"(?:wrapped|covered)\s+(?:in|with)\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil|"
                   r"light[- ](?:protected|tight|proof)|shield\w*\s+from\s+light", re.I)
 """Words that put an incubation in the dark (also "keep dark", "foil-wrapped")."""
+NOT_DARK = re.compile(
+    r"\b(?:no\s+need|not\s+necessary|need\s+not|needn't|don't|do\s+not|without)\b[^.;]{0,25}"
+    r"(?:dark|light|foil)", re.I)
+"""'no need to keep it in the dark': the darkness words are negated."""
 _COVER = re.compile(r"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|adhesive\s+film)\b",
                     re.I)
 _UNCOVERED = re.compile(r"\buncovered\b|\bwithout\s+(?:a\s+|the\s+)?(?:lid|cover|seal)", re.I)
@@ -338,7 +342,7 @@ def build_incubate(clause: str, shaken: bool = False) -> IncubateStep:
         temperature_c=temperature.value if temperature else None,
         shake_rpm=speed,
         covered=False if _UNCOVERED.search(text) else True if _COVER.search(text) else None,
-        dark=bool(DARK.search(text)),
+        dark=bool(DARK.search(text)) and not NOT_DARK.search(text),
         warnings=warnings,
     )
 
