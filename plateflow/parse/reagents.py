@@ -119,6 +119,13 @@ def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
     return text
 
 
+_AFTER_VOLUME_HEDGE = re.compile(
+    r"^\s*,?\s*(?:or\s+so|or\s+thereabouts|or\s+more|or\s+less|more\s+or\s+less|"
+    r"give\s+or\s+take|-?ish|\(?\s*approx(?:imately|\.)?\s*\)?|roughly|at\s+most|at\s+least)"
+    r"\b\s*,?", re.I)
+"""A hedge after the volume ("250 µL or so of dye"): it names no liquid."""
+
+
 @short_text_cache()
 def clean_phrase(text: str) -> str:
     """A reagent phrase without leading volumes, determiners, concentrations or tails."""
@@ -128,7 +135,7 @@ def clean_phrase(text: str) -> str:
     for _ in range(2):
         volumes = [v for v in find_volumes(masked) if v.start <= 2]
         if volumes:
-            masked = masked[volumes[0].end:]
+            masked = _AFTER_VOLUME_HEDGE.sub("", masked[volumes[0].end:])
             tail = _PER_WELL_TAIL.match(masked)
             if tail:
                 masked = masked[tail.end():]
@@ -240,6 +247,13 @@ def reagent_key(name: str) -> str:
 _ASSAY_REAGENT = re.compile(r"\b(?:reagents?|substrates?|conjugates?|antibod(?:y|ies)|detection|"
                             r"stop|dyes?|developer|chromogen|tmb)\b", re.I)
 """Names of assay liquids that come from a reservoir, whichever wells they go to."""
+
+
+def is_assay_reagent(reagent: str) -> bool:
+    """True for an assay liquid drawn from a reservoir (substrate, conjugate, dye...), not a
+    layout liquid, whichever wells it goes to."""
+    text = _SAMPLE_NOT.sub(" ", reagent)
+    return bool(_ASSAY_REAGENT.search(text)) and not SAMPLE_WORDS.search(text)
 _OTHER_WELLS = re.compile(r"\b(?:cell|cells|treated|test|experimental|assay|reaction)\s+wells?\b",
                           re.I)
 """Wells that are no layout group of standards, samples, blanks or controls."""

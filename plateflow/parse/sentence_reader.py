@@ -38,6 +38,7 @@ from plateflow.parse.clauses import (
     _fold_wash_details,
     _mask_parens,
     _share_wash_object,
+    fronted_context,
     is_base_verb_start,
     split_clauses,
 )
@@ -48,11 +49,12 @@ from plateflow.parse.fragments import (
     one_action,
     without_tool,
 )
-from plateflow.parse.incubation import shaking_of_the_sentence
+from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import is_labware, names_only_labware, strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
+from plateflow.parse.per_layout import per_map
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -67,6 +69,7 @@ from plateflow.parse.read_cycles import (
     is_reading_object,
     read_times,
 )
+from plateflow.parse.read_settings import settings_warning
 from plateflow.parse.reagents import (
     SAMPLE_WORDS,
     clean_phrase,
@@ -566,6 +569,13 @@ class SentenceReader:
             for piece in listed:
                 self._process(piece, section)
             return
+        context = fronted_context(text)
+        if context is not None:
+            # "We usually set this up in a clear plate at RT: put ...": the preface is context
+            # (the plate it names holds what follows); the instruction after it is the step
+            if PLATE_RE.search(_mask_parens(context[0])):
+                ctx.plate_mentioned, ctx.tube_context = True, False
+            text = context[1]
         self.manual_here = False
         self.manual_parts: list[str] = []
         self.plate_dispense_here = False
@@ -617,6 +627,10 @@ class SentenceReader:
         self.title = _is_title(text, sentence)
         for clause in clauses:
             produced |= self._clause(clause, section)
+        if produced:  # "37 °C 2 h, protect from light": the darkness of that incubation
+            self.manual_parts = darkness_of_the_sentence(ctx, text, sentence.start,
+                                                         self.manual_parts)
+            self.manual_here = self.manual_here and bool(self.manual_parts)
         if self.manual_here:
             # a sentence that mixes plate work and preparation lists only the preparation
             self._add_manual("; ".join(self.manual_parts) if produced else text)
@@ -842,7 +856,8 @@ class SentenceReader:
         masked = _mask_parens(clause)
         # "a NEST 12 Well Reservoir" is a reservoir, whatever its name says about wells
         dest_masked = _RESERVOIR_NAME.sub(" reservoir", _mask_parens(dest))
-        plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause))
+        plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause)
+                     or line_wells(dest_masked) or per_map(masked))
         tube = bool(_TUBE_RE.search(dest_masked) or _TUBE_CUES.search(masked)
                     or _NOT_WELL_VOLUME.search(masked))
         if not dest.strip():
@@ -1358,7 +1373,8 @@ class SentenceReader:
         if re.search(r"\b(?:instructions?|manual|certificate|protocol|datasheet|insert|label|"
                      r"section|sds|msds)\b", low):
             return False
-        if verb != "read" and not _READ_CUES.search(clause):
+        if verb != "read" and not _READ_CUES.search(clause) and not any(
+                w.role in {"excitation", "emission"} for w in find_wavelengths(clause)):
             self._manual_clause(verb, obj, clause)
             return False
         if verb in {"record", "quantify", "monitor"} and not re.search(
@@ -1373,6 +1389,10 @@ class SentenceReader:
             r"\b(?:subtract|correct|reference|correction)\w*\b", c, re.I) and find_wavelengths(c)]
         text = clause + "".join(f"; reference {w.text} nm" for c in extra
                                 for w in find_wavelengths(c))
+        # "read the plate, excitation 544, emission 590": the roles stated in other clauses
+        text += "".join(f"; {w.role} {w.text} nm" for c in getattr(self, "clauses", [])
+                        if c != clause and c not in extra for w in find_wavelengths(c)
+                        if w.role in {"excitation", "emission"})
         waits = read_times(clause)
         if waits:
             # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's) temperature
@@ -1397,6 +1417,9 @@ class SentenceReader:
             if not (isinstance(last, IncubateStep) and last.duration_s == incubation.duration_s):
                 self._emit(incubation, clause)  # "read after 5 min": wait, then read
         step, named = build_read(text)
+        settings = settings_warning(getattr(self, "text", clause))
+        if settings:  # "bottom read, gain 60": no field holds them; the person sets them
+            step.warnings.append(settings)
         self._emit(step, clause, mode_named=named)
         return True
 
@@ -1492,16 +1515,23 @@ class SentenceReader:
 
     def _implicit_dispense(self, clause: str, volume) -> bool:
         ctx = self.ctx
-        if re.match(r"^\s*(?:the|this|these|those|it|they|we|you|i|there|he|she|our|my)\b",
-                    clause, re.I):
-            return False  # prose without an instruction verb: reported, not guessed
         before = re.sub(r"^\s*(?:then|next|first|finally|after\s+that|afterwards|and)\b[\s,]*",
                         "", clause[:volume.start], flags=re.I).strip(" ,;:-")
-        label = clause[:volume.start].rstrip().endswith(":")
+        # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
+        # the wells, the liquid follows the volume
+        label = clause[:volume.start].rstrip().endswith((":", "=", "→", "->"))
+        described = label and bool(line_wells(before.rstrip("=→>- ")))
+        if re.match(r"^\s*(?:the|this|these|those|it|they|we|you|i|there|he|she|our|my)\b",
+                    clause, re.I) and not described:
+            return False  # prose without an instruction verb: reported, not guessed
         if before and not label and re.search(r"[A-Za-z]{2}", before):
             reagent = clean_phrase(before)
         else:
             reagent = clean_phrase(clause[volume.start:])
+            if label:
+                # "= 200 µL PBS only, evaporation barrier, no cells": the liquid, not remarks
+                reagent = re.sub(r"\s*\([^)]*\)|\s+only$", "",
+                                 re.split(r"\s*[,;]\s*", reagent)[0], flags=re.I).strip()
             if label and before and not reagent:
                 reagent = clean_phrase(before)
         reservoir = _RESERVOIR.search(clause)
@@ -1515,7 +1545,8 @@ class SentenceReader:
         if not reagent and self.group:
             reagent = self.group
         reagent = resolve_generic(reagent, ctx.subject)
-        step = build_dispense(clause, reagent, destination(clause) or clause, ctx.subject)
+        where = before if described else destination(clause) or clause
+        step = build_dispense(clause, reagent, where, ctx.subject)
         if reservoir and not step.from_layout:
             step.reservoir = int(reservoir.group(1))
         self._emit(step, clause)
