@@ -165,8 +165,9 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                     if step.mix_cycles:
                         fresh_tips(ctx, head, liquid)  # never back to the reservoir after a mix
                 # Into liquid the tip goes no lower than the top of the well, so that it
-                # comes back to the source clean (a later trip lands on the first one).
-                above = any(ctx.volume(w) > EPSILON for w in group)
+                # comes back to the source clean (a later trip lands on the first one);
+                # so into emptied (washed) wells too: they keep a film of what they held.
+                above = any(ctx.volume(w) > EPSILON or w in ctx.touched for w in group)
                 if above:
                     tips.dirty(ctx, head)  # 'reuse' keeps only tips that met empty wells
                 plate = PlateWells(wells=group)

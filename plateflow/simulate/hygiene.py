@@ -8,6 +8,10 @@ draws from.  A sequence planned with the ``seed`` wash policy (the paper's Fig. 
 does this on purpose; there each return is counted and reported as a warning
 instead of a rejection.
 
+A well that held another liquid earlier and was emptied (washed wells) still carries
+a film of it: a tip that dispenses into it from the bottom touches that residue and is
+as dirty as one that went into liquid (:func:`touch_residue`).
+
 Dry wells: a well that held liquid and was emptied stands dry until the next
 addition; the longest such time (on the run clock, command durations included) is
 part of the result, because wells of an ELISA must not dry between steps.
@@ -15,7 +19,7 @@ part of the result, because wells of an ELISA must not dry between steps.
 
 from __future__ import annotations
 
-from plateflow.simulate.state import RobotState
+from plateflow.simulate.state import RobotState, Vessel
 
 
 class HygieneError(Exception):
@@ -28,6 +32,22 @@ def touch(state: RobotState, tips: list[int], what: str, index: int) -> None:
     for tip in tips:
         if tip not in dirt:
             dirt[tip] = (what, index)
+
+
+def touch_residue(state: RobotState, tips: list[int], contents: list[Vessel],
+                  wells: list[str], vessels: list[Vessel], index: int) -> None:
+    """Tips dispensing from the bottom into emptied wells touch what those wells held.
+
+    A well is residue-laden when its ledger shows a liquid the tip does not carry (what
+    was washed or emptied out of it); the tip that met it may not enter a source again.
+    """
+    carried = {liquid for tip in contents for liquid in tip.parts}
+    for well, vessel in zip(wells, vessels, strict=True):
+        held = {e.liquid for e in vessel.entries if e.kind == "add"} - carried
+        if held:
+            touch(state, tips, f"the residue of {sorted(held)[0]} in emptied well {well} "
+                  "(dispensed from the bottom)", index)
+            return
 
 
 def check_source(state: RobotState, tips: list[int], position: int, liquid: str,

@@ -371,6 +371,8 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
             into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
             hygiene.touch(state, head.tips, f"the liquid in well {into} (dispensed from "
                           "below its surface)", index)
+        elif not command.above:
+            hygiene.touch_residue(state, head.tips, head.contents, wells, vessels, index)
         for well, vessel, tip in zip(wells, vessels, head.contents, strict=True):
             hygiene.refilled(state, well, end, step)
             parts = tip.pour(vessel, volume)
