@@ -123,6 +123,10 @@ class IncubateStep(_Step):
         default=None, description="True when the text says to cover or seal the plate."
     )
     dark: bool = False
+    atmosphere: str | None = Field(
+        default=None,
+        description="The cell-culture incubator or atmosphere the text names (\"5% CO2\", "
+                    "\"humidified incubator\"): the plate leaves the deck for it at a pause.")
 
 
 class ShakeStep(_Step):

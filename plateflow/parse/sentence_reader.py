@@ -32,6 +32,7 @@ from plateflow.model.protocol import (
 )
 from plateflow.model.quantities import resolve
 from plateflow.parse.abbreviations import expand_abbreviation
+from plateflow.parse.atmosphere import atmosphere_of_the_sentence
 from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
     _colon_list,
@@ -634,6 +635,7 @@ class SentenceReader:
         mix_after_dispense(ctx, text, sentence.start)
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
+            atmosphere_of_the_sentence(ctx, text, sentence.start)
         if not produced:
             self._late_volume(text, sentence)
         if not produced and not self.manual_here:

@@ -1,0 +1,56 @@
+"""Cell-culture incubations (tier 5): "37 °C, 5% CO2, 24 h" runs in the lab's incubator.
+
+The deck's heating plate or temperature module holds a temperature but no CO2 atmosphere
+or humidity, and a day on the open deck would dry the wells and kill the cells.  An
+incubation whose text names a CO2 atmosphere or a cell-culture incubator
+(``IncubateStep.atmosphere``, read with ``parse/lexicon/incubators.yaml``) becomes a
+PAUSE: the user moves the plate into the incubator for the stated time and brings it
+back, and an assumption line says so on the console.  The robot's clock does not run
+the incubation (the person does), so the plan never holds the plate on the deck for it.
+"""
+
+from __future__ import annotations
+
+from plateflow.compile import rules
+from plateflow.compile.context import CompileContext
+from plateflow.model.commands import Pause
+from plateflow.model.protocol import IncubateStep
+from plateflow.model.quantities import Range
+
+INCUBATOR_SOURCE = "cell-culture incubator"
+"""``Assumption.source`` of an incubation handed to the lab's incubator."""
+
+
+def _span(seconds: float) -> str:
+    """``86400`` -> ``24 h``, ``5400`` -> ``1 h 30 min``, ``90`` -> ``1 min 30 s``."""
+    whole = round(seconds)
+    hours, rest = divmod(whole, 3600)
+    minutes, secs = divmod(rest, 60)
+    parts = [f"{n} {unit}" for n, unit in ((hours, "h"), (minutes, "min"), (secs, "s")) if n]
+    return " ".join(parts) or "0 s"
+
+
+def _temperature(stated: float | Range | None) -> str:
+    if stated is None:
+        return ""
+    if isinstance(stated, Range):
+        return f" at {stated.min:g}-{stated.max:g} °C"
+    return f" at {stated:g} °C"
+
+
+def in_the_incubator(ctx: CompileContext, step: IncubateStep, seconds: float,
+                     stated: float | Range | None) -> None:
+    """The plate goes to the cell-culture incubator at a pause for ``seconds``."""
+    named = step.atmosphere or "CO2 incubator"
+    parts = named.split(", ")
+    kind = next((p for p in parts if "incubator" in p.lower()), "CO2 incubator")
+    rest = [p for p in parts if p != kind]
+    where = f"{kind} ({', '.join(rest)})" if rest else kind
+    time = _span(seconds)
+    message = (f"Move the plate into the {where}{_temperature(stated)} for {time}, then "
+               "bring it back onto the deck and continue")
+    ctx.emit(Pause, rules.INCUBATE, message=message)
+    ctx.assume("atmosphere", named, "",
+               f"the text names {named}: the deck has no CO2 incubator, so the run pauses "
+               f"and the user incubates the plate in the {where} for {time} (a step by "
+               "hand)", source=INCUBATOR_SOURCE)

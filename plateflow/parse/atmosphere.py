@@ -1,0 +1,51 @@
+"""Cell-culture incubations: "37 °C, 5% CO2, 24 h", "in a humidified incubator overnight".
+
+An incubation whose sentence names a CO2 atmosphere or a cell-culture incubator
+(``lexicon/incubators.yaml``) cannot run on the deck: :func:`atmosphere_of_the_sentence`
+records what the text says in ``IncubateStep.atmosphere``, and the compiler sends the
+plate to the incubator at a pause (``compile/environment.py``).
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+import yaml
+
+from plateflow.model.protocol import IncubateStep
+from plateflow.parse.context import ParseContext
+
+_PERCENT = r"(?:\d+(?:[.,]\d+)?\s*%\s*(?:\(v/v\)\s*)?)?"
+
+
+@cache
+def _pattern() -> re.Pattern[str]:
+    data = yaml.safe_load((resources.files("plateflow.parse.lexicon") / "incubators.yaml")
+                          .read_text("utf-8"))
+    phrases = sorted(data["incubator"] + data["atmosphere"], key=len, reverse=True)
+    words = "|".join(r"[\s-]*".join(re.escape(w) for w in re.split(r"[\s-]+", p))
+                     for p in phrases)
+    return re.compile(rf"(?<![a-z0-9]){_PERCENT}(?:{words})(?![a-z0-9])"
+                      r"(?!\s*-?\s*(?:free|independent|less)\b)", re.I)  # CO2-free media
+
+
+def incubator_named(text: str) -> str | None:
+    """The cell-culture incubator or atmosphere ``text`` names, as written, or None."""
+    found: list[str] = []
+    for match in _pattern().finditer(text):  # "a humidified incubator with 5% CO2": both
+        said = " ".join(match.group(0).split())
+        if said.lower() not in (f.lower() for f in found):
+            found.append(said)
+    return ", ".join(found) or None
+
+
+def atmosphere_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
+    """Give the incubation read from the sentence at ``start`` the incubator it names."""
+    named = incubator_named(text)
+    if named is None:
+        return
+    for draft in ctx.drafts_at(start):
+        if isinstance(draft.step, IncubateStep) and draft.step.atmosphere is None:
+            draft.step.atmosphere = named
