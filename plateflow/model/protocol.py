@@ -149,6 +149,12 @@ class ReadStep(_Step):
     reference_nm: list[float] = Field(default_factory=list)
     excitation_nm: float | None = None
     emission_nm: float | None = None
+    within_s: Amount | None = Field(
+        default=None, description="The read must end within this many seconds of an earlier "
+        "step (\"read within 10 minutes of adding the stop solution\").")
+    within_of: str | None = Field(
+        default=None, description="What that time counts from, as the text names it (\"the "
+        "stop solution\"); None: the last addition before the read.")
 
 
 class LidStep(_Step):

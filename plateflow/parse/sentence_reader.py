@@ -32,7 +32,6 @@ from plateflow.model.protocol import (
 )
 from plateflow.model.quantities import resolve
 from plateflow.parse.abbreviations import expand_abbreviation
-from plateflow.parse.atmosphere import atmosphere_of_the_sentence
 from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
     _colon_list,
@@ -54,6 +53,7 @@ from plateflow.parse.labware import is_labware, names_only_labware, strip_fronte
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
+from plateflow.parse.plan_cues import plan_cues_of_the_sentence
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -635,7 +635,7 @@ class SentenceReader:
         mix_after_dispense(ctx, text, sentence.start)
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
-            atmosphere_of_the_sentence(ctx, text, sentence.start)
+            plan_cues_of_the_sentence(ctx, text, sentence.start)
         if not produced:
             self._late_volume(text, sentence)
         if not produced and not self.manual_here:

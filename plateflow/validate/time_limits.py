@@ -1,0 +1,112 @@
+"""Time limits between steps, checked on the plan's own clock (check ``plan.time_limit``).
+
+A read the text limits ("within 10 minutes of adding the stop solution",
+``ReadStep.within_s``) is timed from the first dispense of the step it names (the last
+addition before the read when it names none) to the end of the read's last well, with
+the platform's command durations as the simulator counts them.  Over the limit is an
+error; a PAUSE for a person in between is a warning, because the plan's clock cannot
+know how long the person takes.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.commands import CommandSequence
+from plateflow.model.platform import Platform
+from plateflow.model.protocol import DispenseStep, ReadStep, StructuredProtocol
+from plateflow.model.quantities import resolve
+from plateflow.validate.findings import Finding, Location
+
+CHECK = "plan.time_limit"
+_FILLER = {"the", "adding", "addition", "of", "reaction", "solution", "reagent", "each",
+           "well", "wells", "to", "plate"}
+
+
+def command_times(sequence: CommandSequence, platform: Platform) -> list[tuple[float, float]]:
+    """(start, end) run time (s) of every command, as the simulator's clock counts it."""
+    durations = platform.durations_s
+    times: list[tuple[float, float]] = []
+    now = 0.0
+    for command in sequence.commands:
+        start = now
+        if command.op == "WAIT":
+            now += command.seconds
+        now += durations.get(command.op, 0.0)
+        times.append((start, now))
+    return times
+
+
+def _stems(text: str) -> set[str]:
+    return {w[:4] for w in re.findall(r"[a-z0-9]+", text.lower()) if w not in _FILLER}
+
+
+def _origin(protocol: StructuredProtocol, read: int, named: str | None) -> int | None:
+    """The step the limit counts from: the last addition before ``read`` that ``named``
+    names (by word stems: "stopping" names "stop solution"), else the last addition."""
+    additions = [i for i in range(read) if isinstance(protocol.instrument[i], DispenseStep)]
+    if named:
+        wanted = _stems(named)
+        for i in reversed(additions):
+            step = protocol.instrument[i]
+            assert isinstance(step, DispenseStep)
+            if wanted & _stems(step.reagent):
+                return i
+    return additions[-1] if additions else None
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 60:.1f} min" if seconds < 3600 else f"{seconds / 3600:.2f} h"
+
+
+def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequence,
+                      platform: Platform) -> list[Finding]:
+    """One finding per read whose stated time limit the plan exceeds or cannot promise."""
+    if protocol is None:
+        return []
+    times: list[tuple[float, float]] | None = None
+    findings: list[Finding] = []
+    for r, read in enumerate(protocol.instrument):
+        limit = resolve(read.within_s) if isinstance(read, ReadStep) else None
+        if limit is None:
+            continue
+        assert isinstance(read, ReadStep)
+        origin = _origin(protocol, r, read.within_of)
+        said = f"within {_minutes(limit)}" + (f" of {read.within_of}" if read.within_of else "")
+        if origin is None:
+            findings.append(Finding(
+                criterion="execution_order", severity="warning", check=CHECK,
+                location=Location(step=r),
+                message=f"the read is to be done {said}, but no addition before it is the "
+                        "step that time counts from",
+                fix="name the step the time counts from, e.g. 'within 10 min of adding the "
+                    "stop solution'"))
+            continue
+        commands = sequence.commands
+        first = next((i for i, c in enumerate(commands) if c.step == origin
+                      and c.op in ("DISPENSE", "PAUSE")), None)
+        last = max((i for i, c in enumerate(commands) if c.step == r
+                    and c.op == "ANALYZER_START"), default=None)
+        if first is None or last is None:
+            continue
+        times = times or command_times(sequence, platform)
+        span = times[last][1] - times[first][0]
+        steps = f"from step [{origin + 1}] to the read at step [{r + 1}]"
+        pauses = [i for i in range(first + 1, last) if commands[i].op == "PAUSE"]
+        if span > limit:
+            findings.append(Finding(
+                criterion="execution_order", check=CHECK, location=Location(step=r),
+                message=f"the text reads {said}; the plan takes {_minutes(span)} {steps} "
+                        "(first dispense to the last well read)",
+                fix="dispense the earlier step with a wider head or fewer trips, or read "
+                    "sooner; the limit is the kit's, not the robot's"))
+        elif pauses:
+            findings.append(Finding(
+                criterion="execution_order", severity="warning", check=CHECK,
+                location=Location(step=r, command=pauses[0]),
+                message=f"the text reads {said}; a pause for a person stands {steps}, so "
+                        f"the plan's {_minutes(span)} does not count the time the person "
+                        "takes",
+                fix="move the by-hand work before that step, or acknowledge that the "
+                    "person continues at once"))
+    return findings
