@@ -121,8 +121,9 @@ def _fig5_like() -> tuple[StructuredProtocol, PlateLayout]:
 def test_a_changed_volume_in_an_opentrons_script_is_caught_by_the_ledger_comparison():
     steps, layout = _fig5_like()
     result = build_export(steps, layout, "opentrons-ot2")
-    tampered, count = re.subn(r"dispense\(50, plate\['A2'\]\)", "dispense(40, plate['A2'])",
-                              result.script, count=1)
+    # (from above: the substrate goes into washed wells, which keep a film of the buffer)
+    tampered, count = re.subn(r"dispense\(50, (plate\['A2'\](?:\.top\(\))?)\)",
+                              r"dispense(40, \1)", result.script, count=1)
     assert count == 1
     ledger = ot.ledger_from_events(ot.simulate_script(tampered), result.plan)
     problems = compare_ledgers(result.plan.simulation.wells, ledger, name="opentrons")
