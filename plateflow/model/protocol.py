@@ -123,6 +123,10 @@ class IncubateStep(_Step):
         default=None, description="True when the text says to cover or seal the plate."
     )
     dark: bool = False
+    atmosphere: str | None = Field(
+        default=None,
+        description="The cell-culture incubator or atmosphere the text names (\"5% CO2\", "
+                    "\"humidified incubator\"): the plate leaves the deck for it at a pause.")
 
 
 class ShakeStep(_Step):
@@ -145,6 +149,12 @@ class ReadStep(_Step):
     reference_nm: list[float] = Field(default_factory=list)
     excitation_nm: float | None = None
     emission_nm: float | None = None
+    within_s: Amount | None = Field(
+        default=None, description="The read must end within this many seconds of an earlier "
+        "step (\"read within 10 minutes of adding the stop solution\").")
+    within_of: str | None = Field(
+        default=None, description="What that time counts from, as the text names it (\"the "
+        "stop solution\"); None: the last addition before the read.")
 
 
 class LidStep(_Step):

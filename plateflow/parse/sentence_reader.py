@@ -55,6 +55,7 @@ from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.per_layout import per_map
+from plateflow.parse.plan_cues import plan_cues_of_the_sentence
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -648,6 +649,7 @@ class SentenceReader:
         mix_after_dispense(ctx, text, sentence.start)
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
+            plan_cues_of_the_sentence(ctx, text, sentence.start)
         if not produced:
             self._late_volume(text, sentence)
         if not produced and not self.manual_here:
