@@ -110,6 +110,8 @@ def group_selection(destination: str) -> WellSelection | str | None:
         return None
     if len(include) == 1 and not _is_group(include[0]):
         return include[0][0]
+    if not any(_is_group(pair) for pair in include):
+        return None  # roles only ("the standard and sample wells"): the role rules decide
     return _selection(include, [], match.group(0))
 
 

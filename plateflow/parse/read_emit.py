@@ -1,0 +1,65 @@
+"""Turning a clause into a draft step: one part of the sentence reader
+(:class:`~plateflow.parse.sentence_reader.SentenceReader`).
+"""
+
+from __future__ import annotations
+
+from plateflow.model.protocol import (
+    DispenseStep,
+    RemoveStep,
+    TransferStep,
+    WashStep,
+)
+from plateflow.parse.clauses import (
+    _mask_parens,
+)
+from plateflow.parse.context import Draft
+from plateflow.parse.read_patterns import (
+    PLATE_RE,
+    destination,
+)
+from plateflow.parse.wells import line_wells, well_reference
+
+
+class StepEmitter:
+    """Turning a clause into a draft step: the draft with its span and flags, and the explicit
+    wells it aims at. A mixin of the sentence reader; it uses the reader's ``ctx``,
+    ``span``, ``sentence`` and its clause helpers.
+    """
+
+    def _emit(self, step, clause: str, **flags) -> Draft:
+        step.span = self.span
+        if isinstance(step, DispenseStep | RemoveStep | WashStep):
+            self._aim(step, clause)
+        elif isinstance(step, TransferStep) and step.targets:
+            self.ctx.last_wells = list(step.targets)
+            self.ctx.named_wells.update(step.targets)
+        flags.setdefault("title", getattr(self, "title", False))
+        draft = Draft(step=step, span=self.span, clause=clause,
+                      plate_cue=bool(PLATE_RE.search(_mask_parens(clause))),
+                      block=self.sentence.block, **flags)
+        self.ctx.add_draft(draft)
+        self.ctx.tube_context = False
+        return draft
+
+    def _aim(self, step, clause: str) -> None:
+        """Explicit wells of a step: named ("wells B2-G11", "row B", "columns 1-2") or
+        referred to ("the same wells": the last step's; "the remaining wells": the plate's
+        wells no step named yet)."""
+        ctx = self.ctx
+        wells = step.target if isinstance(step.target, list) else []
+        if not wells:
+            where = _mask_parens(clause)
+            if isinstance(step, DispenseStep):
+                where = destination(where) or where
+            wells = line_wells(where, ctx.grid)
+            reference = well_reference(where) if not wells else None
+            if reference == "same":
+                wells = list(ctx.last_wells)
+            elif reference == "remaining" and ctx.named_wells:
+                wells = [w for w in ctx.grid.wells() if w not in ctx.named_wells]
+        wells = [w for w in wells if ctx.grid.holds(w)]
+        if wells:
+            step.target = wells
+            ctx.last_wells = wells
+            ctx.named_wells.update(wells)

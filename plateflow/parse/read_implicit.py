@@ -1,0 +1,239 @@
+"""Sentences with no verb of their own: one part of the sentence reader
+(:class:`~plateflow.parse.sentence_reader.SentenceReader`).
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import (
+    DispenseStep,
+)
+from plateflow.model.quantities import resolve
+from plateflow.parse.abbreviations import expand_abbreviation
+from plateflow.parse.clauses import (
+    _mask_parens,
+)
+from plateflow.parse.quantities import (
+    find_durations,
+    find_temperatures,
+    find_volumes,
+    find_wavelengths,
+)
+from plateflow.parse.read_patterns import (
+    _DECK_HOLD,
+    _MODAL,
+    _PERSONAL_PROSE,
+    _READ_CUES,
+    _RECIPE_TABLE,
+    _RESERVOIR,
+    _SUBORDINATE,
+    _TUBE_CUES,
+    _TUBE_RE,
+    PLATE_RE,
+    _short,
+    destination,
+)
+from plateflow.parse.reagents import (
+    clean_phrase,
+    resolve_generic,
+    sample_like_target,
+)
+from plateflow.parse.segment import Sentence
+from plateflow.parse.steps import (
+    build_dispense,
+    build_incubate,
+    build_read,
+    build_shake,
+    build_wash,
+)
+from plateflow.parse.tables import _column_roles, _row_sentence
+from plateflow.parse.wells import line_wells
+
+
+class ImplicitSteps:
+    """Sentences with no verb of their own: implicit dispenses, nominal washes, late volumes,
+    verbless lines and table rows. A mixin of the sentence reader; it uses the reader's
+    ``ctx``, ``span``, ``sentence`` and its clause helpers.
+    """
+
+    # --- sentences without a verb ----------------------------------------------------------
+
+    def _implicit(self, clause: str, section: str) -> bool:
+        """A clause with no verb: "50 µL TMB, 30 min RT", "37 °C, 60 min", "A595", "x3 washes".
+
+        Terse notes leave the verb out; the quantities say what is meant.  Only once
+        something is on the plate (or the clause names the wells), never in
+        preparation sections, and never for descriptive text (modal verbs, storage).
+        """
+        ctx = self.ctx
+        heading = self.sentence.heading or ""
+        if section in {"manual", "manual_tag"} or self.manual_here or getattr(
+                self, "recipe_rows", False) or (_RECIPE_TABLE.search(heading) and re.search(
+                    r"\b(?:prepar\w*|make|mak\w+|combin\w*|mix|tubes?|vials?)\b", heading, re.I)):
+            return False  # "we prepare 600 µL, a 100 µL extra": quantities of the preparation
+        masked = _mask_parens(clause)
+        if _MODAL.search(masked) or _TUBE_CUES.search(masked) or (
+                _TUBE_RE.search(masked) and not PLATE_RE.search(masked)):
+            return False
+        if re.match(r"^\s*(?:a\s+)?total\b", clause, re.I) or _SUBORDINATE.match(clause):
+            return False
+        first_volume = find_volumes(masked)
+        if _PERSONAL_PROSE.search(masked[:first_volume[0].start] if first_volume else masked):
+            return False  # "In this case, we prepare 600 µL": prose with its own verb
+        volumes = [v for v in find_volumes(masked) if v.per != "other"
+                   and (resolve(v.value) or 0) <= 1000]
+        on_plate = ctx.plate_phase or ctx.plate_mentioned or bool(PLATE_RE.search(masked))
+        if volumes and (on_plate or volumes[0].per == "well"):
+            return self._implicit_dispense(clause, volumes[0])
+        if not ctx.plate_phase:
+            return False
+        waves = find_wavelengths(clause)
+        if waves and (re.fullmatch(r"[\s,;.:()-]*(?:OD|A|Abs\.?)?\s?\d{3}[\s\w,;.:()/-]*", masked)
+                      or _READ_CUES.search(clause) or re.search(r"\bread", clause, re.I)):
+            if not re.search(r"\b(?:also\s+work|acceptable|alternatively|instead|between|capable|"
+                             r"able\s+to|suitable|compatible|equipped)\b", clause, re.I):
+                step, named = build_read(clause)
+                self._emit(step, clause, mode_named=named)
+                return True
+            return False
+        durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800]
+        temperatures = find_temperatures(masked)
+        if durations or temperatures:
+            if temperatures and not durations and not re.search(
+                    r"incubat|shak|heat|plate|rpm|dark|cover|seal|lid", clause, re.I):
+                return False
+            if temperatures and not durations and _DECK_HOLD.search(clause) and not re.search(
+                    r"incubat|shak|rpm|dark", clause, re.I):
+                return False  # "plate back on the temperature module, kept at 23 °C": deck state
+            if re.search(r"\bshak|\bmix|orbital|agitat", clause, re.I) and not temperatures:
+                self._emit(build_shake(clause), clause)  # "orbital shake 30 s at 300 rpm"
+                return True
+            self._emit(build_incubate(clause), clause)
+            self._nominal_wash(clause)
+            return True
+        return self._nominal_wash(clause)
+
+    def _implicit_dispense(self, clause: str, volume) -> bool:
+        ctx = self.ctx
+        before = re.sub(r"^\s*(?:then|next|first|finally|after\s+that|afterwards|and)\b[\s,]*",
+                        "", clause[:volume.start], flags=re.I).strip(" ,;:-")
+        # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
+        # the wells, the liquid follows the volume
+        label = clause[:volume.start].rstrip().endswith((":", "=", "→", "->"))
+        described = label and bool(line_wells(before.rstrip("=→>- ")))
+        if re.match(r"^\s*(?:the|this|these|those|it|they|we|you|i|there|he|she|our|my)\b",
+                    clause, re.I) and not described:
+            return False  # prose without an instruction verb: reported, not guessed
+        if before and not label and re.search(r"[A-Za-z]{2}", before):
+            reagent = clean_phrase(before)
+        else:
+            reagent = clean_phrase(clause[volume.start:])
+            if label:
+                # "= 200 µL PBS only, evaporation barrier, no cells": the liquid, not remarks
+                reagent = re.sub(r"\s*\([^)]*\)|\s+only$", "",
+                                 re.split(r"\s*[,;]\s*", reagent)[0], flags=re.I).strip()
+            if label and before and not reagent:
+                reagent = clean_phrase(before)
+        reservoir = _RESERVOIR.search(clause)
+        if reservoir:
+            named = ctx.explicit_reservoirs.get(int(reservoir.group(1)))
+            if named and (not reagent or re.match(r"^(?:from\s+)?R?\d", reagent)):
+                reagent = named
+        if re.fullmatch(r"(?:from\s+)?R\d{1,2}|(?:into\s+)?(?:all\s+)?(?:used\s+)?wells?", reagent,
+                        re.I):
+            reagent = ""
+        if not reagent and self.group:
+            reagent = self.group
+        reagent = resolve_generic(reagent, ctx.subject)
+        where = before if described else destination(clause) or clause
+        step = build_dispense(clause, reagent, where, ctx.subject)
+        if reservoir and not step.from_layout:
+            step.reservoir = int(reservoir.group(1))
+        self._emit(step, clause)
+        ctx.plate_phase = True
+        self.plate_dispense_here = True
+        rest = clause[volume.end:]
+        if find_durations(_mask_parens(rest)) or (
+                find_temperatures(rest) and re.search(r"incubat|shak|rpm|dark", rest, re.I)):
+            self._emit(build_incubate(rest), rest)
+        self._nominal_wash(rest)
+        return True
+
+    def _nominal_wash(self, clause: str) -> bool:
+        """"... and the same four washes" / "3 washes": a wash named by its count."""
+        match = re.search(r"\b(?P<same>the\s+same\s+)?(?P<n>\d+|one|two|three|four|five|six|"
+                          r"seven|eight|nine|ten)\s+(?:more\s+)?(?:washes|wash\s+cycles|rinses)\b",
+                          clause, re.I)
+        if not match:
+            return False
+        step, info = build_wash(clause[match.start():])
+        self._emit(step, clause, inherit=bool(match.group("same")), named=info["named"])
+        return True
+
+    def _late_volume(self, text: str, sentence: Sentence) -> None:
+        """"Incubate in X for 2 h. I do 1/10 dilutions (50 ul/well)": the volume comes later."""
+        per_well = [v for v in find_volumes(text) if v.per == "well"]
+        if not per_well:
+            return
+        for draft in reversed(self.ctx.drafts[-3:]):
+            if draft.span.start >= sentence.start:
+                continue
+            step = draft.step
+            if isinstance(step, DispenseStep):
+                if step.volume_ul is None and draft.block == sentence.block:
+                    step.volume_ul = per_well[0].value
+                    step.warnings = [w for w in step.warnings if not w.startswith("no volume")]
+                    step.warnings.append(f"volume taken from the next sentence: {per_well[0].text}")
+                return
+
+    def _verbless(self, text: str) -> None:
+        masked = _mask_parens(text)
+        if find_volumes(masked) and PLATE_RE.search(masked) and not re.match(
+                r"^\s*(?:a\s+)?total\b", text, re.I):
+            if self.ctx.drafts_at(self.sentence.start):
+                return
+            self.ctx.warn(f"line {self.sentence.line}: this sentence names a volume and the "
+                          f"plate but was not read as a step: '{_short(text)}' (write it as an "
+                          "instruction, e.g. 'Add 100 µL of X to each well')")
+
+    # --- tables -------------------------------------------------------------------------------
+
+    def _table_row(self, sentence: Sentence, section: str) -> str | None:
+        """A table row: a step-table row becomes a sentence; a pipetting row a dispense."""
+        ctx = self.ctx
+        cells = [self.clean(c) for c in sentence.cells]
+        if len(cells) < 2 or section == "none":
+            return None
+        roles = _column_roles(cells)
+        if roles is not None:
+            ctx.table_columns = roles
+            return None
+        if ctx.table_columns and "action" in ctx.table_columns.values():
+            return _row_sentence(cells, ctx.table_columns)
+        label = cells[0]
+        unit = re.search(r"\(\s*(µ|μ|u)?[lL]\s*\)|\b(?:µ|μ|u)[lL]\b|\bvolume\b", label)
+        numbers = []
+        for cell in cells[1:]:
+            try:
+                numbers.append(float(cell.replace(",", ".")))
+            except ValueError:
+                numbers = []
+                break
+        if not unit or not numbers or not (ctx.table_dispense or ctx.plate_phase):
+            return None
+        reagent = expand_abbreviation(clean_phrase(re.sub(r"\(.*?\)", "", label)), ctx.words)
+        positive = [n for n in numbers if n > 0]
+        target = sample_like_target(reagent)
+        step = DispenseStep(reagent=reagent or "unnamed reagent",
+                            target=target or "all", from_layout=target is not None)
+        if positive and len(set(positive)) == 1:
+            step.volume_ul = positive[0]
+        else:
+            low, high = (min(positive), max(positive)) if positive else (0, 0)
+            step.warnings.append(
+                f"the table gives different volumes per well ({low:g} to {high:g} µL); "
+                "no single volume can be used: split the step by well or give it in the layout")
+        self._emit(step, sentence.raw)
+        ctx.plate_phase = True
+        return None

@@ -1,0 +1,379 @@
+"""Clauses that move liquid: one part of the sentence reader
+(:class:`~plateflow.parse.sentence_reader.SentenceReader`).
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import (
+    DispenseStep,
+)
+from plateflow.model.quantities import resolve
+from plateflow.parse.clauses import (
+    _mask_parens,
+)
+from plateflow.parse.fragments import (
+    FROM_SOURCE,
+    OFF_PLATE_SOURCE,
+    without_tool,
+)
+from plateflow.parse.labware import is_labware, names_only_labware
+from plateflow.parse.per_layout import per_map
+from plateflow.parse.quantities import (
+    find_durations,
+    find_temperatures,
+    find_volumes,
+)
+from plateflow.parse.read_patterns import (
+    _DEVICE_OBJECT,
+    _INTO_RESERVOIR,
+    _INTO_VOLUME_OF,
+    _LID_WORDS,
+    _LIQUID_DESTINATION,
+    _LIQUID_INTO_PLATE,
+    _MEDIUM_FROM_CELLS,
+    _MIX_RATIO,
+    _NOT_LIQUID,
+    _NOT_WELL_VOLUME,
+    _PER_WELL,
+    _PICKUP,
+    _PLATE_INSTRUMENT,
+    _REAGENT_HEAD,
+    _RESERVOIR,
+    _RESERVOIR_NAME,
+    _STOP_REAGENT,
+    _TUBE_CUES,
+    _TUBE_RE,
+    _WELLS_OBJECT,
+    PLATE_RE,
+    destination,
+)
+from plateflow.parse.reagents import (
+    clean_phrase,
+    is_generic,
+    is_reagent_phrase,
+    resolve_generic,
+)
+from plateflow.parse.steps import (
+    build_dispense,
+    build_incubate,
+    build_remove,
+    build_transfer,
+)
+from plateflow.parse.verbs import ACTIONS, clause_verb
+from plateflow.parse.vessels import is_replicate_note
+from plateflow.parse.wells import line_wells
+
+
+class LiquidSteps:
+    """Clauses that move liquid: add, coat, block, stop, develop, place, transfer, remove, pour,
+    tap. A mixin of the sentence reader; it uses the reader's ``ctx``, ``span``,
+    ``sentence`` and its clause helpers.
+    """
+
+    def _on_plate(self, clause: str) -> bool:
+        """Waiting/mixing/emptying/reading only make sense once liquid is on the plate."""
+        ctx = self.ctx
+        # "shake on the plate shaker": an instrument's name says nothing of where the liquid is
+        masked = _PLATE_INSTRUMENT.sub(" ", _mask_parens(clause))
+        if _TUBE_RE.search(masked) and not PLATE_RE.search(masked):
+            return False
+        if ctx.tube_context and not PLATE_RE.search(masked):
+            return False
+        return ctx.plate_phase
+
+    # --- liquid in --------------------------------------------------------------------------
+
+    def _is_plate_dispense(self, kind: str, clause: str, dest: str) -> bool:
+        ctx = self.ctx
+        masked = _mask_parens(clause)
+        # "a NEST 12 Well Reservoir" is a reservoir, whatever its name says about wells
+        dest_masked = _RESERVOIR_NAME.sub(" reservoir", _mask_parens(dest))
+        plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause)
+                     or line_wells(dest_masked) or per_map(masked))
+        tube = bool(_TUBE_RE.search(dest_masked) or _TUBE_CUES.search(masked)
+                    or _NOT_WELL_VOLUME.search(masked))
+        if not dest.strip():
+            # "Add 400 µL of X and 200 µL of Y to each sample tube": the destination is shared
+            shared = _RESERVOIR_NAME.sub(" reservoir", destination(_mask_parens(self.text)))
+            tube = tube or bool(_TUBE_RE.search(shared) and not PLATE_RE.search(shared))
+        small_volume = any((resolve(v.value) or 0) <= 300 for v in find_volumes(dest))
+        if not plate and ((_LIQUID_DESTINATION.match(dest_masked) and not small_volume)
+                          or _MIX_RATIO.search(masked)):
+            return False  # "add the substrate to the buffer 1:100": making a reagent
+        if kind in {"coat", "block"} and not tube:
+            return True
+        if tube and not plate:
+            return False
+        if plate:
+            return True
+        if not ctx.plate_phase:
+            return bool(PLATE_RE.search(masked)) or (ctx.plate_mentioned and not ctx.tube_context)
+        if ctx.tube_context:
+            return False
+        volume = [v for v in find_volumes(masked) if v.per != "other"]
+        return not volume or (resolve(volume[0].value) or 0) <= 1000
+
+    def _do_dispense(self, verb: str, clause: str, obj: str, reagent_text: str,
+                     section: str, kind: str = "dispense") -> bool:
+        ctx = self.ctx
+        if verb in {"pipette", "pipet"} and re.match(r"^\s*(?:up\s+and\s+down|it|them)\b", obj,
+                                                      re.I):
+            return False  # "pipette up and down" mixes, it moves no new liquid
+        if verb in {"load", "fill", "top"} and _DEVICE_OBJECT.match(obj):
+            self._manual_clause(verb, obj, clause)  # "Fill the pipetter", "Load your plate"
+            return False
+        dest = destination(obj if reagent_text is obj else f"{obj}")
+        if not self._is_plate_dispense(kind, clause, dest):
+            self._manual_clause(verb, obj, clause)
+            return False
+        source = reagent_text
+        with_match = re.search(r"\b(?:with|using)\s+(.+)$", obj, re.I)
+        if kind in {"coat", "block", "stop"}:
+            adding = re.search(r"\bby\s+adding\s+(.+)$", obj, re.I)
+            if adding:
+                source = adding.group(1)
+            elif with_match:
+                source = with_match.group(1)
+            elif kind != "coat" and not find_volumes(obj):
+                source = ""
+        elif with_match and _WELLS_OBJECT.match(obj):
+            source = with_match.group(1)  # "top up every well with 200 µL", "fill rows 4-11 with X"
+        if kind in {"develop", "incubate_in"}:
+            inside = re.search(r"\b(?:in|with)\s+(.+)$", obj, re.I)
+            source = inside.group(1) if inside else ""
+        if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
+            source = ""
+        reagent = without_tool(clean_phrase(source))
+        if kind == "coat" and reagent and names_only_labware(reagent):
+            reagent = ""  # "Coat the plates overnight": the plate is coated, its liquid unnamed
+        if reagent and is_labware(reagent) and not find_volumes(clause):
+            self._manual_clause(verb, obj, clause)  # "Load a 384-well plate": the deck, no liquid
+            return False
+        pickup = self.pickup if not find_volumes(clause) else None
+        if pickup and (not reagent or is_generic(reagent)):
+            clause = f"{pickup}, {clause}"
+            picked = _PICKUP.search(pickup)
+            liquid = clean_phrase(re.sub(r"^\s*\S+\s+", "", pickup[:picked.start()])) \
+                if picked else ""
+            if liquid and is_reagent_phrase(liquid):
+                reagent = liquid
+        if pickup:
+            self.pickup = None
+            self.block_pickup = None
+        reservoir = _RESERVOIR.search(clause)
+        if reservoir and (not reagent or re.fullmatch(r"(?:reservoir\s*|R)\d+", reagent, re.I)):
+            reagent = ctx.explicit_reservoirs.get(int(reservoir.group(1)), "")
+        if re.fullmatch(r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
+                        r"appropriate\s+|corresponding\s+|designated\s+|matching\s+)?(?:well\s+)?"
+                        r"(?:wells?|lines?|rows?|columns?)|(?:the\s+)?plate", reagent, re.I):
+            reagent = ""  # "fill the respective well lines": the wells, not a liquid
+        if reagent and not is_reagent_phrase(reagent):
+            reagent = ""  # a clause leftover ("well.", "before.") names no liquid
+        if not reagent and self.group:
+            reagent = self.group
+        reagent = resolve_generic(reagent, ctx.subject)
+        if not reagent:
+            if kind == "block":
+                reagent = "blocking buffer"
+            elif kind == "stop":
+                reagent = "stop solution"
+            elif kind == "coat":
+                reagent = "coating solution"
+        if re.search(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", clause, re.I):
+            kind = "stop" if kind == "dispense" else kind
+        if kind == "dispense" and _STOP_REAGENT.search(reagent) and "stop" not in reagent.lower():
+            kind = "stop"  # an acid or base added after the substrate stops the reaction
+        if kind == "stop" and "stop" not in reagent.lower():
+            reagent = f"{reagent} (stop solution)"
+        already = _INTO_VOLUME_OF.match(dest) if kind == "dispense" else None
+        if already and is_reagent_phrase(clean_phrase(already.group("liquid"))):
+            # "add 10 µL sample into 190 µL of reagent" in the wells: the reagent goes in first
+            first = clean_phrase(already.group("liquid"))
+            self._emit(build_dispense(already.group(0), first, "each well", ctx.subject),
+                       already.group(0))
+            clause = clause.replace(already.group(0), "the wells")
+        step = build_dispense(clause, reagent, dest or obj, ctx.subject)
+        if kind == "block" and not source.strip():
+            step.warnings.append("the blocking liquid is not named; loading 'blocking buffer'")
+        if reservoir and not step.from_layout:
+            step.reservoir = int(reservoir.group(1))
+        if re.search(r"\(from the layout\)", clause, re.I) and not step.from_layout:
+            step.from_layout = True
+            step.target = "sample_like"
+        self._emit(step, clause, restated=not find_volumes(clause))
+        ctx.plate_phase = True
+        self.plate_dispense_here = True
+        timed = bool(find_durations(clause) or find_temperatures(clause))
+        wants_wait = kind in {"develop", "incubate_in"} or (
+            kind in {"coat", "block"} and timed) or (
+            kind == "dispense" and bool(find_durations(_mask_parens(clause))))
+        if wants_wait:
+            self._emit(build_incubate(clause), clause)
+        return True
+
+    def _do_coat(self, verb, clause, obj, reagent_text, section) -> bool:
+        if is_replicate_note(obj):
+            return False  # "Coat in triplicate": the replicates of the dispense just read
+        return self._do_dispense(verb, clause, obj, reagent_text, section, kind="coat")
+
+    def _do_block(self, verb, clause, obj, reagent_text, section) -> bool:
+        if self.plate_dispense_here and not find_volumes(obj) and not re.search(
+                r"\b(?:with|using|by\s+adding)\b", obj, re.I):
+            # "Add 200 µL Reagent Diluent and block 1 h at 37 °C": the block is the wait
+            self._emit(build_incubate(clause), clause)
+            return True
+        return self._do_dispense(verb, clause, obj, reagent_text, section, kind="block")
+
+    def _do_stop(self, verb, clause, obj, reagent_text, section) -> bool:
+        if not self.ctx.plate_phase:
+            self._manual_clause(verb, obj, clause)
+            return False
+        return self._do_dispense(verb, clause, obj, reagent_text, section, kind="stop")
+
+    def _do_develop(self, verb, clause, obj, reagent_text, section) -> bool:
+        if not self.ctx.plate_phase and not PLATE_RE.search(clause):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if re.match(r"^\s*(?:in|with)\s+", obj, re.I) and _REAGENT_HEAD.search(obj) or \
+                find_volumes(obj):
+            return self._do_dispense(verb, clause, obj, reagent_text, section, kind="develop")
+        self._emit(build_incubate(clause), clause)
+        return True
+
+    def _do_place(self, verb, clause, obj, reagent_text, section) -> bool:
+        low = clause.lower()
+        if re.search(r"\blid\b|\bseal", low):
+            return self._do_cover(verb, clause, obj, reagent_text, section)
+        if re.search(r"\b(?:plate\s+)?washer\b|\bwash(?:ing)?\s+station\b", low) and \
+                self.ctx.plate_phase:
+            return self._do_wash("wash", clause, obj, reagent_text, section)  # automated wash
+        if "reader" in low or "spectrophotometer" in low or "luminometer" in low:
+            return self._do_read("read", clause, obj, reagent_text, section)
+        if re.search(r"\bin(?:to)?\s+(?:the\s+)?(?:each\s+|all\s+)?wells?\b", low) or (
+                find_volumes(clause) and PLATE_RE.search(low)):
+            if re.search(r"following\s*:?\s*$", low):
+                self.ctx.table_dispense = True
+                self.ctx.plate_phase = True
+                return True
+            return self._do_dispense(verb, clause, obj, reagent_text, section)
+        if _LIQUID_INTO_PLATE.match(_mask_parens(obj)):
+            # "Place the diluted samples in the reaction plate": a liquid goes into the wells
+            return self._do_dispense(verb, clause, obj, reagent_text, section)
+        put_in = re.match(r"^\s*in\s+(?P<liquid>[^,;]+?)\s*[.,;]?\s*$", obj, re.I)
+        if verb == "put" and put_in and self.ctx.plate_phase and is_reagent_phrase(
+                clean_phrase(put_in.group("liquid"))):
+            # "Put in secondary antibody": the wells are the place already in use
+            return self._do_dispense(verb, clause, obj, put_in.group("liquid"), section)
+        if re.search(r"following\s*:?\s*$", low) and PLATE_RE.search(low):
+            self.ctx.table_dispense = True
+            self.ctx.plate_phase = True
+            return True
+        if "shaker" in low or "rotator" in low or "rocker" in low:
+            if any(c != clause and (hit := clause_verb(c)) is not None
+                   and ACTIONS.get(hit.lemma) in {"shake", "mix", "agitate", "incubate"}
+                   for c in getattr(self, "clauses", [])):
+                return False  # "Place the plate on a shaker and shake for 1 hr": one step
+            return self._do_shake("shake", clause, obj, reagent_text, section)
+        if re.search(r"incubator|oven|water\s*bath", low) or (
+                find_durations(clause) and find_temperatures(clause) and (
+                    PLATE_RE.search(low) or (self.ctx.plate_phase and not _TUBE_RE.search(low)
+                                             and not self.ctx.tube_context))):
+            # "cover, and place at 4 °C overnight" after a plate step: the plate waits there
+            return self._do_incubate("incubate", clause, obj, reagent_text, section)
+        self._manual_clause(verb, obj, clause)
+        return False
+
+    def _do_transfer(self, verb, clause, obj, reagent_text, section) -> bool:
+        low = clause.lower()
+        if re.match(r"^\s*(?:the\s+)?(?:micro)?plates?\s+(?:to|onto|into|in)\b", obj, re.I):
+            return self._do_place("place", clause, obj, reagent_text, section)
+        in_plate = re.search(
+            r"\bfrom\s+(?:the\s+)?(?:each\s+)?(?:wells?|columns?|rows?|[A-P]\d{1,2})\b|"
+            r"\bfrom\s+(?:the|this|that|each)\s+(?:assay\s+|first\s+|original\s+)?"
+            r"(?:micro)?(?:plate|wells?)\b|"
+            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low) or \
+            re.search(r"\b(?:in|of)\s+(?:each|every|all(?:\s+the)?|the)\s+wells?\b", reagent_text,
+                      re.I)
+        # ("the supernatant in each well is transferred to the final plate": well to well)
+        source = FROM_SOURCE.search(clause)
+        if source and OFF_PLATE_SOURCE.search(source.group(1)):
+            # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense
+            return self._do_dispense(verb, clause, obj, reagent_text, section)
+        before = self.text[:self.text.find(clause)] if clause in self.text else ""
+        named_wells = bool(line_wells(destination(obj))) and bool(line_wells(before))
+        if (in_plate or named_wells) and self.ctx.plate_phase:
+            reagent = clean_phrase(reagent_text)
+            if not reagent or re.fullmatch(r"(?:the\s+)?(?:contents?|mixture|it|them)", reagent,
+                                           re.I) or line_wells(reagent):
+                # what the source wells hold: the subject, else the liquid last added
+                last = next((d.step.reagent for d in reversed(self.ctx.drafts)
+                             if isinstance(d.step, DispenseStep)), "")
+                reagent = self.ctx.subject or last
+            self._emit(build_transfer(clause, reagent, before), clause)
+            return True
+        return self._do_dispense(verb, clause, obj, reagent_text, section)
+
+    # --- liquid out -------------------------------------------------------------------------
+
+    def _do_remove(self, verb, clause, obj, reagent_text, section) -> bool:
+        masked = _mask_parens(obj)
+        if verb in {"aspirate", "remove", "withdraw", "asp"} and _PICKUP.search(masked) and \
+                not re.search(r"\bwaste\b", masked, re.I):
+            self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
+            self.block_pickup = (self.sentence.block, clause)
+            return False
+        if verb in {"remove", "take"} and _LID_WORDS.search(masked) and not re.search(
+                r"residual|liquid|solution|contents|fluid|supernatant", masked, re.I):
+            return self._do_uncover(verb, clause, obj, reagent_text, section)
+        if _NOT_LIQUID.search(masked) and not re.search(
+                r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen",
+                masked, re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if verb == "invert" and not re.search(r"to\s+(?:remove|discard|empty|drain)|onto|"
+                                              r"\bon\s+(?:\w+\s+)?(?:paper|towels?|tissue)|"
+                                              r"over|sink|waste|\band\s+tap", clause, re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if verb in {"discard", "remove"} and re.match(r"^\s*(?:it|them)\b", obj, re.I):
+            return False  # the liquid just drawn, not the wells
+        if verb == "discard" and re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
+                                           r"(?:reagent|solution)", masked, re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        early = verb in {"flick", "decant", "dump"} and not _TUBE_RE.search(masked) and \
+            not self.ctx.tube_context
+        # "Remove media from the plated cells" with a plate named: the cells grow in the wells
+        cells = bool(_MEDIUM_FROM_CELLS.search(masked)) and not _TUBE_RE.search(masked) and (
+            bool(re.search(r"\bplated\b", masked, re.I)) or self.ctx.plate_mentioned)
+        if not self._on_plate(clause) and not early and not cells:
+            self._manual_clause(verb, obj, clause)
+            return False
+        if cells:
+            self.ctx.plate_phase = True
+        if verb in {"remove", "withdraw"} and _TUBE_RE.search(masked):
+            self._manual_clause(verb, obj, clause)
+            return False
+        self._emit(build_remove(clause), clause)
+        return True
+
+    def _do_pour(self, verb, clause, obj, reagent_text, section) -> bool:
+        into_reservoir = _INTO_RESERVOIR.search(obj)
+        if re.search(r"\b(?:off|out)\b|contents|liquid|solution", obj, re.I) and not \
+                into_reservoir:
+            return self._do_remove(verb, clause, obj, reagent_text, section)
+        self._manual_clause(verb, obj, clause)
+        if into_reservoir:
+            # "Pour the working solution into a reservoir": the liquid the next step draws
+            phrase = clean_phrase(obj[:into_reservoir.start()])
+            if phrase and is_reagent_phrase(phrase) and not is_generic(phrase):
+                self.ctx.subject = phrase
+        return False
+
+    def _do_tap(self, verb, clause, obj, reagent_text, section) -> bool:
+        if re.search(r"\bout\b|\bdry\b|\bon(?:to)?\b|against|upside|invert|towel|paper|tissue|"
+                     r"blot|remove|residual", obj, re.I):
+            return self._do_remove(verb, clause, obj, reagent_text, section)
+        return self._do_shake("tap", clause, obj, reagent_text, section)

@@ -1,0 +1,327 @@
+"""Word patterns and small helpers the sentence reader shares across its stage files."""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import (
+    StatedQuantity,
+)
+from plateflow.parse.clauses import (
+    _mask_parens,
+)
+from plateflow.parse.quantities import (
+    find_durations,
+    find_repeats,
+    find_temperatures,
+    find_volumes,
+    find_wavelengths,
+    may_hold_quantity,
+)
+from plateflow.parse.reagents import (
+    SAMPLE_WORDS,
+)
+from plateflow.parse.segment import Sentence
+from plateflow.parse.verbs import clause_verb
+
+_IN_THE_PLATE = re.compile(
+    r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
+    r"\s*,", re.I)
+"""A sentence that opens by naming the plate as the place of its work."""
+_IN_A_VESSEL = re.compile(
+    r"^\s*(?:in|into)\s+(?:a|an|the|each|your|one)\s+[^,;.]{0,40}?\b(?:tubes?|falcons?|vials?|"
+    r"flasks?|bottles?|beakers?|cylinders?|eppendorfs?|cuvettes?)\s*,", re.I)
+"""A sentence that opens by naming a tube, flask or cuvette as the place of its work."""
+PLATE_RE = re.compile(r"\b(?:wells?|plates?|microplates?|strips?|microtit(?:er|re)|titer\s+plate|"
+                      r"microwells?|stripwells?|columns?\s+\d{1,2}|rows?\s+[A-P])\b", re.I)
+_TUBE_RE = re.compile(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylinders?|"
+                      r"falcons?|eppendorfs?|cuvettes?|\bjars?|troughs?|reservoirs?|pellets?|\btrays?|"
+                      r"\bbeads\b|\bcolumn\s+of\s+resin)\b", re.I)
+_PLATE_INSTRUMENT = re.compile(
+    r"\b(?:micro)?plate[\s-]+(?:shakers?|readers?|washers?|sealers?|rotators?|mixers?|"
+    r"centrifuges?|incubators?|hotel)\b", re.I)
+_TUBE_CUES = re.compile(r"vortex|by\s+inversion|invert(?:ing)?\s+(?:the\s+)?tubes?|centrifug|"
+                        r"\d\s*[x×]\s*g\b|\bx\s?g\b|"
+                        r"microfuge|pellet|\bspin\b", re.I)
+_PER_WELL = re.compile(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b|\ball\s+wells\b", re.I)
+_NOT_WELL_VOLUME = re.compile(
+    r"\bper\s+\d*\s*m[lL]\b|\b\d*\.?\d+\s+volumes?\s+of\b|"
+    r"\bto\s+make\s+(?:up\b|\d|a\s+\d|an?\s+(?:final|total|working|stock|fresh)|the\s+(?:final|total|"
+    r"working|stock)|enough|[\w-]+\s+(?:solution|buffer|stock|reagent|dilution))|"
+    r"\bfinal\s+(?:volume|concentration)\b|\btotal\s+volume\b", re.I)
+"""Volumes of preparation: "per ml", "to make 10 mL of buffer", "final volume" (not "to
+make the enzyme detectable", which is the purpose of a plate step)."""
+_CONDITIONAL = re.compile(
+    r"^\s*(?:if\b|in\s+case\b|alternatively\b|optional(?:ly)?\b|\(optional\)|\[optional\]|"
+    r"should\s+you\b|unless\b|when\s+using\b|for\s+(?:best|optimal)\b|otherwise\b|"
+    r"it\s+is\s+(?:also\s+)?possible\b|you\s+(?:may|can|could)\b|one\s+(?:may|can)\b|"
+    r"instead\b|or\b(?=\s)|for\s+(?:example|instance)\b|e\.\s?g\.|"
+    r"for\s+(?:the\s+)?(?:analysis|measurement|determination|detection|quantification)\s+of\b|"
+    r"it\s+(?:would|will|is|may|might)\s+be\s+(?:\w+\s+)?(?:better|best|good|advisable|"
+    r"preferable|helpful|useful|wise)\b|it\s+is\s+(?:\w+\s+)?(?:important|recommended|"
+    r"advisable|essential|critical)\b|we\s+(?:recommend|suggest|advise)\b)",
+    re.I,
+)
+_WASH_DETAIL = re.compile(
+    r"^\s*(?:after\s+(?:each|every|the\s+(?:final|last)|final|last)\s+(?:wash|rinse)|"
+    r"between\s+(?:washes|each\s+wash|rinses|each\s+rinse)|during\s+(?:the\s+)?wash|"
+    r"at\s+the\s+end\s+of\s+(?:the\s+|each\s+)?wash|"
+    r"(?:allow|let|leave)\s+(?:the\s+)?(?:wash(?:ing)?|rinse|rinsing)\s*(?:buffer|solution|liquid)?"
+    r"\w*\s+(?:to\s+)?(?:sit|soak|stand|remain)|soak\s+(?:the\s+)?(?:wells|plate|strips))",
+    re.I,
+)
+_LEADING_SUB = re.compile(
+    r"^\s*(?P<prefix>(?:after|once|when|to|for|before|while|during|following|upon|prior\s+to|"
+    r"immediately\s+after|at\s+the\s+end\s+of|in\s+order\s+to|within|next|then|finally|"
+    r"subsequently)\b[^,]{0,100}),\s*",
+    re.I,
+)
+_LABEL = re.compile(r"^\s*(?P<label>[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
+_RESERVOIR = re.compile(
+    r"(?:(?i:\breservoir\s*(?:#|no\.?|position|pos\.?)?\s*)|(?<![\w-])R(?=\d))(\d{1,2})\b")
+_LIQUID_WORDS = re.compile(
+    r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen|reagent|"
+    r"samples?|standards?|substrate|medium|media|wash|coating|blocking|serum|sera|conjugate|"
+    r"mixture|\bwells?\b|\bplate\b",
+    re.I,
+)
+_NOT_LIQUID = re.compile(
+    r"\b(?:strips?|pouch|holder|frame|plates?\s+from|plates?\s+out\s+of|from\s+(?:the\s+)?"
+    r"(?:refrigerator|fridge|freezer|incubator|kit|box|bag|foil|shaker|reader|package)|tips?|"
+    r"bubbles?|stripwells?|extra\s+wells|unused)\b",
+    re.I,
+)
+_LID_WORDS = re.compile(
+    r"\b(?:seal(?:er|s|ing)?|lid|cover|film|foil|tape|adhesive|plate\s+sealer)\b",
+                        re.I)
+_INCUBATE_PLACE = re.compile(
+    r"^\s*(?:an?\s+|the\s+)?(?:\d+\s*[°º']?\s*C?\s*)?(?:humidified\s+|humid\s+|moist\s+|dark\s+)?"
+    r"(?:incubator|dark|fridge|refrigerator|oven|water\s*bath|chamber|shaker|room|cold\s+room|"
+    r"box|foil|\d+\s*[°º]|rt\b|a\s+humidified)",
+    re.I,
+)
+_REAGENT_HEAD = re.compile(
+    r"antibod|conjugate|serum|sera|solution|buffer|substrate|sample|standard|reagent|avidin|"
+    r"\bhrp\b|antigen|antiserum|milk|\bbsa\b|blocking|detection|primary|secondary|\btmb\b|pnpp|"
+    r"abts|peptide|protein|lysate|supernatant|medium|\bx\b|nfdm|casein|\big[gmae]\b|immunoglobulin|"
+    r"biotin|streptavidin|avidin|substrate|dye|stain",
+    re.I,
+)
+_READ_CUES = re.compile(r"absorb|abosorb|\bOD\b|optical\s+density|fluoresc|lumin|\bnm\b|"
+                        r"reader|signal|\bRLU\b|light\s+units|(?<![A-Za-z])A\d{3}\b", re.I)
+_DISPENSE_KINDS = {"dispense", "coat", "block", "develop", "stop"}
+
+
+_RESERVOIR_ITEM = re.compile(
+    r"(?<![\w-])R(\d{1,2})\s+(?!-|–|to\b)([A-Za-z][^,;()]{1,60}?)(?=\s*(?:\(|,|;|\.|$))")
+_FOR_EVERY = re.compile(r"^\s*for\s+(?:every|each|all(?:\s+the)?)\s+(?P<who>[^:]{1,80}?)\s*wells?"
+                        r"\s*[:,]\s*", re.I)
+_WASH_LABEL = re.compile(
+    r"^\s*(?:\(\d+\)\s*)?wash(?:ing|es)?\s*(?:\(\s*\d+\s*/\s*\d+\s*\)|\d+|#\d+)?\s*:", re.I)
+_NEGATION = re.compile(r"^\s*(?:do\s+not|don't|dont|never|avoid|no\s+need)\b", re.I)
+_MODAL = re.compile(r"\b(?:can|may|should|must|will|would|could|might|is|are|was|were|be|been|"
+                    r"stable|storage|store|stored|expire\w*|valid|shelf|days|weeks|months|"
+                    r"before|prior|ago|earlier|usually|typically|recommended)\b", re.I)
+_STOP_REAGENT = re.compile(
+    r"\b(?:H2SO4|HCl|H3PO4|NaOH|sulfuric|sulphuric|hydrochloric|phosphoric)\b", re.I)
+_PICKUP = re.compile(
+    r"\bfrom\s+(?:the\s+|that\s+|its\s+|each\s+|a\s+)?(?:\w+'s\s+)?(?:own\s+)?"
+    r"(?:[\w-]+\s+){0,2}?(?:reservoir|trough|R\d{1,2}\b|position|source)", re.I)
+_SUBORDINATE = re.compile(
+    r"^\s*(?:for|to|if|when|once|as|since|because|although|though|while|during|with|without|"
+    r"unless|in\s+order|depending|where|which|that|whereas|so|but|or)\b", re.I)
+_DESCRIPTIVE = re.compile(
+    r"^\s*(?:this|that|here|there|it)\s+(?:is|was|are|were)\s+(?:the|a|an|where|what|how|why)\b|"
+    r"^\s*(?:usually|typically|normally|generally|in\s+general),?\s+(?:we|i|one|people)\s",
+    re.I)
+"""A description of a step or of a habit ("Usually we add 50 µL + 50 µL"), not an instruction."""
+_INTO_RESERVOIR = re.compile(
+    r"\b(?:into|in|to)\s+(?:a|the|an)?\s*(?:new\s+|clean\s+|fresh\s+|sterile\s+)?(?:reagent\s+)?"
+    r"(?:reservoir|trough|boat|tray)\w*", re.I)
+_DEVICE_OBJECT = re.compile(
+    r"^\s*(?:up\s+)?(?:the\s+|a\s+|an\s+|your\s+)?(?:multi-?channel\s+|electronic\s+|repeating\s+)?"
+    r"(?:pipett\w*|tips?\b|tip\s*racks?|reservoirs?|trays?\b|troughs?|syringes?|tubes?|bottles?|"
+    r"funnels?|(?:micro)?plates?\s*(?:$|[.,;]|into\b|in\b|on\b|onto\b|to\b))", re.I)
+_PERSONAL_PROSE = re.compile(r"\b(?:we|i|you|they)\s+(?:[a-z]+\s+)?[a-z]{3,}", re.I)
+_RESERVOIR_NAME = re.compile(r"\b\d+\s*[- ]?\s*wells?\s+(?=(?:reagent\s+)?(?:reservoir|trough))",
+                             re.I)
+_LIQUID_DESTINATION = re.compile(
+    r"^\s*(?:the\s+|a\s+|an\s+|some\s+)?(?:[\w()-]+\s+){0,3}?(?:buffer|solution|diluent|medium|"
+    r"media|reagent|water|pbs|mixture|mix|substrate|stock)\b", re.I)
+_INTO_VOLUME_OF = re.compile(
+    r"^\s*(?P<v>\d+(?:\.\d+)?\s*(?:µl|μl|ul|uL|µL|μL|microlit(?:er|re)s?))\s+(?:of\s+)?"
+    r"(?P<liquid>[^,;.()]+?)\s*(?=$|[,;.])", re.I)
+"""A destination that is a stated volume of a liquid already in the well."""
+_INSTRUMENT_TIME = re.compile(
+    r"\bto\s+(?:read|run|measure|scan|start(?:\s+up)?|warm\s+up|boot|load|finish|complete|"
+    r"process|analy[sz]e|initiali[sz]e)\b", re.I)
+""""it takes less than a minute to read": how long the instrument works, not a wait."""
+_RECIPE_TABLE = re.compile(r"\b(?:table\s+below|following\s+table|as\s+follows)\b", re.I)
+_FRONTED_DESTINATION = re.compile(
+    r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
+    r"(?P<verb>add|dispense|pipette|pipet|load)\s+(?P<rest>[^;]+)$", re.I)
+"""A destination written before the verb."""
+_CHANGE_MEDIUM = re.compile(
+    r"^\s*(?:change|replace|refresh|exchange)\s+(?:the\s+)?(?P<m>(?:culture\s+)?medi(?:a|um))"
+    r"(?P<where>\s+(?:in|of|from|on)\s+(?:the\s+)?[^,;]{0,30}?\bcells)?\s*,?\s*"
+    r"(?:by\s+)?adding\s+", re.I)
+"""A medium change written as one verb: the old medium goes out, the stated volume goes in."""
+_LIQUID_INTO_PLATE = re.compile(
+    r"^\s*(?:the\s+|all\s+|your\s+)?(?:[\w-]+\s+){0,3}?(?:samples?|standards?|controls?|"
+    r"antibod(?:y|ies)|conjugates?|substrates?|reagents?|solutions?|buffers?|calibrators?)\s+"
+    r"(?:in|into|onto)\s+(?:the\s+|each\s+|an?\s+)?(?:[\w-]+\s+){0,3}?(?:micro)?plates?\b",
+    re.I)
+"""Placing a liquid (not the plate) into a plate: a dispense."""
+_MEDIUM_FROM_CELLS = re.compile(
+    r"\b(?:(?:culture\s+|growth\s+|old\s+|spent\s+)?medi(?:a|um)|supernatants?)\s+from\s+"
+    r"(?:the\s+|all\s+)?(?:plated\s+|adherent\s+|seeded\s+|treated\s+)?cells\b", re.I)
+"""Emptying the cells' medium: plate work where the cells sit in the assay wells."""
+_MIX_RATIO = re.compile(r"\b\d+\s*:\s*\d+\s*(?:v/v|w/v|vol)\b|\b(?:v/v|w/v)\b|\bratio\b", re.I)
+_LIQUIDS_TOGETHER = re.compile(
+    r"^\s*(?:the\s+)?(?:diluted\s+)?(?:samples?|standards?|antibod\w+|sera|serum|reagents?|"
+    r"solutions?|cells|lysates?|supernatants?)\b[\w\s,-]{0,40}?\bwith\b", re.I)
+_VOLUME_HINT = re.compile(
+    r"(?P<name>\w[\w .µμ-]{2,60}?)\s*\(\s*(?P<v>\d+(?:\.\d+)?)\s*(?:µ|μ|u)[lL]\s*(?:per|/|a|an)\s*"
+    r"(?:sample|well|test|reaction|assay)\s*\)", re.I)
+"""'11 mL luciferase reagent (100 µL per sample)': the per-well volume of a reagent."""
+_VOLUME_HINT_TAIL = re.compile(
+    r"\(\s*\d+(?:\.\d+)?\s*(?:µ|μ|u)[lL]\s*(?:per|/|a|an)\s*(?:sample|well|test|reaction|assay)\s*\)",
+    re.I)
+"""The bracket of a _VOLUME_HINT alone: found first, so that the name is only looked for in
+the few characters before it (the lazy name tried from every letter is quadratic-like)."""
+
+
+def _volume_hints(text: str):
+    """The _VOLUME_HINT matches of ``text``, each searched in a bounded window."""
+    done = 0
+    for tail in _VOLUME_HINT_TAIL.finditer(text):
+        hint = _VOLUME_HINT.search(text, max(done, tail.start() - 80), tail.end())
+        if hint is not None:
+            done = hint.end()
+            yield hint
+_REPEAT_FOR = re.compile(
+    r"^\s*(?:(?:the|these|this|those)\s+)?(?:above\s+|previous\s+|same\s+)?"
+    r"(?:steps?|procedure|process)?\s*(?:\d+|and|&|,|-|\s)*?\s*(?:for|with)\s+"
+    r"(?P<what>(?!each\b|every\b|all\b|the\s+(?:other|remaining)\s+(?:wells|plates))[^,;]+)",
+    re.I)
+_ORDER_NOTE = re.compile(
+    r"(?P<wait>\b(?:incubate|wait|leave|let\b[^.]{0,30}?(?:stand|develop)|allow\b[^.]{0,30}?"
+    r"(?:stand|develop|incubate))[^.;]*?)\s+before\s+(?:adding|the\s+addition\s+of|you\s+add|"
+    r"addition\s+of|pipetting|dispensing)\s+(?:the\s+)?(?P<what>[^.,;()]+)", re.I)
+_DOWN_THE_PLATE = re.compile(
+    r"\b(?:down|across|along)\s+(?:the\s+)?(?:plate|rows?|columns?)\b", re.I)
+_MEASURED = re.compile(
+    r"\b(?:absorbance|optical\s+density|OD|fluorescence|luminescence)\b[^.;]{0,40}?\b(?:was\s+|were\s+)?"
+    r"(?:measured|read|recorded|determined|monitored)\b[^.;]*?\d{3}\s*nm|"
+    r"\bby\s+(?:measuring|reading)\s+(?:the\s+)?(?:absorbance|optical\s+density|OD|fluorescence|"
+    r"luminescence)\b[^.;]*?\d{3}\s*nm", re.I)
+_OVERVIEW_INTRO = re.compile(
+    r"\b(?:involves?|consists?\s+of|includes?|comprises?)\b[^.]*\b(?:following\s+)?steps\s*:?\s*$",
+    re.I)
+_WELLS_OBJECT = re.compile(
+    r"^\s*(?:up\s+)?(?:(?:every|each|all|the)\s+(?:used\s+)?wells?\b|"
+    r"(?:the\s+)?(?:rows?|columns?|lines?)\s+[\dA-P])", re.I)
+_READER_PROGRAM = re.compile(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures|reads)|$)", re.I)
+_USE_TO = re.compile(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
+_PLATE_INTO_READER = re.compile(
+    r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
+    r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer|luminex|bio-?plex|"
+    r"magpix|flexmap|bead\s+(?:array\s+)?analy[sz]er)\b", re.I)
+_FOR_EACH_WELL = re.compile(
+    r"^\s*for\s+(?:every|each)\s+(?:used\s+)?wells?\b[^,();]{0,80}(?:\([^()]{0,120}\))?\s*,\s*"
+    r"(?P<rest>[a-z].*)$", re.I | re.S)
+_TIME_OF_A_TASK = re.compile(r"\bto\s+(?:read|scan|measure|warm\s+up|start(?:\s+up)?|boot|"
+                             r"load|finish|complete|run)\b", re.I)
+_DECK_HOLD = re.compile(
+    r"\b(?:temperature|heat(?:er|ing)?|thermo|cold)\s*[- ]?(?:deck|module|block)|"
+    r"\b(?:deck|slot)\s*\d*\b", re.I)
+_PRIOR_WORK = re.compile(
+    r"\b(?:the\s+(?:day|night|week)\s+before|the\s+previous\s+(?:day|night)|previously|"
+    r"beforehand|yesterday|earlier|in\s+advance|already)\b", re.I)
+
+
+def _is_title(text: str, sentence: Sentence) -> bool:
+    """A list item's first sentence that only names the step: "Wash the plate.", "Block."
+
+    Numbered web protocols often start an item with such a title and give the
+    quantities in the next sentence of the same item ("300 µl PBS/well, wash 3 times").
+    """
+    if not sentence.first_in_block or sentence.kind not in {"list", "para"}:
+        return False
+    words = re.findall(r"[A-Za-z]+", text)
+    if not words or len(words) > 5 or not re.search(r"[.:]\s*$", text):
+        return False
+    return not (find_volumes(text) or find_durations(text) or find_temperatures(text)
+                or find_repeats(text) or find_wavelengths(text))
+
+
+def destination(obj: str) -> str:
+    """The part of an object phrase that says where the liquid goes."""
+    masked = _mask_parens(obj)
+    match = re.search(r"\b(?:to|into|onto|in(?=\s+(?:each|all|every|the|a|an|duplicate|"
+                      r"triplicate|wells?|plates?|tubes?|vials?)\b))\s+(?P<d>.+)$", masked, re.I)
+    dest = obj[match.start("d"):] if match else ""
+    if _PER_WELL.search(obj):
+        dest += " per well"
+    return dest
+
+
+_DIGIT = re.compile(r"\d")
+_INERT_CHARS = 16
+
+
+def _inert(text: str) -> bool:
+    """A fragment with no letter ("1", "--"), or a short one with no number, verb, time,
+    temperature, plate word or colon ("x", "ab"): it says nothing the reader uses, so it
+    costs nothing (a flood of them otherwise costs the full reading of a sentence each)."""
+    if not any(c.isalpha() for c in text):
+        return True  # "1", "12.5", "--": no unit, no word, nothing to read
+    return (len(text) <= _INERT_CHARS and ":" not in text and not _DIGIT.search(text)
+            and clause_verb(text) is None and not may_hold_quantity(text)
+            and not PLATE_RE.search(text))
+
+
+_CONCENTRATION = re.compile(
+    r"(?<![\d.,])\d[\d.,]*\s*(?:[-–]\s*\d[\d.,]*\s*)?(?:[munpfµμ]?g|[munpµμ]?M|U|IU|EU)\s*/\s*"
+    r"[munpµμ]?[lL]\b")
+"""A concentration ("10 µg/mL"); entered only at the start of a number (a run of digits is
+scanned once, not once per digit)."""
+_DILUTION = re.compile(r"\b1\s*:\s*[\d,]+\b|\b\d+(?:\.\d+)?[- ]fold\b|\b1/\d{2,}\b")
+
+
+def _quantities(text: str) -> list[StatedQuantity]:
+    found: list[StatedQuantity] = []
+    for hit in find_volumes(text):
+        found.append(StatedQuantity(kind="volume", text=hit.text, value=hit.value, unit="µL"))
+    for hit in find_durations(text):
+        found.append(StatedQuantity(kind="duration", text=hit.text, value=hit.value, unit="s"))
+    for hit in find_temperatures(text):
+        found.append(StatedQuantity(kind="temperature", text=hit.text, value=hit.value,
+                                    unit="°C"))
+    for match in _CONCENTRATION.finditer(text):
+        found.append(StatedQuantity(kind="concentration", text=match.group(0)))
+    for match in _DILUTION.finditer(text):
+        found.append(StatedQuantity(kind="dilution", text=match.group(0)))
+    return found
+
+
+def _manual_section(text: str, verb: str) -> str:
+    low = text.lower()
+    if "reservoir" in low or "trough" in low:
+        return "reservoir loading"
+    if re.search(r"\bstrips?\b|\bpouch\b|plate\s+holder|plate\s+layout|plate\s+map|"
+                 r"\bassign\b|\bframe\b|\bdesiccant\b", low):
+        return "plate setup"
+    if SAMPLE_WORDS.search(low) or re.search(r"serial|curve|calibra", low):
+        return "standard and sample preparation"
+    if verb in {"dilute", "prepare", "reconstitute", "make", "thaw", "bring", "equilibrate",
+                "warm", "dissolve", "combine", "mix", "vortex", "label", "aliquot", "add",
+                "pipette", "take", "remove", "transfer", "incubate", "centrifuge", "spin",
+                "store", "keep", "allow", "let", "use", "prewarm", "pre-warm", "cool"}:
+        return "reagent preparation"
+    return "other"
+
+
+def _short(text: str, limit: int = 90) -> str:
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[: limit - 1] + "…"

@@ -1,0 +1,389 @@
+"""Clauses that act on the plate without adding liquid: one part of the sentence reader
+(:class:`~plateflow.parse.sentence_reader.SentenceReader`).
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import (
+    DispenseStep,
+    IncubateStep,
+    LidStep,
+    RemoveStep,
+    TransferStep,
+    WashStep,
+)
+from plateflow.model.quantities import resolve
+from plateflow.parse.clauses import (
+    _mask_parens,
+)
+from plateflow.parse.context import Draft
+from plateflow.parse.quantities import (
+    find_durations,
+    find_repeats,
+    find_temperatures,
+    find_volumes,
+    find_wavelengths,
+)
+from plateflow.parse.read_cycles import (
+    cycle_steps,
+    read_times,
+)
+from plateflow.parse.read_patterns import (
+    _INCUBATE_PLACE,
+    _INSTRUMENT_TIME,
+    _LID_WORDS,
+    _LIQUIDS_TOGETHER,
+    _ORDER_NOTE,
+    _READ_CUES,
+    _READER_PROGRAM,
+    _REAGENT_HEAD,
+    _REPEAT_FOR,
+    _TIME_OF_A_TASK,
+    _TUBE_CUES,
+    _TUBE_RE,
+    PLATE_RE,
+    _short,
+)
+from plateflow.parse.read_settings import settings_warning
+from plateflow.parse.reagents import (
+    clean_phrase,
+    is_reagent_phrase,
+    reagent_key,
+)
+from plateflow.parse.references import repeated_drafts
+from plateflow.parse.robot_pause import is_plain_wait, pause_purpose
+from plateflow.parse.steps import (
+    SHAKING,
+    build_incubate,
+    build_read,
+    build_shake,
+    build_wash,
+    extend_serial,
+)
+from plateflow.parse.verbs import ACTIONS, clause_verb
+from plateflow.parse.wells import line_wells
+from plateflow.parse.word_order import (
+    incubated_liquid,
+    wait_before,
+)
+
+
+class PlateSteps:
+    """Clauses that act on the plate without adding liquid: wash, repeat, incubate, keep, allow,
+    agitate, mix, shake, read, record, take, cover, uncover. A mixin of the sentence reader;
+    it uses the reader's ``ctx``, ``span``, ``sentence`` and its clause helpers.
+    """
+
+    # --- wash ---------------------------------------------------------------------------------
+
+    def _do_wash(self, verb, clause, obj, reagent_text, section) -> bool:
+        masked = _mask_parens(obj)
+        off_plate = re.search(r"\b(?:pellets?|beads|tubes?|columns?|resin|blot|gel|tissue|embryos?|"
+                              r"filters?|slides?|coverslips?)\b", masked, re.I)
+        cells_off_plate = re.search(r"\bcells\b", masked, re.I) and (
+            self.ctx.tube_context or _TUBE_RE.search(masked) or not (
+                self.ctx.plate_phase or self.ctx.plate_mentioned))
+        if (off_plate or cells_off_plate) and not PLATE_RE.search(obj):
+            # "wash the pellet", "wash cells in the tube"; cells already in the wells are washed
+            # on the plate ("Wash the cells 3x with 200 ul PBS" in a plate protocol)
+            self._manual_clause(verb, obj, clause)
+            return False
+        step, info = build_wash(clause)
+        detail = bool(re.match(r"^\s*wash\w*\s+(?:\w+\s+)?by\s+(?:filling|adding|dispensing)",
+                               clause, re.I)) and not find_repeats(clause)
+        self._emit(step, clause, inherit=info.get("inherit", False), more=info.get("more", 0),
+                   unrolled=info.get("unrolled"), named=info.get("named", True), detail=detail)
+        self.ctx.plate_phase = True
+        return True
+
+    def _do_repeat(self, verb, clause, obj, reagent_text, section) -> bool:
+        ctx = self.ctx
+        again = repeated_drafts(ctx, clause, self.sentence.block)
+        if again:
+            for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order
+                step = draft.step.model_copy(deep=True)
+                step.warnings = [*step.warnings, f"repeats line {draft.span.line}"]
+                self._emit(step, clause)
+            return True
+        last = next((d for d in reversed(ctx.drafts)
+                     if not isinstance(d.step, RemoveStep | LidStep)), None)
+        if last is not None and isinstance(last.step, TransferStep):
+            return self._continue_serial(last, clause)
+        washish = last is not None and (isinstance(last.step, WashStep) or (
+            isinstance(last.step, DispenseStep) and "wash" in last.step.reagent.lower()))
+        if not washish and re.search(r"\b(?:wash\w*|rins\w*|aspiration)\b", clause, re.I):
+            step, info = build_wash(clause)
+            self._emit(step, clause, inherit=True, named=info["named"])
+            ctx.plate_phase = True
+            return True
+        other = _REPEAT_FOR.search(obj)
+        if not washish and last is not None and isinstance(last.step, DispenseStep) and other \
+                and not last.step.from_layout:
+            # "Repeat steps 7 and 8 for dilution tube #8-#1": the same dispense, another liquid
+            liquid = clean_phrase(other.group("what"))
+            if _TUBE_RE.search(liquid) and not PLATE_RE.search(liquid):
+                self._add_manual(clause)  # "Repeat this process for tubes 3 through 6"
+                return True
+            if liquid and is_reagent_phrase(liquid):
+                step = last.step.model_copy(deep=True)
+                step.reagent, step.target, step.warnings = liquid, "all", [
+                    f"repeats the dispense of line {last.span.line} for {liquid}; give its "
+                    "target wells"]
+                self._emit(step, clause)
+                ctx.subject = liquid
+                return True
+        if not washish:
+            if ctx.drafts:
+                ctx.warn(f"line {self.sentence.line}: repeat instruction not applied "
+                         f"(it follows no wash): '{_short(clause)}'")
+            return False
+        hits = find_repeats(clause)
+        by_role = {h.role: int(resolve(h.value) or 1) for h in hits}
+        if "total" in by_role:
+            last.more = 0
+            last.unrolled = None
+            last.total = by_role["total"]
+        else:
+            extra = by_role.get("more") or by_role.get("plain") or 1
+            if "more" not in by_role and "plain" in by_role:
+                last.step.warnings.append(
+                    f"'repeat {extra} times' read as {extra} more washes")
+            last.extra_repeats += extra
+        return False
+
+    # --- wait, mix ----------------------------------------------------------------------------
+
+    def _do_incubate(self, verb, clause, obj, reagent_text, section) -> bool:
+        liquid = incubated_liquid(obj) if verb == "incubate" else None
+        if liquid:  # "Incubate 100 µL of antigen in each well overnight": added, then a wait
+            return self._do_dispense("add", clause, obj, liquid, section)
+        inside = re.match(r"^\s*(?:the\s+(?:micro)?plates?\s+|wells\s+)?(?:in|with)\s+(.+)$",
+                          obj, re.I)
+        if inside and verb == "incubate" and not _INCUBATE_PLACE.match(inside.group(1)) and (
+                _REAGENT_HEAD.search(inside.group(1)) or find_volumes(inside.group(1))) and not \
+                SHAKING.match(inside.group(1)) and not re.match(
+                    r"(?:gentle|constant|continuous|moderate|vigorous)\b", inside.group(1), re.I):
+            return self._do_dispense(verb, clause, obj, reagent_text, section,
+                                     kind="incubate_in")
+        if verb == "incubate" and _LIQUIDS_TOGETHER.match(obj):
+            # "Incubate the samples and standards with the conjugate": a pre-mix in tubes
+            self._manual_clause(verb, obj, clause)
+            return False
+        if verb in {"leave", "stand", "wait", "keep"} and not (
+                find_durations(clause) or find_temperatures(clause)):
+            return False
+        if verb == "keep" and not PLATE_RE.search(clause) and not (
+                re.match(r"^\s*it\b", obj, re.I) and self.plate_dispense_here):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if not self._on_plate(clause):
+            self._manual_clause(verb, obj, clause)
+            return False
+        order = _ORDER_NOTE.search(self.text)
+        if order and self._dispensed(order.group("what")):
+            # "incubate 15 min BEFORE adding the stop solution" written after that addition:
+            # the wait goes where the text orders it (see apply_order_notes)
+            self.ctx.order_notes.append((build_incubate(clause), clean_phrase(order.group("what")),
+                                         self.span))
+            return True
+        self._emit(build_incubate(clause), clause)
+        return True
+
+    def _dispensed(self, what: str) -> bool:
+        """True when a liquid named ``what`` was already added to the plate."""
+        key = reagent_key(clean_phrase(what))
+        return bool(key) and any(
+            isinstance(d.step, DispenseStep) and (key in reagent_key(d.step.reagent)
+                                                 or reagent_key(d.step.reagent) in key)
+            for d in self.ctx.drafts)
+
+    def _do_keep(self, verb, clause, obj, reagent_text, section) -> bool:
+        return self._do_incubate(verb, clause, obj, reagent_text, section)
+
+    def _do_allow(self, verb, clause, obj, reagent_text, section) -> bool:
+        if re.search(r"\b(?:reagents?|components?|kit|buffers?|solutions?|samples?|standards?|"
+                     r"everything|all)\b[^.]{0,40}\bto\s+(?:reach|come|warm|equilibrate|thaw|"
+                     r"stand\s+at\s+room)", obj, re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if re.search(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle|dry|"
+                     r"air[- ]dry|solubili[sz]e|dissolve|stain|bind|adhere|attach)\b", obj,
+                     re.I) or re.match(r"^\s*(?:the\s+)?(?:micro)?plates?\s+(?:to\s+)?(?:cool|warm|"
+                                       r"equilibrate|come|return)", obj, re.I):
+            return self._do_incubate("incubate", clause, obj, reagent_text, section)
+        self._manual_clause(verb, obj, clause)
+        return False
+
+    def _do_pause(self, verb, clause, obj, reagent_text, section) -> bool:
+        """ "The robot pauses 35 min for the user to incubate the plate": the purpose is the step.
+
+        Removing leftover liquid during a pause right after a wash is the wash's blotting.
+        """
+        purpose = pause_purpose(obj)
+        if purpose is None:
+            if is_plain_wait(obj) and find_durations(obj) and self.ctx.plate_phase:
+                return self._do_incubate("incubate", clause, obj, reagent_text, section)
+            return False
+        what, when = purpose
+        hit = clause_verb(what)
+        last = self.ctx.drafts[-1].step if self.ctx.drafts else None
+        if hit is None or (isinstance(last, WashStep) and ACTIONS.get(hit.lemma) in {
+                "remove", "tap"}):
+            return False
+        return self._clause(f"{what} {when}".strip(), section)
+
+    def _do_agitate(self, verb, clause, obj, reagent_text, section) -> bool:
+        return self._do_shake(verb, clause, obj, reagent_text, section)
+
+    def _continue_serial(self, draft: Draft, clause: str) -> bool:
+        """ "Repeat/continue this procedure 5 times" after an in-plate transfer."""
+        hits = find_repeats(clause)
+        times = int(resolve(hits[0].value) or 0) if hits else 0
+        goal = re.search(
+            r"\b(?:to|through|until)\s+(?P<line>(?:the\s+)?(?:columns?|rows?|wells?)\b.*)", clause,
+            re.I)
+        through = line_wells(goal.group("line")) if goal else []
+        step = draft.step
+        if not times and through and step.targets:
+            # "continue to column 11": as many steps as it takes to reach that line
+            last, goal = step.targets[-1], through[-1]
+            first = step.sources[0]
+            rows, columns = ord(last[0]) - ord(first[0]), int(last[1:]) - int(first[1:])
+            span = (int(goal[1:]) - int(last[1:])) if columns else (ord(goal[0]) - ord(last[0]))
+            times = max(0, span // (columns or rows or 1))
+        if times and extend_serial(step, times):
+            step.warnings = [w for w in step.warnings if not w.startswith("the source and target")]
+            return False
+        step.warnings.append(f"the serial dilution goes on ('{_short(clause)}'); list the "
+                             "source and target wells of every step")
+        return False
+
+    def _do_mix(self, verb, clause, obj, reagent_text, section) -> bool:
+        low = clause.lower()
+        if re.search(r"pipett\w*\s+up\s+and\s+down|\bby\s+(?:repeated\s+|repeat\s+|gentle\s+)?"
+                     r"(?:pipett\w*|aspiration|aspirating|drawing)", low):
+            return False  # mixing by pipetting belongs to the dispense or transfer
+        if _TUBE_CUES.search(low) or _TUBE_RE.search(_mask_parens(low)) or "pipetting" in low \
+                or re.search(r"\b\d+\s*:\s*\d+\b|\bratio\b", low):
+            self._manual_clause(verb, obj, clause)  # "mix at a 1:1 ratio with the conjugate"
+            return False
+        last = self.ctx.drafts[-1] if self.ctx.drafts else None
+        if last is not None and isinstance(last.step, DispenseStep) and \
+                last.span.line >= self.sentence.line - 3 and not re.search(r"\b(?:tubes?|vials?)\b",
+                                                                            self.text, re.I):
+            self.plate_dispense_here = True
+        plate = re.search(r"plate|well|shaker|platform|orbital|rotator|rocker|incubator|frame|"
+                          r"tapping|\bside\b", low)
+        if not plate and not self.plate_dispense_here:
+            self._manual_clause(verb, obj, clause)
+            return False
+        return self._do_shake(verb, clause, obj, reagent_text, section)
+
+    def _do_shake(self, verb, clause, obj, reagent_text, section) -> bool:
+        low = clause.lower()
+        if re.search(r"to\s+remove|shake\s+out|\bout\b", low):
+            return self._do_remove("remove", clause, obj, reagent_text, section)
+        if re.search(r"well\s+before\s+use|bottles?|tubes?|vials?|before\s+(?:use|opening)", low):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if not self._on_plate(clause):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if re.search(r"incubator|\bincubate", low) or find_temperatures(clause):
+            self._emit(build_incubate(clause, shaken=True), clause)
+            return True
+        step = build_shake(clause)
+        self._emit(step, clause)
+        return True
+
+    # --- read, lid ---------------------------------------------------------------------------
+
+    def _do_read(self, verb, clause, obj, reagent_text, section) -> bool:
+        low = clause.lower()
+        if re.search(r"\b(?:instructions?|manual|certificate|protocol|datasheet|insert|label|"
+                     r"section|sds|msds)\b", low):
+            return False
+        if verb != "read" and not _READ_CUES.search(clause) and not any(
+                w.role in {"excitation", "emission"} for w in find_wavelengths(clause)):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if verb in {"record", "quantify", "monitor"} and not re.search(
+                r"absorb|\bOD\b|optical\s+density|fluoresc|lumines|signal|\bnm\b|reading", clause,
+                re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if not self.ctx.plate_phase:
+            self._manual_clause(verb, obj, clause)
+            return False
+        extra = [c for c in getattr(self, "clauses", []) if c != clause and re.search(
+            r"\b(?:subtract|correct|reference|correction)\w*\b", c, re.I) and find_wavelengths(c)]
+        text = clause + "".join(f"; reference {w.text} nm" for c in extra
+                                for w in find_wavelengths(c))
+        # "read the plate, excitation 544, emission 590": the roles stated in other clauses
+        text += "".join(f"; {w.role} {w.text} nm" for c in getattr(self, "clauses", [])
+                        if c != clause and c not in extra for w in find_wavelengths(c)
+                        if w.role in {"excitation", "emission"})
+        waits = read_times(clause)
+        if waits:
+            # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's) temperature
+            temps = find_temperatures(clause)
+            held = getattr(self, "block_temperature", None)
+            temp = temps[0].value if temps else held[1] if held and held[0] == \
+                self.sentence.block else None
+            for step, named in cycle_steps(text, waits, temp):
+                self._emit(step, clause, mode_named=named)
+            return True
+        program = _READER_PROGRAM.search(clause)
+        if program and find_temperatures(program.group(0)):
+            # "read in a reader with a program that incubates with shaking at 28C and measures
+            # A600 every 30 min": the plate waits in the reader, then is read
+            self._emit(build_incubate(program.group(0), shaken=bool(SHAKING.search(
+                program.group(0)))), clause)
+        wait = wait_before(self.text)
+        if wait and not any(isinstance(d.step, IncubateStep)
+                            for d in self.ctx.drafts_at(self.sentence.start)):
+            incubation = build_incubate(wait)
+            last = self.ctx.drafts[-1].step if self.ctx.drafts else None
+            if not (isinstance(last, IncubateStep) and last.duration_s == incubation.duration_s):
+                self._emit(incubation, clause)  # "read after 5 min": wait, then read
+        step, named = build_read(text)
+        settings = settings_warning(getattr(self, "text", clause))
+        if settings:  # "bottom read, gain 60": no field holds them; the person sets them
+            step.warnings.append(settings)
+        self._emit(step, clause, mode_named=named)
+        return True
+
+    def _do_record(self, verb, clause, obj, reagent_text, section) -> bool:
+        return self._do_read(verb, clause, obj, reagent_text, section)
+
+    def _do_take(self, verb, clause, obj, reagent_text, section) -> bool:
+        """"Take the lid off" (lid), "it takes 15 to 45 minutes" (a wait), else manual."""
+        if _LID_WORDS.search(obj):
+            return self._do_uncover(verb, clause, obj, reagent_text, section)
+        if find_durations(clause) and not find_volumes(clause) and self.ctx.plate_phase \
+                and not _TIME_OF_A_TASK.search(clause) and not _INSTRUMENT_TIME.search(clause):
+            self._emit(build_incubate(clause), clause)
+            return True
+        self._manual_clause(verb, obj, clause)
+        return False
+
+    def _do_cover(self, verb, clause, obj, reagent_text, section) -> bool:
+        if not self.ctx.plate_phase or _TUBE_RE.search(_mask_parens(obj)) or re.search(
+                r"\bunused\b|\bstrips?\b|\bpouch\b", obj, re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if find_durations(clause) or find_temperatures(clause):
+            step = build_incubate(clause)
+            step.covered = True
+            self._emit(step, clause)
+            return True
+        self._emit(LidStep(action="on"), clause)
+        return True
+
+    def _do_uncover(self, verb, clause, obj, reagent_text, section) -> bool:
+        if not self.ctx.plate_phase:
+            return False
+        self._emit(LidStep(action="off"), clause)
+        return True
