@@ -92,6 +92,10 @@ def reagent_care(protocol: StructuredProtocol) -> dict[str, str]:
 
 
 _EMPTYING = frozenset({"wash", "remove"})
+_STEP_RULE = {"dispense": rules.DISPENSE, "remove": rules.REMOVE, "wash": rules.WASH,
+              "transfer": rules.TRANSFER, "incubate": rules.INCUBATE, "shake": rules.SHAKE,
+              "read": rules.READ, "lid": rules.LID}
+"""The rule a pause takes in a step of each operation."""
 """Operations that leave the wells empty until the next addition."""
 
 
@@ -132,7 +136,10 @@ def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = 
     ctx.late_loads[position] = reason
     when = "this step" if for_step in (None, ctx.step) else \
         f"this step, ahead of step {for_step + 1} that adds it (no wait after a wash)"
-    ctx.emit(Pause, rules.DISPENSE,
+    # The pause is part of the step it stands in (an incubation or a wash when it comes
+    # early), so its rule is that step's: the block types of the evaluation stay true.
+    rule = _STEP_RULE.get(ctx.protocol.instrument[ctx.step].op, rules.DISPENSE)
+    ctx.emit(Pause, rule,
              message=f"Load {step.reagent} into reservoir position {position} now ({reason}), "
                      "then continue")
     ctx.assume("late_load", position, "",

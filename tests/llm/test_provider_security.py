@@ -167,18 +167,14 @@ def test_an_echoed_key_reaches_no_file_store_or_console(
         result = runner.invoke(app, ["translate", str(protocol), "--parser",
                                      f"openai-compatible:{server.url}#m", "-o", str(out)])
     assert server.seen and server.seen[0] == f"Bearer {KEY}"  # the key was sent and echoed
-    assert result.exit_code == 1 and "you sent" in result.output
+    # A server that answered no call (HTTP 400 here) keeps no run and exits 2 (issue 15).
+    assert result.exit_code == 2 and "you sent" in result.output
     assert KEY not in result.output
-    written = list(out.rglob("*"))
-    assert any(p.name == "NOT_VERIFIED.txt" for p in written)
-    assert any(p.name == "validation.json" for p in written)
-    for path in written:
+    for path in out.rglob("*") if out.exists() else ():
         if path.is_file():
             assert KEY not in path.read_text(errors="replace"), path
-    db = sqlite3.connect(home / "runs.sqlite")
-    dump = "\n".join(db.iterdump())
-    db.close()
-    assert "you sent" in dump and KEY not in dump  # runs.error, attempts.* and record JSON
-    shown = runner.invoke(app, ["runs", "show", "--store", str(home / "runs.sqlite"),
-                                dump.split("INSERT INTO \"runs\" VALUES('")[1].split("'")[0]])
-    assert KEY not in shown.output
+    if (home / "runs.sqlite").exists():
+        db = sqlite3.connect(home / "runs.sqlite")
+        dump = "\n".join(db.iterdump())
+        db.close()
+        assert KEY not in dump  # runs.error, attempts.* and record JSON
