@@ -79,6 +79,49 @@ function sourceLine(run, line) {
   return line && line <= lines.length ? lines[line - 1] : "";
 }
 
+// The character range of 1-based line `line` in `text` (its text only, not the newline).
+function lineRange(text, line) {
+  const lines = text.split("\n");
+  if (!line || line > lines.length) return null;
+  const start = lines.slice(0, line - 1).reduce((n, l) => n + l.length + 1, 0);
+  return { start, end: start + lines[line - 1].length };
+}
+
+// How far down a textarea the character `offset` is, measured in a hidden copy of it at the
+// same width (wrapped lines make line number x line height wrong).
+function textareaOffset(area, offset) {
+  const copy = area.cloneNode(false);
+  for (const name of ["id", "name", "aria-label", "aria-describedby"]) copy.removeAttribute(name);
+  copy.setAttribute("aria-hidden", "true");
+  copy.tabIndex = -1;
+  Object.assign(copy.style, { position: "absolute", visibility: "hidden", height: "0", minHeight: "0", width: `${area.clientWidth}px`, left: "-9999px" });
+  copy.value = area.value.slice(0, offset);
+  area.parentNode.append(copy);  // beside it, so the same rules style it
+  const top = copy.scrollHeight;
+  copy.remove();
+  return top;
+}
+
+// "show line N in the protocol": the Protocol view with exactly that line of the run's text
+// selected and scrolled into view. The finding's line numbers are of the run's text: when
+// the editor holds other text, the run's inputs are loaded first (the Edit path, which says
+// so in the editing banner), so the selection is never of a different sentence.
+async function showSourceLine(run, line) {
+  const area = $("protocol-text");
+  const text = (run.source || {}).text || "";
+  if (area.value !== text.replace(/\r\n?/g, "\n")) await editRun(run.run_id);
+  const range = lineRange(area.value, line);
+  if (!range) throw new ApiError("InputError", `line ${line} is not in the protocol text of run ${run.run_id}`);
+  navigate("#/protocol");
+  showView("protocol");  // now, not on the hashchange, so the textarea can take the focus
+  area.focus({ preventScroll: true });
+  area.setSelectionRange(range.start, range.end, "forward");
+  // Chromium scrolls to the caret (the line's end) by itself; this puts the line's start a
+  // third of the way down in every browser, with the lines before it for context.
+  area.scrollTop = Math.max(0, textareaOffset(area, range.start) - area.clientHeight / 3);
+  area.scrollIntoView({ block: "nearest" });
+}
+
 // Every finding of the final attempt: check id, step, line (quoted), wells and the fix.
 function renderFindings(run) {
   const box = clear($("review-findings"));
@@ -95,6 +138,9 @@ function renderFindings(run) {
       el("span", { class: "where", text: [f.severity, f.check || f.criterion, f.step_number ? `step ${f.step_number}` : "", f.line ? `line ${f.line}` : "", (f.wells || []).length ? `wells ${f.wells.join(" ")}` : ""].filter(Boolean).join(" · ") }),
       f.message, f.fix ? el("span", { class: "fix", text: ` Fix: ${f.fix}` }) : null,
       quote ? el("div", { class: "quote" }, el("span", { class: "muted", text: `line ${f.line}: ` }), el("mark", { text: quote })) : null,
+      quote ? el("button", { class: "link show-line", text: `show line ${f.line} in the protocol`,
+        attrs: { type: "button", "data-line": String(f.line) },
+        on: { click: guard(() => showSourceLine(run, f.line)) } }) : null,
       (f.wells || []).length ? el("button", { class: "link show-wells", text: `show ${f.wells.length === 1 ? "the well" : `the ${f.wells.length} wells`} on the plate`,
         attrs: { type: "button", "aria-pressed": "false" },
         on: { click: (event) => showFindingWells(event.target.closest("li"), f.wells) } }) : null);
