@@ -32,6 +32,10 @@ def _free_port(host: str) -> int:
         return int(sock.getsockname()[1])
 
 
+KEEP_ALIVE_S = 75
+"""Seconds uvicorn keeps an idle connection open (longer than any client's or proxy's)."""
+
+
 @app.command()
 @guarded
 def serve(
@@ -119,6 +123,10 @@ def serve(
                "Ctrl+C to stop)", err=True)
     proxy = {"proxy_headers": True, "forwarded_allow_ips": forwarded_allow_ips} \
         if forwarded_allow_ips else {}
+    # Idle keep-alive connections outlive the clients' and proxies' own (httpx 5 s, nginx
+    # 60 s): the side that waits longer never closes a connection a request is being sent
+    # on (uvicorn's 5 s default equals httpx's and raced under load: "Server disconnected").
+    proxy["timeout_keep_alive"] = KEEP_ALIVE_S
     if processes == 1:
         uvicorn.run(application, host=host, port=port, log_level=log_level, **proxy)
         return
