@@ -30,4 +30,4 @@ def test_serve_outlasts_client_and_proxy_keep_alive(monkeypatch, tmp_path, proce
     assert result.exit_code == 0, result.output
     assert len(calls) == 1
     assert calls[0]["timeout_keep_alive"] == KEEP_ALIVE_S
-    assert KEEP_ALIVE_S > max(HTTPX_KEEPALIVE_EXPIRY_S, NGINX_UPSTREAM_KEEPALIVE_S)
+    assert max(HTTPX_KEEPALIVE_EXPIRY_S, NGINX_UPSTREAM_KEEPALIVE_S) < KEEP_ALIVE_S
