@@ -1400,9 +1400,10 @@ class SentenceReader:
         durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800]
         temperatures = find_temperatures(masked)
         if durations or temperatures:
-            if temperatures and not durations and not re.search(
-                    r"incubat|shak|heat|plate|rpm|dark|cover|seal|lid", clause, re.I):
-                return False
+            if temperatures and not durations and (not re.search(
+                    r"incubat|shak|heat|plate|rpm|dark|cover|seal|lid", clause, re.I) or re.search(
+                    r"\bto\s+(?:come|reach|warm|return|equilibrate)\b", clause, re.I)):
+                return False  # "(reagents and) assay plate to come to room temperature": no wait
             if re.search(r"\bshak|\bmix|orbital|agitat", clause, re.I) and not temperatures:
                 self._emit(build_shake(clause), clause)  # "orbital shake 30 s at 300 rpm"
                 return True

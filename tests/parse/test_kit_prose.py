@@ -81,3 +81,13 @@ def test_a_capitalized_noun_before_a_word_starting_with_a_is_no_new_sentence(
         sentence: str) -> None:
     raws = [s.raw for s in segment(sentence + "\n").sentences]
     assert not any(r.startswith("Mix ") for r in raws)
+
+
+@pytest.mark.parametrize("sentence", [
+    "Allow reagents and assay plate to come to room temperature.",
+    "Let the buffers and the plate to reach room temperature.",
+    "Bring kit components and microplate to warm to 22 °C.",
+])
+def test_equilibrating_reagents_and_plate_is_no_timed_wait(sentence: str) -> None:
+    steps = _steps(f"Add 50 µL of sample to each well.\n{sentence}\nRead at 450 nm.\n")
+    assert [s["op"] for s in steps] == ["dispense", "read"]
