@@ -100,9 +100,10 @@ class ImplicitSteps:
         durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800]
         temperatures = find_temperatures(masked)
         if durations or temperatures:
-            if temperatures and not durations and not re.search(
-                    r"incubat|shak|heat|plate|rpm|dark|cover|seal|lid", clause, re.I):
-                return False
+            if temperatures and not durations and (not re.search(
+                    r"incubat|shak|heat|plate|rpm|dark|cover|seal|lid", clause, re.I) or re.search(
+                    r"\bto\s+(?:come|reach|warm|return|equilibrate)\b", clause, re.I)):
+                return False  # "(reagents and) assay plate to come to room temperature": no wait
             if temperatures and not durations and _DECK_HOLD.search(clause) and not re.search(
                     r"incubat|shak|rpm|dark", clause, re.I):
                 return False  # "plate back on the temperature module, kept at 23 °C": deck state
