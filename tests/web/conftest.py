@@ -15,6 +15,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -86,25 +87,22 @@ def _free_port() -> int:
         return sock.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
-    """A real `plateflow serve` subprocess on a free port with a temporary store."""
-    home = tmp_path_factory.mktemp("serve-home")
-    port = _free_port()
-    env = {**os.environ, "PLATEFLOW_HOME": str(home)}
-    for key in ("OPENAI_API_KEY", "ANTHROPIC_API_KEY", "PLATEFLOW_CONFIG"):
-        env.pop(key, None)
+CLI = [sys.executable, "-c", "from plateflow.cli.main import app; app()"]
+"""The plateflow command line, run from this checkout by the interpreter of the tests."""
+
+
+@contextmanager
+def serving(args: list[str], *, env: dict, home: Path, port: int, probe: str) -> Iterator[str]:
+    """A `plateflow ARGS` server subprocess, its URL once ``probe`` answers 200 (30 s at most;
+    its log goes to HOME/serve.log and into the failure), stopped on exit."""
     log = (home / "serve.log").open("w")
-    process = subprocess.Popen(
-        [sys.executable, "-c", "from plateflow.cli.main import app; app()", "serve",
-         "--port", str(port), "--store", str(home / "runs.sqlite")],
-        cwd=REPO, env=env, stdout=log, stderr=subprocess.STDOUT,
-    )
+    process = subprocess.Popen([*CLI, *args], cwd=REPO, env=env, stdout=log,
+                               stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 30
     while True:
         try:
-            if httpx.get(url + "/api/options", timeout=1).status_code == 200:
+            if httpx.get(url + probe, timeout=1).status_code == 200:
                 break
         except httpx.HTTPError:
             pass
@@ -113,13 +111,28 @@ def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
             log.close()
             pytest.fail("plateflow serve did not start:\n" + (home / "serve.log").read_text())
         time.sleep(0.2)
-    yield url
-    process.terminate()
     try:
-        process.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        process.kill()
-    log.close()
+        yield url
+    finally:
+        process.terminate()
+        try:
+            process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            process.kill()
+        log.close()
+
+
+@pytest.fixture(scope="module")
+def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """A real `plateflow serve` subprocess on a free port with a temporary store."""
+    home = tmp_path_factory.mktemp("serve-home")
+    port = _free_port()
+    env = {**os.environ, "PLATEFLOW_HOME": str(home)}
+    for key in ("OPENAI_API_KEY", "ANTHROPIC_API_KEY", "PLATEFLOW_CONFIG"):
+        env.pop(key, None)
+    with serving(["serve", "--port", str(port), "--store", str(home / "runs.sqlite")],
+                 env=env, home=home, port=port, probe="/api/options") as url:
+        yield url
 
 
 @pytest.fixture(scope="module")

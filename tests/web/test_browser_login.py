@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import os
 import subprocess
-import sys
-import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -44,45 +42,22 @@ ADDED = {"cleo": ("reviewer", "cleo-reviewer-secret")}  # made on the admin page
 
 @pytest.fixture(scope="module")
 def shared_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
-    import httpx
-    from conftest import REPO, _free_port
+    from conftest import CLI, REPO, _free_port, serving
 
     home = tmp_path_factory.mktemp("shared-home")
     store = home / "lab.sqlite"
     env = {**os.environ, "PLATEFLOW_HOME": str(home)}
     for key in ("OPENAI_API_KEY", "ANTHROPIC_API_KEY", "PLATEFLOW_CONFIG"):
         env.pop(key, None)
-    cli = [sys.executable, "-c", "from plateflow.cli.main import app; app()"]
     for name, (role, password) in ACCOUNTS.items():
-        made = subprocess.run([*cli, "users", "add", name, "--role", role, "--password-stdin",
+        made = subprocess.run([*CLI, "users", "add", name, "--role", role, "--password-stdin",
                                "--store", str(store)], input=password + "\n", text=True,
                               capture_output=True, cwd=REPO, env=env, timeout=60)
         assert made.returncode == 0, made.stderr
     port = _free_port()
-    log = (home / "serve.log").open("w")
-    process = subprocess.Popen([*cli, "serve", "--accounts", "--port", str(port), "--store",
-                                str(store)], cwd=REPO, env=env, stdout=log,
-                               stderr=subprocess.STDOUT)
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 30
-    while True:
-        try:
-            if httpx.get(url + "/api/me", timeout=1).status_code == 200:
-                break
-        except httpx.HTTPError:
-            pass
-        if process.poll() is not None or time.monotonic() > deadline:
-            process.kill()
-            log.close()
-            pytest.fail("plateflow serve did not start:\n" + (home / "serve.log").read_text())
-        time.sleep(0.2)
-    yield url
-    process.terminate()
-    try:
-        process.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        process.kill()
-    log.close()
+    with serving(["serve", "--accounts", "--port", str(port), "--store", str(store)],
+                 env=env, home=home, port=port, probe="/api/me") as url:
+        yield url
 
 
 def _sign_in(browser, url: str, name: str):
