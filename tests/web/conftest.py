@@ -91,6 +91,19 @@ CLI = [sys.executable, "-c", "from plateflow.cli.main import app; app()"]
 """The plateflow command line, run from this checkout by the interpreter of the tests."""
 
 
+def axe_violations(page) -> list[str] | None:
+    """axe-core's violations on ``page`` (one line each), or None when axe-core is not
+    installed (``npm install axe-core`` or ``$PLATEFLOW_AXE``; test_browser_axe says why)."""
+    script = os.environ.get("PLATEFLOW_AXE") or REPO / "node_modules" / "axe-core" / "axe.min.js"
+    if not Path(script).is_file():
+        return None
+    if not page.evaluate("typeof window.axe !== 'undefined'"):
+        page.add_script_tag(path=str(script))
+    result = page.evaluate("axe.run(document, {resultTypes: ['violations']})")
+    return [f"{v['id']}: {v['help']} -> {[n['target'] for n in v['nodes'][:3]]}"
+            for v in result["violations"]]
+
+
 @contextmanager
 def serving(args: list[str], *, env: dict, home: Path, port: int, probe: str) -> Iterator[str]:
     """A `plateflow ARGS` server subprocess, its URL once ``probe`` answers 200 (30 s at most;

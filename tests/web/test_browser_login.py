@@ -21,17 +21,9 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 
 def check_axe(page, view: str) -> None:
     """axe-core on the page when it is installed (CI installs it; see test_browser_axe)."""
-    for candidate in (os.environ.get("PLATEFLOW_AXE", ""),
-                      REPO_ROOT / "node_modules" / "axe-core" / "axe.min.js"):
-        if candidate and Path(candidate).is_file():
-            break
-    else:
-        return
-    if not page.evaluate("typeof window.axe !== 'undefined'"):
-        page.add_script_tag(path=str(candidate))
-    result = page.evaluate("axe.run(document, {resultTypes: ['violations']})")
-    problems = [f"{v['id']}: {v['help']} -> {[n['target'] for n in v['nodes'][:3]]}"
-                for v in result["violations"]]
+    from conftest import axe_violations
+
+    problems = axe_violations(page)
     assert not problems, f"axe on the {view}:\n" + "\n".join(problems)
 
 

@@ -3,7 +3,6 @@ and a well inspector listing the liquids a well receives over the run (issue 16)
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
@@ -31,13 +30,12 @@ def drag(page, start: str, end: str) -> None:
 
 
 def axe_violations(page) -> list[str]:
-    path = os.environ.get("PLATEFLOW_AXE") or REPO / "node_modules" / "axe-core" / "axe.min.js"
-    if not Path(path).is_file():
+    from conftest import axe_violations as violations
+
+    found = violations(page)
+    if found is None:
         pytest.skip("axe-core not installed (npm install axe-core, or set PLATEFLOW_AXE)")
-    page.add_script_tag(path=str(path))
-    result = page.evaluate("axe.run(document, {resultTypes: ['violations']})")
-    return [f"{v['id']}: {v['help']} -> {[n['target'] for n in v['nodes'][:3]]}"
-            for v in result["violations"]]
+    return found
 
 
 def test_a_findings_wells_are_ringed_and_a_well_lists_what_it_receives(page):

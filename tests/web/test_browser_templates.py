@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
@@ -18,13 +17,9 @@ TEXT = ("Nitrite check\n"
 
 
 def _axe(page, view: str) -> None:
-    script = os.environ.get("PLATEFLOW_AXE") or REPO / "node_modules" / "axe-core" / "axe.min.js"
-    if not Path(script).is_file():
-        return  # test_browser_axe says why it skips
-    page.add_script_tag(path=str(script))
-    result = page.evaluate("axe.run(document, {resultTypes: ['violations']})")
-    problems = [f"{v['id']}: {v['help']} -> {v['nodes'][0]['target']}"
-                for v in result["violations"]]
+    from conftest import axe_violations
+
+    problems = axe_violations(page)  # None: not installed, test_browser_axe says why it skips
     assert not problems, f"axe on {view}:\n" + "\n".join(problems)
 
 
