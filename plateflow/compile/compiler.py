@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from plateflow.compile import care, environment, liquid, tips, wash
+from plateflow.compile import care, environment, liquid, start, tips, wash
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
 from plateflow.errors import CompileError, problem_message
@@ -90,6 +90,7 @@ def compile_protocol(
                          tip_policy=tip_policy, samples=samples, wash_policy=wash_policy)
     with gc_paused():
         allocate(ctx)
+        start.seed_plate(ctx)  # what a person put on the plate before the run
         ctx.care = care.reagent_care(protocol)
         loads = care.load_points(protocol, ctx.care)
         for index, step in enumerate(protocol.instrument):

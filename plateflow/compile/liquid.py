@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from collections import defaultdict
 
-from plateflow.compile import rules, tips
+from plateflow.compile import rules, start, tips
 from plateflow.compile.care import load_before
 from plateflow.compile.context import EPSILON, CompileContext
 from plateflow.compile.grouping import (
@@ -208,6 +208,12 @@ def remove(ctx: CompileContext, step: RemoveStep) -> None:
     for well in ctx.select(step.target):
         held = ctx.volume(well)
         if held <= EPSILON and well not in ctx.touched:
+            if start.declared(ctx):
+                raise ctx.fail(
+                    f"well {well} holds no liquid at the start (the plate start puts none "
+                    "there) and nothing this run put there: remove only from the wells that "
+                    "hold liquid, or add this well to the plate start (the text or the "
+                    "layout's start column)")
             if stated is None:
                 raise ctx.fail(
                     f"well {well} holds nothing this run put there and the step gives no "

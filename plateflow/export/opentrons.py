@@ -40,6 +40,8 @@ CHANNEL_SPACING_MM = 9.0
 
 _COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
            "#7f7f7f", "#bcbd22", "#17becf"]
+_START_COLORS = ["#aaaaaa", "#c49c94", "#98df8a", "#c5b0d5"]
+"""Colours of the liquids the plate holds before the run (greys and pastels: not loaded)."""
 
 
 def read_export_name(title: str, step: int | None) -> str:
@@ -174,12 +176,19 @@ class _Writer:
                       f"{literal(_COLORS[index % len(_COLORS)])})")
             self.line(f"{_var(labware)}[{literal(well)}].load_liquid({var}, "
                       f"{number(round(self.levels[(labware, well)], 3))})")
-        preloaded = self.plan.sequence.preloaded
-        if preloaded:
-            self.line("previous = protocol.define_liquid(\"previous solution\", description="
-                      "\"in the wells before the run\", display_color=\"#aaaaaa\")")
-            for well, volume in preloaded.items():
-                self.line(f"plate[{literal(well)}].load_liquid(previous, {number(volume)})")
+        sequence = self.plan.sequence
+        starting: dict[str, str] = {}  # the plate's starting liquids (cells in medium ...)
+        for well, volume in sequence.preloaded.items():
+            if volume <= 0:
+                continue
+            liquid = sequence.preloaded_liquid(well)
+            if liquid not in starting:
+                starting[liquid] = var = f"start_{len(starting) + 1}"
+                self.line(f"{var} = protocol.define_liquid({literal(liquid)}, description="
+                          "\"in the plate before the run\", display_color="
+                          f"{literal(_START_COLORS[(len(starting) - 1) % len(_START_COLORS)])})")
+            self.line(f"plate[{literal(well)}].load_liquid({starting[liquid]}, "
+                      f"{number(volume)})")
 
     # --- actions --------------------------------------------------------------------------
 

@@ -62,11 +62,16 @@ def load_lines(plan: Plan, levels: dict[tuple[str, str], float]) -> list[str]:
             note += f" - load it at the pause before its step ({load.loaded_at_pause})"
         lines.append(f"{placement.label or labware} {well}: {_volume(amount)} {load.liquid} "
                      f"(position {load.position}){note}")
-    preloaded = plan.sequence.preloaded
-    if preloaded:
-        wells = ", ".join(sorted(preloaded, key=plan.layout.plate.wells().index))
-        volume = max(preloaded.values())
-        lines.append(f"sample plate: the previous solution (up to {_volume(volume)}) in {wells}")
+    sequence = plan.sequence
+    starting: dict[tuple[str, float], list[str]] = {}  # (liquid, µL) -> wells, plate order
+    order = plan.layout.plate.order()
+    for well in sorted(sequence.preloaded, key=lambda w: order.get(w, len(order))):
+        if sequence.preloaded[well] > 0:
+            key = (sequence.preloaded_liquid(well), sequence.preloaded[well])
+            starting.setdefault(key, []).append(well)
+    for (liquid, volume), wells in starting.items():
+        lines.append(f"sample plate: {_volume(volume)} {liquid} in {', '.join(wells)} "
+                     "(before the run)")
     return lines
 
 

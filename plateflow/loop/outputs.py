@@ -118,6 +118,13 @@ def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -
     return "\n".join(parts) + "\n"
 
 
+def _wells(wells: list[str]) -> str:
+    """``B2, B3`` or, past six wells, ``B2 ... G11 (60 wells)``."""
+    if len(wells) <= 6:
+        return ", ".join(wells)
+    return f"{wells[0]} ... {wells[-1]} ({len(wells)} wells)"
+
+
 def bom_text(simulation: SimulationResult, digest: str = "") -> str:
     bom = simulation.bill_of_materials
     lines = ["Bill of materials", ""]
@@ -129,6 +136,10 @@ def bom_text(simulation: SimulationResult, digest: str = "") -> str:
                 if load.loaded_at_pause else "")
         lines.append(f"{load.position:>9}  {load.liquid:<30} {load.load_ul:>9.0f}  "
                      f"{load.drawn_ul:>10.0f}  {load.dead_volume_ul:>9.0f}{late}")
+    if bom.plate_start:  # the plate as it must go onto the deck
+        lines += ["", "Plate at the start (prepared before the run):"]
+        lines += [f"  {load.volume_ul:g} µL/well {load.liquid}: {_wells(load.wells)}"
+                  for load in bom.plate_start]
     lines.append("")
     for tip, count in bom.tips.items():
         lines.append(f"Tips: {count} x {tip}")

@@ -156,12 +156,22 @@ class WellAssignment(BaseModel):
     group: GroupName | None = Field(
         default=None, description="A named well group the protocol text can aim at "
         "('NSB', 'B0', 'QC1'); one group a well.  The liquid still comes from the role.")
+    start: str | None = Field(
+        default=None, max_length=80, description="What the well holds before the run, put "
+        "there by a person (\"medium (on cells)\", \"PBS\"): the run starts from it.")
+    start_volume_ul: float | None = Field(
+        default=None, ge=0, description="µL of ``start`` in the well before the run (0: a "
+        "coating or cells with no liquid over them).")
 
     @model_validator(mode="after")
     def _group_needs_a_role(self) -> WellAssignment:
         if self.group is not None and self.role is WellRole.EMPTY:
             raise ValueError(f"well {self.well} is empty but named in group '{self.group}': "
                              "an empty well receives nothing, give it a role or no group")
+        if self.start is not None:
+            self.start = check_one_line(self.start).strip() or None
+        if self.start_volume_ul is not None and self.start is None:
+            self.start = "starting liquid"  # a volume alone: the layout names no liquid
         return self
 
     def liquid(self) -> str:

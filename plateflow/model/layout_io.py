@@ -9,8 +9,10 @@ CSV format (one header row, one row per used well)::
 
 Only ``well`` and ``role`` are required. ``standard``/``std`` are accepted for
 ``calibrant``. An optional ``group`` column names well groups the protocol can aim at
-(``NSB``, ``B0``, ``QC1``); it is written only when a well has one. JSON is the
-:class:`PlateLayout` model dumped as JSON.
+(``NSB``, ``B0``, ``QC1``); it is written only when a well has one. Optional ``start``
+and ``start_volume_ul`` columns say what a well holds before the run (cells seeded the
+day before: ``medium (on cells)``, 100), ``start_volume_ul`` 0 for a coating alone;
+written only when a well has one. JSON is the :class:`PlateLayout` model dumped as JSON.
 """
 
 from __future__ import annotations
@@ -33,7 +35,8 @@ from plateflow.model.layout import (
     WellRole,
 )
 
-CSV_COLUMNS = ("well", "role", "level", "concentration", "sample", "replicate", "group")
+CSV_COLUMNS = ("well", "role", "level", "concentration", "sample", "replicate", "group",
+               "start", "start_volume_ul")
 
 _ROLE_ALIASES = {
     "blank": WellRole.BLANK, "blk": WellRole.BLANK, "zero": WellRole.BLANK,
@@ -228,6 +231,9 @@ def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -
                     sample=cells.get("sample") or None,
                     replicate=_number(cells.get("replicate", ""), line, "replicate", int),
                     group=cells.get("group") or None,
+                    start=cells.get("start") or None,
+                    start_volume_ul=_number(cells.get("start_volume_ul", ""), line,
+                                            "start_volume_ul", float),
                 )
             )
         except ValidationError as exc:
@@ -245,9 +251,12 @@ def layout_to_csv(layout: PlateLayout) -> str:
     writer = csv.writer(out, lineterminator="\n")
     if layout.plate.size != 96:
         out.write(f"# plate: {layout.plate.size}\n")
-    # The group column only when a well has one: a layout without groups reads as before.
+    # The group and start columns only when a well has one: other layouts read as before.
     grouped = any(item.group is not None for item in layout.wells)
-    writer.writerow(CSV_COLUMNS if grouped else CSV_COLUMNS[:-1])
+    started = any(item.start is not None for item in layout.wells)
+    columns = [*CSV_COLUMNS[:6], *(["group"] if grouped else []),
+               *(["start", "start_volume_ul"] if started else [])]
+    writer.writerow(columns)
     order = {name: i for i, name in enumerate(layout.plate.wells())}
     for item in sorted(layout.wells, key=lambda w: order[w.well]):
         row = [
@@ -257,7 +266,12 @@ def layout_to_csv(layout: PlateLayout) -> str:
             item.sample or "",
             "" if item.replicate is None else item.replicate,
         ]
-        writer.writerow([*row, item.group or ""] if grouped else row)
+        if grouped:
+            row.append(item.group or "")
+        if started:
+            row += [item.start or "", "" if item.start_volume_ul is None
+                    else repr(item.start_volume_ul).removesuffix(".0")]
+        writer.writerow(row)
     return out.getvalue()
 
 

@@ -15,6 +15,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from plateflow.model.names import OneLine
+from plateflow.model.plate_start import PlateStart
 from plateflow.model.quantities import Amount, Range
 from plateflow.model.selection import WellSelection
 
@@ -220,6 +221,10 @@ class StructuredProtocol(BaseModel):
     instrument: list[InstrumentStep] = Field(default_factory=list)
     reservoirs: list[ReservoirAssignment] = Field(default_factory=list)
     warnings: list[str] = Field(default_factory=list)
+    plate_start: list[PlateStart] = Field(
+        default_factory=list, description="What wells hold before the run (cells seeded "
+        "the day before, a pre-coated plate, samples pipetted by hand): the compiler and "
+        "simulator start from it, so that removing the medium from seeded cells is valid.")
 
     @field_validator("reservoirs")
     @classmethod
@@ -249,7 +254,8 @@ def protocol_json_schema() -> dict:
 
 __all__ = [
     "OPS", "SCHEMA_VERSION", "Amount", "DispenseStep", "IncubateStep", "InstrumentStep",
-    "LidStep", "ManualStep", "Op", "Range", "ReadStep", "RemoveStep", "ReservoirAssignment",
-    "ShakeStep", "Span", "StatedQuantity", "StructuredProtocol", "Target", "TransferStep",
+    "LidStep", "ManualStep", "Op", "PlateStart", "Range", "ReadStep", "RemoveStep",
+    "ReservoirAssignment", "ShakeStep", "Span", "StatedQuantity", "StructuredProtocol", "Target",
+    "TransferStep",
     "WashStep", "WellSelection", "protocol_json_schema",
 ]

@@ -184,7 +184,10 @@ def render_tagged(protocol: StructuredProtocol) -> str:
         lines.append(heading)
         chosen = [m for m in protocol.manual if m.section == section
                   or (section == "reagent preparation" and m.section == "other")]
-        lines += [f"- {m.text}" for m in chosen] or ["- (none)"]
+        listed = [f"- {m.text}" for m in chosen]
+        if section == "plate setup":  # what the plate holds before the run starts
+            listed += [f"- {start.describe()}" for start in protocol.plate_start]
+        lines += listed or ["- (none)"]
         lines.append("")
     lines.append("[4] Reagent-reservoir mapping")
     loading = [m for m in protocol.manual if m.section == "reservoir loading"]

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 
+from plateflow.model.plate_start import PlateStart
 from plateflow.model.protocol import InstrumentStep, ManualStep, Span
 from plateflow.parse.wells import GRIDS, Grid
 
@@ -54,6 +55,7 @@ class ParseContext:
     pending_references: list[tuple[list[float], int]] = field(default_factory=list)
     drafts: list[Draft] = field(default_factory=list)
     manual: list[ManualStep] = field(default_factory=list)
+    plate_start: list[PlateStart] = field(default_factory=list)  # held before the run
     warnings: list[str] = field(default_factory=list)
     manual_keys: set[str] = field(default_factory=set)
     grid: Grid = GRIDS[96]  # the plate the text works on ("a 384-well plate")

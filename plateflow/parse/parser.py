@@ -79,4 +79,5 @@ def parse_protocol(text: str) -> StructuredProtocol:
         warnings.append("no plate steps found: every step reads as preparation (manual work)")
     return StructuredProtocol(
         kit_title=clean_inline(segmented.title) if segmented.title else "",
-        manual=ctx.manual, instrument=instrument, reservoirs=reservoirs, warnings=warnings)
+        manual=ctx.manual, instrument=instrument, reservoirs=reservoirs, warnings=warnings,
+        plate_start=ctx.plate_start)

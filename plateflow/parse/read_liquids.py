@@ -226,6 +226,17 @@ class LiquidSteps:
             return True
         return self._do_dispense(verb, clause, obj, reagent_text, section, kind="block")
 
+    def _do_fix(self, verb, clause, obj, reagent_text, section) -> bool:
+        """"Fix the cells with 100 µL 4% formaldehyde for 20 min" adds the fixative (then
+        waits); "Fix for 10 min" once the fixative is in the wells is the wait alone."""
+        if re.search(r"\b(?:with|using|in)\b", obj, re.I) or find_volumes(obj):
+            return self._do_dispense(verb, clause, obj, reagent_text, section, kind="coat")
+        if self.ctx.plate_phase and find_durations(obj):
+            self._emit(build_incubate(clause), clause)
+            return True
+        self._manual_clause(verb, obj, clause)
+        return False
+
     def _do_stop(self, verb, clause, obj, reagent_text, section) -> bool:
         if not self.ctx.plate_phase:
             self._manual_clause(verb, obj, clause)

@@ -44,6 +44,7 @@ from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
+from plateflow.parse.plate_start import note_plate_start, read_start
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -173,6 +174,8 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             purpose_step(verbal_step(text))))))
         if not text or _inert(text) or name_role(self.ctx, text):
             return
+        # "cells were seeded ... the day before": what the plate holds when the run starts
+        self.start_clauses = note_plate_start(ctx, text, sentence.line)
         if is_calculation(text):
             self._add_manual(text)  # a worked calculation: listed for the reader, no step
             return
@@ -293,9 +296,9 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
             plan_cues_of_the_sentence(ctx, text, sentence.start)
-        if not produced:
+        if not produced and not self.start_clauses:  # a start's volume is the plate's own
             self._late_volume(text, sentence)
-        if not produced and not self.manual_here:
+        if not produced and not self.manual_here and not self.start_clauses:
             self._verbless(text)
         temps = find_temperatures(text)
         if temps:  # "The heat block is set to 37 °C." holds for the waits of the same item
@@ -334,7 +337,8 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             # "Next the conjugate is added": the sequence word is no part of the liquid's name
             reagent_text = re.sub(r"^\s*(?:next|then|afterwards|finally|subsequently|now|"
                                   r"after\s+that)\s*,?\s+", "", reagent_text, flags=re.I)
-        if hit.form == "passive" and _PRIOR_WORK.search(clause):
+        if (hit.form == "passive" and _PRIOR_WORK.search(clause)) or (
+                self.start_clauses and read_start(clause, ctx.grid) is not None):
             # "The cells were seeded ... the day before": work done before this protocol
             self._manual_clause(verb, obj, clause)
             return False
@@ -387,7 +391,8 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             self._emit(build_shake(full), full)
             return True
         if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and re.match(
-                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I):
+                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I) and (
+                ctx.drafts or not ctx.plate_start):  # a prepared plate's, before any step: bench
             # "Cool plate to RT": the plate waits until it reaches that temperature
             return self._do_incubate("incubate", full, obj, reagent_text, section)
         if verb in {"culture", "grow"} and ctx.plate_phase and re.search(r"\bfor\b", obj, re.I) \

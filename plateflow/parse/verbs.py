@@ -24,6 +24,7 @@ ACTIONS: dict[str, str] = {
     "seed": "dispense", "plate_out": "dispense",
     "place": "place", "put": "place", "transfer": "transfer", "coat": "coat",
     "block": "block", "develop": "develop", "stop": "stop", "quench": "stop",
+    "fix": "fix", "permeabilize": "fix", "permeabilise": "fix",
     "terminate": "stop",
     # liquid out of the wells
     "aspirate": "remove", "decant": "remove", "flick": "remove", "discard": "remove",

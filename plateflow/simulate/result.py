@@ -93,12 +93,27 @@ class ReservoirLoad(BaseModel):
         "that first uses it, not before the run (kept cold or dark); empty: before the run.")
 
 
+class PlateLoad(BaseModel):
+    """Wells that must hold a liquid before the run starts (``CommandSequence.preloaded``):
+    cells seeded in medium, standards and samples pipetted by hand."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    liquid: str
+    volume_ul: float = Field(description="µL per well.")
+    wells: list[str] = Field(default_factory=list, description="In plate order.")
+
+
 class BillOfMaterials(BaseModel):
-    """Everything the run consumes: liquids per reservoir position and tips."""
+    """Everything the run consumes: liquids per reservoir position and tips, and what the
+    plate holds at the start."""
 
     model_config = ConfigDict(extra="forbid")
 
     reservoirs: list[ReservoirLoad] = Field(default_factory=list)
+    plate_start: list[PlateLoad] = Field(
+        default_factory=list, description="What the plate must hold before the run, one "
+        "entry per liquid and volume (empty: the run starts from an empty plate).")
     tips: dict[str, int] = Field(default_factory=dict, description="Tips used per tip type.")
     solution_waste_ul: float = 0.0
 

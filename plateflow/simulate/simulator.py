@@ -105,7 +105,7 @@ def _result(state: RobotState, rejection: Rejection | None, run: int) -> Simulat
     return SimulationResult.model_validate({
         "ok": rejection is None, "rejection": rejection, "commands_run": run, "wells": wells,
         "bill_of_materials": {
-            "reservoirs": loads,
+            "reservoirs": loads, "plate_start": _plate_start(state),
             "tips": {tip_type: len(state.used_tips)} if state.used_tips else {},
             "solution_waste_ul": state.waste_ul,
         },
@@ -114,6 +114,19 @@ def _result(state: RobotState, rejection: Rejection | None, run: int) -> Simulat
         "longest_empty_step": state.longest_dry[2],
         "warnings": hygiene.hygiene_warnings(state),
     })
+
+
+def _plate_start(state: RobotState) -> list[dict]:
+    """What the wells held before the first command, one entry per liquid and volume."""
+    groups: dict[tuple[str, float], list[str]] = {}
+    for well in state.plate.wells():
+        vessel = state.wells.get(well)
+        for entry in vessel.entries if vessel is not None else ():
+            if entry.index != -1:
+                break  # the preloaded entries come first
+            groups.setdefault((entry.liquid, entry.volume_ul), []).append(well)
+    return [{"liquid": liquid, "volume_ul": volume, "wells": wells}
+            for (liquid, volume), wells in groups.items()]
 
 
 def _source_well(platform: Platform, position: int) -> tuple[float, float]:

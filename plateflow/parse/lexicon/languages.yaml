@@ -72,6 +72,24 @@ de:
     das: the
     den: the
     dem: the
+    # cells on the plate before the run (parse/plate_start.py)
+    zellen: cells
+    zelle: cell
+    wurden: were
+    wurde: was
+    am vortag: the day before
+    vortag: the day before
+    bereits: already
+    ausgesät: seeded
+    ausgesäht: seeded
+    ausplattiert: plated
+    vorbeschichtete: pre-coated
+    vorbeschichtet: pre-coated
+    nährmedium: medium
+    entfernen sie: remove
+    entfernen: remove
+    aus den: from the
+    aus der: from the
 fr:
   markers: [les, dans, puits, avec, chaque, pendant, ajouter, ajoutez, une, des]
   decimal_comma: true
@@ -142,6 +160,26 @@ fr:
     la: the
     le: the
     l': the
+    # cells on the plate before the run (parse/plate_start.py)
+    cellules: cells
+    cellule: cell
+    ont été: have been
+    a été: has been
+    ensemencées: seeded
+    ensemencés: seeded
+    ensemencée: seeded
+    ensemencé: seeded
+    la veille: the day before
+    déjà: already
+    pré-coatée: pre-coated
+    précoatée: pre-coated
+    pré-revêtue: pre-coated
+    milieu de culture: culture medium
+    milieu: medium
+    retirez: remove
+    retirer: remove
+    éliminez: remove
+    dans: in
 es:
   markers: [los, las, pocillo, pocillos, con, cada, durante, del, una, añadir, agregar]
   decimal_comma: true
@@ -214,3 +252,19 @@ es:
     las: the
     el: the
     la: the
+    # cells on the plate before the run (parse/plate_start.py)
+    células: cells
+    célula: cell
+    se sembraron: were seeded
+    fueron sembradas: were seeded
+    sembradas: seeded
+    el día anterior: the day before
+    ya: already
+    prerrecubierta: pre-coated
+    pre-recubierta: pre-coated
+    medio de cultivo: culture medium
+    medio: medium
+    retire: remove
+    retirar: remove
+    de los: from the
+    en: in

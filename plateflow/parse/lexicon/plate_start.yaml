@@ -1,0 +1,37 @@
+# What the plate holds before the run: sentences that say a person already put something
+# in the wells (parse/plate_start.py). Phrases are lower case English: other languages reach
+# them through languages.yaml. Longer phrases win over their words.
+
+# What is seeded and stays on the well bottom when the medium is taken off.
+cells: [cells, cell, monolayers, monolayer, spheroids, organoids, cell culture, cultures]
+
+# Seeding verbs: "cells were seeded / plated / grown".
+seed_verbs: [seeded, plated, grown, cultured, cultivated, sown, seed, plate, grow, culture]
+
+# Work done before this protocol starts.
+prior: [the day before, the previous day, the night before, the previous night, the day prior,
+        one day before, a day before, a day earlier, the evening before, the week before,
+        days before, overnight before, yesterday, beforehand, in advance, previously, earlier,
+        already, prior to the assay, prior to treatment, prior to the experiment, on day 0,
+        before the run, before the assay, at the start]
+
+# Past passive: "were seeded", "have been plated" is work already done.
+past_passive: [were, was, have been, has been, had been]
+
+# A sentence that describes what the plate holds ("the plate already contains cells").
+state_verbs: [contains, contain, containing, holds, hold, holding]
+
+# Liquids cells grow in; "medium" is the name when the text gives a volume and no medium.
+media: [complete growth medium, complete culture medium, complete medium, growth medium,
+        culture medium, assay medium, fresh medium, medium, media, dmem, rpmi-1640, rpmi 1640,
+        rpmi, opti-mem, mem, f-12, f12]
+
+# A plate that comes coated (or coated and blocked) before the run.
+coated: [pre-coated, precoated, pre coated, pre-blocked, preblocked, coated and blocked,
+         were coated, was coated, has been coated, have been coated, already coated]
+
+# A person pipettes into the plate before the robot runs.
+by_hand: [by hand, manually]
+before_run: [before the run, before starting the run, before starting the robot,
+             before the robot starts, before placing the plate on the deck,
+             before loading the plate, before starting the program]

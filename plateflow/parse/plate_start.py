@@ -1,0 +1,165 @@
+"""Sentences that say what the plate holds before the run: a :class:`PlateStart`.
+
+"Cells were seeded at 10,000/well the day before in 100 µL medium", "The plate already
+contains HeLa cells in 100 µL DMEM per well", "Use the pre-coated plate", "Pipette 50 µL
+of each sample into its wells by hand before starting the run": work a person did
+before this run, which the run starts from.  The reader records it (``ctx.plate_start``)
+and the plate counts as holding liquid from then on, so "remove the medium" is plate
+work.  The words are in ``lexicon/plate_start.yaml``; other languages reach them through
+``lexicon/languages.yaml``.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+from plateflow.model.plate_start import PlateStart
+from plateflow.model.quantities import resolve
+from plateflow.parse.clauses import split_clauses
+from plateflow.parse.group_targets import group_selection
+from plateflow.parse.quantities import find_volumes
+from plateflow.parse.read_patterns import PLATE_RE
+from plateflow.parse.vessels import is_vessel_work
+from plateflow.parse.wells import GRIDS, Grid, line_wells
+from plateflow.yamlio import safe_load
+
+MAX_START_UL = 5000.0
+"""A per-well volume above this is no well's content (a flask's, a reservoir's)."""
+
+
+def _alternation(phrases: list[str]) -> str:
+    ordered = sorted({str(p).lower() for p in phrases}, key=len, reverse=True)
+    return "|".join(r"\s+".join(map(re.escape, p.split())) for p in ordered)
+
+
+@cache
+def _patterns() -> dict[str, re.Pattern[str]]:
+    table = safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/plate_start.yaml").read_text("utf-8"))
+
+    def words(key: str) -> re.Pattern[str]:
+        return re.compile(rf"(?<![\w-])(?:{_alternation(table[key])})(?![\w-])", re.I)
+
+    seed = _alternation(table["seed_verbs"])
+    passive = _alternation(table["past_passive"])
+    return {
+        "cells": words("cells"), "prior": words("prior"), "state": words("state_verbs"),
+        "media": words("media"), "coated": words("coated"), "by_hand": words("by_hand"),
+        "before_run": words("before_run"),
+        "seed": re.compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
+        # "were seeded", "have been plated", "had previously been grown": done already
+        "passive": re.compile(rf"\b(?:{passive})\s+(?:\w+\s+){{0,2}}?(?:{seed})\b", re.I),
+    }
+
+
+_CELL_NAME = re.compile(r"(?:(?P<name>[A-Za-z0-9][\w-]*)\s+)?(?P<cells>cells?)\b", re.I)
+_NOT_A_NAME = frozenset({"the", "these", "those", "all", "each", "our", "of", "seeded",
+                         "plated", "grown", "were", "are", "with", "in", "at", "and", "no"})
+_COATED_WITH = re.compile(
+    r"\bcoated\s+(?:\w+\s+){0,2}?with\s+(?:\d[\d.,]*\s*\S+\s+(?:of\s+)?)?(?P<what>[^,;.()]+?)"
+    r"(?=\s+(?:overnight|and|at|for|in|the|before|by|,|;|\.)|\s*[,;.(]|$)", re.I)
+_COATED_NOUN = re.compile(
+    r"\bpre-?\s?coated\s+(?P<what>[\w-]+(?:\s+[\w-]+)?)\s+(?:strips?|(?:micro)?plates?|wells?)\b",
+    re.I)
+""""pre-coated anti-IL-8 strips": what the strips are coated with."""
+_LIQUID_OF = re.compile(
+    r"\bµL(?:\s*/\s*well|\s+per\s+well|\s+each)?\s+(?:of\s+)?(?P<what>[^,;.()]+?)"
+    r"(?=\s+(?:over|on|in|into|at|with|per|to|for|before|by|the\s+day)\b|\s*[,;.(]|$)", re.I)
+
+
+def _cells(text: str) -> str:
+    """``HeLa cells`` when the text names the cells, else ``cells``."""
+    match = _CELL_NAME.search(text)
+    if match is None:
+        return "cells"
+    name = match.group("name") or ""
+    if name and name.lower() not in _NOT_A_NAME and re.search(r"[A-Z0-9]", name):
+        return f"{name} cells"
+    return "cells"
+
+
+def _volume(text: str) -> float | None:
+    for hit in find_volumes(text):
+        value = resolve(hit.value)
+        if hit.per != "other" and value is not None and 0 < value <= MAX_START_UL:
+            return float(value)
+    return None
+
+
+def _target(text: str, grid: Grid):
+    wells = line_wells(text, grid)
+    if wells:
+        return wells
+    if re.search(r"\bwells\b", text, re.I):
+        chosen = group_selection(text)
+        if chosen is not None:
+            return chosen
+    return "all"
+
+
+def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
+    """The plate start one clause states, or None (a pure function of the text)."""
+    pat = _patterns()
+    if is_vessel_work(text):
+        return None  # "cells were grown in T75 flasks": bench work, not the plate
+    plate = bool(PLATE_RE.search(text))
+    prior = bool(pat["prior"].search(text))
+    if pat["coated"].search(text) and (plate or re.search(r"\bcoated\s+with\b", text, re.I)):
+        coat = _COATED_WITH.search(text) or _COATED_NOUN.search(text)
+        what = " ".join(coat.group("what").split()) if coat else ""
+        if re.search(r"\d+-?\s?wells?\b|\bwells?\b|\bstrips?\b|\bplates?\b", what, re.I):
+            what = ""  # "pre-coated 96-well strip plate": the plate's kind, not its coat
+        return PlateStart(on=what or "coating", how="coated",
+                          target=_target(text, grid), text=text)
+    cells = bool(pat["cells"].search(text))
+    volume = _volume(text)
+    seeded = cells and (bool(pat["passive"].search(text)) or (
+        prior and bool(pat["seed"].search(text))))
+    state = bool(pat["state"].search(text)) and prior and (plate or cells) and (
+        cells or volume is not None)
+    by_hand = bool(pat["by_hand"].search(text) and pat["before_run"].search(text)) and plate \
+        and volume is not None
+    if not (seeded or state or by_hand):
+        return None
+    media = pat["media"].search(text)
+    liquid = " ".join(media.group(0).split()) if media else ""
+    if not liquid and not cells:
+        found = _LIQUID_OF.search(text)
+        liquid = " ".join(found.group("what").split()) if found else ""
+    if cells and not liquid and volume is not None:
+        liquid = "medium"  # cells stand in their growth medium; the text names none
+    from_layout = bool(re.search(r"\blayout\s+liquid|\b(?:samples?|standards?)\b", text, re.I)
+                       and (by_hand or re.search(r"\(by hand\)", text, re.I)))
+    how = "by hand" if by_hand or re.search(r"\(by hand\)", text, re.I) else "seeded"
+    return PlateStart(liquid="" if from_layout else liquid, volume_ul=volume,
+                      on=_cells(text) if cells else "", target=_target(text, grid),
+                      from_layout=from_layout, how=how, text=text)
+
+
+def note_plate_start(ctx, text: str, line: int) -> list[str]:
+    """Record the plate start ``text`` states in ``ctx.plate_start``; the clauses that
+    state it (to be listed as manual work, not plate steps); [] when it states none."""
+    if not _CUE.search(text):
+        return []  # most sentences: one cheap test
+    found: list[str] = []
+    for clause in split_clauses(text) or [text]:
+        start = read_start(clause, ctx.grid)
+        if start is None:
+            continue
+        start.line = line
+        if not any(known.text == start.text for known in ctx.plate_start):
+            ctx.plate_start.append(start)
+        found.append(clause)
+    if found:
+        ctx.plate_phase = True  # the wells hold something: emptying them is plate work
+        ctx.plate_mentioned, ctx.tube_context = True, False
+    return found
+
+
+_CUE = re.compile(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold", re.I)
+"""Words without which no sentence states a plate start."""
+
+
+__all__ = ["note_plate_start", "read_start"]
