@@ -82,24 +82,27 @@ def seed_plate(ctx: CompileContext) -> None:
             state[well] = (liquid, start.volume_ul)
         volume = f"{start.volume_ul:g} µL/well of {start.label()}"
         _note(ctx, start, wells, f"{volume} in {_span(wells, ctx)}, {_HOW[start.how]}")
+    changed: list[str] = []  # wells the layout's start column sets otherwise than the text
     for item in ctx.layout.wells:
         if item.start is None:
             continue
-        if item.start_volume_ul is None:
-            if item.well in state:
-                state[item.well] = (item.start, state[item.well][1])
-                continue
-            raise CompileError(
-                f"layout well {item.well}: start '{item.start}' has no start_volume_ul: give "
-                "the µL it holds before the run (0 for a coating with no liquid over it)")
-        state[item.well] = (item.start, item.start_volume_ul)
-    if any(item.start is not None for item in ctx.layout.wells):
-        chosen = [w.well for w in ctx.layout.wells if w.start is not None]
+        volume = item.start_volume_ul
+        if volume is None:
+            if item.well not in state:
+                raise CompileError(
+                    f"layout well {item.well}: start '{item.start}' has no start_volume_ul: "
+                    "give the µL it holds before the run (0 for a coating with no liquid "
+                    "over it)")
+            volume = state[item.well][1]
+        if state.get(item.well) != (item.start, volume):
+            changed.append(item.well)
+        state[item.well] = (item.start, volume)
+    if changed:
         ctx.assumptions.append(Assumption(
-            step=0, parameter="plate start", value=len(chosen), unit="wells", source=SOURCE,
-            message=f"before the run: {len(chosen)} wells hold what the layout's start column "
-                    f"says ({_span(chosen, ctx)}): the robot cannot check it, so put that "
-                    "plate on the deck as it is"))
+            step=0, parameter="plate start", value=len(changed), unit="wells", source=SOURCE,
+            message=f"before the run: {_span(changed, ctx)} hold what the layout's start "
+                    "column says (it wins over the text for its wells): the robot cannot "
+                    "check it, so put that plate on the deck as it is"))
     capacity = ctx.well_capacity
     for well, (liquid, volume) in state.items():
         if volume > capacity + EPSILON:

@@ -54,11 +54,13 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     }
 
 
+_CELLS_SEEDED = re.compile(r"\bcells\s+(?:seeded|plated|grown|cultured)\b", re.I)
+""""Cells grown overnight in the wells (100 µL each)": a state, said with a participle."""
 _CELL_NAME = re.compile(r"(?:(?P<name>[A-Za-z0-9][\w-]*)\s+)?(?P<cells>cells?)\b", re.I)
 _NOT_A_NAME = frozenset({"the", "these", "those", "all", "each", "our", "of", "seeded",
                          "plated", "grown", "were", "are", "with", "in", "at", "and", "no"})
 _COATED_WITH = re.compile(
-    r"\bcoated\s+(?:\w+\s+){0,2}?with\s+(?:\d[\d.,]*\s*\S+\s+(?:of\s+)?)?(?P<what>[^,;.()]+?)"
+    r"\b(?:pre-?\s?)?coated\s+(?:\w+\s+){0,2}?with\s+(?:\d[\d.,]*\s*\S+\s+(?:of\s+)?)?(?P<what>[^,;.()]+?)"
     r"(?=\s+(?:overnight|and|at|for|in|the|before|by|,|;|\.)|\s*[,;.(]|$)", re.I)
 _COATED_NOUN = re.compile(
     r"\bpre-?\s?coated\s+(?P<what>[\w-]+(?:\s+[\w-]+)?)\s+(?:strips?|(?:micro)?plates?|wells?)\b",
@@ -116,7 +118,8 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
     cells = bool(pat["cells"].search(text))
     volume = _volume(text)
     seeded = cells and (bool(pat["passive"].search(text)) or (
-        prior and bool(pat["seed"].search(text))))
+        prior and bool(pat["seed"].search(text))) or (
+        plate and bool(_CELLS_SEEDED.search(text))))
     state = bool(pat["state"].search(text)) and prior and (plate or cells) and (
         cells or volume is not None)
     by_hand = bool(pat["by_hand"].search(text) and pat["before_run"].search(text)) and plate \
@@ -125,6 +128,8 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
         return None
     media = pat["media"].search(text)
     liquid = " ".join(media.group(0).split()) if media else ""
+    if liquid[1:] == liquid[1:].lower():
+        liquid = liquid.lower()  # German "Medium"; "DMEM", "Opti-MEM" keep their capitals
     if not liquid and not cells:
         found = _LIQUID_OF.search(text)
         liquid = " ".join(found.group("what").split()) if found else ""
@@ -133,9 +138,17 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
     from_layout = bool(re.search(r"\blayout\s+liquid|\b(?:samples?|standards?)\b", text, re.I)
                        and (by_hand or re.search(r"\(by hand\)", text, re.I)))
     how = "by hand" if by_hand or re.search(r"\(by hand\)", text, re.I) else "seeded"
+    target = _target(text, grid)
+    if from_layout and target == "all":
+        target = _LAYOUT_ROLE.get(tuple(sorted({w.lower().rstrip("s") for w in re.findall(
+            r"\b(?:samples?|standards?)\b", text, re.I)})), "sample_like")
     return PlateStart(liquid="" if from_layout else liquid, volume_ul=volume,
-                      on=_cells(text) if cells else "", target=_target(text, grid),
+                      on=_cells(text) if cells else "", target=target,
                       from_layout=from_layout, how=how, text=text)
+
+
+_LAYOUT_ROLE = {("sample",): "samples", ("standard",): "standards"}
+"""A by-hand fill of the samples alone (or the standards alone) goes into their wells."""
 
 
 def note_plate_start(ctx, text: str, line: int) -> list[str]:
