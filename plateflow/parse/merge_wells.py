@@ -15,7 +15,7 @@ def _same_work(a, b) -> bool:
     if set(a.target) & set(b.target) or a.volume_ul != b.volume_ul:
         return False
     if isinstance(a, DispenseStep):
-        return (not a.from_layout and not b.from_layout and a.mix_cycles == b.mix_cycles
+        return (a.from_layout == b.from_layout and a.mix_cycles == b.mix_cycles
                 and reagent_key(a.reagent) == reagent_key(b.reagent))
     if isinstance(a, WashStep):
         return a.repeats == b.repeats and reagent_key(a.reagent) == reagent_key(b.reagent)

@@ -12,9 +12,11 @@ from __future__ import annotations
 
 from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
+from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.context import ParseContext
 from plateflow.parse.language import text_language, to_english
+from plateflow.parse.plates import plate_plan
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
@@ -47,6 +49,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
+    text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     segmented = segment(text)
     vocab = vocabulary(text)
     ctx = ParseContext(grid=plate_grid(text), words=vocab)
@@ -64,6 +67,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     reader.first_list_block = next((s.block for s in segmented.sentences if s.kind == "list"),
                                    None)
     reader.summary_lines = summary_lines(segmented)
+    reader.plates = plate_plan(segmented.sentences)  # a preparation plate apart from the assay's
     for sentence in segmented.sentences:
         reader.read(sentence)
     drafts = finalize(ctx, text)

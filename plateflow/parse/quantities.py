@@ -485,6 +485,9 @@ _REPEAT_PATTERNS = [
     ("total", re.compile(
         rf"\b(?:for\s+)?a\s+total\s+of\s+{_COUNT}(?:\s+(?:washes|times|cycles|rinses|wash\s+cycles))?",
         re.I)),
+    ("total", re.compile(  # "4 washes total", "three washes in total"
+        rf"\b{_COUNT}\s+(?:washes|times|cycles|rinses|wash\s+cycles)\s*(?:in\s+)?total\b",
+        re.I)),
     ("more", re.compile(
         rf"\b{_COUNT}\s+(?:more|additional|further|extra)\s+(?:times|washes|cycles)", re.I)),
     ("range", re.compile(

@@ -53,6 +53,7 @@ from plateflow.parse.reagents import (
     reagent_key,
 )
 from plateflow.parse.references import repeated_drafts
+from plateflow.parse.repeat_steps import repeat_in_place
 from plateflow.parse.robot_pause import is_plain_wait, pause_purpose
 from plateflow.parse.steps import (
     SHAKING,
@@ -100,6 +101,8 @@ class PlateSteps:
 
     def _do_repeat(self, verb, clause, obj, reagent_text, section) -> bool:
         ctx = self.ctx
+        if repeat_in_place(ctx, clause, self.sentence.block):
+            return True  # "repeat step 29 for all columns": the same step over more wells
         again = repeated_drafts(ctx, clause, self.sentence.block)
         if again:
             for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order

@@ -44,6 +44,7 @@ from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
+from plateflow.parse.plates import PlatePlan, read_in_plates
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -124,6 +125,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         self.clean = vocab_clean
         self.released_heading: str | None = None
         self.summary_lines: tuple[int, int] | None = None  # see parse.summary_sections
+        self.plates = PlatePlan()  # see parse.plates: a preparation plate's sentences
 
     # --- entry point --------------------------------------------------------------------
 
@@ -158,6 +160,8 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                     self._process(self.clean(text), section)
                 return
             text = self.clean(sentence.raw)
+            if self.plates and read_in_plates(self, text, section):
+                return
         if sentence.kind == "table":
             for piece in re.split(r"(?<=\.)\s+(?=[A-Z])", text):
                 self._process(piece, section)

@@ -180,7 +180,9 @@ _SUBJECTS = re.compile(
     re.I,
 )
 _PASSIVE = re.compile(
-    r"\b(?:is|are|was|were|gets|get)\s+(?:then\s+|next\s+|now\s+|subsequently\s+|"
+    r"\b(?:is|are|was|were|gets|get|(?P<modal>(?:should|must|will|shall|needs?\s+to|"
+    r"ha(?:s|ve)\s+to|(?:is|are)\s+to)\s+(?:then\s+|now\s+|also\s+|first\s+|next\s+)?be))\s+"
+    r"(?:then\s+|next\s+|now\s+|subsequently\s+|"
     r"immediately\s+|gently\s+|carefully\s+|again\s+|also\s+|first\s+|finally\s+)*"
     r"(?P<verb>[a-z]+(?:ed|en)|read|put|left|kept|spun|let|set)\b",
     re.I,
@@ -318,10 +320,15 @@ def _clause_verb(clause: str) -> VerbHit | None:
     # one search for a subordinating word, not one per passive over the text before it
     subordinate = _SUBORDINATE_BEFORE.search(clause)
     for passive in _PASSIVE.finditer(clause):
-        if subordinate is not None and subordinate.end() <= passive.start():
-            continue  # "... when the detection antibody is added": a condition, not the step
+        if subordinate is not None and subordinate.end() <= passive.start() and \
+                "," not in clause[subordinate.end():passive.start()]:
+            # "... when the detection antibody is added": a condition, not the step ("After
+            # the last step, the plate is incubated": the comma closes the condition)
+            continue
         if _RELATIVE_BEFORE.search(clause, max(0, passive.start() - 8), passive.start()):
             continue  # "the plate that is kept on the deck": a relative clause, not the step
+        if passive.group("modal") and not re.search(r"\d", clause[passive.end():]):
+            continue  # "X must be dispensed with equal force": advice, no quantity to run
         first = first or passive
         base = lemma(passive.group("verb"))
         if base and base in ACTIONS:

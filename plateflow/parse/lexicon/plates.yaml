@@ -1,0 +1,156 @@
+# Words that give a plate its role when a protocol works in more than one plate.
+# Lower case; a word (or two) standing before "plate" or "block": "the dilution plate",
+# "a 96-well polypropylene plate", "the deep-well block". A new way of naming a plate's
+# role is a word here (with a test sentence), not a new pattern.
+#
+# preparation: liquids are made ready there (dilutions, mixing, pre-incubation) and then
+#   moved into the assay plate; the work in it is manual preparation, the move is the
+#   dispense of the assay plate.
+preparation:
+  - dilution
+  - dilutions
+  - serial dilution
+  - preparation
+  - prep
+  - intermediate
+  - mother
+  - master
+  - source
+  - sample
+  - samples
+  - compound
+  - mixing
+  - pre-incubation
+  - preincubation
+  - pre incubation
+  - neutralization
+  - neutralisation
+  - polypropylene
+  - pp
+  - low-binding
+  - low binding
+# (a "deep-well block" or "dilution block" is a preparation plate too: the noun "block"
+# counts as a plate only after such words, "Block the plate" is the verb)
+# assay: the plate the assay runs in (coated, washed, developed, read).
+assay:
+  - assay
+  - elisa
+  - reaction
+  - black
+  - white
+  - coated
+  - antibody-coated
+  - pre-coated
+  - precoated
+  - capture
+  - test
+  - detection
+  - maxisorp
+  - immuno
+  - high-binding
+  - high binding
+# holders of reagents or waste, not a place of assay work ("the REAGENTS plate").
+other:
+  - reagent
+  - reagents
+  - waste
+  - tip
+  - tips
+# Words between the name and "plate" that say only its format: "the Costar 96 well strip
+# plate" is the Costar plate.
+format:
+  - "96"
+  - "384"
+  - "48"
+  - "24"
+  - "12"
+  - "6"
+  - well
+  - wells
+  - 96-well
+  - 384-well
+  - 48-well
+  - 24-well
+  - strip
+  - flat
+  - flat-bottom
+  - flat-bottomed
+  - bottom
+  - round
+  - round-bottom
+  - u-bottom
+  - v-bottom
+  - clear
+  - transparent
+  - sterile
+  - new
+  - fresh
+  - clean
+  - empty
+  - second
+  - first
+  - microtiter
+  - microtitre
+  - micro
+  - titer
+  - titre
+  - 2ml
+  - 2-ml
+  - deep
+  - deep-well
+  - deepwell
+# A plate noun followed by one of these is an instrument, not a plate ("plate reader").
+instrument_after:
+  - reader
+  - readers
+  - washer
+  - washers
+  - shaker
+  - shakers
+  - sealer
+  - sealers
+  - lid
+  - lids
+  - holder
+  - adapter
+  - adaptor
+  - carrier
+  - map
+  - layout
+  - icon
+  - cover
+  - covers
+  - sealing
+  - seal
+  - seals
+  - hotel
+  - stacker
+# Words that are no name of a plate even when written with a capital ("Invert plate").
+not_a_name:
+  - the
+  - a
+  - an
+  - this
+  - that
+  - these
+  - those
+  - each
+  - every
+  - same
+  - other
+  - one
+  - your
+  - our
+  - its
+  - their
+  - per
+  - whole
+  - full
+  - entire
+  - heating
+  - heated
+  - hot
+  - cold
+  - cooling
+  - plate
+  - microplate

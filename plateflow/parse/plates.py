@@ -1,0 +1,283 @@
+"""Two plates: a preparation plate kept apart from the assay plate.
+
+Robot texts and kit manuals often make liquids ready in one plate and run the assay in
+another: "serially dilute the standards in the dilution plate, then transfer 50 µL of
+each dilution into the coated plate", "pre-incubate sample and conjugate in the Greiner
+plate for 30 min, then move 100 µL into the corresponding wells of the Costar plate".
+The work done in the preparation plate (its additions, serial dilutions, mixing and
+pre-incubation) is manual preparation; the move into the assay plate is the assay
+plate's dispense of those mixtures, one liquid per well (from the layout, no trough).
+
+:func:`plate_plan` reads the whole text once and names, per sentence, the plate it works
+in.  A plate is a word before "plate": a role word of ``lexicon/plates.yaml`` ("dilution",
+"assay", "ELISA") or a capitalised name ("the Greiner 96 well plate" is the Greiner
+plate, and "the costar plate" the Costar plate once the text wrote it so).  A sentence
+that names no plate (or "the same plate", "the plate") works where the sentence before
+it did.  A plate is a preparation plate when liquid moves out of it into another plate
+and it is never washed, developed or read, while the plate it goes to is; its role word
+alone is not enough ("a dilution plate can be made" moves nothing).  A text with one
+plate, or two with no such move, gets an empty plan and reads as before.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from importlib import resources
+
+from plateflow.model.protocol import DispenseStep
+from plateflow.parse.quantities import find_volumes
+from plateflow.yamlio import safe_load
+
+_PAREN = re.compile(r"\([^()]*\)|\[[^\[\]]*\]")
+_NOUN = re.compile(r"\b(?:micro)?plates?\b|\bblocks?\b", re.I)
+_CLAUSE_EDGE = re.compile(r"[,;:.!?]\s|\b(?:and|then|while|before|after)\b", re.I)
+_WORD = re.compile(r"[A-Za-z][\w-]*|\d[\w-]*")
+_TO = re.compile(r"\b(?:to|into|onto)\b", re.I)
+_FROM = re.compile(r"\b(?:from|out\s+of)\b", re.I)
+_MOVE_VERB = re.compile(
+    r"\b(?:transfer\w*|pipett?e?\w*|aspirat\w*|dispens\w*|add\w*|mov(?:e|ed|es|ing)\s+(?=\d)|"
+    r"load\w*|distribut\w*|plat(?:e|ed|ing)\s+(?=\d)|replica|stamp\w*)\b", re.I)
+_ASSAY_WORK = re.compile(
+    r"\bwash\w*|\bread(?:s|ing)?\b|absorbance|fluorescen\w*|luminescen\w*|\d\s*nm\b|"
+    r"substrate|\btmb\b|\bstop(?:ping)?\s+solution|\bdevelop\w*", re.I)
+_WELLS_WORDS = re.compile(r"\b(?:wells?|columns?|rows?|plates?|contents?)\b", re.I)
+
+
+@cache
+def _lexicon() -> dict[str, frozenset[str]]:
+    data = safe_load(
+        resources.files("plateflow.parse").joinpath("lexicon/plates.yaml").read_text("utf-8"))
+    return {key: frozenset(str(w).lower() for w in words) for key, words in data.items()}
+
+
+@dataclass(frozen=True)
+class Mention:
+    """A plate the text names: where, and which plate (``key``) it is."""
+
+    start: int
+    end: int
+    key: str  # "role:dilution", "name:greiner", "same" or "" (no name: "the plate")
+    role: str  # "preparation", "assay", "other" or ""
+
+
+def _mods(before: str, whole: bool) -> list[str]:
+    """The words just before a plate noun, in its clause, without the format words.
+
+    ``whole`` says that ``before`` starts where the sentence starts.
+    """
+    edges = list(_CLAUSE_EDGE.finditer(before))
+    clause = before[edges[-1].end():] if edges else before
+    words = _WORD.findall(clause)
+    opens = bool(edges) or whole  # the clause's first word is in view
+    fmt = _lexicon()["format"]
+    kept = [(w, i == 0 and opens) for i, w in enumerate(words)
+            if i >= len(words) - 5 and w.lower() not in fmt]
+    if kept and kept[-1][1] and kept[-1][0][:1].isupper():
+        kept.pop()  # a capital that opens the clause is its verb ("Invert plate"), not a name
+    return [w for w, _ in kept]
+
+
+def mentions(text: str, names: frozenset[str] = frozenset()) -> list[Mention]:
+    """The plates ``text`` names (parentheses left out), in order.
+
+    ``names`` are the capitalised plate names the whole text uses, so that a later
+    lower-case "the costar plate" is the same plate as "the Costar 96 well plate".
+    """
+    lex = _lexicon()
+    masked = _PAREN.sub(lambda m: " " * len(m.group(0)), text)
+    found: list[Mention] = []
+    for noun in _NOUN.finditer(masked):
+        after = _WORD.findall(masked[noun.end():noun.end() + 24])[:1]
+        if after and after[0].lower() in lex["instrument_after"]:
+            continue  # "plate reader", "plate shaker": an instrument
+        mods = _mods(masked[max(0, noun.start() - 120):noun.start()], noun.start() <= 120)
+        low = [m.lower() for m in mods]
+        block = noun.group(0).lower().startswith("block")
+        role, key = "", ""
+        for size in (2, 1):
+            phrase = " ".join(low[-size:]) if len(low) >= size else ""
+            for kind in ("preparation", "assay", "other"):
+                if phrase and phrase in lex[kind]:
+                    role, key = kind, f"role:{phrase}"
+                    break
+            if role:
+                break
+        if block and not role:
+            raw = masked[max(0, noun.start() - 20):noun.start()].lower()
+            if not re.search(r"deep[\s-]?well|dilution|\bwell\s*$", raw):
+                continue  # "block the plate": the verb
+            role, key = "preparation", "role:block"
+        if not role and low:
+            last, word = low[-1], mods[-1]
+            if last == "same":
+                key = "same"
+            elif last not in lex["not_a_name"] and (word[0].isupper() or last in names) \
+                    and not word[0].isdigit():
+                key = f"name:{last}"
+        found.append(Mention(noun.start(), noun.end(), key, role))
+    return found
+
+
+def capital_names(texts: Sequence[str]) -> frozenset[str]:
+    """The capitalised words that name a plate somewhere in the text ("Greiner")."""
+    names = set()
+    for text in texts:
+        for mention in mentions(text):
+            if mention.key.startswith("name:"):
+                names.add(mention.key[5:])
+    return frozenset(names)
+
+
+@dataclass(frozen=True)
+class Move:
+    """Liquid moved from one plate into another in one sentence."""
+
+    source: str
+    target: str
+
+
+def _move(text: str, found: list[Mention], current: str) -> Move | None:
+    """The plate-to-plate move a sentence states, if any."""
+    if not _MOVE_VERB.search(text):
+        return None
+    keyed = [m for m in found if m.key not in ("", "same")]
+    if len(keyed) >= 2:
+        first, last = keyed[0], keyed[-1]
+        if first.key != last.key and _TO.search(text, first.end, last.start):
+            if _FROM.search(text, first.end, last.start) and not _FROM.search(
+                    text, 0, first.start):
+                return Move(last.key, first.key)  # "to the assay plate ... from the dilution"
+            return Move(first.key, last.key)
+        return None
+    if len(keyed) == 1:
+        only = keyed[0]
+        window = text[max(0, only.start - 60):only.start]
+        froms, tos = list(_FROM.finditer(window)), list(_TO.finditer(window))
+        last_from = froms[-1].start() if froms else -1
+        last_to = tos[-1].start() if tos else -1
+        if last_from > last_to and only.key != current:
+            return Move(only.key, current or "")  # "from the dilution plate into the wells"
+        if last_to > last_from and only.key != current and current:
+            return Move(current, only.key)  # "transfer 100 µL into the Costar plate"
+    return None
+
+
+@dataclass
+class PlatePlan:
+    """Per sentence (by source offset): prepared in another plate, or moved from it."""
+
+    preparation: set[int] = field(default_factory=set)  # work in a preparation plate
+    moves: dict[int, str] = field(default_factory=dict)  # start -> the source plate's name
+    names: frozenset[str] = frozenset()
+
+    def __bool__(self) -> bool:
+        return bool(self.moves)
+
+
+def _display(key: str) -> str:
+    word = key.split(":", 1)[-1]
+    return f"{word.capitalize()} plate" if key.startswith("name:") else f"{word} plate"
+
+
+def plate_plan(sentences: Sequence) -> PlatePlan:
+    """Which sentences work in a preparation plate, and which move liquid out of it.
+
+    ``sentences`` are :class:`~plateflow.parse.segment.Sentence` objects (``raw``,
+    ``start``, ``note``).  The plan is empty unless a plate that is never washed or read
+    hands its liquid to a plate that is.
+    """
+    texts = [s.raw for s in sentences if not s.note]
+    if sum(len(_NOUN.findall(t)) for t in texts) < 2:
+        return PlatePlan()  # one plate word: one plate
+    names = capital_names(texts)
+    current = ""
+    acting: list[tuple[int, str, Move | None, bool]] = []
+    for sentence in sentences:
+        if sentence.note:
+            continue
+        found = mentions(sentence.raw, names)
+        move = _move(sentence.raw, found, current)
+        assay_work = bool(_ASSAY_WORK.search(sentence.raw))
+        if move:
+            current = move.target
+            acting.append((sentence.start, move.source, move, assay_work))
+            continue
+        keyed = [m.key for m in found if m.key not in ("", "same")]
+        if keyed and len(set(keyed)) == 1:
+            current = keyed[0]
+        acting.append((sentence.start, current, None, assay_work))
+    roles = {m.key: m.role for t in texts for m in mentions(t, names)}
+    worked = {key for _, key, move, assay in acting if assay and move is None}
+    candidates = {move.source for _, _, move, _ in acting if move
+                  and move.source not in worked and roles.get(move.source) not in (
+                      "assay", "other") and move.source != move.target}
+    preparation = {key for key in candidates
+                   if any(move and move.source == key and (
+                       move.target in worked or roles.get(move.target) == "assay")
+                       for _, _, move, _ in acting)}
+    if not preparation:
+        return PlatePlan()
+    plan = PlatePlan(names=names)
+    for start, key, move, _ in acting:
+        if move and move.source in preparation:
+            plan.moves[start] = _display(move.source)
+        elif move is None and key in preparation:
+            plan.preparation.add(start)
+    return plan
+
+
+def into_assay_plate(text: str, source: str, names: frozenset[str]) -> str:
+    """A sentence that moves liquid from the preparation plate, as a dispense.
+
+    "aspirate 200 µL of all wells in column 2 on the Greiner plate and transfer 100 µL into
+    the corresponding wells in columns 1 and 2 on the costar plate" -> "Add 100 µL of
+    Greiner plate contents into the corresponding wells in columns 1 and 2 on the costar
+    plate."  The volume is the one moved into the assay plate (the last before "into"),
+    the liquid the one the text names ("of the diluted samples"), else the plate's contents.
+    """
+    masked = _PAREN.sub(lambda m: " " * len(m.group(0)), text)
+    found = mentions(masked, names)
+    src = next((m for m in found if _display(m.key) == source), None)
+    after = src.end if src else 0
+    tos = [m for m in _TO.finditer(masked) if m.start() >= after] or list(_TO.finditer(masked))
+    if not tos:
+        return text
+    to = tos[0] if src else tos[-1]
+    end = re.search(r"[;.]\s|,\s+(?:mix|and\s+mix|then)\b|$", masked[to.start():])
+    destination = masked[to.start():to.start() + end.start()].strip(" ,")
+    volumes = [v for v in find_volumes(masked[:to.start()])]
+    if not volumes:
+        return text
+    volume = volumes[-1]
+    liquid = ""
+    named = re.match(r"\s*of\s+(?:(?:each|every|all)\s+(?:of\s+)?)?(?:the\s+)?(?P<liquid>.+?)"
+                     r"\s*(?=\b(?:from|on|in|out\s+of|to|into|onto)\b|$)",
+                     masked[volume.end:to.start()], re.I)
+    if named and not _WELLS_WORDS.search(named.group("liquid")):
+        liquid = named.group("liquid").strip(" ,")
+    liquid = liquid or f"{source} contents"
+    return f"Add {volume.text} of {liquid} {destination}."
+
+
+def read_in_plates(reader, text: str, section: str) -> bool:
+    """The reader's hook: True when the sentence works in (or out of) a preparation plate.
+
+    Work in the preparation plate is listed as manual preparation; a move out of it is
+    read as the assay plate's dispense, each well's own mixture (``from_layout``).
+    """
+    plan: PlatePlan = reader.plates
+    start = reader.sentence.start
+    if start in plan.preparation:
+        reader._add_manual(text)
+        return True
+    source = plan.moves.get(start)
+    if source is None:
+        return False
+    reader._process(into_assay_plate(text, source, plan.names), section)
+    for draft in reader.ctx.drafts_at(start):
+        if isinstance(draft.step, DispenseStep):
+            draft.step.from_layout = True  # each well gets its own mixture, not one trough
+    return True

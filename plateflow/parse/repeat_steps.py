@@ -1,0 +1,81 @@
+"""A repeat that names steps but is not one more round of them.
+
+Robot texts write plate work column by column: "Aspirate 100 µL from the wells of column
+1. Repeat step 29 for all columns." is one emptying of every column, not a second
+emptying of column 1; "Repeat step 5 for rows B-H" moves the same work to other wells.
+And "Repeat steps 31-34 for a total of 4 washes" sets how many washes those steps make,
+it does not add one more round to a count the text already gave.
+
+:func:`repeat_in_place` applies both to the drafts of the named steps (by their list
+items, :func:`~plateflow.parse.references.note_step_number`) and says whether the clause
+was such a repeat.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import DispenseStep, RemoveStep, WashStep
+from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.quantities import find_repeats
+from plateflow.parse.wells import line_wells
+
+_STEPS = re.compile(
+    r"\bsteps?\s*#?\s*(?P<a>\d{1,3})(?:\s*(?:-|–|to|through|and|&)\s*(?:step\s*)?"
+    r"(?P<b>\d{1,3}))?\b", re.I)
+_EVERY_LINE = re.compile(
+    r"\bfor\s+(?:all|each|every)\s+(?:of\s+the\s+)?(?:other\s+|remaining\s+)?"
+    r"(?:columns?|rows?|wells?|strips?)\b|\bfor\s+the\s+(?:whole|entire|full)\s+plate\b|"
+    r"\bfor\s+(?:the\s+)?(?:remaining|other|rest\s+of\s+the)\s+(?:columns?|rows?|wells?|strips?)\b"
+    r"|\bacross\s+the\s+(?:whole\s+|entire\s+)?plate\b", re.I)
+_FOR_LINES = re.compile(r"\bfor\s+(?P<lines>(?:columns?|rows?|wells?)\s+[^;,()]+)", re.I)
+
+
+def _named_drafts(ctx: ParseContext, clause: str, block: int) -> list[Draft]:
+    match = _STEPS.search(clause)
+    if match is None:
+        return []
+    first = int(match.group("a"))
+    last = int(match.group("b") or first)
+    if last < first or last - first > 20:
+        return []
+    blocks = {ctx.step_blocks.get(n) for n in range(first, last + 1)}
+    if None in blocks or block in blocks:
+        return []
+    return [d for d in ctx.drafts if d.block in blocks]
+
+
+def _is_wash(drafts: list[Draft]) -> bool:
+    steps = [d.step for d in drafts]
+    return any(isinstance(s, WashStep) for s in steps) or any(
+        isinstance(s, DispenseStep) and "wash" in s.reagent.lower() for s in steps) and any(
+        isinstance(s, RemoveStep) for s in steps)
+
+
+def repeat_in_place(ctx: ParseContext, clause: str, block: int) -> bool:
+    """Apply "repeat step N for all columns" / "repeat steps N-M for a total of K washes".
+
+    True when ``clause`` was one of them (it then adds no step of its own).
+    """
+    drafts = _named_drafts(ctx, clause, block)
+    if not drafts:
+        return False
+    every = _EVERY_LINE.search(clause)
+    lines = None if every else _FOR_LINES.search(clause)
+    wells = line_wells(lines.group("lines"), ctx.grid) if lines else []
+    if every or wells:
+        for draft in drafts:
+            step = draft.step
+            if not isinstance(getattr(step, "target", None), list):
+                continue  # a step for a layout group already reaches its wells
+            if every:
+                step.target = "all"
+            else:
+                step.target = list(dict.fromkeys([*step.target, *wells]))
+        return True
+    totals = [h for h in find_repeats(clause) if h.role == "total"]
+    if totals and _is_wash(drafts):
+        first = next(d for d in drafts if isinstance(d.step, WashStep | DispenseStep))
+        first.total, first.extra_repeats, first.more = int(totals[0].value), 0, 0
+        return True
+    return False
