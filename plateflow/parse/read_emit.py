@@ -18,6 +18,7 @@ from plateflow.parse.read_patterns import (
     PLATE_RE,
     destination,
 )
+from plateflow.parse.same_wells import previous_target
 from plateflow.parse.wells import line_wells, well_reference
 
 
@@ -55,7 +56,12 @@ class StepEmitter:
             wells = line_wells(where, ctx.grid)
             reference = well_reference(where) if not wells else None
             if reference == "same":
-                wells = list(ctx.last_wells)
+                before = previous_target(ctx)  # the wells, role or groups of the step before
+                if before is not None and not isinstance(before, list):
+                    if step.target == "all" or isinstance(getattr(step, "target", None), list):
+                        step.target = before
+                    return
+                wells = list(before or ctx.last_wells)
             elif reference == "remaining" and ctx.named_wells:
                 wells = [w for w in ctx.grid.wells() if w not in ctx.named_wells]
         wells = [w for w in wells if ctx.grid.holds(w)]

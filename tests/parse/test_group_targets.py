@@ -110,3 +110,21 @@ def test_selection_round_trips_and_old_files_still_load():
 def test_an_empty_selection_name_is_refused_with_a_reason():
     with pytest.raises(ValueError, match="name a role"):
         WellSelection(include=["  "])
+
+
+@pytest.mark.parametrize("first, second, expected", [
+    ("Add 50 µL of standard to the standard wells.",
+     "Add 50 µL of detection antibody to the same wells.", "standards"),
+    ("Pipette 100 µL of assay buffer into the NSB wells.",
+     "Then pipette 50 µL of tracer into these wells.", "NSB"),
+    ("Dispense 100 µL of each sample into the sample and control wells.",
+     "Dispense 25 µL of conjugate into those wells.", "sample_like"),
+])
+def test_the_same_wells_after_a_group_step_is_that_group(first, second, expected):
+    steps = [s for s in parse_protocol(f"1. {first}\n2. {second}\n3. Read at 450 nm.\n").instrument
+             if isinstance(s, DispenseStep)]
+    assert len(steps) == 2
+    target = steps[1].target
+    names = target.include if isinstance(target, WellSelection) else [target]
+    assert expected in names
+    assert not steps[1].from_layout  # a reservoir reagent, into the group's wells
