@@ -13,6 +13,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.verb_final import verb_first
 from plateflow.yamlio import safe_load
 
 _WORD = re.compile(r"[^\W\d_]+(?:'[^\W\d_]*)?")
@@ -21,6 +22,19 @@ _ELISION = re.compile(r"(?<![\w'])([dlDL])['’](?=[^\W\d_])")
 """French "d'étalon", "l'absorbance": the article or preposition as a word of its own."""
 _NUMBER_SUFFIX = re.compile(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 """German "4-mal", "2-stündig": the number and its word apart."""
+_BEFORE_NUMBER = re.compile(r"\s*\d")
+
+
+def _alternative(phrase: str) -> str:
+    """One table phrase as a pattern: its words apart by any space; a phrase that ends in
+    ``#`` stands only before a number ("dans les #": "dans les 30 minutes" is "within 30
+    minutes", "dans les puits" is not); a phrase that opens with a comma (", de") needs no
+    word boundary before it."""
+    before_number = phrase.endswith(" #")
+    words = phrase[:-2].split() if before_number else phrase.split()
+    body = r"\s+".join(map(re.escape, words))
+    head = r"(?<![\w'-])" if re.match(r"[\w']", words[0]) else ""
+    return rf"{head}{body}(?![\w])" + (r"(?=\s*\d)" if before_number else "")
 
 
 @cache
@@ -31,13 +45,14 @@ def _tables() -> dict[str, dict]:
     for lang, table in data.items():
         words = {" ".join(_ELISION.sub(r"\1' ", k.lower()).split()): ("" if v is None else str(v))
                  for k, v in table["words"].items()}
-        phrases = sorted(words, key=len, reverse=True)
-        alternation = "|".join(r"\s+".join(map(re.escape, p.split())) for p in phrases)
+        # longer phrases first; of two equal ones, the one before a number first
+        phrases = sorted(words, key=lambda p: (-len(p.removesuffix(" #")), not p.endswith("#")))
         tables[lang] = {
             "markers": frozenset(table["markers"]),
             "decimal_comma": bool(table.get("decimal_comma")),
+            "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
             "words": words,
-            "pattern": re.compile(rf"(?<![\w'-])(?:{alternation})(?![\w])", re.I),
+            "pattern": re.compile("|".join(map(_alternative, phrases)), re.I),
         }
     return tables
 
@@ -66,10 +81,15 @@ def to_english(sentence: str, lang: str) -> str:
     if table["decimal_comma"]:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
+    sentence = verb_first(sentence, table["final_verbs"])
     words = table["words"]
 
     def swap(match: re.Match) -> str:
-        word = words[" ".join(match.group(0).lower().split())]
+        key = " ".join(match.group(0).lower().split())
+        if f"{key} #" in words and _BEFORE_NUMBER.match(match.string, match.end()):
+            word = words[f"{key} #"]
+        else:
+            word = words[key]
         first = match.start() == 0 and match.group(0)[:1].isupper()  # German nouns: no
         return word[:1].upper() + word[1:] if first and word else word
 

@@ -1,9 +1,19 @@
 # Kit procedures in other languages are read by the same grammar: each sentence is first
 # rewritten word by word into the English the reader knows. Phrases are lower case;
 # longer phrases win over their words. `markers` decide the language of a text.
+# `final_verbs` close a clause in that language's word order ("Dreimal mit 300 µl
+# Waschpuffer waschen"): such a verb is moved to its clause's front before the words are
+# rewritten (parse/verb_final.py). A phrase ending in " #" is rewritten only before a number
+# ("dans les # : within" reads "dans les 30 minutes"; "dans les puits" is another phrase).
 de:
   markers: [sie, die, der, und, mit, vertiefung, vertiefungen, jede, bei, minuten, stunde]
   decimal_comma: true
+  final_verbs: [waschen, pipettieren, geben, zugeben, hinzugeben, hinzufügen, zufügen,
+                inkubieren, messen, ablesen, lesen, abdecken, bedecken, zudecken, versiegeln,
+                abkleben, abstoppen, stoppen, beenden, schütteln, mischen, absaugen,
+                aspirieren, entfernen, verwerfen, ausklopfen, dekantieren, auftragen, füllen,
+                befüllen, dispensieren, verteilen, bringen, verdünnen, lagern, aufbewahren,
+                equilibrieren, inkubiert, gewaschen, zugegeben, pipettiert, gemessen]
   words:
     geben sie: add
     fügen sie: add
@@ -54,6 +64,103 @@ de:
     substrat: substrate
     konjugat: conjugate
     detektionsantikörper: detection antibody
+    hinzugeben: add
+    zufügen: add
+    zugegeben: added
+    pipettiert: pipetted
+    dispensieren: dispense
+    verteilen: dispense
+    auftragen: add
+    füllen: fill
+    befüllen: fill
+    inkubiert: incubated
+    gewaschen: washed
+    gemessen: read
+    ablesen: read
+    bedecken: cover
+    zudecken: cover
+    versiegeln: seal
+    abkleben: seal
+    abstoppen: stop
+    stoppen: stop
+    beenden: stop
+    die reaktion: the reaction
+    reaktion: reaction
+    mischen: mix
+    aspirieren: aspirate
+    entfernen: remove
+    verwerfen: discard
+    ausklopfen: tap out
+    dekantieren: decant
+    bringen: bring
+    verdünnen: dilute
+    lagern: store
+    aufbewahren: store
+    equilibrieren: equilibrate
+    einmal: once
+    zweimal: twice
+    dreimal: three times
+    viermal: four times
+    fünfmal: five times
+    sechsmal: six times
+    zwei: two
+    drei: three
+    vier: four
+    fünf: five
+    sechs: six
+    sieben: seven
+    acht: eight
+    neun: nine
+    zehn: ten
+    je: ""
+    unter schütteln: with shaking
+    unter leichtem schütteln: with gentle shaking
+    schüttelnd: with shaking
+    auf einem schüttler: on a shaker
+    auf dem schüttler: on the shaker
+    auf einem plattenschüttler: on a plate shaker
+    auf einem horizontalschüttler: on a shaker
+    plattenschüttler: plate shaker
+    schüttler: shaker
+    u/min: rpm
+    upm: rpm
+    umdrehungen pro minute: rpm
+    lichtgeschützt: in the dark
+    vor licht geschützt: in the dark
+    unter lichtausschluss: in the dark
+    dunkel: in the dark
+    "innerhalb von #": within
+    "innerhalb #": within
+    "binnen #": within
+    sofort: immediately
+    unverzüglich: immediately
+    in die vorgesehenen vertiefungen: to the designated wells
+    in die entsprechenden vertiefungen: to the appropriate wells
+    in die vertiefungen: to the wells
+    in die: into the
+    vorgesehenen: designated
+    entsprechenden: appropriate
+    streifen: strips
+    leerwerte: blanks
+    leerwert: blank
+    kontrollen: controls
+    kontrolle: control
+    standards: standards
+    standard: standard
+    referenz: reference
+    referenzwellenlänge: reference wavelength
+    wellenlänge: wavelength
+    reagenzien: reagents
+    vor gebrauch: before use
+    destilliertem wasser: distilled water
+    destilliertes wasser: distilled water
+    wasser: water
+    vorsichtig: gently
+    leicht: gently
+    auf raumtemperatur: to room temperature
+    auf: on
+    nach: after
+    von: of
     hinzu: ""
     ab: ""
     bei: at
@@ -125,6 +232,100 @@ fr:
     substrat: substrate
     conjugué: conjugate
     anticorps de détection: detection antibody
+    déposez: add
+    déposer: add
+    distribuer: dispense
+    arrêter la réaction: stop the reaction
+    arrêtez la réaction: stop the reaction
+    stopper la réaction: stop the reaction
+    stoppez la réaction: stop the reaction
+    arrêter: stop
+    arrêtez: stop
+    stopper: stop
+    stoppez: stop
+    réaction: reaction
+    recouvrir: cover
+    recouvrez: cover
+    sceller: seal
+    scellez: seal
+    mélanger: mix
+    mélangez: mix
+    retirer: remove
+    retirez: remove
+    éliminer: remove
+    éliminez: remove
+    vider: empty
+    videz: empty
+    tapoter: tap
+    amener: bring
+    amenez: bring
+    diluer: dilute
+    diluez: dilute
+    une fois: once
+    deux: two
+    trois: three
+    quatre: four
+    cinq: five
+    sept: seven
+    huit: eight
+    dix: ten
+    sous agitation douce: with gentle shaking
+    sous agitation: with shaking
+    avec agitation: with shaking
+    en agitant: with shaking
+    sur un agitateur de plaques: on a plate shaker
+    sur un agitateur: on a shaker
+    agitateur: shaker
+    agitation: shaking
+    tr/min: rpm
+    trs/min: rpm
+    tours/min: rpm
+    tours par minute: rpm
+    à l'abri de la lumière: in the dark
+    protégé de la lumière: in the dark
+    protégée de la lumière: in the dark
+    protégés de la lumière: in the dark
+    dans le noir: in the dark
+    "dans les #": within
+    "dans un délai de #": within
+    "en moins de #": within
+    immédiatement: immediately
+    dans les puits: to the wells
+    dans le puits: to the well
+    dans les cupules: to the wells
+    cupules: wells
+    cupule: well
+    dans: in
+    sur: on
+    après: after
+    blancs: blanks
+    blanc: blank
+    contrôles: controls
+    contrôle: control
+    standards: standards
+    standard: standard
+    streptavidine: streptavidin
+    biotinylé: biotinylated
+    référence: reference
+    longueur d'onde: wavelength
+    tous les réactifs: all reagents
+    réactifs: reagents
+    réactif: reagent
+    avant utilisation: before use
+    eau distillée: distilled water
+    doucement: gently
+    ", de": ","
+    ", d'": ","
+    ", du": ","
+    ", des": ","
+    ou de: or
+    "ou d'": or
+    ou du: or
+    ou des: or
+    et de: and
+    "et d'": and
+    et du: and
+    et des: and
     pendant: for
     avec: with
     et: and
@@ -141,7 +342,7 @@ fr:
     les: the
     la: the
     le: the
-    l': the
+    "l'": the
 es:
   markers: [los, las, pocillo, pocillos, con, cada, durante, del, una, añadir, agregar]
   decimal_comma: true
@@ -198,6 +399,77 @@ es:
     sustrato: substrate
     conjugado: conjugate
     anticuerpo de detección: detection antibody
+    detener la reacción: stop the reaction
+    detenga la reacción: stop the reaction
+    parar la reacción: stop the reaction
+    pare la reacción: stop the reaction
+    detener: stop
+    detenga: stop
+    reacción: reaction
+    sellar: seal
+    selle: seal
+    mezclar: mix
+    mezcle: mix
+    retirar: remove
+    retire: remove
+    desechar: discard
+    deseche: discard
+    una vez: once
+    dos: two
+    tres: three
+    cuatro: four
+    cinco: five
+    seis: six
+    siete: seven
+    ocho: eight
+    nueve: nine
+    diez: ten
+    en agitación suave: with gentle shaking
+    con agitación suave: with gentle shaking
+    en agitación: with shaking
+    con agitación: with shaking
+    bajo agitación: with shaking
+    agitando: with shaking
+    en un agitador de placas: on a plate shaker
+    en un agitador: on a shaker
+    agitador: shaker
+    agitación: shaking
+    r.p.m.: rpm
+    en oscuridad: in the dark
+    a oscuras: in the dark
+    protegido de la luz: in the dark
+    protegida de la luz: in the dark
+    protegidos de la luz: in the dark
+    protegidas de la luz: in the dark
+    al abrigo de la luz: in the dark
+    "dentro de los #": within
+    "dentro de #": within
+    "en los siguientes #": within
+    "en un plazo de #": within
+    inmediatamente: immediately
+    en los pocillos: to the wells
+    en el pocillo: to the well
+    en: in
+    sobre: on
+    después de: after
+    blancos: blanks
+    blanco: blank
+    controles: controls
+    estreptavidina: streptavidin
+    biotinilado: biotinylated
+    referencia: reference
+    longitud de onda: wavelength
+    todos los reactivos: all reagents
+    reactivos: reagents
+    antes de su uso: before use
+    agua destilada: distilled water
+    suavemente: gently
+    ", de": ","
+    ", del": ","
+    o de: or
+    o del: or
+    y de: and
+    y del: and
     durante: for
     con: with
     y: and

@@ -1,0 +1,50 @@
+"""Languages that close a clause with its verb: German kit procedures write the infinitive last.
+
+"Dreimal mit 300 µl Waschpuffer waschen" and "100 µl Substrat zugeben, 15 Minuten
+inkubieren" put each clause's verb at its end; the reader's grammar looks for the verb
+first.  :func:`verb_first` moves such a clause-final verb (a word of the language's
+``final_verbs`` table) to the front of its clause, before the sentence is rewritten word by
+word, so "100 µl Substrat zugeben" is read as "zugeben 100 µl Substrat" -> "add 100 µl
+substrate".  A clause that already opens with a verb ("Geben Sie 100 µl ...") is left alone.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+
+_CLAUSE_END = r"(?=\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|\s+(?:und|oder|dann|danach|anschließend)\b))"
+"""After the verb: the sentence's or clause's end, an optional parenthesis before it
+("... messen (Referenz 620 nm)."), a comma or a conjunction that opens the next clause."""
+_GAP = re.compile(r"(?:\s*(?:[,;]|(?:und|oder|dann|danach|anschließend)\b))*\s*", re.I)
+"""What separates the end of one clause from the start of the next."""
+_WORD = re.compile(r"[^\W\d_]+")
+
+
+@cache
+def _verb_pattern(verbs: frozenset[str]) -> re.Pattern[str]:
+    alternation = "|".join(sorted(map(re.escape, verbs), key=len, reverse=True))
+    return re.compile(rf"(?<![\w-])(?:{alternation})(?![\w-]){_CLAUSE_END}", re.I)
+
+
+def verb_first(sentence: str, verbs: frozenset[str]) -> str:
+    """``sentence`` with each clause-final verb of ``verbs`` moved to its clause's front."""
+    if not verbs:
+        return sentence
+    pattern = _verb_pattern(verbs)
+    out: list[str] = []
+    start = 0
+    for match in pattern.finditer(sentence):
+        gap = _GAP.match(sentence, start)
+        clause_start = gap.end() if gap else start
+        out.append(sentence[start:clause_start])
+        body = sentence[clause_start:match.start()].rstrip()
+        first = _WORD.match(body)
+        if not body or (first and first.group(0).lower() in verbs):
+            out.append(sentence[clause_start:match.end()])  # "Abdecken", "Geben Sie ... geben"
+        else:
+            verb = match.group(0)
+            out.append(f"{verb[:1].upper()}{verb[1:]} {body}")
+        start = match.end()
+    out.append(sentence[start:])
+    return "".join(out)
