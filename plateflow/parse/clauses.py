@@ -158,8 +158,8 @@ def split_clauses(sentence: str) -> list[str]:
         if third and lemma(third.group(1)) != third.group(1) and _RELATIVE_VERB.search(
                 masked[cuts[-1]:match.start()]):
             continue  # "a reagent that lyses the cells and blocks X": one relative clause
-        if _OWN_PASSIVE.match(rest) and re.search(r"\b(?:is|are|was|were)\s+\w+ed\b",
-                                                  masked[cuts[-1]:match.start()], re.I):
+        if _OWN_PASSIVE.match(masked, match.end()) and _PASSIVE_BEFORE.search(
+                masked[cuts[-1]:match.start()]):
             cuts.append(match.end())  # "X is added and the mixture is incubated": two steps
             continue
         if is_base_verb_start(rest) or (
@@ -186,10 +186,14 @@ def split_clauses(sentence: str) -> list[str]:
     return pieces
 
 
+_PARTICIPLE = r"(?:[a-z]+ed|read|left|kept|shaken|spun|run|put|set|taken|given)\b"
 _OWN_PASSIVE = re.compile(
-    r"\s*(?:the|this|that|each|all)\s+(?:[\w-]+\s+){0,2}?(?:is|are)\s+(?:then\s+)?[a-z]+ed\b",
-    re.I)
-"""A clause with its own subject and passive verb: 'the mixture is incubated at 37 °C'."""
+    r"\s*(?:(?:the|this|that|these|those|each|all)\s+)?(?:[\w%-]+\s+){0,3}?(?:is|are|was|were)"
+    rf"\s+(?:then\s+|also\s+|subsequently\s+|again\s+)?{_PARTICIPLE}", re.I)
+"""A clause with its own subject and passive verb: 'the mixture is incubated at 37 °C',
+'non-specific sites were blocked with 1% BSA' (a methods section's past tense)."""
+_PASSIVE_BEFORE = re.compile(rf"\b(?:is|are|was|were)\s+(?:\w+\s+)?{_PARTICIPLE}", re.I)
+"""The clause before 'and' is passive too: 'plates were washed ... and sites were blocked'."""
 _RELATIVE_VERB = re.compile(r"\b(?:that|which|who)\s+(?:\w+ly\s+)?[a-z]+s\b", re.I)
 """A relative clause with a verb in its -s form: what follows 'and' with one continues it."""
 

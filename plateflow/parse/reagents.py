@@ -36,7 +36,7 @@ _CONCENTRATION = re.compile(
 )
 _CUT = re.compile(
     r"\s+(?:to|into|onto|per|at|for|in|until|using|within|before|after|from|so|then|"
-    r"immediately|prior|which|that|as|freshly|followed|while|by|"
+    r"immediately|again|prior|which|that|as|freshly|followed|while|by|"
     r"if|over|across|on|via|according|with\s+(?:gentle|a|the\s+multichannel|multichannel|either|"
     r"repeat|repeated|vigorous|thorough))\b"
     r"|(?<!,)(?<!\bthe)(?<!\band)(?<!\bor)\s+(?:diluted|prepared|made)\b"

@@ -41,6 +41,7 @@ from plateflow.parse.fragments import (
 from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
+from plateflow.parse.methods_prose import after_which, fronted_washes, passive_main
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
@@ -167,7 +168,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
+        text = after_which(plain_step(one_action(strip_fronted_instrument(terse_to_prose(text)))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))
@@ -207,7 +208,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                 ctx.warn(f"line {sentence.line}: conditional or optional remark not executed: "
                          f"'{_short(text)}'")
             return
-        listed = _colon_list(text)
+        listed = _colon_list(text) or fronted_washes(ctx, text)
         if listed:
             # "Load 10 µL per well: water in the blank wells, standards in the standard wells"
             for piece in listed:
@@ -315,7 +316,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             return False
         prefix = ""
         sub = _LEADING_SUB.match(clause)
-        if sub and is_base_verb_start(clause[sub.end():]):
+        if sub and (is_base_verb_start(clause[sub.end():]) or passive_main(clause[sub.end():])):
             prefix, clause = sub.group("prefix"), clause[sub.end():]
         label = _LABEL.match(clause)
         if label and is_base_verb_start(clause[label.end():]) and not _WASH_LABEL.match(clause):

@@ -1,0 +1,62 @@
+"""Methods-section prose: past-tense paragraphs that put a step in a fronted phrase.
+
+"Following three washes with PBST, 100 µL of detection antibody was added" and "After a
+final five washes with PBST, TMB was added" say two steps: the washes the phrase counts,
+then the main clause.  :func:`fronted_washes` splits such a sentence into a wash
+instruction and the main clause.  A count is what makes the phrase a step of its own ("After
+washing, add X" only refers to a wash the text gave before), and a phrase right after a wash
+step refers to that wash ("Wash 3 times. After three washes, add X": one wash).
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import WashStep
+from plateflow.parse.context import ParseContext
+from plateflow.parse.verbs import clause_verb
+
+_NUMBER = r"\d+|two|three|four|five|six|seven|eight|nine|ten"
+_COUNT = rf"(?P<count>{_NUMBER})"
+_FRONTED_WASHES = re.compile(
+    r"^\s*(?:after|following|upon|subsequent\s+to)\s+(?:an?\s+|the\s+)?"
+    r"(?:(?:final|further|additional|subsequent|last|another)\s+)?"
+    rf"(?:{_COUNT}\s*(?:x\s+)?(?:(?:final|further|additional|more|successive)\s+)?"
+    r"(?P<noun>washes|rinses|wash(?:ing)?\s+(?:steps|cycles))"
+    r"|(?P<gerund>washing|rinsing)\s+(?:(?:the\s+)?(?:micro)?(?:plates?|wells)\s+)?"
+    rf"(?P<times>{_NUMBER})\s*(?:times|x)(?![\w]))"
+    r"(?P<how>\s+(?:with|in|using)\s+[^,]{1,80}?)?\s*,\s*(?P<main>\S.*)$", re.I | re.S)
+
+
+def fronted_washes(ctx: ParseContext, text: str) -> list[str] | None:
+    """["Wash 3 times with PBST.", main clause] for a sentence that opens with counted
+    washes; None for any other sentence or when the wash it counts was the last step."""
+    match = _FRONTED_WASHES.match(text)
+    if match is None:
+        return None
+    if ctx.drafts and isinstance(ctx.drafts[-1].step, WashStep):
+        return None  # "Wash 3 times. After three washes, add X": the same washes
+    count = match.group("count") or match.group("times")
+    verb = "Rinse" if (match.group("noun") or match.group("gerund")).lower().startswith(
+        "rins") else "Wash"
+    how = (match.group("how") or "").rstrip()
+    main = match.group("main")
+    return [f"{verb} {count} times{how}.", main[:1].upper() + main[1:]]
+
+
+_AFTER_WHICH = re.compile(
+    r",\s*(?:after|following)\s+which\s+(?=(?:the\s+)?(?:[\w-]+\s+){1,3}?(?:is|are|was|were)\s)",
+    re.I)
+
+
+def after_which(text: str) -> str:
+    """"..., after which the reaction was stopped with X" -> "..., then the reaction was
+    stopped with X": the relative 'after which' opens the next step, not a condition."""
+    return _AFTER_WHICH.sub(", then ", text) if "which" in text else text
+
+
+def passive_main(text: str) -> bool:
+    """True when ``text`` is a main clause in the passive ("plates were washed three times"):
+    the fronted "After blocking, ..." before it is only when, and the clause is the step."""
+    hit = clause_verb(text)
+    return hit is not None and hit.form == "passive"
