@@ -188,7 +188,7 @@ def split_clauses(sentence: str) -> list[str]:
 
 _PARTICIPLE = r"(?:[a-z]+ed|read|left|kept|shaken|spun|run|put|set|taken|given)\b"
 _OWN_PASSIVE = re.compile(
-    r"\s*(?:(?:the|this|that|these|those|each|all)\s+)?(?:[\w%-]+\s+){0,3}?(?:is|are|was|were)"
+    r"\s*(?:(?:the|this|that|these|those|each|all)\s+)?(?:[\w%-]+\s+){0,5}?(?:is|are|was|were)"
     rf"\s+(?:then\s+|also\s+|subsequently\s+|again\s+)?{_PARTICIPLE}", re.I)
 """A clause with its own subject and passive verb: 'the mixture is incubated at 37 °C',
 'non-specific sites were blocked with 1% BSA' (a methods section's past tense)."""

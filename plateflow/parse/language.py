@@ -51,6 +51,7 @@ def _tables() -> dict[str, dict]:
             "markers": frozenset(table["markers"]),
             "decimal_comma": bool(table.get("decimal_comma")),
             "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
+            "openers": frozenset(v.lower() for v in table.get("openers", ())),
             "words": words,
             "pattern": re.compile("|".join(map(_alternative, phrases)), re.I),
         }
@@ -81,7 +82,7 @@ def to_english(sentence: str, lang: str) -> str:
     if table["decimal_comma"]:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
-    sentence = verb_first(sentence, table["final_verbs"])
+    sentence = verb_first(sentence, table["final_verbs"], table["openers"])
     words = table["words"]
 
     def swap(match: re.Match) -> str:

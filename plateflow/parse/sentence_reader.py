@@ -316,8 +316,10 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             return False
         prefix = ""
         sub = _LEADING_SUB.match(clause)
-        if sub and (is_base_verb_start(clause[sub.end():]) or passive_main(clause[sub.end():])):
+        if sub and is_base_verb_start(clause[sub.end():]):
             prefix, clause = sub.group("prefix"), clause[sub.end():]
+        elif sub and passive_main(clause[sub.end():]):
+            clause = clause[sub.end():]  # "Once X was done, plates were washed twice": when
         label = _LABEL.match(clause)
         if label and is_base_verb_start(clause[label.end():]) and not _WASH_LABEL.match(clause):
             name = clean_phrase(label.group("label"))

@@ -19,6 +19,7 @@ _CLAUSE_END = r"(?=\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|\s+(?:und|oder|dann|danach|a
 _GAP = re.compile(r"(?:\s*(?:[,;]|(?:und|oder|dann|danach|anschließend)\b))*\s*", re.I)
 """What separates the end of one clause from the start of the next."""
 _WORD = re.compile(r"[^\W\d_]+")
+_OPENER = re.compile(r"([^\W\d_]+)\s*,?\s*")
 
 
 @cache
@@ -27,8 +28,13 @@ def _verb_pattern(verbs: frozenset[str]) -> re.Pattern[str]:
     return re.compile(rf"(?<![\w-])(?:{alternation})(?![\w-]){_CLAUSE_END}", re.I)
 
 
-def verb_first(sentence: str, verbs: frozenset[str]) -> str:
-    """``sentence`` with each clause-final verb of ``verbs`` moved to its clause's front."""
+def verb_first(sentence: str, verbs: frozenset[str],
+               openers: frozenset[str] = frozenset()) -> str:
+    """``sentence`` with each clause-final verb of ``verbs`` moved to its clause's front.
+
+    The front is after the clause's ``openers`` ("Anschließend 50 µl X zugeben" ->
+    "Anschließend zugeben 50 µl X"): sequence words stay first, where the reader skips them.
+    """
     if not verbs:
         return sentence
     pattern = _verb_pattern(verbs)
@@ -37,6 +43,9 @@ def verb_first(sentence: str, verbs: frozenset[str]) -> str:
     for match in pattern.finditer(sentence):
         gap = _GAP.match(sentence, start)
         clause_start = gap.end() if gap else start
+        while (word := _OPENER.match(sentence, clause_start)) and \
+                word.group(1).lower() in openers and word.end() < match.start():
+            clause_start = word.end()
         out.append(sentence[start:clause_start])
         body = sentence[clause_start:match.start()].rstrip()
         first = _WORD.match(body)

@@ -13,7 +13,9 @@ de:
                 abkleben, abstoppen, stoppen, beenden, schütteln, mischen, absaugen,
                 aspirieren, entfernen, verwerfen, ausklopfen, dekantieren, auftragen, füllen,
                 befüllen, dispensieren, verteilen, bringen, verdünnen, lagern, aufbewahren,
-                equilibrieren, inkubiert, gewaschen, zugegeben, pipettiert, gemessen]
+                equilibrieren, durchführen, inkubiert, gewaschen, zugegeben, pipettiert, gemessen]
+  openers: [anschließend, danach, dann, zunächst, zuerst, nun, jetzt, abschließend, bitte,
+            nochmals, erneut]
   words:
     geben sie: add
     fügen sie: add
@@ -37,6 +39,7 @@ de:
     abdecken: cover
     die extinktion: the absorbance
     extinktion: absorbance
+    optische dichte: optical density
     in jede vertiefung: to each well
     in alle vertiefungen: to all wells
     pro vertiefung: per well
@@ -59,6 +62,13 @@ de:
     proben: samples
     probe: sample
     waschpuffer: wash buffer
+    waschlösung: wash solution
+    waschschritte: wash steps
+    waschschritt: wash step
+    waschgänge: washes
+    waschgang: wash
+    durchführen: perform
+    führen sie: perform
     stopplösung: stop solution
     substratlösung: substrate solution
     substrat: substrate
@@ -82,6 +92,12 @@ de:
     versiegeln: seal
     abkleben: seal
     abstoppen: stop
+    stoppen sie: stop
+    beenden sie: stop
+    durch zugabe von: by adding
+    unter zugabe von: by adding
+    mischen sie: mix
+    entfernen sie: remove
     stoppen: stop
     beenden: stop
     die reaktion: the reaction
@@ -170,6 +186,15 @@ de:
     oder: or
     dann: then
     danach: then
+    anschließend: then
+    zunächst: first
+    zuerst: first
+    nun: now
+    jetzt: now
+    abschließend: finally
+    nochmals: again
+    bitte: ""
+    erneut: again
     jede: each
     jeder: each
     jedes: each
@@ -206,6 +231,9 @@ fr:
     couvrez: cover
     couvrir: cover
     l'absorbance: the absorbance
+    densité optique: optical density
+    l'arrêt de la réaction: stopping the reaction
+    l'arrêt: stopping
     absorbance: absorbance
     dans chaque puits: to each well
     dans tous les puits: to all wells
@@ -227,6 +255,15 @@ fr:
     étalons: standards
     étalon: standard
     tampon de lavage: wash buffer
+    solution de lavage: wash solution
+    lavages: washes
+    lavage: wash
+    effectuer: perform
+    effectuez: perform
+    réaliser: perform
+    réalisez: perform
+    avec agitation douce: with gentle shaking
+    agitation douce: gentle shaking
     solution d'arrêt: stop solution
     solution de substrat: substrate solution
     substrat: substrate
@@ -240,6 +277,16 @@ fr:
     stopper la réaction: stop the reaction
     stoppez la réaction: stop the reaction
     arrêter: stop
+    en ajoutant: by adding
+    par l'ajout de: by adding
+    par addition de: by adding
+    dans les puits correspondants: to the corresponding wells
+    dans les puits appropriés: to the appropriate wells
+    dans les puits prévus: to the designated wells
+    dans les puits prévus à cet effet: to the designated wells
+    puits correspondants: corresponding wells
+    puits appropriés: appropriate wells
+    puits prévus: designated wells
     arrêtez: stop
     stopper: stop
     stoppez: stop
@@ -370,6 +417,7 @@ es:
     cubra: cover
     cubrir: cover
     la absorbancia: the absorbance
+    densidad óptica: optical density
     absorbancia: absorbance
     en cada pocillo: to each well
     a cada pocillo: to each well
@@ -392,6 +440,12 @@ es:
     estándares: standards
     estándar: standard
     tampón de lavado: wash buffer
+    solución de lavado: wash solution
+    lavados: washes
+    lavado: wash
+    realizar: perform
+    realice: perform
+    efectuar: perform
     buffer de lavado: wash buffer
     solución de parada: stop solution
     solución de frenado: stop solution
@@ -404,6 +458,15 @@ es:
     parar la reacción: stop the reaction
     pare la reacción: stop the reaction
     detener: stop
+    añadiendo: by adding
+    agregando: by adding
+    mediante la adición de: by adding
+    en los pocillos correspondientes: to the corresponding wells
+    en los pocillos asignados: to the designated wells
+    en los pocillos apropiados: to the appropriate wells
+    pocillos correspondientes: corresponding wells
+    pocillos asignados: designated wells
+    pocillos apropiados: appropriate wells
     detenga: stop
     reacción: reaction
     sellar: seal
