@@ -55,8 +55,21 @@ def after_which(text: str) -> str:
     return _AFTER_WHICH.sub(", then ", text) if "which" in text else text
 
 
-def passive_main(text: str) -> bool:
-    """True when ``text`` is a main clause in the passive ("plates were washed three times"):
-    the fronted "After blocking, ..." before it is only when, and the clause is the step."""
+_WHEN = re.compile(r"^\s*(?:after|once|when|following|upon|subsequently|next|then|finally)\b",
+                   re.I)
+
+
+def passive_main(prefix: str, text: str) -> bool:
+    """True when ``text`` is a main clause in the passive ("plates were washed three times")
+    after a fronted phrase of time (``prefix``: "After blocking", "Once X was done"): the
+    phrase only says when, and the clause is the step.  "For 2 more washes, steps 7 and 8 are
+    repeated" is no such phrase: its count belongs to the repeat."""
+    if not _WHEN.match(prefix):
+        return False
     hit = clause_verb(text)
     return hit is not None and hit.form == "passive"
+
+
+def when_prefix(prefix: str) -> str:
+    """The fronted phrase as the step keeps it: "Once" opens a time, it counts no repeat."""
+    return re.sub(r"^\s*once\b", "When", prefix, flags=re.I)

@@ -41,7 +41,12 @@ from plateflow.parse.fragments import (
 from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
-from plateflow.parse.methods_prose import after_which, fronted_washes, passive_main
+from plateflow.parse.methods_prose import (
+    after_which,
+    fronted_washes,
+    passive_main,
+    when_prefix,
+)
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
@@ -318,8 +323,9 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         sub = _LEADING_SUB.match(clause)
         if sub and is_base_verb_start(clause[sub.end():]):
             prefix, clause = sub.group("prefix"), clause[sub.end():]
-        elif sub and passive_main(clause[sub.end():]):
-            clause = clause[sub.end():]  # "Once X was done, plates were washed twice": when
+        elif sub and passive_main(sub.group("prefix"), clause[sub.end():]):
+            # "After blocking, plates were washed": the step is the passive main clause
+            prefix, clause = when_prefix(sub.group("prefix")), clause[sub.end():]
         label = _LABEL.match(clause)
         if label and is_base_verb_start(clause[label.end():]) and not _WASH_LABEL.match(clause):
             name = clean_phrase(label.group("label"))
