@@ -22,19 +22,33 @@ _ELISION = re.compile(r"(?<![\w'])([dlDL])['’](?=[^\W\d_])")
 """French "d'étalon", "l'absorbance": the article or preposition as a word of its own."""
 _NUMBER_SUFFIX = re.compile(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 """German "4-mal", "2-stündig": the number and its word apart."""
-_BEFORE_NUMBER = re.compile(r"\s*\d")
 
 
 def _alternative(phrase: str) -> str:
     """One table phrase as a pattern: its words apart by any space; a phrase that ends in
     ``#`` stands only before a number ("dans les #": "dans les 30 minutes" is "within 30
-    minutes", "dans les puits" is not); a phrase that opens with a comma (", de") needs no
-    word boundary before it."""
+    minutes", "dans les puits" is not)."""
     before_number = phrase.endswith(" #")
     words = phrase[:-2].split() if before_number else phrase.split()
     body = r"\s+".join(map(re.escape, words))
-    head = r"(?<![\w'-])" if re.match(r"[\w']", words[0]) else ""
-    return rf"{head}{body}(?![\w])" + (r"(?=\s*\d)" if before_number else "")
+    return rf"{body}(?![\w])" + (r"(?=\s*\d)" if before_number else "")
+
+
+_TOKEN = re.compile(r"[\w']+|[^\w\s]")
+"""A word (with its elided apostrophe: "d'") or one mark: where a table phrase may start."""
+
+
+def _by_first_token(phrases: list[str]) -> dict[str, list[tuple[re.Pattern[str], str]]]:
+    """Each phrase's pattern under its first token, longest phrase first: a sentence is
+    read token by token and only the phrases that open with that token are tried (one
+    alternation of hundreds of phrases at every position costs seven times as much)."""
+    index: dict[str, list[tuple[re.Pattern[str], str]]] = {}
+    for phrase in phrases:
+        first = _TOKEN.match(phrase)
+        if first is not None:
+            index.setdefault(first.group(0), []).append(
+                (re.compile(_alternative(phrase), re.I), phrase))
+    return index
 
 
 @cache
@@ -53,7 +67,7 @@ def _tables() -> dict[str, dict]:
             "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
             "openers": frozenset(v.lower() for v in table.get("openers", ())),
             "words": words,
-            "pattern": re.compile("|".join(map(_alternative, phrases)), re.I),
+            "first": _by_first_token(phrases),
         }
     return tables
 
@@ -83,15 +97,31 @@ def to_english(sentence: str, lang: str) -> str:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
     sentence = verb_first(sentence, table["final_verbs"], table["openers"])
-    words = table["words"]
+    return " ".join(_rewrite(sentence, table["words"], table["first"]).split())
 
-    def swap(match: re.Match) -> str:
-        key = " ".join(match.group(0).lower().split())
-        if f"{key} #" in words and _BEFORE_NUMBER.match(match.string, match.end()):
-            word = words[f"{key} #"]
-        else:
-            word = words[key]
-        first = match.start() == 0 and match.group(0)[:1].isupper()  # German nouns: no
-        return word[:1].upper() + word[1:] if first and word else word
 
-    return " ".join(table["pattern"].sub(swap, sentence).split())
+def _rewrite(sentence: str, words: dict[str, str],
+             first: dict[str, list[tuple[re.Pattern[str], str]]]) -> str:
+    """``sentence`` with each table phrase replaced by its English, left to right."""
+    out: list[str] = []
+    done = 0
+    for token in _TOKEN.finditer(sentence):
+        start = token.start()
+        if start < done:
+            continue
+        candidates = first.get(token.group(0).lower())
+        if not candidates or (token.group(0)[0] != "," and start and sentence[start - 1] == "-"):
+            continue  # "TMB-Substratlösung": a compound's part is no word of its own
+        for pattern, phrase in candidates:
+            hit = pattern.match(sentence, start)
+            if hit is None:
+                continue
+            word = words[phrase]
+            if start == 0 and word and hit.group(0)[:1].isupper():  # German nouns: no
+                word = word[:1].upper() + word[1:]
+            out.append(sentence[done:start])
+            out.append(word)
+            done = hit.end()
+            break
+    out.append(sentence[done:])
+    return "".join(out)
