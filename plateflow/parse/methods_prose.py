@@ -28,20 +28,27 @@ _FRONTED_WASHES = re.compile(
     r"(?P<how>\s+(?:with|in|using)\s+[^,]{1,80}?)?\s*,\s*(?P<main>\S.*)$", re.I | re.S)
 
 
+_MORE = re.compile(r"\b(?:more|further|additional|another)\b", re.I)
+
+
 def fronted_washes(ctx: ParseContext, text: str) -> list[str] | None:
     """["Wash 3 times with PBST.", main clause] for a sentence that opens with counted
-    washes; None for any other sentence or when the wash it counts was the last step."""
+    washes; only the main clause when the wash it counts was the last step; None for any
+    other sentence."""
     match = _FRONTED_WASHES.match(text)
     if match is None:
         return None
+    main = match.group("main")
+    main = main[:1].upper() + main[1:]
     if ctx.drafts and isinstance(ctx.drafts[-1].step, WashStep):
-        return None  # "Wash 3 times. After three washes, add X": the same washes
+        if _MORE.search(text, 0, match.start("main")):
+            return None  # "After two further washes, ...": washes of their own, counted on
+        return [main]  # "Wash 3 times. After three washes, add X": the same washes
     count = match.group("count") or match.group("times")
     verb = "Rinse" if (match.group("noun") or match.group("gerund")).lower().startswith(
         "rins") else "Wash"
     how = (match.group("how") or "").rstrip()
-    main = match.group("main")
-    return [f"{verb} {count} times{how}.", main[:1].upper() + main[1:]]
+    return [f"{verb} {count} times{how}.", main]
 
 
 _AFTER_WHICH = re.compile(

@@ -216,6 +216,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         listed = _colon_list(text) or fronted_washes(ctx, text)
         if listed:
             # "Load 10 µL per well: water in the blank wells, standards in the standard wells"
+            self.previous_text = ""  # a piece is no repeat of the sentence it came from
             for piece in listed:
                 self._process(piece, section)
             return

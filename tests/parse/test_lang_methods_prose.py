@@ -59,10 +59,18 @@ def test_counted_washes_in_a_fronted_phrase_are_a_wash_step(sentence, expected):
     assert _summary(_steps(sentence)) == expected
 
 
-def test_a_fronted_phrase_right_after_its_wash_refers_to_it():
-    steps = _steps("The plates were washed three times with PBST. "
-                   "Following three washes with PBST, 100 µL of conjugate was added.")
+@pytest.mark.parametrize("text, repeats", [
+    ("The plates were washed three times with PBST. Following three washes with PBST, 100 µL "
+     "of conjugate was added.", 3),
+    ("Wash the plate 3 times with PBST. After three washes, add 100 µL of conjugate.", 3),
+    ("Rinse the wells twice with PBS. After two rinses, 100 µL of conjugate was added.", 2),
+    ("Wash the plate 3 times with PBST. After 2 more washes with PBST, add 100 µL of "
+     "conjugate.", 5),  # more washes: counted on
+])
+def test_a_fronted_phrase_right_after_its_wash_refers_to_it(text, repeats):
+    steps = _steps(text)
     assert [s.op for s in steps] == ["wash", "dispense"]
+    assert steps[0].repeats == repeats and steps[1].reagent == "conjugate"
 
 
 @pytest.mark.parametrize("sentence, stop_volume", [
