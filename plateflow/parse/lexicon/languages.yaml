@@ -12,7 +12,7 @@ de:
                 inkubieren, messen, ablesen, lesen, abdecken, bedecken, zudecken, versiegeln,
                 abkleben, abstoppen, stoppen, beenden, schütteln, mischen, absaugen,
                 aspirieren, entfernen, verwerfen, ausklopfen, dekantieren, auftragen, füllen,
-                befüllen, dispensieren, verteilen, bringen, verdünnen, lagern, aufbewahren,
+                befüllen, dispensieren, vorbereiten, herstellen, verteilen, bringen, verdünnen, lagern, aufbewahren,
                 equilibrieren, durchführen, inkubiert, gewaschen, zugegeben, pipettiert, gemessen]
   openers: [anschließend, danach, dann, zunächst, zuerst, nun, jetzt, abschließend, bitte,
             nochmals, erneut]
@@ -92,6 +92,10 @@ de:
     versiegeln: seal
     abkleben: seal
     abstoppen: stop
+    vorbereitung: preparation
+    vorbereiten: prepare
+    herstellen: prepare
+    konzentrat: concentrate
     stoppen sie: stop
     beenden sie: stop
     durch zugabe von: by adding
@@ -277,6 +281,10 @@ fr:
     stopper la réaction: stop the reaction
     stoppez la réaction: stop the reaction
     arrêter: stop
+    préparation: preparation
+    préparer: prepare
+    préparez: prepare
+    concentré: concentrate
     en ajoutant: by adding
     par l'ajout de: by adding
     par addition de: by adding
@@ -458,6 +466,16 @@ es:
     parar la reacción: stop the reaction
     pare la reacción: stop the reaction
     detener: stop
+    diluir: dilute
+    diluya: dilute
+    atemperar: bring to room temperature
+    atempere: bring to room temperature
+    llevar: bring
+    lleve: bring
+    preparar: prepare
+    prepare: prepare
+    preparación: preparation
+    concentrado: concentrate
     añadiendo: by adding
     agregando: by adding
     mediante la adición de: by adding
