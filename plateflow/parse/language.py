@@ -24,14 +24,19 @@ _NUMBER_SUFFIX = re.compile(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 """German "4-mal", "2-stündig": the number and its word apart."""
 
 
+_BEFORE_DURATION = (r"(?=\s*\d+(?:[.,]\d+)?\s*(?:[-–]\s*\d+(?:[.,]\d+)?\s*)?"
+                    r"(?:min|h\b|hours?|heures?|horas?|std|stunden?|s\b|sec|sek|seg))")
+"""A number and a time unit next: "30 minutes", "1-2 h", "15 Min.", "10 segundos"."""
+
+
 def _alternative(phrase: str) -> str:
     """One table phrase as a pattern: its words apart by any space; a phrase that ends in
-    ``#`` stands only before a number ("dans les #": "dans les 30 minutes" is "within 30
-    minutes", "dans les puits" is not)."""
+    ``#`` stands only before a duration ("dans les #": "dans les 30 minutes" is "within 30
+    minutes"; "dans les puits" and "dans les 96 puits" are not)."""
     before_number = phrase.endswith(" #")
     words = phrase[:-2].split() if before_number else phrase.split()
     body = r"\s+".join(map(re.escape, words))
-    return rf"{body}(?![\w])" + (r"(?=\s*\d)" if before_number else "")
+    return rf"{body}(?![\w])" + (_BEFORE_DURATION if before_number else "")
 
 
 _TOKEN = re.compile(r"[\w']+|[^\w\s]")
@@ -66,6 +71,7 @@ def _tables() -> dict[str, dict]:
             "decimal_comma": bool(table.get("decimal_comma")),
             "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
             "openers": frozenset(v.lower() for v in table.get("openers", ())),
+            "fronted": frozenset(v.lower() for v in table.get("fronted", ())),
             "words": words,
             "first": _by_first_token(phrases),
         }
@@ -96,7 +102,7 @@ def to_english(sentence: str, lang: str) -> str:
     if table["decimal_comma"]:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
-    sentence = verb_first(sentence, table["final_verbs"], table["openers"])
+    sentence = verb_first(sentence, table["final_verbs"], table["openers"], table["fronted"])
     return " ".join(_rewrite(sentence, table["words"], table["first"]).split())
 
 

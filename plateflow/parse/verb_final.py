@@ -19,6 +19,8 @@ _CLAUSE_END = r"(?=\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|\s+(?:und|oder|dann|danach|a
 _GAP = re.compile(r"(?:\s*(?:[,;]|(?:und|oder|dann|danach|anschließend)\b))*\s*", re.I)
 """What separates the end of one clause from the start of the next."""
 _WORD = re.compile(r"[^\W\d_]+")
+_NOUN_MARKS = frozenset({"zum", "beim", "vom", "das", "dem", "des", "im", "zur", "nach", "vor"})
+"""Words before a verb's form that make it a noun: "zum Waschen", "nach dem Pipettieren"."""
 _OPENER = re.compile(r"([^\W\d_]+)\s*,?\s*")
 
 
@@ -28,12 +30,22 @@ def _verb_pattern(verbs: frozenset[str]) -> re.Pattern[str]:
     return re.compile(rf"(?<![\w-])(?:{alternation})(?![\w-]){_CLAUSE_END}", re.I)
 
 
+@cache
+def _fronted(phrases: frozenset[str]) -> re.Pattern[str]:
+    alternation = "|".join(r"\s+".join(map(re.escape, p.split()))
+                           for p in sorted(phrases, key=len, reverse=True))
+    return re.compile(rf"((?:{alternation})\s+[^\W\d_]+)\s*,?\s*", re.I)
+
+
 def verb_first(sentence: str, verbs: frozenset[str],
-               openers: frozenset[str] = frozenset()) -> str:
+               openers: frozenset[str] = frozenset(),
+               fronted: frozenset[str] = frozenset()) -> str:
     """``sentence`` with each clause-final verb of ``verbs`` moved to its clause's front.
 
     The front is after the clause's ``openers`` ("Anschließend 50 µl X zugeben" ->
-    "Anschließend zugeben 50 µl X"): sequence words stay first, where the reader skips them.
+    "Anschließend zugeben 50 µl X"): sequence words stay first, where the reader skips them;
+    and after a ``fronted`` phrase of time and its noun, with a comma ("Nach dem Waschen
+    100 µl X zugeben" -> "Nach dem Waschen, zugeben 100 µl X").
     """
     if not verbs:
         return sentence
@@ -46,11 +58,17 @@ def verb_first(sentence: str, verbs: frozenset[str],
         while (word := _OPENER.match(sentence, clause_start)) and \
                 word.group(1).lower() in openers and word.end() < match.start():
             clause_start = word.end()
+        time = _fronted(fronted).match(sentence, clause_start) if fronted else None
+        if time and time.end() < match.start():
+            out.append(sentence[start:time.end(1)] + ", ")  # "Nach dem Waschen, zugeben ..."
+            start = clause_start = time.end()
         out.append(sentence[start:clause_start])
         body = sentence[clause_start:match.start()].rstrip()
         first = _WORD.match(body)
-        if not body or (first and first.group(0).lower() in verbs):
-            out.append(sentence[clause_start:match.end()])  # "Abdecken", "Geben Sie ... geben"
+        if not body or (first and first.group(0).lower() in verbs) or \
+                body.rsplit(None, 1)[-1].lower() in _NOUN_MARKS:
+            # "Abdecken", "Geben Sie ... geben", "Puffer zum Waschen" (a noun: no verb)
+            out.append(sentence[clause_start:match.end()])
         else:
             verb = match.group(0)
             out.append(f"{verb[:1].upper()}{verb[1:]} {body}")

@@ -32,7 +32,20 @@ def test_a_clause_final_verb_moves_to_its_clause_front(sentence, moved):
     assert verb_first(sentence, VERBS, OPENERS) == moved
 
 
+@pytest.mark.parametrize("sentence, english", [
+    ("Nach dem Waschen 100 µl Substrat zugeben.", "After the wash, add 100 µl substrate."),
+    ("Nach der Inkubation die Platte dreimal waschen.",
+     "After the incubation, wash the plate three times."),
+    ("Nach jedem Waschschritt die Platte ausklopfen.",
+     "After each wash step, tap out the plate."),
+])
+def test_a_fronted_phrase_of_time_stays_before_the_moved_verb(sentence, english):
+    assert to_english(sentence, "de") == english
+
+
 @pytest.mark.parametrize("sentence", [
+    "Puffer zum Waschen.",  # a verb's form after an article or "zum" is a noun
+    "Nach dem Pipettieren.",
     "Waschen Sie die Platte dreimal.",            # the verb opens the clause already
     "Die Platte mit dem Waschpuffer waschen lassen.",  # no verb of the table at the end
     "Messen Sie bei 450 nm.",
@@ -64,6 +77,8 @@ def test_moving_verbs_never_loses_or_invents_a_word(words):
     ("Ajouter 50 µl dans les puits.", "fr", "Add 50 µl to the wells."),
     ("Innerhalb von 10 Minuten messen.", "de", "Read within 10 minutes."),
     ("Innerhalb von der Platte.", "de", "Innerhalb of the plate."),  # no number: no limit
+    ("Ajouter 50 µl dans les 96 puits.", "fr", "Add 50 µl in the 96 wells."),  # no duration
+    ("Lire dans les 15-20 min.", "fr", "Read within 15-20 min."),
     ("Leer dentro de los 15 minutos.", "es", "Read within 15 minutes."),
 ])
 def test_a_number_phrase_stands_only_before_a_number(sentence, lang, english):

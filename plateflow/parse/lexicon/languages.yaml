@@ -3,8 +3,8 @@
 # longer phrases win over their words. `markers` decide the language of a text.
 # `final_verbs` close a clause in that language's word order ("Dreimal mit 300 µl
 # Waschpuffer waschen"): such a verb is moved to its clause's front before the words are
-# rewritten (parse/verb_final.py). A phrase ending in " #" is rewritten only before a number
-# ("dans les # : within" reads "dans les 30 minutes"; "dans les puits" is another phrase).
+# rewritten (parse/verb_final.py). A phrase ending in " #" is rewritten only before a duration
+# ("dans les # : within" reads "dans les 30 minutes"; "dans les 96 puits" stays in the wells).
 de:
   markers: [sie, die, der, und, mit, vertiefung, vertiefungen, jede, bei, minuten, stunde]
   decimal_comma: true
@@ -16,6 +16,9 @@ de:
                 equilibrieren, durchführen, inkubiert, gewaschen, zugegeben, pipettiert, gemessen]
   openers: [anschließend, danach, dann, zunächst, zuerst, nun, jetzt, abschließend, bitte,
             nochmals, erneut]
+  # a phrase of time and its noun that opens a clause before the verb moves in after it
+  fronted: [nach dem, nach der, nach jedem, nach jeder, vor dem, vor der, während der,
+            während des, nach abschluss der, nach ablauf der]
   words:
     geben sie: add
     fügen sie: add
@@ -202,6 +205,9 @@ de:
     jede: each
     jeder: each
     jedes: each
+    jedem: each
+    inkubation: incubation
+    inkubationszeit: incubation time
     alle: all
     die: the
     der: the
