@@ -256,6 +256,19 @@ def _check_wavelengths(ctx: CompileContext, step: ReadStep) -> float | None:
     return wavelength
 
 
+def _program(step: ReadStep) -> dict:
+    """The kinetic cycle and temperature of a read, for ANALYZER_START: one reader
+    program of ``count`` reads, the plate staying in the reader meanwhile."""
+    out: dict = {}
+    interval = resolve(step.interval_s)
+    if step.count > 1 and interval:
+        out.update(reads=step.count, interval_s=interval)
+    temperature = resolve(step.temperature_c)
+    if temperature is not None:
+        out["temperature_c"] = temperature
+    return out
+
+
 def read(ctx: CompileContext, step: ReadStep) -> None:
     """Rule 5.4 with the transport rules: the read path through the three handlers."""
     wavelength = _check_wavelengths(ctx, step)
@@ -270,7 +283,7 @@ def read(ctx: CompileContext, step: ReadStep) -> None:
     trans(ctx, reader_slot)
     ctx.emit(AnalyzerStart, rules.READ, mode=step.mode, wavelength_nm=wavelength,
              reference_nm=list(step.reference_nm), excitation_nm=step.excitation_nm,
-             emission_nm=step.emission_nm)
+             emission_nm=step.emission_nm, **_program(step))
     trans(ctx, staging)
     ctx.emit(AnalyzerClose, rules.READ)
     move_plate(ctx, home)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import hashlib
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, model_serializer
 
 Module = Literal[
     "liquid_handler", "plate_transporter", "plate_loader", "heating_plate", "shaker",
@@ -248,6 +248,27 @@ class AnalyzerStart(_Command):
     reference_nm: list[float] = Field(default_factory=list)
     excitation_nm: float | None = None
     emission_nm: float | None = None
+    reads: int = Field(default=1, ge=1, description="Reads of a kinetic reader program.")
+    interval_s: float | None = Field(
+        default=None, ge=0, description="Seconds between the reads of a kinetic program.")
+    temperature_c: float | None = Field(
+        default=None, description="The temperature the reader holds during the program.")
+
+    @model_serializer(mode="wrap")
+    def _plain_read_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
+        # A single read without a reader temperature dumps as it did before kinetic reads
+        # existed, so stored plans and their digests stay the same.
+        data = handler(self)
+        if isinstance(data, dict):
+            for key, default in (("reads", 1), ("interval_s", None), ("temperature_c", None)):
+                if data.get(key, default) == default:
+                    data.pop(key, None)
+        return data
+
+    @property
+    def program_s(self) -> float:
+        """Seconds a kinetic program runs beyond one read (the plate stays in the reader)."""
+        return (self.reads - 1) * (self.interval_s or 0.0)
 
 
 class AnalyzerClose(_Command):
@@ -400,7 +421,7 @@ def command_label(command: BaseModel) -> str:
             parts.append(f"{value:g} µL")
         elif value is True and key in ("above", "park"):
             parts.append("from above" if key == "above" else "park")
-        elif value is False:
+        elif value is False or (key == "reads" and value == 1):
             continue
         elif key == "adds" and value:
             parts.append(f"by hand into {len(value)} well{'s' if len(value) > 1 else ''}")

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_serializer
 
 from plateflow.model.names import OneLine
 from plateflow.model.quantities import Amount, Range
@@ -155,6 +155,32 @@ class ReadStep(_Step):
     within_of: str | None = Field(
         default=None, description="What that time counts from, as the text names it (\"the "
         "stop solution\"); None: the last addition before the read.")
+    count: int = Field(
+        default=1, ge=1,
+        description="Reads of a kinetic read: the reader reads the plate this many times, "
+                    "``interval_s`` apart, with the plate staying in the reader (\"read every "
+                    "2 min for 30 min\").")
+    interval_s: Amount | None = Field(
+        default=None, description="Seconds from one read of a kinetic read to the next.")
+    temperature_c: Amount | None = Field(
+        default=None, description="The temperature the reader holds while it reads (\"read "
+                                  "at 37 °C\", \"in a reader pre-warmed to 30 °C\").")
+
+    @model_serializer(mode="wrap")
+    def _plain_read_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
+        # A single read at no stated temperature dumps as it did before kinetic reads
+        # existed: stored protocols and everything derived from their JSON stay the same.
+        data = handler(self)
+        if isinstance(data, dict):
+            for key, default in (("count", 1), ("interval_s", None), ("temperature_c", None)):
+                if data.get(key, default) == default:
+                    data.pop(key, None)
+        return data
+
+    @property
+    def kinetic(self) -> bool:
+        """Whether the reader reads the plate more than once in this step."""
+        return self.count > 1
 
 
 class LidStep(_Step):

@@ -24,7 +24,7 @@ from plateflow.model.protocol import (
     TransferStep,
     WashStep,
 )
-from plateflow.model.quantities import Range
+from plateflow.model.quantities import Range, resolve
 from plateflow.model.selection import WellSelection
 
 _GROUP_WELLS = {
@@ -163,17 +163,36 @@ def step_text(step) -> str:
                 details.append(f"excitation {number(step.excitation_nm)} nm")
             if step.emission_nm is not None:
                 details.append(f"emission {number(step.emission_nm)} nm")
-            return "Read fluorescence" + (f" ({', '.join(details)})" if details else "") + "."
+            return ("Read fluorescence" + (f" ({', '.join(details)})" if details else "")
+                    + _read_program(step) + ".")
         text = "Read luminescence" if step.mode == "luminescence" else "Read absorbance"
         if step.wavelength_nm is not None:
             text += f" at {amount(step.wavelength_nm, 'wavelength')}"
         if step.reference_nm:
             refs = " and ".join(f"{number(r)} nm" for r in step.reference_nm)
             text += f" (reference {refs})"
-        return text + "."
+        return text + _read_program(step) + "."
     if isinstance(step, LidStep):
         return "Put the lid on the plate." if step.action == "on" else "Remove the plate lid."
     raise TypeError(f"not an instrument step: {step!r}")
+
+
+def _read_program(step: ReadStep) -> str:
+    """The reader temperature, kinetic cycle and time limit of a read, as text that reads
+    back the same ("at 37 °C, at once and then every 2 min for 30 min")."""
+    text = ""
+    if step.temperature_c is not None:
+        text += f" at {amount(step.temperature_c, 'temperature')}"
+    interval = resolve(step.interval_s)
+    if step.count > 1 and interval:
+        text += (f", at once and then every {amount(interval, 'duration')} for "
+                 f"{amount((step.count - 1) * interval, 'duration')} ({step.count} reads, "
+                 "the plate staying in the reader)")
+    if step.within_s is not None:
+        text += (f", the {'first ' if step.count > 1 else ''}read within "
+                 f"{amount(step.within_s, 'duration')}"
+                 + (f" of {step.within_of}" if step.within_of else ""))
+    return text
 
 
 def render_tagged(protocol: StructuredProtocol) -> str:

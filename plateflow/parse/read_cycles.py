@@ -2,10 +2,16 @@
 
 A read stated at several time points is a cycle of waits and reads on the plate: the
 plate waits until the first time point, is read, waits until the next one, and so on.
-:func:`read_times` turns such a statement into the waits before each read (seconds, a
-first time point of 0 is a read with no wait).  A kinetic read that the reader runs by
-itself ("kinetic mode", "a reader program that ... every 30 s") stays one read, and
-a statement of more than :data:`MAX_READS` reads is left to the reader too.
+:func:`read_cycle` turns such a statement into the waits before each read (seconds; a
+wait of 0 is a read at once).  "Every N min for T" is the reads at N, 2N, ..., T (T/N
+reads), or at 0, N, ..., T (T/N + 1 reads) where the text starts reading at once
+("immediately", "kinetic", "read at once and then every ...", "the first read within 1
+min": ``lexicon/read_cycles.yaml``).
+
+A cycle the reader runs by itself ("kinetic mode", "a reader program"), or one of more
+than :data:`MAX_READS` reads, is one kinetic read (``ReadStep.count`` reads
+``interval_s`` apart, the plate staying in the reader), never a single read: see
+:func:`cycle_steps`.
 
 The sentence that states read cycles can say what they are in the passive ("readings
 are taken at ...", "the absorbance is recorded after ..."): :func:`is_passive_read`
@@ -15,6 +21,11 @@ recognizes a reading noun as the subject of such a verb.
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+
+import yaml
 
 MAX_READS = 12
 """More time points than this is a kinetic run for the reader, not steps of the protocol."""
@@ -37,7 +48,6 @@ _INTERVALS = re.compile(
     rf"\bat\s+(?P<n>{_NUMBER})\s*[- ]?\s*(?P<unit>{_UNIT})\s+intervals?\s+"
     rf"(?:for|over|during|up\s+to)\s+(?:a\s+total\s+of\s+)?(?P<total>{_NUMBER})\s*"
     rf"(?P<tunit>{_UNIT})\b", re.I)
-_KINETIC = re.compile(r"\bkinetic\w*|\breader\s+program|\bprogram(?:med)?\s+to\b", re.I)
 _READING_SUBJECT = re.compile(
     r"\b(?:readings?|reads?|measurements?|absorbances?|fluorescences?|luminescences?|"
     r"OD\s*\d*|optical\s+densit(?:y|ies)|signals?|emissions?)\s*$", re.I)
@@ -52,30 +62,77 @@ def _seconds(value: str, unit: str) -> float:
     return float(value) * _UNIT_SECONDS.get(key, _UNIT_SECONDS.get(key.rstrip("s"), 60))
 
 
-def read_times(clause: str) -> list[float]:
-    """The waits (s) before each read of a read stated at several time points; [] for one read.
+@cache
+def _cues() -> dict[str, re.Pattern[str]]:
+    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/read_cycles.yaml").read_text("utf-8"))
+    return {key: re.compile(r"(?<!\w)(?:" + "|".join(
+        r"[\s-]+".join(map(re.escape, p.split()))
+        for p in sorted(data[key], key=len, reverse=True)) + r")(?!\w)", re.I)
+        for key in ("starts_now", "program")}
 
-    "at 15, 30, 45 and 60 min" -> [900, 900, 900, 900]; "at 0, 10 and 20 min" ->
-    [0, 600, 600]; "every 15 min for 1 h" -> four waits of 900 s.
+
+@dataclass(frozen=True)
+class ReadCycle:
+    """The reads of one read statement: ``waits[i]`` seconds before read ``i``."""
+
+    waits: tuple[float, ...]
+    program: bool = False
+    """The text says the reader runs the cycle itself ("kinetic mode", "reader program")."""
+
+    @property
+    def count(self) -> int:
+        return len(self.waits)
+
+    @property
+    def interval_s(self) -> float | None:
+        """The time between reads when it is the same throughout, else None."""
+        gaps = set(self.waits[1:])
+        return gaps.pop() if len(gaps) == 1 else None
+
+    @property
+    def kinetic(self) -> bool:
+        """One reader program: the text says so, or too many reads for steps of their own
+        (evenly spaced: a reader program repeats one interval)."""
+        return self.interval_s is not None and (self.program or self.count > MAX_READS)
+
+
+def read_cycle(clause: str) -> ReadCycle | None:
+    """The reads of a read stated at several time points; None for one read.
+
+    "at 15, 30, 45 and 60 min" -> waits (900, 900, 900, 900); "at 0, 10 and 20 min" ->
+    (0, 600, 600); "every 15 min for 1 h" -> four waits of 900 s; "immediately, then every
+    15 min for 1 h" -> (0, 900, 900, 900, 900).
     """
-    if _KINETIC.search(clause):
-        return []
+    cues = _cues()
+    program = bool(cues["program"].search(clause))
     match = _AT_TIMES.search(clause)
     if match:
         unit = match.group("unit")
         points = [_seconds(v, unit) for v in re.findall(_NUMBER, match.group("list"))]
         if len(points) < 2 or any(b <= a for a, b in zip(points, points[1:], strict=False)):
-            return []  # "at 450 and 630 nm" never gets here (a unit of time is required)
+            return None  # "at 450 and 630 nm" never gets here (a unit of time is required)
         waits = [points[0]] + [b - a for a, b in zip(points, points[1:], strict=False)]
-        return waits if len(waits) <= MAX_READS else []
+        return ReadCycle(tuple(waits), program)
     match = _EVERY.search(clause) or _INTERVALS.search(clause)
     if match:
         step = _seconds(match.group("n") or "1", match.group("unit"))
         total = _seconds(match.group("total"), match.group("tunit"))
-        count = round(total / step) if step else 0
-        if 2 <= count <= MAX_READS and abs(count * step - total) < 1e-6:
-            return [step] * count
-    return []
+        count = int(total / step + 1e-6) if step else 0
+        now = bool(cues["starts_now"].search(clause))
+        waits = ([0.0] if now else []) + [step] * count
+        if len(waits) >= 2:
+            return ReadCycle(tuple(waits), program)
+    return None
+
+
+def read_times(clause: str) -> list[float]:
+    """The waits (s) before each read of a cycle unrolled into steps; [] for one read or a
+    kinetic read (:attr:`ReadCycle.kinetic`)."""
+    cycle = read_cycle(clause)
+    if cycle is None or cycle.kinetic:
+        return []
+    return list(cycle.waits)
 
 
 def is_passive_read(subject: str, verb: str) -> bool:
@@ -92,17 +149,27 @@ def is_reading_object(obj: str, verb: str) -> bool:
     return bool(_READING_SUBJECT.search(head.strip(" ,.")))
 
 
-def cycle_steps(read_text: str, waits: list[float],
+def cycle_steps(read_text: str, cycle: ReadCycle,
                 temperature: float | None) -> list[tuple[object, bool]]:
-    """The incubate/read steps of a read at several time points (the waits of read_times).
+    """The incubate/read steps of a read at several time points.
 
-    Each step comes with whether it names its mode (a read's ``mode_named`` flag).
+    An unrolled cycle is a wait before each read (none for a read at once); a kinetic
+    one is its first wait, if any, and one read of ``cycle.count`` reads.  Each step comes
+    with whether it names its mode (a read's ``mode_named`` flag).
     """
     from plateflow.model.protocol import IncubateStep
     from plateflow.parse.steps import build_read
 
     steps: list[tuple[object, bool]] = []
-    for wait in waits:
+    if cycle.kinetic:
+        if cycle.waits[0] > 0:
+            steps.append((IncubateStep(duration_s=cycle.waits[0], temperature_c=temperature),
+                          True))
+        read, named = build_read(read_text)
+        read.count, read.interval_s = cycle.count, cycle.interval_s
+        steps.append((read, named))
+        return steps
+    for wait in cycle.waits:
         if wait > 0:
             steps.append((IncubateStep(duration_s=wait, temperature_c=temperature), True))
         steps.append(build_read(read_text))

@@ -28,7 +28,7 @@ from plateflow.parse.quantities import (
 )
 from plateflow.parse.read_cycles import (
     cycle_steps,
-    read_times,
+    read_cycle,
 )
 from plateflow.parse.read_patterns import (
     _INCUBATE_PLACE,
@@ -325,14 +325,15 @@ class PlateSteps:
         text += "".join(f"; {w.role} {w.text} nm" for c in getattr(self, "clauses", [])
                         if c != clause and c not in extra for w in find_wavelengths(c)
                         if w.role in {"excitation", "emission"})
-        waits = read_times(clause)
-        if waits:
-            # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's) temperature
+        cycle = read_cycle(clause)
+        if cycle is not None:
+            # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's)
+            # temperature; "every 30 s for 10 min": one kinetic read
             temps = find_temperatures(clause)
             held = getattr(self, "block_temperature", None)
             temp = temps[0].value if temps else held[1] if held and held[0] == \
                 self.sentence.block else None
-            for step, named in cycle_steps(text, waits, temp):
+            for step, named in cycle_steps(text, cycle, temp):
                 self._emit(step, clause, mode_named=named)
             return True
         program = _READER_PROGRAM.search(clause)

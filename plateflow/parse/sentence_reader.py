@@ -44,6 +44,7 @@ from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
+from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -293,6 +294,8 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
             plan_cues_of_the_sentence(ctx, text, sentence.start)
+        if not produced and time_limit_of_a_note(ctx, text):
+            return  # "The first read must start within 1 min of ...": kept on that read
         if not produced:
             self._late_volume(text, sentence)
         if not produced and not self.manual_here:

@@ -32,6 +32,7 @@ from plateflow.parse.quantities import (
     find_wavelengths,
     overnight_or_hours,
 )
+from plateflow.parse.reader_temperature import reader_temperature
 from plateflow.parse.reagents import (
     clean_phrase,
     is_assay_reagent,
@@ -417,6 +418,7 @@ def build_read(clause: str) -> tuple[ReadStep, bool]:
         reference_nm=references if mode != "fluorescence" else [],
         excitation_nm=float(resolve(excitation.value) or 0) if excitation else ex_value,
         emission_nm=float(resolve(emission.value) or 0) if emission else em_value,
+        temperature_c=reader_temperature(clause),
         warnings=warnings,
     )
     return step, mode is not None

@@ -37,10 +37,42 @@ def find_time_limit(text: str) -> tuple[float, str | None] | None:
 
 
 def time_limit_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
-    """Give the read of the sentence at ``start`` the time limit the sentence states."""
+    """Give the read of the sentence at ``start`` the time limit the sentence states.
+
+    Of a cycle of reads ("every 5 min for 30 min, the first read within 1 min of adding
+    the substrate") the limit is the first read's: the others follow it by the cycle.
+    """
     reads = [d for d in ctx.drafts_at(start) if isinstance(d.step, ReadStep)]
-    if len(reads) != 1 or reads[0].step.within_s is not None:
+    if not reads or reads[0].step.within_s is not None:
         return
     found = find_time_limit(text)
     if found is not None:
         reads[0].step.within_s, reads[0].step.within_of = found
+
+
+_ABOUT_THE_READ = re.compile(
+    r"^\W*(?:the\s+)?(?:(?:first|initial|1st)\s+)?(?:plate\s+)?(?:read(?:ing)?s?|"
+    r"measurements?|kinetic\s+reads?|reading\s+of\s+the\s+plate)\b"
+    r"|^\W*(?:the\s+)?plate\s+(?:must|should|has\s+to|is\s+to)\s+be\s+read\b"
+    r"|^\W*(?:start|begin)\s+(?:the\s+)?(?:first\s+)?(?:read|reading|measurement)s?\b",
+    re.I)
+
+
+def time_limit_of_a_note(ctx: ParseContext, text: str) -> bool:
+    """ "The first read must start within 1 min of substrate addition.": a sentence about
+    the read with no step of its own limits the last read before it (the first read of
+    its cycle).  True when the limit was kept."""
+    if not _ABOUT_THE_READ.search(text):
+        return False
+    found = find_time_limit(text)
+    if found is None:
+        return False
+    reads = [d for d in ctx.drafts if isinstance(d.step, ReadStep)]
+    if not reads:
+        return False
+    last = reads[-1]
+    first = next(d for d in reads if d.span.start == last.span.start)  # the cycle's first read
+    if first.step.within_s is not None:
+        return False
+    first.step.within_s, first.step.within_of = found
+    return True

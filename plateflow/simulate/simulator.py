@@ -590,6 +590,7 @@ def _analyzer_close(state: RobotState, command: Any, index: int) -> None:
 
 def _analyzer_start(state: RobotState, command: Any, index: int) -> None:
     reader = state.platform.modules.reader
+    state.time_s += command.program_s  # a kinetic program: the plate stays in the reader
     if state.plate_at != reader.slot:
         raise Rejected(f"ANALYZER_START: the plate is not in the reader "
                        f"({reader.slot.deck}/{reader.slot.slot}): TRANS it there first")

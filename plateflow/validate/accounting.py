@@ -42,7 +42,7 @@ KIND_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
     "volume": {"dispense": ("volume_ul",), "transfer": ("volume_ul",), "wash": ("volume_ul",),
                "remove": ("volume_ul",)},
     "duration": {"incubate": ("duration_s",), "shake": ("duration_s",), "wash": ("soak_s",)},
-    "temperature": {"incubate": ("temperature_c",)},
+    "temperature": {"incubate": ("temperature_c",), "read": ("temperature_c",)},
     "speed": {"incubate": ("shake_rpm",), "shake": ("speed_rpm",)},
     "wavelength": {"read": ("wavelength_nm", "reference_nm", "excitation_nm", "emission_nm")},
     "repeats": {"wash": ("repeats",)},
@@ -188,6 +188,30 @@ def _matches(found: Any, stated: Any) -> bool:
     return any(_close(o, p) for o in options for p in _points(stated))
 
 
+def _read_times(step: Any) -> list[Any]:
+    """The times a read states: "every 2 min for 30 min, the first within 1 min"."""
+    interval = resolve(step.interval_s)
+    spans = [(step.count - 1) * interval, step.count * interval] if interval else []
+    return [step.interval_s, step.within_s, *spans]
+
+
+def _cycle_spans(protocol: StructuredProtocol) -> list[float]:
+    """The time so far of each unrolled read cycle ("every 5 min for 30 min": waits and
+    reads in turn), so the cycle's total is a stated time the steps use."""
+    spans: list[float] = []
+    total, reads = 0.0, 0
+    for step in protocol.instrument:
+        if step.op == "read":
+            reads += 1
+            if reads > 1 and total:
+                spans.append(total)
+        elif step.op == "incubate" and reads and resolve(step.duration_s) is not None:
+            total += float(resolve(step.duration_s) or 0)
+        else:
+            total, reads = 0.0, 0
+    return spans
+
+
 def _values(protocol: StructuredProtocol, kind: str) -> list[Any]:
     """Every value the steps give a kind (consecutive washes' repeats summed too)."""
     out: list[Any] = []
@@ -202,6 +226,9 @@ def _values(protocol: StructuredProtocol, kind: str) -> list[Any]:
                 out += [run, step.repeats + 1]  # "wash, then repeat twice" = 3 in all
             else:
                 run = 0
+    if kind == "duration":  # a kinetic read: its interval, its span, its time limit
+        out += [v for s in protocol.instrument if s.op == "read" for v in _read_times(s)]
+        out += _cycle_spans(protocol)
     if kind == "temperature":  # an incubation with no temperature runs at room temperature
         out += [22.0 for s in protocol.instrument if s.op == "incubate" and s.temperature_c is None]
     return [v for v in out if v is not None]

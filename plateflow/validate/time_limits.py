@@ -32,6 +32,8 @@ def command_times(sequence: CommandSequence, platform: Platform) -> list[tuple[f
         start = now
         if command.op == "WAIT":
             now += command.seconds
+        elif command.op == "ANALYZER_START":
+            now += command.program_s  # a kinetic program: every read after the first
         now += durations.get(command.op, 0.0)
         times.append((start, now))
     return times
@@ -90,7 +92,9 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
         if first is None or last is None:
             continue
         times = times or command_times(sequence, platform)
-        span = times[last][1] - times[first][0]
+        # the end of the read's first pass over the plate (of a kinetic program: the
+        # first read; the later ones follow it by the program's interval)
+        span = times[last][1] - getattr(commands[last], "program_s", 0.0) - times[first][0]
         steps = f"from step [{origin + 1}] to the read at step [{r + 1}]"
         pauses = [i for i in range(first + 1, last) if commands[i].op == "PAUSE"]
         if span > limit:
