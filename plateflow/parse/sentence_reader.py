@@ -44,7 +44,6 @@ from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
-from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -107,6 +106,7 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.tables import key_value_sentences
 from plateflow.parse.terse import terse_to_prose
+from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.word_order import (
