@@ -103,6 +103,26 @@ def chemistries() -> tuple[Chemistry, ...]:
     return tuple(items)
 
 
+@dataclass(frozen=True)
+class OrderRule:
+    """ "A must follow B": a step of role ``step`` needs one of role ``after`` before it."""
+
+    id: str
+    step: str
+    after: str
+    severity: str = "error"
+    missing: str = "warning"
+    layers: bool = False
+    why: str = ""
+    fix: str = ""
+
+
+@cache
+def order_rules() -> tuple[OrderRule, ...]:
+    """The assay-order rules of ``roles.yaml`` (``order:``)."""
+    return tuple(OrderRule(**item) for item in _read("roles.yaml").get("order") or ())
+
+
 @cache
 def roles() -> dict[str, tuple[str, ...]]:
     """Reagent role -> words, in the order they are tried."""

@@ -12,3 +12,27 @@ roles:
             "antiserum", "antisera", "serum", "igg", "primary", "secondary", "detection",
             "antigen", "enzyme", "standard", "sample", "calibrant", "calibrator", "control",
             "specimen", "blank", "unknown", "phage"]
+
+# Assay order: "A must follow B". A step of role `step` needs a step of role `after` earlier in
+# the run (roles as above; `read` is the read operation).  `severity` is for a `after` step
+# that comes only later (certainly the wrong order); `missing` for a run with no such step at
+# all (the name may simply not say its role); `layers: true` limits a rule to the families
+# with binding layers (ELISA) whose text adds the samples itself.  A read after the stop is
+# check read_last (a stop or substrate after the last read is an error there); the wash
+# between an incubated conjugate and the substrate is check wash_between_layers.
+order:
+  - id: stop_after_substrate
+    step: stop
+    after: substrate
+    severity: error
+    missing: warning
+    why: "a stop solution ends the reaction the substrate starts; added first, it stops nothing and the substrate develops unstopped"
+    fix: "put the stop solution after the substrate and its incubation in the text"
+  - id: substrate_after_binding
+    step: substrate
+    after: binding
+    layers: true
+    severity: error
+    missing: warning
+    why: "the substrate shows the enzyme conjugate bound in the wells; before the conjugate is bound there is nothing for it to show"
+    fix: "put the substrate after the conjugate, its incubation and a wash in the text"

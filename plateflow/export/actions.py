@@ -14,6 +14,7 @@ channel, in channel order (a trough repeats its one well).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 PLATE = "plate"
 """Labware key of the sample plate in actions and ledgers."""
@@ -84,8 +85,23 @@ class ReadSpec:
     reference_nm: tuple[float, ...] = ()
     excitation_nm: float | None = None
     emission_nm: float | None = None
+    reads: int = 1
+    """Reads of a kinetic program (the plate stays in the reader)."""
+    interval_s: float | None = None
+    temperature_c: float | None = None
+
+    @classmethod
+    def of(cls, start: Any) -> ReadSpec:
+        """The read of a compiled ANALYZER_START."""
+        return cls(mode=start.mode, wavelength_nm=start.wavelength_nm,
+                   reference_nm=tuple(start.reference_nm), excitation_nm=start.excitation_nm,
+                   emission_nm=start.emission_nm, reads=start.reads,
+                   interval_s=start.interval_s, temperature_c=start.temperature_c)
 
     def describe(self) -> str:
+        return self._measure() + self._program()
+
+    def _measure(self) -> str:
         if self.mode == "absorbance":
             text = f"absorbance at {self.wavelength_nm:g} nm" if self.wavelength_nm else (
                 "absorbance")
@@ -98,6 +114,16 @@ class ReadSpec:
         if self.emission_nm:
             parts.append(f"emission {self.emission_nm:g} nm")
         return ", ".join(parts)
+
+    def _program(self) -> str:
+        """The reader settings a person sets: its temperature and kinetic program."""
+        text = f", the reader at {self.temperature_c:g} °C" if self.temperature_c is not None \
+            else ""
+        if self.reads > 1:
+            text += (f"; a kinetic program of {self.reads} reads every "
+                     f"{self.interval_s or 0:g} s, the first at once, the plate staying in the "
+                     "reader")
+        return text
 
 
 @dataclass(frozen=True)
@@ -153,6 +179,8 @@ class Pause(Action):
 class Read(Action):
     module: str
     spec: ReadSpec
+    number: int = 0
+    """Which read of a kinetic program this is (0: a single read)."""
 
 
 @dataclass(frozen=True)

@@ -264,9 +264,7 @@ class _Lowering:
                          None)
             if start is None:
                 continue
-            spec = ReadSpec(mode=start.mode, wavelength_nm=start.wavelength_nm,
-                            reference_nm=tuple(start.reference_nm),
-                            excitation_nm=start.excitation_nm, emission_nm=start.emission_nm)
+            spec = ReadSpec.of(start)
             reason = self._reader_cannot(module[1], spec)
             if reason:
                 self.out.warnings.append(f"step {(command.step or 0) + 1}: {reason}; the plate "
@@ -278,6 +276,8 @@ class _Lowering:
     def _reader_cannot(module: ModulePlacement, spec: ReadSpec) -> str:
         if spec.mode != "absorbance":
             return f"the on-deck reader measures absorbance only, not {spec.mode}"
+        if spec.temperature_c is not None and spec.temperature_c > 25:
+            return f"the on-deck reader holds no temperature ({spec.temperature_c:g} °C)"
         filters = module.wavelengths_nm
         wanted = [w for w in (spec.wavelength_nm, *spec.reference_nm) if w is not None]
         missing = [w for w in wanted if filters and all(abs(w - f) > 0.5 for f in filters)]
@@ -400,12 +400,16 @@ class _Lowering:
                                 "their wells")
             self.pause(c, self._place_names(c.message))
         elif isinstance(c, cmd.AnalyzerStart):
-            spec = ReadSpec(mode=c.mode, wavelength_nm=c.wavelength_nm,
-                            reference_nm=tuple(c.reference_nm), excitation_nm=c.excitation_nm,
-                            emission_nm=c.emission_nm)
+            spec = ReadSpec.of(c)
             module = self._module(self.plate_at)
             if module is not None and module[0] == "reader":
-                self.emit(act.Read(step=step, rule=rule, module="reader", spec=spec))
+                # an on-deck reader without a kinetic mode: the program's reads one by one
+                for n in range(spec.reads):
+                    if n:
+                        self.emit(act.Delay(step=step, rule=rule, seconds=spec.interval_s or 0,
+                                            message=f"kinetic read {n + 1} of {spec.reads}"))
+                    self.emit(act.Read(step=step, rule=rule, module="reader", spec=spec,
+                                       number=n + 1 if spec.reads > 1 else 0))
             else:
                 self.pause(c, f"Read the plate on your plate reader: {spec.describe()}.")
         elif isinstance(c, cmd.AnalyzerOpen | cmd.AnalyzerClose):

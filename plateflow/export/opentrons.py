@@ -317,7 +317,8 @@ class _Writer:
         elif isinstance(a, act.Read):
             # The measurement is saved as CSV files on the robot (one per wavelength, in
             # the run's files in the Opentrons App); read() without a name keeps nothing.
-            name = read_export_name(self.plan.protocol.kit_title, a.step)
+            name = read_export_name(self.plan.protocol.kit_title, a.step) + (
+                f"_read{a.number}" if a.number else "")
             self.line(f"{self.modules[a.module]}.read(export_filename={literal(name)})  "
                       f"{comment(a.spec.describe())}")
         elif isinstance(a, act.ResetTips):

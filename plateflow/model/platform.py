@@ -187,6 +187,9 @@ class Wavelengths(BaseModel):
 class ReaderModule(BaseModel):
     modes: list[str]
     absorbance_nm: Wavelengths
+    temperature_c: Wavelengths | None = Field(
+        default=None, description="The temperatures (°C, min and max) the reader's chamber "
+        "holds while it reads; None: no temperature control, reads at room temperature only.")
     slot: SlotRef = SlotRef(deck="analyzer", slot="plate_reader")
 
 

@@ -97,15 +97,17 @@ class ReadCycle:
         return self.interval_s is not None and (self.program or self.count > MAX_READS)
 
 
-def read_cycle(clause: str) -> ReadCycle | None:
+def read_cycle(clause: str, sentence: str = "") -> ReadCycle | None:
     """The reads of a read stated at several time points; None for one read.
 
     "at 15, 30, 45 and 60 min" -> waits (900, 900, 900, 900); "at 0, 10 and 20 min" ->
     (0, 600, 600); "every 15 min for 1 h" -> four waits of 900 s; "immediately, then every
-    15 min for 1 h" -> (0, 900, 900, 900, 900).
+    15 min for 1 h" -> (0, 900, 900, 900, 900).  The cues may stand anywhere in the
+    ``sentence`` of the clause ("Immediately, read ...").
     """
     cues = _cues()
-    program = bool(cues["program"].search(clause))
+    cued = f"{clause} {sentence}"
+    program = bool(cues["program"].search(cued))
     match = _AT_TIMES.search(clause)
     if match:
         unit = match.group("unit")
@@ -119,7 +121,7 @@ def read_cycle(clause: str) -> ReadCycle | None:
         step = _seconds(match.group("n") or "1", match.group("unit"))
         total = _seconds(match.group("total"), match.group("tunit"))
         count = int(total / step + 1e-6) if step else 0
-        now = bool(cues["starts_now"].search(clause))
+        now = bool(cues["starts_now"].search(cued))
         waits = ([0.0] if now else []) + [step] * count
         if len(waits) >= 2:
             return ReadCycle(tuple(waits), program)

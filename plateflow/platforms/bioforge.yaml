@@ -86,6 +86,8 @@ modules:
     slot: {deck: analyzer, slot: plate_reader}
     modes: [absorbance, fluorescence, luminescence]
     absorbance_nm: {min: 230, max: 1000}
+    # The reader's incubator: typical of a microplate reader (ambient + 4 to 45 °C).
+    temperature_c: {min: 25, max: 45}
 
 # Handling technique where a protocol is silent (never chemistry: a dispense volume, an
 # incubation time or a read wavelength must be stated). The compiler lists every default

@@ -90,6 +90,9 @@ modules:
     # hand on a bench reader (the export pauses for it), so the compiler accepts it all.
     modes: [absorbance, fluorescence, luminescence]
     absorbance_nm: {min: 230, max: 1000}
+    # The on-deck Absorbance Reader holds no temperature: a heated read goes to the
+    # bench reader at a pause (the export says what to set), as fluorescence does.
+    temperature_c: {min: 25, max: 45}
 
 # Seconds, for run-time estimates.
 durations_s:

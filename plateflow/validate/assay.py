@@ -17,6 +17,7 @@ from typing import Any
 from plateflow.assays import Family, mentions, reagent_role, recognised_chemistries
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
+from plateflow.validate.assay_order import check_role_order
 from plateflow.validate.findings import Criterion, Finding, Location, Severity
 
 _READ_WORDS = re.compile(
@@ -180,6 +181,10 @@ class AssayChecks:
                         "stop; nothing may empty the wells in between"))
                     break
         return out
+
+    def check_role_order(self, steps: Sequence[Any]) -> list[Finding]:
+        """ "A must follow B" (``roles.yaml`` ``order:``): stop after substrate, ..."""
+        return check_role_order(self.family, steps, role_of)
 
     # -- binding layers ----------------------------------------------------------------
     def check_binding_incubation(self, steps: Sequence[Any]) -> list[Finding]:

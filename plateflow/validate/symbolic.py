@@ -37,6 +37,7 @@ from plateflow.validate.layout_cover import check_layout
 from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
 from plateflow.validate.subject import Subject
+from plateflow.validate.reader_conditions import check_reader_temperature
 from plateflow.validate.time_limits import check_time_limits
 
 
@@ -133,6 +134,7 @@ class SymbolicValidator:
         findings += check_command_order(subject.sequence, self.platform, protocol)
         findings += check_limits(protocol, subject.sequence, self.platform)
         findings += check_time_limits(protocol, subject.sequence, self.platform)
+        findings += check_reader_temperature(subject.sequence, self.platform)
         findings += simulation_findings(subject.simulation)
         family = self.family(subject.text)
         notes.append(f"assay family: {family.name}"
