@@ -36,8 +36,8 @@ from plateflow.validate.findings import Finding, Location, Verdict
 from plateflow.validate.layout_cover import check_layout
 from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
-from plateflow.validate.subject import Subject
 from plateflow.validate.reader_conditions import check_reader_temperature
+from plateflow.validate.subject import Subject
 from plateflow.validate.time_limits import check_time_limits
 
 
