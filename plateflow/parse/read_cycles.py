@@ -116,7 +116,9 @@ def read_cycle(clause: str, sentence: str = "") -> ReadCycle | None:
             return None  # "at 450 and 630 nm" never gets here (a unit of time is required)
         waits = [points[0]] + [b - a for a, b in zip(points, points[1:], strict=False)]
         return ReadCycle(tuple(waits), program)
-    match = _EVERY.search(clause) or _INTERVALS.search(clause)
+    # "Start reading at once, every 15 min for 1 h": the cycle may be a clause of its own
+    match = _EVERY.search(clause) or _INTERVALS.search(clause) or _EVERY.search(sentence) \
+        or _INTERVALS.search(sentence)
     if match:
         step = _seconds(match.group("n") or "1", match.group("unit"))
         total = _seconds(match.group("total"), match.group("tunit"))
@@ -126,6 +128,18 @@ def read_cycle(clause: str, sentence: str = "") -> ReadCycle | None:
         if len(waits) >= 2:
             return ReadCycle(tuple(waits), program)
     return None
+
+
+_READ_CLAUSE = re.compile(
+    r"^\W*(?:(?:and|then|immediately|now)\W+)*(?:take|read|measure|record|monitor|perform|"
+    r"start|begin|repeat)\b", re.I)
+
+
+def cycle_context(clause: str, clauses: list[str]) -> str:
+    """The other clauses of the sentence that can say when ``clause``'s reads are
+    ("Immediately, read ...", "..., every 15 min for 1 h"): not those that are reads of their
+    own ("take the first reading at once, then read every 15 min")."""
+    return " ".join(c for c in clauses if c != clause and not _READ_CLAUSE.match(c))
 
 
 def read_times(clause: str) -> list[float]:

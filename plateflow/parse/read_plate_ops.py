@@ -27,6 +27,7 @@ from plateflow.parse.quantities import (
     find_wavelengths,
 )
 from plateflow.parse.read_cycles import (
+    cycle_context,
     cycle_steps,
     read_cycle,
 )
@@ -325,7 +326,7 @@ class PlateSteps:
         text += "".join(f"; {w.role} {w.text} nm" for c in getattr(self, "clauses", [])
                         if c != clause and c not in extra for w in find_wavelengths(c)
                         if w.role in {"excitation", "emission"})
-        cycle = read_cycle(clause, getattr(self, "text", ""))
+        cycle = read_cycle(clause, cycle_context(clause, getattr(self, "clauses", [])))
         if cycle is not None:
             # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's)
             # temperature; "every 30 s for 10 min": one kinetic read
