@@ -13,7 +13,8 @@ from plateflow.parse import parse_protocol
 from plateflow.parse.read_cycles import MAX_READS, read_cycle
 from plateflow.parse.reader_temperature import reader_temperature
 
-FIRST = "Enzyme rate\n\n1. Add 40 µL of sample to each well.\n2. Add 10 µL of substrate to each well.\n"
+FIRST = ("Enzyme rate\n\n1. Add 40 µL of sample to each well.\n"
+         "2. Add 10 µL of substrate to each well.\n")
 
 
 def _steps(text: str):
