@@ -189,8 +189,8 @@ def _read_program(step: ReadStep) -> str:
                  f"{amount((step.count - 1) * interval, 'duration')} ({step.count} reads, "
                  "the plate staying in the reader)")
     if step.within_s is not None:
-        text += (f", the {'first ' if step.count > 1 else ''}read within "
-                 f"{amount(step.within_s, 'duration')}"
+        text += ((", the first read" if step.count > 1 else "")
+                 + f" within {amount(step.within_s, 'duration')}"
                  + (f" of {step.within_of}" if step.within_of else ""))
     return text
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from plateflow.export import build_export
 from plateflow.export import actions as act
+from plateflow.export import build_export
 from plateflow.model.layout import default_layout
 from plateflow.model.protocol import StructuredProtocol
 

@@ -56,7 +56,9 @@ def test_tagged_text_has_the_three_parts_and_six_sections(parsed):
     positions = [text.index(f"[{n}]") for n in range(1, 7)]
     assert positions == sorted(positions)
     assert "- Reservoir 1: Wash Buffer (wash)" in text
-    assert "- Read absorbance at 450 nm (reference 570 nm)." in text.split("[6]")[1]
+    # the kit's time limit for the read is shown with it
+    assert "- Read absorbance at 450 nm (reference 570 nm) within 30 min." in \
+        text.split("[6]")[1]
     manual_part = text.split("<MANUAL>")[1].split("</MANUAL>")[0]
     assert "Dilute 20 mL of 25X Wash Buffer Concentrate" in manual_part
 
