@@ -114,6 +114,7 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.tables import key_value_sentences
 from plateflow.parse.terse import terse_to_prose
+from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.word_order import (
@@ -307,6 +308,8 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
             plan_cues_of_the_sentence(ctx, text, sentence.start)
+        if not produced and time_limit_of_a_note(ctx, text):
+            return  # "The first read must start within 1 min of ...": kept on that read
         if not produced and not self.start_clauses:  # a start's volume is the plate's own
             self._late_volume(text, sentence)
         if not produced and not self.manual_here and not self.start_clauses:
