@@ -74,10 +74,18 @@ class DispenseStep(_Step):
     mix_cycles: int = Field(
         default=0, ge=0,
         description="Pipette-mix cycles in each well right after dispensing, with the same tip.")
+    mix_volume_ul: Amount | None = Field(
+        default=None, description="Volume of each mixing cycle (\"mix 5 times with 40 µL\"); "
+        "by default what the well holds, at most the tip's capacity.")
 
 
 class TransferStep(_Step):
-    """Move liquid between wells of the plate: ``sources[i]`` -> ``targets[i]``."""
+    """Move liquid between wells of the plate: ``sources[i]`` -> ``targets[i]``.
+
+    An in-plate serial dilution is one transfer whose pairs form a chain (A1->B1, B1->C1,
+    ... F1->G1: each new source is an earlier target), run in order; ``dilution_factor``
+    is the fold the text states ("2-fold", "1:3"), checked against the volumes.
+    """
 
     op: Literal["transfer"] = "transfer"
     reagent: OneLine = ""
@@ -85,6 +93,10 @@ class TransferStep(_Step):
     sources: list[str] = Field(default_factory=list)
     targets: list[str] = Field(default_factory=list)
     mix_cycles: int = Field(default=0, ge=0)
+    mix_volume_ul: Amount | None = Field(
+        default=None, description="Volume of each mixing cycle; by default the transfer volume.")
+    dilution_factor: float | None = Field(
+        default=None, gt=1, description="The fold of a serial dilution as the text states it.")
 
 
 class RemoveStep(_Step):

@@ -16,6 +16,7 @@ from plateflow.model.protocol import DispenseStep, ShakeStep, TransferStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
 from plateflow.parse.quantities import find_repeats
+from plateflow.parse.serial_dilution import mix_volume
 from plateflow.yamlio import safe_load
 
 
@@ -76,6 +77,8 @@ def mix_after_dispense(ctx: ParseContext, text: str, start: int) -> None:
     if not pours:
         return
     step = pours[-1].step
+    if step.mix_volume_ul is None:
+        step.mix_volume_ul = mix_volume(text[found.start():])  # "mix 5 times with 40 µL"
     if step.mix_cycles:
         return  # the builder read the count already ("transfer ..., mix 5 times")
     counts = [h for h in find_repeats(text[found.start():]) if h.role in {"plain", ""}]

@@ -55,6 +55,7 @@ from plateflow.parse.reagents import (
     is_reagent_phrase,
     resolve_generic,
 )
+from plateflow.parse.serial_dilution import restrict_to_filled
 from plateflow.parse.steps import (
     build_dispense,
     build_incubate,
@@ -289,11 +290,12 @@ class LiquidSteps:
         low = clause.lower()
         if re.match(r"^\s*(?:the\s+)?(?:micro)?plates?\s+(?:to|onto|into|in)\b", obj, re.I):
             return self._do_place("place", clause, obj, reagent_text, section)
+        # (re.I: ``low`` is lower case, and "from a1-a3" names wells as well as "from A1-A3")
         in_plate = re.search(
             r"\bfrom\s+(?:the\s+)?(?:each\s+)?(?:wells?|columns?|rows?|[A-P]\d{1,2})\b|"
             r"\bfrom\s+(?:the|this|that|each)\s+(?:assay\s+|first\s+|original\s+)?"
             r"(?:micro)?(?:plate|wells?)\b|"
-            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low) or \
+            r"\b(?:next|adjacent|following)\s+(?:wells?|columns?|rows?)\b|serial", low, re.I) or \
             re.search(r"\b(?:in|of)\s+(?:each|every|all(?:\s+the)?|the)\s+wells?\b", reagent_text,
                       re.I)
         # ("the supernatant in each well is transferred to the final plate": well to well)
@@ -311,7 +313,9 @@ class LiquidSteps:
                 last = next((d.step.reagent for d in reversed(self.ctx.drafts)
                              if isinstance(d.step, DispenseStep)), "")
                 reagent = self.ctx.subject or last
-            self._emit(build_transfer(clause, reagent, before), clause)
+            step = build_transfer(clause, reagent, before)
+            restrict_to_filled(step, self.ctx.drafts, clause)  # "from row A": its filled wells
+            self._emit(step, clause)
             return True
         return self._do_dispense(verb, clause, obj, reagent_text, section)
 

@@ -19,6 +19,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.context import Draft
+from plateflow.parse.mixing import pipette_mixing
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -248,9 +249,10 @@ class PlateSteps:
         step = draft.step
         if not times and through and step.targets:
             # "continue to column 11": as many steps as it takes to reach that line
+            # (the direction is that of one pair: A1->B1 is down, whatever the width)
             last, goal = step.targets[-1], through[-1]
-            first = step.sources[0]
-            rows, columns = ord(last[0]) - ord(first[0]), int(last[1:]) - int(first[1:])
+            first, second = step.sources[0], step.targets[0]
+            rows, columns = ord(second[0]) - ord(first[0]), int(second[1:]) - int(first[1:])
             span = (int(goal[1:]) - int(last[1:])) if columns else (ord(goal[0]) - ord(last[0]))
             times = max(0, span // (columns or rows or 1))
         if times and extend_serial(step, times):
@@ -265,11 +267,15 @@ class PlateSteps:
         if re.search(r"pipett\w*\s+up\s+and\s+down|\bby\s+(?:repeated\s+|repeat\s+|gentle\s+)?"
                      r"(?:pipett\w*|aspiration|aspirating|drawing)", low):
             return False  # mixing by pipetting belongs to the dispense or transfer
+        last = self.ctx.drafts[-1] if self.ctx.drafts else None
+        if pipette_mixing(clause) and last is not None and isinstance(
+                last.step, DispenseStep | TransferStep) and \
+                last.span.line >= self.sentence.line - 1:
+            return False  # "..., mix 3x" / "Mix 5 times." after an addition: its pipette mixing
         if _TUBE_CUES.search(low) or _TUBE_RE.search(_mask_parens(low)) or "pipetting" in low \
                 or re.search(r"\b\d+\s*:\s*\d+\b|\bratio\b", low):
             self._manual_clause(verb, obj, clause)  # "mix at a 1:1 ratio with the conjugate"
             return False
-        last = self.ctx.drafts[-1] if self.ctx.drafts else None
         if last is not None and isinstance(last.step, DispenseStep) and \
                 last.span.line >= self.sentence.line - 3 and not re.search(r"\b(?:tubes?|vials?)\b",
                                                                             self.text, re.I):

@@ -96,6 +96,7 @@ from plateflow.parse.references import note_step_number
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
 from plateflow.parse.segment import Sentence
+from plateflow.parse.serial_dilution import serial_frame
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     SHAKING,
@@ -114,6 +115,13 @@ from plateflow.parse.word_order import (
     robot_prompt,
     verb_then_destination,
 )
+
+_BARE_WAIT = re.compile(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
+                        r"down\b|briefly\b)", re.I)
+"""A cool/warm verb followed straight by its time or place: the plate, named by no one."""
+
+_NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remove", "aspirate"})
+"""Verbs whose own handlers read a serial step ("transfer ... from row A to row B")."""
 
 
 class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSteps):
@@ -372,6 +380,12 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             return self._do_read("read", full, obj, obj, section)  # "set the reader to 450 nm"
         if verb in {"run", "load", "insert", "put", "place"} and _PLATE_INTO_READER.match(obj):
             return self._do_read("read", full, obj, obj, section)  # "run the plate on a reader"
+        series = serial_frame(full, ctx.drafts) if ctx.plate_phase and verb not in \
+            _NOT_SERIES_VERBS else None
+        if series is not None:
+            # "Perform a 2-fold serial dilution from row A to row G": one chained transfer
+            self._emit(series, full)
+            return True
         if verb in {"dilute", "serially"} and ctx.plate_phase and _DOWN_THE_PLATE.search(obj):
             # "Dilute samples down rows", "Serially dilute down the plate": in-plate series
             last = next((d.step.reagent for d in reversed(ctx.drafts)
@@ -386,9 +400,11 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
             self._emit(build_shake(full), full)
             return True
-        if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and re.match(
-                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I):
-            # "Cool plate to RT": the plate waits until it reaches that temperature
+        if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and (re.match(
+                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I) or (
+                _BARE_WAIT.match(obj) and find_durations(obj) and not _TUBE_RE.search(obj))):
+            # "Cool plate to RT", "Cool 10 min at room temp." after plate work: the plate
+            # waits there (no vessel named: the plate is what cools)
             return self._do_incubate("incubate", full, obj, reagent_text, section)
         if verb in {"culture", "grow"} and ctx.plate_phase and re.search(r"\bfor\b", obj, re.I) \
                 and not _TUBE_RE.search(obj):
