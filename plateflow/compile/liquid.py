@@ -177,7 +177,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                     above = True
                 for well in group:
                     ctx.add(well, volume)
-                mix_group(ctx, head, group, step.mix_cycles)
+                mix_group(ctx, head, group, step.mix_cycles, step.mix_volume_ul)
             tips.end_block(ctx, head)
 
 
@@ -236,7 +236,18 @@ def remove(ctx: CompileContext, step: RemoveStep) -> None:
 
 def _transfer_groups(ctx: CompileContext, pairs: list[tuple[str, str]], volume: float
                      ) -> list[tuple[Head, list[tuple[list[str], list[str]]]]]:
-    """Pair groups for the widest head where both sources and targets line up, else singles."""
+    """Pair groups for the widest head where both sources and targets line up, else singles.
+
+    A serial chain (A1->A2, A2->A3 ... across columns) is grouped stage by stage: a stage
+    ends where a pair draws from a well an earlier pair of it filled, so the 8-channel head
+    moves a whole column one step and the order of the chain is kept.
+    """
+    targets_so_far: set[str] = set()
+    for cut, (source, target) in enumerate(pairs):
+        if source in targets_so_far:
+            return (_transfer_groups(ctx, pairs[:cut], volume)
+                    + _transfer_groups(ctx, pairs[cut:], volume))
+        targets_so_far.add(target)
     handler = ctx.platform.handlers.liquid_handler
     wide, single = handler.widest_head(), handler.single_head()
     sources = {s for s, _ in pairs}
@@ -310,7 +321,8 @@ def transfer(ctx: CompileContext, step: TransferStep) -> None:
                 ctx.take(source, volume)
                 ctx.add(target, volume)
             if step.mix_cycles:
-                mix_volume = min(volume, ctx.capacity(head))
+                stated = resolve(step.mix_volume_ul) if step.mix_volume_ul is not None else None
+                mix_volume = min(float(stated) if stated else volume, ctx.capacity(head))
                 ctx.emit(Mix, rules.TRANSFER, location=PlateWells(wells=targets),
                          volume_ul=mix_volume, cycles=step.mix_cycles)
             tips.eject(ctx, head)

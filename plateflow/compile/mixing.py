@@ -12,11 +12,16 @@ from plateflow.compile import rules, tips
 from plateflow.compile.context import EPSILON, CompileContext
 from plateflow.model.commands import Mix, PlateWells
 from plateflow.model.platform import Head
+from plateflow.model.quantities import Amount, resolve
 
 
-def mix_group(ctx: CompileContext, head: Head, group: list[str], cycles: int) -> None:
-    """Mix ``cycles`` times in ``group`` with the tips on ``head`` (at most what the wells hold)."""
+def mix_group(ctx: CompileContext, head: Head, group: list[str], cycles: int,
+              stated: Amount | None = None) -> None:
+    """Mix ``cycles`` times in ``group`` with the tips on ``head`` (at most what the wells hold;
+    ``stated``: the text's mixing volume, "mix 5 times with 40 µL")."""
     held = min(ctx.volume(w) for w in group)
+    if stated is not None and resolve(stated):
+        held = min(held, float(resolve(stated)))
     volume = min(held, ctx.capacity(head))
     if cycles <= 0 or volume <= EPSILON:
         return

@@ -113,10 +113,16 @@ def step_text(step) -> str:
         where = f" (reservoir {step.reservoir})" if step.reservoir and not step.from_layout \
             else ""
         mix = (f", then mix by pipetting {step.mix_cycles} times" if step.mix_cycles else "")
+        if mix and step.mix_volume_ul is not None:
+            mix += f" with {amount(step.mix_volume_ul, 'volume')}"
         return f"Add {volume}{step.reagent} to {_target(step.target)}{where}{mix}."
     if isinstance(step, TransferStep):
         volume = f"{amount(step.volume_ul, 'volume')} " if step.volume_ul is not None else ""
         mix = f", mixing {step.mix_cycles} times" if step.mix_cycles else ""
+        if mix and step.mix_volume_ul is not None:
+            mix += f" with {amount(step.mix_volume_ul, 'volume')}"
+        if step.dilution_factor:
+            mix += f" ({step.dilution_factor:g}-fold serial dilution)"
         reagent = f"of {step.reagent} " if step.reagent else ""
         return (f"Transfer {volume}{reagent}from wells {', '.join(step.sources)} to wells "
                 f"{', '.join(step.targets)}{mix}.")

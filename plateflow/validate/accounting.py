@@ -39,13 +39,14 @@ from plateflow.validate.findings import Finding, Location
 from plateflow.yamlio import safe_load
 
 KIND_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
-    "volume": {"dispense": ("volume_ul",), "transfer": ("volume_ul",), "wash": ("volume_ul",),
+    "volume": {"dispense": ("volume_ul", "mix_volume_ul"),
+               "transfer": ("volume_ul", "mix_volume_ul"), "wash": ("volume_ul",),
                "remove": ("volume_ul",)},
     "duration": {"incubate": ("duration_s",), "shake": ("duration_s",), "wash": ("soak_s",)},
     "temperature": {"incubate": ("temperature_c",)},
     "speed": {"incubate": ("shake_rpm",), "shake": ("speed_rpm",)},
     "wavelength": {"read": ("wavelength_nm", "reference_nm", "excitation_nm", "emission_nm")},
-    "repeats": {"wash": ("repeats",)},
+    "repeats": {"wash": ("repeats",), "dispense": ("mix_cycles",), "transfer": ("mix_cycles",)},
 }
 UNITS = {"volume": "µL", "duration": "s", "temperature": "°C", "speed": "rpm",
          "wavelength": "nm", "repeats": "x"}

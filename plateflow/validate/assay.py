@@ -112,7 +112,7 @@ class AssayChecks:
         out = []
         emptied: int | None = None
         for i, step in enumerate(steps):
-            if step.op in EMPTYING_OPS:
+            if step.op in EMPTYING_OPS and not _series_surplus(steps, i):
                 emptied = i
             elif step.op in ("dispense", "transfer"):
                 emptied = None
@@ -312,3 +312,12 @@ class AssayChecks:
                 "or more", "write the overnight incubation as its own instruction, e.g. "
                 "'Incubate overnight at 4 °C'", "warning"))
         return out
+
+
+def _series_surplus(steps: Sequence[Any], index: int) -> bool:
+    """ "Discard 100 µL from column 11" right after a serial transfer: the chain's surplus
+    leaves its last wells, which keep the rest (no emptying of the plate)."""
+    step, before = steps[index], steps[index - 1] if index else None
+    return step.op == "remove" and step.volume_ul is not None and before is not None and \
+        before.op == "transfer" and isinstance(step.target, list) and \
+        set(step.target) <= set(before.targets)

@@ -10,6 +10,9 @@ layout's roles:
 * ``layout.excluded`` (error): a step whose sentence excludes a group ("excluding the
   NSB wells", "except the blanks") reaches wells of that group;
 * ``layout.only`` (error): a step "to the B0 wells only" reaches other wells;
+* ``layout.dilution_level`` (error): an in-plate serial dilution leaves a calibrant well at
+  another concentration than the layout's (:mod:`plateflow.validate.dilution_check`; the
+  wells such a chain fills and a diluent-only blank count as receiving their own liquid);
 * ``layout.destination``: a step whose sentence names some wells reaches every well
   (:mod:`plateflow.validate.destination_check`).
 
@@ -26,6 +29,7 @@ from plateflow.model.layout import SAMPLE_LIKE_ROLES, PlateLayout, WellRole
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.destination_check import check_destinations
+from plateflow.validate.dilution_check import dilution_series
 from plateflow.validate.findings import Finding, Location
 
 # Words that name a role's wells in an exclusion ("except the standard wells").
@@ -98,9 +102,16 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
     missing: list[str] = []
     twice: list[str] = []
     foreign: list[str] = []
+    series = dilution_series(layout, protocol, simulation)  # wells a serial chain fills
     for well, liquid in own_liquid.items():
+        if well in series.calibrant_wells:
+            continue  # its calibrant came by the in-plate dilution: checked by its level
         ledger = simulation.wells.get(well)
         adds = [e for e in (ledger.entries if ledger else []) if e.kind == "add"]
+        if liquid == "blank" and series.diluents and not any(
+                e.liquid in layout_liquids and e.liquid != liquid for e in adds) and any(
+                e.liquid in series.diluents for e in adds):
+            continue  # "Row H is the blank (diluent only)": the liquid that diluted the series
         steps = {e.step for e in adds if e.liquid == liquid}
         if not steps and not any(_sample_like(e.liquid) for e in adds):
             missing.append(well)
@@ -131,6 +142,7 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
             message=f"{len(foreign)} well(s) receive the standard/sample meant for other wells",
             fix="aim each addition at its own group of wells in the text (e.g. 'to the "
                 "standard wells'), or correct the layout"))
+    findings += series.findings
     if protocol is not None:
         findings += _exclusions(layout, protocol, simulation)
         flagged = frozenset(f.location.step for f in findings

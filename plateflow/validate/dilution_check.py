@@ -1,0 +1,121 @@
+"""In-plate serial dilutions, as the layout check sees them.
+
+A standard curve built in the plate (diluent into rows B-G, the top standard into row A,
+a chained transfer A->B->...->G) fills its lower calibrant wells by transfer, not by a
+dispense of their own liquid, and leaves a blank row with diluent only.  This module reads
+the simulator's well ledgers to say
+
+* which calibrant wells a serial chain fills (the chain's head, its top standard, and every
+  calibrant well it reaches): their liquid is their own, not "meant for other wells";
+* which liquids diluted the series (what the targets held before the transfer): a blank
+  well that holds only such a liquid is a blank the layout may call one;
+* ``layout.dilution_level`` (error): the calibrant fraction the plate will hold in each
+  chain well (replayed from the ledger to the end of the transfer) against the layout's
+  concentrations: a dilution that runs into the wrong rows, or whose volumes make another
+  factor than the layout's levels, is refused with the wells and the two figures.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from plateflow.model.layout import PlateLayout, WellRole
+from plateflow.model.protocol import StructuredProtocol, TransferStep
+from plateflow.simulate.result import SimulationResult
+from plateflow.validate.findings import Finding, Location
+
+TOLERANCE = 0.05
+"""Relative difference between the plate's and the layout's concentration that is refused."""
+
+
+@dataclass
+class Series:
+    """The serial chains of a run: the wells they fill and the liquids that diluted them."""
+
+    calibrant_wells: set[str] = field(default_factory=set)
+    diluents: set[str] = field(default_factory=set)
+    findings: list[Finding] = field(default_factory=list)
+
+
+def _composition(simulation: SimulationResult, well: str, last_step: int) -> dict[str, float]:
+    """A well's liquids at the end of instrument step ``last_step`` (ledger replayed)."""
+    parts: dict[str, float] = {}
+    ledger = simulation.wells.get(well)
+    for entry in ledger.entries if ledger else []:
+        if entry.step is not None and entry.step > last_step:
+            break
+        sign = 1.0 if entry.kind == "add" else -1.0
+        parts[entry.liquid] = parts.get(entry.liquid, 0.0) + sign * entry.volume_ul
+    return {k: v for k, v in parts.items() if v > 1e-9}
+
+
+def _before(simulation: SimulationResult, well: str, step: int) -> set[str]:
+    ledger = simulation.wells.get(well)
+    return {e.liquid for e in (ledger.entries if ledger else [])
+            if e.kind == "add" and e.step is not None and e.step < step}
+
+
+def dilution_series(layout: PlateLayout, protocol: StructuredProtocol | None,
+                    simulation: SimulationResult) -> Series:
+    """The calibrant wells and diluents of every serial chain, and the level findings."""
+    series = Series()
+    if protocol is None:
+        return series
+    for index, step in enumerate(protocol.instrument):
+        if not isinstance(step, TransferStep) or not step.sources:
+            continue
+        pairs = list(zip(step.sources, step.targets, strict=False))
+        targets = {t for _, t in pairs}
+        if not any(s in targets for s, _ in pairs):
+            continue  # a plain transfer, no chain
+        head: dict[str, str] = {}
+        for source, target in pairs:
+            head[target] = head.get(source, source)
+        heads = set(head.values())
+        roles = {w: layout.get(w) for w in heads | targets}
+        if not all(a is not None and a.role is WellRole.CALIBRANT for a in roles.values()):
+            continue  # a chain into non-calibrant wells: the coverage check says so
+        diluted = {liquid for t in targets for liquid in _before(simulation, t, index)}
+        top = {liquid for h in heads for liquid in _composition(simulation, h, index - 1)}
+        series.diluents |= diluted - top
+        series.calibrant_wells |= heads | targets
+        series.findings += _levels(layout, simulation, index, head, top - diluted)
+    return series
+
+
+def _levels(layout: PlateLayout, simulation: SimulationResult, index: int,
+            head: dict[str, str], top: set[str]) -> list[Finding]:
+    """``layout.dilution_level``: chain wells whose calibrant share disagrees with the layout."""
+    if not top:
+        return []
+
+    def share(well: str) -> float:
+        parts = _composition(simulation, well, index)
+        total = sum(parts.values())
+        return sum(v for k, v in parts.items() if k in top) / total if total else 0.0
+
+    wrong: list[str] = []
+    detail = ""
+    for target, start in head.items():
+        want, base = layout.get(target), layout.get(start)
+        if want is None or base is None or want.concentration is None or not base.concentration:
+            continue
+        top_share = share(start)
+        if top_share <= 0:
+            continue
+        plate = base.concentration * share(target) / top_share
+        if abs(plate - want.concentration) > TOLERANCE * max(want.concentration, 1e-9):
+            wrong.append(target)
+            detail = detail or (f"{target} will hold {plate:.4g} where the layout says "
+                                f"{want.concentration:g} (from {start} at "
+                                f"{base.concentration:g})")
+    if not wrong:
+        return []
+    return [Finding(
+        criterion="parameter_accuracy", check="layout.dilution_level", source="layout",
+        location=Location(step=index, wells=wrong),
+        message=f"the serial dilution of step [{index + 1}] leaves {len(wrong)} calibrant "
+                f"well(s) at another concentration than the layout's: {detail}",
+        fix="check the transfer and diluent volumes (a 2-fold step moves as much as the "
+            "diluent in the next well) and the rows the dilution runs over, or correct the "
+            "layout's concentrations")]
