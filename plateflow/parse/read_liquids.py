@@ -323,6 +323,13 @@ class LiquidSteps:
 
     def _do_remove(self, verb, clause, obj, reagent_text, section) -> bool:
         masked = _mask_parens(obj)
+        drawn = self.pickup
+        if verb in {"discard", "dispose", "waste"} and drawn and drawn in self.text and \
+                find_volumes(drawn) and self.ctx.plate_phase:
+            # "Aspirate 100 µL from row F and discard it": what was drawn goes to waste
+            self.pickup = None
+            self._emit(build_remove(drawn), drawn)
+            return True
         if verb in {"aspirate", "remove", "withdraw", "asp"} and _PICKUP.search(masked) and \
                 not re.search(r"\bwaste\b", masked, re.I):
             self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
@@ -341,8 +348,9 @@ class LiquidSteps:
                                               r"over|sink|waste|\band\s+tap", clause, re.I):
             self._manual_clause(verb, obj, clause)
             return False
-        if verb in {"discard", "remove"} and re.match(r"^\s*(?:it|them)\b", obj, re.I):
-            return False  # the liquid just drawn, not the wells
+        if verb in {"discard", "remove"} and re.match(r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj,
+                                                     re.I):
+            return False  # "... and discard (it)": the liquid just drawn, not the wells
         if verb == "discard" and re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
                                            r"(?:reagent|solution)", masked, re.I):
             self._manual_clause(verb, obj, clause)

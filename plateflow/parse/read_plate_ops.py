@@ -70,6 +70,9 @@ from plateflow.parse.word_order import (
     wait_before,
 )
 
+_LETTER_STEPS = re.compile(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
+"""One step of a serial chain named by its rows: "B to C", "C->D"."""
+
 
 class PlateSteps:
     """Clauses that act on the plate without adding liquid: wash, repeat, incubate, keep, allow,
@@ -246,6 +249,10 @@ class PlateSteps:
             r"\b(?:to|through|until)\s+(?P<line>(?:the\s+)?(?:columns?|rows?|wells?)\b.*)", clause,
             re.I)
         through = line_wells(goal.group("line")) if goal else []
+        pairs = _LETTER_STEPS.findall(clause)
+        if not goal and pairs:
+            # "continue B to C, C to D and E to F": the rows named last is where it ends
+            through = line_wells(f"row {max(b for _, b in pairs).upper()}")
         step = draft.step
         if not times and through and step.targets:
             # "continue to column 11": as many steps as it takes to reach that line

@@ -364,6 +364,11 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                 find_durations(obj) or find_temperatures(obj)):
             self._emit(build_incubate(full), full)
             return True
+        if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and re.search(
+                r"\b(?:from|out\s+of)\s+(?:the\s+)?(?:wells?|rows?|columns?|[A-P]\d)", obj,
+                re.I) and re.search(r"\bdiscard", self.text, re.I):
+            # "Draw 100 µL from row F and discard it": an aspiration to waste
+            return self._do_remove("aspirate", full, obj, reagent_text, section)
         if verb == "use":
             purpose = _USE_TO.match(obj)
             if purpose and is_base_verb_start(purpose.group("rest")):

@@ -87,8 +87,9 @@ def sentences(text: str) -> list[Sentence]:
             previous, first, _ = units[-1]
             last_word = previous.rsplit(None, 1)[-1].lower().strip(",")
             ends = previous.rstrip()[-1:] in ".!?:;"
+            # ("... discard the\n100 µL": a wrapped line may start with the quantity)
             joins = not ends and (line[:1].islower() or last_word in continuation
-                                  or previous.rstrip().endswith(","))
+                                  or previous.rstrip().endswith(",") or line[:1].isdigit())
             if joins and not (_LIST_MARK.match(line) and last_word not in continuation):
                 units[-1] = (previous + " " + line, first, number)
                 continue

@@ -193,7 +193,8 @@ class AssayChecks:
                 nxt = steps[j]
                 if nxt.op in ("incubate", "shake") or nxt.op == "read":
                     break
-                if nxt.op in EMPTYING_OPS or role_of(nxt) in ("substrate", "stop"):
+                if (nxt.op in EMPTYING_OPS and not _series_surplus(steps, j)) or \
+                        role_of(nxt) in ("substrate", "stop"):
                     out.append(_finding(
                         "binding_incubation", "completeness", step, i,
                         f"{_label(step, i)} is not followed by an incubation before "

@@ -46,6 +46,28 @@ de:
     sekunden: seconds
     "-mal": " times"
     mal: times
+    # in-plate serial dilutions (parse/serial_dilution.py)
+    übertragen sie: transfer
+    übertragen: transfer
+    überführen sie: transfer
+    überführen: transfer
+    mischen sie: mix
+    wiederholen sie: repeat
+    wiederholen: repeat
+    verwerfen sie: discard
+    verwerfen: discard
+    verdünnungsreihe: serial dilution
+    verdünnungsreihen: serial dilutions
+    von reihe: from row
+    bis reihe: to row
+    in reihe: to row
+    von spalte: from column
+    bis spalte: to column
+    in spalte: to column
+    aus den vertiefungen: from wells
+    in die vertiefungen: to wells
+    reihe: row
+    spalte: column
     proben: samples
     probe: sample
     waschpuffer: wash buffer
@@ -186,6 +208,42 @@ es:
     minutos: minutes
     segundos: seconds
     veces: times
+    # in-plate serial dilutions (parse/serial_dilution.py)
+    transfiera: transfer
+    transferir: transfer
+    transfiriendo: transferring
+    mezcle: mix
+    mezclar: mix
+    mezclando: mixing
+    continúe: continue
+    continuar: continue
+    realice: perform
+    realizar: perform
+    deseche: discard
+    desechar: discard
+    descarte: discard
+    descartar: discard
+    diluciones seriadas: serial dilutions
+    dilución seriada: serial dilution
+    diluciones en serie: serial dilutions
+    dilución en serie: serial dilution
+    desde la fila: from row
+    desde la fila a: from row A  # "a" after "fila" is the row letter, not "at"
+    de la fila a: from row A
+    a la fila a: to row A
+    de la fila: from row
+    a la fila: to row
+    hasta la fila: to row
+    desde la columna: from column
+    de la columna: from column
+    a la columna: to column
+    hasta la columna: to column
+    de los pocillos: from wells
+    a los pocillos: to wells
+    fila: row
+    filas: rows
+    columna: column
+    columnas: columns
     muestras: samples
     muestra: sample
     estándares: standards
