@@ -19,6 +19,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.context import Draft
+from plateflow.parse.mixing import pipette_mixing
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -70,6 +71,9 @@ from plateflow.parse.word_order import (
     incubated_liquid,
     wait_before,
 )
+
+_LETTER_STEPS = re.compile(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
+"""One step of a serial chain named by its rows: "B to C", "C->D"."""
 
 
 class PlateSteps:
@@ -249,12 +253,17 @@ class PlateSteps:
             r"\b(?:to|through|until)\s+(?P<line>(?:the\s+)?(?:columns?|rows?|wells?)\b.*)", clause,
             re.I)
         through = line_wells(goal.group("line")) if goal else []
+        pairs = _LETTER_STEPS.findall(clause)
+        if not goal and pairs:
+            # "continue B to C, C to D and E to F": the rows named last is where it ends
+            through = line_wells(f"row {max(b for _, b in pairs).upper()}")
         step = draft.step
         if not times and through and step.targets:
             # "continue to column 11": as many steps as it takes to reach that line
+            # (the direction is that of one pair: A1->B1 is down, whatever the width)
             last, goal = step.targets[-1], through[-1]
-            first = step.sources[0]
-            rows, columns = ord(last[0]) - ord(first[0]), int(last[1:]) - int(first[1:])
+            first, second = step.sources[0], step.targets[0]
+            rows, columns = ord(second[0]) - ord(first[0]), int(second[1:]) - int(first[1:])
             span = (int(goal[1:]) - int(last[1:])) if columns else (ord(goal[0]) - ord(last[0]))
             times = max(0, span // (columns or rows or 1))
         if times and extend_serial(step, times):
@@ -269,11 +278,15 @@ class PlateSteps:
         if re.search(r"pipett\w*\s+up\s+and\s+down|\bby\s+(?:repeated\s+|repeat\s+|gentle\s+)?"
                      r"(?:pipett\w*|aspiration|aspirating|drawing)", low):
             return False  # mixing by pipetting belongs to the dispense or transfer
+        last = self.ctx.drafts[-1] if self.ctx.drafts else None
+        if pipette_mixing(clause) and last is not None and isinstance(
+                last.step, DispenseStep | TransferStep) and \
+                last.span.line >= self.sentence.line - 1:
+            return False  # "..., mix 3x" / "Mix 5 times." after an addition: its pipette mixing
         if _TUBE_CUES.search(low) or _TUBE_RE.search(_mask_parens(low)) or "pipetting" in low \
                 or re.search(r"\b\d+\s*:\s*\d+\b|\bratio\b", low):
             self._manual_clause(verb, obj, clause)  # "mix at a 1:1 ratio with the conjugate"
             return False
-        last = self.ctx.drafts[-1] if self.ctx.drafts else None
         if last is not None and isinstance(last.step, DispenseStep) and \
                 last.span.line >= self.sentence.line - 3 and not re.search(r"\b(?:tubes?|vials?)\b",
                                                                             self.text, re.I):

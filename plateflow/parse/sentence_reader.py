@@ -104,6 +104,7 @@ from plateflow.parse.references import note_step_number
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
 from plateflow.parse.segment import Sentence
+from plateflow.parse.serial_dilution import serial_frame
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     SHAKING,
@@ -123,6 +124,13 @@ from plateflow.parse.word_order import (
     robot_prompt,
     verb_then_destination,
 )
+
+_BARE_WAIT = re.compile(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
+                        r"down\b|briefly\b)", re.I)
+"""A cool/warm verb followed straight by its time or place: the plate, named by no one."""
+
+_NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remove", "aspirate"})
+"""Verbs whose own handlers read a serial step ("transfer ... from row A to row B")."""
 
 
 class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSteps):
@@ -377,6 +385,11 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                 find_durations(obj) or find_temperatures(obj)):
             self._emit(build_incubate(full), full)
             return True
+        if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and re.search(
+                r"\b(?:from|out\s+of)\s+(?:the\s+)?(?:wells?|rows?|columns?|[A-P]\d)", obj,
+                re.I) and re.search(r"\bdiscard", self.text, re.I):
+            # "Draw 100 µL from row F and discard it": an aspiration to waste
+            return self._do_remove("aspirate", full, obj, reagent_text, section)
         if verb == "use":
             purpose = _USE_TO.match(obj)
             if purpose and is_base_verb_start(purpose.group("rest")):
@@ -393,6 +406,12 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             return self._do_read("read", full, obj, obj, section)  # "set the reader to 450 nm"
         if verb in {"run", "load", "insert", "put", "place"} and _PLATE_INTO_READER.match(obj):
             return self._do_read("read", full, obj, obj, section)  # "run the plate on a reader"
+        series = serial_frame(full, ctx.drafts) if ctx.plate_phase and verb not in \
+            _NOT_SERIES_VERBS else None
+        if series is not None:
+            # "Perform a 2-fold serial dilution from row A to row G": one chained transfer
+            self._emit(series, full)
+            return True
         if verb in {"dilute", "serially"} and ctx.plate_phase and _DOWN_THE_PLATE.search(obj):
             # "Dilute samples down rows", "Serially dilute down the plate": in-plate series
             last = next((d.step.reagent for d in reversed(ctx.drafts)
@@ -407,10 +426,12 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
             self._emit(build_shake(full), full)
             return True
-        if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and re.match(
-                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I) and (
+        if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and (re.match(
+                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I) or (
+                _BARE_WAIT.match(obj) and find_durations(obj) and not _TUBE_RE.search(obj))) and (
                 ctx.drafts or not ctx.plate_start):  # a prepared plate's, before any step: bench
-            # "Cool plate to RT": the plate waits until it reaches that temperature
+            # "Cool plate to RT", "Cool 10 min at room temp." after plate work: the plate
+            # waits there (no vessel named: the plate is what cools)
             return self._do_incubate("incubate", full, obj, reagent_text, section)
         if verb in {"culture", "grow"} and ctx.plate_phase and re.search(r"\bfor\b", obj, re.I) \
                 and not _TUBE_RE.search(obj):

@@ -39,13 +39,14 @@ from plateflow.validate.findings import Finding, Location
 from plateflow.yamlio import safe_load
 
 KIND_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
-    "volume": {"dispense": ("volume_ul",), "transfer": ("volume_ul",), "wash": ("volume_ul",),
+    "volume": {"dispense": ("volume_ul", "mix_volume_ul"),
+               "transfer": ("volume_ul", "mix_volume_ul"), "wash": ("volume_ul",),
                "remove": ("volume_ul",)},
     "duration": {"incubate": ("duration_s",), "shake": ("duration_s",), "wash": ("soak_s",)},
     "temperature": {"incubate": ("temperature_c",), "read": ("temperature_c",)},
     "speed": {"incubate": ("shake_rpm",), "shake": ("speed_rpm",)},
     "wavelength": {"read": ("wavelength_nm", "reference_nm", "excitation_nm", "emission_nm")},
-    "repeats": {"wash": ("repeats",)},
+    "repeats": {"wash": ("repeats",), "dispense": ("mix_cycles",), "transfer": ("mix_cycles",)},
 }
 UNITS = {"volume": "µL", "duration": "s", "temperature": "°C", "speed": "rpm",
          "wavelength": "nm", "repeats": "x"}
@@ -86,8 +87,9 @@ def sentences(text: str) -> list[Sentence]:
             previous, first, _ = units[-1]
             last_word = previous.rsplit(None, 1)[-1].lower().strip(",")
             ends = previous.rstrip()[-1:] in ".!?:;"
+            # ("... discard the\n100 µL": a wrapped line may start with the quantity)
             joins = not ends and (line[:1].islower() or last_word in continuation
-                                  or previous.rstrip().endswith(","))
+                                  or previous.rstrip().endswith(",") or line[:1].isdigit())
             if joins and not (_LIST_MARK.match(line) and last_word not in continuation):
                 units[-1] = (previous + " " + line, first, number)
                 continue
