@@ -21,14 +21,14 @@ from pathlib import Path
 from plateflow.compile import compile_protocol
 from plateflow.model.layout_io import read_layout
 from plateflow.model.platform import load_platform
-from plateflow.parse import clauses, parse_protocol, quantities, reagents, sections, verbs
+from plateflow.parse import clauses, gate, parse_protocol, quantities, reagents, sections, verbs
 
 REPO = Path(__file__).resolve().parent.parent
 
 
 def clear_parser_caches() -> None:
     """Forget what the parser memoized for earlier texts (unit factors stay: they are fixed)."""
-    for module in (quantities, verbs, sections, clauses, reagents):
+    for module in (quantities, verbs, sections, clauses, reagents, gate):
         for name in dir(module):
             function = getattr(module, name)
             if hasattr(function, "cache_clear") and name != "_factor":

@@ -15,6 +15,7 @@ from importlib import resources
 from plateflow.model.protocol import DispenseStep, ShakeStep, TransferStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
+from plateflow.parse.gate import Gated, gated, phrase_needles
 from plateflow.parse.quantities import find_repeats
 from plateflow.yamlio import safe_load
 
@@ -25,13 +26,13 @@ def _alternation(phrases: list[str]) -> str:
 
 
 @cache
-def _lexicon() -> tuple[re.Pattern[str], int]:
+def _lexicon() -> tuple[Gated, int]:
     data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/mixing.yaml").read_text("utf-8"))
     verbs, means, alone = (_alternation(data[k]) for k in ("verbs", "means", "alone"))
-    pattern = re.compile(
+    pattern = gated(
         rf"(?<!\w)(?:(?:{verbs})(?!\w)[^.;]{{0,40}}?(?<!\w)(?:{means})(?!\w)|(?:{alone})(?!\w))",
-        re.I)
+        phrase_needles(data["verbs"] + data["alone"]), re.I)
     return pattern, int(data["default_cycles"])
 
 
@@ -39,11 +40,13 @@ _DENIED = re.compile(r"\s*(?:\?|[-–,:]?\s*(?:no|not|never)\b)", re.I)
 _NOT_BEFORE = re.compile(r"\b(?:not|never|no|avoid|without|instead\s+of)\b[\w\s]*$", re.I)
 
 
-_COUNTED_MIX = re.compile(
+_COUNTED_MIX = gated(
     r"(?<!\w)mix(?:es|ed|ing)?\s+(?:(?:the\s+)?(?:wells?|contents?|solution|it|them)\s+)?"
-    r"\d+(?:\s*[-–]\s*\d+)?\s*(?:times|x)(?!\w)", re.I)
-_NOT_PIPETTE = re.compile(r"shak|vortex|orbital|\brpm\b|invert|inversion|tap|swirl|rock|"
-                          r"plate\s+mixer|thermomixer", re.I)
+    r"\d+(?:\s*[-–]\s*\d+)?\s*(?:times|x)(?!\w)", ("mix",), re.I)
+_NOT_PIPETTE = gated(r"shak|vortex|orbital|\brpm\b|invert|inversion|tap|swirl|rock|"
+                     r"plate\s+mixer|thermomixer",
+                     ("shak", "vortex", "orbital", "rpm", "inver", "tap", "swirl", "rock", "plate",
+                      "thermomixer"), re.I)
 
 
 def pipette_mixing(text: str) -> re.Match[str] | None:

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from plateflow.model.quantities import Range, celsius, room_temperature, to_unit
+from plateflow.parse.gate import gated
 from plateflow.parse.numbers import NUMBER, number_value
 
 OVERNIGHT = Range(min=28800, max=86400, label="overnight")
@@ -34,11 +35,14 @@ OVERNIGHT = Range(min=28800, max=86400, label="overnight")
 
 # Cheap tests that a clause may hold a quantity of a kind; the full patterns are costly.
 _VOLUME_HINT = re.compile(r"[lL](?![a-zA-Z])|lit(?:re|er)", re.I)
-_DURATION_HINT = re.compile(
+_DURATION_HINT = gated(
     r"\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|(?<![A-Za-z])ON\b|"
-    r"half", re.I)
-_TEMPERATURE_HINT = re.compile(
-    r"[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|ambient|\bice\b", re.I)
+    r"half", ("minute", "hour", "second", "night", "o/n", "half"), re.I,
+    probes=(r"\d[\s-]*(?:s|min|h|day|'|′)", r"(?<![a-z])on\b"))
+_TEMPERATURE_HINT = gated(
+    r"[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|ambient|\bice\b",
+    ("°", "º", "˚", "℃", "deg", "rt", "r.t.", "room", "ambient", "ice"), re.I,
+    probes=(r"['′]\s?c", r"\d\s?o?c"))
 _WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
 
 

@@ -10,6 +10,7 @@ from plateflow.model.protocol import (
 from plateflow.parse.clauses import (
     _mask_parens,
 )
+from plateflow.parse.gate import gated
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -32,17 +33,23 @@ _IN_A_VESSEL = re.compile(
     r"^\s*(?:in|into)\s+(?:a|an|the|each|your|one)\s+[^,;.]{0,40}?\b(?:tubes?|falcons?|vials?|"
     r"flasks?|bottles?|beakers?|cylinders?|eppendorfs?|cuvettes?)\s*,", re.I)
 """A sentence that opens by naming a tube, flask or cuvette as the place of its work."""
-PLATE_RE = re.compile(r"\b(?:wells?|plates?|microplates?|strips?|microtit(?:er|re)|titer\s+plate|"
-                      r"microwells?|stripwells?|columns?\s+\d{1,2}|rows?\s+[A-P])\b", re.I)
-_TUBE_RE = re.compile(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylinders?|"
-                      r"falcons?|eppendorfs?|cuvettes?|\bjars?|troughs?|reservoirs?|pellets?|\btrays?|"
-                      r"\bbeads\b|\bcolumn\s+of\s+resin)\b", re.I)
+PLATE_RE = gated(r"\b(?:wells?|plates?|microplates?|strips?|microtit(?:er|re)|titer\s+plate|"
+                 r"microwells?|stripwells?|columns?\s+\d{1,2}|rows?\s+[A-P])\b",
+                 ("well", "plate", "strip", "microtit", "titer", "column", "row"), re.I)
+_TUBE_RE = gated(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylinders?|"
+                 r"falcons?|eppendorfs?|cuvettes?|\bjars?|troughs?|reservoirs?|pellets?|\btrays?|"
+                 r"\bbeads\b|\bcolumn\s+of\s+resin)\b",
+                 ("tube", "vial", "bottle", "flask", "beaker", "container", "cylinder", "falcon",
+                  "eppendorf", "cuvette", "jar", "trough", "reservoir", "pellet", "tray", "beads",
+                  "column"), re.I)
 _PLATE_INSTRUMENT = re.compile(
     r"\b(?:micro)?plate[\s-]+(?:shakers?|readers?|washers?|sealers?|rotators?|mixers?|"
     r"centrifuges?|incubators?|hotel)\b", re.I)
-_TUBE_CUES = re.compile(r"vortex|by\s+inversion|invert(?:ing)?\s+(?:the\s+)?tubes?|centrifug|"
-                        r"\d\s*[x×]\s*g\b|\bx\s?g\b|"
-                        r"microfuge|pellet|\bspin\b", re.I)
+_TUBE_CUES = gated(r"vortex|by\s+inversion|invert(?:ing)?\s+(?:the\s+)?tubes?|centrifug|"
+                   r"\d\s*[x×]\s*g\b|\bx\s?g\b|"
+                   r"microfuge|pellet|\bspin\b",
+                   ("vortex", "inversion", "invert", "centrifug", "microfuge", "pellet", "spin"),
+                   re.I, probes=(r"[x×]\s*g",))
 _PER_WELL = re.compile(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b|\ball\s+wells\b", re.I)
 _NOT_WELL_VOLUME = re.compile(
     r"\bper\s+\d*\s*m[lL]\b|\b\d*\.?\d+\s+volumes?\s+of\b|"
@@ -156,7 +163,8 @@ _INSTRUMENT_TIME = re.compile(
     r"\bto\s+(?:read|run|measure|scan|start(?:\s+up)?|warm\s+up|boot|load|finish|complete|"
     r"process|analy[sz]e|initiali[sz]e)\b", re.I)
 """"it takes less than a minute to read": how long the instrument works, not a wait."""
-_RECIPE_TABLE = re.compile(r"\b(?:table\s+below|following\s+table|as\s+follows)\b", re.I)
+_RECIPE_TABLE = gated(r"\b(?:table\s+below|following\s+table|as\s+follows)\b",
+                      ("table", "follows"), re.I)
 _FRONTED_DESTINATION = re.compile(
     r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
     r"(?P<verb>add|dispense|pipette|pipet|load)\s+(?P<rest>[^;]+)$", re.I)
@@ -215,9 +223,9 @@ _MEASURED = re.compile(
     r"(?:measured|read|recorded|determined|monitored)\b[^.;]*?\d{3}\s*nm|"
     r"\bby\s+(?:measuring|reading)\s+(?:the\s+)?(?:absorbance|optical\s+density|OD|fluorescence|"
     r"luminescence)\b[^.;]*?\d{3}\s*nm", re.I)
-_OVERVIEW_INTRO = re.compile(
+_OVERVIEW_INTRO = gated(
     r"\b(?:involves?|consists?\s+of|includes?|comprises?)\b[^.]*\b(?:following\s+)?steps\s*:?\s*$",
-    re.I)
+    ("steps",), re.I)
 _WELLS_OBJECT = re.compile(
     r"^\s*(?:up\s+)?(?:(?:every|each|all|the)\s+(?:used\s+)?wells?\b|"
     r"(?:the\s+)?(?:rows?|columns?|lines?)\s+[\dA-P])", re.I)

@@ -19,6 +19,7 @@ import yaml
 from plateflow.model.protocol import RemoveStep, WashStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
+from plateflow.parse.gate import Gated, gated, phrase_needles
 from plateflow.parse.quantities import find_durations
 
 _LONGEST_SOAK_S = 30 * 60.0
@@ -31,12 +32,12 @@ def _alternation(phrases: list[str]) -> str:
 
 
 @cache
-def _lexicon() -> tuple[re.Pattern[str], re.Pattern[str]]:
+def _lexicon() -> tuple[Gated, Gated]:
     data = yaml.safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/soak.yaml").read_text("utf-8"))
     verbs, wash = _alternation(data["verbs"]), _alternation(data["wash"])
-    return (re.compile(rf"(?<!\w)(?:{verbs})(?!\w)", re.I),
-            re.compile(rf"(?<!\w)(?:{wash})(?!\w)", re.I))
+    return (gated(rf"(?<!\w)(?:{verbs})(?!\w)", phrase_needles(data["verbs"]), re.I),
+            gated(rf"(?<!\w)(?:{wash})(?!\w)", phrase_needles(data["wash"]), re.I))
 
 
 _FINAL_ONLY = re.compile(r"\b(?:after|following)\s+(?:the\s+)?(?:final|last)\s+(?:wash|rinse)",

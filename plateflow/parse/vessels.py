@@ -11,10 +11,13 @@ from __future__ import annotations
 
 import re
 
-_CULTURE_VESSEL = re.compile(
+from plateflow.parse.gate import gated
+
+_CULTURE_VESSEL = gated(
     r"\b(?:T[- ]?(?:25|75|150|175|225)(?:\s*cm2?)?\b|(?:culture\s+|tissue\s+culture\s+)?flasks?\b|"
-    r"(?:petri|culture|cell\s+culture)\s+dish(?:es)?\b|\bdish(?:es)?\b)", re.I)
-_PLATE = re.compile(r"\b(?:wells?|(?:micro)?plates?|strips?)\b", re.I)
+    r"(?:petri|culture|cell\s+culture)\s+dish(?:es)?\b|\bdish(?:es)?\b)",
+    ("flask", "dish"), re.I, probes=(r"t[- ]?(?:25|75|150|175|225)",))
+_PLATE = gated(r"\b(?:wells?|(?:micro)?plates?|strips?)\b", ("well", "plate", "strip"), re.I)
 _REPLICATE_NOTE = re.compile(
     r"^\s*(?:(?:in|as)\s+)?(?:single(?:ts?)?|duplicates?|triplicates?|quadruplicates?|"
     r"replicates?)(?:\s+or\s+(?:duplicate|triplicate|quadruplicate)s?)?\s*[.;]?\s*$", re.I)

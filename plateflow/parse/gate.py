@@ -1,0 +1,112 @@
+"""A compiled pattern behind a cheap necessary condition: most sentences skip the regex.
+
+Python's ``re`` finds no literal prefix in a case-insensitive alternation
+(``\\b(?:wells?|plates?|strips?)\\b``) and tries every branch at every character: tens
+of microseconds per sentence, hundreds of times per parse.  A :class:`Gated` pattern
+first looks for its *needles* in the lower-cased text (``str`` search, C speed); only a
+text holding one of them runs the pattern.  The needles must be a necessary condition:
+every match of the pattern contains one of them (lower-cased).  Results are then the
+pattern's own, exactly (``tests/parse/test_gate.py`` checks each gate of the parser).
+
+A few characters match an ASCII letter under ``re.IGNORECASE`` but lower-case to
+something else (dotless ı, long ſ, dotted İ); a text holding one runs the pattern.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+from functools import lru_cache
+
+_ODD_FOLDS = ("ı", "ſ", "İ")
+"""Characters that ``re.IGNORECASE`` matches to an ASCII letter but ``str.lower`` does not."""
+
+
+@lru_cache(maxsize=1024)
+def _lower(text: str) -> str | None:
+    if not text.isascii() and any(c in text for c in _ODD_FOLDS):
+        return None
+    return text.lower()
+
+
+def folded(text: str) -> str | None:
+    """``text.lower()`` for substring gates, or None where lower-casing is no safe gate."""
+    return _lower(text) if len(text) <= 2000 else _lower.__wrapped__(text)
+
+
+class Gated:
+    """``pattern`` with the methods of a compiled pattern, run only when ``text`` holds
+    one of ``needles`` (lower-case literals, or compiled patterns searched in the
+    lower-cased text) - otherwise the answer of a pattern that matched nothing."""
+
+    __slots__ = ("regex", "needles", "probes")
+
+    def __init__(self, pattern: re.Pattern[str], needles: tuple[str, ...],
+                 probes: tuple[re.Pattern[str], ...] = ()) -> None:
+        if any(n != n.lower() or not n for n in needles):
+            raise ValueError(f"gate needles must be non-empty lower-case text: {needles}")
+        self.regex = pattern
+        self.needles = needles
+        self.probes = probes
+
+    def could_match(self, text: str) -> bool:
+        """False only when the pattern cannot match anywhere in ``text``."""
+        low = folded(text)
+        if low is None:
+            return True
+        for needle in self.needles:
+            if needle in low:
+                return True
+        return any(probe.search(low) for probe in self.probes)
+
+    def search(self, text: str, *args: int) -> re.Match[str] | None:
+        return self.regex.search(text, *args) if self.could_match(text) else None
+
+    def match(self, text: str, *args: int) -> re.Match[str] | None:
+        return self.regex.match(text, *args) if self.could_match(text) else None
+
+    def fullmatch(self, text: str, *args: int) -> re.Match[str] | None:
+        return self.regex.fullmatch(text, *args) if self.could_match(text) else None
+
+    def finditer(self, text: str, *args: int) -> Iterator[re.Match[str]]:
+        return self.regex.finditer(text, *args) if self.could_match(text) else iter(())
+
+    def findall(self, text: str, *args: int) -> list:
+        return self.regex.findall(text, *args) if self.could_match(text) else []
+
+    def sub(self, repl, text: str, count: int = 0) -> str:  # noqa: ANN001 - as re.Pattern.sub
+        return self.regex.sub(repl, text, count) if self.could_match(text) else text
+
+    def split(self, text: str, maxsplit: int = 0) -> list[str]:
+        return self.regex.split(text, maxsplit) if self.could_match(text) else [text]
+
+    @property
+    def pattern(self) -> str:
+        """The pattern's source text (as ``re.Pattern.pattern``)."""
+        return self.regex.pattern
+
+    @property
+    def flags(self) -> int:
+        return self.regex.flags
+
+    def __repr__(self) -> str:
+        return f"Gated({self.regex!r}, {self.needles!r})"
+
+
+def gated(pattern: str, needles: tuple[str, ...], flags: int = 0,
+          probes: tuple[str, ...] = ()) -> Gated:
+    """Compile ``pattern`` behind ``needles`` (and ``probes``, regexes on the lower-cased
+    text for conditions a literal cannot say, such as "a digit then c")."""
+    return Gated(re.compile(pattern, flags), needles, tuple(re.compile(p) for p in probes))
+
+
+def phrase_needles(phrases: list[str]) -> tuple[str, ...]:
+    """Needles for an alternation of lexicon phrases (each phrase's words escaped and joined by
+    spaces or hyphens): the first word of each phrase, lower-cased, without those that hold a
+    shorter needle ("mixing" when "mix" is there)."""
+    firsts = sorted({p.split()[0].lower() for p in phrases if p.split()}, key=len)
+    kept: list[str] = []
+    for word in firsts:
+        if not any(short in word for short in kept):
+            kept.append(word)
+    return tuple(kept)

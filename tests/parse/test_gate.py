@@ -1,0 +1,94 @@
+"""Gated patterns (plateflow.parse.gate): the needles are a necessary condition of each
+pattern, so a gate never changes what the parser finds."""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+import re
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import plateflow.parse
+from plateflow.parse.gate import Gated, gated, phrase_needles
+
+
+def _parser_gates() -> list[tuple[str, Gated]]:
+    """Every Gated pattern of the parser: module constants and the lexicon patterns."""
+    found: dict[int, tuple[str, Gated]] = {}
+    for info in pkgutil.iter_modules(plateflow.parse.__path__):
+        module = importlib.import_module(f"plateflow.parse.{info.name}")
+        for name, value in vars(module).items():
+            values = [value]
+            if name == "_lexicon" and callable(value):
+                result = value()
+                values = list(result) if isinstance(result, tuple) else [result]
+            for item in values:
+                if isinstance(item, Gated):
+                    found[id(item)] = (f"{info.name}.{name}", item)
+    return sorted(found.values(), key=lambda pair: pair[0])
+
+
+GATES = _parser_gates()
+
+
+def test_the_parser_has_gates() -> None:
+    names = {name.split(".")[-1] for name, _ in GATES}  # a constant imported elsewhere is one
+    assert {"PLATE_RE", "_TEMPERATURE_HINT", "_lexicon"} <= names
+
+
+@pytest.mark.parametrize(("name", "gate"), GATES, ids=[name for name, _ in GATES])
+@settings(max_examples=60, deadline=None, suppress_health_check=list(HealthCheck))
+@given(data=st.data())
+def test_every_match_passes_the_gate(name: str, gate: Gated, data: st.DataObject) -> None:
+    """A text the pattern matches (made from the pattern, in any case, with text around it)
+    always passes the gate, and the gated answers equal the pattern's own."""
+    core = data.draw(st.from_regex(gate.regex, fullmatch=False), label="core")
+    around = st.text(alphabet="aZ 1.-(µ°", max_size=6)
+    text = data.draw(around) + data.draw(st.sampled_from([core, core.upper(), core.title()])) \
+        + data.draw(around)
+    if gate.regex.search(text):
+        assert gate.could_match(text), (name, text)
+    assert [m.span() for m in gate.finditer(text)] == \
+        [m.span() for m in gate.regex.finditer(text)]
+    assert gate.sub("#", text) == gate.regex.sub("#", text)
+    found, plain = gate.search(text), gate.regex.search(text)
+    assert (found and found.span()) == (plain and plain.span())
+
+
+@pytest.mark.parametrize("text", [
+    "Shake the plate at 500 rpm.",
+    "SHAKE THE PLATE.",
+    "the plate goes on the orbital shaker",
+])
+def test_a_gated_pattern_finds_what_the_pattern_finds(text: str) -> None:
+    gate = gated(r"\b(?:shak\w*|orbital)\b", ("shak", "orbital"), re.I)
+    assert gate.search(text) is not None
+    assert gate.findall(text) == gate.regex.findall(text)
+    assert gate.split(text) == gate.regex.split(text)
+
+
+@pytest.mark.parametrize("text", ["Wash three times.", "Add the buffer.", "Incubate 1 h."])
+def test_a_text_without_a_needle_skips_the_pattern(text: str) -> None:
+    gate = gated(r"\b(?:shak\w*|orbital)\b", ("shak", "orbital"), re.I)
+    assert not gate.could_match(text)
+    assert gate.search(text) is None and gate.sub("#", text) == text
+    assert list(gate.finditer(text)) == [] and gate.split(text) == [text]
+
+
+def test_odd_case_folds_run_the_pattern() -> None:
+    """Under re.IGNORECASE a long s matches "s": such a text is not gated by lower-casing."""
+    gate = gated(r"shake", ("shake",), re.I)
+    assert gate.search("ſhake the plate") is not None
+
+
+def test_needles_must_be_lower_case() -> None:
+    with pytest.raises(ValueError, match="lower-case"):
+        gated(r"Plate", ("Plate",))
+
+
+def test_phrase_needles_keep_the_shortest_first_words() -> None:
+    assert phrase_needles(["mix", "mixing", "mixed well", "triturate", "up and down"]) == \
+        ("up", "mix", "triturate")
