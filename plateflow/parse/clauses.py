@@ -118,16 +118,31 @@ def _fold_wash_details(clauses: list[str]) -> list[str]:
     return [wash if i == target else c for i, c in enumerate(clauses) if i not in extras]
 
 
+_BRACKETED = re.compile(r"\([^()]*\)|\[[^\[\]]*\]")
+
+
+def _blank(match: re.Match[str]) -> str:
+    return " " * len(match.group(0))
+
+
 @lru_cache(maxsize=4096)
 def _mask_parens(text: str) -> str:
-    for _ in range(3):
-        text = re.sub(r"\([^()]*\)|\[[^\[\]]*\]", lambda m: " " * len(m.group(0)), text)
+    if "(" not in text and "[" not in text:
+        return text  # nothing to mask (most sentences)
+    for _ in range(3):  # three levels of nesting, innermost first
+        masked = _BRACKETED.sub(_blank, text)
+        if masked == text:
+            break  # no bracket pair left: the next rounds would change nothing
+        text = masked
     return text
+
+
+_WORDS = re.compile(r"[A-Za-z][A-Za-z'-]*")
 
 
 def is_base_verb_start(text: str) -> bool:
     """True when ``text`` starts (after adverbs) with a verb in its base or -s form."""
-    words = re.findall(r"[A-Za-z][A-Za-z'-]*", text[:80])
+    words = _WORDS.findall(text[:80])
     for index, word in enumerate(words[:3]):
         low = word.lower()
         if low in ADVERBS:
@@ -149,22 +164,21 @@ def split_clauses(sentence: str) -> list[str]:
         if match.start() == 0 or any(s < match.start() < e for s, e in quoted):
             continue
         rest = sentence[match.end():]
-        gerund = re.match(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b", rest)
+        gerund = _GERUND.match(rest)
         if gerund and ("followed" in match.group(0).lower() or "followed" in gerund.group(0)) \
                 and (lemma(gerund.group(1)) in ACTIONS or gerund.group(1) in NOMINALS_WORDS):
             cuts.append(match.end() + gerund.start(1))  # "..., followed by washing 6 times"
             continue
-        third = re.match(r"\s*(?:and\s+)?([a-z]+s)\b", rest)
+        third = _THIRD_PERSON.match(rest)
         if third and lemma(third.group(1)) != third.group(1) and _RELATIVE_VERB.search(
                 masked[cuts[-1]:match.start()]):
             continue  # "a reagent that lyses the cells and blocks X": one relative clause
-        if _OWN_PASSIVE.match(rest) and re.search(r"\b(?:is|are|was|were)\s+\w+ed\b",
-                                                  masked[cuts[-1]:match.start()], re.I):
+        if _OWN_PASSIVE.match(rest) and _PASSIVE_BEFORE.search(masked[cuts[-1]:match.start()]):
             cuts.append(match.end())  # "X is added and the mixture is incubated": two steps
             continue
         if is_base_verb_start(rest) or (
-                re.search(r"\b(?:then|and)\b", sentence[match.start():match.end()] + " ", re.I)
-                and re.match(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]", rest)
+                _THEN_AND.search(sentence[match.start():match.end()] + " ")
+                and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])):
             cuts.append(match.end())
     gapped: dict[int, str] = {}
@@ -178,7 +192,8 @@ def split_clauses(sentence: str) -> list[str]:
     for index, cut in enumerate(cuts):
         end = cuts[index + 1] if index + 1 < len(cuts) else len(sentence)
         piece = sentence[cut:end].strip(" ,;")
-        piece = re.sub(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$", "", piece).strip(" ,;")
+        if piece.endswith(("and", "then", "&", "\n")):  # the only ends the pattern can cut
+            piece = _TRAILING_AND.sub("", piece).strip(" ,;")
         if piece and cut in gapped:
             piece = f"{gapped[cut]} {piece}"  # "... and [add] the ladder to the standard wells"
         if piece:
@@ -186,6 +201,13 @@ def split_clauses(sentence: str) -> list[str]:
     return pieces
 
 
+_GERUND = re.compile(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
+_THIRD_PERSON = re.compile(r"\s*(?:and\s+)?([a-z]+s)\b")
+_PASSIVE_BEFORE = re.compile(r"\b(?:is|are|was|were)\s+\w+ed\b", re.I)
+_THEN_AND = re.compile(r"\b(?:then|and)\b", re.I)
+_VOLUME_NEXT = re.compile(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
+_TRAILING_AND = re.compile(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$")
+_QUOTED = re.compile(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")
 _OWN_PASSIVE = re.compile(
     r"\s*(?:the|this|that|each|all)\s+(?:[\w-]+\s+){0,2}?(?:is|are)\s+(?:then\s+)?[a-z]+ed\b",
     re.I)
@@ -202,6 +224,8 @@ appropriate amount of each ladder to the standard wells"."""
 
 def _quoted_spans(text: str) -> list[tuple[int, int]]:
     spans = []
-    for match in re.finditer(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"", text):
+    if "'" not in text and '"' not in text:
+        return spans
+    for match in _QUOTED.finditer(text):
         spans.append((match.start() + 1, match.end() - 1))
     return spans

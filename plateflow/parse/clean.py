@@ -14,6 +14,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.gate import folded, gated
 from plateflow.yamlio import safe_load
 
 _MD_LINK = re.compile(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
@@ -39,8 +40,9 @@ _LIGATURE_GAP = re.compile(r"(?<![A-Za-z])(f[il]|ff[il]?)\s(?=[a-z]{2,})")
 """PDF text splits words at a lost fi/fl ligature: "fi nal volume", "fl uorometer"."""
 _OCR_MICRO = re.compile(r"(?<=\d)\s?[\^|](?=[lL]\b)")
 _LOST_MICRO = re.compile(r"(?<=\d)[ \t\u00a0]{2,}(?=[lL](?![A-Za-z]))")
-_DIGIT_GLUE = re.compile(
-    r"(?<=\d[xX])(?=[A-Z][a-z])|(?<=\d[xX×])(?=\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b)")
+_DIGIT_GLUE = gated(
+    r"(?<=\d[xX])(?=[A-Z][a-z])|(?<=\d[xX×])(?=\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b)", (),
+    probes=(r"\d[x×]",))
 """Glue after a count: "3xPBS", and "4x200ul" (four times 200 µL: the count, then the volume)."""
 _TOLERANCE = re.compile(
     r"(?<![\d.,])(\d+(?:[.,]\d+)?)\s*(?:±|\+\s?/\s?-|\+-)\s*\d+(?:[.,]\d+)?(?![\d.,])")
@@ -91,9 +93,16 @@ def _spelling() -> tuple[re.Pattern[str], dict[str, str]]:
     return pattern, words
 
 
+_WORD_RUN = re.compile(r"[\w-]+")
+"""A run of word characters and hyphens: what the spelling pattern matches whole."""
+
+
 def correct_spelling(text: str) -> str:
     """Known misspellings ("Adde", "standarts") replaced by their words (lexicon/spelling.yaml)."""
     pattern, words = _spelling()
+    low = folded(text)
+    if low is not None and words.keys().isdisjoint(_WORD_RUN.findall(low)):
+        return text  # no word of the text is a known misspelling (the common case)
 
     def fix(match: re.Match) -> str:
         word = words[match.group(0).lower()]
@@ -107,10 +116,16 @@ def vocabulary(text: str) -> Counter[str]:
     return Counter(re.findall(r"[a-z]+", text.lower()))
 
 
+_GLUE_HEADS = tuple(glue for glue in GLUE_WORDS if len(glue) >= 3)
+_LONG_WORD = re.compile(r"[A-Za-z]{6,}")
+
+
 def _split_glued(word: str, vocab: Counter[str]) -> str:
     low = word.lower()
     if len(low) < 6 or low in _REAL_COMPOUNDS or vocab.get(low, 0) > 1:
         return word
+    if not low.endswith(GLUE_WORDS) and not low.startswith(_GLUE_HEADS):
+        return word  # no glue word at either end: nothing to split
     for glue in GLUE_WORDS:
         if low.endswith(glue) and len(low) - len(glue) >= 3:
             head = low[: -len(glue)]
@@ -194,6 +209,6 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
     text = _split_camel(text, vocab)
     text = _DIGIT_GLUE.sub(" ", text)
     if vocab is not None:
-        text = re.sub(r"[A-Za-z]{6,}", lambda m: _split_glued(m.group(0), vocab), text)
+        text = _LONG_WORD.sub(lambda m: _split_glued(m.group(0), vocab), text)
     text = _SPACES.sub(" ", text.replace("\n", " ").replace("\r", " "))
     return text.strip()
