@@ -49,6 +49,8 @@ _TOLERANCE = re.compile(
 """A value with its tolerance, "500 ± 50 rpm", "37 +/- 1 °C": the value is what is meant.
 (Entered only at the start of a number, so a long run of digits is scanned once.)"""
 _SPACES = re.compile(r"[ \t\u00a0\u2000-\u200a\u202f\u205f\u3000]+")
+_ODD_SPACE = re.compile(r"[\t\u00a0\u2000-\u200a\u202f\u205f\u3000]")
+"""A member of _SPACES other than the plain space."""
 _ZERO_WIDTH = re.compile(r"[\u200b-\u200f\u061c\ufeff\u202a-\u202e\u2066-\u2069]")
 """Zero-width characters and direction marks: invisible, so removed (the model refuses
 direction marks in a name, plateflow/model/names.py)."""
@@ -58,6 +60,7 @@ the model refuses them in a name; each reads as a space."""
 
 _QUOTES = str.maketrans({"‘": "'", "’": "'", "‚": "'", "“": '"', "”": '"', "„": '"', "´": "'",
                          "`": "'"})
+_QUOTE_CHARS = re.compile("[" + "".join(map(chr, _QUOTES)) + "]")
 
 GLUE_WORDS = (
     "and", "the", "of", "to", "in", "for", "with", "per", "not", "should", "from", "well",
@@ -93,16 +96,12 @@ def _spelling() -> tuple[re.Pattern[str], dict[str, str]]:
     return pattern, words
 
 
-_WORD_RUN = re.compile(r"[\w-]+")
-"""A run of word characters and hyphens: what the spelling pattern matches whole."""
-
-
 def correct_spelling(text: str) -> str:
     """Known misspellings ("Adde", "standarts") replaced by their words (lexicon/spelling.yaml)."""
     pattern, words = _spelling()
     low = folded(text)
-    if low is not None and words.keys().isdisjoint(_WORD_RUN.findall(low)):
-        return text  # no word of the text is a known misspelling (the common case)
+    if low is not None and not any(word in low for word in words):
+        return text  # no misspelling occurs in the text at all (the common case)
 
     def fix(match: re.Match) -> str:
         word = words[match.group(0).lower()]
@@ -203,12 +202,16 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
         if "_" in text:
             text = _UNDERSCORE.sub(r"\1", text)
         text = _STRAY_MARK.sub("", text)
-    text = correct_spelling(text.translate(_QUOTES))
+    if _QUOTE_CHARS.search(text):  # translate looks up every character: only where needed
+        text = text.translate(_QUOTES)
+    text = correct_spelling(text)
     if "±" in text or "+/" in text or "+-" in text:
         text = _TOLERANCE.sub(r"\1", text)
     text = _split_camel(text, vocab)
     text = _DIGIT_GLUE.sub(" ", text)
     if vocab is not None:
         text = _LONG_WORD.sub(lambda m: _split_glued(m.group(0), vocab), text)
-    text = _SPACES.sub(" ", text.replace("\n", " ").replace("\r", " "))
+    text = text.replace("\n", " ").replace("\r", " ")
+    if "  " in text or _ODD_SPACE.search(text):  # else the collapse would change nothing
+        text = _SPACES.sub(" ", text)
     return text.strip()

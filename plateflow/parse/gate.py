@@ -9,7 +9,8 @@ every match of the pattern contains one of them (lower-cased).  Results are then
 pattern's own, exactly (``tests/parse/test_gate.py`` checks each gate of the parser).
 
 A few characters match an ASCII letter under ``re.IGNORECASE`` but lower-case to
-something else (dotless ı, long ſ, dotted İ); a text holding one runs the pattern.
+something else (dotless ı, long ſ, dotted İ), or lower-case to an ASCII letter that a
+case-sensitive pattern would not see (the Kelvin sign); a text holding one runs the pattern.
 """
 
 from __future__ import annotations
@@ -18,8 +19,9 @@ import re
 from collections.abc import Iterator
 from functools import lru_cache
 
-_ODD_FOLDS = ("ı", "ſ", "İ")
-"""Characters that ``re.IGNORECASE`` matches to an ASCII letter but ``str.lower`` does not."""
+_ODD_FOLDS = ("ı", "ſ", "İ", "\u212a")
+"""The non-ASCII characters whose ``re.IGNORECASE`` match or ``str.lower`` is an ASCII letter
+(except the plain case pairs): no needle test stands for the pattern in a text with one."""
 
 
 @lru_cache(maxsize=1024)

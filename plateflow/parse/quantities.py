@@ -35,12 +35,14 @@ OVERNIGHT = Range(min=28800, max=86400, label="overnight")
 
 # Cheap tests that a clause may hold a quantity of a kind; the full patterns are costly.
 _VOLUME_HINT = re.compile(r"[lL](?![a-zA-Z])|lit(?:re|er)", re.I)
+# (?=[...]): the first characters of the branches, so that other positions fail at once
 _DURATION_HINT = gated(
-    r"\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|(?<![A-Za-z])ON\b|"
-    r"half", ("minute", "hour", "second", "night", "o/n", "half"), re.I,
+    r"(?=[\dmhsno])(?:\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|"
+    r"(?<![A-Za-z])ON\b|half)", ("minute", "hour", "second", "night", "o/n", "half"), re.I,
     probes=(r"\d[\s-]*(?:s|min|h|day|'|′)", r"(?<![a-z])on\b"))
 _TEMPERATURE_HINT = gated(
-    r"[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|ambient|\bice\b",
+    r"(?=[°º˚℃'′dra\di])(?:[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|"
+    r"ambient|\bice\b)",
     ("°", "º", "˚", "℃", "deg", "rt", "r.t.", "room", "ambient", "ice"), re.I,
     probes=(r"['′]\s?c", r"\d\s?o?c"))
 _WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
@@ -120,11 +122,13 @@ _VOLUME_UNIT = (
     r"(?:µ|μ|u|micro)\s?[lL](?:itres?|iters?)?|m[lL]|milli(?:litre|liter)s?|n[lL]"
     r"|(?<=\d)[lL]|(?<=\d\s)[lL]|lit(?:re|er)s?"
 )
-_VOLUME_RE = re.compile(
+_VOLUME_RE = gated(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
     rf"(?:(?P<ua>{_VOLUME_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_VOLUME_UNIT})(?![A-Za-z])(?!\s*/\s*(?:µ|μ|m)?[lL]\b)"
-    rf"{_POST}"
-)
+    rf"{_POST}", (),
+    # the unit: an l after a micro, milli or nano prefix or a digit, or litre/liter ("well."
+    # passes _VOLUME_HINT, not this)
+    probes=(r"(?:[µμumn\d]|micro)\s?l(?:it(?:re|er)|(?![a-z]))|lit(?:re|er)",))
 _PER_WELL_RE = re.compile(
     r"\s*(?:/\s*well|per\s+(?:each\s+)?well|/\s*w\b|\s*each\s+well|an?\s+well\b)", re.I)
 _PER_OTHER_RE = re.compile(
@@ -348,19 +352,21 @@ _TEMP_UNIT = (
     r"(?:[°º˚]\s?[CF]|℃|['′]\s?C|(?<=\d)oC|(?<=\d\s)oC|\s?deg(?:rees?)?\.?(?:\s?(?:C|F|celsius|"
     r"centigrade|fahrenheit))?|[°º˚]|\s?C(?![A-Za-z0-9]))"
 )
-_TEMP_RE = re.compile(
+# gated: a unit right after a number's last digit (the probe), "rt", "degree", "ice"
+_TEMP_RE = gated(
     rf"(?<![\w.#/:·^,])(?P<neg>[-−](?=\d))?{_HEDGE}(?P<a>\d+(?:[.,]\d+)?)\s*"
     rf"(?:(?P<ua>{_TEMP_UNIT})?\s*(?P<sep>-|–|—|−|~|∼|to|or)\s*(?P<b>\d+(?:[.,]\d+)?)\s*)?(?P<unit>{_TEMP_UNIT})"
-    rf"(?![A-Za-z])",
+    rf"(?![A-Za-z])", (), probes=(r"\d\s*[°º˚℃'′ocd]",)
 )
-_RT_RE = re.compile(
+_RT_RE = gated(
     r"(?<![\w-])(?:RT|R\.T\.|r\.t\.|rt|room[\s-]+temp\w*\.?|ambient(?:\s+temp\w*)?)"
-    r"(?![\w-])",
+    r"(?![\w-])", ("rt", "r.t.", "room", "ambient"),
     re.I,
 )
-_WORD_TEMP_RE = re.compile(
-    rf"(?<![\w-])(?P<a>{NUMBER})\s+degrees?(?:\s+(?:C\b|celsius|centigrade))?", re.I)
-_ICE_RE = re.compile(r"\bon\s+(?:melting\s+|wet\s+)?ice\b", re.I)
+_WORD_TEMP_RE = gated(
+    rf"(?<![\w-])(?P<a>{NUMBER})\s+degrees?(?:\s+(?:C\b|celsius|centigrade))?", ("degree",),
+    re.I)
+_ICE_RE = gated(r"\bon\s+(?:melting\s+|wet\s+)?ice\b", ("ice",), re.I)
 _BARE_AT_RE = re.compile(
     r"\bat\s+(\d{1,3}(?:\.\d)?)(?=\s*(?:$|[,;)]|\.(?!\d)|for\b|during\b|until\b|overnight\b|"
     r"with\b|in\b|and\b|on\b|while\b))"

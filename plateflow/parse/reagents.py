@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.gate import gated
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.quantities import find_volumes
 
@@ -103,10 +104,14 @@ def _mask(text: str) -> tuple[str, list[str]]:
     return text, saved
 
 
+_PLACEHOLDER = re.compile(r"\x01(\d+)\x02")
+
+
 def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
     def restore(match: re.Match) -> str:
         inner = saved[int(match.group(1))]
-        inner = re.sub(r"\x01(\d+)\x02", lambda m: saved[int(m.group(1))], inner)
+        if "\x01" in inner:
+            inner = _PLACEHOLDER.sub(lambda m: saved[int(m.group(1))], inner)
         body = inner[1:-1].strip()
         if (keep_short and inner.startswith("(") and 0 < len(body) <= 32
                 and re.search(r"[A-Za-z]", body) and not _PAREN_DROP.search(body)
@@ -115,7 +120,9 @@ def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
         return ""
 
     for _ in range(3):
-        text = re.sub(r"\x01(\d+)\x02", restore, text)
+        if "\x01" not in text:
+            break  # every placeholder restored
+        text = _PLACEHOLDER.sub(restore, text)
     return text
 
 
@@ -124,6 +131,12 @@ _AFTER_VOLUME_HEDGE = re.compile(
     r"give\s+or\s+take|-?ish|\(?\s*approx(?:imately|\.)?\s*\)?|roughly|at\s+most|at\s+least)"
     r"\b\s*,?", re.I)
 """A hedge after the volume ("250 µL or so of dye"): it names no liquid."""
+
+
+_OTHER_SPACE = re.compile(r"[^\S ]")
+"""Whitespace other than a plain space (with "  ", what a collapse of spaces would change)."""
+_TRAILING_CONJUNCTION = gated(r"\s+(?:and|or|&)$", ("and", "or", "&"), re.I)
+_LIST_ARTICLE = gated(r"(,\s*|\s(?:and|or)\s+)(?:the|a|an|all)\s+", (",", "and", "or"), re.I)
 
 
 @short_text_cache()
@@ -160,17 +173,24 @@ def clean_phrase(text: str) -> str:
     # drop volumes left inside a list ("QC1 and 20 µl QC2")
     for volume in reversed(find_volumes(phrase)):
         phrase = phrase[:volume.start] + phrase[volume.end:]
-    phrase = re.sub(r"\s*/\s*well\b", "", phrase, flags=re.I)
-    # "dilution tube #9 (control medium)": the container is no part of the liquid's name
-    phrase = re.sub(r"\s*\b(?:tubes?|vials?|bottles?)\s*#\s*\d+(?:\s*[–-]\s*#?\s*\d+)?", "", phrase,
-                    flags=re.I)
-    phrase = re.sub(r"\(\s*[,;:]?\s*\)", "", phrase)  # "PBST (200 µL)" leaves "()"
-    phrase = re.sub(r"\s+", " ", phrase)
-    phrase = re.sub(r"\s+,", ",", phrase).strip(" ,.;:-\"'")
-    phrase = re.sub(r"\s+(?:and|or|&)$", "", phrase, flags=re.I)
+    # each clean-up below runs only where its pattern can match (a character test first)
+    if "/" in phrase:
+        phrase = re.sub(r"\s*/\s*well\b", "", phrase, flags=re.I)
+    if "#" in phrase:
+        # "dilution tube #9 (control medium)": the container is no part of the liquid's name
+        phrase = re.sub(r"\s*\b(?:tubes?|vials?|bottles?)\s*#\s*\d+(?:\s*[–-]\s*#?\s*\d+)?", "",
+                        phrase, flags=re.I)
+    if "(" in phrase:
+        phrase = re.sub(r"\(\s*[,;:]?\s*\)", "", phrase)  # "PBST (200 µL)" leaves "()"
+    if "  " in phrase or _OTHER_SPACE.search(phrase):
+        phrase = re.sub(r"\s+", " ", phrase)
+    if "," in phrase:
+        phrase = re.sub(r"\s+,", ",", phrase)
+    phrase = phrase.strip(" ,.;:-\"'")
+    phrase = _TRAILING_CONJUNCTION.sub("", phrase)
     phrase = re.sub(r"^(?:of|each|the)\s+", "", phrase, flags=re.I)
     phrase = re.sub(r"^\d{1,3}\s+(?=[A-Za-z]+s\b)", "", phrase)  # "6 standards", "40 samples"
-    phrase = re.sub(r"(,\s*|\s(?:and|or)\s+)(?:the|a|an|all)\s+", r"\1", phrase, flags=re.I)
+    phrase = _LIST_ARTICLE.sub(r"\1", phrase)
     if len(phrase) > 80:
         phrase = phrase[:80].rsplit(" ", 1)[0]
     return phrase
