@@ -18,9 +18,11 @@ from plateflow.parse.verbs import (
 
 NOMINALS_WORDS = frozenset(NOMINALS)
 _SPLIT = re.compile(
+    # (?=[\s;,?]): every branch starts with one of these, so a letter fails at once
+    r"(?=[\s;,?])(?:"
     r"\s*;\s*|\s*,\s*(?:and\s+then\s+|and\s+|then\s+|&\s+)?|\s+(?:and\s+then|and|then|&|"
     r"followed\s+by)\s+|(?<=['\"])\s+|\s+(?=[A-Z][a-z]+\s+(?:the|all|each|plate|wells)\b)|"
-    r"\s+-\s+|\?\s+(?:no\s*)?[-,]?\s*"
+    r"\s+-\s+|\?\s+(?:no\s*)?[-,]?\s*)"
 )
 _COLON_LIST = re.compile(r"^(?P<head>[^:]{4,120}?)\s*:\s+(?P<items>[^:]+)$")
 _LIST_ITEM = re.compile(
