@@ -14,6 +14,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.gate import folded, gated
 from plateflow.yamlio import safe_load
 
 _MD_LINK = re.compile(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
@@ -39,14 +40,17 @@ _LIGATURE_GAP = re.compile(r"(?<![A-Za-z])(f[il]|ff[il]?)\s(?=[a-z]{2,})")
 """PDF text splits words at a lost fi/fl ligature: "fi nal volume", "fl uorometer"."""
 _OCR_MICRO = re.compile(r"(?<=\d)\s?[\^|](?=[lL]\b)")
 _LOST_MICRO = re.compile(r"(?<=\d)[ \t\u00a0]{2,}(?=[lL](?![A-Za-z]))")
-_DIGIT_GLUE = re.compile(
-    r"(?<=\d[xX])(?=[A-Z][a-z])|(?<=\d[xX×])(?=\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b)")
+_DIGIT_GLUE = gated(
+    r"(?<=\d[xX])(?=[A-Z][a-z])|(?<=\d[xX×])(?=\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b)", (),
+    probes=(r"\d[x×]",))
 """Glue after a count: "3xPBS", and "4x200ul" (four times 200 µL: the count, then the volume)."""
 _TOLERANCE = re.compile(
     r"(?<![\d.,])(\d+(?:[.,]\d+)?)\s*(?:±|\+\s?/\s?-|\+-)\s*\d+(?:[.,]\d+)?(?![\d.,])")
 """A value with its tolerance, "500 ± 50 rpm", "37 +/- 1 °C": the value is what is meant.
 (Entered only at the start of a number, so a long run of digits is scanned once.)"""
 _SPACES = re.compile(r"[ \t\u00a0\u2000-\u200a\u202f\u205f\u3000]+")
+_ODD_SPACE = re.compile(r"[\t\u00a0\u2000-\u200a\u202f\u205f\u3000]")
+"""A member of _SPACES other than the plain space."""
 _ZERO_WIDTH = re.compile(r"[\u200b-\u200f\u061c\ufeff\u202a-\u202e\u2066-\u2069]")
 """Zero-width characters and direction marks: invisible, so removed (the model refuses
 direction marks in a name, plateflow/model/names.py)."""
@@ -56,6 +60,7 @@ the model refuses them in a name; each reads as a space."""
 
 _QUOTES = str.maketrans({"‘": "'", "’": "'", "‚": "'", "“": '"', "”": '"', "„": '"', "´": "'",
                          "`": "'"})
+_QUOTE_CHARS = re.compile("[" + "".join(map(chr, _QUOTES)) + "]")
 
 GLUE_WORDS = (
     "and", "the", "of", "to", "in", "for", "with", "per", "not", "should", "from", "well",
@@ -94,6 +99,9 @@ def _spelling() -> tuple[re.Pattern[str], dict[str, str]]:
 def correct_spelling(text: str) -> str:
     """Known misspellings ("Adde", "standarts") replaced by their words (lexicon/spelling.yaml)."""
     pattern, words = _spelling()
+    low = folded(text)
+    if low is not None and not any(word in low for word in words):
+        return text  # no misspelling occurs in the text at all (the common case)
 
     def fix(match: re.Match) -> str:
         word = words[match.group(0).lower()]
@@ -107,10 +115,16 @@ def vocabulary(text: str) -> Counter[str]:
     return Counter(re.findall(r"[a-z]+", text.lower()))
 
 
+_GLUE_HEADS = tuple(glue for glue in GLUE_WORDS if len(glue) >= 3)
+_LONG_WORD = re.compile(r"[A-Za-z]{6,}")
+
+
 def _split_glued(word: str, vocab: Counter[str]) -> str:
     low = word.lower()
     if len(low) < 6 or low in _REAL_COMPOUNDS or vocab.get(low, 0) > 1:
         return word
+    if not low.endswith(GLUE_WORDS) and not low.startswith(_GLUE_HEADS):
+        return word  # no glue word at either end: nothing to split
     for glue in GLUE_WORDS:
         if low.endswith(glue) and len(low) - len(glue) >= 3:
             head = low[: -len(glue)]
@@ -188,12 +202,16 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
         if "_" in text:
             text = _UNDERSCORE.sub(r"\1", text)
         text = _STRAY_MARK.sub("", text)
-    text = correct_spelling(text.translate(_QUOTES))
+    if _QUOTE_CHARS.search(text):  # translate looks up every character: only where needed
+        text = text.translate(_QUOTES)
+    text = correct_spelling(text)
     if "±" in text or "+/" in text or "+-" in text:
         text = _TOLERANCE.sub(r"\1", text)
     text = _split_camel(text, vocab)
     text = _DIGIT_GLUE.sub(" ", text)
     if vocab is not None:
-        text = re.sub(r"[A-Za-z]{6,}", lambda m: _split_glued(m.group(0), vocab), text)
-    text = _SPACES.sub(" ", text.replace("\n", " ").replace("\r", " "))
+        text = _LONG_WORD.sub(lambda m: _split_glued(m.group(0), vocab), text)
+    text = text.replace("\n", " ").replace("\r", " ")
+    if "  " in text or _ODD_SPACE.search(text):  # else the collapse would change nothing
+        text = _SPACES.sub(" ", text)
     return text.strip()

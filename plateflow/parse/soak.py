@@ -19,6 +19,7 @@ import yaml
 from plateflow.model.protocol import RemoveStep, WashStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
+from plateflow.parse.gate import Gated, gated, phrase_needles
 from plateflow.parse.quantities import find_durations
 
 _LONGEST_SOAK_S = 30 * 60.0
@@ -31,12 +32,12 @@ def _alternation(phrases: list[str]) -> str:
 
 
 @cache
-def _lexicon() -> tuple[re.Pattern[str], re.Pattern[str]]:
+def _lexicon() -> tuple[Gated, Gated]:
     data = yaml.safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/soak.yaml").read_text("utf-8"))
     verbs, wash = _alternation(data["verbs"]), _alternation(data["wash"])
-    return (re.compile(rf"(?<!\w)(?:{verbs})(?!\w)", re.I),
-            re.compile(rf"(?<!\w)(?:{wash})(?!\w)", re.I))
+    return (gated(rf"(?<!\w)(?:{verbs})(?!\w)", phrase_needles(data["verbs"]), re.I),
+            gated(rf"(?<!\w)(?:{wash})(?!\w)", phrase_needles(data["wash"]), re.I))
 
 
 _FINAL_ONLY = re.compile(r"\b(?:after|following)\s+(?:the\s+)?(?:final|last)\s+(?:wash|rinse)",
@@ -90,14 +91,17 @@ def soak_of_last_wash(ctx: ParseContext, text: str) -> bool:
     True when it did (the text is then consumed); "leave the plate 1 h after the final
     wash" and texts that name no wash are left alone.
     """
-    found = find_soak(text)
-    if found is None or not _lexicon()[1].search(text) or _WASH_VERB.match(text):
-        return False  # "Wash again 3 times, soaking 1 min": a wash of its own
-    if _FINAL_ONLY.search(text) and not re.search(r"\b(?:each|every|between)\b", text, re.I):
-        return False
-    # the wash just before (an emptying after it may stand between): never an earlier one
+    # the wash just before (an emptying after it may stand between): never an earlier one.
+    # Tested first: it costs no pattern, and most sentences follow no wash
     last = next((d for d in reversed(ctx.drafts) if not isinstance(d.step, RemoveStep)), None)
     if last is None or not isinstance(last.step, WashStep):
+        return False
+    if not _lexicon()[1].search(text) or _WASH_VERB.match(text):
+        return False  # "Wash again 3 times, soaking 1 min": a wash of its own
+    found = find_soak(text)
+    if found is None:
+        return False
+    if _FINAL_ONLY.search(text) and not re.search(r"\b(?:each|every|between)\b", text, re.I):
         return False
     last.step.soak_s = found[0]
     return True
