@@ -49,7 +49,7 @@ Add {reagent} µL of Streptavidin-HRP to each well and incubate for 30 minutes.
 Wash 4 times with {wash} µL of Wash Buffer.
 Add {reagent} µL of TMB Substrate to each well. Incubate for 15 minutes in the dark.
 Add {reagent} µL of Stop Solution to each well.
-Read the absorbance at 450 nm within 30 minutes.
+Read the absorbance at 450 nm within 60 minutes.
 """
 
 
