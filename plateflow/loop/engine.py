@@ -17,12 +17,9 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from plateflow.agents.config import AgentConfig
-from plateflow.agents.direct_mapping import DirectMapper
-from plateflow.agents.factory import build_direct_mapper, build_llm_validator, build_parser
-from plateflow.agents.parser_agent import ParserAgent, RulesParser
 from plateflow.agents.spec import ProviderSpec, parse_spec
 from plateflow.errors import InputError, ModelServerError, PlateflowError, ProviderError
 from plateflow.loop.outcome import record_outcome
@@ -51,11 +48,20 @@ from plateflow.model.layout import PlateLayout, default_layout
 from plateflow.model.outcome import Outcome
 from plateflow.model.platform import Platform, load_platform
 from plateflow.model.protocol import StructuredProtocol
-from plateflow.validate.findings import Finding, Location, Verdict, render_feedback
-from plateflow.validate.llm_validator import VALIDATOR_ERROR
+from plateflow.validate.findings import (
+    VALIDATOR_ERROR,
+    Finding,
+    Location,
+    Verdict,
+    render_feedback,
+)
 from plateflow.validate.pairing import check_pairing
 from plateflow.validate.subject import Subject, Validator
 from plateflow.validate.symbolic import SymbolicValidator
+
+if TYPE_CHECKING:  # the model-backed agents load only when a run asks for a model
+    from plateflow.agents.direct_mapping import DirectMapper
+    from plateflow.agents.parser_agent import ParserAgent
 
 Mapping = Literal["rules", "direct"]
 MAX_ATTEMPTS = 10
@@ -154,6 +160,8 @@ class _Loop:
                 attempt.schema_failures = parsed.schema_failures
                 attempt.protocol = parsed.protocol
                 produced = parsed.protocol is not None
+                from plateflow.agents.parser_agent import RulesParser
+
                 if parsed.protocol is not None and isinstance(self.parser, RulesParser):
                     # The validator's reference is this same offline parse: no second parse.
                     self.symbolic.prime(self.text, parsed.protocol.model_copy(deep=True))
@@ -345,16 +353,31 @@ def translate(
 
     if isinstance(parser, str):
         parser_spec = parse_spec(parser)
-        member: Any = (build_direct_mapper(parser_spec, robot, config) if mapping == "direct"
-                       else build_parser(parser_spec, robot, config))
+        member: Any
+        if mapping == "rules" and not parser_spec.is_llm:
+            # The offline parser: the provider and prompt modules stay unloaded.
+            from plateflow.agents.parser_agent import RulesParser
+
+            member = RulesParser()
+        else:
+            from plateflow.agents.factory import build_direct_mapper, build_parser
+
+            member = (build_direct_mapper(parser_spec, robot, config) if mapping == "direct"
+                      else build_parser(parser_spec, robot, config))
     else:
         member, parser_spec = parser, spec_of(parser) or ProviderSpec(kind="rules")
-        if mapping == "direct" and not isinstance(parser, DirectMapper) \
-                and not hasattr(parser, "map"):
-            raise InputError("mapping='direct' needs a direct mapper as the parser")
+        if mapping == "direct" and not hasattr(parser, "map"):
+            from plateflow.agents.direct_mapping import DirectMapper
+
+            if not isinstance(parser, DirectMapper):
+                raise InputError("mapping='direct' needs a direct mapper as the parser")
     if isinstance(validator, str) or validator is None:
         validator_spec = parse_spec(validator or "rules")
-        llm_validator = build_llm_validator(validator_spec, config)
+        llm_validator = None  # rules: the symbolic validator alone
+        if validator_spec.is_llm:
+            from plateflow.agents.factory import build_llm_validator
+
+            llm_validator = build_llm_validator(validator_spec, config)
     else:
         llm_validator, validator_spec = validator, spec_of(validator)
     note = check_pairing(parser_spec, validator_spec, allow=allow_self_validation)

@@ -18,6 +18,10 @@ CRITERIA: tuple[str, ...] = ("completeness", "parameter_accuracy", "execution_or
 
 Severity = Literal["error", "warning"]
 
+VALIDATOR_ERROR = "validator-error"
+"""``Finding.source`` of a validator model's failure to answer (not a finding about the
+plan); kept here so that the loop reads it without loading the model-backed validator."""
+
 
 class Location(BaseModel):
     """Where a finding points: an instrument step, a command, a line of the text."""

@@ -18,10 +18,8 @@ from plateflow.agents.parser_agent import schema_problem
 from plateflow.agents.prompting import compact_json, protocol_block, validator_system_prompt
 from plateflow.errors import ProviderError
 from plateflow.model.commands import CommandSequence, command_label
-from plateflow.validate.findings import Finding, ReviewReply, Verdict
+from plateflow.validate.findings import VALIDATOR_ERROR, Finding, ReviewReply, Verdict
 from plateflow.validate.subject import Subject
-
-VALIDATOR_ERROR = "validator-error"
 
 MAX_LISTED_COMMANDS = 400
 """Longer sequences are shown per step as their first and last commands (the
