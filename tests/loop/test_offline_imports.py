@@ -1,0 +1,66 @@
+"""An offline run loads no model-backed agent; a model spec still reaches the factory.
+
+The providers, the direct mapper and the LLM validator cost start-up time that the
+offline parser and the symbolic validator never use (issue 15): the loop imports them
+only for a model spec.  Checked in a fresh interpreter, whose ``sys.modules`` says what
+the run imported.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from plateflow.errors import InputError
+from plateflow.loop import translate
+
+REPO = Path(__file__).resolve().parents[2]
+MODEL_MODULES = ("plateflow.agents.factory", "plateflow.agents.providers",
+                 "plateflow.agents.direct_mapping", "plateflow.validate.llm_validator")
+TEXT = ("Add 100 µL of sample to each well. Incubate for 1 hour at room temperature. "
+        "Wash 3 times with 300 µL of wash buffer. Read the absorbance at 450 nm.")
+EXAMPLE = REPO / "examples" / "elisa_kit_manual"
+
+
+def _loaded_after(call: str) -> list[str]:
+    script = ("import sys\nfrom plateflow.loop import translate\n"
+              "from plateflow.model.layout_io import read_layout\n"
+              f"text = open({str(EXAMPLE) + '.txt'!r}, encoding='utf-8').read()\n"
+              f"layout = read_layout({str(EXAMPLE) + '_layout.csv'!r})\n"
+              f"record = {call}\n"
+              "print('PASSED' if record.passed else 'FAILED', record.error)\n"
+              f"print('LOADED', sorted(m for m in sys.modules if m in {MODEL_MODULES!r}))\n")
+    done = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True,
+                          text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    return done.stdout.splitlines()
+
+
+@pytest.mark.parametrize("call", [
+    "translate(text, layout)",
+    "translate(text, layout, parser='rules', validator='rules', attempts=1)",
+    "translate(text, layout, validator=None, samples='manual')",
+])
+def test_an_offline_run_loads_no_model_backed_agent(call):
+    lines = _loaded_after(call)
+    assert lines[0].startswith("PASSED"), lines
+    assert lines[-1] == "LOADED []"
+
+
+def test_direct_mapping_with_the_offline_parser_is_still_refused():
+    with pytest.raises(InputError, match="direct mapping needs a model"):
+        translate(TEXT, mapping="direct")
+
+
+def test_a_ready_parser_without_map_is_refused_for_direct_mapping():
+    class Parser:
+        name = "mine"
+
+        def parse(self, *args, **kwargs):  # pragma: no cover - never reached
+            raise AssertionError
+
+    with pytest.raises(InputError, match="needs a direct mapper"):
+        translate(TEXT, parser=Parser(), mapping="direct")
