@@ -111,10 +111,15 @@ def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -
         except (ImportError, NotImplementedError):
             pass
     parts.append(f"Commands ({len(sequence.commands)}; #, step, rule, command)")
-    for index, command in enumerate(sequence.commands):
-        step = f"[{command.step + 1}]" if command.step is not None else "[-]"
-        parts.append(f"{index + 1:>5}  {step:>5}  {command.rule or '-':<14} "
-                     f"{command_label(command)}")
+    # The step and rule columns repeat over thousands of lines: formatted once per pair.
+    middle: dict[tuple[int | None, str], str] = {}
+    for index, command in enumerate(sequence.commands, 1):
+        key = (command.step, command.rule)
+        columns = middle.get(key)
+        if columns is None:
+            step = f"[{command.step + 1}]" if command.step is not None else "[-]"
+            columns = middle[key] = f"  {step:>5}  {command.rule or '-':<14} "
+        parts.append(f"{index:>5}{columns}{command_label(command)}")
     return "\n".join(parts) + "\n"
 
 

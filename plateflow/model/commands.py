@@ -351,14 +351,46 @@ _LABEL_FIELDS: dict[type, tuple[str, ...]] = {}
 """Per command type, the fields a listing shows, in declaration order."""
 
 
+def _where(value: object) -> str | None:
+    """The listing text of a liquid location of an exact location type, else None."""
+    kind = type(value)
+    if kind is PlateWells:
+        return "plate " + ",".join(value.wells)  # type: ignore[attr-defined]
+    if kind is ReservoirPosition:
+        return f"reservoir {value.position}"  # type: ignore[attr-defined]
+    if kind is SolutionWaste:
+        return "waste"
+    return None
+
+
+def _transfer_label(kind: type, fields: dict) -> str | None:
+    """:func:`command_label` of an ASPIRATE or DISPENSE, the same text without the field
+    loop; None where a value is unusual (the general way handles it)."""
+    if kind is Aspirate:
+        where, tail = _where(fields["source"]), fields["liquid"]
+        if where is None or type(tail) is not str:
+            return None
+        tail = f", liquid={tail}" if tail else ""
+        return f"ASPIRATE({where}, {fields['volume_ul']:g} µL{tail})"
+    where, above = _where(fields["dest"]), fields["above"]
+    if where is None or type(above) is not bool:
+        return None
+    return f"DISPENSE({where}, {fields['volume_ul']:g} µL{', from above' if above else ''})"
+
+
 def command_label(command: BaseModel) -> str:
     """Short text for listings, e.g. ``ASPIRATE(reservoir 2, 100 µL)``.
 
     Reads the fields directly instead of dumping the whole command: a 1536-well plan
     lists ~24,000 commands, and a dump per command was most of writing commands.txt.
     """
-    op = command.op  # type: ignore[attr-defined]
     fields = command.__dict__
+    kind = type(command)
+    if kind is Aspirate or kind is Dispense:  # nearly every command of a plan
+        fast = _transfer_label(kind, fields)
+        if fast is not None:
+            return fast
+    op = command.op  # type: ignore[attr-defined]
     parts = []
     names = _LABEL_FIELDS.get(type(command))
     if names is None:

@@ -77,9 +77,15 @@ def _named(text: str, layout: PlateLayout) -> tuple[str, list[str] | None, bool]
     return "", None, True
 
 
-def _reached(simulation: SimulationResult, step: int) -> set[str]:
-    return {well for well, ledger in simulation.wells.items()
-            if any(e.kind == "add" and e.step == step for e in ledger.entries)}
+def _reached_by_step(simulation: SimulationResult) -> dict[int | None, set[str]]:
+    """Step -> the wells it added liquid to, from one pass over every ledger (a 1536-well
+    plan holds ~40,000 entries: one pass, not one per step)."""
+    reached: dict[int | None, set[str]] = {}
+    for well, ledger in simulation.wells.items():
+        for entry in ledger.entries:
+            if entry.kind == "add":
+                reached.setdefault(entry.step, set()).add(well)
+    return reached
 
 
 def check_destinations(layout: PlateLayout, protocol: StructuredProtocol,
@@ -92,12 +98,15 @@ def check_destinations(layout: PlateLayout, protocol: StructuredProtocol,
     shared = _shared_spans(protocol)
     order = layout.plate.order()
     out: list[Finding] = []
+    by_step: dict[int | None, set[str]] | None = None  # built when a step needs it
     for index, step in enumerate(protocol.instrument):
         span: Any = step.span
         if step.op != "dispense" or span is None or index in flagged \
                 or (span.start, span.end) in shared or not _PLACE.search(span.text):
             continue
-        reached = _reached(simulation, index)
+        if by_step is None:
+            by_step = _reached_by_step(simulation)
+        reached = by_step.get(index, set())
         if not used or not used <= reached:
             continue  # the step does not reach every well: its own target was applied
         phrase, named, roles_only = _named(span.text, layout)

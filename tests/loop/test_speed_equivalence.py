@@ -10,9 +10,12 @@ from pathlib import Path
 
 import pytest
 import yaml
+from hypothesis import given
+from hypothesis import strategies as st
 
 from plateflow.loop import translate
 from plateflow.model.commands import (
+    Aspirate,
     Dispense,
     Eject,
     Install,
@@ -101,6 +104,9 @@ def test_labels_match_a_full_dump_for_every_compiled_command(record) -> None:
     Dispense(dest=PlateWells(wells=["A1", "B1"]), volume_ul=12.5, above=True, step=2),
     Dispense(dest=SolutionWaste(), volume_ul=300),
     Dispense(dest=ReservoirPosition(position=4), volume_ul=0.5),
+    Aspirate(source=ReservoirPosition(position=3), volume_ul=100, liquid="Wash Buffer"),
+    Aspirate(source=PlateWells(wells=["A1", "A5", "A9", "A13"]), volume_ul=4e-3, step=0),
+    Aspirate(source=SolutionWaste(), volume_ul=1),
     Install(tips=[0, 1, 2, 3]),
     Eject(park=True),
     Trans(source=SlotRef(deck="main", slot="home"), dest=SlotRef(deck="main", slot="shaker")),
@@ -109,6 +115,22 @@ def test_labels_match_a_full_dump_for_every_compiled_command(record) -> None:
 ], ids=lambda c: c.op)
 def test_labels_match_a_full_dump_for_hand_made_commands(command) -> None:
     assert command_label(command) == _label_by_dump(command)
+
+
+_LOCATIONS = st.one_of(
+    st.builds(PlateWells, wells=st.lists(st.sampled_from(["A1", "B2", "P24", "AF48"]),
+                                         min_size=1, max_size=8)),
+    st.builds(ReservoirPosition, position=st.integers(1, 10_000)),
+    st.just(SolutionWaste()))
+_VOLUMES = st.floats(min_value=1e-9, max_value=1e9, allow_nan=False, allow_infinity=False)
+
+
+@given(where=_LOCATIONS, volume=_VOLUMES, liquid=st.text(max_size=20), above=st.booleans())
+def test_transfer_labels_match_a_full_dump(where, volume, liquid, above) -> None:
+    # ASPIRATE and DISPENSE have their own fast path (nearly every command of a plan).
+    for command in (Aspirate(source=where, volume_ul=volume, liquid=liquid),
+                    Dispense(dest=where, volume_ul=volume, above=above)):
+        assert command_label(command) == _label_by_dump(command)
 
 
 def test_the_reference_is_the_loops_own_parse_and_the_result_is_unchanged(monkeypatch) -> None:
@@ -213,3 +235,15 @@ def test_a_damaged_packed_value_is_one_clear_error() -> None:
 def test_every_bundled_yaml_table_loads_the_same_as_with_pyyamls_python_loader(path) -> None:
     text = (REPO / path).read_text("utf-8")
     assert safe_load(text) == yaml.load(text, Loader=yaml.SafeLoader)  # noqa: S506
+
+
+def test_the_command_listing_is_the_line_by_line_format(record) -> None:
+    from plateflow.loop.outputs import rule_trace
+
+    sequence = record.final.sequence
+    listing = rule_trace(record.final.protocol, sequence).splitlines()
+    start = listing.index(f"Commands ({len(sequence.commands)}; #, step, rule, command)") + 1
+    expected = [f"{i + 1:>5}  {'[-]' if c.step is None else f'[{c.step + 1}]':>5}  "
+                f"{c.rule or '-':<14} {_label_by_dump(c)}"
+                for i, c in enumerate(sequence.commands)]
+    assert listing[start:] == expected
