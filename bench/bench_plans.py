@@ -18,6 +18,7 @@ platform (the three robot exports and the bioforge reference robot), prints:
 
     python bench/bench_plans.py               # all cases
     python bench/bench_plans.py -k elisa96    # cases whose name contains elisa96
+    python bench/bench_plans.py -k elisa96 -i # and under each row, what each pause asks
 
 Figures are deterministic (no timing of this process): run it on main for the
 "before" table and on a branch for the "after" table.
@@ -36,6 +37,7 @@ from bench_cases import full_plate_elisa  # noqa: E402
 
 from plateflow.compile import compile_protocol  # noqa: E402
 from plateflow.errors import PlateflowError  # noqa: E402
+from plateflow.export.actions import MovePlate, Pause  # noqa: E402
 from plateflow.export.lowering import lower  # noqa: E402
 from plateflow.export.plan import prepare  # noqa: E402
 from plateflow.model.commands import CommandSequence, Wait  # noqa: E402
@@ -106,11 +108,16 @@ def measure(protocol: StructuredProtocol, layout: PlateLayout, platform_id: str)
         sequence = compile_protocol(protocol, layout, platform)
         result = simulate(sequence, platform)
         pauses = sum(1 for c in sequence.commands if c.op == "PAUSE")
+        asks = [f"pause: {c.message}" for c in sequence.commands  # type: ignore[attr-defined]
+                if c.op == "PAUSE"]
     else:
         plan = prepare(protocol, layout, platform_id)
         platform, sequence, result = plan.platform, plan.sequence, plan.simulation
         lowered, _ = lower(plan)
         pauses = len(lowered.pauses) + len(lowered.hand_moves)  # a move by hand stops it too
+        asks = [f"pause: {a.message}" if isinstance(a, Pause) else f"move by hand: {a.message}"
+                for a in lowered.actions
+                if isinstance(a, Pause) or (isinstance(a, MovePlate) and not a.gripper)]
     if not result.ok:
         raise PlateflowError(result.rejection.message() if result.rejection else "rejected")
     times = command_times(sequence, platform)
@@ -120,12 +127,15 @@ def measure(protocol: StructuredProtocol, layout: PlateLayout, platform_id: str)
     dry, well = longest_dry(result, times)
     return {"cmds": len(sequence.commands), "run": result.estimated_time_s,
             "pipetting": pipetting, "dry": dry, "dry_well": well,
-            "tips": sum(result.bill_of_materials.tips.values()), "pauses": pauses}
+            "tips": sum(result.bill_of_materials.tips.values()), "pauses": pauses,
+            "asks": asks}
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("-k", default="", help="only cases whose name contains this")
+    parser.add_argument("-i", "--interventions", action="store_true",
+                        help="list what each user intervention asks, under its row")
     args = parser.parse_args()
     header = (f"{'case':<22}{'platform':<20}{'cmds':>7}{'run':>17}{'pipetting':>17}"
               f"{'dry':>16}{'tips':>6}{'pauses':>7}")
@@ -144,6 +154,9 @@ def main() -> int:
             print(f"{name:<22}{platform_id:<20}{row['cmds']:>7}"
                   f"{format_duration(row['run']):>17}{format_duration(row['pipetting']):>17}"
                   f"{dry:>16}{row['tips']:>6}{row['pauses']:>7}")
+            if args.interventions:
+                for ask in row["asks"]:
+                    print(f"    - {ask}")
     return 0
 
 

@@ -147,6 +147,9 @@ class Pause(Action):
     """The robot waits for the user, who does what ``message`` says."""
 
     message: str
+    unlatch: str = ""
+    """A module the plate stands on whose latch opens for the pause (the user lifts the
+    plate off a heater-shaker and puts it back: ``"module:<name>"``), else empty."""
 
 
 @dataclass(frozen=True)

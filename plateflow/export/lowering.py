@@ -21,6 +21,7 @@ from plateflow.export.actions import PLATE, Lowered, ReadSpec
 from plateflow.export.handling import DEFAULT_KIND, EMPTYING, handling_table
 from plateflow.export.plan import Plan, head_channels
 from plateflow.export.tips import TipCursor, plan_racks
+from plateflow.export.trips import merge_trips
 from plateflow.model import commands as cmd
 from plateflow.model.backend import ModulePlacement, PipetteSpec
 from plateflow.model.protocol import InstrumentStep
@@ -63,7 +64,7 @@ class _Lowering:
         self.channels = head_channels(plan.sequence)
         home = plan.platform.home
         self.home_deck = home.deck
-        self.plate_at = self._target(home)
+        self.plate_at = self.home_target = self._target(home)
         self.levels: dict[tuple[str, str], float] = {}
         self.capacity: dict[tuple[str, str], float] = {}
         self.heating: str | None = None
@@ -76,6 +77,9 @@ class _Lowering:
         """Compiler tip indices -> (rack, spots) they were picked up from (for parking)."""
         self.cursors = self._plan_tips()
         self._fill_sources()
+        module = self._module(self.plate_at)
+        if module is not None:  # the plate's home is a module (the heater-shaker): load it
+            self.out.modules_used.add(module[0])
 
     # --- set-up ---------------------------------------------------------------------------
 
@@ -231,6 +235,7 @@ class _Lowering:
                                        text=describe_step(step, protocol.instrument[step])))
             self._lower(index, command)
         self._preheat()
+        merge_trips(self.out, self.home_target)
         return self.out
 
     def _preheat(self) -> None:
@@ -447,7 +452,11 @@ class _Lowering:
     def _check_here(self, c: cmd.BaseModel, index: int) -> None:
         # plateflow's simulator already refuses pipetting off the pipetting slot; the
         # lowering re-checks so that a mapping error in a platform file is caught here.
-        if self.plate_at == OFFDECK or self._module(self.plate_at) is not None:
+        on_module = self._module(self.plate_at) is not None
+        # A pipettable module home (the heater-shaker, latched): only while it stands still.
+        at_home = self.plate_at == self.home_target and self.shaking is None and (
+            self.plan.platform.require_slot(self.plan.platform.home).pipettable)
+        if self.plate_at == OFFDECK or (on_module and not at_home):
             raise self.fail(c, index, f"the plate is at {self.plate_at}, not where the "
                             "pipettes reach it")
 
@@ -467,9 +476,10 @@ class _Lowering:
         elif target == OFFDECK:
             message = f"Take the plate off the robot to: {self._fixture(ref)}."
         elif self.plate_at == OFFDECK:
-            message = f"Put the plate back on the robot: {self._fixture(ref)} ({target})."
+            message = (f"Put the plate back on the robot: {self._fixture(ref)} "
+                       f"({self._place(target)}).")
         else:
-            message = f"Move the plate to: {self._fixture(ref)} ({target})."
+            message = f"Move the plate to: {self._fixture(ref)} ({self._place(target)})."
         self.emit(act.MovePlate(step=step, rule=rule, target=target, gripper=not manual,
                                 message=message if manual else "",
                                 prepare_read=self.read_on_deck.get(index)))
@@ -477,6 +487,11 @@ class _Lowering:
         if module is not None:
             self.out.modules_used.add(module[0])
         self.plate_at = target
+
+    def _place(self, target: str) -> str:
+        """A target as the user finds it: a module by its deck slot (``slot 10``)."""
+        module = self._module(target)
+        return f"slot {module[1].location}" if module is not None else target
 
     def _heat(self, c: cmd.TempPlateOn, index: int, celsius: float) -> None:
         module = self._module(self.plate_at)

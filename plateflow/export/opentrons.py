@@ -128,8 +128,15 @@ class _Writer:
         if backend.trash:
             self.line(f"protocol.load_trash_bin({literal(backend.trash)})")
         plate = backend.plates[self.plan.layout.plate.size]
-        self.line(f"plate = protocol.load_labware({literal(plate.load_name)}, "
-                  f"{literal(plate.location)}, label={literal(plate.label or 'sample plate')})")
+        home = backend.slots.get(self.plan.platform.home.slot, "")
+        # On a module for the whole run (the heater-shaker): loaded onto it, not its slot.
+        label = literal(plate.label or 'sample plate')
+        if home.startswith("module:"):
+            self.line(f"plate = {self.target(home)}.load_labware({literal(plate.load_name)}, "
+                      f"label={label})")
+        else:
+            self.line(f"plate = protocol.load_labware({literal(plate.load_name)}, "
+                      f"{literal(plate.location)}, label={label})")
         if self.lowered.lid_moves:  # the gripper puts it on and takes it off (API 2.23)
             lid = backend.lids[self.plan.layout.plate.size]
             self.line(f"protocol.load_lid_stack({literal(lid.load_name)}, "
@@ -208,6 +215,15 @@ class _Writer:
             module = self.backend.modules[name]
             return f"{self.modules[name]}_adapter" if module.adapter else self.modules[name]
         return literal(target)
+
+    def latch(self, target: str) -> str:
+        """The script variable of the heater-shaker at ``target``, else empty."""
+        if not target.startswith("module:"):
+            return ""
+        name = target[len("module:"):]
+        if _module_kind(self.backend.modules[name].load_name) != "heater_shaker":
+            return ""
+        return self.modules[name]
 
     def move(self, action: act.MovePlate, current: str) -> None:
         before, after = [], []
@@ -307,7 +323,12 @@ class _Writer:
         elif isinstance(a, act.Delay):
             self.line(f"protocol.delay(seconds={number(a.seconds)}, msg={literal(a.message)})")
         elif isinstance(a, act.Pause):
+            latch = self.latch(a.unlatch)
+            if latch:  # the user lifts the plate off the heater-shaker and puts it back
+                self.line(f"{latch}.open_labware_latch()")
             self.line(f"protocol.pause({literal(a.message)})")
+            if latch:
+                self.line(f"{latch}.close_labware_latch()")
         elif isinstance(a, act.MoveLid):
             spot = literal(self.backend.lids[self.plan.layout.plate.size].location)
             if a.on:

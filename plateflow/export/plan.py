@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from plateflow.compile import compile_protocol
+from plateflow.compile.home import plate_home
 from plateflow.errors import CompileError, PlatformError, SimulationError
 from plateflow.model.backend import BackendSpec, PipetteSet
 from plateflow.model.commands import (
@@ -294,6 +295,7 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
         raise PlatformError(
             f"platform {base.id} has no {layout.plate.size}-well plate labware (it knows "
             f"{', '.join(str(s) for s in sorted(backend.plates))}-well plates)")
+    base = plate_home(protocol, base)  # on the heater-shaker for the whole run, where it pays
     too_small: tuple[float, int | None, PipetteSet] | None = None
     candidates: list[tuple[PipetteSet, Platform, StructuredProtocol, CommandSequence,
                            list[str], SimulationResult]] = []
@@ -348,7 +350,7 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
     every liquid an 8-channel pipette draws sits in a trough; the digest stays the
     stored one.  Raises a PlateflowError naming why no set fits.
     """
-    base = load_export_platform(platform_spec)
+    base = plate_home(protocol, load_export_platform(platform_spec))  # as it was compiled
     backend = base.backend
     assert backend is not None
     if sequence.platform != base.id:

@@ -19,6 +19,11 @@ def deck_lines(plan: Plan, lowered: Lowered) -> list[str]:
     backend = plan.backend
     plate = backend.plates[plan.layout.plate.size]
     rows = [(plate.location, f"{plate.label or 'sample plate'} ({plate.load_name})")]
+    home = backend.slots.get(plan.platform.home.slot, "")
+    if home.startswith("module:"):  # on the heater-shaker for the whole run
+        module = backend.modules[home[len("module:"):]]
+        rows = [(module.location, f"{plate.label or 'sample plate'} ({plate.load_name}) on "
+                 f"the {module.load_name}, for the whole run")]
     for key, placement in backend.labware.items():
         if key in lowered.labware_used or placement.location.startswith("rails:"):
             rows.append((placement.location, f"{placement.label or key} ({placement.load_name})"))

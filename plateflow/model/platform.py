@@ -204,6 +204,12 @@ class WalkAway(BaseModel):
         default=None, gt=0,
         description="Incubations at least this long (overnight) are covered against "
         "evaporation when the text says nothing about a lid.")
+    plate_on_shaker: bool = Field(
+        default=False,
+        description="A run with a shaken incubation keeps the plate on the shaker module "
+        "from start to end and pipettes into it there (a heater-shaker allows pipetting "
+        "when latched and not shaking), so shaking needs no plate move by hand. The "
+        "shaker's slot must be marked pipettable.")
 
 
 class Modules(BaseModel):

@@ -19,7 +19,7 @@ decks:
       - {name: tip_rack,          number: 7,  fixture: "Tip rack (in front of the Heater-Shaker: tip racks only)"}
       - {name: tubes_a,           number: 8,  fixture: "24-tube rack 1.5 mL (positions 14-37)"}
       - {name: tip_rack_2,        number: 9,  fixture: Tip rack}
-      - {name: shaker,            number: 10, fixture: "Heater-Shaker (universal flat adapter)", holds_plate: true}
+      - {name: shaker,            number: 10, fixture: "Heater-Shaker (universal flat adapter)", holds_plate: true, pipettable: true}
       - {name: keep_clear,        number: 11, fixture: "Empty (beside the Heater-Shaker)"}
       - {name: tip_waste,         number: 12, fixture: Fixed trash}
       - {name: lid_holder,        number: 0,  fixture: "Bench beside the robot (lids)"}
@@ -79,6 +79,9 @@ solution_waste_capacity_ul: 2000000   # emptied at pauses, see above
 walk_away:
   room_temperature_on_deck: true
   cover_after_s: 28800
+  # A run with a shaken incubation keeps the plate on the Heater-Shaker from start to end
+  # and pipettes into it there (latched, not shaking): no move by hand onto it and back.
+  plate_on_shaker: true
 
 modules:
   heating_plate: {min_c: 4, max_c: 95, slot: {deck: main, slot: heating_plate}}

@@ -55,13 +55,18 @@ def test_with_a_gripper_the_lid_is_listed_as_opaque():
                for x in deck_lines(plan, lowered))
 
 
-def test_plate_moves_by_hand_count_as_pauses_in_the_header():
+def test_the_bench_read_is_one_trip_counted_once_in_the_header():
     from plateflow.export.report import plan_lines
 
     plan = plan_for("opentrons-ot2")
     lowered, _ = lower(plan)
-    assert lowered.hand_moves  # the OT-2 has no gripper: the read is on the bench
+    # Lid, plate off, read, plate back: the robot does nothing between them, one stop.
+    trip = [p for p in lowered.pauses if "Read the plate on your plate reader" in p]
+    assert len(trip) == 1
+    assert trip[0].index("Take the plate off the robot") < trip[0].index("Read the plate") \
+        < trip[0].index("Put the plate back on the robot")
+    assert not lowered.hand_moves  # the plate ends where it was: no move in the script
     line = plan_lines(plan, lowered)[-1]
     total = len(lowered.pauses) + len(lowered.hand_moves)
     assert line.startswith(f"The run pauses {total} time(s) for the user (")
-    assert f"{len(lowered.hand_moves)} plate move by hand" in line
+    assert "1 read" in line and "plate move" in line

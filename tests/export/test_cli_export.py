@@ -86,7 +86,9 @@ def test_the_pylabrobot_script_runs_standalone_on_the_simulating_backend(tmp_pat
                          timeout=120, stdin=subprocess.DEVNULL)
     assert run.returncode == 0, run.stderr[-2000:]
     assert "Dispensing" in run.stdout
-    assert "PAUSE: Take the lid off the plate. Then: Read the plate on your plate reader" in (
+    # The bench read is one trip: lid, plate off, read, plate back in one pause.
+    assert "PAUSE: Put the lid on the plate. Then: Take the plate off the robot." in run.stdout
+    assert "Take the lid off the plate. Then: Read the plate on your plate reader" in (
         run.stdout)
     assert "(waiting 7200 s: skipped in simulation)" in run.stdout
 

@@ -92,16 +92,18 @@ def test_eight_channel_groups_land_on_every_second_row_of_a_384_plate():
 READ_450 = {"op": "read", "wavelength_nm": 450}
 
 
-def test_a_read_on_the_ot2_is_a_pause_with_the_plate_carried_off_deck():
+def test_a_read_on_the_ot2_is_one_pause_with_the_plate_carried_off_deck_and_back():
     result = build_export(protocol({"op": "dispense", "reagent": "dye", "volume_ul": 50},
                                    READ_450), default_layout(), "opentrons-ot2")
     assert not actions_of(result, act.Read)
-    assert any("Read the plate on your plate reader: absorbance at 450 nm" in p
-               for p in result.lowered.pauses)
-    moves = actions_of(result, act.MovePlate)
-    assert [m.target for m in moves] == ["offdeck", "2"]
-    assert not any(m.gripper for m in moves)
-    assert "protocol_api.OFF_DECK" in result.script
+    trip = [p for p in result.lowered.pauses
+            if "Read the plate on your plate reader: absorbance at 450 nm" in p]
+    assert len(trip) == 1 and len(result.lowered.pauses) == 1
+    assert "Take the plate off the robot" in trip[0]
+    assert trip[0].endswith("Put the plate back on the robot: Sample plate (2).")
+    # Off the deck and back to its slot by the user in that one stop: no move in the script.
+    assert not actions_of(result, act.MovePlate)
+    assert "protocol_api.OFF_DECK" not in result.script
 
 
 def test_the_flex_reads_450_nm_on_its_absorbance_reader_with_the_gripper():

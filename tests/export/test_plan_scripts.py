@@ -48,7 +48,8 @@ def ot2():
 def test_the_ot2_full_plate_elisa_meets_the_walk_away_targets(ot2):
     simulation = ot2.plan.simulation
     assert simulation.longest_empty_s <= 5 * 60
-    assert len(ot2.lowered.pauses) <= 3
+    # Every stop counts: pauses and plate moves by hand (the plate stays on the shaker).
+    assert len(ot2.lowered.pauses) + len(ot2.lowered.hand_moves) <= 3
     durations = ot2.plan.platform.durations_s
     pipetting = sum(durations.get(c.op, 0.0) for c in ot2.plan.sequence.commands
                     if c.op in {"ASPIRATE", "DISPENSE", "MIX", "INSTALL", "EJECT"})

@@ -1,0 +1,107 @@
+"""The user's trips to a robot without a gripper: one stop for requests that follow each other."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.export import actions as act
+from plateflow.export import build_export
+from plateflow.export.trips import merge_trips
+from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
+from plateflow.model.protocol import StructuredProtocol
+
+ROWS = "ABCDEFGH"
+
+
+def pause(text: str) -> act.Pause:
+    return act.Pause(step=0, rule="r", message=text)
+
+
+def by_hand(target: str, text: str) -> act.MovePlate:
+    return act.MovePlate(step=0, rule="r", target=target, gripper=False, message=text)
+
+
+DELAY = act.Delay(step=0, rule="r", seconds=60)
+
+
+def merged(*actions: act.Action, start: str = "2") -> act.Lowered:
+    lowered = act.Lowered(actions=list(actions))
+    merge_trips(lowered, start)
+    return lowered
+
+
+def test_a_chain_that_brings_the_plate_back_is_one_pause_naming_every_request_in_order():
+    lowered = merged(DELAY, pause("Put the lid on the plate."),
+                     by_hand("offdeck", "Take the plate off the robot."),
+                     pause("Read the plate."), by_hand("2", "Put the plate back."), DELAY)
+    assert lowered.pauses == ["Put the lid on the plate. Then: Take the plate off the robot. "
+                              "Then: Read the plate. Then: Put the plate back."]
+    assert not lowered.hand_moves
+    assert [type(a) for a in lowered.actions] == [act.Delay, act.Pause, act.Delay]
+    assert lowered.actions[1].unlatch == ""  # a deck slot: nothing to unlatch
+
+
+def test_a_trip_from_a_module_opens_its_latch():
+    lowered = merged(by_hand("offdeck", "Off."), by_hand("module:shaker", "Back."),
+                     start="module:shaker")
+    assert lowered.actions == [act.Pause(step=0, rule="r", message="Off. Then: Back.",
+                                         unlatch="module:shaker")]
+
+
+def test_a_chain_that_leaves_the_plate_elsewhere_keeps_its_move():
+    lowered = merged(pause("Lid on."), pause("Label the plate."),
+                     by_hand("module:heating_plate", "Move the plate to the module."))
+    assert lowered.pauses == ["Lid on. Then: Label the plate."]
+    assert lowered.hand_moves == ["Move the plate to the module."]
+
+
+def test_requests_with_robot_work_between_them_stay_separate_stops():
+    lowered = merged(by_hand("offdeck", "Off."), DELAY, by_hand("2", "Back."),
+                     pause("Load the substrate."), DELAY, pause("Lid on."))
+    # The plate stays off the deck while the robot waits, so both moves are in the script.
+    assert lowered.hand_moves == ["Off.", "Back."]
+    assert lowered.pauses == ["Load the substrate.", "Lid on."]
+
+
+def full_plate_elisa() -> tuple[StructuredProtocol, PlateLayout]:
+    wells = [WellAssignment(well=f"{r}{c}", role=WellRole.CALIBRANT, level=i + 1)
+             for i, r in enumerate(ROWS) for c in (1, 2)]
+    wells += [WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
+                             sample=f"S{(c - 3) * 4 + i // 2 + 1}")
+              for c in range(3, 13) for i, r in enumerate(ROWS)]
+    wash = {"op": "wash", "repeats": 3, "volume_ul": 300}
+    protocol = StructuredProtocol.model_validate({"kit_title": "Shaken ELISA", "instrument": [
+        {"op": "dispense", "reagent": "sample", "from_layout": True, "volume_ul": 100},
+        {"op": "incubate", "duration_s": 3600, "temperature_c": 37, "shake_rpm": 500}, wash,
+        {"op": "dispense", "reagent": "detection antibody", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 1800, "shake_rpm": 400}, wash,
+        {"op": "dispense", "reagent": "TMB substrate", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 900, "dark": True},
+        {"op": "dispense", "reagent": "stop solution", "volume_ul": 50},
+        {"op": "read", "wavelength_nm": 450}]})
+    return protocol, PlateLayout(wells=wells, name="full plate")
+
+
+@pytest.fixture(scope="module")
+def ot2():
+    return build_export(*full_plate_elisa(), "opentrons-ot2")
+
+
+def test_the_shaken_ot2_elisa_stays_on_the_heater_shaker_and_stops_only_where_needed(ot2):
+    lowered = ot2.lowered
+    assert not lowered.hand_moves  # two shaken incubations, no plate moved onto a module
+    # Substrate loaded in the dark, the opaque cover on and off around the dark incubation
+    # (the robot pipettes the stop solution), the bench read: each needs the user.
+    assert len(lowered.pauses) == 4
+    assert lowered.pauses[0].startswith("Load TMB substrate")
+    assert "opaque lid or aluminium foil" in lowered.pauses[1]
+    assert lowered.pauses[2] == "Take the lid off the plate."
+    assert "Read the plate on your plate reader" in lowered.pauses[3]
+    script = ot2.script
+    assert "plate = shaker_adapter.load_labware(" in script
+    # Pipetting into the plate only latched; the user lifts it off unlatched at the read.
+    read = script.index("Read the plate on your plate reader")
+    assert script.rindex("shaker.open_labware_latch()", 0, read) > script.rindex(
+        "shaker.close_labware_latch()", 0, read)
+    assert "shaker.close_labware_latch()" in script[read:]
+    assert "The run pauses 4 time(s) for the user" in script
