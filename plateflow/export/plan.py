@@ -350,7 +350,8 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
     every liquid an 8-channel pipette draws sits in a trough; the digest stays the
     stored one.  Raises a PlateflowError naming why no set fits.
     """
-    base = plate_home(protocol, load_export_platform(platform_spec))  # as it was compiled
+    loaded = load_export_platform(platform_spec)
+    base = plate_home(protocol, loaded)
     backend = base.backend
     assert backend is not None
     if sequence.platform != base.id:
@@ -361,8 +362,11 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
     reasons: list[str] = []
     sets = [p for p in backend.pipette_sets if p.label == sequence.pipettes] or \
         backend.pipette_sets  # the set the plan was made for, when it says
-    for pipettes in sets:
-        platform = with_pipettes(base, pipettes)
+    # The plate's home as the export plans it first; a sequence compiled on the platform
+    # file as it is (``plateflow compile``) starts the plate at the file's own home.
+    homes = [base] if base is loaded else [base, loaded]
+    for home, pipettes in ((h, p) for h in homes for p in sets):
+        platform = with_pipettes(home, pipettes)
         small = _too_small(sequence, pipettes)
         if small is not None:
             reasons.append(f"{pipettes.label}: {small[0]:g} µL is below its minimum")

@@ -105,3 +105,19 @@ def test_the_shaken_ot2_elisa_stays_on_the_heater_shaker_and_stops_only_where_ne
         "shaker.close_labware_latch()", 0, read)
     assert "shaker.close_labware_latch()" in script[read:]
     assert "The run pauses 4 time(s) for the user" in script
+
+
+def test_a_stored_plan_is_lowered_with_the_plate_home_it_was_compiled_for():
+    from plateflow.compile import compile_protocol
+    from plateflow.export.plan import plan_from_sequence, prepare
+    from plateflow.model.platform import load_platform
+
+    protocol, layout = full_plate_elisa()
+    planned = prepare(protocol, layout, "opentrons-ot2")  # as translate and export plan it
+    stored = plan_from_sequence(planned.protocol, layout, "opentrons-ot2", planned.sequence)
+    assert stored.platform.home.slot == "shaker"
+    assert stored.sequence.digest() == planned.sequence.digest()
+    # Compiled on the platform file as it is (plateflow compile): the plate starts in slot 2.
+    raw = compile_protocol(protocol, layout, load_platform("opentrons-ot2"))
+    assert plan_from_sequence(protocol, layout, "opentrons-ot2", raw).platform.home.slot == (
+        "sample_plate")
