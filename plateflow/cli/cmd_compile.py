@@ -224,7 +224,10 @@ def simulate_command(
         raise InputError(f"{commands}: the sequence was compiled for platform "
                          f"{sequence.platform!r}, which is not bundled ("
                          f"{', '.join(bundled_platforms())}): pass --platform with its YAML file")
-    robot = load_platform(platform or sequence.platform)
+    from plateflow.compile.home import home_of
+
+    # Where the plate lived when it was compiled (on the OT-2's heater-shaker for a shaken run).
+    robot = home_of(sequence, load_platform(platform or sequence.platform))
     result = simulate(sequence, robot)
     if as_json:
         typer.echo(result.model_dump_json(indent=1))

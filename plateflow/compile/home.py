@@ -12,6 +12,7 @@ the platform's own home.
 
 from __future__ import annotations
 
+from plateflow.model.commands import CommandSequence, Put, ShakeOn, Trans
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import IncubateStep, ShakeStep, StructuredProtocol
 
@@ -36,10 +37,36 @@ def plate_home(protocol: StructuredProtocol, platform: Platform) -> Platform:
     Returns ``platform`` itself when nothing changes (the compiler, simulator and every
     export then see one and the same platform).
     """
-    shaker = platform.modules.shaker.slot
-    if (not platform.walk_away.plate_on_shaker or platform.home == shaker
-            or not platform.require_slot(shaker).pipettable or not shaken(protocol)):
+    if not _may_live_on_shaker(platform) or not shaken(protocol):
         return platform
+    return _on_shaker(platform)
+
+
+def home_of(sequence: CommandSequence, platform: Platform) -> Platform:
+    """``platform`` with the home ``sequence`` was compiled for (no protocol at hand).
+
+    A sequence that starts the shaker before any move onto it was compiled with the plate
+    living on the shaker (:func:`plate_home`); any other keeps the platform's home.
+    """
+    if not _may_live_on_shaker(platform):
+        return platform
+    shaker = platform.modules.shaker.slot
+    for command in sequence.commands:
+        if isinstance(command, Trans | Put) and command.dest == shaker:
+            return platform
+        if isinstance(command, ShakeOn):
+            return _on_shaker(platform)
+    return platform
+
+
+def _may_live_on_shaker(platform: Platform) -> bool:
+    shaker = platform.modules.shaker.slot
+    return (platform.walk_away.plate_on_shaker and platform.home != shaker
+            and platform.require_slot(shaker).pipettable)
+
+
+def _on_shaker(platform: Platform) -> Platform:
+    shaker = platform.modules.shaker.slot
     transporter = platform.handlers.plate_transporter
     exchange = [shaker if ref.deck == shaker.deck else ref for ref in transporter.exchange]
     handlers = platform.handlers.model_copy(update={

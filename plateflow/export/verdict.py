@@ -24,7 +24,7 @@ def judge(plan: Plan) -> Verdict:
     validator = SymbolicValidator(plan.platform, reference=lambda _text: None, assay="generic")
     subject = Subject(text=render_tagged(plan.protocol), layout=plan.layout,
                       protocol=plan.protocol, sequence=plan.sequence,
-                      simulation=plan.simulation)
+                      simulation=plan.simulation, platform=plan.platform)
     verdict = validator.validate(subject)
     # The rendered text is no source: what it would say about sentences is about itself.
     kept = [f for f in verdict.findings if not (f.check or "").startswith("source.")]

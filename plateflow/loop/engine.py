@@ -242,7 +242,8 @@ class _Loop:
         # 4. validate
         started = time.perf_counter()
         subject = Subject(text=self.text, layout=self.layout, protocol=attempt.protocol,
-                          sequence=attempt.sequence, simulation=attempt.simulation)
+                          sequence=attempt.sequence, simulation=attempt.simulation,
+                          platform=self.mounted)  # checked on the plan the export lowers
         verdict = self.symbolic.validate(subject)
         stop = False
         if self.llm_validator is not None:

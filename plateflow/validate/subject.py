@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from typing import Protocol, runtime_checkable
 
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout
+from plateflow.model.platform import Platform
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.findings import Verdict
@@ -26,6 +27,10 @@ class Subject(BaseModel):
     protocol: StructuredProtocol | None = None
     sequence: CommandSequence
     simulation: SimulationResult
+    platform: Platform | None = Field(default=None, exclude=True)
+    """The platform the plan was made and simulated for (a robot's, with the pipettes it
+    mounts and the plate's home for the run), so that the checks on its clock and its
+    moves judge the plan the export lowers; None: the validator's own platform."""
 
 
 @runtime_checkable

@@ -130,9 +130,12 @@ class SymbolicValidator:
             findings += _uncompiled_steps(protocol, subject)
         elif reference is not None:
             findings += check_command_coverage(subject.text, reference, subject.sequence)
-        findings += check_command_order(subject.sequence, self.platform, protocol)
-        findings += check_limits(protocol, subject.sequence, self.platform)
-        findings += check_time_limits(protocol, subject.sequence, self.platform)
+        # The plan's own platform where the subject names it (a robot's plan: its pipettes,
+        # the plate's home), so the clock and the moves checked are the exported ones.
+        platform = subject.platform or self.platform
+        findings += check_command_order(subject.sequence, platform, protocol)
+        findings += check_limits(protocol, subject.sequence, platform)
+        findings += check_time_limits(protocol, subject.sequence, platform)
         findings += simulation_findings(subject.simulation)
         family = self.family(subject.text)
         notes.append(f"assay family: {family.name}"

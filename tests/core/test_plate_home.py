@@ -68,3 +68,17 @@ def test_a_platform_without_the_walk_away_setting_keeps_its_home():
     for name in ("opentrons-flex", "bioforge"):
         platform = load_platform(name)
         assert plate_home(run, platform) is platform
+
+
+def test_a_sequence_tells_which_home_it_was_compiled_for():
+    from plateflow.compile.home import home_of
+
+    ot2 = load_platform("opentrons-ot2")
+    run = protocol(ADD, SHAKEN[1], WASH, READ)
+    on_shaker = compile_protocol(run, LAYOUT, plate_home(run, ot2))
+    assert home_of(on_shaker, ot2).home == SHAKER
+    assert simulate(on_shaker, home_of(on_shaker, ot2)).ok
+    # Compiled on the file as it is: the plate is moved onto the shaker, home stays slot 2.
+    moved = compile_protocol(run, LAYOUT, ot2)
+    assert home_of(moved, ot2) is ot2
+    assert simulate(moved, ot2).ok
