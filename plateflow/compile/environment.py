@@ -26,6 +26,7 @@ from __future__ import annotations
 from plateflow.compile import rules
 from plateflow.compile.care import cover_in_the_dark
 from plateflow.compile.context import CompileContext
+from plateflow.compile.home import note_home
 from plateflow.compile.incubator import in_the_incubator
 from plateflow.compile.limits import LIMIT_SOURCE, Limits, choose, within
 from plateflow.compile.limits import stated as stated_text
@@ -88,6 +89,7 @@ def _shake(ctx: CompileContext, seconds: float, rpm: float, wait_rule: str,
            temperature: float | None = None) -> None:
     home = ctx.plate_at
     assert home is not None
+    note_home(ctx)
     move_plate(ctx, ctx.platform.modules.shaker.slot)
     ctx.emit(ShakeOn, rules.SHAKE, speed_rpm=rpm, temperature_c=temperature)
     ctx.emit(Wait, wait_rule, seconds=seconds)

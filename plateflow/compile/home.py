@@ -12,9 +12,14 @@ the platform's own home.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from plateflow.model.commands import CommandSequence, Put, ShakeOn, Trans
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import IncubateStep, ShakeStep, StructuredProtocol
+
+if TYPE_CHECKING:
+    from plateflow.compile.context import CompileContext
 
 
 def shaken(protocol: StructuredProtocol) -> bool:
@@ -72,3 +77,22 @@ def _on_shaker(platform: Platform) -> Platform:
     handlers = platform.handlers.model_copy(update={
         "plate_transporter": transporter.model_copy(update={"exchange": exchange})})
     return platform.model_copy(update={"home": shaker, "handlers": handlers})
+
+
+def note_home(ctx: CompileContext) -> None:
+    """Say once, at the first shaken step, that the plate lives on the shaker for the run.
+
+    The user must put the plate there before the run (the script's deck map says so), and
+    whoever reads the command listing sees why no move comes before the shaking.
+    """
+    platform = ctx.platform
+    shaker = platform.modules.shaker.slot
+    if platform.home != shaker or not platform.walk_away.plate_on_shaker:
+        return
+    if any(a.parameter == "plate_home" for a in ctx.assumptions):
+        return
+    fixture = platform.require_slot(shaker).fixture or shaker.slot
+    ctx.assume("plate_home", shaker.slot, "",
+               f"the plate stays on the {fixture} from the start to the end of the run and is "
+               "pipetted there (latched, not shaking): no move by hand onto it and back "
+               "(platform walk-away setting)")

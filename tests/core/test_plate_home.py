@@ -48,6 +48,11 @@ def test_a_run_that_shakes_keeps_the_plate_on_the_heater_shaker(step):
     assert all(c.step == 3 for c in moves)
     assert not any(c.op == "TRANS" and c.dest == SlotRef(deck="main", slot="sample_plate")
                    for c in sequence.commands)
+    # Said once, where the listing and the review show assumptions: the plate's place.
+    said = [a for a in sequence.assumptions if a.parameter == "plate_home"]
+    assert len(said) == 1 and "Heater-Shaker" in said[0].message
+    assert not any(a.parameter == "plate_home" for a in compile_protocol(run, LAYOUT, ot2)
+                   .assumptions)
 
 
 @pytest.mark.parametrize("steps", [
