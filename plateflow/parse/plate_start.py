@@ -46,7 +46,8 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     passive = _alternation(table["past_passive"])
     return {
         "cells": words("cells"), "prior": words("prior"), "state": words("state_verbs"),
-        "media": words("media"), "coated": words("coated"), "by_hand": words("by_hand"),
+        "media": words("media"), "coated": words("coated"), "coated_past": words("coated_past"),
+        "by_hand": words("by_hand"),
         "before_run": words("before_run"),
         "seed": re.compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
         # "were seeded", "have been plated", "had previously been grown": done already
@@ -108,7 +109,8 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
         return None  # "cells were grown in T75 flasks": bench work, not the plate
     plate = bool(PLATE_RE.search(text))
     prior = bool(pat["prior"].search(text))
-    if pat["coated"].search(text) and (plate or re.search(r"\bcoated\s+with\b", text, re.I)):
+    coated = pat["coated"].search(text) or (prior and pat["coated_past"].search(text))
+    if coated and (plate or re.search(r"\bcoated\s+with\b", text, re.I)):
         coat = _COATED_WITH.search(text) or _COATED_NOUN.search(text)
         what = " ".join(coat.group("what").split()) if coat else ""
         if re.search(r"\d+-?\s?wells?\b|\bwells?\b|\bstrips?\b|\bplates?\b", what, re.I):

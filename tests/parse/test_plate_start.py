@@ -139,3 +139,15 @@ def test_structured_txt_reads_back_as_the_same_start(start):
     assert {f: getattr(back, f) for f in fields} == {f: getattr(start, f) for f in fields}
     protocol = StructuredProtocol(plate_start=[start], instrument=[RemoveStep()])
     assert f"- {start.describe()}" in render_tagged(protocol)
+
+
+@pytest.mark.parametrize("sentence", [
+    "Plates were coated overnight at 4 °C with 100 µL per well of capture antibody.",
+    "The microplate was coated with 50 µL of 2 µg/mL streptavidin for 2 h at 37 °C.",
+    "Wells were coated with antigen (1 µg/mL in carbonate buffer, 100 µL) for 1 h.",
+])
+def test_a_methods_section_coating_in_the_past_tense_is_a_step(sentence):
+    # a methods section tells its own steps in the past tense: no prior word, no start
+    assert read_start(sentence) is None
+    steps = parse_protocol("Methods\n\n" + sentence).instrument
+    assert any(isinstance(s, DispenseStep) for s in steps)

@@ -28,7 +28,11 @@ media: [complete growth medium, complete culture medium, complete medium, growth
 
 # A plate that comes coated (or coated and blocked) before the run.
 coated: [pre-coated, precoated, pre coated, pre-blocked, preblocked, coated and blocked,
-         were coated, was coated, has been coated, have been coated, already coated]
+         has been coated, have been coated, already coated]
+
+# A plain past tense is a start only with a word of the prior list: a methods section tells
+# its own steps in the past tense ("plates were coated overnight with 100 µL of antibody").
+coated_past: [were coated, was coated]
 
 # A person pipettes into the plate before the robot runs.
 by_hand: [by hand, manually]
