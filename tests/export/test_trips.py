@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from plateflow.export import actions as act
 from plateflow.export import build_export
@@ -121,3 +123,32 @@ def test_a_stored_plan_is_lowered_with_the_plate_home_it_was_compiled_for():
     raw = compile_protocol(protocol, layout, load_platform("opentrons-ot2"))
     assert plan_from_sequence(protocol, layout, "opentrons-ot2", raw).platform.home.slot == (
         "sample_plate")
+
+
+_TARGETS = ("2", "offdeck", "module:shaker")
+_ACTIONS = st.one_of(
+    st.builds(lambda n: pause(f"Request {n}."), st.integers(0, 99)),
+    st.builds(lambda t, n: by_hand(t, f"Move {n}."), st.sampled_from(_TARGETS),
+              st.integers(0, 99)),
+    st.just(DELAY),
+    st.builds(lambda n: act.StepHeader(step=n, text=f"Step {n}"), st.integers(0, 9)),
+)
+
+
+@given(st.lists(_ACTIONS, max_size=14), st.sampled_from(_TARGETS))
+def test_merging_drops_no_request_and_never_adds_a_stop(actions, start):
+    before = merged(*actions, start=start)  # counted as the lowering does
+    plain = act.Lowered(actions=list(actions))
+    stops = sum(1 for a in actions if isinstance(a, act.Pause)
+                or (isinstance(a, act.MovePlate) and not a.gripper))
+    assert len(before.pauses) + len(before.hand_moves) <= stops
+    said = " ".join(before.pauses + before.hand_moves)
+    for a in plain.actions:
+        if isinstance(a, act.Pause | act.MovePlate):
+            assert a.message in said
+    # The robot's own work is kept, in order; the plate ends where it ended before.
+    assert [a for a in before.actions if isinstance(a, act.Delay | act.StepHeader)] == [
+        a for a in actions if isinstance(a, act.Delay | act.StepHeader)]
+    moves = [a.target for a in actions if isinstance(a, act.MovePlate)]
+    kept = [a.target for a in before.actions if isinstance(a, act.MovePlate)]
+    assert (kept or [start])[-1] == (moves or [start])[-1]
