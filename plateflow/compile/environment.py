@@ -26,7 +26,7 @@ from __future__ import annotations
 from plateflow.compile import rules
 from plateflow.compile.care import cover_in_the_dark
 from plateflow.compile.context import CompileContext
-from plateflow.compile.home import note_home
+from plateflow.compile.home import heats_in_place, note_home
 from plateflow.compile.incubator import in_the_incubator
 from plateflow.compile.limits import LIMIT_SOURCE, Limits, choose, within
 from plateflow.compile.limits import stated as stated_text
@@ -217,6 +217,11 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
         lid_on(ctx)
     if temperature is None:
         ctx.emit(Wait, rules.INCUBATE, seconds=seconds)
+        return
+    if heats_in_place(ctx, temperature):  # the plate lives on the heated shaker
+        ctx.emit(TempPlateOn, rules.TEMPERATURE, temperature_c=temperature)
+        ctx.emit(Wait, rules.INCUBATE, seconds=seconds)
+        ctx.emit(TempPlateOff, rules.TEMPERATURE)
         return
     heater = ctx.platform.modules.heating_plate
     home = ctx.plate_at

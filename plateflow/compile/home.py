@@ -96,3 +96,26 @@ def note_home(ctx: CompileContext) -> None:
                f"the plate stays on the {fixture} from the start to the end of the run and is "
                "pipetted there (latched, not shaking): no move by hand onto it and back "
                "(platform walk-away setting)")
+
+
+def heats_in_place(ctx: CompileContext, celsius: float) -> bool:
+    """Whether an unshaken incubation at ``celsius`` runs on the shaker the plate lives on.
+
+    A heated shaker holds a temperature without shaking; when the plate lives on it
+    (:func:`plate_home`) and the temperature is within its range, moving the plate to the
+    temperature module and back would be two moves by hand for nothing.  Recorded as an
+    assumption, since the listing's TEMPPLATE_ON then heats the plate where it stands.
+    """
+    platform = ctx.platform
+    modules = platform.modules
+    shaker = modules.shaker.slot
+    span = modules.shaker.temperature_range(modules.heating_plate)
+    if (span is None or ctx.plate_at != shaker or platform.home != shaker
+            or not platform.walk_away.plate_on_shaker
+            or not span[0] - 1e-9 <= celsius <= span[1] + 1e-9):
+        return False
+    fixture = platform.require_slot(shaker).fixture or shaker.slot
+    ctx.assume("temperature_c", celsius, "°C",
+               f"{celsius:g} °C on the {fixture} the plate stands on, heated without shaking "
+               "(no move to the temperature module and back)")
+    return True

@@ -87,3 +87,21 @@ def test_a_sequence_tells_which_home_it_was_compiled_for():
     moved = compile_protocol(run, LAYOUT, ot2)
     assert home_of(moved, ot2) is ot2
     assert simulate(moved, ot2).ok
+
+
+@pytest.mark.parametrize(("celsius", "in_place"), [(37, True), (45, True), (4, False)])
+def test_a_heated_incubation_runs_on_the_heater_shaker_the_plate_lives_on(celsius, in_place):
+    ot2 = load_platform("opentrons-ot2")
+    run = protocol(ADD, SHAKEN[1], WASH, ADD | {"reagent": "detector"},
+                   {"op": "incubate", "duration_s": 1800, "temperature_c": celsius}, READ)
+    platform = plate_home(run, ot2)
+    sequence = compile_protocol(run, LAYOUT, platform)
+    assert simulate(sequence, platform).ok
+    to_module = [c for c in sequence.commands if isinstance(c, Trans) and c.step == 4]
+    said = [a for a in sequence.assumptions if a.step == 4 and "heated without shaking" in
+            a.message]
+    # Within the Heater-Shaker's 37-95 °C it heats where the plate stands; 4 °C needs the
+    # temperature module, so the plate goes there and back (moves by hand on the OT-2).
+    assert (not to_module and len(said) == 1) if in_place else (len(to_module) == 2
+                                                               and not said)
+    assert any(c.op == "TEMPPLATE_ON" and c.step == 4 for c in sequence.commands)

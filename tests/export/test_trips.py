@@ -152,3 +152,25 @@ def test_merging_drops_no_request_and_never_adds_a_stop(actions, start):
     moves = [a.target for a in actions if isinstance(a, act.MovePlate)]
     kept = [a.target for a in before.actions if isinstance(a, act.MovePlate)]
     assert (kept or [start])[-1] == (moves or [start])[-1]
+
+
+@pytest.mark.robots
+def test_pipetting_and_heating_on_the_heater_shaker_pass_opentrons_and_agree():
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
+                                               sample="pool")
+                                for r in ROWS for c in (1, 2)] + [
+        WellAssignment(well=w, role=WellRole.SAMPLE, sample="pool") for w in ("A3", "B3")])
+    protocol = StructuredProtocol.model_validate({"instrument": [
+        {"op": "dispense", "reagent": "conjugate", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 600, "shake_rpm": 500},
+        {"op": "wash", "repeats": 2, "volume_ul": 250},
+        {"op": "dispense", "reagent": "second antibody", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 1800, "temperature_c": 37},
+        {"op": "read", "wavelength_nm": 562}]})
+    result = build_export(protocol, layout, "opentrons-ot2", verify=True)
+    assert result.replay.differences == []
+    assert not result.lowered.hand_moves and len(result.lowered.pauses) == 1  # the read
+    script = result.script
+    assert "temperature module" not in script.lower()
+    assert "shaker.set_and_wait_for_temperature(37)" in script
+    assert script.index("shaker.deactivate_heater()") > script.index("delay(seconds=1800")
