@@ -20,6 +20,7 @@ from plateflow.parse.quantities import (
     find_volumes,
     find_wavelengths,
 )
+from plateflow.parse.read_cycles import cycle_steps, read_cycle
 from plateflow.parse.read_patterns import (
     _DECK_HOLD,
     _MODAL,
@@ -93,8 +94,10 @@ class ImplicitSteps:
                       or _READ_CUES.search(clause) or re.search(r"\bread", clause, re.I)):
             if not re.search(r"\b(?:also\s+work|acceptable|alternatively|instead|between|capable|"
                              r"able\s+to|suitable|compatible|equipped)\b", clause, re.I):
-                step, named = build_read(clause)
-                self._emit(step, clause, mode_named=named)
+                cycle = read_cycle(clause)  # "Start reading at once, every 2 min for 1 h"
+                for step, named in cycle_steps(clause, cycle, None) if cycle else [
+                        build_read(clause)]:
+                    self._emit(step, clause, mode_named=named)
                 return True
             return False
         durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800]

@@ -37,6 +37,10 @@ def _shape(steps) -> list:
     # a first read of its own, then the cycle: that read is the t = 0 one, not a second
     ("3. Take the first reading at once at 570 nm, then read every 15 min for 45 min.",
      [("read", 1)] + [900.0, ("read", 1)] * 3),
+    # a read with no verb of its own ("start reading", "OD 450 ...") is a cycle all the same
+    ("3. Start reading right away at 570 nm, every 15 min for 45 min.",
+     [("read", 1)] + [900.0, ("read", 1)] * 3),
+    ("3. OD 450 every 10 min for 30 min.", [600.0, ("read", 1)] * 3),
     # no cue: the first read after the first interval (T/N reads)
     ("3. Read the absorbance at 405 nm every 5 min for 20 min.", [300.0, ("read", 1)] * 4),
 ])
@@ -50,6 +54,7 @@ def test_a_read_at_time_zero_only_when_the_text_says_so(text, shape):
     ("3. Measure absorbance at 340 nm every 30 s for 10 min.", 20, 30, 30.0),
     ("3. Record luminescence at 1-min intervals for 20 min.", 20, 60, 60.0),
     ("3. Read in kinetic mode every 30 s for 5 min at 405 nm.", 11, 30, None),
+    ("3. Begin reading at 405 nm immediately, every 1 min for 30 min.", 31, 60, None),
 ])
 def test_a_long_or_programmed_cycle_is_one_kinetic_read(text, count, interval, wait):
     steps = _steps(text)
