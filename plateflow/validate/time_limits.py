@@ -101,7 +101,8 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
             findings.append(Finding(
                 criterion="execution_order", check=CHECK, location=Location(step=r),
                 message=f"the text reads {said}; the plan takes {_minutes(span)} {steps} "
-                        "(first dispense to the last well read)",
+                        + ("(first dispense to the end of the kinetic program's first read)"
+                           if read.count > 1 else "(first dispense to the last well read)"),
                 fix="dispense the earlier step with a wider head or fewer trips, or read "
                     "sooner; the limit is the kit's, not the robot's"))
         elif pauses:
