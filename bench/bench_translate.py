@@ -15,13 +15,20 @@ Targets (issue 15): pipeline <= 20 ms at 96 wells; pipeline + outputs + store <=
 
     python bench/bench_translate.py            # 15 repeats at 96 wells, 5 at 1536
     python bench/bench_translate.py --quick    # 3 and 1
+    python bench/bench_translate.py --baseline /tmp/pf-base --rounds 3
+        # this checkout and another (e.g. git archive of main), each in its own child
+        # process, alternating round by round; the table gives each figure's best round
+        # (a shared machine's load shifts medians between rounds far more than the code)
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from collections.abc import Callable
@@ -84,6 +91,11 @@ def measure(func: Callable[[], object], repeats: int) -> tuple[float, float, obj
 
 def bench_size(size: int, robot, repeats: int) -> str:
     """One table row for a full ``size``-well plate."""
+    return _row(size, measure_size(size, robot, repeats))
+
+
+def measure_size(size: int, robot, repeats: int) -> dict[str, float]:
+    """The figures of one table row (seconds, bytes) for a full ``size``-well plate."""
     sample, reagent, wash = VOLUMES[size]
     text = PROTOCOL.format(sample=sample, reagent=reagent, wash=wash)
     layout = full_layout(size)
@@ -112,22 +124,70 @@ def bench_size(size: int, robot, repeats: int) -> str:
 
         s_cpu, s_wall, _ = measure(save, repeats)
     commands = len(record.final.sequence.commands)  # type: ignore[union-attr]
-    return (f"{size:>6} {commands:>9} {_pair(p_cpu, p_wall)} {_pair(o_cpu, o_wall)} "
-            f"{_pair(s_cpu, s_wall)} {_pair(p_cpu + o_cpu + s_cpu, p_wall + o_wall + s_wall)} "
-            f"{statistics.median(sizes) / 1024:>8.0f} kB")
+    return {"commands": commands, "p_cpu": p_cpu, "p_wall": p_wall, "o_cpu": o_cpu,
+            "o_wall": o_wall, "s_cpu": s_cpu, "s_wall": s_wall,
+            "row_bytes": statistics.median(sizes)}
+
+
+def _row(size: int, f: dict[str, float]) -> str:
+    cpu = f["p_cpu"] + f["o_cpu"] + f["s_cpu"]
+    wall = f["p_wall"] + f["o_wall"] + f["s_wall"]
+    return (f"{size:>6} {f['commands']:>9.0f} {_pair(f['p_cpu'], f['p_wall'])} "
+            f"{_pair(f['o_cpu'], f['o_wall'])} {_pair(f['s_cpu'], f['s_wall'])} "
+            f"{_pair(cpu, wall)} {f['row_bytes'] / 1024:>8.0f} kB")
+
+
+_HEADER = (f"{'plate':>6} {'commands':>9} {'pipeline':>15} {'outputs':>15} {'store':>15} "
+           f"{'all in':>15} {'store row':>10}")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
-    quick = parser.parse_args().quick
+    parser.add_argument("--baseline", type=Path, default=None,
+                        help="another checkout, timed in alternating child processes")
+    parser.add_argument("--rounds", type=int, default=3, help="rounds with --baseline")
+    parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    options = parser.parse_args()
+    quick = options.quick
+    if options.baseline is not None:
+        _paired(options.baseline, options.rounds, quick)
+        return
     robot = load_platform("bioforge")
-    print(f"medians in ms (cpu / wall); {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}")
-    print(f"{'plate':>6} {'commands':>9} {'pipeline':>15} {'outputs':>15} {'store':>15} "
-          f"{'all in':>15} {'store row':>10}")
+    rows = {}
     for size in VOLUMES:
         repeats = (3 if size == 96 else 1) if quick else (15 if size == 96 else 5)
-        print(bench_size(size, robot, repeats))
+        rows[size] = measure_size(size, robot, repeats)
+    if options.child:
+        print(json.dumps(rows))
+        return
+    print(f"medians in ms (cpu / wall); {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}")
+    print(_HEADER)
+    for size, figures in rows.items():
+        print(_row(size, figures))
+
+
+def _paired(baseline: Path, rounds: int, quick: bool) -> None:
+    """This checkout and ``baseline`` in child processes, alternating; best of ``rounds``."""
+    checkouts = {"this": Path(__file__).resolve().parents[1], "baseline": baseline.resolve()}
+    runs: dict[str, list[dict]] = {name: [] for name in checkouts}
+    for _ in range(rounds):
+        for name, root in checkouts.items():
+            done = subprocess.run(
+                [sys.executable, str(Path(__file__).resolve()), "--child",
+                 *(["--quick"] if quick else [])],
+                env={**os.environ, "PYTHONPATH": str(root)}, capture_output=True, text=True)
+            if done.returncode != 0:
+                raise SystemExit(f"{name} ({root}) failed:\n{done.stdout}{done.stderr}")
+            runs[name].append(json.loads(done.stdout.splitlines()[-1]))
+    print(f"best of {rounds} rounds of medians, ms (cpu / wall); {os.cpu_count()} CPUs, "
+          f"load {os.getloadavg()[0]:.2f}")
+    for name, root in checkouts.items():
+        print(f"{name}: {root}")
+        print(_HEADER)
+        for size in VOLUMES:
+            rows = [run[str(size)] for run in runs[name]]
+            print(_row(size, {key: min(row[key] for row in rows) for key in rows[0]}))
 
 
 def _db_bytes(path: Path) -> int:
