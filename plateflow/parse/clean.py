@@ -49,6 +49,8 @@ _TOLERANCE = re.compile(
 """A value with its tolerance, "500 ± 50 rpm", "37 +/- 1 °C": the value is what is meant.
 (Entered only at the start of a number, so a long run of digits is scanned once.)"""
 _SPACES = re.compile(r"[ \t\u00a0\u2000-\u200a\u202f\u205f\u3000]+")
+_LOW_CONTROL = re.compile(r"[\x00-\x1f]")
+"""A character below the space (what ``c < " "`` tests, in one scan)."""
 _ODD_SPACE = re.compile(r"[\t\u00a0\u2000-\u200a\u202f\u205f\u3000]")
 """A member of _SPACES other than the plain space."""
 _ZERO_WIDTH = re.compile(r"[\u200b-\u200f\u061c\ufeff\u202a-\u202e\u2066-\u2069]")
@@ -100,7 +102,7 @@ def correct_spelling(text: str) -> str:
     """Known misspellings ("Adde", "standarts") replaced by their words (lexicon/spelling.yaml)."""
     pattern, words = _spelling()
     low = folded(text)
-    if low is not None and not any(word in low for word in words):
+    if low is not None and not any(map(low.__contains__, words)):
         return text  # no misspelling occurs in the text at all (the common case)
 
     def fix(match: re.Match) -> str:
@@ -179,7 +181,7 @@ def _split_camel(text: str, vocab: Counter[str] | None) -> str:
 
 def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
     """Plain text of one sentence: markup removed, quotes and spaces normalized, glue split."""
-    if not text.isascii() or any(c < " " for c in text):
+    if not text.isascii() or _LOW_CONTROL.search(text):
         text = _CONTROL.sub(" ", _ZERO_WIDTH.sub("", text))
     if ":math:" in text:
         text = _RST_MATH.sub(_math, text)

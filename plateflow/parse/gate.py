@@ -24,6 +24,10 @@ _ODD_FOLDS = ("ı", "ſ", "İ", "\u212a")
 (except the plain case pairs): no needle test stands for the pattern in a text with one."""
 
 
+_SHORT = 12
+"""Texts up to this length run the pattern without the gate."""
+
+
 @lru_cache(maxsize=1024)
 def _lower(text: str) -> str | None:
     if not text.isascii() and any(c in text for c in _ODD_FOLDS):
@@ -53,12 +57,13 @@ class Gated:
 
     def could_match(self, text: str) -> bool:
         """False only when the pattern cannot match anywhere in ``text``."""
+        if len(text) <= _SHORT:
+            return True  # the pattern itself is as quick on a few characters
         low = folded(text)
         if low is None:
             return True
-        for needle in self.needles:
-            if needle in low:
-                return True
+        if any(map(low.__contains__, self.needles)):  # map: no Python frame per needle
+            return True
         return any(probe.search(low) for probe in self.probes)
 
     def search(self, text: str, *args: int) -> re.Match[str] | None:

@@ -48,7 +48,10 @@ _ENGLISH = frozenset({"the", "and", "to", "of", "each", "well", "wells", "with",
 
 def text_language(text: str) -> str:
     """``"de"``, ``"fr"``, ``"es"`` when the text is mostly in that language, else ``"en"``."""
-    counts = Counter(w.lower() for w in _WORD.findall(text[:6000]))
+    head = text[:6000]
+    # lower-case first (one call, not one per word); "İ" lower-cases to two characters
+    counts = Counter(_WORD.findall(head.lower()) if "İ" not in head else
+                     (w.lower() for w in _WORD.findall(head)))
     english = sum(counts[w] for w in _ENGLISH)
     best, score = "en", english
     for lang, table in _tables().items():

@@ -45,8 +45,8 @@ _COUNTED_MIX = gated(
     r"\d+(?:\s*[-–]\s*\d+)?\s*(?:times|x)(?!\w)", ("mix",), re.I)
 _NOT_PIPETTE = gated(r"shak|vortex|orbital|\brpm\b|invert|inversion|tap|swirl|rock|"
                      r"plate\s+mixer|thermomixer",
-                     ("shak", "vortex", "orbital", "rpm", "inver", "tap", "swirl", "rock", "plate",
-                      "thermomixer"), re.I)
+                     ("shak", "vortex", "orbital", "rpm", "inver", "tap", "swirl", "rock",
+                      "thermomixer"), re.I, probes=(r"plate\s+mixer",))
 
 
 def pipette_mixing(text: str) -> re.Match[str] | None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from itertools import islice
 
 from plateflow.model.protocol import (
     StatedQuantity,
@@ -256,18 +257,22 @@ def _is_title(text: str, sentence: Sentence) -> bool:
     """
     if not sentence.first_in_block or sentence.kind not in {"list", "para"}:
         return False
-    words = re.findall(r"[A-Za-z]+", text)
+    words = list(islice(_LETTER_RUN.finditer(text), 6))  # more than 5 words: no title
     if not words or len(words) > 5 or not re.search(r"[.:]\s*$", text):
         return False
     return not (find_volumes(text) or find_durations(text) or find_temperatures(text)
                 or find_repeats(text) or find_wavelengths(text))
 
 
+_LETTER_RUN = re.compile(r"[A-Za-z]+")
+_DESTINATION = re.compile(r"\b(?:to|into|onto|in(?=\s+(?:each|all|every|the|a|an|duplicate|"
+                          r"triplicate|wells?|plates?|tubes?|vials?)\b))\s+(?P<d>.+)$", re.I)
+
+
 def destination(obj: str) -> str:
     """The part of an object phrase that says where the liquid goes."""
     masked = _mask_parens(obj)
-    match = re.search(r"\b(?:to|into|onto|in(?=\s+(?:each|all|every|the|a|an|duplicate|"
-                      r"triplicate|wells?|plates?|tubes?|vials?)\b))\s+(?P<d>.+)$", masked, re.I)
+    match = _DESTINATION.search(masked)
     dest = obj[match.start("d"):] if match else ""
     if _PER_WELL.search(obj):
         dest += " per well"
@@ -313,12 +318,16 @@ def _quantities(text: str) -> list[StatedQuantity]:
     return found
 
 
+_PLATE_SETUP = gated(r"\bstrips?\b|\bpouch\b|plate\s+holder|plate\s+layout|plate\s+map|"
+                     r"\bassign\b|\bframe\b|\bdesiccant\b",
+                     ("strip", "pouch", "holder", "layout", "map", "assign", "frame", "desiccant"))
+
+
 def _manual_section(text: str, verb: str) -> str:
     low = text.lower()
     if "reservoir" in low or "trough" in low:
         return "reservoir loading"
-    if re.search(r"\bstrips?\b|\bpouch\b|plate\s+holder|plate\s+layout|plate\s+map|"
-                 r"\bassign\b|\bframe\b|\bdesiccant\b", low):
+    if _PLATE_SETUP.search(low):
         return "plate setup"
     if SAMPLE_WORDS.search(low) or re.search(r"serial|curve|calibra", low):
         return "standard and sample preparation"

@@ -85,16 +85,20 @@ _ABBREVIATIONS = frozenset({
     "min.", "sect", "sec", "approx.",
 })
 _SENTENCE_END = re.compile(
+    # (?=...): the first character of every branch, so that most letters fail at once
+    r"(?=[\"')\]*_\sA-Z])(?:"
     r"(?<=[.!?])[\"')\]*_]*\s+(?=[\"'(\[_]*[A-Z0-9•*]|$)"
     r"|(?<=[a-z]{2}[.!?])(?=[A-Z][a-z])"
-    r"|(?<!\s)\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:)"
+    r"|(?<!\s)\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:))"
 )
 """Where a sentence may end (also after or before emphasis: "... plate.** For each", ". _It is").
 Each run of spaces is entered only at its start (the
 look-behinds), so a long run of spaces costs one scan, not one per space."""
+_GLUED_VERB_WORDS = ("Add", "Coat", "Remove", "Wash", "Incubate", "Aspirate", "Pipette",
+                     "Dispense", "Read", "Block", "Mix", "Shake", "Seal", "Cover", "Dilute",
+                     "Prepare", "Transfer", "Discard", "Decant", "Dump", "Repeat", "Stop")
 _GLUED_VERB = re.compile(
-    r"(?<=[a-z0-9)\]])\s+(?=(?:Add|Coat|Remove|Wash|Incubate|Aspirate|Pipette|Dispense|Read|"
-    r"Block|Mix|Shake|Seal|Cover|Dilute|Prepare|Transfer|Discard|Decant|Dump|Repeat|Stop)\s+"
+    rf"(?<=[a-z0-9)\]])\s+(?=(?:{'|'.join(_GLUED_VERB_WORDS)})\s+"
     r"(?:(?:the|a|an|each|all)\b|\d))"
 )
 """A verb in capitals that starts a glued sentence: "... overnight Add the ..." (the article
@@ -481,8 +485,9 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
                 (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
             continue  # an initial ("M. Fitzpatrick")
         cuts.append(match.end() if match.end() > position else position)
-    for match in _GLUED_VERB.finditer(raw):
-        cuts.append(match.end())
+    if any(map(raw.__contains__, _GLUED_VERB_WORDS)):  # the pattern is case-sensitive
+        for match in _GLUED_VERB.finditer(raw):
+            cuts.append(match.end())
     cuts = sorted(set(cuts))
     bounds = []
     for index, cut in enumerate(cuts):

@@ -96,11 +96,9 @@ def soak_of_last_wash(ctx: ParseContext, text: str) -> bool:
     last = next((d for d in reversed(ctx.drafts) if not isinstance(d.step, RemoveStep)), None)
     if last is None or not isinstance(last.step, WashStep):
         return False
-    if not _lexicon()[1].search(text) or _WASH_VERB.match(text):
-        return False  # "Wash again 3 times, soaking 1 min": a wash of its own
     found = find_soak(text)
-    if found is None:
-        return False
+    if found is None or not _lexicon()[1].search(text) or _WASH_VERB.match(text):
+        return False  # "Wash again 3 times, soaking 1 min": a wash of its own
     if _FINAL_ONLY.search(text) and not re.search(r"\b(?:each|every|between)\b", text, re.I):
         return False
     last.step.soak_s = found[0]

@@ -28,6 +28,8 @@ MAX_WORD = 24
 MAX_RUN = 400
 
 _LETTERS = re.compile(r"[A-Za-z]+")
+_LONG_LETTERS = re.compile(rf"[A-Za-z]{{{LONG_RUN},}}")
+"""The runs of _LETTERS at least LONG_RUN long (greedy from a run's first letter: whole runs)."""
 _TOKEN = re.compile(r"[A-Za-z]+|\d+(?:[.,:]\d+)*|\s+|.", re.S)
 _UNITS = frozenset({"ul", "µl", "ml", "nl", "l", "nm", "mg", "ng", "pg", "ug", "µg", "g",
                     "mm", "um", "µm", "m", "mol", "x", "h", "hr", "hrs", "min", "mins",
@@ -60,11 +62,10 @@ def _costs() -> dict[str, float]:
 
 def is_glued(text: str) -> bool:
     """Whether the text lost the spaces between its words (most letters in long runs)."""
-    runs = [len(m.group(0)) for m in _LETTERS.finditer(text)]
-    letters = sum(runs)
+    letters = sum(map(len, _LETTERS.findall(text)))  # map(len): no Python frame per word
     if letters < 40 or letters < GLUED_LETTERS_PER_TOKEN * len(text.split()):
         return False  # ordinary words average five or six letters between spaces
-    return sum(n for n in runs if n >= LONG_RUN) / letters >= GLUED_SHARE
+    return sum(map(len, _LONG_LETTERS.findall(text))) / letters >= GLUED_SHARE
 
 
 def split_run(run: str) -> list[str]:
