@@ -29,9 +29,19 @@ WORD_NUMBERS.update({"an hour and a half": 1.5, "one and a half": 1.5, "two and 
 
 _UNICODE_FRACTIONS = {"½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3}
 
-_WORDS = "|".join(
-    sorted((re.escape(w) for w in WORD_NUMBERS if w not in {"a", "an"}), key=len, reverse=True)
-)
+def _by_first_letter(words: list[str]) -> str:
+    """``words`` (longest first) as one alternation grouped by first letter: the same matches
+    in the same order of preference (words with different first letters never compete at
+    one position), but a position tries one group instead of every word."""
+    groups: dict[str, list[str]] = {}
+    for word in words:
+        groups.setdefault(word[0].lower(), []).append(word)
+    return "|".join(f"{re.escape(first)}(?:{'|'.join(re.escape(w[1:]) for w in group)})"
+                    for first, group in groups.items())
+
+
+_WORDS = _by_first_letter(
+    sorted((w for w in WORD_NUMBERS if w not in {"a", "an"}), key=len, reverse=True))
 
 DIGITS = r"(?:\d{1,3}(?:,\d{3})+(?!\d)|\d+(?:[.,]\d+)?|\.\d+)"
 """Digits with optional thousands separators or a decimal point/comma (``1,000``, ``0,5``)."""

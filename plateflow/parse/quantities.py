@@ -34,7 +34,6 @@ OVERNIGHT = Range(min=28800, max=86400, label="overnight")
 
 
 # Cheap tests that a clause may hold a quantity of a kind; the full patterns are costly.
-_VOLUME_HINT = re.compile(r"[lL](?![a-zA-Z])|lit(?:re|er)", re.I)
 # (?=[...]): the first characters of the branches, so that other positions fail at once
 _DURATION_HINT = gated(
     r"(?=[\dmhsno])(?:\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|"
@@ -43,8 +42,10 @@ _DURATION_HINT = gated(
 _TEMPERATURE_HINT = gated(
     r"(?=[°º˚℃'′dra\di])(?:[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|"
     r"ambient|\bice\b)",
-    ("°", "º", "˚", "℃", "deg", "rt", "r.t.", "room", "ambient", "ice"), re.I,
-    probes=(r"['′]\s?c", r"\d\s?o?c"))
+    ("°", "º", "˚", "℃", "deg", "r.t.", "room", "ambient"), re.I,
+    # "rt" and "ice" as whole words ("start", "twice" do not pass): the literal first, then
+    # the look-behind, so that the search skips to each "rt" / "ice"
+    probes=(r"['′]\s?c", r"\d\s?o?c", r"rt(?<=\brt)\b", r"ice(?<=\bice)\b"))
 _WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
 
 
@@ -71,10 +72,12 @@ class Found:
 
 
 _HEDGE = (
-    r"(?P<hedge>~|≈|∼|approx\.?|approximately|about|around|roughly|ca\.|circa|"
-    r"at\s+least|a\s+minimum\s+of|minimum\s+of|min\.\s|no\s+less\s+than|not\s+less\s+than|"
-    r"≥|>=|>|up\s+to|at\s+most|no\s+more\s+than|not\s+more\s+than|a\s+maximum\s+of|"
-    r"maximum\s+of|≤|<=|<)?\s*"
+    # grouped by first character (the order within a group kept): a position tries one group,
+    # not every hedge; hedges of different first characters never compete at one position
+    r"(?P<hedge>[~≈∼≥≤]|a(?:pprox\.?|pproximately|bout|round|t\s+least|\s+minimum\s+of|"
+    r"t\s+most|\s+maximum\s+of)|roughly|c(?:a\.|irca)|m(?:inimum\s+of|in\.\s|aximum\s+of)|"
+    r"n(?:o\s+less\s+than|ot\s+less\s+than|o\s+more\s+than|ot\s+more\s+than)|>=|>|up\s+to|"
+    r"<=|<)?\s*"
 )
 _SEP = r"\s*(?P<sep>-|–|—|−|~|∼|to|or)\s*"
 _LEFT = r"(?<![\w.#/:·^,])"
@@ -127,7 +130,7 @@ _VOLUME_RE = gated(
     rf"(?:(?P<ua>{_VOLUME_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_VOLUME_UNIT})(?![A-Za-z])(?!\s*/\s*(?:µ|μ|m)?[lL]\b)"
     rf"{_POST}", (),
     # the unit: an l after a micro, milli or nano prefix or a digit, or litre/liter ("well."
-    # passes _VOLUME_HINT, not this)
+    # passes no such test)
     probes=(r"(?:[µμumn\d]|micro)\s?l(?:it(?:re|er)|(?![a-z]))|lit(?:re|er)",))
 _PER_WELL_RE = re.compile(
     r"\s*(?:/\s*well|per\s+(?:each\s+)?well|/\s*w\b|\s*each\s+well|an?\s+well\b)", re.I)
@@ -203,7 +206,7 @@ def find_volumes(text: str) -> list[Found]:
 
 @lru_cache(maxsize=4096)
 def _find_volumes(text: str) -> tuple[Found, ...]:
-    if not _VOLUME_HINT.search(text):
+    if not _VOLUME_RE.could_match(text):  # a cheap test first: the pattern is costly
         return ()
     hits: list[Found] = []
     for match in _VOLUME_RE.finditer(text):

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 import plateflow.parse
 from plateflow.parse.gate import Gated, gated, phrase_needles
+from plateflow.parse.numbers import WORD_NUMBERS, _by_first_letter
 
 
 def _parser_gates() -> list[tuple[str, Gated]]:
@@ -92,3 +93,18 @@ def test_needles_must_be_lower_case() -> None:
 def test_phrase_needles_keep_the_shortest_first_words() -> None:
     assert phrase_needles(["mix", "mixing", "mixed well", "triturate", "up and down"]) == \
         ("up", "mix", "triturate")
+
+
+_NUMBER_WORDS = sorted((w for w in WORD_NUMBERS if w not in {"a", "an"}), key=len, reverse=True)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from([*_NUMBER_WORDS, "A", "Half", " ", "-", "x", "hour", "and"]),
+                max_size=6).map("".join))
+def test_number_words_grouped_by_first_letter_match_as_the_plain_alternation(text: str) -> None:
+    """numbers._by_first_letter: the same matches, in the same order of preference."""
+    plain = "|".join(map(re.escape, _NUMBER_WORDS))
+    for flags in (0, re.I):
+        old = re.compile(rf"(?:{plain}|an|a)", flags)
+        new = re.compile(rf"(?:{_by_first_letter(_NUMBER_WORDS)}|an|a)", flags)
+        assert [m.span() for m in old.finditer(text)] == [m.span() for m in new.finditer(text)]
