@@ -16,19 +16,23 @@ import yaml
 
 from plateflow.model.protocol import IncubateStep
 from plateflow.parse.context import ParseContext
+from plateflow.parse.gate import Gated, gated
 
 _PERCENT = r"(?:\d+(?:[.,]\d+)?\s*%\s*(?:\(v/v\)\s*)?)?"
 
 
 @cache
-def _pattern() -> re.Pattern[str]:
+def _pattern() -> Gated:
     data = yaml.safe_load((resources.files("plateflow.parse.lexicon") / "incubators.yaml")
                           .read_text("utf-8"))
     phrases = sorted(data["incubator"] + data["atmosphere"], key=len, reverse=True)
     words = "|".join(r"[\s-]*".join(re.escape(w) for w in re.split(r"[\s-]+", p))
                      for p in phrases)
-    return re.compile(rf"(?<![a-z0-9]){_PERCENT}(?:{words})(?![a-z0-9])"
-                      r"(?!\s*-?\s*(?:free|independent|less)\b)", re.I)  # CO2-free media
+    # every match holds the first word of one phrase (the words may be joined by nothing)
+    firsts = tuple(sorted({re.split(r"[\s-]+", p.strip(" \t-"))[0].lower()
+                           for p in phrases} - {""}))
+    return gated(rf"(?<![a-z0-9]){_PERCENT}(?:{words})(?![a-z0-9])"
+                 r"(?!\s*-?\s*(?:free|independent|less)\b)", firsts, re.I)  # CO2-free media
 
 
 def incubator_named(text: str) -> str | None:

@@ -24,8 +24,9 @@ _ODD_FOLDS = ("ı", "ſ", "İ", "\u212a")
 (except the plain case pairs): no needle test stands for the pattern in a text with one."""
 
 
-_SHORT = 12
-"""Texts up to this length run the pattern without the gate."""
+_SHORT = 40
+"""Texts up to this length run the pattern without the gate: on a few words the pattern costs
+about what the gate does (a flood of tiny sentences was slower with gates)."""
 
 
 @lru_cache(maxsize=1024)
@@ -59,7 +60,7 @@ class Gated:
         """False only when the pattern cannot match anywhere in ``text``."""
         if len(text) <= _SHORT:
             return True  # the pattern itself is as quick on a few characters
-        low = folded(text)
+        low = _lower(text) if len(text) <= 2000 else _lower.__wrapped__(text)  # = folded(text)
         if low is None:
             return True
         if any(map(low.__contains__, self.needles)):  # map: no Python frame per needle

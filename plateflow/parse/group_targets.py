@@ -15,6 +15,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.model.selection import WellSelection
+from plateflow.parse.gate import folded
 from plateflow.yamlio import safe_load
 
 Named = tuple[str, tuple[str, ...]]
@@ -123,7 +124,11 @@ def reagent_selection(reagent: str) -> WellSelection | None:
     text = re.sub(r"\([^()]*\)", " ", reagent)
     found: list[tuple[int, Named]] = []
     taken: list[tuple[int, int]] = []
+    low = folded(text)
     for word in sorted(names, key=len, reverse=True):
+        first = str(word).split()[:1]
+        if low is not None and first and first[0].lower() not in low:
+            continue  # the name's first word is nowhere in the text: the pattern cannot match
         pattern = r"\b" + _alternation([word]) + r"s?\b"
         for hit in re.finditer(pattern, text, re.I):
             if any(a < hit.end() and hit.start() < b for a, b in taken):

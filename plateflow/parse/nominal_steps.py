@@ -17,13 +17,15 @@ from importlib import resources
 
 import yaml
 
+from plateflow.parse.gate import Gated, gated, phrase_needles
+
 
 def _alternation(words) -> str:
     return "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
 
 
 @cache
-def _lexicon() -> tuple[re.Pattern[str], dict[str, str], re.Pattern[str], dict[str, str]]:
+def _lexicon() -> tuple[re.Pattern[str], dict[str, str], Gated, dict[str, str]]:
     data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/nominal_steps.yaml").read_text("utf-8"))
     nouns = {k.lower(): v for k, v in data["nouns"].items()}
@@ -31,9 +33,9 @@ def _lexicon() -> tuple[re.Pattern[str], dict[str, str], re.Pattern[str], dict[s
     lead = re.compile(
         rf"^(?P<lead>\s*(?:(?:then|next|finally|subsequently|afterwards|first)\s*,?\s+)?)"
         rf"(?:the\s+)?(?P<noun>{_alternation(nouns)})\s+of\s+(?=\S)", re.I)
-    purpose = re.compile(
+    purpose = gated(
         rf"\s*,?\s+(?:for|before)\s+(?:the\s+)?(?P<noun>{_alternation(purposes)})\s+of\s+"
-        rf"(?P<what>[^.;]{{2,160}}?)\s*(?P<end>[.;]?\s*)$", re.I)
+        rf"(?P<what>[^.;]{{2,160}}?)\s*(?P<end>[.;]?\s*)$", phrase_needles(list(purposes)), re.I)
     return lead, nouns, purpose, purposes
 
 

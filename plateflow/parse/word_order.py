@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.clauses import _mask_parens
+from plateflow.parse.gate import gated
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantities import find_volumes
 
@@ -97,10 +98,10 @@ _TO_MODULE = re.compile(
     r"(?:micro)?plates?\s+(?:back\s+)?(?:to|onto|on)\s+(?:the\s+|a\s+)?(?:[\w-]+\s+){0,3}?"
     r"(?:modules?|slot\s*\d*|deck|magnets?|positions?|adapters?)\b", re.I)
 _THEN = re.compile(r",?\s+(?:and\s+)?then\s+(?P<rest>\S.*)$", re.I | re.S)
-_PRELOADED = re.compile(
+_PRELOADED = gated(
     r"\b(?:micro)?plates?\s*,?\s+(?:that\s+is\s+|already\s+)?(?:pre-?loaded|pre-?filled)\s+with\s+"
     r"(?P<what>(?:(?!\s(?:on|onto|in|into|at)\s+(?:the|a|an|slot)\b)[^,;.])+(?:\.\d[^,;.]*)*)",
-    re.I)
+    ("loaded", "filled"), re.I)
 
 
 def robot_prompt(text: str) -> str:

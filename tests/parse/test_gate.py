@@ -23,7 +23,7 @@ def _parser_gates() -> list[tuple[str, Gated]]:
         module = importlib.import_module(f"plateflow.parse.{info.name}")
         for name, value in vars(module).items():
             values = [value]
-            if name == "_lexicon" and callable(value):
+            if name in {"_lexicon", "_pattern"} and callable(value):
                 result = value()
                 values = list(result) if isinstance(result, tuple) else [result]
             for item in values:
@@ -71,7 +71,11 @@ def test_a_gated_pattern_finds_what_the_pattern_finds(text: str) -> None:
     assert gate.split(text) == gate.regex.split(text)
 
 
-@pytest.mark.parametrize("text", ["Wash three times.", "Add the buffer.", "Incubate 1 h."])
+@pytest.mark.parametrize("text", [
+    "Wash the wells three times with 300 µL of wash buffer.",
+    "Add the detection antibody to each well of the strip plate.",
+    "Incubate the covered plate for 1 h at room temperature.",
+])
 def test_a_text_without_a_needle_skips_the_pattern(text: str) -> None:
     gate = gated(r"\b(?:shak\w*|orbital)\b", ("shak", "orbital"), re.I)
     assert not gate.could_match(text)
@@ -82,7 +86,14 @@ def test_a_text_without_a_needle_skips_the_pattern(text: str) -> None:
 def test_odd_case_folds_run_the_pattern() -> None:
     """Under re.IGNORECASE a long s matches "s": such a text is not gated by lower-casing."""
     gate = gated(r"shake", ("shake",), re.I)
-    assert gate.search("ſhake the plate") is not None
+    assert gate.search("Then ſhake the plate for five minutes on the bench top.") is not None
+
+
+def test_a_short_text_runs_the_pattern_itself() -> None:
+    """A few words: the pattern is as quick as the gate, so the gate is not asked."""
+    gate = gated(r"\bplate\b", ("plate",), re.I)
+    assert gate.could_match("Wash twice.") and gate.search("Wash twice.") is None
+    assert gate.search("Seal the plate.") is not None
 
 
 def test_needles_must_be_lower_case() -> None:
