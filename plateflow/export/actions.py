@@ -168,6 +168,24 @@ class Delay(Action):
     message: str = ""
 
 
+LID_ON = "Put the lid on the plate."
+LID_OFF = "Take the lid off the plate."
+THEN = " Then: "
+"""How the requests of one stop are joined in its message."""
+
+
+def join_requests(first: str, second: str) -> str:
+    """One message for two requests the user does in one stop ("..., then continue" is the
+    last request's closing, not the first's: it moves to the end)."""
+    first = first.removesuffix(", then continue").removesuffix(" then continue")
+    return f"{first}{THEN}{second}"
+
+
+def requests_of(message: str) -> list[str]:
+    """The requests one pause message joins, in order."""
+    return message.split(THEN)
+
+
 @dataclass(frozen=True)
 class Pause(Action):
     """The robot waits for the user, who does what ``message`` says."""

@@ -139,7 +139,7 @@ class _Lowering:
         last = self.out.actions[-1] if self.out.actions else None
         if isinstance(last, act.Pause):
             merged = act.Pause(step=last.step, rule=last.rule,
-                               message=f"{last.message} Then: {message}")
+                               message=act.join_requests(last.message, message))
             self.out.actions[-1] = merged
             self.out.pauses[-1] = merged.message
             return
@@ -369,8 +369,7 @@ class _Lowering:
                 self.emit(act.MoveLid(step=step, rule=rule, on=on))
             else:
                 self.pause(c, self._dark_cover() if on and self._dark(step) else
-                           "Put the lid on the plate." if on else
-                           "Take the lid off the plate.")
+                           act.LID_ON if on else act.LID_OFF)
         elif isinstance(c, cmd.TempPlateOn):
             self._heat(c, index, c.temperature_c)
         elif isinstance(c, cmd.TempPlateOff):

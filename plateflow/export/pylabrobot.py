@@ -248,7 +248,7 @@ class _Writer:
         elif isinstance(a, act.MovePlate):
             self.out(f"await pause({literal(a.message or 'Move the plate to ' + a.target)})", 1)
         elif isinstance(a, act.MoveLid):
-            text = "Put the lid on the plate." if a.on else "Take the lid off the plate."
+            text = act.LID_ON if a.on else act.LID_OFF
             self.out(f"await pause({literal(text)})", 1)
         elif isinstance(a, act.Delay):
             self.out(f"await wait({number(a.seconds)})  {comment(a.message)}", 1)

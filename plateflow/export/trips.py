@@ -7,14 +7,17 @@ a script that stopped for each would make the user walk up six times.  A chain t
 ends with the plate where it started becomes one pause naming every request in order
 (nothing is dropped: each is still in the message, and counted as one intervention).
 A chain that leaves the plate somewhere else keeps its moves, since the robot's own
-software must move the plate in its deck map; only its pauses merge.
+software must move the plate in its deck map; only its pauses merge.  The run's last chain
+(no robot work after it) ends with its last real request, the read: lids put back on and a
+plate carried back to a robot that has nothing left to do are no part of the assay.
 """
 
 from __future__ import annotations
 
 from plateflow.export import actions as act
 
-JOIN = " Then: "
+JOIN = act.THEN
+_LIDS = frozenset({act.LID_ON, act.LID_OFF})
 
 
 def _by_hand(action: act.Action | act.StepHeader) -> bool:
@@ -30,6 +33,23 @@ def _trip(users: list[act.Action], at: str) -> list[act.Action]:
                       unlatch=unlatch)]
 
 
+def _last_trip(users: list[act.Action]) -> act.Pause | None:
+    """The run's last chain as one pause that ends with its last request that is neither a
+    lid nor a plate move (the read), or None when it has no such request."""
+    requests: list[str] = []
+    last_real = -1
+    for action in users:
+        parts = act.requests_of(action.message) if action.message else []  # type: ignore
+        for part in parts:
+            if isinstance(action, act.Pause) and part not in _LIDS:
+                last_real = len(requests)
+            requests.append(part)
+    if last_real < 0:
+        return None
+    message = JOIN.join(requests[:last_real + 1])
+    return act.Pause(step=users[0].step, rule=users[0].rule, message=message)
+
+
 def _pauses_only(users: list[act.Action]) -> list[act.Action]:
     """The chain's moves kept, each run of pauses between them merged into one."""
     out: list[act.Action] = []
@@ -37,7 +57,7 @@ def _pauses_only(users: list[act.Action]) -> list[act.Action]:
         last = out[-1] if out else None
         if isinstance(action, act.Pause) and isinstance(last, act.Pause) and not last.unlatch:
             out[-1] = act.Pause(step=last.step, rule=last.rule,
-                                message=f"{last.message}{JOIN}{action.message}")
+                                message=act.join_requests(last.message, action.message))
         else:
             out.append(action)
     return out
@@ -72,7 +92,14 @@ def merge_trips(lowered: act.Lowered, start: str) -> None:
         moves = [a for a in users if isinstance(a, act.MovePlate)]
         there = moves[-1].target if moves else at
         merged += [a for a in chain if isinstance(a, act.StepHeader)]
-        if moves and there == at:
+        last = _last_trip(users) if any(m.target == "offdeck" for m in moves) and all(
+            isinstance(a, act.StepHeader) for a in actions[end:]) else None  # type: ignore
+        if last is not None:
+            unlatch = at if at.startswith("module:") else ""
+            merged.append(act.Pause(step=last.step, rule=last.rule, message=last.message,
+                                    unlatch=unlatch))
+            there = at  # the script's deck map: nothing moves after the run's end
+        elif moves and there == at:
             merged += _trip(users, at)  # type: ignore[arg-type]
         else:
             merged += _pauses_only(users)  # type: ignore[arg-type]

@@ -60,11 +60,12 @@ def test_the_bench_read_is_one_trip_counted_once_in_the_header():
 
     plan = plan_for("opentrons-ot2")
     lowered, _ = lower(plan)
-    # Lid, plate off, read, plate back: the robot does nothing between them, one stop.
+    # Lid, plate off, read: the robot does nothing between them, one stop; the run ends
+    # there, so the plate is not carried back to an idle robot.
     trip = [p for p in lowered.pauses if "Read the plate on your plate reader" in p]
     assert len(trip) == 1
-    assert trip[0].index("Take the plate off the robot") < trip[0].index("Read the plate") \
-        < trip[0].index("Put the plate back on the robot")
+    assert trip[0].index("Take the plate off the robot") < trip[0].index("Read the plate")
+    assert "Put the plate back" not in trip[0] and trip[0] == lowered.pauses[-1]
     assert not lowered.hand_moves  # the plate ends where it was: no move in the script
     line = plan_lines(plan, lowered)[-1]
     total = len(lowered.pauses) + len(lowered.hand_moves)

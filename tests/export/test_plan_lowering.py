@@ -92,7 +92,7 @@ def test_eight_channel_groups_land_on_every_second_row_of_a_384_plate():
 READ_450 = {"op": "read", "wavelength_nm": 450}
 
 
-def test_a_read_on_the_ot2_is_one_pause_with_the_plate_carried_off_deck_and_back():
+def test_a_last_read_on_the_ot2_is_one_pause_with_the_plate_carried_off_deck():
     result = build_export(protocol({"op": "dispense", "reagent": "dye", "volume_ul": 50},
                                    READ_450), default_layout(), "opentrons-ot2")
     assert not actions_of(result, act.Read)
@@ -100,8 +100,9 @@ def test_a_read_on_the_ot2_is_one_pause_with_the_plate_carried_off_deck_and_back
             if "Read the plate on your plate reader: absorbance at 450 nm" in p]
     assert len(trip) == 1 and len(result.lowered.pauses) == 1
     assert "Take the plate off the robot" in trip[0]
-    assert trip[0].endswith("Put the plate back on the robot: Sample plate (2).")
-    # Off the deck and back to its slot by the user in that one stop: no move in the script.
+    # The run's last stop ends with the read: nothing is left for the robot to do.
+    assert trip[0].endswith("absorbance at 450 nm.") and "Put the plate back" not in trip[0]
+    # Off the deck by the user in that one stop: no move in the script.
     assert not actions_of(result, act.MovePlate)
     assert "protocol_api.OFF_DECK" not in result.script
 

@@ -135,23 +135,41 @@ _ACTIONS = st.one_of(
 )
 
 
+def _tail_start(actions: list) -> int:
+    """Where the run's last chain of by-hand requests begins (len(actions): none)."""
+    end = len(actions)
+    while end and isinstance(actions[end - 1], act.StepHeader):
+        end -= 1
+    begin = end
+    while begin and isinstance(actions[begin - 1], act.Pause | act.MovePlate | act.StepHeader):
+        begin -= 1
+    return begin if begin < end else len(actions)
+
+
 @given(st.lists(_ACTIONS, max_size=14), st.sampled_from(_TARGETS))
 def test_merging_drops_no_request_and_never_adds_a_stop(actions, start):
     before = merged(*actions, start=start)  # counted as the lowering does
-    plain = act.Lowered(actions=list(actions))
     stops = sum(1 for a in actions if isinstance(a, act.Pause)
                 or (isinstance(a, act.MovePlate) and not a.gripper))
     assert len(before.pauses) + len(before.hand_moves) <= stops
     said = " ".join(before.pauses + before.hand_moves)
-    for a in plain.actions:
+    tail = actions[_tail_start(actions):]
+    leaves = any(isinstance(a, act.MovePlate) and a.target == "offdeck" for a in tail)
+    pauses = [i for i, a in enumerate(tail) if isinstance(a, act.Pause)]
+    for index, a in enumerate(actions):
+        in_tail = index >= len(actions) - len(tail)
+        if in_tail and leaves and pauses and index - (len(actions) - len(tail)) > pauses[-1]:
+            continue  # the run's last trip ends with its last request: no carrying back
         if isinstance(a, act.Pause | act.MovePlate):
             assert a.message in said
-    # The robot's own work is kept, in order; the plate ends where it ended before.
+    # The robot's own work is kept, in order; the plate ends where it ended before
+    # (save the run's last trip, after which the robot has nothing left to do).
     assert [a for a in before.actions if isinstance(a, act.Delay | act.StepHeader)] == [
         a for a in actions if isinstance(a, act.Delay | act.StepHeader)]
-    moves = [a.target for a in actions if isinstance(a, act.MovePlate)]
-    kept = [a.target for a in before.actions if isinstance(a, act.MovePlate)]
-    assert (kept or [start])[-1] == (moves or [start])[-1]
+    if not (leaves and pauses):
+        moves = [a.target for a in actions if isinstance(a, act.MovePlate)]
+        kept = [a.target for a in before.actions if isinstance(a, act.MovePlate)]
+        assert (kept or [start])[-1] == (moves or [start])[-1]
 
 
 @pytest.mark.robots
@@ -174,3 +192,32 @@ def test_pipetting_and_heating_on_the_heater_shaker_pass_opentrons_and_agree():
     assert "temperature module" not in script.lower()
     assert "shaker.set_and_wait_for_temperature(37)" in script
     assert script.index("shaker.deactivate_heater()") > script.index("delay(seconds=1800")
+
+
+def test_the_runs_last_trip_ends_with_the_read():
+    # nothing follows: no lid back on, no plate carried back to an idle robot
+    lowered = merged(DELAY, pause("Put the lid on the plate."),
+                     by_hand("offdeck", "Take the plate off the robot."),
+                     pause("Take the lid off the plate. Then: Read the plate at 450 nm."),
+                     pause("Put the lid on the plate."), by_hand("2", "Put the plate back."))
+    assert lowered.pauses == ["Put the lid on the plate. Then: Take the plate off the robot. "
+                              "Then: Take the lid off the plate. Then: Read the plate at 450 nm."]
+    assert not lowered.hand_moves
+
+
+def test_a_last_trip_from_a_module_still_opens_its_latch():
+    lowered = merged(DELAY, by_hand("offdeck", "Lift the plate off the shaker."),
+                     pause("Read it."), by_hand("module:shaker", "Back."),
+                     start="module:shaker")
+    assert lowered.actions[-1] == act.Pause(step=0, rule="r", message=(
+        "Lift the plate off the shaker. Then: Read it."), unlatch="module:shaker")
+
+
+def test_a_trip_with_robot_work_after_it_still_brings_the_plate_back():
+    lowered = merged(by_hand("offdeck", "Off."), pause("Read."), by_hand("2", "Back."), DELAY)
+    assert lowered.pauses == ["Off. Then: Read. Then: Back."]
+
+
+def test_a_closing_then_continue_moves_to_the_end_of_a_joined_message():
+    assert act.join_requests("Load the TMB now, then continue", "Cover the plate.") == \
+        "Load the TMB now Then: Cover the plate."
