@@ -158,3 +158,20 @@ def test_liquid_lists_take_the_layout_liquids(lang, sentence, names):
 def test_german_verb_final_additions_keep_the_name_without_the_verb(lang, sentence, reagent):
     (dispense,) = _steps(lang, sentence)
     assert isinstance(dispense, DispenseStep) and dispense.reagent == reagent
+
+
+@pytest.mark.parametrize("lang, sentence", [
+    ("fr", "Transvaser 100 µl de conjugué dans chaque puits."),
+    ("fr", "Transférer 100 µl de conjugué dans les puits."),
+    ("fr", "Déposer 100 µl de conjugué dans chaque puits."),
+    ("de", "100 µl Konjugat in jede Vertiefung überführen."),
+    ("de", "100 µl Konjugat in alle Vertiefungen transferieren."),
+    ("de", "Geben Sie 100 µl Konjugat in jede Vertiefung."),
+    ("es", "Trasvasar 100 µl de conjugado a cada pocillo."),
+    ("es", "Transferir 100 µl de conjugado en los pocillos."),
+    ("es", "Agregue 100 µl de conjugado en cada pocillo."),
+])
+def test_verbs_of_adding_never_become_the_liquid(lang, sentence):
+    (dispense,) = _steps(lang, sentence)
+    assert isinstance(dispense, DispenseStep)
+    assert dispense.reagent == "conjugate" and dispense.volume_ul == 100

@@ -12,7 +12,8 @@ de:
                 inkubieren, messen, ablesen, lesen, abdecken, bedecken, zudecken, versiegeln,
                 abkleben, abstoppen, stoppen, beenden, schütteln, mischen, absaugen,
                 aspirieren, entfernen, verwerfen, ausklopfen, dekantieren, auftragen, füllen,
-                befüllen, dispensieren, vorbereiten, herstellen, verteilen, bringen, verdünnen, lagern, aufbewahren,
+                befüllen, dispensieren, überführen, transferieren, vortexen,
+                zentrifugieren, trocknen, rekonstituieren, vorbereiten, herstellen, verteilen, bringen, verdünnen, lagern, aufbewahren,
                 equilibrieren, durchführen, inkubiert, gewaschen, zugegeben, pipettiert, gemessen]
   openers: [anschließend, danach, dann, zunächst, zuerst, nun, jetzt, abschließend, bitte,
             nochmals, erneut]
@@ -95,6 +96,13 @@ de:
     versiegeln: seal
     abkleben: seal
     abstoppen: stop
+    überführen: transfer
+    transferieren: transfer
+    vortexen: vortex
+    zentrifugieren: centrifuge
+    trocknen: dry
+    warten: wait
+    rekonstituieren: reconstitute
     vorbereitung: preparation
     vorbereiten: prepare
     herstellen: prepare
@@ -279,14 +287,30 @@ fr:
     substrat: substrate
     conjugué: conjugate
     anticorps de détection: detection antibody
-    déposez: add
-    déposer: add
-    distribuer: dispense
     arrêter la réaction: stop the reaction
     arrêtez la réaction: stop the reaction
     stopper la réaction: stop the reaction
     stoppez la réaction: stop the reaction
     arrêter: stop
+    transférer: transfer
+    transférez: transfer
+    transvaser: transfer
+    transvasez: transfer
+    remplir: fill
+    remplissez: fill
+    vortexer: vortex
+    centrifuger: centrifuge
+    jeter: discard
+    jetez: discard
+    sécher: dry
+    attendre: wait
+    attendez: wait
+    laisser: leave
+    laissez: leave
+    reconstituer: reconstitute
+    reconstituez: reconstitute
+    conserver: store
+    conservez: store
     préparation: preparation
     préparer: prepare
     préparez: prepare
@@ -472,6 +496,24 @@ es:
     parar la reacción: stop the reaction
     pare la reacción: stop the reaction
     detener: stop
+    transferir: transfer
+    transfiera: transfer
+    trasvasar: transfer
+    trasvase: transfer
+    llenar: fill
+    llene: fill
+    centrifugar: centrifuge
+    secar: dry
+    esperar: wait
+    espere: wait
+    dejar: leave
+    deje: leave
+    reconstituir: reconstitute
+    reconstituya: reconstitute
+    conservar: store
+    conserve: store
+    invertir: invert
+    invierta: invert
     diluir: dilute
     diluya: dilute
     atemperar: bring to room temperature
