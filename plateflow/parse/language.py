@@ -1,7 +1,7 @@
 """Kit procedures in German, French or Spanish, read by the same grammar as English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
-rewrites one sentence word by word with the table of ``lexicon/languages.yaml`` (verbs,
+rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,
 prepositions, units, plate words, common reagents) and turns decimal commas into points.
 The source text and its spans are untouched: only the reader's copy is rewritten.
 """
@@ -58,8 +58,11 @@ def _by_first_token(phrases: list[str]) -> dict[str, list[tuple[re.Pattern[str],
 
 @cache
 def _tables() -> dict[str, dict]:
-    data = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/languages.yaml").read_text("utf-8"))
+    data: dict[str, dict] = {}
+    for path in sorted(resources.files("plateflow.parse").joinpath("lexicon").iterdir(),
+                       key=lambda p: p.name):
+        if path.name.startswith("languages_") and path.name.endswith(".yaml"):
+            data.update(safe_load(path.read_text("utf-8")))  # one file per language
     tables = {}
     for lang, table in data.items():
         words = {" ".join(_ELISION.sub(r"\1' ", k.lower()).split()): ("" if v is None else str(v))

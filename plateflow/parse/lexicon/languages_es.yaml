@@ -1,0 +1,195 @@
+# Kit procedures in other languages are read by the same grammar: each sentence is first
+# rewritten word by word into the English the reader knows. Phrases are lower case;
+# longer phrases win over their words. `markers` decide the language of a text.
+# `final_verbs` close a clause in that language's word order ("Dreimal mit 300 µl
+# Waschpuffer waschen"): such a verb is moved to its clause's front before the words are
+# rewritten (parse/verb_final.py). A phrase ending in " #" is rewritten only before a duration
+# ("dans les # : within" reads "dans les 30 minutes"; "dans les 96 puits" stays in the wells).
+# This file: Spanish.
+es:
+  markers: [los, las, pocillo, pocillos, con, cada, durante, del, una, añadir, agregar]
+  decimal_comma: true
+  words:
+    añada: add
+    añadir: add
+    agregue: add
+    agregar: add
+    dispense: dispense
+    dispensar: dispense
+    pipetee: pipette
+    pipetear: pipette
+    incube: incubate
+    incubar: incubate
+    lave: wash
+    lavar: wash
+    aspire: aspirate
+    aspirar: aspirate
+    lea: read
+    leer: read
+    mida: read
+    medir: read
+    agite: shake
+    agitar: shake
+    cubra: cover
+    cubrir: cover
+    la absorbancia: the absorbance
+    densidad óptica: optical density
+    absorbancia: absorbance
+    en cada pocillo: to each well
+    a cada pocillo: to each well
+    en todos los pocillos: to all wells
+    por pocillo: per well
+    pocillos: wells
+    pocillo: well
+    microplaca: microplate
+    placa: plate
+    toda la noche: overnight
+    temperatura ambiente: room temperature
+    en la oscuridad: in the dark
+    horas: hours
+    hora: hour
+    minutos: minutes
+    segundos: seconds
+    veces: times
+    muestras: samples
+    muestra: sample
+    estándares: standards
+    estándar: standard
+    tampón de lavado: wash buffer
+    solución de lavado: wash solution
+    lavados: washes
+    lavado: wash
+    realizar: perform
+    realice: perform
+    efectuar: perform
+    buffer de lavado: wash buffer
+    solución de parada: stop solution
+    solución de frenado: stop solution
+    solución de sustrato: substrate solution
+    sustrato: substrate
+    conjugado: conjugate
+    anticuerpo de detección: detection antibody
+    detener la reacción: stop the reaction
+    detenga la reacción: stop the reaction
+    parar la reacción: stop the reaction
+    pare la reacción: stop the reaction
+    detener: stop
+    transferir: transfer
+    transfiera: transfer
+    trasvasar: transfer
+    trasvase: transfer
+    llenar: fill
+    llene: fill
+    centrifugar: centrifuge
+    secar: dry
+    esperar: wait
+    espere: wait
+    dejar: leave
+    deje: leave
+    reconstituir: reconstitute
+    reconstituya: reconstitute
+    conservar: store
+    conserve: store
+    invertir: invert
+    invierta: invert
+    diluir: dilute
+    diluya: dilute
+    atemperar: bring to room temperature
+    atempere: bring to room temperature
+    llevar: bring
+    lleve: bring
+    preparar: prepare
+    prepare: prepare
+    preparación: preparation
+    concentrado: concentrate
+    añadiendo: by adding
+    agregando: by adding
+    mediante la adición de: by adding
+    en los pocillos correspondientes: to the corresponding wells
+    en los pocillos asignados: to the designated wells
+    en los pocillos apropiados: to the appropriate wells
+    pocillos correspondientes: corresponding wells
+    pocillos asignados: designated wells
+    pocillos apropiados: appropriate wells
+    detenga: stop
+    reacción: reaction
+    sellar: seal
+    selle: seal
+    mezclar: mix
+    mezcle: mix
+    retirar: remove
+    retire: remove
+    desechar: discard
+    deseche: discard
+    una vez: once
+    dos: two
+    tres: three
+    cuatro: four
+    cinco: five
+    seis: six
+    siete: seven
+    ocho: eight
+    nueve: nine
+    diez: ten
+    en agitación suave: with gentle shaking
+    con agitación suave: with gentle shaking
+    en agitación: with shaking
+    con agitación: with shaking
+    bajo agitación: with shaking
+    agitando: with shaking
+    en un agitador de placas: on a plate shaker
+    en un agitador: on a shaker
+    agitador: shaker
+    agitación: shaking
+    r.p.m.: rpm
+    en oscuridad: in the dark
+    a oscuras: in the dark
+    protegido de la luz: in the dark
+    protegida de la luz: in the dark
+    protegidos de la luz: in the dark
+    protegidas de la luz: in the dark
+    al abrigo de la luz: in the dark
+    "dentro de los #": within
+    "dentro de #": within
+    "en los siguientes #": within
+    "en un plazo de #": within
+    inmediatamente: immediately
+    en los pocillos: to the wells
+    en el pocillo: to the well
+    en: in
+    sobre: on
+    después de: after
+    blancos: blanks
+    blanco: blank
+    controles: controls
+    estreptavidina: streptavidin
+    biotinilado: biotinylated
+    referencia: reference
+    longitud de onda: wavelength
+    todos los reactivos: all reagents
+    reactivos: reagents
+    antes de su uso: before use
+    agua destilada: distilled water
+    suavemente: gently
+    ", de": ","
+    ", del": ","
+    o de: or
+    o del: or
+    y de: and
+    y del: and
+    durante: for
+    con: with
+    y: and
+    o: or
+    e: and
+    luego: then
+    después: then
+    cada: each
+    todos los: all
+    del: of the
+    de: of
+    a: at
+    los: the
+    las: the
+    el: the
+    la: the

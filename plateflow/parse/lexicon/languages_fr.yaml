@@ -1,0 +1,214 @@
+# Kit procedures in other languages are read by the same grammar: each sentence is first
+# rewritten word by word into the English the reader knows. Phrases are lower case;
+# longer phrases win over their words. `markers` decide the language of a text.
+# `final_verbs` close a clause in that language's word order ("Dreimal mit 300 µl
+# Waschpuffer waschen"): such a verb is moved to its clause's front before the words are
+# rewritten (parse/verb_final.py). A phrase ending in " #" is rewritten only before a duration
+# ("dans les # : within" reads "dans les 30 minutes"; "dans les 96 puits" stays in the wells).
+# This file: French.
+fr:
+  markers: [les, dans, puits, avec, chaque, pendant, ajouter, ajoutez, une, des]
+  decimal_comma: true
+  words:
+    ajoutez: add
+    ajouter: add
+    déposez: add
+    déposer: add
+    distribuez: dispense
+    distribuer: dispense
+    pipetez: pipette
+    pipeter: pipette
+    incubez: incubate
+    incuber: incubate
+    lavez: wash
+    laver: wash
+    aspirez: aspirate
+    aspirer: aspirate
+    lisez: read
+    lire: read
+    mesurez: read
+    mesurer: read
+    agitez: shake
+    agiter: shake
+    couvrez: cover
+    couvrir: cover
+    l'absorbance: the absorbance
+    densité optique: optical density
+    l'arrêt de la réaction: stopping the reaction
+    l'arrêt: stopping
+    absorbance: absorbance
+    dans chaque puits: to each well
+    dans tous les puits: to all wells
+    par puits: per well
+    puits: wells
+    microplaque: microplate
+    plaque: plate
+    pendant la nuit: overnight
+    une nuit: overnight
+    température ambiante: room temperature
+    à l'obscurité: in the dark
+    dans l'obscurité: in the dark
+    heures: hours
+    heure: hour
+    secondes: seconds
+    fois: times
+    échantillons: samples
+    échantillon: sample
+    étalons: standards
+    étalon: standard
+    tampon de lavage: wash buffer
+    solution de lavage: wash solution
+    lavages: washes
+    lavage: wash
+    effectuer: perform
+    effectuez: perform
+    réaliser: perform
+    réalisez: perform
+    avec agitation douce: with gentle shaking
+    agitation douce: gentle shaking
+    solution d'arrêt: stop solution
+    solution de substrat: substrate solution
+    substrat: substrate
+    conjugué: conjugate
+    anticorps de détection: detection antibody
+    arrêter la réaction: stop the reaction
+    arrêtez la réaction: stop the reaction
+    stopper la réaction: stop the reaction
+    stoppez la réaction: stop the reaction
+    arrêter: stop
+    transférer: transfer
+    transférez: transfer
+    transvaser: transfer
+    transvasez: transfer
+    remplir: fill
+    remplissez: fill
+    vortexer: vortex
+    centrifuger: centrifuge
+    jeter: discard
+    jetez: discard
+    sécher: dry
+    attendre: wait
+    attendez: wait
+    laisser: leave
+    laissez: leave
+    reconstituer: reconstitute
+    reconstituez: reconstitute
+    conserver: store
+    conservez: store
+    préparation: preparation
+    préparer: prepare
+    préparez: prepare
+    concentré: concentrate
+    en ajoutant: by adding
+    par l'ajout de: by adding
+    par addition de: by adding
+    dans les puits correspondants: to the corresponding wells
+    dans les puits appropriés: to the appropriate wells
+    dans les puits prévus: to the designated wells
+    dans les puits prévus à cet effet: to the designated wells
+    puits correspondants: corresponding wells
+    puits appropriés: appropriate wells
+    puits prévus: designated wells
+    arrêtez: stop
+    stopper: stop
+    stoppez: stop
+    réaction: reaction
+    recouvrir: cover
+    recouvrez: cover
+    sceller: seal
+    scellez: seal
+    mélanger: mix
+    mélangez: mix
+    retirer: remove
+    retirez: remove
+    éliminer: remove
+    éliminez: remove
+    vider: empty
+    videz: empty
+    tapoter: tap
+    amener: bring
+    amenez: bring
+    diluer: dilute
+    diluez: dilute
+    une fois: once
+    deux: two
+    trois: three
+    quatre: four
+    cinq: five
+    sept: seven
+    huit: eight
+    dix: ten
+    sous agitation douce: with gentle shaking
+    sous agitation: with shaking
+    avec agitation: with shaking
+    en agitant: with shaking
+    sur un agitateur de plaques: on a plate shaker
+    sur un agitateur: on a shaker
+    agitateur: shaker
+    agitation: shaking
+    tr/min: rpm
+    trs/min: rpm
+    tours/min: rpm
+    tours par minute: rpm
+    à l'abri de la lumière: in the dark
+    protégé de la lumière: in the dark
+    protégée de la lumière: in the dark
+    protégés de la lumière: in the dark
+    dans le noir: in the dark
+    "dans les #": within
+    "dans un délai de #": within
+    "en moins de #": within
+    immédiatement: immediately
+    dans les puits: to the wells
+    dans le puits: to the well
+    dans les cupules: to the wells
+    cupules: wells
+    cupule: well
+    dans: in
+    sur: on
+    après: after
+    blancs: blanks
+    blanc: blank
+    contrôles: controls
+    contrôle: control
+    standards: standards
+    standard: standard
+    streptavidine: streptavidin
+    biotinylé: biotinylated
+    référence: reference
+    longueur d'onde: wavelength
+    tous les réactifs: all reagents
+    réactifs: reagents
+    réactif: reagent
+    avant utilisation: before use
+    eau distillée: distilled water
+    doucement: gently
+    ", de": ","
+    ", d'": ","
+    ", du": ","
+    ", des": ","
+    ou de: or
+    "ou d'": or
+    ou du: or
+    ou des: or
+    et de: and
+    "et d'": and
+    et du: and
+    et des: and
+    pendant: for
+    avec: with
+    et: and
+    ou: or
+    "d'": of
+    puis: then
+    ensuite: then
+    chaque: each
+    tous les: all
+    du: of the
+    des: of the
+    de: of
+    à: at
+    les: the
+    la: the
+    le: the
+    "l'": the
