@@ -6,7 +6,7 @@ of each sample into its wells by hand before starting the run": work a person di
 before this run, which the run starts from.  The reader records it (``ctx.plate_start``)
 and the plate counts as holding liquid from then on, so "remove the medium" is plate
 work.  The words are in ``lexicon/plate_start.yaml``; other languages reach them through
-``lexicon/languages.yaml``.
+``lexicon/languages_*.yaml``.
 """
 
 from __future__ import annotations

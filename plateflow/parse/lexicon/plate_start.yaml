@@ -1,6 +1,6 @@
 # What the plate holds before the run: sentences that say a person already put something
 # in the wells (parse/plate_start.py). Phrases are lower case English: other languages reach
-# them through languages.yaml. Longer phrases win over their words.
+# them through languages_*.yaml. Longer phrases win over their words.
 
 # What is seeded and stays on the well bottom when the medium is taken off.
 cells: [cells, cell, monolayers, monolayer, spheroids, organoids, cell culture, cultures]

@@ -1,5 +1,5 @@
 # In-plate serial dilutions (parse/serial_dilution.py). Lower case; other languages reach
-# these words through languages.yaml (the sentence is rewritten into English first).
+# these words through languages_*.yaml (the sentence is rewritten into English first).
 # A sentence names a serial dilution with one of `frames`; `fold` words give its factor
 # ("2-fold", "twofold", "1:2", "1 in 2"); `mix_with` introduces the volume of each mixing
 # cycle ("mix 5 times with 40 µL").
