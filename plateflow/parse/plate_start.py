@@ -120,6 +120,8 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
     seeded = cells and (bool(pat["passive"].search(text)) or (
         prior and bool(pat["seed"].search(text))) or (
         plate and bool(_CELLS_SEEDED.search(text))))
+    # "the plate already contains ...": a state before the run needs its cue ("wells
+    # containing standards and cells" is where a step dispenses, not the start)
     state = bool(pat["state"].search(text)) and prior and (plate or cells) and (
         cells or volume is not None)
     by_hand = bool(pat["by_hand"].search(text) and pat["before_run"].search(text)) and plate \

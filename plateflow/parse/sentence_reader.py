@@ -328,6 +328,13 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                 ctx.subject = name
             clause = clause[label.end():]
         hit = clause_verb(clause)
+        start = read_start(clause, ctx.grid) if self.start_clauses else None
+        if start is not None and start.holds_liquid():
+            # "the plate already holds cells in 100 µL medium": the plate start ([2] lists
+            # it), no step; work done before the protocol stays listed as before
+            if hit is not None and hit.form == "passive" and _PRIOR_WORK.search(clause):
+                self._manual_clause(hit.lemma, clause[hit.end:], clause)
+            return False
         if hit is None:
             return self._implicit(clause, section)
         verb = hit.lemma
@@ -337,8 +344,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             # "Next the conjugate is added": the sequence word is no part of the liquid's name
             reagent_text = re.sub(r"^\s*(?:next|then|afterwards|finally|subsequently|now|"
                                   r"after\s+that)\s*,?\s+", "", reagent_text, flags=re.I)
-        if (hit.form == "passive" and _PRIOR_WORK.search(clause)) or (
-                self.start_clauses and read_start(clause, ctx.grid) is not None):
+        if hit.form == "passive" and _PRIOR_WORK.search(clause):
             # "The cells were seeded ... the day before": work done before this protocol
             self._manual_clause(verb, obj, clause)
             return False

@@ -9,6 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from plateflow.compile import compile_protocol
 from plateflow.errors import CompileError, LayoutError
@@ -158,3 +160,22 @@ def test_the_simulator_judges_the_starting_state_on_its_own(bioforge):
     rejected = simulate(broken, bioforge)
     assert not rejected.ok and "B3" in rejected.rejection.reason
     assert rejected.rejection.step == 0
+
+
+@settings(max_examples=40, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(start=st.integers(0, 360), add=st.integers(1, 300), remove_first=st.booleans())
+def test_the_start_volume_counts_in_every_well_sum(bioforge, start, add, remove_first):
+    """A start of ``start`` µL, an optional full removal, then ``add`` µL: the run compiles
+    exactly when the well holds it, and the twin ends with the sum."""
+    steps = ([RemoveStep()] if remove_first else []) + [
+        DispenseStep(reagent="drug", volume_ul=add), ReadStep(wavelength_nm=570)]
+    expected = (0 if remove_first else start) + add
+    begin = CELLS.model_copy(update={"volume_ul": start})
+    if expected > 360 or (remove_first and start == 0):
+        with pytest.raises(CompileError):
+            _run([begin], steps, _layout("B2", "B3"), bioforge)
+        return
+    _, result = _run([begin], steps, _layout("B2", "B3"), bioforge)
+    assert result.ok, result.rejection
+    assert result.wells["B2"].final_volume_ul == pytest.approx(expected)

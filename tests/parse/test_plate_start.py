@@ -32,6 +32,8 @@ TAIL = ("1. Aspirate the medium from the wells.\n2. Add 100 µL of test medium t
      "culture medium", "cells", 90),
     ("Cells grown overnight in the wells (100 µL RPMI each) were used.", "RPMI", "cells",
      100),
+    ("At the start each well of the plate contains Jurkat cells in 100 µL medium.",
+     "medium", "Jurkat cells", 100),
 ])
 def test_seeded_cells_are_the_plate_start(sentence, liquid, on, volume):
     protocol = parse_protocol("Viability assay\n\n" + sentence + "\n" + TAIL)
@@ -105,6 +107,7 @@ def test_a_by_hand_fill_before_the_run_is_the_plate_start(sentence):
     "Add 100 µL of cell suspension to each well.",
     "Samples were diluted 1:10 the day before.",  # no cells, no plate held
     "Each well now contains 200 µL.",  # what a step left, not the start
+    "Add 50 µL of reagent to the wells containing standards and THP-1 cells.",
 ])
 def test_sentences_that_are_no_plate_start(sentence):
     assert read_start(sentence) is None
