@@ -26,6 +26,7 @@ from __future__ import annotations
 from plateflow.compile import rules
 from plateflow.compile.care import cover_in_the_dark
 from plateflow.compile.context import CompileContext
+from plateflow.compile.home import heats_in_place, note_home
 from plateflow.compile.incubator import in_the_incubator
 from plateflow.compile.limits import LIMIT_SOURCE, Limits, choose, within
 from plateflow.compile.limits import stated as stated_text
@@ -88,6 +89,7 @@ def _shake(ctx: CompileContext, seconds: float, rpm: float, wait_rule: str,
            temperature: float | None = None) -> None:
     home = ctx.plate_at
     assert home is not None
+    note_home(ctx)
     move_plate(ctx, ctx.platform.modules.shaker.slot)
     ctx.emit(ShakeOn, rules.SHAKE, speed_rpm=rpm, temperature_c=temperature)
     ctx.emit(Wait, wait_rule, seconds=seconds)
@@ -216,6 +218,11 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
     if temperature is None:
         ctx.emit(Wait, rules.INCUBATE, seconds=seconds)
         return
+    if heats_in_place(ctx, temperature):  # the plate lives on the heated shaker
+        ctx.emit(TempPlateOn, rules.TEMPERATURE, temperature_c=temperature)
+        ctx.emit(Wait, rules.INCUBATE, seconds=seconds)
+        ctx.emit(TempPlateOff, rules.TEMPERATURE)
+        return
     heater = ctx.platform.modules.heating_plate
     home = ctx.plate_at
     assert home is not None
@@ -256,6 +263,19 @@ def _check_wavelengths(ctx: CompileContext, step: ReadStep) -> float | None:
     return wavelength
 
 
+def _program(step: ReadStep) -> dict:
+    """The kinetic cycle and temperature of a read, for ANALYZER_START: one reader
+    program of ``count`` reads, the plate staying in the reader meanwhile."""
+    out: dict = {}
+    interval = resolve(step.interval_s)
+    if step.count > 1 and interval:
+        out.update(reads=step.count, interval_s=interval)
+    temperature = resolve(step.temperature_c)
+    if temperature is not None:
+        out["temperature_c"] = temperature
+    return out
+
+
 def read(ctx: CompileContext, step: ReadStep) -> None:
     """Rule 5.4 with the transport rules: the read path through the three handlers."""
     wavelength = _check_wavelengths(ctx, step)
@@ -270,7 +290,7 @@ def read(ctx: CompileContext, step: ReadStep) -> None:
     trans(ctx, reader_slot)
     ctx.emit(AnalyzerStart, rules.READ, mode=step.mode, wavelength_nm=wavelength,
              reference_nm=list(step.reference_nm), excitation_nm=step.excitation_nm,
-             emission_nm=step.emission_nm)
+             emission_nm=step.emission_nm, **_program(step))
     trans(ctx, staging)
     ctx.emit(AnalyzerClose, rules.READ)
     move_plate(ctx, home)

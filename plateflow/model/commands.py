@@ -18,7 +18,7 @@ from __future__ import annotations
 import hashlib
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, model_serializer
 
 Module = Literal[
     "liquid_handler", "plate_transporter", "plate_loader", "heating_plate", "shaker",
@@ -248,6 +248,27 @@ class AnalyzerStart(_Command):
     reference_nm: list[float] = Field(default_factory=list)
     excitation_nm: float | None = None
     emission_nm: float | None = None
+    reads: int = Field(default=1, ge=1, description="Reads of a kinetic reader program.")
+    interval_s: float | None = Field(
+        default=None, ge=0, description="Seconds between the reads of a kinetic program.")
+    temperature_c: float | None = Field(
+        default=None, description="The temperature the reader holds during the program.")
+
+    @model_serializer(mode="wrap")
+    def _plain_read_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
+        # A single read without a reader temperature dumps as it did before kinetic reads
+        # existed, so stored plans and their digests stay the same.
+        data = handler(self)
+        if isinstance(data, dict):
+            for key, default in (("reads", 1), ("interval_s", None), ("temperature_c", None)):
+                if data.get(key, default) == default:
+                    data.pop(key, None)
+        return data
+
+    @property
+    def program_s(self) -> float:
+        """Seconds a kinetic program runs beyond one read (the plate stays in the reader)."""
+        return (self.reads - 1) * (self.interval_s or 0.0)
 
 
 class AnalyzerClose(_Command):
@@ -351,14 +372,46 @@ _LABEL_FIELDS: dict[type, tuple[str, ...]] = {}
 """Per command type, the fields a listing shows, in declaration order."""
 
 
+def _where(value: object) -> str | None:
+    """The listing text of a liquid location of an exact location type, else None."""
+    kind = type(value)
+    if kind is PlateWells:
+        return "plate " + ",".join(value.wells)  # type: ignore[attr-defined]
+    if kind is ReservoirPosition:
+        return f"reservoir {value.position}"  # type: ignore[attr-defined]
+    if kind is SolutionWaste:
+        return "waste"
+    return None
+
+
+def _transfer_label(kind: type, fields: dict) -> str | None:
+    """:func:`command_label` of an ASPIRATE or DISPENSE, the same text without the field
+    loop; None where a value is unusual (the general way handles it)."""
+    if kind is Aspirate:
+        where, tail = _where(fields["source"]), fields["liquid"]
+        if where is None or type(tail) is not str:
+            return None
+        tail = f", liquid={tail}" if tail else ""
+        return f"ASPIRATE({where}, {fields['volume_ul']:g} µL{tail})"
+    where, above = _where(fields["dest"]), fields["above"]
+    if where is None or type(above) is not bool:
+        return None
+    return f"DISPENSE({where}, {fields['volume_ul']:g} µL{', from above' if above else ''})"
+
+
 def command_label(command: BaseModel) -> str:
     """Short text for listings, e.g. ``ASPIRATE(reservoir 2, 100 µL)``.
 
     Reads the fields directly instead of dumping the whole command: a 1536-well plan
     lists ~24,000 commands, and a dump per command was most of writing commands.txt.
     """
-    op = command.op  # type: ignore[attr-defined]
     fields = command.__dict__
+    kind = type(command)
+    if kind is Aspirate or kind is Dispense:  # nearly every command of a plan
+        fast = _transfer_label(kind, fields)
+        if fast is not None:
+            return fast
+    op = command.op  # type: ignore[attr-defined]
     parts = []
     names = _LABEL_FIELDS.get(type(command))
     if names is None:
@@ -400,7 +453,7 @@ def command_label(command: BaseModel) -> str:
             parts.append(f"{value:g} µL")
         elif value is True and key in ("above", "park"):
             parts.append("from above" if key == "above" else "park")
-        elif value is False:
+        elif value is False or (key == "reads" and value == 1):
             continue
         elif key == "adds" and value:
             parts.append(f"by hand into {len(value)} well{'s' if len(value) > 1 else ''}")

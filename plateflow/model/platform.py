@@ -187,6 +187,9 @@ class Wavelengths(BaseModel):
 class ReaderModule(BaseModel):
     modes: list[str]
     absorbance_nm: Wavelengths
+    temperature_c: Wavelengths | None = Field(
+        default=None, description="The temperatures (°C, min and max) the reader's chamber "
+        "holds while it reads; None: no temperature control, reads at room temperature only.")
     slot: SlotRef = SlotRef(deck="analyzer", slot="plate_reader")
 
 
@@ -204,6 +207,12 @@ class WalkAway(BaseModel):
         default=None, gt=0,
         description="Incubations at least this long (overnight) are covered against "
         "evaporation when the text says nothing about a lid.")
+    plate_on_shaker: bool = Field(
+        default=False,
+        description="A run with a shaken incubation keeps the plate on the shaker module "
+        "from start to end and pipettes into it there (a heater-shaker allows pipetting "
+        "when latched and not shaking), so shaking needs no plate move by hand. The "
+        "shaker's slot must be marked pipettable.")
 
 
 class Modules(BaseModel):

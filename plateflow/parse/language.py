@@ -13,6 +13,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.verb_final import verb_first
 from plateflow.yamlio import safe_load
 
 _WORD = re.compile(r"[^\W\d_]+(?:'[^\W\d_]*)?")
@@ -23,6 +24,38 @@ _NUMBER_SUFFIX = re.compile(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 """German "4-mal", "2-stündig": the number and its word apart."""
 
 
+_BEFORE_DURATION = (r"(?=\s*\d+(?:[.,]\d+)?\s*(?:[-–]\s*\d+(?:[.,]\d+)?\s*)?"
+                    r"(?:min|h\b|hours?|heures?|horas?|std|stunden?|s\b|sec|sek|seg))")
+"""A number and a time unit next: "30 minutes", "1-2 h", "15 Min.", "10 segundos"."""
+
+
+def _alternative(phrase: str) -> str:
+    """One table phrase as a pattern: its words apart by any space; a phrase that ends in
+    ``#`` stands only before a duration ("dans les #": "dans les 30 minutes" is "within 30
+    minutes"; "dans les puits" and "dans les 96 puits" are not)."""
+    before_number = phrase.endswith(" #")
+    words = phrase[:-2].split() if before_number else phrase.split()
+    body = r"\s+".join(map(re.escape, words))
+    return rf"{body}(?![\w])" + (_BEFORE_DURATION if before_number else "")
+
+
+_TOKEN = re.compile(r"[\w']+|[^\w\s]")
+"""A word (with its elided apostrophe: "d'") or one mark: where a table phrase may start."""
+
+
+def _by_first_token(phrases: list[str]) -> dict[str, list[tuple[re.Pattern[str], str]]]:
+    """Each phrase's pattern under its first token, longest phrase first: a sentence is
+    read token by token and only the phrases that open with that token are tried (one
+    alternation of hundreds of phrases at every position costs seven times as much)."""
+    index: dict[str, list[tuple[re.Pattern[str], str]]] = {}
+    for phrase in phrases:
+        first = _TOKEN.match(phrase)
+        if first is not None:
+            index.setdefault(first.group(0), []).append(
+                (re.compile(_alternative(phrase), re.I), phrase))
+    return index
+
+
 @cache
 def _tables() -> dict[str, dict]:
     data = safe_load(
@@ -31,13 +64,16 @@ def _tables() -> dict[str, dict]:
     for lang, table in data.items():
         words = {" ".join(_ELISION.sub(r"\1' ", k.lower()).split()): ("" if v is None else str(v))
                  for k, v in table["words"].items()}
-        phrases = sorted(words, key=len, reverse=True)
-        alternation = "|".join(r"\s+".join(map(re.escape, p.split())) for p in phrases)
+        # longer phrases first; of two equal ones, the one before a number first
+        phrases = sorted(words, key=lambda p: (-len(p.removesuffix(" #")), not p.endswith("#")))
         tables[lang] = {
             "markers": frozenset(table["markers"]),
             "decimal_comma": bool(table.get("decimal_comma")),
+            "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
+            "openers": frozenset(v.lower() for v in table.get("openers", ())),
+            "fronted": frozenset(v.lower() for v in table.get("fronted", ())),
             "words": words,
-            "pattern": re.compile(rf"(?<![\w'-])(?:{alternation})(?![\w])", re.I),
+            "first": _by_first_token(phrases),
         }
     return tables
 
@@ -48,7 +84,10 @@ _ENGLISH = frozenset({"the", "and", "to", "of", "each", "well", "wells", "with",
 
 def text_language(text: str) -> str:
     """``"de"``, ``"fr"``, ``"es"`` when the text is mostly in that language, else ``"en"``."""
-    counts = Counter(w.lower() for w in _WORD.findall(text[:6000]))
+    head = text[:6000]
+    # lower-case first (one call, not one per word); "İ" lower-cases to two characters
+    counts = Counter(_WORD.findall(head.lower()) if "İ" not in head else
+                     (w.lower() for w in _WORD.findall(head)))
     english = sum(counts[w] for w in _ENGLISH)
     best, score = "en", english
     for lang, table in _tables().items():
@@ -66,11 +105,32 @@ def to_english(sentence: str, lang: str) -> str:
     if table["decimal_comma"]:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
-    words = table["words"]
+    sentence = verb_first(sentence, table["final_verbs"], table["openers"], table["fronted"])
+    return " ".join(_rewrite(sentence, table["words"], table["first"]).split())
 
-    def swap(match: re.Match) -> str:
-        word = words[" ".join(match.group(0).lower().split())]
-        first = match.start() == 0 and match.group(0)[:1].isupper()  # German nouns: no
-        return word[:1].upper() + word[1:] if first and word else word
 
-    return " ".join(table["pattern"].sub(swap, sentence).split())
+def _rewrite(sentence: str, words: dict[str, str],
+             first: dict[str, list[tuple[re.Pattern[str], str]]]) -> str:
+    """``sentence`` with each table phrase replaced by its English, left to right."""
+    out: list[str] = []
+    done = 0
+    for token in _TOKEN.finditer(sentence):
+        start = token.start()
+        if start < done:
+            continue
+        candidates = first.get(token.group(0).lower())
+        if not candidates or (token.group(0)[0] != "," and start and sentence[start - 1] == "-"):
+            continue  # "TMB-Substratlösung": a compound's part is no word of its own
+        for pattern, phrase in candidates:
+            hit = pattern.match(sentence, start)
+            if hit is None:
+                continue
+            word = words[phrase]
+            if start == 0 and word and hit.group(0)[:1].isupper():  # German nouns: no
+                word = word[:1].upper() + word[1:]
+            out.append(sentence[done:start])
+            out.append(word)
+            done = hit.end()
+            break
+    out.append(sentence[done:])
+    return "".join(out)

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from plateflow.model.quantities import Range, celsius, room_temperature, to_unit
+from plateflow.parse.gate import gated
 from plateflow.parse.numbers import NUMBER, number_value
 
 OVERNIGHT = Range(min=28800, max=86400, label="overnight")
@@ -33,12 +34,18 @@ OVERNIGHT = Range(min=28800, max=86400, label="overnight")
 
 
 # Cheap tests that a clause may hold a quantity of a kind; the full patterns are costly.
-_VOLUME_HINT = re.compile(r"[lL](?![a-zA-Z])|lit(?:re|er)", re.I)
-_DURATION_HINT = re.compile(
-    r"\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|(?<![A-Za-z])ON\b|"
-    r"half", re.I)
-_TEMPERATURE_HINT = re.compile(
-    r"[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|ambient|\bice\b", re.I)
+# (?=[...]): the first characters of the branches, so that other positions fail at once
+_DURATION_HINT = gated(
+    r"(?=[\dmhsno])(?:\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|"
+    r"(?<![A-Za-z])ON\b|half)", ("minute", "hour", "second", "night", "o/n", "half"), re.I,
+    probes=(r"\d[\s-]*(?:s|min|h|day|'|′)", r"(?<![a-z])on\b"))
+_TEMPERATURE_HINT = gated(
+    r"(?=[°º˚℃'′dra\di])(?:[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|"
+    r"ambient|\bice\b)",
+    ("°", "º", "˚", "℃", "deg", "r.t.", "room", "ambient"), re.I,
+    # "rt" and "ice" as whole words ("start", "twice" do not pass): the literal first, then
+    # the look-behind, so that the search skips to each "rt" / "ice"
+    probes=(r"['′]\s?c", r"\d\s?o?c", r"rt(?<=\brt)\b", r"ice(?<=\bice)\b"))
 _WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
 
 
@@ -65,10 +72,12 @@ class Found:
 
 
 _HEDGE = (
-    r"(?P<hedge>~|≈|∼|approx\.?|approximately|about|around|roughly|ca\.|circa|"
-    r"at\s+least|a\s+minimum\s+of|minimum\s+of|min\.\s|no\s+less\s+than|not\s+less\s+than|"
-    r"≥|>=|>|up\s+to|at\s+most|no\s+more\s+than|not\s+more\s+than|a\s+maximum\s+of|"
-    r"maximum\s+of|≤|<=|<)?\s*"
+    # grouped by first character (the order within a group kept): a position tries one group,
+    # not every hedge; hedges of different first characters never compete at one position
+    r"(?P<hedge>[~≈∼≥≤]|a(?:pprox\.?|pproximately|bout|round|t\s+least|\s+minimum\s+of|"
+    r"t\s+most|\s+maximum\s+of)|roughly|c(?:a\.|irca)|m(?:inimum\s+of|in\.\s|aximum\s+of)|"
+    r"n(?:o\s+less\s+than|ot\s+less\s+than|o\s+more\s+than|ot\s+more\s+than)|>=|>|up\s+to|"
+    r"<=|<)?\s*"
 )
 _SEP = r"\s*(?P<sep>-|–|—|−|~|∼|to|or)\s*"
 _LEFT = r"(?<![\w.#/:·^,])"
@@ -116,11 +125,13 @@ _VOLUME_UNIT = (
     r"(?:µ|μ|u|micro)\s?[lL](?:itres?|iters?)?|m[lL]|milli(?:litre|liter)s?|n[lL]"
     r"|(?<=\d)[lL]|(?<=\d\s)[lL]|lit(?:re|er)s?"
 )
-_VOLUME_RE = re.compile(
+_VOLUME_RE = gated(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
     rf"(?:(?P<ua>{_VOLUME_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_VOLUME_UNIT})(?![A-Za-z])(?!\s*/\s*(?:µ|μ|m)?[lL]\b)"
-    rf"{_POST}"
-)
+    rf"{_POST}", (),
+    # the unit: an l after a micro, milli or nano prefix or a digit, or litre/liter ("well."
+    # passes no such test)
+    probes=(r"(?:[µμumn\d]|micro)\s?l(?:it(?:re|er)|(?![a-z]))|lit(?:re|er)",))
 _PER_WELL_RE = re.compile(
     r"\s*(?:/\s*well|per\s+(?:each\s+)?well|/\s*w\b|\s*each\s+well|an?\s+well\b)", re.I)
 _PER_OTHER_RE = re.compile(
@@ -195,7 +206,7 @@ def find_volumes(text: str) -> list[Found]:
 
 @lru_cache(maxsize=4096)
 def _find_volumes(text: str) -> tuple[Found, ...]:
-    if not _VOLUME_HINT.search(text):
+    if not _VOLUME_RE.could_match(text):  # a cheap test first: the pattern is costly
         return ()
     hits: list[Found] = []
     for match in _VOLUME_RE.finditer(text):
@@ -344,19 +355,21 @@ _TEMP_UNIT = (
     r"(?:[°º˚]\s?[CF]|℃|['′]\s?C|(?<=\d)oC|(?<=\d\s)oC|\s?deg(?:rees?)?\.?(?:\s?(?:C|F|celsius|"
     r"centigrade|fahrenheit))?|[°º˚]|\s?C(?![A-Za-z0-9]))"
 )
-_TEMP_RE = re.compile(
+# gated: a unit right after a number's last digit (the probe), "rt", "degree", "ice"
+_TEMP_RE = gated(
     rf"(?<![\w.#/:·^,])(?P<neg>[-−](?=\d))?{_HEDGE}(?P<a>\d+(?:[.,]\d+)?)\s*"
     rf"(?:(?P<ua>{_TEMP_UNIT})?\s*(?P<sep>-|–|—|−|~|∼|to|or)\s*(?P<b>\d+(?:[.,]\d+)?)\s*)?(?P<unit>{_TEMP_UNIT})"
-    rf"(?![A-Za-z])",
+    rf"(?![A-Za-z])", (), probes=(r"\d\s*[°º˚℃'′ocd]",)
 )
-_RT_RE = re.compile(
+_RT_RE = gated(
     r"(?<![\w-])(?:RT|R\.T\.|r\.t\.|rt|room[\s-]+temp\w*\.?|ambient(?:\s+temp\w*)?)"
-    r"(?![\w-])",
+    r"(?![\w-])", ("rt", "r.t.", "room", "ambient"),
     re.I,
 )
-_WORD_TEMP_RE = re.compile(
-    rf"(?<![\w-])(?P<a>{NUMBER})\s+degrees?(?:\s+(?:C\b|celsius|centigrade))?", re.I)
-_ICE_RE = re.compile(r"\bon\s+(?:melting\s+|wet\s+)?ice\b", re.I)
+_WORD_TEMP_RE = gated(
+    rf"(?<![\w-])(?P<a>{NUMBER})\s+degrees?(?:\s+(?:C\b|celsius|centigrade))?", ("degree",),
+    re.I)
+_ICE_RE = gated(r"\bon\s+(?:melting\s+|wet\s+)?ice\b", ("ice",), re.I)
 _BARE_AT_RE = re.compile(
     r"\bat\s+(\d{1,3}(?:\.\d)?)(?=\s*(?:$|[,;)]|\.(?!\d)|for\b|during\b|until\b|overnight\b|"
     r"with\b|in\b|and\b|on\b|while\b))"
@@ -484,6 +497,9 @@ _TIMES_AFTER = (
 _REPEAT_PATTERNS = [
     ("total", re.compile(
         rf"\b(?:for\s+)?a\s+total\s+of\s+{_COUNT}(?:\s+(?:washes|times|cycles|rinses|wash\s+cycles))?",
+        re.I)),
+    ("total", re.compile(  # "4 washes total", "three washes in total"
+        rf"\b{_COUNT}\s+(?:washes|times|cycles|rinses|wash\s+cycles)\s*(?:in\s+)?total\b",
         re.I)),
     ("more", re.compile(
         rf"\b{_COUNT}\s+(?:more|additional|further|extra)\s+(?:times|washes|cycles)", re.I)),

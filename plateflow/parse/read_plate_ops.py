@@ -19,6 +19,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.context import Draft
+from plateflow.parse.mixing import pipette_mixing
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -27,8 +28,9 @@ from plateflow.parse.quantities import (
     find_wavelengths,
 )
 from plateflow.parse.read_cycles import (
+    cycle_context,
     cycle_steps,
-    read_times,
+    read_cycle,
 )
 from plateflow.parse.read_patterns import (
     _INCUBATE_PLACE,
@@ -53,6 +55,7 @@ from plateflow.parse.reagents import (
     reagent_key,
 )
 from plateflow.parse.references import repeated_drafts
+from plateflow.parse.repeat_steps import repeat_in_place
 from plateflow.parse.robot_pause import is_plain_wait, pause_purpose
 from plateflow.parse.steps import (
     SHAKING,
@@ -68,6 +71,9 @@ from plateflow.parse.word_order import (
     incubated_liquid,
     wait_before,
 )
+
+_LETTER_STEPS = re.compile(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
+"""One step of a serial chain named by its rows: "B to C", "C->D"."""
 
 
 class PlateSteps:
@@ -100,6 +106,8 @@ class PlateSteps:
 
     def _do_repeat(self, verb, clause, obj, reagent_text, section) -> bool:
         ctx = self.ctx
+        if repeat_in_place(ctx, clause, self.sentence.block):
+            return True  # "repeat step 29 for all columns": the same step over more wells
         again = repeated_drafts(ctx, clause, self.sentence.block)
         if again:
             for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order
@@ -245,12 +253,17 @@ class PlateSteps:
             r"\b(?:to|through|until)\s+(?P<line>(?:the\s+)?(?:columns?|rows?|wells?)\b.*)", clause,
             re.I)
         through = line_wells(goal.group("line")) if goal else []
+        pairs = _LETTER_STEPS.findall(clause)
+        if not goal and pairs:
+            # "continue B to C, C to D and E to F": the rows named last is where it ends
+            through = line_wells(f"row {max(b for _, b in pairs).upper()}")
         step = draft.step
         if not times and through and step.targets:
             # "continue to column 11": as many steps as it takes to reach that line
+            # (the direction is that of one pair: A1->B1 is down, whatever the width)
             last, goal = step.targets[-1], through[-1]
-            first = step.sources[0]
-            rows, columns = ord(last[0]) - ord(first[0]), int(last[1:]) - int(first[1:])
+            first, second = step.sources[0], step.targets[0]
+            rows, columns = ord(second[0]) - ord(first[0]), int(second[1:]) - int(first[1:])
             span = (int(goal[1:]) - int(last[1:])) if columns else (ord(goal[0]) - ord(last[0]))
             times = max(0, span // (columns or rows or 1))
         if times and extend_serial(step, times):
@@ -265,11 +278,15 @@ class PlateSteps:
         if re.search(r"pipett\w*\s+up\s+and\s+down|\bby\s+(?:repeated\s+|repeat\s+|gentle\s+)?"
                      r"(?:pipett\w*|aspiration|aspirating|drawing)", low):
             return False  # mixing by pipetting belongs to the dispense or transfer
+        last = self.ctx.drafts[-1] if self.ctx.drafts else None
+        if pipette_mixing(clause) and last is not None and isinstance(
+                last.step, DispenseStep | TransferStep) and \
+                last.span.line >= self.sentence.line - 1:
+            return False  # "..., mix 3x" / "Mix 5 times." after an addition: its pipette mixing
         if _TUBE_CUES.search(low) or _TUBE_RE.search(_mask_parens(low)) or "pipetting" in low \
                 or re.search(r"\b\d+\s*:\s*\d+\b|\bratio\b", low):
             self._manual_clause(verb, obj, clause)  # "mix at a 1:1 ratio with the conjugate"
             return False
-        last = self.ctx.drafts[-1] if self.ctx.drafts else None
         if last is not None and isinstance(last.step, DispenseStep) and \
                 last.span.line >= self.sentence.line - 3 and not re.search(r"\b(?:tubes?|vials?)\b",
                                                                             self.text, re.I):
@@ -325,14 +342,15 @@ class PlateSteps:
         text += "".join(f"; {w.role} {w.text} nm" for c in getattr(self, "clauses", [])
                         if c != clause and c not in extra for w in find_wavelengths(c)
                         if w.role in {"excitation", "emission"})
-        waits = read_times(clause)
-        if waits:
-            # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's) temperature
+        cycle = read_cycle(clause, cycle_context(clause, getattr(self, "clauses", [])))
+        if cycle is not None:
+            # "read at 15, 30 and 45 min": waits and reads, at the step's (or item's)
+            # temperature; "every 30 s for 10 min": one kinetic read
             temps = find_temperatures(clause)
             held = getattr(self, "block_temperature", None)
             temp = temps[0].value if temps else held[1] if held and held[0] == \
                 self.sentence.block else None
-            for step, named in cycle_steps(text, waits, temp):
+            for step, named in cycle_steps(text, cycle, temp):
                 self._emit(step, clause, mode_named=named)
             return True
         program = _READER_PROGRAM.search(clause)

@@ -41,10 +41,17 @@ from plateflow.parse.fragments import (
 from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
+from plateflow.parse.methods_prose import (
+    after_which,
+    fronted_washes,
+    passive_main,
+    when_prefix,
+)
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
 from plateflow.parse.plate_start import note_plate_start, read_start
+from plateflow.parse.plates import PlatePlan, read_in_plates
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -97,6 +104,7 @@ from plateflow.parse.references import note_step_number
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
 from plateflow.parse.segment import Sentence
+from plateflow.parse.serial_dilution import serial_frame
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     SHAKING,
@@ -107,6 +115,7 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.tables import key_value_sentences
 from plateflow.parse.terse import terse_to_prose
+from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.word_order import (
@@ -115,6 +124,13 @@ from plateflow.parse.word_order import (
     robot_prompt,
     verb_then_destination,
 )
+
+_BARE_WAIT = re.compile(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
+                        r"down\b|briefly\b)", re.I)
+"""A cool/warm verb followed straight by its time or place: the plate, named by no one."""
+
+_NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remove", "aspirate"})
+"""Verbs whose own handlers read a serial step ("transfer ... from row A to row B")."""
 
 
 class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSteps):
@@ -125,6 +141,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         self.clean = vocab_clean
         self.released_heading: str | None = None
         self.summary_lines: tuple[int, int] | None = None  # see parse.summary_sections
+        self.plates = PlatePlan()  # see parse.plates: a preparation plate's sentences
 
     # --- entry point --------------------------------------------------------------------
 
@@ -159,6 +176,8 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                     self._process(self.clean(text), section)
                 return
             text = self.clean(sentence.raw)
+            if self.plates and read_in_plates(self, text, section):
+                return
         if sentence.kind == "table":
             for piece in re.split(r"(?<=\.)\s+(?=[A-Z])", text):
                 self._process(piece, section)
@@ -168,7 +187,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = plain_step(one_action(strip_fronted_instrument(terse_to_prose(text))))
+        text = after_which(plain_step(one_action(strip_fronted_instrument(terse_to_prose(text)))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))
@@ -210,9 +229,10 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                 ctx.warn(f"line {sentence.line}: conditional or optional remark not executed: "
                          f"'{_short(text)}'")
             return
-        listed = _colon_list(text)
+        listed = _colon_list(text) or fronted_washes(ctx, text)
         if listed:
             # "Load 10 µL per well: water in the blank wells, standards in the standard wells"
+            self.previous_text = ""  # a piece is no repeat of the sentence it came from
             for piece in listed:
                 self._process(piece, section)
             return
@@ -296,6 +316,8 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
             plan_cues_of_the_sentence(ctx, text, sentence.start)
+        if not produced and time_limit_of_a_note(ctx, text):
+            return  # "The first read must start within 1 min of ...": kept on that read
         if not produced and not self.start_clauses:  # a start's volume is the plate's own
             self._late_volume(text, sentence)
         if not produced and not self.manual_here and not self.start_clauses:
@@ -320,6 +342,9 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         sub = _LEADING_SUB.match(clause)
         if sub and is_base_verb_start(clause[sub.end():]):
             prefix, clause = sub.group("prefix"), clause[sub.end():]
+        elif sub and passive_main(sub.group("prefix"), clause[sub.end():]):
+            # "After blocking, plates were washed": the step is the passive main clause
+            prefix, clause = when_prefix(sub.group("prefix")), clause[sub.end():]
         label = _LABEL.match(clause)
         if label and is_base_verb_start(clause[label.end():]) and not _WASH_LABEL.match(clause):
             name = clean_phrase(label.group("label"))
@@ -366,6 +391,11 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                 find_durations(obj) or find_temperatures(obj)):
             self._emit(build_incubate(full), full)
             return True
+        if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and re.search(
+                r"\b(?:from|out\s+of)\s+(?:the\s+)?(?:wells?|rows?|columns?|[A-P]\d)", obj,
+                re.I) and re.search(r"\bdiscard", self.text, re.I):
+            # "Draw 100 µL from row F and discard it": an aspiration to waste
+            return self._do_remove("aspirate", full, obj, reagent_text, section)
         if verb == "use":
             purpose = _USE_TO.match(obj)
             if purpose and is_base_verb_start(purpose.group("rest")):
@@ -382,6 +412,12 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             return self._do_read("read", full, obj, obj, section)  # "set the reader to 450 nm"
         if verb in {"run", "load", "insert", "put", "place"} and _PLATE_INTO_READER.match(obj):
             return self._do_read("read", full, obj, obj, section)  # "run the plate on a reader"
+        series = serial_frame(full, ctx.drafts) if ctx.plate_phase and verb not in \
+            _NOT_SERIES_VERBS else None
+        if series is not None:
+            # "Perform a 2-fold serial dilution from row A to row G": one chained transfer
+            self._emit(series, full)
+            return True
         if verb in {"dilute", "serially"} and ctx.plate_phase and _DOWN_THE_PLATE.search(obj):
             # "Dilute samples down rows", "Serially dilute down the plate": in-plate series
             last = next((d.step.reagent for d in reversed(ctx.drafts)
@@ -396,10 +432,12 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
             self._emit(build_shake(full), full)
             return True
-        if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and re.match(
-                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I) and (
+        if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and (re.match(
+                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I) or (
+                _BARE_WAIT.match(obj) and find_durations(obj) and not _TUBE_RE.search(obj))) and (
                 ctx.drafts or not ctx.plate_start):  # a prepared plate's, before any step: bench
-            # "Cool plate to RT": the plate waits until it reaches that temperature
+            # "Cool plate to RT", "Cool 10 min at room temp." after plate work: the plate
+            # waits there (no vessel named: the plate is what cools)
             return self._do_incubate("incubate", full, obj, reagent_text, section)
         if verb in {"culture", "grow"} and ctx.plate_phase and re.search(r"\bfor\b", obj, re.I) \
                 and not _TUBE_RE.search(obj):

@@ -17,6 +17,7 @@ from typing import Any
 from plateflow.assays import Family, mentions, reagent_role, recognised_chemistries
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
+from plateflow.validate.assay_order import check_role_order
 from plateflow.validate.findings import Criterion, Finding, Location, Severity
 
 _READ_WORDS = re.compile(
@@ -112,7 +113,7 @@ class AssayChecks:
         out = []
         emptied: int | None = None
         for i, step in enumerate(steps):
-            if step.op in EMPTYING_OPS:
+            if step.op in EMPTYING_OPS and not _series_surplus(steps, i):
                 emptied = i
             elif step.op in ("dispense", "transfer"):
                 emptied = None
@@ -181,6 +182,10 @@ class AssayChecks:
                     break
         return out
 
+    def check_role_order(self, steps: Sequence[Any]) -> list[Finding]:
+        """ "A must follow B" (``roles.yaml`` ``order:``): stop after substrate, ..."""
+        return check_role_order(self.family, steps, role_of)
+
     # -- binding layers ----------------------------------------------------------------
     def check_binding_incubation(self, steps: Sequence[Any]) -> list[Finding]:
         if not self.family.layers:
@@ -193,7 +198,8 @@ class AssayChecks:
                 nxt = steps[j]
                 if nxt.op in ("incubate", "shake") or nxt.op == "read":
                     break
-                if nxt.op in EMPTYING_OPS or role_of(nxt) in ("substrate", "stop"):
+                if (nxt.op in EMPTYING_OPS and not _series_surplus(steps, j)) or \
+                        role_of(nxt) in ("substrate", "stop"):
                     out.append(_finding(
                         "binding_incubation", "completeness", step, i,
                         f"{_label(step, i)} is not followed by an incubation before "
@@ -312,3 +318,12 @@ class AssayChecks:
                 "or more", "write the overnight incubation as its own instruction, e.g. "
                 "'Incubate overnight at 4 °C'", "warning"))
         return out
+
+
+def _series_surplus(steps: Sequence[Any], index: int) -> bool:
+    """ "Discard 100 µL from column 11" right after a serial transfer: the chain's surplus
+    leaves its last wells, which keep the rest (no emptying of the plate)."""
+    step, before = steps[index], steps[index - 1] if index else None
+    return step.op == "remove" and step.volume_ul is not None and before is not None and \
+        before.op == "transfer" and isinstance(step.target, list) and \
+        set(step.target) <= set(before.targets)

@@ -1,0 +1,77 @@
+"""Languages that close a clause with its verb: German kit procedures write the infinitive last.
+
+"Dreimal mit 300 µl Waschpuffer waschen" and "100 µl Substrat zugeben, 15 Minuten
+inkubieren" put each clause's verb at its end; the reader's grammar looks for the verb
+first.  :func:`verb_first` moves such a clause-final verb (a word of the language's
+``final_verbs`` table) to the front of its clause, before the sentence is rewritten word by
+word, so "100 µl Substrat zugeben" is read as "zugeben 100 µl Substrat" -> "add 100 µl
+substrate".  A clause that already opens with a verb ("Geben Sie 100 µl ...") is left alone.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+
+_CLAUSE_END = r"(?=\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|\s+(?:und|oder|dann|danach|anschließend)\b))"
+"""After the verb: the sentence's or clause's end, an optional parenthesis before it
+("... messen (Referenz 620 nm)."), a comma or a conjunction that opens the next clause."""
+_GAP = re.compile(r"(?:\s*(?:[,;]|(?:und|oder|dann|danach|anschließend)\b))*\s*", re.I)
+"""What separates the end of one clause from the start of the next."""
+_WORD = re.compile(r"[^\W\d_]+")
+_NOUN_MARKS = frozenset({"zum", "beim", "vom", "das", "dem", "des", "im", "zur", "nach", "vor"})
+"""Words before a verb's form that make it a noun: "zum Waschen", "nach dem Pipettieren"."""
+_OPENER = re.compile(r"([^\W\d_]+)\s*,?\s*")
+
+
+@cache
+def _verb_pattern(verbs: frozenset[str]) -> re.Pattern[str]:
+    alternation = "|".join(sorted(map(re.escape, verbs), key=len, reverse=True))
+    return re.compile(rf"(?<![\w-])(?:{alternation})(?![\w-]){_CLAUSE_END}", re.I)
+
+
+@cache
+def _fronted(phrases: frozenset[str]) -> re.Pattern[str]:
+    alternation = "|".join(r"\s+".join(map(re.escape, p.split()))
+                           for p in sorted(phrases, key=len, reverse=True))
+    return re.compile(rf"((?:{alternation})\s+[^\W\d_]+)\s*,?\s*", re.I)
+
+
+def verb_first(sentence: str, verbs: frozenset[str],
+               openers: frozenset[str] = frozenset(),
+               fronted: frozenset[str] = frozenset()) -> str:
+    """``sentence`` with each clause-final verb of ``verbs`` moved to its clause's front.
+
+    The front is after the clause's ``openers`` ("Anschließend 50 µl X zugeben" ->
+    "Anschließend zugeben 50 µl X"): sequence words stay first, where the reader skips them;
+    and after a ``fronted`` phrase of time and its noun, with a comma ("Nach dem Waschen
+    100 µl X zugeben" -> "Nach dem Waschen, zugeben 100 µl X").
+    """
+    if not verbs:
+        return sentence
+    pattern = _verb_pattern(verbs)
+    out: list[str] = []
+    start = 0
+    for match in pattern.finditer(sentence):
+        gap = _GAP.match(sentence, start)
+        clause_start = gap.end() if gap else start
+        while (word := _OPENER.match(sentence, clause_start)) and \
+                word.group(1).lower() in openers and word.end() < match.start():
+            clause_start = word.end()
+        time = _fronted(fronted).match(sentence, clause_start) if fronted else None
+        if time and time.end() < match.start():
+            out.append(sentence[start:time.end(1)] + ", ")  # "Nach dem Waschen, zugeben ..."
+            start = clause_start = time.end()
+        out.append(sentence[start:clause_start])
+        body = sentence[clause_start:match.start()].rstrip()
+        first = _WORD.match(body)
+        if not body or (first and first.group(0).lower() in verbs) or \
+                body.rsplit(None, 1)[-1].lower() in _NOUN_MARKS:
+            # "Abdecken", "Geben Sie ... geben", "Puffer zum Waschen" (a noun: no verb)
+            out.append(sentence[clause_start:match.end()])
+        else:
+            verb = match.group(0)
+            out.append(f"{verb[:1].upper()}{verb[1:]} {body}")
+        start = match.end()
+    out.append(sentence[start:])
+    return "".join(out)
