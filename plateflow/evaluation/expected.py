@@ -195,6 +195,12 @@ def expected_protocol(steps: list[dict[str, Any]], layout: PlateLayout,
                             well_capacity_ul * DEFAULTS["dispense_volume_fraction"])
             instrument.append(TransferStep(reagent=phrases[0] if phrases else "",
                                            volume_ul=volume, sources=sources, targets=targets))
+        elif op == "remove" and instrument and isinstance(instrument[-1], TransferStep) \
+                and instrument[-1].targets:
+            # right after the serial transfer: the last level's surplus (the transfer volume)
+            series = instrument[-1]
+            last = [t for t in series.targets if t not in series.sources]
+            instrument.append(RemoveStep(volume_ul=series.volume_ul, target=last))
         elif op == "remove":
             # emptying wells this run never filled (a storage buffer) needs a volume
             volume = None if filled else needed(

@@ -75,16 +75,5 @@ def _explicit_wells(step) -> list[str]:
 
 def to_bench(protocol: StructuredProtocol) -> dict[str, list[dict[str, Any]]]:
     """The prediction ``{"instrument": [...]}`` of FORMAT.md for ``protocol``."""
-    steps = [None if _series_surplus(protocol.instrument, index) else step_to_bench(step)
-             for index, step in enumerate(protocol.instrument)]
+    steps = [step_to_bench(step) for step in protocol.instrument]
     return {"instrument": [s for s in steps if s is not None]}
-
-
-def _series_surplus(steps: list, index: int) -> bool:
-    """The surplus of a serial chain's last wells, discarded right after the transfer: part
-    of the transfer in the format ("the last 100 µL discarded with the tip"), no step."""
-    step, before = steps[index], steps[index - 1] if index else None
-    return isinstance(step, RemoveStep) and isinstance(before, TransferStep) and \
-        step.volume_ul is not None and isinstance(step.target, list) and \
-        bool(step.target) and set(step.target) <= set(before.targets) and \
-        any(s in before.targets for s in before.sources)

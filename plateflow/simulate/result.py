@@ -71,6 +71,20 @@ class WellLedger(BaseModel):
         return sum(e.volume_ul for e in self.entries
                    if e.kind == "add" and (liquid is None or e.liquid == liquid))
 
+    def contents_after(self, step: int) -> dict[str, float]:
+        """Volume per liquid when instrument step ``step`` ended (entries replayed).
+
+        An in-plate serial dilution is read from it: the calibrant's share of each well
+        right after the transfer, before later additions change every well alike.
+        """
+        parts: dict[str, float] = {}
+        for entry in self.entries:
+            if entry.step is not None and entry.step > step:
+                break
+            sign = 1.0 if entry.kind == "add" else -1.0
+            parts[entry.liquid] = parts.get(entry.liquid, 0.0) + sign * entry.volume_ul
+        return {liquid: v for liquid, v in parts.items() if v > 1e-9}
+
     def removed(self, liquid: str | None = None) -> float:
         """Total volume removed, of one liquid or of all."""
         return sum(e.volume_ul for e in self.entries

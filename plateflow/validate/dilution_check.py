@@ -38,15 +38,9 @@ class Series:
 
 
 def _composition(simulation: SimulationResult, well: str, last_step: int) -> dict[str, float]:
-    """A well's liquids at the end of instrument step ``last_step`` (ledger replayed)."""
-    parts: dict[str, float] = {}
+    """A well's liquids at the end of instrument step ``last_step``."""
     ledger = simulation.wells.get(well)
-    for entry in ledger.entries if ledger else []:
-        if entry.step is not None and entry.step > last_step:
-            break
-        sign = 1.0 if entry.kind == "add" else -1.0
-        parts[entry.liquid] = parts.get(entry.liquid, 0.0) + sign * entry.volume_ul
-    return {k: v for k, v in parts.items() if v > 1e-9}
+    return ledger.contents_after(last_step) if ledger else {}
 
 
 def _before(simulation: SimulationResult, well: str, step: int) -> set[str]:
