@@ -96,7 +96,7 @@ from plateflow.parse.references import note_step_number
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
 from plateflow.parse.segment import Sentence
-from plateflow.parse.serial_dilution import serial_frame
+from plateflow.parse.serial_dilution import NOT_SERIES_VERBS, serial_frame
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     SHAKING,
@@ -119,9 +119,6 @@ from plateflow.parse.word_order import (
 _BARE_WAIT = re.compile(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
                         r"down\b|briefly\b)", re.I)
 """A cool/warm verb followed straight by its time or place: the plate, named by no one."""
-
-_NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remove", "aspirate"})
-"""Verbs whose own handlers read a serial step ("transfer ... from row A to row B")."""
 
 
 class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSteps):
@@ -386,7 +383,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
         if verb in {"run", "load", "insert", "put", "place"} and _PLATE_INTO_READER.match(obj):
             return self._do_read("read", full, obj, obj, section)  # "run the plate on a reader"
         series = serial_frame(full, ctx.drafts) if ctx.plate_phase and verb not in \
-            _NOT_SERIES_VERBS else None
+            NOT_SERIES_VERBS else None
         if series is not None:
             # "Perform a 2-fold serial dilution from row A to row G": one chained transfer
             self._emit(series, full)

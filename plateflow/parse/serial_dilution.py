@@ -20,7 +20,7 @@ from importlib import resources
 from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import Draft
-from plateflow.parse.quantities import find_repeats, find_volumes
+from plateflow.parse.quantities import find_volumes
 from plateflow.parse.wells import explicit_wells
 from plateflow.yamlio import safe_load
 
@@ -45,6 +45,10 @@ _MIX_VOLUME = re.compile(
     re.I)
 _COUNT = re.compile(r"\bmix\w*\b[^.;]{0,30}?\b(?P<n>\d+)\s*(?:times|x\b|cycles)|"
                     r"\b(?P<m>\d+)\s*(?:times|x)\s+(?:to\s+)?mix", re.I)
+
+
+NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remove", "aspirate"})
+"""Verbs whose own handlers read a serial step ("transfer ... from row A to row B")."""
 
 
 @cache
@@ -220,8 +224,3 @@ def restrict_to_filled(step: TransferStep, drafts: list[Draft], text: str) -> No
             carrying.add(target)
     step.sources, step.targets = kept_sources, kept_targets
 
-
-def wants_repeats(text: str) -> int:
-    """How many more times a "repeat/continue" sentence runs a serial step (0: unstated)."""
-    hits = find_repeats(text)
-    return int(resolve(hits[0].value) or 0) if hits else 0
