@@ -109,6 +109,7 @@ def compile_protocol(
             "wells": layout.used_wells(),
             "preloaded": dict(ctx.preloaded),
             "preloaded_liquids": dict(ctx.preloaded_liquids),
+            "over_cells": sorted(ctx.over_cells, key=layout.plate.order().__getitem__),
             "assumptions": ctx.assumptions,
             "wash_policy": wash_policy,
             "late_loads": dict(sorted(ctx.late_loads.items())),

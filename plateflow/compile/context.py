@@ -113,6 +113,8 @@ class CompileContext:
     """Why they are pipetted by hand (the option, or the reservoir count)."""
     preloaded_liquids: dict[str, str] = field(default_factory=dict)
     """Well -> the liquid the user pipetted there before the run (with ``preloaded``)."""
+    over_cells: set[str] = field(default_factory=set)
+    """Wells whose plate start leaves cells on the bottom (emptied gently by a robot)."""
     manual_dispenses: int = 0
     """Sample-like dispenses done by hand so far (only the first can be before the start)."""
     care: dict[str, str] = field(default_factory=dict)

@@ -65,6 +65,8 @@ def seed_plate(ctx: CompileContext) -> None:
     state: dict[str, tuple[str, float]] = {}
     for start in ctx.protocol.plate_start:
         wells = _wells(ctx, start)
+        if start.how == "seeded" or "cell" in start.on.lower():
+            ctx.over_cells.update(wells)  # adherent cells: a robot empties them gently
         if not start.holds_liquid():
             _note(ctx, start, wells, f"the plate comes {start.coat_text()} "
                   f"({_span(wells, ctx)})")

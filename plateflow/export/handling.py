@@ -20,6 +20,9 @@ from plateflow.yamlio import safe_load
 EMPTYING = "emptying"
 """The kind of liquid taken out of plate wells into the waste."""
 
+EMPTYING_CELLS = "emptying_cells"
+"""The kind of liquid taken out of wells that hold cells on their bottom (gentler)."""
+
 DEFAULT_KIND = "aqueous"
 
 
@@ -68,7 +71,7 @@ def handling_table() -> HandlingTable:
     path = Path(__file__).with_name("liquid_handling.yaml")
     table = HandlingTable.model_validate(safe_load(path.read_text(encoding="utf-8")))
     missing = {e.kind for e in table.kinds} - set(table.settings) | (
-        {DEFAULT_KIND, EMPTYING} - set(table.settings))
+        {DEFAULT_KIND, EMPTYING, EMPTYING_CELLS} - set(table.settings))
     if missing:
         raise ValueError(f"{path.name}: no settings for kind(s) {', '.join(sorted(missing))}")
     return table

@@ -23,6 +23,12 @@ settings:
   foaming:  {aspirate_rate: 0.5, dispense_rate: 0.3, blow_out: false, aspirate_height_mm: 1.0}
   # Slow, close to the bottom: take what the well holds without scratching its coating.
   emptying: {aspirate_rate: 0.5, dispense_rate: 1.0, blow_out: true, aspirate_height_mm: 0.5}
+  # Emptying wells that hold cells on their bottom (a seeded plate start): the tip stays
+  # 1 mm above the monolayer (twice the plain emptying height) and draws at a fifth of the
+  # rate, so the cells are neither scraped nor sucked off. It leaves a film of medium a
+  # little thicker than a plain emptying does, which keeps the cells from drying.
+  emptying_cells: {aspirate_rate: 0.2, dispense_rate: 1.0, blow_out: true,
+                   aspirate_height_mm: 1.0}
 
 # PyLabRobot takes absolute rates: a fraction above times this (uL/s).
 pylabrobot_flow_ul_s: 100

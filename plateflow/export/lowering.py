@@ -18,7 +18,7 @@ from plateflow.compile.grouping import head_stride, is_head_group
 from plateflow.errors import CompileError, PlatformError
 from plateflow.export import actions as act
 from plateflow.export.actions import PLATE, Lowered, ReadSpec
-from plateflow.export.handling import DEFAULT_KIND, EMPTYING, handling_table
+from plateflow.export.handling import DEFAULT_KIND, EMPTYING, EMPTYING_CELLS, handling_table
 from plateflow.export.plan import Plan, head_channels
 from plateflow.export.tips import TipCursor, plan_racks
 from plateflow.export.trips import merge_trips
@@ -73,6 +73,7 @@ class _Lowering:
         self.handling = handling_table()
         self.holding: dict[str, str] = {}
         """Pipette -> liquid-handling kind of what it last aspirated."""
+        self.over_cells = frozenset(plan.sequence.over_cells)
         self.spots: dict[tuple[int, ...], tuple[int, tuple[str, ...]]] = {}
         """Compiler tip indices -> (rack, spots) they were picked up from (for parking)."""
         self.cursors = self._plan_tips()
@@ -329,7 +330,8 @@ class _Lowering:
             elif isinstance(c.source, cmd.PlateWells):
                 labware, wells = PLATE, self._plate_wells(c, index, c.source.wells, channels)
                 emptying = rule in (rules.REMOVE, rules.WASH)  # out of the wells, to waste
-                kind = EMPTYING if emptying else DEFAULT_KIND
+                kind = (EMPTYING_CELLS if set(c.source.wells) & self.over_cells else EMPTYING) \
+                    if emptying else DEFAULT_KIND
             else:
                 raise self.fail(c, index, "cannot aspirate from the solution waste")
             self.holding[spec.name] = kind

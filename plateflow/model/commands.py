@@ -350,11 +350,25 @@ class CommandSequence(BaseModel):
         description="Reservoir position -> why the user loads it at a pause just before the "
         "step that first uses it, not before the run (a reagent kept cold or dark).")
 
+    over_cells: list[str] = Field(
+        default_factory=list,
+        description="Wells that hold cells on their bottom from the start (a seeded plate): "
+        "the robot empties them gently, above the cells.")
+
     wash_policy: Literal["hygienic", "seed"] = Field(
         default="hygienic",
         description="How the washes were planned: 'hygienic' (every tip hygiene breach is a "
         "rejection) or 'seed' (the paper's Fig. 5 wash, whose tips go back to the wash "
         "liquid after the waste: the simulator lists each such return as a warning).")
+
+    @model_serializer(mode="wrap")
+    def _no_cells_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
+        # A plate without cells dumps as it did before ``over_cells`` existed, so stored
+        # plans and their digests stay the same.
+        data = handler(self)
+        if isinstance(data, dict) and not data.get("over_cells", True):
+            data.pop("over_cells", None)
+        return data
 
     def digest(self) -> str:
         """A short fingerprint of the plan: the same for the same commands, reservoirs and

@@ -1,0 +1,64 @@
+"""Wells that hold cells from the plate start are emptied gently: above the monolayer, slowly
+(a plain emptying goes close to the bottom, which would scrape adherent cells off)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from plateflow.compile import compile_protocol
+from plateflow.export import build_export
+from plateflow.export.handling import EMPTYING, EMPTYING_CELLS, handling_table
+from plateflow.model.layout import default_layout
+from plateflow.model.layout_io import read_layout
+from plateflow.model.platform import load_platform
+from plateflow.parse import parse_protocol
+
+DATA = Path(__file__).resolve().parents[1] / "core" / "data" / "cell"
+
+SEEDED = [  # a title line first: a start sentence on the first line is read as the title
+    "Viability assay\nCells were seeded the day before at 10,000 per well in 100 µL medium in wells A1-B12.\n"
+    "Remove the medium from wells A1-B12. Add 100 µL of drug dilution to wells A1-B12.",
+    "Medium exchange\nHeLa cells already grow in 100 µL DMEM in wells A1-B12 (plated yesterday).\n"
+    "Aspirate the medium from wells A1-B12, then add 100 µL of fresh medium to them.",
+    "PBS rinse\nThe plate already contains adherent cells in 100 µL culture medium per well (A1-B12), "
+    "seeded the previous day.\nRemove the medium from A1-B12 and add 100 µL of PBS to A1-B12.",
+]
+
+
+def _removal_kinds(result) -> set[str]:
+    from plateflow.export import actions as act
+
+    return {a.kind for a in result.lowered.actions
+            if isinstance(a, act.Aspirate) and a.labware == act.PLATE}
+
+
+def test_emptying_over_cells_sits_higher_and_draws_slower_than_a_plain_emptying():
+    table = handling_table()
+    gentle, plain = table.of(EMPTYING_CELLS), table.of(EMPTYING)
+    assert gentle.aspirate_height_mm > plain.aspirate_height_mm
+    assert gentle.aspirate_rate < plain.aspirate_rate
+
+
+@pytest.mark.parametrize("text", SEEDED)
+def test_a_seeded_start_marks_its_wells_as_over_cells(text):
+    protocol = parse_protocol(text)
+    sequence = compile_protocol(protocol, default_layout(), load_platform("bioforge"))
+    assert set(sequence.over_cells) >= {"A1", "B12"}
+
+
+def test_a_plate_without_cells_dumps_and_digests_as_before():
+    protocol = parse_protocol("Add 100 µL of dye to each well. Read absorbance at 450 nm.")
+    sequence = compile_protocol(protocol, default_layout(), load_platform("bioforge"))
+    assert sequence.over_cells == [] and "over_cells" not in sequence.model_dump()
+
+
+def test_the_resazurin_export_empties_the_seeded_wells_gently():
+    protocol = parse_protocol((DATA / "resazurin.txt").read_text(encoding="utf-8"))
+    layout = read_layout(DATA / "resazurin_layout.csv")
+    result = build_export(protocol, layout, "opentrons-ot2")
+    assert _removal_kinds(result) == {EMPTYING_CELLS}
+    height = handling_table().of(EMPTYING_CELLS).aspirate_height_mm
+    assert f"plate['B2'].bottom({height:g}))" in result.script
+    assert "# emptying_cells" in result.script
