@@ -388,7 +388,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
                 r"tubes?|vials?|flasks?|falcons?|eppendorfs?|bottles?", obj, re.I) and \
                 find_durations(obj) and not ctx.tube_context:
             # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
-            self._emit(build_shake(full), full)
+            self._emit(build_shake(full, resuspend=True), full)
             return True
         if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and re.match(
                 r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I):

@@ -20,6 +20,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import Range, resolve
+from plateflow.parse.additions import addition_target
 from plateflow.parse.group_targets import chosen_name, named_groups
 from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.quantities import (
@@ -116,17 +117,20 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     if hit is None:
         warnings.append(f"no volume stated for {name}: give the volume per well")
     target = sample_like_target(reagent, destination)
+    added = addition_target(reagent, destination) if target else None
+    if added is not None:  # "matrix solution to the standard and control wells": a buffer
+        target = None
     if target and reagent and not _FORMAT_SAMPLE_WORDS.search(reagent):
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({_GROUP_NOUN[target]})"
     wells = line_wells(destination)
-    chosen = None if wells else named_groups(
+    chosen = None if wells or added is not None else named_groups(
         reagent, destination, target is not None, sample_like_target(reagent) is not None)
     if chosen is not None:  # "into the NSB wells", "to every well except the B0 wells"
         name = chosen_name(reagent, name, chosen)
     step = DispenseStep(
         reagent=name, volume_ul=hit.value if hit else None,
-        target=chosen.selection if chosen else (wells if wells else (target or "all")),
+        target=chosen.selection if chosen else (wells if wells else (target or added or "all")),
         from_layout=chosen.from_layout if chosen else target is not None,
         warnings=warnings,
     )
@@ -347,11 +351,18 @@ def build_incubate(clause: str, shaken: bool = False) -> IncubateStep:
     )
 
 
-def build_shake(clause: str) -> ShakeStep | IncubateStep:
-    """Mix on the shaker; five minutes or more is an incubation with shaking."""
+def build_shake(clause: str, resuspend: bool = False) -> ShakeStep | IncubateStep:
+    """Mix on the shaker; five minutes or more is an incubation with shaking.
+
+    ``resuspend``: the shaking brings beads or cells back into suspension ("resuspend the
+    beads on a plate shaker for 5 min" before a read); that is a mix whatever its length,
+    unless the text gives it a temperature.
+    """
     duration = overnight_or_hours(find_durations(_truncate_alternatives(clause)))
     speeds = find_speeds(clause)
-    if duration is not None and (resolve(duration.value) or 0) >= LONG_SHAKE_S:
+    seconds = (resolve(duration.value) or 0) if duration is not None else 0
+    mix = resuspend and seconds < 3600 and not find_temperatures(clause)  # an hour: a wait
+    if duration is not None and seconds >= LONG_SHAKE_S and not mix:
         step = build_incubate(clause, shaken=True)
         step.warnings = [w for w in step.warnings if not w.startswith("shaking speed")]
         return step

@@ -1,0 +1,75 @@
+"""A buffer added to the wells of layout roles is an addition, not those wells' own liquid.
+
+"Add 10 µL of matrix solution to the background, standard and control wells", "Add 25 µL
+of assay buffer to the blank and sample wells", "pipette 50 µL diluent into the standard
+wells": the buffer goes into those wells from a reservoir, on top of (or before) their own
+standard, sample or control.  Only a buffer sent to the blank wells alone is the blanks'
+own liquid ("100 µL assay buffer to the blank wells" is the blank).
+
+:func:`addition_target` gives such a dispense its target (one role, or a selection of
+several) so that it stays a reservoir liquid with the right wells, named as the text names
+it.  The buffer words are ``buffer_like`` in ``lexicon/additions.yaml``; the role words are
+the ``roles`` of ``lexicon/groups.yaml`` plus its ``blank_words`` ("background").
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+from plateflow.model.selection import WellSelection
+from plateflow.yamlio import safe_load
+
+_PAREN = re.compile(r"\([^()]*\)")
+_SAMPLE_LIKE = re.compile(r"\b(?:standards?|samples?|calibra\w*|controls?|specimens?|"
+                          r"unknowns?|blanks?|qcs?)\b", re.I)
+
+
+@cache
+def _words() -> tuple[re.Pattern[str], dict[str, str]]:
+    root = resources.files("plateflow.parse")
+    words = safe_load(root.joinpath("lexicon/additions.yaml").read_text("utf-8"))
+    groups = safe_load(root.joinpath("lexicon/groups.yaml").read_text("utf-8"))
+    buffer_like = re.compile(r"\b(?:" + "|".join(
+        re.escape(str(w)).replace(r"\ ", r"\s+") for w in words["buffer_like"]) + r")\b", re.I)
+    roles = {str(w).lower(): role for role, ws in groups["roles"].items() for w in ws}
+    roles.update({str(w).lower(): "blanks" for w in words["blank_words"]})
+    return buffer_like, roles
+
+
+_LIST = re.compile(r"(?P<list>(?:[\w-]+(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|"
+                   r"\s+))*?[\w-]+)\s+wells?\b", re.I)
+
+
+def addition_target(reagent: str, destination: str) -> str | WellSelection | None:
+    """The role wells a buffer-like liquid is added to, when that is not the blanks alone.
+
+    One role gives that role's target ("standards"), several a selection of them; None
+    when the liquid is not buffer-like, names a sample-like word, or the destination
+    names no role wells (the other rules decide).
+    """
+    buffer_like, roles = _words()
+    if not reagent or not buffer_like.search(reagent) or _SAMPLE_LIKE.search(reagent):
+        return None
+    where = _PAREN.sub(" ", destination)
+    match = _LIST.search(where)
+    if match is None:
+        return None
+    found: list[str] = []
+    for part in re.split(r"\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*",
+                         match.group("list")):
+        word = re.sub(r"^(?:(?:to|into|in|the|each|all|of|appropriate|respective)\s+)+", "",
+                      part.strip().lower())
+        role = roles.get(word) or (roles.get(word[:-1]) if word.endswith("s") else None)
+        if role is None:
+            if found:
+                break
+            return None
+        if role not in found:
+            found.append(role)
+    if not found or found == ["blanks"]:
+        return None
+    if len(found) == 1:
+        return found[0]
+    return WellSelection(include=found, phrase=" ".join(match.group(0).split()))
