@@ -61,6 +61,7 @@ class Mention:
     end: int
     key: str  # "role:dilution", "name:greiner", "same" or "" (no name: "the plate")
     role: str  # "preparation", "assay", "other" or ""
+    word: str = ""  # the lower-case word before the noun ("costar"), for a later name
 
 
 def _mods(before: str, whole: bool) -> list[str]:
@@ -87,7 +88,8 @@ def mentions(text: str, names: frozenset[str] = frozenset()) -> list[Mention]:
     lower-case "the costar plate" is the same plate as "the Costar 96 well plate".
     """
     lex = _lexicon()
-    masked = _PAREN.sub(lambda m: " " * len(m.group(0)), text)
+    masked = _PAREN.sub(lambda m: " " * len(m.group(0)), text) if "(" in text or "[" in text \
+        else text
     found: list[Mention] = []
     for noun in _NOUN.finditer(masked):
         after = _WORD.findall(masked[noun.end():noun.end() + 24])[:1]
@@ -96,7 +98,7 @@ def mentions(text: str, names: frozenset[str] = frozenset()) -> list[Mention]:
         mods = _mods(masked[max(0, noun.start() - 120):noun.start()], noun.start() <= 120)
         low = [m.lower() for m in mods]
         block = noun.group(0).lower().startswith("block")
-        role, key = "", ""
+        role, key, plain = "", "", low[-1] if low else ""
         for size in (2, 1):
             phrase = " ".join(low[-size:]) if len(low) >= size else ""
             for kind in ("preparation", "assay", "other"):
@@ -117,18 +119,22 @@ def mentions(text: str, names: frozenset[str] = frozenset()) -> list[Mention]:
             elif last not in lex["not_a_name"] and (word[0].isupper() or last in names) \
                     and not word[0].isdigit():
                 key = f"name:{last}"
-        found.append(Mention(noun.start(), noun.end(), key, role))
+        found.append(Mention(noun.start(), noun.end(), key, role, plain))
     return found
+
+
+def _named(found: list[Mention], names: frozenset[str]) -> list[Mention]:
+    """``found`` with a lower-case "the costar plate" keyed as the text's Costar plate."""
+    if not names or not any(not m.key and m.word in names for m in found):
+        return found
+    return [Mention(m.start, m.end, f"name:{m.word}", m.role, m.word)
+            if not m.key and m.word in names else m for m in found]
 
 
 def capital_names(texts: Sequence[str]) -> frozenset[str]:
     """The capitalised words that name a plate somewhere in the text ("Greiner")."""
-    names = set()
-    for text in texts:
-        for mention in mentions(text):
-            if mention.key.startswith("name:"):
-                names.add(mention.key[5:])
-    return frozenset(names)
+    return frozenset(m.key[5:] for text in texts for m in mentions(text)
+                     if m.key.startswith("name:"))
 
 
 @dataclass(frozen=True)
@@ -189,16 +195,21 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
     ``start``, ``note``).  The plan is empty unless a plate that is never washed or read
     hands its liquid to a plate that is.
     """
-    texts = [s.raw for s in sentences if not s.note]
-    if sum(len(_NOUN.findall(t)) for t in texts) < 2:
-        return PlatePlan()  # one plate word: one plate
-    names = capital_names(texts)
+    kept = [s for s in sentences if not s.note and _NOUN.search(s.raw)]
+    if len(kept) < 2:
+        return PlatePlan()  # plate words in one sentence at most: one plate
+    seen = {s.start: mentions(s.raw) for s in kept}
+    names = frozenset(m.key[5:] for found in seen.values() for m in found
+                      if m.key.startswith("name:"))
+    if not names and not any(m.role for found in seen.values() for m in found):
+        return PlatePlan()  # no plate has a name or a role: the text works in one plate
+    seen = {start: _named(found, names) for start, found in seen.items()}
     current = ""
     acting: list[tuple[int, str, Move | None, bool]] = []
     for sentence in sentences:
         if sentence.note:
             continue
-        found = mentions(sentence.raw, names)
+        found = seen.get(sentence.start, [])
         move = _move(sentence.raw, found, current)
         assay_work = bool(_ASSAY_WORK.search(sentence.raw))
         if move:
@@ -209,7 +220,7 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
         if keyed and len(set(keyed)) == 1:
             current = keyed[0]
         acting.append((sentence.start, current, None, assay_work))
-    roles = {m.key: m.role for t in texts for m in mentions(t, names)}
+    roles = {m.key: m.role for found in seen.values() for m in found}
     worked = {key for _, key, move, assay in acting if assay and move is None}
     candidates = {move.source for _, _, move, _ in acting if move
                   and move.source not in worked and roles.get(move.source) not in (
