@@ -19,7 +19,7 @@ from plateflow.parse.read_patterns import (
     destination,
 )
 from plateflow.parse.same_wells import previous_target
-from plateflow.parse.wells import line_wells, well_reference
+from plateflow.parse.wells import line_wells, well_reference, without_order
 
 
 class StepEmitter:
@@ -53,7 +53,7 @@ class StepEmitter:
             where = _mask_parens(clause)
             if isinstance(step, DispenseStep):
                 where = destination(where) or where
-            wells = line_wells(where, ctx.grid)
+            wells = line_wells(without_order(where), ctx.grid)
             reference = well_reference(where) if not wells else None
             if reference == "same":
                 before = previous_target(ctx)  # the wells, role or groups of the step before

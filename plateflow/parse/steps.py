@@ -40,7 +40,7 @@ from plateflow.parse.reagents import (
     sample_like_target,
 )
 from plateflow.parse.soak import find_soak, strip_soak
-from plateflow.parse.wells import line_wells
+from plateflow.parse.wells import line_wells, without_order
 
 LONG_SHAKE_S = 300.0
 """A shake of five minutes or more is an incubation on the shaker (benchmark convention)."""
@@ -123,7 +123,7 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     if target and reagent and not _FORMAT_SAMPLE_WORDS.search(reagent):
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({_GROUP_NOUN[target]})"
-    wells = line_wells(destination)
+    wells = line_wells(without_order(destination))
     chosen = None if wells or added is not None else named_groups(
         reagent, destination, target is not None, sample_like_target(reagent) is not None)
     if chosen is not None:  # "into the NSB wells", "to every well except the B0 wells"

@@ -27,6 +27,11 @@ _LINE = re.compile(
     r"\b(?:(?P<col>columns?|cols?\.?)\s+(?P<c>\d{1,2})(?:\s*(?P<cj>-|–|to|through|and|&)\s*"
     r"(?P<c2>\d{1,2}))?|(?P<row>rows?)\s+(?P<r>[A-P])\b(?:\s*(?P<rj>-|–|to|through|and|&)\s*"
     r"(?P<r2>[A-P])\b)?)", re.I)
+_LINE_LIST = re.compile(
+    r"\b(?:(?P<col>columns|cols\.?)\s+(?P<cs>\d{1,2}(?:\s*(?:,\s*(?:and\s+|&\s*)?|and\s+|&\s*)"
+    r"\d{1,2}\b){2,})|(?P<row>rows)\s+(?P<rs>[A-P](?:\s*(?:,\s*(?:and\s+|&\s*)?|and\s+|&\s*)"
+    r"[A-P]\b){2,}))", re.I)
+"""Three or more lines listed: "columns 3, 5, 7, 9, and 11", "rows A, C and E"."""
 _PAIR = frozenset({"and", "&"})
 """Joiners of two lines, not a range: "columns 1 and 12" is the two edge columns."""
 _PLATE_SIZE = re.compile(r"\b(96|384|1536)[\s-]?(?:well|wells)\b", re.I)
@@ -96,6 +101,18 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
         return wells
     out: list[str] = []
     letters = grid.row_letters()
+    if "," in text or " and " in text or "&" in text:
+        for listed in _LINE_LIST.finditer(text):
+            if listed.group("col"):
+                for column in map(int, re.findall(r"\d{1,2}", listed.group("cs"))):
+                    if 1 <= column <= grid.columns:
+                        out += [f"{row}{column}" for row in letters]
+            else:
+                for row in re.findall(r"[A-P]", listed.group("rs").upper()):
+                    if row in letters:
+                        out += [f"{row}{column}" for column in range(1, grid.columns + 1)]
+        if out:  # the listed lines; a single or ranged line elsewhere is read below
+            text = _LINE_LIST.sub(lambda m: " " * len(m.group(0)), text)
     for match in _LINE.finditer(text):
         if match.group("col"):
             first, last = int(match.group("c")), int(match.group("c2") or match.group("c"))
@@ -139,3 +156,17 @@ def well_reference(text: str) -> str | None:
     if patterns["remaining_wells"].search(text):
         return "remaining"
     return None
+
+
+_IN_ORDER = re.compile(r"\b(?:(?:column|row|strip)\s+by\s+(?:column|row|strip)|(?:column|row)[- ]?wise|"
+                       r"one\s+(?:column|row|strip)\s+at\s+a\s+time)\b", re.I)
+_EVERY_WELL = re.compile(r"\b(?:all|every|each)\s+(?:of\s+)?(?:the\s+)?wells?\b", re.I)
+
+
+def without_order(where: str) -> str:
+    """ "to all wells, column by column (start with column 1, then column 2 ...)": the
+    lines after the order words tell the order the robot goes in, not more targets."""
+    order = _IN_ORDER.search(where)
+    if order and _EVERY_WELL.search(where, 0, order.start()):
+        return where[:order.start()]
+    return where

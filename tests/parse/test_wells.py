@@ -107,3 +107,27 @@ def test_bench_output_lists_explicit_wells_and_only_those():
 ])
 def test_well_references_come_from_the_word_table(text, kind):
     assert well_reference(text) == kind
+
+
+@pytest.mark.parametrize("text, lines", [
+    ("to all wells in columns 3, 5, 7, 9, and 11 of the plate", ("col", [3, 5, 7, 9, 11])),
+    ("into columns 2, 4 and 6", ("col", [2, 4, 6])),
+    ("pipette into rows A, C & E", ("row", "ACE")),
+])
+def test_three_or_more_listed_lines_are_all_those_lines(text, lines):
+    kind, which = lines
+    if kind == "col":
+        expected = {f"{r}{c}" for r in "ABCDEFGH" for c in which}
+    else:
+        expected = {f"{r}{c}" for r in which for c in range(1, 13)}
+    assert set(line_wells(text)) == expected
+
+
+@pytest.mark.parametrize("sentence", [
+    "Add 100 µL of TMB to all wells column by column (start with column 1, then column 2).",
+    "Add 100 µL of TMB to every well, row by row, beginning with row A and then row B.",
+    "Add 100 µL of TMB to each well one column at a time (column 1 first, then column 2).",
+])
+def test_an_order_of_going_through_all_wells_is_no_target(sentence):
+    step = parse_protocol(f"1. {sentence}\n2. Read at 450 nm.\n").instrument[0]
+    assert step.target == "all"
