@@ -158,8 +158,9 @@ def well_reference(text: str) -> str | None:
     return None
 
 
-_IN_ORDER = re.compile(r"\b(?:(?:column|row|strip)\s+by\s+(?:column|row|strip)|(?:column|row)[- ]?wise|"
-                       r"one\s+(?:column|row|strip)\s+at\s+a\s+time)\b", re.I)
+_IN_ORDER = re.compile(r"\b(?:(?:column|row|strip)\s+by\s+(?:column|row|strip)|"
+                       r"(?:column|row)[- ]?wise|one\s+(?:column|row|strip)\s+at\s+a\s+time)\b",
+                       re.I)
 _EVERY_WELL = re.compile(r"\b(?:all|every|each)\s+(?:of\s+)?(?:the\s+)?wells?\b", re.I)
 
 
