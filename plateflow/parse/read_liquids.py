@@ -20,6 +20,7 @@ from plateflow.parse.fragments import (
 )
 from plateflow.parse.labware import is_labware, names_only_labware
 from plateflow.parse.per_layout import per_map
+from plateflow.parse.pickups import is_pickup_before_dispense, reservoir_liquid
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -159,6 +160,10 @@ class LiquidSteps:
                 if picked else ""
             if liquid and is_reagent_phrase(liquid):
                 reagent = liquid
+            liquid = "" if reagent else clean_phrase(reservoir_liquid(
+                self.text[:self.text.find(pickup)] if pickup in self.text else ""))
+            if liquid and is_reagent_phrase(liquid):
+                reagent = liquid  # "Fill the trough with X, take up 50 µL and add to the wells"
         if pickup:
             self.pickup = None
             self.block_pickup = None
@@ -319,8 +324,10 @@ class LiquidSteps:
 
     def _do_remove(self, verb, clause, obj, reagent_text, section) -> bool:
         masked = _mask_parens(obj)
-        if verb in {"aspirate", "remove", "withdraw", "asp"} and _PICKUP.search(masked) and \
-                not re.search(r"\bwaste\b", masked, re.I):
+        if verb in {"aspirate", "remove", "withdraw", "asp", "take", "draw"} and (
+                _PICKUP.search(masked) and not re.search(r"\bwaste\b", masked, re.I)
+                and verb not in {"take", "draw"}
+                or is_pickup_before_dispense(clause, getattr(self, "clauses", []))):
             self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
             self.block_pickup = (self.sentence.block, clause)
             return False
