@@ -143,7 +143,8 @@ def test_score_dir_scores_every_case_and_keeps_errors(tmp_path):
 
 
 DEV_FLOOR = 0.990
-"""The shared set's figure as last measured (0.995 over 29 cases, 28 exact) minus 0.005: a regression floor.
+"""The shared set's figure as last measured (0.995 over 29 cases, 28 exact) minus 0.005: a
+regression floor.
 
 It is not the goal (issue 13 asks for 0.92); raise it whenever the parser gets better.
 """
