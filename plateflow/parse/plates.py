@@ -184,7 +184,10 @@ class PlatePlan:
 
 
 def _display(key: str) -> str:
+    """How the step names the plate: "Greiner plate", "dilution plate", "deep-well block"."""
     word = key.split(":", 1)[-1]
+    if key == "role:block":
+        return "deep-well block"
     return f"{word.capitalize()} plate" if key.startswith("name:") else f"{word} plate"
 
 

@@ -125,3 +125,16 @@ def test_plate_reader_is_no_plate_and_names_carry_over_case():
     assert mentions("read on the plate reader at 450 nm") == []
     names = capital_names(["Add 10 µL to the Greiner 96 well plate"])
     assert [m.key for m in mentions("into the greiner plate", names)] == ["name:greiner"]
+
+
+def test_a_deep_well_block_is_a_preparation_plate_too():
+    text = ("1. Add 200 µL of diluent to column 1 of the deep-well block and serially dilute "
+            "the standard down the column.\n"
+            "2. Transfer 50 µL from each well of the deep-well block into the matching wells "
+            "of the assay plate.\n3. Incubate 1 h at room temperature.\n"
+            "4. Wash the assay plate 3 times with 300 µL wash buffer.\n5. Read at 450 nm.\n")
+    protocol = parse_protocol(text)
+    first = protocol.instrument[0]
+    assert isinstance(first, DispenseStep) and first.reagent == "deep-well block contents"
+    assert first.volume_ul == 50 and first.from_layout
+    assert [m.span.line for m in protocol.manual] == [1]
