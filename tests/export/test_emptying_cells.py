@@ -18,11 +18,13 @@ from plateflow.parse import parse_protocol
 DATA = Path(__file__).resolve().parents[1] / "core" / "data" / "cell"
 
 SEEDED = [  # a title line first: a start sentence on the first line is read as the title
-    "Viability assay\nCells were seeded the day before at 10,000 per well in 100 µL medium in wells A1-B12.\n"
+    "Viability assay\n"
+    "Cells were seeded the day before at 10,000 per well in 100 µL medium in wells A1-B12.\n"
     "Remove the medium from wells A1-B12. Add 100 µL of drug dilution to wells A1-B12.",
     "Medium exchange\nHeLa cells already grow in 100 µL DMEM in wells A1-B12 (plated yesterday).\n"
     "Aspirate the medium from wells A1-B12, then add 100 µL of fresh medium to them.",
-    "PBS rinse\nThe plate already contains adherent cells in 100 µL culture medium per well (A1-B12), "
+    "PBS rinse\n"
+    "The plate already contains adherent cells in 100 µL culture medium per well (A1-B12), "
     "seeded the previous day.\nRemove the medium from A1-B12 and add 100 µL of PBS to A1-B12.",
 ]
 
