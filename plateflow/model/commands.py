@@ -20,6 +20,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, model_serializer
 
+from plateflow.model.compat import drop_new_defaults
+
 Module = Literal[
     "liquid_handler", "plate_transporter", "plate_loader", "heating_plate", "shaker",
     "reader", "system",
@@ -258,12 +260,7 @@ class AnalyzerStart(_Command):
     def _plain_read_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
         # A single read without a reader temperature dumps as it did before kinetic reads
         # existed, so stored plans and their digests stay the same.
-        data = handler(self)
-        if isinstance(data, dict):
-            for key, default in (("reads", 1), ("interval_s", None), ("temperature_c", None)):
-                if data.get(key, default) == default:
-                    data.pop(key, None)
-        return data
+        return drop_new_defaults(handler(self), _READ_DEFAULTS)
 
     @property
     def program_s(self) -> float:
@@ -308,6 +305,9 @@ class Assumption(BaseModel):
     source: str = "platform default"
     message: str
 
+
+_READ_DEFAULTS = {"reads": 1, "interval_s": None, "temperature_c": None}
+"""An ANALYZER_START's fields of kinetic programs, at the values of a single read."""
 
 PRELOADED_LIQUID = "previous solution"
 """The liquid name ledgers give to ``CommandSequence.preloaded`` volumes."""
@@ -365,10 +365,7 @@ class CommandSequence(BaseModel):
     def _no_cells_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
         # A plate without cells dumps as it did before ``over_cells`` existed, so stored
         # plans and their digests stay the same.
-        data = handler(self)
-        if isinstance(data, dict) and not data.get("over_cells", True):
-            data.pop("over_cells", None)
-        return data
+        return drop_new_defaults(handler(self), {"over_cells": []})
 
     def digest(self) -> str:
         """A short fingerprint of the plan: the same for the same commands, reservoirs and

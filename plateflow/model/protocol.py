@@ -14,6 +14,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_serializer
 
+from plateflow.model.compat import drop_new_defaults
 from plateflow.model.names import OneLine
 from plateflow.model.plate_start import PlateStart
 from plateflow.model.quantities import Amount, Range
@@ -183,12 +184,8 @@ class ReadStep(_Step):
     def _plain_read_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
         # A single read at no stated temperature dumps as it did before kinetic reads
         # existed: stored protocols and everything derived from their JSON stay the same.
-        data = handler(self)
-        if isinstance(data, dict):
-            for key, default in (("count", 1), ("interval_s", None), ("temperature_c", None)):
-                if data.get(key, default) == default:
-                    data.pop(key, None)
-        return data
+        return drop_new_defaults(handler(self),
+                                 {"count": 1, "interval_s": None, "temperature_c": None})
 
     @property
     def kinetic(self) -> bool:
