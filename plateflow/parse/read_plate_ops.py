@@ -28,6 +28,7 @@ from plateflow.parse.quantities import (
     find_wavelengths,
 )
 from plateflow.parse.read_cycles import (
+    ReadCycle,
     cycle_context,
     cycle_steps,
     read_cycle,
@@ -49,6 +50,7 @@ from plateflow.parse.read_patterns import (
     _short,
 )
 from plateflow.parse.read_settings import settings_warning
+from plateflow.parse.reader_temperature import reader_temperature
 from plateflow.parse.reagents import (
     clean_phrase,
     is_reagent_phrase,
@@ -350,6 +352,10 @@ class PlateSteps:
             held = getattr(self, "block_temperature", None)
             temp = temps[0].value if temps else held[1] if held and held[0] == \
                 self.sentence.block else None
+            if cycle.interval_s is not None and reader_temperature(clause) is not None:
+                # "read every 1 min for 20 min at 30 °C": the reader holds the temperature,
+                # so the plate stays in it (one program), and no wait of the cycle heats
+                cycle, temp = ReadCycle(cycle.waits, program=True), None
             for step, named in cycle_steps(text, cycle, temp):
                 self._emit(step, clause, mode_named=named)
             return True

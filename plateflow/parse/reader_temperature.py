@@ -24,6 +24,8 @@ _NOT_THE_READER = re.compile(r"\b(?:incubat\w*|equilibrat\w*|leave|left|stand|ke
                              re.I)
 _TIME_THEN = re.compile(r"\b\d+(?:[.,]\d+)?\s*(?:s|secs?|seconds?|mins?|minutes?|h|hrs?|hours?)"
                         r"\s*(?:,\s*)?(?:at|@)?\s*$", re.I)
+_CYCLE = re.compile(r"\b(?:every|each|intervals?|kinetic\w*|cycles?)\b", re.I)
+"""A read cycle before the time: "read every 1 min for 20 min at 30 °C" is the reader's."""
 
 
 def reader_temperature(clause: str) -> Amount | None:
@@ -31,7 +33,7 @@ def reader_temperature(clause: str) -> Amount | None:
     for hit in find_temperatures(clause):
         if isinstance(hit.value, Range) and hit.value.label == "room temperature":
             continue
-        if _TIME_THEN.search(clause[:hit.start]):
+        if _TIME_THEN.search(clause[:hit.start]) and not _CYCLE.search(clause[:hit.start]):
             continue  # "after 30 min at 37 °C": the wait's temperature
         before = clause[:hit.start]
         reading = list(_READING.finditer(before))

@@ -130,6 +130,10 @@ _BARE_WAIT = re.compile(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|fo
 """A cool/warm verb followed straight by its time or place: the plate, named by no one."""
 
 
+_PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibrate"})
+"""Verbs that bring a named plate to a temperature: the plate waits (else bench work)."""
+
+
 class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSteps):
     """Reads sentences one by one into ``ctx`` (drafts, manual steps, warnings)."""
 
@@ -429,7 +433,7 @@ class SentenceReader(StepEmitter, NoteSteps, LiquidSteps, PlateSteps, ImplicitSt
             # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
             self._emit(build_shake(full, resuspend=True), full)
             return True
-        if verb in {"cool", "warm", "equilibrate"} and ctx.plate_phase and (re.match(
+        if verb in _PLATE_WAIT_VERBS and ctx.plate_phase and (re.match(
                 r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I) or (
                 _BARE_WAIT.match(obj) and find_durations(obj) and not _TUBE_RE.search(obj))) and (
                 ctx.drafts or not ctx.plate_start):  # a prepared plate's, before any step: bench

@@ -45,7 +45,7 @@ ACTIONS: dict[str, str] = {
     "cover": "cover", "seal": "cover", "uncover": "uncover", "unseal": "uncover",
     # robot-centric and lab-note words
     "determine": "record", "throw": "remove", "hold": "incubate", "move": "place",
-    "transport": "place", "strike": "tap",
+    "transport": "place", "strike": "tap", "return": "place",
     "knock": "tap", "bang": "tap", "slap": "tap", "top": "dispense", "blk": "block",
     "inc": "incubate", "incub": "incubate", "asp": "remove", "take": "take", "pause": "pause",
     "pull": "remove",
@@ -57,7 +57,7 @@ MANUAL_VERBS = frozenset({
     "warm", "prewarm", "pre-warm", "store", "centrifuge", "spin", "vortex", "calculate",
     "assemble", "dissolve", "combine", "use", "run", "perform", "weigh", "filter", "cool",
     "freeze", "obtain", "collect", "take", "set", "plot", "analyze", "analyse", "check",
-    "ensure", "avoid", "do", "continue", "follow", "see", "refer", "return", "resuspend",
+    "ensure", "avoid", "do", "continue", "follow", "see", "refer", "resuspend",
     "adjust", "titrate", "sonicate", "homogenize", "lyse", "harvest", "culture",
     "count", "dry", "reseal", "assign", "select", "choose", "view", "go",
     "visit", "remember", "note", "contact", "consult", "plan", "design", "generate",
