@@ -5,7 +5,10 @@ roles:
   wash: ["wash"]
   stop: ["stop", "h2so4", "sulfuric", "sulphuric", "phosphoric acid", "hcl", "naoh"]
   substrate: ["substrate", "tmb", "pnpp", "opd", "abts", "luminol", "chromogen",
-              "chemiluminescent", "luciferin", "amplex", "resazurin", "alamar"]
+              "chemiluminescent", "luciferin", "amplex", "resazurin", "alamar",
+              # soluble tetrazolium dyes (MTT is no substrate here: its formazan stays in the
+              # cells while the medium is removed, which a substrate forbids)
+              "xtt", "mts", "wst-", "cck-8"]
   block: ["block", "blocking"]
   coat: ["coat", "capture antibody", "coating"]
   binding: ["antibod", "conjugate", "streptavidin", "avidin", "hrp", "biotin", "tracer",

@@ -164,6 +164,28 @@ class AssayChecks:
                     "warning"))
         return out
 
+    def check_substrate_develops(self, steps: Sequence[Any]) -> list[Finding]:
+        """A substrate needs time in the wells before its stop or read (an incubation or a
+        shake in between); a kinetic read from the start times the reaction itself."""
+        out = []
+        for i, step in enumerate(steps):
+            if role_of(step) != "substrate" or step.op != "dispense":
+                continue
+            for j in range(i + 1, len(steps)):
+                nxt = steps[j]
+                if nxt.op in ("incubate", "shake") or (
+                        nxt.op == "read" and (getattr(nxt, "count", 1) or 1) > 1):
+                    break
+                if nxt.op == "read" or role_of(nxt) == "stop":
+                    out.append(_finding(
+                        "substrate_develops", "execution_order", nxt, j,
+                        f"{_label(nxt, j)} comes right after the substrate of step [{i + 1}] "
+                        "with no time for it to develop", "state the substrate's incubation "
+                        "(time, temperature) between its addition and the stop or read",
+                        "warning"))
+                    break
+        return out
+
     def check_stop_read_no_empty(self, steps: Sequence[Any]) -> list[Finding]:
         out = []
         for i, step in enumerate(steps):
