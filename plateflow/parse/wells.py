@@ -17,12 +17,27 @@ from importlib import resources
 from plateflow.yamlio import safe_load
 
 _WELL_ID = r"[A-Pa-p](?:[1-9]|1[0-9]|2[0-4])(?![0-9])"
-_WELL_RANGE = re.compile(
-    rf"(?<![\w/])({_WELL_ID})\s*(?:-|–|to|through|:)\s*({_WELL_ID})(?![A-Za-z])|"
-    rf"(?<![\w/])({_WELL_ID})(?![A-Za-z])")
-_NAMES_GATE = re.compile(rf"\bwells?\s+{_WELL_ID}|(?<![\w/]){_WELL_ID}\s*(?:-|–|to|through|,|"
-                         rf"and|:)\s*{_WELL_ID}")
-"""Well names count only after "well(s)" or in a range or list: a lone "H2" may be H2O."""
+
+
+@cache
+def _name_patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
+    """The range pattern and the gate, with the range words of ``lexicon/wells.yaml``
+    ("B1-G1", "B1 to G1", "B1 a G1", "B1 bis G1")."""
+    joins = "|".join(sorted((re.escape(w) for w in _wells_table()["range_words"]),
+                            key=len, reverse=True))
+    well_range = re.compile(
+        rf"(?<![\w/])({_WELL_ID})\s*(?:-|–|:|\s(?:{joins})\s)\s*({_WELL_ID})(?![A-Za-z])|"
+        rf"(?<![\w/])({_WELL_ID})(?![A-Za-z])", re.I)
+    # Well names count only after "well(s)" or in a range or list: a lone "H2" may be H2O.
+    gate = re.compile(rf"\bwells?\s+{_WELL_ID}|(?<![\w/]){_WELL_ID}\s*(?:-|–|,|and|:|"
+                      rf"\s(?:{joins})\s)\s*{_WELL_ID}", re.I)
+    return well_range, gate
+
+
+@cache
+def _wells_table() -> dict:
+    return safe_load(
+        resources.files("plateflow.parse").joinpath("lexicon/wells.yaml").read_text("utf-8"))
 _LINE = re.compile(
     r"\b(?:(?P<col>columns?|cols?\.?)\s+(?P<c>\d{1,2})(?:\s*(?P<cj>-|–|to|through|and|&)\s*"
     r"(?P<c2>\d{1,2}))?|(?P<row>rows?)\s+(?P<r>[A-P])\b(?:\s*(?P<rj>-|–|to|through|and|&)\s*"
@@ -74,10 +89,11 @@ def explicit_wells(text: str) -> list[str]:
     A range between two wells of one row or column is that line; any other range is the
     rectangle between its corners (FORMAT.md: ``A1-H8`` is 64 wells).
     """
-    if not _NAMES_GATE.search(text):
+    well_range, gate = _name_patterns()
+    if not gate.search(text):
         return []
     wells: list[str] = []
-    for match in _WELL_RANGE.finditer(text):
+    for match in well_range.finditer(text):
         if match.group(3):
             wells.append(match.group(3).upper())
             continue
@@ -138,8 +154,7 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
 
 @cache
 def _reference_patterns() -> dict[str, re.Pattern[str]]:
-    data = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/wells.yaml").read_text("utf-8"))
+    data = _wells_table()
     patterns = {}
     for kind in ("same_wells", "remaining_wells", "edge_wells"):
         phrases = sorted(data[kind], key=len, reverse=True)

@@ -164,6 +164,7 @@ de:
     "innerhalb von #": within
     "innerhalb #": within
     "binnen #": within
+    "spätestens nach #": within
     sofort: immediately
     unverzüglich: immediately
     in die vorgesehenen vertiefungen: to the designated wells

@@ -153,6 +153,7 @@ es:
     "dentro de #": within
     "en los siguientes #": within
     "en un plazo de #": within
+    "antes de #": within
     inmediatamente: immediately
     en los pocillos: to the wells
     en el pocillo: to the well

@@ -158,6 +158,7 @@ fr:
     "dans les #": within
     "dans un délai de #": within
     "en moins de #": within
+    "avant #": within
     immédiatement: immediately
     dans les puits: to the wells
     dans le puits: to the well

@@ -1,5 +1,11 @@
 # Phrases that point at plate wells without naming them, lower case, one per line.
 # A new way of saying it is a line here (with a test sentence), not a new pattern.
+range_words:       # between two well names, a range: "B1 to G1" (also "-" and "–")
+  - to
+  - through
+  - at               # es "pocillos B1 a G1", fr "puits B1 à G1": the tables read a/à as "at"
+  - hasta            # es "B1 hasta G1"
+  - bis              # de "Vertiefungen B1 bis G1"
 same_wells:        # the wells the previous step aimed at
   - the same wells
   - the same well
