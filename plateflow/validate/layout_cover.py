@@ -5,6 +5,10 @@ layout's roles:
 
 * ``layout.no_sample`` (error): a used standard, sample, blank or control well never
   receives its own liquid (the standard curve or a sample would be missing);
+* ``layout.one_for_many`` (warning): where the family adds no samples (cells in the
+  wells), wells whose layout liquids differ (six compounds at nine concentrations) all get
+  one reservoir liquid named as varying per well ("compound dilutions") and none gets its
+  own: the run is not the plate the layout plans;
 * ``layout.twice`` (error): a well receives its own liquid from two steps, or the
   liquid of another layout well (QC wells filled twice, standards mixed up);
 * ``layout.excluded`` (error): a step whose sentence excludes a group ("excluding the
@@ -66,6 +70,11 @@ def _groups(layout: PlateLayout, phrase: str) -> list[str]:
 
 SAMPLE_WORDS = ("standard", "sample", "calibra", "control", "specimen", "serum", "plasma",
                 "lysate", "unknown", "blank")
+PER_WELL_WORDS = ("compound", "dilutions", "treatment", "drug", "inhibitor", "titration",
+                  "test article", "test substance", "dose", "doses")
+"""Words of a liquid that differs from well to well ("the compound dilutions", "treatment
+medium"): one reservoir of it cannot be what a layout of different liquids plans.  An
+assay reagent ("4% formaldehyde", "ATP detection reagent") is the same in every well."""
 
 
 @cache
@@ -128,6 +137,8 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
             fix="add the instruction that puts standards and samples in their wells (e.g. "
                 "'Add 100 µL of standard or sample to each well'), check its spelling, or mark "
                 "these wells empty in the layout"))
+    if missing and not samples_added:
+        findings += _one_for_many(missing, own_liquid, simulation)
     if twice:
         findings.append(Finding(
             criterion="completeness", check="layout.twice", source="layout",
@@ -149,6 +160,39 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
                             if f.check in ("layout.excluded", "layout.only"))
         findings += check_destinations(layout, protocol, simulation, flagged)
     return findings
+
+
+def _one_for_many(missing: list[str], own_liquid: dict[str, str],
+                  simulation: SimulationResult) -> list[Finding]:
+    """Wells with different layout liquids that all get one and the same other liquid."""
+    liquids = {own_liquid[w] for w in missing}
+    if len(liquids) < 2:
+        return []  # one layout liquid (a plain dye plate): nothing says the wells differ
+    shared: dict[str, int] | None = None  # liquid -> the first command that added it
+    for well in missing:
+        ledger = simulation.wells.get(well)
+        got: dict[str, int] = {}
+        for e in ledger.entries if ledger else []:
+            if e.kind == "add" and e.index >= 0:  # not what the plate held at the start
+                got.setdefault(e.liquid, e.index)
+        shared = got if shared is None else {k: min(v, got[k]) for k, v in shared.items()
+                                             if k in got}
+    if not shared:
+        return []
+    from plateflow.assays import mentions_any
+
+    per_well = [k for k in shared if mentions_any(k, PER_WELL_WORDS)]
+    if not per_well:
+        return []  # an assay reagent for every well; the layout's liquids came before the run
+    liquid = min(per_well, key=shared.__getitem__)
+    return [Finding(
+        criterion="completeness", check="layout.one_for_many", source="layout",
+        location=Location(wells=missing), severity="warning",
+        message=f"{len(missing)} well(s) whose layout gives {len(liquids)} different liquids "
+                f"all get '{liquid}' from one reservoir, and none gets its own",
+        fix="say that each well takes its own liquid from the layout (e.g. 'add 100 µL of "
+            "the compound dilutions per plate map'), or give those wells one liquid in the "
+            "layout")]
 
 
 def _reached(simulation: SimulationResult, step: int) -> list[str]:

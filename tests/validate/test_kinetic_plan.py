@@ -68,15 +68,15 @@ def test_a_reader_without_temperature_control_refuses_a_heated_read(tmp_path):
 
 
 @pytest.mark.parametrize("name, count, temperature", [
-    ("d2_kinetics", 16, 37.0), ("d3_kinetics", 16, None), ("d4_kinetics", 1, 37.0)])
+    ("d2_kinetics", 16, 37.0), ("d3_kinetics", 16, None), ("d4_kinetics", 7, 37.0)])
 def test_the_reviewers_kinetic_reads(name, count, temperature):
     layout = parse_layout_csv((DATA / "d_layout.csv").read_text("utf-8"))
     outcome, checks, record = run((DATA / f"{name}.txt").read_text("utf-8"), layout)
     reads = [s for s in record.final.protocol.instrument if isinstance(s, ReadStep)]
     assert reads[0].count == count and reads[0].temperature_c == temperature
     assert reads[0].within_s == 60  # "the first read within 1 min of the substrate"
-    if name == "d4_kinetics":  # read at 0, 5, ..., 30 min: seven reads
-        assert len(reads) == 7
+    if name == "d4_kinetics":  # read at 0, 5, ..., 30 min at 37 °C: seven reads of one
+        assert len(reads) == 1  # program, the plate in the reader that holds 37 °C
     # the reference robot takes 3 min from the first substrate dispense to the first read:
     # the kit's 1 min cannot be kept, and the run is not verified
     assert outcome is not Outcome.VERIFIED and "plan.time_limit" in checks
