@@ -243,11 +243,14 @@ class _Lowering:
         """Start every module's first temperature at the start of the run, without waiting.
 
         A module then is at temperature when the plate first comes to it instead of the
-        run standing still while it heats; the later set-and-wait returns at once.
+        run standing still while it heats; the later set-and-wait returns at once.  Not the
+        module the plate stands on from the start: heating it early would warm the wells
+        while the samples go in, ahead of the incubation the text times.
         """
         first: dict[str, act.SetTemperature] = {}
         for action in self.out.actions:
-            if isinstance(action, act.SetTemperature) and action.module not in first:
+            if isinstance(action, act.SetTemperature) and action.module not in first \
+                    and self.home_target != f"module:{action.module}":
                 first[action.module] = action
         at = next((i for i, a in enumerate(self.out.actions)
                    if not isinstance(a, act.StepHeader)), 0)

@@ -137,13 +137,21 @@ def test_a_shaken_incubation_at_37_c_heats_the_heater_shaker():
     kinds = [type(a).__name__ for a in result.lowered.actions
              if isinstance(a, act.SetTemperature | act.Shake | act.Delay | act.StopShaking
                            | act.StopTemperature)]
-    # The first is the pre-heat at the start of the run; the second waits at the step.
-    assert kinds == ["SetTemperature", "SetTemperature", "Shake", "Delay", "StopShaking",
-                     "StopTemperature"]
-    preheat, heat = actions_of(result, act.SetTemperature)
-    assert preheat.preheat and not heat.preheat
-    assert heat.module == preheat.module == "shaker" and heat.celsius == 37
+    # The plate lives on the heater-shaker for this shaken run, so it is not pre-heated
+    # (that would warm the wells while the dye goes in): it heats at the step, and waits.
+    assert kinds == ["SetTemperature", "Shake", "Delay", "StopShaking", "StopTemperature"]
+    (heat,) = actions_of(result, act.SetTemperature)
+    assert not heat.preheat and heat.module == "shaker" and heat.celsius == 37
     assert "shaker.set_and_wait_for_temperature(37)" in result.script
+    assert "pre-heated" not in result.script
+
+
+def test_a_module_the_plate_does_not_stand_on_is_still_pre_heated():
+    result = build_export(protocol({"op": "dispense", "reagent": "dye", "volume_ul": 50},
+                                   {"op": "incubate", "duration_s": 3600, "temperature_c": 37}),
+                          default_layout(), "opentrons-flex")
+    preheats = [a for a in actions_of(result, act.SetTemperature) if a.preheat]
+    assert preheats and result.lowered.actions.index(preheats[0]) < 3
 
 
 def test_a_temperature_the_heater_shaker_cannot_hold_goes_to_the_temperature_module():
