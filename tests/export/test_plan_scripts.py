@@ -117,10 +117,11 @@ def test_the_flex_gripper_puts_the_lid_on_and_takes_it_off():
 
 
 def test_a_module_is_pre_heated_at_the_start_of_the_run(ot2):
+    # The OT-2 plate lives on its heater-shaker: heating it at the start would warm the
+    # wells while the samples go in, so it heats at its step (after pipetting started).
     script = ot2.script
-    start = script.index("set_target_temperature(37)")
-    assert start < script.index(".pick_up_tip(")  # before any pipetting
-    assert start < script.index("set_and_wait_for_temperature(37)")
+    assert "set_target_temperature(37)" not in script
+    assert script.index(".pick_up_tip(") < script.index("set_and_wait_for_temperature(37)")
     flex = build_export(*_warm_on_the_temperature_module(), "opentrons-flex").script
     assert flex.index("start_set_temperature(30)") < flex.index(".pick_up_tip(")
     assert flex.index(".pick_up_tip(") < flex.index(".set_temperature(30)")
