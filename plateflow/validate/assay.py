@@ -50,6 +50,12 @@ def role_of(step: Any) -> str:
     return reagent_role(getattr(step, "reagent", "") or "")
 
 
+def _substrates(steps: Sequence[Any]) -> list[tuple[int, Any]]:
+    """The substrate additions of a run, with their indices."""
+    return [(i, s) for i, s in enumerate(steps)
+            if s.op == "dispense" and role_of(s) == "substrate"]
+
+
 def _label(step: Any, index: int) -> str:
     reagent = getattr(step, "reagent", "")
     return f"step [{index + 1}] ({step.op}{' ' + reagent if reagent else ''})"
@@ -140,9 +146,7 @@ class AssayChecks:
     # -- substrate, stop, read ---------------------------------------------------------
     def check_substrate_then_stop_or_read(self, steps: Sequence[Any]) -> list[Finding]:
         out = []
-        for i, step in enumerate(steps):
-            if role_of(step) != "substrate" or step.op != "dispense":
-                continue
+        for i, step in _substrates(steps):
             for j in range(i + 1, len(steps)):
                 nxt = steps[j]
                 if nxt.op == "read" or role_of(nxt) == "stop":
@@ -168,9 +172,7 @@ class AssayChecks:
         """A substrate needs time in the wells before its stop or read (an incubation or a
         shake in between); a kinetic read from the start times the reaction itself."""
         out = []
-        for i, step in enumerate(steps):
-            if role_of(step) != "substrate" or step.op != "dispense":
-                continue
+        for i, _ in _substrates(steps):
             for j in range(i + 1, len(steps)):
                 nxt = steps[j]
                 if nxt.op in ("incubate", "shake") or (
