@@ -3,13 +3,15 @@
 Tests marked ``robots`` need opentrons (8.8.*) and PyLabRobot; they skip where those are
 missing, except in CI (``CI=true``), where a missing simulator is a failure.  Opentrons
 writes its config on first import, so ``OT_API_CONFIG_DIR`` points at a temporary folder
-before anything imports it (once per session: the import takes seconds).
+before anything imports it (once per session: the import takes seconds).  The folder's
+helper module (``full_plate``) is put on sys.path (--import-mode=importlib).
 """
 
 from __future__ import annotations
 
 import importlib.util
 import os
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +24,9 @@ from plateflow.model.layout_io import read_layout
 from plateflow.model.protocol import StructuredProtocol
 
 REPO = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+if str(HERE) not in sys.path:
+    sys.path.insert(0, str(HERE))
 EXAMPLES = REPO / "examples"
 PLATFORMS = REPO / "plateflow" / "platforms"
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 
 import pytest
+from full_plate import ROWS, full_plate_layout
 
 from plateflow.export import build_export
 from plateflow.export.plan import prepare
@@ -16,16 +17,9 @@ from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.summary import format_summary
 
-ROWS = "ABCDEFGH"
-
 
 def full_plate_elisa(repeats: int = 4, volume: float = 100) -> tuple[StructuredProtocol,
                                                                      PlateLayout]:
-    wells = [WellAssignment(well=f"{r}{c}", role=WellRole.CALIBRANT, level=i + 1)
-             for i, r in enumerate(ROWS) for c in (1, 2)]
-    wells += [WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
-                             sample=f"S{(c - 3) * 4 + i // 2 + 1}")
-              for c in range(3, 13) for i, r in enumerate(ROWS)]
     wash = {"op": "wash", "repeats": repeats, "volume_ul": 300}
     protocol = StructuredProtocol.model_validate({"kit_title": "Full plate ELISA",
                                                   "instrument": [
@@ -37,7 +31,7 @@ def full_plate_elisa(repeats: int = 4, volume: float = 100) -> tuple[StructuredP
         {"op": "incubate", "duration_s": 900},
         {"op": "dispense", "reagent": "stop solution", "volume_ul": 50},
         {"op": "read", "wavelength_nm": 450}]})
-    return protocol, PlateLayout(wells=wells, name="full plate")
+    return protocol, full_plate_layout()
 
 
 @pytest.fixture(scope="module")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from full_plate import ROWS, full_plate_layout
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -11,8 +12,6 @@ from plateflow.export import build_export
 from plateflow.export.trips import merge_trips
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.protocol import StructuredProtocol
-
-ROWS = "ABCDEFGH"
 
 
 def pause(text: str) -> act.Pause:
@@ -66,11 +65,6 @@ def test_requests_with_robot_work_between_them_stay_separate_stops():
 
 
 def full_plate_elisa() -> tuple[StructuredProtocol, PlateLayout]:
-    wells = [WellAssignment(well=f"{r}{c}", role=WellRole.CALIBRANT, level=i + 1)
-             for i, r in enumerate(ROWS) for c in (1, 2)]
-    wells += [WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
-                             sample=f"S{(c - 3) * 4 + i // 2 + 1}")
-              for c in range(3, 13) for i, r in enumerate(ROWS)]
     wash = {"op": "wash", "repeats": 3, "volume_ul": 300}
     protocol = StructuredProtocol.model_validate({"kit_title": "Shaken ELISA", "instrument": [
         {"op": "dispense", "reagent": "sample", "from_layout": True, "volume_ul": 100},
@@ -81,7 +75,7 @@ def full_plate_elisa() -> tuple[StructuredProtocol, PlateLayout]:
         {"op": "incubate", "duration_s": 900, "dark": True},
         {"op": "dispense", "reagent": "stop solution", "volume_ul": 50},
         {"op": "read", "wavelength_nm": 450}]})
-    return protocol, PlateLayout(wells=wells, name="full plate")
+    return protocol, full_plate_layout()
 
 
 @pytest.fixture(scope="module")
