@@ -39,8 +39,8 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
         if HERE in item.path.parents:
             item.add_marker(skip)
 
+
 REPO = Path(__file__).resolve().parents[2]
-HERE = Path(__file__).resolve().parent
 # --import-mode=importlib keeps test folders off sys.path; the job worker processes must
 # import this folder's helper module (web_workers), so it goes on the path (the fork
 # server the workers come from inherits it).
@@ -89,6 +89,18 @@ def _free_port() -> int:
 
 CLI = [sys.executable, "-c", "from plateflow.cli.main import app; app()"]
 """The plateflow command line, run from this checkout by the interpreter of the tests."""
+
+
+def run_to_review(page, text: str) -> str:
+    """Translate ``text`` and wait until the review opens by itself; returns the run id."""
+    page.click("#tab-protocol")
+    page.fill("#protocol-text", text)
+    before = page.text_content("#review-title")
+    page.click("#translate")
+    page.wait_for_function(
+        f"document.querySelector('#review-title').textContent !== {before!r}", timeout=60_000)
+    page.wait_for_selector("#view-review.active #verdict [data-outcome]")
+    return page.evaluate("location.hash").split("/")[-1]
 
 
 def axe_violations(page) -> list[str] | None:

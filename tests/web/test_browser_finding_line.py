@@ -4,6 +4,7 @@ a line number has a control that opens the Protocol view with exactly that line 
 from __future__ import annotations
 
 import pytest
+from conftest import run_to_review
 from test_browser_axe import axe  # noqa: F401  (the fixture: axe-core on the page)
 
 pytestmark = pytest.mark.browser
@@ -24,18 +25,6 @@ LONG = ("Long dye plate\n"
 OTHER = ("Second dye plate\n"
          "1. Pipette 50 µL of dye solution into every well.\n"
          "2. Read the absorbance at 620 nm.\n")
-
-
-def run_to_review(page, text: str) -> str:
-    """Translate ``text`` and wait until the review opens by itself; returns the run id."""
-    page.click("#tab-protocol")
-    page.fill("#protocol-text", text)
-    before = page.text_content("#review-title")
-    page.click("#translate")
-    page.wait_for_function(
-        f"document.querySelector('#review-title').textContent !== {before!r}", timeout=60_000)
-    page.wait_for_selector("#view-review.active #verdict [data-outcome]")
-    return page.evaluate("location.hash").split("/")[-1]
 
 
 def line_number(text: str, needle: str) -> int:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import httpx
 import pytest
+from conftest import run_to_review
 
 pytestmark = pytest.mark.browser
 
@@ -19,18 +20,6 @@ OTHER = ("Second dye plate\n"
          "1. Pipette 50 µL of dye solution into every well.\n"
          "2. Leave the plate for 10 minutes at room temperature.\n"
          "3. Read the absorbance at 620 nm.\n")
-
-
-def run_to_review(page, text: str) -> str:
-    """Translate ``text`` and wait until the review opens by itself; returns the run id."""
-    page.click("#tab-protocol")
-    page.fill("#protocol-text", text)
-    before = page.text_content("#review-title")
-    page.click("#translate")
-    page.wait_for_function(
-        f"document.querySelector('#review-title').textContent !== {before!r}", timeout=60_000)
-    page.wait_for_selector("#view-review.active #verdict [data-outcome]")
-    return page.evaluate("location.hash").split("/")[-1]
 
 
 def run_count(live_server: str) -> int:
