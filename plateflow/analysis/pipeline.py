@@ -21,6 +21,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from plateflow.analysis.kinetic import linearity_warnings
 from plateflow.analysis.models import MODELS, Fit, choose_model, fit_model
 from plateflow.analysis.qc import (
     DEFAULT_CV_THRESHOLD,
@@ -85,8 +86,10 @@ def analyze(
         raise InputError(f"unknown model '{choice}' (use linear, 4pl, 5pl or auto)")
     if cv_threshold <= 0:
         raise InputError(f"the CV threshold must be above 0 %, not {cv_threshold:g}")
-    _check_match(reads, layout)
+    check_match(reads, layout)
     warnings: list[str] = []
+    if reads.kinetic is not None:
+        warnings += linearity_warnings(reads.kinetic, layout.used_wells())
 
     blanks = {w: reads.values[w] for w in layout.wells_with_role(WellRole.BLANK)}
     blank = blank_summary(blanks) if blank_correction else None
@@ -117,7 +120,7 @@ def analyze(
         )
     _back_calculate(calibrants, fit, curve, recovery_tolerance)
 
-    groups = _sample_groups(layout)
+    groups = sample_groups(layout)
     factors = _dilution_factors(dilutions or {}, groups)
     samples = [
         _sample_result(name, wells, reads, blank, fit, curve, factors.get(name, 1.0),
@@ -139,13 +142,14 @@ def analyze(
         wells=_well_values(reads, layout, blank),
         warnings=warnings,
         concentration_unit=concentration_unit,
+        kinetic=reads.kinetic,
     )
 
 
 # --- checks and grouping ----------------------------------------------------------------------
 
 
-def _check_match(reads: PlateReads, layout: PlateLayout) -> None:
+def check_match(reads: PlateReads, layout: PlateLayout) -> None:
     if layout.plate.size != reads.plate.size:
         raise LayoutError(
             f"the layout is for a {layout.plate.size}-well plate but the reads are from a "
@@ -188,7 +192,7 @@ def _calibrant_groups(layout: PlateLayout) -> dict[float, list[WellAssignment]]:
     return dict(sorted(groups.items()))
 
 
-def _sample_groups(layout: PlateLayout) -> dict[str, list[WellAssignment]]:
+def sample_groups(layout: PlateLayout) -> dict[str, list[WellAssignment]]:
     """Samples and controls by id (a well without id is a group of its own)."""
     groups: dict[str, list[WellAssignment]] = {}
     roles: dict[str, WellRole] = {}

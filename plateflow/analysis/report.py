@@ -57,8 +57,13 @@ def markdown_report(result: AnalysisResult) -> str:
     unit = f" ({result.concentration_unit})" if result.concentration_unit else ""
     signal = result.measurement + (f" − {result.reference}" if result.reference else "")
     lines = [f"## Analysis of {Path(result.source).name or 'reads'}", ""]
+    kinetic = ""
+    if result.kinetic is not None:
+        low, high = (t / 60 for t in result.kinetic.window_s)
+        kinetic = (f" as a rate per minute (least-squares slope of {len(result.kinetic.times_s)}"
+                   f" reads over {low:g}–{high:g} min)")
     lines.append(
-        f"Assay {result.assay}; signal {signal + ' nm' if signal else '(unlabelled)'}; "
+        f"Assay {result.assay}; signal {signal + ' nm' if signal else '(unlabelled)'}{kinetic}; "
         + (f"blank mean {result.blank.mean:.4f} from {len(result.blank.wells)} wells"
            if result.blank else "no blank correction")
         + "."
@@ -114,4 +119,10 @@ def write_report(result: AnalysisResult, out_dir: str | Path) -> dict[str, Path]
     write_atomic(paths["table_md"], markdown_report(result))
     write_atomic(paths["json"], result.model_dump_json(indent=2) + "\n")
     paths.update(write_plots(result, out))
+    if result.kinetic is not None:
+        from plateflow.analysis.plots_kinetic import plot_kinetics
+
+        groups = [(f"calibrant {c.concentration:g}", c.wells) for c in result.calibrants]
+        groups += [(s.sample, s.wells) for s in result.samples]
+        paths["kinetics"] = plot_kinetics(result.kinetic, groups, out / "kinetics.png")
     return paths

@@ -9,14 +9,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from plateflow.model.analysis import AnalysisResult
+from plateflow.model.analysis import AnalysisResult, RatesResult
 
 ARTIFACT_NAME = "analysis"
 ARTIFACT_KIND = "analysis-result"
+RATES_NAME = "rates"
+RATES_KIND = "kinetic-rates"
+"""A kinetic read without a standard curve is kept apart, so analyses stay one type."""
 
 
 def store_with_run(
-    run_id: str, result: AnalysisResult, store_path: str | Path | None = None
+    run_id: str, result: AnalysisResult | RatesResult, store_path: str | Path | None = None
 ) -> int:
     """Attach ``result`` to run ``run_id`` (an id or unique prefix); returns the artifact id.
 
@@ -24,9 +27,11 @@ def store_with_run(
     """
     from plateflow.store import RunStore
 
+    name, kind = (RATES_NAME, RATES_KIND) if isinstance(result, RatesResult) else \
+        (ARTIFACT_NAME, ARTIFACT_KIND)
     store = RunStore(store_path)
-    return store.attach(run_id, ARTIFACT_NAME, result.model_dump(mode="json"),
-                        kind=ARTIFACT_KIND, created_by="plateflow analyze")
+    return store.attach(run_id, name, result.model_dump(mode="json"),
+                        kind=kind, created_by="plateflow analyze")
 
 
 def load_analyses(run_id: str, store_path: str | Path | None = None) -> list[AnalysisResult]:

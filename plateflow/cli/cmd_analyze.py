@@ -10,7 +10,22 @@ import typer
 from plateflow.cli.common import guarded, needs_extra
 from plateflow.cli.main import app
 from plateflow.errors import InputError
-from plateflow.model.analysis import AssayKind, ModelChoice
+from plateflow.model.analysis import AssayKind, ModelChoice, PlateReads
+from plateflow.model.layout import PlateLayout, WellRole
+
+
+def parse_window(text: str | None) -> tuple[float, float] | None:
+    """``"0-10"`` -> ``(0.0, 10.0)`` minutes; InputError says how to write it."""
+    if text is None:
+        return None
+    low, sep, high = text.replace("–", "-").partition("-")
+    try:
+        if not sep:
+            raise ValueError
+        return float(low), float(high)
+    except ValueError:
+        raise InputError(f"--rate-window '{text}': write it as START-END in minutes from the "
+                         "first read, e.g. 0-10") from None
 
 
 def parse_dilutions(items: list[str]) -> dict[str, float]:
@@ -76,6 +91,15 @@ def analyze(
     no_blank: Annotated[bool, typer.Option(
         "--no-blank", help="Do not subtract the blank mean.",
     )] = False,
+    rate_window: Annotated[str | None, typer.Option(
+        "--rate-window", metavar="START-END",
+        help="Kinetic reads: minutes from the first read over which each well's rate is "
+        "fitted (default: all reads), e.g. 0-10.",
+    )] = None,
+    interval: Annotated[float | None, typer.Option(
+        "--interval", metavar="SECONDS",
+        help="Kinetic reads numbered without times (Read 1, Read 2 ...): seconds between reads.",
+    )] = None,
 ) -> None:
     """Fit the calibrants of a read plate and report each sample's concentration.
 
@@ -89,6 +113,12 @@ def analyze(
     replicate CVs above --cv-threshold are flagged. With two wavelengths
     in the file, the longer one is subtracted (450 - 570).
 
+    A kinetic export (the plate read several times: one grid per read
+    under 'Time 0:02:00', or a table of Time and well columns) gives
+    each well its rate per minute, the slope over --rate-window; the
+    rates are the signal for the standard curve. Without calibrants in
+    the layout, the rates of each group are the result (rates.csv).
+
     Examples:
 
       plateflow analyze examples/analysis/elisa_reads.csv
@@ -100,6 +130,8 @@ def analyze(
 
       plateflow analyze long.csv -l layout.csv --wavelength 595
         --reference none
+
+      plateflow analyze kinetic.csv -l layout.csv --rate-window 0-10
 
       plateflow analyze reads.csv -l layout.csv --run 3f2a
         (keeps the result with run 3f2a; 'plateflow runs' lists runs)
@@ -115,8 +147,12 @@ def analyze(
     from plateflow.model.layout_io import read_layout
 
     factors = parse_dilutions(dilution or [])
-    plate_reads = read_plate(reads, measurement=wavelength, reference=reference, sheet=sheet)
+    plate_reads = read_plate(reads, measurement=wavelength, reference=reference, sheet=sheet,
+                             interval_s=interval, rate_window=parse_window(rate_window))
     plate_layout = read_layout(layout, size=plate_reads.plate.size)
+    if plate_reads.kinetic is not None and not plate_layout.wells_with_role(WellRole.CALIBRANT):
+        _rates_only(plate_reads, plate_layout, factors, cv_threshold, no_blank, out, run, store)
+        return
     result = run_analysis(
         plate_reads, plate_layout, assay=assay, model=model, dilutions=factors,
         cv_threshold=cv_threshold, blank_correction=not no_blank, concentration_unit=unit,
@@ -131,3 +167,27 @@ def analyze(
         typer.echo("\nwrote " + ", ".join(str(p) for p in paths.values()))
     if run is not None:
         typer.echo(f"stored the analysis with run {run}")
+
+
+def _rates_only(
+    reads: PlateReads, layout: PlateLayout, factors: dict[str, float], cv_threshold: float,
+    no_blank: bool, out: Path | None, run: str | None, store: str | None,
+) -> None:
+    """A kinetic read without calibrants: the rate of each group is the result."""
+    from plateflow.analysis.rates import analyze_rates, rates_markdown, write_rates
+
+    if factors:
+        raise InputError("--dilution needs a standard curve, and the layout has no calibrants; "
+                         "a kinetic read without one reports rates only")
+    result = analyze_rates(reads, layout, cv_threshold=cv_threshold,
+                           blank_correction=not no_blank)
+    if run is not None:
+        from plateflow.analysis.run_link import store_with_run
+
+        store_with_run(run, result, store)
+    typer.echo(rates_markdown(result), nl=False)
+    if out is not None:
+        paths = write_rates(result, out)
+        typer.echo("\nwrote " + ", ".join(str(p) for p in paths.values()))
+    if run is not None:
+        typer.echo(f"stored the rates with run {run}")

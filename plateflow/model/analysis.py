@@ -22,6 +22,25 @@ ModelChoice = Literal["linear", "4pl", "5pl", "auto"]
 """What a user may ask for: a model, or 'auto' (lowest AICc among those the levels allow)."""
 
 
+class KineticReads(BaseModel):
+    """A kinetic read: each well's signal at each read, and the rate taken from it.
+
+    ``times_s`` count from the first read.  ``rates`` are the least-squares slopes of
+    the signal per minute over the reads inside ``window_s``; ``r_squared`` says how
+    straight each well's course is there.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    times_s: list[float]
+    series: dict[str, list[float]] = Field(
+        default_factory=dict, description="Per well, the signal at each of times_s."
+    )
+    window_s: tuple[float, float] = Field(description="Reads used for the rate, from the first.")
+    rates: dict[str, float] = Field(default_factory=dict, description="Signal per minute.")
+    r_squared: dict[str, float] = Field(default_factory=dict)
+
+
 class PlateReads(BaseModel):
     """One plate's reader values, per well, after reading the export.
 
@@ -41,6 +60,9 @@ class PlateReads(BaseModel):
         default=None, description="Wavelength subtracted from the signal, if any."
     )
     source: str = Field(default="", description="File the values came from.")
+    kinetic: KineticReads | None = Field(
+        default=None, description="A kinetic read's time course; then values are its rates."
+    )
 
 
 class Flag(StrEnum):
@@ -156,7 +178,39 @@ class AnalysisResult(BaseModel):
     concentration_unit: str = Field(
         default="", description="Unit of the calibrant concentrations, when known."
     )
+    kinetic: KineticReads | None = Field(
+        default=None, description="Set when the signal is a kinetic read's rate per minute."
+    )
 
     def flagged(self) -> list[SampleResult]:
         """The samples that carry at least one flag."""
         return [s for s in self.samples if s.flags]
+
+
+class RateGroup(BaseModel):
+    """One replicate group of a kinetic read without a standard curve: its rates per minute."""
+
+    name: str = Field(description="'blank', 'calibrant <conc>', or the sample/control id.")
+    role: WellRole
+    wells: list[str]
+    rates: list[float]
+    mean: float
+    sd: float | None = None
+    cv_percent: float | None = None
+    mean_corrected: float = Field(description="Mean rate minus the blank wells' mean rate.")
+    flags: list[Flag] = Field(default_factory=list)
+    notes: list[str] = Field(default_factory=list)
+
+
+class RatesResult(BaseModel):
+    """A kinetic read reported as rates: what an enzyme-activity assay without standards gives."""
+
+    source: str = ""
+    plate: PlateFormat = Field(default_factory=PlateFormat)
+    measurement: str = ""
+    reference: str | None = None
+    cv_threshold_percent: float
+    blank: BlankSummary | None = None
+    groups: list[RateGroup]
+    kinetic: KineticReads
+    warnings: list[str] = Field(default_factory=list)
