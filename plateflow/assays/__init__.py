@@ -157,6 +157,26 @@ def count(text: str, word: str) -> int:
 
 
 @cache
+def layer_words() -> dict[str, tuple[str, ...]]:
+    """ELISA layer -> words (``roles.yaml`` ``layers:``), plus ``enzyme_substrates``."""
+    data = _read("roles.yaml")
+    words = {k: tuple(w.lower() for w in v) for k, v in (data.get("layers") or {}).items()}
+    words["enzyme_substrates"] = tuple(w.lower() for w in data.get("enzyme_substrates") or ())
+    return words
+
+
+@cache
+def reagent_layer(name: str) -> str:
+    """The ELISA layer of a reagent name: enzyme, avidin, detection, analyte, or ''."""
+    words = layer_words()
+    for layer, key in (("enzyme", "enzyme"), ("avidin", "avidin"), ("detection", "detection"),
+                       ("enzyme", "enzyme_weak"), ("analyte", "analyte")):
+        if mentions_any(name, words.get(key, ())):
+            return layer
+    return ""
+
+
+@cache
 def reagent_role(name: str) -> str:
     """The role of a reagent name ("" when no word of roles.yaml occurs in it)."""
     for role, words in roles().items():

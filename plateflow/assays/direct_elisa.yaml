@@ -9,9 +9,9 @@ recognise:
 layers: true
 samples_added: true   # true: the protocol itself pipettes standards and samples into the plate
 needs_read: true
-checks: [read_needs_liquid, incubation_present, read_present, read_last, binding_incubation, wash_between_layers, substrate_then_stop_or_read,
+checks: [read_needs_liquid, read_light, incubation_present, read_present, read_last, binding_incubation, wash_between_layers, substrate_then_stop_or_read,
          substrate_develops,
-         stop_read_no_empty, role_order, chemistry_wavelength, ranges, overnight_covered]
+         stop_read_no_empty, role_order, layer_order, substrate_enzyme, chemistry_wavelength, ranges, overnight_covered]
 ranges:
   temperature_c: [2, 40]
   duration_s: [1, 259200]

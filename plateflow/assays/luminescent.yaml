@@ -11,7 +11,7 @@ recognise:
 layers: false
 samples_added: false   # true: the protocol itself pipettes standards and samples into the plate
 needs_read: true
-checks: [read_needs_liquid, read_present, read_last, substrate_then_stop_or_read, substrate_develops, stop_read_no_empty, role_order, ranges,
+checks: [read_needs_liquid, read_light, read_present, read_last, substrate_then_stop_or_read, substrate_develops, stop_read_no_empty, role_order, ranges,
          overnight_covered]
 ranges:
   temperature_c: [2, 42]

@@ -39,3 +39,25 @@ order:
     missing: warning
     why: "the substrate shows the enzyme conjugate bound in the wells; before the conjugate is bound there is nothing for it to show"
     fix: "put the substrate after the conjugate, its incubation and a wash in the text"
+
+# The binding layers of an ELISA, for checks layer_order and substrate_enzyme.  A reagent's
+# layer comes from words in its name, tried in this order: a word of `enzyme` (the label the
+# substrate needs), then `avidin`, then `detection`, then `enzyme_weak` ("Biotin-Conjugate" is a detection
+# antibody; a bare "Conjugate" carries the enzyme), then `analyte` (standards and samples;
+# anything dispensed from the layout is analyte).  `biotin` marks a detection reagent that
+# carries no enzyme of its own: a streptavidin-enzyme layer must follow it.
+layers:
+  enzyme: ["hrp", "peroxidase", "horseradish", "sa-hrp", "sav-hrp", "polyhrp", "poly-hrp", "alkaline phosphatase", "ap-conjugate", "ap conjugate",
+           "enzyme", "glucose oxidase", "beta-galactosidase", "β-galactosidase"]
+  detection: ["detection", "det ab", "det. ab", "det-ab", "biotin", "secondary",
+              "second antibody", "2nd antibody", "reporter antibody"]
+  enzyme_weak: ["conjugate", "conjugated"]
+  analyte: ["standard", "std", "sample", "calibrant", "calibrator", "control", "specimen",
+            "unknown", "serum", "plasma", "supernatant", "lysate"]
+  biotin: ["biotin"]
+  # Streptavidin without an enzyme word may be the label's carrier or a coat that captures a
+  # biotinylated analyte: it may stand for the enzyme before a substrate, but has no rank.
+  avidin: ["streptavidin", "avidin", "neutravidin", "extravidin"]
+# Substrates that need an enzyme label in the wells (a dye or a luciferin for cells does not).
+enzyme_substrates: ["substrate", "tmb", "pnpp", "opd", "abts", "luminol", "chromogen",
+                    "chemiluminescent", "amplex", "ecl"]

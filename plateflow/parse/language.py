@@ -100,6 +100,11 @@ def text_language(text: str) -> str:
     return best
 
 
+def read_markers() -> dict[str, frozenset[str]]:
+    """Each read language's marker words, English included (for :mod:`.unread_language`)."""
+    return {"en": _ENGLISH} | {lang: t["markers"] for lang, t in _tables().items()}
+
+
 def to_english(sentence: str, lang: str) -> str:
     """``sentence`` rewritten into the reader's English (unchanged for ``"en"``)."""
     table = _tables().get(lang)

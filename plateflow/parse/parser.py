@@ -15,7 +15,7 @@ from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.context import ParseContext
-from plateflow.parse.language import text_language, to_english
+from plateflow.parse.language import read_markers, text_language, to_english
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
@@ -24,10 +24,21 @@ from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.unglue import unglue
+from plateflow.parse.unread_language import unread_language
 from plateflow.parse.wells import plate_grid
 
 MAX_TEXT_CHARS = 1_000_000
 """Texts above this are refused: a protocol is a few kB (the CLI refuses 1 MB files too)."""
+
+
+def refuse_unread_language(text: str) -> None:
+    """InputError naming the language when the text is in one the rules do not read."""
+    name, words = unread_language(text, read_markers())
+    if name:
+        raise InputError(
+            f"the text reads as {name} ({', '.join(words)}): the offline parser reads English, "
+            "German, French and Spanish; translate the procedure into one of them, or parse it "
+            "with a model (--parser, see 'plateflow translate --help')")
 
 
 def parse_protocol(text: str) -> StructuredProtocol:
@@ -48,6 +59,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "(pass the protocol section only)")
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
+    refuse_unread_language(text)
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     segmented = segment(text)

@@ -123,3 +123,8 @@ durations_s:
   ANALYZER_OPEN: 5
   ANALYZER_START: 45
   ANALYZER_CLOSE: 5
+
+# Overnight incubations are covered against evaporation when the text says nothing of a lid
+# (the lid holder is on the deck); everything else of walk-away stays as the paper's robot.
+walk_away:
+  cover_after_s: 28800

@@ -17,6 +17,7 @@ from typing import Any
 from plateflow.assays import Family, mentions, reagent_role, recognised_chemistries
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
+from plateflow.validate.assay_layers import check_layer_order, check_substrate_enzyme
 from plateflow.validate.assay_order import check_role_order
 from plateflow.validate.findings import Criterion, Finding, Location, Severity
 
@@ -24,6 +25,9 @@ _READ_WORDS = re.compile(
     r"\b\d{3}\s*nm\b|absorbance|optical density|\bOD\s*\d|\bread(?:ing)?\s+(?:the|at|it|plate)\b"
     r"|fluorescen|luminescen|\bRLU\b", re.I)
 LIQUID_OPS = ("dispense", "transfer", "wash", "remove")
+MIN_STOKES_NM = 20
+"""A reader separates emission from excitation light only this far apart (filters and
+monochromators alike); below it the read measures the lamp."""
 EMPTYING_OPS = ("wash", "remove")
 
 
@@ -211,6 +215,14 @@ class AssayChecks:
         return check_role_order(self.family, steps, role_of)
 
     # -- binding layers ----------------------------------------------------------------
+    def check_layer_order(self, steps: Sequence[Any]) -> list[Finding]:
+        """A layer bound and washed before the one it binds (``assay_layers``)."""
+        return check_layer_order(steps)
+
+    def check_substrate_enzyme(self, steps: Sequence[Any]) -> list[Finding]:
+        """An enzyme substrate with no enzyme layer before it (``assay_layers``)."""
+        return check_substrate_enzyme(steps)
+
     def check_binding_incubation(self, steps: Sequence[Any]) -> list[Finding]:
         if not self.family.layers:
             return []
@@ -298,6 +310,32 @@ class AssayChecks:
                 f"text ({names}); it needs {wanted}",
                 "correct the wavelength in the text, or the stop/read order",
                 "warning" if near else "error"))
+        return out
+
+    def check_read_light(self, steps: Sequence[Any]) -> list[Finding]:
+        """Light a reader can measure: emission longer than excitation, a reference apart."""
+        out = []
+        for i, step in enumerate(steps):
+            if step.op != "read":
+                continue
+            ex, em = step.excitation_nm, step.emission_nm
+            if ex is not None and em is not None and em - ex < MIN_STOKES_NM:
+                out.append(_finding(
+                    "read_light", "parameter_accuracy", step, i,
+                    f"the read excites at {ex:g} nm and measures emission at {em:g} nm: "
+                    + ("fluorescence is emitted at a longer wavelength than it is excited at"
+                       if em <= ex else f"the reader cannot separate emission {em - ex:g} nm "
+                       "from the excitation light"),
+                    "check the text: excitation is the shorter wavelength (e.g. 'Ex 485 nm / "
+                    "Em 528 nm'), at least 20 nm apart",
+                    "error" if em <= ex else "warning"))
+            value = resolve(step.wavelength_nm) if step.mode == "absorbance" else None
+            if value is not None and value in step.reference_nm:
+                out.append(_finding(
+                    "read_light", "parameter_accuracy", step, i,
+                    f"the reference wavelength {value:g} nm is the measurement wavelength: "
+                    "subtracting it leaves zero in every well",
+                    "give the reference the kit names (e.g. 570 or 630 nm for TMB at 450 nm)"))
         return out
 
     # -- ranges --------------------------------------------------------------------------

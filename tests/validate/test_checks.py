@@ -15,13 +15,13 @@ def _with_nsb() -> PlateLayout:
                               WellAssignment(well="D1", role=WellRole.CONTROL, sample="NSB")])
 
 
-ANTIBODY = "4. Add 100 µL of biotinylated detection antibody to each well."
+ANTIBODY = "4. Add 100 µL of HRP-conjugated detection antibody to each well."
 
 
 @pytest.mark.parametrize("sentence", [
-    "4. Add 100 µL of biotinylated detection antibody to each well, excluding the NSB wells.",
-    "4. Add 100 µL of biotinylated detection antibody to every well except the NSB wells.",
-    "4. Pipette 100 µL of biotinylated detection antibody into all wells other than the NSB "
+    "4. Add 100 µL of HRP-conjugated detection antibody to each well, excluding the NSB wells.",
+    "4. Add 100 µL of HRP-conjugated detection antibody to every well except the NSB wells.",
+    "4. Pipette 100 µL of HRP-conjugated detection antibody into all wells other than the NSB "
     "wells.",
 ])
 def test_excluded_wells(sentence: str) -> None:
@@ -175,7 +175,7 @@ def test_a_wrapped_37_degree_step_is_kept_or_flagged(wrapped: str) -> None:
 
 
 @pytest.mark.parametrize("line", [
-    "4. Add 100 µL of biotinylated detection antibody to each well.\n",
+    "4. Add 100 µL of HRP-conjugated detection antibody to each well.\n",
     "7. Add 100 µL of TMB substrate to each well.\n",
     "5. Incubate for 1 hour at room temperature.\n",
 ])

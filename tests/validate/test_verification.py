@@ -62,8 +62,8 @@ def test_standards_never_dispensed_are_refused(typo: str) -> None:
 def test_excluded_wells_get_nothing() -> None:
     plate = PlateLayout(wells=[*sample_layout().wells,
                                 WellAssignment(well="D1", role=WellRole.CONTROL, sample="NSB")])
-    text = GOOD.replace("4. Add 100 µL of biotinylated detection antibody to each well.",
-                        "4. Add 100 µL of biotinylated detection antibody to each well, "
+    text = GOOD.replace("4. Add 100 µL of HRP-conjugated detection antibody to each well.",
+                        "4. Add 100 µL of HRP-conjugated detection antibody to each well, "
                         "excluding the NSB wells.")
     outcome, checks, record = run(text, plate)
     reached = record.final.simulation.wells["D1"].entries

@@ -10,7 +10,7 @@ GOOD = """Sandwich ELISA for a test cytokine with capture antibody pre-coated st
 1. Add 100 µL of standard or sample to each well.
 2. Incubate for 2 hours at room temperature.
 3. Wash the wells 4 times with 300 µL of wash buffer.
-4. Add 100 µL of biotinylated detection antibody to each well.
+4. Add 100 µL of HRP-conjugated detection antibody to each well.
 5. Incubate for 1 hour at room temperature.
 6. Wash the wells 4 times with 300 µL of wash buffer.
 7. Add 100 µL of TMB substrate to each well.

@@ -1,0 +1,45 @@
+"""A text in a language the rules parser does not read is refused, not half read.
+
+The rules parser reads English, German, French and Spanish (``lexicon/languages_*.yaml``).
+A Portuguese or Italian procedure shares enough words with Spanish or French that parts
+of it would be read ("lavar", "placa", "minutos") and the rest would become liquid names
+("Adicionar"), giving a run that looks plausible and is not the text.  So the text's
+words are counted against the markers of the languages it does not read
+(``lexicon/unread_languages.yaml``) and of those it does; where an unread language
+clearly leads, the parser stops with one line that names it.
+"""
+
+from __future__ import annotations
+
+import re
+from collections import Counter
+from functools import cache
+from importlib import resources
+
+from plateflow.yamlio import safe_load
+
+_WORD = re.compile(r"[^\W\d_]+")
+MIN_HITS = 8
+"""Marker words needed before a text is called a language: a title or a name is not enough."""
+LEAD = 1.5
+"""The unread language must outnumber English and every read language by this factor."""
+
+
+@cache
+def _unread() -> dict[str, tuple[str, frozenset[str]]]:
+    path = resources.files("plateflow.parse").joinpath("lexicon", "unread_languages.yaml")
+    data = safe_load(path.read_text("utf-8"))
+    return {code: (item["name"], frozenset(w.lower() for w in item["markers"]))
+            for code, item in data.items()}
+
+
+def unread_language(text: str, read_markers: dict[str, frozenset[str]]) -> tuple[str, list[str]]:
+    """(language name, its words found) when the text is in a language not read, else ("", [])."""
+    counts = Counter(_WORD.findall(text[:6000].lower()))
+    read = max((sum(counts[w] for w in words) for words in read_markers.values()), default=0)
+    for name, words in _unread().values():
+        hits = sum(counts[w] for w in words)
+        if hits >= MIN_HITS and hits >= LEAD * max(read, 1):
+            found = sorted((w for w in words if counts[w]), key=lambda w: -counts[w])
+            return name, found[:5]
+    return "", []
