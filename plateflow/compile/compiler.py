@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from plateflow.compile import care, environment, liquid, start, tips, wash
+from plateflow.compile import care, environment, liquid, removal, start, tips, wash
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
 from plateflow.errors import CompileError, problem_message
@@ -93,11 +93,20 @@ def compile_protocol(
         start.seed_plate(ctx)  # what a person put on the plate before the run
         ctx.care = care.reagent_care(protocol)
         loads = care.load_points(protocol, ctx.care)
+        paired = -1  # an addition already compiled with the removal before it
         for index, step in enumerate(protocol.instrument):
+            if index == paired:
+                continue
             ctx.step = index
-            for later in loads.get(index, ()):  # a reagent kept cold or dark, loaded now
-                care.load_before(ctx, protocol.instrument[later], for_step=later)
-            _TIERS[step.op](ctx, step)
+            together = removal.interleaves(ctx, index)  # cells must not dry in between
+            for at in (index, index + 1) if together else (index,):
+                for later in loads.get(at, ()):  # a reagent kept cold or dark, loaded now
+                    care.load_before(ctx, protocol.instrument[later], for_step=later)
+            if together:
+                removal.interleave(ctx, index)
+                paired = index + 1
+            else:
+                _TIERS[step.op](ctx, step)
         ctx.step = len(protocol.instrument) - 1
         tips.flush(ctx)
     try:
@@ -128,7 +137,7 @@ def compile_protocol(
 
 _TIERS: dict[str, Callable[[CompileContext, Any], None]] = {
     "dispense": liquid.dispense,
-    "remove": liquid.remove,
+    "remove": removal.remove,
     "wash": wash.wash,
     "transfer": liquid.transfer,
     "incubate": environment.incubate,

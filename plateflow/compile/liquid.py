@@ -1,7 +1,7 @@
-"""Tier 2 of the compiler: dispense, remove and transfer (rules 2.1, 2.2, 2.4).
+"""Tier 2 of the compiler: dispense and transfer (rules 2.1, 2.4), the shared pieces.
 
 * dispense: ASPIRATE(reservoir) -> DISPENSE(plate) per group;
-* remove: ASPIRATE(plate, what the wells hold) -> DISPENSE(solution waste);
+* remove: see :mod:`plateflow.compile.removal` (with its interleaving over cells);
 * wash: see :mod:`plateflow.compile.wash`;
 * transfer: ASPIRATE(source wells) -> DISPENSE(target wells), then MIX if asked.
 
@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from collections import defaultdict
 
-from plateflow.compile import rules, start, tips
+from plateflow.compile import rules, tips
 from plateflow.compile.care import load_before
 from plateflow.compile.context import EPSILON, CompileContext
 from plateflow.compile.grouping import (
@@ -40,7 +40,7 @@ from plateflow.model.commands import (
     SolutionWaste,
 )
 from plateflow.model.platform import Head
-from plateflow.model.protocol import DispenseStep, RemoveStep, TransferStep
+from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.model.quantities import Range, resolve
 
 _WASTE = SolutionWaste()
@@ -91,7 +91,7 @@ def head_blocks(ctx: CompileContext, wells: list[str], volume: float | None = No
     return blocks
 
 
-def _check_fill(ctx: CompileContext, wells: list[str], volume: float) -> None:
+def check_fill(ctx: CompileContext, wells: list[str], volume: float) -> None:
     capacity = ctx.well_capacity
     for well in wells:
         after = ctx.volume(well) + volume
@@ -148,7 +148,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
     volume = required_volume(ctx, step.volume_ul, "dispense volume",
                              f"Add 100 µL of {_short(step.reagent)} to each well")
     wells = ctx.select(step.target)
-    _check_fill(ctx, wells, volume)
+    check_fill(ctx, wells, volume)
     if step.from_layout and ctx.samples_by_hand:
         dispense_by_hand(ctx, wells, volume)
         return
@@ -193,51 +193,6 @@ def blocks_by_volume(ctx: CompileContext, wells: list[str], volumes: dict[str, f
             blocks.setdefault(head.name, (head, []))[1].extend(groups)
     # Widest head first, as for a single liquid.
     return sorted(blocks.values(), key=lambda block: -block[0].channels)
-
-
-def remove(ctx: CompileContext, step: RemoveStep) -> None:
-    """Rule 2.2: empty the wells (or take the stated volume) into the solution waste.
-
-    A well the run has not filled yet holds what the user put there by hand; the step
-    must then say how much (that volume is recorded in ``preloaded``).
-    """
-    stated = resolve(step.volume_ul)
-    if stated is not None and stated <= 0:
-        raise ctx.fail(f"the remove volume is {stated:g} µL: it must be more than 0")
-    takes: dict[str, float] = {}
-    for well in ctx.select(step.target):
-        held = ctx.volume(well)
-        if held <= EPSILON and well not in ctx.touched:
-            if start.declared(ctx):
-                raise ctx.fail(
-                    f"well {well} holds no liquid at the start (the plate start puts none "
-                    "there) and nothing this run put there: remove only from the wells that "
-                    "hold liquid, or add this well to the plate start (the text or the "
-                    "layout's start column)")
-            if stated is None:
-                raise ctx.fail(
-                    f"well {well} holds nothing this run put there and the step gives no "
-                    "volume: state how much to remove (e.g. 100 µL) or drop the step")
-            if stated > ctx.well_capacity + EPSILON:
-                raise ctx.fail(f"well {well} cannot hold the {stated:g} µL to remove "
-                               f"({ctx.well_capacity:g} µL wells)")
-            ctx.preloaded[well] = stated
-            ctx.volumes[well] = stated
-            held = stated
-        take = held if stated is None else min(stated, held)
-        if take > EPSILON:
-            takes[well] = take
-    if not takes:
-        return
-    ready_to_pipette(ctx)
-    for head, groups in blocks_by_volume(ctx, list(takes), takes):
-        tips.begin_block(ctx, head, "")
-        for index, group in enumerate(groups):
-            if index:
-                tips.between_groups(ctx, head, "")
-            tips.dirty(ctx, head)
-            empty_group(ctx, group, takes[group[0]], rules.REMOVE)
-        tips.end_block(ctx, head)
 
 
 def _transfer_groups(ctx: CompileContext, pairs: list[tuple[str, str]], volume: float

@@ -98,6 +98,8 @@ def seed_plate(ctx: CompileContext) -> None:
             volume = state[item.well][1]
         if state.get(item.well) != (item.start, volume):
             changed.append(item.well)
+        if "cell" in item.start.lower():  # "medium over cells": emptied gently, kept wet
+            ctx.over_cells.add(item.well)
         state[item.well] = (item.start, volume)
     if changed:
         ctx.assumptions.append(Assumption(

@@ -77,13 +77,16 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
     tips = False
     volume: dict[str, float] = dict(sequence.preloaded)
     last_step = -1
+    # A removal over cells alternates with the addition right after it (compile/removal.py),
+    # so its commands may come back after that addition's: the one interleaving allowed.
+    removals = {c.step for c in sequence.commands if c.rule == "2.2 remove"}
     wash_touched: dict[int, set[str]] = {}
 
     for index, command in enumerate(sequence.commands):
         op = command.op
         step = command.step
         if step is not None:
-            if step < last_step:
+            if step < last_step and not (step in removals and last_step == step + 1):
                 report("monotonic", index, step,
                        f"command #{index + 1} ({op}) belongs to step [{step + 1}] but comes "
                        f"after commands of step [{last_step + 1}]",
