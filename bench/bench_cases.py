@@ -27,3 +27,22 @@ def full_plate_elisa() -> tuple[StructuredProtocol, PlateLayout]:
         {"op": "dispense", "reagent": "stop solution", "volume_ul": 50},
         {"op": "read", "wavelength_nm": 450}]})
     return protocol, PlateLayout(wells=wells, name="full plate")
+
+
+def full_plate_cells() -> tuple[StructuredProtocol, PlateLayout]:
+    """An MTT run on cells seeded in all 96 wells: medium out, MTT in; medium out, DMSO in."""
+    wells = [WellAssignment(well=f"{row}{column}", role=WellRole.SAMPLE, sample="cells")
+             for row in "ABCDEFGH" for column in range(1, 13)]
+    protocol = StructuredProtocol.model_validate({
+        "kit_title": "full-plate MTT",
+        "plate_start": [{"liquid": "medium", "volume_ul": 100, "on": "cells", "how": "seeded",
+                         "target": "all"}],
+        "instrument": [
+            {"op": "remove"},
+            {"op": "dispense", "reagent": "MTT solution", "volume_ul": 100},
+            {"op": "incubate", "duration_s": 10800, "temperature_c": 37},
+            {"op": "remove"},
+            {"op": "dispense", "reagent": "DMSO", "volume_ul": 100},
+            {"op": "shake", "duration_s": 600, "speed_rpm": 300},
+            {"op": "read", "wavelength_nm": 570}]})
+    return protocol, PlateLayout(wells=wells, name="full plate of cells")

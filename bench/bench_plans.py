@@ -1,7 +1,8 @@
 """Benchmark: what each execution plan asks of the robot and of the user.
 
 For every bundled example (``examples/*.txt`` with a ``_layout.csv``, the Fig. 5
-structured example) and the full-plate 96-well ELISA of ``bench_export.py``, on each
+structured example), the full-plate 96-well ELISA of ``bench_export.py`` and a full-plate
+MTT run on seeded cells (``cells96``: medium out and reagent in, twice), on each
 platform (the three robot exports and the bioforge reference robot), prints:
 
 * ``cmds``: commands in the compiled sequence;
@@ -9,8 +10,9 @@ platform (the three robot exports and the bioforge reference robot), prints:
 * ``pipetting``: the part of it spent on liquid-handler commands (no incubation waits);
 * ``dry``: the longest time any well that held liquid stands empty before its next
   addition (during a wash, and between the last wash and the next reagent), computed
-  here from the simulator's per-well ledger and the platform's command durations, so
-  that it is independent of the simulator's own figure;
+  here from the simulator's per-well ledger and the run clock's command times
+  (``plateflow.simulate.clock``: fixed durations plus each volume at the script's flow
+  rates), independently of the simulator's own dry-well bookkeeping;
 * ``tips``: tips used;
 * ``pauses``: user interventions (pauses of the lowered robot script and the plate moves
   it leaves to the user, for which the script stops too; PAUSE commands on the reference
@@ -33,19 +35,20 @@ from pathlib import Path
 
 os.environ.setdefault("OT_API_CONFIG_DIR", tempfile.mkdtemp(prefix="plateflow-ot-"))
 
-from bench_cases import full_plate_elisa  # noqa: E402
+from bench_cases import full_plate_cells, full_plate_elisa  # noqa: E402
 
 from plateflow.compile import compile_protocol  # noqa: E402
 from plateflow.errors import PlateflowError  # noqa: E402
 from plateflow.export.actions import MovePlate, Pause  # noqa: E402
 from plateflow.export.lowering import lower  # noqa: E402
 from plateflow.export.plan import prepare  # noqa: E402
-from plateflow.model.commands import CommandSequence, Wait  # noqa: E402
+from plateflow.model.commands import CommandSequence  # noqa: E402
 from plateflow.model.layout import PlateLayout  # noqa: E402
 from plateflow.model.layout_io import read_layout  # noqa: E402
 from plateflow.model.platform import Platform, load_platform  # noqa: E402
 from plateflow.model.protocol import StructuredProtocol  # noqa: E402
 from plateflow.simulate import SimulationResult, simulate  # noqa: E402
+from plateflow.simulate.clock import command_times as clock_times  # noqa: E402
 from plateflow.simulate.summary import format_duration  # noqa: E402
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
@@ -67,19 +70,13 @@ def cases() -> dict[str, tuple[StructuredProtocol, PlateLayout]]:
             found[text.stem] = (parse_protocol(text.read_text(encoding="utf-8")),
                                 read_layout(layout))
     found["elisa96"] = full_plate_elisa()
+    found["cells96"] = full_plate_cells()
     return found
 
 
 def command_times(sequence: CommandSequence, platform: Platform) -> list[float]:
-    """The run clock after each command, from the platform's durations (as the simulator)."""
-    clock, times = 0.0, []
-    durations = platform.durations_s
-    for command in sequence.commands:
-        if isinstance(command, Wait):
-            clock += command.seconds
-        clock += durations.get(command.op, 0.0)
-        times.append(clock)
-    return times
+    """The run clock after each command (plateflow.simulate.clock, as the simulator)."""
+    return [end for _, end in clock_times(sequence, platform)]
 
 
 def longest_dry(result: SimulationResult, times: list[float]) -> tuple[float, str]:
@@ -120,9 +117,9 @@ def measure(protocol: StructuredProtocol, layout: PlateLayout, platform_id: str)
                 if isinstance(a, Pause) or (isinstance(a, MovePlate) and not a.gripper)]
     if not result.ok:
         raise PlateflowError(result.rejection.message() if result.rejection else "rejected")
-    times = command_times(sequence, platform)
-    durations = platform.durations_s
-    pipetting = sum(durations.get(c.op, 0.0) for c in sequence.commands
+    spans = clock_times(sequence, platform)
+    times = [end for _, end in spans]
+    pipetting = sum(end - start for (start, end), c in zip(spans, sequence.commands, strict=True)
                     if c.op in LIQUID_OPS)
     dry, well = longest_dry(result, times)
     return {"cmds": len(sequence.commands), "run": result.estimated_time_s,

@@ -209,6 +209,9 @@ def _summary(record, folder: Path, released: list[Path], store: str | None) -> N
         tips = sum(sim.bill_of_materials.tips.values())
         lines.append(f"  estimated run time {sim.estimated_time_s / 60:.1f} min, {tips} tips, "
                      f"{len(sim.bill_of_materials.reservoirs)} reservoir positions (bom.txt)")
+        if sim.longest_empty_well:  # wells that must not dry (washes, cells): how long
+            from plateflow.simulate.summary import dry_line
+            lines.append(f"  {dry_line(sim)}")
     usage = record.usage()
     if usage.input_tokens or usage.output_tokens:
         cost = record.cost_usd()

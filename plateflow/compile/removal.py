@@ -226,11 +226,9 @@ def _note(ctx: CompileContext, index: int, chunks: list[list[str]]) -> None:
     axis = ctx.platform.handlers.liquid_handler.widest_head().line_axis()
     how = ("well by well" if widest == 1 else "column by column" if axis == "column"
            else f"{widest} wells at a time (a head block)")
-    removal = ctx.protocol.instrument[index]
-    first = (" although the text empties all wells first," if getattr(removal, "target", "")
-             == "all" else "")
     ctx.assume(
         "order", "interleaved", "",
         f"the wells hold cells, so this removal and step {index + 2}'s addition alternate "
-        f"{how}:{first} each emptied well is filled again at once, because a cell monolayer "
-        "must not dry; the emptying tips never go back to a source", source=SOURCE)
+        f"{how}, each emptied well filled again at once, instead of emptying every well "
+        "first as the text reads: a cell monolayer must not dry; the emptying tips never "
+        "go back to a source", source=SOURCE)

@@ -1,77 +1,17 @@
-"""Liquid-handling settings per kind of liquid: flow rates, blow-out, aspiration height.
-
-The knowledge is data (``liquid_handling.yaml`` beside this module): which words make a
-liquid viscous, foaming or a wash buffer, and what each kind needs.  The lowering tags
-every aspirate and dispense with its kind; each backend spells the settings in its own
-language (Opentrons ``flow_rate`` and ``blow_out``, PyLabRobot ``flow_rates`` and
-``liquid_height``).
-"""
+"""Liquid-handling settings per kind of liquid (moved to :mod:`plateflow.model.handling`,
+which the simulator's clock reads too; the table stays ``liquid_handling.yaml`` here)."""
 
 from __future__ import annotations
 
-import re
-from functools import lru_cache
-from pathlib import Path
+from plateflow.model.handling import (
+    DEFAULT_KIND,
+    EMPTYING,
+    EMPTYING_CELLS,
+    Handling,
+    HandlingTable,
+    KindWords,
+    handling_table,
+)
 
-from pydantic import BaseModel, ConfigDict, Field
-
-from plateflow.yamlio import safe_load
-
-EMPTYING = "emptying"
-"""The kind of liquid taken out of plate wells into the waste."""
-
-EMPTYING_CELLS = "emptying_cells"
-"""The kind of liquid taken out of wells that hold cells on their bottom (gentler)."""
-
-DEFAULT_KIND = "aqueous"
-
-
-class Handling(BaseModel):
-    """How one kind of liquid is pipetted."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-    aspirate_rate: float = Field(gt=0, le=2, description="Fraction of the default rate.")
-    dispense_rate: float = Field(gt=0, le=2, description="Fraction of the default rate.")
-    blow_out: bool = Field(description="Blow out after a dispense from the top of the well.")
-    aspirate_height_mm: float = Field(ge=0, description="Above the bottom of a plate well.")
-
-
-class KindWords(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-    kind: str
-    words: list[str]
-
-
-class HandlingTable(BaseModel):
-    """The whole table: kinds by words, settings per kind."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    kinds: list[KindWords]
-    settings: dict[str, Handling]
-    pylabrobot_flow_ul_s: float = Field(gt=0)
-
-    def kind_of(self, liquid: str) -> str:
-        """The kind of a liquid named ``liquid``: the first kind one of whose words it has."""
-        words = set(re.findall(r"[a-z0-9]+", liquid.lower()))
-        for entry in self.kinds:
-            if words & set(entry.words):
-                return entry.kind
-        return DEFAULT_KIND
-
-    def of(self, kind: str) -> Handling:
-        return self.settings.get(kind) or self.settings[DEFAULT_KIND]
-
-
-@lru_cache(maxsize=1)
-def handling_table() -> HandlingTable:
-    """The bundled table (``liquid_handling.yaml``), validated once."""
-    path = Path(__file__).with_name("liquid_handling.yaml")
-    table = HandlingTable.model_validate(safe_load(path.read_text(encoding="utf-8")))
-    missing = {e.kind for e in table.kinds} - set(table.settings) | (
-        {DEFAULT_KIND, EMPTYING, EMPTYING_CELLS} - set(table.settings))
-    if missing:
-        raise ValueError(f"{path.name}: no settings for kind(s) {', '.join(sorted(missing))}")
-    return table
+__all__ = ["DEFAULT_KIND", "EMPTYING", "EMPTYING_CELLS", "Handling", "HandlingTable",
+           "KindWords", "handling_table"]

@@ -32,3 +32,17 @@ settings:
 
 # PyLabRobot takes absolute rates: a fraction above times this (uL/s).
 pylabrobot_flow_ul_s: 100
+
+# Each Opentrons pipette's own default flow rates (uL/s: aspirate, dispense) with the tips
+# plateflow mounts on it, as opentrons 8.8 reports them at API 2.23 (flow_rate.aspirate,
+# flow_rate.dispense). The scripts scale these by the fractions above; the plan's clock
+# divides each volume by the same product, so that the plan times what the robot does.
+pipette_flow_ul_s:
+  p300_multi_gen2:    [94.0, 94.0]
+  p300_single_gen2:   [92.86, 92.86]
+  p20_multi_gen2:     [7.6, 7.6]
+  p20_single_gen2:    [7.56, 7.56]
+  flex_8channel_1000: [716.0, 716.0]
+  flex_1channel_1000: [716.0, 716.0]
+  flex_8channel_50:   [35.0, 57.0]
+  flex_1channel_50:   [35.0, 57.0]

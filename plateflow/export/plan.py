@@ -33,6 +33,7 @@ from plateflow.model.commands import (
     Select4Channel,
     SelectChannels,
 )
+from plateflow.model.handling import handling_table
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import Platform, Tips, bundled_platforms, load_platform
 from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
@@ -103,7 +104,10 @@ def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
         # Each head pipettes with its own pipette: its tips, its smallest volume.
         heads.append(head.model_copy(update={
             "tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
-            "min_ul": spec.min_ul}))
+            "min_ul": spec.min_ul,
+            # the rates the script sets, so that the plan's clock times what the robot does
+            "flow_ul_s": handling_table().flow_of(platform.backend.kind, spec.name)
+            if platform.backend is not None else None}))
     tips = Tips(capacity_ul=pipettes.tip_capacity_ul, racks=platform.tips.racks,
                 rows=platform.tips.rows, columns=platform.tips.columns)
     handlers = platform.handlers.model_copy(update={

@@ -22,6 +22,7 @@ from plateflow.model.commands import CommandSequence, command_label
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
+from plateflow.simulate.summary import dry_line
 
 OUTPUT_FILES = ("structured.json", "structured.txt", "commands.json", "commands.txt",
                 "validation.json", "bom.json", "bom.txt", "run.json", "NOT_VERIFIED.txt")
@@ -150,6 +151,8 @@ def bom_text(simulation: SimulationResult, digest: str = "") -> str:
         lines.append(f"Tips: {count} x {tip}")
     lines.append(f"Solution waste: {bom.solution_waste_ul:.0f} µL")
     lines.append(f"Estimated run time: {simulation.estimated_time_s / 60:.1f} min")
+    if simulation.longest_empty_well:  # what the scientist checks for washes and cells
+        lines.append(dry_line(simulation))
     return "\n".join(lines) + "\n"
 
 

@@ -70,6 +70,12 @@ class Head(BaseModel):
         default=None, gt=0,
         description="Smallest volume this head pipettes accurately: a smaller volume goes to "
         "another head (e.g. a p20 single beside a p300 multi).")
+    flow_ul_s: tuple[float, float] | None = Field(
+        default=None, description="Its pipette's default aspirate and dispense flow rates "
+        "(µL/s), set by the robot export's pipette choice: the run clock then adds each "
+        "volume's time at the liquid kind's rate (plateflow.simulate.clock) to the fixed "
+        "ASPIRATE, DISPENSE and MIX durations, which count the moves only.  None: the fixed "
+        "durations alone.")
 
     def line_axis(self) -> Literal["row", "column"]:
         """The plate direction the channels line up along (see ``axis``)."""

@@ -23,6 +23,7 @@ from plateflow.model.commands import (
 from plateflow.model.layout import PlateFormat
 from plateflow.model.platform import Platform
 from plateflow.simulate import hygiene
+from plateflow.simulate.clock import Clock
 from plateflow.simulate.hygiene import HygieneError
 from plateflow.simulate.result import LedgerEntry, Rejection, SimulationResult
 from plateflow.simulate.state import TOLERANCE, RobotState, Vessel
@@ -66,15 +67,20 @@ def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:
         first = commands[0] if commands else None
         rejection = Rejection(index=0, op=first.op if first else "", reason=str(exc))
         return SimulationResult(ok=False, rejection=rejection, commands_run=0)
-    duration = platform.durations_s
+    # The run clock (plateflow.simulate.clock): fixed durations per op, plus each volume's
+    # time at the script's flow rates where the heads' pipettes are known.
+    clock = Clock(platform, sequence)
+    duration = clock.seconds if clock.timed else (
+        lambda command, durations=platform.durations_s: durations.get(command.op, 0.0))
     for index, command in enumerate(commands):
+        took = state.took = duration(command)
         try:
             _HANDLERS[command.op](state, command, index)
         except (Rejected, HygieneError) as exc:
             rejection = Rejection(index=index, op=command.op, reason=str(exc),
                                   step=command.step, rule=command.rule)
             return _result(state, rejection, index)
-        state.time_s += duration.get(command.op, 0.0)
+        state.time_s += took
     return _result(state, None, len(commands))
 
 
@@ -324,7 +330,7 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
                 raise Rejected(f"well {well} holds {vessel.volume:g} µL, less than the "
                                f"{volume:g} µL to aspirate: aspirate what it holds")
         step = command.step
-        end = state.end_of("ASPIRATE")
+        end = state.end_of()
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             taken = vessel.pour(tip, volume)
             entries = vessel.entries
@@ -379,7 +385,7 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
                                f"µL, more than the {state.well_capacity:g} µL of a "
                                f"{state.plate.size}-well plate well; lower the volume")
         step = command.step
-        end = state.end_of("DISPENSE")
+        end = state.end_of()
         if not command.above and any(v.volume > TOLERANCE for v in vessels):
             into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
             hygiene.touch(state, head.tips, f"the liquid in well {into} (dispensed from "

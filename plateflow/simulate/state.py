@@ -168,6 +168,8 @@ class RobotState:
     """Well -> run time (s) it was emptied, until its next addition."""
     longest_dry: tuple[float, str, int | None] = (0.0, "", None)
     """Longest dry interval so far: seconds, well, step of the addition that ended it."""
+    took: float = 0.0
+    """Seconds the command being run takes (the run clock's, set before its handler)."""
 
     @classmethod
     def initial(cls, platform: Platform, plate_size: int, reservoirs: dict[int, str]
@@ -202,9 +204,9 @@ class RobotState:
     def lid_on(self) -> bool:
         return self.lid_at is None
 
-    def end_of(self, op: str) -> float:
-        """Run time (s) at the end of a command ``op`` that starts now."""
-        return self.time_s + self.durations.get(op, 0.0)
+    def end_of(self) -> float:
+        """Run time (s) at the end of the command that starts now (``took`` seconds)."""
+        return self.time_s + self.took
 
     def head(self) -> HeadState | None:
         return self.current

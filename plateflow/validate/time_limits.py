@@ -3,9 +3,10 @@
 A read the text limits ("within 10 minutes of adding the stop solution",
 ``ReadStep.within_s``) is timed from the first dispense of the step it names (the last
 addition before the read when it names none) to the end of the read's last well, with
-the platform's command durations as the simulator counts them.  Over the limit is an
-error; a PAUSE for a person in between is a warning, because the plan's clock cannot
-know how long the person takes.
+the run clock the simulator counts with (plateflow.simulate.clock: the platform's
+command durations and, on a robot export, each volume at the script's flow rates).
+Over the limit is an error; a PAUSE for a person in between is a warning, because the
+plan's clock cannot know how long the person takes.
 """
 
 from __future__ import annotations
@@ -16,27 +17,12 @@ from plateflow.model.commands import CommandSequence
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import DispenseStep, ReadStep, StructuredProtocol
 from plateflow.model.quantities import resolve
+from plateflow.simulate.clock import command_times
 from plateflow.validate.findings import Finding, Location
 
 CHECK = "plan.time_limit"
 _FILLER = {"the", "adding", "addition", "of", "reaction", "solution", "reagent", "each",
            "well", "wells", "to", "plate"}
-
-
-def command_times(sequence: CommandSequence, platform: Platform) -> list[tuple[float, float]]:
-    """(start, end) run time (s) of every command, as the simulator's clock counts it."""
-    durations = platform.durations_s
-    times: list[tuple[float, float]] = []
-    now = 0.0
-    for command in sequence.commands:
-        start = now
-        if command.op == "WAIT":
-            now += command.seconds
-        elif command.op == "ANALYZER_START":
-            now += command.program_s  # a kinetic program: every read after the first
-        now += durations.get(command.op, 0.0)
-        times.append((start, now))
-    return times
 
 
 def _stems(text: str) -> set[str]:

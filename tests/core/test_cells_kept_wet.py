@@ -105,7 +105,7 @@ def test_the_assumption_line_says_why_even_where_the_text_empties_all_wells_firs
                                 load_platform("opentrons-ot2"))
     notes = [a.message for a in sequence.assumptions if a.source == "cells kept wet"]
     assert len(notes) == 1
-    assert "column by column" in notes[0] and "all wells first" in notes[0]
+    assert "column by column" in notes[0] and "instead of emptying every well" in notes[0]
     assert "must not dry" in notes[0]
 
 

@@ -1,0 +1,108 @@
+"""Liquid-handling settings per kind of liquid: flow rates, blow-out, aspiration height.
+
+The knowledge is data (``plateflow/export/liquid_handling.yaml``): which words make a
+liquid viscous, foaming or a wash buffer, what each kind needs, and each pipette's own
+default flow rates.  The lowering tags every aspirate and dispense with its kind; each
+backend spells the settings in its own language (Opentrons ``flow_rate`` and
+``blow_out``, PyLabRobot ``flow_rates`` and ``liquid_height``); the plan's clock
+(:mod:`plateflow.simulate.clock`) times each aspirate and dispense at the same rates.  It
+lives here, not in ``export``, because the simulator reads it too.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from pathlib import Path
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from plateflow.yamlio import safe_load
+
+TABLE = Path(__file__).resolve().parent.parent / "export" / "liquid_handling.yaml"
+"""The bundled table (beside the robot backends that spell it out)."""
+
+REMOVE_RULES = ("2.2 remove", "2.3 wash")
+"""Rules whose aspirations from the plate empty wells into the waste (``compile.rules``)."""
+
+EMPTYING = "emptying"
+"""The kind of liquid taken out of plate wells into the waste."""
+
+EMPTYING_CELLS = "emptying_cells"
+"""The kind of liquid taken out of wells that hold cells on their bottom (gentler)."""
+
+DEFAULT_KIND = "aqueous"
+
+
+class Handling(BaseModel):
+    """How one kind of liquid is pipetted."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    aspirate_rate: float = Field(gt=0, le=2, description="Fraction of the default rate.")
+    dispense_rate: float = Field(gt=0, le=2, description="Fraction of the default rate.")
+    blow_out: bool = Field(description="Blow out after a dispense from the top of the well.")
+    aspirate_height_mm: float = Field(ge=0, description="Above the bottom of a plate well.")
+
+
+class KindWords(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    kind: str
+    words: list[str]
+
+
+class HandlingTable(BaseModel):
+    """The whole table: kinds by words, settings per kind."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    kinds: list[KindWords]
+    settings: dict[str, Handling]
+    pylabrobot_flow_ul_s: float = Field(gt=0)
+    pipette_flow_ul_s: dict[str, tuple[float, float]] = Field(
+        default_factory=dict, description="Opentrons pipette name -> its default aspirate "
+        "and dispense flow rates (µL/s), which the fractions above scale.")
+
+    def kind_of(self, liquid: str) -> str:
+        """The kind of a liquid named ``liquid``: the first kind one of whose words it has."""
+        words = set(re.findall(r"[a-z0-9]+", liquid.lower()))
+        for entry in self.kinds:
+            if words & set(entry.words):
+                return entry.kind
+        return DEFAULT_KIND
+
+    def of(self, kind: str) -> Handling:
+        return self.settings.get(kind) or self.settings[DEFAULT_KIND]
+
+    def flow_of(self, backend: str, pipette: str) -> tuple[float, float] | None:
+        """A pipette's default (aspirate, dispense) µL/s on a backend; None if unknown.
+
+        PyLabRobot scripts state absolute rates (``pylabrobot_flow_ul_s`` times the
+        kind's fraction), Opentrons ones scale each pipette's own default rate.
+        """
+        if backend == "pylabrobot":
+            return (self.pylabrobot_flow_ul_s, self.pylabrobot_flow_ul_s)
+        return self.pipette_flow_ul_s.get(pipette)
+
+    def aspirate_kind(self, from_plate: bool, rule: str, liquid: str,
+                      over_cells: bool) -> str:
+        """The kind of what an aspiration takes up: a source liquid by its name, the wells'
+        contents emptied into the waste (gently over cells), else a plain aqueous liquid."""
+        if not from_plate:
+            return self.kind_of(liquid)
+        if rule in REMOVE_RULES:
+            return EMPTYING_CELLS if over_cells else EMPTYING
+        return DEFAULT_KIND
+
+
+@lru_cache(maxsize=1)
+def handling_table() -> HandlingTable:
+    """The bundled table (``export/liquid_handling.yaml``), validated once."""
+    path = TABLE
+    table = HandlingTable.model_validate(safe_load(path.read_text(encoding="utf-8")))
+    missing = {e.kind for e in table.kinds} - set(table.settings) | (
+        {DEFAULT_KIND, EMPTYING, EMPTYING_CELLS} - set(table.settings))
+    if missing:
+        raise ValueError(f"{path.name}: no settings for kind(s) {', '.join(sorted(missing))}")
+    return table

@@ -1,0 +1,105 @@
+"""The run clock: how long each command takes on the robot.
+
+Every op has the platform's fixed duration (``Platform.durations_s``: the moves).  A head
+whose pipette's flow rates are known (``Head.flow_ul_s``, set by a robot export's pipette
+choice) also takes the liquid's own time, at the rates the exported script sets:
+
+* ``ASPIRATE`` of v µL: v / (aspirate fraction of the liquid's kind × the pipette's
+  default aspirate rate);
+* ``DISPENSE``: likewise at the dispense fraction of the kind the tips hold;
+* ``MIX``: each cycle an aspirate and a dispense of its volume, at the held kind's rates.
+
+The kinds and fractions are the liquid-handling table's (:mod:`plateflow.model.handling`,
+``export/liquid_handling.yaml``), decided as the lowering decides them: a source liquid by
+its name, the contents of wells emptied into the waste as ``emptying`` (``emptying_cells``
+over cells), anything else taken from the plate as aqueous.  So a wash over cells, drawn
+at a fifth of the pipette's rate, takes the plan as long as it takes the robot, and the
+time limits a text states ("read within 10 min") are judged on that.
+
+WAIT and a kinetic read's program add their own seconds (the simulator's handlers and
+:func:`command_times` count them); the clock gives the command's own duration.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from plateflow.model.commands import CommandSequence, PlateWells
+from plateflow.model.handling import DEFAULT_KIND, HandlingTable, handling_table
+from plateflow.model.platform import Head, Platform
+
+_SELECTS = {"SELECT_4_CHANNEL": 4, "SELECT_1_CHANNEL": 1}
+
+
+class Clock:
+    """Seconds per command of one sequence on one platform, fed the commands in order."""
+
+    def __init__(self, platform: Platform, sequence: CommandSequence) -> None:
+        self.durations = platform.durations_s
+        self.heads = platform.handlers.liquid_handler.heads
+        self.timed = any(h.flow_ul_s for h in self.heads)
+        """False: the fixed durations alone (no pipette flow rates are known)."""
+        self.table: HandlingTable | None = handling_table() if self.timed else None
+        self.reservoirs = sequence.reservoirs
+        self.over_cells = set(sequence.over_cells)
+        self.head: Head | None = None
+        self.held: dict[str, str] = {}
+        """Head name -> liquid-handling kind of what its tips hold (the last aspiration)."""
+        self.kind = ""
+        """The kind the last ASPIRATE, DISPENSE or MIX was timed at ("": not timed)."""
+
+    def seconds(self, command: Any) -> float:
+        """The duration of ``command`` (the next one of the sequence), WAIT seconds aside."""
+        op = command.op
+        base = self.durations.get(op, 0.0)
+        if not self.timed:
+            return base
+        if op in _SELECTS or op == "SELECT_HEAD":
+            self._select(op, getattr(command, "channels", _SELECTS.get(op, 0)))
+            return base
+        head = self.head
+        if head is None or head.flow_ul_s is None or op not in ("ASPIRATE", "DISPENSE", "MIX"):
+            return base
+        table = self.table
+        assert table is not None
+        aspirate_ul_s, dispense_ul_s = head.flow_ul_s
+        volume = command.volume_ul
+        if op == "ASPIRATE":
+            kind = self.kind = self.held[head.name] = self._aspirated(command, table)
+            return base + volume / (aspirate_ul_s * table.of(kind).aspirate_rate)
+        self.kind = self.held.get(head.name, DEFAULT_KIND)
+        handling = table.of(self.kind)
+        if op == "DISPENSE":
+            return base + volume / (dispense_ul_s * handling.dispense_rate)
+        cycle = (volume / (aspirate_ul_s * handling.aspirate_rate)
+                 + volume / (dispense_ul_s * handling.dispense_rate))
+        return base + command.cycles * cycle
+
+    def _select(self, op: str, channels: int) -> None:
+        # As the simulator resolves a selection: the head named by the op, else by channels.
+        self.head = next((h for h in self.heads if h.select == op and op != "SELECT_HEAD"),
+                         None) or next((h for h in self.heads if h.channels == channels), None)
+
+    def _aspirated(self, command: Any, table: HandlingTable) -> str:
+        source = command.source
+        if isinstance(source, PlateWells):
+            cells = not self.over_cells.isdisjoint(source.wells)
+            return table.aspirate_kind(True, command.rule, "", cells)
+        liquid = self.reservoirs.get(getattr(source, "position", 0), command.liquid)
+        return table.aspirate_kind(False, command.rule, liquid, False)
+
+
+def command_times(sequence: CommandSequence, platform: Platform) -> list[tuple[float, float]]:
+    """(start, end) run time (s) of every command, as the simulator's clock counts it."""
+    clock = Clock(platform, sequence)
+    times: list[tuple[float, float]] = []
+    now = 0.0
+    for command in sequence.commands:
+        start = now
+        if command.op == "WAIT":
+            now += command.seconds
+        elif command.op == "ANALYZER_START":
+            now += command.program_s  # a kinetic program: every read after the first
+        now += clock.seconds(command)
+        times.append((start, now))
+    return times
