@@ -29,6 +29,7 @@ from plateflow.model.handling import DEFAULT_KIND, HandlingTable, handling_table
 from plateflow.model.platform import Head, Platform
 
 _SELECTS = {"SELECT_4_CHANNEL": 4, "SELECT_1_CHANNEL": 1}
+_TIMED = frozenset({"ASPIRATE", "DISPENSE", "MIX"})
 
 
 class Clock:
@@ -47,6 +48,9 @@ class Clock:
         """Head name -> liquid-handling kind of what its tips hold (the last aspiration)."""
         self.kind = ""
         """The kind the last ASPIRATE, DISPENSE or MIX was timed at ("": not timed)."""
+        self._fractions: dict[str, tuple[float, float]] = {}
+        self._sources: dict[tuple[int, str], str] = {}
+        """(id of a location, shared among a group's commands; rule) -> the kind drawn."""
 
     def seconds(self, command: Any) -> float:
         """The duration of ``command`` (the next one of the sequence), WAIT seconds aside."""
@@ -58,35 +62,49 @@ class Clock:
             self._select(op, getattr(command, "channels", _SELECTS.get(op, 0)))
             return base
         head = self.head
-        if head is None or head.flow_ul_s is None or op not in ("ASPIRATE", "DISPENSE", "MIX"):
+        if op not in _TIMED or head is None or head.flow_ul_s is None:
             return base
-        table = self.table
-        assert table is not None
         aspirate_ul_s, dispense_ul_s = head.flow_ul_s
         volume = command.volume_ul
         if op == "ASPIRATE":
-            kind = self.kind = self.held[head.name] = self._aspirated(command, table)
-            return base + volume / (aspirate_ul_s * table.of(kind).aspirate_rate)
-        self.kind = self.held.get(head.name, DEFAULT_KIND)
-        handling = table.of(self.kind)
+            kind = self.kind = self.held[head.name] = self._aspirated(command)
+            return base + volume / (aspirate_ul_s * self._fraction(kind)[0])
+        kind = self.kind = self.held.get(head.name, DEFAULT_KIND)
+        aspirate, dispense = self._fraction(kind)
         if op == "DISPENSE":
-            return base + volume / (dispense_ul_s * handling.dispense_rate)
-        cycle = (volume / (aspirate_ul_s * handling.aspirate_rate)
-                 + volume / (dispense_ul_s * handling.dispense_rate))
+            return base + volume / (dispense_ul_s * dispense)
+        cycle = volume / (aspirate_ul_s * aspirate) + volume / (dispense_ul_s * dispense)
         return base + command.cycles * cycle
+
+    def _fraction(self, kind: str) -> tuple[float, float]:
+        fractions = self._fractions.get(kind)
+        if fractions is None:
+            assert self.table is not None
+            handling = self.table.of(kind)
+            fractions = self._fractions[kind] = (handling.aspirate_rate, handling.dispense_rate)
+        return fractions
 
     def _select(self, op: str, channels: int) -> None:
         # As the simulator resolves a selection: the head named by the op, else by channels.
         self.head = next((h for h in self.heads if h.select == op and op != "SELECT_HEAD"),
                          None) or next((h for h in self.heads if h.channels == channels), None)
 
-    def _aspirated(self, command: Any, table: HandlingTable) -> str:
+    def _aspirated(self, command: Any) -> str:
         source = command.source
+        key = (id(source), command.rule)  # the sequence keeps its locations alive
+        kind = self._sources.get(key)
+        if kind is not None:
+            return kind
+        table = self.table
+        assert table is not None
         if isinstance(source, PlateWells):
             cells = not self.over_cells.isdisjoint(source.wells)
-            return table.aspirate_kind(True, command.rule, "", cells)
-        liquid = self.reservoirs.get(getattr(source, "position", 0), command.liquid)
-        return table.aspirate_kind(False, command.rule, liquid, False)
+            kind = table.aspirate_kind(True, command.rule, "", cells)
+        else:
+            liquid = self.reservoirs.get(getattr(source, "position", 0), command.liquid)
+            kind = table.aspirate_kind(False, command.rule, liquid, False)
+        self._sources[key] = kind
+        return kind
 
 
 def command_times(sequence: CommandSequence, platform: Platform) -> list[tuple[float, float]]:
