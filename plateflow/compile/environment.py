@@ -27,7 +27,7 @@ from plateflow.compile import rules
 from plateflow.compile.care import cover_in_the_dark
 from plateflow.compile.context import CompileContext
 from plateflow.compile.home import heats_in_place, note_home
-from plateflow.compile.incubator import in_the_incubator
+from plateflow.compile.incubator import goes_to_the_incubator, in_the_incubator
 from plateflow.compile.limits import LIMIT_SOURCE, Limits, choose, within
 from plateflow.compile.limits import stated as stated_text
 from plateflow.compile.transport import exchange_slot, lid_off, lid_on, move_plate, trans
@@ -179,7 +179,7 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
     condition, shaking only helps it along).
     """
     seconds = _incubation_duration(ctx, step.duration_s)
-    if step.atmosphere:  # 5% CO2, a humidified incubator: not the deck's heating plate
+    if goes_to_the_incubator(ctx, step):  # 5% CO2, a humidified incubator: not the deck
         in_the_incubator(ctx, step, seconds, step.temperature_c)
         return
     stated = _stated_temperature(ctx, step)

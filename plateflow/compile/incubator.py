@@ -7,6 +7,12 @@ incubation whose text names a CO2 atmosphere or a cell-culture incubator
 PAUSE: the user moves the plate into the incubator for the stated time and brings it
 back, and an assumption line says so on the console.  The robot's clock does not run
 the incubation (the person does), so the plan never holds the plate on the deck for it.
+
+"Return the plate to the incubator" names an incubator and nothing else: in a cell assay
+(wells over cells, or a CO2 incubation up to this step) it is the cell-culture
+incubator, and a step that states no temperature runs at 37 °C (an assumption line says
+so); elsewhere a bare "incubator" is no cell-culture one and the incubation stays an
+ordinary one on the deck.
 """
 
 from __future__ import annotations
@@ -19,6 +25,31 @@ from plateflow.model.quantities import Range
 
 INCUBATOR_SOURCE = "cell-culture incubator"
 """``Assumption.source`` of an incubation handed to the lab's incubator."""
+
+CELL_CULTURE_C = 37.0
+"""A cell-culture incubator's temperature, for a step over cells that states none."""
+
+BARE = "incubator"
+"""``IncubateStep.atmosphere`` of a text that names an incubator and nothing more."""
+
+_GASES = ("co2", "co₂", "co 2", "carbon dioxide")
+
+
+def cell_assay(ctx: CompileContext) -> bool:
+    """Cells on the plate (a seeded start), or a CO2 incubation before or at this step."""
+    if ctx.over_cells:
+        return True
+    return any(isinstance(s, IncubateStep) and s.atmosphere
+               and any(g in s.atmosphere.lower() for g in _GASES)
+               for s in ctx.protocol.instrument[:ctx.step + 1])
+
+
+def goes_to_the_incubator(ctx: CompileContext, step: IncubateStep) -> bool:
+    """Whether the incubation runs in the lab's cell-culture incubator (module doc)."""
+    named = (step.atmosphere or "").strip().lower()
+    if not named:
+        return False
+    return named != BARE or cell_assay(ctx)
 
 
 def _span(seconds: float) -> str:
@@ -47,6 +78,12 @@ def in_the_incubator(ctx: CompileContext, step: IncubateStep, seconds: float,
     rest = [p for p in parts if p != kind]
     where = f"{kind} ({', '.join(rest)})" if rest else kind
     time = _span(seconds)
+    if stated is None and cell_assay(ctx):
+        stated = CELL_CULTURE_C
+        ctx.assume("temperature_c", CELL_CULTURE_C, "°C",
+                   f"temperature not stated: the cells go back into the {where} at "
+                   f"{CELL_CULTURE_C:g} °C, the cell-culture temperature (state it to "
+                   "change it)", source=INCUBATOR_SOURCE)
     message = (f"Move the plate into the {where}{_temperature(stated)} for {time}, then "
                "bring it back onto the deck and continue")
     ctx.emit(Pause, rules.INCUBATE, message=message)
