@@ -134,8 +134,11 @@ def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = 
     if step.from_layout or reason is None or position is None or position in ctx.late_loads:
         return
     ctx.late_loads[position] = reason
+    alternate = for_step == ctx.step + 1 and ctx.step in ctx.interleaved
+    why = " (the two alternate: cells must not dry)" if alternate else \
+        " (no wait after a wash)"
     when = "this step" if for_step in (None, ctx.step) else \
-        f"this step, ahead of step {for_step + 1} that adds it (no wait after a wash)"
+        f"this step, ahead of step {for_step + 1} that adds it{why}"
     # The pause is part of the step it stands in (an incubation or a wash when it comes
     # early), so its rule is that step's: the block types of the evaluation stay true.
     rule = _STEP_RULE.get(ctx.protocol.instrument[ctx.step].op, rules.DISPENSE)

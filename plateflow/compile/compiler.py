@@ -99,6 +99,8 @@ def compile_protocol(
                 continue
             ctx.step = index
             together = removal.interleaves(ctx, index)  # cells must not dry in between
+            if together:
+                ctx.interleaved.add(index)
             for at in (index, index + 1) if together else (index,):
                 for later in loads.get(at, ()):  # a reagent kept cold or dark, loaded now
                     care.load_before(ctx, protocol.instrument[later], for_step=later)

@@ -121,6 +121,8 @@ class CompileContext:
     """Liquid key -> why it is loaded at a pause before its step (kept cold or dark)."""
     late_loads: dict[int, str] = field(default_factory=dict)
     """Reservoir position -> why it was loaded at a pause before its step (so far)."""
+    interleaved: set[int] = field(default_factory=set)
+    """Removal steps compiled chunk by chunk with the addition after them (over cells)."""
 
     def __post_init__(self) -> None:
         if self.plate_at is None:

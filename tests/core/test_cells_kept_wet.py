@@ -221,3 +221,32 @@ def test_a_plate_start_without_cells_is_not_interleaved():
         {"op": "remove"}, {"op": "dispense", "reagent": "blocking buffer", "volume_ul": 100}])
     sequence = compile_protocol(protocol, default_layout(), load_platform("opentrons-ot2"))
     assert not any(a.source == "cells kept wet" for a in sequence.assumptions)
+
+
+def test_an_addition_that_mixes_takes_fresh_tips_per_column():
+    protocol = StructuredProtocol.model_validate({
+        "plate_start": [{"liquid": "medium", "volume_ul": 100, "on": "cells",
+                         "how": "seeded", "target": "all"}],
+        "instrument": [{"op": "remove"},
+                       {"op": "dispense", "reagent": "DMSO", "volume_ul": 100,
+                        "mix_cycles": 3}]})
+    plan = prepare(protocol, default_layout(), "opentrons-ot2")
+    assert plan.simulation.ok and not plan.simulation.warnings  # no mixed tip goes back
+    assert plan.simulation.longest_empty_s <= 60
+    places = _tips_and_places(plan.sequence)
+    fill = [tip for tip, where in places.items() if "plate" not in where]
+    assert len(fill) == 12 * 8  # a mixing tip never draws twice
+
+
+def test_a_reagent_kept_dark_is_loaded_before_the_pair():
+    text = ("Viability\n\nCells were seeded the day before in 100 µL medium per well.\n\n"
+            "1. Remove the medium from all wells.\n"
+            "2. Add 100 µL of resazurin solution, protected from light, to each well.\n"
+            "3. Incubate 2 h at 37 °C.\n")
+    plan = prepare(parse_protocol(text), default_layout(), "opentrons-ot2")
+    commands = plan.sequence.commands
+    first_pause = next(i for i, c in enumerate(commands) if c.op == "PAUSE")
+    first_removal = next(i for i, c in enumerate(commands) if c.op == "ASPIRATE")
+    assert first_pause < first_removal and "resazurin" in commands[first_pause].message
+    late = [a.message for a in plan.sequence.assumptions if a.parameter == "late_load"]
+    assert late and "alternate" in late[0] and "wash" not in late[0]
