@@ -8,6 +8,8 @@ cells (not interleaved).  The longest empty-well time is the simulator's own fig
 from __future__ import annotations
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from plateflow.compile import compile_protocol
 from plateflow.export.plan import prepare
@@ -250,3 +252,39 @@ def test_a_reagent_kept_dark_is_loaded_before_the_pair():
     assert first_pause < first_removal and "resazurin" in commands[first_pause].message
     late = [a.message for a in plan.sequence.assumptions if a.parameter == "late_load"]
     assert late and "alternate" in late[0] and "wash" not in late[0]
+
+
+_WELLS = [f"{row}{column}" for row in "ABCDEFGH" for column in range(1, 13)]
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(cells=st.sets(st.sampled_from(_WELLS), min_size=1, max_size=40),
+       data=st.data(),
+       volume=st.sampled_from([20.0, 50.0, 150.0]),
+       platform_id=st.sampled_from(["opentrons-ot2", "bioforge"]))
+def test_any_cell_wells_stand_wet_and_end_with_the_addition(cells, data, volume,
+                                                            platform_id):
+    ordered = sorted(cells, key=_WELLS.index)
+    removed = data.draw(st.lists(st.sampled_from(ordered), min_size=1, unique=True))
+    added = data.draw(st.lists(st.sampled_from(_WELLS), min_size=0, max_size=8, unique=True))
+    targets = sorted(set(added) | set(removed[: data.draw(st.integers(1, len(removed)))]),
+                     key=_WELLS.index)
+    protocol = StructuredProtocol.model_validate({
+        "plate_start": [{"liquid": "medium", "volume_ul": 100, "on": "cells",
+                         "how": "seeded", "target": ordered}],
+        "instrument": [{"op": "remove", "target": removed},
+                       {"op": "dispense", "reagent": "reagent", "volume_ul": volume,
+                        "target": targets}]})
+    platform = load_platform(platform_id)
+    sequence = compile_protocol(protocol, default_layout(), platform)
+    result = simulate(sequence, platform)
+    assert result.ok and not result.warnings, result.rejection
+    assert check_command_order(sequence, platform, protocol) == []
+    for well in _WELLS:
+        ledger = result.wells.get(well)
+        final = ledger.final_volume_ul if ledger else 0.0
+        expected = (0.0 if well in removed else 100.0 if well in cells else 0.0) + (
+            volume if well in targets else 0.0)
+        assert final == pytest.approx(expected), well
+    # a well emptied and filled again waits at most one chunk's work
+    assert result.longest_empty_s <= 90
