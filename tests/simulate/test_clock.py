@@ -152,3 +152,14 @@ def test_a_source_liquid_is_timed_at_the_kind_its_name_gives(volume, words):
 
 
 _OT2 = prepare(VISCOUS, default_layout(), "opentrons-ot2")
+
+
+@pytest.mark.parametrize("platform_id", ["opentrons-ot2", "opentrons-flex",
+                                         "pylabrobot-starlet"])
+def test_every_bundled_pipette_has_its_flow_rates(platform_id):
+    platform = load_platform(platform_id)
+    table = handling_table()
+    for pipettes in platform.backend.pipette_sets:
+        for spec in pipettes.pipettes:
+            flow = table.flow_of(platform.backend.kind, spec.name)
+            assert flow is not None and min(flow) > 0, spec.name
