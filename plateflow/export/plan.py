@@ -33,11 +33,11 @@ from plateflow.model.commands import (
     Select4Channel,
     SelectChannels,
 )
-from plateflow.model.handling import handling_table
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import Platform, Tips, bundled_platforms, load_platform
 from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
 from plateflow.simulate import SimulationResult, simulate
+from plateflow.simulate.clock import timed_heads
 
 MAX_PINNING_ROUNDS = 8
 """Re-compilations allowed while moving 8-channel liquids to troughs (one liquid each)."""
@@ -104,10 +104,7 @@ def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
         # Each head pipettes with its own pipette: its tips, its smallest volume.
         heads.append(head.model_copy(update={
             "tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
-            "min_ul": spec.min_ul,
-            # the rates the script sets, so that the plan's clock times what the robot does
-            "flow_ul_s": handling_table().flow_of(platform.backend.kind, spec.name)
-            if platform.backend is not None else None}))
+            "min_ul": spec.min_ul}))
     tips = Tips(capacity_ul=pipettes.tip_capacity_ul, racks=platform.tips.racks,
                 rows=platform.tips.rows, columns=platform.tips.columns)
     handlers = platform.handlers.model_copy(update={
@@ -304,7 +301,7 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
     candidates: list[tuple[PipetteSet, Platform, StructuredProtocol, CommandSequence,
                            list[str], SimulationResult]] = []
     for pipettes in backend.pipette_sets:
-        platform = with_pipettes(base, pipettes)
+        platform = timed_heads(with_pipettes(base, pipettes), pipettes)
         used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
                                          samples)
         smallest = _too_small(sequence, pipettes)
@@ -370,7 +367,7 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
     # file as it is (``plateflow compile``) starts the plate at the file's own home.
     homes = [base] if base is loaded else [base, loaded]
     for home, pipettes in ((h, p) for h in homes for p in sets):
-        platform = with_pipettes(home, pipettes)
+        platform = timed_heads(with_pipettes(home, pipettes), pipettes)
         small = _too_small(sequence, pipettes)
         if small is not None:
             reasons.append(f"{pipettes.label}: {small[0]:g} µL is below its minimum")

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from plateflow.model.backend import PipetteSet
 from plateflow.model.commands import CommandSequence, PlateWells
 from plateflow.model.handling import DEFAULT_KIND, HandlingTable, handling_table
 from plateflow.model.platform import Head, Platform
@@ -52,8 +53,12 @@ class Clock:
         self._sources: dict[tuple[int, str], str] = {}
         """(id of a location, shared among a group's commands; rule) -> the kind drawn."""
 
-    def seconds(self, command: Any) -> float:
-        """The duration of ``command`` (the next one of the sequence), WAIT seconds aside."""
+    def seconds(self, command: Any, head: Head | None = None) -> float:
+        """The duration of ``command`` (the next one of the sequence), WAIT seconds aside.
+
+        ``head``: the active head as the simulator knows it; without it the clock follows
+        the selections itself (:meth:`_select`).
+        """
         op = command.op
         base = self.durations.get(op, 0.0)
         if not self.timed:
@@ -61,7 +66,7 @@ class Clock:
         if op in _SELECTS or op == "SELECT_HEAD":
             self._select(op, getattr(command, "channels", _SELECTS.get(op, 0)))
             return base
-        head = self.head
+        head = head or self.head
         if op not in _TIMED or head is None or head.flow_ul_s is None:
             return base
         aspirate_ul_s, dispense_ul_s = head.flow_ul_s
@@ -85,9 +90,14 @@ class Clock:
         return fractions
 
     def _select(self, op: str, channels: int) -> None:
-        # As the simulator resolves a selection: the head named by the op, else by channels.
-        self.head = next((h for h in self.heads if h.select == op and op != "SELECT_HEAD"),
-                         None) or next((h for h in self.heads if h.channels == channels), None)
+        # As the simulator resolves a selection: the head the op names (of that channel
+        # count), else the head of that count, else the narrowest wider one (a partial
+        # tip pickup of a multi-channel head: its pipette, its rates).
+        heads = self.heads
+        self.head = next((h for h in heads if h.select == op and h.channels == channels),
+                         None) or next((h for h in heads if h.channels == channels), None) \
+            or min((h for h in heads if h.channels > channels), default=None,
+                   key=lambda h: h.channels)
 
     def _aspirated(self, command: Any) -> str:
         source = command.source
@@ -121,3 +131,27 @@ def command_times(sequence: CommandSequence, platform: Platform) -> list[tuple[f
         now += clock.seconds(command)
         times.append((start, now))
     return times
+
+
+def timed_heads(platform: Platform, pipettes: PipetteSet) -> Platform:
+    """``platform`` (with ``pipettes`` mounted) whose heads know their pipettes' flow rates.
+
+    Each head is matched to the pipette of its channel count and smallest volume (a p20
+    single beside a p300 single differ there); its default rates come from the liquid-
+    handling table (``pipette_flow_ul_s``; PyLabRobot: ``pylabrobot_flow_ul_s``).
+    """
+    backend = platform.backend
+    if backend is None:
+        return platform
+    table = handling_table()
+    handler = platform.handlers.liquid_handler
+    heads = []
+    for head in handler.heads:
+        same = [p for p in pipettes.pipettes if p.channels == head.channels]
+        spec = next((p for p in same if head.min_ul is None or p.min_ul == head.min_ul),
+                    same[0] if same else None)
+        flow = table.flow_of(backend.kind, spec.name) if spec is not None else None
+        heads.append(head.model_copy(update={"flow_ul_s": flow}))
+    handlers = platform.handlers.model_copy(update={
+        "liquid_handler": handler.model_copy(update={"heads": heads})})
+    return platform.model_copy(update={"handlers": handlers})

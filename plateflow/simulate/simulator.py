@@ -70,10 +70,11 @@ def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:
     # The run clock (plateflow.simulate.clock): fixed durations per op, plus each volume's
     # time at the script's flow rates where the heads' pipettes are known.
     clock = Clock(platform, sequence)
-    duration = clock.seconds if clock.timed else (
-        lambda command, durations=platform.durations_s: durations.get(command.op, 0.0))
+    seconds, durations = clock.seconds, platform.durations_s
     for index, command in enumerate(commands):
-        took = state.took = duration(command)
+        # the active head is the simulator's own (it knows partial and named heads)
+        took = state.took = seconds(command, state.current.head if state.current else None) \
+            if clock.timed else durations.get(command.op, 0.0)
         try:
             _HANDLERS[command.op](state, command, index)
         except (Rejected, HygieneError) as exc:
@@ -330,7 +331,7 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
                 raise Rejected(f"well {well} holds {vessel.volume:g} µL, less than the "
                                f"{volume:g} µL to aspirate: aspirate what it holds")
         step = command.step
-        end = state.end_of()
+        end = state.end_of("ASPIRATE")
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             taken = vessel.pour(tip, volume)
             entries = vessel.entries
@@ -385,7 +386,7 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
                                f"µL, more than the {state.well_capacity:g} µL of a "
                                f"{state.plate.size}-well plate well; lower the volume")
         step = command.step
-        end = state.end_of()
+        end = state.end_of("DISPENSE")
         if not command.above and any(v.volume > TOLERANCE for v in vessels):
             into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
             hygiene.touch(state, head.tips, f"the liquid in well {into} (dispensed from "

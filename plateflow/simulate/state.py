@@ -204,8 +204,9 @@ class RobotState:
     def lid_on(self) -> bool:
         return self.lid_at is None
 
-    def end_of(self) -> float:
-        """Run time (s) at the end of the command that starts now (``took`` seconds)."""
+    def end_of(self, op: str = "") -> float:
+        """Run time (s) at the end of the command (``op``) that starts now: ``took`` seconds
+        on the run clock (plateflow.simulate.clock)."""
         return self.time_s + self.took
 
     def head(self) -> HeadState | None:
