@@ -37,6 +37,7 @@ from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import Platform, Tips, bundled_platforms, load_platform
 from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
 from plateflow.simulate import SimulationResult, simulate
+from plateflow.simulate.clock import timed_heads
 
 MAX_PINNING_ROUNDS = 8
 """Re-compilations allowed while moving 8-channel liquids to troughs (one liquid each)."""
@@ -300,7 +301,7 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
     candidates: list[tuple[PipetteSet, Platform, StructuredProtocol, CommandSequence,
                            list[str], SimulationResult]] = []
     for pipettes in backend.pipette_sets:
-        platform = with_pipettes(base, pipettes)
+        platform = timed_heads(with_pipettes(base, pipettes), pipettes)
         used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
                                          samples)
         smallest = _too_small(sequence, pipettes)
@@ -366,7 +367,7 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
     # file as it is (``plateflow compile``) starts the plate at the file's own home.
     homes = [base] if base is loaded else [base, loaded]
     for home, pipettes in ((h, p) for h in homes for p in sets):
-        platform = with_pipettes(home, pipettes)
+        platform = timed_heads(with_pipettes(home, pipettes), pipettes)
         small = _too_small(sequence, pipettes)
         if small is not None:
             reasons.append(f"{pipettes.label}: {small[0]:g} µL is below its minimum")

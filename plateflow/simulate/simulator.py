@@ -23,6 +23,7 @@ from plateflow.model.commands import (
 from plateflow.model.layout import PlateFormat
 from plateflow.model.platform import Platform
 from plateflow.simulate import hygiene
+from plateflow.simulate.clock import Clock
 from plateflow.simulate.hygiene import HygieneError
 from plateflow.simulate.result import LedgerEntry, Rejection, SimulationResult
 from plateflow.simulate.state import TOLERANCE, RobotState, Vessel
@@ -66,15 +67,21 @@ def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:
         first = commands[0] if commands else None
         rejection = Rejection(index=0, op=first.op if first else "", reason=str(exc))
         return SimulationResult(ok=False, rejection=rejection, commands_run=0)
-    duration = platform.durations_s
+    # The run clock (plateflow.simulate.clock): fixed durations per op, plus each volume's
+    # time at the script's flow rates where the heads' pipettes are known.
+    clock = Clock(platform, sequence)
+    seconds, durations = clock.seconds, platform.durations_s
     for index, command in enumerate(commands):
+        # the active head is the simulator's own (it knows partial and named heads)
+        took = state.took = seconds(command, state.current.head if state.current else None) \
+            if clock.timed else durations.get(command.op, 0.0)
         try:
             _HANDLERS[command.op](state, command, index)
         except (Rejected, HygieneError) as exc:
             rejection = Rejection(index=index, op=command.op, reason=str(exc),
                                   step=command.step, rule=command.rule)
             return _result(state, rejection, index)
-        state.time_s += duration.get(command.op, 0.0)
+        state.time_s += took
     return _result(state, None, len(commands))
 
 
