@@ -25,7 +25,8 @@ _PERCENT = r"(?:\d+(?:[.,]\d+)?\s*%\s*(?:\(v/v\)\s*)?)?"
 def _pattern() -> Gated:
     data = yaml.safe_load((resources.files("plateflow.parse.lexicon") / "incubators.yaml")
                           .read_text("utf-8"))
-    phrases = sorted(data["incubator"] + data["atmosphere"], key=len, reverse=True)
+    phrases = sorted(data["incubator"] + data["atmosphere"] + data.get("bare", []), key=len,
+                     reverse=True)
     words = "|".join(r"[\s-]*".join(re.escape(w) for w in re.split(r"[\s-]+", p))
                      for p in phrases)
     # every match holds the first word of one phrase (the words may be joined by nothing)

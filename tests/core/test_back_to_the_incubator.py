@@ -67,3 +67,20 @@ def test_a_bare_incubator_without_cells_stays_on_the_deck():
                    for c in sequence.commands)
     assert any(isinstance(c, TempPlateOn) and c.temperature_c == 37
                for c in sequence.commands)
+
+
+@pytest.mark.parametrize("sentence", [
+    "Return the plate to the incubator for 24 h.",
+    "Put the plate back into the incubator for 24 hours.",
+    "Place the plate in an incubator for 24 h.",
+])
+def test_the_bare_word_is_read_from_the_text(sentence):
+    from plateflow.parse import parse_protocol
+
+    text = ("Cells were seeded the day before in 100 µL medium per well.\n"
+            "1. Add 10 µL of compound to each well.\n"
+            f"2. {sentence}\n3. Add 10 µL of resazurin to each well.\n"
+            "4. Incubate 2 h at 37 °C.\n5. Read fluorescence (ex 560 nm, em 590 nm).\n")
+    steps = parse_protocol(text).instrument
+    back = next(s for s in steps if s.op == "incubate" and s.atmosphere)
+    assert "incubator" in back.atmosphere.lower() and back.duration_s == 86400

@@ -22,3 +22,8 @@ incubator:
   - cell culture incubator
   - tc incubator
   - cell incubator
+# bare: the word alone ("return the plate to the incubator"). It is the cell-culture
+# incubator only in a cell assay (cells on the plate, or a CO2 step before it); elsewhere
+# the compiler keeps it an ordinary incubation on the deck (compile/incubator.py).
+bare:
+  - incubator
