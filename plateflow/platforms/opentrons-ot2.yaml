@@ -94,13 +94,16 @@ modules:
     temperature_c: {min: 25, max: 45}
 
 # Seconds, for run-time estimates. Moves are done by a person here.
+# ASPIRATE and DISPENSE are the moves around the liquid (gantry ~0.5 s, the z travel down
+# and up ~1.6 s at 125 mm/s, the plunger's start): about 2.5 s, an estimate.  The liquid's own
+# time is added per volume at the script's flow rate (simulate/clock.py).
 durations_s:
   SELECT_4_CHANNEL: 0
   SELECT_1_CHANNEL: 0
   SELECT_HEAD: 0
   INSTALL: 8
-  ASPIRATE: 4
-  DISPENSE: 4
+  ASPIRATE: 2.5
+  DISPENSE: 2.5
   MIX: 8
   EJECT: 6
   TRANS: 30
