@@ -15,20 +15,33 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 import time
 from pathlib import Path
 
 from plateflow.compile import compile_protocol
 from plateflow.model.layout_io import read_layout
 from plateflow.model.platform import load_platform
-from plateflow.parse import clauses, gate, parse_protocol, quantities, reagents, sections, verbs
+from plateflow.parse import parse_protocol
 
 REPO = Path(__file__).resolve().parent.parent
 
 
+PER_TEXT_CACHES = ("quantities", "quantity_hits", "volumes", "durations", "temperatures",
+                   "repeats_speeds", "wavelengths", "verbs", "sections", "clauses", "reagents",
+                   "gate")
+"""The parser modules whose caches hold results for one text's sentences (the quantity readers
+were one module, ``quantities``, before they were split; a name the checkout lacks is skipped,
+so that the same list serves a baseline checkout).  Caches of fixed things (unit factors, the
+word tables and the patterns made from them) are kept: every parse finds them warm."""
+
+
 def clear_parser_caches() -> None:
     """Forget what the parser memoized for earlier texts (unit factors stay: they are fixed)."""
-    for module in (quantities, verbs, sections, clauses, reagents, gate):
+    for short in PER_TEXT_CACHES:
+        module = sys.modules.get(f"plateflow.parse.{short}")
+        if module is None:
+            continue
         for name in dir(module):
             function = getattr(module, name)
             if hasattr(function, "cache_clear") and name != "_factor":

@@ -12,7 +12,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 
 from plateflow.model.plate_start import PlateStart
-from plateflow.model.protocol import InstrumentStep, ManualStep, Span
+from plateflow.model.protocol import InstrumentStep, LidStep, ManualStep, Span
 from plateflow.parse.wells import GRIDS, Grid
 
 
@@ -84,3 +84,19 @@ class ParseContext:
     def warn(self, message: str) -> None:
         if message not in self.warnings:
             self.warnings.append(message)
+
+
+def next_draft(drafts: list[Draft], index: int, skip=(LidStep,)) -> int | None:
+    """The index of the first draft after ``index`` that is not a ``skip`` step, or None."""
+    for j in range(index + 1, len(drafts)):
+        if not isinstance(drafts[j].step, skip):
+            return j
+    return None
+
+
+def previous_draft(drafts: list[Draft], index: int, skip=(LidStep,)) -> int | None:
+    """The index of the last draft before ``index`` that is not a ``skip`` step, or None."""
+    for j in range(index - 1, -1, -1):
+        if not isinstance(drafts[j].step, skip):
+            return j
+    return None

@@ -20,7 +20,7 @@ from plateflow.parse.fragments import (
 )
 from plateflow.parse.labware import is_labware, names_only_labware
 from plateflow.parse.per_layout import per_map
-from plateflow.parse.pickups import is_pickup_before_dispense, reservoir_liquid
+from plateflow.parse.pickups import reservoir_liquid
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -28,14 +28,10 @@ from plateflow.parse.quantities import (
 )
 from plateflow.parse.read_patterns import (
     _DEVICE_OBJECT,
-    _INTO_RESERVOIR,
     _INTO_VOLUME_OF,
-    _LID_WORDS,
     _LIQUID_DESTINATION,
     _LIQUID_INTO_PLATE,
-    _MEDIUM_FROM_CELLS,
     _MIX_RATIO,
-    _NOT_LIQUID,
     _NOT_WELL_VOLUME,
     _PER_WELL,
     _PICKUP,
@@ -60,7 +56,6 @@ from plateflow.parse.serial_dilution import restrict_to_filled
 from plateflow.parse.steps import (
     build_dispense,
     build_incubate,
-    build_remove,
     build_transfer,
 )
 from plateflow.parse.verbs import ACTIONS, clause_verb
@@ -69,9 +64,9 @@ from plateflow.parse.wells import line_wells
 
 
 class LiquidSteps:
-    """Clauses that move liquid: add, coat, block, stop, develop, place, transfer, remove, pour,
-    tap. A mixin of the sentence reader; it uses the reader's ``ctx``, ``span``,
-    ``sentence`` and its clause helpers.
+    """Clauses that move liquid in: add, coat, block, fix, stop, develop, place, transfer (the
+    liquid out: read_liquid_out). A mixin of the sentence reader; it uses the reader's
+    ``ctx``, ``span``, ``sentence`` and its clause helpers.
     """
 
     def _on_plate(self, clause: str) -> bool:
@@ -334,76 +329,3 @@ class LiquidSteps:
             self._emit(step, clause)
             return True
         return self._do_dispense(verb, clause, obj, reagent_text, section)
-
-    # --- liquid out -------------------------------------------------------------------------
-
-    def _do_remove(self, verb, clause, obj, reagent_text, section) -> bool:
-        masked = _mask_parens(obj)
-        drawn = self.pickup
-        if verb in {"discard", "dispose", "waste"} and drawn and drawn in self.text and \
-                find_volumes(drawn) and self.ctx.plate_phase:
-            # "Aspirate 100 µL from row F and discard it": what was drawn goes to waste
-            self.pickup = None
-            self._emit(build_remove(drawn), drawn)
-            return True
-        if verb in {"aspirate", "remove", "withdraw", "asp", "take", "draw"} and (
-                _PICKUP.search(masked) and not re.search(r"\bwaste\b", masked, re.I)
-                and verb not in {"take", "draw"}
-                or is_pickup_before_dispense(clause, getattr(self, "clauses", []))):
-            self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
-            self.block_pickup = (self.sentence.block, clause)
-            return False
-        if verb in {"remove", "take"} and _LID_WORDS.search(masked) and not re.search(
-                r"residual|liquid|solution|contents|fluid|supernatant", masked, re.I):
-            return self._do_uncover(verb, clause, obj, reagent_text, section)
-        if _NOT_LIQUID.search(masked) and not re.search(
-                r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen",
-                masked, re.I):
-            self._manual_clause(verb, obj, clause)
-            return False
-        if verb == "invert" and not re.search(r"to\s+(?:remove|discard|empty|drain)|onto|"
-                                              r"\bon\s+(?:\w+\s+)?(?:paper|towels?|tissue)|"
-                                              r"over|sink|waste|\band\s+tap", clause, re.I):
-            self._manual_clause(verb, obj, clause)
-            return False
-        if verb in {"discard", "remove"} and re.match(r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj,
-                                                     re.I):
-            return False  # "... and discard (it)": the liquid just drawn, not the wells
-        if verb == "discard" and re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
-                                           r"(?:reagent|solution)", masked, re.I):
-            self._manual_clause(verb, obj, clause)
-            return False
-        early = verb in {"flick", "decant", "dump"} and not _TUBE_RE.search(masked) and \
-            not self.ctx.tube_context
-        # "Remove media from the plated cells" with a plate named: the cells grow in the wells
-        cells = bool(_MEDIUM_FROM_CELLS.search(masked)) and not _TUBE_RE.search(masked) and (
-            bool(re.search(r"\bplated\b", masked, re.I)) or self.ctx.plate_mentioned)
-        if not self._on_plate(clause) and not early and not cells:
-            self._manual_clause(verb, obj, clause)
-            return False
-        if cells:
-            self.ctx.plate_phase = True
-        if verb in {"remove", "withdraw"} and _TUBE_RE.search(masked):
-            self._manual_clause(verb, obj, clause)
-            return False
-        self._emit(build_remove(clause), clause)
-        return True
-
-    def _do_pour(self, verb, clause, obj, reagent_text, section) -> bool:
-        into_reservoir = _INTO_RESERVOIR.search(obj)
-        if re.search(r"\b(?:off|out)\b|contents|liquid|solution", obj, re.I) and not \
-                into_reservoir:
-            return self._do_remove(verb, clause, obj, reagent_text, section)
-        self._manual_clause(verb, obj, clause)
-        if into_reservoir:
-            # "Pour the working solution into a reservoir": the liquid the next step draws
-            phrase = clean_phrase(obj[:into_reservoir.start()])
-            if phrase and is_reagent_phrase(phrase) and not is_generic(phrase):
-                self.ctx.subject = phrase
-        return False
-
-    def _do_tap(self, verb, clause, obj, reagent_text, section) -> bool:
-        if re.search(r"\bout\b|\bdry\b|\bon(?:to)?\b|against|upside|invert|towel|paper|tissue|"
-                     r"blot|remove|residual", obj, re.I):
-            return self._do_remove(verb, clause, obj, reagent_text, section)
-        return self._do_shake("tap", clause, obj, reagent_text, section)

@@ -10,7 +10,6 @@ from plateflow.model.protocol import (
     DispenseStep,
     IncubateStep,
     LidStep,
-    RemoveStep,
     TransferStep,
     WashStep,
 )
@@ -42,7 +41,6 @@ from plateflow.parse.read_patterns import (
     _READ_CUES,
     _READER_PROGRAM,
     _REAGENT_HEAD,
-    _REPEAT_FOR,
     _TIME_OF_A_TASK,
     _TUBE_CUES,
     _TUBE_RE,
@@ -53,18 +51,14 @@ from plateflow.parse.read_settings import settings_warning
 from plateflow.parse.reader_temperature import reader_temperature
 from plateflow.parse.reagents import (
     clean_phrase,
-    is_reagent_phrase,
     reagent_key,
 )
-from plateflow.parse.references import repeated_drafts
-from plateflow.parse.repeat_steps import repeat_in_place
 from plateflow.parse.robot_pause import is_plain_wait, pause_purpose
 from plateflow.parse.steps import (
     SHAKING,
     build_incubate,
     build_read,
     build_shake,
-    build_wash,
     extend_serial,
 )
 from plateflow.parse.verbs import ACTIONS, clause_verb
@@ -79,89 +73,11 @@ _LETTER_STEPS = re.compile(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
 
 
 class PlateSteps:
-    """Clauses that act on the plate without adding liquid: wash, repeat, incubate, keep, allow,
-    agitate, mix, shake, read, record, take, cover, uncover. A mixin of the sentence reader;
-    it uses the reader's ``ctx``, ``span``, ``sentence`` and its clause helpers.
+    """Clauses that act on the plate without adding liquid: incubate, keep, allow, pause,
+    agitate, mix, shake, read, record, take, cover, uncover (wash and repeat: read_washes).
+    A mixin of the sentence reader; it uses the reader's ``ctx``, ``span``, ``sentence`` and
+    its clause helpers.
     """
-
-    # --- wash ---------------------------------------------------------------------------------
-
-    def _do_wash(self, verb, clause, obj, reagent_text, section) -> bool:
-        masked = _mask_parens(obj)
-        off_plate = re.search(r"\b(?:pellets?|beads|tubes?|columns?|resin|blot|gel|tissue|embryos?|"
-                              r"filters?|slides?|coverslips?)\b", masked, re.I)
-        cells_off_plate = re.search(r"\bcells\b", masked, re.I) and (
-            self.ctx.tube_context or _TUBE_RE.search(masked) or not (
-                self.ctx.plate_phase or self.ctx.plate_mentioned))
-        if (off_plate or cells_off_plate) and not PLATE_RE.search(obj):
-            # "wash the pellet", "wash cells in the tube"; cells already in the wells are washed
-            # on the plate ("Wash the cells 3x with 200 ul PBS" in a plate protocol)
-            self._manual_clause(verb, obj, clause)
-            return False
-        step, info = build_wash(clause)
-        detail = bool(re.match(r"^\s*wash\w*\s+(?:\w+\s+)?by\s+(?:filling|adding|dispensing)",
-                               clause, re.I)) and not find_repeats(clause)
-        self._emit(step, clause, inherit=info.get("inherit", False), more=info.get("more", 0),
-                   unrolled=info.get("unrolled"), named=info.get("named", True), detail=detail)
-        self.ctx.plate_phase = True
-        return True
-
-    def _do_repeat(self, verb, clause, obj, reagent_text, section) -> bool:
-        ctx = self.ctx
-        if repeat_in_place(ctx, clause, self.sentence.block):
-            return True  # "repeat step 29 for all columns": the same step over more wells
-        again = repeated_drafts(ctx, clause, self.sentence.block)
-        if again:
-            for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order
-                step = draft.step.model_copy(deep=True)
-                step.warnings = [*step.warnings, f"repeats line {draft.span.line}"]
-                self._emit(step, clause)
-            return True
-        last = next((d for d in reversed(ctx.drafts)
-                     if not isinstance(d.step, RemoveStep | LidStep)), None)
-        if last is not None and isinstance(last.step, TransferStep):
-            return self._continue_serial(last, clause)
-        washish = last is not None and (isinstance(last.step, WashStep) or (
-            isinstance(last.step, DispenseStep) and "wash" in last.step.reagent.lower()))
-        if not washish and re.search(r"\b(?:wash\w*|rins\w*|aspiration)\b", clause, re.I):
-            step, info = build_wash(clause)
-            self._emit(step, clause, inherit=True, named=info["named"])
-            ctx.plate_phase = True
-            return True
-        other = _REPEAT_FOR.search(obj)
-        if not washish and last is not None and isinstance(last.step, DispenseStep) and other \
-                and not last.step.from_layout:
-            # "Repeat steps 7 and 8 for dilution tube #8-#1": the same dispense, another liquid
-            liquid = clean_phrase(other.group("what"))
-            if _TUBE_RE.search(liquid) and not PLATE_RE.search(liquid):
-                self._add_manual(clause)  # "Repeat this process for tubes 3 through 6"
-                return True
-            if liquid and is_reagent_phrase(liquid):
-                step = last.step.model_copy(deep=True)
-                step.reagent, step.target, step.warnings = liquid, "all", [
-                    f"repeats the dispense of line {last.span.line} for {liquid}; give its "
-                    "target wells"]
-                self._emit(step, clause)
-                ctx.subject = liquid
-                return True
-        if not washish:
-            if ctx.drafts:
-                ctx.warn(f"line {self.sentence.line}: repeat instruction not applied "
-                         f"(it follows no wash): '{_short(clause)}'")
-            return False
-        hits = find_repeats(clause)
-        by_role = {h.role: int(resolve(h.value) or 1) for h in hits}
-        if "total" in by_role:
-            last.more = 0
-            last.unrolled = None
-            last.total = by_role["total"]
-        else:
-            extra = by_role.get("more") or by_role.get("plain") or 1
-            if "more" not in by_role and "plain" in by_role:
-                last.step.warnings.append(
-                    f"'repeat {extra} times' read as {extra} more washes")
-            last.extra_repeats += extra
-        return False
 
     # --- wait, mix ----------------------------------------------------------------------------
 

@@ -14,6 +14,10 @@ change the order:
 * a read written before the incubation that follows it is moved after it;
 * plate steps written after the final read, when they contain a dispense and an
   earlier incubation has nothing in its wells, are moved to fill that gap.
+
+The wash passes live in :mod:`plateflow.parse.wash_passes`, the read passes in
+:mod:`plateflow.parse.read_passes`; this module holds the others and :func:`finalize`,
+which runs them all in their order.
 """
 
 from __future__ import annotations
@@ -30,96 +34,26 @@ from plateflow.model.protocol import (
     TransferStep,
     WashStep,
 )
-from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.context import Draft, ParseContext, next_draft, previous_draft
 from plateflow.parse.merge_wells import merge_split_targets
-from plateflow.parse.quantities import find_repeats
+from plateflow.parse.read_passes import (
+    apply_pending_references,
+    infer_read_modes,
+    merge_reads,
+    reorder_reads,
+)
 from plateflow.parse.reagents import is_generic, reagent_key
-from plateflow.parse.steps import read_mode
 from plateflow.parse.wash_cycles import fold_named_washes
+from plateflow.parse.wash_passes import (
+    absorb_removes,
+    apply_wash_counts,
+    fold_rinses,
+    fold_wash_dispenses,
+    merge_washes,
+)
 from plateflow.parse.wells import explicit_wells
 
 _LIQUID = (DispenseStep, RemoveStep, WashStep, TransferStep)
-
-
-def _is_wash_liquid(step) -> bool:
-    return isinstance(step, DispenseStep) and not step.from_layout and \
-        "wash" in step.reagent.lower()
-
-
-def _next(drafts: list[Draft], index: int, skip=(LidStep,)) -> int | None:
-    for j in range(index + 1, len(drafts)):
-        if not isinstance(drafts[j].step, skip):
-            return j
-    return None
-
-
-def _previous(drafts: list[Draft], index: int, skip=(LidStep,)) -> int | None:
-    for j in range(index - 1, -1, -1):
-        if not isinstance(drafts[j].step, skip):
-            return j
-    return None
-
-
-def fold_wash_dispenses(drafts: list[Draft]) -> list[Draft]:
-    """Wash liquid added and then emptied (or repeated) is one wash."""
-    out: list[Draft] = []
-    skip_index: set[int] = set()
-    for index, draft in enumerate(drafts):
-        if index in skip_index:
-            continue
-        step = draft.step
-        if _is_wash_liquid(step):
-            following = _next(drafts, index)
-            removes = following is not None and isinstance(drafts[following].step, RemoveStep)
-            if removes or draft.total or draft.extra_repeats:
-                wash = WashStep(repeats=1, volume_ul=step.volume_ul, reagent=step.reagent,
-                                span=step.span, warnings=[w for w in step.warnings
-                                                          if not w.startswith("no volume")])
-                out.append(Draft(step=wash, span=draft.span, clause=draft.clause,
-                                 plate_cue=True, total=draft.total,
-                                 extra_repeats=draft.extra_repeats))
-                if removes:
-                    skip_index.add(following)
-                    out[-1].total = out[-1].total or drafts[following].total
-                    out[-1].extra_repeats += drafts[following].extra_repeats
-                continue
-        out.append(draft)
-    return out
-
-
-def apply_wash_counts(drafts: list[Draft]) -> list[Draft]:
-    """"repeat ... for a total of N", "N more times", "as before"/"again"."""
-    out: list[Draft] = []
-    last_wash: WashStep | None = None
-    for draft in drafts:
-        step = draft.step
-        if isinstance(step, RemoveStep) and (draft.total or draft.extra_repeats) and last_wash:
-            # "dump out ... repeat 3 more times" attached to the emptying after a wash
-            if draft.total:
-                last_wash.repeats = draft.total
-            last_wash.repeats += draft.extra_repeats
-        if not isinstance(step, WashStep):
-            out.append(draft)
-            continue
-        if draft.inherit and last_wash is not None and not find_repeats(draft.clause):
-            step.repeats = last_wash.repeats
-        if draft.inherit and last_wash is not None and step.soak_s is None:
-            step.soak_s = last_wash.soak_s
-        if last_wash is not None and not draft.detail:
-            if step.volume_ul is None and last_wash.volume_ul is not None:
-                step.volume_ul = last_wash.volume_ul
-                step.warnings.append("volume not stated: using the previous wash's volume")
-            if not draft.named:
-                step.reagent = last_wash.reagent
-        if draft.total:
-            step.repeats = draft.total
-        step.repeats += draft.extra_repeats
-        if draft.more and last_wash is not None and out and out[-1].step is last_wash:
-            last_wash.repeats += draft.more
-            continue
-        out.append(draft)
-        last_wash = step
-    return out
 
 
 def fold_lids(drafts: list[Draft], ctx: ParseContext) -> list[Draft]:
@@ -165,52 +99,6 @@ def fold_lids(drafts: list[Draft], ctx: ParseContext) -> list[Draft]:
     return out
 
 
-def absorb_removes(drafts: list[Draft]) -> list[Draft]:
-    """A wash empties the wells first and leaves them empty: no separate remove around it."""
-    out: list[Draft] = []
-    for index, draft in enumerate(drafts):
-        if isinstance(draft.step, RemoveStep):
-            following = _next(drafts, index)
-            if following is not None and isinstance(drafts[following].step, WashStep | RemoveStep):
-                continue
-            before = _previous(out, len(out)) if out else None
-            if before is not None and isinstance(out[before].step, WashStep):
-                continue
-        out.append(draft)
-    return out
-
-
-def merge_washes(drafts: list[Draft]) -> list[Draft]:
-    """Consecutive washes with one liquid and one volume are one wash with summed repeats."""
-    out: list[Draft] = []
-    for draft in drafts:
-        step = draft.step
-        if isinstance(step, WashStep) and draft.detail and out and isinstance(out[-1].step,
-                                                                              WashStep):
-            last = out[-1].step
-            last.volume_ul = last.volume_ul if last.volume_ul is not None else step.volume_ul
-            if draft.named and not out[-1].named:
-                last.reagent = step.reagent
-                out[-1].named = True
-            continue
-        if isinstance(step, WashStep) and out and isinstance(out[-1].step, WashStep):
-            last = out[-1].step
-            same_liquid = (reagent_key(last.reagent) == reagent_key(step.reagent)
-                           or not draft.named or not out[-1].named)
-            same_volume = last.volume_ul is None or step.volume_ul is None or \
-                last.volume_ul == step.volume_ul
-            if same_liquid and same_volume:
-                last.repeats += step.repeats
-                if last.volume_ul is None:
-                    last.volume_ul = step.volume_ul
-                if not out[-1].named and draft.named:
-                    last.reagent = step.reagent
-                    out[-1].named = True
-                continue
-        out.append(draft)
-    return out
-
-
 def merge_restated(drafts: list[Draft]) -> list[Draft]:
     """"Coat with X." + "Add 100 µL of X solution." (one without a volume) is one dispense."""
     out: list[Draft] = []
@@ -231,66 +119,12 @@ def merge_restated(drafts: list[Draft]) -> list[Draft]:
     return out
 
 
-def merge_reads(drafts: list[Draft]) -> list[Draft]:
-    """Consecutive reads where one adds nothing new ("Read plate. TMB dual read 450/650")."""
-    out: list[Draft] = []
-    for draft in drafts:
-        step = draft.step
-        if isinstance(step, ReadStep) and out and isinstance(out[-1].step, ReadStep):
-            last = out[-1].step
-            # the same read in two steps of the text is two reads: only a read that adds
-            # nothing, or one restated in the same step, merges (issue 15: nothing merged)
-            waves = (last.wavelength_nm, last.excitation_nm, last.emission_nm)
-            if last.wavelength_nm is None or step.wavelength_nm is None or (
-                    last.wavelength_nm == step.wavelength_nm and out[-1].block == draft.block):
-                if out[-1].block != draft.block and waves == (
-                        step.wavelength_nm, step.excitation_nm, step.emission_nm) and any(waves):
-                    out.append(draft)  # the same fluorescence read stated twice
-                    continue
-                if last.wavelength_nm is None:
-                    last.wavelength_nm = step.wavelength_nm
-                for ref in step.reference_nm:
-                    if ref not in last.reference_nm and ref != last.wavelength_nm:
-                        last.reference_nm.append(ref)
-                if not out[-1].mode_named and draft.mode_named:
-                    last.mode = step.mode
-                    out[-1].mode_named = True
-                last.excitation_nm = last.excitation_nm or step.excitation_nm
-                last.emission_nm = last.emission_nm or step.emission_nm
-                last.warnings = [w for w in last.warnings if not (
-                    w.startswith("no read wavelength") and last.wavelength_nm is not None)]
-                continue
-        out.append(draft)
-    return out
-
-
-def reorder_reads(drafts: list[Draft], ctx: ParseContext) -> list[Draft]:
-    """A final read written before the incubation that follows it moves after it."""
-    reads = [i for i, d in enumerate(drafts) if isinstance(d.step, ReadStep)]
-    if not reads:
-        return drafts
-    index = reads[-1]
-    after = index + 1
-    while after < len(drafts) and isinstance(drafts[after].step, IncubateStep | LidStep):
-        after += 1
-    waits = [d for d in drafts[index + 1:after] if isinstance(d.step, IncubateStep)]
-    if not waits:
-        return drafts
-    read = drafts[index]
-    read.moved = True
-    read.step.warnings.append(
-        f"moved after the incubation on line {waits[-1].span.line}: the text reads the plate "
-        "before the incubation that the readout needs")
-    ctx.warn(f"line {read.span.line}: the read was moved after the incubation written after it")
-    return drafts[:index] + drafts[index + 1:after] + [read] + drafts[after:]
-
-
 def _orphan_incubation(drafts: list[Draft], limit: int) -> int | None:
     """The first incubation with nothing in the wells (right after an emptying or a wash)."""
     for index in range(limit):
         if not isinstance(drafts[index].step, IncubateStep):
             continue
-        before = _previous(drafts, index, skip=(LidStep, ShakeStep))
+        before = previous_draft(drafts, index, skip=(LidStep, ShakeStep))
         if before is not None and isinstance(drafts[before].step, RemoveStep | WashStep):
             return index
     return None
@@ -324,41 +158,6 @@ def repair_trailing(drafts: list[Draft], ctx: ParseContext) -> list[Draft]:
             + drafts[orphan + 1:last_read + 1])
 
 
-def _text_mode(text: str) -> str | None:
-    """The read mode a whole text is about: the one its words name most often."""
-    counts = {mode: len(regex.findall(text)) for mode, regex in _MODE_WORDS}
-    best = max(counts, key=counts.__getitem__)
-    return best if counts[best] else None
-
-
-_MODE_WORDS = (
-    ("fluorescence", re.compile(r"fluoresc|excitation|emission|\brfu\b", re.I)),
-    ("luminescence", re.compile(r"lumines|luminometer|\brlu\b|lucifer|glow", re.I)),
-    ("absorbance", re.compile(r"absorb|\bOD\s?\d{3}|optical\s+density|colou?rimetric", re.I)),
-)
-
-
-def infer_read_modes(drafts: list[Draft], text: str) -> None:
-    """A read that names no mode takes the mode the text around it names (luminometer ...).
-
-    With no mode word near the read ("Run plate on a plate reader"), the mode the
-    whole text is about decides ("a fluorescent nucleic acid stain").
-    """
-    for draft in drafts:
-        if isinstance(draft.step, ReadStep) and not draft.mode_named:
-            window = text[max(0, draft.span.start - 300):draft.span.end + 300]
-            mode = read_mode(window)
-            if mode is None and draft.step.wavelength_nm is None:
-                mode = _text_mode(text)
-            if mode and mode != draft.step.mode:
-                draft.step.mode = mode
-                if mode != "absorbance":
-                    draft.step.warnings = [w for w in draft.step.warnings
-                                           if not w.startswith("no read wavelength")]
-                    draft.step.wavelength_nm = None if mode == "fluorescence" else \
-                        draft.step.wavelength_nm
-
-
 def drop_titles(drafts: list[Draft]) -> list[Draft]:
     """A step named by an item's title and then detailed in the same item is one step.
 
@@ -368,7 +167,7 @@ def drop_titles(drafts: list[Draft]) -> list[Draft]:
     out: list[Draft] = []
     for index, draft in enumerate(drafts):
         if draft.title:
-            following = _next(drafts, index)
+            following = next_draft(drafts, index)
             if following is not None and drafts[following].block == draft.block and \
                     drafts[following].step.op == draft.step.op and not drafts[following].title:
                 continue
@@ -385,7 +184,7 @@ def target_serial_discards(drafts: list[Draft]) -> list[Draft]:
     """
     for index, draft in enumerate(drafts):
         step = draft.step
-        before = _previous(drafts, index)
+        before = previous_draft(drafts, index)
         if not (isinstance(step, RemoveStep) and step.volume_ul is not None
                 and before is not None and isinstance(drafts[before].step, TransferStep)):
             continue
@@ -406,32 +205,6 @@ def _chain_width(transfer: TransferStep) -> int:
         if sources[width:] == transfer.targets[:len(sources) - width]:
             return width
     return len(transfer.targets)
-
-
-_RINSE_LIQUID = re.compile(r"\b(?:pbs|tbs|saline|buffer|water|h2o|wash)\b", re.I)
-
-
-def fold_rinses(drafts: list[Draft]) -> list[Draft]:
-    """ "Add 50 µL PBS ... and then remove it" in one sentence is a wash with that liquid."""
-    out: list[Draft] = []
-    skip: set[int] = set()
-    for index, draft in enumerate(drafts):
-        if index in skip:
-            continue
-        step = draft.step
-        following = _next(drafts, index)
-        if isinstance(step, DispenseStep) and not step.from_layout and following is not None \
-                and isinstance(drafts[following].step, RemoveStep) \
-                and drafts[following].span.start == draft.span.start \
-                and _RINSE_LIQUID.search(step.reagent):
-            wash = WashStep(repeats=1, volume_ul=step.volume_ul, reagent=step.reagent,
-                            span=step.span, warnings=list(step.warnings))
-            out.append(Draft(step=wash, span=draft.span, clause=draft.clause, plate_cue=True,
-                             block=draft.block))
-            skip.add(following)
-            continue
-        out.append(draft)
-    return out
 
 
 def apply_volume_hints(drafts: list[Draft], ctx: ParseContext) -> None:
@@ -462,7 +235,7 @@ def apply_order_notes(drafts: list[Draft], ctx: ParseContext) -> list[Draft]:
                            or reagent_key(d.step.reagent) in key)), None)
         if index is None:
             continue
-        before = _previous(drafts, index)
+        before = previous_draft(drafts, index)
         if before is not None and isinstance(drafts[before].step, IncubateStep):
             existing = drafts[before].step
             if existing.duration_s is None:
@@ -478,22 +251,6 @@ def apply_order_notes(drafts: list[Draft], ctx: ParseContext) -> list[Draft]:
         drafts = drafts[:index] + [Draft(step=wait, span=span, clause=span.text,
                                          block=drafts[index].block)] + drafts[index:]
     return drafts
-
-
-def apply_pending_references(drafts: list[Draft], ctx: ParseContext) -> None:
-    """Reference wavelengths from a conditional sentence join the read nearest to it."""
-    reads = [d for d in drafts if isinstance(d.step, ReadStep) and d.step.mode == "absorbance"]
-    for references, line in ctx.pending_references:
-        if not reads:
-            return
-        read = min(reads, key=lambda d: abs(d.span.line - line))
-        added = [r for r in references if r != read.step.wavelength_nm
-                 and r not in read.step.reference_nm]
-        if added:
-            read.step.reference_nm += added
-            read.step.warnings.append(
-                f"reference {', '.join(f'{r:g}' for r in added)} nm from the conditional "
-                f"sentence on line {line}: drop it if the reader has no second filter")
 
 
 def finalize(ctx: ParseContext, text: str) -> list[Draft]:

@@ -5,211 +5,42 @@ tables, directives), PDF-style wrapped paragraphs, sentence-per-line lab notes a
 glued sentences ("vortex.Concentration").  Every :class:`Sentence` carries its
 1-based line and 0-based character offsets into the original text, so each step the
 parser builds can point back to where it came from.
+
+What each line is lives in :mod:`plateflow.parse.lines`, where a block splits into
+sentences in :mod:`plateflow.parse.sentences`; this module walks the lines into blocks
+(list items, paragraphs, table rows, key-value groups) and the blocks into sentences.
 """
 
 from __future__ import annotations
 
 import bisect
 import re
-import string
-from dataclasses import dataclass, field
 
-from plateflow.parse.verbs import clause_verb, is_verb_start
-
-_TAG = re.compile(r"^\s*<(?P<close>/?)(?P<tag>[A-Z][A-Z_]*)>\s*$")
-_BRACKET_HEADING = re.compile(r"^\s*\[\d{1,2}\]\s+\S")
-_UNDERLINE = re.compile(r"^\s*([=\-~^*#+`'\"._])\1{2,}\s*$")
-_MD_HEADING = re.compile(r"^\s{0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
-_DIRECTIVE = re.compile(r"^\s*(?:\.\.\s|:[\w-]+:)")
-_NOTE_DIRECTIVE = re.compile(r"^\s*\.\.\s+(?:note|warning|tip|important|caution|hint|attention|"
-                             r"danger|seealso|admonition|topic|sidebar|comment)\b", re.I)
-_RECIPE_HEADING = re.compile(
-    r"^\s*(?:(?:reagent\s+|buffer\s+)?recipes?|(?:buffers?|solutions?)\s+(?:and|&)\s+"
-    r"(?:buffers?|solutions?))\s*:?\s*$", re.I)
-"""A markdown part that only makes liquids: its sub-headings ("## Substrate PBS") stay in it."""
-_GENERIC_HEADING = re.compile(
-    r"^\s*(?:procedures?|protocol|steps|methods?|instructions|requires|requirements|materials|"
-    r"reagents|equipment)\s*:?\s*$", re.I)
-_QUANTITY_START = re.compile(
-    r"^\s*(?:0\.\d+|\d+[.,]\d+)\s*(?:%|[µμu]?[lL]\b|m[lLgM]\b|[µμun]g\b|mM\b|M\b|°|x\s?g\b|rpm\b|"
-    r"nm\b|min\b|h\b)")
-_QUANTITY_LINE = re.compile(
-    r"^\s*\d+(?:[.,]\d+)?\s*(?:[°º˚]\s*C\b|C\b|%|[µμu][lL]\b|m[lL]\b|[µμunp]g(?:/m[lL])?\b|mM\b|"
-    r"x\s?g\b|rpm\b|nm\b|min(?:utes?|s)?\b|h(?:ours?|rs?)?\b|sec(?:onds?)?\b)")
-"""A line that opens with a quantity ("2.5 hours ...", "37.5 C ...", "15.6 pg/mL"): in a
-hard-wrapped paragraph it is the end of the sentence above, never a step of its own."""
-_BOLD_LINE = re.compile(r"^\s*(\*\*|__)(?P<text>[^*_]{2,60}?)\1\s*:?\s*$")
-_CHECKBOX = re.compile(r"^\s*\[[ xX✓✔-]?\]\s*")
-_QUOTE_MARK = re.compile(r"^\s*(?:>\s*)+")
-_KEY_VALUE = re.compile(
-    r"^\s*(?:[-*•]\s+)?(?P<key>[A-Za-z][\w /()-]{0,24}?)\s*:\s*(?P<value>\S.*)$")
-_TABLE_SEP = re.compile(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")
-_LIST_MARK = re.compile(
-    r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
-    r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)](?=\s)|\(\d{1,3}\)|#\.(?=\s)|"
-    r"\d{1,3}(?=\s{2,}|\t)|"
-    r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|v|vi{1,3}|ix|x)[.)](?=\s)|(?:step|STEP|Step)\s*\d{1,3}\s*[.:)-]?)"
-    r"\s*"
+from plateflow.parse.lines import (
+    _BOLD_LINE,
+    _BRACKET_HEADING,
+    _CHECKBOX,
+    _DIRECTIVE,
+    _GENERIC_HEADING,
+    _KEY_VALUE,
+    _LIST_MARK,
+    _MD_HEADING,
+    _NOTE_DIRECTIVE,
+    _QUANTITY_LINE,
+    _QUANTITY_START,
+    _QUOTE_MARK,
+    _RECIPE_HEADING,
+    _TABLE_SEP,
+    _TAG,
+    _UNDERLINE,
+    _is_heading_like,
+    _Line,
+    _lines,
+    _note_label,
+    _should_join,
 )
-_NOTE_LABEL = re.compile(
-    r"^\s*[*(\[]*\s*(?:note|notes|nb|n\.b\.|caution|warning|important|tip|tips|hint|summary|"
-    r"background|abstract|principle|description|disclaimer|comment|comments|remark|remarks|"
-    r"storage|safety|attention|reference|references|source|author|contributed|license|obs|"
-    r"observations?|results?|comments?)s?\b"
-    r"(?:\s+(?:on|to|for)\s+(?:step\s*)?\d{1,2})?\s*[:.)\]!-]",
-    re.I,
-)
-_CAPS_LABEL = re.compile(r"^\s*(?:NOTES?|N\.?B\.?|TIPS?|CAUTION|WARNING|IMPORTANT|HINT|REMARKS?)\s+"
-                         r"(?=[A-Z(\"'‘“])")
-"""A label in capitals with no punctuation: "NOTES This is your blank." (case matters)."""
-
-
-def _note_label(text: str) -> re.Match[str] | None:
-    """The note label that opens ``text`` ("Note:", "NB.", "NOTES This ..."), or None."""
-    return _NOTE_LABEL.match(text) or _CAPS_LABEL.match(text)
-
-
-_TERMINAL = re.compile(r"[.!?;:]\s*$")
-_JOINERS = frozenset({
-    "of", "to", "the", "a", "an", "and", "or", "with", "in", "at", "for", "per", "by", "from",
-    "into", "on", "each", "all", "then", "µl", "ul", "ml", "µl/well", "is", "are", "be",
-    "that", "this", "as", "plate", "well", "wells", "°c", "before", "after", "than", "until",
-    "within", "about", "approximately", "using", "containing", "onto", "over", "under",
-    "between", "via", "without", "while", "during", "when", "if", "where", "which", "so",
-    "but", "not", "no", "its", "their", "your", "up", "down", "off", "out",
-})
-_ABBREVIATIONS = frozenset({
-    "e.g", "i.e", "eg", "ie", "cat", "no", "nos", "approx", "vs", "fig", "figs", "ca", "cf",
-    "dr", "inc", "ltd", "co", "st", "ref", "vol", "conc", "temp", "al", "resp", "max", "mr",
-    "ms", "prof", "dept", "univ", "lot", "cat.no", "ver", "v", "tel", "ext", "corp",
-    "min.", "sect", "sec", "approx.",
-})
-_SENTENCE_END = re.compile(
-    # (?=...): the first character of every branch, so that most letters fail at once
-    r"(?=[\"')\]*_\sA-Z])(?:"
-    r"(?<=[.!?])[\"')\]*_]*\s+(?=[\"'(\[_]*[A-Z0-9•*]|$)"
-    r"|(?<=[a-z]{2}[.!?])(?=[A-Z][a-z])"
-    r"|(?<!\s)\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:))"
-)
-"""Where a sentence may end (also after or before emphasis: "... plate.** For each", ". _It is").
-Each run of spaces is entered only at its start (the
-look-behinds), so a long run of spaces costs one scan, not one per space."""
-_GLUED_VERB_WORDS = ("Add", "Coat", "Remove", "Wash", "Incubate", "Aspirate", "Pipette",
-                     "Dispense", "Read", "Block", "Mix", "Shake", "Seal", "Cover", "Dilute",
-                     "Prepare", "Transfer", "Discard", "Decant", "Dump", "Repeat", "Stop")
-_GLUED_VERB = re.compile(
-    rf"(?<=[a-z0-9)\]])\s+(?=(?:{'|'.join(_GLUED_VERB_WORDS)})\s+"
-    r"(?:(?:the|a|an|each|all)\b|\d))"
-)
-"""A verb in capitals that starts a glued sentence: "... overnight Add the ..." (the article
-is a whole word: "Master Mix according to" is no new sentence)."""
-
-
-@dataclass
-class Sentence:
-    """One sentence (or table row) of the source, cleaned text plus its source span."""
-
-    raw: str
-    line: int
-    start: int
-    end: int
-    block: int
-    kind: str  # "list" | "para" | "table"
-    heading: str = ""
-    cells: list[str] = field(default_factory=list)
-    note: bool = False
-    first_in_block: bool = False
-    mark: str = ""  # the list mark of its item ("1.", "-", "b)"), empty outside lists
-
-
-@dataclass
-class Segmented:
-    """The result of :func:`segment`: a title and the sentences in reading order."""
-
-    title: str
-    title_line: int | None
-    sentences: list[Sentence]
-    headings: list[tuple[int, str]]
-
-
-@dataclass
-class _Line:
-    number: int
-    start: int
-    end: int
-    text: str  # without the newline
-
-
-def _lines(text: str) -> list[_Line]:
-    out = []
-    offset = 0
-    for number, chunk in enumerate(text.splitlines(keepends=True), start=1):
-        body = chunk.rstrip("\r\n")
-        out.append(_Line(number, offset, offset + len(body), body))
-        offset += len(chunk)
-    return out
-
-
-def _is_heading_like(line: str, next_line: str | None) -> bool:
-    """A short line with no sentence punctuation that is followed by a break or a list."""
-    stripped = line.strip().strip("*_#").strip()
-    if not stripped or len(stripped) > 70 or re.search(r"[.;,!?]\s*$", stripped) or \
-            _note_label(line.replace("*", "")):
-        return False
-    if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
-                 r"(?<![A-Za-z])(?:OD|A)\d{3}\b", stripped):
-        return False
-    if stripped.endswith(":") and len(stripped.split()) <= 5 and not re.search(r"\d", stripped):
-        return True  # "Coat the plate:" introduces the steps below it
-    hit = clause_verb(stripped)
-    nominal_title = hit is not None and hit.form == "nominal" and (
-        len(stripped.split()) <= 3 or (len(stripped.split()) <= 6 and not re.search(r"\d", stripped)
-                                       and (next_line is None or not next_line.strip())))
-    if hit is not None and hit.form != "passive" and hit.start < 25 and not nominal_title:
-        return False  # ("Coating antigen to microplate" above its bullets is a title)
-    if stripped.endswith(":"):
-        return True
-    words = stripped.split()
-    if len(words) <= 4 and stripped[0].isupper() and not re.search(r"\d", stripped) and \
-            next_line is not None and re.match(r"\s*(?:[A-Z0-9(\[*•-])", next_line):
-        return True  # "Coating" / "Samples and standards" above the steps they name
-    if next_line is None or not next_line.strip():
-        return stripped[0].isupper() or stripped.isupper()
-    return stripped.isupper() and len(stripped) > 3
-
-
-def _should_join(previous: str, current: str) -> bool:
-    """PDF-style wrapping: the previous line stops mid-sentence, or this one starts lower-case."""
-    prev = previous.rstrip()
-    cur = current.lstrip()
-    if not prev or not cur:
-        return False
-    if _TERMINAL.search(prev) or _note_label(cur):
-        return False  # a note never continues the step above it, whatever word ends it
-    if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
-        return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
-    last = re.sub(r"^\W+|\W+$", "", prev.split()[-1].lower())
-    if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
-            prev.count("(") > prev.count(")"):
-        return True
-    if cur[0] == "(" and not _LIST_MARK.match(cur) and len(prev) >= 30:
-        return True  # "incubate at room temperature" / "(18-25 °C) for 2 hours"
-    if cur[0] in "=)]%,;:/×" or (cur[0] in "+–" and not _LIST_MARK.match(cur)):
-        return True  # "concentration" / "= 600 pg/mL), in duplicate": no sentence starts so
-    if not cur[0].islower() and len(prev) >= 45 and (cur[0].isupper() or cur[0].isdigit()) \
-            and not _note_label(cur) and not _LIST_MARK.match(cur) \
-            and not is_verb_start(cur) and not _KEY_VALUE.match(cur) \
-            and re.match(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])", cur):
-        # a PDF line wrapped mid-sentence: "... 400 µL Wash" / "Buffer per well with ..."
-        return True
-    if not cur[0].islower() or _note_label(cur):
-        return False
-    # a lower-case line after a long one is wrapped prose; after a short one it is the next
-    # line of a terse note ("wash x3 PBST" / "blk: 200 ul ..."), unless it cannot start one
-    if len(prev) < 60 and (is_verb_start(cur) or _KEY_VALUE.match(cur)
-                           or re.match(r"^\d", cur)):
-        return False
-    return len(prev) >= 45 or not re.search(r"\d", cur)
+from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
+from plateflow.parse.verbs import is_verb_start
 
 
 def segment(text: str) -> Segmented:
@@ -448,50 +279,3 @@ def _aside_blocks(text: str, blocks: list) -> set[int]:
     return inside
 
 
-_WINDOW = 80
-"""Characters before a sentence end that decide whether it is an abbreviation or an initial."""
-
-
-def _trailing_word(before: str) -> str:
-    """The abbreviation candidate ending ``before``: ``"e.g"`` of ``"... e.g."``, else ''.
-
-    The longest tail of ASCII letters and dots that starts with a letter and ends with a
-    dot, without that final dot (what ``([A-Za-z][A-Za-z.]*)\\.$`` finds, in one backward scan).
-    """
-    if not before.endswith("."):
-        return ""
-    k = len(before) - 1
-    while k > 0 and (before[k - 1] == "." or before[k - 1] in string.ascii_letters):
-        k -= 1
-    while k < len(before) - 1 and before[k] == ".":
-        k += 1
-    return before[k:-1] if k < len(before) - 1 else ""
-
-
-def _split_sentences(raw: str) -> list[tuple[int, int]]:
-    """Sentence boundaries inside one block, respecting abbreviations and decimals."""
-    cuts = [0]
-    for match in _SENTENCE_END.finditer(raw):
-        position = match.start()
-        # only the word before the cut matters: look at a bounded window, never the whole
-        # prefix (re-reading the prefix for every sentence end is quadratic in the block)
-        window_start = max(0, position - _WINDOW)
-        before = raw[window_start:position].rstrip("\"')] ")
-        word = _trailing_word(before)
-        if word and word.lower().rstrip(".") in _ABBREVIATIONS:
-            continue
-        if len(before) >= 2 and before[-1] == "." and "A" <= before[-2] <= "Z" and (
-                (len(before) == 2 and window_start == 0) or
-                (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
-            continue  # an initial ("M. Fitzpatrick")
-        cuts.append(match.end() if match.end() > position else position)
-    if any(map(raw.__contains__, _GLUED_VERB_WORDS)):  # the pattern is case-sensitive
-        for match in _GLUED_VERB.finditer(raw):
-            cuts.append(match.end())
-    cuts = sorted(set(cuts))
-    bounds = []
-    for index, cut in enumerate(cuts):
-        end = cuts[index + 1] if index + 1 < len(cuts) else len(raw)
-        if end > cut:
-            bounds.append((cut, end))
-    return bounds

@@ -4,6 +4,9 @@ Each builder reads the quantities of its clause (via :mod:`plateflow.parse.quant
 and fills the shared step model; what the text does not state stays unset and gets
 a warning, so nothing is invented.  Deciding *which* builder applies is the job of
 :mod:`plateflow.parse.sentence_reader`.
+
+The wait builders (incubate, shake) are in :mod:`plateflow.parse.wait_steps` and the read
+builder in :mod:`plateflow.parse.read_steps`; they are importable from here as before.
 """
 
 from __future__ import annotations
@@ -12,10 +15,7 @@ import re
 
 from plateflow.model.protocol import (
     DispenseStep,
-    IncubateStep,
-    ReadStep,
     RemoveStep,
-    ShakeStep,
     TransferStep,
     WashStep,
 )
@@ -25,15 +25,10 @@ from plateflow.parse.group_targets import chosen_name, named_groups
 from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.quantities import (
     Found,
-    find_durations,
     find_repeats,
-    find_speeds,
-    find_temperatures,
     find_volumes,
-    find_wavelengths,
-    overnight_or_hours,
 )
-from plateflow.parse.reader_temperature import reader_temperature
+from plateflow.parse.read_steps import build_read, read_mode
 from plateflow.parse.reagents import (
     clean_phrase,
     is_assay_reagent,
@@ -41,30 +36,15 @@ from plateflow.parse.reagents import (
     sample_like_target,
 )
 from plateflow.parse.soak import find_soak, strip_soak
+from plateflow.parse.wait_steps import DARK, NOT_DARK, SHAKING, build_incubate, build_shake
 from plateflow.parse.wells import line_wells, without_order
 
-LONG_SHAKE_S = 300.0
-"""A shake of five minutes or more is an incubation on the shaker (benchmark convention)."""
+__all__ = ["DARK", "NOT_DARK", "SHAKING", "build_dispense", "build_incubate", "build_read",
+           "build_remove", "build_shake", "build_transfer", "build_wash", "extend_serial",
+           "line_wells", "read_mode", "shift_wells", "wash_reagent"]
 
 WELL_VOLUME_LIMIT_UL = 1000.0
 """Volumes above this cannot be per-well volumes of a microplate (they are per plate/tube)."""
-
-SHAKING = re.compile(r"shak|agitat|rotat|orbital|rocking|rocker|\bplatform\b|\bmixing\b", re.I)
-DARK = re.compile(r"\bdark\b|protect\w*\s+from\s+(?:the\s+)?light|away\s+from\s+light|"
-                  r"\bin\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil\b|foil[- ]?(?:wrapped|covered)|"
-                  r"(?:wrapped|covered)\s+(?:in|with)\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil|"
-                  r"light[- ](?:protected|tight|proof)|shield\w*\s+from\s+light", re.I)
-"""Words that put an incubation in the dark (also "keep dark", "foil-wrapped")."""
-NOT_DARK = re.compile(
-    r"\b(?:no\s+need|not\s+necessary|need\s+not|needn't|don't|do\s+not|without)\b[^.;]{0,25}"
-    r"(?:dark|light|foil)", re.I)
-"""'no need to keep it in the dark': the darkness words are negated."""
-_COVER = re.compile(r"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|adhesive\s+film)\b",
-                    re.I)
-_UNCOVERED = re.compile(r"\buncovered\b|\bwithout\s+(?:a\s+|the\s+)?(?:lid|cover|seal)", re.I)
-_ALTERNATIVE = re.compile(
-    r"\s+or\s+(?=(?:at|for|overnight|\d|room|rt\b|on\b|in\s+the|alternatively|ambient))", re.I)
-_UNTIL = re.compile(r"\s+(?:or\s+)?until\b.*$", re.I)
 
 
 def _volume(clause: str, hits: list[Found] | None = None) -> Found | None:
@@ -312,124 +292,3 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
     return step, info
 
 
-def _truncate_alternatives(clause: str) -> str:
-    """Keep the first of "2-4 hours at RT or overnight at 4 °C" and drop "until ..."."""
-    clause = _UNTIL.sub("", clause)
-    match = _ALTERNATIVE.search(clause)
-    if match and (find_durations(clause[:match.start()])
-                  or find_temperatures(clause[:match.start()])):
-        return clause[:match.start()]
-    return clause
-
-
-def build_incubate(clause: str, shaken: bool = False) -> IncubateStep:
-    """Wait: duration, temperature, shaking speed, cover and darkness as the clause states."""
-    text = _truncate_alternatives(clause)
-    warnings: list[str] = []
-    duration = overnight_or_hours(find_durations(text))
-    temperatures = find_temperatures(text, bare_at=True)
-    temperature = temperatures[0] if temperatures else None
-    if temperature and temperature.alternatives:
-        warnings.append(f"the text gives alternative temperatures; using {temperature.text}")
-    speed = None
-    if (shaken or SHAKING.search(text) or find_speeds(text)) and not re.search(
-            r"\b(?:no|without|not)\s+(?:\w+\s+)?(?:shak|agitat|mixing)", text, re.I):
-        speeds = find_speeds(text)
-        speed = speeds[0].value if speeds else None
-        if speed is None:
-            warnings.append("shaking speed not stated; the robot will need one (rpm)")
-    if duration is None:
-        warnings.append("no incubation time stated")
-    elif duration.alternatives:
-        warnings.append(f"the text gives alternative times; using {duration.text}")
-    return IncubateStep(
-        duration_s=duration.value if duration else None,
-        temperature_c=temperature.value if temperature else None,
-        shake_rpm=speed,
-        covered=False if _UNCOVERED.search(text) else True if _COVER.search(text) else None,
-        dark=bool(DARK.search(text)) and not NOT_DARK.search(text),
-        warnings=warnings,
-    )
-
-
-def build_shake(clause: str, resuspend: bool = False) -> ShakeStep | IncubateStep:
-    """Mix on the shaker; five minutes or more is an incubation with shaking.
-
-    ``resuspend``: the shaking brings beads or cells back into suspension ("resuspend the
-    beads on a plate shaker for 5 min" before a read); that is a mix whatever its length,
-    unless the text gives it a temperature.
-    """
-    duration = overnight_or_hours(find_durations(_truncate_alternatives(clause)))
-    speeds = find_speeds(clause)
-    seconds = (resolve(duration.value) or 0) if duration is not None else 0
-    mix = resuspend and seconds < 3600 and not find_temperatures(clause)  # an hour: a wait
-    if duration is not None and seconds >= LONG_SHAKE_S and not mix:
-        step = build_incubate(clause, shaken=True)
-        step.warnings = [w for w in step.warnings if not w.startswith("shaking speed")]
-        return step
-    return ShakeStep(duration_s=duration.value if duration else None,
-                     speed_rpm=speeds[0].value if speeds else None)
-
-
-_FLUORESCENCE = re.compile(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b|"
-                           r"luminex|bio-?plex|magpix|flexmap|\bxmap\b|\bmfi\b", re.I)
-"""Bead-array analyzers (Luminex, Bio-Plex, MAGPIX) read fluorescence."""
-_LUMINESCENCE = re.compile(r"lumines|luminometer|\brlu\b|chemilumin|glow|lucifer|nanoluc", re.I)
-_ABSORBANCE = re.compile(r"absorb|abosorb|absorp|\bOD\b|optical\s+density|colou?rimetric|"
-                         r"(?<![A-Za-z])A\d{3}\b|spectrophotomet", re.I)
-
-
-_EX_EM_PAIR = re.compile(r"(?<![\d.])(\d{3})\s*(?:nm)?\s*/\s*(\d{3})\s*nm\b")
-
-
-def read_mode(text: str) -> str | None:
-    """The reader mode a text names, or None when it names none."""
-    if _FLUORESCENCE.search(text):
-        return "fluorescence"
-    if _LUMINESCENCE.search(text):
-        return "luminescence"
-    if _ABSORBANCE.search(text):
-        return "absorbance"
-    return None
-
-
-def build_read(clause: str) -> tuple[ReadStep, bool]:
-    """Measure: mode, main and reference wavelengths, excitation/emission.
-
-    Returns the step and whether the clause named its mode.
-    """
-    hits = find_wavelengths(clause)
-    mode = read_mode(clause)
-    primary = [h for h in hits if h.role == ""]
-    references = [float(resolve(h.value) or 0) for h in hits if h.role == "reference"]
-    excitation = next((h for h in hits if h.role == "excitation"), None)
-    emission = next((h for h in hits if h.role == "emission"), None)
-    if mode is None and (excitation or emission):
-        mode = "fluorescence"
-    pair = _EX_EM_PAIR.search(clause)
-    if mode == "fluorescence" and not (excitation or emission) and pair:
-        # "record fluorescence at 560/590 nm": excitation / emission
-        ex_value, em_value = float(pair.group(1)), float(pair.group(2))
-        primary = [h for h in primary if float(resolve(h.value) or 0) not in {ex_value, em_value}]
-        references = []
-    else:
-        ex_value = em_value = None
-    wavelength = primary[0].value if primary else None
-    references += [float(resolve(h.value) or 0) for h in primary[1:]]
-    if wavelength is None and references:
-        wavelength = references.pop(0)
-    main = resolve(wavelength)
-    references = [r for i, r in enumerate(references) if r != main and r not in references[:i]]
-    warnings = []
-    if mode in (None, "absorbance") and wavelength is None and not (excitation or emission):
-        warnings.append("no read wavelength stated")
-    step = ReadStep(
-        mode=mode or "absorbance",
-        wavelength_nm=wavelength if mode != "fluorescence" else None,
-        reference_nm=references if mode != "fluorescence" else [],
-        excitation_nm=float(resolve(excitation.value) or 0) if excitation else ex_value,
-        emission_nm=float(resolve(emission.value) or 0) if emission else em_value,
-        temperature_c=reader_temperature(clause),
-        warnings=warnings,
-    )
-    return step, mode is not None

@@ -1,0 +1,134 @@
+"""Durations in protocol text (``20 min``, ``1-2 hours``, ``1 h 30 min``, ``overnight``), in
+seconds; deadlines ("within 30 minutes") are no durations.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+
+from plateflow.parse.gate import gated
+from plateflow.parse.numbers import NUMBER
+from plateflow.parse.quantity_hits import (
+    _HEDGE,
+    _LEFT,
+    _POST,
+    _SEP,
+    OVERNIGHT,
+    Found,
+    _factor,
+    _range_from,
+    _value,
+)
+
+# A cheap test that a clause may hold a duration; the full pattern is costly.
+# (?=[...]): the first characters of the branches, so that other positions fail at once
+_DURATION_HINT = gated(
+    r"(?=[\dmhsno])(?:\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|"
+    r"(?<![A-Za-z])ON\b|half)", ("minute", "hour", "second", "night", "o/n", "half"), re.I,
+    probes=(r"\d[\s-]*(?:s|min|h|day|'|′)", r"(?<![a-z])on\b"))
+
+
+# --- durations --------------------------------------------------------------------------------
+
+_DURATION_UNIT = (
+    r"(?:seconds?|secondes|secods?|seconds|secs?\.?|s|minutes?|minuts?|mintues|minuets|mins?\.?|"
+    r"hours?|houres|hrs?\.?|h|days?|(?<=\d)'(?!\s?C)|(?<=\d)′)"
+)
+_DURATION_RE = re.compile(
+    rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
+    rf"(?:(?P<ua>{_DURATION_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_DURATION_UNIT})(?![A-Za-z])(?!\s*/\s*\w)"
+    rf"{_POST}",
+    re.I,
+)
+_HALF_RE = re.compile(
+    r"\b(?P<n>an?|one|\d+)\s+(?:hours?\s+and\s+a\s+half|and\s+a\s+half\s+hours?)\b", re.I)
+_OVERNIGHT_RE = re.compile(r"\bover[\s-]?night\b|(?<![\w/])o/n(?![\w/])", re.I)
+_ON_RE = re.compile(r"(?<![A-Za-z])ON(?=\s+at\b|\s*[,.;)]|\s*$)")
+_DEADLINE_RE = re.compile(r"(?:within|after|every|before|of\s+use|prior\s+to)\s*$", re.I)
+
+
+def _duration_unit(raw: str) -> str:
+    low = raw.lower().rstrip(".")
+    if low in {"'", "′"} or low.startswith("min"):
+        return "min"
+    if low.startswith(("h", "hr")):
+        return "h"
+    if low.startswith("d"):
+        return "d"
+    return "s"
+
+
+def find_durations(text: str) -> list[Found]:
+    """Durations in seconds: ``20 min``, ``1-2 hours``, ``~20 min``, ``overnight``, ``15'``.
+
+    A time written as a deadline ("within 30 minutes", "after 15'") is not returned.
+    ``1 h 30 min`` is summed into one hit.
+    """
+    return list(_find_durations(text))
+
+
+@lru_cache(maxsize=4096)
+def _find_durations(text: str) -> tuple[Found, ...]:
+    if not _DURATION_HINT.search(text):
+        return ()
+    hits: list[Found] = []
+    for match in _DURATION_RE.finditer(text):
+        a = _value(match.group("a"))
+        b = _value(match.group("b")) if match.group("b") else None
+        if a is None or (match.group("b") and b is None):
+            continue
+        raw_unit = match.group("unit")
+        if raw_unit.lower() in {"s", "h"} and match.group("a").lower() in {"a", "an"}:
+            continue  # "a h" is no time
+        if _DEADLINE_RE.search(text[max(0, match.start() - 12):match.start()]) or re.match(
+                r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", text[match.end():], re.I):
+            continue
+        unit = _duration_unit(raw_unit)
+        factor = _factor(unit, "time")
+        first = (_factor(_duration_unit(match.group("ua")), "time") if match.group("ua")
+                 else None)
+        alts: list[float] = []
+        value = _range_from("duration", match, a, b, factor, match.group("hedge") or "",
+                            match.group("post") or "", alts, first)
+        hits.append(Found("duration", value, match.start(), match.end(),
+                          match.group(0).strip(), unit, (match.group("hedge") or "").strip(),
+                          alts))
+    for match in _HALF_RE.finditer(text):
+        whole = 1.0 if match.group("n").lower() in {"a", "an", "one"} else float(match.group("n"))
+        hits = [h for h in hits if not (match.start() <= h.start < match.end())]
+        hits.append(Found("duration", (whole + 0.5) * 3600, match.start(), match.end(),
+                          match.group(0), "h"))
+    hits = _sum_compound(text, hits)
+    for regex in (_OVERNIGHT_RE, _ON_RE):
+        for match in regex.finditer(text):
+            hits.append(Found("duration", OVERNIGHT, match.start(), match.end(), match.group(0),
+                              "overnight"))
+    hits.sort(key=lambda h: h.start)
+    return tuple(hits)
+
+
+def _sum_compound(text: str, hits: list[Found]) -> list[Found]:
+    """Merge "1 h 30 min" (two adjacent plain hits, larger unit first) into one hit."""
+    order = {"d": 3, "h": 2, "min": 1, "s": 0}
+    merged: list[Found] = []
+    for hit in hits:
+        if merged:
+            last = merged[-1]
+            between = text[last.end:hit.start].strip().lower()
+            if (between in {"", "and"} and isinstance(last.value, float)
+                    and isinstance(hit.value, float) and order[last.unit] > order[hit.unit]
+                    and not hit.hedge):
+                merged[-1] = Found("duration", last.value + hit.value, last.start, hit.end,
+                                   text[last.start:hit.end], hit.unit, last.hedge)
+                continue
+        merged.append(hit)
+    return merged
+
+
+def overnight_or_hours(hits: list[Found]) -> Found | None:
+    """The duration a clause states: explicit hours win over "overnight" ("overnight (16-18 h)")."""
+    explicit = [h for h in hits if h.unit != "overnight"]
+    if explicit and any(h.unit == "overnight" for h in hits):
+        return explicit[0]
+    return hits[0] if hits else None

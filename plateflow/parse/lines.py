@@ -1,0 +1,194 @@
+"""Lines of a protocol text: what each line is and whether it continues the one above.
+
+The first stage of reading (lines -> sentences -> clauses -> frames -> steps).  The
+patterns here recognise markup lines (markdown and reStructuredText headings,
+underlines, directives, tables, list marks, key-value lines, note labels), tell a
+heading-like line from a step, and join hard-wrapped lines (a PDF paragraph, a line that
+opens with a quantity).  :func:`plateflow.parse.segment.segment` walks the lines with them.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from plateflow.parse.verbs import clause_verb, is_verb_start
+
+_TAG = re.compile(r"^\s*<(?P<close>/?)(?P<tag>[A-Z][A-Z_]*)>\s*$")
+
+
+_BRACKET_HEADING = re.compile(r"^\s*\[\d{1,2}\]\s+\S")
+
+
+_UNDERLINE = re.compile(r"^\s*([=\-~^*#+`'\"._])\1{2,}\s*$")
+
+
+_MD_HEADING = re.compile(r"^\s{0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
+
+
+_DIRECTIVE = re.compile(r"^\s*(?:\.\.\s|:[\w-]+:)")
+
+
+_NOTE_DIRECTIVE = re.compile(r"^\s*\.\.\s+(?:note|warning|tip|important|caution|hint|attention|"
+                             r"danger|seealso|admonition|topic|sidebar|comment)\b", re.I)
+
+
+_RECIPE_HEADING = re.compile(
+    r"^\s*(?:(?:reagent\s+|buffer\s+)?recipes?|(?:buffers?|solutions?)\s+(?:and|&)\s+"
+    r"(?:buffers?|solutions?))\s*:?\s*$", re.I)
+"""A markdown part that only makes liquids: its sub-headings ("## Substrate PBS") stay in it."""
+
+
+_GENERIC_HEADING = re.compile(
+    r"^\s*(?:procedures?|protocol|steps|methods?|instructions|requires|requirements|materials|"
+    r"reagents|equipment)\s*:?\s*$", re.I)
+
+
+_QUANTITY_START = re.compile(
+    r"^\s*(?:0\.\d+|\d+[.,]\d+)\s*(?:%|[µμu]?[lL]\b|m[lLgM]\b|[µμun]g\b|mM\b|M\b|°|x\s?g\b|rpm\b|"
+    r"nm\b|min\b|h\b)")
+
+
+_QUANTITY_LINE = re.compile(
+    r"^\s*\d+(?:[.,]\d+)?\s*(?:[°º˚]\s*C\b|C\b|%|[µμu][lL]\b|m[lL]\b|[µμunp]g(?:/m[lL])?\b|mM\b|"
+    r"x\s?g\b|rpm\b|nm\b|min(?:utes?|s)?\b|h(?:ours?|rs?)?\b|sec(?:onds?)?\b)")
+"""A line that opens with a quantity ("2.5 hours ...", "37.5 C ...", "15.6 pg/mL"): in a
+hard-wrapped paragraph it is the end of the sentence above, never a step of its own."""
+
+
+_BOLD_LINE = re.compile(r"^\s*(\*\*|__)(?P<text>[^*_]{2,60}?)\1\s*:?\s*$")
+
+
+_CHECKBOX = re.compile(r"^\s*\[[ xX✓✔-]?\]\s*")
+
+
+_QUOTE_MARK = re.compile(r"^\s*(?:>\s*)+")
+
+
+_KEY_VALUE = re.compile(
+    r"^\s*(?:[-*•]\s+)?(?P<key>[A-Za-z][\w /()-]{0,24}?)\s*:\s*(?P<value>\S.*)$")
+
+
+_TABLE_SEP = re.compile(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")
+
+
+_LIST_MARK = re.compile(
+    r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
+    r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)](?=\s)|\(\d{1,3}\)|#\.(?=\s)|"
+    r"\d{1,3}(?=\s{2,}|\t)|"
+    r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|v|vi{1,3}|ix|x)[.)](?=\s)|(?:step|STEP|Step)\s*\d{1,3}\s*[.:)-]?)"
+    r"\s*"
+)
+
+
+_NOTE_LABEL = re.compile(
+    r"^\s*[*(\[]*\s*(?:note|notes|nb|n\.b\.|caution|warning|important|tip|tips|hint|summary|"
+    r"background|abstract|principle|description|disclaimer|comment|comments|remark|remarks|"
+    r"storage|safety|attention|reference|references|source|author|contributed|license|obs|"
+    r"observations?|results?|comments?)s?\b"
+    r"(?:\s+(?:on|to|for)\s+(?:step\s*)?\d{1,2})?\s*[:.)\]!-]",
+    re.I,
+)
+
+
+_CAPS_LABEL = re.compile(r"^\s*(?:NOTES?|N\.?B\.?|TIPS?|CAUTION|WARNING|IMPORTANT|HINT|REMARKS?)\s+"
+                         r"(?=[A-Z(\"'‘“])")
+"""A label in capitals with no punctuation: "NOTES This is your blank." (case matters)."""
+
+
+def _note_label(text: str) -> re.Match[str] | None:
+    """The note label that opens ``text`` ("Note:", "NB.", "NOTES This ..."), or None."""
+    return _NOTE_LABEL.match(text) or _CAPS_LABEL.match(text)
+
+
+_TERMINAL = re.compile(r"[.!?;:]\s*$")
+
+
+_JOINERS = frozenset({
+    "of", "to", "the", "a", "an", "and", "or", "with", "in", "at", "for", "per", "by", "from",
+    "into", "on", "each", "all", "then", "µl", "ul", "ml", "µl/well", "is", "are", "be",
+    "that", "this", "as", "plate", "well", "wells", "°c", "before", "after", "than", "until",
+    "within", "about", "approximately", "using", "containing", "onto", "over", "under",
+    "between", "via", "without", "while", "during", "when", "if", "where", "which", "so",
+    "but", "not", "no", "its", "their", "your", "up", "down", "off", "out",
+})
+
+
+@dataclass
+class _Line:
+    number: int
+    start: int
+    end: int
+    text: str  # without the newline
+
+
+def _lines(text: str) -> list[_Line]:
+    out = []
+    offset = 0
+    for number, chunk in enumerate(text.splitlines(keepends=True), start=1):
+        body = chunk.rstrip("\r\n")
+        out.append(_Line(number, offset, offset + len(body), body))
+        offset += len(chunk)
+    return out
+
+
+def _is_heading_like(line: str, next_line: str | None) -> bool:
+    """A short line with no sentence punctuation that is followed by a break or a list."""
+    stripped = line.strip().strip("*_#").strip()
+    if not stripped or len(stripped) > 70 or re.search(r"[.;,!?]\s*$", stripped) or \
+            _note_label(line.replace("*", "")):
+        return False
+    if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
+                 r"(?<![A-Za-z])(?:OD|A)\d{3}\b", stripped):
+        return False
+    if stripped.endswith(":") and len(stripped.split()) <= 5 and not re.search(r"\d", stripped):
+        return True  # "Coat the plate:" introduces the steps below it
+    hit = clause_verb(stripped)
+    nominal_title = hit is not None and hit.form == "nominal" and (
+        len(stripped.split()) <= 3 or (len(stripped.split()) <= 6 and not re.search(r"\d", stripped)
+                                       and (next_line is None or not next_line.strip())))
+    if hit is not None and hit.form != "passive" and hit.start < 25 and not nominal_title:
+        return False  # ("Coating antigen to microplate" above its bullets is a title)
+    if stripped.endswith(":"):
+        return True
+    words = stripped.split()
+    if len(words) <= 4 and stripped[0].isupper() and not re.search(r"\d", stripped) and \
+            next_line is not None and re.match(r"\s*(?:[A-Z0-9(\[*•-])", next_line):
+        return True  # "Coating" / "Samples and standards" above the steps they name
+    if next_line is None or not next_line.strip():
+        return stripped[0].isupper() or stripped.isupper()
+    return stripped.isupper() and len(stripped) > 3
+
+
+def _should_join(previous: str, current: str) -> bool:
+    """PDF-style wrapping: the previous line stops mid-sentence, or this one starts lower-case."""
+    prev = previous.rstrip()
+    cur = current.lstrip()
+    if not prev or not cur:
+        return False
+    if _TERMINAL.search(prev) or _note_label(cur):
+        return False  # a note never continues the step above it, whatever word ends it
+    if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
+        return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
+    last = re.sub(r"^\W+|\W+$", "", prev.split()[-1].lower())
+    if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
+            prev.count("(") > prev.count(")"):
+        return True
+    if cur[0] == "(" and not _LIST_MARK.match(cur) and len(prev) >= 30:
+        return True  # "incubate at room temperature" / "(18-25 °C) for 2 hours"
+    if cur[0] in "=)]%,;:/×" or (cur[0] in "+–" and not _LIST_MARK.match(cur)):
+        return True  # "concentration" / "= 600 pg/mL), in duplicate": no sentence starts so
+    if not cur[0].islower() and len(prev) >= 45 and (cur[0].isupper() or cur[0].isdigit()) \
+            and not _note_label(cur) and not _LIST_MARK.match(cur) \
+            and not is_verb_start(cur) and not _KEY_VALUE.match(cur) \
+            and re.match(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])", cur):
+        # a PDF line wrapped mid-sentence: "... 400 µL Wash" / "Buffer per well with ..."
+        return True
+    if not cur[0].islower() or _note_label(cur):
+        return False
+    # a lower-case line after a long one is wrapped prose; after a short one it is the next
+    # line of a terse note ("wash x3 PBST" / "blk: 200 ul ..."), unless it cannot start one
+    if len(prev) < 60 and (is_verb_start(cur) or _KEY_VALUE.match(cur)
+                           or re.match(r"^\d", cur)):
+        return False
+    return len(prev) >= 45 or not re.search(r"\d", cur)

@@ -1,0 +1,187 @@
+"""One clause of a sentence into a step: the verb, its object and the context decide.
+
+Part of the sentence reader (:class:`~plateflow.parse.sentence_reader.SentenceReader`,
+which splits a sentence into clauses and hands each here).  A clause's leading
+subordinate ("After blocking, ..."), its label ("Substrate: add ...") and its verb are
+read first; verbs whose meaning depends on their object ("use", "set", "run", "cool",
+"take", "continue") are settled here, every other verb goes to the handler of its action
+(``_do_dispense``, ``_do_wash``, ... in the other parts of the reader) or becomes a
+manual step.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import DispenseStep, TransferStep
+from plateflow.parse.clauses import _mask_parens, is_base_verb_start
+from plateflow.parse.methods_prose import passive_main, when_prefix
+from plateflow.parse.plate_start import read_start
+from plateflow.parse.quantities import (
+    find_durations,
+    find_temperatures,
+    find_volumes,
+    find_wavelengths,
+)
+from plateflow.parse.read_cycles import is_passive_read, is_reading_object
+from plateflow.parse.read_patterns import (
+    _DOWN_THE_PLATE,
+    _LABEL,
+    _LEADING_SUB,
+    _PLATE_INTO_READER,
+    _PRIOR_WORK,
+    _TUBE_RE,
+    _USE_TO,
+    _WASH_DETAIL,
+    _WASH_LABEL,
+    PLATE_RE,
+)
+from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
+from plateflow.parse.serial_dilution import NOT_SERIES_VERBS, serial_frame
+from plateflow.parse.soak import soak_of_last_wash
+from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
+from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
+
+_BARE_WAIT = re.compile(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
+                        r"down\b|briefly\b)", re.I)
+"""A cool/warm verb followed straight by its time or place: the plate, named by no one."""
+
+
+_PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibrate"})
+"""Verbs that bring a named plate to a temperature: the plate waits (else bench work)."""
+
+
+class ClauseSteps:
+    """The clause part of the sentence reader: a mixin that uses the reader's ``ctx``,
+    ``sentence``, ``text`` and the step handlers of the other parts."""
+
+    def _clause(self, clause: str, section: str) -> bool:
+        """Interpret one clause; True when it produced an instrument step."""
+        ctx = self.ctx
+        if _WASH_DETAIL.match(clause) or soak_of_last_wash(ctx, clause):
+            return False
+        prefix = ""
+        sub = _LEADING_SUB.match(clause)
+        if sub and is_base_verb_start(clause[sub.end():]):
+            prefix, clause = sub.group("prefix"), clause[sub.end():]
+        elif sub and passive_main(sub.group("prefix"), clause[sub.end():]):
+            # "After blocking, plates were washed": the step is the passive main clause
+            prefix, clause = when_prefix(sub.group("prefix")), clause[sub.end():]
+        label = _LABEL.match(clause)
+        if label and is_base_verb_start(clause[label.end():]) and not _WASH_LABEL.match(clause):
+            name = clean_phrase(label.group("label"))
+            if name and not clause_verb(label.group("label")) and not re.match(
+                    r"(?:step|part|day|stage|phase)\b", name, re.I):
+                ctx.subject = name
+            clause = clause[label.end():]
+        hit = clause_verb(clause)
+        start = read_start(clause, ctx.grid) if self.start_clauses else None
+        if start is not None and start.holds_liquid():
+            # "the plate already holds cells in 100 µL medium": the plate start ([2] lists
+            # it), no step; work done before the protocol stays listed as before
+            if hit is not None and hit.form == "passive" and _PRIOR_WORK.search(clause):
+                self._manual_clause(hit.lemma, clause[hit.end:], clause)
+            return False
+        if hit is None:
+            return self._implicit(clause, section)
+        verb = hit.lemma
+        obj = clause[hit.end:]
+        reagent_text = hit.subject if hit.form == "passive" else obj
+        if hit.form == "passive":
+            # "Next the conjugate is added": the sequence word is no part of the liquid's name
+            reagent_text = re.sub(r"^\s*(?:next|then|afterwards|finally|subsequently|now|"
+                                  r"after\s+that)\s*,?\s+", "", reagent_text, flags=re.I)
+        if hit.form == "passive" and _PRIOR_WORK.search(clause):
+            # "The cells were seeded ... the day before": work done before this protocol
+            self._manual_clause(verb, obj, clause)
+            return False
+        first_list = getattr(self, "first_list_block", None)
+        if hit.form == "passive" and re.match(r"(?:is|are)\b", clause[len(hit.subject):].strip()
+                                                   or "", re.I) \
+                and self.sentence.kind == "para" and first_list is not None \
+                and self.sentence.block < first_list:
+            # "Enzyme conjugated antibody is added to wells and ...": the principle paragraph
+            # above a numbered procedure describes the assay; the list below is the protocol
+            return False
+        full = f"{prefix} {clause}".strip()
+        pronoun = re.match(r"^\s*it\b", obj, re.I) and (
+            self.plate_dispense_here or PLATE_RE.search(self.text))
+        if verb in {"store", "set", "keep", "leave", "hold", "stand"} and ctx.plate_phase and (
+                pronoun or re.match(
+                    r"^\s*(?:the\s+(?:micro)?plates?|(?:micro)?plates?|the\s+wells)\b", obj, re.I)
+        ) and not re.search(r"\bice\b", obj, re.I) and (
+                find_durations(obj) or find_temperatures(obj)):
+            self._emit(build_incubate(full), full)
+            return True
+        if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and re.search(
+                r"\b(?:from|out\s+of)\s+(?:the\s+)?(?:wells?|rows?|columns?|[A-P]\d)", obj,
+                re.I) and re.search(r"\bdiscard", self.text, re.I):
+            # "Draw 100 µL from row F and discard it": an aspiration to waste
+            return self._do_remove("aspirate", full, obj, reagent_text, section)
+        if verb == "use":
+            purpose = _USE_TO.match(obj)
+            if purpose and is_base_verb_start(purpose.group("rest")):
+                # "Use a multichannel pipette to add 100 µL ...": the purpose is the step
+                return self._clause(purpose.group("rest"), section)
+            if any(v.per == "well" for v in find_volumes(obj)) and not _TUBE_RE.search(obj):
+                # colloquial "I use pNPP, 100 µl a well": a dispense of what is used
+                return self._do_dispense("add", full, obj, obj, section)
+            if find_wavelengths(obj) and re.search(r"wavelength|filter", obj, re.I) and not \
+                    re.search(r"reference|background|correction|blank", obj, re.I):
+                return self._do_read("read", full, obj, obj, section)  # "use a 480 nm filter"
+        if verb in {"set", "adjust"} and find_wavelengths(obj) and re.search(
+                r"reader|wavelength|filter", obj, re.I):
+            return self._do_read("read", full, obj, obj, section)  # "set the reader to 450 nm"
+        if verb in {"run", "load", "insert", "put", "place"} and _PLATE_INTO_READER.match(obj):
+            return self._do_read("read", full, obj, obj, section)  # "run the plate on a reader"
+        series = serial_frame(full, ctx.drafts) if ctx.plate_phase and verb not in \
+            NOT_SERIES_VERBS else None
+        if series is not None:
+            # "Perform a 2-fold serial dilution from row A to row G": one chained transfer
+            self._emit(series, full)
+            return True
+        if verb in {"dilute", "serially"} and ctx.plate_phase and _DOWN_THE_PLATE.search(obj):
+            # "Dilute samples down rows", "Serially dilute down the plate": in-plate series
+            last = next((d.step.reagent for d in reversed(ctx.drafts)
+                         if isinstance(d.step, DispenseStep)), "")
+            name = clean_phrase(_DOWN_THE_PLATE.split(obj)[0])
+            step = build_transfer(full, name if name and is_reagent_phrase(name) else last)
+            self._emit(step, full)
+            return True
+        if verb == "resuspend" and ctx.plate_phase and SHAKING.search(obj) and not re.search(
+                r"tubes?|vials?|flasks?|falcons?|eppendorfs?|bottles?", obj, re.I) and \
+                find_durations(obj) and not ctx.tube_context:
+            # "resuspend the beads on a plate shaker for 5 min": the plate is shaken
+            self._emit(build_shake(full, resuspend=True), full)
+            return True
+        if verb in _PLATE_WAIT_VERBS and ctx.plate_phase and (re.match(
+                r"^\s*(?:the\s+)?(?:micro)?plates?\b", obj, re.I) or (
+                _BARE_WAIT.match(obj) and find_durations(obj) and not _TUBE_RE.search(obj))) and (
+                ctx.drafts or not ctx.plate_start):  # a prepared plate's, before any step: bench
+            # "Cool plate to RT", "Cool 10 min at room temp." after plate work: the plate
+            # waits there (no vessel named: the plate is what cools)
+            return self._do_incubate("incubate", full, obj, reagent_text, section)
+        if verb in {"culture", "grow"} and ctx.plate_phase and re.search(r"\bfor\b", obj, re.I) \
+                and not _TUBE_RE.search(obj):
+            # "Culture cells for the desired exposure period": the plate waits in the incubator
+            return self._do_incubate("incubate", full, obj, reagent_text, section)
+        if is_passive_read(hit.subject, verb) if hit.form == "passive" else \
+                is_reading_object(obj, verb):
+            return self._do_read("read", full, obj, full, section)  # "readings are taken at"
+        if verb == "take" and hit.form == "subject" and re.match(r"\s*it\b", clause, re.I):
+            return self._do_take(verb, full, obj, reagent_text, section)  # "it takes 15-45 min"
+        if verb == "continue" and ctx.drafts and isinstance(ctx.drafts[-1].step, TransferStep):
+            return self._continue_serial(ctx.drafts[-1], full)  # "continue this 5 times"
+        if verb in MANUAL_VERBS or verb not in ACTIONS:
+            self._manual_clause(verb, obj, full)
+            return False
+        action = ACTIONS[verb]
+        if section == "manual_tag" or (section == "manual"
+                                       and not PLATE_RE.search(_mask_parens(full))):
+            self._manual_clause(verb, obj, full)
+            return False
+        handler = getattr(self, f"_do_{action}", None)
+        if handler is None:
+            self._manual_clause(verb, obj, full)
+            return False
+        return bool(handler(verb, full, obj, reagent_text, section))

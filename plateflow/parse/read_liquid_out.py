@@ -1,0 +1,100 @@
+"""Clauses that take liquid out of the wells into steps: remove, aspirate, discard, pour, tap.
+One part of the sentence reader (:class:`~plateflow.parse.sentence_reader.SentenceReader`).
+
+An aspiration that picks up liquid for the next dispense is no emptying; taking off a lid,
+discarding tips or tubes, and emptying tubes are no plate steps.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.parse.clauses import _mask_parens
+from plateflow.parse.pickups import is_pickup_before_dispense
+from plateflow.parse.quantities import find_volumes
+from plateflow.parse.read_patterns import (
+    _INTO_RESERVOIR,
+    _LID_WORDS,
+    _MEDIUM_FROM_CELLS,
+    _NOT_LIQUID,
+    _PICKUP,
+    _TUBE_RE,
+)
+from plateflow.parse.reagents import clean_phrase, is_generic, is_reagent_phrase
+from plateflow.parse.steps import build_remove
+
+
+class LiquidOutSteps:
+    """Clauses that empty the wells: a mixin of the sentence reader; it uses the reader's
+    ``ctx``, ``sentence``, ``pickup``, its clause helpers and ``_do_uncover``/``_do_shake``."""
+
+    def _do_remove(self, verb, clause, obj, reagent_text, section) -> bool:
+        masked = _mask_parens(obj)
+        drawn = self.pickup
+        if verb in {"discard", "dispose", "waste"} and drawn and drawn in self.text and \
+                find_volumes(drawn) and self.ctx.plate_phase:
+            # "Aspirate 100 µL from row F and discard it": what was drawn goes to waste
+            self.pickup = None
+            self._emit(build_remove(drawn), drawn)
+            return True
+        if verb in {"aspirate", "remove", "withdraw", "asp", "take", "draw"} and (
+                _PICKUP.search(masked) and not re.search(r"\bwaste\b", masked, re.I)
+                and verb not in {"take", "draw"}
+                or is_pickup_before_dispense(clause, getattr(self, "clauses", []))):
+            self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
+            self.block_pickup = (self.sentence.block, clause)
+            return False
+        if verb in {"remove", "take"} and _LID_WORDS.search(masked) and not re.search(
+                r"residual|liquid|solution|contents|fluid|supernatant", masked, re.I):
+            return self._do_uncover(verb, clause, obj, reagent_text, section)
+        if _NOT_LIQUID.search(masked) and not re.search(
+                r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen",
+                masked, re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if verb == "invert" and not re.search(r"to\s+(?:remove|discard|empty|drain)|onto|"
+                                              r"\bon\s+(?:\w+\s+)?(?:paper|towels?|tissue)|"
+                                              r"over|sink|waste|\band\s+tap", clause, re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        if verb in {"discard", "remove"} and re.match(r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj,
+                                                     re.I):
+            return False  # "... and discard (it)": the liquid just drawn, not the wells
+        if verb == "discard" and re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
+                                           r"(?:reagent|solution)", masked, re.I):
+            self._manual_clause(verb, obj, clause)
+            return False
+        early = verb in {"flick", "decant", "dump"} and not _TUBE_RE.search(masked) and \
+            not self.ctx.tube_context
+        # "Remove media from the plated cells" with a plate named: the cells grow in the wells
+        cells = bool(_MEDIUM_FROM_CELLS.search(masked)) and not _TUBE_RE.search(masked) and (
+            bool(re.search(r"\bplated\b", masked, re.I)) or self.ctx.plate_mentioned)
+        if not self._on_plate(clause) and not early and not cells:
+            self._manual_clause(verb, obj, clause)
+            return False
+        if cells:
+            self.ctx.plate_phase = True
+        if verb in {"remove", "withdraw"} and _TUBE_RE.search(masked):
+            self._manual_clause(verb, obj, clause)
+            return False
+        self._emit(build_remove(clause), clause)
+        return True
+
+    def _do_pour(self, verb, clause, obj, reagent_text, section) -> bool:
+        into_reservoir = _INTO_RESERVOIR.search(obj)
+        if re.search(r"\b(?:off|out)\b|contents|liquid|solution", obj, re.I) and not \
+                into_reservoir:
+            return self._do_remove(verb, clause, obj, reagent_text, section)
+        self._manual_clause(verb, obj, clause)
+        if into_reservoir:
+            # "Pour the working solution into a reservoir": the liquid the next step draws
+            phrase = clean_phrase(obj[:into_reservoir.start()])
+            if phrase and is_reagent_phrase(phrase) and not is_generic(phrase):
+                self.ctx.subject = phrase
+        return False
+
+    def _do_tap(self, verb, clause, obj, reagent_text, section) -> bool:
+        if re.search(r"\bout\b|\bdry\b|\bon(?:to)?\b|against|upside|invert|towel|paper|tissue|"
+                     r"blot|remove|residual", obj, re.I):
+            return self._do_remove(verb, clause, obj, reagent_text, section)
+        return self._do_shake("tap", clause, obj, reagent_text, section)

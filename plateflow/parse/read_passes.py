@@ -1,0 +1,118 @@
+"""Passes over the draft steps that settle the reads: restated reads merge, a read written
+before its incubation moves after it, a read with no mode takes the mode the text around
+it names, and reference wavelengths from conditional sentences join the nearest read.
+The passes run from :func:`plateflow.parse.reorder.finalize`.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import IncubateStep, LidStep, ReadStep
+from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.steps import read_mode
+
+
+def merge_reads(drafts: list[Draft]) -> list[Draft]:
+    """Consecutive reads where one adds nothing new ("Read plate. TMB dual read 450/650")."""
+    out: list[Draft] = []
+    for draft in drafts:
+        step = draft.step
+        if isinstance(step, ReadStep) and out and isinstance(out[-1].step, ReadStep):
+            last = out[-1].step
+            # the same read in two steps of the text is two reads: only a read that adds
+            # nothing, or one restated in the same step, merges (issue 15: nothing merged)
+            waves = (last.wavelength_nm, last.excitation_nm, last.emission_nm)
+            if last.wavelength_nm is None or step.wavelength_nm is None or (
+                    last.wavelength_nm == step.wavelength_nm and out[-1].block == draft.block):
+                if out[-1].block != draft.block and waves == (
+                        step.wavelength_nm, step.excitation_nm, step.emission_nm) and any(waves):
+                    out.append(draft)  # the same fluorescence read stated twice
+                    continue
+                if last.wavelength_nm is None:
+                    last.wavelength_nm = step.wavelength_nm
+                for ref in step.reference_nm:
+                    if ref not in last.reference_nm and ref != last.wavelength_nm:
+                        last.reference_nm.append(ref)
+                if not out[-1].mode_named and draft.mode_named:
+                    last.mode = step.mode
+                    out[-1].mode_named = True
+                last.excitation_nm = last.excitation_nm or step.excitation_nm
+                last.emission_nm = last.emission_nm or step.emission_nm
+                last.warnings = [w for w in last.warnings if not (
+                    w.startswith("no read wavelength") and last.wavelength_nm is not None)]
+                continue
+        out.append(draft)
+    return out
+
+
+def reorder_reads(drafts: list[Draft], ctx: ParseContext) -> list[Draft]:
+    """A final read written before the incubation that follows it moves after it."""
+    reads = [i for i, d in enumerate(drafts) if isinstance(d.step, ReadStep)]
+    if not reads:
+        return drafts
+    index = reads[-1]
+    after = index + 1
+    while after < len(drafts) and isinstance(drafts[after].step, IncubateStep | LidStep):
+        after += 1
+    waits = [d for d in drafts[index + 1:after] if isinstance(d.step, IncubateStep)]
+    if not waits:
+        return drafts
+    read = drafts[index]
+    read.moved = True
+    read.step.warnings.append(
+        f"moved after the incubation on line {waits[-1].span.line}: the text reads the plate "
+        "before the incubation that the readout needs")
+    ctx.warn(f"line {read.span.line}: the read was moved after the incubation written after it")
+    return drafts[:index] + drafts[index + 1:after] + [read] + drafts[after:]
+
+
+def _text_mode(text: str) -> str | None:
+    """The read mode a whole text is about: the one its words name most often."""
+    counts = {mode: len(regex.findall(text)) for mode, regex in _MODE_WORDS}
+    best = max(counts, key=counts.__getitem__)
+    return best if counts[best] else None
+
+
+_MODE_WORDS = (
+    ("fluorescence", re.compile(r"fluoresc|excitation|emission|\brfu\b", re.I)),
+    ("luminescence", re.compile(r"lumines|luminometer|\brlu\b|lucifer|glow", re.I)),
+    ("absorbance", re.compile(r"absorb|\bOD\s?\d{3}|optical\s+density|colou?rimetric", re.I)),
+)
+
+
+def infer_read_modes(drafts: list[Draft], text: str) -> None:
+    """A read that names no mode takes the mode the text around it names (luminometer ...).
+
+    With no mode word near the read ("Run plate on a plate reader"), the mode the
+    whole text is about decides ("a fluorescent nucleic acid stain").
+    """
+    for draft in drafts:
+        if isinstance(draft.step, ReadStep) and not draft.mode_named:
+            window = text[max(0, draft.span.start - 300):draft.span.end + 300]
+            mode = read_mode(window)
+            if mode is None and draft.step.wavelength_nm is None:
+                mode = _text_mode(text)
+            if mode and mode != draft.step.mode:
+                draft.step.mode = mode
+                if mode != "absorbance":
+                    draft.step.warnings = [w for w in draft.step.warnings
+                                           if not w.startswith("no read wavelength")]
+                    draft.step.wavelength_nm = None if mode == "fluorescence" else \
+                        draft.step.wavelength_nm
+
+
+def apply_pending_references(drafts: list[Draft], ctx: ParseContext) -> None:
+    """Reference wavelengths from a conditional sentence join the read nearest to it."""
+    reads = [d for d in drafts if isinstance(d.step, ReadStep) and d.step.mode == "absorbance"]
+    for references, line in ctx.pending_references:
+        if not reads:
+            return
+        read = min(reads, key=lambda d: abs(d.span.line - line))
+        added = [r for r in references if r != read.step.wavelength_nm
+                 and r not in read.step.reference_nm]
+        if added:
+            read.step.reference_nm += added
+            read.step.warnings.append(
+                f"reference {', '.join(f'{r:g}' for r in added)} nm from the conditional "
+                f"sentence on line {line}: drop it if the reader has no second filter")

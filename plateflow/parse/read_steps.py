@@ -1,0 +1,83 @@
+"""Builder of the reads: one read clause -> a read step (mode, main and reference
+wavelengths, excitation/emission, reader temperature).
+
+:func:`read_mode` is also what a read with no mode word looks for in the text around it
+(:mod:`plateflow.parse.read_passes`).  The other builders are in
+:mod:`plateflow.parse.steps`, which re-exports these.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.model.protocol import ReadStep
+from plateflow.model.quantities import resolve
+from plateflow.parse.quantities import find_wavelengths
+from plateflow.parse.reader_temperature import reader_temperature
+
+_FLUORESCENCE = re.compile(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b|"
+                           r"luminex|bio-?plex|magpix|flexmap|\bxmap\b|\bmfi\b", re.I)
+"""Bead-array analyzers (Luminex, Bio-Plex, MAGPIX) read fluorescence."""
+
+
+_LUMINESCENCE = re.compile(r"lumines|luminometer|\brlu\b|chemilumin|glow|lucifer|nanoluc", re.I)
+
+
+_ABSORBANCE = re.compile(r"absorb|abosorb|absorp|\bOD\b|optical\s+density|colou?rimetric|"
+                         r"(?<![A-Za-z])A\d{3}\b|spectrophotomet", re.I)
+
+
+_EX_EM_PAIR = re.compile(r"(?<![\d.])(\d{3})\s*(?:nm)?\s*/\s*(\d{3})\s*nm\b")
+
+
+def read_mode(text: str) -> str | None:
+    """The reader mode a text names, or None when it names none."""
+    if _FLUORESCENCE.search(text):
+        return "fluorescence"
+    if _LUMINESCENCE.search(text):
+        return "luminescence"
+    if _ABSORBANCE.search(text):
+        return "absorbance"
+    return None
+
+
+def build_read(clause: str) -> tuple[ReadStep, bool]:
+    """Measure: mode, main and reference wavelengths, excitation/emission.
+
+    Returns the step and whether the clause named its mode.
+    """
+    hits = find_wavelengths(clause)
+    mode = read_mode(clause)
+    primary = [h for h in hits if h.role == ""]
+    references = [float(resolve(h.value) or 0) for h in hits if h.role == "reference"]
+    excitation = next((h for h in hits if h.role == "excitation"), None)
+    emission = next((h for h in hits if h.role == "emission"), None)
+    if mode is None and (excitation or emission):
+        mode = "fluorescence"
+    pair = _EX_EM_PAIR.search(clause)
+    if mode == "fluorescence" and not (excitation or emission) and pair:
+        # "record fluorescence at 560/590 nm": excitation / emission
+        ex_value, em_value = float(pair.group(1)), float(pair.group(2))
+        primary = [h for h in primary if float(resolve(h.value) or 0) not in {ex_value, em_value}]
+        references = []
+    else:
+        ex_value = em_value = None
+    wavelength = primary[0].value if primary else None
+    references += [float(resolve(h.value) or 0) for h in primary[1:]]
+    if wavelength is None and references:
+        wavelength = references.pop(0)
+    main = resolve(wavelength)
+    references = [r for i, r in enumerate(references) if r != main and r not in references[:i]]
+    warnings = []
+    if mode in (None, "absorbance") and wavelength is None and not (excitation or emission):
+        warnings.append("no read wavelength stated")
+    step = ReadStep(
+        mode=mode or "absorbance",
+        wavelength_nm=wavelength if mode != "fluorescence" else None,
+        reference_nm=references if mode != "fluorescence" else [],
+        excitation_nm=float(resolve(excitation.value) or 0) if excitation else ex_value,
+        emission_nm=float(resolve(emission.value) or 0) if emission else em_value,
+        temperature_c=reader_temperature(clause),
+        warnings=warnings,
+    )
+    return step, mode is not None

@@ -1,0 +1,122 @@
+"""Sentences of a protocol text: where a block of lines splits into sentences.
+
+The second stage of reading (lines -> sentences -> clauses -> frames -> steps).  A
+:class:`Sentence` keeps its 1-based line and 0-based offsets into the source, so each
+step can point back to where it came from; :func:`_split_sentences` cuts one block at
+sentence ends, never after an abbreviation, an initial or inside a decimal, and before
+a capitalised verb glued to the sentence before it ("... overnight Add the ...").
+"""
+
+from __future__ import annotations
+
+import re
+import string
+from dataclasses import dataclass, field
+
+_ABBREVIATIONS = frozenset({
+    "e.g", "i.e", "eg", "ie", "cat", "no", "nos", "approx", "vs", "fig", "figs", "ca", "cf",
+    "dr", "inc", "ltd", "co", "st", "ref", "vol", "conc", "temp", "al", "resp", "max", "mr",
+    "ms", "prof", "dept", "univ", "lot", "cat.no", "ver", "v", "tel", "ext", "corp",
+    "min.", "sect", "sec", "approx.",
+})
+
+
+_SENTENCE_END = re.compile(
+    # (?=...): the first character of every branch, so that most letters fail at once
+    r"(?=[\"')\]*_\sA-Z])(?:"
+    r"(?<=[.!?])[\"')\]*_]*\s+(?=[\"'(\[_]*[A-Z0-9•*]|$)"
+    r"|(?<=[a-z]{2}[.!?])(?=[A-Z][a-z])"
+    r"|(?<!\s)\s+(?=(?:Note|NOTE|Notes|NOTES|Caution|CAUTION)\s*:))"
+)
+"""Where a sentence may end (also after or before emphasis: "... plate.** For each", ". _It is").
+Each run of spaces is entered only at its start (the
+look-behinds), so a long run of spaces costs one scan, not one per space."""
+
+
+_GLUED_VERB_WORDS = ("Add", "Coat", "Remove", "Wash", "Incubate", "Aspirate", "Pipette",
+                     "Dispense", "Read", "Block", "Mix", "Shake", "Seal", "Cover", "Dilute",
+                     "Prepare", "Transfer", "Discard", "Decant", "Dump", "Repeat", "Stop")
+
+
+_GLUED_VERB = re.compile(
+    rf"(?<=[a-z0-9)\]])\s+(?=(?:{'|'.join(_GLUED_VERB_WORDS)})\s+"
+    r"(?:(?:the|a|an|each|all)\b|\d))"
+)
+"""A verb in capitals that starts a glued sentence: "... overnight Add the ..." (the article
+is a whole word: "Master Mix according to" is no new sentence)."""
+
+
+@dataclass
+class Sentence:
+    """One sentence (or table row) of the source, cleaned text plus its source span."""
+
+    raw: str
+    line: int
+    start: int
+    end: int
+    block: int
+    kind: str  # "list" | "para" | "table"
+    heading: str = ""
+    cells: list[str] = field(default_factory=list)
+    note: bool = False
+    first_in_block: bool = False
+    mark: str = ""  # the list mark of its item ("1.", "-", "b)"), empty outside lists
+
+
+@dataclass
+class Segmented:
+    """The result of :func:`segment`: a title and the sentences in reading order."""
+
+    title: str
+    title_line: int | None
+    sentences: list[Sentence]
+    headings: list[tuple[int, str]]
+
+
+_WINDOW = 80
+"""Characters before a sentence end that decide whether it is an abbreviation or an initial."""
+
+
+def _trailing_word(before: str) -> str:
+    """The abbreviation candidate ending ``before``: ``"e.g"`` of ``"... e.g."``, else ''.
+
+    The longest tail of ASCII letters and dots that starts with a letter and ends with a
+    dot, without that final dot (what ``([A-Za-z][A-Za-z.]*)\\.$`` finds, in one backward scan).
+    """
+    if not before.endswith("."):
+        return ""
+    k = len(before) - 1
+    while k > 0 and (before[k - 1] == "." or before[k - 1] in string.ascii_letters):
+        k -= 1
+    while k < len(before) - 1 and before[k] == ".":
+        k += 1
+    return before[k:-1] if k < len(before) - 1 else ""
+
+
+def _split_sentences(raw: str) -> list[tuple[int, int]]:
+    """Sentence boundaries inside one block, respecting abbreviations and decimals."""
+    cuts = [0]
+    for match in _SENTENCE_END.finditer(raw):
+        position = match.start()
+        # only the word before the cut matters: look at a bounded window, never the whole
+        # prefix (re-reading the prefix for every sentence end is quadratic in the block)
+        window_start = max(0, position - _WINDOW)
+        before = raw[window_start:position].rstrip("\"')] ")
+        word = _trailing_word(before)
+        if word and word.lower().rstrip(".") in _ABBREVIATIONS:
+            continue
+        if len(before) >= 2 and before[-1] == "." and "A" <= before[-2] <= "Z" and (
+                (len(before) == 2 and window_start == 0) or
+                (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
+            continue  # an initial ("M. Fitzpatrick")
+        cuts.append(match.end() if match.end() > position else position)
+    if any(map(raw.__contains__, _GLUED_VERB_WORDS)):  # the pattern is case-sensitive
+        for match in _GLUED_VERB.finditer(raw):
+            cuts.append(match.end())
+    cuts = sorted(set(cuts))
+    bounds = []
+    for index, cut in enumerate(cuts):
+        end = cuts[index + 1] if index + 1 < len(cuts) else len(raw)
+        if end > cut:
+            bounds.append((cut, end))
+    return bounds

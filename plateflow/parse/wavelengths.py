@@ -1,0 +1,112 @@
+"""Wavelengths in protocol text (``450 nm``, ``OD450``, ``Ex/Em 485/535 nm``), in nm, with the
+role each plays (excitation, emission, reference).
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+
+from plateflow.parse.quantity_hits import Found
+
+# A cheap test that a clause may name a wavelength; the full patterns are costly.
+_WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
+
+
+# --- wavelengths ------------------------------------------------------------------------------
+
+_WL = r"\d{3}(?:\.\d+)?"
+_WL_LIST_RE = re.compile(
+    rf"(?<![\w.])(?P<list>{_WL}(?:\s*(?:nm)?\s*(?:,|/|and|or|&|\+|-|–)\s*{_WL})*)"
+    r"(?:\s*±\s*\d{1,2})?\s*"
+    r"(?:nm|nanomet(?:er|re)s?)(?![A-Za-z])"
+)
+_WL_OD_RE = re.compile(
+    r"(?<![A-Za-z])(?:(?:OD|Abs\.?)\s?|A)(?P<n>\d{3})(?!\d|\.\d)"
+    r"(?!\s*(?:[µμumn]?[lL]\b|%|[mµu]g\b))"
+)
+_ROLE_BEFORE = [
+    ("excitation", re.compile(
+        r"(?:excitation|ex\.?|λ\s?ex|exc\.?)\s*(?:wavelength)?\s*(?:at|of|=|:)?\s*$", re.I)),
+    ("emission", re.compile(
+        r"(?:emission|em\.?|λ\s?em)\s*(?:wavelength)?\s*(?:at|of|=|:)?\s*$", re.I)),
+    ("reference", re.compile(
+        r"(?:reference|ref\.?|correction|corrected|background|blank|subtract(?:ed|ing)?|minus|"
+        r"differential|second(?:ary)?\s+wavelength|dual\s+wavelength\s+of\s+\d+\s*(?:nm)?\s*and)"
+        r"[\w\s]{0,18}?(?:at|of|=|:|with|to)?\s*(?:\(|\s)*$", re.I)),
+]
+_ROLE_AFTER = re.compile(r"^\s*(?:nm)?\s*\(?\s*(?:as\s+)?(?:reference|ref\b|correction|background)",
+                         re.I)
+_BARE_REF_RE = re.compile(r"\b(?:ref(?:erence)?|correction|corr\.?)\s*(?:at\s*|:\s*|=\s*)?"
+                          r"(?P<n>\d{3})"
+                          r"(?![\d.])", re.I)
+_EXEM_RE = re.compile(r"(?:ex(?:citation)?\s*/\s*em(?:ission)?)\s*[:=]?\s*(?P<a>\d{3})\s*"
+                      r"(?:nm)?\s*/"
+                      r"\s*(?P<b>\d{3})", re.I)
+
+_BARE_ROLE_RE = re.compile(
+    r"(?<![A-Za-z])(?P<role>excitation|emission|exc|ex|em|λ\s?ex|λ\s?em)\.?\s*"
+    r"(?:wavelength\s*)?(?:at|of|=|:)?\s*(?P<n>\d{3})(?!\d|\.\d|\s*(?:[µμumn]?[lL]\b|%|[mµu]g\b|"
+    r"s\b|sec|min|h\b|°|rpm|x\b|nm\s*/))", re.I)
+"""A fluorescence wavelength with no unit, named by its role: "ex 560 / em 590",
+"excitation 544, emission 590" (a reader's settings, always in nm)."""
+
+
+def find_wavelengths(text: str) -> list[Found]:
+    """Wavelengths in nm with their role: ``450 nm``, ``A410``, ``OD450``, ``450 and 590 nm``,
+    ``450 nm, correction at 570 nm``, ``(620 nm correction)``, ``Ex/Em 485/535 nm``."""
+    return list(_find_wavelengths(text))
+
+
+@lru_cache(maxsize=4096)
+def _find_wavelengths(text: str) -> tuple[Found, ...]:
+    if not _WAVELENGTH_HINT.search(text):
+        return ()
+    hits: list[Found] = []
+    for match in _EXEM_RE.finditer(text):
+        for name, role in (("a", "excitation"), ("b", "emission")):
+            value = float(match.group(name))
+            hits.append(Found("wavelength", value, match.start(name), match.end(name),
+                              match.group(name), "nm", role=role))
+    for match in _BARE_ROLE_RE.finditer(text):
+        value = float(match.group("n"))
+        if 200 <= value <= 1000 and not any(h.start <= match.start("n") < h.end for h in hits):
+            role = "emission" if match.group("role").lower().lstrip("λ ").startswith("em") \
+                else "excitation"
+            hits.append(Found("wavelength", value, match.start("n"), match.end("n"),
+                              match.group("n"), "nm", role=role))
+    seen = {(h.start, h.end) for h in hits}
+    for match in _WL_LIST_RE.finditer(text):
+        for number in re.finditer(_WL, match.group("list")):
+            start = match.start("list") + number.start()
+            end = match.start("list") + number.end()
+            if any(s <= start < e for s, e in seen):
+                continue
+            value = float(number.group(0))
+            if 200 <= value <= 1000:
+                hits.append(Found("wavelength", value, start, end, number.group(0), "nm"))
+    for match in _WL_OD_RE.finditer(text):
+        start, end = match.start("n"), match.end("n")
+        if any(h.start <= start < h.end for h in hits):
+            continue
+        value = float(match.group("n"))
+        if 200 <= value <= 1000:
+            hits.append(Found("wavelength", value, start, end, match.group(0), "nm"))
+    for match in _BARE_REF_RE.finditer(text):
+        start, end = match.start("n"), match.end("n")
+        value = float(match.group("n"))
+        if 200 <= value <= 1000 and not any(h.start <= start < h.end for h in hits):
+            hits.append(Found("wavelength", value, start, end, match.group("n"), "nm",
+                              role="reference"))
+    hits.sort(key=lambda h: h.start)
+    for hit in hits:
+        if hit.role:
+            continue
+        before = text[max(0, hit.start - 40):hit.start]
+        for role, regex in _ROLE_BEFORE:
+            if regex.search(before):
+                hit.role = role
+                break
+        if not hit.role and _ROLE_AFTER.match(text[hit.end:hit.end + 30]):
+            hit.role = "reference"
+    return tuple(hits)
