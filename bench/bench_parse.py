@@ -4,6 +4,11 @@ Usage:
 
     python bench/bench_parse.py                       # examples/elisa_kit_manual.txt
     python bench/bench_parse.py --runs 200 --text my.txt --layout my_layout.csv
+    python bench/bench_parse.py --baseline /tmp/pf-base --rounds 6 --runs 30
+        # parse only, this checkout and another (e.g. a git archive of main), each round in
+        # its own child process, the order swapped every round (ABBA): the machine's load
+        # moves medians between rounds far more than the code does, so only a paired
+        # figure (this / baseline within each round) compares them
 
 Each run parses the text as if it were new (the parser's per-text caches are cleared
 first, so repeated identical texts do not flatter the figure) and compiles the result
@@ -14,7 +19,10 @@ process CPU time (the latter is less disturbed by other jobs on a shared machine
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -70,9 +78,22 @@ def main() -> None:
     parser.add_argument("--layout", type=Path,
                         default=REPO / "examples/elisa_kit_manual_layout.csv")
     parser.add_argument("--runs", type=int, default=100)
+    parser.add_argument("--baseline", type=Path, default=None,
+                        help="another checkout to time against, paired (parse only)")
+    parser.add_argument("--rounds", type=int, default=6, help="rounds with --baseline")
+    parser.add_argument("--parse-json", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.baseline is not None:
+        _paired(args)
+        return
 
     text = args.text.read_text(encoding="utf-8")
+    if args.parse_json:  # a child of --baseline: the parse times of this checkout's code
+        parse_protocol(text)
+        parse_protocol(text)  # warm-up
+        walls, cpus = measure(lambda: parse_protocol(text), args.runs)
+        print(json.dumps({"wall": walls, "cpu": cpus}))
+        return
     layout = read_layout(args.layout)
     platform = load_platform("bioforge")
     protocol = parse_protocol(text)  # warm-up: imports, pint registry, regex compilation
@@ -98,6 +119,34 @@ def main() -> None:
     verdict = "meets" if total[1] * 1e3 <= 20 else "misses"
     print(f"parse+compile median {total[1] * 1e3:.2f} ms wall, {total[3] * 1e3:.2f} ms CPU: "
           f"{verdict} the 20 ms target (wall)")
+
+
+def _paired(args: argparse.Namespace) -> None:
+    """Parse times of this checkout and ``--baseline``, alternating child processes."""
+    checkouts = {"this": REPO, "baseline": args.baseline.resolve()}
+    runs: dict[str, list[dict]] = {name: [] for name in checkouts}
+    for round_ in range(args.rounds):
+        order = list(checkouts) if round_ % 2 == 0 else list(reversed(checkouts))
+        for name in order:
+            env = {**os.environ, "PYTHONPATH": str(checkouts[name])}
+            done = subprocess.run(
+                [sys.executable, __file__, "--parse-json", "--runs", str(args.runs),
+                 "--text", str(args.text)], env=env, capture_output=True, text=True,
+                check=True)
+            runs[name].append(json.loads(done.stdout.splitlines()[-1]))
+    print(f"parse of {args.text.name}: {args.rounds} rounds x {args.runs} runs per checkout, "
+          f"order swapped each round; {os.cpu_count()} CPUs")
+    print(f"{'':10} {'cpu median':>11} {'best round':>11} {'wall median':>12}")
+    medians = {}
+    for name, rounds in runs.items():
+        cpu = [statistics.median(r["cpu"]) for r in rounds]
+        wall = [statistics.median(r["wall"]) for r in rounds]
+        medians[name] = cpu
+        print(f"{name:10} {statistics.median(cpu) * 1e3:8.2f} ms {min(cpu) * 1e3:8.2f} ms "
+              f"{statistics.median(wall) * 1e3:9.2f} ms")
+    ratios = [a / b for a, b in zip(medians["this"], medians["baseline"], strict=True)]
+    print(f"this / baseline, CPU, per round: "
+          f"{' '.join(f'{r:.2f}' for r in ratios)}; median {statistics.median(ratios):.3f}")
 
 
 if __name__ == "__main__":

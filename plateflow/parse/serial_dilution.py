@@ -20,6 +20,7 @@ from importlib import resources
 from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import Draft
+from plateflow.parse.gate import phrase_needles
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.wells import explicit_wells
 from plateflow.yamlio import safe_load
@@ -47,6 +48,9 @@ _COUNT = re.compile(r"\bmix\w*\b[^.;]{0,30}?\b(?P<n>\d+)\s*(?:times|x\b|cycles)|
                     r"\b(?P<m>\d+)\s*(?:times|x)\s+(?:to\s+)?mix", re.I)
 
 
+_SPACES_HYPHENS = re.compile(r"[\s-]+")
+
+
 NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remove", "aspirate"})
 """Verbs whose own handlers read a serial step ("transfer ... from row A to row B")."""
 
@@ -57,10 +61,23 @@ def _lexicon() -> dict:
         resources.files("plateflow.parse").joinpath("lexicon/serial.yaml").read_text("utf-8"))
 
 
+@cache
+def _frames() -> tuple[tuple[str, ...], re.Pattern[str]]:
+    """The frames' first words (a necessary condition) and one pattern for all frames."""
+    frames = _lexicon()["frames"]
+    pattern = re.compile(rf"(?<!\w)(?:{'|'.join(map(re.escape, frames))})(?!\w)")
+    return phrase_needles(frames), pattern
+
+
 def names_series(text: str) -> bool:
     """Whether ``text`` names a serial dilution ("2-fold serial dilution", "serially dilute")."""
-    low = re.sub(r"[\s-]+", " ", text.lower())
-    return any(re.search(rf"(?<!\w){re.escape(f)}(?!\w)", low) for f in _lexicon()["frames"])
+    low = text.lower()
+    needles, pattern = _frames()
+    # a frame's first word holds no space or hyphen, so it is in the text before the spaces
+    # and hyphens are folded: most clauses name none and skip the pattern
+    if not any(map(low.__contains__, needles)):
+        return False
+    return pattern.search(_SPACES_HYPHENS.sub(" ", low)) is not None
 
 
 def dilution_factor(text: str) -> float | None:
