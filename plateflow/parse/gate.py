@@ -65,28 +65,46 @@ class Gated:
             return True
         if any(map(low.__contains__, self.needles)):  # map: no Python frame per needle
             return True
-        return any(probe.search(low) for probe in self.probes)
+        # most gates have no probe: no generator is made for them
+        return bool(self.probes) and any(probe.search(low) for probe in self.probes)
+
+    # each method tests the length first: a short text skips the call of could_match (the
+    # gate's own cost matters, it runs hundreds of times per parse)
 
     def search(self, text: str, *args: int) -> re.Match[str] | None:
-        return self.regex.search(text, *args) if self.could_match(text) else None
+        if len(text) > _SHORT and not self.could_match(text):
+            return None
+        return self.regex.search(text, *args)
 
     def match(self, text: str, *args: int) -> re.Match[str] | None:
-        return self.regex.match(text, *args) if self.could_match(text) else None
+        if len(text) > _SHORT and not self.could_match(text):
+            return None
+        return self.regex.match(text, *args)
 
     def fullmatch(self, text: str, *args: int) -> re.Match[str] | None:
-        return self.regex.fullmatch(text, *args) if self.could_match(text) else None
+        if len(text) > _SHORT and not self.could_match(text):
+            return None
+        return self.regex.fullmatch(text, *args)
 
     def finditer(self, text: str, *args: int) -> Iterator[re.Match[str]]:
-        return self.regex.finditer(text, *args) if self.could_match(text) else iter(())
+        if len(text) > _SHORT and not self.could_match(text):
+            return iter(())
+        return self.regex.finditer(text, *args)
 
     def findall(self, text: str, *args: int) -> list:
-        return self.regex.findall(text, *args) if self.could_match(text) else []
+        if len(text) > _SHORT and not self.could_match(text):
+            return []
+        return self.regex.findall(text, *args)
 
     def sub(self, repl, text: str, count: int = 0) -> str:  # noqa: ANN001 - as re.Pattern.sub
-        return self.regex.sub(repl, text, count) if self.could_match(text) else text
+        if len(text) > _SHORT and not self.could_match(text):
+            return text
+        return self.regex.sub(repl, text, count)
 
     def split(self, text: str, maxsplit: int = 0) -> list[str]:
-        return self.regex.split(text, maxsplit) if self.could_match(text) else [text]
+        if len(text) > _SHORT and not self.could_match(text):
+            return [text]
+        return self.regex.split(text, maxsplit)
 
     @property
     def pattern(self) -> str:

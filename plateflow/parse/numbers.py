@@ -47,7 +47,9 @@ DIGITS = r"(?:\d{1,3}(?:,\d{3})+(?!\d)|\d+(?:[.,]\d+)?|\.\d+)"
 """Digits with optional thousands separators or a decimal point/comma (``1,000``, ``0,5``)."""
 
 NUMBER = (
-    rf"(?:\d+\s+\d+/\d+|\d+/\d+(?!\d)|\d*[½¼¾⅓⅔]|{DIGITS}"
+    # (?=[...]): the first characters of the digit branches, so that a letter or a space
+    # skips all four at once (the order of the branches, and so every match, is unchanged)
+    rf"(?:(?=[\d.½¼¾⅓⅔])(?:\d+\s+\d+/\d+|\d+/\d+(?!\d)|\d*[½¼¾⅓⅔]|{DIGITS})"
     rf"|(?<![A-Za-z-])(?=[zotfsenhaZOTFSENHA])(?:{_WORDS}|an|a)(?![A-Za-z]))"
 )
 """One written number: ``100``, ``1,000``, ``0.5``, ``1/2``, ``1 1/2``, ``½``, ``two``."""

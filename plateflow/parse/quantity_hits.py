@@ -39,10 +39,11 @@ class Found:
 _HEDGE = (
     # grouped by first character (the order within a group kept): a position tries one group,
     # not every hedge; hedges of different first characters never compete at one position
-    r"(?P<hedge>[~≈∼≥≤]|a(?:pprox\.?|pproximately|bout|round|t\s+least|\s+minimum\s+of|"
+    # (?=[...]): the first characters of the hedges, so that other positions skip them at once
+    r"(?P<hedge>(?=[~≈∼≥≤arcmnu<>ARCMNU])(?:[~≈∼≥≤]|a(?:pprox\.?|pproximately|bout|round|t\s+least|\s+minimum\s+of|"
     r"t\s+most|\s+maximum\s+of)|roughly|c(?:a\.|irca)|m(?:inimum\s+of|in\.\s|aximum\s+of)|"
     r"n(?:o\s+less\s+than|ot\s+less\s+than|o\s+more\s+than|ot\s+more\s+than)|>=|>|up\s+to|"
-    r"<=|<)?\s*"
+    r"<=|<))?\s*"
 )
 _SEP = r"\s*(?P<sep>-|–|—|−|~|∼|to|or)\s*"
 _LEFT = r"(?<![\w.#/:·^,])"
