@@ -30,6 +30,9 @@ _HTML = re.compile(r"</?[a-zA-Z][^>]{0,40}>")
 _INLINE_TAG = re.compile(r"</?(?:sub|sup|i|b|em|strong|small|span)>", re.I)
 """Tags inside a word ("H<sub>2</sub>SO<sub>4</sub>"): removed without a space."""
 _CAMEL_GLUE = re.compile(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2}|[A-Z]{2}))")
+_CAMEL_POINT = re.compile(r"[A-Z](?<=[a-z]{3}[A-Z])(?:[a-z]{2}|[A-Z]{2})")
+"""Whether a text has a camel point at all (a search of _CAMEL_GLUE finds one exactly when
+this finds one): it starts with its capital, so the search skips the lower-case letters."""
 _LETTER_RUN = re.compile(r"[A-Za-z]+")
 """One maximal run of letters: each character is looked at once (a pattern that looks for the
 camel point inside ``[A-Za-z]*`` retries from every letter and takes quadratic time)."""
@@ -168,13 +171,13 @@ def _split_camel(text: str, vocab: Counter[str] | None) -> str:
     """
     def split(match: re.Match) -> str:
         word = match.group(0)
-        if len(word) < 6 or not _CAMEL_GLUE.search(word):
+        if len(word) < 6 or not _CAMEL_POINT.search(word):
             return word
         if vocab is not None and vocab.get(word.lower(), 0) > 1:
             return word
         return _CAMEL_GLUE.sub(" ", word)
 
-    if not _CAMEL_GLUE.search(text):
+    if not _CAMEL_POINT.search(text):
         return text
     return _LETTER_RUN.sub(split, text)
 

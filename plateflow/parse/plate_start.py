@@ -18,6 +18,7 @@ from importlib import resources
 from plateflow.model.plate_start import PlateStart
 from plateflow.model.quantities import resolve
 from plateflow.parse.clauses import split_clauses
+from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import group_selection
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.read_patterns import PLATE_RE
@@ -175,7 +176,9 @@ def note_plate_start(ctx, text: str, line: int) -> list[str]:
     return found
 
 
-_CUE = re.compile(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold", re.I)
+_CUE = gated(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold",
+             ("cell", "coated", "blocked", "manually", "already", "contain", "hold"), re.I,
+             probes=(r"by\s+hand",))
 """Words without which no sentence states a plate start."""
 
 

@@ -28,11 +28,12 @@ from functools import cache
 from importlib import resources
 
 from plateflow.model.protocol import DispenseStep
+from plateflow.parse.gate import gated
 from plateflow.parse.quantities import find_volumes
 from plateflow.yamlio import safe_load
 
 _PAREN = re.compile(r"\([^()]*\)|\[[^\[\]]*\]")
-_NOUN = re.compile(r"\b(?:micro)?plates?\b|\bblocks?\b", re.I)
+_NOUN = gated(r"\b(?:micro)?plates?\b|\bblocks?\b", ("plate", "block"), re.I)
 _CLAUSE_EDGE = re.compile(r"[,;:.!?]\s|\b(?:and|then|while|before|after)\b", re.I)
 _WORD = re.compile(r"[A-Za-z][\w-]*|\d[\w-]*")
 _TO = re.compile(r"\b(?:to|into|onto)\b", re.I)

@@ -219,11 +219,12 @@ _ORDER_NOTE = re.compile(
     r"addition\s+of|pipetting|dispensing)\s+(?:the\s+)?(?P<what>[^.,;()]+)", re.I)
 _DOWN_THE_PLATE = re.compile(
     r"\b(?:down|across|along)\s+(?:the\s+)?(?:plate|rows?|columns?)\b", re.I)
-_MEASURED = re.compile(
+_MEASURED = gated(
     r"\b(?:absorbance|optical\s+density|OD|fluorescence|luminescence)\b[^.;]{0,40}?\b(?:was\s+|were\s+)?"
     r"(?:measured|read|recorded|determined|monitored)\b[^.;]*?\d{3}\s*nm|"
     r"\bby\s+(?:measuring|reading)\s+(?:the\s+)?(?:absorbance|optical\s+density|OD|fluorescence|"
-    r"luminescence)\b[^.;]*?\d{3}\s*nm", re.I)
+    r"luminescence)\b[^.;]*?\d{3}\s*nm", (), re.I, probes=(r"\d{3}\s*nm",))
+"""A read stated in passing; every match ends with a wavelength ("... 450 nm"), the gate."""
 _OVERVIEW_INTRO = gated(
     r"\b(?:involves?|consists?\s+of|includes?|comprises?)\b[^.]*\b(?:following\s+)?steps\s*:?\s*$",
     ("steps",), re.I)

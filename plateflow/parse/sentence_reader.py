@@ -39,6 +39,7 @@ from plateflow.parse.context import ParseContext
 from plateflow.parse.fragments import (
     one_action,
 )
+from plateflow.parse.gate import gated
 from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.light_verbs import plain_step
@@ -109,6 +110,10 @@ from plateflow.parse.word_order import (
     robot_prompt,
     verb_then_destination,
 )
+
+_RESERVOIR_WORD = gated(r"\breservoir", ("reservoir",), re.I)
+_RESERVOIR_LINE = re.compile(r"^\s*reservoir\s+(\d{1,2})\s*[:=–-]\s*(.+?)\s*$", re.I)
+"""A line of the deck layout: "Reservoir 3: TMB substrate"."""
 
 
 class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOutSteps, PlateSteps,
@@ -187,12 +192,12 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             if name and is_reagent_phrase(name):
                 ctx.volume_hints.setdefault(reagent_key(name), (float(hint.group("v")),
                                                                 sentence.line))
-        reservoir_line = re.match(r"^\s*reservoir\s+(\d{1,2})\s*[:=–-]\s*(.+?)\s*$", text, re.I)
-        if reservoir_line:
-            name = re.sub(r"\s*\((?:wash|reagent)\)\s*$", "", reservoir_line.group(2))
-            ctx.explicit_reservoirs[int(reservoir_line.group(1))] = name.strip(" .")
-            return
-        if re.search(r"\breservoir", text, re.I):
+        if _RESERVOIR_WORD.search(text):  # (a reservoir line names it too)
+            reservoir_line = _RESERVOIR_LINE.match(text)
+            if reservoir_line:
+                name = re.sub(r"\s*\((?:wash|reagent)\)\s*$", "", reservoir_line.group(2))
+                ctx.explicit_reservoirs[int(reservoir_line.group(1))] = name.strip(" .")
+                return
             for match in _RESERVOIR_ITEM.finditer(text):
                 ctx.explicit_reservoirs.setdefault(int(match.group(1)), match.group(2).strip())
         if soak_of_last_wash(ctx, text):
