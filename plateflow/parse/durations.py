@@ -41,9 +41,10 @@ _DURATION_RE = re.compile(
     rf"{_POST}",
     re.I,
 )
-_HALF_RE = re.compile(
-    r"\b(?P<n>an?|one|\d+)\s+(?:hours?\s+and\s+a\s+half|and\s+a\s+half\s+hours?)\b", re.I)
-_OVERNIGHT_RE = re.compile(r"\bover[\s-]?night\b|(?<![\w/])o/n(?![\w/])", re.I)
+_HALF_RE = gated(
+    r"\b(?P<n>an?|one|\d+)\s+(?:hours?\s+and\s+a\s+half|and\s+a\s+half\s+hours?)\b", ("half",),
+    re.I)
+_OVERNIGHT_RE = gated(r"\bover[\s-]?night\b|(?<![\w/])o/n(?![\w/])", ("over", "o/n"), re.I)
 _ON_RE = re.compile(r"(?<![A-Za-z])ON(?=\s+at\b|\s*[,.;)]|\s*$)")
 _DEADLINE_RE = re.compile(r"(?:within|after|every|before|of\s+use|prior\s+to)\s*$", re.I)
 
@@ -68,6 +69,9 @@ def find_durations(text: str) -> list[Found]:
     return list(_find_durations(text))
 
 
+_BEFORE_WORD = re.compile(r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", re.I)
+
+
 @lru_cache(maxsize=4096)
 def _find_durations(text: str) -> tuple[Found, ...]:
     if not _DURATION_HINT.search(text):
@@ -81,8 +85,8 @@ def _find_durations(text: str) -> tuple[Found, ...]:
         raw_unit = match.group("unit")
         if raw_unit.lower() in {"s", "h"} and match.group("a").lower() in {"a", "an"}:
             continue  # "a h" is no time
-        if _DEADLINE_RE.search(text[max(0, match.start() - 12):match.start()]) or re.match(
-                r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", text[match.end():], re.I):
+        if _DEADLINE_RE.search(text[max(0, match.start() - 12):match.start()]) or \
+                _BEFORE_WORD.match(text[match.end():]):
             continue
         unit = _duration_unit(raw_unit)
         factor = _factor(unit, "time")
@@ -101,6 +105,8 @@ def _find_durations(text: str) -> tuple[Found, ...]:
                           match.group(0), "h"))
     hits = _sum_compound(text, hits)
     for regex in (_OVERNIGHT_RE, _ON_RE):
+        if regex is _ON_RE and "ON" not in text:
+            continue  # (the capitals "ON" are in every match of the case-sensitive pattern)
         for match in regex.finditer(text):
             hits.append(Found("duration", OVERNIGHT, match.start(), match.end(), match.group(0),
                               "overnight"))

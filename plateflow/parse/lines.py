@@ -132,10 +132,13 @@ def _lines(text: str) -> list[_Line]:
     return out
 
 
+_SENTENCE_PUNCT_END = re.compile(r"[.;,!?]\s*$")
+
+
 def _is_heading_like(line: str, next_line: str | None) -> bool:
     """A short line with no sentence punctuation that is followed by a break or a list."""
     stripped = line.strip().strip("*_#").strip()
-    if not stripped or len(stripped) > 70 or re.search(r"[.;,!?]\s*$", stripped) or \
+    if not stripped or len(stripped) > 70 or _SENTENCE_PUNCT_END.search(stripped) or \
             _note_label(line.replace("*", "")):
         return False
     if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
@@ -160,6 +163,9 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
     return stripped.isupper() and len(stripped) > 3
 
 
+_EDGE_PUNCT = re.compile(r"^\W+|\W+$")
+
+
 def _should_join(previous: str, current: str) -> bool:
     """PDF-style wrapping: the previous line stops mid-sentence, or this one starts lower-case."""
     prev = previous.rstrip()
@@ -170,7 +176,7 @@ def _should_join(previous: str, current: str) -> bool:
         return False  # a note never continues the step above it, whatever word ends it
     if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
         return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
-    last = re.sub(r"^\W+|\W+$", "", prev.split()[-1].lower())
+    last = _EDGE_PUNCT.sub("", prev.split()[-1].lower())
     if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
             prev.count("(") > prev.count(")"):
         return True

@@ -55,6 +55,9 @@ NUMBER = (
 """One written number: ``100``, ``1,000``, ``0.5``, ``1/2``, ``1 1/2``, ``½``, ``two``."""
 
 
+_THOUSANDS = re.compile(r"\d{1,3}(?:,\d{3})+")
+
+
 def number_value(text: str) -> float:
     """The value of a number matched by :data:`NUMBER` (raises ValueError otherwise)."""
     raw = text.strip().lower()
@@ -70,7 +73,7 @@ def number_value(text: str) -> float:
         if float(bottom) == 0:
             raise ValueError(f"fraction {text!r} divides by zero")
         return whole + float(top) / float(bottom)
-    if re.fullmatch(r"\d{1,3}(?:,\d{3})+", raw):
+    if _THOUSANDS.fullmatch(raw):
         return float(raw.replace(",", ""))
     # a lone comma with other than three digits after it is a decimal comma ("0,5 ml")
     return float(raw.replace(",", "."))

@@ -51,6 +51,9 @@ _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibra
 """Verbs that bring a named plate to a temperature: the plate waits (else bench work)."""
 
 
+_IT_START = re.compile(r"^\s*it\b", re.I)
+
+
 class ClauseSteps:
     """The clause part of the sentence reader: a mixin that uses the reader's ``ctx``,
     ``sentence``, ``text`` and the step handlers of the other parts."""
@@ -104,7 +107,7 @@ class ClauseSteps:
             # above a numbered procedure describes the assay; the list below is the protocol
             return False
         full = f"{prefix} {clause}".strip()
-        pronoun = re.match(r"^\s*it\b", obj, re.I) and (
+        pronoun = _IT_START.match(obj) and (
             self.plate_dispense_here or PLATE_RE.search(self.text))
         if verb in {"store", "set", "keep", "leave", "hold", "stand"} and ctx.plate_phase and (
                 pronoun or re.match(

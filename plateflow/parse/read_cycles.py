@@ -156,10 +156,12 @@ def is_passive_read(subject: str, verb: str) -> bool:
     return verb in _PASSIVE_READ_VERBS and bool(_READING_SUBJECT.search(subject.strip(" ,")))
 
 
+_HEAD_END = re.compile(r"\s+(?:at|after|every|each|in|on|with|from|of|using)\b")
+
+
 def is_reading_object(obj: str, verb: str) -> bool:
     """ "Take OD 600 readings ...", "make fluorescence measurements ...": the object is a read."""
-    head = re.split(r"\s+(?:at|after|every|each|in|on|with|from|of|using)\b", obj.strip(),
-                    maxsplit=1)[0]
+    head = _HEAD_END.split(obj.strip(), maxsplit=1)[0]
     if verb not in _TAKE_VERBS or re.match(r"(?:not|no|never)\b", head, re.I):
         return False  # "Do not read at 405 nm" is no read at all
     return bool(_READING_SUBJECT.search(head.strip(" ,.")))

@@ -62,6 +62,15 @@ from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.wells import line_wells
 
+_FROM_LAYOUT = re.compile(r"\(from the layout\)", re.I)
+_TO_STOP = re.compile(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", re.I)
+_WITH_TAIL = re.compile(r"\b(?:with|using)\s+(.+)$", re.I)
+_PRONOUN_SOURCE = re.compile(r"^\s*(?:it|them|this)\b", re.I)
+_WELLS_PHRASE = re.compile(
+    r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
+    r"appropriate\s+|corresponding\s+|designated\s+|matching\s+)?(?:well\s+)?"
+    r"(?:wells?|lines?|rows?|columns?)|(?:the\s+)?plate", re.I)
+
 
 class LiquidSteps:
     """Clauses that move liquid in: add, coat, block, fix, stop, develop, place, transfer (the
@@ -126,7 +135,7 @@ class LiquidSteps:
             self._manual_clause(verb, obj, clause)
             return False
         source = reagent_text
-        with_match = re.search(r"\b(?:with|using)\s+(.+)$", obj, re.I)
+        with_match = _WITH_TAIL.search(obj)
         if kind in {"coat", "block", "stop"}:
             adding = re.search(r"\bby\s+adding\s+(.+)$", obj, re.I)
             if adding:
@@ -140,7 +149,7 @@ class LiquidSteps:
         if kind in {"develop", "incubate_in"}:
             inside = re.search(r"\b(?:in|with)\s+(.+)$", obj, re.I)
             source = inside.group(1) if inside else ""
-        if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
+        if kind == "dispense" and _PRONOUN_SOURCE.match(source):
             source = ""
         reagent = without_tool(clean_phrase(source))
         if kind == "coat" and reagent and names_only_labware(reagent):
@@ -166,9 +175,7 @@ class LiquidSteps:
         reservoir = _RESERVOIR.search(clause)
         if reservoir and (not reagent or re.fullmatch(r"(?:reservoir\s*|R)\d+", reagent, re.I)):
             reagent = ctx.explicit_reservoirs.get(int(reservoir.group(1)), "")
-        if re.fullmatch(r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
-                        r"appropriate\s+|corresponding\s+|designated\s+|matching\s+)?(?:well\s+)?"
-                        r"(?:wells?|lines?|rows?|columns?)|(?:the\s+)?plate", reagent, re.I):
+        if _WELLS_PHRASE.fullmatch(reagent):
             reagent = ""  # "fill the respective well lines": the wells, not a liquid
         if reagent and not is_reagent_phrase(reagent):
             reagent = ""  # a clause leftover ("well.", "before.") names no liquid
@@ -182,7 +189,7 @@ class LiquidSteps:
                 reagent = "stop solution"
             elif kind == "coat":
                 reagent = "coating solution"
-        if re.search(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", clause, re.I):
+        if _TO_STOP.search(clause):
             kind = "stop" if kind == "dispense" else kind
         if kind == "dispense" and _STOP_REAGENT.search(reagent) and "stop" not in reagent.lower():
             kind = "stop"  # an acid or base added after the substrate stops the reaction
@@ -200,7 +207,7 @@ class LiquidSteps:
             step.warnings.append("the blocking liquid is not named; loading 'blocking buffer'")
         if reservoir and not step.from_layout:
             step.reservoir = int(reservoir.group(1))
-        if re.search(r"\(from the layout\)", clause, re.I) and not step.from_layout:
+        if _FROM_LAYOUT.search(clause) and not step.from_layout:
             step.from_layout = True
             step.target = "sample_like"
         self._emit(step, clause, restated=not find_volumes(clause))

@@ -40,6 +40,12 @@ from plateflow.parse.steps import (
     build_incubate,
 )
 
+_STRENGTH_LEAD = re.compile(r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?")
+_MANNER_WORDS = re.compile(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", re.I)
+_NOT_A_LIQUID = re.compile(
+    r"^(?:\d|the\s+plate|plates?$|wells?$|all\b|reagents?$|kit\b|plus\b|and\b|or\b|"
+    r"with\b|of\b|for\b|to\b|per\b|extra\b)", re.I)
+
 
 class NoteSteps:
     """Sentences that are not plate work: overviews, released headings, order notes, conditional
@@ -123,14 +129,10 @@ class NoteSteps:
         if verb in {"dilute", "prepare", "reconstitute", "make", "thaw", "mix", "dissolve",
                     "combine", "warm", "equilibrate", "bring"}:
             # "Dissolve/dilute X", "Dilute 7.5% BSA to 1%": the liquid without verb or strength
-            phrase = clean_phrase(re.sub(
-                r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?", "", obj))
-            phrase = re.sub(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", "", phrase,
-                            flags=re.I).strip(" ,")
-            if phrase and is_reagent_phrase(phrase) and not is_generic(phrase) and not re.match(
-                    r"^(?:\d|the\s+plate|plates?$|wells?$|all\b|reagents?$|kit\b|plus\b|and\b|or\b|"
-                    r"with\b|of\b|for\b|to\b|per\b|extra\b)", phrase, re.I) and \
-                    "%" not in phrase[:3]:
+            phrase = clean_phrase(_STRENGTH_LEAD.sub("", obj))
+            phrase = _MANNER_WORDS.sub("", phrase).strip(" ,")
+            if phrase and is_reagent_phrase(phrase) and not is_generic(phrase) and \
+                    not _NOT_A_LIQUID.match(phrase) and "%" not in phrase[:3]:
                 ctx.subject = phrase
 
     def _add_manual(self, text: str) -> None:

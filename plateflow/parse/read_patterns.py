@@ -324,13 +324,16 @@ _PLATE_SETUP = gated(r"\bstrips?\b|\bpouch\b|plate\s+holder|plate\s+layout|plate
                      ("strip", "pouch", "holder", "layout", "map", "assign", "frame", "desiccant"))
 
 
+_SERIES_WORDS = re.compile(r"serial|curve|calibra")
+
+
 def _manual_section(text: str, verb: str) -> str:
     low = text.lower()
     if "reservoir" in low or "trough" in low:
         return "reservoir loading"
     if _PLATE_SETUP.search(low):
         return "plate setup"
-    if SAMPLE_WORDS.search(low) or re.search(r"serial|curve|calibra", low):
+    if SAMPLE_WORDS.search(low) or _SERIES_WORDS.search(low):
         return "standard and sample preparation"
     if verb in {"dilute", "prepare", "reconstitute", "make", "thaw", "bring", "equilibrate",
                 "warm", "dissolve", "combine", "mix", "vortex", "label", "aliquot", "add",

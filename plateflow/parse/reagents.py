@@ -139,6 +139,15 @@ _TRAILING_CONJUNCTION = gated(r"\s+(?:and|or|&)$", ("and", "or", "&"), re.I)
 _LIST_ARTICLE = gated(r"(,\s*|\s(?:and|or)\s+)(?:the|a|an|all)\s+", (",", "and", "or"), re.I)
 
 
+_LEAD_OF = re.compile(r"^\s*of\s+", re.I)
+_COUNTED_NOUN = re.compile(r"^\d{1,3}\s+(?=[A-Za-z]+s\b)")
+_LEAD_OF_EACH_THE = re.compile(r"^(?:of|each|the)\s+", re.I)
+_QUOTED = re.compile(r"^\s*[\"']([^\"']{2,60})[\"']")
+_ADVERB_ONLY = re.compile(r"(?:\s+\w+ly)?", re.I)
+_PARTICIPLE_NAME = re.compile(r"\s+(?:diluted|prepared|made|freshly)\b", re.I)
+_LEAD_OF_EACH = re.compile(r"^\s*(?:of|each)\s+", re.I)
+
+
 @short_text_cache()
 def clean_phrase(text: str) -> str:
     """A reagent phrase without leading volumes, determiners, concentrations or tails."""
@@ -152,18 +161,18 @@ def clean_phrase(text: str) -> str:
             tail = _PER_WELL_TAIL.match(masked)
             if tail:
                 masked = masked[tail.end():]
-            masked = re.sub(r"^\s*(?:of|each)\s+", "", masked, flags=re.I)
+            masked = _LEAD_OF_EACH.sub("", masked)
         masked = _LEAD_NOISE.sub("", masked)
         masked = _DETERMINERS.sub("", masked.lstrip())
         masked = _CONCENTRATION.sub("", masked)
-        masked = re.sub(r"^\s*of\s+", "", masked, flags=re.I)
-    quoted = re.match(r"^\s*[\"']([^\"']{2,60})[\"']", masked)
+        masked = _LEAD_OF.sub("", masked)
+    quoted = _QUOTED.match(masked)
     if quoted:
         masked = quoted.group(1)
     padded = " " + masked
     cut = _CUT.search(padded)
-    while cut and re.fullmatch(r"(?:\s+\w+ly)?", padded[:cut.start()], re.I) and re.match(
-            r"\s+(?:diluted|prepared|made|freshly)\b", cut.group(0), re.I):
+    while cut and _ADVERB_ONLY.fullmatch(padded[:cut.start()]) and \
+            _PARTICIPLE_NAME.match(cut.group(0)):
         # "the (serially) diluted protein": the participle opens the name, it cuts no tail
         cut = _CUT.search(padded, cut.end())
     if cut:
@@ -188,8 +197,8 @@ def clean_phrase(text: str) -> str:
         phrase = re.sub(r"\s+,", ",", phrase)
     phrase = phrase.strip(" ,.;:-\"'")
     phrase = _TRAILING_CONJUNCTION.sub("", phrase)
-    phrase = re.sub(r"^(?:of|each|the)\s+", "", phrase, flags=re.I)
-    phrase = re.sub(r"^\d{1,3}\s+(?=[A-Za-z]+s\b)", "", phrase)  # "6 standards", "40 samples"
+    phrase = _LEAD_OF_EACH_THE.sub("", phrase)
+    phrase = _COUNTED_NOUN.sub("", phrase)  # "6 standards", "40 samples"
     phrase = _LIST_ARTICLE.sub(r"\1", phrase)
     if len(phrase) > 80:
         phrase = phrase[:80].rsplit(" ", 1)[0]
@@ -234,15 +243,24 @@ _DECORATION = re.compile(
     r"\s*\((?:stop\s+solution|blanks?|standards?|samples?|controls?|1x|working)\)\s*$", re.I)
 
 
+_PLURAL_LOOKALIKE = re.compile(r"(?:ss|us|is|os)$")
+
+
 def _singular(word: str) -> str:
     """ "buffers" -> "buffer", "antibodies" -> "antibody"; acronyms ("PBS", "TBS") stay."""
-    if len(word) < 4 or not word.isalpha() or re.search(r"(?:ss|us|is|os)$", word):
+    if len(word) < 4 or not word.isalpha() or _PLURAL_LOOKALIKE.search(word):
         return word
     if word.endswith("ies"):
         return word[:-3] + "y"
     if word.endswith("s") and re.search(r"[aeiouy]", word[:-1]):
         return word[:-1]
     return word
+
+
+_COUNT_X = re.compile(r"\d+x")
+_ALNUM = re.compile(r"[A-Za-z0-9]")
+_ACRONYM = re.compile(r"\(\s*([A-Z][A-Z0-9-]{1,8})\s*\)")
+_KEY_TOKEN = re.compile(r"[a-z0-9%+/.-]+")
 
 
 @short_text_cache()
@@ -253,14 +271,14 @@ def reagent_key(name: str) -> str:
     decoration in parentheses ("(stop solution)", "(blanks)") do not make another liquid.
     """
     core = _DECORATION.sub("", name.strip())
-    acronym = re.search(r"\(\s*([A-Z][A-Z0-9-]{1,8})\s*\)", core)
+    acronym = _ACRONYM.search(core)
     if acronym:
         return acronym.group(1).lower()  # "PBS with 0.1 % Tween 20 (PBST)" is PBST
     bare = _COMPOSITION.sub(" ", core)
-    if re.search(r"[A-Za-z0-9]", bare):
+    if _ALNUM.search(bare):
         core = bare  # "PBS-T (0.05% Tween in PBS)" and "PBS-T" are one liquid
-    words = re.findall(r"[a-z0-9%+/.-]+", core.lower())
-    kept = [_singular(w) for w in words if w not in _KEY_DROP and not re.fullmatch(r"\d+x", w)]
+    words = _KEY_TOKEN.findall(core.lower())
+    kept = [_singular(w) for w in words if w not in _KEY_DROP and not _COUNT_X.fullmatch(w)]
     return " ".join(kept) or " ".join(words)
 
 
@@ -321,13 +339,16 @@ _NOT_A_NAME = frozenset({
 })
 
 
+_NAME_WORD = re.compile(r"[A-Za-z][A-Za-z0-9+/-]*")
+
+
 def is_reagent_phrase(phrase: str) -> bool:
     """True for a phrase that can name a liquid ("TMB", "wash buffer", "QC1").
 
     Clause leftovers such as "well.", "before.", "but 5 cycles", "repeating process"
     or "even" are not names: they would take a reservoir position of their own.
     """
-    words = re.findall(r"[A-Za-z][A-Za-z0-9+/-]*", phrase)
+    words = _NAME_WORD.findall(phrase)
     content = [w for w in words if w.lower() not in _NOT_A_NAME and len(w) >= 2]
     if not content:
         return False
@@ -340,9 +361,12 @@ GENERIC_HEADS = frozenset({
 })
 
 
+_LOWER_WORD = re.compile(r"[a-z]+")
+
+
 def is_generic(phrase: str) -> bool:
     """True for back-references like "diluted antibody", "the solution", "it"."""
-    words = [w for w in re.findall(r"[a-z]+", phrase.lower())
+    words = [w for w in _LOWER_WORD.findall(phrase.lower())
              if w not in {"diluted", "the", "prepared", "mixed", "this", "of", "above"}]
     return not words or (len(words) == 1 and words[0] in GENERIC_HEADS)
 

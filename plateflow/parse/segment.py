@@ -42,6 +42,13 @@ from plateflow.parse.lines import (
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
 from plateflow.parse.verbs import is_verb_start
 
+_ALNUM = re.compile(r"[A-Za-z0-9]")
+_UNDERLINE_CHARS = frozenset("=-~^*#+`'\"._")
+"""The characters an underline (_UNDERLINE) is made of."""
+_INLINE_TAG = re.compile(r"<[^>]{0,80}>")
+_CAPS_ITEM = re.compile(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}")
+_LETTERED_HEADING = re.compile(r"\s*[A-H][.)]\s+[A-Za-z][\w /&-]{0,40}")
+
 
 def segment(text: str) -> Segmented:
     """Split ``text`` into sentences with spans; find its title and section headings."""
@@ -89,16 +96,18 @@ def segment(text: str) -> Segmented:
         if not body.strip():
             close()
             continue
-        if _NOTE_DIRECTIVE.match(body):
+        # each markup pattern below needs a character most lines lack: a test of that
+        # character first (a line costs a few C searches, not a dozen pattern calls)
+        if ".." in body and _NOTE_DIRECTIVE.match(body):
             close()
             skipping_directive = True
             continue
-        quote = _QUOTE_MARK.match(body)
+        quote = _QUOTE_MARK.match(body) if ">" in body else None
         if quote and quote.end() < len(body):
             # "> **Tip:** ..." is a quoted remark: keep its text, drop the marker
             line = _Line(line.number, line.start + quote.end(), line.end, body[quote.end():])
             body = line.text
-        tagged = _TAG.match(body)
+        tagged = _TAG.match(body) if "<" in body else None
         if tagged:
             close()
             tag = "" if tagged.group("close") else tagged.group("tag")
@@ -111,14 +120,15 @@ def segment(text: str) -> Segmented:
             seen_text = True
             close()
             continue
-        if _BRACKET_HEADING.match(body) and not _LIST_MARK.match(body):
+        if "[" in body and _BRACKET_HEADING.match(body) and not _LIST_MARK.match(body):
             close()
             set_heading(body.strip())
             continue
-        if _UNDERLINE.match(body):
+        if body.lstrip()[:1] in _UNDERLINE_CHARS and _UNDERLINE.match(body):
             close()
             continue
-        underlined = following is not None and _UNDERLINE.match(following) and \
+        underlined = following is not None and following.lstrip()[:1] in _UNDERLINE_CHARS \
+            and _UNDERLINE.match(following) and \
             following.strip()[0] in "=-~^#*+"
         if underlined and len(body.strip()) <= 120 and "|" not in body:
             set_heading(body.strip().strip("*_"))
@@ -126,7 +136,7 @@ def segment(text: str) -> Segmented:
                 title, title_line = heading, line.number
             close()
             continue
-        md = _MD_HEADING.match(body)
+        md = _MD_HEADING.match(body) if "#" in body else None
         if md:
             text_, level = md.group(2).strip("*_ "), len(md.group(1))
             if recipe_level and level > recipe_level:
@@ -138,7 +148,7 @@ def segment(text: str) -> Segmented:
                 title, title_line = heading, line.number
             close()
             continue
-        if _DIRECTIVE.match(body):
+        if (".." in body or ":" in body) and _DIRECTIVE.match(body):
             close()
             continue
         if body.count("|") >= 2:
@@ -149,7 +159,7 @@ def segment(text: str) -> Segmented:
             blocks.append(("table", [(line.start, line.end)], heading, cells))
             seen_text = True
             continue
-        bold = _BOLD_LINE.match(body)
+        bold = _BOLD_LINE.match(body) if "**" in body or "__" in body else None
         if bold and len(bold.group("text").split()) <= 6 and not re.search(r"\d", body) and (
                 following is None or not following.strip() or index == 0
                 or not lines[index - 1].text.strip()):
@@ -160,16 +170,16 @@ def segment(text: str) -> Segmented:
         if mark and (_QUANTITY_START.match(body) or _QUANTITY_LINE.match(body)):
             mark = None  # "0.1 % Tween 20 (PBST)." continues a sentence, it is no item "0.1"
         item = body[mark.end():].strip() if mark else ""
-        item_bold = _BOLD_LINE.match(re.sub(r"<[^>]{0,80}>", "", item)) if mark else None
+        item_bold = _BOLD_LINE.match(_INLINE_TAG.sub("", item)) if mark else None
         if item_bold and len(item_bold.group("text").split()) <= 6 and not re.search(
                 r"\d", item_bold.group("text")):
             close()  # "3. <a name=...></a> **Protocol**": a numbered section title
             set_heading(item_bold.group("text").strip())
             continue
-        if mark and ((re.fullmatch(r"\s*[A-H][.)]\s+[A-Za-z][\w /&-]{0,40}", body)
+        if mark and ((_LETTERED_HEADING.fullmatch(body)
                       and following is not None and following.strip()
                       and not re.search(r"[.;:]$", body))
-                     or (re.fullmatch(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}", item)
+                     or (_CAPS_ITEM.fullmatch(item)
                          and not is_verb_start(item.lower()))):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())
@@ -238,7 +248,7 @@ def segment(text: str) -> Segmented:
             piece = raw[piece_start:piece_end]
             lead = len(piece) - len(piece.lstrip())
             piece = piece.strip()
-            if not piece or not re.search(r"[A-Za-z0-9]", piece):
+            if not piece or not _ALNUM.search(piece):
                 continue
             absolute = begin + piece_start + lead
             number = bisect.bisect_right(starts, absolute)

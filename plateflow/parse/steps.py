@@ -47,6 +47,9 @@ WELL_VOLUME_LIMIT_UL = 1000.0
 """Volumes above this cannot be per-well volumes of a microplate (they are per plate/tube)."""
 
 
+_PER_WELL_WORDS = re.compile(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b", re.I)
+
+
 def _volume(clause: str, hits: list[Found] | None = None) -> Found | None:
     """The per-well volume of a clause: one marked per well first, else the first plausible."""
     hits = find_volumes(clause) if hits is None else hits
@@ -55,7 +58,7 @@ def _volume(clause: str, hits: list[Found] | None = None) -> Found | None:
     per_well = [h for h in plausible if h.per == "well"]
     if per_well:
         return per_well[0]
-    if plausible and re.search(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b", clause, re.I):
+    if plausible and _PER_WELL_WORDS.search(clause):
         return plausible[0]
     if plausible:
         return plausible[0]

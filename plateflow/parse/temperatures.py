@@ -139,9 +139,12 @@ def _find_temperatures(text: str, bare_at: bool = False) -> tuple[Found, ...]:
     return tuple(hits)
 
 
+_RT_FOLLOW = re.compile(r"\s*[(,]?\s*")
+
+
 def _explicit_rt_range(text: str, end: int, hits: list[Found]) -> tuple[Range, int] | None:
     """``room temperature (18-25 °C)``: the written range, labelled room temperature."""
-    follow = re.match(r"\s*[(,]?\s*", text[end:])
+    follow = _RT_FOLLOW.match(text[end:])
     if follow is None:
         return None
     start = end + follow.end()
