@@ -19,10 +19,11 @@ from functools import cache
 from importlib import resources
 
 from plateflow.model.selection import WellSelection
+from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
-_PAREN = re.compile(r"\([^()]*\)")
-_SAMPLE_LIKE = re.compile(r"\b(?:standards?|samples?|calibra\w*|controls?|specimens?|"
+_PAREN = lazy_re(r"\([^()]*\)")
+_SAMPLE_LIKE = lazy_re(r"\b(?:standards?|samples?|calibra\w*|controls?|specimens?|"
                           r"unknowns?|blanks?|qcs?)\b", re.I)
 
 
@@ -38,7 +39,7 @@ def _words() -> tuple[re.Pattern[str], dict[str, str]]:
     return buffer_like, roles
 
 
-_LIST = re.compile(r"(?P<list>(?:[\w-]+(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|"
+_LIST = lazy_re(r"(?P<list>(?:[\w-]+(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|"
                    r"\s+))*?[\w-]+)\s+wells?\b", re.I)
 
 

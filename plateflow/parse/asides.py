@@ -12,7 +12,9 @@ from __future__ import annotations
 
 import re
 
-_LEADING_NOTES = re.compile(
+from plateflow.parse.lazy import lazy_re
+
+_LEADING_NOTES = lazy_re(
     r"(?m)^(?P<lead>[ \t]*(?:(?:\d{1,3}|[a-zA-Z])[.)][ \t]+|[-*•][ \t]+)?)"
     r"(?P<notes>(?:[(\[][ \t]*(?:notes?|nb|n\.b\.|caution|important|tip|hint|warning|"
     r"attention|remark)\b[^()\[\]\n]*[)\]][ \t]*)+)"

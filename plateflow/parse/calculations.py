@@ -6,8 +6,9 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.clauses import _mask_parens, is_base_verb_start
+from plateflow.parse.lazy import lazy_re
 
-_ARITHMETIC = re.compile(
+_ARITHMETIC = lazy_re(
     r"(?:\d|\)|(?<=\d)\s?[µμumn]?[lLgM])\s*[*×÷+]\s*[\d(]|\)\s*/\s*[\d(]|\d\s*/\s*\(")
 """An operator between numbers or brackets ("1.5 * 15", "(…) / 918"); a plain "1/100" or
 "x5" is a dilution or a count, not arithmetic."""

@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.verbs import (
     ACTIONS,
@@ -17,15 +18,15 @@ from plateflow.parse.verbs import (
 )
 
 NOMINALS_WORDS = frozenset(NOMINALS)
-_SPLIT = re.compile(
+_SPLIT = lazy_re(
     # (?=[\s;,?]): every branch starts with one of these, so a letter fails at once
     r"(?=[\s;,?])(?:"
     r"\s*;\s*|\s*,\s*(?:and\s+then\s+|and\s+|then\s+|&\s+)?|\s+(?:and\s+then|and|then|&|"
     r"followed\s+by)\s+|(?<=['\"])\s+|\s+(?=[A-Z][a-z]+\s+(?:the|all|each|plate|wells)\b)|"
     r"\s+-\s+|\?\s+(?:no\s*)?[-,]?\s*)"
 )
-_COLON_LIST = re.compile(r"^(?P<head>[^:]{4,120}?)\s*:\s+(?P<items>[^:]+)$")
-_LIST_ITEM = re.compile(
+_COLON_LIST = lazy_re(r"^(?P<head>[^:]{4,120}?)\s*:\s+(?P<items>[^:]+)$")
+_LIST_ITEM = lazy_re(
     r"^\s*(?:and\s+)?(?P<liquid>[^,;]+?)\s+(?:in|into|to)\s+(?P<dest>(?:the\s+|all\s+|each\s+)?"
     r"[^,;]*?wells?\b[^,;]*)$", re.I)
 
@@ -53,7 +54,7 @@ def _colon_list(text: str) -> list[str] | None:
     return pieces if len(pieces) >= 2 else None
 
 
-_FRONTED_CONTEXT = re.compile(r"^(?P<head>[^:;]{8,200}?)\s*:\s+(?P<tail>\S.*)$", re.S)
+_FRONTED_CONTEXT = lazy_re(r"^(?P<head>[^:;]{8,200}?)\s*:\s+(?P<tail>\S.*)$", re.S)
 
 
 def fronted_context(text: str) -> tuple[str, str] | None:
@@ -120,7 +121,7 @@ def _fold_wash_details(clauses: list[str]) -> list[str]:
     return [wash if i == target else c for i, c in enumerate(clauses) if i not in extras]
 
 
-_BRACKETED = re.compile(r"\([^()]*\)|\[[^\[\]]*\]")
+_BRACKETED = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
 
 
 def _blank(match: re.Match[str]) -> str:
@@ -139,7 +140,7 @@ def _mask_parens(text: str) -> str:
     return text
 
 
-_WORDS = re.compile(r"[A-Za-z][A-Za-z'-]*")
+_WORDS = lazy_re(r"[A-Za-z][A-Za-z'-]*")
 
 
 def is_base_verb_start(text: str) -> bool:
@@ -205,23 +206,23 @@ def split_clauses(sentence: str) -> list[str]:
 
 
 _PARTICIPLE = r"(?:[a-z]+ed|read|left|kept|shaken|spun|run|put|set|taken|given)\b"
-_GERUND = re.compile(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
-_THIRD_PERSON = re.compile(r"\s*(?:and\s+)?([a-z]+s)\b")
-_THEN_AND = re.compile(r"\b(?:then|and)\b", re.I)
-_VOLUME_NEXT = re.compile(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
-_TRAILING_AND = re.compile(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$")
-_QUOTED = re.compile(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")
-_OWN_PASSIVE = re.compile(
+_GERUND = lazy_re(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
+_THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
+_THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
+_VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
+_TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$")
+_QUOTED = lazy_re(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")
+_OWN_PASSIVE = lazy_re(
     r"\s*(?:(?:the|this|that|these|those|each|all)\s+)?(?:[\w%-]+\s+){0,5}?(?:is|are|was|were)"
     rf"\s+(?:then\s+|also\s+|subsequently\s+|again\s+)?{_PARTICIPLE}", re.I)
 """A clause with its own subject and passive verb: 'the mixture is incubated at 37 °C',
 'non-specific sites were blocked with 1% BSA' (a methods section's past tense)."""
-_PASSIVE_BEFORE = re.compile(rf"\b(?:is|are|was|were)\s+(?:\w+\s+)?{_PARTICIPLE}", re.I)
+_PASSIVE_BEFORE = lazy_re(rf"\b(?:is|are|was|were)\s+(?:\w+\s+)?{_PARTICIPLE}", re.I)
 """The clause before 'and' is passive too: 'plates were washed ... and sites were blocked'."""
-_RELATIVE_VERB = re.compile(r"\b(?:that|which|who)\s+(?:\w+ly\s+)?[a-z]+s\b", re.I)
+_RELATIVE_VERB = lazy_re(r"\b(?:that|which|who)\s+(?:\w+ly\s+)?[a-z]+s\b", re.I)
 """A relative clause with a verb in its -s form: what follows 'and' with one continues it."""
 
-_GAPPED = re.compile(
+_GAPPED = lazy_re(
     r"\s+and\s+(?P<rest>(?:the\s+)?(?:appropriate|required|corresponding|respective|indicated)\s+"
     r"(?:amounts?|volumes?)\s+of\s+)", re.I)
 """The verb left out of a second object: "add 1 uL of sample to the sample wells and the

@@ -15,57 +15,58 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.gate import folded, gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
-_MD_LINK = re.compile(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
+_MD_LINK = lazy_re(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
 """A markdown link, its text kept; both parts bounded so that unclosed ones stay linear."""
-_RST_LINK = re.compile(r"`([^`<]*?)\s*<[^>`]{0,300}>`_{1,2}")
-_URL = re.compile(r"https?://\S+|www\.\S+")
-_EMPHASIS = re.compile(r"(\*\*|__|\*|`{1,3})(?=\S)(.{1,120}?)(?<=\S)\1")
+_RST_LINK = lazy_re(r"`([^`<]*?)\s*<[^>`]{0,300}>`_{1,2}")
+_URL = lazy_re(r"https?://\S+|www\.\S+")
+_EMPHASIS = lazy_re(r"(\*\*|__|\*|`{1,3})(?=\S)(.{1,120}?)(?<=\S)\1")
 """Markdown emphasis. Its span is bounded: unbounded, a line of '*' after spaces made every
 star scan to the end of the line (quadratic)."""
-_UNDERSCORE = re.compile(r"(?<![\w_])_(?=\S)([^_]+?)(?<=\S)_(?![\w_])")
-_STRAY_MARK = re.compile(r"(?<![\w*])\*+|\*+(?![\w*])|`+")
-_HTML = re.compile(r"</?[a-zA-Z][^>]{0,40}>")
-_INLINE_TAG = re.compile(r"</?(?:sub|sup|i|b|em|strong|small|span)>", re.I)
+_UNDERSCORE = lazy_re(r"(?<![\w_])_(?=\S)([^_]+?)(?<=\S)_(?![\w_])")
+_STRAY_MARK = lazy_re(r"(?<![\w*])\*+|\*+(?![\w*])|`+")
+_HTML = lazy_re(r"</?[a-zA-Z][^>]{0,40}>")
+_INLINE_TAG = lazy_re(r"</?(?:sub|sup|i|b|em|strong|small|span)>", re.I)
 """Tags inside a word ("H<sub>2</sub>SO<sub>4</sub>"): removed without a space."""
-_CAMEL_GLUE = re.compile(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2}|[A-Z]{2}))")
-_CAMEL_POINT = re.compile(r"[A-Z](?<=[a-z]{3}[A-Z])(?:[a-z]{2}|[A-Z]{2})")
+_CAMEL_GLUE = lazy_re(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2}|[A-Z]{2}))")
+_CAMEL_POINT = lazy_re(r"[A-Z](?<=[a-z]{3}[A-Z])(?:[a-z]{2}|[A-Z]{2})")
 """Whether a text has a camel point at all (a search of _CAMEL_GLUE finds one exactly when
 this finds one): it starts with its capital, so the search skips the lower-case letters."""
-_LETTER_RUN = re.compile(r"[A-Za-z]+")
+_LETTER_RUN = lazy_re(r"[A-Za-z]+")
 """One maximal run of letters: each character is looked at once (a pattern that looks for the
 camel point inside ``[A-Za-z]*`` retries from every letter and takes quadratic time)."""
-_RST_MATH = re.compile(r":math:`([^`]*)`(?:\\ )?")
+_RST_MATH = lazy_re(r":math:`([^`]*)`(?:\\ )?")
 _MATH_SYMBOLS = {"\\mu": "µ", "^{\\circ}": "°", "\\circ": "°", "^\\circ": "°", "\\times": "x",
                  "\\pm": "±", "\\le": "≤", "\\ge": "≥", "\\degree": "°"}
-_LIGATURE_GAP = re.compile(r"(?<![A-Za-z])(f[il]|ff[il]?)\s(?=[a-z]{2,})")
+_LIGATURE_GAP = lazy_re(r"(?<![A-Za-z])(f[il]|ff[il]?)\s(?=[a-z]{2,})")
 """PDF text splits words at a lost fi/fl ligature: "fi nal volume", "fl uorometer"."""
-_OCR_MICRO = re.compile(r"(?<=\d)\s?[\^|](?=[lL]\b)")
-_LOST_MICRO = re.compile(r"(?<=\d)[ \t\u00a0]{2,}(?=[lL](?![A-Za-z]))")
+_OCR_MICRO = lazy_re(r"(?<=\d)\s?[\^|](?=[lL]\b)")
+_LOST_MICRO = lazy_re(r"(?<=\d)[ \t\u00a0]{2,}(?=[lL](?![A-Za-z]))")
 _DIGIT_GLUE = gated(
     r"(?<=\d[xX])(?=[A-Z][a-z])|(?<=\d[xX×])(?=\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b)", (),
     probes=(r"\d[x×]",))
 """Glue after a count: "3xPBS", and "4x200ul" (four times 200 µL: the count, then the volume)."""
-_TOLERANCE = re.compile(
+_TOLERANCE = lazy_re(
     r"(?<![\d.,])(\d+(?:[.,]\d+)?)\s*(?:±|\+\s?/\s?-|\+-)\s*\d+(?:[.,]\d+)?(?![\d.,])")
 """A value with its tolerance, "500 ± 50 rpm", "37 +/- 1 °C": the value is what is meant.
 (Entered only at the start of a number, so a long run of digits is scanned once.)"""
-_SPACES = re.compile(r"[ \t\u00a0\u2000-\u200a\u202f\u205f\u3000]+")
-_LOW_CONTROL = re.compile(r"[\x00-\x1f]")
+_SPACES = lazy_re(r"[ \t\u00a0\u2000-\u200a\u202f\u205f\u3000]+")
+_LOW_CONTROL = lazy_re(r"[\x00-\x1f]")
 """A character below the space (what ``c < " "`` tests, in one scan)."""
-_ODD_SPACE = re.compile(r"[\t\u00a0\u2000-\u200a\u202f\u205f\u3000]")
+_ODD_SPACE = lazy_re(r"[\t\u00a0\u2000-\u200a\u202f\u205f\u3000]")
 """A member of _SPACES other than the plain space."""
-_ZERO_WIDTH = re.compile(r"[\u200b-\u200f\u061c\ufeff\u202a-\u202e\u2066-\u2069]")
+_ZERO_WIDTH = lazy_re(r"[\u200b-\u200f\u061c\ufeff\u202a-\u202e\u2066-\u2069]")
 """Zero-width characters and direction marks: invisible, so removed (the model refuses
 direction marks in a name, plateflow/model/names.py)."""
-_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u2028\u2029\ud800-\udfff]")
+_CONTROL = lazy_re(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u2028\u2029\ud800-\udfff]")
 """Controls, line/paragraph separators and lone surrogates: no sentence needs them, and
 the model refuses them in a name; each reads as a space."""
 
 _QUOTES = str.maketrans({"‘": "'", "’": "'", "‚": "'", "“": '"', "”": '"', "„": '"', "´": "'",
                          "`": "'"})
-_QUOTE_CHARS = re.compile("[" + "".join(map(chr, _QUOTES)) + "]")
+_QUOTE_CHARS = lazy_re("[" + "".join(map(chr, _QUOTES)) + "]")
 
 GLUE_WORDS = (
     "and", "the", "of", "to", "in", "for", "with", "per", "not", "should", "from", "well",
@@ -121,7 +122,7 @@ def vocabulary(text: str) -> Counter[str]:
 
 
 _GLUE_HEADS = tuple(glue for glue in GLUE_WORDS if len(glue) >= 3)
-_LONG_WORD = re.compile(r"[A-Za-z]{6,}")
+_LONG_WORD = lazy_re(r"[A-Za-z]{6,}")
 
 
 def _split_glued(word: str, vocab: Counter[str]) -> str:

@@ -8,6 +8,7 @@ import re
 from functools import lru_cache
 
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantity_hits import (
     _HEDGE,
@@ -35,7 +36,7 @@ _DURATION_UNIT = (
     r"(?:seconds?|secondes|secods?|seconds|secs?\.?|s|minutes?|minuts?|mintues|minuets|mins?\.?|"
     r"hours?|houres|hrs?\.?|h|days?|(?<=\d)'(?!\s?C)|(?<=\d)′)"
 )
-_DURATION_RE = re.compile(
+_DURATION_RE = lazy_re(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
     rf"(?:(?P<ua>{_DURATION_UNIT})?{_SEP}(?P<b>{NUMBER})\s*)?-?(?P<unit>{_DURATION_UNIT})(?![A-Za-z])(?!\s*/\s*\w)"
     rf"{_POST}",
@@ -45,8 +46,8 @@ _HALF_RE = gated(
     r"\b(?P<n>an?|one|\d+)\s+(?:hours?\s+and\s+a\s+half|and\s+a\s+half\s+hours?)\b", ("half",),
     re.I)
 _OVERNIGHT_RE = gated(r"\bover[\s-]?night\b|(?<![\w/])o/n(?![\w/])", ("over", "o/n"), re.I)
-_ON_RE = re.compile(r"(?<![A-Za-z])ON(?=\s+at\b|\s*[,.;)]|\s*$)")
-_DEADLINE_RE = re.compile(r"(?:within|after|every|before|of\s+use|prior\s+to)\s*$", re.I)
+_ON_RE = lazy_re(r"(?<![A-Za-z])ON(?=\s+at\b|\s*[,.;)]|\s*$)")
+_DEADLINE_RE = lazy_re(r"(?:within|after|every|before|of\s+use|prior\s+to)\s*$", re.I)
 
 
 def _duration_unit(raw: str) -> str:
@@ -69,7 +70,7 @@ def find_durations(text: str) -> list[Found]:
     return list(_find_durations(text))
 
 
-_BEFORE_WORD = re.compile(r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", re.I)
+_BEFORE_WORD = lazy_re(r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", re.I)
 
 
 @lru_cache(maxsize=4096)

@@ -10,10 +10,11 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.labware import is_labware
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verbs import ACTIONS, lemma
 
-_TOOL_TAIL = re.compile(r"^(?P<head>.*?)\s*\b(?:with|using|by)\s+(?P<tool>[^,;]{1,60})$", re.I)
-_REPLICATES = re.compile(r"^(?:(?:or|and|in)\s+)*(?:duplicates?|triplicates?|quadruplicates?|"
+_TOOL_TAIL = lazy_re(r"^(?P<head>.*?)\s*\b(?:with|using|by)\s+(?P<tool>[^,;]{1,60})$", re.I)
+_REPLICATES = lazy_re(r"^(?:(?:or|and|in)\s+)*(?:duplicates?|triplicates?|quadruplicates?|"
                          r"replicates?|singlicates?|parallel)\b", re.I)
 
 
@@ -28,11 +29,11 @@ def without_tool(reagent: str) -> str:
     return reagent
 
 
-FROM_SOURCE = re.compile(r"\bfrom\b(.{0,120}?)(?:\bto\b|\binto\b|\bonto\b|$)", re.I)
-OFF_PLATE_SOURCE = re.compile(r"\b(?:reservoirs?|troughs?|tubes?|tube\s*racks?|racks?|bottles?|"
+FROM_SOURCE = lazy_re(r"\bfrom\b(.{0,120}?)(?:\bto\b|\binto\b|\bonto\b|$)", re.I)
+OFF_PLATE_SOURCE = lazy_re(r"\b(?:reservoirs?|troughs?|tubes?|tube\s*racks?|racks?|bottles?|"
                                r"vials?|falcons?|eppendorfs?|stock)\b", re.I)
 """Where a transfer draws from when it is a dispense: labware off the assay plate."""
-_VERB_PAIR = re.compile(r"^(\s*)([A-Za-z]+)\s+(?:and|or|&|/)\s+([A-Za-z]+)\b")
+_VERB_PAIR = lazy_re(r"^(\s*)([A-Za-z]+)\s+(?:and|or|&|/)\s+([A-Za-z]+)\b")
 
 
 def one_action(text: str) -> str:

@@ -19,6 +19,8 @@ import re
 from collections.abc import Iterator
 from functools import lru_cache
 
+from plateflow.parse.lazy import LazyPattern
+
 _ODD_FOLDS = ("ı", "ſ", "İ", "\u212a")
 """The non-ASCII characters whose ``re.IGNORECASE`` match or ``str.lower`` is an ASCII letter
 (except the plain case pairs): no needle test stands for the pattern in a text with one."""
@@ -48,8 +50,8 @@ class Gated:
 
     __slots__ = ("regex", "needles", "probes")
 
-    def __init__(self, pattern: re.Pattern[str], needles: tuple[str, ...],
-                 probes: tuple[re.Pattern[str], ...] = ()) -> None:
+    def __init__(self, pattern: re.Pattern[str] | LazyPattern, needles: tuple[str, ...],
+                 probes: tuple[re.Pattern[str] | LazyPattern, ...] = ()) -> None:
         if any(n != n.lower() or not n for n in needles):
             raise ValueError(f"gate needles must be non-empty lower-case text: {needles}")
         self.regex = pattern
@@ -107,6 +109,11 @@ class Gated:
         return self.regex.split(text, maxsplit)
 
     @property
+    def compiled(self) -> re.Pattern[str]:
+        """The compiled pattern itself (compiled now if it was not yet)."""
+        return getattr(self.regex, "compiled", self.regex)
+
+    @property
     def pattern(self) -> str:
         """The pattern's source text (as ``re.Pattern.pattern``)."""
         return self.regex.pattern
@@ -123,7 +130,8 @@ def gated(pattern: str, needles: tuple[str, ...], flags: int = 0,
           probes: tuple[str, ...] = ()) -> Gated:
     """Compile ``pattern`` behind ``needles`` (and ``probes``, regexes on the lower-cased
     text for conditions a literal cannot say, such as "a digit then c")."""
-    return Gated(re.compile(pattern, flags), needles, tuple(re.compile(p) for p in probes))
+    # compiled on first use (plateflow.parse.lazy): importing the parser compiles nothing
+    return Gated(LazyPattern(pattern, flags), needles, tuple(LazyPattern(p) for p in probes))
 
 
 def phrase_needles(phrases: list[str]) -> tuple[str, ...]:

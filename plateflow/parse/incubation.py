@@ -14,10 +14,11 @@ import re
 
 from plateflow.model.protocol import IncubateStep, ShakeStep
 from plateflow.parse.context import ParseContext
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_speeds
 from plateflow.parse.steps import DARK, NOT_DARK, SHAKING
 
-_NO_SHAKING = re.compile(r"\b(?:no|without|not)\s+(?:\w+\s+)?(?:shak|agitat|mixing)", re.I)
+_NO_SHAKING = lazy_re(r"\b(?:no|without|not)\s+(?:\w+\s+)?(?:shak|agitat|mixing)", re.I)
 
 
 def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
@@ -41,7 +42,7 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
         ctx.remove_draft(draft)
 
 
-_DARK_FILLER = re.compile(r"\b(?:and|then|keep|kept|keeping|store|the|plate|it|always|please|"
+_DARK_FILLER = lazy_re(r"\b(?:and|then|keep|kept|keeping|store|the|plate|it|always|please|"
                           r"wells?|in|be|must|should|while|incubating|incubation|during)\b", re.I)
 
 

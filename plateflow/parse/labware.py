@@ -11,6 +11,7 @@ import re
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
 
@@ -47,7 +48,7 @@ def strip_fronted_instrument(text: str) -> str:
     return text
 
 
-_TRAILING_MANNER = re.compile(
+_TRAILING_MANNER = lazy_re(
     r"(?:\s*,?\s*(?:over\s?night|o/n|(?:in\s+(?:the\s+)?)?(?:usual|standard|normal)\s+(?:manner|way)|"
     r"as\s+usual|at\s+\S+\s*°?\s*C|for\s+\S+\s+\w+|at\s+room\s+temperature))+\s*$", re.I)
 

@@ -13,14 +13,15 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verb_final import verb_first
 from plateflow.yamlio import safe_load
 
-_WORD = re.compile(r"[^\W\d_]+(?:'[^\W\d_]*)?")
-_DECIMAL_COMMA = re.compile(r"(?<![\d,])(\d+),(\d{1,3})(?![\d,])")
-_ELISION = re.compile(r"(?<![\w'])([dlDL])['’](?=[^\W\d_])")
+_WORD = lazy_re(r"[^\W\d_]+(?:'[^\W\d_]*)?")
+_DECIMAL_COMMA = lazy_re(r"(?<![\d,])(\d+),(\d{1,3})(?![\d,])")
+_ELISION = lazy_re(r"(?<![\w'])([dlDL])['’](?=[^\W\d_])")
 """French "d'étalon", "l'absorbance": the article or preposition as a word of its own."""
-_NUMBER_SUFFIX = re.compile(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
+_NUMBER_SUFFIX = lazy_re(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 """German "4-mal", "2-stündig": the number and its word apart."""
 
 
@@ -39,7 +40,7 @@ def _alternative(phrase: str) -> str:
     return rf"{body}(?![\w])" + (_BEFORE_DURATION if before_number else "")
 
 
-_TOKEN = re.compile(r"[\w']+|[^\w\s]")
+_TOKEN = lazy_re(r"[\w']+|[^\w\s]")
 """A word (with its elided apostrophe: "d'") or one mark: where a table phrase may start."""
 
 

@@ -12,6 +12,7 @@ import re
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
 
@@ -33,10 +34,10 @@ def _lexicon() -> tuple[re.Pattern[str], dict[str, str]]:
     return pattern, nouns
 
 
-_DENIAL = re.compile(r"\b(?:not|never|no|don't|doesn't|without|if|when|unless)\b", re.I)
-_AFTER_NOUN = re.compile(r"\s*(?:$|[.,;:(]|(?:with|at|for|in|of|on|using|by|from|and|then|"
+_DENIAL = lazy_re(r"\b(?:not|never|no|don't|doesn't|without|if|when|unless)\b", re.I)
+_AFTER_NOUN = lazy_re(r"\s*(?:$|[.,;:(]|(?:with|at|for|in|of|on|using|by|from|and|then|"
                          r"under|over|during|\d)\b)", re.I)
-_COUNT = re.compile(r"^(?:(\d+|two|three|four|five|six|seven|eight|nine|ten)\s*(?:x\s*)?)$",
+_COUNT = lazy_re(r"^(?:(\d+|two|three|four|five|six|seven|eight|nine|ten)\s*(?:x\s*)?)$",
                     re.I)
 
 

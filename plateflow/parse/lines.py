@@ -12,67 +12,68 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verbs import clause_verb, is_verb_start
 
-_TAG = re.compile(r"^\s*<(?P<close>/?)(?P<tag>[A-Z][A-Z_]*)>\s*$")
+_TAG = lazy_re(r"^\s*<(?P<close>/?)(?P<tag>[A-Z][A-Z_]*)>\s*$")
 
 
-_BRACKET_HEADING = re.compile(r"^\s*\[\d{1,2}\]\s+\S")
+_BRACKET_HEADING = lazy_re(r"^\s*\[\d{1,2}\]\s+\S")
 
 
-_UNDERLINE = re.compile(r"^\s*([=\-~^*#+`'\"._])\1{2,}\s*$")
+_UNDERLINE = lazy_re(r"^\s*([=\-~^*#+`'\"._])\1{2,}\s*$")
 
 
-_MD_HEADING = re.compile(r"^\s{0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
+_MD_HEADING = lazy_re(r"^\s{0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
 
 
-_DIRECTIVE = re.compile(r"^\s*(?:\.\.\s|:[\w-]+:)")
+_DIRECTIVE = lazy_re(r"^\s*(?:\.\.\s|:[\w-]+:)")
 
 
-_NOTE_DIRECTIVE = re.compile(r"^\s*\.\.\s+(?:note|warning|tip|important|caution|hint|attention|"
+_NOTE_DIRECTIVE = lazy_re(r"^\s*\.\.\s+(?:note|warning|tip|important|caution|hint|attention|"
                              r"danger|seealso|admonition|topic|sidebar|comment)\b", re.I)
 
 
-_RECIPE_HEADING = re.compile(
+_RECIPE_HEADING = lazy_re(
     r"^\s*(?:(?:reagent\s+|buffer\s+)?recipes?|(?:buffers?|solutions?)\s+(?:and|&)\s+"
     r"(?:buffers?|solutions?))\s*:?\s*$", re.I)
 """A markdown part that only makes liquids: its sub-headings ("## Substrate PBS") stay in it."""
 
 
-_GENERIC_HEADING = re.compile(
+_GENERIC_HEADING = lazy_re(
     r"^\s*(?:procedures?|protocol|steps|methods?|instructions|requires|requirements|materials|"
     r"reagents|equipment)\s*:?\s*$", re.I)
 
 
-_QUANTITY_START = re.compile(
+_QUANTITY_START = lazy_re(
     r"^\s*(?:0\.\d+|\d+[.,]\d+)\s*(?:%|[µμu]?[lL]\b|m[lLgM]\b|[µμun]g\b|mM\b|M\b|°|x\s?g\b|rpm\b|"
     r"nm\b|min\b|h\b)")
 
 
-_QUANTITY_LINE = re.compile(
+_QUANTITY_LINE = lazy_re(
     r"^\s*\d+(?:[.,]\d+)?\s*(?:[°º˚]\s*C\b|C\b|%|[µμu][lL]\b|m[lL]\b|[µμunp]g(?:/m[lL])?\b|mM\b|"
     r"x\s?g\b|rpm\b|nm\b|min(?:utes?|s)?\b|h(?:ours?|rs?)?\b|sec(?:onds?)?\b)")
 """A line that opens with a quantity ("2.5 hours ...", "37.5 C ...", "15.6 pg/mL"): in a
 hard-wrapped paragraph it is the end of the sentence above, never a step of its own."""
 
 
-_BOLD_LINE = re.compile(r"^\s*(\*\*|__)(?P<text>[^*_]{2,60}?)\1\s*:?\s*$")
+_BOLD_LINE = lazy_re(r"^\s*(\*\*|__)(?P<text>[^*_]{2,60}?)\1\s*:?\s*$")
 
 
-_CHECKBOX = re.compile(r"^\s*\[[ xX✓✔-]?\]\s*")
+_CHECKBOX = lazy_re(r"^\s*\[[ xX✓✔-]?\]\s*")
 
 
-_QUOTE_MARK = re.compile(r"^\s*(?:>\s*)+")
+_QUOTE_MARK = lazy_re(r"^\s*(?:>\s*)+")
 
 
-_KEY_VALUE = re.compile(
+_KEY_VALUE = lazy_re(
     r"^\s*(?:[-*•]\s+)?(?P<key>[A-Za-z][\w /()-]{0,24}?)\s*:\s*(?P<value>\S.*)$")
 
 
-_TABLE_SEP = re.compile(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")
+_TABLE_SEP = lazy_re(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")
 
 
-_LIST_MARK = re.compile(
+_LIST_MARK = lazy_re(
     r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
     r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)](?=\s)|\(\d{1,3}\)|#\.(?=\s)|"
     r"\d{1,3}(?=\s{2,}|\t)|"
@@ -81,7 +82,7 @@ _LIST_MARK = re.compile(
 )
 
 
-_NOTE_LABEL = re.compile(
+_NOTE_LABEL = lazy_re(
     r"^\s*[*(\[]*\s*(?:note|notes|nb|n\.b\.|caution|warning|important|tip|tips|hint|summary|"
     r"background|abstract|principle|description|disclaimer|comment|comments|remark|remarks|"
     r"storage|safety|attention|reference|references|source|author|contributed|license|obs|"
@@ -91,7 +92,7 @@ _NOTE_LABEL = re.compile(
 )
 
 
-_CAPS_LABEL = re.compile(r"^\s*(?:NOTES?|N\.?B\.?|TIPS?|CAUTION|WARNING|IMPORTANT|HINT|REMARKS?)\s+"
+_CAPS_LABEL = lazy_re(r"^\s*(?:NOTES?|N\.?B\.?|TIPS?|CAUTION|WARNING|IMPORTANT|HINT|REMARKS?)\s+"
                          r"(?=[A-Z(\"'‘“])")
 """A label in capitals with no punctuation: "NOTES This is your blank." (case matters)."""
 
@@ -101,7 +102,7 @@ def _note_label(text: str) -> re.Match[str] | None:
     return _NOTE_LABEL.match(text) or _CAPS_LABEL.match(text)
 
 
-_TERMINAL = re.compile(r"[.!?;:]\s*$")
+_TERMINAL = lazy_re(r"[.!?;:]\s*$")
 
 
 _JOINERS = frozenset({
@@ -132,7 +133,7 @@ def _lines(text: str) -> list[_Line]:
     return out
 
 
-_SENTENCE_PUNCT_END = re.compile(r"[.;,!?]\s*$")
+_SENTENCE_PUNCT_END = lazy_re(r"[.;,!?]\s*$")
 
 
 def _is_heading_like(line: str, next_line: str | None) -> bool:
@@ -163,7 +164,7 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
     return stripped.isupper() and len(stripped) > 3
 
 
-_EDGE_PUNCT = re.compile(r"^\W+|\W+$")
+_EDGE_PUNCT = lazy_re(r"^\W+|\W+$")
 
 
 def _should_join(previous: str, current: str) -> bool:

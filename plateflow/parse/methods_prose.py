@@ -14,11 +14,12 @@ import re
 
 from plateflow.model.protocol import WashStep
 from plateflow.parse.context import ParseContext
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verbs import clause_verb
 
 _NUMBER = r"\d+|two|three|four|five|six|seven|eight|nine|ten"
 _COUNT = rf"(?P<count>{_NUMBER})"
-_FRONTED_WASHES = re.compile(
+_FRONTED_WASHES = lazy_re(
     r"^\s*(?:after|following|upon|subsequent\s+to)\s+(?:an?\s+|the\s+)?"
     r"(?:(?:final|further|additional|subsequent|last|another)\s+)?"
     rf"(?:{_COUNT}\s*(?:x\s+)?(?:(?:final|further|additional|more|successive)\s+)?"
@@ -28,7 +29,7 @@ _FRONTED_WASHES = re.compile(
     r"(?P<how>\s+(?:with|in|using)\s+[^,]{1,80}?)?\s*,\s*(?P<main>\S.*)$", re.I | re.S)
 
 
-_MORE = re.compile(r"\b(?:more|further|additional|another)\b", re.I)
+_MORE = lazy_re(r"\b(?:more|further|additional|another)\b", re.I)
 
 
 def fronted_washes(ctx: ParseContext, text: str) -> list[str] | None:
@@ -51,7 +52,7 @@ def fronted_washes(ctx: ParseContext, text: str) -> list[str] | None:
     return [f"{verb} {count} times{how}.", main]
 
 
-_AFTER_WHICH = re.compile(
+_AFTER_WHICH = lazy_re(
     r",\s*(?:after|following)\s+which\s+(?=(?:the\s+)?(?:[\w-]+\s+){1,3}?(?:is|are|was|were)\s)",
     re.I)
 
@@ -62,7 +63,7 @@ def after_which(text: str) -> str:
     return _AFTER_WHICH.sub(", then ", text) if "which" in text else text
 
 
-_WHEN = re.compile(r"^\s*(?:after|once|when|following|upon|subsequently|next|then|finally)\b",
+_WHEN = lazy_re(r"^\s*(?:after|once|when|following|upon|subsequently|next|then|finally)\b",
                    re.I)
 
 

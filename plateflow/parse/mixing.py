@@ -16,6 +16,7 @@ from plateflow.model.protocol import DispenseStep, ShakeStep, TransferStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated, phrase_needles
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.serial_dilution import mix_volume
 from plateflow.yamlio import safe_load
@@ -37,8 +38,8 @@ def _lexicon() -> tuple[Gated, int]:
     return pattern, int(data["default_cycles"])
 
 
-_DENIED = re.compile(r"\s*(?:\?|[-–,:]?\s*(?:no|not|never)\b)", re.I)
-_NOT_BEFORE = re.compile(r"\b(?:not|never|no|avoid|without|instead\s+of)\b[\w\s]*$", re.I)
+_DENIED = lazy_re(r"\s*(?:\?|[-–,:]?\s*(?:no|not|never)\b)", re.I)
+_NOT_BEFORE = lazy_re(r"\b(?:not|never|no|avoid|without|instead\s+of)\b[\w\s]*$", re.I)
 
 
 _COUNTED_MIX = gated(

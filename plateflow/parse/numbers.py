@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.lazy import lazy_re
+
 WORD_NUMBERS: dict[str, float] = {
     "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "fifteen": 15,
@@ -55,7 +57,7 @@ NUMBER = (
 """One written number: ``100``, ``1,000``, ``0.5``, ``1/2``, ``1 1/2``, ``½``, ``two``."""
 
 
-_THOUSANDS = re.compile(r"\d{1,3}(?:,\d{3})+")
+_THOUSANDS = lazy_re(r"\d{1,3}(?:,\d{3})+")
 
 
 def number_value(text: str) -> float:

@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.verbs import clause_verb
 
-_FROM_WELLS = re.compile(r"\b(?:from|out\s+of|of)\s+(?:the\s+|each\s+|all\s+|every\s+)?"
+_FROM_WELLS = lazy_re(r"\b(?:from|out\s+of|of)\s+(?:the\s+|each\s+|all\s+|every\s+)?"
                          r"(?:[\w-]+\s+){0,2}?(?:wells?|columns?|rows?|plates?|[A-P]\d{1,2})\b",
                          re.I)
 _DISPENSE_VERBS = frozenset({"add", "dispense", "pipette", "pipet", "deliver", "load",
@@ -39,7 +40,7 @@ def is_pickup_before_dispense(clause: str, clauses: list[str]) -> bool:
     return hit is not None and hit.lemma in _DISPENSE_VERBS and not find_volumes(following)
 
 
-_FILLED = re.compile(
+_FILLED = lazy_re(
     r"\b(?:fill|load|charge)\w*\s+(?:the\s+|a\s+)?(?:[\w-]+\s+){0,2}?(?:reservoir|trough|basin|"
     r"boat)\s+with\s+(?:the\s+)?(?P<a>[^,;.]+?)\s*(?:[,;.]|$)|"
     r"\b(?:pour|put|place|transfer|decant|load)\w*\s+(?:the\s+)?(?P<b>[^,;.]+?)\s+(?:in|into|to)\s+"

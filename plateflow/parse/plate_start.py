@@ -20,6 +20,7 @@ from plateflow.model.quantities import resolve
 from plateflow.parse.clauses import split_clauses
 from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import group_selection
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.read_patterns import PLATE_RE
 from plateflow.parse.vessels import is_vessel_work
@@ -56,19 +57,19 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     }
 
 
-_CELLS_SEEDED = re.compile(r"\bcells\s+(?:seeded|plated|grown|cultured)\b", re.I)
+_CELLS_SEEDED = lazy_re(r"\bcells\s+(?:seeded|plated|grown|cultured)\b", re.I)
 """"Cells grown overnight in the wells (100 µL each)": a state, said with a participle."""
-_CELL_NAME = re.compile(r"(?:(?P<name>[A-Za-z0-9][\w-]*)\s+)?(?P<cells>cells?)\b", re.I)
+_CELL_NAME = lazy_re(r"(?:(?P<name>[A-Za-z0-9][\w-]*)\s+)?(?P<cells>cells?)\b", re.I)
 _NOT_A_NAME = frozenset({"the", "these", "those", "all", "each", "our", "of", "seeded",
                          "plated", "grown", "were", "are", "with", "in", "at", "and", "no"})
-_COATED_WITH = re.compile(
+_COATED_WITH = lazy_re(
     r"\b(?:pre-?\s?)?coated\s+(?:\w+\s+){0,2}?with\s+(?:\d[\d.,]*\s*\S+\s+(?:of\s+)?)?(?P<what>[^,;.()]+?)"
     r"(?=\s+(?:overnight|and|at|for|in|the|before|by|,|;|\.)|\s*[,;.(]|$)", re.I)
-_COATED_NOUN = re.compile(
+_COATED_NOUN = lazy_re(
     r"\bpre-?\s?coated\s+(?P<what>[\w-]+(?:\s+[\w-]+)?)\s+(?:strips?|(?:micro)?plates?|wells?)\b",
     re.I)
 """"pre-coated anti-IL-8 strips": what the strips are coated with."""
-_LIQUID_OF = re.compile(
+_LIQUID_OF = lazy_re(
     r"\bµL(?:\s*/\s*well|\s+per\s+well|\s+each)?\s+(?:of\s+)?(?P<what>[^,;.()]+?)"
     r"(?=\s+(?:over|on|in|into|at|with|per|to|for|before|by|the\s+day)\b|\s*[,;.(]|$)", re.I)
 

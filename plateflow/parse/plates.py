@@ -29,22 +29,23 @@ from importlib import resources
 
 from plateflow.model.protocol import DispenseStep
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
 from plateflow.yamlio import safe_load
 
-_PAREN = re.compile(r"\([^()]*\)|\[[^\[\]]*\]")
+_PAREN = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
 _NOUN = gated(r"\b(?:micro)?plates?\b|\bblocks?\b", ("plate", "block"), re.I)
-_CLAUSE_EDGE = re.compile(r"[,;:.!?]\s|\b(?:and|then|while|before|after)\b", re.I)
-_WORD = re.compile(r"[A-Za-z][\w-]*|\d[\w-]*")
-_TO = re.compile(r"\b(?:to|into|onto)\b", re.I)
-_FROM = re.compile(r"\b(?:from|out\s+of)\b", re.I)
-_MOVE_VERB = re.compile(
+_CLAUSE_EDGE = lazy_re(r"[,;:.!?]\s|\b(?:and|then|while|before|after)\b", re.I)
+_WORD = lazy_re(r"[A-Za-z][\w-]*|\d[\w-]*")
+_TO = lazy_re(r"\b(?:to|into|onto)\b", re.I)
+_FROM = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
+_MOVE_VERB = lazy_re(
     r"\b(?:transfer\w*|pipett?e?\w*|aspirat\w*|dispens\w*|add\w*|mov(?:e|ed|es|ing)\s+(?=\d)|"
     r"load\w*|distribut\w*|plat(?:e|ed|ing)\s+(?=\d)|replica|stamp\w*)\b", re.I)
-_ASSAY_WORK = re.compile(
+_ASSAY_WORK = lazy_re(
     r"\bwash\w*|\bread(?:s|ing)?\b|absorbance|fluorescen\w*|luminescen\w*|\d\s*nm\b|"
     r"substrate|\btmb\b|\bstop(?:ping)?\s+solution|\bdevelop\w*", re.I)
-_WELLS_WORDS = re.compile(r"\b(?:wells?|columns?|rows?|plates?|contents?)\b", re.I)
+_WELLS_WORDS = lazy_re(r"\b(?:wells?|columns?|rows?|plates?|contents?)\b", re.I)
 
 
 @cache

@@ -15,6 +15,7 @@ import re
 
 from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.parse.clauses import _mask_parens, is_base_verb_start
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import passive_main, when_prefix
 from plateflow.parse.plate_start import read_start
 from plateflow.parse.quantities import (
@@ -42,7 +43,7 @@ from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 
-_BARE_WAIT = re.compile(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
+_BARE_WAIT = lazy_re(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
                         r"down\b|briefly\b)", re.I)
 """A cool/warm verb followed straight by its time or place: the plate, named by no one."""
 
@@ -51,7 +52,7 @@ _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibra
 """Verbs that bring a named plate to a temperature: the plate waits (else bench work)."""
 
 
-_IT_START = re.compile(r"^\s*it\b", re.I)
+_IT_START = lazy_re(r"^\s*it\b", re.I)
 
 
 class ClauseSteps:

@@ -27,6 +27,8 @@ from importlib import resources
 
 import yaml
 
+from plateflow.parse.lazy import lazy_re
+
 MAX_READS = 12
 """More time points than this is a kinetic run for the reader, not steps of the protocol."""
 
@@ -36,19 +38,19 @@ _UNIT_SECONDS = {"s": 1, "sec": 1, "secs": 1, "second": 1, "seconds": 1,
 _UNIT = r"(?:seconds?|secs?|minutes?|mins?|hours?|hrs?|min|s|h)\b"
 _NUMBER = r"\d+(?:\.\d+)?"
 _SEP = r"\s*(?:,\s*and|,|and|&)\s*"
-_AT_TIMES = re.compile(
+_AT_TIMES = lazy_re(
     rf"\b(?:at|after)\s+(?:time\s+points?\s+(?:of\s+)?)?(?P<list>{_NUMBER}"
     rf"(?:\s*{_UNIT})?(?:{_SEP}{_NUMBER}(?:\s*{_UNIT})?)*{_SEP}{_NUMBER})"
     rf"\s*(?P<unit>{_UNIT})", re.I)
-_EVERY = re.compile(
+_EVERY = lazy_re(
     rf"\b(?:every|each)\s+(?P<n>{_NUMBER})?\s*(?P<unit>{_UNIT})\s+"
     rf"(?:for|over|during|up\s+to|until)\s+(?:a\s+total\s+of\s+|the\s+next\s+)?"
     rf"(?P<total>{_NUMBER})\s*(?P<tunit>{_UNIT})\b", re.I)
-_INTERVALS = re.compile(
+_INTERVALS = lazy_re(
     rf"\bat\s+(?P<n>{_NUMBER})\s*[- ]?\s*(?P<unit>{_UNIT})\s+intervals?\s+"
     rf"(?:for|over|during|up\s+to)\s+(?:a\s+total\s+of\s+)?(?P<total>{_NUMBER})\s*"
     rf"(?P<tunit>{_UNIT})\b", re.I)
-_READING_SUBJECT = re.compile(
+_READING_SUBJECT = lazy_re(
     r"\b(?:readings?|reads?|measurements?|absorbances?|fluorescences?|luminescences?|"
     r"OD\s*\d*|optical\s+densit(?:y|ies)|signals?|emissions?)\s*$", re.I)
 _PASSIVE_READ_VERBS = frozenset({"take", "record", "make", "perform", "do", "collect",
@@ -130,7 +132,7 @@ def read_cycle(clause: str, sentence: str = "") -> ReadCycle | None:
     return None
 
 
-_READ_CLAUSE = re.compile(
+_READ_CLAUSE = lazy_re(
     r"^\W*(?:(?:and|then|immediately|now)\W+)*(?:take|read|measure|record|monitor|perform|"
     r"start|begin|repeat)\b", re.I)
 
@@ -156,7 +158,7 @@ def is_passive_read(subject: str, verb: str) -> bool:
     return verb in _PASSIVE_READ_VERBS and bool(_READING_SUBJECT.search(subject.strip(" ,")))
 
 
-_HEAD_END = re.compile(r"\s+(?:at|after|every|each|in|on|with|from|of|using)\b")
+_HEAD_END = lazy_re(r"\s+(?:at|after|every|each|in|on|with|from|of|using)\b")
 
 
 def is_reading_object(obj: str, verb: str) -> bool:

@@ -19,6 +19,7 @@ from plateflow.parse.fragments import (
     without_tool,
 )
 from plateflow.parse.labware import is_labware, names_only_labware
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_map
 from plateflow.parse.pickups import reservoir_liquid
 from plateflow.parse.quantities import (
@@ -62,11 +63,11 @@ from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.wells import line_wells
 
-_FROM_LAYOUT = re.compile(r"\(from the layout\)", re.I)
-_TO_STOP = re.compile(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", re.I)
-_WITH_TAIL = re.compile(r"\b(?:with|using)\s+(.+)$", re.I)
-_PRONOUN_SOURCE = re.compile(r"^\s*(?:it|them|this)\b", re.I)
-_WELLS_PHRASE = re.compile(
+_FROM_LAYOUT = lazy_re(r"\(from the layout\)", re.I)
+_TO_STOP = lazy_re(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", re.I)
+_WITH_TAIL = lazy_re(r"\b(?:with|using)\s+(.+)$", re.I)
+_PRONOUN_SOURCE = lazy_re(r"^\s*(?:it|them|this)\b", re.I)
+_WELLS_PHRASE = lazy_re(
     r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
     r"appropriate\s+|corresponding\s+|designated\s+|matching\s+)?(?:well\s+)?"
     r"(?:wells?|lines?|rows?|columns?)|(?:the\s+)?plate", re.I)

@@ -14,6 +14,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
     is_base_verb_start,
 )
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -40,9 +41,9 @@ from plateflow.parse.steps import (
     build_incubate,
 )
 
-_STRENGTH_LEAD = re.compile(r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?")
-_MANNER_WORDS = re.compile(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", re.I)
-_NOT_A_LIQUID = re.compile(
+_STRENGTH_LEAD = lazy_re(r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?")
+_MANNER_WORDS = lazy_re(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", re.I)
+_NOT_A_LIQUID = lazy_re(
     r"^(?:\d|the\s+plate|plates?$|wells?$|all\b|reagents?$|kit\b|plus\b|and\b|or\b|"
     r"with\b|of\b|for\b|to\b|per\b|extra\b)", re.I)
 

@@ -10,6 +10,7 @@ import re
 
 from plateflow.model.protocol import IncubateStep, LidStep, ReadStep
 from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.steps import read_mode
 
 
@@ -75,9 +76,9 @@ def _text_mode(text: str) -> str | None:
 
 
 _MODE_WORDS = (
-    ("fluorescence", re.compile(r"fluoresc|excitation|emission|\brfu\b", re.I)),
-    ("luminescence", re.compile(r"lumines|luminometer|\brlu\b|lucifer|glow", re.I)),
-    ("absorbance", re.compile(r"absorb|\bOD\s?\d{3}|optical\s+density|colou?rimetric", re.I)),
+    ("fluorescence", lazy_re(r"fluoresc|excitation|emission|\brfu\b", re.I)),
+    ("luminescence", lazy_re(r"lumines|luminometer|\brlu\b|lucifer|glow", re.I)),
+    ("absorbance", lazy_re(r"absorb|\bOD\s?\d{3}|optical\s+density|colou?rimetric", re.I)),
 )
 
 

@@ -12,6 +12,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -26,11 +27,11 @@ from plateflow.parse.reagents import (
 from plateflow.parse.segment import Sentence
 from plateflow.parse.verbs import clause_verb
 
-_IN_THE_PLATE = re.compile(
+_IN_THE_PLATE = lazy_re(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
     r"\s*,", re.I)
 """A sentence that opens by naming the plate as the place of its work."""
-_IN_A_VESSEL = re.compile(
+_IN_A_VESSEL = lazy_re(
     r"^\s*(?:in|into)\s+(?:a|an|the|each|your|one)\s+[^,;.]{0,40}?\b(?:tubes?|falcons?|vials?|"
     r"flasks?|bottles?|beakers?|cylinders?|eppendorfs?|cuvettes?)\s*,", re.I)
 """A sentence that opens by naming a tube, flask or cuvette as the place of its work."""
@@ -43,7 +44,7 @@ _TUBE_RE = gated(r"(?:tubes?|vials?|bottles?|flasks?|beakers?|containers?|cylind
                  ("tube", "vial", "bottle", "flask", "beaker", "container", "cylinder", "falcon",
                   "eppendorf", "cuvette", "jar", "trough", "reservoir", "pellet", "tray", "beads",
                   "column"), re.I)
-_PLATE_INSTRUMENT = re.compile(
+_PLATE_INSTRUMENT = lazy_re(
     r"\b(?:micro)?plate[\s-]+(?:shakers?|readers?|washers?|sealers?|rotators?|mixers?|"
     r"centrifuges?|incubators?|hotel)\b", re.I)
 _TUBE_CUES = gated(r"vortex|by\s+inversion|invert(?:ing)?\s+(?:the\s+)?tubes?|centrifug|"
@@ -51,15 +52,15 @@ _TUBE_CUES = gated(r"vortex|by\s+inversion|invert(?:ing)?\s+(?:the\s+)?tubes?|ce
                    r"microfuge|pellet|\bspin\b",
                    ("vortex", "inversion", "invert", "centrifug", "microfuge", "pellet", "spin"),
                    re.I, probes=(r"[x×]\s*g",))
-_PER_WELL = re.compile(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b|\ball\s+wells\b", re.I)
-_NOT_WELL_VOLUME = re.compile(
+_PER_WELL = lazy_re(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b|\ball\s+wells\b", re.I)
+_NOT_WELL_VOLUME = lazy_re(
     r"\bper\s+\d*\s*m[lL]\b|\b\d*\.?\d+\s+volumes?\s+of\b|"
     r"\bto\s+make\s+(?:up\b|\d|a\s+\d|an?\s+(?:final|total|working|stock|fresh)|the\s+(?:final|total|"
     r"working|stock)|enough|[\w-]+\s+(?:solution|buffer|stock|reagent|dilution))|"
     r"\bfinal\s+(?:volume|concentration)\b|\btotal\s+volume\b", re.I)
 """Volumes of preparation: "per ml", "to make 10 mL of buffer", "final volume" (not "to
 make the enzyme detectable", which is the purpose of a plate step)."""
-_CONDITIONAL = re.compile(
+_CONDITIONAL = lazy_re(
     r"^\s*(?:if\b|in\s+case\b|alternatively\b|optional(?:ly)?\b|\(optional\)|\[optional\]|"
     r"should\s+you\b|unless\b|when\s+using\b|for\s+(?:best|optimal)\b|otherwise\b|"
     r"it\s+is\s+(?:also\s+)?possible\b|you\s+(?:may|can|could)\b|one\s+(?:may|can)\b|"
@@ -70,7 +71,7 @@ _CONDITIONAL = re.compile(
     r"advisable|essential|critical)\b|we\s+(?:recommend|suggest|advise)\b)",
     re.I,
 )
-_WASH_DETAIL = re.compile(
+_WASH_DETAIL = lazy_re(
     r"^\s*(?:after\s+(?:each|every|the\s+(?:final|last)|final|last)\s+(?:wash|rinse)|"
     r"between\s+(?:washes|each\s+wash|rinses|each\s+rinse)|during\s+(?:the\s+)?wash|"
     r"at\s+the\s+end\s+of\s+(?:the\s+|each\s+)?wash|"
@@ -78,122 +79,122 @@ _WASH_DETAIL = re.compile(
     r"\w*\s+(?:to\s+)?(?:sit|soak|stand|remain)|soak\s+(?:the\s+)?(?:wells|plate|strips))",
     re.I,
 )
-_LEADING_SUB = re.compile(
+_LEADING_SUB = lazy_re(
     r"^\s*(?P<prefix>(?:after|once|when|to|for|before|while|during|following|upon|prior\s+to|"
     r"immediately\s+after|at\s+the\s+end\s+of|in\s+order\s+to|within|next|then|finally|"
     r"subsequently)\b[^,]{0,100}),\s*",
     re.I,
 )
-_LABEL = re.compile(r"^\s*(?P<label>[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
-_RESERVOIR = re.compile(
+_LABEL = lazy_re(r"^\s*(?P<label>[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
+_RESERVOIR = lazy_re(
     r"(?:(?i:\breservoir\s*(?:#|no\.?|position|pos\.?)?\s*)|(?<![\w-])R(?=\d))(\d{1,2})\b")
-_LIQUID_WORDS = re.compile(
+_LIQUID_WORDS = lazy_re(
     r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen|reagent|"
     r"samples?|standards?|substrate|medium|media|wash|coating|blocking|serum|sera|conjugate|"
     r"mixture|\bwells?\b|\bplate\b",
     re.I,
 )
-_NOT_LIQUID = re.compile(
+_NOT_LIQUID = lazy_re(
     r"\b(?:strips?|pouch|holder|frame|plates?\s+from|plates?\s+out\s+of|from\s+(?:the\s+)?"
     r"(?:refrigerator|fridge|freezer|incubator|kit|box|bag|foil|shaker|reader|package)|tips?|"
     r"bubbles?|stripwells?|extra\s+wells|unused)\b",
     re.I,
 )
-_LID_WORDS = re.compile(
+_LID_WORDS = lazy_re(
     r"\b(?:seal(?:er|s|ing)?|lid|cover|film|foil|tape|adhesive|plate\s+sealer)\b",
                         re.I)
-_INCUBATE_PLACE = re.compile(
+_INCUBATE_PLACE = lazy_re(
     r"^\s*(?:an?\s+|the\s+)?(?:\d+\s*[°º']?\s*C?\s*)?(?:humidified\s+|humid\s+|moist\s+|dark\s+)?"
     r"(?:incubator|dark|fridge|refrigerator|oven|water\s*bath|chamber|shaker|room|cold\s+room|"
     r"box|foil|\d+\s*[°º]|rt\b|a\s+humidified)",
     re.I,
 )
-_REAGENT_HEAD = re.compile(
+_REAGENT_HEAD = lazy_re(
     r"antibod|conjugate|serum|sera|solution|buffer|substrate|sample|standard|reagent|avidin|"
     r"\bhrp\b|antigen|antiserum|milk|\bbsa\b|blocking|detection|primary|secondary|\btmb\b|pnpp|"
     r"abts|peptide|protein|lysate|supernatant|medium|\bx\b|nfdm|casein|\big[gmae]\b|immunoglobulin|"
     r"biotin|streptavidin|avidin|substrate|dye|stain",
     re.I,
 )
-_READ_CUES = re.compile(r"absorb|abosorb|\bOD\b|optical\s+density|fluoresc|lumin|\bnm\b|"
+_READ_CUES = lazy_re(r"absorb|abosorb|\bOD\b|optical\s+density|fluoresc|lumin|\bnm\b|"
                         r"reader|signal|\bRLU\b|light\s+units|(?<![A-Za-z])A\d{3}\b", re.I)
 _DISPENSE_KINDS = {"dispense", "coat", "block", "develop", "stop"}
 
 
-_RESERVOIR_ITEM = re.compile(
+_RESERVOIR_ITEM = lazy_re(
     r"(?<![\w-])R(\d{1,2})\s+(?!-|–|to\b)([A-Za-z][^,;()]{1,60}?)(?=\s*(?:\(|,|;|\.|$))")
-_FOR_EVERY = re.compile(r"^\s*for\s+(?:every|each|all(?:\s+the)?)\s+(?P<who>[^:]{1,80}?)\s*wells?"
+_FOR_EVERY = lazy_re(r"^\s*for\s+(?:every|each|all(?:\s+the)?)\s+(?P<who>[^:]{1,80}?)\s*wells?"
                         r"\s*[:,]\s*", re.I)
-_WASH_LABEL = re.compile(
+_WASH_LABEL = lazy_re(
     r"^\s*(?:\(\d+\)\s*)?wash(?:ing|es)?\s*(?:\(\s*\d+\s*/\s*\d+\s*\)|\d+|#\d+)?\s*:", re.I)
-_NEGATION = re.compile(r"^\s*(?:do\s+not|don't|dont|never|avoid|no\s+need)\b", re.I)
-_MODAL = re.compile(r"\b(?:can|may|should|must|will|would|could|might|is|are|was|were|be|been|"
+_NEGATION = lazy_re(r"^\s*(?:do\s+not|don't|dont|never|avoid|no\s+need)\b", re.I)
+_MODAL = lazy_re(r"\b(?:can|may|should|must|will|would|could|might|is|are|was|were|be|been|"
                     r"stable|storage|store|stored|expire\w*|valid|shelf|days|weeks|months|"
                     r"before|prior|ago|earlier|usually|typically|recommended)\b", re.I)
-_STOP_REAGENT = re.compile(
+_STOP_REAGENT = lazy_re(
     r"\b(?:H2SO4|HCl|H3PO4|NaOH|sulfuric|sulphuric|hydrochloric|phosphoric)\b", re.I)
-_PICKUP = re.compile(
+_PICKUP = lazy_re(
     r"\bfrom\s+(?:the\s+|that\s+|its\s+|each\s+|a\s+)?(?:\w+'s\s+)?(?:own\s+)?"
     r"(?:[\w-]+\s+){0,2}?(?:reservoir|trough|R\d{1,2}\b|position|source)", re.I)
-_SUBORDINATE = re.compile(
+_SUBORDINATE = lazy_re(
     r"^\s*(?:for|to|if|when|once|as|since|because|although|though|while|during|with|without|"
     r"unless|in\s+order|depending|where|which|that|whereas|so|but|or)\b", re.I)
-_DESCRIPTIVE = re.compile(
+_DESCRIPTIVE = lazy_re(
     r"^\s*(?:this|that|here|there|it)\s+(?:is|was|are|were)\s+(?:the|a|an|where|what|how|why)\b|"
     r"^\s*(?:usually|typically|normally|generally|in\s+general),?\s+(?:we|i|one|people)\s",
     re.I)
 """A description of a step or of a habit ("Usually we add 50 µL + 50 µL"), not an instruction."""
-_INTO_RESERVOIR = re.compile(
+_INTO_RESERVOIR = lazy_re(
     r"\b(?:into|in|to)\s+(?:a|the|an)?\s*(?:new\s+|clean\s+|fresh\s+|sterile\s+)?(?:reagent\s+)?"
     r"(?:reservoir|trough|boat|tray)\w*", re.I)
-_DEVICE_OBJECT = re.compile(
+_DEVICE_OBJECT = lazy_re(
     r"^\s*(?:up\s+)?(?:the\s+|a\s+|an\s+|your\s+)?(?:multi-?channel\s+|electronic\s+|repeating\s+)?"
     r"(?:pipett\w*|tips?\b|tip\s*racks?|reservoirs?|trays?\b|troughs?|syringes?|tubes?|bottles?|"
     r"funnels?|(?:micro)?plates?\s*(?:$|[.,;]|into\b|in\b|on\b|onto\b|to\b))", re.I)
-_PERSONAL_PROSE = re.compile(r"\b(?:we|i|you|they)\s+(?:[a-z]+\s+)?[a-z]{3,}", re.I)
-_RESERVOIR_NAME = re.compile(r"\b\d+\s*[- ]?\s*wells?\s+(?=(?:reagent\s+)?(?:reservoir|trough))",
+_PERSONAL_PROSE = lazy_re(r"\b(?:we|i|you|they)\s+(?:[a-z]+\s+)?[a-z]{3,}", re.I)
+_RESERVOIR_NAME = lazy_re(r"\b\d+\s*[- ]?\s*wells?\s+(?=(?:reagent\s+)?(?:reservoir|trough))",
                              re.I)
-_LIQUID_DESTINATION = re.compile(
+_LIQUID_DESTINATION = lazy_re(
     r"^\s*(?:the\s+|a\s+|an\s+|some\s+)?(?:[\w()-]+\s+){0,3}?(?:buffer|solution|diluent|medium|"
     r"media|reagent|water|pbs|mixture|mix|substrate|stock)\b", re.I)
-_INTO_VOLUME_OF = re.compile(
+_INTO_VOLUME_OF = lazy_re(
     r"^\s*(?P<v>\d+(?:\.\d+)?\s*(?:µl|μl|ul|uL|µL|μL|microlit(?:er|re)s?))\s+(?:of\s+)?"
     r"(?P<liquid>[^,;.()]+?)\s*(?=$|[,;.])", re.I)
 """A destination that is a stated volume of a liquid already in the well."""
-_INSTRUMENT_TIME = re.compile(
+_INSTRUMENT_TIME = lazy_re(
     r"\bto\s+(?:read|run|measure|scan|start(?:\s+up)?|warm\s+up|boot|load|finish|complete|"
     r"process|analy[sz]e|initiali[sz]e)\b", re.I)
 """"it takes less than a minute to read": how long the instrument works, not a wait."""
 _RECIPE_TABLE = gated(r"\b(?:table\s+below|following\s+table|as\s+follows)\b",
                       ("table", "follows"), re.I)
-_FRONTED_DESTINATION = re.compile(
+_FRONTED_DESTINATION = lazy_re(
     r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
     r"(?P<verb>add|dispense|pipette|pipet|load)\s+(?P<rest>[^;]+)$", re.I)
 """A destination written before the verb."""
-_CHANGE_MEDIUM = re.compile(
+_CHANGE_MEDIUM = lazy_re(
     r"^\s*(?:change|replace|refresh|exchange)\s+(?:the\s+)?(?P<m>(?:culture\s+)?medi(?:a|um))"
     r"(?P<where>\s+(?:in|of|from|on)\s+(?:the\s+)?[^,;]{0,30}?\bcells)?\s*,?\s*"
     r"(?:by\s+)?adding\s+", re.I)
 """A medium change written as one verb: the old medium goes out, the stated volume goes in."""
-_LIQUID_INTO_PLATE = re.compile(
+_LIQUID_INTO_PLATE = lazy_re(
     r"^\s*(?:the\s+|all\s+|your\s+)?(?:[\w-]+\s+){0,3}?(?:samples?|standards?|controls?|"
     r"antibod(?:y|ies)|conjugates?|substrates?|reagents?|solutions?|buffers?|calibrators?)\s+"
     r"(?:in|into|onto)\s+(?:the\s+|each\s+|an?\s+)?(?:[\w-]+\s+){0,3}?(?:micro)?plates?\b",
     re.I)
 """Placing a liquid (not the plate) into a plate: a dispense."""
-_MEDIUM_FROM_CELLS = re.compile(
+_MEDIUM_FROM_CELLS = lazy_re(
     r"\b(?:(?:culture\s+|growth\s+|old\s+|spent\s+)?medi(?:a|um)|supernatants?)\s+from\s+"
     r"(?:the\s+|all\s+)?(?:plated\s+|adherent\s+|seeded\s+|treated\s+)?cells\b", re.I)
 """Emptying the cells' medium: plate work where the cells sit in the assay wells."""
-_MIX_RATIO = re.compile(r"\b\d+\s*:\s*\d+\s*(?:v/v|w/v|vol)\b|\b(?:v/v|w/v)\b|\bratio\b", re.I)
-_LIQUIDS_TOGETHER = re.compile(
+_MIX_RATIO = lazy_re(r"\b\d+\s*:\s*\d+\s*(?:v/v|w/v|vol)\b|\b(?:v/v|w/v)\b|\bratio\b", re.I)
+_LIQUIDS_TOGETHER = lazy_re(
     r"^\s*(?:the\s+)?(?:diluted\s+)?(?:samples?|standards?|antibod\w+|sera|serum|reagents?|"
     r"solutions?|cells|lysates?|supernatants?)\b[\w\s,-]{0,40}?\bwith\b", re.I)
-_VOLUME_HINT = re.compile(
+_VOLUME_HINT = lazy_re(
     r"(?P<name>\w[\w .µμ-]{2,60}?)\s*\(\s*(?P<v>\d+(?:\.\d+)?)\s*(?:µ|μ|u)[lL]\s*(?:per|/|a|an)\s*"
     r"(?:sample|well|test|reaction|assay)\s*\)", re.I)
 """'11 mL luciferase reagent (100 µL per sample)': the per-well volume of a reagent."""
-_VOLUME_HINT_TAIL = re.compile(
+_VOLUME_HINT_TAIL = lazy_re(
     r"\(\s*\d+(?:\.\d+)?\s*(?:µ|μ|u)[lL]\s*(?:per|/|a|an)\s*(?:sample|well|test|reaction|assay)\s*\)",
     re.I)
 """The bracket of a _VOLUME_HINT alone: found first, so that the name is only looked for in
@@ -208,16 +209,16 @@ def _volume_hints(text: str):
         if hint is not None:
             done = hint.end()
             yield hint
-_REPEAT_FOR = re.compile(
+_REPEAT_FOR = lazy_re(
     r"^\s*(?:(?:the|these|this|those)\s+)?(?:above\s+|previous\s+|same\s+)?"
     r"(?:steps?|procedure|process)?\s*(?:\d+|and|&|,|-|\s)*?\s*(?:for|with)\s+"
     r"(?P<what>(?!each\b|every\b|all\b|the\s+(?:other|remaining)\s+(?:wells|plates))[^,;]+)",
     re.I)
-_ORDER_NOTE = re.compile(
+_ORDER_NOTE = lazy_re(
     r"(?P<wait>\b(?:incubate|wait|leave|let\b[^.]{0,30}?(?:stand|develop)|allow\b[^.]{0,30}?"
     r"(?:stand|develop|incubate))[^.;]*?)\s+before\s+(?:adding|the\s+addition\s+of|you\s+add|"
     r"addition\s+of|pipetting|dispensing)\s+(?:the\s+)?(?P<what>[^.,;()]+)", re.I)
-_DOWN_THE_PLATE = re.compile(
+_DOWN_THE_PLATE = lazy_re(
     r"\b(?:down|across|along)\s+(?:the\s+)?(?:plate|rows?|columns?)\b", re.I)
 _MEASURED = gated(
     r"\b(?:absorbance|optical\s+density|OD|fluorescence|luminescence)\b[^.;]{0,40}?\b(?:was\s+|were\s+)?"
@@ -228,24 +229,24 @@ _MEASURED = gated(
 _OVERVIEW_INTRO = gated(
     r"\b(?:involves?|consists?\s+of|includes?|comprises?)\b[^.]*\b(?:following\s+)?steps\s*:?\s*$",
     ("steps",), re.I)
-_WELLS_OBJECT = re.compile(
+_WELLS_OBJECT = lazy_re(
     r"^\s*(?:up\s+)?(?:(?:every|each|all|the)\s+(?:used\s+)?wells?\b|"
     r"(?:the\s+)?(?:rows?|columns?|lines?)\s+[\dA-P])", re.I)
-_READER_PROGRAM = re.compile(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures|reads)|$)", re.I)
-_USE_TO = re.compile(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
-_PLATE_INTO_READER = re.compile(
+_READER_PROGRAM = lazy_re(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures|reads)|$)", re.I)
+_USE_TO = lazy_re(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
+_PLATE_INTO_READER = lazy_re(
     r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
     r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer|luminex|bio-?plex|"
     r"magpix|flexmap|bead\s+(?:array\s+)?analy[sz]er)\b", re.I)
-_FOR_EACH_WELL = re.compile(
+_FOR_EACH_WELL = lazy_re(
     r"^\s*for\s+(?:every|each)\s+(?:used\s+)?wells?\b[^,();]{0,80}(?:\([^()]{0,120}\))?\s*,\s*"
     r"(?P<rest>[a-z].*)$", re.I | re.S)
-_TIME_OF_A_TASK = re.compile(r"\bto\s+(?:read|scan|measure|warm\s+up|start(?:\s+up)?|boot|"
+_TIME_OF_A_TASK = lazy_re(r"\bto\s+(?:read|scan|measure|warm\s+up|start(?:\s+up)?|boot|"
                              r"load|finish|complete|run)\b", re.I)
-_DECK_HOLD = re.compile(
+_DECK_HOLD = lazy_re(
     r"\b(?:temperature|heat(?:er|ing)?|thermo|cold)\s*[- ]?(?:deck|module|block)|"
     r"\b(?:deck|slot)\s*\d*\b", re.I)
-_PRIOR_WORK = re.compile(
+_PRIOR_WORK = lazy_re(
     r"\b(?:the\s+(?:day|night|week)\s+before|the\s+previous\s+(?:day|night)|previously|"
     r"beforehand|yesterday|earlier|in\s+advance|already)\b", re.I)
 
@@ -265,8 +266,8 @@ def _is_title(text: str, sentence: Sentence) -> bool:
                 or find_repeats(text) or find_wavelengths(text))
 
 
-_LETTER_RUN = re.compile(r"[A-Za-z]+")
-_DESTINATION = re.compile(r"\b(?:to|into|onto|in(?=\s+(?:each|all|every|the|a|an|duplicate|"
+_LETTER_RUN = lazy_re(r"[A-Za-z]+")
+_DESTINATION = lazy_re(r"\b(?:to|into|onto|in(?=\s+(?:each|all|every|the|a|an|duplicate|"
                           r"triplicate|wells?|plates?|tubes?|vials?)\b))\s+(?P<d>.+)$", re.I)
 
 
@@ -280,7 +281,7 @@ def destination(obj: str) -> str:
     return dest
 
 
-_DIGIT = re.compile(r"\d")
+_DIGIT = lazy_re(r"\d")
 _INERT_CHARS = 16
 
 
@@ -295,12 +296,12 @@ def _inert(text: str) -> bool:
             and not PLATE_RE.search(text))
 
 
-_CONCENTRATION = re.compile(
+_CONCENTRATION = lazy_re(
     r"(?<![\d.,])\d[\d.,]*\s*(?:[-–]\s*\d[\d.,]*\s*)?(?:[munpfµμ]?g|[munpµμ]?M|U|IU|EU)\s*/\s*"
     r"[munpµμ]?[lL]\b")
 """A concentration ("10 µg/mL"); entered only at the start of a number (a run of digits is
 scanned once, not once per digit)."""
-_DILUTION = re.compile(r"\b1\s*:\s*[\d,]+\b|\b\d+(?:\.\d+)?[- ]fold\b|\b1/\d{2,}\b")
+_DILUTION = lazy_re(r"\b1\s*:\s*[\d,]+\b|\b\d+(?:\.\d+)?[- ]fold\b|\b1/\d{2,}\b")
 
 
 def _quantities(text: str) -> list[StatedQuantity]:
@@ -324,7 +325,7 @@ _PLATE_SETUP = gated(r"\bstrips?\b|\bpouch\b|plate\s+holder|plate\s+layout|plate
                      ("strip", "pouch", "holder", "layout", "map", "assign", "frame", "desiccant"))
 
 
-_SERIES_WORDS = re.compile(r"serial|curve|calibra")
+_SERIES_WORDS = lazy_re(r"serial|curve|calibra")
 
 
 def _manual_section(text: str, verb: str) -> str:

@@ -18,6 +18,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.context import Draft
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.mixing import pipette_mixing
 from plateflow.parse.quantities import (
     find_durations,
@@ -68,7 +69,7 @@ from plateflow.parse.word_order import (
     wait_before,
 )
 
-_LETTER_STEPS = re.compile(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
+_LETTER_STEPS = lazy_re(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
 """One step of a serial chain named by its rows: "B to C", "C->D"."""
 
 

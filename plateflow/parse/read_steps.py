@@ -12,22 +12,23 @@ import re
 
 from plateflow.model.protocol import ReadStep
 from plateflow.model.quantities import resolve
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_wavelengths
 from plateflow.parse.reader_temperature import reader_temperature
 
-_FLUORESCENCE = re.compile(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b|"
+_FLUORESCENCE = lazy_re(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b|"
                            r"luminex|bio-?plex|magpix|flexmap|\bxmap\b|\bmfi\b", re.I)
 """Bead-array analyzers (Luminex, Bio-Plex, MAGPIX) read fluorescence."""
 
 
-_LUMINESCENCE = re.compile(r"lumines|luminometer|\brlu\b|chemilumin|glow|lucifer|nanoluc", re.I)
+_LUMINESCENCE = lazy_re(r"lumines|luminometer|\brlu\b|chemilumin|glow|lucifer|nanoluc", re.I)
 
 
-_ABSORBANCE = re.compile(r"absorb|abosorb|absorp|\bOD\b|optical\s+density|colou?rimetric|"
+_ABSORBANCE = lazy_re(r"absorb|abosorb|absorp|\bOD\b|optical\s+density|colou?rimetric|"
                          r"(?<![A-Za-z])A\d{3}\b|spectrophotomet", re.I)
 
 
-_EX_EM_PAIR = re.compile(r"(?<![\d.])(\d{3})\s*(?:nm)?\s*/\s*(\d{3})\s*nm\b")
+_EX_EM_PAIR = lazy_re(r"(?<![\d.])(\d{3})\s*(?:nm)?\s*/\s*(\d{3})\s*nm\b")
 
 
 def read_mode(text: str) -> str | None:

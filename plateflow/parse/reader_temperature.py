@@ -14,17 +14,18 @@ from __future__ import annotations
 import re
 
 from plateflow.model.quantities import Amount, Range
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_temperatures
 
-_READING = re.compile(r"\b(?:read\w*|measur\w*|record\w*|reader|detect\w*|monitor\w*|"
+_READING = lazy_re(r"\b(?:read\w*|measur\w*|record\w*|reader|detect\w*|monitor\w*|"
                       r"scan\w*|kinetic\w*)\b", re.I)
-_READER_AFTER = re.compile(r"^\s*(?:in|on|inside)\s+(?:the\s+|a\s+)?(?:\w+\s+)?(?:plate\s+)?"
+_READER_AFTER = lazy_re(r"^\s*(?:in|on|inside)\s+(?:the\s+|a\s+)?(?:\w+\s+)?(?:plate\s+)?"
                            r"reader\b", re.I)
-_NOT_THE_READER = re.compile(r"\b(?:incubat\w*|equilibrat\w*|leave|left|stand|keep|kept)\b",
+_NOT_THE_READER = lazy_re(r"\b(?:incubat\w*|equilibrat\w*|leave|left|stand|keep|kept)\b",
                              re.I)
-_TIME_THEN = re.compile(r"\b\d+(?:[.,]\d+)?\s*(?:s|secs?|seconds?|mins?|minutes?|h|hrs?|hours?)"
+_TIME_THEN = lazy_re(r"\b\d+(?:[.,]\d+)?\s*(?:s|secs?|seconds?|mins?|minutes?|h|hrs?|hours?)"
                         r"\s*(?:,\s*)?(?:at|@)?\s*$", re.I)
-_CYCLE = re.compile(r"\b(?:every|each|intervals?|kinetic\w*|cycles?)\b", re.I)
+_CYCLE = lazy_re(r"\b(?:every|each|intervals?|kinetic\w*|cycles?)\b", re.I)
 """A read cycle before the time: "read every 1 min for 20 min at 30 °C" is the reader's."""
 
 

@@ -13,29 +13,30 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.quantities import find_volumes
 
-_PAREN = re.compile(r"\([^()]*\)|\[[^\[\]]*\]")
-_LEAD_NOISE = re.compile(
+_PAREN = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
+_LEAD_NOISE = lazy_re(
     r"^(?:\s*(?:in\s+(?:duplicate|triplicate|quadruplicate|replicates?)|sequentially|"
     r"immediately|gently|carefully|slowly|quickly|then|also|again|each\s+of|one\s+of|"
     r"approximately|about|exactly|an?\s+equal\s+volume\s+of|(?:an?\s+|the\s+)?(?:total|final)\s+volumes?\s+of|(?:the\s+)?(?:appropriate\s+|required\s+|"
     r"corresponding\s+|respective\s+|same\s+|indicated\s+)?(?:amounts?|volumes?)\s+of)\b[\s,]*)+",
     re.I,
 )
-_DETERMINERS = re.compile(
+_DETERMINERS = lazy_re(
     r"^(?:(?:the|a|an|each|all|of|some|your|this|these|those|any|previously|freshly|"
     r"appropriate|respective|required|remaining)\s+)+",
     re.I,
 )
-_PER_WELL_TAIL = re.compile(r"^\s*(?:/\s*well|per\s+well|each)\b\s*(?:of\s+)?", re.I)
-_CONCENTRATION = re.compile(
+_PER_WELL_TAIL = lazy_re(r"^\s*(?:/\s*well|per\s+well|each)\b\s*(?:of\s+)?", re.I)
+_CONCENTRATION = lazy_re(
     r"^\s*(?:\d[\d.,]*\s*(?:[-–]\s*\d[\d.,]*\s*)?(?:[munpfµμ]?g|[munpµμ]?M|U|IU|EU|mg|µg|ng)"
     r"\s*/\s*(?:[munpµμ]?[lL]|well)\b|1\s*:\s*[\d,]+|1\s*/\s*[\d,]+|\d+\s*x\b|\d+-fold)\s*",
     re.I,
 )
-_CUT = re.compile(
+_CUT = lazy_re(
     r"\s+(?:to|into|onto|per|at|for|in|until|using|within|before|after|from|so|then|"
     r"immediately|again|prior|which|that|as|freshly|followed|while|by|"
     r"if|over|across|on|via|according|with\s+(?:gentle|a|the\s+multichannel|multichannel|either|"
@@ -45,14 +46,14 @@ _CUT = re.compile(
     r"wash|leave|allow|place|add|pipette|aspirate|discard|remove)\b)",
     re.I,
 )
-_PAREN_DROP = re.compile(
+_PAREN_DROP = lazy_re(
     r"cat\b|catalog|see\b|e\.g|i\.e|recommended|step|page|table|section|http|"
     r"prepared|above|below|provided|supplied|\bno\.|kit|part|lot|\d{4,}|reservoir|layout|"
     r"\d\s*(?:[munpfµμ]?g|[munpµμ]?M|U|IU)\s*/\s*(?:[munpµμ]?[lL]|well)|\b1\s*:\s*\d|\b1/\d{2,}",
     re.I,
 )
 
-SAMPLE_WORDS = re.compile(
+SAMPLE_WORDS = lazy_re(
     r"\b(?:standards?|stds?|samples?|calibra(?:nts?|tors?)|cals?|blanks?|controls?|ctrls?|qcs?\d*|"
     r"specimens?|"
     r"unknowns?|supernatants?|sera|serum\s+samples?|dilution\s+series|test\s+samples?)\b",
@@ -60,26 +61,26 @@ SAMPLE_WORDS = re.compile(
 )
 """Words naming liquids that come from the plate layout (each well its own liquid)."""
 
-_SAMPLE_NOT = re.compile(
+_SAMPLE_NOT = lazy_re(
     r"\b(?:standards?|samples?|calibrators?|blanks?|controls?)\s+(?:diluent|antibod\w*|buffer|"
     r"solution|reagent|curve\s+diluent|dilution\s+buffer|medium|media|serum\b(?!\s+samples?))",
     re.I,
 )
 
 _GROUPS = [
-    ("blanks", re.compile(r"\bblanks?\b", re.I)),
-    ("standards", re.compile(r"\b(?:standards?|stds?|calibra\w+|cals?)\b", re.I)),
-    ("controls", re.compile(r"\b(?:controls?|ctrls?|qcs?\d*)\b", re.I)),
-    ("samples", re.compile(r"\b(?:samples?|specimens?|unknowns?|supernatants?|sera)\b", re.I)),
+    ("blanks", lazy_re(r"\bblanks?\b", re.I)),
+    ("standards", lazy_re(r"\b(?:standards?|stds?|calibra\w+|cals?)\b", re.I)),
+    ("controls", lazy_re(r"\b(?:controls?|ctrls?|qcs?\d*)\b", re.I)),
+    ("samples", lazy_re(r"\b(?:samples?|specimens?|unknowns?|supernatants?|sera)\b", re.I)),
 ]
 
-_DEST_GROUP = re.compile(
+_DEST_GROUP = lazy_re(
     r"\b(?:the\s+)?(?P<group>blank|standard|calibrator|calibrant|sample|control|qc|unknown)s?"
     r"(?:\s+and\s+(?P<group2>blank|standard|sample|control)s?)?\s+wells?\b",
     re.I,
 )
 
-_ALL_WELLS = re.compile(
+_ALL_WELLS = lazy_re(
     r"\b(?:all|every|each)\s+(?:the\s+)?(?:used\s+)?wells?\b|\b(?:including|incl\.?|except|"
     r"excluding|but\s+not|other\s+than)\b", re.I)
 
@@ -104,7 +105,7 @@ def _mask(text: str) -> tuple[str, list[str]]:
     return text, saved
 
 
-_PLACEHOLDER = re.compile(r"\x01(\d+)\x02")
+_PLACEHOLDER = lazy_re(r"\x01(\d+)\x02")
 
 
 def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
@@ -126,26 +127,26 @@ def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
     return text
 
 
-_AFTER_VOLUME_HEDGE = re.compile(
+_AFTER_VOLUME_HEDGE = lazy_re(
     r"^\s*,?\s*(?:or\s+so|or\s+thereabouts|or\s+more|or\s+less|more\s+or\s+less|"
     r"give\s+or\s+take|-?ish|\(?\s*approx(?:imately|\.)?\s*\)?|roughly|at\s+most|at\s+least)"
     r"\b\s*,?", re.I)
 """A hedge after the volume ("250 µL or so of dye"): it names no liquid."""
 
 
-_OTHER_SPACE = re.compile(r"[^\S ]")
+_OTHER_SPACE = lazy_re(r"[^\S ]")
 """Whitespace other than a plain space (with "  ", what a collapse of spaces would change)."""
 _TRAILING_CONJUNCTION = gated(r"\s+(?:and|or|&)$", ("and", "or", "&"), re.I)
 _LIST_ARTICLE = gated(r"(,\s*|\s(?:and|or)\s+)(?:the|a|an|all)\s+", (",", "and", "or"), re.I)
 
 
-_LEAD_OF = re.compile(r"^\s*of\s+", re.I)
-_COUNTED_NOUN = re.compile(r"^\d{1,3}\s+(?=[A-Za-z]+s\b)")
-_LEAD_OF_EACH_THE = re.compile(r"^(?:of|each|the)\s+", re.I)
-_QUOTED = re.compile(r"^\s*[\"']([^\"']{2,60})[\"']")
-_ADVERB_ONLY = re.compile(r"(?:\s+\w+ly)?", re.I)
-_PARTICIPLE_NAME = re.compile(r"\s+(?:diluted|prepared|made|freshly)\b", re.I)
-_LEAD_OF_EACH = re.compile(r"^\s*(?:of|each)\s+", re.I)
+_LEAD_OF = lazy_re(r"^\s*of\s+", re.I)
+_COUNTED_NOUN = lazy_re(r"^\d{1,3}\s+(?=[A-Za-z]+s\b)")
+_LEAD_OF_EACH_THE = lazy_re(r"^(?:of|each|the)\s+", re.I)
+_QUOTED = lazy_re(r"^\s*[\"']([^\"']{2,60})[\"']")
+_ADVERB_ONLY = lazy_re(r"(?:\s+\w+ly)?", re.I)
+_PARTICIPLE_NAME = lazy_re(r"\s+(?:diluted|prepared|made|freshly)\b", re.I)
+_LEAD_OF_EACH = lazy_re(r"^\s*(?:of|each)\s+", re.I)
 
 
 @short_text_cache()
@@ -205,7 +206,7 @@ def clean_phrase(text: str) -> str:
     return phrase
 
 
-_VERB_ITEM = re.compile(
+_VERB_ITEM = lazy_re(
     r"^(?:then\s+)?(?:aspirate|tap|blot|flick|decant|discard|remove|empty|invert|repeat|incubate|"
     r"wash|rinse|mix|shake|add|cover|seal|read|wait|dry|pat|drain|dump|leave)\b", re.I)
 
@@ -236,14 +237,14 @@ def _list_or_cut(text: str) -> str:
     return parts[0]
 
 
-_COMPOSITION = re.compile(r"\((?=[^()]*(?:\d|%|\bin\s)|\s*[A-Z][A-Z0-9-]{1,8}\s*\))[^()]*\)")
+_COMPOSITION = lazy_re(r"\((?=[^()]*(?:\d|%|\bin\s)|\s*[A-Z][A-Z0-9-]{1,8}\s*\))[^()]*\)")
 """A parenthesis that only says what a liquid is made of, or its acronym: "(0.05% Tween in
 PBS)", "(PBST)"; a qualifier such as "(control medium, no virus)" names another liquid."""
-_DECORATION = re.compile(
+_DECORATION = lazy_re(
     r"\s*\((?:stop\s+solution|blanks?|standards?|samples?|controls?|1x|working)\)\s*$", re.I)
 
 
-_PLURAL_LOOKALIKE = re.compile(r"(?:ss|us|is|os)$")
+_PLURAL_LOOKALIKE = lazy_re(r"(?:ss|us|is|os)$")
 
 
 def _singular(word: str) -> str:
@@ -257,10 +258,10 @@ def _singular(word: str) -> str:
     return word
 
 
-_COUNT_X = re.compile(r"\d+x")
-_ALNUM = re.compile(r"[A-Za-z0-9]")
-_ACRONYM = re.compile(r"\(\s*([A-Z][A-Z0-9-]{1,8})\s*\)")
-_KEY_TOKEN = re.compile(r"[a-z0-9%+/.-]+")
+_COUNT_X = lazy_re(r"\d+x")
+_ALNUM = lazy_re(r"[A-Za-z0-9]")
+_ACRONYM = lazy_re(r"\(\s*([A-Z][A-Z0-9-]{1,8})\s*\)")
+_KEY_TOKEN = lazy_re(r"[a-z0-9%+/.-]+")
 
 
 @short_text_cache()
@@ -282,7 +283,7 @@ def reagent_key(name: str) -> str:
     return " ".join(kept) or " ".join(words)
 
 
-_ASSAY_REAGENT = re.compile(r"\b(?:reagents?|substrates?|conjugates?|antibod(?:y|ies)|detection|"
+_ASSAY_REAGENT = lazy_re(r"\b(?:reagents?|substrates?|conjugates?|antibod(?:y|ies)|detection|"
                             r"stop|dyes?|developer|chromogen|tmb)\b", re.I)
 """Names of assay liquids that come from a reservoir, whichever wells they go to."""
 
@@ -292,7 +293,7 @@ def is_assay_reagent(reagent: str) -> bool:
     layout liquid, whichever wells it goes to."""
     text = _SAMPLE_NOT.sub(" ", reagent)
     return bool(_ASSAY_REAGENT.search(text)) and not SAMPLE_WORDS.search(text)
-_OTHER_WELLS = re.compile(r"\b(?:cell|cells|treated|test|experimental|assay|reaction)\s+wells?\b",
+_OTHER_WELLS = lazy_re(r"\b(?:cell|cells|treated|test|experimental|assay|reaction)\s+wells?\b",
                           re.I)
 """Wells that are no layout group of standards, samples, blanks or controls."""
 
@@ -339,7 +340,7 @@ _NOT_A_NAME = frozenset({
 })
 
 
-_NAME_WORD = re.compile(r"[A-Za-z][A-Za-z0-9+/-]*")
+_NAME_WORD = lazy_re(r"[A-Za-z][A-Za-z0-9+/-]*")
 
 
 def is_reagent_phrase(phrase: str) -> bool:
@@ -361,7 +362,7 @@ GENERIC_HEADS = frozenset({
 })
 
 
-_LOWER_WORD = re.compile(r"[a-z]+")
+_LOWER_WORD = lazy_re(r"[a-z]+")
 
 
 def is_generic(phrase: str) -> bool:

@@ -11,18 +11,19 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
 
-_STEP_RANGE = re.compile(
+_STEP_RANGE = lazy_re(
     r"\bsteps?\s*#?\s*(?P<a>\d{1,3})(?:\.\d+)?(?:\s*(?:-|–|to|through|and|&)\s*(?:step\s*)?"
     r"(?P<b>\d{1,3})(?:\.\d+)?)?\b", re.I)
-_OVER_SPACE = re.compile(r"\bfor\s+(?:all|each|every|the\s+(?:remaining|other|rest))\b|"
+_OVER_SPACE = lazy_re(r"\bfor\s+(?:all|each|every|the\s+(?:remaining|other|rest))\b|"
                          r"\bfor\s+the\s+(?:next|other)\s+(?:columns?|rows?|wells?|plates?)\b",
                          re.I)
-_MORE_ROUNDS = re.compile(r"\b(\d{1,2}|one|two|three|four|five)\s+(?:more|additional|further)\s+"
+_MORE_ROUNDS = lazy_re(r"\b(\d{1,2}|one|two|three|four|five)\s+(?:more|additional|further)\s+"
                           r"(?:rounds?|cycles?|times|repeats?|repetitions?)\b", re.I)
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
-_MARK_NUMBER = re.compile(r"^(?:step\s*)?(\d{1,3})[.):]?$", re.I)
+_MARK_NUMBER = lazy_re(r"^(?:step\s*)?(\d{1,3})[.):]?$", re.I)
 
 
 def note_step_number(ctx: ParseContext, mark: str, block: int) -> None:

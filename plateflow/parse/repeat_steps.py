@@ -17,18 +17,19 @@ import re
 
 from plateflow.model.protocol import DispenseStep, RemoveStep, WashStep
 from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.wells import line_wells
 
-_STEPS = re.compile(
+_STEPS = lazy_re(
     r"\bsteps?\s*#?\s*(?P<a>\d{1,3})(?:\s*(?:-|–|to|through|and|&)\s*(?:step\s*)?"
     r"(?P<b>\d{1,3}))?\b", re.I)
-_EVERY_LINE = re.compile(
+_EVERY_LINE = lazy_re(
     r"\bfor\s+(?:all|each|every)\s+(?:of\s+the\s+)?(?:other\s+|remaining\s+)?"
     r"(?:columns?|rows?|wells?|strips?)\b|\bfor\s+the\s+(?:whole|entire|full)\s+plate\b|"
     r"\bfor\s+(?:the\s+)?(?:remaining|other|rest\s+of\s+the)\s+(?:columns?|rows?|wells?|strips?)\b"
     r"|\bacross\s+the\s+(?:whole\s+|entire\s+)?plate\b", re.I)
-_FOR_LINES = re.compile(r"\bfor\s+(?P<lines>(?:columns?|rows?|wells?)\s+[^;,()]+)", re.I)
+_FOR_LINES = lazy_re(r"\bfor\s+(?P<lines>(?:columns?|rows?|wells?)\s+[^;,()]+)", re.I)
 
 
 def _named_drafts(ctx: ParseContext, clause: str, block: int) -> list[Draft]:

@@ -8,6 +8,7 @@ import re
 from functools import lru_cache
 
 from plateflow.model.quantities import Range
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantity_hits import _HEDGE, _LEFT, _SEP, Found, _range_from, _value
 
@@ -22,23 +23,23 @@ _TIMES_AFTER = (
     r"cycles|\(|,|\.|;|:|$|\d+\s*(?:min|s\b|sec)|\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b))"
 )
 _REPEAT_PATTERNS = [
-    ("total", re.compile(
+    ("total", lazy_re(
         rf"\b(?:for\s+)?a\s+total\s+of\s+{_COUNT}(?:\s+(?:washes|times|cycles|rinses|wash\s+cycles))?",
         re.I)),
-    ("total", re.compile(  # "4 washes total", "three washes in total"
+    ("total", lazy_re(  # "4 washes total", "three washes in total"
         rf"\b{_COUNT}\s+(?:washes|times|cycles|rinses|wash\s+cycles)\s*(?:in\s+)?total\b",
         re.I)),
-    ("more", re.compile(
+    ("more", lazy_re(
         rf"\b{_COUNT}\s+(?:more|additional|further|extra)\s+(?:times|washes|cycles)", re.I)),
-    ("range", re.compile(
+    ("range", lazy_re(
         r"\b(?P<a>\d+)\s*(?:-|–|to|or)\s*(?P<b>\d+)\s*(?:times|x\b|×|washes)", re.I)),
-    ("plain", re.compile(rf"\b{_COUNT}\s+(?:times|washes|rinses|cycles|wash\s+cycles)\b", re.I)),
-    ("plain", re.compile(
+    ("plain", lazy_re(rf"\b{_COUNT}\s+(?:times|washes|rinses|cycles|wash\s+cycles)\b", re.I)),
+    ("plain", lazy_re(
         rf"(?<![\w.:/])(?P<n>\d+)\s*(?:[xX×]|[xX]s)(?![A-Za-z0-9]){_TIMES_AFTER}")),
-    ("plain", re.compile(
+    ("plain", lazy_re(
         r"(?<![\w.])(?<!\d\s)(?:[xX×])\s?(?P<n>\d+)(?!\d|\.\d|\s*(?:g\b|[µμu]|mm|cm|min|s\b|sec))")),
-    ("word", re.compile(r"\b(?P<w>once|twice|thrice)\b", re.I)),
-    ("unrolled", re.compile(r"\(\s*(?P<k>\d+)\s*/\s*(?P<total>\d+)\s*\)")),
+    ("word", lazy_re(r"\b(?P<w>once|twice|thrice)\b", re.I)),
+    ("unrolled", lazy_re(r"\(\s*(?P<k>\d+)\s*/\s*(?P<total>\d+)\s*\)")),
 ]
 
 
@@ -89,7 +90,7 @@ def _find_repeats(text: str) -> tuple[Found, ...]:
 
 # --- speeds -----------------------------------------------------------------------------------
 
-_SPEED_RE = re.compile(
+_SPEED_RE = lazy_re(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*(?:{_SEP}(?P<b>{NUMBER})\s*)?"
     r"(?P<unit>rpm|r\.p\.m\.?|rev(?:olutions)?\s*/\s*min|revolutions\s+per\s+minute|r/min)"
     r"(?![A-Za-z])",

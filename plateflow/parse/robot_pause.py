@@ -11,12 +11,14 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.lazy import lazy_re
+
 _PERSON = r"(?:the\s+)?(?:user|operator|technician|scientist|person|you)s?"
-_PURPOSE = re.compile(
+_PURPOSE = lazy_re(
     rf"(?:,\s*)?\b(?:for\s+{_PERSON}\s+to|so\s+that\s+{_PERSON}\s+(?:can|may|could)|"
     rf"while\s+{_PERSON}|to\s+(?:let|allow)\s+{_PERSON}\s+(?:to\s+)?)\s+(?P<what>[^.;]+)",
     re.I)
-_PLAIN_WAIT = re.compile(r"^\s*(?:for\s+)?(?:about\s+|approximately\s+|~\s*)?\d", re.I)
+_PLAIN_WAIT = lazy_re(r"^\s*(?:for\s+)?(?:about\s+|approximately\s+|~\s*)?\d", re.I)
 
 
 def pause_purpose(obj: str) -> tuple[str, str] | None:

@@ -11,12 +11,13 @@ import re
 
 from plateflow.model.protocol import DispenseStep
 from plateflow.parse.context import ParseContext
+from plateflow.parse.lazy import lazy_re
 
 _ROLES = {"blank": "blank", "blanks": "blank", "standard": "standard", "standards": "standard",
           "calibrator": "standard", "calibrators": "standard", "control": "control",
           "controls": "control", "negative control": "control",
           "positive control": "control", "background": "blank", "reference": "blank"}
-_ROLE_REMARK = re.compile(
+_ROLE_REMARK = lazy_re(
     r"^\W*(?:notes?\W+)?(?:this|these|they|it|those(?:\s+wells)?|these\s+wells|this\s+well)\s+"
     r"(?:is|are|will\s+be|serves?\s+as|act\s+as|acts\s+as|forms?)\s+(?:your|the|our|a|an)?\s*"
     r"['‘’\"“”]?(?P<role>negative\s+control|positive\s+control|blanks?|standards?|"

@@ -5,7 +5,9 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
-_SECTION_NONE = re.compile(
+from plateflow.parse.lazy import lazy_re
+
+_SECTION_NONE = lazy_re(
     r"\b(?:background|introduction|summary|principle|references?|data\s+analysis|calculations?|"
     r"results|interpretation|troubleshooting|storage|precautions|safety|limitations|"
     r"performance|specificity|sensitivity|expected\s+values|warranty|disclaimer|kit\s+contents|"
@@ -17,18 +19,18 @@ _SECTION_NONE = re.compile(
     r"acknowledge?ments?|remarks?|warnings?)\b",
     re.I,
 )
-_COMPOSITION = re.compile(r"\b(?:contains?|consists?\s+of|is\s+made\s+(?:up\s+)?of)\b", re.I)
+_COMPOSITION = lazy_re(r"\b(?:contains?|consists?\s+of|is\s+made\s+(?:up\s+)?of)\b", re.I)
 """A lead-in that describes what a reaction holds, not what to do."""
-_SECTION_OFF_PLATE = re.compile(
+_SECTION_OFF_PLATE = lazy_re(
     r"\bbefore\s+you\s+(?:start|begin)\b|\bcell\s+count|\bcounting\b|\btrypsin|\bpassag|"
     r"\bharvest(?:ing)?\s+(?:the\s+)?cells\b|\bthaw(?:ing)?\s+(?:the\s+)?cells\b",
     re.I,
 )
 """Sections whose work never touches the assay plate: planning advice, cell counting."""
-_SECTION_MATERIALS = re.compile(
+_SECTION_MATERIALS = lazy_re(
     r"materials|equipment|requirements|reagents|components|kit\s+contents|you\s+(?:will\s+)?need|"
     r"needed|consumables|supplies|labware|solutions", re.I)
-_SECTION_MANUAL = re.compile(
+_SECTION_MANUAL = lazy_re(
     r"(?:\b(?:reagent|standard|sample|buffer|solution|antibody|substrate|control)s?\s+"
     r"(?:and\s+\w+\s+)?prep|\bprep\w*\s+of\s+(?:the\s+)?(?:reagents?|standards?|samples?|buffers?|"
     r"solutions?|antibod\w+|working)|\bbefore\s+you\s+begin|^manual$|\bdilution\s+of\b|"

@@ -16,6 +16,7 @@ from __future__ import annotations
 import bisect
 import re
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lines import (
     _BOLD_LINE,
     _BRACKET_HEADING,
@@ -42,12 +43,12 @@ from plateflow.parse.lines import (
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
 from plateflow.parse.verbs import is_verb_start
 
-_ALNUM = re.compile(r"[A-Za-z0-9]")
+_ALNUM = lazy_re(r"[A-Za-z0-9]")
 _UNDERLINE_CHARS = frozenset("=-~^*#+`'\"._")
 """The characters an underline (_UNDERLINE) is made of."""
-_INLINE_TAG = re.compile(r"<[^>]{0,80}>")
-_CAPS_ITEM = re.compile(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}")
-_LETTERED_HEADING = re.compile(r"\s*[A-H][.)]\s+[A-Za-z][\w /&-]{0,40}")
+_INLINE_TAG = lazy_re(r"<[^>]{0,80}>")
+_CAPS_ITEM = lazy_re(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}")
+_LETTERED_HEADING = lazy_re(r"\s*[A-H][.)]\s+[A-Za-z][\w /&-]{0,40}")
 
 
 def segment(text: str) -> Segmented:

@@ -42,6 +42,7 @@ from plateflow.parse.fragments import (
 from plateflow.parse.gate import gated
 from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import strip_fronted_instrument
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.methods_prose import (
     after_which,
@@ -112,7 +113,7 @@ from plateflow.parse.word_order import (
 )
 
 _RESERVOIR_WORD = gated(r"\breservoir", ("reservoir",), re.I)
-_RESERVOIR_LINE = re.compile(r"^\s*reservoir\s+(\d{1,2})\s*[:=–-]\s*(.+?)\s*$", re.I)
+_RESERVOIR_LINE = lazy_re(r"^\s*reservoir\s+(\d{1,2})\s*[:=–-]\s*(.+?)\s*$", re.I)
 """A line of the deck layout: "Reservoir 3: TMB substrate"."""
 
 

@@ -9,9 +9,10 @@ a capitalised verb glued to the sentence before it ("... overnight Add the ...")
 
 from __future__ import annotations
 
-import re
 import string
 from dataclasses import dataclass, field
+
+from plateflow.parse.lazy import lazy_re
 
 _ABBREVIATIONS = frozenset({
     "e.g", "i.e", "eg", "ie", "cat", "no", "nos", "approx", "vs", "fig", "figs", "ca", "cf",
@@ -21,7 +22,7 @@ _ABBREVIATIONS = frozenset({
 })
 
 
-_SENTENCE_END = re.compile(
+_SENTENCE_END = lazy_re(
     # (?=...): the first character of every branch, so that most letters fail at once
     r"(?=[\"')\]*_\sA-Z])(?:"
     r"(?<=[.!?])[\"')\]*_]*\s+(?=[\"'(\[_]*[A-Z0-9•*]|$)"
@@ -38,7 +39,7 @@ _GLUED_VERB_WORDS = ("Add", "Coat", "Remove", "Wash", "Incubate", "Aspirate", "P
                      "Prepare", "Transfer", "Discard", "Decant", "Dump", "Repeat", "Stop")
 
 
-_GLUED_VERB = re.compile(
+_GLUED_VERB = lazy_re(
     rf"(?<=[a-z0-9)\]])\s+(?=(?:{'|'.join(_GLUED_VERB_WORDS)})\s+"
     r"(?:(?:the|a|an|each|all)\b|\d))"
 )

@@ -21,6 +21,7 @@ from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import Draft
 from plateflow.parse.gate import phrase_needles
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.wells import explicit_wells
 from plateflow.yamlio import safe_load
@@ -28,27 +29,27 @@ from plateflow.yamlio import safe_load
 _WELL = r"[A-P](?:[1-9]|1\d|2[0-4])"
 _WELLS = rf"{_WELL}(?:\s*(?:-|–|,|/|and|&|to|through)\s*{_WELL})*"
 _TO = r"(?:to|through|thru|until|till|into|-|–)"
-_ROW_SPAN = re.compile(
+_ROW_SPAN = lazy_re(
     rf"\b(?:from\s+)?(?:the\s+)?rows?\s+(?P<a>[A-P])\b(?:[^.;]{{0,60}}?)\b{_TO}\s*(?:the\s+)?"
     rf"(?:rows?\s+)?(?P<b>[A-P])\b(?!\d)", re.I)
-_COL_SPAN = re.compile(
+_COL_SPAN = lazy_re(
     rf"\b(?:from\s+)?(?:the\s+)?columns?\s+(?P<a>\d{{1,2}})\b(?:[^.;]{{0,60}}?)\s*{_TO}\s*"
     rf"(?:the\s+)?(?:columns?\s+)?(?P<b>\d{{1,2}})\b", re.I)
-_FROM_WELLS = re.compile(rf"\bfrom\s+(?:the\s+)?(?:wells?\s+)?(?P<wells>{_WELLS})", re.I)
-_TO_LINE = re.compile(
+_FROM_WELLS = lazy_re(rf"\bfrom\s+(?:the\s+)?(?:wells?\s+)?(?P<wells>{_WELLS})", re.I)
+_TO_LINE = lazy_re(
     rf"\b(?:down\s+|across\s+|along\s+)?(?:to|through|thru|until|till)\s+(?:the\s+)?"
     rf"(?:(?:wells?\s+)?(?P<wells>{_WELLS})|rows?\s+(?P<row>[A-P])\b(?!\d)|"
     rf"columns?\s+(?P<col>\d{{1,2}})\b)", re.I)
-_FOLD = re.compile(r"\b(?P<n>\d+(?:\.\d+)?)\s*[-‐ ]?\s*fold\b|\b1\s*[:/]\s*(?P<r>\d+(?:\.\d+)?)\b"
+_FOLD = lazy_re(r"\b(?P<n>\d+(?:\.\d+)?)\s*[-‐ ]?\s*fold\b|\b1\s*[:/]\s*(?P<r>\d+(?:\.\d+)?)\b"
                    r"|\b1\s+in\s+(?P<i>\d+)\b", re.I)
-_MIX_VOLUME = re.compile(
+_MIX_VOLUME = lazy_re(
     r"\bmix\w*\b[^.;]{0,40}?\b(?:with|using|of)\s+(?P<v>\d+(?:[.,]\d+)?)\s*(?:µ|μ|u|micro)l",
     re.I)
-_COUNT = re.compile(r"\bmix\w*\b[^.;]{0,30}?\b(?P<n>\d+)\s*(?:times|x\b|cycles)|"
+_COUNT = lazy_re(r"\bmix\w*\b[^.;]{0,30}?\b(?P<n>\d+)\s*(?:times|x\b|cycles)|"
                     r"\b(?P<m>\d+)\s*(?:times|x)\s+(?:to\s+)?mix", re.I)
 
 
-_SPACES_HYPHENS = re.compile(r"[\s-]+")
+_SPACES_HYPHENS = lazy_re(r"[\s-]+")
 
 
 NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remove", "aspirate"})

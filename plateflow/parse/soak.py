@@ -20,6 +20,7 @@ from plateflow.model.protocol import RemoveStep, WashStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated, phrase_needles
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations
 
 _LONGEST_SOAK_S = 30 * 60.0
@@ -40,11 +41,11 @@ def _lexicon() -> tuple[Gated, Gated]:
             gated(rf"(?<!\w)(?:{wash})(?!\w)", phrase_needles(data["wash"]), re.I))
 
 
-_FINAL_ONLY = re.compile(r"\b(?:after|following)\s+(?:the\s+)?(?:final|last)\s+(?:wash|rinse)",
+_FINAL_ONLY = lazy_re(r"\b(?:after|following)\s+(?:the\s+)?(?:final|last)\s+(?:wash|rinse)",
                          re.I)
-_WASH_VERB = re.compile(
+_WASH_VERB = lazy_re(
     r"\s*(?:then\s+|and\s+|now\s+)?(?:wash|rins)\w*\s+(?!buffer|solution|liquid)", re.I)
-_NOT = re.compile(r"\b(?:do\s+not|don't|never|without|no)\s+(?:\w+\s+){0,2}$", re.I)
+_NOT = lazy_re(r"\b(?:do\s+not|don't|never|without|no)\s+(?:\w+\s+){0,2}$", re.I)
 
 
 def find_soak(text: str) -> tuple[float, re.Match[str]] | None:

@@ -22,6 +22,7 @@ from plateflow.model.protocol import (
 from plateflow.model.quantities import Range, resolve
 from plateflow.parse.additions import addition_target
 from plateflow.parse.group_targets import chosen_name, named_groups
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.quantities import (
     Found,
@@ -47,7 +48,7 @@ WELL_VOLUME_LIMIT_UL = 1000.0
 """Volumes above this cannot be per-well volumes of a microplate (they are per plate/tube)."""
 
 
-_PER_WELL_WORDS = re.compile(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b", re.I)
+_PER_WELL_WORDS = lazy_re(r"/\s*well\b|\bper\s+well\b|\beach\s+well\b", re.I)
 
 
 def _volume(clause: str, hits: list[Found] | None = None) -> Found | None:
@@ -81,7 +82,7 @@ def _volume_warnings(hit: Found | None, hits: list[Found], what: str) -> list[st
     return warnings
 
 
-_FORMAT_SAMPLE_WORDS = re.compile(
+_FORMAT_SAMPLE_WORDS = lazy_re(
     r"standard|sample|calibra|blank|control|specimen|unknown", re.I)
 _GROUP_NOUN = {"blanks": "blank", "standards": "standard", "samples": "sample",
                "controls": "control", "sample_like": "standards and samples"}
@@ -217,7 +218,7 @@ def wash_reagent(clause: str) -> str:
     return ""
 
 
-_WASH_LIQUID_WORD = re.compile(
+_WASH_LIQUID_WORD = lazy_re(
     r"^[A-Z]{2,}[A-Za-z0-9/+-]*$|(?i:buffer|pbs|tbs|water|saline|tween|h2o)")
 """A word that can name a wash liquid on its own: an acronym (PBST, TBS-T) or a liquid noun."""
 
@@ -232,7 +233,7 @@ _WASH_FILLER = frozenset({
 })
 
 
-_DOCUMENT_PART = re.compile(r"\b(?:section|chapter|instructions?|manual|insert|page|appendix|"
+_DOCUMENT_PART = lazy_re(r"\b(?:section|chapter|instructions?|manual|insert|page|appendix|"
                             r"protocol|datasheet)\s*\d*\s*$", re.I)
 """"... as listed in the Plate Washing section": a part of the document, not a liquid."""
 

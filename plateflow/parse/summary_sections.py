@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.segment import Segmented
 
-_SUMMARY = re.compile(r"^\W*(?:description|about(?:\s+this\s+protocol)?|overview|synopsis|"
+_SUMMARY = lazy_re(r"^\W*(?:description|about(?:\s+this\s+protocol)?|overview|synopsis|"
                       r"protocol\s+description|in\s+brief)\W*$", re.I)
-_PROCEDURE = re.compile(r"\b(?:process|procedure|protocol\s+steps|steps|method|workflow|"
+_PROCEDURE = lazy_re(r"\b(?:process|procedure|protocol\s+steps|steps|method|workflow|"
                         r"instructions)\b", re.I)
 
 

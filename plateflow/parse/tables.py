@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.clauses import is_base_verb_start
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verbs import clause_verb, lemma
 
 _KV_ACTION = ("action", "step", "do", "operation", "task", "what", "procedure")
@@ -53,14 +54,14 @@ def key_value_sentences(cells: list[str]) -> list[str]:
 
 
 _COLUMN_WORDS = [
-    ("number", re.compile(r"^(?:step|#|no\.?|nr\.?|n)$", re.I)),
-    ("action", re.compile(r"action|procedure|description|operation|instruction|task|what|"
+    ("number", lazy_re(r"^(?:step|#|no\.?|nr\.?|n)$", re.I)),
+    ("action", lazy_re(r"action|procedure|description|operation|instruction|task|what|"
                           r"^step\s+\w+|^do$|^activity$", re.I)),
-    ("reagent", re.compile(r"reagent|liquid|solution|add\b", re.I)),
-    ("volume", re.compile(r"vol|amount|µl|ul\b", re.I)),
-    ("time", re.compile(r"time|duration|incubation|period|wait", re.I)),
-    ("temperature", re.compile(r"temp|°c|\bdeg", re.I)),
-    ("other", re.compile(r"other|note|condition|comment|remark|detail|shak|repeat|cycle|"
+    ("reagent", lazy_re(r"reagent|liquid|solution|add\b", re.I)),
+    ("volume", lazy_re(r"vol|amount|µl|ul\b", re.I)),
+    ("time", lazy_re(r"time|duration|incubation|period|wait", re.I)),
+    ("temperature", lazy_re(r"temp|°c|\bdeg", re.I)),
+    ("other", lazy_re(r"other|note|condition|comment|remark|detail|shak|repeat|cycle|"
                          r"wavelength|mix", re.I)),
 ]
 

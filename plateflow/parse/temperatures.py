@@ -9,6 +9,7 @@ from functools import lru_cache
 
 from plateflow.model.quantities import Range, celsius, room_temperature
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantity_hits import _HEDGE, Found, _value, hedged
 
@@ -43,7 +44,7 @@ _WORD_TEMP_RE = gated(
     rf"(?<![\w-])(?P<a>{NUMBER})\s+degrees?(?:\s+(?:C\b|celsius|centigrade))?", ("degree",),
     re.I)
 _ICE_RE = gated(r"\bon\s+(?:melting\s+|wet\s+)?ice\b", ("ice",), re.I)
-_BARE_AT_RE = re.compile(
+_BARE_AT_RE = lazy_re(
     r"\bat\s+(\d{1,3}(?:\.\d)?)(?=\s*(?:$|[,;)]|\.(?!\d)|for\b|during\b|until\b|overnight\b|"
     r"with\b|in\b|and\b|on\b|while\b))"
 )
@@ -139,7 +140,7 @@ def _find_temperatures(text: str, bare_at: bool = False) -> tuple[Found, ...]:
     return tuple(hits)
 
 
-_RT_FOLLOW = re.compile(r"\s*[(,]?\s*")
+_RT_FOLLOW = lazy_re(r"\s*[(,]?\s*")
 
 
 def _explicit_rt_range(text: str, end: int, hits: list[Found]) -> tuple[Range, int] | None:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.lazy import lazy_re
+
 
 def terse_to_prose(text: str) -> str:
     """Lab-note shorthand as plain words: separators, "@", "w/", checkboxes, leading "+"."""
@@ -22,4 +24,4 @@ def terse_to_prose(text: str) -> str:
     return text.strip(" ,")
 
 
-_SEPARATORS = re.compile(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")
+_SEPARATORS = lazy_re(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")

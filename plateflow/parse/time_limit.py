@@ -12,14 +12,15 @@ import re
 
 from plateflow.model.protocol import ReadStep
 from plateflow.parse.context import ParseContext
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations
 
-_LIMIT = re.compile(
+_LIMIT = lazy_re(
     r"\b(?:within|no\s+later\s+than|not\s+(?:more|later)\s+than|no\s+more\s+than|at\s+most)"
     r"\s+(?P<time>(?:\d|an?\s|one\s|half)[^.;]*?\b(?:s|secs?|seconds?|min|mins|minutes?|h|hrs?"
     r"|hours?)\b\.?)"
     r"(?:\s*(?:of|after|from|following)\s+(?P<what>[^.;,()]+))?", re.I)
-_LEAD = re.compile(r"^(?:the\s+)?(?:(?:addition|adding)\s+(?:of\s+)?)?(?:the\s+)?", re.I)
+_LEAD = lazy_re(r"^(?:the\s+)?(?:(?:addition|adding)\s+(?:of\s+)?)?(?:the\s+)?", re.I)
 
 
 def find_time_limit(text: str) -> tuple[float, str | None] | None:
@@ -50,7 +51,7 @@ def time_limit_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None
         reads[0].step.within_s, reads[0].step.within_of = found
 
 
-_ABOUT_THE_READ = re.compile(
+_ABOUT_THE_READ = lazy_re(
     r"^\W*(?:the\s+)?(?:(?:first|initial|1st)\s+)?(?:plate\s+)?(?:read(?:ing)?s?|"
     r"measurements?|kinetic\s+reads?|reading\s+of\s+the\s+plate)\b"
     r"|^\W*(?:the\s+)?plate\s+(?:must|should|has\s+to|is\s+to)\s+be\s+read\b"

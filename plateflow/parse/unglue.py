@@ -15,6 +15,8 @@ from importlib import resources
 
 import yaml
 
+from plateflow.parse.lazy import lazy_re
+
 GLUED_SHARE = 0.35
 """A text is glued when this share of its letters stands in runs of 15 letters or more
 (real words that long are rare: 'tetramethylbenzidine' is one)."""
@@ -27,15 +29,15 @@ _UNKNOWN_BASE, _UNKNOWN_PER_CHAR = 9.0, 2.0
 MAX_WORD = 24
 MAX_RUN = 400
 
-_LETTERS = re.compile(r"[A-Za-z]+")
-_LONG_LETTERS = re.compile(rf"[A-Za-z]{{{LONG_RUN},}}")
+_LETTERS = lazy_re(r"[A-Za-z]+")
+_LONG_LETTERS = lazy_re(rf"[A-Za-z]{{{LONG_RUN},}}")
 """The runs of _LETTERS at least LONG_RUN long (greedy from a run's first letter: whole runs)."""
-_TOKEN = re.compile(r"[A-Za-z]+|\d+(?:[.,:]\d+)*|\s+|.", re.S)
+_TOKEN = lazy_re(r"[A-Za-z]+|\d+(?:[.,:]\d+)*|\s+|.", re.S)
 _UNITS = frozenset({"ul", "µl", "ml", "nl", "l", "nm", "mg", "ng", "pg", "ug", "µg", "g",
                     "mm", "um", "µm", "m", "mol", "x", "h", "hr", "hrs", "min", "mins",
                     "s", "sec", "secs", "rpm", "c", "f", "kda", "u", "iu", "eu", "st", "nd",
                     "rd", "th", "d", "w", "v"})
-_CAMEL = re.compile(r"(?<=[a-z])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z]{2})")
+_CAMEL = lazy_re(r"(?<=[a-z])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z]{2})")
 
 
 @cache

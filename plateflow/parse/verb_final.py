@@ -13,15 +13,17 @@ from __future__ import annotations
 import re
 from functools import cache
 
+from plateflow.parse.lazy import lazy_re
+
 _CLAUSE_END = r"(?=\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|\s+(?:und|oder|dann|danach|anschließend)\b))"
 """After the verb: the sentence's or clause's end, an optional parenthesis before it
 ("... messen (Referenz 620 nm)."), a comma or a conjunction that opens the next clause."""
-_GAP = re.compile(r"(?:\s*(?:[,;]|(?:und|oder|dann|danach|anschließend)\b))*\s*", re.I)
+_GAP = lazy_re(r"(?:\s*(?:[,;]|(?:und|oder|dann|danach|anschließend)\b))*\s*", re.I)
 """What separates the end of one clause from the start of the next."""
-_WORD = re.compile(r"[^\W\d_]+")
+_WORD = lazy_re(r"[^\W\d_]+")
 _NOUN_MARKS = frozenset({"zum", "beim", "vom", "das", "dem", "des", "im", "zur", "nach", "vor"})
 """Words before a verb's form that make it a noun: "zum Waschen", "nach dem Pipettieren"."""
-_OPENER = re.compile(r"([^\W\d_]+)\s*,?\s*")
+_OPENER = lazy_re(r"([^\W\d_]+)\s*,?\s*")
 
 
 @cache

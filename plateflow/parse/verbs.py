@@ -14,6 +14,7 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
 
 ACTIONS: dict[str, str] = {
@@ -144,7 +145,7 @@ NOUN_FOLLOWERS = frozenset({
 "Stop Solution ...").  "well"/"wells" count only for verbs whose object is rarely the
 wells (see :func:`is_imperative`): "Empty wells" is a step, "Stop wells" is not."""
 
-_PIPETTE_NOUN = re.compile(
+_PIPETTE_NOUN = lazy_re(
     r"\s*(?:,|and\b|or\b|using\b|tips?\b|tipracks?\b|calibration\b|settings\b|channels?\b|"
     r"heads?\b|type\b|model\b|controller\b)", re.I)
 
@@ -171,7 +172,7 @@ ADVERBS = frozenset({
     "and", "&",
 })
 
-_SUBJECTS = re.compile(
+_SUBJECTS = lazy_re(
     r"^(?:(?:here|now|then|so|usually|normally|typically|generally|today),?\s+)?"
     r"(?:(?:for|in|during|after|at)\s+(?:the\s+|this\s+)?[\w-]+(?:\s+[\w-]+)?,?\s+(?=(?:i|we)\s))?"
     r"(?:the\s+)?(?:robot|instrument|system|liquid\s+handler|pipettor|platform|arm|washer|"
@@ -180,7 +181,7 @@ _SUBJECTS = re.compile(
     r"always\s+|normally\s+|typically\s+|just\s+|generally\s+)*",
     re.I,
 )
-_PASSIVE = re.compile(
+_PASSIVE = lazy_re(
     r"\b(?:is|are|was|were|gets|get|(?P<modal>(?:should|must|will|shall|needs?\s+to|"
     r"ha(?:s|ve)\s+to|(?:is|are)\s+to)\s+(?:then\s+|now\s+|also\s+|first\s+|next\s+)?be))\s+"
     r"(?:then\s+|next\s+|now\s+|subsequently\s+|"
@@ -230,16 +231,16 @@ class VerbHit:
     subject: str = ""  # passive: the text before "is/are ..."
 
 
-_SUBORDINATE_BEFORE = re.compile(
+_SUBORDINATE_BEFORE = lazy_re(
     r"\b(?:when|whenever|if|once|while|because|since|until|whereas|although|though|"
     r"after|before|as\s+soon\s+as|unless)\b", re.I)
-_RELATIVE_BEFORE = re.compile(r"\b(?:that|which|who)\s+$", re.I)
-_OF_THE_PLATE = re.compile(
+_RELATIVE_BEFORE = lazy_re(r"\b(?:that|which|who)\s+$", re.I)
+_OF_THE_PLATE = lazy_re(
     r"\s+of\s+(?:the\s+)?(?:elisa\s+|micro)?(?:plates?|wells?|strips?)\b", re.I)
 """'Washing of plate 3 times': a step named by its noun, done to the plate."""
-_WORD = re.compile(r"[A-Za-z][A-Za-z'-]*|&")
-_LABWARE_NEXT = re.compile(r"\s+(?:the\s+|a\s+)?\d+\s*[- ]?\s*wells?\b", re.I)
-_LEAD = re.compile(
+_WORD = lazy_re(r"[A-Za-z][A-Za-z'-]*|&")
+_LABWARE_NEXT = lazy_re(r"\s+(?:the\s+|a\s+)?\d+\s*[- ]?\s*wells?\b", re.I)
+_LEAD = lazy_re(
     r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+)+",
     re.I,
 )

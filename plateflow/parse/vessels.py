@@ -12,13 +12,14 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 
 _CULTURE_VESSEL = gated(
     r"\b(?:T[- ]?(?:25|75|150|175|225)(?:\s*cm2?)?\b|(?:culture\s+|tissue\s+culture\s+)?flasks?\b|"
     r"(?:petri|culture|cell\s+culture)\s+dish(?:es)?\b|\bdish(?:es)?\b)",
     ("flask", "dish"), re.I, probes=(r"t[- ]?(?:25|75|150|175|225)",))
 _PLATE = gated(r"\b(?:wells?|(?:micro)?plates?|strips?)\b", ("well", "plate", "strip"), re.I)
-_REPLICATE_NOTE = re.compile(
+_REPLICATE_NOTE = lazy_re(
     r"^\s*(?:(?:in|as)\s+)?(?:single(?:ts?)?|duplicates?|triplicates?|quadruplicates?|"
     r"replicates?)(?:\s+or\s+(?:duplicate|triplicate|quadruplicate)s?)?\s*[.;]?\s*$", re.I)
 

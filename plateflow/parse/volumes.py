@@ -8,6 +8,7 @@ import re
 from functools import lru_cache
 
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantity_hits import (
     _HEDGE,
@@ -33,22 +34,22 @@ _VOLUME_RE = gated(
     # the unit: an l after a micro, milli or nano prefix or a digit, or litre/liter ("well."
     # passes no such test)
     probes=(r"(?:[µμumn\d]|micro)\s?l(?:it(?:re|er)|(?![a-z]))|lit(?:re|er)",))
-_PER_WELL_RE = re.compile(
+_PER_WELL_RE = lazy_re(
     r"\s*(?:/\s*well|per\s+(?:each\s+)?well|/\s*w\b|\s*each\s+well|an?\s+well\b)", re.I)
-_PER_OTHER_RE = re.compile(
+_PER_OTHER_RE = lazy_re(
     r"\s*(?:/\s*(?!\s*well)\w|per\s+(?!well|each\s+well)(?:\d+\s*)?\w|of\s+\w+\s+per\s+\d)", re.I
 )
 
 
-_FINAL_VOLUME_BEFORE = re.compile(
+_FINAL_VOLUME_BEFORE = lazy_re(
     r"\b(?:final|total)\s+(?:well\s+)?volumes?\s*(?:is|of|=|to|becomes|will\s+be|reaches)?\s*"
     r"(?:approximately\s+|about\s+)?$", re.I)
-_CAPACITY_AFTER = re.compile(
+_CAPACITY_AFTER = lazy_re(
     r"\s*(?:(?!(?:of|from|to|into|in|with|the|a|an|each|per|for|and)\b)[A-Za-z-]+\s+){0,3}?"
     r"(?:tips?|tip\s*racks?|tipracks?|tubes?|tuberacks?|vials?|flasks?|"
     r"reservoirs?|troughs?|syringes?|(?:micro)?pipettes?|pipettors?|multi-?channel|plates?\s+flat|"
     r"flat\b)\b", re.I)
-_CAPACITY_BEFORE = re.compile(
+_CAPACITY_BEFORE = lazy_re(
     r"(?:micropipettes?|pipettors?|(?:multi|single|8|12)-?\s?channel(?:\s+pipettes?)?|tip\s*racks?|"
     r"tipracks?|tips|\d+[- ]?well\s+(?:plates?|reservoirs?)|reservoirs?|troughs?)\s*$", re.I)
 """Volumes that size labware, not liquid: "300 µL tips", "Micropipette 20-200 µl",

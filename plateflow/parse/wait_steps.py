@@ -12,6 +12,7 @@ import re
 
 from plateflow.model.protocol import IncubateStep, ShakeStep
 from plateflow.model.quantities import resolve
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
     find_speeds,
@@ -23,34 +24,34 @@ LONG_SHAKE_S = 300.0
 """A shake of five minutes or more is an incubation on the shaker (benchmark convention)."""
 
 
-SHAKING = re.compile(r"shak|agitat|rotat|orbital|rocking|rocker|\bplatform\b|\bmixing\b", re.I)
+SHAKING = lazy_re(r"shak|agitat|rotat|orbital|rocking|rocker|\bplatform\b|\bmixing\b", re.I)
 
 
-DARK = re.compile(r"\bdark\b|protect\w*\s+from\s+(?:the\s+)?light|away\s+from\s+light|"
+DARK = lazy_re(r"\bdark\b|protect\w*\s+from\s+(?:the\s+)?light|away\s+from\s+light|"
                   r"\bin\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil\b|foil[- ]?(?:wrapped|covered)|"
                   r"(?:wrapped|covered)\s+(?:in|with)\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil|"
                   r"light[- ](?:protected|tight|proof)|shield\w*\s+from\s+light", re.I)
 """Words that put an incubation in the dark (also "keep dark", "foil-wrapped")."""
 
 
-NOT_DARK = re.compile(
+NOT_DARK = lazy_re(
     r"\b(?:no\s+need|not\s+necessary|need\s+not|needn't|don't|do\s+not|without)\b[^.;]{0,25}"
     r"(?:dark|light|foil)", re.I)
 """'no need to keep it in the dark': the darkness words are negated."""
 
 
-_COVER = re.compile(r"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|adhesive\s+film)\b",
+_COVER = lazy_re(r"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|adhesive\s+film)\b",
                     re.I)
 
 
-_UNCOVERED = re.compile(r"\buncovered\b|\bwithout\s+(?:a\s+|the\s+)?(?:lid|cover|seal)", re.I)
+_UNCOVERED = lazy_re(r"\buncovered\b|\bwithout\s+(?:a\s+|the\s+)?(?:lid|cover|seal)", re.I)
 
 
-_ALTERNATIVE = re.compile(
+_ALTERNATIVE = lazy_re(
     r"\s+or\s+(?=(?:at|for|overnight|\d|room|rt\b|on\b|in\s+the|alternatively|ambient))", re.I)
 
 
-_UNTIL = re.compile(r"\s+(?:or\s+)?until\b.*$", re.I)
+_UNTIL = lazy_re(r"\s+(?:or\s+)?until\b.*$", re.I)
 
 
 def _truncate_alternatives(clause: str) -> str:

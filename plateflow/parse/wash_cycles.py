@@ -13,8 +13,9 @@ import re
 
 from plateflow.model.protocol import DispenseStep, RemoveStep, WashStep
 from plateflow.parse.context import Draft
+from plateflow.parse.lazy import lazy_re
 
-_WASH_WORD = re.compile(r"\bwash(?:es|ing)?\b(?!\s+(?:the\s+)?(?:flask|tube|cells\s+in))", re.I)
+_WASH_WORD = lazy_re(r"\bwash(?:es|ing)?\b(?!\s+(?:the\s+)?(?:flask|tube|cells\s+in))", re.I)
 
 
 def fold_named_washes(drafts: list[Draft]) -> list[Draft]:

@@ -13,6 +13,7 @@ import re
 
 from plateflow.model.protocol import DispenseStep, RemoveStep, WashStep
 from plateflow.parse.context import Draft, next_draft, previous_draft
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.reagents import reagent_key
 
@@ -130,7 +131,7 @@ def merge_washes(drafts: list[Draft]) -> list[Draft]:
     return out
 
 
-_RINSE_LIQUID = re.compile(r"\b(?:pbs|tbs|saline|buffer|water|h2o|wash)\b", re.I)
+_RINSE_LIQUID = lazy_re(r"\b(?:pbs|tbs|saline|buffer|water|h2o|wash)\b", re.I)
 
 
 def fold_rinses(drafts: list[Draft]) -> list[Draft]:

@@ -7,44 +7,45 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantity_hits import Found
 
 # A cheap test that a clause may name a wavelength; the full patterns are costly.
-_WAVELENGTH_HINT = re.compile(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
+_WAVELENGTH_HINT = lazy_re(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
 
 
 # --- wavelengths ------------------------------------------------------------------------------
 
 _WL = r"\d{3}(?:\.\d+)?"
-_WL_LIST_RE = re.compile(
+_WL_LIST_RE = lazy_re(
     rf"(?<![\w.])(?P<list>{_WL}(?:\s*(?:nm)?\s*(?:,|/|and|or|&|\+|-|–)\s*{_WL})*)"
     r"(?:\s*±\s*\d{1,2})?\s*"
     r"(?:nm|nanomet(?:er|re)s?)(?![A-Za-z])"
 )
-_WL_OD_RE = re.compile(
+_WL_OD_RE = lazy_re(
     r"(?<![A-Za-z])(?:(?:OD|Abs\.?)\s?|A)(?P<n>\d{3})(?!\d|\.\d)"
     r"(?!\s*(?:[µμumn]?[lL]\b|%|[mµu]g\b))"
 )
 _ROLE_BEFORE = [
-    ("excitation", re.compile(
+    ("excitation", lazy_re(
         r"(?:excitation|ex\.?|λ\s?ex|exc\.?)\s*(?:wavelength)?\s*(?:at|of|=|:)?\s*$", re.I)),
-    ("emission", re.compile(
+    ("emission", lazy_re(
         r"(?:emission|em\.?|λ\s?em)\s*(?:wavelength)?\s*(?:at|of|=|:)?\s*$", re.I)),
-    ("reference", re.compile(
+    ("reference", lazy_re(
         r"(?:reference|ref\.?|correction|corrected|background|blank|subtract(?:ed|ing)?|minus|"
         r"differential|second(?:ary)?\s+wavelength|dual\s+wavelength\s+of\s+\d+\s*(?:nm)?\s*and)"
         r"[\w\s]{0,18}?(?:at|of|=|:|with|to)?\s*(?:\(|\s)*$", re.I)),
 ]
-_ROLE_AFTER = re.compile(r"^\s*(?:nm)?\s*\(?\s*(?:as\s+)?(?:reference|ref\b|correction|background)",
+_ROLE_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:as\s+)?(?:reference|ref\b|correction|background)",
                          re.I)
-_BARE_REF_RE = re.compile(r"\b(?:ref(?:erence)?|correction|corr\.?)\s*(?:at\s*|:\s*|=\s*)?"
+_BARE_REF_RE = lazy_re(r"\b(?:ref(?:erence)?|correction|corr\.?)\s*(?:at\s*|:\s*|=\s*)?"
                           r"(?P<n>\d{3})"
                           r"(?![\d.])", re.I)
-_EXEM_RE = re.compile(r"(?:ex(?:citation)?\s*/\s*em(?:ission)?)\s*[:=]?\s*(?P<a>\d{3})\s*"
+_EXEM_RE = lazy_re(r"(?:ex(?:citation)?\s*/\s*em(?:ission)?)\s*[:=]?\s*(?P<a>\d{3})\s*"
                       r"(?:nm)?\s*/"
                       r"\s*(?P<b>\d{3})", re.I)
 
-_BARE_ROLE_RE = re.compile(
+_BARE_ROLE_RE = lazy_re(
     r"(?<![A-Za-z])(?P<role>excitation|emission|exc|ex|em|λ\s?ex|λ\s?em)\.?\s*"
     r"(?:wavelength\s*)?(?:at|of|=|:)?\s*(?P<n>\d{3})(?!\d|\.\d|\s*(?:[µμumn]?[lL]\b|%|[mµu]g\b|"
     r"s\b|sec|min|h\b|°|rpm|x\b|nm\s*/))", re.I)

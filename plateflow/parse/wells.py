@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
 _WELL_ID = r"[A-Pa-p](?:[1-9]|1[0-9]|2[0-4])(?![0-9])"
@@ -38,18 +39,18 @@ def _name_patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
 def _wells_table() -> dict:
     return safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/wells.yaml").read_text("utf-8"))
-_LINE = re.compile(
+_LINE = lazy_re(
     r"\b(?:(?P<col>columns?|cols?\.?)\s+(?P<c>\d{1,2})(?:\s*(?P<cj>-|–|to|through|and|&)\s*"
     r"(?P<c2>\d{1,2}))?|(?P<row>rows?)\s+(?P<r>[A-P])\b(?:\s*(?P<rj>-|–|to|through|and|&)\s*"
     r"(?P<r2>[A-P])\b)?)", re.I)
-_LINE_LIST = re.compile(
+_LINE_LIST = lazy_re(
     r"\b(?:(?P<col>columns|cols\.?)\s+(?P<cs>\d{1,2}(?:\s*(?:,\s*(?:and\s+|&\s*)?|and\s+|&\s*)"
     r"\d{1,2}\b){2,})|(?P<row>rows)\s+(?P<rs>[A-P](?:\s*(?:,\s*(?:and\s+|&\s*)?|and\s+|&\s*)"
     r"[A-P]\b){2,}))", re.I)
 """Three or more lines listed: "columns 3, 5, 7, 9, and 11", "rows A, C and E"."""
 _PAIR = frozenset({"and", "&"})
 """Joiners of two lines, not a range: "columns 1 and 12" is the two edge columns."""
-_PLATE_SIZE = re.compile(r"\b(96|384|1536)[\s-]?(?:well|wells)\b", re.I)
+_PLATE_SIZE = lazy_re(r"\b(96|384|1536)[\s-]?(?:well|wells)\b", re.I)
 
 
 @dataclass(frozen=True)
@@ -173,10 +174,10 @@ def well_reference(text: str) -> str | None:
     return None
 
 
-_IN_ORDER = re.compile(r"\b(?:(?:column|row|strip)\s+by\s+(?:column|row|strip)|"
+_IN_ORDER = lazy_re(r"\b(?:(?:column|row|strip)\s+by\s+(?:column|row|strip)|"
                        r"(?:column|row)[- ]?wise|one\s+(?:column|row|strip)\s+at\s+a\s+time)\b",
                        re.I)
-_EVERY_WELL = re.compile(r"\b(?:all|every|each)\s+(?:of\s+)?(?:the\s+)?wells?\b", re.I)
+_EVERY_WELL = lazy_re(r"\b(?:all|every|each)\s+(?:of\s+)?(?:the\s+)?wells?\b", re.I)
 
 
 def without_order(where: str) -> str:

@@ -17,24 +17,25 @@ import re
 
 from plateflow.parse.clauses import _mask_parens
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantities import find_volumes
 
 _VOLUME = rf"{NUMBER}\s*(?:µ|μ|u|m)[lL]\b"
-_VERB_THEN_DESTINATION = re.compile(
+_VERB_THEN_DESTINATION = lazy_re(
     r"^\s*(?P<verb>add|dispense|pipette|pipet|load|transfer)\s+"
     r"(?P<dest>(?:to|into|in)\s+(?:each|all|every|the)\b[^.;:,]{0,60}?\bwells?)\s*,?\s+"
     rf"(?P<rest>(?:(?:an?\s+)?(?:aliquots?\s+of\s+)?){_VOLUME}.*)$", re.I | re.S)
-_LIQUID_END = re.compile(r"\s*,|\s+(?:and|then|which|that|before|after|followed)\b", re.I)
+_LIQUID_END = lazy_re(r"\s*,|\s+(?:and|then|which|that|before|after|followed)\b", re.I)
 
-_INCUBATED_VOLUME = re.compile(
+_INCUBATED_VOLUME = lazy_re(
     rf"^\s*(?:(?:an?\s+)?aliquots?\s+of\s+)?(?P<volume>{_VOLUME})\s*(?:aliquots?\s+)?(?:of\s+)?"
     r"(?P<liquid>(?:(?!\b(?:in|into|on|at|for|overnight)\b)[^,;])+?)"
     r"(?=\s+(?:in|into|on|at|for|overnight)\b|\s*[,;]|\s*$)", re.I)
-_IN_WELLS = re.compile(r"\b(?:in|into)\s+(?:the\s+|each\s+|all\s+|a\s+|an\s+)?"
+_IN_WELLS = lazy_re(r"\b(?:in|into)\s+(?:the\s+|each\s+|all\s+|a\s+|an\s+)?"
                        r"(?:[\w-]+\s+){0,4}?(?:wells?|(?:micro)?plates?|strips?)\b", re.I)
 
-_BY_ADDING = re.compile(
+_BY_ADDING = lazy_re(
     r"^\s*(?:(?:now|then|immediately|next),?\s+)?(?:start|initiate|begin|trigger|develop)\s+(?:the\s+)?(?:\w+\s+){0,2}?"
     r"(?:reactions?|colou?r|signal|assay)\s+(?:immediately\s+)?by\s+(?:adding|dispensing|"
     r"pipetting)\s+(?P<rest>.+)$", re.I | re.S)
@@ -69,7 +70,7 @@ def by_adding(text: str) -> str:
     return f"Add {match.group('rest')}" if match else text
 
 
-_AFTER_WAIT = re.compile(
+_AFTER_WAIT = lazy_re(
     r"\bafter\s+(?:an?\s+(?:further|additional)\s+|another\s+|exactly\s+)?"
     rf"(?P<wait>{NUMBER}\s*(?:-\s*{NUMBER}\s*)?(?:min(?:ute)?s?|h(?:ou)?rs?|h|sec(?:ond)?s?|s)\b)",
     re.I)
@@ -85,19 +86,19 @@ def wait_before(text: str) -> str | None:
     return match.group("wait") if match else None
 
 
-_PROMPTED = re.compile(
+_PROMPTED = lazy_re(
     r"^\s*(?:the\s+)?(?:user|operator|you)\s+(?:is|are|will\s+be|gets?)\s+(?:prompted|asked|"
     r"instructed|told|reminded)\s+to\s+(?P<rest>.+)$", re.I | re.S)
-_TO_READER = re.compile(
+_TO_READER = lazy_re(
     r"^\s*(?:move|take|bring|carry|transfer|place|put|load)\s+(?:the\s+|your\s+)?"
     r"(?:[\w-]+\s+){0,3}?(?:micro)?plates?\s+(?:to|into|onto|in|on)\s+(?:a|the|your)\s+"
     r"(?:[\w-]+\s+){0,2}?(?:plate\s+)?(?:reader|luminometer|spectrophotometer|fluorometer)\b"
     r"(?P<rest>.*)$", re.I | re.S)
-_TO_MODULE = re.compile(
+_TO_MODULE = lazy_re(
     r"^\s*(?:move|bring|carry|return|relocate)\s+(?:the\s+|your\s+)?(?:[\w-]+\s+){0,3}?"
     r"(?:micro)?plates?\s+(?:back\s+)?(?:to|onto|on)\s+(?:the\s+|a\s+)?(?:[\w-]+\s+){0,3}?"
     r"(?:modules?|slot\s*\d*|deck|magnets?|positions?|adapters?)\b", re.I)
-_THEN = re.compile(r",?\s+(?:and\s+)?then\s+(?P<rest>\S.*)$", re.I | re.S)
+_THEN = lazy_re(r",?\s+(?:and\s+)?then\s+(?P<rest>\S.*)$", re.I | re.S)
 _PRELOADED = gated(
     r"\b(?:micro)?plates?\s*,?\s+(?:that\s+is\s+|already\s+)?(?:pre-?loaded|pre-?filled)\s+with\s+"
     r"(?P<what>(?:(?!\s(?:on|onto|in|into|at)\s+(?:the|a|an|slot)\b)[^,;.])+(?:\.\d[^,;.]*)*)",
@@ -135,7 +136,7 @@ def robot_prompt(text: str) -> str:
     return text
 
 
-_FOR_EACH_WELL = re.compile(
+_FOR_EACH_WELL = lazy_re(
     r"^\s*for\s+(?:each|every|all(?:\s+the)?)\s+wells?\b(?P<who>[^,]{0,120}?(?:\([^()]*\))?"
     r"[^,(]{0,40}),\s*(?P<rest>(?:add|pipette|pipet|dispense|load|transfer)\b.+)$", re.I | re.S)
 

@@ -1,0 +1,85 @@
+"""Patterns compiled on first use, not at import: the parser holds about 400 of them.
+
+Compiling every pattern of the parser when ``plateflow.parse`` is imported costs most of that
+import (a command that never parses pays it too).  :func:`lazy_re` returns a
+:class:`LazyPattern`, which compiles its pattern the first time a method or attribute is
+asked for and then puts the compiled pattern's own (C) methods on itself, so that each
+later call costs what a call of the compiled pattern costs: no Python frame in between.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+_METHODS = ("search", "match", "fullmatch", "finditer", "findall", "sub", "subn", "split")
+
+
+class LazyPattern:
+    """A stand-in for ``re.compile(pattern, flags)`` that compiles on first use."""
+
+    def __init__(self, pattern: str, flags: int = 0) -> None:
+        self._source = (pattern, flags)
+
+    @property
+    def compiled(self) -> re.Pattern[str]:
+        """The compiled pattern (compiled now if it was not yet)."""
+        found = self.__dict__.get("_compiled")
+        return found if found is not None else self._compile()
+
+    def _compile(self) -> re.Pattern[str]:
+        compiled = re.compile(*self._source)
+        self._compiled = compiled
+        for name in _METHODS:  # instance attributes: they shadow the methods below from now on
+            setattr(self, name, getattr(compiled, name))
+        return compiled
+
+    # first calls only (afterwards the compiled pattern's methods answer directly)
+    def search(self, *args: Any, **kwargs: Any) -> re.Match[str] | None:
+        return self._compile().search(*args, **kwargs)
+
+    def match(self, *args: Any, **kwargs: Any) -> re.Match[str] | None:
+        return self._compile().match(*args, **kwargs)
+
+    def fullmatch(self, *args: Any, **kwargs: Any) -> re.Match[str] | None:
+        return self._compile().fullmatch(*args, **kwargs)
+
+    def finditer(self, *args: Any, **kwargs: Any) -> Any:
+        return self._compile().finditer(*args, **kwargs)
+
+    def findall(self, *args: Any, **kwargs: Any) -> list:
+        return self._compile().findall(*args, **kwargs)
+
+    def sub(self, *args: Any, **kwargs: Any) -> str:
+        return self._compile().sub(*args, **kwargs)
+
+    def subn(self, *args: Any, **kwargs: Any) -> tuple[str, int]:
+        return self._compile().subn(*args, **kwargs)
+
+    def split(self, *args: Any, **kwargs: Any) -> list:
+        return self._compile().split(*args, **kwargs)
+
+    @property
+    def pattern(self) -> str:
+        """The pattern's source text, without compiling it."""
+        return self._source[0]
+
+    @property
+    def flags(self) -> int:
+        return self.compiled.flags
+
+    @property
+    def groups(self) -> int:
+        return self.compiled.groups
+
+    @property
+    def groupindex(self) -> Any:
+        return self.compiled.groupindex
+
+    def __repr__(self) -> str:
+        return f"lazy_re({self._source[0]!r}, {self._source[1]!r})"
+
+
+def lazy_re(pattern: str, flags: int = 0) -> LazyPattern:
+    """``re.compile(pattern, flags)``, compiled when it is first used."""
+    return LazyPattern(pattern, flags)
