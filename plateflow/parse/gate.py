@@ -19,6 +19,8 @@ import re
 from collections.abc import Iterator
 from functools import lru_cache
 
+from plateflow.parse.lazy import LazyPattern
+
 _ODD_FOLDS = ("ı", "ſ", "İ", "\u212a")
 """The non-ASCII characters whose ``re.IGNORECASE`` match or ``str.lower`` is an ASCII letter
 (except the plain case pairs): no needle test stands for the pattern in a text with one."""
@@ -48,8 +50,8 @@ class Gated:
 
     __slots__ = ("regex", "needles", "probes")
 
-    def __init__(self, pattern: re.Pattern[str], needles: tuple[str, ...],
-                 probes: tuple[re.Pattern[str], ...] = ()) -> None:
+    def __init__(self, pattern: re.Pattern[str] | LazyPattern, needles: tuple[str, ...],
+                 probes: tuple[re.Pattern[str] | LazyPattern, ...] = ()) -> None:
         if any(n != n.lower() or not n for n in needles):
             raise ValueError(f"gate needles must be non-empty lower-case text: {needles}")
         self.regex = pattern
@@ -65,28 +67,51 @@ class Gated:
             return True
         if any(map(low.__contains__, self.needles)):  # map: no Python frame per needle
             return True
-        return any(probe.search(low) for probe in self.probes)
+        # most gates have no probe: no generator is made for them
+        return bool(self.probes) and any(probe.search(low) for probe in self.probes)
+
+    # each method tests the length first: a short text skips the call of could_match (the
+    # gate's own cost matters, it runs hundreds of times per parse)
 
     def search(self, text: str, *args: int) -> re.Match[str] | None:
-        return self.regex.search(text, *args) if self.could_match(text) else None
+        if len(text) > _SHORT and not self.could_match(text):
+            return None
+        return self.regex.search(text, *args)
 
     def match(self, text: str, *args: int) -> re.Match[str] | None:
-        return self.regex.match(text, *args) if self.could_match(text) else None
+        if len(text) > _SHORT and not self.could_match(text):
+            return None
+        return self.regex.match(text, *args)
 
     def fullmatch(self, text: str, *args: int) -> re.Match[str] | None:
-        return self.regex.fullmatch(text, *args) if self.could_match(text) else None
+        if len(text) > _SHORT and not self.could_match(text):
+            return None
+        return self.regex.fullmatch(text, *args)
 
     def finditer(self, text: str, *args: int) -> Iterator[re.Match[str]]:
-        return self.regex.finditer(text, *args) if self.could_match(text) else iter(())
+        if len(text) > _SHORT and not self.could_match(text):
+            return iter(())
+        return self.regex.finditer(text, *args)
 
     def findall(self, text: str, *args: int) -> list:
-        return self.regex.findall(text, *args) if self.could_match(text) else []
+        if len(text) > _SHORT and not self.could_match(text):
+            return []
+        return self.regex.findall(text, *args)
 
     def sub(self, repl, text: str, count: int = 0) -> str:  # noqa: ANN001 - as re.Pattern.sub
-        return self.regex.sub(repl, text, count) if self.could_match(text) else text
+        if len(text) > _SHORT and not self.could_match(text):
+            return text
+        return self.regex.sub(repl, text, count)
 
     def split(self, text: str, maxsplit: int = 0) -> list[str]:
-        return self.regex.split(text, maxsplit) if self.could_match(text) else [text]
+        if len(text) > _SHORT and not self.could_match(text):
+            return [text]
+        return self.regex.split(text, maxsplit)
+
+    @property
+    def compiled(self) -> re.Pattern[str]:
+        """The compiled pattern itself (compiled now if it was not yet)."""
+        return getattr(self.regex, "compiled", self.regex)
 
     @property
     def pattern(self) -> str:
@@ -105,7 +130,8 @@ def gated(pattern: str, needles: tuple[str, ...], flags: int = 0,
           probes: tuple[str, ...] = ()) -> Gated:
     """Compile ``pattern`` behind ``needles`` (and ``probes``, regexes on the lower-cased
     text for conditions a literal cannot say, such as "a digit then c")."""
-    return Gated(re.compile(pattern, flags), needles, tuple(re.compile(p) for p in probes))
+    # compiled on first use (plateflow.parse.lazy): importing the parser compiles nothing
+    return Gated(LazyPattern(pattern, flags), needles, tuple(LazyPattern(p) for p in probes))
 
 
 def phrase_needles(phrases: list[str]) -> tuple[str, ...]:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.lazy import lazy_re
+
 WORD_NUMBERS: dict[str, float] = {
     "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "fifteen": 15,
@@ -47,10 +49,15 @@ DIGITS = r"(?:\d{1,3}(?:,\d{3})+(?!\d)|\d+(?:[.,]\d+)?|\.\d+)"
 """Digits with optional thousands separators or a decimal point/comma (``1,000``, ``0,5``)."""
 
 NUMBER = (
-    rf"(?:\d+\s+\d+/\d+|\d+/\d+(?!\d)|\d*[½¼¾⅓⅔]|{DIGITS}"
+    # (?=[...]): the first characters of the digit branches, so that a letter or a space
+    # skips all four at once (the order of the branches, and so every match, is unchanged)
+    rf"(?:(?=[\d.½¼¾⅓⅔])(?:\d+\s+\d+/\d+|\d+/\d+(?!\d)|\d*[½¼¾⅓⅔]|{DIGITS})"
     rf"|(?<![A-Za-z-])(?=[zotfsenhaZOTFSENHA])(?:{_WORDS}|an|a)(?![A-Za-z]))"
 )
 """One written number: ``100``, ``1,000``, ``0.5``, ``1/2``, ``1 1/2``, ``½``, ``two``."""
+
+
+_THOUSANDS = lazy_re(r"\d{1,3}(?:,\d{3})+")
 
 
 def number_value(text: str) -> float:
@@ -68,7 +75,7 @@ def number_value(text: str) -> float:
         if float(bottom) == 0:
             raise ValueError(f"fraction {text!r} divides by zero")
         return whole + float(top) / float(bottom)
-    if re.fullmatch(r"\d{1,3}(?:,\d{3})+", raw):
+    if _THOUSANDS.fullmatch(raw):
         return float(raw.replace(",", ""))
     # a lone comma with other than three digits after it is a decimal comma ("0,5 ml")
     return float(raw.replace(",", "."))

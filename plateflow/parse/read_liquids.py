@@ -19,8 +19,9 @@ from plateflow.parse.fragments import (
     without_tool,
 )
 from plateflow.parse.labware import is_labware, names_only_labware
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_map
-from plateflow.parse.pickups import is_pickup_before_dispense, reservoir_liquid
+from plateflow.parse.pickups import reservoir_liquid
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -28,14 +29,10 @@ from plateflow.parse.quantities import (
 )
 from plateflow.parse.read_patterns import (
     _DEVICE_OBJECT,
-    _INTO_RESERVOIR,
     _INTO_VOLUME_OF,
-    _LID_WORDS,
     _LIQUID_DESTINATION,
     _LIQUID_INTO_PLATE,
-    _MEDIUM_FROM_CELLS,
     _MIX_RATIO,
-    _NOT_LIQUID,
     _NOT_WELL_VOLUME,
     _PER_WELL,
     _PICKUP,
@@ -60,18 +57,26 @@ from plateflow.parse.serial_dilution import restrict_to_filled
 from plateflow.parse.steps import (
     build_dispense,
     build_incubate,
-    build_remove,
     build_transfer,
 )
 from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.wells import line_wells
 
+_FROM_LAYOUT = lazy_re(r"\(from the layout\)", re.I)
+_TO_STOP = lazy_re(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", re.I)
+_WITH_TAIL = lazy_re(r"\b(?:with|using)\s+(.+)$", re.I)
+_PRONOUN_SOURCE = lazy_re(r"^\s*(?:it|them|this)\b", re.I)
+_WELLS_PHRASE = lazy_re(
+    r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
+    r"appropriate\s+|corresponding\s+|designated\s+|matching\s+)?(?:well\s+)?"
+    r"(?:wells?|lines?|rows?|columns?)|(?:the\s+)?plate", re.I)
+
 
 class LiquidSteps:
-    """Clauses that move liquid: add, coat, block, stop, develop, place, transfer, remove, pour,
-    tap. A mixin of the sentence reader; it uses the reader's ``ctx``, ``span``,
-    ``sentence`` and its clause helpers.
+    """Clauses that move liquid in: add, coat, block, fix, stop, develop, place, transfer (the
+    liquid out: read_liquid_out). A mixin of the sentence reader; it uses the reader's
+    ``ctx``, ``span``, ``sentence`` and its clause helpers.
     """
 
     def _on_plate(self, clause: str) -> bool:
@@ -131,7 +136,7 @@ class LiquidSteps:
             self._manual_clause(verb, obj, clause)
             return False
         source = reagent_text
-        with_match = re.search(r"\b(?:with|using)\s+(.+)$", obj, re.I)
+        with_match = _WITH_TAIL.search(obj)
         if kind in {"coat", "block", "stop"}:
             adding = re.search(r"\bby\s+adding\s+(.+)$", obj, re.I)
             if adding:
@@ -145,7 +150,7 @@ class LiquidSteps:
         if kind in {"develop", "incubate_in"}:
             inside = re.search(r"\b(?:in|with)\s+(.+)$", obj, re.I)
             source = inside.group(1) if inside else ""
-        if kind == "dispense" and re.match(r"^\s*(?:it|them|this)\b", source, re.I):
+        if kind == "dispense" and _PRONOUN_SOURCE.match(source):
             source = ""
         reagent = without_tool(clean_phrase(source))
         if kind == "coat" and reagent and names_only_labware(reagent):
@@ -171,9 +176,7 @@ class LiquidSteps:
         reservoir = _RESERVOIR.search(clause)
         if reservoir and (not reagent or re.fullmatch(r"(?:reservoir\s*|R)\d+", reagent, re.I)):
             reagent = ctx.explicit_reservoirs.get(int(reservoir.group(1)), "")
-        if re.fullmatch(r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
-                        r"appropriate\s+|corresponding\s+|designated\s+|matching\s+)?(?:well\s+)?"
-                        r"(?:wells?|lines?|rows?|columns?)|(?:the\s+)?plate", reagent, re.I):
+        if _WELLS_PHRASE.fullmatch(reagent):
             reagent = ""  # "fill the respective well lines": the wells, not a liquid
         if reagent and not is_reagent_phrase(reagent):
             reagent = ""  # a clause leftover ("well.", "before.") names no liquid
@@ -187,7 +190,7 @@ class LiquidSteps:
                 reagent = "stop solution"
             elif kind == "coat":
                 reagent = "coating solution"
-        if re.search(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", clause, re.I):
+        if _TO_STOP.search(clause):
             kind = "stop" if kind == "dispense" else kind
         if kind == "dispense" and _STOP_REAGENT.search(reagent) and "stop" not in reagent.lower():
             kind = "stop"  # an acid or base added after the substrate stops the reaction
@@ -205,7 +208,7 @@ class LiquidSteps:
             step.warnings.append("the blocking liquid is not named; loading 'blocking buffer'")
         if reservoir and not step.from_layout:
             step.reservoir = int(reservoir.group(1))
-        if re.search(r"\(from the layout\)", clause, re.I) and not step.from_layout:
+        if _FROM_LAYOUT.search(clause) and not step.from_layout:
             step.from_layout = True
             step.target = "sample_like"
         self._emit(step, clause, restated=not find_volumes(clause))
@@ -334,76 +337,3 @@ class LiquidSteps:
             self._emit(step, clause)
             return True
         return self._do_dispense(verb, clause, obj, reagent_text, section)
-
-    # --- liquid out -------------------------------------------------------------------------
-
-    def _do_remove(self, verb, clause, obj, reagent_text, section) -> bool:
-        masked = _mask_parens(obj)
-        drawn = self.pickup
-        if verb in {"discard", "dispose", "waste"} and drawn and drawn in self.text and \
-                find_volumes(drawn) and self.ctx.plate_phase:
-            # "Aspirate 100 µL from row F and discard it": what was drawn goes to waste
-            self.pickup = None
-            self._emit(build_remove(drawn), drawn)
-            return True
-        if verb in {"aspirate", "remove", "withdraw", "asp", "take", "draw"} and (
-                _PICKUP.search(masked) and not re.search(r"\bwaste\b", masked, re.I)
-                and verb not in {"take", "draw"}
-                or is_pickup_before_dispense(clause, getattr(self, "clauses", []))):
-            self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
-            self.block_pickup = (self.sentence.block, clause)
-            return False
-        if verb in {"remove", "take"} and _LID_WORDS.search(masked) and not re.search(
-                r"residual|liquid|solution|contents|fluid|supernatant", masked, re.I):
-            return self._do_uncover(verb, clause, obj, reagent_text, section)
-        if _NOT_LIQUID.search(masked) and not re.search(
-                r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen",
-                masked, re.I):
-            self._manual_clause(verb, obj, clause)
-            return False
-        if verb == "invert" and not re.search(r"to\s+(?:remove|discard|empty|drain)|onto|"
-                                              r"\bon\s+(?:\w+\s+)?(?:paper|towels?|tissue)|"
-                                              r"over|sink|waste|\band\s+tap", clause, re.I):
-            self._manual_clause(verb, obj, clause)
-            return False
-        if verb in {"discard", "remove"} and re.match(r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj,
-                                                     re.I):
-            return False  # "... and discard (it)": the liquid just drawn, not the wells
-        if verb == "discard" and re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
-                                           r"(?:reagent|solution)", masked, re.I):
-            self._manual_clause(verb, obj, clause)
-            return False
-        early = verb in {"flick", "decant", "dump"} and not _TUBE_RE.search(masked) and \
-            not self.ctx.tube_context
-        # "Remove media from the plated cells" with a plate named: the cells grow in the wells
-        cells = bool(_MEDIUM_FROM_CELLS.search(masked)) and not _TUBE_RE.search(masked) and (
-            bool(re.search(r"\bplated\b", masked, re.I)) or self.ctx.plate_mentioned)
-        if not self._on_plate(clause) and not early and not cells:
-            self._manual_clause(verb, obj, clause)
-            return False
-        if cells:
-            self.ctx.plate_phase = True
-        if verb in {"remove", "withdraw"} and _TUBE_RE.search(masked):
-            self._manual_clause(verb, obj, clause)
-            return False
-        self._emit(build_remove(clause), clause)
-        return True
-
-    def _do_pour(self, verb, clause, obj, reagent_text, section) -> bool:
-        into_reservoir = _INTO_RESERVOIR.search(obj)
-        if re.search(r"\b(?:off|out)\b|contents|liquid|solution", obj, re.I) and not \
-                into_reservoir:
-            return self._do_remove(verb, clause, obj, reagent_text, section)
-        self._manual_clause(verb, obj, clause)
-        if into_reservoir:
-            # "Pour the working solution into a reservoir": the liquid the next step draws
-            phrase = clean_phrase(obj[:into_reservoir.start()])
-            if phrase and is_reagent_phrase(phrase) and not is_generic(phrase):
-                self.ctx.subject = phrase
-        return False
-
-    def _do_tap(self, verb, clause, obj, reagent_text, section) -> bool:
-        if re.search(r"\bout\b|\bdry\b|\bon(?:to)?\b|against|upside|invert|towel|paper|tissue|"
-                     r"blot|remove|residual", obj, re.I):
-            return self._do_remove(verb, clause, obj, reagent_text, section)
-        return self._do_shake("tap", clause, obj, reagent_text, section)

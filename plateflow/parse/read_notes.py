@@ -14,6 +14,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
     is_base_verb_start,
 )
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -39,6 +40,12 @@ from plateflow.parse.segment import Sentence
 from plateflow.parse.steps import (
     build_incubate,
 )
+
+_STRENGTH_LEAD = lazy_re(r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?")
+_MANNER_WORDS = lazy_re(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", re.I)
+_NOT_A_LIQUID = lazy_re(
+    r"^(?:\d|the\s+plate|plates?$|wells?$|all\b|reagents?$|kit\b|plus\b|and\b|or\b|"
+    r"with\b|of\b|for\b|to\b|per\b|extra\b)", re.I)
 
 
 class NoteSteps:
@@ -123,14 +130,10 @@ class NoteSteps:
         if verb in {"dilute", "prepare", "reconstitute", "make", "thaw", "mix", "dissolve",
                     "combine", "warm", "equilibrate", "bring"}:
             # "Dissolve/dilute X", "Dilute 7.5% BSA to 1%": the liquid without verb or strength
-            phrase = clean_phrase(re.sub(
-                r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?", "", obj))
-            phrase = re.sub(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", "", phrase,
-                            flags=re.I).strip(" ,")
-            if phrase and is_reagent_phrase(phrase) and not is_generic(phrase) and not re.match(
-                    r"^(?:\d|the\s+plate|plates?$|wells?$|all\b|reagents?$|kit\b|plus\b|and\b|or\b|"
-                    r"with\b|of\b|for\b|to\b|per\b|extra\b)", phrase, re.I) and \
-                    "%" not in phrase[:3]:
+            phrase = clean_phrase(_STRENGTH_LEAD.sub("", obj))
+            phrase = _MANNER_WORDS.sub("", phrase).strip(" ,")
+            if phrase and is_reagent_phrase(phrase) and not is_generic(phrase) and \
+                    not _NOT_A_LIQUID.match(phrase) and "%" not in phrase[:3]:
                 ctx.subject = phrase
 
     def _add_manual(self, text: str) -> None:
