@@ -89,6 +89,12 @@ class CompileContext:
     active_head: str | None = None
     held: dict[str, HeldTips] = field(default_factory=dict)
     next_tip: int = 0
+    partial_rows: list[int] = field(default_factory=list)
+    """Tip indices still free in the rack column partial pickups are taking, bottom row
+    last (compile/tips.py takes them from the bottom up, as Opentrons' H1 nozzle does)."""
+    partial_end: int | None = None
+    """The first tip index of the columns partial pickups have taken (from the last rack
+    column downwards, so that full-column pickups never meet a started column)."""
     parked: dict[tuple[str, str], list[int]] = field(default_factory=dict)
     """(head, wash tip role) -> the tips of that set parked in the rack during a wash."""
     positions: dict[str, int] = field(default_factory=dict)
@@ -226,7 +232,8 @@ class CompileContext:
         return self.layout.plate.order()
 
     def head(self, name: str) -> Head:
-        return next(h for h in self.platform.handlers.liquid_handler.heads if h.name == name)
+        """A head of the platform, or a partial configuration of one (compile/tips.py)."""
+        return self.platform.handlers.liquid_handler.head_named(name)
 
     def volume(self, well: str) -> float:
         return self.volumes.get(well, 0.0)

@@ -137,6 +137,9 @@ def plan_blocks(
     blocks: list[tuple[Head, list[list[str]]]] = []
     if multi:
         blocks.append((wide, multi))
+    if groups and stride is not None and wide.partial_min is not None and single is not None:
+        partial, groups = partial_groups(groups, wide, platform, plate, stride)
+        blocks.extend(partial)
     if groups:
         head = wide if wide.channels == 1 else single
         if head is None:
@@ -146,3 +149,54 @@ def plan_blocks(
                 f"{wide.channels}-channel group: change the layout to whole groups")
         blocks.append((head, groups))
     return blocks
+
+
+def _runs(wells: list[str], plate: PlateFormat, axis: Axis, stride: int) -> list[list[str]]:
+    """Maximal runs of wells ``stride`` apart along ``axis``, in plate order."""
+    at = {plate.position(w): w for w in wells}
+    step = (0, stride) if axis == "row" else (stride, 0)
+    runs: list[list[str]] = []
+    for point in sorted(at, key=lambda p: (p[1], p[0]) if axis == "column" else p):
+        before = (point[0] - step[0], point[1] - step[1])
+        if before in at:
+            continue  # not the start of a run
+        run, here = [], point
+        while here in at:
+            run.append(at[here])
+            here = (here[0] + step[0], here[1] + step[1])
+        runs.append(run)
+    return runs
+
+
+def partial_groups(
+    singles: list[list[str]], wide: Head, platform: Platform, plate: PlateFormat, stride: int
+) -> tuple[list[tuple[Head, list[list[str]]]], list[list[str]]]:
+    """Partial tip pickup for wells a full head group missed (a column of 2-7 wells).
+
+    Runs of at least ``wide.partial_min`` neighbouring wells go to the wide head with as
+    many nozzles as the run has wells, one block per nozzle count, where that pays: the
+    run's pipetting with one nozzle per well (one aspirate and dispense instead of one
+    per well) must save more time than the block's own tip pickup and drop.  Returns the
+    partial blocks and the single wells left.
+    """
+    assert wide.partial_min is not None
+    durations = platform.durations_s
+    per_well = durations.get("ASPIRATE", 0.0) + durations.get("DISPENSE", 0.0)
+    tip_cost = durations.get("INSTALL", 0.0) + durations.get("EJECT", 0.0)
+    wells = [g[0] for g in singles]
+    by_size: dict[int, list[list[str]]] = {}
+    for run in _runs(wells, plate, wide.line_axis(), stride):
+        while len(run) >= wide.partial_min:
+            size = min(len(run), wide.channels - 1)
+            by_size.setdefault(size, []).append(run[:size])
+            run = run[size:]
+    blocks: list[tuple[Head, list[list[str]]]] = []
+    taken: set[str] = set()
+    for size in sorted(by_size, reverse=True):
+        runs = by_size[size]
+        saved = len(runs) * (size - 1) * per_well  # commands one nozzle per well would take
+        if saved <= tip_cost:
+            continue
+        blocks.append((wide.partial(size), runs))
+        taken.update(w for run in runs for w in run)
+    return blocks, [g for g in singles if g[0] not in taken]

@@ -22,10 +22,7 @@ from plateflow.model.platform import Head
 _SELECT = {"SELECT_4_CHANNEL": Select4Channel, "SELECT_1_CHANNEL": Select1Channel}
 
 
-def select_head(ctx: CompileContext, head: Head) -> None:
-    """Activate ``head`` unless it is already the active one."""
-    if ctx.active_head == head.name:
-        return
+def _activate(ctx: CompileContext, head: Head) -> None:
     command = _SELECT.get(head.select)
     if command is not None:
         ctx.emit(command, rules.WELL_GROUPING)
@@ -34,16 +31,66 @@ def select_head(ctx: CompileContext, head: Head) -> None:
     ctx.active_head = head.name
 
 
+def select_head(ctx: CompileContext, head: Head) -> None:
+    """Activate ``head`` unless it is already the active one.
+
+    A partial configuration of a head (``Head.partial``) shares the mount's nozzles: tips
+    another configuration of that mount holds are dropped (a wash's tip set parked)
+    first, since a nozzle layout changes only without tips on.
+    """
+    if ctx.active_head == head.name:
+        return
+    for name, held in list(ctx.held.items()):
+        if name == head.name:
+            continue
+        other = ctx.head(name)
+        if other.physical != head.physical:
+            continue
+        _activate(ctx, other)
+        if held.role:
+            ctx.emit(Eject, rules.TIP_EJECT, park=True)
+            ctx.parked[(name, held.role)] = held.tips
+        else:
+            ctx.emit(Eject, rules.TIP_EJECT)
+        ctx.held.pop(name)
+    _activate(ctx, head)
+
+
+def _out_of_tips(ctx: CompileContext) -> Exception:
+    total = ctx.platform.tips.total
+    return ctx.fail(
+        f"the run needs more than the {total} tips platform {ctx.platform.id} holds "
+        f"(reached at this step with tip policy {ctx.tip_policy!r}): use tip policy "
+        "'per-liquid' or 'reuse', or split the run")
+
+
+def _partial_tips(ctx: CompileContext, nozzles: int) -> list[int]:
+    """Tips for a partial pickup: from the bottom of a rack column up (Opentrons' H1
+    nozzle first), in columns taken from the end of the racks, so that a full-column
+    pickup never lands on a column partial pickups have started."""
+    rows = ctx.platform.tips.rows
+    if len(ctx.partial_rows) < nozzles:
+        end = ctx.partial_end if ctx.partial_end is not None else ctx.platform.tips.total
+        start = end - rows
+        if start < ctx.next_tip:
+            raise _out_of_tips(ctx)
+        ctx.partial_end = start
+        ctx.partial_rows = list(range(start, end))
+    tips = ctx.partial_rows[-nozzles:]
+    del ctx.partial_rows[-nozzles:]
+    return tips
+
+
 def install(ctx: CompileContext, head: Head, liquid: str) -> None:
     """Pick up one fresh tip per channel of the (active) ``head``."""
-    total = ctx.platform.tips.total
-    if ctx.next_tip + head.channels > total:
-        raise ctx.fail(
-            f"the run needs more than the {total} tips platform {ctx.platform.id} holds "
-            f"(reached at this step with tip policy {ctx.tip_policy!r}): use tip policy "
-            "'per-liquid' or 'reuse', or split the run")
-    tips = list(range(ctx.next_tip, ctx.next_tip + head.channels))
-    ctx.next_tip += head.channels
+    if head.partial_of is not None:
+        tips = _partial_tips(ctx, head.channels)
+    else:
+        end = ctx.partial_end if ctx.partial_end is not None else ctx.platform.tips.total
+        if ctx.next_tip + head.channels > end:
+            raise _out_of_tips(ctx)
+        tips = list(range(ctx.next_tip, ctx.next_tip + head.channels))
+        ctx.next_tip += head.channels
     ctx.emit(Install, rules.TIP_INSTALL, tips=tips)
     ctx.held[head.name] = HeldTips(liquid=liquid, tips=tips)
 

@@ -95,16 +95,28 @@ class _Lowering:
     def _plan_tips(self) -> dict[str, TipCursor]:
         needs: dict[str, tuple[int, int]] = {}
         seen: set[tuple[int, ...]] = set()
+        partial: set[str] = set()
         for index, (command, channels) in enumerate(
                 zip(self.sequence.commands, self.channels, strict=True)):
             if isinstance(command, cmd.Install) and tuple(command.tips) not in seen:
                 seen.add(tuple(command.tips))
                 spec = self.pipette(channels, index)
-                count = needs.get(spec.name, (channels, 0))[1]
-                needs[spec.name] = (channels, count + 1)
-        racks = plan_racks(needs, self.backend.tip_locations, self.plan.platform.id)
+                if channels < spec.channels:
+                    partial.add(spec.name)  # a partial pickup: a column of its own
+                count = needs.get(spec.name, (spec.channels, 0))[1]
+                needs[spec.name] = (spec.channels, count + 1)
+        locations = self.backend.tip_locations
+        allowed = [n for n, spot in enumerate(locations)
+                   if self.backend.partial_tip_locations is None
+                   or spot in self.backend.partial_tip_locations]
+        if partial and not allowed:
+            raise PlatformError(f"platform {self.plan.platform.id}: no tip rack location "
+                                "allows a partial tip pickup (backend.partial_tip_locations)")
+        racks = plan_racks(needs, locations, self.plan.platform.id,
+                           partial={name: allowed for name in partial})
         self.out.racks = racks.racks
-        return {name: TipCursor(channels=needs[name][0], racks=indices)
+        return {name: TipCursor(channels=needs[name][0], racks=indices,
+                                partial_racks=allowed if name in partial else None)
                 for name, indices in racks.racks.items()}
 
     def _fill_sources(self) -> None:
@@ -308,14 +320,15 @@ class _Lowering:
                                          rack=parked[0], wells=parked[1]))
                 return
             cursor = self.cursors[spec.name]
-            if cursor.exhausted():
+            nozzles = len(c.tips) if len(c.tips) < spec.channels else None
+            if cursor.exhausted(nozzles):
                 places = ", ".join(self.backend.tip_locations[r] for r in cursor.racks)
                 self.pause(c, f"Replace the empty {spec.name} tip rack(s) in {places} with "
                            "full ones.")
                 self.emit(act.ResetTips(step=step, rule=rule, pipette=spec.name))
                 cursor.swap()
                 self.spots.clear()  # parked tips went with the old racks
-            rack, spots = cursor.take()
+            rack, spots = cursor.take(nozzles)
             self.spots[tuple(c.tips)] = (rack, spots)
             self.emit(act.PickUpTips(step=step, rule=rule, pipette=spec.name, rack=rack,
                                      wells=spots))

@@ -82,6 +82,9 @@ class _Writer:
         self.backend = plan.backend
         self.lines: list[str] = []
         self.pipettes = {p.name: _var(p.name) for p in plan.pipettes.pipettes}
+        self.full = {p.name: p.channels for p in plan.pipettes.pipettes}
+        self.nozzles: dict[str, int] = {}
+        """Pipette -> nozzles of its current layout (a partial tip pickup's; default all)."""
         self.racks: dict[int, str] = {}
         self.modules = {name: _var(name) for name in lowered.modules_used}
         self.current_rates: dict[str, tuple[float, float]] = {}
@@ -212,9 +215,26 @@ class _Writer:
             self.current_rates[pipette] = wanted
         return handling
 
-    def where(self, labware: str, wells: tuple[str, ...]) -> str:
+    def where(self, labware: str, wells: tuple[str, ...], pipette: str = "") -> str:
         var = "plate" if labware == PLATE else _var(labware)
-        return f"{var}[{literal(wells[0])}]"
+        # A partial column's primary nozzle is H1, the front one: over the last well.
+        full = self.full.get(pipette, 0)
+        partial = bool(pipette) and self.nozzles.get(pipette, full) < full
+        return f"{var}[{literal(wells[-1] if partial else wells[0])}]"
+
+    def configure(self, pipette: str, nozzles: int) -> None:
+        """Set the pipette's nozzle layout for a pickup of ``nozzles`` tips, if it changes."""
+        full = self.full[pipette]
+        if self.nozzles.get(pipette, full) == nozzles:
+            return
+        var = self.pipettes[pipette]
+        if nozzles == full:
+            self.line(f"{var}.configure_nozzle_layout(style=protocol_api.ALL)")
+        else:  # from the front nozzle back: tips come from a rack column's bottom rows
+            end = "ABCDEFGH"[full - nozzles] + "1"
+            self.line(f"{var}.configure_nozzle_layout(style=protocol_api.PARTIAL_COLUMN, "
+                      f"start={literal('H1')}, end={literal(end)})  # {nozzles} of {full} nozzles")
+        self.nozzles[pipette] = nozzles
 
     def target(self, target: str) -> str:
         if target == "offdeck":
@@ -284,14 +304,17 @@ class _Writer:
 
     def action(self, a: act.Action, current: str) -> None:  # noqa: C901 - one case per action
         if isinstance(a, act.PickUpTips):
+            if self.full[a.pipette] > 1:
+                self.configure(a.pipette, len(a.wells))
+            spot = a.wells[-1] if len(a.wells) < self.full[a.pipette] else a.wells[0]
             self.line(f"{self.pipettes[a.pipette]}.pick_up_tip({self.racks[a.rack]}"
-                      f"[{literal(a.wells[0])}])")
+                      f"[{literal(spot)}])")
         elif isinstance(a, act.DropTips):
             verb = "return_tip" if a.park else "drop_tip"  # park: back to its rack spots
             self.line(f"{self.pipettes[a.pipette]}.{verb}()")
         elif isinstance(a, act.Aspirate):
             handling = self.rates(a.pipette, a.kind)
-            where = self.where(a.labware, a.wells)
+            where = self.where(a.labware, a.wells, a.pipette)
             if a.labware == PLATE:
                 where += f".bottom({number(handling.aspirate_height_mm)})"
             self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, {where})")
@@ -300,12 +323,12 @@ class _Writer:
             handling = self.rates(a.pipette, a.kind)
             top = ".top()" if a.above else ""
             self.line(f"{self.pipettes[a.pipette]}.dispense({number(a.volume_ul)}, "
-                      f"{self.where(a.labware, a.wells)}{top})")
+                      f"{self.where(a.labware, a.wells, a.pipette)}{top})")
             if a.above and handling.blow_out:  # no drop left on the tip, from the rim
                 self.line(f"{self.pipettes[a.pipette]}.blow_out()")
         elif isinstance(a, act.Mix):
             self.line(f"{self.pipettes[a.pipette]}.mix({integer(a.cycles)}, "
-                      f"{number(a.volume_ul)}, {self.where(a.labware, a.wells)})")
+                      f"{number(a.volume_ul)}, {self.where(a.labware, a.wells, a.pipette)})")
         elif isinstance(a, act.MovePlate):
             self.move(a, current)
         elif isinstance(a, act.SetTemperature) and a.preheat:
@@ -433,13 +456,14 @@ def _well_boxes(labware: Any) -> list[tuple[str, float, float, float, float]]:
 
 
 def _channel_wells(location: Any, channels: int,
-                   cache: dict[tuple[int, str], list[tuple[str, float, float, float, float]]]
-                   ) -> list[str]:
-    """The well under each nozzle, from where Opentrons put the pipette and the geometry.
+                   cache: dict[tuple[int, str], list[tuple[str, float, float, float, float]]],
+                   front: bool = False) -> list[str]:
+    """The well under each nozzle (back to front), from where Opentrons put the pipette.
 
-    The run log gives the point the pipette went to.  Opentrons puts the first (back)
-    nozzle there, except on labware with the ``centerMultichannelOnWells`` quirk
-    (reservoirs), where it centres the nozzle column on the point.
+    The run log gives the point the pipette went to.  Opentrons puts the primary nozzle
+    there: the first (back) one, or with a partial column from H1 (``front``) the front
+    one; on labware with the ``centerMultichannelOnWells`` quirk (reservoirs) it centres
+    the nozzles on the point.
     """
     well = location.labware.as_well()
     if channels == 1:
@@ -451,7 +475,10 @@ def _channel_wells(location: Any, channels: int,
     boxes = cache[key]
     point = location.point
     span = (channels - 1) * CHANNEL_SPACING_MM
-    back_y = point.y + (span / 2 if "centerMultichannelOnWells" in labware.quirks else 0.0)
+    if "centerMultichannelOnWells" in labware.quirks:
+        back_y = point.y + span / 2
+    else:
+        back_y = point.y + (span if front else 0.0)
     found = []
     for k in range(channels):
         y = back_y - k * CHANNEL_SPACING_MM
@@ -464,6 +491,17 @@ def _channel_wells(location: Any, channels: int,
     return found
 
 
+def _layout(payload: dict[str, Any], channels: int) -> tuple[int, bool]:
+    """(active nozzles, primary at the front) of a run log's nozzle layout entry."""
+    style = str(payload.get("style", ""))
+    start, end = payload.get("start") or "A1", payload.get("end") or ""
+    if style.endswith("PARTIAL_COLUMN") and end:
+        return abs(ord(end[0]) - ord(start[0])) + 1, start.startswith("H")
+    if style.endswith("SINGLE"):
+        return 1, start.startswith("H")
+    return channels, False
+
+
 def _runlog_events(runlog: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """The liquid events of an ``opentrons.simulate`` run log, as plain data.
 
@@ -473,6 +511,8 @@ def _runlog_events(runlog: list[dict[str, Any]]) -> list[dict[str, Any]]:
     liquid in or out of a well.
     """
     events: list[dict[str, Any]] = []
+    nozzles: dict[str, tuple[int, bool]] = {}
+    """Mount -> (active nozzles, primary nozzle at the front) of a partial layout."""
     mixing_below: int | None = None
     geometry: dict[tuple[int, str], list[tuple[str, float, float, float, float]]] = {}
     for entry in runlog:
@@ -485,9 +525,13 @@ def _runlog_events(runlog: list[dict[str, Any]]) -> list[dict[str, Any]]:
             mixing_below = level
             continue
         instrument = payload.get("instrument")
+        if text.startswith("Configure pipette"):
+            nozzles[instrument.mount] = _layout(payload, instrument.channels)
+            continue
+        active, front = nozzles.get(instrument.mount, (instrument.channels, False)) \
+            if instrument is not None else (1, False)
         if text.startswith("Dropping tip"):
-            events.append({"kind": "drop", "mount": instrument.mount,
-                           "channels": instrument.channels})
+            events.append({"kind": "drop", "mount": instrument.mount, "channels": active})
             continue
         if not text.startswith(("Aspirating", "Dispensing")):
             continue
@@ -495,7 +539,7 @@ def _runlog_events(runlog: list[dict[str, Any]]) -> list[dict[str, Any]]:
         events.append({"kind": "aspirate" if text.startswith("Aspirating") else "dispense",
                        "mount": instrument.mount,
                        "labware": location.labware.as_well().parent.name,
-                       "wells": _channel_wells(location, instrument.channels, geometry),
+                       "wells": _channel_wells(location, active, geometry, front),
                        "volume": float(payload["volume"])})
     return events
 

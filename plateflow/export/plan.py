@@ -271,6 +271,60 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
         f"{MAX_PINNING_ROUNDS} tries: give them reservoir positions in the protocol")
 
 
+def _whole_heads(platform: Platform) -> Platform:
+    """The platform with every head picking up a full set of tips (no partial pickup)."""
+    handler = platform.handlers.liquid_handler
+    heads = [h.model_copy(update={"partial_min": None}) for h in handler.heads]
+    handlers = platform.handlers.model_copy(update={
+        "liquid_handler": handler.model_copy(update={"heads": heads})})
+    return platform.model_copy(update={"handlers": handlers})
+
+
+def _compile_partial(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
+                     backend: BackendSpec, tip_policy: str, samples: str
+                     ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
+    """:func:`_compile`, with partial tip pickup where the platform's heads allow it.
+
+    Partial pickups leave part of a rack column unused; when the racks run short for them
+    (or plateflow's simulator refuses the result) the run is compiled with whole heads,
+    and a note says so.
+    """
+    partial = any(h.partial_min for h in platform.handlers.liquid_handler.heads)
+    if not partial:
+        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
+                                         samples)
+        return used, sequence, notes + _refused_note(platform, layout)
+    try:
+        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
+                                         samples)
+        if simulate(sequence, platform).ok:
+            return used, sequence, notes
+        why = "plateflow's simulator refuses the partial pickups"
+    except CompileError as exc:
+        if "tips" not in str(exc):
+            raise
+        why = f"they would need more tips than the {platform.tips.total} the deck holds"
+    used, sequence, notes = _compile(protocol, layout, _whole_heads(platform), backend,
+                                     tip_policy, samples)
+    return used, sequence, notes + [f"no partial tip pickup for the short columns: {why}"]
+
+
+def _refused_note(platform: Platform, layout: PlateLayout) -> list[str]:
+    """Where the robot keeps a head whole (``partial_refused``) and the layout has short
+    columns, the line that says why they go well by well."""
+    head = platform.handlers.liquid_handler.widest_head()
+    if not head.partial_refused or head.channels < 2:
+        return []
+    columns: dict[int, int] = {}
+    for well in layout.used_wells():
+        _, column = layout.plate.position(well)
+        columns[column] = columns.get(column, 0) + 1
+    if not any(1 < n < head.channels for n in columns.values()):
+        return []
+    return [f"columns with fewer than {head.channels} used wells are pipetted well by well "
+            f"with the 1-channel pipette, not the {head.name} one: {head.partial_refused}"]
+
+
 def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: str | Path,
             *, tip_policy: str = "per-liquid") -> Plan:
     """Compile and simulate for the robot; raise a PlateflowError naming what cannot run.
@@ -301,8 +355,8 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
                            list[str], SimulationResult]] = []
     for pipettes in backend.pipette_sets:
         platform = with_pipettes(base, pipettes)
-        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
-                                         samples)
+        used, sequence, notes = _compile_partial(protocol, layout, platform, backend,
+                                                 tip_policy, samples)
         smallest = _too_small(sequence, pipettes)
         if smallest is not None:
             if too_small is None:

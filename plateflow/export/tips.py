@@ -25,12 +25,15 @@ class RackPlan:
 
 
 def plan_racks(
-    needs: dict[str, tuple[int, int]], locations: list[str], platform_id: str
+    needs: dict[str, tuple[int, int]], locations: list[str], platform_id: str,
+    partial: dict[str, list[int]] | None = None,
 ) -> RackPlan:
     """Share the rack locations between pipettes.
 
     ``needs`` maps a pipette name to (channels, pick-ups).  Every pipette that picks up
     tips gets at least one rack; the others go where they save the most rack swaps.
+    ``partial`` maps a pipette that picks up partial columns to the location indices it
+    may do that from: it gets one of them first.
     """
     users = [(name, ch, count) for name, (ch, count) in needs.items() if count > 0]
     if len(users) > len(locations):
@@ -40,8 +43,14 @@ def plan_racks(
         )
     racks: dict[str, list[int]] = {name: [] for name, _, _ in users}
     free = list(range(len(locations)))
+    for name, allowed in (partial or {}).items():
+        choice = next((n for n in free if n in allowed), None)
+        if name in racks and choice is not None:
+            racks[name].append(choice)
+            free.remove(choice)
     for name, _, _ in users:
-        racks[name].append(free.pop(0))
+        if not racks[name]:
+            racks[name].append(free.pop(0))
 
     def racks_needed(channels: int, count: int) -> int:
         per_rack = RACK_COLUMNS if channels > 1 else RACK_COLUMNS * len(RACK_ROWS)
@@ -61,34 +70,73 @@ def plan_racks(
 
 @dataclass
 class TipCursor:
-    """Hands out tip spots for one pipette, column by column as the robot expects."""
+    """Hands out tip spots for one pipette, column by column as the robot expects.
+
+    A multi-channel pipette takes whole columns from the front of its racks; a partial
+    pickup (fewer nozzles, Opentrons' H1 nozzle first) takes a column's tips from the
+    bottom row up, in columns from the back of the racks (``partial_racks`` only, the
+    racks where the idle nozzles stay over the deck), so that a full pickup never lands
+    on a started column.
+    """
 
     channels: int
     racks: list[int]
     used: int = 0
     swaps: int = field(default=0)
+    partial_racks: list[int] | None = None
+    taken: set[int] = field(default_factory=set)
+    """Column slots (rack position * 12 + column) a multi-channel pickup has started."""
+    partial_column: int | None = None
+    rows_left: int = 0
 
     @property
     def capacity(self) -> int:
         per_rack = RACK_COLUMNS if self.channels > 1 else RACK_COLUMNS * len(RACK_ROWS)
         return per_rack * len(self.racks)
 
-    def exhausted(self) -> bool:
-        return self.used >= self.capacity
+    def _free_columns(self, partial: bool) -> list[int]:
+        allowed = [n for n, rack in enumerate(self.racks)
+                   if not partial or self.partial_racks is None or rack in self.partial_racks]
+        return [n * RACK_COLUMNS + c for n in allowed for c in range(RACK_COLUMNS)
+                if n * RACK_COLUMNS + c not in self.taken]
+
+    def exhausted(self, nozzles: int | None = None) -> bool:
+        """Whether the next pickup (``nozzles`` of a multi-channel pipette) finds no tips."""
+        if self.channels == 1:
+            return self.used >= self.capacity
+        if nozzles is not None and nozzles < self.channels:
+            return self.rows_left < nozzles and not self._free_columns(True)
+        return not self._free_columns(False)
 
     def swap(self) -> None:
         """The user replaced every rack of this pipette with a full one."""
         self.used = 0
         self.swaps += 1
+        self.taken.clear()
+        self.partial_column, self.rows_left = None, 0
 
-    def take(self) -> tuple[int, tuple[str, ...]]:
+    def take(self, nozzles: int | None = None) -> tuple[int, tuple[str, ...]]:
         """(rack index, tip spots) for the next pick-up; call :meth:`swap` when exhausted."""
         if self.channels > 1:
-            rack, column = divmod(self.used, RACK_COLUMNS)
-            spots = tuple(f"{row}{column + 1}" for row in RACK_ROWS[: self.channels])
-        else:
-            rack, index = divmod(self.used, RACK_COLUMNS * len(RACK_ROWS))
-            column, row = divmod(index, len(RACK_ROWS))
-            spots = (f"{RACK_ROWS[row]}{column + 1}",)
+            if nozzles is not None and nozzles < self.channels:
+                return self._take_partial(nozzles)
+            slot = self._free_columns(False)[0]
+            self.taken.add(slot)
+            self.used += 1
+            rack, column = divmod(slot, RACK_COLUMNS)
+            return self.racks[rack], tuple(f"{row}{column + 1}"
+                                           for row in RACK_ROWS[: self.channels])
+        rack, index = divmod(self.used, RACK_COLUMNS * len(RACK_ROWS))
+        column, row = divmod(index, len(RACK_ROWS))
         self.used += 1
-        return self.racks[rack], spots
+        return self.racks[rack], (f"{RACK_ROWS[row]}{column + 1}",)
+
+    def _take_partial(self, nozzles: int) -> tuple[int, tuple[str, ...]]:
+        if self.partial_column is None or self.rows_left < nozzles:
+            self.partial_column = self._free_columns(True)[-1]
+            self.taken.add(self.partial_column)
+            self.rows_left = len(RACK_ROWS)
+        rack, column = divmod(self.partial_column, RACK_COLUMNS)
+        rows = RACK_ROWS[self.rows_left - nozzles: self.rows_left]
+        self.rows_left -= nozzles
+        return self.racks[rack], tuple(f"{row}{column + 1}" for row in rows)

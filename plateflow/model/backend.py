@@ -77,7 +77,13 @@ class PipetteSet(BaseModel):
     pipettes: list[PipetteSpec] = Field(min_length=1)
 
     def for_channels(self, channels: int) -> PipetteSpec | None:
-        return next((p for p in self.pipettes if p.channels == channels), None)
+        """The pipette with ``channels`` channels; for fewer (a partial tip pickup) the
+        multi-channel pipette whose nozzles pick them up."""
+        exact = next((p for p in self.pipettes if p.channels == channels), None)
+        if exact is not None or channels <= 1:
+            return exact
+        return next((p for p in sorted(self.pipettes, key=lambda p: p.channels)
+                     if p.channels > channels), None)
 
     @property
     def min_ul(self) -> float:
@@ -107,6 +113,11 @@ class BackendSpec(BaseModel):
     )
     waste: str = Field(description='Where removed liquid goes, "labware/WELL".')
     tip_locations: list[str] = Field(min_length=1, description="Deck spots for tip racks.")
+    partial_tip_locations: list[str] | None = Field(
+        default=None,
+        description="The tip rack spots a partial tip pickup may take tips from (the idle "
+        "nozzles hang over the slot behind the rack, which must be on the deck); default: "
+        "every tip location.")
     modules: dict[str, ModulePlacement] = Field(
         default_factory=dict, description="By plateflow module: heating_plate, shaker, reader."
     )

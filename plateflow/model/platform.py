@@ -71,6 +71,33 @@ class Head(BaseModel):
         description="Smallest volume this head pipettes accurately: a smaller volume goes to "
         "another head (e.g. a p20 single beside a p300 multi).")
 
+    partial_min: int | None = Field(
+        default=None, ge=2,
+        description="Partial tip pickup: the fewest nozzles of this multi-channel head that "
+        "may pick up tips and pipette as a shorter column (Opentrons PARTIAL_COLUMN, 2-7 of "
+        "an 8-channel); None: the head always uses every channel.")
+    partial_refused: str = Field(
+        default="",
+        description="Why this robot keeps the head whole although its pipette could pick up "
+        "fewer tips (a deck the unused nozzles would hit): said where short columns go to "
+        "the 1-channel head.")
+    partial_of: str | None = Field(
+        default=None,
+        description="Set on a partial configuration of a head (see :meth:`partial`): the name "
+        "of the physical head whose nozzles it uses.")
+
+    def partial(self, nozzles: int) -> Head:
+        """This head picking up ``nozzles`` tips only: a narrower head on the same mount."""
+        return self.model_copy(update={
+            "name": f"{self.name} ({nozzles} nozzles)", "channels": nozzles,
+            "partial_of": self.name, "partial_min": None,
+            "axis": self.line_axis()})
+
+    @property
+    def physical(self) -> str:
+        """The name of the mount's head (a partial configuration's own head)."""
+        return self.partial_of or self.name
+
     def line_axis(self) -> Literal["row", "column"]:
         """The plate direction the channels line up along (see ``axis``)."""
         if self.axis is not None:
@@ -88,6 +115,26 @@ class LiquidHandler(BaseModel):
     deck: str
     lid_holder: str
     heads: list[Head] = Field(min_length=1)
+
+    def head_named(self, name: str) -> Head:
+        """The head called ``name``, or the partial configuration of one of that name."""
+        for head in self.heads:
+            if head.name == name:
+                return head
+        for head in self.heads:
+            prefix = f"{head.name} ("
+            if head.partial_min and name.startswith(prefix) and name.endswith(" nozzles)"):
+                return head.partial(int(name[len(prefix):-len(" nozzles)")]))
+        raise KeyError(name)
+
+    def head_for(self, channels: int) -> Head | None:
+        """The head with ``channels`` channels, else a partial configuration of a wider one."""
+        head = next((h for h in self.heads if h.channels == channels), None)
+        if head is not None:
+            return head
+        wider = next((h for h in self.heads if h.partial_min is not None
+                      and h.partial_min <= channels < h.channels), None)
+        return wider.partial(channels) if wider is not None else None
 
     def widest_head(self) -> Head:
         return max(self.heads, key=lambda h: h.channels)

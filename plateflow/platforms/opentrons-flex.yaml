@@ -42,7 +42,7 @@ handlers:
     deck: main
     lid_holder: lid_holder
     heads:
-      - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column}
+      - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column, partial_min: 2}
       - {name: 1-channel, channels: 1, select: SELECT_1_CHANNEL}
   plate_loader:
     label: The user at the bench
@@ -153,6 +153,9 @@ backend:
   ]
   waste: waste/A1
   tip_locations: [A1, C3]
+  # A partial tip pickup (fewer nozzles, H1 first) takes tips from C3: from A1, every pickup
+  # above the bottom rows puts the idle nozzles behind the deck (opentrons 8.8 refuses it).
+  partial_tip_locations: [C3]
   modules:
     heating_plate: {load_name: temperature module gen2, location: D1, adapter: opentrons_aluminum_flat_bottom_plate, heats: true, min_c: 4, max_c: 95}
     shaker: {load_name: heaterShakerModuleV1, location: D3, adapter: opentrons_universal_flat_adapter, heats: true, min_c: 37, max_c: 95}

@@ -41,7 +41,19 @@ handlers:
     deck: main
     lid_holder: lid_holder
     heads:
-      - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column}
+      # Partial tip pickup (PARTIAL_COLUMN, API 2.20+) is refused on this deck: with fewer
+      # nozzles the idle ones hang over the slot behind the target, and opentrons 8.8
+      # refuses the reagent reservoir (slot 4, tip rack behind in 7) and the waste (6, tip
+      # rack behind in 9); the tip racks must stay in 7 and 9 beside the Heater-Shaker.
+      - name: 8-channel
+        channels: 8
+        select: SELECT_HEAD
+        spacing_mm: 9.0
+        axis: column
+        partial_refused: >-
+          on the OT-2 deck a partial tip pickup's idle nozzles would hit the tip racks behind
+          the reagent reservoir (slot 4 before 7) and the waste (6 before 9), which Opentrons
+          8.8 refuses
       - {name: 1-channel, channels: 1, select: SELECT_1_CHANNEL}
   plate_loader:
     label: The user at the plate reader

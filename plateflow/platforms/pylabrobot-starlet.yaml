@@ -39,7 +39,7 @@ handlers:
     deck: main
     lid_holder: lid_holder
     heads:
-      - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column}
+      - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column, partial_min: 2}
       - {name: 1-channel, channels: 1, select: SELECT_1_CHANNEL}
   plate_loader:
     label: The user at the plate reader

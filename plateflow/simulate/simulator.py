@@ -25,7 +25,7 @@ from plateflow.model.platform import Platform
 from plateflow.simulate import hygiene
 from plateflow.simulate.hygiene import HygieneError
 from plateflow.simulate.result import LedgerEntry, Rejection, SimulationResult
-from plateflow.simulate.state import TOLERANCE, RobotState, Vessel
+from plateflow.simulate.state import TOLERANCE, HeadState, RobotState, Vessel
 
 _CANONICAL: dict[tuple[int, str], str] = {}
 """(plate size, well name as written) -> canonical name; names repeat across commands."""
@@ -171,12 +171,25 @@ def _well_name(plate: PlateFormat, name: str) -> str:
 # --- liquid handler -----------------------------------------------------------------------
 
 def _select(state: RobotState, channels: int, select_op: str | None) -> None:
-    heads = state.platform.handlers.liquid_handler.heads
-    head = next((h for h in heads if select_op and h.select == select_op), None) or next(
-        (h for h in heads if h.channels == channels), None)
+    handler = state.platform.handlers.liquid_handler
+    heads = handler.heads
+    head = next((h for h in heads if select_op and h.select == select_op), None) or \
+        handler.head_for(channels)
     if head is None:
+        partial = [f"{h.name} from {h.partial_min}" for h in heads if h.partial_min]
         raise Rejected(f"platform {state.platform.id} has no {channels}-channel head "
-                       f"(it has {', '.join(h.name for h in heads)})")
+                       f"(it has {', '.join(h.name for h in heads)}"
+                       + (f"; partial tip pickup: {', '.join(partial)} nozzles" if partial
+                          else "") + ")")
+    if head.name not in state.heads:  # a partial configuration of a head, first used
+        state.heads[head.name] = HeadState(head=head)
+    for other in state.heads.values():
+        # One mount's nozzles: its layout changes only without tips on (as on Opentrons).
+        if other.head.name != head.name and other.tips is not None and \
+                other.head.physical == head.physical:
+            raise Rejected(f"selecting the {head.name} head while the {other.head.name} "
+                           "head of the same pipette holds tips: EJECT them first (a nozzle "
+                           "layout changes only without tips)")
     state.active = head.name
     state.current = state.heads[head.name]
 
@@ -228,10 +241,34 @@ def _install(state: RobotState, command: Any, index: int) -> None:
             raise Rejected(f"tip {tip} was already used: take an unused tip")
     if len(set(command.tips)) != len(command.tips):
         raise Rejected("INSTALL names the same tip twice")
+    if head.head.partial_of is not None:
+        _check_partial_tips(state, command.tips)
     state.used_tips.update(command.tips)
     state.parked.difference_update(command.tips)
     head.tips = list(command.tips)
     head.contents = [Vessel() for _ in command.tips]
+
+
+def _check_partial_tips(state: RobotState, tips: list[int]) -> None:
+    """A partial pickup takes neighbouring tips of one rack column from the bottom up.
+
+    Tip ``i`` sits in column ``i // rows``, row ``i % rows`` (A first).  The nozzles not
+    used hang over the rows above (the back of the rack), so the rows below must be
+    empty already: tips are taken from the bottom row up, and a later full-column pickup
+    of a started column is refused (its tips are used).
+    """
+    rows = state.platform.tips.rows
+    ordered = sorted(tips)
+    column = ordered[0] // rows
+    if ordered[-1] // rows != column or ordered != list(range(ordered[0], ordered[-1] + 1)):
+        raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} must take "
+                       "neighbouring tips of one rack column")
+    below = range(ordered[-1] + 1, (column + 1) * rows)
+    left = [t for t in below if t not in state.used_tips]
+    if left:
+        raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} leaves "
+                       f"unused tips {', '.join(map(str, left))} under the idle nozzles: take "
+                       "the tips of a column from the bottom row up")
 
 
 def _eject(state: RobotState, command: Any, index: int) -> None:
