@@ -110,13 +110,14 @@ def too_small_for(head: Head, volume: float | None) -> bool:
 
 def plan_blocks(
     wells: Iterable[str], platform: Platform, plate: PlateFormat,
-    volume: float | None = None,
+    volume: float | None = None, *, partial: bool = True,
 ) -> list[tuple[Head, list[list[str]]]]:
     """Head blocks for wells that take one liquid: widest-head groups first, then singles.
 
     Each block is ``(head, groups)``; the block of single wells uses the platform's
     1-channel head.  A ``volume`` below the wide head's ``min_ul`` goes to the 1-channel
-    head well by well (when that head takes it).  Raises :class:`PlatformError` when
+    head well by well (when that head takes it).  With ``partial`` a head that picks up
+    fewer tips (``partial_min``) takes short columns where that pays.  Raises :class:`PlatformError` when
     single wells remain but the platform has no 1-channel head.
     """
     handler = platform.handlers.liquid_handler
@@ -137,7 +138,8 @@ def plan_blocks(
     blocks: list[tuple[Head, list[list[str]]]] = []
     if multi:
         blocks.append((wide, multi))
-    if groups and stride is not None and wide.partial_min is not None and single is not None:
+    if (partial and groups and stride is not None and wide.partial_min is not None
+            and single is not None):
         partial, groups = partial_groups(groups, wide, platform, plate, stride)
         blocks.extend(partial)
     if groups:

@@ -80,12 +80,15 @@ def head_blocks(ctx: CompileContext, wells: list[str], volume: float | None = No
     # ELISA steps target the same wells again and again (every wash, every reagent), and
     # the grouping depends on nothing else: plan each well set once per compilation.
     wide = ctx.platform.handlers.liquid_handler.widest_head()
-    key = (tuple(wells), too_small_for(wide, volume))
+    # No partial tip pickup in a wash: its fill and emptying tips alternate every cycle,
+    # and a partial nozzle layout cannot park tips in the rack (fresh ones every cycle).
+    partial = bool(ctx.protocol.instrument) and ctx.protocol.instrument[ctx.step].op != "wash"
+    key = (tuple(wells), too_small_for(wide, volume), partial)
     blocks = ctx.blocks.get(key)
     if blocks is None:
         try:
             blocks = ctx.blocks[key] = plan_blocks(wells, ctx.platform, ctx.layout.plate,
-                                                   volume)
+                                                   volume, partial=partial)
         except PlatformError as exc:
             raise ctx.fail(str(exc)) from None
     return blocks

@@ -47,7 +47,7 @@ def select_head(ctx: CompileContext, head: Head) -> None:
         if other.physical != head.physical:
             continue
         _activate(ctx, other)
-        if held.role:
+        if held.role and other.partial_of is None:
             ctx.emit(Eject, rules.TIP_EJECT, park=True)
             ctx.parked[(name, held.role)] = held.tips
         else:
@@ -141,7 +141,8 @@ def use_set(ctx: CompileContext, head: Head, role: str, liquid: str) -> None:
     """Put the wash tip set ``role`` ("fill" or "empty") on ``head``.
 
     Another set on the head is parked in its rack spots; the wanted set is picked up
-    again where it was parked, or taken fresh.  Fill tips only ever touch the wash
+    again where it was parked, or taken fresh.  A partial nozzle layout cannot put tips
+    back into a rack (Opentrons refuses it), so there each set is dropped and taken fresh.  Fill tips only ever touch the wash
     liquid (they dispense from above), emptying tips only wells and the waste, so
     neither carries one into the other.
     """
@@ -150,7 +151,7 @@ def use_set(ctx: CompileContext, head: Head, role: str, liquid: str) -> None:
     if held is not None:
         if held.role == role:
             return
-        if held.role:
+        if held.role and head.partial_of is None:
             ctx.emit(Eject, rules.TIP_EJECT, park=True)
             ctx.parked[(head.name, held.role)] = held.tips
             ctx.held.pop(head.name)

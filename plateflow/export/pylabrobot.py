@@ -48,6 +48,8 @@ class _Writer:
         self.plan, self.lowered, self.levels = plan, lowered, levels
         self.backend = plan.backend
         self.lines: list[str] = []
+        self.held: dict[str, int] = {}
+        """Pipette -> tips it picked up last (a partial pickup takes fewer)."""
         if self.backend.robot not in DECKS:
             raise PlatformError(f"the PyLabRobot backend knows the decks of "
                                 f"{', '.join(DECKS)}, not {self.backend.robot!r}")
@@ -215,11 +217,13 @@ class _Writer:
     def action(self, a: act.Action) -> None:  # noqa: C901 - one case per action
         if isinstance(a, act.PickUpTips):
             names = ", ".join(literal(w) for w in a.wells)
+            self.held[a.pipette] = len(a.wells)  # fewer than the channels: a partial pickup
             self.out(f"await lh.pick_up_tips(spots(lw['tips_{integer(a.rack + 1)}'], {names}), "
                      f"use_channels={_channels(len(a.wells))})", 1)
         elif isinstance(a, act.DropTips):
             channels = self.plan.pipettes.pipettes
-            count = next(p.channels for p in channels if p.name == a.pipette)
+            count = self.held.get(a.pipette) or next(
+                p.channels for p in channels if p.name == a.pipette)
             verb = "return_tips" if a.park else "discard_tips"  # park: back to its spots
             self.out(f"await lh.{verb}(use_channels={_channels(count)})", 1)
         elif isinstance(a, act.Aspirate | act.Dispense):

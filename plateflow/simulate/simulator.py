@@ -276,6 +276,10 @@ def _eject(state: RobotState, command: Any, index: int) -> None:
     if head.tips is None:
         raise Rejected(f"EJECT without tips on the {head.head.name} head: nothing to eject")
     if command.park:
+        if head.head.partial_of is not None:
+            raise Rejected(f"EJECT park on the {head.head.name} head: a partial nozzle layout "
+                           "cannot put tips back into the rack (Opentrons refuses it); drop "
+                           "them and take fresh tips")
         if any(tip.volume > TOLERANCE for tip in head.contents):
             raise Rejected("EJECT park with liquid in the tips: dispense it first (only "
                            "empty tips go back into the rack)")

@@ -1,0 +1,114 @@
+"""Partial tip pickup: an 8-channel head picking up 2-7 tips for a short column.
+
+Grouping (compile/grouping.py), the compiler's tip columns (compile/tips.py) and the
+simulator's checks of nozzle layouts and rack columns (simulate/simulator.py).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.compile import compile_protocol
+from plateflow.compile.grouping import plan_blocks
+from plateflow.model.commands import CommandSequence, Eject, Install, SelectChannels
+from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
+from plateflow.model.platform import load_platform
+from plateflow.model.protocol import StructuredProtocol
+from plateflow.simulate import simulate
+
+FLEX = load_platform("opentrons-flex")
+OT2 = load_platform("opentrons-ot2")
+PLATE = PlateFormat()
+
+
+def _layout(wells: list[str]) -> PlateLayout:
+    return PlateLayout(name="short columns", wells=[
+        WellAssignment(well=w, role=WellRole.SAMPLE, sample=f"S{n}") for n, w in
+        enumerate(wells)])
+
+
+def _column(column: int, rows: str) -> list[str]:
+    return [f"{r}{column}" for r in rows]
+
+
+@pytest.mark.parametrize(("wells", "sizes"), [
+    (_column(1, "ABCDEFG") + _column(2, "ABCDEFG"), [7]),          # 7 of 8 rows
+    (_column(1, "BCDEFG") + _column(2, "BCDEFG") + _column(3, "BCDEFG"), [6]),  # cell plate
+    (_column(1, "ABCDE") + _column(2, "ABCDE") + _column(3, "ABC") + _column(4, "ABC"),
+     [5, 3]),
+])
+def test_short_columns_go_to_the_wide_head_with_as_many_nozzles_as_wells(wells, sizes):
+    blocks = plan_blocks(wells, FLEX, PLATE, 100)
+    partial = [(head.channels, groups) for head, groups in blocks if head.partial_of]
+    assert [size for size, _ in partial] == sizes
+    for size, groups in partial:
+        assert all(len(g) == size for g in groups)
+    assert not [h for h, _ in blocks if h.channels == 1]  # nothing left for the single
+
+
+def test_a_lone_pair_does_not_pay_for_its_tip_pickup_but_several_do():
+    pair = _column(1, "AB")
+    assert [h.channels for h, _ in plan_blocks(pair, FLEX, PLATE, 50)] == [1]
+    pairs = pair + _column(2, "AB") + _column(3, "AB")
+    assert [h.channels for h, _ in plan_blocks(pairs, FLEX, PLATE, 50)] == [2]
+
+
+def test_no_partial_pickup_where_the_platform_keeps_the_head_whole():
+    wells = _column(1, "ABCDE") + _column(2, "ABCDE")
+    assert [h.channels for h, _ in plan_blocks(wells, OT2, PLATE, 100)] == [1]
+    assert [h.channels for h, _ in plan_blocks(wells, FLEX, PLATE, 100, partial=False)] == [1]
+
+
+def _dispense_protocol() -> StructuredProtocol:
+    return StructuredProtocol.model_validate({"instrument": [
+        {"op": "dispense", "reagent": "blocking buffer", "volume_ul": 150},
+        {"op": "dispense", "reagent": "substrate", "volume_ul": 50}]})
+
+
+def test_a_compiled_run_picks_up_tips_from_the_bottom_of_a_column_and_simulates():
+    layout = _layout(_column(1, "ABCDE") + _column(2, "ABCDE") + _column(3, "ABC"))
+    sequence = compile_protocol(_dispense_protocol(), layout, FLEX)
+    result = simulate(sequence, FLEX)
+    assert result.ok, result.rejection
+    selects = {c.channels for c in sequence.commands if isinstance(c, SelectChannels)}
+    assert {5, 3} <= selects
+    rows = FLEX.tips.rows
+    for command in sequence.commands:
+        if isinstance(command, Install) and len(command.tips) in (3, 5):
+            column = command.tips[0] // rows
+            assert all(t // rows == column for t in command.tips)
+    # fewer commands than one well at a time
+    whole = compile_protocol(_dispense_protocol(), layout, OT2)
+    assert len(sequence.commands) < len(whole.commands)
+
+
+def _run(commands: list) -> object:
+    sequence = CommandSequence(platform=FLEX.id, commands=commands, wells=["A1"])
+    return simulate(sequence, FLEX)
+
+
+def test_the_simulator_refuses_a_partial_pickup_over_unused_tips():
+    last = FLEX.tips.total - 8  # the last rack column: tips last..last+7, row A first
+    top_rows = _run([SelectChannels(channels=3), Install(tips=[last, last + 1, last + 2])])
+    assert not top_rows.ok and "bottom row up" in top_rows.rejection.message()
+    bottom = _run([SelectChannels(channels=3), Install(tips=[last + 5, last + 6, last + 7])])
+    assert bottom.ok, bottom.rejection
+    split = _run([SelectChannels(channels=2), Install(tips=[last - 1, last])])
+    assert not split.ok and "one rack column" in split.rejection.message()
+
+
+def test_a_full_pickup_never_lands_on_a_started_column():
+    last = FLEX.tips.total - 8
+    result = _run([SelectChannels(channels=3), Install(tips=[last + 5, last + 6, last + 7]),
+                   Eject(), SelectChannels(channels=8), Install(tips=list(range(last, last + 8)))])
+    assert not result.ok and "already used" in result.rejection.message()
+
+
+def test_the_nozzle_layout_changes_only_without_tips_and_partial_tips_are_not_parked():
+    last = FLEX.tips.total - 8
+    held = _run([SelectChannels(channels=8), Install(tips=list(range(8))),
+                 SelectChannels(channels=3)])
+    assert not held.ok and "EJECT them first" in held.rejection.message()
+    parked = _run([SelectChannels(channels=3), Install(tips=[last + 5, last + 6, last + 7]),
+                   Eject(park=True)])
+    assert not parked.ok and "cannot put tips back" in parked.rejection.message()
