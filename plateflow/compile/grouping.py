@@ -108,6 +108,16 @@ def too_small_for(head: Head, volume: float | None) -> bool:
     return volume is not None and head.min_ul is not None and volume < head.min_ul - 1e-9
 
 
+def single_for(platform: Platform, volume: float | None) -> Head | None:
+    """The 1-channel head for single wells of ``volume``: of two (a p300 and a p20 single),
+    the one with the larger tips that takes the volume (fewer trips), else the first."""
+    singles = [h for h in platform.handlers.liquid_handler.heads if h.channels == 1]
+    fits = [h for h in singles if not too_small_for(h, volume)]
+    if not fits:
+        return singles[0] if singles else None
+    return max(fits, key=lambda h: h.tip_capacity_ul or platform.tips.capacity_ul)
+
+
 def plan_blocks(
     wells: Iterable[str], platform: Platform, plate: PlateFormat,
     volume: float | None = None, *, partial: bool = True,
@@ -121,7 +131,7 @@ def plan_blocks(
     single wells remain but the platform has no 1-channel head.
     """
     handler = platform.handlers.liquid_handler
-    wide, single = handler.widest_head(), handler.single_head()
+    wide, single = handler.widest_head(), single_for(platform, volume)
     ordered = list(wells)
     stride = head_stride(wide, platform, plate.size) if wide.channels > 1 else None
     if (stride is not None and single is not None and too_small_for(wide, volume)
@@ -143,7 +153,8 @@ def plan_blocks(
         partial, groups = partial_groups(groups, wide, platform, plate, stride)
         blocks.extend(partial)
     if groups:
-        head = wide if wide.channels == 1 else single
+        head = single if wide.channels == 1 and single is not None else (
+            wide if wide.channels == 1 else single)
         if head is None:
             raise PlatformError(
                 f"platform {platform.id} has no 1-channel head, so wells "

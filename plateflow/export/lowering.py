@@ -19,7 +19,7 @@ from plateflow.errors import CompileError, PlatformError
 from plateflow.export import actions as act
 from plateflow.export.actions import PLATE, Lowered, ReadSpec
 from plateflow.export.handling import DEFAULT_KIND, EMPTYING, EMPTYING_CELLS, handling_table
-from plateflow.export.plan import Plan, head_channels
+from plateflow.export.plan import Plan, head_selections
 from plateflow.export.tips import TipCursor, plan_racks
 from plateflow.export.trips import merge_trips
 from plateflow.model import commands as cmd
@@ -61,7 +61,9 @@ class _Lowering:
         self.backend = plan.backend
         self.out = Lowered()
         self.sequence = plan.sequence
-        self.channels = head_channels(plan.sequence)
+        selections = head_selections(plan.sequence)
+        self.channels = [channels for channels, _ in selections]
+        self.by_name = [by_name for _, by_name in selections]
         home = plan.platform.home
         self.home_deck = home.deck
         self.plate_at = self.home_target = self._target(home)
@@ -85,7 +87,7 @@ class _Lowering:
     # --- set-up ---------------------------------------------------------------------------
 
     def pipette(self, channels: int, index: int) -> PipetteSpec:
-        spec = self.plan.pipettes.for_channels(channels)
+        spec = self.plan.pipettes.for_head(channels, self.by_name[index])
         if spec is None:
             raise PlatformError(
                 f"command {index}: platform {self.plan.platform.id} has no {channels}-channel "

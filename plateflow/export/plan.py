@@ -34,7 +34,7 @@ from plateflow.model.commands import (
     SelectChannels,
 )
 from plateflow.model.layout import PlateLayout
-from plateflow.model.platform import Platform, Tips, bundled_platforms, load_platform
+from plateflow.model.platform import Head, Platform, Tips, bundled_platforms, load_platform
 from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
 from plateflow.simulate import SimulationResult, simulate
 
@@ -94,9 +94,12 @@ def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
     """The platform as the compiler must see it with this pipette set's tips mounted."""
     handler = platform.handlers.liquid_handler
     heads = []
+    named = [p for p in pipettes.pipettes if p.head]
     for head in handler.heads:
-        spec = pipettes.for_channels(head.channels)
-        if spec is None:
+        spec = pipettes.for_head(head.channels)
+        if spec is None or (named and spec.channels != head.channels):
+            if named:
+                continue  # a set of two singles mounts no multi-channel pipette
             raise PlatformError(
                 f"platform {platform.id}: pipette set {pipettes.label!r} has no "
                 f"{head.channels}-channel pipette for head {head.name!r}")
@@ -104,6 +107,10 @@ def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
         heads.append(head.model_copy(update={
             "tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
             "min_ul": spec.min_ul}))
+    for spec in named:  # the second pipette of a channel count: a head of its own
+        heads.append(Head(name=spec.head, channels=spec.channels, select="SELECT_HEAD",
+                          tip_capacity_ul=min(spec.max_ul, pipettes.tip_capacity_ul),
+                          min_ul=spec.min_ul))
     tips = Tips(capacity_ul=pipettes.tip_capacity_ul, racks=platform.tips.racks,
                 rows=platform.tips.rows, columns=platform.tips.columns)
     handlers = platform.handlers.model_copy(update={
@@ -113,25 +120,32 @@ def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
 
 def head_channels(sequence: CommandSequence) -> list[int]:
     """The active head's channel count before each command (0 before any selection)."""
-    active = 0
-    counts = []
+    return [channels for channels, _ in head_selections(sequence)]
+
+
+def head_selections(sequence: CommandSequence) -> list[tuple[int, bool]]:
+    """(channel count, selected with SELECT_HEAD) of the active head before each command:
+    with :meth:`PipetteSet.for_head`, the pipette that does the command."""
+    active, by_name = 0, False
+    found = []
     for command in sequence.commands:
         if isinstance(command, Select4Channel):
-            active = 4
+            active, by_name = 4, False
         elif isinstance(command, Select1Channel):
-            active = 1
+            active, by_name = 1, False
         elif isinstance(command, SelectChannels):
-            active = command.channels
-        counts.append(active)
-    return counts
+            active, by_name = command.channels, True
+        found.append((active, by_name))
+    return found
 
 
 def _too_small(sequence: CommandSequence, pipettes: PipetteSet
                ) -> tuple[float, int | None] | None:
     """The first volume below the minimum of the pipette that would pipette it, if any."""
-    for command, channels in zip(sequence.commands, head_channels(sequence), strict=True):
+    for command, (channels, by_name) in zip(sequence.commands, head_selections(sequence),
+                                            strict=True):
         if isinstance(command, Aspirate | Dispense | Mix):
-            spec = pipettes.for_channels(channels)
+            spec = pipettes.for_head(channels, by_name)
             if spec is not None and command.volume_ul < spec.min_ul - 1e-9:
                 return command.volume_ul, command.step
     return None
@@ -293,7 +307,7 @@ def _compile_partial(protocol: StructuredProtocol, layout: PlateLayout, platform
     if not partial:
         used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
                                          samples)
-        return used, sequence, notes + _refused_note(platform, layout)
+        return used, sequence, notes
     try:
         used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
                                          samples)
@@ -323,6 +337,10 @@ def _refused_note(platform: Platform, layout: PlateLayout) -> list[str]:
         return []
     return [f"columns with fewer than {head.channels} used wells are pipetted well by well "
             f"with the 1-channel pipette, not the {head.name} one: {head.partial_refused}"]
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 60:.0f} min"
 
 
 def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: str | Path,
@@ -386,11 +404,15 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
         raise SimulationError(
             f"plateflow's simulator rejects the run on {base.id}, so no script is written: "
             f"{result.rejection.message()}", index=result.rejection.index)
-    warnings = list(notes)
+    warnings = list(notes) + _refused_note(base, layout)
     if too_small is not None:
+        others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
+                           for c in runnable if c[0] is not pipettes)
         warnings.append(
             f"{too_small[0]:g} µL is below the {too_small[2].min_ul:g} µL minimum of "
-            f"{too_small[2].label}, so {pipettes.label} is mounted")
+            f"{too_small[2].label}, so {pipettes.label} is mounted, the quickest set that "
+            f"takes every volume ({_minutes(result.estimated_time_s)}"
+            + (f"; {others}" if others else "") + ")")
     return Plan(protocol=used, layout=layout, platform=platform, backend=backend,
                 pipettes=pipettes, sequence=sequence, simulation=result, warnings=warnings)
 

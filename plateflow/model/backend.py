@@ -65,6 +65,11 @@ class PipetteSpec(BaseModel):
     min_ul: float = Field(gt=0)
     max_ul: float = Field(gt=0)
     tip_rack: str = Field(description="Load name of its tip racks.")
+    head: str = Field(
+        default="",
+        description="For a second pipette of one channel count in a set (a p20 single beside "
+        "a p300 single): the name of the extra head the compiler sees for it, selected with "
+        "SELECT_HEAD; empty: the platform's head with this channel count.")
 
 
 class PipetteSet(BaseModel):
@@ -84,6 +89,16 @@ class PipetteSet(BaseModel):
             return exact
         return next((p for p in sorted(self.pipettes, key=lambda p: p.channels)
                      if p.channels > channels), None)
+
+    def for_head(self, channels: int, by_name: bool = False) -> PipetteSpec | None:
+        """The pipette a head selection means: with ``by_name`` (a SELECT_HEAD of that
+        channel count) a set's named extra pipette (``head``) first, else the usual one."""
+        if by_name:
+            named = next((p for p in self.pipettes if p.head and p.channels == channels), None)
+            if named is not None:
+                return named
+        usual = next((p for p in self.pipettes if not p.head and p.channels == channels), None)
+        return usual or self.for_channels(channels)
 
     @property
     def min_ul(self) -> float:

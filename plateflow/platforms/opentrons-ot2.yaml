@@ -180,6 +180,14 @@ backend:
       pipettes:
         - {name: p300_multi_gen2,  mount: left,  channels: 8, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
         - {name: p20_single_gen2,  mount: right, channels: 1, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul}
+    # Volumes under 20 uL on a plate whose columns are short (no full column for the
+    # multi, which the OT-2 cannot use with fewer nozzles): two singles, the p300 for the
+    # large volumes (a 100 uL removal in one trip), the p20 for the small ones.
+    - label: p300 single + p20 single GEN2 (single wells 20-300 uL and 1-20 uL)
+      tip_capacity_ul: 300
+      pipettes:
+        - {name: p300_single_gen2, mount: left,  channels: 1, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
+        - {name: p20_single_gen2,  mount: right, channels: 1, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul, head: p20 1-channel}
     - label: p20 GEN2 pair (1-20 uL)
       tip_capacity_ul: 20
       pipettes:

@@ -173,7 +173,8 @@ def _well_name(plate: PlateFormat, name: str) -> str:
 def _select(state: RobotState, channels: int, select_op: str | None) -> None:
     handler = state.platform.handlers.liquid_handler
     heads = handler.heads
-    head = next((h for h in heads if select_op and h.select == select_op), None) or \
+    head = next((h for h in heads if select_op and h.select == select_op and (
+        select_op != "SELECT_HEAD" or h.channels == channels)), None) or \
         handler.head_for(channels)
     if head is None:
         partial = [f"{h.name} from {h.partial_min}" for h in heads if h.partial_min]
@@ -203,7 +204,9 @@ def _select_1(state: RobotState, command: Any, index: int) -> None:
 
 
 def _select_head(state: RobotState, command: Any, index: int) -> None:
-    _select(state, command.channels, None)
+    # A head selected by its channel count: one selected with SELECT_HEAD first (a second
+    # 1-channel pipette beside the usual one), else the head of that count.
+    _select(state, command.channels, "SELECT_HEAD")
 
 
 def _active(state: RobotState):

@@ -76,3 +76,11 @@ def test_the_tip_cursor_keeps_partial_columns_away_from_full_pickups():
         cursor.take()  # rack 0 full
     rack, spots = cursor.take()
     assert rack == 1 and spots[0] == "A1"
+
+
+@pytest.mark.robots
+@pytest.mark.parametrize("platform_id", ["opentrons-flex", "pylabrobot-starlet"])
+def test_partial_pickups_run_on_the_robot_simulators_with_agreeing_ledgers(platform_id):
+    result = build_export(*_short_columns(), platform_id, verify=True)
+    assert result.replay is not None and result.replay.differences == []
+    assert any(p.channels == 8 for p in result.plan.pipettes.pipettes)

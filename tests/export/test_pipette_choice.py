@@ -27,11 +27,12 @@ ROWS = "ABCDEFGH"
 
 
 def _layout() -> PlateLayout:
-    """Two full columns of one pooled sample, and ten single sample wells."""
+    """Four full columns of one pooled sample, and two single sample wells (with more
+    single wells two singles are quicker: tests/export/test_short_column_pipettes.py)."""
     wells = [WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE, sample="pool")
-             for c in (1, 2) for r in ROWS]
-    wells += [WellAssignment(well=f"{r}3", role=WellRole.SAMPLE, sample=f"S{i}")
-              for i, r in enumerate(ROWS[:5])]
+             for c in (1, 2, 3, 4) for r in ROWS]
+    wells += [WellAssignment(well=f"{r}5", role=WellRole.SAMPLE, sample=f"S{i}")
+              for i, r in enumerate(ROWS[:2])]
     return PlateLayout(wells=wells, name="columns and singles")
 
 
