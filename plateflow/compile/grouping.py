@@ -127,8 +127,8 @@ def plan_blocks(
     Each block is ``(head, groups)``; the block of single wells uses the platform's
     1-channel head.  A ``volume`` below the wide head's ``min_ul`` goes to the 1-channel
     head well by well (when that head takes it).  With ``partial`` a head that picks up
-    fewer tips (``partial_min``) takes short columns where that pays.  Raises :class:`PlatformError` when
-    single wells remain but the platform has no 1-channel head.
+    fewer tips (``partial_min``) takes short columns where that pays.  Raises
+    :class:`PlatformError` when single wells remain but the platform has no 1-channel head.
     """
     handler = platform.handlers.liquid_handler
     wide, single = handler.widest_head(), single_for(platform, volume)

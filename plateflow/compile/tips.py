@@ -142,9 +142,9 @@ def use_set(ctx: CompileContext, head: Head, role: str, liquid: str) -> None:
 
     Another set on the head is parked in its rack spots; the wanted set is picked up
     again where it was parked, or taken fresh.  A partial nozzle layout cannot put tips
-    back into a rack (Opentrons refuses it), so there each set is dropped and taken fresh.  Fill tips only ever touch the wash
-    liquid (they dispense from above), emptying tips only wells and the waste, so
-    neither carries one into the other.
+    back into a rack (Opentrons refuses it), so there each set is dropped and taken
+    fresh.  Fill tips only ever touch the wash liquid (they dispense from above),
+    emptying tips only wells and the waste, so neither carries one into the other.
     """
     select_head(ctx, head)
     held = ctx.held.get(head.name)
