@@ -22,6 +22,14 @@ from pathlib import Path
 from plateflow.compile import compile_protocol
 from plateflow.compile.home import plate_home
 from plateflow.errors import CompileError, PlatformError, SimulationError
+from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channels: public here too
+    head_channels,
+    head_selections,
+    partial_note,
+    refused_note,
+    whole_heads,
+    with_pipettes,
+)
 from plateflow.model.backend import BackendSpec, PipetteSet
 from plateflow.model.commands import (
     Aspirate,
@@ -29,12 +37,9 @@ from plateflow.model.commands import (
     Dispense,
     Mix,
     ReservoirPosition,
-    Select1Channel,
-    Select4Channel,
-    SelectChannels,
 )
 from plateflow.model.layout import PlateLayout
-from plateflow.model.platform import Head, Platform, Tips, bundled_platforms, load_platform
+from plateflow.model.platform import Platform, bundled_platforms, load_platform
 from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
 from plateflow.simulate import SimulationResult, simulate
 
@@ -88,55 +93,6 @@ def load_export_platform(spec: str | Path) -> Platform:
     if len(set(labels)) != len(labels):
         raise PlatformError(f"platform {platform.id}: backend labware labels must be unique")
     return platform
-
-
-def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
-    """The platform as the compiler must see it with this pipette set's tips mounted."""
-    handler = platform.handlers.liquid_handler
-    heads = []
-    named = [p for p in pipettes.pipettes if p.head]
-    for head in handler.heads:
-        spec = pipettes.for_head(head.channels)
-        if spec is None or (named and spec.channels != head.channels):
-            if named:
-                continue  # a set of two singles mounts no multi-channel pipette
-            raise PlatformError(
-                f"platform {platform.id}: pipette set {pipettes.label!r} has no "
-                f"{head.channels}-channel pipette for head {head.name!r}")
-        # Each head pipettes with its own pipette: its tips, its smallest volume.
-        heads.append(head.model_copy(update={
-            "tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
-            "min_ul": spec.min_ul}))
-    for spec in named:  # the second pipette of a channel count: a head of its own
-        heads.append(Head(name=spec.head, channels=spec.channels, select="SELECT_HEAD",
-                          tip_capacity_ul=min(spec.max_ul, pipettes.tip_capacity_ul),
-                          min_ul=spec.min_ul))
-    tips = Tips(capacity_ul=pipettes.tip_capacity_ul, racks=platform.tips.racks,
-                rows=platform.tips.rows, columns=platform.tips.columns)
-    handlers = platform.handlers.model_copy(update={
-        "liquid_handler": handler.model_copy(update={"heads": heads})})
-    return platform.model_copy(update={"tips": tips, "handlers": handlers})
-
-
-def head_channels(sequence: CommandSequence) -> list[int]:
-    """The active head's channel count before each command (0 before any selection)."""
-    return [channels for channels, _ in head_selections(sequence)]
-
-
-def head_selections(sequence: CommandSequence) -> list[tuple[int, bool]]:
-    """(channel count, selected with SELECT_HEAD) of the active head before each command:
-    with :meth:`PipetteSet.for_head`, the pipette that does the command."""
-    active, by_name = 0, False
-    found = []
-    for command in sequence.commands:
-        if isinstance(command, Select4Channel):
-            active, by_name = 4, False
-        elif isinstance(command, Select1Channel):
-            active, by_name = 1, False
-        elif isinstance(command, SelectChannels):
-            active, by_name = command.channels, True
-        found.append((active, by_name))
-    return found
 
 
 def _too_small(sequence: CommandSequence, pipettes: PipetteSet
@@ -285,15 +241,6 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
         f"{MAX_PINNING_ROUNDS} tries: give them reservoir positions in the protocol")
 
 
-def _whole_heads(platform: Platform) -> Platform:
-    """The platform with every head picking up a full set of tips (no partial pickup)."""
-    handler = platform.handlers.liquid_handler
-    heads = [h.model_copy(update={"partial_min": None}) for h in handler.heads]
-    handlers = platform.handlers.model_copy(update={
-        "liquid_handler": handler.model_copy(update={"heads": heads})})
-    return platform.model_copy(update={"handlers": handlers})
-
-
 def _compile_partial(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
                      backend: BackendSpec, tip_policy: str, samples: str
                      ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
@@ -312,31 +259,15 @@ def _compile_partial(protocol: StructuredProtocol, layout: PlateLayout, platform
         used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
                                          samples)
         if simulate(sequence, platform).ok:
-            return used, sequence, notes
+            return used, sequence, notes + partial_note(sequence, platform, backend)
         why = "plateflow's simulator refuses the partial pickups"
     except CompileError as exc:
         if "tips" not in str(exc):
             raise
         why = f"they would need more tips than the {platform.tips.total} the deck holds"
-    used, sequence, notes = _compile(protocol, layout, _whole_heads(platform), backend,
+    used, sequence, notes = _compile(protocol, layout, whole_heads(platform), backend,
                                      tip_policy, samples)
     return used, sequence, notes + [f"no partial tip pickup for the short columns: {why}"]
-
-
-def _refused_note(platform: Platform, layout: PlateLayout) -> list[str]:
-    """Where the robot keeps a head whole (``partial_refused``) and the layout has short
-    columns, the line that says why they go well by well."""
-    head = platform.handlers.liquid_handler.widest_head()
-    if not head.partial_refused or head.channels < 2:
-        return []
-    columns: dict[int, int] = {}
-    for well in layout.used_wells():
-        _, column = layout.plate.position(well)
-        columns[column] = columns.get(column, 0) + 1
-    if not any(1 < n < head.channels for n in columns.values()):
-        return []
-    return [f"columns with fewer than {head.channels} used wells are pipetted well by well "
-            f"with the 1-channel pipette, not the {head.name} one: {head.partial_refused}"]
 
 
 def _minutes(seconds: float) -> str:
@@ -404,7 +335,7 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
         raise SimulationError(
             f"plateflow's simulator rejects the run on {base.id}, so no script is written: "
             f"{result.rejection.message()}", index=result.rejection.index)
-    warnings = list(notes) + _refused_note(base, layout)
+    warnings = list(notes) + refused_note(base, layout)
     if too_small is not None:
         others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
                            for c in runnable if c[0] is not pipettes)

@@ -9,7 +9,7 @@ import pytest
 
 from plateflow.errors import PlatformError
 from plateflow.export import EXPORT_PLATFORMS, export_platforms
-from plateflow.export.plan import load_export_platform
+from plateflow.export.plan import load_export_platform, with_pipettes
 from plateflow.model.platform import load_platform
 
 OPENTRONS = ["opentrons-ot2", "opentrons-flex"]
@@ -28,6 +28,13 @@ def test_bundled_robot_platforms_load_with_a_position_for_every_reservoir_slot(p
         assert size in backend.plates
         assert backend.plates[size].well_capacity_ul == platform.plates[size].well_capacity_ul
     for set_ in backend.pipette_sets:
+        if any(p.head for p in set_.pipettes):
+            # two pipettes of one channel count (two singles): each has a head of its own
+            heads = with_pipettes(platform, set_).handlers.liquid_handler.heads
+            assert sorted(h.name for h in heads) == sorted(
+                {p.head or next(h.name for h in platform.handlers.liquid_handler.heads
+                                if h.channels == p.channels) for p in set_.pipettes})
+            continue
         for head in platform.handlers.liquid_handler.heads:
             assert set_.for_channels(head.channels) is not None
 
