@@ -1,0 +1,334 @@
+"""The simulator's liquid-handler commands: head selection, tips, aspirate, dispense, mix.
+
+Each handler checks its preconditions against the
+:class:`~plateflow.simulate.state.RobotState` (raising :class:`Rejected` with what to
+change) and then applies its effect; :mod:`plateflow.simulate.simulator` folds them
+with the other modules' commands.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from plateflow.model.commands import PlateWells
+from plateflow.model.layout import PlateFormat
+from plateflow.simulate import hygiene
+from plateflow.simulate.result import LedgerEntry
+from plateflow.simulate.state import TOLERANCE, HeadState, RobotState, Vessel
+
+_CANONICAL: dict[tuple[int, str], str] = {}
+"""(plate size, well name as written) -> canonical name; names repeat across commands."""
+
+
+class Rejected(Exception):
+    """A command's precondition failed; the message says why and how to fix it."""
+
+
+def _well_name(plate: PlateFormat, name: str) -> str:
+    try:
+        return _CANONICAL[(plate.size, name)]
+    except KeyError:
+        pass
+    try:
+        canonical = _CANONICAL[(plate.size, name)] = plate.normalize(name)
+        return canonical
+    except Exception as exc:  # LayoutError; its message names the well and the plate
+        raise Rejected(str(exc)) from None
+
+
+# --- liquid handler -----------------------------------------------------------------------
+
+def _select(state: RobotState, channels: int, select_op: str | None) -> None:
+    handler = state.platform.handlers.liquid_handler
+    heads = handler.heads
+    head = next((h for h in heads if select_op and h.select == select_op and (
+        select_op != "SELECT_HEAD" or h.channels == channels)), None) or \
+        handler.head_for(channels)
+    if head is None:
+        partial = [f"{h.name} from {h.partial_min}" for h in heads if h.partial_min]
+        raise Rejected(f"platform {state.platform.id} has no {channels}-channel head "
+                       f"(it has {', '.join(h.name for h in heads)}"
+                       + (f"; partial tip pickup: {', '.join(partial)} nozzles" if partial
+                          else "") + ")")
+    if head.name not in state.heads:  # a partial configuration of a head, first used
+        state.heads[head.name] = HeadState(head=head)
+    for other in state.heads.values():
+        # One mount's nozzles: its layout changes only without tips on (as on Opentrons).
+        if other.head.name != head.name and other.tips is not None and \
+                other.head.physical == head.physical:
+            raise Rejected(f"selecting the {head.name} head while the {other.head.name} "
+                           "head of the same pipette holds tips: EJECT them first (a nozzle "
+                           "layout changes only without tips)")
+    state.active = head.name
+    state.current = state.heads[head.name]
+
+
+def _select_4(state: RobotState, command: Any, index: int) -> None:
+    _select(state, 4, "SELECT_4_CHANNEL")
+
+
+def _select_1(state: RobotState, command: Any, index: int) -> None:
+    _select(state, 1, "SELECT_1_CHANNEL")
+
+
+def _select_head(state: RobotState, command: Any, index: int) -> None:
+    # A head selected by its channel count: one selected with SELECT_HEAD first (a second
+    # 1-channel pipette beside the usual one), else the head of that count.
+    _select(state, command.channels, "SELECT_HEAD")
+
+
+def _active(state: RobotState):
+    head = state.head()
+    if head is None:
+        raise Rejected("no head is selected: SELECT_4_CHANNEL or SELECT_1_CHANNEL first")
+    return head
+
+
+def _armed(state: RobotState, action: str):
+    head = state.current  # _active(), inline: every ASPIRATE and DISPENSE asks
+    if head is None:
+        head = _active(state)
+    if head.tips is None:
+        raise Rejected(f"{action} without a tip on the {head.head.name} head: INSTALL tips "
+                       "first")
+    return head
+
+
+def _install(state: RobotState, command: Any, index: int) -> None:
+    head = _active(state)
+    if head.tips is not None:
+        raise Rejected(f"INSTALL with tips already on the {head.head.name} head: EJECT first")
+    channels = head.head.channels
+    if len(command.tips) != channels:
+        raise Rejected(f"INSTALL names {len(command.tips)} tips for the {channels}-channel "
+                       f"head: give exactly {channels}")
+    available = state.platform.tips.total
+    for tip in command.tips:
+        if tip < 0 or tip >= available:
+            raise Rejected(f"out of tips: tip {tip} does not exist (the platform holds "
+                           f"{available} tips, 0 to {available - 1}); use fewer tips or "
+                           "refill the racks in a separate run")
+        if tip in state.used_tips and tip not in state.parked:
+            raise Rejected(f"tip {tip} was already used: take an unused tip")
+    if len(set(command.tips)) != len(command.tips):
+        raise Rejected("INSTALL names the same tip twice")
+    if head.head.partial_of is not None:
+        _check_partial_tips(state, command.tips)
+    state.used_tips.update(command.tips)
+    state.parked.difference_update(command.tips)
+    head.tips = list(command.tips)
+    head.contents = [Vessel() for _ in command.tips]
+
+
+def _check_partial_tips(state: RobotState, tips: list[int]) -> None:
+    """A partial pickup takes neighbouring tips of one rack column from the bottom up.
+
+    Tip ``i`` sits in column ``i // rows``, row ``i % rows`` (A first).  The nozzles not
+    used hang over the rows above (the back of the rack), so the rows below must be
+    empty already: tips are taken from the bottom row up, and a later full-column pickup
+    of a started column is refused (its tips are used).
+    """
+    rows = state.platform.tips.rows
+    ordered = sorted(tips)
+    column = ordered[0] // rows
+    if ordered[-1] // rows != column or ordered != list(range(ordered[0], ordered[-1] + 1)):
+        raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} must take "
+                       "neighbouring tips of one rack column")
+    below = range(ordered[-1] + 1, (column + 1) * rows)
+    left = [t for t in below if t not in state.used_tips]
+    if left:
+        raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} leaves "
+                       f"unused tips {', '.join(map(str, left))} under the idle nozzles: take "
+                       "the tips of a column from the bottom row up")
+
+
+def _eject(state: RobotState, command: Any, index: int) -> None:
+    head = _active(state)
+    if head.tips is None:
+        raise Rejected(f"EJECT without tips on the {head.head.name} head: nothing to eject")
+    if command.park:
+        if head.head.partial_of is not None:
+            raise Rejected(f"EJECT park on the {head.head.name} head: a partial nozzle layout "
+                           "cannot put tips back into the rack (Opentrons refuses it); drop "
+                           "them and take fresh tips")
+        if any(tip.volume > TOLERANCE for tip in head.contents):
+            raise Rejected("EJECT park with liquid in the tips: dispense it first (only "
+                           "empty tips go back into the rack)")
+        state.parked.update(head.tips)
+    head.tips = None
+    head.contents = []
+
+
+def _plate_wells(state: RobotState, location: PlateWells, channels: int, what: str
+                 ) -> tuple[list[str], list[Vessel]]:
+    """Check the plate can be pipetted and the wells suit the head; return canonical names."""
+    where = state.plate_at
+    if where is None:
+        raise Rejected(f"{what}: the plate is in the plate transporter: PUT it on a slot first")
+    if not state.plate_pipettable:
+        raise Rejected(f"{what}: the plate is at {where.deck}/{where.slot}, where the liquid "
+                       "handler cannot pipette: TRANS it to a pipettable slot (e.g. "
+                       "main/sample_plate) first")
+    if state.lid_at is None:  # lid_on, without the property call
+        raise Rejected(f"{what}: the plate's lid is on: CAP_OPEN first")
+    key = (state.active, id(location))
+    known = state.groups.get(key)
+    if known is not None:
+        return known
+    # Another location object naming the same wells (e.g. loaded from JSON) reuses the check.
+    by_names = (state.active, tuple(location.wells))
+    known = state.groups_by_name.get(by_names)
+    if known is not None:
+        state.groups[key] = known
+        return known
+    wells = [_well_name(state.plate, w) for w in location.wells]
+    head = state.head()
+    assert head is not None
+    if len(wells) != channels:
+        raise Rejected(f"wrong head for the group: {len(wells)} well(s) "
+                       f"({', '.join(wells)}) for the {channels}-channel {head.head.name} head: "
+                       f"give one well per channel or select another head")
+    if channels > 1 and not _in_line(state, wells):
+        raise Rejected(f"wrong head for the group: wells {', '.join(wells)} do not sit in a "
+                       f"line under the {head.head.name} head's channels "
+                       f"({head.head.spacing_mm:g} mm apart along a {head.head.line_axis()}): "
+                       "group neighbouring wells or use the 1-channel head")
+    known = state.groups[key] = state.groups_by_name[by_names] = (
+        wells, [state.well(w) for w in wells])
+    return known
+
+
+def _in_line(state: RobotState, wells: list[str]) -> bool:
+    """Channels k = 0.. land at well centres spaced ``spacing_mm`` along the head's axis."""
+    head = state.head()
+    assert head is not None
+    spacing, axis = head.head.spacing_mm, head.head.line_axis()
+    points = [state.centre(w) for w in wells]
+    x0, y0 = points[0]
+    for k, (x, y) in enumerate(points):
+        ex, ey = (x0 + k * spacing, y0) if axis == "row" else (x0, y0 + k * spacing)
+        if abs(x - ex) > 0.1 or abs(y - ey) > 0.1:
+            return False
+    return True
+
+
+def _aspirate(state: RobotState, command: Any, index: int) -> None:
+    head = _armed(state, "aspirate")
+    volume = command.volume_ul
+    size = head.head.tip_capacity_ul or state.tip_capacity  # the head's own pipette's tips
+    capacity = size + TOLERANCE
+    tips = head.contents
+    for tip in tips:
+        if tip.volume + volume > capacity:
+            raise Rejected(f"aspirating {volume:g} µL would put {tip.volume + volume:g} µL in a "
+                           f"{size:g} µL tip: split the volume into several trips")
+    source = command.source
+    kind = source.kind
+    if kind == "reservoir":
+        liquid = _draw(state, source.position, volume * len(tips), command.liquid)
+        hygiene.check_source(state, head.tips, source.position, liquid, index)
+        for tip in tips:
+            tip.add_liquid(liquid, volume)
+    elif kind == "plate":
+        wells, vessels = _plate_wells(state, source, head.head.channels, "aspirate")
+        for well, vessel in zip(wells, vessels, strict=True):
+            if vessel.volume + TOLERANCE < volume:
+                raise Rejected(f"well {well} holds {vessel.volume:g} µL, less than the "
+                               f"{volume:g} µL to aspirate: aspirate what it holds")
+        step = command.step
+        end = state.end_of("ASPIRATE")
+        for well, vessel, tip in zip(wells, vessels, tips, strict=True):
+            taken = vessel.pour(tip, volume)
+            entries = vessel.entries
+            for liquid, amount in taken.items():
+                entries.append(LedgerEntry(index, step, "remove", liquid, amount))
+            if vessel.volume <= TOLERANCE:
+                hygiene.emptied(state, well, end)
+        hygiene.touch(state, head.tips, f"the contents of well {wells[0]}", index)
+    else:
+        raise Rejected("cannot aspirate from the solution waste: aspirate from a reservoir "
+                       "position or plate wells")
+
+
+def _draw(state: RobotState, position: int, volume: float, label: str) -> str:
+    grid = state.platform.reservoir
+    if not 1 <= position <= grid.positions:
+        raise Rejected(f"reservoir {position} does not exist (positions 1 to {grid.positions})")
+    liquid = state.reservoir_liquid.get(position)
+    if liquid is None:
+        raise Rejected(f"reservoir {position} holds nothing: name its liquid in the "
+                       "sequence's reservoirs map, or aspirate from a loaded position")
+    if label and label != liquid and " ".join(label.lower().split()) != " ".join(
+            liquid.lower().split()):
+        raise Rejected(f"the command expects {label!r} but reservoir {position} holds "
+                       f"{liquid!r}: aspirate from the position that holds it")
+    drawn = state.drawn.get(position, 0.0) + volume
+    need = drawn + grid.dead_volume_ul
+    if need > grid.capacity(position) + TOLERANCE:
+        raise Rejected(f"reservoir {position} ({liquid}) is over capacity: the run needs "
+                       f"{need:g} µL with the {grid.dead_volume_ul:g} µL dead volume but it "
+                       f"holds {grid.capacity(position):g} µL; spread the liquid over two "
+                       "positions")
+    state.drawn[position] = drawn
+    return liquid
+
+
+def _dispense(state: RobotState, command: Any, index: int) -> None:
+    head = _armed(state, "dispense")
+    volume = command.volume_ul
+    for tip in head.contents:
+        if tip.volume + TOLERANCE < volume:
+            raise Rejected(f"dispensing {volume:g} µL but the tip holds only {tip.volume:g} µL: "
+                           "dispense at most what was aspirated")
+    dest = command.dest
+    kind = dest.kind
+    if kind == "plate":
+        wells, vessels = _plate_wells(state, dest, head.head.channels, "dispense")
+        limit = state.well_capacity + TOLERANCE
+        for well, vessel in zip(wells, vessels, strict=True):
+            if vessel.volume + volume > limit:
+                raise Rejected(f"well {well} overfilled: it would hold {vessel.volume + volume:g} "
+                               f"µL, more than the {state.well_capacity:g} µL of a "
+                               f"{state.plate.size}-well plate well; lower the volume")
+        step = command.step
+        end = state.end_of("DISPENSE")
+        if not command.above and any(v.volume > TOLERANCE for v in vessels):
+            into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
+            hygiene.touch(state, head.tips, f"the liquid in well {into} (dispensed from "
+                          "below its surface)", index)
+        elif not command.above:
+            hygiene.touch_residue(state, head.tips, head.contents, wells, vessels, index)
+        for well, vessel, tip in zip(wells, vessels, head.contents, strict=True):
+            hygiene.refilled(state, well, end, step)
+            parts = tip.pour(vessel, volume)
+            entries = vessel.entries
+            for liquid, amount in parts.items():
+                entries.append(LedgerEntry(index, step, "add", liquid, amount))
+    elif kind == "waste":
+        hygiene.touch(state, head.tips, "the solution waste", index)
+        for tip in head.contents:
+            tip.drain(volume)
+        state.waste_ul += volume * len(head.contents)
+        capacity = state.waste_capacity
+        if state.waste_ul > capacity + TOLERANCE:
+            raise Rejected(f"the solution waste overflows ({state.waste_ul:g} of "
+                           f"{capacity:g} µL): empty it in a separate run")
+    else:
+        raise Rejected(f"dispensing into reservoir {dest.position} would contaminate it: "
+                       "dispense into plate wells or the solution waste")
+
+
+def _mix(state: RobotState, command: Any, index: int) -> None:
+    head = _armed(state, "mix")
+    wells, vessels = _plate_wells(state, command.location, head.head.channels, "mix")
+    capacity = head.head.tip_capacity_ul or state.platform.tips.capacity_ul
+    for tip in head.contents:
+        if tip.volume + command.volume_ul > capacity + TOLERANCE:
+            raise Rejected(f"mixing {command.volume_ul:g} µL does not fit the {capacity:g} µL "
+                           "tip: lower the mix volume")
+    for well, vessel in zip(wells, vessels, strict=True):
+        held = vessel.volume
+        if held + TOLERANCE < command.volume_ul:
+            raise Rejected(f"well {well} holds {held:g} µL, less than the {command.volume_ul:g} "
+                           "µL mix volume: mix at most what the well holds")
+    hygiene.touch(state, head.tips, f"the contents of well {wells[0]} (mixing)", index)
