@@ -6,37 +6,31 @@ definitions, the pipette set chosen for the volumes, the Temperature Module and
 Heater-Shaker for incubation and shaking, the Flex gripper and Absorbance Plate Reader
 where the platform has them, and ``protocol.pause`` for what the robot cannot do.
 
-:func:`simulate_script` runs a script through ``opentrons.simulate`` in a fenced child
-process (:mod:`plateflow.export.sandbox`; Opentrons' config folder is kept out of the
-user's home unless ``OT_API_CONFIG_DIR`` is set) and returns its liquid events as plain
-data; :func:`ledger_from_events` rebuilds the per-well ledger from them for the
-cross-check.  Every value in a script is written through :mod:`plateflow.export.emit`.
+:mod:`plateflow.export.opentrons_replay` runs a script on ``opentrons.simulate`` and
+rebuilds the per-well ledger from its run log for the cross-check.  Every value in a
+script is written through :mod:`plateflow.export.emit`.
 """
 
 from __future__ import annotations
 
-import contextlib
-import importlib.util
-import io
-import os
 import re
-from functools import lru_cache
-from typing import Any
 
-from plateflow.errors import PlatformError, SimulationError
+from plateflow.errors import PlatformError
 from plateflow.export import actions as act
-from plateflow.export import emit, sandbox
+from plateflow.export import emit
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import boolean, comment, docstring, integer, literal, number
 from plateflow.export.handling import Handling, handling_table
-from plateflow.export.ledger import LedgerFold, Place
+from plateflow.export.opentrons_replay import (  # noqa: F401 - the sandbox child calls them here
+    CHANNEL_SPACING_MM,
+    ledger_from_events,
+    run_and_collect,
+    simulate_module,
+    simulate_script,
+)
 from plateflow.export.plan import Plan
 from plateflow.export.report import deck_lines, load_lines, plan_lines
-from plateflow.simulate import WellLedger
-
-CHANNEL_SPACING_MM = 9.0
-"""Distance between neighbouring nozzles of an Opentrons multi-channel pipette."""
 
 _COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
            "#7f7f7f", "#bcbd22", "#17becf"]
@@ -82,6 +76,9 @@ class _Writer:
         self.backend = plan.backend
         self.lines: list[str] = []
         self.pipettes = {p.name: _var(p.name) for p in plan.pipettes.pipettes}
+        self.full = {p.name: p.channels for p in plan.pipettes.pipettes}
+        self.nozzles: dict[str, int] = {}
+        """Pipette -> nozzles of its current layout (a partial tip pickup's; default all)."""
         self.racks: dict[int, str] = {}
         self.modules = {name: _var(name) for name in lowered.modules_used}
         self.current_rates: dict[str, tuple[float, float]] = {}
@@ -212,9 +209,26 @@ class _Writer:
             self.current_rates[pipette] = wanted
         return handling
 
-    def where(self, labware: str, wells: tuple[str, ...]) -> str:
+    def where(self, labware: str, wells: tuple[str, ...], pipette: str = "") -> str:
         var = "plate" if labware == PLATE else _var(labware)
-        return f"{var}[{literal(wells[0])}]"
+        # A partial column's primary nozzle is H1, the front one: over the last well.
+        full = self.full.get(pipette, 0)
+        partial = bool(pipette) and self.nozzles.get(pipette, full) < full
+        return f"{var}[{literal(wells[-1] if partial else wells[0])}]"
+
+    def configure(self, pipette: str, nozzles: int) -> None:
+        """Set the pipette's nozzle layout for a pickup of ``nozzles`` tips, if it changes."""
+        full = self.full[pipette]
+        if self.nozzles.get(pipette, full) == nozzles:
+            return
+        var = self.pipettes[pipette]
+        if nozzles == full:
+            self.line(f"{var}.configure_nozzle_layout(style=protocol_api.ALL)")
+        else:  # from the front nozzle back: tips come from a rack column's bottom rows
+            end = "ABCDEFGH"[full - nozzles] + "1"
+            self.line(f"{var}.configure_nozzle_layout(style=protocol_api.PARTIAL_COLUMN, "
+                      f"start={literal('H1')}, end={literal(end)})  # {nozzles} of {full} nozzles")
+        self.nozzles[pipette] = nozzles
 
     def target(self, target: str) -> str:
         if target == "offdeck":
@@ -284,14 +298,17 @@ class _Writer:
 
     def action(self, a: act.Action, current: str) -> None:  # noqa: C901 - one case per action
         if isinstance(a, act.PickUpTips):
+            if self.full[a.pipette] > 1:
+                self.configure(a.pipette, len(a.wells))
+            spot = a.wells[-1] if len(a.wells) < self.full[a.pipette] else a.wells[0]
             self.line(f"{self.pipettes[a.pipette]}.pick_up_tip({self.racks[a.rack]}"
-                      f"[{literal(a.wells[0])}])")
+                      f"[{literal(spot)}])")
         elif isinstance(a, act.DropTips):
             verb = "return_tip" if a.park else "drop_tip"  # park: back to its rack spots
             self.line(f"{self.pipettes[a.pipette]}.{verb}()")
         elif isinstance(a, act.Aspirate):
             handling = self.rates(a.pipette, a.kind)
-            where = self.where(a.labware, a.wells)
+            where = self.where(a.labware, a.wells, a.pipette)
             if a.labware == PLATE:
                 where += f".bottom({number(handling.aspirate_height_mm)})"
             self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, {where})")
@@ -300,12 +317,12 @@ class _Writer:
             handling = self.rates(a.pipette, a.kind)
             top = ".top()" if a.above else ""
             self.line(f"{self.pipettes[a.pipette]}.dispense({number(a.volume_ul)}, "
-                      f"{self.where(a.labware, a.wells)}{top})")
+                      f"{self.where(a.labware, a.wells, a.pipette)}{top})")
             if a.above and handling.blow_out:  # no drop left on the tip, from the rim
                 self.line(f"{self.pipettes[a.pipette]}.blow_out()")
         elif isinstance(a, act.Mix):
             self.line(f"{self.pipettes[a.pipette]}.mix({integer(a.cycles)}, "
-                      f"{number(a.volume_ul)}, {self.where(a.labware, a.wells)})")
+                      f"{number(a.volume_ul)}, {self.where(a.labware, a.wells, a.pipette)})")
         elif isinstance(a, act.MovePlate):
             self.move(a, current)
         elif isinstance(a, act.SetTemperature) and a.preheat:
@@ -369,164 +386,6 @@ def render(plan: Plan, lowered: Lowered, levels: dict[tuple[str, str], float]) -
     writer.liquids()
     writer.actions()
     return "\n".join(writer.lines) + "\n"
-
-
-# --- running Opentrons' own simulator ------------------------------------------------------
-
-@lru_cache(maxsize=1)
-def simulate_module() -> Any:
-    """Import ``opentrons.simulate`` once (about 3 s), its config kept out of ``~/.opentrons``.
-
-    Called in the sandbox child (:mod:`plateflow.export.sandbox_child`), never in the
-    plateflow process that wrote the script.
-    """
-    if "OT_API_CONFIG_DIR" not in os.environ:
-        os.environ["OT_API_CONFIG_DIR"] = sandbox.config_dir()
-    try:
-        # Opentrons prints config notices while importing; they are no business of ours.
-        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(
-                io.StringIO()):
-            import opentrons.simulate as simulate_module
-    except ImportError as exc:
-        raise PlatformError(
-            "the Opentrons simulator is not installed: pip install 'plateflow[robots]' "
-            f"(opentrons==8.8.*) ({exc})") from None
-    return simulate_module
-
-
-def simulate_script(text: str) -> list[dict[str, Any]]:
-    """Run a protocol through ``opentrons.simulate`` in the sandbox; its liquid events.
-
-    Each event is ``{"kind": "aspirate"|"dispense", "mount", "labware", "wells",
-    "volume"}`` (one well per nozzle) or ``{"kind": "drop", "mount", "channels"}``.
-    Raises SimulationError with Opentrons' own message when it refuses the script.
-    """
-    if importlib.util.find_spec("opentrons") is None:
-        raise PlatformError("the Opentrons simulator is not installed: pip install "
-                            "'plateflow[robots]' (opentrons==8.8.*)")
-    return sandbox.run_script("opentrons", text)["events"]
-
-
-def run_and_collect(module: Any, text: str) -> list[dict[str, Any]]:
-    """Simulate ``text`` with ``module`` (``opentrons.simulate``) here; its liquid events."""
-    try:
-        runlog, _ = module.simulate(io.StringIO(text), file_name="protocol.py")
-    except Exception as exc:  # Opentrons raises many types; its message is the point
-        detail = str(exc)
-        marker = "detail='"
-        if marker in detail:  # keep the human part of a ProtocolEngine error
-            detail = detail.split(marker, 1)[1].split("', errorInfo", 1)[0]
-        raise SimulationError(f"opentrons.simulate rejects the exported script: "
-                              f"{type(exc).__name__}: {detail[:600]}") from None
-    return _runlog_events(runlog)
-
-
-def _well_boxes(labware: Any) -> list[tuple[str, float, float, float, float]]:
-    """(name, centre x, centre y, half width, half depth) of every well, where it stands now."""
-    boxes = []
-    for candidate in labware.wells():
-        centre = candidate.center().point
-        boxes.append((candidate.well_name, centre.x, centre.y,
-                      (candidate.length or candidate.diameter or 0) / 2,
-                      (candidate.width or candidate.diameter or 0) / 2))
-    return boxes
-
-
-def _channel_wells(location: Any, channels: int,
-                   cache: dict[tuple[int, str], list[tuple[str, float, float, float, float]]]
-                   ) -> list[str]:
-    """The well under each nozzle, from where Opentrons put the pipette and the geometry.
-
-    The run log gives the point the pipette went to.  Opentrons puts the first (back)
-    nozzle there, except on labware with the ``centerMultichannelOnWells`` quirk
-    (reservoirs), where it centres the nozzle column on the point.
-    """
-    well = location.labware.as_well()
-    if channels == 1:
-        return [well.well_name]
-    labware = well.parent
-    key = (id(labware), str(labware.parent))  # a moved plate has new coordinates
-    if key not in cache:
-        cache[key] = _well_boxes(labware)
-    boxes = cache[key]
-    point = location.point
-    span = (channels - 1) * CHANNEL_SPACING_MM
-    back_y = point.y + (span / 2 if "centerMultichannelOnWells" in labware.quirks else 0.0)
-    found = []
-    for k in range(channels):
-        y = back_y - k * CHANNEL_SPACING_MM
-        name = next((n for n, x0, y0, hx, hy in boxes
-                     if abs(x0 - point.x) <= hx + 1e-6 and abs(y0 - y) <= hy + 1e-6), None)
-        if name is None:
-            raise SimulationError(f"nozzle {k + 1} of the {channels}-channel pipette at "
-                                  f"{well.well_name} of {labware.name} is over no well")
-        found.append(name)
-    return found
-
-
-def _runlog_events(runlog: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """The liquid events of an ``opentrons.simulate`` run log, as plain data.
-
-    The run log names, for every aspirate and dispense, the pipette, the volume per
-    nozzle and the well of the first nozzle; the other nozzles' wells follow from the
-    labware geometry.  Entries nested under a ``mix`` are skipped: a mix moves no
-    liquid in or out of a well.
-    """
-    events: list[dict[str, Any]] = []
-    mixing_below: int | None = None
-    geometry: dict[tuple[int, str], list[tuple[str, float, float, float, float]]] = {}
-    for entry in runlog:
-        level, payload = entry["level"], entry["payload"]
-        text = payload.get("text", "")
-        if mixing_below is not None and level > mixing_below:
-            continue
-        mixing_below = None
-        if text.startswith("Mixing"):
-            mixing_below = level
-            continue
-        instrument = payload.get("instrument")
-        if text.startswith("Dropping tip"):
-            events.append({"kind": "drop", "mount": instrument.mount,
-                           "channels": instrument.channels})
-            continue
-        if not text.startswith(("Aspirating", "Dispensing")):
-            continue
-        location = payload["location"]
-        events.append({"kind": "aspirate" if text.startswith("Aspirating") else "dispense",
-                       "mount": instrument.mount,
-                       "labware": location.labware.as_well().parent.name,
-                       "wells": _channel_wells(location, instrument.channels, geometry),
-                       "volume": float(payload["volume"])})
-    return events
-
-
-def ledger_from_events(events: list[dict[str, Any]], plan: Plan) -> dict[str, WellLedger]:
-    """Per-well ledger of the sample plate from the liquid events of a simulation."""
-    backend = plan.backend
-    plate_label = backend.plates[plan.layout.plate.size].label or "sample plate"
-    by_label = {(placement.label or key): key for key, placement in backend.labware.items()}
-    sources: dict[Place, str] = {}
-    for position, liquid in plan.sequence.reservoirs.items():
-        sources[backend.position(position)] = liquid
-    fold = LedgerFold(sources=sources, preloaded=dict(plan.sequence.preloaded),
-                      preloaded_liquids=dict(plan.sequence.preloaded_liquids))
-    for event in events:
-        if event["kind"] == "drop":
-            for k in range(event["channels"]):
-                fold.drop((event["mount"], k))
-            continue
-        labware = event["labware"]
-        key = PLATE if labware == plate_label else by_label.get(labware)
-        if key is None:
-            raise SimulationError(f"the run log names labware {labware!r}, which the deck map "
-                                  "does not have")
-        for k, well in enumerate(event["wells"]):
-            tip = (event["mount"], k)
-            if event["kind"] == "aspirate":
-                fold.aspirate(tip, (key, well), event["volume"])
-            else:
-                fold.dispense(tip, (key, well), event["volume"])
-    return fold.result()
 
 
 class OpentronsBackend(RobotBackend):

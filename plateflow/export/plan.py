@@ -22,6 +22,14 @@ from pathlib import Path
 from plateflow.compile import compile_protocol
 from plateflow.compile.home import plate_home
 from plateflow.errors import CompileError, PlatformError, SimulationError
+from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channels: public here too
+    head_channels,
+    head_selections,
+    partial_note,
+    refused_note,
+    whole_heads,
+    with_pipettes,
+)
 from plateflow.model.backend import BackendSpec, PipetteSet
 from plateflow.model.commands import (
     Aspirate,
@@ -29,12 +37,9 @@ from plateflow.model.commands import (
     Dispense,
     Mix,
     ReservoirPosition,
-    Select1Channel,
-    Select4Channel,
-    SelectChannels,
 )
 from plateflow.model.layout import PlateLayout
-from plateflow.model.platform import Platform, Tips, bundled_platforms, load_platform
+from plateflow.model.platform import Platform, bundled_platforms, load_platform
 from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
 from plateflow.simulate import SimulationResult, simulate
 from plateflow.simulate.clock import timed_heads
@@ -91,48 +96,13 @@ def load_export_platform(spec: str | Path) -> Platform:
     return platform
 
 
-def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
-    """The platform as the compiler must see it with this pipette set's tips mounted."""
-    handler = platform.handlers.liquid_handler
-    heads = []
-    for head in handler.heads:
-        spec = pipettes.for_channels(head.channels)
-        if spec is None:
-            raise PlatformError(
-                f"platform {platform.id}: pipette set {pipettes.label!r} has no "
-                f"{head.channels}-channel pipette for head {head.name!r}")
-        # Each head pipettes with its own pipette: its tips, its smallest volume.
-        heads.append(head.model_copy(update={
-            "tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
-            "min_ul": spec.min_ul}))
-    tips = Tips(capacity_ul=pipettes.tip_capacity_ul, racks=platform.tips.racks,
-                rows=platform.tips.rows, columns=platform.tips.columns)
-    handlers = platform.handlers.model_copy(update={
-        "liquid_handler": handler.model_copy(update={"heads": heads})})
-    return platform.model_copy(update={"tips": tips, "handlers": handlers})
-
-
-def head_channels(sequence: CommandSequence) -> list[int]:
-    """The active head's channel count before each command (0 before any selection)."""
-    active = 0
-    counts = []
-    for command in sequence.commands:
-        if isinstance(command, Select4Channel):
-            active = 4
-        elif isinstance(command, Select1Channel):
-            active = 1
-        elif isinstance(command, SelectChannels):
-            active = command.channels
-        counts.append(active)
-    return counts
-
-
 def _too_small(sequence: CommandSequence, pipettes: PipetteSet
                ) -> tuple[float, int | None] | None:
     """The first volume below the minimum of the pipette that would pipette it, if any."""
-    for command, channels in zip(sequence.commands, head_channels(sequence), strict=True):
+    for command, (channels, by_name) in zip(sequence.commands, head_selections(sequence),
+                                            strict=True):
         if isinstance(command, Aspirate | Dispense | Mix):
-            spec = pipettes.for_channels(channels)
+            spec = pipettes.for_head(channels, by_name)
             if spec is not None and command.volume_ul < spec.min_ul - 1e-9:
                 return command.volume_ul, command.step
     return None
@@ -272,6 +242,39 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
         f"{MAX_PINNING_ROUNDS} tries: give them reservoir positions in the protocol")
 
 
+def _compile_partial(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
+                     backend: BackendSpec, tip_policy: str, samples: str
+                     ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
+    """:func:`_compile`, with partial tip pickup where the platform's heads allow it.
+
+    Partial pickups leave part of a rack column unused; when the racks run short for them
+    (or plateflow's simulator refuses the result) the run is compiled with whole heads,
+    and a note says so.
+    """
+    partial = any(h.partial_min for h in platform.handlers.liquid_handler.heads)
+    if not partial:
+        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
+                                         samples)
+        return used, sequence, notes
+    try:
+        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
+                                         samples)
+        if simulate(sequence, platform).ok:
+            return used, sequence, notes + partial_note(sequence, platform, backend)
+        why = "plateflow's simulator refuses the partial pickups"
+    except CompileError as exc:
+        if "tips" not in str(exc):
+            raise
+        why = f"they would need more tips than the {platform.tips.total} the deck holds"
+    used, sequence, notes = _compile(protocol, layout, whole_heads(platform), backend,
+                                     tip_policy, samples)
+    return used, sequence, notes + [f"no partial tip pickup for the short columns: {why}"]
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 60:.0f} min"
+
+
 def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: str | Path,
             *, tip_policy: str = "per-liquid") -> Plan:
     """Compile and simulate for the robot; raise a PlateflowError naming what cannot run.
@@ -302,8 +305,8 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
                            list[str], SimulationResult]] = []
     for pipettes in backend.pipette_sets:
         platform = timed_heads(with_pipettes(base, pipettes), pipettes)
-        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
-                                         samples)
+        used, sequence, notes = _compile_partial(protocol, layout, platform, backend,
+                                                 tip_policy, samples)
         smallest = _too_small(sequence, pipettes)
         if smallest is not None:
             if too_small is None:
@@ -333,11 +336,15 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
         raise SimulationError(
             f"plateflow's simulator rejects the run on {base.id}, so no script is written: "
             f"{result.rejection.message()}", index=result.rejection.index)
-    warnings = list(notes)
+    warnings = list(notes) + refused_note(base, layout)
     if too_small is not None:
+        others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
+                           for c in runnable if c[0] is not pipettes)
         warnings.append(
             f"{too_small[0]:g} µL is below the {too_small[2].min_ul:g} µL minimum of "
-            f"{too_small[2].label}, so {pipettes.label} is mounted")
+            f"{too_small[2].label}, so {pipettes.label} is mounted, the quickest set that "
+            f"takes every volume ({_minutes(result.estimated_time_s)}"
+            + (f"; {others}" if others else "") + ")")
     return Plan(protocol=used, layout=layout, platform=platform, backend=backend,
                 pipettes=pipettes, sequence=sequence, simulation=result, warnings=warnings)
 

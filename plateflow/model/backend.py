@@ -65,6 +65,11 @@ class PipetteSpec(BaseModel):
     min_ul: float = Field(gt=0)
     max_ul: float = Field(gt=0)
     tip_rack: str = Field(description="Load name of its tip racks.")
+    head: str = Field(
+        default="",
+        description="For a second pipette of one channel count in a set (a p20 single beside "
+        "a p300 single): the name of the extra head the compiler sees for it, selected with "
+        "SELECT_HEAD; empty: the platform's head with this channel count.")
 
 
 class PipetteSet(BaseModel):
@@ -77,7 +82,23 @@ class PipetteSet(BaseModel):
     pipettes: list[PipetteSpec] = Field(min_length=1)
 
     def for_channels(self, channels: int) -> PipetteSpec | None:
-        return next((p for p in self.pipettes if p.channels == channels), None)
+        """The pipette with ``channels`` channels; for fewer (a partial tip pickup) the
+        multi-channel pipette whose nozzles pick them up."""
+        exact = next((p for p in self.pipettes if p.channels == channels), None)
+        if exact is not None or channels <= 1:
+            return exact
+        return next((p for p in sorted(self.pipettes, key=lambda p: p.channels)
+                     if p.channels > channels), None)
+
+    def for_head(self, channels: int, by_name: bool = False) -> PipetteSpec | None:
+        """The pipette a head selection means: with ``by_name`` (a SELECT_HEAD of that
+        channel count) a set's named extra pipette (``head``) first, else the usual one."""
+        if by_name:
+            named = next((p for p in self.pipettes if p.head and p.channels == channels), None)
+            if named is not None:
+                return named
+        usual = next((p for p in self.pipettes if not p.head and p.channels == channels), None)
+        return usual or self.for_channels(channels)
 
     @property
     def min_ul(self) -> float:
@@ -107,6 +128,11 @@ class BackendSpec(BaseModel):
     )
     waste: str = Field(description='Where removed liquid goes, "labware/WELL".')
     tip_locations: list[str] = Field(min_length=1, description="Deck spots for tip racks.")
+    partial_tip_locations: list[str] | None = Field(
+        default=None,
+        description="The tip rack spots a partial tip pickup may take tips from (the idle "
+        "nozzles hang over the slot behind the rack, which must be on the deck); default: "
+        "every tip location.")
     modules: dict[str, ModulePlacement] = Field(
         default_factory=dict, description="By plateflow module: heating_plate, shaker, reader."
     )

@@ -41,7 +41,19 @@ handlers:
     deck: main
     lid_holder: lid_holder
     heads:
-      - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column}
+      # Partial tip pickup (PARTIAL_COLUMN, API 2.20+) is refused on this deck: with fewer
+      # nozzles the idle ones hang over the slot behind the target, and opentrons 8.8
+      # refuses the reagent reservoir (slot 4, tip rack behind in 7) and the waste (6, tip
+      # rack behind in 9); the tip racks must stay in 7 and 9 beside the Heater-Shaker.
+      - name: 8-channel
+        channels: 8
+        select: SELECT_HEAD
+        spacing_mm: 9.0
+        axis: column
+        partial_refused: >-
+          on the OT-2 deck a partial tip pickup's idle nozzles would hit the tip racks behind
+          the reagent reservoir (slot 4 before 7) and the waste (6 before 9), which Opentrons
+          8.8 refuses
       - {name: 1-channel, channels: 1, select: SELECT_1_CHANNEL}
   plate_loader:
     label: The user at the plate reader
@@ -171,6 +183,14 @@ backend:
       pipettes:
         - {name: p300_multi_gen2,  mount: left,  channels: 8, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
         - {name: p20_single_gen2,  mount: right, channels: 1, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul}
+    # Volumes under 20 uL on a plate whose columns are short (no full column for the
+    # multi, which the OT-2 cannot use with fewer nozzles): two singles, the p300 for the
+    # large volumes (a 100 uL removal in one trip), the p20 for the small ones.
+    - label: p300 single + p20 single GEN2 (single wells 20-300 uL and 1-20 uL)
+      tip_capacity_ul: 300
+      pipettes:
+        - {name: p300_single_gen2, mount: left,  channels: 1, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
+        - {name: p20_single_gen2,  mount: right, channels: 1, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul, head: p20 1-channel}
     - label: p20 GEN2 pair (1-20 uL)
       tip_capacity_ul: 20
       pipettes:
