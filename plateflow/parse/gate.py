@@ -67,8 +67,12 @@ class Gated:
             return True
         if any(map(low.__contains__, self.needles)):  # map: no Python frame per needle
             return True
-        # most gates have no probe: no generator is made for them
-        return bool(self.probes) and any(probe.search(low) for probe in self.probes)
+        # a loop, not any(generator): the generator cost more than the one or two probes
+        # searched here (most texts that reach this line lack every needle)
+        for probe in self.probes:  # noqa: SIM110
+            if probe.search(low):
+                return True
+        return False
 
     # each method tests the length first: a short text skips the call of could_match (the
     # gate's own cost matters, it runs hundreds of times per parse)

@@ -81,7 +81,7 @@ def _find_volumes(text: str) -> tuple[Found, ...]:
     if not _VOLUME_RE.could_match(text):  # a cheap test first: the pattern is costly
         return ()
     hits: list[Found] = []
-    for match in _VOLUME_RE.finditer(text):
+    for match in _VOLUME_RE.regex.finditer(text):  # (the gate above passed: not twice)
         a = _value(match.group("a"))
         b = _value(match.group("b")) if match.group("b") else None
         if a is None or (match.group("b") and b is None):
