@@ -111,7 +111,9 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
                 (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
             continue  # an initial ("M. Fitzpatrick")
         cuts.append(match.end() if match.end() > position else position)
-    if any(map(raw.__contains__, _GLUED_VERB_WORDS)):  # the pattern is case-sensitive
+    # the pattern is case-sensitive, and its verb follows a character and a space: a verb at
+    # the very start of the block (the usual "Add ...") is no reason to run it
+    if any(map(raw[2:].__contains__, _GLUED_VERB_WORDS)):
         for match in _GLUED_VERB.finditer(raw):
             cuts.append(match.end())
     cuts = sorted(set(cuts))

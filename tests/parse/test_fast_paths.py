@@ -12,7 +12,7 @@ import re
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from plateflow.parse import clean, numbers, quantity_hits, serial_dilution
+from plateflow.parse import clean, numbers, quantity_hits, sentences, serial_dilution
 
 _PLAIN_NUMBER = (
     rf"(?:\d+\s+\d+/\d+|\d+/\d+(?!\d)|\d*[½¼¾⅓⅔]|{numbers.DIGITS}"
@@ -79,3 +79,21 @@ def test_series_frames_in_sentences() -> None:
 @given(st.text(alphabet="abcXYZ Q1", max_size=14))
 def test_camel_point_is_found_exactly_where_the_camel_glue_is(text: str) -> None:
     assert (clean._CAMEL_POINT.search(text) is None) == (clean._CAMEL_GLUE.search(text) is None)
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.lists(st.sampled_from(
+    ["Add", "Wash", "Read", " ", "\n", "the", "a", "5", ")", "x", "overnight", ".", "Mix"]),
+    max_size=8).map("".join))
+def test_a_glued_verb_is_never_in_the_first_two_characters(text: str) -> None:
+    """sentences._split_sentences looks for glued verbs only where raw[2:] holds one."""
+    if sentences._GLUED_VERB.search(text):
+        assert any(word in text[2:] for word in sentences._GLUED_VERB_WORDS), text
+
+
+def test_glued_verbs_still_split_their_sentences() -> None:
+    text = "Leave the plate overnight Add the substrate to each well"
+    assert [text[a:b].strip() for a, b in sentences._split_sentences(text)] == [
+        "Leave the plate overnight", "Add the substrate to each well"]
+    assert len(sentences._split_sentences("Add the buffer to each well")) == 1
+    assert len(sentences._split_sentences("Mix gently 3 Wash the wells twice")) == 2
