@@ -7,9 +7,12 @@ simulator's checks of nozzle layouts and rack columns (simulate/simulator.py).
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from plateflow.compile import compile_protocol
-from plateflow.compile.grouping import plan_blocks
+from plateflow.compile.grouping import is_head_group, plan_blocks
+from plateflow.export.tips import TipCursor
 from plateflow.model.commands import CommandSequence, Eject, Install, SelectChannels
 from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
 from plateflow.model.platform import load_platform
@@ -112,3 +115,43 @@ def test_the_nozzle_layout_changes_only_without_tips_and_partial_tips_are_not_pa
     parked = _run([SelectChannels(channels=3), Install(tips=[last + 5, last + 6, last + 7]),
                    Eject(park=True)])
     assert not parked.ok and "cannot put tips back" in parked.rejection.message()
+
+
+
+WELLS = [f"{r}{c}" for c in range(1, 13) for r in "ABCDEFGH"]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.sets(st.sampled_from(WELLS), min_size=1, max_size=60),
+       st.sampled_from([5.0, 50.0, 150.0]))
+def test_blocks_cover_every_well_once_with_one_nozzle_per_well(wells, volume):
+    blocks = plan_blocks(sorted(wells), FLEX, PLATE, volume)
+    seen = [w for _, groups in blocks for g in groups for w in g]
+    assert sorted(seen) == sorted(wells)
+    for head, groups in blocks:
+        for group in groups:
+            assert len(group) == head.channels
+            if head.channels > 1:
+                assert is_head_group(group, PLATE, "column", 1)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.sampled_from([None, 2, 3, 5, 7]), min_size=1, max_size=30))
+def test_the_tip_cursor_never_hands_out_a_spot_twice(pickups):
+    cursor = TipCursor(channels=8, racks=[0, 1], partial_racks=[1])
+    taken: set[tuple[int, str]] = set()
+    full_columns: set[tuple[int, str]] = set()
+    for nozzles in pickups:
+        if cursor.exhausted(nozzles):
+            break
+        rack, spots = cursor.take(nozzles)
+        assert len(spots) == (nozzles or 8)
+        assert len({s[1:] for s in spots}) == 1  # one rack column
+        assert not {(rack, s) for s in spots} & taken
+        if nozzles is None:
+            assert spots[0][0] == "A"
+            full_columns.add((rack, spots[0][1:]))
+        else:
+            assert rack == 1 and spots[-1][0] in "ABCDEFGH"
+            assert (rack, spots[0][1:]) not in full_columns
+        taken |= {(rack, s) for s in spots}
