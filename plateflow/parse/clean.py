@@ -14,6 +14,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.dehyphen import dehyphenate
 from plateflow.parse.gate import folded, gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
@@ -217,6 +218,8 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
     text = _DIGIT_GLUE.sub(" ", text)
     if vocab is not None:
         text = _LONG_WORD.sub(lambda m: _split_glued(m.group(0), vocab), text)
+    if "-" in text:
+        text = dehyphenate(text, vocab)  # "incu-" + "bate": a PDF's line-end hyphen
     text = text.replace("\n", " ").replace("\r", " ")
     if "  " in text or _ODD_SPACE.search(text):  # else the collapse would change nothing
         text = _SPACES.sub(" ", text)
