@@ -151,8 +151,39 @@ def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = 
 
 
 def cover_in_the_dark(ctx: CompileContext) -> bool:
-    """An incubation in the dark: record that the plate is covered against light."""
+    """An incubation in the dark: record that the plate is covered against light.
+
+    Not where the cover is a request to the user inside a timed development (a substrate
+    added, then its stop or read): the robot would wait for the user once to cover and once
+    to uncover, and the substrate would develop as long as the user takes.  The plate then
+    develops uncovered, and an assumption line asks for a dim room instead.
+    """
+    substrate = _timed_development(ctx)
+    backend = ctx.platform.backend
+    if substrate is not None and backend is not None and not backend.gripper:
+        ctx.assume("covered", "off", "",
+                   f"{substrate} develops for a timed incubation in the dark: covering the plate "
+                   "by hand would stop the robot twice inside that time (the development would "
+                   "last as long as the user takes), so it develops uncovered: dim the room "
+                   "lights or shade the robot's windows", source=CARE_SOURCE)
+        return False
     ctx.assume("covered", "on", "",
                "incubated in the dark: the plate is covered (use an opaque lid or foil)",
                source=CARE_SOURCE)
     return True
+
+
+def _timed_development(ctx: CompileContext) -> str | None:
+    """The substrate this incubation develops, when a stop or a read ends it, else None."""
+    from plateflow.assays import reagent_role  # the assay tables load only for a dark step
+
+    steps = ctx.protocol.instrument
+    before = next((s for s in reversed(steps[:ctx.step]) if s.op not in ("incubate", "shake")),
+                  None)
+    if not isinstance(before, DispenseStep) or reagent_role(before.reagent or "") != "substrate":
+        return None
+    after = next((s for s in steps[ctx.step + 1:] if s.op not in ("incubate", "shake")), None)
+    if after is None or not (after.op == "read" or (
+            isinstance(after, DispenseStep) and reagent_role(after.reagent or "") == "stop")):
+        return None
+    return before.reagent

@@ -93,11 +93,12 @@ _PAUSE_KINDS = (
 
 
 def pause_line(pauses: list[str], hand_moves: list[str] | tuple[str, ...] = ()) -> str:
-    """``The run pauses 3 time(s) for the user (2 lid, 1 plate move)``: what each is for.
+    """``The run pauses 3 time(s) for the user (lid in 2, plate move in 1)``: what they ask.
 
     A pause that merges several requests (``... Then: ...``) counts once, under each of
-    its kinds; without a gripper every lid and plate move is such a request, and each
-    plate move by hand (``hand_moves``) stops the script too.
+    its kinds, so the kinds may add up to more than the pauses: the line says "in N" of
+    them.  Without a gripper every lid and plate move is such a request, and each plate
+    move by hand (``hand_moves``) stops the script too.
     """
     if not pauses and not hand_moves:
         return "The run does not pause for the user."
@@ -113,7 +114,7 @@ def pause_line(pauses: list[str], hand_moves: list[str] | tuple[str, ...] = ()) 
                 kinds.append(kind)
         for kind in kinds:
             counts[kind] = counts.get(kind, 0) + 1
-    detail = ", ".join(f"{n} {kind}" for kind, n in counts.items())
+    detail = ", ".join(f"{kind} in {n}" for kind, n in counts.items())
     total = len(pauses) + len(hand_moves)
     return f"The run pauses {total} time(s) for the user ({detail})."
 

@@ -11,10 +11,10 @@ from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.protocol import StructuredProtocol
 
 
-def plan_for(platform: str):
+def plan_for(platform: str, dark_conjugate: bool = False):
     protocol = StructuredProtocol.model_validate({"instrument": [
         {"op": "dispense", "reagent": "conjugate", "volume_ul": 100},
-        {"op": "incubate", "duration_s": 1800},
+        {"op": "incubate", "duration_s": 1800, "dark": dark_conjugate},
         {"op": "wash", "repeats": 2, "volume_ul": 250},
         {"op": "dispense", "reagent": "TMB substrate", "volume_ul": 100},
         {"op": "incubate", "duration_s": 900, "dark": True},
@@ -42,8 +42,21 @@ def test_the_substrate_is_loaded_at_a_pause_that_names_its_place_and_volume(plat
 
 
 def test_without_a_gripper_the_dark_incubation_asks_for_an_opaque_cover():
-    lowered, _ = lower(plan_for("opentrons-ot2"))
-    assert any("opaque lid or aluminium foil" in p for p in lowered.pauses)
+    lowered, _ = lower(plan_for("opentrons-ot2", dark_conjugate=True))
+    covers = [p for p in lowered.pauses if "opaque lid or aluminium foil" in p]
+    assert len(covers) == 1  # the conjugate's, not the timed TMB development's
+
+
+@pytest.mark.parametrize("platform", ["opentrons-ot2", "pylabrobot-starlet"])
+def test_no_pause_inside_a_timed_development_without_a_gripper(platform):
+    """TMB develops 15 min until the stop: a cover and an uncover by hand would stretch it."""
+    plan = plan_for(platform)
+    steps = [c.step for c in plan.sequence.commands if c.op == "PAUSE"]
+    assert not [s for s in steps if s in (3, 4)]  # none after the TMB addition, before the stop
+    lowered, _ = lower(plan)
+    assert not any("opaque lid" in p for p in lowered.pauses)
+    assumed = [a.message for a in plan.sequence.assumptions if a.parameter == "covered"]
+    assert any("develops uncovered" in text for text in assumed)
 
 
 def test_with_a_gripper_the_lid_is_listed_as_opaque():
@@ -70,4 +83,4 @@ def test_the_bench_read_is_one_trip_counted_once_in_the_header():
     line = plan_lines(plan, lowered)[-1]
     total = len(lowered.pauses) + len(lowered.hand_moves)
     assert line.startswith(f"The run pauses {total} time(s) for the user (")
-    assert "1 read" in line and "plate move" in line
+    assert "read in 1" in line and "plate move" in line

@@ -86,13 +86,13 @@ def ot2():
 def test_the_shaken_ot2_elisa_stays_on_the_heater_shaker_and_stops_only_where_needed(ot2):
     lowered = ot2.lowered
     assert not lowered.hand_moves  # two shaken incubations, no plate moved onto a module
-    # Substrate loaded in the dark, the opaque cover on and off around the dark incubation
-    # (the robot pipettes the stop solution), the bench read: each needs the user.
-    assert len(lowered.pauses) == 4
+    # Substrate loaded in the dark and the bench read need the user; the TMB develops
+    # uncovered, since a cover by hand would stop the robot twice inside its timed 15 min.
+    assert len(lowered.pauses) == 2
     assert lowered.pauses[0].startswith("Load TMB substrate")
-    assert "opaque lid or aluminium foil" in lowered.pauses[1]
-    assert lowered.pauses[2] == "Take the lid off the plate."
-    assert "Read the plate on your plate reader" in lowered.pauses[3]
+    assert not any("opaque lid" in p or p == "Take the lid off the plate."
+                   for p in lowered.pauses)
+    assert "Read the plate on your plate reader" in lowered.pauses[1]
     script = ot2.script
     assert "plate = shaker_adapter.load_labware(" in script
     # Pipetting into the plate only latched; the user lifts it off unlatched at the read.
@@ -100,7 +100,7 @@ def test_the_shaken_ot2_elisa_stays_on_the_heater_shaker_and_stops_only_where_ne
     assert script.rindex("shaker.open_labware_latch()", 0, read) > script.rindex(
         "shaker.close_labware_latch()", 0, read)
     assert "shaker.close_labware_latch()" in script[read:]
-    assert "The run pauses 4 time(s) for the user" in script
+    assert "The run pauses 2 time(s) for the user" in script
 
 
 def test_a_stored_plan_is_lowered_with_the_plate_home_it_was_compiled_for():
