@@ -16,9 +16,10 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
-_BROKEN = re.compile(r"(?<![\w-])([A-Za-z]{2,})-[ \t]*\r?\n?[ \t]*(?<=[\s-])([A-Za-z]+)")
+_BROKEN = lazy_re(r"(?<![\w-])([A-Za-z]{2,})-(?:[ \t]*\r?\n[ \t]*|[ \t]+)([A-Za-z]+)")
 
 
 @cache

@@ -14,6 +14,7 @@ from plateflow.parse.abbreviations import expand_abbreviation
 from plateflow.parse.clauses import (
     _mask_parens,
 )
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -51,6 +52,12 @@ from plateflow.parse.steps import (
 from plateflow.parse.tables import _column_roles, _row_sentence
 from plateflow.parse.wells import line_wells
 
+PREPARATION_NOTE = lazy_re(
+    r"(?<![\d:])1\s*:\s*\d{1,6}(?![\d:])"  # a dilution ratio, "1:2", "1 : 100" (not a time)
+    r"|\d+(?:[.,]\d+)?\s*(?:->|→|to|-|,)\s*\d+(?:[.,]\d+)?\s*(?:pg|ng|µg|ug|mg|g|m?iu|u)"
+    r"\s*/\s*m?l\b"  # a series' ends, "600 -> 9.4 pg/ml"
+    r"|\b\d+\s*-?\s*fold\s+(?:serial\s+)?(?:dilution|series)", re.I)
+"""A preparation said without a verb: a dilution ratio, a standard series' range."""
 
 class ImplicitSteps:
     """Sentences with no verb of their own: implicit dispenses, nominal washes, late volumes,
@@ -200,6 +207,12 @@ class ImplicitSteps:
             self.ctx.warn(f"line {self.sentence.line}: this sentence names a volume and the "
                           f"plate but was not read as a step: '{_short(text)}' (write it as an "
                           "instruction, e.g. 'Add 100 µL of X to each well')")
+            return
+        if PREPARATION_NOTE.search(text) and not self.ctx.drafts_at(self.sentence.start):
+            # "Std: 7 pts, 600 -> 9.4 pg/ml (1:2 in RD)", "Samples 1:2 in diluent": a bench
+            # card's preparation, said without a verb; listed as MANUAL work, not dropped,
+            # in the words of the text (the reader's copy has "->" as a comma)
+            self._add_manual(self.clean(self.sentence.raw))
 
     # --- tables -------------------------------------------------------------------------------
 

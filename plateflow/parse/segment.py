@@ -51,6 +51,14 @@ _CAPS_ITEM = lazy_re(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}")
 _LETTERED_HEADING = lazy_re(r"\s*[A-H][.)]\s+[A-Za-z][\w /&-]{0,40}")
 
 
+_BARE_NUMBER_MARK = lazy_re(r"^(?P<indent>\s*)(?P<mark>\d{1,3})\s(?=[A-Z][a-z])")
+"""A step number and one space before a capitalised word: an item when a verb follows."""
+_ASIDE_HEADING = lazy_re(
+    r"(?:notes?|nb|n\.b\.|caution|warnings?|important|tips?|hints?|remarks?|attention)"
+    r"\s*[:!.]?", re.I)
+"""A heading that is only an aside's label: it covers its paragraph, not the rest."""
+
+
 def segment(text: str) -> Segmented:
     """Split ``text`` into sentences with spans; find its title and section headings."""
     lines = _lines(text)
@@ -68,9 +76,15 @@ def segment(text: str) -> Segmented:
 
     bold_parent = ""
     recipe_level = 0  # the markdown level of an open "# Recipes" part, 0 when none
+    # A "Note" or "WARNING" heading covers its own paragraph: the next numbered step
+    # after that paragraph goes back to the section the aside interrupted.
+    aside_of: str | None = None
+    aside_text = False
 
     def set_heading(text_: str, bold: bool = False) -> None:
-        nonlocal heading, bold_parent
+        nonlocal heading, bold_parent, aside_of, aside_text
+        aside_of = heading if _ASIDE_HEADING.fullmatch(text_.strip()) else None
+        aside_text = False
         if bold and _GENERIC_HEADING.match(text_) and bold_parent:
             # "**Cell counting**" ... "**Procedure**": the procedure of that part
             text_ = f"{bold_parent}: {text_}"
@@ -170,6 +184,10 @@ def segment(text: str) -> Segmented:
         mark = _LIST_MARK.match(body)
         if mark and (_QUANTITY_START.match(body) or _QUANTITY_LINE.match(body)):
             mark = None  # "0.1 % Tween 20 (PBST)." continues a sentence, it is no item "0.1"
+        if mark is None and body.lstrip()[:1].isdigit():
+            bare = _BARE_NUMBER_MARK.match(body)  # protocols.io: "7 Wash the plate ..."
+            if bare and is_verb_start(body[bare.end():].lower()):
+                mark = bare
         item = body[mark.end():].strip() if mark else ""
         item_bold = _BOLD_LINE.match(_INLINE_TAG.sub("", item)) if mark else None
         if item_bold and len(item_bold.group("text").split()) <= 6 and not re.search(
@@ -187,6 +205,9 @@ def segment(text: str) -> Segmented:
             continue
         if mark and mark.end() < len(body):
             close()
+            if aside_of is not None and aside_text and mark.group("mark").strip()[:1].isdigit():
+                heading, aside_of = aside_of, None  # the procedure goes on after the aside
+                headings.append((line.number, heading))
             begin = mark.end()
             box = _CHECKBOX.match(body[begin:])
             if box:
@@ -223,6 +244,7 @@ def segment(text: str) -> Segmented:
         current = [(line.start + len(body) - len(body.lstrip()), line.end)]
         current_kind = "para"
         blocks.append(("para", current, heading, []))
+        aside_text = aside_of is not None
 
     asides = _aside_blocks(text, blocks)
     sentences: list[Sentence] = []

@@ -60,7 +60,7 @@ from plateflow.parse.quantities import (
 )
 from plateflow.parse.read_clause import ClauseSteps
 from plateflow.parse.read_emit import StepEmitter
-from plateflow.parse.read_implicit import ImplicitSteps
+from plateflow.parse.read_implicit import PREPARATION_NOTE, ImplicitSteps
 from plateflow.parse.read_liquid_out import LiquidOutSteps
 from plateflow.parse.read_liquids import LiquidSteps
 from plateflow.parse.read_notes import NoteSteps
@@ -176,7 +176,11 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))
-        if not text or _inert(text) or name_role(self.ctx, text):
+        if not text or _inert(text):
+            return
+        if name_role(self.ctx, text):  # "RD alone = blank": a role named, and perhaps a recipe
+            if not self.ctx.drafts_at(sentence.start) and PREPARATION_NOTE.search(text):
+                self._add_manual(text)
             return
         # "cells were seeded ... the day before": what the plate holds when the run starts
         self.start_clauses = note_plate_start(ctx, text, sentence.line)

@@ -11,14 +11,14 @@ clearly leads, the parser stops with one line that names it.
 
 from __future__ import annotations
 
-import re
 from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
-_WORD = re.compile(r"[^\W\d_]+")
+_WORD = lazy_re(r"[^\W\d_]+")
 MIN_HITS = 8
 """Marker words needed before a text is called a language: a title or a name is not enough."""
 LEAD = 1.5

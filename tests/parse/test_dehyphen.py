@@ -32,6 +32,7 @@ def test_a_word_broken_at_the_line_end_is_joined(broken, whole):
     ("pre- and post-coated strips", "pre- and post-coated strips"),
     ("a 2-fold series, 1- to 2-hour steps", "a 2-fold series, 1- to 2-hour steps"),
     ("HRP-\nlabelled antibody", "HRP-labelled antibody"),
+    ("a DuoSet-type kit with goat anti-mouse IgG", "a DuoSet-type kit with goat anti-mouse IgG"),
 ])
 def test_real_hyphens_stay(text, kept):
     assert _fixed(text) == kept
