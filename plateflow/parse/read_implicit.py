@@ -58,6 +58,8 @@ PREPARATION_NOTE = lazy_re(
     r"\s*/\s*m?l\b"  # a series' ends, "600 -> 9.4 pg/ml"
     r"|\b\d+\s*-?\s*fold\s+(?:serial\s+)?(?:dilution|series)", re.I)
 """A preparation said without a verb: a dilution ratio, a standard series' range."""
+_IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
+"""Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
 
 class ImplicitSteps:
     """Sentences with no verb of their own: implicit dispenses, nominal washes, late volumes,
@@ -208,7 +210,8 @@ class ImplicitSteps:
                           f"plate but was not read as a step: '{_short(text)}' (write it as an "
                           "instruction, e.g. 'Add 100 µL of X to each well')")
             return
-        if PREPARATION_NOTE.search(text) and not self.ctx.drafts_at(self.sentence.start):
+        if PREPARATION_NOTE.search(text) and not _IN_PLATE.search(text) and \
+                not self.ctx.drafts_at(self.sentence.start):
             # "Std: 7 pts, 600 -> 9.4 pg/ml (1:2 in RD)", "Samples 1:2 in diluent": a bench
             # card's preparation, said without a verb; listed as MANUAL work, not dropped,
             # in the words of the text (the reader's copy has "->" as a comma)

@@ -289,6 +289,7 @@ _NOT_A_NAME = frozenset({
     "an", "of", "to", "in", "on", "at", "for", "with", "by", "it", "them", "this", "that", "time",
     "times", "once", "twice", "here", "there", "now", "use", "used", "using", "aspirate",
     "tap", "dry", "same", "way", "manner", "as", "described", "previously", "necessary",
+    "total", "overall", "altogether", "so", "plate", "washed",
 })
 
 

@@ -15,8 +15,8 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
 
 _STEP_RANGE = lazy_re(
-    r"\bsteps?\s*#?\s*(?P<a>\d{1,3})(?:\.\d+)?(?:\s*(?:-|–|to|through|and|&)\s*(?:step\s*)?"
-    r"(?P<b>\d{1,3})(?:\.\d+)?)?\b", re.I)
+    r"\bsteps?\s*#?\s*(?P<a>\d{1,3})(?P<ad>\.\d{1,2})?(?:\s*(?:-|–|to|through|and|&)\s*"
+    r"(?:step\s*)?(?P<b>\d{1,3})(?P<bd>\.\d{1,2})?)?\b", re.I)
 _OVER_SPACE = lazy_re(r"\bfor\s+(?:all|each|every|the\s+(?:remaining|other|rest))\b|"
                          r"\bfor\s+the\s+(?:next|other)\s+(?:columns?|rows?|wells?|plates?)\b",
                          re.I)
@@ -24,13 +24,35 @@ _MORE_ROUNDS = lazy_re(r"\b(\d{1,2}|one|two|three|four|five)\s+(?:more|additiona
                           r"(?:rounds?|cycles?|times|repeats?|repetitions?)\b", re.I)
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
 _MARK_NUMBER = lazy_re(r"^(?:step\s*)?(\d{1,3})[.):]?$", re.I)
+_SUBSTEP_NUMBER = lazy_re(r"^(?:step\s*)?(\d{1,3}\.\d{1,2})[.):]?$", re.I)
 
 
 def note_step_number(ctx: ParseContext, mark: str, block: int) -> None:
-    """Remember that list item ``mark`` ("4.", "Step 4") is block ``block``."""
-    found = _MARK_NUMBER.match(mark.strip()) if mark else None
+    """Remember that list item ``mark`` ("4.", "Step 4", sub-step "3.2") is block ``block``."""
+    if not mark:
+        return
+    found = _MARK_NUMBER.match(mark.strip())
     if found:
         ctx.step_blocks[int(found.group(1))] = block  # the latest list with that number
+        return
+    sub = _SUBSTEP_NUMBER.match(mark.strip())
+    if sub:
+        ctx.substep_blocks[sub.group(1)] = block
+
+
+def step_range_blocks(ctx: ParseContext, match: re.Match[str]) -> list[int | None] | None:
+    """The blocks of the list items a "steps N-M" / "steps 3.1-3.3" match names, or None
+    for a range that is backwards or too long to be a repeat."""
+    first, last = int(match.group("a")), int(match.group("b") or match.group("a"))
+    if match.group("ad"):  # sub-steps of one step: "steps 3.1-3.3"
+        low = int(match.group("ad")[1:])
+        high = int((match.group("bd") or match.group("ad"))[1:])
+        if last != first or high < low or high - low > 20:
+            return None
+        return [ctx.substep_blocks.get(f"{first}.{n}") for n in range(low, high + 1)]
+    if last < first or last - first > 20:
+        return None
+    return [ctx.step_blocks.get(n) for n in range(first, last + 1)]
 
 
 def repeated_drafts(ctx: ParseContext, clause: str, current_block: int) -> list[Draft] | None:
@@ -38,12 +60,8 @@ def repeated_drafts(ctx: ParseContext, clause: str, current_block: int) -> list[
     match = _STEP_RANGE.search(clause)
     if match is None or _OVER_SPACE.search(clause):
         return None
-    first = int(match.group("a"))
-    last = int(match.group("b") or first)
-    if last < first or last - first > 20:
-        return None
-    blocks = [ctx.step_blocks.get(n) for n in range(first, last + 1)]
-    if any(b is None or b == current_block for b in blocks):
+    blocks = step_range_blocks(ctx, match)
+    if blocks is None or any(b is None or b == current_block for b in blocks):
         return None
     chosen = [d for d in ctx.drafts if d.block in set(blocks)]
     if not chosen:

@@ -19,11 +19,10 @@ from plateflow.model.protocol import DispenseStep, RemoveStep, WashStep
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
+from plateflow.parse.references import _STEP_RANGE, step_range_blocks
 from plateflow.parse.wells import line_wells
 
-_STEPS = lazy_re(
-    r"\bsteps?\s*#?\s*(?P<a>\d{1,3})(?:\s*(?:-|–|to|through|and|&)\s*(?:step\s*)?"
-    r"(?P<b>\d{1,3}))?\b", re.I)
+_STEPS = _STEP_RANGE  # "steps 31-34", "steps 3.1-3.3"
 _EVERY_LINE = lazy_re(
     r"\bfor\s+(?:all|each|every)\s+(?:of\s+the\s+)?(?:other\s+|remaining\s+)?"
     r"(?:columns?|rows?|wells?|strips?)\b|\bfor\s+the\s+(?:whole|entire|full)\s+plate\b|"
@@ -36,11 +35,8 @@ def _named_drafts(ctx: ParseContext, clause: str, block: int) -> list[Draft]:
     match = _STEPS.search(clause)
     if match is None:
         return []
-    first = int(match.group("a"))
-    last = int(match.group("b") or first)
-    if last < first or last - first > 20:
-        return []
-    blocks = {ctx.step_blocks.get(n) for n in range(first, last + 1)}
+    named = step_range_blocks(ctx, match)
+    blocks = set(named or [None])
     if None in blocks or block in blocks:
         return []
     return [d for d in ctx.drafts if d.block in blocks]

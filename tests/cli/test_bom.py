@@ -19,6 +19,8 @@ Wash 3 times with 300 µL wash buffer.
 Add 100 µL of Biotin-conjugated anti-human interleukin detection antibody to each well.
 Incubate 30 minutes at room temperature.
 Wash 3 times with 300 µL wash buffer.
+Add 100 µL of streptavidin-HRP to each well and incubate 20 minutes at room temperature.
+Wash 3 times with 300 µL wash buffer.
 Add 100 µL TMB substrate and incubate 15 minutes in the dark.
 Add 50 µL stop solution.
 Read the absorbance at 450 nm.
