@@ -32,6 +32,7 @@ def _load_model_parsers() -> None:
     broken optional install only leaves those specs unknown.
     """
     try:
-        import plateflow.agents  # noqa: F401  (registers its parser specs)
+        from plateflow.agents.registration import register_llm_parsers
     except ImportError:
         return
+    register_llm_parsers()

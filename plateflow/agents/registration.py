@@ -2,17 +2,22 @@
 
 ``get_parser("openai:gpt-4.1")`` (used by scoring and the evaluation) returns a plain
 ``text -> StructuredProtocol`` callable: one Parser Agent call with schema repairs,
-no validation loop (that is :func:`plateflow.loop.translate`).  Importing
-:mod:`plateflow.agents` registers the kinds below.
+no validation loop (that is :func:`plateflow.loop.translate`).
+:func:`plateflow.parsers.get_parser` calls :func:`register_llm_parsers` the first time a
+spec the rule-based registry does not know is asked for; importing this module (or
+:mod:`plateflow.agents`) registers nothing and does not load the parser.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from plateflow.agents.spec import parse_spec
 from plateflow.errors import ProviderError
-from plateflow.model.protocol import StructuredProtocol
+
+if TYPE_CHECKING:
+    from plateflow.model.protocol import StructuredProtocol
 
 LLM_KINDS = ("openai", "anthropic", "openai-compatible", "llamacpp")
 
@@ -38,6 +43,7 @@ def llm_parser(spec: str) -> Callable[[str], StructuredProtocol]:
 
 
 def register_llm_parsers() -> None:
+    """Make each of :data:`LLM_KINDS` a parser spec (idempotent: a re-run re-registers)."""
     from plateflow.parse.registry import register_parser
 
     for kind in LLM_KINDS:

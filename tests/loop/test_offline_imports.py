@@ -8,6 +8,7 @@ the run imported.
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -64,3 +65,61 @@ def test_a_ready_parser_without_map_is_refused_for_direct_mapping():
 
     with pytest.raises(InputError, match="needs a direct mapper"):
         translate(TEXT, parser=Parser(), mapping="direct")
+
+
+# --- the command line: what `plateflow --help`, `runs list` and an offline `translate` load
+
+_REPORT = ("import atexit, sys\n"
+           "atexit.register(lambda: print('MODULES', ' '.join(sorted(sys.modules))))\n"
+           "from plateflow.cli.main import app\n"
+           "sys.argv = ['plateflow'] + sys.argv[1:]\n"
+           "app()\n")
+
+
+def _cli_modules(tmp_path: Path, *args: str) -> tuple[str, set[str]]:
+    """(output, modules loaded) of one CLI call in a fresh interpreter, its own store."""
+    env = {**os.environ, "PLATEFLOW_HOME": str(tmp_path / "home"), "PYTHONPATH": str(REPO)}
+    done = subprocess.run([sys.executable, "-c", _REPORT, *args], cwd=tmp_path, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    *output, last = done.stdout.rstrip("\n").split("\n")
+    assert last.startswith("MODULES "), done.stdout
+    return "\n".join(output), set(last.split()[1:])
+
+
+def _under(modules: set[str], *packages: str) -> list[str]:
+    return sorted(m for m in modules if any(m == p or m.startswith(p + ".") for p in packages))
+
+
+def test_help_loads_no_command_code_and_no_model_library(tmp_path):
+    output, modules = _cli_modules(tmp_path, "--help")
+    assert "translate" in output and "runs" in output  # the same help, every command listed
+    assert _under(modules, "plateflow") == ["plateflow", "plateflow.cli", "plateflow.cli.main"]
+    assert _under(modules, "pydantic", "pint", "yaml", "sqlite3", "numpy", "httpx") == []
+
+
+def test_reading_stored_runs_loads_neither_the_parser_nor_the_pipeline(tmp_path):
+    from plateflow.store import RunStore
+
+    store = RunStore(tmp_path / "r.sqlite")
+    record = translate(TEXT, store=store, attempts=1)
+    output, modules = _cli_modules(tmp_path, "runs", "list", "--store", str(store.location))
+    assert record.id in output  # it did read the store
+    output, shown = _cli_modules(tmp_path, "runs", "show", record.id,
+                                 "--store", str(store.location))
+    assert record.id in output
+    modules |= shown
+    assert _under(modules, "plateflow.parse", "plateflow.compile", "plateflow.loop.engine",
+                  "plateflow.export", "plateflow.web", "pint") == []
+
+
+def test_an_offline_cli_translate_loads_only_what_it_uses(tmp_path):
+    output, modules = _cli_modules(
+        tmp_path, "translate", str(EXAMPLE) + ".txt", "-l", str(EXAMPLE) + "_layout.csv",
+        "-o", str(tmp_path / "out"), "-q", "--store", str(tmp_path / "r.sqlite"))
+    assert output.startswith("VERIFIED"), output
+    assert (tmp_path / "out" / "commands.json").is_file()
+    assert "plateflow.parse.parser" in modules  # the rule-based parser did the work
+    assert _under(modules, *MODEL_MODULES, "plateflow.agents.registration", "plateflow.export",
+                  "plateflow.web", "plateflow.analysis", "plateflow.evaluation", "pint",
+                  "numpy", "httpx", "openai", "anthropic") == []
