@@ -8,6 +8,10 @@ compressing at level 1 costs less than writing the uncompressed text did.
 The packed copy is text (a marker, then base64 of the zlib stream), so the same TEXT
 column holds it on SQLite and PostgreSQL.  Rows written before compression hold the
 JSON itself; :func:`unpack` reads both, so an old store needs no migration.
+
+Which columns are packed: ``attempts.record_json``, and since issue 15 ``runs.record_json``
+(the record without its attempts and without the layout, kept once in ``runs.layout_json``)
+and ``runs.layout_json`` (~0.2 MB of JSON for 1536 wells, ~20 times smaller packed).
 """
 
 from __future__ import annotations
@@ -32,6 +36,15 @@ class CorruptRecordError(PlateflowError):
 def pack(text: str) -> str:
     """The JSON ``text`` as a compressed, base64-encoded text value."""
     return MAGIC + base64.b64encode(zlib.compress(text.encode("utf-8"), LEVEL)).decode("ascii")
+
+
+def is_packed(value: str | bytes | memoryview | None) -> bool:
+    """Whether a stored value is a packed copy (not the JSON text of an older row)."""
+    if value is None:
+        return False
+    if isinstance(value, str):
+        return value.startswith(MAGIC)
+    return bytes(value[:len(MAGIC)]) == MAGIC.encode("ascii")
 
 
 def unpack(value: str | bytes | memoryview) -> str:

@@ -24,6 +24,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from plateflow.loop.record import now_iso
+from plateflow.store.compress import is_packed, pack, unpack
 
 if TYPE_CHECKING:
     from plateflow.store.backend import Connection
@@ -121,13 +122,14 @@ def mark_interrupted_runs(db: Connection) -> list[str]:
                          + lock, (run_id,)).fetchone()
         if row is None:
             continue  # finished (or marked by another process) since the first look
-        record = json.loads(row[0])
+        record = json.loads(unpack(row[0]))
         record.update(finished_at=stamp, outcome=INTERRUPTED)
         record["error"] = record.get("error") or message
+        text = json.dumps(record)
         db.execute(
             "UPDATE runs SET finished_at = ?, outcome = ?, error = COALESCE(error, ?), "
             "record_json = ? WHERE id = ? AND finished_at IS NULL",
-            (stamp, INTERRUPTED, message, json.dumps(record), run_id))
+            (stamp, INTERRUPTED, message, pack(text) if is_packed(row[0]) else text, run_id))
         db.execute("DELETE FROM run_owners WHERE run_id = ?", (run_id,))
         marked.append(run_id)
     return marked

@@ -35,7 +35,7 @@ from plateflow.store.backend import (
     parse_store_url,
     transaction,
 )
-from plateflow.store.compress import pack, unpack
+from plateflow.store.compress import CorruptRecordError, is_packed, pack, unpack
 from plateflow.store.location import (
     default_store_path,
     default_store_url,
@@ -163,7 +163,8 @@ class RunStore:
             "id": record.id, "created_at": record.created_at, "finished_at": record.finished_at,
             "protocol_name": record.protocol_name, "protocol_sha256": record.protocol_sha256,
             "protocol_text": record.protocol_text,
-            "layout_json": record.layout.model_dump_json(), "platform": record.platform,
+            # The layout once (packed), not also inside record_json: see get_run.
+            "layout_json": pack(record.layout.model_dump_json()), "platform": record.platform,
             "parser": record.parser, "validator": record.validator, "mapping": record.mapping,
             "parser_provider": parser.get("provider"), "parser_model": parser.get("model"),
             "parser_snapshot": parser.get("snapshot"), "parser_endpoint": parser.get("endpoint"),
@@ -176,7 +177,7 @@ class RunStore:
             "verification": record.verification.value if record.verification else None,
             "input_tokens": usage.input_tokens, "output_tokens": usage.output_tokens,
             "cost_usd": record.cost_usd(),
-            "record_json": record.model_dump_json(exclude={"attempts"}),
+            "record_json": pack(record.model_dump_json(exclude={"attempts", "layout"})),
         }
         columns = ", ".join(row)
         marks = ", ".join("?" for _ in row)
@@ -229,10 +230,11 @@ class RunStore:
         """The full record (with attempts); ``run_id`` may be a unique prefix."""
         with self._connect() as db:
             full = self._resolve_id(db, run_id)
-            (data,) = db.execute("SELECT record_json FROM runs WHERE id = ?", (full,)).fetchone()
+            data, layout = db.execute("SELECT record_json, layout_json FROM runs WHERE id = ?",
+                                      (full,)).fetchone()
             attempts = [row[0] for row in db.execute(
                 "SELECT record_json FROM attempts WHERE run_id = ? ORDER BY number", (full,))]
-        record = RunRecord.model_validate_json(data)
+        record = RunRecord.model_validate_json(run_record_json(data, layout))
         record.attempts = [AttemptRecord.model_validate_json(unpack(a)) for a in attempts]
         return record
 
@@ -336,6 +338,23 @@ class RunStore:
                               "approvals WHERE run_id = ? ORDER BY id", (full,)).fetchall()
         return [Approval(id=r[0], run_id=r[1], approver=r[2], decision=r[3], note=r[4],
                          approved_at=r[5]) for r in rows]
+
+
+def run_record_json(record_json: str | bytes, layout_json: str | bytes) -> str:
+    """The JSON of a stored run record (without attempts) from its two columns.
+
+    A packed ``record_json`` (written since issue 15) leaves the layout out, which
+    ``layout_json`` holds; it goes back in as the object's first key (pydantic reads keys in
+    any order).  An older row's plain ``record_json`` still holds its layout itself.
+    """
+    if not is_packed(record_json):
+        return unpack(record_json)
+    text = unpack(record_json)
+    if not text.startswith("{"):
+        raise CorruptRecordError("a stored run record is not a JSON object: the run store "
+                                 "file was changed outside plateflow; remove that run")
+    rest = text[1:].lstrip()
+    return '{"layout":' + unpack(layout_json) + ("," if rest != "}" else "") + rest
 
 
 _ATTEMPT_UPDATE = ("started_at", "passed", "failed_stage", "error", "findings_json", "parse_s",
