@@ -5,10 +5,26 @@ translation reads, more than a tenth of a CLI run; libyaml's C loader reads the 
 documents into the same Python values about ten times faster.  The C loader is used when
 PyYAML was built with it, the pure-Python one otherwise: both are *safe* loaders (plain
 data only, never arbitrary objects).
+
+Even the C loader took ~80 ms of CPU per ``plateflow translate`` (30 tables, issue 15),
+so each table's data is also kept as JSON, which reads back ~40 times faster, in
+``$PLATEFLOW_HOME/yaml-cache-v1.json`` (default ``~/.plateflow``, beside the run store).
+An entry is keyed by a hash of the YAML text itself, so an edited table, another
+checkout or another version never reads a stale entry; a table whose data does not come
+back from JSON exactly equal (dates, non-string keys, NaN) is simply not cached.  The
+file is written once, atomically, when the process ends, and only if it learned
+something; any error reading or writing it just means no cache (set
+``PLATEFLOW_YAML_CACHE=0`` to turn it off).
 """
 
 from __future__ import annotations
 
+import atexit
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -18,7 +34,97 @@ __all__ = ["YAMLError", "safe_load"]
 
 _LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
+CACHE_NAME = "yaml-cache-v1.json"
+MAX_ENTRIES = 512
+"""Past this many entries the file starts again from this process's tables (user
+platform files are cached too, so the file must not grow without bound)."""
+
+_cache: dict[str, str] | None = None  # key -> the data as JSON text; None: not read yet
+_learned: dict[str, str] = {}  # entries this process added, written at exit
+
 
 def safe_load(text: str) -> Any:
-    """The data of one YAML document (``yaml.safe_load``, by the fastest safe loader)."""
-    return yaml.load(text, Loader=_LOADER)  # noqa: S506 - a safe loader, C or Python
+    """The data of one YAML document (``yaml.safe_load``, by the fastest safe loader).
+
+    Each call returns new objects (a caller may change what it got)."""
+    key = hashlib.blake2b(text.encode("utf-8", "surrogatepass"), digest_size=16).hexdigest()
+    cache = _entries()
+    known = cache.get(key)
+    if known is not None:
+        try:
+            return json.loads(known)
+        except ValueError:
+            del cache[key]  # a damaged entry: read the YAML
+    data = yaml.load(text, Loader=_LOADER)  # noqa: S506 - a safe loader, C or Python
+    if _path() is not None:
+        _remember(key, data)
+    return data
+
+
+def _remember(key: str, data: Any) -> None:
+    try:
+        encoded = json.dumps(data, ensure_ascii=False, allow_nan=False, separators=(",", ":"))
+    except (TypeError, ValueError, RecursionError):
+        return  # a date, a set, NaN ...: not JSON
+    if json.loads(encoded) != data:
+        return  # e.g. integer keys, which JSON turns into strings
+    if not _learned:
+        atexit.register(_write)
+    _learned[key] = encoded
+    assert _cache is not None
+    _cache[key] = encoded
+
+
+def _path() -> Path | None:
+    """The cache file, or None where caching is off or there is no home folder."""
+    if os.environ.get("PLATEFLOW_YAML_CACHE", "").strip() == "0":
+        return None
+    home = os.environ.get("PLATEFLOW_HOME")
+    try:
+        base = Path(home) if home else Path.home() / ".plateflow"
+    except RuntimeError:  # no home folder to be found
+        return None
+    return base / CACHE_NAME
+
+
+def _read(path: Path | None) -> dict[str, str]:
+    if path is None:
+        return {}
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}  # none yet, unreadable or damaged: no cache
+    if not isinstance(data, dict):
+        return {}
+    return {k: v for k, v in data.items() if isinstance(k, str) and isinstance(v, str)}
+
+
+def _entries() -> dict[str, str]:
+    global _cache
+    if _cache is None:
+        _cache = _read(_path())
+    return _cache
+
+
+def _write() -> None:
+    """Merge what this process learned into the file (another process may have written
+    it meanwhile), atomically: a reader sees the old file or the new one, never half."""
+    path = _path()
+    if path is None or not _learned:
+        return
+    merged = {**_read(path), **_learned}
+    if len(merged) > MAX_ENTRIES:
+        merged = dict(_learned)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=CACHE_NAME, suffix=".tmp", dir=path.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as handle:
+                json.dump(merged, handle, ensure_ascii=False, separators=(",", ":"))
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+    except OSError:
+        return  # a read-only or full home folder: the next run reads the YAML again
+    _learned.clear()
