@@ -110,7 +110,8 @@ def test_reading_stored_runs_loads_neither_the_parser_nor_the_pipeline(tmp_path)
     assert record.id in output
     modules |= shown
     assert _under(modules, "plateflow.parse", "plateflow.compile", "plateflow.loop.engine",
-                  "plateflow.export", "plateflow.web", "pint") == []
+                  "plateflow.simulate.simulator", "plateflow.export", "plateflow.web",
+                  "pint", "yaml") == []
 
 
 def test_an_offline_cli_translate_loads_only_what_it_uses(tmp_path):
