@@ -9,6 +9,7 @@ import typer
 from plateflow.cli.common import STORE_HELP, check_out_folder, guarded, read_text_file
 from plateflow.cli.main import app
 from plateflow.errors import InputError
+from plateflow.gcpause import gc_paused
 
 SPEC_HELP = (
     "rules (offline), openai:MODEL, anthropic:MODEL, openai-compatible:URL#MODEL, "
@@ -18,7 +19,8 @@ SPEC_HELP = (
 
 @app.command()
 @guarded
-def translate(
+@gc_paused()  # one bounded run (input <= 1 MB) whose objects form no cycles: ~5 % of a
+def translate(  # CLI run, ~20 % of a 1536-well one, went to the collector (issue 15)
     protocol: Path = typer.Argument(..., help="Protocol text file (UTF-8), or - for stdin."),
     layout: Path | None = typer.Option(
         None, "--layout", "-l", help="Plate layout (.csv or .json). Default: every well of a "

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from plateflow.fileio import write_atomic
+from plateflow.gcpause import gc_paused
 from plateflow.loop.outcome import record_outcome, releasable, warnings_of
 from plateflow.loop.record import AttemptRecord, RunRecord
 from plateflow.model.commands import CommandSequence, command_label
@@ -191,6 +192,12 @@ def _clear(folder: Path) -> None:
 def write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None = None
                   ) -> WrittenOutputs:
     """Write the final attempt's results (see the module doc); returns what was written."""
+    with gc_paused():  # tens of thousands of listing lines, no cycles: plateflow.gcpause
+        return _write_outputs(record, out_dir, store_path)
+
+
+def _write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None
+                   ) -> WrittenOutputs:
     out_dir = Path(out_dir)
     released = releasable(record)
     target = out_dir if released else out_dir / UNVERIFIED_DIR

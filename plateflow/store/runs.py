@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from plateflow.errors import InputError
+from plateflow.gcpause import gc_paused
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
 from plateflow.store import liveness, migrations, queue
 from plateflow.store.backend import (
@@ -234,8 +235,9 @@ class RunStore:
                                       (full,)).fetchone()
             attempts = [row[0] for row in db.execute(
                 "SELECT record_json FROM attempts WHERE run_id = ? ORDER BY number", (full,))]
-        record = RunRecord.model_validate_json(run_record_json(data, layout))
-        record.attempts = [AttemptRecord.model_validate_json(unpack(a)) for a in attempts]
+        with gc_paused():  # a 1536-well attempt is ~0.1 M objects, none in a cycle
+            record = RunRecord.model_validate_json(run_record_json(data, layout))
+            record.attempts = [AttemptRecord.model_validate_json(unpack(a)) for a in attempts]
         return record
 
     def list_runs(self, *, limit: int = 20, outcome: str | None = None,

@@ -25,6 +25,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from plateflow.errors import InputError
+from plateflow.gcpause import gc_paused
 from plateflow.model.commands import CommandSequence
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import StructuredProtocol
@@ -117,6 +118,13 @@ class SymbolicValidator:
         return family(self.assay) if self.assay else recognise(text)[0]
 
     def validate(self, subject: Subject) -> Verdict:
+        # The checks walk every command and well of the plan, allocating no cycles: the
+        # cyclic collector's passes over the plan's objects were ~20 % of them at 1536
+        # wells (issue 15); see plateflow.gcpause.
+        with gc_paused():
+            return self._validate(subject)
+
+    def _validate(self, subject: Subject) -> Verdict:
         findings: list[Finding] = []
         notes: list[str] = []
         reference = self.reference(subject.text)
