@@ -8,7 +8,9 @@ four samples), times, as medians of CPU and wall seconds:
 * ``outputs``: :func:`plateflow.loop.outputs.write_outputs` of that run;
 * ``store``: :meth:`plateflow.store.RunStore.save_run` of that run into a fresh SQLite file,
   and the bytes the run adds to it (the row size; issue 15 wants a compressed copy, not a
-  row that grows with every command).
+  row that grows with every command);
+* ``read back``: :meth:`plateflow.store.RunStore.get_run` of that stored run (what the web
+  review, ``plateflow runs show`` and ``export --run`` pay; not part of "all in").
 
 Targets (issue 15): pipeline <= 20 ms at 96 wells; pipeline + outputs + store <= 200 ms at
 1536 wells.  CPU time (this process only) is the steadier figure on a shared machine.
@@ -123,10 +125,13 @@ def measure_size(size: int, robot, repeats: int) -> dict[str, float]:
             sizes.append(_db_bytes(path) - before)
 
         s_cpu, s_wall, _ = measure(save, repeats)
+        # What every reader (web review, runs show, export --run) pays: the run back.
+        saved = RunStore(Path(tmp) / "runs0.sqlite")
+        r_cpu, r_wall, _ = measure(lambda: saved.get_run(record.id), repeats)  # type: ignore
     commands = len(record.final.sequence.commands)  # type: ignore[union-attr]
     return {"commands": commands, "p_cpu": p_cpu, "p_wall": p_wall, "o_cpu": o_cpu,
             "o_wall": o_wall, "s_cpu": s_cpu, "s_wall": s_wall,
-            "row_bytes": statistics.median(sizes)}
+            "row_bytes": statistics.median(sizes), "r_cpu": r_cpu, "r_wall": r_wall}
 
 
 def _row(size: int, f: dict[str, float]) -> str:
@@ -134,11 +139,12 @@ def _row(size: int, f: dict[str, float]) -> str:
     wall = f["p_wall"] + f["o_wall"] + f["s_wall"]
     return (f"{size:>6} {f['commands']:>9.0f} {_pair(f['p_cpu'], f['p_wall'])} "
             f"{_pair(f['o_cpu'], f['o_wall'])} {_pair(f['s_cpu'], f['s_wall'])} "
-            f"{_pair(cpu, wall)} {f['row_bytes'] / 1024:>8.0f} kB")
+            f"{_pair(cpu, wall)} {f['row_bytes'] / 1024:>8.0f} kB "
+            f"{_pair(f.get('r_cpu', 0.0), f.get('r_wall', 0.0))}")
 
 
 _HEADER = (f"{'plate':>6} {'commands':>9} {'pipeline':>15} {'outputs':>15} {'store':>15} "
-           f"{'all in':>15} {'store row':>10}")
+           f"{'all in':>15} {'store row':>10} {'read back':>15}")
 
 
 def main() -> None:
