@@ -5,9 +5,11 @@ JSON for a 1536-well plate, growing with every command.  Stored as zlib-compress
 bytes it is ~40 times smaller (a plan repeats the same few command shapes), and
 compressing at level 1 costs less than writing the uncompressed text did.
 
-The packed copy is text (a marker, then base64 of the zlib stream), so the same TEXT
-column holds it on SQLite and PostgreSQL.  Rows written before compression hold the
-JSON itself; :func:`unpack` reads both, so an old store needs no migration.
+On PostgreSQL the packed copy is text (a marker, then base64 of the zlib stream), which
+its TEXT columns take; on SQLite, whose TEXT columns hold bytes as they are, it is the
+marker :data:`BINARY_MAGIC` and the zlib stream itself, a quarter smaller than base64
+(issue 15).  Rows written before compression hold the JSON itself; :func:`unpack` reads
+all three, so an old store needs no migration.
 
 Which columns are packed: ``attempts.record_json``, and since issue 15 ``runs.record_json``
 (the record without its attempts and without the layout, kept once in ``runs.layout_json``)
@@ -33,9 +35,17 @@ class CorruptRecordError(PlateflowError):
     """A stored compressed record cannot be read back."""
 
 
-def pack(text: str) -> str:
-    """The JSON ``text`` as a compressed, base64-encoded text value."""
-    return MAGIC + base64.b64encode(zlib.compress(text.encode("utf-8"), LEVEL)).decode("ascii")
+BINARY_MAGIC = b"PFZB"
+"""Marks a packed value stored as bytes (SQLite): the zlib stream follows directly."""
+
+
+def pack(text: str, *, binary: bool = False) -> str | bytes:
+    """The JSON ``text`` compressed: bytes where ``binary`` (a SQLite store), else a
+    base64-encoded text value (PostgreSQL's TEXT columns take no bytes)."""
+    data = zlib.compress(text.encode("utf-8"), LEVEL)
+    if binary:
+        return BINARY_MAGIC + data
+    return MAGIC + base64.b64encode(data).decode("ascii")
 
 
 def is_packed(value: str | bytes | memoryview | None) -> bool:
@@ -44,16 +54,20 @@ def is_packed(value: str | bytes | memoryview | None) -> bool:
         return False
     if isinstance(value, str):
         return value.startswith(MAGIC)
-    return bytes(value[:len(MAGIC)]) == MAGIC.encode("ascii")
+    head = bytes(value[:len(MAGIC)])
+    return head.startswith(BINARY_MAGIC) or head == MAGIC.encode("ascii")
 
 
 def unpack(value: str | bytes | memoryview) -> str:
     """The JSON text of a stored value: a packed copy, or text from an older row."""
-    if not isinstance(value, str):
-        value = bytes(value).decode("utf-8", errors="strict")
-    if not value.startswith(MAGIC):
-        return value
     try:
+        if not isinstance(value, str):
+            data = bytes(value)
+            if data.startswith(BINARY_MAGIC):
+                return zlib.decompress(data[len(BINARY_MAGIC):]).decode("utf-8")
+            value = data.decode("utf-8", errors="strict")
+        if not value.startswith(MAGIC):
+            return value
         return zlib.decompress(base64.b64decode(value[len(MAGIC):], validate=True)).decode("utf-8")
     except (zlib.error, binascii.Error, UnicodeDecodeError) as exc:
         raise CorruptRecordError(

@@ -129,10 +129,17 @@ def mark_interrupted_runs(db: Connection) -> list[str]:
         db.execute(
             "UPDATE runs SET finished_at = ?, outcome = ?, error = COALESCE(error, ?), "
             "record_json = ? WHERE id = ? AND finished_at IS NULL",
-            (stamp, INTERRUPTED, message, pack(text) if is_packed(row[0]) else text, run_id))
+            (stamp, INTERRUPTED, message, _like(row[0], text), run_id))
         db.execute("DELETE FROM run_owners WHERE run_id = ?", (run_id,))
         marked.append(run_id)
     return marked
+
+
+def _like(stored: str | bytes | memoryview, text: str) -> str | bytes:
+    """``text`` stored the way ``stored`` was: packed as bytes, packed as text, or plain."""
+    if not is_packed(stored):
+        return text
+    return pack(text, binary=not isinstance(stored, str))
 
 
 # --- web jobs -------------------------------------------------------------------------------

@@ -73,6 +73,9 @@ class RunStore:
         self.path: Path | None = self.target.path
         self.location = self.target.display
         self.dialect = self.target.dialect
+        # Packed records as bytes where the database keeps bytes in a TEXT column as they
+        # are (SQLite), as base64 text on PostgreSQL: see plateflow.store.compress.
+        self._binary = self.dialect == "sqlite"
         try:
             if self.path is not None:
                 self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -165,7 +168,8 @@ class RunStore:
             "protocol_name": record.protocol_name, "protocol_sha256": record.protocol_sha256,
             "protocol_text": record.protocol_text,
             # The layout once (packed), not also inside record_json: see get_run.
-            "layout_json": pack(record.layout.model_dump_json()), "platform": record.platform,
+            "layout_json": pack(record.layout.model_dump_json(), binary=self._binary),
+            "platform": record.platform,
             "parser": record.parser, "validator": record.validator, "mapping": record.mapping,
             "parser_provider": parser.get("provider"), "parser_model": parser.get("model"),
             "parser_snapshot": parser.get("snapshot"), "parser_endpoint": parser.get("endpoint"),
@@ -178,7 +182,8 @@ class RunStore:
             "verification": record.verification.value if record.verification else None,
             "input_tokens": usage.input_tokens, "output_tokens": usage.output_tokens,
             "cost_usd": record.cost_usd(),
-            "record_json": pack(record.model_dump_json(exclude={"attempts", "layout"})),
+            "record_json": pack(record.model_dump_json(exclude={"attempts", "layout"}),
+                                binary=self._binary),
         }
         columns = ", ".join(row)
         marks = ", ".join("?" for _ in row)
@@ -207,7 +212,8 @@ class RunStore:
                  attempt.latency.parse_s, attempt.latency.compile_s,
                  attempt.latency.simulate_s, attempt.latency.validate_s,
                  usage_in, usage_out, attempt.cost_usd,
-                 pack(attempt.model_dump_json())),  # compressed: it grows with the plan
+                 # compressed: it grows with the plan
+                 pack(attempt.model_dump_json(), binary=self._binary)),
             )
 
     def _resolve_id(self, db: Connection, run_id: str) -> str:

@@ -199,7 +199,8 @@ def test_the_stored_attempt_is_compressed_and_reads_back_the_same(record, tmp_pa
     with sqlite3.connect(store.path) as db:
         (raw,) = db.execute("SELECT record_json FROM attempts").fetchone()
     text = record.attempts[0].model_dump_json()
-    assert isinstance(raw, str) and raw.startswith("PFZ1:") and len(raw) * 10 < len(text)
+    # SQLite keeps the zlib stream as bytes (PostgreSQL gets base64 text: tests/store)
+    assert isinstance(raw, bytes) and raw.startswith(b"PFZB") and len(raw) * 10 < len(text)
     again = store.get_run(record.id)
     assert again.attempts[0].model_dump_json() == text
 
@@ -221,6 +222,8 @@ def test_a_row_written_before_compression_still_reads(record, tmp_path) -> None:
 @pytest.mark.parametrize("text", ["", "{}", '{"a": "µL ✓"}', "x" * 100_000])
 def test_pack_round_trips(text: str) -> None:
     assert unpack(pack(text)) == text
+    assert unpack(pack(text, binary=True)) == text
+    assert unpack(memoryview(pack(text, binary=True))) == text  # type: ignore[arg-type]
     assert unpack(text) == text
     assert unpack(text.encode("utf-8")) == text
 
@@ -228,6 +231,10 @@ def test_pack_round_trips(text: str) -> None:
 def test_a_damaged_packed_value_is_one_clear_error() -> None:
     with pytest.raises(CorruptRecordError, match="damaged"):
         unpack(pack("{}")[:-3] + "xyz")
+    with pytest.raises(CorruptRecordError, match="damaged"):
+        unpack(pack('{"a": 1}', binary=True)[:-3])  # type: ignore[arg-type]
+    with pytest.raises(CorruptRecordError, match="damaged"):
+        unpack(b"\xff\xfe not text")
 
 
 @pytest.mark.parametrize("path", sorted(

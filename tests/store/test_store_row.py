@@ -42,6 +42,9 @@ def test_the_run_row_is_packed_holds_the_layout_once_and_reads_back_the_same(sto
     save(store, record)
     record_json, layout_json, attempts = _columns(store, record.id)
     assert all(is_packed(v) for v in (record_json, layout_json, *attempts))
+    # bytes where the database keeps them (SQLite), base64 text on PostgreSQL
+    kinds = {type(v) for v in (record_json, layout_json, *attempts)}
+    assert kinds == ({bytes} if store.dialect == "sqlite" else {str})
     assert '"wells"' not in unpack(record_json)  # the layout is not kept a second time
     plain = len(record.model_dump_json()) + len(record.layout.model_dump_json())
     assert len(record_json) + len(layout_json) + sum(map(len, attempts)) * 5 < plain
@@ -81,16 +84,33 @@ def test_an_interrupted_packed_run_is_marked_and_still_reads(store_url):
     assert store.recover() == [record.id]
     record_json, _, _ = _columns(store, record.id)
     assert is_packed(record_json)
+    assert isinstance(record_json, bytes) == (store.dialect == "sqlite")  # as it was stored
     again = store.get_run(record.id)
     assert again.outcome == "interrupted" and again.finished_at is not None
     assert again.layout == record.layout and again.protocol_text == record.protocol_text
 
 
+@pytest.mark.parametrize("binary", [False, True])
 @pytest.mark.parametrize("body", ["{}", '{"id": "x"}', '{ "id": "x", "parser": "rules"}'])
-def test_the_layout_goes_back_into_any_packed_record(body):
+def test_the_layout_goes_back_into_any_packed_record(body, binary):
     layout = '{"plate": {"size": 96}}'
-    data = json.loads(run_record_json(pack(body), pack(layout)))
+    data = json.loads(run_record_json(pack(body, binary=binary), pack(layout, binary=binary)))
     assert data == {"layout": json.loads(layout), **json.loads(body)}
+
+
+def test_an_old_run_row_marked_interrupted_stays_plain(store_url):
+    store = RunStore(store_url)
+    record = make_record("20260301-000004-oldkill", finished=False)
+    store.save_run(record)
+    with store._write() as db:  # as written before issue 15, and its process gone
+        db.execute("UPDATE runs SET record_json = ?, layout_json = ? WHERE id = ?",
+                   (record.model_dump_json(exclude={"attempts"}),
+                    record.layout.model_dump_json(), record.id))
+        db.execute("DELETE FROM run_owners WHERE run_id = ?", (record.id,))
+    assert store.recover() == [record.id]
+    record_json, _, _ = _columns(store, record.id)
+    assert not is_packed(record_json)
+    assert store.get_run(record.id).outcome == "interrupted"
 
 
 def test_a_packed_record_that_is_not_an_object_is_one_clear_error():
