@@ -24,6 +24,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from plateflow.loop.record import now_iso
+from plateflow.store.compress import is_packed, pack, unpack
 
 if TYPE_CHECKING:
     from plateflow.store.backend import Connection
@@ -121,16 +122,24 @@ def mark_interrupted_runs(db: Connection) -> list[str]:
                          + lock, (run_id,)).fetchone()
         if row is None:
             continue  # finished (or marked by another process) since the first look
-        record = json.loads(row[0])
+        record = json.loads(unpack(row[0]))
         record.update(finished_at=stamp, outcome=INTERRUPTED)
         record["error"] = record.get("error") or message
+        text = json.dumps(record)
         db.execute(
             "UPDATE runs SET finished_at = ?, outcome = ?, error = COALESCE(error, ?), "
             "record_json = ? WHERE id = ? AND finished_at IS NULL",
-            (stamp, INTERRUPTED, message, json.dumps(record), run_id))
+            (stamp, INTERRUPTED, message, _like(row[0], text), run_id))
         db.execute("DELETE FROM run_owners WHERE run_id = ?", (run_id,))
         marked.append(run_id)
     return marked
+
+
+def _like(stored: str | bytes | memoryview, text: str) -> str | bytes:
+    """``text`` stored the way ``stored`` was: packed as bytes, packed as text, or plain."""
+    if not is_packed(stored):
+        return text
+    return pack(text, binary=not isinstance(stored, str))
 
 
 # --- web jobs -------------------------------------------------------------------------------
