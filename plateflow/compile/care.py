@@ -109,6 +109,7 @@ def load_points(protocol: StructuredProtocol, care: dict[str, str]) -> dict[int,
     steps = protocol.instrument
     points: dict[int, list[int]] = {}
     seen: set[str] = set()
+    windows = _developments(protocol) if care else []
     for index, step in enumerate(steps):
         if not isinstance(step, DispenseStep) or step.from_layout:
             continue
@@ -116,13 +117,43 @@ def load_points(protocol: StructuredProtocol, care: dict[str, str]) -> dict[int,
         if key not in care or key in seen:
             continue
         seen.add(key)
-        at = index
-        while at > 0 and steps[at - 1].op in _EMPTYING:
-            at -= 1
-        if at < index and at > 0 and steps[at - 1].op == "incubate":
-            at -= 1
+        at = _point_before(steps, index)
+        # never inside a timed development (a stop solution loaded while TMB develops):
+        # the substrate would develop as long as the user takes; load it before the substrate
+        for substrate, end in windows:
+            if substrate < at <= end:
+                at = _point_before(steps, substrate)
         points.setdefault(at, []).append(index)
     return points
+
+
+def _point_before(steps: list, index: int) -> int:
+    """Where a load for step ``index`` goes: back over the emptyings just before it, and over
+    the incubation before those."""
+    at = index
+    while at > 0 and steps[at - 1].op in _EMPTYING:
+        at -= 1
+    if at < index and at > 0 and steps[at - 1].op == "incubate":
+        at -= 1
+    return at
+
+
+def _developments(protocol: StructuredProtocol) -> list[tuple[int, int]]:
+    """(substrate dispense, the stop or read that ends it) of each timed development."""
+    from plateflow.assays import reagent_role  # the role tables load only for a cared reagent
+
+    steps = protocol.instrument
+    out = []
+    for i, step in enumerate(steps):
+        if not isinstance(step, DispenseStep) or reagent_role(step.reagent or "") != "substrate":
+            continue
+        end = next((j for j in range(i + 1, len(steps))
+                    if steps[j].op not in ("incubate", "shake")), None)
+        if end is not None and (steps[end].op == "read" or (
+                isinstance(steps[end], DispenseStep)
+                and reagent_role(steps[end].reagent or "") == "stop")):
+            out.append((i, end))
+    return out
 
 
 def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = None) -> None:
@@ -175,15 +206,9 @@ def cover_in_the_dark(ctx: CompileContext) -> bool:
 
 def _timed_development(ctx: CompileContext) -> str | None:
     """The substrate this incubation develops, when a stop or a read ends it, else None."""
-    from plateflow.assays import reagent_role  # the assay tables load only for a dark step
-
-    steps = ctx.protocol.instrument
-    before = next((s for s in reversed(steps[:ctx.step]) if s.op not in ("incubate", "shake")),
-                  None)
-    if not isinstance(before, DispenseStep) or reagent_role(before.reagent or "") != "substrate":
-        return None
-    after = next((s for s in steps[ctx.step + 1:] if s.op not in ("incubate", "shake")), None)
-    if after is None or not (after.op == "read" or (
-            isinstance(after, DispenseStep) and reagent_role(after.reagent or "") == "stop")):
-        return None
-    return before.reagent
+    for substrate, end in _developments(ctx.protocol):
+        if substrate < ctx.step < end:
+            reagent = ctx.protocol.instrument[substrate]
+            assert isinstance(reagent, DispenseStep)
+            return reagent.reagent
+    return None

@@ -19,6 +19,7 @@ from plateflow.export.actions import PLATE, Lowered, ReadSpec
 from plateflow.export.handling import DEFAULT_KIND, EMPTYING, EMPTYING_CELLS, handling_table
 from plateflow.export.lowering_modules import OFFDECK, ModuleLowering
 from plateflow.export.plan import Plan, head_selections
+from plateflow.export.resources import Resource, ResourceStops, place_stops
 from plateflow.export.tips import TipCursor, plan_racks
 from plateflow.export.trips import merge_trips
 from plateflow.model import commands as cmd
@@ -51,12 +52,15 @@ def describe_step(index: int, step: InstrumentStep) -> str:
     return " ".join(parts)
 
 
-class _Lowering(ModuleLowering):
+class _Lowering(ModuleLowering, ResourceStops):
     """State of the walk: plate place, tips, fill levels of every labware well used."""
 
-    def __init__(self, plan: Plan) -> None:
+    def __init__(self, plan: Plan, forced: dict[int, list[Resource]] | None = None) -> None:
         self.plan = plan
         self.backend = plan.backend
+        self.forced = forced or {}
+        self.events: list[tuple[int, Resource]] = []
+        self.index = 0
         self.out = Lowered()
         self.sequence = plan.sequence
         selections = head_selections(plan.sequence)
@@ -77,6 +81,7 @@ class _Lowering(ModuleLowering):
         self.spots: dict[tuple[int, ...], tuple[int, tuple[str, ...]]] = {}
         """Compiler tip indices -> (rack, spots) they were picked up from (for parking)."""
         self.cursors = self._plan_tips()
+        self.liquid_at: dict[tuple[str, str], str] = {}
         self._fill_sources()
         module = self._module(self.plate_at)
         if module is not None:  # the plate's home is a module (the heater-shaker): load it
@@ -128,6 +133,7 @@ class _Lowering(ModuleLowering):
             self.capacity[(labware, well)] = capacity
             self.levels[(labware, well)] = min(load.drawn_ul + placement.dead_volume_ul,
                                                capacity)
+            self.liquid_at[(labware, well)] = self.sequence.reservoirs.get(load.position, "")
             self.out.labware_used.add(labware)
         waste, well = self.backend.waste_location()
         placement = self.backend.labware[waste]
@@ -149,11 +155,14 @@ class _Lowering(ModuleLowering):
 
     def pause(self, command: cmd.BaseModel, message: str) -> None:
         """A pause; consecutive pauses merge into one, so the user is asked once."""
-        last = self.out.actions[-1] if self.out.actions else None
+        at = len(self.out.actions) - 1  # a refill or rack swap the pause asked for stays after it
+        while at >= 0 and isinstance(self.out.actions[at], act.RefillSource | act.ResetTips):
+            at -= 1
+        last = self.out.actions[at] if at >= 0 else None
         if isinstance(last, act.Pause):
             merged = act.Pause(step=last.step, rule=last.rule,
                                message=act.join_requests(last.message, message))
-            self.out.actions[-1] = merged
+            self.out.actions[at] = merged
             self.out.pauses[-1] = merged.message
             return
         self.emit(act.Pause(step=command.step, rule=command.rule, message=message))
@@ -208,13 +217,9 @@ class _Lowering(ModuleLowering):
         need = volume * channels
         level = self.levels.get(key, 0.0)
         if level - need < placement.dead_volume_ul - EPSILON:
-            full = self.capacity.get(key, placement.well_capacity_ul or need)
-            liquid = self.sequence.reservoirs.get(position, "")
-            self.pause(command, f"Refill {placement.label or labware} {well} ({liquid}) to "
-                       f"{full / 1000:g} mL.")
-            self.emit(act.RefillSource(step=command.step, rule=command.rule, labware=labware,
-                                       well=well, volume_ul=full))
-            level = full
+            self.capacity.setdefault(key, placement.well_capacity_ul or need)
+            self.liquid_at.setdefault(key, self.sequence.reservoirs.get(position, ""))
+            level = self._refill(command, key)
         self.levels[key] = level - need
         self.out.labware_used.add(labware)
         return labware, (well,) * channels
@@ -224,10 +229,7 @@ class _Lowering(ModuleLowering):
         key = (labware, well)
         level = self.levels[key] + volume * channels
         if level > self.capacity[key] + EPSILON:
-            label = self.backend.labware[labware].label or labware
-            self.pause(command, f"Empty the {label}.")
-            self.emit(act.RefillSource(step=command.step, rule=command.rule, labware=labware,
-                                       well=well, volume_ul=0.0))
+            self._empty_waste(command, key)
             level = volume * channels
         self.levels[key] = level
         self.out.labware_used.add(labware)
@@ -254,6 +256,8 @@ class _Lowering(ModuleLowering):
     def _lower(self, index: int, c: cmd.BaseModel) -> None:  # noqa: C901 - one case per op
         channels = self.channels[index]
         step, rule = c.step, c.rule  # type: ignore[attr-defined]
+        self.index = index
+        self._forced_stops(index, c)
         if isinstance(c, cmd.Select4Channel | cmd.Select1Channel | cmd.SelectChannels):
             return  # the pipette follows from the channel count of each command
         if isinstance(c, cmd.Install):
@@ -266,12 +270,7 @@ class _Lowering(ModuleLowering):
             cursor = self.cursors[spec.name]
             nozzles = len(c.tips) if len(c.tips) < spec.channels else None
             if cursor.exhausted(nozzles):
-                places = ", ".join(self.backend.tip_locations[r] for r in cursor.racks)
-                self.pause(c, f"Replace the empty {spec.name} tip rack(s) in {places} with "
-                           "full ones.")
-                self.emit(act.ResetTips(step=step, rule=rule, pipette=spec.name))
-                cursor.swap()
-                self.spots.clear()  # parked tips went with the old racks
+                self._swap_racks(c, spec.name)
             rack, spots = cursor.take(nozzles)
             self.spots[tuple(c.tips)] = (rack, spots)
             self.emit(act.PickUpTips(step=step, rule=rule, pipette=spec.name, rack=rack,
@@ -385,8 +384,7 @@ class _Lowering(ModuleLowering):
 
 def lower(plan: Plan) -> tuple[Lowered, dict[tuple[str, str], float]]:
     """The plan's actions on the robot, and the initial fill of every source well."""
-    walk = _Lowering(plan)
-    levels = walk.initial_levels()
-    lowered = walk.run()
+    levels = _Lowering(plan).initial_levels()
+    walk, lowered = place_stops(plan, _Lowering)
     lowered.warnings[:0] = plan.warnings
     return lowered, levels

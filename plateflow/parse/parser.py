@@ -35,10 +35,15 @@ def refuse_unread_language(text: str) -> None:
     """InputError naming the language when the text is in one the rules do not read."""
     name, words = unread_language(text, read_markers())
     if name:
-        raise InputError(
-            f"the text reads as {name} ({', '.join(words)}): the offline parser reads English, "
-            "German, French and Spanish; translate the procedure into one of them, or parse it "
-            "with a model (--parser, see 'plateflow translate --help')")
+        refuse_unread_language_named(name, words)
+
+
+def refuse_unread_language_named(name: str, words: list[str]) -> None:
+    """The one line that refuses a text in language ``name`` (``words``: what showed it)."""
+    raise InputError(
+        f"the text reads as {name} ({', '.join(words)}): the offline parser reads English, "
+        "German, French and Spanish; translate the procedure into one of them, or parse it "
+        "with a model (--parser, see 'plateflow translate --help')")
 
 
 def parse_protocol(text: str) -> StructuredProtocol:
@@ -86,6 +91,9 @@ def parse_protocol(text: str) -> StructuredProtocol:
     fill_read_wavelengths(drafts, text)
     instrument = [draft.step for draft in drafts]
     if not instrument and not ctx.manual:
+        name, words = unread_language(text, read_markers(), min_hits=3)
+        if name:  # a short text: too few words to refuse it up front, but nothing was read
+            refuse_unread_language_named(name, words)
         raise InputError(
             "no protocol steps found: the text has no instruction such as 'Add 100 µL of X to "
             "each well', 'Wash 3 times' or 'Incubate 1 h at 37 °C'")

@@ -19,7 +19,7 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
 _WORD = lazy_re(r"[^\W\d_]+")
-MIN_HITS = 8
+MIN_HITS = 5
 """Marker words needed before a text is called a language: a title or a name is not enough."""
 LEAD = 1.5
 """The unread language must outnumber English and every read language by this factor."""
@@ -33,13 +33,16 @@ def _unread() -> dict[str, tuple[str, frozenset[str]]]:
             for code, item in data.items()}
 
 
-def unread_language(text: str, read_markers: dict[str, frozenset[str]]) -> tuple[str, list[str]]:
-    """(language name, its words found) when the text is in a language not read, else ("", [])."""
+def unread_language(text: str, read_markers: dict[str, frozenset[str]],
+                    min_hits: int = MIN_HITS) -> tuple[str, list[str]]:
+    """(language name, its words found) when the text is in a language not read, else ("", []).
+
+    ``min_hits`` is lower where nothing else was read (a short text with no step at all)."""
     counts = Counter(_WORD.findall(text[:6000].lower()))
     read = max((sum(counts[w] for w in words) for words in read_markers.values()), default=0)
     for name, words in _unread().values():
         hits = sum(counts[w] for w in words)
-        if hits >= MIN_HITS and hits >= LEAD * max(read, 1):
+        if hits >= min_hits and hits >= LEAD * max(read, 1):
             found = sorted((w for w in words if counts[w]), key=lambda w: -counts[w])
             return name, found[:5]
     return "", []

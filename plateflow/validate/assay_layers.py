@@ -56,6 +56,12 @@ def step_layer(step: Any) -> str:
     return layer
 
 
+def _labelled_in_line(step: Any) -> bool:
+    """A dispense whose line names an enzyme label, whatever the liquid is called ("Antibody
+    Cocktail (capture antibody + HRP-conjugated detector antibody)")."""
+    return step.op == "dispense" and mentions_any(_line_text(step), layer_words()["enzyme"])
+
+
 def _biotin_only(step: Any) -> bool:
     """A detection reagent whose name or line says biotin: no enzyme of its own."""
     words = layer_words()
@@ -95,7 +101,7 @@ def check_substrate_enzyme(steps: Sequence[Any]) -> list[Finding]:
                                                      substrates):
             continue
         before = steps[:i]
-        if any(step_layer(s) in ("enzyme", "avidin") for s in before):
+        if any(step_layer(s) in ("enzyme", "avidin") or _labelled_in_line(s) for s in before):
             return []
         biotin = next((j for j, s in enumerate(before) if _biotin_only(s)), None)
         if biotin is not None:

@@ -39,7 +39,7 @@ from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
 from plateflow.validate.reader_conditions import check_reader_temperature
 from plateflow.validate.subject import Subject
-from plateflow.validate.time_limits import check_time_limits
+from plateflow.validate.time_limits import check_development_pauses, check_time_limits
 
 
 def simulation_findings(simulation: SimulationResult) -> list[Finding]:
@@ -145,6 +145,7 @@ class SymbolicValidator:
         findings += check_command_order(subject.sequence, platform, protocol)
         findings += check_limits(protocol, subject.sequence, platform)
         findings += check_time_limits(protocol, subject.sequence, platform)
+        findings += check_development_pauses(protocol, subject.sequence)
         findings += check_reader_temperature(subject.sequence, platform)
         findings += simulation_findings(subject.simulation)
         family = self.family(subject.text)

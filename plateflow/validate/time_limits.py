@@ -101,3 +101,48 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
                 fix="move the by-hand work before that step, or acknowledge that the "
                     "person continues at once"))
     return findings
+
+
+DEVELOPMENT_CHECK = "plan.pause_in_development"
+
+
+def check_development_pauses(protocol: StructuredProtocol | None,
+                             sequence: CommandSequence) -> list[Finding]:
+    """A pause for a person inside a timed development: from a substrate's first dispense to
+    the stop or read that ends its incubation, the substrate develops as long as the person
+    takes (a tip-rack swap, a refill, a lid by hand)."""
+    if protocol is None:
+        return []
+    from plateflow.assays import reagent_role  # the role tables load only when a plan is judged
+
+    steps = protocol.instrument
+    findings: list[Finding] = []
+    for i, step in enumerate(steps):
+        if not isinstance(step, DispenseStep) or reagent_role(step.reagent or "") != "substrate":
+            continue
+        end = next((j for j in range(i + 1, len(steps)) if steps[j].op not in
+                    ("incubate", "shake")), None)
+        if end is None or not (steps[end].op == "read" or (
+                isinstance(steps[end], DispenseStep)
+                and reagent_role(steps[end].reagent or "") == "stop")):
+            continue
+        commands = sequence.commands
+        first = next((k for k, c in enumerate(commands) if c.step == i and c.op == "DISPENSE"),
+                     None)
+        stop = next((k for k, c in enumerate(commands) if c.step == end
+                     and c.op in ("DISPENSE", "ANALYZER_START")), None)
+        if first is None or stop is None:
+            continue
+        pause = next((k for k in range(first + 1, stop) if commands[k].op == "PAUSE"), None)
+        if pause is None:
+            continue
+        message = getattr(commands[pause], "message", "") or "a pause"
+        findings.append(Finding(
+            criterion="execution_order", severity="warning", check=DEVELOPMENT_CHECK,
+            location=Location(step=commands[pause].step, command=pause),
+            message=f"command {pause + 1} pauses for a person ('{message[:80]}') while "
+                    f"{step.reagent} develops (step [{i + 1}] to step [{end + 1}]): it "
+                    "develops as long as the person takes",
+            fix="do the by-hand work before the substrate is added (load tips, refill, "
+                "cover) or after the stop"))
+    return findings

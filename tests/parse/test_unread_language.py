@@ -44,3 +44,16 @@ def test_an_unread_language_is_named(text, name):
 ])
 def test_read_languages_and_a_stray_foreign_word_are_not_refused(text):
     assert parse_protocol(text).instrument
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("1. Pipetteer 10 µL monster in de putjes.\n2. Incubeer 10 minuten bij kamertemperatuur.\n",
+     "Dutch"),
+    ("1. Pipetar 10 µL de amostra nos poços.\n2. Incubar 10 minutos em temperatura ambiente.\n",
+     "Portuguese"),
+    ("1. Pipettare 10 µL di campione nei pozzetti.\n2. Incubare 10 minuti a temperatura "
+     "ambiente, al buio.\n", "Italian"),
+])
+def test_a_short_text_that_reads_as_nothing_names_its_language(text, name):
+    with pytest.raises(InputError, match=f"reads as {name}"):
+        parse_protocol(text)

@@ -151,3 +151,38 @@ def test_fluorescence_light_that_no_reader_measures(read, severity):
 def test_the_good_sandwich_has_no_layer_finding():
     _, checks, _ = run(GOOD)
     assert not checks & {"assay.layer_order", "assay.substrate_enzyme", "assay.read_light"}
+
+
+@pytest.mark.parametrize("line", [
+    "Add 50 µL of Antibody Cocktail (capture antibody + HRP-conjugated detector antibody).",
+    "Add 50 µL of Mix B (contains the peroxidase label) to each well.",
+    "Add 50 µL of the detection mix, which carries horseradish peroxidase, to each well.",
+])
+def test_an_enzyme_named_in_the_line_is_an_enzyme_layer(line):
+    step = _add("Antibody Cocktail", line)
+    steps = _protocol(_add("samples"), step, {"op": "incubate", "duration_s": 3600},
+                      {"op": "wash", "repeats": 3, "volume_ul": 300},
+                      _add("TMB substrate")).instrument
+    assert check_substrate_enzyme(steps) == []
+
+
+def test_a_pause_inside_a_timed_development_is_named():
+    from verify_cases import sample_layout
+
+    from plateflow.compile import compile_protocol
+    from plateflow.model.commands import Pause
+    from plateflow.model.platform import load_platform
+    from plateflow.validate.time_limits import check_development_pauses
+
+    protocol = _protocol(_add("HRP conjugate"), {"op": "incubate", "duration_s": 1800},
+                         {"op": "wash", "repeats": 3, "volume_ul": 300}, _add("TMB substrate"),
+                         {"op": "incubate", "duration_s": 900},
+                         _add("stop solution"), {"op": "read", "wavelength_nm": 450})
+    sequence = compile_protocol(protocol, sample_layout(), load_platform("bioforge"))
+    assert check_development_pauses(protocol, sequence) == []
+    at = next(i for i, c in enumerate(sequence.commands) if c.step == 4)
+    pause = Pause(step=4, rule=sequence.commands[at].rule, message="Replace the tip racks.")
+    commands = [*sequence.commands[:at], pause, *sequence.commands[at:]]
+    found = check_development_pauses(protocol, sequence.model_copy(update={"commands": commands}))
+    assert [f.severity for f in found] == ["warning"]
+    assert "TMB substrate develops" in found[0].message

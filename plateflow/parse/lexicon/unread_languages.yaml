@@ -19,4 +19,4 @@ nl:
 pl:
   name: Polish
   markers: [dołek, dołków, dołkach, dodać, płytkę, płytki, płukać, razy, minut, każdego,
-            roztwór, temperaturze, pokojowej, inkubować, ciemności, w, na, z, do]
+            roztwór, temperaturze, pokojowej, inkubować, ciemności, w, na, z]

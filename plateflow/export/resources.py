@@ -1,0 +1,140 @@
+"""The user's resource stops (full tip racks, a refilled source, an emptied waste) placed
+where the wells can wait.
+
+A robot runs out of tips, of a reagent or of waste room at some command; a pause there is
+harmless during an incubation (the wells hold liquid, the step is timed from when the user
+continues) and harmful elsewhere: in the middle of a wash it leaves the emptied wells dry
+for as long as the user takes, inside a timed development (a substrate until its stop) it
+lets the colour develop as long.  So the lowering is walked once to see where each resource
+runs out; every such stop outside an incubation moves back to the start of the incubation
+before it (the racks replaced, the source topped up, the waste emptied early), and the walk
+is done again with those stops forced, until nothing moves.  A stretch that needs more
+than a full resource keeps its stop where it falls: nothing better exists.
+"""
+
+from __future__ import annotations
+
+from plateflow.export import actions as act
+from plateflow.model import commands as cmd
+
+EPSILON = 1e-6
+MAX_PASSES = 4
+
+Resource = tuple[str, object]
+"""("tips", pipette name) | ("source", (labware, well)) | ("waste", (labware, well))."""
+
+
+class ResourceStops:
+    """Resource pauses of :class:`plateflow.export.lowering._Lowering` (a mixin)."""
+
+    forced: dict[int, list[Resource]]
+    events: list[tuple[int, Resource]]
+
+    def _forced_stops(self, index: int, c: cmd.BaseModel) -> None:
+        """The resource stops moved to command ``index`` (an incubation's start)."""
+        for kind, key in self.forced.get(index, ()):
+            if kind == "tips":
+                self._swap_racks(c, str(key), early=True)
+            elif kind == "source":
+                self._refill(c, key, early=True)  # type: ignore[arg-type]
+            else:
+                self._empty_waste(c, key, early=True)  # type: ignore[arg-type]
+
+    def _swap_racks(self, c: cmd.BaseModel, name: str, early: bool = False) -> None:
+        cursor = self.cursors[name]  # type: ignore[attr-defined]
+        places = ", ".join(self.backend.tip_locations[r] for r in cursor.racks)  # type: ignore[attr-defined]
+        self.pause(c, f"Replace the {'' if early else 'empty '}{name} tip rack(s) in {places} "  # type: ignore[attr-defined]
+                   f"with full ones{_EARLY if early else '.'}")
+        self.emit(act.ResetTips(step=c.step, rule=c.rule, pipette=name))  # type: ignore[attr-defined]
+        cursor.swap()
+        self.spots.clear()  # type: ignore[attr-defined]  # parked tips went with the old racks
+        self._note(c, ("tips", name), early)
+
+    def _refill(self, c: cmd.BaseModel, key: tuple[str, str], early: bool = False) -> float:
+        labware, well = key
+        placement = self.backend.labware[labware]  # type: ignore[attr-defined]
+        full = self.capacity.get(key, placement.well_capacity_ul or 0.0)  # type: ignore[attr-defined]
+        liquid = self.liquid_at.get(key, "")  # type: ignore[attr-defined]
+        self.pause(c, f"Refill {placement.label or labware} {well} ({liquid}) to "  # type: ignore[attr-defined]
+                   f"{full / 1000:g} mL{_EARLY if early else '.'}")
+        self.emit(act.RefillSource(step=c.step, rule=c.rule, labware=labware, well=well,  # type: ignore[attr-defined]
+                                   volume_ul=full))
+        self.levels[key] = full  # type: ignore[attr-defined]
+        self._note(c, ("source", key), early)
+        return full
+
+    def _empty_waste(self, c: cmd.BaseModel, key: tuple[str, str], early: bool = False) -> None:
+        labware, well = key
+        label = self.backend.labware[labware].label or labware  # type: ignore[attr-defined]
+        self.pause(c, f"Empty the {label}{_EARLY if early else '.'}")  # type: ignore[attr-defined]
+        self.emit(act.RefillSource(step=c.step, rule=c.rule, labware=labware, well=well,  # type: ignore[attr-defined]
+                                   volume_ul=0.0))
+        self.levels[key] = 0.0  # type: ignore[attr-defined]
+        self._note(c, ("waste", key), early)
+
+    def _note(self, c: cmd.BaseModel, resource: Resource, early: bool) -> None:
+        if not early:
+            self.events.append((self.index, resource))  # type: ignore[attr-defined]
+
+
+_EARLY = " now, ahead of the wash or timed development that follows."
+
+
+def safe_points(plan) -> list[int]:  # noqa: ANN001 - a Plan (no import circle)
+    """Command indices where a resource stop may stand: the first command of every
+    incubation step (the wells hold liquid and the wait is timed from the user's return),
+    but not of an incubation inside a timed development."""
+    from plateflow.compile.care import _developments
+
+    steps = plan.protocol.instrument
+    developing = {s for sub, end in _developments(plan.protocol) for s in range(sub, end + 1)}
+    points, seen = [], set()
+    for index, command in enumerate(plan.sequence.commands):
+        step = command.step
+        if step is None or step in seen or step >= len(steps):
+            continue
+        seen.add(step)
+        if steps[step].op == "incubate" and step not in developing:
+            points.append(index)
+    return points
+
+
+def place_stops(plan, walk_class):  # noqa: ANN001, ANN201 - Plan, the lowering class
+    """Walk the plan with resource stops moved to the incubation before each, until stable.
+
+    A moved stop that does not spare its stretch (the stretch needs more than a full
+    resource, so the stop comes again) is taken back: it would only add a pause."""
+    commands = plan.sequence.commands
+    points = safe_points(plan)
+    inside = set()
+    for point in points:  # the commands of each such incubation: a stop there is safe
+        step = commands[point].step
+        inside.update(i for i, c in enumerate(commands) if c.step == step)
+    forced: dict[int, list[Resource]] = {}
+    rejected: set[tuple[int, Resource]] = set()
+    walk = walk_class(plan, forced)
+    lowered = walk.run()
+    for _ in range(MAX_PASSES):
+        changed = False
+        for point, resources in forced.items():
+            following = next((p for p in points if p > point), len(commands))
+            for resource in list(resources):
+                if any(point < i < following and r == resource and i not in inside
+                       for i, r in walk.events):
+                    resources.remove(resource)
+                    rejected.add((point, resource))
+                    changed = True
+        for index, resource in walk.events:
+            if index in inside:
+                continue
+            before = [p for p in points if p < index]
+            if not before or (before[-1], resource) in rejected or \
+                    resource in forced.get(before[-1], []):
+                continue
+            forced.setdefault(before[-1], []).append(resource)
+            changed = True
+        if not changed:
+            break
+        walk = walk_class(plan, forced)
+        lowered = walk.run()
+    return walk, lowered
