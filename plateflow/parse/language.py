@@ -86,12 +86,19 @@ _ENGLISH = frozenset({"the", "and", "to", "of", "each", "well", "wells", "with",
                       "at", "plate", "minutes", "incubate", "wash"})
 
 
-def text_language(text: str) -> str:
-    """``"de"``, ``"fr"``, ``"es"`` when the text is mostly in that language, else ``"en"``."""
+def head_counts(text: str) -> Counter[str]:
+    """Lower-case word counts of the text's first 6000 characters (the language's evidence)."""
     head = text[:6000]
     # lower-case first (one call, not one per word); "İ" lower-cases to two characters
-    counts = Counter(_WORD.findall(head.lower()) if "İ" not in head else
-                     (w.lower() for w in _WORD.findall(head)))
+    return Counter(_WORD.findall(head.lower()) if "İ" not in head else
+                   (w.lower() for w in _WORD.findall(head)))
+
+
+def text_language(text: str, counts: Counter[str] | None = None) -> str:
+    """``"de"``, ``"fr"``, ``"es"`` when the text is mostly in that language, else ``"en"``.
+
+    ``counts`` are :func:`head_counts` of ``text`` when the caller has them already."""
+    counts = head_counts(text) if counts is None else counts
     english = sum(counts[w] for w in _ENGLISH)
     best, score = "en", english
     for lang, table in _tables().items():

@@ -10,12 +10,14 @@ invents a value: what it cannot read becomes a warning.
 
 from __future__ import annotations
 
+from collections import Counter
+
 from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.context import ParseContext
-from plateflow.parse.language import read_markers, text_language, to_english
+from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
@@ -31,9 +33,9 @@ MAX_TEXT_CHARS = 1_000_000
 """Texts above this are refused: a protocol is a few kB (the CLI refuses 1 MB files too)."""
 
 
-def refuse_unread_language(text: str) -> None:
+def refuse_unread_language(text: str, counts: Counter[str] | None = None) -> None:
     """InputError naming the language when the text is in one the rules do not read."""
-    name, words = unread_language(text, read_markers())
+    name, words = unread_language(text, read_markers(), counts=counts)
     if name:
         refuse_unread_language_named(name, words)
 
@@ -64,14 +66,15 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "(pass the protocol section only)")
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
-    refuse_unread_language(text)
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
+    counts = head_counts(text)  # one count of the words serves both language tests
+    refuse_unread_language(text, counts)
     segmented = segment(text)
     vocab = vocabulary(text)
     ctx = ParseContext(grid=plate_grid(text), words=vocab)
     cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
-    lang = text_language(text)
+    lang = text_language(text, counts)
 
     def clean(raw: str) -> str:
         text = cleaned.get(raw)
@@ -91,7 +94,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     fill_read_wavelengths(drafts, text)
     instrument = [draft.step for draft in drafts]
     if not instrument and not ctx.manual:
-        name, words = unread_language(text, read_markers(), min_hits=3)
+        name, words = unread_language(text, read_markers(), min_hits=3, counts=counts)
         if name:  # a short text: too few words to refuse it up front, but nothing was read
             refuse_unread_language_named(name, words)
         raise InputError(

@@ -34,11 +34,13 @@ def _unread() -> dict[str, tuple[str, frozenset[str]]]:
 
 
 def unread_language(text: str, read_markers: dict[str, frozenset[str]],
-                    min_hits: int = MIN_HITS) -> tuple[str, list[str]]:
+                    min_hits: int = MIN_HITS,
+                    counts: Counter[str] | None = None) -> tuple[str, list[str]]:
     """(language name, its words found) when the text is in a language not read, else ("", []).
 
     ``min_hits`` is lower where nothing else was read (a short text with no step at all)."""
-    counts = Counter(_WORD.findall(text[:6000].lower()))
+    if counts is None:  # the parser passes the counts its language test made
+        counts = Counter(_WORD.findall(text[:6000].lower()))
     read = max((sum(counts[w] for w in words) for words in read_markers.values()), default=0)
     for name, words in _unread().values():
         hits = sum(counts[w] for w in words)
