@@ -33,6 +33,7 @@ from plateflow.analysis.qc import (
     replicate_stats,
     spread_flags,
 )
+from plateflow.analysis.sample_results import sample_result, well_values
 from plateflow.errors import InputError, LayoutError
 from plateflow.model.analysis import (
     AnalysisResult,
@@ -43,8 +44,6 @@ from plateflow.model.analysis import (
     Flag,
     ModelChoice,
     PlateReads,
-    SampleResult,
-    WellValue,
 )
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 
@@ -54,6 +53,9 @@ DEFAULT_MODEL: dict[str, str] = {"elisa": "4pl", "bradford": "linear", "bca": "l
 
 MIN_R_SQUARED = 0.99
 """Below this R² the result carries a warning (the fit is still reported)."""
+
+MIN_USABLE_R_SQUARED = 0.5
+"""Below this R² the calibrants explain less than half of their spread: no result at all."""
 
 MAX_SHAPE_RSE = 0.5
 """A logistic shape parameter (b, c, g) with a larger relative standard error is unreliable."""
@@ -102,11 +104,23 @@ def analyze(
         warnings += _monotonic_warnings(calibrants)
     xs = [c.concentration for c in calibrants]
     ys = [c.mean_corrected for c in calibrants]
-    if choice == "auto":
-        fit, candidates = choose_model(list(MODELS), xs, ys)
-    else:
-        fit, candidates = fit_model(choice, xs, ys), {}
+    hint = (" For a kinetic read whose calibrants are product standards (a signal that does "
+            "not change over time), calibrate on their endpoint signal: --calibrate endpoint."
+            if reads.kinetic is not None else " Check the layout's concentrations and wells.")
+    try:
+        if choice == "auto":
+            fit, candidates = choose_model(list(MODELS), xs, ys)
+        else:
+            fit, candidates = fit_model(choice, xs, ys), {}
+    except InputError as exc:
+        if reads.kinetic is None:
+            raise
+        raise InputError(f"{exc}.{hint}") from None
     curve = _curve(fit, xs, candidates)
+    if curve.r_squared < MIN_USABLE_R_SQUARED:
+        raise InputError(
+            f"the calibrants do not form a curve: the {fit.model.name} fit has R² "
+            f"{curve.r_squared:.4f}, and concentrations read from it would mean nothing.{hint}")
     if curve.r_squared < MIN_R_SQUARED:
         warnings.append(
             f"the {fit.model.name} fit has R² {curve.r_squared:.4f}, below {MIN_R_SQUARED}: "
@@ -123,7 +137,7 @@ def analyze(
     groups = sample_groups(layout)
     factors = _dilution_factors(dilutions or {}, groups)
     samples = [
-        _sample_result(name, wells, reads, blank, fit, curve, factors.get(name, 1.0),
+        sample_result(name, wells, reads, blank, fit, curve, factors.get(name, 1.0),
                        cv_threshold)
         for name, wells in groups.items()
     ]
@@ -139,7 +153,7 @@ def analyze(
         fit=curve,
         calibrants=calibrants,
         samples=samples,
-        wells=_well_values(reads, layout, blank),
+        wells=well_values(reads, layout, blank),
         warnings=warnings,
         concentration_unit=concentration_unit,
         kinetic=reads.kinetic,
@@ -324,75 +338,3 @@ def _back_calculate(
         flags, notes = recovery_flags(level.recovery_percent, tolerance)
         level.flags += flags
         level.notes += notes
-
-
-# --- samples ----------------------------------------------------------------------------------
-
-
-def _sample_result(
-    name: str,
-    items: list[WellAssignment],
-    reads: PlateReads,
-    blank: BlankSummary | None,
-    fit: Fit,
-    curve: CurveFit,
-    dilution: float,
-    cv_threshold: float,
-) -> SampleResult:
-    raw = [reads.values[i.well] for i in items]
-    stats = replicate_stats(raw)
-    flags, notes = spread_flags(stats, cv_threshold)
-    signal = correct(stats.mean, blank)
-    result = SampleResult(
-        sample=name, role=items[0].role, wells=[i.well for i in items], raw=raw,
-        mean_raw=stats.mean, sd=stats.sd, cv_percent=stats.cv_percent, mean_corrected=signal,
-        dilution=dilution, flags=flags, notes=notes,
-    )
-    low, high = curve.calibrated_range
-    y_low, y_high = curve.response_range
-    position = (signal - y_low) / (y_high - y_low)  # 0 at the lowest, 1 at the highest calibrant
-    if position < 0:
-        result.flags.append(Flag.BELOW_RANGE)
-        result.bound = f"< {low * dilution:.6g}"
-        result.notes.append(
-            f"signal {signal:.4f} is below the curve's value at the lowest calibrant "
-            f"({low:g}): not extrapolated"
-        )
-    elif position > 1:
-        result.flags.append(Flag.ABOVE_RANGE)
-        result.bound = f"> {high * dilution:.6g}"
-        result.notes.append(
-            f"signal {signal:.4f} is beyond the curve's value at the highest calibrant "
-            f"({high:g}): dilute the sample further, not extrapolated"
-        )
-    else:
-        in_well = finite_or_none(float(fit.invert(signal)))
-        result.concentration_in_well = in_well
-        result.concentration = in_well * dilution if in_well is not None else None
-    return result
-
-
-def _well_values(
-    reads: PlateReads, layout: PlateLayout, blank: BlankSummary | None
-) -> list[WellValue]:
-    order = {name: i for i, name in enumerate(reads.plate.wells())}
-    values = []
-    for well in sorted(reads.values, key=order.__getitem__):
-        item = layout.get(well)
-        role = item.role if item is not None else WellRole.EMPTY
-        raw = reads.values[well]
-        used = role is not WellRole.EMPTY
-        values.append(WellValue(
-            well=well, role=role, group=_group_name(item) if item else "", raw=raw,
-            corrected=correct(raw, blank) if used else None,
-        ))
-    return values
-
-
-def _group_name(item: WellAssignment) -> str:
-    if item.role is WellRole.CALIBRANT:
-        return f"calibrant {item.concentration:g}" if item.concentration is not None else \
-            "calibrant"
-    if item.role in (WellRole.SAMPLE, WellRole.CONTROL):
-        return item.sample or item.well
-    return item.role.value

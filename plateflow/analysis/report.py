@@ -60,7 +60,10 @@ def markdown_report(result: AnalysisResult) -> str:
     kinetic = ""
     if result.kinetic is not None:
         low, high = (t / 60 for t in result.kinetic.window_s)
-        kinetic = (f" as a rate per minute (least-squares slope of {len(result.kinetic.times_s)}"
+        reads = len(result.kinetic.times_s)
+        kinetic = (f"; calibrants on their mean signal, samples as a rate per minute (slope of "
+                   f"{reads} reads over {low:g}–{high:g} min)" if result.sample_unit else
+                   f" as a rate per minute (least-squares slope of {reads}"
                    f" reads over {low:g}–{high:g} min)")
     lines.append(
         f"Assay {result.assay}; signal {signal + ' nm' if signal else '(unlabelled)'}{kinetic}; "
@@ -90,6 +93,8 @@ def markdown_report(result: AnalysisResult) -> str:
         ] for c in result.calibrants],
     )
     lines += ["", "### Samples", ""]
+    if result.sample_unit:
+        unit = f" ({result.sample_unit})"
     lines += _table(
         ["sample", "wells", "mean raw", "SD", "CV %", "mean corrected",
          f"in well{unit}", "dilution", f"concentration{unit}", "flags"],

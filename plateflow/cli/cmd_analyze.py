@@ -96,6 +96,12 @@ def analyze(
         help="Kinetic reads: minutes from the first read over which each well's rate is "
         "fitted (default: all reads), e.g. 0-10.",
     )] = None,
+    calibrate: Annotated[str, typer.Option(
+        "--calibrate", metavar="rate|endpoint",
+        help="Kinetic reads: fit the calibrants on their rate (default) or, for product "
+        "standards that do not change over time, on their mean signal (endpoint); samples "
+        "are then rates, reported as concentration per minute.",
+    )] = "rate",
     interval: Annotated[float | None, typer.Option(
         "--interval", metavar="SECONDS",
         help="Kinetic reads numbered without times (Read 1, Read 2 ...): seconds between reads.",
@@ -153,10 +159,19 @@ def analyze(
     if plate_reads.kinetic is not None and not plate_layout.wells_with_role(WellRole.CALIBRANT):
         _rates_only(plate_reads, plate_layout, factors, cv_threshold, no_blank, out, run, store)
         return
-    result = run_analysis(
-        plate_reads, plate_layout, assay=assay, model=model, dilutions=factors,
-        cv_threshold=cv_threshold, blank_correction=not no_blank, concentration_unit=unit,
-    )
+    if calibrate not in ("rate", "endpoint"):
+        raise InputError(f"--calibrate '{calibrate}': use rate or endpoint")
+    if calibrate == "endpoint":
+        from plateflow.analysis.kinetic_calibration import analyze_endpoint_calibrated
+
+        result = analyze_endpoint_calibrated(
+            plate_reads, plate_layout, dilutions=factors, cv_threshold=cv_threshold,
+            blank_correction=not no_blank, concentration_unit=unit, model=model)
+    else:
+        result = run_analysis(
+            plate_reads, plate_layout, assay=assay, model=model, dilutions=factors,
+            cv_threshold=cv_threshold, blank_correction=not no_blank, concentration_unit=unit,
+        )
     if run is not None:
         from plateflow.analysis.run_link import store_with_run
 

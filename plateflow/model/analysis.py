@@ -181,6 +181,9 @@ class AnalysisResult(BaseModel):
     kinetic: KineticReads | None = Field(
         default=None, description="Set when the signal is a kinetic read's rate per minute."
     )
+    sample_unit: str = Field(
+        default="", description="The samples' unit when it is not the calibrants' (a kinetic "
+        "read calibrated on product standards: concentration per minute); '' for the same.")
 
     def flagged(self) -> list[SampleResult]:
         """The samples that carry at least one flag."""

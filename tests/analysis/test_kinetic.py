@@ -221,3 +221,41 @@ def test_any_straight_course_gives_its_slope(rate, start, step, count, shape):
     reads = parse_reads_text(text)
     assert reads.kinetic is not None
     assert reads.values["E5"] == pytest.approx(rate, abs=1e-4 * 60 / step + 1e-9)
+
+
+def _product_standard_plate():
+    """pNP-like standards that do not change over time, samples whose signal rises."""
+    conc = {"A1": 0.0, "A2": 25.0, "A3": 50.0, "A4": 100.0, "A5": 200.0}
+    per_conc = 0.012
+    samples = {"B1": 0.004, "B2": 0.004, "B3": 0.02, "B4": 0.02}
+    text = "".join(grid_at({**{w: 0.05 + per_conc * c for w, c in conc.items()},
+                            **{w: course(r, t) for w, r in samples.items()},
+                            "C1": 0.05, "C2": 0.05}, f"Time 0:{t // 60:02d}:00")
+                   for t in TIMES)
+    items = [WellAssignment(well=w, role=WellRole.CALIBRANT, concentration=c)
+             for w, c in conc.items() if c > 0]
+    items += [WellAssignment(well="C1", role=WellRole.BLANK),
+              WellAssignment(well="C2", role=WellRole.BLANK)]
+    items += [WellAssignment(well=w, role=WellRole.SAMPLE, sample="low" if w in ("B1", "B2")
+                             else "high") for w in samples]
+    return parse_reads_text(text), PlateLayout(plate=PLATE, wells=items), per_conc
+
+
+def test_product_standards_give_no_rate_curve_and_say_how_to_calibrate():
+    reads, layout, _ = _product_standard_plate()
+    with pytest.raises(InputError, match="--calibrate endpoint"):
+        analyze(reads, layout, model="linear")
+
+
+def test_endpoint_calibration_turns_rates_into_activity():
+    from plateflow.analysis.kinetic_calibration import analyze_endpoint_calibrated
+
+    reads, layout, per_conc = _product_standard_plate()
+    result = analyze_endpoint_calibrated(reads, layout, concentration_unit="uM")
+    by_name = {s.sample: s for s in result.samples}
+    assert by_name["low"].concentration == pytest.approx(0.004 / per_conc, rel=1e-6)
+    assert by_name["high"].concentration == pytest.approx(0.02 / per_conc, rel=1e-6)
+    assert result.sample_unit == "uM/min" and result.concentration_unit == "uM"
+    assert result.fit.r_squared == pytest.approx(1.0)
+    with pytest.raises(InputError, match="no single slope"):
+        analyze_endpoint_calibrated(reads, layout, model="4pl")
