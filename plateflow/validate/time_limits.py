@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import re
 
+from plateflow.compile import rules
 from plateflow.model.commands import CommandSequence
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import DispenseStep, ReadStep, StructuredProtocol
@@ -104,6 +105,8 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
 
 
 DEVELOPMENT_CHECK = "plan.pause_in_development"
+INCUBATE_RULE = rules.INCUBATE
+"""The rule of an incubation the user carries out at a pause (a CO2 incubator)."""
 
 
 def check_development_pauses(protocol: StructuredProtocol | None,
@@ -133,7 +136,11 @@ def check_development_pauses(protocol: StructuredProtocol | None,
                      and c.op in ("DISPENSE", "ANALYZER_START")), None)
         if first is None or stop is None:
             continue
-        pause = next((k for k in range(first + 1, stop) if commands[k].op == "PAUSE"), None)
+        # a pause that is the incubation itself (the user takes the plate to the CO2
+        # incubator for the stated time) is timed by the user: it stretches nothing
+        pause = next((k for k in range(first + 1, stop) if commands[k].op == "PAUSE"
+                      and not (commands[k].rule == INCUBATE_RULE
+                               and steps[commands[k].step].op == "incubate")), None)
         if pause is None:
             continue
         message = getattr(commands[pause], "message", "") or "a pause"

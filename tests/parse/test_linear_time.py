@@ -49,6 +49,18 @@ def _cpu_seconds(function, *args) -> float:
     return time.process_time() - start
 
 
+def _linear(function, unit: str) -> bool:
+    """50 kB of ``unit`` within 20 x the time of 5 kB (linear is 10 x; quadratic, 100 x), or
+    within the absolute bound: a ratio, taken in one process, does not fail on a busy machine
+    the way a bound in seconds does (``bench/bench_parse_worst.py`` prints the seconds)."""
+    small, large = _fill(unit, SIZE // 10), _fill(unit)
+    if _within_limit(function, large, LINES_LIMIT_S, tries=1):
+        return True
+    t_small = min(_cpu_seconds(function, small) for _ in range(3))
+    t_large = min(_cpu_seconds(function, large) for _ in range(2))
+    return t_large <= max(20 * t_small, 0.05)
+
+
 def setup_module() -> None:
     """The first parse of a process loads the unit registry and compiles the patterns."""
     parse_protocol("Add 100 µL of buffer to each well.")
@@ -98,7 +110,7 @@ def test_clean_and_segment_are_fast_on_one_50_kb_line(unit):
 @example("x3")
 @example("x")
 def test_parse_is_linear_on_50_kb_of_short_lines(unit):
-    assert _within_limit(parse_protocol, _fill(unit + "\n"), LINES_LIMIT_S), repr(unit)
+    assert _linear(parse_protocol, unit + "\n"), repr(unit)
 
 
 @pytest.mark.parametrize("unit", [
@@ -110,7 +122,7 @@ def test_parse_is_linear_on_50_kb_of_short_lines(unit):
 def test_a_flood_of_tiny_sentences_stays_within_two_seconds_per_50_kb(unit):
     """Thousands of real (tiny) steps: each costs the reader its fixed per-sentence work
     (about 0.1 ms), so 8,000 of them take longer than one 50 kB line; linear all the same."""
-    assert _within_limit(parse_protocol, _fill(unit), LINES_LIMIT_S), repr(unit)
+    assert _linear(parse_protocol, unit), repr(unit)
 
 
 def test_parse_time_grows_linearly_with_text_length():

@@ -181,8 +181,28 @@ def test_a_pause_inside_a_timed_development_is_named():
     sequence = compile_protocol(protocol, sample_layout(), load_platform("bioforge"))
     assert check_development_pauses(protocol, sequence) == []
     at = next(i for i, c in enumerate(sequence.commands) if c.step == 4)
-    pause = Pause(step=4, rule=sequence.commands[at].rule, message="Replace the tip racks.")
+    pause = Pause(step=4, rule="3.1 tip install", message="Replace the tip racks.")
     commands = [*sequence.commands[:at], pause, *sequence.commands[at:]]
     found = check_development_pauses(protocol, sequence.model_copy(update={"commands": commands}))
     assert [f.severity for f in found] == ["warning"]
     assert "TMB substrate develops" in found[0].message
+
+
+def test_an_incubation_the_user_carries_out_is_no_stray_pause():
+    """The development itself in the CO2 incubator: the user times it, nothing stretches."""
+    from verify_cases import sample_layout
+
+    from plateflow.compile import compile_protocol, rules
+    from plateflow.model.commands import Pause
+    from plateflow.model.platform import load_platform
+    from plateflow.validate.time_limits import check_development_pauses
+
+    protocol = _protocol(_add("samples"), _add("resazurin substrate"),
+                         {"op": "incubate", "duration_s": 7200}, {"op": "read",
+                                                                   "wavelength_nm": 570})
+    sequence = compile_protocol(protocol, sample_layout(), load_platform("bioforge"))
+    at = next(i for i, c in enumerate(sequence.commands) if c.step == 2)
+    pause = Pause(step=2, rule=rules.INCUBATE, message="Move the plate into the incubator.")
+    commands = [*sequence.commands[:at], pause, *sequence.commands[at:]]
+    assert check_development_pauses(protocol, sequence.model_copy(
+        update={"commands": commands})) == []
