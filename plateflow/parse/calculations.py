@@ -14,6 +14,12 @@ _ARITHMETIC = lazy_re(
 "x5" is a dilution or a count, not arithmetic."""
 
 
+_DEFINITION = lazy_re(
+    r"=\s*(?:the\s+)?(?:slope|mean|average|median|ratio|difference|sum|rate|change|"
+    r"percentage|fraction|log|quotient|increase|decrease)\b", re.I)
+"""A quantity defined from the data ("Activity = slope of A405 vs time"): analysis, no step."""
+
+
 def is_calculation(text: str) -> bool:
     """True for a sentence that computes ("A = B × C", "… / 918 mg/mL = 0.0245 mL").
 
@@ -28,4 +34,5 @@ def is_calculation(text: str) -> bool:
         return False  # "wash x5 (more washes = less background)": a remark in brackets
     # "position 2 = blank", "S0 = 0 ng/mL" name things; a calculation computes
     # ("S0 = 0 ng/mL, S1 = 1 ng/mL" is a list of names; "A = B × C = D" is a chain)
-    return bool(re.search(r"=[^=,;]*=", masked) or _ARITHMETIC.search(text))
+    return bool(re.search(r"=[^=,;]*=", masked) or _ARITHMETIC.search(text)
+                or _DEFINITION.search(masked))
