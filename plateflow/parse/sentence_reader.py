@@ -100,6 +100,7 @@ from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     build_read,
 )
+from plateflow.parse.substitutions import substitution_pieces
 from plateflow.parse.tables import key_value_sentences
 from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.time_limit import time_limit_of_a_note
@@ -218,7 +219,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
                 ctx.warn(f"line {sentence.line}: conditional or optional remark not executed: "
                          f"'{_short(text)}'")
             return
-        listed = _colon_list(text) or fronted_washes(ctx, text)
+        listed = _colon_list(text) or fronted_washes(ctx, text) or substitution_pieces(text)
         if listed:
             # "Load 10 µL per well: water in the blank wells, standards in the standard wells"
             self.previous_text = ""  # a piece is no repeat of the sentence it came from
