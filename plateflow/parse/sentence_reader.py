@@ -113,6 +113,10 @@ from plateflow.parse.word_order import (
     verb_then_destination,
 )
 
+_PAST_START = lazy_re(r"^\s*(?:then\s+|and\s+)?(?:incubated|grown|cultured|kept|left|"
+                      r"allowed|maintained|stored|placed|returned)\b", re.I)
+"""A verbless past participle after a plate start in the same item: what the plate went through
+before the run, not a step of it."""
 _RESERVOIR_WORD = gated(r"\breservoir", ("reservoir",), re.I)
 _RESERVOIR_LINE = lazy_re(r"^\s*reservoir\s+(\d{1,2})\s*[:=–-]\s*(.+?)\s*$", re.I)
 """A line of the deck layout: "Reservoir 3: TMB substrate"."""
@@ -185,6 +189,12 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             return
         # "cells were seeded ... the day before": what the plate holds when the run starts
         self.start_clauses = note_plate_start(ctx, text, sentence.line)
+        if self.start_clauses:
+            self.start_block = sentence.block
+        elif getattr(self, "start_block", None) == sentence.block and _PAST_START.match(text):
+            # "... seeded the day before. Incubated overnight at 37 °C.": the plate's history
+            self._add_manual(text)
+            return
         if is_calculation(text):
             self._add_manual(text)  # a worked calculation: listed for the reader, no step
             return
