@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from plateflow.model.commands import Assumption, CommandSequence, command_label
+from plateflow.model.command_labels import command_label
+from plateflow.model.commands import Assumption, CommandSequence
 from plateflow.model.protocol import (
     DispenseStep,
     IncubateStep,

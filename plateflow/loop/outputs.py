@@ -19,7 +19,8 @@ from plateflow.fileio import write_atomic
 from plateflow.gcpause import gc_paused
 from plateflow.loop.outcome import record_outcome, releasable, warnings_of
 from plateflow.loop.record import AttemptRecord, RunRecord
-from plateflow.model.commands import CommandSequence, command_label
+from plateflow.model.command_labels import command_label
+from plateflow.model.commands import CommandSequence
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult

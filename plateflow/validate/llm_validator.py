@@ -17,7 +17,8 @@ from plateflow.agents.config import AgentConfig
 from plateflow.agents.parser_agent import schema_problem
 from plateflow.agents.prompting import compact_json, protocol_block, validator_system_prompt
 from plateflow.errors import ProviderError
-from plateflow.model.commands import CommandSequence, command_label
+from plateflow.model.command_labels import command_label
+from plateflow.model.commands import CommandSequence
 from plateflow.validate.findings import VALIDATOR_ERROR, Finding, ReviewReply, Verdict
 from plateflow.validate.subject import Subject
 

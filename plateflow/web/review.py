@@ -13,7 +13,8 @@ from typing import Any
 from pydantic import BaseModel
 
 from plateflow.compile import rule_table
-from plateflow.model.commands import CommandSequence, command_label
+from plateflow.model.command_labels import command_label
+from plateflow.model.commands import CommandSequence
 from plateflow.model.protocol import ManualStep, Span, StructuredProtocol
 from plateflow.model.quantities import Range, format_amount
 

@@ -14,6 +14,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from plateflow.loop import translate
+from plateflow.model.command_labels import command_label
 from plateflow.model.commands import (
     Aspirate,
     Dispense,
@@ -26,7 +27,6 @@ from plateflow.model.commands import (
     SlotRef,
     SolutionWaste,
     Trans,
-    command_label,
 )
 from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
 from plateflow.store import RunStore
