@@ -20,8 +20,8 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, Literal
 
 from plateflow.agents.config import AgentConfig
-from plateflow.agents.spec import ProviderSpec, parse_spec
 from plateflow.errors import InputError, ModelServerError, PlateflowError, ProviderError
+from plateflow.loop.members import build_members
 from plateflow.loop.outcome import record_outcome
 from plateflow.loop.overrides import UserValue
 from plateflow.loop.overrides import apply as apply_user_values
@@ -40,7 +40,6 @@ from plateflow.loop.support import (
     new_run_id,
     own_values,
     plateflow_version,
-    spec_of,
     usage_of,
 )
 from plateflow.model.commands import CommandSequence
@@ -55,7 +54,6 @@ from plateflow.validate.findings import (
     Verdict,
     render_feedback,
 )
-from plateflow.validate.pairing import check_pairing
 from plateflow.validate.subject import Subject, Validator
 from plateflow.validate.symbolic import SymbolicValidator
 
@@ -352,36 +350,8 @@ def translate(
     robot = load_platform(platform) if isinstance(platform, str) else platform
     plate = layout or default_layout()
 
-    if isinstance(parser, str):
-        parser_spec = parse_spec(parser)
-        member: Any
-        if mapping == "rules" and not parser_spec.is_llm:
-            # The offline parser: the provider and prompt modules stay unloaded.
-            from plateflow.agents.parser_agent import RulesParser
-
-            member = RulesParser()
-        else:
-            from plateflow.agents.factory import build_direct_mapper, build_parser
-
-            member = (build_direct_mapper(parser_spec, robot, config) if mapping == "direct"
-                      else build_parser(parser_spec, robot, config))
-    else:
-        member, parser_spec = parser, spec_of(parser) or ProviderSpec(kind="rules")
-        if mapping == "direct" and not hasattr(parser, "map"):
-            from plateflow.agents.direct_mapping import DirectMapper
-
-            if not isinstance(parser, DirectMapper):
-                raise InputError("mapping='direct' needs a direct mapper as the parser")
-    if isinstance(validator, str) or validator is None:
-        validator_spec = parse_spec(validator or "rules")
-        llm_validator = None  # rules: the symbolic validator alone
-        if validator_spec.is_llm:
-            from plateflow.agents.factory import build_llm_validator
-
-            llm_validator = build_llm_validator(validator_spec, config)
-    else:
-        llm_validator, validator_spec = validator, spec_of(validator)
-    note = check_pairing(parser_spec, validator_spec, allow=allow_self_validation)
+    member, parser_spec, llm_validator, validator_spec, note = build_members(
+        parser, validator, mapping, robot, config, allow_self_validation)
 
     parser_name = getattr(member, "name", str(parser_spec))
     validator_name = str(validator_spec) if validator_spec is not None else \
