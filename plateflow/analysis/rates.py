@@ -16,6 +16,7 @@ from pathlib import Path
 from plateflow.analysis.kinetic import linearity_warnings
 from plateflow.analysis.pipeline import check_match, sample_groups
 from plateflow.analysis.qc import blank_summary, correct, replicate_stats, spread_flags
+from plateflow.analysis.report import _num
 from plateflow.errors import InputError
 from plateflow.model.analysis import PlateReads, RateGroup, RatesResult
 from plateflow.model.layout import PlateLayout, WellRole
@@ -73,10 +74,6 @@ def analyze_rates(
         reference=reads.reference, cv_threshold_percent=cv_threshold, blank=blank,
         groups=groups, kinetic=reads.kinetic, warnings=warnings,
     )
-
-
-def _num(value: float | None, digits: int = 4) -> str:
-    return "" if value is None else f"{value:.{digits}g}"
 
 
 def rates_csv(result: RatesResult) -> str:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -172,16 +172,7 @@ def analyze(
             plate_reads, plate_layout, assay=assay, model=model, dilutions=factors,
             cv_threshold=cv_threshold, blank_correction=not no_blank, concentration_unit=unit,
         )
-    if run is not None:
-        from plateflow.analysis.run_link import store_with_run
-
-        store_with_run(run, result, store)
-    typer.echo(markdown_report(result), nl=False)
-    if out is not None:
-        paths = write_report(result, out)
-        typer.echo("\nwrote " + ", ".join(str(p) for p in paths.values()))
-    if run is not None:
-        typer.echo(f"stored the analysis with run {run}")
+    _deliver(result, markdown_report(result), write_report, out, run, store, "analysis")
 
 
 def _rates_only(
@@ -196,13 +187,19 @@ def _rates_only(
                          "a kinetic read without one reports rates only")
     result = analyze_rates(reads, layout, cv_threshold=cv_threshold,
                            blank_correction=not no_blank)
+    _deliver(result, rates_markdown(result), write_rates, out, run, store, "rates")
+
+
+def _deliver(result: Any, report: str, write: Any, out: Path | None, run: str | None,
+             store: str | None, what: str) -> None:
+    """Store the result with its run, print its report, write its files."""
     if run is not None:
         from plateflow.analysis.run_link import store_with_run
 
         store_with_run(run, result, store)
-    typer.echo(rates_markdown(result), nl=False)
+    typer.echo(report, nl=False)
     if out is not None:
-        paths = write_rates(result, out)
+        paths = write(result, out)
         typer.echo("\nwrote " + ", ".join(str(p) for p in paths.values()))
     if run is not None:
-        typer.echo(f"stored the rates with run {run}")
+        typer.echo(f"stored the {what} with run {run}")
