@@ -26,6 +26,7 @@ import yaml
 
 from plateflow.compile import rules
 from plateflow.compile.context import CompileContext
+from plateflow.compile.developments import developments
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.model.commands import Pause
 from plateflow.model.protocol import DispenseStep, StructuredProtocol
@@ -109,7 +110,7 @@ def load_points(protocol: StructuredProtocol, care: dict[str, str]) -> dict[int,
     steps = protocol.instrument
     points: dict[int, list[int]] = {}
     seen: set[str] = set()
-    windows = _developments(protocol) if care else []
+    windows = developments(protocol) if care else []
     for index, step in enumerate(steps):
         if not isinstance(step, DispenseStep) or step.from_layout:
             continue
@@ -136,24 +137,6 @@ def _point_before(steps: list, index: int) -> int:
     if at < index and at > 0 and steps[at - 1].op == "incubate":
         at -= 1
     return at
-
-
-def _developments(protocol: StructuredProtocol) -> list[tuple[int, int]]:
-    """(substrate dispense, the stop or read that ends it) of each timed development."""
-    from plateflow.assays import reagent_role  # the role tables load only for a cared reagent
-
-    steps = protocol.instrument
-    out = []
-    for i, step in enumerate(steps):
-        if not isinstance(step, DispenseStep) or reagent_role(step.reagent or "") != "substrate":
-            continue
-        end = next((j for j in range(i + 1, len(steps))
-                    if steps[j].op not in ("incubate", "shake")), None)
-        if end is not None and (steps[end].op == "read" or (
-                isinstance(steps[end], DispenseStep)
-                and reagent_role(steps[end].reagent or "") == "stop")):
-            out.append((i, end))
-    return out
 
 
 def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = None) -> None:
@@ -206,7 +189,7 @@ def cover_in_the_dark(ctx: CompileContext) -> bool:
 
 def _timed_development(ctx: CompileContext) -> str | None:
     """The substrate this incubation develops, when a stop or a read ends it, else None."""
-    for substrate, end in _developments(ctx.protocol):
+    for substrate, end in developments(ctx.protocol):
         if substrate < ctx.step < end:
             reagent = ctx.protocol.instrument[substrate]
             assert isinstance(reagent, DispenseStep)

@@ -14,6 +14,7 @@ than a full resource keeps its stop where it falls: nothing better exists.
 
 from __future__ import annotations
 
+from plateflow.compile.developments import developments
 from plateflow.export import actions as act
 from plateflow.model import commands as cmd
 
@@ -84,10 +85,8 @@ def safe_points(plan) -> list[int]:  # noqa: ANN001 - a Plan (no import circle)
     """Command indices where a resource stop may stand: the first command of every
     incubation step (the wells hold liquid and the wait is timed from the user's return),
     but not of an incubation inside a timed development."""
-    from plateflow.compile.care import _developments
-
     steps = plan.protocol.instrument
-    developing = {s for sub, end in _developments(plan.protocol) for s in range(sub, end + 1)}
+    developing = {s for sub, end in developments(plan.protocol) for s in range(sub, end + 1)}
     points, seen = [], set()
     for index, command in enumerate(plan.sequence.commands):
         step = command.step

@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 
 from plateflow.compile import rules
+from plateflow.compile.developments import developments
 from plateflow.model.commands import CommandSequence
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import DispenseStep, ReadStep, StructuredProtocol
@@ -116,19 +117,11 @@ def check_development_pauses(protocol: StructuredProtocol | None,
     takes (a tip-rack swap, a refill, a lid by hand)."""
     if protocol is None:
         return []
-    from plateflow.assays import reagent_role  # the role tables load only when a plan is judged
-
     steps = protocol.instrument
     findings: list[Finding] = []
-    for i, step in enumerate(steps):
-        if not isinstance(step, DispenseStep) or reagent_role(step.reagent or "") != "substrate":
-            continue
-        end = next((j for j in range(i + 1, len(steps)) if steps[j].op not in
-                    ("incubate", "shake")), None)
-        if end is None or not (steps[end].op == "read" or (
-                isinstance(steps[end], DispenseStep)
-                and reagent_role(steps[end].reagent or "") == "stop")):
-            continue
+    for i, end in developments(protocol):
+        step = steps[i]
+        assert isinstance(step, DispenseStep)
         commands = sequence.commands
         first = next((k for k, c in enumerate(commands) if c.step == i and c.op == "DISPENSE"),
                      None)
