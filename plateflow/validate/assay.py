@@ -19,7 +19,9 @@ from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
 from plateflow.validate.assay_layers import check_layer_order, check_substrate_enzyme
 from plateflow.validate.assay_order import check_role_order
-from plateflow.validate.findings import Criterion, Finding, Location, Severity
+from plateflow.validate.assay_steps import assay_finding as _finding
+from plateflow.validate.assay_steps import step_label as _label
+from plateflow.validate.findings import Finding
 
 _READ_WORDS = re.compile(
     r"\b\d{3}\s*nm\b|absorbance|optical density|\bOD\s*\d|\bread(?:ing)?\s+(?:the|at|it|plate)\b"
@@ -29,18 +31,6 @@ MIN_STOKES_NM = 20
 """A reader separates emission from excitation light only this far apart (filters and
 monochromators alike); below it the read measures the lamp."""
 EMPTYING_OPS = ("wash", "remove")
-
-
-def _where(step: Any, index: int) -> Location:
-    span = getattr(step, "span", None)
-    return Location(step=index, line=span.line if span is not None else None)
-
-
-def _finding(check: str, criterion: Criterion, step: Any, index: int | None, message: str,
-             fix: str, severity: Severity = "error") -> Finding:
-    location = _where(step, index) if index is not None else Location()
-    return Finding(criterion=criterion, check=f"assay.{check}", location=location,
-                   message=message, fix=fix, severity=severity, source="assay")
 
 
 def role_of(step: Any) -> str:
@@ -58,11 +48,6 @@ def _substrates(steps: Sequence[Any]) -> list[tuple[int, Any]]:
     """The substrate additions of a run, with their indices."""
     return [(i, s) for i, s in enumerate(steps)
             if s.op == "dispense" and role_of(s) == "substrate"]
-
-
-def _label(step: Any, index: int) -> str:
-    reagent = getattr(step, "reagent", "")
-    return f"step [{index + 1}] ({step.op}{' ' + reagent if reagent else ''})"
 
 
 class AssayChecks:

@@ -19,23 +19,17 @@ from collections.abc import Sequence
 from typing import Any
 
 from plateflow.assays import layer_words, mentions_any, reagent_layer
-from plateflow.validate.findings import Finding, Location
+from plateflow.validate.assay_steps import assay_finding
+from plateflow.validate.assay_steps import step_label as _label
+from plateflow.validate.findings import Finding, Severity
 
 _RANK = {"analyte": 0, "detection": 1, "enzyme": 2}
 EMPTYING_OPS = ("wash", "remove")
 
 
-def _label(step: Any, index: int) -> str:
-    reagent = getattr(step, "reagent", "")
-    return f"step [{index + 1}] ({step.op}{' ' + reagent if reagent else ''})"
-
-
 def _finding(check: str, step: Any, index: int, message: str, fix: str,
-             severity: str = "error") -> Finding:
-    span = getattr(step, "span", None)
-    return Finding(criterion="execution_order", check=f"assay.{check}", severity=severity,  # type: ignore[arg-type]
-                   location=Location(step=index, line=span.line if span is not None else None),
-                   message=message, fix=fix, source="assay")
+             severity: Severity = "error") -> Finding:
+    return assay_finding(check, "execution_order", step, index, message, fix, severity)
 
 
 def _line_text(step: Any) -> str:

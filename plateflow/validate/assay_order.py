@@ -13,18 +13,15 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from plateflow.assays import Family, OrderRule, order_rules
-from plateflow.validate.findings import Finding, Location
+from plateflow.validate.assay_steps import step_label as _label
+from plateflow.validate.assay_steps import step_location
+from plateflow.validate.findings import Finding
 
 CHECK = "assay.role_order"
 
 
 def _kind(step: Any, role_of: Callable[[Any], str]) -> str:
     return "read" if step.op == "read" else role_of(step)
-
-
-def _label(step: Any, index: int) -> str:
-    reagent = getattr(step, "reagent", "")
-    return f"step [{index + 1}] ({step.op}{' ' + reagent if reagent else ''})"
 
 
 def _applies(rule: OrderRule, family: Family) -> bool:
@@ -53,10 +50,9 @@ def check_role_order(family: Family, steps: Sequence[Any],
                 message = (f"{_label(steps[i], i)} has no {rule.after} step before it: "
                            f"{rule.why}")
                 severity = rule.missing
-            span = getattr(steps[i], "span", None)
             out.append(Finding(
                 criterion="execution_order", check=CHECK, severity=severity,  # type: ignore[arg-type]
-                location=Location(step=i, line=span.line if span is not None else None),
+                location=step_location(steps[i], i),
                 message=message, fix=rule.fix, source="assay"))
             break  # one finding per rule: the first step out of order
     return out
