@@ -12,6 +12,8 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from plateflow.parse.first_chars import guarded_source
+
 _METHODS = ("search", "match", "fullmatch", "finditer", "findall", "sub", "subn", "split")
 
 
@@ -28,7 +30,9 @@ class LazyPattern:
         return found if found is not None else self._compile()
 
     def _compile(self) -> re.Pattern[str]:
-        compiled = re.compile(*self._source)
+        pattern, flags = self._source
+        # a case-insensitive pattern gets a lookahead of its first characters (same matches)
+        compiled = re.compile(guarded_source(pattern, flags), flags)
         self._compiled = compiled
         for name in _METHODS:  # instance attributes: they shadow the methods below from now on
             setattr(self, name, getattr(compiled, name))
@@ -67,6 +71,11 @@ class LazyPattern:
     @property
     def flags(self) -> int:
         return self.compiled.flags
+
+    @property
+    def guarded(self) -> bool:
+        """True when the compiled form carries a first-character lookahead."""
+        return self.compiled.pattern != self._source[0]
 
     @property
     def groups(self) -> int:

@@ -46,7 +46,10 @@ def test_the_parser_has_gates() -> None:
 def test_every_match_passes_the_gate(name: str, gate: Gated, data: st.DataObject) -> None:
     """A text the pattern matches (made from the pattern, in any case, with text around it)
     always passes the gate, and the gated answers equal the pattern's own."""
-    core = data.draw(st.from_regex(gate.compiled, fullmatch=False), label="core")
+    # made from the pattern as written (the compiled form may open with a first-character
+    # lookahead, parse.first_chars, which the generator cannot follow)
+    written = re.compile(gate.pattern, gate.compiled.flags)
+    core = data.draw(st.from_regex(written, fullmatch=False), label="core")
     around = st.text(alphabet="aZ 1.-(µ°", max_size=6)
     text = data.draw(around) + data.draw(st.sampled_from([core, core.upper(), core.title()])) \
         + data.draw(around)
