@@ -45,6 +45,7 @@ _MOVE_VERB = lazy_re(
 _ASSAY_WORK = lazy_re(
     r"\bwash\w*|\bread(?:s|ing)?\b|absorbance|fluorescen\w*|luminescen\w*|\d\s*nm\b|"
     r"substrate|\btmb\b|\bstop(?:ping)?\s+solution|\bdevelop\w*", re.I)
+_DESTINATION = lazy_re(r"\s((?:in|on)?to\s.*?)\.?$", re.I)
 _WELLS_WORDS = lazy_re(r"\b(?:wells?|columns?|rows?|plates?|contents?)\b", re.I)
 
 
@@ -123,6 +124,36 @@ def mentions(text: str, names: frozenset[str] = frozenset()) -> list[Mention]:
                 key = f"name:{last}"
         found.append(Mention(noun.start(), noun.end(), key, role, plain))
     return found
+
+
+_ALIAS_OPEN = lazy_re(r"\s*[(\[]")
+
+
+def plate_aliases(text: str) -> dict[str, str]:
+    """Plates the text renames in brackets: "a 96-well culture plate (the "cell plate")" makes
+    the culture plate the cell plate from then on ({"role:culture": "role:cell"}); "an
+    untreated plate (assay plate)" gives the plate no other key than its second name."""
+    if "(" not in text and "[" not in text:
+        return {}
+    aliases: dict[str, str] = {}
+    for outer in mentions(text):
+        opened = _ALIAS_OPEN.match(text, outer.end)
+        if not opened:
+            continue
+        bracket = _PAREN.match(text, opened.end() - 1)
+        inner = [m for m in mentions(bracket.group(0)[1:-1]) if m.key not in ("", "same")] \
+            if bracket else []
+        if len(inner) == 1 and inner[0].key != outer.key:
+            aliases[outer.key or f"at:{outer.start}"] = inner[0].key
+    return aliases
+
+
+def _aliased(found: list[Mention], aliases: dict[str, str]) -> list[Mention]:
+    """``found`` with each renamed plate keyed by its new name (see :func:`plate_aliases`)."""
+    if not aliases:
+        return found
+    return [Mention(m.start, m.end, aliases[m.key], m.role, m.word) if m.key in aliases
+            else m for m in found]
 
 
 def _named(found: list[Mention], names: frozenset[str]) -> list[Mention]:
@@ -209,6 +240,16 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
     if not names and not any(m.role for found in seen.values() for m in found):
         return PlatePlan()  # no plate has a name or a role: the text works in one plate
     seen = {start: _named(found, names) for start, found in seen.items()}
+    aliases: dict[str, str] = {}
+    for sentence in kept:
+        for old, new in plate_aliases(sentence.raw).items():
+            if old.startswith("at:"):  # an unnamed plate named in its brackets
+                at = int(old[3:])
+                seen[sentence.start] = [Mention(m.start, m.end, new, m.role, m.word)
+                                        if m.start == at else m for m in seen[sentence.start]]
+            else:
+                aliases[old] = new
+    seen = {start: _aliased(found, aliases) for start, found in seen.items()}
     current = ""
     acting: list[tuple[int, str, Move | None, bool]] = []
     for sentence in sentences:
@@ -278,6 +319,16 @@ def into_assay_plate(text: str, source: str, names: frozenset[str]) -> str:
     return f"Add {volume.text} of {liquid} {destination}."
 
 
+def names_no_wells(text: str, names: frozenset[str] = frozenset()) -> bool:
+    """True when a move's destination ("into the matching wells of a fresh assay plate")
+    names no wells of its own: only plate words and ``generic_destination`` words."""
+    lex = _lexicon()
+    allowed = lex["generic_destination"] | lex["format"] | lex["assay"] | lex["preparation"]
+    text = re.split(r"[,;:]", _PAREN.sub(" ", text), maxsplit=1)[0]  # the place, not a remark
+    words = [w.lower() for w in _WORD.findall(text)]
+    return bool(words) and all(w in allowed or w in names for w in words)
+
+
 def read_in_plates(reader, text: str, section: str) -> bool:
     """The reader's hook: True when the sentence works in (or out of) a preparation plate.
 
@@ -292,8 +343,15 @@ def read_in_plates(reader, text: str, section: str) -> bool:
     source = plan.moves.get(start)
     if source is None:
         return False
-    reader._process(into_assay_plate(text, source, plan.names), section)
+    moved = into_assay_plate(text, source, plan.names)
+    reader._process(moved, section)
+    destination = _DESTINATION.search(moved)
+    every_well = destination is not None and names_no_wells(destination.group(1), plan.names)
     for draft in reader.ctx.drafts_at(start):
         if isinstance(draft.step, DispenseStep):
             draft.step.from_layout = True  # each well gets its own mixture, not one trough
+            if every_well:
+                # "the supernatant of every well into the matching wells": every layout well,
+                # whatever the liquid's name says ("supernatant" alone reads as samples)
+                draft.step.target = "all"
     return True

@@ -29,6 +29,17 @@ preparation:
   - pp
   - low-binding
   - low binding
+  # a plate of cells whose supernatant or lysate is moved into the assay plate (LDH,
+  # cytokine release): a preparation plate only when liquid leaves it and it is never read
+  - cell
+  - cells
+  - culture
+  - cell culture
+  - cell-culture
+  - tissue culture
+  - tc
+  - treatment
+  - stimulation
 # (a "deep-well block" or "dilution block" is a preparation plate too: the noun "block"
 # counts as a plate only after such words, "Block the plate" is the verb)
 # assay: the plate the assay runs in (coated, washed, developed, read).
@@ -154,3 +165,33 @@ not_a_name:
   - cooling
   - plate
   - microplate
+# Words of a move's destination that name no wells of their own: "into the matching wells of
+# a fresh assay plate", "to the corresponding wells": each well of the layout gets the
+# liquid of its own well in the preparation plate (the other words are plate words above).
+generic_destination:
+  - to
+  - into
+  - onto
+  - in
+  - of
+  - on
+  - the
+  - a
+  - an
+  - each
+  - every
+  - all
+  - well
+  - wells
+  - matching
+  - corresponding
+  - respective
+  - same
+  - equivalent
+  - identical
+  - fresh
+  - new
+  - clean
+  - empty
+  - plate
+  - plates
