@@ -38,7 +38,12 @@ def _by_first_letter(words: list[str]) -> str:
     groups: dict[str, list[str]] = {}
     for word in words:
         groups.setdefault(word[0].lower(), []).append(word)
-    return "|".join(f"{re.escape(first)}(?:{'|'.join(re.escape(w[1:]) for w in group)})"
+    # the first letter in either case: a sentence that opens with a number writes it out
+    # with a capital ("Fifty microlitres were added", "Thirty minutes later"), and the
+    # volume and time patterns are case-sensitive (for "mL" against "ml" they need not be)
+    return "|".join(f"[{first}{first.upper()}](?:{'|'.join(re.escape(w[1:]) for w in group)})"
+                    if first.isalpha() else
+                    f"{re.escape(first)}(?:{'|'.join(re.escape(w[1:]) for w in group)})"
                     for first, group in groups.items())
 
 

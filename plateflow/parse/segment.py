@@ -59,6 +59,15 @@ _ASIDE_HEADING = lazy_re(
 """A heading that is only an aside's label: it covers its paragraph, not the rest."""
 
 
+def _prose_line(body: str, following: str | None) -> bool:
+    """A first line that is prose, not a title: its sentence runs on into the next line, which
+    goes on in lower case ("Cells were kept in plate T. 20 µL of medium were" / "removed
+    from each well ...")."""
+    stripped = body.strip()
+    nxt = (following or "").strip()
+    return bool(nxt) and nxt[:1].islower() and not stripped.endswith((".", ":", "!", "?", ")"))
+
+
 def segment(text: str) -> Segmented:
     """Split ``text`` into sentences with spans; find its title and section headings."""
     lines = _lines(text)
@@ -220,7 +229,7 @@ def segment(text: str) -> Segmented:
             continue
         if not title and not seen_text and index < 3 and len(body.strip()) <= 150 \
                 and not is_verb_start(body.strip()) and not re.match(
-                    r"\s*reservoir\s+\d", body, re.I):
+                    r"\s*reservoir\s+\d", body, re.I) and not _prose_line(body, following):
             title, title_line = body.strip().strip("*_# "), line.number
             seen_text = True
             close()

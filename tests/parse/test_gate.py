@@ -110,11 +110,14 @@ _NUMBER_WORDS = sorted((w for w in WORD_NUMBERS if w not in {"a", "an"}), key=le
 
 
 @settings(max_examples=300, deadline=None)
-@given(st.lists(st.sampled_from([*_NUMBER_WORDS, "A", "Half", " ", "-", "x", "hour", "and"]),
+@given(st.lists(st.sampled_from([*_NUMBER_WORDS, "A", "Half", "Twenty", "Fifty", " ", "-", "x",
+                                 "hour", "and"]),
                 max_size=6).map("".join))
 def test_number_words_grouped_by_first_letter_match_as_the_plain_alternation(text: str) -> None:
-    """numbers._by_first_letter: the same matches, in the same order of preference."""
-    plain = "|".join(map(re.escape, _NUMBER_WORDS))
+    """numbers._by_first_letter: the same matches, in the same order of preference, as the
+    plain alternation of the words and their capitalised forms (a sentence's first word)."""
+    both = [v for w in _NUMBER_WORDS for v in (w, w[:1].upper() + w[1:])]
+    plain = "|".join(map(re.escape, both))
     for flags in (0, re.I):
         old = re.compile(rf"(?:{plain}|an|a)", flags)
         new = re.compile(rf"(?:{_by_first_letter(_NUMBER_WORDS)}|an|a)", flags)
