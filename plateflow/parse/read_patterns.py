@@ -129,7 +129,8 @@ _WASH_LABEL = lazy_re(
     r"^\s*(?:\(\d+\)\s*)?wash(?:ing|es)?\s*(?:\(\s*\d+\s*/\s*\d+\s*\)|\d+|#\d+)?\s*:", re.I)
 _NEGATION = lazy_re(r"^\s*(?:do\s+not|don't|dont|never|avoid|no\s+need)\b", re.I)
 _MODAL = lazy_re(r"\b(?:can|may|should|must|will|would|could|might|is|are|was|were|be|been|"
-                    r"stable|storage|store|stored|expire\w*|valid|shelf|days|weeks|months|"
+                    r"stable|constant|remains?|remained|stays?|stayed|lasts?|persists?|"
+                    r"storage|store|stored|expire\w*|valid|shelf|days|weeks|months|"
                     r"before|prior|ago|earlier|usually|typically|recommended)\b", re.I)
 _STOP_REAGENT = lazy_re(
     r"\b(?:H2SO4|HCl|H3PO4|NaOH|sulfuric|sulphuric|hydrochloric|phosphoric)\b", re.I)

@@ -22,6 +22,13 @@ de:
   fronted: [nach dem, nach der, nach jedem, nach jeder, vor dem, vor der, während der,
             während des, nach abschluss der, nach ablauf der]
   words:
+    # how long a colour or signal lasts ("Die Färbung ist 60 Minuten stabil"): a remark
+    ist: is
+    sind: are
+    stabil: stable
+    bleibt: remains
+    bleiben: remain
+    konstant: constant
     geben sie: add
     fügen sie: add
     hinzufügen: add

@@ -10,6 +10,14 @@ es:
   markers: [los, las, pocillo, pocillos, con, cada, durante, del, una, añadir, agregar]
   decimal_comma: true
   words:
+    # how long a colour or signal lasts ("el color es estable durante 1 h"): a remark
+    es: is
+    son: are
+    estable: stable
+    estables: stable
+    permanece: remains
+    permanecen: remain
+    constante: constant
     añada: add
     añadir: add
     agregue: add

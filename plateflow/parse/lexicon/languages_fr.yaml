@@ -10,6 +10,11 @@ fr:
   markers: [les, dans, puits, avec, chaque, pendant, ajouter, ajoutez, une, des]
   decimal_comma: true
   words:
+    # how long a colour or signal lasts ("la coloration reste stable 1 h"): a remark
+    est: is
+    sont: are
+    reste: remains
+    restent: remain
     ajoutez: add
     ajouter: add
     déposez: add
