@@ -17,6 +17,7 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.reagent_keys import reagent_key
+from plateflow.parse.wait_steps import DARK, SHAKING
 
 __all__ = ["GENERIC_HEADS", "SAMPLE_WORDS", "clean_phrase", "is_assay_reagent", "is_generic",
            "is_reagent_phrase", "reagent_key", "resolve_generic", "sample_like_target"]
@@ -106,6 +107,16 @@ def _mask(text: str) -> tuple[str, list[str]]:
 _PLACEHOLDER = lazy_re(r"\x01(\d+)\x02")
 
 
+_ON_ICE = lazy_re(r"\bon\s+ice\b|\bcold\b|\bpre-?warmed\b|\bwarm\b", re.I)
+
+
+def _is_condition(body: str) -> bool:
+    """A bracket that says how the step is done, not which liquid it is: "TMB (in the
+    dark)", "conjugate (keep on ice)", "substrate (protect from light)", "(with shaking)".
+    The step keeps the condition (the reader finds it in the sentence); the name drops it."""
+    return bool(DARK.search(body) or SHAKING.search(body) or _ON_ICE.search(body))
+
+
 def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
     def restore(match: re.Match) -> str:
         inner = saved[int(match.group(1))]
@@ -114,6 +125,7 @@ def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
         body = inner[1:-1].strip()
         if (keep_short and inner.startswith("(") and 0 < len(body) <= 32
                 and re.search(r"[A-Za-z]", body) and not _PAREN_DROP.search(body)
+                and not _is_condition(body)
                 and not re.search(r"\d\s*(?:µ|μ|u|m)?[lL]\b|/\s*well", body)):
             return inner
         return ""

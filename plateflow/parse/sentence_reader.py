@@ -171,6 +171,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         if sentence.kind == "table":
             for piece in re.split(r"(?<=\.)\s+(?=[A-Z])", text):
                 self._process(piece, section)
+            # "| TMB (in the dark) | 100 µL | 20 min |": a condition in any cell of the row
+            # holds for the row's incubation, which its own piece of the row does not name
+            darkness_of_the_sentence(ctx, text, sentence.start, [])
             return
         self._process(text, section)
 
