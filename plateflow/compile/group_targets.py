@@ -25,8 +25,18 @@ def _name_wells(layout: PlateLayout, selection: WellSelection, name: str) -> lis
         return named
     for role in selection.fallback.get(name, []):
         if role in ROLE_TARGETS and (wells := layout.select(role)):
+            if _split_into_groups(layout, wells):
+                return []  # the role's wells are groups of their own: which one is meant?
             return wells
     return []
+
+
+def _split_into_groups(layout: PlateLayout, wells: list[str]) -> bool:
+    """True when the layout splits ``wells`` into named groups ("spontaneous" and
+    "maximum-release" controls): a name none of them has picks no group, so it must not
+    fall back to all of them (lysis buffer for every control well)."""
+    grouped = {w.well: w.group for w in layout.wells if w.group is not None}
+    return len({grouped[w] for w in wells if w in grouped}) >= 2
 
 
 def _missing(layout: PlateLayout, selection: WellSelection, name: str) -> LayoutError:

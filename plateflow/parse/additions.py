@@ -39,6 +39,14 @@ def _words() -> tuple[re.Pattern[str], dict[str, str]]:
     return buffer_like, roles
 
 
+def is_blank_qualifier(words: str) -> bool:
+    """True when the words before a role word make it a blank ("background control",
+    "zero standard", "reagent blank"): its liquid is the buffer it gets."""
+    _, roles = _words()
+    low = words.lower()
+    return roles.get(low) == "blanks" or any(roles.get(w) == "blanks" for w in low.split())
+
+
 _LIST = lazy_re(r"(?P<list>(?:[\w-]+(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|"
                    r"\s+))*?[\w-]+)\s+wells?\b", re.I)
 
@@ -63,6 +71,11 @@ def addition_target(reagent: str, destination: str) -> str | WellSelection | Non
         word = re.sub(r"^(?:(?:to|into|in|the|each|all|of|appropriate|respective)\s+)+", "",
                       part.strip().lower())
         role = roles.get(word) or (roles.get(word[:-1]) if word.endswith("s") else None)
+        if role is None and " " in word:  # "maximum-release control": a group of a role
+            qualifier, last = word.rsplit(" ", 1)
+            role = roles.get(last) or (roles.get(last[:-1]) if last.endswith("s") else None)
+            if role is not None and is_blank_qualifier(qualifier):
+                role = "blanks"  # "the background control wells": a blank, buffer and all
         if role is None:
             if found:
                 break

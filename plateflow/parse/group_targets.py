@@ -15,6 +15,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.model.selection import WellSelection
+from plateflow.parse.additions import is_blank_qualifier
 from plateflow.parse.gate import folded
 from plateflow.yamlio import safe_load
 
@@ -110,10 +111,35 @@ def group_selection(destination: str) -> WellSelection | str | None:
     if not include:
         return None
     if len(include) == 1 and not _is_group(include[0]):
-        return include[0][0]
+        qualified = qualified_role(destination, match.start("list"), include[0][0])
+        return qualified if qualified is not None else include[0][0]
     if not any(_is_group(pair) for pair in include):
         return None  # roles only ("the standard and sample wells"): the role rules decide
     return _selection(include, [], match.group(0))
+
+
+_WORD_BEFORE = re.compile(r"([A-Za-z][\w-]*)\s+$")
+
+
+def qualified_role(destination: str, at: int, role: str) -> WellSelection | None:
+    """"to the maximum-release control wells": the group of the ``role`` (the word at
+    ``at``) that the words before it name, with the role as its fallback; None when
+    nothing but the table's ``not_qualifiers`` stands before the role word."""
+    skip = {str(w).lower() for w in _table()["not_qualifiers"]}
+    words: list[str] = []
+    before = destination[:at]
+    while len(words) < 3 and (word := _WORD_BEFORE.search(before)):
+        if word.group(1).lower() in skip:
+            break
+        words.insert(0, word.group(1))
+        before = before[:word.start()]
+    if not words:
+        return None
+    rest = destination[at:]
+    head = re.match(r"[A-Za-z]+", rest)
+    name = " ".join([*words, head.group(0) if head else role.rstrip("s")])
+    phrase = destination[len(before):].split(" wells")[0].split(" well")[0] + " wells"
+    return WellSelection(include=[name], fallback={name: [role]}, phrase=" ".join(phrase.split()))
 
 
 def reagent_selection(reagent: str) -> WellSelection | None:
@@ -174,7 +200,28 @@ def named_groups(reagent: str, destination: str, layout_liquid: bool,
     if not isinstance(selection, WellSelection):
         selection = reagent_selection(reagent) if layout_liquid else None
         return Chosen(selection, True) if selection is not None else None
+    if layout_liquid and _qualified(selection):
+        # "positive control serum to the positive control wells": that group's own liquid;
+        # "Triton X-100 to the positive control wells": an addition from a reservoir
+        own = names_layout_liquid or _own_liquid(reagent) or is_blank_qualifier(
+            selection.include[0].rsplit(" ", 1)[0])
+        return Chosen(selection, own)
     return Chosen(selection, names_layout_liquid)
+
+
+def _qualified(selection: WellSelection) -> bool:
+    """A selection :func:`qualified_role` made (a role's group the text names)."""
+    groups = _table()["groups"]
+    return bool(selection.fallback) and not any(name in groups for name in selection.include)
+
+
+def _own_liquid(reagent: str) -> bool:
+    """The liquid's name says it is a layout well's own: a role word or a sample matrix."""
+    table = _table()
+    words = {w.lower() for w in re.findall(r"[A-Za-z]+", reagent)}
+    own = {str(w) for ws in table["roles"].values() for w in ws} | {
+        str(w) for w in table["sample_matrices"]}
+    return bool(words & own)
 
 
 def chosen_name(reagent: str, name: str, chosen: Chosen) -> str:
@@ -187,4 +234,5 @@ def chosen_name(reagent: str, name: str, chosen: Chosen) -> str:
     return name
 
 
-__all__ = ["Chosen", "chosen_name", "group_selection", "named_groups", "reagent_selection"]
+__all__ = ["Chosen", "chosen_name", "group_selection", "named_groups", "qualified_role",
+           "reagent_selection"]

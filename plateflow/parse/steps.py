@@ -20,8 +20,9 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import Range, resolve
+from plateflow.model.selection import WellSelection
 from plateflow.parse.additions import addition_target
-from plateflow.parse.group_targets import chosen_name, named_groups
+from plateflow.parse.group_targets import Chosen, chosen_name, group_selection, named_groups
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.quantities import (
@@ -111,6 +112,13 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     wells = line_wells(without_order(destination))
     chosen = None if wells or added is not None else named_groups(
         reagent, destination, target is not None, sample_like_target(reagent) is not None)
+    if added is not None and not wells:
+        # "lysis buffer to the maximum-release control wells": an addition to that group
+        group = group_selection(destination)
+        if isinstance(group, WellSelection) and group.fallback:
+            chosen = Chosen(group, False)
+    if chosen is not None and chosen.selection.fallback and not chosen.from_layout and reagent:
+        name = reagent  # an addition to a group ("lysis buffer"), not that group's own liquid
     if chosen is not None:  # "into the NSB wells", "to every well except the B0 wells"
         name = chosen_name(reagent, name, chosen)
     step = DispenseStep(

@@ -26,3 +26,19 @@ every:             # "every well except ...": the whole used plate
   [every, all, all the, all of the, each, all other, every other, all used, all remaining]
 except:            # words that leave groups out of "every well"
   [except, except for, excluding, but, but not, other than, apart from, save for, bar]
+# Words before a role word that do not narrow it: "the remaining control wells" are the
+# control wells. Any other word there names a group of that role ("the maximum-release
+# control wells", "the high control wells"): the layout's group of that name, else the
+# role's wells when the role has no groups of its own.
+not_qualifiers:
+  [the, a, an, to, into, in, onto, on, of, each, all, every, both, other, remaining, rest,
+   designated, respective, appropriate, corresponding, assigned, used, empty, same, these,
+   those, its, their, individual, separate, duplicate, triplicate, replicate, different,
+   following, above, below, indicated, relevant, wells, well, only, and, or, plus, then,
+   add, pipette, dispense, transfer]
+# Liquids that are a layout well's own liquid when they go to a group of a role ("diluted
+# sera to the high control wells"); any other liquid sent to such a group is an addition
+# from a reservoir ("lysis solution to the maximum-release control wells").
+sample_matrices:
+  [serum, sera, plasma, plasmas, supernatant, supernatants, lysate, lysates, urine, saliva,
+   csf, extract, extracts, specimen, specimens, dilution, dilutions]
