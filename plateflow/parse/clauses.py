@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
+from plateflow.parse.labware import vessel_adjectives
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.verbs import (
@@ -172,6 +173,10 @@ def split_clauses(sentence: str) -> list[str]:
                 and (lemma(gerund.group(1)) in ACTIONS or gerund.group(1) in NOMINALS_WORDS):
             cuts.append(match.end() + gerund.start(1))  # "..., followed by washing 6 times"
             continue
+        if match.group(0).strip() == "," and _ADJECTIVE_LABWARE.match(rest) and (
+                before := _ARTICLE_WORD.search(masked, 0, match.start())) and \
+                before.group(1).lower() in vessel_adjectives():
+            continue  # "into a clean, dry microplate": two adjectives of one vessel
         third = _THIRD_PERSON.match(rest)
         if third and lemma(third.group(1)) != third.group(1) and _RELATIVE_VERB.search(
                 masked[cuts[-1]:match.start()]):
@@ -206,6 +211,13 @@ def split_clauses(sentence: str) -> list[str]:
 
 
 _PARTICIPLE = r"(?:[a-z]+ed|read|left|kept|shaken|spun|run|put|set|taken|given)\b"
+_ARTICLE_WORD = lazy_re(r"\b(?:a|an|the|one)\s+([a-z][\w-]*)$", re.I)
+"""The words before a comma end with an article and one word ("into a clean")."""
+_ADJECTIVE_LABWARE = lazy_re(
+    r"\s*[a-z][\w-]*\s+(?:[\w-]+\s+){0,2}?(?:micro)?(?:plates?|tubes?|strips?|reservoirs?|vials?|"
+    r"flasks?|dish(?:es)?|troughs?|containers?|beakers?)\b", re.I)
+"""After the comma a word and a vessel with no article between ("dry microplate", "sterile
+96-well plate"): the second adjective of that vessel, not a verb and its object."""
 _GERUND = lazy_re(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
 _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)

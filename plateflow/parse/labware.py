@@ -31,6 +31,14 @@ def _lexicon() -> dict[str, re.Pattern[str]]:
     }
 
 
+@cache
+def vessel_adjectives() -> frozenset[str]:
+    """Words that describe a vessel ("clean", "dry", "sterile"): ``vessel_adjectives``."""
+    data = safe_load(
+        resources.files("plateflow.parse").joinpath("lexicon/labware.yaml").read_text("utf-8"))
+    return frozenset(str(w).lower() for w in data["vessel_adjectives"])
+
+
 def is_labware(phrase: str) -> bool:
     """True when ``phrase`` names labware or a pipette, not a liquid."""
     text = phrase.strip().rstrip(".;,")

@@ -75,3 +75,9 @@ fronted:           # words that open an instrument phrase before the verb: "Usin
   - con
   - usando
   - utilizando
+# Words that describe a vessel: "into a clean, dry microplate" is one vessel, and the comma
+# between two of them is no new clause (the verb "dry" there is an adjective).
+vessel_adjectives: [clean, dry, new, fresh, sterile, empty, clear, black, white, opaque,
+                    transparent, flat, flat-bottom, flat-bottomed, round-bottom, u-bottom,
+                    v-bottom, low-binding, untreated, treated, polystyrene, polypropylene,
+                    non-binding, non-sterile, second, separate, labelled, labeled]
