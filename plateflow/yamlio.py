@@ -23,6 +23,7 @@ import atexit
 import hashlib
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -32,7 +33,25 @@ from yaml import YAMLError
 
 __all__ = ["YAMLError", "safe_load"]
 
-_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_BASE: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _Loader(_BASE):  # type: ignore[misc, valid-type]
+    """The safe loader with YAML 1.2's booleans: only true and false.
+
+    YAML 1.1 reads on, off, yes, no, y and n as booleans, and the word tables hold those
+    words as words ("auf: on" read as "auf: True", "on" in a list of prepositions)."""
+
+
+_Loader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in _BASE.yaml_implicit_resolvers.items()}
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+    list("tTfF"))
+_LOADER: Any = _Loader
+_KEY_SALT = b"yaml-1.2-booleans\0"
+"""Part of each cache key: entries read with the YAML 1.1 booleans are never reused."""
 
 CACHE_NAME = "yaml-cache-v1.json"
 MAX_ENTRIES = 512
@@ -47,7 +66,8 @@ def safe_load(text: str) -> Any:
     """The data of one YAML document (``yaml.safe_load``, by the fastest safe loader).
 
     Each call returns new objects (a caller may change what it got)."""
-    key = hashlib.blake2b(text.encode("utf-8", "surrogatepass"), digest_size=16).hexdigest()
+    key = hashlib.blake2b(_KEY_SALT + text.encode("utf-8", "surrogatepass"),
+                          digest_size=16).hexdigest()
     cache = _entries()
     known = cache.get(key)
     if known is not None:
