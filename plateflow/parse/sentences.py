@@ -19,6 +19,10 @@ _ABBREVIATIONS = frozenset({
     "dr", "inc", "ltd", "co", "st", "ref", "vol", "conc", "temp", "al", "resp", "max", "mr",
     "ms", "prof", "dept", "univ", "lot", "cat.no", "ver", "v", "tel", "ext", "corp",
     "min.", "sect", "sec", "approx.",
+    # German, French and Spanish kit texts ("Standard, Leerwert bzw. Probe", "env. 30 min",
+    # "aprox. 5 min"): no sentence ends after these either
+    "bzw", "z.b", "zb", "ggf", "evtl", "d.h", "inkl", "vgl", "sog", "u.a", "s.o",
+    "env", "p.ex", "aprox", "p.ej",
 })
 
 

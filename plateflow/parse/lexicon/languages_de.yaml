@@ -208,6 +208,12 @@ de:
     mit: with
     und: and
     oder: or
+    # "Standard, Leerwert bzw. Probe": each well gets its own, as with "or"
+    bzw.: or
+    bzw: or
+    beziehungsweise: or
+    doppelbestimmung: duplicate
+    dreifachbestimmung: triplicate
     dann: then
     danach: then
     anschließend: then
