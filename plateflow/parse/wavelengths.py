@@ -26,11 +26,18 @@ _WL_OD_RE = lazy_re(
     r"(?<![A-Za-z])(?:(?:OD|Abs\.?)\s?|A)(?P<n>\d{3})(?!\d|\.\d)"
     r"(?!\s*(?:[µμumn]?[lL]\b|%|[mµu]g\b))"
 )
+_ROLE_FILLER = (
+    r"(?:(?:wavelengths?|detection|detected|filters?|set|in|the|a|range|of|at|about|around|"
+    r"near|approximately|approx\.?|ca\.?|between|to|=|:|~|≈)\s*){0,6}")
+"""Words between a role and its number in prose: "excitation in the range 530-560 nm",
+"emission detection at about 590 nm", "an excitation wavelength of 485 nm"."""
+_RANGE_GAP = lazy_re(r"\s*(?:nm)?\s*(?:[-–]|to|and)\s*$", re.I)
+"""What stands between the two ends of a range of wavelengths ("530-560", "530 to 560")."""
 _ROLE_BEFORE = [
     ("excitation", lazy_re(
-        r"(?:excitation|ex\.?|λ\s?ex|exc\.?)\s*(?:wavelength)?\s*(?:at|of|=|:)?\s*$", re.I)),
+        rf"(?:excitation|ex\.?|λ\s?ex|exc\.?)\s*{_ROLE_FILLER}$", re.I)),
     ("emission", lazy_re(
-        r"(?:emission|em\.?|λ\s?em)\s*(?:wavelength)?\s*(?:at|of|=|:)?\s*$", re.I)),
+        rf"(?:emission|em\.?|λ\s?em)\s*{_ROLE_FILLER}$", re.I)),
     ("reference", lazy_re(
         r"(?:reference|ref\.?|correction|corrected|background|blank|subtract(?:ed|ing)?|minus|"
         r"differential|second(?:ary)?\s+wavelength|dual\s+wavelength\s+of\s+\d+\s*(?:nm)?\s*and)"
@@ -110,4 +117,15 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
                 break
         if not hit.role and _ROLE_AFTER.match(text[hit.end:hit.end + 30]):
             hit.role = "reference"
-    return tuple(hits)
+    joined: list[Found] = []
+    for hit in hits:
+        first = joined[-1] if joined else None
+        if first is not None and first.role in ("excitation", "emission") and not hit.role \
+                and not first.alternatives and _RANGE_GAP.match(text, first.end, hit.start):
+            # "excitation 530-560 nm": one setting stated as a range; the read takes its
+            # first end, and the other end is the same setting, not a wavelength unused
+            first.alternatives.append(hit.value)
+            first.end = hit.end
+            continue
+        joined.append(hit)
+    return tuple(joined)

@@ -312,7 +312,13 @@ class AssayChecks:
                        if em <= ex else f"the reader cannot separate emission {em - ex:g} nm "
                        "from the excitation light"),
                     "check the text: excitation is the shorter wavelength (e.g. 'Ex 485 nm / "
-                    "Em 528 nm'), at least 20 nm apart",
+                    "Em 528 nm'), at least 20 nm apart" if em <= ex else
+                    # a dye's own peaks are often this close (resorufin 571/585): the text is
+                    # right, the reader needs settings it can separate
+                    f"these may be the dye's peaks; state the reader's settings, at least "
+                    f"{MIN_STOKES_NM} nm apart (e.g. 'Ex {em - MIN_STOKES_NM - 10:g} nm / Em "
+                    f"{em:g} nm', or the kit's filter pair), or accept the warning where your "
+                    "reader separates them",
                     "error" if em <= ex else "warning"))
             value = resolve(step.wavelength_nm) if step.mode == "absorbance" else None
             if value is not None and value in step.reference_nm:
