@@ -111,7 +111,11 @@ def group_selection(destination: str) -> WellSelection | str | None:
     if not include:
         return None
     if len(include) == 1 and not _is_group(include[0]):
-        qualified = qualified_role(destination, match.start("list"), include[0][0])
+        listed = match.group("list")
+        filler = re.match(r"(?:(?:the|each|all|every|of|designated|respective)\s+)*", listed,
+                          re.I)
+        qualified = qualified_role(destination, match.start("list") + filler.end(),
+                                   include[0][0])
         return qualified if qualified is not None else include[0][0]
     if not any(_is_group(pair) for pair in include):
         return None  # roles only ("the standard and sample wells"): the role rules decide

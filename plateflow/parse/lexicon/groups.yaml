@@ -35,7 +35,8 @@ not_qualifiers:
    designated, respective, appropriate, corresponding, assigned, used, empty, same, these,
    those, its, their, individual, separate, duplicate, triplicate, replicate, different,
    following, above, below, indicated, relevant, wells, well, only, and, or, plus, then,
-   add, pipette, dispense, transfer]
+   add, pipette, dispense, transfer, including, include, includes, except, excluding,
+   also, with, without, into, plus, but, not, for, from, between, among, over, across]
 # Liquids that are a layout well's own liquid when they go to a group of a role ("diluted
 # sera to the high control wells"); any other liquid sent to such a group is an addition
 # from a reservoir ("lysis solution to the maximum-release control wells").
