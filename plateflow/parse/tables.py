@@ -86,6 +86,12 @@ def _column_roles(cells: list[str]) -> dict[int, str] | None:
     return None
 
 
+_WASH_COUNT = lazy_re(
+    r"(?:,\s*)?\b(?:(?P<n>\d{1,2})\s*(?:[x×]\s*)?(?:washes|wash\s+cycles|washings|cycles)|"
+    r"wash(?:es)?\s*[x×]\s*(?P<m>\d{1,2}))\b", re.I)
+"""A step-table cell that counts washes ("Wash Buffer, 4 washes", "wash x 3", "3x washes")."""
+
+
 def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
     """One step-table row as a sentence: "Add X (100 µL per well). Incubate 1 h at RT, ..."."""
     def cell(role: str) -> str:
@@ -99,7 +105,15 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
     action, volume = cell("action"), cell("volume")
     time, temperature, other = cell("time"), cell("temperature"), cell("other")
     if action and not is_base_verb_start(action) and clause_verb(action) is None:
-        action = f"Add {action}"
+        washes = _WASH_COUNT.search(action)
+        if washes:
+            # "Wash Buffer, 4 washes": the row is a wash of that liquid, not an addition of it
+            count = washes.group("n") or washes.group("m")
+            liquid = re.sub(r"^(?:with|of|in)\s+", "", (action[:washes.start()]
+                            + action[washes.end():]).strip(" ,;:-"), flags=re.I)
+            action = f"Wash {count} times" + (f" with {liquid}" if liquid else "")
+        else:
+            action = f"Add {action}"
     first = action
     if volume:
         first += f" ({volume} per well)"
