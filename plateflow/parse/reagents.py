@@ -79,6 +79,12 @@ _GROUPS = [
     ("samples", lazy_re(r"\b(?:samples?|specimens?|unknowns?|supernatants?|sera)\b", re.I)),
 ]
 
+_MATRIX = r"(?:cells?|serum|plasmas?|lysates?|urine|saliva|extracts?|csf)"
+_LISTED_MATRIX = lazy_re(
+    rf"\b{_MATRIX}\s*(?:/|,|&|\bor\b|\band\b)|(?:/|,|&|\bor\b|\band\b)\s*(?:the\s+)?{_MATRIX}\b",
+    re.I)
+"""A sample matrix in a list with layout roles ("cells/std", "standards or plasma", "blank,
+standards and serum"): those wells are the samples, each with its own liquid."""
 _DEST_GROUP = lazy_re(
     r"\b(?:the\s+)?(?P<group>blank|standard|calibrator|calibrant|sample|control|qc|unknown)s?"
     r"(?:\s+and\s+(?P<group2>blank|standard|sample|control)s?)?\s+wells?\b",
@@ -288,6 +294,8 @@ def sample_like_target(reagent: str, destination: str = "") -> str | None:
     if not SAMPLE_WORDS.search(text):
         return None
     groups = [name for name, regex in _GROUPS if regex.search(text)]
+    if groups and "samples" not in groups and _LISTED_MATRIX.search(text):
+        groups.append("samples")  # "cells/std", "standards or plasma": the unknowns' side
     if len(groups) == 1:
         return groups[0]
     return "sample_like"
