@@ -176,11 +176,33 @@ def reagent_layer(name: str) -> str:
     return ""
 
 
-@cache
-def reagent_role(name: str) -> str:
-    """The role of a reagent name ("" when no word of roles.yaml occurs in it)."""
+_SOLVENT = re.compile(r"\s+(?:dissolved\s+|prepared\s+|diluted\s+|made\s+up\s+)?in\s+.*$",
+                      re.I | re.S)
+_BRACKETS = re.compile(r"\(([^()]*)\)|\[([^\[\]]*)\]")
+
+
+def _role_words(name: str) -> str:
     for role, words in roles().items():
         if mentions_any(name, words):
+            return role
+    return ""
+
+
+@cache
+def reagent_role(name: str) -> str:
+    """The role of a reagent name ("" when no word of roles.yaml occurs in it).
+
+    What the liquid is dissolved in says nothing of its role: "sulfanilamide reagent (1 %
+    in 5 % phosphoric acid)" is no stop solution.  The name outside brackets decides; a
+    bracket decides only where the name says nothing and the bracket is no solvent
+    ("Reagent C (stop solution)")."""
+    bare = _SOLVENT.sub("", _BRACKETS.sub(" ", name)).strip()
+    role = _role_words(bare)
+    if role:
+        return role
+    for match in _BRACKETS.finditer(name):
+        inside = match.group(1) or match.group(2) or ""
+        if not re.search(r"\bin\b", inside, re.I) and (role := _role_words(inside)):
             return role
     return ""
 

@@ -4,11 +4,18 @@
 roles:
   wash: ["wash"]
   stop: ["stop", "h2so4", "sulfuric", "sulphuric", "phosphoric acid", "hcl", "naoh"]
+  # the Griess reaction: nitrite is diazotized by sulfanilamide, then coupled by NED
+  diazotizing: ["sulfanilamide", "sulphanilamide", "sulfanilic", "sulphanilic"]
+  coupling: ["naphthylethylenediamine", "naphthyl-ethylenediamine", "n-1-naphthyl",
+             "n-(1-naphthyl)", "ned"]
   substrate: ["substrate", "tmb", "pnpp", "opd", "abts", "luminol", "chromogen",
               "chemiluminescent", "luciferin", "amplex", "resazurin", "alamar",
               # soluble tetrazolium dyes (MTT is no substrate here: its formazan stays in the
               # cells while the medium is removed, which a substrate forbids)
-              "xtt", "mts", "wst-", "cck-8"]
+              "xtt", "mts", "wst-", "cck-8",
+              # kits' names for the mix that develops the signal (LDH, glucose, NAD(P)H kits)
+              "reaction mixture", "reaction mix", "developer", "colour reagent",
+              "color reagent"]
   block: ["block", "blocking"]
   coat: ["coat", "capture antibody", "coating"]
   binding: ["antibod", "conjugate", "streptavidin", "avidin", "hrp", "biotin", "tracer",
@@ -31,6 +38,13 @@ order:
     missing: warning
     why: "a stop solution ends the reaction the substrate starts; added first, it stops nothing and the substrate develops unstopped"
     fix: "put the stop solution after the substrate and its incubation in the text"
+  - id: coupling_after_diazotizing
+    step: coupling
+    after: diazotizing
+    severity: error
+    missing: warning
+    why: "NED couples only to the diazonium salt that sulfanilamide makes from nitrite; added first, it finds nothing to couple and the colour does not form as the standards assume"
+    fix: "add the sulfanilamide solution first, then the NED solution (or one premixed Griess reagent)"
   - id: substrate_after_binding
     step: substrate
     after: binding
