@@ -17,6 +17,7 @@ from importlib import resources
 from plateflow.model.selection import WellSelection
 from plateflow.parse.additions import is_blank_qualifier
 from plateflow.parse.gate import folded
+from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
 Named = tuple[str, tuple[str, ...]]
@@ -122,7 +123,7 @@ def group_selection(destination: str) -> WellSelection | str | None:
     return _selection(include, [], match.group(0))
 
 
-_WORD_BEFORE = re.compile(r"([A-Za-z][\w-]*)\s+$")
+_WORD_BEFORE = lazy_re(r"([A-Za-z][\w-]*)\s+$")
 
 
 def qualified_role(destination: str, at: int, role: str) -> WellSelection | None:
