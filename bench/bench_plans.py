@@ -21,6 +21,7 @@ platform (the three robot exports and the bioforge reference robot), prints:
     python bench/bench_plans.py               # all cases
     python bench/bench_plans.py -k elisa96    # cases whose name contains elisa96
     python bench/bench_plans.py -k elisa96 -i # and under each row, what each pause asks
+    python bench/bench_plans.py -p ot2        # the OT-2 only
 
 Figures are deterministic (no timing of this process): run it on main for the
 "before" table and on a branch for the "after" table.
@@ -131,6 +132,8 @@ def measure(protocol: StructuredProtocol, layout: PlateLayout, platform_id: str)
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("-k", default="", help="only cases whose name contains this")
+    parser.add_argument("-p", "--platform", default="",
+                        help="only platforms whose id contains this (e.g. ot2)")
     parser.add_argument("-i", "--interventions", action="store_true",
                         help="list what each user intervention asks, under its row")
     args = parser.parse_args()
@@ -142,6 +145,8 @@ def main() -> int:
         if args.k not in name:
             continue
         for platform_id in PLATFORMS:
+            if args.platform not in platform_id:
+                continue
             try:
                 row = measure(protocol, layout, platform_id)
             except PlateflowError as exc:

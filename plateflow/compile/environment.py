@@ -162,6 +162,22 @@ def _cover_by_default(ctx: CompileContext, temperature: float | None,
                    f"{seconds / 3600:g} h (at least {overnight / 3600:g} h: against "
                    "evaporation)")
         return True
+    walk = ctx.platform.walk_away
+    if (not ctx.lid_on and walk.heated_from_c is not None and temperature is not None
+            and temperature >= walk.heated_from_c and policy != "cover-all"):
+        if walk.heated_cover == "lid":
+            ctx.assume("covered", "on", "",
+                       f"lid not stated, covered the plate for the incubation at "
+                       f"{temperature:g} °C (at least {walk.heated_from_c:g} °C: against "
+                       "evaporation)")
+            return True
+        ctx.assume("covered", "off", "",
+                   f"lid not stated, the plate stays uncovered for {seconds / 60:g} min at "
+                   f"{temperature:g} °C: a lid costs two pauses on this robot (no gripper), "
+                   "so expect some evaporation, most in the edge wells; if the run is "
+                   "attended, pause it before this step, put a lid on, and take it off when "
+                   "the incubation ends")
+        return False
     if ctx.lid_on or not (policy == "cover-all" or (policy == "cover-heated" and heated)):
         return False
     reason = "above room temperature" if policy == "cover-heated" else "during incubations"

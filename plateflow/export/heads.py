@@ -29,9 +29,11 @@ def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
                 f"platform {platform.id}: pipette set {pipettes.label!r} has no "
                 f"{head.channels}-channel pipette for head {head.name!r}")
         # Each head pipettes with its own pipette: its tips, its smallest volume.
-        heads.append(head.model_copy(update={
-            "tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
-            "min_ul": spec.min_ul}))
+        update = {"tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
+                  "min_ul": spec.min_ul}
+        if spec.partial_refused and head.partial_min:  # this pipette's tips: whole columns
+            update |= {"partial_min": None, "partial_refused": spec.partial_refused}
+        heads.append(head.model_copy(update=update))
     for spec in named:  # the second pipette of a channel count: a head of its own
         heads.append(Head(name=spec.head, channels=spec.channels, select="SELECT_HEAD",
                           tip_capacity_ul=min(spec.max_ul, pipettes.tip_capacity_ul),

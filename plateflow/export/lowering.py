@@ -117,8 +117,11 @@ class _Lowering(ModuleLowering, ResourceStops):
         if partial and not allowed:
             raise PlatformError(f"platform {self.plan.platform.id}: no tip rack location "
                                 "allows a partial tip pickup (backend.partial_tip_locations)")
+        multichannel = self.backend.multichannel_tip_locations
         racks = plan_racks(needs, locations, self.plan.platform.id,
-                           partial={name: allowed for name in partial})
+                           partial={name: allowed for name in partial},
+                           multichannel=None if multichannel is None else
+                           [n for n, spot in enumerate(locations) if spot in multichannel])
         self.out.racks = racks.racks
         return {name: TipCursor(channels=needs[name][0], racks=indices,
                                 partial_racks=allowed if name in partial else None)

@@ -30,6 +30,7 @@ from plateflow.export.opentrons_replay import (  # noqa: F401 - the sandbox chil
     simulate_script,
 )
 from plateflow.export.plan import Plan
+from plateflow.export.plate_colour import plate_labware
 from plateflow.export.report import deck_lines, load_lines, plan_lines
 
 _COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
@@ -126,7 +127,7 @@ class _Writer:
                 self.line(f"{var}.close_lid()")
         if backend.trash:
             self.line(f"protocol.load_trash_bin({literal(backend.trash)})")
-        plate = backend.plates[self.plan.layout.plate.size]
+        plate = plate_labware(backend, self.plan.protocol, self.plan.layout)
         home = backend.slots.get(self.plan.platform.home.slot, "")
         # On a module for the whole run (the heater-shaker): loaded onto it, not its slot.
         label = literal(plate.label or 'sample plate')

@@ -22,6 +22,7 @@ from plateflow.export import sandbox
 from plateflow.export.actions import PLATE
 from plateflow.export.ledger import LedgerFold, Place
 from plateflow.export.plan import Plan
+from plateflow.export.plate_colour import plate_labware
 from plateflow.simulate import WellLedger
 
 CHANNEL_SPACING_MM = 9.0
@@ -179,7 +180,7 @@ def _runlog_events(runlog: list[dict[str, Any]]) -> list[dict[str, Any]]:
 def ledger_from_events(events: list[dict[str, Any]], plan: Plan) -> dict[str, WellLedger]:
     """Per-well ledger of the sample plate from the liquid events of a simulation."""
     backend = plan.backend
-    plate_label = backend.plates[plan.layout.plate.size].label or "sample plate"
+    plate_label = plate_labware(backend, plan.protocol, plan.layout).label or "sample plate"
     by_label = {(placement.label or key): key for key, placement in backend.labware.items()}
     sources: dict[Place, str] = {}
     for position, liquid in plan.sequence.reservoirs.items():

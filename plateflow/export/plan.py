@@ -336,7 +336,7 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
         raise SimulationError(
             f"plateflow's simulator rejects the run on {base.id}, so no script is written: "
             f"{result.rejection.message()}", index=result.rejection.index)
-    warnings = list(notes) + refused_note(base, layout)
+    warnings = list(notes) + refused_note(platform, layout)
     if too_small is not None:
         others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
                            for c in runnable if c[0] is not pipettes)

@@ -19,6 +19,7 @@ from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import comment, docstring, integer, literal, number, symbol
 from plateflow.export.handling import handling_table
 from plateflow.export.plan import Plan
+from plateflow.export.plate_colour import plate_labware
 from plateflow.export.pylabrobot_replay import (  # noqa: F401 - the sandbox child calls them here
     CHANNELS,
     import_simulator,
@@ -56,7 +57,7 @@ class _Writer:
         self.lines.append(("    " * depth + text) if text else "")
 
     def factories(self) -> list[str]:
-        names = {self.backend.plates[self.plan.layout.plate.size].load_name}
+        names = {plate_labware(self.backend, self.plan.protocol, self.plan.layout).load_name}
         names |= {p.tip_rack for p in self.plan.pipettes.pipettes}
         names |= {lw.load_name for key, lw in self.backend.labware.items()
                   if key in self.lowered.labware_used or lw.location.startswith("rails:")}
@@ -110,7 +111,7 @@ class _Writer:
             elif key in self.lowered.labware_used:
                 placed.append((key, placement.load_name, placement.label or key,
                                placement.location))
-        plate = backend.plates[plan.layout.plate.size]
+        plate = plate_labware(backend, plan.protocol, plan.layout)
         placed.insert(0, (PLATE, plate.load_name, plate.label or "sample plate", plate.location))
         for pipette in plan.pipettes.pipettes:
             for rack in self.lowered.racks.get(pipette.name, []):

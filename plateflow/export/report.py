@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from plateflow.export.actions import Lowered
 from plateflow.export.plan import Plan
+from plateflow.export.plate_colour import plate_colour, plate_labware
 
 
 def _volume(ul: float) -> str:
@@ -17,13 +18,15 @@ def _volume(ul: float) -> str:
 def deck_lines(plan: Plan, lowered: Lowered) -> list[str]:
     """One line per thing on the deck, e.g. ``2: sample plate (corning_96_...)``."""
     backend = plan.backend
-    plate = backend.plates[plan.layout.plate.size]
-    rows = [(plate.location, f"{plate.label or 'sample plate'} ({plate.load_name})")]
+    plate = plate_labware(backend, plan.protocol, plan.layout)
+    colour = plate_colour(plan.protocol, plan.layout)
+    why = f": {colour.reason}" if colour.reason else ""  # a black or white plate, and why
+    rows = [(plate.location, f"{plate.label or 'sample plate'} ({plate.load_name}){why}")]
     home = backend.slots.get(plan.platform.home.slot, "")
     if home.startswith("module:"):  # on the heater-shaker for the whole run
         module = backend.modules[home[len("module:"):]]
         rows = [(module.location, f"{plate.label or 'sample plate'} ({plate.load_name}) on "
-                 f"the {module.load_name}, for the whole run")]
+                 f"the {module.load_name}, for the whole run{why}")]
     for key, placement in backend.labware.items():
         if key in lowered.labware_used or placement.location.startswith("rails:"):
             rows.append((placement.location, f"{placement.label or key} ({placement.load_name})"))

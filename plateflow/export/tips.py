@@ -27,13 +27,15 @@ class RackPlan:
 def plan_racks(
     needs: dict[str, tuple[int, int]], locations: list[str], platform_id: str,
     partial: dict[str, list[int]] | None = None,
+    multichannel: list[int] | None = None,
 ) -> RackPlan:
     """Share the rack locations between pipettes.
 
     ``needs`` maps a pipette name to (channels, pick-ups).  Every pipette that picks up
     tips gets at least one rack; the others go where they save the most rack swaps.
     ``partial`` maps a pipette that picks up partial columns to the location indices it
-    may do that from: it gets one of them first.
+    may do that from: it gets one of them first.  ``multichannel`` (None: all) are the
+    location indices a multi-channel pipette may take tips from at all.
     """
     users = [(name, ch, count) for name, (ch, count) in needs.items() if count > 0]
     if len(users) > len(locations):
@@ -41,16 +43,29 @@ def plan_racks(
             f"platform {platform_id}: {len(users)} pipettes need tips but the deck has "
             f"{len(locations)} tip rack location(s): add one under backend.tip_locations"
         )
+    channels = {name: ch for name, ch, _ in users}
+
+    def may_use(name: str, index: int) -> bool:
+        return multichannel is None or channels[name] == 1 or index in multichannel
+
     racks: dict[str, list[int]] = {name: [] for name, _, _ in users}
     free = list(range(len(locations)))
     for name, allowed in (partial or {}).items():
-        choice = next((n for n in free if n in allowed), None)
+        choice = next((n for n in free if n in allowed and name in racks
+                       and may_use(name, n)), None)
         if name in racks and choice is not None:
             racks[name].append(choice)
             free.remove(choice)
-    for name, _, _ in users:
+    # The pipettes with fewer places to go choose first (a multi-channel one on the OT-2).
+    for name, _, _ in sorted(users, key=lambda u: sum(may_use(u[0], n) for n in free)):
         if not racks[name]:
-            racks[name].append(free.pop(0))
+            choice = next((n for n in free if may_use(name, n)), None)
+            if choice is None:
+                raise PlatformError(
+                    f"platform {platform_id}: no tip rack location is left for {name} "
+                    "(backend.multichannel_tip_locations): add one it may use")
+            racks[name].append(choice)
+            free.remove(choice)
 
     def racks_needed(channels: int, count: int) -> int:
         per_rack = RACK_COLUMNS if channels > 1 else RACK_COLUMNS * len(RACK_ROWS)
@@ -60,6 +75,7 @@ def plan_racks(
         # The pipette that would otherwise swap racks most often gets the next one.
         shortfall = [
             (racks_needed(ch, count) - len(racks[name]), name) for name, ch, count in users
+            if may_use(name, free[0])
         ]
         short, name = max(shortfall, default=(0, ""))
         if short <= 0:

@@ -70,6 +70,11 @@ class PipetteSpec(BaseModel):
         description="For a second pipette of one channel count in a set (a p20 single beside "
         "a p300 single): the name of the extra head the compiler sees for it, selected with "
         "SELECT_HEAD; empty: the platform's head with this channel count.")
+    partial_refused: str = Field(
+        default="",
+        description="For a multi-channel pipette the deck keeps whole although its head may "
+        "pick up fewer tips elsewhere (short tips put the idle nozzles below labware the "
+        "longer tips clear): why, said where short columns go to the 1-channel pipette.")
 
 
 class PipetteSet(BaseModel):
@@ -118,6 +123,11 @@ class BackendSpec(BaseModel):
     plates: dict[int, LabwarePlacement] = Field(
         description="The sample plate's labware, by plate size (96, 384)."
     )
+    plate_colours: dict[str, dict[int, LabwarePlacement]] = Field(
+        default_factory=dict,
+        description="By plate colour (black, white; see plateflow.export.plate_colour) and "
+        "size: the sample plate's labware for that colour (its load name where the vendor "
+        "defines the colour apart, its label for the deck map); default: ``plates``.")
     labware: dict[str, LabwarePlacement] = Field(default_factory=dict)
     lids: dict[int, LabwarePlacement] = Field(
         default_factory=dict,
@@ -133,6 +143,10 @@ class BackendSpec(BaseModel):
         description="The tip rack spots a partial tip pickup may take tips from (the idle "
         "nozzles hang over the slot behind the rack, which must be on the deck); default: "
         "every tip location.")
+    multichannel_tip_locations: list[str] | None = Field(
+        default=None,
+        description="The tip rack spots a multi-channel pipette may take tips from (on the "
+        "OT-2 none beside a Heater-Shaker); default: every tip location.")
     modules: dict[str, ModulePlacement] = Field(
         default_factory=dict, description="By plateflow module: heating_plate, shaker, reader."
     )

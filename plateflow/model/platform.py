@@ -260,6 +260,16 @@ class WalkAway(BaseModel):
         default=None, gt=0,
         description="Incubations at least this long (overnight) are covered against "
         "evaporation when the text says nothing about a lid.")
+    heated_from_c: float | None = Field(
+        default=None,
+        description="An incubation at or above this temperature (°C) loses liquid like an "
+        "overnight one when the text says nothing about a lid: ``heated_cover`` says what "
+        "the robot does about it; None: nothing.")
+    heated_cover: Literal["lid", "note"] = Field(
+        default="lid",
+        description="For a heated incubation (``heated_from_c``): ``lid`` covers the plate "
+        "as for an overnight one; ``note`` leaves it open and says so in an assumption "
+        "line (a robot without a gripper, where each lid is two pauses for the user).")
     plate_on_shaker: bool = Field(
         default=False,
         description="A run with a shaken incubation keeps the plate on the shaker module "

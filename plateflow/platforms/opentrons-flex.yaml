@@ -128,6 +128,12 @@ backend:
   plates:
     96:  {load_name: corning_96_wellplate_360ul_flat, location: D2, label: sample plate, well_capacity_ul: 360}
     384: {load_name: corning_384_wellplate_112ul_flat, location: D2, label: sample plate, well_capacity_ul: 112}
+  # Black and white plates (fluorescence, luminescence): Opentrons' Corning definition is
+  # the same for Corning's clear, solid black and solid white flat plates (its brand ids
+  # and link), so only the label changes: the deck map and the App say which plate.
+  plate_colours:
+    black: {96: {load_name: corning_96_wellplate_360ul_flat, location: D2, label: sample plate (black), well_capacity_ul: 360}}
+    white: {96: {load_name: corning_96_wellplate_360ul_flat, location: D2, label: sample plate (white), well_capacity_ul: 360}}
   # The plate's lid waits on staging slot C4; the gripper puts it on and takes it off
   # (API 2.23 move_lid), so covered incubations need no user.
   lids:

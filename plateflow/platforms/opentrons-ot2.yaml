@@ -10,17 +10,23 @@ decks:
   main:
     label: OT-2 deck
     slots:
-      - {name: heating_plate,     number: 1,  fixture: "Temperature Module GEN2 (aluminium flat plate)", holds_plate: true}
-      - {name: sample_plate,      number: 2,  fixture: Sample plate, pipettable: true}
-      - {name: tubes_b,           number: 3,  fixture: "24-tube rack 1.5 mL (positions 38-60)"}
-      - {name: reagent_reservoir, number: 4,  fixture: "NEST 12-well reservoir 15 mL (positions 2-13)"}
-      - {name: wash_reservoir,    number: 5,  fixture: "NEST 1-well reservoir 290 mL (wash: position 1)"}
+      # Partial tip pickup (fewer nozzles, H1 first) leaves the idle nozzles over the slot
+      # behind the target (target + 3): behind every labware the 8-channel pipettes (the
+      # plate, the reservoirs, the multi's tip rack) stands something low or nothing, and
+      # the tall labware (tube racks, Temperature Module) stands where no 8-channel goes
+      # in front of it.  The Heater-Shaker in 1: only a tip rack for the single (2, right
+      # of it) and tubes (4, behind it) beside it, no module next to it.
+      - {name: shaker,            number: 1,  fixture: "Heater-Shaker (universal flat adapter)", holds_plate: true, pipettable: true}
+      - {name: tip_rack,          number: 2,  fixture: "Tip rack for the 1-channel pipette (right of the Heater-Shaker: no 8-channel there)"}
+      - {name: wash_reservoir,    number: 3,  fixture: "NEST 1-well reservoir 290 mL (wash: position 1)"}
+      - {name: tubes_a,           number: 4,  fixture: "24-tube rack 1.5 mL (positions 14-37)"}
+      - {name: sample_plate,      number: 5,  fixture: Sample plate, pipettable: true}
       - {name: solution_waste,    number: 6,  fixture: "NEST 1-well reservoir 290 mL (liquid waste)"}
-      - {name: tip_rack,          number: 7,  fixture: "Tip rack (in front of the Heater-Shaker: tip racks only)"}
-      - {name: tubes_a,           number: 8,  fixture: "24-tube rack 1.5 mL (positions 14-37)"}
-      - {name: tip_rack_2,        number: 9,  fixture: Tip rack}
-      - {name: shaker,            number: 10, fixture: "Heater-Shaker (universal flat adapter)", holds_plate: true, pipettable: true}
-      - {name: keep_clear,        number: 11, fixture: "Empty (beside the Heater-Shaker)"}
+      - {name: heating_plate,     number: 7,  fixture: "Temperature Module GEN2 (aluminium flat plate)", holds_plate: true}
+      - {name: reagent_reservoir, number: 8,  fixture: "NEST 12-well reservoir 15 mL (positions 2-13)"}
+      - {name: tip_rack_2,        number: 9,  fixture: Tip rack for the 8-channel pipette}
+      - {name: tubes_b,           number: 10, fixture: "24-tube rack 1.5 mL (positions 38-60)"}
+      - {name: keep_clear,        number: 11, fixture: "Empty (behind the reagent reservoir: partial pickups' idle nozzles)"}
       - {name: tip_waste,         number: 12, fixture: Fixed trash}
       - {name: lid_holder,        number: 0,  fixture: "Bench beside the robot (lids)"}
   bench:
@@ -41,19 +47,9 @@ handlers:
     deck: main
     lid_holder: lid_holder
     heads:
-      # Partial tip pickup (PARTIAL_COLUMN, API 2.20+) is refused on this deck: with fewer
-      # nozzles the idle ones hang over the slot behind the target, and opentrons 8.8
-      # refuses the reagent reservoir (slot 4, tip rack behind in 7) and the waste (6, tip
-      # rack behind in 9); the tip racks must stay in 7 and 9 beside the Heater-Shaker.
-      - name: 8-channel
-        channels: 8
-        select: SELECT_HEAD
-        spacing_mm: 9.0
-        axis: column
-        partial_refused: >-
-          on the OT-2 deck a partial tip pickup's idle nozzles would hit the tip racks behind
-          the reagent reservoir (slot 4 before 7) and the waste (6 before 9), which Opentrons
-          8.8 refuses
+      # Partial tip pickup (PARTIAL_COLUMN from H1, API 2.20+; opentrons 8.8 accepts it
+      # on this deck for 2-7 nozzles of the p300 multi, see the slots' comment).
+      - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column, partial_min: 2}
       - {name: 1-channel, channels: 1, select: SELECT_1_CHANNEL}
   plate_loader:
     label: The user at the plate reader
@@ -91,6 +87,11 @@ solution_waste_capacity_ul: 2000000   # emptied at pauses, see above
 walk_away:
   room_temperature_on_deck: true
   cover_after_s: 28800
+  # A heated incubation (37 °C for 1-2 h) evaporates too, but a lid on the OT-2 is two
+  # pauses (on and off by hand): the plate stays open, and an assumption line says so and
+  # how to cover it at a pause if the run is attended (the full-plate ELISA keeps to 2).
+  heated_from_c: 30
+  heated_cover: note
   # A run with a shaken incubation keeps the plate on the Heater-Shaker from start to end
   # and pipettes into it there (latched, not shaking): no move by hand onto it and back.
   plate_on_shaker: true
@@ -139,13 +140,19 @@ backend:
   api_level: "2.23"
   gripper: false
   plates:
-    96:  {load_name: corning_96_wellplate_360ul_flat, location: "2", label: sample plate, well_capacity_ul: 360}
-    384: {load_name: corning_384_wellplate_112ul_flat, location: "2", label: sample plate, well_capacity_ul: 112}
+    96:  {load_name: corning_96_wellplate_360ul_flat, location: "5", label: sample plate, well_capacity_ul: 360}
+    384: {load_name: corning_384_wellplate_112ul_flat, location: "5", label: sample plate, well_capacity_ul: 112}
+  # Black and white plates (fluorescence, luminescence): Opentrons' Corning definition is
+  # the same for Corning's clear, solid black and solid white flat plates (its brand ids
+  # and link), so only the label changes: the deck map and the App say which plate.
+  plate_colours:
+    black: {96: {load_name: corning_96_wellplate_360ul_flat, location: "5", label: sample plate (black), well_capacity_ul: 360}}
+    white: {96: {load_name: corning_96_wellplate_360ul_flat, location: "5", label: sample plate (white), well_capacity_ul: 360}}
   labware:
-    wash:     {load_name: nest_1_reservoir_290ml, location: "5", label: wash reservoir, well_capacity_ul: 290000, dead_volume_ul: 10000, multichannel: true}
-    reagents: {load_name: nest_12_reservoir_15ml, location: "4", label: reagent reservoir, well_capacity_ul: 15000, dead_volume_ul: 1000, multichannel: true}
-    tubes_a:  {load_name: opentrons_24_tuberack_nest_1.5ml_snapcap, location: "8", label: tube rack A, well_capacity_ul: 1500, dead_volume_ul: 50}
-    tubes_b:  {load_name: opentrons_24_tuberack_nest_1.5ml_snapcap, location: "3", label: tube rack B, well_capacity_ul: 1500, dead_volume_ul: 50}
+    wash:     {load_name: nest_1_reservoir_290ml, location: "3", label: wash reservoir, well_capacity_ul: 290000, dead_volume_ul: 10000, multichannel: true}
+    reagents: {load_name: nest_12_reservoir_15ml, location: "8", label: reagent reservoir, well_capacity_ul: 15000, dead_volume_ul: 1000, multichannel: true}
+    tubes_a:  {load_name: opentrons_24_tuberack_nest_1.5ml_snapcap, location: "4", label: tube rack A, well_capacity_ul: 1500, dead_volume_ul: 50}
+    tubes_b:  {load_name: opentrons_24_tuberack_nest_1.5ml_snapcap, location: "10", label: tube rack B, well_capacity_ul: 1500, dead_volume_ul: 50}
     waste:    {load_name: nest_1_reservoir_290ml, location: "6", label: liquid waste, well_capacity_ul: 290000, multichannel: true}
   positions: [
     wash/A1,
@@ -161,12 +168,17 @@ backend:
     tubes_b/D1, tubes_b/D2, tubes_b/D3, tubes_b/D4, tubes_b/D5,
   ]
   waste: waste/A1
-  tip_locations: ["7", "9"]   # 8-channel pipettes may reach only tip racks next to a Heater-Shaker
+  # The 8-channel takes its tips from 9 only (full columns and partial ones: the trash
+  # behind it is low enough for the idle nozzles); the rack in 2, right of the
+  # Heater-Shaker, is for the 1-channel pipette (opentrons refuses an 8-channel there).
+  tip_locations: ["9", "2"]
+  partial_tip_locations: ["9"]
+  multichannel_tip_locations: ["9"]
   modules:
-    heating_plate: {load_name: temperature module gen2, location: "1", adapter: opentrons_aluminum_flat_bottom_plate, heats: true, min_c: 4, max_c: 95}
-    shaker: {load_name: heaterShakerModuleV1, location: "10", adapter: opentrons_universal_flat_adapter, heats: true, min_c: 37, max_c: 95}
+    heating_plate: {load_name: temperature module gen2, location: "7", adapter: opentrons_aluminum_flat_bottom_plate, heats: true, min_c: 4, max_c: 95}
+    shaker: {load_name: heaterShakerModuleV1, location: "1", adapter: opentrons_universal_flat_adapter, heats: true, min_c: 37, max_c: 95}
   slots:
-    sample_plate: "2"
+    sample_plate: "5"
     heating_plate: module:heating_plate
     shaker: module:shaker
     plate_reader: offdeck
@@ -183,9 +195,9 @@ backend:
       pipettes:
         - {name: p300_multi_gen2,  mount: left,  channels: 8, min_ul: 20, max_ul: 300, tip_rack: opentrons_96_tiprack_300ul}
         - {name: p20_single_gen2,  mount: right, channels: 1, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul}
-    # Volumes under 20 uL on a plate whose columns are short (no full column for the
-    # multi, which the OT-2 cannot use with fewer nozzles): two singles, the p300 for the
-    # large volumes (a 100 uL removal in one trip), the p20 for the small ones.
+    # Volumes under 20 uL on a plate whose columns are short: two singles, the p300 for
+    # the large volumes (a 100 uL removal in one trip), the p20 for the small ones; the
+    # export mounts it where its run is quicker than the p300 multi's partial columns.
     - label: p300 single + p20 single GEN2 (single wells 20-300 uL and 1-20 uL)
       tip_capacity_ul: 300
       pipettes:
@@ -194,5 +206,8 @@ backend:
     - label: p20 GEN2 pair (1-20 uL)
       tip_capacity_ul: 20
       pipettes:
-        - {name: p20_multi_gen2,  mount: left,  channels: 8, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul}
+        # Its short tips hold the idle nozzles of a partial pickup low: opentrons 8.8
+        # refuses the wash reservoir (3) with the waste behind it (6), so whole columns.
+        - {name: p20_multi_gen2,  mount: left,  channels: 8, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul,
+           partial_refused: "the p20 multi's short tips would put its idle nozzles into the waste reservoir behind the wash (slot 3 before 6), which Opentrons 8.8 refuses"}
         - {name: p20_single_gen2, mount: right, channels: 1, min_ul: 1, max_ul: 20, tip_rack: opentrons_96_tiprack_20ul}

@@ -116,6 +116,11 @@ backend:
   gripper: false
   plates:
     96: {load_name: cor_96_wellplate_360uL_Fb, location: "plate_carrier:0", label: sample plate, well_capacity_ul: 360}
+  # PyLabRobot's Corning 360 uL flat plate (cat. 3603, black walls) has the geometry of
+  # Corning's clear and solid white ones too: the label says which plate to put there.
+  plate_colours:
+    black: {96: {load_name: cor_96_wellplate_360uL_Fb, location: "plate_carrier:0", label: sample plate (black), well_capacity_ul: 360}}
+    white: {96: {load_name: cor_96_wellplate_360uL_Fb, location: "plate_carrier:0", label: sample plate (white), well_capacity_ul: 360}}
   labware:
     tip_carrier:     {load_name: TIP_CAR_480_A00, location: "rails:1", label: tip carrier}
     trough_carrier:  {load_name: Trough_CAR_4R200_A00, location: "rails:7", label: 200 mL trough carrier}

@@ -167,9 +167,9 @@ def test_compounds_per_plate_map_keep_their_own_liquids_and_tips(platform_id):
         assert added == {layout.get(name).liquid()}, (name, added)
     sources = [p for p in _tips_and_places(sequence).values() if "plate" not in p]
     assert sources and all(len(p) == 1 for p in sources)  # one compound per tip
-    # a tip set per compound, not one per well: 1-4 tips on the reference robot and the
-    # OT-2, the 6 tips of a partial column on the Flex (whose 8-channel takes the 6 wells)
-    assert len(sources) <= 10 * (6 if platform_id == "opentrons-flex" else 4)
+    # a tip set per compound, not one per well: 1-4 tips on the reference robot, the 6
+    # tips of a partial column on the Flex and the OT-2 (whose 8-channel takes the 6 wells)
+    assert len(sources) <= 10 * (4 if platform_id == "bioforge" else 6)
 
 
 def test_a_wash_in_between_is_not_interleaved():

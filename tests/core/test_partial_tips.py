@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 from plateflow.compile import compile_protocol
 from plateflow.compile.grouping import is_head_group, plan_blocks
+from plateflow.export.heads import with_pipettes
 from plateflow.export.tips import TipCursor
 from plateflow.model.commands import CommandSequence, Eject, Install, SelectChannels
 from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
@@ -21,6 +22,9 @@ from plateflow.simulate import simulate
 
 FLEX = load_platform("opentrons-flex")
 OT2 = load_platform("opentrons-ot2")
+# The OT-2 with its p20 pair mounted: the deck refuses the p20 multi's partial pickups.
+OT2_P20 = with_pipettes(OT2, next(s for s in OT2.backend.pipette_sets  # type: ignore[union-attr]
+                                  if s.label.startswith("p20 GEN2")))
 PLATE = PlateFormat()
 
 
@@ -58,7 +62,8 @@ def test_a_lone_pair_does_not_pay_for_its_tip_pickup_but_several_do():
 
 def test_no_partial_pickup_where_the_platform_keeps_the_head_whole():
     wells = _column(1, "ABCDE") + _column(2, "ABCDE")
-    assert [h.channels for h, _ in plan_blocks(wells, OT2, PLATE, 100)] == [1]
+    assert [h.channels for h, _ in plan_blocks(wells, OT2_P20, PLATE, 100)] == [1]
+    assert [h.channels for h, _ in plan_blocks(wells, OT2, PLATE, 100)] == [5]  # 5 nozzles
     assert [h.channels for h, _ in plan_blocks(wells, FLEX, PLATE, 100, partial=False)] == [1]
 
 

@@ -1,4 +1,5 @@
-"""Walk-away: room-temperature incubations stay on the deck, overnight ones are covered.
+"""Walk-away: room-temperature incubations stay on the deck, overnight ones are covered,
+heated ones covered or, on a robot where a lid costs two pauses (the OT-2), said to be open.
 
 Both are platform data (``walk_away:``): on for the robots, off on the reference robot,
 whose Fig. 5 incubation goes to the heating plate at 20 °C (tests/core/test_fig5.py).
@@ -71,3 +72,39 @@ def test_a_short_incubation_or_an_uncovered_one_is_left_open():
     said = compile_protocol(incubation(duration_s=16 * 3600, temperature_c=4, covered=False),
                             LAYOUT, platform)
     assert "CAP_CLOSE" not in ops(said, 1)
+
+
+@pytest.mark.parametrize(("celsius", "shake"), [(30, None), (37, None), (37, 500), (42, None)])
+def test_a_heated_incubation_on_the_ot2_stays_open_and_says_what_it_costs(celsius, shake):
+    # each lid is two pauses on a robot without a gripper: the line says so instead
+    platform = load_platform("opentrons-ot2")
+    extra = {"shake_rpm": shake} if shake else {}
+    sequence = compile_protocol(incubation(duration_s=5400, temperature_c=celsius, **extra),
+                                LAYOUT, platform)
+    assert "CAP_CLOSE" not in ops(sequence, 1)
+    said = [a.message for a in sequence.assumptions if "stays uncovered" in a.message]
+    assert len(said) == 1 and f"{celsius} °C" in said[0] and "two pauses" in said[0]
+    assert "90 min" in said[0]
+    assert simulate(sequence, platform).ok
+
+
+@pytest.mark.parametrize("incubate", [{"temperature_c": 25}, {"temperature_c": 37,
+                                                               "covered": True},
+                                      {"temperature_c": 37, "covered": False}])
+def test_no_heated_note_at_room_temperature_or_where_the_text_says_about_the_lid(incubate):
+    platform = load_platform("opentrons-ot2")
+    sequence = compile_protocol(incubation(duration_s=3600, **incubate), LAYOUT, platform)
+    assert not any("stays uncovered" in a.message for a in sequence.assumptions)
+    assert ("CAP_CLOSE" in ops(sequence, 1)) == bool(incubate.get("covered"))
+
+
+def test_a_platform_whose_table_says_lid_covers_a_heated_incubation():
+    platform = load_platform("opentrons-ot2")
+    walk = platform.walk_away.model_copy(update={"heated_cover": "lid"})
+    platform = platform.model_copy(update={"walk_away": walk})
+    sequence = compile_protocol(incubation(duration_s=3600, temperature_c=37), LAYOUT,
+                                platform)
+    assert "CAP_CLOSE" in ops(sequence, 1)
+    assert any("at least 30 °C: against evaporation" in a.message
+               for a in sequence.assumptions)
+    assert simulate(sequence, platform).ok

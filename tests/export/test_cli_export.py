@@ -32,7 +32,7 @@ def test_export_writes_an_ot2_script_checked_by_opentrons(tmp_path, repo):
     assert "opentrons.simulate: ran" in result.output and "agrees" in result.output
     script = out.read_text()
     assert "requirements = {\"robotType\": 'OT-2'" in script
-    assert "protocol.load_labware('corning_96_wellplate_360ul_flat', '2'" in script
+    assert "protocol.load_labware('corning_96_wellplate_360ul_flat', '5'" in script
 
 
 def test_an_impossible_protocol_is_refused_with_the_reason_and_nothing_written(tmp_path):

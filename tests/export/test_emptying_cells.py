@@ -62,5 +62,6 @@ def test_the_resazurin_export_empties_the_seeded_wells_gently():
     result = build_export(protocol, layout, "opentrons-ot2")
     assert _removal_kinds(result) == {EMPTYING_CELLS}
     height = handling_table().of(EMPTYING_CELLS).aspirate_height_mm
-    assert f"plate['B2'].bottom({height:g}))" in result.script
+    # rows B-G of column 2 emptied by six nozzles, addressed by the front well G2
+    assert f"plate['G2'].bottom({height:g}))" in result.script
     assert "# emptying_cells" in result.script

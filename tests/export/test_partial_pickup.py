@@ -1,5 +1,6 @@
-"""Partial tip pickup in the exports: the Flex's and PyLabRobot's 8-channel pipette
-takes short columns with fewer nozzles; the OT-2 says why it does not."""
+"""Partial tip pickup in the exports: the 8-channel pipette of the Flex, the OT-2 (on its
+deck of low labware behind every 8-channel target) and PyLabRobot's STARlet takes short
+columns with fewer nozzles; the OT-2's p20 multi says why it does not."""
 
 from __future__ import annotations
 
@@ -8,7 +9,9 @@ import re
 import pytest
 
 from plateflow.export import build_export
-from plateflow.export.tips import TipCursor
+from plateflow.export.heads import refused_note, with_pipettes
+from plateflow.export.plan import load_export_platform
+from plateflow.export.tips import TipCursor, plan_racks
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.protocol import StructuredProtocol
 
@@ -52,11 +55,63 @@ def test_a_partial_group_is_addressed_by_its_front_well(flex):
     assert not re.search(r"flex_8channel_1000\.dispense\([^)]*plate\['A1'\]", flex.script)
 
 
-def test_the_ot2_stays_single_channel_and_says_why():
-    result = build_export(*_short_columns(), "opentrons-ot2")
-    assert "configure_nozzle_layout" not in result.script
-    assert any("well by well" in w and "tip racks" in w for w in result.warnings)
-    assert "well by well" in result.script  # the header's assumption lines carry it
+def _seven_well_columns() -> tuple[StructuredProtocol, PlateLayout]:
+    """Rows A-G of six columns (a layout that keeps row H for blanks it does not use)."""
+    wells = [WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE, sample=f"S{c}")
+             for c in range(1, 7) for r in "ABCDEFG"]
+    protocol = StructuredProtocol.model_validate({"kit_title": "Seven-well columns",
+                                                  "instrument": [
+        {"op": "dispense", "reagent": "blocking buffer", "volume_ul": 150},
+        {"op": "incubate", "duration_s": 900},
+        {"op": "wash", "volume_ul": 200, "repeats": 2},
+        {"op": "dispense", "reagent": "dye", "volume_ul": 60},
+        {"op": "read", "wavelength_nm": 490}]})
+    return protocol, PlateLayout(wells=wells, name="seven-well columns")
+
+
+@pytest.fixture(scope="module")
+def ot2():
+    return build_export(*_short_columns(), "opentrons-ot2")
+
+
+def test_the_ot2_configures_partial_columns_from_the_front_nozzle(ot2):
+    layouts = re.findall(r"p300_multi_gen2\.configure_nozzle_layout\(style=protocol_api\."
+                         r"PARTIAL_COLUMN, start='H1', end='([A-H])1'\)", ot2.script)
+    assert set(layouts) == {"D", "F"}
+    assert not any("are pipetted well by well" in w for w in ot2.warnings)
+    assert any(w.startswith("partial tip pickup") and "racks in 9" in w for w in ot2.warnings)
+
+
+def test_the_ot2_multi_takes_tips_only_from_the_rack_in_slot_9(ot2):
+    # the rack in 2 stands right of the Heater-Shaker (in 1), where Opentrons refuses an
+    # 8-channel pipette; the trash behind 9 leaves the idle nozzles room
+    racks = dict(re.findall(r"(tips_\d+) = protocol\.load_labware\('opentrons_96_tiprack_300ul'"
+                            r", '(\d+)'\)", ot2.script))
+    multi = re.search(r"load_instrument\('p300_multi_gen2', 'left', tip_racks=\[([^\]]*)\]",
+                      ot2.script)
+    assert multi is not None
+    assert [racks[name.strip()] for name in multi.group(1).split(",")] == ["9"]
+
+
+def test_the_multi_never_gets_a_rack_beside_the_heater_shaker_even_alone():
+    # the single pipette needs no tips: the multi would otherwise take both racks
+    plan = plan_racks({"p300_multi_gen2": (8, 20)}, ["9", "2"], "opentrons-ot2",
+                      partial={"p300_multi_gen2": [0]}, multichannel=[0])
+    assert plan.racks == {"p300_multi_gen2": [0]}
+    plan = plan_racks({"p300_single_gen2": (1, 5), "p300_multi_gen2": (8, 20)}, ["2", "9"],
+                      "opentrons-ot2", multichannel=[1])
+    assert plan.racks == {"p300_multi_gen2": [1], "p300_single_gen2": [0]}
+
+
+def test_the_p20_multi_keeps_whole_columns_and_says_why():
+    platform = load_export_platform("opentrons-ot2")
+    assert platform.backend is not None
+    pair = next(s for s in platform.backend.pipette_sets if s.label.startswith("p20 GEN2"))
+    head = with_pipettes(platform, pair).handlers.liquid_handler.widest_head()
+    assert head.partial_min is None and "p20 multi" in head.partial_refused
+    _, layout = _short_columns()
+    note = refused_note(with_pipettes(platform, pair), layout)
+    assert note and "well by well" in note[0] and "slot 3 before 6" in note[0]
 
 
 def test_the_pylabrobot_script_uses_channel_subsets_and_drops_only_those():
@@ -79,8 +134,20 @@ def test_the_tip_cursor_keeps_partial_columns_away_from_full_pickups():
 
 
 @pytest.mark.robots
-@pytest.mark.parametrize("platform_id", ["opentrons-flex", "pylabrobot-starlet"])
+@pytest.mark.parametrize("platform_id", ["opentrons-flex", "opentrons-ot2",
+                                         "pylabrobot-starlet"])
 def test_partial_pickups_run_on_the_robot_simulators_with_agreeing_ledgers(platform_id):
     result = build_export(*_short_columns(), platform_id, verify=True)
     assert result.replay is not None and result.replay.differences == []
     assert any(p.channels == 8 for p in result.plan.pipettes.pipettes)
+
+
+@pytest.mark.robots
+def test_seven_well_columns_on_the_ot2_use_seven_nozzles_and_run_on_opentrons():
+    result = build_export(*_seven_well_columns(), "opentrons-ot2", verify=True)
+    assert "start='H1', end='B1'" in result.script  # 7 of 8 nozzles
+    # every addition goes by column: one dispense per column and step, none well by well
+    adds = [a for a in result.lowered.actions
+            if type(a).__name__ == "Dispense" and a.step in (0, 3)]
+    assert {a.pipette for a in adds} == {"p300_multi_gen2"}
+    assert result.replay is not None and result.replay.differences == []
