@@ -337,6 +337,10 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
             f"plateflow's simulator rejects the run on {base.id}, so no script is written: "
             f"{result.rejection.message()}", index=result.rejection.index)
     warnings = list(notes) + refused_note(platform, layout)
+    # A heated incubation left open (walk_away heated_cover: note): the script's reader
+    # decides whether to cover it by hand, so the header says it, not only the review.
+    warnings += [a.message for a in sequence.assumptions
+                 if a.parameter == "covered" and a.value == "off"]
     if too_small is not None:
         others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
                            for c in runnable if c[0] is not pipettes)

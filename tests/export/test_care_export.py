@@ -84,3 +84,20 @@ def test_the_bench_read_is_one_trip_counted_once_in_the_header():
     total = len(lowered.pauses) + len(lowered.hand_moves)
     assert line.startswith(f"The run pauses {total} time(s) for the user (")
     assert "read in 1" in line and "plate move" in line
+
+
+def test_a_heated_incubation_left_open_is_said_in_the_ot2_script_header():
+    # the engineer who runs the script decides whether to cover the plate by hand
+    from plateflow.export import build_export
+    from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
+    from plateflow.model.protocol import StructuredProtocol
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}1", role=WellRole.SAMPLE,
+                                               sample="s") for r in "ABCDEFGH"])
+    protocol = StructuredProtocol.model_validate({"instrument": [
+        {"op": "dispense", "reagent": "antibody", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 3600, "temperature_c": 37},
+        {"op": "read", "wavelength_nm": 450}]})
+    header = build_export(protocol, layout, "opentrons-ot2").script.split('"""')[1]
+    assert "stays uncovered for 60 min at 37 °C" in header
+    flex = build_export(protocol, layout, "opentrons-flex").script.split('"""')[1]
+    assert "stays uncovered" not in flex
