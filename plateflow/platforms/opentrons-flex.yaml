@@ -80,6 +80,10 @@ solution_waste_capacity_ul: 2000000   # emptied at pauses, see above
 walk_away:
   room_temperature_on_deck: true
   cover_after_s: 28800
+  # A heated incubation (37 °C for 1-3 h) is covered too: the gripper puts the lid on and
+  # takes it off (about 40 s, no pause for the user).
+  heated_from_c: 30
+  heated_cover: lid
 
 modules:
   heating_plate: {min_c: 4, max_c: 95, slot: {deck: main, slot: heating_plate}}

@@ -98,10 +98,13 @@ def test_no_heated_note_at_room_temperature_or_where_the_text_says_about_the_lid
     assert ("CAP_CLOSE" in ops(sequence, 1)) == bool(incubate.get("covered"))
 
 
-def test_a_platform_whose_table_says_lid_covers_a_heated_incubation():
-    platform = load_platform("opentrons-ot2")
-    walk = platform.walk_away.model_copy(update={"heated_cover": "lid"})
-    platform = platform.model_copy(update={"walk_away": walk})
+@pytest.mark.parametrize("where", ["opentrons-flex", "opentrons-ot2 with lids"])
+def test_a_platform_whose_table_says_lid_covers_a_heated_incubation(where):
+    # the Flex: its gripper puts the lid on and takes it off, no pause for the user
+    platform = load_platform(where.split()[0])
+    if where.endswith("with lids"):
+        walk = platform.walk_away.model_copy(update={"heated_cover": "lid"})
+        platform = platform.model_copy(update={"walk_away": walk})
     sequence = compile_protocol(incubation(duration_s=3600, temperature_c=37), LAYOUT,
                                 platform)
     assert "CAP_CLOSE" in ops(sequence, 1)

@@ -101,3 +101,20 @@ def test_a_heated_incubation_left_open_is_said_in_the_ot2_script_header():
     assert "stays uncovered for 60 min at 37 °C" in header
     flex = build_export(protocol, layout, "opentrons-flex").script.split('"""')[1]
     assert "stays uncovered" not in flex
+
+
+@pytest.mark.robots
+def test_the_flex_gripper_lids_a_heated_incubation_and_opentrons_runs_it():
+    from plateflow.export import build_export
+    from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
+    from plateflow.model.protocol import StructuredProtocol
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
+                                               sample="s") for r in "ABCDEFGH" for c in (1, 2)])
+    protocol = StructuredProtocol.model_validate({"instrument": [
+        {"op": "dispense", "reagent": "antibody", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 5400, "temperature_c": 37},
+        {"op": "dispense", "reagent": "substrate", "volume_ul": 50},
+        {"op": "read", "wavelength_nm": 450}]})
+    result = build_export(protocol, layout, "opentrons-flex", verify=True)
+    assert result.script.count("protocol.move_lid(") == 2  # on before, off after
+    assert result.replay is not None and result.replay.differences == []
