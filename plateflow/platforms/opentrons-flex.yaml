@@ -80,6 +80,10 @@ solution_waste_capacity_ul: 2000000   # emptied at pauses, see above
 walk_away:
   room_temperature_on_deck: true
   cover_after_s: 28800
+  # A heated incubation (37 °C for 1-3 h) is covered too: the gripper puts the lid on and
+  # takes it off (about 40 s, no pause for the user).
+  heated_from_c: 30
+  heated_cover: lid
 
 modules:
   heating_plate: {min_c: 4, max_c: 95, slot: {deck: main, slot: heating_plate}}
@@ -128,6 +132,12 @@ backend:
   plates:
     96:  {load_name: corning_96_wellplate_360ul_flat, location: D2, label: sample plate, well_capacity_ul: 360}
     384: {load_name: corning_384_wellplate_112ul_flat, location: D2, label: sample plate, well_capacity_ul: 112}
+  # Black and white plates (fluorescence, luminescence): Opentrons' Corning definition is
+  # the same for Corning's clear, solid black and solid white flat plates (its brand ids
+  # and link), so only the label changes: the deck map and the App say which plate.
+  plate_colours:
+    black: {96: {load_name: corning_96_wellplate_360ul_flat, location: D2, label: sample plate (black), well_capacity_ul: 360}}
+    white: {96: {load_name: corning_96_wellplate_360ul_flat, location: D2, label: sample plate (white), well_capacity_ul: 360}}
   # The plate's lid waits on staging slot C4; the gripper puts it on and takes it off
   # (API 2.23 move_lid), so covered incubations need no user.
   lids:
