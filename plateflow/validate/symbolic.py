@@ -37,6 +37,7 @@ from plateflow.validate.findings import Finding, Location, Verdict
 from plateflow.validate.layout_cover import check_layout
 from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
+from plateflow.validate.plate_format import check_plate_format
 from plateflow.validate.reader_conditions import check_reader_temperature
 from plateflow.validate.subject import Subject
 from plateflow.validate.time_limits import check_development_pauses, check_time_limits
@@ -156,6 +157,7 @@ class SymbolicValidator:
             findings += accounted
             notes += unused
             findings += AssayChecks(family, subject.text).run(protocol)
+        findings += check_plate_format(subject.text, subject.layout)
         findings += check_layout(subject.layout, protocol, subject.simulation,
                                  samples_added=family.samples_added,
                                  text_names_samples=_names_samples(subject.text))
