@@ -169,8 +169,13 @@ def layer_words() -> dict[str, tuple[str, ...]]:
 def reagent_layer(name: str) -> str:
     """The ELISA layer of a reagent name: enzyme, avidin, detection, analyte, or ''."""
     words = layer_words()
-    for layer, key in (("enzyme", "enzyme"), ("avidin", "avidin"), ("detection", "detection"),
-                       ("enzyme", "enzyme_weak"), ("analyte", "analyte")):
+    # A conjugate carries the enzyme unless it is a biotin conjugate: "detection conjugate"
+    # is the enzyme-labelled detection antibody, "Biotin-Conjugate" a detection layer only.
+    weak_first = not mentions_any(name, words.get("biotin", ()))
+    order = (("enzyme", "enzyme"), ("avidin", "avidin")) + (
+        (("enzyme", "enzyme_weak"), ("detection", "detection")) if weak_first else
+        (("detection", "detection"), ("enzyme", "enzyme_weak"))) + (("analyte", "analyte"),)
+    for layer, key in order:
         if mentions_any(name, words.get(key, ())):
             return layer
     return ""

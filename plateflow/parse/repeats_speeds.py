@@ -22,6 +22,8 @@ _TIMES_AFTER = (
     r"following|according|as\b|"
     r"cycles|\(|,|\.|;|:|$|\d+\s*(?:min|s\b|sec)|\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b))"
 )
+_STRENGTH_BEFORE = lazy_re(r"\b(?:from|to|of|into|at|the|a)\s*$", re.I)
+"""Words before an "Nx" that make it a strength ("from 20x", "to 1X"), not a repeat count."""
 _REPEAT_PATTERNS = [
     ("total", lazy_re(
         rf"\b(?:for\s+)?a\s+total\s+of\s+{_COUNT}(?:\s+(?:washes|times|cycles|rinses|wash\s+cycles))?",
@@ -74,6 +76,9 @@ def _find_repeats(text: str) -> tuple[Found, ...]:
                     continue
                 value, role_name, extra = float(total), "unrolled", k
             else:
+                if match.group(0)[-1:] in "xX×" and _STRENGTH_BEFORE.search(
+                        text, max(0, match.start() - 8), match.start()):
+                    continue  # "1x from 20x", "dilute 10X PBS to 1X": a strength, no count
                 raw = match.group("n").lower()
                 value = float(_COUNT_WORDS.get(raw) or int(raw))
                 role_name = role

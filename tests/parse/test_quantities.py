@@ -211,3 +211,17 @@ def test_resolve_rule_is_nominal_then_minimum():
     assert resolve(Range(min=3600, max=7200)) == 3600
     assert resolve(OVERNIGHT) == 28800
     assert resolve(room_temperature()) == 20
+
+
+@pytest.mark.parametrize("text", [
+    "- wash buf 1x from 20x",
+    "Dilute 10X PBS to 1X.",
+    "Dilute the 25x concentrate to 1x in water.",
+])
+def test_a_strength_after_from_or_to_is_no_repeat_count(text: str) -> None:
+    assert find_repeats(text) == []
+
+
+@pytest.mark.parametrize("text", ["wash 3x with PBS-T", "Wash the plate 3x.", "wash x4, 300 ul"])
+def test_a_wash_count_stays_a_count(text: str) -> None:
+    assert [r.value for r in find_repeats(text)] in ([3.0], [4.0])

@@ -53,3 +53,16 @@ def test_ned_before_sulfanilamide_is_refused() -> None:
     outcome, checks, _ = run(GRIESS.format(first=NED, second=SULF))
     assert outcome != Outcome.VERIFIED
     assert "assay.role_order" in checks
+
+
+@pytest.mark.parametrize("name, layer", [
+    ("leptin detection conjugate", "enzyme"),  # the conjugate carries the enzyme
+    ("detection antibody conjugate", "enzyme"),
+    ("Biotin-Conjugate", "detection"),  # a biotin conjugate carries none
+    ("biotinylated detection conjugate", "detection"),
+    ("detection antibody", "detection"),
+])
+def test_a_conjugate_carries_the_enzyme_unless_it_is_biotin(name: str, layer: str) -> None:
+    from plateflow.assays import reagent_layer
+
+    assert reagent_layer(name) == layer
