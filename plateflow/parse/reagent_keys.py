@@ -52,7 +52,8 @@ _ALNUM = lazy_re(r"[A-Za-z0-9]")
 _ACRONYM = lazy_re(r"\(\s*([A-Z][A-Z0-9-]{1,8})\s*\)")
 
 
-_KEY_TOKEN = lazy_re(r"[a-z0-9%+/.-]+")
+_KEY_TOKEN = lazy_re(r"[a-z0-9%+/.-]+(?:'{1,2}(?![a-z]))?")
+"""A word of a name, with the primes that end a designator ("reagent a'")."""
 
 
 @short_text_cache()
@@ -70,5 +71,8 @@ def reagent_key(name: str) -> str:
     if _ALNUM.search(bare):
         core = bare  # "PBS-T (0.05% Tween in PBS)" and "PBS-T" are one liquid
     words = _KEY_TOKEN.findall(core.lower())
-    kept = [_singular(w) for w in words if w not in _KEY_DROP and not _COUNT_X.fullmatch(w)]
+    last = len(words) - 1
+    kept = [_singular(w) for i, w in enumerate(words)
+            if (w not in _KEY_DROP or (w == "a" and 0 < i == last))  # "Reagent A" is no article
+            and not _COUNT_X.fullmatch(w)]
     return " ".join(kept) or " ".join(words)

@@ -165,10 +165,23 @@ _PARTICIPLE_NAME = lazy_re(r"\s+(?:diluted|prepared|made|freshly)\b", re.I)
 _LEAD_OF_EACH = lazy_re(r"^\s*(?:of|each)\s+", re.I)
 
 
+_PRIME = lazy_re(r"(?<=[A-Za-z0-9])'{1,2}$")
+"""A prime after a letter or digit ("Reagent A'", "B''"): part of the name, no closing quote."""
+
+
+def _strip_quotes(text: str, also: str = "") -> str:
+    """``text`` without the quotes around it or the stray quotes at its ends, keeping a
+    prime that ends a name ("Reagent A'" is Reagent A plus Reagent S in DC protein kits)."""
+    prime = _PRIME.search(text) if not text.startswith("'") else None
+    kept = prime.group(0) if prime else ""
+    body = text[:prime.start()] if prime else text
+    return body.strip(also + "\"'") + kept if kept else text.strip(also + "\"'")
+
+
 @short_text_cache()
 def clean_phrase(text: str) -> str:
     """A reagent phrase without leading volumes, determiners, concentrations or tails."""
-    text = text.strip().lstrip(":;,.->→ ").strip().strip("\"'")
+    text = _strip_quotes(text.strip().lstrip(":;,.->→ ").strip())
     masked, saved = _mask(text)
     masked = _LEAD_NOISE.sub("", masked)
     for _ in range(2):
@@ -212,7 +225,7 @@ def clean_phrase(text: str) -> str:
         phrase = re.sub(r"\s+", " ", phrase)
     if "," in phrase:
         phrase = re.sub(r"\s+,", ",", phrase)
-    phrase = phrase.strip(" ,.;:-\"'")
+    phrase = _strip_quotes(phrase, " ,.;:-")
     phrase = _TRAILING_CONJUNCTION.sub("", phrase)
     phrase = _LEAD_OF_EACH_THE.sub("", phrase)
     phrase = _COUNTED_NOUN.sub("", phrase)  # "6 standards", "40 samples"
