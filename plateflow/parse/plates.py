@@ -354,4 +354,10 @@ def read_in_plates(reader, text: str, section: str) -> bool:
                 # "the supernatant of every well into the matching wells": every layout well,
                 # whatever the liquid's name says ("supernatant" alone reads as samples)
                 draft.step.target = "all"
+            if source.rsplit(" ", 1)[0].lower() in _lexicon()["own_material"]:
+                draft.step.warnings.append(
+                    f"moved well by well from the {source}: the run takes each layout liquid "
+                    "from one source, so replicate wells of one sample share it; give each "
+                    "replicate its own sample name in the layout to keep them apart, or move "
+                    "the plate's liquid by hand")
     return True

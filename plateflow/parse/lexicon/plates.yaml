@@ -195,3 +195,16 @@ generic_destination:
   - empty
   - plate
   - plates
+# Plates whose wells each hold their own material (cells grown and treated well by well):
+# moved into the assay plate, replicate wells are different samples, while the run takes
+# each layout liquid from one source; the step says so.
+own_material:
+  - cell
+  - cells
+  - culture
+  - cell culture
+  - cell-culture
+  - tissue culture
+  - tc
+  - treatment
+  - stimulation
