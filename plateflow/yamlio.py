@@ -22,13 +22,13 @@ from __future__ import annotations
 import atexit
 import hashlib
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import yaml
 from yaml import YAMLError
+
+from plateflow.cache_home import cache_file, write_atomic
 
 __all__ = ["YAMLError", "safe_load"]
 
@@ -77,14 +77,7 @@ def _remember(key: str, data: Any) -> None:
 
 def _path() -> Path | None:
     """The cache file, or None where caching is off or there is no home folder."""
-    if os.environ.get("PLATEFLOW_YAML_CACHE", "").strip() == "0":
-        return None
-    home = os.environ.get("PLATEFLOW_HOME")
-    try:
-        base = Path(home) if home else Path.home() / ".plateflow"
-    except RuntimeError:  # no home folder to be found
-        return None
-    return base / CACHE_NAME
+    return cache_file(CACHE_NAME)
 
 
 def _read(path: Path | None) -> dict[str, str]:
@@ -115,16 +108,6 @@ def _write() -> None:
     merged = {**_read(path), **_learned}
     if len(merged) > MAX_ENTRIES:
         merged = dict(_learned)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=CACHE_NAME, suffix=".tmp", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as handle:
-                json.dump(merged, handle, ensure_ascii=False, separators=(",", ":"))
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-    except OSError:
-        return  # a read-only or full home folder: the next run reads the YAML again
-    _learned.clear()
+    encoded = json.dumps(merged, ensure_ascii=False, separators=(",", ":"))
+    if write_atomic(path, encoded.encode("utf-8")):
+        _learned.clear()

@@ -19,6 +19,7 @@ from typing import Any, Literal, Protocol, runtime_checkable
 from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.agents.spec import ProviderSpec
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 
 class Usage(BaseModel):
@@ -101,7 +102,7 @@ class Provider(Protocol):
         ...
 
 
-_FENCE = re.compile(r"^\s*```(?:json|JSON)?\s*\n?(.*?)\n?```\s*$", re.DOTALL)
+_FENCE = re_compile(r"^\s*```(?:json|JSON)?\s*\n?(.*?)\n?```\s*$", re.DOTALL)
 
 
 def decode_json(text: str) -> tuple[Any, str | None]:

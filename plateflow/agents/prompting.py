@@ -15,8 +15,9 @@ from importlib import resources
 
 from plateflow.model.layout import PlateLayout, WellRole
 from plateflow.model.platform import Platform
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
-_PLACEHOLDER = re.compile(r"\{\{(\w+)\}\}")
+_PLACEHOLDER = re_compile(r"\{\{(\w+)\}\}")
 
 
 @lru_cache(maxsize=8)

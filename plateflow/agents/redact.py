@@ -26,6 +26,8 @@ import re
 import threading
 from collections.abc import Iterable
 
+from plateflow.regex_cache import compile as re_compile  # kept on disk
+
 MASK = "[redacted]"
 
 KEY_ENVIRONMENT = ("OPENAI_API_KEY", "ANTHROPIC_API_KEY", "OPENAI_COMPATIBLE_API_KEY")
@@ -36,14 +38,14 @@ MIN_SECRET_CHARS = 6
 
 _PATTERNS: tuple[tuple[re.Pattern[str], str], ...] = (
     # "Authorization: Bearer X", "bearer=X": the scheme word stays, the token goes.
-    (re.compile(r"(?i)\b(bearer|basic|token)(\s+|=)[A-Za-z0-9._~+/=\-]{6,}"), rf"\1\2{MASK}"),
+    (re_compile(r"(?i)\b(bearer|basic|token)(\s+|=)[A-Za-z0-9._~+/=\-]{6,}"), rf"\1\2{MASK}"),
     # Name/value pairs: api_key=X, "x-api-key": "X", authorization: X, secret: X ...
-    (re.compile(r"(?i)\b(api[_-]?key|x-api-key|access[_-]?token|auth[_-]?token|"
+    (re_compile(r"(?i)\b(api[_-]?key|x-api-key|access[_-]?token|auth[_-]?token|"
                 r"authorization|secret|password)(\"?'?\s{0,3}[:=]\s{0,3}\"?'?)"
                 r"(?!bearer\b|basic\b|token\b)[^\s\"',;&}]{6,}"), rf"\1\2{MASK}"),
     # Provider key shapes: OpenAI / Anthropic (sk-..., sk-ant-...), Google (AIza...).
-    (re.compile(r"\bsk-[A-Za-z0-9_\-]{6,}"), MASK),
-    (re.compile(r"\bAIza[0-9A-Za-z_\-]{20,}"), MASK),
+    (re_compile(r"\bsk-[A-Za-z0-9_\-]{6,}"), MASK),
+    (re_compile(r"\bAIza[0-9A-Za-z_\-]{20,}"), MASK),
 )
 
 _known: set[str] = set()

@@ -11,23 +11,24 @@ import re
 from dataclasses import dataclass
 
 from plateflow.errors import InputError
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 Row = tuple[int, list[str]]
 """A non-empty input row: its 1-based line (or sheet row) number and its cells."""
 
-WELL_RE = re.compile(r"^[A-Za-z]{1,2}0*\d{1,2}$")
-ROW_RE = re.compile(r"^[A-Pa-p]$")
-_WAVELENGTH_RE = re.compile(r"(?<!\d)(\d{3,4})(?:\.0+)?\s*(?:nm)?(?!\d)", re.IGNORECASE)
+WELL_RE = re_compile(r"^[A-Za-z]{1,2}0*\d{1,2}$")
+ROW_RE = re_compile(r"^[A-Pa-p]$")
+_WAVELENGTH_RE = re_compile(r"(?<!\d)(\d{3,4})(?:\.0+)?\s*(?:nm)?(?!\d)", re.IGNORECASE)
 
 # A clock time (h:mm:ss, or m:ss as readers print short kinetic times) ...
-_CLOCK_RE = re.compile(r"(?<![\d:.])(\d{1,3}):([0-5]\d)(?::([0-5]\d(?:[.,]\d+)?))?(?![\d:])")
+_CLOCK_RE = re_compile(r"(?<![\d:.])(\d{1,3}):([0-5]\d)(?::([0-5]\d(?:[.,]\d+)?))?(?![\d:])")
 # ... or an amount with its unit, after a time word ("Time: 120 s", "t = 2 min").
-_AMOUNT_RE = re.compile(
+_AMOUNT_RE = re_compile(
     r"(?<![\w.,])(\d+(?:[.,]\d+)?)\s*(hours?|hrs?|h|minutes?|mins?|min|seconds?|secs?|sec|s)"
     r"(?![a-zA-Z\u00b5])", re.IGNORECASE,
 )
-_TIME_WORD_RE = re.compile(r"\b(?:time|zeit|temps|tiempo|tempo|t)\b", re.IGNORECASE)
-_CYCLE_RE = re.compile(
+_TIME_WORD_RE = re_compile(r"\b(?:time|zeit|temps|tiempo|tempo|t)\b", re.IGNORECASE)
+_CYCLE_RE = re_compile(
     r"\b(?:kinetic\s+read|cycle|read|reading|messung|zyklus|lecture|lectura|ciclo)"
     r"\s*(?:no\.?|nr\.?|#|number)?\s*[:=]?\s*(\d{1,4})\b", re.IGNORECASE,
 )
@@ -118,11 +119,11 @@ def time_label(text: str) -> tuple[float | None, int | None, str]:
     return seconds, cycle, rest
 
 
-_TIME_HEADER_RE = re.compile(
+_TIME_HEADER_RE = re_compile(
     r"^\s*(?:kinetic\s+)?(time|zeit|temps|tiempo|tempo|seconds|minutes|hours)"
     r"(?:\s*[\[(/]\s*([a-z:]+)\s*[\])]?)?\s*$", re.IGNORECASE,
 )
-_CYCLE_HEADER_RE = re.compile(
+_CYCLE_HEADER_RE = re_compile(
     r"^\s*(?:kinetic\s+read|cycle|read|messung|zyklus|lecture|lectura|ciclo)"
     r"(?:\s*(?:no\.?|nr\.?|#|number))?\s*$", re.IGNORECASE,
 )

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from importlib import resources
 
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 GENERIC = "generic"
@@ -132,7 +133,7 @@ def roles() -> dict[str, tuple[str, ...]]:
 @cache
 def _word_re(word: str) -> re.Pattern[str]:
     # A word matches at a word start ("antibod" matches "antibodies", "tmb" not "atmb").
-    return re.compile(r"(?<![a-z0-9])" + re.escape(word))
+    return re_compile(r"(?<![a-z0-9])" + re.escape(word))
 
 
 def mentions(text: str, word: str) -> bool:
@@ -144,7 +145,7 @@ def mentions(text: str, word: str) -> bool:
 def _any_re(words: tuple[str, ...]) -> re.Pattern[str]:
     # One pattern for a word list (longest first, so "capture antibody" beats "capture").
     ordered = sorted({w.lower() for w in words}, key=len, reverse=True)
-    return re.compile(r"(?<![a-z0-9])(?:" + "|".join(map(re.escape, ordered)) + ")")
+    return re_compile(r"(?<![a-z0-9])(?:" + "|".join(map(re.escape, ordered)) + ")")
 
 
 def mentions_any(text: str, words: tuple[str, ...]) -> bool:

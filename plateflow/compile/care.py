@@ -30,6 +30,7 @@ from plateflow.compile.developments import developments
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.model.commands import Pause
 from plateflow.model.protocol import DispenseStep, StructuredProtocol
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 CARE_SOURCE = "reagent care"
 """``Assumption.source`` of a reagent loaded at a pause and of a dark incubation's cover."""
@@ -42,7 +43,7 @@ def _cues(phrases: list[str]) -> re.Pattern[str]:
     """One pattern for the cue phrases; "…" in a phrase stands for up to 40 characters."""
     parts = [r".{0,40}?".join(re.escape(" ".join(piece.split())) for piece in p.split("…"))
              for p in phrases]
-    return re.compile("|".join(parts), re.I)
+    return re_compile("|".join(parts), re.I)
 
 
 @cache
@@ -51,7 +52,7 @@ def _table() -> tuple[re.Pattern[str], re.Pattern[str], re.Pattern[str]]:
                           .read_text("utf-8"))
     words = "|".join(re.escape(w) for w in sorted(data["light"], key=len, reverse=True))
     # whole words (a plural too): "ECL reagent", not "eclipse"
-    return (re.compile(rf"(?<![a-z0-9])(?:{words})s?(?![a-z])", re.I), _cues(data["cold_cues"]),
+    return (re_compile(rf"(?<![a-z0-9])(?:{words})s?(?![a-z])", re.I), _cues(data["cold_cues"]),
             _cues(data["dark_cues"]))
 
 

@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from plateflow.model.scoring import CaseScore, OpMisses, ScoreSummary
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 OP_PARAMS: dict[str, tuple[str, ...]] = {
     "dispense": ("reagent", "volume_ul", "wells"),
@@ -82,8 +83,8 @@ def stated(step: dict[str, Any], param: str) -> bool:
     return param in step and step[param] is not None
 
 
-_WELL_NAME = re.compile(r"\s*([A-Za-z]{1,2})0*(\d{1,2})\s*")
-_WELL_SPAN = re.compile(r"\s*([A-Za-z])0*(\d{1,2})\s*[-–:]\s*([A-Za-z])0*(\d{1,2})\s*")
+_WELL_NAME = re_compile(r"\s*([A-Za-z]{1,2})0*(\d{1,2})\s*")
+_WELL_SPAN = re_compile(r"\s*([A-Za-z])0*(\d{1,2})\s*[-–:]\s*([A-Za-z])0*(\d{1,2})\s*")
 
 
 def well_set(value: Any) -> frozenset[str] | None:

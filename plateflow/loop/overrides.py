@@ -13,7 +13,6 @@ step with the text and refuses the difference.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -21,6 +20,7 @@ from typing import Any
 from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 ALIASES: dict[str, tuple[str, str]] = {
     # name -> (kind read by plateflow.parse.quantities, unit shown)
@@ -41,7 +41,7 @@ FIELDS: dict[tuple[str, str], str] = {
     ("wavelength", "read"): "wavelength_nm", ("reference", "read"): "reference_nm",
     ("repeats", "wash"): "repeats",
 }
-_SETTING = re.compile(r"^\s*(\d+)\s*\.\s*([A-Za-z_]+)\s*=\s*(.+?)\s*$")
+_SETTING = re_compile(r"^\s*(\d+)\s*\.\s*([A-Za-z_]+)\s*=\s*(.+?)\s*$")
 
 
 @dataclass(frozen=True)

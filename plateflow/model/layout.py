@@ -8,7 +8,6 @@ liquid each well receives.  Reading and writing CSV/JSON lives in
 
 from __future__ import annotations
 
-import re
 from enum import StrEnum
 from functools import cached_property
 from typing import Annotated, Literal
@@ -17,6 +16,7 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validat
 
 from plateflow.errors import LayoutError
 from plateflow.model.names import check_one_line
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 PlateSize = Literal[96, 384, 1536]
 
@@ -30,7 +30,7 @@ def row_name(index: int) -> str:
     return "A" + chr(ord("A") + index - 26)
 
 
-_WELL_RE = re.compile(r"^([A-Za-z]{1,2})0*(\d{1,2})$")
+_WELL_RE = re_compile(r"^([A-Za-z]{1,2})0*(\d{1,2})$")
 _POSITIONS: dict[tuple[int, str], tuple[int, int]] = {}
 _NAMES: dict[tuple[int, str], str] = {}
 """(plate size, well name as written) -> canonical name."""

@@ -34,6 +34,7 @@ from plateflow.model.layout import (
     WellAssignment,
     WellRole,
 )
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 CSV_COLUMNS = ("well", "role", "level", "concentration", "sample", "replicate", "group",
                "start", "start_volume_ul")
@@ -63,7 +64,7 @@ MAX_WHOLE = 1_000_000
 MAX_LAYOUT_BYTES = 5_000_000
 """A full 1536-well layout is about 80 kB; far larger files are refused, not parsed."""
 
-_PLATE_LINE = re.compile(r"^#\s*plate\s*[:=]?\s*(\d+)(?:\s*-?\s*wells?)?\s*$", re.IGNORECASE)
+_PLATE_LINE = re_compile(r"^#\s*plate\s*[:=]?\s*(\d+)(?:\s*-?\s*wells?)?\s*$", re.IGNORECASE)
 """A comment line declaring the plate, e.g. ``# plate: 384``."""
 
 

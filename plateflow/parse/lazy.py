@@ -5,12 +5,15 @@ import (a command that never parses pays it too).  :func:`lazy_re` returns a
 :class:`LazyPattern`, which compiles its pattern the first time a method or attribute is
 asked for and then puts the compiled pattern's own (C) methods on itself, so that each
 later call costs what a call of the compiled pattern costs: no Python frame in between.
+The compiled programs are kept on disk between processes (:mod:`plateflow.regex_cache`).
 """
 
 from __future__ import annotations
 
 import re
 from typing import Any
+
+from plateflow import regex_cache
 
 _METHODS = ("search", "match", "fullmatch", "finditer", "findall", "sub", "subn", "split")
 
@@ -28,7 +31,7 @@ class LazyPattern:
         return found if found is not None else self._compile()
 
     def _compile(self) -> re.Pattern[str]:
-        compiled = re.compile(*self._source)
+        compiled = regex_cache.compile(*self._source)  # the program from disk where it can
         self._compiled = compiled
         for name in _METHODS:  # instance attributes: they shadow the methods below from now on
             setattr(self, name, getattr(compiled, name))

@@ -17,7 +17,6 @@ managers, or ``connect()``/``write()``, yielding a connection with ``execute``).
 from __future__ import annotations
 
 import hashlib
-import re
 import secrets
 from datetime import UTC, datetime, timedelta
 from typing import Any, Literal
@@ -25,6 +24,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict
 
 from plateflow.errors import InputError
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 Role = Literal["author", "reviewer", "admin"]
 ROLES: tuple[str, ...] = ("author", "reviewer", "admin")
@@ -33,7 +33,7 @@ also approves."""
 
 SESSION_HOURS = 12
 TOKEN_PREFIX = "pf_"
-NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._@-]{0,63}$")
+NAME_RE = re_compile(r"^[A-Za-z0-9][A-Za-z0-9._@-]{0,63}$")
 MIN_PASSWORD = 10
 
 DDL = (

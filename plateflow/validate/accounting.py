@@ -35,6 +35,7 @@ from typing import Any
 from plateflow.assays import mentions, mentions_any
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.validate.findings import Finding, Location
 from plateflow.yamlio import safe_load
 
@@ -70,8 +71,8 @@ class Sentence:
         return line is not None and self.first_line <= line <= self.last_line
 
 
-_LIST_MARK = re.compile(r"^\s*(?:[-*•#>]|\d+[.)]\s|\d+\.\d+\s|[a-z][.)]\s|step\s+\d+)", re.I)
-_SPLIT = re.compile(r"(?<=[.!?;])\s+(?=[A-Z(\d])")
+_LIST_MARK = re_compile(r"^\s*(?:[-*•#>]|\d+[.)]\s|\d+\.\d+\s|[a-z][.)]\s|step\s+\d+)", re.I)
+_SPLIT = re_compile(r"(?<=[.!?;])\s+(?=[A-Z(\d])")
 
 
 def sentences(text: str) -> list[Sentence]:
@@ -122,9 +123,9 @@ def is_procedure(sentence: str) -> bool:
 
 MAX_WELL_UL = 3000.0
 """No microplate well holds more: a larger volume is a bottle or a tube (preparation)."""
-_VOLUME_AFTER = re.compile(r"\s*(?:ml|µl|μl|ul|l)\b", re.I)
-_STRENGTH = re.compile(r"\s*(?:\w+\s+)?(?:buffer|concentrat|solution|pbs|tbs|stock|dilut)")
-_STRENGTH_BEFORE = re.compile(r"(?:buffer|pbs|tbs|solution|concentrate|reagent)[\s(]*$")
+_VOLUME_AFTER = re_compile(r"\s*(?:ml|µl|μl|ul|l)\b", re.I)
+_STRENGTH = re_compile(r"\s*(?:\w+\s+)?(?:buffer|concentrat|solution|pbs|tbs|stock|dilut)")
+_STRENGTH_BEFORE = re_compile(r"(?:buffer|pbs|tbs|solution|concentrate|reagent)[\s(]*$")
 
 
 def _is_strength(sentence: str, found: Any) -> bool:
@@ -362,10 +363,13 @@ def _heating_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Fin
             "37 °C'")]
 
 
+_SHAKING = re_compile(r"\b(shak(er|ing|en)|orbital)\b")
+_NOT_SHAKING = re_compile(r"\b(without|no|do not|don't|not)\s+(shak|agitat)")
+
+
 def _shaking_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Finding]:
     low = sentence.text.lower()
-    if not re.search(r"\b(shak(er|ing|en)|orbital)\b", low) or re.search(
-            r"\b(without|no|do not|don't|not)\s+(shak|agitat)", low):
+    if not _SHAKING.search(low) or _NOT_SHAKING.search(low):
         return []
     incubations = [(i, s) for i, s in own if s.op == "incubate"]
     if not incubations or any(s.op == "shake" for _, s in own):

@@ -17,13 +17,14 @@ from typing import Any
 from plateflow.assays import Family, mentions, reagent_role, recognised_chemistries
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.validate.assay_layers import check_layer_order, check_substrate_enzyme
 from plateflow.validate.assay_order import check_role_order
 from plateflow.validate.assay_steps import assay_finding as _finding
 from plateflow.validate.assay_steps import step_label as _label
 from plateflow.validate.findings import Finding
 
-_READ_WORDS = re.compile(
+_READ_WORDS = re_compile(
     r"\b\d{3}\s*nm\b|absorbance|optical density|\bOD\s*\d|\bread(?:ing)?\s+(?:the|at|it|plate)\b"
     r"|fluorescen|luminescen|\bRLU\b", re.I)
 LIQUID_OPS = ("dispense", "transfer", "wash", "remove")

@@ -28,19 +28,20 @@ from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.selection import WellSelection
 from plateflow.parse.group_targets import group_selection
 from plateflow.parse.wells import line_wells
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.findings import Finding, Location
 
-_EVERY = re.compile(r"\b(?:all|every|each)\s+(?:of\s+)?(?:the\s+)?(?:used\s+|other\s+)?wells?\b",
+_EVERY = re_compile(r"\b(?:all|every|each)\s+(?:of\s+)?(?:the\s+)?(?:used\s+|other\s+)?wells?\b",
                     re.I)
-_LINES = re.compile(r"\b(?:to|into|in|onto)\s+(?:the\s+)?(?:wells?\s+[A-P]\d{1,2}\b|"
+_LINES = re_compile(r"\b(?:to|into|in|onto)\s+(?:the\s+)?(?:wells?\s+[A-P]\d{1,2}\b|"
                     r"rows?\s+[A-P]\b|columns?\s+\d{1,2}\b)[^.;]*", re.I)
-_CODE = re.compile(r"\b(?:to|into|in)\s+(?:the\s+|each\s+)?(?P<name>[A-Z][A-Z0-9]*\d[A-Z0-9]*|"
+_CODE = re_compile(r"\b(?:to|into|in)\s+(?:the\s+|each\s+)?(?P<name>[A-Z][A-Z0-9]*\d[A-Z0-9]*|"
                    r"[A-Z]{2,6})\s+wells?\b")
 """A group code the lexicon does not know ("the QC1 wells", "the HPC wells")."""
 
 
-_PLACE = re.compile(r"\b(?:wells?|rows?|columns?)\b", re.I)
+_PLACE = re_compile(r"\b(?:wells?|rows?|columns?)\b", re.I)
 
 
 def _shared_spans(protocol: StructuredProtocol) -> set[tuple[int, int]]:

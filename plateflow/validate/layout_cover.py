@@ -31,6 +31,7 @@ from typing import Any
 
 from plateflow.model.layout import SAMPLE_LIKE_ROLES, PlateLayout, WellRole
 from plateflow.model.protocol import StructuredProtocol
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.destination_check import check_destinations
 from plateflow.validate.dilution_check import dilution_series
@@ -41,10 +42,10 @@ ROLE_WORDS: dict[str, WellRole] = {
     "blank": WellRole.BLANK, "standard": WellRole.CALIBRANT, "calibrant": WellRole.CALIBRANT,
     "calibrator": WellRole.CALIBRANT, "sample": WellRole.SAMPLE, "control": WellRole.CONTROL,
 }
-_EXCLUDE = re.compile(
+_EXCLUDE = re_compile(
     r"\b(?:except(?:\s+for)?|excluding|exclude|but\s+not(?:\s+(?:to|in))?|other\s+than|"
     r"not\s+(?:to|in|into))\s+(?:the\s+|any\s+)?([\w-]+(?:\s+and\s+[\w-]+)?)", re.I)
-_ONLY = re.compile(r"\b(?:to|in|into)\s+(?:the\s+)?([\w-]+)\s+wells?\s+only\b|"
+_ONLY = re_compile(r"\b(?:to|in|into)\s+(?:the\s+)?([\w-]+)\s+wells?\s+only\b|"
                    r"\bonly\s+(?:to|in|into)\s+(?:the\s+)?([\w-]+)\s+wells?\b", re.I)
 
 

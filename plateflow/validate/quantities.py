@@ -18,6 +18,7 @@ from functools import lru_cache
 from pydantic import BaseModel
 
 from plateflow.model.quantities import Range, format_amount, resolve, to_unit
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 # The parameters compared per op (FORMAT.md's scored parameters plus a few the
 # compiler executes). Each maps to the unit used when quoting it to people.
@@ -93,10 +94,12 @@ def set_to(name: str, value: Value, unit: str) -> str:
 
 
 _NUM = r"(\d+(?:[.,]\d+)?)"
-_QUANTITY = re.compile(
+_QUANTITY = re_compile(
     _NUM + r"(?:\s*(?:-|–|~|to)\s*" + _NUM + r")?\s*(°\s*[CF]\b|º\s*[CF]\b|[A-Za-zµμ×]+)")
 _COUNT_WORDS = {"times", "time", "x", "×", "cycles", "cycle", "washes", "rounds", "round"}
 _SPELLED = {"once": 1.0, "twice": 2.0, "thrice": 3.0}
+_SPELLED_WORDS = {word: re_compile(rf"\b{word}\b") for word in _SPELLED}
+_ROOM_TEMPERATURE = re_compile(r"room[\s-]*temp|\bRT\b|ambient", re.IGNORECASE)
 
 
 @lru_cache(maxsize=256)
@@ -148,11 +151,10 @@ class TextNumbers:
                     values.setdefault(unit, []).append(value)
         lowered = text.lower()
         for word, count in _SPELLED.items():
-            if re.search(rf"\b{word}\b", lowered):
+            if _SPELLED_WORDS[word].search(lowered):
                 values.setdefault("", []).append(count)
         return cls(values=values,
-                   room_temperature=bool(re.search(r"room[\s-]*temp|\bRT\b|ambient", text,
-                                                   re.IGNORECASE)),
+                   room_temperature=bool(_ROOM_TEMPERATURE.search(text)),
                    overnight="overnight" in lowered or "over night" in lowered)
 
     def states(self, value: Value, unit: str) -> bool:

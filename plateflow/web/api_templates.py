@@ -9,7 +9,6 @@ with its CSV layout, read into the layout model here so the page gets the JSON i
 
 from __future__ import annotations
 
-import re
 from functools import lru_cache
 from importlib import resources
 from typing import Any
@@ -20,6 +19,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from plateflow.errors import InputError
 from plateflow.model.layout import PlateLayout
 from plateflow.model.layout_io import parse_layout_csv
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.store import templates
 from plateflow.web.identity import account, get_store
 
@@ -70,7 +70,7 @@ def delete_template(template_id: str, request: Request) -> dict:
     return {"deleted": template_id}
 
 
-_EXAMPLE = re.compile(r"^[a-z0-9_]{1,60}$")
+_EXAMPLE = re_compile(r"^[a-z0-9_]{1,60}$")
 
 
 def _folder() -> Any:

@@ -1,0 +1,195 @@
+"""``re.compile`` for plateflow's own patterns, with the compiled programs kept on disk.
+
+CPython compiles a regular expression in pure Python: ``re._parser.parse`` reads the
+pattern and ``re._compiler._code`` turns it into a list of integers, the program that
+``_sre.compile`` then wraps in a :class:`re.Pattern` (a C call of a few microseconds).  A
+``plateflow translate`` compiles over a thousand patterns this way, about a quarter of its
+CPU time (issue 15), in every process.  :func:`compile` keeps each program with its flags
+and group names in ``$PLATEFLOW_HOME/regex-cache-v1-<python version>.marshal`` (beside the
+run store and the YAML cache, and off with the same ``PLATEFLOW_YAML_CACHE=0``), and
+rebuilds the pattern from it with ``_sre.compile``.
+
+What comes back is the pattern ``re.compile`` gives (they compare equal: CPython compares
+pattern text, flags and program).  The file is tied to the interpreter that wrote it
+(``sys.hexversion`` and ``_sre.MAGIC``, in its name and in its header), each entry to the
+exact pattern text and flags; anything that does not fit - another version, a damaged or
+foreign file (its first bytes are a checksum of the rest), an entry ``_sre.compile`` refuses,
+an interpreter without these internals - means ``re.compile`` as usual, and a damaged
+file is replaced at exit.  The file is
+written once, when the process ends and only if it learned something, through a
+temporary file and a rename (two processes writing at once leave one whole file).
+"""
+
+from __future__ import annotations
+
+import atexit
+import marshal
+import re
+import sys
+import zlib
+from array import array
+from typing import Any
+
+from plateflow.cache_home import cache_file, write_atomic
+
+__all__ = ["compile", "cache_path"]
+
+try:  # CPython's internals (3.11+); without them this module is just re.compile
+    import _sre
+    from re import _compiler, _parser  # type: ignore[attr-defined]
+
+    _MAGIC: int | None = int(_sre.MAGIC)
+    _code = _compiler._code
+    _parse = _parser.parse
+    if array("I").itemsize != _sre.CODESIZE:
+        raise ImportError("the program's word size is not 32 bits")
+except (ImportError, AttributeError):  # pragma: no cover - another implementation
+    _MAGIC = None
+
+FORMAT = "plateflow-regex-cache-v1"
+MAX_ENTRIES = 2048
+"""Past this many entries the file keeps only the patterns this process used (a translate
+uses about 300, some of them built from the lexicon: an edited table, or a parser that
+builds a pattern differently from run to run, adds new ones; one entry is ~2 kB)."""
+
+_DIGEST = 4  # the file starts with a CRC-32 of the rest: a flipped bit must not become a
+# different program that _sre.compile would accept (it checks a program's form, not its sense)
+_WORD = "I"  # a program is kept as the bytes of an array of unsigned 32-bit words (_sre's
+# CODESIZE): marshal reads one bytes object far faster than a list of ints
+_BYPASS = re.DEBUG | re.TEMPLATE  # flags whose side effects (printing, warnings) re keeps
+Entry = tuple[int, bytes, int, dict[str, int], tuple[Any, ...]]
+"""(flags, program, groups - 1, group index, index group): ``_sre.compile``'s arguments."""
+
+_memo: dict[tuple[str, int], re.Pattern[str]] = {}  # this process's patterns, as re._cache
+_disk: dict[tuple[str, int], Entry] | None = None  # the file's entries; None: not read yet
+_learned: dict[tuple[str, int], Entry] = {}  # entries this process added, written at exit
+_rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
+
+
+def cache_path() -> Any:
+    """The cache file (a :class:`pathlib.Path`), or None where the cache is off."""
+    if _MAGIC is None:
+        return None
+    return cache_file(f"regex-cache-v1-{sys.hexversion:x}-{_MAGIC}.marshal")
+
+
+def compile(pattern: str, flags: int = 0) -> re.Pattern[str]:  # noqa: A001 - re's name
+    """``re.compile(pattern, flags)``, from the on-disk cache where it holds the program.
+
+    Errors are ``re.compile``'s own (a bad pattern raises :class:`re.error`)."""
+    flags = int(flags)
+    key = (pattern, flags)
+    found = _memo.get(key)
+    if found is not None:
+        return found
+    if _MAGIC is None or type(pattern) is not str or flags & _BYPASS:
+        compiled = re.compile(pattern, flags)
+    else:
+        compiled = _from_cache(key) or _fresh(key)
+    _memo[key] = compiled
+    return compiled
+
+
+def _from_cache(key: tuple[str, int]) -> re.Pattern[str] | None:
+    global _rewrite
+    entry = _entries().get(key)
+    if entry is None:
+        return None
+    try:
+        flags, program, groups, groupindex, indexgroup = entry
+        return _sre.compile(key[0], flags, array(_WORD, program).tolist(), groups,
+                            groupindex, indexgroup)
+    except Exception:  # noqa: BLE001 - a damaged entry: compile it again, rewrite the file
+        del _entries()[key]
+        _rewrite = True
+        _register()
+        return None
+
+
+def _fresh(key: tuple[str, int]) -> re.Pattern[str]:
+    """Compile as ``re._compiler.compile`` does, keeping the program for the file."""
+    pattern, flags = key
+    try:
+        parsed = _parse(pattern, flags)
+        state = parsed.state
+        program = list(map(int, _code(parsed, flags)))  # opcodes are int subclasses
+        indexgroup: list[Any] = [None] * state.groups
+        for name, index in state.groupdict.items():
+            indexgroup[index] = name
+        compiled = _sre.compile(pattern, flags | state.flags, program, state.groups - 1,
+                                state.groupdict, tuple(indexgroup))
+        entry: Entry = (flags | state.flags, array(_WORD, program).tobytes(),
+                        state.groups - 1, dict(state.groupdict), tuple(indexgroup))
+    except Exception:  # noqa: BLE001 - re.compile raises the error the user should see
+        return re.compile(pattern, flags)
+    if cache_path() is not None:
+        _entries()[key] = entry
+        _learned[key] = entry
+        _register()
+    return compiled
+
+
+def _digest(payload: bytes) -> bytes:
+    return zlib.crc32(payload).to_bytes(_DIGEST, "little")
+
+
+def _read() -> dict[tuple[str, int], Entry]:
+    """The file's entries; {} where there is none, and {} (marked for rewriting) where it
+    is damaged or was written by another interpreter."""
+    global _rewrite
+    path = cache_path()
+    if path is None:
+        return {}
+    try:
+        data = path.read_bytes()
+    except OSError:
+        return {}  # none yet, or unreadable
+    try:
+        if data[:_DIGEST] != _digest(data[_DIGEST:]):
+            raise ValueError("a damaged cache file")
+        head, version, magic, entries = marshal.loads(data[_DIGEST:])
+        if (head, version, magic) != (FORMAT, sys.hexversion, _MAGIC) or \
+                not isinstance(entries, dict):
+            raise ValueError("a foreign cache file")
+    except Exception:  # noqa: BLE001 - marshal raises EOFError, ValueError, TypeError ...
+        _rewrite = True
+        _register()
+        return {}
+    return entries
+
+
+def _entries() -> dict[tuple[str, int], Entry]:
+    global _disk
+    if _disk is None:
+        _disk = _read()
+    return _disk
+
+
+_registered = False
+
+
+def _register() -> None:
+    global _registered
+    if not _registered:
+        _registered = True
+        atexit.register(_write)
+
+
+def _write() -> None:
+    """Merge what this process learned into the file as it is now (another process may
+    have written it meanwhile) and replace it whole."""
+    global _rewrite, _disk
+    path = cache_path()
+    if path is None or not (_learned or _rewrite):
+        return
+    _disk = None
+    merged = {**_entries(), **_learned}
+    if len(merged) > MAX_ENTRIES:
+        merged = {key: merged[key] for key in _memo if key in merged}
+    try:
+        payload = marshal.dumps((FORMAT, sys.hexversion, _MAGIC, merged))
+    except ValueError:  # pragma: no cover - a value marshal cannot write: no cache
+        return
+    if write_atomic(path, _digest(payload) + payload):
+        _learned.clear()
+        _rewrite = False
