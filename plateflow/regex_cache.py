@@ -23,6 +23,7 @@ temporary file and a rename (two processes writing at once leave one whole file)
 from __future__ import annotations
 
 import atexit
+import contextlib
 import marshal
 import re
 import sys
@@ -86,8 +87,21 @@ def compile(pattern: str, flags: int = 0) -> re.Pattern[str]:  # noqa: A001 - re
         compiled = re.compile(pattern, flags)
     else:
         compiled = _from_cache(key) or _fresh(key)
+        _share(pattern, flags, compiled)
     _memo[key] = compiled
     return compiled
+
+
+def _share(pattern: str, flags: int, compiled: re.Pattern[str]) -> None:
+    """Put the pattern in ``re``'s own cache as ``re.compile`` would have: a later
+    ``re.compile`` or ``re.search`` of the same text gets this very object."""
+    cache = getattr(re, "_cache", None)
+    if not isinstance(cache, dict):
+        return  # pragma: no cover - another implementation of re
+    if len(cache) >= getattr(re, "_MAXCACHE", 512):
+        with contextlib.suppress(StopIteration, RuntimeError, KeyError):  # another thread
+            del cache[next(iter(cache))]  # re drops its oldest entry too
+    cache[type(pattern), pattern, flags] = compiled
 
 
 def _from_cache(key: tuple[str, int]) -> re.Pattern[str] | None:

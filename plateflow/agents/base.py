@@ -38,7 +38,9 @@ class Usage(BaseModel):
 class Message(BaseModel):
     """One earlier turn of a conversation (used to send a bad reply back for repair)."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     role: Literal["user", "assistant"]
     content: str
@@ -47,7 +49,7 @@ class Message(BaseModel):
 class Reply(BaseModel):
     """A model's answer to one call, with what provenance needs."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     text: str = ""
     parsed: Any = Field(default=None, description="The reply's JSON value, if it decoded.")
@@ -128,7 +130,7 @@ def decode_json(text: str) -> tuple[Any, str | None]:
 class CallRecord(BaseModel):
     """One model call as the run record keeps it: the prompt, the reply, what went wrong."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     purpose: str = Field(description='"parse", "repair", "validate" or "direct".')
     spec: str

@@ -106,7 +106,9 @@ class ClientPolicy(BaseModel):
 class Price(BaseModel):
     """USD per million tokens."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     input: float = Field(ge=0)
     output: float = Field(ge=0)

@@ -21,7 +21,9 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 class LabwarePlacement(BaseModel):
     """One labware item on the robot's deck."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     load_name: str = Field(description="The robot software's own labware id.")
     location: str = Field(description='Deck slot ("2", "D2") or carrier spot ("plates:0").')
@@ -41,7 +43,7 @@ class LabwarePlacement(BaseModel):
 class ModulePlacement(BaseModel):
     """A module (temperature, heater-shaker, reader) and the plate adapter on it."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     load_name: str
     location: str
@@ -57,7 +59,7 @@ class ModulePlacement(BaseModel):
 class PipetteSpec(BaseModel):
     """One pipette of a pipette set, mounted for a head of the platform."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     name: str = Field(description="The robot software's instrument name.")
     mount: str = ""
@@ -75,7 +77,7 @@ class PipetteSpec(BaseModel):
 class PipetteSet(BaseModel):
     """Pipettes that are mounted together; the export picks the first set that fits the volumes."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     label: str
     tip_capacity_ul: float = Field(gt=0)
@@ -108,7 +110,7 @@ class PipetteSet(BaseModel):
 class BackendSpec(BaseModel):
     """Deck map and instruments of a real robot, in its own software's names."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     kind: Literal["opentrons", "pylabrobot"]
     robot: str = Field(description='e.g. "OT-2", "Flex", "STARLet".')

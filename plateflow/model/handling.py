@@ -37,7 +37,9 @@ DEFAULT_KIND = "aqueous"
 class Handling(BaseModel):
     """How one kind of liquid is pipetted."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True, frozen=True)
 
     aspirate_rate: float = Field(gt=0, le=2, description="Fraction of the default rate.")
     dispense_rate: float = Field(gt=0, le=2, description="Fraction of the default rate.")
@@ -46,7 +48,7 @@ class Handling(BaseModel):
 
 
 class KindWords(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     kind: str
     words: list[str]
@@ -55,7 +57,7 @@ class KindWords(BaseModel):
 class HandlingTable(BaseModel):
     """The whole table: kinds by words, settings per kind."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     kinds: list[KindWords]
     settings: dict[str, Handling]

@@ -33,7 +33,9 @@ def _wash_volumes() -> dict[int, float]:
 class TechniqueDefaults(BaseModel):
     """The ``defaults:`` section of a platform file; every field has a model default."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     wash_volume_ul: dict[int, float] = Field(
         default_factory=_wash_volumes,

@@ -133,7 +133,9 @@ def sha256(value: str) -> str:
 class User(BaseModel):
     """An account (never with its password hash)."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     name: str
     role: Role

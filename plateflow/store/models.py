@@ -10,7 +10,9 @@ from pydantic import BaseModel, ConfigDict
 class RunSummary(BaseModel):
     """One line of ``plateflow runs list``."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     id: str
     created_at: str
@@ -28,7 +30,7 @@ class RunSummary(BaseModel):
 
 
 class Artifact(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     id: int
     run_id: str
@@ -41,7 +43,7 @@ class Artifact(BaseModel):
 
 
 class Approval(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     id: int
     run_id: str

@@ -115,7 +115,9 @@ class Verdict(BaseModel):
 class ReviewFinding(BaseModel):
     """A finding as an LLM validator writes it (the wire format of its JSON reply)."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     criterion: Criterion
     location: Location = Field(default_factory=Location)
@@ -126,7 +128,7 @@ class ReviewFinding(BaseModel):
 class ReviewReply(BaseModel):
     """The JSON object an LLM validator must answer with."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     passed: bool
     findings: list[ReviewFinding] = Field(default_factory=list)

@@ -124,3 +124,51 @@ def test_an_offline_cli_translate_loads_only_what_it_uses(tmp_path):
     assert _under(modules, *MODEL_MODULES, "plateflow.agents.registration", "plateflow.export",
                   "plateflow.web", "plateflow.analysis", "plateflow.evaluation", "pint",
                   "numpy", "httpx", "openai", "anthropic") == []
+
+
+DEFERRED = ("plateflow.agents.base.CallRecord", "plateflow.agents.base.Message",
+            "plateflow.agents.base.Reply", "plateflow.agents.config.Price",
+            "plateflow.model.backend.BackendSpec", "plateflow.model.backend.PipetteSet",
+            "plateflow.model.handling.HandlingTable", "plateflow.model.technique.TechniqueDefaults",
+            "plateflow.store.models.RunSummary", "plateflow.validate.findings.ReviewReply")
+"""Models an offline translate never validates: built on first use (``defer_build``), not
+at import, where each cost a few milliseconds of every CLI start (issue 15)."""
+
+_UNBUILT = ("import atexit, importlib, sys\n"
+            "names = sys.argv[1].split(',')\n"
+            "def report():\n"
+            "    from pydantic._internal._mock_val_ser import MockValSer\n"
+            "    for name in names:\n"
+            "        module, cls = name.rsplit('.', 1)\n"
+            "        model = getattr(importlib.import_module(module), cls)\n"
+            "        built = not isinstance(model.__pydantic_validator__, MockValSer)\n"
+            "        print('BUILT' if built else 'DEFERRED', name)\n"
+            "atexit.register(report)\n"
+            "from plateflow.cli.main import app\n"
+            "sys.argv = ['plateflow'] + sys.argv[2:]\n"
+            "app()\n")
+
+
+def test_an_offline_cli_translate_builds_no_model_it_does_not_use(tmp_path):
+    env = {**os.environ, "PLATEFLOW_HOME": str(tmp_path / "home"), "PYTHONPATH": str(REPO)}
+    args = ["translate", str(EXAMPLE) + ".txt", "-l", str(EXAMPLE) + "_layout.csv",
+            "-o", str(tmp_path / "out"), "-q", "--store", str(tmp_path / "r.sqlite")]
+    done = subprocess.run([sys.executable, "-c", _UNBUILT, ",".join(DEFERRED), *args],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    lines = [line for line in done.stdout.splitlines() if line.endswith(DEFERRED)]
+    assert lines == [f"DEFERRED {name}" for name in DEFERRED]
+
+
+def test_a_deferred_model_still_validates_and_refuses_on_first_use(tmp_path):
+    from pydantic import ValidationError
+
+    from plateflow.agents.config import Price
+    from plateflow.validate.findings import ReviewReply
+
+    assert Price.model_validate({"input": 2.5, "output": 10}).model_dump() == \
+        {"input": 2.5, "output": 10.0}
+    with pytest.raises(ValidationError):
+        Price.model_validate({"input": -1, "output": 1})
+    with pytest.raises(ValidationError):
+        ReviewReply.model_validate({"unknown_field": 1})

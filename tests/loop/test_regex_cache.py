@@ -184,6 +184,8 @@ def test_errors_and_other_kinds_are_re_compiles_own(home):
     assert str(ours.value) == str(theirs.value)
     assert regex_cache.compile(rb"\d+") == re.compile(rb"\d+")  # bytes: not cached, still right
     assert regex_cache.compile(r"a", re.I) is regex_cache.compile(r"a", re.IGNORECASE)
+    shared = regex_cache.compile(r"\bplate(s?)\b")  # re's own cache holds it, as re.compile's
+    assert re.compile(r"\bplate(s?)\b") is shared
     assert not any(key[0] == rb"\d+" for key in regex_cache._learned)
 
 
