@@ -52,6 +52,10 @@ MAX_ENTRIES = 2048
 """Past this many entries the file keeps only the patterns this process used (a translate
 uses about 300, some of them built from the lexicon: an edited table, or a parser that
 builds a pattern differently from run to run, adds new ones; one entry is ~2 kB)."""
+KEEP_WRITES = 64
+"""An entry that none of the last this-many writing processes used is dropped: the file
+does not grow with patterns nobody compiles any more (each write counts one generation;
+a process that learned nothing writes nothing, so a settled cache keeps everything)."""
 
 _DIGEST = 4  # the file starts with a CRC-32 of the rest: a flipped bit must not become a
 # different program that _sre.compile would accept (it checks a program's form, not its sense)
@@ -65,6 +69,8 @@ _memo: dict[tuple[str, int], re.Pattern[str]] = {}  # this process's patterns, a
 _disk: dict[tuple[str, int], Entry] | None = None  # the file's entries; None: not read yet
 _learned: dict[tuple[str, int], Entry] = {}  # entries this process added, written at exit
 _rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
+_generation = 0  # the file's count of writes
+_stamps: dict[tuple[str, int], int] = {}  # the generation that last used each entry
 
 
 def cache_path() -> Any:
@@ -150,7 +156,8 @@ def _digest(payload: bytes) -> bytes:
 def _read() -> dict[tuple[str, int], Entry]:
     """The file's entries; {} where there is none, and {} (marked for rewriting) where it
     is damaged or was written by another interpreter."""
-    global _rewrite
+    global _rewrite, _generation, _stamps
+    _generation, _stamps = 0, {}
     path = cache_path()
     if path is None:
         return {}
@@ -161,14 +168,15 @@ def _read() -> dict[tuple[str, int], Entry]:
     try:
         if data[:_DIGEST] != _digest(data[_DIGEST:]):
             raise ValueError("a damaged cache file")
-        head, version, magic, entries = marshal.loads(data[_DIGEST:])
+        head, version, magic, entries, generation, stamps = marshal.loads(data[_DIGEST:])
         if (head, version, magic) != (FORMAT, sys.hexversion, _MAGIC) or \
-                not isinstance(entries, dict):
+                not isinstance(entries, dict) or not isinstance(stamps, dict):
             raise ValueError("a foreign cache file")
     except Exception:  # noqa: BLE001 - marshal raises EOFError, ValueError, TypeError ...
         _rewrite = True
         _register()
         return {}
+    _generation, _stamps = int(generation), stamps
     return entries
 
 
@@ -198,10 +206,16 @@ def _write() -> None:
         return
     _disk = None
     merged = {**_entries(), **_learned}
+    generation = _generation + 1
+    stamps = {key: _stamps.get(key, generation) for key in merged}
+    stamps.update((key, generation) for key in _memo if key in merged)  # used now
+    merged = {key: entry for key, entry in merged.items()
+              if stamps[key] > generation - KEEP_WRITES}
     if len(merged) > MAX_ENTRIES:
         merged = {key: merged[key] for key in _memo if key in merged}
+    stamps = {key: stamps[key] for key in merged}
     try:
-        payload = marshal.dumps((FORMAT, sys.hexversion, _MAGIC, merged))
+        payload = marshal.dumps((FORMAT, sys.hexversion, _MAGIC, merged, generation, stamps))
     except ValueError:  # pragma: no cover - a value marshal cannot write: no cache
         return
     if write_atomic(path, _digest(payload) + payload):

@@ -122,7 +122,7 @@ def test_a_damaged_or_foreign_file_is_ignored_and_written_again(home, damage):
         path.write_bytes(data[:middle] + bytes([data[middle] ^ 0x10]) + data[middle + 1:])
     elif damage == "foreign":  # a whole, well-formed file from another interpreter
         payload = marshal.dumps((regex_cache.FORMAT, sys.hexversion + 1, regex_cache._MAGIC,
-                                 marshal.loads(data[4:])[3]))
+                                 *marshal.loads(data[4:])[3:]))
         path.write_bytes(regex_cache._digest(payload) + payload)
     else:
         path.write_bytes(b"")
@@ -157,6 +157,24 @@ def test_a_full_file_keeps_what_this_process_used(home, monkeypatch):
     regex_cache.compile(r"new")  # learned: six entries now
     _next_process()
     assert sorted(regex_cache._entries()) == [("new", 0), ("old0", 0)]
+
+
+def test_an_entry_no_writing_process_used_for_long_is_dropped(home, monkeypatch):
+    monkeypatch.setattr(regex_cache, "KEEP_WRITES", 3)
+    regex_cache.compile(r"kept")
+    regex_cache.compile(r"forgotten")
+    _next_process()
+    for n in range(4):  # four processes that each learn a pattern and use "kept"
+        regex_cache.compile(r"kept")
+        regex_cache.compile(rf"new{n}")
+        _next_process()
+    keys = sorted(regex_cache._entries())
+    assert ("kept", 0) in keys and ("forgotten", 0) not in keys
+    assert ("new0", 0) not in keys and ("new3", 0) in keys  # new0: used 4 writes ago
+    regex_cache.compile(r"kept")  # a process that learns nothing writes nothing
+    before = _cache_file(home).read_bytes()
+    _next_process()
+    assert _cache_file(home).read_bytes() == before
 
 
 def test_the_switch_off_means_no_file(home, monkeypatch):
