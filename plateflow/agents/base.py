@@ -19,6 +19,7 @@ from typing import Any, Literal, Protocol, runtime_checkable
 from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.agents.spec import ProviderSpec
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 
 class Usage(BaseModel):
@@ -37,7 +38,9 @@ class Usage(BaseModel):
 class Message(BaseModel):
     """One earlier turn of a conversation (used to send a bad reply back for repair)."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build: an offline translate never validates this model; it is built on first
+    # use, not at import (issue 15)
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     role: Literal["user", "assistant"]
     content: str
@@ -46,7 +49,7 @@ class Message(BaseModel):
 class Reply(BaseModel):
     """A model's answer to one call, with what provenance needs."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     text: str = ""
     parsed: Any = Field(default=None, description="The reply's JSON value, if it decoded.")
@@ -101,7 +104,7 @@ class Provider(Protocol):
         ...
 
 
-_FENCE = re.compile(r"^\s*```(?:json|JSON)?\s*\n?(.*?)\n?```\s*$", re.DOTALL)
+_FENCE = re_compile(r"^\s*```(?:json|JSON)?\s*\n?(.*?)\n?```\s*$", re.DOTALL)
 
 
 def decode_json(text: str) -> tuple[Any, str | None]:
@@ -127,7 +130,7 @@ def decode_json(text: str) -> tuple[Any, str | None]:
 class CallRecord(BaseModel):
     """One model call as the run record keeps it: the prompt, the reply, what went wrong."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     purpose: str = Field(description='"parse", "repair", "validate" or "direct".')
     spec: str

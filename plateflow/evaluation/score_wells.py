@@ -7,8 +7,9 @@ of wells.  Normalization's rule 6 merges the wells of two steps it joins.
 
 from __future__ import annotations
 
-import re
 from typing import Any
+
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 
 def stated(step: dict[str, Any], param: str) -> bool:
@@ -16,8 +17,8 @@ def stated(step: dict[str, Any], param: str) -> bool:
     return param in step and step[param] is not None
 
 
-_WELL_NAME = re.compile(r"\s*([A-Za-z]{1,2})0*(\d{1,2})\s*")
-_WELL_SPAN = re.compile(r"\s*([A-Za-z])0*(\d{1,2})\s*[-–:]\s*([A-Za-z])0*(\d{1,2})\s*")
+_WELL_NAME = re_compile(r"\s*([A-Za-z]{1,2})0*(\d{1,2})\s*")
+_WELL_SPAN = re_compile(r"\s*([A-Za-z])0*(\d{1,2})\s*[-–:]\s*([A-Za-z])0*(\d{1,2})\s*")
 
 
 def well_set(value: Any) -> frozenset[str] | None:

@@ -5,6 +5,7 @@ import (a command that never parses pays it too).  :func:`lazy_re` returns a
 :class:`LazyPattern`, which compiles its pattern the first time a method or attribute is
 asked for and then puts the compiled pattern's own (C) methods on itself, so that each
 later call costs what a call of the compiled pattern costs: no Python frame in between.
+The compiled programs are kept on disk between processes (:mod:`plateflow.regex_cache`).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from plateflow import regex_cache
 from plateflow.parse.first_chars import guarded_source
 
 _METHODS = ("search", "match", "fullmatch", "finditer", "findall", "sub", "subn", "split")
@@ -32,7 +34,8 @@ class LazyPattern:
     def _compile(self) -> re.Pattern[str]:
         pattern, flags = self._source
         # a case-insensitive pattern gets a lookahead of its first characters (same matches)
-        compiled = re.compile(guarded_source(pattern, flags), flags)
+        # (the program from disk where it can: plateflow.regex_cache)
+        compiled = regex_cache.compile(guarded_source(pattern, flags), flags)
         self._compiled = compiled
         for name in _METHODS:  # instance attributes: they shadow the methods below from now on
             setattr(self, name, getattr(compiled, name))
