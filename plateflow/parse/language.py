@@ -13,6 +13,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow import regex_cache
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verb_final import verb_first
 from plateflow.yamlio import safe_load
@@ -53,7 +54,7 @@ def _by_first_token(phrases: list[str]) -> dict[str, list[tuple[re.Pattern[str],
         first = _TOKEN.match(phrase)
         if first is not None:
             index.setdefault(first.group(0), []).append(
-                (re.compile(_alternative(phrase), re.I), phrase))
+                (regex_cache.compile(_alternative(phrase), re.I), phrase))  # kept on disk
     return index
 
 

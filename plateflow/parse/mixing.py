@@ -24,7 +24,8 @@ from plateflow.yamlio import safe_load
 
 def _alternation(phrases: list[str]) -> str:
     return "|".join(r"[\s-]+".join(map(re.escape, p.split()))
-                    for p in sorted(set(phrases), key=len, reverse=True))
+                    # longest first, then by text: one order (one pattern) in every process
+                    for p in sorted(set(phrases), key=lambda p: (-len(p), p)))
 
 
 @cache

@@ -29,7 +29,8 @@ _LONGEST_SOAK_S = 30 * 60.0
 
 def _alternation(phrases: list[str]) -> str:
     return "|".join(r"[\s-]+".join(map(re.escape, p.split()))
-                    for p in sorted(set(phrases), key=len, reverse=True))
+                    # longest first, then by text: one order (one pattern) in every process
+                    for p in sorted(set(phrases), key=lambda p: (-len(p), p)))
 
 
 @cache
