@@ -13,15 +13,19 @@ script is written through :mod:`plateflow.export.emit`.
 
 from __future__ import annotations
 
-import re
-
 from plateflow.errors import PlatformError
 from plateflow.export import actions as act
-from plateflow.export import emit
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import boolean, comment, docstring, integer, literal, number
 from plateflow.export.handling import Handling, handling_table
+from plateflow.export.opentrons_names import (
+    _COLORS,
+    _START_COLORS,
+    _module_kind,
+    _var,
+    read_export_name,
+)
 from plateflow.export.opentrons_replay import (  # noqa: F401 - the sandbox child calls them here
     CHANNEL_SPACING_MM,
     ledger_from_events,
@@ -32,43 +36,6 @@ from plateflow.export.opentrons_replay import (  # noqa: F401 - the sandbox chil
 from plateflow.export.plan import Plan
 from plateflow.export.plate_colour import plate_labware
 from plateflow.export.report import deck_lines, load_lines, plan_lines
-
-_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
-           "#7f7f7f", "#bcbd22", "#17becf"]
-_START_COLORS = ["#aaaaaa", "#c49c94", "#98df8a", "#c5b0d5"]
-"""Colours of the liquids the plate holds before the run (greys and pastels: not loaded)."""
-
-
-def read_export_name(title: str, step: int | None) -> str:
-    """A file base name for a read's CSV files: the protocol's title and the step number."""
-    slug = re.sub(r"[^a-z0-9]+", "_", title.lower()).strip("_")[:40].strip("_") or "plateflow"
-    return f"{slug}_step{(step or 0) + 1}"
-
-
-def _module_kind(load_name: str) -> str:
-    """Which Protocol API module context a module load name gives."""
-    name = load_name.lower().replace(" ", "")
-    if "temperature" in name:
-        return "temperature"
-    if "heatershaker" in name:
-        return "heater_shaker"
-    if "absorbancereader" in name:
-        return "absorbance_reader"
-    raise PlatformError(f"module {load_name!r} is not one the Opentrons backend drives "
-                        "(temperature module, heater-shaker, absorbance reader)")
-
-
-_RESERVED = frozenset({"protocol", "protocol_api", "plate", "run", "metadata", "requirements",
-                       "previous"})
-"""Names the script itself defines; a platform key that spells one gets a prefix."""
-
-
-def _var(name: str) -> str:
-    """The script variable for a platform key (labware, module, pipette)."""
-    var = emit.ident(name)
-    if var in _RESERVED or var.startswith(("tips_", "liquid_")):
-        var = f"lw_{var}"
-    return var
 
 
 class _Writer:
