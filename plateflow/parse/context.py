@@ -36,6 +36,7 @@ class Draft:
     block: int = -1  # the paragraph or list item of the source it came from
     detail: bool = False  # "Wash by filling each well with 300 µL": how the last wash is done
     title: bool = False  # from a list item's short first sentence that only names the step
+    cycle_rounds: int | None = None  # the addition of a wash cycle the text counts (wash_rounds)
 
 
 @dataclass

@@ -20,6 +20,7 @@ from plateflow.parse.methods_prose import passive_main, when_prefix
 from plateflow.parse.plate_start import read_start
 from plateflow.parse.quantities import (
     find_durations,
+    find_repeats,
     find_temperatures,
     find_volumes,
     find_wavelengths,
@@ -53,6 +54,9 @@ _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibra
 
 
 _IT_START = lazy_re(r"^\s*it\b", re.I)
+_DO_AGAIN = lazy_re(r"^\s*(?:this|these|that|it|the\s+(?:above|same|previous|last|whole)\b|"
+                    r"steps?\s*#?\d)", re.I)
+"""The object of "do this 3 times", "perform steps 2-4 twice": a repeat of steps written."""
 
 
 class ClauseSteps:
@@ -176,6 +180,8 @@ class ClauseSteps:
             return self._do_take(verb, full, obj, reagent_text, section)  # "it takes 15-45 min"
         if verb == "continue" and ctx.drafts and isinstance(ctx.drafts[-1].step, TransferStep):
             return self._continue_serial(ctx.drafts[-1], full)  # "continue this 5 times"
+        if verb in {"do", "perform"} and _DO_AGAIN.match(obj) and find_repeats(obj):
+            return self._do_repeat(verb, full, obj, reagent_text, section)  # "do this 3 times"
         if verb in MANUAL_VERBS or verb not in ACTIONS:
             self._manual_clause(verb, obj, full)
             return False

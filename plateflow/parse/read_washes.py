@@ -19,6 +19,7 @@ from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
 from plateflow.parse.references import repeated_drafts
 from plateflow.parse.repeat_steps import repeat_in_place
 from plateflow.parse.steps import build_wash
+from plateflow.parse.wash_rounds import repeat_cycle
 
 
 class WashSteps:
@@ -49,6 +50,8 @@ class WashSteps:
         ctx = self.ctx
         if repeat_in_place(ctx, clause, self.sentence.block):
             return True  # "repeat step 29 for all columns": the same step over more wells
+        if repeat_cycle(ctx, clause, self.sentence.block, total_only=verb != "repeat"):
+            return True  # "flick out / add 250 µL PBS-T / soak 1 min; repeat twice": one wash
         again = repeated_drafts(ctx, clause, self.sentence.block)
         if again:
             for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order
@@ -90,6 +93,8 @@ class WashSteps:
             return False
         hits = find_repeats(clause)
         by_role = {h.role: int(resolve(h.value) or 1) for h in hits}
+        if verb != "repeat" and "plain" in by_role and "more" not in by_role:
+            by_role["total"] = by_role.pop("plain")  # "do this 3 times": 3 in all
         if "total" in by_role:
             last.more = 0
             last.unrolled = None

@@ -51,6 +51,7 @@ from plateflow.parse.wash_passes import (
     fold_wash_dispenses,
     merge_washes,
 )
+from plateflow.parse.wash_rounds import fold_wash_cycles
 from plateflow.parse.wells import explicit_wells
 
 _LIQUID = (DispenseStep, RemoveStep, WashStep, TransferStep)
@@ -257,6 +258,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     """Run all passes in order; returns the final drafts."""
     drafts = drop_titles(ctx.drafts)
     drafts = target_serial_discards(drafts)
+    drafts = fold_wash_cycles(drafts)
     drafts = fold_named_washes(fold_rinses(drafts))
     apply_volume_hints(drafts, ctx)
     drafts = fold_wash_dispenses(drafts)
