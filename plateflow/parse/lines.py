@@ -13,6 +13,7 @@ import re
 from dataclasses import dataclass
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.section_headings import is_section_heading
 from plateflow.parse.verbs import clause_verb, is_verb_start
 
 _TAG = lazy_re(r"^\s*<(?P<close>/?)(?P<tag>[A-Z][A-Z_]*)>\s*$")
@@ -151,6 +152,8 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
     nominal_title = hit is not None and hit.form == "nominal" and (
         len(stripped.split()) <= 3 or (len(stripped.split()) <= 6 and not re.search(r"\d", stripped)
                                        and (next_line is None or not next_line.strip())))
+    if hit is not None and hit.form == "nominal" and is_section_heading(stripped, next_line):
+        return True  # "Incubation with primary antibody" / "Washing (day 2)" above its steps
     if hit is not None and hit.form != "passive" and hit.start < 25 and not nominal_title:
         return False  # ("Coating antigen to microplate" above its bullets is a title)
     if stripped.endswith(":"):

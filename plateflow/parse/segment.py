@@ -40,6 +40,7 @@ from plateflow.parse.lines import (
     _note_label,
     _should_join,
 )
+from plateflow.parse.section_headings import is_section_heading
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
 from plateflow.parse.verbs import is_verb_start
 
@@ -199,7 +200,8 @@ def segment(text: str) -> Segmented:
                       and following is not None and following.strip()
                       and not re.search(r"[.;:]$", body))
                      or (_CAPS_ITEM.fullmatch(item)
-                         and not is_verb_start(item.lower()))):
+                         and not is_verb_start(item.lower()))
+                     or (len(item) <= 70 and is_section_heading(item, following, True))):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())
             continue

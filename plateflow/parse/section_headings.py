@@ -1,0 +1,68 @@
+"""A numbered or bare line that names a section by its action noun is a heading, not a step.
+
+"3. Read-out (day 3)", "2. Washing", "Incubation with primary antibody", "Day 2 - Blocking"
+stand above the steps that do the work ("Add 100 µL TMB ...", "Read at 450 nm").  Read
+as steps they add a read, a wash or an incubation of their own (a wash heading above
+"Wash 3 times" made 4 washes).  A line is such a heading when
+
+* it is short (at most 6 words once a day note is taken off), with no quantity (no digit
+  outside the day note) and no sentence end;
+* it is in noun form: no verb at all ("Detection") or an action noun ("Washing",
+  "Incubation and reading", "Read-out") - never an imperative ("Wash the plate");
+* a day note ("(day 3)", "- Day 2", "Day 1:") marks it, or the line under it is a step
+  that says the action itself (a verb, or a sub-item "3.1", "a)", a bullet).
+
+A numbered "5. Washing" followed by "6. Add substrate" is a terse step of a condensed
+list and stays one; so does "Blocking" followed by its details ("200 µL, 1 h").
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.parse.lazy import lazy_re
+from plateflow.parse.verbs import clause_verb
+
+_DAY_NOTE = lazy_re(
+    r"\s*\(\s*(?:day|tag|jour|d[ií]a)\s*\d{1,2}\b[^()]{0,20}\)\s*|"
+    r"\s*[-–—:,]\s*(?:day|tag|jour|d[ií]a)\s*\d{1,2}\b\s*$|"
+    r"^\s*(?:day|tag|jour|d[ií]a)\s*\d{1,2}\s*[-–—:.,]\s*", re.I)
+"""A day note of a section heading: "(day 3)", "- Day 2", "Day 1: ", "(Tag 2)"."""
+
+_SUB_ITEM = lazy_re(r"^\s*(?:\d{1,3}\.\d{1,2}\.?|\(?[a-hA-H][.)]|\(?(?:i{1,3}|iv|v)\)|[-*•·▪])\s")
+"""A sub-item or bullet under a heading: "3.1 Flick out ...", "a) Add ...", "- Add ..."."""
+
+_MAX_WORDS = 6
+
+
+_NEXT_ITEM = lazy_re(r"^\s*(?:step\s*)?\d{1,3}[.):]?\s", re.I)
+"""The next item of a numbered list ("6. Add ..."): a sibling of the line, not under it."""
+
+
+def _is_step_line(line: str | None, numbered: bool) -> bool:
+    """The line below says an action itself: a verb (not an action noun) or a sub-item."""
+    if line is None or not line.strip() or (numbered and _NEXT_ITEM.match(line)):
+        return False
+    if _SUB_ITEM.match(line):
+        return True
+    hit = clause_verb(line.strip())
+    return hit is not None and hit.form != "nominal" and hit.start < 25
+
+
+def is_section_heading(line: str, following: str | None, numbered: bool = False) -> bool:
+    """True when ``line`` (a list item's text or a bare line) is a section heading (see module).
+
+    ``following`` is the next line of the source; ``numbered``: ``line`` is a numbered
+    list item's text, so that the next numbered item is its sibling."""
+    text = line.strip().strip("*_#").strip()
+    if not text or len(text) > 70 or text[-1] in ".;!?" or "=" in text:
+        return False
+    bare = _DAY_NOTE.sub(" ", text).strip().rstrip(":").strip()
+    day_note = bare != text.rstrip(":").strip()
+    words = bare.split()
+    if not words or len(words) > _MAX_WORDS or re.search(r"\d", bare) or not bare[0].isalpha():
+        return False
+    hit = clause_verb(bare)
+    if hit is not None and hit.form != "nominal":
+        return False
+    return day_note or _is_step_line(following, numbered)
