@@ -25,7 +25,10 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
     """Give the incubation read from the sentence at ``start`` the shaking the sentence states."""
     drafts = ctx.drafts_at(start)
     incubations = [d for d in drafts if isinstance(d.step, IncubateStep)]
-    if len(incubations) != 1 or not SHAKING.search(text) or _NO_SHAKING.search(text):
+    if not incubations or not SHAKING.search(text) or _NO_SHAKING.search(text):
+        return
+    if len(incubations) > 1:
+        _shake_all(incubations, text)
         return
     step = incubations[0].step
     speeds = find_speeds(text)
@@ -40,6 +43,25 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
             step.warnings = [w for w in step.warnings if not w.startswith("shaking speed")]
     for draft in loose:
         ctx.remove_draft(draft)
+
+
+_EACH = lazy_re(r"\b(?:both|each|all|every)\b[^.;]{0,30}?(?:shak|agitat|orbital|rock)", re.I)
+"""" ..., both on a plate shaker": the shaking of every wait of the sentence."""
+
+
+def _shake_all(incubations: list, text: str) -> None:
+    """ "On a shaker, incubate 1 h, add X and incubate 30 min": no wait's own clause names
+    the shaking, so the sentence's shaking is each one's (each warns when no speed is given)."""
+    if any(SHAKING.search(d.clause) for d in incubations) and not _EACH.search(text):
+        return  # "incubate 1 h, then ... incubate 30 min on a shaker": that wait's only
+    speeds = find_speeds(text)
+    for draft in incubations:
+        step = draft.step
+        if step.shake_rpm is not None:
+            continue
+        step.shake_rpm = speeds[0].value if speeds else None
+        if not speeds and not any(w.startswith("shaking speed") for w in step.warnings):
+            step.warnings.append("shaking speed not stated; the robot will need one (rpm)")
 
 
 _DARK_FILLER = lazy_re(r"\b(?:and|then|keep|kept|keeping|store|the|plate|it|always|please|"

@@ -43,6 +43,7 @@ from plateflow.parse.read_passes import (
     reorder_reads,
 )
 from plateflow.parse.reagents import is_generic, reagent_key
+from plateflow.parse.shaker_setting import apply_shaker_setting
 from plateflow.parse.wash_cycles import fold_named_washes
 from plateflow.parse.wash_passes import (
     absorb_removes,
@@ -276,6 +277,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     drafts = merge_split_targets(drafts)
     apply_pending_references(drafts, ctx)
     infer_read_modes(drafts, text)
+    apply_shaker_setting(drafts, text)
     for draft in drafts:
         if isinstance(draft.step, WashStep) and re.fullmatch(r"\s*", draft.step.reagent):
             draft.step.reagent = "wash buffer"
