@@ -15,7 +15,7 @@ import re
 from plateflow.model.protocol import WashStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.verbs import clause_verb
+from plateflow.parse.verbs import ACTIONS, clause_verb, lemma
 
 _NUMBER = r"\d+|two|three|four|five|six|seven|eight|nine|ten"
 _COUNT = rf"(?P<count>{_NUMBER})"
@@ -52,15 +52,59 @@ def fronted_washes(ctx: ParseContext, text: str) -> list[str] | None:
     return [f"{verb} {count} times{how}.", main]
 
 
+_VOLUME_SUBJECT = r"\d[\d.,]*\s*(?:µ|μ|u|m|micro)?(?:l|L|litres?|liters?)\b[^,;.]{0,80}?"
+"""A passive clause's subject that is a volume: "50 µl of the diluted sera were added"."""
 _AFTER_WHICH = lazy_re(
-    r",\s*(?:after|following)\s+which\s+(?=(?:the\s+)?(?:[\w-]+\s+){1,3}?(?:is|are|was|were)\s)",
-    re.I)
+    r",\s*(?:(?:after|following)\s+which\s+(?=(?:the\s+)?(?:[\w-]+\s+){1,3}?(?:is|are|was|were)"
+    rf"\s|{_VOLUME_SUBJECT}\b(?:is|are|was|were)\s)|before\s+(?={_VOLUME_SUBJECT}\b"
+    r"(?:is|are|was|were)\s))", re.I)
+_AND_PARTICIPLE = lazy_re(
+    r"and\s+(?:then\s+|subsequently\s+|finally\s+)?(?P<verb>[a-z]+ed|left|kept|read|shaken)\b"
+    r"(?=\s*(?:$|[,.;(]|\d|\w+ly\b|(?:for|at|with|in|into|on|overnight|again|once|twice|thrice"
+    r"|two|three|four|five|six|by|until|to|under|using|as)\b))")
+"""A second participle of a passive ("were coated ... and washed three times"): its own step."""
+_OWN_STEP = frozenset({"wash", "incubate", "dispense", "coat", "block", "remove", "read", "stop",
+                       "develop"})
+"""The actions whose second participle is a step of its own (a mix or shake goes with its
+addition, a dilution is bench work)."""
+_PASSIVE_AUX = lazy_re(
+    r"\b(?P<aux>is|are|was|were)\s+(?:\w+\s+)?(?:[a-z]+ed|left|kept|read|shaken)\b", re.I)
 
 
 def after_which(text: str) -> str:
-    """"..., after which the reaction was stopped with X" -> "..., then the reaction was
-    stopped with X": the relative 'after which' opens the next step, not a condition."""
-    return _AFTER_WHICH.sub(", then ", text) if "which" in text else text
+    """Methods prose that chains steps in one sentence, as steps in their order:
+
+    * "..., after which the reaction was stopped with X" / "..., after which 50 µl of
+      substrate were added" / "..., before 100 µL of X were added" -> "..., then ...":
+      the relative opens the next step, it is no condition;
+    * "Plates were coated with X and washed three times" -> "... and were washed three
+      times": the second participle of a passive is a step with the same subject.
+    """
+    if "which" in text or "before" in text:
+        text = _AFTER_WHICH.sub(", then ", text)
+    if " and " in text and ("was " in text or "were " in text or " is " in text
+                            or " are " in text):
+        text = _and_participles(text)
+    return text
+
+
+def _and_participles(text: str) -> str:
+    out, last = [], 0
+    at = text.find(" and ")
+    while at != -1:  # each "and" (a C search), not the pattern at every character
+        match = _AND_PARTICIPLE.match(text, at + 1)
+        at = text.find(" and ", at + 4)
+        if match is None:
+            continue
+        auxiliaries = list(_PASSIVE_AUX.finditer(text, last, match.start()))
+        aux = auxiliaries[-1] if auxiliaries else None  # the passive this participle continues
+        verb = lemma(match.group("verb").lower())
+        if aux is None or ACTIONS.get(verb or "") not in _OWN_STEP or verb == "read" and \
+                not re.match(r"\s*(?:at|on|in)\b", text[match.end():]):
+            continue  # "added ... and mixed": the mixing of that addition, no step
+        out.append(text[last:match.start("verb")] + f"{aux.group('aux')} ")
+        last = match.start("verb")
+    return "".join(out) + text[last:] if out else text
 
 
 _WHEN = lazy_re(r"^\s*(?:after|once|when|following|upon|subsequently|next|then|finally)\b",
