@@ -181,6 +181,8 @@ def _should_join(previous: str, current: str) -> bool:
     if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
         return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
     last = _EDGE_PUNCT.sub("", prev.split()[-1].lower())
+    if last in ("well", "wells") and cur[0].isupper() and is_verb_start(cur):
+        return False  # "TMB 100 µL per well" / "Read at 450 nm": a note ends, the next step starts
     if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
             prev.count("(") > prev.count(")"):
         return True

@@ -50,6 +50,7 @@ from plateflow.parse.steps import (
     build_wash,
 )
 from plateflow.parse.tables import _column_roles, _row_sentence
+from plateflow.parse.verbs import ACTIONS, lemma
 from plateflow.parse.wells import line_wells
 
 PREPARATION_NOTE = lazy_re(
@@ -60,6 +61,38 @@ PREPARATION_NOTE = lazy_re(
 """A preparation said without a verb: a dilution ratio, a standard series' range."""
 _IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
 """Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
+
+_DILUTION_AFTER = lazy_re(r"[\s,]*\(?\s*1\s*[:/]\s*\d[\d,.]*\s*\)?\s*(?:dilution|dil\.?)?[\s,]*$",
+                          re.I)
+"""A dilution ratio after the liquid of a verbless note: "2nd Ab 1:5000", "HRP (1/4000)"."""
+
+
+_PLATE_DONE_WITH = lazy_re(
+    r"^\s*(?:the\s+)?(?:plates?|wells?)\s+(?P<verb>[a-z]+ed)\s+(?:with|in)\b(?P<rest>.*)$", re.I)
+_PLATE_WITH = lazy_re(r"^\s*(?:the\s+)?(?:plates?|wells?)?\s*(?:with|in|to)?\s*$", re.I)
+
+
+def _without_participles(name: str) -> str:
+    """A notebook's verbless liquid with the participle of its addition taken off: "TMB
+    added" -> "TMB", "coated plate with" -> "" (the liquid follows the volume)."""
+    words = name.split()
+    if not words:
+        return name
+    last = words[-1].lower()
+    if last.endswith("ed") and ACTIONS.get(lemma(last) or "") in _ADDITION:
+        return " ".join(words[:-1]).rstrip(" ,")
+    subject = _PLATE_DONE_WITH.match(name)  # "Plate coated with antigen": the liquid it got
+    if subject and ACTIONS.get(lemma(subject.group("verb")) or "") in _ADDITION:
+        return subject.group("rest").strip()
+    first = words[0].lower()
+    if first.endswith("ed") and ACTIONS.get(lemma(first) or "") in _ADDITION and \
+            _PLATE_WITH.match(" ".join(words[1:])):
+        return ""
+    return name
+
+
+_ADDITION = frozenset({"dispense", "coat", "block"})
+
 
 class ImplicitSteps:
     """Sentences with no verb of their own: implicit dispenses, nominal washes, late volumes,
@@ -93,6 +126,9 @@ class ImplicitSteps:
             return False  # "In this case, we prepare 600 µL": prose with its own verb
         volumes = [v for v in find_volumes(masked) if v.per != "other"
                    and (resolve(v.value) or 0) <= 1000]
+        if not volumes and "(" in clause:  # "Anti-IgG-HRP 1/4000 (100 µL per well) 1 h"
+            volumes = [v for v in find_volumes(clause) if v.per == "well"
+                       and (resolve(v.value) or 0) <= 1000][:1]
         on_plate = ctx.plate_phase or ctx.plate_mentioned or bool(PLATE_RE.search(masked))
         if volumes and (on_plate or volumes[0].per == "well"):
             return self._implicit_dispense(clause, volumes[0])
@@ -130,7 +166,8 @@ class ImplicitSteps:
     def _implicit_dispense(self, clause: str, volume) -> bool:
         ctx = self.ctx
         before = re.sub(r"^\s*(?:then|next|first|finally|after\s+that|afterwards|and)\b[\s,]*",
-                        "", clause[:volume.start], flags=re.I).strip(" ,;:-")
+                        "", clause[:volume.start], flags=re.I).strip(" ,;:-–—(")
+        before = _without_participles(before)  # "12:55 Goat anti-mouse IgG-HRP added, 100 µL"
         # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
         # the wells, the liquid follows the volume
         label = clause[:volume.start].rstrip().endswith((":", "=", "→", "->"))
@@ -139,7 +176,8 @@ class ImplicitSteps:
                     clause, re.I) and not described:
             return False  # prose without an instruction verb: reported, not guessed
         if before and not label and re.search(r"[A-Za-z]{2}", before):
-            reagent = clean_phrase(before)
+            # "2nd Ab 1:5000, 100 ul": the liquid; its dilution is the bench's preparation
+            reagent = clean_phrase(_DILUTION_AFTER.sub("", before) or before)
         else:
             reagent = clean_phrase(clause[volume.start:])
             if label:
@@ -153,11 +191,14 @@ class ImplicitSteps:
             named = ctx.explicit_reservoirs.get(int(reservoir.group(1)))
             if named and (not reagent or re.match(r"^(?:from\s+)?R?\d", reagent)):
                 reagent = named
-        if re.fullmatch(r"(?:from\s+)?R\d{1,2}|(?:into\s+)?(?:all\s+)?(?:used\s+)?wells?", reagent,
-                        re.I):
+        if re.fullmatch(r"(?:from\s+)?R\d{1,2}|(?:(?:into|to|in)\s+)?(?:(?:all|each|every|per|the)"
+                        r"\s+)?(?:used\s+)?wells?", reagent, re.I):
             reagent = ""
+            if label and before:  # "streptavidin-HRP: 100 µl each well": the label is the liquid
+                reagent = clean_phrase(before)
         if not reagent and self.group:
             reagent = self.group
+        reagent = _without_participles(reagent) or reagent  # "100 µl sera added per well"
         reagent = resolve_generic(reagent, ctx.subject)
         where = before if described else destination(clause) or clause
         step = build_dispense(clause, reagent, where, ctx.subject)

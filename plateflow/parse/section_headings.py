@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.verbs import clause_verb
 
 _DAY_NOTE = lazy_re(
@@ -66,3 +67,12 @@ def is_section_heading(line: str, following: str | None, numbered: bool = False)
     if hit is not None and hit.form != "nominal":
         return False
     return day_note or _is_step_line(following, numbered)
+
+
+def is_step_shorthand(line: str) -> bool:
+    """A verbless note of a plate step ("Sera on: 50 uL per well, 1 h RT", "2nd Ab 1:5000,
+    100 ul, 1h"): a volume per well, or a volume and a time - never a title or a heading."""
+    if not any(c.isdigit() for c in line):
+        return False
+    volumes = find_volumes(line)
+    return bool(volumes) and (any(v.per == "well" for v in volumes) or bool(find_durations(line)))

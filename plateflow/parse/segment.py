@@ -40,7 +40,7 @@ from plateflow.parse.lines import (
     _note_label,
     _should_join,
 )
-from plateflow.parse.section_headings import is_section_heading
+from plateflow.parse.section_headings import is_section_heading, is_step_shorthand
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
 from plateflow.parse.verbs import is_verb_start
 
@@ -222,7 +222,7 @@ def segment(text: str) -> Segmented:
             continue
         if not title and not seen_text and index < 3 and len(body.strip()) <= 150 \
                 and not is_verb_start(body.strip()) and not re.match(
-                    r"\s*reservoir\s+\d", body, re.I):
+                    r"\s*reservoir\s+\d", body, re.I) and not is_step_shorthand(body):
             title, title_line = body.strip().strip("*_# "), line.number
             seen_text = True
             close()

@@ -261,6 +261,13 @@ def _wash_reagent_after_preposition(clause: str) -> str:
     return ""
 
 
+_COUNT_BEFORE_LIQUID = lazy_re(
+    r"^\s*(?:then\s+)?(?:wash|rins)\w*\s+(?:(?:the\s+)?(?:plates?|wells)\s+)?(?P<n>\d{1,2})\s*[x×]\s+"
+    r"(?=[A-Za-z])", re.I)
+"""A count right after the wash verb, before the liquid: "washed 3x PBS-T" (after a preposition,
+"with 1x PBS" is the liquid's strength)."""
+
+
 def build_wash(clause: str) -> tuple[WashStep, dict]:
     """Wash ``repeats`` times; returns the step and how its count was written."""
     repeats = find_repeats(clause)
@@ -279,6 +286,10 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
     elif "more" in by_role:
         info["more"] = int(resolve(by_role["more"].value) or 0)
         count = by_role["more"].value
+    if not repeats:
+        counted = _COUNT_BEFORE_LIQUID.match(clause)  # "wash x3 PBST", "washed 3x PBS-T"
+        count = float(counted.group("n")) if counted and 0 < int(counted.group("n")) <= 20 \
+            else count
     if isinstance(count, Range):
         warnings.append(f"the text gives {count.min:g} to {count.max:g} washes; using "
                         f"{count.min:g}")
