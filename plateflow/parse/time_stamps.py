@@ -1,0 +1,61 @@
+"""Clock times in lab-notebook text: when a step was done, not what or how long.
+
+"12:55 Goat anti-mouse IgG-HRP added", "10:40 - washed 3x", "t=0 TMB added", "[14:20] read":
+the opening time stamp is no part of the liquid's name and no duration ("12:55" is not
+12 min 55 s).  :func:`blank_time_stamps` blanks each line's opening stamp (same length: the
+offsets of the text stay valid), and writes a clock interval as the time it spans
+("incubate from 10:15 to 11:45" -> "incubate for 90 min", padded to the same length).
+A ratio at a line's start ("1:50 in PBS") is no stamp: a stamp has a two-digit hour, or
+am/pm/h after it.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.parse.lazy import lazy_re
+
+_CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
+_STAMP = lazy_re(
+    r"^(?P<lead>[ \t]*(?:[-*•]\s+|\d{1,3}[.)]\s+)?)(?P<stamp>[\[(]?" + _CLOCK + r"[\])]?"
+    r"|t\s*=\s*\d+(?:[.,]\d+)?\s*(?:min|mins|minutes|h|hr|hrs|s|sec)?\b)"
+    r"(?P<sep>[ \t]*[-–—:)][ \t]*|[ \t]+|$)", re.I | re.M)
+"""A time stamp that opens a line (after a bullet or list number), with its separator."""
+_INTERVAL = lazy_re(
+    r"\bfrom\s+(?P<a>(?:[01]?\d|2[0-3]):[0-5]\d)\s*(?:h\s*)?(?:to|until|till|-|–)\s*"
+    r"(?P<b>(?:[01]?\d|2[0-3]):[0-5]\d)(?:\s*h\b)?", re.I)
+
+
+def _minutes(clock: str) -> int:
+    hours, minutes = clock.split(":")
+    return int(hours) * 60 + int(minutes)
+
+
+def _interval(match: re.Match[str]) -> str:
+    span = _minutes(match.group("b")) - _minutes(match.group("a"))
+    if span <= 0:
+        return match.group(0)  # over midnight or backwards: left for the reader to see
+    said = f"for {span} min"
+    return said + " " * (len(match.group(0)) - len(said)) if len(said) <= len(
+        match.group(0)) else match.group(0)
+
+
+def _blank(match: re.Match[str]) -> str:
+    rest = match.string[match.end():match.end() + 20]
+    stamp = match.group("stamp")
+    if stamp[:1].lower() != "t" and re.match(r"\s*(?:dilution|dil\b|ratio)", rest, re.I):
+        return match.group(0)  # "10:40 dilution": a ratio after all
+    width = len(stamp) + len(match.group("sep"))
+    if match.group("lead").strip() or width < 2:
+        return match.group("lead") + " " * width
+    # a bullet in its place: the stamp opened a record of its own, and so does the rest
+    return match.group("lead") + "-" + " " * (width - 1)
+
+
+def blank_time_stamps(text: str) -> str:
+    """``text`` with opening time stamps blanked and clock intervals as durations (see module)."""
+    if ":" in text or "=" in text:
+        text = _STAMP.sub(_blank, text)
+    if "from" in text.lower() and ":" in text:
+        text = _INTERVAL.sub(_interval, text)
+    return text
