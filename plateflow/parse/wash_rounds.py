@@ -162,12 +162,13 @@ def fold_wash_cycles(drafts: list[Draft]) -> list[Draft]:
         if index in skip:
             continue
         step = draft.step
-        if not isinstance(step, DispenseStep) or step.from_layout:
-            out.append(draft)
+        emptied_before = bool(out) and isinstance(out[-1].step, RemoveStep | WashStep)
+        if not isinstance(step, DispenseStep) or step.from_layout or (
+                draft.cycle_rounds is None and not emptied_before):
+            out.append(draft)  # (most additions: no count and nothing emptied just before)
             continue
         soak = _soak_after(drafts, index)
         after = (soak if soak is not None else index) + 1
-        emptied_before = bool(out) and isinstance(out[-1].step, RemoveStep | WashStep)
         emptied_after = after < len(drafts) and isinstance(drafts[after].step, RemoveStep)
         written_out = draft.cycle_rounds is None and emptied_before and emptied_after and \
             _is_addition(draft, counted=False)
