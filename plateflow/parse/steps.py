@@ -268,6 +268,11 @@ _COUNT_BEFORE_LIQUID = lazy_re(
 "with 1x PBS" is the liquid's strength)."""
 
 
+_WASH_INTRO = lazy_re(r"\s*,?\s*(?:(?:each\s+time\s+)?as\s+follows|in\s+the\s+following\s+"
+                      r"(?:way|manner)|as\s+below)\b", re.I)
+"""The words that introduce a wash's spelled-out cycle: no liquid ("... in the following way:")."""
+
+
 def build_wash(clause: str) -> tuple[WashStep, dict]:
     """Wash ``repeats`` times; returns the step and how its count was written."""
     repeats = find_repeats(clause)
@@ -297,7 +302,7 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
                  r"same\s+way|as\s+previously)\b", clause, re.I) and not repeats:
         info["inherit"] = True
     volume = _volume(clause)
-    reagent = wash_reagent(strip_soak(clause))
+    reagent = wash_reagent(_WASH_INTRO.sub("", strip_soak(clause)))
     soak = find_soak(clause)
     step = WashStep(repeats=max(1, int(resolve(count) or 1)),
                     volume_ul=volume.value if volume else None,

@@ -12,7 +12,8 @@ plate gets one wash of that many cycles with that liquid, volume and soak.
 * :func:`fold_wash_cycles` (a pass of :func:`~plateflow.parse.reorder.finalize`) makes each
   counted cycle one :class:`WashStep`, and so each cycle written out in full with a wash
   liquid (``lexicon/wash_cycles.yaml``) that is emptied again; a bare "Wash the plate:"
-  heading right above the cycle is that wash, not one more.
+  heading right above the cycle is that wash, not one more, and a "Wash 3 times:" above one
+  spelled-out cycle takes its liquid, volume and soak.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ import yaml
 from plateflow.model.protocol import DispenseStep, IncubateStep, LidStep, RemoveStep, WashStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import Draft, ParseContext
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats, find_volumes
 from plateflow.parse.references import _STEP_RANGE, step_range_blocks
 
@@ -154,6 +156,28 @@ def _is_heading_wash(draft: Draft) -> bool:
         step.soak_s is None and not find_repeats(draft.clause) and not find_volumes(draft.clause)
 
 
+_INTRODUCES = lazy_re(r":\s*$|\bas\s+follows\b|\beach\s+time\b|\bas\s+below\b|"
+                      r"\bin\s+the\s+following\s+way\b", re.I)
+"""A wash that introduces the cycle spelled out under it: "Wash 3 times:", "... as follows"."""
+
+
+def _spell_out(out: list[Draft], draft: Draft, soak: int | None, drafts: list[Draft]) -> bool:
+    """Give the wash just before (an emptying may stand between) the cycle ``draft`` spells
+    out, when that wash introduces it and states no liquid or volume of its own."""
+    index = len(out) - 1
+    while index >= 0 and isinstance(out[index].step, RemoveStep | LidStep):
+        index -= 1
+    wash = out[index].step if index >= 0 else None
+    if not isinstance(wash, WashStep) or wash.volume_ul is not None or out[index].named or \
+            not _INTRODUCES.search(out[index].clause) or not _is_addition(draft, counted=True):
+        return False
+    step = draft.step
+    wash.volume_ul, wash.reagent, out[index].named = step.volume_ul, step.reagent, True
+    if soak is not None:
+        wash.soak_s = drafts[soak].step.duration_s
+    return True
+
+
 def fold_wash_cycles(drafts: list[Draft]) -> list[Draft]:
     """Each counted wash cycle, and each written-out cycle of a wash liquid, is one wash."""
     out: list[Draft] = []
@@ -168,6 +192,10 @@ def fold_wash_cycles(drafts: list[Draft]) -> list[Draft]:
             out.append(draft)  # (most additions: no count and nothing emptied just before)
             continue
         soak = _soak_after(drafts, index)
+        if draft.cycle_rounds is None and _spell_out(out, draft, soak, drafts):
+            if soak is not None:
+                skip.add(soak)
+            continue  # "Wash 3 times: / flick out / add 250 µL PBS-T / soak 1 min": its cycle
         after = (soak if soak is not None else index) + 1
         emptied_after = after < len(drafts) and isinstance(drafts[after].step, RemoveStep)
         written_out = draft.cycle_rounds is None and emptied_before and emptied_after and \

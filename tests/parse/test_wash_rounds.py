@@ -84,3 +84,24 @@ def test_a_counted_wash_named_in_the_heading_is_not_counted_twice():
                      "4.3 Repeat steps 4.1-4.2 twice.") + AFTER
     wash = only_wash(text)
     assert wash.repeats == 3
+
+
+@pytest.mark.parametrize("heading, cycle, rounds, volume, liquid, soak", [
+    ("2. Wash 3 times:\n", "2.1 Flick out the liquid.\n2.2 Add 250 µL PBS-T to each well.\n"
+     "2.3 Soak for 1 min.\n", 3, 250, "PBS-T", 60),
+    ("2. Wash the plate four times, each time as follows:\n", "- Aspirate the wells.\n"
+     "- Dispense 300 µL of TBS into each well.\n- Let stand for 30 s.\n", 4, 300, "TBS", 30),
+    ("3. Rinse the wells twice in the following way:\n", "a) Decant the plate.\n"
+     "b) Fill the wells with 200 µL of wash buffer.\n", 2, 200, "wash buffer", None),
+])
+def test_a_counted_wash_above_its_spelled_out_cycle_takes_the_cycle(heading, cycle, rounds,
+                                                                    volume, liquid, soak):
+    wash = only_wash(BEFORE + heading + cycle + AFTER)
+    assert (wash.repeats, wash.volume_ul, wash.reagent, wash.soak_s) == (
+        rounds, volume, liquid, soak)
+
+
+def test_a_wash_and_a_later_addition_stay_apart_without_an_introduction():
+    found = ops(BEFORE + "Wash 3 times. Aspirate the wells. Add 100 µL of PBS to each well. "
+                "Incubate 5 min." + AFTER)
+    assert found == ["dispense", "incubate", "wash", "dispense", "incubate", "dispense"]
