@@ -4,6 +4,8 @@ duration; a clock interval is the time it spans (plateflow/parse/time_stamps.py)
 from __future__ import annotations
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from plateflow.parse import parse_protocol
 from plateflow.parse.time_stamps import blank_time_stamps
@@ -73,3 +75,17 @@ def test_offsets_and_lines_are_kept():
     out = blank_time_stamps(text)
     assert len(out) == len(text) and out.count("\n") == text.count("\n")
     assert out.index("Goat") == text.index("Goat") and out.index("TMB") == text.index("TMB")
+
+
+_LINE = st.one_of(
+    st.text(alphabet="0123456789:t= -[]()amph.µLl\n", max_size=40),
+    st.sampled_from(["12:55 TMB added", "t=0 stop", "9:05 am read", "1:50 in PBS", "[08:30]",
+                     "Incubate from 10:15 to 11:45.", "from 9:00 until 9:01", "from 1:00-23:59"]))
+
+
+@given(st.lists(_LINE, max_size=8))
+def test_blanking_keeps_every_line_and_its_length(lines):
+    text = "\n".join(lines)
+    out = blank_time_stamps(text)
+    assert len(out) == len(text)
+    assert [len(x) for x in out.split("\n")] == [len(x) for x in text.split("\n")]
