@@ -19,7 +19,7 @@ _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|
 _STAMP = lazy_re(
     r"^(?P<lead>[ \t]*(?:[-*•]\s+|\d{1,3}[.)]\s+)?)(?P<stamp>[\[(]?" + _CLOCK + r"[\])]?"
     r"|t\s*=\s*\d+(?:[.,]\d+)?\s*(?:min|mins|minutes|h|hr|hrs|s|sec)?\b)"
-    r"(?P<sep>[ \t]*[-–—:)][ \t]*|[ \t]+|$)", re.I | re.M)
+    r"(?P<sep>[ \t]*[-–—:)][ \t]*|[ \t]+|$)", re.I)
 """A time stamp that opens a line (after a bullet or list number), with its separator."""
 _INTERVAL = lazy_re(
     r"\bfrom\s+(?P<a>(?:[01]?\d|2[0-3]):[0-5]\d)\s*(?:h\s*)?(?:to|until|till|-|–)\s*"
@@ -41,7 +41,7 @@ def _interval(match: re.Match[str]) -> str:
 
 
 def _blank(match: re.Match[str]) -> str:
-    rest = match.string[match.end():match.end() + 20]
+    rest = match.string[match.end():match.end() + 20]  # (the line: blank_time_stamps' unit)
     stamp = match.group("stamp")
     if stamp[:1].lower() != "t" and re.match(r"\s*(?:dilution|dil\b|ratio)", rest, re.I):
         return match.group(0)  # "10:40 dilution": a ratio after all
@@ -55,7 +55,16 @@ def _blank(match: re.Match[str]) -> str:
 def blank_time_stamps(text: str) -> str:
     """``text`` with opening time stamps blanked and clock intervals as durations (see module)."""
     if ":" in text or "=" in text:
-        text = _STAMP.sub(_blank, text)
+        lines = text.split("\n")
+        for index, line in enumerate(lines):
+            # a stamp stands in a line's first characters: the pattern only runs where one of
+            # its marks does (a line-anchored pattern over the whole text tried every character)
+            head = line[:16]
+            colon = head.find(":")
+            if "=" in head or (colon > 0 and head[colon - 1].isdigit()
+                               and head[colon + 1:colon + 3].isdigit()):
+                lines[index] = _STAMP.sub(_blank, line, count=1)
+        text = "\n".join(lines)
     if "from" in text.lower() and ":" in text:
         text = _INTERVAL.sub(_interval, text)
     return text

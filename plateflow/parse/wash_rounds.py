@@ -186,9 +186,11 @@ def fold_wash_cycles(drafts: list[Draft]) -> list[Draft]:
         if index in skip:
             continue
         step = draft.step
-        emptied_before = bool(out) and isinstance(out[-1].step, RemoveStep | WashStep)
-        if not isinstance(step, DispenseStep) or step.from_layout or (
-                draft.cycle_rounds is None and not emptied_before):
+        if step.op != "dispense":  # (the op string: cheaper than a type test, most steps)
+            out.append(draft)
+            continue
+        emptied_before = bool(out) and out[-1].step.op in ("remove", "wash")
+        if step.from_layout or (draft.cycle_rounds is None and not emptied_before):
             out.append(draft)  # (most additions: no count and nothing emptied just before)
             continue
         soak = _soak_after(drafts, index)
