@@ -22,8 +22,8 @@ _STAMP = lazy_re(
     r"(?P<sep>[ \t]*[-–—:)][ \t]*|[ \t]+|$)", re.I)
 """A time stamp that opens a line (after a bullet or list number), with its separator."""
 _INTERVAL = lazy_re(
-    r"\bfrom\s+(?P<a>(?:[01]?\d|2[0-3]):[0-5]\d)\s*(?:h\s*)?(?:to|until|till|-|–)\s*"
-    r"(?P<b>(?:[01]?\d|2[0-3]):[0-5]\d)(?:\s*h\b)?", re.I)
+    r"\bfrom[ \t]+(?P<a>(?:[01]?\d|2[0-3]):[0-5]\d)[ \t]*(?:h[ \t]*)?(?:to|until|till|-|–)[ \t]*"
+    r"(?P<b>(?:[01]?\d|2[0-3]):[0-5]\d)(?:[ \t]*h\b)?", re.I)
 
 
 def _minutes(clock: str) -> int:
