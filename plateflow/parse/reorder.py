@@ -43,6 +43,7 @@ from plateflow.parse.read_passes import (
     reorder_reads,
 )
 from plateflow.parse.reagents import is_generic, reagent_key
+from plateflow.parse.shaker_setting import apply_shaker_setting
 from plateflow.parse.wash_cycles import fold_named_washes
 from plateflow.parse.wash_passes import (
     absorb_removes,
@@ -51,6 +52,7 @@ from plateflow.parse.wash_passes import (
     fold_wash_dispenses,
     merge_washes,
 )
+from plateflow.parse.wash_rounds import fold_wash_cycles
 from plateflow.parse.wells import explicit_wells
 
 _LIQUID = (DispenseStep, RemoveStep, WashStep, TransferStep)
@@ -257,6 +259,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     """Run all passes in order; returns the final drafts."""
     drafts = drop_titles(ctx.drafts)
     drafts = target_serial_discards(drafts)
+    drafts = fold_wash_cycles(drafts)
     drafts = fold_named_washes(fold_rinses(drafts))
     apply_volume_hints(drafts, ctx)
     drafts = fold_wash_dispenses(drafts)
@@ -274,6 +277,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     drafts = merge_split_targets(drafts)
     apply_pending_references(drafts, ctx)
     infer_read_modes(drafts, text)
+    apply_shaker_setting(drafts, text)
     for draft in drafts:
         if isinstance(draft.step, WashStep) and re.fullmatch(r"\s*", draft.step.reagent):
             draft.step.reagent = "wash buffer"

@@ -40,6 +40,7 @@ from plateflow.parse.lines import (
     _note_label,
     _should_join,
 )
+from plateflow.parse.section_headings import is_section_heading, is_step_shorthand
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
 from plateflow.parse.verbs import is_verb_start
 
@@ -208,7 +209,8 @@ def segment(text: str) -> Segmented:
                       and following is not None and following.strip()
                       and not re.search(r"[.;:]$", body))
                      or (_CAPS_ITEM.fullmatch(item)
-                         and not is_verb_start(item.lower()))):
+                         and not is_verb_start(item.lower()))
+                     or (len(item) <= 70 and is_section_heading(item, following, True))):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())
             continue
@@ -229,7 +231,8 @@ def segment(text: str) -> Segmented:
             continue
         if not title and not seen_text and index < 3 and len(body.strip()) <= 150 \
                 and not is_verb_start(body.strip()) and not re.match(
-                    r"\s*reservoir\s+\d", body, re.I) and not _prose_line(body, following):
+                    r"\s*reservoir\s+\d", body, re.I) and not _prose_line(body, following) \
+                and not is_step_shorthand(body):
             title, title_line = body.strip().strip("*_# "), line.number
             seen_text = True
             close()

@@ -269,6 +269,18 @@ def _wash_reagent_after_preposition(clause: str) -> str:
     return ""
 
 
+_COUNT_BEFORE_LIQUID = lazy_re(
+    r"^\s*(?:then\s+)?(?:wash|rins)\w*\s+(?:(?:the\s+)?(?:plates?|wells)\s+)?(?P<n>\d{1,2})\s*[x×]\s+"
+    r"(?=[A-Za-z])", re.I)
+"""A count right after the wash verb, before the liquid: "washed 3x PBS-T" (after a preposition,
+"with 1x PBS" is the liquid's strength)."""
+
+
+_WASH_INTRO = lazy_re(r"\s*,?\s*(?:(?:each\s+time\s+)?as\s+follows|in\s+the\s+following\s+"
+                      r"(?:way|manner)|as\s+below)\b", re.I)
+"""The words that introduce a wash's spelled-out cycle: no liquid ("... in the following way:")."""
+
+
 def build_wash(clause: str) -> tuple[WashStep, dict]:
     """Wash ``repeats`` times; returns the step and how its count was written."""
     repeats = find_repeats(clause)
@@ -287,6 +299,10 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
     elif "more" in by_role:
         info["more"] = int(resolve(by_role["more"].value) or 0)
         count = by_role["more"].value
+    if not repeats:
+        counted = _COUNT_BEFORE_LIQUID.match(clause)  # "wash x3 PBST", "washed 3x PBS-T"
+        count = float(counted.group("n")) if counted and 0 < int(counted.group("n")) <= 20 \
+            else count
     if isinstance(count, Range):
         warnings.append(f"the text gives {count.min:g} to {count.max:g} washes; using "
                         f"{count.min:g}")
@@ -294,7 +310,7 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
                  r"same\s+way|as\s+previously)\b", clause, re.I) and not repeats:
         info["inherit"] = True
     volume = _volume(clause)
-    reagent = wash_reagent(strip_soak(clause))
+    reagent = wash_reagent(_WASH_INTRO.sub("", strip_soak(clause)))
     soak = find_soak(clause)
     step = WashStep(repeats=max(1, int(resolve(count) or 1)),
                     volume_ul=volume.value if volume else None,
