@@ -184,7 +184,14 @@ def reagent_layer(name: str) -> str:
 
 _SOLVENT = re.compile(r"\s+(?:dissolved\s+|prepared\s+|diluted\s+|made\s+up\s+)?in\s+.*$",
                       re.I | re.S)
+_SOLVENT_BRACKET = re.compile(r"\([^()]*\bin\b[^()]*\)", re.I)
 _BRACKETS = re.compile(r"\(([^()]*)\)|\[([^\[\]]*)\]")
+
+
+def without_solvent(name: str) -> str:
+    """A liquid's name without what it is dissolved in ("sulfanilamide solution (1 % in 5 %
+    phosphoric acid)" -> "sulfanilamide solution"): the solvent says nothing of its role."""
+    return _SOLVENT.sub("", _SOLVENT_BRACKET.sub(" ", name))
 
 
 def _role_words(name: str) -> str:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 
+from plateflow.assays import without_solvent
 from plateflow.model.protocol import (
     DispenseStep,
 )
@@ -192,7 +193,7 @@ class LiquidSteps:
                 reagent = "coating solution"
         if _TO_STOP.search(clause):
             kind = "stop" if kind == "dispense" else kind
-        if kind == "dispense" and _STOP_REAGENT.search(_without_solvent(reagent)) and \
+        if kind == "dispense" and _STOP_REAGENT.search(without_solvent(reagent)) and \
                 "stop" not in reagent.lower():
             kind = "stop"  # an acid or base added after the substrate stops the reaction
         if kind == "stop" and "stop" not in reagent.lower():
@@ -338,14 +339,3 @@ class LiquidSteps:
             self._emit(step, clause)
             return True
         return self._do_dispense(verb, clause, obj, reagent_text, section)
-
-
-_SOLVENT_BRACKET = lazy_re(r"\([^()]*\bin\b[^()]*\)", re.I)
-_SOLVENT_TAIL = lazy_re(r"\s+(?:dissolved\s+|prepared\s+|diluted\s+|made\s+up\s+)?in\s+.*$",
-                        re.I | re.S)
-
-
-def _without_solvent(reagent: str) -> str:
-    """The liquid's name without what it is dissolved in: "sulfanilamide solution (1 % in 5 %
-    phosphoric acid)" names no acid that stops a reaction; "2 N H2SO4" does."""
-    return _SOLVENT_TAIL.sub("", _SOLVENT_BRACKET.sub(" ", reagent))
