@@ -36,20 +36,24 @@ __all__ = ["YAMLError", "safe_load"]
 _BASE: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
-class _Loader(_BASE):  # type: ignore[misc, valid-type]
-    """The safe loader with YAML 1.2's booleans: only true and false.
+def _with_yaml12_booleans(base: Any) -> Any:
+    """``base`` (a safe loader class) with YAML 1.2's booleans: only true and false.
 
     YAML 1.1 reads on, off, yes, no, y and n as booleans, and the word tables hold those
     words as words ("auf: on" read as "auf: True", "on" in a list of prepositions)."""
+    loader = type(f"YAML12{base.__name__}", (base,), {})
+    loader.yaml_implicit_resolvers = {
+        first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+        for first, resolvers in base.yaml_implicit_resolvers.items()}
+    loader.add_implicit_resolver(
+        "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+        list("tTfF"))
+    return loader
 
 
-_Loader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
-    for first, resolvers in _BASE.yaml_implicit_resolvers.items()}
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
-    list("tTfF"))
-_LOADER: Any = _Loader
+_LOADER: Any = _with_yaml12_booleans(_BASE)
+PYTHON_LOADER: Any = _with_yaml12_booleans(yaml.SafeLoader)
+"""The same rules in PyYAML's pure-Python loader: what the C loader's data must equal."""
 _KEY_SALT = b"yaml-1.2-booleans\0"
 """Part of each cache key: entries read with the YAML 1.1 booleans are never reused."""
 

@@ -92,8 +92,10 @@ def test_plain_reagents_stay_loaded_before_the_run():
 @pytest.mark.parametrize("platform", ["bioforge", "opentrons-ot2", "opentrons-flex"])
 def test_a_dark_incubation_covers_the_plate(platform):
     robot = load_platform(platform)
-    plain = compile_protocol(protocol("developer"), layout(), robot)
-    dark = compile_protocol(protocol("developer", dark=True), layout(), robot)
+    # a dye that stains, no substrate: its dark incubation is no timed development, which a
+    # robot without a gripper leaves uncovered (compile/care.py); kits' "developer" is one
+    plain = compile_protocol(protocol("staining dye"), layout(), robot)
+    dark = compile_protocol(protocol("staining dye", dark=True), layout(), robot)
     def closes(sequence):
         return [c.step for c in sequence.commands if isinstance(c, CapClose)]
     assert 4 not in closes(plain)

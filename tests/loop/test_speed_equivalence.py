@@ -32,7 +32,7 @@ from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, Wel
 from plateflow.store import RunStore
 from plateflow.store.compress import CorruptRecordError, pack, unpack
 from plateflow.validate.symbolic import SymbolicValidator
-from plateflow.yamlio import safe_load
+from plateflow.yamlio import PYTHON_LOADER, safe_load
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -241,7 +241,7 @@ def test_a_damaged_packed_value_is_one_clear_error() -> None:
     p.relative_to(REPO) for p in (REPO / "plateflow").rglob("*.yaml")), ids=str)
 def test_every_bundled_yaml_table_loads_the_same_as_with_pyyamls_python_loader(path) -> None:
     text = (REPO / path).read_text("utf-8")
-    assert safe_load(text) == yaml.load(text, Loader=yaml.SafeLoader)  # noqa: S506
+    assert safe_load(text) == yaml.load(text, Loader=PYTHON_LOADER)  # noqa: S506 (safe)
 
 
 def test_the_command_listing_is_the_line_by_line_format(record) -> None:

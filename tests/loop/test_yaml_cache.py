@@ -39,7 +39,7 @@ def _next_process() -> None:
 
 
 def _python_loader(text: str):
-    return yaml.load(text, Loader=yaml.SafeLoader)  # noqa: S506 - the safe loader
+    return yaml.load(text, Loader=yamlio.PYTHON_LOADER)  # noqa: S506 - the safe loader
 
 
 def test_every_bundled_table_reads_back_from_the_cache_as_pyyaml_reads_it(home):
@@ -71,7 +71,7 @@ def test_an_edited_table_is_read_again_not_taken_from_the_cache(home, text):
     ("1: one\n2: two\n", {1: "one", 2: "two"}),  # integer keys: JSON would make strings
     ("day: 2026-01-02\n", {"day": datetime.date(2026, 1, 2)}),  # not JSON at all
     ("x: .nan\n", None),  # NaN equals nothing, not even itself
-    ("true: yes\n", {True: True}),
+    ("true: 1\n", {True: 1}),  # a boolean key (YAML 1.2: only true/false are booleans)
 ])
 def test_data_json_cannot_carry_exactly_is_not_cached(home, text, value):
     first = yamlio.safe_load(text)
