@@ -52,7 +52,9 @@ def _check_one(data: st.DataObject) -> None:
     pattern, flags = data.draw(st.sampled_from(GUARDED), label="pattern")
     plain = re.compile(pattern, flags)
     guarded = re.compile(guarded_source(pattern, flags), flags)
-    core = data.draw(st.from_regex(plain, fullmatch=False), label="core")
+    # at most 160 characters: the parser's patterns meet sentences, and a generated run of
+    # thousands of characters can make a pattern backtrack for minutes (with or without guard)
+    core = data.draw(st.from_regex(plain, fullmatch=False).map(lambda t: t[:160]), label="core")
     around = st.text(alphabet="aZ 1.,;-(µ°ſKİıé\n", max_size=8)
     text = data.draw(around) + data.draw(st.sampled_from(
         [core, core.upper(), core.lower(), core.title()])) + data.draw(around)
@@ -60,7 +62,8 @@ def _check_one(data: st.DataObject) -> None:
     assert guarded.groups == plain.groups and guarded.groupindex == plain.groupindex
 
 
-@settings(max_examples=400, deadline=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=400, deadline=None, suppress_health_check=list(HealthCheck),
+          derandomize=True)  # the default run draws the same examples every time
 @given(data=st.data())
 def test_a_guarded_pattern_finds_what_the_pattern_finds(data: st.DataObject) -> None:
     _check_one(data)
