@@ -75,10 +75,7 @@ def parse_command(
     parse = get_parser(parser)
     text = read_text_file(protocol)
     structured = parse(text)
-    warnings = list(structured.warnings)
-    for index, step in enumerate(structured.instrument, start=1):
-        line = f" (line {step.span.line})" if step.span else ""
-        warnings += [f"step {index} ({step.op}){line}: {w}" for w in step.warnings]
+    warnings = structured.all_warnings()
     if layout is not None:
         warnings += _layout_warnings(structured, layout)
     if fmt == "bench":

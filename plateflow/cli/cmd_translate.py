@@ -224,7 +224,7 @@ def _summary(record, folder: Path, released: list[Path], store: str | None) -> N
             if note.startswith(("assay family", "assumption")):
                 lines.append(f"  {note}")
         if final.protocol is not None:
-            for warning in final.protocol.warnings:
+            for warning in final.protocol.all_warnings():
                 lines.append(f"  parse warning: {warning}")
     for given in record.user_values:
         lines.append(f"  your value: {given}")

@@ -74,9 +74,10 @@ def review_text(record: RunRecord) -> str:
     if assumed:
         lines.append("Assumptions (values the text leaves out):")
         lines += [f"  - {n}" for n in assumed]
-    if final.protocol is not None and final.protocol.warnings:
+    said = final.protocol.all_warnings() if final.protocol is not None else []
+    if said:  # the steps' own too ("volume not stated: using the previous wash's volume")
         lines.append("Parse warnings:")
-        lines += [f"  - {w}" for w in final.protocol.warnings]
+        lines += [f"  - {w}" for w in said]
     unused = [n for n in notes if n.startswith("not used")]
     if unused:
         lines.append("Quantities of notes and MANUAL items no step uses:")

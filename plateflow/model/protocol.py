@@ -271,6 +271,15 @@ class StructuredProtocol(BaseModel):
             seen.add(item.reservoir)
         return value
 
+    def all_warnings(self) -> list[str]:
+        """The protocol's warnings, then each step's, named by its 1-based step and line
+        ("step 3 (wash) (line 12): volume not stated: ..."): everything the parser warned."""
+        found = list(self.warnings)
+        for index, step in enumerate(self.instrument, start=1):
+            line = f" (line {step.span.line})" if step.span else ""
+            found += [f"step {index} ({step.op}){line}: {w}" for w in step.warnings]
+        return found
+
     def reservoir_of(self, reagent: str) -> int | None:
         """The reservoir position holding ``reagent`` (case-insensitive), if mapped."""
         wanted = reagent.strip().lower()
