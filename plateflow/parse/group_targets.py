@@ -24,6 +24,10 @@ Named = tuple[str, tuple[str, ...]]
 """A selection name ("NSB", "standards") and the roles it falls back to."""
 
 
+_FILLER = r"(?:(?:the|each|all|every|of|designated|respective)\s+)"
+"""A word before a group's name that is no part of it ("the", "each", "respective")."""
+
+
 @cache
 def _table() -> dict:
     text = resources.files("plateflow.parse").joinpath("lexicon/groups.yaml").read_text("utf-8")
@@ -54,7 +58,7 @@ def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     table = _table()
     item = rf"(?:{_alternation(_names())})"
     sep = r"(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|\s*/\s*)"
-    filler = r"(?:(?:the|each|all|every|of|designated|respective)\s+)*"
+    filler = rf"{_FILLER}*"
     listed = rf"{filler}{item}(?:s)?(?:{sep}{filler}{item}(?:s)?)*"
     named = re.compile(rf"\b(?P<list>{listed})\s+wells?\b", re.I)
     every = _alternation(table["every"])
@@ -70,7 +74,7 @@ def _split(listed: str) -> list[Named]:
     parts = re.split(r"\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|\s*/\s*", listed)
     out: list[Named] = []
     for part in parts:
-        word = re.sub(r"^(?:(?:the|each|all|every|of|designated|respective)\s+)+", "",
+        word = re.sub(rf"^{_FILLER}+", "",
                       part.strip(), flags=re.I)
         word = " ".join(word.lower().split())
         hit = names.get(word) or (names.get(word[:-1]) if word.endswith("s") else None)
@@ -113,8 +117,7 @@ def group_selection(destination: str) -> WellSelection | str | None:
         return None
     if len(include) == 1 and not _is_group(include[0]):
         listed = match.group("list")
-        filler = re.match(r"(?:(?:the|each|all|every|of|designated|respective)\s+)*", listed,
-                          re.I)
+        filler = re.match(rf"{_FILLER}*", listed, re.I)
         qualified = qualified_role(destination, match.start("list") + filler.end(),
                                    include[0][0])
         return qualified if qualified is not None else include[0][0]
@@ -220,12 +223,15 @@ def _qualified(selection: WellSelection) -> bool:
     return bool(selection.fallback) and not any(name in groups for name in selection.include)
 
 
+def sample_matrices() -> tuple[str, ...]:
+    """The words for a sample's matrix (``sample_matrices`` in ``lexicon/groups.yaml``)."""
+    return tuple(str(w) for w in _table()["sample_matrices"])
+
+
 def _own_liquid(reagent: str) -> bool:
     """The liquid's name says it is a layout well's own: a role word or a sample matrix."""
-    table = _table()
     words = {w.lower() for w in re.findall(r"[A-Za-z]+", reagent)}
-    own = {str(w) for ws in table["roles"].values() for w in ws} | {
-        str(w) for w in table["sample_matrices"]}
+    own = {str(w) for ws in _table()["roles"].values() for w in ws} | set(sample_matrices())
     return bool(words & own)
 
 
@@ -240,4 +246,4 @@ def chosen_name(reagent: str, name: str, chosen: Chosen) -> str:
 
 
 __all__ = ["Chosen", "chosen_name", "group_selection", "named_groups", "qualified_role",
-           "reagent_selection"]
+           "reagent_selection", "sample_matrices"]

@@ -50,7 +50,9 @@ _LINE_LIST = lazy_re(
 """Three or more lines listed: "columns 3, 5, 7, 9, and 11", "rows A, C and E"."""
 _PAIR = frozenset({"and", "&"})
 """Joiners of two lines, not a range: "columns 1 and 12" is the two edge columns."""
-_PLATE_SIZE = lazy_re(r"\b(96|384|1536)[\s-]?(?:well|wells)\b", re.I)
+PLATE_SIZE = lazy_re(r"\b(96|384|1536)[\s-]?(?:well|wells)\b(?!\s+(?:reader|format\s+reader))",
+                     re.I)
+"""A plate format the text names ("384-well", "96 well"), not a reader's ("96-well reader")."""
 
 
 @dataclass(frozen=True)
@@ -76,7 +78,7 @@ GRIDS = {96: Grid(8, 12), 384: Grid(16, 24), 1536: Grid(32, 48)}
 
 def plate_grid(text: str) -> Grid:
     """The plate a protocol text names first ("in a 384-well plate"); 96 wells if none."""
-    match = _PLATE_SIZE.search(text)
+    match = PLATE_SIZE.search(text)
     return GRIDS[int(match.group(1))] if match else GRIDS[96]
 
 

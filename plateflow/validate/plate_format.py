@@ -8,19 +8,16 @@ is refused only when its plate is none of them.
 
 from __future__ import annotations
 
-import re
-
 from plateflow.model.layout import PlateLayout
+from plateflow.parse.wells import PLATE_SIZE
 from plateflow.validate.findings import Finding, Location
 
 CHECK = "plate.format"
-_PLATE_SIZE = re.compile(r"\b(96|384|1536)[\s-]?(?:well|wells)\b(?!\s+(?:reader|format\s+reader))",
-                         re.I)
 
 
 def check_plate_format(text: str, layout: PlateLayout) -> list[Finding]:
     """An error when the text names plate formats and the run's plate is none of them."""
-    named = [(int(m.group(1)), m) for m in _PLATE_SIZE.finditer(text)]
+    named = [(int(m.group(1)), m) for m in PLATE_SIZE.finditer(text)]
     if not named or layout.plate.size in {size for size, _ in named}:
         return []
     size, first = named[0]
