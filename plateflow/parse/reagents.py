@@ -11,8 +11,10 @@ of one liquid ("1X Wash Buffer", "diluted wash buffer") share a reservoir.
 from __future__ import annotations
 
 import re
+from functools import cache
 
 from plateflow.parse.gate import gated
+from plateflow.parse.group_targets import sample_matrices
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.quantities import find_volumes
@@ -79,12 +81,16 @@ _GROUPS = [
     ("samples", lazy_re(r"\b(?:samples?|specimens?|unknowns?|supernatants?|sera)\b", re.I)),
 ]
 
-_MATRIX = r"(?:cells?|serum|plasmas?|lysates?|urine|saliva|extracts?|csf)"
-_LISTED_MATRIX = lazy_re(
-    rf"\b{_MATRIX}\s*(?:/|,|&|\bor\b|\band\b)|(?:/|,|&|\bor\b|\band\b)\s*(?:the\s+)?{_MATRIX}\b",
-    re.I)
-"""A sample matrix in a list with layout roles ("cells/std", "standards or plasma", "blank,
-standards and serum"): those wells are the samples, each with its own liquid."""
+@cache
+def _listed_matrix() -> re.Pattern[str]:
+    """A sample matrix in a list with layout roles ("cells/std", "standards or plasma", "blank,
+    standards and serum"): those wells are the samples, each with its own liquid.  The words
+    are ``sample_matrices`` of ``lexicon/groups.yaml``."""
+    words = "|".join(sorted(map(re.escape, sample_matrices()), key=len, reverse=True))
+    sep = r"(?:/|,|&|\bor\b|\band\b)"
+    return re.compile(rf"\b(?:{words})\s*{sep}|{sep}\s*(?:the\s+)?(?:{words})\b", re.I)
+
+
 _DEST_GROUP = lazy_re(
     r"\b(?:the\s+)?(?P<group>blank|standard|calibrator|calibrant|sample|control|qc|unknown)s?"
     r"(?:\s+and\s+(?P<group2>blank|standard|sample|control)s?)?\s+wells?\b",
@@ -307,7 +313,7 @@ def sample_like_target(reagent: str, destination: str = "") -> str | None:
     if not SAMPLE_WORDS.search(text):
         return None
     groups = [name for name, regex in _GROUPS if regex.search(text)]
-    if groups and "samples" not in groups and _LISTED_MATRIX.search(text):
+    if groups and "samples" not in groups and _listed_matrix().search(text):
         groups.append("samples")  # "cells/std", "standards or plasma": the unknowns' side
     if len(groups) == 1:
         return groups[0]

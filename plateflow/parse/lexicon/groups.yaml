@@ -40,6 +40,8 @@ not_qualifiers:
 # Liquids that are a layout well's own liquid when they go to a group of a role ("diluted
 # sera to the high control wells"); any other liquid sent to such a group is an addition
 # from a reservoir ("lysis solution to the maximum-release control wells").
+# Listed with layout roles ("cells/std", "standards or plasma") such a word is the samples'
+# side of the list too (parse/reagents.py).
 sample_matrices:
   [serum, sera, plasma, plasmas, supernatant, supernatants, lysate, lysates, urine, saliva,
-   csf, extract, extracts, specimen, specimens, dilution, dilutions]
+   csf, extract, extracts, specimen, specimens, dilution, dilutions, cell, cells]
