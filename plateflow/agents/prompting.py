@@ -103,8 +103,12 @@ def describe_platform(platform: Platform, plate_size: int = 96) -> str:
     lines.append(f"Heads: {heads}. Tips hold {platform.tips.capacity_ul:g} µL; "
                  f"{platform.tips.total} tips in all.")
     reservoir = platform.reservoir
-    lines.append(f"Reservoir positions 1 to {reservoir.positions}; wash liquid in position "
+    lines.append(f"Reservoir positions 1 to {reservoir.troughs}; wash liquid in position "
                  f"{reservoir.wash_position}.")
+    if reservoir.samples is not None:  # the compiler puts the layout's liquids there itself
+        lines.append(f"Positions {reservoir.troughs + 1} to {reservoir.positions} are "
+                     f"the {reservoir.samples.label}'s wells for the layout's standards and "
+                     "samples.")
     limits = platform_limits(platform, plate_size)
     lines.append(f"A well holds at most {limits['well_capacity_ul']} µL. Heating plate "
                  f"{limits['min_c']} to {limits['max_c']} °C; shaker {limits['min_rpm']} to "

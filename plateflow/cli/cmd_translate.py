@@ -209,8 +209,12 @@ def _summary(record, folder: Path, released: list[Path], store: str | None) -> N
     if final is not None and final.simulation is not None:
         sim = final.simulation
         tips = sum(sim.bill_of_materials.tips.values())
+        loads = sim.bill_of_materials.reservoirs
+        rack = sum(load.sample_well for load in loads)
+        kinds = f"{len(loads) - rack} troughs, {rack} tubes or source wells" if rack else \
+            f"{len(loads)} reservoir positions"
         lines.append(f"  estimated run time {sim.estimated_time_s / 60:.1f} min, {tips} tips, "
-                     f"{len(sim.bill_of_materials.reservoirs)} reservoir positions (bom.txt)")
+                     f"{kinds} (bom.txt)")
         if sim.longest_empty_well:  # wells that must not dry (washes, cells): how long
             from plateflow.simulate.summary import dry_line
             lines.append(f"  {dry_line(sim)}")

@@ -94,6 +94,18 @@ def head_blocks(ctx: CompileContext, wells: list[str], volume: float | None = No
     return blocks
 
 
+def one_tip_blocks(ctx: CompileContext, blocks: list[tuple[Head, list[list[str]]]]
+                   ) -> list[tuple[Head, list[list[str]]]]:
+    """The same wells for the 1-channel head, well by well: a rack well takes one tip."""
+    if all(head.channels == 1 for head, _ in blocks):
+        return blocks
+    single = ctx.platform.handlers.liquid_handler.single_head()
+    if single is None:
+        raise ctx.fail(f"platform {ctx.platform.id} has no 1-channel head to draw from its "
+                       "sample rack: map this liquid to a trough in the protocol's reservoir map")
+    return [(single, [[well] for _, groups in blocks for group in groups for well in group])]
+
+
 def check_fill(ctx: CompileContext, wells: list[str], volume: float) -> None:
     capacity = ctx.well_capacity
     for well in wells:
@@ -109,12 +121,12 @@ def draw_from(ctx: CompileContext, position: int, liquid: str, volume: float, ch
     """ASPIRATE from a reservoir position, refusing to draw more than it can be loaded with."""
     drawn = ctx.drawn.get(position, 0.0) + volume * channels
     grid = ctx.platform.reservoir
-    capacity = grid.capacity(position)
-    if drawn + grid.dead_volume_ul > capacity + EPSILON:
+    capacity, dead = grid.capacity(position), grid.dead_volume(position)
+    if drawn + dead > capacity + EPSILON:
         raise ctx.fail(
-            f"reservoir {position} ({liquid}) would have to hold {drawn + grid.dead_volume_ul:g} "
-            f"µL with its dead volume, more than its {capacity:g} µL: lower the volumes or give "
-            "this liquid to two steps with different reservoirs")
+            f"reservoir {position} ({grid.place(position)}, {liquid}) would have to hold "
+            f"{drawn + dead:g} µL with its dead volume, more than its {capacity:g} µL: lower "
+            "the volumes or give this liquid to two steps with different reservoirs")
     ctx.drawn[position] = drawn
     source = ctx.sources.get(position)
     if source is None:  # one shared instance per position: commands never mutate locations
@@ -160,7 +172,10 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
     load_before(ctx, step)  # a reagent kept cold or dark comes onto the deck only now
     for liquid, targets in liquids.items():
         position = ctx.positions[liquid_key(liquid)]
-        for head, groups in head_blocks(ctx, targets, volume):
+        blocks = head_blocks(ctx, targets, volume)
+        if ctx.platform.reservoir.is_sample_well(position):  # tube or source well
+            blocks = one_tip_blocks(ctx, blocks)
+        for head, groups in blocks:
             tips.begin_block(ctx, head, liquid)
             for index, group in enumerate(groups):
                 if index:

@@ -9,6 +9,12 @@ Order of allocation, so that a user's mapping is never moved:
    loads them: calibrants from the highest concentration (or level 1) down, then blanks,
    samples and controls, each group in plate order (:func:`sample_order`).
 
+Where the platform has a sample rack (tubes or a source plate), reagents take troughs and
+the layout's liquids take rack wells (a trough's dead volume is millilitres, a rack well's
+tens of µL), unless a liquid needs more than a rack well holds or a multichannel head
+draws it (its wells line up for the head): those take troughs.  Either overflows into
+the other kind when its own is full.
+
 With ``samples="manual"`` the sample-like liquids take no position (the user pipettes
 them); with ``"auto"`` they do only when every liquid fits, and otherwise go to the user
 (``ctx.samples_by_hand``, with the reason in ``ctx.samples_reason``).  More liquids
@@ -19,9 +25,11 @@ the limit.
 from __future__ import annotations
 
 from plateflow.compile.context import CompileContext
-from plateflow.errors import CompileError
-from plateflow.model.layout import WellRole
+from plateflow.compile.grouping import plan_blocks
+from plateflow.errors import CompileError, InputError, PlatformError
+from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.protocol import DispenseStep, WashStep
+from plateflow.model.quantities import resolve
 
 
 def liquid_key(name: str) -> str:
@@ -46,21 +54,35 @@ def layout_liquids(ctx: CompileContext, wells: list[str]) -> dict[str, list[str]
 _GROUP = {WellRole.CALIBRANT: 0, WellRole.BLANK: 1, WellRole.SAMPLE: 2, WellRole.CONTROL: 3}
 
 
-def sample_order(ctx: CompileContext, liquids: dict[str, list[str]]) -> list[str]:
-    """The layout liquids of one step in loading order (see the module doc).
+def loading_rank(item: WellAssignment) -> tuple[int, float, float]:
+    """Where a well's liquid comes in the order a person loads them (see the module doc).
 
     Calibrants come highest first, by concentration when the layout gives one, else by
-    level (level 1 is the highest); the sort is stable, so ties keep plate order.
+    level (level 1 is the highest); sorts on it are stable, so ties keep plate order.
     """
+    if item.role is WellRole.CALIBRANT:
+        concentration, level = item.concentration, item.level
+        return (0, -concentration if concentration is not None else 0.0,
+                float(level) if level is not None else 0.0)
+    return (_GROUP.get(item.role, 4), 0.0, 0.0)
+
+
+def loading_order(layout: PlateLayout) -> list[str]:
+    """Every liquid of the layout, once, in loading order (plate order within a rank)."""
+    order = layout.plate.order()
+    first: dict[str, WellAssignment] = {}
+    for item in sorted(layout.wells, key=lambda w: order.get(w.well, len(order))):
+        if item.role is not WellRole.EMPTY:
+            first.setdefault(item.liquid(), item)
+    return [name for name, _ in sorted(first.items(), key=lambda pair: loading_rank(pair[1]))]
+
+
+def sample_order(ctx: CompileContext, liquids: dict[str, list[str]]) -> list[str]:
+    """The layout liquids of one step in loading order (:func:`loading_rank`)."""
     def rank(item: tuple[str, list[str]]) -> tuple[int, float, float]:
         first = ctx.layout.get(item[1][0])
         assert first is not None  # layout_liquids only returns wells with a role
-        if first.role is WellRole.CALIBRANT:
-            concentration = first.concentration
-            level = first.level
-            return (0, -concentration if concentration is not None else 0.0,
-                    float(level) if level is not None else 0.0)
-        return (_GROUP.get(first.role, 4), 0.0, 0.0)
+        return loading_rank(first)
 
     return [name for name, _ in sorted(liquids.items(), key=rank)]
 
@@ -127,11 +149,16 @@ def allocate(ctx: CompileContext) -> None:
         reagent_step = isinstance(step, DispenseStep) and not step.from_layout
         if isinstance(step, WashStep) or reagent_step:
             wanted.append((step.reagent, index, False))
+    trough_only: set[str] = set()  # layout liquids a rack well cannot serve
+    needs: dict[str, float] = {}    # µL each layout liquid gives to wells
     for index, step in enumerate(steps):
         if isinstance(step, DispenseStep) and step.from_layout:
             ctx.step = index
-            for liquid in sample_order(ctx, layout_liquids(ctx, ctx.select(step.target))):
+            liquids = layout_liquids(ctx, ctx.select(step.target))
+            for liquid in sample_order(ctx, liquids):
                 wanted.append((liquid, index, True))
+            if grid.samples is not None:
+                _rack_needs(ctx, step, liquids, needs, trough_only)
 
     order: dict[str, tuple[str, int, bool]] = {}  # key -> (spelling, first step, sample-like)
     for name, index, sample_like in wanted:
@@ -163,6 +190,32 @@ def allocate(ctx: CompileContext) -> None:
             f"the run needs {needed} reservoir positions ({samples} of them for layout "
             f"liquids) but platform {ctx.platform.id} has {total}: {hint}",
             step=pending[len(free)][1])
-    for (key, (name, _, _)), position in zip(order.items(), free, strict=False):
+    troughs = [p for p in free if not grid.is_sample_well(p)]
+    rack = [p for p in free if grid.is_sample_well(p)]
+    room = grid.samples.capacity_ul - grid.samples.dead_volume_ul if grid.samples else 0.0
+    for key, (name, _, sample_like) in order.items():
+        in_rack = (sample_like and key not in trough_only and needs.get(key, 0.0) <= room)
+        first, second = (rack, troughs) if in_rack else (troughs, rack)
+        position = (first or second).pop(0)
         ctx.reservoirs[position] = name
         ctx.positions[key] = position
+
+
+def _rack_needs(ctx: CompileContext, step: DispenseStep, liquids: dict[str, list[str]],
+                needs: dict[str, float], trough_only: set[str]) -> None:
+    """Add what one from-layout dispense draws of each liquid to ``needs``; a liquid whose
+    wells a multichannel head takes together goes to ``trough_only``."""
+    try:
+        volume = resolve(step.volume_ul) or 0.0
+    except InputError:
+        volume = 0.0  # the dispense itself refuses it, with its step
+    for liquid, wells in liquids.items():
+        key = liquid_key(liquid)
+        needs[key] = needs.get(key, 0.0) + volume * len(wells)
+        try:
+            blocks = plan_blocks(wells, ctx.platform, ctx.layout.plate, volume or None,
+                                 partial=False)
+        except PlatformError:
+            continue
+        if any(head.channels > 1 for head, _ in blocks):
+            trough_only.add(key)

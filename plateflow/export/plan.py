@@ -30,13 +30,13 @@ from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channel
     whole_heads,
     with_pipettes,
 )
+from plateflow.export.plan_tubes import multichannel_liquids, tubes_for_samples, user_mapped
 from plateflow.model.backend import BackendSpec, PipetteSet
 from plateflow.model.commands import (
     Aspirate,
     CommandSequence,
     Dispense,
     Mix,
-    ReservoirPosition,
 )
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import Platform, bundled_platforms, load_platform
@@ -108,35 +108,6 @@ def _too_small(sequence: CommandSequence, pipettes: PipetteSet
     return None
 
 
-def _multichannel_liquids(sequence: CommandSequence, backend: BackendSpec
-                          ) -> tuple[list[tuple[str, int]], set[str]]:
-    """Liquids a multi-channel pipette draws: (liquid, step) from non-trough positions, and all.
-
-    Eight tips fit a trough, not a tube.
-    """
-    misplaced: dict[str, int] = {}
-    drawn: set[str] = set()
-    for command, channels in zip(sequence.commands, head_channels(sequence), strict=True):
-        if channels > 1 and isinstance(command, Aspirate) and isinstance(
-                command.source, ReservoirPosition):
-            liquid = sequence.reservoirs.get(command.source.position, command.liquid)
-            drawn.add(liquid)
-            labware, _ = backend.position(command.source.position)
-            if not backend.labware[labware].multichannel:
-                misplaced.setdefault(liquid, command.step or 0)
-    return list(misplaced.items()), drawn
-
-
-def _user_mapped(protocol: StructuredProtocol) -> set[int]:
-    """Positions the protocol itself names (its reservoir map and steps' ``reservoir``)."""
-    named = {item.reservoir for item in protocol.reservoirs}
-    for step in protocol.instrument:
-        position = getattr(step, "reservoir", None)
-        if position is not None:
-            named.add(position)
-    return named
-
-
 def _pin(protocol: StructuredProtocol, sequence: CommandSequence, backend: BackendSpec,
          liquid: str, step: int, multichannel: set[str], platform_id: str
          ) -> tuple[StructuredProtocol, str]:
@@ -145,7 +116,7 @@ def _pin(protocol: StructuredProtocol, sequence: CommandSequence, backend: Backe
     A free trough is taken first; otherwise one holding a liquid only single channels
     draw, which the compiler then moves to a tube.
     """
-    named = _user_mapped(protocol)
+    named = user_mapped(protocol)
     troughs = [n for n in range(1, len(backend.positions) + 1)
                if backend.labware[backend.position(n)[0]].multichannel and n not in named]
     free = [n for n in troughs if n not in sequence.reservoirs]
@@ -165,52 +136,6 @@ def _pin(protocol: StructuredProtocol, sequence: CommandSequence, backend: Backe
                   f"{choice} ({place} {well}) rather than a tube")
 
 
-def _drawn(sequence: CommandSequence) -> dict[int, float]:
-    """µL the run draws from each reservoir position."""
-    drawn: dict[int, float] = {}
-    for command, channels in zip(sequence.commands, head_channels(sequence), strict=True):
-        if isinstance(command, Aspirate) and isinstance(command.source, ReservoirPosition):
-            position = command.source.position
-            drawn[position] = drawn.get(position, 0.0) + command.volume_ul * max(channels, 1)
-    return drawn
-
-
-def _tubes_for_samples(protocol: StructuredProtocol, layout: PlateLayout,
-                       sequence: CommandSequence, backend: BackendSpec
-                       ) -> tuple[StructuredProtocol, int]:
-    """Move layout liquids that only single channels draw from troughs into tubes.
-
-    A sample of a few hundred µL would lose a trough's dead volume (a millilitre or
-    more); a tube loses tens of µL.  Liquids the protocol maps itself stay put.
-    """
-    _, multichannel = _multichannel_liquids(sequence, backend)
-    layout_liquids = {item.liquid() for item in layout.wells} - {""}
-    named = _user_mapped(protocol)
-    mapped = {" ".join(item.reagent.lower().split()) for item in protocol.reservoirs}
-    drawn = _drawn(sequence)
-    tubes = [n for n in range(1, len(backend.positions) + 1)
-             if not backend.labware[backend.position(n)[0]].multichannel
-             and n not in sequence.reservoirs and n not in named]
-    moves: list[tuple[int, str]] = []
-    for position, liquid in sorted(sequence.reservoirs.items()):
-        placement = backend.labware[backend.position(position)[0]]
-        if (liquid not in layout_liquids or liquid in multichannel or not placement.multichannel
-                or " ".join(liquid.lower().split()) in mapped):
-            continue
-        for tube in tubes:
-            spot = backend.labware[backend.position(tube)[0]]
-            room = (spot.well_capacity_ul or 0) - spot.dead_volume_ul
-            if drawn.get(position, 0.0) <= room:
-                moves.append((tube, liquid))
-                tubes.remove(tube)
-                break
-    if not moves:
-        return protocol, 0
-    copy = protocol.model_copy(deep=True)
-    copy.reservoirs.extend(ReservoirAssignment(reservoir=n, reagent=liquid) for n, liquid in moves)
-    return copy, len(moves)
-
-
 def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
              backend: BackendSpec, tip_policy: str, samples: str = "auto"
              ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
@@ -220,8 +145,8 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
         # Freed troughs take the next layout liquids on recompiling: repeat until settled.
         sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
                                     samples=samples)  # type: ignore[arg-type]
-        protocol, count = _tubes_for_samples(protocol, layout, sequence, backend)
-        if not count:
+        protocol, changed, count = tubes_for_samples(protocol, layout, sequence, backend)
+        if not changed:
             break
         moved += count
     if moved:
@@ -230,7 +155,7 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
     for _ in range(MAX_PINNING_ROUNDS):
         sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
                                     samples=samples)  # type: ignore[arg-type]
-        draws, multichannel = _multichannel_liquids(sequence, backend)
+        draws, multichannel = multichannel_liquids(sequence, backend)
         if not draws:
             return protocol, sequence, notes
         liquid, step = draws[0]
@@ -383,7 +308,7 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
         if small is not None:
             reasons.append(f"{pipettes.label}: {small[0]:g} µL is below its minimum")
             continue
-        misplaced, _ = _multichannel_liquids(sequence, backend)
+        misplaced, _ = multichannel_liquids(sequence, backend)
         if misplaced:
             reasons.append(f"{pipettes.label}: the 8-channel pipette draws "
                            f"{misplaced[0][0]!r} from a tube")

@@ -21,6 +21,7 @@ from plateflow.loop.outcome import record_outcome, releasable, warnings_of
 from plateflow.loop.record import AttemptRecord, RunRecord
 from plateflow.model.command_labels import command_label
 from plateflow.model.commands import CommandSequence
+from plateflow.model.layout import PlateLayout, WellRole
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
@@ -134,17 +135,41 @@ def _wells(wells: list[str]) -> str:
     return f"{wells[0]} ... {wells[-1]} ({len(wells)} wells)"
 
 
-def bom_text(simulation: SimulationResult, digest: str = "") -> str:
+def _concentrations(layout: PlateLayout | None) -> dict[str, float]:
+    """Calibrant liquid -> its concentration in the layout (for names like 'calibrant 1')."""
+    found: dict[str, float] = {}
+    for item in layout.wells if layout is not None else ():
+        if item.role is WellRole.CALIBRANT and item.concentration is not None:
+            found.setdefault(item.liquid(), item.concentration)
+    return found
+
+
+def bom_text(simulation: SimulationResult, digest: str = "",
+             layout: PlateLayout | None = None) -> str:
+    """The bill of materials as a table: what to load where, calibrants with their
+    concentrations from ``layout`` (highest first, as the compiler placed them)."""
     bom = simulation.bill_of_materials
     lines = ["Bill of materials", ""]
     if digest:  # the same digest as the review and every robot script of this plan
         lines += [f"Plan digest: {digest}", ""]
-    lines.append("Reservoir  Liquid                         Load (µL)  Drawn (µL)  Dead (µL)")
-    for load in bom.reservoirs:
+    concentration = _concentrations(layout)
+
+    def name(liquid: str) -> str:
+        value = concentration.get(liquid)
+        return liquid if value is None or f"{value:g}" in liquid else \
+            f"{liquid} (concentration {value:g})"
+
+    names = [name(load.liquid) for load in bom.reservoirs]
+    width = max([len("Liquid"), *map(len, names)])
+    place = max([len("Where"), *(len(load.place) for load in bom.reservoirs)])
+    lines.append(f"Position  {'Where':<{place}}  {'Liquid':<{width}}  Load (µL)  Drawn (µL)"
+                 "  Dead (µL)")
+    for load, liquid in zip(bom.reservoirs, names, strict=True):
         late = (f"  load at the pause before its step ({load.loaded_at_pause})"
                 if load.loaded_at_pause else "")
-        lines.append(f"{load.position:>9}  {load.liquid:<30} {load.load_ul:>9.0f}  "
-                     f"{load.drawn_ul:>10.0f}  {load.dead_volume_ul:>9.0f}{late}")
+        lines.append(f"{load.position:>8}  {load.place:<{place}}  {liquid:<{width}}  "
+                     f"{load.load_ul:>9.0f}  {load.drawn_ul:>10.0f}  "
+                     f"{load.dead_volume_ul:>9.0f}{late}")
     if bom.plate_start:  # the plate as it must go onto the deck
         lines += ["", "Plate at the start (prepared before the run):"]
         lines += [f"  {load.volume_ul:g} µL/well {load.liquid}: {_wells(load.wells)}"
@@ -248,7 +273,7 @@ def _write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None
             "estimated_time_s": sim.estimated_time_s,
         }, indent=2, ensure_ascii=False) + "\n")
         put("bom.txt", banner + "\n" + bom_text(
-            sim, final.sequence.digest() if final.sequence is not None else ""))
+            sim, final.sequence.digest() if final.sequence is not None else "", record.layout))
     put("validation.json", json.dumps(validation_report(record), indent=2,
                                       ensure_ascii=False) + "\n")
     manifest = {

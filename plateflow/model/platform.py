@@ -26,12 +26,13 @@ from plateflow.model.platform_modules import (
     WalkAway,
     Wavelengths,
 )
+from plateflow.model.platform_reservoir import Reservoir, SampleRack
 from plateflow.model.technique import TechniqueDefaults
 from plateflow.yamlio import YAMLError, safe_load
 
 __all__ = ["PLATFORM_DIR", "Deck", "Head", "HeatingPlate", "Modules", "Platform", "ReaderModule",
-           "ShakerModule", "Slot", "Tips", "WalkAway", "Wavelengths", "bundled_platforms",
-           "load_platform"]
+           "Reservoir", "ShakerModule", "Slot", "Tips", "SampleRack", "WalkAway", "Wavelengths",
+           "bundled_platforms", "load_platform"]
 
 PLATFORM_DIR = Path(__file__).resolve().parent.parent / "platforms"
 
@@ -196,27 +197,6 @@ class PlateGeometry(BaseModel):
     a1_y: float
 
 
-class Reservoir(BaseModel):
-    slot: SlotRef = Field(
-        default=SlotRef(deck="main", slot="reagent_reservoir"),
-        description="Where the reservoir grid stands (its position 1 is at the slot's x, y).",
-    )
-    rows: int = Field(ge=1)
-    columns: int = Field(ge=1)
-    pitch_mm: float = 18.0
-    capacity_ul: float = Field(gt=0)
-    wash_position: int = Field(ge=1)
-    wash_capacity_ul: float = Field(gt=0)
-    dead_volume_ul: float = Field(ge=0)
-
-    @property
-    def positions(self) -> int:
-        return self.rows * self.columns
-
-    def capacity(self, position: int) -> float:
-        return self.wash_capacity_ul if position == self.wash_position else self.capacity_ul
-
-
 class Platform(BaseModel):
     """A robot the compiler can target and the simulator can run."""
 
@@ -260,14 +240,19 @@ class Platform(BaseModel):
                     modules.heating_plate.slot, modules.shaker.slot, modules.reader.slot,
                     self.reservoir.slot]:
             self.require_slot(ref)
-        if self.reservoir.slot.deck != self.handlers.liquid_handler.deck:
-            raise ValueError(f"the reservoir stands on deck '{self.reservoir.slot.deck}', but "
-                             f"the liquid handler pipettes on deck "
-                             f"'{self.handlers.liquid_handler.deck}'")
+        rack = self.reservoir.samples
+        for what, ref in (("reservoir", self.reservoir.slot),
+                          ("sample rack", rack.slot if rack else None)):
+            if ref is None:
+                continue
+            self.require_slot(ref)
+            if ref.deck != self.handlers.liquid_handler.deck:
+                raise ValueError(f"the {what} stands on deck '{ref.deck}', but the liquid "
+                                 f"handler pipettes on deck '{self.handlers.liquid_handler.deck}'")
         self.defaults.check(self)
         for handler in (self.handlers.liquid_handler, self.handlers.plate_loader):
             self.require_slot(SlotRef(deck=handler.deck, slot=handler.lid_holder))
-        if self.reservoir.wash_position > self.reservoir.positions:
+        if self.reservoir.wash_position > self.reservoir.troughs:
             raise ValueError("reservoir wash_position is outside the reservoir grid")
         return self
 
@@ -312,10 +297,16 @@ class Platform(BaseModel):
                 slot.y + geometry.a1_y + row * geometry.pitch_mm)
 
     def reservoir_xy(self, position: int) -> tuple[float, float]:
-        """Deck coordinates (mm) of a reservoir position, numbered row by row from 1."""
-        slot = self.require_slot(self.reservoir.slot)
-        row, column = divmod(position - 1, self.reservoir.columns)
-        return slot.x + column * self.reservoir.pitch_mm, slot.y + row * self.reservoir.pitch_mm
+        """Deck coordinates (mm) of a reservoir position, numbered row by row from 1
+        (the troughs, then the sample rack's wells)."""
+        grid = self.reservoir
+        if grid.samples is not None and grid.is_sample_well(position):
+            slot = self.require_slot(grid.samples.slot)
+            row, column = grid.sample_well(position)
+            return slot.x + column * grid.samples.pitch_mm, slot.y + row * grid.samples.pitch_mm
+        slot = self.require_slot(grid.slot)
+        row, column = divmod(position - 1, grid.columns)
+        return slot.x + column * grid.pitch_mm, slot.y + row * grid.pitch_mm
 
 
 @lru_cache(maxsize=16)

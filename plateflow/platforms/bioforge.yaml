@@ -25,6 +25,7 @@ decks:
       - {name: tip_waste,        number: 7, fixture: Tip Waste,         x: 20,  y: 220}
       - {name: solution_waste,   number: 8, fixture: Solution Waste,    x: 160, y: 220}
       - {name: lid_holder,       number: 9, fixture: Lid Holder,        x: 300, y: 220}
+      - {name: source_plate,     number: 10, fixture: "Source Plate (96 x 2 mL deep wells)", x: 440, y: 120}
   analyzer:
     label: Analyzer Deck
     slots:
@@ -76,6 +77,18 @@ reservoir:
   wash_position: 1         # the wash liquid always goes here
   wash_capacity_ul: 1000000  # the wash position is fed from a bottle
   dead_volume_ul: 2000     # left behind in every used position
+  # Standards, samples and controls of the layout stand in a 96 deep-well source plate
+  # (positions 16-111), in the order a person fills it: highest standard in A1, then the
+  # lower ones, blanks, samples, controls.  A trough would lose 2 mL of each.  The
+  # 1-channel head draws from it, one well at a time.
+  samples:
+    slot: {deck: main, slot: source_plate}
+    label: source plate
+    rows: 8
+    columns: 12
+    pitch_mm: 9.0
+    capacity_ul: 2000
+    dead_volume_ul: 20
 
 solution_waste_capacity_ul: 2000000
 

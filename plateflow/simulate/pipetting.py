@@ -263,10 +263,11 @@ def _draw(state: RobotState, position: int, volume: float, label: str) -> str:
         raise Rejected(f"the command expects {label!r} but reservoir {position} holds "
                        f"{liquid!r}: aspirate from the position that holds it")
     drawn = state.drawn.get(position, 0.0) + volume
-    need = drawn + grid.dead_volume_ul
+    dead = grid.dead_volume(position)
+    need = drawn + dead
     if need > grid.capacity(position) + TOLERANCE:
         raise Rejected(f"reservoir {position} ({liquid}) is over capacity: the run needs "
-                       f"{need:g} µL with the {grid.dead_volume_ul:g} µL dead volume but it "
+                       f"{need:g} µL with the {dead:g} µL dead volume but it "
                        f"holds {grid.capacity(position):g} µL; spread the liquid over two "
                        "positions")
     state.drawn[position] = drawn

@@ -98,6 +98,10 @@ class ReservoirLoad(BaseModel):
 
     position: int
     liquid: str
+    place: str = Field(default="", description="Where the position stands on the deck, as "
+                       "a person finds it ('trough 6', 'tube rack A A1').")
+    sample_well: bool = Field(default=False, description="A tube or source-plate well (one "
+                              "tip reaches it), not a trough.")
     drawn_ul: float = Field(description="Volume the run aspirates from this position.")
     dead_volume_ul: float = Field(description="Left behind, unreachable by the tips.")
     load_ul: float = Field(description="drawn + dead volume: what to pour in.")

@@ -108,6 +108,8 @@ def _result(state: RobotState, rejection: Rejection | None, run: int) -> Simulat
     for p, drawn in sorted(state.drawn.items()):
         dead, capacity = _source_well(state.platform, p)
         loads.append({"position": p, "liquid": state.reservoir_liquid.get(p, ""),
+                      "place": _place(state.platform, p),
+                      "sample_well": _is_sample_well(state.platform, p),
                       "drawn_ul": drawn, "dead_volume_ul": dead, "load_ul": drawn + dead,
                       "capacity_ul": capacity})
     tip_type = f"{state.platform.tips.capacity_ul:g} µL tip"
@@ -150,7 +152,25 @@ def _source_well(platform: Platform, position: int) -> tuple[float, float]:
         if placement is not None:
             return (placement.dead_volume_ul,
                     placement.well_capacity_ul or grid.capacity(position))
-    return grid.dead_volume_ul, grid.capacity(position)
+    return grid.dead_volume(position), grid.capacity(position)
+
+
+def _place(platform: Platform, position: int) -> str:
+    """Where a person finds a position: the backend's labware and well, else the grid's."""
+    backend = platform.backend
+    if backend is not None and 0 < position <= len(backend.positions):
+        labware, well = backend.position(position)
+        placement = backend.labware.get(labware)
+        return f"{placement.label or labware if placement else labware} {well}"
+    return platform.reservoir.place(position)
+
+
+def _is_sample_well(platform: Platform, position: int) -> bool:
+    backend = platform.backend
+    if backend is not None and 0 < position <= len(backend.positions):
+        placement = backend.labware.get(backend.position(position)[0])
+        return placement is not None and not placement.multichannel
+    return platform.reservoir.is_sample_well(position)
 
 
 def _preload(state: RobotState, sequence: CommandSequence) -> None:

@@ -162,7 +162,8 @@ def run_view(record: RunRecord, approvals: list[Approval]) -> dict:
     if simulation is not None:
         materials = simulation.bill_of_materials
         bom = {
-            "reservoirs": [{"position": r.position, "liquid": r.liquid, "volume_ul": r.load_ul,
+            "reservoirs": [{"position": r.position, "place": r.place, "liquid": r.liquid,
+                            "volume_ul": r.load_ul,
                             "drawn_ul": r.drawn_ul, "dead_ul": r.dead_volume_ul}
                            for r in materials.reservoirs],
             "tips": sum(materials.tips.values()),

@@ -26,20 +26,26 @@ def deck_view(platform: Platform, reservoirs: dict[int, str] | None = None,
             ],
         })
     grid = platform.reservoir
-    positions = []
-    for position in range(1, grid.positions + 1):
-        positions.append({
-            "position": position,
-            "row": (position - 1) // grid.columns,
-            "column": (position - 1) % grid.columns,
-            "liquid": reservoirs.get(position, ""),
-            "load_ul": loads.get(position),
-            "wash": position == grid.wash_position,
-        })
+
+    def spot(position: int, row: int, column: int) -> dict:
+        return {"position": position, "row": row, "column": column,
+                "liquid": reservoirs.get(position, ""), "load_ul": loads.get(position),
+                "wash": position == grid.wash_position, "place": grid.place(position)}
+
+    positions = [spot(p, *divmod(p - 1, grid.columns)) for p in range(1, grid.troughs + 1)]
+    rack = None
+    if grid.samples is not None:  # the layout's standards and samples
+        rack = {"label": grid.samples.label, "rows": grid.samples.rows,
+                 "columns": grid.samples.columns,
+                 "slot": platform.slot_number(grid.samples.slot),
+                 "positions": [spot(p, *grid.sample_well(p))
+                               for p in range(grid.troughs + 1, grid.positions + 1)]}
     return {
         "platform": {"id": platform.id, "name": platform.name},
         "decks": decks,
-        "reservoir": {"rows": grid.rows, "columns": grid.columns, "positions": positions},
+        "reservoir": {"rows": grid.rows, "columns": grid.columns, "positions": positions,
+                      "slot": platform.slot_number(grid.slot)},
+        "samples": rack,
         "heads": [
             {"name": h.name, "channels": h.channels}
             for h in platform.handlers.liquid_handler.heads

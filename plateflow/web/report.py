@@ -69,8 +69,9 @@ def report_markdown(record: RunRecord, approvals: list[Approval],
                          f"{finding['message']}.{fix}")
         lines.append("")
     if final is not None and final.simulation is not None:
-        lines += ["## Bill of materials", "", "```", bom_text(final.simulation).rstrip(), "```",
-                  ""]
+        digest = final.sequence.digest() if final.sequence is not None else ""
+        lines += ["## Bill of materials", "", "```",
+                  bom_text(final.simulation, digest, record.layout).rstrip(), "```", ""]
     if final is not None and final.sequence is not None:
         lines += ["## Commands", "", "```", rule_trace(final.protocol, final.sequence).rstrip(),
                   "```", ""]

@@ -161,25 +161,28 @@ def test_sample_like_dispense_draws_each_liquid_from_its_own_position(bioforge):
     sequence, result = compiled(steps, layout, bioforge,
                                 protocol={"reservoirs": [ReservoirAssignment(reservoir=3,
                                                                              reagent="TMB")]})
-    # The mapped reagent keeps its position; layout liquids follow in loading order
-    # (calibrants, then blanks, then samples), whatever their plate order.
-    # (No wash step, so position 1, the wash position, is free for a layout liquid.)
-    assert sequence.reservoirs == {1: "calibrant 1", 2: "blank", 3: "TMB", 4: "sample S1"}
+    # The mapped reagent keeps its position; layout liquids the 1-channel head takes go
+    # to the source plate (positions 16 on) in loading order (calibrants, then blanks, then
+    # samples), whatever their plate order.  S1 fills B1-B4 with the 4-channel head, and
+    # four tips do not fit one well: it takes a trough (here 1: no wash, so it is free).
+    assert sequence.reservoirs == {1: "sample S1", 3: "TMB", 16: "calibrant 1", 17: "blank"}
     assert result.wells["A3"].contents == {"calibrant 1": 50.0, "TMB": 100.0}
+    assert result.bill_of_materials.reservoirs[-1].dead_volume_ul == 20  # a source well's
     step0 = [c for c in sequence.commands if c.step == 0]
-    # S1 fills B1-B4 with the 4-channel head; every liquid has its own tips.
+    # Every liquid has its own tips.
     assert [c.tips for c in step0 if c.op == "INSTALL"] == [[0], [1], [2, 3, 4, 5]]
 
 
 def test_too_many_layout_liquids_is_a_clear_error(bioforge):
-    wells = [f"A{c}" for c in range(1, 13)] + [f"B{c}" for c in range(1, 7)]
-    layout = PlateLayout(wells=[WellAssignment(well=w, role=WellRole.SAMPLE, sample=w)
-                                for w in wells])
+    plate = PlateFormat(size=384)
+    wells = plate.wells()[:120]
+    layout = PlateLayout(plate=plate, wells=[WellAssignment(well=w, role=WellRole.SAMPLE,
+                                                            sample=w) for w in wells])
     protocol = StructuredProtocol(instrument=[
         DispenseStep(reagent="sample", volume_ul=50, from_layout=True)])
     # samples="robot": the default ("auto") hands these to the user instead
-    # (tests/core/test_samples_by_hand.py).
-    with pytest.raises(CompileError, match=r"needs 18 reservoir positions .* has 15: pool") \
+    # (tests/core/test_samples_by_hand.py).  15 troughs and 96 source-plate wells.
+    with pytest.raises(CompileError, match=r"needs 120 reservoir positions .* has 111: pool") \
             as info:
         compile_protocol(protocol, layout, bioforge, samples="robot")
     assert info.value.step == 0
@@ -284,7 +287,7 @@ def test_shake_step(bioforge):
     (DispenseStep(reagent="x", volume_ul=400), "would hold 400 µL"),
     (DispenseStep(reagent="x", volume_ul=50, target="standards"), "selects no well"),
     (DispenseStep(reagent="x", volume_ul=50, target=["A13"]), "unknown well A13"),
-    (DispenseStep(reagent="x", volume_ul=50, reservoir=16), "reservoir 16 does not exist"),
+    (DispenseStep(reagent="x", volume_ul=50, reservoir=112), "reservoir 112 does not exist"),
     (WashStep(repeats=3, volume_ul=400), "does not fit"),
     (RemoveStep(), "holds nothing this run put there"),
     (TransferStep(volume_ul=10, sources=["A1"], targets=[]), "as many source wells"),

@@ -13,13 +13,22 @@ from plateflow.model.platform import PLATFORM_DIR, bundled_platforms, load_platf
 def test_reference_robot_has_the_papers_decks_and_handlers(bioforge):
     assert [s.name for s in bioforge.decks["main"].slots] == [
         "sample_plate", "magnet", "heating_plate", "tip_rack", "reagent_reservoir", "shaker",
-        "tip_waste", "solution_waste", "lid_holder"]
+        "tip_waste", "solution_waste", "lid_holder", "source_plate"]
     assert [s.name for s in bioforge.decks["analyzer"].slots] == [
         "sample_plate", "lid_holder", "plate_reader"]
     assert set(bioforge.stackers) == {"input", "output"}
     assert [h.channels for h in bioforge.handlers.liquid_handler.heads] == [4, 1]
     assert bioforge.handlers.liquid_handler.widest_head().line_axis() == "row"
-    assert bioforge.reservoir.positions == 15  # the 3 x 5 grid
+    grid = bioforge.reservoir
+    assert grid.troughs == 15  # the paper's 3 x 5 grid ...
+    assert grid.positions == 15 + 96  # ... and a source plate for the layout's liquids
+    assert [grid.place(p) for p in (1, 15, 16, 27, 28, 111)] == [
+        "trough 1", "trough 15", "source plate A1", "source plate A12", "source plate B1",
+        "source plate H12"]
+    assert (grid.dead_volume(15), grid.dead_volume(16)) == (2000, 20)
+    assert (grid.capacity(15), grid.capacity(16)) == (60000, 2000)
+    assert bioforge.reservoir_xy(16) == (440, 120)  # the plate's slot
+    assert bioforge.reservoir_xy(29) == (449, 129)  # B2
     assert bioforge.tips.total == 384
     assert bioforge.well_capacity(96) == 360
     for op in ("ASPIRATE", "TRANS", "GET", "ANALYZER_START", "SHAKE_ON", "TEMPPLATE_ON"):

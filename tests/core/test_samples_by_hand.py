@@ -19,6 +19,7 @@ from plateflow.model.commands import (
 )
 from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
 from plateflow.model.layout_io import layout_to_csv, read_layout
+from plateflow.model.platform import Platform, load_platform
 from plateflow.model.protocol import (
     DispenseStep,
     IncubateStep,
@@ -30,6 +31,15 @@ from plateflow.simulate import simulate
 
 runner = CliRunner()
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+@pytest.fixture
+def bioforge() -> Platform:
+    """The reference robot with the paper's 15 troughs only (no source plate), where a
+    full plate's 48 liquids do not fit: the case this file is about."""
+    platform = load_platform("bioforge")
+    return platform.model_copy(update={
+        "reservoir": platform.reservoir.model_copy(update={"samples": None})})
 
 
 def full_plate() -> PlateLayout:
@@ -195,11 +205,14 @@ def test_compile_cli_takes_samples(tmp_path, bioforge):
     layout = tmp_path / "plate.csv"
     layout.write_text(layout_to_csv(full_plate()), encoding="utf-8")
     out = tmp_path / "out"
+    platform = tmp_path / "troughs-only.yaml"  # the fixture's platform, as a user's file
+    platform.write_text(json.dumps(bioforge.model_dump(mode="json")), encoding="utf-8")
     refused = runner.invoke(app, ["compile", str(structured), "-l", str(layout), "--samples",
-                                  "robot", "-o", str(out)])
+                                  "robot", "-o", str(out), "-p", str(platform)])
     assert refused.exit_code != 0 and "48 of them for layout liquids" in refused.output
     assert not (out / "commands.json").exists()
-    done = runner.invoke(app, ["compile", str(structured), "-l", str(layout), "-o", str(out)])
+    done = runner.invoke(app, ["compile", str(structured), "-l", str(layout), "-o", str(out),
+                               "-p", str(platform)])
     assert done.exit_code == 0, done.output
     assert "pipetted by hand at 1 pause in the run" in done.output
     assert "pipetted by hand into 96 wells" in done.output

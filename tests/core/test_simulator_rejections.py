@@ -113,7 +113,7 @@ CASES = {
         [Select1Channel(), Install(tips=[0]), res(50, position=7)], 2, "ASPIRATE",
         ["reservoir 7 holds nothing"]),
     "reservoir outside the grid": (
-        [Select1Channel(), Install(tips=[0]), res(50, position=16)], 2, "ASPIRATE",
+        [Select1Channel(), Install(tips=[0]), res(50, position=112)], 2, "ASPIRATE",
         ["does not exist"]),
     "liquid label does not match the reservoir": (
         [Select1Channel(), Install(tips=[0]),

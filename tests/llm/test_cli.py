@@ -49,7 +49,7 @@ def test_offline_translate_writes_verified_outputs(env, fig5_text) -> None:
     trace = (out / "commands.txt").read_text()
     assert "VERIFIED" in trace and "Rule assignment" in trace and "2.3 wash" in trace
     assert "<INSTRUMENT>" in (out / "structured.txt").read_text()
-    assert "Reservoir" in (out / "bom.txt").read_text()
+    assert "Position  Where" in (out / "bom.txt").read_text()
     # the run is in the default store ($PLATEFLOW_HOME)
     runs = RunStore(env / "home" / "runs.sqlite").list_runs()
     assert [r.id for r in runs] == [manifest["run_id"]]

@@ -91,6 +91,21 @@ CLI = [sys.executable, "-c", "from plateflow.cli.main import app; app()"]
 """The plateflow command line, run from this checkout by the interpreter of the tests."""
 
 
+# A 384-well ELISA: with two replicates a plate holds up to 192 liquids, more than the
+# reference robot's 15 troughs and 96-well source plate (a 96-well plate's liquids fit).
+ELISA_384 = """384-well sandwich ELISA (written for plateflow's tests)
+
+1. Add 25 µL of each standard and sample to the wells.
+2. Incubate for 1 hour at room temperature.
+3. Wash the wells 3 times with 80 µL of Wash Buffer.
+4. Add 25 µL of Detection Antibody to each well and incubate for 30 minutes.
+5. Wash 3 times with 80 µL of Wash Buffer.
+6. Add 25 µL of TMB Substrate to each well. Incubate for 15 minutes in the dark.
+7. Add 25 µL of Stop Solution to each well.
+8. Read the absorbance at 450 nm.
+"""
+
+
 def run_to_review(page, text: str) -> str:
     """Translate ``text`` and wait until the review opens by itself; returns the run id."""
     page.click("#tab-protocol")

@@ -80,6 +80,11 @@ def test_review_has_steps_commands_with_rules_bom_time_and_deck(client, make_run
     assert {"Sample Plate", "Reagent Reservoir", "Microplate Reader"} <= slots
     reservoir = {p["position"]: p["liquid"] for p in view["deck"]["reservoir"]["positions"]}
     assert reservoir[1] == loads[1]["liquid"]
+    assert sorted(reservoir) == list(range(1, 16))  # the troughs; the tubes are their own block
+    rack = view["deck"]["samples"]
+    assert (rack["slot"], rack["rows"], rack["columns"]) == (10, 8, 12)
+    assert [p["place"] for p in rack["positions"][:2]] == ["source plate A1", "source plate A2"]
+    assert loads[1]["place"] == "trough 1"
 
 
 def approve(client, path_id: str, by: str = "Dr. Kim", **changes):

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import httpx
 import pytest
-from conftest import run_to_review
+from conftest import ELISA_384, run_to_review
 
 pytestmark = pytest.mark.browser
 
@@ -152,13 +152,28 @@ def test_an_earlier_run_opens_with_its_text_layout_and_options_for_editing(page)
 
 # --- 3. by-hand work --------------------------------------------------------------------
 
+def test_the_review_shows_the_source_plate_where_a_full_plate_s_liquids_stand(page):
+    page.click("#tab-layout")
+    page.click("#apply-preset")  # standards and samples fill the 96-well plate: 48 liquids
+    page.wait_for_selector(".well.sample")
+    run_to_review(page, ELISA_384.replace("384-well", "96-well").replace("25 µL", "100 µL")
+                  .replace("80 µL", "300 µL"))
+    assert not page.locator("#by-hand").is_visible()
+    titles = page.locator("#deck .deck-title").all_text_contents()
+    assert any(t.startswith("Source plate (slot 10)") for t in titles), titles
+    rows = page.locator("#bom table.bom tbody tr").all_text_contents()
+    assert any("source plate A1" in row for row in rows), rows
+
+
 def test_a_layout_the_robot_cannot_hold_shows_a_by_hand_banner_manual_steps_and_bom(
         page, repo: Path, screenshots: Path):
+    # A full 384-well plate: 184 liquids, more than the reference robot's troughs and its
+    # 96-well source plate hold (a full 96-well plate's 48 liquids fit now).
     page.click("#tab-layout")
+    page.click('#plate-size [data-size="384"]')
     page.click("#apply-preset")
     page.wait_for_selector(".well.sample")
-    text = (repo / "examples" / "elisa_kit_manual.txt").read_text(encoding="utf-8")
-    run_to_review(page, text)
+    run_to_review(page, ELISA_384)
     banner = page.locator("#by-hand")
     assert banner.is_visible() and "by hand" in banner.text_content()
     assert "samples by hand" not in page.text_content("#assumptions") if \

@@ -5,17 +5,18 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from conftest import ELISA_384
 
 from plateflow.model.layout import PlateLayout
 
 
-@pytest.mark.parametrize("levels, samples", [(7, None), (5, 10), (6, 24)])
-def test_a_preset_the_reservoir_cannot_hold_lists_every_hand_pipetted_liquid(
-        client, repo: Path, levels, samples):
-    view = client.post("/api/layout/preset", json={"size": 96, "levels": levels,
+@pytest.mark.parametrize("levels, samples", [(7, None), (5, 120), (6, 150)])
+def test_a_preset_the_robot_cannot_hold_lists_every_hand_pipetted_liquid(
+        client, levels, samples):
+    view = client.post("/api/layout/preset", json={"size": 384, "levels": levels,
                                                    "samples": samples, "replicates": 2}).json()
     layout = PlateLayout.model_validate(view["layout"])
-    text = (repo / "examples" / "elisa_kit_manual.txt").read_text(encoding="utf-8")
+    text = ELISA_384
     job = client.post("/api/translate", json={"text": text, "layout": view["layout"],
                                               "attempts": 1}).json()
     run_id = client.app.state.jobs.wait(job["id"], timeout=120)["result"]["run_id"]

@@ -79,9 +79,9 @@ function renderBom(bom, hand) {
       el("tbody", {}, liquids.map((l) => el("tr", {}, el("td", { text: l.liquid }), el("td", { class: "num", text: l.wells }), el("td", { class: "num", text: volume(l.volume_ul) })))))));
   }
   const body = el("tbody", {}, bom.reservoirs.map((r) => el("tr", {},
-    el("td", { class: "num", text: r.position }), el("td", { text: r.liquid }), el("td", { class: "num", text: volume(r.volume_ul) }))));
-  box.append(el("table", { class: "table bom" }, el("thead", {}, el("tr", {}, el("th", { text: "Res." }), el("th", { text: "Load" }), el("th", { text: "Volume" }))), body));
-  box.append(el("p", { class: "muted", text: `Tips: ${bom.tips}. Volumes include the reservoir dead volume.` }));
+    el("td", { class: "num", text: r.position }), el("td", { text: r.place || "" }), el("td", { text: r.liquid }), el("td", { class: "num", text: volume(r.volume_ul) }))));
+  box.append(el("table", { class: "table bom" }, el("thead", {}, el("tr", {}, el("th", { text: "Pos." }), el("th", { text: "Where" }), el("th", { text: "Load" }), el("th", { text: "Volume" }))), body));
+  box.append(el("p", { class: "muted", text: `Tips: ${bom.tips}. Volumes include each trough's, tube's or source well's dead volume.` }));
 }
 
 function renderDeck(deck) {
@@ -104,13 +104,17 @@ function renderDeck(deck) {
     }
     wrap.append(el("div", {}, el("div", { class: "deck-title", text: d.label }), area));
   }
-  const grid = el("div", { class: "reservoir-grid" });
-  grid.style.gridTemplateColumns = `repeat(${deck.reservoir.columns}, 1fr)`;
-  for (const p of deck.reservoir.positions) {
-    grid.append(el("div", { class: p.liquid ? "used" : "", title: p.liquid ? `${p.position}: ${p.liquid}` : `${p.position}: empty` },
-      el("b", { text: p.position }), p.liquid || (p.wash ? "(wash)" : "")));
-  }
-  wrap.append(el("div", {}, el("div", { class: "deck-title", text: "Reagent reservoir (slot 5)" }), grid));
+  const sources = (block, title) => {
+    const grid = el("div", { class: "reservoir-grid" });
+    grid.style.gridTemplateColumns = `repeat(${block.columns}, 1fr)`;
+    for (const p of block.positions) {
+      grid.append(el("div", { class: p.liquid ? "used" : "", title: `${p.position} (${p.place}): ${p.liquid || "empty"}` },
+        el("b", { text: p.position }), p.liquid || (p.wash ? "(wash)" : "")));
+    }
+    wrap.append(el("div", {}, el("div", { class: "deck-title", text: title }), grid));
+  };
+  sources(deck.reservoir, `Reagent reservoir (slot ${deck.reservoir.slot ?? 5})`);
+  if (deck.samples) sources(deck.samples, `${deck.samples.label[0].toUpperCase()}${deck.samples.label.slice(1)} (slot ${deck.samples.slot}): standards and samples`);
   box.append(wrap);
 }
 
