@@ -141,7 +141,9 @@ class _Writer:
         for index, load in enumerate(loads):
             labware, well = backend.position(load.position)
             var = f"liquid_{index + 1}"
+            value = self.plan.layout.concentration_of(load.liquid)
             where = f"reservoir position {load.position}" + (
+                f", concentration {value:g}" if value is not None else "") + (
                 ", loaded at the pause before its step" if load.loaded_at_pause else "")
             self.line(f"{var} = protocol.define_liquid({literal(load.liquid)}, description="
                       f"{literal(where)}, display_color="

@@ -68,8 +68,8 @@ def load_lines(plan: Plan, levels: dict[tuple[str, str], float]) -> list[str]:
             f" (the run draws {_volume(load.drawn_ul)}: refill when asked)")
         if load.loaded_at_pause:  # kept cold or dark: onto the deck at its pause only
             note += f" - load it at the pause before its step ({load.loaded_at_pause})"
-        lines.append(f"{placement.label or labware} {well}: {_volume(amount)} {load.liquid} "
-                     f"(position {load.position}){note}")
+        lines.append(f"{placement.label or labware} {well}: {_volume(amount)} "
+                     f"{plan.layout.described(load.liquid)} (position {load.position}){note}")
     sequence = plan.sequence
     starting: dict[tuple[str, float], list[str]] = {}  # (liquid, µL) -> wells, plate order
     order = plan.layout.plate.order()

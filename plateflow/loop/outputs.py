@@ -21,7 +21,7 @@ from plateflow.loop.outcome import record_outcome, releasable, warnings_of
 from plateflow.loop.record import AttemptRecord, RunRecord
 from plateflow.model.command_labels import command_label
 from plateflow.model.commands import CommandSequence
-from plateflow.model.layout import PlateLayout, WellRole
+from plateflow.model.layout import PlateLayout
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
@@ -135,15 +135,6 @@ def _wells(wells: list[str]) -> str:
     return f"{wells[0]} ... {wells[-1]} ({len(wells)} wells)"
 
 
-def _concentrations(layout: PlateLayout | None) -> dict[str, float]:
-    """Calibrant liquid -> its concentration in the layout (for names like 'calibrant 1')."""
-    found: dict[str, float] = {}
-    for item in layout.wells if layout is not None else ():
-        if item.role is WellRole.CALIBRANT and item.concentration is not None:
-            found.setdefault(item.liquid(), item.concentration)
-    return found
-
-
 def bom_text(simulation: SimulationResult, digest: str = "",
              layout: PlateLayout | None = None) -> str:
     """The bill of materials as a table: what to load where, calibrants with their
@@ -152,14 +143,8 @@ def bom_text(simulation: SimulationResult, digest: str = "",
     lines = ["Bill of materials", ""]
     if digest:  # the same digest as the review and every robot script of this plan
         lines += [f"Plan digest: {digest}", ""]
-    concentration = _concentrations(layout)
-
-    def name(liquid: str) -> str:
-        value = concentration.get(liquid)
-        return liquid if value is None or f"{value:g}" in liquid else \
-            f"{liquid} (concentration {value:g})"
-
-    names = [name(load.liquid) for load in bom.reservoirs]
+    names = [layout.described(load.liquid) if layout is not None else load.liquid
+             for load in bom.reservoirs]
     width = max([len("Liquid"), *map(len, names)])
     place = max([len("Where"), *(len(load.place) for load in bom.reservoirs)])
     lines.append(f"Position  {'Where':<{place}}  {'Liquid':<{width}}  Load (µL)  Drawn (µL)"

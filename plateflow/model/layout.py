@@ -235,6 +235,21 @@ class PlateLayout(BaseModel):
         item = self._by_well.get(well)
         return item if item is not None else self._by_well.get(self.plate.normalize(well))
 
+    def concentration_of(self, liquid: str) -> float | None:
+        """The layout's concentration of a calibrant liquid ('calibrant 1'), if it gives one."""
+        for item in self.wells:
+            if (item.role is WellRole.CALIBRANT and item.concentration is not None
+                    and item.liquid() == liquid):
+                return item.concentration
+        return None
+
+    def described(self, liquid: str) -> str:
+        """A liquid's name as a person prepares it: 'calibrant 1 (concentration 1000)'."""
+        value = self.concentration_of(liquid)
+        if value is None or f"{value:g}" in liquid:  # 'calibrant 1000' says it already
+            return liquid
+        return f"{liquid} (concentration {value:g})"
+
     def used_wells(self) -> list[str]:
         """Non-empty wells in plate order (row by row)."""
         order = self.plate.order()

@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 from plateflow.compile import compile_protocol
 from plateflow.compile.reservoirs import loading_order
 from plateflow.export.plan import prepare
+from plateflow.export.report import load_lines
 from plateflow.loop.outputs import bom_text
 from plateflow.model.commands import Aspirate, ReservoirPosition
 from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
@@ -203,3 +204,8 @@ def test_the_ot2_tube_racks_hold_the_standards_first_then_the_samples():
              if not backend.labware[backend.position(position)[0]].multichannel]
     assert [liquid for _, liquid in tubes] == loading_order(kit_layout())
     assert tubes[0][0] == 14  # tube rack A, A1: the first tube position
+    # The script header's loading list names each standard with its concentration.
+    lines = load_lines(plan, {})
+    first = next(line for line in lines if "calibrant 1" in line)
+    assert first.startswith("tube rack A A1: ") and "calibrant 1 (concentration 1000)" in first
+    assert any("sample S1 (position" in line for line in lines)
