@@ -25,8 +25,7 @@ the limit.
 from __future__ import annotations
 
 from plateflow.compile.context import CompileContext
-from plateflow.compile.grouping import plan_blocks
-from plateflow.errors import CompileError, InputError, PlatformError
+from plateflow.errors import CompileError, InputError
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.protocol import DispenseStep, WashStep
 from plateflow.model.quantities import resolve
@@ -205,6 +204,10 @@ def _rack_needs(ctx: CompileContext, step: DispenseStep, liquids: dict[str, list
                 needs: dict[str, float], trough_only: set[str]) -> None:
     """Add what one from-layout dispense draws of each liquid to ``needs``; a liquid whose
     wells a multichannel head takes together goes to ``trough_only``."""
+    # Imported here: liquid.py builds on this module.  The blocks planned here are the
+    # ones the dispense then uses (ctx.blocks caches them), so this costs nothing extra.
+    from plateflow.compile.liquid import head_blocks
+
     try:
         volume = resolve(step.volume_ul) or 0.0
     except InputError:
@@ -213,9 +216,8 @@ def _rack_needs(ctx: CompileContext, step: DispenseStep, liquids: dict[str, list
         key = liquid_key(liquid)
         needs[key] = needs.get(key, 0.0) + volume * len(wells)
         try:
-            blocks = plan_blocks(wells, ctx.platform, ctx.layout.plate, volume or None,
-                                 partial=False)
-        except PlatformError:
-            continue
+            blocks = head_blocks(ctx, wells, volume or None)
+        except CompileError:
+            continue  # the dispense says what is wrong, naming its step
         if any(head.channels > 1 for head, _ in blocks):
             trough_only.add(key)
