@@ -70,6 +70,28 @@ def find_durations(text: str) -> list[Found]:
     return list(_find_durations(text))
 
 
+# A duration written as a clock reading with its unit: "01:30 h" (1 h 30 min), "0:45 hrs",
+# "00:15 Std.", and "05:30 min" (5 min 30 s).  Without a unit it is a clock time (a time
+# stamp, parse/time_stamps.py) or a ratio ("1:50"), never a duration.
+_CLOCK_DURATION = lazy_re(
+    r"(?<![\d:.,/])(?P<big>\d{1,2}):(?P<small>[0-5]\d)\s*(?P<unit>hours?|hrs?\.?|h|std\.?|"
+    r"stunden?|heures?|horas?|minutes?|mins?\.?|min|minuten?|minutos?)(?![A-Za-zäöüéó])", re.I)
+
+
+def _clock_durations(text: str, hits: list[Found]) -> list[Found]:
+    """``hits`` with the clock-style durations of ``text`` (see ``_CLOCK_DURATION``)."""
+    for match in _CLOCK_DURATION.finditer(text):
+        if _DEADLINE_RE.search(text[max(0, match.start() - 12):match.start()]):
+            continue
+        big, small = int(match.group("big")), int(match.group("small"))
+        minutes = match.group("unit").lower().startswith("min")
+        value = float(big * 60 + small) if minutes else float(big * 3600 + small * 60)
+        hits = [h for h in hits if not (match.start() <= h.start < match.end())]
+        hits.append(Found("duration", value, match.start(), match.end(), match.group(0),
+                          "min" if minutes else "h"))
+    return hits
+
+
 _BEFORE_WORD = lazy_re(r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", re.I)
 
 
@@ -105,6 +127,8 @@ def _find_durations(text: str) -> tuple[Found, ...]:
         hits.append(Found("duration", (whole + 0.5) * 3600, match.start(), match.end(),
                           match.group(0), "h"))
     hits = _sum_compound(text, hits)
+    if ":" in text:
+        hits = _clock_durations(text, hits)
     for regex in (_OVERNIGHT_RE, _ON_RE):
         if regex is _ON_RE and "ON" not in text:
             continue  # (the capitals "ON" are in every match of the case-sensitive pattern)

@@ -6,14 +6,18 @@ the opening time stamp is no part of the liquid's name and no duration ("12:55" 
 offsets of the text stay valid), and writes a clock interval as the time it spans
 ("incubate from 10:15 to 11:45" -> "incubate for 90 min", padded to the same length).
 A ratio at a line's start ("1:50 in PBS") is no stamp: a stamp has a two-digit hour, or
-am/pm/h after it.
+am/pm/h after it.  A clock with "h" whose line goes on with what lasted that long
+("01:30 h incubation at RT", ``lexicon/time_stamps.yaml``) is a duration, left in place.
 """
 
 from __future__ import annotations
 
 import re
+from functools import cache
+from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.yamlio import safe_load
 
 _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
 _STAMP = lazy_re(
@@ -40,11 +44,21 @@ def _interval(match: re.Match[str]) -> str:
         match.group(0)) else match.group(0)
 
 
+@cache
+def _lasting_words() -> tuple[str, ...]:
+    text = resources.files("plateflow.parse").joinpath("lexicon/time_stamps.yaml").read_text(
+        "utf-8")
+    return tuple(word.lower() for word in safe_load(text)["lasting_words"])
+
+
 def _blank(match: re.Match[str]) -> str:
     rest = match.string[match.end():match.end() + 20]  # (the line: blank_time_stamps' unit)
     stamp = match.group("stamp")
     if stamp[:1].lower() != "t" and re.match(r"\s*(?:dilution|dil\b|ratio)", rest, re.I):
         return match.group(0)  # "10:40 dilution": a ratio after all
+    if stamp.rstrip("])").lower().endswith("h") and rest.lstrip().lower().startswith(
+            _lasting_words()):
+        return match.group(0)  # "01:30 h incubation": how long, not when
     width = len(stamp) + len(match.group("sep"))
     if match.group("lead").strip() or width < 2:
         return match.group("lead") + " " * width

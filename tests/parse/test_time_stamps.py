@@ -89,3 +89,33 @@ def test_blanking_keeps_every_line_and_its_length(lines):
     out = blank_time_stamps(text)
     assert len(out) == len(text)
     assert [len(x) for x in out.split("\n")] == [len(x) for x in text.split("\n")]
+
+
+@pytest.mark.parametrize("line, seconds", [
+    ("01:30 h incubation at room temperature.", 5400),
+    ("Incubate 00:15 h in the dark.", 900),
+    ("Inkubation 01:00 h bei Raumtemperatur.", 3600),
+    ("Shake the plate for 0:45 hrs.", 2700),
+    ("Develop for 05:30 min.", 330),
+    ("00:20 h incubación a temperatura ambiente.", 1200),
+])
+def test_a_clock_reading_with_its_unit_is_a_duration(line, seconds):
+    found = plate_steps(BEFORE + "Add 100 µL of TMB to each well.\n" + line + "\nRead at 450 nm.\n")
+    assert ("incubate", seconds) in found, found
+
+
+@pytest.mark.parametrize("line", ["10:40 h washed 3 times", "09:15 h 100 µL TMB added",
+                                  "13:05 h - plate read"])
+def test_a_clock_with_h_before_a_record_stays_a_stamp(line):
+    # what follows is what was done, not what lasted: the clock is when
+    assert blank_time_stamps(line).lstrip("- ").startswith(line.split(" h ", 1)[1].lstrip("- "))
+    assert all(step[0] != "incubate" or step[1] == 3600
+               for step in plate_steps(BEFORE + line + "\n"))
+
+
+def test_a_ratio_or_a_deadline_is_no_clock_duration():
+    from plateflow.parse.durations import find_durations
+
+    assert find_durations("dilute 1:50 in PBS") == []
+    assert find_durations("read within 00:30 h of stopping") == []
+    assert find_durations("at 10:30 the plate was read") == []
