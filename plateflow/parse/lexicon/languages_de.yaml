@@ -243,6 +243,17 @@ de:
     überführen sie: transfer
     wiederholen sie: repeat
     wiederholen: repeat
+    # a step that refers to another ("Waschen wie in Schritt 4", "wie oben beschrieben")
+    wie in schritt: as in step
+    wie unter schritt: as in step
+    wie in den schritten: as in steps
+    wie oben beschrieben: as described above
+    wie beschrieben: as described
+    wie oben: as above
+    wie zuvor: as before
+    schritt: step
+    schritte: steps
+    schritten: steps
     verwerfen sie: discard
     verdünnungsreihe: serial dilution
     verdünnungsreihen: serial dilutions

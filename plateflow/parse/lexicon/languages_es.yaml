@@ -83,6 +83,17 @@ es:
     pare la reacción: stop the reaction
     detener: stop
     transferir: transfer
+    # a step that refers to another ("Lavar como en el paso 4", "como se describe arriba")
+    como en el paso: as in step
+    como en los pasos: as in steps
+    como se describe arriba: as described above
+    como se describió: as described
+    como arriba: as above
+    como antes: as before
+    repetir: repeat
+    repita: repeat
+    paso: step
+    pasos: steps
     transfiera: transfer
     trasvasar: transfer
     trasvase: transfer

@@ -82,6 +82,19 @@ fr:
     stoppez la réaction: stop the reaction
     arrêter: stop
     transférer: transfer
+    # a step that refers to another ("Laver comme à l'étape 4", "comme décrit ci-dessus")
+    comme à l'étape: as in step
+    comme à l’étape: as in step
+    comme dans l'étape: as in step
+    comme aux étapes: as in steps
+    comme décrit ci-dessus: as described above
+    comme décrit: as described
+    comme ci-dessus: as above
+    comme précédemment: as before
+    répéter: repeat
+    répétez: repeat
+    étape: step
+    étapes: steps
     transférez: transfer
     transvaser: transfer
     transvasez: transfer
