@@ -9,7 +9,8 @@ platform (the three robot exports and the bioforge reference robot), prints:
 * ``run``: the simulator's estimated run time (pipetting, moves, incubations);
 * ``pipetting``: the part of it spent on liquid-handler commands (no incubation waits);
 * ``dry``: the longest time any well that held liquid stands empty before its next
-  addition (during a wash, and between the last wash and the next reagent), computed
+  addition (during a wash, and between the last wash and the next reagent), of the
+  layout's used wells (not the free wells a wash takes with their columns), computed
   here from the simulator's per-well ledger and the run clock's command times
   (``plateflow.simulate.clock``: fixed durations plus each volume at the script's flow
   rates), independently of the simulator's own dry-well bookkeeping;
@@ -80,10 +81,16 @@ def command_times(sequence: CommandSequence, platform: Platform) -> list[float]:
     return [end for _, end in clock_times(sequence, platform)]
 
 
-def longest_dry(result: SimulationResult, times: list[float]) -> tuple[float, str]:
-    """Longest empty interval of a well between an emptying and the next addition."""
+def longest_dry(result: SimulationResult, times: list[float], wells: list[str]
+                ) -> tuple[float, str]:
+    """Longest empty interval of a well between an emptying and the next addition.
+
+    Only the layout's used ``wells`` count (all wells when empty): a free well a wash
+    takes with its column holds no assay."""
     worst, where = 0.0, ""
     for name, ledger in result.wells.items():
+        if wells and name not in wells:
+            continue
         volume, since = 0.0, None
         for entry in ledger.entries:
             at = times[entry.index] if entry.index >= 0 else 0.0
@@ -122,7 +129,7 @@ def measure(protocol: StructuredProtocol, layout: PlateLayout, platform_id: str)
     times = [end for _, end in spans]
     pipetting = sum(end - start for (start, end), c in zip(spans, sequence.commands, strict=True)
                     if c.op in LIQUID_OPS)
-    dry, well = longest_dry(result, times)
+    dry, well = longest_dry(result, times, sequence.wells)
     return {"cmds": len(sequence.commands), "run": result.estimated_time_s,
             "pipetting": pipetting, "dry": dry, "dry_well": well,
             "tips": sum(result.bill_of_materials.tips.values()), "pauses": pauses,

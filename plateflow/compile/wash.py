@@ -34,6 +34,7 @@ from plateflow.compile.liquid import (
 )
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.compile.transport import ready_to_pipette
+from plateflow.compile.wash_columns import emptying_blocks, free_companions
 from plateflow.model.commands import Aspirate, Dispense, PlateWells, Wait
 from plateflow.model.protocol import WashStep
 from plateflow.model.quantities import resolve
@@ -80,11 +81,19 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
               volume: float) -> None:
     full = [w for w in wells if held[w] > EPSILON]
     if full:
-        for head, groups in blocks_by_volume(ctx, full, held):
+        for head, groups in emptying_blocks(ctx, full, held):
             tips.use_set(ctx, head, "empty", "")
             for group in groups:
                 empty_group(ctx, group, held[group[0]], rules.WASH)
     position = ctx.positions[liquid_key(step.reagent)]
+    extra = free_companions(ctx, wells, volume)
+    if extra:
+        ctx.assume("target", ", ".join(extra), "",
+                   f"wells {_listed(extra)} (used by no step) are washed with their columns, "
+                   "filled and emptied every cycle, so that the multi-channel pipette takes "
+                   "whole columns: they end empty; do not keep them for a later run",
+                   source="platform limit")
+        wells.extend(extra)  # the caller's list: they end empty with the others
     blocks = head_blocks(ctx, wells, volume)
     soak = soak_seconds(ctx, step)
     for _ in range(step.repeats):
@@ -104,6 +113,11 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
             for group in groups:
                 empty_group(ctx, group, volume, rules.WASH)
     tips.end_sets(ctx)
+
+
+def _listed(wells: list[str], most: int = 8) -> str:
+    shown = ", ".join(wells[:most])
+    return shown + (f" and {len(wells) - most} more" if len(wells) > most else "")
 
 
 def soak_seconds(ctx: CompileContext, step: WashStep) -> float:

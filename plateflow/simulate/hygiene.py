@@ -14,7 +14,9 @@ as dirty as one that went into liquid (:func:`touch_residue`).
 
 Dry wells: a well that held liquid and was emptied stands dry until the next
 addition; the longest such time (on the run clock, command durations included) is
-part of the result, because wells of an ELISA must not dry between steps.
+part of the result, because wells of an ELISA must not dry between steps.  Only the
+layout's used wells count: a free well a wash fills and empties with its column holds
+no assay (:mod:`plateflow.compile.wash_columns`).
 """
 
 from __future__ import annotations
@@ -80,8 +82,10 @@ def hygiene_warnings(state: RobotState) -> list[str]:
 
 
 def emptied(state: RobotState, well: str, at: float) -> None:
-    """``well`` holds nothing any more at run time ``at`` (s)."""
-    state.empty_since[well] = at
+    """``well`` holds nothing any more at run time ``at`` (s); only the assay's wells
+    (``RobotState.dry_wells``) are timed."""
+    if state.dry_wells is None or well in state.dry_wells:
+        state.empty_since[well] = at
 
 
 def refilled(state: RobotState, well: str, at: float, step: int | None) -> None:

@@ -168,6 +168,9 @@ class RobotState:
     """Well -> run time (s) it was emptied, until its next addition."""
     longest_dry: tuple[float, str, int | None] = (0.0, "", None)
     """Longest dry interval so far: seconds, well, step of the addition that ended it."""
+    dry_wells: frozenset[str] | None = None
+    """The wells whose dry time counts (the layout's used wells); None: every well.  A
+    free well a wash takes with its column (compile/wash_columns.py) holds no assay."""
     took: float = 0.0
     """Seconds the command being run takes (the run clock's, set before its handler)."""
 
