@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from plateflow.compile import care, environment, liquid, removal, start, tips, wash
+from plateflow.compile import care, environment, liquid, removal, start, tips, wash, wash_handoff
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
 from plateflow.errors import CompileError, problem_message
@@ -101,11 +101,15 @@ def compile_protocol(
             together = removal.interleaves(ctx, index)  # cells must not dry in between
             if together:
                 ctx.interleaved.add(index)
-            for at in (index, index + 1) if together else (index,):
+            handed = not together and wash_handoff.hands_over(ctx, index)  # nor washed wells
+            for at in (index, index + 1) if together or handed else (index,):
                 for later in loads.get(at, ()):  # a reagent kept cold or dark, loaded now
                     care.load_before(ctx, protocol.instrument[later], for_step=later)
             if together:
                 removal.interleave(ctx, index)
+                paired = index + 1
+            elif handed:
+                wash_handoff.hand_over(ctx, index)
                 paired = index + 1
             else:
                 _TIERS[step.op](ctx, step)

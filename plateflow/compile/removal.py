@@ -160,11 +160,11 @@ def interleave(ctx: CompileContext, index: int) -> None:
             for group in groups:
                 empty_group(ctx, group, takes[group[0]], rules.REMOVE)
         ctx.step = index + 1
-        _add(ctx, addition, liquids, set(chunk), volume)
+        add_chunk(ctx, addition, liquids, set(chunk), volume)
         added.update(chunk)
     rest = [w for w in targets if w not in added]  # wells the removal did not touch
     if rest:
-        _add(ctx, addition, liquids, set(rest), volume)
+        add_chunk(ctx, addition, liquids, set(rest), volume)
     tips.end_sets(ctx)
 
 
@@ -173,7 +173,7 @@ def _chunks(ctx: CompileContext, wells: list[str]) -> list[list[str]]:
     return [group for _, groups in head_blocks(ctx, wells) for group in groups]
 
 
-def _add(ctx: CompileContext, step: DispenseStep, liquids: dict[str, list[str]],
+def add_chunk(ctx: CompileContext, step: DispenseStep, liquids: dict[str, list[str]],
          wells: set[str], volume: float) -> None:
     """The addition of ``step`` into ``wells`` (the chunk just emptied), liquid by liquid.
 

@@ -163,7 +163,7 @@ def use_set(ctx: CompileContext, head: Head, role: str, liquid: str) -> None:
         ctx.held[head.name].role = role
         return
     ctx.emit(Install, rules.TIP_INSTALL, tips=parked)
-    ctx.held[head.name] = HeldTips(liquid=liquid, clean=role == "fill", tips=parked,
+    ctx.held[head.name] = HeldTips(liquid=liquid, clean=role.startswith("fill"), tips=parked,
                                    role=role)
 
 
@@ -173,6 +173,27 @@ def end_sets(ctx: CompileContext) -> None:
         if held.role:
             eject(ctx, ctx.head(name))
     ctx.parked.clear()
+
+
+def keep_sets(ctx: CompileContext) -> None:
+    """After a hygienic wash: its sets go back to their rack spots for the next wash.
+
+    A fill set (its role names the wash liquid) has touched only that liquid, an emptying
+    set only wells and the waste and never a source, so the next wash with that liquid
+    takes them again (two tip sets per head for the run's washes, not per wash).  A
+    partial nozzle layout cannot park tips: its set is dropped.
+    """
+    for name, held in list(ctx.held.items()):
+        if not held.role:
+            continue
+        head = ctx.head(name)
+        if head.partial_of is not None:
+            eject(ctx, head)
+            continue
+        select_head(ctx, head)
+        ctx.emit(Eject, rules.TIP_EJECT, park=True)
+        ctx.parked[(name, held.role)] = held.tips
+        ctx.held.pop(name)
 
 
 def flush(ctx: CompileContext) -> None:

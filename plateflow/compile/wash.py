@@ -22,6 +22,8 @@ A wash that states no volume uses the platform's default (an assumption).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from plateflow.compile import rules, tips
 from plateflow.compile.context import EPSILON, CompileContext
 from plateflow.compile.liquid import (
@@ -36,6 +38,7 @@ from plateflow.compile.reservoirs import liquid_key
 from plateflow.compile.transport import ready_to_pipette
 from plateflow.compile.wash_columns import emptying_blocks, free_companions
 from plateflow.model.commands import Aspirate, Dispense, PlateWells, Wait
+from plateflow.model.platform import Head
 from plateflow.model.protocol import WashStep
 from plateflow.model.quantities import resolve
 
@@ -58,8 +61,16 @@ def wash_volume(ctx: CompileContext, step: WashStep) -> float:
     return volume
 
 
-def wash(ctx: CompileContext, step: WashStep) -> None:
-    """Rule 2.3: ``repeats`` cycles of fill from the wash position and empty to waste."""
+Handoff = Callable[[list[tuple[Head, list[list[str]]]]], None]
+"""Empties the last cycle's head groups itself (chunk by chunk with the next addition)."""
+
+
+def wash(ctx: CompileContext, step: WashStep, handoff: Handoff | None = None) -> None:
+    """Rule 2.3: ``repeats`` cycles of fill from the wash position and empty to waste.
+
+    With ``handoff`` (hygienic policy only) the last cycle's wells are left full and its
+    head blocks go to ``handoff``, which empties them (:mod:`plateflow.compile.wash_handoff`).
+    """
     volume = wash_volume(ctx, step)
     if volume > ctx.well_capacity + EPSILON:
         raise ctx.fail(f"{volume:g} µL of wash liquid does not fit a {ctx.plate_size}-well "
@@ -70,7 +81,8 @@ def wash(ctx: CompileContext, step: WashStep) -> None:
     if ctx.wash_policy == "seed":
         _seed(ctx, step, wells, held, volume)
     else:
-        _hygienic(ctx, step, wells, held, volume)
+        _hygienic(ctx, step, wells, held, volume, handoff)
+        return
     # Each cycle fills and empties again: the wells end empty.
     for well in wells:
         ctx.volumes[well] = 0.0
@@ -78,7 +90,7 @@ def wash(ctx: CompileContext, step: WashStep) -> None:
 
 
 def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[str, float],
-              volume: float) -> None:
+              volume: float, handoff: Handoff | None) -> None:
     full = [w for w in wells if held[w] > EPSILON]
     if full:
         for head, groups in emptying_blocks(ctx, full, held):
@@ -96,9 +108,10 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
         wells.extend(extra)  # the caller's list: they end empty with the others
     blocks = head_blocks(ctx, wells, volume)
     soak = soak_seconds(ctx, step)
-    for _ in range(step.repeats):
+    fill = f"fill {liquid_key(step.reagent)}"  # a set per wash liquid, kept for the next wash
+    for cycle in range(step.repeats):
         for head, groups in blocks:
-            tips.use_set(ctx, head, "fill", step.reagent)
+            tips.use_set(ctx, head, fill, step.reagent)
             parts = trips(volume, ctx.capacity(head))
             for group in groups:
                 plate = PlateWells(wells=group)
@@ -108,11 +121,14 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
                 for well in group:
                     ctx.add(well, volume)
         _soak(ctx, soak)
+        if handoff is not None and cycle == step.repeats - 1:
+            handoff(blocks)  # the wells' last emptying, each chunk refilled at once
+            break
         for head, groups in blocks:
             tips.use_set(ctx, head, "empty", "")
             for group in groups:
                 empty_group(ctx, group, volume, rules.WASH)
-    tips.end_sets(ctx)
+    tips.keep_sets(ctx)
 
 
 def _listed(wells: list[str], most: int = 8) -> str:

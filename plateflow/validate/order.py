@@ -78,8 +78,9 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
     volume: dict[str, float] = dict(sequence.preloaded)
     last_step = -1
     # A removal over cells alternates with the addition right after it (compile/removal.py),
-    # so its commands may come back after that addition's: the one interleaving allowed.
-    removals = {c.step for c in sequence.commands if c.rule == "2.2 remove"}
+    # and so does a wash's last emptying (compile/wash_handoff.py), so their commands may
+    # come back after that addition's: the one interleaving allowed.
+    removals = {c.step for c in sequence.commands if c.rule in ("2.2 remove", "2.3 wash")}
     wash_touched: dict[int, set[str]] = {}
 
     for index, command in enumerate(sequence.commands):
