@@ -175,19 +175,20 @@ def end_sets(ctx: CompileContext) -> None:
     ctx.parked.clear()
 
 
-def keep_sets(ctx: CompileContext) -> None:
+def keep_sets(ctx: CompileContext, roles: set[str] | None = None) -> None:
     """After a hygienic wash: its sets go back to their rack spots for the next wash.
 
     A fill set (its role names the wash liquid) has touched only that liquid, an emptying
     set only wells and the waste and never a source, so the next wash with that liquid
     takes them again (two tip sets per head for the run's washes, not per wash).  A
-    partial nozzle layout cannot park tips: its set is dropped.
+    partial nozzle layout cannot park tips: its set is dropped, and so is a set whose
+    role is not in ``roles`` (when given: an addition's tips after a handed-over wash).
     """
     for name, held in list(ctx.held.items()):
         if not held.role:
             continue
         head = ctx.head(name)
-        if head.partial_of is not None:
+        if head.partial_of is not None or (roles is not None and held.role not in roles):
             eject(ctx, head)
             continue
         select_head(ctx, head)

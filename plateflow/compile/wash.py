@@ -36,7 +36,7 @@ from plateflow.compile.liquid import (
 )
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.compile.transport import ready_to_pipette
-from plateflow.compile.wash_columns import emptying_blocks, free_companions
+from plateflow.compile.wash_columns import WASH_WELLS, emptying_blocks, free_companions
 from plateflow.model.commands import Aspirate, Dispense, PlateWells, Wait
 from plateflow.model.platform import Head
 from plateflow.model.protocol import WashStep
@@ -100,7 +100,7 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
     position = ctx.positions[liquid_key(step.reagent)]
     extra = free_companions(ctx, wells, volume)
     if extra:
-        ctx.assume("target", ", ".join(extra), "",
+        ctx.assume(WASH_WELLS, ", ".join(extra), "",
                    f"wells {_listed(extra)} (used by no step) are washed with their columns, "
                    "filled and emptied every cycle, so that the multi-channel pipette takes "
                    "whole columns: they end empty; do not keep them for a later run",

@@ -22,8 +22,22 @@ from __future__ import annotations
 from plateflow.compile.context import EPSILON, CompileContext
 from plateflow.compile.grouping import head_stride, plan_blocks, too_small_for
 from plateflow.errors import PlatformError
+from plateflow.model.commands import Assumption
 from plateflow.model.layout import row_name
 from plateflow.model.platform import Head
+
+WASH_WELLS = "wash_wells"
+"""``Assumption.parameter`` of the line naming the free wells a wash takes."""
+
+
+def washed_free_wells(assumptions: list[Assumption]) -> list[str]:
+    """One line for a script header: the free wells the run's washes take, and where."""
+    lines = [a for a in assumptions if a.parameter == WASH_WELLS]
+    if not lines:
+        return []
+    steps = ", ".join(str(a.step + 1) for a in lines)
+    what = lines[0].message.split(": ", 1)[-1]
+    return [f"washes (step{'s' if len(lines) > 1 else ''} {steps}): {what}"]
 
 
 def _wide(ctx: CompileContext) -> tuple[Head, int] | None:

@@ -25,7 +25,7 @@ from plateflow.compile.care import load_before
 from plateflow.compile.context import CompileContext
 from plateflow.compile.liquid import empty_group, head_blocks, required_volume
 from plateflow.compile.removal import add_chunk
-from plateflow.compile.reservoirs import layout_liquids
+from plateflow.compile.reservoirs import layout_liquids, liquid_key
 from plateflow.compile.wash import wash
 from plateflow.errors import PlateflowError
 from plateflow.model.platform import Head
@@ -115,12 +115,15 @@ def hand_over(ctx: CompileContext, index: int) -> None:
                     added.update(chunk)
         ctx.step = index
 
-    wash(ctx, ctx.protocol.instrument[index], handoff=last_emptying)  # type: ignore[arg-type]
+    washing = ctx.protocol.instrument[index]
+    assert isinstance(washing, WashStep)
+    wash(ctx, washing, handoff=last_emptying)
     ctx.step = index + 1
     rest = [w for w in targets if w not in added]  # wells the wash did not reach
     if rest:
         add_chunk(ctx, addition, liquids, set(rest), volume)
-    tips.keep_sets(ctx)
+    # the wash's sets stay parked for the next wash; the addition's tips are done
+    tips.keep_sets(ctx, {"empty", f"fill {liquid_key(washing.reagent)}"})
     ctx.step = index
     ctx.assume("order", "handed over", "",
                f"the wash's last emptying and step {index + 2}'s addition alternate column "

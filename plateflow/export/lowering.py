@@ -244,13 +244,17 @@ class _Lowering(ModuleLowering, ResourceStops):
         self._plan_reads()
         step: int | None = -1
         protocol = self.plan.protocol
+        headed: set[int] = set()
         for index, command in enumerate(self.sequence.commands):
             if command.step != step and command.step is not None:
                 step = command.step
                 if step < len(protocol.instrument):
-                    self.out.actions.append(
-                        act.StepHeader(step=step,
-                                       text=describe_step(step, protocol.instrument[step])))
+                    # a step that alternates with the next (a wash handed over to an
+                    # addition, a removal over cells) comes back: say so
+                    again = " (continued)" if step in headed else ""
+                    headed.add(step)
+                    self.out.actions.append(act.StepHeader(
+                        step=step, text=describe_step(step, protocol.instrument[step]) + again))
             self._lower(index, command)
         self._preheat()
         merge_trips(self.out, self.home_target)

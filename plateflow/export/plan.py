@@ -21,6 +21,7 @@ from pathlib import Path
 
 from plateflow.compile import compile_protocol
 from plateflow.compile.home import plate_home
+from plateflow.compile.wash_columns import washed_free_wells
 from plateflow.errors import CompileError, PlatformError, SimulationError
 from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channels: public here too
     head_channels,
@@ -341,6 +342,9 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
     # decides whether to cover it by hand, so the header says it, not only the review.
     warnings += [a.message for a in sequence.assumptions
                  if a.parameter == "covered" and a.value == "off"]
+    # Wells no step uses that washes fill and empty with their columns: the user must
+    # not keep them for a later run, so the header says it.
+    warnings += washed_free_wells(sequence.assumptions)
     if too_small is not None:
         others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
                            for c in runnable if c[0] is not pipettes)
