@@ -42,7 +42,11 @@ class _Writer:
         self.backend = plan.backend
         self.lines: list[str] = []
         self.held: dict[str, int] = {}
-        """Pipette -> tips it picked up last (a partial pickup takes fewer)."""
+        """Pipette -> tips it holds (a partial pickup takes fewer)."""
+        self.spots: dict[str, str] = {}
+        """Pipette -> the tip spots it picked up last (a ``spots(...)`` expression)."""
+        self.stashed: set[str] = set()
+        """Pipettes whose tips wait in their rack spots while another uses the channels."""
         if self.backend.robot not in DECKS:
             raise PlatformError(f"the PyLabRobot backend knows the decks of "
                                 f"{', '.join(DECKS)}, not {self.backend.robot!r}")
@@ -207,19 +211,52 @@ class _Writer:
             'if __name__ == "__main__":',
             "    asyncio.run(main())"]
 
+    def free_channels(self, pipette: str) -> None:
+        """The pipettes of a set share the robot's channels (channel 1 is the first of the
+        eight): another pipette's tips go back to their spots before ``pipette`` picks up
+        (a wash's parked set, while the single channel adds the samples)."""
+        for other, count in self.held.items():
+            if other != pipette and other not in self.stashed:
+                self.out(f"await lh.return_tips(use_channels={_channels(count)})  "
+                         f"{comment(other + ' waits in its rack spots: the channels are shared')}",
+                         1)
+                self.stashed.add(other)
+
+    def ready(self, pipette: str) -> None:
+        """``pipette``'s tips back on the channels if they wait in their rack spots."""
+        if pipette in self.stashed:
+            self.free_channels(pipette)
+            self.out(f"await lh.pick_up_tips({self.spots[pipette]}, "
+                     f"use_channels={_channels(self.held[pipette])})", 1)
+            self.stashed.discard(pipette)
+
     def action(self, a: act.Action) -> None:  # noqa: C901 - one case per action
         if isinstance(a, act.PickUpTips):
+            self.free_channels(a.pipette)
             names = ", ".join(literal(w) for w in a.wells)
             self.held[a.pipette] = len(a.wells)  # fewer than the channels: a partial pickup
-            self.out(f"await lh.pick_up_tips(spots(lw['tips_{integer(a.rack + 1)}'], {names}), "
+            self.spots[a.pipette] = f"spots(lw['tips_{integer(a.rack + 1)}'], {names})"
+            self.out(f"await lh.pick_up_tips({self.spots[a.pipette]}, "
                      f"use_channels={_channels(len(a.wells))})", 1)
         elif isinstance(a, act.DropTips):
+            if a.park and a.pipette in self.stashed:  # already back in their spots
+                self.stashed.discard(a.pipette)
+                self.held.pop(a.pipette, None)
+                return
+            self.ready(a.pipette)
             channels = self.plan.pipettes.pipettes
-            count = self.held.get(a.pipette) or next(
+            count = self.held.pop(a.pipette, None) or next(
                 p.channels for p in channels if p.name == a.pipette)
             verb = "return_tips" if a.park else "discard_tips"  # park: back to its spots
             self.out(f"await lh.{verb}(use_channels={_channels(count)})", 1)
-        elif isinstance(a, act.Aspirate | act.Dispense):
+        elif isinstance(a, act.Aspirate | act.Dispense | act.Mix):
+            self.ready(a.pipette)
+            self.liquid(a)
+        else:
+            self.other(a)
+
+    def liquid(self, a: act.Aspirate | act.Dispense | act.Mix) -> None:
+        if isinstance(a, act.Aspirate | act.Dispense):
             verb = "aspirate" if isinstance(a, act.Aspirate) else "dispense"
             count = len(a.wells)
             # Several channels in one trough: packed at their 9 mm pitch (PyLabRobot's
@@ -239,10 +276,12 @@ class _Writer:
             self.out(f"await lh.{verb}({self.where(a.labware, a.wells)}, "
                      f"vols=[{number(a.volume_ul)}] * {count}, use_channels={_channels(count)}"
                      f"{spread})", 1)
-        elif isinstance(a, act.Mix):
+        else:
             self.out(f"await mix(lh, {self.where(a.labware, a.wells)}, {number(a.volume_ul)}, "
                      f"{integer(a.cycles)}, {_channels(len(a.wells))})", 1)
-        elif isinstance(a, act.MovePlate):
+
+    def other(self, a: act.Action) -> None:
+        if isinstance(a, act.MovePlate):
             self.out(f"await pause({literal(a.message or 'Move the plate to ' + a.target)})", 1)
         elif isinstance(a, act.MoveLid):
             text = act.LID_ON if a.on else act.LID_OFF

@@ -157,3 +157,18 @@ def test_short_column_washes_run_on_opentrons_with_agreeing_ledgers(platform_id)
     assert re.search(r"\.return_tip\(\)\n\s+\w+\.pick_up_tip\(tips_\d+\['A\d+'\]\)", script)
     assert "(continued)" in script  # the handed-over wash says it comes back
     assert result.replay is not None and result.replay.differences == []
+
+
+@pytest.mark.robots
+def test_on_the_starlet_one_pipette_holds_tips_at_a_time_and_the_ledgers_agree():
+    # channel 1 is the first of the eight: the wash's emptying set waits in its rack
+    # spots while the single channel adds the curve, then comes back for the next column
+    result = build_export(_assay(), _curve_layout(), "pylabrobot-starlet", verify=True)
+    script = result.script
+    stash = re.search(r"return_tips\(use_channels=\[0, 1, 2, 3, 4, 5, 6, 7\]\)  # channels 1-8 "
+                      r"waits in its rack spots", script)
+    assert stash is not None
+    picks = re.findall(r"pick_up_tips\(spots\([^)]*\), use_channels=(\[[\d, ]+\])\)",
+                       script[stash.end():])
+    assert picks[0] == "[0]" and "[0, 1, 2, 3, 4, 5, 6, 7]" in picks
+    assert result.replay is not None and result.replay.differences == []
