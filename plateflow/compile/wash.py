@@ -128,7 +128,7 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
             tips.use_set(ctx, head, "empty", "")
             for group in groups:
                 empty_group(ctx, group, volume, rules.WASH)
-    tips.keep_sets(ctx)
+    tips.keep_sets(ctx, {"empty", fill})  # a handed-over addition's tips are dropped
 
 
 def _listed(wells: list[str], most: int = 8) -> str:
