@@ -8,8 +8,10 @@ Two policies (``CompileContext.wash_policy``, from the platform's ``wash_policy`
   well is emptied.  Filling dispenses from above the liquid, so the fill tips touch
   only the wash liquid and may go back to it; emptying has its own tips, which touch
   wells and the waste and never a source.  Both sets are parked in their rack spots
-  between cycles (``EJECT(park=True)`` and ``INSTALL`` of the same tips).  Each well
-  stands empty for about one pass over the plate, not for the whole wash.  A soak
+  between cycles (``EJECT(park=True)`` and ``INSTALL`` of the same tips) and kept for
+  the run's next wash.  Each well stands empty for about one pass over the plate, not
+  for the whole wash (short columns on an 8-channel robot: :mod:`wash_columns`; the
+  last emptying handed to a well-by-well addition: :mod:`wash_handoff`).  A soak
   (``WashStep.soak_s``) is a wait with every well full, after the cycle's last fill.
 * ``seed``: the paper's Fig. 5: each head block runs all its cycles, group by group,
   ``[ASPIRATE(wash) -> DISPENSE(plate) -> ASPIRATE(plate) -> DISPENSE(waste)]``, with
