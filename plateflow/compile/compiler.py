@@ -34,6 +34,7 @@ def compile_protocol(
     tip_policy: TipPolicy = "per-liquid",
     samples: SampleMode = "auto",
     wash_policy: str | None = None,
+    whole_columns: bool = True,
 ) -> CommandSequence:
     """Compile a structured protocol into the platform's command sequence.
 
@@ -47,7 +48,8 @@ def compile_protocol(
     cycle fills every target well from above with tips that stay clean, then empties them
     with separate tips (both parked in the rack between cycles); or ``"seed"``: the paper's
     Fig. 5, every head block runs all its cycles with one tip set, which the simulator
-    lists as tip hygiene warnings.
+    lists as tip hygiene warnings.  ``whole_columns=False`` keeps a hygienic wash off the
+    plate's free wells (:mod:`plateflow.compile.wash_columns`).
 
     Handling values the protocol leaves out (wash volume, shake speed and time, the
     temperature and lid of an incubation) come from ``platform.defaults`` and are listed
@@ -87,7 +89,8 @@ def compile_protocol(
     if not protocol.instrument:
         raise CompileError("the protocol has no INSTRUMENT steps: there is nothing to compile")
     ctx = CompileContext(protocol=protocol, layout=layout, platform=platform,
-                         tip_policy=tip_policy, samples=samples, wash_policy=wash_policy)
+                         tip_policy=tip_policy, samples=samples, wash_policy=wash_policy,
+                         whole_columns=whole_columns)
     with gc_paused():
         allocate(ctx)
         start.seed_plate(ctx)  # what a person put on the plate before the run

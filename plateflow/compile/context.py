@@ -79,6 +79,9 @@ class CompileContext:
     tip_policy: str
     wash_policy: str = "hygienic"
     """``hygienic`` (plate-wide cycles, clean fill tips, separate emptying tips) or ``seed``."""
+    whole_columns: bool = True
+    """A hygienic wash takes short columns whole with the plate's free wells, where the
+    head may pick up partial columns (:mod:`plateflow.compile.wash_columns`)."""
     commands: list[Any] = field(default_factory=list)
     step: int = 0
     volumes: dict[str, float] = field(default_factory=dict)

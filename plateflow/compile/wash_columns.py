@@ -69,7 +69,7 @@ def free_companions(ctx: CompileContext, wells: list[str], volume: float) -> lis
     ``partial_min`` of the wash's wells but not all of its wells is completed when every
     missing well is free (see the module's docstring); others stay as they are.
     """
-    found = _wide(ctx)
+    found = _wide(ctx) if ctx.whole_columns else None
     if found is None or not wells:
         return []
     wide, stride = found

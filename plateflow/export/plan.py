@@ -10,7 +10,8 @@ they depend on the real robot rather than on the plan:
   multi-channel head to the single one), so a p300 multi beside a p20 single keeps the
   columns while the p20 takes the small volumes well by well;
 * liquids an 8-channel pipette draws are moved to trough positions (a reservoir map
-  entry, the compiler's own mechanism), since eight tips do not fit into one tube;
+  entry, the compiler's own mechanism), since eight tips do not fit into one tube
+  (:mod:`plateflow.export.plan_compile`, with the partial pickups and washes);
 * plateflow's simulator must accept the sequence, or the export stops with its reason.
 """
 
@@ -19,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from plateflow.compile import compile_protocol
 from plateflow.compile.home import plate_home
 from plateflow.compile.wash_columns import washed_free_wells
 from plateflow.errors import CompileError, PlatformError, SimulationError
@@ -31,22 +31,19 @@ from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channel
     whole_heads,
     with_pipettes,
 )
+from plateflow.export.plan_compile import compile_for_robot, multichannel_liquids
 from plateflow.model.backend import BackendSpec, PipetteSet
 from plateflow.model.commands import (
     Aspirate,
     CommandSequence,
     Dispense,
     Mix,
-    ReservoirPosition,
 )
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import Platform, bundled_platforms, load_platform
-from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
+from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate import SimulationResult, simulate
 from plateflow.simulate.clock import timed_heads
-
-MAX_PINNING_ROUNDS = 8
-"""Re-compilations allowed while moving 8-channel liquids to troughs (one liquid each)."""
 
 
 @dataclass
@@ -109,169 +106,6 @@ def _too_small(sequence: CommandSequence, pipettes: PipetteSet
     return None
 
 
-def _multichannel_liquids(sequence: CommandSequence, backend: BackendSpec
-                          ) -> tuple[list[tuple[str, int]], set[str]]:
-    """Liquids a multi-channel pipette draws: (liquid, step) from non-trough positions, and all.
-
-    Eight tips fit a trough, not a tube.
-    """
-    misplaced: dict[str, int] = {}
-    drawn: set[str] = set()
-    for command, channels in zip(sequence.commands, head_channels(sequence), strict=True):
-        if channels > 1 and isinstance(command, Aspirate) and isinstance(
-                command.source, ReservoirPosition):
-            liquid = sequence.reservoirs.get(command.source.position, command.liquid)
-            drawn.add(liquid)
-            labware, _ = backend.position(command.source.position)
-            if not backend.labware[labware].multichannel:
-                misplaced.setdefault(liquid, command.step or 0)
-    return list(misplaced.items()), drawn
-
-
-def _user_mapped(protocol: StructuredProtocol) -> set[int]:
-    """Positions the protocol itself names (its reservoir map and steps' ``reservoir``)."""
-    named = {item.reservoir for item in protocol.reservoirs}
-    for step in protocol.instrument:
-        position = getattr(step, "reservoir", None)
-        if position is not None:
-            named.add(position)
-    return named
-
-
-def _pin(protocol: StructuredProtocol, sequence: CommandSequence, backend: BackendSpec,
-         liquid: str, step: int, multichannel: set[str], platform_id: str
-         ) -> tuple[StructuredProtocol, str]:
-    """Give ``liquid`` a trough position in a copy of the protocol's reservoir map.
-
-    A free trough is taken first; otherwise one holding a liquid only single channels
-    draw, which the compiler then moves to a tube.
-    """
-    named = _user_mapped(protocol)
-    troughs = [n for n in range(1, len(backend.positions) + 1)
-               if backend.labware[backend.position(n)[0]].multichannel and n not in named]
-    free = [n for n in troughs if n not in sequence.reservoirs]
-    movable = [n for n in troughs if sequence.reservoirs.get(n) not in multichannel]
-    choice = (free or movable or [None])[0]
-    if choice is None:
-        raise CompileError(
-            f"step {step + 1}: the 8-channel pipette draws {liquid!r}, but every trough "
-            f"position of platform {platform_id} holds a liquid the 8-channel pipette also "
-            "draws, and eight tips do not fit a tube: use fewer reagents, or a layout whose "
-            "wells of one liquid do not fill whole columns", step=step)
-    copy = protocol.model_copy(deep=True)
-    copy.reservoirs.append(ReservoirAssignment(reservoir=choice, reagent=liquid))
-    labware, well = backend.position(choice)
-    place = backend.labware[labware].label or labware
-    return copy, (f"{liquid!r} is drawn by the 8-channel pipette, so it goes to position "
-                  f"{choice} ({place} {well}) rather than a tube")
-
-
-def _drawn(sequence: CommandSequence) -> dict[int, float]:
-    """µL the run draws from each reservoir position."""
-    drawn: dict[int, float] = {}
-    for command, channels in zip(sequence.commands, head_channels(sequence), strict=True):
-        if isinstance(command, Aspirate) and isinstance(command.source, ReservoirPosition):
-            position = command.source.position
-            drawn[position] = drawn.get(position, 0.0) + command.volume_ul * max(channels, 1)
-    return drawn
-
-
-def _tubes_for_samples(protocol: StructuredProtocol, layout: PlateLayout,
-                       sequence: CommandSequence, backend: BackendSpec
-                       ) -> tuple[StructuredProtocol, int]:
-    """Move layout liquids that only single channels draw from troughs into tubes.
-
-    A sample of a few hundred µL would lose a trough's dead volume (a millilitre or
-    more); a tube loses tens of µL.  Liquids the protocol maps itself stay put.
-    """
-    _, multichannel = _multichannel_liquids(sequence, backend)
-    layout_liquids = {item.liquid() for item in layout.wells} - {""}
-    named = _user_mapped(protocol)
-    mapped = {" ".join(item.reagent.lower().split()) for item in protocol.reservoirs}
-    drawn = _drawn(sequence)
-    tubes = [n for n in range(1, len(backend.positions) + 1)
-             if not backend.labware[backend.position(n)[0]].multichannel
-             and n not in sequence.reservoirs and n not in named]
-    moves: list[tuple[int, str]] = []
-    for position, liquid in sorted(sequence.reservoirs.items()):
-        placement = backend.labware[backend.position(position)[0]]
-        if (liquid not in layout_liquids or liquid in multichannel or not placement.multichannel
-                or " ".join(liquid.lower().split()) in mapped):
-            continue
-        for tube in tubes:
-            spot = backend.labware[backend.position(tube)[0]]
-            room = (spot.well_capacity_ul or 0) - spot.dead_volume_ul
-            if drawn.get(position, 0.0) <= room:
-                moves.append((tube, liquid))
-                tubes.remove(tube)
-                break
-    if not moves:
-        return protocol, 0
-    copy = protocol.model_copy(deep=True)
-    copy.reservoirs.extend(ReservoirAssignment(reservoir=n, reagent=liquid) for n, liquid in moves)
-    return copy, len(moves)
-
-
-def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
-             backend: BackendSpec, tip_policy: str, samples: str = "auto"
-             ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
-    notes: list[str] = []
-    moved = 0
-    for _ in range(MAX_PINNING_ROUNDS):
-        # Freed troughs take the next layout liquids on recompiling: repeat until settled.
-        sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
-                                    samples=samples)  # type: ignore[arg-type]
-        protocol, count = _tubes_for_samples(protocol, layout, sequence, backend)
-        if not count:
-            break
-        moved += count
-    if moved:
-        notes.append(f"{moved} layout liquid(s) drawn one well at a time go to tubes, not "
-                     "troughs, to save their dead volume")
-    for _ in range(MAX_PINNING_ROUNDS):
-        sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
-                                    samples=samples)  # type: ignore[arg-type]
-        draws, multichannel = _multichannel_liquids(sequence, backend)
-        if not draws:
-            return protocol, sequence, notes
-        liquid, step = draws[0]
-        protocol, note = _pin(protocol, sequence, backend, liquid, step, multichannel,
-                              platform.id)
-        notes.append(note)
-    raise CompileError(
-        f"platform {platform.id}: could not place every 8-channel liquid in a trough after "
-        f"{MAX_PINNING_ROUNDS} tries: give them reservoir positions in the protocol")
-
-
-def _compile_partial(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
-                     backend: BackendSpec, tip_policy: str, samples: str
-                     ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
-    """:func:`_compile`, with partial tip pickup where the platform's heads allow it.
-
-    Partial pickups leave part of a rack column unused; when the racks run short for them
-    (or plateflow's simulator refuses the result) the run is compiled with whole heads,
-    and a note says so.
-    """
-    partial = any(h.partial_min for h in platform.handlers.liquid_handler.heads)
-    if not partial:
-        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
-                                         samples)
-        return used, sequence, notes
-    try:
-        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
-                                         samples)
-        if simulate(sequence, platform).ok:
-            return used, sequence, notes + partial_note(sequence, platform, backend)
-        why = "plateflow's simulator refuses the partial pickups"
-    except CompileError as exc:
-        if "tips" not in str(exc):
-            raise
-        why = f"they would need more tips than the {platform.tips.total} the deck holds"
-    used, sequence, notes = _compile(protocol, layout, whole_heads(platform), backend,
-                                     tip_policy, samples)
-    return used, sequence, notes + [f"no partial tip pickup for the short columns: {why}"]
-
-
 def _minutes(seconds: float) -> str:
     return f"{seconds / 60:.0f} min"
 
@@ -306,7 +140,7 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
                            list[str], SimulationResult]] = []
     for pipettes in backend.pipette_sets:
         platform = timed_heads(with_pipettes(base, pipettes), pipettes)
-        used, sequence, notes = _compile_partial(protocol, layout, platform, backend,
+        used, sequence, notes = compile_for_robot(protocol, layout, platform, backend,
                                                  tip_policy, samples)
         smallest = _too_small(sequence, pipettes)
         if smallest is not None:
@@ -387,7 +221,7 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
         if small is not None:
             reasons.append(f"{pipettes.label}: {small[0]:g} µL is below its minimum")
             continue
-        misplaced, _ = _multichannel_liquids(sequence, backend)
+        misplaced, _ = multichannel_liquids(sequence, backend)
         if misplaced:
             reasons.append(f"{pipettes.label}: the 8-channel pipette draws "
                            f"{misplaced[0][0]!r} from a tube")

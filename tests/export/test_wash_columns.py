@@ -172,3 +172,22 @@ def test_on_the_starlet_one_pipette_holds_tips_at_a_time_and_the_ledgers_agree()
                        script[stash.end():])
     assert picks[0] == "[0]" and "[0, 1, 2, 3, 4, 5, 6, 7]" in picks
     assert result.replay is not None and result.replay.differences == []
+
+
+def test_a_sparse_layout_keeps_its_washes_off_the_free_wells_when_they_cost_refills():
+    # two used rows in every column: whole columns would take four times the wash buffer
+    # (several refills of the 290 mL reservoir and emptyings of the waste)
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
+                                               sample=f"S{c}")
+                                for c in range(1, 13) for r in "AB"], name="two rows")
+    steps = []
+    for n in range(4):
+        steps += [{"op": "dispense", "reagent": f"layer {n}", "volume_ul": 100},
+                  {"op": "incubate", "duration_s": 600},
+                  {"op": "wash", "volume_ul": 300, "repeats": 5}]
+    protocol = StructuredProtocol.model_validate({"instrument": steps})
+    plan = prepare(protocol, layout, "opentrons-ot2")
+    washed = {w for g in _wash_groups(plan) for w in g}
+    assert washed <= set(layout.used_wells())
+    assert any(w.startswith("short columns are washed without the plate's free wells")
+               for w in plan.warnings)
