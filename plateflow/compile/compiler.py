@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from plateflow.compile import care, environment, liquid, removal, start, tips, wash
+from plateflow.compile import care, environment, liquid, removal, start, tips, wash, wash_handoff
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
 from plateflow.errors import CompileError, problem_message
@@ -34,6 +34,7 @@ def compile_protocol(
     tip_policy: TipPolicy = "per-liquid",
     samples: SampleMode = "auto",
     wash_policy: str | None = None,
+    whole_columns: bool = True,
 ) -> CommandSequence:
     """Compile a structured protocol into the platform's command sequence.
 
@@ -47,7 +48,8 @@ def compile_protocol(
     cycle fills every target well from above with tips that stay clean, then empties them
     with separate tips (both parked in the rack between cycles); or ``"seed"``: the paper's
     Fig. 5, every head block runs all its cycles with one tip set, which the simulator
-    lists as tip hygiene warnings.
+    lists as tip hygiene warnings.  ``whole_columns=False`` keeps a hygienic wash off the
+    plate's free wells (:mod:`plateflow.compile.wash_columns`).
 
     Handling values the protocol leaves out (wash volume, shake speed and time, the
     temperature and lid of an incubation) come from ``platform.defaults`` and are listed
@@ -87,7 +89,8 @@ def compile_protocol(
     if not protocol.instrument:
         raise CompileError("the protocol has no INSTRUMENT steps: there is nothing to compile")
     ctx = CompileContext(protocol=protocol, layout=layout, platform=platform,
-                         tip_policy=tip_policy, samples=samples, wash_policy=wash_policy)
+                         tip_policy=tip_policy, samples=samples, wash_policy=wash_policy,
+                         whole_columns=whole_columns)
     with gc_paused():
         allocate(ctx)
         start.seed_plate(ctx)  # what a person put on the plate before the run
@@ -101,11 +104,15 @@ def compile_protocol(
             together = removal.interleaves(ctx, index)  # cells must not dry in between
             if together:
                 ctx.interleaved.add(index)
-            for at in (index, index + 1) if together else (index,):
+            handed = not together and wash_handoff.hands_over(ctx, index)  # nor washed wells
+            for at in (index, index + 1) if together or handed else (index,):
                 for later in loads.get(at, ()):  # a reagent kept cold or dark, loaded now
                     care.load_before(ctx, protocol.instrument[later], for_step=later)
             if together:
                 removal.interleave(ctx, index)
+                paired = index + 1
+            elif handed:
+                wash_handoff.hand_over(ctx, index)
                 paired = index + 1
             else:
                 _TIERS[step.op](ctx, step)

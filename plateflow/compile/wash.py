@@ -8,8 +8,10 @@ Two policies (``CompileContext.wash_policy``, from the platform's ``wash_policy`
   well is emptied.  Filling dispenses from above the liquid, so the fill tips touch
   only the wash liquid and may go back to it; emptying has its own tips, which touch
   wells and the waste and never a source.  Both sets are parked in their rack spots
-  between cycles (``EJECT(park=True)`` and ``INSTALL`` of the same tips).  Each well
-  stands empty for about one pass over the plate, not for the whole wash.  A soak
+  between cycles (``EJECT(park=True)`` and ``INSTALL`` of the same tips) and kept for
+  the run's next wash.  Each well stands empty for about one pass over the plate, not
+  for the whole wash (short columns on an 8-channel robot: :mod:`wash_columns`; the
+  last emptying handed to a well-by-well addition: :mod:`wash_handoff`).  A soak
   (``WashStep.soak_s``) is a wait with every well full, after the cycle's last fill.
 * ``seed``: the paper's Fig. 5: each head block runs all its cycles, group by group,
   ``[ASPIRATE(wash) -> DISPENSE(plate) -> ASPIRATE(plate) -> DISPENSE(waste)]``, with
@@ -21,6 +23,8 @@ A wash that states no volume uses the platform's default (an assumption).
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 from plateflow.compile import rules, tips
 from plateflow.compile.context import EPSILON, CompileContext
@@ -34,7 +38,9 @@ from plateflow.compile.liquid import (
 )
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.compile.transport import ready_to_pipette
+from plateflow.compile.wash_columns import WASH_WELLS, emptying_blocks, free_companions
 from plateflow.model.commands import Aspirate, Dispense, PlateWells, Wait
+from plateflow.model.platform import Head
 from plateflow.model.protocol import WashStep
 from plateflow.model.quantities import resolve
 
@@ -57,8 +63,16 @@ def wash_volume(ctx: CompileContext, step: WashStep) -> float:
     return volume
 
 
-def wash(ctx: CompileContext, step: WashStep) -> None:
-    """Rule 2.3: ``repeats`` cycles of fill from the wash position and empty to waste."""
+Handoff = Callable[[list[tuple[Head, list[list[str]]]]], None]
+"""Empties the last cycle's head groups itself (chunk by chunk with the next addition)."""
+
+
+def wash(ctx: CompileContext, step: WashStep, handoff: Handoff | None = None) -> None:
+    """Rule 2.3: ``repeats`` cycles of fill from the wash position and empty to waste.
+
+    With ``handoff`` (hygienic policy only) the last cycle's wells are left full and its
+    head blocks go to ``handoff``, which empties them (:mod:`plateflow.compile.wash_handoff`).
+    """
     volume = wash_volume(ctx, step)
     if volume > ctx.well_capacity + EPSILON:
         raise ctx.fail(f"{volume:g} µL of wash liquid does not fit a {ctx.plate_size}-well "
@@ -69,7 +83,8 @@ def wash(ctx: CompileContext, step: WashStep) -> None:
     if ctx.wash_policy == "seed":
         _seed(ctx, step, wells, held, volume)
     else:
-        _hygienic(ctx, step, wells, held, volume)
+        _hygienic(ctx, step, wells, held, volume, handoff)
+        return
     # Each cycle fills and empties again: the wells end empty.
     for well in wells:
         ctx.volumes[well] = 0.0
@@ -77,19 +92,28 @@ def wash(ctx: CompileContext, step: WashStep) -> None:
 
 
 def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[str, float],
-              volume: float) -> None:
+              volume: float, handoff: Handoff | None) -> None:
     full = [w for w in wells if held[w] > EPSILON]
     if full:
-        for head, groups in blocks_by_volume(ctx, full, held):
+        for head, groups in emptying_blocks(ctx, full, held):
             tips.use_set(ctx, head, "empty", "")
             for group in groups:
                 empty_group(ctx, group, held[group[0]], rules.WASH)
     position = ctx.positions[liquid_key(step.reagent)]
+    extra = free_companions(ctx, wells, volume)
+    if extra:
+        ctx.assume(WASH_WELLS, ", ".join(extra), "",
+                   f"wells {_listed(extra)} (used by no step) are washed with their columns, "
+                   "filled and emptied every cycle, so that the multi-channel pipette takes "
+                   "whole columns: they end empty; do not keep them for a later run",
+                   source="platform limit")
+        wells.extend(extra)  # the caller's list: they end empty with the others
     blocks = head_blocks(ctx, wells, volume)
     soak = soak_seconds(ctx, step)
-    for _ in range(step.repeats):
+    fill = f"fill {liquid_key(step.reagent)}"  # a set per wash liquid, kept for the next wash
+    for cycle in range(step.repeats):
         for head, groups in blocks:
-            tips.use_set(ctx, head, "fill", step.reagent)
+            tips.use_set(ctx, head, fill, step.reagent)
             parts = trips(volume, ctx.capacity(head))
             for group in groups:
                 plate = PlateWells(wells=group)
@@ -99,11 +123,19 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
                 for well in group:
                     ctx.add(well, volume)
         _soak(ctx, soak)
+        if handoff is not None and cycle == step.repeats - 1:
+            handoff(blocks)  # the wells' last emptying, each chunk refilled at once
+            break
         for head, groups in blocks:
             tips.use_set(ctx, head, "empty", "")
             for group in groups:
                 empty_group(ctx, group, volume, rules.WASH)
-    tips.end_sets(ctx)
+    tips.keep_sets(ctx, {"empty", fill})  # a handed-over addition's tips are dropped
+
+
+def _listed(wells: list[str], most: int = 8) -> str:
+    shown = ", ".join(wells[:most])
+    return shown + (f" and {len(wells) - most} more" if len(wells) > most else "")
 
 
 def soak_seconds(ctx: CompileContext, step: WashStep) -> float:

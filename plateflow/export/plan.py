@@ -10,7 +10,8 @@ they depend on the real robot rather than on the plan:
   multi-channel head to the single one), so a p300 multi beside a p20 single keeps the
   columns while the p20 takes the small volumes well by well;
 * liquids an 8-channel pipette draws are moved to trough positions (a reservoir map
-  entry, the compiler's own mechanism), since eight tips do not fit into one tube;
+  entry, the compiler's own mechanism), since eight tips do not fit into one tube
+  (:mod:`plateflow.export.plan_compile`, with the partial pickups and washes);
 * plateflow's simulator must accept the sequence, or the export stops with its reason.
 """
 
@@ -19,8 +20,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from plateflow.compile import compile_protocol
 from plateflow.compile.home import plate_home
+from plateflow.compile.wash_columns import washed_free_wells
 from plateflow.errors import CompileError, PlatformError, SimulationError
 from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channels: public here too
     head_channels,
@@ -30,7 +31,8 @@ from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channel
     whole_heads,
     with_pipettes,
 )
-from plateflow.export.plan_tubes import multichannel_liquids, tubes_for_samples, user_mapped
+from plateflow.export.plan_compile import compile_for_robot
+from plateflow.export.plan_tubes import multichannel_liquids
 from plateflow.model.backend import BackendSpec, PipetteSet
 from plateflow.model.commands import (
     Aspirate,
@@ -40,12 +42,9 @@ from plateflow.model.commands import (
 )
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import Platform, bundled_platforms, load_platform
-from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
+from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate import SimulationResult, simulate
 from plateflow.simulate.clock import timed_heads
-
-MAX_PINNING_ROUNDS = 8
-"""Re-compilations allowed while moving 8-channel liquids to troughs (one liquid each)."""
 
 
 @dataclass
@@ -108,94 +107,6 @@ def _too_small(sequence: CommandSequence, pipettes: PipetteSet
     return None
 
 
-def _pin(protocol: StructuredProtocol, sequence: CommandSequence, backend: BackendSpec,
-         liquid: str, step: int, multichannel: set[str], platform_id: str
-         ) -> tuple[StructuredProtocol, str]:
-    """Give ``liquid`` a trough position in a copy of the protocol's reservoir map.
-
-    A free trough is taken first; otherwise one holding a liquid only single channels
-    draw, which the compiler then moves to a tube.
-    """
-    named = user_mapped(protocol)
-    troughs = [n for n in range(1, len(backend.positions) + 1)
-               if backend.labware[backend.position(n)[0]].multichannel and n not in named]
-    free = [n for n in troughs if n not in sequence.reservoirs]
-    movable = [n for n in troughs if sequence.reservoirs.get(n) not in multichannel]
-    choice = (free or movable or [None])[0]
-    if choice is None:
-        raise CompileError(
-            f"step {step + 1}: the 8-channel pipette draws {liquid!r}, but every trough "
-            f"position of platform {platform_id} holds a liquid the 8-channel pipette also "
-            "draws, and eight tips do not fit a tube: use fewer reagents, or a layout whose "
-            "wells of one liquid do not fill whole columns", step=step)
-    copy = protocol.model_copy(deep=True)
-    copy.reservoirs.append(ReservoirAssignment(reservoir=choice, reagent=liquid))
-    labware, well = backend.position(choice)
-    place = backend.labware[labware].label or labware
-    return copy, (f"{liquid!r} is drawn by the 8-channel pipette, so it goes to position "
-                  f"{choice} ({place} {well}) rather than a tube")
-
-
-def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
-             backend: BackendSpec, tip_policy: str, samples: str = "auto"
-             ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
-    notes: list[str] = []
-    moved = 0
-    for _ in range(MAX_PINNING_ROUNDS):
-        # Freed troughs take the next layout liquids on recompiling: repeat until settled.
-        sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
-                                    samples=samples)  # type: ignore[arg-type]
-        protocol, changed, count = tubes_for_samples(protocol, layout, sequence, backend)
-        if not changed:
-            break
-        moved += count
-    if moved:
-        notes.append(f"{moved} layout liquid(s) drawn one well at a time go to tubes, not "
-                     "troughs, to save their dead volume")
-    for _ in range(MAX_PINNING_ROUNDS):
-        sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
-                                    samples=samples)  # type: ignore[arg-type]
-        draws, multichannel = multichannel_liquids(sequence, backend)
-        if not draws:
-            return protocol, sequence, notes
-        liquid, step = draws[0]
-        protocol, note = _pin(protocol, sequence, backend, liquid, step, multichannel,
-                              platform.id)
-        notes.append(note)
-    raise CompileError(
-        f"platform {platform.id}: could not place every 8-channel liquid in a trough after "
-        f"{MAX_PINNING_ROUNDS} tries: give them reservoir positions in the protocol")
-
-
-def _compile_partial(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
-                     backend: BackendSpec, tip_policy: str, samples: str
-                     ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
-    """:func:`_compile`, with partial tip pickup where the platform's heads allow it.
-
-    Partial pickups leave part of a rack column unused; when the racks run short for them
-    (or plateflow's simulator refuses the result) the run is compiled with whole heads,
-    and a note says so.
-    """
-    partial = any(h.partial_min for h in platform.handlers.liquid_handler.heads)
-    if not partial:
-        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
-                                         samples)
-        return used, sequence, notes
-    try:
-        used, sequence, notes = _compile(protocol, layout, platform, backend, tip_policy,
-                                         samples)
-        if simulate(sequence, platform).ok:
-            return used, sequence, notes + partial_note(sequence, platform, backend)
-        why = "plateflow's simulator refuses the partial pickups"
-    except CompileError as exc:
-        if "tips" not in str(exc):
-            raise
-        why = f"they would need more tips than the {platform.tips.total} the deck holds"
-    used, sequence, notes = _compile(protocol, layout, whole_heads(platform), backend,
-                                     tip_policy, samples)
-    return used, sequence, notes + [f"no partial tip pickup for the short columns: {why}"]
-
-
 def _minutes(seconds: float) -> str:
     return f"{seconds / 60:.0f} min"
 
@@ -230,7 +141,7 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
                            list[str], SimulationResult]] = []
     for pipettes in backend.pipette_sets:
         platform = timed_heads(with_pipettes(base, pipettes), pipettes)
-        used, sequence, notes = _compile_partial(protocol, layout, platform, backend,
+        used, sequence, notes = compile_for_robot(protocol, layout, platform, backend,
                                                  tip_policy, samples)
         smallest = _too_small(sequence, pipettes)
         if smallest is not None:
@@ -266,6 +177,9 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
     # decides whether to cover it by hand, so the header says it, not only the review.
     warnings += [a.message for a in sequence.assumptions
                  if a.parameter == "covered" and a.value == "off"]
+    # Wells no step uses that washes fill and empty with their columns: the user must
+    # not keep them for a later run, so the header says it.
+    warnings += washed_free_wells(sequence.assumptions)
     if too_small is not None:
         others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
                            for c in runnable if c[0] is not pipettes)

@@ -16,7 +16,7 @@ from plateflow.model.commands import Aspirate, CommandSequence, ReservoirPositio
 from plateflow.model.layout import PlateLayout
 from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
 
-__all__ = ["multichannel_liquids", "tubes_for_samples", "user_mapped"]
+__all__ = ["drawn_by_position", "multichannel_liquids", "tubes_for_samples", "user_mapped"]
 
 
 def multichannel_liquids(sequence: CommandSequence, backend: BackendSpec
@@ -48,7 +48,7 @@ def user_mapped(protocol: StructuredProtocol) -> set[int]:
     return named
 
 
-def _drawn(sequence: CommandSequence) -> dict[int, float]:
+def drawn_by_position(sequence: CommandSequence) -> dict[int, float]:
     """µL the run draws from each reservoir position."""
     drawn: dict[int, float] = {}
     for command, channels in zip(sequence.commands, head_channels(sequence), strict=True):
@@ -72,7 +72,7 @@ def tubes_for_samples(protocol: StructuredProtocol, layout: PlateLayout,
     rank = {name: index for index, name in enumerate(order)}
     mapped = {liquid_key(item.reagent) for item in protocol.reservoirs}
     named = user_mapped(protocol)
-    drawn = _drawn(sequence)
+    drawn = drawn_by_position(sequence)
 
     def trough(position: int) -> bool:
         return backend.labware[backend.position(position)[0]].multichannel
