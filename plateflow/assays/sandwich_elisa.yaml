@@ -10,6 +10,10 @@ recognise:
   elisa: 1
   pre-coated: 1
   precoated: 1
+  # kit names that say immunoassay without 'ELISA' ("human VEGF immunoassay", "enzyme-linked
+  # immunosorbent assay"): the binding layers and their washes are the same
+  immunoassay: 2
+  immunosorbent: 2
 layers: true          # binding layers separated by washes (ELISA-like)
 samples_added: true   # true: the protocol itself pipettes standards and samples into the plate
 needs_read: true

@@ -24,6 +24,7 @@ from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
+from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.time_stamps import blank_time_stamps
 from plateflow.parse.unglue import unglue
@@ -81,7 +82,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     def clean(raw: str) -> str:
         text = cleaned.get(raw)
         if text is None:
-            text = cleaned[raw] = to_english(clean_inline(raw, vocab), lang)
+            text = cleaned[raw] = join_slashed_verbs(to_english(clean_inline(raw, vocab), lang))
         return text
 
     reader = SentenceReader(ctx, clean)

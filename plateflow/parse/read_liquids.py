@@ -31,6 +31,7 @@ from plateflow.parse.quantities import (
 from plateflow.parse.read_patterns import (
     _DEVICE_OBJECT,
     _INTO_VOLUME_OF,
+    _LID_WORDS,
     _LIQUID_DESTINATION,
     _LIQUID_INTO_PLATE,
     _MIX_RATIO,
@@ -129,6 +130,10 @@ class LiquidSteps:
         if verb in {"pipette", "pipet"} and re.match(r"^\s*(?:up\s+and\s+down|it|them)\b", obj,
                                                       re.I):
             return False  # "pipette up and down" mixes, it moves no new liquid
+        if verb in {"apply", "add", "attach"} and _LID_WORDS.search(_mask_parens(obj)) and \
+                not find_volumes(obj):
+            # "Apply a plate sealer", "add a new adhesive strip": a lid, no liquid
+            return self._do_cover(verb, clause, obj, reagent_text, section)
         if verb in {"load", "fill", "top"} and _DEVICE_OBJECT.match(obj):
             self._manual_clause(verb, obj, clause)  # "Fill the pipetter", "Load your plate"
             return False

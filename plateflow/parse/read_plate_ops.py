@@ -72,6 +72,11 @@ from plateflow.parse.word_order import (
 _LETTER_STEPS = lazy_re(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
 """One step of a serial chain named by its rows: "B to C", "C->D"."""
 
+_SEALING_STRIP = lazy_re(
+    r"\b(?:adhesive|sealing|sealer|seal|cover)\s+(?:plate\s+)?(?:strips?|tapes?|films?)\b",
+    re.I)
+"""A lid named as a strip or tape ("an adhesive strip", "a sealing strip")."""
+
 
 class PlateSteps:
     """Clauses that act on the plate without adding liquid: incubate, keep, allow, pause,
@@ -311,6 +316,8 @@ class PlateSteps:
         return False
 
     def _do_cover(self, verb, clause, obj, reagent_text, section) -> bool:
+        # "return unused strips to the pouch" is no lid; "an adhesive strip" is one
+        obj = _SEALING_STRIP.sub("sealer", obj)
         if not self.ctx.plate_phase or _TUBE_RE.search(_mask_parens(obj)) or re.search(
                 r"\bunused\b|\bstrips?\b|\bpouch\b", obj, re.I):
             self._manual_clause(verb, obj, clause)

@@ -237,16 +237,32 @@ class AssayChecks:
         out = []
         layer: tuple[int, str] | None = None  # the last incubated binding layer
         pending: tuple[int, str] | None = None
+        unwashed: tuple[int, str] | None = None  # ... emptied, perhaps, but never washed
         for i, step in enumerate(steps):
             role = role_of(step)
             if step.op in EMPTYING_OPS:
+                if step.op == "wash":
+                    unwashed = None
                 layer = pending = None
                 continue
             if step.op in ("incubate", "shake"):
                 if pending is not None:
-                    layer, pending = pending, None
+                    layer = unwashed = pending
+                    pending = None
                 continue
             if step.op != "dispense" or role not in ("binding", "coat", "block", "substrate"):
+                continue
+            if layer is None and role == "substrate" and unwashed is not None:
+                # Emptying the wells leaves a film of the conjugate: the substrate would
+                # develop on every well, bound or not.  Only a wash takes it away.
+                out.append(_finding(
+                    "wash_between_layers", "execution_order", step, i,
+                    f"{_label(step, i)} follows the incubated layer of step [{unwashed[0] + 1}]"
+                    " with the wells only emptied, never washed: the unbound enzyme left in "
+                    "them develops with the substrate",
+                    "state the wash before this addition, e.g. 'Aspirate and wash 4 times with "
+                    "300 µL wash buffer'", "error"))
+                unwashed = None
                 continue
             if layer is not None:
                 # One-step kits add the conjugate onto the incubated sample without a wash,
@@ -261,6 +277,7 @@ class AssayChecks:
                 layer = None
             if role != "substrate":
                 pending = (i, role)
+            unwashed = None
         return out
 
     # -- chemistry and wavelength --------------------------------------------------------

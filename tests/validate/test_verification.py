@@ -27,6 +27,16 @@ def test_correct_protocol_is_verified() -> None:
     # the wash between detection antibody and substrate is removed
     ("6. Wash the wells 4 times with 300 µL of wash buffer.\n", "",
      "assay.wash_between_layers"),
+    # ... or the wells are only emptied before the substrate (a film of conjugate stays):
+    # three wordings of an emptying that is no wash
+    ("6. Wash the wells 4 times with 300 µL of wash buffer.\n",
+     "6. Aspirate the liquid from all wells.\n", "assay.wash_between_layers"),
+    ("6. Wash the wells 4 times with 300 µL of wash buffer.\n",
+     "6. Flick out the contents of the plate and blot it on paper towels.\n",
+     "assay.wash_between_layers"),
+    ("6. Wash the wells 4 times with 300 µL of wash buffer.\n",
+     "6. Remove the detection antibody solution from the wells.\n",
+     "assay.wash_between_layers"),
 ])
 def test_damaged_protocol_is_not_verified(old: str, new: str, check: str) -> None:
     assert old in GOOD
@@ -95,3 +105,21 @@ def test_sentences_join_hard_wraps_and_keep_lines() -> None:
 ])
 def test_procedure_sentences(sentence: str, expected: bool) -> None:
     assert is_procedure(sentence) is expected
+
+
+@pytest.mark.parametrize("title", [
+    "Human VEGF immunoassay (full plate)",
+    "Enzyme-linked immunosorbent assay for interleukin-6",
+    "IL-8 Immunoassay Kit: assay procedure",
+])
+def test_an_immunoassay_by_another_name_gets_its_layers_checked(title: str) -> None:
+    """A kit named 'immunoassay' without 'ELISA' is still read as one: a substrate on wells
+    that were only emptied after the conjugate is refused, not verified."""
+    from plateflow.assays import recognise
+
+    assert recognise(title + "\nRead the optical density at 450 nm.")[0].layers
+    text = GOOD.replace("6. Wash the wells 4 times with 300 µL of wash buffer.\n",
+                        "6. Aspirate the liquid from all wells.\n")
+    text = "\n".join([title, *text.splitlines()[1:]]).replace("ELISA", "assay")
+    outcome, checks, _ = run(text)
+    assert outcome is not Outcome.VERIFIED and "assay.wash_between_layers" in checks
