@@ -18,6 +18,12 @@ an interpreter without these internals - means ``re.compile`` as usual, and a da
 file is replaced at exit.  The file is
 written once, when the process ends and only if it learned something, through a
 temporary file and a rename (two processes writing at once leave one whole file).
+
+``compile(pattern, flags, start=hook)`` lets the caller rewrite the program once, before it
+is kept: the parser (:func:`plateflow.parse.first_chars.start_program`) gives a pattern the
+set of characters a match can start with, which ``_sre`` uses to skip other places (same
+matches, a different program, so such a pattern is kept under a key of its own and is not
+put in ``re``'s cache: ``re.compile`` of the same text still gives ``re``'s program).
 """
 
 from __future__ import annotations
@@ -29,6 +35,7 @@ import re
 import sys
 import zlib
 from array import array
+from collections.abc import Callable
 from typing import Any
 
 from plateflow.cache_home import cache_file, write_atomic
@@ -66,6 +73,12 @@ Entry = tuple[int, bytes, int, dict[str, int], tuple[Any, ...]]
 """(flags, program, groups - 1, group index, index group): ``_sre.compile``'s arguments."""
 
 _memo: dict[tuple[str, int], re.Pattern[str]] = {}  # this process's patterns, as re._cache
+_started: dict[tuple[str, int], re.Pattern[str]] = {}  # those compiled with a start hook
+_START_KEY = 1 << 30
+"""Added to the flags of the key (not of the pattern) of a program rewritten by a start hook:
+the file keeps it apart from ``re``'s own program of the same text (re's flags are < 1 << 9)."""
+StartHook = Callable[[str, int, Any, list[int]], "list[int] | None"]
+"""``hook(pattern, flags, parsed, program)``: the rewritten program, or None to keep it."""
 _disk: dict[tuple[str, int], Entry] | None = None  # the file's entries; None: not read yet
 _learned: dict[tuple[str, int], Entry] = {}  # entries this process added, written at exit
 _rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
@@ -80,11 +93,16 @@ def cache_path() -> Any:
     return cache_file(f"regex-cache-v1-{sys.hexversion:x}-{_MAGIC}.marshal")
 
 
-def compile(pattern: str, flags: int = 0) -> re.Pattern[str]:  # noqa: A001 - re's name
+def compile(pattern: str, flags: int = 0,  # noqa: A001 - re's name
+            start: StartHook | None = None) -> re.Pattern[str]:
     """``re.compile(pattern, flags)``, from the on-disk cache where it holds the program.
 
-    Errors are ``re.compile``'s own (a bad pattern raises :class:`re.error`)."""
+    ``start`` may rewrite the program once (see the module's docstring); the pattern it gives
+    must match exactly as ``re.compile``'s.  Errors are ``re.compile``'s own (a bad pattern
+    raises :class:`re.error`)."""
     flags = int(flags)
+    if start is not None:
+        return _compile_started(pattern, flags, start)
     key = (pattern, flags)
     found = _memo.get(key)
     if found is not None:
@@ -95,6 +113,19 @@ def compile(pattern: str, flags: int = 0) -> re.Pattern[str]:  # noqa: A001 - re
         compiled = _from_cache(key) or _fresh(key)
         _share(pattern, flags, compiled)
     _memo[key] = compiled
+    return compiled
+
+
+def _compile_started(pattern: str, flags: int, start: StartHook) -> re.Pattern[str]:
+    key = (pattern, flags | _START_KEY)
+    found = _started.get(key)
+    if found is not None:
+        return found
+    if _MAGIC is None or type(pattern) is not str or flags & (_BYPASS | _START_KEY):
+        compiled = re.compile(pattern, flags)  # no internals to rewrite: re's own program
+    else:
+        compiled = _from_cache(key) or _fresh(key, flags, start)
+    _started[key] = compiled
     return compiled
 
 
@@ -126,13 +157,18 @@ def _from_cache(key: tuple[str, int]) -> re.Pattern[str] | None:
         return None
 
 
-def _fresh(key: tuple[str, int]) -> re.Pattern[str]:
-    """Compile as ``re._compiler.compile`` does, keeping the program for the file."""
-    pattern, flags = key
+def _fresh(key: tuple[str, int], flags: int | None = None,
+           start: StartHook | None = None) -> re.Pattern[str]:
+    """Compile as ``re._compiler.compile`` does (then ``start``'s rewrite, if any), keeping
+    the program for the file under ``key``."""
+    pattern = key[0]
+    flags = key[1] if flags is None else flags
     try:
         parsed = _parse(pattern, flags)
         state = parsed.state
         program = list(map(int, _code(parsed, flags)))  # opcodes are int subclasses
+        if start is not None:
+            program = start(pattern, flags, parsed, program) or program
         indexgroup: list[Any] = [None] * state.groups
         for name, index in state.groupdict.items():
             indexgroup[index] = name
@@ -208,11 +244,12 @@ def _write() -> None:
     merged = {**_entries(), **_learned}
     generation = _generation + 1
     stamps = {key: _stamps.get(key, generation) for key in merged}
-    stamps.update((key, generation) for key in _memo if key in merged)  # used now
+    used = [*_memo, *_started]
+    stamps.update((key, generation) for key in used if key in merged)  # used now
     merged = {key: entry for key, entry in merged.items()
               if stamps[key] > generation - KEEP_WRITES}
     if len(merged) > MAX_ENTRIES:
-        merged = {key: merged[key] for key in _memo if key in merged}
+        merged = {key: merged[key] for key in used if key in merged}
     stamps = {key: stamps[key] for key in merged}
     try:
         payload = marshal.dumps((FORMAT, sys.hexversion, _MAGIC, merged, generation, stamps))

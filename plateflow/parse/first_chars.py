@@ -21,6 +21,7 @@ those whose first character can be almost anything (``.``, ``[^...]``, a backref
 from __future__ import annotations
 
 import re
+import re._compiler as _compiler
 import re._constants as sre
 import re._parser as sre_parse
 from typing import Any
@@ -100,6 +101,42 @@ def first_char_class(pattern: str, flags: int = 0) -> str | None:
     except (_AnyStart, re.error, RecursionError, OverflowError):
         return None
     return "[" + "".join(sorted(starts)) + "]"
+
+
+_NON_ASCII = (sre.RANGE, (0x80, 0x10FFFF))
+
+
+def start_program(pattern: str, flags: int, parsed: Any, program: list[int]) -> list[int] | None:
+    """``program`` (``re``'s compiled code of ``pattern``) with the set of characters a match
+    can start with in its info block, or None where it has a start of its own or none is known.
+
+    ``re`` skips to a possible start by itself only where a pattern opens with a literal or a
+    plain character set; a pattern that opens with a look-around (the guard above, a
+    look-behind, ``\\b``) or with a repeat (``[A-Za-z]+``) is tried at every character.
+    The info block's set is only where ``_sre`` may begin a try, so it may be wider than
+    needed but never narrower: it holds every ASCII character the first-character class
+    accepts (that class compiled with the pattern's own flags, so it folds case as the
+    pattern does) and every non-ASCII character.  Patterns anchored at the start are left as
+    they are (``re`` tries them at one place), and so are those that can match empty.
+    A hook of :func:`plateflow.regex_cache.compile` (``start=``)."""
+    if not program or program[0] != sre.INFO or program[2] != 0:
+        return None  # a literal prefix or a set of its own already (or no info block)
+    items = list(parsed)
+    if not items or (items[0][0] is sre.AT and items[0][1] in (sre.AT_BEGINNING,
+                                                                sre.AT_BEGINNING_STRING)):
+        return None
+    low, high = parsed.getwidth()
+    starts = first_char_class(pattern, flags)
+    if low == 0 or starts is None:
+        return None
+    probe = re.compile(starts, (flags | parsed.state.flags) & ~re.VERBOSE)
+    members = [(sre.LITERAL, code) for code in range(0x80) if probe.match(chr(code))]
+    charset, _cased = _compiler._optimize_charset([*members, _NON_ASCII])
+    info = [sre.INFO, 0, sre.SRE_INFO_CHARSET, min(low, _compiler.MAXCODE),
+            min(high, _compiler.MAXCODE)]
+    _compiler._compile_charset(charset, 0, info)
+    info[1] = len(info) - 1  # the skip to the code after the block, as re writes it
+    return info + program[1 + program[1]:]
 
 
 def guarded_source(pattern: str, flags: int = 0) -> str:

@@ -14,7 +14,7 @@ import re
 from typing import Any
 
 from plateflow import regex_cache
-from plateflow.parse.first_chars import guarded_source
+from plateflow.parse.first_chars import guarded_source, start_program
 
 _METHODS = ("search", "match", "fullmatch", "finditer", "findall", "sub", "subn", "split")
 
@@ -35,7 +35,8 @@ class LazyPattern:
         pattern, flags = self._source
         # a case-insensitive pattern gets a lookahead of its first characters (same matches)
         # (the program from disk where it can: plateflow.regex_cache)
-        compiled = regex_cache.compile(guarded_source(pattern, flags), flags)
+        # and the set of characters a match can start with, where re has none (first_chars)
+        compiled = regex_cache.compile(guarded_source(pattern, flags), flags, start=start_program)
         self._compiled = compiled
         for name in _METHODS:  # instance attributes: they shadow the methods below from now on
             setattr(self, name, getattr(compiled, name))

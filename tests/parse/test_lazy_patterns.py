@@ -30,7 +30,11 @@ def test_after_its_first_use_a_lazy_pattern_calls_the_compiled_methods_directly(
     lazy = LazyPattern(r"\bwells?\b")
     assert lazy.findall("two wells, one well") == ["wells", "well"]
     compiled = lazy.compiled
-    assert compiled is re.compile(r"\bwells?\b")  # (re's own cache gives the same object)
+    plain = re.compile(r"\bwells?\b")
+    # the same pattern as re's, with the set of its possible first characters in its
+    # program (plateflow.parse.first_chars.start_program): so not re's own object
+    assert (compiled.pattern, compiled.flags) == (plain.pattern, plain.flags)
+    assert compiled is not plain and compiled != plain
     assert lazy.search.__self__ is compiled and lazy.sub.__self__ is compiled
     assert lazy.compiled is compiled  # compiled once
 
