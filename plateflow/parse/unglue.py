@@ -10,6 +10,7 @@ list number gets its space ("2. Add"). Ordinary text is returned unchanged.
 from __future__ import annotations
 
 import re
+import string
 from functools import cache
 from importlib import resources
 
@@ -29,9 +30,9 @@ _UNKNOWN_BASE, _UNKNOWN_PER_CHAR = 9.0, 2.0
 MAX_WORD = 24
 MAX_RUN = 400
 
-_LETTERS = lazy_re(r"[A-Za-z]+")
 _LONG_LETTERS = lazy_re(rf"[A-Za-z]{{{LONG_RUN},}}")
-"""The runs of _LETTERS at least LONG_RUN long (greedy from a run's first letter: whole runs)."""
+"""The runs of ASCII letters at least LONG_RUN long (greedy from a run's first letter: whole
+runs)."""
 _TOKEN = lazy_re(r"[A-Za-z]+|\d+(?:[.,:]\d+)*|\s+|.", re.S)
 _UNITS = frozenset({"ul", "µl", "ml", "nl", "l", "nm", "mg", "ng", "pg", "ug", "µg", "g",
                     "mm", "um", "µm", "m", "mol", "x", "h", "hr", "hrs", "min", "mins",
@@ -62,9 +63,20 @@ def _costs() -> dict[str, float]:
     return costs
 
 
+_ASCII_LETTERS = string.ascii_letters.encode("ascii")
+
+
+def ascii_letter_count(text: str) -> int:
+    """How many characters of ``text`` are ASCII letters (what ``[A-Za-z]`` matches), counted
+    on its UTF-8 bytes in C: a non-ASCII character's bytes are all >= 0x80, never a letter
+    (a regex's list of words cost a string per word)."""
+    raw = text.encode("utf-8", "surrogatepass")  # a lone surrogate is a character too
+    return len(raw) - len(raw.translate(None, _ASCII_LETTERS))
+
+
 def is_glued(text: str) -> bool:
     """Whether the text lost the spaces between its words (most letters in long runs)."""
-    letters = sum(map(len, _LETTERS.findall(text)))  # map(len): no Python frame per word
+    letters = ascii_letter_count(text)
     if letters < 40 or letters < GLUED_LETTERS_PER_TOKEN * len(text.split()):
         return False  # ordinary words average five or six letters between spaces
     return sum(map(len, _LONG_LETTERS.findall(text))) / letters >= GLUED_SHARE
