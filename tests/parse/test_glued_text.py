@@ -5,13 +5,15 @@ Sentences are the project's own; each rule is tried on several wordings.
 
 from __future__ import annotations
 
+import re
+
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from plateflow.parse.bench import to_bench
 from plateflow.parse.parser import parse_protocol
-from plateflow.parse.unglue import is_glued, split_run, unglue
+from plateflow.parse.unglue import ascii_letter_count, is_glued, split_run, unglue
 
 
 def _steps(text: str) -> list[dict]:
@@ -91,3 +93,12 @@ def test_coating_a_plate_names_no_liquid(sentence: str) -> None:
     steps = _steps(f"{sentence}\nAdd 50 µL of sample to each well.\nRead at 450 nm.\n")
     assert steps[0] == {"op": "dispense", "reagent": "coating solution"}
     assert steps[1]["op"] == "incubate"
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(st.text(alphabet=st.sampled_from("aZq1 .-é\u00b5\u212a\u017f\u0130\U0001f600\ud800"),
+               max_size=40))
+def test_the_letter_count_is_that_of_the_letter_runs(text: str) -> None:
+    """Counted on the UTF-8 bytes, the ASCII letters are those [A-Za-z] finds (a Kelvin sign,
+    a long s, a dotted I, an emoji or a lone surrogate is none)."""
+    assert ascii_letter_count(text) == sum(map(len, re.findall(r"[A-Za-z]+", text)))
