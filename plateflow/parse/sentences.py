@@ -37,6 +37,11 @@ _SENTENCE_END = lazy_re(
 Each run of spaces is entered only at its start (the
 look-behinds), so a long run of spaces costs one scan, not one per space."""
 
+_END_MARKS = (".", "!", "?")
+_NOTE_WORDS = ("Note", "NOTE", "Caution", "CAUTION")
+"""What _SENTENCE_END needs: one of these marks before another character, or one of these
+words (its last branch)."""
+
 
 _GLUED_VERB_WORDS = ("Add", "Coat", "Remove", "Wash", "Incubate", "Aspirate", "Pipette",
                      "Dispense", "Read", "Block", "Mix", "Shake", "Seal", "Cover", "Dilute",
@@ -101,7 +106,12 @@ def _trailing_word(before: str) -> str:
 def _split_sentences(raw: str) -> list[tuple[int, int]]:
     """Sentence boundaries inside one block, respecting abbreviations and decimals."""
     cuts = [0]
-    for match in _SENTENCE_END.finditer(raw):
+    # every end needs a mark with a character after it, or a note word: a list item that
+    # ends at its only full stop ("Add 100 µL of X to each well.") needs no pattern at all
+    inner = raw[:-1]
+    ends = _SENTENCE_END.finditer(raw) if any(map(inner.__contains__, _END_MARKS)) or any(
+        map(raw.__contains__, _NOTE_WORDS)) else ()
+    for match in ends:
         position = match.start()
         # only the word before the cut matters: look at a bounded window, never the whole
         # prefix (re-reading the prefix for every sentence end is quadratic in the block)

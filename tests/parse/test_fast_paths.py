@@ -97,3 +97,28 @@ def test_glued_verbs_still_split_their_sentences() -> None:
         "Leave the plate overnight", "Add the substrate to each well"]
     assert len(sentences._split_sentences("Add the buffer to each well")) == 1
     assert len(sentences._split_sentences("Mix gently 3 Wash the wells twice")) == 2
+
+
+_END_TEXT = st.lists(st.sampled_from(
+    ["Add", " ", "  ", "x", "ab", ".", "!", "?", "1.5", "\"", ")", "*", "_", "\n", "Note", "NOTE:",
+     " Caution :", "Notes", "e.g.", "M.", "well", "A", "\t"]), max_size=10).map("".join)
+
+
+@settings(max_examples=400, deadline=None, derandomize=True)
+@given(_END_TEXT)
+def test_a_sentence_end_needs_a_mark_before_a_character_or_a_note_word(text: str) -> None:
+    """The test before _SENTENCE_END's search: a text it skips has no sentence end at all."""
+    skipped = not any(map(text[:-1].__contains__, sentences._END_MARKS)) and not any(
+        map(text.__contains__, sentences._NOTE_WORDS))
+    if skipped:
+        assert sentences._SENTENCE_END.search(text) is None, text
+
+
+def test_sentences_still_split_at_their_ends() -> None:
+    for text, pieces in (
+        ("Add 50 µL of conjugate to each well.", 1),
+        ("Add 50 µL. Incubate 1 h.", 2),
+        ("Wash twice! Then blot", 2),
+        ("Add buffer Note: keep cold", 2),
+    ):
+        assert len(sentences._split_sentences(text)) == pieces, text
