@@ -16,7 +16,7 @@ from importlib import resources
 
 from plateflow.parse.dehyphen import dehyphenate
 from plateflow.parse.gate import folded, gated
-from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lazy import LazyPattern, lazy_re
 from plateflow.yamlio import safe_load
 
 _MD_LINK = lazy_re(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
@@ -93,21 +93,24 @@ _REAL_COMPOUNDS = frozenset({
 
 
 @cache
-def _spelling() -> tuple[re.Pattern[str], dict[str, str]]:
+def _spelling() -> tuple[re.Pattern[str], dict[str, str], LazyPattern]:
     table = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/spelling.yaml").read_text("utf-8"))
     words = {k.lower(): v for k, v in table.items() if v}
     pattern = re.compile(r"(?<![\w-])(?:" + "|".join(map(re.escape, sorted(words, key=len,
                                                                             reverse=True)))
                          + r")(?![\w-])", re.I)
-    return pattern, words
+    # any of the words anywhere in the lower-cased text: one search in C (with its start set,
+    # plateflow.parse.first_chars) instead of one substring test per word
+    anywhere = lazy_re("|".join(map(re.escape, sorted(words))))
+    return pattern, words, anywhere
 
 
 def correct_spelling(text: str) -> str:
     """Known misspellings ("Adde", "standarts") replaced by their words (lexicon/spelling.yaml)."""
-    pattern, words = _spelling()
+    pattern, words, anywhere = _spelling()
     low = folded(text)
-    if low is not None and not any(map(low.__contains__, words)):
+    if low is not None and anywhere.search(low) is None:
         return text  # no misspelling occurs in the text at all (the common case)
 
     def fix(match: re.Match) -> str:

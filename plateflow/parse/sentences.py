@@ -9,6 +9,7 @@ a capitalised verb glued to the sentence before it ("... overnight Add the ...")
 
 from __future__ import annotations
 
+import re
 import string
 from dataclasses import dataclass, field
 
@@ -48,6 +49,8 @@ _GLUED_VERB_WORDS = ("Add", "Coat", "Remove", "Wash", "Incubate", "Aspirate", "P
                      "Prepare", "Transfer", "Discard", "Decant", "Dump", "Repeat", "Stop")
 
 
+_GLUED_VERB_WORD = lazy_re("|".join(map(re.escape, _GLUED_VERB_WORDS)))
+"""One of the verbs anywhere (a search for capitals in C: faster than a test per word)."""
 _GLUED_VERB = lazy_re(
     rf"(?<=[a-z0-9)\]])\s+(?=(?:{'|'.join(_GLUED_VERB_WORDS)})\s+"
     r"(?:(?:the|a|an|each|all)\b|\d))"
@@ -127,7 +130,7 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
         cuts.append(match.end() if match.end() > position else position)
     # the pattern is case-sensitive, and its verb follows a character and a space: a verb at
     # the very start of the block (the usual "Add ...") is no reason to run it
-    if any(map(raw[2:].__contains__, _GLUED_VERB_WORDS)):
+    if _GLUED_VERB_WORD.search(raw, 2):
         for match in _GLUED_VERB.finditer(raw):
             cuts.append(match.end())
     cuts = sorted(set(cuts))

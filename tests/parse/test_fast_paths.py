@@ -87,8 +87,20 @@ def test_camel_point_is_found_exactly_where_the_camel_glue_is(text: str) -> None
     max_size=8).map("".join))
 def test_a_glued_verb_is_never_in_the_first_two_characters(text: str) -> None:
     """sentences._split_sentences looks for glued verbs only where raw[2:] holds one."""
+    held = any(word in text[2:] for word in sentences._GLUED_VERB_WORDS)
     if sentences._GLUED_VERB.search(text):
-        assert any(word in text[2:] for word in sentences._GLUED_VERB_WORDS), text
+        assert held, text
+    assert (sentences._GLUED_VERB_WORD.search(text, 2) is not None) == held, text
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(st.lists(st.sampled_from(
+    ["adde", "Dispence", "addd", " ", "well", "standarts", "a", "d", "e", "controll", "-", "é"]),
+    max_size=8).map("".join))
+def test_the_spelling_search_finds_a_word_where_a_test_per_word_does(text: str) -> None:
+    _pattern, words, anywhere = clean._spelling()
+    low = text.lower()
+    assert (anywhere.search(low) is not None) == any(word in low for word in words), text
 
 
 def test_glued_verbs_still_split_their_sentences() -> None:
