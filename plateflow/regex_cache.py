@@ -78,7 +78,9 @@ _START_KEY = 1 << 30
 """Added to the flags of the key (not of the pattern) of a program rewritten by a start hook:
 the file keeps it apart from ``re``'s own program of the same text (re's flags are < 1 << 9)."""
 StartHook = Callable[[str, int, Any, list[int]], "list[int] | None"]
-"""``hook(pattern, flags, parsed, program)``: the rewritten program, or None to keep it."""
+"""``hook(pattern, flags, parsed, program)``: the rewritten program, or None to keep it; its
+``version`` attribute (0 to 1023) is part of the key, so a hook that changes is given a new
+number and the programs of its old version are not read back."""
 _disk: dict[tuple[str, int], Entry] | None = None  # the file's entries; None: not read yet
 _learned: dict[tuple[str, int], Entry] = {}  # entries this process added, written at exit
 _rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
@@ -117,11 +119,12 @@ def compile(pattern: str, flags: int = 0,  # noqa: A001 - re's name
 
 
 def _compile_started(pattern: str, flags: int, start: StartHook) -> re.Pattern[str]:
-    key = (pattern, flags | _START_KEY)
+    # the hook's version is in the key too: a program a changed hook wrote is not read back
+    key = (pattern, flags | _START_KEY | (int(getattr(start, "version", 0)) % 1024) << 20)
     found = _started.get(key)
     if found is not None:
         return found
-    if _MAGIC is None or type(pattern) is not str or flags & (_BYPASS | _START_KEY):
+    if _MAGIC is None or type(pattern) is not str or flags & (_BYPASS | ~0x1FF):
         compiled = re.compile(pattern, flags)  # no internals to rewrite: re's own program
     else:
         compiled = _from_cache(key) or _fresh(key, flags, start)

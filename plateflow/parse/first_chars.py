@@ -103,9 +103,6 @@ def first_char_class(pattern: str, flags: int = 0) -> str | None:
     return "[" + "".join(sorted(starts)) + "]"
 
 
-_NON_ASCII = (sre.RANGE, (0x80, 0x10FFFF))
-
-
 def start_program(pattern: str, flags: int, parsed: Any, program: list[int]) -> list[int] | None:
     """``program`` (``re``'s compiled code of ``pattern``) with the set of characters a match
     can start with in its info block, or None where it has a start of its own or none is known.
@@ -130,13 +127,21 @@ def start_program(pattern: str, flags: int, parsed: Any, program: list[int]) -> 
     if low == 0 or starts is None:
         return None
     probe = re.compile(starts, (flags | parsed.state.flags) & ~re.VERBOSE)
-    members = [(sre.LITERAL, code) for code in range(0x80) if probe.match(chr(code))]
-    charset, _cased = _compiler._optimize_charset([*members, _NON_ASCII])
+    # written as "none of the ASCII characters that cannot start": one bitmap test per
+    # character (a list of the possible ones plus every non-ASCII code became a two-level
+    # table and a range, several tests per character)
+    others = [(sre.LITERAL, code) for code in range(0x80) if not probe.match(chr(code))]
+    if not others:
+        return None  # any character may start: nothing to skip
+    charset, _cased = _compiler._optimize_charset([(sre.NEGATE, None), *others])
     info = [sre.INFO, 0, sre.SRE_INFO_CHARSET, min(low, _compiler.MAXCODE),
             min(high, _compiler.MAXCODE)]
     _compiler._compile_charset(charset, 0, info)
     info[1] = len(info) - 1  # the skip to the code after the block, as re writes it
     return info + program[1 + program[1]:]
+
+
+start_program.version = 2  # type: ignore[attr-defined]  # see plateflow.regex_cache.StartHook
 
 
 def guarded_source(pattern: str, flags: int = 0) -> str:

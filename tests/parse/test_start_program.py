@@ -116,3 +116,26 @@ def test_the_info_block_is_what_sre_reads() -> None:
     assert started is not None and started[0] == sre.INFO
     assert started[2] == sre.SRE_INFO_CHARSET
     assert started[1 + started[1]:] == program[1 + program[1]:]  # the code itself unchanged
+
+
+def test_a_hook_of_another_version_writes_its_own_program(tmp_path, monkeypatch) -> None:
+    """The hook's version is in the cache key: a program an older hook wrote is not read back
+    for a newer one (each is compiled by its own hook)."""
+    monkeypatch.setenv("PLATEFLOW_HOME", str(tmp_path))
+    monkeypatch.setattr(regex_cache, "_started", {})
+    monkeypatch.setattr(regex_cache, "_disk", None)
+    monkeypatch.setattr(regex_cache, "_learned", {})
+    seen: list[int] = []
+
+    def hook(version: int):
+        def rewrite(pattern, flags, parsed, program):
+            seen.append(version)
+            return None  # re's own program
+        rewrite.version = version
+        return rewrite
+
+    first = regex_cache.compile(r"zq\d+", 0, start=hook(1))
+    second = regex_cache.compile(r"zq\d+", 0, start=hook(2))
+    again = regex_cache.compile(r"zq\d+", 0, start=hook(1))
+    assert seen == [1, 2] and again is first and second is not first
+    assert first.findall("zq12 zq3") == second.findall("zq12 zq3") == ["zq12", "zq3"]
