@@ -78,8 +78,16 @@ class Gated:
     # gate's own cost matters, it runs hundreds of times per parse)
 
     def search(self, text: str, *args: int) -> re.Match[str] | None:
-        if len(text) > _SHORT and not self.could_match(text):
-            return None
+        # could_match written out: search is most of the gates' calls, and a second Python
+        # frame per call cost about what the needle test does
+        if len(text) > _SHORT:
+            low = _lower(text) if len(text) <= 2000 else _lower.__wrapped__(text)
+            if low is not None and not any(map(low.__contains__, self.needles)):
+                for probe in self.probes:  # noqa: SIM110 - see could_match
+                    if probe.search(low):
+                        break
+                else:
+                    return None
         return self.regex.search(text, *args)
 
     def match(self, text: str, *args: int) -> re.Match[str] | None:
