@@ -122,7 +122,11 @@ def correct_spelling(text: str) -> str:
 
 def vocabulary(text: str) -> Counter[str]:
     """Lower-case word counts of a whole text, used to recognize glued words."""
-    return Counter(re.findall(r"[a-z]+", text.lower()))
+    return Counter(_LOWER_WORD.findall(text.lower()))
+
+
+_LOWER_WORD = lazy_re(r"[a-z]+")
+"""(A lazy pattern: it gets the start set re gives no repeat, plateflow.parse.first_chars.)"""
 
 
 _GLUE_HEADS = tuple(glue for glue in GLUE_WORDS if len(glue) >= 3)
