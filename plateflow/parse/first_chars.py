@@ -16,6 +16,10 @@ pattern is left as it is where the guard cannot help or cannot be exact: case-se
 patterns (``re`` scans for their start itself), patterns anchored at the start of the text,
 patterns that already open with a lookahead, patterns that can match the empty string, and
 those whose first character can be almost anything (``.``, ``[^...]``, a backreference).
+
+The parser's lazy patterns (:mod:`plateflow.parse.lazy`) now get the same set of first
+characters inside their compiled program instead (:func:`start_program`): ``_sre`` skips to
+those characters in C, for case-sensitive patterns too, and tries no lookahead at each place.
 """
 
 from __future__ import annotations

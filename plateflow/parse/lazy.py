@@ -14,7 +14,7 @@ import re
 from typing import Any
 
 from plateflow import regex_cache
-from plateflow.parse.first_chars import guarded_source, start_program
+from plateflow.parse.first_chars import start_program
 
 _METHODS = ("search", "match", "fullmatch", "finditer", "findall", "sub", "subn", "split")
 
@@ -33,10 +33,12 @@ class LazyPattern:
 
     def _compile(self) -> re.Pattern[str]:
         pattern, flags = self._source
-        # a case-insensitive pattern gets a lookahead of its first characters (same matches)
+        # the set of characters a match can start with goes into the program, where re has
+        # none (first_chars.start_program): _sre skips the other places in C, which also
+        # does what a first-character lookahead (first_chars.guarded_source) did for a
+        # case-insensitive pattern, without the lookahead's test at each place it tries
         # (the program from disk where it can: plateflow.regex_cache)
-        # and the set of characters a match can start with, where re has none (first_chars)
-        compiled = regex_cache.compile(guarded_source(pattern, flags), flags, start=start_program)
+        compiled = regex_cache.compile(pattern, flags, start=start_program)
         self._compiled = compiled
         for name in _METHODS:  # instance attributes: they shadow the methods below from now on
             setattr(self, name, getattr(compiled, name))
@@ -77,9 +79,10 @@ class LazyPattern:
         return self.compiled.flags
 
     @property
-    def guarded(self) -> bool:
-        """True when the compiled form carries a first-character lookahead."""
-        return self.compiled.pattern != self._source[0]
+    def started(self) -> bool:
+        """True when the compiled program holds the set of a match's first characters."""
+        compiled = self.compiled
+        return compiled != re.compile(compiled.pattern, self._source[1])
 
     @property
     def groups(self) -> int:

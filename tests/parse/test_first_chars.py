@@ -124,8 +124,10 @@ def test_global_flags_stay_at_the_start() -> None:
     "Agitate gently.",
     "Mix on a rocking platform.",
 ])
-def test_a_lazy_pattern_compiles_with_its_guard(text: str) -> None:
+def test_a_lazy_pattern_compiles_with_its_start_set(text: str) -> None:
+    """A lazy pattern needs no guard: the start set in its program (first_chars.start_program)
+    skips what the guard's lookahead skipped."""
     pattern = lazy_re(r"shak|agitat|orbital|\bplatform\b", re.I)
-    assert pattern.guarded
+    assert pattern.started and pattern.compiled.pattern == pattern.pattern
     assert pattern.search(text) is not None
     assert pattern.findall(text) == re.findall(r"shak|agitat|orbital|\bplatform\b", text, re.I)

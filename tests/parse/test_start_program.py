@@ -32,12 +32,12 @@ def _has_start_set(compiled: re.Pattern[str]) -> bool:
 
 
 def _parser_patterns() -> list[tuple[str, int]]:
-    """Every lazy pattern of the parser as it compiles it (guard included), after the bundled
-    examples were read (the patterns built from word tables exist then)."""
+    """Every lazy pattern of the parser, as written and behind its first-character guard, after
+    the bundled examples were read (the patterns built from word tables exist then)."""
     for path in sorted(EXAMPLES.glob("*.txt")):
         parse_protocol(path.read_text(encoding="utf-8"))
     sources = {obj._source for obj in gc.get_objects() if isinstance(obj, LazyPattern)}
-    return sorted((guarded_source(p, f), f) for p, f in sources)
+    return sorted({*sources, *((guarded_source(p, f), f) for p, f in sources)})
 
 
 STARTED = [(p, f) for p, f in _parser_patterns() if _has_start_set(re.compile(p, f))]
