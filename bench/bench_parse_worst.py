@@ -19,6 +19,8 @@ import statistics
 import time
 from collections.abc import Callable
 
+from bench_parse import clear_parser_caches
+
 from plateflow.errors import InputError
 from plateflow.parse import parse_protocol
 
@@ -77,6 +79,10 @@ def parse_seconds(text: str, limit_s: int = 60) -> float:
     """CPU seconds of this process to parse ``text`` (refusals count as parses); ``inf`` past
     ``limit_s`` of wall time.  CPU time, because wall time on a shared machine mostly
     measures the other jobs."""
+    # Each parse starts cold, as for a new text: the per-sentence caches would otherwise
+    # serve the small text's repeated runs (the large text's clauses are past their key
+    # length), and the ratio would compare a warm parse with a cold one.
+    clear_parser_caches()
     signal.signal(signal.SIGALRM, _alarm)
     signal.alarm(limit_s)
     start = time.process_time()
