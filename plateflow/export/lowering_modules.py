@@ -41,6 +41,23 @@ class ModuleLowering:
             self.out.actions.insert(at, act.SetTemperature(
                 step=action.step, rule=action.rule, module=module, celsius=action.celsius,
                 preheat=True))
+        self._preheat_again()
+
+    def _preheat_again(self) -> None:
+        """A module used again later is not switched off in between: its stop becomes the
+        start of the next temperature, so that it is ready for the second incubation too.
+        Not for the module the plate stands on (it would warm the wells meanwhile)."""
+        actions = self.out.actions
+        for index, action in enumerate(actions):
+            if not isinstance(action, act.StopTemperature) or \
+                    self.home_target == f"module:{action.module}":
+                continue
+            later = next((a for a in actions[index + 1:] if isinstance(a, act.SetTemperature)
+                          and a.module == action.module and not a.preheat), None)
+            if later is not None:
+                actions[index] = act.SetTemperature(
+                    step=action.step, rule=action.rule, module=action.module,
+                    celsius=later.celsius, preheat=True)
 
     def _plan_reads(self) -> None:
         """Which moves into an on-deck reader lead to a read that reader can do."""

@@ -154,6 +154,28 @@ def test_a_module_the_plate_does_not_stand_on_is_still_pre_heated():
     assert preheats and result.lowered.actions.index(preheats[0]) < 3
 
 
+@pytest.mark.parametrize("platform_id", ["opentrons-ot2", "opentrons-flex"])
+@pytest.mark.parametrize("second_c", [37, 30])
+def test_a_module_used_again_is_ready_again(platform_id, second_c):
+    """The module is not switched off between two incubations on it: the stop after the
+    first becomes the start of the second's temperature (the plate waits for no ramp)."""
+    result = build_export(protocol(
+        {"op": "dispense", "reagent": "sample", "volume_ul": 50},
+        {"op": "incubate", "duration_s": 3600, "temperature_c": 37},
+        {"op": "wash", "repeats": 3, "volume_ul": 250, "reagent": "wash buffer"},
+        {"op": "dispense", "reagent": "conjugate", "volume_ul": 50},
+        {"op": "incubate", "duration_s": 1800, "temperature_c": second_c},
+        {"op": "read", "wavelength_nm": 450}), default_layout(), platform_id)
+    temps = [a for a in result.lowered.actions
+             if isinstance(a, act.SetTemperature | act.StopTemperature)
+             and a.module == "heating_plate"]
+    kinds = [(type(a).__name__, getattr(a, "celsius", None), getattr(a, "preheat", None))
+             for a in temps]
+    assert kinds == [("SetTemperature", 37, True), ("SetTemperature", 37, False),
+                     ("SetTemperature", second_c, True), ("SetTemperature", second_c, False),
+                     ("StopTemperature", None, None)]
+
+
 def test_a_temperature_the_heater_shaker_cannot_hold_goes_to_the_temperature_module():
     # Changed deliberately (core follow-up, heated shaking): the platform file gives the
     # heater-shaker's 37-95 °C, so the compiler incubates at 30 °C on the temperature
