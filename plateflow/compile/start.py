@@ -48,6 +48,19 @@ def _wells(ctx: CompileContext, start: PlateStart) -> list[str]:
     if not wells:
         raise CompileError(f"{_where(start)} names {target!r}, which selects no well of the "
                            "layout: list the wells or give the layout those roles")
+    if isinstance(target, WellSelection | list) and not ctx.layout.is_default:
+        # "rows B-D hold the doses, column 11 the blank": the text's rows and columns are
+        # the plate's, the layout says which of their wells are used (it is the more
+        # specific statement, as for its own start columns)
+        used = set(ctx.layout.used_wells())
+        outside = [well for well in wells if well not in used]
+        if outside and len(outside) < len(wells):
+            wells = [well for well in wells if well in used]
+            ctx.assumptions.append(Assumption(
+                step=0, parameter="plate start", value=len(wells), unit="wells",
+                source=SOURCE, message=f"{_where(start)} names {_span(outside, ctx)} that the "
+                f"layout leaves empty: only its used wells ({_span(wells, ctx)}) are taken to "
+                f"hold {start.label()}; give those wells a role if they hold it too"))
     return wells
 
 

@@ -62,6 +62,9 @@ _CELLS_SEEDED = lazy_re(r"\bcells\s+(?:seeded|plated|grown|cultured)\b", re.I)
 _CELL_NAME = lazy_re(r"(?:(?P<name>[A-Za-z0-9][\w-]*)\s+)?(?P<cells>cells?)\b", re.I)
 _NOT_A_NAME = frozenset({"the", "these", "those", "all", "each", "our", "of", "seeded",
                          "plated", "grown", "were", "are", "with", "in", "at", "and", "no"})
+_FINITE_STATE = lazy_re(
+    r"^\W*(?:the\s+|all\s+)?(?:wells?|plates?)\b[^.;:]{0,40}?\b(?:contains?|holds?)\b", re.I)
+"""The wells or the plate as the subject of a present state ("Wells B1-C12 hold cells")."""
 _COATED_WITH = lazy_re(
     r"\b(?:pre-?\s?)?coated\s+(?:\w+\s+){0,2}?with\s+(?:\d[\d.,]*\s*\S+\s+(?:of\s+)?)?(?P<what>[^,;.()]+?)"
     r"(?=\s+(?:overnight|and|at|for|in|the|before|by|,|;|\.)|\s*[,;.(]|$)", re.I)
@@ -126,8 +129,11 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
         plate and bool(_CELLS_SEEDED.search(text))))
     # "the plate already contains ...": a state before the run needs its cue ("wells
     # containing standards and cells" is where a step dispenses, not the start)
-    state = bool(pat["state"].search(text)) and prior and (plate or cells) and (
-        cells or volume is not None)
+    # ... or the wells as the subject of a finite state verb with cells ("Wells B1-C12
+    # contain cells in 100 µL medium": where "wells containing cells" or "the plate that
+    # contains cells" may still name a step's target)
+    state = bool(pat["state"].search(text)) and (plate or cells) and (
+        cells or volume is not None) and (prior or (cells and bool(_FINITE_STATE.search(text))))
     by_hand = bool(pat["by_hand"].search(text) and pat["before_run"].search(text)) and plate \
         and volume is not None
     if not (seeded or state or by_hand):

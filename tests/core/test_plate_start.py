@@ -179,3 +179,26 @@ def test_the_start_volume_counts_in_every_well_sum(bioforge, start, add, remove_
     _, result = _run([begin], steps, _layout("B2", "B3"), bioforge)
     assert result.ok, result.rejection
     assert result.wells["B2"].final_volume_ul == pytest.approx(expected)
+
+
+@pytest.mark.parametrize("sentence", [
+    "Cells were seeded yesterday in 100 µL medium; rows B-C hold the samples.",
+    "Wells B1-C12 contain cells in 100 µL medium.",
+    "Wells B1 to C12 hold cells in 100 µL medium.",  # a finite 'hold': no 'already' needed
+    "Rows B and C were seeded with cells in 100 µL medium the day before.",
+])
+def test_a_start_the_text_gives_by_rows_holds_only_the_layouts_wells(bioforge, sentence):
+    """The text's rows are the plate's; the layout says which of their wells are used: the
+    others are named in an assumption line, not told to hold cells."""
+    text = (f"Cell readout\n\n{sentence}\n1. Remove the medium from each well.\n"
+            "2. Add 100 µL of dye solution to each well.\n3. Incubate 1 h at 37 °C.\n"
+            "4. Read the absorbance at 570 nm.\n")
+    layout = _layout("B2", "B3", "C2", "C3")
+    protocol = parse_protocol(text)
+    assert len(protocol.plate_start) == 1, protocol.plate_start
+    sequence = compile_protocol(protocol, layout, bioforge)
+    assert sorted(sequence.preloaded) == ["B2", "B3", "C2", "C3"]
+    (note,) = [a for a in sequence.assumptions
+               if a.source == "plate start" and "leaves empty" in a.message]
+    assert "20 wells" in note.message and "(4 wells)" not in note.message
+    assert simulate(sequence, bioforge).ok
