@@ -156,7 +156,7 @@ def allocate(ctx: CompileContext) -> None:
             liquids = layout_liquids(ctx, ctx.select(step.target))
             for liquid in sample_order(ctx, liquids):
                 wanted.append((liquid, index, True))
-            if grid.samples is not None:
+            if grid.samples is not None and ctx.samples != "manual":  # (by hand: no places)
                 _rack_needs(ctx, step, liquids, needs, trough_only)
 
     order: dict[str, tuple[str, int, bool]] = {}  # key -> (spelling, first step, sample-like)
