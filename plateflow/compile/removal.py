@@ -141,12 +141,8 @@ def interleave(ctx: CompileContext, index: int) -> None:
     assert isinstance(removal, RemoveStep) and isinstance(addition, DispenseStep)
     ctx.step = index
     takes = removal_takes(ctx, removal)
-    ctx.step = index + 1
-    volume = required_volume(ctx, addition.volume_ul, "dispense volume",
-                             "Add 100 µL of medium to each well")
-    targets = ctx.select(addition.target)
-    liquids = layout_liquids(ctx, targets) if addition.from_layout else {
-        addition.reagent: targets}
+    volume, targets, liquids = addition_plan(ctx, addition, index + 1,
+                                             "Add 100 µL of medium to each well")
     ctx.step = index
     ready_to_pipette(ctx)
     load_before(ctx, addition, for_step=index + 1)  # a cold reagent: loaded before the pair
@@ -166,6 +162,19 @@ def interleave(ctx: CompileContext, index: int) -> None:
     if rest:
         add_chunk(ctx, addition, liquids, set(rest), volume)
     tips.end_sets(ctx)
+
+
+def addition_plan(ctx: CompileContext, addition: DispenseStep, index: int, example: str
+                  ) -> tuple[float, list[str], dict[str, list[str]]]:
+    """The volume, wells and per-liquid wells of addition ``index`` that another step's
+    emptying alternates with (a removal over cells, a wash handed over); ``ctx.step`` is
+    left at ``index``, so that its errors name the addition."""
+    ctx.step = index
+    volume = required_volume(ctx, addition.volume_ul, "dispense volume", example)
+    targets = ctx.select(addition.target)
+    liquids = layout_liquids(ctx, targets) if addition.from_layout else {
+        addition.reagent: targets}
+    return volume, targets, liquids
 
 
 def _chunks(ctx: CompileContext, wells: list[str]) -> list[list[str]]:

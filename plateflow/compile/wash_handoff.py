@@ -23,8 +23,8 @@ from __future__ import annotations
 from plateflow.compile import rules, tips
 from plateflow.compile.care import load_before
 from plateflow.compile.context import CompileContext
-from plateflow.compile.liquid import empty_group, head_blocks, required_volume
-from plateflow.compile.removal import add_chunk
+from plateflow.compile.liquid import empty_group, head_blocks
+from plateflow.compile.removal import add_chunk, addition_plan
 from plateflow.compile.reservoirs import layout_liquids, liquid_key
 from plateflow.compile.wash import wash
 from plateflow.errors import PlateflowError
@@ -91,12 +91,8 @@ def hand_over(ctx: CompileContext, index: int) -> None:
     """Compile wash ``index`` and the addition after it, alternating (module doc)."""
     addition = _addition(ctx, index)
     assert addition is not None
-    ctx.step = index + 1
-    volume = required_volume(ctx, addition.volume_ul, "dispense volume",
-                             "Add 100 µL of sample to each well")
-    targets = ctx.select(addition.target)
-    liquids = layout_liquids(ctx, targets) if addition.from_layout else {
-        addition.reagent: targets}
+    volume, targets, liquids = addition_plan(ctx, addition, index + 1,
+                                             "Add 100 µL of sample to each well")
     ctx.step = index
     load_before(ctx, addition, for_step=index + 1)
     added: set[str] = set()

@@ -36,6 +36,7 @@ from plateflow.simulate.pipetting import (
     _well_name,
 )
 from plateflow.simulate.result import Rejection, SimulationResult
+from plateflow.simulate.sources import is_sample_well, place_of, source_well
 from plateflow.simulate.state import TOLERANCE, RobotState
 
 
@@ -107,10 +108,10 @@ def _result(state: RobotState, rejection: Rejection | None, run: int) -> Simulat
         }
     loads = []
     for p, drawn in sorted(state.drawn.items()):
-        dead, capacity = _source_well(state.platform, p)
+        dead, capacity = source_well(state.platform, p)
         loads.append({"position": p, "liquid": state.reservoir_liquid.get(p, ""),
-                      "place": _place(state.platform, p),
-                      "sample_well": _is_sample_well(state.platform, p),
+                      "place": place_of(state.platform, p),
+                      "sample_well": is_sample_well(state.platform, p),
                       "drawn_ul": drawn, "dead_volume_ul": dead, "load_ul": drawn + dead,
                       "capacity_ul": capacity})
     tip_type = f"{state.platform.tips.capacity_ul:g} µL tip"
@@ -140,38 +141,6 @@ def _plate_start(state: RobotState) -> list[dict]:
             groups.setdefault((entry.liquid, entry.volume_ul), []).append(well)
     return [{"liquid": liquid, "volume_ul": volume, "wells": wells}
             for (liquid, volume), wells in groups.items()]
-
-
-def _source_well(platform: Platform, position: int) -> tuple[float, float]:
-    """(dead volume, capacity) of a reservoir position: on a robot, of the labware its
-    backend maps it to (a tube loses less than a trough), so that the bill of materials
-    is what the robot script's header asks for."""
-    grid = platform.reservoir
-    backend = platform.backend
-    if backend is not None and 0 < position <= len(backend.positions):
-        placement = backend.labware.get(backend.position(position)[0])
-        if placement is not None:
-            return (placement.dead_volume_ul,
-                    placement.well_capacity_ul or grid.capacity(position))
-    return grid.dead_volume(position), grid.capacity(position)
-
-
-def _place(platform: Platform, position: int) -> str:
-    """Where a person finds a position: the backend's labware and well, else the grid's."""
-    backend = platform.backend
-    if backend is not None and 0 < position <= len(backend.positions):
-        labware, well = backend.position(position)
-        placement = backend.labware.get(labware)
-        return f"{placement.label or labware if placement else labware} {well}"
-    return platform.reservoir.place(position)
-
-
-def _is_sample_well(platform: Platform, position: int) -> bool:
-    backend = platform.backend
-    if backend is not None and 0 < position <= len(backend.positions):
-        placement = backend.labware.get(backend.position(position)[0])
-        return placement is not None and not placement.multichannel
-    return platform.reservoir.is_sample_well(position)
 
 
 def _preload(state: RobotState, sequence: CommandSequence) -> None:
