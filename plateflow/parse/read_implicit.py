@@ -8,6 +8,7 @@ import re
 
 from plateflow.model.protocol import (
     DispenseStep,
+    LidStep,
 )
 from plateflow.model.quantities import resolve
 from plateflow.parse.abbreviations import expand_abbreviation
@@ -59,6 +60,10 @@ PREPARATION_NOTE = lazy_re(
     r"\s*/\s*m?l\b"  # a series' ends, "600 -> 9.4 pg/ml"
     r"|\b\d+\s*-?\s*fold\s+(?:serial\s+)?(?:dilution|series)", re.I)
 """A preparation said without a verb: a dilution ratio, a standard series' range."""
+_LID_ONLY = lazy_re(
+    r"^\s*(?:(?:a|an|the)\s+)?(?:(?:new|fresh|clean|another)\s+)?(?:(?:adhesive|sealing|plate|"
+    r"plastic)\s+)*(?:strip|sealer|seal|lid|cover|film|foil)(?:\s+on)?\s*[.,;:]?\s*$", re.I)
+"""A clause that is only a lid ("new adhesive strip", "fresh plate sealer", "lid on")."""
 _IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
 """Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
 
@@ -116,6 +121,11 @@ class ImplicitSteps:
                     r"\b(?:prepar\w*|make|mak\w+|combin\w*|mix|tubes?|vials?)\b", heading, re.I)):
             return False  # "we prepare 600 µL, a 100 µL extra": quantities of the preparation
         masked = _mask_parens(clause)
+        if ctx.plate_phase and _LID_ONLY.match(clause):
+            # "...; new adhesive strip; 2 h at RT": the lid goes on for the incubation after
+            # it (before the tube test: "strip" is a tube word there)
+            self._emit(LidStep(action="on"), clause)
+            return True
         if _MODAL.search(masked) or _TUBE_CUES.search(masked) or (
                 _TUBE_RE.search(masked) and not PLATE_RE.search(masked)):
             return False

@@ -43,7 +43,8 @@ NOT_DARK = lazy_re(
 """'no need to keep it in the dark': the darkness words are negated."""
 
 
-_COVER = lazy_re(r"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|adhesive\s+film)\b",
+_COVER = lazy_re(r"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|(?:adhesive|sealing)\s+"
+                 r"(?:plate\s+)?(?:film|strip|tape|foil))\b",
                     re.I)
 
 

@@ -79,3 +79,21 @@ def test_light_that_is_not_excluded_is_no_darkness():
             "3. Read at 450 nm.\n")
     (incubate,) = [s for s in parse_protocol(text).instrument if s.op == "incubate"]
     assert incubate.dark is False
+
+
+@pytest.mark.parametrize("fragment", ["new adhesive strip", "fresh plate sealer", "lid on"])
+def test_a_lid_said_without_a_verb_covers_the_next_incubation(fragment):
+    text = ("Assay\n\n1. Add 100 µL of sample to each well.\n"
+            f"2. Add 100 µL of conjugate to each well; {fragment}; 2 h at room temperature.\n"
+            "3. Read at 450 nm.\n")
+    (incubate,) = [s for s in parse_protocol(text).instrument if s.op == "incubate"]
+    assert incubate.covered is True and incubate.duration_s == 7200
+
+
+@pytest.mark.parametrize("line", ["New adhesive strip.", "Fresh plate sealer.", "Lid on."])
+def test_a_lid_line_without_a_verb_covers_the_next_incubation(line):
+    text = ("Assay\n\n1. Add 100 µL of sample to each well.\n2. Add 100 µL of conjugate to each "
+            f"well.\n3. {line}\n4. 2 h at room temperature.\n5. Read at 450 nm.\n")
+    steps = parse_protocol(text).instrument
+    (incubate,) = [s for s in steps if s.op == "incubate"]
+    assert incubate.covered is True and [s.op for s in steps].count("lid") == 0
