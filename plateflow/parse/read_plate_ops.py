@@ -63,6 +63,7 @@ from plateflow.parse.steps import (
     extend_serial,
 )
 from plateflow.parse.verbs import ACTIONS, clause_verb
+from plateflow.parse.wait_steps import LID_FILM
 from plateflow.parse.wells import line_wells
 from plateflow.parse.word_order import (
     incubated_liquid,
@@ -72,9 +73,7 @@ from plateflow.parse.word_order import (
 _LETTER_STEPS = lazy_re(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
 """One step of a serial chain named by its rows: "B to C", "C->D"."""
 
-_SEALING_STRIP = lazy_re(
-    r"\b(?:adhesive|sealing|sealer|seal|cover)\s+(?:plate\s+)?(?:strips?|tapes?|films?)\b",
-    re.I)
+_SEALING_STRIP = lazy_re(rf"\b{LID_FILM}\b", re.I)
 """A lid named as a strip or tape ("an adhesive strip", "a sealing strip")."""
 
 

@@ -43,8 +43,11 @@ NOT_DARK = lazy_re(
 """'no need to keep it in the dark': the darkness words are negated."""
 
 
-_COVER = lazy_re(r"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|(?:adhesive|sealing)\s+"
-                 r"(?:plate\s+)?(?:film|strip|tape|foil))\b",
+LID_FILM = r"(?:adhesive|sealing|sealer|seal|cover)\s+(?:plate\s+)?(?:strip|tape|film|foil)s?"
+"""A lid named as a strip, tape or film ("an adhesive strip", "a sealing film"); one phrase for
+the incubation's cover, the lid verbs (read_plate_ops) and a lid said alone (read_implicit)."""
+
+_COVER = lazy_re(rf"\b(?:cover|covered|seal|sealed|sealer|lid|lidded|{LID_FILM})\b",
                     re.I)
 
 

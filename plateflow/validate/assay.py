@@ -18,7 +18,11 @@ from plateflow.assays import Family, mentions, reagent_role, recognised_chemistr
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
 from plateflow.regex_cache import compile as re_compile  # kept on disk
-from plateflow.validate.assay_layers import check_layer_order, check_substrate_enzyme
+from plateflow.validate.assay_layers import (
+    EMPTYING_OPS,
+    check_layer_order,
+    check_substrate_enzyme,
+)
 from plateflow.validate.assay_order import check_role_order
 from plateflow.validate.assay_steps import assay_finding as _finding
 from plateflow.validate.assay_steps import step_label as _label
@@ -31,7 +35,6 @@ LIQUID_OPS = ("dispense", "transfer", "wash", "remove")
 MIN_STOKES_NM = 20
 """A reader separates emission from excitation light only this far apart (filters and
 monochromators alike); below it the read measures the lamp."""
-EMPTYING_OPS = ("wash", "remove")
 
 
 def role_of(step: Any) -> str:
