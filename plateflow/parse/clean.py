@@ -14,6 +14,7 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.dehyphen import dehyphenate
 from plateflow.parse.gate import folded, gated
 from plateflow.parse.lazy import LazyPattern, lazy_re
@@ -102,7 +103,8 @@ def _spelling() -> tuple[re.Pattern[str], dict[str, str], LazyPattern]:
                          + r")(?![\w-])", re.I)
     # any of the words anywhere in the lower-cased text: one search in C (with its start set,
     # plateflow.parse.first_chars) instead of one substring test per word
-    anywhere = lazy_re("|".join(map(re.escape, sorted(words))))
+    # (a trie: a place where no misspelling starts costs one test, not one per word)
+    anywhere = lazy_re(trie_alternation(words, gap=None))
     return pattern, words, anywhere
 
 

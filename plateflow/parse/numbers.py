@@ -7,8 +7,7 @@ quantity kind (volume, time, temperature ...) reads numbers the same way.
 
 from __future__ import annotations
 
-import re
-
+from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.lazy import lazy_re
 
 WORD_NUMBERS: dict[str, float] = {
@@ -31,24 +30,12 @@ WORD_NUMBERS.update({"an hour and a half": 1.5, "one and a half": 1.5, "two and 
 
 _UNICODE_FRACTIONS = {"½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3}
 
-def _by_first_letter(words: list[str]) -> str:
-    """``words`` (longest first) as one alternation grouped by first letter: the same matches
-    in the same order of preference (words with different first letters never compete at
-    one position), but a position tries one group instead of every word."""
-    groups: dict[str, list[str]] = {}
-    for word in words:
-        groups.setdefault(word[0].lower(), []).append(word)
-    # the first letter in either case: a sentence that opens with a number writes it out
-    # with a capital ("Fifty microlitres were added", "Thirty minutes later"), and the
-    # volume and time patterns are case-sensitive (for "mL" against "ml" they need not be)
-    return "|".join(f"[{first}{first.upper()}](?:{'|'.join(re.escape(w[1:]) for w in group)})"
-                    if first.isalpha() else
-                    f"{re.escape(first)}(?:{'|'.join(re.escape(w[1:]) for w in group)})"
-                    for first, group in groups.items())
-
-
-_WORDS = _by_first_letter(
-    sorted((w for w in WORD_NUMBERS if w not in {"a", "an"}), key=len, reverse=True))
+# the first letter in either case: a sentence that opens with a number writes it out with a
+# capital ("Fifty microlitres were added", "Thirty minutes later"), and the volume and time
+# patterns are case-sensitive (for "mL" against "ml" they need not be); a trie, because these
+# patterns test the number words at every word start of every clause (parse/alternation.py)
+_WORDS = trie_alternation((w for w in WORD_NUMBERS if w not in {"a", "an"}), gap=None,
+                          capital_first=True)
 
 DIGITS = r"(?:\d{1,3}(?:,\d{3})+(?!\d)|\d+(?:[.,]\d+)?|\.\d+)"
 """Digits with optional thousands separators or a decimal point/comma (``1,000``, ``0,5``)."""

@@ -12,8 +12,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import plateflow.parse
+from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import Gated, gated, phrase_needles
-from plateflow.parse.numbers import WORD_NUMBERS, _by_first_letter
+from plateflow.parse.numbers import WORD_NUMBERS
 
 
 def _parser_gates() -> list[tuple[str, Gated]]:
@@ -116,12 +117,14 @@ _NUMBER_WORDS = sorted((w for w in WORD_NUMBERS if w not in {"a", "an"}), key=le
 @given(st.lists(st.sampled_from([*_NUMBER_WORDS, "A", "Half", "Twenty", "Fifty", " ", "-", "x",
                                  "hour", "and"]),
                 max_size=6).map("".join))
-def test_number_words_grouped_by_first_letter_match_as_the_plain_alternation(text: str) -> None:
-    """numbers._by_first_letter: the same matches, in the same order of preference, as the
-    plain alternation of the words and their capitalised forms (a sentence's first word)."""
+def test_number_words_as_a_trie_match_as_the_plain_alternation(text: str) -> None:
+    """The number words' trie (numbers._WORDS): the same matches, in the same order of
+    preference, as the plain alternation of the words and their capitalised forms (a
+    sentence's first word)."""
     both = [v for w in _NUMBER_WORDS for v in (w, w[:1].upper() + w[1:])]
     plain = "|".join(map(re.escape, both))
     for flags in (0, re.I):
         old = re.compile(rf"(?:{plain}|an|a)", flags)
-        new = re.compile(rf"(?:{_by_first_letter(_NUMBER_WORDS)}|an|a)", flags)
+        words = trie_alternation(_NUMBER_WORDS, gap=None, capital_first=True)
+        new = re.compile(rf"(?:{words}|an|a)", flags)
         assert [m.span() for m in old.finditer(text)] == [m.span() for m in new.finditer(text)]
