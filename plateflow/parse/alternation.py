@@ -91,3 +91,9 @@ def _render(node: dict) -> str:
     if _END in node:
         return f"(?:{'|'.join(branches)})?"
     return branches[0] if len(branches) == 1 else f"(?:{'|'.join(branches)})"
+
+
+def phrase_alternation(phrases: Iterable[str], gap: str = r"\s+") -> str:
+    """:func:`trie_alternation` of phrases whose words may stand apart by any run of
+    whitespace in the table (each run read as one ``gap``)."""
+    return trie_alternation((" ".join(str(p).split()) for p in phrases), gap=gap)

@@ -16,6 +16,7 @@ from importlib import resources
 
 from plateflow.model.selection import WellSelection
 from plateflow.parse.additions import is_blank_qualifier
+from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import folded
 from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
@@ -48,21 +49,16 @@ def _names() -> dict[str, Named]:
     return out
 
 
-def _alternation(words) -> str:
-    return "|".join(re.escape(str(w)).replace(r"\ ", r"\s+")
-                    for w in sorted(words, key=lambda w: -len(str(w))))
-
-
 @cache
 def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     table = _table()
-    item = rf"(?:{_alternation(_names())})"
+    item = rf"(?:{trie_alternation(map(str, _names()))})"
     sep = r"(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|\s*/\s*)"
     filler = rf"{_FILLER}*"
     listed = rf"{filler}{item}(?:s)?(?:{sep}{filler}{item}(?:s)?)*"
     named = re.compile(rf"\b(?P<list>{listed})\s+wells?\b", re.I)
-    every = _alternation(table["every"])
-    leave = _alternation(table["except"])
+    every = trie_alternation(map(str, table["every"]))
+    leave = trie_alternation(map(str, table["except"]))
     excluded = re.compile(
         rf"\b(?:{every})\s+(?:the\s+)?(?:other\s+)?wells?\s*,?\s+(?:{leave})\s+(?:in\s+|to\s+)?"
         rf"(?P<list>{listed})(?:\s+wells?)?\b", re.I)
@@ -163,7 +159,7 @@ def reagent_selection(reagent: str) -> WellSelection | None:
         first = str(word).split()[:1]
         if low is not None and first and first[0].lower() not in low:
             continue  # the name's first word is nowhere in the text: the pattern cannot match
-        pattern = r"\b" + _alternation([word]) + r"s?\b"
+        pattern = r"\b" + trie_alternation([str(word)]) + r"s?\b"
         for hit in re.finditer(pattern, text, re.I):
             if any(a < hit.end() and hit.start() < b for a, b in taken):
                 continue

@@ -12,13 +12,9 @@ import re
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
-
-
-def _alternation(phrases) -> str:
-    return "|".join(r"\s+".join(map(re.escape, p.split()))
-                    for p in sorted(set(phrases), key=len, reverse=True))
 
 
 @cache
@@ -28,9 +24,9 @@ def _lexicon() -> tuple[re.Pattern[str], dict[str, str]]:
     nouns = {" ".join(k.split()): v for k, v in data["nouns"].items()}
     pattern = re.compile(
         rf"^(?P<lead>\s*(?:(?:the|a|an|all|each)\s+)?(?:[\w-]+\s+){{0,2}}?(?:then\s+)?)"
-        rf"(?:{_alternation(data['light_verbs'])})\s+(?:(?:it|them|the\s+plate|the\s+wells)\s+)?"
+        rf"(?:{phrase_alternation(data['light_verbs'])})\s+(?:(?:it|them|the\s+plate|the\s+wells)\s+)?"
         rf"(?:a|an|one|another|the)?\s*(?P<before>[^.;]{{0,40}}?)\s*"
-        rf"(?P<noun>{_alternation(nouns)})\b(?P<after>.*)$", re.I | re.S)
+        rf"(?P<noun>{phrase_alternation(nouns)})\b(?P<after>.*)$", re.I | re.S)
     return pattern, nouns
 
 

@@ -14,6 +14,7 @@ from importlib import resources
 
 from plateflow.model.protocol import DispenseStep, ShakeStep, TransferStep
 from plateflow.model.quantities import resolve
+from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated, phrase_needles
 from plateflow.parse.lazy import lazy_re
@@ -21,18 +22,15 @@ from plateflow.parse.quantities import find_repeats
 from plateflow.parse.serial_dilution import mix_volume
 from plateflow.yamlio import safe_load
 
-
-def _alternation(phrases: list[str]) -> str:
-    return "|".join(r"[\s-]+".join(map(re.escape, p.split()))
-                    # longest first, then by text: one order (one pattern) in every process
-                    for p in sorted(set(phrases), key=lambda p: (-len(p), p)))
+_GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 
 @cache
 def _lexicon() -> tuple[Gated, int]:
     data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/mixing.yaml").read_text("utf-8"))
-    verbs, means, alone = (_alternation(data[k]) for k in ("verbs", "means", "alone"))
+    verbs, means, alone = (phrase_alternation(data[k], gap=_GAP)
+                           for k in ("verbs", "means", "alone"))
     pattern = gated(
         rf"(?<!\w)(?:(?:{verbs})(?!\w)[^.;]{{0,40}}?(?<!\w)(?:{means})(?!\w)|(?:{alone})(?!\w))",
         phrase_needles(data["verbs"] + data["alone"]), re.I)

@@ -17,11 +17,8 @@ from importlib import resources
 
 import yaml
 
+from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import Gated, gated, phrase_needles
-
-
-def _alternation(words) -> str:
-    return "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
 
 
 @cache
@@ -30,11 +27,13 @@ def _lexicon() -> tuple[re.Pattern[str], dict[str, str], Gated, dict[str, str]]:
         "lexicon/nominal_steps.yaml").read_text("utf-8"))
     nouns = {k.lower(): v for k, v in data["nouns"].items()}
     purposes = {k.lower(): v for k, v in data["purpose_nouns"].items()}
+    noun_words = trie_alternation(nouns, gap=None)
+    purpose_words = trie_alternation(purposes, gap=None)
     lead = re.compile(
         rf"^(?P<lead>\s*(?:(?:then|next|finally|subsequently|afterwards|first)\s*,?\s+)?)"
-        rf"(?:the\s+)?(?P<noun>{_alternation(nouns)})\s+of\s+(?=\S)", re.I)
+        rf"(?:the\s+)?(?P<noun>{noun_words})\s+of\s+(?=\S)", re.I)
     purpose = gated(
-        rf"\s*,?\s+(?:for|before)\s+(?:the\s+)?(?P<noun>{_alternation(purposes)})\s+of\s+"
+        rf"\s*,?\s+(?:for|before)\s+(?:the\s+)?(?P<noun>{purpose_words})\s+of\s+"
         rf"(?P<what>[^.;]{{2,160}}?)\s*(?P<end>[.;]?\s*)$", phrase_needles(list(purposes)), re.I)
     return lead, nouns, purpose, purposes
 

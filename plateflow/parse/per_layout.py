@@ -15,18 +15,17 @@ from importlib import resources
 
 import yaml
 
+from plateflow.parse.alternation import phrase_alternation
 
-def _alternation(phrases: list[str]) -> str:
-    return "|".join(r"[\s-]+".join(map(re.escape, p.split()))
-                    for p in sorted(set(phrases), key=len, reverse=True))
+_GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 
 @cache
 def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/per_layout.yaml").read_text("utf-8"))
-    lead, noun = _alternation(data["map_lead"]), _alternation(data["map_noun"])
-    alone, wells = _alternation(data["standalone"]), _alternation(data["wells"])
+    lead, noun, alone, wells = (phrase_alternation(data[key], gap=_GAP)
+                                for key in ("map_lead", "map_noun", "standalone", "wells"))
     by_map = re.compile(
         rf"(?<!\w)(?:(?:{lead})\s+(?:the\s+|our\s+|your\s+|this\s+)?(?:plate\s+)?(?:{noun})|"
         rf"{alone})(?!\w)", re.I)

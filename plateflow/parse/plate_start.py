@@ -17,6 +17,7 @@ from importlib import resources
 
 from plateflow.model.plate_start import PlateStart
 from plateflow.model.quantities import resolve
+from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.clauses import split_clauses
 from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import group_selection
@@ -31,21 +32,17 @@ MAX_START_UL = 5000.0
 """A per-well volume above this is no well's content (a flask's, a reservoir's)."""
 
 
-def _alternation(phrases: list[str]) -> str:
-    ordered = sorted({str(p).lower() for p in phrases}, key=len, reverse=True)
-    return "|".join(r"\s+".join(map(re.escape, p.split())) for p in ordered)
-
-
 @cache
 def _patterns() -> dict[str, re.Pattern[str]]:
     table = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/plate_start.yaml").read_text("utf-8"))
 
     def words(key: str) -> re.Pattern[str]:
-        return re.compile(rf"(?<![\w-])(?:{_alternation(table[key])})(?![\w-])", re.I)
+        words = phrase_alternation(str(p).lower() for p in table[key])
+        return re.compile(rf"(?<![\w-])(?:{words})(?![\w-])", re.I)
 
-    seed = _alternation(table["seed_verbs"])
-    passive = _alternation(table["past_passive"])
+    seed = phrase_alternation(str(p).lower() for p in table["seed_verbs"])
+    passive = phrase_alternation(str(p).lower() for p in table["past_passive"])
     return {
         "cells": words("cells"), "prior": words("prior"), "state": words("state_verbs"),
         "media": words("media"), "coated": words("coated"), "coated_past": words("coated_past"),

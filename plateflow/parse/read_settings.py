@@ -13,17 +13,16 @@ from importlib import resources
 
 import yaml
 
+from plateflow.parse.alternation import phrase_alternation
 
-def _alternation(phrases: list[str]) -> str:
-    return "|".join(r"[\s-]+".join(map(re.escape, p.split()))
-                    for p in sorted(set(phrases), key=len, reverse=True))
+_GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 
 @cache
 def _settings_re() -> re.Pattern[str]:
     data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/read_settings.yaml").read_text("utf-8"))
-    plain, numbered = _alternation(data["phrases"]), _alternation(data["numbered"])
+    plain, numbered = (phrase_alternation(data[key], gap=_GAP) for key in ("phrases", "numbered"))
     number = r"\d+(?:[.,]\d+)?\s*(?:%|ms|µs|us|mm|nm)?"
     return re.compile(
         rf"(?<!\w)(?:(?:{plain})|(?:{numbered})\s*[:=]?\s*(?:of\s+|at\s+)?{number}|"

@@ -18,6 +18,7 @@ import yaml
 
 from plateflow.model.protocol import RemoveStep, WashStep
 from plateflow.model.quantities import resolve
+from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated, phrase_needles
 from plateflow.parse.lazy import lazy_re
@@ -26,18 +27,14 @@ from plateflow.parse.quantities import find_durations
 _LONGEST_SOAK_S = 30 * 60.0
 """Longer than this is no soak of a wash but an incubation (wells would wait for it)."""
 
-
-def _alternation(phrases: list[str]) -> str:
-    return "|".join(r"[\s-]+".join(map(re.escape, p.split()))
-                    # longest first, then by text: one order (one pattern) in every process
-                    for p in sorted(set(phrases), key=lambda p: (-len(p), p)))
+_GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 
 @cache
 def _lexicon() -> tuple[Gated, Gated]:
     data = yaml.safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/soak.yaml").read_text("utf-8"))
-    verbs, wash = _alternation(data["verbs"]), _alternation(data["wash"])
+    verbs, wash = (phrase_alternation(data[key], gap=_GAP) for key in ("verbs", "wash"))
     return (gated(rf"(?<!\w)(?:{verbs})(?!\w)", phrase_needles(data["verbs"]), re.I),
             gated(rf"(?<!\w)(?:{wash})(?!\w)", phrase_needles(data["wash"]), re.I))
 
