@@ -19,22 +19,17 @@ from pathlib import Path
 from typing import Any
 
 from plateflow.errors import InputError, LayoutError
+from plateflow.evaluation.score import OP_PARAMS, PHRASE_PARAMS
+from plateflow.evaluation.score_wells import well_set
 from plateflow.model.layout import PlateLayout, default_layout
 from plateflow.model.layout_io import read_layout
 
-FORMAT_PARAMS: dict[str, frozenset[str]] = {
-    "dispense": frozenset({"reagent", "volume_ul"}),
-    "transfer": frozenset({"reagent", "volume_ul"}),
-    "remove": frozenset(),
-    "wash": frozenset({"repeats", "volume_ul", "reagent"}),
-    "incubate": frozenset({"duration_s", "temperature_c", "shake_rpm"}),
-    "shake": frozenset({"duration_s", "speed_rpm"}),
-    "read": frozenset({"mode", "wavelength_nm", "reference_nm", "excitation_nm", "emission_nm"}),
-}
-"""The operations of FORMAT.md v1 and the parameters each may state."""
+FORMAT_PARAMS: dict[str, frozenset[str]] = {op: frozenset(params)
+                                              for op, params in OP_PARAMS.items()}
+"""The operations of the format (v1.1) and the parameters each may state: the score's own
+table (:data:`plateflow.evaluation.score.OP_PARAMS`), so that a case the score can read is
+never refused as malformed (v1.1 added ``wells``)."""
 
-PHRASE_PARAMS = frozenset({"reagent", "mode"})
-"""Parameters expected as a list of lowercase phrases; all others are numeric."""
 
 CASE_KEYS = frozenset({"id", "source", "assay", "notes", "manual", "instrument"})
 
@@ -76,6 +71,10 @@ def _value_problem(param: str, value: Any) -> str | None:
             if phrase != phrase.lower():
                 return f"phrase {phrase!r} must be lowercase"
         return None
+    if param == "wells":
+        if isinstance(value, list) and value and well_set(value) is not None:
+            return None
+        return 'must be a non-empty list of well names or ranges ("A1", "B02", "B2-G11")'
     if param == "temperature_c" and value == "RT":
         return None
     if _is_number(value):
@@ -98,7 +97,7 @@ def _value_problem(param: str, value: Any) -> str | None:
 
 
 def format_problems(data: Any) -> list[str]:
-    """Every way ``data`` departs from the FORMAT.md v1 case format (empty when valid)."""
+    """Every way ``data`` departs from the case format, v1.1 (empty when valid)."""
     if not isinstance(data, dict):
         return ["the case must be a JSON object"]
     problems: list[str] = []

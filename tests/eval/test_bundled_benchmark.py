@@ -99,11 +99,22 @@ def test_load_cases_reads_the_whole_folder():
         ({"op": "incubate", "duration_s": {"min": 1}}, "exactly the keys"),
         ({"op": "read", "reference_nm": []}, "one or more plain numbers"),
         ({"op": "wash", "repeats": True}, "repeats must be"),
+        ({"op": "dispense", "wells": []}, "list of well names"),
+        ({"op": "remove", "wells": ["A1", "the edge"]}, "list of well names"),
+        ({"op": "wash", "wells": "A1"}, "list of well names"),
+        ({"op": "incubate", "wells": ["A1"]}, "unknown parameter 'wells'"),
     ],
 )
 def test_format_checker_rejects_bad_labels(step, fragment):
     problems = format_problems({"id": "x", "instrument": [step]})
     assert any(fragment in p for p in problems), problems
+
+
+@pytest.mark.parametrize("op", ["dispense", "transfer", "remove", "wash"])
+def test_format_checker_accepts_the_wells_of_format_1_1(op):
+    """v1.1's ``wells``: names one by one or written ranges, on the four liquid ops."""
+    step = {"op": op, "wells": ["A1", "B02", "C3-D6", "h12"]}
+    assert format_problems({"id": "x", "instrument": [step]}) == []
 
 
 def test_format_checker_accepts_the_third_party_dev_labels(shared_dev: Path):
