@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from functools import lru_cache
 
 from plateflow.parse.labware import vessel_adjectives
@@ -100,6 +101,29 @@ def _share_wash_object(clauses: list[str]) -> list[str]:
                 continue
         out.append(clause)
         index += 1
+    return out
+
+
+_PLATE_PRONOUN = lazy_re(
+    r"^(?P<verb>\s*(?:then\s+|and\s+)?(?:let|allow|leave|pre-?warm|warm|equilibrate|incubate|"
+    r"keep|shake|cover|seal|place|put|return|read|hold)\s+)(?P<it>it|them)\b", re.I)
+"""A clause whose object is "it"/"them": "... and let it equilibrate", "pre-warm it"."""
+
+
+def plate_pronouns(clauses: list[str], names_plate: Callable[[str], object]) -> list[str]:
+    """``clauses`` with "it" read as the plate where an earlier clause of the sentence names the
+    plate: "Take the plate out and let it equilibrate 30 min at RT" and "Put the plate into
+    the reader and pre-warm it for 5 min at 37 °C" are waits of the plate (``names_plate``
+    tells whether a clause names it); "let it warm up on the bench", with no time, stays a
+    remark."""
+    if len(clauses) < 2:
+        return clauses
+    out = list(clauses)
+    for index in range(1, len(out)):
+        pronoun = _PLATE_PRONOUN.match(out[index])
+        if pronoun and find_durations(out[index]) and any(
+                names_plate(_mask_parens(c)) for c in out[:index]):
+            out[index] = f"{pronoun.group('verb')}the plate{out[index][pronoun.end():]}"
     return out
 
 

@@ -37,6 +37,7 @@ class Draft:
     detail: bool = False  # "Wash by filling each well with 300 µL": how the last wash is done
     title: bool = False  # from a list item's short first sentence that only names the step
     cycle_rounds: int | None = None  # the addition of a wash cycle the text counts (wash_rounds)
+    placement: bool = False  # a read said only by putting the plate into the reader
 
 
 @dataclass
@@ -53,7 +54,7 @@ class ParseContext:
     explicit_reservoirs: dict[int, str] = field(default_factory=dict)
     volume_hints: dict[str, tuple[float, int]] = field(default_factory=dict)  # key -> (µL, line)
     order_notes: list[tuple] = field(default_factory=list)  # (incubation, before what, span)
-    pending_references: list[tuple[list[float], int]] = field(default_factory=list)
+    pending_references: list[tuple[list[float], int, bool]] = field(default_factory=list)
     drafts: list[Draft] = field(default_factory=list)
     manual: list[ManualStep] = field(default_factory=list)
     plate_start: list[PlateStart] = field(default_factory=list)  # held before the run

@@ -78,8 +78,25 @@ _CLOCK_DURATION = lazy_re(
     r"stunden?|heures?|horas?|minutes?|mins?\.?|min|minuten?|minutos?)(?![A-Za-zäöüéó])", re.I)
 
 
+_TIMER = lazy_re(
+    r"(?<![\d:.,/])(?P<h>\d{1,3}):(?P<m>[0-5]\d):(?P<s>[0-5]\d)(?![\d:]|[.,/]\d)"
+    r"(?:\s*(?:h|hrs?|hh:mm:ss)\b)?", re.I)
+"""A timer of hours, minutes and seconds ("Incubate 01:00:00", "shake 00:05:00"), the way
+protocols.io and plate-reader programs write a step's length: a duration even without a unit
+(a time of day after "at" - "at 14:30:00" - is no duration)."""
+_AT_CLOCK = lazy_re(r"\b(?:at|um|à|a\s+las)\s*$", re.I)
+
+
 def _clock_durations(text: str, hits: list[Found]) -> list[Found]:
-    """``hits`` with the clock-style durations of ``text`` (see ``_CLOCK_DURATION``)."""
+    """``hits`` with the clock-style durations of ``text`` (``_CLOCK_DURATION``, ``_TIMER``)."""
+    for match in _TIMER.finditer(text):
+        before = text[max(0, match.start() - 12):match.start()]
+        if _DEADLINE_RE.search(before) or _AT_CLOCK.search(before):
+            continue
+        value = float(int(match.group("h")) * 3600 + int(match.group("m")) * 60
+                      + int(match.group("s")))
+        hits = [h for h in hits if not (match.start() <= h.start < match.end())]
+        hits.append(Found("duration", value, match.start(), match.end(), match.group(0), "s"))
     for match in _CLOCK_DURATION.finditer(text):
         if _DEADLINE_RE.search(text[max(0, match.start() - 12):match.start()]):
             continue
@@ -97,7 +114,7 @@ _BEFORE_WORD = lazy_re(r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", re.I)
 
 @lru_cache(maxsize=4096)
 def _find_durations(text: str) -> tuple[Found, ...]:
-    if not _DURATION_HINT.search(text):
+    if not _DURATION_HINT.search(text) and not (":" in text and _TIMER.search(text)):
         return ()
     hits: list[Found] = []
     for match in _DURATION_RE.finditer(text):

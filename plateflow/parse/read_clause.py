@@ -57,11 +57,24 @@ _IT_START = lazy_re(r"^\s*it\b", re.I)
 _DO_AGAIN = lazy_re(r"^\s*(?:this|these|that|it|the\s+(?:above|same|previous|last|whole)\b|"
                     r"steps?\s*#?\d)", re.I)
 """The object of "do this 3 times", "perform steps 2-4 twice": a repeat of steps written."""
+_JUMP_BACK = lazy_re(r"^\s*(?:back\s+)?to\s+steps?\s*#?\s*\d", re.I)
+"""The object of "go to step #3", "go back to step 5", "return to steps 4-6": a protocol that
+loops back runs those steps again (the protocols.io way of writing a repeated wash)."""
 
 
 class ClauseSteps:
     """The clause part of the sentence reader: a mixin that uses the reader's ``ctx``,
     ``sentence``, ``text`` and the step handlers of the other parts."""
+
+    def _placed_read(self, clause: str, obj: str, reagent_text: str, section: str) -> bool:
+        """A read said by putting the plate into the reader ("Place the plate in the reader"):
+        flagged, so that a read the text says after the plate's waits there stands for it
+        (read_passes.drop_placements)."""
+        before = len(self.ctx.drafts)
+        done = self._do_read("read", clause, obj, reagent_text, section)
+        for draft in self.ctx.drafts[before:]:
+            draft.placement = True
+        return bool(done)
 
     def _clause(self, clause: str, section: str) -> bool:
         """Interpret one clause; True when it produced an instrument step."""
@@ -141,7 +154,7 @@ class ClauseSteps:
                 r"reader|wavelength|filter", obj, re.I):
             return self._do_read("read", full, obj, obj, section)  # "set the reader to 450 nm"
         if verb in {"run", "load", "insert", "put", "place"} and _PLATE_INTO_READER.match(obj):
-            return self._do_read("read", full, obj, obj, section)  # "run the plate on a reader"
+            return self._placed_read(full, obj, obj, section)  # "run the plate on a reader"
         series = serial_frame(full, ctx.drafts) if ctx.plate_phase and verb not in \
             NOT_SERIES_VERBS else None
         if series is not None:
@@ -180,6 +193,8 @@ class ClauseSteps:
             return self._do_take(verb, full, obj, reagent_text, section)  # "it takes 15-45 min"
         if verb == "continue" and ctx.drafts and isinstance(ctx.drafts[-1].step, TransferStep):
             return self._continue_serial(ctx.drafts[-1], full)  # "continue this 5 times"
+        if verb in {"go", "return", "proceed"} and _JUMP_BACK.match(obj):
+            return self._do_repeat("repeat", full, obj, reagent_text, section)
         if verb in {"do", "perform"} and _DO_AGAIN.match(obj) and find_repeats(obj):
             return self._do_repeat(verb, full, obj, reagent_text, section)  # "do this 3 times"
         if verb in MANUAL_VERBS or verb not in ACTIONS:

@@ -277,7 +277,7 @@ class LiquidSteps:
                 self.ctx.plate_phase:
             return self._do_wash("wash", clause, obj, reagent_text, section)  # automated wash
         if "reader" in low or "spectrophotometer" in low or "luminometer" in low:
-            return self._do_read("read", clause, obj, reagent_text, section)
+            return self._placed_read(clause, obj, reagent_text, section)
         if re.search(r"\bin(?:to)?\s+(?:the\s+)?(?:each\s+|all\s+)?wells?\b", low) or (
                 find_volumes(clause) and PLATE_RE.search(low)):
             if re.search(r"following\s*:?\s*$", low):

@@ -14,6 +14,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
     is_base_verb_start,
 )
+from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
@@ -46,6 +47,13 @@ _MANNER_WORDS = lazy_re(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", re.
 _NOT_A_LIQUID = lazy_re(
     r"^(?:\d|the\s+plate|plates?$|wells?$|all\b|reagents?$|kit\b|plus\b|and\b|or\b|"
     r"with\b|of\b|for\b|to\b|per\b|extra\b)", re.I)
+
+
+_REFERENCE_WORDS = gated(r"\b(?:reference|correction|corrected|background)\b",
+                         ("reference", "correct", "background"), re.I)
+_READ_WORDS = lazy_re(r"\b(?:read(?!ings?\b)|measur(?!ements?\b)|record|determin|scan|detect|"
+                     r"quantif)\w*", re.I)
+"""A sentence that says a read (not the noun: "a reference reading at 630 nm")."""
 
 
 class NoteSteps:
@@ -102,7 +110,8 @@ class NoteSteps:
             self.ctx.order_notes.append((build_incubate(match.group("wait")),
                                          clean_phrase(match.group("what")), self.span))
 
-    def _conditional_reference(self, text: str, sentence: Sentence) -> bool:
+    def _conditional_reference(self, text: str, sentence: Sentence,
+                               conditional: bool = True) -> bool:
         """ "If your reader allows it, use 570 nm as reference": keep the reference wavelength.
 
         The main line of the protocol stays as written; the optional correction is
@@ -115,8 +124,22 @@ class NoteSteps:
             references = [float(resolve(w.value) or 0) for w in waves]
         if not references:
             return False
-        self.ctx.pending_references.append((references, sentence.line))
+        self.ctx.pending_references.append((references, sentence.line, conditional))
         return True
+
+    def _reference_remark(self, text: str, sentence: Sentence) -> bool:
+        """ "Set the wavelength correction to 540 nm", "Use 570 nm as the reference
+        wavelength", "Wavelength correction: 620 nm": a sentence that gives only a reference
+        wavelength (no volume, no wavelength to read at) is the reference of the read nearest
+        to it, not a read of its own at that wavelength."""
+        if not _REFERENCE_WORDS.search(text) or find_volumes(text):
+            return False
+        waves = find_wavelengths(text)
+        if not waves or any(w.role not in {"reference", ""} for w in waves):
+            return False
+        if _READ_WORDS.search(text):
+            return False  # "Read background absorbance at 540 nm" is a read of its own
+        return self._conditional_reference(text, sentence, conditional=False)
 
     def _manual_clause(self, verb: str, obj: str, clause: str) -> None:
         ctx = self.ctx

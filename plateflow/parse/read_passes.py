@@ -8,10 +8,33 @@ from __future__ import annotations
 
 import re
 
-from plateflow.model.protocol import IncubateStep, LidStep, ReadStep
+from plateflow.model.protocol import IncubateStep, LidStep, ReadStep, ShakeStep
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.steps import read_mode
+from plateflow.parse.word_order import reader_placement
+
+
+def _empty_placement(draft: Draft) -> bool:
+    step = draft.step
+    return isinstance(step, ReadStep) and step.wavelength_nm is None and not step.excitation_nm \
+        and not step.emission_nm and not draft.mode_named \
+        and (draft.placement or reader_placement(draft.span.text))
+
+
+def drop_placements(drafts: list[Draft]) -> list[Draft]:
+    """ "Put the plate into the reader and pre-warm it 5 min at 37 °C. ... Read fluorescence":
+    putting the plate in the reader says nothing of the measurement; when a read follows after
+    waits only (the plate warming or shaking in the reader), that read is the one."""
+    keep = []
+    for index, draft in enumerate(drafts):
+        if _empty_placement(draft):
+            later = next((d for d in drafts[index + 1:]
+                          if not isinstance(d.step, IncubateStep | ShakeStep | LidStep)), None)
+            if later is not None and isinstance(later.step, ReadStep):
+                continue
+        keep.append(draft)
+    return keep
 
 
 def merge_reads(drafts: list[Draft]) -> list[Draft]:
@@ -104,9 +127,10 @@ def infer_read_modes(drafts: list[Draft], text: str) -> None:
 
 
 def apply_pending_references(drafts: list[Draft], ctx: ParseContext) -> None:
-    """Reference wavelengths from a conditional sentence join the read nearest to it."""
+    """Reference wavelengths said in a sentence of their own (a conditional one, or "Set the
+    wavelength correction to 540 nm") join the read nearest to it."""
     reads = [d for d in drafts if isinstance(d.step, ReadStep) and d.step.mode == "absorbance"]
-    for references, line in ctx.pending_references:
+    for references, line, conditional in ctx.pending_references:
         if not reads:
             return
         read = min(reads, key=lambda d: abs(d.span.line - line))
@@ -114,6 +138,7 @@ def apply_pending_references(drafts: list[Draft], ctx: ParseContext) -> None:
                  and r not in read.step.reference_nm]
         if added:
             read.step.reference_nm += added
-            read.step.warnings.append(
-                f"reference {', '.join(f'{r:g}' for r in added)} nm from the conditional "
-                f"sentence on line {line}: drop it if the reader has no second filter")
+            if conditional:
+                read.step.warnings.append(
+                    f"reference {', '.join(f'{r:g}' for r in added)} nm from the conditional "
+                    f"sentence on line {line}: drop it if the reader has no second filter")

@@ -38,6 +38,7 @@ from plateflow.parse.context import Draft, ParseContext, next_draft, previous_dr
 from plateflow.parse.merge_wells import merge_split_targets
 from plateflow.parse.read_passes import (
     apply_pending_references,
+    drop_placements,
     infer_read_modes,
     merge_reads,
     reorder_reads,
@@ -268,7 +269,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     drafts = absorb_removes(drafts)
     drafts = merge_washes(drafts)
     drafts = merge_restated(drafts)
-    drafts = merge_reads(drafts)
+    drafts = merge_reads(drop_placements(drafts))
     drafts = reorder_reads(drafts, ctx)
     drafts = repair_trailing(drafts, ctx)
     drafts = absorb_removes(drafts)

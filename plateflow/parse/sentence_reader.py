@@ -33,6 +33,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
     _share_wash_object,
     fronted_context,
+    plate_pronouns,
     split_clauses,
 )
 from plateflow.parse.context import ParseContext
@@ -232,6 +233,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
                 ctx.warn(f"line {sentence.line}: conditional or optional remark not executed: "
                          f"'{_short(text)}'")
             return
+        if self._reference_remark(text, sentence):
+            return  # "Set the wavelength correction to 540 nm": the reference of the read
         listed = _colon_list(text) or fronted_washes(ctx, text) or substitution_pieces(text)
         if listed:
             # "Load 10 µL per well: water in the blank wells, standards in the standard wells"
@@ -290,8 +293,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             self.recipe_rows = bool(_RECIPE_TABLE.search(text))
             return
         produced = False
-        clauses = [text] if _WASH_LABEL.match(text) else _fold_wash_details(
-            _share_wash_object(split_clauses(text)))
+        clauses = [text] if _WASH_LABEL.match(text) else plate_pronouns(_fold_wash_details(
+            _share_wash_object(split_clauses(text))), PLATE_RE.search)
         self.clauses = clauses
         self.text = text
         self.title = _is_title(text, sentence)

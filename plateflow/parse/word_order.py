@@ -105,6 +105,13 @@ _PRELOADED = gated(
     ("loaded", "filled"), re.I)
 
 
+def reader_placement(text: str) -> bool:
+    """The sentence puts the plate into the reader ("Put the plate into the reader and
+    pre-warm it", "The user is prompted to move the plate to a plate reader")."""
+    prompted = _PROMPTED.match(text)
+    return bool(_TO_READER.match(prompted.group("rest") if prompted else text))
+
+
 def robot_prompt(text: str) -> str:
     """What a robot text prompts the user to do, as an instruction of its own.
 
