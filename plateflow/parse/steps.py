@@ -307,7 +307,8 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
         warnings.append(f"the text gives {count.min:g} to {count.max:g} washes; using "
                         f"{count.min:g}")
     if re.search(r"\b(?:as\s+before|again|as\s+above|similarly|as\s+described|as\s+in\s+step|"
-                 r"same\s+way|as\s+previously)\b", clause, re.I) and not repeats:
+                 r"same\s+way|as\s+previously|as\s+(?:in|under|at)\s+(?:(?:point|item|section)\s*)?"
+                 r"#?\d)\b", clause, re.I) and not repeats:
         info["inherit"] = True
     volume = _volume(clause)
     reagent = wash_reagent(_WASH_INTRO.sub("", strip_soak(clause)))

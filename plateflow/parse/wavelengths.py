@@ -43,8 +43,10 @@ _ROLE_BEFORE = [
         r"differential|second(?:ary)?\s+wavelength|dual\s+wavelength\s+of\s+\d+\s*(?:nm)?\s*and)"
         r"[\w\s]{0,18}?(?:at|of|=|:|with|to)?\s*(?:\(|\s)*$", re.I)),
 ]
-_ROLE_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:as\s+)?(?:reference|ref\b|correction|background)",
-                         re.I)
+_ROLE_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:as\s+)?(?:reference|ref\b|correction|background)"
+                     r"(?![^\d()]{0,25}\d)", re.I)
+"""A role word right after the number ("620 nm (reference)", "630 nm as background") - not
+one that goes on to a number of its own ("450 nm (reference wavelength 620-650 nm)")."""
 _BARE_REF_RE = lazy_re(r"\b(?:ref(?:erence)?|correction|corr\.?)\s*(?:at\s*|:\s*|=\s*)?"
                           r"(?P<n>\d{3})"
                           r"(?![\d.])", re.I)
@@ -120,10 +122,12 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
     joined: list[Found] = []
     for hit in hits:
         first = joined[-1] if joined else None
-        if first is not None and first.role in ("excitation", "emission") and not hit.role \
+        if first is not None and first.role in ("excitation", "emission", "reference") \
+                and not hit.role \
                 and not first.alternatives and _RANGE_GAP.match(text, first.end, hit.start):
-            # "excitation 530-560 nm": one setting stated as a range; the read takes its
-            # first end, and the other end is the same setting, not a wavelength unused
+            # "excitation 530-560 nm", "reference 620-650 nm": one setting stated as a range;
+            # the read takes its first end, and the other end is the same setting, not a
+            # wavelength unused
             first.alternatives.append(hit.value)
             first.end = hit.end
             continue

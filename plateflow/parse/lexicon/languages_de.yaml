@@ -7,7 +7,9 @@
 # ("dans les # : within" reads "dans les 30 minutes"; "dans les 96 puits" stays in the wells).
 # This file: German.
 de:
-  markers: [sie, die, der, und, mit, vertiefung, vertiefungen, jede, bei, minuten, stunde]
+  # (the kit words too: a short procedure of three lines holds few function words)
+  markers: [sie, die, der, und, mit, vertiefung, vertiefungen, jede, bei, minuten, stunde,
+            kavität, kavitäten, pipettieren, inkubieren, waschen, raumtemperatur, platte]
   decimal_comma: true
   final_verbs: [waschen, pipettieren, geben, zugeben, hinzugeben, hinzufügen, zufügen,
                 inkubieren, messen, ablesen, lesen, abdecken, bedecken, zudecken, versiegeln,
@@ -249,6 +251,17 @@ de:
     wie in den schritten: as in steps
     wie oben beschrieben: as described above
     wie beschrieben: as described
+    wie unter punkt: as in step
+    wie unter: as in step
+    wie bei schritt: as in step
+    beschrieben: described
+    # a remark's label ("Hinweise: ...", "Achtung: ...") marks a note, not a step
+    hinweise: notes
+    hinweis: note
+    anmerkung: note
+    anmerkungen: notes
+    achtung: caution
+    wichtig: important
     wie oben: as above
     wie zuvor: as before
     schritt: step

@@ -7,7 +7,9 @@
 # ("dans les # : within" reads "dans les 30 minutes"; "dans les 96 puits" stays in the wells).
 # This file: Spanish.
 es:
-  markers: [los, las, pocillo, pocillos, con, cada, durante, del, una, añadir, agregar]
+  # (the kit words too: a short procedure of three lines holds few function words)
+  markers: [los, las, pocillo, pocillos, con, cada, durante, del, una, añadir, agregar,
+            pipetear, incubar, lavar, leer, minutos, muestra, muestras, placa, ambiente]
   decimal_comma: true
   words:
     # how long a colour or signal lasts ("el color es estable durante 1 h"): a remark
@@ -88,6 +90,14 @@ es:
     como en los pasos: as in steps
     como se describe arriba: as described above
     como se describió: as described
+    como se describe en el paso: as in step
+    como se describe en el punto: as in step
+    como en el punto: as in step
+    # a remark's label ("Notas: ...", "Precaución: ...") marks a note, not a step
+    notas: notes
+    nota: note
+    precaución: caution
+    importante: important
     como arriba: as above
     como antes: as before
     repetir: repeat

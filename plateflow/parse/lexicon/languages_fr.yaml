@@ -7,7 +7,9 @@
 # ("dans les # : within" reads "dans les 30 minutes"; "dans les 96 puits" stays in the wells).
 # This file: French.
 fr:
-  markers: [les, dans, puits, avec, chaque, pendant, ajouter, ajoutez, une, des]
+  # (the kit words too: a short procedure of three lines holds few function words)
+  markers: [les, dans, puits, avec, chaque, pendant, ajouter, ajoutez, une, des,
+            pipeter, incuber, laver, lire, échantillon, échantillons, plaque, ambiante]
   decimal_comma: true
   words:
     # how long a colour or signal lasts ("la coloration reste stable 1 h"): a remark
@@ -89,6 +91,13 @@ fr:
     comme aux étapes: as in steps
     comme décrit ci-dessus: as described above
     comme décrit: as described
+    comme décrit à l'étape: as in step
+    comme décrit au point: as in step
+    comme au point: as in step
+    # a remark's label ("Remarques : ...", "Attention : ...") marks a note, not a step
+    remarques: notes
+    remarque: note
+    attention: caution
     comme ci-dessus: as above
     comme précédemment: as before
     répéter: repeat
