@@ -137,6 +137,10 @@ def _lines(text: str) -> list[_Line]:
 _SENTENCE_PUNCT_END = lazy_re(r"[.;,!?]\s*$")
 
 
+_TRAILING_REMARK = lazy_re(r"\s*\([^()]*\)\s*$")
+"""A remark in brackets after a heading's words ("Solutions (make fresh, keep on ice)")."""
+
+
 def _is_heading_like(line: str, next_line: str | None) -> bool:
     """A short line with no sentence punctuation that is followed by a break or a list."""
     stripped = line.strip().strip("*_#").strip()
@@ -158,8 +162,9 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
         return False  # ("Coating antigen to microplate" above its bullets is a title)
     if stripped.endswith(":"):
         return True
-    words = stripped.split()
-    if len(words) <= 4 and stripped[0].isupper() and not re.search(r"\d", stripped) and \
+    head = _TRAILING_REMARK.sub("", stripped) or stripped  # "Solutions (make fresh)"
+    words = head.split()
+    if len(words) <= 4 and head[0].isupper() and not re.search(r"\d", head) and \
             next_line is not None and re.match(r"\s*(?:[A-Z0-9(\[*•-])", next_line):
         return True  # "Coating" / "Samples and standards" above the steps they name
     if next_line is None or not next_line.strip():

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-from plateflow.model.protocol import IncubateStep, LidStep, ReadStep, ShakeStep
+from plateflow.model.protocol import IncubateStep, LidStep, ReadStep
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.steps import read_mode
@@ -19,20 +19,24 @@ def _empty_placement(draft: Draft) -> bool:
     step = draft.step
     return isinstance(step, ReadStep) and step.wavelength_nm is None and not step.excitation_nm \
         and not step.emission_nm and not draft.mode_named \
-        and (draft.placement or reader_placement(draft.span.text))
+        and (draft.placement or reader_placement(draft.span.text)) \
+        and not _SAYS_A_READ.search(draft.span.text)
+
+
+_SAYS_A_READ = lazy_re(r"\b(?:read(?!er|ing\s+position)|measur|record|scan|baseline|detect)\w*",
+                       re.I)
+"""A placement sentence that says a measurement too ("... and read the baseline")."""
 
 
 def drop_placements(drafts: list[Draft]) -> list[Draft]:
-    """ "Put the plate into the reader and pre-warm it 5 min at 37 °C. ... Read fluorescence":
-    putting the plate in the reader says nothing of the measurement; when a read follows after
-    waits only (the plate warming or shaking in the reader), that read is the one."""
+    """ "Put the plate into the reader and pre-warm it 5 min at 37 °C. Add the substrate ...
+    Read fluorescence": putting the plate in the reader says nothing of a measurement; when
+    the text reads the plate later, that read is the one."""
     keep = []
     for index, draft in enumerate(drafts):
-        if _empty_placement(draft):
-            later = next((d for d in drafts[index + 1:]
-                          if not isinstance(d.step, IncubateStep | ShakeStep | LidStep)), None)
-            if later is not None and isinstance(later.step, ReadStep):
-                continue
+        if _empty_placement(draft) and any(isinstance(d.step, ReadStep)
+                                           for d in drafts[index + 1:]):
+            continue
         keep.append(draft)
     return keep
 

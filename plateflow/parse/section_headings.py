@@ -35,6 +35,13 @@ _SUB_ITEM = lazy_re(r"^\s*(?:\d{1,3}\.\d{1,2}\.?|\(?[a-hA-H][.)]|\(?(?:i{1,3}|iv
 
 _MAX_WORDS = 6
 
+SUMMARY_HEADING = lazy_re(
+    r"^\W*(?:description|about(?:\s+this\s+protocol)?|overview|synopsis|summary|"
+    r"protocol\s+description|in\s+brief|at\s+a\s+glance|quick\s+(?:guide|reference))"
+    r"(?:\W*$|\s*[(:\-–—])", re.I)
+"""A heading that announces a summary of the run: "Overview", "Summary (for experienced
+users; ...)", "At a glance:": the steps under it are told again in full further on."""
+
 
 _NEXT_ITEM = lazy_re(r"^\s*(?:step\s*)?\d{1,3}[.):]?\s", re.I)
 """The next item of a numbered list ("6. Add ..."): a sibling of the line, not under it."""

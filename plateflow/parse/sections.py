@@ -35,7 +35,10 @@ _SECTION_MANUAL = lazy_re(
     r"(?:and\s+\w+\s+)?prep|\bprep\w*\s+of\s+(?:the\s+)?(?:reagents?|standards?|samples?|buffers?|"
     r"solutions?|antibod\w+|working)|\bbefore\s+you\s+begin|^manual$|\bdilution\s+of\b|"
     r"\breconstitution\b|^prep\w*\b|^before$|^day\s+before$|^the\s+day\s+before$|"
-    r"\brecipes?\b|\bratios\b|\bmixing\s+table\b)",
+    r"\brecipes?\b|\bratios\b|\bmixing\s+table\b|"
+    # a heading that only names liquids to make: "Solutions (make fresh)", "Working buffers:"
+    r"^(?:(?:working|stock|reagent)\s+)?(?:solutions?|buffers?)(?:\s+(?:and|&)\s+"
+    r"(?:solutions?|buffers?|reagents?))?\s*(?:\(|:|$))",
     re.I,
 )
 

@@ -40,7 +40,11 @@ from plateflow.parse.lines import (
     _note_label,
     _should_join,
 )
-from plateflow.parse.section_headings import is_section_heading, is_step_shorthand
+from plateflow.parse.section_headings import (
+    SUMMARY_HEADING,
+    is_section_heading,
+    is_step_shorthand,
+)
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
 from plateflow.parse.verbs import is_verb_start
 
@@ -210,7 +214,8 @@ def segment(text: str) -> Segmented:
                       and not re.search(r"[.;:]$", body))
                      or (_CAPS_ITEM.fullmatch(item)
                          and not is_verb_start(item.lower()))
-                     or (len(item) <= 70 and is_section_heading(item, following, True))):
+                     or (len(item) <= 70 and is_section_heading(item, following, True))
+                     or SUMMARY_HEADING.match(item)):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())
             continue

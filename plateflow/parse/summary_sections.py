@@ -14,10 +14,9 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.section_headings import SUMMARY_HEADING as _SUMMARY
 from plateflow.parse.segment import Segmented
 
-_SUMMARY = lazy_re(r"^\W*(?:description|about(?:\s+this\s+protocol)?|overview|synopsis|"
-                      r"protocol\s+description|in\s+brief)\W*$", re.I)
 _PROCEDURE = lazy_re(r"\b(?:process|procedure|protocol\s+steps|steps|method|workflow|"
                         r"instructions)\b", re.I)
 
