@@ -57,7 +57,14 @@ class WashSteps:
             for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order
                 step = draft.step.model_copy(deep=True)
                 step.warnings = [*step.warnings, f"repeats line {draft.span.line}"]
-                self._emit(step, clause)
+                before = len(ctx.drafts)
+                self._emit(step, clause, more=draft.more, unrolled=draft.unrolled,
+                           named=draft.named)
+                for copy in ctx.drafts[before:]:
+                    # the count the text gave that step ("three more times for a total of
+                    # four washes") is resolved later, from these: the copy keeps them
+                    copy.total, copy.extra_repeats = draft.total, draft.extra_repeats
+                    copy.cycle_rounds = draft.cycle_rounds
             return True
         last = next((d for d in reversed(ctx.drafts)
                      if not isinstance(d.step, RemoveStep | LidStep)), None)

@@ -27,6 +27,24 @@ _MARK_NUMBER = lazy_re(r"^(?:step\s*)?(\d{1,3})[.):]?$", re.I)
 _SUBSTEP_NUMBER = lazy_re(r"^(?:step\s*)?(\d{1,3}\.\d{1,2})[.):]?$", re.I)
 
 
+_REPEAT_DESCRIBED = lazy_re(
+    r"^\s*repeat\s+(?!steps?\b)(?:the\s+|this\s+)?(?P<what>[^.;:]{2,80}?)\s*,?\s+"
+    r"(?:(?:as\s+)?(?:described|given|done|performed)\s+)?(?:in|under|at|of|from)\s+"
+    r"(?P<ref>steps?\s*#?\s*\d{1,3}(?:\.\d{1,2})?(?:\s*(?:-|–|to|and)\s*\d{1,3})?)"
+    r"(?P<rest>\s*(?:above|before|earlier)?\s*[.;]?\s*)$", re.I)
+"""A repeat that names the work and then its step: "Repeat the aspiration and wash described
+in step 4", "Repeat the washing as in step 3", "Repeat the incubation of step 2"."""
+
+
+def repeat_by_step(text: str) -> str | None:
+    """ "Repeat the aspiration and wash described in step 4." as "Repeat step 4.": the named
+    work is that step's (read apart, "and wash" became a wash of its own), or None."""
+    match = _REPEAT_DESCRIBED.match(text) if "step" in text.lower() else None
+    if match is None or _OVER_SPACE.search(text):
+        return None
+    return f"Repeat {match.group('ref')}."
+
+
 def note_step_number(ctx: ParseContext, mark: str, block: int) -> None:
     """Remember that list item ``mark`` ("4.", "Step 4", sub-step "3.2") is block ``block``."""
     if not mark:

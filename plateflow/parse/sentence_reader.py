@@ -93,7 +93,7 @@ from plateflow.parse.reagents import (
     is_reagent_phrase,
     reagent_key,
 )
-from plateflow.parse.references import note_step_number
+from plateflow.parse.references import note_step_number, repeat_by_step
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
 from plateflow.parse.segment import Sentence
@@ -258,6 +258,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         self.pickup = block_pickup[1] if block_pickup and block_pickup[0] == sentence.block \
             else None
         self.group = ""
+        text = repeat_by_step(text) or text  # "Repeat the wash described in step 4."
         each = _FOR_EACH_WELL.match(text)
         if each:
             # "For each well that is used (standards and samples), pipette 200 µL of X"

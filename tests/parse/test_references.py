@@ -36,3 +36,25 @@ def test_a_repeat_over_columns_is_not_a_repeat_in_time():
 def test_a_reference_to_an_unknown_step_copies_nothing():
     ops = _ops("4. Repeat steps 12-14.")
     assert ops.count(("incubate", 1800)) == 1
+
+
+COUNTED_WASH = ("1. Add 100 µL of sample to each well and incubate 1 h.\n"
+                "2. Aspirate each well and wash, repeating the process three more times for a "
+                "total of four washes.\n"
+                "3. Add 100 µL of conjugate and incubate 30 min.\n"
+                "4. {again}\n5. Read at 450 nm.\n")
+
+
+@pytest.mark.parametrize("again", [
+    "Repeat the aspiration and wash described in step 2.",
+    "Repeat the washing as in step 2.",
+    "Repeat the wash of step 2.",
+    "Repeat the aspiration/wash process from step 2 above.",
+    "Repeat step 2.",
+])
+def test_a_repeat_that_names_the_work_and_its_step_is_that_step_with_its_count(again):
+    """The named work is the step's: read apart, "... and wash described in step 2" made a
+    wash of its own, and a copied wash lost the count the text gave it (4 washes, not 2)."""
+    washes = [s for s in parse_protocol(COUNTED_WASH.format(again=again)).instrument
+              if s.op == "wash"]
+    assert [w.repeats for w in washes] == [4, 4]
