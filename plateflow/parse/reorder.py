@@ -165,12 +165,14 @@ def drop_titles(drafts: list[Draft]) -> list[Draft]:
     """A step named by an item's title and then detailed in the same item is one step.
 
     "2. Wash the plate. 300 µl PBS/well, wash 3 times." is one wash of 3; "5. Add
-    primary antibody. Add 100 µl of sample to the wells." is one dispense (the detail).
+    primary antibody. Add 100 µl of sample to the wells." is one dispense (the detail);
+    "2. Blocking. Flick out the coating, add 200 µL blocking buffer ..." is one dispense
+    (the detail may come after the emptying the item starts with).
     """
     out: list[Draft] = []
     for index, draft in enumerate(drafts):
         if draft.title:
-            following = next_draft(drafts, index)
+            following = next_draft(drafts, index, skip=(LidStep, RemoveStep))
             if following is not None and drafts[following].block == draft.block and \
                     drafts[following].step.op == draft.step.op and not drafts[following].title:
                 continue

@@ -76,6 +76,14 @@ def build_incubate(clause: str, shaken: bool = False) -> IncubateStep:
     text = _truncate_alternatives(clause)
     warnings: list[str] = []
     duration = overnight_or_hours(find_durations(text))
+    until = _UNTIL.search(clause)
+    if duration is None and until:
+        # "until colour develops, max 30 min (about 15-20 min)": the robot cannot watch the
+        # colour, so the time the condition comes with is the wait (the first one given)
+        duration = overnight_or_hours(find_durations(until.group(0)))
+        if duration is not None:
+            warnings.append(f"the text waits {until.group(0).strip()[:60]!r}: the robot "
+                            f"waits the time it gives ({duration.text})")
     temperatures = find_temperatures(text, bare_at=True)
     temperature = temperatures[0] if temperatures else None
     if temperature and temperature.alternatives:

@@ -109,3 +109,35 @@ def test_a_plate_put_into_the_reader_before_its_read_is_one_read(placing):
 def test_a_plate_put_into_the_reader_with_no_read_after_is_the_read():
     assert ops("1. Add 100 µL of reagent to each well.\n2. Place the plate in the reader.\n") \
         == ["dispense", "read"]
+
+
+@pytest.mark.parametrize(("item", "op", "count"), [
+    ("2. Blocking. Flick out the coating solution, add 200 µL of blocking buffer per well and "
+     "incubate 2 h.", "dispense", 1),
+    ("2. Washing. Flick out the liquid and wash the plate three times with 300 µL of PBS-T.",
+     "wash", 1),
+    ("2. Detection. Empty the wells, then add 100 µL of detection antibody to each well.",
+     "dispense", 1),
+])
+def test_a_run_in_label_before_an_emptying_and_its_detail_is_one_step(item, op, count):
+    text = f"1. Add 100 µL of antigen to each well and incubate 1 h.\n{item}\n3. Read at 450 nm.\n"
+    found = steps(text)[1:]
+    assert [s.op for s in found].count(op) == count
+    if op == "wash":
+        assert [s.repeats for s in found if s.op == "wash"] == [3]
+
+
+@pytest.mark.parametrize(("line", "seconds"), [
+    ("Incubate at room temperature until colour develops, max 30 min (approximately "
+     "15-20 minutes is usually enough).", 1800),
+    ("Incubate until colour develops, max. 30 min.", 1800),
+    ("Leave the plate until the top standard is dark blue (10-20 min).", 600),
+])
+def test_a_wait_until_a_colour_takes_the_time_it_comes_with(line, seconds):
+    found = steps(f"1. Add 100 µL of TMB to each well.\n2. {line}\n3. Read at 650 nm.\n")
+    waits = [s for s in found if s.op == "incubate"]
+    assert len(waits) == 1 and waits[0].duration_s is not None
+    duration = waits[0].duration_s
+    low = duration.min if hasattr(duration, "min") else duration
+    assert low == seconds
+    assert any("the robot waits the time it gives" in w for w in waits[0].warnings)
