@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
 
-from plateflow.compile.group_targets import resolve_selection
+from plateflow.compile.group_targets import is_well_name, resolve_selection
 from plateflow.errors import CompileError, LayoutError
 from plateflow.model.commands import (
     Aspirate,
@@ -230,7 +230,9 @@ class CompileContext:
                         f"no layout given: {target.describe()} applied to all wells (give a "
                         "layout with those groups to target them alone)",
                         source=DEFAULT_LAYOUT_SOURCE)
-        return self.layout.used_wells()
+        # wells left out by name ("every well except A1 and A2") need no layout to find
+        left_out = {n.upper() for n in target.exclude if is_well_name(n, self.layout)}
+        return [w for w in self.layout.used_wells() if w not in left_out]
 
     @cached_property
     def _order(self) -> dict[str, int]:

@@ -8,14 +8,26 @@ fall back to every well (which made "assay buffer into the NSB wells" fill the p
 
 from __future__ import annotations
 
+import re
+
 from plateflow.errors import LayoutError
 from plateflow.model.layout import PlateLayout
 from plateflow.model.selection import ROLE_TARGETS, WellSelection
+
+_WELL_NAME = re.compile(r"[A-Za-z]{1,2}\d{1,2}")
+"""A well named by itself ("every well except A1 and A2"): that well, used or not."""
+
+
+def is_well_name(name: str, layout: PlateLayout) -> bool:
+    """``name`` is a well ("A1") and no group of the layout is called so."""
+    return bool(_WELL_NAME.fullmatch(name)) and not layout.group(name)
 
 
 def _name_wells(layout: PlateLayout, selection: WellSelection, name: str) -> list[str]:
     if name in ROLE_TARGETS:
         return layout.select(name)
+    if is_well_name(name, layout):
+        return [name.upper()]
     named = layout.group(name)
     if named:
         return named

@@ -9,6 +9,8 @@ does not have instead of falling back to every well.
 
 from __future__ import annotations
 
+import re
+
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 ROLE_TARGETS = ("all", "sample_like", "standards", "samples", "blanks", "controls")
@@ -54,10 +56,15 @@ class WellSelection(BaseModel):
     def describe(self) -> str:
         """The selection in words: "the NSB wells", "all wells except the NSB wells"."""
         text = f"the {_words(self.include)} wells" if self.include else "all wells"
-        if self.exclude:
+        if self.exclude and all(_WELL.fullmatch(n) for n in self.exclude):
+            text += f" except wells {_words(self.exclude)}"  # "except wells A1 and A2"
+        elif self.exclude:
             text += f" except the {_words(self.exclude)} wells"
         return text
 
+
+_WELL = re.compile(r"[A-Za-z]{1,2}\d{1,2}")
+"""A name that is a well ("A1"), not a role or a group."""
 
 _NOUN = {"standards": "standard", "samples": "sample", "blanks": "blank",
          "controls": "control", "sample_like": "standard and sample", "all": "used"}

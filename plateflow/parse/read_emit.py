@@ -10,10 +10,12 @@ from plateflow.model.protocol import (
     TransferStep,
     WashStep,
 )
+from plateflow.model.selection import WellSelection
 from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.context import Draft
+from plateflow.parse.excluded_wells import aimed_wells
 from plateflow.parse.read_patterns import (
     PLATE_RE,
     destination,
@@ -53,7 +55,12 @@ class StepEmitter:
             where = _mask_parens(clause)
             if isinstance(step, DispenseStep):
                 where = destination(where) or where
-            wells = line_wells(without_order(where), ctx.grid)
+            aimed = aimed_wells(without_order(where), ctx.grid)
+            if isinstance(aimed, WellSelection):
+                if step.target == "all":
+                    step.target = aimed  # "to every well except A1 and A2"
+                return
+            wells = aimed or line_wells(without_order(where), ctx.grid)
             reference = well_reference(where) if not wells else None
             if reference == "same":
                 before = previous_target(ctx)  # the wells, role or groups of the step before

@@ -22,6 +22,7 @@ from plateflow.model.protocol import (
 from plateflow.model.quantities import Range, resolve
 from plateflow.model.selection import WellSelection
 from plateflow.parse.additions import addition_target
+from plateflow.parse.excluded_wells import aimed_wells
 from plateflow.parse.group_targets import Chosen, chosen_name, group_selection, named_groups
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_designated_wells, per_map
@@ -109,8 +110,11 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     if target and reagent and not _FORMAT_SAMPLE_WORDS.search(reagent):
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({_GROUP_NOUN[target]})"
-    wells = line_wells(without_order(destination))
-    chosen = None if wells or added is not None else named_groups(
+    aimed = aimed_wells(without_order(destination)) if destination else None
+    left_out = aimed if isinstance(aimed, WellSelection) else None  # "every well except A1"
+    wells = aimed if isinstance(aimed, list) else [] if left_out else \
+        line_wells(without_order(destination))
+    chosen = None if wells or added is not None or left_out else named_groups(
         reagent, destination, target is not None, sample_like_target(reagent) is not None)
     if added is not None and not wells:
         # "lysis buffer to the maximum-release control wells": an addition to that group
@@ -123,7 +127,7 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
         name = chosen_name(reagent, name, chosen)
     step = DispenseStep(
         reagent=name, volume_ul=hit.value if hit else None,
-        target=chosen.selection if chosen else (wells if wells else (target or added or "all")),
+        target=left_out or (chosen.selection if chosen else (wells or target or added or "all")),
         from_layout=chosen.from_layout if chosen else target is not None,
         warnings=warnings,
     )
