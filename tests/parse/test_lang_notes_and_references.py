@@ -83,3 +83,19 @@ def test_a_reference_range_is_one_reference_and_the_read_keeps_its_wavelength(
     steps = parse_protocol(f"1. Add 100 µL of stop solution to each well.\n2. {line}\n")
     read = steps.instrument[-1]
     assert (read.wavelength_nm, read.reference_nm) == (wavelength, reference)
+
+
+@pytest.mark.parametrize("text", [
+    "1. Pipeter 100 µl d’échantillon dans chaque puits.\n2. Laver 4 fois avec 350 µl de "
+    "solution de lavage.\n3. Ajouter 100 µl de conjugué.\n4. Laver comme indiqué à l'étape 2.\n"
+    "5. Lire à 450 nm.\n",
+    "1. Pipetear 100 µl de muestra en cada pocillo.\n2. Lavar 4 veces con 350 µl de tampón "
+    "de lavado.\n3. Añadir 100 µl de conjugado.\n4. Lavar como se indica en el paso 2.\n"
+    "5. Leer a 450 nm.\n",
+    "1. 100 µl Probe in jede Kavität pipettieren.\n2. 4-mal mit je 350 µl Waschpuffer "
+    "waschen.\n3. 100 µl Konjugat pipettieren.\n4. Wie angegeben waschen.\n"
+    "5. Bei 450 nm messen.\n",
+])
+def test_a_wash_as_indicated_in_step_two_is_that_wash(text):
+    washes = [s for s in parse_protocol(text).instrument if s.op == "wash"]
+    assert [(w.repeats, w.volume_ul) for w in washes] == [(4, 350), (4, 350)]

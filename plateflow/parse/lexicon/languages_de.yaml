@@ -254,6 +254,7 @@ de:
     wie unter punkt: as in step
     wie unter: as in step
     wie bei schritt: as in step
+    wie angegeben: as described
     beschrieben: described
     # a remark's label ("Hinweise: ...", "Achtung: ...") marks a note, not a step
     hinweise: notes

@@ -93,6 +93,9 @@ es:
     como se describe en el paso: as in step
     como se describe en el punto: as in step
     como en el punto: as in step
+    como se indica en el paso: as in step
+    como se indica: as described
+    como se indicó: as described
     # a remark's label ("Notas: ...", "Precaución: ...") marks a note, not a step
     notas: notes
     nota: note

@@ -94,6 +94,9 @@ fr:
     comme décrit à l'étape: as in step
     comme décrit au point: as in step
     comme au point: as in step
+    comme indiqué à l'étape: as in step
+    comme indiqué à l’étape: as in step
+    comme indiqué: as described
     # a remark's label ("Remarques : ...", "Attention : ...") marks a note, not a step
     remarques: notes
     remarque: note
