@@ -16,9 +16,10 @@ from plateflow.parse.clauses import _mask_parens
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.read_patterns import _REPEAT_FOR, _TUBE_RE, PLATE_RE, _short
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
-from plateflow.parse.references import repeated_drafts
+from plateflow.parse.references import repeated_drafts, replaced_index
 from plateflow.parse.repeat_steps import repeat_in_place
 from plateflow.parse.steps import build_wash
+from plateflow.parse.verbs import is_verb_start
 from plateflow.parse.wash_rounds import repeat_cycle
 
 
@@ -54,7 +55,14 @@ class WashSteps:
             return True  # "flick out / add 250 µL PBS-T / soak 1 min; repeat twice": one wash
         again = repeated_drafts(ctx, clause, self.sentence.block)
         if again:
-            for draft in again:  # "Repeat steps 4-6": those plate steps once more, in order
+            swap = getattr(self, "substitution", None)
+            swapped = replaced_index(again, swap[1]) if swap else None
+            for index, draft in enumerate(again):  # "Repeat steps 4-6": once more, in order
+                if index == swapped:
+                    # "..., but add 100 µL of conjugate in place of the sera": that addition
+                    new = swap[0] if is_verb_start(swap[0].lower()) else f"Add {swap[0]}"
+                    self._clause(new, section)
+                    continue
                 step = draft.step.model_copy(deep=True)
                 step.warnings = [*step.warnings, f"repeats line {draft.span.line}"]
                 before = len(ctx.drafts)

@@ -45,6 +45,35 @@ def repeat_by_step(text: str) -> str | None:
     return f"Repeat {match.group('ref')}."
 
 
+_SUBSTITUTED = lazy_re(
+    r"^(?P<repeat>\s*repeat\s+steps?\s*#?\s*\d[^,;]*?)\s*,?\s*(?:but|with|using)\s+"
+    r"(?P<new>.+?)\s+(?:in\s+place\s+of|instead\s+of|rather\s+than)\s+(?:the\s+)?"
+    r"(?P<old>[^.;]+?)\s*[.;]?\s*$", re.I)
+
+
+def substituted_repeat(text: str) -> tuple[str, str, str] | None:
+    """ "Repeat steps 4-6, but add 100 µL of conjugate in place of the sera": (the repeat,
+    the addition that replaces one, the liquid it replaces), or None."""
+    if "repeat" not in text.lower():
+        return None
+    match = _SUBSTITUTED.match(text)
+    if match is None:
+        return None
+    return match.group("repeat").strip() + ".", match.group("new").strip(), match.group("old")
+
+
+def replaced_index(drafts: list[Draft], old: str) -> int | None:
+    """Which of the repeated ``drafts`` the substitution replaces: the addition of the liquid
+    it names ("in place of the sera"), else the first addition."""
+    additions = [i for i, d in enumerate(drafts) if d.step.op == "dispense"]
+    words = [w for w in re.findall(r"[a-z]{3,}", old.lower()) if w not in {"the", "and"}]
+    for index in additions:
+        reagent = getattr(drafts[index].step, "reagent", "").lower()
+        if any(w[:4] in reagent for w in words):
+            return index
+    return additions[0] if additions else None
+
+
 def note_step_number(ctx: ParseContext, mark: str, block: int) -> None:
     """Remember that list item ``mark`` ("4.", "Step 4", sub-step "3.2") is block ``block``."""
     if not mark:

@@ -93,7 +93,7 @@ from plateflow.parse.reagents import (
     is_reagent_phrase,
     reagent_key,
 )
-from plateflow.parse.references import note_step_number, repeat_by_step
+from plateflow.parse.references import note_step_number, repeat_by_step, substituted_repeat
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
 from plateflow.parse.segment import Sentence
@@ -259,6 +259,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             else None
         self.group = ""
         text = repeat_by_step(text) or text  # "Repeat the wash described in step 4."
+        swapped = substituted_repeat(text)  # "Repeat steps 4-6, but add X in place of Y"
+        self.substitution = swapped[1:] if swapped else None
+        text = swapped[0] if swapped else text
         each = _FOR_EACH_WELL.match(text)
         if each:
             # "For each well that is used (standards and samples), pipette 200 µL of X"

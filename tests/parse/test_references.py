@@ -58,3 +58,24 @@ def test_a_repeat_that_names_the_work_and_its_step_is_that_step_with_its_count(a
     washes = [s for s in parse_protocol(COUNTED_WASH.format(again=again)).instrument
               if s.op == "wash"]
     assert [w.repeats for w in washes] == [4, 4]
+
+
+SERA = ("1. Add 100 µL of diluted sera to the wells.\n2. Incubate for 1 h at 37 °C.\n"
+        "3. Wash 3 times with 300 µL PBS-T.\n4. {again}\n5. Read at 450 nm.\n")
+
+
+@pytest.mark.parametrize(("again", "liquid", "volume"), [
+    ("Repeat steps 1-3, but add 100 µL of HRP conjugate to every well in place of the sera.",
+     "HRP conjugate", 100),
+    ("Repeat steps 1-3 with 100 µL of HRP conjugate instead of the sera.", "HRP conjugate", 100),
+    ("Repeat steps 1-3 using 50 µL of detection antibody rather than the sera.",
+     "detection antibody", 50),
+])
+def test_a_repeat_with_a_substitute_adds_the_new_liquid_in_place_of_the_old(again, liquid,
+                                                                            volume):
+    """The conjugate was lost and the sera added twice: the repeat copied the steps as they
+    were and dropped the substitute."""
+    steps = parse_protocol(SERA.format(again=again)).instrument
+    additions = [(s.reagent.split(" (")[0], s.volume_ul) for s in steps if s.op == "dispense"]
+    assert additions == [("diluted sera", 100), (liquid, volume)]
+    assert [s.op for s in steps] == ["dispense", "incubate", "wash"] * 2 + ["read"]
