@@ -68,7 +68,9 @@ _QUOTE_MARK = lazy_re(r"^\s*(?:>\s*)+")
 
 
 _KEY_VALUE = lazy_re(
-    r"^\s*(?:[-*•]\s+)?(?P<key>[A-Za-z][\w /()-]{0,24}?)\s*:\s*(?P<value>\S.*)$")
+    r"^\s*(?:[-*•]\s+)?(?P<key>[A-Za-z][\w /()-]{0,24}?)\s*(?<!\d):(?!\d)\s*(?P<value>\S.*)$")
+"""A "key: value" line; the colon of a clock or a ratio ("Incubate 00:20:00", "dilute 1:100")
+is none."""
 
 
 _TABLE_SEP = lazy_re(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")

@@ -155,3 +155,16 @@ def test_a_fill_of_named_wells_adds_the_liquid_after_with(line, liquid, wells):
     fill = found[1]
     assert fill.op == "dispense" and fill.reagent.split(" (")[0] == liquid
     assert len(fill.target if isinstance(fill.target, list) else []) == wells
+
+
+@pytest.mark.parametrize("sub", [
+    "     11.1 Incubate   00:20:00   at   Room temperature\n     Note: keep the plate dark.",
+    "     11.1 Dilute 1:100 and incubate 20 min\n     Note: keep the plate dark.",
+    "     11.1 Incubate 00:20:00 at RT\n     Tip: use a timer.",
+])
+def test_a_clock_or_ratio_colon_makes_no_key_value_block(sub):
+    """A timer's colon ("00:20:00") read as "key: value" folded the sub-step and the note under
+    it into one table-like block, and the wait lost its time."""
+    text = f"11   Add 100 µL of HRP to each well.\n{sub}\n12   Read at 450 nm.\n"
+    waits = [s for s in steps(text) if s.op == "incubate"]
+    assert [w.duration_s for w in waits] == [1200]
