@@ -68,7 +68,7 @@ class LiquidOutSteps:
             not self.ctx.tube_context
         # "Remove media from the plated cells" with a plate named: the cells grow in the wells
         cells = bool(_MEDIUM_FROM_CELLS.search(masked)) and not _TUBE_RE.search(masked) and (
-            bool(re.search(r"\bplated\b", masked, re.I)) or self.ctx.plate_mentioned)
+            bool(re.search(r"\bplated\b|\bwells?\b", masked, re.I)) or self.ctx.plate_mentioned)
         if not self._on_plate(clause) and not early and not cells:
             self._manual_clause(verb, obj, clause)
             return False

@@ -185,8 +185,10 @@ _LIQUID_INTO_PLATE = lazy_re(
 """Placing a liquid (not the plate) into a plate: a dispense."""
 _MEDIUM_FROM_CELLS = lazy_re(
     r"\b(?:(?:culture\s+|growth\s+|old\s+|spent\s+)?medi(?:a|um)|supernatants?)\s+from\s+"
-    r"(?:the\s+|all\s+)?(?:plated\s+|adherent\s+|seeded\s+|treated\s+)?cells\b", re.I)
-"""Emptying the cells' medium: plate work where the cells sit in the assay wells."""
+    r"(?:the\s+|all\s+|each\s+|every\s+)?(?:plated\s+|adherent\s+|seeded\s+|treated\s+)?"
+    r"(?:cells|wells?)\b", re.I)
+"""Emptying the cells' medium ("from the plated cells", "from the wells"): plate work where
+the cells sit in the assay wells, before any liquid was added."""
 _MIX_RATIO = lazy_re(r"\b\d+\s*:\s*\d+\s*(?:v/v|w/v|vol)\b|\b(?:v/v|w/v)\b|\bratio\b", re.I)
 _LIQUIDS_TOGETHER = lazy_re(
     r"^\s*(?:the\s+)?(?:diluted\s+)?(?:samples?|standards?|antibod\w+|sera|serum|reagents?|"

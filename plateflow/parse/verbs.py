@@ -177,7 +177,9 @@ _SUBJECTS = lazy_re(
     r"(?:(?:for|in|during|after|at)\s+(?:the\s+|this\s+)?[\w-]+(?:\s+[\w-]+)?,?\s+(?=(?:i|we)\s))?"
     r"(?:the\s+)?(?:robot|instrument|system|liquid\s+handler|pipettor|platform|arm|washer|"
     r"plate\s+washer|reader|machine|workstation|software|script|device|user|operator|it|we|you|"
-    r"i)\s+(?:will\s+|then\s+|now\s+|next\s+|first\s+|should\s+|must\s+|can\s+|usually\s+|"
+    r"i|(?:(?:left|right)\s+)?(?:p-?\d{2,4}\s*(?:gen\s*\d\s*)?(?:(?:multi|single|8|12)-?\s?"
+    r"channel)?(?:\s+pipettes?)?|(?:multi|single|8|12)-?\s?channel\s+pipettes?|(?<=the\s)pipettes?|"
+    r"(?:multi|single|8|12)-?\s?channel|injectors?(?:\s+\d)?|dispensers?|gripper))\s+(?:will\s+|then\s+|now\s+|next\s+|first\s+|should\s+|must\s+|can\s+|usually\s+|"
     r"always\s+|normally\s+|typically\s+|just\s+|generally\s+)*",
     re.I,
 )

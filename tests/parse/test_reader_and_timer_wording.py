@@ -168,3 +168,30 @@ def test_a_clock_or_ratio_colon_makes_no_key_value_block(sub):
     text = f"11   Add 100 µL of HRP to each well.\n{sub}\n12   Read at 450 nm.\n"
     waits = [s for s in steps(text) if s.op == "incubate"]
     assert [w.duration_s for w in waits] == [1200]
+
+
+@pytest.mark.parametrize("line", [
+    "The P300 multi-channel adds 90 µL of TE to every well of columns 3-6.",
+    "The multichannel pipette dispenses 90 µL of TE to each well.",
+    "Injector 1 dispenses 90 µL of TE into each well.",
+    "The left pipette then adds 90 µL of TE to each well.",
+])
+def test_a_robot_part_as_the_subject_dispenses(line):
+    found = steps(f"Procedure\n1. {line}\n2. Read absorbance at 450 nm.\n")
+    assert [(s.op, s.reagent, s.volume_ul) for s in found[:1]] == [("dispense", "TE", 90)]
+
+
+def test_a_pipette_verb_is_no_subject():
+    found = steps("Procedure\n1. Pipette 50 µL of buffer into each well.\n2. Read at 450 nm.\n")
+    assert (found[0].op, found[0].reagent) == ("dispense", "buffer")
+
+
+@pytest.mark.parametrize("line", [
+    "Remove the growth medium from the wells by gentle aspiration.",
+    "Remove the medium from the wells.",
+    "Aspirate the culture medium from each well.",
+])
+def test_emptying_the_medium_from_the_wells_is_plate_work_before_any_addition(line):
+    found = steps(f"Procedure\n1. {line}\n2. Add 20 µL of lysis buffer to each well.\n"
+                  "3. Read luminescence.\n")
+    assert [s.op for s in found] == ["remove", "dispense", "read"]
