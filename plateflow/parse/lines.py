@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.section_headings import is_section_heading
+from plateflow.parse.shorthand_units import count_after_verb
 from plateflow.parse.verbs import clause_verb, is_verb_start
 
 _TAG = lazy_re(r"^\s*<(?P<close>/?)(?P<tag>[A-Z][A-Z_]*)>\s*$")
@@ -192,7 +193,7 @@ def _should_join(previous: str, current: str) -> bool:
         return True  # "concentration" / "= 600 pg/mL), in duplicate": no sentence starts so
     if not cur[0].islower() and len(prev) >= 45 and (cur[0].isupper() or cur[0].isdigit()) \
             and not _note_label(cur) and not _LIST_MARK.match(cur) \
-            and not is_verb_start(cur) and not _KEY_VALUE.match(cur) \
+            and not is_verb_start(count_after_verb(cur)) and not _KEY_VALUE.match(cur) \
             and re.match(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])", cur):
         # a PDF line wrapped mid-sentence: "... 400 µL Wash" / "Buffer per well with ..."
         return True

@@ -39,6 +39,7 @@ from plateflow.parse.read_patterns import (
 )
 from plateflow.parse.reagents import (
     clean_phrase,
+    is_reagent_phrase,
     resolve_generic,
     sample_like_target,
 )
@@ -64,6 +65,9 @@ _LID_ONLY = lazy_re(
     r"^\s*(?:(?:a|an|the)\s+)?(?:(?:new|fresh|clean|another)\s+)?(?:(?:adhesive|sealing|plate|"
     r"plastic)\s+)*(?:strip|sealer|seal|lid|cover|film|foil)(?:\s+on)?\s*[.,;:]?\s*$", re.I)
 """A clause that is only a lid ("new adhesive strip", "fresh plate sealer", "lid on")."""
+_PREPARED_LIQUID = lazy_re(
+    r"^\s*(?P<name>[A-Za-z][\w+/.-]*(?:\s+[A-Za-z][\w+/.-]*){0,3})\s*[:=,]?\s*\(?\s*1\s*[:/]\s*\d")
+"""A verbless dilution that opens with its liquid: "cap Ab 1:180 in PBS", "HRP conj 1/2000"."""
 _IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
 """Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
 
@@ -267,6 +271,11 @@ class ImplicitSteps:
             # card's preparation, said without a verb; listed as MANUAL work, not dropped,
             # in the words of the text (the reader's copy has "->" as a comma)
             self._add_manual(self.clean(self.sentence.raw))
+            prepared = _PREPARED_LIQUID.match(text)
+            name = clean_phrase(prepared.group("name")) if prepared else ""
+            if name and is_reagent_phrase(name) and sample_like_target(name) is None:
+                # "cap Ab 1:180 in PBS -> 4 ug/ml": the liquid a next step that names none uses
+                self.ctx.subject = name
 
     # --- tables -------------------------------------------------------------------------------
 

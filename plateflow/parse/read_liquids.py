@@ -61,6 +61,7 @@ from plateflow.parse.steps import (
     build_incubate,
     build_transfer,
 )
+from plateflow.parse.stop_objects import stops_no_reaction
 from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.wells import line_wells
@@ -254,6 +255,8 @@ class LiquidSteps:
         return False
 
     def _do_stop(self, verb, clause, obj, reagent_text, section) -> bool:
+        if stops_no_reaction(obj):
+            return False  # "Stop shaking.", "stop the timer": the end of the wait before
         if not self.ctx.plate_phase:
             self._manual_clause(verb, obj, clause)
             return False

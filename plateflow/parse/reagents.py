@@ -17,6 +17,7 @@ from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import sample_matrices
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
+from plateflow.parse.name_conditions import strip_conditions
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.reagent_keys import reagent_key
 from plateflow.parse.wait_steps import DARK, SHAKING
@@ -191,6 +192,7 @@ def clean_phrase(text: str) -> str:
     masked, saved = _mask(text)
     masked = _LEAD_NOISE.sub("", masked)
     for _ in range(2):
+        masked = strip_conditions(masked)  # "1h RT 200ul 1%BSA/PBS": the wait, then the name
         volumes = [v for v in find_volumes(masked) if v.start <= 2]
         if volumes:
             masked = _AFTER_VOLUME_HEDGE.sub("", masked[volumes[0].end:])
@@ -236,6 +238,7 @@ def clean_phrase(text: str) -> str:
     phrase = _LEAD_OF_EACH_THE.sub("", phrase)
     phrase = _COUNTED_NOUN.sub("", phrase)  # "6 standards", "40 samples"
     phrase = _LIST_ARTICLE.sub(r"\1", phrase)
+    phrase = strip_conditions(phrase)  # "o/n 4C" names no liquid
     if len(phrase) > 80:
         phrase = phrase[:80].rsplit(" ", 1)[0]
     return phrase

@@ -5,10 +5,13 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.shorthand_units import unitless_shorthand
+from plateflow.parse.verbs import ACTIONS, lemma
 
 
 def terse_to_prose(text: str) -> str:
-    """Lab-note shorthand as plain words: separators, "@", "w/", checkboxes, leading "+"."""
+    """Lab-note shorthand as plain words: separators, "@", "w/", checkboxes, leading "+", a
+    count before the wash verb and bare numbers whose unit the step fixes."""
     if text.lstrip().startswith("["):
         text = re.sub(r"^\s*\[[ xX✓✔-]?\]\s*", "", text)
     if any(mark in text for mark in ("·", "•", "|", "->", "→", "=>", "--", "—", "–")):
@@ -21,7 +24,20 @@ def terse_to_prose(text: str) -> str:
         text = re.sub(r"^\s*\+\s*(?=\d)", "add ", text)
     if "dupl" in text:
         text = re.sub(r"\bdupl\.?(?=\s|,|$)", "in duplicate", text)
+    # "3x wash 300", "read 450/540": the count after the verb, the units the step's kind fixes
+    text = unitless_shorthand(text)
+    if " + " in text:
+        # "flick + wash 3x": two actions joined by "+" ("std + smp" stays one liquid)
+        text = _PLUS_VERB.sub(_plus_verb, text)
     return text.strip(" ,")
+
+
+_PLUS_VERB = lazy_re(r"\s+\+\s+(?=(?P<word>[A-Za-z]+))")
+
+
+def _plus_verb(match: re.Match[str]) -> str:
+    verb = lemma(match.group("word"))
+    return " and " if verb is not None and verb in ACTIONS else match.group(0)
 
 
 _SEPARATORS = lazy_re(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")

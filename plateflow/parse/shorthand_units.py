@@ -1,0 +1,94 @@
+"""Notebook shorthand whose numbers carry no unit, or whose count stands before the verb.
+
+"3x wash 300", "4 x wash", "2× rinse PBS": a count before the wash verb is its repeat count
+(written after the verb, "wash 3x", it already was).  Where the step's kind fixes the unit, a
+bare number in the range that kind allows is read in that unit: "wash 300" is 300 µL a well
+(a wash volume, 50-1000 µL); "read 450/540" and "read 450 (ref 620)" are wavelengths in nm
+(230-1000 nm; the second of a slash pair is the reference).  A number outside the range, or
+one the text gives a unit, is left as written.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.parse.lazy import lazy_re
+from plateflow.parse.verbs import NOUN_FOLLOWERS
+
+WASH_UL = (50.0, 1000.0)
+"""The volumes a bare number after a wash verb may be (µL a well)."""
+WAVELENGTH_NM = (230.0, 1000.0)
+"""The wavelengths a bare number after a read verb may be (nm)."""
+
+_COUNT_FIRST = lazy_re(
+    r"(?:^|(?<=[,;:+&]))(?P<pad>\s*)(?:then\s+|and\s+)?(?P<n>\d{1,2})\s*[x×]\s*"
+    r"(?P<verb>wash(?:es|ed)?|rinse[sd]?)\b(?P<next>\s+[A-Za-z]+)?", re.I)
+"""A count right before the wash verb at the start of a line or clause: "3x wash", "4 x rinse"."""
+
+_UNIT_AFTER = (r"(?!\s*(?:[µμu]\s?[lL]|m[lL]\b|n[lL]\b|[lL]\b|%|[x×]|°|'|\"|s\b|sec|min|h\b|"
+               r"hr|hours?|rpm|mm|cm|g\b|[cC]\b|times|cycles|washes|nm|-?\s*wells?|[.,]\d|\d))")
+_BARE_WASH_VOLUME = lazy_re(
+    r"\b(?P<head>(?:wash|rins)\w*\s+(?:(?:the\s+)?(?:plates?|wells)\s+)?"
+    r"(?:(?:\d{1,2}\s*[x×]|[x×]\s*\d{1,2}|\d{1,2}\s+times)\s*,?\s*)?)"
+    rf"(?P<v>\d{{2,4}})(?![\d.,]){_UNIT_AFTER}", re.I)
+"""A wash verb (and its count), then a number with no unit: "wash 300", "wash 3x 300 PBST"."""
+
+_BARE_READ = lazy_re(
+    r"\b(?P<head>(?:read|measur)\w*\s+(?:(?:the\s+)?plates?\s+)?(?:(?:at|@)\s*)?"
+    r"(?:(?:OD|A|abs\.?|absorbance)\s*)?)"
+    r"(?P<a>\d{3,4})(?P<pair>\s*/\s*(?P<b>\d{3,4}))?"
+    rf"(?![\d.,]){_UNIT_AFTER}"
+    r"(?P<ref>\s*[(,;]?\s*(?:ref\.?|reference|vs\.?)\s*(?:at\s+)?(?P<c>\d{3,4})(?![\d.,])"
+    rf"{_UNIT_AFTER}\s*\)?)?", re.I)
+"""A read verb, then a wavelength or a slash pair with no unit: "read 450/540", "read 450 (ref
+620)"."""
+
+
+def _in(value: str | None, bounds: tuple[float, float]) -> bool:
+    return value is None or bounds[0] <= float(value) <= bounds[1]
+
+
+def _count_first(match: re.Match[str]) -> str:
+    follower = (match.group("next") or "").strip().lower()
+    n = int(match.group("n"))
+    if follower in NOUN_FOLLOWERS or not 2 <= n <= 20:
+        return match.group(0)  # "1x Wash Buffer", "10x wash solution": a strength, not a count
+    return f"{match.group('pad')}{match.group('verb')} {n}x{match.group('next') or ''}"
+
+
+def _wash_volume(match: re.Match[str]) -> str:
+    if not _in(match.group("v"), WASH_UL):
+        return match.group(0)
+    return f"{match.group('head')}{match.group('v')} µL"
+
+
+def _read_wavelengths(match: re.Match[str]) -> str:
+    a, b, c = match.group("a"), match.group("b"), match.group("c")
+    if not (_in(a, WAVELENGTH_NM) and _in(b, WAVELENGTH_NM) and _in(c, WAVELENGTH_NM)):
+        return match.group(0)
+    out = f"{match.group('head')}{a}/{b} nm" if b else f"{match.group('head')}{a} nm"
+    if c:
+        out += f" (reference {c} nm)"
+    return out
+
+
+def count_after_verb(text: str) -> str:
+    """``text`` with a count written before the wash verb moved after it ("3x wash 300" ->
+    "wash 3x 300"); any other text as it is."""
+    low = text.lower()
+    if ("wash" in low or "rins" in low) and ("x" in low or "×" in text):
+        return _COUNT_FIRST.sub(_count_first, text)
+    return text
+
+
+def unitless_shorthand(text: str) -> str:
+    """``text`` with a fronted wash count moved after the verb and bare wash volumes and read
+    wavelengths given their units (each rewrite only where its cue word is in the text)."""
+    if not any(ch.isdigit() for ch in text):
+        return text
+    low = text.lower()
+    if "wash" in low or "rins" in low:
+        text = _BARE_WASH_VOLUME.sub(_wash_volume, count_after_verb(text))
+    if "read" in low or "measur" in low:
+        text = _BARE_READ.sub(_read_wavelengths, text)
+    return text

@@ -1,0 +1,32 @@
+""""Stop shaking", "stop the shaker", "stop the timer": a stop that ends an activity or a
+device (``lexicon/stop_objects.yaml``), not a stop solution added to the wells."""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+from plateflow.parse.alternation import trie_alternation
+from plateflow.parse.lazy import lazy_re
+from plateflow.parse.quantities import find_volumes
+from plateflow.yamlio import safe_load
+
+_WITH_LIQUID = lazy_re(r"\b(?:with|using|by\s+adding|by\s+the\s+addition)\b", re.I)
+
+
+@cache
+def _object() -> re.Pattern[str]:
+    data = safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/stop_objects.yaml").read_text("utf-8"))
+    words = trie_alternation(data["objects"], gap=r"[\s-]+")
+    return re.compile(rf"^\s*(?:the\s+|all\s+|any\s+)?(?:[\w-]+\s+){{0,2}}?(?:{words})\b",
+                      re.I)
+
+
+def stops_no_reaction(obj: str) -> bool:
+    """True when the object of a "stop" verb is an activity or a device ("shaking", "the
+    plate shaker", "the timer") and no liquid goes in (no volume, no "with"/"by adding")."""
+    if find_volumes(obj) or _WITH_LIQUID.search(obj):
+        return False
+    return bool(_object().match(obj))
