@@ -25,16 +25,16 @@ from plateflow.parse.quantity_hits import (
 # A cheap test that a clause may hold a duration; the full pattern is costly.
 # (?=[...]): the first characters of the branches, so that other positions fail at once
 _DURATION_HINT = gated(
-    r"(?=[\dmhsno])(?:\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|′)|minute|hour|second|night|o/n|"
+    r"(?=[\dmhsno])(?:\d[\s-]*(?:s|sec|min|h|hr|hour|day|'|’|′)|minute|hour|second|night|o/n|"
     r"(?<![A-Za-z])ON\b|half)", ("minute", "hour", "second", "night", "o/n", "half"), re.I,
-    probes=(r"\d[\s-]*(?:s|min|h|day|'|′)", r"(?<![a-z])on\b"))
+    probes=(r"\d[\s-]*(?:s|min|h|day|'|’|′)", r"(?<![a-z])on\b"))
 
 
 # --- durations --------------------------------------------------------------------------------
 
 _DURATION_UNIT = (
     r"(?:seconds?|secondes|secods?|seconds|secs?\.?|s|minutes?|minuts?|mintues|minuets|mins?\.?|"
-    r"hours?|houres|hrs?\.?|h|days?|(?<=\d)'(?!\s?C)|(?<=\d)′)"
+    r"hours?|houres|hrs?\.?|h|days?|(?<=\d)['’](?!\s?C)|(?<=\d)′)"
 )
 _DURATION_RE = lazy_re(
     rf"{_LEFT}{_HEDGE}(?P<a>{NUMBER})\s*"
@@ -52,7 +52,7 @@ _DEADLINE_RE = lazy_re(r"(?:within|after|every|before|of\s+use|prior\s+to)\s*$",
 
 def _duration_unit(raw: str) -> str:
     low = raw.lower().rstrip(".")
-    if low in {"'", "′"} or low.startswith("min"):
+    if low in {"'", "’", "′"} or low.startswith("min"):
         return "min"
     if low.startswith(("h", "hr")):
         return "h"
@@ -92,6 +92,8 @@ def _clock_durations(text: str, hits: list[Found]) -> list[Found]:
     return hits
 
 
+_APPROX_AFTER = lazy_re(r"\s*(?:\(\s*)?(?:approx(?:imately|\.)?|ca\.|or\s+so)(?![\w])", re.I)
+"""A hedge written after the time: "15' (approx.)", "20 min approx.", "30 min or so"."""
 _BEFORE_WORD = lazy_re(r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", re.I)
 
 
@@ -116,7 +118,11 @@ def _find_durations(text: str) -> tuple[Found, ...]:
         first = (_factor(_duration_unit(match.group("ua")), "time") if match.group("ua")
                  else None)
         alts: list[float] = []
-        value = _range_from("duration", match, a, b, factor, match.group("hedge") or "",
+        hedge = match.group("hedge") or ""
+        after = _APPROX_AFTER.match(text, match.end()) if not hedge else None
+        if after and (not match.group(0).endswith(".") or "(" in after.group(0)):
+            hedge = "~"  # "15' (approx.)", "20 min or so": hedged after the number
+        value = _range_from("duration", match, a, b, factor, hedge,
                             match.group("post") or "", alts, first)
         hits.append(Found("duration", value, match.start(), match.end(),
                           match.group(0).strip(), unit, (match.group("hedge") or "").strip(),

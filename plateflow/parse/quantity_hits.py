@@ -41,7 +41,7 @@ _HEDGE = (
     # not every hedge; hedges of different first characters never compete at one position
     # (?=[...]): the first characters of the hedges, so that other positions skip them at once
     r"(?P<hedge>(?=[~≈∼≥≤arcmnu<>ARCMNU])(?:[~≈∼≥≤]|a(?:pprox\.?|pproximately|bout|round|t\s+least|\s+minimum\s+of|"
-    r"t\s+most|\s+maximum\s+of)|roughly|c(?:a\.|irca)|m(?:inimum\s+of|in\.\s|aximum\s+of)|"
+    r"t\s+most|\s+maximum\s+of)|roughly|c(?:a\.|irca|\.(?=\s?\d))|m(?:inimum\s+of|in\.\s|aximum\s+of)|"
     r"n(?:o\s+less\s+than|ot\s+less\s+than|o\s+more\s+than|ot\s+more\s+than)|>=|>|up\s+to|"
     r"<=|<))?\s*"
 )
@@ -50,7 +50,7 @@ _LEFT = r"(?<![\w.#/:·^,])"
 _POST = r"(?P<post>\s*(?:or\s+(?:longer|more)|\+|minimum|min\.(?=\s)|or\s+until))?"
 
 _APPROX = {"~", "≈", "∼", "approx", "approx.", "approximately", "about", "around", "roughly",
-           "ca.", "circa"}
+           "ca.", "circa", "c."}
 _AT_LEAST = {"at least", "a minimum of", "minimum of", "min.", "no less than", "not less than",
              "≥", ">=", ">"}
 _AT_MOST = {"up to", "at most", "no more than", "not more than", "a maximum of", "maximum of",
