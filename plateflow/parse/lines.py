@@ -145,7 +145,8 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
             _note_label(line.replace("*", "")):
         return False
     if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
-                 r"(?<![A-Za-z])(?:OD|A)\d{3}\b", stripped):
+                 r"(?<![A-Za-z])(?:OD|A)\d{3}\b|(?<![\d/])\d{3}\s*/\s*\d{3}(?![\d/])", stripped):
+        # (a quantity, or a shorthand wavelength pair "450/620", is no heading's)
         return False
     if stripped.endswith(":") and len(stripped.split()) <= 5 and not re.search(r"\d", stripped):
         return True  # "Coat the plate:" introduces the steps below it

@@ -21,9 +21,10 @@ WAVELENGTH_NM = (230.0, 1000.0)
 """The wavelengths a bare number after a read verb may be (nm)."""
 
 _COUNT_FIRST = lazy_re(
-    r"(?:^|(?<=[,;:+&]))(?P<pad>\s*)(?:then\s+|and\s+)?(?P<n>\d{1,2})\s*[x×]\s*"
+    r"(?:^|(?<=[,;:+&]))(?P<pad>\s*)(?:then\s+|and\s+)?(?:(?P<n>\d{1,2})\s*[x×]|[x×](?P<m>\d{1,2}))\s*"
     r"(?P<verb>wash(?:es|ed)?|rinse[sd]?)\b(?P<next>\s+[A-Za-z]+)?", re.I)
-"""A count right before the wash verb at the start of a line or clause: "3x wash", "4 x rinse"."""
+"""A count right before the wash verb at the start of a line or clause: "3x wash", "4 x rinse",
+"x3 wash"."""
 
 _UNIT_AFTER = (r"(?!\s*(?:[µμu]\s?[lL]|m[lL]\b|n[lL]\b|[lL]\b|%|[x×]|°|'|\"|s\b|sec|min|h\b|"
                r"hr|hours?|rpm|mm|cm|g\b|[cC]\b|times|cycles|washes|nm|-?\s*wells?|[.,]\d|\d))")
@@ -34,14 +35,14 @@ _BARE_WASH_VOLUME = lazy_re(
 """A wash verb (and its count), then a number with no unit: "wash 300", "wash 3x 300 PBST"."""
 
 _BARE_READ = lazy_re(
-    r"\b(?P<head>(?:read|measur)\w*\s+(?:(?:the\s+)?plates?\s+)?(?:(?:at|@)\s*)?"
+    r"\b(?P<head>(?:(?:read|measur)\w*|absorbance)\s+(?:(?:the\s+)?plates?\s+)?(?:(?:at|@)\s*)?"
     r"(?:(?:OD|A|abs\.?|absorbance)\s*)?)"
     r"(?P<a>\d{3,4})(?P<pair>\s*/\s*(?P<b>\d{3,4}))?"
     rf"(?![\d.,]){_UNIT_AFTER}"
     r"(?P<ref>\s*[(,;]?\s*(?:ref\.?|reference|vs\.?)\s*(?:at\s+)?(?P<c>\d{3,4})(?![\d.,])"
     rf"{_UNIT_AFTER}\s*\)?)?", re.I)
-"""A read verb, then a wavelength or a slash pair with no unit: "read 450/540", "read 450 (ref
-620)"."""
+"""A read verb (or "absorbance"), then a wavelength or a slash pair with no unit: "read 450/540",
+"read 450 (ref 620)", "Absorbance 492/620"."""
 
 
 def _in(value: str | None, bounds: tuple[float, float]) -> bool:
@@ -50,7 +51,7 @@ def _in(value: str | None, bounds: tuple[float, float]) -> bool:
 
 def _count_first(match: re.Match[str]) -> str:
     follower = (match.group("next") or "").strip().lower()
-    n = int(match.group("n"))
+    n = int(match.group("n") or match.group("m"))
     if follower in NOUN_FOLLOWERS or not 2 <= n <= 20:
         return match.group(0)  # "1x Wash Buffer", "10x wash solution": a strength, not a count
     return f"{match.group('pad')}{match.group('verb')} {n}x{match.group('next') or ''}"
@@ -89,6 +90,6 @@ def unitless_shorthand(text: str) -> str:
     low = text.lower()
     if "wash" in low or "rins" in low:
         text = _BARE_WASH_VOLUME.sub(_wash_volume, count_after_verb(text))
-    if "read" in low or "measur" in low:
+    if "read" in low or "measur" in low or "absorbance" in low:
         text = _BARE_READ.sub(_read_wavelengths, text)
     return text

@@ -33,6 +33,7 @@ def middle(lines: str) -> list:
     ("2× rinse PBS", 2, None),
     ("5x wash 350 !!", 5, 350.0),
     ("6X washes with 200 µL TBST", 6, 200.0),
+    ("x3 wash 300", 3, 300.0),
 ])
 def test_a_count_before_the_wash_verb_is_its_repeat_count(line, repeats, volume):
     steps = middle(line)
@@ -97,6 +98,7 @@ def test_a_bare_number_after_a_wash_is_its_volume_when_in_range(line, volume):
     ("read 492 (ref 620)", 492.0, [620.0]),
     ("read at 450 (reference 570)", 450.0, [570.0]),
     ("read OD 405", 405.0, []),
+    ("Absorbance 492/620", 492.0, [620.0]),
 ])
 def test_bare_numbers_after_a_read_are_wavelengths(line, wavelength, reference):
     steps = parse_protocol(BEFORE + "Add 100 µL TMB to each well.\n" + line + "\n").instrument
