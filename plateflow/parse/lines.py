@@ -135,6 +135,9 @@ def _lines(text: str) -> list[_Line]:
     return out
 
 
+_NOTE_ENDS = frozenset({"µl", "ul", "ml", "μl", "well", "wells"})
+"""Last words after which a wrapped line may go on ("Add 100 µL" / "of X"), and a short note's
+line may end before the next step starts."""
 _SENTENCE_PUNCT_END = lazy_re(r"[.;,!?]\s*$")
 
 
@@ -185,6 +188,9 @@ def _should_join(previous: str, current: str) -> bool:
     last = _EDGE_PUNCT.sub("", prev.split()[-1].lower())
     if last in ("well", "wells") and cur[0].isupper() and is_verb_start(cur):
         return False  # "TMB 100 µL per well" / "Read at 450 nm": a note ends, the next step starts
+    if last in _NOTE_ENDS and len(prev) < 60 and ". " not in prev and \
+            any(c.isdigit() for c in cur) and is_verb_start(count_after_verb(cur)):
+        return False  # a terse note's lines: "blk 200 ul" / "stop 50 ul" / "read 450"
     if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
             prev.count("(") > prev.count(")"):
         return True

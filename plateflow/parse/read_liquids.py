@@ -189,7 +189,9 @@ class LiquidSteps:
             reagent = ""  # a clause leftover ("well.", "before.") names no liquid
         if not reagent and self.group:
             reagent = self.group
-        reagent = resolve_generic(reagent, ctx.subject)
+        if reagent or kind not in {"block", "stop"}:
+            # (a block or a stop that names no liquid is no use of the liquid last prepared)
+            reagent = resolve_generic(reagent, ctx.subject)
         if not reagent:
             if kind == "block":
                 reagent = "blocking buffer"

@@ -211,3 +211,31 @@ def test_a_plain_time_stays_exact(text):
 def test_a_hedged_terse_substrate_wait_is_hedged_in_the_protocol():
     steps = middle("substrate 100ul ca. 20' dark")
     assert steps[1].op == "incubate" and isinstance(steps[1].duration_s, Range)
+
+
+# --- what a terse note's neighbours must not do ---------------------------------------------
+
+@pytest.mark.parametrize("text", [
+    "detection Ab 1:500 in diluent\nblk 1h RT 200ul\n",
+    "Dilute the capture antibody in PBS.\nBlock with 200 ul for 1 h.\n",
+    "conj 1:2000 in PBS\nstop 50 ul\n",
+])
+def test_a_block_or_stop_naming_no_liquid_is_no_use_of_the_prepared_one(text):
+    first = parse_protocol("coat 100 ul antigen o/n 4C\n" + text + "read 450\n").instrument
+    added = [s for s in first if s.op == "dispense"][1]
+    assert added.reagent in {"blocking buffer", "stop solution"}, added
+
+
+@pytest.mark.parametrize("text, ops", [
+    ("blk 200 ul\nstop 50 ul\nread 450\n", ["dispense", "dispense", "read"]),
+    ("TMB 100 ul per well\nwait 15 min\nstop 50 ul\nread 450\n",
+     ["dispense", "incubate", "dispense", "read"]),
+    ("Add 100 ul TMB to each well\nstop 50 ul\nread 450\n", ["dispense", "dispense", "read"]),
+])
+def test_a_terse_line_after_a_volume_or_well_is_its_own_step(text, ops):
+    assert [s.op for s in parse_protocol(text).instrument] == ops
+
+
+def test_a_wrapped_line_after_a_volume_still_joins():
+    steps = parse_protocol("Add 100 ul\nwash buffer to each well.\nRead at 450 nm.\n").instrument
+    assert [s.op for s in steps] == ["dispense", "read"] and steps[0].reagent == "wash buffer"
