@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.section_headings import is_section_heading
+from plateflow.parse.shorthand_units import count_after_verb
 from plateflow.parse.verbs import clause_verb, is_verb_start
 
 _TAG = lazy_re(r"^\s*<(?P<close>/?)(?P<tag>[A-Z][A-Z_]*)>\s*$")
@@ -136,6 +137,9 @@ def _lines(text: str) -> list[_Line]:
     return out
 
 
+_NOTE_ENDS = frozenset({"µl", "ul", "ml", "μl", "well", "wells"})
+"""Last words after which a wrapped line may go on ("Add 100 µL" / "of X"), and a short note's
+line may end before the next step starts."""
 _SENTENCE_PUNCT_END = lazy_re(r"[.;,!?]\s*$")
 
 
@@ -150,7 +154,8 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
             _note_label(line.replace("*", "")):
         return False
     if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
-                 r"(?<![A-Za-z])(?:OD|A)\d{3}\b", stripped):
+                 r"(?<![A-Za-z])(?:OD|A)\d{3}\b|(?<![\d/])\d{3}\s*/\s*\d{3}(?![\d/])", stripped):
+        # (a quantity, or a shorthand wavelength pair "450/620", is no heading's)
         return False
     if stripped.endswith(":") and len(stripped.split()) <= 5 and not re.search(r"\d", stripped):
         return True  # "Coat the plate:" introduces the steps below it
@@ -190,6 +195,9 @@ def _should_join(previous: str, current: str) -> bool:
     last = _EDGE_PUNCT.sub("", prev.split()[-1].lower())
     if last in ("well", "wells") and cur[0].isupper() and is_verb_start(cur):
         return False  # "TMB 100 µL per well" / "Read at 450 nm": a note ends, the next step starts
+    if last in _NOTE_ENDS and len(prev) < 60 and ". " not in prev and \
+            any(c.isdigit() for c in cur) and is_verb_start(count_after_verb(cur)):
+        return False  # a terse note's lines: "blk 200 ul" / "stop 50 ul" / "read 450"
     if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
             prev.count("(") > prev.count(")"):
         return True
@@ -199,7 +207,7 @@ def _should_join(previous: str, current: str) -> bool:
         return True  # "concentration" / "= 600 pg/mL), in duplicate": no sentence starts so
     if not cur[0].islower() and len(prev) >= 45 and (cur[0].isupper() or cur[0].isdigit()) \
             and not _note_label(cur) and not _LIST_MARK.match(cur) \
-            and not is_verb_start(cur) and not _KEY_VALUE.match(cur) \
+            and not is_verb_start(count_after_verb(cur)) and not _KEY_VALUE.match(cur) \
             and re.match(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])", cur):
         # a PDF line wrapped mid-sentence: "... 400 µL Wash" / "Buffer per well with ..."
         return True

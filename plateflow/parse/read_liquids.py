@@ -61,6 +61,7 @@ from plateflow.parse.steps import (
     build_incubate,
     build_transfer,
 )
+from plateflow.parse.stop_objects import stops_no_reaction
 from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.wells import line_wells
@@ -188,7 +189,9 @@ class LiquidSteps:
             reagent = ""  # a clause leftover ("well.", "before.") names no liquid
         if not reagent and self.group:
             reagent = self.group
-        reagent = resolve_generic(reagent, ctx.subject)
+        if reagent or kind not in {"block", "stop"}:
+            # (a block or a stop that names no liquid is no use of the liquid last prepared)
+            reagent = resolve_generic(reagent, ctx.subject)
         if not reagent:
             if kind == "block":
                 reagent = "blocking buffer"
@@ -254,6 +257,8 @@ class LiquidSteps:
         return False
 
     def _do_stop(self, verb, clause, obj, reagent_text, section) -> bool:
+        if stops_no_reaction(obj):
+            return False  # "Stop shaking.", "stop the timer": the end of the wait before
         if not self.ctx.plate_phase:
             self._manual_clause(verb, obj, clause)
             return False
