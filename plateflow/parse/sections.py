@@ -16,7 +16,11 @@ _SECTION_NONE = lazy_re(
     r"what\s+you\s+need|needed|guidelines?|overview|notes?|comments?|tips?|^reagents?\b|"
     r"^kit\s+reagents|consumables|supplies|labware|^pipettes?$|deck\s+(?:setup|layout|map)|"
     r"stability|explanation|\brequire[sd]?\b|recommended\s+controls|^controls?$|"
-    r"acknowledge?ments?|remarks?|warnings?)\b",
+    r"acknowledge?ments?|remarks?|warnings?|"
+    # the same headings in German, French and Spanish kit texts and lab wikis
+    r"zweck|hintergrund|prinzip|materialien|material|literatur|auswertung|ergebnisse|"
+    r"hinweise|lagerung|principe|matériel|références|résultats|calculs?|conservation|"
+    r"fundamento|principio|materiales|referencias|resultados|cálculos?|almacenamiento)\b",
     re.I,
 )
 _COMPOSITION = lazy_re(r"\b(?:contains?|consists?\s+of|is\s+made\s+(?:up\s+)?of)\b", re.I)
@@ -36,6 +40,7 @@ _SECTION_MANUAL = lazy_re(
     r"solutions?|antibod\w+|working)|\bbefore\s+you\s+begin|^manual$|\bdilution\s+of\b|"
     r"\breconstitution\b|^prep\w*\b|^before$|^day\s+before$|^the\s+day\s+before$|"
     r"\brecipes?\b|\bratios\b|\bmixing\s+table\b|"
+    r"^(?:vorbereitung|probenvorbereitung|préparation|preparaci[oó]n)\b|"
     # a heading that only names liquids to make: "Solutions (make fresh)", "Working buffers:"
     r"^(?:(?:working|stock|reagent)\s+)?(?:solutions?|buffers?)(?:\s+(?:and|&)\s+"
     r"(?:solutions?|buffers?|reagents?))?\s*(?:\(|:|$))",

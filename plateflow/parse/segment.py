@@ -64,6 +64,16 @@ _ASIDE_HEADING = lazy_re(
 """A heading that is only an aside's label: it covers its paragraph, not the rest."""
 
 
+_WIKI_HEADING = lazy_re(r"^\s*(={1,6})\s*([^=].*?)\s*\1\s*$")
+"""A wiki heading: "== Procedure ==" (one to six "=" on each side)."""
+
+
+def _is_wiki_item(text: str) -> bool:
+    """A "#" line that is an instruction with a quantity ("# Add 80 µL substrate to all
+    wells"): a wiki's numbered list item; a markdown heading names, it does not instruct."""
+    return any(c.isdigit() for c in text) and is_verb_start(text.strip("*_ ").lower())
+
+
 def _prose_line(body: str, following: str | None) -> bool:
     """A first line that is prose, not a title: its sentence runs on into the next line, which
     goes on in lower case ("Cells were kept in plate T. 20 µL of medium were" / "removed
@@ -166,6 +176,20 @@ def segment(text: str) -> Segmented:
             close()
             continue
         md = _MD_HEADING.match(body) if "#" in body else None
+        if md and _is_wiki_item(md.group(2)):
+            # "# Pipette 20 µL of each standard into columns 1-2": a wiki's numbered item (an
+            # instruction with a quantity), not a heading; read as a list item ("-" for "#")
+            hashes = md.start(1)
+            body = f"{body[:hashes]}-{' ' * (len(md.group(1)) - 1)}{body[md.end(1):]}"
+            line = _Line(line.number, line.start, line.end, body)
+            md = None
+        wiki = _WIKI_HEADING.match(body) if body.lstrip().startswith("==") else None
+        if wiki:  # "== Durchführung ==": a wiki heading
+            set_heading(wiki.group(2).strip())
+            if not title and not seen_text:
+                title, title_line = heading, line.number
+            close()
+            continue
         if md:
             text_, level = md.group(2).strip("*_ "), len(md.group(1))
             if recipe_level and level > recipe_level:
