@@ -120,6 +120,9 @@ def plate_pronouns(clauses: list[str], names_plate: Callable[[str], object]) -> 
         return clauses
     out = list(clauses)
     for index in range(1, len(out)):
+        low = out[index][:40].lower()
+        if " it" not in low and " them" not in low:
+            continue  # (most clauses: no pronoun near their verb, no pattern to run)
         pronoun = _PLATE_PRONOUN.match(out[index])
         if pronoun and find_durations(out[index]) and any(
                 names_plate(_mask_parens(c)) for c in out[:index]):

@@ -15,9 +15,10 @@ from functools import cache
 from plateflow.model.selection import WellSelection
 from plateflow.parse.gate import folded
 from plateflow.parse.group_targets import _table
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.wells import GRIDS, Grid, line_wells
 
-_LONE_WELL = re.compile(r"\s*(?:(?:the\s+)?wells?\s+)?([A-Pa-p](?:[1-9]|1\d|2[0-4]))(?![\w/])")
+_LONE_WELL = lazy_re(r"\s*(?:(?:the\s+)?wells?\s+)?([A-Pa-p](?:[1-9]|1\d|2[0-4]))(?![\w/])")
 
 
 @cache

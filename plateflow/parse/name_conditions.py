@@ -19,10 +19,20 @@ _LEADING_WORD = lazy_re(rf"\s*(?:{_WORDS})(?![\w/])\s*", re.I)
 _TRAILING_WORD = lazy_re(rf"(?<![\w/])(?:{_WORDS})\s*!*$", re.I)
 
 
+_UNIT = (r"(?:h|hrs?|hours?|min\w*|s|secs?|seconds?|days?|'|′|°\s*[cf]?|º\s*c?|c|k)(?![a-z])")
+_CONDITION = (r"(?:(?:~|≈|ca\.|approx\.?|about|around)\s*)?"
+              rf"(?:\d[\d.,]*\s*(?:-\s*\d[\d.,]*\s*)?{_UNIT}|"
+              rf"(?<![a-z])(?:an?|one|two|three|four|five|half|twenty|thirty|forty|fifty|sixty)"
+              rf"\s+{_UNIT}|(?<![a-z])(?:o/n|overnight|rt|r\.t\.?|room\s+temp\w*|ambient)"
+              r"(?![a-z]))")
+_OPENS = lazy_re(rf"^\s*{_CONDITION}", re.I)
+_CLOSES = lazy_re(rf"{_CONDITION}\s*[!.,;]*\s*$", re.I)
+"""A duration or temperature opening or closing the phrase - a cheap necessary condition for
+:func:`strip_conditions`, which reads the durations and temperatures only then."""
+
+
 def _might_hold(text: str) -> bool:
-    low = text.lower()
-    return any(c.isdigit() for c in text) or "o/n" in low or "overnight" in low or \
-        "rt" in low or "r.t" in low or "dark" in low
+    return bool(_OPENS.match(text) or _CLOSES.search(text))
 
 
 def strip_conditions(text: str) -> str:
