@@ -109,8 +109,10 @@ def _clock_durations(text: str, hits: list[Found]) -> list[Found]:
     return hits
 
 
-_APPROX_AFTER = lazy_re(r"\s*(?:\(\s*)?(?:approx(?:imately|\.)?|ca\.|or\s+so)(?![\w])", re.I)
-"""A hedge written after the time: "15' (approx.)", "20 min approx.", "30 min or so"."""
+_APPROX_AFTER = lazy_re(r"\s*(?:\(\s*)?(?:approx(?:imately|\.)?|ca\.|or\s+so)(?![\w])"
+                       r"(?!\s*(?:\d|an?\s|one\s|two\s|half\s))", re.I)
+"""A hedge written after the time: "15' (approx.)", "20 min approx.", "30 min or so" - not one
+that opens the next time ("max 30 min (approximately 15-20 min ...)")."""
 _BEFORE_WORD = lazy_re(r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", re.I)
 
 
