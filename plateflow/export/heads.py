@@ -30,14 +30,14 @@ def with_pipettes(platform: Platform, pipettes: PipetteSet) -> Platform:
                 f"{head.channels}-channel pipette for head {head.name!r}")
         # Each head pipettes with its own pipette: its tips, its smallest volume.
         update = {"tip_capacity_ul": min(spec.max_ul, pipettes.tip_capacity_ul),
-                  "min_ul": spec.min_ul}
+                  "min_ul": pipettes.floor_ul(spec)}
         if spec.partial_refused and head.partial_min:  # this pipette's tips: whole columns
             update |= {"partial_min": None, "partial_refused": spec.partial_refused}
         heads.append(head.model_copy(update=update))
     for spec in named:  # the second pipette of a channel count: a head of its own
         heads.append(Head(name=spec.head, channels=spec.channels, select="SELECT_HEAD",
                           tip_capacity_ul=min(spec.max_ul, pipettes.tip_capacity_ul),
-                          min_ul=spec.min_ul))
+                          min_ul=pipettes.floor_ul(spec)))
     tips = Tips(capacity_ul=pipettes.tip_capacity_ul, racks=platform.tips.racks,
                 rows=platform.tips.rows, columns=platform.tips.columns)
     handlers = platform.handlers.model_copy(update={

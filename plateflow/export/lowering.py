@@ -20,7 +20,7 @@ from plateflow.export.handling import DEFAULT_KIND, EMPTYING, EMPTYING_CELLS, ha
 from plateflow.export.lowering_modules import OFFDECK, ModuleLowering
 from plateflow.export.plan import Plan, head_selections
 from plateflow.export.resources import Resource, ResourceStops, place_stops
-from plateflow.export.tips import TipCursor, plan_racks
+from plateflow.export.tips import TipCursor, tip_cursors
 from plateflow.export.trips import merge_trips
 from plateflow.model import commands as cmd
 from plateflow.model.backend import ModulePlacement, PipetteSpec
@@ -98,34 +98,10 @@ class _Lowering(ModuleLowering, ResourceStops):
         return spec
 
     def _plan_tips(self) -> dict[str, TipCursor]:
-        needs: dict[str, tuple[int, int]] = {}
-        seen: set[tuple[int, ...]] = set()
-        partial: set[str] = set()
-        for index, (command, channels) in enumerate(
-                zip(self.sequence.commands, self.channels, strict=True)):
-            if isinstance(command, cmd.Install) and tuple(command.tips) not in seen:
-                seen.add(tuple(command.tips))
-                spec = self.pipette(channels, index)
-                if channels < spec.channels:
-                    partial.add(spec.name)  # a partial pickup: a column of its own
-                count = needs.get(spec.name, (spec.channels, 0))[1]
-                needs[spec.name] = (spec.channels, count + 1)
-        locations = self.backend.tip_locations
-        allowed = [n for n, spot in enumerate(locations)
-                   if self.backend.partial_tip_locations is None
-                   or spot in self.backend.partial_tip_locations]
-        if partial and not allowed:
-            raise PlatformError(f"platform {self.plan.platform.id}: no tip rack location "
-                                "allows a partial tip pickup (backend.partial_tip_locations)")
-        multichannel = self.backend.multichannel_tip_locations
-        racks = plan_racks(needs, locations, self.plan.platform.id,
-                           partial={name: allowed for name in partial},
-                           multichannel=None if multichannel is None else
-                           [n for n, spot in enumerate(locations) if spot in multichannel])
+        racks, cursors = tip_cursors(self.sequence, self.plan.pipettes, self.backend,
+                                     self.plan.platform.id)
         self.out.racks = racks.racks
-        return {name: TipCursor(channels=needs[name][0], racks=indices,
-                                partial_racks=allowed if name in partial else None)
-                for name, indices in racks.racks.items()}
+        return cursors
 
     def _fill_sources(self) -> None:
         """Each source well starts with what the run draws plus its dead volume, up to full."""

@@ -107,6 +107,24 @@ def _too_small(sequence: CommandSequence, pipettes: PipetteSet
     return None
 
 
+def _at_floor(sequence: CommandSequence, pipettes: PipetteSet, backend: BackendSpec
+              ) -> tuple[float, str] | None:
+    """The first volume a pipette of ``pipettes`` takes at its floor (below its
+    ``accurate_from_ul``) that a smaller pipette of the platform holds, if any, with the
+    pipette's name: then a set with the smaller one is mounted where one runs."""
+    smaller = [(p.min_ul, p.max_ul) for s in backend.pipette_sets for p in s.pipettes]
+    for command, (channels, by_name) in zip(sequence.commands, head_selections(sequence),
+                                            strict=True):
+        if isinstance(command, Aspirate | Dispense | Mix):
+            spec = pipettes.for_head(channels, by_name)
+            volume = command.volume_ul
+            if (spec is not None and spec.accurate_from_ul is not None
+                    and volume < spec.accurate_from_ul - 1e-9
+                    and any(low <= volume <= high < spec.max_ul for low, high in smaller)):
+                return volume, spec.name
+    return None
+
+
 def _minutes(seconds: float) -> str:
     return f"{seconds / 60:.0f} min"
 
@@ -137,8 +155,10 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
             f"{', '.join(str(s) for s in sorted(backend.plates))}-well plates)")
     base = plate_home(protocol, base)  # on the heater-shaker for the whole run, where it pays
     too_small: tuple[float, int | None, PipetteSet] | None = None
+    floor: tuple[float, str] | None = None  # a volume the first set takes at its floor
     candidates: list[tuple[PipetteSet, Platform, StructuredProtocol, CommandSequence,
                            list[str], SimulationResult]] = []
+    accurate: set[str] = set()  # labels of the sets that take no volume at a floor
     for pipettes in backend.pipette_sets:
         platform = timed_heads(with_pipettes(base, pipettes), pipettes)
         used, sequence, notes = compile_for_robot(protocol, layout, platform, backend,
@@ -150,8 +170,13 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
             continue
         candidates.append((pipettes, platform, used, sequence, notes,
                            simulate(sequence, platform)))
-        if too_small is None:
-            break  # the first set takes every volume: it is the one to mount
+        at_floor = _at_floor(sequence, pipettes, backend)
+        if at_floor is None:
+            accurate.add(pipettes.label)
+        elif floor is None and too_small is None:
+            floor = at_floor
+        if too_small is None and floor is None:
+            break  # the first set takes every volume well: it is the one to mount
     if not candidates:
         assert too_small is not None
         volume, step, _ = too_small
@@ -163,7 +188,9 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
             "pipette", step=step)
     # Of the sets that take the small volumes, the one whose run is quickest (a p20
     # single beside a p300 multi, unless whole columns need the small volume).
+    # A set that takes every volume well comes before one that works at its floor.
     runnable = [c for c in candidates if c[5].ok] or candidates
+    runnable = [c for c in runnable if c[0].label in accurate] or runnable
     pipettes, platform, used, sequence, notes, result = min(
         runnable, key=lambda c: c[5].estimated_time_s)
     sequence.pipettes = pipettes.label  # part of the digest: the set the plan was made for
@@ -180,6 +207,13 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
     # Wells no step uses that washes fill and empty with their columns: the user must
     # not keep them for a later run, so the header says it.
     warnings += washed_free_wells(sequence.assumptions)
+    if floor is not None and pipettes is not candidates[0][0]:
+        first = candidates[0][0]
+        spec = next(p for p in first.pipettes if p.name == floor[1])
+        warnings.append(
+            f"{floor[0]:g} µL is at the floor of the {floor[1]} (accurate from "
+            f"{spec.accurate_from_ul:g} µL), so {pipettes.label} is mounted: each transfer "
+            "goes to the smallest mounted pipette that holds it")
     if too_small is not None:
         others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
                            for c in runnable if c[0] is not pipettes)

@@ -12,6 +12,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from plateflow.errors import PlatformError
+from plateflow.export.heads import head_selections
+from plateflow.model.backend import BackendSpec, PipetteSet
+from plateflow.model.commands import CommandSequence, Install
+from plateflow.model.platform import Platform
 
 RACK_ROWS = "ABCDEFGH"
 RACK_COLUMNS = 12
@@ -156,3 +160,84 @@ class TipCursor:
         rows = RACK_ROWS[self.rows_left - nozzles: self.rows_left]
         self.rows_left -= nozzles
         return self.racks[rack], tuple(f"{row}{column + 1}" for row in rows)
+
+
+def tip_cursors(sequence: CommandSequence, pipettes: PipetteSet, backend: BackendSpec,
+                platform_id: str) -> tuple[RackPlan, dict[str, TipCursor]]:
+    """The racks each pipette of ``pipettes`` gets for ``sequence`` and a cursor for each.
+
+    Pick-ups are counted per pipette (a pickup of parked tips takes none); a pipette that
+    picks up partial columns gets a rack where that is allowed.
+    """
+    needs: dict[str, tuple[int, int]] = {}
+    seen: set[tuple[int, ...]] = set()
+    partial: set[str] = set()
+    for command, (channels, by_name) in zip(sequence.commands, head_selections(sequence),
+                                            strict=True):
+        if isinstance(command, Install) and tuple(command.tips) not in seen:
+            seen.add(tuple(command.tips))
+            spec = pipettes.for_head(channels, by_name)
+            if spec is None:
+                raise PlatformError(f"platform {platform_id}: no {channels}-channel pipette "
+                                    f"in set {pipettes.label!r}")
+            if channels < spec.channels:
+                partial.add(spec.name)  # a partial pickup: a column of its own
+            count = needs.get(spec.name, (spec.channels, 0))[1]
+            needs[spec.name] = (spec.channels, count + 1)
+    locations = backend.tip_locations
+    allowed = [n for n, spot in enumerate(locations)
+               if backend.partial_tip_locations is None
+               or spot in backend.partial_tip_locations]
+    if partial and not allowed:
+        raise PlatformError(f"platform {platform_id}: no tip rack location allows a partial "
+                            "tip pickup (backend.partial_tip_locations)")
+    multichannel = backend.multichannel_tip_locations
+    racks = plan_racks(needs, locations, platform_id,
+                       partial={name: allowed for name in partial},
+                       multichannel=None if multichannel is None else
+                       [n for n, spot in enumerate(locations) if spot in multichannel])
+    cursors = {name: TipCursor(channels=needs[name][0], racks=indices,
+                               partial_racks=allowed if name in partial else None)
+               for name, indices in racks.racks.items()}
+    return racks, cursors
+
+
+def tip_rack_lines(sequence: CommandSequence, platform: Platform) -> dict[str, str]:
+    """By tip type (``300 µL tip``, as the simulator counts them): the racks a robot script
+    loads for it, where, for which pipette, and the full racks swapped in at pauses.
+
+    Empty for a platform without a robot backend or a sequence made for no pipette set.
+    """
+    backend = platform.backend
+    pipettes = next((p for p in backend.pipette_sets if p.label == sequence.pipettes),
+                    None) if backend is not None else None
+    if backend is None or pipettes is None:
+        return {}
+    try:
+        plan, cursors = tip_cursors(sequence, pipettes, backend, platform.id)
+    except PlatformError:
+        return {}  # the export refuses the deck with this reason; the BOM counts the tips
+    spots: set[tuple[int, ...]] = set()
+    for command, (channels, by_name) in zip(sequence.commands, head_selections(sequence),
+                                            strict=True):
+        if isinstance(command, Install) and tuple(command.tips) not in spots:
+            spots.add(tuple(command.tips))  # parked tips go back to their spots
+            spec = pipettes.for_head(channels, by_name)
+            assert spec is not None  # tip_cursors refused a missing pipette
+            cursor = cursors[spec.name]
+            nozzles = len(command.tips) if len(command.tips) < spec.channels else None
+            if cursor.exhausted(nozzles):
+                cursor.swap()
+            cursor.take(nozzles)
+    lines: dict[str, list[str]] = {}
+    for name, indices in plan.racks.items():
+        spec = next(p for p in pipettes.pipettes if p.name == name)
+        kind = f"{min(spec.max_ul, pipettes.tip_capacity_ul):g} µL tip"
+        slots = ", ".join(backend.tip_locations[n] for n in indices)
+        swaps = cursors[name].swaps
+        count = f"{len(indices)} rack" + ("s" if len(indices) > 1 else "")
+        text = (f"{count} {spec.tip_rack} in slot {slots} for {name}"
+                + (f", swapped for full ones {swaps} time(s) at a pause "
+                   f"({len(indices) * (swaps + 1)} racks in all)" if swaps else ""))
+        lines.setdefault(kind, []).append(text)
+    return {kind: "; ".join(texts) for kind, texts in lines.items()}

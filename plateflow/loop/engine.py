@@ -242,6 +242,11 @@ class _Loop:
             from plateflow.simulate import simulate
 
             attempt.simulation = simulate(attempt.sequence, self.mounted or self.platform)
+            if self.mounted is not None and attempt.simulation.ok:  # a robot: its tip racks
+                from plateflow.export.tips import tip_rack_lines
+
+                attempt.simulation.bill_of_materials.tip_racks = tip_rack_lines(
+                    attempt.sequence, self.mounted)
         except Exception as exc:  # the simulator never raises for a bad sequence
             return self._internal(attempt, "simulate", exc, started)
         attempt.latency.simulate_s = time.perf_counter() - started

@@ -160,8 +160,9 @@ def bom_text(simulation: SimulationResult, digest: str = "",
         lines += [f"  {load.volume_ul:g} µL/well {load.liquid}: {_wells(load.wells)}"
                   for load in bom.plate_start]
     lines.append("")
-    for tip, count in bom.tips.items():
-        lines.append(f"Tips: {count} x {tip}")
+    for tip, count in bom.tips.items():  # each type with the racks a robot script loads
+        racks = bom.tip_racks.get(tip)
+        lines.append(f"Tips: {count} x {tip}" + (f" ({racks})" if racks else ""))
     lines.append(f"Solution waste: {bom.solution_waste_ul:.0f} µL")
     lines.append(f"Estimated run time: {simulation.estimated_time_s / 60:.1f} min")
     if simulation.longest_empty_well:  # what the scientist checks for washes and cells

@@ -67,6 +67,11 @@ class PipetteSpec(BaseModel):
     min_ul: float = Field(gt=0)
     max_ul: float = Field(gt=0)
     tip_rack: str = Field(description="Load name of its tip racks.")
+    accurate_from_ul: float | None = Field(
+        default=None, gt=0,
+        description="Below this (and above min_ul) the pipette works at its floor: a smaller "
+        "pipette of the set takes such volumes, and a set with one is mounted where the run "
+        "has them.  None: accurate from min_ul.")
     head: str = Field(
         default="",
         description="For a second pipette of one channel count in a set (a p20 single beside "
@@ -110,6 +115,16 @@ class PipetteSet(BaseModel):
     @property
     def min_ul(self) -> float:
         return max(p.min_ul for p in self.pipettes)
+
+    def floor_ul(self, spec: PipetteSpec) -> float:
+        """The smallest volume a head gives ``spec``: its minimum, or, where a smaller
+        pipette of this set takes over, the volume from which ``spec`` is accurate
+        (``accurate_from_ul``), so that a transfer goes to the smallest mounted pipette
+        that holds it well."""
+        smaller = [p.max_ul for p in self.pipettes if p.max_ul < spec.max_ul]
+        if spec.accurate_from_ul is None or not smaller:
+            return spec.min_ul
+        return max(spec.min_ul, min(spec.accurate_from_ul, max(smaller)))
 
 
 class BackendSpec(BaseModel):

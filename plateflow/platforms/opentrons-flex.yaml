@@ -175,18 +175,21 @@ backend:
     heating_plate: module:heating_plate
     shaker: module:shaker
     plate_reader: module:reader
+  # accurate_from_ul: the 1000 uL pipettes work at their floor below 20 uL (Opentrons gives
+  # +/-8 % at 5 uL against +/-1 % at 50 uL): a 50 uL pipette takes such volumes where the
+  # set mounts one, and a set with one is mounted where the run has them (export/plan.py).
   pipette_sets:
     - label: Flex 1000 uL pair (5-1000 uL)
       tip_capacity_ul: 1000
       pipettes:
-        - {name: flex_8channel_1000, mount: left,  channels: 8, min_ul: 5, max_ul: 1000, tip_rack: opentrons_flex_96_tiprack_1000ul}
-        - {name: flex_1channel_1000, mount: right, channels: 1, min_ul: 5, max_ul: 1000, tip_rack: opentrons_flex_96_tiprack_1000ul}
+        - {name: flex_8channel_1000, mount: left,  channels: 8, min_ul: 5, max_ul: 1000, accurate_from_ul: 20, tip_rack: opentrons_flex_96_tiprack_1000ul}
+        - {name: flex_1channel_1000, mount: right, channels: 1, min_ul: 5, max_ul: 1000, accurate_from_ul: 20, tip_rack: opentrons_flex_96_tiprack_1000ul}
     # Volumes under 5 uL: the 50 uL single takes them well by well, the 1000 uL 8-channel
     # keeps the columns.
     - label: Flex 1000 uL 8-channel + 50 uL 1-channel (columns 5-1000 uL, single wells 1-50 uL)
       tip_capacity_ul: 1000
       pipettes:
-        - {name: flex_8channel_1000, mount: left,  channels: 8, min_ul: 5, max_ul: 1000, tip_rack: opentrons_flex_96_tiprack_1000ul}
+        - {name: flex_8channel_1000, mount: left,  channels: 8, min_ul: 5, max_ul: 1000, accurate_from_ul: 20, tip_rack: opentrons_flex_96_tiprack_1000ul}
         - {name: flex_1channel_50,   mount: right, channels: 1, min_ul: 1, max_ul: 50, tip_rack: opentrons_flex_96_tiprack_50ul}
     - label: Flex 50 uL pair (1-50 uL)
       tip_capacity_ul: 50

@@ -148,7 +148,8 @@ def timed_heads(platform: Platform, pipettes: PipetteSet) -> Platform:
     heads = []
     for head in handler.heads:
         same = [p for p in pipettes.pipettes if p.channels == head.channels]
-        spec = next((p for p in same if head.min_ul is None or p.min_ul == head.min_ul),
+        spec = next((p for p in same
+                     if head.min_ul is None or pipettes.floor_ul(p) == head.min_ul),
                     same[0] if same else None)
         flow = table.flow_of(backend.kind, spec.name) if spec is not None else None
         heads.append(head.model_copy(update={"flow_ul_s": flow}))

@@ -115,6 +115,9 @@ def _install(state: RobotState, command: Any, index: int) -> None:
     if head.head.partial_of is not None:
         _check_partial_tips(state, command.tips)
     state.used_tips.update(command.tips)
+    size = head.head.tip_capacity_ul or state.platform.tips.capacity_ul
+    for tip in command.tips:  # a p20 beside a p300: two tip types to load
+        state.tip_types.setdefault(tip, size)
     state.parked.difference_update(command.tips)
     head.tips = list(command.tips)
     head.contents = [Vessel() for _ in command.tips]

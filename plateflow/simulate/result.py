@@ -133,6 +133,9 @@ class BillOfMaterials(BaseModel):
         default_factory=list, description="What the plate must hold before the run, one "
         "entry per liquid and volume (empty: the run starts from an empty plate).")
     tips: dict[str, int] = Field(default_factory=dict, description="Tips used per tip type.")
+    tip_racks: dict[str, str] = Field(
+        default_factory=dict, description="By tip type, on a robot: the racks its script "
+        "loads (load name, slots, pipette) and those swapped in at pauses.")
     solution_waste_ul: float = 0.0
 
     def load_for(self, position: int) -> ReservoirLoad | None:

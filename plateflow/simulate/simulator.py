@@ -114,13 +114,16 @@ def _result(state: RobotState, rejection: Rejection | None, run: int) -> Simulat
                       "sample_well": is_sample_well(state.platform, p),
                       "drawn_ul": drawn, "dead_volume_ul": dead, "load_ul": drawn + dead,
                       "capacity_ul": capacity})
-    tip_type = f"{state.platform.tips.capacity_ul:g} µL tip"
+    sizes: dict[float, int] = {}
+    for size in state.tip_types.values():
+        sizes[size] = sizes.get(size, 0) + 1
+    tips = {f"{size:g} µL tip": count for size, count in sorted(sizes.items(), reverse=True)}
     where = f"{state.plate_at.deck}/{state.plate_at.slot}" if state.plate_at else "transporter"
     return SimulationResult.model_validate({
         "ok": rejection is None, "rejection": rejection, "commands_run": run, "wells": wells,
         "bill_of_materials": {
             "reservoirs": loads, "plate_start": _plate_start(state),
-            "tips": {tip_type: len(state.used_tips)} if state.used_tips else {},
+            "tips": tips,
             "solution_waste_ul": state.waste_ul,
         },
         "estimated_time_s": state.time_s, "plate_location": where, "lid_on": state.lid_on,

@@ -139,6 +139,8 @@ class RobotState:
     drawn: dict[int, float] = field(default_factory=dict)
     waste_ul: float = 0.0
     used_tips: set[int] = field(default_factory=set)
+    tip_types: dict[int, float] = field(default_factory=dict)
+    """Tip index -> µL of the tip the head that first took it carries (the BOM's tip types)."""
     time_s: float = 0.0
     heater_c: float | None = None
     shaker_rpm: float | None = None
