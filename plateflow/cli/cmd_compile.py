@@ -228,6 +228,10 @@ def simulate_command(
 
     # Where the plate lived when it was compiled (on the OT-2's heater-shaker for a shaken run).
     robot = home_of(sequence, load_platform(platform or sequence.platform))
+    if sequence.spare_labware:  # the spare tube racks or source plates the plan added
+        from plateflow.export.deck_spare import with_spares
+
+        robot = with_spares(robot, sequence.spare_labware)
     result = simulate(sequence, robot)
     if as_json:
         typer.echo(result.model_dump_json(indent=1))

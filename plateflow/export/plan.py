@@ -23,6 +23,7 @@ from pathlib import Path
 from plateflow.compile.home import plate_home
 from plateflow.compile.wash_columns import washed_free_wells
 from plateflow.errors import CompileError, PlatformError, SimulationError
+from plateflow.export.deck_spare import plan_spares, with_spares
 from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channels: public here too
     head_channels,
     head_selections,
@@ -154,6 +155,11 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
             f"platform {base.id} has no {layout.plate.size}-well plate labware (it knows "
             f"{', '.join(str(s) for s in sorted(backend.plates))}-well plates)")
     base = plate_home(protocol, base)  # on the heater-shaker for the whole run, where it pays
+    # More standards and samples than tubes: spare sources in the slots the run leaves free.
+    spares = plan_spares(protocol, layout, base, tip_policy, samples)
+    base = with_spares(base, spares)
+    backend = base.backend
+    assert backend is not None
     too_small: tuple[float, int | None, PipetteSet] | None = None
     floor: tuple[float, str] | None = None  # a volume the first set takes at its floor
     candidates: list[tuple[PipetteSet, Platform, StructuredProtocol, CommandSequence,
@@ -194,6 +200,7 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
     pipettes, platform, used, sequence, notes, result = min(
         runnable, key=lambda c: c[5].estimated_time_s)
     sequence.pipettes = pipettes.label  # part of the digest: the set the plan was made for
+    sequence.spare_labware = spares  # and the deck it was made for
     if not result.ok and check:
         assert result.rejection is not None
         raise SimulationError(
@@ -235,7 +242,7 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
     every liquid an 8-channel pipette draws sits in a trough; the digest stays the
     stored one.  Raises a PlateflowError naming why no set fits.
     """
-    loaded = load_export_platform(platform_spec)
+    loaded = with_spares(load_export_platform(platform_spec), sequence.spare_labware)
     base = plate_home(protocol, loaded)
     backend = base.backend
     assert backend is not None

@@ -40,6 +40,29 @@ class LabwarePlacement(BaseModel):
     )
 
 
+class SpareSource(BaseModel):
+    """Labware for standards and samples past the deck's own tubes, put in a free slot."""
+
+    model_config = ConfigDict(extra="forbid", defer_build=True)
+
+    load_name: str
+    label: str = Field(description='What a person calls it; a letter is added ("tube rack C").')
+    rows: int = Field(ge=1, le=16)
+    columns: int = Field(ge=1)
+    by: Literal["row", "column"] = Field(
+        default="row", description="Loading order: row by row (tube racks) or column by column "
+        "(a plate, as an 8-channel hand pipette fills it).")
+    well_capacity_ul: float = Field(gt=0)
+    dead_volume_ul: float = Field(ge=0)
+
+    def wells(self) -> list[str]:
+        """Its wells in loading order."""
+        rows = "ABCDEFGHIJKLMNOP"[: self.rows]
+        if self.by == "row":
+            return [f"{r}{c}" for r in rows for c in range(1, self.columns + 1)]
+        return [f"{r}{c}" for c in range(1, self.columns + 1) for r in rows]
+
+
 class ModulePlacement(BaseModel):
     """A module (temperature, heater-shaker, reader) and the plate adapter on it."""
 
@@ -173,6 +196,18 @@ class BackendSpec(BaseModel):
         '"module:<name>", or "offdeck" (the user carries it).',
     )
     pipette_sets: list[PipetteSet] = Field(min_length=1)
+    spare_slots: list[str] = Field(
+        default_factory=list,
+        description="Deck slots a run may leave free (no plate, no module it uses), in the "
+        "order they take spare sources when the layout's liquids outnumber the tubes.")
+    spare_slots_partial: list[str] = Field(
+        default_factory=list,
+        description="Spare slots the idle nozzles of a partial tip pickup pass over: free "
+        "only in a run without partial pickups.")
+    spare_sources: dict[str, SpareSource] = Field(
+        default_factory=dict,
+        description="What a spare slot takes, in order of preference: the first kind while "
+        "the overflow fits the free slots in it, else the one with the most wells.")
 
     @model_validator(mode="after")
     def _references(self) -> BackendSpec:

@@ -355,6 +355,10 @@ class CommandSequence(BaseModel):
         description="Wells that hold cells on their bottom from the start (a seeded plate): "
         "the robot empties them gently, above the cells.")
 
+    spare_labware: list[str] = Field(
+        default_factory=list,
+        description='Spare sources the plan adds to a robot deck, "kind@slot" in position '
+        "order (export/deck_spare.py); empty: the platform file's deck.")
     wash_policy: Literal["hygienic", "seed"] = Field(
         default="hygienic",
         description="How the washes were planned: 'hygienic' (every tip hygiene breach is a "
@@ -365,7 +369,7 @@ class CommandSequence(BaseModel):
     def _no_cells_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
         # A plate without cells dumps as it did before ``over_cells`` existed, so stored
         # plans and their digests stay the same.
-        return drop_new_defaults(handler(self), {"over_cells": []})
+        return drop_new_defaults(handler(self), {"over_cells": [], "spare_labware": []})
 
     def digest(self) -> str:
         """A short fingerprint of the plan: the same for the same commands, reservoirs and

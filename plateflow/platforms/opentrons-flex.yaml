@@ -178,6 +178,16 @@ backend:
   # accurate_from_ul: the 1000 uL pipettes work at their floor below 20 uL (Opentrons gives
   # +/-8 % at 5 uL against +/-1 % at 50 uL): a 50 uL pipette takes such volumes where the
   # set mounts one, and a set with one is mounted where the run has them (export/plan.py).
+  # More standards and samples than tube racks A and B hold (47 positions after the
+  # troughs): spare sources in the slots the run leaves free, in this order: D1 without the Temperature Module, D3 without the
+  # Heater-Shaker, B3 without the reader and without partial pickups from the rack in C3.
+  # Tube racks while the overflow fits them, else 96 deep-well source plates (filled column by
+  # column), never a 15 mL channel for a small volume (export/deck_spare.py).
+  spare_slots: [D1, D3, B3]
+  spare_slots_partial: [B3]
+  spare_sources:
+    tubes:        {load_name: opentrons_24_tuberack_nest_1.5ml_snapcap, label: tube rack, rows: 4, columns: 6, well_capacity_ul: 1500, dead_volume_ul: 50}
+    source_plate: {load_name: nest_96_wellplate_2ml_deep, label: source plate, rows: 8, columns: 12, by: column, well_capacity_ul: 2000, dead_volume_ul: 30}
   pipette_sets:
     - label: Flex 1000 uL pair (5-1000 uL)
       tip_capacity_ul: 1000

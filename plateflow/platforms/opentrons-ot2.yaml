@@ -182,6 +182,16 @@ backend:
     heating_plate: module:heating_plate
     shaker: module:shaker
     plate_reader: offdeck
+  # More standards and samples than tube racks A and B hold (47 positions after the
+  # troughs): spare sources in the slots the run leaves free, in this order: 7 without the Temperature Module, 11 (behind the reagent
+  # reservoir) in a run without partial pickups, 5 when the plate lives on the Heater-Shaker.
+  # Tube racks while the overflow fits them, else 96 deep-well source plates (filled column by
+  # column), never a 15 mL channel for a small volume (export/deck_spare.py).
+  spare_slots: ["7", "11", "5"]
+  spare_slots_partial: ["11"]
+  spare_sources:
+    tubes:        {load_name: opentrons_24_tuberack_nest_1.5ml_snapcap, label: tube rack, rows: 4, columns: 6, well_capacity_ul: 1500, dead_volume_ul: 50}
+    source_plate: {load_name: nest_96_wellplate_2ml_deep, label: source plate, rows: 8, columns: 12, by: column, well_capacity_ul: 2000, dead_volume_ul: 30}
   pipette_sets:
     - label: p300 GEN2 pair (20-300 uL)
       tip_capacity_ul: 300
