@@ -17,6 +17,7 @@ from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.protocol import StructuredProtocol
 from tests.export.full_plate import full_plate_layout
 
+
 def _elisa(sample_ul: float = 100, incubate: dict | None = None, reagent_ul: float = 100,
            wash_ul: float = 300) -> StructuredProtocol:
     first = {"op": "incubate", "duration_s": 3600, **(incubate or {})}

@@ -60,7 +60,7 @@ def test_the_bom_lists_each_tip_type_with_its_racks_as_the_script_loads_them(
     assert bom.tips[small] == 8  # a tip per standard or sample (per-liquid tips)
     racks = tip_rack_lines(plan.sequence, plan.platform)
     loaded = _script_racks(result.script)
-    for kind, text in racks.items():
+    for text in racks.values():
         names = re.findall(r"(\w*tiprack\w*) in slot ([\w, ]+) for", text)
         assert names, text
         for name, slots in names:
