@@ -155,6 +155,10 @@ def run_view(record: RunRecord, approvals: list[Approval]) -> dict:
     platform = load_platform(record.platform)
     protocol = final.protocol if final else None
     sequence = final.sequence if final else None
+    if sequence is not None and sequence.spare_labware:  # spare racks the plan put on the deck
+        from plateflow.export.deck_spare import with_spares
+
+        platform = with_spares(platform, sequence.spare_labware)
     simulation = final.simulation if final else None
     bom = None
     reservoirs: dict[int, str] = dict(sequence.reservoirs) if sequence else {}
