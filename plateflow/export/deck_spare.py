@@ -15,7 +15,7 @@ stored plan is lowered onto the deck it was made for (:func:`with_spares`).
 from __future__ import annotations
 
 from plateflow.compile import compile_protocol
-from plateflow.errors import PlateflowError
+from plateflow.errors import PlateflowError, PlatformError
 from plateflow.model.backend import BackendSpec, LabwarePlacement, SpareSource
 from plateflow.model.commands import (
     CommandSequence,
@@ -29,7 +29,8 @@ from plateflow.model.layout import PlateLayout, WellRole
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import DispenseStep, StructuredProtocol, WashStep
 
-__all__ = ["occupied_slots", "plan_spares", "sample_shortage", "with_spares"]
+__all__ = ["choose", "free_spare_slots", "occupied_slots", "plan_spares", "sample_shortage",
+           "with_spares"]
 
 _LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
 
@@ -46,7 +47,7 @@ def with_spares(platform: Platform, spares: list[str]) -> Platform:
         kind, _, slot = spare.partition("@")
         source = backend.spare_sources.get(kind)
         if source is None or not slot:
-            raise PlateflowError(
+            raise PlatformError(
                 f"the plan puts a spare source {spare!r} on platform {platform.id}, whose "
                 f"backend.spare_sources has {', '.join(backend.spare_sources) or 'none'}: "
                 "translate the protocol again for this platform file")
@@ -63,11 +64,10 @@ def with_spares(platform: Platform, spares: list[str]) -> Platform:
 
 
 def _label(source: SpareSource, labware: dict[str, LabwarePlacement]) -> str:
-    """``tube rack C`` after racks A and B; ``source plate`` for the first of its kind."""
+    """``tube rack C`` after racks A and B; ``source plate`` for the first of its kind,
+    ``source plate B`` for the next."""
     same = [lw for lw in labware.values() if lw.label.startswith(source.label)]
-    if not same and source.rows * source.columns > 24:
-        return source.label
-    return f"{source.label} {_LETTERS[len(same)]}"
+    return f"{source.label} {_LETTERS[len(same)]}" if same else source.label
 
 
 def sample_shortage(protocol: StructuredProtocol, layout: PlateLayout, backend: BackendSpec,

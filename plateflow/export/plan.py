@@ -5,13 +5,17 @@ tiers against the robot's platform file; only three things are decided here, bec
 they depend on the real robot rather than on the plan:
 
 * the pipette set, picked from the volumes: the first set in the platform file with
-  which no pipette is given a volume below its minimum.  Each head pipettes with its
+  which no pipette is given a volume below its minimum, nor one at its floor (below its
+  ``accurate_from_ul``) that a smaller pipette of another set holds (the Flex's 1000 µL
+  pipettes below 20 µL: a set with the 50 µL one is mounted).  Each head pipettes with its
   own pipette (its tip size sets the trips, its minimum sends smaller volumes from the
   multi-channel head to the single one), so a p300 multi beside a p20 single keeps the
   columns while the p20 takes the small volumes well by well;
 * liquids an 8-channel pipette draws are moved to trough positions (a reservoir map
   entry, the compiler's own mechanism), since eight tips do not fit into one tube
   (:mod:`plateflow.export.plan_compile`, with the partial pickups and washes);
+* standards and samples past the deck's own tubes get spare tube racks or source plates in
+  the slots the run leaves free (:mod:`plateflow.export.deck_spare`);
 * plateflow's simulator must accept the sequence, or the export stops with its reason.
 """
 

@@ -8,11 +8,14 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from plateflow.compile.home import plate_home
 from plateflow.export import build_export
-from plateflow.export.deck_spare import choose
+from plateflow.export.deck_spare import choose, free_spare_slots
+from plateflow.export.plan import load_export_platform
 from plateflow.export.report import load_lines
 from plateflow.loop.outputs import bom_text
 from plateflow.model.backend import SpareSource
+from plateflow.model.commands import CommandSequence, SelectChannels, ShakeOn, TempPlateOn
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.protocol import StructuredProtocol
 from tests.export.full_plate import full_plate_layout
@@ -154,3 +157,22 @@ def test_spare_sources_are_tubes_while_they_fit_and_never_more_than_the_free_slo
         assert all(c.startswith("tubes") for c in chosen)
     if shortage <= 0:
         assert chosen == []
+
+
+@pytest.mark.parametrize(("commands", "free"), [
+    ([], ["7", "11"]),                                   # the plate in 5, nothing else used
+    ([TempPlateOn(temperature_c=37)], ["11"]),           # the Temperature Module in 7
+    ([SelectChannels(channels=4)], ["7"]),               # idle nozzles over 11
+    ([TempPlateOn(temperature_c=37), SelectChannels(channels=3)], []),
+])
+def test_a_spare_slot_is_one_the_run_leaves_free(commands, free):
+    platform = load_export_platform("opentrons-ot2")
+    sequence = CommandSequence(platform=platform.id, commands=commands)
+    assert free_spare_slots(sequence, platform) == free
+
+
+def test_the_plate_living_on_the_shaker_frees_its_own_slot():
+    platform = plate_home(_elisa(incubate={"shake_rpm": 500}), load_export_platform(
+        "opentrons-ot2"))
+    sequence = CommandSequence(platform=platform.id, commands=[ShakeOn(speed_rpm=500)])
+    assert free_spare_slots(sequence, platform) == ["7", "11", "5"]
