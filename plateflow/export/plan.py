@@ -5,13 +5,17 @@ tiers against the robot's platform file; only three things are decided here, bec
 they depend on the real robot rather than on the plan:
 
 * the pipette set, picked from the volumes: the first set in the platform file with
-  which no pipette is given a volume below its minimum.  Each head pipettes with its
+  which no pipette is given a volume below its minimum, nor one at its floor (below its
+  ``accurate_from_ul``) that a smaller pipette of another set holds (the Flex's 1000 µL
+  pipettes below 20 µL: a set with the 50 µL one is mounted).  Each head pipettes with its
   own pipette (its tip size sets the trips, its minimum sends smaller volumes from the
   multi-channel head to the single one), so a p300 multi beside a p20 single keeps the
   columns while the p20 takes the small volumes well by well;
 * liquids an 8-channel pipette draws are moved to trough positions (a reservoir map
   entry, the compiler's own mechanism), since eight tips do not fit into one tube
   (:mod:`plateflow.export.plan_compile`, with the partial pickups and washes);
+* standards and samples past the deck's own tubes get spare tube racks or source plates in
+  the slots the run leaves free (:mod:`plateflow.export.deck_spare`);
 * plateflow's simulator must accept the sequence, or the export stops with its reason.
 """
 
@@ -23,6 +27,7 @@ from pathlib import Path
 from plateflow.compile.home import plate_home
 from plateflow.compile.wash_columns import washed_free_wells
 from plateflow.errors import CompileError, PlatformError, SimulationError
+from plateflow.export.deck_spare import plan_spares, with_spares
 from plateflow.export.heads import (  # noqa: F401 - with_pipettes, head_channels: public here too
     head_channels,
     head_selections,
@@ -107,6 +112,24 @@ def _too_small(sequence: CommandSequence, pipettes: PipetteSet
     return None
 
 
+def _at_floor(sequence: CommandSequence, pipettes: PipetteSet, backend: BackendSpec
+              ) -> tuple[float, str] | None:
+    """The first volume a pipette of ``pipettes`` takes at its floor (below its
+    ``accurate_from_ul``) that a smaller pipette of the platform holds, if any, with the
+    pipette's name: then a set with the smaller one is mounted where one runs."""
+    smaller = [(p.min_ul, p.max_ul) for s in backend.pipette_sets for p in s.pipettes]
+    for command, (channels, by_name) in zip(sequence.commands, head_selections(sequence),
+                                            strict=True):
+        if isinstance(command, Aspirate | Dispense | Mix):
+            spec = pipettes.for_head(channels, by_name)
+            volume = command.volume_ul
+            if (spec is not None and spec.accurate_from_ul is not None
+                    and volume < spec.accurate_from_ul - 1e-9
+                    and any(low <= volume <= high < spec.max_ul for low, high in smaller)):
+                return volume, spec.name
+    return None
+
+
 def _minutes(seconds: float) -> str:
     return f"{seconds / 60:.0f} min"
 
@@ -136,9 +159,16 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
             f"platform {base.id} has no {layout.plate.size}-well plate labware (it knows "
             f"{', '.join(str(s) for s in sorted(backend.plates))}-well plates)")
     base = plate_home(protocol, base)  # on the heater-shaker for the whole run, where it pays
+    # More standards and samples than tubes: spare sources in the slots the run leaves free.
+    spares = plan_spares(protocol, layout, base, tip_policy, samples)
+    base = with_spares(base, spares)
+    backend = base.backend
+    assert backend is not None
     too_small: tuple[float, int | None, PipetteSet] | None = None
+    floor: tuple[float, str] | None = None  # a volume the first set takes at its floor
     candidates: list[tuple[PipetteSet, Platform, StructuredProtocol, CommandSequence,
                            list[str], SimulationResult]] = []
+    accurate: set[str] = set()  # labels of the sets that take no volume at a floor
     for pipettes in backend.pipette_sets:
         platform = timed_heads(with_pipettes(base, pipettes), pipettes)
         used, sequence, notes = compile_for_robot(protocol, layout, platform, backend,
@@ -150,8 +180,13 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
             continue
         candidates.append((pipettes, platform, used, sequence, notes,
                            simulate(sequence, platform)))
-        if too_small is None:
-            break  # the first set takes every volume: it is the one to mount
+        at_floor = _at_floor(sequence, pipettes, backend)
+        if at_floor is None:
+            accurate.add(pipettes.label)
+        elif floor is None and too_small is None:
+            floor = at_floor
+        if too_small is None and floor is None:
+            break  # the first set takes every volume well: it is the one to mount
     if not candidates:
         assert too_small is not None
         volume, step, _ = too_small
@@ -163,10 +198,13 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
             "pipette", step=step)
     # Of the sets that take the small volumes, the one whose run is quickest (a p20
     # single beside a p300 multi, unless whole columns need the small volume).
+    # A set that takes every volume well comes before one that works at its floor.
     runnable = [c for c in candidates if c[5].ok] or candidates
+    runnable = [c for c in runnable if c[0].label in accurate] or runnable
     pipettes, platform, used, sequence, notes, result = min(
         runnable, key=lambda c: c[5].estimated_time_s)
     sequence.pipettes = pipettes.label  # part of the digest: the set the plan was made for
+    sequence.spare_labware = spares  # and the deck it was made for
     if not result.ok and check:
         assert result.rejection is not None
         raise SimulationError(
@@ -180,6 +218,13 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
     # Wells no step uses that washes fill and empty with their columns: the user must
     # not keep them for a later run, so the header says it.
     warnings += washed_free_wells(sequence.assumptions)
+    if floor is not None and pipettes is not candidates[0][0]:
+        first = candidates[0][0]
+        spec = next(p for p in first.pipettes if p.name == floor[1])
+        warnings.append(
+            f"{floor[0]:g} µL is at the floor of the {floor[1]} (accurate from "
+            f"{spec.accurate_from_ul:g} µL), so {pipettes.label} is mounted: each transfer "
+            "goes to the smallest mounted pipette that holds it")
     if too_small is not None:
         others = "; ".join(f"{c[0].label}: {_minutes(c[5].estimated_time_s)}"
                            for c in runnable if c[0] is not pipettes)
@@ -201,7 +246,7 @@ def plan_from_sequence(protocol: StructuredProtocol, layout: PlateLayout,
     every liquid an 8-channel pipette draws sits in a trough; the digest stays the
     stored one.  Raises a PlateflowError naming why no set fits.
     """
-    loaded = load_export_platform(platform_spec)
+    loaded = with_spares(load_export_platform(platform_spec), sequence.spare_labware)
     base = plate_home(protocol, loaded)
     backend = base.backend
     assert backend is not None
