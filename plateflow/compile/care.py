@@ -24,7 +24,7 @@ from importlib import resources
 
 import yaml
 
-from plateflow.compile import rules
+from plateflow.compile import channels, rules
 from plateflow.compile.context import CompileContext
 from plateflow.compile.developments import developments
 from plateflow.compile.reservoirs import liquid_key
@@ -148,7 +148,10 @@ def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = 
     position = ctx.positions.get(key)
     if step.from_layout or reason is None or position is None or position in ctx.late_loads:
         return
-    ctx.late_loads[position] = reason
+    chain = ctx.channels.get(position, [position])  # a reagent in several channels: all now
+    for channel in chain:
+        ctx.late_loads[channel] = reason
+    where = channels.where(chain)
     alternate = for_step == ctx.step + 1 and ctx.step in ctx.interleaved
     why = " (the two alternate: cells must not dry)" if alternate else \
         " (no wait after a wash)"
@@ -158,10 +161,10 @@ def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = 
     # early), so its rule is that step's: the block types of the evaluation stay true.
     rule = _STEP_RULE.get(ctx.protocol.instrument[ctx.step].op, rules.DISPENSE)
     ctx.emit(Pause, rule,
-             message=f"Load {step.reagent} into reservoir position {position} now ({reason}), "
+             message=f"Load {step.reagent} into reservoir {where} now ({reason}), "
                      "then continue")
     ctx.assume("late_load", position, "",
-               f"{step.reagent} is loaded into position {position} at a pause before {when}, "
+               f"{step.reagent} is loaded into {where} at a pause before {when}, "
                f"not before the run ({reason})", source=CARE_SOURCE)
 
 

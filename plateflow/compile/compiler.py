@@ -7,7 +7,17 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from plateflow.compile import care, environment, liquid, removal, start, tips, wash, wash_handoff
+from plateflow.compile import (
+    care,
+    channels,
+    environment,
+    liquid,
+    removal,
+    start,
+    tips,
+    wash,
+    wash_handoff,
+)
 from plateflow.compile.context import CompileContext
 from plateflow.compile.reservoirs import allocate
 from plateflow.errors import CompileError, problem_message
@@ -118,6 +128,7 @@ def compile_protocol(
                 _TIERS[step.op](ctx, step)
         ctx.step = len(protocol.instrument) - 1
         tips.flush(ctx)
+        channels.finish(ctx)  # a reagent spread over channels: the unused ones go, a note
     try:
         sequence = CommandSequence.model_validate({
             "platform": platform.id,

@@ -106,6 +106,13 @@ class CompileContext:
     """Reservoir position -> liquid as the protocol spells it."""
     drawn: dict[int, float] = field(default_factory=dict)
     """Reservoir position -> µL aspirated so far."""
+    channels: dict[int, list[int]] = field(default_factory=dict)
+    """A reagent's first position -> every position it is loaded into, in the order its
+    draws use them (:mod:`plateflow.compile.channels`)."""
+    channel_at: dict[int, int] = field(default_factory=dict)
+    """First position -> index in ``channels`` of the one its draws take now."""
+    one_channel: set[int] = field(default_factory=set)
+    """Positions whose liquid stays in them (the wash liquid, a layout liquid, a tube)."""
     waste: float = 0.0
     """µL sent to the solution waste so far."""
     sources: dict[int, Any] = field(default_factory=dict)

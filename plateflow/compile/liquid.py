@@ -17,6 +17,7 @@ from collections import defaultdict
 
 from plateflow.compile import rules, tips
 from plateflow.compile.care import load_before
+from plateflow.compile.channels import pick
 from plateflow.compile.context import EPSILON, CompileContext
 from plateflow.compile.grouping import (
     group_wells,
@@ -118,15 +119,19 @@ def check_fill(ctx: CompileContext, wells: list[str], volume: float) -> None:
 
 def draw_from(ctx: CompileContext, position: int, liquid: str, volume: float, channels: int,
           rule: str) -> None:
-    """ASPIRATE from a reservoir position, refusing to draw more than it can be loaded with."""
+    """ASPIRATE from a reservoir position (or the next channel of its liquid, once it has
+    given what one fill holds: :func:`plateflow.compile.channels.pick`), refusing to draw
+    more than it can be loaded with."""
+    position = pick(ctx, position, liquid, volume * channels)
     drawn = ctx.drawn.get(position, 0.0) + volume * channels
     grid = ctx.platform.reservoir
     capacity, dead = grid.capacity(position), grid.dead_volume(position)
     if drawn + dead > capacity + EPSILON:
         raise ctx.fail(
             f"reservoir {position} ({grid.place(position)}, {liquid}) would have to hold "
-            f"{drawn + dead:g} µL with its dead volume, more than its {capacity:g} µL: lower "
-            "the volumes or give this liquid to two steps with different reservoirs")
+            f"{drawn + dead:g} µL with its dead volume, more than its {capacity:g} µL, and no "
+            "free position is left to take the rest: lower the volumes, use fewer reagents "
+            "or split the run")
     ctx.drawn[position] = drawn
     source = ctx.sources.get(position)
     if source is None:  # one shared instance per position: commands never mutate locations

@@ -24,6 +24,7 @@ the limit.
 
 from __future__ import annotations
 
+from plateflow.compile import channels
 from plateflow.compile.context import CompileContext
 from plateflow.errors import CompileError, InputError
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
@@ -192,12 +193,25 @@ def allocate(ctx: CompileContext) -> None:
     troughs = [p for p in free if not grid.is_sample_well(p)]
     rack = [p for p in free if grid.is_sample_well(p)]
     room = grid.samples.capacity_ul - grid.samples.dead_volume_ul if grid.samples else 0.0
+
+    def in_rack(key: str, sample_like: bool) -> bool:
+        return sample_like and key not in trough_only and needs.get(key, 0.0) <= room
+
+    # A reagent larger than one channel takes more (compile/channels.py), from the troughs
+    # every other liquid leaves: a second channel spares a refill inside its addition.
+    racked = sum(1 for key, (_, _, like) in order.items() if in_rack(key, like))
+    spare = min(len(free) - len(order), len(troughs) - (len(order) - racked)
+                - max(0, racked - len(rack)))
+    wanted = channels.demands(ctx) if spare > 0 else {}
+    for position, name in list(ctx.reservoirs.items()):  # the ones the protocol placed
+        spare -= channels.reserve(ctx, position, name, troughs, spare, wanted)
     for key, (name, _, sample_like) in order.items():
-        in_rack = (sample_like and key not in trough_only and needs.get(key, 0.0) <= room)
-        first, second = (rack, troughs) if in_rack else (troughs, rack)
+        first, second = (rack, troughs) if in_rack(key, sample_like) else (troughs, rack)
         position = (first or second).pop(0)
         ctx.reservoirs[position] = name
         ctx.positions[key] = position
+        if not sample_like:
+            spare -= channels.reserve(ctx, position, name, troughs, spare, wanted)
 
 
 def _rack_needs(ctx: CompileContext, step: DispenseStep, liquids: dict[str, list[str]],

@@ -19,7 +19,7 @@ from plateflow.export.actions import PLATE, Lowered, ReadSpec
 from plateflow.export.handling import DEFAULT_KIND, EMPTYING, EMPTYING_CELLS, handling_table
 from plateflow.export.lowering_modules import OFFDECK, ModuleLowering
 from plateflow.export.plan import Plan, head_selections
-from plateflow.export.resources import Resource, ResourceStops, place_stops
+from plateflow.export.resources import Resource, ResourceStops, place_stops, refill_inside
 from plateflow.export.tips import TipCursor, plan_racks
 from plateflow.export.trips import merge_trips
 from plateflow.model import commands as cmd
@@ -393,5 +393,6 @@ def lower(plan: Plan) -> tuple[Lowered, dict[tuple[str, str], float]]:
     """The plan's actions on the robot, and the initial fill of every source well."""
     levels = _Lowering(plan).initial_levels()
     walk, lowered = place_stops(plan, _Lowering)
+    refill_inside(plan, walk.events)  # never between an addition's first and last well
     lowered.warnings[:0] = plan.warnings
     return lowered, levels

@@ -138,18 +138,24 @@ class _Writer:
         self.line()
         self.line("# What to load, as the Opentrons App shows it.")
         loads = self.plan.simulation.bill_of_materials.reservoirs
-        for index, load in enumerate(loads):
-            labware, well = backend.position(load.position)
+        grouped: dict[str, list] = {}  # a reagent in several channels is one liquid
+        for load in loads:
+            grouped.setdefault(load.liquid, []).append(load)
+        for index, (liquid, group) in enumerate(grouped.items()):
             var = f"liquid_{index + 1}"
-            value = self.plan.layout.concentration_of(load.liquid)
-            where = f"reservoir position {load.position}" + (
+            value = self.plan.layout.concentration_of(liquid)
+            numbers = [str(load.position) for load in group]
+            where = (f"reservoir position {numbers[0]}" if len(numbers) == 1 else
+                     f"reservoir positions {', '.join(numbers[:-1])} and {numbers[-1]}") + (
                 f", concentration {value:g}" if value is not None else "") + (
-                ", loaded at the pause before its step" if load.loaded_at_pause else "")
-            self.line(f"{var} = protocol.define_liquid({literal(load.liquid)}, description="
+                ", loaded at the pause before its step" if group[0].loaded_at_pause else "")
+            self.line(f"{var} = protocol.define_liquid({literal(liquid)}, description="
                       f"{literal(where)}, display_color="
                       f"{literal(_COLORS[index % len(_COLORS)])})")
-            self.line(f"{_var(labware)}[{literal(well)}].load_liquid({var}, "
-                      f"{number(round(self.levels[(labware, well)], 3))})")
+            for load in group:
+                labware, well = backend.position(load.position)
+                self.line(f"{_var(labware)}[{literal(well)}].load_liquid({var}, "
+                          f"{number(round(self.levels[(labware, well)], 3))})")
         sequence = self.plan.sequence
         starting: dict[str, str] = {}  # the plate's starting liquids (cells in medium ...)
         for well, volume in sequence.preloaded.items():

@@ -9,13 +9,20 @@ lets the colour develop as long.  So the lowering is walked once to see where ea
 runs out; every such stop outside an incubation moves back to the start of the incubation
 before it (the racks replaced, the source topped up, the waste emptied early), and the walk
 is done again with those stops forced, until nothing moves.  A stretch that needs more
-than a full resource keeps its stop where it falls: nothing better exists.
+than a full resource keeps its stop where it falls: nothing better exists, except for a
+reagent refill between the first and the last well of one addition, or inside a timed
+development: the wells filled first would wait (develop) while the user pours, so the run
+is refused with what to change (:func:`refill_inside`).  The compiler gives a reagent
+larger than one channel as many channels as are free (:mod:`plateflow.compile.channels`),
+so this is left only where none is.
 """
 
 from __future__ import annotations
 
 from plateflow.compile.developments import developments
+from plateflow.errors import CompileError
 from plateflow.export import actions as act
+from plateflow.export.heads import head_channels
 from plateflow.model import commands as cmd
 
 EPSILON = 1e-6
@@ -137,3 +144,65 @@ def place_stops(plan, walk_class):  # noqa: ANN001, ANN201 - Plan, the lowering 
         walk = walk_class(plan, forced)
         lowered = walk.run()
     return walk, lowered
+
+
+def _additions(plan) -> dict[int, tuple[int, int]]:  # noqa: ANN001 - a Plan
+    """Step -> (first, last) command index of its dispenses into the plate, for the
+    dispense steps (an addition handed over to a wash counts from its first well)."""
+    steps = plan.protocol.instrument
+    spans: dict[int, tuple[int, int]] = {}
+    for index, command in enumerate(plan.sequence.commands):
+        step = command.step
+        if step is None or step >= len(steps) or steps[step].op != "dispense":
+            continue
+        if isinstance(command, cmd.Dispense) and isinstance(command.dest, cmd.PlateWells):
+            first, _ = spans.get(step, (index, index))
+            spans[step] = (first, index)
+    return spans
+
+
+def refill_inside(plan, events: list[tuple[int, Resource]]) -> None:  # noqa: ANN001 - a Plan
+    """Refuse a reagent refill left between the first and the last dispense of one addition,
+    or between a substrate's first well and the end of its stop (its timed development):
+    one line naming the step, the liquid, what one fill gives and what to change."""
+    wash = plan.platform.reservoir.wash_position
+    wash_key = plan.backend.position(wash) if wash <= len(plan.backend.positions) else None
+    commands = plan.sequence.commands
+    spans = _additions(plan)
+    timed = []
+    for substrate, end in developments(plan.protocol):
+        if substrate in spans:
+            last = max((i for i, c in enumerate(commands) if c.step == end), default=None)
+            timed.append((spans[substrate][0], last or spans[substrate][1], substrate))
+    for index, (kind, key) in events:
+        if kind != "source" or key == wash_key:
+            continue
+        step = commands[index].step
+        inside = step in spans and spans[step][0] < index <= spans[step][1]
+        developing = next((s for first, last, s in timed if first < index <= last), None)
+        if not inside and developing is None:
+            continue
+        raise CompileError(_refusal(plan, index, key, developing), step=step)
+
+
+def _refusal(plan, index: int, key: tuple[str, str], developing: int | None) -> str:  # noqa: ANN001
+    commands = plan.sequence.commands
+    step = commands[index].step
+    labware, well = key
+    placement = plan.backend.labware[labware]
+    position = getattr(commands[index], "source", None)
+    liquid = plan.sequence.reservoirs.get(getattr(position, "position", 0), "the reagent")
+    drawn = sum(c.volume_ul * max(n, 1) for c, n in zip(commands, head_channels(plan.sequence),
+                                                        strict=True)
+                if c.step == step and isinstance(c, cmd.Aspirate)
+                and getattr(c.source, "position", None) == getattr(position, "position", None))
+    full = placement.well_capacity_ul or 0.0
+    wait = (f"; step {developing + 1}'s substrate would develop in the first wells as long "
+            "as you take" if developing is not None else "")
+    return (f"step {step + 1} (dispense): {liquid} in {placement.label or labware} {well} "
+            f"runs out during this addition (it draws {drawn / 1000:g} mL there; one fill "
+            f"gives {(full - placement.dead_volume_ul) / 1000:g} mL above the "
+            f"{placement.dead_volume_ul / 1000:g} mL dead volume) and no free channel is "
+            "left to hold the rest, so the robot would stop for a refill between the first "
+            f"and the last well{wait}: run fewer wells, lower the volume, or free a channel "
+            "(fewer reagents, standards and samples in tubes) or use a larger reservoir")

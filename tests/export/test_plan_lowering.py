@@ -219,13 +219,13 @@ def test_layout_liquids_each_get_their_own_tube_and_the_deck_map_lists_them():
     assert any("tube rack" in line for line in result.deck())
 
 
-def test_a_reagent_column_that_runs_dry_is_refilled_at_a_pause():
-    # 200 µL into 96 wells is 19.2 mL; a NEST 12-well column holds 15 mL.
+def test_a_reagent_larger_than_a_column_takes_a_second_column_not_a_refill():
+    # 200 µL into 96 wells is 19.2 mL; a NEST 12-well column holds 15 mL (1 mL dead).
     result = build_export(protocol({"op": "wash", "volume_ul": 300},  # position 1 is the wash
                                    {"op": "dispense", "reagent": "substrate", "volume_ul": 200}),
                           default_layout(), "opentrons-ot2")
-    (refill,) = actions_of(result, act.RefillSource)
-    assert (refill.labware, refill.volume_ul) == ("reagents", 15000)
-    assert any("Refill reagent reservoir A1 (substrate) to 15 mL" in p
-               for p in result.lowered.pauses)
-    assert result.levels[("reagents", "A1")] == 15000  # loaded full, not 20.2 mL
+    assert not actions_of(result, act.RefillSource)
+    assert not any("Refill reagent reservoir" in p for p in result.lowered.pauses)
+    first, second = result.levels[("reagents", "A1")], result.levels[("reagents", "A2")]
+    assert first <= 15000 and second <= 15000
+    assert first + second == pytest.approx(19200 + 2 * 1000)  # each with its dead volume
