@@ -32,7 +32,7 @@ from plateflow.model.protocol import DispenseStep
 from plateflow.model.quantities import resolve
 from plateflow.simulate.sources import is_sample_well, source_well
 
-__all__ = ["demands", "finish", "pick", "prune", "reserve", "usable", "where"]
+__all__ = ["budget", "demands", "finish", "pick", "prune", "reserve", "usable", "where"]
 
 
 def usable(ctx: CompileContext, position: int) -> float:
@@ -111,6 +111,19 @@ def _neighbours(ctx: CompileContext, position: int, free: list[int]) -> list[int
     kind = _labware(ctx, position)
     same = [p for p in free if _labware(ctx, p) == kind and not is_sample_well(ctx.platform, p)]
     return sorted(same, key=lambda p: (abs(p - position), p < position))
+
+
+def budget(ctx: CompileContext, free: list[int], pending: list[tuple[bool, bool]]) -> int:
+    """How many extra channels the allocation may give, of ``free`` positions, while every
+    liquid still to place keeps one: ``pending`` says per liquid (layout liquid, needs a
+    trough).  Reagents take troughs; a layout liquid takes a tube or source well while one
+    is free (a robot's tubes count, though its compiler grid does not know them)."""
+    troughs = sum(1 for p in free if not is_sample_well(ctx.platform, p))
+    tubes = len(free) - troughs
+    reagents = sum(1 for like, _ in pending if not like)
+    fixed = sum(1 for like, trough in pending if like and trough)
+    loose = len(pending) - reagents - fixed
+    return min(len(free) - len(pending), troughs - reagents - fixed - max(0, loose - tubes))
 
 
 def reserve(ctx: CompileContext, position: int, liquid: str, free: list[int], budget: int,

@@ -199,9 +199,9 @@ def allocate(ctx: CompileContext) -> None:
 
     # A reagent larger than one channel takes more (compile/channels.py), from the troughs
     # every other liquid leaves: a second channel spares a refill inside its addition.
-    racked = sum(1 for key, (_, _, like) in order.items() if in_rack(key, like))
-    spare = min(len(free) - len(order), len(troughs) - (len(order) - racked)
-                - max(0, racked - len(rack)))
+    spare = channels.budget(ctx, free, [(like, like and not in_rack(key, like) and
+                                          grid.samples is not None)
+                                         for key, (_, _, like) in order.items()])
     wanted = channels.demands(ctx) if spare > 0 else {}
     for position, name in list(ctx.reservoirs.items()):  # the ones the protocol placed
         spare -= channels.reserve(ctx, position, name, troughs, spare, wanted)

@@ -96,19 +96,26 @@ class ModuleLowering:
         return ""
 
     def _place_names(self, message: str) -> str:
-        """"reservoir position 3" in a pause: "reagent reservoir A2 (position 3: 3 mL)"."""
-        def name(match: re.Match[str]) -> str:
-            position = int(match.group(1))
+        """"reservoir position 3" in a pause: "reagent reservoir A2 (position 3: 3 mL)";
+        "reservoir positions 3 and 6" (a reagent in two channels): both named so."""
+        def place(position: int, fallback: str) -> str:
             try:
                 labware, well = self.backend.position(position)
             except (IndexError, KeyError, ValueError):
-                return match.group(0)
+                return fallback
             label = self.backend.labware[labware].label or labware
             level = self.levels.get((labware, well), 0.0)  # before its first draw: the load
             amount = f"{level / 1000:.3g} mL" if level >= 1000 else f"{level:.4g} µL"
             return f"{label} {well} (position {position}: {amount})"
 
-        return re.sub(r"\breservoir position (\d+)\b", name, message)
+        def several(match: re.Match[str]) -> str:
+            places = [place(int(n), f"reservoir position {n}")
+                      for n in re.findall(r"\d+", match.group(1))]
+            return ", ".join(places[:-1]) + f" and {places[-1]}"
+
+        message = re.sub(r"\breservoir positions (\d+(?:, \d+)* and \d+)\b", several, message)
+        return re.sub(r"\breservoir position (\d+)\b",
+                      lambda m: place(int(m.group(1)), m.group(0)), message)
 
     def _dark(self, step: int | None) -> bool:
         """Whether ``step`` is an incubation in the dark."""

@@ -42,15 +42,22 @@ def _pin(protocol: StructuredProtocol, sequence: CommandSequence, backend: Backe
          ) -> tuple[StructuredProtocol, str]:
     """Give ``liquid`` a trough position in a copy of the protocol's reservoir map.
 
-    A free trough is taken first; otherwise one holding a liquid only single channels
-    draw, which the compiler then moves to a tube.
+    A free trough is taken first, then a reagent's extra channel; otherwise one holding a
+    liquid only single channels draw, which the compiler then moves to a tube.
     """
     named = user_mapped(protocol)
     troughs = [n for n in range(1, len(backend.positions) + 1)
                if backend.labware[backend.position(n)[0]].multichannel and n not in named]
     free = [n for n in troughs if n not in sequence.reservoirs]
+    # A reagent's second or third channel (compile/channels.py) gives way: it spares a
+    # refill, but an 8-channel liquid has no other place than a trough.
+    firsts: dict[str, int] = {}
+    for n, held in sorted(sequence.reservoirs.items()):
+        firsts.setdefault(held, n)
+    spares = [n for n in troughs if n in sequence.reservoirs
+              and firsts[sequence.reservoirs[n]] != n]
     movable = [n for n in troughs if sequence.reservoirs.get(n) not in multichannel]
-    choice = (free or movable or [None])[0]
+    choice = (free or spares or movable or [None])[0]
     if choice is None:
         raise CompileError(
             f"step {step + 1}: the 8-channel pipette draws {liquid!r}, but every trough "

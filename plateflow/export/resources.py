@@ -197,12 +197,13 @@ def _refusal(plan, index: int, key: tuple[str, str], developing: int | None) -> 
                 if c.step == step and isinstance(c, cmd.Aspirate)
                 and getattr(c.source, "position", None) == getattr(position, "position", None))
     full = placement.well_capacity_ul or 0.0
-    wait = (f"; step {developing + 1}'s substrate would develop in the first wells as long "
-            "as you take" if developing is not None else "")
+    wait = "" if developing is None else (
+        ", while the substrate develops in the wells already filled" if developing == step
+        else f", while step {developing + 1}'s substrate goes on developing")
     return (f"step {step + 1} (dispense): {liquid} in {placement.label or labware} {well} "
-            f"runs out during this addition (it draws {drawn / 1000:g} mL there; one fill "
-            f"gives {(full - placement.dead_volume_ul) / 1000:g} mL above the "
-            f"{placement.dead_volume_ul / 1000:g} mL dead volume) and no free channel is "
-            "left to hold the rest, so the robot would stop for a refill between the first "
-            f"and the last well{wait}: run fewer wells, lower the volume, or free a channel "
-            "(fewer reagents, standards and samples in tubes) or use a larger reservoir")
+            f"runs out during this addition (it draws {drawn / 1000:g} mL; one fill gives "
+            f"{(full - placement.dead_volume_ul) / 1000:g} mL above the "
+            f"{placement.dead_volume_ul / 1000:g} mL dead volume) and no reservoir channel is "
+            "free for the rest, so the robot would stop for a refill between the first and "
+            f"the last well{wait}: run fewer wells, lower the volume, free a channel (fewer "
+            "reagents; standards and samples in tubes) or use a larger reservoir")

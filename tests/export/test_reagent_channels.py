@@ -133,22 +133,24 @@ def test_a_light_sensitive_reagent_is_loaded_into_all_its_channels_at_its_pause(
     result = build_export(run, default_layout(), platform_id)
     loads = channels_of(result, "TMB substrate")
     assert len(loads) == 2 and all(load.loaded_at_pause for load in loads)
-    numbers = " and ".join(str(load.position) for load in loads)
-    assert any(f"Load TMB substrate into reservoir positions {numbers} now" in p
+    places = [f"{result.plan.backend.labware[lw].label} {well} (position {load.position}: "
+              f"{load.load_ul / 1000:.3g} mL)"
+              for load in loads for lw, well in [result.plan.backend.position(load.position)]]
+    assert any(f"Load TMB substrate into {places[0]} and {places[1]} now" in p
                for p in result.lowered.pauses)
 
 
 def _crowded(shared: bool) -> StructuredProtocol:
     """Eleven small reagents take eleven of the twelve columns: one is left for the big
     one.  ``shared``: the big one is added twice (2 x 9.6 mL), else once at 200 µL."""
-    small = [{"op": "dispense", "reagent": f"additive {n}", "volume_ul": 10}
-             for n in range(1, 12)]
+    small = [{"op": "dispense", "reagent": f"additive {n}", "volume_ul": 20,
+              "target": [f"{r}{n}" for r in "ABCDEFGH"]} for n in range(1, 12)]
     if shared:
         big = [{"op": "dispense", "reagent": "assay buffer", "volume_ul": 100},
                {"op": "incubate", "duration_s": 1800},
                {"op": "dispense", "reagent": "assay buffer", "volume_ul": 100}]
-        return protocol(*small, *big)
-    return protocol(*small[:10], {"op": "dispense", "reagent": "TMB substrate",
+        return protocol(wash(), *small, *big)
+    return protocol(wash(), *small[:10], {"op": "dispense", "reagent": "TMB substrate",
                                   "volume_ul": 200},
                     {"op": "incubate", "duration_s": 900},
                     {"op": "dispense", "reagent": "stop solution", "volume_ul": 50},
@@ -161,7 +163,7 @@ def test_no_free_channel_a_timed_addition_over_one_fill_is_refused_in_one_line(p
         build_export(_crowded(shared=False), default_layout(), platform_id)
     message = str(caught.value)
     assert "\n" not in message
-    assert message.startswith("step 11 (dispense): TMB substrate in reagent reservoir A11")
+    assert message.startswith("step 12 (dispense): TMB substrate in reagent reservoir A11")
     assert "19.2 mL" in message and "14 mL" in message
     assert "develop" in message and "fewer wells" in message and "larger reservoir" in message
 
@@ -175,7 +177,7 @@ def test_no_free_channel_a_refill_is_moved_before_the_addition(platform_id):
                if isinstance(a, act.RefillSource)
                and (a.labware, a.well) == result.plan.backend.position(loads[0].position)]
     assert len(refills) == 1
-    second = plate_dispenses(result, 13)
+    second = plate_dispenses(result, 14)
     assert refills[0] < second[0]  # topped up at the incubation, before the addition
     between = result.lowered.actions[second[0]:second[-1] + 1]
     assert not [a for a in between if isinstance(a, act.Pause | act.RefillSource)]
