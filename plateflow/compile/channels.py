@@ -41,12 +41,16 @@ def usable(ctx: CompileContext, position: int) -> float:
     return capacity - dead
 
 
-def _labware(ctx: CompileContext, position: int) -> str:
-    """What a position belongs to: a backend labware key, else the grid's kind."""
+def _labware(ctx: CompileContext, position: int) -> tuple[str, tuple[object, ...]]:
+    """(labware, kind) of a position: a backend labware key and its load name, capacity
+    and dead volume (a STARlet's eight 60 mL troughs are one kind), else the grid's."""
     backend = ctx.platform.backend
     if backend is not None and 0 < position <= len(backend.positions):
-        return backend.position(position)[0]
-    return "rack" if ctx.platform.reservoir.is_sample_well(position) else "troughs"
+        key = backend.position(position)[0]
+        spot = backend.labware[key]
+        return key, (spot.load_name, spot.well_capacity_ul, spot.dead_volume_ul)
+    kind = "rack" if ctx.platform.reservoir.is_sample_well(position) else "troughs"
+    return kind, (kind,)
 
 
 def _spreadable(ctx: CompileContext, position: int, liquid: str) -> bool:
@@ -107,10 +111,13 @@ def channels_needed(ctx: CompileContext, position: int, demand: float, largest: 
 
 
 def _neighbours(ctx: CompileContext, position: int, free: list[int]) -> list[int]:
-    """Free troughs of ``position``'s labware, nearest first (after it, then before it)."""
-    kind = _labware(ctx, position)
-    same = [p for p in free if _labware(ctx, p) == kind and not is_sample_well(ctx.platform, p)]
-    return sorted(same, key=lambda p: (abs(p - position), p < position))
+    """Free troughs like ``position``'s: of its labware first, nearest first (after it,
+    then before it), then of other labware of its kind."""
+    labware, kind = _labware(ctx, position)
+    alike = [(p, _labware(ctx, p)) for p in free if not is_sample_well(ctx.platform, p)]
+    same = [(p, lw) for p, (lw, k) in alike if k == kind]
+    return [p for p, lw in sorted(same, key=lambda item: (
+        item[1] != labware, abs(item[0] - position), item[0] < position))]
 
 
 def budget(ctx: CompileContext, free: list[int], pending: list[tuple[bool, bool]]) -> int:

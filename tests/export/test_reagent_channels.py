@@ -199,3 +199,35 @@ def test_property_no_channel_overdrawn_and_no_pause_inside_the_timed_addition(
     last = plate_dispenses(result, 3)[-1]  # to the stop's last well: the timed development
     assert not [a for a in result.lowered.actions[first:last + 1]
                 if isinstance(a, act.Pause | act.RefillSource)]
+
+
+def twice_blocked() -> StructuredProtocol:
+    """300 µL of blocking buffer twice over a full plate: 57.6 mL, more than a 60 mL
+    trough gives above its 3 mL dead volume."""
+    block = {"op": "dispense", "reagent": "blocking buffer", "volume_ul": 300}
+    return protocol(wash(), block, {"op": "incubate", "duration_s": 600}, wash(), block)
+
+
+def test_the_starlet_spreads_a_buffer_over_two_of_its_60_ml_troughs():
+    result = build_export(twice_blocked(), default_layout(), "pylabrobot-starlet")
+    loads = channels_of(result, "blocking buffer")
+    places = [load.place for load in loads]
+    assert places == ["reagent trough 1 A1", "reagent trough 2 A1"]  # same kind, next one
+    assert sum(load.drawn_ul for load in loads) == pytest.approx(2 * 300 * 96)
+    assert all(load.load_ul <= 60000 for load in loads)
+    assert not any(p.startswith("Refill reagent") for p in result.lowered.pauses)
+    assert not [line for line in result.loads() if "refill" in line]
+
+
+@pytest.mark.robots
+def test_pylabrobot_runs_the_two_trough_buffer_with_the_same_ledger():
+    result = build_export(twice_blocked(), default_layout(), "pylabrobot-starlet", verify=True)
+    assert result.replay is not None and not result.replay.differences
+
+
+@pytest.mark.robots
+@pytest.mark.parametrize("platform_id", OPENTRONS)
+def test_opentrons_runs_the_two_channel_substrate_with_the_same_ledger(platform_id):
+    result = build_export(substrate_run(), default_layout(), platform_id, verify=True)
+    assert result.replay is not None and not result.replay.differences
+    assert len(channels_of(result, "TMB substrate")) == 2
