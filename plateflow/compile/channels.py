@@ -133,16 +133,16 @@ def budget(ctx: CompileContext, free: list[int], pending: list[tuple[bool, bool]
     return min(len(free) - len(pending), troughs - reagents - fixed - max(0, loose - tubes))
 
 
-def reserve(ctx: CompileContext, position: int, liquid: str, free: list[int], budget: int,
+def reserve(ctx: CompileContext, position: int, liquid: str, free: list[int], allowed: int,
             wanted: dict[str, tuple[float, float]]) -> int:
     """Give ``liquid`` (at ``position``) the extra channels its demand needs from ``free``
-    (removed from it), at most ``budget``; returns how many were taken."""
+    (removed from it), at most ``allowed`` (see :func:`budget`); returns how many."""
     from plateflow.compile.reservoirs import liquid_key
 
     demand, largest = wanted.get(liquid_key(liquid), (0.0, 0.0))
-    if budget <= 0 or not demand or not _spreadable(ctx, position, liquid):
+    if allowed <= 0 or not demand or not _spreadable(ctx, position, liquid):
         return 0
-    extra = min(budget, channels_needed(ctx, position, demand, largest) - 1)
+    extra = min(allowed, channels_needed(ctx, position, demand, largest) - 1)
     taken = _neighbours(ctx, position, free)[:extra]
     chain = ctx.channels.setdefault(position, [position])
     for spare in sorted(taken):
