@@ -165,25 +165,29 @@ def load_before(ctx: CompileContext, step: DispenseStep, for_step: int | None = 
                f"not before the run ({reason})", source=CARE_SOURCE)
 
 
-def cover_in_the_dark(ctx: CompileContext) -> bool:
+def cover_in_the_dark(ctx: CompileContext, rides: bool = False) -> bool:
     """An incubation in the dark: record that the plate is covered against light.
 
     Not where the cover is a request to the user inside a timed development (a substrate
     added, then its stop or read): the robot would wait for the user once to cover and once
     to uncover, and the substrate would develop as long as the user takes.  The plate then
-    develops uncovered, and an assumption line asks for a dim room instead.
+    develops uncovered, and an assumption line asks for a dim room instead.  Unless the
+    incubation moves the plate by hand anyway (``rides``: onto the temperature module and
+    back): the cover goes on and off at those stops, and costs none of its own.
     """
     substrate = _timed_development(ctx)
     backend = ctx.platform.backend
-    if substrate is not None and backend is not None and not backend.gripper:
+    if substrate is not None and backend is not None and not backend.gripper and not rides:
         ctx.assume("covered", "off", "",
                    f"{substrate} develops for a timed incubation in the dark: covering the plate "
                    "by hand would stop the robot twice inside that time (the development would "
                    "last as long as the user takes), so it develops uncovered: dim the room "
                    "lights or shade the robot's windows", source=CARE_SOURCE)
         return False
+    how = ("; it goes on and comes off at the stops the run makes anyway to move the plate "
+           "onto the temperature module and back") if rides else ""
     ctx.assume("covered", "on", "",
-               "incubated in the dark: the plate is covered (use an opaque lid or foil)",
+               f"incubated in the dark: the plate is covered (use an opaque lid or foil){how}",
                source=CARE_SOURCE)
     return True
 

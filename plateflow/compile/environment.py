@@ -26,7 +26,7 @@ from __future__ import annotations
 from plateflow.compile import rules
 from plateflow.compile.care import cover_in_the_dark
 from plateflow.compile.context import CompileContext
-from plateflow.compile.home import heats_in_place, note_home
+from plateflow.compile.home import can_heat_in_place, heats_in_place, note_home
 from plateflow.compile.incubator import goes_to_the_incubator, in_the_incubator
 from plateflow.compile.limits import LIMIT_SOURCE, Limits, choose, within
 from plateflow.compile.limits import stated as stated_text
@@ -150,9 +150,27 @@ def _drop_shaking(ctx: CompileContext, stated: float | Range, rpm: float | Range
                "drop the temperature to shake at room temperature)", source=LIMIT_SOURCE)
 
 
+def _moved_by_hand(ctx: CompileContext, step: IncubateStep, stated: float | Range | None
+                   ) -> bool:
+    """Whether this incubation carries the plate by hand onto the temperature module and
+    back (a robot without a gripper).  A lid put on and taken off then rides on those
+    stops (the export merges a lid request into the move beside it, ``export/trips.py``),
+    so covering the plate costs the run no stop of its own.  A look only: records nothing."""
+    backend = ctx.platform.backend
+    if backend is None or backend.gripper or step.shake_rpm is not None or stated is None:
+        return False
+    if ctx.platform.walk_away.room_temperature_on_deck and _at_room_temperature(stated):
+        return False
+    celsius = resolve(stated)
+    if celsius is None or can_heat_in_place(ctx, celsius):
+        return False
+    return ctx.platform.modules.heating_plate.slot != ctx.plate_at
+
+
 def _cover_by_default(ctx: CompileContext, temperature: float | None,
-                      seconds: float = 0.0) -> bool:
-    """Whether the lid policy covers an incubation whose text says nothing about a lid."""
+                      seconds: float = 0.0, rides: bool = False) -> bool:
+    """Whether the lid policy covers an incubation whose text says nothing about a lid
+    (``rides``: the lid goes on and off at plate moves by hand the run makes anyway)."""
     policy = ctx.platform.defaults.incubation_lid
     heated = temperature is not None and temperature > ROOM_TEMPERATURE_RANGE[1]
     overnight = ctx.platform.walk_away.cover_after_s
@@ -165,11 +183,13 @@ def _cover_by_default(ctx: CompileContext, temperature: float | None,
     walk = ctx.platform.walk_away
     if (not ctx.lid_on and walk.heated_from_c is not None and temperature is not None
             and temperature >= walk.heated_from_c and policy != "cover-all"):
-        if walk.heated_cover == "lid":
+        if walk.heated_cover == "lid" or rides:
+            how = ("; the lid goes on and comes off at the stops the run makes anyway to move "
+                   "the plate onto the temperature module and back") if rides else ""
             ctx.assume("covered", "on", "",
                        f"lid not stated, covered the plate for the incubation at "
                        f"{temperature:g} °C (at least {walk.heated_from_c:g} °C: against "
-                       "evaporation)")
+                       f"evaporation){how}")
             return True
         ctx.assume("covered", "off", "",
                    f"lid not stated, the plate stays uncovered for {seconds / 60:g} min at "
@@ -202,7 +222,8 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
     shaken = step.shake_rpm
     # In the dark: covered against light (unless the text says uncovered: a dark room).
     covered = step.covered
-    if step.dark and covered is None and cover_in_the_dark(ctx):
+    rides = _moved_by_hand(ctx, step, stated)
+    if step.dark and covered is None and cover_in_the_dark(ctx, rides):
         covered = True
     if shaken is not None and (stated is None or _at_room_temperature(stated)):
         rpm = _speed(ctx, shaken, "shake_rpm")
@@ -228,8 +249,7 @@ def incubate(ctx: CompileContext, step: IncubateStep) -> None:
                    f"{temperature:g} °C is room temperature: the plate stays on the deck "
                    "(no temperature module, no plate move)")
         temperature = None
-    if covered or (covered is None and _cover_by_default(ctx, temperature,
-                                                                   seconds)):
+    if covered or (covered is None and _cover_by_default(ctx, temperature, seconds, rides)):
         lid_on(ctx)
     if temperature is None:
         ctx.emit(Wait, rules.INCUBATE, seconds=seconds)

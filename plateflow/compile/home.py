@@ -106,16 +106,22 @@ def heats_in_place(ctx: CompileContext, celsius: float) -> bool:
     temperature module and back would be two moves by hand for nothing.  Recorded as an
     assumption, since the listing's TEMPPLATE_ON then heats the plate where it stands.
     """
-    platform = ctx.platform
-    modules = platform.modules
-    shaker = modules.shaker.slot
-    span = modules.shaker.temperature_range(modules.heating_plate)
-    if (span is None or ctx.plate_at != shaker or platform.home != shaker
-            or not platform.walk_away.plate_on_shaker
-            or not span[0] - 1e-9 <= celsius <= span[1] + 1e-9):
+    if not can_heat_in_place(ctx, celsius):
         return False
-    fixture = platform.require_slot(shaker).fixture or shaker.slot
+    shaker = ctx.platform.modules.shaker.slot
+    fixture = ctx.platform.require_slot(shaker).fixture or shaker.slot
     ctx.assume("temperature_c", celsius, "°C",
                f"{celsius:g} °C on the {fixture} the plate stands on, heated without shaking "
                "(no move to the temperature module and back)")
     return True
+
+
+def can_heat_in_place(ctx: CompileContext, celsius: float) -> bool:
+    """:func:`heats_in_place` without its assumption line (a look only)."""
+    platform = ctx.platform
+    modules = platform.modules
+    shaker = modules.shaker.slot
+    span = modules.shaker.temperature_range(modules.heating_plate)
+    return not (span is None or ctx.plate_at != shaker or platform.home != shaker
+                or not platform.walk_away.plate_on_shaker
+                or not span[0] - 1e-9 <= celsius <= span[1] + 1e-9)

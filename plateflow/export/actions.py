@@ -53,6 +53,9 @@ class Aspirate(Action):
     """Per channel."""
     kind: str = "aqueous"
     """Liquid-handling kind (:mod:`plateflow.export.handling`): rates, height."""
+    air_ul: float = 0.0
+    """Per channel, drawn beyond ``volume_ul`` by the aspiration that empties its wells
+    (the kind's over-aspiration margin): air once the well is empty, no liquid."""
 
 
 @dataclass(frozen=True)
@@ -64,7 +67,10 @@ class Dispense(Action):
     above: bool = False
     """From the top of the well, above the liquid (the tip stays clean)."""
     kind: str = "aqueous"
-    """Liquid-handling kind of what the tips hold: rates, blow-out."""
+    """Liquid-handling kind of the dispense: what the tips hold (rates, blow-out), or
+    ``onto_cells`` into wells that hold cells (slow, at the wall)."""
+    air_ul: float = 0.0
+    """Per channel, the over-aspirated air let out with ``volume_ul`` (into the waste)."""
 
 
 @dataclass(frozen=True)

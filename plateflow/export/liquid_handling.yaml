@@ -5,6 +5,14 @@
 # wash) has its own kind. Rates are fractions of each pipette's own default flow rate (so
 # one table serves a p20, a p300 and a 1000 uL channel); heights are mm above the well
 # bottom where the tip aspirates from a plate well.
+#
+# Emptying a well (the aspiration that takes the last of it) draws more than the well
+# holds: over_aspirate is the margin as a fraction of the volume, over_aspirate_min_ul its
+# floor, both within the room the tip has left. Once the well is empty the extra is air, so
+# that no residue stays at the bottom for the next liquid; the ledgers do not count it.
+# A dispense onto cells (wells that hold cells on their bottom) has its own kind,
+# onto_cells, whatever the tips hold: wall_offset is the fraction of the well's radius the
+# tip stands off the centre toward the wall, dispense_top_mm how far below the rim.
 kinds:
   - kind: viscous
     words: [glycerol, glycerin, serum, plasma, blood, viscous, oil, sucrose, peg]
@@ -22,13 +30,24 @@ settings:
   # Slow dispensing keeps foam down.
   foaming:  {aspirate_rate: 0.5, dispense_rate: 0.3, blow_out: false, aspirate_height_mm: 1.0}
   # Slow, close to the bottom: take what the well holds without scratching its coating.
-  emptying: {aspirate_rate: 0.5, dispense_rate: 1.0, blow_out: true, aspirate_height_mm: 0.5}
+  # 15 % more than the well holds (at least 10 uL): the last drops, then air.
+  emptying: {aspirate_rate: 0.5, dispense_rate: 1.0, blow_out: true, aspirate_height_mm: 0.5,
+             over_aspirate: 0.15, over_aspirate_min_ul: 10}
   # Emptying wells that hold cells on their bottom (a seeded plate start): the tip stays
   # 1 mm above the monolayer (twice the plain emptying height) and draws at a fifth of the
   # rate, so the cells are neither scraped nor sucked off. It leaves a film of medium a
-  # little thicker than a plain emptying does, which keeps the cells from drying.
+  # little thicker than a plain emptying does, which keeps the cells from drying. It
+  # over-aspirates less than a plain emptying (a tenth, at least 5 uL): the tip stays where
+  # it is, so the extra takes what stands above its end, not the film under it.
   emptying_cells: {aspirate_rate: 0.2, dispense_rate: 1.0, blow_out: true,
-                   aspirate_height_mm: 1.0}
+                   aspirate_height_mm: 1.0, over_aspirate: 0.1, over_aspirate_min_ul: 5}
+  # Onto adherent cells: a quarter of the pipette's dispense rate, 2 mm below the rim and
+  # three quarters of the radius off the centre, so that the liquid runs down the wall
+  # instead of a jet striking the monolayer in the middle; the tip stays above the liquid
+  # (it may go back to its source) and blows out there. aspirate_rate is not used: the
+  # kind only ever dispenses.
+  onto_cells: {aspirate_rate: 1.0, dispense_rate: 0.25, blow_out: true, aspirate_height_mm: 1.0,
+               wall_offset: 0.75, dispense_top_mm: -2.0}
 
 # PyLabRobot takes absolute rates: a fraction above times this (uL/s).
 pylabrobot_flow_ul_s: 100

@@ -11,12 +11,12 @@ plate carried to the bench, a read the deck has no reader for, a refill.
 
 from __future__ import annotations
 
-from plateflow.compile import rules
 from plateflow.compile.grouping import head_stride, is_head_group
 from plateflow.errors import CompileError, PlatformError
 from plateflow.export import actions as act
-from plateflow.export.actions import PLATE, Lowered, ReadSpec
-from plateflow.export.handling import DEFAULT_KIND, EMPTYING, EMPTYING_CELLS, handling_table
+from plateflow.export.actions import Lowered, ReadSpec
+from plateflow.export.handling import handling_table
+from plateflow.export.lowering_liquid import LiquidLowering
 from plateflow.export.lowering_modules import OFFDECK, ModuleLowering
 from plateflow.export.plan import Plan, head_selections
 from plateflow.export.resources import Resource, ResourceStops, place_stops
@@ -52,7 +52,7 @@ def describe_step(index: int, step: InstrumentStep) -> str:
     return " ".join(parts)
 
 
-class _Lowering(ModuleLowering, ResourceStops):
+class _Lowering(LiquidLowering, ModuleLowering, ResourceStops):
     """State of the walk: plate place, tips, fill levels of every labware well used."""
 
     def __init__(self, plan: Plan, forced: dict[int, list[Resource]] | None = None) -> None:
@@ -83,6 +83,7 @@ class _Lowering(ModuleLowering, ResourceStops):
         self.cursors = self._plan_tips()
         self.liquid_at: dict[tuple[str, str], str] = {}
         self._fill_sources()
+        self._start_liquids()
         module = self._module(self.plate_at)
         if module is not None:  # the plate's home is a module (the heater-shaker): load it
             self.out.modules_used.add(module[0])
@@ -286,44 +287,11 @@ class _Lowering(ModuleLowering, ResourceStops):
             self.emit(act.DropTips(step=step, rule=rule,
                                    pipette=self.pipette(channels, index).name, park=c.park))
         elif isinstance(c, cmd.Aspirate):
-            spec = self.pipette(channels, index)
-            self._check_here(c, index)
-            if isinstance(c.source, cmd.ReservoirPosition):
-                labware, wells = self._source(c, index, c.source.position, channels,
-                                              c.volume_ul)
-                kind = self.handling.kind_of(
-                    self.sequence.reservoirs.get(c.source.position, c.liquid))
-            elif isinstance(c.source, cmd.PlateWells):
-                labware, wells = PLATE, self._plate_wells(c, index, c.source.wells, channels)
-                emptying = rule in (rules.REMOVE, rules.WASH)  # out of the wells, to waste
-                kind = (EMPTYING_CELLS if set(c.source.wells) & self.over_cells else EMPTYING) \
-                    if emptying else DEFAULT_KIND
-            else:
-                raise self.fail(c, index, "cannot aspirate from the solution waste")
-            self.holding[spec.name] = kind
-            self.emit(act.Aspirate(step=step, rule=rule, pipette=spec.name, labware=labware,
-                                   wells=wells, volume_ul=c.volume_ul, kind=kind))
+            self._aspirate(c, index, channels)
         elif isinstance(c, cmd.Dispense):
-            spec = self.pipette(channels, index)
-            self._check_here(c, index)
-            if isinstance(c.dest, cmd.PlateWells):
-                labware, wells = PLATE, self._plate_wells(c, index, c.dest.wells, channels)
-            elif isinstance(c.dest, cmd.SolutionWaste):
-                labware, well = self._waste(c, c.volume_ul, channels)
-                wells = (well,) * channels
-            else:
-                raise self.fail(c, index, "dispensing into a reservoir would contaminate it")
-            # Into the waste from its top too: emptying tips stay out of what it collects.
-            above = c.above or isinstance(c.dest, cmd.SolutionWaste)
-            self.emit(act.Dispense(step=step, rule=rule, pipette=spec.name, labware=labware,
-                                   wells=wells, volume_ul=c.volume_ul, above=above,
-                                   kind=self.holding.get(spec.name, DEFAULT_KIND)))
+            self._dispense(c, index, channels)
         elif isinstance(c, cmd.Mix):
-            spec = self.pipette(channels, index)
-            self._check_here(c, index)
-            wells = self._plate_wells(c, index, c.location.wells, channels)
-            self.emit(act.Mix(step=step, rule=rule, pipette=spec.name, labware=PLATE,
-                              wells=wells, volume_ul=c.volume_ul, cycles=c.cycles))
+            self._mix(c, index, channels)
         elif isinstance(c, cmd.Trans):
             self._move(c, index, self._target(c.dest), c.dest)
         elif isinstance(c, cmd.Get):

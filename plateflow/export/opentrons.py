@@ -18,7 +18,7 @@ from plateflow.export import actions as act
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import boolean, comment, docstring, integer, literal, number
-from plateflow.export.handling import Handling, handling_table
+from plateflow.export.opentrons_liquid import WALL_HELPER, LiquidWriter, dispense_kinds
 from plateflow.export.opentrons_names import (
     _COLORS,
     _START_COLORS,
@@ -38,7 +38,7 @@ from plateflow.export.plate_colour import plate_labware
 from plateflow.export.report import deck_lines, load_lines, plan_lines
 
 
-class _Writer:
+class _Writer(LiquidWriter):
     def __init__(self, plan: Plan, lowered: Lowered, levels: dict[tuple[str, str], float]):
         self.plan, self.lowered, self.levels = plan, lowered, levels
         self.backend = plan.backend
@@ -51,6 +51,8 @@ class _Writer:
         self.modules = {name: _var(name) for name in lowered.modules_used}
         self.current_rates: dict[str, tuple[float, float]] = {}
         """Pipette -> the fractions of its default flow rates it is set to."""
+        self.then: dict[int, str] = {}
+        """id of an aspiration -> the kind of the dispense that follows it."""
 
     def line(self, text: str = "", depth: int = 1) -> None:
         self.lines.append(("    " * depth + text) if text else "")
@@ -68,7 +70,9 @@ class _Writer:
         if self.lowered.warnings:
             doc += ["", "Warnings:", *(f"  {w}" for w in self.lowered.warnings)]
         summary = f"{len(plan.sequence.commands)} plateflow commands on {plan.platform.id}"
-        self.lines += [docstring(doc), "", "from opentrons import protocol_api", "",
+        walls = self.walls()
+        self.lines += [docstring(doc), "",
+                       "from opentrons import protocol_api" + (", types" if walls else ""), "",
                        "metadata = {",
                        f"    \"protocolName\": {literal(title[:80])},",
                        "    \"author\": \"plateflow\",",
@@ -76,6 +80,7 @@ class _Writer:
                        "}",
                        f"requirements = {{\"robotType\": {literal(backend.robot)}, "
                        f"\"apiLevel\": {literal(backend.api_level)}}}", "", "",
+                       *(WALL_HELPER if walls else ()),
                        "def run(protocol: protocol_api.ProtocolContext) -> None:"]
 
     def deck(self) -> None:
@@ -166,19 +171,6 @@ class _Writer:
 
     # --- actions --------------------------------------------------------------------------
 
-    def rates(self, pipette: str, kind: str) -> Handling:
-        """Set ``pipette``'s flow rates for liquid ``kind`` where they change; its settings."""
-        handling = handling_table().of(kind)
-        wanted = (handling.aspirate_rate, handling.dispense_rate)
-        if self.current_rates.get(pipette, (1.0, 1.0)) != wanted:
-            var, key = self.pipettes[pipette], literal(pipette)
-            self.line(f"{var}.flow_rate.aspirate = default_rates[{key}][0] * "
-                      f"{number(wanted[0])}  {comment(kind)}")
-            self.line(f"{var}.flow_rate.dispense = default_rates[{key}][1] * "
-                      f"{number(wanted[1])}")
-            self.current_rates[pipette] = wanted
-        return handling
-
     def where(self, labware: str, wells: tuple[str, ...], pipette: str = "") -> str:
         var = "plate" if labware == PLATE else _var(labware)
         # A partial column's primary nozzle is H1, the front one: over the last well.
@@ -256,6 +248,7 @@ class _Writer:
 
     def actions(self) -> None:
         current = self.backend.slots.get(self.plan.platform.home.slot, "")
+        self.then = dispense_kinds(self.lowered.actions)
         for action in self.lowered.actions:
             if isinstance(action, act.StepHeader):
                 self.line()
@@ -277,19 +270,9 @@ class _Writer:
             verb = "return_tip" if a.park else "drop_tip"  # park: back to its rack spots
             self.line(f"{self.pipettes[a.pipette]}.{verb}()")
         elif isinstance(a, act.Aspirate):
-            handling = self.rates(a.pipette, a.kind)
-            where = self.where(a.labware, a.wells, a.pipette)
-            if a.labware == PLATE:
-                where += f".bottom({number(handling.aspirate_height_mm)})"
-            self.line(f"{self.pipettes[a.pipette]}.aspirate({number(a.volume_ul)}, {where})")
+            self.aspirate(a)
         elif isinstance(a, act.Dispense):
-            # Into liquid from the top of the well: the tip comes back clean.
-            handling = self.rates(a.pipette, a.kind)
-            top = ".top()" if a.above else ""
-            self.line(f"{self.pipettes[a.pipette]}.dispense({number(a.volume_ul)}, "
-                      f"{self.where(a.labware, a.wells, a.pipette)}{top})")
-            if a.above and handling.blow_out:  # no drop left on the tip, from the rim
-                self.line(f"{self.pipettes[a.pipette]}.blow_out()")
+            self.dispense(a)
         elif isinstance(a, act.Mix):
             self.line(f"{self.pipettes[a.pipette]}.mix({integer(a.cycles)}, "
                       f"{number(a.volume_ul)}, {self.where(a.labware, a.wells, a.pipette)})")

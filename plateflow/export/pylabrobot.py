@@ -36,6 +36,19 @@ def _channels(count: int) -> str:
     return repr(list(range(count)))
 
 
+_WALL = (
+    "def off_centre(wells, fraction):",
+    '    """Offsets from the centres toward the walls, ``fraction`` of each radius: onto cells',
+    '    the liquid runs down the wall instead of striking the cell layer in the middle."""',
+    "    return [Coordinate(w.get_size_x() / 2 * fraction, 0, 0) for w in wells]",
+    "", "",
+    "def below_rim(wells, mm):",
+    '    """Heights ``mm`` (negative) under the rims: above what the wells hold."""',
+    "    return [w.get_size_z() + mm for w in wells]",
+    "", "")
+"""The script's helpers for a dispense against the well wall (written only where used)."""
+
+
 class _Writer:
     def __init__(self, plan: Plan, lowered: Lowered, levels: dict[tuple[str, str], float]):
         self.plan, self.lowered, self.levels = plan, lowered, levels
@@ -56,6 +69,12 @@ class _Writer:
         if self.backend.gripper:
             raise PlatformError("the PyLabRobot backend moves plates by hand only: set "
                                 "backend.gripper to false")
+
+    def walls(self) -> bool:
+        """Whether a dispense goes against the well wall (onto cells)."""
+        table = handling_table()
+        return any(isinstance(a, act.Dispense) and a.labware == PLATE
+                   and table.of(a.kind).wall_offset is not None for a in self.lowered.actions)
 
     def out(self, text: str = "", depth: int = 0) -> None:
         self.lines.append(("    " * depth + text) if text else "")
@@ -86,6 +105,7 @@ class _Writer:
                        "LiquidHandlerChatterboxBackend",
                        "from pylabrobot.resources import (",
                        *(f"    {name}," for name in self.factories()),
+                       *(["    Coordinate,"] if self.walls() else []),
                        "    set_tip_tracking,", "    set_volume_tracking,", ")",
                        f"from pylabrobot.resources.hamilton import {DECKS[self.backend.robot]}",
                        "", f"CHANNELS = {CHANNELS}"]
@@ -147,6 +167,7 @@ class _Writer:
             '    """Liquid heights at the rim: dispense from above what the wells hold."""',
             "    return [w.get_size_z() for w in wells]",
             "", "",
+            *(_WALL if self.walls() else ()),
             "def spots(rack, *names):",
             "    return [rack.get_item(n) for n in names]",
             "", "",
@@ -268,12 +289,20 @@ class _Writer:
                 handling.dispense_rate
             if rate != 1.0:  # PyLabRobot takes absolute rates (µL/s)
                 spread += f", flow_rates=[{number(rate * table.pylabrobot_flow_ul_s)}] * {count}"
-            if isinstance(a, act.Dispense) and a.above:
-                spread += f", liquid_height=tops({self.where(a.labware, a.wells)})"
+            wells = self.where(a.labware, a.wells)
+            if isinstance(a, act.Dispense) and a.labware == PLATE and \
+                    handling.wall_offset is not None:  # onto cells: down the wall
+                spread += (f", offsets=off_centre({wells}, {number(handling.wall_offset)}), "
+                           f"liquid_height=below_rim({wells}, "
+                           f"{number(handling.dispense_top_mm)})")
+            elif isinstance(a, act.Dispense) and a.above:
+                spread += f", liquid_height=tops({wells})"
             elif isinstance(a, act.Aspirate) and a.labware == PLATE:
                 spread += (f", liquid_height=[{number(handling.aspirate_height_mm)}] * "
                            f"{count}")
-            self.out(f"await lh.{verb}({self.where(a.labware, a.wells)}, "
+            if a.air_ul:  # over-aspiration: air after the liquid, blown out at the waste
+                spread += f", blow_out_air_volume=[{number(a.air_ul)}] * {count}"
+            self.out(f"await lh.{verb}({wells}, "
                      f"vols=[{number(a.volume_ul)}] * {count}, use_channels={_channels(count)}"
                      f"{spread})", 1)
         else:

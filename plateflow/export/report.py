@@ -95,6 +95,16 @@ _PAUSE_KINDS = (
 )
 
 
+def _kinds(message: str) -> list[str]:
+    """The kinds of request one stop's message joins, in order, each once."""
+    kinds: list[str] = []
+    for part in (p.strip() for p in message.split("Then:")):
+        kind = next((k for k, starts in _PAUSE_KINDS if part.startswith(starts)), "other")
+        if kind not in kinds:
+            kinds.append(kind)
+    return kinds
+
+
 def pause_line(pauses: list[str], hand_moves: list[str] | tuple[str, ...] = ()) -> str:
     """``The run pauses 3 time(s) for the user (lid in 2, plate move in 1)``: what they ask.
 
@@ -108,14 +118,12 @@ def pause_line(pauses: list[str], hand_moves: list[str] | tuple[str, ...] = ()) 
     counts: dict[str, int] = {}
     if hand_moves:
         counts["plate move by hand"] = len(hand_moves)
+    for message in hand_moves:  # requests done at a move's stop (a lid put on with it)
+        for kind in _kinds(message):
+            if kind != "plate move":
+                counts[kind] = counts.get(kind, 0) + 1
     for message in pauses:
-        parts = [p.strip() for p in message.split("Then:")]
-        kinds = []
-        for part in parts:
-            kind = next((k for k, starts in _PAUSE_KINDS if part.startswith(starts)), "other")
-            if kind not in kinds:
-                kinds.append(kind)
-        for kind in kinds:
+        for kind in _kinds(message):
             counts[kind] = counts.get(kind, 0) + 1
     detail = ", ".join(f"{kind} in {n}" for kind, n in counts.items())
     total = len(pauses) + len(hand_moves)

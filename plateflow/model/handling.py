@@ -31,6 +31,11 @@ EMPTYING = "emptying"
 EMPTYING_CELLS = "emptying_cells"
 """The kind of liquid taken out of wells that hold cells on their bottom (gentler)."""
 
+ONTO_CELLS = "onto_cells"
+"""The kind of a dispense into wells that hold cells on their bottom (slow, at the wall)."""
+
+EPSILON_UL = 1e-6
+
 DEFAULT_KIND = "aqueous"
 
 
@@ -45,6 +50,19 @@ class Handling(BaseModel):
     dispense_rate: float = Field(gt=0, le=2, description="Fraction of the default rate.")
     blow_out: bool = Field(description="Blow out after a dispense from the top of the well.")
     aspirate_height_mm: float = Field(ge=0, description="Above the bottom of a plate well.")
+    wall_offset: float | None = Field(
+        default=None, gt=0, lt=1,
+        description="Dispense off the well's centre toward its wall, at this fraction of "
+        "the well's radius (None: at the centre).")
+    dispense_top_mm: float = Field(
+        default=0.0, le=0, description="With ``wall_offset``: how far below the rim (mm, "
+        "negative) the tip dispenses, above what the well holds.")
+    over_aspirate: float = Field(
+        default=0.0, ge=0, le=1,
+        description="Emptying a well: draw this fraction more than it holds (air once the "
+        "well is empty), so that no residue stays at the bottom.")
+    over_aspirate_min_ul: float = Field(
+        default=0.0, ge=0, description="At least this much more (µL), with ``over_aspirate``.")
 
 
 class KindWords(BaseModel):
@@ -97,6 +115,44 @@ class HandlingTable(BaseModel):
             return EMPTYING_CELLS if over_cells else EMPTYING
         return DEFAULT_KIND
 
+    def dispense_kind(self, held: str, onto_cells: bool) -> str:
+        """The kind a dispense runs at: onto cells the gentle dispense (slow, at the wall),
+        whatever the tips hold; else the kind of what they hold."""
+        return ONTO_CELLS if onto_cells else held
+
+    def air_ul(self, kind: str, volume: float, capacity: float) -> float:
+        """µL drawn beyond ``volume`` by an aspiration of ``kind`` that empties its wells:
+        the kind's margin (a fraction, at least a floor), within what the tip has room for
+        (``capacity`` less the volume).  It is air, never liquid: the ledgers leave it out."""
+        handling = self.of(kind)
+        if not handling.over_aspirate and not handling.over_aspirate_min_ul:
+            return 0.0
+        wanted = max(volume * handling.over_aspirate, handling.over_aspirate_min_ul)
+        return round(max(0.0, min(wanted, capacity - volume)), 3)
+
+
+class PlateLevels:
+    """What each plate well holds along a command walk (the lowering's, the clock's): an
+    aspiration that takes the last of it empties the well (over-aspiration may follow)."""
+
+    __slots__ = ("levels",)
+
+    def __init__(self, preloaded: dict[str, float]) -> None:
+        self.levels = dict(preloaded)
+
+    def add(self, wells: list[str] | tuple[str, ...], volume: float) -> None:
+        levels = self.levels
+        for well in wells:
+            levels[well] = levels.get(well, 0.0) + volume
+
+    def take(self, wells: list[str] | tuple[str, ...], volume: float) -> bool:
+        """Take ``volume`` from each well; whether that leaves every one of them empty."""
+        levels, empty = self.levels, True
+        for well in wells:
+            left = levels[well] = max(0.0, levels.get(well, 0.0) - volume)
+            empty = empty and left <= EPSILON_UL
+        return empty
+
 
 @lru_cache(maxsize=1)
 def handling_table() -> HandlingTable:
@@ -104,7 +160,7 @@ def handling_table() -> HandlingTable:
     path = TABLE
     table = HandlingTable.model_validate(safe_load(path.read_text(encoding="utf-8")))
     missing = {e.kind for e in table.kinds} - set(table.settings) | (
-        {DEFAULT_KIND, EMPTYING, EMPTYING_CELLS} - set(table.settings))
+        {DEFAULT_KIND, EMPTYING, EMPTYING_CELLS, ONTO_CELLS} - set(table.settings))
     if missing:
         raise ValueError(f"{path.name}: no settings for kind(s) {', '.join(sorted(missing))}")
     return table

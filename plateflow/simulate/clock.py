@@ -6,7 +6,11 @@ choice) also takes the liquid's own time, at the rates the exported script sets:
 
 * ``ASPIRATE`` of v µL: v / (aspirate fraction of the liquid's kind × the pipette's
   default aspirate rate);
-* ``DISPENSE``: likewise at the dispense fraction of the kind the tips hold;
+* ``DISPENSE``: likewise at the dispense fraction of the kind the tips hold, or of
+  ``onto_cells`` into wells that hold cells (slow, at the wall);
+* the aspiration that empties its wells into the waste draws the kind's over-aspiration
+  margin too (air, within the tip's room), and the dispense into the waste lets it out:
+  both take that much longer, as on the robot (the lowering adds the same margin);
 * ``MIX``: each cycle an aspirate and a dispense of its volume, at the held kind's rates.
 
 The kinds and fractions are the liquid-handling table's (:mod:`plateflow.model.handling`,
@@ -26,7 +30,14 @@ from typing import Any
 
 from plateflow.model.backend import PipetteSet
 from plateflow.model.commands import CommandSequence, PlateWells
-from plateflow.model.handling import DEFAULT_KIND, HandlingTable, handling_table
+from plateflow.model.handling import (
+    DEFAULT_KIND,
+    EMPTYING,
+    EMPTYING_CELLS,
+    HandlingTable,
+    PlateLevels,
+    handling_table,
+)
 from plateflow.model.platform import Head, Platform
 
 _SELECTS = {"SELECT_4_CHANNEL": 4, "SELECT_1_CHANNEL": 1}
@@ -52,6 +63,10 @@ class Clock:
         self._fractions: dict[str, tuple[float, float]] = {}
         self._sources: dict[tuple[int, str], str] = {}
         """(id of a location, shared among a group's commands; rule) -> the kind drawn."""
+        self.levels = PlateLevels(sequence.preloaded) if self.timed else None
+        self.air: dict[str, float] = {}
+        """Head name -> µL of over-aspirated air its tips hold (let out at the waste)."""
+        self.capacity = platform.tips.capacity_ul
 
     def seconds(self, command: Any, head: Head | None = None) -> float:
         """The duration of ``command`` (the next one of the sequence), WAIT seconds aside.
@@ -73,13 +88,38 @@ class Clock:
         volume = command.volume_ul
         if op == "ASPIRATE":
             kind = self.kind = self.held[head.name] = self._aspirated(command)
+            volume += self._air(command, head, kind)
             return base + volume / (aspirate_ul_s * self._fraction(kind)[0])
-        kind = self.kind = self.held.get(head.name, DEFAULT_KIND)
-        aspirate, dispense = self._fraction(kind)
+        held = self.held.get(head.name, DEFAULT_KIND)
         if op == "DISPENSE":
-            return base + volume / (dispense_ul_s * dispense)
+            dest = command.dest
+            if isinstance(dest, PlateWells):
+                assert self.levels is not None and self.table is not None
+                self.levels.add(dest.wells, volume)
+                kind = self.table.dispense_kind(held, not self.over_cells.isdisjoint(dest.wells))
+            else:
+                kind = held
+                volume += self.air.pop(head.name, 0.0)
+            self.kind = kind
+            return base + volume / (dispense_ul_s * self._fraction(kind)[1])
+        kind = self.kind = held
+        aspirate, dispense = self._fraction(kind)
         cycle = volume / (aspirate_ul_s * aspirate) + volume / (dispense_ul_s * dispense)
         return base + command.cycles * cycle
+
+    def _air(self, command: Any, head: Head, kind: str) -> float:
+        """µL of air an aspiration draws beyond its volume (0 unless it empties its wells)."""
+        self.air[head.name] = 0.0
+        source = command.source
+        if not isinstance(source, PlateWells):
+            return 0.0
+        assert self.levels is not None and self.table is not None
+        emptied = self.levels.take(source.wells, command.volume_ul)
+        if not emptied or kind not in (EMPTYING, EMPTYING_CELLS):
+            return 0.0
+        air = self.air[head.name] = self.table.air_ul(
+            kind, command.volume_ul, head.tip_capacity_ul or self.capacity)
+        return air
 
     def _fraction(self, kind: str) -> tuple[float, float]:
         fractions = self._fractions.get(kind)

@@ -49,19 +49,55 @@ def test_a_trip_from_a_module_opens_its_latch():
                                          unlatch="module:shaker")]
 
 
-def test_a_chain_that_leaves_the_plate_elsewhere_keeps_its_move():
+def test_a_chain_that_leaves_the_plate_elsewhere_keeps_its_move_and_its_pauses_ride_on_it():
     lowered = merged(pause("Lid on."), pause("Label the plate."),
-                     by_hand("module:heating_plate", "Move the plate to the module."))
-    assert lowered.pauses == ["Lid on. Then: Label the plate."]
-    assert lowered.hand_moves == ["Move the plate to the module."]
+                     by_hand("module:heating_plate", "Move the plate to the module."), DELAY)
+    assert lowered.pauses == []
+    assert lowered.hand_moves == ["Lid on. Then: Label the plate. Then: Move the plate to the "
+                                  "module."]
+    assert [type(a) for a in lowered.actions] == [act.MovePlate, act.Delay]
+
+
+STOP = act.StopTemperature(step=0, rule="r", module="heating_plate")
+
+
+def test_a_request_after_a_move_by_hand_is_done_at_the_moves_stop():
+    lowered = merged(DELAY, by_hand("2", "Move the plate back."), STOP,
+                     pause("Take the lid off the plate."), DELAY, start="module:heating_plate")
+    # the module switched off between them does not split the stop: it follows it
+    assert [type(a) for a in lowered.actions] == [act.Delay, act.MovePlate,
+                                                  act.StopTemperature, act.Delay]
+    assert lowered.hand_moves == ["Move the plate back. Then: Take the lid off the plate."]
+    assert lowered.pauses == []
+
+
+def test_a_latched_pause_stays_a_stop_of_its_own():
+    latched = act.Pause(step=0, rule="r", message="Lift the plate.", unlatch="module:shaker")
+    lowered = merged(latched, by_hand("module:heating_plate", "Move it."), DELAY)
+    assert lowered.pauses == ["Lift the plate."] and lowered.hand_moves == ["Move it."]
+
+
+def test_the_last_chain_keeps_its_move_back_to_the_deck_and_asks_the_rest_there():
+    """The plate comes back from a module, then goes off the robot to a reader: the script's
+    deck map keeps the move (the plate stands where it was pipetted), one stop for all."""
+    lowered = merged(DELAY, by_hand("2", "Move the plate to slot 2."), STOP,
+                     by_hand("offdeck", "Take the plate off the robot."),
+                     pause("Take the lid off the plate."), pause("Read the plate."),
+                     start="module:heating_plate")
+    moves = [a for a in lowered.actions if isinstance(a, act.MovePlate)]
+    assert [m.target for m in moves] == ["2"]
+    assert lowered.hand_moves == ["Move the plate to slot 2. Then: Take the plate off the robot. "
+                                  "Then: Take the lid off the plate. Then: Read the plate."]
+    assert lowered.pauses == []
 
 
 def test_requests_with_robot_work_between_them_stay_separate_stops():
     lowered = merged(by_hand("offdeck", "Off."), DELAY, by_hand("2", "Back."),
                      pause("Load the substrate."), DELAY, pause("Lid on."))
     # The plate stays off the deck while the robot waits, so both moves are in the script.
-    assert lowered.hand_moves == ["Off.", "Back."]
-    assert lowered.pauses == ["Load the substrate.", "Lid on."]
+    # The load right after the move back is asked at that move's stop.
+    assert lowered.hand_moves == ["Off.", "Back. Then: Load the substrate."]
+    assert lowered.pauses == ["Lid on."]
 
 
 def full_plate_elisa() -> tuple[StructuredProtocol, PlateLayout]:

@@ -96,8 +96,40 @@ def test_an_ot2_p300_empties_cells_at_a_fifth_of_its_rate():
         took = clock.seconds(command)
         if command.op == "ASPIRATE" and command.source.kind == "plate":
             seconds.append(took)
-    # 100 µL at 0.2 x 94 µL/s (p300 multi GEN2, opentrons 8.8 default)
-    assert seconds and all(s == pytest.approx(base + 100 / (0.2 * 94.0)) for s in seconds)
+    # 100 µL and the over-aspiration margin (air once the well is empty) at 0.2 x 94 µL/s
+    # (p300 multi GEN2, opentrons 8.8 default)
+    air = handling_table().air_ul("emptying_cells", 100, 300)
+    assert air > 0
+    assert seconds and all(s == pytest.approx(base + (100 + air) / (0.2 * 94.0))
+                           for s in seconds)
+
+
+@pytest.mark.parametrize("platform_id", ["opentrons-ot2", "opentrons-flex",
+                                         "pylabrobot-starlet"])
+@pytest.mark.parametrize("protocol", [CELLS, WASHED], ids=["cells", "wash"])
+def test_the_clock_times_the_volume_and_air_the_script_moves(platform_id, protocol):
+    """Each aspirate and dispense takes the plan (volume + over-aspirated air) / (the rate
+    of the kind the script sets): the emptying margin and the slow dispense onto cells
+    cost the plan what they cost the robot."""
+    plan = prepare(protocol, default_layout(), platform_id)
+    lowered, _ = lower(plan)
+    moved = [(a.volume_ul + a.air_ul, a.kind, isinstance(a, act.Aspirate))
+             for a in lowered.actions if isinstance(a, act.Aspirate | act.Dispense)]
+    assert any(a.air_ul for a in lowered.actions if isinstance(a, act.Aspirate))
+    table = handling_table()
+    clock = Clock(plan.platform, plan.sequence)
+    durations = plan.platform.durations_s
+    got, want = [], []
+    for command in plan.sequence.commands:
+        took = clock.seconds(command)
+        if command.op in ("ASPIRATE", "DISPENSE"):
+            volume, kind, aspirate = moved[len(got)]
+            flow = clock.head.flow_ul_s
+            rate = (flow[0] * table.of(kind).aspirate_rate if aspirate
+                    else flow[1] * table.of(kind).dispense_rate)
+            got.append(took)
+            want.append(pytest.approx(durations[command.op] + volume / rate))
+    assert got == want
 
 
 def test_a_platform_without_pipettes_keeps_its_fixed_durations():
