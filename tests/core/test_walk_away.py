@@ -1,5 +1,6 @@
 """Walk-away: room-temperature incubations stay on the deck, overnight ones are covered,
-heated ones covered or, on a robot where a lid costs two pauses (the OT-2), said to be open.
+heated ones covered or, on a robot where a lid costs two pauses of its own (the OT-2, the
+plate on its Heater-Shaker), said to be open; moved by hand anyway, covered at those moves.
 
 Both are platform data (``walk_away:``): on for the robots, off on the reference robot,
 whose Fig. 5 incubation goes to the heating plate at 20 °C (tests/core/test_fig5.py).
@@ -74,17 +75,31 @@ def test_a_short_incubation_or_an_uncovered_one_is_left_open():
     assert "CAP_CLOSE" not in ops(said, 1)
 
 
-@pytest.mark.parametrize(("celsius", "shake"), [(30, None), (37, None), (37, 500), (42, None)])
+@pytest.mark.parametrize(("celsius", "shake"), [(37, 500), (45, 300)])
 def test_a_heated_incubation_on_the_ot2_stays_open_and_says_what_it_costs(celsius, shake):
-    # each lid is two pauses on a robot without a gripper: the line says so instead
+    # on the Heater-Shaker the plate lives on, no move by hand: each lid would be two pauses
+    # of its own on a robot without a gripper, so the line says so instead
     platform = load_platform("opentrons-ot2")
-    extra = {"shake_rpm": shake} if shake else {}
-    sequence = compile_protocol(incubation(duration_s=5400, temperature_c=celsius, **extra),
-                                LAYOUT, platform)
+    sequence = compile_protocol(incubation(duration_s=5400, temperature_c=celsius,
+                                           shake_rpm=shake), LAYOUT, platform)
     assert "CAP_CLOSE" not in ops(sequence, 1)
     said = [a.message for a in sequence.assumptions if "stays uncovered" in a.message]
     assert len(said) == 1 and f"{celsius} °C" in said[0] and "two pauses" in said[0]
     assert "90 min" in said[0]
+    assert simulate(sequence, platform).ok
+
+
+@pytest.mark.parametrize("celsius", [30, 37, 42])
+def test_a_heated_incubation_moved_by_hand_on_the_ot2_is_covered_at_those_moves(celsius):
+    # onto the temperature module and back by hand: the lid rides on those two stops
+    platform = load_platform("opentrons-ot2")
+    sequence = compile_protocol(incubation(duration_s=5400, temperature_c=celsius), LAYOUT,
+                                platform)
+    assert "CAP_CLOSE" in ops(sequence, 1)
+    said = [a.message for a in sequence.assumptions if a.parameter == "covered"]
+    assert len(said) == 1 and f"{celsius} °C" in said[0]
+    assert "at the stops the run makes anyway" in said[0]
+    assert not any("stays uncovered" in a.message for a in sequence.assumptions)
     assert simulate(sequence, platform).ok
 
 

@@ -95,12 +95,19 @@ def test_a_heated_incubation_left_open_is_said_in_the_ot2_script_header():
                                                sample="s") for r in "ABCDEFGH"])
     protocol = StructuredProtocol.model_validate({"instrument": [
         {"op": "dispense", "reagent": "antibody", "volume_ul": 100},
-        {"op": "incubate", "duration_s": 3600, "temperature_c": 37},
+        {"op": "incubate", "duration_s": 3600, "temperature_c": 37, "shake_rpm": 400},
         {"op": "read", "wavelength_nm": 450}]})
     header = build_export(protocol, layout, "opentrons-ot2").script.split('"""')[1]
-    assert "stays uncovered for 60 min at 37 °C" in header
+    assert "stays uncovered for 60 min at 37 °C" in header  # on the Heater-Shaker: no move
     flex = build_export(protocol, layout, "opentrons-flex").script.split('"""')[1]
     assert "stays uncovered" not in flex
+    # unshaken, the plate goes onto the temperature module by hand: the lid goes on there
+    protocol.instrument[1].shake_rpm = None
+    moved = build_export(protocol, layout, "opentrons-ot2")
+    assert "stays uncovered" not in moved.script
+    assert any(m.startswith("Put the lid on the plate. Then: Move the plate to:")
+               for m in moved.lowered.hand_moves)
+    assert not any(p.startswith("Put the lid") for p in moved.lowered.pauses)
 
 
 @pytest.mark.robots
