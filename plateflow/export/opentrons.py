@@ -226,7 +226,12 @@ class _Writer(LiquidWriter):
                     before += self.initialize(var, action.prepare_read)
                 before.append(f"{var}.open_lid()")
                 after.append(f"{var}.close_lid()")
-        if action.message:
+        if act.THEN in action.message:
+            # other requests ride on this move's stop (a lid): the move's own prompt in the
+            # Opentrons App shows no text, so a pause says them all; the prompt that follows
+            # only confirms the move the user has made meanwhile
+            self.line(f"protocol.pause({literal(action.message)})")
+        elif action.message:
             self.line(f"protocol.comment({literal(action.message)})")
         for text in before:
             self.line(text)

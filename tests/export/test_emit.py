@@ -13,11 +13,12 @@ import ast
 import math
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from plateflow.errors import PlatformError
 from plateflow.export import EXPORT_PLATFORMS, build_export, emit
+from plateflow.export.handling import handling_table
 from plateflow.model.layout import default_layout
 from plateflow.model.protocol import StructuredProtocol
 
@@ -125,6 +126,9 @@ def _calls(tree: ast.AST) -> list[str]:
 def test_hostile_names_never_become_code_in_any_export(platform_id, prefix, suffix):
     name = f"conjugate{prefix}{MARKER}(){prefix}{suffix}"
     title = f"kit{prefix}{MARKER}(){suffix}"
+    # a word of a liquid kind ("wash", "serum") rightly changes how it is pipetted (rates,
+    # blow-outs): the calls are compared between names of one kind
+    assume(handling_table().kind_of(name) == handling_table().kind_of("conjugate"))
     plain = build_export(_hostile_protocol("conjugate", "kit"), default_layout(), platform_id)
     hostile = build_export(_hostile_protocol(name, title), default_layout(), platform_id)
     tree = ast.parse(hostile.script)  # build_export has already audited it
