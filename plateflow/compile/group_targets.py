@@ -19,8 +19,10 @@ _WELL_NAME = re.compile(r"[A-Za-z]{1,2}\d{1,2}")
 
 
 def is_well_name(name: str, layout: PlateLayout) -> bool:
-    """``name`` is a well ("A1") and no group of the layout is called so."""
-    return bool(_WELL_NAME.fullmatch(name)) and not layout.group(name)
+    """``name`` is a well of the layout's plate ("A1"; "B0", the zero standard, is none) and
+    no group of the layout is called so."""
+    return bool(_WELL_NAME.fullmatch(name)) and name.upper() in layout.plate.order() \
+        and not layout.group(name)
 
 
 def _name_wells(layout: PlateLayout, selection: WellSelection, name: str) -> list[str]:

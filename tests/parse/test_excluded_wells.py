@@ -71,3 +71,13 @@ def test_the_compiled_addition_never_reaches_a_left_out_well(left_out):
     reached = _dispensed_wells(protocol)
     assert reached and not reached & set(left_out)
     assert len(reached) == 96 - len(left_out)
+
+
+def test_a_group_name_shaped_like_a_well_is_no_well():
+    """'B0' (the zero standard) and 'QC1' are group names, never wells of the plate."""
+    from plateflow.compile.group_targets import is_well_name
+
+    layout = default_layout()
+    assert is_well_name("A1", layout) and is_well_name("h12", layout)
+    assert not is_well_name("B0", layout) and not is_well_name("QC1", layout)
+    assert not is_well_name("A13", layout)
