@@ -39,7 +39,12 @@ from plateflow.parse.read_patterns import (
     PLATE_RE,
 )
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
-from plateflow.parse.serial_dilution import NOT_SERIES_VERBS, serial_frame
+from plateflow.parse.serial_dilution import (
+    NOT_SERIES_VERBS,
+    ONWARD,
+    WELL_TO_WELL,
+    serial_frame,
+)
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
@@ -83,6 +88,11 @@ class ClauseSteps:
                 ctx.subject = name
             clause = clause[label.end():]
         hit = clause_verb(clause)
+        last = ctx.drafts[-1] if ctx.drafts else None
+        if last is not None and isinstance(last.step, TransferStep) and (
+                hit is None or hit.lemma not in {"continue", "repeat"}) and ONWARD.search(clause):
+            # "mix, then from B to C, and so on down to row G": the chain goes on
+            return self._continue_serial(last, clause)
         start = read_start(clause, ctx.grid) if self.start_clauses else None
         if start is not None and start.holds_liquid():
             # "the plate already holds cells in 100 µL medium": the plate start ([2] lists
@@ -126,6 +136,10 @@ class ClauseSteps:
                 re.I) and re.search(r"\bdiscard", self.text, re.I):
             # "Draw 100 µL from row F and discard it": an aspiration to waste
             return self._do_remove("aspirate", full, obj, reagent_text, section)
+        if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and \
+                WELL_TO_WELL.search(obj):
+            # "Take 50 µL from row A into row B": from wells to wells, a transfer
+            return self._do_transfer("transfer", full, obj, reagent_text, section)
         if verb == "use":
             purpose = _USE_TO.match(obj)
             if purpose and is_base_verb_start(purpose.group("rest")):

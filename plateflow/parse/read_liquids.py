@@ -55,7 +55,7 @@ from plateflow.parse.reagents import (
     is_reagent_phrase,
     resolve_generic,
 )
-from plateflow.parse.serial_dilution import restrict_to_filled
+from plateflow.parse.serial_dilution import restrict_to_filled, source_liquid
 from plateflow.parse.steps import (
     build_dispense,
     build_incubate,
@@ -68,6 +68,10 @@ from plateflow.parse.wells import line_wells
 _FROM_LAYOUT = lazy_re(r"\(from the layout\)", re.I)
 _TO_STOP = lazy_re(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", re.I)
 _WITH_TAIL = lazy_re(r"\b(?:with|using)\s+(.+)$", re.I)
+_FROM_WELLS = lazy_re(r"\bfrom\s+(?:the\s+)?(?:wells?\s+|rows?\s+|columns?\s+)?"
+                      r"(?:[A-P]\d{1,2}\b|(?<=row\s)[A-P]\b|(?<=rows\s)[A-P]\b|"
+                      r"(?<=column\s)\d{1,2}\b|(?<=columns\s)\d{1,2}\b)", re.I)
+"""A source that is a well, row or column of the plate ("from row A", "from B3", "column 1")."""
 _PRONOUN_SOURCE = lazy_re(r"^\s*(?:it|them|this)\b", re.I)
 _WELLS_PHRASE = lazy_re(
     r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
@@ -271,6 +275,9 @@ class LiquidSteps:
 
     def _do_place(self, verb, clause, obj, reagent_text, section) -> bool:
         low = clause.lower()
+        if _FROM_WELLS.search(clause) and find_volumes(clause):
+            # "move 50 µL from row A to row B": liquid goes from wells to wells
+            return self._do_transfer("transfer", clause, obj, reagent_text, section)
         if re.search(r"\blid\b|\bseal", low):
             return self._do_cover(verb, clause, obj, reagent_text, section)
         if re.search(r"\b(?:plate\s+)?washer\b|\bwash(?:ing)?\s+station\b", low) and \
@@ -333,14 +340,19 @@ class LiquidSteps:
         named_wells = bool(line_wells(destination(obj))) and bool(line_wells(before))
         if (in_plate or named_wells) and self.ctx.plate_phase:
             reagent = clean_phrase(reagent_text)
-            if not reagent or re.fullmatch(r"(?:the\s+)?(?:contents?|mixture|it|them)", reagent,
-                                           re.I) or line_wells(reagent):
+            unnamed = not reagent or re.fullmatch(
+                r"(?:the\s+)?(?:contents?|mixture|it|them)", reagent, re.I) or line_wells(reagent)
+            if unnamed:
                 # what the source wells hold: the subject, else the liquid last added
                 last = next((d.step.reagent for d in reversed(self.ctx.drafts)
                              if isinstance(d.step, DispenseStep)), "")
                 reagent = self.ctx.subject or last
             step = build_transfer(clause, reagent, before)
             restrict_to_filled(step, self.ctx.drafts, clause)  # "from row A": its filled wells
+            held = source_liquid(step, self.ctx.drafts) if unnamed and not self.ctx.subject \
+                else ""
+            if held:
+                step.reagent = held  # the liquid in the source wells, not the one added last
             self._emit(step, clause)
             return True
         return self._do_dispense(verb, clause, obj, reagent_text, section)

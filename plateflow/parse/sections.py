@@ -8,7 +8,7 @@ from functools import lru_cache
 from plateflow.parse.lazy import lazy_re
 
 _SECTION_NONE = lazy_re(
-    r"\b(?:background|introduction|summary|principle|references?|data\s+analysis|calculations?|"
+    r"\b(?:background|introduction|summary|principle|data\s+analysis|calculations?|"
     r"results|interpretation|troubleshooting|storage|precautions|safety|limitations|"
     r"performance|specificity|sensitivity|expected\s+values|warranty|disclaimer|kit\s+contents|"
     r"materials|equipment|requirements|reagents\s+provided|components|abstract|intended\s+use|"
@@ -16,9 +16,16 @@ _SECTION_NONE = lazy_re(
     r"what\s+you\s+need|needed|guidelines?|overview|notes?|comments?|tips?|^reagents?\b|"
     r"^kit\s+reagents|consumables|supplies|labware|^pipettes?$|deck\s+(?:setup|layout|map)|"
     r"stability|explanation|\brequire[sd]?\b|recommended\s+controls|^controls?$|"
-    r"acknowledge?ments?|remarks?|warnings?)\b",
+    r"acknowledge?ments?|remarks?|warnings?|bibliography|literature\s+cited|further\s+reading)\b",
     re.I,
 )
+_BIBLIOGRAPHY = lazy_re(
+    r"^(?:[\d.]+\s*)?(?:key\s+|selected\s+|further\s+|cited\s+)?references?"
+    r"(?:\s+(?:cited|(?:and|&)\s+(?:further\s+reading|notes|links)))?\s*:?\s*$|^literature\b",
+    re.I,
+)
+"""A bibliography is headed by the word itself ("References", "7. Selected references");
+"Nitrite Standard Reference Curve" or "Reference Standard Dilutions" head plate work."""
 _COMPOSITION = lazy_re(r"\b(?:contains?|consists?\s+of|is\s+made\s+(?:up\s+)?of)\b", re.I)
 """A lead-in that describes what a reaction holds, not what to do."""
 _SECTION_OFF_PLATE = lazy_re(
@@ -59,6 +66,8 @@ def section_kind(heading: str) -> str:
         return "none"  # "Time Estimate: 16 hours": how long the run takes, not a wait
     if _COMPOSITION.search(head):
         return "none"  # "Each reaction contains (per well):" lists what is in a well
+    if _BIBLIOGRAPHY.search(head):
+        return "none"
     if _SECTION_NONE.search(head) and not re.search(
             r"procedure|protocol|steps|method|workflow", head, re.I):
         return "none"

@@ -52,6 +52,23 @@ _COUNT = lazy_re(r"\bmix\w*\b[^.;]{0,30}?\b(?P<n>\d+)\s*(?:times|x\b|cycles)|"
 _SPACES_HYPHENS = lazy_re(r"[\s-]+")
 
 
+ONWARD = lazy_re(
+    r"\b(?:and\s+so\s+(?:on|forth)|etc\b|(?:row|column|well)\s+by\s+(?:row|column|well)|"
+    r"in\s+the\s+same\s+way)[^.;]*?\b(?:to|through|thru|until|till)\s+(?:the\s+)?"
+    r"(?:last\s+)?(?:rows?|columns?|wells?)\s+\w+|"
+    r"^\s*(?:and\s+)?(?:then\s+)?from\s+(?:rows?\s+)?[A-P]\s+(?:to|into|->|→)\s+"
+    r"(?:rows?\s+)?[A-P]\b(?!\d)", re.I)
+"""A serial dilution carried on in words after its first transfer: "and so on down to row
+G", "row by row down to row G", "then from B to C" (a later pair, the next rows)."""
+
+
+WELL_TO_WELL = lazy_re(
+    r"\bfrom\s+(?:the\s+)?(?:wells?\s+)?(?:rows?\s+[A-P]\b|columns?\s+\d|[A-P]\d{1,2}\b)"
+    r"[^.;]*?\b(?:to|into)\s+(?:the\s+)?(?:wells?\s+)?(?:rows?\s+[A-P]\b|columns?\s+\d|"
+    r"[A-P]\d{1,2}\b)", re.I)
+"""From a row, column or well of the plate to another: a transfer whatever its verb."""
+
+
 NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remove", "aspirate"})
 """Verbs whose own handlers read a serial step ("transfer ... from row A to row B")."""
 
@@ -242,3 +259,12 @@ def restrict_to_filled(step: TransferStep, drafts: list[Draft], text: str) -> No
             carrying.add(target)
     step.sources, step.targets = kept_sources, kept_targets
 
+
+
+def source_liquid(step: TransferStep, drafts: list[Draft]) -> str:
+    """The liquid the first source well of ``step`` received last ("" when none named it):
+    "move 50 µL from row A to row B" after the standard went into A1-A3 moves the standard."""
+    if not step.sources:
+        return ""
+    return next((d.step.reagent for d in reversed(drafts) if isinstance(d.step, DispenseStep)
+                 and isinstance(d.step.target, list) and step.sources[0] in d.step.target), "")

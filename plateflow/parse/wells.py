@@ -118,41 +118,73 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     wells = explicit_wells(text)
     if wells:
         return wells
-    out: list[str] = []
     letters = grid.row_letters()
+    lines: list[tuple[str, int, int, list]] = []  # (kind, start, end, rows or columns)
     if "," in text or " and " in text or "&" in text:
         for listed in _LINE_LIST.finditer(text):
             if listed.group("col"):
-                for column in map(int, re.findall(r"\d{1,2}", listed.group("cs"))):
-                    if 1 <= column <= grid.columns:
-                        out += [f"{row}{column}" for row in letters]
+                lines.append(("col", *listed.span(),
+                              [int(c) for c in re.findall(r"\d{1,2}", listed.group("cs"))]))
             else:
-                for row in re.findall(r"[A-P]", listed.group("rs").upper()):
-                    if row in letters:
-                        out += [f"{row}{column}" for column in range(1, grid.columns + 1)]
-        if out:  # the listed lines; a single or ranged line elsewhere is read below
+                lines.append(("row", *listed.span(),
+                              re.findall(r"[A-P]", listed.group("rs").upper())))
+        if lines:  # the listed lines; a single or ranged line elsewhere is read below
             text = _LINE_LIST.sub(lambda m: " " * len(m.group(0)), text)
     for match in _LINE.finditer(text):
         if match.group("col"):
             first, last = int(match.group("c")), int(match.group("c2") or match.group("c"))
             columns = (first, last) if (match.group("cj") or "").lower() in _PAIR else \
                 range(min(first, last), max(first, last) + 1)
-            for column in columns:
-                if 1 <= column <= grid.columns:
-                    out += [f"{row}{column}" for row in letters]
+            lines.append(("col", *match.span(), list(columns)))
         else:
             first, last = match.group("r").upper(), (match.group("r2") or match.group("r")).upper()
             rows = (ord(first), ord(last)) if (match.group("rj") or "").lower() in _PAIR else \
                 range(ord(min(first, last)), ord(max(first, last)) + 1)
-            for row in rows:
-                if chr(row) in letters:
-                    out += [f"{chr(row)}{column}" for column in range(1, grid.columns + 1)]
+            lines.append(("row", *match.span(), [chr(r) for r in rows]))
+    out = _crossed(lines, text, grid) or _joined(lines, grid)
     if not out and _reference_patterns()["edge_wells"].search(text):
         # "edge wells = 150 µL water": the outer ring (an evaporation barrier, usually)
         last_row = letters[-1]
         out = [w for w in grid.wells() if w[0] in (letters[0], last_row)
                or int(w[1:]) in (1, grid.columns)]
     return _unique(out)
+
+
+_CROSS_GAP = lazy_re(r"[\s,;:(]*(?:(?:in|of|within|across|for|x|×|only)\b[\s,]*)?"
+                     r"(?:(?:the|all)\s+)?(?:wells\s+(?:of|in)\s+)?", re.I)
+"""What stands between a row and a column that cross: "rows B-H in columns 1-3",
+"columns 10 and 11, rows B-G", "row A of columns 1-6"; an "and" between them is a union."""
+
+
+def _crossed(lines: list[tuple[str, int, int, list]], text: str, grid: Grid) -> list[str]:
+    """The wells where named rows meet named columns (one run of row and column phrases
+    side by side, "rows B-H in columns 1-3" is 21 wells), or [] when they do not cross."""
+    kinds = {kind for kind, *_ in lines}
+    if kinds != {"row", "col"} or len(lines) != 2:
+        return []
+    (_, _, end, _), (_, start, _, _) = sorted(lines, key=lambda line: line[1])
+    if not _CROSS_GAP.fullmatch(text[end:start]):
+        return []
+    rows = next(values for kind, _, _, values in lines if kind == "row")
+    columns = next(values for kind, _, _, values in lines if kind == "col")
+    return [f"{row}{column}" for row in rows if row in grid.row_letters()
+            for column in columns if 1 <= column <= grid.columns]
+
+
+def _joined(lines: list[tuple[str, int, int, list]], grid: Grid) -> list[str]:
+    """Whole rows and columns, one after the other ("column 1 and row H")."""
+    out: list[str] = []
+    letters = grid.row_letters()
+    for kind, _, _, values in lines:
+        if kind == "col":
+            for column in values:
+                if 1 <= column <= grid.columns:
+                    out += [f"{row}{column}" for row in letters]
+        else:
+            for row in values:
+                if row in letters:
+                    out += [f"{row}{column}" for column in range(1, grid.columns + 1)]
+    return out
 
 
 @cache

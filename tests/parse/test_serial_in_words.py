@@ -1,0 +1,93 @@
+"""Issue 13, blind-set classes of PDF-pasted kit text: rows crossed with columns, a serial
+dilution carried on in words, its last-row discard, and a heading that only looks like a
+bibliography.  Every sentence here is written for these tests."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.model.protocol import DispenseStep, RemoveStep, TransferStep
+from plateflow.parse import parse_protocol
+from plateflow.parse.sections import section_kind
+from plateflow.parse.wells import line_wells
+
+
+def _block(rows: str, columns: range) -> set[str]:
+    return {f"{r}{c}" for r in rows for c in columns}
+
+
+@pytest.mark.parametrize(("text", "wells"), [
+    ("into the wells of rows B-H in columns 1-3", _block("BCDEFGH", range(1, 4))),
+    ("to columns 10 and 11, rows B-G only", _block("BCDEFG", (10, 11))),
+    ("to row A of columns 4 to 6", _block("A", range(4, 7))),
+    ("rows C through E, columns 7-9", _block("CDE", range(7, 10))),
+    ("in columns 2, 4 and 6 of rows A-B", _block("AB", (2, 4, 6))),
+])
+def test_rows_and_columns_named_together_are_their_crossing(text, wells):
+    assert set(line_wells(text)) == wells
+
+
+@pytest.mark.parametrize(("text", "wells"), [
+    ("to row A and column 12", _block("A", range(1, 13)) | _block("ABCDEFGH", (12,))),
+    ("into column 1 & row H", _block("ABCDEFGH", (1,)) | _block("H", range(1, 13))),
+    ("columns 1-2", _block("ABCDEFGH", (1, 2))),
+])
+def test_rows_and_columns_joined_by_and_stay_both_lines(text, wells):
+    assert set(line_wells(text)) == wells
+
+
+START = """1. Pipette 100 uL of the top calibrator into A1-A3.
+2. Put 50 uL of assay buffer into rows B-H of columns 1-3.
+"""
+DOWN_TO_G = _block("BCDEFG", range(1, 4))
+
+
+@pytest.mark.parametrize("series", [
+    "3. Move 50 uL from row A to row B and mix, then from B to C, and so on down to row G.",
+    "3. Transfer 50 uL from row A to row B, mix well, and carry on row by row through row G.",
+    "3. Take 50 uL from row A into row B, pipette to mix, and continue in the same way "
+    "until row G.",
+    "3. Move 50 uL from row A to row B; mix. Then from B to C, C to D, D to E, E to F "
+    "and F to G.",
+])
+def test_a_serial_dilution_carried_on_in_words_runs_to_its_last_row(series):
+    protocol = parse_protocol(START + series + "\n4. Read at 450 nm.\n")
+    transfers = [s for s in protocol.instrument if isinstance(s, TransferStep)]
+    assert len(transfers) == 1, protocol.instrument
+    step = transfers[0]
+    assert set(step.targets) == DOWN_TO_G
+    assert step.sources[:3] == ["A1", "A2", "A3"]
+    # the liquid that moves is the one in row A, not the buffer added last
+    assert "calibrator" in step.reagent.lower()
+
+
+@pytest.mark.parametrize("discard", [
+    "4. Discard the 50 uL taken out of row G.",
+    "4. Aspirate 50 uL from G1, G2 and G3 and discard it.",
+    "4. Remove 50 uL from row G to waste.",
+])
+def test_the_surplus_of_the_last_row_is_removed_from_that_row(discard):
+    text = START + ("3. Move 50 uL from row A to row B and mix, and so on down to row G.\n"
+                    + discard + "\n5. Read at 450 nm.\n")
+    protocol = parse_protocol(text)
+    removes = [s for s in protocol.instrument if isinstance(s, RemoveStep)]
+    assert len(removes) == 1, protocol.instrument
+    assert set(removes[0].target) == _block("G", range(1, 4))
+
+
+@pytest.mark.parametrize("heading", [
+    "5.1 Nitrite Standard Reference Curve",
+    "Reference Standard Dilutions",
+    "Preparing the reference curve on the plate",
+])
+def test_a_reference_curve_heading_keeps_its_steps(heading):
+    assert section_kind(heading) != "none"
+    text = f"{heading}\n1. Add 50 uL of standard to wells A1-A3.\n2. Read at 540 nm.\n"
+    protocol = parse_protocol(text)
+    assert any(isinstance(s, DispenseStep) for s in protocol.instrument)
+
+
+@pytest.mark.parametrize("heading", ["References", "7. References", "Selected references",
+                                     "Bibliography", "Literature cited"])
+def test_a_bibliography_heading_holds_no_steps(heading):
+    assert section_kind(heading) == "none"
