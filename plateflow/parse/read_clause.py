@@ -15,6 +15,7 @@ import re
 
 from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.parse.clauses import _mask_parens, is_base_verb_start
+from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import passive_main, when_prefix
 from plateflow.parse.plate_start import read_start
@@ -58,6 +59,16 @@ _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibra
 """Verbs that bring a named plate to a temperature: the plate waits (else bench work)."""
 
 
+_LATCH = lazy_re(r"^\s*(?:close|open|engage|disengage|lock|unlock)\s+(?:the\s+)?(?:labware\s+)?"
+                 r"latch(?:es)?\b[\s,;]*(?:(?:and\s+)?then\b[\s,]*)?", re.I)
+"""A module's latch opened or closed before its setting: deck handling, no step."""
+
+
+_SOURCE_PLACE = lazy_re(r"\s*\((?:from\s+)?(?:the\s+)?(?:tube|reservoir|trough|slot|rack|"
+                        r"source|position)\b[^()]*\)", re.I)
+"""Where a run sheet's liquid stands, in brackets: "(tube A1)", "(reservoir column 2)"."""
+
+
 _IT_START = lazy_re(r"^\s*it\b", re.I)
 _DO_AGAIN = lazy_re(r"^\s*(?:this|these|that|it|the\s+(?:above|same|previous|last|whole)\b|"
                     r"steps?\s*#?\d)", re.I)
@@ -81,7 +92,14 @@ class ClauseSteps:
             # "After blocking, plates were washed": the step is the passive main clause
             prefix, clause = when_prefix(sub.group("prefix")), clause[sub.end():]
         label = _LABEL.match(clause)
-        if label and is_base_verb_start(clause[label.end():]) and not _WASH_LABEL.match(clause):
+        if label and is_labware(label.group("label")) and not _WASH_LABEL.match(clause):
+            # "Left pipette: 100 µL X into columns 1-12", "Heater-Shaker: close latch, 25 °C,
+            # 500 rpm, 90 min": the instrument that does it is context, the rest is the step
+            clause = _SOURCE_PLACE.sub("", _LATCH.sub("", clause[label.end():], count=1))
+            if not clause.strip(" .,;"):
+                return False
+        elif label and is_base_verb_start(clause[label.end():]) and \
+                not _WASH_LABEL.match(clause):
             name = clean_phrase(label.group("label"))
             if name and not clause_verb(label.group("label")) and not re.match(
                     r"(?:step|part|day|stage|phase)\b", name, re.I):

@@ -39,6 +39,7 @@ from plateflow.parse.read_patterns import (
 )
 from plateflow.parse.reagents import (
     clean_phrase,
+    is_reagent_phrase,
     resolve_generic,
     sample_like_target,
 )
@@ -64,6 +65,10 @@ _LID_ONLY = lazy_re(
     r"^\s*(?:(?:a|an|the)\s+)?(?:(?:new|fresh|clean|another)\s+)?(?:(?:adhesive|sealing|plate|"
     r"plastic)\s+)*(?:strip|sealer|seal|lid|cover|film|foil)(?:\s+on)?\s*[.,;:]?\s*$", re.I)
 """A clause that is only a lid ("new adhesive strip", "fresh plate sealer", "lid on")."""
+_SOURCE_NAMED = lazy_re(
+    r"\s*(?:of\s+)?from\s+(?:the\s+|each\s+|every\s+)?(?P<what>[A-Za-z][\w-]*(?:\s+[A-Za-z][\w-]*)?)"
+    r"\s+(?:columns?|wells?|tubes?|rows?)\b", re.I)
+"""A source that names the liquid: "100 µL from each sample column of the slot 4 plate"."""
 _IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
 """Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
 
@@ -165,7 +170,7 @@ class ImplicitSteps:
             if temperatures and not durations and _DECK_HOLD.search(clause) and not re.search(
                     r"incubat|shak|rpm|dark", clause, re.I):
                 return False  # "plate back on the temperature module, kept at 23 °C": deck state
-            if re.search(r"\bshak|\bmix|orbital|agitat", clause, re.I) and not temperatures:
+            if re.search(r"\bshak|\bmix|orbital|agitat|\brpm\b", clause, re.I) and not temperatures:
                 self._emit(build_shake(clause), clause)  # "orbital shake 30 s at 300 rpm"
                 return True
             self._emit(build_incubate(clause), clause)
@@ -206,6 +211,9 @@ class ImplicitSteps:
             reagent = ""
             if label and before:  # "streptavidin-HRP: 100 µl each well": the label is the liquid
                 reagent = clean_phrase(before)
+        if not reagent and (source := _SOURCE_NAMED.match(clause, volume.end)) and \
+                is_reagent_phrase(source.group("what")):
+            reagent = source.group("what")  # "100 µL from each sample column of plate 2"
         if not reagent and self.group:
             reagent = self.group
         reagent = _without_participles(reagent) or reagent  # "100 µl sera added per well"

@@ -72,6 +72,10 @@ _FROM_WELLS = lazy_re(r"\bfrom\s+(?:the\s+)?(?:wells?\s+|rows?\s+|columns?\s+)?"
                       r"(?:[A-P]\d{1,2}\b|(?<=row\s)[A-P]\b|(?<=rows\s)[A-P]\b|"
                       r"(?<=column\s)\d{1,2}\b|(?<=columns\s)\d{1,2}\b)", re.I)
 """A source that is a well, row or column of the plate ("from row A", "from B3", "column 1")."""
+_STOP_MOTION = lazy_re(
+    r"^\s*(?:the\s+)?(?:shaking|shaker|heater[- ]shaker|agitation|mixing|mixer|rotation|"
+    r"rotating|heating|heater|module|program(?:me)?|timer|run|robot)\b", re.I)
+"""What "stop" ends when no liquid follows: a motion, a module, the run."""
 _PRONOUN_SOURCE = lazy_re(r"^\s*(?:it|them|this)\b", re.I)
 _WELLS_PHRASE = lazy_re(
     r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
@@ -258,6 +262,8 @@ class LiquidSteps:
         return False
 
     def _do_stop(self, verb, clause, obj, reagent_text, section) -> bool:
+        if _STOP_MOTION.match(obj):
+            return False  # "Stop shaking.": the end of the shake before it, no liquid
         if not self.ctx.plate_phase:
             self._manual_clause(verb, obj, clause)
             return False

@@ -23,6 +23,7 @@ from plateflow.model.quantities import Range, resolve
 from plateflow.model.selection import WellSelection
 from plateflow.parse.additions import addition_target
 from plateflow.parse.group_targets import Chosen, chosen_name, group_selection, named_groups
+from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.quantities import (
@@ -262,7 +263,8 @@ def _wash_reagent_after_preposition(clause: str) -> str:
         wells = re.fullmatch(r"(?:each|every|all)?\s*(?:wells?|plates?)", phrase, re.I)
         station = re.search(r"\b(?:washer|washing\s+station|station|program|machine)\b", phrase,
                             re.I) or _DOCUMENT_PART.search(phrase)
-        if phrase and not device and not wells and not station and is_reagent_phrase(phrase):
+        if phrase and not device and not wells and not station and not is_labware(phrase) \
+                and is_reagent_phrase(phrase):  # ("with the left pipette": the instrument)
             return phrase
         match = re.search(r"\b(?:with|using|in|by\s+adding)\s+(.+)$",
                           match.group(1)[1:], re.I)

@@ -145,6 +145,10 @@ NOUN_FOLLOWERS = frozenset({
 "Stop Solution ...").  "well"/"wells" count only for verbs whose object is rarely the
 wells (see :func:`is_imperative`): "Empty wells" is a step, "Stop wells" is not."""
 
+_SIDE_NOUN = lazy_re(r"\s+(?:[\w-]+\s+)?(?:pipett\w*|mount|arm|side|hand|half|corner|edge|"
+                     r"channel|multi\w*|single\w*)\b|\s+[\w-]+\s*:", re.I)
+"""After "left": a side of the deck, plate or robot ("Left mount:", "left pipette")."""
+
 _PIPETTE_NOUN = lazy_re(
     r"\s*(?:,|and\b|or\b|using\b|tips?\b|tipracks?\b|calibration\b|settings\b|channels?\b|"
     r"heads?\b|type\b|model\b|controller\b)", re.I)
@@ -301,8 +305,8 @@ def _clause_verb(clause: str) -> VerbHit | None:
         base = lemma(word) or fuzzy_lemma(word)
         if base == "top" and (index + 1 >= len(texts) or texts[index + 1].lower() != "up"):
             base = None  # "top up" adds liquid; "top std" is no verb
-        if base is None:
-            break
+        if base is None or (low == "left" and _SIDE_NOUN.match(clause, match.end())):
+            break  # ("Left pipette: 100 µL ...", "left side": the side, not "leave")
         if low.endswith("ed") and low not in ACTIONS and low not in MANUAL_VERBS:
             # "Added 100 µL", "Washed 3x" are lab-note verbs; "Blocked, coated plate" is not
             after = clause[offset + match.end():offset + match.end() + 30]

@@ -1,0 +1,107 @@
+"""Issue 13, robot run sheets: a line that opens with the instrument ("Left pipette:",
+"Heater-Shaker:", "P300 multi:") and then states a volume, a liquid and wells is the step;
+the instrument is context, never the liquid, the wash liquid or the subject of what follows.
+Every sentence here is written for these tests."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.model.protocol import (
+    DispenseStep,
+    IncubateStep,
+    ShakeStep,
+    StructuredProtocol,
+    WashStep,
+)
+from plateflow.parse import parse_protocol
+from plateflow.parse.verbs import clause_verb
+
+START = "1. Add 100 uL of sample to every well.\n2. Incubate 1 h at RT.\n"
+COLUMNS = {f"{r}{c}" for r in "ABCDEFGH" for c in range(1, 13)}
+
+
+def _parse(line: str) -> StructuredProtocol:
+    return parse_protocol(START + "3. " + line + "\n4. Read absorbance at 450 nm.\n")
+
+
+def _dispenses(protocol: StructuredProtocol) -> list[DispenseStep]:
+    return [s for s in protocol.instrument if isinstance(s, DispenseStep)]
+
+
+@pytest.mark.parametrize(("line", "liquid", "wells"), [
+    ("Left pipette: 100 µL biotin conjugate (reservoir column 2) into columns 1-12.",
+     "biotin conjugate", COLUMNS),
+    ("Right pipette: 150 µL blocking buffer (trough 3) into B1-B6.", "blocking buffer",
+     {f"B{c}" for c in range(1, 7)}),
+    ("P300 multichannel: 75 µL streptavidin-HRP into columns 1 and 2.", "streptavidin-HRP",
+     {f"{r}{c}" for r in "ABCDEFGH" for c in (1, 2)}),
+    ("Left mount pipette: 80 µL TMB substrate (slot 2) into rows A-D of columns 1-6.",
+     "TMB substrate", {f"{r}{c}" for r in "ABCD" for c in range(1, 7)}),
+])
+def test_an_instrument_line_with_volume_liquid_and_wells_is_a_dispense(line, liquid, wells):
+    added = _dispenses(_parse(line))[1:]
+    assert len(added) == 1, added
+    step = added[0]
+    assert step.reagent == liquid
+    assert set(step.target) == wells
+    assert not any("not read as a step" in w for w in _parse(line).warnings)
+
+
+@pytest.mark.parametrize("line", [
+    "Left pipette: 100 µL from each sample column of the source plate into columns 3-12.",
+    "Left pipette: 50 µL from every sample well of plate 2 into columns 3-12.",
+    "Multichannel: 100 µL from the sample tubes into columns 3-12.",
+])
+def test_a_liquid_named_by_its_source_wells_is_that_liquid(line):
+    step = _dispenses(_parse(line))[1]
+    assert "sample" in step.reagent.lower()
+
+
+@pytest.mark.parametrize(("line", "seconds", "rpm", "celsius"), [
+    ("Heater-Shaker: close latch, 25 °C, 500 rpm, 90 min.", 5400, 500, 25),
+    ("Heater-shaker: engage the latch, then 37 °C, 400 rpm, 30 min.", 1800, 400, 37),
+    ("Thermoshaker module: lock latch, 30 min at 30 °C, 600 rpm.", 1800, 600, 30),
+])
+def test_a_shaker_line_with_its_latch_is_a_shaken_incubation(line, seconds, rpm, celsius):
+    waits = [s for s in _parse(line).instrument if isinstance(s, IncubateStep)]
+    assert len(waits) == 2, waits
+    step = waits[1]
+    assert step.duration_s == seconds
+    assert step.shake_rpm == rpm
+    assert step.temperature_c == celsius
+
+
+@pytest.mark.parametrize("line", [
+    "Heater-Shaker: 300 rpm for 30 s, then open latch.",
+    "Shaker module: 45 s at 800 rpm.",
+    "Plate shaker: 600 rpm, 1 min.",
+])
+def test_a_shaker_line_with_only_speed_and_time_is_a_shake(line):
+    steps = _parse(line).instrument
+    assert sum(isinstance(s, ShakeStep) for s in steps) == 1, steps
+
+
+@pytest.mark.parametrize("line", ["Stop shaking.", "Stop the shaker.", "Stop the heater-shaker."])
+def test_stopping_a_motion_is_no_stop_solution(line):
+    protocol = _parse("Heater-Shaker: 25 °C, 500 rpm, 60 min. " + line)
+    assert len(_dispenses(protocol)) == 1, protocol.instrument
+
+
+@pytest.mark.parametrize("line", [
+    "Wash x4 with the left pipette, columns 1-12.",
+    "Wash 3 times using the P300 multichannel.",
+    "Wash the plate four times with the 8-channel pipette.",
+])
+def test_the_pipette_of_a_wash_is_no_wash_liquid(line):
+    washes = [s for s in _parse(line).instrument if isinstance(s, WashStep)]
+    assert washes, _parse(line).instrument
+    assert "pipette" not in washes[0].reagent.lower()
+    assert "p300" not in washes[0].reagent.lower()
+
+
+@pytest.mark.parametrize("line", ["Left pipette: 100 µL X into A1.", "Left mount: P300.",
+                                  "Left side: column 1."])
+def test_left_as_a_side_is_no_verb(line):
+    hit = clause_verb(line)
+    assert hit is None or hit.lemma != "leave"
