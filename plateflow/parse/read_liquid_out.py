@@ -10,6 +10,7 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.clauses import _mask_parens
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.pickups import is_pickup_before_dispense
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.read_patterns import (
@@ -22,6 +23,11 @@ from plateflow.parse.read_patterns import (
 )
 from plateflow.parse.reagents import clean_phrase, is_generic, is_reagent_phrase
 from plateflow.parse.steps import build_remove
+
+_WASTE_PLACE = lazy_re(
+    r"\b(?:in)?to\s+(?:the\s+)?(?:liquid\s+)?(?:waste|trash)(?:\s+(?:reservoir|trough|container|"
+    r"bottle|tray|bin|tube))?", re.I)
+"""Where an emptying goes: "to the waste reservoir", "into the trash trough"."""
 
 
 class LiquidOutSteps:
@@ -37,10 +43,10 @@ class LiquidOutSteps:
             self.pickup = None
             self._emit(build_remove(drawn), drawn)
             return True
-        if verb in {"aspirate", "remove", "withdraw", "asp", "take", "draw"} and (
-                _PICKUP.search(masked) and not re.search(r"\bwaste\b", masked, re.I)
-                and verb not in {"take", "draw"}
-                or is_pickup_before_dispense(clause, getattr(self, "clauses", []))):
+        to_waste = re.search(r"\b(?:waste|trash)\b", masked, re.I)
+        if verb in {"aspirate", "remove", "withdraw", "asp", "take", "draw"} and not to_waste \
+                and (_PICKUP.search(masked) and verb not in {"take", "draw"}
+                     or is_pickup_before_dispense(clause, getattr(self, "clauses", []))):
             self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
             self.block_pickup = (self.sentence.block, clause)
             return False
@@ -69,7 +75,8 @@ class LiquidOutSteps:
         # "Remove media from the plated cells" with a plate named: the cells grow in the wells
         cells = bool(_MEDIUM_FROM_CELLS.search(masked)) and not _TUBE_RE.search(masked) and (
             bool(re.search(r"\bplated\b", masked, re.I)) or self.ctx.plate_mentioned)
-        if not self._on_plate(clause) and not early and not cells:
+        if not self._on_plate(_WASTE_PLACE.sub(" ", clause)) and not early and not cells:
+            # ("aspirate to the waste reservoir": the waste's vessel is no tube work)
             self._manual_clause(verb, obj, clause)
             return False
         if cells:

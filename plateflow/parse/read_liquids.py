@@ -76,6 +76,7 @@ _STOP_MOTION = lazy_re(
     r"^\s*(?:the\s+)?(?:shaking|shaker|heater[- ]shaker|agitation|mixing|mixer|rotation|"
     r"rotating|heating|heater|module|program(?:me)?|timer|run|robot)\b", re.I)
 """What "stop" ends when no liquid follows: a motion, a module, the run."""
+_WASTE = lazy_re(r"\b(?:waste|trash|garbage|discard)\b", re.I)
 _PRONOUN_SOURCE = lazy_re(r"^\s*(?:it|them|this)\b", re.I)
 _WELLS_PHRASE = lazy_re(
     r"(?:(?:all|each|every|the)\s+)?(?:used\s+|respective\s+|remaining\s+|"
@@ -114,7 +115,9 @@ class LiquidSteps:
         if not dest.strip():
             # "Add 400 µL of X and 200 µL of Y to each sample tube": the destination is shared
             shared = _RESERVOIR_NAME.sub(" reservoir", destination(_mask_parens(self.text)))
-            tube = tube or bool(_TUBE_RE.search(shared) and not PLATE_RE.search(shared))
+            tube = tube or bool(_TUBE_RE.search(shared) and not PLATE_RE.search(shared)
+                                and not _WASTE.search(shared))  # ("aspirate to the waste
+            # reservoir, then dispense 300 µL X": the waste is where the emptying goes)
         small_volume = any((resolve(v.value) or 0) <= 300 for v in find_volumes(dest))
         if not plate and ((_LIQUID_DESTINATION.match(dest_masked) and not small_volume)
                           or _MIX_RATIO.search(masked)):
@@ -161,6 +164,7 @@ class LiquidSteps:
                 source = ""
         elif with_match and _WELLS_OBJECT.match(obj):
             source = with_match.group(1)  # "top up every well with 200 µL", "fill rows 4-11 with X"
+            dest = obj[:with_match.start()]  # the wells filled ("... with X to limit evaporation")
         if kind in {"develop", "incubate_in"}:
             inside = re.search(r"\b(?:in|with)\s+(.+)$", obj, re.I)
             source = inside.group(1) if inside else ""

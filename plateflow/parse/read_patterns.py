@@ -231,7 +231,8 @@ _OVERVIEW_INTRO = gated(
     r"\b(?:involves?|consists?\s+of|includes?|comprises?)\b[^.]*\b(?:following\s+)?steps\s*:?\s*$",
     ("steps",), re.I)
 _WELLS_OBJECT = lazy_re(
-    r"^\s*(?:up\s+)?(?:(?:every|each|all|the)\s+(?:used\s+)?wells?\b|"
+    r"^\s*(?:up\s+)?(?:(?:every|each|all|the)\s+(?:used\s+|outer\s+|edge\s+|empty\s+|"
+    r"remaining\s+|blank\s+|border\s+|perimeter\s+)?wells?\b|"
     r"(?:the\s+)?(?:rows?|columns?|lines?)\s+[\dA-P])", re.I)
 _READER_PROGRAM = lazy_re(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures|reads)|$)", re.I)
 _USE_TO = lazy_re(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.verbs import clause_verb
@@ -40,21 +41,31 @@ _NEXT_ITEM = lazy_re(r"^\s*(?:step\s*)?\d{1,3}[.):]?\s", re.I)
 """The next item of a numbered list ("6. Add ..."): a sibling of the line, not under it."""
 
 
-def _is_step_line(line: str | None, numbered: bool) -> bool:
+_DOTTED = lazy_re(r"^\s*\d{1,3}\.\d{1,2}\.?\s*$")
+"""A sub-section number ("5.2"): a plain "4." under it is a step of the section, no sibling."""
+
+
+def _is_step_line(line: str | None, numbered: bool, mark: str = "") -> bool:
     """The line below says an action itself: a verb (not an action noun) or a sub-item."""
-    if line is None or not line.strip() or (numbered and _NEXT_ITEM.match(line)):
+    if line is None or not line.strip():
         return False
+    if numbered and (item := _NEXT_ITEM.match(line)):
+        if not _DOTTED.match(mark):
+            return False
+        line = line[item.end():]  # "5.2 Nitrite Measurement" / "4. Add ...": the step under it
     if _SUB_ITEM.match(line):
         return True
-    hit = clause_verb(line.strip())
+    hit = clause_verb(strip_fronted_instrument(line.strip()))  # ("Using a multichannel, add")
     return hit is not None and hit.form != "nominal" and hit.start < 25
 
 
-def is_section_heading(line: str, following: str | None, numbered: bool = False) -> bool:
+def is_section_heading(line: str, following: str | None, numbered: bool = False,
+                       mark: str = "") -> bool:
     """True when ``line`` (a list item's text or a bare line) is a section heading (see module).
 
     ``following`` is the next line of the source; ``numbered``: ``line`` is a numbered
-    list item's text, so that the next numbered item is its sibling."""
+    list item's text, so that the next numbered item is its sibling - unless ``mark``, the
+    item's own number, is a sub-section's ("5.2") and the next one a plain step's ("4.")."""
     text = line.strip().strip("*_#").strip()
     if not text or len(text) > 70 or text[-1] in ".;!?" or "=" in text:
         return False
@@ -66,7 +77,7 @@ def is_section_heading(line: str, following: str | None, numbered: bool = False)
     hit = clause_verb(bare)
     if hit is not None and hit.form != "nominal":
         return False
-    return day_note or _is_step_line(following, numbered)
+    return day_note or _is_step_line(following, numbered, mark)
 
 
 def is_step_shorthand(line: str) -> bool:

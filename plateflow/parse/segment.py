@@ -210,7 +210,8 @@ def segment(text: str) -> Segmented:
                       and not re.search(r"[.;:]$", body))
                      or (_CAPS_ITEM.fullmatch(item)
                          and not is_verb_start(item.lower()))
-                     or (len(item) <= 70 and is_section_heading(item, following, True))):
+                     or (len(item) <= 70 and is_section_heading(item, following, True,
+                                                              mark.group("mark")))):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())
             continue

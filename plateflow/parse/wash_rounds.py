@@ -161,6 +161,11 @@ _INTRODUCES = lazy_re(r":\s*$|\bas\s+follows\b|\beach\s+time\b|\bas\s+below\b|"
 """A wash that introduces the cycle spelled out under it: "Wash 3 times:", "... as follows"."""
 
 
+_CYCLE_LABEL = lazy_re(r"^\s*(?:each|every|per|one|a)\s+(?:wash\s+)?(?:cycle|wash|round)\s*[:,-]",
+                       re.I)
+"""A sentence that spells out the cycle of the wash before it: "Each cycle: aspirate ..."."""
+
+
 def _spell_out(out: list[Draft], draft: Draft, soak: int | None, drafts: list[Draft]) -> bool:
     """Give the wash just before (an emptying may stand between) the cycle ``draft`` spells
     out, when that wash introduces it and states no liquid or volume of its own."""
@@ -168,8 +173,10 @@ def _spell_out(out: list[Draft], draft: Draft, soak: int | None, drafts: list[Dr
     while index >= 0 and isinstance(out[index].step, RemoveStep | LidStep):
         index -= 1
     wash = out[index].step if index >= 0 else None
+    introduced = _INTRODUCES.search(out[index].clause) if index >= 0 else None
     if not isinstance(wash, WashStep) or wash.volume_ul is not None or out[index].named or \
-            not _INTRODUCES.search(out[index].clause) or not _is_addition(draft, counted=True):
+            not (introduced or _CYCLE_LABEL.match(draft.span.text or "")) or \
+            not _is_addition(draft, counted=True):
         return False
     step = draft.step
     wash.volume_ul, wash.reagent, out[index].named = step.volume_ul, step.reagent, True

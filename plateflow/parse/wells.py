@@ -156,12 +156,18 @@ _CROSS_GAP = lazy_re(r"[\s,;:(]*(?:(?:in|of|within|across|for|x|×|only)\b[\s,]*
 "columns 10 and 11, rows B-G", "row A of columns 1-6"; an "and" between them is a union."""
 
 
+_AND_LINES = lazy_re(r"\band\b|&|,", re.I)
+
+
 def _crossed(lines: list[tuple[str, int, int, list]], text: str, grid: Grid) -> list[str]:
     """The wells where named rows meet named columns (one run of row and column phrases
     side by side, "rows B-H in columns 1-3" is 21 wells), or [] when they do not cross."""
     kinds = {kind for kind, *_ in lines}
     if kinds != {"row", "col"} or len(lines) != 2:
         return []
+    if all(len(values) > 1 and _AND_LINES.search(text[start:end])
+           for _, start, end, values in lines):
+        return []  # "rows A and H, columns 1 and 12": the outer ring, not its four corners
     (_, _, end, _), (_, start, _, _) = sorted(lines, key=lambda line: line[1])
     if not _CROSS_GAP.fullmatch(text[end:start]):
         return []

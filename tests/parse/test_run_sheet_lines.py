@@ -105,3 +105,17 @@ def test_the_pipette_of_a_wash_is_no_wash_liquid(line):
 def test_left_as_a_side_is_no_verb(line):
     hit = clause_verb(line)
     assert hit is None or hit.lemma != "leave"
+
+
+@pytest.mark.parametrize("line", [
+    "Wash x4 with the left pipette, columns 1-12. Each cycle: aspirate the wells to the waste "
+    "reservoir, then dispense 300 µL wash buffer.",
+    "Wash 4 times. Every cycle: empty the wells into the trash trough, then add 300 µL PBST.",
+    "Wash the plate 4 times. Each wash: aspirate to the waste reservoir (slot 6), then "
+    "dispense 300 µL TBS-T (slot 5).",
+])
+def test_a_cycle_spelled_out_after_a_counted_wash_gives_its_volume(line):
+    washes = [s for s in _parse(line).instrument if isinstance(s, WashStep)]
+    assert len(washes) == 1, _parse(line).instrument
+    assert washes[0].repeats == 4
+    assert washes[0].volume_ul == 300

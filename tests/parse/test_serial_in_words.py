@@ -9,6 +9,7 @@ import pytest
 from plateflow.model.protocol import DispenseStep, RemoveStep, TransferStep
 from plateflow.parse import parse_protocol
 from plateflow.parse.sections import section_kind
+from plateflow.parse.segment import segment
 from plateflow.parse.wells import line_wells
 
 
@@ -91,3 +92,43 @@ def test_a_reference_curve_heading_keeps_its_steps(heading):
                                      "Bibliography", "Literature cited"])
 def test_a_bibliography_heading_holds_no_steps(heading):
     assert section_kind(heading) == "none"
+
+
+@pytest.mark.parametrize(("sub", "step"), [
+    ("4.2 Colour Development", "4. Using a multichannel pipette, add 50 uL of developer to "
+                               "all wells."),
+    ("3.3 Detection", "7. Pipette 100 uL of the conjugate into each well."),
+    ("6.1 Signal readout", "9. Read the plate at 540 nm."),
+])
+def test_a_dotted_sub_heading_above_a_plain_numbered_step_is_a_heading(sub, step):
+    text = f"1. Add 50 uL of standard to wells A1-A3.\n{sub}\n{step}\n"
+    segmented = segment(text)
+    assert any(name == sub.split(" ", 1)[1] for _, name in segmented.headings)
+    protocol = parse_protocol(text)
+    assert len(protocol.instrument) == 2, protocol.instrument
+
+
+def test_a_dotted_item_followed_by_its_dotted_sibling_stays_a_step():
+    text = "5.1 Add 50 uL of standard to wells A1-A3.\n5.2 Read at 450 nm.\n"
+    assert segment(text).headings == []
+
+
+@pytest.mark.parametrize(("text", "count"), [
+    ("rows A and H, columns 1 and 12", 36),
+    ("rows A & H and columns 1 & 12", 36),
+    ("columns 1 and 12, rows A and H", 36),
+])
+def test_two_paired_lines_each_way_are_the_outer_ring(text, count):
+    assert len(line_wells(text)) == count
+
+
+@pytest.mark.parametrize("line", [
+    "Fill the outer wells (rows A and H, columns 1 and 12) with 200 uL PBS to limit evaporation.",
+    "Fill the edge wells with 200 uL sterile water to reduce evaporation.",
+    "Fill the border wells with 200 uL of medium to stop edge effects.",
+])
+def test_wells_filled_with_a_liquid_are_the_wells_named_before_with(line):
+    protocol = parse_protocol("1. Add 100 uL cells to wells B2-G11.\n2. " + line + "\n")
+    step = [s for s in protocol.instrument if isinstance(s, DispenseStep)][1]
+    assert isinstance(step.target, list) and len(step.target) == 36
+    assert step.volume_ul == 200
