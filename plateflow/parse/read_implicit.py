@@ -15,6 +15,7 @@ from plateflow.parse.abbreviations import expand_abbreviation
 from plateflow.parse.clauses import (
     _mask_parens,
 )
+from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
@@ -69,6 +70,10 @@ _SOURCE_NAMED = lazy_re(
     r"\s*(?:of\s+)?from\s+(?:the\s+|each\s+|every\s+)?(?P<what>[A-Za-z][\w-]*(?:\s+[A-Za-z][\w-]*)?)"
     r"\s+(?:columns?|wells?|tubes?|rows?)\b", re.I)
 """A source that names the liquid: "100 µL from each sample column of the slot 4 plate"."""
+_FROM_VESSEL = lazy_re(
+    r"\bfrom\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?(?:tubes?|racks?|reservoirs?|troughs?|vials?|"
+    r"bottles?)\b(?:\s+(?:column\s+|position\s+)?[A-P]?\d{1,2}\b)?", re.I)
+"""Where a run sheet's liquid comes from ("from tube rack A1", "from reservoir column 1")."""
 _IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
 """Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
 
@@ -131,8 +136,10 @@ class ImplicitSteps:
             # it (before the tube test: "strip" is a tube word there)
             self._emit(LidStep(action="on"), clause)
             return True
+        # a run sheet's source ("5 µL X from tube rack A1 into A1") is no tube work
+        placed = _FROM_VESSEL.sub(" ", masked) if "from" in masked else masked
         if _MODAL.search(masked) or _TUBE_CUES.search(masked) or (
-                _TUBE_RE.search(masked) and not PLATE_RE.search(masked)):
+                _TUBE_RE.search(placed) and not PLATE_RE.search(placed)):
             return False
         if re.match(r"^\s*(?:a\s+)?total\b", clause, re.I) or _SUBORDINATE.match(clause):
             return False
@@ -183,6 +190,8 @@ class ImplicitSteps:
         before = re.sub(r"^\s*(?:then|next|first|finally|after\s+that|afterwards|and)\b[\s,]*",
                         "", clause[:volume.start], flags=re.I).strip(" ,;:-–—(")
         before = _without_participles(before)  # "12:55 Goat anti-mouse IgG-HRP added, 100 µL"
+        if before and is_labware(before.rstrip(" -–—:=")):
+            before = ""  # "Right pipette - 100 µL X into B1-H1": the instrument, not the liquid
         # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
         # the wells, the liquid follows the volume
         label = clause[:volume.start].rstrip().endswith((":", "=", "→", "->"))

@@ -29,8 +29,12 @@ def _name_patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     well_range = re.compile(
         rf"(?<![\w/])({_WELL_ID})\s*(?:-|–|:|\s(?:{joins})\s)\s*({_WELL_ID})(?![A-Za-z])|"
         rf"(?<![\w/])({_WELL_ID})(?![A-Za-z])", re.I)
-    # Well names count only after "well(s)" or in a range or list: a lone "H2" may be H2O.
-    gate = re.compile(rf"\bwells?\s+{_WELL_ID}|(?<![\w/]){_WELL_ID}\s*(?:-|–|,|and|:|"
+    # Well names count only after "well(s)", "into"/"to", alone (a destination) or in a
+    # range or list: a lone "H2" in a sentence may be H2O.
+    gate = re.compile(rf"\bwells?\s+{_WELL_ID}|^\s*{_WELL_ID}\s*[.,;)]?\s*$|"
+                      rf"\b(?:into|to)\s+{_WELL_ID}"
+                      r"(?=\s*(?:[.,;:)]|$|and\b|&|of\s+the\b|in\s+the\b|wells?\b))|"
+                      rf"(?<![\w/]){_WELL_ID}\s*(?:-|–|,|and|:|"
                       rf"\s(?:{joins})\s)\s*{_WELL_ID}", re.I)
     return well_range, gate
 

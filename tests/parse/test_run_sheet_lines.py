@@ -16,6 +16,7 @@ from plateflow.model.protocol import (
 )
 from plateflow.parse import parse_protocol
 from plateflow.parse.verbs import clause_verb
+from plateflow.parse.wells import explicit_wells
 
 START = "1. Add 100 uL of sample to every well.\n2. Incubate 1 h at RT.\n"
 COLUMNS = {f"{r}{c}" for r in "ABCDEFGH" for c in range(1, 13)}
@@ -119,3 +120,29 @@ def test_a_cycle_spelled_out_after_a_counted_wash_gives_its_volume(line):
     assert len(washes) == 1, _parse(line).instrument
     assert washes[0].repeats == 4
     assert washes[0].volume_ul == 300
+
+
+@pytest.mark.parametrize(("line", "liquid", "wells"), [
+    ("P20 single-channel: 5 µL calibrator from tube rack A1 into A1.", "calibrator", {"A1"}),
+    ("Right pipette - 100 µL diluent into B1-H1.", "diluent", {f"{r}1" for r in "BCDEFGH"}),
+    ("Single-channel: 20 µL control serum from tube B2 into well H12.", "control serum",
+     {"H12"}),
+])
+def test_the_source_tube_and_a_dashed_instrument_label_are_context(line, liquid, wells):
+    step = _dispenses(_parse(line))[1]
+    assert step.reagent == liquid
+    assert set(step.target) == wells
+
+
+@pytest.mark.parametrize(("text", "wells"), [
+    ("pipette 5 µL into A1.", ["A1"]),
+    ("add it to B12, then mix", ["B12"]),
+    ("transfer to C3 of the plate", ["C3"]),
+])
+def test_a_single_well_after_into_or_to_is_named(text, wells):
+    assert explicit_wells(text) == wells
+
+
+@pytest.mark.parametrize("text", ["add to H2O", "dilute 1:10 to E1 buffer", "bind to D2 receptors"])
+def test_a_well_like_word_that_goes_on_is_no_well(text):
+    assert explicit_wells(text) == []
