@@ -108,9 +108,11 @@ class ClauseSteps:
         hit = clause_verb(clause)
         last = ctx.drafts[-1] if ctx.drafts else None
         if last is not None and isinstance(last.step, TransferStep) and (
-                hit is None or hit.lemma not in {"continue", "repeat"}) and ONWARD.search(clause):
-            # "mix, then from B to C, and so on down to row G": the chain goes on
-            return self._continue_serial(last, clause)
+                hit is None or hit.lemma not in {"continue", "repeat"}) and \
+                (onward := ONWARD.search(clause)):
+            # "mix, then from B to C, and so on down to row G": the chain goes on (from the
+            # onward words: "mix 3 times" before them counts no steps)
+            return self._continue_serial(last, clause[onward.start():])
         start = read_start(clause, ctx.grid) if self.start_clauses else None
         if start is not None and start.holds_liquid():
             # "the plate already holds cells in 100 µL medium": the plate start ([2] lists
@@ -149,15 +151,15 @@ class ClauseSteps:
                 find_durations(obj) or find_temperatures(obj)):
             self._emit(build_incubate(full), full)
             return True
+        if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and \
+                WELL_TO_WELL.search(obj):
+            # "Take 50 µL from row A into row B": from wells to wells, a transfer
+            return self._do_transfer("transfer", full, obj, reagent_text, section)
         if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and re.search(
                 r"\b(?:from|out\s+of)\s+(?:the\s+)?(?:wells?|rows?|columns?|[A-P]\d)", obj,
                 re.I) and re.search(r"\bdiscard", self.text, re.I):
             # "Draw 100 µL from row F and discard it": an aspiration to waste
             return self._do_remove("aspirate", full, obj, reagent_text, section)
-        if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and \
-                WELL_TO_WELL.search(obj):
-            # "Take 50 µL from row A into row B": from wells to wells, a transfer
-            return self._do_transfer("transfer", full, obj, reagent_text, section)
         if verb == "use":
             purpose = _USE_TO.match(obj)
             if purpose and is_base_verb_start(purpose.group("rest")):

@@ -132,3 +132,21 @@ def test_wells_filled_with_a_liquid_are_the_wells_named_before_with(line):
     step = [s for s in protocol.instrument if isinstance(s, DispenseStep)][1]
     assert isinstance(step.target, list) and len(step.target) == 36
     assert step.volume_ul == 200
+
+
+ACROSS_START = "1. Add 100 uL diluent to columns 2-11.\n2. Add 200 uL standard to column 1.\n"
+
+
+@pytest.mark.parametrize("series", [
+    "3. Transfer 100 uL from column 1 to column 2, mix, repeat down to column 11.",
+    "3. Move 100 uL from column 1 to column 2, mix 3 times, and so on across the plate to "
+    "column 11.",
+    "3. Take 100 uL from column 1 to column 2, mix, continue column by column through column "
+    "11, then discard 100 uL from column 11.",
+])
+def test_a_series_across_columns_carried_on_in_words_ends_at_its_column(series):
+    protocol = parse_protocol(ACROSS_START + series + "\n4. Read at 450 nm.\n")
+    transfers = [s for s in protocol.instrument if isinstance(s, TransferStep)]
+    assert len(transfers) == 1, protocol.instrument
+    assert set(transfers[0].targets) == _block("ABCDEFGH", range(2, 12))
+    assert transfers[0].reagent == "standard"
