@@ -318,7 +318,9 @@ class PlateSteps:
         # "return unused strips to the pouch" is no lid; "an adhesive strip" is one
         obj = _SEALING_STRIP.sub("sealer", obj)
         if not self.ctx.plate_phase or _TUBE_RE.search(_mask_parens(obj)) or re.search(
-                r"\bunused\b|\bstrips?\b|\bpouch\b", obj, re.I):
+                r"\bunused\b|\bstrips?\b|\bpouch\b|^\s*(?:the\s+)?(?:robot(?:'s)?\s+|deck\s+)?"
+                r"(?:deck|window|door|enclosure|hood|robot)\b", obj, re.I):
+            # ("cover the deck window against light": the robot's housing, no lid on the plate)
             self._manual_clause(verb, obj, clause)
             return False
         if find_durations(clause) or find_temperatures(clause):

@@ -14,7 +14,8 @@ _SECTION_NONE = lazy_re(
     r"materials|equipment|requirements|reagents\s+provided|components|abstract|intended\s+use|"
     r"typical\s+data|standard\s+curve\s+example|technical\s+hints|you\s+(?:will\s+)?need|"
     r"what\s+you\s+need|needed|guidelines?|overview|notes?|comments?|tips?|^reagents?\b|"
-    r"^kit\s+reagents|consumables|supplies|labware|^pipettes?$|deck\s+(?:setup|layout|map)|"
+    r"^kit\s+reagents|consumables|supplies|labware|^pipettes?$|deck\s+(?:setup|layout|map)|^deck$|"
+    r"^(?:deck|robot|instrument)\s+(?:slots?|positions?|configuration)|"
     r"stability|explanation|\brequire[sd]?\b|recommended\s+controls|^controls?$|"
     r"acknowledge?ments?|remarks?|warnings?|bibliography|literature\s+cited|further\s+reading)\b",
     re.I,

@@ -146,3 +146,22 @@ def test_a_single_well_after_into_or_to_is_named(text, wells):
 @pytest.mark.parametrize("text", ["add to H2O", "dilute 1:10 to E1 buffer", "bind to D2 receptors"])
 def test_a_well_like_word_that_goes_on_is_no_well(text):
     assert explicit_wells(text) == []
+
+
+@pytest.mark.parametrize("line", ["Cover the deck window against light.",
+                                  "Close the robot door to keep the plate dark.",
+                                  "Cover the enclosure with foil."])
+def test_covering_the_robot_is_no_lid_on_the_plate(line):
+    protocol = _parse("Heater-Shaker: 25 °C, 15 min. " + line)
+    assert not [s for s in protocol.instrument if s.op == "lid"]
+    assert not any("lid step dropped" in w for w in protocol.warnings)
+
+
+@pytest.mark.parametrize("heading", ["DECK", "Deck slots", "Robot configuration"])
+def test_a_deck_listing_holds_no_steps(heading):
+    text = (f"OT-2 run sheet: a diluent test\n\n{heading}\n"
+            "Slot 2: 12-well reservoir 15 mL: col 1 diluent 10 mL\n\n"
+            "RUN\n1. Add 100 uL diluent to all wells.\n2. Read at 450 nm.\n")
+    protocol = parse_protocol(text)
+    assert [s.op for s in protocol.instrument] == ["dispense", "read"]
+    assert not any("not read as a step" in w for w in protocol.warnings)
