@@ -106,6 +106,7 @@ from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import clause_verb
 from plateflow.parse.vessels import is_vessel_work
+from plateflow.parse.wells import lines_only
 from plateflow.parse.word_order import (
     by_adding,
     for_each_well,
@@ -318,6 +319,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         mix_after_dispense(ctx, text, sentence.start)
         if produced:
             shaking_of_the_sentence(ctx, text, sentence.start)
+            lines_only([d.step.target for d in ctx.drafts_at(sentence.start)  # "rows B-G only"
+                        if isinstance(getattr(d.step, "target", None), list)], text, ctx.grid)
             plan_cues_of_the_sentence(ctx, text, sentence.start)
         if not produced and time_limit_of_a_note(ctx, text):
             return  # "The first read must start within 1 min of ...": kept on that read

@@ -231,3 +231,33 @@ def without_order(where: str) -> str:
     if order and _EVERY_WELL.search(where, 0, order.start()):
         return where[:order.start()]
     return where
+
+
+_LINES_ONLY = lazy_re(
+    r"(?:,|\(|\bin\b|\bfor\b)\s*(?:the\s+)?(?P<lines>(?:rows?\s+[A-P]|columns?\s+\d{1,2})"
+    r"(?:\s*(?:-|–|to|through|and|&)\s*(?:[A-P]|\d{1,2}))?)\s+only\b", re.I)
+"""A sentence's closing restriction: "..., rows B-G only", "(columns 2-11 only)"."""
+
+
+def lines_only(targets: list[list[str]], text: str, grid: Grid = GRIDS[96]) -> None:
+    """Narrow whole lines to the rows or columns a sentence ends on, in place.
+
+    "Add 10 µL X to columns 2-9 and 10 µL Y to columns 10 and 11, rows B-G only": the
+    restriction holds for every addition of the sentence that names whole columns (and
+    "columns 2-11 only" for whole rows); explicit wells stay as written.
+    """
+    match = _LINES_ONLY.search(text) if "only" in text else None
+    if match is None:
+        return
+    allowed = set(line_wells(match.group("lines"), grid))
+    by_rows = match.group("lines").lower().startswith("row")
+    for wells in targets:
+        held = set(wells)
+        if not held or held <= allowed:
+            continue
+        columns = {int(w[1:]) for w in held}
+        rows = {w[0] for w in held}
+        whole = all(f"{r}{c}" in held for r in grid.row_letters() for c in columns) if by_rows \
+            else all(f"{r}{c}" in held for r in rows for c in range(1, grid.columns + 1))
+        if whole:
+            wells[:] = [w for w in wells if w in allowed]

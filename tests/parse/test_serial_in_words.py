@@ -150,3 +150,17 @@ def test_a_series_across_columns_carried_on_in_words_ends_at_its_column(series):
     assert len(transfers) == 1, protocol.instrument
     assert set(transfers[0].targets) == _block("ABCDEFGH", range(2, 12))
     assert transfers[0].reagent == "standard"
+
+
+@pytest.mark.parametrize(("line", "first", "second"), [
+    ("Add 10 uL compound to columns 2-9 and 10 uL vehicle to columns 10 and 11, rows B-G only.",
+     _block("BCDEFG", range(2, 10)), _block("BCDEFG", (10, 11))),
+    ("Add 20 uL inhibitor to columns 1-3 and 5 uL dye to wells A4-A6, rows A-D only.",
+     _block("ABCD", range(1, 4)), _block("A", range(4, 7))),
+    ("Add 30 uL drug to rows A-B and 30 uL solvent to rows C-D, in columns 1-6 only.",
+     _block("AB", range(1, 7)), _block("CD", range(1, 7))),
+])
+def test_a_closing_rows_or_columns_only_narrows_every_line_of_the_sentence(line, first, second):
+    protocol = parse_protocol("1. Add 100 uL cells to all wells.\n2. " + line + "\n")
+    added = [s for s in protocol.instrument if isinstance(s, DispenseStep)][1:]
+    assert [set(s.target) for s in added] == [first, second]
