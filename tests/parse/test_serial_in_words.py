@@ -5,6 +5,8 @@ bibliography.  Every sentence here is written for these tests."""
 from __future__ import annotations
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from plateflow.model.protocol import DispenseStep, RemoveStep, TransferStep
 from plateflow.parse import parse_protocol
@@ -164,3 +166,12 @@ def test_a_closing_rows_or_columns_only_narrows_every_line_of_the_sentence(line,
     protocol = parse_protocol("1. Add 100 uL cells to all wells.\n2. " + line + "\n")
     added = [s for s in protocol.instrument if isinstance(s, DispenseStep)][1:]
     assert [set(s.target) for s in added] == [first, second]
+
+
+@given(st.integers(0, 7), st.integers(0, 7), st.integers(1, 12), st.integers(1, 12),
+       st.sampled_from(["in", "of", ",", "within"]))
+def test_any_row_range_crossed_with_any_column_range_is_their_product(r1, r2, c1, c2, join):
+    rows = "ABCDEFGH"[min(r1, r2):max(r1, r2) + 1]
+    columns = range(min(c1, c2), max(c1, c2) + 1)
+    text = f"into rows {rows[0]}-{rows[-1]} {join} columns {columns[0]}-{columns[-1]}"
+    assert set(line_wells(text)) == _block(rows, columns)
