@@ -98,6 +98,10 @@ class ClauseSteps:
             clause = _SOURCE_PLACE.sub("", _LATCH.sub("", clause[label.end():], count=1))
             if not clause.strip(" .,;"):
                 return False
+            if re.search(r"washer|wash\s+station", label.group("label"), re.I) and \
+                    clause_verb(clause) is None:
+                # "Plate washer: 3 x 300 µL PBST", "Washer: 4 cycles, 350 µL": the washer's run
+                return self._do_wash("wash", f"Wash {clause.strip()}", clause, clause, section)
         elif label and is_base_verb_start(clause[label.end():]) and \
                 not _WASH_LABEL.match(clause):
             name = clean_phrase(label.group("label"))

@@ -165,3 +165,14 @@ def test_a_deck_listing_holds_no_steps(heading):
     protocol = parse_protocol(text)
     assert [s.op for s in protocol.instrument] == ["dispense", "read"]
     assert not any("not read as a step" in w for w in protocol.warnings)
+
+
+@pytest.mark.parametrize(("line", "repeats", "volume"), [
+    ("Plate washer: 3 x 300 µL PBST.", 3, 300),
+    ("Washer: 4 cycles, 350 µL wash buffer.", 4, 350),
+    ("Microplate washer: 5 x 250 µL TBS-T.", 5, 250),
+])
+def test_a_washer_line_is_a_wash(line, repeats, volume):
+    washes = [s for s in _parse(line).instrument if isinstance(s, WashStep)]
+    assert [(w.repeats, w.volume_ul) for w in washes] == [(repeats, volume)]
+    assert not _dispenses(_parse(line))[1:]
