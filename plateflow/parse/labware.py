@@ -57,8 +57,12 @@ def strip_fronted_instrument(text: str) -> str:
 
 
 _TRAILING_MANNER = lazy_re(
-    r"(?:\s*,?\s*(?:over\s?night|o/n|(?:in\s+(?:the\s+)?)?(?:usual|standard|normal)\s+(?:manner|way)|"
-    r"as\s+usual|at\s+\S+\s*°?\s*C|for\s+\S+\s+\w+|at\s+room\s+temperature))+\s*$", re.I)
+    r"(?:\s*(?:,\s*)?(?:over\s?night|o/n|(?:in\s+(?:the\s+)?)?(?:usual|standard|normal)\s+"
+    r"(?:manner|way)|as\s+usual|at\s+[^\s°]+\s*(?:°\s*)?C\b|for\s+\S+\s+\w+\b|"
+    r"at\s+room\s+temperature))+\s*$", re.I)
+"""When and how after the labware ("..., overnight, in usual manner"); each part of it can be
+split one way only (whitespace before a comma, a value before its unit), so that a long run
+of these words and spaces that fails at the end is not tried in exponentially many ways."""
 
 
 def names_only_labware(phrase: str) -> bool:
