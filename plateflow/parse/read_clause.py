@@ -15,6 +15,7 @@ import re
 
 from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.parse.clauses import _mask_parens, is_base_verb_start
+from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import passive_main, when_prefix
 from plateflow.parse.plate_start import read_start
@@ -39,7 +40,12 @@ from plateflow.parse.read_patterns import (
     PLATE_RE,
 )
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
-from plateflow.parse.serial_dilution import NOT_SERIES_VERBS, serial_frame
+from plateflow.parse.serial_dilution import (
+    NOT_SERIES_VERBS,
+    ONWARD,
+    WELL_TO_WELL,
+    serial_frame,
+)
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
@@ -51,6 +57,16 @@ _BARE_WAIT = lazy_re(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b
 
 _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibrate"})
 """Verbs that bring a named plate to a temperature: the plate waits (else bench work)."""
+
+
+_LATCH = lazy_re(r"^\s*(?:close|open|engage|disengage|lock|unlock)\s+(?:the\s+)?(?:labware\s+)?"
+                 r"latch(?:es)?\b[\s,;]*(?:(?:and\s+)?then\b[\s,]*)?", re.I)
+"""A module's latch opened or closed before its setting: deck handling, no step."""
+
+
+_SOURCE_PLACE = lazy_re(r"\s*\((?:from\s+)?(?:the\s+)?(?:tube|reservoir|trough|slot|rack|"
+                        r"source|position)\b[^()]*\)", re.I)
+"""Where a run sheet's liquid stands, in brackets: "(tube A1)", "(reservoir column 2)"."""
 
 
 _IT_START = lazy_re(r"^\s*it\b", re.I)
@@ -89,13 +105,31 @@ class ClauseSteps:
             # "After blocking, plates were washed": the step is the passive main clause
             prefix, clause = when_prefix(sub.group("prefix")), clause[sub.end():]
         label = _LABEL.match(clause)
-        if label and is_base_verb_start(clause[label.end():]) and not _WASH_LABEL.match(clause):
+        if label and is_labware(label.group("label")) and not _WASH_LABEL.match(clause):
+            # "Left pipette: 100 µL X into columns 1-12", "Heater-Shaker: close latch, 25 °C,
+            # 500 rpm, 90 min": the instrument that does it is context, the rest is the step
+            clause = _SOURCE_PLACE.sub("", _LATCH.sub("", clause[label.end():], count=1))
+            if not clause.strip(" .,;"):
+                return False
+            if re.search(r"washer|wash\s+station", label.group("label"), re.I) and \
+                    clause_verb(clause) is None:
+                # "Plate washer: 3 x 300 µL PBST", "Washer: 4 cycles, 350 µL": the washer's run
+                return self._do_wash("wash", f"Wash {clause.strip()}", clause, clause, section)
+        elif label and is_base_verb_start(clause[label.end():]) and \
+                not _WASH_LABEL.match(clause):
             name = clean_phrase(label.group("label"))
             if name and not clause_verb(label.group("label")) and not re.match(
                     r"(?:step|part|day|stage|phase)\b", name, re.I):
                 ctx.subject = name
             clause = clause[label.end():]
         hit = clause_verb(clause)
+        last = ctx.drafts[-1] if ctx.drafts else None
+        if last is not None and isinstance(last.step, TransferStep) and (
+                hit is None or hit.lemma not in {"continue", "repeat"}) and \
+                (onward := ONWARD.search(clause)):
+            # "mix, then from B to C, and so on down to row G": the chain goes on (from the
+            # onward words: "mix 3 times" before them counts no steps)
+            return self._continue_serial(last, clause[onward.start():])
         start = read_start(clause, ctx.grid) if self.start_clauses else None
         if start is not None and start.holds_liquid():
             # "the plate already holds cells in 100 µL medium": the plate start ([2] lists
@@ -134,6 +168,10 @@ class ClauseSteps:
                 find_durations(obj) or find_temperatures(obj)):
             self._emit(build_incubate(full), full)
             return True
+        if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and \
+                WELL_TO_WELL.search(obj):
+            # "Take 50 µL from row A into row B": from wells to wells, a transfer
+            return self._do_transfer("transfer", full, obj, reagent_text, section)
         if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and re.search(
                 r"\b(?:from|out\s+of)\s+(?:the\s+)?(?:wells?|rows?|columns?|[A-P]\d)", obj,
                 re.I) and re.search(r"\bdiscard", self.text, re.I):

@@ -15,6 +15,7 @@ from plateflow.parse.abbreviations import expand_abbreviation
 from plateflow.parse.clauses import (
     _mask_parens,
 )
+from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
@@ -68,6 +69,14 @@ _LID_ONLY = lazy_re(
 _PREPARED_LIQUID = lazy_re(
     r"^\s*(?P<name>[A-Za-z][\w+/.-]*(?:\s+[A-Za-z][\w+/.-]*){0,3})\s*[:=,]?\s*\(?\s*1\s*[:/]\s*\d")
 """A verbless dilution that opens with its liquid: "cap Ab 1:180 in PBS", "HRP conj 1/2000"."""
+_SOURCE_NAMED = lazy_re(
+    r"\s*(?:of\s+)?from\s+(?:the\s+|each\s+|every\s+)?(?P<what>[A-Za-z][\w-]*(?:\s+[A-Za-z][\w-]*)?)"
+    r"\s+(?:columns?|wells?|tubes?|rows?)\b", re.I)
+"""A source that names the liquid: "100 µL from each sample column of the slot 4 plate"."""
+_FROM_VESSEL = lazy_re(
+    r"\bfrom\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?(?:tubes?|racks?|reservoirs?|troughs?|vials?|"
+    r"bottles?)\b(?:\s+(?:column\s+|position\s+)?[A-P]?\d{1,2}\b)?", re.I)
+"""Where a run sheet's liquid comes from ("from tube rack A1", "from reservoir column 1")."""
 _IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
 """Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
 
@@ -130,8 +139,10 @@ class ImplicitSteps:
             # it (before the tube test: "strip" is a tube word there)
             self._emit(LidStep(action="on"), clause)
             return True
+        # a run sheet's source ("5 µL X from tube rack A1 into A1") is no tube work
+        placed = _FROM_VESSEL.sub(" ", masked) if "from" in masked else masked
         if _MODAL.search(masked) or _TUBE_CUES.search(masked) or (
-                _TUBE_RE.search(masked) and not PLATE_RE.search(masked)):
+                _TUBE_RE.search(placed) and not PLATE_RE.search(placed)):
             return False
         if re.match(r"^\s*(?:a\s+)?total\b", clause, re.I) or _SUBORDINATE.match(clause):
             return False
@@ -169,7 +180,7 @@ class ImplicitSteps:
             if temperatures and not durations and _DECK_HOLD.search(clause) and not re.search(
                     r"incubat|shak|rpm|dark", clause, re.I):
                 return False  # "plate back on the temperature module, kept at 23 °C": deck state
-            if re.search(r"\bshak|\bmix|orbital|agitat", clause, re.I) and not temperatures:
+            if re.search(r"\bshak|\bmix|orbital|agitat|\brpm\b", clause, re.I) and not temperatures:
                 self._emit(build_shake(clause), clause)  # "orbital shake 30 s at 300 rpm"
                 return True
             self._emit(build_incubate(clause), clause)
@@ -182,6 +193,8 @@ class ImplicitSteps:
         before = re.sub(r"^\s*(?:then|next|first|finally|after\s+that|afterwards|and)\b[\s,]*",
                         "", clause[:volume.start], flags=re.I).strip(" ,;:-–—(")
         before = _without_participles(before)  # "12:55 Goat anti-mouse IgG-HRP added, 100 µL"
+        if before and is_labware(before.rstrip(" -–—:=")):
+            before = ""  # "Right pipette - 100 µL X into B1-H1": the instrument, not the liquid
         # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
         # the wells, the liquid follows the volume
         label = clause[:volume.start].rstrip().endswith((":", "=", "→", "->"))
@@ -210,6 +223,9 @@ class ImplicitSteps:
             reagent = ""
             if label and before:  # "streptavidin-HRP: 100 µl each well": the label is the liquid
                 reagent = clean_phrase(before)
+        if not reagent and (source := _SOURCE_NAMED.match(clause, volume.end)) and \
+                is_reagent_phrase(source.group("what")):
+            reagent = source.group("what")  # "100 µL from each sample column of plate 2"
         if not reagent and self.group:
             reagent = self.group
         reagent = _without_participles(reagent) or reagent  # "100 µl sera added per well"
