@@ -148,7 +148,7 @@ def test_a_wait_until_a_colour_takes_the_time_it_comes_with(line, seconds):
      "sterile PBS", 36),
     ("Fill wells A1-A12 with 150 µL water.", "water", 12),
     ("Top up B2-G11 with 50 µL of medium.", "medium", 60),
-    ("Fill the edge wells with 200 µL medium to limit evaporation.", "medium", 0),
+    ("Fill the edge wells with 200 µL medium to limit evaporation.", "medium", 36),
 ])
 def test_a_fill_of_named_wells_adds_the_liquid_after_with(line, liquid, wells):
     found = steps(f"1. Add 100 µL of cells to each well.\n2. {line}\n3. Read at 450 nm.\n")

@@ -8,8 +8,10 @@
 # This file: Spanish.
 es:
   # (the kit words too: a short procedure of three lines holds few function words)
+  # (not the words Portuguese shares - incubar, lavar, minutos, placa, ambiente - so that a
+  # Portuguese text is still named as unread)
   markers: [los, las, pocillo, pocillos, con, cada, durante, del, una, añadir, agregar,
-            pipetear, incubar, lavar, leer, minutos, muestra, muestras, placa, ambiente]
+            pipetear, leer, muestra, muestras]
   decimal_comma: true
   words:
     # how long a colour or signal lasts ("el color es estable durante 1 h"): a remark
