@@ -32,7 +32,9 @@ _CLOSES = lazy_re(rf"{_CONDITION}\s*[!.,;]*\s*$", re.I)
 
 
 def _might_hold(text: str) -> bool:
-    return bool(_OPENS.match(text) or _CLOSES.search(text))
+    # the closing test looks at the last 40 characters only: a search for an end-anchored
+    # pattern tries every place of the text, and no condition is longer
+    return bool(_OPENS.match(text) or _CLOSES.search(text, max(0, len(text) - 40)))
 
 
 def strip_conditions(text: str) -> str:
