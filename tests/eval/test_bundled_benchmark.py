@@ -120,3 +120,18 @@ def test_format_checker_accepts_the_wells_of_format_1_1(op):
 def test_format_checker_accepts_the_third_party_dev_labels(shared_dev: Path):
     for path in sorted(shared_dev.glob("*.json")):
         assert format_problems(json.loads(path.read_text(encoding="utf-8"))) == [], path.name
+
+
+BLIND = Path(__file__).resolve().parents[2] / "benchmarks" / "blind16"
+
+
+def test_the_blind_sets_are_in_the_case_format():
+    """benchmarks/blind16: every case is in the format and has a layout that reads."""
+    from plateflow.model.layout_io import read_layout
+
+    cases = sorted(BLIND.glob("*.json"))
+    assert len(cases) == 38
+    for path in cases:
+        assert format_problems(json.loads(path.read_text(encoding="utf-8"))) == [], path.name
+        assert path.with_suffix(".txt").is_file(), path.name
+        assert read_layout(path.with_name(f"{path.stem}_layout.csv")).wells, path.name
