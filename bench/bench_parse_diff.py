@@ -1,6 +1,7 @@
 """Check that a parser change leaves its output unchanged: dump, then diff, structured JSON.
 
-Parses every ``examples/*.txt``, ``benchmarks/elisa/*.txt`` and ``../shared/benchmark/dev/*.txt``
+Parses every ``examples/*.txt``, ``benchmarks/elisa/*.txt``, ``benchmarks/blind16/*.txt`` and
+``../shared/benchmark/dev/*.txt``
 (where present) and writes each result's ``model_dump`` (or the refusal's message) as one
 JSON object keyed by file.  Run it once with the code before the change and once after,
 then compare:
@@ -21,7 +22,8 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
-FOLDERS = (REPO / "examples", REPO / "benchmarks/elisa", REPO.parent / "shared/benchmark/dev")
+FOLDERS = (REPO / "examples", REPO / "benchmarks/elisa", REPO / "benchmarks/blind16",
+           REPO.parent / "shared/benchmark/dev")
 
 
 def texts() -> list[Path]:
