@@ -8,20 +8,15 @@ fall back to every well (which made "assay buffer into the NSB wells" fill the p
 
 from __future__ import annotations
 
-import re
-
 from plateflow.errors import LayoutError
 from plateflow.model.layout import PlateLayout
-from plateflow.model.selection import ROLE_TARGETS, WellSelection
-
-_WELL_NAME = re.compile(r"[A-Za-z]{1,2}\d{1,2}")
-"""A well named by itself ("every well except A1 and A2"): that well, used or not."""
+from plateflow.model.selection import ROLE_TARGETS, WellSelection, is_well_like
 
 
 def is_well_name(name: str, layout: PlateLayout) -> bool:
     """``name`` is a well of the layout's plate ("A1"; "B0", the zero standard, is none) and
     no group of the layout is called so."""
-    return bool(_WELL_NAME.fullmatch(name)) and name.upper() in layout.plate.order() \
+    return is_well_like(name) and name.upper() in layout.plate.order() \
         and not layout.group(name)
 
 

@@ -56,7 +56,7 @@ class WellSelection(BaseModel):
     def describe(self) -> str:
         """The selection in words: "the NSB wells", "all wells except the NSB wells"."""
         text = f"the {_words(self.include)} wells" if self.include else "all wells"
-        if self.exclude and all(_WELL.fullmatch(n) for n in self.exclude):
+        if self.exclude and all(is_well_like(n) for n in self.exclude):
             text += f" except wells {_words(self.exclude)}"  # "except wells A1 and A2"
         elif self.exclude:
             text += f" except the {_words(self.exclude)} wells"
@@ -64,7 +64,12 @@ class WellSelection(BaseModel):
 
 
 _WELL = re.compile(r"[A-Za-z]{1,2}\d{1,2}")
-"""A name that is a well ("A1"), not a role or a group."""
+
+
+def is_well_like(name: str) -> bool:
+    """``name`` is written as a well ("A1", "AF48"), not as a role or a group word (whether
+    the plate has that well is the layout's to say)."""
+    return bool(_WELL.fullmatch(name))
 
 _NOUN = {"standards": "standard", "samples": "sample", "blanks": "blank",
          "controls": "control", "sample_like": "standard and sample", "all": "used"}
@@ -75,4 +80,4 @@ def _words(names: list[str]) -> str:
     return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
 
 
-__all__ = ["ROLE_TARGETS", "WellSelection"]
+__all__ = ["ROLE_TARGETS", "WellSelection", "is_well_like"]

@@ -16,9 +16,9 @@ from plateflow.model.selection import WellSelection
 from plateflow.parse.gate import folded
 from plateflow.parse.group_targets import _table
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.wells import GRIDS, Grid, line_wells
+from plateflow.parse.wells import _WELL_ID, GRIDS, Grid, line_wells
 
-_LONE_WELL = lazy_re(r"\s*(?:(?:the\s+)?wells?\s+)?([A-Pa-p](?:[1-9]|1\d|2[0-4]))(?![\w/])")
+_LONE_WELL = lazy_re(rf"\s*(?:(?:the\s+)?wells?\s+)?({_WELL_ID})(?![\w/])")
 
 
 @cache

@@ -20,13 +20,14 @@ _SECTION_NONE = lazy_re(
     r"acknowledge?ments?|remarks?|warnings?|"
     # the same headings in German, French and Spanish kit texts and lab wikis
     r"zweck|hintergrund|prinzip|materialien|material|literatur|auswertung|ergebnisse|"
-    r"hinweise|lagerung|principe|matériel|références|résultats|calculs?|conservation|"
-    r"fundamento|principio|materiales|referencias|resultados|cálculos?|almacenamiento|"
+    r"hinweise|lagerung|principe|matériel|résultats|calculs?|conservation|"
+    r"fundamento|principio|materiales|resultados|cálculos?|almacenamiento|"
     r"bibliography|literature\s+cited|further\s+reading)\b",
     re.I,
 )
 _BIBLIOGRAPHY = lazy_re(
-    r"^(?:[\d.]+\s*)?(?:key\s+|selected\s+|further\s+|cited\s+)?references?"
+    r"^(?:[\d.]+\s*)?(?:key\s+|selected\s+|further\s+|cited\s+)?"
+    r"(?:references?|références|referencias|literaturverzeichnis)"
     r"(?:\s+(?:cited|(?:and|&)\s+(?:further\s+reading|notes|links)))?\s*:?\s*$|^literature\b",
     re.I,
 )
