@@ -143,6 +143,9 @@ line may end before the next step starts."""
 _SENTENCE_PUNCT_END = lazy_re(r"[.;,!?]\s*$")
 
 
+_PART_LABEL = lazy_re(r"^(?:part|section|stage|phase|session|module|exercise|activity)\s+"
+                      r"(?:[A-Z]|\d{1,2}|[IVX]{1,4})\s*[-–—:.)]\s*(?=\w)", re.I)
+"""The label of a part of a practical or manual: "Part A -", "Section 2:", "Stage III."."""
 _TRAILING_REMARK = lazy_re(r"\s*\([^()]*\)\s*$")
 """A remark in brackets after a heading's words ("Solutions (make fresh, keep on ice)")."""
 
@@ -159,6 +162,12 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
         return False
     if stripped.endswith(":") and len(stripped.split()) <= 5 and not re.search(r"\d", stripped):
         return True  # "Coat the plate:" introduces the steps below it
+    part = _PART_LABEL.match(stripped)
+    if part:
+        # "Part B - the plate", "Section 3: Detection": a labelled part of the text, unless
+        # the words after the label are an instruction ("Stage 2: wash the wells")
+        hit = clause_verb(stripped[part.end():])
+        return hit is None or hit.form == "nominal"
     hit = clause_verb(stripped)
     nominal_title = hit is not None and hit.form == "nominal" and (
         len(stripped.split()) <= 3 or (len(stripped.split()) <= 6 and not re.search(r"\d", stripped)

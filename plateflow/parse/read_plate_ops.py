@@ -73,6 +73,13 @@ from plateflow.parse.word_order import (
 _LETTER_STEPS = lazy_re(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
 """One step of a serial chain named by its rows: "B to C", "C->D"."""
 
+_INSTRUMENT_WARMS = lazy_re(
+    r"^\s*(?:for|until)\s+(?:the\s+)?(?:(?:plate\s+)?reader|lamp|bulb|instrument|machine|"
+    r"computer|software|robot|washer|incubator|heat(?:er|ing)\s+block|thermo\s*cycler|oven|"
+    r"water\s+bath|module)s?\b[^.;]{0,25}?\b(?:warm|heat|start|boot|initiali[sz]|ready|reach|"
+    r"come\s+up|stabili[sz]|open|finish)", re.I)
+"""The object of "wait for the lamp to warm up", "wait until the reader is ready": the
+instrument gets ready, the plate does not wait."""
 _SEALING_STRIP = lazy_re(rf"\b{LID_FILM}\b", re.I)
 """A lid named as a strip or tape ("an adhesive strip", "a sealing strip")."""
 
@@ -105,6 +112,8 @@ class PlateSteps:
         if verb in {"leave", "stand", "wait", "keep"} and not (
                 find_durations(clause) or find_temperatures(clause)):
             return False
+        if verb == "wait" and _INSTRUMENT_WARMS.match(obj):
+            return False  # "wait for the bulb to warm up (3 min)": no wait of the plate
         if verb == "keep" and not PLATE_RE.search(clause) and not (
                 re.match(r"^\s*it\b", obj, re.I) and self.plate_dispense_here):
             self._manual_clause(verb, obj, clause)

@@ -1,0 +1,111 @@
+"""A student practical tells its steps to "you" (issue 13, blind set 17): "You will pipette
+...", "Next you need to add ...", "Finally you'll read ..." are instructions, and "Part B -
+the plate" is the heading of the part that holds them, not a line of the part before."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.parse import parse_protocol, to_bench
+from plateflow.parse.segment import segment
+from plateflow.parse.verbs import clause_verb
+
+
+def _ops(text: str) -> list[dict]:
+    return to_bench(parse_protocol(text))["instrument"]
+
+
+@pytest.mark.parametrize("text, verb", [
+    ("First you need to add 80 µL of diluent to each well.", "add"),
+    ("Finally you will read the absorbance at 490 nm.", "read"),
+    ("You'll then wash the strips twice with 250 µL PBS.", "wash"),
+    ("Afterwards, you have to incubate the plate for 20 min.", "incubate"),
+    ("You are going to pipette 10 µL of each standard into the wells.", "pipette"),
+    ("Next, you should now shake the plate for 1 min.", "shake"),
+])
+def test_an_instruction_told_to_you_has_its_verb(text: str, verb: str) -> None:
+    hit = clause_verb(text)
+    assert hit is not None and hit.lemma == verb and hit.form == "subject"
+
+
+@pytest.mark.parametrize("text", [
+    "You will find the buffers on the side bench.",
+    "You will need a multichannel pipette and a timer.",
+])
+def test_what_you_find_or_need_is_no_step(text: str) -> None:
+    assert clause_verb(text) is None
+
+
+PRACTICAL = """\
+Lab class 4: glucose in drinks
+
+Before you begin
+The kits are in the cold room; you will collect one per pair.
+
+Part 1 - diluting the drinks
+You will dilute each drink 1 in 20 with water in the plastic tubes.
+
+Part 2 - the microplate
+1. You will load 10 µL of each diluted drink and each glucose standard into the wells, in duplicate.
+2. Next you need to add 200 µL of the enzyme reagent to every well you have used.
+3. You'll then leave the plate at 37 °C for 15 minutes.
+4. Finally you are going to read the absorbance at 505 nm.
+
+Part 3 - your results
+You will plot the standards and read off the drinks.
+"""
+
+STAGES = """\
+Worksheet 7 - a serum ELISA
+
+Stage I: before the class
+You should thaw the serum samples on ice.
+
+Stage II. The assay
+Now you add 50 µL of each serum to the coated strips.
+You then cover the strips and incubate them for 45 min at room temperature.
+After that, you wash the strips three times with 300 µL of wash buffer.
+Lastly you read the strips at 450 nm.
+"""
+
+
+def test_a_practical_in_the_second_person_gives_its_plate_steps() -> None:
+    ops = _ops(PRACTICAL)
+    assert [s["op"] for s in ops] == ["dispense", "dispense", "incubate", "read"]
+    assert ops[1]["volume_ul"] == 200.0 and "enzyme reagent" in ops[1]["reagent"]
+    assert ops[2]["duration_s"] == 900.0 and ops[2]["temperature_c"] == 37.0
+    assert ops[3]["wavelength_nm"] == 505.0
+
+
+def test_labelled_parts_are_headings() -> None:
+    headings = [h for _, h in segment(PRACTICAL).headings]
+    assert "Part 2 - the microplate" in headings and "Part 3 - your results" in headings
+    assert [h for _, h in segment(STAGES).headings] == ["Stage I: before the class",
+                                                        "Stage II. The assay"]
+
+
+def test_a_part_label_before_an_instruction_is_a_step() -> None:
+    text = "Plate work\n\nStage 2: wash the wells three times with 300 µL PBS.\nRead at 450 nm.\n"
+    assert [s["op"] for s in _ops(text)][:1] == ["wash"]
+
+
+def test_stages_in_the_second_person() -> None:
+    ops = _ops(STAGES)
+    assert [s["op"] for s in ops] == ["dispense", "incubate", "wash", "read"]
+    assert ops[2]["repeats"] == 3 and ops[3]["wavelength_nm"] == 450.0
+
+
+@pytest.mark.parametrize("text", [
+    "You have to wait for the lamp to warm up, about 5 minutes.",
+    "Wait until the reader is ready (2 min).",
+    "Then wait for the instrument to finish its self-test, roughly 4 min.",
+])
+def test_a_wait_for_the_instrument_is_no_wait_of_the_plate(text: str) -> None:
+    ops = _ops(f"Add 100 µL of sample to each well.\n{text}\nRead at 450 nm.\n")
+    assert [s["op"] for s in ops] == ["dispense", "read"]
+
+
+def test_a_wait_for_the_plate_stays() -> None:
+    ops = _ops("Add 100 µL of sample to each well.\nWait for the plate to reach room "
+               "temperature, about 10 min.\nRead at 450 nm.\n")
+    assert [s["op"] for s in ops] == ["dispense", "incubate", "read"]
