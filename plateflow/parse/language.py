@@ -1,4 +1,4 @@
-"""Kit procedures in German, French or Spanish, read by the same grammar as English.
+"""Kit procedures in German, French, Spanish or Italian, read by the same grammar as English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
 rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,
@@ -20,8 +20,10 @@ from plateflow.yamlio import safe_load
 
 _WORD = lazy_re(r"[^\W\d_]+(?:'[^\W\d_]*)?")
 _DECIMAL_COMMA = lazy_re(r"(?<![\d,])(\d+),(\d{1,3})(?![\d,])")
-_ELISION = lazy_re(r"(?<![\w'])([dlDL])['’](?=[^\W\d_])")
-"""French "d'étalon", "l'absorbance": the article or preposition as a word of its own."""
+_ELISION = lazy_re(r"(?<![\w'])([dlDL]|[dDnNsS]ell|[sS]ull|[aA]ll|[dD]all|[uU]n)['’]"
+                   r"(?=[^\W\d_])")
+"""French "d'étalon", "l'absorbance", Italian "dell'uso", "nell'ultimo", "un'ora": the article
+or preposition as a word of its own."""
 _NUMBER_SUFFIX = lazy_re(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 """German "4-mal", "2-stündig": the number and its word apart."""
 
@@ -96,7 +98,8 @@ def head_counts(text: str) -> Counter[str]:
 
 
 def text_language(text: str, counts: Counter[str] | None = None) -> str:
-    """``"de"``, ``"fr"``, ``"es"`` when the text is mostly in that language, else ``"en"``.
+    """``"de"``, ``"fr"``, ``"es"``, ``"it"`` when the text is mostly in that language, else
+    ``"en"``.
 
     ``counts`` are :func:`head_counts` of ``text`` when the caller has them already."""
     counts = head_counts(text) if counts is None else counts

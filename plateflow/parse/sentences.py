@@ -24,6 +24,7 @@ _ABBREVIATIONS = frozenset({
     # "aprox. 5 min"): no sentence ends after these either
     "bzw", "z.b", "zb", "ggf", "evtl", "d.h", "inkl", "vgl", "sog", "u.a", "s.o",
     "env", "p.ex", "aprox", "p.ej",
+    "es", "ecc",  # Italian "(es. 25 ml + 475 ml)", "ecc."
 })
 
 

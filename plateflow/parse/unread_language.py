@@ -1,7 +1,7 @@
 """A text in a language the rules parser does not read is refused, not half read.
 
-The rules parser reads English, German, French and Spanish (``lexicon/languages_*.yaml``).
-A Portuguese or Italian procedure shares enough words with Spanish or French that parts
+The rules parser reads English, German, French, Spanish and Italian
+(``lexicon/languages_*.yaml``). A Portuguese procedure shares enough words with Spanish that parts
 of it would be read ("lavar", "placa", "minutos") and the rest would become liquid names
 ("Adicionar"), giving a run that looks plausible and is not the text.  So the text's
 words are counted against the markers of the languages it does not read

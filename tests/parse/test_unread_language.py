@@ -13,12 +13,6 @@ PORTUGUESE = """Procedimento do ensaio
 3. Incubar por 1 hora à temperatura ambiente, depois lavar 5 vezes.
 4. Adicionar 100 µL de solução de substrato em cada poço e incubar no escuro.
 """
-ITALIAN = """Procedura
-1. Lavare i pozzetti 3 volte con 300 µL di tampone di lavaggio.
-2. Aggiungere 50 µL di standard o campione in ogni pozzetto della piastra.
-3. Incubare per 60 minuti, dopo lavare i pozzetti 5 volte.
-4. Aggiungere 100 µL di soluzione del substrato nei pozzetti e incubare al buio.
-"""
 DUTCH = """Werkwijze
 1. Was de putjes 3 keer met 300 µL wasbuffer.
 2. Voeg 50 µL standaard of monster toe aan elk putje van de plaat.
@@ -27,10 +21,10 @@ DUTCH = """Werkwijze
 """
 
 
-@pytest.mark.parametrize(("text", "name"), [(PORTUGUESE, "Portuguese"), (ITALIAN, "Italian"),
-                                           (DUTCH, "Dutch")])
+@pytest.mark.parametrize(("text", "name"), [(PORTUGUESE, "Portuguese"), (DUTCH, "Dutch")])
 def test_an_unread_language_is_named(text, name):
-    with pytest.raises(InputError, match=f"reads as {name}.*English, German, French and Spanish"):
+    with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish "
+                                         "and Italian"):
         parse_protocol(text)
 
 
@@ -51,8 +45,6 @@ def test_read_languages_and_a_stray_foreign_word_are_not_refused(text):
      "Dutch"),
     ("1. Pipetar 10 µL de amostra nos poços.\n2. Incubar 10 minutos em temperatura ambiente.\n",
      "Portuguese"),
-    ("1. Pipettare 10 µL di campione nei pozzetti.\n2. Incubare 10 minuti a temperatura "
-     "ambiente, al buio.\n", "Italian"),
 ])
 def test_a_short_text_that_reads_as_nothing_names_its_language(text, name):
     with pytest.raises(InputError, match=f"reads as {name}"):

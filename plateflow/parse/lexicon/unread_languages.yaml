@@ -1,5 +1,5 @@
 # Languages the rules parser does NOT read, each with words that are common in a kit
-# procedure and rare in English, German, French and Spanish (the languages it reads, whose
+# procedure and rare in English, German, French, Spanish and Italian (the languages it reads, whose
 # markers are in languages_*.yaml).  A text whose words are mostly of one of these is
 # refused with one line that names the language, instead of being half read through the
 # Spanish or French tables (parse/unread_language.py).
@@ -7,11 +7,6 @@ pt:
   name: Portuguese
   markers: [poço, poços, adicionar, pipetar, lavar, vezes, após, até, não, com, em, uma, ao,
             aos, das, pelo, pela, solução, tampão, lavagem, escuro, placa, incubar, cada]
-it:
-  name: Italian
-  markers: [pozzetto, pozzetti, aggiungere, pipettare, lavare, lavaggio, piastra, volte, dopo,
-            della, delle, dei, degli, gli, nei, nel, nella, ogni, soluzione, minuti, incubare,
-            buio, tampone, il]
 nl:
   name: Dutch
   markers: [putje, putjes, toevoegen, pipetteren, wassen, plaat, keer, na, het, een, elk, elke,
