@@ -31,6 +31,7 @@ from plateflow.model.protocol import DispenseStep
 from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
+from plateflow.parse.reaction_plates import reaction_sources
 from plateflow.yamlio import safe_load
 
 _PAREN = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
@@ -143,7 +144,10 @@ def plate_aliases(text: str) -> dict[str, str]:
         bracket = _PAREN.match(text, opened.end() - 1)
         inner = [m for m in mentions(bracket.group(0)[1:-1]) if m.key not in ("", "same")] \
             if bracket else []
-        if len(inner) == 1 and inner[0].key != outer.key:
+        if len(inner) == 1 and inner[0].key != outer.key and not (
+                outer.role and not inner[0].role):
+            # ("the sample plate (96-well PCR plate)": the bracket names its type, and the
+            # plate keeps the role it is named by)
             aliases[outer.key or f"at:{outer.start}"] = inner[0].key
     return aliases
 
@@ -193,7 +197,7 @@ def _move(text: str, found: list[Mention], current: str) -> Move | None:
         return None
     if len(keyed) == 1:
         only = keyed[0]
-        window = text[max(0, only.start - 60):only.start]
+        window = " ".join(text[max(0, only.start - 90):only.start].split())[-60:]  # (a wrap)
         froms, tos = list(_FROM.finditer(window)), list(_TO.finditer(window))
         last_from = froms[-1].start() if froms else -1
         last_to = tos[-1].start() if tos else -1
@@ -211,6 +215,7 @@ class PlatePlan:
     preparation: set[int] = field(default_factory=set)  # work in a preparation plate
     moves: dict[int, str] = field(default_factory=dict)  # start -> the source plate's name
     names: frozenset[str] = frozenset()
+    reaction: set[str] = field(default_factory=set)  # sources whose mixtures are only read
 
     def __bool__(self) -> bool:
         return bool(self.moves)
@@ -275,25 +280,38 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
                    if any(move and move.source == key and (
                        move.target in worked or roles.get(move.target) == "assay")
                        for _, _, move, _ in acting)}
-    if not preparation:
+    texts = {s.start: s.raw for s in sentences}
+    reaction = reaction_sources(
+        [(move.source, move.target) for _, _, move, _ in acting if move], roles,
+        [(texts[start], key, move is not None) for start, key, move, _ in acting])
+    preparation -= reaction  # (see parse.reaction_plates: its work is the run's)
+    if not preparation and not reaction:
         return PlatePlan()
-    plan = PlatePlan(names=names)
+    plan = PlatePlan(names=names, reaction={_display(key) for key in reaction})
     for start, key, move, _ in acting:
-        if move and move.source in preparation:
+        if move and (move.source in preparation or move.source in reaction):
             plan.moves[start] = _display(move.source)
         elif move is None and key in preparation:
             plan.preparation.add(start)
     return plan
 
 
-def into_assay_plate(text: str, source: str, names: frozenset[str]) -> str:
+_MORE_DESTINATION = lazy_re(r",\s+(?:and\s+)?then\b,?\s*(?:with\s+[^,;.]{1,30},\s*)?"
+                            r"(?=(?:in)?to\b)", re.I)
+"""A second destination of the same move, with no verb of its own: ", then, with fresh
+tips, to columns 4-6"."""
+
+
+def into_assay_plate(text: str, source: str, names: frozenset[str],
+                     mixture: bool = False) -> str:
     """A sentence that moves liquid from the preparation plate, as a dispense.
 
     "aspirate 200 µL of all wells in column 2 on the Greiner plate and transfer 100 µL into
     the corresponding wells in columns 1 and 2 on the costar plate" -> "Add 100 µL of
     Greiner plate contents into the corresponding wells in columns 1 and 2 on the costar
     plate."  The volume is the one moved into the assay plate (the last before "into"),
-    the liquid the one the text names ("of the diluted samples"), else the plate's contents.
+    the liquid the one the text names ("of the diluted samples"), else the plate's contents
+    (its ``mixture`` when the reaction ran there: see :mod:`.reaction_plates`).
     """
     masked = _PAREN.sub(lambda m: " " * len(m.group(0)), text)
     found = mentions(masked, names)
@@ -303,8 +321,14 @@ def into_assay_plate(text: str, source: str, names: frozenset[str]) -> str:
     if not tos:
         return text
     to = tos[0] if src else tos[-1]
-    end = re.search(r"[;.]\s|,\s+(?:mix|and\s+mix|then)\b|$", masked[to.start():])
-    destination = masked[to.start():to.start() + end.start()].strip(" ,")
+    stop = to.start()
+    while True:
+        end = re.search(r"[;.]\s|,\s+(?:mix|and\s+mix|then)\b|$", masked[stop:])
+        more = _MORE_DESTINATION.match(masked, stop + end.start())
+        if more is None:
+            break
+        stop = more.end()  # "to columns 1-3, then, with fresh tips, to columns 4-6": both
+    destination = masked[to.start():stop + end.start()].strip(" ,")
     volumes = [v for v in find_volumes(masked[:to.start()])]
     if not volumes:
         return text
@@ -315,7 +339,7 @@ def into_assay_plate(text: str, source: str, names: frozenset[str]) -> str:
                      masked[volume.end:to.start()], re.I)
     if named and not _WELLS_WORDS.search(named.group("liquid")):
         liquid = named.group("liquid").strip(" ,")
-    liquid = liquid or f"{source} contents"
+    liquid = liquid or f"{source} {'mixture' if mixture else 'contents'}"
     return f"Add {volume.text} of {liquid} {destination}."
 
 
@@ -343,7 +367,7 @@ def read_in_plates(reader, text: str, section: str) -> bool:
     source = plan.moves.get(start)
     if source is None:
         return False
-    moved = into_assay_plate(text, source, plan.names)
+    moved = into_assay_plate(text, source, plan.names, source in plan.reaction)
     reader._process(moved, section)
     destination = _DESTINATION.search(moved)
     every_well = destination is not None and names_no_wells(destination.group(1), plan.names)

@@ -51,11 +51,14 @@ from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_tr
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 
 _BARE_WAIT = lazy_re(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
-                        r"down\b|briefly\b)", re.I)
-"""A cool/warm verb followed straight by its time or place: the plate, named by no one."""
+                        r"down\b|briefly\b|(?:in|on)\s+(?:the\s+|a\s+)?(?:thermo\s*cycler|"
+                        r"pcr\s+(?:machine|cycler)|heat(?:ing)?\s+block|thermo\s*mixer|"
+                        r"heater[\s-]shaker|incubator|oven)\b)", re.I)
+"""A cool/warm verb followed straight by its time or place: the plate, named by no one
+("heat in the thermocycler at 95 °C for 5 min")."""
 
 
-_PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibrate"})
+_PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibrate", "heat"})
 """Verbs that bring a named plate to a temperature: the plate waits (else bench work)."""
 
 
@@ -166,6 +169,13 @@ class ClauseSteps:
                     r"^\s*(?:the\s+(?:micro)?plates?|(?:micro)?plates?|the\s+wells)\b", obj, re.I)
         ) and not re.search(r"\bice\b", obj, re.I) and (
                 find_durations(obj) or find_temperatures(obj)):
+            self._emit(build_incubate(full), full)
+            return True
+        if verb in {"keep", "hold"} and ctx.plate_phase and ctx.drafts and not \
+                ctx.tube_context and _BARE_WAIT.match(obj) and find_durations(obj) and \
+                find_temperatures(obj) and not re.search(r"\bice\b", obj, re.I) and \
+                not _TUBE_RE.search(obj):
+            # "cool to 4 °C and keep at 4 °C for 2 min" after plate work: the plate is kept
             self._emit(build_incubate(full), full)
             return True
         if verb in {"draw", "take"} and ctx.plate_phase and find_volumes(obj) and \

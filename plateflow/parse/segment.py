@@ -56,6 +56,8 @@ _CAPS_ITEM = lazy_re(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}")
 _LETTERED_HEADING = lazy_re(r"\s*[A-H][.)]\s+[A-Za-z][\w /&-]{0,40}")
 
 
+_BOXED_ITEM = lazy_re(r"^(?P<indent>\s*\[[ xX✓✔-]?\]\s*)(?P<mark>\d{1,3}[.)](?=\s)|(?=\S))\s*")
+"""A checklist line: its box, then perhaps its number ("[ ] 6. ", "[x] ")."""
 _BARE_NUMBER_MARK = lazy_re(r"^(?P<indent>\s*)(?P<mark>\d{1,3})\s(?=[A-Z][a-z])")
 """A step number and one space before a capitalised word: an item when a verb follows."""
 _ASIDE_HEADING = lazy_re(
@@ -222,6 +224,8 @@ def segment(text: str) -> Segmented:
         mark = _LIST_MARK.match(body)
         if mark and (_QUANTITY_START.match(body) or _QUANTITY_LINE.match(body)):
             mark = None  # "0.1 % Tween 20 (PBST)." continues a sentence, it is no item "0.1"
+        if mark is None and body.lstrip()[:1] == "[":
+            mark = _BOXED_ITEM.match(body)  # "[ ] 6. transfer ...": a checklist's item
         if mark is None and body.lstrip()[:1].isdigit():
             bare = _BARE_NUMBER_MARK.match(body)  # protocols.io: "7 Wash the plate ..."
             if bare and is_verb_start(body[bare.end():].lower()):

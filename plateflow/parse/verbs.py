@@ -184,6 +184,8 @@ _SUBJECTS = lazy_re(
     r"plate\s+washer|reader|machine|workstation|software|script|device|user|operator|it|we|you|"
     r"i|(?:(?:left|right)\s+)?(?:p-?\d{2,4}\s*(?:gen\s*\d\s*)?(?:(?:multi|single|8|12)-?\s?"
     r"channel)?(?:\s+pipettes?)?|(?:multi|single|8|12)-?\s?channel\s+pipettes?|(?<=the\s)pipettes?|"
+    # a robot part named with its model and volume: "the Flex 8-Channel 1000 µL pipette"
+    r"(?<=the\s)(?:[\w.-]+\s+){1,5}?pipett(?:es?|ors?)(?:\s*\([^()]{1,30}\))?|"
     r"(?:multi|single|8|12)-?\s?channel|injectors?(?:\s+\d)?|dispensers?|gripper))(?:['’]ll)?\s+"
     r"(?:will\s+|then\s+|now\s+|next\s+|first\s+|should\s+|must\s+|can\s+|usually\s+|"
     r"always\s+|normally\s+|typically\s+|just\s+|generally\s+|also\s+|"

@@ -60,6 +60,13 @@ assay:
   - immuno
   - high-binding
   - high binding
+  # a plate that only takes the mixture to be read ("a clear 96-well read plate")
+  - read
+  - reading
+  - readout
+  - read-out
+  - measurement
+  - measuring
 # holders of reagents or waste, not a place of assay work ("the REAGENTS plate").
 other:
   - reagent
@@ -189,6 +196,8 @@ generic_destination:
   - same
   - equivalent
   - identical
+  - position
+  - positions
   - fresh
   - new
   - clean
