@@ -143,7 +143,8 @@ line may end before the next step starts."""
 _SENTENCE_PUNCT_END = lazy_re(r"[.;,!?]\s*$")
 
 
-_PART_LABEL = lazy_re(r"^(?:part|section|stage|phase|session|module|exercise|activity)\s+"
+_PART_LABEL = lazy_re(r"^(?:part|section|stage|phase|session|module|exercise|activity|task|"
+                      r"experiment)\s+"
                       r"(?:[A-Z]|\d{1,2}|[IVX]{1,4})\s*[-–—:.)]\s*(?=\w)", re.I)
 """The label of a part of a practical or manual: "Part A -", "Section 2:", "Stage III."."""
 _TRAILING_REMARK = lazy_re(r"\s*\([^()]*\)\s*$")

@@ -115,6 +115,8 @@ class LiquidSteps:
             tube = tube or bool(_TUBE_RE.search(shared) and not PLATE_RE.search(shared)
                                 and not _WASTE.search(shared))  # ("aspirate to the waste
             # reservoir, then dispense 300 µL X": the waste is where the emptying goes)
+            # "Add 50 µL of sample and 50 µL of conjugate to each well": the wells too
+            plate = plate or bool(not tube and (PLATE_RE.search(shared) or line_wells(shared)))
         small_volume = any((resolve(v.value) or 0) <= 300 for v in find_volumes(dest))
         if not plate and ((_LIQUID_DESTINATION.match(dest_masked) and not small_volume)
                           or _MIX_RATIO.search(masked)):

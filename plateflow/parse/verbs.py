@@ -178,7 +178,7 @@ ADVERBS = frozenset({
 
 _SUBJECTS = lazy_re(
     r"^(?:(?:here|now|then|so|usually|normally|typically|generally|today|first|finally|next|"
-    r"lastly|afterwards|after\s+that),?\s+)?"
+    r"lastly|afterwards|after\s+th(?:at|is)),?\s+)?"
     r"(?:(?:for|in|during|after|at)\s+(?:the\s+|this\s+)?[\w-]+(?:\s+[\w-]+)?,?\s+(?=(?:i|we)\s))?"
     r"(?:the\s+)?(?:robot|instrument|system|liquid\s+handler|pipettor|platform|arm|washer|"
     r"plate\s+washer|reader|machine|workstation|software|script|device|user|operator|it|we|you|"
@@ -186,11 +186,11 @@ _SUBJECTS = lazy_re(
     r"channel)?(?:\s+pipettes?)?|(?:multi|single|8|12)-?\s?channel\s+pipettes?|(?<=the\s)pipettes?|"
     # a robot part named with its model and volume: "the Flex 8-Channel 1000 µL pipette"
     r"(?<=the\s)(?:[\w.-]+\s+){1,5}?pipett(?:es?|ors?)(?:\s*\([^()]{1,30}\))?|"
-    r"(?:multi|single|8|12)-?\s?channel|injectors?(?:\s+\d)?|dispensers?|gripper))(?:['’]ll)?\s+"
+    r"(?:multi|single|8|12)-?\s?channel|injectors?(?:\s+\d)?|dispensers?|gripper))(?:['’](?:ll|re))?\s+"
     r"(?:will\s+|then\s+|now\s+|next\s+|first\s+|should\s+|must\s+|can\s+|usually\s+|"
     r"always\s+|normally\s+|typically\s+|just\s+|generally\s+|also\s+|"
     # a student practical tells its steps to "you": "you need to add", "you are going to read"
-    r"(?:need|have|has|needs|are\s+going|is\s+going|are|is)\s+to\s+)*",
+    r"(?:need|have|has|needs|are\s+going|is\s+going|going|are|is)\s+to\s+)*",
     re.I,
 )
 _PASSIVE = lazy_re(

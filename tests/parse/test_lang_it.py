@@ -59,7 +59,7 @@ def test_a_portuguese_text_is_still_refused() -> None:
      "read the absorbance at 450 nm within 10 minutes."),
     ("Portare i reattivi a temperatura ambiente prima dell'uso.",
      "bring the reagents at room temperature before use."),
-    ("Diluire 1:10 in 2,5 ml di tampone.", "dilute 1:10 in 2.5 ml of tampone."),
+    ("Diluire 1:10 in 2,5 ml di tampone.", "dilute 1:10 in 2.5 ml of buffer."),
 ])
 def test_sentences_are_rewritten_word_by_word(sentence: str, english: str) -> None:
     assert to_english(sentence, "it").lower() == english
@@ -148,6 +148,28 @@ Procedura
 Risultati
 Calcolare la media delle letture di ciascuno standard.
 """
+
+
+SECOND_WORDING = """\
+Procedimento
+1. Aggiungere in ogni pozzetto 100 µl di tampone di diluizione.
+2. Pipettare 50 µl di Standard, Controlli e Campioni nei rispettivi pozzetti.
+3. Coprire con pellicola adesiva e incubare per tutta la notte a 4°C.
+4. Eseguire 5 lavaggi con 300 µl di tampone di lavaggio per pozzetto.
+5. Dispensare 100 µl/pozzetto di substrato TMB e lasciare incubare per 20 minuti al buio.
+6. Agitare delicatamente la piastra per 10 secondi.
+7. Leggere la densità ottica (DO) a 450 nm entro 30 minuti dall'aggiunta della soluzione.
+"""
+
+
+def test_a_second_wording() -> None:
+    ops = to_bench(parse_protocol(SECOND_WORDING))["instrument"]
+    assert [s["op"] for s in ops] == ["dispense", "dispense", "incubate", "wash", "dispense",
+                                      "incubate", "shake", "read"]
+    assert ops[0]["reagent"] == "dilution buffer" and ops[0]["volume_ul"] == 100.0
+    assert ops[2]["temperature_c"] == 4.0 and ops[2]["duration_s"] >= 8 * 3600
+    assert ops[3]["repeats"] == 5 and ops[3]["volume_ul"] == 300.0
+    assert ops[5]["duration_s"] == 1200.0 and ops[6]["duration_s"] == 10.0
 
 
 def test_an_italian_kit_procedure() -> None:

@@ -22,6 +22,7 @@ def _ops(text: str) -> list[dict]:
     ("Afterwards, you have to incubate the plate for 20 min.", "incubate"),
     ("You are going to pipette 10 µL of each standard into the wells.", "pipette"),
     ("Next, you should now shake the plate for 1 min.", "shake"),
+    ("After this, you're going to aspirate the liquid from every well.", "aspirate"),
 ])
 def test_an_instruction_told_to_you_has_its_verb(text: str, verb: str) -> None:
     hit = clause_verb(text)

@@ -8,7 +8,8 @@ it:
   # "placa", "lavar" - so that those texts keep their own language)
   markers: [pozzetto, pozzetti, aggiungere, dispensare, pipettare, lavare, lavaggio, piastra,
             micropiastra, volte, della, delle, dei, degli, gli, nei, nel, nella, ogni, ciascun,
-            soluzione, minuti, incubare, buio, tampone, campione, campioni, il, di]
+            soluzione, minuti, incubare, buio, tampone, campione, campioni, di]
+  # (not "il": "IL-6" names a cytokine in English texts)
   decimal_comma: true
   words:
     # how long a colour or signal lasts ("il colore è stabile per 1 ora"): a remark
@@ -104,6 +105,9 @@ it:
     in tutti i pozzetti: to all wells
     per pozzetto: per well
     nei pozzetti corrispondenti: to the corresponding wells
+    nei rispettivi pozzetti: to the respective wells
+    nei pozzetti designati: to the designated wells
+    nei pozzetti previsti: to the designated wells
     nei pozzetti appropriati: to the appropriate wells
     nei pozzetti assegnati: to the designated wells
     nei pozzetti: to the wells
@@ -143,6 +147,15 @@ it:
     reattivo: reagent
     soluzione: solution
     contenuto: contents
+    tampone di diluizione: dilution buffer
+    diluente: diluent
+    tampone: buffer
+    lavaggi: washes
+    lavaggio: wash
+    aggiunta: addition
+    pellicola adesiva: adhesive film
+    pellicola: film
+    sigillo adesivo: adhesive seal
     surnatante: supernatant
     carta assorbente: absorbent paper
     # the read
@@ -153,6 +166,8 @@ it:
     lunghezza d'onda: wavelength
     riferimento: reference
     # times, temperatures, shaking, light
+    per tutta la notte: overnight
+    durante la notte: overnight
     tutta la notte: overnight
     per una notte: overnight
     temperatura ambiente: room temperature
@@ -192,6 +207,9 @@ it:
     come nel punto: as in step
     come al passo: as in step
     come descritto sopra: as described above
+    come descritto al punto: as in step
+    come descritto nel punto: as in step
+    vedi punto: see step
     come sopra: as above
     punto: step
     passo: step
