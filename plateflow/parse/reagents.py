@@ -160,7 +160,10 @@ _AFTER_VOLUME_HEDGE = lazy_re(
 _OTHER_SPACE = lazy_re(r"[^\S ]")
 """Whitespace other than a plain space (with "  ", what a collapse of spaces would change)."""
 _TRAILING_CONJUNCTION = gated(r"\s+(?:and|or|&)$", ("and", "or", "&"), re.I)
-_LIST_ARTICLE = gated(r"(,\s*|\s(?:and|or)\s+)(?:the|a|an|all)\s+", (",", "and", "or"), re.I)
+_LIST_ARTICLE = gated(r"(,\s*|\s(?:and|or)\s+)(?:of\s+(?:(?:the|each|every|all)\s+)?|"
+                      r"(?:the|a|an|all)\s+)", (",", "and", "or"), re.I)
+"""An article (or "of each") that opens a list's item: "each standard, of the blank and of
+each unknown" is the standard, blank and unknown."""
 
 
 _LEAD_OF = lazy_re(r"^\s*of\s+", re.I)

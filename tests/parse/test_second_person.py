@@ -110,3 +110,13 @@ def test_a_wait_for_the_plate_stays() -> None:
     ops = _ops("Add 100 µL of sample to each well.\nWait for the plate to reach room "
                "temperature, about 10 min.\nRead at 450 nm.\n")
     assert [s["op"] for s in ops] == ["dispense", "incubate", "read"]
+
+
+@pytest.mark.parametrize("phrase, name", [
+    ("each calibrator, of the blank and of each serum", "calibrator, blank and serum"),
+    ("the positive control or of each serum", "positive control or serum"),
+    ("standard, of the QC and of the diluent", "standard, QC and diluent"),
+])
+def test_of_each_inside_a_list_of_liquids(phrase: str, name: str) -> None:
+    from plateflow.parse.reagents import clean_phrase
+    assert clean_phrase(phrase) == name
