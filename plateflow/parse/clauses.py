@@ -191,8 +191,12 @@ def split_clauses(sentence: str) -> list[str]:
     masked = _mask_parens(sentence)
     quoted = _quoted_spans(masked)
     cuts = [0]
+    first = clause_verb(sentence)
+    # "The P300 multi-channel pipette then removes ...": no cut inside the subject before its verb
+    subject_end = first.start if first is not None and first.form == "subject" else 0
     for match in _SPLIT.finditer(masked):
-        if match.start() == 0 or any(s < match.start() < e for s, e in quoted):
+        if match.start() == 0 or match.start() < subject_end or any(
+                s < match.start() < e for s, e in quoted):
             continue
         rest = sentence[match.end():]
         gerund = _GERUND.match(rest)
@@ -218,7 +222,6 @@ def split_clauses(sentence: str) -> list[str]:
                 and find_volumes(sentence[:match.start()])):
             cuts.append(match.end())
     gapped: dict[int, str] = {}
-    first = clause_verb(sentence)
     if first is not None and first.form != "passive" and ACTIONS.get(first.lemma) == "dispense":
         for match in _GAPPED.finditer(masked):
             cuts.append(match.start("rest"))

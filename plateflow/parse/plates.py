@@ -31,7 +31,7 @@ from plateflow.model.protocol import DispenseStep
 from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
-from plateflow.parse.reaction_plates import reaction_sources
+from plateflow.parse.reaction_plates import fresh_plate, reaction_sources
 from plateflow.yamlio import safe_load
 
 _PAREN = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
@@ -123,6 +123,9 @@ def mentions(text: str, names: frozenset[str] = frozenset()) -> list[Mention]:
             elif last not in lex["not_a_name"] and (word[0].isupper() or last in names) \
                     and not word[0].isdigit():
                 key = f"name:{last}"
+        if not key and fresh_plate(masked[max(0, noun.start() - 60):noun.start()],
+                                   lex["fresh"], lex["format"]):
+            key = "new"  # "into a new flat-bottom plate": a second plate, not the one in use
         found.append(Mention(noun.start(), noun.end(), key, role, plain))
     return found
 

@@ -40,3 +40,20 @@ def reaction_sources(moves: Iterable[tuple[str, str]], roles: dict[str, str],
     moves = [(s, t) for s, t in moves if s and s != t]
     sources = {s for s, _ in moves if roles.get(s, "") in ("", "assay")}
     return {s for s in sources if all(only_read(t, acting) for src, t in moves if src == s)}
+
+
+_EDGE = lazy_re(r"[,;:.!?]\s|\b(?:and|then|while|before|after)\b", re.I)
+_WORD = lazy_re(r"[A-Za-z][\w-]*|\d[\w-]*")
+
+
+def fresh_plate(before: str, fresh: frozenset[str], formats: frozenset[str]) -> bool:
+    """The words just before a plate noun say it is another plate than the one in use: a
+    ``fresh`` word among its ``formats`` words ("into a fresh flat-bottom 96-well plate")."""
+    edges = list(_EDGE.finditer(before))
+    words = [w.lower() for w in _WORD.findall(before[edges[-1].end():] if edges else before)]
+    for index in range(len(words) - 1, max(-1, len(words) - 5), -1):
+        if words[index] in fresh:
+            return True
+        if words[index] not in formats:
+            return False
+    return False

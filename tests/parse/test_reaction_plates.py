@@ -144,3 +144,29 @@ def test_the_plate_heated_or_kept_waits(sentence: str, seconds: float, temp: flo
 def test_tubes_heated_or_kept_are_bench_work(sentence: str) -> None:
     ops = _ops(f"Add 50 µL of sample to each well.\n{sentence}\nRead at 540 nm.\n")
     assert [s["op"] for s in ops] == ["dispense", "read"]
+
+
+FRESH_TARGET = """\
+Thermal assay
+1. Add 30 µL of sample and 30 µL of reagent to the wells of the PCR plate.
+2. Heat in the thermocycler at 90 °C for 4 min.
+3. Transfer 50 µL of each well into a fresh flat-bottom 96-well plate.
+4. Read the absorbance at 520 nm.
+"""
+
+
+def test_a_fresh_plate_that_is_only_read_takes_the_reaction_mixture() -> None:
+    ops = _ops(FRESH_TARGET)
+    assert [s["op"] for s in ops] == ["dispense", "dispense", "incubate", "dispense", "read"]
+    assert ops[3]["volume_ul"] == 50.0
+
+
+@pytest.mark.parametrize("sentence, op", [
+    ("The P300 multi-channel pipette then removes 100 µL of supernatant from column 3.",
+     "remove"),
+    ("The left P20 single-channel pipette next adds 5 µL of sample to A1.", "dispense"),
+    ("The Flex 1-Channel 50 µL pipette then dispenses 20 µL of buffer to well B2.", "dispense"),
+])
+def test_no_clause_ends_inside_a_robot_subject(sentence: str, op: str) -> None:
+    ops = _ops(f"1. Add 100 µL of diluent to each well.\n2. {sentence}\n3. Read at 450 nm.\n")
+    assert [s["op"] for s in ops] == ["dispense", op, "read"]

@@ -117,6 +117,15 @@ format:
   - deep
   - deep-well
   - deepwell
+# Words before "plate" (among the format words) that make it another plate than the one in
+# use: "transfer 80 µL of each well into a fresh flat-bottom plate".
+fresh:
+  - new
+  - fresh
+  - second
+  - another
+  - clean
+  - empty
 # A plate noun followed by one of these is an instrument, not a plate ("plate reader").
 instrument_after:
   - reader
