@@ -31,6 +31,7 @@ from plateflow.parse.read_patterns import (
     _DOWN_THE_PLATE,
     _LABEL,
     _LEADING_SUB,
+    _LEADING_SUB_BARE,
     _PLATE_INTO_READER,
     _PRIOR_WORK,
     _TUBE_RE,
@@ -101,7 +102,7 @@ class ClauseSteps:
         if _WASH_DETAIL.match(clause) or soak_of_last_wash(ctx, clause):
             return False
         prefix = ""
-        sub = _LEADING_SUB.match(clause)
+        sub = _LEADING_SUB.match(clause) or _LEADING_SUB_BARE.match(clause)
         if sub and is_base_verb_start(clause[sub.end():]):
             prefix, clause = sub.group("prefix"), clause[sub.end():]
         elif sub and passive_main(sub.group("prefix"), clause[sub.end():]):

@@ -85,6 +85,13 @@ _LEADING_SUB = lazy_re(
     r"subsequently)\b[^,]{0,100}),\s*",
     re.I,
 )
+_LEADING_SUB_BARE = lazy_re(
+    r"^\s*(?P<prefix>(?:after|following|before|upon)\s+(?:the\s+|each\s+|every\s+)?"
+    r"(?:(?:last|final|first|second)\s+)?(?:[a-z]+(?:ion|ing)|wash(?:es)?)s?)\s+(?=[a-z])",
+    re.I,
+)
+"""The same with no comma, the step noun right before the verb: "After the incubation wash
+the plate ...", "Dopo l'incubazione lavare" as read from Italian or Spanish."""
 _LABEL = lazy_re(r"^\s*(?P<label>[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
 _RESERVOIR = lazy_re(
     r"(?:(?i:\breservoir\s*(?:#|no\.?|position|pos\.?)?\s*)|(?<![\w-])R(?=\d))(\d{1,2})\b")

@@ -181,3 +181,22 @@ def test_an_italian_kit_procedure() -> None:
     assert ops[3]["repeats"] == 6 and ops[3]["volume_ul"] == 300.0
     assert ops[5]["duration_s"] == 600.0
     assert "stop" in ops[6]["reagent"] and ops[7]["wavelength_nm"] == 450.0
+
+
+THIRD_WORDING = """\
+Protocollo
+1. Aggiungere 100 µl di campione a tutti i pozzetti.
+2. Incubare a T.A. per 45 minuti su agitatore per micropiastre.
+3. Dopo l'incubazione lavare la piastra 3 volte con 350 µl/pozzetto di soluzione di lavaggio.
+4. Aggiungere 100 µl di TMB e incubare 15 min a TA al buio.
+5. Leggere l'assorbanza a 450 nm con filtro di riferimento a 620 nm.
+"""
+
+
+def test_a_third_wording() -> None:
+    ops = to_bench(parse_protocol(THIRD_WORDING))["instrument"]
+    assert [s["op"] for s in ops] == ["dispense", "incubate", "wash", "dispense", "incubate",
+                                      "read"]
+    assert 18 <= ops[1]["temperature_c"] <= 25 and ops[1]["duration_s"] == 2700.0
+    assert ops[2]["repeats"] == 3 and ops[2]["volume_ul"] == 350.0
+    assert ops[5]["reference_nm"] == 620.0

@@ -120,3 +120,13 @@ def test_a_wait_for_the_plate_stays() -> None:
 def test_of_each_inside_a_list_of_liquids(phrase: str, name: str) -> None:
     from plateflow.parse.reagents import clean_phrase
     assert clean_phrase(phrase) == name
+
+
+@pytest.mark.parametrize("sentence, op", [
+    ("After the incubation wash the plate 3 times with 350 µL of wash solution.", "wash"),
+    ("Following the last wash add 100 µL of TMB to each well.", "dispense"),
+    ("Upon coating block the wells with 200 µL of 1% BSA.", "dispense"),
+])
+def test_a_leading_step_noun_without_its_comma(sentence: str, op: str) -> None:
+    ops = _ops(f"1. Add 100 µL of sample to each well.\n2. {sentence}\n3. Read at 450 nm.\n")
+    assert [s["op"] for s in ops] == ["dispense", op, "read"]

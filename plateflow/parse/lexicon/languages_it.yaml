@@ -103,6 +103,7 @@ it:
     in ciascun pozzetto: to each well
     a ciascun pozzetto: to each well
     in tutti i pozzetti: to all wells
+    a tutti i pozzetti: to all wells
     per pozzetto: per well
     nei pozzetti corrispondenti: to the corresponding wells
     nei rispettivi pozzetti: to the respective wells
@@ -164,13 +165,20 @@ it:
     densità ottica: optical density
     lunghezza d'onda di riferimento: reference wavelength
     lunghezza d'onda: wavelength
+    filtro di riferimento: reference filter
     riferimento: reference
+    incubazione: incubation
+    lettura: reading
+    passaggi: steps
+    passaggio: step
     # times, temperatures, shaking, light
     per tutta la notte: overnight
     durante la notte: overnight
     tutta la notte: overnight
     per una notte: overnight
     temperatura ambiente: room temperature
+    t.a.: room temperature
+    ta: room temperature
     ore: hours
     ora: hour
     minuti: minutes
