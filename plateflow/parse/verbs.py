@@ -178,10 +178,11 @@ ADVERBS = frozenset({
 
 _SUBJECTS = lazy_re(
     r"^(?:(?:here|now|then|so|usually|normally|typically|generally|today|first|finally|next|"
-    r"lastly|afterwards|after\s+th(?:at|is)),?\s+)?"
+    r"lastly|afterwards|after\s+th(?:at|is)|at\s+this\s+(?:point|stage)),?\s+)?"
     r"(?:(?:for|in|during|after|at)\s+(?:the\s+|this\s+)?[\w-]+(?:\s+[\w-]+)?,?\s+(?=(?:i|we)\s))?"
     r"(?:the\s+)?(?:robot|instrument|system|liquid\s+handler|pipettor|platform|arm|washer|"
     r"plate\s+washer|reader|machine|workstation|software|script|device|user|operator|it|we|you|"
+    r"students?|(?:each|every|your)\s+(?:group|pair|student|team|(?:lab\s+)?partner)|"
     r"i|(?:(?:left|right)\s+)?(?:p-?\d{2,4}\s*(?:gen\s*\d\s*)?(?:(?:multi|single|8|12)-?\s?"
     r"channel)?(?:\s+pipettes?)?|(?:multi|single|8|12)-?\s?channel\s+pipettes?|(?<=the\s)pipettes?|"
     # a robot part named with its model and volume: "the Flex 8-Channel 1000 µL pipette"

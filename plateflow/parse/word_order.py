@@ -36,9 +36,11 @@ _IN_WELLS = lazy_re(r"\b(?:in|into)\s+(?:the\s+|each\s+|all\s+|a\s+|an\s+)?"
                        r"(?:[\w-]+\s+){0,4}?(?:wells?|(?:micro)?plates?|strips?)\b", re.I)
 
 _BY_ADDING = lazy_re(
-    r"^\s*(?:(?:now|then|immediately|next),?\s+)?(?:start|initiate|begin|trigger|develop)\s+(?:the\s+)?(?:\w+\s+){0,2}?"
-    r"(?:reactions?|colou?r|signal|assay)\s+(?:immediately\s+)?by\s+(?:adding|dispensing|"
-    r"pipetting)\s+(?P<rest>.+)$", re.I | re.S)
+    r"^\s*(?:(?:now|then|immediately|next|first),?\s+)?"
+    r"(?:(?:you|we)(?:['’]ll)?\s+(?:will\s+|should\s+|can\s+)?)?"  # "You'll start by adding"
+    r"(?:(?:start|initiate|begin|trigger|develop)\s+(?:the\s+)?(?:\w+\s+){0,2}?"
+    r"(?:reactions?|colou?r|signal|assay)\s+(?:immediately\s+)?|(?:start|begin)\s+)by\s+"
+    r"(?:adding|dispensing|pipetting|loading)\s+(?P<rest>.+)$", re.I | re.S)
 
 
 def verb_then_destination(text: str) -> str:

@@ -23,6 +23,9 @@ def _ops(text: str) -> list[dict]:
     ("You are going to pipette 10 µL of each standard into the wells.", "pipette"),
     ("Next, you should now shake the plate for 1 min.", "shake"),
     ("After this, you're going to aspirate the liquid from every well.", "aspirate"),
+    ("Students will pipette 10 µL of each standard into row A.", "pipette"),
+    ("Each group should then add 100 µL of reagent to its wells.", "add"),
+    ("At this point your lab partner will read the plate at 595 nm.", "read"),
 ])
 def test_an_instruction_told_to_you_has_its_verb(text: str, verb: str) -> None:
     hit = clause_verb(text)
@@ -130,3 +133,46 @@ def test_of_each_inside_a_list_of_liquids(phrase: str, name: str) -> None:
 def test_a_leading_step_noun_without_its_comma(sentence: str, op: str) -> None:
     ops = _ops(f"1. Add 100 µL of sample to each well.\n2. {sentence}\n3. Read at 450 nm.\n")
     assert [s["op"] for s in ops] == ["dispense", op, "read"]
+
+
+WEEKLY = """\
+Biochemistry lab - Week 5: the ELISA
+
+Introduction
+Today you are going to measure an antibody in serum. Each pair will get one strip of 8 wells.
+
+Session 1 - coating
+You'll start by adding 100 µL of the antigen solution to each of your wells. Your partner should
+then cover the strip with film and leave it at 4 °C overnight.
+
+Session 2 - detection
+First you need to flick out the antigen and wash the wells three times with 200 µL of PBS-Tween.
+Now you add 100 µL of your diluted serum and leave the strip for 1 hour at 37 °C.
+After that, you wash again three times with PBS-Tween.
+Next you will pipette 100 µL of the enzyme-labelled anti-human antibody into each well and
+incubate for 30 min at 37 °C.
+You then wash four times, add 100 µL of substrate and wait 15 minutes in the dark.
+Finally, you read the strip at 405 nm on the plate reader.
+
+Analysis
+You will plot the absorbance against the dilution.
+"""
+
+
+def test_a_practical_told_to_you_and_your_partner() -> None:
+    ops = _ops(WEEKLY)
+    assert [s["op"] for s in ops] == ["dispense", "incubate", "wash", "dispense", "incubate",
+                                      "wash", "dispense", "incubate", "wash", "dispense",
+                                      "incubate", "read"]
+    assert ops[0]["reagent"] == "antigen solution" and ops[1]["temperature_c"] == 4.0
+    assert ops[8]["repeats"] == 4 and ops[11]["wavelength_nm"] == 405.0
+
+
+@pytest.mark.parametrize("sentence", [
+    "Start by adding 100 µL of antigen to each well.",
+    "You'll start by adding 100 µL of antigen to each well.",
+    "We begin by pipetting 100 µL of antigen into every well.",
+])
+def test_start_by_adding(sentence: str) -> None:
+    ops = _ops(f"Coating\n\n{sentence}\nRead at 450 nm.\n")
+    assert ops[0]["op"] == "dispense" and ops[0]["reagent"] == "antigen"
