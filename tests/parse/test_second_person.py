@@ -174,5 +174,5 @@ def test_a_practical_told_to_you_and_your_partner() -> None:
     "We begin by pipetting 100 µL of antigen into every well.",
 ])
 def test_start_by_adding(sentence: str) -> None:
-    ops = _ops(f"Coating\n\n{sentence}\nRead at 450 nm.\n")
+    ops = _ops(f"Week 3 practical\n\nCoating\n{sentence}\nRead at 450 nm.\n")
     assert ops[0]["op"] == "dispense" and ops[0]["reagent"] == "antigen"
