@@ -222,7 +222,8 @@ def clean_phrase(text: str) -> str:
     phrase = _unmask(masked, saved)
     # drop volumes left inside a list ("QC1 and 20 µl QC2")
     for volume in reversed(find_volumes(phrase)):
-        phrase = phrase[:volume.start] + phrase[volume.end:]
+        # ("serum with 60 µL of the tracer": its "of" goes with the volume)
+        phrase = phrase[:volume.start] + _LEAD_OF.sub(" ", phrase[volume.end:], count=1)
     # each clean-up below runs only where its pattern can match (a character test first)
     if "/" in phrase:
         phrase = re.sub(r"\s*/\s*well\b", "", phrase, flags=re.I)

@@ -170,3 +170,14 @@ def test_a_fresh_plate_that_is_only_read_takes_the_reaction_mixture() -> None:
 def test_no_clause_ends_inside_a_robot_subject(sentence: str, op: str) -> None:
     ops = _ops(f"1. Add 100 µL of diluent to each well.\n2. {sentence}\n3. Read at 450 nm.\n")
     assert [s["op"] for s in ops] == ["dispense", op, "read"]
+
+
+def test_a_tube_pre_mix_moved_into_the_assay_plate() -> None:
+    text = ("1. In microcentrifuge tubes, mix 60 µL of each serum with 60 µL of the tracer.\n"
+            "2. Incubate the tubes for 30 min at room temperature.\n"
+            "3. Transfer 100 µL of each mixture to the coated wells.\n"
+            "4. Incubate the plate 1 h at 37 °C.\n5. Wash 3 times with 300 µL PBS-T.\n"
+            "6. Read at 450 nm.\n")
+    ops = _ops(text)
+    assert [s["op"] for s in ops] == ["dispense", "incubate", "wash", "read"]
+    assert ops[0]["volume_ul"] == 100.0 and ops[1]["duration_s"] == 3600.0

@@ -28,3 +28,13 @@ def test_a_shared_destination_in_tubes_stays_bench_work() -> None:
             "tube.\n2. Add 100 µL of the lysate to each well.\n3. Read at 450 nm.\n")
     ops = to_bench(parse_protocol(text))["instrument"]
     assert [s["op"] for s in ops] == ["dispense", "read"] and ops[0]["volume_ul"] == 100.0
+
+
+@pytest.mark.parametrize("phrase, name", [
+    ("serum with 60 µL of the tracer", "serum with the tracer"),
+    ("sample with 180 µL of reagent", "sample with reagent"),
+    ("standard or 50 µL of blank", "standard or blank"),
+])
+def test_a_volume_inside_a_name_takes_its_of_along(phrase: str, name: str) -> None:
+    from plateflow.parse.reagents import clean_phrase
+    assert clean_phrase(phrase) == name
