@@ -108,6 +108,11 @@ class ClauseSteps:
         elif sub and passive_main(sub.group("prefix"), clause[sub.end():]):
             # "After blocking, plates were washed": the step is the passive main clause
             prefix, clause = when_prefix(sub.group("prefix")), clause[sub.end():]
+        elif sub and (said := clause_verb(clause[sub.end():])) is not None and \
+                said.form == "subject":
+            # "With fresh tips for each column, the P300 multi-channel dispenses ...": the
+            # robot (or "you") says the step after the fronted phrase
+            prefix, clause = sub.group("prefix"), clause[sub.end():]
         label = _LABEL.match(clause)
         if label and is_labware(label.group("label")) and not _WASH_LABEL.match(clause):
             # "Left pipette: 100 µL X into columns 1-12", "Heater-Shaker: close latch, 25 °C,

@@ -82,7 +82,7 @@ _WASH_DETAIL = lazy_re(
 _LEADING_SUB = lazy_re(
     r"^\s*(?P<prefix>(?:after|once|when|to|for|before|while|during|following|upon|prior\s+to|"
     r"immediately\s+after|at\s+the\s+end\s+of|in\s+order\s+to|within|next|then|finally|"
-    r"subsequently)\b[^,]{0,100}),\s*",
+    r"subsequently|with|using)\b[^,]{0,100}),\s*",
     re.I,
 )
 _LEADING_SUB_BARE = lazy_re(

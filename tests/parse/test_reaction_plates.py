@@ -181,3 +181,15 @@ def test_a_tube_pre_mix_moved_into_the_assay_plate() -> None:
     ops = _ops(text)
     assert [s["op"] for s in ops] == ["dispense", "incubate", "wash", "read"]
     assert ops[0]["volume_ul"] == 100.0 and ops[1]["duration_s"] == 3600.0
+
+
+@pytest.mark.parametrize("sentence, op", [
+    ("With fresh tips for each column, the P300 multi-channel dispenses 80 µL of dye into "
+     "columns 1-2.", "dispense"),
+    ("Once the latch is open, the robot adds 20 µL of substrate to column 1.", "dispense"),
+    ("Using one tip per well, the Flex 1-Channel 50 µL pipette removes 40 µL from A1.",
+     "remove"),
+])
+def test_a_fronted_phrase_before_a_robot_subject(sentence: str, op: str) -> None:
+    ops = _ops(f"1. Add 100 µL of diluent to each well.\n2. {sentence}\n3. Read at 450 nm.\n")
+    assert [s["op"] for s in ops] == ["dispense", op, "read"]
