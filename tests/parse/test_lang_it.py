@@ -200,3 +200,38 @@ def test_a_third_wording() -> None:
     assert 18 <= ops[1]["temperature_c"] <= 25 and ops[1]["duration_s"] == 2700.0
     assert ops[2]["repeats"] == 3 and ops[2]["volume_ul"] == 350.0
     assert ops[5]["reference_nm"] == 620.0
+
+
+KIT_WITH_NOTES = """\
+ELISA IgG anti-virus - istruzioni per l'uso
+
+Avvertenze
+Non utilizzare reattivi scaduti.
+
+Esecuzione del test
+1. Portare i campioni a temperatura ambiente.
+2. Diluire i sieri 1:101 in tampone di diluizione (10 µl di siero + 1 ml di tampone).
+3. Dispensare 100 µl dei sieri diluiti e dei controlli nei pozzetti secondo lo schema di carico.
+4. Coprire la micropiastra e incubare 60 minuti a 37°C.
+5. Aspirare il liquido e lavare ciascun pozzetto 5 volte con 0,3 ml di soluzione di lavaggio.
+Nota: dopo l'ultimo lavaggio eliminare i residui di liquido battendo la piastra su carta assorbente.
+6. Aggiungere 100 µl di coniugato in tutti i pozzetti, eccetto il bianco.
+7. Incubare 30 minuti a 37°C.
+8. Ripetere il lavaggio come al punto 5.
+9. Pipettare 100 µl di substrato in ciascun pozzetto e incubare per 15 minuti al buio a temperatura ambiente.
+10. Arrestare la reazione aggiungendo 100 µl di soluzione di arresto.
+11. Leggere entro 30 minuti a 450/620 nm.
+"""
+
+
+def test_a_kit_with_a_note_a_repeated_wash_and_an_exception() -> None:
+    protocol = parse_protocol(KIT_WITH_NOTES)
+    ops = to_bench(protocol)["instrument"]
+    assert [s["op"] for s in ops] == ["dispense", "incubate", "wash", "dispense", "incubate",
+                                      "wash", "dispense", "incubate", "dispense", "read"]
+    assert ops[0]["reagent"] == "diluted sera and controls"
+    assert ops[2]["repeats"] == 5 and ops[2]["volume_ul"] == 300.0  # "0,3 ml"
+    assert ops[5] == ops[2]  # "Ripetere il lavaggio come al punto 5"
+    assert ops[9]["wavelength_nm"] == 450.0 and ops[9]["reference_nm"] == 620.0
+    conjugate = protocol.instrument[3]
+    assert conjugate.target.exclude == ["blanks"]  # "eccetto il bianco"

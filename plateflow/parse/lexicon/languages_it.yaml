@@ -120,6 +120,10 @@ it:
     micropiastra: microplate
     piastra: plate
     # liquids
+    campioni diluiti: diluted samples
+    sieri diluiti: diluted sera
+    siero: serum
+    sieri: sera
     campioni: samples
     campione: sample
     calibratori: calibrators
@@ -238,6 +242,11 @@ it:
     # function words (after the phrases above, which are longer)
     prima dell'uso: before use
     dopo l'ultimo lavaggio: after the last wash
+    eccetto: except
+    tranne: except
+    ad eccezione di: except
+    secondo lo schema: according to the layout
+    secondo: according to
     dopo: after
     prima di: before
     poi: then
