@@ -218,7 +218,8 @@ Nota: dopo l'ultimo lavaggio eliminare i residui di liquido battendo la piastra 
 6. Aggiungere 100 µl di coniugato in tutti i pozzetti, eccetto il bianco.
 7. Incubare 30 minuti a 37°C.
 8. Ripetere il lavaggio come al punto 5.
-9. Pipettare 100 µl di substrato in ciascun pozzetto e incubare per 15 minuti al buio a temperatura ambiente.
+9. Pipettare 100 µl di substrato in ciascun pozzetto e incubare per 15 minuti al buio a
+   temperatura ambiente.
 10. Arrestare la reazione aggiungendo 100 µl di soluzione di arresto.
 11. Leggere entro 30 minuti a 450/620 nm.
 """
