@@ -84,6 +84,9 @@ def test_a_dilution_plate_read_at_once_stays_preparation() -> None:
     ("The P300 GEN2 single-channel pipette then dispenses 50 µL into A1.", "dispense"),
     ("The left 20 µL pipette (P20) transfers 5 µL from A1 to B1.", "transfer"),
     ("The OT-2 multi-channel pipettor aspirates 100 µL from each well.", "aspirate"),
+    ("The OT-2 then adds 50 µL of buffer to column 1.", "add"),
+    ("The Opentrons Flex dispenses 100 µL of TMB into every well.", "dispense"),
+    ("The Biomek transfers 20 µL from A1 to B1.", "transfer"),
 ])
 def test_a_robot_part_with_its_volume_is_a_subject(text: str, verb: str) -> None:
     hit = clause_verb(text)
@@ -193,3 +196,7 @@ def test_a_tube_pre_mix_moved_into_the_assay_plate() -> None:
 def test_a_fronted_phrase_before_a_robot_subject(sentence: str, op: str) -> None:
     ops = _ops(f"1. Add 100 µL of diluent to each well.\n2. {sentence}\n3. Read at 450 nm.\n")
     assert [s["op"] for s in ops] == ["dispense", op, "read"]
+
+
+def test_a_robot_name_that_opens_a_title_is_no_subject() -> None:
+    assert clause_verb("OT-2 run sheet - cytokine ELISA") is None
