@@ -183,14 +183,15 @@ _SUBJECTS = lazy_re(
     r"(?:the\s+)?(?:robot|instrument|system|liquid\s+handler|pipettor|platform|arm|washer|"
     r"plate\s+washer|reader|machine|workstation|software|script|device|user|operator|it|we|you|"
     r"students?|(?:each|every|your)\s+(?:group|pair|student|team|(?:lab\s+)?partner)|"
-    # a robot by its name, after "the" ("OT-2 run sheet" is a title, "the OT-2 adds" a step)
-    r"(?<=the\s)(?:(?:opentrons\s+)?(?:ot-?2|flex)|opentrons|hamilton(?:\s+star(?:let)?)?|"
-    r"biomek(?:\s+i\d)?|epmotion|tecan(?:\s+(?:evo|fluent))?|protocol)|"
     r"i|(?:(?:left|right)\s+)?(?:p-?\d{2,4}\s*(?:gen\s*\d\s*)?(?:(?:multi|single|8|12)-?\s?"
     r"channel)?(?:\s+pipettes?)?|(?:multi|single|8|12)-?\s?channel\s+pipettes?|(?<=the\s)pipettes?|"
     # a robot part named with its model and volume: "the Flex 8-Channel 1000 µL pipette"
     r"(?<=the\s)(?:[\w.-]+\s+){1,5}?pipett(?:es?|ors?)(?:\s*\([^()]{1,30}\))?|"
-    r"(?:multi|single|8|12)-?\s?channel|injectors?(?:\s+\d)?|dispensers?|gripper))(?:['’](?:ll|re))?\s+"
+    r"(?:multi|single|8|12)-?\s?channel|injectors?(?:\s+\d)?|dispensers?|gripper|"
+    # a robot by its name, after "the" ("OT-2 run sheet" is a title, "the OT-2 adds" a step;
+    # last, so that "the Flex 8-Channel 50 µL pipette" is the pipette)
+    r"(?<=the\s)(?:(?:opentrons\s+)?(?:ot-?2|flex)|opentrons|hamilton(?:\s+star(?:let)?)?|"
+    r"biomek(?:\s+i\d)?|epmotion|tecan(?:\s+(?:evo|fluent))?|protocol)))(?:['’](?:ll|re))?\s+"
     r"(?:will\s+|then\s+|now\s+|next\s+|first\s+|should\s+|must\s+|can\s+|usually\s+|"
     r"always\s+|normally\s+|typically\s+|just\s+|generally\s+|also\s+|"
     # a student practical tells its steps to "you": "you need to add", "you are going to read"
