@@ -59,12 +59,17 @@ _SECTION_MANUAL = lazy_re(
 )
 
 
+_PART_LABEL = lazy_re(r"^(?:part|section|stage|phase|session|module|exercise|activity|task|"
+                      r"experiment)\s+(?:[A-Z]|\d{1,2}|[IVX]{1,4})\s*[-–—:.)]\s*(?=\w)", re.I)
+"""The label of a labelled part ("Part A - ", "Section 2: "): the words after it name it."""
+
+
 @lru_cache(maxsize=1024)
 def section_kind(heading: str) -> str:
     """``none`` (no steps: background, storage ...), ``manual`` (preparation) or ``normal``."""
     if not heading:
         return "normal"
-    head = heading.strip()
+    head = _PART_LABEL.sub("", heading.strip()) or heading.strip()  # "Part A - Preparing ..."
     if head.upper().startswith("MANUAL"):
         return "manual_tag"  # the <MANUAL> part of a tagged text: all user work
     if head.upper().startswith(("INSTRUMENT", "KIT_TITLE")):

@@ -176,3 +176,14 @@ def test_a_practical_told_to_you_and_your_partner() -> None:
 def test_start_by_adding(sentence: str) -> None:
     ops = _ops(f"Week 3 practical\n\nCoating\n{sentence}\nRead at 450 nm.\n")
     assert ops[0]["op"] == "dispense" and ops[0]["reagent"] == "antigen"
+
+
+@pytest.mark.parametrize("heading, kind", [
+    ("Part A - Preparing your dilutions", "manual"),
+    ("Stage 1: Preparation", "manual"),
+    ("Part 4 - Results and discussion", "none"),
+    ("Part B - the plate", "normal"),
+])
+def test_a_part_is_named_by_the_words_after_its_label(heading: str, kind: str) -> None:
+    from plateflow.parse.sections import section_kind
+    assert section_kind(heading) == kind
