@@ -11,6 +11,7 @@ from __future__ import annotations
 import html
 import re
 from collections import Counter
+from collections.abc import Callable
 from functools import cache
 from importlib import resources
 
@@ -122,9 +123,18 @@ def correct_spelling(text: str) -> str:
     return pattern.sub(fix, text)
 
 
-def vocabulary(text: str) -> Counter[str]:
+class Vocabulary(Counter):
+    """Lower-case word counts of one text, and the glue split of each long word asked so far
+    (the same words come back sentence after sentence; most split into nothing)."""
+
+    def __init__(self, words: list[str]) -> None:
+        super().__init__(words)
+        self.glue_splits: dict[str, str] = {}
+
+
+def vocabulary(text: str) -> Vocabulary:
     """Lower-case word counts of a whole text, used to recognize glued words."""
-    return Counter(_LOWER_WORD.findall(text.lower()))
+    return Vocabulary(_LOWER_WORD.findall(text.lower()))
 
 
 _LOWER_WORD = lazy_re(r"[a-z]+")
@@ -153,6 +163,20 @@ def _split_glued(word: str, vocab: Counter[str]) -> str:
                 cut = len(glue)
                 return f"{word[:cut]} {word[cut:]}"
     return word
+
+
+def _glue_splitter(vocab: Counter[str]) -> Callable[[re.Match], str]:
+    """The replacement of each long word for ``vocab``'s text (remembered in a
+    :class:`Vocabulary`)."""
+    known: dict[str, str] = vocab.glue_splits if isinstance(vocab, Vocabulary) else {}
+
+    def split(match: re.Match) -> str:
+        word = match.group(0)
+        done = known.get(word)
+        if done is None:
+            done = known[word] = _split_glued(word, vocab)
+        return done
+    return split
 
 
 def _math(match: re.Match) -> str:
@@ -226,7 +250,7 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
     text = _split_camel(text, vocab)
     text = _DIGIT_GLUE.sub(" ", text)
     if vocab is not None:
-        text = _LONG_WORD.sub(lambda m: _split_glued(m.group(0), vocab), text)
+        text = _LONG_WORD.sub(_glue_splitter(vocab), text)
     if "-" in text:
         text = dehyphenate(text, vocab)  # "incu-" + "bate": a PDF's line-end hyphen
     text = text.replace("\n", " ").replace("\r", " ")

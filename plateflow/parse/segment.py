@@ -298,8 +298,10 @@ def segment(text: str) -> Segmented:
                                       "table", block_heading, cells, first_in_block=True))
             continue
         raw = text[begin:finish]
-        pairs = [_KEY_VALUE.match(text[a:b]) for a, b in parts]
-        if len(parts) >= 2 and all(pairs):
+        # a block of "key: value" lines (a one-line block is none; most lines hold no colon)
+        pairs = [_KEY_VALUE.match(text[a:b]) for a, b in parts] if len(parts) >= 2 and all(
+            ":" in text[a:b] for a, b in parts) else []
+        if pairs and all(pairs):
             number = bisect.bisect_right(starts, begin)
             cells = [f"{m.group('key').strip().lower()}\x1f{m.group('value').strip()}"
                      for m in pairs if m]

@@ -15,6 +15,9 @@ import re
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verbs import NOUN_FOLLOWERS
 
+_DIGIT = lazy_re(r"\d")
+"""(Each rewrite below needs a digit: one C search tells whether any can apply.)"""
+
 WASH_UL = (50.0, 1000.0)
 """The volumes a bare number after a wash verb may be (µL a well)."""
 WAVELENGTH_NM = (230.0, 1000.0)
@@ -85,7 +88,7 @@ def count_after_verb(text: str) -> str:
 def unitless_shorthand(text: str) -> str:
     """``text`` with a fronted wash count moved after the verb and bare wash volumes and read
     wavelengths given their units (each rewrite only where its cue word is in the text)."""
-    if not any(ch.isdigit() for ch in text):
+    if not _DIGIT.search(text):  # (one C search, not a Python step per character)
         return text
     low = text.lower()
     if "wash" in low or "rins" in low:
