@@ -160,7 +160,10 @@ _AFTER_VOLUME_HEDGE = lazy_re(
 _OTHER_SPACE = lazy_re(r"[^\S ]")
 """Whitespace other than a plain space (with "  ", what a collapse of spaces would change)."""
 _TRAILING_CONJUNCTION = gated(r"\s+(?:and|or|&)$", ("and", "or", "&"), re.I)
-_LIST_ARTICLE = gated(r"(,\s*|\s(?:and|or)\s+)(?:the|a|an|all)\s+", (",", "and", "or"), re.I)
+_LIST_ARTICLE = gated(r"(,\s*|\s(?:and|or)\s+)(?:of\s+(?:(?:the|each|every|all)\s+)?|"
+                      r"(?:the|a|an|all)\s+)", (",", "and", "or"), re.I)
+"""An article (or "of each") that opens a list's item: "each standard, of the blank and of
+each unknown" is the standard, blank and unknown."""
 
 
 _LEAD_OF = lazy_re(r"^\s*of\s+", re.I)
@@ -219,7 +222,8 @@ def clean_phrase(text: str) -> str:
     phrase = _unmask(masked, saved)
     # drop volumes left inside a list ("QC1 and 20 µl QC2")
     for volume in reversed(find_volumes(phrase)):
-        phrase = phrase[:volume.start] + phrase[volume.end:]
+        # ("serum with 60 µL of the tracer": its "of" goes with the volume)
+        phrase = phrase[:volume.start] + _LEAD_OF.sub(" ", phrase[volume.end:], count=1)
     # each clean-up below runs only where its pattern can match (a character test first)
     if "/" in phrase:
         phrase = re.sub(r"\s*/\s*well\b", "", phrase, flags=re.I)

@@ -60,6 +60,13 @@ assay:
   - immuno
   - high-binding
   - high binding
+  # a plate that only takes the mixture to be read ("a clear 96-well read plate")
+  - read
+  - reading
+  - readout
+  - read-out
+  - measurement
+  - measuring
 # holders of reagents or waste, not a place of assay work ("the REAGENTS plate").
 other:
   - reagent
@@ -110,6 +117,15 @@ format:
   - deep
   - deep-well
   - deepwell
+# Words before "plate" (among the format words) that make it another plate than the one in
+# use: "transfer 80 µL of each well into a fresh flat-bottom plate".
+fresh:
+  - new
+  - fresh
+  - second
+  - another
+  - clean
+  - empty
 # A plate noun followed by one of these is an instrument, not a plate ("plate reader").
 instrument_after:
   - reader
@@ -189,6 +205,8 @@ generic_destination:
   - same
   - equivalent
   - identical
+  - position
+  - positions
   - fresh
   - new
   - clean
