@@ -66,6 +66,7 @@ class ParseContext:
     named_wells: set[str] = field(default_factory=set)  # every well a step named so far
     step_blocks: dict[int, int] = field(default_factory=dict)  # list number -> its block
     substep_blocks: dict[str, int] = field(default_factory=dict)  # "3.2" -> its block
+    wash_section: list[tuple[int, str]] = field(default_factory=list)  # see wash_definition
     by_start: dict[int, list[Draft]] = field(default_factory=dict)
     """The drafts of each source offset, so that "did this sentence make a step" is one
     look-up, not a scan of every draft so far (which made long texts quadratic)."""

@@ -53,6 +53,7 @@ from plateflow.parse.wash_passes import (
     fold_wash_dispenses,
     merge_washes,
 )
+from plateflow.parse.wash_definition import apply_wash_definition
 from plateflow.parse.wash_rounds import fold_wash_cycles
 from plateflow.parse.wells import explicit_wells
 
@@ -266,6 +267,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     drafts = fold_named_washes(fold_rinses(drafts))
     apply_volume_hints(drafts, ctx)
     drafts = fold_wash_dispenses(drafts)
+    drafts = apply_wash_definition(drafts, ctx)  # "wash as described under 'Washing'"
     drafts = apply_wash_counts(drafts)
     drafts = fold_lids(drafts, ctx)
     drafts = absorb_removes(drafts)

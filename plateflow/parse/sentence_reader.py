@@ -107,6 +107,7 @@ from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import clause_verb
 from plateflow.parse.vessels import is_vessel_work
+from plateflow.parse.wash_definition import note_wash_section
 from plateflow.parse.wells import lines_only
 from plateflow.parse.word_order import (
     by_adding,
@@ -146,6 +147,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             section = "none"  # "Description" above the "Process" list tells the same run
         self.sentence = sentence
         note_step_number(ctx, sentence.mark, sentence.block)
+        note_wash_section(ctx, sentence.heading, sentence.start, sentence.raw)
         self.span = Span(line=sentence.line, start=sentence.start, end=sentence.end,
                          text=sentence.raw)
         if sentence.kind == "table":

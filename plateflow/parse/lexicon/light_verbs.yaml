@@ -32,6 +32,11 @@ nouns:             # step noun (singular and plural) -> the verb that does it
   wash steps: wash
   wash cycle: wash
   wash cycles: wash
+  wash procedure: wash      # "perform the wash procedure (section 4)": the wash it defines
+  washing procedure: wash
+  wash protocol: wash
+  plate wash: wash
+  plate washing: wash
   rinse: rinse
   rinses: rinse
   reading: read
