@@ -25,6 +25,7 @@ from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
+from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.time_stamps import blank_time_stamps
 from plateflow.parse.unglue import unglue
@@ -70,6 +71,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
+    text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
     counts = head_counts(text)  # one count of the words serves both language tests
     refuse_unread_language(text, counts)

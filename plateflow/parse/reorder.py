@@ -46,6 +46,7 @@ from plateflow.parse.read_passes import (
 from plateflow.parse.reagents import is_generic, reagent_key
 from plateflow.parse.shaker_setting import apply_shaker_setting
 from plateflow.parse.wash_cycles import fold_named_washes
+from plateflow.parse.wash_definition import apply_wash_definition
 from plateflow.parse.wash_passes import (
     absorb_removes,
     apply_wash_counts,
@@ -53,7 +54,6 @@ from plateflow.parse.wash_passes import (
     fold_wash_dispenses,
     merge_washes,
 )
-from plateflow.parse.wash_definition import apply_wash_definition
 from plateflow.parse.wash_rounds import fold_wash_cycles
 from plateflow.parse.wells import explicit_wells
 

@@ -14,6 +14,7 @@ import re
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verbs import NOUN_FOLLOWERS
+from plateflow.parse.wash_rounds import is_wash_liquid
 
 WASH_UL = (50.0, 1000.0)
 """The volumes a bare number after a wash verb may be (µL a well)."""
@@ -31,18 +32,34 @@ _UNIT_AFTER = (r"(?!\s*(?:[µμu]\s?[lL]|m[lL]\b|n[lL]\b|[lL]\b|%|[x×]|°|'|\"|
 _BARE_WASH_VOLUME = lazy_re(
     r"\b(?P<head>(?:wash|rins)\w*\s+(?:(?:the\s+)?(?:plates?|wells)\s+)?"
     r"(?:(?:\d{1,2}\s*[x×]|[x×]\s*\d{1,2}|\d{1,2}\s+times)\s*,?\s*)?)"
-    rf"(?P<v>\d{{2,4}})(?![\d.,]){_UNIT_AFTER}", re.I)
+    rf"(?P<v>\d{{2,4}})(?!\d|[.,]\d){_UNIT_AFTER}", re.I)
 """A wash verb (and its count), then a number with no unit: "wash 300", "wash 3x 300 PBST"."""
 
 _BARE_READ = lazy_re(
     r"\b(?P<head>(?:(?:read|measur)\w*|absorbance)\s+(?:(?:the\s+)?plates?\s+)?(?:(?:at|@)\s*)?"
     r"(?:(?:OD|A|abs\.?|absorbance)\s*)?)"
     r"(?P<a>\d{3,4})(?P<pair>\s*/\s*(?P<b>\d{3,4}))?"
-    rf"(?![\d.,]){_UNIT_AFTER}"
-    r"(?P<ref>\s*[(,;]?\s*(?:ref\.?|reference|vs\.?)\s*(?:at\s+)?(?P<c>\d{3,4})(?![\d.,])"
+    rf"(?!\d|[.,]\d){_UNIT_AFTER}"
+    r"(?P<ref>\s*[(,;]?\s*(?:ref\.?|reference|vs\.?)\s*(?:at\s+)?(?P<c>\d{3,4})(?!\d|[.,]\d)"
     rf"{_UNIT_AFTER}\s*\)?)?", re.I)
 """A read verb (or "absorbance"), then a wavelength or a slash pair with no unit: "read 450/540",
 "read 450 (ref 620)", "Absorbance 492/620"."""
+
+
+_COUNT_LIQUID = lazy_re(
+    r"^(?P<pad>\s*)(?P<n>\d{1,2})\s*[x×]\s*(?P<vol>\d{2,4}\s*[µμu]\s?[lL]\s+)?"
+    r"(?P<liquid>[A-Za-z][\w/-]*(?:\s+(?:buffer|solution))?)(?![\w/-])(?!\s*[:=])", re.I)
+"""A count, then a wash liquid, with no verb at all: "2x PBST 300 ul", "4x PBST", "3x 300 µL
+TBS-T" (a notebook's wash)."""
+
+
+def _count_liquid(match: re.Match[str]) -> str:
+    n = int(match.group("n"))
+    liquid = match.group("liquid")
+    if not 2 <= n <= 9 or not is_wash_liquid(liquid) or re.fullmatch(r"(?:wash|rins)\w*", liquid,
+                                                                     re.I):
+        return match.group(0)  # "10x PBS" is a strength; "3x sample" no wash; "3x wash" a verb
+    return f"{match.group('pad')}wash {n}x {match.group('vol') or ''}with {match.group('liquid')}"
 
 
 def _in(value: str | None, bounds: tuple[float, float]) -> bool:
@@ -87,6 +104,8 @@ def unitless_shorthand(text: str) -> str:
     wavelengths given their units (each rewrite only where its cue word is in the text)."""
     if not any(ch.isdigit() for ch in text):
         return text
+    if text.lstrip()[:1].isdigit():
+        text = _COUNT_LIQUID.sub(_count_liquid, text, count=1)  # "3x PBST 300 ul"
     low = text.lower()
     if "wash" in low or "rins" in low:
         text = _BARE_WASH_VOLUME.sub(_wash_volume, count_after_verb(text))

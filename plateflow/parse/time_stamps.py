@@ -66,10 +66,28 @@ def _blank(match: re.Match[str]) -> str:
     return match.group("lead") + "-" + " " * (width - 1)
 
 
+_DANGLING = lazy_re(r"(?:[,(/+&-]|\b(?:a|an|the|of|at|in|on|to|for|with|and|or|by|from|"
+                    r"into|per|then|than)\b)\s*$", re.I)
+"""A line that ends in mid-phrase: the line below goes on with it."""
+
+
+def _record_under_stamp(line: str, above: str) -> tuple[str, bool]:
+    """An indented line under a stamped record ("10:45 added 50 µl HRP" / "      30 min RT,
+    shaker") is a record of its own - a bullet in its first blank - unless the line above
+    ends in mid-phrase ("... incubate at" / "      37 °C"); the flag: records go on."""
+    indent = len(line) - len(line.lstrip(" \t"))
+    if indent < 2 or not line.strip():
+        return line, False
+    if _DANGLING.search(above):
+        return line, True
+    return line[:indent - 2] + "- " + line[indent:], True
+
+
 def blank_time_stamps(text: str) -> str:
     """``text`` with opening time stamps blanked and clock intervals as durations (see module)."""
     if ":" in text or "=" in text:
         lines = text.split("\n")
+        stamped = False  # the line above opened with a stamp (or is a record under one)
         for index, line in enumerate(lines):
             # a stamp stands in a line's first characters: the pattern only runs where one of
             # its marks does (a line-anchored pattern over the whole text tried every character)
@@ -77,7 +95,11 @@ def blank_time_stamps(text: str) -> str:
             colon = head.find(":")
             if "=" in head or (colon > 0 and head[colon - 1].isdigit()
                                and head[colon + 1:colon + 3].isdigit()):
-                lines[index] = _STAMP.sub(_blank, line, count=1)
+                blanked = _STAMP.sub(_blank, line, count=1)
+                stamped = blanked != line
+                lines[index] = blanked
+            elif stamped:
+                lines[index], stamped = _record_under_stamp(line, lines[index - 1])
         text = "\n".join(lines)
     if "from" in text.lower() and ":" in text:
         text = _INTERVAL.sub(_interval, text)

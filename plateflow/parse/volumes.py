@@ -37,8 +37,8 @@ _VOLUME_RE = gated(
 _PER_WELL_RE = lazy_re(
     r"\s*(?:/\s*well|per\s+(?:each\s+)?well|/\s*w\b|\s*each\s+well|an?\s+well\b)", re.I)
 _PER_OTHER_RE = lazy_re(
-    r"\s*(?:/\s*(?!\s*well)\w|per\s+(?!well|each\s+well)(?:\d+\s*)?\w|of\s+\w+\s+per\s+\d)", re.I
-)
+    r"\s*(?:/\s*(?!\s*well|\s*w\b)\w|per\s+(?!well|each\s+well)(?:\d+\s*)?\w|"
+    r"of\s+\w+\s+per\s+\d)", re.I)
 
 
 _FINAL_VOLUME_BEFORE = lazy_re(
