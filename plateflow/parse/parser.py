@@ -27,6 +27,7 @@ from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
+from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.time_stamps import blank_time_stamps
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
@@ -77,7 +78,9 @@ def parse_protocol(text: str) -> StructuredProtocol:
     refuse_unread_language(text, counts)
     segmented = segment(text)
     vocab = vocabulary(text)
-    ctx = ParseContext(grid=plate_grid(text), words=vocab)
+    labels = text_plate_map(text)  # "S1 S1 S1 U1 ..." under "1 2 3 ...": the text's plate map
+    ctx = ParseContext(grid=plate_grid(text), words=vocab, map_labels=labels,
+                       map_roles=label_roles(text, labels))
     cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
     lang = text_language(text, counts)
 

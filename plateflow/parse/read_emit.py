@@ -21,6 +21,7 @@ from plateflow.parse.read_patterns import (
     destination,
 )
 from plateflow.parse.same_wells import previous_target
+from plateflow.parse.text_map import map_wells, with_map_role
 from plateflow.parse.wells import line_wells, well_reference, without_order
 
 
@@ -61,6 +62,11 @@ class StepEmitter:
                     step.target = aimed  # "to every well except A1 and A2"
                 return
             wells = aimed or line_wells(without_order(where), ctx.grid)
+            if not wells and ctx.map_labels:  # "into the S wells" of the text's plate map
+                wells = map_wells(where, ctx.map_labels)
+                if wells and isinstance(step, DispenseStep):
+                    step.reagent = with_map_role(step.reagent, where, ctx.map_labels,
+                                                 ctx.map_roles)
             reference = well_reference(where) if not wells else None
             if reference == "same":
                 before = previous_target(ctx)  # the wells, role or groups of the step before
