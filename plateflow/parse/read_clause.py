@@ -51,8 +51,9 @@ from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_tr
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 
 _BARE_WAIT = lazy_re(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
-                        r"down\b|briefly\b)", re.I)
-"""A cool/warm verb followed straight by its time or place: the plate, named by no one."""
+                        r"down\b|briefly\b|to\b)", re.I)
+"""A cool/warm verb followed straight by its time, place or goal ("equilibrate to room
+temperature, 15 min"): the plate, named by no one."""
 
 
 _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibrate"})

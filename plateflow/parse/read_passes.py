@@ -51,6 +51,9 @@ def merge_reads(drafts: list[Draft]) -> list[Draft]:
             # the same read in two steps of the text is two reads: only a read that adds
             # nothing, or one restated in the same step, merges (issue 15: nothing merged)
             waves = (last.wavelength_nm, last.excitation_nm, last.emission_nm)
+            if last.emission_nm and step.emission_nm and last.emission_nm != step.emission_nm:
+                out.append(draft)  # "read donor at 450 nm" / "read acceptor at 610 nm": two
+                continue
             if last.wavelength_nm is None or step.wavelength_nm is None or (
                     last.wavelength_nm == step.wavelength_nm and out[-1].block == draft.block):
                 if out[-1].block != draft.block and waves == (

@@ -21,7 +21,8 @@ _FLUORESCENCE = lazy_re(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b|"
 """Bead-array analyzers (Luminex, Bio-Plex, MAGPIX) read fluorescence."""
 
 
-_LUMINESCENCE = lazy_re(r"lumines|luminometer|\brlu\b|chemilumin|glow|lucifer|nanoluc", re.I)
+_LUMINESCENCE = lazy_re(r"lumines|luminometer|\brlu\b|chemilumin|glow|lucifer|nanoluc|bret\b",
+                        re.I)
 
 
 _ABSORBANCE = lazy_re(r"absorb|abosorb|absorp|\bOD\b|optical\s+density|colou?rimetric|"
@@ -31,9 +32,17 @@ _ABSORBANCE = lazy_re(r"absorb|abosorb|absorp|\bOD\b|optical\s+density|colou?rim
 _EX_EM_PAIR = lazy_re(r"(?<![\d.])(\d{3})\s*(?:nm)?\s*/\s*(\d{3})\s*nm\b")
 
 
+_FLUORESCENCE_WORD = lazy_re(r"fluoresc|excitation|\bex\s*/\s*em\b|\brfu\b|\bfret\b|"
+                             r"\bhtrf\b", re.I)
+"""What names fluorescence itself: an emission filter alone may be a luminescence read's
+("donor luminescence, 450 nm emission" in a BRET assay)."""
+
+
 def read_mode(text: str) -> str | None:
     """The reader mode a text names, or None when it names none."""
     if _FLUORESCENCE.search(text):
+        if _LUMINESCENCE.search(text) and not _FLUORESCENCE_WORD.search(text):
+            return "luminescence"
         return "fluorescence"
     if _LUMINESCENCE.search(text):
         return "luminescence"

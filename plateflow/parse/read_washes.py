@@ -13,6 +13,7 @@ import re
 from plateflow.model.protocol import DispenseStep, LidStep, RemoveStep, TransferStep, WashStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.clauses import _mask_parens
+from plateflow.parse.gate import gated
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.read_patterns import _REPEAT_FOR, _TUBE_RE, PLATE_RE, _short
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
@@ -21,6 +22,12 @@ from plateflow.parse.repeat_steps import repeat_in_place
 from plateflow.parse.steps import build_wash
 from plateflow.parse.verbs import is_verb_start
 from plateflow.parse.wash_rounds import repeat_cycle
+
+_CELL_HANDLING = gated(r"\b(?:trypsini[sz]\w*|trypsin\b|harvest\w*|centrifug\w*|pellet\w*|"
+                       r"spin\s+(?:them\s+|the\s+cells\s+)?down)",
+                       ("trypsin", "harvest", "centrifug", "pellet", "spin"), re.I)
+"""A sentence that harvests or spins cells: its wash ("harvest by trypsinisation, wash once
+and resuspend") is of the cells in a tube, not of the plate."""
 
 
 class WashSteps:
@@ -34,7 +41,9 @@ class WashSteps:
         cells_off_plate = re.search(r"\bcells\b", masked, re.I) and (
             self.ctx.tube_context or _TUBE_RE.search(masked) or not (
                 self.ctx.plate_phase or self.ctx.plate_mentioned))
-        if (off_plate or cells_off_plate) and not PLATE_RE.search(obj):
+        sentence = getattr(self, "text", "") or clause
+        cell_work = _CELL_HANDLING.search(sentence) and not PLATE_RE.search(_mask_parens(sentence))
+        if (off_plate or cells_off_plate or cell_work) and not PLATE_RE.search(obj):
             # "wash the pellet", "wash cells in the tube"; cells already in the wells are washed
             # on the plate ("Wash the cells 3x with 200 ul PBS" in a plate protocol)
             self._manual_clause(verb, obj, clause)

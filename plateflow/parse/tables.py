@@ -59,6 +59,8 @@ _COLUMN_WORDS = [
                           r"^step\s+\w+|^do$|^activity$", re.I)),
     ("reagent", lazy_re(r"reagent|liquid|solution|add\b", re.I)),
     ("volume", lazy_re(r"vol|amount|µl|ul\b", re.I)),
+    ("wells", lazy_re(r"^(?:wells?|target(?:\s+wells)?|destination|where|into|to|"
+                      r"(?:plate\s+)?positions?)$", re.I)),
     ("time", lazy_re(r"time|duration|incubation|period|wait", re.I)),
     ("temperature", lazy_re(r"temp|°c|\bdeg", re.I)),
     ("other", lazy_re(r"other|note|condition|comment|remark|detail|shak|repeat|cycle|"
@@ -102,7 +104,7 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
                     return value
         return ""
 
-    action, volume = cell("action"), cell("volume")
+    action, volume, wells = cell("action"), cell("volume"), cell("wells")
     time, temperature, other = cell("time"), cell("temperature"), cell("other")
     if action and not is_base_verb_start(action) and clause_verb(action) is None:
         washes = _WASH_COUNT.search(action)
@@ -115,6 +117,10 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
         else:
             action = f"Add {action}"
     first = action
+    if wells and not re.match(r"(?:to|into|in)\b", wells, re.I):
+        first += f" to {wells}"  # "columns 1-11", "all wells", "the S wells"
+    elif wells:
+        first += f" {wells}"
     if volume:
         first += f" ({volume} per well)"
     wait = ""

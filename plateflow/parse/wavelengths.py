@@ -47,6 +47,8 @@ _ROLE_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:as\s+)?(?:reference|ref\b|correct
                      r"(?![^\d()]{0,25}\d)", re.I)
 """A role word right after the number ("620 nm (reference)", "630 nm as background") - not
 one that goes on to a number of its own ("450 nm (reference wavelength 620-650 nm)")."""
+_EMISSION_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:emission|em\b)", re.I)
+"""An emission filter named after its number: "450 nm emission", "610 nm (emission)"."""
 _BARE_REF_RE = lazy_re(r"\b(?:ref(?:erence)?|correction|corr\.?)\s*(?:at\s*|:\s*|=\s*)?"
                           r"(?P<n>\d{3})"
                           r"(?![\d.])", re.I)
@@ -119,6 +121,8 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
                 break
         if not hit.role and _ROLE_AFTER.match(text[hit.end:hit.end + 30]):
             hit.role = "reference"
+        elif not hit.role and _EMISSION_AFTER.match(text[hit.end:hit.end + 20]):
+            hit.role = "emission"
     joined: list[Found] = []
     for hit in hits:
         first = joined[-1] if joined else None
