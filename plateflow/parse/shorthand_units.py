@@ -50,15 +50,15 @@ _COUNT_LIQUID = lazy_re(
     r"^(?P<pad>\s*)(?P<n>\d{1,2})\s*[x×]\s*(?P<vol>\d{2,4}\s*[µμu]\s?[lL]\s+)?"
     r"(?P<liquid>[A-Za-z][\w/-]*(?:\s+(?:buffer|solution))?)(?![\w/-])(?!\s*[:=])", re.I)
 """A count, then a wash liquid, with no verb at all: "2x PBST 300 ul", "4x PBST", "3x 300 µL
-TBS-T" (a notebook's wash)."""
+TBS-T" (a notebook's wash; "2x wash buffer" is the buffer's strength)."""
 
 
 def _count_liquid(match: re.Match[str]) -> str:
     n = int(match.group("n"))
     liquid = match.group("liquid")
-    if not 2 <= n <= 9 or not is_wash_liquid(liquid) or re.fullmatch(r"(?:wash|rins)\w*", liquid,
-                                                                     re.I):
-        return match.group(0)  # "10x PBS" is a strength; "3x sample" no wash; "3x wash" a verb
+    if not 2 <= n <= 9 or not is_wash_liquid(liquid) or re.match(r"(?:wash|rins)", liquid, re.I):
+        # "10x PBS", "2x wash buffer" are strengths; "3x sample" no wash; "3x wash" a verb
+        return match.group(0)
     return f"{match.group('pad')}wash {n}x {match.group('vol') or ''}with {match.group('liquid')}"
 
 

@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.lazy import lazy_re
+
 _EMPTY = frozenset({"-", ".", "", "--", "empty", "—", "–", "n/a", "/"})
-_LABEL = re.compile(r"^[A-Za-z][A-Za-z0-9+_-]{0,7}$")
-_SPLIT = re.compile(r"\s*\|\s*|\t+|\s{2,}|\s+(?=\S)")
+_LABEL = lazy_re(r"^[A-Za-z][A-Za-z0-9+_-]{0,7}$")
 
 
 def _cells(line: str) -> list[str]:
@@ -28,8 +29,10 @@ def _cells(line: str) -> list[str]:
 
 
 def _header(cells: list[str]) -> int:
-    """The number of columns a header line numbers ("1 2 3 ... 12"), or 0."""
+    """The number of columns a header line numbers ("1 2 3 ... 12", "Row/Col 1 2 3"), or 0."""
     numbers = [c for c in cells if c]
+    if numbers and not numbers[0].isdigit() and len(numbers[0]) <= 8:
+        numbers = numbers[1:]  # a corner label: "Row", "Row/Col", "#"
     if len(numbers) < 3 or any(not c.isdigit() for c in numbers):
         return 0
     return len(numbers) if [int(c) for c in numbers] == list(range(1, len(numbers) + 1)) else 0
@@ -42,18 +45,21 @@ def text_plate_map(text: str) -> dict[str, list[str]]:
     row letters from A counts; a cell that names its own well ("A1" in A1) is no label."""
     if "1" not in text:
         return {}
-    lines = text.split("\n")
-    for index, line in enumerate(lines):
-        stripped = line.strip()
-        if not stripped[:1].isdigit() and not stripped.startswith("|"):
-            continue
-        columns = _header(_cells(line))
-        if not columns:
-            continue
-        found = _rows(lines[index + 1:], columns)
-        if found:
-            return found
+    lines: list[str] | None = None
+    for hint in _HEADER_HINT.finditer(text):  # (one C-speed search, not a loop over lines)
+        if lines is None:
+            lines = text.split("\n")
+        index = text.count("\n", 0, hint.start())
+        columns = _header(_cells(lines[index]))
+        if columns:
+            found = _rows(lines[index + 1:], columns)
+            if found:
+                return found
     return {}
+
+
+_HEADER_HINT = lazy_re(r"^[ \t|#]*(?:[A-Za-z/\\#]{1,8}[ \t|]+)?1[ \t|]+2[ \t|]+3(?!\d)", re.M)
+"""Where a header line may start: "1 2 3" opening the line, after a bar or a corner label."""
 
 
 def _rows(lines: list[str], columns: int) -> dict[str, list[str]]:
@@ -63,6 +69,10 @@ def _rows(lines: list[str], columns: int) -> dict[str, list[str]]:
         cells = _cells(line)
         if cells and set("".join(cells)) <= set("|-: "):
             continue  # a markdown rule under the header
+        if cells and re.fullmatch(r"(?i:row)", cells[0]):
+            cells = cells[1:]  # "Row A  S1 S1 ..."
+        if cells:
+            cells[0] = cells[0].rstrip(":")  # "A:  S1 S1 ..."
         if not cells or cells[0].upper() != expected:
             break
         for column, cell in enumerate(cells[1:columns + 1], start=1):
@@ -107,7 +117,7 @@ def map_wells(destination: str, labels: dict[str, list[str]]) -> list[str]:
     return list(dict.fromkeys(wells))
 
 
-_ROLE_WORD = re.compile(r"blank|standard|calibra|sample|unknown|control|\bqc\b", re.I)
+_ROLE_WORD = lazy_re(r"blank|standard|calibra|sample|unknown|control|\bqc\b", re.I)
 _ROLE_NOUN = {"blank": "blank", "standard": "standard", "calibra": "standard",
               "sample": "sample", "unknown": "sample", "control": "control", "qc": "control"}
 

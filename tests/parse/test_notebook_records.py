@@ -64,14 +64,14 @@ def test_a_struck_step_is_no_step_and_no_part_of_a_name(struck):
 @pytest.mark.parametrize("line, expected", [
     ("2x PBST 300 ul (washer)", "wash 2x with PBST 300 ul"),
     ("4x TBST", "wash 4x with TBST"),
-    ("3 x 250 µL wash buffer", "wash 3x 250 µL with wash buffer"),
+    ("3 x 250 µL PBS-T", "wash 3x 250 µL with PBS-T"),
 ])
 def test_a_count_and_a_wash_liquid_is_a_wash(line, expected):
     assert unitless_shorthand(line).startswith(expected)
 
 
 @pytest.mark.parametrize("line", ["10x PBS: 80 g NaCl per litre", "2x sample buffer",
-                                  "3x conjugate"])
+                                  "3x conjugate", "2x wash buffer 300 µL"])
 def test_a_strength_or_another_liquid_is_no_wash(line):
     assert not unitless_shorthand(line).startswith("wash")
 

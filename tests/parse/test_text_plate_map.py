@@ -98,3 +98,13 @@ def test_a_markdown_map_and_pipetting_to_its_groups():
     found = _dispenses(text)
     assert [len(f[2]) for f in found] == [2, 2, 8, 12]
     assert found[0][0] == "assay buffer (control)"
+
+
+@pytest.mark.parametrize("text, label, wells", [
+    ("Layout\nRow/Col 1 2 3 4\nRow A: N N T1 T1\nRow B: P P T2 T2\nRow C: P P T3 T3\n", "P",
+     ["B1", "B2", "C1", "C2"]),
+    ("# 1 2 3\nA: Q Q Q\nB: R R R\n", "R", ["B1", "B2", "B3"]),
+    ("Map\n   1  2  3\nA  E  E  F\nB  E  E  F\nC  G  G  F\n", "F", ["A3", "B3", "C3"]),
+])
+def test_map_headers_and_row_labels_in_other_forms(text, label, wells):
+    assert text_plate_map(text)[label] == wells
