@@ -13,7 +13,8 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.verbs import NOUN_FOLLOWERS
+from plateflow.parse.section_headings import is_step_shorthand
+from plateflow.parse.verbs import NOUN_FOLLOWERS, clause_verb
 from plateflow.parse.wash_rounds import is_wash_liquid
 
 WASH_UL = (50.0, 1000.0)
@@ -47,10 +48,13 @@ _BARE_READ = lazy_re(
 
 
 _COUNT_LIQUID = lazy_re(
-    r"^(?P<pad>\s*)(?P<n>\d{1,2})\s*[x×]\s*(?P<vol>\d{2,4}\s*[µμu]\s?[lL]\s+)?"
-    r"(?P<liquid>[A-Za-z][\w/-]*(?:\s+(?:buffer|solution))?)(?![\w/-])(?!\s*[:=])", re.I)
+    r"(?:^|(?<=[,;]))(?P<pad>\s*)(?P<n>\d{1,2})\s*[x×]\s*(?P<vol>\d{2,4}\s*[µμu]\s?[lL]\s+)?"
+    r"(?P<liquid>[A-Za-z][\w/-]*(?:\s+(?:buffer|solution))?)(?![\w/-])(?!\s*[:=])"
+    r"(?P<tail>\s+\d{2,4}\s*[µμu]\s?[lL]\b)?(?P<next>\s*,\s*(?=[A-Za-z])[^,;]*)?", re.I)
 """A count, then a wash liquid, with no verb at all: "2x PBST 300 ul", "4x PBST", "3x 300 µL
-TBS-T" (a notebook's wash; "2x wash buffer" is the buffer's strength)."""
+TBS-T" (a notebook's wash; "2x wash buffer" is the buffer's strength), at a line's start or
+after a comma ("plate out, 3x PBST"); a liquid and volume after it is the next addition
+("5x PBST, TMB 100 ul/w": then add TMB)."""
 
 
 def _count_liquid(match: re.Match[str]) -> str:
@@ -59,7 +63,12 @@ def _count_liquid(match: re.Match[str]) -> str:
     if not 2 <= n <= 9 or not is_wash_liquid(liquid) or re.match(r"(?:wash|rins)", liquid, re.I):
         # "10x PBS", "2x wash buffer" are strengths; "3x sample" no wash; "3x wash" a verb
         return match.group(0)
-    return f"{match.group('pad')}wash {n}x {match.group('vol') or ''}with {match.group('liquid')}"
+    out = f"{match.group('pad')}wash {n}x {match.group('vol') or ''}with {liquid}" \
+          f"{match.group('tail') or ''}"
+    after = match.group("next") or ""
+    if after and is_step_shorthand(after.strip(" ,")) and clause_verb(after.strip(" ,")) is None:
+        return f"{out}, then add {after.strip(' ,')}"
+    return out + after
 
 
 def _in(value: str | None, bounds: tuple[float, float]) -> bool:
@@ -104,8 +113,8 @@ def unitless_shorthand(text: str) -> str:
     wavelengths given their units (each rewrite only where its cue word is in the text)."""
     if not any(ch.isdigit() for ch in text):
         return text
-    if text.lstrip()[:1].isdigit():
-        text = _COUNT_LIQUID.sub(_count_liquid, text, count=1)  # "3x PBST 300 ul"
+    if "x" in text or "×" in text or "X" in text:
+        text = _COUNT_LIQUID.sub(_count_liquid, text)  # "3x PBST 300 ul"
     low = text.lower()
     if "wash" in low or "rins" in low:
         text = _BARE_WASH_VOLUME.sub(_wash_volume, count_after_verb(text))

@@ -259,7 +259,9 @@ def _wash_reagent_after_preposition(clause: str) -> str:
             tail = tail[:hit.start] + " " + tail[hit.end:]
         phrase = clean_phrase(tail)
         phrase = re.sub(r"\s*\((?:\d+\s*/\s*\d+)\)\s*$", "", phrase)
-        if re.match(r"(?:step|section|the\s+previous|previous|above|before|as\s+)", phrase, re.I):
+        if re.match(r"(?:step|section|the\s+previous|previous|above|before|as\s+|(?:the\s+)?"
+                    r"(?:usual|same|normal|standard|customary)\s+(?:way|manner|fashion)\b)",
+                    phrase, re.I):
             phrase = ""
         device = re.match(r"(?:a|an|the)?\s*(?:microplate\s+|plate\s+|automatic\s+|"
                           r"automated\s+)?(?:washer|wash\s+bottle|multichannel|"

@@ -20,11 +20,20 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
 _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
-_STAMP = lazy_re(
-    r"^(?P<lead>[ \t]*(?:[-*•]\s+|\d{1,3}[.)]\s+)?)(?P<stamp>[\[(]?" + _CLOCK + r"[\])]?"
+_STAMP_PARTS = (
+    r"^(?P<lead>[ \t]*(?:[-*•]\s+|\d{1,3}[.)]\s+)?)(?P<stamp>[\[(]?", r"[\])]?"
     r"|t\s*=\s*\d+(?:[.,]\d+)?\s*(?:min|mins|minutes|h|hr|hrs|s|sec)?\b)"
-    r"(?P<sep>[ \t]*[-–—:)][ \t]*|[ \t]+|$)", re.I)
+    r"(?P<sep>[ \t]*[-–—:)][ \t]*|[ \t]+|$)")
+_STAMP = lazy_re(_STAMP_PARTS[0] + _CLOCK + _STAMP_PARTS[1], re.I)
 """A time stamp that opens a line (after a bullet or list number), with its separator."""
+_LOOSE_STAMP = lazy_re(_STAMP_PARTS[0] + r"(?:[01]?\d|2[0-3]):[0-5]\d(?!\d)" + _STAMP_PARTS[1],
+                       re.I)
+"""The same with a one-digit hour ("9:05 sera added"): in a notebook whose lines keep time."""
+_CLOCK_HEAD = lazy_re(r"^[ \t]*(?:[-*•][ \t]+)?\[?(?P<h>[01]?\d|2[0-3]):(?P<m>[0-5]\d)(?![\d:])"
+                      r"\]?[ \t]*[-–—:)]?[ \t]+(?!(?:in|of|with|dilution|dil|ratio|x|to)\b)"
+                      r"[A-Za-z~(\d]", re.I)
+"""A clock that opens a line and goes on with a record, not with a ratio's liquid ("1:50 in
+PBS", "1:10 dilution")."""
 _INTERVAL = lazy_re(
     r"\bfrom[ \t]+(?P<a>(?:[01]?\d|2[0-3]):[0-5]\d)[ \t]*(?:h[ \t]*)?(?:to|until|till|-|–)[ \t]*"
     r"(?P<b>(?:[01]?\d|2[0-3]):[0-5]\d)(?:[ \t]*h\b)?", re.I)
@@ -83,10 +92,24 @@ def _record_under_stamp(line: str, above: str) -> tuple[str, bool]:
     return line[:indent - 2] + "- " + line[indent:], True
 
 
+def _clock_heads(lines: list[str]) -> bool:
+    """True when three or more lines open with a clock and the clocks never go back: the
+    text is a timed record, and "9:05" opens a record as "09:05" does."""
+    times = []
+    for line in lines:
+        colon = line.find(":", 0, 12)
+        if colon > 0 and line[colon - 1].isdigit():
+            clock = _CLOCK_HEAD.match(line)
+            if clock:
+                times.append(int(clock.group("h")) * 60 + int(clock.group("m")))
+    return len(times) >= 3 and all(a <= b for a, b in zip(times, times[1:], strict=False))
+
+
 def blank_time_stamps(text: str) -> str:
     """``text`` with opening time stamps blanked and clock intervals as durations (see module)."""
     if ":" in text or "=" in text:
         lines = text.split("\n")
+        stamp = _LOOSE_STAMP if _clock_heads(lines) else _STAMP
         stamped = False  # the line above opened with a stamp (or is a record under one)
         for index, line in enumerate(lines):
             # a stamp stands in a line's first characters: the pattern only runs where one of
@@ -95,7 +118,7 @@ def blank_time_stamps(text: str) -> str:
             colon = head.find(":")
             if "=" in head or (colon > 0 and head[colon - 1].isdigit()
                                and head[colon + 1:colon + 3].isdigit()):
-                blanked = _STAMP.sub(_blank, line, count=1)
+                blanked = stamp.sub(_blank, line, count=1)
                 stamped = blanked != line
                 lines[index] = blanked
             elif stamped:

@@ -41,6 +41,14 @@ _REFERS = gated(
     ("under", "in", "see", "at", "per", "to", "procedure", "protocol", "instructions",
      "section", "method", "technique", "directions", "§", "below"), re.I)
 """A wash that names the section which defines it."""
+_AS_DESCRIBED = gated(
+    r"\bas\s+(?:described|detailed|explained|outlined|specified|defined|above)\b(?!\s+in\s+step)|"
+    r"\b(?:usual|standard|same)\s+(?:way|manner|wash)", ("as", "usual", "standard", "same"), re.I)
+"""A wash that refers to one described elsewhere without naming where ("wash as described")."""
+_DEFINES = lazy_re(
+    r"\b(?:every|each|all|any)\s+(?:\w+\s+)?wash(?:es|ing)?\b|\bwash(?:es|ing)?\s+(?:steps?\s+)?"
+    r"(?:is|are)\s+(?:done|performed|carried\s+out|made)\b", re.I)
+"""Words of a section that describes how every wash is done, not one wash of the run."""
 
 
 @lru_cache(maxsize=256)
@@ -94,7 +102,14 @@ def apply_wash_definition(drafts: list[Draft], ctx: ParseContext) -> list[Draft]
     inside = {start for start, _ in ctx.wash_section}
     washes = [d for d in drafts if isinstance(d.step, WashStep) and d.span.start not in inside]
     if not any(_REFERS.search(d.clause) for d in washes):
-        return drafts
+        # "wash as described": the section only when it tells how every wash is done, or
+        # stands before any plate step (a wash section between the steps is one of them)
+        first = min(inside)
+        before = any(d.span.start < first for d in drafts if d.span.start not in inside)
+        texts = " ".join(text for _, text in ctx.wash_section)
+        if not any(_AS_DESCRIBED.search(d.clause) for d in washes) or (
+                before and not _DEFINES.search(texts)):
+            return drafts
     definition = section_wash([text for _, text in ctx.wash_section])
     if definition is None:
         return drafts

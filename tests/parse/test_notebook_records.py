@@ -112,3 +112,35 @@ def test_an_indented_line_after_a_dangling_phrase_goes_on_with_it():
 def test_stamps_are_no_durations_and_no_temperatures(text, incubations):
     ops = _ops(text)
     assert [o[1:] for o in ops if o[0] == "incubate"] == incubations
+
+
+@pytest.mark.parametrize("text", [
+    "9:05 sera 100 ul/w\n9:10 1 h RT\n10:15 4x PBST\n10:20 read 450\n",
+    "8:30 - conjugate 50 µl/w, 30 min 37C\n9:05 - 3x TBST 300 ul\n9:10 - TMB 100 ul/w\n"
+    "9:30 - read 650\n",
+    "[7:45] samples 100 ul/w, 1 h RT\n[8:50] 5x PBST\n[9:00] substrate 100 ul/w 10 min\n"
+    "[9:15] read 405\n",
+])
+def test_one_digit_hours_open_records_in_a_timed_notebook(text):
+    ops = _ops(text)
+    assert ops[0][0] == "dispense" and ":" not in ops[0][1]
+    assert ops[-1] == ("read",)
+    assert all(o[1] is None or o[1] < 7200 for o in ops if o[0] == "incubate")
+
+
+def test_ratios_that_open_lines_are_no_clocks():
+    text = ("1:10 dilution of serum in PBS\n1:20 dilution of serum in PBS\n"
+            "1:40 dilution of serum in PBS\n")
+    assert blank_time_stamps(text) == text
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("coated plate out, 3x PBST 300 ul", [("wash", 3, 300.0, "PBST")]),
+    ("5x PBST, TMB 100 ul/w 15 min dark", [("wash", 5, None, "PBST"),
+                                           ("dispense", "TMB", 100.0)]),
+    ("blocked, 2x TBS-T, sera 50 µl/w", [("wash", 2, None, "TBS-T"),
+                                         ("dispense", "sera (sample)", 50.0)]),
+])
+def test_a_wash_shorthand_inside_a_record(line, expected):
+    ops = _ops("Add 100 µL of antigen to each well.\n" + line + "\nRead at 450 nm.\n")[1:-1]
+    assert [o for o in ops if o[0] != "incubate"] == expected

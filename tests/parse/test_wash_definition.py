@@ -72,3 +72,19 @@ def test_wash_headings(heading, expected):
 
 def test_a_section_with_neither_count_nor_volume_defines_nothing():
     assert section_wash(["Use the plate washer for every wash."]) is None
+
+
+@pytest.mark.parametrize("reference", ["Wash as described.", "Wash the plate in the usual way.",
+                                       "Wash as above."])
+def test_a_generic_reference_takes_a_section_that_stands_first(reference):
+    wash = next(s for s in _steps(DEFINITIONS[2][0], reference) if s.op == "wash")
+    assert (wash.repeats, wash.volume_ul, wash.reagent) == DEFINITIONS[2][1]
+
+
+def test_a_wash_section_between_the_steps_is_a_step_for_a_generic_reference():
+    text = ("Procedure\n1. Add 100 µL capture antibody to each well and incubate 1 h.\n\n"
+            "Washing\nWash the plate three times with 300 µL PBST.\n\n"
+            "Detection\n2. Add 100 µL conjugate to each well, incubate 30 min, then wash as "
+            "described above.\n3. Add 100 µL TMB and read at 450 nm.\n")
+    washes = [s for s in parse_protocol(text).instrument if s.op == "wash"]
+    assert [(w.repeats, w.volume_ul) for w in washes] == [(3, 300.0), (3, 300.0)]
