@@ -100,9 +100,10 @@ def map_names(destination: str, labels: dict[str, list[str]]) -> list[str]:
         return []
     names = "|".join(re.escape(n) for n in sorted(labels, key=len, reverse=True))
     item = rf"(?:{names})(?:\s*-\s*(?:{names}))?"
-    listed = re.search(
-        rf"(?<![\w-])(?P<list>{item}(?:\s*(?:,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|&|/)\s*"
-        rf"{item})*)\s+wells?\b", destination)
+    many = rf"{item}(?:\s*(?:,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|&|/)\s*{item})*"
+    listed = re.search(rf"(?<![\w-])(?P<list>{many})\s+wells?\b", destination) or re.search(
+        rf"\bwells?\s+(?:marked|labell?ed|designated|named)\s+(?:as\s+)?[\"'‘“]?(?P<list>{many})"
+        rf"(?![\w-])", destination)  # "the wells marked S", "wells labelled B or U"
     if listed is None:
         return []
     return [p.strip() for p in re.split(r"\s*(?:,|\band\b|\bor\b|&|/)\s*", listed.group("list"))

@@ -108,3 +108,18 @@ def test_a_markdown_map_and_pipetting_to_its_groups():
 ])
 def test_map_headers_and_row_labels_in_other_forms(text, label, wells):
     assert text_plate_map(text)[label] == wells
+
+
+@pytest.mark.parametrize("destination, count", [
+    ("into the wells marked Q", 16), ("to the wells labelled C or Z", 8),
+    ("to all wells designated 'Z'", 2),
+])
+def test_wells_marked_with_a_map_label(destination, count):
+    assert len(map_wells(destination, text_plate_map(PLAIN))) == count
+
+
+def test_steps_aim_at_wells_marked_with_labels():
+    text = PLAIN + ("\nProcedure\n1. Pipette 20 µL of each calibrator into the wells marked C.\n"
+                    "2. Add 20 µL of buffer to the wells labelled Z.\n"
+                    "3. Add 50 µL of cells to the Q1-Q4 wells.\n4. Read at 540 nm.\n")
+    assert [len(f[2]) for f in _dispenses(text)] == [6, 2, 8]
