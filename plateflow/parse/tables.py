@@ -59,8 +59,9 @@ _COLUMN_WORDS = [
                           r"^step\s+\w+|^do$|^activity$", re.I)),
     ("reagent", lazy_re(r"reagent|liquid|solution|add\b", re.I)),
     ("volume", lazy_re(r"vol|amount|µl|ul\b", re.I)),
-    ("wells", lazy_re(r"^(?:wells?|target(?:\s+wells)?|destination|where|into|to|"
-                      r"(?:plate\s+)?positions?)$", re.I)),
+    ("wells", lazy_re(r"^(?:wells?|well\s*\(s\)|(?:target|destination)(?:\s+wells?)?|where|into|"
+                      r"to|(?:plate\s+)?(?:positions?|locations?|area)|columns?\s*/\s*rows?)$",
+                      re.I)),
     ("time", lazy_re(r"time|duration|incubation|period|wait", re.I)),
     ("temperature", lazy_re(r"temp|°c|\bdeg", re.I)),
     ("other", lazy_re(r"other|note|condition|comment|remark|detail|shak|repeat|cycle|"

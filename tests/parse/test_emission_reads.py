@@ -71,7 +71,8 @@ TABLE = """| Step | What | Volume | {wells} | Conditions |
 @pytest.mark.parametrize("wells, a, b, counts", [
     ("Wells", "columns 1-10", "columns 11-12", (80, 16)),
     ("Target", "rows A-F", "rows G-H", (72, 24)),
-    ("Wells", "A1-D12", "E1-H12", (48, 48)),
+    ("Well(s)", "A1-D12", "E1-H12", (48, 48)),
+    ("Destination wells", "row A", "rows B-C", (12, 24)),
 ])
 def test_a_wells_column_aims_its_row(wells, a, b, counts):
     steps = parse_protocol(TABLE.format(wells=wells, a=a, b=b)).instrument
