@@ -66,7 +66,7 @@ class ParseContext:
     named_wells: set[str] = field(default_factory=set)  # every well a step named so far
     step_blocks: dict[int, int] = field(default_factory=dict)  # list number -> its block
     substep_blocks: dict[str, int] = field(default_factory=dict)  # "3.2" -> its block
-    wash_section: list[tuple[int, str]] = field(default_factory=list)  # see wash_definition
+    wash_section: list[tuple[int, str, int]] = field(default_factory=list)  # wash_definition
     map_labels: dict[str, list[str]] = field(default_factory=dict)  # a text plate map (text_map)
     map_roles: dict[str, str] = field(default_factory=dict)  # its labels' roles ("B": "blank")
     by_start: dict[int, list[Draft]] = field(default_factory=dict)

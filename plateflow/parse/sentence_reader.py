@@ -147,7 +147,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             section = "none"  # "Description" above the "Process" list tells the same run
         self.sentence = sentence
         note_step_number(ctx, sentence.mark, sentence.block)
-        note_wash_section(ctx, sentence.heading, sentence.start, sentence.raw)
+        note_wash_section(ctx, sentence.heading, sentence.start, sentence.raw, sentence.kind,
+                          sentence.line)
         self.span = Span(line=sentence.line, start=sentence.start, end=sentence.end,
                          text=sentence.raw)
         if sentence.kind == "table":

@@ -37,7 +37,7 @@ _REFERS = gated(
     r"\b(?:under|in|see|at|per|to)\s+(?:the\s+)?(?:section\s+)?['\"‘’“”«„]?\s*(?:general\s+|"
     r"standard\s+|plate\s+)?wash|\bwash(?:ing)?\s+(?:procedure|protocol|instructions|section|"
     r"method|technique|directions)\b|\bsection\s*[\dA-Z]\b|§\s*\d|\bsee\s+(?:above|below)\b|"
-    r"\b(?:described|detailed|given|explained|outlined)\s+below\b",
+    r"\b(?:described|detailed|given|explained|outlined)\s+below\b|\(\s*see\b",
     ("under", "in", "see", "at", "per", "to", "procedure", "protocol", "instructions",
      "section", "method", "technique", "directions", "§", "below"), re.I)
 """A wash that names the section which defines it."""
@@ -59,10 +59,24 @@ def is_wash_heading(heading: str) -> bool:
     return bool(head) and len(head) <= 60 and bool(_WASH_HEADING.match(head))
 
 
-def note_wash_section(ctx: ParseContext, heading: str, start: int, text: str) -> None:
-    """Remember a sentence read under a wash heading (it may turn out to be a definition)."""
+_WASH_LABEL = lazy_re(
+    r"^\s*(?:general\s+|standard\s+|plate\s+|microplate\s+)?wash(?:ing|es)?(?:\s+(?:procedure|"
+    r"protocol|steps?|instructions|method|technique|cycles?))?\s*:\s*\S", re.I)
+"""A line that labels the wash it describes: "Plate washing: every wash is 3 x 300 µL"."""
+
+
+def note_wash_section(ctx: ParseContext, heading: str, start: int, text: str,
+                      kind: str = "para", line: int = 0) -> None:
+    """Remember a sentence read under a wash heading, or one labelled as the wash ("Washing:
+    ..." outside a numbered list): it may turn out to be a definition."""
     if heading and is_wash_heading(heading):
-        ctx.wash_section.append((start, text))
+        ctx.wash_section.append((start, text, line))
+    elif kind != "list" and text[:40].lower().lstrip().startswith(_LABEL_STARTS) and \
+            _WASH_LABEL.match(text):
+        ctx.wash_section.append((start, text[text.index(":") + 1:], line))
+
+
+_LABEL_STARTS = ("wash", "general", "standard", "plate", "microplate")
 
 
 def section_wash(texts: list[str]) -> WashStep | None:
@@ -80,7 +94,8 @@ def section_wash(texts: list[str]) -> WashStep | None:
             if volume is None and found and isinstance(found[0].value, float):
                 volume = found[0].value
                 # "fill each well with 400 µL of X", "add 300 µL PBST to every well"
-                after = clean_phrase(clause[found[0].end:])
+                after = clean_phrase(re.split(r"\s+(?:with|using|on|in|by|via)\s+(?:the|a|an)\b",
+                                              clause[found[0].end:], maxsplit=1)[0])
                 reagent = after if after and is_reagent_phrase(after) else wash_reagent(clause)
             elif not other and re.search(r"\b(?:with|of)\b", clause, re.I):
                 other = wash_reagent(clause)  # "... using PBS with 0.05 % Tween"
@@ -99,20 +114,22 @@ def apply_wash_definition(drafts: list[Draft], ctx: ParseContext) -> list[Draft]
     of the procedure what it leaves unsaid from the section's wash."""
     if not ctx.wash_section:
         return drafts
-    inside = {start for start, _ in ctx.wash_section}
+    inside = {start for start, _, _ in ctx.wash_section}
     washes = [d for d in drafts if isinstance(d.step, WashStep) and d.span.start not in inside]
     if not any(_REFERS.search(d.clause) for d in washes):
         # "wash as described": the section only when it tells how every wash is done, or
         # stands before any plate step (a wash section between the steps is one of them)
         first = min(inside)
         before = any(d.span.start < first for d in drafts if d.span.start not in inside)
-        texts = " ".join(text for _, text in ctx.wash_section)
+        texts = " ".join(text for _, text, _ in ctx.wash_section)
         if not any(_AS_DESCRIBED.search(d.clause) for d in washes) or (
                 before and not _DEFINES.search(texts)):
             return drafts
-    definition = section_wash([text for _, text in ctx.wash_section])
+    definition = section_wash([text for _, text, _ in ctx.wash_section])
     if definition is None:
         return drafts
+    lines = tuple(f"line {line}:" for _, _, line in ctx.wash_section)
+    ctx.warnings[:] = [w for w in ctx.warnings if not w.startswith(lines)]  # read as the wash
     for draft in washes:
         step = draft.step
         if not find_repeats(draft.clause) and not (draft.more or draft.total

@@ -88,3 +88,29 @@ def test_a_wash_section_between_the_steps_is_a_step_for_a_generic_reference():
             "described above.\n3. Add 100 µL TMB and read at 450 nm.\n")
     washes = [s for s in parse_protocol(text).instrument if s.op == "wash"]
     assert [(w.repeats, w.volume_ul) for w in washes] == [(3, 300.0), (3, 300.0)]
+
+
+@pytest.mark.parametrize("label, reference", [
+    ("Plate washing: every wash is 3 x 300 µL PBST with the plate washer.",
+     "Wash the plate (see Notes)."),
+    ("Washing: each wash consists of 3 cycles of 300 µL PBST.", "Wash as described."),
+    ("Wash procedure: aspirate, fill the wells with 300 µL PBST using a multichannel, "
+     "3 times in all.", "Perform the wash procedure."),
+])
+def test_a_labelled_wash_line_outside_the_steps_defines_the_wash(label, reference):
+    text = (f"Anti-X ELISA\n\nNotes\n{label}\nKeep reagents cold.\n\nProcedure\n"
+            "1. Add 100 µL of sample to each well. Incubate 1 h.\n"
+            f"2. {reference}\n3. Add 100 µL TMB, read at 450 nm.\n")
+    protocol = parse_protocol(text)
+    washes = [s for s in protocol.instrument if s.op == "wash"]
+    assert [(w.repeats, w.volume_ul, w.reagent) for w in washes] == [(3, 300.0, "PBST")]
+    assert not any(w.startswith("line 4:") for w in protocol.warnings)
+
+
+def test_a_labelled_wash_in_the_numbered_steps_is_a_step():
+    text = ("Procedure\n1. Add 100 µL of sample to each well. Incubate 1 h.\n"
+            "2. Washing: aspirate and wash 3 times with 300 µL PBST.\n"
+            "3. Add 100 µL conjugate, incubate 30 min, then wash as described above.\n"
+            "4. Add 100 µL TMB, read at 450 nm.\n")
+    washes = [s for s in parse_protocol(text).instrument if s.op == "wash"]
+    assert [(w.repeats, w.volume_ul) for w in washes] == [(3, 300.0), (3, 300.0)]

@@ -32,9 +32,11 @@ nouns:             # step noun (singular and plural) -> the verb that does it
   wash steps: wash
   wash cycle: wash
   wash cycles: wash
-  wash procedure: wash      # "perform the wash procedure (section 4)": the wash it defines
-  washing procedure: wash
-  wash protocol: wash
+  # "perform the wash procedure (section 4)": the wash a section of the text defines
+  # (plateflow/parse/wash_definition.py reads "per the wash procedure" as that reference)
+  wash procedure: wash per the wash procedure
+  washing procedure: wash per the wash procedure
+  wash protocol: wash per the wash procedure
   plate wash: wash
   plate washing: wash
   rinse: rinse
