@@ -36,6 +36,7 @@ from plateflow.model.protocol import (
 )
 from plateflow.parse.context import Draft, ParseContext, next_draft, previous_draft
 from plateflow.parse.merge_wells import merge_split_targets
+from plateflow.parse.read_emissions import luminescence_filters
 from plateflow.parse.read_passes import (
     apply_pending_references,
     drop_placements,
@@ -46,6 +47,7 @@ from plateflow.parse.read_passes import (
 from plateflow.parse.reagents import is_generic, reagent_key
 from plateflow.parse.shaker_setting import apply_shaker_setting
 from plateflow.parse.wash_cycles import fold_named_washes
+from plateflow.parse.wash_definition import apply_wash_definition
 from plateflow.parse.wash_passes import (
     absorb_removes,
     apply_wash_counts,
@@ -266,6 +268,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     drafts = fold_named_washes(fold_rinses(drafts))
     apply_volume_hints(drafts, ctx)
     drafts = fold_wash_dispenses(drafts)
+    drafts = apply_wash_definition(drafts, ctx)  # "wash as described under 'Washing'"
     drafts = apply_wash_counts(drafts)
     drafts = fold_lids(drafts, ctx)
     drafts = absorb_removes(drafts)
@@ -280,6 +283,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     drafts = merge_split_targets(drafts)
     apply_pending_references(drafts, ctx)
     infer_read_modes(drafts, text)
+    luminescence_filters(drafts)  # "luminescence at 460 nm": the emission filter, no reference
     apply_shaker_setting(drafts, text)
     for draft in drafts:
         if isinstance(draft.step, WashStep) and re.fullmatch(r"\s*", draft.step.reagent):
