@@ -333,6 +333,16 @@ class _Lowering(LiquidLowering, ModuleLowering, ResourceStops):
         else:  # pragma: no cover - every command type is handled above
             raise self.fail(c, index, "this command has no translation for this robot")
 
+def check_stops(plan: Plan) -> None:
+    """Refuse, with :func:`refill_inside`'s one line, a plan whose export would stop for a
+    reagent refill inside an addition or a timed development: ``plateflow translate`` runs
+    it on the plan it verifies, so such a run is refused there, not only when the script
+    is written.  A plan plateflow's simulator rejects is left to that rejection."""
+    if plan.simulation.ok:
+        walk, _ = place_stops(plan, _Lowering)
+        refill_inside(plan, walk.events)
+
+
 def lower(plan: Plan) -> tuple[Lowered, dict[tuple[str, str], float]]:
     """The plan's actions on the robot, and the initial fill of every source well."""
     levels = _Lowering(plan).initial_levels()

@@ -208,11 +208,13 @@ class _Loop:
                 if self.platform.backend is not None:
                     # A robot: plan as its export does (pipette set, troughs and tubes), so
                     # that the reviewed sequence is the one its script lowers.
+                    from plateflow.export.lowering import check_stops
                     from plateflow.export.plan import prepare_on
 
                     plan = prepare_on(attempt.protocol, self.layout, self.platform,
                                       tip_policy=self.tip_policy, samples=self.samples,
                                       check=False)
+                    check_stops(plan)  # a refill inside an addition: not exportable
                     attempt.sequence, self.mounted = plan.sequence, plan.platform
                 else:
                     attempt.sequence = compile_protocol(attempt.protocol, self.layout,
