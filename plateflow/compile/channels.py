@@ -140,10 +140,19 @@ def reserve(ctx: CompileContext, position: int, liquid: str, free: list[int], al
     from plateflow.compile.reservoirs import liquid_key
 
     demand, largest = wanted.get(liquid_key(liquid), (0.0, 0.0))
-    if allowed <= 0 or not demand or not _spreadable(ctx, position, liquid):
+    if not demand or not _spreadable(ctx, position, liquid):
         return 0
-    extra = min(allowed, channels_needed(ctx, position, demand, largest) - 1)
-    taken = _neighbours(ctx, position, free)[:extra]
+    needed = channels_needed(ctx, position, demand, largest) - 1
+    extra = max(0, min(allowed, needed))
+    near = _neighbours(ctx, position, free)
+    taken = near[:extra]
+    # The channels the budget cannot promise (the liquids still to place may need them)
+    # go to the back of the queue: the others take troughs further off first, so a draw
+    # that later runs past the first channel (:func:`pick`) finds its neighbour free and
+    # the reagent's channels stand side by side, filled together.
+    for held in near[extra:needed]:
+        free.remove(held)
+        free.append(held)
     chain = ctx.channels.setdefault(position, [position])
     for spare in sorted(taken):
         free.remove(spare)

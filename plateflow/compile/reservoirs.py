@@ -202,7 +202,7 @@ def allocate(ctx: CompileContext) -> None:
     spare = channels.budget(ctx, free, [(like, like and not in_rack(key, like) and
                                           grid.samples is not None)
                                          for key, (_, _, like) in order.items()])
-    wanted = channels.demands(ctx) if spare > 0 else {}
+    wanted = channels.demands(ctx) if troughs else {}  # (held side by side without budget)
     for position, name in list(ctx.reservoirs.items()):  # the ones the protocol placed
         spare -= channels.reserve(ctx, position, name, troughs, spare, wanted)
     for key, (name, _, sample_like) in order.items():

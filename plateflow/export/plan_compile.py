@@ -16,6 +16,13 @@ from plateflow.compile import compile_protocol
 from plateflow.compile.wash_columns import washed_free_wells
 from plateflow.errors import CompileError
 from plateflow.export.heads import head_channels, partial_note, whole_heads
+from plateflow.export.plan_channels import (
+    chosen_positions,
+    regrouped,
+    side_by_side,
+    trough_chains,
+    trough_positions,
+)
 from plateflow.export.plan_tubes import (
     drawn_by_position,
     multichannel_liquids,
@@ -78,6 +85,7 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
              ) -> tuple[StructuredProtocol, CommandSequence, list[str]]:
     notes: list[str] = []
     moved = 0
+    named = chosen_positions(protocol)  # (before this run's tube and trough pins)
     for _ in range(MAX_PINNING_ROUNDS):
         # Freed troughs take the next layout liquids on recompiling: repeat until settled.
         sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
@@ -94,7 +102,8 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
                                     samples=samples, whole_columns=whole_columns)  # type: ignore[arg-type]
         draws, multichannel = multichannel_liquids(sequence, backend)
         if not draws:
-            return protocol, sequence, notes
+            return _regroup(protocol, sequence, layout, platform, backend, named,
+                            (tip_policy, samples, whole_columns)) + (notes,)
         liquid, step = draws[0]
         protocol, note = _pin(protocol, sequence, backend, liquid, step, multichannel,
                               platform.id)
@@ -102,6 +111,30 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
     raise CompileError(
         f"platform {platform.id}: could not place every 8-channel liquid in a trough after "
         f"{MAX_PINNING_ROUNDS} tries: give them reservoir positions in the protocol")
+
+
+def _regroup(protocol: StructuredProtocol, sequence: CommandSequence, layout: PlateLayout,
+             platform: Platform, backend: BackendSpec, named: set[int],
+             options: tuple[str, str, bool]) -> tuple[StructuredProtocol, CommandSequence]:
+    """The plan with each reagent's channels side by side (:mod:`plateflow.export.
+    plan_channels`) where a recompilation with those troughs pinned gives it, else as is."""
+    wash = platform.reservoir.wash_position
+    pinned = regrouped(protocol, sequence, backend, wash, named)
+    if pinned is None:
+        return protocol, sequence
+    tip_policy, samples, whole_columns = options
+    try:
+        again = compile_protocol(pinned, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
+                                 samples=samples, whole_columns=whole_columns)  # type: ignore[arg-type]
+    except CompileError:
+        return protocol, sequence
+    troughs = trough_positions(backend, wash)
+    kept = sorted(map(len, trough_chains(sequence, troughs).values()))
+    chains = trough_chains(again, troughs)
+    if multichannel_liquids(again, backend)[0] or not side_by_side(chains, troughs) \
+            or sorted(map(len, chains.values())) != kept:
+        return protocol, sequence
+    return pinned, again
 
 
 def compile_for_robot(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,
