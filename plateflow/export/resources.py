@@ -26,7 +26,7 @@ from plateflow.export.heads import head_channels
 from plateflow.model import commands as cmd
 
 EPSILON = 1e-6
-MAX_PASSES = 4
+MAX_PASSES = 8
 
 Resource = tuple[str, object]
 """("tips", pipette name) | ("source", (labware, well)) | ("waste", (labware, well))."""
@@ -52,7 +52,7 @@ class ResourceStops:
         cursor = self.cursors[name]  # type: ignore[attr-defined]
         places = ", ".join(self.backend.tip_locations[r] for r in cursor.racks)  # type: ignore[attr-defined]
         self.pause(c, f"Replace the {'' if early else 'empty '}{name} tip rack(s) in {places} "  # type: ignore[attr-defined]
-                   f"with full ones{_EARLY if early else '.'}")
+                   f"with full ones{self._early(c) if early else '.'}")
         self.emit(act.ResetTips(step=c.step, rule=c.rule, pipette=name))  # type: ignore[attr-defined]
         cursor.swap()
         self.spots.clear()  # type: ignore[attr-defined]  # parked tips went with the old racks
@@ -64,7 +64,7 @@ class ResourceStops:
         full = self.capacity.get(key, placement.well_capacity_ul or 0.0)  # type: ignore[attr-defined]
         liquid = self.liquid_at.get(key, "")  # type: ignore[attr-defined]
         self.pause(c, f"Refill {placement.label or labware} {well} ({liquid}) to "  # type: ignore[attr-defined]
-                   f"{full / 1000:g} mL{_EARLY if early else '.'}")
+                   f"{full / 1000:g} mL{self._early(c) if early else '.'}")
         self.emit(act.RefillSource(step=c.step, rule=c.rule, labware=labware, well=well,  # type: ignore[attr-defined]
                                    volume_ul=full))
         self.levels[key] = full  # type: ignore[attr-defined]
@@ -74,11 +74,20 @@ class ResourceStops:
     def _empty_waste(self, c: cmd.BaseModel, key: tuple[str, str], early: bool = False) -> None:
         labware, well = key
         label = self.backend.labware[labware].label or labware  # type: ignore[attr-defined]
-        self.pause(c, f"Empty the {label}{_EARLY if early else '.'}")  # type: ignore[attr-defined]
+        self.pause(c, f"Empty the {label}{self._early(c) if early else '.'}")  # type: ignore[attr-defined]
         self.emit(act.RefillSource(step=c.step, rule=c.rule, labware=labware, well=well,  # type: ignore[attr-defined]
                                    volume_ul=0.0))
         self.levels[key] = 0.0  # type: ignore[attr-defined]
         self._note(c, ("waste", key), early)
+
+    def _early(self, c: cmd.BaseModel) -> str:
+        """Why the stop comes now: ahead of what needs the resource, or, inside a wash
+        (a soak point), while every well holds liquid."""
+        steps = self.plan.protocol.instrument  # type: ignore[attr-defined]
+        step = c.step  # type: ignore[attr-defined]
+        if step is not None and step < len(steps) and steps[step].op == "wash":
+            return _SOAKING
+        return _EARLY
 
     def _note(self, c: cmd.BaseModel, resource: Resource, early: bool) -> None:
         if not early:
@@ -86,6 +95,8 @@ class ResourceStops:
 
 
 _EARLY = " now, ahead of the wash or timed development that follows."
+_SOAKING = (" now, while every well of this wash holds liquid (the wash goes on when you "
+            "continue; no well stands empty meanwhile).")
 
 
 def safe_points(plan) -> list[int]:  # noqa: ANN001 - a Plan (no import circle)
@@ -105,17 +116,68 @@ def safe_points(plan) -> list[int]:  # noqa: ANN001 - a Plan (no import circle)
     return points
 
 
+def soak_points(plan) -> list[int]:  # noqa: ANN001 - a Plan (no import circle)
+    """Command indices in a wash where every well the wash fills holds liquid: its start
+    when the wells still hold the liquid before it, and each moment a cycle has filled the
+    last of them, before the emptying begins.  A wash buffer refill or a waste emptying
+    there leaves the wells soaking, not standing dry (none inside a timed development)."""
+    steps = plan.protocol.instrument
+    commands = plan.sequence.commands
+    developing = {s for sub, end in developments(plan.protocol) for s in range(sub, end + 1)}
+    targets: dict[int, set[str]] = {}
+    for c in commands:
+        if _plate_fill(c) and c.step is not None and c.step < len(steps) \
+                and steps[c.step].op == "wash" and c.step not in developing:
+            targets.setdefault(c.step, set()).update(c.dest.wells)  # type: ignore[attr-defined]
+    holding: set[str] = set()
+    points: list[int] = []
+    was: int | None = None  # the wash whose wells were all full before this command
+    for index, c in enumerate(commands):
+        full = c.step if c.step in targets and targets[c.step] <= holding else None
+        if full is not None and full != was:
+            points.append(index)
+        was = full
+        if _plate_fill(c):
+            holding.update(c.dest.wells)  # type: ignore[attr-defined]
+        elif isinstance(c, cmd.Aspirate) and isinstance(c.source, cmd.PlateWells):
+            holding.difference_update(c.source.wells)
+    return points
+
+
+def _plate_fill(c: cmd.BaseModel) -> bool:
+    return isinstance(c, cmd.Dispense) and isinstance(c.dest, cmd.PlateWells)
+
+
 def place_stops(plan, walk_class):  # noqa: ANN001, ANN201 - Plan, the lowering class
     """Walk the plan with resource stops moved to the incubation before each, until stable.
 
     A moved stop that does not spare its stretch (the stretch needs more than a full
-    resource, so the stop comes again) is taken back: it would only add a pause."""
+    resource, so the stop comes again) is taken back: it would only add a pause.  A wash
+    buffer refill or a waste emptying that the incubation before cannot spare goes back to
+    the last moment before it where the wells all hold liquid (:func:`soak_points`)
+    instead of falling between a wash's cycles while the emptied wells wait."""
     commands = plan.sequence.commands
     points = safe_points(plan)
+    soaks = soak_points(plan)
     inside = set()
     for point in points:  # the commands of each such incubation: a stop there is safe
         step = commands[point].step
         inside.update(i for i, c in enumerate(commands) if c.step == step)
+
+    def safe(index: int, resource: Resource) -> bool:
+        return index in inside or (resource[0] != "tips" and index in soaks)
+
+    def stretch_end(point: int, resource: Resource) -> int:
+        """Where the stretch a stop at ``point`` spares ends: the next incubation, or
+        for a stop at a soak point the next point of either kind."""
+        later = points + (soaks if point in soaks and resource[0] != "tips" else [])
+        return min((p for p in later if p > point), default=len(commands))
+
+    def candidates(index: int, resource: Resource) -> list[int]:
+        before = [p for p in points if p < index][-1:]
+        soak = [p for p in soaks if p < index][-1:] if resource[0] != "tips" else []
+        return before + [p for p in soak if not before or p > before[0]]
+
     forced: dict[int, list[Resource]] = {}
     rejected: set[tuple[int, Resource]] = set()
     walk = walk_class(plan, forced)
@@ -123,22 +185,23 @@ def place_stops(plan, walk_class):  # noqa: ANN001, ANN201 - Plan, the lowering 
     for _ in range(MAX_PASSES):
         changed = False
         for point, resources in forced.items():
-            following = next((p for p in points if p > point), len(commands))
             for resource in list(resources):
-                if any(point < i < following and r == resource and i not in inside
+                following = stretch_end(point, resource)
+                if any(point < i < following and r == resource and not safe(i, r)
                        for i, r in walk.events):
                     resources.remove(resource)
                     rejected.add((point, resource))
                     changed = True
         for index, resource in walk.events:
-            if index in inside:
+            if safe(index, resource):
                 continue
-            before = [p for p in points if p < index]
-            if not before or (before[-1], resource) in rejected or \
-                    resource in forced.get(before[-1], []):
-                continue
-            forced.setdefault(before[-1], []).append(resource)
-            changed = True
+            for point in candidates(index, resource):
+                if (point, resource) in rejected:
+                    continue
+                if resource not in forced.get(point, []):
+                    forced.setdefault(point, []).append(resource)
+                    changed = True
+                break
         if not changed:
             break
         walk = walk_class(plan, forced)
