@@ -19,7 +19,13 @@ from plateflow.export.handling import handling_table
 from plateflow.export.lowering_liquid import LiquidLowering
 from plateflow.export.lowering_modules import OFFDECK, ModuleLowering
 from plateflow.export.plan import Plan, head_selections
-from plateflow.export.resources import Resource, ResourceStops, place_stops, refill_inside
+from plateflow.export.resources import (
+    Resource,
+    ResourceStops,
+    dry_stops,
+    place_stops,
+    refill_inside,
+)
 from plateflow.export.tips import TipCursor, tip_cursors
 from plateflow.export.trips import merge_trips
 from plateflow.model import commands as cmd
@@ -348,5 +354,5 @@ def lower(plan: Plan) -> tuple[Lowered, dict[tuple[str, str], float]]:
     levels = _Lowering(plan).initial_levels()
     walk, lowered = place_stops(plan, _Lowering)
     refill_inside(plan, walk.events)  # never between an addition's first and last well
-    lowered.warnings[:0] = plan.warnings
+    lowered.warnings[:0] = plan.warnings + dry_stops(plan, walk.events)
     return lowered, levels

@@ -19,6 +19,8 @@ so this is left only where none is.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 from plateflow.compile.developments import developments
 from plateflow.errors import CompileError
 from plateflow.export import actions as act
@@ -121,27 +123,67 @@ def soak_points(plan) -> list[int]:  # noqa: ANN001 - a Plan (no import circle)
     when the wells still hold the liquid before it, and each moment a cycle has filled the
     last of them, before the emptying begins.  A wash buffer refill or a waste emptying
     there leaves the wells soaking, not standing dry (none inside a timed development)."""
-    steps = plan.protocol.instrument
     commands = plan.sequence.commands
-    developing = {s for sub, end in developments(plan.protocol) for s in range(sub, end + 1)}
-    targets: dict[int, set[str]] = {}
-    for c in commands:
-        if _plate_fill(c) and c.step is not None and c.step < len(steps) \
-                and steps[c.step].op == "wash" and c.step not in developing:
-            targets.setdefault(c.step, set()).update(c.dest.wells)  # type: ignore[attr-defined]
-    holding: set[str] = set()
+    targets = _wash_targets(plan)
     points: list[int] = []
     was: int | None = None  # the wash whose wells were all full before this command
-    for index, c in enumerate(commands):
+    for index, c, holding in _holding(commands):
         full = c.step if c.step in targets and targets[c.step] <= holding else None
         if full is not None and full != was:
             points.append(index)
         was = full
+    return points
+
+
+def _wash_targets(plan) -> dict[int, set[str]]:  # noqa: ANN001 - a Plan
+    """Wash step -> the plate wells it fills (washes inside a timed development left out)."""
+    steps = plan.protocol.instrument
+    developing = {s for sub, end in developments(plan.protocol) for s in range(sub, end + 1)}
+    targets: dict[int, set[str]] = {}
+    for c in plan.sequence.commands:
+        if _plate_fill(c) and c.step is not None and c.step < len(steps) \
+                and steps[c.step].op == "wash" and c.step not in developing:
+            targets.setdefault(c.step, set()).update(c.dest.wells)  # type: ignore[attr-defined]
+    return targets
+
+
+def _holding(commands: list) -> Iterator[tuple[int, cmd.BaseModel, set[str]]]:
+    """(index, command, plate wells holding liquid before it) along the sequence."""
+    holding: set[str] = set()
+    for index, c in enumerate(commands):
+        yield index, c, holding
         if _plate_fill(c):
             holding.update(c.dest.wells)  # type: ignore[attr-defined]
         elif isinstance(c, cmd.Aspirate) and isinstance(c.source, cmd.PlateWells):
             holding.difference_update(c.source.wells)
-    return points
+
+
+def dry_stops(plan, events: list[tuple[int, Resource]]) -> list[str]:  # noqa: ANN001
+    """One line per resource stop left inside a wash while wells it emptied wait for
+    their next fill: those wells stand dry for as long as the user takes, which no
+    clock of the plan can count, so the script header and the review say so."""
+    targets = _wash_targets(plan)
+    at: dict[int, list[Resource]] = {}
+    for index, resource in events:
+        at.setdefault(index, []).append(resource)
+    lines = []
+    for index, c, holding in _holding(plan.sequence.commands):
+        if index not in at or c.step not in targets:
+            continue
+        order = plan.layout.plate.order()
+        dry = sorted(targets[c.step] - holding, key=lambda w: order.get(w, 0))
+        if not dry:
+            continue
+        for kind, key in at[index]:
+            what = {"tips": f"replace the {key} tip racks", "waste": "empty the liquid waste"
+                    }.get(kind, "refill the wash buffer")
+            lines.append(
+                f"step {c.step + 1} (wash): the robot stops to {what} while {len(dry)} "
+                f"emptied well(s) ({', '.join(dry[:3])}{' ...' if len(dry) > 3 else ''}) wait "
+                "for their next fill: they stand dry for as long as the pause takes, beyond "
+                "the longest empty-well time of the run summary; load full racks and fill "
+                "the wash reservoir before the wash, or wash fewer wells at a time")
+    return lines
 
 
 def _plate_fill(c: cmd.BaseModel) -> bool:

@@ -110,3 +110,30 @@ def test_the_robots_run_the_long_wash_with_the_same_ledger(platform_id):
     result = build_export(CASES["one long wash, 10 x 300 µL"](), default_layout(), platform_id,
                           verify=True)
     assert result.replay is not None and not result.replay.differences
+
+
+def test_a_stop_left_between_an_emptying_and_the_next_fill_is_named_in_the_header():
+    """A stop that cannot move (say a tip-rack swap the racks cannot spare) inside a wash
+    while emptied wells wait: the header says which step and wells stand dry, since no
+    clock of the plan counts the user's time; a stop at a soak point is not named."""
+    from plateflow.export.plan import prepare
+    from plateflow.export.resources import dry_stops, soak_points
+    from plateflow.model import commands as cmd
+
+    plan = prepare(CASES["one long wash, 10 x 300 µL"](), default_layout(), "opentrons-ot2")
+    commands = plan.sequence.commands
+    wash_step = next(i for i, s in enumerate(plan.protocol.instrument) if s.op == "wash")
+    # The first fill of the wash's second cycle: the emptied wells of columns 2-12 wait.
+    empties = [i for i, c in enumerate(commands) if c.step == wash_step
+               and isinstance(c, cmd.Aspirate) and isinstance(c.source, cmd.PlateWells)]
+    fill = next(i for i, c in enumerate(commands) if i > empties[0] and c.step == wash_step
+                and isinstance(c, cmd.Dispense) and isinstance(c.dest, cmd.PlateWells)
+                and i > max(j for j in empties if j < i))
+    lines = dry_stops(plan, [(fill, ("tips", "p300_multi_gen2"))])
+    assert len(lines) == 1
+    assert lines[0].startswith(f"step {wash_step + 1} (wash): the robot stops to replace the "
+                               "p300_multi_gen2 tip racks while ")
+    assert "stand dry for as long as the pause takes" in lines[0] and "\n" not in lines[0]
+    soak = [p for p in soak_points(plan) if commands[p].step == wash_step]
+    assert len(soak) >= 10  # the wash's start and each cycle's last fill
+    assert dry_stops(plan, [(soak[1], ("source", ("wash", "A1")))]) == []
