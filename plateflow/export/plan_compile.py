@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 from plateflow.compile import compile_protocol
+from plateflow.compile.reservoirs import liquid_key
 from plateflow.compile.wash_columns import washed_free_wells
 from plateflow.errors import CompileError
 from plateflow.export.heads import head_channels, partial_note, whole_heads
@@ -31,6 +32,7 @@ from plateflow.export.plan_tubes import (
 )
 from plateflow.model.backend import BackendSpec
 from plateflow.model.commands import (
+    Assumption,
     CommandSequence,
     Dispense,
     SolutionWaste,
@@ -86,6 +88,7 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
     notes: list[str] = []
     moved = 0
     named = chosen_positions(protocol)  # (before this run's tube and trough pins)
+    mapping = {liquid_key(item.reagent): item.reservoir for item in protocol.reservoirs}
     for _ in range(MAX_PINNING_ROUNDS):
         # Freed troughs take the next layout liquids on recompiling: repeat until settled.
         sequence = compile_protocol(protocol, layout, platform, tip_policy=tip_policy,  # type: ignore[arg-type]
@@ -102,7 +105,7 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
                                     samples=samples, whole_columns=whole_columns)  # type: ignore[arg-type]
         draws, multichannel = multichannel_liquids(sequence, backend)
         if not draws:
-            return _regroup(protocol, sequence, layout, platform, backend, named,
+            return _regroup(protocol, sequence, layout, platform, backend, (named, mapping),
                             (tip_policy, samples, whole_columns)) + (notes,)
         liquid, step = draws[0]
         protocol, note = _pin(protocol, sequence, backend, liquid, step, multichannel,
@@ -114,11 +117,13 @@ def _compile(protocol: StructuredProtocol, layout: PlateLayout, platform: Platfo
 
 
 def _regroup(protocol: StructuredProtocol, sequence: CommandSequence, layout: PlateLayout,
-             platform: Platform, backend: BackendSpec, named: set[int],
-             options: tuple[str, str, bool]) -> tuple[StructuredProtocol, CommandSequence]:
+             platform: Platform, backend: BackendSpec,
+             user: tuple[set[int], dict[str, int]], options: tuple[str, str, bool],
+             ) -> tuple[StructuredProtocol, CommandSequence]:
     """The plan with each reagent's channels side by side (:mod:`plateflow.export.
     plan_channels`) where a recompilation with those troughs pinned gives it, else as is."""
     wash = platform.reservoir.wash_position
+    named, mapping = user  # positions the text chose; the structured protocol's mapping
     pinned = regrouped(protocol, sequence, backend, wash, named)
     if pinned is None:
         return protocol, sequence
@@ -134,7 +139,28 @@ def _regroup(protocol: StructuredProtocol, sequence: CommandSequence, layout: Pl
     if multichannel_liquids(again, backend)[0] or not side_by_side(chains, troughs) \
             or sorted(map(len, chains.values())) != kept:
         return protocol, sequence
+    _say_moved(mapping, pinned, again)
     return pinned, again
+
+
+def _say_moved(old: dict[str, int], after: StructuredProtocol,
+               sequence: CommandSequence) -> None:
+    """One assumption per reagent whose first position is not the one the structured
+    protocol's mapping gives it (structured.txt numbers reagents in order of first use)."""
+    for item in after.reservoirs:
+        key = liquid_key(item.reagent)
+        if key not in old or old[key] == item.reservoir:
+            continue
+        step = next((i for i, s in enumerate(after.instrument)
+                     if liquid_key(getattr(s, "reagent", "") or "") == key), None)
+        if step is None:
+            continue
+        sequence.assumptions.append(Assumption(
+            step=step, parameter="reservoir", value=item.reservoir, source="platform limit",
+            message=f"step {step + 1} {after.instrument[step].op}: {item.reagent} stands at "
+                    f"position {item.reservoir} on this robot, not {old[key]} as the "
+                    "reagent-reservoir mapping numbers it, so that each reagent's channels "
+                    "are side by side"))
 
 
 def compile_for_robot(protocol: StructuredProtocol, layout: PlateLayout, platform: Platform,

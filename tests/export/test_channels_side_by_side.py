@@ -100,6 +100,17 @@ def test_a_reagents_channels_are_neighbours(platform_id, case):
         assert columns == list(range(columns[0], columns[0] + len(columns)))
         for place in places:
             assert any(line.startswith(place) for line in result.loads()), place
+    # A reagent that no longer stands where the structured mapping numbers it is said so.
+    mapped = {item.reagent: item.reservoir for item in build().reservoirs}
+    for liquid, held in loads.items():
+        first = held[0].position
+        said = [a.message for a in result.plan.sequence.assumptions
+                if a.parameter == "reservoir" and f"{liquid} stands at position" in a.message]
+        if liquid in mapped and mapped[liquid] != first:
+            assert said == [said[0]] and f"position {first} on this robot, not " \
+                f"{mapped[liquid]} as" in said[0]
+        else:
+            assert not said
 
 
 @pytest.mark.parametrize("platform_id", OPENTRONS)
