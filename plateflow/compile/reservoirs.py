@@ -24,7 +24,7 @@ the limit.
 
 from __future__ import annotations
 
-from plateflow.compile import channels
+from plateflow.compile import channel_spacing, channels
 from plateflow.compile.context import CompileContext
 from plateflow.errors import CompileError, InputError
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
@@ -110,9 +110,13 @@ def allocate(ctx: CompileContext) -> None:
         place(washes[0].reagent, wash_position, None)
     wash_key = liquid_key(washes[0].reagent) if washes else None
 
+    # A default map (the parser's order) leaves room beside a large reagent for its
+    # extra channels, so they stand side by side (compile/channel_spacing.py).
+    remap = channel_spacing.spaced(ctx)
     for item in ctx.protocol.reservoirs:
         if liquid_key(item.reagent) == wash_key or (washes and item.role == "wash"):
             continue  # the wash liquid is always at the platform's wash position
+        item = item.model_copy(update={"reservoir": remap.get(item.reservoir, item.reservoir)})
         if not 1 <= item.reservoir <= total:
             raise CompileError(
                 f"the reservoir map puts {item.reagent!r} at position {item.reservoir}, but "
@@ -126,6 +130,8 @@ def allocate(ctx: CompileContext) -> None:
 
     for index, step in enumerate(steps):
         if isinstance(step, DispenseStep) and not step.from_layout and step.reservoir:
+            step = step.model_copy(update={"reservoir": remap.get(step.reservoir,
+                                                                  step.reservoir)})
             if liquid_key(step.reagent) in ctx.positions:
                 if ctx.positions[liquid_key(step.reagent)] != step.reservoir:
                     raise CompileError(

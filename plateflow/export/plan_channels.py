@@ -14,18 +14,12 @@ reagent's channels then stand side by side and nothing else changed for the wors
 
 from __future__ import annotations
 
+from plateflow.compile.channel_spacing import default_map
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.export.plan_tubes import user_mapped
 from plateflow.model.backend import BackendSpec
 from plateflow.model.commands import CommandSequence
-from plateflow.model.protocol import (
-    DispenseStep,
-    ReservoirAssignment,
-    StructuredProtocol,
-    WashStep,
-)
-from plateflow.parse.reagents import reagent_key
-from plateflow.parse.reservoirs import WASH_POSITION
+from plateflow.model.protocol import ReservoirAssignment, StructuredProtocol
 
 
 def trough_positions(backend: BackendSpec, wash: int) -> list[int]:
@@ -89,20 +83,6 @@ def regrouped(protocol: StructuredProtocol, sequence: CommandSequence, backend: 
 
 def chosen_positions(protocol: StructuredProtocol) -> set[int]:
     """Positions the protocol's text chose: none when its reservoir map is the parser's
-    default (the wash at its position, every other reagent the next one in order of first
-    use), which says nothing about where the user wants a liquid; else every named one."""
-    named = user_mapped(protocol)
-    washes = [reagent_key(s.reagent) for s in protocol.instrument if isinstance(s, WashStep)]
-    default = {(WASH_POSITION, washes[0])} if washes else set()
-    seen = {key for _, key in default}
-    after = WASH_POSITION
-    for step in protocol.instrument:  # the parser's order: parse/reservoirs.assign_reservoirs
-        if isinstance(step, WashStep) or (isinstance(step, DispenseStep)
-                                          and not step.from_layout):
-            key = reagent_key(step.reagent)
-            if key not in seen:
-                seen.add(key)
-                after += 1
-                default.add((after, key))
-    given = {(item.reservoir, reagent_key(item.reagent)) for item in protocol.reservoirs}
-    return set() if given == default else named
+    default (:func:`plateflow.compile.channel_spacing.default_map`), which says nothing
+    about where the user wants a liquid; else every named one."""
+    return set() if default_map(protocol) else user_mapped(protocol)

@@ -163,3 +163,37 @@ def test_property_channels_side_by_side_never_overdrawn_no_pause_inside_an_addit
         between = result.lowered.actions[at[0]:at[-1] + 1]
         assert not [a for a in between if isinstance(a, act.Pause | act.RefillSource)
                     and not (isinstance(a, act.RefillSource) and a.volume_ul == 0)]
+
+
+@pytest.mark.parametrize("volume", [250, 300])
+def test_the_reference_robot_leaves_room_beside_a_buffer_larger_than_a_trough(volume):
+    """Three additions of blocking buffer draw over one 60 mL trough: its second trough
+    comes right after its first, the reagents after it move up one and say so."""
+    from plateflow.compile import compile_protocol
+    from plateflow.model.platform import load_platform
+    from plateflow.simulate import simulate
+
+    block = add("blocking buffer", volume)
+    run = parsed(block, incubate(), wash(), add("antibody", 100), incubate(), wash(), block,
+                 incubate(), wash(), block, incubate(), add("stop", 50))
+    platform = load_platform("bioforge")
+    sequence = compile_protocol(run, default_layout(), platform)
+    result = simulate(sequence, platform)
+    assert result.ok
+    held = {}
+    for load in result.bill_of_materials.reservoirs:
+        held.setdefault(load.liquid, []).append(load.position)
+    assert held["blocking buffer"] == [2, 3]
+    assert held["antibody"] == [4] and held["stop"] == [5]
+    moved = [a.message for a in sequence.assumptions if a.parameter == "reservoir"]
+    assert any("antibody stands at position 4, not 3" in m for m in moved)
+    # The same run with the antibody placed by the text (reservoir 3) keeps it there.
+    chosen = parsed(*[dict(s) for s in (block, incubate(), wash(), add("antibody", 100),
+                                         incubate(), wash(), block, incubate(), wash(),
+                                         block, incubate(), add("stop", 50))],
+                    reservoirs=[{"reservoir": 1, "reagent": "wash buffer", "role": "wash"},
+                                {"reservoir": 2, "reagent": "blocking buffer"},
+                                {"reservoir": 3, "reagent": "antibody"},
+                                {"reservoir": 6, "reagent": "stop"}])
+    kept = compile_protocol(chosen, default_layout(), platform)
+    assert kept.reservoirs[3] == "antibody" and kept.reservoirs[6] == "stop"
