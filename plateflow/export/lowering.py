@@ -19,7 +19,13 @@ from plateflow.export.handling import handling_table
 from plateflow.export.lowering_liquid import LiquidLowering
 from plateflow.export.lowering_modules import OFFDECK, ModuleLowering
 from plateflow.export.plan import Plan, head_selections
-from plateflow.export.resources import Resource, ResourceStops, place_stops, refill_inside
+from plateflow.export.resources import (
+    Resource,
+    ResourceStops,
+    dry_stops,
+    place_stops,
+    refill_inside,
+)
 from plateflow.export.tips import TipCursor, tip_cursors
 from plateflow.export.trips import merge_trips
 from plateflow.model import commands as cmd
@@ -333,10 +339,20 @@ class _Lowering(LiquidLowering, ModuleLowering, ResourceStops):
         else:  # pragma: no cover - every command type is handled above
             raise self.fail(c, index, "this command has no translation for this robot")
 
+def check_stops(plan: Plan) -> None:
+    """Refuse, with :func:`refill_inside`'s one line, a plan whose export would stop for a
+    reagent refill inside an addition or a timed development: ``plateflow translate`` runs
+    it on the plan it verifies, so such a run is refused there, not only when the script
+    is written.  A plan plateflow's simulator rejects is left to that rejection."""
+    if plan.simulation.ok:
+        walk, _ = place_stops(plan, _Lowering)
+        refill_inside(plan, walk.events)
+
+
 def lower(plan: Plan) -> tuple[Lowered, dict[tuple[str, str], float]]:
     """The plan's actions on the robot, and the initial fill of every source well."""
     levels = _Lowering(plan).initial_levels()
     walk, lowered = place_stops(plan, _Lowering)
     refill_inside(plan, walk.events)  # never between an addition's first and last well
-    lowered.warnings[:0] = plan.warnings
+    lowered.warnings[:0] = plan.warnings + dry_stops(plan, walk.events)
     return lowered, levels
