@@ -17,8 +17,11 @@ import yaml
 from plateflow.model.protocol import IncubateStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated
+from plateflow.parse.lazy import lazy_re
 
 _PERCENT = r"(?:\d+(?:[.,]\d+)?\s*%\s*(?:\(v/v\)\s*)?)?"
+_LEFT_FROM = lazy_re(r"\b(?:from|out\s+of|off)\s+(?:the\s+|a\s+|an\s+)?(?:\w+\s+)?$", re.I)
+"""The plate leaves the incubator ("taken out of the humidified incubator"): no incubation there."""
 
 
 @cache
@@ -40,6 +43,8 @@ def incubator_named(text: str) -> str | None:
     """The cell-culture incubator or atmosphere ``text`` names, as written, or None."""
     found: list[str] = []
     for match in _pattern().finditer(text):  # "a humidified incubator with 5% CO2": both
+        if _LEFT_FROM.search(text, max(0, match.start() - 24), match.start()):
+            continue  # "removed from the incubator and left at RT": where the plate was
         said = " ".join(match.group(0).split())
         if said.lower() not in (f.lower() for f in found):
             found.append(said)

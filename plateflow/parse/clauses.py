@@ -12,6 +12,7 @@ from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.verbs import (
     ACTIONS,
     ADVERBS,
+    IRREGULAR_PARTICIPLES,
     MANUAL_VERBS,
     NOMINALS,
     clause_verb,
@@ -209,8 +210,10 @@ def split_clauses(sentence: str) -> list[str]:
                 masked[cuts[-1]:match.start()]):
             continue  # "a reagent that lyses the cells and blocks X": one relative clause
         if _OWN_PASSIVE.match(masked, match.end()) and _PASSIVE_BEFORE.search(
-                masked[cuts[-1]:match.start()]):
-            cuts.append(match.end())  # "X is added and the mixture is incubated": two steps
+                masked, 0, match.start()):
+            # "X is added and the mixture is incubated": two steps (the passive before may be
+            # a clause earlier: "X were dissolved ..., diluted 1:50, and 5 µL was added")
+            cuts.append(match.end())
             continue
         if is_base_verb_start(rest) or (
                 _THEN_AND.search(sentence[match.start():match.end()] + " ")
@@ -237,7 +240,7 @@ def split_clauses(sentence: str) -> list[str]:
     return pieces
 
 
-_PARTICIPLE = r"(?:[a-z]+ed|read|left|kept|shaken|spun|run|put|set|taken|given)\b"
+_PARTICIPLE = rf"(?:[a-z]+ed|{IRREGULAR_PARTICIPLES})\b"
 _ARTICLE_WORD = lazy_re(r"\b(?:a|an|the|one)\s+([a-z][\w-]*)$", re.I)
 """The words before a comma end with an article and one word ("into a clean")."""
 _ADJECTIVE_LABWARE = lazy_re(
@@ -252,7 +255,7 @@ _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za
 _TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$")
 _QUOTED = lazy_re(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")
 _OWN_PASSIVE = lazy_re(
-    r"\s*(?:(?:the|this|that|these|those|each|all)\s+)?(?:[\w%-]+\s+){0,5}?(?:is|are|was|were)"
+    r"\s*(?:(?:the|this|that|these|those|each|all)\s+)?(?:[\w%()-]+\s+){0,8}?(?:is|are|was|were)"
     rf"\s+(?:then\s+|also\s+|subsequently\s+|again\s+)?{_PARTICIPLE}", re.I)
 """A clause with its own subject and passive verb: 'the mixture is incubated at 37 °C',
 'non-specific sites were blocked with 1% BSA' (a methods section's past tense)."""

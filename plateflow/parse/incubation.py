@@ -27,6 +27,10 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
     incubations = [d for d in drafts if isinstance(d.step, IncubateStep)]
     if not incubations or not SHAKING.search(text) or _NO_SHAKING.search(text):
         return
+    if any(isinstance(d.step, ShakeStep) and d.step.duration_s is not None for d in drafts):
+        # "mixed on a shaker at 400 rpm for 2 min and left 3 min at RT": the shaking words
+        # are that timed shake's; the wait after it stands still
+        return
     if len(incubations) > 1:
         _shake_all(incubations, text)
         return

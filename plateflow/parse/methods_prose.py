@@ -15,7 +15,7 @@ import re
 from plateflow.model.protocol import WashStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.verbs import ACTIONS, clause_verb, lemma
+from plateflow.parse.verbs import ACTIONS, IRREGULAR_PARTICIPLES, clause_verb, lemma
 
 _NUMBER = r"\d+|two|three|four|five|six|seven|eight|nine|ten"
 _COUNT = rf"(?P<count>{_NUMBER})"
@@ -56,19 +56,20 @@ _VOLUME_SUBJECT = r"\d[\d.,]*\s*(?:µ|μ|u|m|micro)?(?:l|L|litres?|liters?)\b[^,
 """A passive clause's subject that is a volume: "50 µl of the diluted sera were added"."""
 _AFTER_WHICH = lazy_re(
     r",\s*(?:(?:after|following)\s+which\s+(?=(?:the\s+)?(?:[\w-]+\s+){1,3}?(?:is|are|was|were)"
-    rf"\s|{_VOLUME_SUBJECT}\b(?:is|are|was|were)\s)|before\s+(?={_VOLUME_SUBJECT}\b"
-    r"(?:is|are|was|were)\s))", re.I)
+    rf"\s|{_VOLUME_SUBJECT}\b(?:is|are|was|were)\s))|(?:,\s*|\s+)before\s+(?={_VOLUME_SUBJECT}\b"
+    r"(?:is|are|was|were)\s|(?:the\s+)?(?:[\w-]+\s+){1,3}?(?:is|are|was|were)\s+"
+    r"(?:read|recorded|measured|determined|scanned|quantified|added|dispensed)\b)", re.I)
 _AND_PARTICIPLE = lazy_re(
-    r"and\s+(?:then\s+|subsequently\s+|finally\s+)?(?P<verb>[a-z]+ed|left|kept|read|shaken)\b"
+    rf"and\s+(?:then\s+|subsequently\s+|finally\s+)?(?P<verb>[a-z]+ed|{IRREGULAR_PARTICIPLES})\b"
     r"(?=\s*(?:$|[,.;(]|\d|\w+ly\b|(?:for|at|with|in|into|on|overnight|again|once|twice|thrice"
     r"|two|three|four|five|six|by|until|to|under|using|as)\b))")
 """A second participle of a passive ("were coated ... and washed three times"): its own step."""
 _OWN_STEP = frozenset({"wash", "incubate", "dispense", "coat", "block", "remove", "read", "stop",
-                       "develop"})
+                       "develop", "keep", "allow"})
 """The actions whose second participle is a step of its own (a mix or shake goes with its
 addition, a dilution is bench work)."""
 _PASSIVE_AUX = lazy_re(
-    r"\b(?P<aux>is|are|was|were)\s+(?:\w+\s+)?(?:[a-z]+ed|left|kept|read|shaken)\b", re.I)
+    rf"\b(?P<aux>is|are|was|were)\s+(?:\w+\s+)?(?:[a-z]+ed|{IRREGULAR_PARTICIPLES})\b", re.I)
 
 
 def after_which(text: str) -> str:

@@ -70,6 +70,8 @@ _SOURCE_PLACE = lazy_re(r"\s*\((?:from\s+)?(?:the\s+)?(?:tube|reservoir|trough|s
 
 
 _IT_START = lazy_re(r"^\s*it\b", re.I)
+_PLATE_OBJECT = lazy_re(r"^\s*(?:the\s+(?:micro)?plates?|(?:micro)?plates?|the\s+wells)\b", re.I)
+"""The plate as what a wait verb holds: "leave the plate 30 min", "The plates were kept ..."."""
 _DO_AGAIN = lazy_re(r"^\s*(?:this|these|that|it|the\s+(?:above|same|previous|last|whole)\b|"
                     r"steps?\s*#?\d)", re.I)
 """The object of "do this 3 times", "perform steps 2-4 twice": a repeat of steps written."""
@@ -162,8 +164,11 @@ class ClauseSteps:
         pronoun = _IT_START.match(obj) and (
             self.plate_dispense_here or PLATE_RE.search(self.text))
         if verb in {"store", "set", "keep", "leave", "hold", "stand"} and ctx.plate_phase and (
-                pronoun or re.match(
-                    r"^\s*(?:the\s+(?:micro)?plates?|(?:micro)?plates?|the\s+wells)\b", obj, re.I)
+                pronoun or _PLATE_OBJECT.match(obj) or (
+                    # "The plates were kept at RT for 15 min": the plate is the subject, or
+                    # the subject of the clause before ("... taken out and kept at RT")
+                    hit.form == "passive" and (_PLATE_OBJECT.match(reagent_text) or (
+                        not reagent_text.strip() and PLATE_RE.search(self.text))))
         ) and not re.search(r"\bice\b", obj, re.I) and (
                 find_durations(obj) or find_temperatures(obj)):
             self._emit(build_incubate(full), full)

@@ -46,6 +46,7 @@ from plateflow.parse.read_patterns import (
     _TUBE_CUES,
     _TUBE_RE,
     _WELLS_OBJECT,
+    FINAL_CONCENTRATION,
     PLATE_RE,
     destination,
 )
@@ -108,7 +109,9 @@ class LiquidSteps:
         plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause)
                      or line_wells(dest_masked) or per_map(masked))
         tube = bool(_TUBE_RE.search(dest_masked) or _TUBE_CUES.search(masked)
-                    or _NOT_WELL_VOLUME.search(masked))
+                    or _NOT_WELL_VOLUME.search(masked) or (
+                        FINAL_CONCENTRATION.search(masked) and not (ctx.plate_phase and all(
+                            (resolve(v.value) or 0) <= 50 for v in find_volumes(masked)))))
         if not dest.strip():
             # "Add 400 µL of X and 200 µL of Y to each sample tube": the destination is shared
             shared = _RESERVOIR_NAME.sub(" reservoir", destination(_mask_parens(self.text)))

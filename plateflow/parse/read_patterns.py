@@ -57,9 +57,12 @@ _NOT_WELL_VOLUME = lazy_re(
     r"\bper\s+\d*\s*m[lL]\b|\b\d*\.?\d+\s+volumes?\s+of\b|"
     r"\bto\s+make\s+(?:up\b|\d|a\s+\d|an?\s+(?:final|total|working|stock|fresh)|the\s+(?:final|total|"
     r"working|stock)|enough|[\w-]+\s+(?:solution|buffer|stock|reagent|dilution))|"
-    r"\bfinal\s+(?:volume|concentration)\b|\btotal\s+volume\b", re.I)
+    r"\bfinal\s+volume\b|\btotal\s+volume\b", re.I)
 """Volumes of preparation: "per ml", "to make 10 mL of buffer", "final volume" (not "to
 make the enzyme detectable", which is the purpose of a plate step)."""
+FINAL_CONCENTRATION = lazy_re(r"\bfinal\s+concentration\b", re.I)
+""""... to a final concentration of 1 µg/mL": a preparation, except a few µL added to wells once
+the plate work has begun ("5 µL of TNF was added to give a final concentration of 10 ng/mL")."""
 _CONDITIONAL = lazy_re(
     r"^\s*(?:if\b|in\s+case\b|alternatively\b|optional(?:ly)?\b|\(optional\)|\[optional\]|"
     r"should\s+you\b|unless\b|when\s+using\b|for\s+(?:best|optimal)\b|otherwise\b|"
@@ -272,8 +275,12 @@ def _is_title(text: str, sentence: Sentence) -> bool:
 
 
 _LETTER_RUN = lazy_re(r"[A-Za-z]+")
-_DESTINATION = lazy_re(r"\b(?:to|into|onto|in(?=\s+(?:each|all|every|the|a|an|duplicate|"
+_DESTINATION = lazy_re(r"\b(?:to(?!\s+(?:give|obtain|achieve|reach|yield|make|produce|get)\b|"
+                          r"\s+(?:an?\s+|the\s+)?final\s+(?:concentrations?|volumes?|dilutions?)\b)"
+                          r"|into|onto|in(?=\s+(?:each|all|every|the|a|an|duplicate|"
                           r"triplicate|wells?|plates?|tubes?|vials?)\b))\s+(?P<d>.+)$", re.I)
+"""Where the liquid goes; "to give a final concentration of 10 ng/mL" and "to a final volume of
+200 µL" say what the addition achieves, not where it goes."""
 
 
 def destination(obj: str) -> str:

@@ -141,8 +141,10 @@ class PlateSteps:
             return False
         if re.search(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle|dry|"
                      r"air[- ]dry|solubili[sz]e|dissolve|stain|bind|adhere|attach)\b", obj,
-                     re.I) or re.match(r"^\s*(?:the\s+)?(?:micro)?plates?\s+(?:to\s+)?(?:cool|warm|"
-                                       r"equilibrate|come|return)", obj, re.I):
+                     re.I) or re.match(r"^\s*(?:(?:the\s+)?(?:micro)?plates?\s+(?:to\s+)?|to\s+)"
+                                       r"(?:cool|warm|equilibrate|come|return)", obj, re.I):
+        # ("allow the plate to cool", and with no object: "Plates were allowed to equilibrate
+        # to room temperature", "allow to cool for 5 min" after a heating step)
             return self._do_incubate("incubate", clause, obj, reagent_text, section)
         self._manual_clause(verb, obj, clause)
         return False

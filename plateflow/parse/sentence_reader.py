@@ -40,6 +40,7 @@ from plateflow.parse.context import ParseContext
 from plateflow.parse.fragments import (
     one_action,
 )
+from plateflow.parse.fronted_waits import fronted_wait
 from plateflow.parse.gate import gated
 from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import strip_fronted_instrument
@@ -236,7 +237,10 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             return
         if self._reference_remark(text, sentence):
             return  # "Set the wavelength correction to 540 nm": the reference of the read
-        listed = _colon_list(text) or fronted_washes(ctx, text) or substitution_pieces(text)
+        # (a wait before the main clause is two steps on the plate; in a preparation section
+        # the sentence stays as the user wrote it)
+        listed = _colon_list(text) or fronted_washes(ctx, text) or (
+            section == "normal" and fronted_wait(ctx, text)) or substitution_pieces(text)
         if listed:
             # "Load 10 µL per well: water in the blank wells, standards in the standard wells"
             self.previous_text = ""  # a piece is no repeat of the sentence it came from

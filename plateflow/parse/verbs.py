@@ -131,7 +131,7 @@ _IRREGULAR = {
     "made": "make", "taken": "take", "took": "take", "brought": "bring", "stood": "stand",
     "let": "let", "put": "put", "read": "read", "set": "set", "run": "run", "ran": "run",
     "done": "do", "did": "do", "frozen": "freeze", "froze": "freeze", "pipetted": "pipette",
-    "pipetting": "pipette", "pipettes": "pipette",
+    "pipetting": "pipette", "pipettes": "pipette", "held": "hold",
 }
 
 NOUN_FOLLOWERS = frozenset({
@@ -187,12 +187,14 @@ _SUBJECTS = lazy_re(
     r"always\s+|normally\s+|typically\s+|just\s+|generally\s+)*",
     re.I,
 )
+IRREGULAR_PARTICIPLES = "read|left|kept|shaken|spun|run|put|set|let|taken|given|held|stood|brought"
+"""Past participles that do not end in -ed: "were taken out ... and kept at RT", "was held"."""
 _PASSIVE = lazy_re(
     r"\b(?:is|are|was|were|gets|get|(?P<modal>(?:should|must|will|shall|needs?\s+to|"
     r"ha(?:s|ve)\s+to|(?:is|are)\s+to)\s+(?:then\s+|now\s+|also\s+|first\s+|next\s+)?be))\s+"
     r"(?:then\s+|next\s+|now\s+|subsequently\s+|"
     r"immediately\s+|gently\s+|carefully\s+|again\s+|also\s+|first\s+|finally\s+)*"
-    r"(?P<verb>[a-z]+(?:ed|en)|read|put|left|kept|spun|let|set)\b",
+    rf"(?P<verb>[a-z]+(?:ed|en)|{IRREGULAR_PARTICIPLES})\b",
     re.I,
 )
 

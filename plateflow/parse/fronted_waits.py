@@ -1,0 +1,70 @@
+"""A wait told before the main clause: "After 1 h incubation at 37 °C, wash the plate",
+"Following 6 h of stimulation at 37 °C, the plates were read", "After 15 min, add the stop
+solution".
+
+The phrase says a time that passes before the main clause's step, so the sentence is two
+steps in that order: an incubation with the phrase's time and conditions, then the main
+clause.  Read as one clause, the time was lost (a time after "after" is a deadline) or the
+incubation came after the step it precedes.  A phrase right after an incubation refers to it
+("Incubate 1 h. After the 1 h incubation, wash": one incubation), and a phrase with a word
+that is no wait word names an action ("After adding the substrate for 5 min, ...") and is
+left alone.  The words are in ``lexicon/fronted_waits.yaml``.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+import yaml
+
+from plateflow.model.protocol import IncubateStep
+from plateflow.model.quantities import resolve
+from plateflow.parse.context import ParseContext
+from plateflow.parse.lazy import lazy_re
+from plateflow.parse.quantities import find_durations, find_temperatures
+
+_OPENERS = ("after", "following", "upon", "subsequent")
+_FRONTED = lazy_re(
+    r"^\s*(?:after|following|upon|subsequent\s+to)\s+(?P<wait>[^,;:]{1,90}?)\s*,\s*"
+    r"(?P<main>\S.*)$", re.I | re.S)
+_WORD = lazy_re(r"[a-z][a-z-]*")
+
+
+@cache
+def _lexicon() -> tuple[frozenset[str], frozenset[str]]:
+    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/fronted_waits.yaml").read_text("utf-8"))
+    nouns = frozenset(data["nouns"])
+    return nouns, nouns | frozenset(data["words"])
+
+
+def fronted_wait(ctx: ParseContext, text: str) -> list[str] | None:
+    """["Incubate <time and conditions>.", main clause] for a sentence that opens with a
+    wait; only the main clause when the step before is that incubation; None otherwise."""
+    if not ctx.plate_phase or not text.lstrip()[:10].lower().startswith(_OPENERS):
+        # (most sentences: one string test, no pattern); before the plate work starts such a
+        # sentence is preparation, listed as the user wrote it
+        return None
+    match = _FRONTED.match(text)
+    if match is None:
+        return None
+    wait = match.group("wait")
+    hits = find_durations(wait)
+    if not hits:
+        return None  # "After the last wash, ...": no time, a reference to a step
+    nouns, allowed = _lexicon()
+    rest = wait.lower()
+    for hit in sorted(hits + find_temperatures(wait), key=lambda h: h.start, reverse=True):
+        rest = rest[:hit.start] + " " + rest[hit.end:]
+    if any(word not in allowed for word in _WORD.findall(rest)):
+        return None  # "After adding the substrate for 5 min": an action, not a wait
+    main = match.group("main")
+    main = main[:1].upper() + main[1:]
+    last = ctx.drafts[-1].step if ctx.drafts else None
+    if isinstance(last, IncubateStep) and resolve(last.duration_s) == resolve(hits[0].value):
+        return [main]  # "Incubate 1 h. After this 1 h incubation, wash": the same wait
+    kept = [w for w in wait.split() if w.lower().strip(".") not in nouns
+            and w.lower() not in {"a", "an", "the", "of"}]
+    return [f"Incubate {' '.join(kept)}.", main]
