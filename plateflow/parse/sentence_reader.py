@@ -40,6 +40,7 @@ from plateflow.parse.context import ParseContext
 from plateflow.parse.fragments import (
     one_action,
 )
+from plateflow.parse.fronted_waits import fronted_wait
 from plateflow.parse.gate import gated
 from plateflow.parse.incubation import darkness_of_the_sentence, shaking_of_the_sentence
 from plateflow.parse.labware import strip_fronted_instrument
@@ -107,6 +108,7 @@ from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import clause_verb
 from plateflow.parse.vessels import is_vessel_work
+from plateflow.parse.wash_definition import note_wash_section
 from plateflow.parse.wells import lines_only
 from plateflow.parse.word_order import (
     by_adding,
@@ -146,6 +148,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             section = "none"  # "Description" above the "Process" list tells the same run
         self.sentence = sentence
         note_step_number(ctx, sentence.mark, sentence.block)
+        note_wash_section(ctx, sentence.heading, sentence.start, sentence.raw, sentence.kind,
+                          sentence.line)
         self.span = Span(line=sentence.line, start=sentence.start, end=sentence.end,
                          text=sentence.raw)
         if sentence.kind == "table":
@@ -236,7 +240,10 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             return
         if self._reference_remark(text, sentence):
             return  # "Set the wavelength correction to 540 nm": the reference of the read
-        listed = _colon_list(text) or fronted_washes(ctx, text) or substitution_pieces(text)
+        # (a wait before the main clause is two steps on the plate; in a preparation section
+        # the sentence stays as the user wrote it)
+        listed = _colon_list(text) or fronted_washes(ctx, text) or (
+            section == "normal" and fronted_wait(ctx, text)) or substitution_pieces(text)
         if listed:
             # "Load 10 µL per well: water in the blank wells, standards in the standard wells"
             self.previous_text = ""  # a piece is no repeat of the sentence it came from

@@ -13,7 +13,12 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.verbs import NOUN_FOLLOWERS
+from plateflow.parse.section_headings import is_step_shorthand
+from plateflow.parse.verbs import NOUN_FOLLOWERS, clause_verb
+from plateflow.parse.wash_rounds import is_wash_liquid
+
+_DIGIT = lazy_re(r"\d")
+"""(Each rewrite below needs a digit: one C search tells whether any can apply.)"""
 
 WASH_UL = (50.0, 1000.0)
 """The volumes a bare number after a wash verb may be (µL a well)."""
@@ -31,18 +36,42 @@ _UNIT_AFTER = (r"(?!\s*(?:[µμu]\s?[lL]|m[lL]\b|n[lL]\b|[lL]\b|%|[x×]|°|'|\"|
 _BARE_WASH_VOLUME = lazy_re(
     r"\b(?P<head>(?:wash|rins)\w*\s+(?:(?:the\s+)?(?:plates?|wells)\s+)?"
     r"(?:(?:\d{1,2}\s*[x×]|[x×]\s*\d{1,2}|\d{1,2}\s+times)\s*,?\s*)?)"
-    rf"(?P<v>\d{{2,4}})(?![\d.,]){_UNIT_AFTER}", re.I)
+    rf"(?P<v>\d{{2,4}})(?!\d|[.,]\d){_UNIT_AFTER}", re.I)
 """A wash verb (and its count), then a number with no unit: "wash 300", "wash 3x 300 PBST"."""
 
 _BARE_READ = lazy_re(
     r"\b(?P<head>(?:(?:read|measur)\w*|absorbance)\s+(?:(?:the\s+)?plates?\s+)?(?:(?:at|@)\s*)?"
     r"(?:(?:OD|A|abs\.?|absorbance)\s*)?)"
     r"(?P<a>\d{3,4})(?P<pair>\s*/\s*(?P<b>\d{3,4}))?"
-    rf"(?![\d.,]){_UNIT_AFTER}"
-    r"(?P<ref>\s*[(,;]?\s*(?:ref\.?|reference|vs\.?)\s*(?:at\s+)?(?P<c>\d{3,4})(?![\d.,])"
+    rf"(?!\d|[.,]\d){_UNIT_AFTER}"
+    r"(?P<ref>\s*[(,;]?\s*(?:ref\.?|reference|vs\.?)\s*(?:at\s+)?(?P<c>\d{3,4})(?!\d|[.,]\d)"
     rf"{_UNIT_AFTER}\s*\)?)?", re.I)
 """A read verb (or "absorbance"), then a wavelength or a slash pair with no unit: "read 450/540",
 "read 450 (ref 620)", "Absorbance 492/620"."""
+
+
+_COUNT_LIQUID = lazy_re(
+    r"(?:^|(?<=[,;]))(?P<pad>\s*)(?P<n>\d{1,2})\s*[x×]\s*(?P<vol>\d{2,4}\s*[µμu]\s?[lL]\s+)?"
+    r"(?P<liquid>[A-Za-z][\w/-]*(?:\s+(?:buffer|solution))?)(?![\w/-])(?!\s*[:=])"
+    r"(?P<tail>\s+\d{2,4}\s*[µμu]\s?[lL]\b)?(?P<next>\s*,\s*(?=[A-Za-z])[^,;]*)?", re.I)
+"""A count, then a wash liquid, with no verb at all: "2x PBST 300 ul", "4x PBST", "3x 300 µL
+TBS-T" (a notebook's wash; "2x wash buffer" is the buffer's strength), at a line's start or
+after a comma ("plate out, 3x PBST"); a liquid and volume after it is the next addition
+("5x PBST, TMB 100 ul/w": then add TMB)."""
+
+
+def _count_liquid(match: re.Match[str]) -> str:
+    n = int(match.group("n"))
+    liquid = match.group("liquid")
+    if not 2 <= n <= 9 or not is_wash_liquid(liquid) or re.match(r"(?:wash|rins)", liquid, re.I):
+        # "10x PBS", "2x wash buffer" are strengths; "3x sample" no wash; "3x wash" a verb
+        return match.group(0)
+    out = f"{match.group('pad')}wash {n}x {match.group('vol') or ''}with {liquid}" \
+          f"{match.group('tail') or ''}"
+    after = match.group("next") or ""
+    if after and is_step_shorthand(after.strip(" ,")) and clause_verb(after.strip(" ,")) is None:
+        return f"{out}, then add {after.strip(' ,')}"
+    return out + after
 
 
 def _in(value: str | None, bounds: tuple[float, float]) -> bool:
@@ -85,8 +114,10 @@ def count_after_verb(text: str) -> str:
 def unitless_shorthand(text: str) -> str:
     """``text`` with a fronted wash count moved after the verb and bare wash volumes and read
     wavelengths given their units (each rewrite only where its cue word is in the text)."""
-    if not any(ch.isdigit() for ch in text):
+    if not _DIGIT.search(text):  # (one C search, not a Python step per character)
         return text
+    if "x" in text or "×" in text or "X" in text:
+        text = _COUNT_LIQUID.sub(_count_liquid, text)  # "3x PBST 300 ul"
     low = text.lower()
     if "wash" in low or "rins" in low:
         text = _BARE_WASH_VOLUME.sub(_wash_volume, count_after_verb(text))
