@@ -3,8 +3,9 @@
 Lab notebooks and pasted documents keep corrections visible: "~~add 100 µL TMB~~ no, wash
 first", "<del>37 °C</del> RT", "a̶d̶d̶ ̶T̶M̶B̶" (letters with the combining long stroke).
 :func:`blank_struck` blanks the crossed-out part (same length: the offsets of the text stay
-valid), so that it is neither a step nor part of a liquid's name.  A lone "~~" with no
-partner on its line is left alone.
+valid), so that it is neither a step nor part of a liquid's name; a strike that opens its
+line leaves a bullet, so that the words after it are a record of their own.  A lone "~~"
+with no partner on its line is left alone.
 """
 
 from __future__ import annotations
@@ -22,6 +23,15 @@ _STROKED = lazy_re(r"(?:[^\n]\u0336)+")
 
 
 def _spaces(match: re.Match[str]) -> str:
+    """Spaces for the struck part; one that opens its line and has text after it leaves a
+    bullet: what follows is a remark of its own ("~~add TMB~~ no, wash first"), not the
+    tail of the line above."""
+    text, start, end = match.string, match.start(), match.end()
+    line_start = text.rfind("\n", 0, start) + 1
+    line_end = text.find("\n", end)
+    rest = text[end:] if line_end < 0 else text[end:line_end]
+    if not text[line_start:start].strip() and rest.strip() and len(match.group(0)) >= 2:
+        return "-" + " " * (len(match.group(0)) - 1)
     return " " * len(match.group(0))
 
 

@@ -17,6 +17,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.verbs import clause_verb
 from plateflow.yamlio import safe_load
 
 _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
@@ -80,14 +81,27 @@ _DANGLING = lazy_re(r"(?:[,(/+&-]|\b(?:a|an|the|of|at|in|on|to|for|with|and|or|b
 """A line that ends in mid-phrase: the line below goes on with it."""
 
 
+_RECORD_END = lazy_re(r"(?:\d|[)\]%]|\b(?:[µμu]l|ml|min|h|rpm|nm|rt|c|dup|trip)\.?)\s*$", re.I)
+"""A record that ends complete: on a quantity, a closing bracket or a unit."""
+
+
 def _record_under_stamp(line: str, above: str) -> tuple[str, bool]:
-    """An indented line under a stamped record ("10:45 added 50 µl HRP" / "      30 min RT,
-    shaker") is a record of its own - a bullet in its first blank - unless the line above
-    ends in mid-phrase ("... incubate at" / "      37 °C"); the flag: records go on."""
+    """An indented line under a stamped record ("10:45 added 50 µl HRP (1:10k)" / "      30
+    min RT, shaker") is a record of its own - a bullet in its first blank - when it opens
+    with a quantity or a verb, or the line above ends complete (on a quantity, a bracket or
+    a unit); a line above that ends in mid-phrase ("... incubate at" / "      37 °C", "added
+    100 µl diluted" / "      conjugate") goes on.  The flag: records go on."""
     indent = len(line) - len(line.lstrip(" \t"))
     if indent < 2 or not line.strip():
         return line, False
     if _DANGLING.search(above):
+        return line, True
+    body = line.strip()
+    if body[:1] in "-*•":
+        return line, True  # a bullet of its own already (a struck record's, parse.struck)
+    opens = body[:1].isdigit() or body[:1] in "~±≈" or (
+        (hit := clause_verb(body)) is not None and hit.start == 0)
+    if not opens and not _RECORD_END.search(above):
         return line, True
     return line[:indent - 2] + "- " + line[indent:], True
 

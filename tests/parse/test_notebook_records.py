@@ -38,7 +38,7 @@ def _ops(text: str) -> list[tuple]:
 def test_struck_text_is_blanked_in_place(text, kept):
     blanked = blank_struck(text)
     assert len(blanked) == len(text)
-    assert blanked.strip() == kept
+    assert blanked.strip().lstrip("- ") == kept
 
 
 def test_a_lone_pair_of_tildes_is_left_alone():
@@ -144,3 +144,21 @@ def test_ratios_that_open_lines_are_no_clocks():
 def test_a_wash_shorthand_inside_a_record(line, expected):
     ops = _ops("Add 100 µL of antigen to each well.\n" + line + "\nRead at 450 nm.\n")[1:-1]
     assert [o for o in ops if o[0] != "incubate"] == expected
+
+
+@pytest.mark.parametrize("text, second", [
+    ("10:40 added 100 ul diluted\n      conjugate to all wells\n", "conjugate"),
+    ("10:40 sera 100 ul/w (1:100)\n      no!! wrong dilution\n", "- no!!"),
+    ("10:40 sera 100 ul/w\n      incubate 1 h RT\n", "- incubate"),
+])
+def test_a_line_under_a_stamp_is_its_own_record_only_when_it_reads_as_one(text, second):
+    assert blank_time_stamps(text).splitlines()[1].lstrip().startswith(second)
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("   ~~add TMB~~ no, wash first", "   -" + " " * 10 + " no, wash first"),
+    ("Add ~~50~~ 100 µL conjugate", "Add " + " " * 6 + " 100 µL conjugate"),
+    ("~~TMB 100 ul~~", " " * 14),
+])
+def test_a_strike_that_opens_its_line_leaves_a_bullet(text, expected):
+    assert blank_struck(text) == expected
