@@ -90,4 +90,8 @@ def build_read(clause: str) -> tuple[ReadStep, bool]:
         temperature_c=reader_temperature(clause),
         warnings=warnings,
     )
-    return step, mode is not None
+    # "measure the donor emission at 460 nm": an emission filter alone names no mode (a BRET
+    # read's filters are luminescence); the text around the read decides (read_passes)
+    weak = step.mode == "fluorescence" and excitation is None and ex_value is None and \
+        not _FLUORESCENCE_WORD.search(clause)
+    return step, mode is not None and not weak

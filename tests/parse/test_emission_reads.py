@@ -96,3 +96,14 @@ def test_a_harvest_from_the_plate_keeps_its_wash():
     steps = parse_protocol(HEAD + "Harvest the supernatant from the plate, then wash the wells "
                            "twice with 100 µL PBS.\nRead luminescence.\n").instrument
     assert [s.op for s in steps].count("wash") == 1
+
+
+@pytest.mark.parametrize("head, read, mode", [
+    ("NanoBRET target engagement assay", "Measure the donor emission at 460 nm.", "luminescence"),
+    ("Luciferase BRET assay", "Record emission at 535 nm and at 475 nm.", "luminescence"),
+    ("Calcein uptake assay", "Measure emission at 520 nm.", "fluorescence"),
+    ("NanoBRET assay", "Read fluorescence, emission 520 nm.", "fluorescence"),
+])
+def test_an_emission_filter_alone_takes_the_mode_of_the_assay(head, read, mode):
+    text = f"{head}\nAdd 90 µL of cells to each well.\nAdd 10 µL of substrate.\n{read}\n"
+    assert [r[0] for r in _reads(text)] == [mode]
