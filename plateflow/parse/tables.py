@@ -118,7 +118,12 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
         else:
             action = f"Add {action}"
     first = action
-    if wells and not re.match(r"(?:to|into|in)\b", wells, re.I):
+    if wells and re.fullmatch(r"all|every|each|(?:the\s+)?(?:entire|whole)\s+plate", wells, re.I):
+        first += " to all wells"
+    elif wells and not re.search(r"\b(?:wells?|columns?|cols?|rows?|[A-P]\d{1,2})\b", wells,
+                                 re.I):
+        first += f" to the {wells} wells"  # "standards", "S, U and B": names of well groups
+    elif wells and not re.match(r"(?:to|into|in)\b", wells, re.I):
         first += f" to {wells}"  # "columns 1-11", "all wells", "the S wells"
     elif wells:
         first += f" {wells}"

@@ -107,3 +107,11 @@ def test_a_harvest_from_the_plate_keeps_its_wash():
 def test_an_emission_filter_alone_takes_the_mode_of_the_assay(head, read, mode):
     text = f"{head}\nAdd 90 µL of cells to each well.\nAdd 10 µL of substrate.\n{read}\n"
     assert [r[0] for r in _reads(text)] == [mode]
+
+
+def test_a_wells_column_naming_groups():
+    text = ("| Step | Reagent | Volume | Wells |\n|---|---|---|---|\n"
+            "| 1 | Standard | 50 µL | standards |\n| 2 | Assay buffer | 50 µL | blanks |\n"
+            "| 3 | Conjugate | 50 µL | all |\n| 4 | Substrate | 100 µL | whole plate |\n")
+    targets = [s.target for s in parse_protocol(text).instrument if s.op == "dispense"]
+    assert targets == ["standards", "blanks", "all", "all"]
