@@ -46,26 +46,34 @@ def text_plate_map(text: str) -> dict[str, list[str]]:
     if "1" not in text:
         return {}
     lines: list[str] | None = None
-    for hint in _HEADER_HINT.finditer(text):  # (one C-speed search, not a loop over lines)
+    index = position = 0
+    for tried, hint in enumerate(_HEADER_HINT.finditer(text)):  # (one search, no line loop)
+        if tried >= _MOST_HEADERS:
+            break  # a text of number lines: no plate map is read from it
         if lines is None:
             lines = text.split("\n")
-        index = text.count("\n", 0, hint.start())
+        index += text.count("\n", position, hint.start())  # counted on from the last hint
+        position = hint.start()
         columns = _header(_cells(lines[index]))
         if columns:
-            found = _rows(lines[index + 1:], columns)
+            found = _rows(lines, index + 1, columns)
             if found:
                 return found
     return {}
 
 
+_MOST_HEADERS = 32
+"""How many header-like lines are tried: a protocol draws a plate or two."""
 _HEADER_HINT = lazy_re(r"^[ \t|#]*(?:[A-Za-z/\\#]{1,8}[ \t|]+)?1[ \t|]+2[ \t|]+3(?!\d)", re.M)
 """Where a header line may start: "1 2 3" opening the line, after a bar or a corner label."""
 
 
-def _rows(lines: list[str], columns: int) -> dict[str, list[str]]:
+def _rows(lines: list[str], first: int, columns: int) -> dict[str, list[str]]:
+    """Label -> wells of the rows A, B, C ... from line ``first`` on (no copy of the lines)."""
     labels: dict[str, list[str]] = {}
     expected = "A"
-    for line in lines:
+    for number in range(first, min(len(lines), first + 2 * 32 + 2)):  # rows, markdown rules
+        line = lines[number]
         cells = _cells(line)
         if cells and set("".join(cells)) <= set("|-: "):
             continue  # a markdown rule under the header

@@ -123,3 +123,10 @@ def test_steps_aim_at_wells_marked_with_labels():
                     "2. Add 20 µL of buffer to the wells labelled Z.\n"
                     "3. Add 50 µL of cells to the Q1-Q4 wells.\n4. Read at 540 nm.\n")
     assert [len(f[2]) for f in _dispenses(text)] == [6, 2, 8]
+
+
+def test_a_text_of_number_lines_is_read_in_linear_time():
+    # no timing: the map reader tries a bounded number of header lines and copies no lines
+    text = "1 2 3\nA x y z\n" * 6000
+    assert text_plate_map(text) == {}
+    assert text_plate_map("1 2 3\nA S S S\nB S S S\n" * 2000)["S"][:3] == ["A1", "A2", "A3"]
