@@ -11,11 +11,12 @@ one the text gives a unit, is left as written.
 from __future__ import annotations
 
 import re
+from functools import cache
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.section_headings import is_step_shorthand
 from plateflow.parse.verbs import NOUN_FOLLOWERS, clause_verb
-from plateflow.parse.wash_rounds import is_wash_liquid
+from plateflow.parse.wash_rounds import is_wash_liquid, wash_liquid_words
 
 WASH_UL = (50.0, 1000.0)
 """The volumes a bare number after a wash verb may be (µL a well)."""
@@ -55,6 +56,12 @@ _COUNT_LIQUID = lazy_re(
 TBS-T" (a notebook's wash; "2x wash buffer" is the buffer's strength), at a line's start or
 after a comma ("plate out, 3x PBST"); a liquid and volume after it is the next addition
 ("5x PBST, TMB 100 ul/w": then add TMB)."""
+
+
+@cache
+def _liquid_needles() -> tuple[str, ...]:
+    """The wash-liquid words a count may stand before (the gate of :data:`_COUNT_LIQUID`)."""
+    return tuple(sorted(w for w in wash_liquid_words() if not w.startswith("wash")))
 
 
 def _count_liquid(match: re.Match[str]) -> str:
@@ -113,9 +120,10 @@ def unitless_shorthand(text: str) -> str:
     wavelengths given their units (each rewrite only where its cue word is in the text)."""
     if not any(ch.isdigit() for ch in text):
         return text
-    if "x" in text or "×" in text or "X" in text:
-        text = _COUNT_LIQUID.sub(_count_liquid, text)  # "3x PBST 300 ul"
     low = text.lower()
+    if ("x" in low or "×" in text) and any(map(low.__contains__, _liquid_needles())):
+        text = _COUNT_LIQUID.sub(_count_liquid, text)  # "3x PBST 300 ul"
+        low = text.lower()
     if "wash" in low or "rins" in low:
         text = _BARE_WASH_VOLUME.sub(_wash_volume, count_after_verb(text))
     if "read" in low or "measur" in low or "absorbance" in low:

@@ -30,7 +30,7 @@ _STAMP = lazy_re(_STAMP_PARTS[0] + _CLOCK + _STAMP_PARTS[1], re.I)
 _LOOSE_STAMP = lazy_re(_STAMP_PARTS[0] + r"(?:[01]?\d|2[0-3]):[0-5]\d(?!\d)" + _STAMP_PARTS[1],
                        re.I)
 """The same with a one-digit hour ("9:05 sera added"): in a notebook whose lines keep time."""
-_CLOCK_HEAD = lazy_re(r"^[ \t]*(?:[-*•][ \t]+)?\[?(?P<h>[01]?\d|2[0-3]):(?P<m>[0-5]\d)(?![\d:])"
+_CLOCK_HEAD = lazy_re(r"(?m)^[ \t]*(?:[-*•][ \t]+)?\[?(?P<h>[01]?\d|2[0-3]):(?P<m>[0-5]\d)(?![\d:])"
                       r"\]?[ \t]*[-–—:)]?[ \t]+(?!(?:in|of|with|dilution|dil|ratio|x|to)\b)"
                       r"[A-Za-z~(\d]", re.I)
 """A clock that opens a line and goes on with a record, not with a ratio's liquid ("1:50 in
@@ -106,16 +106,10 @@ def _record_under_stamp(line: str, above: str) -> tuple[str, bool]:
     return line[:indent - 2] + "- " + line[indent:], True
 
 
-def _clock_heads(lines: list[str]) -> bool:
+def _clock_heads(text: str) -> bool:
     """True when three or more lines open with a clock and the clocks never go back: the
     text is a timed record, and "9:05" opens a record as "09:05" does."""
-    times = []
-    for line in lines:
-        colon = line.find(":", 0, 12)
-        if colon > 0 and line[colon - 1].isdigit():
-            clock = _CLOCK_HEAD.match(line)
-            if clock:
-                times.append(int(clock.group("h")) * 60 + int(clock.group("m")))
+    times = [int(m.group("h")) * 60 + int(m.group("m")) for m in _CLOCK_HEAD.finditer(text)]
     return len(times) >= 3 and all(a <= b for a, b in zip(times, times[1:], strict=False))
 
 
@@ -123,7 +117,7 @@ def blank_time_stamps(text: str) -> str:
     """``text`` with opening time stamps blanked and clock intervals as durations (see module)."""
     if ":" in text or "=" in text:
         lines = text.split("\n")
-        stamp = _LOOSE_STAMP if _clock_heads(lines) else _STAMP
+        stamp = _LOOSE_STAMP if _clock_heads(text) else _STAMP
         stamped = False  # the line above opened with a stamp (or is a record under one)
         for index, line in enumerate(lines):
             # a stamp stands in a line's first characters: the pattern only runs where one of

@@ -43,6 +43,11 @@ def _lexicon() -> tuple[frozenset[str], frozenset[str], float]:
             float(data["longest_soak_s"]))
 
 
+def wash_liquid_words() -> frozenset[str]:
+    """The words of a liquid that washes (``lexicon/wash_cycles.yaml``), lower case."""
+    return _lexicon()[0]
+
+
 def _words(name: str) -> set[str]:
     return set(re.findall(r"[a-z0-9]+(?:-[a-z0-9]+)*", name.lower()))
 
