@@ -87,9 +87,15 @@ _ENGLISH = frozenset({"the", "and", "to", "of", "each", "well", "wells", "with",
                       "at", "plate", "minutes", "incubate", "wash"})
 
 
+_SLASHED_W = lazy_re(r"(?<=/)[wW]\b|\b[wW](?=/)")
+
+
 def head_counts(text: str) -> Counter[str]:
     """Lower-case word counts of the text's first 6000 characters (the language's evidence)."""
     head = text[:6000]
+    if "/w" in head or "w/" in head or "/W" in head or "W/" in head:
+        # "100 ul/w", "1 % (w/v)", "w/ BSA": shorthand, not the Polish "w"
+        head = _SLASHED_W.sub(" ", head)
     # lower-case first (one call, not one per word); "İ" lower-cases to two characters
     return Counter(_WORD.findall(head.lower()) if "İ" not in head else
                    (w.lower() for w in _WORD.findall(head)))

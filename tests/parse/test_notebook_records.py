@@ -162,3 +162,23 @@ def test_a_line_under_a_stamp_is_its_own_record_only_when_it_reads_as_one(text, 
 ])
 def test_a_strike_that_opens_its_line_leaves_a_bullet(text, expected):
     assert blank_struck(text) == expected
+
+
+@pytest.mark.parametrize("text", [
+    "Notebook 3\nPlate coated yesterday (cap Ab 2 ug/ml, 100 ul/w, 4C o/n)\n\n"
+    "- 08:50 3x PBST 300 ul\n- 09:00 read 450\n",
+    "Exp 9\nPlates coated the day before with 100 µl antigen per well.\n"
+    "09:10 3x PBST 300 ul\n09:20 read 405\n",
+    "Run 2\nplate coated earlier, 50 ul/w antigen\n- 4x TBST\n- read 450\n",
+])
+def test_a_plate_coated_before_the_notebook_starts_is_no_step(text):
+    protocol = parse_protocol(text)
+    assert [s.op for s in protocol.instrument] == ["wash", "read"]
+    assert [s.how for s in protocol.plate_start] == ["coated"]
+
+
+def test_per_well_and_weight_per_volume_are_no_polish():
+    lines = "".join(f"- 0{h}:00 serum {h} 100 ul/w, 1 % (w/v) BSA, 30 min RT\n"
+                    for h in range(1, 8))
+    steps = parse_protocol("Notebook\n" + lines + "- 09:00 read 450\n").instrument
+    assert steps[-1].op == "read"

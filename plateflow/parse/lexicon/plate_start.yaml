@@ -32,7 +32,8 @@ coated: [pre-coated, precoated, pre coated, pre-blocked, preblocked, coated and 
 
 # A plain past tense is a start only with a word of the prior list: a methods section tells
 # its own steps in the past tense ("plates were coated overnight with 100 µL of antibody").
-coated_past: [were coated, was coated]
+# A notebook drops the verb: "Plate coated yesterday (cap Ab 2 ug/ml, 100 ul/w)".
+coated_past: [were coated, was coated, plate coated, plates coated]
 
 # A person pipettes into the plate before the robot runs.
 by_hand: [by hand, manually]
