@@ -64,8 +64,10 @@ def text_plate_map(text: str) -> dict[str, list[str]]:
 
 _MOST_HEADERS = 32
 """How many header-like lines are tried: a protocol draws a plate or two."""
-_HEADER_HINT = lazy_re(r"^[ \t|#]*(?:[A-Za-z/\\#]{1,8}[ \t|]+)?1[ \t|]+2[ \t|]+3(?!\d)", re.M)
-"""Where a header line may start: "1 2 3" opening the line, after a bar or a corner label."""
+_HEADER_HINT = lazy_re(r"^[ \t|#]*(?:[A-Za-z/\\#]{1,8}[ \t|]+)?0?1[ \t|]+0?2[ \t|]+0?3(?!\d)",
+                       re.M)
+"""Where a header line may start: "1 2 3" ("01 02 03") opening the line, after a bar or a
+corner label."""
 
 
 def _rows(lines: list[str], first: int, columns: int) -> dict[str, list[str]]:
@@ -107,7 +109,7 @@ def map_names(destination: str, labels: dict[str, list[str]]) -> list[str]:
     if not labels or "well" not in destination.lower():
         return []
     names = "|".join(re.escape(n) for n in sorted(labels, key=len, reverse=True))
-    item = rf"(?:{names})(?:\s*-\s*(?:{names}))?"
+    item = rf"(?:{names})(?:\s*(?:-|–|—|\bto\b|\bthrough\b)\s*(?:{names}))?"
     many = rf"{item}(?:\s*(?:,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|&|/)\s*{item})*"
     listed = re.search(rf"(?<![\w-])(?P<list>{many})\s+wells?\b", destination) or re.search(
         rf"\bwells?\s+(?:marked|labell?ed|designated|named)\s+(?:as\s+)?[\"'‘“]?(?P<list>{many})"
@@ -157,7 +159,7 @@ def _named(part: str, labels: dict[str, list[str]]) -> list[str]:
     """The wells of one label or of a label range ("U1-U8": the labels U1 to U8)."""
     if part in labels:
         return labels[part]
-    ends = re.fullmatch(r"([A-Za-z]+)(\d+)\s*-\s*\1(\d+)", part)
+    ends = re.fullmatch(r"([A-Za-z]+)(\d+)\s*(?:-|–|—|to|through)\s*\1(\d+)", part)
     if not ends:
         return []
     stem, low, high = ends.group(1), int(ends.group(2)), int(ends.group(3))

@@ -130,3 +130,19 @@ def test_a_text_of_number_lines_is_read_in_linear_time():
     text = "1 2 3\nA x y z\n" * 6000
     assert text_plate_map(text) == {}
     assert text_plate_map("1 2 3\nA S S S\nB S S S\n" * 2000)["S"][:3] == ["A1", "A2", "A3"]
+
+
+LDH = """| | 01 | 02 | 03 | 04 | 05 | 06 |
+|---|----|----|----|----|----|----|
+| A | BG | BG | SP | SP | MX | MX |
+| B | T1 | T1 | T1 | T2 | T2 | T2 |
+| C | T3 | T3 | T3 | T4 | T4 | T4 |
+"""
+
+
+@pytest.mark.parametrize("destination, count", [
+    ("to the T1–T4 wells", 12), ("to the T1 to T3 wells", 9), ("into the T2 through T4 wells", 9),
+    ("to all BG, SP, MX and T wells", 18),
+])
+def test_zero_padded_columns_and_label_ranges(destination, count):
+    assert len(map_wells(destination, text_plate_map(LDH))) == count
