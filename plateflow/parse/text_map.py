@@ -46,26 +46,36 @@ def text_plate_map(text: str) -> dict[str, list[str]]:
     if "1" not in text:
         return {}
     lines: list[str] | None = None
-    for hint in _HEADER_HINT.finditer(text):  # (one C-speed search, not a loop over lines)
+    index = position = 0
+    for tried, hint in enumerate(_HEADER_HINT.finditer(text)):  # (one search, no line loop)
+        if tried >= _MOST_HEADERS:
+            break  # a text of number lines: no plate map is read from it
         if lines is None:
             lines = text.split("\n")
-        index = text.count("\n", 0, hint.start())
+        index += text.count("\n", position, hint.start())  # counted on from the last hint
+        position = hint.start()
         columns = _header(_cells(lines[index]))
         if columns:
-            found = _rows(lines[index + 1:], columns)
+            found = _rows(lines, index + 1, columns)
             if found:
                 return found
     return {}
 
 
-_HEADER_HINT = lazy_re(r"^[ \t|#]*(?:[A-Za-z/\\#]{1,8}[ \t|]+)?1[ \t|]+2[ \t|]+3(?!\d)", re.M)
-"""Where a header line may start: "1 2 3" opening the line, after a bar or a corner label."""
+_MOST_HEADERS = 32
+"""How many header-like lines are tried: a protocol draws a plate or two."""
+_HEADER_HINT = lazy_re(r"^[ \t|#]*(?:[A-Za-z/\\#]{1,8}[ \t|]+)?0?1[ \t|]+0?2[ \t|]+0?3(?!\d)",
+                       re.M)
+"""Where a header line may start: "1 2 3" ("01 02 03") opening the line, after a bar or a
+corner label."""
 
 
-def _rows(lines: list[str], columns: int) -> dict[str, list[str]]:
+def _rows(lines: list[str], first: int, columns: int) -> dict[str, list[str]]:
+    """Label -> wells of the rows A, B, C ... from line ``first`` on (no copy of the lines)."""
     labels: dict[str, list[str]] = {}
     expected = "A"
-    for line in lines:
+    for number in range(first, min(len(lines), first + 2 * 32 + 2)):  # rows, markdown rules
+        line = lines[number]
         cells = _cells(line)
         if cells and set("".join(cells)) <= set("|-: "):
             continue  # a markdown rule under the header
@@ -99,7 +109,7 @@ def map_names(destination: str, labels: dict[str, list[str]]) -> list[str]:
     if not labels or "well" not in destination.lower():
         return []
     names = "|".join(re.escape(n) for n in sorted(labels, key=len, reverse=True))
-    item = rf"(?:{names})(?:\s*-\s*(?:{names}))?"
+    item = rf"(?:{names})(?:\s*(?:-|–|—|\bto\b|\bthrough\b)\s*(?:{names}))?"
     many = rf"{item}(?:\s*(?:,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|&|/)\s*{item})*"
     listed = re.search(rf"(?<![\w-])(?P<list>{many})\s+wells?\b", destination) or re.search(
         rf"\bwells?\s+(?:marked|labell?ed|designated|named)\s+(?:as\s+)?[\"'‘“]?(?P<list>{many})"
@@ -149,7 +159,7 @@ def _named(part: str, labels: dict[str, list[str]]) -> list[str]:
     """The wells of one label or of a label range ("U1-U8": the labels U1 to U8)."""
     if part in labels:
         return labels[part]
-    ends = re.fullmatch(r"([A-Za-z]+)(\d+)\s*-\s*\1(\d+)", part)
+    ends = re.fullmatch(r"([A-Za-z]+)(\d+)\s*(?:-|–|—|to|through)\s*\1(\d+)", part)
     if not ends:
         return []
     stem, low, high = ends.group(1), int(ends.group(2)), int(ends.group(3))

@@ -17,6 +17,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.verbs import clause_verb
 from plateflow.yamlio import safe_load
 
 _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
@@ -29,7 +30,7 @@ _STAMP = lazy_re(_STAMP_PARTS[0] + _CLOCK + _STAMP_PARTS[1], re.I)
 _LOOSE_STAMP = lazy_re(_STAMP_PARTS[0] + r"(?:[01]?\d|2[0-3]):[0-5]\d(?!\d)" + _STAMP_PARTS[1],
                        re.I)
 """The same with a one-digit hour ("9:05 sera added"): in a notebook whose lines keep time."""
-_CLOCK_HEAD = lazy_re(r"^[ \t]*(?:[-*•][ \t]+)?\[?(?P<h>[01]?\d|2[0-3]):(?P<m>[0-5]\d)(?![\d:])"
+_CLOCK_HEAD = lazy_re(r"(?m)^[ \t]*(?:[-*•][ \t]+)?\[?(?P<h>[01]?\d|2[0-3]):(?P<m>[0-5]\d)(?![\d:])"
                       r"\]?[ \t]*[-–—:)]?[ \t]+(?!(?:in|of|with|dilution|dil|ratio|x|to)\b)"
                       r"[A-Za-z~(\d]", re.I)
 """A clock that opens a line and goes on with a record, not with a ratio's liquid ("1:50 in
@@ -80,28 +81,35 @@ _DANGLING = lazy_re(r"(?:[,(/+&-]|\b(?:a|an|the|of|at|in|on|to|for|with|and|or|b
 """A line that ends in mid-phrase: the line below goes on with it."""
 
 
+_RECORD_END = lazy_re(r"(?:\d|[)\]%]|\b(?:[µμu]l|ml|min|h|rpm|nm|rt|c|dup|trip)\.?)\s*$", re.I)
+"""A record that ends complete: on a quantity, a closing bracket or a unit."""
+
+
 def _record_under_stamp(line: str, above: str) -> tuple[str, bool]:
-    """An indented line under a stamped record ("10:45 added 50 µl HRP" / "      30 min RT,
-    shaker") is a record of its own - a bullet in its first blank - unless the line above
-    ends in mid-phrase ("... incubate at" / "      37 °C"); the flag: records go on."""
+    """An indented line under a stamped record ("10:45 added 50 µl HRP (1:10k)" / "      30
+    min RT, shaker") is a record of its own - a bullet in its first blank - when it opens
+    with a quantity or a verb, or the line above ends complete (on a quantity, a bracket or
+    a unit); a line above that ends in mid-phrase ("... incubate at" / "      37 °C", "added
+    100 µl diluted" / "      conjugate") goes on.  The flag: records go on."""
     indent = len(line) - len(line.lstrip(" \t"))
     if indent < 2 or not line.strip():
         return line, False
     if _DANGLING.search(above):
         return line, True
+    body = line.strip()
+    if body[:1] in "-*•":
+        return line, True  # a bullet of its own already (a struck record's, parse.struck)
+    opens = body[:1].isdigit() or body[:1] in "~±≈" or (
+        (hit := clause_verb(body)) is not None and hit.start == 0)
+    if not opens and not _RECORD_END.search(above):
+        return line, True
     return line[:indent - 2] + "- " + line[indent:], True
 
 
-def _clock_heads(lines: list[str]) -> bool:
+def _clock_heads(text: str) -> bool:
     """True when three or more lines open with a clock and the clocks never go back: the
     text is a timed record, and "9:05" opens a record as "09:05" does."""
-    times = []
-    for line in lines:
-        colon = line.find(":", 0, 12)
-        if colon > 0 and line[colon - 1].isdigit():
-            clock = _CLOCK_HEAD.match(line)
-            if clock:
-                times.append(int(clock.group("h")) * 60 + int(clock.group("m")))
+    times = [int(m.group("h")) * 60 + int(m.group("m")) for m in _CLOCK_HEAD.finditer(text)]
     return len(times) >= 3 and all(a <= b for a, b in zip(times, times[1:], strict=False))
 
 
@@ -109,7 +117,7 @@ def blank_time_stamps(text: str) -> str:
     """``text`` with opening time stamps blanked and clock intervals as durations (see module)."""
     if ":" in text or "=" in text:
         lines = text.split("\n")
-        stamp = _LOOSE_STAMP if _clock_heads(lines) else _STAMP
+        stamp = _LOOSE_STAMP if _clock_heads(text) else _STAMP
         stamped = False  # the line above opened with a stamp (or is a record under one)
         for index, line in enumerate(lines):
             # a stamp stands in a line's first characters: the pattern only runs where one of
