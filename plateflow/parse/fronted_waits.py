@@ -68,3 +68,23 @@ def fronted_wait(ctx: ParseContext, text: str) -> list[str] | None:
     kept = [w for w in wait.split() if w.lower().strip(".") not in nouns
             and w.lower() not in {"a", "an", "the", "of"}]
     return [f"Incubate {' '.join(kept)}.", main]
+
+
+_STOP_AFTER = lazy_re(
+    r"\bafter\s+(?P<time>(?:exactly\s+|approximately\s+|about\s+|~\s*)?\d[^,;()]{0,24}?)"
+    r"(?=\s+(?:with|by|using|through|in)\b|\s*[,;.(]|\s*$)", re.I)
+
+
+def wait_before_stop(ctx: ParseContext, clause: str) -> str | None:
+    """"The reaction was stopped after 15 min with 50 µL H2SO4": the incubation the stop ends
+    ("Incubate 15 min."), first; None when the clause states none or the step before is it."""
+    if "after" not in clause.lower():
+        return None
+    match = _STOP_AFTER.search(clause)
+    hits = find_durations(match.group("time")) if match else []
+    if not hits:
+        return None
+    last = ctx.drafts[-1].step if ctx.drafts else None
+    if isinstance(last, IncubateStep) and resolve(last.duration_s) == resolve(hits[0].value):
+        return None  # "Incubate 15 min. Stop the reaction after 15 min": that wait
+    return f"Incubate {match.group('time').strip()}."

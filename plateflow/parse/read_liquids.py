@@ -19,6 +19,7 @@ from plateflow.parse.fragments import (
     OFF_PLATE_SOURCE,
     without_tool,
 )
+from plateflow.parse.fronted_waits import wait_before_stop
 from plateflow.parse.labware import is_labware, names_only_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_map
@@ -275,6 +276,9 @@ class LiquidSteps:
         if not self.ctx.plate_phase:
             self._manual_clause(verb, obj, clause)
             return False
+        wait = wait_before_stop(self.ctx, clause)  # "stopped after 15 min with X"
+        if wait is not None:
+            self._emit(build_incubate(wait), clause)
         return self._do_dispense(verb, clause, obj, reagent_text, section, kind="stop")
 
     def _do_develop(self, verb, clause, obj, reagent_text, section) -> bool:

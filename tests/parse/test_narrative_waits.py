@@ -150,3 +150,18 @@ def test_an_incubator_the_plate_leaves_is_no_incubation_there(sentence: str,
 def test_the_wait_after_a_timed_shake_stands_still(sentence: str, rpm: float | None) -> None:
     waits = [s for s in _steps(sentence) if isinstance(s, IncubateStep)]
     assert len(waits) == 1 and waits[0].shake_rpm == rpm
+
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("The reaction was stopped after 15 min with 50 µL of 2 M H2SO4.",
+     [("incubate", 900, None), ("dispense", 50)]),
+    ("Stop the reaction after 20 minutes by adding 50 µL stop solution.",
+     [("incubate", 1200, None), ("dispense", 50)]),
+    ("Colour development was stopped after exactly 10 min using 100 µL 0.5 M sulfuric acid.",
+     [("incubate", 600, None), ("dispense", 100)]),
+    ("Incubate for 15 min. Stop the reaction after 15 min with 50 µL 1 M HCl.",
+     [("incubate", 900, None), ("dispense", 50)]),
+    ("Stop the reaction with 50 µL stop solution.", [("dispense", 50)]),
+])
+def test_a_stop_after_a_time_ends_that_wait(sentence: str, expected: list[tuple]) -> None:
+    assert _summary(_steps(sentence)) == expected
