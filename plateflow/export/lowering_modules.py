@@ -74,7 +74,7 @@ class ModuleLowering:
             if start is None:
                 continue
             spec = ReadSpec.of(start)
-            reason = self._reader_cannot(module[1], spec)
+            reason = self._reader_cannot(module[1], spec, self.plan.layout.plate.size)
             if reason:
                 self.out.warnings.append(f"step {(command.step or 0) + 1}: {reason}; the plate "
                                          "is read by hand at a pause")
@@ -82,7 +82,11 @@ class ModuleLowering:
                 self.read_on_deck[index] = spec
 
     @staticmethod
-    def _reader_cannot(module: ModulePlacement, spec: ReadSpec) -> str:
+    def _reader_cannot(module: ModulePlacement, spec: ReadSpec, plate_size: int) -> str:
+        if module.plate_sizes and plate_size not in module.plate_sizes:
+            return (f"the on-deck reader takes "
+                    f"{' or '.join(str(n) for n in module.plate_sizes)}-well plates only, not "
+                    f"this {plate_size}-well plate")
         if spec.mode != "absorbance":
             return f"the on-deck reader measures absorbance only, not {spec.mode}"
         if spec.temperature_c is not None and spec.temperature_c > 25:

@@ -74,6 +74,9 @@ class ModulePlacement(BaseModel):
     wavelengths_nm: list[float] = Field(
         default_factory=list, description="For a reader: the filters it has (empty: any)."
     )
+    plate_sizes: list[int] = Field(
+        default_factory=list,
+        description="For a reader: the plate formats it takes, in wells (empty: any).")
     heats: bool = Field(default=False, description="The module can also hold a temperature.")
     min_c: float | None = None
     max_c: float | None = None

@@ -169,7 +169,10 @@ backend:
   modules:
     heating_plate: {load_name: temperature module gen2, location: D1, adapter: opentrons_aluminum_flat_bottom_plate, heats: true, min_c: 4, max_c: 95}
     shaker: {load_name: heaterShakerModuleV1, location: D3, adapter: opentrons_universal_flat_adapter, heats: true, min_c: 37, max_c: 95}
-    reader: {load_name: absorbanceReaderV1, location: B3, wavelengths_nm: [450, 562, 600, 650]}
+    # The Absorbance Plate Reader takes 96-well plates only (opentrons 8.8 refuses to move a
+    # 384-well plate into it): another format is read on a bench reader at a pause.
+    reader: {load_name: absorbanceReaderV1, location: B3, wavelengths_nm: [450, 562, 600, 650],
+             plate_sizes: [96]}
   slots:
     sample_plate: D2
     heating_plate: module:heating_plate

@@ -40,7 +40,7 @@ words:
   - for
   - at
   - in
-  - on
+  - "on"  # (quoted: YAML reads a bare on as true)
   - under
   - with
   - and

@@ -31,7 +31,7 @@ except:            # words that leave groups out of "every well"
 # control wells", "the high control wells"): the layout's group of that name, else the
 # role's wells when the role has no groups of its own.
 not_qualifiers:
-  [the, a, an, to, into, in, onto, on, of, each, all, every, both, other, remaining, rest,
+  [the, a, an, to, into, in, onto, "on", of, each, all, every, both, other, remaining, rest,
    designated, respective, appropriate, corresponding, assigned, used, empty, same, these,
    those, its, their, individual, separate, duplicate, triplicate, replicate, different,
    following, above, below, indicated, relevant, wells, well, only, and, or, plus, then,

@@ -200,7 +200,7 @@ de:
     vorsichtig: gently
     leicht: gently
     auf raumtemperatur: to room temperature
-    auf: on
+    auf: "on"
     nach: after
     von: of
     hinzu: ""

@@ -192,7 +192,7 @@ es:
     en los pocillos: to the wells
     en el pocillo: to the well
     en: in
-    sobre: on
+    sobre: "on"
     después de: after
     blancos: blanks
     blanco: blank

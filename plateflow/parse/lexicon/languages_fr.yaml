@@ -196,7 +196,7 @@ fr:
     cupules: wells
     cupule: well
     dans: in
-    sur: on
+    sur: "on"
     après: after
     blancs: blanks
     blanc: blank

@@ -292,7 +292,7 @@ it:
     di: of
     d': of
     da: from
-    su: on
+    su: "on"
     per: for
     con: with
     a: at

@@ -190,7 +190,7 @@ generic_destination:
   - onto
   - in
   - of
-  - on
+  - "on"  # (quoted: YAML reads a bare on as true)
   - the
   - a
   - an

@@ -3,8 +3,8 @@
 # ambiguous run prefers them; plurals and -ed/-ing forms are derived, not listed. A word
 # missing here is kept whole when it stands between known words.
 common: [
-  a, an, the, and, or, but, nor, of, to, in, on, at, by, for, with, from, into, onto, over,
-  under, up, down, out, off, as, per, each, every, all, any, some, no, not, is, are, was, were,
+  a, an, the, and, or, but, nor, of, to, in, "on", at, by, for, with, from, into, onto, over,
+  under, up, down, out, "off", as, per, each, every, all, any, some, "no", not, is, are, was, were,
   be, been, being, it, its, this, that, these, those, then, than, there, here, which, who,
   what, when, where, while, if, so, do, does, done, has, have, had, will, can, may, must,
   should, would, could, shall, also, only, again, once, twice, more, most, less, least, same,
