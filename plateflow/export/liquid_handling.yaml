@@ -39,15 +39,19 @@ settings:
   # little thicker than a plain emptying does, which keeps the cells from drying. It
   # over-aspirates less than a plain emptying (a tenth, at least 5 uL): the tip stays where
   # it is, so the extra takes what stands above its end, not the film under it.
+  # max_aspirate_ul_s: never faster than 20 uL/s, whatever the pipette (a fifth of a Flex
+  # 1000 uL channel's 716 uL/s would still be 143 uL/s over the monolayer).
   emptying_cells: {aspirate_rate: 0.2, dispense_rate: 1.0, blow_out: true,
-                   aspirate_height_mm: 1.0, over_aspirate: 0.1, over_aspirate_min_ul: 5}
+                   aspirate_height_mm: 1.0, over_aspirate: 0.1, over_aspirate_min_ul: 5,
+                   max_aspirate_ul_s: 20}
   # Onto adherent cells: a quarter of the pipette's dispense rate, 2 mm below the rim and
   # three quarters of the radius off the centre, so that the liquid runs down the wall
   # instead of a jet striking the monolayer in the middle; the tip stays above the liquid
   # (it may go back to its source) and blows out there. aspirate_rate is not used: the
   # kind only ever dispenses.
+  # Onto cells at most 25 uL/s (a quarter of an OT-2 p300's rate) on any pipette.
   onto_cells: {aspirate_rate: 1.0, dispense_rate: 0.25, blow_out: true, aspirate_height_mm: 1.0,
-               wall_offset: 0.75, dispense_top_mm: -2.0}
+               wall_offset: 0.75, dispense_top_mm: -2.0, max_dispense_ul_s: 25}
 
 # PyLabRobot takes absolute rates: a fraction above times this (uL/s).
 pylabrobot_flow_ul_s: 100

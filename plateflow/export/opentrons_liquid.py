@@ -23,6 +23,13 @@ WALL_HELPER = (
 """The script's helper for a dispense against the well wall (written only where used)."""
 
 
+def _rate(key: str, index: int, fraction: float, cap: float | None) -> str:
+    """The script's expression for a flow rate: a fraction of the pipette's default, capped
+    in µL/s where the kind has a ceiling (over cells: a 1000 µL channel's fraction is a jet)."""
+    rate = f"default_rates[{key}][{index}] * {number(fraction)}"
+    return f"min({rate}, {number(cap)})" if cap is not None else rate
+
+
 def dispense_kinds(actions: list) -> dict[int, str]:
     """id of each aspiration -> the kind of the dispense after it by the same pipette."""
     pending: dict[str, act.Aspirate] = {}
@@ -66,13 +73,15 @@ class LiquidWriter:
         table = handling_table()
         handling = table.of(kind)
         then = then or kind
-        wanted = (handling.aspirate_rate, table.of(then).dispense_rate)
-        if self.current_rates.get(pipette, (1.0, 1.0)) != wanted:
+        after = table.of(then)
+        wanted = (handling.aspirate_rate, after.dispense_rate, handling.max_aspirate_ul_s,
+                  after.max_dispense_ul_s)
+        if self.current_rates.get(pipette, (1.0, 1.0, None, None)) != wanted:
             var, key = self.pipettes[pipette], literal(pipette)
-            self.line(f"{var}.flow_rate.aspirate = default_rates[{key}][0] * "
-                      f"{number(wanted[0])}  {comment(kind)}")
-            self.line(f"{var}.flow_rate.dispense = default_rates[{key}][1] * "
-                      f"{number(wanted[1])}" + (f"  {comment(then)}" if then != kind else ""))
+            self.line(f"{var}.flow_rate.aspirate = {_rate(key, 0, wanted[0], wanted[2])}  "
+                      f"{comment(kind)}")
+            self.line(f"{var}.flow_rate.dispense = {_rate(key, 1, wanted[1], wanted[3])}"
+                      + (f"  {comment(then)}" if then != kind else ""))
             self.current_rates[pipette] = wanted
         return handling
 

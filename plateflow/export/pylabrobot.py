@@ -285,10 +285,11 @@ class _Writer:
             spread = ', spread="tight"' if count > 1 and len(set(a.wells)) == 1 else ""
             table = handling_table()
             handling = table.of(a.kind)
-            rate = handling.aspirate_rate if isinstance(a, act.Aspirate) else \
-                handling.dispense_rate
-            if rate != 1.0:  # PyLabRobot takes absolute rates (µL/s)
-                spread += f", flow_rates=[{number(rate * table.pylabrobot_flow_ul_s)}] * {count}"
+            default = table.pylabrobot_flow_ul_s
+            rates = handling.ul_s(default, default)  # PyLabRobot takes absolute rates (µL/s)
+            rate = rates[0] if isinstance(a, act.Aspirate) else rates[1]
+            if rate != default:
+                spread += f", flow_rates=[{number(rate)}] * {count}"
             wells = self.where(a.labware, a.wells)
             if isinstance(a, act.Dispense) and a.labware == PLATE and \
                     handling.wall_offset is not None:  # onto cells: down the wall

@@ -136,15 +136,20 @@ def _wells(wells: list[str]) -> str:
 
 
 def bom_text(simulation: SimulationResult, digest: str = "",
-             layout: PlateLayout | None = None) -> str:
+             layout: PlateLayout | None = None,
+             protocol: StructuredProtocol | None = None) -> str:
     """The bill of materials as a table: what to load where, calibrants with their
-    concentrations from ``layout`` (highest first, as the compiler placed them)."""
+    concentrations from ``layout`` (highest first, as the compiler placed them), reagents
+    with the strength the text makes them to (``protocol``'s reservoir map)."""
     bom = simulation.bill_of_materials
     lines = ["Bill of materials", ""]
     if digest:  # the same digest as the review and every robot script of this plan
         lines += [f"Plan digest: {digest}", ""]
-    names = [layout.described(load.liquid) if layout is not None else load.liquid
-             for load in bom.reservoirs]
+    strengths = {r.reagent.lower(): r.strength for r in (protocol.reservoirs if protocol
+                                                         else []) if r.strength}
+    names = [(layout.described(load.liquid) if layout is not None else load.liquid)
+             + (f" ({strengths[load.liquid.lower()]})" if load.liquid.lower() in strengths
+                else "") for load in bom.reservoirs]
     width = max([len("Liquid"), *map(len, names)])
     place = max([len("Where"), *(len(load.place) for load in bom.reservoirs)])
     lines.append(f"Position  {'Where':<{place}}  {'Liquid':<{width}}  Load (µL)  Drawn (µL)"
@@ -259,7 +264,8 @@ def _write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None
             "estimated_time_s": sim.estimated_time_s,
         }, indent=2, ensure_ascii=False) + "\n")
         put("bom.txt", banner + "\n" + bom_text(
-            sim, final.sequence.digest() if final.sequence is not None else "", record.layout))
+            sim, final.sequence.digest() if final.sequence is not None else "", record.layout,
+            final.protocol))
     put("validation.json", json.dumps(validation_report(record), indent=2,
                                       ensure_ascii=False) + "\n")
     manifest = {

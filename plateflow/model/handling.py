@@ -63,6 +63,23 @@ class Handling(BaseModel):
         "well is empty), so that no residue stays at the bottom.")
     over_aspirate_min_ul: float = Field(
         default=0.0, ge=0, description="At least this much more (µL), with ``over_aspirate``.")
+    max_aspirate_ul_s: float | None = Field(
+        default=None, gt=0, description="The fastest this kind aspirates (µL/s) whatever the "
+        "pipette: a fraction of a 1000 µL channel's rate is still a pull over cells.")
+    max_dispense_ul_s: float | None = Field(
+        default=None, gt=0, description="The fastest this kind dispenses (µL/s) whatever the "
+        "pipette: a fraction of a 1000 µL channel's rate is still a jet onto cells.")
+
+    def ul_s(self, aspirate_ul_s: float, dispense_ul_s: float) -> tuple[float, float]:
+        """The (aspirate, dispense) µL/s of this kind on a pipette whose own default rates
+        are these: its fractions of them, never above the kind's ceilings."""
+        aspirate = aspirate_ul_s * self.aspirate_rate
+        dispense = dispense_ul_s * self.dispense_rate
+        if self.max_aspirate_ul_s is not None:
+            aspirate = min(aspirate, self.max_aspirate_ul_s)
+        if self.max_dispense_ul_s is not None:
+            dispense = min(dispense, self.max_dispense_ul_s)
+        return aspirate, dispense
 
 
 class KindWords(BaseModel):

@@ -243,6 +243,8 @@ class ReservoirAssignment(BaseModel):
     reservoir: int = Field(ge=1)
     reagent: OneLine
     role: Literal["wash", "reagent"] = "reagent"
+    strength: OneLine = Field(default="", description="What the text makes the liquid to, "
+                              "as it says it ('2 µg/mL in PBS', '1:200'); empty: not stated.")
 
 
 class StructuredProtocol(BaseModel):

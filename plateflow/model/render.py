@@ -217,6 +217,7 @@ def render_tagged(protocol: StructuredProtocol) -> str:
     lines.append("[4] Reagent-reservoir mapping")
     loading = [m for m in protocol.manual if m.section == "reservoir loading"]
     lines += [f"- Reservoir {r.reservoir}: {r.reagent}" + (" (wash)" if r.role == "wash" else "")
+              + (f" (as stated: {r.strength})" if r.strength else "")
               for r in protocol.reservoirs] or ["- (no reservoir reagents)"]
     lines += [f"- {m.text}" for m in loading]
     lines += ["</MANUAL>", "", "<INSTRUMENT>", "[5] Executable automation steps"]

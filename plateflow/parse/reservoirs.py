@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from plateflow.model.protocol import DispenseStep, InstrumentStep, ReservoirAssignment, WashStep
 from plateflow.parse.reagents import reagent_key
+from plateflow.parse.strengths import stated_strength
 
 WASH_POSITION = 1
 """The platform's wash position (``reservoir.wash_position`` of bioforge)."""
@@ -60,5 +61,17 @@ def assign_reservoirs(steps: list[InstrumentStep],
         elif isinstance(step, DispenseStep):
             step.reservoir = None
     return [ReservoirAssignment(reservoir=position[key], reagent=spelling[key],
-                                role=roles[key] if roles[key] == "wash" else "reagent")
+                                role=roles[key] if roles[key] == "wash" else "reagent",
+                                strength=_strength(steps, key, spelling[key]))
             for key in sorted(position, key=position.__getitem__)]
+
+
+def _strength(steps: list[InstrumentStep], key: str, name: str) -> str:
+    """The strength the first sentence that adds the liquid gives it ("2 µg/mL in PBS")."""
+    for step in steps:
+        if isinstance(step, DispenseStep | WashStep) and step.span is not None and \
+                reagent_key(step.reagent) == key:
+            found = stated_strength(name, step.span.text)
+            if found:
+                return found
+    return ""

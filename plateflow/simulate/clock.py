@@ -60,7 +60,7 @@ class Clock:
         """Head name -> liquid-handling kind of what its tips hold (the last aspiration)."""
         self.kind = ""
         """The kind the last ASPIRATE, DISPENSE or MIX was timed at ("": not timed)."""
-        self._fractions: dict[str, tuple[float, float]] = {}
+        self._rates_of: dict[tuple[str, tuple[float, float]], tuple[float, float]] = {}
         self._sources: dict[tuple[int, str], str] = {}
         """(id of a location, shared among a group's commands; rule) -> the kind drawn."""
         self.levels = PlateLevels(sequence.preloaded) if self.timed else None
@@ -84,12 +84,11 @@ class Clock:
         head = head or self.head
         if op not in _TIMED or head is None or head.flow_ul_s is None:
             return base
-        aspirate_ul_s, dispense_ul_s = head.flow_ul_s
         volume = command.volume_ul
         if op == "ASPIRATE":
             kind = self.kind = self.held[head.name] = self._aspirated(command)
             volume += self._air(command, head, kind)
-            return base + volume / (aspirate_ul_s * self._fraction(kind)[0])
+            return base + volume / self._rates(kind, head.flow_ul_s)[0]
         held = self.held.get(head.name, DEFAULT_KIND)
         if op == "DISPENSE":
             dest = command.dest
@@ -101,10 +100,10 @@ class Clock:
                 kind = held
                 volume += self.air.pop(head.name, 0.0)
             self.kind = kind
-            return base + volume / (dispense_ul_s * self._fraction(kind)[1])
+            return base + volume / self._rates(kind, head.flow_ul_s)[1]
         kind = self.kind = held
-        aspirate, dispense = self._fraction(kind)
-        cycle = volume / (aspirate_ul_s * aspirate) + volume / (dispense_ul_s * dispense)
+        aspirate, dispense = self._rates(kind, head.flow_ul_s)
+        cycle = volume / aspirate + volume / dispense
         return base + command.cycles * cycle
 
     def _air(self, command: Any, head: Head, kind: str) -> float:
@@ -121,13 +120,14 @@ class Clock:
             kind, command.volume_ul, head.tip_capacity_ul or self.capacity)
         return air
 
-    def _fraction(self, kind: str) -> tuple[float, float]:
-        fractions = self._fractions.get(kind)
-        if fractions is None:
+    def _rates(self, kind: str, defaults: tuple[float, float]) -> tuple[float, float]:
+        """(aspirate, dispense) µL/s of ``kind`` on a head whose default rates are these."""
+        key = (kind, defaults)
+        rates = self._rates_of.get(key)
+        if rates is None:
             assert self.table is not None
-            handling = self.table.of(kind)
-            fractions = self._fractions[kind] = (handling.aspirate_rate, handling.dispense_rate)
-        return fractions
+            rates = self._rates_of[key] = self.table.of(kind).ul_s(*defaults)
+        return rates
 
     def _select(self, op: str, channels: int) -> None:
         # As the simulator resolves a selection: the head the op names (of that channel

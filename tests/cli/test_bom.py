@@ -64,3 +64,25 @@ def test_calibrants_are_ordered_by_concentration_when_levels_disagree(tmp_path):
 def test_long_liquid_names_are_printed_whole(tmp_path):
     _, text = translate(tmp_path, "well,role,sample\nA1,sample,S1\nA2,sample,S2\n")
     assert "Biotin-conjugated anti-human interleukin detection antibody" in text
+
+
+def test_a_reagent_made_to_a_strength_says_it_in_the_bom(tmp_path):
+    """The text's "(1:200)" and "diluted 1:1000 in PBS" reach the bill of materials."""
+    protocol = ("Add 100 µL of capture antibody (2 µg/mL in PBS) to each well.\n"
+                "Incubate overnight at 4 °C.\nWash 3 times with 300 µL wash buffer.\n"
+                "Add 100 µL detection antibody diluted 1:1000 in PBS to each well.\n"
+                "Incubate 1 hour at room temperature.\nWash 3 times with 300 µL wash buffer.\n"
+                "Add 100 µL of streptavidin-HRP (1:200) to each well.\n"
+                "Incubate 20 minutes at room temperature.\nWash 3 times with 300 µL wash buffer.\n"
+                "Add 100 µL TMB substrate and incubate 15 minutes in the dark.\n"
+                "Add 50 µL stop solution.\nRead the absorbance at 450 nm.\n")
+    (tmp_path / "p.txt").write_text(protocol, encoding="utf-8")
+    result = runner.invoke(app, ["translate", str(tmp_path / "p.txt"), "-o",
+                                 str(tmp_path / "out"), "--no-store", "-q"])
+    assert result.exit_code == 0, result.output
+    text = (tmp_path / "out" / "bom.txt").read_text(encoding="utf-8")
+    for line in ("capture antibody (2 µg/mL in PBS)", "streptavidin-HRP (1:200)",
+                 "detection antibody (1:1000 in PBS)"):
+        assert line in text
+    structured = (tmp_path / "out" / "structured.txt").read_text(encoding="utf-8")
+    assert "streptavidin-HRP (as stated: 1:200)" in structured

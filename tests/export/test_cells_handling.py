@@ -73,8 +73,9 @@ def test_an_opentrons_dispense_onto_cells_goes_slowly_down_the_wall(name, platfo
         d.startswith("at_wall(plate[") and d.endswith(
             f", {cells.dispense_top_mm:g}, {cells.wall_offset:g})")
         for d in plate_dispenses if "plate[" in d)
-    assert re.search(rf"flow_rate\.dispense = default_rates\[.+\]\[1\] \* "
-                     rf"{cells.dispense_rate:g}  # onto_cells", script)
+    assert re.search(rf"flow_rate\.dispense = min\(default_rates\[.+\]\[1\] \* "
+                     rf"{cells.dispense_rate:g}, {cells.max_dispense_ul_s:g}\)  # onto_cells",
+                     script)
     assert "from opentrons import protocol_api, types" in script
     assert "return well.top(below_rim).move(types.Point(x=radius * fraction))" in script
 
