@@ -120,18 +120,24 @@ def safe_points(plan) -> list[int]:  # noqa: ANN001 - a Plan (no import circle)
 
 def soak_points(plan) -> list[int]:  # noqa: ANN001 - a Plan (no import circle)
     """Command indices in a wash where every well the wash fills holds liquid: its start
-    when the wells still hold the liquid before it, and each moment a cycle has filled the
-    last of them, before the emptying begins.  A wash buffer refill or a waste emptying
-    there leaves the wells soaking, not standing dry (none inside a timed development)."""
+    when the wells still hold the liquid before it, and each cycle's first emptying draw
+    once every well has had its whole fill (all its trips).  A wash buffer refill or a
+    waste emptying there leaves the wells soaking, not standing dry (none inside a timed
+    development)."""
     commands = plan.sequence.commands
     targets = _wash_targets(plan)
     points: list[int] = []
-    was: int | None = None  # the wash whose wells were all full before this command
+    taken = False  # a point already stands in this stretch of full wells
     for index, c, holding in _holding(commands):
-        full = c.step if c.step in targets and targets[c.step] <= holding else None
-        if full is not None and full != was:
+        if c.step not in targets or not targets[c.step] <= holding:
+            taken = False
+            continue
+        start = index == 0 or commands[index - 1].step != c.step
+        # the first emptying draw: each well has had its whole fill (all its trips)
+        emptying = isinstance(c, cmd.Aspirate) and isinstance(c.source, cmd.PlateWells)
+        if not taken and (start or emptying):
             points.append(index)
-        was = full
+            taken = True
     return points
 
 
