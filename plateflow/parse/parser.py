@@ -28,7 +28,7 @@ from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.text_map import label_roles, text_plate_map
-from plateflow.parse.time_stamps import blank_time_stamps
+from plateflow.parse.time_stamps import blank_time_stamps, timers_into_steps
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
 from plateflow.parse.wells import plate_grid
@@ -74,6 +74,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
+    text = timers_into_steps(text)  # "Incubate at RT.   01:00:00": the step's own time
     counts = head_counts(text)  # one count of the words serves both language tests
     refuse_unread_language(text, counts)
     segmented = segment(text)

@@ -254,7 +254,9 @@ class PlateSteps:
     def _do_read(self, verb, clause, obj, reagent_text, section) -> bool:
         low = clause.lower()
         if re.search(r"\b(?:instructions?|manual|certificate|protocol|datasheet|insert|label|"
-                     r"section|sds|msds)\b", low):
+                     r"section|sds|msds)\b", low) and not find_wavelengths(clause):
+            # "Read the kit insert before starting" reads a document; a wavelength makes it the
+            # plate's ("Measure at 562 nm (protocol BCA562)": the reader's program)
             return False
         if verb != "read" and not _READ_CUES.search(clause) and not any(
                 w.role in {"excitation", "emission"} for w in find_wavelengths(clause)):

@@ -135,3 +135,19 @@ def blank_time_stamps(text: str) -> str:
     if "from" in text.lower() and ":" in text:
         text = _INTERVAL.sub(_interval, text)
     return text
+
+
+_TIMER_COLUMN = lazy_re(
+    r"\.(?P<gap>[ \t]{2,})(?P<timer>\d{1,3}:[0-5]\d:[0-5]\d|overnight|o/n)[ \t]*$",
+    re.I | re.M)
+"""A step line with its timer in a column of its own after the sentence ("Incubate at room
+temperature.   01:00:00", "... overnight at 4 °C.   Overnight"), as protocols.io prints it."""
+
+
+def timers_into_steps(text: str) -> str:
+    """``text`` with each timer column moved inside its step's sentence (the period goes after
+    the timer, the length stays, so spans hold): the timer is the step's time, where it read
+    as a sentence of its own and the step had none."""
+    if ":" not in text and "overnight" not in text.lower() and "o/n" not in text.lower():
+        return text
+    return _TIMER_COLUMN.sub(lambda m: f"{m.group('gap')}{m.group('timer')}.", text)

@@ -124,9 +124,9 @@ def test_the_clock_times_the_volume_and_air_the_script_moves(platform_id, protoc
         took = clock.seconds(command)
         if command.op in ("ASPIRATE", "DISPENSE"):
             volume, kind, aspirate = moved[len(got)]
-            flow = clock.head.flow_ul_s
-            rate = (flow[0] * table.of(kind).aspirate_rate if aspirate
-                    else flow[1] * table.of(kind).dispense_rate)
+            # the kind's fraction of the head's rate, never above its ceiling (over cells)
+            rates = table.of(kind).ul_s(*clock.head.flow_ul_s)
+            rate = rates[0] if aspirate else rates[1]
             got.append(took)
             want.append(pytest.approx(durations[command.op] + volume / rate))
     assert got == want

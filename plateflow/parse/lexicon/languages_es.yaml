@@ -44,6 +44,35 @@ es:
     agitar: shake
     cubra: cover
     cubrir: cover
+    # the same verbs told to "tú" and to "vosotros" (a teaching lab: "Pipetead 5 µl ...",
+    # "Añade 200 µl ..."), as the formal "usted" forms above
+    añade: add
+    añadid: add
+    agrega: add
+    agregad: add
+    dispensa: dispense
+    dispensad: dispense
+    pipetea: pipette
+    pipetead: pipette
+    incuba: incubate
+    incubad: incubate
+    lavad: wash
+    aspira: aspirate
+    aspirad: aspirate
+    leed: read
+    medid: read
+    agita: shake
+    agitad: shake
+    cubre: cover
+    cubrid: cover
+    deja: leave
+    dejad: leave
+    retira: remove
+    retirad: remove
+    mezcla: mix
+    mezclad: mix
+    transfiere: transfer
+    transferid: transfer
     la absorbancia: the absorbance
     densidad óptica: optical density
     absorbancia: absorbance
@@ -67,6 +96,9 @@ es:
     muestra: sample
     estándares: standards
     estándar: standard
+    patrones: standards
+    patrón: standard
+    reactivo: reagent
     tampón de lavado: wash buffer
     solución de lavado: wash solution
     lavados: washes
