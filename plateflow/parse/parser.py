@@ -22,6 +22,7 @@ from plateflow.parse.plates import plate_plan
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
+from plateflow.parse.restated_runs import drop_restated_table
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
@@ -99,6 +100,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     reader.plates = plate_plan(segmented.sentences)  # a preparation plate apart from the assay's
     for sentence in segmented.sentences:
         reader.read(sentence)
+    drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
     drafts = finalize(ctx, text)
     fill_read_wavelengths(drafts, text)
     instrument = [draft.step for draft in drafts]

@@ -95,6 +95,13 @@ _WASH_COUNT = lazy_re(
 """A step-table cell that counts washes ("Wash Buffer, 4 washes", "wash x 3", "3x washes")."""
 
 
+_CYCLES_VOLUME = lazy_re(r"^\s*(?P<n>\d{1,2})\s*[x×]\s*(?P<v>\d[\d.,]*\s*(?:µ|μ|u)?[lL]\b.*)$")
+"""A volume cell that counts cycles: "2 x 400 µL", "4× 300 µl"."""
+_WASH_WORD = lazy_re(r"\bwash|\brinse|\bpbs-?t\b|\btbs-?t\b|\bpbst\b|\btbst\b", re.I)
+_DEADLINE_CELL = lazy_re(r"^\s*(?:within|no\s+later\s+than|before|at\s+most|max(?:imum)?\.?)\b",
+                         re.I)
+
+
 def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
     """One step-table row as a sentence: "Add X (100 µL per well). Incubate 1 h at RT, ..."."""
     def cell(role: str) -> str:
@@ -107,6 +114,16 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
 
     action, volume, wells = cell("action"), cell("volume"), cell("wells")
     time, temperature, other = cell("time"), cell("temperature"), cell("other")
+    cycles = _CYCLES_VOLUME.match(volume)
+    if action and cycles and _WASH_WORD.search(action) and clause_verb(action) is None:
+        # "Wash buffer | 4 x 400 µL": four washes of 400 µL, not an addition of the buffer
+        action = f"Wash {cycles.group('n')} times with {cycles.group('v')} {action}"
+        volume = ""
+    if _DEADLINE_CELL.match(time):
+        # "Read 450 nm | - | within 30 min of step 9": a limit of the row's step, no wait
+        other, time = ", ".join(t for t in (time, other) if t), ""
+    if not time:
+        temperature = ""  # a temperature with no time ("Wash | 300 µL | - | RT") times no wait
     if action and not is_base_verb_start(action) and clause_verb(action) is None:
         washes = _WASH_COUNT.search(action)
         if washes:

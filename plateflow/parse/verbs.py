@@ -33,7 +33,7 @@ ACTIONS: dict[str, str] = {
     "withdraw": "remove", "invert": "remove", "blot": "remove", "pour": "pour",
     "shake_out": "remove", "tap": "tap", "pat": "remove",
     # wash
-    "wash": "wash", "rinse": "wash", "repeat": "repeat",
+    "wash": "wash", "rinse": "wash", "repeat": "repeat", "pre-wash": "wash", "prewash": "wash",
     # wait
     "incubate": "incubate", "leave": "incubate", "stand": "incubate", "wait": "incubate",
     "allow": "allow", "let": "allow", "keep": "keep", "agitate": "agitate",
