@@ -46,7 +46,8 @@ _HALF_RE = gated(
     r"\b(?P<n>an?|one|\d+)\s+(?:hours?\s+and\s+a\s+half|and\s+a\s+half\s+hours?)\b", ("half",),
     re.I)
 _OVERNIGHT_RE = gated(r"\bover[\s-]?night\b|(?<![\w/])o/n(?![\w/])", ("over", "o/n"), re.I)
-_ON_RE = lazy_re(r"(?<![A-Za-z])ON(?=\s+at\b|\s*[,.;)]|\s*$)")
+_ON_RE = lazy_re(r"(?<![A-Za-z])ON(?=\s+at\b|\s*[,.;)]|\s*$|\s+\d{1,2}(?:[.,]\d)?\s*[°º˚]?\s*C\b)")
+"""Overnight in capitals: "ON at 4 °C", "seal, ON.", "ON 4C" (a bench card's shorthand)."""
 _DEADLINE_RE = lazy_re(r"(?:within|after|every|before|of\s+use|prior\s+to)\s*$", re.I)
 
 

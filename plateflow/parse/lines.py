@@ -137,6 +137,9 @@ def _lines(text: str) -> list[_Line]:
     return out
 
 
+_LABEL_COLUMN = lazy_re(r"[ \t]*[A-Za-z][\w/+.-]*(?:[ ][\w/+.-]+)?[ \t]{3,}\S")
+"""A line that opens with a label in a column of its own (a word or two, then three spaces or
+more): one line of a bench card, never the wrapped end of the line above."""
 _NOTE_ENDS = frozenset({"µl", "ul", "ml", "μl", "well", "wells"})
 """Last words after which a wrapped line may go on ("Add 100 µL" / "of X"), and a short note's
 line may end before the next step starts."""
@@ -200,6 +203,8 @@ def _should_join(previous: str, current: str) -> bool:
         return False
     if _TERMINAL.search(prev) or _note_label(cur):
         return False  # a note never continues the step above it, whatever word ends it
+    if _LABEL_COLUMN.match(cur) and _LABEL_COLUMN.match(prev):
+        return False  # a bench card's aligned lines ("det Ab    100 µL ..." / "wash    3x PBST")
     if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
         return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
     last = _EDGE_PUNCT.sub("", prev.split()[-1].lower())

@@ -171,7 +171,8 @@ def segment(text: str) -> Segmented:
         underlined = following is not None and following.lstrip()[:1] in _UNDERLINE_CHARS \
             and _UNDERLINE.match(following) and \
             following.strip()[0] in "=-~^#*+"
-        if underlined and len(body.strip()) <= 120 and "|" not in body:
+        if underlined and len(body.strip()) <= 120 and "|" not in body and \
+                not _is_wiki_item(body):  # ("read 450 nm" / "-----": a step, then a rule)
             set_heading(body.strip().strip("*_"))
             if not title and not seen_text:
                 title, title_line = heading, line.number

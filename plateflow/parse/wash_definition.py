@@ -61,8 +61,10 @@ def is_wash_heading(heading: str) -> bool:
 
 _WASH_LABEL = lazy_re(
     r"^\s*(?:general\s+|standard\s+|plate\s+|microplate\s+)?wash(?:ing|es)?(?:\s+(?:procedure|"
-    r"protocol|steps?|instructions|method|technique|cycles?))?\s*:\s*\S", re.I)
-"""A line that labels the wash it describes: "Plate washing: every wash is 3 x 300 µL"."""
+    r"protocol|steps?|instructions|method|technique|cycles?))?\s*[:=]\s*\S", re.I)
+"""A line that labels the wash it describes: "Plate washing: every wash is 3 x 300 µL", or
+defines it, as a bench card does ("wash = 3x PBST, 300 µL, blot dry"): every wash of the
+text is that one."""
 
 
 def note_wash_section(ctx: ParseContext, heading: str, start: int, text: str,
@@ -72,11 +74,17 @@ def note_wash_section(ctx: ParseContext, heading: str, start: int, text: str,
     if heading and is_wash_heading(heading):
         ctx.wash_section.append((start, text, line))
     elif kind != "list" and text[:40].lower().lstrip().startswith(_LABEL_STARTS) and \
-            _WASH_LABEL.match(text):
-        ctx.wash_section.append((start, text[text.index(":") + 1:], line))
+            (label := _WASH_LABEL.match(text)):
+        ctx.wash_section.append((start, text[label.end() - 1:], line))
+        # "wash = ...": a definition, which every wash of the text takes
+        ctx.wash_defined = ctx.wash_defined or "=" in label.group(0)
 
 
 _LABEL_STARTS = ("wash", "general", "standard", "plate", "microplate")
+_X_COUNT = lazy_re(r"(?<![\w.])\d{1,2}\s*[x×](?![a-z])|(?<![a-z])[x×]\s*\d{1,2}\b", re.I)
+"""A count of cycles written with an x ("3x PBST", "x4"), which find_repeats leaves to the
+wash builder."""
+_WASH_START = lazy_re(r"\s*(?:wash|rins)", re.I)
 
 
 def section_wash(texts: list[str]) -> WashStep | None:
@@ -88,8 +96,10 @@ def section_wash(texts: list[str]) -> WashStep | None:
     for text in texts:
         text = re.sub(r"\([^()]*\)", " ", text)  # "Wash Buffer (0.05 % Tween in PBS)"
         for clause in (c for part in re.split(r"[:;]\s", text) for c in split_clauses(part)):
-            if repeats is None and find_repeats(clause):
-                repeats = build_wash(clause)[0].repeats
+            if repeats is None and (find_repeats(clause) or _X_COUNT.search(clause)):
+                # ("3x PBST, 300 µL": the wash verb the label stood for reads the count)
+                repeats = build_wash(clause if _WASH_START.match(clause)
+                                     else f"Wash {clause}")[0].repeats
             found = find_volumes(clause)
             if volume is None and found and isinstance(found[0].value, float):
                 volume = found[0].value
@@ -116,7 +126,7 @@ def apply_wash_definition(drafts: list[Draft], ctx: ParseContext) -> list[Draft]
         return drafts
     inside = {start for start, _, _ in ctx.wash_section}
     washes = [d for d in drafts if isinstance(d.step, WashStep) and d.span.start not in inside]
-    if not any(_REFERS.search(d.clause) for d in washes):
+    if not ctx.wash_defined and not any(_REFERS.search(d.clause) for d in washes):
         # "wash as described": the section only when it tells how every wash is done, or
         # stands before any plate step (a wash section between the steps is one of them)
         first = min(inside)
@@ -132,8 +142,8 @@ def apply_wash_definition(drafts: list[Draft], ctx: ParseContext) -> list[Draft]
     ctx.warnings[:] = [w for w in ctx.warnings if not w.startswith(lines)]  # read as the wash
     for draft in washes:
         step = draft.step
-        if not find_repeats(draft.clause) and not (draft.more or draft.total
-                                                   or draft.extra_repeats):
+        if not find_repeats(draft.clause) and not _X_COUNT.search(draft.clause) and not (
+                draft.more or draft.total or draft.extra_repeats):
             step.repeats = definition.repeats
             draft.inherit = False  # the section's count, not the previous wash's
         if step.volume_ul is None:
