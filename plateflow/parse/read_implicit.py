@@ -231,7 +231,7 @@ class ImplicitSteps:
         reagent = _without_participles(reagent) or reagent  # "100 µl sera added per well"
         reagent = resolve_generic(reagent, ctx.subject)
         where = before if described else destination(clause) or clause
-        step = build_dispense(clause, reagent, where, ctx.subject)
+        step = build_dispense(clause, reagent, where, ctx.subject, ctx.grid)
         if reservoir and not step.from_layout:
             step.reservoir = int(reservoir.group(1))
         self._emit(step, clause)

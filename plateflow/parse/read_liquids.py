@@ -224,10 +224,10 @@ class LiquidSteps:
         if already and is_reagent_phrase(clean_phrase(already.group("liquid"))):
             # "add 10 µL sample into 190 µL of reagent" in the wells: the reagent goes in first
             first = clean_phrase(already.group("liquid"))
-            self._emit(build_dispense(already.group(0), first, "each well", ctx.subject),
+            self._emit(build_dispense(already.group(0), first, "each well", ctx.subject, ctx.grid),
                        already.group(0))
             clause = clause.replace(already.group(0), "the wells")
-        step = build_dispense(clause, reagent, dest or obj, ctx.subject)
+        step = build_dispense(clause, reagent, dest or obj, ctx.subject, ctx.grid)
         if kind == "block" and not source.strip():
             step.warnings.append("the blocking liquid is not named; loading 'blocking buffer'")
         if reservoir and not step.from_layout:

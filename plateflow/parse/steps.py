@@ -41,7 +41,7 @@ from plateflow.parse.reagents import (
 )
 from plateflow.parse.soak import find_soak, strip_soak
 from plateflow.parse.wait_steps import DARK, NOT_DARK, SHAKING, build_incubate, build_shake
-from plateflow.parse.wells import line_wells, without_order
+from plateflow.parse.wells import GRIDS, Grid, line_wells, without_order
 
 __all__ = ["DARK", "NOT_DARK", "SHAKING", "build_dispense", "build_incubate", "build_read",
            "build_remove", "build_shake", "build_transfer", "build_wash", "extend_serial",
@@ -91,8 +91,10 @@ _GROUP_NOUN = {"blanks": "blank", "standards": "standard", "samples": "sample",
                "controls": "control", "sample_like": "standards and samples"}
 
 
-def build_dispense(clause: str, reagent: str, destination: str, subject: str = "") -> DispenseStep:
-    """Add a liquid: reagent phrase, per-well volume, layout group or reservoir reagent."""
+def build_dispense(clause: str, reagent: str, destination: str, subject: str = "",
+                   grid: Grid = GRIDS[96]) -> DispenseStep:
+    """Add a liquid: reagent phrase, per-well volume, layout group or reservoir reagent;
+    wells named by rows or columns on ``grid``, the plate the text names."""
     hits = find_volumes(clause)
     hit = _volume(clause, hits)
     warnings = []
@@ -111,10 +113,10 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     if target and reagent and not _FORMAT_SAMPLE_WORDS.search(reagent):
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({_GROUP_NOUN[target]})"
-    aimed = aimed_wells(without_order(destination)) if destination else None
+    aimed = aimed_wells(without_order(destination), grid) if destination else None
     left_out = aimed if isinstance(aimed, WellSelection) else None  # "every well except A1"
     wells = aimed if isinstance(aimed, list) else [] if left_out else \
-        line_wells(without_order(destination))
+        line_wells(without_order(destination), grid)
     chosen = None if wells or added is not None or left_out else named_groups(
         reagent, destination, target is not None, sample_like_target(reagent) is not None)
     if added is not None and not wells:

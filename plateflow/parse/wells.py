@@ -145,6 +145,7 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
             rows = (ord(first), ord(last)) if (match.group("rj") or "").lower() in _PAIR else \
                 range(ord(min(first, last)), ord(max(first, last)) + 1)
             lines.append(("row", *match.span(), [chr(r) for r in rows]))
+        _more_ranges(text, match.end(), lines)
     out = _crossed(lines, text, grid) or _joined(lines, grid)
     if not out and _reference_patterns()["edge_wells"].search(text):
         # "edge wells = 150 µL water": the outer ring (an evaporation barrier, usually)
@@ -152,6 +153,28 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
         out = [w for w in grid.wells() if w[0] in (letters[0], last_row)
                or int(w[1:]) in (1, grid.columns)]
     return _unique(out)
+
+
+_MORE_RANGE = lazy_re(r"\s*(?:,\s*(?:and\s+)?|and\s+|&\s*)(?P<a>\d{1,2}|[A-P])\s*"
+                      r"(?:-|–|to|through)\s*(?P<b>\d{1,2}|[A-P])\b", re.I)
+"""A further range of the same kind after a line: "columns 1-2 and 23-24", "rows A-B, G-H"."""
+
+
+def _more_ranges(text: str, end: int, lines: list[tuple[str, int, int, list]]) -> None:
+    """Add the ranges that go on after the last line read ("... and 23-24") to ``lines``."""
+    kind = lines[-1][0]
+    while (more := _MORE_RANGE.match(text, end)) is not None:
+        a, b = more.group("a"), more.group("b")
+        if kind == "col" and a.isdigit() and b.isdigit():
+            first, last = sorted((int(a), int(b)))
+            lines.append(("col", more.start("a"), more.end(), list(range(first, last + 1))))
+        elif kind == "row" and a.isalpha() and b.isalpha():
+            first, last = sorted((a.upper(), b.upper()))
+            lines.append(("row", more.start("a"), more.end(),
+                          [chr(r) for r in range(ord(first), ord(last) + 1)]))
+        else:
+            return
+        end = more.end()
 
 
 _CROSS_GAP = lazy_re(r"[\s,;:(]*(?:(?:in|of|within|across|for|x|×|only)\b[\s,]*)?"
