@@ -70,6 +70,9 @@ from plateflow.parse.word_order import (
     wait_before,
 )
 
+_TO_DISSOLVE = lazy_re(r"\bto\s+(?:dissolve|solubili[sz]e|resuspend|re-suspend|homogeni[sz]e|"
+                       r"disperse|mix\s+(?:the\s+)?(?:contents|wells|solution|reagents?))\b", re.I)
+"""A shake whose purpose is to dissolve or mix: a mix of the wells, not an incubation."""
 _LETTER_STEPS = lazy_re(r"\b([A-P])\s*(?:to|->|→|into)\s*([A-P])\b(?!\d)")
 """One step of a serial chain named by its rows: "B to C", "C->D"."""
 
@@ -245,7 +248,8 @@ class PlateSteps:
         if re.search(r"incubator|\bincubate", low) or find_temperatures(clause):
             self._emit(build_incubate(clause, shaken=True), clause)
             return True
-        step = build_shake(clause)
+        # "shake 10 min at 300 rpm to dissolve the formazan": a mix, whatever its length
+        step = build_shake(clause, resuspend=bool(_TO_DISSOLVE.search(clause)))
         self._emit(step, clause)
         return True
 

@@ -58,3 +58,14 @@ def test_a_line_of_text_above_a_rule_still_heads_a_section(rule: str) -> None:
     """A title or section name above a rule stays a heading (no instruction with a number)."""
     text = f"Procedure\n{rule}\nAdd 100 µL sample to each well.\nRead at 450 nm.\n"
     assert [s.op for s in parse_protocol(text).instrument] == ["dispense", "read"]
+
+
+@pytest.mark.parametrize("sentence, op", [
+    ("Shake for 10 min on the orbital shaker at 300 rpm to dissolve the formazan.", "shake"),
+    ("Shake the plate 15 min at 500 rpm to solubilize the crystals.", "shake"),
+    ("Shake 5 min to mix the contents.", "shake"),
+    ("Shake for 10 min on the plate shaker.", "incubate"),
+])
+def test_a_shake_to_dissolve_is_a_mix(sentence: str, op: str) -> None:
+    steps = parse_protocol(f"MTT\n\n1. Add 100 µL DMSO to each well.\n2. {sentence}\n").instrument
+    assert steps[-1].op == op
