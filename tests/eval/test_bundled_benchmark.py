@@ -122,15 +122,17 @@ def test_format_checker_accepts_the_third_party_dev_labels(shared_dev: Path):
         assert format_problems(json.loads(path.read_text(encoding="utf-8"))) == [], path.name
 
 
-BLIND = Path(__file__).resolve().parents[2] / "benchmarks" / "blind16"
+BENCHMARKS = Path(__file__).resolve().parents[2] / "benchmarks"
 
 
-def test_the_blind_sets_are_in_the_case_format():
-    """benchmarks/blind16: every case is in the format and has a layout that reads."""
+@pytest.mark.parametrize("folder, count", [("blind16", 38), ("blind17", 24)])
+def test_the_blind_sets_are_in_the_case_format(folder: str, count: int):
+    """benchmarks/blind16 and blind17: every case is in the format and has a layout that
+    reads."""
     from plateflow.model.layout_io import read_layout
 
-    cases = sorted(BLIND.glob("*.json"))
-    assert len(cases) == 38
+    cases = sorted((BENCHMARKS / folder).glob("*.json"))
+    assert len(cases) == count
     for path in cases:
         assert format_problems(json.loads(path.read_text(encoding="utf-8"))) == [], path.name
         assert path.with_suffix(".txt").is_file(), path.name
