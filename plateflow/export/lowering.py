@@ -123,7 +123,7 @@ class _Lowering(LiquidLowering, ModuleLowering, ResourceStops):
             self.out.labware_used.add(labware)
         waste, well = self.backend.waste_location()
         placement = self.backend.labware[waste]
-        self.capacity[(waste, well)] = (placement.well_capacity_ul
+        self.capacity[(waste, well)] = (placement.fill_limit_ul or placement.well_capacity_ul
                                         or self.plan.platform.solution_waste_capacity_ul)
         self.levels[(waste, well)] = 0.0
 

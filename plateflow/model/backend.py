@@ -32,6 +32,9 @@ class LabwarePlacement(BaseModel):
     well_capacity_ul: float | None = Field(
         default=None, gt=0, description="What one well holds; checked against the vendor file."
     )
+    fill_limit_ul: float | None = Field(
+        default=None, gt=0, description="For the liquid waste: emptied at a pause once it "
+        "holds this much, below the brim (a full trough spills when carried off).")
     dead_volume_ul: float = Field(
         default=0.0, ge=0, description="Left in a well that a tip cannot reach."
     )

@@ -153,9 +153,10 @@ backend:
     reagents: {load_name: nest_12_reservoir_15ml, location: "8", label: reagent reservoir, well_capacity_ul: 15000, dead_volume_ul: 1000, multichannel: true}
     tubes_a:  {load_name: opentrons_24_tuberack_nest_1.5ml_snapcap, location: "4", label: tube rack A, well_capacity_ul: 1500, dead_volume_ul: 50}
     tubes_b:  {load_name: opentrons_24_tuberack_nest_1.5ml_snapcap, location: "10", label: tube rack B, well_capacity_ul: 1500, dead_volume_ul: 50}
-    # The waste is emptied at a pause once it holds 250 mL of its 290 mL: brim-full it spills
+    # fill_limit_ul: the waste is emptied at a pause once it holds 250 mL of its 290 mL: full, it spills
     # when carried off, and the emptying tips dispense at its top (a reviewer's finding).
-    waste:    {load_name: nest_1_reservoir_290ml, location: "6", label: liquid waste, well_capacity_ul: 250000, multichannel: true}
+    waste:    {load_name: nest_1_reservoir_290ml, location: "6", label: liquid waste, well_capacity_ul: 290000,
+               fill_limit_ul: 250000, multichannel: true}
   positions: [
     wash/A1,
     reagents/A1, reagents/A2, reagents/A3, reagents/A4, reagents/A5, reagents/A6,

@@ -98,8 +98,10 @@ def test_the_incubation_before_still_takes_a_top_up_that_spares_the_wash(platfor
                    wash(350, 5), add("conjugate"), incubate(), wash(350, 5), *finish())
     result = build_export(run, default_layout(), platform_id)
     steps = result.plan.protocol.instrument
+    # (a refill may share its pause with a waste emptying: "Empty the liquid waste ... Then:
+    # Refill wash reservoir A1 ...")
     refills = [a for a in result.lowered.actions if isinstance(a, act.Pause)
-               and a.message.startswith("Refill wash")]
+               and "Refill wash" in a.message]
     assert refills
     assert all(steps[a.step].op == "incubate" for a in refills)
 

@@ -21,6 +21,6 @@ LONG = ("Cell wash\nThe plate holds adherent cells in 100 µL medium per well (s
 def test_the_waste_is_emptied_before_250_ml(platform_id: str) -> None:
     result = build_export(parse_protocol(LONG), default_layout(), platform_id)
     waste = result.plan.backend.labware[result.plan.backend.waste_location()[0]]
-    assert waste.well_capacity_ul == 250_000
+    assert waste.fill_limit_ul == 250_000 and waste.well_capacity_ul == 290_000
     pauses = [a.message for a in result.lowered.actions if isinstance(a, act.Pause)]
     assert any("Empty the liquid waste" in m for m in pauses)
