@@ -220,7 +220,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         if _RESERVOIR_WORD.search(text):  # (a reservoir line names it too)
             reservoir_line = _RESERVOIR_LINE.match(text)
             if reservoir_line:
-                name = re.sub(r"\s*\((?:wash|reagent)\)\s*$", "", reservoir_line.group(2))
+                # ("Reservoir 4: X (wash)", "X (as stated: 1:200)": the map's own notes)
+                name = re.sub(r"(?:\s*\((?:wash|reagent|as stated:[^()]*)\))+\s*$", "",
+                              reservoir_line.group(2))
                 ctx.explicit_reservoirs[int(reservoir_line.group(1))] = name.strip(" .")
                 return
             for match in _RESERVOIR_ITEM.finditer(text):

@@ -81,9 +81,10 @@ def note_wash_section(ctx: ParseContext, heading: str, start: int, text: str,
 
 
 _LABEL_STARTS = ("wash", "general", "standard", "plate", "microplate")
-_X_COUNT = lazy_re(r"(?<![\w.])\d{1,2}\s*[x×](?![a-z])|(?<![a-z])[x×]\s*\d{1,2}\b", re.I)
+_X_COUNT = lazy_re(r"(?<![\w.])\d{1,2}\s*[x×](?![a-z])(?!\s*(?:wash|buffer|solution|conc))|"
+                   r"(?<![a-z])[x×]\s*\d{1,2}\b", re.I)
 """A count of cycles written with an x ("3x PBST", "x4"), which find_repeats leaves to the
-wash builder."""
+wash builder; "1x Wash Solution" is the buffer's strength, no count."""
 _WASH_START = lazy_re(r"\s*(?:wash|rins)", re.I)
 
 
@@ -96,7 +97,9 @@ def section_wash(texts: list[str]) -> WashStep | None:
     for text in texts:
         text = re.sub(r"\([^()]*\)", " ", text)  # "Wash Buffer (0.05 % Tween in PBS)"
         for clause in (c for part in re.split(r"[:;]\s", text) for c in split_clauses(part)):
-            if repeats is None and (find_repeats(clause) or _X_COUNT.search(clause)):
+            if repeats is None and find_repeats(clause):
+                repeats = build_wash(clause)[0].repeats
+            elif repeats is None and _X_COUNT.search(clause):
                 # ("3x PBST, 300 µL": the wash verb the label stood for reads the count)
                 repeats = build_wash(clause if _WASH_START.match(clause)
                                      else f"Wash {clause}")[0].repeats
