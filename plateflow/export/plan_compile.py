@@ -207,8 +207,8 @@ def _buffer_stops(sequence: CommandSequence, platform: Platform, backend: Backen
     waste = sum(c.volume_ul * max(channels, 1) for c, channels in
                 zip(sequence.commands, head_channels(sequence), strict=True)
                 if isinstance(c, Dispense) and isinstance(c.dest, SolutionWaste))
-    waste = backend.labware[backend.waste_location()[0]]
-    room = waste.fill_limit_ul or waste.well_capacity_ul
+    spot = backend.labware[backend.waste_location()[0]]
+    room = spot.fill_limit_ul or spot.well_capacity_ul  # emptied before it is brim-full
     if waste and room:
         stops += max(0, math.ceil(waste / room - 1e-9) - 1)
     return stops
