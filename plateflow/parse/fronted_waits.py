@@ -17,13 +17,12 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.model.protocol import IncubateStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_temperatures
+from plateflow.yamlio import safe_load
 
 _OPENERS = ("after", "following", "upon", "subsequent")
 _FRONTED = lazy_re(
@@ -34,7 +33,7 @@ _WORD = lazy_re(r"[a-z][a-z-]*")
 
 @cache
 def _lexicon() -> tuple[frozenset[str], frozenset[str]]:
-    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+    data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/fronted_waits.yaml").read_text("utf-8"))
     nouns = frozenset(data["nouns"])
     return nouns, nouns | frozenset(data["words"])
