@@ -23,17 +23,19 @@ import atexit
 import hashlib
 import json
 import re
+from functools import cache
 from pathlib import Path
 from typing import Any
 
-import yaml
-from yaml import YAMLError
-
 from plateflow.cache_home import cache_file, write_atomic
 
-__all__ = ["YAMLError", "safe_load"]
+__all__ = ["YAMLError", "safe_load"]  # noqa: F822 - YAMLError: module __getattr__
 
-_BASE: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+# PyYAML itself is imported on the first table the JSON copy does not hold: importing it
+# compiles a dozen patterns of its own (~20 ms, a part of every CLI start otherwise), and a
+# settled cache never needs it.  ``YAMLError`` and ``PYTHON_LOADER`` are looked up lazily
+# (module ``__getattr__``); ``except yamlio.YAMLError`` names the class only when an error
+# is being handled.
 
 
 def _with_yaml12_booleans(base: Any) -> Any:
@@ -51,9 +53,26 @@ def _with_yaml12_booleans(base: Any) -> Any:
     return loader
 
 
-_LOADER: Any = _with_yaml12_booleans(_BASE)
-PYTHON_LOADER: Any = _with_yaml12_booleans(yaml.SafeLoader)
-"""The same rules in PyYAML's pure-Python loader: what the C loader's data must equal."""
+@cache
+def _loaders() -> tuple[Any, Any]:
+    """(the fastest safe loader: libyaml's C one where PyYAML has it, PyYAML's pure-Python
+    one with the same rules: what the C loader's data must equal), both YAML 1.2 booleans."""
+    import yaml
+
+    fast = _with_yaml12_booleans(getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    return fast, _with_yaml12_booleans(yaml.SafeLoader)
+
+
+def __getattr__(name: str) -> Any:
+    if name == "YAMLError":
+        import yaml
+
+        return yaml.YAMLError
+    if name == "PYTHON_LOADER":
+        return _loaders()[1]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
 _KEY_SALT = b"yaml-1.2-booleans\0"
 """Part of each cache key: entries read with the YAML 1.1 booleans are never reused."""
 
@@ -76,22 +95,62 @@ def safe_load(text: str) -> Any:
     known = cache.get(key)
     if known is not None:
         try:
-            return json.loads(known)
-        except ValueError:
+            return _decode(known)
+        except (ValueError, TypeError, AttributeError):
             del cache[key]  # a damaged entry: read the YAML
-    data = yaml.load(text, Loader=_LOADER)  # noqa: S506 - a safe loader, C or Python
+    import yaml
+
+    data = yaml.load(text, Loader=_loaders()[0])  # noqa: S506 - a safe loader, C or Python
     if _path() is not None:
         _remember(key, data)
     return data
 
 
+_INT_KEYS = "\u0000int-keys"
+"""The one key of a JSON object that stands for a mapping with integer keys (the platform
+tables key plate sizes by number: ``plates: {96: ..., 384: ...}``), its value the mapping
+with the keys as text.  An entry that holds one starts with :data:`_TAGGED`."""
+_TAGGED = "\u0000"
+
+
+def _tag_int_keys(value: Any) -> tuple[Any, bool]:
+    """``value`` with each mapping whose keys are all integers wrapped as ``{_INT_KEYS: ...}``,
+    and whether there was one (other non-text keys stay: the round trip then refuses them)."""
+    if isinstance(value, list):
+        items = [_tag_int_keys(v) for v in value]
+        return [v for v, _ in items], any(t for _, t in items)
+    if not isinstance(value, dict):
+        return value, False
+    items = {k: _tag_int_keys(v) for k, v in value.items()}
+    tagged = any(t for _, t in items.values())
+    plain = {k: v for k, (v, _) in items.items()}
+    if plain and all(type(k) is int for k in plain):
+        return {_INT_KEYS: {str(k): v for k, v in plain.items()}}, True
+    return plain, tagged
+
+
+def _untag(obj: dict[str, Any]) -> dict[Any, Any]:
+    if len(obj) == 1 and _INT_KEYS in obj:
+        return {int(k): v for k, v in obj[_INT_KEYS].items()}
+    return obj
+
+
+def _decode(known: str) -> Any:
+    if known.startswith(_TAGGED):  # a hook per object only for the entries that need it
+        return json.loads(known[1:], object_hook=_untag)
+    return json.loads(known)
+
+
 def _remember(key: str, data: Any) -> None:
     try:
-        encoded = json.dumps(data, ensure_ascii=False, allow_nan=False, separators=(",", ":"))
+        tagged, any_tag = _tag_int_keys(data)
+        encoded = json.dumps(tagged, ensure_ascii=False, allow_nan=False, separators=(",", ":"))
     except (TypeError, ValueError, RecursionError):
         return  # a date, a set, NaN ...: not JSON
-    if json.loads(encoded) != data:
-        return  # e.g. integer keys, which JSON turns into strings
+    if any_tag:
+        encoded = _TAGGED + encoded
+    if _decode(encoded) != data:
+        return  # e.g. mixed or float keys, which JSON turns into strings
     if not _learned:
         atexit.register(_write)
     _learned[key] = encoded

@@ -22,8 +22,6 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.compile import channels, rules
 from plateflow.compile.context import CompileContext
 from plateflow.compile.developments import developments
@@ -31,6 +29,7 @@ from plateflow.compile.reservoirs import liquid_key
 from plateflow.model.commands import Pause
 from plateflow.model.protocol import DispenseStep, StructuredProtocol
 from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 CARE_SOURCE = "reagent care"
 """``Assumption.source`` of a reagent loaded at a pause and of a dark incubation's cover."""
@@ -48,8 +47,8 @@ def _cues(phrases: list[str]) -> re.Pattern[str]:
 
 @cache
 def _table() -> tuple[re.Pattern[str], re.Pattern[str], re.Pattern[str]]:
-    data = yaml.safe_load((resources.files("plateflow.assays") / "reagent_care.yaml")
-                          .read_text("utf-8"))
+    data = safe_load((resources.files("plateflow.assays") / "reagent_care.yaml")
+                     .read_text("utf-8"))
     words = "|".join(re.escape(w) for w in sorted(data["light"], key=len, reverse=True))
     # whole words (a plural too): "ECL reagent", not "eclipse"
     return (re_compile(rf"(?<![a-z0-9])(?:{words})s?(?![a-z])", re.I), _cues(data["cold_cues"]),

@@ -15,6 +15,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from plateflow import yamlio
 from plateflow.errors import PlatformError, problem_message
 from plateflow.model.backend import BackendSpec
 from plateflow.model.commands import SlotRef
@@ -28,7 +29,7 @@ from plateflow.model.platform_modules import (
 )
 from plateflow.model.platform_reservoir import Reservoir, SampleRack
 from plateflow.model.technique import TechniqueDefaults
-from plateflow.yamlio import YAMLError, safe_load
+from plateflow.yamlio import safe_load
 
 __all__ = ["PLATFORM_DIR", "Deck", "Head", "HeatingPlate", "Modules", "Platform", "ReaderModule",
            "Reservoir", "ShakerModule", "Slot", "Tips", "SampleRack", "WalkAway", "Wavelengths",
@@ -317,7 +318,7 @@ def _load_cached(path: str) -> Platform:
         raise PlatformError(f"platform file {path} does not exist") from None
     except UnicodeDecodeError:
         raise PlatformError(f"platform file {path} is not UTF-8 text") from None
-    except YAMLError as exc:
+    except yamlio.YAMLError as exc:  # (looked up only here: PyYAML loads lazily)
         raise PlatformError(f"platform file {path} is not valid YAML: {exc}") from None
     if not isinstance(data, dict):
         raise PlatformError(f"platform file {path} must be a YAML mapping (id, name, decks, ...)")

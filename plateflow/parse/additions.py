@@ -20,6 +20,7 @@ from importlib import resources
 
 from plateflow.model.selection import WellSelection
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _PAREN = lazy_re(r"\([^()]*\)")
@@ -32,7 +33,7 @@ def _words() -> tuple[re.Pattern[str], dict[str, str]]:
     root = resources.files("plateflow.parse")
     words = safe_load(root.joinpath("lexicon/additions.yaml").read_text("utf-8"))
     groups = safe_load(root.joinpath("lexicon/groups.yaml").read_text("utf-8"))
-    buffer_like = re.compile(r"\b(?:" + "|".join(
+    buffer_like = re_compile(r"\b(?:" + "|".join(
         re.escape(str(w)).replace(r"\ ", r"\s+") for w in words["buffer_like"]) + r")\b", re.I)
     roles = {str(w).lower(): role for role, ws in groups["roles"].items() for w in ws}
     roles.update({str(w).lower(): "blanks" for w in words["blank_words"]})

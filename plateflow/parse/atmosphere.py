@@ -12,12 +12,11 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.model.protocol import IncubateStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated
 from plateflow.parse.lazy import lazy_re
+from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 _PERCENT = r"(?:\d+(?:[.,]\d+)?\s*%\s*(?:\(v/v\)\s*)?)?"
 _LEFT_FROM = lazy_re(r"\b(?:from|out\s+of|off)\s+(?:the\s+|a\s+|an\s+)?(?:\w+\s+)?$", re.I)
@@ -26,7 +25,7 @@ _LEFT_FROM = lazy_re(r"\b(?:from|out\s+of|off)\s+(?:the\s+|a\s+|an\s+)?(?:\w+\s+
 
 @cache
 def _pattern() -> Gated:
-    data = yaml.safe_load((resources.files("plateflow.parse.lexicon") / "incubators.yaml")
+    data = safe_load((resources.files("plateflow.parse.lexicon") / "incubators.yaml")
                           .read_text("utf-8"))
     phrases = sorted(data["incubator"] + data["atmosphere"] + data.get("bare", []), key=len,
                      reverse=True)

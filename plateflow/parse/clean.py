@@ -19,6 +19,7 @@ from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.dehyphen import dehyphenate
 from plateflow.parse.gate import folded, gated
 from plateflow.parse.lazy import LazyPattern, lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _MD_LINK = lazy_re(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
@@ -99,7 +100,7 @@ def _spelling() -> tuple[re.Pattern[str], dict[str, str], LazyPattern]:
     table = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/spelling.yaml").read_text("utf-8"))
     words = {k.lower(): v for k, v in table.items() if v}
-    pattern = re.compile(r"(?<![\w-])(?:" + "|".join(map(re.escape, sorted(words, key=len,
+    pattern = re_compile(r"(?<![\w-])(?:" + "|".join(map(re.escape, sorted(words, key=len,
                                                                             reverse=True)))
                          + r")(?![\w-])", re.I)
     # any of the words anywhere in the lower-cased text: one search in C (with its start set,

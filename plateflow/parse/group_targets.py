@@ -19,6 +19,7 @@ from plateflow.parse.additions import is_blank_qualifier
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import folded
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 Named = tuple[str, tuple[str, ...]]
@@ -56,10 +57,10 @@ def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     sep = r"(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+|\s*&\s*|\s*/\s*)"
     filler = rf"{_FILLER}*"
     listed = rf"{filler}{item}(?:s)?(?:{sep}{filler}{item}(?:s)?)*"
-    named = re.compile(rf"\b(?P<list>{listed})\s+wells?\b", re.I)
+    named = re_compile(rf"\b(?P<list>{listed})\s+wells?\b", re.I)
     every = trie_alternation(map(str, table["every"]))
     leave = trie_alternation(map(str, table["except"]))
-    excluded = re.compile(
+    excluded = re_compile(
         rf"\b(?:{every})\s+(?:the\s+)?(?:other\s+)?wells?\s*,?\s+(?:{leave})\s+(?:in\s+|to\s+)?"
         rf"(?P<list>{listed})(?:\s+wells?)?\b", re.I)
     return named, excluded

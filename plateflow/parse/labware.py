@@ -12,6 +12,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 
@@ -26,8 +27,8 @@ def _lexicon() -> dict[str, re.Pattern[str]]:
                        for f in sorted(data["fronted"], key=len, reverse=True))
     return {
         # the phrase ends with a labware noun or names a pipette model
-        "labware": re.compile(rf"(?:(?<![\w-])(?:{nouns})\s*$|(?<!\w)(?:{models})(?!\w))", re.I),
-        "fronted": re.compile(rf"^\s*(?:{fronted})\s+(?P<what>[^,;:]{{1,80}}?)\s*,\s*", re.I),
+        "labware": re_compile(rf"(?:(?<![\w-])(?:{nouns})\s*$|(?<!\w)(?:{models})(?!\w))", re.I),
+        "fronted": re_compile(rf"^\s*(?:{fronted})\s+(?P<what>[^,;:]{{1,80}}?)\s*,\s*", re.I),
     }
 
 

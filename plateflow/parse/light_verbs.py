@@ -14,6 +14,7 @@ from importlib import resources
 
 from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 
@@ -22,7 +23,7 @@ def _lexicon() -> tuple[re.Pattern[str], dict[str, str]]:
     data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/light_verbs.yaml").read_text("utf-8"))
     nouns = {" ".join(k.split()): v for k, v in data["nouns"].items()}
-    pattern = re.compile(
+    pattern = re_compile(
         rf"^(?P<lead>\s*(?:(?:the|a|an|all|each)\s+)?(?:[\w-]+\s+){{0,2}}?(?:then\s+)?)"
         rf"(?:{phrase_alternation(data['light_verbs'])})\s+(?:(?:it|them|the\s+plate|the\s+wells)\s+)?"
         rf"(?:a|an|one|another|the)?\s*(?P<before>[^.;]{{0,40}}?)\s*"

@@ -15,21 +15,21 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import Gated, gated, phrase_needles
+from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 
 @cache
 def _lexicon() -> tuple[re.Pattern[str], dict[str, str], Gated, dict[str, str]]:
-    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+    data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/nominal_steps.yaml").read_text("utf-8"))
     nouns = {k.lower(): v for k, v in data["nouns"].items()}
     purposes = {k.lower(): v for k, v in data["purpose_nouns"].items()}
     noun_words = trie_alternation(nouns, gap=None)
     purpose_words = trie_alternation(purposes, gap=None)
-    lead = re.compile(
+    lead = re_compile(
         rf"^(?P<lead>\s*(?:(?:then|next|finally|subsequently|afterwards|first)\s*,?\s+)?)"
         rf"(?:the\s+)?(?P<noun>{noun_words})\s+of\s+(?=\S)", re.I)
     purpose = gated(

@@ -13,23 +13,23 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.parse.alternation import phrase_alternation
+from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 _GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 
 @cache
 def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
-    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+    data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/per_layout.yaml").read_text("utf-8"))
     lead, noun, alone, wells = (phrase_alternation(data[key], gap=_GAP)
                                 for key in ("map_lead", "map_noun", "standalone", "wells"))
-    by_map = re.compile(
+    by_map = re_compile(
         rf"(?<!\w)(?:(?:{lead})\s+(?:the\s+|our\s+|your\s+|this\s+)?(?:plate\s+)?(?:{noun})|"
         rf"{alone})(?!\w)", re.I)
-    return by_map, re.compile(rf"(?<!\w)(?:{wells})(?!\w)", re.I)
+    return by_map, re_compile(rf"(?<!\w)(?:{wells})(?!\w)", re.I)
 
 
 def per_map(text: str) -> bool:

@@ -26,6 +26,7 @@ from plateflow.parse.quantities import find_volumes
 from plateflow.parse.read_patterns import PLATE_RE
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.wells import GRIDS, Grid, line_wells
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 MAX_START_UL = 5000.0
@@ -39,7 +40,7 @@ def _patterns() -> dict[str, re.Pattern[str]]:
 
     def words(key: str) -> re.Pattern[str]:
         words = phrase_alternation(str(p).lower() for p in table[key])
-        return re.compile(rf"(?<![\w-])(?:{words})(?![\w-])", re.I)
+        return re_compile(rf"(?<![\w-])(?:{words})(?![\w-])", re.I)
 
     seed = phrase_alternation(str(p).lower() for p in table["seed_verbs"])
     passive = phrase_alternation(str(p).lower() for p in table["past_passive"])
@@ -50,7 +51,7 @@ def _patterns() -> dict[str, re.Pattern[str]]:
         "before_run": words("before_run"),
         "seed": re.compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
         # "were seeded", "have been plated", "had previously been grown": done already
-        "passive": re.compile(rf"\b(?:{passive})\s+(?:\w+\s+){{0,2}}?(?:{seed})\b", re.I),
+        "passive": re_compile(rf"\b(?:{passive})\s+(?:\w+\s+){{0,2}}?(?:{seed})\b", re.I),
     }
 
 

@@ -25,9 +25,9 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 MAX_READS = 12
 """More time points than this is a kinetic run for the reader, not steps of the protocol."""
@@ -66,9 +66,9 @@ def _seconds(value: str, unit: str) -> float:
 
 @cache
 def _cues() -> dict[str, re.Pattern[str]]:
-    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+    data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/read_cycles.yaml").read_text("utf-8"))
-    return {key: re.compile(r"(?<!\w)(?:" + "|".join(
+    return {key: re_compile(r"(?<!\w)(?:" + "|".join(
         r"[\s-]+".join(map(re.escape, p.split()))
         for p in sorted(data[key], key=len, reverse=True)) + r")(?!\w)", re.I)
         for key in ("starts_now", "program")}

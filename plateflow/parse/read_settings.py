@@ -11,20 +11,20 @@ import re
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.parse.alternation import phrase_alternation
+from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 _GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 
 @cache
 def _settings_re() -> re.Pattern[str]:
-    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+    data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/read_settings.yaml").read_text("utf-8"))
     plain, numbered = (phrase_alternation(data[key], gap=_GAP) for key in ("phrases", "numbered"))
     number = r"\d+(?:[.,]\d+)?\s*(?:%|ms|µs|us|mm|nm)?"
-    return re.compile(
+    return re_compile(
         rf"(?<!\w)(?:(?:{plain})|(?:{numbered})\s*[:=]?\s*(?:of\s+|at\s+)?{number}|"
         rf"{number}\s*(?:{numbered}))(?!\w)", re.I)
 

@@ -14,9 +14,8 @@ import string
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.parse.lazy import lazy_re
+from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 GLUED_SHARE = 0.35
 """A text is glued when this share of its letters stands in runs of 15 letters or more
@@ -43,7 +42,7 @@ _CAMEL = lazy_re(r"(?<=[a-z])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z]{2})")
 
 @cache
 def _costs() -> dict[str, float]:
-    table = yaml.safe_load(
+    table = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/words.yaml").read_text("utf-8"))
     costs: dict[str, float] = {}
     for tier, cost in (("lab", _LAB_COST), ("common", _COMMON_COST)):

@@ -15,6 +15,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _WELL_ID = r"[A-Pa-p](?:[1-9]|1[0-9]|2[0-4])(?![0-9])"
@@ -26,12 +27,12 @@ def _name_patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     ("B1-G1", "B1 to G1", "B1 a G1", "B1 bis G1")."""
     joins = "|".join(sorted((re.escape(w) for w in _wells_table()["range_words"]),
                             key=len, reverse=True))
-    well_range = re.compile(
+    well_range = re_compile(
         rf"(?<![\w/])({_WELL_ID})\s*(?:-|–|:|\s(?:{joins})\s)\s*({_WELL_ID})(?![A-Za-z])|"
         rf"(?<![\w/])({_WELL_ID})(?![A-Za-z])", re.I)
     # Well names count only after "well(s)", "into"/"to", alone (a destination) or in a
     # range or list: a lone "H2" in a sentence may be H2O.
-    gate = re.compile(rf"\bwells?\s+{_WELL_ID}|^\s*{_WELL_ID}\s*[.,;)]?\s*$|"
+    gate = re_compile(rf"\bwells?\s+{_WELL_ID}|^\s*{_WELL_ID}\s*[.,;)]?\s*$|"
                       rf"\b(?:into|to)\s+{_WELL_ID}"
                       r"(?=\s*(?:[.,;:)]|$|and\b|&|of\s+the\b|in\s+the\b|wells?\b))|"
                       rf"(?<![\w/]){_WELL_ID}\s*(?:-|–|,|and|:|"
@@ -227,7 +228,7 @@ def _reference_patterns() -> dict[str, re.Pattern[str]]:
     for kind in ("same_wells", "remaining_wells", "edge_wells"):
         phrases = sorted(data[kind], key=len, reverse=True)
         words = "|".join(r"\s+".join(map(re.escape, p.split())) for p in phrases)
-        patterns[kind] = re.compile(rf"(?<!\w)(?:{words})(?!\w)", re.I)
+        patterns[kind] = re_compile(rf"(?<!\w)(?:{words})(?!\w)", re.I)
     return patterns
 
 

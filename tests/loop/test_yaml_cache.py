@@ -68,7 +68,8 @@ def test_an_edited_table_is_read_again_not_taken_from_the_cache(home, text):
 
 
 @pytest.mark.parametrize(("text", "value"), [
-    ("1: one\n2: two\n", {1: "one", 2: "two"}),  # integer keys: JSON would make strings
+    ("1: one\nb: two\n", {1: "one", "b": "two"}),  # mixed keys: JSON would make strings
+    ("1.5: one\n", {1.5: "one"}),  # a float key
     ("day: 2026-01-02\n", {"day": datetime.date(2026, 1, 2)}),  # not JSON at all
     ("x: .nan\n", None),  # NaN equals nothing, not even itself
     ("true: 1\n", {True: 1}),  # a boolean key (YAML 1.2: only true/false are booleans)
@@ -83,6 +84,39 @@ def test_data_json_cannot_carry_exactly_is_not_cached(home, text, value):
     else:
         assert second["x"] != second["x"]
     assert not (home / yamlio.CACHE_NAME).exists()
+
+
+@pytest.mark.parametrize(("text", "value"), [
+    ("1: one\n2: two\n", {1: "one", 2: "two"}),
+    ("plates:\n  96: {rows: 8}\n  384: {rows: 16}\nname: x\n",
+     {"plates": {96: {"rows": 8}, 384: {"rows": 16}}, "name": "x"}),
+    ("- {96: [1, 2]}\n- {a: {1536: 4}}\n", [{96: [1, 2]}, {"a": {1536: 4}}]),
+])
+def test_mappings_keyed_by_integers_are_cached_and_come_back_with_integer_keys(home, text,
+                                                                                value):
+    # the platform tables key plate sizes by number: they must not fall back to YAML
+    first = yamlio.safe_load(text)
+    _next_process()
+    assert (home / yamlio.CACHE_NAME).exists()
+    second = yamlio.safe_load(text)
+    assert first == second == value == _python_loader(text)
+    assert not yamlio._learned  # read from the cache, not learned again
+
+
+def test_a_run_whose_tables_are_all_cached_never_imports_pyyaml(tmp_path):
+    env = {**os.environ, "PLATEFLOW_HOME": str(tmp_path), "PYTHONPATH": str(REPO)}
+    env.pop("PLATEFLOW_YAML_CACHE", None)
+    code = ("import sys\n"
+            "from plateflow.model.platform import load_platform\n"
+            "from plateflow.parse import parse_protocol\n"
+            "load_platform('bioforge'); load_platform('opentrons-ot2')\n"
+            "parse_protocol(open(sys.argv[1], encoding='utf-8').read())\n"
+            "print('yaml' in sys.modules)\n")
+    example = str(REPO / "examples" / "elisa_kit_manual.txt")
+    runs = [subprocess.run([sys.executable, "-c", code, example], env=env, cwd=tmp_path,
+                           capture_output=True, text=True, timeout=120) for _ in range(2)]
+    assert all(r.returncode == 0 for r in runs), [r.stderr for r in runs]
+    assert [r.stdout.split()[-1] for r in runs] == ["True", "False"]
 
 
 def test_each_load_gives_new_objects(home):
