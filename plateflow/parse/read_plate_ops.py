@@ -259,8 +259,10 @@ class PlateSteps:
         low = clause.lower()
         if re.search(r"\b(?:instructions?|manual|certificate|protocol|datasheet|insert|label|"
                      r"section|sds|msds)\b", low) and not find_wavelengths(clause):
-            # "Read the kit insert before starting" reads a document; a wavelength makes it the
-            # plate's ("Measure at 562 nm (protocol BCA562)": the reader's program)
+            # "Read the kit insert before starting" reads a document: the person's step, listed
+            # (never dropped); a wavelength makes it the plate's ("Measure at 562 nm (protocol
+            # BCA562)": the reader's program)
+            self._manual_clause(verb, obj, clause)
             return False
         if verb != "read" and not _READ_CUES.search(clause) and not any(
                 w.role in {"excitation", "emission"} for w in find_wavelengths(clause)):

@@ -1,5 +1,6 @@
 """A timer printed in a column after the step's sentence (protocols.io) is that step's time;
-a read that names its reader program ("protocol BCA562") is still a read."""
+a read that names its reader program ("protocol BCA562") is still a read; reading a
+document is the person's step."""
 
 from __future__ import annotations
 
@@ -47,6 +48,14 @@ def test_a_read_naming_a_program_is_a_read(sentence: str) -> None:
     assert [s for s in steps if isinstance(s, ReadStep)]
 
 
-def test_reading_a_document_is_no_read() -> None:
-    steps = parse_protocol(FIRST + "2   Read the kit insert carefully before starting.\n")
-    assert not [s for s in steps.instrument if isinstance(s, ReadStep)]
+@pytest.mark.parametrize("sentence", [
+    "Read the kit insert carefully before starting.",
+    "Please read the instructions for use before you run the assay.",
+    "Read this manual and the SDS first.",
+])
+def test_reading_a_document_is_no_read_and_is_listed_for_the_person(sentence: str) -> None:
+    protocol = parse_protocol(FIRST + "2   " + sentence + "\n")
+    assert not [s for s in protocol.instrument if isinstance(s, ReadStep)]
+    # the person's step, never dropped without a word
+    listed = [m.text for m in protocol.manual]
+    assert any(sentence.rstrip(".")[:20] in text for text in listed), listed
