@@ -48,7 +48,6 @@ or ``[keys] openai_compatible_url``): a spec naming any other URL is sent no key
 from __future__ import annotations
 
 import os
-import tomllib
 from pathlib import Path
 
 from pydantic import BaseModel, ConfigDict, Field, SecretStr, ValidationError
@@ -239,6 +238,8 @@ def load_config(path: str | Path | None = None) -> AgentConfig:
         return AgentConfig()
     if not file.is_file():
         raise InputError(f"config file {file} does not exist (check --config or $PLATEFLOW_CONFIG)")
+    import tomllib  # only where there is a file: its patterns cost every other start
+
     try:
         data = tomllib.loads(file.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:

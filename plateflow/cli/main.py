@@ -8,10 +8,16 @@ list ``--help`` prints; a test checks that it matches each command's own docstri
 from __future__ import annotations
 
 import importlib
+import os
 from typing import Any
 
-import typer
-from typer.core import TyperGroup
+# pydantic looks for plugins in every installed distribution's entry points (importing
+# importlib.metadata and scanning them: ~50 ms of each CLI start); plateflow uses none.
+# A user who does can say so: an explicit PYDANTIC_DISABLE_PLUGINS is kept.
+os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
+
+import typer  # noqa: E402 - after the setting above (typer imports pydantic)
+from typer.core import TyperGroup  # noqa: E402
 
 COMMANDS: dict[str, tuple[str, str]] = {
     "translate": ("translate", "Translate a protocol into a verified robot command sequence."),

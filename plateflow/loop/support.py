@@ -49,12 +49,12 @@ def cost_of(config: AgentConfig, spec: str, usage: Usage | None) -> float | None
 
 
 def plateflow_version() -> str:
-    try:
-        from importlib.metadata import version
+    """The package's own version (``plateflow.__version__``, which a test holds equal to
+    pyproject's): asking importlib.metadata cost ~60 ms of every CLI run, importing it and
+    scanning the installed distributions."""
+    from plateflow import __version__
 
-        return version("plateflow")
-    except Exception:  # not installed as a distribution (e.g. run from a checkout)
-        return ""
+    return __version__
 
 
 SETUP_FAILURES = frozenset({"connection", "fatal"})

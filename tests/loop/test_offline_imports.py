@@ -172,3 +172,36 @@ def test_a_deferred_model_still_validates_and_refuses_on_first_use(tmp_path):
         Price.model_validate({"input": -1, "output": 1})
     with pytest.raises(ValidationError):
         ReviewReply.model_validate({"unknown_field": 1})
+
+
+def test_the_recorded_version_is_the_packages_own_and_pyprojects():
+    import tomllib
+
+    from plateflow import __version__
+    from plateflow.loop.support import plateflow_version
+
+    project = tomllib.loads((REPO / "pyproject.toml").read_text(encoding="utf-8"))
+    assert plateflow_version() == __version__ == project["project"]["version"]
+
+
+def test_a_cli_translate_with_settled_caches_loads_no_yaml_toml_or_plugin_scan(tmp_path):
+    # the word tables come from their JSON copy and no config file exists: PyYAML and
+    # tomllib stay unloaded, and pydantic looks for no plugins (issue 15, start-up time)
+    env = {**os.environ, "PLATEFLOW_HOME": str(tmp_path / "home"), "HOME": str(tmp_path)}
+    env.pop("PLATEFLOW_CONFIG", None)
+    env.pop("PYDANTIC_DISABLE_PLUGINS", None)
+    script = ("import sys, atexit\n"
+              "atexit.register(lambda: print('LOADED', sorted(m for m in sys.modules if m in "
+              "('yaml', 'tomllib'))))\n"
+              "from plateflow.cli.main import app\n"
+              "import pydantic.plugin._loader as plugins\n"
+              "atexit.register(lambda: print('PLUGINS', plugins._plugins))\n"
+              "app()\n")
+    args = [sys.executable, "-c", script, "translate", str(EXAMPLE) + ".txt", "--layout",
+            str(EXAMPLE) + "_layout.csv", "--no-store", "-q"]
+    runs = [subprocess.run([*args, "-o", str(tmp_path / f"out{i}")], cwd=REPO, env=env,
+                           capture_output=True, text=True, timeout=300) for i in range(2)]
+    assert [r.returncode for r in runs] == [0, 0], [r.stderr[-500:] for r in runs]
+    lines = runs[1].stdout.splitlines()
+    assert "LOADED []" in lines, lines[-3:]
+    assert "PLUGINS None" in lines, lines[-3:]  # never scanned the entry points
