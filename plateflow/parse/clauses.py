@@ -213,13 +213,16 @@ def split_clauses(sentence: str) -> list[str]:
         if third and lemma(third.group(1)) != third.group(1) and _RELATIVE_VERB.search(
                 masked[cuts[-1]:match.start()]):
             continue  # "a reagent that lyses the cells and blocks X": one relative clause
-        if _OWN_PASSIVE.match(masked, match.end()) and _PASSIVE_BEFORE.search(
-                masked, 0, match.start()):
+        own = _OWN_PASSIVE.match(masked, match.end())
+        if own and (_PASSIVE_BEFORE.search(masked, 0, match.start()) or (
+                _is_own_step(own) and _has_step_verb(masked[:match.start()]))):
             # "X is added and the mixture is incubated": two steps (the passive before may be
-            # a clause earlier: "X were dissolved ..., diluted 1:50, and 5 µL was added")
+            # a clause earlier: "X were dissolved ..., diluted 1:50, and 5 µL was added");
+            # after an active verb too when the new subject's verb is plate work: "the
+            # injector adds 50 µL ... and the light output is integrated over 5 s"
             cuts.append(match.end())
             continue
-        if is_base_verb_start(rest) or (
+        if is_base_verb_start(rest) or _subject_clause(rest) or (
                 _THEN_AND.search(sentence[match.start():match.end()] + " ")
                 and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])):
@@ -262,6 +265,41 @@ _OWN_PASSIVE = lazy_re(
     rf"\s+(?:then\s+|also\s+|subsequently\s+|again\s+)?{_PARTICIPLE}", re.I)
 """A clause with its own subject and passive verb: 'the mixture is incubated at 37 °C',
 'non-specific sites were blocked with 1% BSA' (a methods section's past tense)."""
+_RELATIVE_WORD = lazy_re(r"\b(?:that|which|who|whose|whom)\b", re.I)
+_OWN_VERB = lazy_re(rf"({_PARTICIPLE})$", re.I)
+
+
+def _is_own_step(own: re.Match[str]) -> bool:
+    """An own-passive clause that is a step of its own: its verb names plate work and its
+    subject holds no relative clause ("and the standard that was diluted in step 2" is a
+    second object of the verb before, not a clause)."""
+    verb = _OWN_VERB.search(own.group(0))
+    base = lemma(verb.group(1).lower()) if verb else None
+    return base is not None and base in ACTIONS and not _RELATIVE_WORD.search(own.group(0)) \
+        and not own.group(0).lstrip()[:1].isdigit()  # "Step 7 and 8 are repeated": one subject
+
+
+def _subject_clause(rest: str) -> bool:
+    """``rest`` is a clause of its own whose subject is the robot, a part of it or a person
+    ("...; the injector adds 50 µL ...", "... and the P300 then removes ...")."""
+    hit = clause_verb(rest.strip()) if _SUBJECT_START.match(rest) else None
+    return hit is not None and hit.form == "subject"
+
+
+_SUBJECT_START = lazy_re(r"\s*(?:the|a|an|we|you|i|it|each|every|your|our|left|right|p\d)\b",
+                         re.I)
+"""A subject's first word: the cheap test before the verb search."""
+
+
+def _has_step_verb(text: str) -> bool:
+    """The clause before "and" says a step: its last comma-free part opens with a verb or
+    a subject and its verb ("For each well in turn, injector 1 dispenses ..."; "The samples
+    and the controls are added", "For 2 more washes, Step 7" have none: one clause)."""
+    tail = re.split(r"[,;:]", text)[-1].strip()
+    hit = clause_verb(tail) if tail else None
+    return hit is not None and hit.form != "passive" and hit.lemma in ACTIONS
+
+
 _PASSIVE_BEFORE = lazy_re(rf"\b(?:is|are|was|were)\s+(?:\w+\s+)?{_PARTICIPLE}", re.I)
 """The clause before 'and' is passive too: 'plates were washed ... and sites were blocked'."""
 _RELATIVE_VERB = lazy_re(r"\b(?:that|which|who)\s+(?:\w+ly\s+)?[a-z]+s\b", re.I)

@@ -52,10 +52,17 @@ _INTERVALS = lazy_re(
     rf"(?P<tunit>{_UNIT})\b", re.I)
 _READING_SUBJECT = lazy_re(
     r"\b(?:readings?|reads?|measurements?|absorbances?|fluorescences?|luminescences?|"
-    r"OD\s*\d*|optical\s+densit(?:y|ies)|signals?|emissions?)\s*$", re.I)
+    r"OD\s*\d*|optical\s+densit(?:y|ies)|signals?|emissions?|light(?:\s+output)?|"
+    r"(?:photon\s+)?counts)\s*$", re.I)
+_SIGNAL_VERBS = frozenset({"integrate", "count"})
+"""Verbs a reader does to a signal: "integrate the luminescence for 1 s", "the light output is
+integrated over 5 s", "count the luminescence 0.5 s per well" (with another object they are
+the person's work: "count the cells", "integrate the peaks")."""
 _PASSIVE_READ_VERBS = frozenset({"take", "record", "make", "perform", "do", "collect",
-                                 "acquire", "obtain", "read", "measure", "detect"})
-_TAKE_VERBS = frozenset({"take", "make", "perform", "collect", "acquire", "obtain"})
+                                 "acquire", "obtain", "read", "measure", "detect",
+                                 *_SIGNAL_VERBS})
+_TAKE_VERBS = frozenset({"take", "make", "perform", "collect", "acquire", "obtain",
+                         *_SIGNAL_VERBS})
 """Verbs whose object can be the read itself: "take readings", "perform the measurements"."""
 
 
@@ -158,7 +165,7 @@ def is_passive_read(subject: str, verb: str) -> bool:
     return verb in _PASSIVE_READ_VERBS and bool(_READING_SUBJECT.search(subject.strip(" ,")))
 
 
-_HEAD_END = lazy_re(r"\s+(?:at|after|every|each|in|on|with|from|of|using)\b")
+_HEAD_END = lazy_re(r"\s+(?:at|after|every|each|in|on|with|from|of|using|for|over|per|during)\b")
 
 
 def is_reading_object(obj: str, verb: str) -> bool:

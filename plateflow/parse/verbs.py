@@ -42,6 +42,8 @@ ACTIONS: dict[str, str] = {
     # read
     "read": "read", "measure": "read", "record": "record", "scan": "read", "detect": "read",
     "quantify": "record", "monitor": "record",
+    # (a read only with a signal as object, "integrate the luminescence 1 s": else manual)
+    "integrate": "record", "count": "record",
     # lid
     "cover": "cover", "seal": "cover", "uncover": "uncover", "unseal": "uncover",
     # robot-centric and lab-note words
@@ -60,7 +62,7 @@ MANUAL_VERBS = frozenset({
     "freeze", "obtain", "collect", "take", "set", "plot", "analyze", "analyse", "check",
     "ensure", "avoid", "do", "continue", "follow", "see", "refer", "resuspend",
     "adjust", "titrate", "sonicate", "homogenize", "lyse", "harvest", "culture",
-    "count", "dry", "reseal", "assign", "select", "choose", "view", "go",
+    "count", "integrate", "dry", "reseal", "assign", "select", "choose", "view", "go",
     "visit", "remember", "note", "contact", "consult", "plan", "design", "generate",
     "compute", "subtract", "average", "construct", "draw", "fit", "multiply", "divide",
     "transport", "ship", "open", "close", "turn", "switch", "program", "save", "export",
@@ -252,7 +254,11 @@ class VerbHit:
 
 _SUBORDINATE_BEFORE = lazy_re(
     r"\b(?:when|whenever|if|once|while|because|since|until|whereas|although|though|"
-    r"after|before|as\s+soon\s+as|unless)\b", re.I)
+    r"(?:after|before)(?!\s+(?:a\s+|an\s+)?(?:further\s+|another\s+)?\d[\d.,]*\s*"
+    r"(?:s|secs?|seconds?|min|mins|minutes?|h|hrs?|hours?)\b(?:\s+(?:delay|wait|pause|lag|"
+    r"interval|incubation))?\s*,?\s+(?:the|a|an)\b)|as\s+soon\s+as|unless)\b", re.I)
+"""A subordinating word opens a condition ("when the antibody is added"); "after a 2 s delay
+the signal is integrated", "after 5 min the plate is read" open with a time phrase, no clause."""
 _RELATIVE_BEFORE = lazy_re(r"\b(?:that|which|who)\s+$", re.I)
 _OF_THE_PLATE = lazy_re(
     r"\s+of\s+(?:the\s+)?(?:elisa\s+|micro)?(?:plates?|wells?|strips?)\b", re.I)
