@@ -68,6 +68,8 @@ class ParseContext:
     substep_blocks: dict[str, int] = field(default_factory=dict)  # "3.2" -> its block
     wash_section: list[tuple[int, str, int]] = field(default_factory=list)  # wash_definition
     wash_defined: bool = False  # a "wash = ..." line defines every wash (wash_definition)
+    wash_programs: dict[str, str] = field(default_factory=dict)  # washer program -> its wash
+    racks: dict[int, str] = field(default_factory=dict)  # a run sheet's rack -> what it holds
     map_labels: dict[str, list[str]] = field(default_factory=dict)  # a text plate map (text_map)
     map_roles: dict[str, str] = field(default_factory=dict)  # its labels' roles ("B": "blank")
     by_start: dict[int, list[Draft]] = field(default_factory=dict)

@@ -160,6 +160,8 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
     if not stripped or len(stripped) > 70 or _SENTENCE_PUNCT_END.search(stripped) or \
             _note_label(line.replace("*", "")):
         return False
+    if re.search(r"\w\s*=\s*\w|;", stripped):
+        return False  # "Reservoir 1 = Diluent; Reservoir 2 = Conjugate": a map line, no heading
     if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
                  r"(?<![A-Za-z])(?:OD|A)\d{3}\b|(?<![\d/])\d{3}\s*/\s*\d{3}(?![\d/])", stripped):
         # (a quantity, or a shorthand wavelength pair "450/620", is no heading's)
@@ -195,6 +197,13 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
 _EDGE_PUNCT = lazy_re(r"^\W+|\W+$")
 
 
+_PROCEDURE_HEADING = lazy_re(
+    r"(?:(?:assay|test|run|robot|experimental)\s+)?(?:procedure|protocol|steps|method|script|"
+    r"workflow|worklist|durchführung|mode\s+opératoire|procédure|procedimiento|procedura|"
+    r"procedimento)\s*:?\s*$", re.I)
+"""A line that is only the heading of the procedure: never the end of the line above."""
+
+
 def _should_join(previous: str, current: str) -> bool:
     """PDF-style wrapping: the previous line stops mid-sentence, or this one starts lower-case."""
     prev = previous.rstrip()
@@ -213,6 +222,8 @@ def _should_join(previous: str, current: str) -> bool:
     if last in _NOTE_ENDS and len(prev) < 60 and ". " not in prev and \
             any(c.isdigit() for c in cur) and is_verb_start(count_after_verb(cur)):
         return False  # a terse note's lines: "blk 200 ul" / "stop 50 ul" / "read 450"
+    if _PROCEDURE_HEADING.match(cur):
+        return False  # "Trough 2: diluent (10 ml)" / "Procedure": the heading of what follows
     if prev.endswith((",", "-", "(", "/", "+", "&")) or last in _JOINERS or \
             prev.count("(") > prev.count(")"):
         return True

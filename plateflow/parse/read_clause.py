@@ -50,6 +50,12 @@ from plateflow.parse.serial_dilution import (
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
+from plateflow.parse.washer_programs import RUN_VERBS as WASHER_RUN_VERBS
+from plateflow.parse.washer_programs import (
+    names_washer_program,
+    program_name,
+    starts_washer_program,
+)
 
 _BARE_WAIT = lazy_re(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
                         r"down\b|briefly\b|to\b|(?:in|on)\s+(?:the\s+|a\s+)?(?:thermo\s*cycler|"
@@ -122,10 +128,13 @@ class ClauseSteps:
             clause = _SOURCE_PLACE.sub("", _LATCH.sub("", clause[label.end():], count=1))
             if not clause.strip(" .,;"):
                 return False
-            if re.search(r"washer|wash\s+station", label.group("label"), re.I) and \
-                    clause_verb(clause) is None:
+            said = clause_verb(clause) if re.search(r"washer|wash\s+station", label.group(
+                "label"), re.I) else False
+            if said is None:
                 # "Plate washer: 3 x 300 µL PBST", "Washer: 4 cycles, 350 µL": the washer's run
                 return self._do_wash("wash", f"Wash {clause.strip()}", clause, clause, section)
+            if said and said.lemma in WASHER_RUN_VERBS:
+                return self._washer_run(clause, section)  # "Washer: program W4x300 (4 x 300 µl)"
         elif label and is_base_verb_start(clause[label.end():]) and \
                 not _WASH_LABEL.match(clause):
             name = clean_phrase(label.group("label"))
@@ -153,6 +162,10 @@ class ClauseSteps:
             # "Plate coated yesterday (cap Ab 2 ug/ml, 100 ul/w)": how the plate came, no step
             return False
         if hit is None:
+            if (ctx.wash_programs and (program_name(clause) or "").lower() in ctx.wash_programs
+                    ) or starts_washer_program(clause):
+                # "HydroFlex program "W4x300"" again; "Start the washer program WASH4"
+                return self._washer_run(clause, section)
             return self._implicit(clause, section)
         verb = hit.lemma
         obj = clause[hit.end:]
@@ -216,6 +229,13 @@ class ClauseSteps:
         if verb in {"set", "adjust"} and find_wavelengths(obj) and re.search(
                 r"reader|wavelength|filter", obj, re.I):
             return self._do_read("read", full, obj, obj, section)  # "set the reader to 450 nm"
+        if verb in WASHER_RUN_VERBS and ((program_name(obj) or "").lower() in ctx.wash_programs
+                                         or (not (verb == "program" and hit.form == "subject")
+                                             and (names_washer_program(obj) or
+                                                  names_washer_program(clause[:hit.start])))):
+            # "run wash program "W4x300" (4 cycles)", "the washer runs program 12", "program
+            # W4x300" again
+            return self._washer_run(obj, section)
         if verb in {"run", "load", "insert", "put", "place"} and _PLATE_INTO_READER.match(obj):
             return self._placed_read(full, obj, obj, section)  # "run the plate on a reader"
         series = serial_frame(full, ctx.drafts) if ctx.plate_phase and verb not in \

@@ -29,6 +29,7 @@ from plateflow.parse.quantities import (
     find_temperatures,
     find_volumes,
 )
+from plateflow.parse.racks import rack_liquid
 from plateflow.parse.read_patterns import (
     _DEVICE_OBJECT,
     _INTO_VOLUME_OF,
@@ -197,6 +198,8 @@ class LiquidSteps:
         reservoir = _RESERVOIR.search(clause)
         if reservoir and (not reagent or re.fullmatch(r"(?:reservoir\s*|R)\d+", reagent, re.I)):
             reagent = ctx.explicit_reservoirs.get(int(reservoir.group(1)), "")
+        if (not reagent or is_labware(reagent)) and "rack" in clause.lower():
+            reagent = rack_liquid(clause, ctx.racks)  # "from tube rack 1": what the rack holds
         if _WELLS_PHRASE.fullmatch(reagent):
             reagent = ""  # "fill the respective well lines": the wells, not a liquid
         if reagent and not is_reagent_phrase(reagent):

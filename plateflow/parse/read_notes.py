@@ -137,6 +137,8 @@ class NoteSteps:
         waves = find_wavelengths(text)
         if not waves or any(w.role not in {"reference", ""} for w in waves):
             return False
+        if any(w.role == "" for w in waves) and any(w.role == "reference" for w in waves):
+            return False  # "absorbance 450 nm, reference 570 nm": the read and its reference
         if _READ_WORDS.search(text):
             return False  # "Read background absorbance at 540 nm" is a read of its own
         return self._conditional_reference(text, sentence, conditional=False)

@@ -97,7 +97,8 @@ _LEADING_SUB_BARE = lazy_re(
 the plate ...", "Dopo l'incubazione lavare" as read from Italian or Spanish."""
 _LABEL = lazy_re(r"^\s*(?P<label>[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
 _RESERVOIR = lazy_re(
-    r"(?:(?i:\breservoir\s*(?:#|no\.?|position|pos\.?)?\s*)|(?<![\w-])R(?=\d))(\d{1,2})\b")
+    r"(?:(?i:\b(?:reservoir|trough|basin|boat)\s*(?:#|no\.?|position|pos\.?)?\s*)|"
+    r"(?<![\w-])R(?=\d))(\d{1,2})\b")
 _LIQUID_WORDS = lazy_re(
     r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen|reagent|"
     r"samples?|standards?|substrate|medium|media|wash|coating|blocking|serum|sera|conjugate|"

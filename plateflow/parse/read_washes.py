@@ -14,7 +14,7 @@ from plateflow.model.protocol import DispenseStep, LidStep, RemoveStep, Transfer
 from plateflow.model.quantities import resolve
 from plateflow.parse.clauses import _mask_parens
 from plateflow.parse.gate import gated
-from plateflow.parse.quantities import find_repeats
+from plateflow.parse.quantities import find_repeats, find_volumes
 from plateflow.parse.read_patterns import _REPEAT_FOR, _TUBE_RE, PLATE_RE, _short
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
 from plateflow.parse.references import repeated_drafts, replaced_index
@@ -22,6 +22,7 @@ from plateflow.parse.repeat_steps import repeat_in_place
 from plateflow.parse.steps import build_wash
 from plateflow.parse.verbs import is_verb_start
 from plateflow.parse.wash_rounds import repeat_cycle
+from plateflow.parse.washer_programs import program_name, wash_text
 
 _CELL_HANDLING = gated(r"\b(?:trypsini[sz]\w*|trypsin\b|harvest\w*|centrifug\w*|pellet\w*|"
                        r"spin\s+(?:them\s+|the\s+cells\s+)?down)",
@@ -55,6 +56,18 @@ class WashSteps:
                    unrolled=info.get("unrolled"), named=info.get("named", True), detail=detail)
         self.ctx.plate_phase = True
         return True
+
+    def _washer_run(self, text: str, section: str) -> bool:
+        """A washer's program run (parse.washer_programs): a wash with the program's cycles
+        and volume; the same program named again without them runs that wash again."""
+        name = (program_name(text) or "").lower()
+        clause = wash_text(text)
+        if name in self.ctx.wash_programs and not find_repeats(clause) and \
+                not find_volumes(clause):
+            clause = self.ctx.wash_programs[name]
+        if name:
+            self.ctx.wash_programs[name] = clause
+        return self._do_wash("wash", clause, clause, clause, section)
 
     def _do_repeat(self, verb, clause, obj, reagent_text, section) -> bool:
         ctx = self.ctx

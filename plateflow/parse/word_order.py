@@ -39,8 +39,11 @@ _BY_ADDING = lazy_re(
     r"^\s*(?:(?:now|then|immediately|next|first),?\s+)?"
     r"(?:(?:you|we)(?:['’]ll)?\s+(?:will\s+|should\s+|can\s+)?)?"  # "You'll start by adding"
     r"(?:(?:start|initiate|begin|trigger|develop)\s+(?:the\s+)?(?:\w+\s+){0,2}?"
-    r"(?:reactions?|colou?r|signal|assay)\s+(?:immediately\s+)?|(?:start|begin)\s+)by\s+"
-    r"(?:adding|dispensing|pipetting|loading)\s+(?P<rest>.+)$", re.I | re.S)
+    r"(?:reactions?|colou?r|signal|assay)\s+(?:immediately\s+)?|(?:start|begin)\s+(?!with\b))"
+    r"(?:by\s+(?:adding|dispensing|pipetting|loading)|with|by\s+(?:the\s+)?addition\s+of)\s+"
+    r"(?P<rest>.+)$", re.I | re.S)
+"""(also "Start the reaction with 5 µL of X", "Initiate the reaction by the addition of X": the
+liquid that starts it is added)"""
 
 
 def verb_then_destination(text: str) -> str:

@@ -49,6 +49,22 @@ nouns:
   - deck
   - slot
   - gripper
+  # a robot's heads and arms, by their generic and vendor names: "Head96: aspirate 100 µl",
+  # "MCA96: dispense ...", "LiHa: ...", "RoMa: plate to the reader"
+  - head
+  - 96-channel head
+  - 384-channel head
+  - multichannel head
+  - head96
+  - mca
+  - mca96
+  - mca384
+  - liha
+  - roma
+  - arm
+  - robotic arm
+  - injector
+  - injectors
   - labware
   - lid
   # de / fr / es
