@@ -26,6 +26,7 @@ from plateflow.model.protocol import (
 )
 from plateflow.model.quantities import Range, resolve
 from plateflow.model.selection import WellSelection
+from plateflow.model.well_ranges import wells_text
 
 _GROUP_WELLS = {
     "all": "all wells", "standards": "the standard wells", "samples": "the sample wells",
@@ -101,7 +102,7 @@ def _target(target) -> str:
     if isinstance(target, WellSelection):
         return target.describe()
     if isinstance(target, list):
-        return "wells " + ", ".join(target)
+        return "wells " + wells_text(target)  # "A1-H2, A3-H12": rectangles, not 96 names
     return _GROUP_WELLS.get(target, "all wells")
 
 
