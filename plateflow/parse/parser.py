@@ -21,7 +21,7 @@ from plateflow.parse.language import head_counts, read_markers, text_language, t
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
-from plateflow.parse.reservoirs import assign_reservoirs
+from plateflow.parse.reservoirs import assign_reservoirs, moved_reservoirs
 from plateflow.parse.restated_runs import drop_restated_table
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
@@ -112,7 +112,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "no protocol steps found: the text has no instruction such as 'Add 100 µL of X to "
             "each well', 'Wash 3 times' or 'Incubate 1 h at 37 °C'")
     reservoirs = assign_reservoirs(instrument, ctx.explicit_reservoirs)
-    warnings = list(ctx.warnings)
+    warnings = list(ctx.warnings) + moved_reservoirs(ctx.explicit_reservoirs, reservoirs)
     if not instrument:
         warnings.append("no plate steps found: every step reads as preparation (manual work)")
     return StructuredProtocol(

@@ -75,3 +75,19 @@ def _strength(steps: list[InstrumentStep], key: str, name: str) -> str:
             if found:
                 return found
     return ""
+
+
+def moved_reservoirs(explicit: dict[int, str],
+                     assigned: list[ReservoirAssignment]) -> list[str]:
+    """A warning for each reservoir of the text's own deck map that the map above does not
+    keep ("trough 1 = Sample Diluent", where position 1 holds the wash liquid): the user
+    loads the deck from plateflow's map, and must be told that it differs from theirs."""
+    placed = {reagent_key(a.reagent): a.reservoir for a in assigned}
+    out = []
+    for where, name in sorted(explicit.items()):
+        now = placed.get(reagent_key(name))
+        if now is not None and now != where:
+            why = " (position 1 holds the wash liquid)" if where == WASH_POSITION else ""
+            out.append(f"the text's reservoir {where} ({name}) is reservoir {now} here{why}: "
+                       "load the deck from this map")
+    return out
