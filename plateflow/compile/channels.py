@@ -120,6 +120,24 @@ def _neighbours(ctx: CompileContext, position: int, free: list[int]) -> list[int
         item[1] != labware, abs(item[0] - position), item[0] < position))]
 
 
+def _contiguous(ctx: CompileContext, position: int, near: list[int]) -> list[int]:
+    """Of ``near`` (free troughs like ``position``'s), those that continue it without a gap on
+    its labware: after it first, then before it."""
+    labware, _ = _labware(ctx, position)
+    free = {p for p in near if _labware(ctx, p)[0] == labware}
+    after = []
+    step = position + 1
+    while step in free:
+        after.append(step)
+        step += 1
+    before = []
+    step = position - 1
+    while step in free:
+        before.append(step)
+        step -= 1
+    return after + before
+
+
 def budget(ctx: CompileContext, free: list[int], pending: list[tuple[bool, bool]]) -> int:
     """How many extra channels the allocation may give, of ``free`` positions, while every
     liquid still to place keeps one: ``pending`` says per liquid (layout liquid, needs a
@@ -145,7 +163,12 @@ def reserve(ctx: CompileContext, position: int, liquid: str, free: list[int], al
     needed = channels_needed(ctx, position, demand, largest) - 1
     extra = max(0, min(allowed, needed))
     near = _neighbours(ctx, position, free)
-    taken = near[:extra]
+    # only the free troughs next to each other from ``position`` on: a channel past a
+    # trough another liquid holds would stand apart from the first (the estimate above may
+    # ask one channel too many; a draw that does run past them takes a spare then: pick)
+    run = _contiguous(ctx, position, near)
+    taken = run[:extra]
+    near = taken + [p for p in near if p not in taken]
     # The channels the budget cannot promise (the liquids still to place may need them)
     # go to the back of the queue: the others take troughs further off first, so a draw
     # that later runs past the first channel (:func:`pick`) finds its neighbour free and

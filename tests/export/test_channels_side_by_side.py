@@ -10,7 +10,7 @@ reagent's columns are neighbours (A2 + A3), unless the text chose the positions 
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from plateflow.errors import CompileError
@@ -138,6 +138,9 @@ _REAGENT = st.tuples(st.integers(20, 300), st.integers(1, 12))
 @settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(reagents=st.lists(_REAGENT, min_size=2, max_size=7),
        platform_id=st.sampled_from(OPENTRONS))
+# a reagent of two channels before another of two: its estimate asked for a third channel
+# past the next liquid's trough, which then stood apart (A2 + A5, A3 + A7)
+@example(reagents=[(20, 1), (251, 12)], platform_id="opentrons-ot2")
 def test_property_channels_side_by_side_never_overdrawn_no_pause_inside_an_addition(
         reagents, platform_id):
     steps: list[dict] = []
