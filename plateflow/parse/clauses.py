@@ -219,8 +219,9 @@ def split_clauses(sentence: str) -> list[str]:
             # a clause earlier: "X were dissolved ..., diluted 1:50, and 5 µL was added")
             cuts.append(match.end())
             continue
+        joint = sentence[match.start():match.end()]
         if is_base_verb_start(rest) or (
-                _THEN_AND.search(sentence[match.start():match.end()] + " ")
+                (_THEN_AND.search(joint + " ") or (";" in joint and _AIMED_NEXT.match(rest)))
                 and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])):
             cuts.append(match.end())
@@ -255,6 +256,10 @@ _GERUND = lazy_re(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
 _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
+_AIMED_NEXT = lazy_re(r"[^;.]{0,80}?\b(?:into|to)\s+(?:(?:the|each|every|all)\s+)?"
+                      r"(?:(?:wells?|of)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
+                      re.I)
+""" "...; 100 µL PBS into row H": after a semicolon, a second liquid aimed at its own wells."""
 _TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$")
 _QUOTED = lazy_re(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")
 _OWN_PASSIVE = lazy_re(

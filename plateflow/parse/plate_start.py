@@ -160,6 +160,11 @@ _LAYOUT_ROLE = {("sample",): "samples", ("standard",): "standards"}
 """A by-hand fill of the samples alone (or the standards alone) goes into their wells."""
 
 
+def said_before_the_run(text: str) -> bool:
+    """The text dates its work before this run ("the day before", "yesterday", "already")."""
+    return bool(_patterns()["prior"].search(text))
+
+
 def note_plate_start(ctx, text: str, line: int) -> list[str]:
     """Record the plate start ``text`` states in ``ctx.plate_start``; the clauses that
     state it (to be listed as manual work, not plate steps); [] when it states none."""
@@ -186,4 +191,4 @@ _CUE = gated(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold",
 """Words without which no sentence states a plate start."""
 
 
-__all__ = ["note_plate_start", "read_start"]
+__all__ = ["note_plate_start", "read_start", "said_before_the_run"]

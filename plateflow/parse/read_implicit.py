@@ -69,6 +69,12 @@ _LID_ONLY = lazy_re(
 _PREPARED_LIQUID = lazy_re(
     r"^\s*(?P<name>[A-Za-z][\w+/.-]*(?:\s+[A-Za-z][\w+/.-]*){0,3})\s*[:=,]?\s*\(?\s*1\s*[:/]\s*\d")
 """A verbless dilution that opens with its liquid: "cap Ab 1:180 in PBS", "HRP conj 1/2000"."""
+_BROUGHT_TO = lazy_re(r"\b(?:pre-?)?(?:warmed|heated|cooled|chilled|brought|equilibrated)\s+"
+                      r"(?:up\s+)?to\b", re.I)
+"""A participle that says what temperature a liquid (or a chamber) was brought to."""
+_TIME_LABEL = lazy_re(r"[\s-]*(?:reads?|readings?|time\s*-?\s*points?|measurements?|values?|"
+                      r"data|signals?|images?|scans?)\b", re.I)
+"""What follows a time that names a read, not a wait: "use the 40 min read", "the 2 h value"."""
 _SOURCE_NAMED = lazy_re(
     r"\s*(?:of\s+)?from\s+(?:the\s+|each\s+|every\s+)?(?P<what>[A-Za-z][\w-]*(?:\s+[A-Za-z][\w-]*)?)"
     r"\s+(?:columns?|wells?|tubes?|rows?)\b", re.I)
@@ -170,7 +176,8 @@ class ImplicitSteps:
                     self._emit(step, clause, mode_named=named)
                 return True
             return False
-        durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800]
+        durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800
+                     and not _TIME_LABEL.match(masked, d.end)]
         temperatures = find_temperatures(masked)
         if durations or temperatures:
             if temperatures and not durations and (not re.search(
@@ -180,6 +187,9 @@ class ImplicitSteps:
             if temperatures and not durations and _DECK_HOLD.search(clause) and not re.search(
                     r"incubat|shak|rpm|dark", clause, re.I):
                 return False  # "plate back on the temperature module, kept at 23 °C": deck state
+            if temperatures and not durations and _BROUGHT_TO.search(clause) and \
+                    not PLATE_RE.search(masked):
+                return False  # "substrate, warmed to 37 °C in the dark": how a liquid is kept
             if re.search(r"\bshak|\bmix|orbital|agitat|\brpm\b", clause, re.I) and not temperatures:
                 self._emit(build_shake(clause), clause)  # "orbital shake 30 s at 300 rpm"
                 return True

@@ -36,6 +36,7 @@ from plateflow.model.protocol import (
 )
 from plateflow.parse.context import Draft, ParseContext, next_draft, previous_draft
 from plateflow.parse.merge_wells import merge_split_targets
+from plateflow.parse.prior_culture import drop_prior_culture
 from plateflow.parse.read_emissions import luminescence_filters
 from plateflow.parse.read_passes import (
     apply_pending_references,
@@ -262,7 +263,7 @@ def apply_order_notes(drafts: list[Draft], ctx: ParseContext) -> list[Draft]:
 
 def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     """Run all passes in order; returns the final drafts."""
-    drafts = drop_titles(ctx.drafts)
+    drafts = drop_prior_culture(drop_titles(ctx.drafts), ctx)  # cells grown before the run
     drafts = target_serial_discards(drafts)
     drafts = fold_wash_cycles(drafts)
     drafts = fold_named_washes(fold_rinses(drafts))

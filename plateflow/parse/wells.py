@@ -190,7 +190,10 @@ def _crossed(lines: list[tuple[str, int, int, list]], text: str, grid: Grid) -> 
     """The wells where named rows meet named columns (one run of row and column phrases
     side by side, "rows B-H in columns 1-3" is 21 wells), or [] when they do not cross."""
     kinds = {kind for kind, *_ in lines}
-    if kinds != {"row", "col"} or len(lines) != 2:
+    if kinds != {"row", "col"}:
+        return []
+    lines = _runs(lines)  # "columns 1-12 and 23-24, rows A-H": one run of columns
+    if len(lines) != 2:
         return []
     if all(len(values) > 1 and _AND_LINES.search(text[start:end])
            for _, start, end, values in lines):
@@ -202,6 +205,17 @@ def _crossed(lines: list[tuple[str, int, int, list]], text: str, grid: Grid) -> 
     columns = next(values for kind, _, _, values in lines if kind == "col")
     return [f"{row}{column}" for row in rows if row in grid.row_letters()
             for column in columns if 1 <= column <= grid.columns]
+
+
+def _runs(lines: list[tuple[str, int, int, list]]) -> list[tuple[str, int, int, list]]:
+    """Neighbouring lines of one kind as one (their values one after the other)."""
+    runs: list[tuple[str, int, int, list]] = []
+    for kind, start, end, values in sorted(lines, key=lambda line: line[1]):
+        if runs and runs[-1][0] == kind:
+            runs[-1] = (kind, runs[-1][1], end, runs[-1][3] + list(values))
+        else:
+            runs.append((kind, start, end, list(values)))
+    return runs
 
 
 def _joined(lines: list[tuple[str, int, int, list]], grid: Grid) -> list[str]:
