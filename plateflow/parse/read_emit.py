@@ -22,7 +22,7 @@ from plateflow.parse.read_patterns import (
 )
 from plateflow.parse.same_wells import previous_target
 from plateflow.parse.text_map import map_wells, with_map_role
-from plateflow.parse.wells import line_wells, well_reference, without_order
+from plateflow.parse.wells import bracketed_wells, line_wells, well_reference, without_order
 
 
 class StepEmitter:
@@ -67,6 +67,8 @@ class StepEmitter:
                 if wells and isinstance(step, DispenseStep):
                     step.reagent = with_map_role(step.reagent, where, ctx.map_labels,
                                                  ctx.map_roles)
+            if not wells and isinstance(step, DispenseStep) and "(" in clause:
+                wells = bracketed_wells(clause, ctx.grid)  # "standard (A1-E2), blank (F1-F2)"
             reference = well_reference(where) if not wells else None
             if reference == "same":
                 before = previous_target(ctx)  # the wells, role or groups of the step before

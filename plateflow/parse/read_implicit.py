@@ -38,6 +38,7 @@ from plateflow.parse.read_patterns import (
     _short,
     destination,
 )
+from plateflow.parse.read_shake import MODAL_BEFORE_READ
 from plateflow.parse.reagents import (
     clean_phrase,
     is_reagent_phrase,
@@ -147,7 +148,8 @@ class ImplicitSteps:
             return True
         # a run sheet's source ("5 µL X from tube rack A1 into A1") is no tube work
         placed = _FROM_VESSEL.sub(" ", masked) if "from" in masked else masked
-        if _MODAL.search(masked) or _TUBE_CUES.search(masked) or (
+        unordered = MODAL_BEFORE_READ.sub(" ", masked) if "efore" in masked else masked
+        if _MODAL.search(unordered) or _TUBE_CUES.search(masked) or (
                 _TUBE_RE.search(placed) and not PLATE_RE.search(placed)):
             return False
         if re.match(r"^\s*(?:a\s+)?total\b", clause, re.I) or _SUBORDINATE.match(clause):

@@ -28,6 +28,7 @@ from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
     find_volumes,
+    find_wavelengths,
 )
 from plateflow.parse.read_patterns import (
     _DEVICE_OBJECT,
@@ -69,6 +70,9 @@ from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.wells import line_wells
 
 _FROM_LAYOUT = lazy_re(r"\(from the layout\)", re.I)
+_STARTS_A_READ = lazy_re(r"\bstart\w*\s+(?:the\s+|a\s+)?(?:kinetic\s+)?(?:run|read(?:ing)?|"
+                         r"measurements?)\b", re.I)
+""" "... and start the kinetic run": the read of a placed plate, said by its start."""
 _TO_STOP = lazy_re(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", re.I)
 _WITH_TAIL = lazy_re(r"\b(?:with|using)\s+(.+)$", re.I)
 _FROM_WELLS = lazy_re(r"\bfrom\s+(?:the\s+)?(?:wells?\s+|rows?\s+|columns?\s+)?"
@@ -328,6 +332,10 @@ class LiquidSteps:
                    for c in getattr(self, "clauses", [])):
                 return False  # "Place the plate on a shaker and shake for 1 hr": one step
             return self._do_shake("shake", clause, obj, reagent_text, section)
+        if _STARTS_A_READ.search(clause) and find_wavelengths(clause):
+            # "Return the plate and start the kinetic run at once: absorbance 405 nm, ...":
+            # the plate goes back for its read, whatever settings follow
+            return self._placed_read(clause, obj, reagent_text, section)
         if re.search(r"incubator|oven|water\s*bath", low) or (
                 find_durations(clause) and find_temperatures(clause) and (
                     PLATE_RE.search(low) or (self.ctx.plate_phase and not _TUBE_RE.search(low)

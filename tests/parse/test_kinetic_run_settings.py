@@ -1,0 +1,73 @@
+"""A kinetic read told as the reader's settings (parse/read_shake.py, read_liquids.py,
+wells.py): the reader's "5 s shake before the first reading" is a shake in front of the
+read (no wait, no descriptive "before"), "return the plate and start the kinetic run: 405
+nm ..." is the read, not a wait, and liquids that carry their wells in brackets go to
+those wells."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.parse import parse_protocol
+from plateflow.parse.bench import to_bench
+from plateflow.parse.wells import GRIDS, bracketed_wells
+
+HEAD = "Kinetic assay\n\n1. Add 100 µL of sample to each well.\n"
+
+
+def ops(line: str) -> list[dict]:
+    return to_bench(parse_protocol(HEAD + line + "\n"))["instrument"][1:]
+
+
+@pytest.mark.parametrize(("line", "seconds"), [
+    ("2. Read absorbance at 405 nm (5 s shake before the first reading).", 5.0),
+    ("2. Read at 450 nm after shaking 5 s in the reader.", 5.0),
+    ("2. Kinetic read at 405 nm every 2 min, with a 10 s orbital shake before the first read.",
+     10.0),
+    ("2. Start the kinetic run: 405 nm, a reading every 2 min, 5 s shake before the first "
+     "reading, 37 °C.", 5.0),
+    ("2. Begin the kinetic measurement at once: absorbance 405 nm, one read every 30 s, shake "
+     "3 s at 300 rpm before the first read.", 3.0),
+])
+def test_the_readers_shake_before_the_read_is_a_shake_in_front_of_it(line, seconds):
+    steps = ops(line)
+    assert [s["op"] for s in steps] == ["shake", "read"]
+    assert steps[0]["duration_s"] == seconds
+    assert steps[1]["wavelength_nm"] in (405.0, 450.0)
+
+
+@pytest.mark.parametrize("line", [
+    "2. Return the plate and start the kinetic run at once: absorbance 405 nm, one reading "
+    "every 2 min, plate at 37 °C, run time 100 min.",
+    "2. Put the plate back and start the read: 450 nm, every 5 min for 30 min, 37 °C.",
+    "2. Place the plate in the holder and start the measurement at 405 nm (37 °C, 60 min).",
+])
+def test_a_placed_plate_whose_run_is_started_is_read_not_left_to_wait(line):
+    assert [s["op"] for s in ops(line)] == ["read"]
+
+
+def test_a_wait_before_the_read_stays_a_wait():
+    steps = ops("2. Leave the plate 10 min at 37 °C before reading.\n3. Read at 405 nm.")
+    assert [s["op"] for s in steps] == ["incubate", "read"]
+
+
+@pytest.mark.parametrize(("text", "count"), [
+    ("100 µL of each standard (A1-E2, duplicates), of water (blank, F1-F2) and of each "
+     "sample (A3-D4) into the wells as mapped", 20),
+    ("50 µL standards (A1-B6) and samples (C1-H6) into the plate", 48),
+    ("50 µL of the blank (wells H11-H12) to its wells", 2),
+])
+def test_liquids_with_their_wells_in_brackets_go_to_those_wells(text, count):
+    assert len(bracketed_wells(text, GRIDS[96])) == count
+    step = to_bench(parse_protocol(f"Assay\n\n1. Add {text}.\n2. Incubate 1 h.\n"))[
+        "instrument"][0]
+    assert len(step["wells"]) == count
+
+
+@pytest.mark.parametrize("text", [
+    "50 µL of sample to each well (see A1-A3 in the map above)",
+    "50 µL of conjugate (1:100) to each well",
+    "100 µL of TMB (room temperature)",
+])
+def test_a_bracket_that_only_mentions_wells_names_no_target(text):
+    assert bracketed_wells(text, GRIDS[96]) == []
