@@ -43,7 +43,9 @@ _NOT_BEFORE = lazy_re(r"\b(?:not|never|no|avoid|without|instead\s+of)\b[\w\s]*$"
 
 _COUNTED_MIX = gated(
     r"(?<!\w)mix(?:es|ed|ing)?\s+(?:(?:the\s+)?(?:wells?|contents?|solution|it|them)\s+)?"
-    r"\d+(?:\s*[-–]\s*\d+)?\s*(?:times|x)(?!\w)", ("mix",), re.I)
+    r"\d+(?:\s*[-–]\s*\d+)?\s*(?:times|x)(?!\w)|"
+    r"(?<![\w.,])(?P<n>\d{1,2})\s+(?:mixes|mix(?:ing)?\s+cycles)\b", ("mix",), re.I)
+"""A mix counted in cycles: "mix 5 times", "mix the wells 3x", a robot's "3 mixes of 100 µL"."""
 _NOT_PIPETTE = gated(r"shak|vortex|orbital|\brpm\b|invert|inversion|tap|swirl|rock|"
                      r"plate\s+mixer|thermomixer",
                      ("shak", "vortex", "orbital", "rpm", "inver", "tap", "swirl", "rock",
@@ -86,6 +88,8 @@ def mix_after_dispense(ctx: ParseContext, text: str, start: int) -> None:
         return  # the builder read the count already ("transfer ..., mix 5 times")
     counts = [h for h in find_repeats(text[found.start():]) if h.role in {"plain", ""}]
     cycles = int(resolve(counts[0].value) or 0) if counts else 0
+    if cycles <= 0 and (said := found.groupdict().get("n")):
+        cycles = int(said)  # "3 mixes of 100 µL": the count stands before the noun
     if cycles <= 0:
         cycles = _lexicon()[1]
         step.warnings.append(f"mixing by pipetting: the number of cycles is not stated; "

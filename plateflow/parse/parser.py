@@ -23,6 +23,7 @@ from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs
 from plateflow.parse.restated_runs import drop_restated_table
+from plateflow.parse.runtime_parameters import with_parameter_defaults
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
@@ -72,6 +73,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
+    text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what

@@ -21,8 +21,19 @@ _PURPOSE = lazy_re(
 _PLAIN_WAIT = lazy_re(r"^\s*(?:for\s+)?(?:about\s+|approximately\s+|~\s*)?\d", re.I)
 
 
+_MESSAGE = lazy_re(
+    r"\b(?:with|showing|displaying)\s+(?:the\s+|a\s+)?(?:message|prompt|comment|text|note)"
+    r"\s*:?\s*[\"“'](?P<what>[^\"”]{3,300}?)\s*(?:and\s+(?:then\s+)?(?:resume|continue|press)\b"
+    r"[^\"”]*)?[\"”']", re.I)
+""" "pauses with the message "Move the plate to the reader (ex 485 / em 528) and resume"":
+the message tells the person's step; resuming is the robot's."""
+
+
 def pause_purpose(obj: str) -> tuple[str, str] | None:
     """``(purpose, time text)`` of a pause's object, or None when it names no purpose."""
+    said = _MESSAGE.search(obj) if "message" in obj or "prompt" in obj else None
+    if said is not None:
+        return said.group("what").strip(" .,;"), ""
     match = _PURPOSE.search(obj)
     if match is None:
         return None

@@ -39,6 +39,8 @@ _SENTENCE_END = lazy_re(
 Each run of spaces is entered only at its start (the
 look-behinds), so a long run of spaces costs one scan, not one per space."""
 
+_RANGE_END = lazy_re(r"\d|[A-P]\d")
+"""What follows an ellipsis that joins the two ends of a range, not a sentence end."""
 _END_MARKS = (".", "!", "?")
 _NOTE_WORDS = ("Note", "NOTE", "Caution", "CAUTION")
 """What _SENTENCE_END needs: one of these marks before another character, or one of these
@@ -124,6 +126,9 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
         word = _trailing_word(before)
         if word and word.lower().rstrip(".") in _ABBREVIATIONS:
             continue
+        if before.endswith("..") and before.rstrip(". ")[-1:].isdigit() and _RANGE_END.match(
+                raw, match.end()):
+            continue  # "1000 ... 15.6 ng/mL", "A1 .. H1": an ellipsis between two ends
         if len(before) >= 2 and before[-1] == "." and "A" <= before[-2] <= "Z" and (
                 (len(before) == 2 and window_start == 0) or
                 (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
