@@ -42,6 +42,9 @@ from plateflow.parse.steps import (
     build_incubate,
 )
 
+_BARE_SPIN = lazy_re(r"^\W*(?:centrifuge|spin)(?:\s+(?:down|briefly|it))?\s*(?:at\s+|for\s+)?\d",
+                     re.I)
+""" "Centrifuge 1 min, 1000 x g", "spin at 200 x g": a spin that names no vessel."""
 _STRENGTH_LEAD = lazy_re(r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?")
 _MANNER_WORDS = lazy_re(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", re.I)
 _NOT_A_LIQUID = lazy_re(
@@ -148,8 +151,9 @@ class NoteSteps:
         self.manual_here = True
         if clause not in self.manual_parts:
             self.manual_parts.append(clause)
-        if _TUBE_RE.search(_mask_parens(clause)) or _TUBE_CUES.search(clause):
-            ctx.tube_context = True
+        if _TUBE_RE.search(_mask_parens(clause)) or (_TUBE_CUES.search(clause) and not (
+                ctx.plate_phase and _BARE_SPIN.match(clause))):
+            ctx.tube_context = True  # (a bare "Centrifuge 1 min, 1000 x g" spins the plate)
         if verb in {"dilute", "prepare", "reconstitute", "make", "thaw", "mix", "dissolve",
                     "combine", "warm", "equilibrate", "bring"}:
             # "Dissolve/dilute X", "Dilute 7.5% BSA to 1%": the liquid without verb or strength

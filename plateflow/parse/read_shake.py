@@ -50,7 +50,8 @@ def shake_before_the_read(ctx: ParseContext, text: str, start: int) -> None:
                 ctx.drafts.insert(ctx.drafts.index(read), draft)
         return
     phrase = found.group(0)
-    times = find_durations(phrase)
+    cut = phrase.lower().rfind(" before ")  # "5 s before the read" is no lead time here
+    times = find_durations(phrase[:cut] if cut > 0 else phrase)
     if not times:
         return
     speeds = find_speeds(text)

@@ -22,6 +22,7 @@ ACTIONS: dict[str, str] = {
     "add": "dispense", "pipette": "dispense", "pipet": "dispense", "dispense": "dispense",
     "apply": "dispense", "load": "dispense", "aliquot": "dispense", "fill": "dispense",
     "overlay": "dispense", "distribute": "dispense", "inject": "dispense",
+    "deliver": "dispense",  # "injector 1 delivers 50 µL to each well"
     "seed": "dispense", "plate_out": "dispense",
     "place": "place", "put": "place", "transfer": "transfer", "coat": "coat",
     "block": "block", "develop": "develop", "stop": "stop", "quench": "stop",
@@ -35,7 +36,8 @@ ACTIONS: dict[str, str] = {
     # wash
     "wash": "wash", "rinse": "wash", "repeat": "repeat", "pre-wash": "wash", "prewash": "wash",
     # wait
-    "incubate": "incubate", "leave": "incubate", "stand": "incubate", "wait": "incubate",
+    "incubate": "incubate", "pre-incubate": "incubate", "preincubate": "incubate",
+    "leave": "incubate", "stand": "incubate", "wait": "incubate",
     "allow": "allow", "let": "allow", "keep": "keep", "agitate": "agitate",
     # mix
     "shake": "shake", "mix": "mix", "rotate": "mix", "swirl": "mix", "rock": "mix",
@@ -180,7 +182,9 @@ _SUBJECTS = lazy_re(
     r"^(?:(?:here|now|then|so|usually|normally|typically|generally|today|first|finally|next|"
     r"lastly|afterwards|after\s+th(?:at|is)|at\s+this\s+(?:point|stage)),?\s+)?"
     r"(?:(?:for|in|during|after|at)\s+(?:the\s+|this\s+)?[\w-]+(?:\s+[\w-]+)?,?\s+(?=(?:i|we)\s))?"
-    r"(?:the\s+)?(?:robot|instrument|system|liquid\s+handler|pipettor|platform|arm|washer|"
+    # "the reader's injector adds ...": before "reader", which would end the subject early
+    r"(?:the\s+)?(?:(?:plate\s+)?reader(?:['’]s)?\s+injectors?(?:\s+\d)?|"
+    r"robot|instrument|system|liquid\s+handler|pipettor|platform|arm|washer|"
     r"plate\s+washer|reader|machine|workstation|software|script|device|user|operator|it|we|you|"
     r"students?|(?:each|every|your)\s+(?:group|pair|student|team|(?:lab\s+)?partner)|"
     r"i|(?:(?:left|right)\s+)?(?:p-?\d{2,4}\s*(?:gen\s*\d\s*)?(?:(?:multi|single|8|12)-?\s?"

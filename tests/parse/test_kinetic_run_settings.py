@@ -71,3 +71,46 @@ def test_liquids_with_their_wells_in_brackets_go_to_those_wells(text, count):
 ])
 def test_a_bracket_that_only_mentions_wells_names_no_target(text):
     assert bracketed_wells(text, GRIDS[96]) == []
+
+
+@pytest.mark.parametrize("line", [
+    "2. Record the absorbance at 405 nm in kinetic mode; shake 5 s before each reading.",
+    "2. Read at 405 nm in kinetic mode; shake 5 s before each reading.",
+    "2. Read at 405 nm; shake the plate 5 s before the first read.",
+])
+def test_a_shake_said_after_the_read_still_goes_before_it(line):
+    steps = [s for s in ops(line) if s["op"] != "incubate"]
+    assert [s["op"] for s in steps] == ["shake", "read"]
+    assert steps[0]["duration_s"] == 5.0
+
+
+@pytest.mark.parametrize("line", [
+    "2. The reader injector dispenses 50 µL of chromogenic substrate into each well.",
+    "2. The reader's injector adds 50 µL of LAL reagent to every well.",
+    "2. Injector 1 delivers 50 µL of LAL reagent to each well.",
+])
+def test_the_readers_injector_dispenses(line):
+    steps = ops(line + "\n3. Read at 405 nm.")
+    assert [s["op"] for s in steps] == ["dispense", "read"]
+    assert steps[0]["volume_ul"] == 50.0
+    assert "inject" not in steps[0]["reagent"].lower()
+
+
+@pytest.mark.parametrize("line", [
+    "2. Place the plate in the reader and pre-incubate for 10 min at 37 °C.",
+    "2. Put the plate into the reader and pre-incubate it for 10 min at 37 °C.",
+    "2. Preincubate 10 min at 37 °C in the reader.",
+])
+def test_a_pre_incubation_in_the_reader_is_a_wait_before_the_reagent(line):
+    steps = ops(line + "\n3. Add 100 µL of LAL reagent to each well.\n4. Read at 405 nm.")
+    assert [s["op"] for s in steps] == ["incubate", "dispense", "read"]
+    assert (steps[0]["duration_s"], steps[0]["temperature_c"]) == (600.0, 37.0)
+
+
+@pytest.mark.parametrize("spin", [
+    "Centrifuge 1 min, 1000 x g.", "Spin at 200 x g for 1 min.", "Centrifuge briefly at 500 x g.",
+])
+def test_a_bare_spin_after_plate_work_keeps_the_next_wait_on_the_plate(spin):
+    steps = ops(f"2. {spin} Pre-incubate 15 min at RT.\n3. Add 5 µL of substrate to all wells.")
+    assert [s["op"] for s in steps] == ["incubate", "dispense"]
+    assert steps[0]["duration_s"] == 900.0
