@@ -221,13 +221,19 @@ def split_clauses(sentence: str) -> list[str]:
             continue
         joint = sentence[match.start():match.end()]
         if is_base_verb_start(rest) or (
-                (_THEN_AND.search(joint + " ") or (";" in joint and _AIMED_NEXT.match(rest)))
+                (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
+                                                   and _AIMED_NEXT.match(rest)))
                 and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])):
             cuts.append(match.end())
     gapped: dict[int, str] = {}
     if first is not None and first.form != "passive" and ACTIONS.get(first.lemma) == "dispense":
         for match in _GAPPED.finditer(masked):
+            cuts.append(match.start("rest"))
+            gapped[match.start("rest")] = sentence[first.start:first.end]
+    if first is not None and first.form != "passive" and " with " in masked and ACTIONS.get(
+            first.lemma) in _FILLING:
+        for match in _GAPPED_LINES.finditer(masked):  # "Coat rows A-G with X and row H with Y"
             cuts.append(match.start("rest"))
             gapped[match.start("rest")] = sentence[first.start:first.end]
     cuts = sorted(set(cuts))
@@ -257,9 +263,16 @@ _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
 _AIMED_NEXT = lazy_re(r"[^;.]{0,80}?\b(?:into|to)\s+(?:(?:the|each|every|all)\s+)?"
-                      r"(?:(?:wells?|of)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
+                      r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
                       re.I)
-""" "...; 100 µL PBS into row H": after a semicolon, a second liquid aimed at its own wells."""
+""" "...; 100 µL PBS into row H", "..., 50 µL of diluent to columns 7-12": after a semicolon
+or a comma, a second liquid aimed at its own wells."""
+_GAPPED_LINES = lazy_re(
+    r"(?:\s+and|,|;)\s+(?P<rest>(?:the\s+)?(?:(?:odd|even)\s+)?(?:rows?|columns?|wells?)\s+"
+    r"[^,;.]{0,30}?\bwith\s+\d)", re.I)
+"""The verb left out before a second target: "coat rows A-G with 100 µL of X and row H with
+100 µL PBS", "fill column 1 with 50 µL buffer, column 2 with 50 µL water"."""
+_FILLING = frozenset({"coat", "dispense", "block"})
 _TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$")
 _QUOTED = lazy_re(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")
 _OWN_PASSIVE = lazy_re(

@@ -94,6 +94,7 @@ from plateflow.parse.reagents import (
     is_reagent_phrase,
     reagent_key,
 )
+from plateflow.parse.receiving_wells import wells_as_subject
 from plateflow.parse.references import note_step_number, repeat_by_step, substituted_repeat
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
@@ -285,6 +286,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             # "To each cell well, control well and standard well add 50 µL X": the verb first
             text = f"{fronted.group('verb')} {fronted.group('rest').rstrip(' .')} to " \
                    f"{fronted.group('dest').strip()}."
+        text = wells_as_subject(text)  # "Rows A-D receive 100 µL X": "Add 100 µL X to rows A-D"
         changed = _CHANGE_MEDIUM.match(text)
         if changed:
             # "Change media in the plated cells, adding 100 µL media": empty, then refill

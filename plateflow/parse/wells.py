@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.yamlio import safe_load
 
@@ -146,6 +147,12 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
                 range(ord(min(first, last)), ord(max(first, last)) + 1)
             lines.append(("row", *match.span(), [chr(r) for r in rows]))
         _more_ranges(text, match.end(), lines)
+    for match in _PARITY.finditer(text):  # "the odd columns", "even-numbered rows"
+        first = 1 if match.group("parity").lower() == "odd" else 2
+        if match.group("kind").lower().startswith("col"):
+            lines.append(("col", *match.span(), list(range(first, grid.columns + 1, 2))))
+        else:
+            lines.append(("row", *match.span(), list(letters[first - 1::2])))
     out = _crossed(lines, text, grid) or _joined(lines, grid)
     if not out and _reference_patterns()["edge_wells"].search(text):
         # "edge wells = 150 µL water": the outer ring (an evaporation barrier, usually)
@@ -155,6 +162,9 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     return _unique(out)
 
 
+_PARITY = gated(r"\b(?P<parity>odd|even)(?:[\s-]?numbered)?\s+(?P<kind>columns|rows)\b",
+                ("odd", "even"), re.I)
+"""Every other line: "the odd columns" (1, 3, 5 ...), "even-numbered rows" (B, D, F ...)."""
 _MORE_RANGE = lazy_re(r"\s*(?:,\s*(?:and\s+)?|and\s+|&\s*)(?P<a>\d{1,2}|[A-P])\s*"
                       r"(?:-|–|to|through)\s*(?P<b>\d{1,2}|[A-P])\b", re.I)
 """A further range of the same kind after a line: "columns 1-2 and 23-24", "rows A-B, G-H"."""

@@ -40,3 +40,48 @@ def test_a_semicolon_without_a_new_destination_does_not_cut(line):
     pieces = split_clauses(line)
     assert not any(p.lstrip().startswith(("50 µL for", "100 µL is")) for p in pieces)
     assert len(dispenses(line)) == 1
+
+
+@pytest.mark.parametrize(("line", "first", "second"), [
+    ("Add 50 µL of sample to columns 1-6, 50 µL of diluent to columns 7-12.",
+     ["A1", "H6"], ["A7", "H12"]),
+    ("Pipette 100 µL of antigen into the odd columns and 100 µL of diluent into the even "
+     "columns.", ["A1", "H11"], ["A2", "H12"]),
+    ("Rows A-D receive 100 µL of capture antibody; rows E-H receive 100 µL of PBS.",
+     ["A1", "D12"], ["E1", "H12"]),
+    ("The odd columns get 50 µL of antigen; the even columns get 50 µL of diluent.",
+     ["A1", "H11"], ["A2", "H12"]),
+    ("Coat rows A-G with 100 µL of the capture dilutions and row H with 100 µL PBS.",
+     ["A1", "G12"], ["H1", "H12"]),
+    ("Block rows A-D with 200 µL of 1 % BSA and rows E-H with 200 µL of casein.",
+     ["A1", "D12"], ["E1", "H12"]),
+    ("Fill column 1 with 50 µL buffer, column 2 with 50 µL water.", ["A1", "H1"], ["A2", "H2"]),
+])
+def test_each_liquid_of_a_titration_goes_to_its_own_lines(line, first, second):
+    steps = dispenses(line)
+    assert len(steps) == 2
+    assert [steps[0]["wells"][0], steps[0]["wells"][-1]] == first
+    assert [steps[1]["wells"][0], steps[1]["wells"][-1]] == second
+    assert not set(steps[0]["wells"]) & set(steps[1]["wells"])
+
+
+@pytest.mark.parametrize(("where", "count", "first"), [
+    ("into the odd columns", 48, "A1"),
+    ("to the even-numbered rows", 48, "B1"),
+    ("rows A-D of the odd columns", 24, "A1"),
+])
+def test_odd_and_even_lines_are_every_other_line(where, count, first):
+    from plateflow.parse.wells import GRIDS, line_wells
+    wells = line_wells(where, GRIDS[96])
+    assert len(wells) == count and wells[0] == first
+
+
+@pytest.mark.parametrize("line", [
+    "Each well receives 50 µL of substrate.",
+    "Every well gets 100 µL of stop solution.",
+    "All wells of row A receive 50 µL of blank.",
+])
+def test_wells_that_receive_a_liquid_are_its_destination(line):
+    steps = dispenses(line)
+    assert len(steps) == 1
+    assert steps[0]["reagent"] in ("substrate", "stop solution", "blank")

@@ -1,0 +1,32 @@
+"""Wells as the subject of an addition: "Rows A-D receive 100 µL of X; rows E-H get PBS".
+
+A plate map told as a step names the wells first and lets them receive the liquid: "rows
+A-D receive 100 µL of capture antibody", "the odd columns get 50 µL of antigen", "wells
+B1-B6 are given 20 µL of standard".  :func:`wells_as_subject` writes each such piece as the
+instruction it means ("Add 100 µL of capture antibody to rows A-D"), so that the clause
+reader sees a verb, a liquid and its wells.
+"""
+
+from __future__ import annotations
+
+import re
+
+from plateflow.parse.gate import gated
+
+_RECEIVE = gated(
+    r"(?:^|(?<=[;:]))\s*(?P<dest>(?:(?:the|all|each|every)\s+)?(?:(?:odd|even)(?:[\s-]?numbered)?\s+)?"
+    r"(?:wells?|rows?|columns?|cols?\.?)(?:\s[^.;:,]{0,50}?)?)\s+(?:receives?|gets?|"
+    r"(?:are|is)\s+given|(?:are|is)\s+filled\s+with)\s+(?P<what>\d[^.;]*)",
+    ("receive", "get", "given", "filled"), re.I)
+"""A piece whose subject is wells, rows or columns and whose object starts with its volume."""
+
+
+def wells_as_subject(text: str) -> str:
+    """``text`` with each "WELLS receive V of X" piece written "Add V of X to WELLS"."""
+    if _RECEIVE.search(text) is None:
+        return text
+    return _RECEIVE.sub(lambda m: f"{' ' if m.start() else ''}Add {m.group('what').strip()} "
+                                  f"to {m.group('dest').strip()}", text)
+
+
+__all__ = ["wells_as_subject"]
