@@ -9,7 +9,7 @@ parameters are context; the run they describe is the one at the defaults.  So
 (with a sum beside it worked out, and the unit the name ends in: ``mix_rpm`` is rpm), and
 a line counted by a loop variable as the lines it runs over ("columns 3 to 6").  The
 lines that define the parameters are left as written.  A text without the word "default"
-comes back unchanged at the cost of one substring test.
+(or an underscore and an "=") comes back unchanged at the cost of a few substring tests.
 """
 
 from __future__ import annotations
@@ -18,13 +18,16 @@ import re
 
 from plateflow.parse.lazy import lazy_re
 
-_NAME = r"[a-z][a-z0-9]*(?:_[a-z0-9]+)+"
-"""A parameter's variable name: lower case words joined by underscores ("num_sample_cols")."""
+_NAME = r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)+"
+"""A parameter's variable name: words joined by underscores ("num_sample_cols", "NUM_COLS")."""
 _NUMBER = r"\d+(?:\.\d+)?"
 _INLINE = lazy_re(
     rf"(?<![\w`])`?(?P<name>{_NAME})`?[^\n|]{{0,60}}?\bdefault(?:s|\s+value)?\b\s*"
     rf"(?:[:=]|is|of)?\s*`?(?P<value>{_NUMBER})(?![\w.])")
 """ "num_sample_cols (int, default 4)", "`mix_rpm`: default = 1000"."""
+_ASSIGNED = lazy_re(
+    rf"^\s*(?:[-*•]\s*)?`?(?P<name>{_NAME})`?\s*[=:]\s*`?(?P<value>{_NUMBER})`?(?![\w.])")
+""" "NUM_COLS = 6   # sample columns", "- `mix_rpm`: 1000": a definition line of its own."""
 _CELLS = lazy_re(r"\s*\|\s*")
 _UNITS = {"rpm": "rpm", "ul": "µL", "uL": "µL", "s": "s", "sec": "s", "secs": "s",
           "min": "min", "mins": "min", "h": "h", "c": "°C", "degc": "°C", "nm": "nm"}
@@ -33,7 +36,8 @@ _UNIT_NEXT = lazy_re(r"\s*(?:rpm|µl|ul|μl|s\b|sec|min|h\b|hours?|°|nm|x\s*g)"
 _LOOP = lazy_re(
     r"\b(?P<kind>columns?|rows?)\s+(?:(?P<base>\d{1,2})\s*\+\s*)?(?P<var>[a-z])\b"
     r"(?P<mid>(?:(?!\b(?:columns?|rows?)\b)[^.;\n]){0,60}?)"
-    r",?\s*for\s+(?P=var)\s*=\s*(?P<lo>\d{1,2})\s*(?:\.\.\.?|…|to|-|–)\s*(?P<hi>\d{1,2})\b")
+    r",?\s*(?:for\s+(?:each\s+)?|\(\s*)(?P=var)\s*(?:=|in)\s*(?P<lo>\d{1,2})\s*(?:\.\.\.?|…|to|-|–)\s*"
+    r"(?P<hi>\d{1,2})\b\s*\)?")
 """ "column 2 + n, for n = 1 .. 4": the columns 3 to 6, one per value of the loop (the
 line nearest the loop: "sample column n to assay column n" counts the assay's)."""
 
@@ -47,9 +51,10 @@ def _table_defaults(lines: list[str]) -> tuple[dict[str, float], set[int]]:
         if "|" not in line:
             column = None
             continue
-        cells = [c.strip().strip("`").lower() for c in _CELLS.split(line.strip().strip("|"))]
+        cells = [c.strip().strip("`") for c in _CELLS.split(line.strip().strip("|"))]
         if column is None:
-            column = next((i for i, c in enumerate(cells) if c.startswith("default")), None)
+            column = next((i for i, c in enumerate(cells) if c.lower().startswith("default")),
+                          None)
             if column is not None:
                 rows.add(number)
             continue
@@ -82,7 +87,7 @@ def _apply(op: str, a: float, b: float) -> float:
 
 def with_parameter_defaults(text: str) -> str:
     """``text`` with its runtime parameters' uses written as their defaults (see above)."""
-    if "efault" not in text:
+    if "efault" not in text and not ("_" in text and "=" in text):
         return text
     lines = text.split("\n")
     defaults, rows = _table_defaults(lines)
@@ -90,6 +95,11 @@ def with_parameter_defaults(text: str) -> str:
         for match in _INLINE.finditer(line):
             defaults.setdefault(match.group("name"), float(match.group("value")))
             rows.add(number)
+        if "=" in line or ":" in line:
+            assigned = _ASSIGNED.match(line)
+            if assigned:
+                defaults.setdefault(assigned.group("name"), float(assigned.group("value")))
+                rows.add(number)
     if not defaults:
         return text
     use = _use_pattern(list(defaults))
@@ -114,7 +124,7 @@ def with_parameter_defaults(text: str) -> str:
     for number, line in enumerate(lines):
         if number not in rows:
             line = use.sub(value_of, line)
-            if " for " in line:
+            if " for " in line or "(" in line:
                 line = _LOOP.sub(loop, line)
         out.append(line)
     return "\n".join(out)

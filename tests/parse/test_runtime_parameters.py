@@ -113,3 +113,15 @@ def test_a_pause_message_with_no_plate_step_adds_none():
     steps = to_bench(parse_protocol('Robot\n\n1. Adds 100 µL of sample to column 1.\n'
                                     '2. Pauses with the message "Refill the tip racks".\n'))
     assert [s["op"] for s in steps["instrument"]] == ["dispense"]
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("NUM_COLS = 6\nTransfers 50 µL from sample column i to assay column i (i = 1..NUM_COLS).\n",
+     "Transfers 50 µL from sample column i to assay columns 1 to 6."),
+    ("- `mix_rpm`: 1000 (default)\nAdds dye, then shakes at mix_rpm.\n",
+     "Adds dye, then shakes at 1000 rpm."),
+    ("SHIFT_COLS = 6\nMoves sample column k to column SHIFT_COLS + k for each k in 1 to 3.\n",
+     "Moves sample column k to columns 7 to 9."),
+])
+def test_parameters_set_by_assignment_and_loops_in_brackets(text, expected):
+    assert with_parameter_defaults(text).splitlines()[-1] == expected
