@@ -5,10 +5,12 @@ role each plays (excitation, emission, reference).
 from __future__ import annotations
 
 import re
-from functools import lru_cache
+from functools import cache, lru_cache
+from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantity_hits import Found
+from plateflow.yamlio import safe_load
 
 # A cheap test that a clause may name a wavelength; the full patterns are costly.
 _WAVELENGTH_HINT = lazy_re(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
@@ -26,6 +28,14 @@ _WL_OD_RE = lazy_re(
     r"(?<![A-Za-z])(?:(?:OD|Abs\.?)\s?|A)(?P<n>\d{3})(?!\d|\.\d)"
     r"(?!\s*(?:[µμumn]?[lL]\b|%|[mµu]g\b))"
 )
+@cache
+def _cell_lines() -> frozenset[str]:
+    """Cell lines named like an absorbance (``lexicon/cell_lines.yaml``)."""
+    table = safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/cell_lines.yaml").read_text("utf-8"))
+    return frozenset(str(name) for name in table["a_named"])
+
+
 _ROLE_FILLER = (
     r"(?:(?:wavelengths?|detection|detected|filters?|set|in|the|a|range|of|at|about|around|"
     r"near|approximately|approx\.?|ca\.?|between|to|=|:|~|≈)\s*){0,6}")
@@ -101,6 +111,8 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
         start, end = match.start("n"), match.end("n")
         if any(h.start <= start < h.end for h in hits):
             continue
+        if match.group(0) in _cell_lines():
+            continue  # "Cells: A549, plated the day before": a cell line, no read at 549 nm
         value = float(match.group("n"))
         if 200 <= value <= 1000:
             hits.append(Found("wavelength", value, start, end, match.group(0), "nm"))

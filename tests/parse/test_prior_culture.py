@@ -97,3 +97,27 @@ def test_several_ranges_of_one_kind_cross_the_other_kind(where, count):
 
 def test_the_outer_ring_is_still_a_union():
     assert len(line_wells("rows A and H, columns 1 and 12", GRIDS[96])) == 36
+
+
+CARD_STEPS = ("Readout\n 1  Add 20 µL of MTS reagent to each well.\n 2  Incubate 2 h at 37 °C.\n"
+              " 3  Read at 490 nm.\n")
+
+
+@pytest.mark.parametrize("head", [
+    "Cells ........ HeLa, 5 000 cells/well in 90 µL, seeded the day before\n"
+    "Exposure ..... 48 h at 37 °C, compounds added by pin tool\n",
+    "Cells: A549, plated the previous day, 4000/well\n"
+    "Incubation: 72 h at 37 °C after compound addition\n",
+    "Cells: A431 cells seeded yesterday, 100 µL per well\n"
+    "Treatment: overnight at 37 °C with the test compounds\n",
+])
+def test_hours_of_culture_before_the_first_liquid_step_are_background(head):
+    steps = ops("CARD  Viability\n-----\n" + head + "\n" + CARD_STEPS)
+    assert [s["op"] for s in steps] == ["dispense", "incubate", "read"]
+    assert steps[2]["wavelength_nm"] == 490.0  # "A549", "A431" are cell lines, no reads
+
+
+def test_a_short_wait_before_the_first_addition_stays_the_runs():
+    steps = ops("Viability\n\nCells were seeded the day before at 10,000 cells/well.\n"
+                "Let the plate equilibrate 30 min at room temperature.\n" + STEPS)
+    assert [s["op"] for s in steps] == ["incubate", "dispense", "read"]
