@@ -77,8 +77,9 @@ def _unit(name: str) -> str:
 def _use_pattern(names: list[str]) -> re.Pattern[str]:
     alternation = "|".join(sorted(map(re.escape, names), key=len, reverse=True))
     return re.compile(
-        rf"(?:(?P<a>{_NUMBER})\s*(?P<op1>[+*×-])\s*)?`?\b(?P<name>{alternation})\b`?"
-        rf"(?:\s*(?P<op2>[+*×-])\s*(?P<b>{_NUMBER})(?!\w|\.\d))?")
+        # a minus only with spaces round it: "columns 1-num_cols" is a range, not 1 - 3
+        rf"(?:(?P<a>{_NUMBER})\s*(?P<op1>[+*×])\s*)?`?\b(?P<name>{alternation})\b`?"
+        rf"(?:(?:\s*(?P<op2>[+*×])|\s+(?P<minus>-))\s*(?P<b>{_NUMBER})(?!\w|\.\d))?")
 
 
 def _apply(op: str, a: float, b: float) -> float:
@@ -110,7 +111,7 @@ def with_parameter_defaults(text: str) -> str:
         if match.group("a"):
             value = _apply(match.group("op1"), float(match.group("a")), value)
         if match.group("b"):
-            value = _apply(match.group("op2"), value, float(match.group("b")))
+            value = _apply(match.group("op2") or "-", value, float(match.group("b")))
         unit = _unit(name)
         follows = match.string[match.end():]
         return _number(value) + (f" {unit}" if unit and not _UNIT_NEXT.match(follows) else "")

@@ -125,3 +125,23 @@ def test_a_pause_message_with_no_plate_step_adds_none():
 ])
 def test_parameters_set_by_assignment_and_loops_in_brackets(text, expected):
     assert with_parameter_defaults(text).splitlines()[-1] == expected
+
+
+FLEX = "Flex\n\n| variable | default |\n|---|---|\n| num_cols | 3 |\n\n"
+
+
+@pytest.mark.parametrize(("line", "columns"), [
+    ("1. Fills columns 1-num_cols with 100 µL of substrate.", 3),
+    ("1. Adds 20 µL of buffer to columns 1 to num_cols - 1.", 2),
+    ("1. Distributes 20 µL of buffer into columns 1 to num_cols of the assay plate.", 3),
+])
+def test_a_dash_before_a_parameter_is_a_range_and_a_spaced_minus_subtracts(line, columns):
+    step = to_bench(parse_protocol(FLEX + line + "\n"))["instrument"][0]
+    assert len(step["wells"]) == 8 * columns
+
+
+def test_the_same_columns_are_the_columns_of_the_step_before():
+    steps = to_bench(parse_protocol(
+        FLEX + "1. Distributes 20 µL of buffer into columns 1 to num_cols.\n"
+        "2. Adds 20 µL of detection reagent to the same columns.\n"))["instrument"]
+    assert steps[1]["wells"] == steps[0]["wells"] and len(steps[1]["wells"]) == 24

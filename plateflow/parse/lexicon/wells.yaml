@@ -13,6 +13,10 @@ same_wells:        # the wells the previous step aimed at
   - these wells
   - those wells
   - these same wells
+  - the same columns
+  - the same column
+  - the same rows
+  - the same row
   - each of these wells
   - the wells above
   - the wells just filled
