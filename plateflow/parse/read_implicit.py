@@ -148,8 +148,9 @@ class ImplicitSteps:
             return True
         # a run sheet's source ("5 µL X from tube rack A1 into A1") is no tube work
         placed = _FROM_VESSEL.sub(" ", masked) if "from" in masked else masked
-        unordered = MODAL_BEFORE_READ.sub(" ", masked) if "efore" in masked else masked
-        if _MODAL.search(unordered) or _TUBE_CUES.search(masked) or (
+        if (_MODAL.search(masked) and (
+                "efore" not in masked or _MODAL.search(MODAL_BEFORE_READ.sub(" ", masked)))) \
+                or _TUBE_CUES.search(masked) or (
                 _TUBE_RE.search(placed) and not PLATE_RE.search(placed)):
             return False
         if re.match(r"^\s*(?:a\s+)?total\b", clause, re.I) or _SUBORDINATE.match(clause):
