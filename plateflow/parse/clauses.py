@@ -220,6 +220,9 @@ def split_clauses(sentence: str) -> list[str]:
             cuts.append(match.end())
             continue
         joint = sentence[match.start():match.end()]
+        if ";" in joint and _LABELLED_NEXT.match(rest) and find_volumes(sentence[:match.start()]):
+            cuts.append(match.end())  # "Columns 1-10: 100 µL X; columns 11-12: 100 µL Y"
+            continue
         if is_base_verb_start(rest) or (
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
                                                    and _AIMED_NEXT.match(rest)))
@@ -272,6 +275,9 @@ _GAPPED_LINES = lazy_re(
     r"[^,;.]{0,30}?\bwith\s+\d)", re.I)
 """The verb left out before a second target: "coat rows A-G with 100 µL of X and row H with
 100 µL PBS", "fill column 1 with 50 µL buffer, column 2 with 50 µL water"."""
+_LABELLED_NEXT = lazy_re(
+    r"(?:the\s+)?(?:rows?|columns?|cols?\.?|wells?)\s+[A-P0-9][^:;,.]{0,24}:\s*\d", re.I)
+""" "...; columns 11-12: 100 µL diluent": the next piece labels its own wells and volume."""
 _FILLING = frozenset({"coat", "dispense", "block"})
 _TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$")
 _QUOTED = lazy_re(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")

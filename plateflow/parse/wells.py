@@ -165,9 +165,11 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
 _PARITY = gated(r"\b(?P<parity>odd|even)(?:[\s-]?numbered)?\s+(?P<kind>columns|rows)\b",
                 ("odd", "even"), re.I)
 """Every other line: "the odd columns" (1, 3, 5 ...), "even-numbered rows" (B, D, F ...)."""
-_MORE_RANGE = lazy_re(r"\s*(?:,\s*(?:and\s+)?|and\s+|&\s*)(?P<a>\d{1,2}|[A-P])\s*"
+_MORE_RANGE = lazy_re(r"\s*(?:\([^()]{0,30}\)\s*)?(?:,\s*(?:and\s+)?|and\s+|&\s*)"
+                      r"(?P<a>\d{1,2}|[A-P])\s*"
                       r"(?:-|–|to|through)\s*(?P<b>\d{1,2}|[A-P])\b", re.I)
-"""A further range of the same kind after a line: "columns 1-2 and 23-24", "rows A-B, G-H"."""
+"""A further range of the same kind after a line: "columns 1-2 and 23-24", "rows A-B, G-H",
+"columns 1-2 (400 ng/mL), 3-4 (200 ng/mL)" (a note in brackets between them)."""
 
 
 def _more_ranges(text: str, end: int, lines: list[tuple[str, int, int, list]]) -> None:

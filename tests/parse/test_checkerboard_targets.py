@@ -85,3 +85,23 @@ def test_wells_that_receive_a_liquid_are_its_destination(line):
     steps = dispenses(line)
     assert len(steps) == 1
     assert steps[0]["reagent"] in ("substrate", "stop solution", "blank")
+
+
+@pytest.mark.parametrize(("line", "counts"), [
+    ("Columns 1-10: 100 µL detection antibody; columns 11-12: 100 µL diluent.", [80, 16]),
+    ("Rows A-D: 50 µL standard; rows E-H: 50 µL sample.", [48, 48]),
+    ("Wells A1-A3: 20 µL blank; wells B1-B3: 20 µL control; wells C1-H12: 20 µL sample.",
+     [3, 3, 72]),
+])
+def test_labelled_lines_after_semicolons_are_dispenses_of_their_own(line, counts):
+    assert [len(s["wells"]) for s in dispenses(line)] == counts
+
+
+@pytest.mark.parametrize(("line", "count"), [
+    ("Add 100 µL of detection antibody to columns 1-2 (400 ng/mL), 3-4 (200 ng/mL) and 5-6 "
+     "(100 ng/mL).", 48),
+    ("Add 50 µL of capture to rows A-B (2 µg/mL), C-D (1 µg/mL).", 48),
+    ("Add 50 µL of diluent to columns 1-2 (blank) and 11-12 (background).", 32),
+])
+def test_a_note_in_brackets_between_ranges_keeps_the_ranges_together(line, count):
+    assert [len(s["wells"]) for s in dispenses(line)] == [count]
