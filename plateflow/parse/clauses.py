@@ -269,7 +269,8 @@ _AIMED_NEXT = lazy_re(r"[^;.]{0,80}?\b(?:into|to)\s+(?:(?:the|each|every|all)\s+
                       r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
                       re.I)
 """ "...; 100 µL PBS into row H", "..., 50 µL of diluent to columns 7-12": after a semicolon
-or a comma, a second liquid aimed at its own wells."""
+or a comma, a second liquid aimed at its own wells ("..., 50 µL to columns 7-12": the same
+liquid, read_implicit gives it the first one's name)."""
 _GAPPED_LINES = lazy_re(
     r"(?:\s+and|,|;)\s+(?P<rest>(?:the\s+)?(?:(?:odd|even)\s+)?(?:rows?|columns?|wells?)\s+"
     r"[^,;.]{0,30}?\bwith\s+\d)", re.I)

@@ -241,6 +241,9 @@ class ImplicitSteps:
             reagent = source.group("what")  # "100 µL from each sample column of plate 2"
         if not reagent and self.group:
             reagent = self.group
+        if not reagent and (same := [d.step for d in ctx.drafts_at(self.sentence.start)
+                                     if isinstance(d.step, DispenseStep)]):
+            reagent = same[-1].reagent  # "Add 100 µL X to columns 1-6, 50 µL to columns 7-12"
         reagent = _without_participles(reagent) or reagent  # "100 µl sera added per well"
         reagent = resolve_generic(reagent, ctx.subject)
         where = before if described else destination(clause) or clause

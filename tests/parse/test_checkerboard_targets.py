@@ -105,3 +105,14 @@ def test_labelled_lines_after_semicolons_are_dispenses_of_their_own(line, counts
 ])
 def test_a_note_in_brackets_between_ranges_keeps_the_ranges_together(line, count):
     assert [len(s["wells"]) for s in dispenses(line)] == [count]
+
+
+@pytest.mark.parametrize("line", [
+    "Add 100 µL of substrate to columns 1-6, 50 µL to columns 7-12.",
+    "Add 100 µL of substrate to rows A-D; 50 µL to rows E-H.",
+    "Pipette 100 µL substrate into wells A1-D12 and 50 µL into wells E1-H12.",
+])
+def test_a_second_volume_with_no_liquid_is_more_of_the_same_liquid(line):
+    steps = dispenses(line)
+    assert [(s["reagent"], s["volume_ul"], len(s["wells"])) for s in steps] == [
+        ("substrate", 100.0, 48), ("substrate", 50.0, 48)]
