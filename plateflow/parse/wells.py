@@ -147,6 +147,15 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
                 range(ord(min(first, last)), ord(max(first, last)) + 1)
             lines.append(("row", *match.span(), [chr(r) for r in rows]))
         _more_ranges(text, match.end(), lines)
+    for match in _FIRST_LAST.finditer(text):  # "the first 3 columns", "the last two rows"
+        count = _COUNT_WORDS.get(match.group("n").lower()) or int(match.group("n"))
+        size = grid.columns if match.group("kind").lower().startswith("col") else grid.rows
+        first = 1 if match.group("end").lower() == "first" else max(1, size - count + 1)
+        numbers = list(range(first, min(size, first + count - 1) + 1))
+        if match.group("kind").lower().startswith("col"):
+            lines.append(("col", *match.span(), numbers))
+        else:
+            lines.append(("row", *match.span(), [letters[n - 1] for n in numbers]))
     for match in _PARITY.finditer(text):  # "the odd columns", "even-numbered rows"
         first = 1 if match.group("parity").lower() == "odd" else 2
         if match.group("kind").lower().startswith("col"):
@@ -162,6 +171,12 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     return _unique(out)
 
 
+_COUNT_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+                "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
+_FIRST_LAST = gated(
+    r"\b(?P<end>first|last)\s+(?P<n>\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|"
+    r"eleven|twelve)\s+(?P<kind>columns|rows)\b", ("first", "last"), re.I)
+"""The lines at one end of the plate: "the first 3 columns" (1-3), "the last two rows"."""
 _PARITY = gated(r"\b(?P<parity>odd|even)(?:[\s-]?numbered)?\s+(?P<kind>columns|rows)\b",
                 ("odd", "even"), re.I)
 """Every other line: "the odd columns" (1, 3, 5 ...), "even-numbered rows" (B, D, F ...)."""

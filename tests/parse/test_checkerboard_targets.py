@@ -116,3 +116,15 @@ def test_a_second_volume_with_no_liquid_is_more_of_the_same_liquid(line):
     steps = dispenses(line)
     assert [(s["reagent"], s["volume_ul"], len(s["wells"])) for s in steps] == [
         ("substrate", 100.0, 48), ("substrate", 50.0, 48)]
+
+
+@pytest.mark.parametrize(("where", "first", "last", "count"), [
+    ("to the first 3 columns", "A1", "H3", 24),
+    ("to the last 2 columns", "A11", "H12", 16),
+    ("into the last two rows", "G1", "H12", 24),
+    ("the first 3 columns of rows A-D", "A1", "D3", 12),
+])
+def test_the_lines_at_one_end_of_the_plate(where, first, last, count):
+    from plateflow.parse.wells import GRIDS, line_wells
+    wells = line_wells(where, GRIDS[96])
+    assert (wells[0], wells[-1], len(wells)) == (first, last, count)
