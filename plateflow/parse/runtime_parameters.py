@@ -25,6 +25,11 @@ _INLINE = lazy_re(
     rf"(?<![\w`])`?(?P<name>{_NAME})`?[^\n|]{{0,60}}?\bdefault(?:s|\s+value)?\b\s*"
     rf"(?:[:=]|is|of)?\s*`?(?P<value>{_NUMBER})(?![\w.])")
 """ "num_sample_cols (int, default 4)", "`mix_rpm`: default = 1000"."""
+_API_CALL = lazy_re(
+    rf"\bvariable_name\s*=\s*[\"'](?P<name>{_NAME})[\"'][^\n)]*?\bdefault\s*=\s*"
+    rf"(?P<value>{_NUMBER})(?![\w.])")
+""" "parameters.add_int(variable_name="sample_cols", ..., default=3)": the Opentrons API's
+own definition (its keyword names are no parameters)."""
 _ASSIGNED = lazy_re(
     rf"^\s*(?:[-*•]\s*)?`?(?P<name>{_NAME})`?\s*[=:]\s*`?(?P<value>{_NUMBER})`?(?![\w.])")
 """ "NUM_COLS = 6   # sample columns", "- `mix_rpm`: 1000": a definition line of its own."""
@@ -93,6 +98,11 @@ def with_parameter_defaults(text: str) -> str:
     lines = text.split("\n")
     defaults, rows = _table_defaults(lines)
     for number, line in enumerate(lines):
+        called = _API_CALL.search(line) if "variable_name" in line else None
+        if called:
+            defaults.setdefault(called.group("name"), float(called.group("value")))
+            rows.add(number)
+            continue
         for match in _INLINE.finditer(line):
             defaults.setdefault(match.group("name"), float(match.group("value")))
             rows.add(number)

@@ -145,3 +145,16 @@ def test_the_same_columns_are_the_columns_of_the_step_before():
         FLEX + "1. Distributes 20 µL of buffer into columns 1 to num_cols.\n"
         "2. Adds 20 µL of detection reagent to the same columns.\n"))["instrument"]
     assert steps[1]["wells"] == steps[0]["wells"] and len(steps[1]["wells"]) == 24
+
+
+@pytest.mark.parametrize(("call", "value"), [
+    ('parameters.add_int(variable_name="sample_cols", display_name="Sample columns", '
+     'default=3, minimum=1, maximum=12)', "3"),
+    ("parameters.add_float(variable_name='shift_cols', display_name='Shift', default=2)", "2"),
+    ('add_int(variable_name="n_cols", display_name="How many sample columns to run", '
+     'description="one column per 8 samples", default=5)', "5"),
+])
+def test_the_robot_apis_own_definition_gives_the_default(call, value):
+    name = call.split("variable_name=")[1][1:].split(call.split("variable_name=")[1][0])[0]
+    out = with_parameter_defaults(f"{call}\nAdds 50 µL of buffer to columns 1 to {name}.\n")
+    assert out.splitlines()[-1] == f"Adds 50 µL of buffer to columns 1 to {value}."
