@@ -17,10 +17,12 @@ _RECEIVE = gated(
     r"(?:^|(?<=[;:]))\s*(?P<dest>(?:(?:the|all|each|every)\s+)?(?:(?:odd|even)(?:[\s-]?numbered)?\s+)?"
     r"(?:wells?|rows?|columns?|cols?\.?)(?:\s[^.;:,]{0,50}?)?)\s+(?:receives?|gets?|"
     r"(?:are|is)\s+given|(?:are|is)\s+filled\s+with)\s+"
-    r"(?P<what>\d[\d.,]*\s*\S+\s+(?:of\s+)?(?!(?:more|extra|again|each|per)\b)[A-Za-z][^.;]*)",
+    r"(?P<what>\d[\d.,]*\s*(?:[µμu]l|ml|nl|microlit\w*)\s+(?:of\s+)?"
+    r"(?!(?:more|extra|again|each|per)\b)[A-Za-z][^.;]*)",
     ("receive", "get", "given", "filled"), re.I)
 """A piece whose subject is wells, rows or columns and whose object is a volume of a liquid
-("get 50 µL more" names none: no addition is made up for it)."""
+("get 50 µL more" names none, "are given 2 min to drain" is no volume: no addition is made
+up for them)."""
 
 
 def wells_as_subject(text: str) -> str:

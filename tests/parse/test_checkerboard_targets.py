@@ -128,3 +128,14 @@ def test_the_lines_at_one_end_of_the_plate(where, first, last, count):
     from plateflow.parse.wells import GRIDS, line_wells
     wells = line_wells(where, GRIDS[96])
     assert (wells[0], wells[-1], len(wells)) == (first, last, count)
+
+
+@pytest.mark.parametrize(("line", "ops"), [
+    ("The wells are given 2 min to drain.", []),
+    ("Rows A-H get 3 washes with PBS.", ["wash"]),
+    ("Each well gets 2 h at room temperature.", ["incubate"]),
+])
+def test_wells_that_get_a_time_or_a_wash_get_no_addition(line, ops):
+    text = f"Assay\n\n1. Add 100 µL of sample to each well.\n2. {line}\n3. Read at 450 nm.\n"
+    steps = to_bench(parse_protocol(text))["instrument"]
+    assert [s["op"] for s in steps] == ["dispense", *ops, "read"]
