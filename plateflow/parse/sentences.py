@@ -39,8 +39,9 @@ _SENTENCE_END = lazy_re(
 Each run of spaces is entered only at its start (the
 look-behinds), so a long run of spaces costs one scan, not one per space."""
 
-_RANGE_END = lazy_re(r"\d|[A-P]\d")
-"""What follows an ellipsis that joins the two ends of a range, not a sentence end."""
+_RANGE_END = lazy_re(r"\d+(?:[.,]\d+)?(?![.)]\s+[A-Z])|[A-P]\d")
+"""What follows an ellipsis that joins the two ends of a range, not a sentence end (a list
+number, "... 30... 4. Add", starts the next sentence)."""
 _END_MARKS = (".", "!", "?")
 _NOTE_WORDS = ("Note", "NOTE", "Caution", "CAUTION")
 """What _SENTENCE_END needs: one of these marks before another character, or one of these

@@ -158,3 +158,9 @@ def test_the_robot_apis_own_definition_gives_the_default(call, value):
     name = call.split("variable_name=")[1][1:].split(call.split("variable_name=")[1][0])[0]
     out = with_parameter_defaults(f"{call}\nAdds 50 µL of buffer to columns 1 to {name}.\n")
     assert out.splitlines()[-1] == f"Adds 50 µL of buffer to columns 1 to {value}."
+
+
+def test_an_ellipsis_before_a_list_number_still_ends_the_sentence():
+    text = "Steps\n\nIncubate 30... 4. Add TMB to each well."
+    pieces = [text[s.start:s.end] for s in segment(text).sentences]
+    assert pieces[0] == "Incubate 30..." and pieces[-1] == "Add TMB to each well."
