@@ -121,3 +121,15 @@ def test_a_short_wait_before_the_first_addition_stays_the_runs():
     steps = ops("Viability\n\nCells were seeded the day before at 10,000 cells/well.\n"
                 "Let the plate equilibrate 30 min at room temperature.\n" + STEPS)
     assert [s["op"] for s in steps] == ["incubate", "dispense", "read"]
+
+
+@pytest.mark.parametrize("head", [
+    "Cells: HepG2, 2,500 cells/well in 40 µL (seeded day -1)\n",
+    "Cells seeded on day −1 at 10 000 cells/well in 50 µL.\n",
+    "HeLa cells seeded the night before at 5000/well in 90 µL.\n",
+])
+def test_cells_seeded_on_day_minus_one_start_the_plate(head):
+    protocol = parse_protocol("Viability\n\n" + head
+                              + "Exposure: 48 h at 37 °C, compounds added by pin tool.\n" + STEPS)
+    assert protocol.plate_start and protocol.plate_start[0].how == "seeded"
+    assert [s["op"] for s in to_bench(protocol)["instrument"]] == ["dispense", "read"]

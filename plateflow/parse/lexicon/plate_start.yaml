@@ -13,7 +13,7 @@ prior: [the day before, the previous day, the night before, the previous night, 
         one day before, a day before, a day earlier, the evening before, the week before,
         days before, overnight before, yesterday, beforehand, in advance, previously, earlier,
         already, prior to the assay, prior to treatment, prior to the experiment, on day 0,
-        before the run, before the assay, at the start]
+        before the run, before the assay, at the start, day -1, day −1, day –1, on day -1]
 
 # Past passive: "were seeded", "have been plated" is work already done.
 past_passive: [were, was, have been, has been, had been]
