@@ -25,9 +25,9 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 
-import yaml
-
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 MAX_READS = 12
 """More time points than this is a kinetic run for the reader, not steps of the protocol."""
@@ -52,10 +52,17 @@ _INTERVALS = lazy_re(
     rf"(?P<tunit>{_UNIT})\b", re.I)
 _READING_SUBJECT = lazy_re(
     r"\b(?:readings?|reads?|measurements?|absorbances?|fluorescences?|luminescences?|"
-    r"OD\s*\d*|optical\s+densit(?:y|ies)|signals?|emissions?)\s*$", re.I)
+    r"OD\s*\d*|optical\s+densit(?:y|ies)|signals?|emissions?|light(?:\s+output)?|"
+    r"(?:photon\s+)?counts)\s*$", re.I)
+_SIGNAL_VERBS = frozenset({"integrate", "count"})
+"""Verbs a reader does to a signal: "integrate the luminescence for 1 s", "the light output is
+integrated over 5 s", "count the luminescence 0.5 s per well" (with another object they are
+the person's work: "count the cells", "integrate the peaks")."""
 _PASSIVE_READ_VERBS = frozenset({"take", "record", "make", "perform", "do", "collect",
-                                 "acquire", "obtain", "read", "measure", "detect"})
-_TAKE_VERBS = frozenset({"take", "make", "perform", "collect", "acquire", "obtain"})
+                                 "acquire", "obtain", "read", "measure", "detect",
+                                 *_SIGNAL_VERBS})
+_TAKE_VERBS = frozenset({"take", "make", "perform", "collect", "acquire", "obtain",
+                         *_SIGNAL_VERBS})
 """Verbs whose object can be the read itself: "take readings", "perform the measurements"."""
 
 
@@ -66,9 +73,9 @@ def _seconds(value: str, unit: str) -> float:
 
 @cache
 def _cues() -> dict[str, re.Pattern[str]]:
-    data = yaml.safe_load(resources.files("plateflow.parse").joinpath(
+    data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/read_cycles.yaml").read_text("utf-8"))
-    return {key: re.compile(r"(?<!\w)(?:" + "|".join(
+    return {key: re_compile(r"(?<!\w)(?:" + "|".join(
         r"[\s-]+".join(map(re.escape, p.split()))
         for p in sorted(data[key], key=len, reverse=True)) + r")(?!\w)", re.I)
         for key in ("starts_now", "program")}
@@ -158,7 +165,7 @@ def is_passive_read(subject: str, verb: str) -> bool:
     return verb in _PASSIVE_READ_VERBS and bool(_READING_SUBJECT.search(subject.strip(" ,")))
 
 
-_HEAD_END = lazy_re(r"\s+(?:at|after|every|each|in|on|with|from|of|using)\b")
+_HEAD_END = lazy_re(r"\s+(?:at|after|every|each|in|on|with|from|of|using|for|over|per|during)\b")
 
 
 def is_reading_object(obj: str, verb: str) -> bool:
