@@ -17,6 +17,7 @@ from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_speeds
 from plateflow.parse.steps import DARK, NOT_DARK, SHAKING
+from plateflow.parse.wait_steps import says_shaking
 
 _NO_SHAKING = lazy_re(r"\b(?:no|without|not)\s+(?:\w+\s+)?(?:shak|agitat|mixing)", re.I)
 
@@ -27,6 +28,8 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
     incubations = [d for d in drafts if isinstance(d.step, IncubateStep)]
     if not incubations or not SHAKING.search(text) or _NO_SHAKING.search(text):
         return
+    if not says_shaking(text):
+        return  # "holds the plate on the Heater-Shaker at 25 °C for 5 min": a place, no shaking
     if any(isinstance(d.step, ShakeStep) and d.step.duration_s is not None for d in drafts):
         # "mixed on a shaker at 400 rpm for 2 min and left 3 min at RT": the shaking words
         # are that timed shake's; the wait after it stands still

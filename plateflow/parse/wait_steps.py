@@ -58,6 +58,20 @@ _ALTERNATIVE = lazy_re(
     r"\s+or\s+(?=(?:at|for|overnight|\d|room|rt\b|on\b|in\s+the|alternatively|ambient))", re.I)
 
 
+_SHAKER_MODULE = lazy_re(r"\bheater[\s-]?shaker(?:\s+module)?\b", re.I)
+"""The robot's module by its name: the plate sits there; it shakes only when shaking is said."""
+
+
+def says_shaking(text: str) -> bool:
+    """``text`` says the plate shakes: a shaking word beyond a module's name, or a speed
+    ("on the Heater-Shaker at 25 °C for 5 min" is a place; "... at 500 rpm" shakes)."""
+    if not SHAKING.search(text):
+        return False
+    if "haker" in text and _SHAKER_MODULE.search(text) and not find_speeds(text):
+        return bool(SHAKING.search(_SHAKER_MODULE.sub(" ", text)))
+    return True
+
+
 _UNTIL = lazy_re(r"\s+(?:or\s+)?until\b.*$", re.I)
 
 
@@ -89,7 +103,7 @@ def build_incubate(clause: str, shaken: bool = False) -> IncubateStep:
     if temperature and temperature.alternatives:
         warnings.append(f"the text gives alternative temperatures; using {temperature.text}")
     speed = None
-    if (shaken or SHAKING.search(text) or find_speeds(text)) and not re.search(
+    if (shaken or says_shaking(text) or find_speeds(text)) and not re.search(
             r"\b(?:no|without|not)\s+(?:\w+\s+)?(?:shak|agitat|mixing)", text, re.I):
         speeds = find_speeds(text)
         speed = speeds[0].value if speeds else None

@@ -164,3 +164,15 @@ def test_an_ellipsis_before_a_list_number_still_ends_the_sentence():
     text = "Steps\n\nIncubate 30... 4. Add TMB to each well."
     pieces = [text[s.start:s.end] for s in segment(text).sentences]
     assert pieces[0] == "Incubate 30..." and pieces[-1] == "Add TMB to each well."
+
+
+@pytest.mark.parametrize(("line", "rpm", "warned"), [
+    ("Holds the plate on the Heater-Shaker at 25 °C for 5 min.", None, False),
+    ("Holds the plate on the Heater-Shaker at 25 °C for 5 min at 500 rpm.", 500.0, False),
+    ("Incubates on the Heater-Shaker for 10 min at 37 °C with shaking.", None, True),
+])
+def test_the_heater_shaker_by_name_shakes_only_when_shaking_is_said(line, rpm, warned):
+    protocol = parse_protocol(f"Flex\n\n1. Adds 50 µL of buffer to columns 1-3.\n2. {line}\n")
+    wait = protocol.instrument[1]
+    assert wait.op == "incubate" and wait.shake_rpm == rpm
+    assert any(w.startswith("shaking speed") for w in wait.warnings) is warned
