@@ -263,17 +263,19 @@ def _joined(lines: list[tuple[str, int, int, list]], grid: Grid) -> list[str]:
 
 
 _PAREN_GROUP = lazy_re(r"\(([^()]{1,120})\)")
-_LEADING_WELL = lazy_re(rf"^\s*(?:wells?\s+)?{_WELL_ID}", re.I)
+_LEADING_WELL = lazy_re(rf"^\s*(?:(?:wells?\s+)?{_WELL_ID}|(?:rows?|columns?|cols?\.?)\s+\w)",
+                        re.I)
 
 
 def bracketed_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     """The wells of liquids that carry them in brackets: "100 µL of each standard (A1-E2,
     duplicates), of water (blank, F1-F2) and of each sample (A3-D4) into the wells as
-    mapped" is A1-E2, F1-F2 and A3-D4.  Two or more bracketed groups that name wells, or
-    one that opens with its wells; [] otherwise ("(see A1-A3 in the map)" alone is none)."""
+    mapped" is A1-E2, F1-F2 and A3-D4; so are "standards (columns 1-2), samples (columns
+    3-10)".  Two or more bracketed groups that name wells, or one that opens with its
+    wells; [] otherwise ("(see A1-A3 in the map)" alone is none)."""
     if "(" not in text:
         return []
-    groups = [(g, explicit_wells(g)) for g in _PAREN_GROUP.findall(text)]
+    groups = [(g, line_wells(g, grid)) for g in _PAREN_GROUP.findall(text)]
     named = [(g, wells) for g, wells in groups if wells]
     if not named or (len(named) == 1 and not _LEADING_WELL.match(named[0][0])):
         return []

@@ -114,3 +114,18 @@ def test_a_bare_spin_after_plate_work_keeps_the_next_wait_on_the_plate(spin):
     steps = ops(f"2. {spin} Pre-incubate 15 min at RT.\n3. Add 5 µL of substrate to all wells.")
     assert [s["op"] for s in steps] == ["incubate", "dispense"]
     assert steps[0]["duration_s"] == 900.0
+
+
+@pytest.mark.parametrize(("text", "count"), [
+    ("100 µL of standards (columns 1-2), samples (columns 3-10) and blanks (column 11) into "
+     "the plate", 88),
+    ("50 µL of each standard (rows A-B) and sample (rows C-D) to the wells", 48),
+    ("20 µL of blank (column 12, as mapped) to its wells", 8),
+])
+def test_bracketed_rows_and_columns_are_the_liquids_wells(text, count):
+    assert len(bracketed_wells(text, GRIDS[96])) == count
+
+
+def test_a_bracketed_note_that_only_mentions_a_column_names_no_target():
+    assert bracketed_wells("50 µL of conjugate (1:100, column 1 is the blank) to each well",
+                           GRIDS[96]) == []
