@@ -129,3 +129,19 @@ def test_bracketed_rows_and_columns_are_the_liquids_wells(text, count):
 def test_a_bracketed_note_that_only_mentions_a_column_names_no_target():
     assert bracketed_wells("50 µL of conjugate (1:100, column 1 is the blank) to each well",
                            GRIDS[96]) == []
+
+
+@pytest.mark.parametrize("line", [
+    "2. Fluorescence read (560/590 nm), one read every 10 min for 1 h, the plate staying in "
+    "the reader.",
+    "2. Read at 405 nm every 5 min for 30 min; the plate remains in the reader at 37 °C.",
+    "2. Read at 450 nm every 10 min for 40 min, plate kept in the reader.",
+])
+def test_reads_with_the_plate_left_in_the_reader_are_one_kinetic_read(line):
+    reads = [s for s in ops(line) if s["op"] == "read"]
+    assert len(reads) == 1
+
+
+def test_reads_taken_out_of_the_reader_stay_a_cycle():
+    assert len([s for s in ops("2. Read at 405 nm every 5 min for 30 min.")
+                if s["op"] == "read"]) == 6

@@ -43,3 +43,10 @@ program:
   - reader program
   - programmed to
   - program the reader
+  # the plate never leaves the reader between the reads: the reader runs the cycle
+  - staying in the reader
+  - stays in the reader
+  - remains in the reader
+  - remaining in the reader
+  - left in the reader
+  - kept in the reader
