@@ -29,7 +29,7 @@ from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.text_map import label_roles, text_plate_map
-from plateflow.parse.time_stamps import blank_time_stamps, timers_into_steps
+from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
 from plateflow.parse.wells import plate_grid
@@ -74,11 +74,12 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
+    run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
     text = timers_into_steps(text)  # "Incubate at RT.   01:00:00": the step's own time
     counts = head_counts(text)  # one count of the words serves both language tests
     refuse_unread_language(text, counts)
-    segmented = segment(text)
+    segmented = segment(text, run_start)
     vocab = vocabulary(text)
     labels = text_plate_map(text)  # "S1 S1 S1 U1 ..." under "1 2 3 ...": the text's plate map
     ctx = ParseContext(grid=plate_grid(text), words=vocab, map_labels=labels,

@@ -45,6 +45,7 @@ from plateflow.parse.section_headings import (
     is_section_heading,
     is_step_shorthand,
 )
+from plateflow.parse.sections import section_kind
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
 from plateflow.parse.verbs import is_verb_start
 
@@ -85,8 +86,12 @@ def _prose_line(body: str, following: str | None) -> bool:
     return bool(nxt) and nxt[:1].islower() and not stripped.endswith((".", ":", "!", "?", ")"))
 
 
-def segment(text: str) -> Segmented:
-    """Split ``text`` into sentences with spans; find its title and section headings."""
+def segment(text: str, run_start: int | None = None) -> Segmented:
+    """Split ``text`` into sentences with spans; find its title and section headings.
+
+    ``run_start``: the line where a notebook's timed run begins ("t=0 ...",
+    :func:`~plateflow.parse.time_stamps.run_start_line`); a preparation heading above it
+    ends there."""
     lines = _lines(text)
     starts = [ln.start for ln in lines]
     blocks: list[tuple[str, list[tuple[int, int]], str, list[str]]] = []
@@ -130,6 +135,9 @@ def segment(text: str) -> Segmented:
     for index, line in enumerate(lines):
         body = line.text
         following = lines[index + 1].text if index + 1 < len(lines) else None
+        if line.number == run_start and heading and section_kind(heading) == "manual":
+            heading = ""  # "prep:" ... "t=0 25 µL std into wells": the run starts here
+            headings.append((line.number, heading))
         if skipping_directive:
             if not body.strip() or body[:1].isspace():
                 continue

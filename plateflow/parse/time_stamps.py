@@ -21,9 +21,14 @@ from plateflow.parse.verbs import clause_verb
 from plateflow.yamlio import safe_load
 
 _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
+_RELATIVE = (r"[tT](?:[ \t]*[=+][ \t]*|(?=0\b))\d+(?:[.,]\d+)?[ \t]*"
+             r"(?:'|′|(?:min|mins|minutes|h|hr|hrs|s|sec)\b)?(?![\d.,]|[ \t]*(?:°|º|℃))")
+"""A time relative to the run's start: "t=0", "t+15'", "T+2 h", "t0" (a notebook's clock of
+the run: when a step was done, never how long it lasted)."""
 _STAMP_PARTS = (
     r"^(?P<lead>[ \t]*(?:[-*•]\s+|\d{1,3}[.)]\s+)?)(?P<stamp>[\[(]?", r"[\])]?"
-    r"|t\s*=\s*\d+(?:[.,]\d+)?\s*(?:min|mins|minutes|h|hr|hrs|s|sec)?\b)"
+    r"|" + _RELATIVE + r"(?:[ \t]*(?:→|->|-|–|to)[ \t]*" + _RELATIVE + r")?"
+    r"(?:[ \t]*\([ \t]*(?:[01]?\d|2[0-3])[:.h][0-5]\d[ \t]*\))?)"
     r"(?P<sep>[ \t]*[-–—:)][ \t]*|[ \t]+|$)")
 _STAMP = lazy_re(_STAMP_PARTS[0] + _CLOCK + _STAMP_PARTS[1], re.I)
 """A time stamp that opens a line (after a bullet or list number), with its separator."""
@@ -76,6 +81,19 @@ def _blank(match: re.Match[str]) -> str:
     return match.group("lead") + "-" + " " * (width - 1)
 
 
+_RUN_CLOCK = lazy_re(r"(?m)^[ \t]*(?:[-*•][ \t]+)?" + _RELATIVE)
+
+
+def run_start_line(text: str) -> int | None:
+    """The number (from 1) of the first line that opens with a time relative to the run's
+    start ("t=0 ...", "t+4' ..."): the timed run begins there, so a preparation heading above
+    it ("prep (bench):") no longer covers what follows.  None when no line does."""
+    if "t=" not in text and "t+" not in text and "T=" not in text and "T+" not in text:
+        return None
+    hit = _RUN_CLOCK.search(text)
+    return None if hit is None else text.count("\n", 0, hit.start()) + 1
+
+
 _DANGLING = lazy_re(r"(?:[,(/+&-]|\b(?:a|an|the|of|at|in|on|to|for|with|and|or|by|from|"
                     r"into|per|then|than)\b)\s*$", re.I)
 """A line that ends in mid-phrase: the line below goes on with it."""
@@ -113,9 +131,16 @@ def _clock_heads(text: str) -> bool:
     return len(times) >= 3 and all(a <= b for a, b in zip(times, times[1:], strict=False))
 
 
+_TICKS = str.maketrans({"✓": " ", "✔": " ", "☑": " ", "✅": " "})
+"""Done marks, each one character: a blank of the same length keeps the spans."""
+
+
 def blank_time_stamps(text: str) -> str:
-    """``text`` with opening time stamps blanked and clock intervals as durations (see module)."""
-    if ":" in text or "=" in text:
+    """``text`` with opening time stamps blanked and clock intervals as durations (see module),
+    and a record's done marks ("✓", "✔", "☑") blanked: a ticked line is still the step."""
+    if "✓" in text or "✔" in text or "☑" in text or "✅" in text:
+        text = text.translate(_TICKS)
+    if ":" in text or "=" in text or "t+" in text or "T+" in text:
         lines = text.split("\n")
         stamp = _LOOSE_STAMP if _clock_heads(text) else _STAMP
         stamped = False  # the line above opened with a stamp (or is a record under one)
@@ -124,8 +149,8 @@ def blank_time_stamps(text: str) -> str:
             # its marks does (a line-anchored pattern over the whole text tried every character)
             head = line[:16]
             colon = head.find(":")
-            if "=" in head or (colon > 0 and head[colon - 1].isdigit()
-                               and head[colon + 1:colon + 3].isdigit()):
+            if "=" in head or "+" in head or (colon > 0 and head[colon - 1].isdigit()
+                                              and head[colon + 1:colon + 3].isdigit()):
                 blanked = stamp.sub(_blank, line, count=1)
                 stamped = blanked != line
                 lines[index] = blanked
