@@ -94,6 +94,7 @@ from plateflow.parse.reagents import (
     is_reagent_phrase,
     reagent_key,
 )
+from plateflow.parse.recipients import recipient_first
 from plateflow.parse.references import note_step_number, repeat_by_step, substituted_repeat
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
@@ -186,7 +187,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = after_which(plain_step(one_action(strip_fronted_instrument(terse_to_prose(text)))))
+        text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
+            terse_to_prose(text))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))

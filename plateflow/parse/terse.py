@@ -28,6 +28,9 @@ def terse_to_prose(text: str) -> str:
         text = re.sub(r"\bdupl\.?(?=\s|,|$)", "in duplicate", text)
     # "3x wash 300", "read 450/540": the count after the verb, the units the step's kind fixes
     text = unitless_shorthand(text)
+    if " wells" in text or " well" in text:
+        # "200 µL TMB all wells", "50 µl stop every well": a note's target without its "to"
+        text = _BARE_TARGET.sub(r" to \g<all>", text)
     if " + " in text:
         # "flick + wash 3x": two actions joined by "+" ("std + smp" stays one liquid)
         text = _PLUS_VERB.sub(_plus_verb, text)
@@ -42,4 +45,8 @@ def _plus_verb(match: re.Match[str]) -> str:
     return " and " if verb is not None and verb in ACTIONS else match.group(0)
 
 
+_BARE_TARGET = lazy_re(
+    r"(?<=[A-Za-z0-9)])(?<!\bto)(?<!\binto)(?<!\bin)(?<!\bof)(?<!\bper)(?<!\bfrom)(?<!\bon)"
+    r"(?<!\band)(?<!\bor)\s+(?P<all>(?:all|every|each)\s+(?:the\s+)?wells?\b)", re.I)
+"""A bare "all wells" after a liquid's name (no preposition before it)."""
 _SEPARATORS = lazy_re(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")

@@ -88,7 +88,7 @@ def run_start_line(text: str) -> int | None:
     """The number (from 1) of the first line that opens with a time relative to the run's
     start ("t=0 ...", "t+4' ..."): the timed run begins there, so a preparation heading above
     it ("prep (bench):") no longer covers what follows.  None when no line does."""
-    if "t=" not in text and "t+" not in text and "T=" not in text and "T+" not in text:
+    if "=" not in text and "+" not in text and "t0" not in text and "T0" not in text:
         return None
     hit = _RUN_CLOCK.search(text)
     return None if hit is None else text.count("\n", 0, hit.start()) + 1
@@ -140,7 +140,8 @@ def blank_time_stamps(text: str) -> str:
     and a record's done marks ("✓", "✔", "☑") blanked: a ticked line is still the step."""
     if "✓" in text or "✔" in text or "☑" in text or "✅" in text:
         text = text.translate(_TICKS)
-    if ":" in text or "=" in text or "t+" in text or "T+" in text:
+    if ":" in text or "=" in text or "t+" in text or "T+" in text or "t +" in text \
+            or "T +" in text:
         lines = text.split("\n")
         stamp = _LOOSE_STAMP if _clock_heads(text) else _STAMP
         stamped = False  # the line above opened with a stamp (or is a record under one)
