@@ -53,7 +53,19 @@ def strip_fronted_instrument(text: str) -> str:
     match = _lexicon()["fronted"].match(text)
     if match and is_labware(match.group("what")):
         return text[match.end():]
+    if "with " in text or "using " in text:
+        # "Add with the multichannel pipette 200 µL dye ...": the tool between the verb and
+        # the quantity is context too
+        inner = _INNER_TOOL.search(text)
+        if inner and is_labware(inner.group("what")):
+            return f"{text[:inner.start()].rstrip()} {text[inner.end():].lstrip()}"
     return text
+
+
+_INNER_TOOL = lazy_re(
+    r"(?<=\w)\s+(?:with|using)\s+(?:(?:the|a|an)\s+)?(?P<what>(?:[\w-]+\s+){0,3}?[\w-]+)"
+    r"\s*,?(?=\s+\d)", re.I)
+"""A tool named between a verb and its quantity ("add using a P200 multichannel 50 µL ...")."""
 
 
 _TRAILING_MANNER = lazy_re(

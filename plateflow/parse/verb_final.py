@@ -73,7 +73,14 @@ def verb_first(sentence: str, verbs: frozenset[str],
             out.append(sentence[clause_start:match.end()])
         else:
             verb = match.group(0)
-            out.append(f"{verb[:1].upper()}{verb[1:]} {body}")
+            words = body.split()
+            if "nicht" in (words[0].lower(), words[-1].lower()):
+                # "Die Platte nicht schütteln": a prohibition; its "nicht" opens the clause
+                rest = " ".join(w for i, w in enumerate(words)
+                                if not (w.lower() == "nicht" and i in (0, len(words) - 1)))
+                out.append(f"Nicht {verb} {rest}")
+            else:
+                out.append(f"{verb[:1].upper()}{verb[1:]} {body}")
         start = match.end()
     out.append(sentence[start:])
     return "".join(out)

@@ -31,6 +31,63 @@ de:
     bleibt: remains
     bleiben: remain
     konstant: constant
+    # the Sie imperative ("Füllen Sie ...", "Mischen Sie die Platte ..."): the verb alone says
+    # it; the du imperative ("Gib ...", "Inkubiere ...") and the ihr form ("Gebt ...") too
+    sie: ""
+    gib: add
+    gebe: add
+    gebt: add
+    füge: add
+    fügt: add
+    pipettiere: pipette
+    inkubiere: incubate
+    wasche: wash
+    wascht: wash
+    miss: read
+    messt: read
+    lies: read
+    lest: read
+    schüttle: shake
+    schüttele: shake
+    schüttelt: shake
+    mische: mix
+    mischt: mix
+    decke: cover
+    deckt: cover
+    sauge: aspirate
+    saugt: aspirate
+    entferne: remove
+    entfernt: remove
+    verteile: dispense
+    verdünne: dilute
+    übertrage: transfer
+    stoppe: stop
+    fülle: fill
+    füllt: fill
+    warte: wait
+    wartet: wait
+    lass: let
+    lasse: let
+    # a prohibition is an infinitive after "nicht" ("Nicht länger als 1 h warten!", "Nicht
+    # schütteln!"): no step, as "do not" is none
+    nicht: do not
+    länger als: longer than
+    mehrkanalpipette: multichannel pipette
+    multikanalpipette: multichannel pipette
+    mehrkanal-pipette: multichannel pipette
+    einkanalpipette: single-channel pipette
+    verdünnten: diluted
+    verdünnte: diluted
+    verdünnter: diluted
+    verdünntes: diluted
+    kurz: briefly
+    farbstoffkonzentrat: dye concentrate
+    farbstofflösung: dye solution
+    farbstoff: dye
+    lysepuffer: lysis buffer
+    lysate: lysates
+    lysat: lysate
+    entionisiertem wasser: deionized water
     geben sie: add
     fügen sie: add
     hinzufügen: add
