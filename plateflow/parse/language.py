@@ -140,6 +140,7 @@ def _rewrite(sentence: str, words: dict[str, str],
     """``sentence`` with each table phrase replaced by its English, left to right."""
     out: list[str] = []
     done = 0
+    last: tuple[int, int, int] | None = None  # the last word rewritten: its out index, span
     for token in _TOKEN.finditer(sentence):
         start = token.start()
         if start < done:
@@ -152,11 +153,54 @@ def _rewrite(sentence: str, words: dict[str, str],
             if hit is None:
                 continue
             word = words[phrase]
+            kept = _name_goes_on(sentence, start, hit.end(), first, last, out) \
+                if word.startswith("of") else None
+            if kept is not None:
+                # "réactif de travail", "point de la gamme": a name the tables do not know
+                # stays whole in its language, not "reagent of travail"
+                if last is not None and last[2] == start - 1:
+                    out[last[0]] = sentence[last[1]:last[2]]
+                out.append(sentence[done:kept])
+                done, last = kept, None
+                break
             if start == 0 and word and hit.group(0)[:1].isupper():  # German nouns: no
                 word = word[:1].upper() + word[1:]
             out.append(sentence[done:start])
             out.append(word)
+            last = (len(out) - 1, start, hit.end())
             done = hit.end()
             break
     out.append(sentence[done:])
     return "".join(out)
+
+
+_NEXT_WORD = lazy_re(r"[ \t]+(?:(?:la|le|les|l'|el|il|lo)[ \t]+)?([^\W\d_][\w'-]*)")
+
+
+_PREVIOUS_WORD = lazy_re(r"([^\W\d_][\w'-]*)[ \t]$")
+_FUNCTION = frozenset({"in", "into", "to", "of", "the", "at", "with", "for", "and", "or", "each",
+                       "all", "per", "on", "from", "by", "a", "an", "then", "after", "before",
+                       "within", "without", "under", "over", "as", "is", "are", ""})
+
+
+def _name_goes_on(sentence: str, start: int, end: int,
+                  first: dict[str, list[tuple[re.Pattern[str], str]]],
+                  last: tuple[int, int, int] | None, out: list[str]) -> int | None:
+    """Where the untranslated name goes on to (the start of its next word), when a
+    connective ("de", "di") from ``start`` to ``end`` joins two parts of one name: a noun
+    before it (a table's content word, or a word no table knows) and, after it (and an
+    article: "de la"), a lower-case word no table rewrites.  None when it joins none."""
+    after = _NEXT_WORD.match(sentence, end)
+    if after is None:
+        return None
+    word = after.group(1)
+    if len(word) < 3 or not word[:1].islower() or any(
+            pattern.match(sentence, after.start(1))
+            for pattern, _ in first.get(word.lower(), ())):
+        return None  # (a word a table rewrites: "de chaque", "de réactif")
+    if last is not None and last[2] == start - 1:
+        # "réactif" (reagent) before it, not "dans" (in)
+        return None if out[last[0]].lower() in _FUNCTION else after.start(1)
+    before = _PREVIOUS_WORD.search(sentence, max(0, start - 40), start)
+    # "point de gamme": a word no table rewrote before it
+    return after.start(1) if before is not None and len(before.group(1)) >= 3 else None

@@ -61,13 +61,17 @@ _PAREN_DROP = lazy_re(
     re.I,
 )
 
+_FOREIGN_STANDARDS = r"étalons?|points?\s+de\s+(?:la\s+)?gamme|gammes?\s+étalons?"
+_FOREIGN_SAMPLES = r"échantillons?|extraits?|muestras?|campion[ei]"
 SAMPLE_WORDS = lazy_re(
     r"\b(?:standards?|stds?|samples?|calibra(?:nts?|tors?)|cals?|blanks?|controls?|ctrls?|qcs?\d*|"
     r"specimens?|"
-    r"unknowns?|supernatants?|sera|serum\s+samples?|dilution\s+series|test\s+samples?)\b",
+    r"unknowns?|supernatants?|sera|serum\s+samples?|dilution\s+series|test\s+samples?|"
+    + _FOREIGN_STANDARDS + "|" + _FOREIGN_SAMPLES + r")\b",
     re.I,
 )
-"""Words naming liquids that come from the plate layout (each well its own liquid)."""
+"""Words naming liquids that come from the plate layout (each well its own liquid); a name
+kept whole in its language ("point de gamme", "extrait dilué") says its role too."""
 
 _SAMPLE_NOT = lazy_re(
     r"\b(?:standards?|samples?|calibrators?|blanks?|controls?)\s+(?:diluent|antibod\w*|buffer|"
@@ -77,9 +81,11 @@ _SAMPLE_NOT = lazy_re(
 
 _GROUPS = [
     ("blanks", lazy_re(r"\bblanks?\b", re.I)),
-    ("standards", lazy_re(r"\b(?:standards?|stds?|calibra\w+|cals?)\b", re.I)),
+    ("standards", lazy_re(r"\b(?:standards?|stds?|calibra\w+|cals?|" + _FOREIGN_STANDARDS
+                          + r")\b", re.I)),
     ("controls", lazy_re(r"\b(?:controls?|ctrls?|qcs?\d*)\b", re.I)),
-    ("samples", lazy_re(r"\b(?:samples?|specimens?|unknowns?|supernatants?|sera)\b", re.I)),
+    ("samples", lazy_re(r"\b(?:samples?|specimens?|unknowns?|supernatants?|sera|"
+                        + _FOREIGN_SAMPLES + r")\b", re.I)),
 ]
 
 @cache

@@ -21,6 +21,7 @@ _SECTION_NONE = lazy_re(
     # the same headings in German, French, Spanish and Italian kit texts and lab wikis
     r"zweck|hintergrund|prinzip|materialien|material|literatur|auswertung|ergebnisse|"
     r"hinweise|lagerung|principe|matériel|résultats|calculs?|conservation|"
+    r"compte[\s-]rendu|exploitation|informe|análisis|relazione|analisi|"
     r"fundamento|principio|materiales|resultados|cálculos?|almacenamiento|"
     r"materiale|materiali|risultati|calcoli|conservazione|avvertenze|"
     r"bibliography|literature\s+cited|further\s+reading)\b",
@@ -51,7 +52,8 @@ _SECTION_MANUAL = lazy_re(
     r"solutions?|antibod\w+|working)|\bbefore\s+you\s+begin|^manual$|\bdilution\s+of\b|"
     r"\breconstitution\b|^prep\w*\b|^before$|^day\s+before$|^the\s+day\s+before$|"
     r"\brecipes?\b|\bratios\b|\bmixing\s+table\b|"
-    r"^(?:vorbereitung|probenvorbereitung|préparation|preparaci[oó]n|preparazione)\b|"
+    r"^(?:vorbereitung(?:en)?|probenvorbereitung|préparations?|preparaci[oó]n(?:es)?|"
+    r"preparazion[ei])\b|"
     # a heading that only names liquids to make: "Solutions (make fresh)", "Working buffers:"
     r"^(?:(?:working|stock|reagent)\s+)?(?:solutions?|buffers?)(?:\s+(?:and|&)\s+"
     r"(?:solutions?|buffers?|reagents?))?\s*(?:\(|:|$))",

@@ -30,7 +30,7 @@ def terse_to_prose(text: str) -> str:
     text = unitless_shorthand(text)
     if " wells" in text or " well" in text:
         # "200 µL TMB all wells", "50 µl stop every well": a note's target without its "to"
-        text = _BARE_TARGET.sub(r" to \g<all>", text)
+        text = _BARE_TARGET.sub(r"\g<lead> to \g<all>", text)
     if " + " in text:
         # "flick + wash 3x": two actions joined by "+" ("std + smp" stays one liquid)
         text = _PLUS_VERB.sub(_plus_verb, text)
@@ -46,7 +46,7 @@ def _plus_verb(match: re.Match[str]) -> str:
 
 
 _BARE_TARGET = lazy_re(
-    r"(?<=[A-Za-z0-9)])(?<!\bto)(?<!\binto)(?<!\bin)(?<!\bof)(?<!\bper)(?<!\bfrom)(?<!\bon)"
-    r"(?<!\band)(?<!\bor)\s+(?P<all>(?:all|every|each)\s+(?:the\s+)?wells?\b)", re.I)
-"""A bare "all wells" after a liquid's name (no preposition before it)."""
+    r"(?P<lead>\d\s*(?:[µμu]l|ml)\b(?:\s+(?!(?:to|into|in|of|per|from|on|and|or|with|at)\b)"
+    r"[\w+/-]+){1,4})\s+(?P<all>(?:all|every|each)\s+(?:the\s+)?wells?\b)", re.I)
+"""A volume, its liquid's name and a bare "all wells" after it (no preposition between)."""
 _SEPARATORS = lazy_re(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")

@@ -123,6 +123,9 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     if wells:
         return wells
     letters = grid.row_letters()
+    legend = _row_legend(text) if "(" in text and "row" in text.lower() else None
+    if legend is not None:
+        legend_rows, text = legend
     lines: list[tuple[str, int, int, list]] = []  # (kind, start, end, rows or columns)
     if "," in text or " and " in text or "&" in text:
         for listed in _LINE_LIST.finditer(text):
@@ -146,6 +149,12 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
                 range(ord(min(first, last)), ord(max(first, last)) + 1)
             lines.append(("row", *match.span(), [chr(r) for r in rows]))
         _more_ranges(text, match.end(), lines)
+    if legend is not None and lines and all(kind == "col" for kind, *_ in lines):
+        # "to columns 3 and 4 (row A: liver, row B: muscle, row C: yeast)": the rows the
+        # legend names, in those columns
+        return _unique([f"{row}{column}" for _, _, _, columns in lines for column in columns
+                        if 1 <= column <= grid.columns
+                        for row in legend_rows if row in letters])
     out = _crossed(lines, text, grid) or _joined(lines, grid)
     if not out and _reference_patterns()["edge_wells"].search(text):
         # "edge wells = 150 µL water": the outer ring (an evaporation barrier, usually)
@@ -153,6 +162,33 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
         out = [w for w in grid.wells() if w[0] in (letters[0], last_row)
                or int(w[1:]) in (1, grid.columns)]
     return _unique(out)
+
+
+_LEGEND_ENTRY = lazy_re(r"\brows?\s+(?P<r>[A-P])\s*[:=]", re.I)
+"""One entry of a legend of rows: "row A: liver", "row H = blank"."""
+_LEGEND = lazy_re(r"\((?=\s*rows?\s+[A-P]\s*[:=])[^()]*\)", re.I)
+"""A bracket that opens with a legend entry: what each row of the named columns holds."""
+
+
+def _row_legend(text: str) -> tuple[list[str], str] | None:
+    """The rows a bracketed legend names ("(row A: liver, row B: muscle)"; "row A = 2000
+    ... row H = blank" is rows A to H) and ``text`` with the legend blanked, or None."""
+    legend = _LEGEND.search(text)
+    if legend is None:
+        return None
+    rows: list[str] = []
+    previous_end = None
+    for entry in _LEGEND_ENTRY.finditer(legend.group(0)):
+        row = entry.group("r").upper()
+        gap = legend.group(0)[previous_end:entry.start()] if previous_end is not None else ""
+        if rows and ("..." in gap or "…" in gap) and row > rows[-1]:
+            rows += [chr(r) for r in range(ord(rows[-1]) + 1, ord(row))]  # "A ... H": a range
+        rows.append(row)
+        previous_end = entry.end()
+    if len(rows) < 2:
+        return None
+    blanked = text[:legend.start()] + " " * len(legend.group(0)) + text[legend.end():]
+    return rows, blanked
 
 
 _MORE_RANGE = lazy_re(r"\s*(?:,\s*(?:and\s+)?|and\s+|&\s*)(?P<a>\d{1,2}|[A-P])\s*"

@@ -17,6 +17,46 @@ fr:
     sont: are
     reste: remains
     restent: remain
+    # planning what a step will need ("Comptez 200 µL par puits, plus 10 % de marge"): no step
+    comptez: count
+    compter: count
+    prévoyez: allow
+    prévoir: allow
+    marge: margin
+    # the verb's object pronoun after a hyphen ("incubez-la", "agitez-les"): the plate
+    incubez-la: incubate it
+    incubez-les: incubate them
+    agitez-la: shake it
+    couvrez-la: cover it
+    lavez-la: wash it
+    lisez-la: read it
+    colonnes: columns
+    colonne: column
+    lignes: rows
+    ligne: row
+    en double: in duplicate
+    en dupliqué: in duplicate
+    en triple: in triplicate
+    en triplicat: in triplicate
+    au lecteur de microplaques: on the microplate reader
+    au lecteur de plaques: on the plate reader
+    lecteur de microplaques: microplate reader
+    lecteur de plaques: plate reader
+    lecteur: reader
+    microplaques: microplates
+    à la pipette multicanaux: with the multichannel pipette
+    à la pipette multicanal: with the multichannel pipette
+    pipette multicanaux: multichannel pipette
+    pipette multicanal: multichannel pipette
+    dans l'étuve: in the incubator
+    à l'étuve: in the incubator
+    étuve: incubator
+    agitateur orbital: orbital shaker
+    sur l'agitateur orbital: on the orbital shaker
+    agitateur: shaker
+    utilisé: used
+    utilisés: used
+    revenir: return
     ajoutez: add
     ajouter: add
     déposez: add
