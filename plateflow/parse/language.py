@@ -154,7 +154,7 @@ def _rewrite(sentence: str, words: dict[str, str],
                 continue
             word = words[phrase]
             kept = _name_goes_on(sentence, start, hit.end(), first, last, out) \
-                if word.startswith("of") else None
+                if word.startswith("of") and hit.group(0).lower() in _CONNECTIVES else None
             if kept is not None:
                 # "réactif de travail", "point de la gamme": a name the tables do not know
                 # stays whole in its language, not "reagent of travail"
@@ -177,6 +177,9 @@ def _rewrite(sentence: str, words: dict[str, str],
 _NEXT_WORD = lazy_re(r"[ \t]+(?:(?:la|le|les|l'|el|il|lo)[ \t]+)?([^\W\d_][\w'-]*)")
 
 
+_CONNECTIVES = frozenset({"de", "d'", "di"})
+"""The connectives inside a name ("réactif de travail"); "des", "du", "del" are articles too
+and follow a verb ("réaliser des dilutions")."""
 _PREVIOUS_WORD = lazy_re(r"([^\W\d_][\w'-]*)[ \t]$")
 _FUNCTION = frozenset({"in", "into", "to", "of", "the", "at", "with", "for", "and", "or", "each",
                        "all", "per", "on", "from", "by", "a", "an", "then", "after", "before",
@@ -199,8 +202,10 @@ def _name_goes_on(sentence: str, start: int, end: int,
             for pattern, _ in first.get(word.lower(), ())):
         return None  # (a word a table rewrites: "de chaque", "de réactif")
     if last is not None and last[2] == start - 1:
-        # "réactif" (reagent) before it, not "dans" (in)
-        return None if out[last[0]].lower() in _FUNCTION else after.start(1)
+        # "réactif" (reagent) before it, not "dans" (in), nor the verb that opens the
+        # sentence ("Retirez de ...")
+        opens = not sentence[:last[1]].strip(" \t-*•0123456789.)")
+        return None if opens or out[last[0]].lower() in _FUNCTION else after.start(1)
     before = _PREVIOUS_WORD.search(sentence, max(0, start - 40), start)
     # "point de gamme": a word no table rewrote before it
     return after.start(1) if before is not None and len(before.group(1)) >= 3 else None
