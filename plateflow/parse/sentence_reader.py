@@ -103,6 +103,7 @@ from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     build_read,
 )
+from plateflow.parse.storage_remarks import strip_storage_remark
 from plateflow.parse.substitutions import substitution_pieces
 from plateflow.parse.tables import key_value_sentences
 from plateflow.parse.terse import terse_to_prose
@@ -188,7 +189,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         ctx = self.ctx
         sentence = self.sentence
         text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
-            terse_to_prose(text))))))
+            strip_storage_remark(terse_to_prose(text)))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))
