@@ -21,6 +21,18 @@ from plateflow.parse.lazy import lazy_re
 _MID_HEADING = lazy_re(r"(?m)(?<=\S)[ \t]+(\d{1,2}\.[ \t]*[A-Z][A-Z&/-]{2,}(?:[ \t]+[A-Z&/-]{2,})*)"
                        r"[ \t]*$")
 """A numbered heading in capitals that ends a line after other text: the right column's."""
+_HEADING_START = lazy_re(r"(?m)[ \t]\d{1,2}\.[ \t]*[A-Z][A-Z&/-]{2,}(?:[ \t]+[A-Z&/-]{2,})*"
+                         r"[ \t]*$")
+"""The same heading found from the space before its number (a line's own heading at its start
+is no match: a kit manual's "4. REAGENT PREPARATION")."""
+
+
+def _mid_line(text: str, at: int) -> bool:
+    """True when a space and other text of the same line stand before ``at``."""
+    line_start = text.rfind("\n", 0, at) + 1
+    return at > line_start + 1 and text[at - 1] in " \t" and bool(text[line_start:at].strip())
+
+
 _GAP = lazy_re(r"[ \t]{2,}")
 _SPACE = lazy_re(r"[ \t]")
 _ENDS_SENTENCE = frozenset(".:;!?")
@@ -30,7 +42,7 @@ def split_columns(text: str) -> str:
     """``text`` with a merged two-column stretch written column by column (else unchanged)."""
     if text.count(". ") < 4 or "\n" not in text:
         return text
-    headings = list(_MID_HEADING.finditer(text))
+    headings = [m for m in _HEADING_START.finditer(text) if _mid_line(text, m.start() + 1)]
     if len(headings) < 2:
         return text
     lines = text.split("\n")

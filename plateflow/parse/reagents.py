@@ -66,12 +66,22 @@ _FOREIGN_SAMPLES = r"échantillons?|extraits?|muestras?|campion[ei]"
 SAMPLE_WORDS = lazy_re(
     r"\b(?:standards?|stds?|samples?|calibra(?:nts?|tors?)|cals?|blanks?|controls?|ctrls?|qcs?\d*|"
     r"specimens?|"
-    r"unknowns?|supernatants?|sera|serum\s+samples?|dilution\s+series|test\s+samples?|"
-    + _FOREIGN_STANDARDS + "|" + _FOREIGN_SAMPLES + r")\b",
+    r"unknowns?|supernatants?|sera|serum\s+samples?|dilution\s+series|test\s+samples?)\b",
     re.I,
 )
-"""Words naming liquids that come from the plate layout (each well its own liquid); a name
-kept whole in its language ("point de gamme", "extrait dilué") says its role too."""
+"""Words naming liquids that come from the plate layout (each well its own liquid)."""
+_FOREIGN_SAMPLE_WORDS = lazy_re(rf"\b(?:{_FOREIGN_STANDARDS}|{_FOREIGN_SAMPLES})\b", re.I)
+"""The same in a name kept whole in its language ("point de gamme", "extrait dilué")."""
+
+
+_FOREIGN_LETTERS = ("é", "xtrait", "muestra", "campion", "gamme")
+
+
+def _foreign_sample(text: str) -> bool:
+    """True when ``text`` names a layout liquid in French, Spanish or Italian (a name the
+    language tables kept whole); the test runs only on a text with one of their letters."""
+    return any(map(text.__contains__, _FOREIGN_LETTERS)) and \
+        bool(_FOREIGN_SAMPLE_WORDS.search(text))
 
 _SAMPLE_NOT = lazy_re(
     r"\b(?:standards?|samples?|calibrators?|blanks?|controls?)\s+(?:diluent|antibod\w*|buffer|"
@@ -323,7 +333,7 @@ def sample_like_target(reagent: str, destination: str = "") -> str | None:
     if dest and dest.group("group2"):
         return "sample_like"
     text = _SAMPLE_NOT.sub(" ", reagent)
-    if not SAMPLE_WORDS.search(text):
+    if not SAMPLE_WORDS.search(text) and not _foreign_sample(text):
         return None
     groups = [name for name, regex in _GROUPS if regex.search(text)]
     if groups and "samples" not in groups and _listed_matrix().search(text):

@@ -17,13 +17,15 @@ _RECIPIENT = lazy_re(
 """The receiving wells, the verb of receiving, and what they get (a quantity first)."""
 
 
+_VERBS = (" get", " receive", " given", " take")
+
+
 def recipient_first(text: str) -> str:
     """``text`` as "Add <what> to the <wells>." when wells are its subject (else unchanged)."""
+    if not any(map(text.__contains__, _VERBS)):
+        return text  # (the verbs first: rarer than the well words; map: no frame per verb)
     lower = text.lower()
     if "well" not in lower and "row" not in lower and "column" not in lower:
-        return text
-    if " get" not in lower and " receive" not in lower and " given" not in lower \
-            and " take" not in lower:
         return text
     if ";" in text:  # "25 µL samples into wells; NSB wells get 25 µL diluent": per clause
         return "; ".join(recipient_first(piece.strip()) for piece in text.split(";"))

@@ -28,7 +28,7 @@ def terse_to_prose(text: str) -> str:
         text = re.sub(r"\bdupl\.?(?=\s|,|$)", "in duplicate", text)
     # "3x wash 300", "read 450/540": the count after the verb, the units the step's kind fixes
     text = unitless_shorthand(text)
-    if " wells" in text or " well" in text:
+    if any(map(text.__contains__, _BARE_TARGET_WORDS)):
         # "200 µL TMB all wells", "50 µl stop every well": a note's target without its "to"
         text = _BARE_TARGET.sub(r"\g<lead> to \g<all>", text)
     if " + " in text:
@@ -45,6 +45,7 @@ def _plus_verb(match: re.Match[str]) -> str:
     return " and " if verb is not None and verb in ACTIONS else match.group(0)
 
 
+_BARE_TARGET_WORDS = (" all well", " every well", " each well", " all the well")
 _BARE_TARGET = lazy_re(
     r"(?P<lead>\d\s*(?:[µμu]l|ml)\b(?:\s+(?!(?:to|into|in|of|per|from|on|and|or|with|at)\b)"
     r"[\w+/-]+){1,4})\s+(?P<all>(?:all|every|each)\s+(?:the\s+)?wells?\b)", re.I)

@@ -81,6 +81,7 @@ def _blank(match: re.Match[str]) -> str:
     return match.group("lead") + "-" + " " * (width - 1)
 
 
+_RUN_MARKS = ("t=", "t+", "T=", "T+", "t =", "t +", "T =", "T +", "t0", "T0")
 _RUN_CLOCK = lazy_re(r"(?m)^[ \t]*(?:[-*•][ \t]+)?" + _RELATIVE)
 
 
@@ -88,7 +89,7 @@ def run_start_line(text: str) -> int | None:
     """The number (from 1) of the first line that opens with a time relative to the run's
     start ("t=0 ...", "t+4' ..."): the timed run begins there, so a preparation heading above
     it ("prep (bench):") no longer covers what follows.  None when no line does."""
-    if "=" not in text and "+" not in text and "t0" not in text and "T0" not in text:
+    if not any(map(text.__contains__, _RUN_MARKS)):
         return None
     hit = _RUN_CLOCK.search(text)
     return None if hit is None else text.count("\n", 0, hit.start()) + 1
