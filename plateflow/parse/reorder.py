@@ -36,6 +36,7 @@ from plateflow.model.protocol import (
 )
 from plateflow.parse.context import Draft, ParseContext, next_draft, previous_draft
 from plateflow.parse.merge_wells import merge_split_targets
+from plateflow.parse.mixing_shakes import mixing_shakes
 from plateflow.parse.read_emissions import luminescence_filters
 from plateflow.parse.read_passes import (
     apply_pending_references,
@@ -285,6 +286,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     infer_read_modes(drafts, text)
     luminescence_filters(drafts)  # "luminescence at 460 nm": the emission filter, no reference
     apply_shaker_setting(drafts, text)
+    drafts = mixing_shakes(drafts)  # "shaker 5' @ 500 rpm" / "inc RT 60'": a mix, then the wait
     for draft in drafts:
         if isinstance(draft.step, WashStep) and re.fullmatch(r"\s*", draft.step.reagent):
             draft.step.reagent = "wash buffer"

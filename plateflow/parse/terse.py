@@ -28,6 +28,9 @@ def terse_to_prose(text: str) -> str:
         text = re.sub(r"\bdupl\.?(?=\s|,|$)", "in duplicate", text)
     # "3x wash 300", "read 450/540": the count after the verb, the units the step's kind fixes
     text = unitless_shorthand(text)
+    if "haker" in text:
+        # "50 µL stop, shaker 3' @ 500 rpm": the instrument's name as the note's verb
+        text = _SHAKER_VERB.sub(lambda m: m.group(0)[:5], text)
     if any(map(text.__contains__, _BARE_TARGET_WORDS)):
         # "200 µL TMB all wells", "50 µl stop every well": a note's target without its "to"
         text = _BARE_TARGET.sub(r"\g<lead> to \g<all>", text)
@@ -45,6 +48,10 @@ def _plus_verb(match: re.Match[str]) -> str:
     return " and " if verb is not None and verb in ACTIONS else match.group(0)
 
 
+_SHAKER_VERB = lazy_re(r"(?:^|(?<=,\s)|(?<=;\s))[sS]haker(?=\s+\d+(?:[.,]\d+)?\s*"
+                       r"(?:'|′|s\b|secs?\b|seconds?\b|min|h\b|hrs?\b))")
+"""A note's "shaker" before its time: the shake ("shaker 5' @ 500 rpm"); "shaker 400 rpm"
+names the shaking of the wait it stands in."""
 _BARE_TARGET_WORDS = (" all well", " every well", " each well", " all the well")
 _BARE_TARGET = lazy_re(
     r"(?P<lead>\d\s*(?:[µμu]l|ml)\b(?:\s+(?!(?:to|into|in|of|per|from|on|and|or|with|at)\b)"
