@@ -79,10 +79,19 @@ def _tables() -> dict[str, dict]:
             "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
             "openers": frozenset(v.lower() for v in table.get("openers", ())),
             "fronted": frozenset(v.lower() for v in table.get("fronted", ())),
+            "enclitics": _enclitics(table.get("enclitics", ())),
             "words": words,
             "first": _by_first_token(phrases),
         }
     return tables
+
+
+def _enclitics(words) -> re.Pattern[str] | None:
+    """The pattern of a verb's hyphenated object pronouns ("-la", "-les"), or None."""
+    if not words:
+        return None
+    alternation = "|".join(sorted(map(re.escape, words), key=len, reverse=True))
+    return re.compile(rf"(?<=[^\W\d_]{{3}})-(?:{alternation})(?![\w-])", re.I)
 
 
 _ENGLISH = frozenset({"the", "and", "to", "of", "each", "well", "wells", "with", "for", "add",
@@ -131,6 +140,8 @@ def to_english(sentence: str, lang: str) -> str:
     if table["decimal_comma"]:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
+    if table["enclitics"] is not None and "-" in sentence:
+        sentence = table["enclitics"].sub("", sentence)  # "lavez-les 4 fois": "lavez 4 fois"
     sentence = verb_first(sentence, table["final_verbs"], table["openers"], table["fronted"])
     return " ".join(_rewrite(sentence, table["words"], table["first"]).split())
 

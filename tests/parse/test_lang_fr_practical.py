@@ -85,4 +85,31 @@ def test_preparations_and_report_sections_give_no_plate_steps():
             "- Soustrayez le blanc et tracez A595 en fonction de la concentration.\n")
     steps = parse_protocol(text).instrument
     assert [s.op for s in steps] == ["dispense", "read"]
-    assert steps[0].reagent.startswith("extrait dilué") and len(_explicit_wells(steps[0])) == 16
+    assert steps[0].reagent.startswith("extrait") and len(_explicit_wells(steps[0])) == 16
+
+
+@pytest.mark.parametrize("sentence, english", [
+    ("Couvrez la plaque et incubez-la 30 min à 37 °C.",
+     "Cover the plate and incubate 30 min at 37 °C."),
+    ("Videz les puits et lavez-les 4 fois.", "Empty the wells and wash 4 times."),
+    ("Agitez-la 1 min sur l'agitateur.", "Shake 1 min on the shaker."),
+])
+def test_a_verbs_hyphenated_pronoun_goes(sentence, english):
+    assert to_english(sentence, "fr") == english
+
+
+def test_a_compound_with_a_hyphen_is_no_pronoun():
+    assert to_english("Prenez rendez-vous.", "fr").endswith("rendez-vous.")
+
+
+def test_a_french_practical_in_other_verbs():
+    text = ("TP\n\nManipulation\n"
+            "1. Répartissez 100 µL de chaque standard dans les colonnes 1 et 2.\n"
+            "2. Introduisez 100 µL de chaque échantillon dilué dans les puits restants.\n"
+            "3. Recouvrez la plaque et laissez incuber 2 h à température ambiante.\n"
+            "4. Videz les puits et lavez-les 4 fois avec 300 µL de tampon de lavage.\n"
+            "5. Lisez la densité optique à 450 nm.\n")
+    steps = parse_protocol(text).instrument
+    assert [s.op for s in steps] == ["dispense", "dispense", "incubate", "wash", "read"]
+    assert steps[0].reagent == "standard" and len(_explicit_wells(steps[0])) == 16
+    assert steps[1].reagent.startswith("sample") and steps[3].repeats == 4

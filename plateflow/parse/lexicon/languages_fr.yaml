@@ -11,6 +11,9 @@ fr:
   markers: [les, dans, puits, avec, chaque, pendant, ajouter, ajoutez, une, des,
             pipeter, incuber, laver, lire, échantillon, échantillons, plaque, ambiante]
   decimal_comma: true
+  # a verb's object pronoun after a hyphen ("incubez-la", "lavez-les", "agitez-la"): the
+  # plate or its wells, said by the verb's object already; it goes before the words are read
+  enclitics: [la, le, les, en, y, lui, leur]
   words:
     # how long a colour or signal lasts ("la coloration reste stable 1 h"): a remark
     est: is
@@ -23,13 +26,34 @@ fr:
     prévoyez: allow
     prévoir: allow
     marge: margin
-    # the verb's object pronoun after a hyphen ("incubez-la", "agitez-les"): the plate
-    incubez-la: incubate it
-    incubez-les: incubate them
-    agitez-la: shake it
-    couvrez-la: cover it
-    lavez-la: wash it
-    lisez-la: read it
+    répartissez: dispense
+    répartir: dispense
+    introduisez: add
+    introduire: add
+    homogénéisez: mix
+    homogénéiser: mix
+    placez: place
+    placer: place
+    tapotez: tap
+    tapoter: tap
+    retournez: invert
+    retourner: invert
+    papier absorbant: absorbent paper
+    après le dernier lavage: after the last wash
+    après le lavage final: after the final wash
+    après chaque lavage: after each wash
+    dernier: last
+    dernière: last
+    puits restants: remaining wells
+    restants: remaining
+    restant: remaining
+    dilué: diluted
+    diluée: diluted
+    dilués: diluted
+    diluées: diluted
+    film adhésif: adhesive seal
+    un: a
+    une: a
     colonnes: columns
     colonne: column
     lignes: rows
