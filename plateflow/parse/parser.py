@@ -100,6 +100,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     reader.first_list_block = next((s.block for s in segmented.sentences if s.kind == "list"),
                                    None)
     reader.summary_lines = summary_lines(segmented)
+    reader.run_start = run_start
     reader.plates = plate_plan(segmented.sentences)  # a preparation plate apart from the assay's
     for sentence in segmented.sentences:
         reader.read(sentence)

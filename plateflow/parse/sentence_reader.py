@@ -138,6 +138,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         self.released_heading: str | None = None
         self.summary_lines: tuple[int, int] | None = None  # see parse.summary_sections
         self.plates = PlatePlan()  # see parse.plates: a preparation plate's sentences
+        self.run_start: int | None = None  # the line a notebook's timed run starts on
 
     # --- entry point --------------------------------------------------------------------
 
@@ -149,6 +150,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         if summary and summary[0] <= sentence.line < summary[1] and section == "normal":
             section = "none"  # "Description" above the "Process" list tells the same run
         self.sentence = sentence
+        if self.run_start is not None and sentence.line >= self.run_start:
+            # "t=0 25 µL std into wells": a notebook's timed run is on the plate
+            ctx.plate_mentioned, ctx.tube_context, self.run_start = True, False, None
         note_step_number(ctx, sentence.mark, sentence.block)
         note_wash_section(ctx, sentence.heading, sentence.start, sentence.raw, sentence.kind,
                           sentence.line)

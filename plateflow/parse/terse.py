@@ -24,8 +24,10 @@ def terse_to_prose(text: str) -> str:
         text = re.sub(r"^\s*\+\s*(?=\d)", "add ", text)
     if "/w" in text:
         text = re.sub(r"(?<=[lL])\s*/\s*w\b", "/well", text)  # "100 ul/w": per well
-    if "dupl" in text:
-        text = re.sub(r"\bdupl\.?(?=\s|,|$)", "in duplicate", text)
+    if "dup" in text:
+        text = re.sub(r"\bdupl?\.?(?=\s|,|$)", "in duplicate", text)  # "dup", "dupl."
+    if "trip" in text:
+        text = re.sub(r"\btripl?\.?(?=\s|,|$)", "in triplicate", text)
     # "3x wash 300", "read 450/540": the count after the verb, the units the step's kind fixes
     text = unitless_shorthand(text)
     if "haker" in text:

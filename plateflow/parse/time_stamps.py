@@ -22,12 +22,13 @@ from plateflow.yamlio import safe_load
 
 _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
 _RELATIVE = (r"[tT](?:[ \t]*[=+][ \t]*|(?=0\b))\d+(?:[.,]\d+)?[ \t]*"
-             r"(?:'|′|(?:min|mins|minutes|h|hr|hrs|s|sec)\b)?(?![\d.,]|[ \t]*(?:°|º|℃))")
-"""A time relative to the run's start: "t=0", "t+15'", "T+2 h", "t0" (a notebook's clock of
-the run: when a step was done, never how long it lasted)."""
+             r"(?:(?:hours?|hrs?|h)(?:[ \t]*\d{1,2}(?:'|′|min\b|m\b)?)?(?![A-Za-z])|'|′|"
+             r"(?:min|mins|minutes|s|sec)\b)?(?![\d.,]|[ \t]*(?:°|º|℃))")
+"""A time relative to the run's start: "t=0", "t+15'", "T+2 h", "t+3h05", "t0" (a notebook's
+clock of the run: when a step was done, never how long it lasted)."""
 _STAMP_PARTS = (
     r"^(?P<lead>[ \t]*(?:[-*•]\s+|\d{1,3}[.)]\s+)?)(?P<stamp>[\[(]?", r"[\])]?"
-    r"|" + _RELATIVE + r"(?:[ \t]*(?:→|->|-|–|to)[ \t]*" + _RELATIVE + r")?"
+    r"|[\[(]?" + _RELATIVE + r"(?:[ \t]*(?:→|->|-|–|to)[ \t]*" + _RELATIVE + r")?[\])]?"
     r"(?:[ \t]*\([ \t]*(?:[01]?\d|2[0-3])[:.h][0-5]\d[ \t]*\))?)"
     r"(?P<sep>[ \t]*[-–—:)][ \t]*|[ \t]+|$)")
 _STAMP = lazy_re(_STAMP_PARTS[0] + _CLOCK + _STAMP_PARTS[1], re.I)
@@ -82,7 +83,7 @@ def _blank(match: re.Match[str]) -> str:
 
 
 _RUN_MARKS = ("t=", "t+", "T=", "T+", "t =", "t +", "T =", "T +", "t0", "T0")
-_RUN_CLOCK = lazy_re(r"(?m)^[ \t]*(?:[-*•][ \t]+)?" + _RELATIVE)
+_RUN_CLOCK = lazy_re(r"(?m)^[ \t]*(?:[-*•][ \t]+)?[\[(]?" + _RELATIVE)
 
 
 def run_start_line(text: str) -> int | None:

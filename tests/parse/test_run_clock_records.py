@@ -106,3 +106,24 @@ def test_the_nsb_wells_get_a_second_addition():
                "- incubate 1 h RT\n- read 450 nm\n")
     assert ops[0] == ("dispense", "samples", 25.0)
     assert ops[1][0] == "dispense" and ops[1][1].startswith("assay diluent")
+
+
+@pytest.mark.parametrize("line, rest", [
+    ("T+2h05   100 ul biotin-Ab all wells", "100 ul biotin-Ab all wells"),
+    ("[t+3h05] washed 3x", "washed 3x"),
+    ("t+1 h 30   read at 450 nm", "read at 450 nm"),
+    ("(T+45')  50 µL stop", "50 µL stop"),
+])
+def test_hours_and_minutes_and_brackets_of_a_run_clock(line, rest):
+    assert blank_time_stamps(line).strip(" -") == rest
+
+
+@pytest.mark.parametrize("first", ["added 100 ul standards and samples, dup",
+                                   "100 µl samples added, trip",
+                                   "added 100 ul TMB"])
+def test_the_first_clocked_record_is_plate_work(first):
+    text = (f"Run 4, IL-10\n\nsetup:\n * wash buffer from 25x stock\n\n"
+            f"T=0      {first}\nT+2h     washed 3x 350 ul\nT+2h05   read 450\n")
+    steps = parse_protocol(text).instrument
+    assert [s.op for s in steps] == ["dispense", "wash", "read"]
+    assert steps[0].volume_ul == 100.0 and "dup" not in steps[0].reagent
