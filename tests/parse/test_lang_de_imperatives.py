@@ -91,3 +91,19 @@ def test_the_pipette_is_no_part_of_the_liquid(line):
 def test_an_english_tool_between_verb_and_quantity(text):
     steps = parse_protocol(f"Protocol\n\n1. {text}\n2. Read at 595 nm.\n").instrument
     assert steps[0].reagent == "diluted dye" and steps[0].volume_ul == 120.0
+
+
+@pytest.mark.parametrize("line, seconds, temperature", [
+    ("Lass die Platte 1 h bei 37 °C stehen.", 3600, 37.0),
+    ("Die Platte 1 h bei 37 °C stehen lassen.", 3600, 37.0),
+    ("Lassen Sie die Platte 10 min bei Raumtemperatur stehen.", 600, 20.0),
+])
+def test_letting_the_plate_stand_is_a_wait(line, seconds, temperature):
+    assert _steps(_FIRST, line, _LAST)[1] == ("incubate", seconds, temperature)
+
+
+@pytest.mark.parametrize("line", ["Bestimme die Extinktion bei 450 nm.",
+                                  "Bestimmen Sie die Extinktion bei 450 nm.",
+                                  "Die Extinktion bei 450 nm bestimmen."])
+def test_determining_the_absorbance_is_a_read(line):
+    assert _steps(_FIRST, line)[-1] == ("read", 450.0)

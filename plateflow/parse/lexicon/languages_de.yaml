@@ -17,7 +17,8 @@ de:
                 aspirieren, entfernen, verwerfen, ausklopfen, dekantieren, auftragen, füllen,
                 befüllen, dispensieren, überführen, transferieren, vortexen,
                 zentrifugieren, trocknen, rekonstituieren, vorbereiten, herstellen, verteilen, bringen, verdünnen, lagern, aufbewahren,
-                equilibrieren, durchführen, inkubiert, gewaschen, zugegeben, pipettiert, gemessen]
+                equilibrieren, durchführen, inkubiert, gewaschen, zugegeben, pipettiert, gemessen,
+                lassen, bestimmen]
   openers: [anschließend, danach, dann, zunächst, zuerst, nun, jetzt, abschließend, bitte,
             nochmals, erneut]
   # a phrase of time and its noun that opens a clause before the verb moves in after it
@@ -67,7 +68,16 @@ de:
     warte: wait
     wartet: wait
     lass: let
+    lassen: let
     lasse: let
+    bestimme: measure
+    bestimmen sie: measure
+    bestimmen: measure
+    stehen lassen: let stand
+    stehen: stand
+    dazu: ""
+    folie: sealing film
+    flüssigkeit: liquid
     # a prohibition is an infinitive after "nicht" ("Nicht länger als 1 h warten!", "Nicht
     # schütteln!"): no step, as "do not" is none
     nicht: do not
