@@ -47,12 +47,16 @@ def split_columns(text: str) -> str:
         return text
     lines = text.split("\n")
     first = text.count("\n", 0, headings[0].start())  # the stretch opens on this line
-    width = _width(lines[first:])
+    # ... and ends at the first blank line after its last heading (a page's columns hold
+    # none; the text below a blank line may be one column again)
+    last = text.count("\n", 0, headings[-1].start())
+    end = next((i for i in range(last, len(lines)) if not lines[i].strip()), len(lines))
+    width = _width(lines[first:end])
     if width is None:
         return text
     lefts: list[str] = []
     rights: list[str] = []
-    for line in lines[first:]:
+    for line in lines[first:end]:
         cut = _cut(line, width)
         if cut is None:
             lefts.append(line.rstrip())
@@ -61,7 +65,7 @@ def split_columns(text: str) -> str:
         rights.append(line[cut:].strip())
     if not rights:
         return text
-    return "\n".join(lines[:first] + lefts + [""] + rights)
+    return "\n".join(lines[:first] + lefts + [""] + rights + lines[end:])
 
 
 def _width(lines: list[str]) -> tuple[float, int] | None:

@@ -105,3 +105,11 @@ def test_a_storage_remark_is_no_incubation():
     text = ("Protocol\n\n1. Add 50 µL of conjugate to each well. Mix gently; stable for 2 weeks "
             "at 2-8 °C.\n2. Read at 450 nm.\n")
     assert [s.op for s in parse_protocol(text).instrument] == ["dispense", "shake", "read"]
+
+
+def test_one_column_again_after_a_blank_line_is_left_whole():
+    tail = ("\n\nNOTES ON THE ASSAY AS A WHOLE: the concentration of the samples is read from the "
+            "standard curve\nwithout any further correction; results above the top standard "
+            "are diluted and measured again.\n")
+    out = split_columns(_merge(LEFT, RIGHT, ["  ", " ", " "]) + tail)
+    assert out.endswith(tail)
