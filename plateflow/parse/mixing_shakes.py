@@ -25,11 +25,11 @@ _WAIT_WORDS = lazy_re(r"(?i:\b(?:incubat\w*|inc|wait\w*|leave|left|stand\w*|rest
 def mixing_shakes(drafts: list[Draft]) -> list[Draft]:
     """``drafts`` with each short shaken wait that comes just before another wait read as a
     shake (in place)."""
-    for draft, after in zip(drafts, drafts[1:], strict=False):
+    for index, draft in enumerate(drafts[:-1]):
         step = draft.step
-        if not isinstance(step, IncubateStep) or not isinstance(after.step, IncubateStep):
-            continue
-        if step.shake_rpm is None or step.temperature_c is not None:
+        if type(step) is not IncubateStep or step.shake_rpm is None:
+            continue  # (most steps: one test)
+        if step.temperature_c is not None or not isinstance(drafts[index + 1].step, IncubateStep):
             continue
         seconds = resolve(step.duration_s)
         if not isinstance(seconds, int | float) or seconds > MIX_LIMIT_S:

@@ -135,9 +135,6 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
     for index, line in enumerate(lines):
         body = line.text
         following = lines[index + 1].text if index + 1 < len(lines) else None
-        if line.number == run_start and heading and section_kind(heading) == "manual":
-            heading = ""  # "prep:" ... "t=0 25 µL std into wells": the run starts here
-            headings.append((line.number, heading))
         if skipping_directive:
             if not body.strip() or body[:1].isspace():
                 continue
@@ -338,7 +335,23 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
                 block_heading, note=block_note or in_note or bool(_note_label(piece)),
                 first_in_block=first, mark=marks.get(block_index, "")))
             first = False
+    if run_start is not None:
+        _end_preparation(run_start, sentences, headings)
     return Segmented(title, title_line, sentences, headings)
+
+
+def _end_preparation(run_start: int, sentences: list[Sentence],
+                     headings: list[tuple[int, str]]) -> None:
+    """"prep:" ... "t=0 25 µL std into wells": the preparation heading in force on the line
+    the timed run starts ends there (its sentences from that line on have no heading)."""
+    above = [heading for number, heading in headings if number < run_start]
+    if not above or not above[-1] or section_kind(above[-1]) != "manual":
+        return
+    for sentence in sentences:
+        if sentence.line >= run_start and sentence.heading == above[-1]:
+            sentence.heading = ""
+    headings.append((run_start, ""))
+    headings.sort(key=lambda pair: pair[0])
 
 
 def _aside_blocks(text: str, blocks: list) -> set[int]:

@@ -35,7 +35,7 @@ def terse_to_prose(text: str) -> str:
         text = _SHAKER_VERB.sub(lambda m: m.group(0)[:5], text)
     if any(map(text.__contains__, _BARE_TARGET_WORDS)):
         # "200 µL TMB all wells", "50 µl stop every well": a note's target without its "to"
-        text = _BARE_TARGET.sub(r"\g<lead> to \g<all>", text)
+        text = _BARE_TARGET.sub(_to_target, text)
     if " + " in text:
         # "flick + wash 3x": two actions joined by "+" ("std + smp" stays one liquid)
         text = _PLUS_VERB.sub(_plus_verb, text)
@@ -54,6 +54,10 @@ _SHAKER_VERB = lazy_re(r"(?:^|(?<=,\s)|(?<=;\s))[sS]haker(?=\s+\d+(?:[.,]\d+)?\s
                        r"(?:'|′|s\b|secs?\b|seconds?\b|min|h\b|hrs?\b))")
 """A note's "shaker" before its time: the shake ("shaker 5' @ 500 rpm"); "shaker 400 rpm"
 names the shaking of the wait it stands in."""
+def _to_target(match: re.Match[str]) -> str:
+    return f"{match.group('lead')} to {match.group('all')}"
+
+
 _BARE_TARGET_WORDS = (" all well", " every well", " each well", " all the well")
 _BARE_TARGET = lazy_re(
     r"(?P<lead>\d\s*(?:[µμu]l|ml)\b(?:\s+(?!(?:to|into|in|of|per|from|on|and|or|with|at)\b)"
