@@ -16,6 +16,7 @@ from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
+from plateflow.parse.columns import split_columns
 from plateflow.parse.context import ParseContext
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.plates import plate_plan
@@ -30,7 +31,7 @@ from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.text_map import label_roles, text_plate_map
-from plateflow.parse.time_stamps import blank_time_stamps, timers_into_steps
+from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
 from plateflow.parse.wells import plate_grid
@@ -72,15 +73,17 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "(pass the protocol section only)")
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
+    text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
+    run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
     text = timers_into_steps(text)  # "Incubate at RT.   01:00:00": the step's own time
     counts = head_counts(text)  # one count of the words serves both language tests
     refuse_unread_language(text, counts)
-    segmented = segment(text)
+    segmented = segment(text, run_start)
     vocab = vocabulary(text)
     labels = text_plate_map(text)  # "S1 S1 S1 U1 ..." under "1 2 3 ...": the text's plate map
     ctx = ParseContext(grid=plate_grid(text), words=vocab, map_labels=labels,
@@ -99,6 +102,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     reader.first_list_block = next((s.block for s in segmented.sentences if s.kind == "list"),
                                    None)
     reader.summary_lines = summary_lines(segmented)
+    reader.run_start = run_start
     reader.plates = plate_plan(segmented.sentences)  # a preparation plate apart from the assay's
     for sentence in segmented.sentences:
         reader.read(sentence)

@@ -45,6 +45,7 @@ from plateflow.parse.section_headings import (
     is_section_heading,
     is_step_shorthand,
 )
+from plateflow.parse.sections import section_kind
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
 from plateflow.parse.verbs import is_verb_start
 
@@ -85,8 +86,12 @@ def _prose_line(body: str, following: str | None) -> bool:
     return bool(nxt) and nxt[:1].islower() and not stripped.endswith((".", ":", "!", "?", ")"))
 
 
-def segment(text: str) -> Segmented:
-    """Split ``text`` into sentences with spans; find its title and section headings."""
+def segment(text: str, run_start: int | None = None) -> Segmented:
+    """Split ``text`` into sentences with spans; find its title and section headings.
+
+    ``run_start``: the line where a notebook's timed run begins ("t=0 ...",
+    :func:`~plateflow.parse.time_stamps.run_start_line`); a preparation heading above it
+    ends there."""
     lines = _lines(text)
     starts = [ln.start for ln in lines]
     blocks: list[tuple[str, list[tuple[int, int]], str, list[str]]] = []
@@ -330,7 +335,23 @@ def segment(text: str) -> Segmented:
                 block_heading, note=block_note or in_note or bool(_note_label(piece)),
                 first_in_block=first, mark=marks.get(block_index, "")))
             first = False
+    if run_start is not None:
+        _end_preparation(run_start, sentences, headings)
     return Segmented(title, title_line, sentences, headings)
+
+
+def _end_preparation(run_start: int, sentences: list[Sentence],
+                     headings: list[tuple[int, str]]) -> None:
+    """"prep:" ... "t=0 25 µL std into wells": the preparation heading in force on the line
+    the timed run starts ends there (its sentences from that line on have no heading)."""
+    above = [heading for number, heading in headings if number < run_start]
+    if not above or not above[-1] or section_kind(above[-1]) != "manual":
+        return
+    for sentence in sentences:
+        if sentence.line >= run_start and sentence.heading == above[-1]:
+            sentence.heading = ""
+    headings.append((run_start, ""))
+    headings.sort(key=lambda pair: pair[0])
 
 
 def _aside_blocks(text: str, blocks: list) -> set[int]:

@@ -96,6 +96,7 @@ from plateflow.parse.reagents import (
     reagent_key,
 )
 from plateflow.parse.receiving_wells import wells_as_subject
+from plateflow.parse.recipients import recipient_first
 from plateflow.parse.references import note_step_number, repeat_by_step, substituted_repeat
 from plateflow.parse.roles import name_role
 from plateflow.parse.sections import section_kind
@@ -104,6 +105,7 @@ from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.steps import (
     build_read,
 )
+from plateflow.parse.storage_remarks import strip_storage_remark
 from plateflow.parse.substitutions import substitution_pieces
 from plateflow.parse.tables import key_value_sentences
 from plateflow.parse.terse import terse_to_prose
@@ -152,6 +154,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         self.released_heading: str | None = None
         self.summary_lines: tuple[int, int] | None = None  # see parse.summary_sections
         self.plates = PlatePlan()  # see parse.plates: a preparation plate's sentences
+        self.run_start: int | None = None  # the line a notebook's timed run starts on
 
     # --- entry point --------------------------------------------------------------------
 
@@ -163,6 +166,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         if summary and summary[0] <= sentence.line < summary[1] and section == "normal":
             section = "none"  # "Description" above the "Process" list tells the same run
         self.sentence = sentence
+        if self.run_start is not None and sentence.line >= self.run_start:
+            # "t=0 25 µL std into wells": a notebook's timed run is on the plate
+            ctx.plate_mentioned, ctx.tube_context, self.run_start = True, False, None
         note_step_number(ctx, sentence.mark, sentence.block)
         note_wash_section(ctx, sentence.heading, sentence.start, sentence.raw, sentence.kind,
                           sentence.line)
@@ -222,7 +228,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
         sentence = self.sentence
-        text = after_which(plain_step(one_action(strip_fronted_instrument(terse_to_prose(text)))))
+        text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
+            strip_storage_remark(terse_to_prose(text)))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))

@@ -11,12 +11,76 @@ fr:
   markers: [les, dans, puits, avec, chaque, pendant, ajouter, ajoutez, une, des,
             pipeter, incuber, laver, lire, échantillon, échantillons, plaque, ambiante]
   decimal_comma: true
+  # a verb's object pronoun after a hyphen ("incubez-la", "lavez-les", "agitez-la"): the
+  # plate or its wells, said by the verb's object already; it goes before the words are read
+  enclitics: [la, le, les, en, y, lui, leur]
   words:
     # how long a colour or signal lasts ("la coloration reste stable 1 h"): a remark
     est: is
     sont: are
     reste: remains
     restent: remain
+    # planning what a step will need ("Comptez 200 µL par puits, plus 10 % de marge"): no step
+    comptez: count
+    compter: count
+    prévoyez: allow
+    prévoir: allow
+    marge: margin
+    répartissez: dispense
+    répartir: dispense
+    introduisez: add
+    introduire: add
+    homogénéisez: mix
+    homogénéiser: mix
+    placez: place
+    placer: place
+    tapotez: tap
+    tapoter: tap
+    retournez: invert
+    retourner: invert
+    papier absorbant: absorbent paper
+    après le dernier lavage: after the last wash
+    après le lavage final: after the final wash
+    après chaque lavage: after each wash
+    dernier: last
+    dernière: last
+    puits restants: remaining wells
+    restants: remaining
+    restant: remaining
+    dilué: diluted
+    diluée: diluted
+    dilués: diluted
+    diluées: diluted
+    film adhésif: adhesive seal
+    un: a
+    une: a
+    colonnes: columns
+    colonne: column
+    lignes: rows
+    ligne: row
+    en double: in duplicate
+    en dupliqué: in duplicate
+    en triple: in triplicate
+    en triplicat: in triplicate
+    au lecteur de microplaques: on the microplate reader
+    au lecteur de plaques: on the plate reader
+    lecteur de microplaques: microplate reader
+    lecteur de plaques: plate reader
+    lecteur: reader
+    microplaques: microplates
+    à la pipette multicanaux: with the multichannel pipette
+    à la pipette multicanal: with the multichannel pipette
+    pipette multicanaux: multichannel pipette
+    pipette multicanal: multichannel pipette
+    dans l'étuve: in the incubator
+    à l'étuve: in the incubator
+    étuve: incubator
+    agitateur orbital: orbital shaker
+    sur l'agitateur orbital: on the orbital shaker
+    agitateur: shaker
+    utilisé: used
+    utilisés: used
+    revenir: return
     ajoutez: add
     ajouter: add
     déposez: add
