@@ -63,6 +63,13 @@ GENERATORS: dict[str, Callable[[int], str]] = {
     "html": _repeat("<a"),
     "entities": _repeat("&deg;"),
     "table": _repeat("| 1 | 2 | 3 |\n"),
+    # a step whose brackets are long: the parser blanks brackets to spaces, and a pattern
+    # that starts with spaces tried every place of such a run (quadratic, 61 s at 40 kB)
+    "bracket-legend": lambda size: ("Add 50 uL of X to columns 1 (" + "row A: x, " * size)[
+        : size - 2] + ").",
+    "bracket-notes": lambda size: ("Add 50 uL of X to each well (" + "see note 3 and " * size)[
+        : size - 2] + ").",
+    "bracket-steps": _repeat("Add 50 µL of X (a note) and 50 µL of Y (another) to wells. "),
 }
 """Hostile texts by name: each returns a text of exactly ``size`` characters (or close)."""
 

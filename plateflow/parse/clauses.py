@@ -22,8 +22,11 @@ from plateflow.parse.verbs import (
 
 NOMINALS_WORDS = frozenset(NOMINALS)
 _SPLIT = lazy_re(
-    # (?=[\s;,?]): every branch starts with one of these, so a letter fails at once
-    r"(?=[\s;,?])(?:"
+    # (?=[\s;,?]): every branch starts with one of these, so a letter fails at once; and
+    # (?<!\s): at the start of a run of spaces only (a branch that matches inside a run also
+    # matches from its start, and trying every place of a long run was quadratic: the blanked
+    # brackets of _mask_parens make such runs)
+    r"(?=[\s;,?])(?<!\s)(?:"
     r"\s*;\s*|\s*,\s*(?:and\s+then\s+|and\s+|then\s+|&\s+)?|\s+(?:and\s+then|and|then|&|"
     r"followed\s+by)\s+|(?<=['\"])\s+|\s+(?=[A-Z][a-z]+\s+(?:the|all|each|plate|wells)\b)|"
     r"\s+-\s+|\?\s+(?:no\s*)?[-,]?\s*)"
@@ -331,7 +334,7 @@ _RELATIVE_VERB = lazy_re(r"\b(?:that|which|who)\s+(?:\w+ly\s+)?[a-z]+s\b", re.I)
 """A relative clause with a verb in its -s form: what follows 'and' with one continues it."""
 
 _GAPPED = lazy_re(
-    r"\s+and\s+(?P<rest>(?:the\s+)?(?:appropriate|required|corresponding|respective|indicated)\s+"
+    r"(?<!\s)\s+and\s+(?P<rest>(?:the\s+)?(?:appropriate|required|corresponding|respective|indicated)\s+"
     r"(?:amounts?|volumes?)\s+of\s+)", re.I)
 """The verb left out of a second object: "add 1 uL of sample to the sample wells and the
 appropriate amount of each ladder to the standard wells"."""

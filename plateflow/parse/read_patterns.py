@@ -164,8 +164,8 @@ _DEVICE_OBJECT = lazy_re(
     r"(?:pipett\w*|tips?\b|tip\s*racks?|reservoirs?|trays?\b|troughs?|syringes?|tubes?|bottles?|"
     r"funnels?|(?:micro)?plates?\s*(?:$|[.,;]|into\b|in\b|on\b|onto\b|to\b))", re.I)
 _PERSONAL_PROSE = lazy_re(r"\b(?:we|i|you|they)\s+(?:[a-z]+\s+)?[a-z]{3,}", re.I)
-_RESERVOIR_NAME = lazy_re(r"\b\d+\s*[- ]?\s*wells?\s+(?=(?:reagent\s+)?(?:reservoir|trough))",
-                             re.I)
+_RESERVOIR_NAME = gated(r"\b\d+\s*[- ]?\s*wells?\s+(?=(?:reagent\s+)?(?:reservoir|trough))",
+                        ("reservoir", "trough"), re.I)
 _LIQUID_DESTINATION = lazy_re(
     r"^\s*(?:the\s+|a\s+|an\s+|some\s+)?(?:[\w()-]+\s+){0,3}?(?:buffer|solution|diluent|medium|"
     r"media|reagent|water|pbs|mixture|mix|substrate|stock)\b", re.I)
