@@ -22,8 +22,11 @@ from plateflow.parse.verbs import (
 
 NOMINALS_WORDS = frozenset(NOMINALS)
 _SPLIT = lazy_re(
-    # (?=[\s;,?]): every branch starts with one of these, so a letter fails at once
-    r"(?=[\s;,?])(?:"
+    # (?=[\s;,?]): every branch starts with one of these, so a letter fails at once; and
+    # (?<!\s): at the start of a run of spaces only (a branch that matches inside a run also
+    # matches from its start, and trying every place of a long run was quadratic: the blanked
+    # brackets of _mask_parens make such runs)
+    r"(?=[\s;,?])(?<!\s)(?:"
     r"\s*;\s*|\s*,\s*(?:and\s+then\s+|and\s+|then\s+|&\s+)?|\s+(?:and\s+then|and|then|&|"
     r"followed\s+by)\s+|(?<=['\"])\s+|\s+(?=[A-Z][a-z]+\s+(?:the|all|each|plate|wells)\b)|"
     r"\s+-\s+|\?\s+(?:no\s*)?[-,]?\s*)"
@@ -222,14 +225,24 @@ def split_clauses(sentence: str) -> list[str]:
             # injector adds 50 µL ... and the light output is integrated over 5 s"
             cuts.append(match.end())
             continue
+        joint = sentence[match.start():match.end()]
+        if ";" in joint and _LABELLED_NEXT.match(rest) and find_volumes(sentence[:match.start()]):
+            cuts.append(match.end())  # "Columns 1-10: 100 µL X; columns 11-12: 100 µL Y"
+            continue
         if is_base_verb_start(rest) or _subject_clause(rest) or (
-                _THEN_AND.search(sentence[match.start():match.end()] + " ")
+                (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
+                                                   and _AIMED_NEXT.match(rest)))
                 and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])):
             cuts.append(match.end())
     gapped: dict[int, str] = {}
     if first is not None and first.form != "passive" and ACTIONS.get(first.lemma) == "dispense":
         for match in _GAPPED.finditer(masked):
+            cuts.append(match.start("rest"))
+            gapped[match.start("rest")] = sentence[first.start:first.end]
+    if first is not None and first.form != "passive" and " with " in masked and ACTIONS.get(
+            first.lemma) in _FILLING:
+        for match in _GAPPED_LINES.finditer(masked):  # "Coat rows A-G with X and row H with Y"
             cuts.append(match.start("rest"))
             gapped[match.start("rest")] = sentence[first.start:first.end]
     cuts = sorted(set(cuts))
@@ -258,6 +271,21 @@ _GERUND = lazy_re(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
 _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
+_AIMED_NEXT = lazy_re(r"[^;.]{0,80}?\b(?:into|to)\s+(?:(?:the|each|every|all)\s+)?"
+                      r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
+                      re.I)
+""" "...; 100 µL PBS into row H", "..., 50 µL of diluent to columns 7-12": after a semicolon
+or a comma, a second liquid aimed at its own wells ("..., 50 µL to columns 7-12": the same
+liquid, read_implicit gives it the first one's name)."""
+_GAPPED_LINES = lazy_re(
+    r"(?:\s+and|,|;)\s+(?P<rest>(?:the\s+)?(?:(?:odd|even)\s+)?(?:rows?|columns?|wells?)\s+"
+    r"[^,;.]{0,30}?\bwith\s+\d)", re.I)
+"""The verb left out before a second target: "coat rows A-G with 100 µL of X and row H with
+100 µL PBS", "fill column 1 with 50 µL buffer, column 2 with 50 µL water"."""
+_LABELLED_NEXT = lazy_re(
+    r"(?:the\s+)?(?:rows?|columns?|cols?\.?|wells?)\s+[A-P0-9][^:;,.]{0,24}:\s*\d", re.I)
+""" "...; columns 11-12: 100 µL diluent": the next piece labels its own wells and volume."""
+_FILLING = frozenset({"coat", "dispense", "block"})
 _TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&)$")
 _QUOTED = lazy_re(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")
 _OWN_PASSIVE = lazy_re(
@@ -306,7 +334,7 @@ _RELATIVE_VERB = lazy_re(r"\b(?:that|which|who)\s+(?:\w+ly\s+)?[a-z]+s\b", re.I)
 """A relative clause with a verb in its -s form: what follows 'and' with one continues it."""
 
 _GAPPED = lazy_re(
-    r"\s+and\s+(?P<rest>(?:the\s+)?(?:appropriate|required|corresponding|respective|indicated)\s+"
+    r"(?<!\s)\s+and\s+(?P<rest>(?:the\s+)?(?:appropriate|required|corresponding|respective|indicated)\s+"
     r"(?:amounts?|volumes?)\s+of\s+)", re.I)
 """The verb left out of a second object: "add 1 uL of sample to the sample wells and the
 appropriate amount of each ladder to the standard wells"."""

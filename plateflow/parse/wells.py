@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
@@ -124,6 +125,9 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     if wells:
         return wells
     letters = grid.row_letters()
+    legend = _row_legend(text) if "(" in text and "row" in text.lower() else None
+    if legend is not None:
+        legend_rows, text = legend
     lines: list[tuple[str, int, int, list]] = []  # (kind, start, end, rows or columns)
     if "," in text or " and " in text or "&" in text:
         for listed in _LINE_LIST.finditer(text):
@@ -147,6 +151,27 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
                 range(ord(min(first, last)), ord(max(first, last)) + 1)
             lines.append(("row", *match.span(), [chr(r) for r in rows]))
         _more_ranges(text, match.end(), lines)
+    for match in _FIRST_LAST.finditer(text):  # "the first 3 columns", "the last two rows"
+        count = _COUNT_WORDS.get(match.group("n").lower()) or int(match.group("n"))
+        size = grid.columns if match.group("kind").lower().startswith("col") else grid.rows
+        first = 1 if match.group("end").lower() == "first" else max(1, size - count + 1)
+        numbers = list(range(first, min(size, first + count - 1) + 1))
+        if match.group("kind").lower().startswith("col"):
+            lines.append(("col", *match.span(), numbers))
+        else:
+            lines.append(("row", *match.span(), [letters[n - 1] for n in numbers]))
+    for match in _PARITY.finditer(text):  # "the odd columns", "even-numbered rows"
+        first = 1 if match.group("parity").lower() == "odd" else 2
+        if match.group("kind").lower().startswith("col"):
+            lines.append(("col", *match.span(), list(range(first, grid.columns + 1, 2))))
+        else:
+            lines.append(("row", *match.span(), list(letters[first - 1::2])))
+    if legend is not None and lines and all(kind == "col" for kind, *_ in lines):
+        # "to columns 3 and 4 (row A: liver, row B: muscle, row C: yeast)": the rows the
+        # legend names, in those columns
+        return _unique([f"{row}{column}" for _, _, _, columns in lines for column in columns
+                        if 1 <= column <= grid.columns
+                        for row in legend_rows if row in letters])
     out = _crossed(lines, text, grid) or _joined(lines, grid)
     if not out and _reference_patterns()["edge_wells"].search(text):
         # "edge wells = 150 µL water": the outer ring (an evaporation barrier, usually)
@@ -156,9 +181,47 @@ def line_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     return _unique(out)
 
 
-_MORE_RANGE = lazy_re(r"\s*(?:,\s*(?:and\s+)?|and\s+|&\s*)(?P<a>\d{1,2}|[A-P])\s*"
+_COUNT_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+                "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
+_FIRST_LAST = gated(
+    r"\b(?P<end>first|last)\s+(?P<n>\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|"
+    r"eleven|twelve)\s+(?P<kind>columns|rows)\b", ("first", "last"), re.I)
+"""The lines at one end of the plate: "the first 3 columns" (1-3), "the last two rows"."""
+_PARITY = gated(r"\b(?P<parity>odd|even)(?:[\s-]?numbered)?\s+(?P<kind>columns|rows)\b",
+                ("odd", "even"), re.I)
+"""Every other line: "the odd columns" (1, 3, 5 ...), "even-numbered rows" (B, D, F ...)."""
+_LEGEND_ENTRY = lazy_re(r"\brows?\s+(?P<r>[A-P])\s*[:=]", re.I)
+"""One entry of a legend of rows: "row A: liver", "row H = blank"."""
+_LEGEND = lazy_re(r"\((?=\s*rows?\s+[A-P]\s*[:=])[^()]*\)", re.I)
+"""A bracket that opens with a legend entry: what each row of the named columns holds."""
+
+
+def _row_legend(text: str) -> tuple[list[str], str] | None:
+    """The rows a bracketed legend names ("(row A: liver, row B: muscle)"; "row A = 2000
+    ... row H = blank" is rows A to H) and ``text`` with the legend blanked, or None."""
+    legend = _LEGEND.search(text)
+    if legend is None:
+        return None
+    rows: list[str] = []
+    previous_end = None
+    for entry in _LEGEND_ENTRY.finditer(legend.group(0)):
+        row = entry.group("r").upper()
+        gap = legend.group(0)[previous_end:entry.start()] if previous_end is not None else ""
+        if rows and ("..." in gap or "…" in gap) and row > rows[-1]:
+            rows += [chr(r) for r in range(ord(rows[-1]) + 1, ord(row))]  # "A ... H": a range
+        rows.append(row)
+        previous_end = entry.end()
+    if len(rows) < 2:
+        return None
+    blanked = text[:legend.start()] + " " * len(legend.group(0)) + text[legend.end():]
+    return rows, blanked
+
+
+_MORE_RANGE = lazy_re(r"\s*(?:\([^()]{0,30}\)\s*)?(?:,\s*(?:and\s+)?|and\s+|&\s*)"
+                      r"(?P<a>\d{1,2}|[A-P])\s*"
                       r"(?:-|–|to|through)\s*(?P<b>\d{1,2}|[A-P])\b", re.I)
-"""A further range of the same kind after a line: "columns 1-2 and 23-24", "rows A-B, G-H"."""
+"""A further range of the same kind after a line: "columns 1-2 and 23-24", "rows A-B, G-H",
+"columns 1-2 (400 ng/mL), 3-4 (200 ng/mL)" (a note in brackets between them)."""
 
 
 def _more_ranges(text: str, end: int, lines: list[tuple[str, int, int, list]]) -> None:
@@ -191,7 +254,10 @@ def _crossed(lines: list[tuple[str, int, int, list]], text: str, grid: Grid) -> 
     """The wells where named rows meet named columns (one run of row and column phrases
     side by side, "rows B-H in columns 1-3" is 21 wells), or [] when they do not cross."""
     kinds = {kind for kind, *_ in lines}
-    if kinds != {"row", "col"} or len(lines) != 2:
+    if kinds != {"row", "col"}:
+        return []
+    lines = _runs(lines)  # "columns 1-12 and 23-24, rows A-H": one run of columns
+    if len(lines) != 2:
         return []
     if all(len(values) > 1 and _AND_LINES.search(text[start:end])
            for _, start, end, values in lines):
@@ -203,6 +269,17 @@ def _crossed(lines: list[tuple[str, int, int, list]], text: str, grid: Grid) -> 
     columns = next(values for kind, _, _, values in lines if kind == "col")
     return [f"{row}{column}" for row in rows if row in grid.row_letters()
             for column in columns if 1 <= column <= grid.columns]
+
+
+def _runs(lines: list[tuple[str, int, int, list]]) -> list[tuple[str, int, int, list]]:
+    """Neighbouring lines of one kind as one (their values one after the other)."""
+    runs: list[tuple[str, int, int, list]] = []
+    for kind, start, end, values in sorted(lines, key=lambda line: line[1]):
+        if runs and runs[-1][0] == kind:
+            runs[-1] = (kind, runs[-1][1], end, runs[-1][3] + list(values))
+        else:
+            runs.append((kind, start, end, list(values)))
+    return runs
 
 
 def _joined(lines: list[tuple[str, int, int, list]], grid: Grid) -> list[str]:
@@ -219,6 +296,26 @@ def _joined(lines: list[tuple[str, int, int, list]], grid: Grid) -> list[str]:
                 if row in letters:
                     out += [f"{row}{column}" for column in range(1, grid.columns + 1)]
     return out
+
+
+_PAREN_GROUP = lazy_re(r"\(([^()]{1,120})\)")
+_LEADING_WELL = lazy_re(rf"^\s*(?:(?:wells?\s+)?{_WELL_ID}|(?:rows?|columns?|cols?\.?)\s+\w)",
+                        re.I)
+
+
+def bracketed_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
+    """The wells of liquids that carry them in brackets: "100 µL of each standard (A1-E2,
+    duplicates), of water (blank, F1-F2) and of each sample (A3-D4) into the wells as
+    mapped" is A1-E2, F1-F2 and A3-D4; so are "standards (columns 1-2), samples (columns
+    3-10)".  Two or more bracketed groups that name wells, or one that opens with its
+    wells; [] otherwise ("(see A1-A3 in the map)" alone is none)."""
+    if "(" not in text:
+        return []
+    groups = [(g, line_wells(g, grid)) for g in _PAREN_GROUP.findall(text)]
+    named = [(g, wells) for g, wells in groups if wells]
+    if not named or (len(named) == 1 and not _LEADING_WELL.match(named[0][0])):
+        return []
+    return _unique([w for _, wells in named for w in wells if grid.holds(w)])
 
 
 @cache

@@ -27,8 +27,9 @@ def _steps(text: str) -> list:
     "Deck:\nReservoir 1 = Sample Diluent; Reservoir 2 = Detection Antibody\n",
 ])
 def test_the_deck_map_names_the_liquid_drawn_from_each_trough(deck: str) -> None:
-    text = "IL-6 ELISA run sheet\n\n" + deck + ("\nProcedure\n1. Aspirate 50 ul from trough 1, dispense to A1-H12\n"
-                   "2. Head96: aspirate 100 ul from trough 2, dispense to A1-H12\n")
+    text = "IL-6 ELISA run sheet\n\n" + deck + (
+        "\nProcedure\n1. Aspirate 50 ul from trough 1, dispense to A1-H12\n"
+        "2. Head96: aspirate 100 ul from trough 2, dispense to A1-H12\n")
     text = text.replace("from trough", "from reservoir") if "Reservoir" in deck \
         else text
     reagents = [s.reagent for s in _steps(text) if isinstance(s, DispenseStep)]
