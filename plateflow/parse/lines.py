@@ -160,8 +160,10 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
     if not stripped or len(stripped) > 70 or _SENTENCE_PUNCT_END.search(stripped) or \
             _note_label(line.replace("*", "")):
         return False
-    if re.search(r"\w\s*=\s*\w|;", stripped):
-        return False  # "Reservoir 1 = Diluent; Reservoir 2 = Conjugate": a map line, no heading
+    if re.search(r"\w\s*=\s*\w", stripped):
+        # "Reservoir 1 = Diluent; Reservoir 2 = Conjugate": a map line, no heading ("Assay
+        # (in duplicate; see the map)" with a semicolon still is one)
+        return False
     if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
                  r"(?<![A-Za-z])(?:OD|A)\d{3}\b|(?<![\d/])\d{3}\s*/\s*\d{3}(?![\d/])", stripped):
         # (a quantity, or a shorthand wavelength pair "450/620", is no heading's)

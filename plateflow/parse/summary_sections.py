@@ -5,8 +5,9 @@ Robot protocol pages and app notes open with "Description" (or "About", "Overvie
 conjugate is added ... the robot then adds TMB") and give the steps again under a later
 heading ("Process", "Protocol Steps", "Procedure").  Read both and the plate would be
 washed and filled twice.  :func:`summary_lines` finds the lines of such a summary: from a
-summary-like heading to a later procedure heading with list items under it.  Without such a
-procedure the description is the protocol and stays.
+summary-like heading to a later procedure heading with list items under it (or three or more
+list items after it, under the headings of its parts).  Without such a procedure the
+description is the protocol and stays.
 """
 
 from __future__ import annotations
@@ -18,7 +19,8 @@ from plateflow.parse.section_headings import SUMMARY_HEADING as _SUMMARY
 from plateflow.parse.segment import Segmented
 
 _PROCEDURE = lazy_re(r"\b(?:process|procedure|protocol\s+steps|steps|method|workflow|"
-                        r"instructions)\b", re.I)
+                     r"instructions|(?:detailed|full|complete)\s+protocol)\b|^\W*protocol\W*$",
+                     re.I)
 
 
 def summary_lines(segmented: Segmented) -> tuple[int, int] | None:
@@ -32,9 +34,12 @@ def summary_lines(segmented: Segmented) -> tuple[int, int] | None:
         if not _SUMMARY.match(text):
             continue
         for later_line, later in headings[index + 1:]:
-            if _PROCEDURE.search(later) and not _SUMMARY.match(later) and any(
-                    s.kind == "list" and s.heading == later and s.line > later_line
-                    for s in segmented.sentences):
+            if not _PROCEDURE.search(later) or _SUMMARY.match(later):
+                continue
+            # list items under the procedure heading, or under the headings of its parts
+            # ("FULL PROCEDURE" / "Reagent preparation" / "Assay": 1. 2. 3. ...)
+            items = [s for s in segmented.sentences if s.kind == "list" and s.line > later_line]
+            if any(s.heading == later for s in items) or len(items) >= 3:
                 return line, later_line
         return None
     return None
