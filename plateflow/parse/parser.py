@@ -106,6 +106,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     reader.plates = plate_plan(segmented.sentences)  # a preparation plate apart from the assay's
     for sentence in segmented.sentences:
         reader.read(sentence)
+    reader.flush_scheme()  # a pipetting scheme that ends the text
     drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
     drafts = finalize(ctx, text)
     fill_read_wavelengths(drafts, text)

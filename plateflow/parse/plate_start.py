@@ -22,7 +22,7 @@ from plateflow.parse.clauses import split_clauses
 from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import group_selection
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.quantities import find_volumes
+from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.read_patterns import PLATE_RE
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.wells import GRIDS, Grid, line_wells
@@ -47,6 +47,7 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     return {
         "cells": words("cells"), "prior": words("prior"), "state": words("state_verbs"),
         "media": words("media"), "coated": words("coated"), "coated_past": words("coated_past"),
+        "coated_present": words("coated_present"),
         "by_hand": words("by_hand"),
         "before_run": words("before_run"),
         "seed": re.compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
@@ -55,6 +56,8 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     }
 
 
+_TIME_WORDS = lazy_re(r"\b(?:overnight|o/n|for\s+\d)", re.I)
+"""A coating with its time ("overnight") is a step being told, not the plate's state."""
 _CELLS_SEEDED = lazy_re(r"\bcells\s+(?:seeded|plated|grown|cultured)\b", re.I)
 """"Cells grown overnight in the wells (100 µL each)": a state, said with a participle."""
 _CELL_NAME = lazy_re(r"(?:(?P<name>[A-Za-z0-9][\w-]*)\s+)?(?P<cells>cells?)\b", re.I)
@@ -112,7 +115,9 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
         return None  # "cells were grown in T75 flasks": bench work, not the plate
     plate = bool(PLATE_RE.search(text))
     prior = bool(pat["prior"].search(text))
-    coated = pat["coated"].search(text) or (prior and pat["coated_past"].search(text))
+    coated = pat["coated"].search(text) or (prior and pat["coated_past"].search(text)) or (
+        pat["coated_present"].search(text) and _volume(text) is None
+        and not find_durations(text) and not _TIME_WORDS.search(text))
     if coated and (plate or re.search(r"\bcoated\s+with\b", text, re.I)):
         coat = _COATED_WITH.search(text) or _COATED_NOUN.search(text)
         what = " ".join(coat.group("what").split()) if coat else ""

@@ -157,8 +157,10 @@ class ClauseSteps:
             if hit is not None and hit.form == "passive" and _PRIOR_WORK.search(clause):
                 self._manual_clause(hit.lemma, clause[hit.end:], clause)
             return False
-        if start is not None and start.how == "coated" and hit is None and \
-                _PRIOR_WORK.search(clause):
+        if start is not None and start.how == "coated" and (
+                (hit is None and _PRIOR_WORK.search(clause))
+                or (hit is not None and hit.form == "passive" and not find_volumes(clause))):
+            # (also "The plate is coated with goat anti-mouse IgG": the kit's plate, no step)
             # "Plate coated yesterday (cap Ab 2 ug/ml, 100 ul/w)": how the plate came, no step
             return False
         if hit is None:

@@ -11,6 +11,7 @@ from plateflow.model.protocol import (
     LidStep,
 )
 from plateflow.model.quantities import resolve
+from plateflow.parse import pipetting_scheme
 from plateflow.parse.abbreviations import expand_abbreviation
 from plateflow.parse.clauses import (
     _mask_parens,
@@ -311,6 +312,41 @@ class ImplicitSteps:
 
     # --- tables -------------------------------------------------------------------------------
 
+    def _scheme_row(self, cells: list[str]) -> bool:
+        """A row of a pipetting scheme (parse.pipetting_scheme), taken; else the row is kept
+        as the header the next row may start one under."""
+        scheme = getattr(self, "scheme", None)
+        if scheme is not None:
+            if pipetting_scheme.add_row(scheme, cells, self.ctx.grid):
+                return True
+            self.flush_scheme()
+        started = pipetting_scheme.start(getattr(self, "table_header", None), cells)
+        if pipetting_scheme.is_header(cells):
+            self.table_header = cells
+        if started is None:
+            return False
+        started.span = self.span
+        self.scheme = started
+        pipetting_scheme.add_row(started, cells, self.ctx.grid)
+        return True
+
+    def flush_scheme(self) -> None:
+        """Make the additions of the pipetting scheme read so far (the table ended)."""
+        scheme = getattr(self, "scheme", None)
+        self.scheme = None
+        if scheme is None:
+            return
+        steps = pipetting_scheme.additions(scheme)
+        if steps and self.ctx.drafts and pipetting_scheme.refers_to_scheme(
+                self.ctx.drafts[-1].step):
+            self.ctx.remove_draft(self.ctx.drafts[-1])  # "Add the reagents as in the table"
+        here = self.span
+        self.span = scheme.span
+        for step in steps:
+            self._emit(step, " | ".join(scheme.header))
+        self.span = here
+        self.ctx.plate_phase = True
+
     def _table_row(self, sentence: Sentence, section: str) -> str | None:
         """A table row: a step-table row becomes a sentence; a pipetting row a dispense."""
         ctx = self.ctx
@@ -323,6 +359,8 @@ class ImplicitSteps:
             return None
         if ctx.table_columns and "action" in ctx.table_columns.values():
             return _row_sentence(cells, ctx.table_columns)
+        if self._scheme_row(cells):
+            return None  # a pipetting scheme's row: its additions come when the table ends
         label = cells[0]
         unit = re.search(r"\(\s*(µ|μ|u)?[lL]\s*\)|\b(?:µ|μ|u)[lL]\b|\bvolume\b", label)
         numbers = []

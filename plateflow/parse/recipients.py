@@ -8,6 +8,7 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.quantities import find_volumes
 
 _RECIPIENT = lazy_re(
     r"^(?:the\s+)?(?P<group>(?:[\w/+-]+\s+){0,3}?(?:wells?|rows?\s+\w+(?:\s*[-–]\s*\w+)?|"
@@ -30,6 +31,6 @@ def recipient_first(text: str) -> str:
     if ";" in text:  # "25 µL samples into wells; NSB wells get 25 µL diluent": per clause
         return "; ".join(recipient_first(piece.strip()) for piece in text.split(";"))
     match = _RECIPIENT.match(text.strip())
-    if match is None or not re.search(r"\d", match.group("what")):
-        return text
+    if match is None or not find_volumes(match.group("what")):
+        return text  # ("each well gets 2 h at RT", "rows A-H get 3 washes": no liquid given)
     return f"Add {match.group('what')} to the {match.group('group')}{match.group('end') or '.'}"

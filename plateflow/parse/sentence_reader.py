@@ -179,6 +179,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             if not text:
                 return
         else:
+            self.flush_scheme()  # a pipetting scheme ends with its table
+            self.table_header = None
             ctx.table_dispense = False
             ctx.table_columns = None
             section = self._released(sentence, section)

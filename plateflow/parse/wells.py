@@ -311,6 +311,7 @@ def bracketed_wells(text: str, grid: Grid = GRIDS[96]) -> list[str]:
     wells; [] otherwise ("(see A1-A3 in the map)" alone is none)."""
     if "(" not in text:
         return []
+    text = without_order(text)  # "each well one column at a time (column 1 first, ...)"
     groups = [(g, line_wells(g, grid)) for g in _PAREN_GROUP.findall(text)]
     named = [(g, wells) for g, wells in groups if wells]
     if not named or (len(named) == 1 and not _LEADING_WELL.match(named[0][0])):

@@ -35,6 +35,13 @@ coated: [pre-coated, precoated, pre coated, pre-blocked, preblocked, coated and 
 # A notebook drops the verb: "Plate coated yesterday (cap Ab 2 ug/ml, 100 ul/w)".
 coated_past: [were coated, was coated, plate coated, plates coated]
 
+# A kit insert's present tense describes the plate it ships: "The plate is coated with goat
+# anti-mouse IgG", "The wells are coated with a capture antibody". A start only where the
+# clause gives no volume and no time (a methods text may say its own coating that way:
+# "the plate is coated with 100 µL of antibody overnight").
+coated_present: [is coated, are coated, comes coated, come coated, is supplied coated,
+                 are supplied coated]
+
 # A person pipettes into the plate before the robot runs.
 by_hand: [by hand, manually]
 before_run: [before the run, before starting the run, before starting the robot,
