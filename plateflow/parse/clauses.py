@@ -229,7 +229,7 @@ def split_clauses(sentence: str) -> list[str]:
         if ";" in joint and _LABELLED_NEXT.match(rest) and find_volumes(sentence[:match.start()]):
             cuts.append(match.end())  # "Columns 1-10: 100 µL X; columns 11-12: 100 µL Y"
             continue
-        if is_base_verb_start(rest) or _subject_clause(rest) or (
+        if is_base_verb_start(rest) or _subject_clause(rest) or _nominal_step(rest) or (
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
                                                    and _AIMED_NEXT.match(rest)))
                 and _VOLUME_NEXT.match(rest)
@@ -305,6 +305,17 @@ def _is_own_step(own: re.Match[str]) -> bool:
     base = lemma(verb.group(1).lower()) if verb else None
     return base is not None and base in ACTIONS and not _RELATIVE_WORD.search(own.group(0)) \
         and not own.group(0).lstrip()[:1].isdigit()  # "Step 7 and 8 are repeated": one subject
+
+
+_NOMINAL_STEP = lazy_re(r"\s*([a-z]+)\s*:?\s*\d", re.I)
+
+
+def _nominal_step(rest: str) -> bool:
+    """``rest`` names a step by its noun and its quantity: "..., integration 10 s",
+    "..., incubation 5 min" (a run's settings listed after its first step)."""
+    found = _NOMINAL_STEP.match(rest)
+    # (reads and waits only: "..., mixing 3 times at 150 µL" is the addition's own mixing)
+    return found is not None and NOMINALS.get(found.group(1).lower()) in {"read", "incubate"}
 
 
 def _subject_clause(rest: str) -> bool:

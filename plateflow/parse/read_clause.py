@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 
 from plateflow.model.protocol import DispenseStep, TransferStep
-from plateflow.parse.clauses import _mask_parens, is_base_verb_start
+from plateflow.parse.clauses import _mask_parens, is_base_verb_start, split_clauses
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import passive_main, when_prefix
@@ -67,6 +67,11 @@ at 95 °C for 5 min", "equilibrate to room temperature, 15 min"): the plate, nam
 
 _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibrate", "heat"})
 """Verbs that bring a named plate to a temperature: the plate waits (else bench work)."""
+_RUN_PROGRAM = lazy_re(r"^\s*(?:the\s+)?(?:[\w-]+\s+){0,2}?(?:program(?:me)?|protocol|method|"
+                       r"script|routine)\b[^:]{0,40}:\s*(?P<rest>\S.*)$", re.I | re.S)
+"""A program run and, after a colon, what it does ("run protocol X: injector 1 adds ...")."""
+_IN_WELL_VERBS = frozenset({"lyse", "digest", "permeabilize", "permeabilise"})
+"""Verbs of what happens in the wells while the plate waits, with a time: an incubation."""
 
 
 _LATCH = lazy_re(r"^\s*(?:close|open|engage|disengage|lock|unlock)\s+(?:the\s+)?(?:labware\s+)?"
@@ -231,6 +236,14 @@ class ClauseSteps:
         if verb in {"set", "adjust"} and find_wavelengths(obj) and re.search(
                 r"reader|wavelength|filter", obj, re.I):
             return self._do_read("read", full, obj, obj, section)  # "set the reader to 450 nm"
+        program = _RUN_PROGRAM.match(obj) if verb in WASHER_RUN_VERBS else None
+        if program and not names_washer_program(obj):
+            # "run protocol "LUC-INJ-100": injector 1 dispenses 100 µL ..., integration 10 s":
+            # what the program does, after its colon, are the steps
+            produced = False
+            for piece in split_clauses(program.group("rest")):
+                produced |= self._clause(piece, section)
+            return produced
         if verb in WASHER_RUN_VERBS and ((program_name(obj) or "").lower() in ctx.wash_programs
                                          or (not (verb == "program" and hit.form == "subject")
                                              and (names_washer_program(obj) or
@@ -266,6 +279,11 @@ class ClauseSteps:
                 ctx.drafts or not ctx.plate_start):  # a prepared plate's, before any step: bench
             # "Cool plate to RT", "Cool 10 min at room temp." after plate work: the plate
             # waits there (no vessel named: the plate is what cools)
+            return self._do_incubate("incubate", full, obj, reagent_text, section)
+        if verb in _IN_WELL_VERBS and ctx.plate_phase and not ctx.tube_context and \
+                find_durations(full) and not _TUBE_RE.search(_mask_parens(full)):
+            # "Lyse on the orbital shaker at 400 rpm for 15 min", "let the cells lyse for 10
+            # min": what the wells do while the plate waits (in a tube it stays bench work)
             return self._do_incubate("incubate", full, obj, reagent_text, section)
         if verb in {"culture", "grow"} and ctx.plate_phase and re.search(r"\bfor\b", obj, re.I) \
                 and not _TUBE_RE.search(obj):

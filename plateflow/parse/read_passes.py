@@ -37,6 +37,10 @@ def drop_placements(drafts: list[Draft]) -> list[Draft]:
         if _empty_placement(draft) and any(isinstance(d.step, ReadStep)
                                            for d in drafts[index + 1:]):
             continue
+        if draft.placement and isinstance(draft.step, ReadStep) and any(
+                isinstance(d.step, ReadStep) and d.span.start == draft.span.start
+                for d in drafts[index + 1:]):
+            continue  # "Load the plate into the GloMax ...: injector adds X, integration 10 s"
         keep.append(draft)
     return keep
 

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import re
+from functools import cached_property
+from importlib import resources
 from itertools import islice
 
 from plateflow.model.protocol import (
     StatedQuantity,
 )
+from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.clauses import (
     _mask_parens,
 )
@@ -26,6 +29,8 @@ from plateflow.parse.reagents import (
 )
 from plateflow.parse.segment import Sentence
 from plateflow.parse.verbs import clause_verb
+from plateflow.regex_cache import compile as re_compile
+from plateflow.yamlio import safe_load
 
 _IN_THE_PLATE = lazy_re(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -250,10 +255,23 @@ _WELLS_OBJECT = lazy_re(
 wells / wells A1-A12 / rows 4-11 / B2-G10 with 200 µL X" (the liquid follows "with")."""
 _READER_PROGRAM = lazy_re(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures|reads)|$)", re.I)
 _USE_TO = lazy_re(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
-_PLATE_INTO_READER = lazy_re(
-    r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?\b(?:plate\s+)?(?:reader|"
-    r"luminometer|spectrophotometer|fluorometer|fluorimeter|photometer|luminex|bio-?plex|"
-    r"magpix|flexmap|bead\s+(?:array\s+)?analy[sz]er)\b", re.I)
+class _ReaderPattern:
+    """The plate put into a reader: "the plate into the reader / GloMax / Synergy H1" (the
+    reader words of ``lexicon/readers.yaml``), built on first use."""
+
+    @cached_property
+    def _pattern(self) -> re.Pattern[str]:
+        table = safe_load(resources.files("plateflow.parse").joinpath(
+            "lexicon/readers.yaml").read_text("utf-8"))
+        words = phrase_alternation(str(w) for w in [*table["kinds"], *table["models"]])
+        return re_compile(r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?"
+                          rf"(?<![\w-])(?:{words})(?![\w-])", re.I)
+
+    def match(self, text: str) -> re.Match[str] | None:
+        return self._pattern.match(text)
+
+
+_PLATE_INTO_READER = _ReaderPattern()
 _FOR_EACH_WELL = lazy_re(
     r"^\s*for\s+(?:every|each)\s+(?:used\s+)?wells?\b[^,();]{0,80}(?:\([^()]{0,120}\))?\s*,\s*"
     r"(?P<rest>[a-z].*)$", re.I | re.S)

@@ -152,7 +152,8 @@ class PlateSteps:
             self._manual_clause(verb, obj, clause)
             return False
         if re.search(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle|dry|"
-                     r"air[- ]dry|solubili[sz]e|dissolve|stain|bind|adhere|attach)\b", obj,
+                     r"air[- ]dry|solubili[sz]e|dissolve|stain|bind|adhere|attach|lyse|digest)\b",
+                     obj,
                      re.I) or re.match(r"^\s*(?:(?:the\s+)?(?:micro)?plates?\s+(?:to\s+)?|to\s+)"
                                        r"(?:cool|warm|equilibrate|come|return)", obj, re.I):
         # ("allow the plate to cool", and with no object: "Plates were allowed to equilibrate

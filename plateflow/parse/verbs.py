@@ -85,7 +85,7 @@ NOMINALS = {
     "mixing": "mix", "reading": "read", "readout": "read", "read-out": "read",
     "measurement": "read", "coating": "coat", "blocking": "block", "aspiration": "aspirate",
     "addition": "add", "development": "develop", "absorbance": "read", "fluorescence": "read",
-    "luminescence": "read", "stopping": "stop",
+    "luminescence": "read", "stopping": "stop", "integration": "read",
 }
 """Nouns that name a step in terse notes ("Incubation: 1 h RT", "Absorbance: 595 nm")."""
 
