@@ -1,4 +1,4 @@
-"""Kit procedures in German, French, Spanish or Italian, read by the same grammar as English.
+"""Kit procedures in German, French, Spanish, Italian or Portuguese, read by the same grammar as English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
 rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,
@@ -36,7 +36,12 @@ _BEFORE_DURATION = (r"(?=\s*\d+(?:[.,]\d+)?\s*(?:[-–]\s*\d+(?:[.,]\d+)?\s*)?"
 def _alternative(phrase: str) -> str:
     """One table phrase as a pattern: its words apart by any space; a phrase that ends in
     ``#`` stands only before a duration ("dans les #": "dans les 30 minutes" is "within 30
-    minutes"; "dans les puits" and "dans les 96 puits" are not)."""
+    minutes"; "dans les puits" and "dans les 96 puits" are not); one that ends in ``#n`` only
+    before a number (Portuguese "a #n": "a 37 °C" is "at 37 °C", "a solução" is "the
+    solution")."""
+    if phrase.endswith(" #n"):
+        body = r"\s+".join(map(re.escape, phrase[:-3].split()))
+        return rf"{body}(?![\w])(?=\s*\d)"
     before_number = phrase.endswith(" #")
     words = phrase[:-2].split() if before_number else phrase.split()
     body = r"\s+".join(map(re.escape, words))
@@ -72,7 +77,8 @@ def _tables() -> dict[str, dict]:
         words = {" ".join(_ELISION.sub(r"\1' ", k.lower()).split()): ("" if v is None else str(v))
                  for k, v in table["words"].items()}
         # longer phrases first; of two equal ones, the one before a number first
-        phrases = sorted(words, key=lambda p: (-len(p.removesuffix(" #")), not p.endswith("#")))
+        phrases = sorted(words, key=lambda p: (-len(p.removesuffix(" #n").removesuffix(" #")),
+                                               not p.endswith(("#", "#n"))))
         tables[lang] = {
             "markers": frozenset(table["markers"]),
             "decimal_comma": bool(table.get("decimal_comma")),
@@ -113,8 +119,8 @@ def head_counts(text: str) -> Counter[str]:
 
 
 def text_language(text: str, counts: Counter[str] | None = None) -> str:
-    """``"de"``, ``"fr"``, ``"es"``, ``"it"`` when the text is mostly in that language, else
-    ``"en"``.
+    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"`` when the text is mostly in that
+    language, else ``"en"``.
 
     ``counts`` are :func:`head_counts` of ``text`` when the caller has them already."""
     counts = head_counts(text) if counts is None else counts

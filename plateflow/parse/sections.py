@@ -18,18 +18,19 @@ _SECTION_NONE = lazy_re(
     r"^(?:deck|robot|instrument)\s+(?:slots?|positions?|configuration)|"
     r"stability|explanation|\brequire[sd]?\b|recommended\s+controls|^controls?$|"
     r"acknowledge?ments?|remarks?|warnings?|"
-    # the same headings in German, French, Spanish and Italian kit texts and lab wikis
+    # the same headings in German, French, Spanish, Italian and Portuguese kit texts and lab wikis
     r"zweck|hintergrund|prinzip|materialien|material|literatur|auswertung|ergebnisse|"
     r"hinweise|lagerung|principe|matériel|résultats|calculs?|conservation|"
     r"compte[\s-]rendu|exploitation|informe|análisis|relazione|analisi|"
     r"fundamento|principio|materiales|resultados|cálculos?|almacenamiento|"
     r"materiale|materiali|risultati|calcoli|conservazione|avvertenze|"
+    r"materiais|princípio|armazenamento|conservação|precauções|advertências|"
     r"bibliography|literature\s+cited|further\s+reading)\b",
     re.I,
 )
 _BIBLIOGRAPHY = lazy_re(
     r"^(?:[\d.]+\s*)?(?:key\s+|selected\s+|further\s+|cited\s+)?"
-    r"(?:references?|références|referencias|literaturverzeichnis|bibliografia)"
+    r"(?:references?|références|referencias|referências|literaturverzeichnis|bibliografia)"
     r"(?:\s+(?:cited|(?:and|&)\s+(?:further\s+reading|notes|links)))?\s*:?\s*$|^literature\b",
     re.I,
 )
@@ -53,7 +54,7 @@ _SECTION_MANUAL = lazy_re(
     r"\breconstitution\b|^prep\w*\b|^before$|^day\s+before$|^the\s+day\s+before$|"
     r"\brecipes?\b|\bratios\b|\bmixing\s+table\b|"
     r"^(?:vorbereitung(?:en)?|probenvorbereitung|préparations?|preparaci[oó]n(?:es)?|"
-    r"preparazion[ei])\b|"
+    r"preparazion[ei]|preparo|prepara(?:ção|ções))\b|"
     # a heading that only names liquids to make: "Solutions (make fresh)", "Working buffers:"
     r"^(?:(?:working|stock|reagent)\s+)?(?:solutions?|buffers?)(?:\s+(?:and|&)\s+"
     r"(?:solutions?|buffers?|reagents?))?\s*(?:\(|:|$))",

@@ -25,6 +25,7 @@ _ABBREVIATIONS = frozenset({
     "bzw", "z.b", "zb", "ggf", "evtl", "d.h", "inkl", "vgl", "sog", "u.a", "s.o",
     "env", "p.ex", "aprox", "p.ej",
     "es", "ecc",  # Italian "(es. 25 ml + 475 ml)", "ecc."
+    "ex", "obs",  # Portuguese "(ex. 1:10)", "Obs. Não ..."
 })
 
 

@@ -1,9 +1,9 @@
 """A text in a language the rules parser does not read is refused, not half read.
 
-The rules parser reads English, German, French, Spanish and Italian
-(``lexicon/languages_*.yaml``). A Portuguese procedure shares enough words with Spanish that parts
-of it would be read ("lavar", "placa", "minutos") and the rest would become liquid names
-("Adicionar"), giving a run that looks plausible and is not the text.  So the text's
+The rules parser reads English, German, French, Spanish, Italian and Portuguese
+(``lexicon/languages_*.yaml``). A Dutch or Polish procedure shares enough words (units, "minuten",
+"buffer", reagent names) with the read ones that parts of it would be read and the rest would
+become liquid names, giving a run that looks plausible and is not the text.  So the text's
 words are counted against the markers of the languages it does not read
 (``lexicon/unread_languages.yaml``) and of those it does; where an unread language
 clearly leads, the parser stops with one line that names it.

@@ -1,12 +1,8 @@
 # Languages the rules parser does NOT read, each with words that are common in a kit
-# procedure and rare in English, German, French, Spanish and Italian (the languages it reads, whose
-# markers are in languages_*.yaml).  A text whose words are mostly of one of these is
+# procedure and rare in English, German, French, Spanish, Italian and Portuguese (the languages
+# it reads, whose markers are in languages_*.yaml).  A text whose words are mostly of one of these is
 # refused with one line that names the language, instead of being half read through the
 # Spanish or French tables (parse/unread_language.py).
-pt:
-  name: Portuguese
-  markers: [poço, poços, adicionar, pipetar, lavar, vezes, após, até, não, com, em, uma, ao,
-            aos, das, pelo, pela, solução, tampão, lavagem, escuro, placa, incubar, cada]
 nl:
   name: Dutch
   markers: [putje, putjes, toevoegen, pipetteren, wassen, plaat, keer, na, het, een, elk, elke,

@@ -1,0 +1,445 @@
+# Kit procedures in other languages are read by the same grammar: each sentence is first
+# rewritten word by word into the English the reader knows (see languages_es.yaml for the
+# keys). This file: Portuguese, of Brazil and of Portugal ("controle"/"controlo",
+# "solução de parada"/"solução de paragem", "detecção"/"deteção"). Its word order is the
+# English one (verb first: "Adicione 100 µL do conjugado em cada poço"), so it needs no final
+# verbs. A phrase ending in " #n" is rewritten only before a number: "a 37 °C" is "at 37 °C",
+# where "a solução" is "the solution".
+pt:
+  # (words no Spanish or Italian text uses: "poços", "com", "uma", "não", "vezes", "das" - not
+  # "placa", "lavar", "minutos", "cada", "durante", which Spanish shares - so that a Spanish
+  # text keeps its language and a Portuguese one is not taken for Spanish)
+  markers: [poço, poços, cavidade, cavidades, com, uma, não, após, até, ao, aos, das, dos, pelo,
+            pela, nos, nas, em, vezes, solução, soluções, lavagem, lavagens, escuro, adicionar,
+            adicione, pipetar, pipete, amostra, amostras, tampão, microplaca, então, seguida]
+  decimal_comma: true
+  # a verb's object pronoun after a hyphen ("incube-a", "lave-os", "cubra-a"): the plate or its
+  # wells, said by the verb's object already
+  enclitics: [a, o, as, os, la, lo, las, los]
+  words:
+    # how long a colour or signal lasts ("a cor é estável por 30 minutos"): a remark
+    é: is
+    são: are
+    estável: stable
+    estáveis: stable
+    permanece: remains
+    permanecem: remain
+    # verbs: the infinitive of kit manuals, the imperative ("adicione", "pipete") and its
+    # plural ("adicionem") of Brazilian and European texts
+    adicionar: add
+    adicione: add
+    adicionem: add
+    acrescentar: add
+    acrescente: add
+    juntar: add
+    junte: add
+    dispensar: dispense
+    dispense: dispense
+    distribuir: dispense
+    distribua: dispense
+    pipetar: pipette
+    pipete: pipette
+    pipetem: pipette
+    carregar: load
+    carregue: load
+    incubar: incubate
+    incube: incubate
+    incubem: incubate
+    lavar: wash
+    lave: wash
+    lavem: wash
+    enxaguar: rinse
+    enxágue: rinse
+    enxague: rinse
+    aspirar: aspirate
+    aspire: aspirate
+    retirar: remove
+    retire: remove
+    remover: remove
+    remova: remove
+    esvaziar: empty
+    esvazie: empty
+    descartar: discard
+    descarte: discard
+    desprezar: discard
+    despreze: discard
+    inverter: invert
+    inverta: invert
+    bater: tap
+    bata: tap
+    secar: dry
+    seque: dry
+    ler: read
+    leia: read
+    leiam: read
+    medir: read
+    meça: read
+    efetuar a leitura: read
+    faça a leitura: read
+    fazer a leitura: read
+    agitar: shake
+    agite: shake
+    misturar: mix
+    misture: mix
+    homogeneizar: mix
+    homogeneíze: mix
+    homogeneize: mix
+    cobrir: cover
+    cubra: cover
+    tampar: cover
+    tampe: cover
+    selar: seal
+    sele: seal
+    vedar: seal
+    vede: seal
+    transferir: transfer
+    transfira: transfer
+    repetir: repeat
+    repita: repeat
+    deixar: leave
+    deixe: leave
+    aguardar: wait
+    aguarde: wait
+    esperar: wait
+    espere: wait
+    diluir: dilute
+    dilua: dilute
+    preparar: prepare
+    prepare: prepare
+    reconstituir: reconstitute
+    reconstitua: reconstitute
+    levar: bring
+    leve: bring
+    centrifugar: centrifuge
+    centrifugue: centrifuge
+    conservar: store
+    conserve: store
+    armazenar: store
+    armazene: store
+    calcular: calculate
+    calcule: calculate
+    construir: construct
+    usar: use
+    use: use
+    utilizar: use
+    utilize: use
+    realizar: perform
+    realize: perform
+    efetuar: perform
+    efetue: perform
+    efectuar: perform
+    efectue: perform
+    encher: fill
+    encha: fill
+    parar a reação: stop the reaction
+    pare a reação: stop the reaction
+    interromper a reação: stop the reaction
+    interrompa a reação: stop the reaction
+    bloquear a reação: stop the reaction
+    bloqueie a reação: stop the reaction
+    reação: reaction
+    adicionando: by adding
+    transferindo: transferring
+    misturando: mixing
+    continuar: continue
+    continue: continue
+    # the plate and its wells ("cavidade" in some Brazilian kits)
+    em cada poço: to each well
+    a cada poço: to each well
+    para cada poço: to each well
+    em todos os poços: to all wells
+    a todos os poços: to all wells
+    em cada cavidade: to each well
+    a cada cavidade: to each well
+    em todas as cavidades: to all wells
+    por poço: per well
+    por cavidade: per well
+    nos poços correspondentes: to the corresponding wells
+    nos respectivos poços: to the respective wells
+    nos respetivos poços: to the respective wells
+    nos poços designados: to the designated wells
+    nos poços apropriados: to the appropriate wells
+    nos poços adequados: to the appropriate wells
+    nos poços: to the wells
+    no poço: to the well
+    aos poços: to the wells
+    ao poço: to the well
+    nas cavidades: to the wells
+    dos poços: from the wells
+    das cavidades: from the wells
+    poços: wells
+    poço: well
+    cavidades: wells
+    cavidade: well
+    microplaca: microplate
+    placa: plate
+    # liquids
+    amostras diluídas: diluted samples
+    soros diluídos: diluted sera
+    soro: serum
+    soros: sera
+    amostras: samples
+    amostra: sample
+    padrões: standards
+    padrão: standard
+    calibradores: calibrators
+    calibrador: calibrator
+    controles: controls
+    controle: control
+    controlos: controls
+    controlo: control
+    brancos: blanks
+    branco: blank
+    conjugado enzimático: enzyme conjugate
+    conjugado: conjugate
+    solução de substrato: substrate solution
+    solução substrato: substrate solution
+    substrato: substrate
+    solução de lavagem concentrada: wash solution concentrate
+    solução de lavagem diluída: diluted wash solution
+    tampão de lavagem: wash buffer
+    solução de lavagem: wash solution
+    solução de parada: stop solution
+    solução de paragem: stop solution
+    solução stop: stop solution
+    solução bloqueadora: stop solution
+    anticorpo de detecção: detection antibody
+    anticorpo de deteção: detection antibody
+    anticorpo: antibody
+    estreptavidina: streptavidin
+    biotinilado: biotinylated
+    água destilada: distilled water
+    água deionizada: deionized water
+    todos os reagentes: all reagents
+    reagentes: reagents
+    reagente: reagent
+    soluções: solutions
+    solução: solution
+    conteúdo: contents
+    tampão de diluição: dilution buffer
+    diluente: diluent
+    tampão: buffer
+    lavagens: washes
+    lavagem: wash
+    película adesiva: adhesive film
+    selador adesivo: adhesive seal
+    selo adesivo: adhesive seal
+    película: film
+    sobrenadante: supernatant
+    papel absorvente: absorbent paper
+    papel toalha: absorbent paper
+    diluições seriadas: serial dilutions
+    diluição seriada: serial dilution
+    diluições em série: serial dilutions
+    diluição em série: serial dilution
+    concentrado: concentrate
+    diluições: dilutions
+    diluição: dilution
+    placa revestida: coated plate
+    revestida: coated
+    em repouso: standing
+    sem agitação: without shaking
+    # the read
+    a absorbância: the absorbance
+    absorbância: absorbance
+    densidade óptica: optical density
+    densidade ótica: optical density
+    comprimento de onda de referência: reference wavelength
+    comprimento de onda: wavelength
+    filtro de referência: reference filter
+    referência: reference
+    incubação: incubation
+    leitura: reading
+    etapas: steps
+    etapa: step
+    passos: steps
+    passo: step
+    # times, temperatures, shaking, light
+    durante a noite: overnight
+    durante toda a noite: overnight
+    por toda a noite: overnight
+    a noite toda: overnight
+    por uma noite: overnight
+    à temperatura ambiente: at room temperature
+    em temperatura ambiente: at room temperature
+    temperatura ambiente: room temperature
+    à t.a.: at room temperature
+    em t.a.: at room temperature
+    t.a.: room temperature
+    ta: room temperature
+    horas: hours
+    hora: hour
+    minutos: minutes
+    minuto: minute
+    segundos: seconds
+    vezes: times
+    uma vez: once
+    duas vezes: two times
+    no escuro: in the dark
+    ao escuro: in the dark
+    em local escuro: in the dark
+    em ambiente escuro: in the dark
+    protegido da luz: in the dark
+    protegida da luz: in the dark
+    protegidos da luz: in the dark
+    protegidas da luz: in the dark
+    ao abrigo da luz: in the dark
+    em agitador orbital: on an orbital shaker
+    num agitador orbital: on an orbital shaker
+    em um agitador orbital: on an orbital shaker
+    em agitador de placas: on a plate shaker
+    num agitador: on a shaker
+    em um agitador: on a shaker
+    em agitador: on a shaker
+    agitador orbital: orbital shaker
+    agitador: shaker
+    sob agitação suave: with gentle shaking
+    com agitação suave: with gentle shaking
+    sob agitação: with shaking
+    com agitação: with shaking
+    em agitação: with shaking
+    agitação: shaking
+    r.p.m.: rpm
+    "dentro de #": within
+    "em até #": within
+    "no prazo de #": within
+    "nos próximos #": within
+    "a #n": at
+    "à #n": at
+    em duplicata: in duplicate
+    em duplicado: in duplicate
+    em triplicata: in triplicate
+    em triplicado: in triplicate
+    dois: two
+    duas: two
+    três: three
+    quatro: four
+    cinco: five
+    seis: six
+    sete: seven
+    oito: eight
+    # a step that refers to another ("Lave como no passo 4", "conforme descrito acima")
+    como no passo: as in step
+    como na etapa: as in step
+    como no item: as in step
+    como descrito no passo: as in step
+    como descrito na etapa: as in step
+    como descrito no item: as in step
+    conforme descrito no passo: as in step
+    conforme descrito na etapa: as in step
+    conforme descrito no item: as in step
+    conforme o passo: as in step
+    conforme a etapa: as in step
+    como descrito acima: as described above
+    conforme descrito acima: as described above
+    como descrito anteriormente: as described above
+    conforme descrito anteriormente: as described above
+    ver passo: see step
+    ver etapa: see step
+    como acima: as above
+    como antes: as before
+    item: step
+    # a remark's label
+    notas: notes
+    nota: note
+    observação: note
+    obs.: note
+    atenção: caution
+    cuidado: caution
+    importante: important
+    # rows and columns
+    da linha: from row
+    até a linha: to row
+    até à linha: to row
+    à linha: to row
+    na linha: in row
+    da coluna: from column
+    até a coluna: to column
+    até à coluna: to column
+    à coluna: to column
+    na coluna: in column
+    linhas: rows
+    linha: row
+    colunas: columns
+    coluna: column
+    # cells on the plate before the run (parse/plate_start.py)
+    células: cells
+    célula: cell
+    foram semeadas: were seeded
+    semeadas: seeded
+    no dia anterior: the day before
+    já: already
+    pré-revestida: pre-coated
+    meio de cultura: culture medium
+    meio: medium
+    # function words (after the phrases above, which are longer)
+    antes do uso: before use
+    antes de usar: before use
+    após a última lavagem: after the last wash
+    depois da última lavagem: after the last wash
+    exceto: except
+    excepto: except
+    com exceção de: except
+    de acordo com o esquema: according to the layout
+    de acordo com: according to
+    conforme: according to
+    após: after
+    depois de: after
+    depois: then
+    em seguida: then
+    a seguir: then
+    então: then
+    logo após: immediately after
+    imediatamente: immediately
+    suavemente: gently
+    cuidadosamente: gently
+    aproximadamente: about
+    cerca de: about
+    pelo menos: at least
+    no mínimo: at least
+    antes de: before
+    cada: each
+    todos os: all
+    todas as: all
+    ", de": ","
+    ", do": ","
+    ", da": ","
+    ou de: or
+    ou do: or
+    ou da: or
+    e de: and
+    e do: and
+    e da: and
+    do: of the
+    da: of the
+    dos: of the
+    das: of the
+    "no": in the
+    na: in the
+    nos: in the
+    nas: in the
+    num: in a
+    numa: in a
+    ao: to the
+    à: to the
+    aos: to the
+    às: to the
+    pelo: by the
+    pela: by the
+    sobre: "on"
+    durante: for
+    por: for
+    para: to
+    até: to
+    com: with
+    sem: without
+    em: in
+    de: of
+    um: a
+    uma: a
+    o: the
+    a: the
+    os: the
+    as: the
+    e: and
+    ou: or
