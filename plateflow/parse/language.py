@@ -1,4 +1,5 @@
-"""Kit procedures in German, French, Spanish, Italian or Portuguese, read by the same grammar as English.
+"""Kit procedures in German, French, Spanish, Italian or Portuguese, read by the same grammar as
+English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
 rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,

@@ -7,12 +7,6 @@ import pytest
 from plateflow.errors import InputError
 from plateflow.parse import parse_protocol
 
-PORTUGUESE = """Procedimento do ensaio
-1. Lavar os poços 3 vezes com 300 µL de tampão de lavagem.
-2. Pipetar 50 µL de padrão ou amostra em cada poço.
-3. Incubar por 1 hora à temperatura ambiente, depois lavar 5 vezes.
-4. Adicionar 100 µL de solução de substrato em cada poço e incubar no escuro.
-"""
 DUTCH = """Werkwijze
 1. Was de putjes 3 keer met 300 µL wasbuffer.
 2. Voeg 50 µL standaard of monster toe aan elk putje van de plaat.
@@ -21,10 +15,17 @@ DUTCH = """Werkwijze
 """
 
 
-@pytest.mark.parametrize(("text", "name"), [(PORTUGUESE, "Portuguese"), (DUTCH, "Dutch")])
+POLISH = """Procedura
+1. Dodać 50 µL standardu lub próbki do każdego dołka płytki.
+2. Inkubować 60 minut w temperaturze pokojowej, w ciemności.
+3. Płukać dołki 5 razy roztworem płuczącym.
+"""
+
+
+@pytest.mark.parametrize(("text", "name"), [(DUTCH, "Dutch"), (POLISH, "Polish")])
 def test_an_unread_language_is_named(text, name):
-    with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish "
-                                         "and Italian"):
+    with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish, "
+                                         "Italian and Portuguese"):
         parse_protocol(text)
 
 
@@ -43,8 +44,8 @@ def test_read_languages_and_a_stray_foreign_word_are_not_refused(text):
 @pytest.mark.parametrize(("text", "name"), [
     ("1. Pipetteer 10 µL monster in de putjes.\n2. Incubeer 10 minuten bij kamertemperatuur.\n",
      "Dutch"),
-    ("1. Pipetar 10 µL de amostra nos poços.\n2. Incubar 10 minutos em temperatura ambiente.\n",
-     "Portuguese"),
+    ("1. Dodać 10 µL próbki do dołków.\n2. Inkubować 10 minut w temperaturze pokojowej.\n",
+     "Polish"),
 ])
 def test_a_short_text_that_reads_as_nothing_names_its_language(text, name):
     with pytest.raises(InputError, match=f"reads as {name}"):

@@ -9,9 +9,11 @@ pt:
   # (words no Spanish or Italian text uses: "poços", "com", "uma", "não", "vezes", "das" - not
   # "placa", "lavar", "minutos", "cada", "durante", which Spanish shares - so that a Spanish
   # text keeps its language and a Portuguese one is not taken for Spanish)
-  markers: [poço, poços, cavidade, cavidades, com, uma, não, após, até, ao, aos, das, dos, pelo,
-            pela, nos, nas, em, vezes, solução, soluções, lavagem, lavagens, escuro, adicionar,
-            adicione, pipetar, pipete, amostra, amostras, tampão, microplaca, então, seguida]
+  # (not "dos", Spanish "two"; "do" and "na", Polish and Dutch words; "ou", French "or")
+  markers: [poço, poços, cavidade, cavidades, com, uma, não, após, até, ao, aos, das, pelo,
+            pela, nos, nas, em, "no", da, vezes, solução, soluções, lavagem, lavagens, escuro,
+            adicionar, adicione, pipetar, pipete, leia, deixe, transfira, meça, misture, aguarde,
+            amostra, amostras, tampão, então, seguida]
   decimal_comma: true
   # a verb's object pronoun after a hyphen ("incube-a", "lave-os", "cubra-a"): the plate or its
   # wells, said by the verb's object already
@@ -157,6 +159,8 @@ pt:
     nos poços correspondentes: to the corresponding wells
     nos respectivos poços: to the respective wells
     nos respetivos poços: to the respective wells
+    nos poços respectivos: to the respective wells
+    nos poços respetivos: to the respective wells
     nos poços designados: to the designated wells
     nos poços apropriados: to the appropriate wells
     nos poços adequados: to the appropriate wells
@@ -233,6 +237,17 @@ pt:
     diluições em série: serial dilutions
     diluição em série: serial dilution
     concentrado: concentrate
+    antígeno: antigen
+    antigénio: antigen
+    pela mesma ordem: in the same order
+    na mesma ordem: in the same order
+    placa de diluição: dilution plate
+    ácido sulfúrico: sulfuric acid
+    ácido clorídrico: hydrochloric acid
+    pipetando para cima e para baixo: by pipetting up and down
+    por pipetagem: by pipetting
+    pipetagem: pipetting
+    de todos os poços: from all wells
     diluições: dilutions
     diluição: dilution
     placa revestida: coated plate
@@ -242,6 +257,8 @@ pt:
     # the read
     a absorbância: the absorbance
     absorbância: absorbance
+    a absorvância: the absorbance
+    absorvância: absorbance
     densidade óptica: optical density
     densidade ótica: optical density
     comprimento de onda de referência: reference wavelength
@@ -310,6 +327,8 @@ pt:
     em duplicado: in duplicate
     em triplicata: in triplicate
     em triplicado: in triplicate
+    duplicata: duplicate
+    triplicata: triplicate
     dois: two
     duas: two
     três: three
@@ -432,6 +451,8 @@ pt:
     para: to
     até: to
     com: with
+    c/: with
+    s/: without
     sem: without
     em: in
     de: of
