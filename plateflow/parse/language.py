@@ -87,10 +87,20 @@ def _tables() -> dict[str, dict]:
             "openers": frozenset(v.lower() for v in table.get("openers", ())),
             "fronted": frozenset(v.lower() for v in table.get("fronted", ())),
             "enclitics": _enclitics(table.get("enclitics", ())),
+            "ranges": _range_words(table.get("range_words", ())),
             "words": words,
             "first": _by_first_token(phrases),
         }
     return tables
+
+
+def _range_words(words) -> re.Pattern[str] | None:
+    """The pattern of a range's middle word between two numbers or wells ("2 a 8 °C", "B2 a
+    G11"), or None."""
+    if not words:
+        return None
+    alternation = "|".join(sorted(map(re.escape, words), key=len, reverse=True))
+    return re.compile(rf"(?<=\d)[ \t]+(?:{alternation})[ \t]+(?=[A-Pa-p]?\d)", re.I)
 
 
 def _enclitics(words) -> re.Pattern[str] | None:
@@ -147,6 +157,8 @@ def to_english(sentence: str, lang: str) -> str:
     if table["decimal_comma"]:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
+    if table["ranges"] is not None:
+        sentence = table["ranges"].sub(" to ", sentence)  # "de 2 a 8 °C": "de 2 to 8 °C"
     if table["enclitics"] is not None and "-" in sentence:
         sentence = table["enclitics"].sub("", sentence)  # "lavez-les 4 fois": "lavez 4 fois"
     sentence = verb_first(sentence, table["final_verbs"], table["openers"], table["fronted"])

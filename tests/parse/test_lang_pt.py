@@ -177,3 +177,61 @@ def test_reads(sentence: str, wavelength: float, reference, within) -> None:
 ])
 def test_section_words(heading: str, kind: str) -> None:
     assert section_kind(heading) == kind
+
+
+@pytest.mark.parametrize("sentence, wells", [
+    ("Adicione 50 µL de diluente nos poços A1-A12.", [f"A{i}" for i in range(1, 13)]),
+    ("Pipete 100 µL de tampão na coluna 1.", [f"{r}1" for r in "ABCDEFGH"]),
+    ("Adicione 100 µL de amostra ou padrão em triplicata nos poços B2 a G11.",
+     [f"{r}{c}" for r in "BCDEFG" for c in range(2, 12)]),
+])
+def test_explicit_wells(sentence: str, wells: list[str]) -> None:
+    (step,) = _steps(sentence)
+    assert isinstance(step, DispenseStep) and step.target == wells
+
+
+@pytest.mark.parametrize("sentence", [
+    "Adicione 100 µL de substrato em todos os poços, exceto nos poços do branco.",
+    "Pipetar 100 µL de substrato em todos os poços exceto os poços dos brancos.",
+    "Distribua 100 µL de substrato em cada poço, com exceção dos poços de branco.",
+])
+def test_all_wells_but_the_blanks(sentence: str) -> None:
+    (step,) = _steps(sentence)
+    assert isinstance(step, DispenseStep) and step.target.exclude == ["blanks"]
+
+
+@pytest.mark.parametrize("sentence, low, high", [
+    ("Incubar de 2 a 3 horas à temperatura ambiente.", 7200, 10800),
+    ("Incube 30 até 45 minutos a 37 °C.", 1800, 2700),
+    ("Incubar 1 a 2 h no escuro.", 3600, 7200),
+])
+def test_ranges_between_two_numbers(sentence: str, low: float, high: float) -> None:
+    (wait,) = _steps(sentence)
+    assert isinstance(wait, IncubateStep)
+    assert (wait.duration_s.min, wait.duration_s.max) == (low, high)
+
+
+def test_a_range_word_is_no_range_after_a_word() -> None:
+    assert to_english("Conservar a 2 a 8 °C.", "pt") == "Store at 2 to 8 °C."
+    assert to_english("Incube a placa.", "pt") == "Incubate the plate."
+
+
+@pytest.mark.parametrize("reference", [
+    "Lavar conforme descrito no item 2.", "Lave como no passo 2.", "Repita a lavagem da etapa 2.",
+])
+def test_a_wash_by_its_step_number(reference: str) -> None:
+    text = ("Protocolo\n1. Pipetar 50 µL de amostra em cada poço e incubar 1 h à T.A.\n"
+            "2. Lavar 3 vezes com 300 µL de tampão de lavagem.\n"
+            "3. Adicionar 100 µL de conjugado e incubar 30 min.\n"
+            f"4. {reference}\n"
+            "5. Adicionar 100 µL de TMB; incubar 10 minutos no escuro; ler a 650 nm.\n")
+    washes = [s for s in parse_protocol(text).instrument if isinstance(s, WashStep)]
+    assert [(w.repeats, w.volume_ul) for w in washes] == [(3, 300), (3, 300)]
+
+
+@pytest.mark.parametrize("sentence", [
+    "Não lave a placa após esta etapa.",
+    "Obs.: não agite a placa.",
+])
+def test_what_not_to_do_is_no_step(sentence: str) -> None:
+    assert _steps(sentence) == []

@@ -15,6 +15,9 @@ pt:
             adicionar, adicione, pipetar, pipete, leia, deixe, transfira, meça, misture, aguarde,
             amostra, amostras, tampão, então, seguida]
   decimal_comma: true
+  # "de 2 a 8 °C", "2 até 3 horas", "poços B2 a G11": a range, the word between its two ends
+  # read as "to" (elsewhere "a" is "the" or "at")
+  range_words: [a, até]
   # a verb's object pronoun after a hyphen ("incube-a", "lave-os", "cubra-a"): the plate or its
   # wells, said by the verb's object already
   enclitics: [a, o, as, os, la, lo, las, los]
@@ -170,6 +173,20 @@ pt:
     ao poço: to the well
     nas cavidades: to the wells
     dos poços: from the wells
+    nos poços restantes: to the remaining wells
+    aos poços restantes: to the remaining wells
+    poços restantes: remaining wells
+    restantes: remaining
+    nos mesmos poços: to the same wells
+    aos mesmos poços: to the same wells
+    mesmos poços: same wells
+    poços do branco: blank wells
+    poços dos brancos: blank wells
+    poços de branco: blank wells
+    poços dos padrões: standard wells
+    poços das amostras: sample wells
+    poços dos controles: control wells
+    poços dos controlos: control wells
     das cavidades: from the wells
     poços: wells
     poço: well
@@ -229,6 +246,11 @@ pt:
     selador adesivo: adhesive seal
     selo adesivo: adhesive seal
     película: film
+    filme adesivo: adhesive film
+    filme: film
+    solução de bloqueio: blocking solution
+    tampão de bloqueio: blocking buffer
+    bloqueio: blocking
     sobrenadante: supernatant
     papel absorvente: absorbent paper
     papel toalha: absorbent paper
@@ -348,6 +370,9 @@ pt:
     conforme descrito na etapa: as in step
     conforme descrito no item: as in step
     conforme o passo: as in step
+    conforme o item: as in step
+    conforme item: as in step
+    conforme passo: as in step
     conforme a etapa: as in step
     como descrito acima: as described above
     conforme descrito acima: as described above
@@ -398,6 +423,10 @@ pt:
     depois da última lavagem: after the last wash
     exceto: except
     excepto: except
+    exceto nos: except the
+    exceto os: except the
+    exceto as: except the
+    com exceção dos: except the
     com exceção de: except
     de acordo com o esquema: according to the layout
     de acordo com: according to
@@ -411,6 +440,16 @@ pt:
     logo após: immediately after
     imediatamente: immediately
     suavemente: gently
+    suave: gentle
+    não: do not
+    esta: this
+    este: this
+    estas: these
+    estes: these
+    a cada: every
+    estufa: incubator
+    câmara úmida: humid chamber
+    câmara húmida: humid chamber
     cuidadosamente: gently
     aproximadamente: about
     cerca de: about
