@@ -72,7 +72,11 @@ def _tables() -> dict[str, dict]:
     for path in sorted(resources.files("plateflow.parse").joinpath("lexicon").iterdir(),
                        key=lambda p: p.name):
         if path.name.startswith("languages_") and path.name.endswith(".yaml"):
-            data.update(safe_load(path.read_text("utf-8")))  # one file per language
+            for lang, table in safe_load(path.read_text("utf-8")).items():
+                if lang in data:  # a language's words spread over two files
+                    data[lang]["words"] = data[lang]["words"] | table["words"]
+                else:
+                    data[lang] = table
     tables = {}
     for lang, table in data.items():
         words = {" ".join(_ELISION.sub(r"\1' ", k.lower()).split()): ("" if v is None else str(v))

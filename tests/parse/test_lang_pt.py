@@ -235,3 +235,16 @@ def test_a_wash_by_its_step_number(reference: str) -> None:
 ])
 def test_what_not_to_do_is_no_step(sentence: str) -> None:
     assert _steps(sentence) == []
+
+
+def test_the_two_portuguese_files_say_each_phrase_once() -> None:
+    """The table is split over two files joined by the loader; a phrase in both (or twice in
+    one: YAML keeps the last) would be read one way and silently not the other."""
+    import re
+    from importlib import resources
+
+    seen: list[str] = []
+    for name in ("languages_pt.yaml", "languages_pt_phrases.yaml"):
+        text = resources.files("plateflow.parse").joinpath("lexicon", name).read_text("utf-8")
+        seen += [m.group(2) for m in re.finditer(r'(?m)^    ("?)(.+?)\1: ', text)]
+    assert len(seen) > 300 and len(seen) == len(set(seen))
