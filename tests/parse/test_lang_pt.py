@@ -248,3 +248,28 @@ def test_the_two_portuguese_files_say_each_phrase_once() -> None:
         text = resources.files("plateflow.parse").joinpath("lexicon", name).read_text("utf-8")
         seen += [m.group(2) for m in re.finditer(r'(?m)^    ("?)(.+?)\1: ', text)]
     assert len(seen) > 300 and len(seen) == len(set(seen))
+
+
+@pytest.mark.parametrize("sentence, kind, amount", [
+    ("Em seguida, foram adicionados 100 µL de conjugado a cada poço.", DispenseStep, 100.0),
+    ("Adicionou-se 50 µL de substrato em cada poço.", DispenseStep, 50.0),
+    ("As placas foram incubadas por 1 h a 37 °C.", IncubateStep, 3600.0),
+    ("A placa foi incubada durante 30 minutos à temperatura ambiente.", IncubateStep, 1800.0),
+    ("As placas foram lavadas três vezes com PBS-T.", WashStep, 3),
+    ("Lavou-se a placa 4 vezes com 300 µL de tampão de lavagem.", WashStep, 4),
+])
+def test_a_methods_section_in_the_past(sentence: str, kind: type, amount: float) -> None:
+    (step,) = _steps(sentence)
+    assert isinstance(step, kind)
+    got = {DispenseStep: "volume_ul", IncubateStep: "duration_s", WashStep: "repeats"}[kind]
+    assert getattr(step, got) == amount
+
+
+@pytest.mark.parametrize("sentence, kinds", [
+    ("Adiciona 100 µL de substrato a cada poço e incuba 15 minutos no escuro.",
+     [DispenseStep, IncubateStep]),
+    ("Lava a placa 3 vezes e lê a absorbância a 405 nm.", [WashStep, ReadStep]),
+    ("Com uma pipeta multicanal, adicione 100 µL de conjugado em cada poço.", [DispenseStep]),
+])
+def test_the_familiar_imperative_and_tools(sentence: str, kinds: list[type]) -> None:
+    assert [type(s) for s in _steps(sentence)] == kinds

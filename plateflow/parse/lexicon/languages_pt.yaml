@@ -19,8 +19,8 @@ pt:
   # read as "to" (elsewhere "a" is "the" or "at")
   range_words: [a, até]
   # a verb's object pronoun after a hyphen ("incube-a", "lave-os", "cubra-a"): the plate or its
-  # wells, said by the verb's object already
-  enclitics: [a, o, as, os, la, lo, las, los]
+  # wells, said by the verb's object already; "-se" of a methods section's passive ("adicionou-se")
+  enclitics: [a, o, as, os, la, lo, las, los, se]
   words:
     # how long a colour or signal lasts ("a cor é estável por 30 minutos"): a remark
     é: is
@@ -148,6 +148,67 @@ pt:
     misturando: mixing
     continuar: continue
     continue: continue
+    # the same verbs told to "tu" (a practical in Portugal: "Adiciona 100 µL ...", "Lê a
+    # placa ...")
+    adiciona: add
+    pipeta: pipette
+    incuba: incubate
+    lava: wash
+    lê: read
+    agita: shake
+    deixa: leave
+    retira: remove
+    descarta: discard
+    transfere: transfer
+    mistura: mix
+    cobre: cover
+    aguarda: wait
+    mede: read
+    # a methods section's past ("adicionou-se", "foram adicionados 100 µL de ...", "as placas
+    # foram incubadas"): the verb first or after its subject, read as the English past
+    foram adicionados: added
+    foram adicionadas: added
+    foi adicionado: added
+    foi adicionada: added
+    foram pipetados: pipetted
+    foram pipetadas: pipetted
+    foi pipetado: pipetted
+    foram distribuídos: dispensed
+    foram distribuídas: dispensed
+    foram transferidos: transferred
+    foram transferidas: transferred
+    adicionou: added
+    adicionaram: added
+    pipetou: pipetted
+    pipetaram: pipetted
+    incubou: incubated
+    incubaram: incubated
+    lavou: washed
+    lavaram: washed
+    leu: read
+    leram: read
+    mediu: read
+    transferiu: transferred
+    bloqueou: blocked
+    foi: was
+    foram: were
+    incubada: incubated
+    incubadas: incubated
+    incubado: incubated
+    incubados: incubated
+    lavada: washed
+    lavadas: washed
+    lavados: washed
+    lida: read
+    lidas: read
+    agitada: shaken
+    agitadas: shaken
+    placas: plates
+    pipeta multicanal: multichannel pipette
+    multicanal: multichannel
+    ponteiras: tips
+    ponteira: tip
+    usando: using
     # the plate and its wells ("cavidade" in some Brazilian kits)
     em cada poço: to each well
     a cada poço: to each well
