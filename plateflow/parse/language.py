@@ -25,6 +25,9 @@ _ELISION = lazy_re(r"(?<![\w'])([dlDL]|[dDnNsS]ell|[sS]ull|[aA]ll|[dD]all|[uU]n)
                    r"(?=[^\W\d_])")
 """French "d'étalon", "l'absorbance", Italian "dell'uso", "nell'ultimo", "un'ora": the article
 or preposition as a word of its own."""
+_HOURS_MINUTES = lazy_re(r"(?<![\w.,:/-])(\d{1,2})\s?h\s?([0-5]\d)(?:\s?min\b|(?![\w]))")
+""""1h30", "1h30min", "2 h 15": hours and minutes run together (Portuguese, French and Spanish
+clocks of a step's length), as the reader's "1 h 30 min"."""
 _NUMBER_SUFFIX = lazy_re(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 """German "4-mal", "2-stündig": the number and its word apart."""
 
@@ -160,6 +163,8 @@ def to_english(sentence: str, lang: str) -> str:
         return sentence
     if table["decimal_comma"]:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
+    if "h" in sentence:
+        sentence = _HOURS_MINUTES.sub(r"\1 h \2 min", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
     if table["ranges"] is not None:
         sentence = table["ranges"].sub(" to ", sentence)  # "de 2 a 8 °C": "de 2 to 8 °C"

@@ -273,3 +273,37 @@ def test_a_methods_section_in_the_past(sentence: str, kind: type, amount: float)
 ])
 def test_the_familiar_imperative_and_tools(sentence: str, kinds: list[type]) -> None:
     assert [type(s) for s in _steps(sentence)] == kinds
+
+
+@pytest.mark.parametrize("sentence, seconds", [
+    ("Incubar por 1h30min a 37 °C.", 5400),
+    ("Incube 1h30 à temperatura ambiente.", 5400),
+    ("Incubar 2 h 15 no escuro.", 8100),
+    ("Incubar por 1 h a 37 °C.", 3600),
+])
+def test_hours_and_minutes_run_together(sentence: str, seconds: float) -> None:
+    (wait,) = _steps(sentence)
+    assert isinstance(wait, IncubateStep) and wait.duration_s == seconds
+
+
+def test_hours_and_minutes_leave_names_alone() -> None:
+    assert to_english("IL-6 h12", "pt") == "IL-6 h12"
+
+
+@pytest.mark.parametrize("sentence, kinds", [
+    ("Bloquear a placa com 200 µL de BSA 1 % por 2 horas.", [DispenseStep, IncubateStep]),
+    ("Sensibilize a placa com 100 µL de antígeno em tampão carbonato e incube durante a noite.",
+     [DispenseStep, IncubateStep]),
+    ("Adicionar 0,5 mL de solução de lavagem por poço e deixar de molho por 30 segundos.",
+     [DispenseStep, IncubateStep]),
+])
+def test_coating_blocking_and_soaking(sentence: str, kinds: list[type]) -> None:
+    steps = _steps(sentence)
+    assert [type(s) for s in steps] == kinds
+    assert steps[0].reagent in {"BSA 1 %", "antigen", "wash solution"}
+
+
+def test_a_fluorescence_read_keeps_its_wavelengths() -> None:
+    (read,) = _steps("Leia a fluorescência (excitação 485 nm, emissão 535 nm).")
+    assert isinstance(read, ReadStep) and read.mode == "fluorescence"
+    assert (read.excitation_nm, read.emission_nm) == (485, 535)

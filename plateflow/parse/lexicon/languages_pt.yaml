@@ -204,6 +204,18 @@ pt:
     agitada: shaken
     agitadas: shaken
     placas: plates
+    faça: make
+    fazer: make
+    faça as diluições: make the dilutions
+    deixar de molho: soak
+    deixe de molho: soak
+    de molho: soaking
+    bloquear: block
+    bloqueie: block
+    sensibilizar: coat
+    sensibilize: coat
+    revestir: coat
+    revista: coat
     pipeta multicanal: multichannel pipette
     multicanal: multichannel
     ponteiras: tips
@@ -300,6 +312,9 @@ pt:
     conteúdo: contents
     tampão de diluição: dilution buffer
     diluente: diluent
+    tampão carbonato-bicarbonato: carbonate-bicarbonate buffer
+    tampão carbonato: carbonate buffer
+    tampão fosfato: phosphate buffer
     tampão: buffer
     lavagens: washes
     lavagem: wash

@@ -15,6 +15,10 @@ pt:
     filtro de referência: reference filter
     referência: reference
     incubação: incubation
+    fluorescência: fluorescence
+    luminescência: luminescence
+    excitação: excitation
+    emissão: emission
     leitura: reading
     etapas: steps
     etapa: step
