@@ -144,3 +144,31 @@ def test_the_notebook_keeps_shaking_darkness_and_the_read_limit() -> None:
     assert steps[-1]["reference_nm"] == 570
     assert protocol.instrument[-1].within_s == 1800
     assert "standard" in steps[1]["reagent"] and "sample" in steps[1]["reagent"]
+
+
+CARD = """\
+PROTOCOLO DE ELISA SANDUÍCHE
+
+Passo 1: Adicionar 100 µL de padrão ou amostra por poço. Incubar 2 horas à temperatura
+ambiente.
+Passo 2: Aspirar e lavar 4 vezes com 400 µL de tampão de lavagem.
+Passo 3: Adicionar 100 µL de anticorpo biotinilado. Incubar 1 hora à temperatura ambiente.
+Passo 4: Repetir a lavagem do passo 2.
+Passo 5: Adicionar 100 µL de estreptavidina-HRP e incubar 20 minutos ao abrigo da luz.
+Passo 6: Repetir a lavagem do passo 2.
+Passo 7: Adicionar 100 µL de TMB. Incubar 20 min no escuro.
+Passo 8: Adicionar 50 µL de solução de parada e ler imediatamente a 450 nm.
+"""
+
+
+def test_a_card_of_labelled_steps_with_a_wrapped_line() -> None:
+    """'Passo N:' labels, a time wrapped onto the next line ('à temperatura / ambiente'), two
+    washes repeated by their step's number."""
+    steps = to_bench(parse_protocol(CARD))["instrument"]
+    assert [s["op"] for s in steps] == [
+        "dispense", "incubate", "wash", "dispense", "incubate", "wash", "dispense", "incubate",
+        "wash", "dispense", "incubate", "dispense", "read"]
+    assert steps[1]["temperature_c"] == 20 and steps[1]["duration_s"] == 7200
+    assert [(s["repeats"], s["volume_ul"]) for s in steps if s["op"] == "wash"] == [(4, 400.0)] * 3
+    assert steps[3]["reagent"] == "biotinylated antibody"
+    assert steps[6]["reagent"] == "streptavidin-HRP"

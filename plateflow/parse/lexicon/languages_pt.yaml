@@ -222,6 +222,8 @@ pt:
     ponteira: tip
     usando: using
     # the plate and its wells ("cavidade" in some Brazilian kits)
+    em cada um dos poços: to each well
+    a cada um dos poços: to each well
     em cada poço: to each well
     a cada poço: to each well
     para cada poço: to each well
@@ -278,6 +280,12 @@ pt:
     padrão: standard
     calibradores: calibrators
     calibrador: calibrator
+    controle negativo: negative control
+    controle positivo: positive control
+    controlo negativo: negative control
+    controlo positivo: positive control
+    controles negativos: negative controls
+    controles positivos: positive controls
     controles: controls
     controle: control
     controlos: controls
@@ -299,6 +307,11 @@ pt:
     solução bloqueadora: stop solution
     anticorpo de detecção: detection antibody
     anticorpo de deteção: detection antibody
+    anticorpo biotinilado: biotinylated antibody
+    anticorpo secundário: secondary antibody
+    anticorpo primário: primary antibody
+    anticorpo de captura: capture antibody
+    anticorpos: antibodies
     anticorpo: antibody
     estreptavidina: streptavidin
     biotinilado: biotinylated

@@ -145,6 +145,11 @@ pt:
     no dia anterior: the day before
     já: already
     pré-revestida: pre-coated
+    pré-sensibilizada: pre-coated
+    sensibilizada: coated
+    fornecida: supplied
+    fornecido: supplied
+    fornecidos: supplied
     meio de cultura: culture medium
     meio: medium
     # function words (after the phrases above, which are longer)
@@ -160,6 +165,18 @@ pt:
     com exceção dos: except the
     com exceção de: except
     de acordo com o esquema: according to the layout
+    conforme o esquema: according to the layout
+    conforme o mapa da placa: according to the plate map
+    mapa da placa: plate map
+    ao final da: at the end of the
+    ao final do: at the end of the
+    ao final: at the end
+    no final da: at the end of the
+    no final do: at the end of the
+    ao término da: at the end of the
+    ao término do: at the end of the
+    ao fim da: at the end of the
+    ao fim do: at the end of the
     de acordo com: according to
     conforme: according to
     após: after
