@@ -307,3 +307,12 @@ def test_a_fluorescence_read_keeps_its_wavelengths() -> None:
     (read,) = _steps("Leia a fluorescência (excitação 485 nm, emissão 535 nm).")
     assert isinstance(read, ReadStep) and read.mode == "fluorescence"
     assert (read.excitation_nm, read.emission_nm) == (485, 535)
+
+
+@pytest.mark.parametrize("sentence", [
+    "Pipete 100 µL de amostra em um tubo e adicione 900 µL de diluente.",
+    "Em tubos de ensaio, prepare diluições seriadas do padrão (1:2) em 500 µL de diluente.",
+    "Agite os tubos em vórtex por 10 segundos.",
+])
+def test_tube_work_is_no_plate_step(sentence: str) -> None:
+    assert _steps(sentence) == []

@@ -93,6 +93,8 @@ pt:
     cubra: cover
     tampar: cover
     tampe: cover
+    tapar: cover
+    tape: cover
     selar: seal
     sele: seal
     vedar: seal
@@ -268,6 +270,18 @@ pt:
     cavidades: wells
     cavidade: well
     microplaca: microplate
+    tubos de ensaio: test tubes
+    tubo de ensaio: test tube
+    microtubos: microtubes
+    microtubo: microtube
+    tubos: tubes
+    tubo: tube
+    frascos: bottles
+    frasco: bottle
+    cubeta: cuvette
+    cubetas: cuvettes
+    vórtex: vortex
+    reservatório: reservoir
     placa: plate
     # liquids
     amostras diluídas: diluted samples
