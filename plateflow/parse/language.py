@@ -1,4 +1,5 @@
-"""Kit procedures in German, French, Spanish or Italian, read by the same grammar as English.
+"""Kit procedures in German, French, Spanish, Italian or Portuguese, read by the same grammar as
+English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
 rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,
@@ -24,6 +25,9 @@ _ELISION = lazy_re(r"(?<![\w'])([dlDL]|[dDnNsS]ell|[sS]ull|[aA]ll|[dD]all|[uU]n)
                    r"(?=[^\W\d_])")
 """French "d'étalon", "l'absorbance", Italian "dell'uso", "nell'ultimo", "un'ora": the article
 or preposition as a word of its own."""
+_HOURS_MINUTES = lazy_re(r"(?<![\w.,:/-])(\d{1,2})\s?h\s?([0-5]\d)(?:\s?min\b|(?![\w]))")
+""""1h30", "1h30min", "2 h 15": hours and minutes run together (Portuguese, French and Spanish
+clocks of a step's length), as the reader's "1 h 30 min"."""
 _NUMBER_SUFFIX = lazy_re(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 """German "4-mal", "2-stündig": the number and its word apart."""
 
@@ -36,7 +40,12 @@ _BEFORE_DURATION = (r"(?=\s*\d+(?:[.,]\d+)?\s*(?:[-–]\s*\d+(?:[.,]\d+)?\s*)?"
 def _alternative(phrase: str) -> str:
     """One table phrase as a pattern: its words apart by any space; a phrase that ends in
     ``#`` stands only before a duration ("dans les #": "dans les 30 minutes" is "within 30
-    minutes"; "dans les puits" and "dans les 96 puits" are not)."""
+    minutes"; "dans les puits" and "dans les 96 puits" are not); one that ends in ``#n`` only
+    before a number (Portuguese "a #n": "a 37 °C" is "at 37 °C", "a solução" is "the
+    solution")."""
+    if phrase.endswith(" #n"):
+        body = r"\s+".join(map(re.escape, phrase[:-3].split()))
+        return rf"{body}(?![\w])(?=\s*\d)"
     before_number = phrase.endswith(" #")
     words = phrase[:-2].split() if before_number else phrase.split()
     body = r"\s+".join(map(re.escape, words))
@@ -66,13 +75,18 @@ def _tables() -> dict[str, dict]:
     for path in sorted(resources.files("plateflow.parse").joinpath("lexicon").iterdir(),
                        key=lambda p: p.name):
         if path.name.startswith("languages_") and path.name.endswith(".yaml"):
-            data.update(safe_load(path.read_text("utf-8")))  # one file per language
+            for lang, table in safe_load(path.read_text("utf-8")).items():
+                if lang in data:  # a language's words spread over two files
+                    data[lang]["words"] = data[lang]["words"] | table["words"]
+                else:
+                    data[lang] = table
     tables = {}
     for lang, table in data.items():
         words = {" ".join(_ELISION.sub(r"\1' ", k.lower()).split()): ("" if v is None else str(v))
                  for k, v in table["words"].items()}
         # longer phrases first; of two equal ones, the one before a number first
-        phrases = sorted(words, key=lambda p: (-len(p.removesuffix(" #")), not p.endswith("#")))
+        phrases = sorted(words, key=lambda p: (-len(p.removesuffix(" #n").removesuffix(" #")),
+                                               not p.endswith(("#", "#n"))))
         tables[lang] = {
             "markers": frozenset(table["markers"]),
             "decimal_comma": bool(table.get("decimal_comma")),
@@ -80,10 +94,20 @@ def _tables() -> dict[str, dict]:
             "openers": frozenset(v.lower() for v in table.get("openers", ())),
             "fronted": frozenset(v.lower() for v in table.get("fronted", ())),
             "enclitics": _enclitics(table.get("enclitics", ())),
+            "ranges": _range_words(table.get("range_words", ())),
             "words": words,
             "first": _by_first_token(phrases),
         }
     return tables
+
+
+def _range_words(words) -> re.Pattern[str] | None:
+    """The pattern of a range's middle word between two numbers or wells ("2 a 8 °C", "B2 a
+    G11"), or None."""
+    if not words:
+        return None
+    alternation = "|".join(sorted(map(re.escape, words), key=len, reverse=True))
+    return re.compile(rf"(?<=\d)[ \t]+(?:{alternation})[ \t]+(?=[A-Pa-p]?\d)", re.I)
 
 
 def _enclitics(words) -> re.Pattern[str] | None:
@@ -113,8 +137,8 @@ def head_counts(text: str) -> Counter[str]:
 
 
 def text_language(text: str, counts: Counter[str] | None = None) -> str:
-    """``"de"``, ``"fr"``, ``"es"``, ``"it"`` when the text is mostly in that language, else
-    ``"en"``.
+    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"`` when the text is mostly in that
+    language, else ``"en"``.
 
     ``counts`` are :func:`head_counts` of ``text`` when the caller has them already."""
     counts = head_counts(text) if counts is None else counts
@@ -139,7 +163,11 @@ def to_english(sentence: str, lang: str) -> str:
         return sentence
     if table["decimal_comma"]:
         sentence = _DECIMAL_COMMA.sub(r"\1.\2", sentence)
+    if "h" in sentence:
+        sentence = _HOURS_MINUTES.sub(r"\1 h \2 min", sentence)
     sentence = _NUMBER_SUFFIX.sub(r"\1 ", _ELISION.sub(r"\1' ", sentence))
+    if table["ranges"] is not None:
+        sentence = table["ranges"].sub(" to ", sentence)  # "de 2 a 8 °C": "de 2 to 8 °C"
     if table["enclitics"] is not None and "-" in sentence:
         sentence = table["enclitics"].sub("", sentence)  # "lavez-les 4 fois": "lavez 4 fois"
     sentence = verb_first(sentence, table["final_verbs"], table["openers"], table["fronted"])
