@@ -83,9 +83,18 @@ def main() -> None:
         }
         envs = {name: env for name in commands}
         if options.baseline is not None:
-            base_env = {**env, "PYTHONPATH": str(options.baseline.resolve())}
+            # a home of its own (its pattern and table caches, its store), as an install of
+            # that checkout has: with one home the two checkouts' patterns overfill the
+            # shared pattern cache and each run compiles what the other pushed out
+            base_home = Path(tmp) / "baseline-home"
+            base_home.mkdir()
+            base_env = {**env, "PYTHONPATH": str(options.baseline.resolve()),
+                        "PLATEFLOW_HOME": str(base_home)}
             for name in [n for n in commands if n.startswith("plateflow")]:
-                commands[f"{name} (baseline)"] = commands[name]
+                commands[f"{name} (baseline)"] = [
+                    str(base_home / "runs.sqlite") if arg == str(Path(tmp) / "runs.sqlite")
+                    else str(base_home / "out") if arg == str(Path(tmp) / "out") else arg
+                    for arg in commands[name]]
                 envs[f"{name} (baseline)"] = base_env
         for name, args in commands.items():  # warm the bytecode caches once
             timed(args, envs[name])

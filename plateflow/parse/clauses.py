@@ -321,8 +321,10 @@ def _nominal_step(rest: str) -> bool:
 def _subject_clause(rest: str) -> bool:
     """``rest`` is a clause of its own whose subject is the robot, a part of it or a person
     ("...; the injector adds 50 µL ...", "... and the P300 then removes ...")."""
-    hit = clause_verb(rest.strip()) if _SUBJECT_START.match(rest) else None
-    return hit is not None and hit.form == "subject"
+    # (the next 120 characters: the verb follows its subject within a few words, and the
+    # whole rest of a long sentence at every separator was quadratic: "a, a, a, ...")
+    hit = clause_verb(rest.strip()[:120]) if _SUBJECT_START.match(rest) else None
+    return hit is not None and hit.form == "subject" and hit.start < 60
 
 
 _SUBJECT_START = lazy_re(r"\s*(?:the|a|an|we|you|i|it|each|every|your|our|left|right|p\d)\b",
@@ -334,7 +336,7 @@ def _has_step_verb(text: str) -> bool:
     """The clause before "and" says a step: its last comma-free part opens with a verb or
     a subject and its verb ("For each well in turn, injector 1 dispenses ..."; "The samples
     and the controls are added", "For 2 more washes, Step 7" have none: one clause)."""
-    tail = re.split(r"[,;:]", text)[-1].strip()
+    tail = re.split(r"[,;:]", text[-200:])[-1].strip()  # (the end only: linear in the text)
     hit = clause_verb(tail) if tail else None
     return hit is not None and hit.form != "passive" and hit.lemma in ACTIONS
 
