@@ -14,6 +14,7 @@ from collections import Counter
 
 from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
+from plateflow.parse.api_calls import calls_as_words, comment_block_as_text
 from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
@@ -81,6 +82,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
     text = timers_into_steps(text)  # "Incubate at RT.   01:00:00": the step's own time
+    text = calls_as_words(comment_block_as_text(text))  # a script's comments; its delay calls
     counts = head_counts(text)  # one count of the words serves both language tests
     refuse_unread_language(text, counts)
     segmented = segment(text, run_start)
