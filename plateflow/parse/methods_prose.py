@@ -108,8 +108,10 @@ def _and_participles(text: str) -> str:
     return "".join(out) + text[last:] if out else text
 
 
-_WHEN = lazy_re(r"^\s*(?:after|once|when|following|upon|subsequently|next|then|finally)\b",
-                   re.I)
+_WHEN = lazy_re(r"^\s*(?:after|once|when|following|upon|subsequently|next|then|finally|"
+                r"(?:still\s+)?(?:protected|shielded|kept\s+away)\s+from|(?:kept\s+)?in\s+the\s+dark|"
+                r"(?:still\s+)?covered)\b", re.I)
+"""(a kept condition too: "Protected from light, fluorescence was read ...")"""
 
 
 def passive_main(prefix: str, text: str) -> bool:

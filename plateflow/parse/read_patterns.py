@@ -90,9 +90,12 @@ _WASH_DETAIL = lazy_re(
 _LEADING_SUB = lazy_re(
     r"^\s*(?P<prefix>(?:after|once|when|to|for|before|while|during|following|upon|prior\s+to|"
     r"immediately\s+after|at\s+the\s+end\s+of|in\s+order\s+to|within|next|then|finally|"
-    r"subsequently|with|using)\b[^,]{0,100}),\s*",
+    r"subsequently|with|using|(?:still\s+)?(?:protected|shielded|kept\s+away)\s+from\s+"
+    r"(?:the\s+)?light|(?:kept\s+)?in\s+the\s+dark|(?:still\s+)?covered)\b[^,]{0,100}),\s*",
     re.I,
 )
+"""(also a condition the step keeps, fronted: "Protected from light, fluorescence was read
+...", "In the dark, add 100 µL TMB": the step is the main clause after it)"""
 _LEADING_SUB_BARE = lazy_re(
     r"^\s*(?P<prefix>(?:after|following|before|upon)\s+(?:the\s+|each\s+|every\s+)?"
     r"(?:(?:last|final|first|second)\s+)?(?:[a-z]+(?:ion|ing)|wash(?:es)?)s?)\s+(?=[a-z])",

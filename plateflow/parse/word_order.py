@@ -69,9 +69,16 @@ def incubated_liquid(obj: str) -> str | None:
     return f"{match.group('volume')} {match.group('liquid').strip()}"
 
 
+_STARTED_BY = lazy_re(
+    r"^\s*(?:the\s+)?(?:enzyme\s+|colou?r\s+)?(?:reactions?|assays?)\s+(?:was|were|is|are)\s+"
+    r"(?:then\s+)?(?:started|initiated|begun|triggered)\s+(?:by\s+(?:adding|dispensing|"
+    r"pipetting)|by\s+(?:the\s+)?addition\s+of|with)\s+(?P<rest>.+)$", re.I | re.S)
+"""The same in a methods section's passive: "Reactions were started by adding 25 µL of X"."""
+
+
 def by_adding(text: str) -> str:
     """"Initiate the reaction by adding 100 µL of X to the wells" -> "Add 100 µL of X to ..."."""
-    match = _BY_ADDING.match(text)
+    match = _BY_ADDING.match(text) or _STARTED_BY.match(text)
     return f"Add {match.group('rest')}" if match else text
 
 
