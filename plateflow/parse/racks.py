@@ -13,9 +13,12 @@ import re
 
 from plateflow.parse.lazy import lazy_re
 
+NEXT_ENTRY = r"(?=\s*;|\s+[A-Za-z][\w ]{0,20}?\s+\d{1,2}(?:\s*-\s*\d{1,2})?\s*[:=]|\s*$)"
+"""Where one entry of a deck map line ends: at ";", at the next "<name> <number> =" entry (a
+trough's or a rack's: "trough 2 = ...", "tube rack 1 = ..."), or at the line's end."""
 _RACK_ENTRY = lazy_re(
     r"\b(?:tube\s+|sample\s+|standard\s+)?racks?\s+(\d{1,2})(?:\s*(?:-|–|to)\s*(\d{1,2}))?\s*[:=]"
-    r"\s*(.+?)(?=\s*;|\s+[A-Za-z][\w ]{0,20}?\s+\d{1,2}(?:\s*-\s*\d{1,2})?\s*[:=]|\s*$)", re.I)
+    r"\s*(.+?)" + NEXT_ENTRY, re.I)
 """One rack entry of a map: "tube rack 1 = STD1-STD7 (pos 1-8)", "tube racks 2-5 = samples"."""
 _NOTE = lazy_re(r"\s*\((?:pos(?:ition)?s?\.?|slots?|wells?)\s*[\d\s,–-]+\)\s*$", re.I)
 """The rack's positions after its contents: "(pos 1-8)"."""

@@ -60,7 +60,7 @@ from plateflow.parse.quantities import (
     find_volumes,
     find_wavelengths,
 )
-from plateflow.parse.racks import rack_entries
+from plateflow.parse.racks import NEXT_ENTRY, rack_entries
 from plateflow.parse.read_clause import ClauseSteps
 from plateflow.parse.read_emit import StepEmitter
 from plateflow.parse.read_implicit import PREPARATION_NOTE, ImplicitSteps
@@ -131,9 +131,7 @@ _RESERVOIR_WORD = gated(rf"\b(?:{_CONTAINER}|rack)", ("reservoir", "trough", "ba
                                                      "rack"), re.I)
 _RESERVOIR_LINE = lazy_re(rf"^\s*{_CONTAINER}\s+(\d{{1,2}})\s*[:=–-]\s*(.+?)\s*$", re.I)
 """A line of the deck layout: "Reservoir 3: TMB substrate", "trough 1 = Assay Diluent"."""
-_MAP_ENTRY = lazy_re(rf"\b{_CONTAINER}\s+(\d{{1,2}})\s*[:=]\s*(.+?)"
-                     r"(?=\s+[A-Za-z][\w ]{0,20}?\s+\d{1,2}(?:\s*-\s*\d{1,2})?\s*[:=]|"
-                     r"\s*;|\s*$)", re.I)
+_MAP_ENTRY = lazy_re(rf"\b{_CONTAINER}\s+(\d{{1,2}})\s*[:=]\s*(.+?)" + NEXT_ENTRY, re.I)
 """One entry of a deck map line that holds several: "trough 1 = X (25 ml)  trough 2 = Y"; the
 next entry of any kind ("tube rack 1 = ...", "; ...") ends it."""
 _RACK_LINE = lazy_re(r"^\s*(?:tube\s+|sample\s+|standard\s+)?racks?\s+\d{1,2}(?:\s*-\s*\d{1,2})?"
