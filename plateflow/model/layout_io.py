@@ -47,14 +47,22 @@ _ROLE_ALIASES = {
     "control": WellRole.CONTROL, "ctrl": WellRole.CONTROL, "qc": WellRole.CONTROL,
     "empty": WellRole.EMPTY, "": WellRole.EMPTY,
 }
+_ROLE_GROUPS = {"nsb": (WellRole.BLANK, "NSB"), "b0": (WellRole.CONTROL, "B0"),
+                "bo": (WellRole.CONTROL, "B0"), "tb": (WellRole.CONTROL, "TA"),
+                "ta": (WellRole.CONTROL, "TA")}
+"""A competitive kit's well kinds written as a role: non-specific binding wells are blanks,
+the zero-standard (B0, maximum binding) and total-activity wells controls; each also names
+its group (when the group column is empty), so "to the NSB wells" finds them."""
 
 
 def _role(text: str, line: int) -> WellRole:
     key = text.strip().lower()
+    if key in _ROLE_GROUPS:
+        return _ROLE_GROUPS[key][0]
     if key not in _ROLE_ALIASES:
         raise LayoutError(
-            f"line {line}: unknown role '{text}' (use blank, calibrant, sample, control or empty)"
-        )
+            f"line {line}: unknown role '{text}' (use blank, calibrant, sample, control or empty;"
+            " NSB, B0 and TA wells may say so)")
     return _ROLE_ALIASES[key]
 
 
@@ -231,7 +239,8 @@ def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -
                                           "concentration", float),
                     sample=cells.get("sample") or None,
                     replicate=_number(cells.get("replicate", ""), line, "replicate", int),
-                    group=cells.get("group") or None,
+                    group=cells.get("group") or _ROLE_GROUPS.get(
+                        cells["role"].strip().lower(), (None, None))[1],
                     start=cells.get("start") or None,
                     start_volume_ul=_number(cells.get("start_volume_ul", ""), line,
                                             "start_volume_ul", float),

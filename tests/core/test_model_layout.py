@@ -61,6 +61,17 @@ def test_csv_reads_roles_levels_and_samples():
     assert layout.select("all") == ["A1", "A3", "B1", "B2", "H12"]
 
 
+@pytest.mark.parametrize("written, role, group", [
+    ("NSB", WellRole.BLANK, "NSB"), ("nsb", WellRole.BLANK, "NSB"),
+    ("B0", WellRole.CONTROL, "B0"), ("TA", WellRole.CONTROL, "TA"),
+])
+def test_a_competitive_kits_well_kinds_are_roles_with_their_group(written, role, group):
+    layout = parse_layout_csv(f"well,role,group\nA1,{written},\nA2,{written},own\n")
+    first, second = layout.wells
+    assert first.role is role and first.group == group
+    assert second.role is role and second.group == "own"  # a written group wins
+
+
 def test_only_well_and_role_are_required_and_a_bigger_plate_is_declared():
     layout = parse_layout_csv("# plate: 384\nrole,well\nsample,P24\n")
     assert layout.plate.size == 384 and layout.wells[0].well == "P24"
