@@ -19,6 +19,7 @@ from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.context import ParseContext
+from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.read_wavelength import fill_read_wavelengths
@@ -96,7 +97,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
     def clean(raw: str) -> str:
         text = cleaned.get(raw)
         if text is None:
-            text = cleaned[raw] = join_slashed_verbs(to_english(clean_inline(raw, vocab), lang))
+            text = cleaned[raw] = move_fronted_inserts(
+                join_slashed_verbs(to_english(clean_inline(raw, vocab), lang)))
         return text
 
     reader = SentenceReader(ctx, clean)
