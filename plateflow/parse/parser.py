@@ -19,6 +19,7 @@ from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.context import ParseContext
+from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.plates import plate_plan
@@ -76,6 +77,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
+    text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction

@@ -6,8 +6,10 @@ import re
 
 from plateflow.parse.clauses import is_base_verb_start
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.verbs import clause_verb, lemma
+from plateflow.parse.verbs import ACTIONS, clause_verb, lemma
 
+_TIMED_ACTIONS = frozenset({"incubate", "shake", "mix", "agitate", "keep", "allow", "develop"})
+"""Actions whose row's time and temperature are their own (a wait, a shake), not a new wait."""
 _KV_ACTION = ("action", "step", "do", "operation", "task", "what", "procedure")
 
 
@@ -98,6 +100,8 @@ _WASH_COUNT = lazy_re(
 _CYCLES_VOLUME = lazy_re(r"^\s*(?P<n>\d{1,2})\s*[x×]\s*(?P<v>\d[\d.,]*\s*(?:µ|μ|u)?[lL]\b.*)$")
 """A volume cell that counts cycles: "2 x 400 µL", "4× 300 µl"."""
 _WASH_WORD = lazy_re(r"\bwash|\brinse|\bpbs-?t\b|\btbs-?t\b|\bpbst\b|\btbst\b", re.I)
+_ARROW_PAIRS = lazy_re(r"\s*[,;]\s*(?=[^,;]*->)")
+"""Between the "liquid -> wells" pairs of one cell."""
 _DEADLINE_CELL = lazy_re(r"^\s*(?:within|no\s+later\s+than|before|at\s+most|max(?:imum)?\.?)\b",
                          re.I)
 
@@ -132,6 +136,10 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
             liquid = re.sub(r"^(?:with|of|in)\s+", "", (action[:washes.start()]
                             + action[washes.end():]).strip(" ,;:-"), flags=re.I)
             action = f"Wash {count} times" + (f" with {liquid}" if liquid else "")
+        elif volume and not wells and len(pairs := _ARROW_PAIRS.split(action)) >= 2 and all(
+                "->" in pair for pair in pairs):
+            # "samples -> sample wells, buffer alone -> blank wells | 20 uL": one addition each
+            return " ".join(f"Add {volume} {pair.strip()}." for pair in pairs)
         else:
             action = f"Add {action}"
     first = action
@@ -147,6 +155,12 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
     if volume:
         first += f" ({volume} per well)"
     wait = ""
+    own = clause_verb(action) if action and (time or temperature) else None
+    if own is not None and ACTIONS.get(own.lemma) in _TIMED_ACTIONS:
+        # "incubate, lid on | - | 30 min | 37C", "mix on plate shaker | - | 30 s": the row's
+        # own verb takes the time, no second wait after it
+        first += (f" for {time}" if time else "") + (f" at {temperature}" if temperature else "")
+        time = temperature = ""
     if time or temperature:
         wait = "Incubate" + (f" for {time}" if time else "") + (
             f" at {temperature}" if temperature else "") + (f", {other}" if other else "")

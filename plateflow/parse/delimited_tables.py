@@ -1,0 +1,52 @@
+"""A step table pasted as delimited text, read as the table it is.
+
+A spreadsheet exported as text separates its cells with semicolons (Excel in most European
+locales), tabs or commas: ``step;action;volume;time;temp`` over ``1;pNP standards -> std
+wells;100 uL;-;-``.  The reader knows step tables written with ``|`` (Markdown, pasted
+PDFs); such a block is that table with another mark.  A block is a header line whose cells
+name step-table columns (:func:`plateflow.parse.tables._column_roles`: an action and one
+more of volume, time, temperature ...) and at least two lines under it with as many cells;
+its marks become ``|``, one character for one, so every span still points at the same text.
+A ``;`` or ``,`` in ordinary prose never starts a block: its first line names no columns.
+"""
+
+from __future__ import annotations
+
+from plateflow.parse.tables import _column_roles
+
+_MARKS = (";", "\t", ",")
+_MIN_ROWS = 2
+
+
+def _header_mark(line: str) -> str | None:
+    """The mark that splits ``line`` into the cells of a step-table header, or None."""
+    for mark in _MARKS:
+        if line.count(mark) >= 2 and "|" not in line:
+            cells = [c.strip() for c in line.strip().split(mark)]
+            if all(cells) and all(len(c) <= 40 for c in cells) and _column_roles(cells):
+                return mark
+    return None
+
+
+def delimited_tables_as_pipes(text: str) -> str:
+    """``text`` with each delimited step-table block written with ``|`` between its cells."""
+    if ";" not in text and "\t" not in text and "," not in text:
+        return text
+    lines = text.split("\n")
+    index = 0
+    changed = False
+    while index < len(lines):
+        mark = _header_mark(lines[index])
+        if mark is None:
+            index += 1
+            continue
+        count = lines[index].count(mark)
+        end = index + 1
+        while end < len(lines) and lines[end].count(mark) == count and "|" not in lines[end]:
+            end += 1
+        if end - index - 1 >= _MIN_ROWS:
+            for row in range(index, end):
+                lines[row] = lines[row].replace(mark, "|")
+            changed = True
+        index = end
+    return "\n".join(lines) if changed else text
