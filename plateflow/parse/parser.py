@@ -22,6 +22,7 @@ from plateflow.parse.context import ParseContext
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
+from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
@@ -76,6 +77,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "(pass the protocol section only)")
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
+    text = repair_mojibake(text)  # 'Âµl', 'Â°C': UTF-8 read through Windows-1252, undone
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
