@@ -14,6 +14,7 @@ from plateflow.model.protocol import ReadStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_wavelengths
+from plateflow.parse.wavelengths import RANGE_GAP
 from plateflow.parse.reader_temperature import reader_temperature
 
 _FLUORESCENCE = lazy_re(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b|"
@@ -51,6 +52,39 @@ def read_mode(text: str) -> str | None:
     return None
 
 
+_TOLERANCE = lazy_re(
+    r"\b(?:acceptable|accepted|also\s+(?:works?|fine|ok|possible|suitable)|(?:will|would)\s+"
+    r"(?:also\s+)?work|(?:may|can)\s+(?:also\s+)?be\s+used|alternatively|instead|any\s+"
+    r"(?:filter|wavelength)|filters?\s+(?:between|from))\b", re.I)
+"""Words that make a wavelength an allowed alternative of the read's own ("650-750 nm
+acceptable", "540-590 nm filters also work", "any filter from 570 to 610 nm may be used")."""
+
+
+def _without_bands(clause: str, primary: list) -> list:
+    """The read's wavelengths without a band of allowed alternatives: a range around the
+    main one ("750 nm (650-750 nm acceptable)") or wavelengths said to be acceptable too,
+    which are no reference to subtract."""
+    if len(primary) < 2:
+        return primary
+    main = float(resolve(primary[0].value) or 0)
+    kept = primary[:1]
+    index = 1
+    while index < len(primary):
+        hit = primary[index]
+        after = primary[index + 1] if index + 1 < len(primary) else None
+        low = float(resolve(hit.value) or 0)
+        if after is not None and RANGE_GAP.match(clause[hit.end:after.start]) and (
+                low <= main <= float(resolve(after.value) or 0)):
+            index += 2  # the band around the main wavelength
+            continue
+        close = clause.find(")", hit.end)
+        tail = clause[hit.end:close if close >= 0 else hit.end + 60]
+        if not _TOLERANCE.search(clause[max(0, hit.start - 30):hit.start] + " " + tail):
+            kept.append(hit)
+        index += 1
+    return kept
+
+
 def build_read(clause: str) -> tuple[ReadStep, bool]:
     """Measure: mode, main and reference wavelengths, excitation/emission.
 
@@ -58,7 +92,7 @@ def build_read(clause: str) -> tuple[ReadStep, bool]:
     """
     hits = find_wavelengths(clause)
     mode = read_mode(clause)
-    primary = [h for h in hits if h.role == ""]
+    primary = _without_bands(clause, [h for h in hits if h.role == ""])
     references = [float(resolve(h.value) or 0) for h in hits if h.role == "reference"]
     excitation = next((h for h in hits if h.role == "excitation"), None)
     emission = next((h for h in hits if h.role == "emission"), None)

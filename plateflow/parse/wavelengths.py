@@ -41,7 +41,7 @@ _ROLE_FILLER = (
     r"near|approximately|approx\.?|ca\.?|between|to|=|:|~|≈)\s*){0,6}")
 """Words between a role and its number in prose: "excitation in the range 530-560 nm",
 "emission detection at about 590 nm", "an excitation wavelength of 485 nm"."""
-_RANGE_GAP = lazy_re(r"\s*(?:nm)?\s*(?:[-–]|to|and)\s*$", re.I)
+RANGE_GAP = lazy_re(r"\s*(?:nm)?\s*(?:[-–]|to|and)\s*$", re.I)
 """What stands between the two ends of a range of wavelengths ("530-560", "530 to 560")."""
 _ROLE_BEFORE = [
     ("excitation", lazy_re(
@@ -140,7 +140,7 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
         first = joined[-1] if joined else None
         if first is not None and first.role in ("excitation", "emission", "reference") \
                 and not hit.role \
-                and not first.alternatives and _RANGE_GAP.match(text, first.end, hit.start):
+                and not first.alternatives and RANGE_GAP.match(text, first.end, hit.start):
             # "excitation 530-560 nm", "reference 620-650 nm": one setting stated as a range;
             # the read takes its first end, and the other end is the same setting, not a
             # wavelength unused
