@@ -14,8 +14,8 @@ from plateflow.model.protocol import ReadStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_wavelengths
-from plateflow.parse.wavelengths import RANGE_GAP
 from plateflow.parse.reader_temperature import reader_temperature
+from plateflow.parse.wavelengths import RANGE_GAP
 
 _FLUORESCENCE = lazy_re(r"fluoresc|excitation|emission|\bex\s*/\s*em\b|\brfu\b|"
                            r"luminex|bio-?plex|magpix|flexmap|\bxmap\b|\bmfi\b", re.I)
