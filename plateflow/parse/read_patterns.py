@@ -188,9 +188,11 @@ _INSTRUMENT_TIME = lazy_re(
 _RECIPE_TABLE = gated(r"\b(?:table\s+below|following\s+table|as\s+follows)\b",
                       ("table", "follows"), re.I)
 _FRONTED_DESTINATION = lazy_re(
-    r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
-    r"(?P<verb>add|dispense|pipette|pipet|load)\s+(?P<rest>[^;]+)$", re.I)
-"""A destination written before the verb."""
+    r"^\s*(?:to|into|in)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?"
+    r"(?:\s+[\"'“‘][^\"'”’]{1,30}[\"'”’])?(?:\s+(?:of|for|with|containing|holding)\s+[^.;:,]{1,60}?)?)\s*,?\s+"
+    r"(?P<verb>add|dispense|pipette|pipet|load|apply)\s+(?P<rest>[^;]+)$", re.I)
+"""A destination written before the verb ("To the wells of the coloured samples add ...",
+"In each blank well, pipette ...")."""
 _CHANGE_MEDIUM = lazy_re(
     r"^\s*(?:change|replace|refresh|exchange)\s+(?:the\s+)?(?P<m>(?:culture\s+)?medi(?:a|um))"
     r"(?P<where>\s+(?:in|of|from|on)\s+(?:the\s+)?[^,;]{0,30}?\bcells)?\s*,?\s*"

@@ -28,7 +28,7 @@ __all__ = ["GENERIC_HEADS", "SAMPLE_WORDS", "clean_phrase", "is_assay_reagent", 
 _PAREN = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
 _LEAD_NOISE = lazy_re(
     r"^(?:\s*(?:in\s+(?:duplicate|triplicate|quadruplicate|replicates?)|sequentially|"
-    r"immediately|gently|carefully|slowly|quickly|then|also|again|each\s+of|one\s+of|"
+    r"immediately|gently|carefully|slowly|quickly|then|also|again|instead|each\s+of|one\s+of|"
     r"approximately|about|exactly|an?\s+equal\s+volume\s+of|(?:an?\s+|the\s+)?(?:total|final)\s+volumes?\s+of|(?:the\s+)?(?:appropriate\s+|required\s+|"
     r"corresponding\s+|respective\s+|same\s+|indicated\s+)?(?:amounts?|volumes?)\s+of)\b[\s,]*)+",
     re.I,
@@ -46,7 +46,7 @@ _CONCENTRATION = lazy_re(
 )
 _CUT = lazy_re(
     r"\s+(?:to|into|onto|per|at|for|in|until|using|within|before|after|from|so|then|"
-    r"immediately|again|prior|which|that|as|freshly|followed|while|by|"
+    r"immediately|again|instead|prior|which|that|as|freshly|followed|while|by|"
     r"if|over|across|on|via|according|with\s+(?:gentle|a|the\s+multichannel|multichannel|either|"
     r"repeat|repeated|vigorous|thorough))\b"
     r"|(?<!,)(?<!\bthe)(?<!\band)(?<!\bor)\s+(?:diluted|prepared|made)\b"

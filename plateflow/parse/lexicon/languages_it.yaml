@@ -131,6 +131,12 @@ it:
     controlli: controls
     controllo: control
     bianco: blank
+    # a second liquid for some wells ("aggiungere invece 180 µl di metanolo")
+    invece: instead
+    metanolo: methanol
+    etanolo: ethanol
+    colorati: coloured
+    colorato: coloured
     coniugato enzimatico: enzyme conjugate
     coniugato: conjugate
     soluzione substrato: substrate solution
