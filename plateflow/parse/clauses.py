@@ -134,6 +134,36 @@ def plate_pronouns(clauses: list[str], names_plate: Callable[[str], object]) -> 
     return out
 
 
+_EMPTYING_START = lazy_re(
+    r"^\s*(?:(?:shake|tap|flick|knock|bang)\s+(?:\w+\s+)?(?:out|off|dry)\b|(?:blot|flick|"
+    r"decant|dump|invert|aspirate|empty|drain|discard)\b)", re.I)
+_CYCLE_COUNT = lazy_re(
+    r"[,;]?\s*(?:[x×]\s*(?P<a>\d{1,2})|(?P<b>\d{1,2})\s*(?:[x×]|times)|(?P<w>twice|thrice))"
+    r"\s*\.?\s*$", re.I)
+
+
+def cycle_count_to_wash(clauses: list[str]) -> list[str]:
+    """ "Wash plate, shake out, x3", "rinse with PBS, tap dry, 3 times": a count written after
+    the emptying that ends each cycle counts the wash cycles, not the emptying."""
+    if len(clauses) < 2:
+        return clauses
+    last = clauses[-1]
+    count = _CYCLE_COUNT.search(last)
+    if count is None or not _EMPTYING_START.match(last):
+        return clauses
+    for index in range(len(clauses) - 2, -1, -1):
+        hit = clause_verb(clauses[index])
+        if hit is not None and hit.lemma in {"wash", "rinse"}:
+            if _CYCLE_COUNT.search(clauses[index]) or re.search(
+                    r"\b(?:\d+\s*(?:x|×|times)|twice|thrice)\b", clauses[index], re.I):
+                return clauses  # the wash counts its own cycles
+            out = list(clauses)
+            out[index] = f"{clauses[index]} {count.group(0).strip(' ,;.')}"
+            out[-1] = last[:count.start()].strip(" ,;")
+            return out
+    return clauses
+
+
 def _fold_wash_details(clauses: list[str]) -> list[str]:
     """ "300 µl PBS/well, wash 3 times": a verbless volume beside a wash is the wash's.
 

@@ -22,7 +22,7 @@ import re
 
 from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.quantities import find_durations, find_volumes
+from plateflow.parse.quantities import find_durations, find_temperatures, find_volumes
 from plateflow.parse.verbs import clause_verb
 
 _DAY_NOTE = lazy_re(
@@ -85,6 +85,13 @@ def is_section_heading(line: str, following: str | None, numbered: bool = False,
     if hit is not None and hit.form != "nominal":
         return False
     return day_note or _is_step_line(following, numbered, mark)
+
+
+def states_quantity(line: str) -> bool:
+    """True when ``line`` gives a volume, a time or a temperature ("RT 15'", "37C 1H"): a
+    step written in capitals, not a section's title."""
+    return any(c.isdigit() for c in line) and bool(
+        find_durations(line) or find_volumes(line) or find_temperatures(line))
 
 
 def is_step_shorthand(line: str) -> bool:

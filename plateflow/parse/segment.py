@@ -44,6 +44,7 @@ from plateflow.parse.section_headings import (
     SUMMARY_HEADING,
     is_section_heading,
     is_step_shorthand,
+    states_quantity,
 )
 from plateflow.parse.sections import section_kind
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
@@ -247,7 +248,7 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
                       and following is not None and following.strip()
                       and not re.search(r"[.;:]$", body))
                      or (_CAPS_ITEM.fullmatch(item)
-                         and not is_verb_start(item.lower()))
+                         and not is_verb_start(item.lower()) and not states_quantity(item))
                      or (len(item) <= 70 and is_section_heading(item, following, True,
                                                               mark.group("mark")))
                      or SUMMARY_HEADING.match(item)):

@@ -32,6 +32,7 @@ from plateflow.parse.clauses import (
     _fold_wash_details,
     _mask_parens,
     _share_wash_object,
+    cycle_count_to_wash,
     fronted_context,
     plate_pronouns,
     split_clauses,
@@ -347,7 +348,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             return
         produced = False
         clauses = [text] if _WASH_LABEL.match(text) else plate_pronouns(_fold_wash_details(
-            _share_wash_object(split_clauses(text))), PLATE_RE.search)
+            cycle_count_to_wash(_share_wash_object(split_clauses(text)))), PLATE_RE.search)
         self.clauses = clauses
         self.text = text
         self.title = _is_title(text, sentence)

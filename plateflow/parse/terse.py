@@ -28,6 +28,10 @@ def terse_to_prose(text: str) -> str:
         text = re.sub(r"\bdupl?\.?(?=\s|,|$)", "in duplicate", text)  # "dup", "dupl."
     if "trip" in text:
         text = re.sub(r"\btripl?\.?(?=\s|,|$)", "in triplicate", text)
+    if "ea" in text:
+        # "100ul ea. well", "150 ul acid ea.": a notebook's "each" (well)
+        text = _EACH_WELL.sub("each", text)
+        text = _EACH_END.sub("per well", text)
     # "3x wash 300", "read 450/540": the count after the verb, the units the step's kind fixes
     text = unitless_shorthand(text)
     if "haker" in text:
@@ -42,6 +46,9 @@ def terse_to_prose(text: str) -> str:
     return text.strip(" ,")
 
 
+_EACH_WELL = lazy_re(r"\b[eE]a\.?(?=\s+wells?\b)")
+_EACH_END = lazy_re(r"(?<=[A-Za-z)]\s)[eE]a\.(?=\s*(?:[,;)]|$|->|→|\n))")
+"""A notebook's "ea." after the liquid: per well ("125ul CV ea.", "50 µl stop ea.,")."""
 _PLUS_VERB = lazy_re(r"\s+\+\s+(?=(?P<word>[A-Za-z]+))")
 
 
@@ -61,6 +68,6 @@ def _to_target(match: re.Match[str]) -> str:
 _BARE_TARGET_WORDS = (" all well", " every well", " each well", " all the well")
 _BARE_TARGET = lazy_re(
     r"(?P<lead>\d\s*(?:[µμu]l|ml)\b(?:\s+(?!(?:to|into|in|of|per|from|on|and|or|with|at)\b)"
-    r"[\w+/-]+){1,4})\s+(?P<all>(?:all|every|each)\s+(?:the\s+)?wells?\b)", re.I)
+    r"[\w+/.%-]+){1,4})\s+(?P<all>(?:all|every|each)\s+(?:the\s+)?wells?\b)", re.I)
 """A volume, its liquid's name and a bare "all wells" after it (no preposition between)."""
 _SEPARATORS = lazy_re(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")
