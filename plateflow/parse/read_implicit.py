@@ -98,6 +98,12 @@ _PLATE_DONE_WITH = lazy_re(
 _PLATE_WITH = lazy_re(r"^\s*(?:the\s+)?(?:plates?|wells?)?\s*(?:with|in|to)?\s*$", re.I)
 
 
+_FINAL_VOLUME = lazy_re(
+    r"\s*(?:\(\s*)?(?:final|total|in\s+total)\b(?:\s+(?:assay\s+|reaction\s+)?volume)?"
+    r"(?:\s*(?:per\s+well|/\s*well|in\s+each\s+well|each))?\s*\)?\s*[.,;]?\s*$", re.I)
+"""After a volume, only that it is the wells' final or total volume ("25 µL final per well")."""
+
+
 def _without_participles(name: str) -> str:
     """A notebook's verbless liquid with the participle of its addition taken off: "TMB
     added" -> "TMB", "coated plate with" -> "" (the liquid follows the volume)."""
@@ -211,6 +217,12 @@ class ImplicitSteps:
             before = ""  # "Right pipette - 100 µL X into B1-H1": the instrument, not the liquid
         # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
         # the wells, the liquid follows the volume
+        if _FINAL_VOLUME.match(clause, volume.end) and (
+                not before or PLATE_RE.search(before) or is_labware(before)):
+            # "Plate: 384-well OptiPlate, 25 µL final per well": what the wells end with, a
+            # fact of the plate's setup, no liquid to add
+            self._add_manual(clause)
+            return True
         label = clause[:volume.start].rstrip().endswith((":", "=", "→", "->"))
         described = label and bool(line_wells(before.rstrip("=→>- ")))
         if re.match(r"^\s*(?:the|this|these|those|it|they|we|you|i|there|he|she|our|my)\b",

@@ -39,8 +39,16 @@ _FLUORESCENCE_WORD = lazy_re(r"fluoresc|excitation|\bex\s*/\s*em\b|\brfu\b|\bfre
 ("donor luminescence, 450 nm emission" in a BRET assay)."""
 
 
+_ALPHA = lazy_re(r"\balpha(?:lisa|screen|plex)?\b(?!\s*[-‐]?\s*(?:tubulin|actin|synuclein|"
+                 r"amylase|helix|\d))", re.I)
+"""AlphaLISA/AlphaScreen beads: a 680 nm laser excites, the signal read is luminescence
+(singlet-oxygen chemiluminescence), whatever excitation wording comes with it."""
+
+
 def read_mode(text: str) -> str | None:
     """The reader mode a text names, or None when it names none."""
+    if _ALPHA.search(text):
+        return "luminescence"
     if _FLUORESCENCE.search(text):
         if _LUMINESCENCE.search(text) and not _FLUORESCENCE_WORD.search(text):
             return "luminescence"
