@@ -325,7 +325,10 @@ class AssayChecks:
             if step.op != "read":
                 continue
             ex, em = step.excitation_nm, step.emission_nm
-            if ex is not None and em is not None and em - ex < MIN_STOKES_NM:
+            # (fluorescence only: an Alpha read's 680 nm laser makes light at 615 nm, shorter
+            # by design, through singlet oxygen, which the luminescence mode names)
+            if step.mode == "fluorescence" and ex is not None and em is not None and \
+                    em - ex < MIN_STOKES_NM:
                 out.append(_finding(
                     "read_light", "parameter_accuracy", step, i,
                     f"the read excites at {ex:g} nm and measures emission at {em:g} nm: "

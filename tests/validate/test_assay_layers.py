@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 from verify_cases import GOOD, run
 
+from plateflow.assays import recognise
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.validate.assay_layers import check_layer_order, check_substrate_enzyme, step_layer
@@ -146,6 +147,28 @@ def test_fluorescence_light_that_no_reader_measures(read, severity):
     found = [f for f in record.final.findings if f.check == "assay.read_light"]
     assert outcome is not Outcome.VERIFIED
     assert found and found[0].severity == severity
+
+
+ALPHA = """IL-8 AlphaLISA, a no-wash immunoassay in a 384-well plate (no washes).
+1. Add 5 µL of standard or sample to each well.
+2. Add 10 µL of acceptor bead mix to each well.
+3. Add 10 µL of biotinylated anti-IL-8 antibody to each well.
+4. Incubate for 60 minutes at room temperature.
+5. Add 25 µL of streptavidin donor beads to each well.
+6. Incubate for 30 minutes at room temperature in the dark.
+7. READ
+"""
+
+
+@pytest.mark.parametrize("read", [
+    "Read in Alpha mode (excitation 680 nm, emission 615 nm).",
+    "Read the AlphaLISA signal on the EnVision (Ex 680 nm / Em 615 nm).",
+    "Measure the AlphaScreen signal, 680 nm excitation and 520-620 nm emission.",
+])
+def test_an_alpha_read_may_emit_shorter_than_it_excites_and_needs_no_wash(read):
+    outcome, checks, record = run(ALPHA.replace("READ", read))
+    assert "assay.read_light" not in checks and "assay.wash_between_layers" not in checks
+    assert recognise(ALPHA)[0].id == "homogeneous_immunoassay"
 
 
 def test_the_good_sandwich_has_no_layer_finding():
