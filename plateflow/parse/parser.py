@@ -34,6 +34,7 @@ from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
+from plateflow.parse.table_citations import merge_table_citations
 from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.unglue import unglue
@@ -116,6 +117,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
         reader.read(sentence)
     reader.flush_scheme()  # a pipetting scheme that ends the text
     drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
+    merge_table_citations(ctx, text)  # 'Add 100 µL ... as in Table 2': the table's row again
     drafts = finalize(ctx, text)
     fill_read_wavelengths(drafts, text)
     instrument = [draft.step for draft in drafts]

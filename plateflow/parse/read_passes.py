@@ -55,6 +55,10 @@ def merge_reads(drafts: list[Draft]) -> list[Draft]:
             # the same read in two steps of the text is two reads: only a read that adds
             # nothing, or one restated in the same step, merges (issue 15: nothing merged)
             waves = (last.wavelength_nm, last.excitation_nm, last.emission_nm)
+            if out[-1].block == draft.block and step.wavelength_nm is not None and \
+                    step.wavelength_nm in last.reference_nm and not step.reference_nm and \
+                    step.excitation_nm is None and step.emission_nm is None:
+                continue  # "Read at 450 nm; set the wavelength correction to 540 nm": its reference
             if last.emission_nm and step.emission_nm and last.emission_nm != step.emission_nm:
                 out.append(draft)  # "read donor at 450 nm" / "read acceptor at 610 nm": two
                 continue

@@ -6,6 +6,7 @@
   in a 96-well plate overnight" puts the liquid in the wells, then waits;
 * "start the reaction by adding 100 µL of X": the liquid is what is added;
 * "read the plate after 5 minutes": the plate waits, then is read;
+* "take 100 µL from row A and transfer it to row B": one transfer of that volume;
 * robot texts: "User is prompted to move the plate to a microplate reader" is a read, and
   "place the working plate pre-loaded with samples (100 µL per sample)" puts the samples in
   the wells.
@@ -168,3 +169,20 @@ def for_each_well(text: str) -> str:
         return text
     rest = match.group("rest").rstrip(" .")
     return f"{rest} to each well{match.group('who')}."
+
+
+_TAKE_THEN_IT = lazy_re(
+    rf"\b(?:take|remove|withdraw|aspirate|draw(?:\s+up)?|pipette)\s+(?P<volume>{_VOLUME})\s+"
+    r"(?:out\s+)?(?:of|from)\s+(?P<source>[^,;]{1,60}?)\s*,?\s+and\s+(?:then\s+)?"
+    r"(?:transfer|put|move|add|dispense|place|pipette|expel|deliver)\s+(?:it|them|this|that)\s+"
+    r"(?P<to>in|into|to|onto)\b", re.I)
+"""A volume taken up and then moved by a pronoun: the pronoun's volume is the transfer's."""
+
+
+def take_then_transfer(text: str) -> str:
+    """"take 100 µL from row A and transfer it to row B" -> "transfer 100 µL from row A to row
+    B"; "Take 50 µL out of A1 and put it into B1" -> "transfer 50 µL from A1 into B1"."""
+    if " it " not in text and " them " not in text and " this " not in text:
+        return text
+    return _TAKE_THEN_IT.sub(
+        lambda m: f"transfer {m.group('volume')} from {m.group('source')} {m.group('to')}", text)
