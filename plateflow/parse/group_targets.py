@@ -61,7 +61,8 @@ def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     every = trie_alternation(map(str, table["every"]))
     leave = trie_alternation(map(str, table["except"]))
     excluded = re_compile(
-        rf"\b(?:{every})\s+(?:the\s+)?(?:other\s+)?(?:wells?)?\s*[,(]?\s*(?:{leave})\s+"
+        rf"\b(?:{every})\s+(?:the\s+)?(?:other\s+)?(?:(?:[\w-]*plate[\w-]*|used|coated|assay|"
+        rf"test|reaction)\s+)?(?:wells?)?\s*[,(]?\s*(?:{leave})\s+"
         rf"(?:in\s+|to\s+|into\s+)?"
         rf"(?P<list>{listed})(?:\s+wells?)?\b", re.I)
     return named, excluded

@@ -47,6 +47,10 @@ def test_a_list_of_roles_and_groups_keeps_every_name_in_order(destination, inclu
     ("into all the wells other than the non-specific binding and B0 wells", ["NSB", "B0"]),
     ("to each well, excluding the zero standard", ["B0"]),
     ("to all wells apart from the blank wells", ["blanks"]),
+    # a word for the plate or the wells' use between "every" and "well" narrows nothing
+    ("to every PP-plate well except the NSB wells", ["NSB"]),
+    ("to all coated wells excluding the NSB wells", ["NSB"]),
+    ("into all used wells except the blanks", ["blanks"]),
 ])
 def test_every_well_except_some_leaves_them_out(destination, exclude):
     chosen = group_selection(destination)
