@@ -103,6 +103,8 @@ def group_selection(destination: str) -> WellSelection | str | None:
     destination names no group the table knows (the caller's other rules decide).
     """
     named, excluded = _patterns()
+    if "(" in destination:  # "the B0 (maximum binding) wells": the gloss before "wells"
+        destination = _GLOSS.sub("", destination)
     leave = excluded.search(destination)
     if leave:
         out = _split(leave.group("list"))
@@ -125,6 +127,8 @@ def group_selection(destination: str) -> WellSelection | str | None:
     return _selection(include, [], match.group(0))
 
 
+_GLOSS = lazy_re(r"\s*\([^()]{1,40}\)(?=\s+wells?\b)")
+"""A group name's gloss in brackets, right before "wells"."""
 _WORD_BEFORE = lazy_re(r"([A-Za-z][\w-]*)\s+$")
 
 

@@ -21,6 +21,10 @@ def _dispenses(text: str) -> list[DispenseStep]:
     ("into the maximum binding wells", ["B0"]),
     ("to the zero calibrator wells", ["B0"]),
     ("to the total activity wells", ["TA"]),
+    # a gloss in brackets before "wells"
+    ("into the B0 (maximum binding) wells", ["B0"]),
+    ("into the NSB (non-specific binding) wells", ["NSB"]),
+    ("to the TA (total activity) wells", ["TA"]),
 ])
 def test_a_named_group_is_a_selection_with_its_fallback(destination, include):
     chosen = group_selection(destination)
@@ -47,6 +51,7 @@ def test_a_list_of_roles_and_groups_keeps_every_name_in_order(destination, inclu
     ("into all the wells other than the non-specific binding and B0 wells", ["NSB", "B0"]),
     ("to each well, excluding the zero standard", ["B0"]),
     ("to all wells apart from the blank wells", ["blanks"]),
+    ("to every well except the NSB (non-specific binding) wells", ["NSB"]),
     # a word for the plate or the wells' use between "every" and "well" narrows nothing
     ("to every PP-plate well except the NSB wells", ["NSB"]),
     ("to all coated wells excluding the NSB wells", ["NSB"]),
