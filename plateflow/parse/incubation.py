@@ -93,3 +93,31 @@ def darkness_of_the_sentence(ctx: ParseContext, text: str, start: int,
         return notes
     incubations[-1].dark = True
     return [note for note in notes if not is_darkness_note(note)]
+
+
+def merge_split_waits(drafts: list) -> list:
+    """One wait told in two clauses of a sentence: "Put the plate back in the 37 °C
+    incubator, culture 24 h", "Place at 4 °C; leave overnight".  An incubation with no time
+    right before a timed one of the same sentence (and no other temperature) is its place:
+    one incubation with the time, the temperature and the conditions of both."""
+    out: list = []
+    for draft in drafts:
+        step = draft.step
+        last = out[-1] if out else None
+        if last is not None and isinstance(step, IncubateStep) and isinstance(
+                last.step, IncubateStep) and last.span.start == draft.span.start and \
+                last.step.duration_s is None and step.duration_s is not None and (
+                last.step.temperature_c is None or step.temperature_c is None
+                or last.step.temperature_c == step.temperature_c):
+            first = last.step
+            step.temperature_c = step.temperature_c if step.temperature_c is not None \
+                else first.temperature_c
+            step.shake_rpm = step.shake_rpm if step.shake_rpm is not None else first.shake_rpm
+            step.covered = step.covered if step.covered is not None else first.covered
+            step.dark = step.dark or first.dark
+            step.atmosphere = step.atmosphere or first.atmosphere
+            step.warnings += [w for w in first.warnings if "no incubation time" not in w]
+            out[-1] = draft
+            continue
+        out.append(draft)
+    return out

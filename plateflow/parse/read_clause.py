@@ -285,7 +285,8 @@ class ClauseSteps:
             # "Lyse on the orbital shaker at 400 rpm for 15 min", "let the cells lyse for 10
             # min": what the wells do while the plate waits (in a tube it stays bench work)
             return self._do_incubate("incubate", full, obj, reagent_text, section)
-        if verb in {"culture", "grow"} and ctx.plate_phase and re.search(r"\bfor\b", obj, re.I) \
+        if verb in {"culture", "grow"} and ctx.plate_phase and (
+                re.search(r"\bfor\b", obj, re.I) or find_durations(obj)) \
                 and not _TUBE_RE.search(obj):
             # "Culture cells for the desired exposure period": the plate waits in the incubator
             return self._do_incubate("incubate", full, obj, reagent_text, section)

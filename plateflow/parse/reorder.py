@@ -35,6 +35,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.parse.context import Draft, ParseContext, next_draft, previous_draft
+from plateflow.parse.incubation import merge_split_waits
 from plateflow.parse.merge_wells import merge_split_targets
 from plateflow.parse.mixing_shakes import mixing_shakes
 from plateflow.parse.prior_culture import drop_prior_culture
@@ -275,7 +276,7 @@ def finalize(ctx: ParseContext, text: str) -> list[Draft]:
     drafts = fold_lids(drafts, ctx)
     drafts = absorb_removes(drafts)
     drafts = merge_washes(drafts)
-    drafts = merge_restated(drafts)
+    drafts = merge_split_waits(merge_restated(drafts))  # 'back in the incubator, 24 h'
     drafts = merge_reads(drop_placements(drafts))
     drafts = reorder_reads(drafts, ctx)
     drafts = repair_trailing(drafts, ctx)

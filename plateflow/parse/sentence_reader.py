@@ -117,6 +117,7 @@ from plateflow.parse.wash_definition import note_wash_section
 from plateflow.parse.wells import lines_only
 from plateflow.parse.word_order import (
     by_adding,
+    continued_action,
     for_each_well,
     robot_prompt,
     take_then_transfer,
@@ -233,8 +234,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
             strip_storage_remark(terse_to_prose(text)))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
-        text = take_then_transfer(by_adding(verb_then_destination(for_each_well(robot_prompt(
-            purpose_step(verbal_step(text)))))))
+        text = by_adding(verb_then_destination(for_each_well(robot_prompt(
+            purpose_step(verbal_step(text))))))
+        text = continued_action(take_then_transfer(text))  # "continue to incubate", "... it"
         if not text or _inert(text):
             return
         if name_role(self.ctx, text):  # "RD alone = blank": a role named, and perhaps a recipe

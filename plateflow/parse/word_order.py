@@ -6,6 +6,7 @@
   in a 96-well plate overnight" puts the liquid in the wells, then waits;
 * "start the reaction by adding 100 µL of X": the liquid is what is added;
 * "read the plate after 5 minutes": the plate waits, then is read;
+* "continue to incubate 45 min", "continue incubating": the verb continued is the step;
 * "take 100 µL from row A and transfer it to row B": one transfer of that volume;
 * robot texts: "User is prompted to move the plate to a microplate reader" is a read, and
   "place the working plate pre-loaded with samples (100 µL per sample)" puts the samples in
@@ -21,6 +22,7 @@ from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantities import find_volumes
+from plateflow.parse.verbs import ACTIONS, lemma
 
 _VOLUME = rf"{NUMBER}\s*(?:µ|μ|u|m)[lL]\b"
 _VERB_THEN_DESTINATION = lazy_re(
@@ -186,3 +188,27 @@ def take_then_transfer(text: str) -> str:
         return text
     return _TAKE_THEN_IT.sub(
         lambda m: f"transfer {m.group('volume')} from {m.group('source')} {m.group('to')}", text)
+
+
+_CONTINUED = lazy_re(
+    r"\b(?P<c>continue|keep)\s+(?:on\s+)?(?:to\s+|with\s+)?(?:the\s+)?(?P<verb>[a-z]+)\b", re.I)
+_CONTINUED_NOUNS = {"incubation": "incubate", "shaking": "shake", "agitation": "shake",
+                    "washing": "wash", "washes": "wash", "mixing": "mix"}
+
+
+def continued_action(text: str) -> str:
+    """"continue to incubate 45 min", "continue incubate 45 min", "keep shaking for 5 min",
+    "continue the incubation for 1 h": the action continued is the step ("continue" alone
+    is no plate work, so the wait was lost)."""
+    if "ontinue" not in text and "eep" not in text:
+        return text
+
+    def verb(match: re.Match[str]) -> str:
+        word = match.group("verb").lower()
+        base = _CONTINUED_NOUNS.get(word) or lemma(word)
+        if base is None or ACTIONS.get(base) not in {"incubate", "shake", "mix", "wash",
+                                                        "agitate"}:
+            return match.group(0)
+        return base if match.group("c")[:1].islower() else base.capitalize()
+
+    return _CONTINUED.sub(verb, text)
