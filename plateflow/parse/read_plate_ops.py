@@ -83,6 +83,9 @@ _INSTRUMENT_WARMS = lazy_re(
     r"come\s+up|stabili[sz]|open|finish)", re.I)
 """The object of "wait for the lamp to warm up", "wait until the reader is ready": the
 instrument gets ready, the plate does not wait."""
+_MAKING_VERBS = frozenset({"reconstitute", "dilute", "prepare", "dissolve", "thaw", "resuspend",
+                           "make", "combine", "vortex", "centrifuge", "spin"})
+"""Verbs of making a liquid at the bench: a wait in their sentence is part of it."""
 _SEALING_STRIP = lazy_re(rf"\b{LID_FILM}\b", re.I)
 """A lid named as a strip or tape ("an adhesive strip", "a sealing strip")."""
 
@@ -121,7 +124,11 @@ class PlateSteps:
                 re.match(r"^\s*it\b", obj, re.I) and self.plate_dispense_here):
             self._manual_clause(verb, obj, clause)
             return False
-        if not self._on_plate(clause):
+        if not self._on_plate(clause) or (
+                getattr(self, "manual_verb", "") in _MAKING_VERBS and self.manual_here
+                and not self.plate_dispense_here and not PLATE_RE.search(_mask_parens(clause))):
+            # ("Reconstitute the standard with 1 mL diluent, wait 15 min, then dilute it in
+            # tubes": a wait inside the preparation the sentence began is the bench's)
             self._manual_clause(verb, obj, clause)
             return False
         order = _ORDER_NOTE.search(self.text)

@@ -177,8 +177,8 @@ ADVERBS = frozenset({
     "rapidly", "slowly", "finally", "again", "also", "subsequently", "afterwards", "lastly",
     "first", "firstly", "second", "secondly", "thoroughly", "briefly", "vigorously", "sequentially",
     "simultaneously", "please", "manually", "automatically", "thereafter", "once", "just",
-    "promptly", "directly", "optionally", "always", "completely", "softly",
-    "and", "&",
+    "promptly", "directly", "optionally", "always", "completely", "softly", "meanwhile",
+    "meantime", "concurrently", "and", "&",
 })
 
 _SUBJECTS = lazy_re(

@@ -133,6 +133,8 @@ it:
     bianco: blank
     # a second liquid for some wells ("aggiungere invece 180 µl di metanolo")
     invece: instead
+    nel frattempo: meanwhile
+    intanto: meanwhile
     metanolo: methanol
     etanolo: ethanol
     colorati: coloured
