@@ -154,6 +154,8 @@ _SIDE_NOUN = lazy_re(r"\s+(?:[\w-]+\s+)?(?:pipett\w*|mount|arm|side|hand|half|co
                      r"channel|multi\w*|single\w*)\b|\s+[\w-]+\s*:", re.I)
 """After "left": a side of the deck, plate or robot ("Left mount:", "left pipette")."""
 
+_PLURAL_NOUN_FOLLOWERS = frozenset({"at", "of", "stored", "kept", "frozen", "left", "remaining"})
+"""After a verb's -s form, words that show it is a plural noun ("aliquots at -80")."""
 _PIPETTE_NOUN = lazy_re(
     r"\s*(?:,|and\b|or\b|using\b|tips?\b|tipracks?\b|calibration\b|settings\b|channels?\b|"
     r"heads?\b|type\b|model\b|controller\b)", re.I)
@@ -288,6 +290,9 @@ def is_imperative(words: list[str], index: int) -> bool:
     follower = words[index + 1].lower()
     if any(w.lower() in _COPULAS for w in words[index + 1:index + 4]):
         return False
+    if words[index].lower().endswith("s") and word != words[index].lower() and \
+            follower in _PLURAL_NOUN_FOLLOWERS:
+        return False  # "aliquots at -80 °C", "washes of the plate": a plural noun, no verb
     if follower in {"well", "wells"}:
         return word in _WELL_OBJECT_VERBS or word in {"add", "pipette", "dispense"}
     if word in _LIQUID_HANDLING_VERBS:
