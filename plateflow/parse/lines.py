@@ -150,8 +150,9 @@ _PART_LABEL = lazy_re(r"^(?:part|section|stage|phase|session|module|exercise|act
                       r"experiment)\s+"
                       r"(?:[A-Z]|\d{1,2}|[IVX]{1,4})\s*[-–—:.)]\s*(?=\w)", re.I)
 """The label of a part of a practical or manual: "Part A -", "Section 2:", "Stage III."."""
-_TRAILING_REMARK = lazy_re(r"\s*\([^()]*\)\s*$")
-"""A remark in brackets after a heading's words ("Solutions (make fresh, keep on ice)")."""
+_TRAILING_REMARK = lazy_re(r"\s*\([^()]*\)\s*$|\s+[-–—]\s+[^-–—()]+$")
+"""A remark after a heading's words, in brackets ("Solutions (make fresh, keep on ice)") or
+after a spaced dash ("Troubleshooting - the things that go wrong", "Storage — keep cold")."""
 
 
 def _is_heading_like(line: str, next_line: str | None) -> bool:

@@ -22,6 +22,7 @@ from plateflow.parse.fragments import (
 from plateflow.parse.fronted_waits import wait_before_stop
 from plateflow.parse.labware import is_labware, names_only_labware
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.paper_forms import fills_a_form
 from plateflow.parse.per_layout import per_map
 from plateflow.parse.pickups import reservoir_liquid
 from plateflow.parse.quantities import (
@@ -153,8 +154,10 @@ class LiquidSteps:
                 not find_volumes(obj):
             # "Apply a plate sealer", "add a new adhesive strip": a lid, no liquid
             return self._do_cover(verb, clause, obj, reagent_text, section)
-        if verb in {"load", "fill", "top"} and _DEVICE_OBJECT.match(obj):
-            self._manual_clause(verb, obj, clause)  # "Fill the pipetter", "Load your plate"
+        if verb in {"load", "fill", "top"} and _DEVICE_OBJECT.match(obj) or \
+                verb == "fill" and fills_a_form(obj):
+            # "Fill the pipetter", "Load your plate", "Fill in the plate map": no liquid moves
+            self._manual_clause(verb, obj, clause)
             return False
         dest = destination(obj if reagent_text is obj else f"{obj}")
         if not self._is_plate_dispense(kind, clause, dest):
