@@ -20,6 +20,7 @@ from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.context import ParseContext
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
+from plateflow.parse.future_passive import present_passive
 from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.plates import plate_plan
@@ -99,8 +100,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
     def clean(raw: str) -> str:
         text = cleaned.get(raw)
         if text is None:
-            text = cleaned[raw] = move_fronted_inserts(
-                join_slashed_verbs(to_english(clean_inline(raw, vocab), lang)))
+            text = cleaned[raw] = present_passive(move_fronted_inserts(
+                join_slashed_verbs(to_english(clean_inline(raw, vocab), lang))))
         return text
 
     reader = SentenceReader(ctx, clean)
