@@ -86,6 +86,24 @@ _LIST_MARK = lazy_re(
 )
 
 
+_LATE_LETTER = lazy_re(r"^(?P<indent>\s*)(?P<mark>\(?(?P<letter>[i-zI-Z])[.)])\s+(?=\S)")
+
+
+def late_letter_mark(body: str, previous: str) -> re.Match[str] | None:
+    """The mark of "(j) 30 min at RT" when the list item before was "(i)": a lettered list goes
+    on past "h" (``_LIST_MARK`` takes a-h as letters, and i, v, x as roman numerals); a
+    letter with no such neighbour ("J. Smith", "x) ...") stays text."""
+    late = _LATE_LETTER.match(body) if previous else None
+    if late is None:
+        return None
+    before, letter = previous.strip("()."), late.group("letter")
+    same_form = (previous[0] == "(") == (late.group("mark")[0] == "(") and \
+        previous[-1] == late.group("mark")[-1]
+    follows = len(before) == 1 and before.isalpha() and before.islower() == letter.islower() \
+        and ord(letter.lower()) == ord(before.lower()) + 1
+    return late if same_form and follows else None
+
+
 _NOTE_LABEL = lazy_re(
     r"^\s*[*(\[]*\s*(?:note|notes|nb|n\.b\.|caution|warning|important|tip|tips|hint|summary|"
     r"background|abstract|principle|description|disclaimer|comment|comments|remark|remarks|"

@@ -63,6 +63,7 @@ from plateflow.parse.steps import (
     extend_serial,
 )
 from plateflow.parse.verbs import ACTIONS, clause_verb
+from plateflow.parse.visual_reads import reads_by_eye
 from plateflow.parse.wait_steps import LID_FILM
 from plateflow.parse.wells import line_wells
 from plateflow.parse.word_order import (
@@ -263,6 +264,9 @@ class PlateSteps:
             # "Read the kit insert before starting" reads a document: the person's step, listed
             # (never dropped); a wavelength makes it the plate's ("Measure at 562 nm (protocol
             # BCA562)": the reader's program)
+            self._manual_clause(verb, obj, clause)
+            return False
+        if reads_by_eye(clause):  # "read by tilting the plate": the person looks, no reader
             self._manual_clause(verb, obj, clause)
             return False
         if verb != "read" and not _READ_CUES.search(clause) and not any(

@@ -39,6 +39,7 @@ from plateflow.parse.lines import (
     _lines,
     _note_label,
     _should_join,
+    late_letter_mark,
 )
 from plateflow.parse.section_headings import (
     SUMMARY_HEADING,
@@ -230,6 +231,8 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
         mark = _LIST_MARK.match(body)
         if mark and (_QUANTITY_START.match(body) or _QUANTITY_LINE.match(body)):
             mark = None  # "0.1 % Tween 20 (PBST)." continues a sentence, it is no item "0.1"
+        if mark is None and marks and body.lstrip().lstrip("(")[:1].isalpha():
+            mark = late_letter_mark(body, marks[max(marks)])  # "(j)" after "(i)"
         if mark is None and body.lstrip()[:1] == "[":
             mark = _BOXED_ITEM.match(body)  # "[ ] 6. transfer ...": a checklist's item
         if mark is None and body.lstrip()[:1].isdigit():
