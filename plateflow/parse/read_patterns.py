@@ -103,7 +103,10 @@ _LEADING_SUB_BARE = lazy_re(
 )
 """The same with no comma, the step noun right before the verb: "After the incubation wash
 the plate ...", "Dopo l'incubazione lavare" as read from Italian or Spanish."""
-_LABEL = lazy_re(r"^\s*(?P<label>[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
+_LABEL = lazy_re(r"^\s*(?P<label>(?:\d{1,2}\s*-?\s*(?:fold|x|st|nd|rd|th)\b[\s-]*)?"
+                 r"[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
+"""A step's label before its instruction ("Detection: add ...", "Left pipette: ..."), which may
+open with a factor or an ordinal ("2-fold serial dilution: take ...", "2nd antibody: ...")."""
 _RESERVOIR = lazy_re(
     r"(?:(?i:\b(?:reservoir|trough|basin|boat)\s*(?:#|no\.?|position|pos\.?)?\s*)|"
     r"(?<![\w-])R(?=\d))(\d{1,2})\b")

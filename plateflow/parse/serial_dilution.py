@@ -138,6 +138,17 @@ def filled_wells(drafts: Iterable[Draft]) -> dict[str, float]:
     return held
 
 
+def _received(drafts: Iterable[Draft]) -> dict[str, set[str]]:
+    """Well -> the (lower-cased) names of the liquids dispensed into it by explicit wells."""
+    names: dict[str, set[str]] = {}
+    for draft in drafts:
+        step = draft.step
+        if isinstance(step, DispenseStep) and isinstance(step.target, list) and step.reagent:
+            for well in step.target:
+                names.setdefault(well, set()).add(step.reagent.lower())
+    return names
+
+
 def _shift(well: str, rows: int, columns: int) -> str | None:
     row, column = ord(well[0]) - ord("A") + rows, int(well[1:]) + columns
     if not (0 <= row < 16 and 1 <= column <= 24):
@@ -248,6 +259,14 @@ def restrict_to_filled(step: TransferStep, drafts: list[Draft], text: str) -> No
         return
     held = filled_wells(drafts)
     carrying = {s for s in step.sources if held.get(s)}
+    # a source well that holds only the diluent (what the chain's destinations received:
+    # "PBS into every well of row G" before "from column 1 into column 2") carries nothing
+    # to dilute when other source wells hold something else (the sera in A1-F1)
+    received = _received(drafts)
+    diluent = {name for well in step.targets for name in received.get(well, ())}
+    plain = {s for s in carrying if received.get(s) and received[s] <= diluent}
+    if plain and carrying - plain:
+        carrying -= plain
     if not carrying or len(carrying) == len(set(step.sources)):
         return
     kept_sources: list[str] = []
