@@ -110,6 +110,27 @@ def _clock_durations(text: str, hits: list[Found]) -> list[Found]:
     return hits
 
 
+_HOURS_MINUTES = lazy_re(
+    r"(?<![\d:.,/])(?P<h>\d{1,2})\s*(?:h|hrs?|hours?)\s*(?P<m>[0-5]\d)"
+    r"(?!\d|[.,]\d|\s*(?:[°º˚'’′%]|(?:min|mins|minutes?|s|secs?|seconds?|c|rpm|nm|[µu]l|ml|"
+    r"[µu]m|mm|x|g|h|hrs?|hours?)\b))", re.I)
+"""Hours with their minutes after the unit, no minute unit: "1h30" (1 h 30 min), "2 h 15",
+as European lab notes write them ("1 h 30 min" is two hits, summed)."""
+
+
+def _hours_and_minutes(text: str, hits: list[Found]) -> list[Found]:
+    """``hits`` with each "1h30" as one duration of hours and minutes; a time of day ("at
+    11h30") is none."""
+    for match in _HOURS_MINUTES.finditer(text):
+        before = text[max(0, match.start() - 12):match.start()]
+        if _DEADLINE_RE.search(before) or _AT_CLOCK.search(before):
+            continue
+        value = float(int(match.group("h")) * 3600 + int(match.group("m")) * 60)
+        hits = [h for h in hits if not (match.start() <= h.start < match.end())]
+        hits.append(Found("duration", value, match.start(), match.end(), match.group(0), "h"))
+    return hits
+
+
 _APPROX_AFTER = lazy_re(r"\s*(?:\(\s*)?(?:approx(?:imately|\.)?|ca\.|or\s+so)(?![\w])"
                        r"(?!\s*(?:\d|an?\s|one\s|two\s|half\s))", re.I)
 """A hedge written after the time: "15' (approx.)", "20 min approx.", "30 min or so" - not one
@@ -155,6 +176,8 @@ def _find_durations(text: str) -> tuple[Found, ...]:
     hits = _sum_compound(text, hits)
     if ":" in text:
         hits = _clock_durations(text, hits)
+    if "h" in text or "H" in text:
+        hits = _hours_and_minutes(text, hits)
     for regex in (_OVERNIGHT_RE, _ON_RE):
         if regex is _ON_RE and "ON" not in text:
             continue  # (the capitals "ON" are in every match of the case-sensitive pattern)

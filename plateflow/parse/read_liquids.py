@@ -71,6 +71,8 @@ from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.wells import line_wells
 
+_SEEDING = frozenset({"seed", "plate_out"})
+"""Verbs that put cells into wells: a seeding that names no liquid seeds cells."""
 _FROM_LAYOUT = lazy_re(r"\(from the layout\)", re.I)
 _STARTS_A_READ = lazy_re(r"\bstart\w*\s+(?:the\s+|a\s+)?(?:kinetic\s+)?(?:run|read(?:ing)?|"
                          r"measurements?)\b", re.I)
@@ -223,6 +225,8 @@ class LiquidSteps:
                 reagent = "stop solution"
             elif kind == "coat":
                 reagent = "coating solution"
+            elif verb in _SEEDING:
+                reagent = "cells"  # "Seed 100 µL per well at 1e4 cells/well": what is seeded
         if _TO_STOP.search(clause):
             kind = "stop" if kind == "dispense" else kind
         if kind == "dispense" and _STOP_REAGENT.search(without_solvent(reagent)) and \

@@ -271,9 +271,12 @@ _OF_THE_PLATE = lazy_re(
 _WORD = lazy_re(r"[A-Za-z][A-Za-z'-]*|&")
 _LABWARE_NEXT = lazy_re(r"\s+(?:the\s+|a\s+)?\d+\s*[- ]?\s*wells?\b", re.I)
 _LEAD = lazy_re(
-    r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+)+",
+    r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+|"
+    r"(?:straight|right)\s+away,?\s+|at\s+once,?\s+|without\s+delay,?\s+)+",
     re.I,
 )
+"""What may stand before a clause's verb: a list mark, "then", "next", and the adverbs of two
+or three words that say "at once" ("Straight away add ...", "Right away, add ...")."""
 
 
 def _words(text: str) -> list[re.Match]:
