@@ -38,6 +38,7 @@ from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
+from plateflow.parse.weekdays import blank_weekday_labels
 from plateflow.parse.wells import plate_grid
 
 MAX_TEXT_CHARS = 1_000_000
@@ -85,6 +86,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
+    text = blank_weekday_labels(text)  # "Mon: I seeded ...": when, not what
     text = timers_into_steps(text)  # "Incubate at RT.   01:00:00": the step's own time
     text = calls_as_words(comment_block_as_text(text))  # a script's comments; its delay calls
     counts = head_counts(text)  # one count of the words serves both language tests

@@ -336,8 +336,10 @@ def _clause_verb(clause: str) -> VerbHit | None:
             base = None  # "top up" adds liquid; "top std" is no verb
         if base is None or (low == "left" and _SIDE_NOUN.match(clause, match.end())):
             break  # ("Left pipette: 100 µL ...", "left side": the side, not "leave")
-        if low.endswith("ed") and low not in ACTIONS and low not in MANUAL_VERBS:
+        if low.endswith("ed") and low not in ACTIONS and low not in MANUAL_VERBS and \
+                form != "subject":
             # "Added 100 µL", "Washed 3x" are lab-note verbs; "Blocked, coated plate" is not
+            # (after a subject the past is the verb: "I seeded HEK293 at ...", "we added X")
             after = clause[offset + match.end():offset + match.end() + 30]
             if not re.match(r"\s+(?:\d|the\b|a\b|an\b|all\b|each\b|with\b|in\b|at\b|for\b|to\b|"
                             r"into\b|on\b|overnight\b|[xX×]\d|twice|three|four|five)", after):
