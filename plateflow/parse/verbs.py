@@ -217,6 +217,11 @@ _PASSIVE = lazy_re(
 )
 
 
+_SHORT_SYLLABLE = lazy_re(r"^[^aeiou]*[aeiou][^aeiouwxy]$")
+"""A stem of one short syllable ("tap", "stop", "blot"): its -ed and -ing forms double the last
+consonant, so "taped" and "taping" come from another verb ("tape")."""
+
+
 @lru_cache(maxsize=8192)
 def lemma(word: str) -> str | None:
     """The dictionary form of a verb form (``added`` -> ``add``), or None if unknown."""
@@ -236,6 +241,9 @@ def lemma(word: str) -> str | None:
                        else stem]
         if stem.endswith("i"):
             candidates.append(stem[:-1] + "y")
+    if candidates and _SHORT_SYLLABLE.match(stem):
+        candidates = [c for c in candidates if c != stem]  # "taped" is "tape", not "tap"
+        # (a verb of one short syllable doubles its consonant: "tapped", "stopped")
     if low.endswith("es"):
         candidates += [low[:-2], low[:-1]]
     elif low.endswith("s"):
