@@ -79,11 +79,29 @@ _TABLE_SEP = lazy_re(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")
 
 _LIST_MARK = lazy_re(
     r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
-    r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)](?=\s)|\(\d{1,3}\)|#\.(?=\s)|"
+    r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)](?=\s)|\(\d{1,3}\)|\[\d{1,3}\](?=\s)|#\.(?=\s)|"
     r"\d{1,3}(?=\s{2,}|\t)|"
     r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|v|vi{1,3}|ix|x)[.)](?=\s)|(?:step|STEP|Step)\s*\d{1,3}\s*[.:)-]?)"
     r"\s*"
 )
+
+
+_LATE_LETTER = lazy_re(r"^(?P<indent>\s*)(?P<mark>\(?(?P<letter>[i-zI-Z])[.)])\s+(?=\S)")
+
+
+def late_letter_mark(body: str, previous: str) -> re.Match[str] | None:
+    """The mark of "(j) 30 min at RT" when the list item before was "(i)": a lettered list goes
+    on past "h" (``_LIST_MARK`` takes a-h as letters, and i, v, x as roman numerals); a
+    letter with no such neighbour ("J. Smith", "x) ...") stays text."""
+    late = _LATE_LETTER.match(body) if previous else None
+    if late is None:
+        return None
+    before, letter = previous.strip("()."), late.group("letter")
+    same_form = (previous[0] == "(") == (late.group("mark")[0] == "(") and \
+        previous[-1] == late.group("mark")[-1]
+    follows = len(before) == 1 and before.isalpha() and before.islower() == letter.islower() \
+        and ord(letter.lower()) == ord(before.lower()) + 1
+    return late if same_form and follows else None
 
 
 _NOTE_LABEL = lazy_re(
@@ -150,8 +168,9 @@ _PART_LABEL = lazy_re(r"^(?:part|section|stage|phase|session|module|exercise|act
                       r"experiment)\s+"
                       r"(?:[A-Z]|\d{1,2}|[IVX]{1,4})\s*[-–—:.)]\s*(?=\w)", re.I)
 """The label of a part of a practical or manual: "Part A -", "Section 2:", "Stage III."."""
-_TRAILING_REMARK = lazy_re(r"\s*\([^()]*\)\s*$")
-"""A remark in brackets after a heading's words ("Solutions (make fresh, keep on ice)")."""
+_TRAILING_REMARK = lazy_re(r"\s*\([^()]*\)\s*$|\s+[-–—]\s+[^-–—()]+$")
+"""A remark after a heading's words, in brackets ("Solutions (make fresh, keep on ice)") or
+after a spaced dash ("Troubleshooting - the things that go wrong", "Storage — keep cold")."""
 
 
 def _is_heading_like(line: str, next_line: str | None) -> bool:

@@ -20,6 +20,7 @@ from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.context import ParseContext
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
+from plateflow.parse.future_passive import present_passive
 from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.mojibake import repair_mojibake
@@ -39,6 +40,7 @@ from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
+from plateflow.parse.weekdays import blank_weekday_labels
 from plateflow.parse.wells import plate_grid
 
 MAX_TEXT_CHARS = 1_000_000
@@ -87,6 +89,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
+    text = blank_weekday_labels(text)  # "Mon: I seeded ...": when, not what
     text = timers_into_steps(text)  # "Incubate at RT.   01:00:00": the step's own time
     text = calls_as_words(comment_block_as_text(text))  # a script's comments; its delay calls
     counts = head_counts(text)  # one count of the words serves both language tests
@@ -102,8 +105,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
     def clean(raw: str) -> str:
         text = cleaned.get(raw)
         if text is None:
-            text = cleaned[raw] = move_fronted_inserts(
-                join_slashed_verbs(to_english(clean_inline(raw, vocab), lang)))
+            text = cleaned[raw] = present_passive(move_fronted_inserts(
+                join_slashed_verbs(to_english(clean_inline(raw, vocab), lang))))
         return text
 
     reader = SentenceReader(ctx, clean)

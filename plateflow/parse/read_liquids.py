@@ -22,6 +22,7 @@ from plateflow.parse.fragments import (
 from plateflow.parse.fronted_waits import wait_before_stop
 from plateflow.parse.labware import is_labware, names_only_labware
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.paper_forms import fills_a_form
 from plateflow.parse.per_layout import per_map
 from plateflow.parse.pickups import reservoir_liquid
 from plateflow.parse.quantities import (
@@ -70,6 +71,8 @@ from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.wells import line_wells
 
+_SEEDING = frozenset({"seed", "plate_out"})
+"""Verbs that put cells into wells: a seeding that names no liquid seeds cells."""
 _FROM_LAYOUT = lazy_re(r"\(from the layout\)", re.I)
 _STARTS_A_READ = lazy_re(r"\bstart\w*\s+(?:the\s+|a\s+)?(?:kinetic\s+)?(?:run|read(?:ing)?|"
                          r"measurements?)\b", re.I)
@@ -153,8 +156,10 @@ class LiquidSteps:
                 not find_volumes(obj):
             # "Apply a plate sealer", "add a new adhesive strip": a lid, no liquid
             return self._do_cover(verb, clause, obj, reagent_text, section)
-        if verb in {"load", "fill", "top"} and _DEVICE_OBJECT.match(obj):
-            self._manual_clause(verb, obj, clause)  # "Fill the pipetter", "Load your plate"
+        if verb in {"load", "fill", "top"} and _DEVICE_OBJECT.match(obj) or \
+                verb == "fill" and fills_a_form(obj):
+            # "Fill the pipetter", "Load your plate", "Fill in the plate map": no liquid moves
+            self._manual_clause(verb, obj, clause)
             return False
         dest = destination(obj if reagent_text is obj else f"{obj}")
         if not self._is_plate_dispense(kind, clause, dest):
@@ -220,6 +225,8 @@ class LiquidSteps:
                 reagent = "stop solution"
             elif kind == "coat":
                 reagent = "coating solution"
+            elif verb in _SEEDING:
+                reagent = "cells"  # "Seed 100 µL per well at 1e4 cells/well": what is seeded
         if _TO_STOP.search(clause):
             kind = "stop" if kind == "dispense" else kind
         if kind == "dispense" and _STOP_REAGENT.search(without_solvent(reagent)) and \

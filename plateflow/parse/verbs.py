@@ -219,6 +219,11 @@ _PASSIVE = lazy_re(
 )
 
 
+_SHORT_SYLLABLE = lazy_re(r"^[^aeiou]*[aeiou][^aeiouwxy]$")
+"""A stem of one short syllable ("tap", "stop", "blot"): its -ed and -ing forms double the last
+consonant, so "taped" and "taping" come from another verb ("tape")."""
+
+
 @lru_cache(maxsize=8192)
 def lemma(word: str) -> str | None:
     """The dictionary form of a verb form (``added`` -> ``add``), or None if unknown."""
@@ -238,6 +243,9 @@ def lemma(word: str) -> str | None:
                        else stem]
         if stem.endswith("i"):
             candidates.append(stem[:-1] + "y")
+    if candidates and _SHORT_SYLLABLE.match(stem):
+        candidates = [c for c in candidates if c != stem]  # "taped" is "tape", not "tap"
+        # (a verb of one short syllable doubles its consonant: "tapped", "stopped")
     if low.endswith("es"):
         candidates += [low[:-2], low[:-1]]
     elif low.endswith("s"):
@@ -273,9 +281,12 @@ _OF_THE_PLATE = lazy_re(
 _WORD = lazy_re(r"[A-Za-z][A-Za-z'-]*|&")
 _LABWARE_NEXT = lazy_re(r"\s+(?:the\s+|a\s+)?\d+\s*[- ]?\s*wells?\b", re.I)
 _LEAD = lazy_re(
-    r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+)+",
+    r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+|"
+    r"(?:straight|right)\s+away,?\s+|at\s+once,?\s+|without\s+delay,?\s+)+",
     re.I,
 )
+"""What may stand before a clause's verb: a list mark, "then", "next", and the adverbs of two
+or three words that say "at once" ("Straight away add ...", "Right away, add ...")."""
 
 
 def _words(text: str) -> list[re.Match]:
@@ -338,8 +349,10 @@ def _clause_verb(clause: str) -> VerbHit | None:
             base = None  # "top up" adds liquid; "top std" is no verb
         if base is None or (low == "left" and _SIDE_NOUN.match(clause, match.end())):
             break  # ("Left pipette: 100 µL ...", "left side": the side, not "leave")
-        if low.endswith("ed") and low not in ACTIONS and low not in MANUAL_VERBS:
+        if low.endswith("ed") and low not in ACTIONS and low not in MANUAL_VERBS and \
+                form != "subject":
             # "Added 100 µL", "Washed 3x" are lab-note verbs; "Blocked, coated plate" is not
+            # (after a subject the past is the verb: "I seeded HEK293 at ...", "we added X")
             after = clause[offset + match.end():offset + match.end() + 30]
             if not re.match(r"\s+(?:\d|the\b|a\b|an\b|all\b|each\b|with\b|in\b|at\b|for\b|to\b|"
                             r"into\b|on\b|overnight\b|[xX×]\d|twice|three|four|five)", after):
