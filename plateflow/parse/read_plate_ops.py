@@ -84,9 +84,11 @@ _INSTRUMENT_WARMS = lazy_re(
     r"come\s+up|stabili[sz]|open|finish)", re.I)
 """The object of "wait for the lamp to warm up", "wait until the reader is ready": the
 instrument gets ready, the plate does not wait."""
-_MAKING_VERBS = frozenset({"reconstitute", "dilute", "prepare", "dissolve", "thaw", "resuspend",
-                           "make", "combine", "vortex", "centrifuge", "spin"})
+_MAKING_VERBS = frozenset({"reconstitute", "dissolve", "thaw", "resuspend", "vortex",
+                           "centrifuge", "spin"})
 """Verbs of making a liquid at the bench: a wait in their sentence is part of it."""
+_MAKING_VERBS_WEAK = frozenset({"dilute", "prepare", "make", "combine"})
+"""Verbs that make a liquid at the bench when the sentence says so (a tube, millilitres)."""
 _SEALING_STRIP = lazy_re(rf"\b{LID_FILM}\b", re.I)
 """A lid named as a strip or tape ("an adhesive strip", "a sealing strip")."""
 
@@ -99,6 +101,19 @@ class PlateSteps:
     """
 
     # --- wait, mix ----------------------------------------------------------------------------
+
+    def _making_sentence(self) -> bool:
+        """The sentence began by making a liquid at the bench: a verb that only ever does
+        ("reconstitute", "thaw", "vortex"), or one that may ("dilute", "prepare") with a
+        tube or a bench volume (1 mL or more) in the sentence."""
+        verb = getattr(self, "manual_verb", "")
+        if verb in _MAKING_VERBS:
+            return True
+        if verb not in _MAKING_VERBS_WEAK:
+            return False
+        masked = _mask_parens(self.text)
+        return bool(_TUBE_RE.search(masked)) or any(
+            (resolve(v.value) or 0) >= 1000 for v in find_volumes(masked))
 
     def _do_incubate(self, verb, clause, obj, reagent_text, section) -> bool:
         liquid = incubated_liquid(obj) if verb == "incubate" else None
@@ -126,8 +141,8 @@ class PlateSteps:
             self._manual_clause(verb, obj, clause)
             return False
         if not self._on_plate(clause) or (
-                getattr(self, "manual_verb", "") in _MAKING_VERBS and self.manual_here
-                and not self.plate_dispense_here and not PLATE_RE.search(_mask_parens(clause))):
+                self.manual_here and not self.plate_dispense_here
+                and not PLATE_RE.search(_mask_parens(clause)) and self._making_sentence()):
             # ("Reconstitute the standard with 1 mL diluent, wait 15 min, then dilute it in
             # tubes": a wait inside the preparation the sentence began is the bench's)
             self._manual_clause(verb, obj, clause)
