@@ -93,8 +93,9 @@ class CompileContext:
     held: dict[str, HeldTips] = field(default_factory=dict)
     next_tip: int = 0
     partial_rows: list[int] = field(default_factory=list)
-    """Tip indices still free in the rack column partial pickups are taking, bottom row
-    last (compile/tips.py takes them from the bottom up, as Opentrons' H1 nozzle does)."""
+    """Tip indices still free in the rack column partial pickups are taking, back row first
+    (compile/tips.py takes them from row A forward: the idle nozzles behind Opentrons' H1
+    nozzle then hang over empty spots)."""
     partial_end: int | None = None
     """The first tip index of the columns partial pickups have taken (from the last rack
     column downwards, so that full-column pickups never meet a started column)."""

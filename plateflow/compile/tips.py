@@ -65,9 +65,10 @@ def _out_of_tips(ctx: CompileContext) -> Exception:
 
 
 def _partial_tips(ctx: CompileContext, nozzles: int) -> list[int]:
-    """Tips for a partial pickup: from the bottom of a rack column up (Opentrons' H1
-    nozzle first), in columns taken from the end of the racks, so that a full-column
-    pickup never lands on a column partial pickups have started."""
+    """Tips for a partial pickup: from the back of a rack column (row A) forward, in columns
+    taken from the end of the racks, so that a full-column pickup never lands on a column
+    partial pickups have started.  Opentrons' H1 nozzle leads: the idle nozzles hang over
+    the rows behind the tips taken, which must hold no tip (Opentrons' own tip order)."""
     rows = ctx.platform.tips.rows
     if len(ctx.partial_rows) < nozzles:
         end = ctx.partial_end if ctx.partial_end is not None else ctx.platform.tips.total
@@ -76,8 +77,8 @@ def _partial_tips(ctx: CompileContext, nozzles: int) -> list[int]:
             raise _out_of_tips(ctx)
         ctx.partial_end = start
         ctx.partial_rows = list(range(start, end))
-    tips = ctx.partial_rows[-nozzles:]
-    del ctx.partial_rows[-nozzles:]
+    tips = ctx.partial_rows[:nozzles]
+    del ctx.partial_rows[:nozzles]
     return tips
 
 

@@ -103,4 +103,4 @@ def partial_note(sequence: CommandSequence, platform: Platform, backend: Backend
     racks = backend.partial_tip_locations or backend.tip_locations
     return [f"partial tip pickup: the {wide.name} pipette takes columns of "
             f"{', '.join(map(str, sizes))} wells with as many tips, not well by well (tips "
-            f"from a rack column's bottom rows up, racks in {', '.join(racks)})"]
+            f"from a rack column's back rows forward, racks in {', '.join(racks)})"]

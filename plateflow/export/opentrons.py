@@ -192,7 +192,7 @@ class _Writer(LiquidWriter):
         var = self.pipettes[pipette]
         if nozzles == full:
             self.line(f"{var}.configure_nozzle_layout(style=protocol_api.ALL)")
-        else:  # from the front nozzle back: tips come from a rack column's bottom rows
+        else:  # from the front nozzle back: tips come from a rack column's back rows first
             end = "ABCDEFGH"[full - nozzles] + "1"
             self.line(f"{var}.configure_nozzle_layout(style=protocol_api.PARTIAL_COLUMN, "
                       f"start={literal('H1')}, end={literal(end)})  # {nozzles} of {full} nozzles")

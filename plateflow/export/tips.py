@@ -94,7 +94,8 @@ class TipCursor:
 
     A multi-channel pipette takes whole columns from the front of its racks; a partial
     pickup (fewer nozzles, Opentrons' H1 nozzle first) takes a column's tips from the
-    bottom row up, in columns from the back of the racks (``partial_racks`` only, the
+    back row (A) forward, the idle nozzles behind them over empty spots or beyond the rack,
+    in columns from the back of the racks (``partial_racks`` only, the
     racks where the idle nozzles stay over the deck), so that a full pickup never lands
     on a started column.
     """
@@ -157,7 +158,10 @@ class TipCursor:
             self.taken.add(self.partial_column)
             self.rows_left = len(RACK_ROWS)
         rack, column = divmod(self.partial_column, RACK_COLUMNS)
-        rows = RACK_ROWS[self.rows_left - nozzles: self.rows_left]
+        # From the back row forward: the H1 nozzle leads, so the idle nozzles hang behind the
+        # tips taken (off the rack, or over spots already empty), never over a full spot
+        first = len(RACK_ROWS) - self.rows_left
+        rows = RACK_ROWS[first: first + nozzles]
         self.rows_left -= nozzles
         return self.racks[rack], tuple(f"{row}{column + 1}" for row in rows)
 

@@ -166,8 +166,9 @@ backend:
   ]
   waste: waste/A1
   tip_locations: [A1, C3]
-  # A partial tip pickup (fewer nozzles, H1 first) takes tips from C3: from A1, every pickup
-  # above the bottom rows puts the idle nozzles behind the deck (opentrons 8.8 refuses it).
+  # A partial tip pickup (fewer nozzles, H1 first) takes tips from C3, back rows first: from
+  # A1, a pickup of a column's back rows puts the idle nozzles behind the deck (opentrons 8.8
+  # refuses it).
   partial_tip_locations: [C3]
   modules:
     heating_plate: {load_name: temperature module gen2, location: D1, adapter: opentrons_aluminum_flat_bottom_plate, heats: true, min_c: 4, max_c: 95}

@@ -124,12 +124,12 @@ def _install(state: RobotState, command: Any, index: int) -> None:
 
 
 def _check_partial_tips(state: RobotState, tips: list[int]) -> None:
-    """A partial pickup takes neighbouring tips of one rack column from the bottom up.
+    """A partial pickup takes neighbouring tips of one rack column from the back row forward.
 
     Tip ``i`` sits in column ``i // rows``, row ``i % rows`` (A first).  The nozzles not
-    used hang over the rows above (the back of the rack), so the rows below must be
-    empty already: tips are taken from the bottom row up, and a later full-column pickup
-    of a started column is refused (its tips are used).
+    used hang over the rows above (the back of the rack, behind the H1 nozzle that leads),
+    so the rows above must be empty already: tips are taken from row A forward, and a
+    later full-column pickup of a started column is refused (its tips are used).
     """
     rows = state.platform.tips.rows
     ordered = sorted(tips)
@@ -137,12 +137,12 @@ def _check_partial_tips(state: RobotState, tips: list[int]) -> None:
     if ordered[-1] // rows != column or ordered != list(range(ordered[0], ordered[-1] + 1)):
         raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} must take "
                        "neighbouring tips of one rack column")
-    below = range(ordered[-1] + 1, (column + 1) * rows)
-    left = [t for t in below if t not in state.used_tips]
+    above = range(column * rows, ordered[0])
+    left = [t for t in above if t not in state.used_tips]
     if left:
         raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} leaves "
                        f"unused tips {', '.join(map(str, left))} under the idle nozzles: take "
-                       "the tips of a column from the bottom row up")
+                       "the tips of a column from the back row (A) forward")
 
 
 def _eject(state: RobotState, command: Any, index: int) -> None:

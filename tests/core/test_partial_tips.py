@@ -96,18 +96,22 @@ def _run(commands: list) -> object:
 
 
 def test_the_simulator_refuses_a_partial_pickup_over_unused_tips():
+    # The H1 nozzle leads: the idle nozzles hang over the rows behind (toward row A), so a
+    # pickup of a column's front rows while its back rows hold tips would land on them
+    # (Opentrons' wells_covered_by_physical_pipette covers A-H for H1 at H, 4 nozzles)
     last = FLEX.tips.total - 8  # the last rack column: tips last..last+7, row A first
-    top_rows = _run([SelectChannels(channels=3), Install(tips=[last, last + 1, last + 2])])
-    assert not top_rows.ok and "bottom row up" in top_rows.rejection.message()
-    bottom = _run([SelectChannels(channels=3), Install(tips=[last + 5, last + 6, last + 7])])
-    assert bottom.ok, bottom.rejection
+    front = _run([SelectChannels(channels=3), Install(tips=[last + 5, last + 6, last + 7])])
+    assert not front.ok and "back row (A) forward" in front.rejection.message()
+    back = _run([SelectChannels(channels=3), Install(tips=[last, last + 1, last + 2]),
+                 Eject(), Install(tips=[last + 3, last + 4, last + 5])])
+    assert back.ok, back.rejection
     split = _run([SelectChannels(channels=2), Install(tips=[last - 1, last])])
     assert not split.ok and "one rack column" in split.rejection.message()
 
 
 def test_a_full_pickup_never_lands_on_a_started_column():
     last = FLEX.tips.total - 8
-    result = _run([SelectChannels(channels=3), Install(tips=[last + 5, last + 6, last + 7]),
+    result = _run([SelectChannels(channels=3), Install(tips=[last, last + 1, last + 2]),
                    Eject(), SelectChannels(channels=8), Install(tips=list(range(last, last + 8)))])
     assert not result.ok and "already used" in result.rejection.message()
 
@@ -117,7 +121,7 @@ def test_the_nozzle_layout_changes_only_without_tips_and_partial_tips_are_not_pa
     held = _run([SelectChannels(channels=8), Install(tips=list(range(8))),
                  SelectChannels(channels=3)])
     assert not held.ok and "EJECT them first" in held.rejection.message()
-    parked = _run([SelectChannels(channels=3), Install(tips=[last + 5, last + 6, last + 7]),
+    parked = _run([SelectChannels(channels=3), Install(tips=[last, last + 1, last + 2]),
                    Eject(park=True)])
     assert not parked.ok and "cannot put tips back" in parked.rejection.message()
 
@@ -159,4 +163,10 @@ def test_the_tip_cursor_never_hands_out_a_spot_twice(pickups):
         else:
             assert rack == 1 and spots[-1][0] in "ABCDEFGH"
             assert (rack, spots[0][1:]) not in full_columns
+            # the H1 nozzle goes to spots[-1]; the idle nozzles behind the active ones must
+            # come down on empty spots or beyond the rack's back edge (A), never on a tip
+            column = spots[0][1:]
+            behind = "ABCDEFGH"[: "ABCDEFGH".index(spots[0][0])]
+            idle = behind[max(0, len(behind) - (8 - len(spots))):]
+            assert all((rack, f"{row}{column}") in taken for row in idle)
         taken |= {(rack, s) for s in spots}

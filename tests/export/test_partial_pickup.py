@@ -46,7 +46,9 @@ def test_the_flex_configures_a_partial_column_from_the_front_nozzle(flex):
     assert rack is not None
     picks = re.findall(rf"flex_8channel_1000\.pick_up_tip\({rack.group(1)}\['([A-H])(\d+)'\]\)",
                        script)
-    assert picks and picks[0] == ("H", "12")  # the bottom row of the last column first
+    # the last column's back rows first, the H1 nozzle at the front one of them: the idle
+    # nozzles hang behind the rack, then over the spots emptied (Opentrons' own tip order)
+    assert picks[:2] == [("E", "12"), ("H", "12")]
 
 
 def test_a_partial_group_is_addressed_by_its_front_well(flex):
@@ -116,16 +118,16 @@ def test_the_p20_multi_keeps_whole_columns_and_says_why():
 
 def test_the_pylabrobot_script_uses_channel_subsets_and_drops_only_those():
     script = build_export(*_short_columns(), "pylabrobot-starlet").script
-    assert re.search(r"pick_up_tips\(spots\([^)]*'D\d+', 'E\d+', 'F\d+', 'G\d+', 'H\d+'\), "
+    assert re.search(r"pick_up_tips\(spots\([^)]*'A\d+', 'B\d+', 'C\d+', 'D\d+', 'E\d+'\), "
                      r"use_channels=\[0, 1, 2, 3, 4\]\)", script)
     assert "discard_tips(use_channels=[0, 1, 2, 3, 4])" in script
 
 
 def test_the_tip_cursor_keeps_partial_columns_away_from_full_pickups():
     cursor = TipCursor(channels=8, racks=[0, 1], partial_racks=[1])
-    assert cursor.take(3) == (1, ("F12", "G12", "H12"))
-    assert cursor.take(5) == (1, ("A12", "B12", "C12", "D12", "E12"))  # rows left above
-    assert cursor.take(3) == (1, ("F11", "G11", "H11"))  # no room: the column before
+    assert cursor.take(3) == (1, ("A12", "B12", "C12"))  # back rows first
+    assert cursor.take(5) == (1, ("D12", "E12", "F12", "G12", "H12"))  # the rows left
+    assert cursor.take(3) == (1, ("A11", "B11", "C11"))  # no room: the column before
     assert cursor.take() == (0, tuple(f"{r}1" for r in "ABCDEFGH"))
     for _ in range(11):
         cursor.take()  # rack 0 full
