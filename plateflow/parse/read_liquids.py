@@ -25,6 +25,7 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.paper_forms import fills_a_form
 from plateflow.parse.per_layout import per_map
 from plateflow.parse.pickups import reservoir_liquid
+from plateflow.parse.pronoun_wells import into_named_wells
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -318,7 +319,10 @@ class LiquidSteps:
         if "reader" in low or "spectrophotometer" in low or "luminometer" in low:
             return self._placed_read(clause, obj, reagent_text, section)
         if re.search(r"\bin(?:to)?\s+(?:the\s+)?(?:each\s+|all\s+)?wells?\b", low) or (
-                find_volumes(clause) and PLATE_RE.search(low)):
+                find_volumes(clause) and PLATE_RE.search(low)) or (
+                find_volumes(clause) and self.ctx.plate_phase
+                and into_named_wells(self.text, clause)):
+            # ("put 100 µL medium in them": the wells the sentence named before)
             if re.search(r"following\s*:?\s*$", low):
                 self.ctx.table_dispense = True
                 self.ctx.plate_phase = True
