@@ -158,7 +158,7 @@ _STOP_REAGENT = lazy_re(
     r"\b(?:H2SO4|HCl|H3PO4|NaOH|sulfuric|sulphuric|hydrochloric|phosphoric)\b", re.I)
 _PICKUP = lazy_re(
     r"\bfrom\s+(?:the\s+|that\s+|its\s+|each\s+|a\s+)?(?:\w+'s\s+)?(?:own\s+)?"
-    r"(?:[\w-]+\s+){0,2}?(?:reservoir|trough|R\d{1,2}\b|position|source)", re.I)
+    r"(?:[\w-]+\s+){0,2}?(?:reservoir|trough|R\d{1,2}\b|position|pos\.?\s*\d|source)", re.I)
 _SUBORDINATE = lazy_re(
     r"^\s*(?:for|to|if|when|once|as|since|because|although|though|while|during|with|without|"
     r"unless|in\s+order|depending|where|which|that|whereas|so|but|or)\b", re.I)
