@@ -279,12 +279,15 @@ _OF_THE_PLATE = lazy_re(
 _WORD = lazy_re(r"[A-Za-z][A-Za-z'-]*|&")
 _LABWARE_NEXT = lazy_re(r"\s+(?:the\s+|a\s+)?\d+\s*[- ]?\s*wells?\b", re.I)
 _LEAD = lazy_re(
-    r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+|"
+    r"^(?:(?:(?:the\s+)?(?:next|following)\s+(?:morning|day|afternoon|evening)|tomorrow|"
+    r"in\s+the\s+(?:morning|afternoon|evening)),?\s+|"
+    r"(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+|"
     r"(?:straight|right)\s+away,?\s+|at\s+once,?\s+|without\s+delay,?\s+)+",
     re.I,
 )
-"""What may stand before a clause's verb: a list mark, "then", "next", and the adverbs of two
-or three words that say "at once" ("Straight away add ...", "Right away, add ...")."""
+"""What may stand before a clause's verb: a list mark, "then", "next", when in the run ("Next
+morning add ...", "The following day, aspirate ...") and the adverbs of two or three words
+that say "at once" ("Straight away add ...", "Right away, add ...")."""
 
 
 def _words(text: str) -> list[re.Match]:
