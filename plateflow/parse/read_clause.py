@@ -19,6 +19,7 @@ from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import passive_main, when_prefix
 from plateflow.parse.plate_start import read_start
+from plateflow.parse.prepared_subject import note_prepared_subject
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -169,6 +170,7 @@ class ClauseSteps:
             # "Plate coated yesterday (cap Ab 2 ug/ml, 100 ul/w)": how the plate came, no step
             return False
         if hit is None:
+            note_prepared_subject(ctx, clause)  # "X is made in tubes": what "that" adds next
             if (ctx.wash_programs and (program_name(clause) or "").lower() in ctx.wash_programs
                     ) or starts_washer_program(clause):
                 # "HydroFlex program "W4x300"" again; "Start the washer program WASH4"
