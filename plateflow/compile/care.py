@@ -5,8 +5,9 @@ reagent the user's preparation steps say to keep on ice / at 4 °C / away from l
 must not stand on the open deck for the whole run.  The compiler gives its reservoir
 position no load before the run: a PAUSE asks the user to load it, an assumption line
 says so on the console, and ``CommandSequence.late_loads`` carries the reason into the
-bill of materials.  The pause never comes between a wash (or an emptying) and the
-addition that refills the wells: an open-ended wait for a person there would let the
+bill of materials.  A reagent first used after a long incubation (an overnight coating) is
+loaded when that incubation ends, not the day before.  The pause never comes between a wash
+(or an emptying) and the addition that refills the wells: an open-ended wait for a person there would let the
 washed wells dry.  It goes before those washes, at the start of the incubation before
 them when there is one (the wells hold liquid, and the incubation is timed from the
 moment the user continues).
@@ -28,6 +29,7 @@ from plateflow.compile.developments import developments
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.model.commands import Pause
 from plateflow.model.protocol import DispenseStep, StructuredProtocol
+from plateflow.model.quantities import resolve
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
@@ -66,15 +68,39 @@ def _mentions(text: str, reagent: str) -> bool:
         words[-1] in found and words[-1] not in {"buffer", "solution", "reagent"})
 
 
+LONG_WAIT_S = 6 * 3600
+"""An incubation this long (an overnight coating) is no time for a reagent to stand open on
+the deck: a reagent first used after it is loaded when the run comes back to it."""
+
+
+def _after_long_waits(protocol: StructuredProtocol) -> dict[str, str]:
+    """liquid key -> why: each dispensed reagent first used after a long incubation."""
+    steps = protocol.instrument
+    first: dict[str, int] = {}
+    for index, step in enumerate(steps):
+        if isinstance(step, DispenseStep) and not step.from_layout:
+            first.setdefault(liquid_key(step.reagent), index)
+    out: dict[str, str] = {}
+    for index, step in enumerate(steps):
+        seconds = resolve(getattr(step, "duration_s", None)) if step.op == "incubate" else None
+        if not seconds or seconds < LONG_WAIT_S:
+            continue
+        for key, used in first.items():
+            if used > index:  # the latest long wait before its first use names it
+                out[key] = (f"first used after the {seconds / 3600:g} h incubation of step "
+                            f"{index + 1}: loaded then, not left open on the deck through it")
+    return out
+
+
 def reagent_care(protocol: StructuredProtocol) -> dict[str, str]:
     """liquid key -> why that dispensed reagent is loaded at a pause before its step."""
     light, cold_cues, dark_cues = _table()
     reagents = {liquid_key(s.reagent): s.reagent for s in protocol.instrument
                 if isinstance(s, DispenseStep) and not s.from_layout}
-    care: dict[str, str] = {}
+    care: dict[str, str] = dict(_after_long_waits(protocol))
     for key, name in reagents.items():
         if light.search(name):
-            care[key] = LIGHT
+            care[key] = "; ".join(r for r in (care.get(key), LIGHT) if r)
     for manual in protocol.manual:
         text = " ".join(manual.text.lower().split())
         cold = bool(cold_cues.search(text))
@@ -134,8 +160,9 @@ def _point_before(steps: list, index: int) -> int:
     at = index
     while at > 0 and steps[at - 1].op in _EMPTYING:
         at -= 1
-    if at < index and at > 0 and steps[at - 1].op == "incubate":
-        at -= 1
+    if at < index and at > 0 and steps[at - 1].op == "incubate" and (
+            resolve(steps[at - 1].duration_s) or 0) < LONG_WAIT_S:
+        at -= 1  # (not over a long one: the load comes when it ends, the wells still full)
     return at
 
 

@@ -148,3 +148,35 @@ def test_no_pause_for_a_person_stands_between_a_wash_and_the_refill(steps, at):
                and steps[c.step]["op"] in ("wash", "remove") and not isinstance(c, Pause)]
     assert all(pause < i for i in emptied) and pause < first_tmb
     assert simulate(sequence, robot).ok
+
+
+@pytest.mark.parametrize("hours", [8, 16, 24])
+def test_a_reagent_first_used_after_an_overnight_wait_is_loaded_when_it_ends(hours):
+    """An overnight coating: the blocking buffer and the conjugate of the next day are not
+    loaded the day before (they would stand open on the deck all night); each pause comes
+    after the long incubation, before the washes that follow it (the wells still full)."""
+    robot = load_platform("opentrons-ot2")
+    coated = StructuredProtocol.model_validate({"instrument": [
+        {"op": "dispense", "reagent": "capture antibody", "volume_ul": 100},
+        {"op": "incubate", "duration_s": hours * 3600, "temperature_c": 4},
+        {"op": "wash", "repeats": 2, "volume_ul": 250},
+        {"op": "dispense", "reagent": "blocking buffer", "volume_ul": 200},
+        {"op": "incubate", "duration_s": 3600},
+        {"op": "wash", "repeats": 2, "volume_ul": 250},
+        {"op": "dispense", "reagent": "HRP conjugate", "volume_ul": 100},
+        {"op": "incubate", "duration_s": 1800},
+        {"op": "read", "wavelength_nm": 450}]})
+    care = reagent_care(coated)
+    assert "capture antibody" not in care
+    assert all(f"{hours:g} h incubation of step 2" in care[k]
+               for k in ("blocking buffer", "hrp conjugate"))
+    sequence = compile_protocol(coated, layout(), robot)
+    found = pauses(sequence)
+    assert [step for step, message in found if "Load" in message] == [2, 4]
+    long_wait = max(i for i, c in enumerate(sequence.commands) if c.op == "WAIT")
+    first_load = next(i for i, c in enumerate(sequence.commands)
+                      if isinstance(c, Pause) and "Load blocking buffer" in c.message)
+    assert first_load > next(i for i, c in enumerate(sequence.commands) if c.op == "WAIT"
+                             and getattr(c, "seconds", 0) >= hours * 3600)
+    assert long_wait > first_load  # the day's own waits come after the load
+    assert simulate(sequence, robot).ok
