@@ -8,9 +8,9 @@ says so on the console, and ``CommandSequence.late_loads`` carries the reason in
 bill of materials.  A reagent first used after a long incubation (an overnight coating) is
 loaded when that incubation ends, not the day before.  The pause never comes between a wash
 (or an emptying) and the addition that refills the wells: an open-ended wait for a person
-there would let the washed wells dry.  It goes before those washes, at the start of the incubation before
-them when there is one (the wells hold liquid, and the incubation is timed from the
-moment the user continues).
+there would let the washed wells dry.  It goes before those washes, at the start of the
+incubation before them when there is one (the wells hold liquid, and the incubation is
+timed from the moment the user continues).
 
 An incubation "in the dark" covers the plate (CAP_CLOSE; where the robot has no lid
 handling the export turns it into a pause that tells the user to cover the plate with
