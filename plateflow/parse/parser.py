@@ -18,6 +18,7 @@ from plateflow.parse.api_calls import calls_as_words, comment_block_as_text
 from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
+from plateflow.parse.config_steps import config_steps_as_sentences
 from plateflow.parse.context import ParseContext
 from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
@@ -77,6 +78,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
+    text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
