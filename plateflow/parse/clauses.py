@@ -208,6 +208,12 @@ def split_clauses(sentence: str) -> list[str]:
                 and (lemma(gerund.group(1)) in ACTIONS or gerund.group(1) in NOMINALS_WORDS):
             cuts.append(match.end() + gerund.start(1))  # "..., followed by washing 6 times"
             continue
+        by_volume = _FOLLOWED_VOLUME.match(rest)
+        if (by_volume or ("followed" in match.group(0).lower() and _VOLUME_NEXT.match(rest))) \
+                and find_volumes(sentence[:match.start()]):
+            # "X receives 158 µL of buffer, followed by 2 µL of Y": a second addition
+            cuts.append(match.end() + (by_volume.end() if by_volume else 0))
+            continue
         if match.group(0).strip() == "," and _ADJECTIVE_LABWARE.match(rest) and (
                 before := _ARTICLE_WORD.search(masked, 0, match.start())) and \
                 before.group(1).lower() in vessel_adjectives():
@@ -268,6 +274,7 @@ _ADJECTIVE_LABWARE = lazy_re(
 """After the comma a word and a vessel with no article between ("dry microplate", "sterile
 96-well plate"): the second adjective of that vessel, not a verb and its object."""
 _GERUND = lazy_re(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
+_FOLLOWED_VOLUME = lazy_re(r"\s*followed\s+by\s+(?=\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s)", re.I)
 _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")

@@ -22,6 +22,7 @@ from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_temperatures
+from plateflow.parse.verbs import clause_verb
 from plateflow.yamlio import safe_load
 
 _OPENERS = ("after", "following", "upon", "subsequent")
@@ -39,6 +40,40 @@ def _lexicon() -> tuple[frozenset[str], frozenset[str]]:
     return nouns, nouns | frozenset(data["words"])
 
 
+_BARE = lazy_re(r"^\s*(?:after|following|upon|subsequent\s+to)\s+(?P<wait>[^,;:.]{1,90})", re.I)
+_SUBJECT_ARTICLES = frozenset({"the", "a", "an"})
+_SPACED_WORD = lazy_re(r"(\S+)")
+
+
+def _without_comma(text: str) -> tuple[str, str]:
+    """(wait, main clause) of a phrase that no comma closes ("After 10 min at 25 °C the
+    absorbance is read", "After 30 min in the dark add X"), or ("", ""): the phrase runs
+    past its last time or temperature over the words such a phrase holds, and the main
+    clause starts at the first other word (with its article), with a verb."""
+    bare = _BARE.match(text)
+    if bare is None:
+        return "", ""
+    zone = bare.group("wait")
+    hits = find_durations(zone) + find_temperatures(zone)
+    if not hits:
+        return "", ""
+    allowed = _lexicon()[1]
+    end = bare.start("wait") + max(hit.end for hit in hits)
+    article = None
+    for word in _SPACED_WORD.finditer(text, end):
+        low = word.group(1).lower().strip(".,;()")
+        if low in _SUBJECT_ARTICLES:
+            article = word.start(1)
+            continue
+        if low in allowed:
+            article = None
+            continue
+        main = text[word.start(1) if article is None else article:]
+        return (text[bare.start("wait"):word.start(1) if article is None else article],
+                main) if clause_verb(main) is not None else ("", "")
+    return "", ""
+
+
 def fronted_wait(ctx: ParseContext, text: str) -> list[str] | None:
     """["Incubate <time and conditions>.", main clause] for a sentence that opens with a
     wait; only the main clause when the step before is that incubation; None otherwise."""
@@ -47,9 +82,9 @@ def fronted_wait(ctx: ParseContext, text: str) -> list[str] | None:
         # sentence is preparation, listed as the user wrote it
         return None
     match = _FRONTED.match(text)
-    if match is None:
+    wait, main = (match.group("wait"), match.group("main")) if match else _without_comma(text)
+    if not wait:
         return None
-    wait = match.group("wait")
     hits = find_durations(wait)
     if not hits:
         return None  # "After the last wash, ...": no time, a reference to a step
@@ -59,7 +94,6 @@ def fronted_wait(ctx: ParseContext, text: str) -> list[str] | None:
         rest = rest[:hit.start] + " " + rest[hit.end:]
     if any(word not in allowed for word in _WORD.findall(rest)):
         return None  # "After adding the substrate for 5 min": an action, not a wait
-    main = match.group("main")
     main = main[:1].upper() + main[1:]
     last = ctx.drafts[-1].step if ctx.drafts else None
     if isinstance(last, IncubateStep) and resolve(last.duration_s) == resolve(hits[0].value):

@@ -68,6 +68,7 @@ from plateflow.parse.steps import (
 from plateflow.parse.stop_objects import stops_no_reaction
 from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
+from plateflow.parse.well_totals import without_well_total
 from plateflow.parse.wells import line_wells
 
 _FROM_LAYOUT = lazy_re(r"\(from the layout\)", re.I)
@@ -115,7 +116,8 @@ class LiquidSteps:
         plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause)
                      or line_wells(dest_masked) or per_map(masked))
         tube = bool(_TUBE_RE.search(dest_masked) or _TUBE_CUES.search(masked)
-                    or _NOT_WELL_VOLUME.search(masked) or (
+                    or _NOT_WELL_VOLUME.search(
+                        without_well_total(masked) if ctx.plate_phase else masked) or (
                         FINAL_CONCENTRATION.search(masked) and not (ctx.plate_phase and all(
                             (resolve(v.value) or 0) <= 50 for v in find_volumes(masked)))))
         if not dest.strip():

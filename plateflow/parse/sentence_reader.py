@@ -346,8 +346,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             self.recipe_rows = bool(_RECIPE_TABLE.search(text))
             return
         produced = False
-        clauses = [text] if _WASH_LABEL.match(text) else plate_pronouns(_fold_wash_details(
-            _share_wash_object(split_clauses(text))), PLATE_RE.search)
+        # ("X is added, and the reaction is started by adding Y": that clause adds Y too)
+        clauses = [text] if _WASH_LABEL.match(text) else [by_adding(c) for c in plate_pronouns(
+            _fold_wash_details(_share_wash_object(split_clauses(text))), PLATE_RE.search)]
         self.clauses = clauses
         self.text = text
         self.title = _is_title(text, sentence)

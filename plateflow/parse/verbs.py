@@ -212,7 +212,8 @@ _PASSIVE = lazy_re(
     r"ha(?:s|ve)\s+to|(?:is|are)\s+to)\s+(?:then\s+|now\s+|also\s+|first\s+|next\s+)?be))\s+"
     r"(?:then\s+|next\s+|now\s+|subsequently\s+|"
     r"immediately\s+|gently\s+|carefully\s+|again\s+|also\s+|first\s+|finally\s+)*"
-    rf"(?P<verb>[a-z]+(?:ed|en)|{IRREGULAR_PARTICIPLES})\b",
+    # "is pre-incubated", "were pre-washed": the ACTIONS table has the prefixed verbs
+    rf"(?P<verb>(?:pre-)?[a-z]+(?:ed|en)|{IRREGULAR_PARTICIPLES})\b",
     re.I,
 )
 

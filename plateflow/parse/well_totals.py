@@ -1,0 +1,41 @@
+"""A well's total volume stated beside an addition: "..., giving a final volume of 200 µL".
+
+"Final volume" and "total volume" usually say that a reagent is made up in a tube ("bring
+to a final volume of 10 mL"), so a clause with either is read as preparation.  Once the plate
+work has begun, a total no larger than a well holds that follows an addition ("the reaction
+is started by adding 10 µL of X, giving a final volume of 200 µL", "add 20 µL of Y to a
+total volume of 120 µL per well") is what the well then contains: the addition is plate
+work.  :func:`without_well_total` blanks such a remark so the preparation test does not see
+it.
+"""
+
+from __future__ import annotations
+
+from plateflow.model.quantities import resolve
+from plateflow.parse.lazy import lazy_re
+from plateflow.parse.volumes import find_volumes
+
+WELL_CAPACITY_UL = 400.0
+"""The largest total a 96-well plate's well holds (deep-well work is made up in blocks)."""
+
+_WELL_TOTAL = lazy_re(
+    r"(?:,\s*)?\b(?:(?:thus\s+)?(?:giving|yielding|making|resulting\s+in|to\s+give|to\s+yield|"
+    r"for|to|in|bringing\s+(?:it|the\s+\w+)\s+to)\s+)?(?:an?\s+|the\s+)?(?:final|total)\s+"
+    r"(?:well\s+|reaction\s+|assay\s+)?volume\s+(?:of\s+|is\s+|=\s*)?(?:~\s*)?"
+    r"\d+(?:[.,]\d+)?\s*(?:µ|μ|u)[lL]\b(?:\s*(?:/\s*well|per\s+well|in\s+each\s+well))?", )
+"""The remark: an optional linking word, "final/total volume", and a volume in µL."""
+
+
+def without_well_total(text: str) -> str:
+    """``text`` with each well-sized total-volume remark blanked (same length)."""
+    if "volume" not in text:
+        return text
+
+    def blank(match) -> str:  # noqa: ANN001 - re.Match
+        volumes = find_volumes(match.group(0))
+        total = resolve(volumes[-1].value) if volumes else None
+        if total is None or total > WELL_CAPACITY_UL:
+            return match.group(0)
+        return " " * len(match.group(0))
+
+    return _WELL_TOTAL.sub(blank, text)
