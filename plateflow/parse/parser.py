@@ -31,6 +31,7 @@ from plateflow.parse.runtime_parameters import with_parameter_defaults
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
+from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.text_map import label_roles, text_plate_map
@@ -78,6 +79,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
+    text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction

@@ -9,15 +9,26 @@ import re
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
+from plateflow.parse.verbs import ADVERBS
+from plateflow.parse.wells import explicit_wells
 
 _RECIPIENT = lazy_re(
     r"^(?:the\s+)?(?P<group>(?:[\w/+-]+\s+){0,3}?(?:wells?|rows?\s+\w+(?:\s*[-–]\s*\w+)?|"
     r"columns?\s+\d+(?:\s*[-–,]\s*\d+)*))\s+"
+    # an adverb before the verb: "the outer wells just get 100 µL PBS", "blanks then receive"
+    rf"(?:(?:{'|'.join(sorted(a for a in ADVERBS if a.isalpha()))}|only|instead)\s+)?"
     r"(?:get|gets|receive|receives|are\s+given|is\s+given|take|takes)\s+"
     r"(?P<what>(?:\d[\d.,]*|an?\s+)\s*[^;]*?)\s*(?P<end>[.;]?)\s*$", re.I)
 """The receiving wells, the verb of receiving, and what they get (a quantity first)."""
 
 
+_COMMA = lazy_re(r",\s+")
+_RESUMED = lazy_re(
+    rf"^(?:those|these|they)\s+(?:(?:{'|'.join(sorted(a for a in ADVERBS if a.isalpha()))}|only|"
+    r"instead)\s+)?(?:get|receive|are\s+given|take)\s+(?P<what>(?:\d[\d.,]*|an?\s+)[^;]*?)"
+    r"\s*[.;]?\s*$", re.I)
+"""A clause whose subject is a pronoun for the wells named before it: "those get 50 µL X"."""
+_NO_LIQUID = lazy_re(r"\s*(?:more|less|extra|again)\b", re.I)
 _VERBS = (" get", " receive", " given", " take")
 
 
@@ -26,11 +37,32 @@ def recipient_first(text: str) -> str:
     if not any(map(text.__contains__, _VERBS)):
         return text  # (the verbs first: rarer than the well words; map: no frame per verb)
     lower = text.lower()
-    if "well" not in lower and "row" not in lower and "column" not in lower:
+    if "well" not in lower and "row" not in lower and "column" not in lower and \
+            ", th" not in lower:  # (", those get": wells said by their names before)
         return text
     if ";" in text:  # "25 µL samples into wells; NSB wells get 25 µL diluent": per clause
         return "; ".join(recipient_first(piece.strip()) for piece in text.split(";"))
     match = _RECIPIENT.match(text.strip())
-    if match is None or not find_volumes(match.group("what")):
-        return text  # ("each well gets 2 h at RT", "rows A-H get 3 washes": no liquid given)
+    if match is None:
+        # "Put 100 µL of cells in each well, the outer wells get 100 µL of PBS": a run-on
+        # sentence whose later clause has the wells for its subject is two additions
+        for comma in _COMMA.finditer(text):
+            rest = text[comma.end():]
+            before = text[:comma.start()]
+            if _RECIPIENT.match(rest) and find_volumes(before):
+                changed = recipient_first(rest)
+                if changed != rest:
+                    return f"{before}; {changed}"
+            # "B11 to G11, those get 100 µL of medium": the wells said first, then a pronoun
+            resumed = _RESUMED.match(rest)
+            wells = explicit_wells(before) if resumed else []
+            if resumed and wells and find_volumes(resumed.group("what")):
+                added = f"Add {resumed.group('what')} to wells {', '.join(wells)}."
+                return f"{before}; {added}" if find_volumes(before) else added
+        return text
+    volumes = find_volumes(match.group("what"))
+    if not volumes or _NO_LIQUID.match(match.group("what")[volumes[0].end:]):
+        # ("each well gets 2 h at RT", "rows A-H get 3 washes": no liquid given; "the wells
+        # then get 50 µL more": of what, the text does not say)
+        return text
     return f"Add {match.group('what')} to the {match.group('group')}{match.group('end') or '.'}"

@@ -41,7 +41,9 @@ _BARE_WASH_VOLUME = lazy_re(
 """A wash verb (and its count), then a number with no unit: "wash 300", "wash 3x 300 PBST"."""
 
 _BARE_READ = lazy_re(
-    r"\b(?P<head>(?:(?:read|measur)\w*|absorbance)\s+(?:(?:the\s+)?plates?\s+)?(?:(?:at|@)\s*)?"
+    # ("read it at 450": the plate as a pronoun, as a voice memo says it)
+    r"\b(?P<head>(?:(?:read|measur)\w*|absorbance)\s+(?:(?:the\s+)?plates?\s+|it\s+|them\s+)?"
+    r"(?:(?:at|@)\s*)?"
     r"(?:(?:OD|A|abs\.?|absorbance)\s*)?)"
     r"(?P<a>\d{3,4})(?P<pair>\s*/\s*(?P<b>\d{3,4}))?"
     rf"(?!\d|[.,]\d){_UNIT_AFTER}"

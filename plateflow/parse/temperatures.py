@@ -45,8 +45,11 @@ _WORD_TEMP_RE = gated(
     re.I)
 _ICE_RE = gated(r"\bon\s+(?:melting\s+|wet\s+)?ice\b", ("ice",), re.I)
 _BARE_AT_RE = lazy_re(
-    r"\bat\s+(\d{1,3}(?:\.\d)?)(?=\s*(?:$|[,;)]|\.(?!\d)|for\b|during\b|until\b|overnight\b|"
-    r"with\b|in\b|and\b|on\b|while\b))"
+    # (a number word too: a voice memo's "two hours at thirty-seven")
+    rf"\bat\s+(\d{{1,3}}(?:\.\d)?|(?!an?\b){NUMBER})(?=\s*(?:$|[,;)]|\.(?!\d)|for\b|during\b|"
+    r"until\b|overnight\b|with\b|in\b|and\b|on\b|while\b))"
+    # or a number that stands alone between commas: "back in the incubator, 37, overnight"
+    rf"|(?<=,)\s*(\d{{1,2}}(?:\.\d)?|(?!an?\b){NUMBER})\s*(?=,)"
 )
 
 
@@ -79,7 +82,7 @@ def find_temperatures(text: str, bare_at: bool = False) -> list[Found]:
 
 @lru_cache(maxsize=4096)
 def _find_temperatures(text: str, bare_at: bool = False) -> tuple[Found, ...]:
-    if not _TEMPERATURE_HINT.search(text) and not (bare_at and " at " in text):
+    if not _TEMPERATURE_HINT.search(text) and not (bare_at and (" at " in text or "," in text)):
         return ()
     hits: list[Found] = []
     for match in _TEMP_RE.finditer(text):
@@ -132,9 +135,10 @@ def _find_temperatures(text: str, bare_at: bool = False) -> tuple[Found, ...]:
                           match.start(), match.end(), match.group(0), "C"))
     if bare_at and not hits:
         for match in _BARE_AT_RE.finditer(text):
-            number = float(match.group(1))
-            if 0 < number <= 100:
-                hits.append(Found("temperature", number, match.start(1), match.end(1),
+            group = 1 if match.group(1) else 2
+            number = _value(match.group(group))
+            if number is not None and 0 < number <= 100:
+                hits.append(Found("temperature", number, match.start(group), match.end(group),
                                   match.group(0), "C"))
     hits.sort(key=lambda h: h.start)
     return tuple(hits)

@@ -61,7 +61,7 @@ _EMISSION_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:emission|em\b)", re.I)
 """An emission filter named after its number: "450 nm emission", "610 nm (emission)"."""
 _BARE_REF_RE = lazy_re(r"\b(?:ref(?:erence)?|correction|corr\.?)\s*(?:at\s*|:\s*|=\s*)?"
                           r"(?P<n>\d{3})"
-                          r"(?![\d.])", re.I)
+                          r"(?!\d|\.\d)", re.I)  # (a sentence's full stop may follow)
 _EXEM_RE = lazy_re(r"(?:ex(?:citation)?\s*/\s*em(?:ission)?)\s*[:=]?\s*(?P<a>\d{3})\s*"
                       r"(?:nm)?\s*/"
                       r"\s*(?P<b>\d{3})", re.I)
