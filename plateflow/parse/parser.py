@@ -23,6 +23,7 @@ from plateflow.parse.context import ParseContext
 from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.plates import plate_plan
+from plateflow.parse.quoted_methods import quoted_methods_only
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs, moved_reservoirs
@@ -81,6 +82,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
+    text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name

@@ -112,6 +112,7 @@ from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import clause_verb
 from plateflow.parse.vessels import is_vessel_work
+from plateflow.parse.volume_subjects import volume_subject_first
 from plateflow.parse.wash_definition import note_wash_section
 from plateflow.parse.wells import lines_only
 from plateflow.parse.word_order import (
@@ -229,7 +230,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         ctx = self.ctx
         sentence = self.sentence
         text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
-            strip_storage_remark(terse_to_prose(text)))))))
+            volume_subject_first(strip_storage_remark(terse_to_prose(text))))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))
