@@ -216,6 +216,9 @@ def _should_join(previous: str, current: str) -> bool:
         return False  # a note never continues the step above it, whatever word ends it
     if _LABEL_COLUMN.match(cur) and _LABEL_COLUMN.match(prev):
         return False  # a bench card's aligned lines ("det Ab    100 µL ..." / "wash    3x PBST")
+    if len(prev) < 60 and _QUANTITY_LINE.match(prev) and _QUANTITY_LINE.match(cur) and \
+            _EDGE_PUNCT.sub("", prev.split()[-1].lower()) not in _JOINERS:
+        return False  # a card's terse lines: "25 ul std per well, duplicates" / "200 ul WR ..."
     if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
         return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
     last = _EDGE_PUNCT.sub("", prev.split()[-1].lower())
