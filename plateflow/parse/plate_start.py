@@ -43,12 +43,15 @@ def _patterns() -> dict[str, re.Pattern[str]]:
         return re_compile(rf"(?<![\w-])(?:{words})(?![\w-])", re.I)
 
     seed = phrase_alternation(str(p).lower() for p in table["seed_verbs"])
+    arrives = phrase_alternation(str(p).lower() for p in table["arrives"])
     passive = phrase_alternation(str(p).lower() for p in table["past_passive"])
     return {
         "cells": words("cells"), "prior": words("prior"), "state": words("state_verbs"),
         "media": words("media"), "coated": words("coated"), "coated_past": words("coated_past"),
         "coated_present": words("coated_present"),
         "by_hand": words("by_hand"),
+        # "arrives with 100 µL ...": the verb, then the volume the plate comes with
+        "arrives": re_compile(rf"(?<![\w-])(?:{arrives})\s+with\s+(?:about\s+|~\s*)?\d", re.I),
         "before_run": words("before_run"),
         "seed": re.compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
         # "were seeded", "have been plated", "had previously been grown": done already
@@ -139,7 +142,9 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
         cells or volume is not None) and (prior or (cells and bool(_FINITE_STATE.search(text))))
     by_hand = bool(pat["by_hand"].search(text) and pat["before_run"].search(text)) and plate \
         and volume is not None
-    if not (seeded or state or by_hand):
+    # "the plate arrives with 100 µL medium per well": what it holds when it comes to the run
+    arrives = bool(pat["arrives"].search(text)) and plate and volume is not None
+    if not (seeded or state or by_hand or arrives):
         return None
     media = pat["media"].search(text)
     liquid = " ".join(media.group(0).split()) if media else ""
@@ -191,10 +196,12 @@ def note_plate_start(ctx, text: str, line: int) -> list[str]:
     return found
 
 
-_CUE = gated(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold",
+_CUE = gated(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold|"
+             r"\swith\s+(?:about\s+|~\s*)?\d",
              ("cell", "coated", "blocked", "manually", "already", "contain", "hold"), re.I,
-             probes=(r"by\s+hand",))
-"""Words without which no sentence states a plate start."""
+             probes=(r"by\s+hand", r"\swith\s+(?:about\s+|~\s*)?\d"))
+"""Words without which no sentence states a plate start ("with 100 µL": "the plate arrives
+with 100 µL medium per well")."""
 
 
 __all__ = ["note_plate_start", "read_start", "said_before_the_run"]

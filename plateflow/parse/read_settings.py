@@ -45,3 +45,17 @@ def settings_warning(text: str) -> str | None:
     if not found:
         return None
     return (f"reader settings kept as a note, set them on the reader: {', '.join(found)}")
+
+
+@cache
+def _label_re() -> re.Pattern[str]:
+    data = safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/read_settings.yaml").read_text("utf-8"))
+    labels = phrase_alternation(data["labels"], gap=_GAP)
+    return re_compile(rf"^\s*(?:{labels})\b[^:.;]{{0,30}}:", re.I)
+
+
+def is_settings_label(text: str) -> bool:
+    """``text`` opens with a label of the reader's settings ("Reader settings requested: ..."):
+    the settings of a read stated elsewhere, no read of its own."""
+    return "settings" in text[:60].lower() and bool(_label_re().match(text))

@@ -89,6 +89,7 @@ from plateflow.parse.read_patterns import (
     _volume_hints,
 )
 from plateflow.parse.read_plate_ops import PlateSteps
+from plateflow.parse.read_settings import is_settings_label
 from plateflow.parse.read_washes import WashSteps
 from plateflow.parse.reagents import (
     clean_phrase,
@@ -235,6 +236,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))
         if not text or _inert(text):
+            return
+        if is_settings_label(text):  # "Reader settings requested: luminescence, ...": a note
+            self._add_manual(text)
             return
         if name_role(self.ctx, text):  # "RD alone = blank": a role named, and perhaps a recipe
             if not self.ctx.drafts_at(sentence.start) and PREPARATION_NOTE.search(text):

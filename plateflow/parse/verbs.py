@@ -24,6 +24,7 @@ ACTIONS: dict[str, str] = {
     "overlay": "dispense", "distribute": "dispense", "inject": "dispense",
     "deliver": "dispense",  # "injector 1 delivers 50 µL to each well"
     "seed": "dispense", "plate_out": "dispense",
+    "spike": "dispense",  # "spike 10 µL of 1 µM ATP into wells G11-H12": a known amount added
     "place": "place", "put": "place", "transfer": "transfer", "coat": "coat",
     "block": "block", "develop": "develop", "stop": "stop", "quench": "stop",
     "fix": "fix", "permeabilize": "fix", "permeabilise": "fix",

@@ -43,6 +43,11 @@ coated_present: [is coated, are coated, comes coated, come coated, is supplied c
                  are supplied coated]
 
 # A person pipettes into the plate before the robot runs.
+# A plate that comes to the run holding a volume ("Plate arrives with 100 µL medium per well",
+# "the plates come with 50 µL of cells in each well"): its start, whatever the tense.
+# The verb comes before "with" and a number: "the kit comes with a plate" is no start.
+arrives: [arrives, arrive, arrived, comes, come, is delivered, are delivered, ships,
+          is shipped, are shipped]
 by_hand: [by hand, manually]
 before_run: [before the run, before starting the run, before starting the robot,
              before the robot starts, before placing the plate on the deck,

@@ -28,3 +28,17 @@ numbered:        # a word with its number, either order: "gain 60", "gain: 100",
   - z-height
   - focal height
   - bandwidth
+# labels: a line that opens with one of these and a colon lists the reader's settings for the
+# read a step gives elsewhere ("Reader settings requested: luminescence, integration 0.5 s,
+# plate read top"): it is a note, no read of its own
+labels:
+  - reader settings
+  - plate reader settings
+  - reader setup
+  - instrument settings
+  - read settings
+  - readout settings
+  - detection settings
+  - measurement settings
+  - settings requested
+  - requested settings
