@@ -73,7 +73,8 @@ def _gate() -> re.Pattern[str]:
     keys = "|".join(re.escape(k) for k in op_keys)
     return re.compile(
         rf"""(?im)^[ \t]*-[ \t]*\{{?[ \t]*["']?(?:{words})["']?[ \t]*:"""
-        rf"""|(?<![\w-])["']?(?:{keys})["']?[ \t]*:[ \t]*["']?(?:{words})\b""")
+        # (an op key counts in a one-line "{op: ...}" item only: the "{" is its first mark)
+        rf"""|\{{[ \t]*["']?(?:{keys})["']?[ \t]*:[ \t]*["']?(?:{words})\b""")
 
 
 def _scalar(node: Node) -> str | None:

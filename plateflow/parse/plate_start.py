@@ -196,12 +196,11 @@ def note_plate_start(ctx, text: str, line: int) -> list[str]:
     return found
 
 
-_CUE = gated(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold|"
-             r"\swith\s+(?:about\s+|~\s*)?\d",
-             ("cell", "coated", "blocked", "manually", "already", "contain", "hold"), re.I,
-             probes=(r"by\s+hand", r"\swith\s+(?:about\s+|~\s*)?\d"))
-"""Words without which no sentence states a plate start ("with 100 µL": "the plate arrives
-with 100 µL medium per well")."""
+_CUE = gated(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold|arriv|"
+             r"(?:comes?|delivered|ship(?:s|ped))\s+with",
+             ("cell", "coated", "blocked", "manually", "already", "contain", "hold", "arriv",
+              "come", "deliver", "ship"), re.I, probes=(r"by\s+hand",))
+"""Words without which no sentence states a plate start ("the plate arrives with ...")."""
 
 
 __all__ = ["note_plate_start", "read_start", "said_before_the_run"]

@@ -123,6 +123,7 @@ from plateflow.parse.word_order import (
     verb_then_destination,
 )
 
+_STARTS = lazy_re(r"start|initiat|begin|begun|trigger|develop", re.I)
 _PAST_START = lazy_re(r"^\s*(?:then\s+|and\s+)?(?:incubated|grown|cultured|kept|left|"
                       r"allowed|maintained|stored|placed|returned)\b", re.I)
 """A verbless past participle after a plate start in the same item: what the plate went through
@@ -351,9 +352,10 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             self.recipe_rows = bool(_RECIPE_TABLE.search(text))
             return
         produced = False
+        clauses = [text] if _WASH_LABEL.match(text) else plate_pronouns(_fold_wash_details(
+            _share_wash_object(split_clauses(text))), PLATE_RE.search)
         # ("X is added, and the reaction is started by adding Y": that clause adds Y too)
-        clauses = [text] if _WASH_LABEL.match(text) else [by_adding(c) for c in plate_pronouns(
-            _fold_wash_details(_share_wash_object(split_clauses(text))), PLATE_RE.search)]
+        clauses[1:] = [by_adding(c) if _STARTS.search(c) else c for c in clauses[1:]]
         self.clauses = clauses
         self.text = text
         self.title = _is_title(text, sentence)

@@ -47,9 +47,13 @@ def _digits(match: re.Match[str]) -> str:
     return str(head + _below_100(match.group("oh") or match.group("tail")))
 
 
+_HINT = lazy_re(rf"hundred|-(?:oh-|{'|'.join(_TENS)}|{'|'.join(_TEENS)})", re.I)
+"""The cheap test: "hundred", or a hyphen before a tens word (the full pattern tests every
+word start of the text)."""
+
+
 def spoken_numbers_as_digits(text: str) -> str:
     """``text`` with numbers of a hundred and more that are spelled out written as digits."""
-    low = text.lower()
-    if "hundred" not in low and "-" not in text:
+    if not _HINT.search(text):
         return text
     return _SPOKEN.sub(_digits, text)

@@ -27,14 +27,15 @@ _SENTENCE = lazy_re(
     r"(?P<verb>added|dispensed|pipetted|placed|loaded|mixed|combined)\b(?P<tail>.*)$",
     re.I | re.S)
 _WITH_VOLUME = lazy_re(rf"^\s+with\s+(?={_VOLUME})", re.I)
+_AUX = lazy_re(r"\s(?:was|were|is|are)\s", re.I)
 _PLATE_WORD = lazy_re(r"\b(?:wells?|(?:micro)?plates?)\b", re.I)
 
 
 def volume_subject_first(text: str) -> str:
     """``text`` as "<volume of X> was added <place>, followed by <the liquids mixed with it>"
     (or with its fronted place after the verb); any other text as it is."""
-    if not _PLATE_WORD.search(text):
-        return text
+    if not _AUX.search(text) or not _PLATE_WORD.search(text):
+        return text  # (most sentences: no passive, or no plate word)
     match = _SENTENCE.match(text)
     if match is None:
         return text
