@@ -18,6 +18,7 @@ from plateflow.parse.api_calls import calls_as_words, comment_block_as_text
 from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
+from plateflow.parse.config_steps import config_steps_as_sentences
 from plateflow.parse.context import ParseContext
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.future_passive import present_passive
@@ -25,6 +26,7 @@ from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.plates import plate_plan
+from plateflow.parse.quoted_methods import quoted_methods_only
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs, moved_reservoirs
@@ -33,6 +35,7 @@ from plateflow.parse.runtime_parameters import with_parameter_defaults
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
+from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.table_citations import merge_table_citations
@@ -84,6 +87,9 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
+    text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
+    text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
+    text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name

@@ -24,6 +24,7 @@ ACTIONS: dict[str, str] = {
     "overlay": "dispense", "distribute": "dispense", "inject": "dispense",
     "deliver": "dispense",  # "injector 1 delivers 50 µL to each well"
     "seed": "dispense", "plate_out": "dispense",
+    "spike": "dispense",  # "spike 10 µL of 1 µM ATP into wells G11-H12": a known amount added
     "place": "place", "put": "place", "transfer": "transfer", "coat": "coat",
     "block": "block", "develop": "develop", "stop": "stop", "quench": "stop",
     "fix": "fix", "permeabilize": "fix", "permeabilise": "fix",
@@ -214,7 +215,8 @@ _PASSIVE = lazy_re(
     r"ha(?:s|ve)\s+to|(?:is|are)\s+to)\s+(?:then\s+|now\s+|also\s+|first\s+|next\s+)?be))\s+"
     r"(?:then\s+|next\s+|now\s+|subsequently\s+|"
     r"immediately\s+|gently\s+|carefully\s+|again\s+|also\s+|first\s+|finally\s+)*"
-    rf"(?P<verb>[a-z]+(?:ed|en)|{IRREGULAR_PARTICIPLES})\b",
+    # "is pre-incubated", "were pre-washed": the ACTIONS table has the prefixed verbs
+    rf"(?P<verb>(?:pre-)?[a-z]+(?:ed|en)|{IRREGULAR_PARTICIPLES})\b",
     re.I,
 )
 
