@@ -106,11 +106,11 @@ def _kinds(message: str) -> list[str]:
 
 
 def pause_line(pauses: list[str], hand_moves: list[str] | tuple[str, ...] = ()) -> str:
-    """``The run pauses 3 time(s) for the user (lid in 2, plate move in 1)``: what they ask.
+    """``The run pauses 3 time(s) for the user (lid at 2 of them, plate move at 1 of them)``.
 
     A pause that merges several requests (``... Then: ...``) counts once, under each of
-    its kinds, so the kinds may add up to more than the pauses: the line says "in N" of
-    them.  Without a gripper every lid and plate move is such a request, and each plate
+    its kinds, so the kinds may add up to more than the pauses: the line says "at N of
+    them".  Without a gripper every lid and plate move is such a request, and each plate
     move by hand (``hand_moves``) stops the script too.
     """
     if not pauses and not hand_moves:
@@ -125,7 +125,8 @@ def pause_line(pauses: list[str], hand_moves: list[str] | tuple[str, ...] = ()) 
     for message in pauses:
         for kind in _kinds(message):
             counts[kind] = counts.get(kind, 0) + 1
-    detail = ", ".join(f"{kind} in {n}" for kind, n in counts.items())
+    # "lid at 2 of them": the kinds count stops, and one stop may ask for several things
+    detail = ", ".join(f"{kind} at {n} of them" for kind, n in counts.items())
     total = len(pauses) + len(hand_moves)
     return f"The run pauses {total} time(s) for the user ({detail})."
 

@@ -83,7 +83,7 @@ def test_the_bench_read_is_one_trip_counted_once_in_the_header():
     line = plan_lines(plan, lowered)[-1]
     total = len(lowered.pauses) + len(lowered.hand_moves)
     assert line.startswith(f"The run pauses {total} time(s) for the user (")
-    assert "read in 1" in line and "plate move" in line
+    assert "read at 1 of them" in line and "plate move" in line
 
 
 def test_a_heated_incubation_left_open_is_said_in_the_ot2_script_header():

@@ -84,7 +84,7 @@ def test_a_structured_export_states_its_outcome_and_pauses(tmp_path):
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
     assert "Outcome: VERIFIED (plateflow's checks without the source text)." in text
-    assert re.search(r"The run pauses \d+ time\(s\) for the user \(.*lid in \d+", text)
+    assert re.search(r"The run pauses \d+ time\(s\) for the user \(.*lid at \d+ of them", text)
 
 
 def test_a_structured_export_of_a_refused_plan_writes_nothing(tmp_path):
@@ -104,9 +104,10 @@ def test_a_structured_export_of_a_refused_plan_writes_nothing(tmp_path):
     ([], "The run does not pause for the user."),
     (["Put the lid on the plate.", "Take the lid off the plate. Then: Read the plate on your "
       "plate reader: absorbance at 450 nm."],
-     "The run pauses 2 time(s) for the user (lid in 2, read in 1)."),
+     "The run pauses 2 time(s) for the user (lid at 2 of them, read at 1 of them)."),
     (["Load TMB into reagent reservoir A2 (position 3) now", "Move the plate to: bench."],
-     "The run pauses 2 time(s) for the user (reagent load in 1, plate move in 1)."),
+     "The run pauses 2 time(s) for the user (reagent load at 1 of them, plate move at 1 of "
+     "them)."),
 ])
 def test_the_pause_line_counts_each_kind(pauses, expected):
     assert pause_line(pauses) == expected
@@ -114,4 +115,5 @@ def test_the_pause_line_counts_each_kind(pauses, expected):
 
 def test_the_pause_line_counts_plate_moves_by_hand():
     assert pause_line(["Put the lid on the plate."], ["Take the plate off the robot."]) == (
-        "The run pauses 2 time(s) for the user (plate move by hand in 1, lid in 1).")
+        "The run pauses 2 time(s) for the user (plate move by hand at 1 of them, lid at 1 of "
+        "them).")
