@@ -161,7 +161,7 @@ def test_a_lid_at_37_c_rides_on_the_plate_moves_by_hand_of_the_ot2():
     assert any(m.startswith(act.LID_ON + " Then: Move the plate to:")
                for m in lowered.hand_moves)
     assert len(lowered.pauses) + len(lowered.hand_moves) == 2  # onto the module, back and read
-    assert "lid in 2" in result.script
+    assert "lid at 2 of them" in result.script
 
 
 @pytest.mark.robots
