@@ -304,6 +304,15 @@ class ClauseSteps:
         if verb in {"do", "perform"} and _DO_AGAIN.match(obj) and find_repeats(obj):
             return self._do_repeat(verb, full, obj, reagent_text, section)  # "do this 3 times"
         if verb in MANUAL_VERBS or verb not in ACTIONS:
+            if verb in {"centrifuge", "spin"} and ctx.plate_phase and ctx.drafts and (
+                    PLATE_RE.search(_mask_parens(full)) or not (
+                        ctx.tube_context or _TUBE_RE.search(_mask_parens(full))
+                        or (self.manual_here and self._making_sentence()))):
+                # "Spin the plate 1 min at 500 x g" between plate steps: the person's work in
+                # the middle of the run, which the robot does not stop for - said, not dropped
+                ctx.warn(f"line {self.sentence.line}: '{full.strip()}' spins the plate by "
+                         "hand in the middle of the run; the robot does not stop for it: "
+                         "pause the robot there, or leave the spin out")
             self._manual_clause(verb, obj, full)
             return False
         action = ACTIONS[verb]

@@ -46,3 +46,9 @@ nouns:             # step noun (singular and plural) -> the verb that does it
   measurement: read
   shake: shake
   shaking: shake
+  # "give it a quick spin (1 min, 500 x g)": the plate is centrifuged (by hand, mid-run)
+  spin: centrifuge
+  quick spin: centrifuge
+  short spin: centrifuge
+  brief spin: centrifuge
+  centrifugation: centrifuge
