@@ -20,8 +20,11 @@ from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.config_steps import config_steps_as_sentences
 from plateflow.parse.context import ParseContext
+from plateflow.parse.delimited_tables import delimited_tables_as_pipes
+from plateflow.parse.future_passive import present_passive
 from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
+from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.quoted_methods import quoted_methods_only
 from plateflow.parse.read_wavelength import fill_read_wavelengths
@@ -35,10 +38,12 @@ from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
+from plateflow.parse.table_citations import merge_table_citations
 from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
+from plateflow.parse.weekdays import blank_weekday_labels
 from plateflow.parse.wells import plate_grid
 
 MAX_TEXT_CHARS = 1_000_000
@@ -78,16 +83,20 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "(pass the protocol section only)")
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
+    text = repair_mojibake(text)  # 'Âµl', 'Â°C': UTF-8 read through Windows-1252, undone
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
+    text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
+    # (before the delimited tables: a flow item "{op: wash, cycles: 4}" has commas too)
+    text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
-    text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
+    text = blank_weekday_labels(text)  # "Mon: I seeded ...": when, not what
     text = timers_into_steps(text)  # "Incubate at RT.   01:00:00": the step's own time
     text = calls_as_words(comment_block_as_text(text))  # a script's comments; its delay calls
     counts = head_counts(text)  # one count of the words serves both language tests
@@ -103,8 +112,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
     def clean(raw: str) -> str:
         text = cleaned.get(raw)
         if text is None:
-            text = cleaned[raw] = move_fronted_inserts(
-                join_slashed_verbs(to_english(clean_inline(raw, vocab), lang)))
+            text = cleaned[raw] = present_passive(move_fronted_inserts(
+                join_slashed_verbs(to_english(clean_inline(raw, vocab), lang))))
         return text
 
     reader = SentenceReader(ctx, clean)
@@ -118,6 +127,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
         reader.read(sentence)
     reader.flush_scheme()  # a pipetting scheme that ends the text
     drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
+    merge_table_citations(ctx, text)  # 'Add 100 µL ... as in Table 2': the table's row again
     drafts = finalize(ctx, text)
     fill_read_wavelengths(drafts, text)
     instrument = [draft.step for draft in drafts]

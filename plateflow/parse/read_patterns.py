@@ -103,7 +103,10 @@ _LEADING_SUB_BARE = lazy_re(
 )
 """The same with no comma, the step noun right before the verb: "After the incubation wash
 the plate ...", "Dopo l'incubazione lavare" as read from Italian or Spanish."""
-_LABEL = lazy_re(r"^\s*(?P<label>[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
+_LABEL = lazy_re(r"^\s*(?P<label>(?:\d{1,2}\s*-?\s*(?:fold|x|st|nd|rd|th)\b[\s-]*)?"
+                 r"[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
+"""A step's label before its instruction ("Detection: add ...", "Left pipette: ..."), which may
+open with a factor or an ordinal ("2-fold serial dilution: take ...", "2nd antibody: ...")."""
 _RESERVOIR = lazy_re(
     r"(?:(?i:\b(?:reservoir|trough|basin|boat)\s*(?:#|no\.?|position|pos\.?)?\s*)|"
     r"(?<![\w-])R(?=\d))(\d{1,2})\b")
@@ -188,9 +191,11 @@ _INSTRUMENT_TIME = lazy_re(
 _RECIPE_TABLE = gated(r"\b(?:table\s+below|following\s+table|as\s+follows)\b",
                       ("table", "follows"), re.I)
 _FRONTED_DESTINATION = lazy_re(
-    r"^\s*(?:to|into)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?)\s*,?\s+"
-    r"(?P<verb>add|dispense|pipette|pipet|load)\s+(?P<rest>[^;]+)$", re.I)
-"""A destination written before the verb."""
+    r"^\s*(?:to|into|in)\s+(?P<dest>(?:each|all|every|the)\b[^.;:]{0,80}?\bwells?"
+    r"(?:\s+[\"'“‘][^\"'”’]{1,30}[\"'”’])?(?:\s+(?:of|for|with|containing|holding)\s+[^.;:,]{1,60}?)?)\s*,?\s+"
+    r"(?P<verb>add|dispense|pipette|pipet|load|apply)\s+(?P<rest>[^;]+)$", re.I)
+"""A destination written before the verb ("To the wells of the coloured samples add ...",
+"In each blank well, pipette ...")."""
 _CHANGE_MEDIUM = lazy_re(
     r"^\s*(?:change|replace|refresh|exchange)\s+(?:the\s+)?(?P<m>(?:culture\s+)?medi(?:a|um))"
     r"(?P<where>\s+(?:in|of|from|on)\s+(?:the\s+)?[^,;]{0,30}?\bcells)?\s*,?\s*"

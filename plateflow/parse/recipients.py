@@ -10,6 +10,7 @@ import re
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.verbs import ADVERBS
+from plateflow.parse.volume_subjects import volume_subject_first
 from plateflow.parse.wells import explicit_wells
 
 _RECIPIENT = lazy_re(
@@ -33,7 +34,9 @@ _VERBS = (" get", " receive", " given", " take")
 
 
 def recipient_first(text: str) -> str:
-    """``text`` as "Add <what> to the <wells>." when wells are its subject (else unchanged)."""
+    """``text`` as "Add <what> to the <wells>." when wells are its subject (else unchanged);
+    a volume as the subject is put in the readers' order too (:mod:`.volume_subjects`)."""
+    text = volume_subject_first(text)
     if not any(map(text.__contains__, _VERBS)):
         return text  # (the verbs first: rarer than the well words; map: no frame per verb)
     lower = text.lower()

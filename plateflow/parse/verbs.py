@@ -155,6 +155,8 @@ _SIDE_NOUN = lazy_re(r"\s+(?:[\w-]+\s+)?(?:pipett\w*|mount|arm|side|hand|half|co
                      r"channel|multi\w*|single\w*)\b|\s+[\w-]+\s*:", re.I)
 """After "left": a side of the deck, plate or robot ("Left mount:", "left pipette")."""
 
+_PLURAL_NOUN_FOLLOWERS = frozenset({"at", "of", "stored", "kept", "frozen", "left", "remaining"})
+"""After a verb's -s form, words that show it is a plural noun ("aliquots at -80")."""
 _PIPETTE_NOUN = lazy_re(
     r"\s*(?:,|and\b|or\b|using\b|tips?\b|tipracks?\b|calibration\b|settings\b|channels?\b|"
     r"heads?\b|type\b|model\b|controller\b)", re.I)
@@ -178,8 +180,8 @@ ADVERBS = frozenset({
     "rapidly", "slowly", "finally", "again", "also", "subsequently", "afterwards", "lastly",
     "first", "firstly", "second", "secondly", "thoroughly", "briefly", "vigorously", "sequentially",
     "simultaneously", "please", "manually", "automatically", "thereafter", "once", "just",
-    "promptly", "directly", "optionally", "always", "completely", "softly",
-    "and", "&",
+    "promptly", "directly", "optionally", "always", "completely", "softly", "meanwhile",
+    "meantime", "concurrently", "and", "&",
 })
 
 _SUBJECTS = lazy_re(
@@ -219,6 +221,11 @@ _PASSIVE = lazy_re(
 )
 
 
+_SHORT_SYLLABLE = lazy_re(r"^[^aeiou]*[aeiou][^aeiouwxy]$")
+"""A stem of one short syllable ("tap", "stop", "blot"): its -ed and -ing forms double the last
+consonant, so "taped" and "taping" come from another verb ("tape")."""
+
+
 @lru_cache(maxsize=8192)
 def lemma(word: str) -> str | None:
     """The dictionary form of a verb form (``added`` -> ``add``), or None if unknown."""
@@ -238,6 +245,9 @@ def lemma(word: str) -> str | None:
                        else stem]
         if stem.endswith("i"):
             candidates.append(stem[:-1] + "y")
+    if candidates and _SHORT_SYLLABLE.match(stem):
+        candidates = [c for c in candidates if c != stem]  # "taped" is "tape", not "tap"
+        # (a verb of one short syllable doubles its consonant: "tapped", "stopped")
     if low.endswith("es"):
         candidates += [low[:-2], low[:-1]]
     elif low.endswith("s"):
@@ -273,9 +283,12 @@ _OF_THE_PLATE = lazy_re(
 _WORD = lazy_re(r"[A-Za-z][A-Za-z'-]*|&")
 _LABWARE_NEXT = lazy_re(r"\s+(?:the\s+|a\s+)?\d+\s*[- ]?\s*wells?\b", re.I)
 _LEAD = lazy_re(
-    r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+)+",
+    r"^(?:(?:step\s*)?\d+[.):]\s*|\(\w\)\s*|[a-z][.)]\s+|[ivx]{1,4}[.)]\s+|[-–•*]\s*|then,?\s+|next,?\s+|"
+    r"(?:straight|right)\s+away,?\s+|at\s+once,?\s+|without\s+delay,?\s+)+",
     re.I,
 )
+"""What may stand before a clause's verb: a list mark, "then", "next", and the adverbs of two
+or three words that say "at once" ("Straight away add ...", "Right away, add ...")."""
 
 
 def _words(text: str) -> list[re.Match]:
@@ -290,6 +303,9 @@ def is_imperative(words: list[str], index: int) -> bool:
     follower = words[index + 1].lower()
     if any(w.lower() in _COPULAS for w in words[index + 1:index + 4]):
         return False
+    if words[index].lower().endswith("s") and word != words[index].lower() and \
+            follower in _PLURAL_NOUN_FOLLOWERS:
+        return False  # "aliquots at -80 °C", "washes of the plate": a plural noun, no verb
     if follower in {"well", "wells"}:
         return word in _WELL_OBJECT_VERBS or word in {"add", "pipette", "dispense"}
     if word in _LIQUID_HANDLING_VERBS:
@@ -335,8 +351,10 @@ def _clause_verb(clause: str) -> VerbHit | None:
             base = None  # "top up" adds liquid; "top std" is no verb
         if base is None or (low == "left" and _SIDE_NOUN.match(clause, match.end())):
             break  # ("Left pipette: 100 µL ...", "left side": the side, not "leave")
-        if low.endswith("ed") and low not in ACTIONS and low not in MANUAL_VERBS:
+        if low.endswith("ed") and low not in ACTIONS and low not in MANUAL_VERBS and \
+                form != "subject":
             # "Added 100 µL", "Washed 3x" are lab-note verbs; "Blocked, coated plate" is not
+            # (after a subject the past is the verb: "I seeded HEK293 at ...", "we added X")
             after = clause[offset + match.end():offset + match.end() + 30]
             if not re.match(r"\s+(?:\d|the\b|a\b|an\b|all\b|each\b|with\b|in\b|at\b|for\b|to\b|"
                             r"into\b|on\b|overnight\b|[xX×]\d|twice|three|four|five)", after):

@@ -6,6 +6,8 @@
   in a 96-well plate overnight" puts the liquid in the wells, then waits;
 * "start the reaction by adding 100 µL of X": the liquid is what is added;
 * "read the plate after 5 minutes": the plate waits, then is read;
+* "continue to incubate 45 min", "continue incubating": the verb continued is the step;
+* "take 100 µL from row A and transfer it to row B": one transfer of that volume;
 * robot texts: "User is prompted to move the plate to a microplate reader" is a read, and
   "place the working plate pre-loaded with samples (100 µL per sample)" puts the samples in
   the wells.
@@ -20,6 +22,7 @@ from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantities import find_volumes
+from plateflow.parse.verbs import ACTIONS, lemma
 
 _VOLUME = rf"{NUMBER}\s*(?:µ|μ|u|m)[lL]\b"
 _VERB_THEN_DESTINATION = lazy_re(
@@ -76,8 +79,14 @@ _STARTED_BY = lazy_re(
 """The same in a methods section's passive: "Reactions were started by adding 25 µL of X"."""
 
 
+_STARTS = lazy_re(r"start|initiat|begin|begun|trigger|develop", re.I)
+"""A word each of the two patterns needs: the cheap test first."""
+
+
 def by_adding(text: str) -> str:
     """"Initiate the reaction by adding 100 µL of X to the wells" -> "Add 100 µL of X to ..."."""
+    if not _STARTS.search(text):
+        return text  # (most clauses: no word that starts anything)
     match = _BY_ADDING.match(text) or _STARTED_BY.match(text)
     return f"Add {match.group('rest')}" if match else text
 
@@ -168,3 +177,44 @@ def for_each_well(text: str) -> str:
         return text
     rest = match.group("rest").rstrip(" .")
     return f"{rest} to each well{match.group('who')}."
+
+
+_TAKE_THEN_IT = lazy_re(
+    rf"\b(?:take|remove|withdraw|aspirate|draw(?:\s+up)?|pipette)\s+(?P<volume>{_VOLUME})\s+"
+    r"(?:out\s+)?(?:of|from)\s+(?P<source>[^,;]{1,60}?)\s*,?\s+and\s+(?:then\s+)?"
+    r"(?:transfer|put|move|add|dispense|place|pipette|expel|deliver)\s+(?:it|them|this|that)\s+"
+    r"(?P<to>in|into|to|onto)\b", re.I)
+"""A volume taken up and then moved by a pronoun: the pronoun's volume is the transfer's."""
+
+
+def take_then_transfer(text: str) -> str:
+    """"take 100 µL from row A and transfer it to row B" -> "transfer 100 µL from row A to row
+    B"; "Take 50 µL out of A1 and put it into B1" -> "transfer 50 µL from A1 into B1"."""
+    if " it " not in text and " them " not in text and " this " not in text:
+        return text
+    return _TAKE_THEN_IT.sub(
+        lambda m: f"transfer {m.group('volume')} from {m.group('source')} {m.group('to')}", text)
+
+
+_CONTINUED = lazy_re(
+    r"\b(?P<c>continue|keep)\s+(?:on\s+)?(?:to\s+|with\s+)?(?:the\s+)?(?P<verb>[a-z]+)\b", re.I)
+_CONTINUED_NOUNS = {"incubation": "incubate", "shaking": "shake", "agitation": "shake",
+                    "washing": "wash", "washes": "wash", "mixing": "mix"}
+
+
+def continued_action(text: str) -> str:
+    """"continue to incubate 45 min", "continue incubate 45 min", "keep shaking for 5 min",
+    "continue the incubation for 1 h": the action continued is the step ("continue" alone
+    is no plate work, so the wait was lost)."""
+    if "ontinue" not in text and "eep" not in text:
+        return text
+
+    def verb(match: re.Match[str]) -> str:
+        word = match.group("verb").lower()
+        base = _CONTINUED_NOUNS.get(word) or lemma(word)
+        if base is None or ACTIONS.get(base) not in {"incubate", "shake", "mix", "wash",
+                                                        "agitate"}:
+            return match.group(0)
+        return base if match.group("c")[:1].islower() else base.capitalize()
+
+    return _CONTINUED.sub(verb, text)
