@@ -85,10 +85,11 @@ def parse_protocol(text: str) -> StructuredProtocol:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
     text = repair_mojibake(text)  # 'Âµl', 'Â°C': UTF-8 read through Windows-1252, undone
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
+    text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
+    # (before the delimited tables: a flow item "{op: wash, cycles: 4}" has commas too)
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
-    text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction

@@ -114,7 +114,6 @@ from plateflow.parse.terse import terse_to_prose
 from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import clause_verb
 from plateflow.parse.vessels import is_vessel_work
-from plateflow.parse.volume_subjects import volume_subject_first
 from plateflow.parse.wash_definition import note_wash_section
 from plateflow.parse.wells import lines_only
 from plateflow.parse.word_order import (
@@ -126,7 +125,6 @@ from plateflow.parse.word_order import (
     verb_then_destination,
 )
 
-_STARTS = lazy_re(r"start|initiat|begin|begun|trigger|develop", re.I)
 _PAST_START = lazy_re(r"^\s*(?:then\s+|and\s+)?(?:incubated|grown|cultured|kept|left|"
                       r"allowed|maintained|stored|placed|returned)\b", re.I)
 """A verbless past participle after a plate start in the same item: what the plate went through
@@ -235,7 +233,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         ctx = self.ctx
         sentence = self.sentence
         text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
-            volume_subject_first(strip_storage_remark(terse_to_prose(text))))))))
+            strip_storage_remark(terse_to_prose(text)))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))
@@ -243,8 +241,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         if not text or _inert(text):
             return
         if is_settings_label(text):  # "Reader settings requested: luminescence, ...": a note
-            self._add_manual(text)
-            return
+            return self._add_manual(text)
         if name_role(self.ctx, text):  # "RD alone = blank": a role named, and perhaps a recipe
             if not self.ctx.drafts_at(sentence.start) and PREPARATION_NOTE.search(text):
                 self._add_manual(text)
@@ -358,8 +355,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         produced = False
         clauses = [text] if _WASH_LABEL.match(text) else plate_pronouns(_fold_wash_details(
             cycle_count_to_wash(_share_wash_object(split_clauses(text)))), PLATE_RE.search)
-        # ("X is added, and the reaction is started by adding Y": that clause adds Y too)
-        clauses[1:] = [by_adding(c) if _STARTS.search(c) else c for c in clauses[1:]]
+        clauses[1:] = [by_adding(c) for c in clauses[1:]]  # "..., and X is started by adding Y"
         self.clauses = clauses
         self.text = text
         self.title = _is_title(text, sentence)

@@ -79,8 +79,14 @@ _STARTED_BY = lazy_re(
 """The same in a methods section's passive: "Reactions were started by adding 25 µL of X"."""
 
 
+_STARTS = lazy_re(r"start|initiat|begin|begun|trigger|develop", re.I)
+"""A word each of the two patterns needs: the cheap test first."""
+
+
 def by_adding(text: str) -> str:
     """"Initiate the reaction by adding 100 µL of X to the wells" -> "Add 100 µL of X to ..."."""
+    if not _STARTS.search(text):
+        return text  # (most clauses: no word that starts anything)
     match = _BY_ADDING.match(text) or _STARTED_BY.match(text)
     return f"Add {match.group('rest')}" if match else text
 
