@@ -70,7 +70,9 @@ def _by_first_token(phrases: list[str]) -> dict[str, list[tuple[re.Pattern[str],
 
 
 @cache
-def _tables() -> dict[str, dict]:
+def _data() -> dict[str, dict]:
+    """Each language's table as ``lexicon/languages_*.yaml`` give it (a language's words
+    may be spread over two files)."""
     data: dict[str, dict] = {}
     for path in sorted(resources.files("plateflow.parse").joinpath("lexicon").iterdir(),
                        key=lambda p: p.name):
@@ -80,25 +82,40 @@ def _tables() -> dict[str, dict]:
                     data[lang]["words"] = data[lang]["words"] | table["words"]
                 else:
                     data[lang] = table
-    tables = {}
-    for lang, table in data.items():
-        words = {" ".join(_ELISION.sub(r"\1' ", k.lower()).split()): ("" if v is None else str(v))
-                 for k, v in table["words"].items()}
-        # longer phrases first; of two equal ones, the one before a number first
-        phrases = sorted(words, key=lambda p: (-len(p.removesuffix(" #n").removesuffix(" #")),
-                                               not p.endswith(("#", "#n"))))
-        tables[lang] = {
-            "markers": frozenset(table["markers"]),
-            "decimal_comma": bool(table.get("decimal_comma")),
-            "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
-            "openers": frozenset(v.lower() for v in table.get("openers", ())),
-            "fronted": frozenset(v.lower() for v in table.get("fronted", ())),
-            "enclitics": _enclitics(table.get("enclitics", ())),
-            "ranges": _range_words(table.get("range_words", ())),
-            "words": words,
-            "first": _by_first_token(phrases),
-        }
-    return tables
+    return data
+
+
+@cache
+def _markers() -> dict[str, frozenset[str]]:
+    """Each table language's marker words: all that deciding a text's language needs (an
+    English text never builds the phrase patterns of :func:`_table`)."""
+    return {lang: frozenset(table["markers"]) for lang, table in _data().items()}
+
+
+@cache
+def _table(lang: str) -> dict | None:
+    """The rewriting table of ``lang`` (None for a language without one), built the first
+    time a sentence of that language is read: its phrase patterns are most of the tables'
+    cost and a run reads one language."""
+    table = _data().get(lang)
+    if table is None:
+        return None
+    words = {" ".join(_ELISION.sub(r"\1' ", k.lower()).split()): ("" if v is None else str(v))
+             for k, v in table["words"].items()}
+    # longer phrases first; of two equal ones, the one before a number first
+    phrases = sorted(words, key=lambda p: (-len(p.removesuffix(" #n").removesuffix(" #")),
+                                           not p.endswith(("#", "#n"))))
+    return {
+        "markers": _markers()[lang],
+        "decimal_comma": bool(table.get("decimal_comma")),
+        "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
+        "openers": frozenset(v.lower() for v in table.get("openers", ())),
+        "fronted": frozenset(v.lower() for v in table.get("fronted", ())),
+        "enclitics": _enclitics(table.get("enclitics", ())),
+        "ranges": _range_words(table.get("range_words", ())),
+        "words": words,
+        "first": _by_first_token(phrases),
+    }
 
 
 def _range_words(words) -> re.Pattern[str] | None:
@@ -144,8 +161,8 @@ def text_language(text: str, counts: Counter[str] | None = None) -> str:
     counts = head_counts(text) if counts is None else counts
     english = sum(counts[w] for w in _ENGLISH)
     best, score = "en", english
-    for lang, table in _tables().items():
-        hits = sum(counts[w] for w in table["markers"])
+    for lang, markers in _markers().items():
+        hits = sum(counts[w] for w in markers)
         if hits > score and hits >= 3:
             best, score = lang, hits
     return best
@@ -153,12 +170,12 @@ def text_language(text: str, counts: Counter[str] | None = None) -> str:
 
 def read_markers() -> dict[str, frozenset[str]]:
     """Each read language's marker words, English included (for :mod:`.unread_language`)."""
-    return {"en": _ENGLISH} | {lang: t["markers"] for lang, t in _tables().items()}
+    return {"en": _ENGLISH} | _markers()
 
 
 def to_english(sentence: str, lang: str) -> str:
     """``sentence`` rewritten into the reader's English (unchanged for ``"en"``)."""
-    table = _tables().get(lang)
+    table = _table(lang)
     if table is None:
         return sentence
     if table["decimal_comma"]:

@@ -57,3 +57,24 @@ def test_sentences_are_rewritten_word_by_word(sentence, lang, english):
 ])
 def test_the_language_of_a_text(text, lang):
     assert text_language(text) == lang
+
+
+def test_an_english_text_builds_no_language_table(monkeypatch):
+    """Deciding the language needs the marker words only: the phrase patterns of a table
+    (most of the tables' start-up cost) are built for the language a text is in, once."""
+    from plateflow.parse import language
+
+    built: list[int] = []
+    real = language._by_first_token
+    monkeypatch.setattr(language, "_by_first_token",
+                        lambda phrases: built.append(len(phrases)) or real(phrases))
+    language._table.cache_clear()
+    english = (Path(__file__).resolve().parents[2] / "examples" / "bca.txt").read_text("utf-8")
+    assert text_language(english) == "en"
+    parse_protocol(english)
+    assert built == []
+    german = (DATA / "procedure_de.txt").read_text(encoding="utf-8")
+    parse_protocol(german)
+    parse_protocol(german)
+    assert len(built) == 1 and built[0] > 100
+    assert language._table("de")["markers"] == language.read_markers()["de"]
