@@ -19,6 +19,7 @@ from typing import Any, Literal, Protocol, runtime_checkable
 from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.agents.spec import ProviderSpec
+from plateflow.model.empty import empty_dict
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 
@@ -62,7 +63,7 @@ class Reply(BaseModel):
     refusal: str | None = None
     model: str = Field(default="", description="The model (snapshot) that answered.")
     tries: int = Field(default=1, description="HTTP attempts made, retries included.")
-    params_sent: dict[str, Any] = Field(default_factory=dict)
+    params_sent: dict[str, Any] = Field(default_factory=empty_dict)
 
     def problem(self) -> str | None:
         """What makes this reply unusable as JSON, in words fit for the model, or None."""
@@ -146,7 +147,7 @@ class CallRecord(BaseModel):
     usage: Usage | None = None
     tries: int = 1
     model: str = ""
-    params_sent: dict[str, Any] = Field(default_factory=dict)
+    params_sent: dict[str, Any] = Field(default_factory=empty_dict)
 
     @classmethod
     def of(cls, purpose: str, spec: str, system: str, user: str, reply: Reply,

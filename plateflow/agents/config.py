@@ -54,6 +54,7 @@ from pydantic import BaseModel, ConfigDict, Field, SecretStr, ValidationError
 
 from plateflow.agents.redact import remember_secret
 from plateflow.errors import InputError, problem_message
+from plateflow.model.empty import empty_dict, empty_list
 
 
 class CallParams(BaseModel):
@@ -128,7 +129,7 @@ class ServerSettings(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    models: list[str] = Field(default_factory=list, description=(
+    models: list[str] = Field(default_factory=empty_list, description=(
         "Model specs the web app accepts for parser and validator ('rules' always)."))
     max_queue: int | None = Field(default=None, ge=0, le=1000)
     per_client: int | None = Field(default=None, ge=1, le=100)
@@ -169,7 +170,7 @@ class AgentConfig(BaseModel):
 
     call: CallParams = Field(default_factory=CallParams)
     client: ClientPolicy = Field(default_factory=ClientPolicy)
-    prices: dict[str, Price] = Field(default_factory=dict)
+    prices: dict[str, Price] = Field(default_factory=empty_dict)
     server: ServerSettings = Field(default_factory=ServerSettings, exclude=True)
     store: StoreSettings = Field(default_factory=StoreSettings, exclude=True)
     keys: Keys = Field(default_factory=Keys, exclude=True, repr=False)

@@ -20,6 +20,7 @@ from plateflow.agents.prompting import (
 )
 from plateflow.agents.repair import ModelAgent, ask_with_repairs
 from plateflow.model.commands import Command, CommandSequence
+from plateflow.model.empty import empty_dict, empty_list
 from plateflow.model.layout import PlateLayout
 
 
@@ -29,9 +30,9 @@ class DirectReply(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     commands: list[Command] = Field(min_length=1)
-    reservoirs: dict[int, str] = Field(default_factory=dict)
+    reservoirs: dict[int, str] = Field(default_factory=empty_dict)
     preloaded: dict[str, float] = Field(
-        default_factory=dict, description="µL each well holds before the run, if any.")
+        default_factory=empty_dict, description="µL each well holds before the run, if any.")
 
     @field_validator("reservoirs")
     @classmethod
@@ -51,7 +52,7 @@ class DirectOutcome(BaseModel):
     error: str | None = None
     fatal: bool = False
     schema_failures: int = 0
-    calls: list[CallRecord] = Field(default_factory=list)
+    calls: list[CallRecord] = Field(default_factory=empty_list)
 
 
 class DirectMapper(ModelAgent):

@@ -20,6 +20,7 @@ from plateflow.agents.base import CallRecord, Reply
 from plateflow.agents.prompting import compact_json, parser_system_prompt, parser_user_message
 from plateflow.agents.repair import ModelAgent, ask_with_repairs
 from plateflow.errors import problem_message
+from plateflow.model.empty import empty_list
 from plateflow.model.layout import PlateLayout
 from plateflow.model.protocol import StructuredProtocol, protocol_json_schema
 
@@ -33,7 +34,7 @@ class ParseOutcome(BaseModel):
     error: str | None = Field(default=None, description="Why no protocol came out.")
     fatal: bool = Field(default=False, description="True for a transport failure: stop the run.")
     schema_failures: int = 0
-    calls: list[CallRecord] = Field(default_factory=list)
+    calls: list[CallRecord] = Field(default_factory=empty_list)
 
 
 @runtime_checkable

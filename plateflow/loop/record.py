@@ -15,6 +15,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.agents.base import CallRecord, Usage
 from plateflow.model.commands import CommandSequence
+from plateflow.model.empty import empty_dict, empty_list
 from plateflow.model.layout import PlateLayout
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
@@ -69,12 +70,12 @@ class AttemptRecord(BaseModel):
     passed: bool = False
     failed_stage: Stage | None = None
     error: str | None = None
-    findings: list[Finding] = Field(default_factory=list)
+    findings: list[Finding] = Field(default_factory=empty_list)
     verdict: Verdict | None = None
     protocol: StructuredProtocol | None = None
     sequence: CommandSequence | None = None
     simulation: SimulationResult | None = None
-    calls: list[CallRecord] = Field(default_factory=list)
+    calls: list[CallRecord] = Field(default_factory=empty_list)
     schema_failures: int = 0
     latency: Latency = Field(default_factory=Latency)
     parser_usage: Usage | None = None
@@ -111,24 +112,25 @@ class RunRecord(BaseModel):
                          "and samples: auto, robot or manual (compile option).")
     attempts_max: int = 3
     providers: dict[str, dict[str, Any]] = Field(
-        default_factory=dict, description="parser/validator -> provider, model, endpoint, SDK."
+        default_factory=empty_dict,
+        description="parser/validator -> provider, model, endpoint, SDK."
     )
-    call_params: dict[str, Any] = Field(default_factory=dict)
+    call_params: dict[str, Any] = Field(default_factory=empty_dict)
     plateflow_version: str = ""
-    attempts: list[AttemptRecord] = Field(default_factory=list)
+    attempts: list[AttemptRecord] = Field(default_factory=empty_list)
     outcome: str | None = Field(default=None, description='"1st pass" ... or "final fail".')
     passed: bool = False
     verification: Outcome | None = Field(
         default=None, description="VERIFIED, NEEDS REVIEW or REFUSED (plateflow.model.outcome); "
         "None for a run recorded before the three outcomes existed.")
     user_values: list[str] = Field(
-        default_factory=list, description="Values the user gave for steps (--set/--params), "
+        default_factory=empty_list, description="Values the user gave for steps (--set/--params), "
         "as 'step [3] volume = 100 uL (given by the user)'.")
     acknowledged: list[str] = Field(
-        default_factory=list, description="The warnings a person acknowledged to release a "
+        default_factory=empty_list, description="The warnings a person acknowledged to release a "
         "NEEDS REVIEW run (their lines).")
     error: str | None = Field(default=None, description="Why the run stopped early, if it did.")
-    notes: list[str] = Field(default_factory=list)
+    notes: list[str] = Field(default_factory=empty_list)
 
     @property
     def final(self) -> AttemptRecord | None:

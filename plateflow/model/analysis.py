@@ -14,6 +14,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from plateflow.model.empty import empty_dict, empty_list
 from plateflow.model.layout import PlateFormat, WellRole
 
 AssayKind = Literal["elisa", "bradford", "bca", "auto"]
@@ -34,11 +35,11 @@ class KineticReads(BaseModel):
 
     times_s: list[float]
     series: dict[str, list[float]] = Field(
-        default_factory=dict, description="Per well, the signal at each of times_s."
+        default_factory=empty_dict, description="Per well, the signal at each of times_s."
     )
     window_s: tuple[float, float] = Field(description="Reads used for the rate, from the first.")
-    rates: dict[str, float] = Field(default_factory=dict, description="Signal per minute.")
-    r_squared: dict[str, float] = Field(default_factory=dict)
+    rates: dict[str, float] = Field(default_factory=empty_dict, description="Signal per minute.")
+    r_squared: dict[str, float] = Field(default_factory=empty_dict)
 
 
 class PlateReads(BaseModel):
@@ -53,8 +54,8 @@ class PlateReads(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     plate: PlateFormat = Field(default_factory=PlateFormat)
-    values: dict[str, float] = Field(default_factory=dict)
-    by_wavelength: dict[str, dict[str, float]] = Field(default_factory=dict)
+    values: dict[str, float] = Field(default_factory=empty_dict)
+    by_wavelength: dict[str, dict[str, float]] = Field(default_factory=empty_dict)
     measurement: str = Field(default="", description="Wavelength label of the signal.")
     reference: str | None = Field(
         default=None, description="Wavelength subtracted from the signal, if any."
@@ -99,7 +100,8 @@ class CurveFit(BaseModel):
     model: ModelName
     parameters: dict[str, float]
     parameter_errors: dict[str, float | None] = Field(
-        default_factory=dict, description="One standard error per parameter (None if unknown)."
+        default_factory=empty_dict,
+        description="One standard error per parameter (None if unknown)."
     )
     equation: str
     r_squared: float
@@ -113,7 +115,7 @@ class CurveFit(BaseModel):
     )
     aicc: float | None = None
     candidates: dict[str, float | None] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="With model choice 'auto': AICc of every model tried (None: not fittable).",
     )
 
@@ -131,8 +133,8 @@ class CalibrantLevel(BaseModel):
     mean_corrected: float
     back_calculated: float | None = None
     recovery_percent: float | None = None
-    flags: list[Flag] = Field(default_factory=list)
-    notes: list[str] = Field(default_factory=list)
+    flags: list[Flag] = Field(default_factory=empty_list)
+    notes: list[str] = Field(default_factory=empty_list)
 
 
 class SampleResult(BaseModel):
@@ -155,8 +157,8 @@ class SampleResult(BaseModel):
     dilution: float = 1.0
     concentration: float | None = None
     bound: str | None = None
-    flags: list[Flag] = Field(default_factory=list)
-    notes: list[str] = Field(default_factory=list)
+    flags: list[Flag] = Field(default_factory=empty_list)
+    notes: list[str] = Field(default_factory=empty_list)
 
 
 class AnalysisResult(BaseModel):
@@ -174,7 +176,7 @@ class AnalysisResult(BaseModel):
     calibrants: list[CalibrantLevel]
     samples: list[SampleResult]
     wells: list[WellValue]
-    warnings: list[str] = Field(default_factory=list)
+    warnings: list[str] = Field(default_factory=empty_list)
     concentration_unit: str = Field(
         default="", description="Unit of the calibrant concentrations, when known."
     )
@@ -201,8 +203,8 @@ class RateGroup(BaseModel):
     sd: float | None = None
     cv_percent: float | None = None
     mean_corrected: float = Field(description="Mean rate minus the blank wells' mean rate.")
-    flags: list[Flag] = Field(default_factory=list)
-    notes: list[str] = Field(default_factory=list)
+    flags: list[Flag] = Field(default_factory=empty_list)
+    notes: list[str] = Field(default_factory=empty_list)
 
 
 class RatesResult(BaseModel):
@@ -216,4 +218,4 @@ class RatesResult(BaseModel):
     blank: BlankSummary | None = None
     groups: list[RateGroup]
     kinetic: KineticReads
-    warnings: list[str] = Field(default_factory=list)
+    warnings: list[str] = Field(default_factory=empty_list)

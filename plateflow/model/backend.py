@@ -17,6 +17,8 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from plateflow.model.empty import empty_dict, empty_list
+
 
 class LabwarePlacement(BaseModel):
     """One labware item on the robot's deck."""
@@ -75,10 +77,10 @@ class ModulePlacement(BaseModel):
     location: str
     adapter: str | None = None
     wavelengths_nm: list[float] = Field(
-        default_factory=list, description="For a reader: the filters it has (empty: any)."
+        default_factory=empty_list, description="For a reader: the filters it has (empty: any)."
     )
     plate_sizes: list[int] = Field(
-        default_factory=list,
+        default_factory=empty_list,
         description="For a reader: the plate formats it takes, in wells (empty: any).")
     heats: bool = Field(default=False, description="The module can also hold a temperature.")
     min_c: float | None = None
@@ -170,13 +172,13 @@ class BackendSpec(BaseModel):
         description="The sample plate's labware, by plate size (96, 384)."
     )
     plate_colours: dict[str, dict[int, LabwarePlacement]] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="By plate colour (black, white; see plateflow.export.plate_colour) and "
         "size: the sample plate's labware for that colour (its load name where the vendor "
         "defines the colour apart, its label for the deck map); default: ``plates``.")
-    labware: dict[str, LabwarePlacement] = Field(default_factory=dict)
+    labware: dict[str, LabwarePlacement] = Field(default_factory=empty_dict)
     lids: dict[int, LabwarePlacement] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="By plate size: a lid the gripper puts on and takes off the sample plate "
         "(Opentrons API 2.23 move_lid); its location is where it waits while off.")
     positions: list[str] = Field(
@@ -194,24 +196,25 @@ class BackendSpec(BaseModel):
         description="The tip rack spots a multi-channel pipette may take tips from (on the "
         "OT-2 none beside a Heater-Shaker); default: every tip location.")
     modules: dict[str, ModulePlacement] = Field(
-        default_factory=dict, description="By plateflow module: heating_plate, shaker, reader."
+        default_factory=empty_dict,
+        description="By plateflow module: heating_plate, shaker, reader."
     )
     slots: dict[str, str] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="plateflow slot name -> where the plate goes there: a deck slot, "
         '"module:<name>", or "offdeck" (the user carries it).',
     )
     pipette_sets: list[PipetteSet] = Field(min_length=1)
     spare_slots: list[str] = Field(
-        default_factory=list,
+        default_factory=empty_list,
         description="Deck slots a run may leave free (no plate, no module it uses), in the "
         "order they take spare sources when the layout's liquids outnumber the tubes.")
     spare_slots_partial: list[str] = Field(
-        default_factory=list,
+        default_factory=empty_list,
         description="Spare slots the idle nozzles of a partial tip pickup pass over: free "
         "only in a run without partial pickups.")
     spare_sources: dict[str, SpareSource] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="What a spare slot takes, in order of preference: the first kind while "
         "the overflow fits the free slots in it, else the one with the most wells.")
 

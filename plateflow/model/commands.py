@@ -21,6 +21,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, model_serializer
 
 from plateflow.model.compat import drop_new_defaults
+from plateflow.model.empty import empty_dict, empty_list
 
 Module = Literal[
     "liquid_handler", "plate_transporter", "plate_loader", "heating_plate", "shaker",
@@ -232,7 +233,8 @@ class Pause(_Command):
     op: Literal["PAUSE"] = "PAUSE"
     message: str
     adds: list[ManualAddition] = Field(
-        default_factory=list, description="Liquid pipetted by hand into wells during the pause.")
+        default_factory=empty_list,
+        description="Liquid pipetted by hand into wells during the pause.")
 
 
 # --- reader -----------------------------------------------------------------------------------
@@ -247,7 +249,7 @@ class AnalyzerStart(_Command):
     op: Literal["ANALYZER_START"] = "ANALYZER_START"
     mode: Literal["absorbance", "fluorescence", "luminescence"] = "absorbance"
     wavelength_nm: float | None = None
-    reference_nm: list[float] = Field(default_factory=list)
+    reference_nm: list[float] = Field(default_factory=empty_list)
     excitation_nm: float | None = None
     emission_nm: float | None = None
     reads: int = Field(default=1, ge=1, description="Reads of a kinetic reader program.")
@@ -320,24 +322,24 @@ class CommandSequence(BaseModel):
 
     platform: str = Field(description="Platform id the sequence targets.")
     plate_size: int = 96
-    commands: list[Command] = Field(default_factory=list)
+    commands: list[Command] = Field(default_factory=empty_list)
     reservoirs: dict[int, str] = Field(
-        default_factory=dict, description="Reservoir position -> liquid loaded there."
+        default_factory=empty_dict, description="Reservoir position -> liquid loaded there."
     )
-    wells: list[str] = Field(default_factory=list, description="Used wells of the layout.")
+    wells: list[str] = Field(default_factory=empty_list, description="Used wells of the layout.")
     preloaded: dict[str, float] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="µL each well holds before the run, put there by hand (e.g. the previous "
         "solution a first remove step takes out).",
     )
     preloaded_liquids: dict[str, str] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="Well -> the liquid of its preloaded volume, where the user pipetted a "
         "known liquid by hand (standards and samples with --samples manual); wells not "
         f"listed hold {PRELOADED_LIQUID!r}.",
     )
     assumptions: list[Assumption] = Field(
-        default_factory=list,
+        default_factory=empty_list,
         description="Values the protocol left out (or that the platform cannot do as written) "
         "and the compiler filled in, one per step and parameter, each with its reason.",
     )
@@ -346,17 +348,17 @@ class CommandSequence(BaseModel):
         default="", description="The robot's pipette set the plan was made for (its label, "
         "for a robot export); empty: the platform's own heads and tips.")
     late_loads: dict[int, str] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="Reservoir position -> why the user loads it at a pause just before the "
         "step that first uses it, not before the run (a reagent kept cold or dark).")
 
     over_cells: list[str] = Field(
-        default_factory=list,
+        default_factory=empty_list,
         description="Wells that hold cells on their bottom from the start (a seeded plate): "
         "the robot empties them gently, above the cells.")
 
     spare_labware: list[str] = Field(
-        default_factory=list,
+        default_factory=empty_list,
         description='Spare sources the plan adds to a robot deck, "kind@slot" in position '
         "order (export/deck_spare.py); empty: the platform file's deck.")
     wash_policy: Literal["hygienic", "seed"] = Field(

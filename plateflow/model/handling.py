@@ -17,6 +17,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from plateflow.model.empty import empty_dict
 from plateflow.yamlio import safe_load
 
 TABLE = Path(__file__).resolve().parent.parent / "export" / "liquid_handling.yaml"
@@ -98,7 +99,7 @@ class HandlingTable(BaseModel):
     settings: dict[str, Handling]
     pylabrobot_flow_ul_s: float = Field(gt=0)
     pipette_flow_ul_s: dict[str, tuple[float, float]] = Field(
-        default_factory=dict, description="Opentrons pipette name -> its default aspirate "
+        default_factory=empty_dict, description="Opentrons pipette name -> its default aspirate "
         "and dispense flow rates (µL/s), which the fractions above scale.")
 
     def kind_of(self, liquid: str) -> str:

@@ -15,6 +15,7 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
 
 from plateflow.errors import LayoutError
+from plateflow.model.empty import empty_list
 from plateflow.model.names import check_one_line
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 
@@ -200,7 +201,7 @@ class PlateLayout(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     plate: PlateFormat = Field(default_factory=PlateFormat)
-    wells: list[WellAssignment] = Field(default_factory=list)
+    wells: list[WellAssignment] = Field(default_factory=empty_list)
     name: str = ""
     is_default: bool = Field(
         default=False,

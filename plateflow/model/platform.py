@@ -19,6 +19,7 @@ from plateflow import yamlio
 from plateflow.errors import PlatformError, problem_message
 from plateflow.model.backend import BackendSpec
 from plateflow.model.commands import SlotRef
+from plateflow.model.empty import empty_dict
 from plateflow.model.platform_modules import (
     HeatingPlate,
     Modules,
@@ -207,7 +208,7 @@ class Platform(BaseModel):
     name: str
     kind: str = "reference"
     decks: dict[str, Deck]
-    stackers: dict[str, Stacker] = Field(default_factory=dict)
+    stackers: dict[str, Stacker] = Field(default_factory=empty_dict)
     home: SlotRef
     handlers: Handlers
     tips: Tips

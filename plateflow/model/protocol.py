@@ -15,6 +15,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_serializer
 
 from plateflow.model.compat import drop_new_defaults
+from plateflow.model.empty import empty_list
 from plateflow.model.names import OneLine
 from plateflow.model.plate_start import PlateStart
 from plateflow.model.quantities import Amount, Range
@@ -56,7 +57,7 @@ class _Step(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     span: Span | None = None
-    warnings: list[str] = Field(default_factory=list)
+    warnings: list[str] = Field(default_factory=empty_list)
 
 
 class DispenseStep(_Step):
@@ -92,8 +93,8 @@ class TransferStep(_Step):
     op: Literal["transfer"] = "transfer"
     reagent: OneLine = ""
     volume_ul: Amount | None = None
-    sources: list[str] = Field(default_factory=list)
-    targets: list[str] = Field(default_factory=list)
+    sources: list[str] = Field(default_factory=empty_list)
+    targets: list[str] = Field(default_factory=empty_list)
     mix_cycles: int = Field(default=0, ge=0)
     mix_volume_ul: Amount | None = Field(
         default=None, description="Volume of each mixing cycle; by default the transfer volume.")
@@ -160,7 +161,7 @@ class ReadStep(_Step):
     op: Literal["read"] = "read"
     mode: ReadMode = "absorbance"
     wavelength_nm: Amount | None = None
-    reference_nm: list[float] = Field(default_factory=list)
+    reference_nm: list[float] = Field(default_factory=empty_list)
     excitation_nm: float | None = None
     emission_nm: float | None = None
     within_s: Amount | None = Field(
@@ -231,7 +232,7 @@ class ManualStep(BaseModel):
 
     text: str
     section: ManualSection = "other"
-    quantities: list[StatedQuantity] = Field(default_factory=list)
+    quantities: list[StatedQuantity] = Field(default_factory=empty_list)
     span: Span | None = None
 
 
@@ -254,12 +255,12 @@ class StructuredProtocol(BaseModel):
 
     schema_version: str = SCHEMA_VERSION
     kit_title: OneLine = ""
-    manual: list[ManualStep] = Field(default_factory=list)
-    instrument: list[InstrumentStep] = Field(default_factory=list)
-    reservoirs: list[ReservoirAssignment] = Field(default_factory=list)
-    warnings: list[str] = Field(default_factory=list)
+    manual: list[ManualStep] = Field(default_factory=empty_list)
+    instrument: list[InstrumentStep] = Field(default_factory=empty_list)
+    reservoirs: list[ReservoirAssignment] = Field(default_factory=empty_list)
+    warnings: list[str] = Field(default_factory=empty_list)
     plate_start: list[PlateStart] = Field(
-        default_factory=list, description="What wells hold before the run (cells seeded "
+        default_factory=empty_list, description="What wells hold before the run (cells seeded "
         "the day before, a pre-coated plate, samples pipetted by hand): the compiler and "
         "simulator start from it, so that removing the medium from seeded cells is valid.")
 

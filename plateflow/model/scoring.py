@@ -10,6 +10,8 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from plateflow.model.empty import empty_dict, empty_list
+
 
 class OpMisses(BaseModel):
     """What one operation lost in a case: unmatched steps and unsatisfied parameters."""
@@ -19,7 +21,7 @@ class OpMisses(BaseModel):
     missing: int = Field(default=0, description="Expected steps of this op left unpaired.")
     extra: int = Field(default=0, description="Predicted steps of this op left unpaired.")
     params: dict[str, int] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="Paired steps whose expected parameter the prediction did not satisfy.")
 
     @property
@@ -40,12 +42,12 @@ class CaseScore(BaseModel):
     negative: bool = Field(
         default=False,
         description="A case with no expected step: an empty prediction scores 1, any step 0.")
-    misses: dict[str, OpMisses] = Field(default_factory=dict)
+    misses: dict[str, OpMisses] = Field(default_factory=empty_dict)
     pairs: list[tuple[int, int]] = Field(
-        default_factory=list, description="Aligned (expected index, predicted index) pairs.")
-    expected: list[dict[str, Any]] = Field(default_factory=list,
+        default_factory=empty_list, description="Aligned (expected index, predicted index) pairs.")
+    expected: list[dict[str, Any]] = Field(default_factory=empty_list,
                                            description="Expected steps after normalization.")
-    predicted: list[dict[str, Any]] = Field(default_factory=list,
+    predicted: list[dict[str, Any]] = Field(default_factory=empty_list,
                                             description="Predicted steps after normalization.")
     error: str | None = Field(default=None,
                               description="Why the prediction failed, when it did.")
@@ -61,7 +63,7 @@ class ScoreSummary(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    cases: list[CaseScore] = Field(default_factory=list)
+    cases: list[CaseScore] = Field(default_factory=empty_list)
     mean: float = 0.0
     exact: int = 0
 

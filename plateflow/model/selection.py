@@ -13,6 +13,8 @@ import re
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from plateflow.model.empty import empty_dict, empty_list
+
 ROLE_TARGETS = ("all", "sample_like", "standards", "samples", "blanks", "controls")
 """Names every layout resolves from its roles (the built-in targets)."""
 
@@ -39,10 +41,10 @@ class WellSelection(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    include: list[str] = Field(default_factory=list)
-    exclude: list[str] = Field(default_factory=list)
+    include: list[str] = Field(default_factory=empty_list)
+    exclude: list[str] = Field(default_factory=empty_list)
     fallback: dict[str, list[str]] = Field(
-        default_factory=dict,
+        default_factory=empty_dict,
         description="Group name -> role targets tried in turn when the layout has no group "
                     "of that name (e.g. {'B0': ['controls', 'blanks']}: a sandwich kit's "
                     "zero standard is its blank).")

@@ -13,6 +13,8 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from plateflow.model.empty import empty_dict, empty_list
+
 
 class Rejection(BaseModel):
     """The first command the simulator found impossible, and why."""
@@ -62,9 +64,9 @@ class WellLedger(BaseModel):
     well: str
     final_volume_ul: float
     contents: dict[str, float] = Field(
-        default_factory=dict, description="Final volume per liquid (µL), mixtures split."
+        default_factory=empty_dict, description="Final volume per liquid (µL), mixtures split."
     )
-    entries: list[LedgerEntry] = Field(default_factory=list)
+    entries: list[LedgerEntry] = Field(default_factory=empty_list)
 
     def added(self, liquid: str | None = None) -> float:
         """Total volume added, of one liquid or of all."""
@@ -119,7 +121,7 @@ class PlateLoad(BaseModel):
 
     liquid: str
     volume_ul: float = Field(description="µL per well.")
-    wells: list[str] = Field(default_factory=list, description="In plate order.")
+    wells: list[str] = Field(default_factory=empty_list, description="In plate order.")
 
 
 class BillOfMaterials(BaseModel):
@@ -128,13 +130,13 @@ class BillOfMaterials(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    reservoirs: list[ReservoirLoad] = Field(default_factory=list)
+    reservoirs: list[ReservoirLoad] = Field(default_factory=empty_list)
     plate_start: list[PlateLoad] = Field(
-        default_factory=list, description="What the plate must hold before the run, one "
+        default_factory=empty_list, description="What the plate must hold before the run, one "
         "entry per liquid and volume (empty: the run starts from an empty plate).")
-    tips: dict[str, int] = Field(default_factory=dict, description="Tips used per tip type.")
+    tips: dict[str, int] = Field(default_factory=empty_dict, description="Tips used per tip type.")
     tip_racks: dict[str, str] = Field(
-        default_factory=dict, description="By tip type, on a robot: the racks its script "
+        default_factory=empty_dict, description="By tip type, on a robot: the racks its script "
         "loads (load name, slots, pipette) and those swapped in at pauses.")
     solution_waste_ul: float = 0.0
 
@@ -155,7 +157,7 @@ class SimulationResult(BaseModel):
     ok: bool
     rejection: Rejection | None = None
     commands_run: int = Field(description="Commands executed (all of them when ok).")
-    wells: dict[str, WellLedger] = Field(default_factory=dict)
+    wells: dict[str, WellLedger] = Field(default_factory=empty_dict)
     bill_of_materials: BillOfMaterials = Field(default_factory=BillOfMaterials)
     estimated_time_s: float = 0.0
     plate_location: str = Field(default="", description='Where the plate ended, "deck/slot".')
@@ -167,5 +169,5 @@ class SimulationResult(BaseModel):
     longest_empty_step: int | None = Field(
         default=None, description="Step (0-based) of the addition that ended that interval.")
     warnings: list[str] = Field(
-        default_factory=list, description="What runs but is not good practice (tip hygiene "
+        default_factory=empty_list, description="What runs but is not good practice (tip hygiene "
         "under the seed wash policy), one line each.")

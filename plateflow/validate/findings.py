@@ -13,6 +13,8 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from plateflow.model.empty import empty_list
+
 Criterion = Literal["completeness", "parameter_accuracy", "execution_order", "physical"]
 CRITERIA: tuple[str, ...] = ("completeness", "parameter_accuracy", "execution_order", "physical")
 
@@ -31,7 +33,7 @@ class Location(BaseModel):
     step: int | None = Field(default=None, ge=0, description="0-based instrument step.")
     command: int | None = Field(default=None, ge=0, description="0-based command index.")
     line: int | None = Field(default=None, ge=1, description="1-based line of the text.")
-    wells: list[str] = Field(default_factory=list, description="Wells the finding names.")
+    wells: list[str] = Field(default_factory=empty_list, description="Wells the finding names.")
 
     def __str__(self) -> str:
         parts = []
@@ -82,9 +84,9 @@ class Verdict(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     passed: bool
-    findings: list[Finding] = Field(default_factory=list)
-    validators: list[str] = Field(default_factory=list, description="Who took part.")
-    notes: list[str] = Field(default_factory=list)
+    findings: list[Finding] = Field(default_factory=empty_list)
+    validators: list[str] = Field(default_factory=empty_list, description="Who took part.")
+    notes: list[str] = Field(default_factory=empty_list)
 
     @property
     def errors(self) -> list[Finding]:
@@ -131,7 +133,7 @@ class ReviewReply(BaseModel):
     model_config = ConfigDict(extra="forbid", defer_build=True)
 
     passed: bool
-    findings: list[ReviewFinding] = Field(default_factory=list)
+    findings: list[ReviewFinding] = Field(default_factory=empty_list)
 
 
 def render_feedback(findings: Iterable[Finding], attempt: int) -> str:

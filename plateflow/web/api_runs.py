@@ -18,6 +18,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from plateflow.loop.outcome import record_outcome, releasable, warnings_of
 from plateflow.loop.outputs import write_outputs
 from plateflow.loop.record import RunRecord, now_iso
+from plateflow.model.empty import empty_list
 from plateflow.model.outcome import Outcome
 from plateflow.store import RunStore
 from plateflow.store import audit as audit_log
@@ -46,7 +47,7 @@ class ApproveRequest(BaseModel):
     digest: str = Field(min_length=64, max_length=64,
                         description="sha256 of the commands.json the page showed.")
     acknowledged: list[str] = Field(
-        default_factory=list, max_length=500,
+        default_factory=empty_list, max_length=500,
         description="Each warning of a NEEDS REVIEW run, as the page listed it.")
 
 

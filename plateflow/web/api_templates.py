@@ -17,6 +17,7 @@ from fastapi import APIRouter, Request
 from pydantic import BaseModel, ConfigDict, Field
 
 from plateflow.errors import InputError
+from plateflow.model.empty import empty_dict
 from plateflow.model.layout import PlateLayout
 from plateflow.model.layout_io import parse_layout_csv
 from plateflow.regex_cache import compile as re_compile  # kept on disk
@@ -33,7 +34,7 @@ class TemplateRequest(BaseModel):
     name: str = Field(max_length=templates.MAX_NAME + 40)
     text: str = Field(default="", max_length=MAX_TEXT)
     layout: PlateLayout | None = None  # validated here: a template must open again
-    options: dict[str, str] = Field(default_factory=dict, max_length=10)
+    options: dict[str, str] = Field(default_factory=empty_dict, max_length=10)
 
 
 def _owner(request: Request) -> str:

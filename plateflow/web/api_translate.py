@@ -17,6 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from plateflow.cli.common import MAX_INPUT_BYTES
 from plateflow.errors import InputError
 from plateflow.loop import MAX_ATTEMPTS
+from plateflow.model.empty import empty_list
 from plateflow.model.layout import PlateLayout
 from plateflow.model.platform import load_platform
 from plateflow.web.identity import account, actor, authored_work
@@ -52,7 +53,7 @@ class TranslateRequest(BaseModel):
     validator: str = Field(default="rules", max_length=500)
     attempts: int = Field(default=3, ge=1, le=MAX_ATTEMPTS)
     name: str = Field(default="", max_length=200, description="e.g. the uploaded file's name.")
-    values: list[str] = Field(default_factory=list, max_length=100, description=(
+    values: list[str] = Field(default_factory=empty_list, max_length=100, description=(
         "Values the text leaves out, as `translate --set`: '3.volume=100 uL'."))
     edited_from: str = Field(default="", max_length=80, description="The run this one redoes.")
 
