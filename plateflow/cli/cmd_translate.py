@@ -19,8 +19,9 @@ SPEC_HELP = (
 
 @app.command()
 @guarded
-@gc_paused()  # one bounded run (input <= 1 MB) whose objects form no cycles: ~5 % of a
-def translate(  # CLI run, ~20 % of a 1536-well one, went to the collector (issue 15)
+@gc_paused(freeze=True)  # one bounded run (input <= 1 MB) whose objects form no cycles,
+def translate(  # then the process ends: ~5 % of a CLI run, ~20 % of a 1536-well one, and
+    # ~45 ms more at its end and exit went to the collector (issue 15)
     protocol: Path = typer.Argument(..., help="Protocol text file (UTF-8), or - for stdin."),
     layout: Path | None = typer.Option(
         None, "--layout", "-l", help="Plate layout (.csv or .json). Default: every well of a "

@@ -7,17 +7,54 @@ list ``--help`` prints; a test checks that it matches each command's own docstri
 
 from __future__ import annotations
 
+import functools
+import gc
 import importlib
 import os
 from typing import Any
 
+
+class _StartUp:
+    """The cyclic garbage collector is off while the command starts, on for its own work.
+
+    Start-up is imports (typer, pydantic, the command's module) and the parsing of the
+    arguments (typer builds pydantic adapters for them): objects that live as long as the
+    process, which the collector's passes over a growing heap only slow down.  When the
+    command's own code begins they are frozen (:func:`gc.freeze`: no later collection
+    scans them again) and the collector is as it was: ``translate`` pauses it again
+    itself (:mod:`plateflow.gcpause`), a long-running command (``serve``) collects as
+    usual.  Together ~75 ms of a ``plateflow translate`` (issue 15).
+    """
+
+    def __init__(self) -> None:
+        self._paused = False
+
+    def pause(self) -> None:
+        """Turn the collector off until :meth:`end`, when it is on."""
+        if gc.isenabled():
+            gc.disable()
+            self._paused = True
+
+    def end(self, freeze: bool = False) -> None:
+        """Give the collector back its state, after freezing what exists when ``freeze``
+        (idempotent: only the first call after :meth:`pause` does anything)."""
+        if self._paused:
+            self._paused = False
+            if freeze:
+                gc.freeze()
+            gc.enable()
+
+
+_start_up = _StartUp()
+_start_up.pause()
 # pydantic looks for plugins in every installed distribution's entry points (importing
 # importlib.metadata and scanning them: ~50 ms of each CLI start); plateflow uses none.
 # A user who does can say so: an explicit PYDANTIC_DISABLE_PLUGINS is kept.
 os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
-
 import typer  # noqa: E402 - after the setting above (typer imports pydantic)
 from typer.core import TyperGroup  # noqa: E402
+
+_start_up.end()  # an importer of this module (a test, the web app) keeps its collector
 
 COMMANDS: dict[str, tuple[str, str]] = {
     "translate": ("translate", "Translate a protocol into a verified robot command sequence."),
@@ -65,7 +102,20 @@ class LazyGroup(TyperGroup):
             formatter.write_dl([(name, text) for name, (_, text) in COMMANDS.items()])
 
 
-app = typer.Typer(
+class _Typer(typer.Typer):
+    """The ``plateflow`` application: start-up (up to a command's own code) without the
+    cyclic collector, which is as it was once the call returns or raises (a call that
+    never reaches a command, such as ``--help`` or a usage error, freezes nothing)."""
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+        _start_up.pause()
+        try:
+            return super().__call__(*args, **kwargs)
+        finally:
+            _start_up.end()
+
+
+app = _Typer(
     name="plateflow",
     cls=LazyGroup,
     help=(
@@ -107,10 +157,24 @@ def _load(name: str) -> Any:
         callback = info.callback
         found = info.name or (callback.__name__.replace("_", "-") if callback else None)
         if found == name:
-            return get_command_from_info(info, pretty_exceptions_short=True,
-                                         rich_markup_mode="rich")
+            return _collecting(get_command_from_info(info, pretty_exceptions_short=True,
+                                                     rich_markup_mode="rich"))
     for group in app.registered_groups:
         if group.name == name:
-            return get_group_from_info(group, pretty_exceptions_short=True,
-                                       rich_markup_mode="rich", suggest_commands=True)
+            return _collecting(get_group_from_info(group, pretty_exceptions_short=True,
+                                                   rich_markup_mode="rich",
+                                                   suggest_commands=True))
     raise LookupError(f"plateflow.cli.cmd_{module} does not define the command {name!r}")
+
+
+def _collecting(command: Any) -> Any:
+    """``command``, whose invocation (its arguments parsed) first ends the start-up."""
+    invoke = command.invoke
+
+    @functools.wraps(invoke)
+    def invoke_collecting(ctx: Any) -> Any:
+        _start_up.end(freeze=True)
+        return invoke(ctx)
+
+    command.invoke = invoke_collecting
+    return command
