@@ -144,7 +144,9 @@ def mentions(text: str, word: str) -> bool:
 @cache
 def _any_re(words: tuple[str, ...]) -> re.Pattern[str]:
     # One pattern for a word list (longest first, so "capture antibody" beats "capture").
-    ordered = sorted({w.lower() for w in words}, key=len, reverse=True)
+    # (a tie in the order of the text, not of the set: the same pattern in every process,
+    # so that its program comes from the pattern cache)
+    ordered = sorted({w.lower() for w in words}, key=lambda w: (-len(w), w))
     return re_compile(r"(?<![a-z0-9])(?:" + "|".join(map(re.escape, ordered)) + ")")
 
 
@@ -182,10 +184,10 @@ def reagent_layer(name: str) -> str:
     return ""
 
 
-_SOLVENT = re.compile(r"\s+(?:dissolved\s+|prepared\s+|diluted\s+|made\s+up\s+)?in\s+.*$",
+_SOLVENT = re_compile(r"\s+(?:dissolved\s+|prepared\s+|diluted\s+|made\s+up\s+)?in\s+.*$",
                       re.I | re.S)
-_SOLVENT_BRACKET = re.compile(r"\([^()]*\bin\b[^()]*\)", re.I)
-_BRACKETS = re.compile(r"\(([^()]*)\)|\[([^\[\]]*)\]")
+_SOLVENT_BRACKET = re_compile(r"\([^()]*\bin\b[^()]*\)", re.I)
+_BRACKETS = re_compile(r"\(([^()]*)\)|\[([^\[\]]*)\]")
 
 
 def without_solvent(name: str) -> str:

@@ -19,6 +19,7 @@ from pathlib import Path
 from plateflow.model.backend import BackendSpec, LabwarePlacement
 from plateflow.model.layout import PlateLayout
 from plateflow.model.protocol import ReadStep, StructuredProtocol
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 TABLE = Path(__file__).resolve().parent / "plate_colours.yaml"
@@ -41,7 +42,7 @@ def _table() -> tuple[list[tuple[str, re.Pattern[str]]], dict[str, str]]:
     for colour, words in data["colours"].items():
         names = "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
         # the colour word, up to ``gap`` words (96-well, clear-bottom, ...), the noun
-        found.append((colour, re.compile(
+        found.append((colour, re_compile(
             rf"\b(?:{names})\b(?:[\s,]+[\w-]+){{0,{gap}}}?[\s,]+(?:{nouns})\b", re.I)))
     return found, dict(data["by_read"])
 

@@ -282,7 +282,10 @@ Command = Annotated[
     Field(discriminator="op"),
 ]
 
-COMMAND_ADAPTER: TypeAdapter[list[Command]] = TypeAdapter(list[Command])
+COMMAND_ADAPTER: TypeAdapter[list[Command]] = TypeAdapter(
+    list[Command], config=ConfigDict(defer_build=True))
+"""Validates a command list from outside (JSON files, a model's direct mapping); built on its
+first use, not at import (a translate never uses it: the compiler's commands are trusted)."""
 
 
 class Assumption(BaseModel):

@@ -9,11 +9,10 @@ does not have instead of falling back to every well.
 
 from __future__ import annotations
 
-import re
-
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from plateflow.model.empty import empty_dict, empty_list
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 ROLE_TARGETS = ("all", "sample_like", "standards", "samples", "blanks", "controls")
 """Names every layout resolves from its roles (the built-in targets)."""
@@ -65,7 +64,7 @@ class WellSelection(BaseModel):
         return text
 
 
-_WELL = re.compile(r"[A-Za-z]{1,2}\d{1,2}")
+_WELL = re_compile(r"[A-Za-z]{1,2}\d{1,2}")
 
 
 def is_well_like(name: str) -> bool:

@@ -10,9 +10,9 @@ row, which is how a range reads back.
 
 from __future__ import annotations
 
-import re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
-_WELL = re.compile(r"([A-Z]{1,2})(\d{1,2})")
+_WELL = re_compile(r"([A-Z]{1,2})(\d{1,2})")
 
 
 def _row_index(row: str) -> int:

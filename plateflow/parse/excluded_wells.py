@@ -17,6 +17,7 @@ from plateflow.parse.gate import folded
 from plateflow.parse.group_targets import _table
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.wells import _WELL_ID, GRIDS, Grid, line_wells
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _LONE_WELL = lazy_re(rf"\s*(?:(?:the\s+)?wells?\s+)?({_WELL_ID})(?![\w/])")
 
@@ -25,7 +26,7 @@ _LONE_WELL = lazy_re(rf"\s*(?:(?:the\s+)?wells?\s+)?({_WELL_ID})(?![\w/])")
 def _split_pattern() -> re.Pattern[str]:
     words = sorted((w for w in _table()["except"] if w not in {"but", "bar"}), key=len,
                    reverse=True)  # ("but", "bar": too common to split on alone)
-    return re.compile(r"\b(?:" + "|".join(r"\s+".join(map(re.escape, w.split())) for w in words)
+    return re_compile(r"\b(?:" + "|".join(r"\s+".join(map(re.escape, w.split())) for w in words)
                       + r")\b", re.I)
 
 

@@ -162,7 +162,7 @@ def reagent_selection(reagent: str) -> WellSelection | None:
         if low is not None and first and first[0].lower() not in low:
             continue  # the name's first word is nowhere in the text: the pattern cannot match
         pattern = r"\b" + trie_alternation([str(word)]) + r"s?\b"
-        for hit in re.finditer(pattern, text, re.I):
+        for hit in re_compile(pattern, re.I).finditer(text):  # one per name: kept on disk
             if any(a < hit.end() and hit.start() < b for a, b in taken):
                 continue
             taken.append((hit.start(), hit.end()))

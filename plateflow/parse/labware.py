@@ -20,8 +20,9 @@ from plateflow.yamlio import safe_load
 def _lexicon() -> dict[str, re.Pattern[str]]:
     data = safe_load(
         resources.files("plateflow.parse").joinpath("lexicon/labware.yaml").read_text("utf-8"))
+    # longest first, a tie by its text (not the set's order: one pattern, so one cache entry)
     nouns = "|".join(r"[\s-]+".join(map(re.escape, n.split()))
-                     for n in sorted(set(data["nouns"]), key=len, reverse=True))
+                     for n in sorted(set(data["nouns"]), key=lambda n: (-len(n), n)))
     models = "|".join(data["models"])
     fronted = "|".join(r"\s+".join(map(re.escape, f.split()))
                        for f in sorted(data["fronted"], key=len, reverse=True))

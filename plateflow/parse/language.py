@@ -17,6 +17,7 @@ from importlib import resources
 from plateflow import regex_cache
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verb_final import verb_first
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _WORD = lazy_re(r"[^\W\d_]+(?:'[^\W\d_]*)?")
@@ -124,7 +125,7 @@ def _range_words(words) -> re.Pattern[str] | None:
     if not words:
         return None
     alternation = "|".join(sorted(map(re.escape, words), key=len, reverse=True))
-    return re.compile(rf"(?<=\d)[ \t]+(?:{alternation})[ \t]+(?=[A-Pa-p]?\d)", re.I)
+    return re_compile(rf"(?<=\d)[ \t]+(?:{alternation})[ \t]+(?=[A-Pa-p]?\d)", re.I)
 
 
 def _enclitics(words) -> re.Pattern[str] | None:
@@ -132,7 +133,7 @@ def _enclitics(words) -> re.Pattern[str] | None:
     if not words:
         return None
     alternation = "|".join(sorted(map(re.escape, words), key=len, reverse=True))
-    return re.compile(rf"(?<=[^\W\d_]{{3}})-(?:{alternation})(?![\w-])", re.I)
+    return re_compile(rf"(?<=[^\W\d_]{{3}})-(?:{alternation})(?![\w-])", re.I)
 
 
 _ENGLISH = frozenset({"the", "and", "to", "of", "each", "well", "wells", "with", "for", "add",

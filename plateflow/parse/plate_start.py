@@ -50,7 +50,7 @@ def _patterns() -> dict[str, re.Pattern[str]]:
         "coated_present": words("coated_present"),
         "by_hand": words("by_hand"),
         "before_run": words("before_run"),
-        "seed": re.compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
+        "seed": re_compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
         # "were seeded", "have been plated", "had previously been grown": done already
         "passive": re_compile(rf"\b(?:{passive})\s+(?:\w+\s+){{0,2}}?(?:{seed})\b", re.I),
     }

@@ -69,6 +69,7 @@ from plateflow.parse.word_order import (
     incubated_liquid,
     wait_before,
 )
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _TO_DISSOLVE = lazy_re(r"\bto\s+(?:dissolve|solubili[sz]e|resuspend|re-suspend|homogeni[sz]e|"
                        r"disperse|mix\s+(?:the\s+)?(?:contents|wells|solution|reagents?))\b", re.I)
@@ -151,11 +152,11 @@ class PlateSteps:
                      r"stand\s+at\s+room)", obj, re.I):
             self._manual_clause(verb, obj, clause)
             return False
-        if re.search(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle|dry|"
-                     r"air[- ]dry|solubili[sz]e|dissolve|stain|bind|adhere|attach|lyse|digest)\b",
-                     obj,
-                     re.I) or re.match(r"^\s*(?:(?:the\s+)?(?:micro)?plates?\s+(?:to\s+)?|to\s+)"
-                                       r"(?:cool|warm|equilibrate|come|return)", obj, re.I):
+        if re_compile(r"\b(?:to\s+)?(?:develop|stand|incubate|react|sit|proceed|settle|dry|"
+                      r"air[- ]dry|solubili[sz]e|dissolve|stain|bind|adhere|attach|lyse|"
+                      r"digest)\b", re.I).search(obj) \
+                or re.match(r"^\s*(?:(?:the\s+)?(?:micro)?plates?\s+(?:to\s+)?|to\s+)"
+                            r"(?:cool|warm|equilibrate|come|return)", obj, re.I):
         # ("allow the plate to cool", and with no object: "Plates were allowed to equilibrate
         # to room temperature", "allow to cool for 5 min" after a heating step)
             return self._do_incubate("incubate", clause, obj, reagent_text, section)

@@ -21,6 +21,7 @@ from plateflow.parse.name_conditions import strip_conditions
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.reagent_keys import reagent_key
 from plateflow.parse.wait_steps import DARK, SHAKING
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 __all__ = ["GENERIC_HEADS", "SAMPLE_WORDS", "clean_phrase", "is_assay_reagent", "is_generic",
            "is_reagent_phrase", "reagent_key", "resolve_generic", "sample_like_target"]
@@ -105,7 +106,7 @@ def _listed_matrix() -> re.Pattern[str]:
     are ``sample_matrices`` of ``lexicon/groups.yaml``."""
     words = "|".join(sorted(map(re.escape, sample_matrices()), key=len, reverse=True))
     sep = r"(?:/|,|&|\bor\b|\band\b)"
-    return re.compile(rf"\b(?:{words})\s*{sep}|{sep}\s*(?:the\s+)?(?:{words})\b", re.I)
+    return re_compile(rf"\b(?:{words})\s*{sep}|{sep}\s*(?:the\s+)?(?:{words})\b", re.I)
 
 
 _DEST_GROUP = lazy_re(

@@ -17,6 +17,7 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _NAME = r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)+"
 """A parameter's variable name: words joined by underscores ("num_sample_cols", "NUM_COLS")."""
@@ -81,7 +82,7 @@ def _unit(name: str) -> str:
 
 def _use_pattern(names: list[str]) -> re.Pattern[str]:
     alternation = "|".join(sorted(map(re.escape, names), key=len, reverse=True))
-    return re.compile(
+    return re_compile(
         # a minus only with spaces round it: "columns 1-num_cols" is a range, not 1 - 3
         rf"(?:(?P<a>{_NUMBER})\s*(?P<op1>[+*×])\s*)?`?\b(?P<name>{alternation})\b`?"
         rf"(?:(?:\s*(?P<op2>[+*×])|\s+(?P<minus>-))\s*(?P<b>{_NUMBER})(?!\w|\.\d))?")

@@ -24,6 +24,7 @@ from plateflow.parse.gate import phrase_needles
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.wells import explicit_wells
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _WELL = r"[A-P](?:[1-9]|1\d|2[0-4])"
@@ -83,7 +84,7 @@ def _lexicon() -> dict:
 def _frames() -> tuple[tuple[str, ...], re.Pattern[str]]:
     """The frames' first words (a necessary condition) and one pattern for all frames."""
     frames = _lexicon()["frames"]
-    pattern = re.compile(rf"(?<!\w)(?:{'|'.join(map(re.escape, frames))})(?!\w)")
+    pattern = re_compile(rf"(?<!\w)(?:{'|'.join(map(re.escape, frames))})(?!\w)")
     return phrase_needles(frames), pattern
 
 

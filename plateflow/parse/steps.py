@@ -42,6 +42,7 @@ from plateflow.parse.reagents import (
 from plateflow.parse.soak import find_soak, strip_soak
 from plateflow.parse.wait_steps import DARK, NOT_DARK, SHAKING, build_incubate, build_shake
 from plateflow.parse.wells import GRIDS, Grid, line_wells, without_order
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 __all__ = ["DARK", "NOT_DARK", "SHAKING", "build_dispense", "build_incubate", "build_read",
            "build_remove", "build_shake", "build_transfer", "build_wash", "extend_serial",
@@ -316,9 +317,10 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
     if isinstance(count, Range):
         warnings.append(f"the text gives {count.min:g} to {count.max:g} washes; using "
                         f"{count.min:g}")
-    if re.search(r"\b(?:as\s+before|again|as\s+above|similarly|as\s+described|as\s+in\s+step|"
-                 r"same\s+way|as\s+previously|as\s+(?:in|under|at)\s+(?:(?:point|item|section)\s*)?"
-                 r"#?\d)\b", clause, re.I) and not repeats:
+    if re_compile(r"\b(?:as\s+before|again|as\s+above|similarly|as\s+described|"
+                  r"as\s+in\s+step|same\s+way|as\s+previously|"
+                  r"as\s+(?:in|under|at)\s+(?:(?:point|item|section)\s*)?#?\d)\b",
+                  re.I).search(clause) and not repeats:
         info["inherit"] = True
     volume = _volume(clause)
     reagent = wash_reagent(_WASH_INTRO.sub("", strip_soak(clause)))

@@ -10,6 +10,7 @@ from importlib import resources
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _WITH_LIQUID = lazy_re(r"\b(?:with|using|by\s+adding|by\s+the\s+addition)\b", re.I)
@@ -20,7 +21,7 @@ def _object() -> re.Pattern[str]:
     data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/stop_objects.yaml").read_text("utf-8"))
     words = trie_alternation(data["objects"], gap=r"[\s-]+")
-    return re.compile(rf"^\s*(?:the\s+|all\s+|any\s+)?(?:[\w-]+\s+){{0,2}}?(?:{words})\b",
+    return re_compile(rf"^\s*(?:the\s+|all\s+|any\s+)?(?:[\w-]+\s+){{0,2}}?(?:{words})\b",
                       re.I)
 
 

@@ -14,6 +14,7 @@ import re
 from functools import cache
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _CLAUSE_END = r"(?=\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|\s+(?:und|oder|dann|danach|anschließend)\b))"
 """After the verb: the sentence's or clause's end, an optional parenthesis before it
@@ -29,14 +30,14 @@ _OPENER = lazy_re(r"([^\W\d_]+)\s*,?\s*")
 @cache
 def _verb_pattern(verbs: frozenset[str]) -> re.Pattern[str]:
     alternation = "|".join(sorted(map(re.escape, verbs), key=len, reverse=True))
-    return re.compile(rf"(?<![\w-])(?:{alternation})(?![\w-]){_CLAUSE_END}", re.I)
+    return re_compile(rf"(?<![\w-])(?:{alternation})(?![\w-]){_CLAUSE_END}", re.I)
 
 
 @cache
 def _fronted(phrases: frozenset[str]) -> re.Pattern[str]:
     alternation = "|".join(r"\s+".join(map(re.escape, p.split()))
                            for p in sorted(phrases, key=len, reverse=True))
-    return re.compile(rf"((?:{alternation})\s+[^\W\d_]+)\s*,?\s*", re.I)
+    return re_compile(rf"((?:{alternation})\s+[^\W\d_]+)\s*,?\s*", re.I)
 
 
 def verb_first(sentence: str, verbs: frozenset[str],
