@@ -7,9 +7,8 @@ from pathlib import Path
 import typer
 
 from plateflow.cli.common import STORE_HELP, check_out_folder, guarded, read_text_file
-from plateflow.cli.main import app
+from plateflow.cli.main import app, one_run
 from plateflow.errors import InputError
-from plateflow.gcpause import gc_paused
 
 SPEC_HELP = (
     "rules (offline), openai:MODEL, anthropic:MODEL, openai-compatible:URL#MODEL, "
@@ -19,9 +18,8 @@ SPEC_HELP = (
 
 @app.command()
 @guarded
-@gc_paused(freeze=True)  # one bounded run (input <= 1 MB) whose objects form no cycles,
-def translate(  # then the process ends: ~5 % of a CLI run, ~20 % of a 1536-well one, and
-    # ~45 ms more at its end and exit went to the collector (issue 15)
+@one_run  # one bounded run (input <= 1 MB) whose objects form no cycles: ~5 % of a CLI
+def translate(  # run, ~20 % of a 1536-well one, went to the collector (issue 15)
     protocol: Path = typer.Argument(..., help="Protocol text file (UTF-8), or - for stdin."),
     layout: Path | None = typer.Option(
         None, "--layout", "-l", help="Plate layout (.csv or .json). Default: every well of a "

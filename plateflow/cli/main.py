@@ -11,7 +11,10 @@ import functools
 import gc
 import importlib
 import os
-from typing import Any
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+F = TypeVar("F", bound=Callable[..., Any])
 
 
 class _StartUp:
@@ -28,6 +31,9 @@ class _StartUp:
 
     def __init__(self) -> None:
         self._paused = False
+        self.in_call = False
+        """True while ``app()`` runs: the process ends with the command (the command line's
+        own call; typer's CliRunner and a caller of a command's function never set it)."""
 
     def pause(self) -> None:
         """Turn the collector off until :meth:`end`, when it is on."""
@@ -109,9 +115,11 @@ class _Typer(typer.Typer):
 
     def __call__(self, *args: Any, **kwargs: Any) -> Any:
         _start_up.pause()
+        outer, _start_up.in_call = _start_up.in_call, True
         try:
             return super().__call__(*args, **kwargs)
         finally:
+            _start_up.in_call = outer
             _start_up.end()
 
 
@@ -178,3 +186,20 @@ def _collecting(command: Any) -> Any:
 
     command.invoke = invoke_collecting
     return command
+
+
+def one_run(func: F) -> F:
+    """Run a command that does one bounded piece of work (one translation) with the cyclic
+    collector paused (:func:`plateflow.gcpause.gc_paused`); when the process ends with the
+    command, what the work made is frozen at its end, so that neither the next collection
+    nor the one at exit scans it (~45 ms of a ``plateflow translate``).  Called any other way
+    (CliRunner, a test), nothing is frozen: that process goes on collecting as usual."""
+
+    @functools.wraps(func)
+    def run(*args: Any, **kwargs: Any) -> Any:
+        from plateflow.gcpause import gc_paused  # not at import: --help loads main alone
+
+        with gc_paused(freeze=_start_up.in_call):
+            return func(*args, **kwargs)
+
+    return run  # type: ignore[return-value]

@@ -70,3 +70,16 @@ def test_a_call_in_process_restores_the_collector():
         finally:
             gc.enable()
             gc.unfreeze()
+
+
+def test_a_translate_in_process_freezes_nothing(tmp_path):
+    # only the command line's own call ends its process with the command; a test's or an
+    # embedding program's objects stay within the collector's reach
+    from typer.testing import CliRunner
+
+    gc.unfreeze()
+    result = CliRunner().invoke(app, [
+        "translate", str(EXAMPLES / "bca.txt"), "-l", str(EXAMPLES / "bca_layout.csv"), "-q",
+        "-o", str(tmp_path / "out"), "--no-store"])
+    assert result.exit_code == 0, result.output
+    assert gc.isenabled() and gc.get_freeze_count() == 0
