@@ -8,7 +8,6 @@ verb and noun rules see ordinary words; spans keep pointing at the original text
 
 from __future__ import annotations
 
-import html
 import re
 from collections import Counter
 from collections.abc import Callable
@@ -236,6 +235,8 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
     if "<" in text:
         text = _HTML.sub(" ", _INLINE_TAG.sub("", text))
     if "&" in text and ";" in text:
+        import html  # here: its table of entities is ~5 ms of a start that never needs it
+
         text = html.unescape(text)  # "37&deg;C", "&micro;L" from web pages
     if "*" in text or "_" in text or "`" in text:
         for _ in range(2):
