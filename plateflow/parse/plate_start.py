@@ -53,7 +53,7 @@ def _patterns() -> dict[str, re.Pattern[str]]:
         # "arrives with 100 µL ...": the verb, then the volume the plate comes with
         "arrives": re_compile(rf"(?<![\w-])(?:{arrives})\s+with\s+(?:about\s+|~\s*)?\d", re.I),
         "before_run": words("before_run"),
-        "seed": re.compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
+        "seed": re_compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
         # "were seeded", "have been plated", "had previously been grown": done already
         "passive": re_compile(rf"\b(?:{passive})\s+(?:\w+\s+){{0,2}}?(?:{seed})\b", re.I),
     }
