@@ -29,6 +29,7 @@ from importlib import resources
 from typing import TYPE_CHECKING
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 if TYPE_CHECKING:
@@ -71,7 +72,7 @@ def _gate() -> re.Pattern[str]:
     words = "|".join(sorted((re.escape(w).replace("_", "[ _-]") for w in ops), key=len,
                             reverse=True))
     keys = "|".join(re.escape(k) for k in op_keys)
-    return re.compile(
+    return re_compile(
         rf"""(?im)^[ \t]*-[ \t]*\{{?[ \t]*["']?(?:{words})["']?[ \t]*:"""
         # (an op key counts in a one-line "{op: ...}" item only: the "{" is its first mark)
         rf"""|\{{[ \t]*["']?(?:{keys})["']?[ \t]*:[ \t]*["']?(?:{words})\b""")

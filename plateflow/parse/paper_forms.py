@@ -9,6 +9,7 @@ from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.quantities import find_volumes
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 
@@ -17,7 +18,7 @@ def _form() -> re.Pattern[str]:
     data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/paper_forms.yaml").read_text("utf-8"))
     words = trie_alternation(data["objects"], gap=r"[\s-]+")
-    return re.compile(
+    return re_compile(
         rf"^\s*(?:in|out)?\s*(?:the\s+|a\s+|an\s+|your\s+|our\s+|their\s+|his\s+|her\s+)?"
         rf"(?:[\w-]+\s+){{0,2}}?(?:{words})\b", re.I)
 

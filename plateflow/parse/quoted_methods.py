@@ -17,6 +17,7 @@ from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 MIN_QUOTED_LINES = 3
@@ -31,7 +32,7 @@ _CLOSE = lazy_re(r'["”][ \t]*$')
 def _markers() -> re.Pattern[str]:
     words = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/quoted_methods.yaml").read_text("utf-8"))["markers"]
-    return re.compile(r"\b(?:" + "|".join(re.escape(w) for w in words) + r")\b", re.I)
+    return re_compile(r"\b(?:" + "|".join(re.escape(w) for w in words) + r")\b", re.I)
 
 
 def _passages(text: str) -> list[tuple[int, int]]:

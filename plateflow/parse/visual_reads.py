@@ -9,6 +9,7 @@ from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.quantities import find_wavelengths
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 
@@ -17,7 +18,7 @@ def _looking() -> re.Pattern[str]:
     data = safe_load(resources.files("plateflow.parse").joinpath(
         "lexicon/visual_reads.yaml").read_text("utf-8"))
     words = trie_alternation(data["phrases"], gap=r"[\s-]+")
-    return re.compile(rf"\b(?:{words})\b", re.I)
+    return re_compile(rf"\b(?:{words})\b", re.I)
 
 
 def reads_by_eye(clause: str) -> bool:

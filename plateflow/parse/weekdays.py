@@ -14,6 +14,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
+from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 
@@ -23,7 +24,7 @@ def _label() -> re.Pattern[str]:
         "lexicon/weekdays.yaml").read_text("utf-8"))
     days = trie_alternation(data["days"], gap=r"\s+")
     parts = trie_alternation(data["parts_of_day"], gap=r"\s+")
-    return re.compile(
+    return re_compile(
         rf"(?m)^(?P<lead>[ \t]*(?:[-*•][ \t]+)?)(?P<label>(?:{days})\b\.?"
         rf"(?:[ \t]+(?:{parts})\b)?(?:[ \t]*\([^()\n]{{0,30}}\))?[ \t]*(?::|[-–—](?=[ \t])))",
         re.I)
