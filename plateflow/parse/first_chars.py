@@ -30,6 +30,8 @@ import re._constants as sre
 import re._parser as sre_parse
 from typing import Any
 
+from plateflow.parse.branch_heads import case_sensitive_heads
+
 _CATEGORIES = {
     sre.CATEGORY_DIGIT: r"\d", sre.CATEGORY_NOT_DIGIT: r"\D",
     sre.CATEGORY_SPACE: r"\s", sre.CATEGORY_NOT_SPACE: r"\S",
@@ -109,6 +111,18 @@ def first_char_class(pattern: str, flags: int = 0) -> str | None:
 
 def start_program(pattern: str, flags: int, parsed: Any, program: list[int]) -> list[int] | None:
     """``program`` (``re``'s compiled code of ``pattern``) with the set of characters a match
+    can start with in its info block (:func:`start_set_program`) and, in a case-insensitive
+    pattern, the first letter of each branch as a plain set
+    (:func:`plateflow.parse.branch_heads.case_sensitive_heads`); None where neither applies.
+    A hook of :func:`plateflow.regex_cache.compile` (``start=``)."""
+    headed = case_sensitive_heads(pattern, flags, parsed)
+    base = program if headed is None else headed
+    return start_set_program(pattern, flags, parsed, base) or headed
+
+
+def start_set_program(pattern: str, flags: int, parsed: Any,
+                      program: list[int]) -> list[int] | None:
+    """``program`` (``re``'s compiled code of ``pattern``) with the set of characters a match
     can start with in its info block, or None where it has a start of its own or none is known.
 
     ``re`` skips to a possible start by itself only where a pattern opens with a literal or a
@@ -119,7 +133,7 @@ def start_program(pattern: str, flags: int, parsed: Any, program: list[int]) -> 
     accepts (that class compiled with the pattern's own flags, so it folds case as the
     pattern does) and every non-ASCII character.  Patterns anchored at the start are left as
     they are (``re`` tries them at one place), and so are those that can match empty.
-    A hook of :func:`plateflow.regex_cache.compile` (``start=``)."""
+    """
     if not program or program[0] != sre.INFO or program[2] != 0:
         return None  # a literal prefix or a set of its own already (or no info block)
     items = list(parsed)
@@ -145,7 +159,8 @@ def start_program(pattern: str, flags: int, parsed: Any, program: list[int]) -> 
     return info + program[1 + program[1]:]
 
 
-start_program.version = 2  # type: ignore[attr-defined]  # see plateflow.regex_cache.StartHook
+start_program.version = 3  # type: ignore[attr-defined]  # see plateflow.regex_cache.StartHook
+# (3: the branch heads too)
 
 
 def guarded_source(pattern: str, flags: int = 0) -> str:

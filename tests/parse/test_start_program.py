@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 from plateflow import regex_cache
 from plateflow.parse import parse_protocol
-from plateflow.parse.first_chars import guarded_source, start_program
+from plateflow.parse.first_chars import guarded_source, start_program, start_set_program
 from plateflow.parse.lazy import LazyPattern, lazy_re
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -28,7 +28,7 @@ def _has_start_set(compiled: re.Pattern[str]) -> bool:
     """Whether the compiled program's info block holds a set of first characters."""
     parsed = re._parser.parse(compiled.pattern, compiled.flags)
     program = list(map(int, re._compiler._code(parsed, compiled.flags)))
-    return start_program(compiled.pattern, compiled.flags, parsed, program) is not None
+    return start_set_program(compiled.pattern, compiled.flags, parsed, program) is not None
 
 
 def _parser_patterns() -> list[tuple[str, int]]:
