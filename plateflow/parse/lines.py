@@ -233,13 +233,14 @@ def _should_join(previous: str, current: str) -> bool:
         return True  # "incubate at room temperature" / "(18-25 °C) for 2 hours"
     if cur[0] in "=)]%,;:/×" or (cur[0] in "+–" and not _LIST_MARK.match(cur)):
         return True  # "concentration" / "= 600 pg/mL), in duplicate": no sentence starts so
+    # (no note label opens ``cur`` from here on: the test above returned for one)
     if not cur[0].islower() and len(prev) >= 45 and (cur[0].isupper() or cur[0].isdigit()) \
-            and not _note_label(cur) and not _LIST_MARK.match(cur) \
+            and not _LIST_MARK.match(cur) \
             and not is_verb_start(count_after_verb(cur)) and not _KEY_VALUE.match(cur) \
             and re.match(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])", cur):
         # a PDF line wrapped mid-sentence: "... 400 µL Wash" / "Buffer per well with ..."
         return True
-    if not cur[0].islower() or _note_label(cur):
+    if not cur[0].islower():
         return False
     # a lower-case line after a long one is wrapped prose; after a short one it is the next
     # line of a terse note ("wash x3 PBST" / "blk: 200 ul ..."), unless it cannot start one
