@@ -20,6 +20,12 @@ from plateflow.parse.verb_final import verb_first
 from plateflow.yamlio import safe_load
 
 _WORD = lazy_re(r"[^\W\d_]+(?:'[^\W\d_]*)?")
+_LATIN1_LETTERS = "A-Za-zª²³µ¹º¼-¾À-ÖØ-öø-ÿ"
+"""The characters below U+0100 that ``[^\\W\\d_]`` matches (tests/parse/test_languages.py
+checks it): as a plain set, one bitmap test per character instead of Unicode category
+look-ups."""
+_LATIN1_WORD = lazy_re(rf"[{_LATIN1_LETTERS}]+(?:'[{_LATIN1_LETTERS}]*)?")
+"""_WORD for a text of characters below U+0100 only (the same words there)."""
 _DECIMAL_COMMA = lazy_re(r"(?<![\d,])(\d+),(\d{1,3})(?![\d,])")
 _ELISION = lazy_re(r"(?<![\w'])([dlDL]|[dDnNsS]ell|[sS]ull|[aA]ll|[dD]all|[uU]n)['’]"
                    r"(?=[^\W\d_])")
@@ -132,8 +138,14 @@ def head_counts(text: str) -> Counter[str]:
         # "100 ul/w", "1 % (w/v)", "w/ BSA": shorthand, not the Polish "w"
         head = _SLASHED_W.sub(" ", head)
     # lower-case first (one call, not one per word); "İ" lower-cases to two characters
-    return Counter(_WORD.findall(head.lower()) if "İ" not in head else
-                   (w.lower() for w in _WORD.findall(head)))
+    if "İ" in head:
+        return Counter(w.lower() for w in _WORD.findall(head))
+    low = head.lower()
+    try:
+        low.encode("latin-1")  # (in C: whether every character is below U+0100)
+    except UnicodeEncodeError:
+        return Counter(_WORD.findall(low))
+    return Counter(_LATIN1_WORD.findall(low))
 
 
 def text_language(text: str, counts: Counter[str] | None = None) -> str:
