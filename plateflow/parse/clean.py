@@ -38,9 +38,11 @@ _CAMEL_GLUE = lazy_re(r"(?<=[a-z]{3})(?=[A-Z](?:[a-z]{2}|[A-Z]{2}))")
 _CAMEL_POINT = lazy_re(r"[A-Z](?<=[a-z]{3}[A-Z])(?:[a-z]{2}|[A-Z]{2})")
 """Whether a text has a camel point at all (a search of _CAMEL_GLUE finds one exactly when
 this finds one): it starts with its capital, so the search skips the lower-case letters."""
-_LETTER_RUN = lazy_re(r"[A-Za-z]+")
-"""One maximal run of letters: each character is looked at once (a pattern that looks for the
-camel point inside ``[A-Za-z]*`` retries from every letter and takes quadratic time)."""
+_CAMEL_RUN = lazy_re(r"(?<![A-Za-z])[A-Za-z]*?[a-z]{3}[A-Z](?:[a-z]{2}|[A-Z]{2})[A-Za-z]*")
+"""One maximal run of letters that holds a camel point (the replacement is called for these
+runs only, not for every word).  Entered only where a run starts, and the lazy repeat looks
+at each letter of the run once: linear (a pattern that looked for the camel point inside
+``[A-Za-z]*`` from every letter took quadratic time)."""
 _RST_MATH = lazy_re(r":math:`([^`]*)`(?:\\ )?")
 _MATH_SYMBOLS = {"\\mu": "µ", "^{\\circ}": "°", "\\circ": "°", "^\\circ": "°", "\\times": "x",
                  "\\pm": "±", "\\le": "≤", "\\ge": "≥", "\\degree": "°"}
@@ -215,7 +217,7 @@ def _split_camel(text: str, vocab: Counter[str] | None) -> str:
 
     if not _CAMEL_POINT.search(text):
         return text
-    return _LETTER_RUN.sub(split, text)
+    return _CAMEL_RUN.sub(split, text)
 
 
 def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
