@@ -9,6 +9,7 @@ from functools import lru_cache
 from plateflow.parse.labware import vessel_adjectives
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_volumes
+from plateflow.parse.relative_verbs import RelativeVerbs
 from plateflow.parse.verbs import (
     ACTIONS,
     ADVERBS,
@@ -198,6 +199,7 @@ def split_clauses(sentence: str) -> list[str]:
     first = clause_verb(sentence)
     # "The P300 multi-channel pipette then removes ...": no cut inside the subject before its verb
     subject_end = first.start if first is not None and first.form == "subject" else 0
+    relatives = RelativeVerbs(masked)  # (the clause so far holds "that lyses ..."?)
     for match in _SPLIT.finditer(masked):
         if match.start() == 0 or match.start() < subject_end or any(
                 s < match.start() < e for s, e in quoted):
@@ -213,8 +215,8 @@ def split_clauses(sentence: str) -> list[str]:
                 before.group(1).lower() in vessel_adjectives():
             continue  # "into a clean, dry microplate": two adjectives of one vessel
         third = _THIRD_PERSON.match(rest)
-        if third and lemma(third.group(1)) != third.group(1) and _RELATIVE_VERB.search(
-                masked[cuts[-1]:match.start()]):
+        if third and lemma(third.group(1)) != third.group(1) and relatives.between(
+                cuts[-1], match.start()):
             continue  # "a reagent that lyses the cells and blocks X": one relative clause
         own = _OWN_PASSIVE.match(masked, match.end())
         if own and (_PASSIVE_BEFORE.search(masked, 0, match.start()) or (
@@ -343,8 +345,6 @@ def _has_step_verb(text: str) -> bool:
 
 _PASSIVE_BEFORE = lazy_re(rf"\b(?:is|are|was|were)\s+(?:\w+\s+)?{_PARTICIPLE}", re.I)
 """The clause before 'and' is passive too: 'plates were washed ... and sites were blocked'."""
-_RELATIVE_VERB = lazy_re(r"\b(?:that|which|who)\s+(?:\w+ly\s+)?[a-z]+s\b", re.I)
-"""A relative clause with a verb in its -s form: what follows 'and' with one continues it."""
 
 _GAPPED = lazy_re(
     r"(?<!\s)\s+and\s+(?P<rest>(?:the\s+)?(?:appropriate|required|corresponding|respective|indicated)\s+"
