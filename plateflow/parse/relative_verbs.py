@@ -21,8 +21,9 @@ from plateflow.parse.lazy import lazy_re
 
 RELATIVE_VERB = lazy_re(r"\b(?:that|which|who)\s+(?:\w+ly\s+)?[a-z]+s\b", re.I)
 """A relative clause with a verb in its -s form: what follows 'and' with one continues it."""
-_RELATIVE_WORD = lazy_re(r"(?=that|which|who)", re.I)
-"""Each place a relative word starts (a look-ahead: overlapping ones too, "thathat")."""
+_RELATIVE_WORD = lazy_re(r"t(?=hat)|w(?=hich|ho)", re.I)
+"""Each place a relative word starts: one character taken, the rest looked at, so that
+overlapping words are found too ("thathat"), and a search skips to a "t" or a "w"."""
 
 
 class RelativeVerbs:
