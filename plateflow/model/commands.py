@@ -18,9 +18,9 @@ from __future__ import annotations
 import hashlib
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, model_serializer
+from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, TypeAdapter
 
-from plateflow.model.compat import drop_new_defaults
+from plateflow.model.compat import at_default
 
 Module = Literal[
     "liquid_handler", "plate_transporter", "plate_loader", "heating_plate", "shaker",
@@ -49,8 +49,13 @@ class SolutionWaste(BaseModel):
     kind: Literal["waste"] = "waste"
 
 
+# SerializeAsAny (here and on Command): a dump serializes each location and command with
+# its own class's serializer instead of matching it against the union's members first,
+# which cost about as much again (a 1536-well plan's JSON: 0.12 s -> 0.07 s).  Every
+# instance is one of the members (validation and the compiler's trusted build make no
+# other), so the JSON is the same.
 LiquidLocation = Annotated[PlateWells | ReservoirPosition | SolutionWaste,
-                           Field(discriminator="kind")]
+                           Field(discriminator="kind"), SerializeAsAny()]
 
 
 class SlotRef(BaseModel):
@@ -250,17 +255,16 @@ class AnalyzerStart(_Command):
     reference_nm: list[float] = Field(default_factory=list)
     excitation_nm: float | None = None
     emission_nm: float | None = None
-    reads: int = Field(default=1, ge=1, description="Reads of a kinetic reader program.")
+    # The fields of kinetic programs are dumped only away from a single read's values (see
+    # at_default), so stored plans and their digests stay as they were before them.
+    reads: int = Field(default=1, ge=1, exclude_if=at_default(1),
+                       description="Reads of a kinetic reader program.")
     interval_s: float | None = Field(
-        default=None, ge=0, description="Seconds between the reads of a kinetic program.")
+        default=None, ge=0, exclude_if=at_default(None),
+        description="Seconds between the reads of a kinetic program.")
     temperature_c: float | None = Field(
-        default=None, description="The temperature the reader holds during the program.")
-
-    @model_serializer(mode="wrap")
-    def _plain_read_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
-        # A single read without a reader temperature dumps as it did before kinetic reads
-        # existed, so stored plans and their digests stay the same.
-        return drop_new_defaults(handler(self), _READ_DEFAULTS)
+        default=None, exclude_if=at_default(None),
+        description="The temperature the reader holds during the program.")
 
     @property
     def program_s(self) -> float:
@@ -277,7 +281,7 @@ Command = Annotated[
     Select4Channel | Select1Channel | SelectChannels | Install | Aspirate | Dispense | Mix
     | Eject | Trans | CapOpen | CapClose | Get | Put | TempPlateOn | TempPlateOff | ShakeOn
     | ShakeOff | Wait | Pause | AnalyzerOpen | AnalyzerStart | AnalyzerClose,
-    Field(discriminator="op"),
+    Field(discriminator="op"), SerializeAsAny(),  # see LiquidLocation
 ]
 
 COMMAND_ADAPTER: TypeAdapter[list[Command]] = TypeAdapter(list[Command])
@@ -305,9 +309,6 @@ class Assumption(BaseModel):
     source: str = "platform default"
     message: str
 
-
-_READ_DEFAULTS = {"reads": 1, "interval_s": None, "temperature_c": None}
-"""An ANALYZER_START's fields of kinetic programs, at the values of a single read."""
 
 PRELOADED_LIQUID = "previous solution"
 """The liquid name ledgers give to ``CommandSequence.preloaded`` volumes."""
@@ -350,13 +351,15 @@ class CommandSequence(BaseModel):
         description="Reservoir position -> why the user loads it at a pause just before the "
         "step that first uses it, not before the run (a reagent kept cold or dark).")
 
+    # Dumped only when not empty (see at_default), so plans stored before these fields
+    # existed, and their digests, stay the same.
     over_cells: list[str] = Field(
-        default_factory=list,
+        default_factory=list, exclude_if=at_default([]),
         description="Wells that hold cells on their bottom from the start (a seeded plate): "
         "the robot empties them gently, above the cells.")
 
     spare_labware: list[str] = Field(
-        default_factory=list,
+        default_factory=list, exclude_if=at_default([]),
         description='Spare sources the plan adds to a robot deck, "kind@slot" in position '
         "order (export/deck_spare.py); empty: the platform file's deck.")
     wash_policy: Literal["hygienic", "seed"] = Field(
@@ -364,12 +367,6 @@ class CommandSequence(BaseModel):
         description="How the washes were planned: 'hygienic' (every tip hygiene breach is a "
         "rejection) or 'seed' (the paper's Fig. 5 wash, whose tips go back to the wash "
         "liquid after the waste: the simulator lists each such return as a warning).")
-
-    @model_serializer(mode="wrap")
-    def _no_cells_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
-        # A plate without cells dumps as it did before ``over_cells`` existed, so stored
-        # plans and their digests stay the same.
-        return drop_new_defaults(handler(self), {"over_cells": [], "spare_labware": []})
 
     def digest(self) -> str:
         """A short fingerprint of the plan: the same for the same commands, reservoirs and

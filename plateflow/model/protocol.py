@@ -12,9 +12,9 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_serializer
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from plateflow.model.compat import drop_new_defaults
+from plateflow.model.compat import at_default
 from plateflow.model.names import OneLine
 from plateflow.model.plate_start import PlateStart
 from plateflow.model.quantities import Amount, Range
@@ -169,23 +169,21 @@ class ReadStep(_Step):
     within_of: str | None = Field(
         default=None, description="What that time counts from, as the text names it (\"the "
         "stop solution\"); None: the last addition before the read.")
+    # count, interval_s and temperature_c are dumped only away from a single read's values
+    # (see at_default): stored protocols and everything derived from their JSON stay as
+    # they were before kinetic reads existed.
     count: int = Field(
-        default=1, ge=1,
+        default=1, ge=1, exclude_if=at_default(1),
         description="Reads of a kinetic read: the reader reads the plate this many times, "
                     "``interval_s`` apart, with the plate staying in the reader (\"read every "
                     "2 min for 30 min\").")
     interval_s: Amount | None = Field(
-        default=None, description="Seconds from one read of a kinetic read to the next.")
+        default=None, exclude_if=at_default(None),
+        description="Seconds from one read of a kinetic read to the next.")
     temperature_c: Amount | None = Field(
-        default=None, description="The temperature the reader holds while it reads (\"read "
+        default=None, exclude_if=at_default(None),
+        description="The temperature the reader holds while it reads (\"read "
                                   "at 37 °C\", \"in a reader pre-warmed to 30 °C\").")
-
-    @model_serializer(mode="wrap")
-    def _plain_read_as_before(self, handler):  # noqa: ANN001, ANN202 - pydantic's hook
-        # A single read at no stated temperature dumps as it did before kinetic reads
-        # existed: stored protocols and everything derived from their JSON stay the same.
-        return drop_new_defaults(handler(self),
-                                 {"count": 1, "interval_s": None, "temperature_c": None})
 
     @property
     def kinetic(self) -> bool:
