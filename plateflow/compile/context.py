@@ -20,6 +20,7 @@ from plateflow.model.commands import (
     Dispense,
     Eject,
     Install,
+    PlateWells,
     Select1Channel,
     Select4Channel,
     SelectChannels,
@@ -117,6 +118,9 @@ class CompileContext:
     """µL sent to the solution waste so far."""
     sources: dict[int, Any] = field(default_factory=dict)
     """Reservoir position -> its (shared) ReservoirPosition location."""
+    plates: dict[tuple[str, ...], PlateWells] = field(default_factory=dict)
+    """Wells (channel order) -> their (shared) PlateWells location: a 1536-well ELISA's
+    washes pipette the same groups again every cycle (see :meth:`plate`)."""
     blocks: dict[tuple[str, ...], Any] = field(default_factory=dict)
     """Wells (plate order) -> their head blocks: the grouping is planned once per well set."""
     assumptions: list[Assumption] = field(default_factory=list)
@@ -249,14 +253,26 @@ class CompileContext:
         """A head of the platform, or a partial configuration of one (compile/tips.py)."""
         return self.platform.handlers.liquid_handler.head_named(name)
 
+    def plate(self, wells: list[str]) -> PlateWells:
+        """The location of ``wells``, validated once and shared by every command that
+        pipettes them (commands never mutate their locations; the simulator and the run
+        clock then check and classify each group once)."""
+        key = tuple(wells)
+        location = self.plates.get(key)
+        if location is None:
+            location = self.plates[key] = PlateWells(wells=wells)
+        return location
+
     def volume(self, well: str) -> float:
         return self.volumes.get(well, 0.0)
 
     def add(self, well: str, volume: float) -> None:
-        self.volumes[well] = self.volume(well) + volume
+        volumes = self.volumes  # volume(), inline: every fill of every wash cycle asks
+        volumes[well] = volumes.get(well, 0.0) + volume
         self.touched.add(well)
 
     def take(self, well: str, volume: float) -> None:
-        left = self.volume(well) - volume
-        self.volumes[well] = 0.0 if left < EPSILON else left
+        volumes = self.volumes
+        left = volumes.get(well, 0.0) - volume
+        volumes[well] = 0.0 if left < EPSILON else left
         self.touched.add(well)

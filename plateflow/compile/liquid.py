@@ -151,7 +151,7 @@ def to_waste(ctx: CompileContext, volume: float, channels: int, rule: str) -> No
 def empty_group(ctx: CompileContext, group: list[str], volume: float, rule: str,
            plate: PlateWells | None = None) -> None:
     """Take ``volume`` out of every well of ``group`` into the solution waste."""
-    plate = plate or PlateWells(wells=group)
+    plate = plate or ctx.plate(group)
     for part in trips(volume, ctx.active_capacity()):
         ctx.emit(Aspirate, rule, source=plate, volume_ul=part)
         to_waste(ctx, part, len(group), rule)
@@ -193,7 +193,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                 above = any(ctx.volume(w) > EPSILON or w in ctx.touched for w in group)
                 if above:
                     tips.dirty(ctx, head)  # 'reuse' keeps only tips that met empty wells
-                plate = PlateWells(wells=group)
+                plate = ctx.plate(group)
                 for part in trips(volume, ctx.capacity(head)):
                     draw_from(ctx, position, liquid, part, len(group), rules.DISPENSE)
                     ctx.emit(Dispense, rules.DISPENSE, dest=plate, volume_ul=part, above=above)
@@ -297,9 +297,9 @@ def transfer(ctx: CompileContext, step: TransferStep) -> None:
             tips.begin_block(ctx, head, f"transfer {','.join(sources)}")
             tips.dirty(ctx, head)
             for part in trips(volume, ctx.capacity(head)):
-                ctx.emit(Aspirate, rules.TRANSFER, source=PlateWells(wells=sources),
+                ctx.emit(Aspirate, rules.TRANSFER, source=ctx.plate(sources),
                          volume_ul=part)
-                ctx.emit(Dispense, rules.TRANSFER, dest=PlateWells(wells=targets),
+                ctx.emit(Dispense, rules.TRANSFER, dest=ctx.plate(targets),
                          volume_ul=part)
             for source, target in zip(sources, targets, strict=True):
                 ctx.take(source, volume)
@@ -307,7 +307,7 @@ def transfer(ctx: CompileContext, step: TransferStep) -> None:
             if step.mix_cycles:
                 stated = resolve(step.mix_volume_ul) if step.mix_volume_ul is not None else None
                 mix_volume = min(float(stated) if stated else volume, ctx.capacity(head))
-                ctx.emit(Mix, rules.TRANSFER, location=PlateWells(wells=targets),
+                ctx.emit(Mix, rules.TRANSFER, location=ctx.plate(targets),
                          volume_ul=mix_volume, cycles=step.mix_cycles)
             tips.eject(ctx, head)
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from plateflow.compile import rules, tips
 from plateflow.compile.context import EPSILON, CompileContext
-from plateflow.model.commands import Mix, PlateWells
+from plateflow.model.commands import Mix
 from plateflow.model.platform import Head
 from plateflow.model.quantities import Amount, resolve
 
@@ -25,7 +25,7 @@ def mix_group(ctx: CompileContext, head: Head, group: list[str], cycles: int,
     volume = min(held, ctx.capacity(head))
     if cycles <= 0 or volume <= EPSILON:
         return
-    ctx.emit(Mix, rules.DISPENSE, location=PlateWells(wells=group), volume_ul=volume,
+    ctx.emit(Mix, rules.DISPENSE, location=ctx.plate(group), volume_ul=volume,
              cycles=cycles)
     tips.dirty(ctx, head)
 

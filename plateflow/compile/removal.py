@@ -35,7 +35,7 @@ from plateflow.compile.liquid import (
 from plateflow.compile.mixing import mix_group
 from plateflow.compile.reservoirs import layout_liquids, liquid_key
 from plateflow.compile.transport import ready_to_pipette
-from plateflow.model.commands import Dispense, PlateWells
+from plateflow.model.commands import Dispense
 from plateflow.model.platform import Head
 from plateflow.model.protocol import DispenseStep, RemoveStep
 from plateflow.model.quantities import resolve
@@ -220,7 +220,7 @@ def _fresh(ctx: CompileContext, head: Head, liquid: str) -> None:
 
 def _dispense_group(ctx: CompileContext, head: Head, group: list[str], liquid: str,
                     position: int, volume: float) -> None:
-    plate = PlateWells(wells=group)
+    plate = ctx.plate(group)
     for part in trips(volume, ctx.capacity(head)):
         draw_from(ctx, position, liquid, part, len(group), rules.DISPENSE)
         # From above: into the film of medium over the cells, never onto them.

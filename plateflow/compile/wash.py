@@ -39,7 +39,7 @@ from plateflow.compile.liquid import (
 from plateflow.compile.reservoirs import liquid_key
 from plateflow.compile.transport import ready_to_pipette
 from plateflow.compile.wash_columns import WASH_WELLS, emptying_blocks, free_companions
-from plateflow.model.commands import Aspirate, Dispense, PlateWells, Wait
+from plateflow.model.commands import Aspirate, Dispense, Wait
 from plateflow.model.platform import Head
 from plateflow.model.protocol import WashStep
 from plateflow.model.quantities import resolve
@@ -116,7 +116,7 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
             tips.use_set(ctx, head, fill, step.reagent)
             parts = trips(volume, ctx.capacity(head))
             for group in groups:
-                plate = PlateWells(wells=group)
+                plate = ctx.plate(group)
                 for part in parts:
                     draw_from(ctx, position, step.reagent, part, len(group), rules.WASH)
                     ctx.emit(Dispense, rules.WASH, dest=plate, volume_ul=part, above=True)
@@ -166,7 +166,7 @@ def _seed(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[str,
             if index:
                 tips.between_groups(ctx, head, step.reagent)
             tips.dirty(ctx, head)
-            plate = PlateWells(wells=group)
+            plate = ctx.plate(group)
             if held[group[0]] > EPSILON:
                 empty_group(ctx, group, held[group[0]], rules.WASH, plate)
             channels = len(group)

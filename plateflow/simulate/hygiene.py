@@ -28,11 +28,18 @@ class HygieneError(Exception):
     """A tip that touched wells or the waste would go back into a shared source."""
 
 
-def touch(state: RobotState, tips: list[int], what: str, index: int) -> None:
-    """The ``tips`` touched ``what`` (well contents, the waste) at command ``index``."""
+def touch(state: RobotState, tips: list[int], what: str, index: int, *values: str) -> None:
+    """The ``tips`` touched ``what`` (well contents, the waste) at command ``index``.
+
+    With ``values``, ``what`` is a ``str.format`` template of them, filled in only for a
+    tip that was clean: most tips of a run touch something again and again, and only
+    the first thing each touched is kept.
+    """
     dirt = state.tip_dirt
     for tip in tips:
         if tip not in dirt:
+            if values:
+                what, values = what.format(*values), ()
             dirt[tip] = (what, index)
 
 
@@ -47,8 +54,8 @@ def touch_residue(state: RobotState, tips: list[int], contents: list[Vessel],
     for well, vessel in zip(wells, vessels, strict=True):
         held = {e.liquid for e in vessel.entries if e.kind == "add"} - carried
         if held:
-            touch(state, tips, f"the residue of {sorted(held)[0]} in emptied well {well} "
-                  "(dispensed from the bottom)", index)
+            touch(state, tips, "the residue of {} in emptied well {} (dispensed from the "
+                  "bottom)", index, sorted(held)[0], well)
             return
 
 

@@ -216,7 +216,9 @@ def _in_line(state: RobotState, wells: list[str]) -> bool:
 
 
 def _aspirate(state: RobotState, command: Any, index: int) -> None:
-    head = _armed(state, "aspirate")
+    head = state.current  # _armed(), inline for the usual case: every ASPIRATE asks
+    if head is None or head.tips is None:
+        head = _armed(state, "aspirate")
     volume = command.volume_ul
     size = head.head.tip_capacity_ul or state.tip_capacity  # the head's own pipette's tips
     capacity = size + TOLERANCE
@@ -229,7 +231,8 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
     kind = source.kind
     if kind == "reservoir":
         liquid = _draw(state, source.position, volume * len(tips), command.liquid)
-        hygiene.check_source(state, head.tips, source.position, liquid, index)
+        if state.tip_dirt:  # hygiene.check_source, skipped while no tip is dirty
+            hygiene.check_source(state, head.tips, source.position, liquid, index)
         for tip in tips:
             tip.add_liquid(liquid, volume)
     elif kind == "plate":
@@ -239,21 +242,43 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
                 raise Rejected(f"well {well} holds {vessel.volume:g} µL, less than the "
                                f"{volume:g} µL to aspirate: aspirate what it holds")
         step = command.step
-        end = state.end_of("ASPIRATE")
+        end = state.time_s + state.took  # state.end_of(), inline
+        dry = state.dry_wells
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
-            taken = vessel.pour(tip, volume)
             entries = vessel.entries
-            for liquid, amount in taken.items():
+            for liquid, amount in vessel.pour(tip, volume).items():
                 entries.append(LedgerEntry(index, step, "remove", liquid, amount))
-            if vessel.volume <= TOLERANCE:
-                hygiene.emptied(state, well, end)
-        hygiene.touch(state, head.tips, f"the contents of well {wells[0]}", index)
+            if vessel.volume <= TOLERANCE and (dry is None or well in dry):
+                state.empty_since[well] = end  # hygiene.emptied, inline
+        hygiene.touch(state, head.tips, "the contents of well {}", index, wells[0])
     else:
         raise Rejected("cannot aspirate from the solution waste: aspirate from a reservoir "
                        "position or plate wells")
 
 
 def _draw(state: RobotState, position: int, volume: float, label: str) -> str:
+    limits = state.source_limits.get(position)
+    if limits is None:
+        limits = state.source_limits[position] = _source_limits(state, position)
+    liquid, dead, capacity = limits
+    if label and label != liquid and " ".join(label.lower().split()) != " ".join(
+            liquid.lower().split()):
+        raise Rejected(f"the command expects {label!r} but reservoir {position} holds "
+                       f"{liquid!r}: aspirate from the position that holds it")
+    drawn = state.drawn.get(position, 0.0) + volume
+    need = drawn + dead
+    if need > capacity + TOLERANCE:
+        raise Rejected(f"reservoir {position} ({liquid}) is over capacity: the run needs "
+                       f"{need:g} µL with the {dead:g} µL dead volume but it "
+                       f"holds {capacity:g} µL; spread the liquid over two "
+                       "positions")
+    state.drawn[position] = drawn
+    return liquid
+
+
+def _source_limits(state: RobotState, position: int) -> tuple[str, float, float]:
+    """(liquid, dead µL, capacity µL) of a reservoir position, checked: asked of the
+    platform once per position and run, not at each of its thousands of draws."""
     grid = state.platform.reservoir
     if not 1 <= position <= grid.positions:
         raise Rejected(f"reservoir {position} does not exist (positions 1 to {grid.positions})")
@@ -261,26 +286,16 @@ def _draw(state: RobotState, position: int, volume: float, label: str) -> str:
     if liquid is None:
         raise Rejected(f"reservoir {position} holds nothing: name its liquid in the "
                        "sequence's reservoirs map, or aspirate from a loaded position")
-    if label and label != liquid and " ".join(label.lower().split()) != " ".join(
-            liquid.lower().split()):
-        raise Rejected(f"the command expects {label!r} but reservoir {position} holds "
-                       f"{liquid!r}: aspirate from the position that holds it")
-    drawn = state.drawn.get(position, 0.0) + volume
-    dead = grid.dead_volume(position)
-    need = drawn + dead
-    if need > grid.capacity(position) + TOLERANCE:
-        raise Rejected(f"reservoir {position} ({liquid}) is over capacity: the run needs "
-                       f"{need:g} µL with the {dead:g} µL dead volume but it "
-                       f"holds {grid.capacity(position):g} µL; spread the liquid over two "
-                       "positions")
-    state.drawn[position] = drawn
-    return liquid
+    return liquid, grid.dead_volume(position), grid.capacity(position)
 
 
 def _dispense(state: RobotState, command: Any, index: int) -> None:
-    head = _armed(state, "dispense")
+    head = state.current  # _armed(), inline for the usual case: every DISPENSE asks
+    if head is None or head.tips is None:
+        head = _armed(state, "dispense")
     volume = command.volume_ul
-    for tip in head.contents:
+    tips = head.contents
+    for tip in tips:
         if tip.volume + TOLERANCE < volume:
             raise Rejected(f"dispensing {volume:g} µL but the tip holds only {tip.volume:g} µL: "
                            "dispense at most what was aspirated")
@@ -295,24 +310,25 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
                                f"µL, more than the {state.well_capacity:g} µL of a "
                                f"{state.plate.size}-well plate well; lower the volume")
         step = command.step
-        end = state.end_of("DISPENSE")
+        end = state.time_s + state.took  # state.end_of(), inline
         if not command.above and any(v.volume > TOLERANCE for v in vessels):
             into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
-            hygiene.touch(state, head.tips, f"the liquid in well {into} (dispensed from "
-                          "below its surface)", index)
+            hygiene.touch(state, head.tips, "the liquid in well {} (dispensed from below its "
+                          "surface)", index, into)
         elif not command.above:
-            hygiene.touch_residue(state, head.tips, head.contents, wells, vessels, index)
-        for well, vessel, tip in zip(wells, vessels, head.contents, strict=True):
-            hygiene.refilled(state, well, end, step)
-            parts = tip.pour(vessel, volume)
+            hygiene.touch_residue(state, head.tips, tips, wells, vessels, index)
+        empty_since = state.empty_since
+        for well, vessel, tip in zip(wells, vessels, tips, strict=True):
+            if empty_since:  # hygiene.refilled, inline: close the well's dry interval
+                hygiene.refilled(state, well, end, step)
             entries = vessel.entries
-            for liquid, amount in parts.items():
+            for liquid, amount in tip.pour(vessel, volume).items():
                 entries.append(LedgerEntry(index, step, "add", liquid, amount))
     elif kind == "waste":
         hygiene.touch(state, head.tips, "the solution waste", index)
-        for tip in head.contents:
+        for tip in tips:
             tip.drain(volume)
-        state.waste_ul += volume * len(head.contents)
+        state.waste_ul += volume * len(tips)
         capacity = state.waste_capacity
         if state.waste_ul > capacity + TOLERANCE:
             raise Rejected(f"the solution waste overflows ({state.waste_ul:g} of "
@@ -335,4 +351,4 @@ def _mix(state: RobotState, command: Any, index: int) -> None:
         if held + TOLERANCE < command.volume_ul:
             raise Rejected(f"well {well} holds {held:g} µL, less than the {command.volume_ul:g} "
                            "µL mix volume: mix at most what the well holds")
-    hygiene.touch(state, head.tips, f"the contents of well {wells[0]} (mixing)", index)
+    hygiene.touch(state, head.tips, "the contents of well {} (mixing)", index, wells[0])

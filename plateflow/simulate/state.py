@@ -158,6 +158,8 @@ class RobotState:
     """Well -> deck coordinates of its centre (``centre``)."""
     durations: dict[str, float] = field(default_factory=dict)
     """The platform's seconds per command op (the run clock advances after each)."""
+    source_limits: dict[int, tuple[str, float, float]] = field(default_factory=dict)
+    """Reservoir position -> (liquid, dead µL, capacity µL), checked at its first draw."""
     parked: set[int] = field(default_factory=set)
     """Used tips put back in their rack spots (``EJECT park``), which INSTALL may take."""
     tip_dirt: dict[int, tuple[str, int]] = field(default_factory=dict)
