@@ -162,6 +162,18 @@ def command_times(sequence: CommandSequence, platform: Platform) -> list[tuple[f
     clock = Clock(platform, sequence)
     times: list[tuple[float, float]] = []
     now = 0.0
+    if not clock.timed:  # the fixed durations alone: Clock.seconds' answer, without the call
+        durations = clock.durations
+        for command in sequence.commands:
+            start = now
+            op = command.op
+            if op == "WAIT":
+                now += command.seconds
+            elif op == "ANALYZER_START":
+                now += command.program_s
+            now += durations.get(op, 0.0)
+            times.append((start, now))
+        return times
     for command in sequence.commands:
         start = now
         if command.op == "WAIT":

@@ -14,8 +14,6 @@ capacities, tips left); these rules name ordering mistakes as such.
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 from plateflow.model.commands import CommandSequence, PlateWells, SlotRef
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import StructuredProtocol
@@ -83,16 +81,43 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
     removals = {c.step for c in sequence.commands if c.rule in ("2.2 remove", "2.3 wash")}
     wash_touched: dict[int, set[str]] = {}
 
+    plate_ok = plate in pipettable  # where the plate stands now can be pipetted
+    touched: set[str] | None = None  # the wells wash step ``touched_step`` reached so far
+    touched_step: int | None = None
     for index, command in enumerate(sequence.commands):
         op = command.op
         step = command.step
-        if step is not None:
+        if step is not None and step != last_step:  # the same step again changes nothing
             if step < last_step and not (step in removals and last_step == step + 1):
                 report("monotonic", index, step,
                        f"command #{index + 1} ({op}) belongs to step [{step + 1}] but comes "
                        f"after commands of step [{last_step + 1}]",
                        "keep each step's commands together, in step order")
             last_step = max(last_step, step)
+        if op in _LIQUID_OPS:  # nearly every command of a plan: first
+            if not tips:
+                report("tips", index, step, f"command #{index + 1} ({op}) handles liquid with "
+                       "no tips installed", "INSTALL tips before aspirating or dispensing")
+            location = command.location if op == "MIX" else (  # type: ignore[attr-defined]
+                command.source if op == "ASPIRATE" else command.dest)  # type: ignore[attr-defined]
+            if isinstance(location, PlateWells):
+                if not plate_ok:
+                    report("plate", index, step, f"command #{index + 1} ({op}) pipettes into "
+                           f"the plate while it is on {plate or 'the transporter'}",
+                           f"move the plate back to {_slot(platform.home)} first")
+                if step != touched_step:  # the wells the wash step reached so far
+                    touched_step = step
+                    touched = wash_touched.setdefault(step, set()) \
+                        if step in wash_steps else None
+                full = _pour(op, command, location.wells, volume, touched)
+                if full is not None:
+                    well, held = full
+                    report("wash", index, step,
+                           f"wash step [{step + 1}] fills well {well} (command #{index + 1}) "
+                           f"while it still holds {held:g} µL",
+                           "empty the wells (aspirate to waste) before the first fill of a "
+                           "wash")
+            continue
         if op in ("SELECT_4_CHANNEL", "SELECT_1_CHANNEL", "SELECT_HEAD"):
             head_selected = True
         elif op == "INSTALL":
@@ -111,8 +136,10 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
                        f"{source}, but it is on {where}",
                        f"move it from {where} instead, or bring it to {source} first")
             plate = _slot(command.dest) if op == "TRANS" else None  # type: ignore[attr-defined]
+            plate_ok = plate in pipettable
         elif op == "PUT":
             plate = _slot(command.dest)  # type: ignore[attr-defined]
+            plate_ok = plate in pipettable
         elif op == "SHAKE_ON" and plate != shaker:
             report("shake", index, step, f"command #{index + 1} starts the shaker while the "
                    f"plate is on {plate or 'the transporter'}",
@@ -121,46 +148,27 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
             report("read", index, step, f"command #{index + 1} starts the reader while the "
                    f"plate is on {plate or 'the transporter'}",
                    f"move the plate into {reader} before ANALYZER_START")
-
-        if op in _LIQUID_OPS:
-            if not tips:
-                report("tips", index, step, f"command #{index + 1} ({op}) handles liquid with "
-                       "no tips installed", "INSTALL tips before aspirating or dispensing")
-            location = command.location if op == "MIX" else (  # type: ignore[attr-defined]
-                command.source if op == "ASPIRATE" else command.dest)  # type: ignore[attr-defined]
-            if isinstance(location, PlateWells):
-                if plate not in pipettable:
-                    report("plate", index, step, f"command #{index + 1} ({op}) pipettes into "
-                           f"the plate while it is on {plate or 'the transporter'}",
-                           f"move the plate back to {_slot(platform.home)} first")
-                _pour(op, command, step, location.wells, volume,
-                      wash_touched.setdefault(step, set()) if step in wash_steps else None,
-                      lambda well, held, i=index, st=step: report(
-                          "wash", i, st,
-                          f"wash step [{st + 1}] fills well {well} (command #{i + 1}) while it "
-                          f"still holds {held:g} µL",
-                          "empty the wells (aspirate to waste) before the first fill of a "
-                          "wash"))
     return findings
 
 
-def _pour(op: str, command: object, step: int | None, wells: list[str],
-          volume: dict[str, float], touched: set[str] | None,
-          full: Callable[[str, float], None]) -> None:
+def _pour(op: str, command: object, wells: list[str], volume: dict[str, float],
+          touched: set[str] | None) -> tuple[str, float] | None:
     """Follow one liquid command's effect on the wells' volumes; ``touched`` (the wells a
-    wash step reached so far, None outside a wash) calls ``full`` for a well a wash's
-    first fill finds still holding liquid.  One pass per command over its wells, with the
-    per-op work decided once (a 1536-well plan runs tens of thousands of these)."""
+    wash step reached so far, None outside a wash) gives back the first well a wash's
+    first fill finds still holding liquid, with what it holds (one finding per rule: the
+    first is the one reported).  One pass per command over its wells, with the per-op
+    work decided once (a 1536-well plan runs tens of thousands of these)."""
+    full = None
     if op == "DISPENSE":
         added = command.volume_ul  # type: ignore[attr-defined]
         if touched is None:
             for well in wells:
                 volume[well] = volume.get(well, 0.0) + added
-            return
+            return None
         for well in wells:
             held = volume.get(well, 0.0)
-            if well not in touched and held > 1e-6:
-                full(well, held)
+            if full is None and well not in touched and held > 1e-6:
+                full = (well, held)
             touched.add(well)
             volume[well] = held + added
     elif op == "ASPIRATE":
@@ -172,3 +180,4 @@ def _pour(op: str, command: object, step: int | None, wells: list[str],
             volume[well] = left if left > 0.0 else 0.0
     elif touched is not None:  # MIX in a wash: the wells count as reached
         touched.update(wells)
+    return full

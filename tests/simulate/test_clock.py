@@ -140,6 +140,16 @@ def test_a_platform_without_pipettes_keeps_its_fixed_durations():
     sequence = compile_protocol(VISCOUS, default_layout(), platform)
     assert simulate(sequence, platform).estimated_time_s == pytest.approx(
         _fixed(sequence, platform))
+    # command_times counts the fixed durations itself there (no Clock call per command):
+    # each command ends where the simulator's clock ends it, to the last bit.
+    times = command_times(sequence, platform)
+    assert times[-1][1] == simulate(sequence, platform).estimated_time_s
+    clock, now = Clock(platform, sequence), 0.0
+    for command, (start, end) in zip(sequence.commands, times, strict=True):
+        assert start == now
+        now += getattr(command, "seconds", 0.0) if command.op == "WAIT" else 0.0
+        now += clock.seconds(command)
+        assert end == now
 
 
 def test_a_read_limit_is_judged_on_the_robots_own_pace():
