@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from plateflow.model.command_labels import command_label
+from plateflow.model.command_labels import command_labels
 from plateflow.model.commands import Assumption, CommandSequence
 from plateflow.model.protocol import (
     DispenseStep,
@@ -179,7 +179,7 @@ def format_listing(protocol: StructuredProtocol, sequence: CommandSequence) -> s
     """
     lines: list[str] = []
     current: int | None = -2
-    labels = [command_label(c) for c in sequence.commands]
+    labels = command_labels(sequence.commands)
     width = min(64, max((len(x) for x in labels), default=10) + 2)
     counts: dict[int | None, int] = {}
     for command in sequence.commands:

@@ -19,7 +19,7 @@ from plateflow.fileio import write_atomic
 from plateflow.gcpause import gc_paused
 from plateflow.loop.outcome import record_outcome, releasable, warnings_of
 from plateflow.loop.record import AttemptRecord, RunRecord
-from plateflow.model.command_labels import command_label
+from plateflow.model.command_labels import command_labels
 from plateflow.model.commands import CommandSequence
 from plateflow.model.layout import PlateLayout
 from plateflow.model.outcome import Outcome
@@ -118,13 +118,14 @@ def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -
     parts.append(f"Commands ({len(sequence.commands)}; #, step, rule, command)")
     # The step and rule columns repeat over thousands of lines: formatted once per pair.
     middle: dict[tuple[int | None, str], str] = {}
-    for index, command in enumerate(sequence.commands, 1):
+    labels = command_labels(sequence.commands)
+    for index, (command, label) in enumerate(zip(sequence.commands, labels, strict=True), 1):
         key = (command.step, command.rule)
         columns = middle.get(key)
         if columns is None:
             step = f"[{command.step + 1}]" if command.step is not None else "[-]"
             columns = middle[key] = f"  {step:>5}  {command.rule or '-':<14} "
-        parts.append(f"{index:>5}{columns}{command_label(command)}")
+        parts.append(f"{index:>5}{columns}{label}")
     return "\n".join(parts) + "\n"
 
 

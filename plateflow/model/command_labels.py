@@ -3,6 +3,8 @@ prompt): ``DISPENSE(plate A1,B1, 100 µL, from above)``."""
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from pydantic import BaseModel
 
 from plateflow.model.commands import (
@@ -108,3 +110,30 @@ def command_label(command: BaseModel) -> str:
         else:
             parts.append(f"{key}={value}")
     return f"{op}({', '.join(parts)})" if parts else op
+
+
+def command_labels(commands: Iterable[BaseModel]) -> list[str]:
+    """:func:`command_label` of each command, in order.
+
+    A plan repeats each ASPIRATE and DISPENSE many times over (every wash cycle of a group
+    names the same location, volume and liquid), so each distinct one is formatted once:
+    by its type, its location object (the compiler shares one per well group; the
+    commands hold them alive meanwhile) and the values its label shows.
+    """
+    seen: dict[tuple, str] = {}
+    labels = []
+    for command in commands:
+        kind = type(command)
+        if kind is Aspirate or kind is Dispense:
+            fields = command.__dict__
+            where, tail = ((fields["source"], fields["liquid"]) if kind is Aspirate
+                           else (fields["dest"], fields["above"]))
+            volume = fields["volume_ul"]
+            key = (kind, id(where), volume, type(volume), tail, type(tail))
+            label = seen.get(key)
+            if label is None:
+                label = seen[key] = command_label(command)
+            labels.append(label)
+        else:
+            labels.append(command_label(command))
+    return labels

@@ -39,10 +39,11 @@ BINARY_MAGIC = b"PFZB"
 """Marks a packed value stored as bytes (SQLite): the zlib stream follows directly."""
 
 
-def pack(text: str, *, binary: bool = False) -> str | bytes:
-    """The JSON ``text`` compressed: bytes where ``binary`` (a SQLite store), else a
-    base64-encoded text value (PostgreSQL's TEXT columns take no bytes)."""
-    data = zlib.compress(text.encode("utf-8"), LEVEL)
+def pack(text: str | bytes, *, binary: bool = False) -> str | bytes:
+    """The JSON ``text`` (or its UTF-8 bytes, as pydantic serializes it) compressed: bytes
+    where ``binary`` (a SQLite store), else a base64-encoded text value (PostgreSQL's TEXT
+    columns take no bytes)."""
+    data = zlib.compress(text.encode("utf-8") if isinstance(text, str) else text, LEVEL)
     if binary:
         return BINARY_MAGIC + data
     return MAGIC + base64.b64encode(data).decode("ascii")

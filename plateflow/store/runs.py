@@ -212,8 +212,11 @@ class RunStore:
                  attempt.latency.parse_s, attempt.latency.compile_s,
                  attempt.latency.simulate_s, attempt.latency.validate_s,
                  usage_in, usage_out, attempt.cost_usd,
-                 # compressed: it grows with the plan
-                 pack(attempt.model_dump_json(), binary=self._binary)),
+                 # compressed: it grows with the plan; its JSON bytes as pydantic writes
+                 # them (model_dump_json's str would be decoded and encoded again: 8 MB
+                 # each way at 1536 wells)
+                 pack(AttemptRecord.__pydantic_serializer__.to_json(attempt),
+                      binary=self._binary)),
             )
 
     def _resolve_id(self, db: Connection, run_id: str) -> str:

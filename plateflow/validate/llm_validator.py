@@ -17,7 +17,7 @@ from plateflow.agents.config import AgentConfig
 from plateflow.agents.parser_agent import schema_problem
 from plateflow.agents.prompting import compact_json, protocol_block, validator_system_prompt
 from plateflow.errors import ProviderError
-from plateflow.model.command_labels import command_label
+from plateflow.model.command_labels import command_labels
 from plateflow.model.commands import CommandSequence
 from plateflow.validate.findings import VALIDATOR_ERROR, Finding, ReviewReply, Verdict
 from plateflow.validate.subject import Subject
@@ -29,7 +29,8 @@ symbolic validator and the simulator still check every command)."""
 
 def command_listing(sequence: CommandSequence, limit: int = MAX_LISTED_COMMANDS) -> str:
     """Numbered commands (0-based, as findings cite them) with their step and rule."""
-    rows = [f"{i} [step {c.step}] {command_label(c)}" for i, c in enumerate(sequence.commands)]
+    rows = [f"{i} [step {c.step}] {label}" for i, (c, label) in enumerate(
+        zip(sequence.commands, command_labels(sequence.commands), strict=True))]
     if len(rows) <= limit:
         return "\n".join(rows)
     by_step: dict[int | None, list[int]] = {}

@@ -14,7 +14,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from plateflow.loop import translate
-from plateflow.model.command_labels import command_label
+from plateflow.model.command_labels import command_label, command_labels
 from plateflow.model.commands import (
     Aspirate,
     Dispense,
@@ -98,6 +98,22 @@ def test_labels_match_a_full_dump_for_every_compiled_command(record) -> None:
     assert len(commands) > 100
     for command in commands:
         assert command_label(command) == _label_by_dump(command)
+    # The listing's labels, each distinct ASPIRATE/DISPENSE formatted once: the same text.
+    assert command_labels(commands) == [command_label(c) for c in commands]
+
+
+def test_labels_of_a_list_tell_apart_commands_that_share_a_location() -> None:
+    """One shared location, different volumes, liquids or heights: no label is reused."""
+    plate = PlateWells(wells=["A1", "B1"])
+    commands = [Aspirate(source=plate, volume_ul=10, liquid="Wash"),
+                Aspirate(source=plate, volume_ul=10, liquid="Stop"),
+                Aspirate(source=plate, volume_ul=12.5, liquid="Wash"),
+                Dispense(dest=plate, volume_ul=10), Dispense(dest=plate, volume_ul=10, above=True),
+                Dispense(dest=PlateWells(wells=["C1", "D1"]), volume_ul=10),
+                Aspirate(source=plate, volume_ul=10, liquid="Wash")]
+    labels = command_labels(commands)
+    assert labels == [command_label(c) for c in commands]
+    assert len(set(labels)) == 6 and labels[0] == labels[-1]
 
 
 @pytest.mark.parametrize("command", [
@@ -223,6 +239,9 @@ def test_a_row_written_before_compression_still_reads(record, tmp_path) -> None:
 def test_pack_round_trips(text: str) -> None:
     assert unpack(pack(text)) == text
     assert unpack(pack(text, binary=True)) == text
+    # pydantic's JSON bytes pack to the same stored value as their text (save_attempt)
+    assert pack(text.encode("utf-8"), binary=True) == pack(text, binary=True)
+    assert pack(text.encode("utf-8")) == pack(text)
     assert unpack(memoryview(pack(text, binary=True))) == text  # type: ignore[arg-type]
     assert unpack(text) == text
     assert unpack(text.encode("utf-8")) == text
