@@ -36,9 +36,13 @@ __all__ = ["budget", "demands", "finish", "pick", "prune", "reserve", "usable", 
 
 
 def usable(ctx: CompileContext, position: int) -> float:
-    """µL one fill of ``position`` gives (its capacity less its dead volume)."""
-    dead, capacity = source_well(ctx.platform, position)
-    return capacity - dead
+    """µL one fill of ``position`` gives (its capacity less its dead volume); asked of the
+    platform once per position (every draw asks)."""
+    room = ctx.fill_ul.get(position)
+    if room is None:
+        dead, capacity = source_well(ctx.platform, position)
+        room = ctx.fill_ul[position] = capacity - dead
+    return room
 
 
 def _labware(ctx: CompileContext, position: int) -> tuple[str, tuple[object, ...]]:
@@ -64,10 +68,15 @@ def _spreadable(ctx: CompileContext, position: int, liquid: str) -> bool:
     return liquid_key(liquid) not in _layout_keys(ctx)
 
 
-def _layout_keys(ctx: CompileContext) -> set[str]:
+def _layout_keys(ctx: CompileContext) -> frozenset[str]:
+    """The keys of the layout's own liquids, read off its wells once per compilation (every
+    reagent's channel reservation asks, and a 1536-well layout has 1536 wells)."""
     from plateflow.compile.reservoirs import liquid_key
 
-    return {liquid_key(item.liquid()) for item in ctx.layout.wells if item.liquid()}
+    if ctx.layout_keys is None:
+        ctx.layout_keys = frozenset(liquid_key(item.liquid()) for item in ctx.layout.wells
+                                    if item.liquid())
+    return ctx.layout_keys
 
 
 def demands(ctx: CompileContext) -> dict[str, tuple[float, float]]:

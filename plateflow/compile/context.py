@@ -118,6 +118,12 @@ class CompileContext:
     """µL sent to the solution waste so far."""
     sources: dict[int, Any] = field(default_factory=dict)
     """Reservoir position -> its (shared) ReservoirPosition location."""
+    fill_ul: dict[int, float] = field(default_factory=dict)
+    """Reservoir position -> µL one fill of it gives (compile/channels.py ``usable``)."""
+    grid_limits: dict[int, tuple[float, float]] = field(default_factory=dict)
+    """Reservoir position -> (capacity, dead volume) on the grid (compile/liquid.py)."""
+    layout_keys: frozenset[str] | None = None
+    """Liquid keys of the layout's own liquids (compile/channels.py; read once)."""
     plates: dict[tuple[str, ...], PlateWells] = field(default_factory=dict)
     """Wells (channel order) -> their (shared) PlateWells location: a 1536-well ELISA's
     washes pipette the same groups again every cycle (see :meth:`plate`)."""

@@ -125,7 +125,11 @@ def draw_from(ctx: CompileContext, position: int, liquid: str, volume: float, ch
     position = pick(ctx, position, liquid, volume * channels)
     drawn = ctx.drawn.get(position, 0.0) + volume * channels
     grid = ctx.platform.reservoir
-    capacity, dead = grid.capacity(position), grid.dead_volume(position)
+    limits = ctx.grid_limits.get(position)
+    if limits is None:  # asked of the platform once per position, not at each draw
+        limits = ctx.grid_limits[position] = (grid.capacity(position),
+                                              grid.dead_volume(position))
+    capacity, dead = limits
     if drawn + dead > capacity + EPSILON:
         raise ctx.fail(
             f"reservoir {position} ({grid.place(position)}, {liquid}) would have to hold "
