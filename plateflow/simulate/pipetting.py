@@ -242,14 +242,13 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
                 raise Rejected(f"well {well} holds {vessel.volume:g} µL, less than the "
                                f"{volume:g} µL to aspirate: aspirate what it holds")
         step = command.step
-        end = state.time_s + state.took  # state.end_of(), inline
-        dry = state.dry_wells
+        end = state.end_of("ASPIRATE")
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             entries = vessel.entries
             for liquid, amount in vessel.pour(tip, volume).items():
                 entries.append(LedgerEntry(index, step, "remove", liquid, amount))
-            if vessel.volume <= TOLERANCE and (dry is None or well in dry):
-                state.empty_since[well] = end  # hygiene.emptied, inline
+            if vessel.volume <= TOLERANCE:
+                hygiene.emptied(state, well, end)
         hygiene.touch(state, head.tips, "the contents of well {}", index, wells[0])
     else:
         raise Rejected("cannot aspirate from the solution waste: aspirate from a reservoir "
@@ -310,7 +309,7 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
                                f"µL, more than the {state.well_capacity:g} µL of a "
                                f"{state.plate.size}-well plate well; lower the volume")
         step = command.step
-        end = state.time_s + state.took  # state.end_of(), inline
+        end = state.end_of("DISPENSE")
         if not command.above and any(v.volume > TOLERANCE for v in vessels):
             into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
             hygiene.touch(state, head.tips, "the liquid in well {} (dispensed from below its "
@@ -319,7 +318,7 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
             hygiene.touch_residue(state, head.tips, tips, wells, vessels, index)
         empty_since = state.empty_since
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
-            if empty_since:  # hygiene.refilled, inline: close the well's dry interval
+            if empty_since:  # a dry interval to close (hygiene.refilled) only while one is open
                 hygiene.refilled(state, well, end, step)
             entries = vessel.entries
             for liquid, amount in tip.pour(vessel, volume).items():
