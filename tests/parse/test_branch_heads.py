@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from regex_answers import answers
 
 from plateflow import regex_cache
 from plateflow.parse import parse_protocol
@@ -59,17 +60,6 @@ def test_most_case_insensitive_alternations_of_the_parser_are_headed() -> None:
     assert len(HEADED) >= 150  # the word tables, the trie alternations, the anchored notes
 
 
-def _answers(compiled: re.Pattern[str], text: str) -> list:
-    found = [(m.span(), m.groups(), m.groupdict()) for m in compiled.finditer(text)]
-    found.append(compiled.findall(text))
-    found.append(compiled.sub("#", text))
-    found.append(compiled.split(text))
-    for start in (0, 1, len(text) // 2):
-        hit = compiled.search(text, start)
-        found.append(hit and (hit.span(), hit.groups()))
-    match = compiled.match(text)
-    found.append(match and (match.span(), match.groups()))
-    return found
 
 
 @settings(max_examples=400, deadline=None, suppress_health_check=list(HealthCheck),
@@ -84,7 +74,7 @@ def test_a_headed_pattern_answers_as_re(data: st.DataObject) -> None:
     text = data.draw(around) + data.draw(st.sampled_from(
         [core, core.upper(), core.lower(), core.title()])) + data.draw(around)
     headed = regex_cache.compile(pattern, flags, start=start_program)
-    assert _answers(headed, text) == _answers(plain, text), text
+    assert answers(headed, text) == answers(plain, text), text
 
 
 @pytest.mark.parametrize(("pattern", "flags", "text"), [
@@ -98,7 +88,7 @@ def test_examples_answer_as_re(pattern: str, flags: int, text: str) -> None:
     assert _headed(pattern, flags)
     headed = regex_cache.compile(pattern, flags, start=start_program)
     assert headed != re.compile(pattern, flags)  # a program of its own
-    assert _answers(headed, text) == _answers(re.compile(pattern, flags), text)
+    assert answers(headed, text) == answers(re.compile(pattern, flags), text)
 
 
 @pytest.mark.parametrize(("pattern", "flags"), [

@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from regex_answers import answers
 
 from plateflow import regex_cache
 from plateflow.parse import parse_protocol
@@ -47,17 +48,6 @@ def test_most_parser_patterns_get_a_start_set() -> None:
     assert len(STARTED) >= 150  # look-arounds, \b, repeats and guarded alternations
 
 
-def _answers(compiled: re.Pattern[str], text: str) -> list:
-    found = [(m.span(), m.groups(), m.groupdict()) for m in compiled.finditer(text)]
-    found.append(compiled.findall(text))
-    found.append(compiled.sub("#", text))
-    found.append(compiled.split(text))
-    for start in (0, 1, len(text) // 2):
-        hit = compiled.search(text, start)
-        found.append(hit and (hit.span(), hit.groups()))
-    match = compiled.match(text)
-    found.append(match and match.span())
-    return found
 
 
 @settings(max_examples=400, deadline=None, suppress_health_check=list(HealthCheck),
@@ -72,7 +62,7 @@ def test_a_pattern_with_its_start_set_answers_as_re(data: st.DataObject) -> None
     around = st.text(alphabet="aZ 1.,;-(µ°ſKİıé\n\t", max_size=8)
     text = data.draw(around) + data.draw(st.sampled_from(
         [core, core.upper(), core.lower(), core.title()])) + data.draw(around)
-    assert _answers(_started(pattern, flags), text) == _answers(plain, text), text
+    assert answers(_started(pattern, flags), text) == answers(plain, text), text
 
 
 @pytest.mark.parametrize(("pattern", "flags", "text", "found"), [
