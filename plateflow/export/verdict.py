@@ -36,7 +36,10 @@ def outcome_line(verdict: Verdict) -> tuple[Outcome, str]:
     """(outcome, ``NEEDS REVIEW (2 warnings: ...)``) for the header and the console."""
     outcome = Outcome.from_severities(f.severity for f in verdict.findings)
     if outcome is Outcome.VERIFIED:
-        return outcome, f"{outcome.label} (plateflow's checks without the source text)"
+        # (a reviewer read this as the translate run's status: say what it does not cover)
+        return outcome, (f"{outcome.label} (plateflow's checks without the source text; a "
+                         "translate run's warnings still to acknowledge are not in a structured "
+                         "file: 'plateflow export --run ID' states that run's own outcome)")
     worst = verdict.errors or verdict.warnings
     count = len(worst)
     kind = "error" if verdict.errors else "warning"

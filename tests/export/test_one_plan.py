@@ -83,7 +83,9 @@ def test_a_structured_export_states_its_outcome_and_pauses(tmp_path):
                                  "--no-verify"])
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
-    assert "Outcome: VERIFIED (plateflow's checks without the source text)." in text
+    assert "Outcome: VERIFIED (plateflow's checks without the source text; a translate run's " \
+        "warnings still to acknowledge are not in a structured file: 'plateflow export --run " \
+        "ID' states that run's own outcome)." in text
     assert re.search(r"The run pauses \d+ time\(s\) for the user \(.*lid at \d+ of them", text)
 
 
