@@ -59,6 +59,14 @@ _CAPS_ITEM = lazy_re(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}")
 _LETTERED_HEADING = lazy_re(r"\s*[A-H][.)]\s+[A-Za-z][\w /&-]{0,40}")
 
 
+def _titled_instruction(line: str) -> bool:
+    """ "Protein assay: add 20 µL of sample to each well, then ...": a name, a colon and the
+    instructions on one line - the protocol itself, not a title (its steps were lost)."""
+    head, colon, tail = line.partition(":")
+    return bool(colon) and len(head) <= 60 and is_verb_start(tail.strip().lower()) and \
+        states_quantity(tail)
+
+
 _BOXED_ITEM = lazy_re(r"^(?P<indent>\s*\[[ xX✓✔-]?\]\s*)(?P<mark>\d{1,3}[.)](?=\s)|(?=\S))\s*")
 """A checklist line: its box, then perhaps its number ("[ ] 6. ", "[x] ")."""
 _BARE_NUMBER_MARK = lazy_re(r"^(?P<indent>\s*)(?P<mark>\d{1,3})\s(?=[A-Z][a-z])")
@@ -276,7 +284,7 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
         if not title and not seen_text and index < 3 and len(body.strip()) <= 150 \
                 and not is_verb_start(body.strip()) and not re.match(
                     r"\s*reservoir\s+\d", body, re.I) and not _prose_line(body, following) \
-                and not is_step_shorthand(body):
+                and not is_step_shorthand(body) and not _titled_instruction(body):
             title, title_line = body.strip().strip("*_# "), line.number
             seen_text = True
             close()
