@@ -22,7 +22,6 @@ from plateflow.parse.config_steps import config_steps_as_sentences
 from plateflow.parse.context import ParseContext
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.future_passive import present_passive
-from plateflow.parse.inserts import move_fronted_inserts
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.plates import plate_plan
@@ -45,6 +44,7 @@ from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
 from plateflow.parse.weekdays import blank_weekday_labels
 from plateflow.parse.wells import plate_grid
+from plateflow.parse.word_order import move_fronted_inserts
 
 MAX_TEXT_CHARS = 1_000_000
 """Texts above this are refused: a protocol is a few kB (the CLI refuses 1 MB files too)."""

@@ -56,6 +56,7 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.tables import _column_roles, _row_sentence
 from plateflow.parse.verbs import ACTIONS, lemma
+from plateflow.parse.well_totals import FINAL_AFTER
 from plateflow.parse.wells import line_wells
 
 PREPARATION_NOTE = lazy_re(
@@ -98,10 +99,6 @@ _PLATE_DONE_WITH = lazy_re(
 _PLATE_WITH = lazy_re(r"^\s*(?:the\s+)?(?:plates?|wells?)?\s*(?:with|in|to)?\s*$", re.I)
 
 
-_FINAL_VOLUME = lazy_re(
-    r"\s*(?:\(\s*)?(?:final|total|in\s+total)\b(?:\s+(?:assay\s+|reaction\s+)?volume)?"
-    r"(?:\s*(?:per\s+well|/\s*well|in\s+each\s+well|each))?\s*\)?\s*[.,;]?\s*$", re.I)
-"""After a volume, only that it is the wells' final or total volume ("25 µL final per well")."""
 
 
 def _without_participles(name: str) -> str:
@@ -217,7 +214,7 @@ class ImplicitSteps:
             before = ""  # "Right pipette - 100 µL X into B1-H1": the instrument, not the liquid
         # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
         # the wells, the liquid follows the volume
-        if _FINAL_VOLUME.match(clause, volume.end) and (
+        if FINAL_AFTER.match(clause, volume.end) and (
                 not before or PLATE_RE.search(before) or is_labware(before)):
             # "Plate: 384-well OptiPlate, 25 µL final per well": what the wells end with, a
             # fact of the plate's setup, no liquid to add

@@ -6,10 +6,13 @@ work has begun, a total no larger than a well holds that follows an addition ("t
 is started by adding 10 µL of X, giving a final volume of 200 µL", "add 20 µL of Y to a
 total volume of 120 µL per well") is what the well then contains: the addition is plate
 work.  :func:`without_well_total` blanks such a remark so the preparation test does not see
-it.
+it.  The same total is said after its number too ("Plate: 384-well OptiPlate, 25 µL final per
+well"): :data:`FINAL_AFTER`, where it is no addition of a liquid called "final".
 """
 
 from __future__ import annotations
+
+import re
 
 from plateflow.model.quantities import resolve
 from plateflow.parse.lazy import lazy_re
@@ -24,6 +27,13 @@ _WELL_TOTAL = lazy_re(
     r"(?:well\s+|reaction\s+|assay\s+)?volume\s+(?:of\s+|is\s+|=\s*)?(?:~\s*)?"
     r"\d+(?:[.,]\d+)?\s*(?:µ|μ|u)[lL]\b(?:\s*(?:/\s*well|per\s+well|in\s+each\s+well))?", )
 """The remark: an optional linking word, "final/total volume", and a volume in µL."""
+
+
+FINAL_AFTER = lazy_re(
+    r"\s*(?:\(\s*)?(?:final|total|in\s+total)\b(?:\s+(?:assay\s+|reaction\s+)?volume)?"
+    r"(?:\s*(?:per\s+well|/\s*well|in\s+each\s+well|each))?\s*\)?\s*[.,;]?\s*$", re.I)
+"""Matched right after a volume: nothing else follows but that it is the wells' final or
+total volume ("25 µL final per well", "50 µl (final)")."""
 
 
 def without_well_total(text: str) -> str:

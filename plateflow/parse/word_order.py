@@ -1,7 +1,8 @@
 """Word orders that put a step's parts where the reader does not look for them.
 
 * the destination between the verb and its liquid: "Add to each well, 100 µL of X and
-  incubate ..." is "Add 100 µL of X to each well and incubate ...";
+  incubate ..." is "Add 100 µL of X to each well and incubate ...", and any comma-bounded
+  insert there: "Pipette, in duplicate, 50 µL of X" is "Pipette 50 µL of X, in duplicate";
 * a volume of liquid that is incubated in the wells: "Incubate 100 µL aliquots of the antigen
   in a 96-well plate overnight" puts the liquid in the wells, then waits;
 * "start the reaction by adding 100 µL of X": the liquid is what is added;
@@ -47,6 +48,26 @@ _BY_ADDING = lazy_re(
     r"(?P<rest>.+)$", re.I | re.S)
 """(also "Start the reaction with 5 µL of X", "Initiate the reaction by the addition of X": the
 liquid that starts it is added)"""
+
+
+_INSERT = lazy_re(
+    r"\b(?P<verb>[A-Za-z]{3,12}),[ \t]+(?P<insert>[^,;:.()\d\n][^,;:.()\n]{1,59}?),[ \t]+"
+    r"(?P<rest>\d[^,;\n]*?)(?=[,;]|\.(?:\s|$)|\s+(?:and|then)\s|$)")
+"""A step verb, a comma-bounded insert ("in duplicate", "to each well", "using a
+multichannel pipette") and the object from its number to the end of its clause: the reader
+takes a verb's object from the words after it, so the insert stood where the liquid is."""
+
+
+def _move_insert(match: re.Match[str]) -> str:
+    verb, insert, rest = match.group("verb", "insert", "rest")
+    if verb.lower() not in ACTIONS or find_volumes(insert) or not find_volumes(rest[:24]):
+        return match.group(0)
+    return f"{verb} {rest}, {insert.strip()}"
+
+
+def move_fronted_inserts(text: str) -> str:
+    """``text`` with each "verb, insert, quantity ..." written "verb quantity ..., insert"."""
+    return _INSERT.sub(_move_insert, text) if text.count(",") >= 2 else text
 
 
 def verb_then_destination(text: str) -> str:

@@ -8,7 +8,7 @@ import pytest
 
 from plateflow.model.protocol import DispenseStep
 from plateflow.parse import parse_protocol
-from plateflow.parse.inserts import move_fronted_inserts
+from plateflow.parse.word_order import move_fronted_inserts
 
 TITLE = "Plate assay\n\n"
 
