@@ -8,7 +8,7 @@ from functools import lru_cache
 
 from plateflow.parse.labware import vessel_adjectives
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.quantities import find_durations, find_volumes
+from plateflow.parse.quantities import find_durations, find_repeats, find_volumes
 from plateflow.parse.relative_verbs import RelativeVerbs
 from plateflow.parse.verbs import (
     ACTIONS,
@@ -155,8 +155,7 @@ def cycle_count_to_wash(clauses: list[str]) -> list[str]:
     for index in range(len(clauses) - 2, -1, -1):
         hit = clause_verb(clauses[index])
         if hit is not None and hit.lemma in {"wash", "rinse"}:
-            if _CYCLE_COUNT.search(clauses[index]) or re.search(
-                    r"\b(?:\d+\s*(?:x|×|times)|twice|thrice)\b", clauses[index], re.I):
+            if find_repeats(clauses[index]):
                 return clauses  # the wash counts its own cycles
             out = list(clauses)
             out[index] = f"{clauses[index]} {count.group(0).strip(' ,;.')}"
