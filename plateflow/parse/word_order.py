@@ -23,7 +23,7 @@ from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
 from plateflow.parse.quantities import find_volumes
-from plateflow.parse.verbs import ACTIONS, lemma
+from plateflow.parse.verbs import ACTIONS, NOMINALS, lemma
 
 _VOLUME = rf"{NUMBER}\s*(?:µ|μ|u|m)[lL]\b"
 _VERB_THEN_DESTINATION = lazy_re(
@@ -219,8 +219,6 @@ def take_then_transfer(text: str) -> str:
 
 _CONTINUED = lazy_re(
     r"\b(?P<c>continue|keep)\s+(?:on\s+)?(?:to\s+|with\s+)?(?:the\s+)?(?P<verb>[a-z]+)\b", re.I)
-_CONTINUED_NOUNS = {"incubation": "incubate", "shaking": "shake", "agitation": "shake",
-                    "washing": "wash", "washes": "wash", "mixing": "mix"}
 
 
 def continued_action(text: str) -> str:
@@ -232,7 +230,7 @@ def continued_action(text: str) -> str:
 
     def verb(match: re.Match[str]) -> str:
         word = match.group("verb").lower()
-        base = _CONTINUED_NOUNS.get(word) or lemma(word)
+        base = NOMINALS.get(word) or lemma(word)  # "the incubation", "shaking"
         if base is None or ACTIONS.get(base) not in {"incubate", "shake", "mix", "wash",
                                                         "agitate"}:
             return match.group(0)
