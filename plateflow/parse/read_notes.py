@@ -28,6 +28,7 @@ from plateflow.parse.read_patterns import (
     _OVERVIEW_INTRO,
     _TUBE_CUES,
     _TUBE_RE,
+    PLATE_RE,
     _manual_section,
     _quantities,
 )
@@ -45,6 +46,7 @@ from plateflow.parse.steps import (
 _BARE_SPIN = lazy_re(r"^\W*(?:centrifuge|spin)(?:\s+(?:down|briefly|it))?\s*(?:at\s+|for\s+)?\d",
                      re.I)
 """ "Centrifuge 1 min, 1000 x g", "spin at 200 x g": a spin that names no vessel."""
+_SPIN = lazy_re(r"^\W*(?:centrifuge|spin)\b", re.I)
 _STRENGTH_LEAD = lazy_re(r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?")
 _MANNER_WORDS = lazy_re(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", re.I)
 _NOT_A_LIQUID = lazy_re(
@@ -154,8 +156,11 @@ class NoteSteps:
         if clause not in self.manual_parts:
             self.manual_parts.append(clause)
         if _TUBE_RE.search(_mask_parens(clause)) or (_TUBE_CUES.search(clause) and not (
-                ctx.plate_phase and _BARE_SPIN.match(clause))):
-            ctx.tube_context = True  # (a bare "Centrifuge 1 min, 1000 x g" spins the plate)
+                ctx.plate_phase and (_BARE_SPIN.match(clause) or (
+                    _SPIN.match(clause) and PLATE_RE.search(_mask_parens(clause)))))):
+            # (a bare "Centrifuge 1 min, 1000 x g" spins the plate, and so does "Spin the plate
+            # briefly": the incubation after it is still the plate's)
+            ctx.tube_context = True
         if verb in {"dilute", "prepare", "reconstitute", "make", "thaw", "mix", "dissolve",
                     "combine", "warm", "equilibrate", "bring"}:
             # "Dissolve/dilute X", "Dilute 7.5% BSA to 1%": the liquid without verb or strength

@@ -85,9 +85,10 @@ _INSTRUMENT_WARMS = lazy_re(
     r"come\s+up|stabili[sz]|open|finish)", re.I)
 """The object of "wait for the lamp to warm up", "wait until the reader is ready": the
 instrument gets ready, the plate does not wait."""
-_MAKING_VERBS = frozenset({"reconstitute", "dissolve", "thaw", "resuspend", "vortex",
-                           "centrifuge", "spin"})
-"""Verbs of making a liquid at the bench: a wait in their sentence is part of it."""
+_MAKING_VERBS = frozenset({"reconstitute", "dissolve", "thaw", "resuspend", "vortex"})
+"""Verbs of making a liquid at the bench: a wait in their sentence is part of it (not a
+spin: "Centrifuge the plate 1 min, then incubate 30 min" spins the plate; a tube spin makes
+the sentence tube work by its tube word)."""
 _MAKING_VERBS_WEAK = frozenset({"dilute", "prepare", "make", "combine"})
 """Verbs that make a liquid at the bench when the sentence says so (a tube, millilitres)."""
 _SEALING_STRIP = lazy_re(rf"\b{LID_FILM}\b", re.I)

@@ -32,6 +32,8 @@ def test_a_wait_in_the_preparation_is_no_plate_step(sentence):
 @pytest.mark.parametrize("sentence", [
     "3. Add 100 µL of TMB to each well and wait 15 minutes.",
     "3. Meanwhile, add 50 µL of buffer to each well; wait 15 minutes.",
+    "3. Centrifuge the plate 1 min at 500 x g, then incubate 15 min at RT.",
+    "3. Spin the plate briefly and incubate for 15 min.",
 ])
 def test_a_wait_after_plate_work_stays(sentence):
     steps = parse_protocol(HEAD + sentence + "\n4. Read at 450 nm.\n").instrument
