@@ -229,6 +229,7 @@ def split_clauses(sentence: str) -> list[str]:
     # "The P300 multi-channel pipette then removes ...": no cut inside the subject before its verb
     subject_end = first.start if first is not None and first.form == "subject" else 0
     relatives = RelativeVerbs(masked)  # (the clause so far holds "that lyses ..."?)
+    same: dict[int, bool] = {}  # cuts whose piece goes to the wells named before it
     for match in _SPLIT.finditer(masked):
         if match.start() == 0 or match.start() < subject_end or quoted and any(
                 s < match.start() < e for s, e in quoted):
@@ -242,8 +243,11 @@ def split_clauses(sentence: str) -> list[str]:
         by_volume = _FOLLOWED_VOLUME.match(rest)
         if (by_volume or ("followed" in match.group(0).lower() and _VOLUME_NEXT.match(rest))) \
                 and find_volumes(sentence[:match.start()]):
-            # "X receives 158 µL of buffer, followed by 2 µL of Y": a second addition
+            # "X receives 158 µL of buffer, followed by 2 µL of Y": a second addition (into
+            # the wells the first named: "50 µL of X to columns 1-10, followed by 100 µL of Y")
             cuts.append(match.end() + (by_volume.end() if by_volume else 0))
+            if _NAMED_WELLS.search(sentence, cuts[-2] if len(cuts) > 1 else 0, match.end()):
+                same[cuts[-1]] = True
             continue
         if match.group(0).strip() == "," and _ADJECTIVE_LABWARE.match(rest) and (
                 before := _ARTICLE_WORD.search(masked, 0, match.start())) and \
@@ -268,7 +272,7 @@ def split_clauses(sentence: str) -> list[str]:
             continue
         if is_base_verb_start(rest) or _subject_clause(rest, joint) or _nominal_step(rest) or (
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
-                                                   and _AIMED_NEXT.match(rest)))
+                                                   and _aimed_next(masked, match.end())))
                 and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])):
             cuts.append(match.end())
@@ -291,6 +295,8 @@ def split_clauses(sentence: str) -> list[str]:
             piece = _TRAILING_AND.sub("", piece).strip(" ,;")
         if piece and cut in gapped:
             piece = f"{gapped[cut]} {piece}"  # "... and [add] the ladder to the standard wells"
+        if piece and cut in same and not _OWN_PLACE.search(piece):
+            piece = f"{piece} to the same wells"
         if piece:
             pieces.append(piece)
     return pieces
@@ -307,12 +313,20 @@ _ADJECTIVE_LABWARE = lazy_re(
 _GERUND = lazy_re(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
 _FOLLOWED_VOLUME = lazy_re(r"\s*followed\s+by\s+(?=\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s)", re.I)
 _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
+_LINES = r"rows?\s+[A-P]\b|columns?\s+\d|cols?\.?\s*\d"
+_NAMED_WELLS = lazy_re(
+    r"\b(?:to|into|in)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?"
+    rf"(?:wells?\s*\(?\s*(?:[A-P]\d|{_LINES})|{_LINES}|[A-P]\d{{1,2}}\b)", re.I)
+"""A destination that names its wells ("to columns 1-10", "into wells B2-G11", "into the
+reaction wells (columns 1-10)")."""
+_OWN_PLACE = lazy_re(r"\b(?:to|into|in)\s+(?:the\s+|each\s+|every\s+|all\s+)?(?:[\w-]+\s+){0,3}?"
+                     r"(?:wells?|rows?|columns?|cols?|plates?)\b", re.I)
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
-_AIMED_NEXT = lazy_re(r"[^;.]{0,80}?\b(?:into|to)\s+(?:(?:the|each|every|all)\s+)?"
+_AIMED_NEXT = lazy_re(r"[^;.]{0,100}?\b(?:into|to|in)\s+(?:(?:the|each|every|all)\s+)?"
                       r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
                       re.I)
-""" "...; 100 µL PBS into row H", "..., 50 µL of diluent to columns 7-12": after a semicolon
+""" "...; 100 µL PBS into row H", "..., 50 µL of diluent in each well": after a semicolon
 or a comma, a second liquid aimed at its own wells ("..., 50 µL to columns 7-12": the same
 liquid, read_implicit gives it the first one's name)."""
 _GAPPED_LINES = lazy_re(
@@ -391,6 +405,12 @@ _GAPPED = lazy_re(
     r"(?:amounts?|volumes?)\s+of\s+)", re.I)
 """The verb left out of a second object: "add 1 uL of sample to the sample wells and the
 appropriate amount of each ladder to the standard wells"."""
+
+
+def _aimed_next(masked: str, at: int) -> bool:
+    """A liquid aimed at its own wells follows ``at`` (a bracketed aside, blank in ``masked``,
+    counts as one space: "20 µL of X (or buffer for the controls) and 20 µL of Y in each well")."""
+    return _AIMED_NEXT.match(" ".join(masked[at:at + 400].split())) is not None
 
 
 def _quoted_spans(text: str) -> list[tuple[int, int]]:

@@ -12,6 +12,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.verbs import ACTIONS, lemma
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
@@ -30,6 +31,7 @@ def _lexicon() -> dict[str, re.Pattern[str]]:
         # the phrase ends with a labware noun or names a pipette model
         "labware": re_compile(rf"(?:(?<![\w-])(?:{nouns})\s*$|(?<!\w)(?:{models})(?!\w))", re.I),
         "fronted": re_compile(rf"^\s*(?:{fronted})\s+(?P<what>[^,;:]{{1,80}}?)\s*,\s*", re.I),
+        "fronted_bare": re_compile(rf"^\s*(?:{fronted})\s+(?P<rest>[^;:]{{1,120}})", re.I),
     }
 
 
@@ -52,8 +54,17 @@ def strip_fronted_instrument(text: str) -> str:
 
     Only an opening phrase that names labware goes; "With gentle agitation, ..." stays.
     """
+    bare = _lexicon()["fronted_bare"].match(text)
+    if bare is not None:
+        # "With the multichannel take 100 µL ...", "Using a P300 pipette add 50 µL ..., then
+        # ...": the tool ends where a step verb starts the instruction (a comma may follow)
+        words = bare.group("rest").split(" ")
+        for count in range(min(5, len(words) - 1), 0, -1):  # (the longest tool first)
+            tool = " ".join(words[:count]).rstrip(",")
+            if ACTIONS.get(lemma(words[count]) or "") and is_labware(tool):
+                return text[bare.start("rest") + len(" ".join(words[:count])):].lstrip()
     match = _lexicon()["fronted"].match(text)
-    if match and is_labware(match.group("what")):
+    if match and is_labware(match.group("what")) and not _VOLUME.search(match.group("what")):
         return text[match.end():]
     if "with " in text or "using " in text:
         # "Add with the multichannel pipette 200 µL dye ...": the tool between the verb and
@@ -64,6 +75,7 @@ def strip_fronted_instrument(text: str) -> str:
     return text
 
 
+_VOLUME = lazy_re(r"\d\s*(?:µ|μ|u|m|n)[lL]\b")
 _INNER_TOOL = lazy_re(
     r"(?<=\w)\s+(?:with|using)\s+(?:(?:the|a|an)\s+)?(?P<what>(?:[\w-]+\s+){0,3}?[\w-]+)"
     r"\s*,?(?=\s+\d)", re.I)

@@ -82,7 +82,9 @@ _LIST_MARK = lazy_re(
     r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
     r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)](?=\s)|\(\d{1,3}\)|\[\d{1,3}\](?=\s)|#\.(?=\s)|"
     r"\d{1,3}(?=\s{2,}|\t)|"
-    r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|v|vi{1,3}|ix|x)[.)](?=\s)|(?:step|STEP|Step)\s*\d{1,3}\s*[.:)-]?)"
+    r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|vi{0,3}|ix|xi{0,3}|xiv|xvi{0,3}|xix|xx)[.)](?=\s)|"
+    # upper-case roman numbers, as an answer key or an SOP counts ("IV.", "XII)")
+    r"\(?(?:I{1,3}|IV|VI{0,3}|IX|XI{0,3}|XIV|XVI{0,3}|XIX|XX)[.)](?=\s)|(?:step|STEP|Step)\s*\d{1,3}\s*[.:)-]?)"
     r"\s*"
 )
 
@@ -299,6 +301,8 @@ def _should_join(previous: str, current: str) -> bool:
     cur = current.lstrip()
     if not prev or not cur:
         return False
+    if prev[-1] == ";" and prev.count("(") > prev.count(")") and not _note_label(cur):
+        return True  # "50 µL of X (1 µM final;" / "vehicle wells get DMSO), followed by ..."
     if _TERMINAL.search(prev) or _note_label(cur):
         return False  # a note never continues the step above it, whatever word ends it
     if _LABEL_COLUMN.match(cur) and _LABEL_COLUMN.match(prev):

@@ -63,3 +63,13 @@ def purpose_step(text: str) -> str:
     if re.match(rf"\s*(?:\w+\s+){{0,2}}?{verb}\w*\b", head, re.I):
         return text
     return f"{head}, then {verb} {match.group('what')}{match.group('end') or '.'}"
+
+
+def names_a_step(phrase: str) -> bool:
+    """True when ``phrase`` ends with an action noun ("Serial dilution", "Sample addition",
+    "Plate washing"): a step's name, as a label before its instruction, not a liquid."""
+    words = phrase.lower().split()
+    if not words:
+        return False
+    from plateflow.parse.verbs import NOMINALS  # (verbs is a leaf; imported where used)
+    return words[-1] in _lexicon()[1] or words[-1] in NOMINALS

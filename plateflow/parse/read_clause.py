@@ -22,11 +22,12 @@ from plateflow.parse.hand_steps import (
     join_hand,
     whole_sentence,
 )
-from plateflow.parse.labware import is_labware
+from plateflow.parse.labware import is_labware, strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import passive_main, when_prefix
+from plateflow.parse.nominal_steps import names_a_step
 from plateflow.parse.plate_start import read_start
-from plateflow.parse.prepared_subject import note_prepared_subject
+from plateflow.parse.prepared_subject import note_prepared_subject, passive_bench_verb
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -113,6 +114,8 @@ class ClauseSteps:
     """The clause part of the sentence reader: a mixin that uses the reader's ``ctx``,
     ``sentence``, ``text`` and the step handlers of the other parts."""
 
+    bench_here = False  # the sentence states bench work in the passive (set per sentence)
+
     def _placed_read(self, clause: str, obj: str, reagent_text: str, section: str) -> bool:
         """A read said by putting the plate into the reader ("Place the plate in the reader"):
         flagged, so that a read the text says after the plate's waits there stands for it
@@ -171,13 +174,14 @@ class ClauseSteps:
                 return self._do_wash("wash", f"Wash {clause.strip()}", clause, clause, section)
             if said and said.lemma in WASHER_RUN_VERBS:
                 return self._washer_run(clause, section)  # "Washer: program W4x300 (4 x 300 µl)"
-        elif label and is_base_verb_start(clause[label.end():]) and \
-                not _WASH_LABEL.match(clause):
+        elif label and is_base_verb_start(after := strip_fronted_instrument(
+                clause[label.end():])) and not _WASH_LABEL.match(clause):
+            # ("Serial dilution: with the multichannel take ...": the tool is context)
             name = clean_phrase(label.group("label"))
             if name and not clause_verb(label.group("label")) and not re.match(
-                    r"(?:step|part|day|stage|phase)\b", name, re.I):
-                ctx.subject = name
-            clause = clause[label.end():]
+                    r"(?:step|part|day|stage|phase)\b", name, re.I) and not names_a_step(name):
+                ctx.subject = name  # ("Serial dilution: take ..." names the step, no liquid)
+            clause = after
         hit = clause_verb(clause)
         last = ctx.drafts[-1] if ctx.drafts else None
         if last is not None and isinstance(last.step, TransferStep) and (
@@ -205,7 +209,19 @@ class ClauseSteps:
                     ) or starts_washer_program(clause):
                 # "HydroFlex program "W4x300"" again; "Start the washer program WASH4"
                 return self._washer_run(clause, section)
-            return self._implicit(clause, section)
+            if self._implicit(clause, section):
+                return True
+            bench = passive_bench_verb(clause)
+            if bench is not None:
+                # "DTNB was dissolved in buffer A": listed as bench work in the text's words
+                # and no more (not manual_here: its vessel or liquid says nothing of the plate
+                # steps after it, as a statement it was dropped before)
+                if not self.manual_here and not self.bench_here:
+                    self.manual_verb = bench
+                self.bench_here = True
+                if clause not in self.manual_parts:
+                    self.manual_parts.append(clause)
+            return False
         verb = hit.lemma
         obj = clause[hit.end:]
         reagent_text = hit.subject if hit.form == "passive" else obj

@@ -57,7 +57,7 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.tables import _column_roles, _row_sentence
 from plateflow.parse.verbs import ACTIONS, lemma
-from plateflow.parse.well_totals import FINAL_AFTER
+from plateflow.parse.well_totals import FINAL_AFTER, is_final_volume
 from plateflow.parse.wells import line_wells
 
 PREPARATION_NOTE = lazy_re(
@@ -173,6 +173,11 @@ class ImplicitSteps:
         on_plate = ctx.plate_phase or ctx.plate_mentioned or bool(PLATE_RE.search(masked))
         if volumes and holds_liquid(masked[:volumes[0].start]):
             return False  # "96-well, cells in 100 µL medium": what the wells hold, no addition
+        if volumes and is_final_volume(masked, volumes[0]):
+            # "clear 96-well plate, 100 µL final; reader ...": the wells' total, a fact of the
+            # plate's setup (as read_implicit's FINAL_AFTER), no liquid to add
+            self._add_manual(clause)
+            return True
         if volumes and (on_plate or volumes[0].per == "well"):
             return self._implicit_dispense(clause, volumes[0])
         if not ctx.plate_phase:
@@ -306,8 +311,10 @@ class ImplicitSteps:
 
     def _verbless(self, text: str) -> None:
         masked = _mask_parens(text)
-        if find_volumes(masked) and PLATE_RE.search(masked) and not re.match(
-                r"^\s*(?:a\s+)?total\b", text, re.I):
+        volumes = find_volumes(masked)
+        if volumes and PLATE_RE.search(masked) and not re.match(
+                r"^\s*(?:a\s+)?total\b", text, re.I) and not any(
+                is_final_volume(masked, v) for v in volumes):
             if self.ctx.drafts_at(self.sentence.start):
                 return
             self.ctx.warn(f"line {self.sentence.line}: this sentence names a volume and the "

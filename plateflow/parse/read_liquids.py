@@ -392,10 +392,11 @@ class LiquidSteps:
                 reagent = self.ctx.subject or last
             step = build_transfer(clause, reagent, before)
             restrict_to_filled(step, self.ctx.drafts, clause)  # "from row A": its filled wells
-            held = source_liquid(step, self.ctx.drafts) if unnamed and not self.ctx.subject \
-                else ""
+            held = source_liquid(step, self.ctx.drafts) if unnamed else ""
             if held:
-                step.reagent = held  # the liquid in the source wells, not the one added last
+                # the liquid in the source wells, not the one added last nor one prepared at
+                # the bench earlier ("Virus is diluted ..." before the serum's dilution series)
+                step.reagent = held
             self._emit(step, clause)
             return True
         return self._do_dispense(verb, clause, obj, reagent_text, section)

@@ -172,7 +172,10 @@ _INTO_RESERVOIR = lazy_re(
 _DEVICE_OBJECT = lazy_re(
     r"^\s*(?:up\s+)?(?:the\s+|a\s+|an\s+|your\s+)?(?:multi-?channel\s+|electronic\s+|repeating\s+)?"
     r"(?:pipett\w*|tips?\b|tip\s*racks?|reservoirs?|trays?\b|troughs?|syringes?|tubes?|bottles?|"
-    r"funnels?|(?:micro)?plates?\s*(?:$|[.,;]|into\b|in\b|on\b|onto\b|to\b))", re.I)
+    r"funnels?|(?:micro)?plates?\s*(?:$|[.,;]|into\b|in\b|on\b|onto\b|to\b)|"
+    # a reader's or a robot's program: "load the kinetic protocol", "load method ELISA-450"
+    r"(?:[\w-]+\s+){0,2}?(?:protocols?|programs?|programmes?|methods?|templates?|"
+    r"experiment\s+files?|settings)\b)", re.I)
 _PERSONAL_PROSE = lazy_re(r"\b(?:we|i|you|they)\s+(?:[a-z]+\s+)?[a-z]{3,}", re.I)
 _RESERVOIR_NAME = gated(r"\b\d+\s*[- ]?\s*wells?\s+(?=(?:reagent\s+)?(?:reservoir|trough))",
                         ("reservoir", "trough"), re.I)
@@ -250,7 +253,12 @@ _MEASURED = gated(
     r"\b(?:absorbance|optical\s+density|OD|fluorescence|luminescence)\b[^.;]{0,40}?\b(?:was\s+|were\s+)?"
     r"(?:measured|read|recorded|determined|monitored)\b[^.;]*?\d{3}\s*nm|"
     r"\bby\s+(?:measuring|reading)\s+(?:the\s+)?(?:absorbance|optical\s+density|OD|fluorescence|"
-    r"luminescence)\b[^.;]*?\d{3}\s*nm", (), re.I, probes=(r"\d{3}\s*nm",))
+    r"luminescence)\b[^.;]*?\d{3}\s*nm|"
+    # a change watched at a wavelength: "the colour was followed at 412 nm", "product
+    # formation was tracked at 405 nm", "the reaction was monitored at 340 nm"
+    r"\b(?:was|were|is|are)\s+(?:then\s+)?(?:followed|tracked|monitored|recorded|measured)\s+"
+    r"(?:at|by\s+(?:the\s+)?(?:absorbance|OD)\s+at)\s+\d{3}\s*nm", (), re.I,
+    probes=(r"\d{3}\s*nm",))
 """A read stated in passing; every match ends with a wavelength ("... 450 nm"), the gate."""
 _OVERVIEW_INTRO = gated(
     r"\b(?:involves?|consists?\s+of|includes?|comprises?)\b[^.]*\b(?:following\s+)?steps\s*:?\s*$",

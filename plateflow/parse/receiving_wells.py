@@ -15,11 +15,11 @@ from plateflow.parse.gate import gated
 
 _RECEIVE = gated(
     r"(?:^|(?<=[;:])|(?<=\s[-–—]))\s*(?:(?:now|then|next|and|so)\b,?\s*)?(?P<dest>(?:(?:the|all|each|every)\s+)?(?:(?:odd|even)(?:[\s-]?numbered)?\s+)?"
-    r"(?:wells?|rows?|columns?|cols?\.?)(?:\s[^.;:,]{0,50}?)?)\s+(?:receives?|gets?|"
-    r"(?:are|is)\s+given|(?:are|is)\s+filled\s+with)\s+"
+    r"(?:wells?|rows?|columns?|cols?\.?)(?:\s[^.;:,]{0,50}?)?)\s+(?:receive[sd]?|gets?|got|"
+    r"(?:are|is|were|was)\s+given|(?:are|is|were|was)\s+filled\s+with)\s+"
     r"(?P<what>\d[\d.,]*\s*(?:[µμu]l|ml|nl|microlit\w*)\s+(?:of\s+)?"
     r"(?!(?:more|extra|again|each|per)\b)[A-Za-z][^.;]*)",
-    ("receive", "get", "given", "filled"), re.I)
+    ("receive", "get", "got", "given", "filled"), re.I)
 """A piece whose subject is wells, rows or columns and whose object is a volume of a liquid
 (the piece may open with "now" or "then", or follow a dash: "Now column 1 - column 1 gets ...")
 ("get 50 µL more" names none, "are given 2 min to drain" is no volume: no addition is made

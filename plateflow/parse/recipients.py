@@ -18,7 +18,7 @@ _RECIPIENT = lazy_re(
     r"columns?\s+\d+(?:\s*[-–,]\s*\d+)*))\s+"
     # an adverb before the verb: "the outer wells just get 100 µL PBS", "blanks then receive"
     rf"(?:(?:{'|'.join(sorted(a for a in ADVERBS if a.isalpha()))}|only|instead)\s+)?"
-    r"(?:get|gets|receive|receives|are\s+given|is\s+given|take|takes)\s+"
+    r"(?:get|gets|got|receive|receives|received|(?:are|is|were|was)\s+given|take|takes)\s+"
     r"(?P<what>(?:\d[\d.,]*|an?\s+)\s*[^;]*?)\s*(?P<end>[.;]?)\s*$", re.I)
 """The receiving wells, the verb of receiving, and what they get (a quantity first)."""
 
@@ -26,11 +26,26 @@ _RECIPIENT = lazy_re(
 _COMMA = lazy_re(r",\s+")
 _RESUMED = lazy_re(
     rf"^(?:those|these|they)\s+(?:(?:{'|'.join(sorted(a for a in ADVERBS if a.isalpha()))}|only|"
-    r"instead)\s+)?(?:get|receive|are\s+given|take)\s+(?P<what>(?:\d[\d.,]*|an?\s+)[^;]*?)"
+    r"instead)\s+)?(?:get|got|receive|received|(?:are|were)\s+given|take)\s+(?P<what>(?:\d[\d.,]*|an?\s+)[^;]*?)"
     r"\s*[.;]?\s*$", re.I)
 """A clause whose subject is a pronoun for the wells named before it: "those get 50 µL X"."""
+_DETERMINED = lazy_re(r"(?:each|every|all|both|these|those)\s", re.I)
 _NO_LIQUID = lazy_re(r"\s*(?:more|less|extra|again)\b", re.I)
-_VERBS = (" get", " receive", " given", " take")
+_VERBS = (" get", " got", " receive", " given", " take")
+
+
+def _outside_brackets(text: str) -> list[str]:
+    """``text`` cut at each semicolon that no bracket encloses."""
+    pieces, depth, start = [], 0, 0
+    for index, char in enumerate(text):
+        if char in "([":
+            depth += 1
+        elif char in ")]":
+            depth = max(0, depth - 1)
+        elif char == ";" and depth == 0:
+            pieces.append(text[start:index])
+            start = index + 1
+    return [*pieces, text[start:]]
 
 
 def recipient_first(text: str) -> str:
@@ -47,7 +62,9 @@ def recipient_first(text: str) -> str:
             ", th" not in lower:  # (", those get": wells said by their names before)
         return text
     if ";" in text:  # "25 µL samples into wells; NSB wells get 25 µL diluent": per clause
-        return "; ".join(recipient_first(piece.strip()) for piece in text.split(";"))
+        pieces = _outside_brackets(text)  # ("X (1 µM; the vehicle wells get DMSO)": one)
+        if len(pieces) > 1:
+            return "; ".join(recipient_first(piece.strip()) for piece in pieces)
     match = _RECIPIENT.match(text.strip())
     if match is None:
         # "Put 100 µL of cells in each well, the outer wells get 100 µL of PBS": a run-on
@@ -71,4 +88,8 @@ def recipient_first(text: str) -> str:
         # ("each well gets 2 h at RT", "rows A-H get 3 washes": no liquid given; "the wells
         # then get 50 µL more": of what, the text does not say)
         return text
-    return f"Add {match.group('what')} to the {match.group('group')}{match.group('end') or '.'}"
+    group = match.group("group")
+    # "each well received ...": the group has its own determiner ("to each well", not "to the
+    # each well")
+    the = "" if _DETERMINED.match(group) else "the "
+    return f"Add {match.group('what')} to {the}{group}{match.group('end') or '.'}"

@@ -124,6 +124,7 @@ from plateflow.parse.word_order import (
     by_adding,
     continued_action,
     for_each_well,
+    place_then_who,
     robot_prompt,
     take_then_transfer,
     verb_then_destination,
@@ -242,8 +243,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
             strip_storage_remark(terse_to_prose(text)))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
-        text = by_adding(verb_then_destination(for_each_well(robot_prompt(
-            purpose_step(verbal_step(text))))))
+        text = by_adding(verb_then_destination(place_then_who(for_each_well(robot_prompt(
+            purpose_step(verbal_step(text)))))))
         text = continued_action(take_then_transfer(text))  # "continue to incubate", "... it"
         if not text or _inert(text):
             return
@@ -313,7 +314,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             if PLATE_RE.search(_mask_parens(context[0])):
                 ctx.plate_mentioned, ctx.tube_context = True, False
             text = context[1]
-        self.manual_here = False
+        self.manual_here = self.bench_here = False
         self.manual_parts: list[str] = []
         self.plate_dispense_here = False
         # a pick-up ("Aspirate 100 µL of X from the reservoir.") serves the next dispense of
@@ -374,7 +375,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             self.manual_parts = darkness_of_the_sentence(ctx, text, sentence.start,
                                                          self.manual_parts)
             self.manual_here = self.manual_here and bool(self.manual_parts)
-        if self.manual_here:
+        if self.manual_here or self.bench_here:
             # a sentence that mixes plate work and preparation lists only the preparation
             self._add_manual("; ".join(self.manual_parts) if produced else text)
         # "prepare the mix according to the table below": the verbless rows that follow are
@@ -385,7 +386,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
                 and ctx.plate_phase:
             measured = _MEASURED.search(text)
             if measured and find_wavelengths(measured.group(0)):
-                step, named = build_read(measured.group(0))  # "... absorbance measured at 540 nm"
+                # "... measured at 540 nm", "... followed at 412 nm (25 °C)": and the rest
+                step, named = build_read(text[measured.start():])
                 self._emit(step, measured.group(0), mode_named=named)
                 produced = True
         mix_after_dispense(ctx, text, sentence.start)

@@ -256,6 +256,11 @@ def lemma(word: str) -> str | None:
     for candidate in candidates:
         if candidate in ACTIONS or candidate in MANUAL_VERBS:
             return candidate
+    if low.startswith("pre-") and len(low) > 6:
+        # "pre-dilute", "pre-chilled", "pre-filled": the verb's own work, done earlier (not
+        # "pre-visit", "pre-run": names of a stage)
+        base = lemma(low[4:])
+        return base if base in ACTIONS or base in {"dilute", "cool", "heat"} else None
     return None
 
 

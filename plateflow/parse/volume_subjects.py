@@ -27,14 +27,21 @@ _SENTENCE = lazy_re(
     r"(?P<aux>was|were|is|are)\s+(?:then\s+|first\s+)?"
     r"(?P<verb>added|dispensed|pipetted|placed|loaded|mixed|combined)\b(?P<tail>.*)$",
     re.I | re.S)
+_VOLUMES = lazy_re(_VOLUME, re.I)
 _WITH_VOLUME = lazy_re(rf"^\s+with\s+(?={_VOLUME})", re.I)
 _AUX = gated(r"\s(?:was|were|is|are)\s", ("was", "were", "is", "are"), re.I)
 _PLATE_WORD = lazy_re(r"\b(?:wells?|(?:micro)?plates?)\b", re.I)
 
 
+def where_of(place: str | None) -> str:
+    """The fronted place as it follows the verb ("" when none was fronted)."""
+    return f" {place}" if place else ""
+
+
 def volume_subject_first(text: str) -> str:
     """``text`` as "<volume of X> was added <place>, followed by <the liquids mixed with it>"
-    (or with its fronted place after the verb); any other text as it is."""
+    (or with its fronted place after the verb); a list of measured liquids "combined" or "mixed"
+in the wells as "Add <the list> <place>"; any other text as it is."""
     if not _AUX.search(text) or not _PLATE_WORD.search(text):
         return text  # (most sentences: no passive, or no plate word)
     match = _SENTENCE.match(text)
@@ -45,10 +52,15 @@ def volume_subject_first(text: str) -> str:
     mixed = verb in {"mixed", "combined"}
     with_volume = _WITH_VOLUME.match(tail) if mixed else None
     if mixed and with_volume is None:
-        return text  # "X was mixed gently": no liquids named with it
+        if len(_VOLUMES.findall(match.group("subject"))) < 2:
+            return text  # "X was mixed gently": no liquids named with it
+        # "In each well, 140 µL of A, 20 µL of B and 20 µL of C were combined": the measured
+        # liquids are put into the well one after another, in the order written
+        # (said as the instruction, the readers' form that carries one place to every liquid)
+        return f"Add {match.group('subject')}{where_of(place)}{tail}"
     if not place and not mixed:
         return text  # "50 µL of X was added to each well": the readers' own order
-    where = f" {place}" if place else ""
+    where = where_of(place)
     if with_volume is not None:
         return (f"{match.group('subject')} {match.group('aux')} added{where}, followed by "
                 f"{tail[with_volume.end():]}")

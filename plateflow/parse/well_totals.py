@@ -7,7 +7,9 @@ is started by adding 10 µL of X, giving a final volume of 200 µL", "add 20 µL
 total volume of 120 µL per well") is what the well then contains: the addition is plate
 work.  :func:`without_well_total` blanks such a remark so the preparation test does not see
 it.  The same total is said after its number too ("Plate: 384-well OptiPlate, 25 µL final per
-well"): :data:`FINAL_AFTER`, where it is no addition of a liquid called "final".
+well"): :data:`FINAL_AFTER`, where it is no addition of a liquid called "final"; and a
+checklist's or a methods text's header says the reaction's size alone ("clear 96-well plate,
+100 µL final; reader ...", "at a final volume of 200 µL"): :func:`is_final_volume`, no step.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import re
 
 from plateflow.model.quantities import resolve
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.quantity_hits import Found
 from plateflow.parse.volumes import find_volumes
 
 WELL_CAPACITY_UL = 400.0
@@ -49,3 +52,15 @@ def without_well_total(text: str) -> str:
         return " " * len(match.group(0))
 
     return _WELL_TOTAL.sub(blank, text)
+
+
+_FINAL_VOLUME = lazy_re(r"\s*(?:\(?\s*)?(?:final|total|in\s+total|overall)\b", re.I)
+_FINAL_BEFORE = lazy_re(r"\b(?:final|total)\s+(?:\w+\s+)?volume\s+(?:of\s+|is\s+|=\s*)?$", re.I)
+"""After a volume: it is the wells' total at the end ("100 µL final", "200 µL in total"), or
+before it ("at a final volume of 200 µL")."""
+
+
+def is_final_volume(text: str, volume: Found) -> bool:
+    """True when ``volume`` (found in ``text``) is said to be the final or total volume."""
+    return bool(_FINAL_VOLUME.match(text, volume.end)
+                or _FINAL_BEFORE.search(text, 0, volume.start))

@@ -79,9 +79,41 @@ def verb_then_destination(text: str) -> str:
     if not match:
         return text
     rest = match.group("rest")
+    return f"{match.group('verb')} {_with_place(rest, match.group('dest'))}"
+
+
+def _with_place(rest: str, place: str) -> str:
+    """``rest`` (an object, then maybe more) with ``place`` after the object's liquid, before
+    a bracketed aside of it ("50 µL of X into the wells (Sigma, 1 µM final), followed by ...":
+    the aside stays out of the liquid's name)."""
     end = _LIQUID_END.search(_mask_parens(rest))
     cut = end.start() if end else len(rest.rstrip(" ."))
-    return f"{match.group('verb')} {rest[:cut]} {match.group('dest')}{rest[cut:]}"
+    head, tail = rest[:cut].rstrip(), rest[cut:].lstrip(" ")
+    place = place[:1].lower() + place[1:]
+    return f"{head} {place}{'' if tail[:1] in {'', ',', ';', '.'} else ' '}{tail}"
+
+
+_PLACE_THEN_WHO = lazy_re(
+    r"^(?P<lead>\s*)(?P<place>(?:into|to|in)\s+[^,;:.()]{0,60}?\b(?:wells?|rows?|columns?|cols?)"
+    r"\b[^,;:.()]{0,30}?(?:\s*\([^()]{0,60}\))?)\s*,?\s+"
+    r"(?P<who>(?:we|i|you|they|one)\s+(?:(?:then|next|first|also|now|finally)\s+)*)"
+    r"(?P<verb>[a-z]+)\b(?P<rest>.*)$", re.I | re.S)
+
+
+def place_then_who(text: str) -> str:
+    """ "Into the reaction wells (columns 1-10) we then added 50 µL of X, ..." -> "we then
+    added 50 µL of X into the reaction wells (columns 1-10), ...": a methods sentence that
+    names the wells before who added what; the readers take the wells from after the liquid."""
+    if text[:6].lstrip()[:2].lower() not in {"in", "to"}:
+        return text  # (most sentences: no fronted place)
+    match = _PLACE_THEN_WHO.match(text)
+    if match is None or ACTIONS.get(lemma(match.group("verb")) or "") != "dispense":
+        return text
+    rest = match.group("rest")
+    if not find_volumes(rest[:30]):
+        return text  # "In the wells we added the substrate": the readers' own order serves
+    return (f"{match.group('lead')}{match.group('who')}{match.group('verb')}"
+            f"{_with_place(rest, match.group('place'))}")
 
 
 def incubated_liquid(obj: str) -> str | None:
