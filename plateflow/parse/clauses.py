@@ -8,6 +8,7 @@ from functools import lru_cache
 
 from plateflow.parse.labware import vessel_adjectives
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.methods_prose import past_step_start
 from plateflow.parse.quantities import find_durations, find_repeats, find_volumes
 from plateflow.parse.relative_verbs import RelativeVerbs
 from plateflow.parse.verbs import (
@@ -271,6 +272,7 @@ def split_clauses(sentence: str) -> list[str]:
             cuts.append(match.end())  # "Columns 1-10: 100 µL X; columns 11-12: 100 µL Y"
             continue
         if is_base_verb_start(rest) or _subject_clause(rest, joint) or _nominal_step(rest) or (
+                first is not None and first.form == "subject" and past_step_start(rest)) or (
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
                                                    and _aimed_next(masked, match.end())))
                 and _VOLUME_NEXT.match(rest)

@@ -131,3 +131,13 @@ def passive_main(prefix: str, text: str) -> bool:
 def when_prefix(prefix: str) -> str:
     """The fronted phrase as the step keeps it: "Once" opens a time, it counts no repeat."""
     return re.sub(r"^\s*once\b", "When", prefix, flags=re.I)
+
+
+_PAST_START = lazy_re(r"\s*(?:then\s+|also\s+)?(?P<verb>[a-z]+ed)\b")
+
+
+def past_step_start(rest: str) -> bool:
+    """``rest`` opens with a past-tense step verb: after "we flicked out the coating" the
+    words "and washed the plate 3 times" are a step of their own (the same subject's)."""
+    match = _PAST_START.match(rest)
+    return match is not None and ACTIONS.get(lemma(match.group("verb")) or "") is not None

@@ -16,9 +16,10 @@ WORD_NUMBERS: dict[str, float] = {
     "twenty": 20, "thirty": 30, "forty": 40, "forty-five": 45, "fifty": 50, "sixty": 60,
     "ninety": 90, "seventy": 70, "eighty": 80, "a": 1, "an": 1, "half": 0.5, "half an": 0.5,
     "half a": 0.5,
-    "one and a half": 1.5, "a half": 0.5,
+    "one and a half": 1.5, "a half": 0.5, "another": 1,
 }
-"""Number words that appear before units ("two hours", "half an hour", "an hour")."""
+"""Number words that appear before units ("two hours", "half an hour", "an hour", "another
+hour")."""
 
 for _tens, _tv in (("twenty", 20), ("thirty", 30), ("forty", 40), ("fifty", 50), ("sixty", 60),
                    ("seventy", 70), ("eighty", 80), ("ninety", 90)):

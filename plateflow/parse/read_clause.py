@@ -81,6 +81,8 @@ _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibra
 _RUN_PROGRAM = lazy_re(r"^\s*(?:the\s+)?(?:[\w-]+\s+){0,2}?(?:program(?:me)?|protocol|method|"
                        r"script|routine)\b[^:]{0,40}:\s*(?P<rest>\S.*)$", re.I | re.S)
 """A program run and, after a colon, what it does ("run protocol X: injector 1 adds ...")."""
+_TIME_FIRST = lazy_re(r"^\s*(?:for\s+)?(?:about\s+|~\s*)?\d[\d.,]*\s*(?:-\s*\d+\s*)?"
+                      r"(?:s|secs?|min|mins|minutes?|h|hrs?|hours?)\b", re.I)
 _IN_WELL_VERBS = frozenset({"lyse", "digest", "permeabilize", "permeabilise"})
 """Verbs of what happens in the wells while the plate waits, with a time: an incubation."""
 
@@ -337,6 +339,11 @@ class ClauseSteps:
                 find_durations(full) and not _TUBE_RE.search(_mask_parens(full)):
             # "Lyse on the orbital shaker at 400 rpm for 15 min", "let the cells lyse for 10
             # min": what the wells do while the plate waits (in a tube it stays bench work)
+            return self._do_incubate("incubate", full, obj, reagent_text, section)
+        if ctx.plate_phase and ACTIONS.get(verb) == "dispense" and _TIME_FIRST.match(obj) and \
+                not find_volumes(obj):
+            # "Load 30 min, 37C, 5% CO2", "Load for 45 min at 37 °C": a dye loading's wait in
+            # the wells (the liquid went in before), no new liquid
             return self._do_incubate("incubate", full, obj, reagent_text, section)
         if verb in {"culture", "grow"} and ctx.plate_phase and (
                 re.search(r"\bfor\b", obj, re.I) or find_durations(obj)) \

@@ -117,6 +117,10 @@ class LiquidOutSteps:
         return False
 
     def _do_tap(self, verb, clause, obj, reagent_text, section) -> bool:
+        if re.search(r"\bto\s+mix\b", obj, re.I) and not re.search(
+                r"\bout\b|\bdry\b|towel|paper|tissue|blot|upside|invert", obj, re.I):
+            # "Tap the plate on the sides a few times to mix": the purpose says it is a mix
+            return self._do_shake("tap", clause, obj, reagent_text, section)
         if re.search(r"\bout\b|\bdry\b|\bon(?:to)?\b|against|upside|invert|towel|paper|tissue|"
                      r"blot|remove|residual", obj, re.I):
             return self._do_remove(verb, clause, obj, reagent_text, section)

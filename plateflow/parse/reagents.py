@@ -36,7 +36,7 @@ _LEAD_NOISE = lazy_re(
     re.I,
 )
 _DETERMINERS = lazy_re(
-    r"^(?:(?:the|a|an|each|all|of|some|your|this|these|those|any|previously|freshly|"
+    r"^(?:(?:the|a|an|another|each|all|of|some|your|this|these|those|any|previously|freshly|"
     r"appropriate|respective|required|remaining)\s+)+",
     re.I,
 )

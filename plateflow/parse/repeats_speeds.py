@@ -19,7 +19,7 @@ _COUNT_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, 
                 "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
 _TIMES_AFTER = (
     r"(?=\s*(?:with|by|using|in\b|for|each|per|and|then|after|times?|total|washes|rinses|"
-    r"following|according|as\b|"
+    r"following|according|as\b|again\b|more\b|over\b|"
     r"cycles|\(|,|\.|;|:|$|\d+\s*(?:min|s\b|sec)|\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?[lL]\b))"
 )
 _STRENGTH_BEFORE = lazy_re(r"\b(?:from|to|of|into|at|the|a)\s*$", re.I)
