@@ -12,9 +12,18 @@ from enum import StrEnum
 from functools import cached_property
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    SerializerFunctionWrapHandler,
+    model_serializer,
+    model_validator,
+)
 
 from plateflow.errors import LayoutError
+from plateflow.model.concentration import convert, unit_kind
 from plateflow.model.empty import empty_list
 from plateflow.model.names import check_one_line
 from plateflow.regex_cache import compile as re_compile  # kept on disk
@@ -143,6 +152,18 @@ def check_group_name(name: str) -> str:
 GroupName = Annotated[str, AfterValidator(check_group_name)]
 
 
+def _check_unit(unit: str) -> str:
+    unit_kind(unit)  # ValueError (a ConcentrationError) saying why it is no unit of this column
+    return unit
+
+
+ConcentrationUnit = Annotated[str, AfterValidator(_check_unit)]
+
+OPTIONAL_FIELDS = ("unit", "analyte", "dilution", "label")
+"""Fields a well dumps only when set: a layout without them dumps as it did before they
+existed."""
+
+
 class WellAssignment(BaseModel):
     """What one well holds in the experiment."""
 
@@ -163,6 +184,26 @@ class WellAssignment(BaseModel):
     start_volume_ul: float | None = Field(
         default=None, ge=0, description="µL of ``start`` in the well before the run (0: a "
         "coating or cells with no liquid over them).")
+    unit: ConcentrationUnit | None = Field(
+        default=None, max_length=40, description="The unit of ``concentration`` as the "
+        "layout writes it (pg/mL, uM, ug, U/mL); none: the layout gives bare numbers.")
+    analyte: str | None = Field(
+        default=None, max_length=80, description="What the concentration is of, as written "
+        "after its unit ('100 ng/mL EGF': EGF).")
+    dilution: float | None = Field(
+        default=None, ge=1, description="The well holds its sample diluted this many times "
+        "('1:100' -> 100): each dilution of a sample is its own liquid.")
+    label: str | None = Field(
+        default=None, max_length=40, description="A name the layout gives in the level "
+        "column of a well that is no calibrant ('NC', 'LPC'), kept beside its sample id.")
+
+    @model_serializer(mode="wrap")
+    def _dump_set_fields(self, handler: SerializerFunctionWrapHandler) -> dict[str, object]:
+        data = handler(self)
+        for name in OPTIONAL_FIELDS:
+            if data.get(name) is None:
+                data.pop(name, None)
+        return data
 
     @model_validator(mode="after")
     def _group_needs_a_role(self) -> WellAssignment:
@@ -173,20 +214,46 @@ class WellAssignment(BaseModel):
             self.start = check_one_line(self.start).strip() or None
         if self.start_volume_ul is not None and self.start is None:
             self.start = "starting liquid"  # a volume alone: the layout names no liquid
+        for name in ("analyte", "label"):
+            value = getattr(self, name)
+            if value is not None:
+                setattr(self, name, check_one_line(value).strip() or None)
         return self
+
+    def concentration_text(self) -> str | None:
+        """The concentration as a person reads it: '1000 pg/mL', '100 ng/mL EGF', '1000'."""
+        if self.concentration is None:
+            return None
+        return " ".join(part for part in (f"{self.concentration:g}", self.unit, self.analyte)
+                        if part)
+
+    def concentration_as(self, unit: str | None) -> float | None:
+        """The concentration in ``unit`` (a ConcentrationError when it is of another kind);
+        a bare number is taken as it is (an old layout's calibrants have no unit)."""
+        if self.concentration is None or unit is None or self.unit is None:
+            return self.concentration
+        return convert(self.concentration, self.unit, unit)
 
     def liquid(self) -> str:
         """The name of the liquid that goes in this well for a sample-like dispense.
 
-        Replicates of the same blank, calibrant level, sample or control share a liquid.
+        Replicates of the same blank, calibrant level, sample or control share a liquid; a
+        sample at its own dilution is its own liquid ("sample mouse1 1:100"), since each
+        dilution is a tube a person prepares.
         """
+        name = self._liquid()
+        if self.dilution is not None and name:
+            return f"{name} 1:{self.dilution:g}"
+        return name
+
+    def _liquid(self) -> str:
         if self.role is WellRole.BLANK:
             return "blank"
         if self.role is WellRole.CALIBRANT:
             if self.level is not None:
                 return f"calibrant {self.level}"
             if self.concentration is not None:
-                return f"calibrant {self.concentration:g}"
+                return f"calibrant {self.concentration_text()}"
             return "calibrant"
         if self.role is WellRole.SAMPLE:
             return f"sample {self.sample}" if self.sample else "sample"
@@ -236,20 +303,34 @@ class PlateLayout(BaseModel):
         item = self._by_well.get(well)
         return item if item is not None else self._by_well.get(self.plate.normalize(well))
 
-    def concentration_of(self, liquid: str) -> float | None:
-        """The layout's concentration of a calibrant liquid ('calibrant 1'), if it gives one."""
+    def _calibrant(self, liquid: str) -> WellAssignment | None:
         for item in self.wells:
             if (item.role is WellRole.CALIBRANT and item.concentration is not None
                     and item.liquid() == liquid):
-                return item.concentration
+                return item
         return None
 
+    def concentration_of(self, liquid: str) -> float | None:
+        """The layout's concentration of a calibrant liquid ('calibrant 1'), if it gives one."""
+        item = self._calibrant(liquid)
+        return None if item is None else item.concentration
+
+    def concentration_text_of(self, liquid: str) -> str | None:
+        """That concentration as a person reads it, with its unit: '1000 pg/mL'."""
+        item = self._calibrant(liquid)
+        return None if item is None else item.concentration_text()
+
     def described(self, liquid: str) -> str:
-        """A liquid's name as a person prepares it: 'calibrant 1 (concentration 1000)'."""
-        value = self.concentration_of(liquid)
-        if value is None or f"{value:g}" in liquid:  # 'calibrant 1000' says it already
+        """A liquid's name as a person prepares it: 'calibrant 1 (1000 pg/mL)', or
+        'calibrant 1 (concentration 1000)' when the layout gives no unit."""
+        item = self._calibrant(liquid)
+        if item is None or item.concentration is None:
             return liquid
-        return f"{liquid} (concentration {value:g})"
+        if f"{item.concentration:g}" in liquid:  # 'calibrant 1000' says it already
+            return liquid
+        if item.unit is None:
+            return f"{liquid} (concentration {item.concentration:g})"
+        return f"{liquid} ({item.concentration_text()})"
 
     def used_wells(self) -> list[str]:
         """Non-empty wells in plate order (row by row)."""

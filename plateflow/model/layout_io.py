@@ -13,13 +13,17 @@ Only ``well`` and ``role`` are required. ``standard``/``std`` are accepted for
 and ``start_volume_ul`` columns say what a well holds before the run (cells seeded the
 day before: ``medium (on cells)``, 100), ``start_volume_ul`` 0 for a coating alone;
 written only when a well has one. JSON is the :class:`PlateLayout` model dumped as JSON.
+
+A concentration may carry its unit and what it is of (``1000 pg/mL``, ``10 uM``, ``2.5 ug``,
+``100 ng/mL EGF``) or be a sample's dilution (``1:100``, ``1/100``, ``100x``; written back in
+a ``dilution`` column, which a layout may also give itself); a control's level may be its
+name (``NC``): see :mod:`plateflow.model.layout_cells`.
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import math
 import re
 from pathlib import Path
 
@@ -34,66 +38,17 @@ from plateflow.model.layout import (
     WellAssignment,
     WellRole,
 )
+from plateflow.model.layout_cells import well_fields
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 CSV_COLUMNS = ("well", "role", "level", "concentration", "sample", "replicate", "group",
-               "start", "start_volume_ul")
-
-_ROLE_ALIASES = {
-    "blank": WellRole.BLANK, "blk": WellRole.BLANK, "zero": WellRole.BLANK,
-    "calibrant": WellRole.CALIBRANT, "standard": WellRole.CALIBRANT, "std": WellRole.CALIBRANT,
-    "calibrator": WellRole.CALIBRANT,
-    "sample": WellRole.SAMPLE, "unknown": WellRole.SAMPLE,
-    "control": WellRole.CONTROL, "ctrl": WellRole.CONTROL, "qc": WellRole.CONTROL,
-    "empty": WellRole.EMPTY, "": WellRole.EMPTY,
-}
-_ROLE_GROUPS = {"nsb": (WellRole.BLANK, "NSB"), "b0": (WellRole.CONTROL, "B0"),
-                "bo": (WellRole.CONTROL, "B0"), "tb": (WellRole.CONTROL, "TA"),
-                "ta": (WellRole.CONTROL, "TA")}
-"""A competitive kit's well kinds written as a role: non-specific binding wells are blanks,
-the zero-standard (B0, maximum binding) and total-activity wells controls; each also names
-its group (when the group column is empty), so "to the NSB wells" finds them."""
-
-
-def _role(text: str, line: int) -> WellRole:
-    key = text.strip().lower()
-    if key in _ROLE_GROUPS:
-        return _ROLE_GROUPS[key][0]
-    if key not in _ROLE_ALIASES:
-        raise LayoutError(
-            f"line {line}: unknown role '{text}' (use blank, calibrant, sample, control or empty;"
-            " NSB, B0 and TA wells may say so)")
-    return _ROLE_ALIASES[key]
-
-
-MAX_WHOLE = 1_000_000
-"""Largest level or replicate number accepted (a 1536-well plate has 1536 wells)."""
+               "start", "start_volume_ul", "dilution")
 
 MAX_LAYOUT_BYTES = 5_000_000
 """A full 1536-well layout is about 80 kB; far larger files are refused, not parsed."""
 
 _PLATE_LINE = re_compile(r"^#\s*plate\s*[:=]?\s*(\d+)(?:\s*-?\s*wells?)?\s*$", re.IGNORECASE)
 """A comment line declaring the plate, e.g. ``# plate: 384``."""
-
-
-def _number(text: str, line: int, column: str, kind: type) -> float | int | None:
-    text = text.strip()
-    if not text:
-        return None
-    try:
-        value = float(text)
-    except ValueError:
-        raise LayoutError(f"line {line}: {column} '{text[:40]}' is not a number") from None
-    if not math.isfinite(value):
-        raise LayoutError(f"line {line}: {column} '{text[:40]}' is not a finite number")
-    if kind is int:
-        if value != int(value):
-            raise LayoutError(f"line {line}: {column} '{text[:40]}' must be a whole number")
-        if abs(value) > MAX_WHOLE:
-            raise LayoutError(f"line {line}: {column} '{text[:40]}' is too large (at most "
-                              f"{MAX_WHOLE})")
-        return int(value)
-    return value
 
 
 def _header_line(text: str) -> str:
@@ -230,22 +185,7 @@ def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -
             raise LayoutError(f"line {line}: duplicate well {well} (first on line {seen[well]})")
         seen[well] = line
         try:
-            wells.append(
-                WellAssignment(
-                    well=well,
-                    role=_role(cells["role"], line),
-                    level=_number(cells.get("level", ""), line, "level", int),
-                    concentration=_number(cells.get("concentration", ""), line,
-                                          "concentration", float),
-                    sample=cells.get("sample") or None,
-                    replicate=_number(cells.get("replicate", ""), line, "replicate", int),
-                    group=cells.get("group") or _ROLE_GROUPS.get(
-                        cells["role"].strip().lower(), (None, None))[1],
-                    start=cells.get("start") or None,
-                    start_volume_ul=_number(cells.get("start_volume_ul", ""), line,
-                                            "start_volume_ul", float),
-                )
-            )
+            wells.append(WellAssignment(well=well, **well_fields(cells, line)))
         except ValidationError as exc:
             problem = exc.errors()[0]
             field = ".".join(str(p) for p in problem["loc"])
@@ -264,15 +204,18 @@ def layout_to_csv(layout: PlateLayout) -> str:
     # The group and start columns only when a well has one: other layouts read as before.
     grouped = any(item.group is not None for item in layout.wells)
     started = any(item.start is not None for item in layout.wells)
+    diluted = any(item.dilution is not None for item in layout.wells)
     columns = [*CSV_COLUMNS[:6], *(["group"] if grouped else []),
-               *(["start", "start_volume_ul"] if started else [])]
+               *(["start", "start_volume_ul"] if started else []),
+               *(["dilution"] if diluted else [])]
     writer.writerow(columns)
     order = {name: i for i, name in enumerate(layout.plate.wells())}
     for item in sorted(layout.wells, key=lambda w: order[w.well]):
         row = [
             item.well, item.role.value,
-            "" if item.level is None else item.level,
-            "" if item.concentration is None else repr(item.concentration).removesuffix(".0"),
+            item.label or "" if item.level is None else item.level,
+            "" if item.concentration is None else " ".join(part for part in (
+                repr(item.concentration).removesuffix(".0"), item.unit, item.analyte) if part),
             item.sample or "",
             "" if item.replicate is None else item.replicate,
         ]
@@ -281,6 +224,8 @@ def layout_to_csv(layout: PlateLayout) -> str:
         if started:
             row += [item.start or "", "" if item.start_volume_ul is None
                     else repr(item.start_volume_ul).removesuffix(".0")]
+        if diluted:
+            row.append("" if item.dilution is None else f"1:{item.dilution:g}")
         writer.writerow(row)
     return out.getvalue()
 

@@ -103,6 +103,10 @@ def units() -> pint.UnitRegistry:
 
     registry = pint.UnitRegistry()
     registry.define("rpm = revolution / minute")
+    from plateflow.model.concentration import EXTRA_UNITS  # here: that module imports this one
+
+    for definition in EXTRA_UNITS:
+        registry.define(definition)
     return registry
 
 
