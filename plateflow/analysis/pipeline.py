@@ -22,6 +22,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from plateflow.analysis.kinetic import linearity_warnings
+from plateflow.analysis.layout_units import group_name, in_plate_unit, plate_unit
 from plateflow.analysis.models import MODELS, Fit, choose_model, fit_model
 from plateflow.analysis.qc import (
     DEFAULT_CV_THRESHOLD,
@@ -78,7 +79,10 @@ def analyze(
     ``model`` is ``linear``, ``4pl``, ``5pl``, ``auto`` (lowest AICc among the
     models the calibrant levels allow) or None (the assay's default:
     ELISA 4PL, Bradford/BCA linear, unknown assay auto).  ``dilutions`` maps a
-    sample id to the factor its measured concentration is multiplied by.
+    sample id to the factor its measured concentration is multiplied by (default: the
+    layout's dilution of its wells, else 1).  Calibrants written with units are read in
+    one unit (``concentration_unit`` when given, see
+    :mod:`plateflow.analysis.layout_units`), which the result then names.
     Raises LayoutError/InputError naming the well or sample at fault.
     """
     if assay not in DEFAULT_MODEL:
@@ -98,7 +102,10 @@ def analyze(
     if blank_correction and blank is None:
         warnings.append("the layout has no blank wells: values are not blank-corrected")
 
-    levels = _calibrant_groups(layout)
+    calibrant_wells = [item for item in layout.wells if item.role is WellRole.CALIBRANT]
+    unit = plate_unit(calibrant_wells, concentration_unit)
+    concentration_unit = concentration_unit or unit or ""
+    levels = _calibrant_groups(layout, in_plate_unit(calibrant_wells, unit))
     calibrants = _calibrant_stats(levels, reads, blank, cv_threshold)
     if len(levels) > 1:
         warnings += _monotonic_warnings(calibrants)
@@ -137,8 +144,8 @@ def analyze(
     groups = sample_groups(layout)
     factors = _dilution_factors(dilutions or {}, groups)
     samples = [
-        sample_result(name, wells, reads, blank, fit, curve, factors.get(name, 1.0),
-                       cv_threshold)
+        sample_result(name, wells, reads, blank, fit, curve,
+                      factors.get(name, wells[0].dilution or 1.0), cv_threshold)
         for name, wells in groups.items()
     ]
     return AnalysisResult(
@@ -179,7 +186,9 @@ def check_match(reads: PlateReads, layout: PlateLayout) -> None:
         )
 
 
-def _calibrant_groups(layout: PlateLayout) -> dict[float, list[WellAssignment]]:
+def _calibrant_groups(layout: PlateLayout, values: Mapping[str, float]
+                      ) -> dict[float, list[WellAssignment]]:
+    """Calibrant wells by concentration (``values``: each well's, in the plate's unit)."""
     wells = [layout.get(w) for w in layout.wells_with_role(WellRole.CALIBRANT)]
     if not wells:
         raise LayoutError(
@@ -195,14 +204,15 @@ def _calibrant_groups(layout: PlateLayout) -> dict[float, list[WellAssignment]]:
                 f"calibrant well {item.well} has no concentration: fill the layout's "
                 "'concentration' column for every calibrant"
             )
+        value = values[item.well]
         if item.level is not None:
-            seen = level_conc.setdefault(item.level, (item.concentration, item.well))
-            if seen[0] != item.concentration:
+            seen = level_conc.setdefault(item.level, (value, item.well))
+            if seen[0] != value:
                 raise LayoutError(
                     f"calibrant level {item.level} has concentration {seen[0]:g} in well "
-                    f"{seen[1]} but {item.concentration:g} in well {item.well}"
+                    f"{seen[1]} but {value:g} in well {item.well}"
                 )
-        groups.setdefault(item.concentration, []).append(item)
+        groups.setdefault(value, []).append(item)
     return dict(sorted(groups.items()))
 
 
@@ -213,7 +223,7 @@ def sample_groups(layout: PlateLayout) -> dict[str, list[WellAssignment]]:
     for well in layout.wells_with_role(WellRole.SAMPLE, WellRole.CONTROL):
         item = layout.get(well)
         assert item is not None
-        name = item.sample or well
+        name = group_name(item)
         if roles.setdefault(name, item.role) is not item.role:
             raise LayoutError(
                 f"'{name}' is both a sample and a control (well {well}): give them distinct ids"

@@ -53,7 +53,7 @@ def analyze_rates(
     for well in layout.wells_with_role(WellRole.CALIBRANT):
         item = layout.get(well)
         assert item is not None
-        label = f"calibrant {item.concentration:g}" if item.concentration is not None \
+        label = f"calibrant {item.concentration_text()}" if item.concentration is not None \
             else f"calibrant {item.level or well}"
         levels.setdefault(label, []).append(well)
     named += [(label, WellRole.CALIBRANT, wells) for label, wells in levels.items()]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from plateflow.analysis.layout_units import group_name
 from plateflow.analysis.models import Fit
 from plateflow.analysis.qc import correct, finite_or_none, replicate_stats, spread_flags
 from plateflow.model.analysis import (
@@ -77,8 +78,8 @@ def well_values(
 
 def _group_name(item: WellAssignment) -> str:
     if item.role is WellRole.CALIBRANT:
-        return f"calibrant {item.concentration:g}" if item.concentration is not None else \
-            "calibrant"
+        return f"calibrant {item.concentration_text()}" if item.concentration is not None \
+            else "calibrant"
     if item.role in (WellRole.SAMPLE, WellRole.CONTROL):
-        return item.sample or item.well
+        return group_name(item)
     return item.role.value

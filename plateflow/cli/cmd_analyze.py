@@ -86,7 +86,8 @@ def analyze(
     )] = None,
     sheet: Annotated[str | None, typer.Option("--sheet", help="Excel sheet name.")] = None,
     unit: Annotated[str, typer.Option(
-        "--unit", help="Unit of the layout's calibrant concentrations, for tables and plots.",
+        "--unit", help="Unit of the layout's calibrant concentrations, for tables and plots "
+        "(a layout that writes its units, e.g. 1000 pg/mL, names it; --unit then converts).",
     )] = "",
     no_blank: Annotated[bool, typer.Option(
         "--no-blank", help="Do not subtract the blank mean.",

@@ -30,6 +30,7 @@ from __future__ import annotations
 from plateflow.compile import channel_spacing, channels
 from plateflow.compile.context import CompileContext
 from plateflow.errors import CompileError, InputError
+from plateflow.model.concentration import in_base_units
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.loading_order import natural_key
 from plateflow.model.protocol import DispenseStep, WashStep
@@ -71,6 +72,8 @@ def loading_rank(item: WellAssignment) -> Rank:
     name = natural_key(item.liquid())
     if item.role is WellRole.CALIBRANT:
         concentration, level = item.concentration, item.level
+        if concentration is not None:  # pg/mL and ng/mL calibrants on one scale
+            concentration = in_base_units(concentration, item.unit)
         return (0, -concentration if concentration is not None else 0.0,
                 float(level) if level is not None else 0.0, name)
     return (_GROUP.get(item.role, 4), 0.0, 0.0, name)

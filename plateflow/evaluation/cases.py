@@ -49,6 +49,9 @@ class Case:
     layout_path: Path | None = None
     excluded: bool = False
     meta: dict[str, Any] = field(default_factory=dict)
+    layout_error: str | None = None
+    """Why the case's layout file did not read (only when loaded with ``keep_layout_error``;
+    :attr:`layout` is then the default layout): a score reports it as the case's error."""
 
     @property
     def expected_steps(self) -> list[dict[str, Any]]:
@@ -146,8 +149,12 @@ def find_layout(protocol_path: Path) -> Path | None:
     return None
 
 
-def load_case(protocol_path: Path) -> Case:
-    """Load one case from its ``NAME.txt`` path; raises InputError naming the file."""
+def load_case(protocol_path: Path, *, keep_layout_error: bool = False) -> Case:
+    """Load one case from its ``NAME.txt`` path; raises InputError naming the file.
+
+    ``keep_layout_error``: a layout that does not read is kept as the case's
+    :attr:`Case.layout_error` instead (a score needs the text, not the layout, and one bad
+    layout must not stop a set)."""
     json_path = protocol_path.with_suffix(".json")
     if not json_path.is_file():
         raise InputError(f"case {protocol_path.stem}: {json_path.name} (expected steps) is missing")
@@ -165,13 +172,14 @@ def load_case(protocol_path: Path) -> Case:
                                             else "")
         raise InputError(f"{json_path}: not in the benchmark format: {shown}")
     layout_path = find_layout(protocol_path)
-    if layout_path is None:
-        layout = default_layout()
-    else:
+    layout, layout_error = default_layout(), None
+    if layout_path is not None:
         try:
             layout = read_layout(layout_path)
         except LayoutError as exc:
-            raise InputError(f"{layout_path}: {exc}") from None
+            if not keep_layout_error:
+                raise InputError(f"{layout_path}: {exc}") from None
+            layout_error = f"LayoutError: {exc}"
     notes = expected.get("notes", "")
     return Case(
         id=str(expected.get("id") or protocol_path.stem),
@@ -181,12 +189,14 @@ def load_case(protocol_path: Path) -> Case:
         path=protocol_path,
         layout_path=layout_path,
         excluded=notes.lstrip().upper().startswith(EXCLUDE_MARK),
+        layout_error=layout_error,
     )
 
 
 def load_cases(directory: Path, *, include_excluded: bool = False,
-               only: list[str] | None = None) -> list[Case]:
-    """All cases of a folder in name order; EXCLUDE-marked ones only when asked.
+               only: list[str] | None = None, keep_layout_errors: bool = False) -> list[Case]:
+    """All cases of a folder in name order; EXCLUDE-marked ones only when asked
+    (``keep_layout_errors``: see :func:`load_case`).
 
     ``only`` keeps the cases whose id is listed (unknown ids are an error, so a
     typo never silently shrinks a sweep).
@@ -199,7 +209,7 @@ def load_cases(directory: Path, *, include_excluded: bool = False,
         raise InputError(
             f"{directory} holds no cases: expected NAME.txt + NAME.json pairs (FORMAT.md v1)"
         )
-    cases = [load_case(p) for p in texts]
+    cases = [load_case(p, keep_layout_error=keep_layout_errors) for p in texts]
     if only:
         known = {c.id for c in cases}
         unknown = [name for name in only if name not in known]

@@ -340,19 +340,22 @@ def score_dir(cases_dir: str | Path, predict_fn: PredictFn) -> ScoreSummary:
 
     Negative examples (no expected step, e.g. marked EXCLUDE) are scored too: an empty
     prediction is right.  A prediction that raises scores as an empty prediction and
-    keeps the error message in :attr:`CaseScore.error`.
+    keeps the error message in :attr:`CaseScore.error`; so does a case whose layout does
+    not read (the other cases are still scored).
     """
     from plateflow.evaluation.cases import load_cases
     from plateflow.model.protocol import StructuredProtocol
     from plateflow.parse.bench import to_bench
 
     scores: list[CaseScore] = []
-    for case in load_cases(Path(cases_dir), include_excluded=True):
-        error = None
+    for case in load_cases(Path(cases_dir), include_excluded=True, keep_layout_errors=True):
+        error = case.layout_error  # a broken case file: its row says so, like a parse error
+        prediction: Any = {"instrument": []}
         try:
-            prediction = predict_fn(case.text)
-            if isinstance(prediction, StructuredProtocol):
-                prediction = to_bench(prediction)
+            if error is None:
+                prediction = predict_fn(case.text)
+                if isinstance(prediction, StructuredProtocol):
+                    prediction = to_bench(prediction)
         except Exception as exc:  # one failing case must not stop a benchmark run
             prediction = {"instrument": []}
             error = f"{type(exc).__name__}: {exc}"

@@ -150,11 +150,11 @@ class _Writer(LiquidWriter):
             grouped.setdefault(load.liquid, []).append(load)
         for index, (liquid, group) in enumerate(grouped.items()):
             var = f"liquid_{index + 1}"
-            value = self.plan.layout.concentration_of(liquid)
+            value = self.plan.layout.concentration_text_of(liquid)
             numbers = [str(load.position) for load in group]
             where = (f"reservoir position {numbers[0]}" if len(numbers) == 1 else
                      f"reservoir positions {', '.join(numbers[:-1])} and {numbers[-1]}") + (
-                f", concentration {value:g}" if value is not None else "") + (
+                f", concentration {value}" if value is not None else "") + (
                 ", loaded at the pause before its step" if group[0].loaded_at_pause else "")
             self.line(f"{var} = protocol.define_liquid({literal(liquid)}, description="
                       f"{literal(where)}, display_color="

@@ -16,6 +16,9 @@ import math
 import re
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Annotated
+
+from pydantic import AfterValidator
 
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 
@@ -121,6 +124,16 @@ def unit_kind(written: str) -> str:
     return kind
 
 
+def check_unit(unit: str) -> str:
+    """``unit`` when a concentration cell may give it, else ConcentrationError saying why."""
+    unit_kind(unit)
+    return unit
+
+
+ConcentrationUnit = Annotated[str, AfterValidator(check_unit)]
+"""A well's concentration unit, checked as the CSV reader checks it (a JSON layout too)."""
+
+
 @lru_cache(maxsize=1)
 def _kinds() -> dict[frozenset[tuple[str, float]], str]:
     """:data:`ACCEPTED_KINDS` keyed by pint's dimensionality (its items), so the order pint
@@ -146,6 +159,16 @@ def convert(value: float, unit: str, target: str) -> float:
     except Exception:
         raise ConcentrationError(f"{value:g} {unit} cannot be expressed in {target}: they "
                                  "measure different things") from None
+
+
+def in_base_units(value: float, unit: str | None) -> float:
+    """``value`` in pint's base units of ``unit`` (a bare number as it is): one scale on
+    which calibrants written in pg/mL and ng/mL sort together."""
+    if unit is None:
+        return value
+    from plateflow.model.quantities import units
+
+    return float(units().Quantity(value, unit_name(unit)).to_base_units().magnitude)
 
 
 def read_concentration(text: str) -> CellValue:

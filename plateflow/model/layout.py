@@ -23,7 +23,7 @@ from pydantic import (
 )
 
 from plateflow.errors import LayoutError
-from plateflow.model.concentration import convert, unit_kind
+from plateflow.model.concentration import ConcentrationUnit, convert
 from plateflow.model.empty import empty_list
 from plateflow.model.names import check_one_line
 from plateflow.regex_cache import compile as re_compile  # kept on disk
@@ -150,14 +150,6 @@ def check_group_name(name: str) -> str:
 
 
 GroupName = Annotated[str, AfterValidator(check_group_name)]
-
-
-def _check_unit(unit: str) -> str:
-    unit_kind(unit)  # ValueError (a ConcentrationError) saying why it is no unit of this column
-    return unit
-
-
-ConcentrationUnit = Annotated[str, AfterValidator(_check_unit)]
 
 OPTIONAL_FIELDS = ("unit", "analyte", "dilution", "label")
 """Fields a well dumps only when set: a layout without them dumps as it did before they
@@ -304,6 +296,7 @@ class PlateLayout(BaseModel):
         return item if item is not None else self._by_well.get(self.plate.normalize(well))
 
     def _calibrant(self, liquid: str) -> WellAssignment | None:
+        """The first calibrant well of ``liquid`` that gives a concentration."""
         for item in self.wells:
             if (item.role is WellRole.CALIBRANT and item.concentration is not None
                     and item.liquid() == liquid):
@@ -326,9 +319,11 @@ class PlateLayout(BaseModel):
         item = self._calibrant(liquid)
         if item is None or item.concentration is None:
             return liquid
-        if f"{item.concentration:g}" in liquid:  # 'calibrant 1000' says it already
+        if item.level is None:  # 'calibrant 1000' (no level) is named by its value already
             return liquid
         if item.unit is None:
+            if f"{item.concentration:g}" in liquid:  # kept as it was: 'calibrant 5' at 5
+                return liquid
             return f"{liquid} (concentration {item.concentration:g})"
         return f"{liquid} ({item.concentration_text()})"
 

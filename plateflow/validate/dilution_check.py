@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from plateflow.model.concentration import ConcentrationError
 from plateflow.model.layout import PlateLayout, WellRole
 from plateflow.model.protocol import StructuredProtocol, TransferStep
 from plateflow.simulate.result import SimulationResult
@@ -94,15 +95,20 @@ def _levels(layout: PlateLayout, simulation: SimulationResult, index: int,
         want, base = layout.get(target), layout.get(start)
         if want is None or base is None or want.concentration is None or not base.concentration:
             continue
+        try:  # the layout may write the chain's wells in units of one kind (ng/mL, pg/mL)
+            wanted = want.concentration_as(base.unit)
+        except ConcentrationError:
+            continue  # of two kinds: the layout reader's own check, not a dilution's
         top_share = share(start)
-        if top_share <= 0:
+        if top_share <= 0 or wanted is None:
             continue
         plate = base.concentration * share(target) / top_share
-        if abs(plate - want.concentration) > TOLERANCE * max(want.concentration, 1e-9):
+        if abs(plate - wanted) > TOLERANCE * max(wanted, 1e-9):
             wrong.append(target)
-            detail = detail or (f"{target} will hold {plate:.4g} where the layout says "
-                                f"{want.concentration:g} (from {start} at "
-                                f"{base.concentration:g})")
+            unit = f" {base.unit}" if base.unit else ""
+            detail = detail or (f"{target} will hold {plate:.4g}{unit} where the layout says "
+                                f"{want.concentration_text()} (from {start} at "
+                                f"{base.concentration_text()})")
     if not wrong:
         return []
     return [Finding(

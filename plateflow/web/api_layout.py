@@ -105,6 +105,8 @@ def layout_view(layout: PlateLayout, platform: Platform) -> dict:
             "liquid": item.liquid(),
             "replicate": item.replicate,
             "concentration": item.concentration,
+            "concentration_text": item.concentration_text(),  # with its unit: '1000 pg/mL'
+            "dilution": item.dilution,
             "group": item.group,
         }
     plate = layout.plate

@@ -138,12 +138,15 @@ def assign(layout: PlateLayout, wells: list[str], spec: Assignment) -> PlateLayo
         if number is None:
             number = _next_number(kept, spec.role, prefix)
         concentration = None if spec.concentration is None else float(f"{spec.concentration:.6g}")
+        # New standards take the unit the layout's standards are written in (one curve).
+        unit = next((i.unit for i in layout.wells if i.role is WellRole.CALIBRANT and i.unit),
+                    None) if concentration is not None else None
         for group in split_groups(plate, sorted(selected), spec.replicates, spec.direction):
             for well in group:
                 item = WellAssignment(well=well, role=spec.role, group=groups.get(well))
                 if spec.role is WellRole.CALIBRANT:
                     item.level = level
-                    item.concentration = concentration
+                    item.concentration, item.unit = concentration, unit
                 elif spec.role in (WellRole.SAMPLE, WellRole.CONTROL):
                     item.sample = f"{prefix}{number}"
                 new.append(item)

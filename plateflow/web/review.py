@@ -308,6 +308,8 @@ def well_history(record: Any, well: str) -> dict:
         "liquid": item.liquid() if item is not None else "",
         "level": item.level if item is not None else None,
         "concentration": item.concentration if item is not None else None,
+        "concentration_text": item.concentration_text() if item is not None else None,
+        "dilution": item.dilution if item is not None else None,
         "sample": item.sample if item is not None else None,
         "replicate": item.replicate if item is not None else None,
         "group": item.group if item is not None else None,

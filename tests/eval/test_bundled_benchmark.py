@@ -125,10 +125,11 @@ def test_format_checker_accepts_the_third_party_dev_labels(shared_dev: Path):
 BENCHMARKS = Path(__file__).resolve().parents[2] / "benchmarks"
 
 
-@pytest.mark.parametrize("folder, count", [("blind16", 38), ("blind17", 24)])
+@pytest.mark.parametrize("folder, count", [("blind16", 38), ("blind17", 24), ("blind19", 24),
+                                           ("blind20", 24), ("blind21", 24)])
 def test_the_blind_sets_are_in_the_case_format(folder: str, count: int):
-    """benchmarks/blind16 and blind17: every case is in the format and has a layout that
-    reads."""
+    """benchmarks/blind16 to blind21: every case is in the format and has a layout that
+    reads (blind21's set n as its writer wrote it: units, dilutions, named levels)."""
     from plateflow.model.layout_io import read_layout
 
     cases = sorted((BENCHMARKS / folder).glob("*.json"))

@@ -32,7 +32,7 @@ function renderPlate() {
           well.classList.add("grouped");
           if (view.size === 96) well.append(el("span", { class: "gname", text: cell.group }));
         }
-        well.title = `${name}: ${cell.liquid}` + (cell.concentration !== null ? ` (${cell.concentration})` : "") + (cell.replicate ? `, replicate ${cell.replicate}` : "") + (cell.group ? `, group ${cell.group}` : "");
+        well.title = `${name}: ${cell.liquid}` + (cell.concentration !== null ? ` (${cell.concentration_text ?? cell.concentration})` : "") + (cell.replicate ? `, replicate ${cell.replicate}` : "") + (cell.group ? `, group ${cell.group}` : "");
       } else {
         well.title = `${name}: empty`;
       }
@@ -77,7 +77,8 @@ function renderInspector() {
   const box = clear($("inspector"));
   box.append(el("dt", { text: "well" }), el("dd", { text: name }));
   const rows = cell ? [["role", cell.role], ["liquid", cell.liquid], ["label", cell.label],
-    ["concentration", cell.concentration ?? "–"], ["replicate", cell.replicate ?? "–"]] : [["role", "empty"]];
+    ["concentration", cell.concentration_text ?? cell.concentration ?? "–"],
+    ["dilution", cell.dilution ? `1:${cell.dilution}` : "–"], ["replicate", cell.replicate ?? "–"]] : [["role", "empty"]];
   if (cell) rows.push(["group", cell.group || "–"]);
   for (const [k, v] of rows) box.append(el("dt", { text: k }), el("dd", { text: v }));
   $("plate").querySelectorAll(".well.cursor").forEach((w) => w.classList.remove("cursor"));

@@ -73,7 +73,8 @@ async function inspectRunWell(well) {
   if (asked !== runPlate.asked) return;
   const box = clear($("run-well"));
   const facts = [["role", data.role], ["liquid", data.liquid || "–"], ["group", data.group || "–"],
-    ["concentration", data.concentration ?? "–"], ["replicate", data.replicate ?? "–"],
+    ["concentration", data.concentration_text ?? data.concentration ?? "–"],
+    ["dilution", data.dilution ? `1:${data.dilution}` : "–"], ["replicate", data.replicate ?? "–"],
     ["at the end", data.simulated ? `${volume(data.final_volume_ul)}` + (Object.keys(data.contents).length ? ` (${Object.entries(data.contents).map(([l, v]) => `${l} ${volume(v)}`).join(", ")})` : "") : "not simulated"]];
   box.append(el("h3", { text: `Well ${data.well}` }),
     el("dl", { class: "inspector" }, facts.flatMap(([k, v]) => [el("dt", { text: k }), el("dd", { text: v })])));
