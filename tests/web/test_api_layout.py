@@ -105,3 +105,26 @@ def test_naming_empty_wells_is_refused_with_one_line(client):
     assert refused.status_code in (400, 422)
     error = refused.json()["error"]
     assert error["kind"] == "LayoutError" and "G12, H12 hold nothing yet" in error["message"]
+
+
+def test_a_layout_written_with_units_dilutions_and_named_levels_imports_and_exports(client):
+    text = ("well,role,level,concentration,sample,replicate\n"
+            "A1,standard,1,1000 pg/mL,TNF,1\nA2,sample,,1:100,mouse1,1\n"
+            "A3,control,NC,,,1\nA4,sample,1,100 ng/mL EGF,ERK,1\n")
+    view = client.post("/api/layout/import", json={"csv": text})
+    assert view.status_code == 200, view.text
+    cells = view.json()["cells"]
+    assert cells["A1"]["concentration"] == 1000
+    assert cells["A1"]["concentration_text"] == "1000 pg/mL"
+    assert (cells["A2"]["liquid"], cells["A2"]["dilution"]) == ("sample mouse1 1:100", 100)
+    assert cells["A3"]["liquid"] == "control NC"
+    assert cells["A4"]["concentration_text"] == "100 ng/mL EGF"
+    exported = client.post("/api/layout/export", json={"layout": view.json()["layout"]})
+    assert parse_layout_csv(exported.text).wells == parse_layout_csv(text).wells
+
+
+def test_a_calibrants_named_level_is_a_json_error_of_one_line(client):
+    response = client.post("/api/layout/import", json={
+        "csv": "well,role,level,concentration\nA1,standard,NC,5 ng/mL\n"})
+    assert response.status_code == 422
+    assert "line 2: level 'NC' of a calibrant must be a number" in response.text

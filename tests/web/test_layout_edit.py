@@ -174,3 +174,17 @@ def test_naming_leaves_the_given_layout_unchanged():
     layout = _ladder()
     name_group(layout, ["A1"], "NSB")
     assert layout.groups() == {}
+
+
+def test_new_standards_take_the_unit_the_layouts_standards_are_written_in():
+    layout = parse_layout_csv("well,role,level,concentration\nA1,standard,1,1000 pg/mL\n"
+                              "A2,sample,,\n")
+    changed = assign(layout, ["B1", "C1"], Assignment(role=WellRole.CALIBRANT, replicates=1,
+                                                      concentration=500, dilution=2))
+    by_well = {item.well: item for item in changed.wells}
+    assert [(by_well[w].concentration, by_well[w].unit) for w in ("B1", "C1")] == [
+        (500, "pg/mL"), (250, "pg/mL")]
+    # A layout of bare numbers stays one.
+    plain = assign(parse_layout_csv("well,role\nA2,sample\n"), ["B1"],
+                   Assignment(role=WellRole.CALIBRANT, replicates=1, concentration=500))
+    assert [item.unit for item in plain.wells if item.well == "B1"] == [None]
