@@ -12,15 +12,7 @@ from enum import StrEnum
 from functools import cached_property
 from typing import Annotated, Literal
 
-from pydantic import (
-    AfterValidator,
-    BaseModel,
-    ConfigDict,
-    Field,
-    SerializerFunctionWrapHandler,
-    model_serializer,
-    model_validator,
-)
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
 
 from plateflow.errors import LayoutError
 from plateflow.model.concentration import ConcentrationUnit, convert
@@ -151,9 +143,12 @@ def check_group_name(name: str) -> str:
 
 GroupName = Annotated[str, AfterValidator(check_group_name)]
 
-OPTIONAL_FIELDS = ("unit", "analyte", "dilution", "label")
-"""Fields a well dumps only when set: a layout without them dumps as it did before they
-existed."""
+
+
+def _unset(value: object) -> bool:
+    """The fields added with units and dilutions dump only when set: a layout without them
+    dumps as it did before they existed."""
+    return value is None
 
 
 class WellAssignment(BaseModel):
@@ -177,25 +172,17 @@ class WellAssignment(BaseModel):
         default=None, ge=0, description="µL of ``start`` in the well before the run (0: a "
         "coating or cells with no liquid over them).")
     unit: ConcentrationUnit | None = Field(
-        default=None, max_length=40, description="The unit of ``concentration`` as the "
-        "layout writes it (pg/mL, uM, ug, U/mL); none: the layout gives bare numbers.")
+        default=None, exclude_if=_unset, max_length=40, description="The unit of "
+        "``concentration`` as the layout writes it (pg/mL, uM, ug, U/mL); none: bare numbers.")
     analyte: str | None = Field(
-        default=None, max_length=80, description="What the concentration is of, as written "
-        "after its unit ('100 ng/mL EGF': EGF).")
+        default=None, exclude_if=_unset, max_length=80, description="What the concentration "
+        "is of, as written after its unit ('100 ng/mL EGF': EGF).")
     dilution: float | None = Field(
-        default=None, ge=1, description="The well holds its sample diluted this many times "
-        "('1:100' -> 100): each dilution of a sample is its own liquid.")
+        default=None, exclude_if=_unset, ge=1, description="The well holds its sample diluted "
+        "this many times ('1:100' -> 100): each dilution of a sample is its own liquid.")
     label: str | None = Field(
-        default=None, max_length=40, description="A name the layout gives in the level "
-        "column of a well that is no calibrant ('NC', 'LPC'), kept beside its sample id.")
-
-    @model_serializer(mode="wrap")
-    def _dump_set_fields(self, handler: SerializerFunctionWrapHandler) -> dict[str, object]:
-        data = handler(self)
-        for name in OPTIONAL_FIELDS:
-            if data.get(name) is None:
-                data.pop(name, None)
-        return data
+        default=None, exclude_if=_unset, max_length=40, description="A name the layout gives "
+        "in the level column of a well that is no calibrant ('NC', 'LPC'), beside its id.")
 
     @model_validator(mode="after")
     def _group_needs_a_role(self) -> WellAssignment:

@@ -81,7 +81,9 @@ def _level(text: str, role: WellRole, sample: str | None, line: int
     if len(text) > 40:
         raise LayoutError(f"line {line}: level '{text[:40]}...' is longer than 40 "
                           "characters: a level is a number or a short name such as NC")
-    return (None, None, text) if sample is None else (None, text, sample)
+    if sample is None or sample == text:  # 'HPC' beside sample 'HPC' says it once
+        return None, None, text
+    return None, text, sample
 
 
 def _is_number(text: str) -> bool:

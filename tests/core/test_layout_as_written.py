@@ -91,7 +91,7 @@ def test_a_dilution_column_reads_too_and_two_dilutions_of_one_well_are_refused()
 
 
 @pytest.mark.parametrize("level, sample, name, label", [
-    ("NC", "", "NC", None), ("LPC", "LPC pool", "LPC pool", "LPC"), ("HPC", "HPC", "HPC", "HPC"),
+    ("NC", "", "NC", None), ("LPC", "LPC pool", "LPC pool", "LPC"), ("HPC", "HPC", "HPC", None),
 ])
 def test_a_named_level_of_a_control_is_its_name_or_a_label(level, sample, name, label):
     item = one(f"A1,control,{level},,{sample},1")
