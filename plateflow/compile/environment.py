@@ -43,6 +43,7 @@ from plateflow.model.commands import (
 )
 from plateflow.model.protocol import IncubateStep, LidStep, ReadStep, ShakeStep
 from plateflow.model.quantities import ROOM_TEMPERATURE_RANGE, Range, resolve
+from plateflow.model.reader_settings import settings_of
 
 
 def _checked_duration(ctx: CompileContext, seconds: float, what: str) -> float:
@@ -326,7 +327,7 @@ def read(ctx: CompileContext, step: ReadStep) -> None:
     trans(ctx, reader_slot)
     ctx.emit(AnalyzerStart, rules.READ, mode=step.mode, wavelength_nm=wavelength,
              reference_nm=list(step.reference_nm), excitation_nm=step.excitation_nm,
-             emission_nm=step.emission_nm, **_program(step))
+             emission_nm=step.emission_nm, **_program(step), **settings_of(step))
     trans(ctx, staging)
     ctx.emit(AnalyzerClose, rules.READ)
     move_plate(ctx, home)

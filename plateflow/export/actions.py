@@ -16,6 +16,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from plateflow.model.reader_settings import emission_text, settings_text
+
 PLATE = "plate"
 """Labware key of the sample plate in actions and ledgers."""
 
@@ -95,6 +97,12 @@ class ReadSpec:
     """Reads of a kinetic program (the plate stays in the reader)."""
     interval_s: float | None = None
     temperature_c: float | None = None
+    read_from: str | None = None
+    extra_emission_nm: tuple[float, ...] = ()
+    gain: float | str | None = None
+    flashes: int | None = None
+    integration_s: float | None = None
+    """The reader's other settings (model/reader_settings.py): a person sets them."""
 
     @classmethod
     def of(cls, start: Any) -> ReadSpec:
@@ -102,7 +110,9 @@ class ReadSpec:
         return cls(mode=start.mode, wavelength_nm=start.wavelength_nm,
                    reference_nm=tuple(start.reference_nm), excitation_nm=start.excitation_nm,
                    emission_nm=start.emission_nm, reads=start.reads,
-                   interval_s=start.interval_s, temperature_c=start.temperature_c)
+                   interval_s=start.interval_s, temperature_c=start.temperature_c,
+                   read_from=start.read_from, extra_emission_nm=tuple(start.extra_emission_nm),
+                   gain=start.gain, flashes=start.flashes, integration_s=start.integration_s)
 
     def describe(self) -> str:
         return self._measure() + self._program()
@@ -113,13 +123,14 @@ class ReadSpec:
                 "absorbance")
             if self.reference_nm:
                 text += " (reference " + ", ".join(f"{r:g}" for r in self.reference_nm) + " nm)"
-            return text
+            return ", ".join([text, *settings_text(self)])
         parts = [self.mode]
         if self.excitation_nm:
             parts.append(f"excitation {self.excitation_nm:g} nm")
-        if self.emission_nm:
-            parts.append(f"emission {self.emission_nm:g} nm")
-        return ", ".join(parts)
+        emission = emission_text(self.emission_nm, list(self.extra_emission_nm))
+        if emission:
+            parts.append(emission)
+        return ", ".join(parts + settings_text(self))
 
     def _program(self) -> str:
         """The reader settings a person sets: its temperature and kinetic program."""

@@ -15,6 +15,7 @@ from plateflow.export.actions import ReadSpec
 from plateflow.model import commands as cmd
 from plateflow.model.backend import ModulePlacement
 from plateflow.model.quantities import ROOM_TEMPERATURE_RANGE, resolve
+from plateflow.model.reader_settings import settings_text
 
 OFFDECK = "offdeck"
 
@@ -89,6 +90,9 @@ class ModuleLowering:
                     f"this {plate_size}-well plate")
         if spec.mode != "absorbance":
             return f"the on-deck reader measures absorbance only, not {spec.mode}"
+        settings = settings_text(spec)
+        if settings:  # "gain 80", "25 flashes per well": it has no such setting
+            return f"the on-deck reader cannot be set to {', '.join(settings)}"
         if spec.temperature_c is not None and spec.temperature_c > 25:
             return f"the on-deck reader holds no temperature ({spec.temperature_c:g} °C)"
         filters = module.wavelengths_nm

@@ -22,6 +22,7 @@ from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, TypeAdapter
 
 from plateflow.model.compat import at_default
 from plateflow.model.empty import empty_dict, empty_list
+from plateflow.model.reader_settings import ExtraEmissions, Flashes, Gain, IntegrationS, ReadFrom
 
 Module = Literal[
     "liquid_handler", "plate_transporter", "plate_loader", "heating_plate", "shaker",
@@ -271,6 +272,12 @@ class AnalyzerStart(_Command):
     temperature_c: float | None = Field(
         default=None, exclude_if=at_default(None),
         description="The temperature the reader holds during the program.")
+    # The reader's other settings as the read states them (model/reader_settings.py).
+    read_from: ReadFrom
+    extra_emission_nm: ExtraEmissions
+    gain: Gain
+    flashes: Flashes
+    integration_s: IntegrationS
 
     @property
     def program_s(self) -> float:

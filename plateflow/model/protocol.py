@@ -19,6 +19,7 @@ from plateflow.model.empty import empty_list
 from plateflow.model.names import OneLine
 from plateflow.model.plate_start import PlateStart
 from plateflow.model.quantities import Amount, Range
+from plateflow.model.reader_settings import ExtraEmissions, Flashes, Gain, IntegrationS, ReadFrom
 from plateflow.model.selection import WellSelection
 
 SCHEMA_VERSION = "1.0"
@@ -187,6 +188,12 @@ class ReadStep(_Step):
         default=None, exclude_if=at_default(None),
         description="The temperature the reader holds while it reads (\"read "
                                   "at 37 °C\", \"in a reader pre-warmed to 30 °C\").")
+    # The reader's other settings (model/reader_settings.py), dumped only when set.
+    read_from: ReadFrom
+    extra_emission_nm: ExtraEmissions
+    gain: Gain
+    flashes: Flashes
+    integration_s: IntegrationS
 
     @property
     def kinetic(self) -> bool:

@@ -26,6 +26,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import Range, resolve
+from plateflow.model.reader_settings import settings_text
 from plateflow.model.selection import WellSelection
 from plateflow.model.well_ranges import wells_text
 
@@ -170,15 +171,25 @@ def step_text(step) -> str:
             if step.excitation_nm is not None:
                 details.append(f"excitation {number(step.excitation_nm)} nm")
             if step.emission_nm is not None:
-                details.append(f"emission {number(step.emission_nm)} nm")
+                details.append("emission " + " and ".join(
+                    f"{number(v)} nm" for v in (step.emission_nm, *step.extra_emission_nm)))
+            details += settings_text(step)
             return ("Read fluorescence" + (f" ({', '.join(details)})" if details else "")
                     + _read_program(step) + ".")
         text = "Read luminescence" if step.mode == "luminescence" else "Read absorbance"
         if step.wavelength_nm is not None:
             text += f" at {amount(step.wavelength_nm, 'wavelength')}"
+            # a two-filter luminescence read (BRET): "at 460 nm and 618 nm"
+            text += "".join(f" and {number(v)} nm" for v in step.extra_emission_nm)
         if step.reference_nm:
             refs = " and ".join(f"{number(r)} nm" for r in step.reference_nm)
             text += f" (reference {refs})"
+        settings = settings_text(step)
+        if step.wavelength_nm is None and step.emission_nm is not None:
+            # a luminescence read through a filter ("em 450 nm"): the filter is its setting
+            settings.insert(0, "emission " + " and ".join(
+                f"{number(v)} nm" for v in (step.emission_nm, *step.extra_emission_nm)))
+        text += f" ({', '.join(settings)})" if settings else ""
         return text + _read_program(step) + "."
     if isinstance(step, LidStep):
         return "Put the lid on the plate." if step.action == "on" else "Remove the plate lid."

@@ -2,8 +2,9 @@
 
 A luminescence read has no reference wavelength: each wavelength it states is an emission
 filter ("donor luminescence, 450 nm emission", "luminescence at 460 and 618 nm" in a BRET
-assay).  A two-filter read written as one step stays one read with its first filter (as
-docs/benchmark-format.md labels it); two reads written as two steps stay two.
+assay).  A two-filter read written as one step stays one read with its first filter as
+``emission_nm`` (as docs/benchmark-format.md labels it) and the others in
+``extra_emission_nm``; two reads written as two steps stay two.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ def _emissions(step: ReadStep, clause: str) -> list[float]:
 def luminescence_filters(drafts: list[Draft]) -> list[Draft]:
     """A luminescence read's stated wavelength is its emission filter, never a reference
     ("luminescence at 460 nm (donor) and 618 nm (acceptor)": one read through both filters,
-    the first kept as ``emission_nm``, the others named in a warning).  Reads the text
+    the first kept as ``emission_nm``, the others as ``extra_emission_nm``).  Reads the text
     states as steps of their own stay apart (:func:`~.read_passes.merge_reads`)."""
     for draft in drafts:
         step = draft.step
@@ -46,25 +47,19 @@ def luminescence_filters(drafts: list[Draft]) -> list[Draft]:
         if not isinstance(step, ReadStep) or step.mode != "luminescence" or step.count > 1:
             continue
         emissions = _emissions(step, draft.clause)
-        if not emissions or step.emission_nm is not None:
+        if not emissions or step.emission_nm not in (None, emissions[0]):
             continue
-        step.emission_nm, step.reference_nm = emissions[0], []
-        if len(emissions) > 1:
-            others = ", ".join(f"{v:g}" for v in emissions[1:])
-            step.warnings.append(f"the read also goes through the {others} nm emission "
-                                 "filter: set every filter on the reader")
+        if step.emission_nm is None:
+            step.emission_nm, step.reference_nm = emissions[0], []
+        step.extra_emission_nm = emissions[1:]
     return drafts
 
 
 def _more_emissions(step: ReadStep, clause: str) -> None:
     """"excitation 337 nm, emission 620 and 665 nm" (HTRF, TR-FRET): the read keeps its first
-    filter as ``emission_nm`` and says the others, which the ratio needs, instead of
-    dropping them without a word."""
+    filter as ``emission_nm`` and the others, which the ratio needs, as
+    ``extra_emission_nm``: every output names them all."""
     emissions = _emissions(step, clause)
     if step.emission_nm is None or len(emissions) < 2 or emissions[0] != step.emission_nm:
         return
-    others = ", ".join(f"{v:g}" for v in emissions[1:])
-    note = (f"the read also goes through the {others} nm emission filter (a two-channel, "
-            "ratio read): set every filter on the reader")
-    if note not in step.warnings:
-        step.warnings.append(note)
+    step.extra_emission_nm = emissions[1:]

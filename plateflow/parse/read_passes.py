@@ -11,6 +11,7 @@ import re
 from plateflow.model.protocol import IncubateStep, LidStep, ReadStep, ShakeStep
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.read_settings import merge_settings
 from plateflow.parse.steps import read_mode
 from plateflow.parse.word_order import reader_placement
 
@@ -84,6 +85,7 @@ def merge_reads(drafts: list[Draft]) -> list[Draft]:
                     last.count, last.interval_s = step.count, step.interval_s
                 if last.temperature_c is None:
                     last.temperature_c = step.temperature_c
+                merge_settings(last, step)  # "Read plate. Bottom read, gain 80": kept
                 last.warnings = [w for w in last.warnings if not (
                     w.startswith("no read wavelength") and last.wavelength_nm is not None)]
                 continue

@@ -48,7 +48,7 @@ from plateflow.parse.read_patterns import (
     PLATE_RE,
     _short,
 )
-from plateflow.parse.read_settings import settings_warning
+from plateflow.parse.read_settings import apply_settings
 from plateflow.parse.reader_temperature import reader_temperature
 from plateflow.parse.reagents import (
     clean_phrase,
@@ -354,8 +354,8 @@ class PlateSteps:
             if not (isinstance(last, IncubateStep) and last.duration_s == incubation.duration_s):
                 self._emit(incubation, clause)  # "read after 5 min": wait, then read
         step, named = build_read(text)
-        settings = settings_warning(getattr(self, "text", clause))
-        if settings:  # "bottom read, gain 60": no field holds them; the person sets them
+        settings = apply_settings(step, getattr(self, "text", clause))
+        if settings:  # "focal height 7 mm": no field holds it; the person sets it
             step.warnings.append(settings)
         self._emit(step, clause, mode_named=named)
         return True

@@ -47,7 +47,8 @@ KIND_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
     "duration": {"incubate": ("duration_s",), "shake": ("duration_s",), "wash": ("soak_s",)},
     "temperature": {"incubate": ("temperature_c",), "read": ("temperature_c",)},
     "speed": {"incubate": ("shake_rpm",), "shake": ("speed_rpm",)},
-    "wavelength": {"read": ("wavelength_nm", "reference_nm", "excitation_nm", "emission_nm")},
+    "wavelength": {"read": ("wavelength_nm", "reference_nm", "excitation_nm", "emission_nm",
+                            "extra_emission_nm")},
     "repeats": {"wash": ("repeats",), "dispense": ("mix_cycles",), "transfer": ("mix_cycles",)},
 }
 UNITS = {"volume": "µL", "duration": "s", "temperature": "°C", "speed": "rpm",

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import pytest
 
+from plateflow.model.render import step_text
 from plateflow.parse import parse_protocol
 from plateflow.parse.read_steps import build_read, read_mode
 
@@ -119,15 +120,20 @@ def test_a_wells_column_naming_groups():
 
 @pytest.mark.parametrize("sentence, first, others", [
     ("Read the plate on an HTRF reader (excitation 337 nm, emission 620 and 665 nm).", 620,
-     "665"),
-    ("Read fluorescence (ex 320 nm, em 615 nm and 665 nm).", 615, "665"),
+     [665]),
+    ("Read fluorescence (ex 320 nm, em 615 nm and 665 nm).", 615, [665]),
     ("Measure time-resolved fluorescence, excitation 340 nm, emission 495 nm and 520 nm.",
-     495, "520"),
+     495, [520]),
+    ("Measure luminescence at 460 nm (donor) and 618 nm (acceptor).", 460, [618]),
+    ("Record BRET luminescence, em 450 nm and 610 nm.", 450, [610]),
 ])
-def test_a_two_channel_fluorescence_read_says_its_second_filter(sentence, first, others):
-    """A TR-FRET/HTRF read through two emission filters kept the first and dropped the
-    second without a word: the 665/620 ratio cannot be computed from one channel."""
+def test_a_two_channel_read_holds_its_second_filter(sentence, first, others):
+    """A TR-FRET/HTRF or BRET read through two emission filters kept the first and said the
+    second only as a warning: the 665/620 ratio cannot be computed from one channel, so the
+    read holds every filter (``extra_emission_nm``) and structured.txt names them all."""
     read = parse_protocol(f"Assay\n\nAdd 5 µL of sample to each well.\n{sentence}\n"
                           ).instrument[-1]
     assert read.emission_nm == first
-    assert any(f"{others} nm emission filter" in w for w in read.warnings)
+    assert read.extra_emission_nm == others
+    assert not any("emission filter" in w for w in read.warnings)
+    assert f"{others[0]} nm" in step_text(read)

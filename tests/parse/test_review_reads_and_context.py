@@ -43,16 +43,59 @@ def test_bare_role_numbers_that_are_not_wavelengths_are_not_read_as_such():
 
 
 @pytest.mark.parametrize("line, settings", [
-    ("2. Read fluorescence ex 560 / em 590, bottom read, gain 60.", ["bottom read", "gain 60"]),
-    ("2. Read at Ex/Em 485/520 (top reading, 25 flashes).", ["top reading", "25 flashes"]),
-    ("2. Read fluorescence at 485/520 nm from the bottom with gain: 80.", ["gain: 80"]),
+    ("2. Read fluorescence ex 560 / em 590, bottom read, focal height 7 mm.",
+     ["focal height 7 mm"]),
+    ("2. Read at Ex/Em 485/520 (top reading, well scan, settle time 50 ms).",
+     ["well scan", "settle time 50 ms"]),
+    ("2. Read HTRF, excitation 337 nm, emission 620 nm and 665 nm, delay 50 µs.",
+     ["delay 50 µs"]),
+    ("2. Read fluorescence at 485/520 nm with gain 80 and gain 100.", ["gain 80", "gain 100"]),
 ])
-def test_reader_settings_are_kept_as_a_warning_on_the_read(line, settings):
+def test_reader_settings_no_field_holds_are_kept_as_a_warning_on_the_read(line, settings):
     read = _read(line)
     notes = [w for w in read.warnings if w.startswith("reader settings")]
     assert len(notes) == 1
     for setting in settings:
         assert setting in notes[0]
+
+
+@pytest.mark.parametrize("line, held", [
+    ("2. Read fluorescence ex 560 / em 590, bottom read, gain 60.",
+     {"read_from": "bottom", "gain": 60}),
+    ("2. Read at Ex/Em 485/520 (top reading, 25 flashes).", {"read_from": "top", "flashes": 25}),
+    ("2. Read fluorescence at 485/520 nm from the bottom with gain: 80.",
+     {"read_from": "bottom", "gain": 80}),
+    ("2. Measure the fluorescence at excitation 490 nm, emission 520 nm, reading from below "
+     "with a gain of 60.", {"read_from": "bottom", "gain": 60}),
+    ("2. Read luminescence from the top with an integration time of 1 s.",
+     {"read_from": "top", "integration_s": 1.0}),
+    ("2. Record luminescence (0.5 s integration per well, optimal gain).",
+     {"integration_s": 0.5, "gain": "auto"}),
+    ("2. Read fluorescence (Ex 360/40, Em 450/40, Gain 55, 400 µs integration).",
+     {"gain": 55, "integration_s": 0.0004}),
+])
+def test_reader_settings_a_read_holds_are_its_fields(line, held):
+    """"Read fluorescence from the bottom ..., gain 80": the side, the gain, the flashes and
+    the integration time are the read's own fields (the bottom read was dropped without a
+    word, the gain only a warning), shown in the step's line, never a warning."""
+    read = _read(line)
+    assert {name: getattr(read, name) for name in held} == held
+    assert not any(w.startswith("reader settings") for w in read.warnings)
+    for name in ("read_from", "gain", "flashes", "integration_s"):
+        if name not in held:
+            assert getattr(read, name) is None
+
+
+@pytest.mark.parametrize("line", [
+    "2. Aspirate the medium from the bottom of the wells and read fluorescence at 485/520 nm.",
+    "2. Read fluorescence at 485/520 nm with a gain of 80%.",
+    "2. Read luminescence with an integration time of 1000.",
+])
+def test_a_setting_not_held_as_written_is_no_field(line):
+    """"from the bottom of the wells" is where a tip aspirates; a gain in % and an
+    integration time without its unit are no value a field can hold as written."""
+    read = _read(line)
+    assert (read.read_from, read.gain, read.integration_s) == (None, None, None)
 
 
 def test_a_read_without_settings_has_no_settings_warning():
