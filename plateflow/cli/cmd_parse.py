@@ -83,7 +83,7 @@ def parse_command(
     elif fmt == "json":
         body = structured.model_dump_json(indent=1) + "\n"
     else:
-        body = render_tagged(structured)
+        body = render_tagged(structured, numbered=True)  # as its warnings name steps
     for warning in warnings:
         typer.echo(f"warning: {warning}", err=True)
     if out is None:

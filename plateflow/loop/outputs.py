@@ -92,7 +92,7 @@ def _tagged(protocol: StructuredProtocol) -> str | None:
         from plateflow.model.render import render_tagged
     except ImportError:
         return None
-    return render_tagged(protocol)
+    return render_tagged(protocol, numbered=True)  # the numbers messages name steps by
 
 
 def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -> str:

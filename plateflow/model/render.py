@@ -216,8 +216,12 @@ def _read_program(step: ReadStep) -> str:
     return text
 
 
-def render_tagged(protocol: StructuredProtocol) -> str:
-    """The tagged text: <KIT_TITLE>, <MANUAL> [1]-[4], <INSTRUMENT> [5]-[6]."""
+def render_tagged(protocol: StructuredProtocol, numbered: bool = False) -> str:
+    """The tagged text: <KIT_TITLE>, <MANUAL> [1]-[4], <INSTRUMENT> [5]-[6].
+
+    ``numbered`` writes each instrument step as "- 3. Read ..." with the 1-based number that
+    warnings, findings and ``--set 3.volume=...`` name it by (structured.txt, the console,
+    the web review); without it each is a "- " item (the text a validator reads)."""
     lines = ["<KIT_TITLE>", protocol.kit_title or "(untitled protocol)", "</KIT_TITLE>", "",
              "<MANUAL>"]
     for section, heading in _SECTIONS:
@@ -236,19 +240,15 @@ def render_tagged(protocol: StructuredProtocol) -> str:
               for r in protocol.reservoirs] or ["- (no reservoir reagents)"]
     lines += [f"- {m.text}" for m in loading]
     lines += ["</MANUAL>", "", "<INSTRUMENT>", "[5] Executable automation steps"]
-    reads = [s for s in protocol.instrument if isinstance(s, ReadStep)]
-    steps = [s for s in protocol.instrument if not isinstance(s, ReadStep)]
-    if reads and protocol.instrument and isinstance(protocol.instrument[-1], ReadStep):
-        # [6] holds the final readout; reads in the middle of a run stay in place
-        tail = []
-        rest = list(protocol.instrument)
-        while rest and isinstance(rest[-1], ReadStep):
-            tail.insert(0, rest.pop())
-        steps, reads = rest, tail
-    else:
-        steps, reads = list(protocol.instrument), []
-    lines += [f"- {step_text(s)}" for s in steps] or ["- (none)"]
+    # [6] holds the final readout; reads in the middle of a run stay in place
+    split = len(protocol.instrument)
+    while split and isinstance(protocol.instrument[split - 1], ReadStep):
+        split -= 1
+    # ("- 3. Read ...": the bullet kept, the text parses back the same as without numbers)
+    items = [(f"- {n}. " if numbered else "- ") + step_text(s)
+             for n, s in enumerate(protocol.instrument, start=1)]
+    lines += items[:split] or ["- (none)"]
     lines += ["", "[6] Readout and QC"]
-    lines += [f"- {step_text(s)}" for s in reads] or ["- (no read)"]
+    lines += items[split:] or ["- (no read)"]
     lines.append("</INSTRUMENT>")
     return "\n".join(lines) + "\n"

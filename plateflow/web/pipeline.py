@@ -40,7 +40,7 @@ def tagged_text(attempt: AttemptRecord) -> str:
         from plateflow.model.render import render_tagged
     except ImportError:  # the renderer is optional for the page: the lists carry the same
         return ""
-    return render_tagged(attempt.protocol)
+    return render_tagged(attempt.protocol, numbered=True)  # as the review numbers steps
 
 
 def attempt_event(attempt: AttemptRecord) -> dict:
