@@ -77,7 +77,8 @@ def settings_text(item: Any) -> list[str]:
         parts.append(f"{item.flashes} flash{'es' if item.flashes > 1 else ''} per well")
     if item.integration_s is not None:
         value = item.integration_s
-        parts.append(f"integration {_g(value * 1000)} ms" if value < 1 else
+        parts.append(f"integration {_g(round(value * 1e6, 3))} µs" if value < 1e-3 else
+                     f"integration {_g(round(value * 1e3, 3))} ms" if value < 1 else
                      f"integration {_g(value)} s")
     return parts
 

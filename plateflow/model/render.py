@@ -181,14 +181,14 @@ def step_text(step) -> str:
             text += f" at {amount(step.wavelength_nm, 'wavelength')}"
             # a two-filter luminescence read (BRET): "at 460 nm and 618 nm"
             text += "".join(f" and {number(v)} nm" for v in step.extra_emission_nm)
-        if step.reference_nm:
-            refs = " and ".join(f"{number(r)} nm" for r in step.reference_nm)
-            text += f" (reference {refs})"
         settings = settings_text(step)
         if step.wavelength_nm is None and step.emission_nm is not None:
             # a luminescence read through a filter ("em 450 nm"): the filter is its setting
             settings.insert(0, "emission " + " and ".join(
                 f"{number(v)} nm" for v in (step.emission_nm, *step.extra_emission_nm)))
+        if step.reference_nm:
+            settings.insert(0, "reference " + " and ".join(
+                f"{number(r)} nm" for r in step.reference_nm))
         text += f" ({', '.join(settings)})" if settings else ""
         return text + _read_program(step) + "."
     if isinstance(step, LidStep):
