@@ -8,6 +8,7 @@ from typing import Any, Literal
 from pydantic import ValidationError
 
 from plateflow.compile import (
+    barrier,
     care,
     channels,
     environment,
@@ -99,10 +100,14 @@ def compile_protocol(
             f"(it knows {', '.join(str(s) for s in sorted(platform.plates))}-well plates)")
     if not protocol.instrument:
         raise CompileError("the protocol has no INSTRUMENT steps: there is nothing to compile")
+    layout, barrier_notes = barrier.set_aside(protocol, layout)  # a moat is no assay well
     ctx = CompileContext(protocol=protocol, layout=layout, platform=platform,
                          tip_policy=tip_policy, samples=samples, wash_policy=wash_policy,
                          whole_columns=whole_columns)
     with gc_paused():
+        for index, note in barrier_notes.items():
+            ctx.step = index
+            ctx.assume("target", "barrier", "", note, source=barrier.BARRIER_SOURCE)
         allocate(ctx)
         start.seed_plate(ctx)  # what a person put on the plate before the run
         ctx.care = care.reagent_care(protocol)

@@ -24,6 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from plateflow.compile.barrier import BARRIER_SOURCE
 from plateflow.compile.home import plate_home
 from plateflow.compile.wash_columns import washed_free_wells
 from plateflow.errors import CompileError, PlatformError, SimulationError
@@ -218,6 +219,8 @@ def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform
     # Wells no step uses that washes fill and empty with their columns: the user must
     # not keep them for a later run, so the header says it.
     warnings += washed_free_wells(sequence.assumptions)
+    # Barrier wells (compile/barrier.py): whoever runs or edits the script keeps them so.
+    warnings += [a.message for a in sequence.assumptions if a.source == BARRIER_SOURCE]
     if floor is not None and pipettes is not candidates[0][0]:
         first = candidates[0][0]
         spec = next(p for p in first.pipettes if p.name == floor[1])
