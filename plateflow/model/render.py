@@ -26,6 +26,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import Range, resolve
+from plateflow.model.reader_settings import settings_text
 from plateflow.model.selection import WellSelection
 from plateflow.model.well_ranges import wells_text
 
@@ -170,15 +171,25 @@ def step_text(step) -> str:
             if step.excitation_nm is not None:
                 details.append(f"excitation {number(step.excitation_nm)} nm")
             if step.emission_nm is not None:
-                details.append(f"emission {number(step.emission_nm)} nm")
+                details.append("emission " + " and ".join(
+                    f"{number(v)} nm" for v in (step.emission_nm, *step.extra_emission_nm)))
+            details += settings_text(step)
             return ("Read fluorescence" + (f" ({', '.join(details)})" if details else "")
                     + _read_program(step) + ".")
         text = "Read luminescence" if step.mode == "luminescence" else "Read absorbance"
         if step.wavelength_nm is not None:
             text += f" at {amount(step.wavelength_nm, 'wavelength')}"
+            # a two-filter luminescence read (BRET): "at 460 nm and 618 nm"
+            text += "".join(f" and {number(v)} nm" for v in step.extra_emission_nm)
+        settings = settings_text(step)
+        if step.wavelength_nm is None and step.emission_nm is not None:
+            # a luminescence read through a filter ("em 450 nm"): the filter is its setting
+            settings.insert(0, "emission " + " and ".join(
+                f"{number(v)} nm" for v in (step.emission_nm, *step.extra_emission_nm)))
         if step.reference_nm:
-            refs = " and ".join(f"{number(r)} nm" for r in step.reference_nm)
-            text += f" (reference {refs})"
+            settings.insert(0, "reference " + " and ".join(
+                f"{number(r)} nm" for r in step.reference_nm))
+        text += f" ({', '.join(settings)})" if settings else ""
         return text + _read_program(step) + "."
     if isinstance(step, LidStep):
         return "Put the lid on the plate." if step.action == "on" else "Remove the plate lid."
@@ -205,8 +216,12 @@ def _read_program(step: ReadStep) -> str:
     return text
 
 
-def render_tagged(protocol: StructuredProtocol) -> str:
-    """The tagged text: <KIT_TITLE>, <MANUAL> [1]-[4], <INSTRUMENT> [5]-[6]."""
+def render_tagged(protocol: StructuredProtocol, numbered: bool = False) -> str:
+    """The tagged text: <KIT_TITLE>, <MANUAL> [1]-[4], <INSTRUMENT> [5]-[6].
+
+    ``numbered`` writes each instrument step as "- 3. Read ..." with the 1-based number that
+    warnings, findings and ``--set 3.volume=...`` name it by (structured.txt, the console,
+    the web review); without it each is a "- " item (the text a validator reads)."""
     lines = ["<KIT_TITLE>", protocol.kit_title or "(untitled protocol)", "</KIT_TITLE>", "",
              "<MANUAL>"]
     for section, heading in _SECTIONS:
@@ -225,19 +240,15 @@ def render_tagged(protocol: StructuredProtocol) -> str:
               for r in protocol.reservoirs] or ["- (no reservoir reagents)"]
     lines += [f"- {m.text}" for m in loading]
     lines += ["</MANUAL>", "", "<INSTRUMENT>", "[5] Executable automation steps"]
-    reads = [s for s in protocol.instrument if isinstance(s, ReadStep)]
-    steps = [s for s in protocol.instrument if not isinstance(s, ReadStep)]
-    if reads and protocol.instrument and isinstance(protocol.instrument[-1], ReadStep):
-        # [6] holds the final readout; reads in the middle of a run stay in place
-        tail = []
-        rest = list(protocol.instrument)
-        while rest and isinstance(rest[-1], ReadStep):
-            tail.insert(0, rest.pop())
-        steps, reads = rest, tail
-    else:
-        steps, reads = list(protocol.instrument), []
-    lines += [f"- {step_text(s)}" for s in steps] or ["- (none)"]
+    # [6] holds the final readout; reads in the middle of a run stay in place
+    split = len(protocol.instrument)
+    while split and isinstance(protocol.instrument[split - 1], ReadStep):
+        split -= 1
+    # ("- 3. Read ...": the bullet kept, the text parses back the same as without numbers)
+    items = [(f"- {n}. " if numbered else "- ") + step_text(s)
+             for n, s in enumerate(protocol.instrument, start=1)]
+    lines += items[:split] or ["- (none)"]
     lines += ["", "[6] Readout and QC"]
-    lines += [f"- {step_text(s)}" for s in reads] or ["- (no read)"]
+    lines += items[split:] or ["- (no read)"]
     lines.append("</INSTRUMENT>")
     return "\n".join(lines) + "\n"
