@@ -63,8 +63,10 @@ def check_source(state: RobotState, tips: list[int], position: int, liquid: str,
                  index: int) -> None:
     """Refuse (or, under the seed wash policy, count) a dirty tip entering a reservoir."""
     dirt = state.tip_dirt
-    dirty = next((tip for tip in tips if tip in dirt), None)
-    if dirty is None:
+    for dirty in tips:  # a loop, not next() of a generator: every fill draw asks
+        if dirty in dirt:
+            break
+    else:
         return
     what, where = dirt[dirty]
     if state.wash_policy == "seed":

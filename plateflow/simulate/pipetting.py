@@ -242,13 +242,28 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
                 raise Rejected(f"well {well} holds {vessel.volume:g} µL, less than the "
                                f"{volume:g} µL to aspirate: aspirate what it holds")
         step = command.step
-        end = state.end_of("ASPIRATE")
+        end = state.time_s + state.took  # state.end_of("ASPIRATE"), inline
+        dry, empty_since = state.dry_wells, state.empty_since
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
+            # vessel.pour(tip, volume) and hygiene.emptied, inline: four wells a command,
+            # tens of thousands of commands at 1536 wells, the same arithmetic
+            held = vessel.volume
+            if held > 0 and volume >= held:  # everything goes (a wash empties its wells)
+                parts = vessel.parts
+                vessel.parts = {}
+                vessel.volume = 0.0
+            else:
+                parts = vessel.take(volume)
+            if tip.parts:
+                tip.add(parts, volume)
+            else:
+                tip.parts = parts
+                tip.volume += volume
             entries = vessel.entries
-            for liquid, amount in vessel.pour(tip, volume).items():
+            for liquid, amount in parts.items():
                 entries.append(LedgerEntry(index, step, "remove", liquid, amount))
-            if vessel.volume <= TOLERANCE:
-                hygiene.emptied(state, well, end)
+            if vessel.volume <= TOLERANCE and (dry is None or well in dry):
+                empty_since[well] = end
         hygiene.touch(state, head.tips, "the contents of well {}", index, wells[0])
     else:
         raise Rejected("cannot aspirate from the solution waste: aspirate from a reservoir "
@@ -309,7 +324,7 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
                                f"µL, more than the {state.well_capacity:g} µL of a "
                                f"{state.plate.size}-well plate well; lower the volume")
         step = command.step
-        end = state.end_of("DISPENSE")
+        end = state.time_s + state.took  # state.end_of("DISPENSE"), inline
         if not command.above and any(v.volume > TOLERANCE for v in vessels):
             into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
             hygiene.touch(state, head.tips, "the liquid in well {} (dispensed from below its "
@@ -319,9 +334,24 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
         empty_since = state.empty_since
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             if empty_since:  # a dry interval to close (hygiene.refilled) only while one is open
-                hygiene.refilled(state, well, end, step)
+                since = empty_since.pop(well, None)  # hygiene.refilled, inline (as above)
+                if since is not None and end - since > state.longest_dry[0]:
+                    state.longest_dry = (end - since, well, step)
+            # tip.pour(vessel, volume), inline: the tip empties into the well on every trip
+            held = tip.volume
+            if held > 0 and volume >= held:
+                parts = tip.parts
+                tip.parts = {}
+                tip.volume = 0.0
+            else:
+                parts = tip.take(volume)
+            if vessel.parts:
+                vessel.add(parts, volume)
+            else:
+                vessel.parts = parts
+                vessel.volume += volume
             entries = vessel.entries
-            for liquid, amount in tip.pour(vessel, volume).items():
+            for liquid, amount in parts.items():
                 entries.append(LedgerEntry(index, step, "add", liquid, amount))
     elif kind == "waste":
         hygiene.touch(state, head.tips, "the solution waste", index)
