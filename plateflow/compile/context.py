@@ -56,6 +56,8 @@ _TRUSTED = {command: trusted_factory(command) for command in (
 tip tiers compute themselves (trip volumes are float divisions of checked volumes, tips
 come from ``range``, locations are validated instances).  Every other command, rare and
 carrying values from the protocol or the platform file, is validated as it is built."""
+_BUILD_ASPIRATE = _TRUSTED[Aspirate]
+_BUILD_DISPENSE = _TRUSTED[Dispense]
 
 
 @dataclass
@@ -148,6 +150,8 @@ class CompileContext:
     """Liquid key -> why it is loaded at a pause before its step (kept cold or dark)."""
     late_loads: dict[int, str] = field(default_factory=dict)
     """Reservoir position -> why it was loaded at a pause before its step (so far)."""
+    head_capacity: dict[str | None, float] = field(default_factory=dict)
+    """Head name -> µL one of its tips holds (:meth:`active_capacity`, asked once)."""
     interleaved: set[int] = field(default_factory=set)
     """Removal steps compiled chunk by chunk with the addition after them (over cells)."""
 
@@ -168,10 +172,15 @@ class CompileContext:
         return head.tip_capacity_ul or self.platform.tips.capacity_ul
 
     def active_capacity(self) -> float:
-        """µL one tip of the active head holds."""
-        if self.active_head is None:
-            return self.platform.tips.capacity_ul
-        return self.capacity(self.head(self.active_head))
+        """µL one tip of the active head holds (asked of the platform once per head: every
+        emptying group asks)."""
+        name = self.active_head
+        capacity = self.head_capacity.get(name)
+        if capacity is None:
+            capacity = self.head_capacity[name] = (
+                self.platform.tips.capacity_ul if name is None
+                else self.capacity(self.head(name)))
+        return capacity
 
     @property
     def tip_capacity(self) -> float:
@@ -186,6 +195,24 @@ class CompileContext:
         params["step"] = self.step
         params["rule"] = rule
         self.commands.append(build(params))
+
+    def aspirate(self, rule: str, source: Any, volume: float, liquid: str | None = None
+                 ) -> None:
+        """``emit(Aspirate, rule, source=..., volume_ul=..., liquid=...)`` (``liquid`` only
+        when given) without the keyword packing and look-up: every trip emits one."""
+        values = {"source": source, "volume_ul": volume, "step": self.step, "rule": rule}
+        if liquid is not None:
+            values["liquid"] = liquid
+        self.commands.append(_BUILD_ASPIRATE(values))
+
+    def dispense(self, rule: str, dest: Any, volume: float, above: bool | None = None
+                 ) -> None:
+        """``emit(Dispense, rule, dest=..., volume_ul=..., above=...)`` (``above`` only when
+        given), as :meth:`aspirate`."""
+        values = {"dest": dest, "volume_ul": volume, "step": self.step, "rule": rule}
+        if above is not None:
+            values["above"] = above
+        self.commands.append(_BUILD_DISPENSE(values))
 
     def fail(self, reason: str) -> CompileError:
         """A CompileError naming the current step (1-based in the text, 0-based in ``step``)."""

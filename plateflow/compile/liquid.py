@@ -140,7 +140,7 @@ def draw_from(ctx: CompileContext, position: int, liquid: str, volume: float, ch
     source = ctx.sources.get(position)
     if source is None:  # one shared instance per position: commands never mutate locations
         source = ctx.sources[position] = ReservoirPosition(position=position)
-    ctx.emit(Aspirate, rule, source=source, volume_ul=volume, liquid=liquid)
+    ctx.aspirate(rule, source, volume, liquid)
 
 
 def to_waste(ctx: CompileContext, volume: float, channels: int, rule: str) -> None:
@@ -149,7 +149,7 @@ def to_waste(ctx: CompileContext, volume: float, channels: int, rule: str) -> No
     if ctx.waste > capacity + EPSILON:
         raise ctx.fail(f"the solution waste would overflow ({ctx.waste:g} of {capacity:g} µL): "
                        "split the run")
-    ctx.emit(Dispense, rule, dest=_WASTE, volume_ul=volume)
+    ctx.dispense(rule, _WASTE, volume)
 
 
 def empty_group(ctx: CompileContext, group: list[str], volume: float, rule: str,
@@ -157,7 +157,7 @@ def empty_group(ctx: CompileContext, group: list[str], volume: float, rule: str,
     """Take ``volume`` out of every well of ``group`` into the solution waste."""
     plate = plate or ctx.plate(group)
     for part in trips(volume, ctx.active_capacity()):
-        ctx.emit(Aspirate, rule, source=plate, volume_ul=part)
+        ctx.aspirate(rule, plate, part)
         to_waste(ctx, part, len(group), rule)
     for well in group:
         ctx.take(well, volume)
@@ -200,7 +200,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                 plate = ctx.plate(group)
                 for part in trips(volume, ctx.capacity(head)):
                     draw_from(ctx, position, liquid, part, len(group), rules.DISPENSE)
-                    ctx.emit(Dispense, rules.DISPENSE, dest=plate, volume_ul=part, above=above)
+                    ctx.dispense(rules.DISPENSE, plate, part, above)
                     above = True
                 for well in group:
                     ctx.add(well, volume)

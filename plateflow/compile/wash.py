@@ -119,7 +119,7 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
                 plate = ctx.plate(group)
                 for part in parts:
                     draw_from(ctx, position, step.reagent, part, len(group), rules.WASH)
-                    ctx.emit(Dispense, rules.WASH, dest=plate, volume_ul=part, above=True)
+                    ctx.dispense(rules.WASH, plate, part, True)
                 for well in group:
                     ctx.add(well, volume)
         _soak(ctx, soak)

@@ -29,6 +29,20 @@ M = TypeVar("M", bound=BaseModel)
 _new = object.__new__
 _set = object.__setattr__  # BaseModel.__setattr__ would run assignment logic per field
 
+
+def _slot_setter(name: str) -> Callable[[Any, Any], None]:
+    """The setter of one of BaseModel's slots: its member descriptor's ``__set__``, a
+    third cheaper than ``object.__setattr__`` by name (looked up per call), else that."""
+    slot = BaseModel.__dict__.get(name)
+    if slot is not None and type(slot).__name__ == "member_descriptor":
+        return slot.__set__
+    return lambda instance, value: _set(instance, name, value)
+
+
+_set_fields_set = _slot_setter("__pydantic_fields_set__")
+_set_extra = _slot_setter("__pydantic_extra__")
+_set_private = _slot_setter("__pydantic_private__")
+
 _REQUIRED: Any = object()
 """Placeholder of a required field in the template (a caller always overwrites it)."""
 
@@ -70,9 +84,9 @@ def trusted_factory(model: type[M]) -> Callable[[dict[str, Any]], M]:
                 data[name] = factory()
         instance = _new(model)
         _set(instance, "__dict__", data)
-        _set(instance, "__pydantic_fields_set__", set(values))
-        _set(instance, "__pydantic_extra__", None)
-        _set(instance, "__pydantic_private__", None)
+        _set_fields_set(instance, set(values))
+        _set_extra(instance, None)
+        _set_private(instance, None)
         return instance
 
     build.__doc__ = f"Build a {model.__name__} from already-valid values (no validation)."
