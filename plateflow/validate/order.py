@@ -17,6 +17,7 @@ from __future__ import annotations
 from plateflow.model.commands import CommandSequence, PlateWells, SlotRef
 from plateflow.model.platform import Platform
 from plateflow.model.protocol import StructuredProtocol
+from plateflow.validate.command_index import CommandIndex, command_index
 from plateflow.validate.findings import Finding, Location
 
 _LIQUID_OPS = {"ASPIRATE", "DISPENSE", "MIX"}
@@ -48,8 +49,10 @@ def _slot(ref: SlotRef) -> str:
 
 
 def check_command_order(sequence: CommandSequence, platform: Platform,
-                        protocol: StructuredProtocol | None = None) -> list[Finding]:
-    """Command-level order rules (see the module doc); one finding per rule at most."""
+                        protocol: StructuredProtocol | None = None,
+                        index: CommandIndex | None = None) -> list[Finding]:
+    """Command-level order rules (see the module doc); one finding per rule at most
+    (``index``: the plan's :class:`CommandIndex`, built here when not given)."""
     findings: list[Finding] = []
     seen_rules: set[str] = set()
 
@@ -78,7 +81,8 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
     # A removal over cells alternates with the addition right after it (compile/removal.py),
     # and so does a wash's last emptying (compile/wash_handoff.py), so their commands may
     # come back after that addition's: the one interleaving allowed.
-    removals = {c.step for c in sequence.commands if c.rule in ("2.2 remove", "2.3 wash")}
+    rule_steps = (index or command_index(sequence)).rule_steps
+    removals = set().union(*(rule_steps.get(rule, ()) for rule in ("2.2 remove", "2.3 wash")))
     wash_touched: dict[int, set[str]] = {}
 
     plate_ok = plate in pipettable  # where the plate stands now can be pipetted

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from plateflow.model.commands import CommandSequence
 from plateflow.model.platform import Platform
+from plateflow.validate.command_index import CommandIndex, command_index
 from plateflow.validate.findings import Finding, Location
 
 CHECK = "plan.reader_temperature"
@@ -18,13 +19,16 @@ ROOM_C = (18.0, 25.0)
 """A reader without temperature control stands in the room: these need no setting."""
 
 
-def check_reader_temperature(sequence: CommandSequence, platform: Platform) -> list[Finding]:
-    """One finding per read whose temperature the platform's reader cannot hold."""
+def check_reader_temperature(sequence: CommandSequence, platform: Platform,
+                             commands: CommandIndex | None = None) -> list[Finding]:
+    """One finding per read whose temperature the platform's reader cannot hold
+    (``commands``: the plan's :class:`CommandIndex`, built here when not given)."""
     held = platform.modules.reader.temperature_c
     findings: list[Finding] = []
-    for index, command in enumerate(sequence.commands):
-        wanted = getattr(command, "temperature_c", None) if command.op == "ANALYZER_START" \
-            else None
+    reads = (commands or command_index(sequence)).rare.get("ANALYZER_START", [])
+    for index in reads:
+        command = sequence.commands[index]
+        wanted = getattr(command, "temperature_c", None)
         if wanted is None or ROOM_C[0] <= wanted <= ROOM_C[1]:
             continue
         if held is not None and held.min <= wanted <= held.max:

@@ -32,6 +32,7 @@ from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.accounting import check_accounting
 from plateflow.validate.assay import AssayChecks
+from plateflow.validate.command_index import CommandIndex, command_index
 from plateflow.validate.coverage import check_command_coverage, check_coverage
 from plateflow.validate.findings import Finding, Location, Verdict
 from plateflow.validate.layout_cover import check_layout
@@ -133,21 +134,24 @@ class SymbolicValidator:
             notes.append("the offline parser reads no protocol in this text, so the coverage "
                          "check had no reference")
         protocol = subject.protocol
+        # One pass over the commands answers where each step's commands are for every
+        # check below (each walked the whole list for its own answer before).
+        index = command_index(subject.sequence)
         if protocol is not None:
             if reference is not None:
                 findings += check_coverage(subject.text, reference, protocol)
             findings += check_step_order(protocol)
-            findings += _uncompiled_steps(protocol, subject)
+            findings += _uncompiled_steps(protocol, index)
         elif reference is not None:
             findings += check_command_coverage(subject.text, reference, subject.sequence)
         # The plan's own platform where the subject names it (a robot's plan: its pipettes,
         # the plate's home), so the clock and the moves checked are the exported ones.
         platform = subject.platform or self.platform
-        findings += check_command_order(subject.sequence, platform, protocol)
+        findings += check_command_order(subject.sequence, platform, protocol, index)
         findings += check_limits(protocol, subject.sequence, platform)
-        findings += check_time_limits(protocol, subject.sequence, platform)
-        findings += check_development_pauses(protocol, subject.sequence)
-        findings += check_reader_temperature(subject.sequence, platform)
+        findings += check_time_limits(protocol, subject.sequence, platform, index)
+        findings += check_development_pauses(protocol, subject.sequence, index)
+        findings += check_reader_temperature(subject.sequence, platform, index)
         findings += simulation_findings(subject.simulation)
         family = self.family(subject.text)
         notes.append(f"assay family: {family.name}"
@@ -165,9 +169,9 @@ class SymbolicValidator:
         return Verdict.from_findings(findings, self.name, notes)
 
 
-def _uncompiled_steps(protocol: StructuredProtocol, subject: Subject) -> list[Finding]:
+def _uncompiled_steps(protocol: StructuredProtocol, index: CommandIndex) -> list[Finding]:
     """A step that produced no command would silently not happen."""
-    used = {c.step for c in subject.sequence.commands if c.step is not None}
+    used = index.steps()
     return [
         Finding(criterion="completeness", severity="warning", location=Location(step=i),
                 message=f"step [{i + 1}] ({step.op}) produced no robot command",

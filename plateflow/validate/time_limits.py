@@ -20,6 +20,7 @@ from plateflow.model.platform import Platform
 from plateflow.model.protocol import DispenseStep, ReadStep, StructuredProtocol
 from plateflow.model.quantities import resolve
 from plateflow.simulate.clock import command_times
+from plateflow.validate.command_index import CommandIndex, command_index
 from plateflow.validate.findings import Finding, Location
 
 CHECK = "plan.time_limit"
@@ -50,8 +51,9 @@ def _minutes(seconds: float) -> str:
 
 
 def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequence,
-                      platform: Platform) -> list[Finding]:
-    """One finding per read whose stated time limit the plan exceeds or cannot promise."""
+                      platform: Platform, index: CommandIndex | None = None) -> list[Finding]:
+    """One finding per read whose stated time limit the plan exceeds or cannot promise
+    (``index``: the plan's :class:`CommandIndex`, built here when not given)."""
     if protocol is None:
         return []
     times: list[tuple[float, float]] | None = None
@@ -73,10 +75,9 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
                     "stop solution'"))
             continue
         commands = sequence.commands
-        first = next((i for i, c in enumerate(commands) if c.step == origin
-                      and c.op in ("DISPENSE", "PAUSE")), None)
-        last = max((i for i, c in enumerate(commands) if c.step == r
-                    and c.op == "ANALYZER_START"), default=None)
+        index = index or command_index(sequence)
+        first = index.first_of(origin, "DISPENSE", "PAUSE")
+        last = index.last_of(r, "ANALYZER_START")
         if first is None or last is None:
             continue
         times = times or command_times(sequence, platform)
@@ -84,7 +85,7 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
         # first read; the later ones follow it by the program's interval)
         span = times[last][1] - getattr(commands[last], "program_s", 0.0) - times[first][0]
         steps = f"from step [{origin + 1}] to the read at step [{r + 1}]"
-        pauses = [i for i in range(first + 1, last) if commands[i].op == "PAUSE"]
+        pauses = index.between("PAUSE", first, last)
         if span > limit:
             findings.append(Finding(
                 criterion="execution_order", check=CHECK, location=Location(step=r),
@@ -111,7 +112,8 @@ INCUBATE_RULE = rules.INCUBATE
 
 
 def check_development_pauses(protocol: StructuredProtocol | None,
-                             sequence: CommandSequence) -> list[Finding]:
+                             sequence: CommandSequence,
+                             index: CommandIndex | None = None) -> list[Finding]:
     """A pause for a person inside a timed development: from a substrate's first dispense to
     the stop or read that ends its incubation, the substrate develops as long as the person
     takes (a tip-rack swap, a refill, a lid by hand)."""
@@ -123,17 +125,16 @@ def check_development_pauses(protocol: StructuredProtocol | None,
         step = steps[i]
         assert isinstance(step, DispenseStep)
         commands = sequence.commands
-        first = next((k for k, c in enumerate(commands) if c.step == i and c.op == "DISPENSE"),
-                     None)
-        stop = next((k for k, c in enumerate(commands) if c.step == end
-                     and c.op in ("DISPENSE", "ANALYZER_START")), None)
+        index = index or command_index(sequence)
+        first = index.first_of(i, "DISPENSE")
+        stop = index.first_of(end, "DISPENSE", "ANALYZER_START")
         if first is None or stop is None:
             continue
         # a pause that is the incubation itself (the user takes the plate to the CO2
         # incubator for the stated time) is timed by the user: it stretches nothing
-        pause = next((k for k in range(first + 1, stop) if commands[k].op == "PAUSE"
-                      and not (commands[k].rule == INCUBATE_RULE
-                               and steps[commands[k].step].op == "incubate")), None)
+        pause = next((k for k in index.between("PAUSE", first, stop)
+                      if not (commands[k].rule == INCUBATE_RULE
+                              and steps[commands[k].step].op == "incubate")), None)
         if pause is None:
             continue
         message = getattr(commands[pause], "message", "") or "a pause"
