@@ -38,15 +38,19 @@ def rule_table(protocol: StructuredProtocol, sequence: CommandSequence) -> list[
     """One :class:`RuleRow` per instrument step, from the rules its commands carry."""
     per_step: dict[int, list] = {}
     for command in sequence.commands:
-        if command.step is not None:
-            per_step.setdefault(command.step, []).append(command)
+        step = command.__dict__["step"]  # the field itself: ~24,000 commands at 1536 wells
+        if step is not None:
+            commands = per_step.get(step)
+            if commands is None:
+                commands = per_step[step] = []
+            commands.append(command)
     assumed: dict[int, dict[str, Assumption]] = {}
     for assumption in sequence.assumptions:
         assumed.setdefault(assumption.step, {})[assumption.parameter] = assumption
     rows = []
     for index, step in enumerate(protocol.instrument):
         commands = per_step.get(index, [])
-        used = list(dict.fromkeys(c.rule for c in commands if c.rule))
+        used = [rule for rule in dict.fromkeys(c.__dict__["rule"] for c in commands) if rule]
         trigger, parameters = _describe(step, commands, sequence)
         parameters = _with_defaults(parameters, assumed.get(index, {}))
         rows.append(RuleRow(step=index, op=step.op, trigger=trigger, rules=used,
@@ -59,8 +63,15 @@ def _vol(value) -> str:
 
 
 def _positions(commands: list) -> list[int]:
-    found = [c.source.position for c in commands
-             if c.op == "ASPIRATE" and c.source.kind == "reservoir"]
+    # From each command's own fields (a model's attribute access costs several times as
+    # much), and each shared source location once: a wash draws thousands of times.
+    sources: dict[int, object] = {}  # by identity (locations are not hashable), first first
+    for command in commands:
+        fields = command.__dict__
+        if fields["op"] == "ASPIRATE":
+            source = fields["source"]
+            sources[id(source)] = source
+    found = [s.position for s in sources.values() if s.kind == "reservoir"]  # type: ignore
     return list(dict.fromkeys(found))
 
 

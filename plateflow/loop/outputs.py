@@ -121,11 +121,12 @@ def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -
     middle: dict[tuple[int | None, str], str] = {}
     labels = command_labels(sequence.commands)
     for index, (command, label) in enumerate(zip(sequence.commands, labels, strict=True), 1):
-        key = (command.step, command.rule)
+        fields = command.__dict__  # the fields themselves: a model's getattr costs more
+        key = (fields["step"], fields["rule"])
         columns = middle.get(key)
         if columns is None:
-            step = f"[{command.step + 1}]" if command.step is not None else "[-]"
-            columns = middle[key] = f"  {step:>5}  {command.rule or '-':<14} "
+            step = f"[{key[0] + 1}]" if key[0] is not None else "[-]"
+            columns = middle[key] = f"  {step:>5}  {key[1] or '-':<14} "
         parts.append(f"{index:>5}{columns}{label}")
     return "\n".join(parts) + "\n"
 
