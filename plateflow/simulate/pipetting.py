@@ -219,29 +219,30 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
     head = state.current  # _armed(), inline for the usual case: every ASPIRATE asks
     if head is None or head.tips is None:
         head = _armed(state, "aspirate")
-    volume = command.volume_ul
-    size = head.head.tip_capacity_ul or state.tip_capacity  # the head's own pipette's tips
+    fields = command.__dict__  # the fields themselves: a model's getattr costs more
+    volume = fields["volume_ul"]
+    size = head.tip_ul or state.tip_capacity  # the head's own pipette's tips
     capacity = size + TOLERANCE
     tips = head.contents
     for tip in tips:
         if tip.volume + volume > capacity:
             raise Rejected(f"aspirating {volume:g} µL would put {tip.volume + volume:g} µL in a "
                            f"{size:g} µL tip: split the volume into several trips")
-    source = command.source
+    source = fields["source"]
     kind = source.kind
     if kind == "reservoir":
-        liquid = _draw(state, source.position, volume * len(tips), command.liquid)
+        liquid = _draw(state, source.position, volume * len(tips), fields["liquid"])
         if state.tip_dirt:  # hygiene.check_source, skipped while no tip is dirty
             hygiene.check_source(state, head.tips, source.position, liquid, index)
         for tip in tips:
             tip.add_liquid(liquid, volume)
     elif kind == "plate":
-        wells, vessels = _plate_wells(state, source, head.head.channels, "aspirate")
+        wells, vessels = _plate_wells(state, source, head.channels, "aspirate")
         for well, vessel in zip(wells, vessels, strict=True):
             if vessel.volume + TOLERANCE < volume:
                 raise Rejected(f"well {well} holds {vessel.volume:g} µL, less than the "
                                f"{volume:g} µL to aspirate: aspirate what it holds")
-        step = command.step
+        step = fields["step"]
         end = state.time_s + state.took  # state.end_of("ASPIRATE"), inline
         dry, empty_since = state.dry_wells, state.empty_since
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
@@ -307,29 +308,31 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
     head = state.current  # _armed(), inline for the usual case: every DISPENSE asks
     if head is None or head.tips is None:
         head = _armed(state, "dispense")
-    volume = command.volume_ul
+    fields = command.__dict__  # as in _aspirate
+    volume = fields["volume_ul"]
     tips = head.contents
     for tip in tips:
         if tip.volume + TOLERANCE < volume:
             raise Rejected(f"dispensing {volume:g} µL but the tip holds only {tip.volume:g} µL: "
                            "dispense at most what was aspirated")
-    dest = command.dest
+    dest = fields["dest"]
     kind = dest.kind
     if kind == "plate":
-        wells, vessels = _plate_wells(state, dest, head.head.channels, "dispense")
+        wells, vessels = _plate_wells(state, dest, head.channels, "dispense")
         limit = state.well_capacity + TOLERANCE
         for well, vessel in zip(wells, vessels, strict=True):
             if vessel.volume + volume > limit:
                 raise Rejected(f"well {well} overfilled: it would hold {vessel.volume + volume:g} "
                                f"µL, more than the {state.well_capacity:g} µL of a "
                                f"{state.plate.size}-well plate well; lower the volume")
-        step = command.step
+        step = fields["step"]
         end = state.time_s + state.took  # state.end_of("DISPENSE"), inline
-        if not command.above and any(v.volume > TOLERANCE for v in vessels):
+        above = fields["above"]
+        if not above and any(v.volume > TOLERANCE for v in vessels):
             into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
             hygiene.touch(state, head.tips, "the liquid in well {} (dispensed from below its "
                           "surface)", index, into)
-        elif not command.above:
+        elif not above:
             hygiene.touch_residue(state, head.tips, tips, wells, vessels, index)
         empty_since = state.empty_since
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):

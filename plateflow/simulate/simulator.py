@@ -75,13 +75,14 @@ def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:
     # The run clock (plateflow.simulate.clock): fixed durations per op, plus each volume's
     # time at the script's flow rates where the heads' pipettes are known.
     clock = Clock(platform, sequence)
-    seconds, durations = clock.seconds, platform.durations_s
+    seconds, durations, timed = clock.seconds, platform.durations_s, clock.timed
     for index, command in enumerate(commands):
+        op = command.op
         # the active head is the simulator's own (it knows partial and named heads)
         took = state.took = seconds(command, state.current.head if state.current else None) \
-            if clock.timed else durations.get(command.op, 0.0)
+            if timed else durations.get(op, 0.0)
         try:
-            _HANDLERS[command.op](state, command, index)
+            _HANDLERS[op](state, command, index)
         except (Rejected, HygieneError) as exc:
             rejection = Rejection(index=index, op=command.op, reason=str(exc),
                                   step=command.step, rule=command.rule)

@@ -111,6 +111,15 @@ class HeadState:
     head: Head
     tips: list[int] | None = None
     contents: list[Vessel] = field(default_factory=list)
+    channels: int = field(init=False)
+    """``head.channels``, kept here: every ASPIRATE and DISPENSE asks (a model's getattr
+    costs several times a dataclass's)."""
+    tip_ul: float | None = field(init=False)
+    """``head.tip_capacity_ul`` (the head's own pipette's tips; None: the platform's)."""
+
+    def __post_init__(self) -> None:
+        self.channels = self.head.channels
+        self.tip_ul = self.head.tip_capacity_ul
 
 
 @dataclass
