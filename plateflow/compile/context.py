@@ -150,6 +150,8 @@ class CompileContext:
     """Liquid key -> why it is loaded at a pause before its step (kept cold or dark)."""
     late_loads: dict[int, str] = field(default_factory=dict)
     """Reservoir position -> why it was loaded at a pause before its step (so far)."""
+    selected: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    """A named target of the (given) layout -> its wells in plate order (:meth:`select`)."""
     head_capacity: dict[str | None, float] = field(default_factory=dict)
     """Head name -> µL one of its tips holds (:meth:`active_capacity`, asked once)."""
     interleaved: set[int] = field(default_factory=set)
@@ -241,6 +243,11 @@ class CompileContext:
 
     def select(self, target: str | list[str] | WellSelection) -> list[str]:
         """The wells a step's target names, in plate order; an error names the step."""
+        # A named target of a given layout resolves the same at every step (a 1536-well
+        # ELISA asks for "all" at each of its steps, each a pass over every well): once.
+        known = self.selected.get(target) if isinstance(target, str) else None
+        if known is not None:
+            return list(known)
         try:
             if isinstance(target, WellSelection):
                 if self.layout.is_default:
@@ -265,7 +272,10 @@ class CompileContext:
                 f"its target {target!r} selects no well of layout {self.layout.name!r}: "
                 f"{fix}, or target other wells")
         order = self._order
-        return sorted(dict.fromkeys(wells), key=order.__getitem__)
+        chosen = sorted(dict.fromkeys(wells), key=order.__getitem__)
+        if isinstance(target, str) and not self.layout.is_default:
+            self.selected[target] = tuple(chosen)
+        return chosen
 
     def _default_selection(self, target: WellSelection) -> list[str]:
         # No layout given: as for a role target, nobody said where the NSB or B0 wells
