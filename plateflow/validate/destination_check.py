@@ -105,9 +105,12 @@ def _reached_by_step(simulation: SimulationResult) -> dict[int | None, set[str]]
     plan holds ~40,000 entries: one pass, not one per step)."""
     reached: dict[int | None, set[str]] = {}
     for well, ledger in simulation.wells.items():
-        for entry in ledger.entries:
-            if entry.kind == "add":
-                reached.setdefault(entry.step, set()).add(well)
+        # each step once per well (a wash adds to a well at every cycle)
+        for step in {entry.step for entry in ledger.entries if entry.kind == "add"}:
+            wells = reached.get(step)
+            if wells is None:
+                wells = reached[step] = set()
+            wells.add(well)
     return reached
 
 

@@ -118,16 +118,19 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
             continue  # its calibrant came by the in-plate dilution: checked by its level
         ledger = simulation.wells.get(well)
         adds = [e for e in (ledger.entries if ledger else []) if e.kind == "add"]
-        if liquid == "blank" and series.diluents and not any(
-                e.liquid in layout_liquids and e.liquid != liquid for e in adds) and any(
-                e.liquid in series.diluents for e in adds):
+        # The questions below are about which liquids came, not how often: asked of the
+        # few distinct ones (a 1536-well plan adds ~16 times to each of its wells).
+        came = {e.liquid for e in adds}
+        other = any(got in layout_liquids and got != liquid for got in came)
+        if liquid == "blank" and series.diluents and not other and not came.isdisjoint(
+                series.diluents):
             continue  # "Row H is the blank (diluent only)": the liquid that diluted the series
         steps = {e.step for e in adds if e.liquid == liquid}
-        if not steps and not any(_sample_like(e.liquid) for e in adds):
+        if not steps and not any(_sample_like(got) for got in came):
             missing.append(well)
         elif len(steps) > 1:
             twice.append(well)
-        if any(e.liquid in layout_liquids and e.liquid != liquid for e in adds):
+        if other:
             foreign.append(well)
     if missing and samples_added:
         findings.append(Finding(

@@ -89,8 +89,9 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
     touched: set[str] | None = None  # the wells wash step ``touched_step`` reached so far
     touched_step: int | None = None
     for index, command in enumerate(sequence.commands):
-        op = command.op
-        step = command.step
+        fields = command.__dict__  # the fields themselves: a model's getattr costs more
+        op = fields["op"]
+        step = fields["step"]
         if step is not None and step != last_step:  # the same step again changes nothing
             if step < last_step and not (step in removals and last_step == step + 1):
                 report("monotonic", index, step,
@@ -102,8 +103,8 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
             if not tips:
                 report("tips", index, step, f"command #{index + 1} ({op}) handles liquid with "
                        "no tips installed", "INSTALL tips before aspirating or dispensing")
-            location = command.location if op == "MIX" else (  # type: ignore[attr-defined]
-                command.source if op == "ASPIRATE" else command.dest)  # type: ignore[attr-defined]
+            location = fields["location" if op == "MIX" else (
+                "source" if op == "ASPIRATE" else "dest")]
             if isinstance(location, PlateWells):
                 if not plate_ok:
                     report("plate", index, step, f"command #{index + 1} ({op}) pipettes into "
@@ -113,7 +114,7 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
                     touched_step = step
                     touched = wash_touched.setdefault(step, set()) \
                         if step in wash_steps else None
-                full = _pour(op, command, location.wells, volume, touched)
+                full = _pour(op, fields["volume_ul"], location.wells, volume, touched)
                 if full is not None:
                     well, held = full
                     report("wash", index, step,
@@ -155,16 +156,17 @@ def check_command_order(sequence: CommandSequence, platform: Platform,
     return findings
 
 
-def _pour(op: str, command: object, wells: list[str], volume: dict[str, float],
+def _pour(op: str, amount: float, wells: list[str], volume: dict[str, float],
           touched: set[str] | None) -> tuple[str, float] | None:
-    """Follow one liquid command's effect on the wells' volumes; ``touched`` (the wells a
+    """Follow one liquid command's effect (``op`` of ``amount`` µL a well) on the wells'
+    volumes; ``touched`` (the wells a
     wash step reached so far, None outside a wash) gives back the first well a wash's
     first fill finds still holding liquid, with what it holds (one finding per rule: the
     first is the one reported).  One pass per command over its wells, with the per-op
     work decided once (a 1536-well plan runs tens of thousands of these)."""
     full = None
     if op == "DISPENSE":
-        added = command.volume_ul  # type: ignore[attr-defined]
+        added = amount
         if touched is None:
             for well in wells:
                 volume[well] = volume.get(well, 0.0) + added
@@ -176,7 +178,7 @@ def _pour(op: str, command: object, wells: list[str], volume: dict[str, float],
             touched.add(well)
             volume[well] = held + added
     elif op == "ASPIRATE":
-        taken = command.volume_ul  # type: ignore[attr-defined]
+        taken = amount
         if touched is not None:
             touched.update(wells)
         for well in wells:
