@@ -64,10 +64,14 @@ def _sweep_stale(path: Path) -> None:
             leftover.unlink(missing_ok=True)
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write UTF-8 text to ``path`` atomically (see :func:`atomic_output`)."""
+def write_atomic(path: Path, text: str | bytes) -> None:
+    """Write UTF-8 text (or bytes already encoded) to ``path`` atomically (see
+    :func:`atomic_output`)."""
     with atomic_output(Path(path)) as tmp:
-        tmp.write_text(text, encoding="utf-8")
+        if isinstance(text, bytes):
+            tmp.write_bytes(text)
+        else:
+            tmp.write_text(text, encoding="utf-8")
 
 
 MAX_JSON_DEPTH = 64

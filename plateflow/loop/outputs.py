@@ -15,6 +15,8 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from pydantic import BaseModel
+
 from plateflow.fileio import write_atomic
 from plateflow.gcpause import gc_paused
 from plateflow.loop.outcome import record_outcome, releasable, warnings_of
@@ -211,6 +213,13 @@ def _finding_json(finding) -> dict:  # noqa: ANN001 - a Finding
     return data
 
 
+def _json_bytes(model: BaseModel) -> bytes:
+    """``model.model_dump_json(indent=2) + "\\n"`` as the UTF-8 bytes pydantic writes: the
+    same file without decoding the JSON to a str and encoding it again (commands.json of a
+    1536-well plan is 6.5 MB)."""
+    return type(model).__pydantic_serializer__.to_json(model, indent=2) + b"\n"
+
+
 def _clear(folder: Path) -> None:
     for name in OUTPUT_FILES:
         (folder / name).unlink(missing_ok=True)
@@ -241,7 +250,7 @@ def _write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None
     written = WrittenOutputs(folder=target, verified=released)
     banner = _banner(record)
 
-    def put(name: str, text: str) -> None:
+    def put(name: str, text: str | bytes) -> None:
         path = target / name
         write_atomic(path, text)
         written.files.append(path)
@@ -254,13 +263,13 @@ def _write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None
             + (f" ({record.error})" if record.error else "") + ".\nThe files here show the "
             "last attempt for review only. See validation.json for the findings.\n")
     if final is not None and final.protocol is not None:
-        put("structured.json", final.protocol.model_dump_json(indent=2) + "\n")
+        put("structured.json", _json_bytes(final.protocol))
         tagged = _tagged(final.protocol)
         if tagged is not None:
             put("structured.txt", banner + "\n" + tagged.rstrip() + "\n\n"
                 + review_text(record))
     if final is not None and final.sequence is not None:
-        put("commands.json", final.sequence.model_dump_json(indent=2) + "\n")
+        put("commands.json", _json_bytes(final.sequence))
         put("commands.txt", banner + "\n" + rule_trace(final.protocol, final.sequence))
     if final is not None and final.simulation is not None:
         sim = final.simulation
