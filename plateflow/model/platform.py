@@ -293,10 +293,16 @@ class Platform(BaseModel):
 
     def well_xy(self, plate_size: int, row: int, column: int) -> tuple[float, float]:
         """Deck coordinates (mm) of a well's centre, 0-based row and column."""
+        x0, y0, pitch = self.well_grid(plate_size)
+        return x0 + column * pitch, y0 + row * pitch
+
+    def well_grid(self, plate_size: int) -> tuple[float, float, float]:
+        """(x, y) of well A1's centre on the deck (mm) and the well pitch: a well's centre is
+        ``x + column * pitch, y + row * pitch`` (:meth:`well_xy`; a caller placing every
+        well of a 1536-well plate asks for these once)."""
         geometry = self.plates[plate_size]
         slot = self.require_slot(self.home)
-        return (slot.x + geometry.a1_x + column * geometry.pitch_mm,
-                slot.y + geometry.a1_y + row * geometry.pitch_mm)
+        return slot.x + geometry.a1_x, slot.y + geometry.a1_y, geometry.pitch_mm
 
     def reservoir_xy(self, position: int) -> tuple[float, float]:
         """Deck coordinates (mm) of a reservoir position, numbered row by row from 1

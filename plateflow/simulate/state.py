@@ -165,6 +165,8 @@ class RobotState:
         field(default_factory=dict))
     centres: dict[str, tuple[float, float]] = field(default_factory=dict)
     """Well -> deck coordinates of its centre (``centre``)."""
+    grid: tuple[float, float, float] | None = None
+    """The plate's A1 centre and well pitch on the deck (``Platform.well_grid``, asked once)."""
     durations: dict[str, float] = field(default_factory=dict)
     """The platform's seconds per command op (the run clock advances after each)."""
     source_limits: dict[int, tuple[str, float, float]] = field(default_factory=dict)
@@ -232,8 +234,12 @@ class RobotState:
         """Deck coordinates (mm) of a canonical well's centre, asked of the platform once."""
         xy = self.centres.get(well)
         if xy is None:
-            xy = self.centres[well] = self.platform.well_xy(
-                self.plate.size, *self.plate.position(well))
+            grid = self.grid
+            if grid is None:  # the plate's geometry on the deck, asked of the platform once
+                grid = self.grid = self.platform.well_grid(self.plate.size)
+            x0, y0, pitch = grid
+            row, column = self.plate.position(well)
+            xy = self.centres[well] = (x0 + column * pitch, y0 + row * pitch)  # well_xy's
         return xy
 
     def well(self, name: str) -> Vessel:

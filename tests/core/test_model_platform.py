@@ -49,6 +49,19 @@ def test_coordinates(bioforge):
     assert bioforge.reservoir_xy(6)[1] - bioforge.reservoir_xy(1)[1] == pytest.approx(18.0)
 
 
+def test_the_well_grid_places_every_well_as_well_xy_does(bioforge):
+    # the simulator places the wells of a plate from the grid, asked once per run
+    for size in (96, 384, 1536):
+        x0, y0, pitch = bioforge.well_grid(size)
+        home = bioforge.require_slot(bioforge.home)
+        geometry = bioforge.plates[size]
+        assert (x0, y0) == (home.x + geometry.a1_x, home.y + geometry.a1_y)
+        assert pitch == geometry.pitch_mm
+        for row, column in ((0, 0), (3, 7), (7, 11)):
+            assert bioforge.well_xy(size, row, column) == (x0 + column * pitch,
+                                                           y0 + row * pitch)
+
+
 def test_every_bundled_platform_loads():
     for name in bundled_platforms():
         assert load_platform(name).id
