@@ -130,8 +130,9 @@ class CompileContext:
     plates: dict[tuple[str, ...], PlateWells] = field(default_factory=dict)
     """Wells (channel order) -> their (shared) PlateWells location: a 1536-well ELISA's
     washes pipette the same groups again every cycle (see :meth:`plate`)."""
-    blocks: dict[tuple[str, ...], Any] = field(default_factory=dict)
-    """Wells (plate order) -> their head blocks: the grouping is planned once per well set."""
+    blocks: dict[tuple[Any, ...], Any] = field(default_factory=dict)
+    """Wells (plate order, with what else the plan depends on) -> their head blocks: the
+    grouping is planned once per well set (compile/liquid.py, compile/wash_columns.py)."""
     assumptions: list[Assumption] = field(default_factory=list)
     """Choices the text does not pin down (platform defaults, limits ...), in step order."""
     samples: str = "robot"

@@ -124,13 +124,14 @@ def draw_from(ctx: CompileContext, position: int, liquid: str, volume: float, ch
     more than it can be loaded with."""
     position = pick(ctx, position, liquid, volume * channels)
     drawn = ctx.drawn.get(position, 0.0) + volume * channels
-    grid = ctx.platform.reservoir
     limits = ctx.grid_limits.get(position)
     if limits is None:  # asked of the platform once per position, not at each draw
+        grid = ctx.platform.reservoir
         limits = ctx.grid_limits[position] = (grid.capacity(position),
                                               grid.dead_volume(position))
     capacity, dead = limits
     if drawn + dead > capacity + EPSILON:
+        grid = ctx.platform.reservoir
         raise ctx.fail(
             f"reservoir {position} ({grid.place(position)}, {liquid}) would have to hold "
             f"{drawn + dead:g} µL with its dead volume, more than its {capacity:g} µL, and no "

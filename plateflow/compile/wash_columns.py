@@ -106,11 +106,17 @@ def emptying_blocks(ctx: CompileContext, wells: list[str], volumes: dict[str, fl
         classes.setdefault(round(volumes[well], 6), []).append(well)
     blocks: dict[str, tuple[Head, list[list[str]]]] = {}
     for members in classes.values():
-        try:
-            planned = plan_blocks(members, ctx.platform, ctx.layout.plate,
-                                  volumes[members[0]], partial=True)
-        except PlatformError as exc:
-            raise ctx.fail(str(exc)) from None
+        # Every wash of an ELISA empties the same wells of the same volume: planned once
+        # per compilation, as head_blocks plans a step's well set once.
+        key = ("emptying", tuple(members), volumes[members[0]])
+        planned = ctx.blocks.get(key)
+        if planned is None:
+            try:
+                planned = ctx.blocks[key] = plan_blocks(
+                    members, ctx.platform, ctx.layout.plate, volumes[members[0]],
+                    partial=True)
+            except PlatformError as exc:
+                raise ctx.fail(str(exc)) from None
         for head, groups in planned:
             blocks.setdefault(head.name, (head, []))[1].extend(groups)
     return sorted(blocks.values(), key=lambda block: -block[0].channels)
