@@ -56,6 +56,8 @@ _TRUSTED = {command: trusted_factory(command) for command in (
 tip tiers compute themselves (trip volumes are float divisions of checked volumes, tips
 come from ``range``, locations are validated instances).  Every other command, rare and
 carrying values from the protocol or the platform file, is validated as it is built."""
+_BUILD_ASPIRATE = _TRUSTED[Aspirate]
+_BUILD_DISPENSE = _TRUSTED[Dispense]
 
 
 @dataclass
@@ -128,8 +130,9 @@ class CompileContext:
     plates: dict[tuple[str, ...], PlateWells] = field(default_factory=dict)
     """Wells (channel order) -> their (shared) PlateWells location: a 1536-well ELISA's
     washes pipette the same groups again every cycle (see :meth:`plate`)."""
-    blocks: dict[tuple[str, ...], Any] = field(default_factory=dict)
-    """Wells (plate order) -> their head blocks: the grouping is planned once per well set."""
+    blocks: dict[tuple[Any, ...], Any] = field(default_factory=dict)
+    """Wells (plate order, with what else the plan depends on) -> their head blocks: the
+    grouping is planned once per well set (compile/liquid.py, compile/wash_columns.py)."""
     assumptions: list[Assumption] = field(default_factory=list)
     """Choices the text does not pin down (platform defaults, limits ...), in step order."""
     samples: str = "robot"
@@ -148,6 +151,10 @@ class CompileContext:
     """Liquid key -> why it is loaded at a pause before its step (kept cold or dark)."""
     late_loads: dict[int, str] = field(default_factory=dict)
     """Reservoir position -> why it was loaded at a pause before its step (so far)."""
+    selected: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    """A named target of the (given) layout -> its wells in plate order (:meth:`select`)."""
+    head_capacity: dict[str | None, float] = field(default_factory=dict)
+    """Head name -> µL one of its tips holds (:meth:`active_capacity`, asked once)."""
     interleaved: set[int] = field(default_factory=set)
     """Removal steps compiled chunk by chunk with the addition after them (over cells)."""
 
@@ -168,10 +175,15 @@ class CompileContext:
         return head.tip_capacity_ul or self.platform.tips.capacity_ul
 
     def active_capacity(self) -> float:
-        """µL one tip of the active head holds."""
-        if self.active_head is None:
-            return self.platform.tips.capacity_ul
-        return self.capacity(self.head(self.active_head))
+        """µL one tip of the active head holds (asked of the platform once per head: every
+        emptying group asks)."""
+        name = self.active_head
+        capacity = self.head_capacity.get(name)
+        if capacity is None:
+            capacity = self.head_capacity[name] = (
+                self.platform.tips.capacity_ul if name is None
+                else self.capacity(self.head(name)))
+        return capacity
 
     @property
     def tip_capacity(self) -> float:
@@ -186,6 +198,24 @@ class CompileContext:
         params["step"] = self.step
         params["rule"] = rule
         self.commands.append(build(params))
+
+    def aspirate(self, rule: str, source: Any, volume: float, liquid: str | None = None
+                 ) -> None:
+        """``emit(Aspirate, rule, source=..., volume_ul=..., liquid=...)`` (``liquid`` only
+        when given) without the keyword packing and look-up: every trip emits one."""
+        values = {"source": source, "volume_ul": volume, "step": self.step, "rule": rule}
+        if liquid is not None:
+            values["liquid"] = liquid
+        self.commands.append(_BUILD_ASPIRATE(values))
+
+    def dispense(self, rule: str, dest: Any, volume: float, above: bool | None = None
+                 ) -> None:
+        """``emit(Dispense, rule, dest=..., volume_ul=..., above=...)`` (``above`` only when
+        given), as :meth:`aspirate`."""
+        values = {"dest": dest, "volume_ul": volume, "step": self.step, "rule": rule}
+        if above is not None:
+            values["above"] = above
+        self.commands.append(_BUILD_DISPENSE(values))
 
     def fail(self, reason: str) -> CompileError:
         """A CompileError naming the current step (1-based in the text, 0-based in ``step``)."""
@@ -214,6 +244,11 @@ class CompileContext:
 
     def select(self, target: str | list[str] | WellSelection) -> list[str]:
         """The wells a step's target names, in plate order; an error names the step."""
+        # A named target of a given layout resolves the same at every step (a 1536-well
+        # ELISA asks for "all" at each of its steps, each a pass over every well): once.
+        known = self.selected.get(target) if isinstance(target, str) else None
+        if known is not None:
+            return list(known)
         try:
             if isinstance(target, WellSelection):
                 if self.layout.is_default:
@@ -238,7 +273,10 @@ class CompileContext:
                 f"its target {target!r} selects no well of layout {self.layout.name!r}: "
                 f"{fix}, or target other wells")
         order = self._order
-        return sorted(dict.fromkeys(wells), key=order.__getitem__)
+        chosen = sorted(dict.fromkeys(wells), key=order.__getitem__)
+        if isinstance(target, str) and not self.layout.is_default:
+            self.selected[target] = tuple(chosen)
+        return chosen
 
     def _default_selection(self, target: WellSelection) -> list[str]:
         # No layout given: as for a role target, nobody said where the NSB or B0 wells
