@@ -45,6 +45,7 @@ from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
 from plateflow.parse.step_titles import blank_step_titles
+from plateflow.parse.step_volume_tables import apply_step_volume_tables
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.table_citations import merge_table_citations
@@ -145,6 +146,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     reader.flush_scheme()  # a pipetting scheme that ends the text
     drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
     merge_table_citations(ctx, text)  # 'Add 100 µL ... as in Table 2': the table's row again
+    apply_step_volume_tables(ctx, text)  # "b   blocking buffer   200 µL": step b's volume
     drafts = finalize(ctx, text)
     apply_corrections(drafts, text)  # "the incubation is 45 min, not 30": the last word
     fill_read_wavelengths(drafts, text)
