@@ -1,15 +1,17 @@
-"""A short timed shake before a wait is a mix, not an incubation.
+"""A short timed shake before a wait or before the read is a mix, not an incubation.
 
 ``build_shake`` reads a shake of five minutes or more as an incubation with shaking ("shake
 the plate 30 min at 500 rpm" is the wait itself).  When the text's next step is a wait of
 its own ("shaker 5' @ 500 rpm" / "inc RT 60', no shaking"; "mix on a plate shaker 5 min,
 then incubate 1 h"), the shake was the mixing before it: a ``shake`` step, as a shorter
-one is.  A shake with a temperature, or one the text calls an incubation, stays a wait.
+one is.  The same holds for the shake right before the read ("100 µL DMSO per well; shaker
+10 min, 300 rpm; read A570"): it dissolves or evens out what the read measures.  A shake with
+a temperature, or one the text calls an incubation, stays a wait.
 """
 
 from __future__ import annotations
 
-from plateflow.model.protocol import IncubateStep, ShakeStep
+from plateflow.model.protocol import IncubateStep, ReadStep, ShakeStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import Draft
 from plateflow.parse.lazy import lazy_re
@@ -23,13 +25,14 @@ _WAIT_WORDS = lazy_re(r"(?i:\b(?:incubat\w*|inc|wait\w*|leave|left|stand\w*|rest
 
 
 def mixing_shakes(drafts: list[Draft]) -> list[Draft]:
-    """``drafts`` with each short shaken wait that comes just before another wait read as a
-    shake (in place)."""
+    """``drafts`` with each short shaken wait that comes just before another wait or the read
+    read as a shake (in place)."""
     for index, draft in enumerate(drafts[:-1]):
         step = draft.step
         if type(step) is not IncubateStep or step.shake_rpm is None:
             continue  # (most steps: one test)
-        if step.temperature_c is not None or not isinstance(drafts[index + 1].step, IncubateStep):
+        if step.temperature_c is not None or not isinstance(drafts[index + 1].step,
+                                                               (IncubateStep, ReadStep)):
             continue
         seconds = resolve(step.duration_s)
         if not isinstance(seconds, int | float) or seconds > MIX_LIMIT_S:

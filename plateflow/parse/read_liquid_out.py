@@ -65,7 +65,9 @@ class LiquidOutSteps:
         if verb in {"remove", "take"} and _LID_WORDS.search(masked) and not re.search(
                 r"residual|liquid|solution|contents|fluid|supernatant", masked, re.I):
             return self._do_uncover(verb, clause, obj, reagent_text, section)
-        if _NOT_LIQUID.search(masked) and not re.search(
+        # the object before a remark ("remove medium with a multichannel, tips at the edge"):
+        # the tips of a manner note are not what is removed ("remove the tips, ..." is)
+        if _NOT_LIQUID.search(re.split(r"[,;]", masked, maxsplit=1)[0]) and not re.search(
                 r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen",
                 masked, re.I):
             self._manual_clause(verb, obj, clause)

@@ -45,9 +45,10 @@ def test_a_long_or_named_wait_stays_an_incubation(shake):
     assert ops[1][0] == "incubate" and ops[1][2] == 500.0
 
 
-def test_a_shake_before_a_read_is_unchanged():
+def test_a_shake_before_a_read_is_a_mix_too():
+    # once kept a wait; four benchmark writers label it the mix before the read (issue 13)
     ops = _ops("Add 50 µL of sample to each well.", "Shake 5 min at 500 rpm.", "Read at 450 nm.")
-    assert ops[1] == ("incubate", 300, 500.0)
+    assert ops[1] == ("shake", 300, 500.0)
 
 
 @pytest.mark.parametrize("line, seconds", [

@@ -29,6 +29,10 @@ subtrate: substrate
 absorbace: absorbance
 absorbtion: absorption
 wavelenght: wavelength
+supernatent: supernatant
+supernatents: supernatants
+supernantant: supernatant
+carefuly: carefully
 # Spoken English of a video transcript or a chat: "we're gonna put 100 µL into ...", "you
 # wanna add the drug now" - the written words, so the future and the wish read as they do.
 gonna: going to
