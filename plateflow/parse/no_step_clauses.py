@@ -1,7 +1,7 @@
 """Clauses with no verb that say something other than a step, from their words alone.
 
 :mod:`plateflow.parse.read_implicit` reads a verbless clause with a volume as an addition and
-one with a time as a wait; these two ways of saying things are neither.
+one with a time as a wait; these ways of saying things are neither.
 """
 
 from __future__ import annotations
@@ -18,6 +18,15 @@ still the wait it states."""
 _HELD_IN = lazy_re(r"\b(?:in|sitting\s+in|kept\s+in)\s+(?:about\s+|approx\.?\s+|~\s*)?$", re.I)
 """A volume right after "in" in a clause with no verb is the liquid something is in ("cells
 in 100 µL medium", "samples in ~50 µL buffer"), a description of the wells, not a step."""
+_VOLUME = r"\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?l\b"
+_RECIPE = lazy_re(
+    r"^\W*(?:(?:a\s+|the\s+)?total\b|(?:per|for)\s+(?:one\s+|each\s+|a\s+|\d+\s+|"
+    r"(?:a\s+|the\s+)?whole\s+|full\s+)?(?:\d+[- ]?well\s+)?(?:plates?|runs?|assays?)\b"
+    r"(?!.*(?:per|/|each|every|all)\s*wells?\b))|"
+    rf"{_VOLUME}\s*=\s*{_VOLUME}[^+]*\+\s*{_VOLUME}", re.I)
+"""Amounts made up for the plate, not put in each well: a total ("total 10 mL"), what one
+plate or run needs ("Per plate 10.5 mL", "for 2 plates: 21 mL"), a make-up written as a sum
+("10.5 mL = 52.5 µL dye + 10.45 mL buffer"); "for each plate: 100 µL per well" is per well."""
 
 
 def denies_a_wait(clause: str) -> bool:
@@ -28,3 +37,8 @@ def denies_a_wait(clause: str) -> bool:
 def holds_liquid(before_volume: str) -> bool:
     """The words before a clause's first volume end with "in" ("cells in 100 µL medium")."""
     return bool(_HELD_IN.search(before_volume))
+
+
+def states_a_recipe(clause: str) -> bool:
+    """A total, an amount per plate or a make-up sum ("10 mL = 50 µL X + 9.95 mL Y")."""
+    return bool(_RECIPE.search(clause))

@@ -18,7 +18,7 @@ from plateflow.parse.clauses import (
 )
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.no_step_clauses import denies_a_wait, holds_liquid
+from plateflow.parse.no_step_clauses import denies_a_wait, holds_liquid, states_a_recipe
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -160,7 +160,7 @@ class ImplicitSteps:
                 or _TUBE_CUES.search(masked) or (
                 _TUBE_RE.search(placed) and not PLATE_RE.search(placed)):
             return False
-        if re.match(r"^\s*(?:a\s+)?total\b", clause, re.I) or _SUBORDINATE.match(clause):
+        if states_a_recipe(clause) or _SUBORDINATE.match(clause):
             return False
         first_volume = find_volumes(masked)
         if _PERSONAL_PROSE.search(masked[:first_volume[0].start] if first_volume else masked):
