@@ -28,6 +28,15 @@ _RECIPE = lazy_re(
 plate or run needs ("Per plate 10.5 mL", "for 2 plates: 21 mL"), a make-up written as a sum
 ("10.5 mL = 52.5 µL dye + 10.45 mL buffer"); "for each plate: 100 µL per well" is per well."""
 
+_MANNER = (r"(?:(?:very|extra|more|most)\s+)?(?:gently|slowly|carefully|softly|steadily|smoothly|"
+           r"dropwise|with\s+care|against\s+the\s+(?:well\s+)?walls?|down\s+the\s+(?:side|wall)s?)")
+_MANNER_ONLY = lazy_re(
+    rf"^\W*(?:{_MANNER}\b[\s,;]*(?:and\s+)?)+(?:(?:no|without|avoid\w*|(?:taking\s+care\s+)?"
+    r"not\s+to\s+(?:make|create|introduce|form))\s+(?:any\s+)?(?:air\s+)?bubbles?\b[\s\W]*)?$",
+    re.I)
+"""What "pipette" is given when it says how to pipette ("pipette gently, no bubbles", "pipette
+slowly and carefully"), not what: the addition it belongs to is already written."""
+
 
 def denies_a_wait(clause: str) -> bool:
     """"No wait more than 5 min", "the signal decays: not longer than 10 min": a limit."""
@@ -42,3 +51,8 @@ def holds_liquid(before_volume: str) -> bool:
 def states_a_recipe(clause: str) -> bool:
     """A total, an amount per plate or a make-up sum ("10 mL = 50 µL X + 9.95 mL Y")."""
     return bool(_RECIPE.search(clause))
+
+
+def only_manner(obj: str) -> bool:
+    """The verb's object is only how it is done ("gently, no bubbles"): no liquid, no step."""
+    return bool(_MANNER_ONLY.match(obj))

@@ -22,6 +22,7 @@ from plateflow.parse.fragments import (
 from plateflow.parse.fronted_waits import wait_before_stop
 from plateflow.parse.labware import is_labware, names_only_labware
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.no_step_clauses import only_manner
 from plateflow.parse.paper_forms import fills_a_form
 from plateflow.parse.per_layout import per_map
 from plateflow.parse.pickups import reservoir_liquid
@@ -152,9 +153,9 @@ class LiquidSteps:
     def _do_dispense(self, verb: str, clause: str, obj: str, reagent_text: str,
                      section: str, kind: str = "dispense") -> bool:
         ctx = self.ctx
-        if verb in {"pipette", "pipet"} and re.match(r"^\s*(?:up\s+and\s+down|it|them)\b", obj,
-                                                      re.I):
-            return False  # "pipette up and down" mixes, it moves no new liquid
+        if verb in {"pipette", "pipet"} and (re.match(r"^\s*(?:up\s+and\s+down|it|them)\b", obj,
+                                                       re.I) or only_manner(obj)):
+            return False  # "pipette up and down" mixes, "pipette gently" says how: no new liquid
         if verb in {"apply", "add", "attach"} and _LID_WORDS.search(_mask_parens(obj)) and \
                 not find_volumes(obj):
             # "Apply a plate sealer", "add a new adhesive strip": a lid, no liquid

@@ -353,8 +353,11 @@ def _clause_verb(clause: str) -> VerbHit | None:
         base = lemma(word) or fuzzy_lemma(word)
         if base == "top" and (index + 1 >= len(texts) or texts[index + 1].lower() != "up"):
             base = None  # "top up" adds liquid; "top std" is no verb
-        if base is None or (low == "left" and _SIDE_NOUN.match(clause, match.end())):
-            break  # ("Left pipette: 100 µL ...", "left side": the side, not "leave")
+        if base is None or (low == "left" and _SIDE_NOUN.match(clause, match.end())) or (
+                low != base and low.endswith("s") and base in ACTIONS
+                and clause.startswith(":", match.end())
+                and clause_verb(clause[match.end() + 1:]) is None):
+            break  # ("Left pipette: 100 µL ...", "left side"; "seeds: fibrils ...": nouns)
         if low.endswith("ed") and low not in ACTIONS and low not in MANUAL_VERBS and \
                 form != "subject":
             # "Added 100 µL", "Washed 3x" are lab-note verbs; "Blocked, coated plate" is not
