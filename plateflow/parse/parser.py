@@ -35,6 +35,7 @@ from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.quoted_methods import quoted_methods_only
 from plateflow.parse.read_wavelength import fill_read_wavelengths
+from plateflow.parse.reader_chamber import reader_chamber_waits
 from plateflow.parse.reduced_passive import reduced_passive_with_auxiliary
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs, moved_reservoirs
@@ -150,6 +151,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     drafts = finalize(ctx, text)
     apply_corrections(drafts, text)  # "the incubation is 45 min, not 30": the last word
     fill_read_wavelengths(drafts, text)
+    reader_chamber_waits(drafts, text)  # "chamber 37 °C" set once: "into reader, wait 10 min"
     spell_out_acronyms(drafts, text)  # "Add 200 µL WR": the working reagent the text defines
     instrument = [draft.step for draft in drafts]
     if not instrument and not ctx.manual:

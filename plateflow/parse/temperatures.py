@@ -43,6 +43,11 @@ _RT_RE = gated(
 _WORD_TEMP_RE = gated(
     rf"(?<![\w-])(?P<a>{NUMBER})\s+degrees?(?:\s+(?:C\b|celsius|centigrade))?", ("degree",),
     re.I)
+_KELVIN_RE = lazy_re(
+    r"(?<![\w.#/:,])(?P<a>[23]\d\d(?:[.,]\d{1,2})?)\s?(?:K(?![\w/])"
+    r"(?!\s+(?:cells?|events?|counts?|reads?|rpm|x|×)\b)|[Kk]elvin\b)")
+"""A reader chamber or a physics text in kelvin ("chamber 310.15 K"), 200-399 K only: "300K cells"
+or "100k x g" are counts and forces, not temperatures."""
 _ICE_RE = gated(r"\bon\s+(?:melting\s+|wet\s+)?ice\b", ("ice",), re.I)
 _BARE_AT_RE = lazy_re(
     # (a number word too: a voice memo's "two hours at thirty-seven")
@@ -82,9 +87,13 @@ def find_temperatures(text: str, bare_at: bool = False) -> list[Found]:
 
 @lru_cache(maxsize=4096)
 def _find_temperatures(text: str, bare_at: bool = False) -> tuple[Found, ...]:
-    if not _TEMPERATURE_HINT.search(text) and not (bare_at and (" at " in text or "," in text)):
+    hits: list[Found] = [Found("temperature", round(float(m.group("a").replace(",", ".")) - 273.15,
+                                                   2), m.start(), m.end(), m.group(0), "C")
+                         for m in (_KELVIN_RE.finditer(text) if "K" in text or "elvin" in text
+                                   else ())]
+    if not hits and not _TEMPERATURE_HINT.search(text) and not (
+            bare_at and (" at " in text or "," in text)):
         return ()
-    hits: list[Found] = []
     for match in _TEMP_RE.finditer(text):
         unit_text = (match.group("unit") or "").strip().lower()
         if unit_text == "c" and not re.search(r"\d\s?C$", match.group(0)):

@@ -39,6 +39,7 @@ ACTIONS: dict[str, str] = {
     # wait
     "incubate": "incubate", "pre-incubate": "incubate", "preincubate": "incubate",
     "leave": "incubate", "stand": "incubate", "wait": "incubate", "air-dry": "incubate",
+    "rest": "incubate",  # "shake 1 min -> rest 1 min -> read": the plate waits
     "allow": "allow", "let": "allow", "keep": "keep", "agitate": "agitate",
     # mix
     "shake": "shake", "mix": "mix", "rotate": "mix", "swirl": "mix", "rock": "mix",
