@@ -21,10 +21,12 @@ from plateflow.parse.quantities import find_volumes
 
 # an item's label at the start of a line: "a)", "(b)", "3.", "Step 4:"
 _ITEM = lazy_re(r"^[ \t]*(?:step[ \t]+)?\(?(?P<label>[a-z]|\d{1,2})[).:][ \t]+\S", re.I)
-# a table row's first cell: one label or several ("a,c,e", "a, c and e", "2-4", "3/5")
+# a table row's first cell: one label or several ("a,c,e", "a, c and e", "2-4", "3/5"), bare
+# or in a markdown row ("| 1, 3 | wash buffer | 300 µL |")
 _LABEL = r"(?:[a-z]|\d{1,2})"
 _ROW_LABELS = lazy_re(
-    rf"^[ \t]*(?:step[ \t]+)?(?P<labels>{_LABEL}(?:[ \t]*(?:,|/|&|\+|-|–|and)[ \t]*{_LABEL})*)"
+    rf"^[ \t]*(?:\|[ \t]*)?(?:step[ \t]+)?"
+    rf"(?P<labels>{_LABEL}(?:[ \t]*(?:,|/|&|\+|-|–|and)[ \t]*{_LABEL})*)"
     r"(?:[ \t]{2,}|\t|[ \t]*\|[ \t]*)(?P<rest>\S.*)$", re.I)
 _HEADER = lazy_re(r"^[ \t|]*step\b.*\bvol", re.I)
 # what the lines above a run of rows must say for it to be a table of the steps' volumes

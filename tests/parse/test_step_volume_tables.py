@@ -79,3 +79,14 @@ def test_rows_whose_labels_no_step_carries_are_read_as_written():
             "8    substrate        100 µL\n")
     before = _summary(text.split("\n\n")[0] + "\n")
     assert len(_summary(text)) > len(before)  # no step 7 or 8: the rows are not this table
+
+
+def test_a_markdown_table_of_the_steps_volumes():
+    text = ("Procedure\n1. Wash the plate twice with wash buffer.\n"
+            "2. Add the samples and incubate 1 h at RT.\n3. Wash twice with wash buffer.\n"
+            "4. Add conjugate, 30 min at RT.\n5. Read at 450 nm.\n\n"
+            "| Step | Reagent | Volume |\n|------|---------|--------|\n"
+            "| 1, 3 | wash buffer | 300 µL |\n| 2 | sample | 100 µL |\n"
+            "| 4 | conjugate | 100 µL |\n")
+    assert _summary(text) == [("WashStep", 300.0), ("DispenseStep", 100.0),
+                              ("WashStep", 300.0), ("DispenseStep", 100.0)]
