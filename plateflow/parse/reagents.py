@@ -51,7 +51,8 @@ _CUT = lazy_re(
     r"immediately|again|instead|prior|which|that|as|freshly|followed|while|by|"
     r"if|over|across|on|via|according|with\s+(?:gentle|a|the\s+multichannel|multichannel|either|"
     r"repeat|repeated|vigorous|thorough))\b"
-    r"|(?<!,)(?<!\bthe)(?<!\band)(?<!\bor)\s+(?:diluted|prepared|made)\b"
+    r"|(?<!,)(?<!\bthe)(?<!\band)(?<!\bor)(?<!\beach)(?<!\bevery)(?<!\ball)"
+    r"\s+(?:diluted|prepared|made)\b"
     r"|/\s*well\b|\s*;|\s*:\s|\s+-\s|\s+and\s+(?=(?:incubate|mix|shake|tap|cover|seal|read|"
     r"wash|leave|allow|place|add|pipette|aspirate|discard|remove)\b)",
     re.I,
