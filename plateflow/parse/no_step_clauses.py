@@ -1,7 +1,7 @@
 """Clauses with no verb that say something other than a step, from their words alone.
 
 :mod:`plateflow.parse.read_implicit` reads a verbless clause with a volume as an addition and
-one with a time as a wait; these two ways of saying things are neither.
+one with a time as a wait; these ways of saying things are neither.
 """
 
 from __future__ import annotations
@@ -18,6 +18,24 @@ still the wait it states."""
 _HELD_IN = lazy_re(r"\b(?:in|sitting\s+in|kept\s+in)\s+(?:about\s+|approx\.?\s+|~\s*)?$", re.I)
 """A volume right after "in" in a clause with no verb is the liquid something is in ("cells
 in 100 µL medium", "samples in ~50 µL buffer"), a description of the wells, not a step."""
+_VOLUME = r"\d+(?:[.,]\d+)?\s*(?:µ|μ|u|m)?l\b"
+_RECIPE = lazy_re(
+    r"^\W*(?:(?:a\s+|the\s+)?total\b|(?:per|for)\s+(?:one\s+|each\s+|a\s+|\d+\s+|"
+    r"(?:a\s+|the\s+)?whole\s+|full\s+)?(?:\d+[- ]?well\s+)?(?:plates?|runs?|assays?)\b"
+    r"(?!.*(?:per|/|each|every|all)\s*wells?\b))|"
+    rf"{_VOLUME}\s*=\s*{_VOLUME}[^+]*\+\s*{_VOLUME}", re.I)
+"""Amounts made up for the plate, not put in each well: a total ("total 10 mL"), what one
+plate or run needs ("Per plate 10.5 mL", "for 2 plates: 21 mL"), a make-up written as a sum
+("10.5 mL = 52.5 µL dye + 10.45 mL buffer"); "for each plate: 100 µL per well" is per well."""
+
+_MANNER = (r"(?:(?:very|extra|more|most)\s+)?(?:gently|slowly|carefully|softly|steadily|smoothly|"
+           r"dropwise|with\s+care|against\s+the\s+(?:well\s+)?walls?|down\s+the\s+(?:side|wall)s?)")
+_MANNER_ONLY = lazy_re(
+    rf"^\W*(?:{_MANNER}\b[\s,;]*(?:and\s+)?)+(?:(?:no|without|avoid\w*|(?:taking\s+care\s+)?"
+    r"not\s+to\s+(?:make|create|introduce|form))\s+(?:any\s+)?(?:air\s+)?bubbles?\b[\s\W]*)?$",
+    re.I)
+"""What "pipette" is given when it says how to pipette ("pipette gently, no bubbles", "pipette
+slowly and carefully"), not what: the addition it belongs to is already written."""
 
 
 def denies_a_wait(clause: str) -> bool:
@@ -28,3 +46,13 @@ def denies_a_wait(clause: str) -> bool:
 def holds_liquid(before_volume: str) -> bool:
     """The words before a clause's first volume end with "in" ("cells in 100 µL medium")."""
     return bool(_HELD_IN.search(before_volume))
+
+
+def states_a_recipe(clause: str) -> bool:
+    """A total, an amount per plate or a make-up sum ("10 mL = 50 µL X + 9.95 mL Y")."""
+    return bool(_RECIPE.search(clause))
+
+
+def only_manner(obj: str) -> bool:
+    """The verb's object is only how it is done ("gently, no bubbles"): no liquid, no step."""
+    return bool(_MANNER_ONLY.match(obj))

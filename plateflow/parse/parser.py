@@ -35,6 +35,7 @@ from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.quoted_methods import quoted_methods_only
 from plateflow.parse.read_wavelength import fill_read_wavelengths
+from plateflow.parse.reader_chamber import reader_chamber_waits
 from plateflow.parse.reduced_passive import reduced_passive_with_auxiliary
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs, moved_reservoirs
@@ -45,6 +46,7 @@ from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
 from plateflow.parse.step_titles import blank_step_titles
+from plateflow.parse.step_volume_tables import apply_step_volume_tables
 from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.table_citations import merge_table_citations
@@ -145,9 +147,11 @@ def parse_protocol(text: str) -> StructuredProtocol:
     reader.flush_scheme()  # a pipetting scheme that ends the text
     drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
     merge_table_citations(ctx, text)  # 'Add 100 µL ... as in Table 2': the table's row again
+    apply_step_volume_tables(ctx, text)  # "b   blocking buffer   200 µL": step b's volume
     drafts = finalize(ctx, text)
     apply_corrections(drafts, text)  # "the incubation is 45 min, not 30": the last word
     fill_read_wavelengths(drafts, text)
+    reader_chamber_waits(drafts, text)  # "chamber 37 °C" set once: "into reader, wait 10 min"
     spell_out_acronyms(drafts, text)  # "Add 200 µL WR": the working reagent the text defines
     instrument = [draft.step for draft in drafts]
     if not instrument and not ctx.manual:
