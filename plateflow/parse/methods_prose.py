@@ -60,10 +60,14 @@ _AFTER_WHICH = lazy_re(
     r"(?:is|are|was|were)\s|(?:the\s+)?(?:[\w-]+\s+){1,3}?(?:is|are|was|were)\s+"
     r"(?:read|recorded|measured|determined|scanned|quantified|added|dispensed)\b)", re.I)
 _AND_PARTICIPLE = lazy_re(
-    rf"and\s+(?:then\s+|subsequently\s+|finally\s+)?(?P<verb>[a-z]+ed|{IRREGULAR_PARTICIPLES})\b"
+    r"(?:and|,\s*(?P<and>and\s+)?)\s*"
+    rf"(?:then\s+|subsequently\s+|finally\s+)?(?P<verb>[a-z]+ed|{IRREGULAR_PARTICIPLES})\b"
     r"(?=\s*(?:$|[,.;(]|\d|\w+ly\b|(?:for|at|with|in|into|on|overnight|again|once|twice|thrice"
     r"|two|three|four|five|six|by|until|to|under|using|as)\b))")
-"""A second participle of a passive ("were coated ... and washed three times"): its own step."""
+"""A second participle of a passive ("were coated ... and washed three times"), or one of a
+comma list ("was shaken (30 s), incubated (10 min, 37 °C), and ..."): its own step."""
+_JOINT = lazy_re(r"(?<=\s)and\s|,\s")
+"""Where a second participle may start: after "and" or a comma."""
 _OWN_STEP = frozenset({"wash", "incubate", "dispense", "coat", "block", "remove", "read", "stop",
                        "develop", "keep", "allow"})
 """The actions whose second participle is a step of its own (a mix or shake goes with its
@@ -83,26 +87,30 @@ def after_which(text: str) -> str:
     """
     if "which" in text or "before" in text:
         text = _AFTER_WHICH.sub(", then ", text)
-    if " and " in text and ("was " in text or "were " in text or " is " in text
-                            or " are " in text):
+    if (" and " in text or ", " in text) and ("was " in text or "were " in text
+                                              or " is " in text or " are " in text):
         text = _and_participles(text)
     return text
 
 
 def _and_participles(text: str) -> str:
     out, last = [], 0
-    at = text.find(" and ")
-    while at != -1:  # each "and" (a C search), not the pattern at every character
-        match = _AND_PARTICIPLE.match(text, at + 1)
-        at = text.find(" and ", at + 4)
-        if match is None:
+    aux: re.Match[str] | None = None
+    for joint in _JOINT.finditer(text):  # each "and" or comma, not the pattern everywhere
+        match = _AND_PARTICIPLE.match(text, joint.start())
+        if match is None or match.start() < last:
             continue
         auxiliaries = list(_PASSIVE_AUX.finditer(text, last, match.start()))
-        aux = auxiliaries[-1] if auxiliaries else None  # the passive this participle continues
+        # the passive this participle continues (the one said again before a listed one:
+        # "were coated ..., blocked ..., and washed")
+        aux = auxiliaries[-1] if auxiliaries else aux if out else None
         verb = lemma(match.group("verb").lower())
         if aux is None or ACTIONS.get(verb or "") not in _OWN_STEP or verb == "read" and \
                 not re.match(r"\s*(?:at|on|in)\b", text[match.end():]):
             continue  # "added ... and mixed": the mixing of that addition, no step
+        if ACTIONS.get(verb or "") == "read" and match.group(0)[0] == "," and not match.group(
+                "and"):
+            continue  # "diluted to an absorbance of 0.7 at 734 nm, measured in a cuvette"
         out.append(text[last:match.start("verb")] + f"{aux.group('aux')} ")
         last = match.start("verb")
     return "".join(out) + text[last:] if out else text

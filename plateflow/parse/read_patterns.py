@@ -96,12 +96,16 @@ _LEADING_SUB = lazy_re(
 """(also a condition the step keeps, fronted: "Protected from light, fluorescence was read
 ...", "In the dark, add 100 µL TMB": the step is the main clause after it)"""
 _LEADING_SUB_BARE = lazy_re(
-    r"^\s*(?P<prefix>(?:after|following|before|upon)\s+(?:the\s+|each\s+|every\s+)?"
+    r"^\s*(?P<prefix>(?:(?:\d+(?:\.\d+)?|one|two|a\s+few)\s*(?:min(?:utes?)?|h(?:ours?)?|hrs?|"
+    r"s(?:ec(?:onds?)?)?|days?)\s+(?:before|prior\s+to)|after|following|before|upon)\s+"
+    r"(?:the\s+|each\s+|every\s+)?"
     r"(?:(?:last|final|first|second)\s+)?(?:[a-z]+(?:ion|ing)|wash(?:es)?)s?)\s+(?=[a-z])",
     re.I,
 )
 """The same with no comma, the step noun right before the verb: "After the incubation wash
-the plate ...", "Dopo l'incubazione lavare" as read from Italian or Spanish."""
+the plate ...", "Dopo l'incubazione lavare" as read from Italian or Spanish; and a lead time
+before it ("30 min before staining add ...", "1 h prior to the reading add ..."): when, not
+a wait of its own (a time "after" an event is one: fronted_waits)."""
 _LABEL = lazy_re(r"^\s*(?P<label>(?:\d{1,2}\s*-?\s*(?:fold|x|st|nd|rd|th)\b[\s-]*)?"
                  r"[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
 """A step's label before its instruction ("Detection: add ...", "Left pipette: ..."), which may
