@@ -1,5 +1,5 @@
-"""Kit procedures in German, French, Spanish, Italian or Portuguese, read by the same grammar as
-English.
+"""Kit procedures in German, French, Spanish, Italian, Portuguese or Dutch, read by the same
+grammar as English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
 rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,
@@ -126,12 +126,15 @@ def _table(lang: str) -> dict | None:
 
 
 def _range_words(words) -> re.Pattern[str] | None:
-    """The pattern of a range's middle word between two numbers or wells ("2 a 8 °C", "B2 a
-    G11"), or None."""
+    """The pattern of a range's middle word between two numbers, wells or rows ("2 a 8 °C",
+    "B2 a G11", "A t/m G"), or None."""
     if not words:
         return None
     alternation = "|".join(sorted(map(re.escape, words), key=len, reverse=True))
-    return re_compile(rf"(?<=\d)[ \t]+(?:{alternation})[ \t]+(?=[A-Pa-p]?\d)", re.I)
+    # (between two row letters too: "rij A t/m G", "fileiras A a D")
+    # (a row is one capital on its own: "incube-a a 37 °C" holds a pronoun)
+    return re_compile(rf"(?:(?<=\d)|(?<=[ \t(](?-i:[A-P])))[ \t]+(?:{alternation})[ \t]+"
+                      rf"(?=[A-Pa-p]?\d|(?-i:[A-P])\b)", re.I)
 
 
 def _enclitics(words) -> re.Pattern[str] | None:
@@ -167,8 +170,8 @@ def head_counts(text: str) -> Counter[str]:
 
 
 def text_language(text: str, counts: Counter[str] | None = None) -> str:
-    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"`` when the text is mostly in that
-    language, else ``"en"``.
+    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"``, ``"nl"`` when the text is mostly in
+    that language, else ``"en"``.
 
     ``counts`` are :func:`head_counts` of ``text`` when the caller has them already."""
     counts = head_counts(text) if counts is None else counts

@@ -130,7 +130,9 @@ _NOTE_LABEL = lazy_re(
     # a step's reason after it ("Why: DTNB degrades in light"): an explanation, not a step
     r"why|reasons?|rationale|purpose|explanation|"
     # a notebook's plans for another day ("TODO next time: try 4 h ..."): not today's run
-    r"to-?do(?:\s+(?:next\s+time|later))?|next\s+time|for\s+next\s+time)s?\b"
+    r"to-?do(?:\s+(?:next\s+time|later))?|next\s+time|for\s+next\s+time|"
+    # the same labels in a Dutch procedure ("Let op: ...", "Opmerking: ...")
+    r"let\s+op|opmerking(?:en)?|belangrijk)s?\b"
     r"(?:\s+(?:on|to|for)\s+(?:step\s*)?\d{1,2})?\s*[:.)\]!-]",
     re.I,
 )
@@ -289,7 +291,7 @@ _EDGE_PUNCT = lazy_re(r"^\W+|\W+$")
 _PROCEDURE_HEADING = lazy_re(
     r"(?:(?:assay|test|run|robot|experimental)\s+)?(?:procedure|protocol|steps|method|script|"
     r"workflow|worklist|durchführung|mode\s+opératoire|procédure|procedimiento|procedura|"
-    r"procedimento)\s*:?\s*$", re.I)
+    r"procedimento|uitvoering|werkwijze)\s*:?\s*$", re.I)
 """A line that is only the heading of the procedure: never the end of the line above."""
 
 

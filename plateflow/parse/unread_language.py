@@ -1,7 +1,7 @@
 """A text in a language the rules parser does not read is refused, not half read.
 
-The rules parser reads English, German, French, Spanish, Italian and Portuguese
-(``lexicon/languages_*.yaml``). A Dutch or Polish procedure shares enough words (units, "minuten",
+The rules parser reads English, German, French, Spanish, Italian, Portuguese and Dutch
+(``lexicon/languages_*.yaml``). A Polish procedure shares enough words (units, "minut",
 "buffer", reagent names) with the read ones that parts of it would be read and the rest would
 become liquid names, giving a run that looks plausible and is not the text.  So the text's
 words are counted against the markers of the languages it does not read

@@ -1,4 +1,5 @@
-"""Languages that close a clause with its verb: German kit procedures write the infinitive last.
+"""Languages that close a clause with its verb: German and Dutch kit procedures write the
+infinitive last.
 
 "Dreimal mit 300 µl Waschpuffer waschen" and "100 µl Substrat zugeben, 15 Minuten
 inkubieren" put each clause's verb at its end; the reader's grammar looks for the verb
@@ -16,16 +17,27 @@ from functools import cache
 from plateflow.parse.lazy import lazy_re
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 
-_CLAUSE_END = r"(?=\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|\s+(?:und|oder|dann|danach|anschließend)\b))"
+_CONJUNCTIONS = r"und|oder|dann|danach|anschließend|en|of|daarna|vervolgens"
+"""The words that open a next clause (German, Dutch)."""
+_EXTRAPOSED = r"(?:\s+(?:aan|naar|uit|met|bij|op)\s+[^.;:,()]{1,60}?)?"
+"""A Dutch phrase put after the verb ("80 µl reagens toevoegen aan kolom 1 t/m 6"): the verb
+still closes its clause."""
+_CLAUSE_END = (rf"(?={_EXTRAPOSED}\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|"
+               rf"\s+(?:{_CONJUNCTIONS})\b))")
 """After the verb: the sentence's or clause's end, an optional parenthesis before it
 ("... messen (Referenz 620 nm)."), a comma or a conjunction that opens the next clause."""
-_GAP = lazy_re(r"(?:\s*(?:[,;]|(?:und|oder|dann|danach|anschließend)\b))*\s*", re.I)
+_GAP = lazy_re(rf"(?:\s*(?:[,;]|(?:{_CONJUNCTIONS})\b))*\s*", re.I)
 """What separates the end of one clause from the start of the next."""
 _WORD = lazy_re(r"[^\W\d_]+")
 _NOUN_MARKS = frozenset({"zum", "beim", "vom", "das", "dem", "des", "im", "zur", "nach", "vor",
-                         "ohne", "unter", "kein", "mit"})
+                         "ohne", "unter", "kein", "mit", "het", "te", "zonder"})
 """Words before a verb's form that make it a noun: "zum Waschen", "nach dem Pipettieren",
-"ohne Schütteln", "unter Schütteln" (no shaking, with shaking: the verb is no instruction)."""
+"ohne Schütteln", "unter Schütteln" (no shaking, with shaking: the verb is no instruction);
+Dutch "na het lyseren", "zonder schudden", and the infinitive after "te" ("hoeven niet mee
+te schudden": need not be shaken)."""
+_NEGATIONS = frozenset({"nicht", "niet"})
+_LABEL_END = lazy_re(r"^.*:\s+", re.S)
+"""A label before the clause ("Hinweis: ...", "Let op: ..."): the clause starts after it."""
 _OPENER = lazy_re(r"([^\W\d_]+)\s*,?\s*")
 
 
@@ -41,7 +53,7 @@ def _any_verb(verbs: frozenset[str]) -> re.Pattern[str]:
     return re_compile(rf"(?<![\w-])(?:{alternation})(?![\w-])", re.I)
 
 
-_SEPARATOR = lazy_re(r"\s*(?:[,;]|\b(?:und|oder|dann|danach|anschließend)\b)\s*", re.I)
+_SEPARATOR = lazy_re(rf"\s*(?:[,;]|\b(?:{_CONJUNCTIONS})\b)\s*", re.I)
 
 
 def _last_separated_verb(body: str, verbs: frozenset[str]) -> int:
@@ -95,6 +107,9 @@ def verb_first(sentence: str, verbs: frozenset[str],
             while (word := _OPENER.match(sentence, clause_start)) and \
                     word.group(1).lower() in openers and word.end() < match.start():
                 clause_start = word.end()
+        if ":" in sentence[clause_start:match.start()] and (
+                label := _LABEL_END.match(sentence, clause_start, match.start())):
+            clause_start = label.end()  # "Let op: 50 µl X toevoegen": "Let op: toevoegen ..."
         out.append(sentence[start:clause_start])
         body = sentence[clause_start:match.start()].rstrip()
         first = _WORD.match(body)
@@ -105,11 +120,13 @@ def verb_first(sentence: str, verbs: frozenset[str],
         else:
             verb = match.group(0)
             words = body.split()
-            if "nicht" in (words[0].lower(), words[-1].lower()):
-                # "Die Platte nicht schütteln": a prohibition; its "nicht" opens the clause
+            negation = next((w for w in (words[0], words[-1]) if w.lower() in _NEGATIONS), "")
+            if negation:
+                # "Die Platte nicht schütteln", "Niet op de cellaag pipetteren": a
+                # prohibition; its "nicht" opens the clause
                 rest = " ".join(w for i, w in enumerate(words)
-                                if not (w.lower() == "nicht" and i in (0, len(words) - 1)))
-                out.append(f"Nicht {verb} {rest}")
+                                if not (w.lower() in _NEGATIONS and i in (0, len(words) - 1)))
+                out.append(f"{negation[:1].upper()}{negation[1:].lower()} {verb} {rest}")
             else:
                 out.append(f"{verb[:1].upper()}{verb[1:]} {body}")
         start = match.end()

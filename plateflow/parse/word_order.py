@@ -28,8 +28,12 @@ from plateflow.parse.verbs import ACTIONS, NOMINALS, lemma
 _VOLUME = rf"{NUMBER}\s*(?:µ|μ|u|m)[lL]\b"
 _VERB_THEN_DESTINATION = lazy_re(
     r"^\s*(?P<verb>add|dispense|pipette|pipet|load|transfer)\s+"
-    r"(?P<dest>(?:to|into|in)\s+(?:each|all|every|the)\b[^.;:,]{0,60}?\bwells?)\s*,?\s+"
+    r"(?P<dest>(?:to|into|in)\s+(?:each|all|every|the)\b[^.;:,]{0,60}?\bwells?"
+    r"(?:\s+(?:of|in)\s+(?:columns?|rows?)\s+(?:[A-P]\d{0,2}|\d{1,2})"
+    r"(?:\s*(?:-|–|to|and)\s*(?:[A-P]\d{0,2}|\d{1,2}))?)?)\s*,?\s+(?:also\s+)?"
     rf"(?P<rest>(?:(?:an?\s+)?(?:aliquots?\s+of\s+)?){_VOLUME}.*)$", re.I | re.S)
+"""(the wells may name their column or row: "Pipette into the empty wells of column 12
+50 µL of X", the word order of a Dutch or German procedure read in English)"""
 _LIQUID_END = lazy_re(r"\s*,|\s+(?:and|then|which|that|before|after|followed)\b", re.I)
 
 _INCUBATED_VOLUME = lazy_re(

@@ -7,14 +7,6 @@ import pytest
 from plateflow.errors import InputError
 from plateflow.parse import parse_protocol
 
-DUTCH = """Werkwijze
-1. Was de putjes 3 keer met 300 µL wasbuffer.
-2. Voeg 50 µL standaard of monster toe aan elk putje van de plaat.
-3. Incubeer 60 minuten bij kamertemperatuur, was daarna de putjes 5 keer.
-4. Voeg 100 µL substraat oplossing toe aan de putjes en incubeer in het donker.
-"""
-
-
 POLISH = """Procedura
 1. Dodać 50 µL standardu lub próbki do każdego dołka płytki.
 2. Inkubować 60 minut w temperaturze pokojowej, w ciemności.
@@ -22,10 +14,10 @@ POLISH = """Procedura
 """
 
 
-@pytest.mark.parametrize(("text", "name"), [(DUTCH, "Dutch"), (POLISH, "Polish")])
+@pytest.mark.parametrize(("text", "name"), [(POLISH, "Polish")])
 def test_an_unread_language_is_named(text, name):
     with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish, "
-                                         "Italian and Portuguese"):
+                                         "Italian, Portuguese and Dutch"):
         parse_protocol(text)
 
 
@@ -42,8 +34,6 @@ def test_read_languages_and_a_stray_foreign_word_are_not_refused(text):
 
 
 @pytest.mark.parametrize(("text", "name"), [
-    ("1. Pipetteer 10 µL monster in de putjes.\n2. Incubeer 10 minuten bij kamertemperatuur.\n",
-     "Dutch"),
     ("1. Dodać 10 µL próbki do dołków.\n2. Inkubować 10 minut w temperaturze pokojowej.\n",
      "Polish"),
 ])

@@ -1,12 +1,8 @@
 # Languages the rules parser does NOT read, each with words that are common in a kit
-# procedure and rare in English, German, French, Spanish, Italian and Portuguese (the languages
-# it reads, whose markers are in languages_*.yaml).  A text whose words are mostly of one of these is
+# procedure and rare in English, German, French, Spanish, Italian, Portuguese and Dutch (the
+# languages it reads, whose markers are in languages_*.yaml).  A text whose words are mostly of one of these is
 # refused with one line that names the language, instead of being half read through the
 # Spanish or French tables (parse/unread_language.py).
-nl:
-  name: Dutch
-  markers: [putje, putjes, toevoegen, pipetteren, wassen, plaat, keer, na, het, een, elk, elke,
-            minuten, oplossing, bij, kamertemperatuur, donker, incuberen, van, voor]
 pl:
   name: Polish
   markers: [dołek, dołków, dołkach, dodać, płytkę, płytki, płukać, razy, minut, każdego,
