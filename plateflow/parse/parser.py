@@ -31,6 +31,7 @@ from plateflow.parse.future_passive import present_passive
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.mojibake import repair_mojibake
+from plateflow.parse.note_columns import note_columns_as_text
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.quoted_methods import quoted_methods_only
@@ -99,6 +100,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
+    text = note_columns_as_text(text)  # "Step | Note" rows: the instruction, not its remark
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     # (before the delimited tables: a flow item "{op: wash, cycles: 4}" has commas too)
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
