@@ -4,6 +4,8 @@
 
 from __future__ import annotations
 
+import re
+
 from plateflow.model.protocol import (
     DispenseStep,
     RemoveStep,
@@ -16,6 +18,7 @@ from plateflow.parse.clauses import (
 )
 from plateflow.parse.context import Draft
 from plateflow.parse.excluded_wells import aimed_wells
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.read_patterns import (
     PLATE_RE,
     destination,
@@ -23,6 +26,10 @@ from plateflow.parse.read_patterns import (
 from plateflow.parse.same_wells import previous_target
 from plateflow.parse.text_map import map_wells, with_map_role
 from plateflow.parse.wells import bracketed_wells, line_wells, well_reference, without_order
+
+_WELLS_NAMED = lazy_re(r"\bwells?\b[^()]{0,30}?\((\s*(?:columns?|rows?|wells?)\s[^()]{1,40})\)",
+                       re.I)
+"""The wells a bracket names after them: "the wells with cells (column 1 to 10)"."""
 
 
 class StepEmitter:
@@ -69,6 +76,10 @@ class StepEmitter:
                                                  ctx.map_roles)
             if not wells and isinstance(step, DispenseStep) and "(" in clause:
                 wells = bracketed_wells(clause, ctx.grid)  # "standard (A1-E2), blank (F1-F2)"
+            if not wells and isinstance(step, RemoveStep | WashStep) and "(" in clause and (
+                    named := _WELLS_NAMED.search(clause)):
+                # "from the wells with cells (columns 1-10)": the bracket names those wells
+                wells = line_wells(named.group(1), ctx.grid)
             reference = well_reference(where) if not wells else None
             if reference == "same":
                 before = previous_target(ctx)  # the wells, role or groups of the step before

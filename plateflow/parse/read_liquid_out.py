@@ -90,7 +90,8 @@ class LiquidOutSteps:
         # (a passive's liquid is its subject: "the medium was removed from all wells")
         told = masked if reagent_text == obj else _mask_parens(f"{reagent_text} {obj}")
         cells = bool(_MEDIUM_FROM_CELLS.search(told)) and not _TUBE_RE.search(masked) and (
-            bool(re.search(r"\bplated\b|\bwells?\b", masked, re.I)) or self.ctx.plate_mentioned)
+            bool(re.search(r"\bplated\b|\bwells?\b|\bcolumns?\s+\d|\brows?\s+[A-P]\b", masked,
+                           re.I)) or self.ctx.plate_mentioned)
         if not self._on_plate(_WASTE_PLACE.sub(" ", clause)) and not early and not cells:
             # ("aspirate to the waste reservoir": the waste's vessel is no tube work)
             self._manual_clause(verb, obj, clause)

@@ -211,9 +211,10 @@ _LIQUID_INTO_PLATE = lazy_re(
     re.I)
 """Placing a liquid (not the plate) into a plate: a dispense."""
 _MEDIUM_FROM_CELLS = lazy_re(
-    r"\b(?:(?:culture\s+|growth\s+|old\s+|spent\s+)?medi(?:a|um)|supernatants?)\s+from\s+"
+    r"\b(?:(?:culture\s+|growth\s+|old\s+|spent\s+)?medi(?:a|um)|supernatants?)\s+"
+    r"(?:[a-z]+ly\s+)?from\s+"
     r"(?:the\s+|all\s+|each\s+|every\s+)?(?:plated\s+|adherent\s+|seeded\s+|treated\s+)?"
-    r"(?:cells|wells?)\b", re.I)
+    r"(?:cells|wells?|columns?\s+\d|rows?\s+[A-P]\b)", re.I)
 """Emptying the cells' medium ("from the plated cells", "from the wells"): plate work where
 the cells sit in the assay wells, before any liquid was added."""
 _MIX_RATIO = lazy_re(r"\b\d+\s*:\s*\d+\s*(?:v/v|w/v|vol)\b|\b(?:v/v|w/v)\b|\bratio\b", re.I)
