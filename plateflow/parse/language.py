@@ -118,6 +118,7 @@ def _table(lang: str) -> dict | None:
         "final_verbs": frozenset(v.lower() for v in table.get("final_verbs", ())),
         "openers": frozenset(v.lower() for v in table.get("openers", ())),
         "fronted": frozenset(v.lower() for v in table.get("fronted", ())),
+        "auxiliaries": frozenset(v.lower() for v in table.get("auxiliaries", ())),
         "enclitics": _enclitics(table.get("enclitics", ())),
         "ranges": _range_words(table.get("range_words", ())),
         "words": words,
@@ -203,7 +204,8 @@ def to_english(sentence: str, lang: str) -> str:
         sentence = table["ranges"].sub(" to ", sentence)  # "de 2 a 8 °C": "de 2 to 8 °C"
     if table["enclitics"] is not None and "-" in sentence:
         sentence = table["enclitics"].sub("", sentence)  # "lavez-les 4 fois": "lavez 4 fois"
-    sentence = verb_first(sentence, table["final_verbs"], table["openers"], table["fronted"])
+    sentence = verb_first(sentence, table["final_verbs"], table["openers"], table["fronted"],
+                          table["auxiliaries"])
     return " ".join(_rewrite(sentence, table["words"], table["first"]).split())
 
 

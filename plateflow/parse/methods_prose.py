@@ -76,6 +76,25 @@ _PASSIVE_AUX = lazy_re(
     rf"\b(?P<aux>is|are|was|were)\s+(?:\w+\s+)?(?:[a-z]+ed|{IRREGULAR_PARTICIPLES})\b", re.I)
 
 
+_INVERTED = lazy_re(
+    r"^(?P<head>\s*(?:(?:then|next|subsequently|afterwards|finally)\s*,?\s+)?)"
+    r"(?P<place>(?:to|into|in)\s+[^,;]{2,60}?\s+)?"
+    r"(?P<aux>was|were)\s+(?P<verb>added|pipetted|dispensed|transferred|applied|loaded)\s+"
+    r"(?P<obj>\d[\d.,]*\s*(?:µ|μ|u|m)[lL]\b[^,;]*?)(?=\s*(?:[,;.]|\band\b|$))", re.I)
+"""A passive with its subject after the verb ("To each well was added 20 µl of sample", "Then
+was added 100 µL TMB"; a Dutch "Aan elk putje werd 20 µl monster toegevoegd" read in
+English): the volume and its liquid are the subject."""
+
+
+def _inverted(match: re.Match[str]) -> str:
+    place = match.group("place").strip() if match.group("place") else ""
+    if place and not match.group("head"):
+        place = place[:1].lower() + place[1:]  # "To each well ..." opened the sentence
+    place = f" {place}" if place else ""
+    return f"{match.group('head')}{match.group('obj')} {match.group('aux')} " \
+        f"{match.group('verb')}{place}"
+
+
 def after_which(text: str) -> str:
     """Methods prose that chains steps in one sentence, as steps in their order:
 
@@ -83,8 +102,11 @@ def after_which(text: str) -> str:
       substrate were added" / "..., before 100 µL of X were added" -> "..., then ...":
       the relative opens the next step, it is no condition;
     * "Plates were coated with X and washed three times" -> "... and were washed three
-      times": the second participle of a passive is a step with the same subject.
+      times": the second participle of a passive is a step with the same subject;
+    * "To each well was added 20 µl of X" -> "20 µl of X was added to each well".
     """
+    if ("was " in text or "were " in text) and "ed " in text:
+        text = _INVERTED.sub(_inverted, text, count=1)
     if "which" in text or "before" in text:
         text = _AFTER_WHICH.sub(", then ", text)
     if (" and " in text or ", " in text) and ("was " in text or "were " in text

@@ -73,15 +73,24 @@ def _fronted(phrases: frozenset[str]) -> re.Pattern[str]:
     return re_compile(rf"((?:{alternation})\s+[^\W\d_]+)\s*,?\s*", re.I)
 
 
+def _after_auxiliary(body: str, auxiliaries: frozenset[str]) -> int:
+    """Where the last passive auxiliary of ``body`` ends ("De plaat werd 2 uur ..."), or 0."""
+    ends = [w.end() for w in _WORD.finditer(body) if w.group(0).lower() in auxiliaries]
+    return ends[-1] if ends else 0
+
+
 def verb_first(sentence: str, verbs: frozenset[str],
                openers: frozenset[str] = frozenset(),
-               fronted: frozenset[str] = frozenset()) -> str:
+               fronted: frozenset[str] = frozenset(),
+               auxiliaries: frozenset[str] = frozenset()) -> str:
     """``sentence`` with each clause-final verb of ``verbs`` moved to its clause's front.
 
     The front is after the clause's ``openers`` ("Anschließend 50 µl X zugeben" ->
     "Anschließend zugeben 50 µl X"): sequence words stay first, where the reader skips them;
     and after a ``fronted`` phrase of time and its noun, with a comma ("Nach dem Waschen
-    100 µl X zugeben" -> "Nach dem Waschen, zugeben 100 µl X").
+    100 µl X zugeben" -> "Nach dem Waschen, zugeben 100 µl X").  A participle that closes a
+    passive goes right after the clause's auxiliary of ``auxiliaries`` instead ("De plaat werd
+    2 uur geïncubeerd" -> "De plaat werd geïncubeerd 2 uur": "the plate was incubated 2 h").
     """
     if not verbs:
         return sentence
@@ -127,6 +136,8 @@ def verb_first(sentence: str, verbs: frozenset[str],
                 rest = " ".join(w for i, w in enumerate(words)
                                 if not (w.lower() in _NEGATIONS and i in (0, len(words) - 1)))
                 out.append(f"{negation[:1].upper()}{negation[1:].lower()} {verb} {rest}")
+            elif auxiliaries and (after := _after_auxiliary(body, auxiliaries)):
+                out.append(f"{body[:after]} {verb} {body[after:].lstrip()}".rstrip())
             else:
                 out.append(f"{verb[:1].upper()}{verb[1:]} {body}")
         start = match.end()

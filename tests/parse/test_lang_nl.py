@@ -152,3 +152,31 @@ def test_remark_labels_and_material_lists_hold_no_steps() -> None:
     steps = _ops(REMARKS)
     assert [s.op for s in steps] == ["dispense", "incubate", "read"]
     assert steps[1].duration_s == 1800
+
+
+METHODS = """Methode
+Aan elk putje werd 30 µl serum toegevoegd. De plaat werd 90 minuten bij 37 °C geïncubeerd
+en daarna vier keer gewassen met 250 µl wasbuffer. Vervolgens werd 100 µl substraat
+toegevoegd. Na 15 minuten werd de reactie gestopt met 50 µl stopoplossing en de absorptie
+werd gemeten bij 492 nm.
+"""
+
+
+@pytest.mark.parametrize("dutch, english", [
+    # a passive's closing participle goes after its auxiliary
+    ("De plaat werd 2 uur bij 4 °C geïncubeerd.", "The plate was incubated 2 h at 4 °C."),
+    ("Aan elk putje werd 20 µl monster toegevoegd.", "To each well was added 20 µl sample."),
+    ("De putjes worden drie keer gewassen.", "The wells are washed three times."),
+])
+def test_a_passive_participle_follows_its_auxiliary(dutch: str, english: str) -> None:
+    assert to_english(dutch, "nl") == english
+
+
+def test_a_methods_section_in_the_passive() -> None:
+    steps = _ops(METHODS)
+    assert [s.op for s in steps] == ["dispense", "incubate", "wash", "dispense", "incubate",
+                                     "dispense", "read"]
+    assert [(s.reagent, s.volume_ul) for s in steps if isinstance(s, DispenseStep)][:2] == [
+        ("serum", 30), ("substrate", 100)]
+    assert steps[2].repeats == 4
+    assert steps[-1].wavelength_nm == 492

@@ -20,6 +20,8 @@ nl:
                 # the participle that closes a passive ("werd 20 µl monster toegevoegd")
                 toegevoegd, gepipetteerd, geïncubeerd, gewassen, gemeten, gestopt,
                 verwijderd, afgezogen, geschud]
+  # a passive's participle goes after its auxiliary ("werd ... toegevoegd": "was added ...")
+  auxiliaries: [werd, werden, wordt, worden]
   openers: [daarna, vervolgens, dan, eerst, nu, tenslotte, nogmaals, opnieuw]
   fronted: [na het, na de, na elke, na elk, voor het, voor de, tijdens het, tijdens de]
   words:
@@ -306,6 +308,7 @@ nl:
     opnieuw: again
     nogmaals: again
     ongeveer: about
+    als: as
     ze: they
     pas: only
     mee: along
