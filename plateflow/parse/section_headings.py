@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import re
 
-from plateflow.parse.labware import strip_fronted_instrument
+from plateflow.parse.labware import is_labware, strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_temperatures, find_volumes
 from plateflow.parse.verbs import clause_verb
@@ -30,6 +30,10 @@ _DAY_NOTE = lazy_re(
     r"\s*[-–—:,]\s*(?:day|tag|jour|d[ií]a)\s*\d{1,2}\b\s*$|"
     r"^\s*(?:day|tag|jour|d[ií]a)\s*\d{1,2}\s*[-–—:.,]\s*", re.I)
 """A day note of a section heading: "(day 3)", "- Day 2", "Day 1: ", "(Tag 2)"."""
+
+_LABWARE_REMARK = lazy_re(r"\s*\(([^()]{1,60})\)\s*:?$")
+"""A heading's closing remark in brackets: "(clear flat-bottom 96-well plate)"; when it names
+labware it tells the vessel the section works in, not a quantity of the step."""
 
 _SUB_ITEM = lazy_re(r"^\s*(?:\d{1,3}\.\d{1,2}\.?|\(?[a-hA-H][.)]|\(?(?:i{1,3}|iv|v)\)|[-*•·▪])\s")
 """A sub-item or bullet under a heading: "3.1 Flick out ...", "a) Add ...", "- Add ..."."""
@@ -86,6 +90,9 @@ def is_section_heading(line: str, following: str | None, numbered: bool = False,
     if not text or len(text) > 70 or text[-1] in ".;!?" or "=" in text:
         return False
     bare = _DAY_NOTE.sub(" ", text).strip().rstrip(":").strip()
+    remark = _LABWARE_REMARK.search(bare)
+    if remark and is_labware(remark.group(1)):
+        bare = bare[:remark.start()].strip()  # "Plate procedure (96-well plate)": the vessel
     day_note = bare != text.rstrip(":").strip()
     words = bare.split()
     if not words or len(words) > _MAX_WORDS or re.search(r"\d", bare) or not bare[0].isalpha():
