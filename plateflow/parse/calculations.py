@@ -34,5 +34,20 @@ def is_calculation(text: str) -> bool:
         return False  # "wash x5 (more washes = less background)": a remark in brackets
     # "position 2 = blank", "S0 = 0 ng/mL" name things; a calculation computes
     # ("S0 = 0 ng/mL, S1 = 1 ng/mL" is a list of names; "A = B × C = D" is a chain)
-    return bool(re.search(r"=[^=,;]*=", masked) or _ARITHMETIC.search(text)
+    # an operator inside a remark ("columns in pairs (3+4, 5+6)") pairs things; it computes
+    # only where the bracket is itself an operand ("(2 mg/mL * 10 mL) / 800")
+    return bool(re.search(r"=[^=,;]*=", masked) or _ARITHMETIC.search(_REMARKS.sub(_hollow, text))
                 or _DEFINITION.search(masked))
+
+
+_REMARKS = lazy_re(r"\(([^()]*)\)")
+_SUM = lazy_re(r"\s*\d[\d.]*(?:\s*[*×÷+/x]\s*\d[\d.]*)+\s*")
+
+
+def _hollow(match: re.Match[str]) -> str:
+    """A bracket kept with its inside blanked, unless an operator joins it to a number or it
+    holds a sum alone ("(25 + 475) µL")."""
+    tail = match.string[match.end():match.end() + 3].lstrip()
+    if tail[:1] in ("*", "×", "÷", "/", "+") or _SUM.fullmatch(match.group(1)):
+        return match.group(0)
+    return "(" + " " * len(match.group(1)) + ")"
