@@ -16,6 +16,7 @@ from __future__ import annotations
 import bisect
 import re
 
+from plateflow.parse.card_rows import is_card_row
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lines import (
     _BOLD_LINE,
@@ -308,8 +309,9 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
             previous = text[current[-1][0]:current[-1][1]]
             kv_line = current_kind == "list" and indented and _KEY_VALUE.match(body) and \
                 _KEY_VALUE.match(text[current[0][0]:current[0][1]])
-            if _should_join(previous, body) or kv_line or (
-                    current_kind == "list" and indented and not _note_label(body)):
+            if (_should_join(previous, body) or kv_line or (
+                    current_kind == "list" and indented and not _note_label(body))) and \
+                    not is_card_row(text, current[0][0], previous, body):
                 current.append((line.start, line.end))
                 continue
         current = [(line.start + len(body) - len(body.lstrip()), line.end)]
