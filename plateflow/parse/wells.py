@@ -48,10 +48,16 @@ def _wells_table() -> dict:
         resources.files("plateflow.parse").joinpath("lexicon/wells.yaml").read_text("utf-8"))
 _SPOKEN_TO = r"(?:all\s+the\s+way\s+(?:across\s+|down\s+)?)?(?:to|through)"
 """A range's "to", also spoken: "columns 2 all the way to 12", "rows A all the way down to H"."""
+_APPOSED = r"\s*[,(]\s*(?={0}\s*(?:-|–|to|through)\s*{0})"
+"""The numbers of the lines after a comma or a bracket, a whole range only: "each column, 1 to
+12", "every row (A-H)" ("each column, 3 times" names none)."""
+_APPOSED_COLUMNS = _APPOSED.format(r"\d{1,2}")
+_APPOSED_ROWS = _APPOSED.format(r"[A-P]\b")
 _LINE = lazy_re(
-    rf"\b(?:(?P<col>columns?|cols?\.?)\s+(?P<c>\d{{1,2}})(?:\s*(?P<cj>-|–|{_SPOKEN_TO}|and|&)\s*"
-    rf"(?P<c2>\d{{1,2}}))?|(?P<row>rows?)\s+(?P<r>[A-P])\b(?:\s*(?P<rj>-|–|{_SPOKEN_TO}|and|&)"
-    r"\s*(?P<r2>[A-P])\b)?)", re.I)
+    rf"\b(?:(?P<col>columns?|cols?\.?)(?:\s+|{_APPOSED_COLUMNS})(?P<c>\d{{1,2}})"
+    rf"(?:\s*(?P<cj>-|–|{_SPOKEN_TO}|and|&)\s*(?P<c2>\d{{1,2}}))?|"
+    rf"(?P<row>rows?)(?:\s+|{_APPOSED_ROWS})(?P<r>[A-P])\b"
+    rf"(?:\s*(?P<rj>-|–|{_SPOKEN_TO}|and|&)\s*(?P<r2>[A-P])\b)?)", re.I)
 _LINE_LIST = lazy_re(
     r"\b(?:(?P<col>columns|cols\.?)\s+(?P<cs>\d{1,2}(?:\s*(?:,\s*(?:and\s+|&\s*)?|and\s+|&\s*)"
     r"\d{1,2}\b){2,})|(?P<row>rows)\s+(?P<rs>[A-P](?:\s*(?:,\s*(?:and\s+|&\s*)?|and\s+|&\s*)"
