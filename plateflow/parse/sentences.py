@@ -43,6 +43,17 @@ look-behinds), so a long run of spaces costs one scan, not one per space."""
 _RANGE_END = lazy_re(r"\d+(?:[.,]\d+)?(?![.)]\s+[A-Z])|[A-P]\d")
 """What follows an ellipsis that joins the two ends of a range, not a sentence end (a list
 number, "... 30... 4. Add", starts the next sentence)."""
+_SERIES_ITEM = lazy_re(r"(?P<prefix>[A-Z][A-Za-z]{0,3})\d{1,3}\b")
+"""A numbered item of a series ("S7", "Std8", "T12") after an ellipsis."""
+
+
+def _series_ends(before: str, raw: str, after: int) -> bool:
+    """An ellipsis between two items of one numbered series ("S0 ... S7", "Std1 ... Std8"): the
+    item after it has the prefix of an item shortly before it."""
+    item = _SERIES_ITEM.match(raw, after)
+    return bool(item) and bool(re.search(rf"\b{item.group('prefix')}\d", before[-40:]))
+
+
 _END_MARKS = (".", "!", "?")
 _NOTE_WORDS = ("Note", "NOTE", "Caution", "CAUTION")
 """What _SENTENCE_END needs: one of these marks before another character, or one of these
@@ -131,6 +142,8 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
         if before.endswith("..") and before.rstrip(". ")[-1:].isdigit() and _RANGE_END.match(
                 raw, match.end()):
             continue  # "1000 ... 15.6 ng/mL", "A1 .. H1": an ellipsis between two ends
+        if before.endswith("..") and _series_ends(before, raw, match.end()):
+            continue  # "S0 in row A ... S7 in row H": the first and the last of a series
         if len(before) >= 2 and before[-1] == "." and "A" <= before[-2] <= "Z" and (
                 (len(before) == 2 and window_start == 0) or
                 (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
