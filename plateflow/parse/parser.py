@@ -32,6 +32,7 @@ from plateflow.parse.language import head_counts, read_markers, text_language, t
 from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
+from plateflow.parse.page_furniture import blank_page_furniture
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.quoted_methods import quoted_methods_only
 from plateflow.parse.read_wavelength import fill_read_wavelengths
@@ -96,6 +97,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = repair_mojibake(text)  # 'Âµl', 'Â°C': UTF-8 read through Windows-1252, undone
     text = repair_ocr_confusions(text)  # 'l00 µl', 'the p1ate': a scanned page's OCR swaps
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
+    text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
