@@ -14,6 +14,7 @@ import string
 from dataclasses import dataclass, field
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.verbs import is_verb_start
 
 _ABBREVIATIONS = frozenset({
     "e.g", "i.e", "eg", "ie", "cat", "no", "nos", "approx", "vs", "fig", "figs", "ca", "cf",
@@ -52,6 +53,34 @@ def _series_ends(before: str, raw: str, after: int) -> bool:
     item after it has the prefix of an item shortly before it."""
     item = _SERIES_ITEM.match(raw, after)
     return bool(item) and bool(re.search(rf"\b{item.group('prefix')}\d", before[-40:]))
+
+
+_LOWER_START = lazy_re(r"(?<=[A-Za-z0-9)\]][.!?])[ \t]+(?=[a-z]{2})")
+"""A full stop and a lower-case word after it: a chat's or a note's next sentence when the
+word is a verb ("... the SA plates. wash it 3x 300ul ...")."""
+
+
+_OBJECT_NEXT = lazy_re(
+    r"[a-z-]+[ \t]+(?:(?:it|them|the|a|an|each|all|every|this|that|these|those|both|your|"
+    r"plates?|wells?)\b|\d)")
+"""A word and the start of its object: "wash it", "add 100", "read the plate"."""
+
+
+def _lower_case_starts(raw: str) -> list[int]:
+    """Where a sentence written in lower case starts with its verb after a full stop (no
+    abbreviation before the stop: "e.g. wash buffer", "approx. add" go on)."""
+    cuts = []
+    for match in _LOWER_START.finditer(raw):
+        word = _trailing_word(raw[max(0, match.start() - _WINDOW):match.start()])
+        if word and word.lower().rstrip(".") in _ABBREVIATIONS:
+            continue
+        rest = raw[match.end():match.end() + 60]
+        # the verb's object follows it ("wash it 3x", "add 100 ul"); "det. mix to each well",
+        # "Det. mix: X + Y" name an abbreviated liquid, they are not two sentences
+        if _OBJECT_NEXT.match(rest) and len(raw[:match.start()].split()) >= 2 and \
+                is_verb_start(rest):
+            cuts.append(match.end())
+    return cuts
 
 
 _END_MARKS = (".", "!", "?")
@@ -149,6 +178,8 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
                 (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
             continue  # an initial ("M. Fitzpatrick")
         cuts.append(match.end() if match.end() > position else position)
+    if ". " in raw:
+        cuts.extend(_lower_case_starts(raw))
     # the pattern is case-sensitive, and its verb follows a character and a space: a verb at
     # the very start of the block (the usual "Add ...") is no reason to run it
     if _GLUED_VERB_WORD.search(raw, 2):
