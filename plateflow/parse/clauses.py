@@ -270,8 +270,9 @@ def split_clauses(sentence: str) -> list[str]:
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
                                                    and _AIMED_NEXT.match(rest)))
                 and _VOLUME_NEXT.match(rest)
-                and find_volumes(sentence[:match.start()])):
-            cuts.append(match.end())
+                and find_volumes(sentence[:match.start()])) or (
+                "then" in joint.lower() and _NAMED_VOLUME_NEXT.match(rest)):
+            cuts.append(match.end())  # (", then TMB 100ul, ...": a note's next addition)
     gapped: dict[int, str] = {}
     if first is not None and first.form != "passive" and ACTIONS.get(first.lemma) == "dispense":
         for match in _GAPPED.finditer(masked):
@@ -309,6 +310,9 @@ _FOLLOWED_VOLUME = lazy_re(r"\s*followed\s+by\s+(?=\d[\d.,]*\s*(?:µ|μ|u|m|micr
 _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
+_NAMED_VOLUME_NEXT = lazy_re(
+    r"\s*[A-Za-z][\w/+-]*(?:\s+[A-Za-z][\w/+-]*)?\s+\d[\d.,]*\s*(?:[µμu]l|ml)\b", re.I)
+"""A name, then its volume ("TMB 100ul", "stop soln 50 ul"): a note's addition after "then"."""
 _AIMED_NEXT = lazy_re(r"[^;.]{0,80}?\b(?:into|to)\s+(?:(?:the|each|every|all)\s+)?"
                       r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
                       re.I)
