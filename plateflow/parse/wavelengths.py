@@ -61,7 +61,12 @@ _EMISSION_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:emission|em\b)", re.I)
 """An emission filter named after its number: "450 nm emission", "610 nm (emission)"."""
 _BARE_REF_RE = lazy_re(r"\b(?:ref(?:erence)?|correction|corr\.?)\s*(?:at\s*|:\s*|=\s*)?"
                           r"(?P<n>\d{3})"
-                          r"(?!\d|\.\d)", re.I)  # (a sentence's full stop may follow)
+                          r"(?!\d|\.\d)|"  # (a sentence's full stop may follow)
+                          r"(?<![\d.])(?P<m>\d{3})\s*(?:as\s+)?(?:ref(?:erence)?|corr(?:ection)?)\.?"
+                          r"(?=\s*(?:[,;.)]|$)|\s+(?:on|at|in|with|and|wavelength|filter)\b)",
+                       re.I)
+"""A reference wavelength with no unit, its word before or after it: "ref 650", "650 ref on
+the reader" (after it, the word ends the phrase: "100 reference wells" is no wavelength)."""
 _EXEM_RE = lazy_re(r"(?:ex(?:citation)?\s*/\s*em(?:ission)?)\s*[:=]?\s*(?P<a>\d{3})\s*"
                       r"(?:nm)?\s*/"
                       r"\s*(?P<b>\d{3})", re.I)
@@ -117,10 +122,11 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
         if 200 <= value <= 1000:
             hits.append(Found("wavelength", value, start, end, match.group(0), "nm"))
     for match in _BARE_REF_RE.finditer(text):
-        start, end = match.start("n"), match.end("n")
-        value = float(match.group("n"))
+        group = "n" if match.group("n") else "m"
+        start, end = match.start(group), match.end(group)
+        value = float(match.group(group))
         if 200 <= value <= 1000 and not any(h.start <= start < h.end for h in hits):
-            hits.append(Found("wavelength", value, start, end, match.group("n"), "nm",
+            hits.append(Found("wavelength", value, start, end, match.group(group), "nm",
                               role="reference"))
     hits.sort(key=lambda h: h.start)
     for hit in hits:
