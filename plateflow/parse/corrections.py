@@ -1,4 +1,5 @@
-"""A correction later in the text: "the incubation is 45 min, not 30" changes that wait.
+"""A correction later in the text: "the incubation is 45 min, not 30" changes that wait;
+"the wash after the anti-dig step is 4x not 3x" changes that wash's count.
 
 A forwarded e-mail or a revised note puts the correction above (or below) the method it
 corrects ("Sorry, one correction: the incubation is 45 min, not 30 - we changed it").  The
@@ -6,13 +7,17 @@ method still says 30 min; the writer's last word is 45.  :func:`apply_correction
 a sentence (a wait named, its new time, "not" and the old number) and gives every wait of the
 old time the new one.  A wait of another time is left alone: "incubate 30 min, not 60" said
 as emphasis finds no 60-minute wait to change.
+
+A wash count is corrected the same way, on the washes of the old count; "the wash after the
+X step" (or "the last wash") picks one of them: the first such wash after the addition of
+X.  When none fits, nothing changes.
 """
 
 from __future__ import annotations
 
 import re
 
-from plateflow.model.protocol import IncubateStep
+from plateflow.model.protocol import DispenseStep, IncubateStep, WashStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.durations import find_durations
 from plateflow.parse.lazy import lazy_re
@@ -40,10 +45,48 @@ def corrected_waits(text: str) -> list[tuple[float, float]]:
     return pairs
 
 
+_WASH_CORRECTION = lazy_re(
+    r"\b(?:the\s+)?(?:(?P<which>first|last|final)\s+)?wash(?:es|ing)?(?:\s+steps?)?"
+    r"(?:\s+(?:after|following)\s+(?:the\s+)?(?P<after>[^,;.()]{1,40}?)"
+    r"(?:\s+(?:step|incubation|addition))?)?\s+(?:is|are|was|should\s+be|must\s+be)\s+"
+    r"(?P<new>\d{1,2})\s*(?:x|×|times)\b,?\s+not\s+(?P<old>\d{1,2})\s*(?:x|×|times)?", re.I)
+"""The wash named (perhaps by the step before it or its place), "is" and the new count,
+"not" and the old one."""
+
+
+def _fold(text: str) -> str:
+    return " ".join(re.sub(r"[-\s]+", " ", text.lower()).split())
+
+
+def _corrected_washes(drafts, match: re.Match[str]) -> list:
+    """The washes of the old count that ``match`` names (all of them when it names none)."""
+    old = int(match.group("old"))
+    washes = [(i, d.step) for i, d in enumerate(drafts)
+              if isinstance(d.step, WashStep) and d.step.repeats == old]
+    if match.group("which"):
+        return [washes[0 if match.group("which").lower() == "first" else -1][1]] \
+            if washes else []
+    after = match.group("after")
+    if not after:
+        return [step for _, step in washes]
+    key = _fold(after)
+    for index, step in washes:
+        previous = next((d.step for d in reversed(drafts[:index])
+                         if isinstance(d.step, DispenseStep)), None)
+        if previous is not None and key in _fold(previous.reagent):
+            return [step]
+    return []
+
+
 def apply_corrections(drafts, text: str) -> None:
-    """Give each wait of a corrected time (``drafts``: the steps read) its new time."""
+    """Give each wait of a corrected time (``drafts``: the steps read) its new time, and each
+    corrected wash its new count."""
     if "not" not in text:
         return
+    for match in _WASH_CORRECTION.finditer(text):
+        for step in _corrected_washes(drafts, match):
+            step.repeats = int(match.group("new"))
+            step.warnings.append(f"the text corrects this wash to {step.repeats} cycles")
     for old, new in corrected_waits(text):
         for draft in drafts:
             step = draft.step
