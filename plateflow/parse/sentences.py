@@ -14,6 +14,7 @@ import string
 from dataclasses import dataclass, field
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.verbs import is_verb_start
 
 _ABBREVIATIONS = frozenset({
     "e.g", "i.e", "eg", "ie", "cat", "no", "nos", "approx", "vs", "fig", "figs", "ca", "cf",
@@ -43,6 +44,45 @@ look-behinds), so a long run of spaces costs one scan, not one per space."""
 _RANGE_END = lazy_re(r"\d+(?:[.,]\d+)?(?![.)]\s+[A-Z])|[A-P]\d")
 """What follows an ellipsis that joins the two ends of a range, not a sentence end (a list
 number, "... 30... 4. Add", starts the next sentence)."""
+_SERIES_ITEM = lazy_re(r"(?P<prefix>[A-Z][A-Za-z]{0,3})\d{1,3}\b")
+"""A numbered item of a series ("S7", "Std8", "T12") after an ellipsis."""
+
+
+def _series_ends(before: str, raw: str, after: int) -> bool:
+    """An ellipsis between two items of one numbered series ("S0 ... S7", "Std1 ... Std8"): the
+    item after it has the prefix of an item shortly before it."""
+    item = _SERIES_ITEM.match(raw, after)
+    return bool(item) and bool(re.search(rf"\b{item.group('prefix')}\d", before[-40:]))
+
+
+_LOWER_START = lazy_re(r"(?<=[A-Za-z0-9)\]][.!?])[ \t]+(?=[a-z]{2})")
+"""A full stop and a lower-case word after it: a chat's or a note's next sentence when the
+word is a verb ("... the SA plates. wash it 3x 300ul ...")."""
+
+
+_OBJECT_NEXT = lazy_re(
+    r"[a-z-]+[ \t]+(?:(?:it|them|the|a|an|each|all|every|this|that|these|those|both|your|"
+    r"plates?|wells?)\b|\d)")
+"""A word and the start of its object: "wash it", "add 100", "read the plate"."""
+
+
+def _lower_case_starts(raw: str) -> list[int]:
+    """Where a sentence written in lower case starts with its verb after a full stop (no
+    abbreviation before the stop: "e.g. wash buffer", "approx. add" go on)."""
+    cuts = []
+    for match in _LOWER_START.finditer(raw):
+        word = _trailing_word(raw[max(0, match.start() - _WINDOW):match.start()])
+        if word and word.lower().rstrip(".") in _ABBREVIATIONS:
+            continue
+        rest = raw[match.end():match.end() + 60]
+        # the verb's object follows it ("wash it 3x", "add 100 ul"); "det. mix to each well",
+        # "Det. mix: X + Y" name an abbreviated liquid, they are not two sentences
+        if _OBJECT_NEXT.match(rest) and len(raw[:match.start()].split()) >= 2 and \
+                is_verb_start(rest):
+            cuts.append(match.end())
+    return cuts
+
+
 _END_MARKS = (".", "!", "?")
 _NOTE_WORDS = ("Note", "NOTE", "Caution", "CAUTION")
 """What _SENTENCE_END needs: one of these marks before another character, or one of these
@@ -131,11 +171,15 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
         if before.endswith("..") and before.rstrip(". ")[-1:].isdigit() and _RANGE_END.match(
                 raw, match.end()):
             continue  # "1000 ... 15.6 ng/mL", "A1 .. H1": an ellipsis between two ends
+        if before.endswith("..") and _series_ends(before, raw, match.end()):
+            continue  # "S0 in row A ... S7 in row H": the first and the last of a series
         if len(before) >= 2 and before[-1] == "." and "A" <= before[-2] <= "Z" and (
                 (len(before) == 2 and window_start == 0) or
                 (len(before) > 2 and (before[-3].isspace() or before[-3] == "("))):
             continue  # an initial ("M. Fitzpatrick")
         cuts.append(match.end() if match.end() > position else position)
+    if ". " in raw:
+        cuts.extend(_lower_case_starts(raw))
     # the pattern is case-sensitive, and its verb follows a character and a space: a verb at
     # the very start of the block (the usual "Add ...") is no reason to run it
     if _GLUED_VERB_WORD.search(raw, 2):
