@@ -11,6 +11,7 @@ manual step.
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from plateflow.model.protocol import DispenseStep, HandStep, TransferStep
@@ -112,6 +113,18 @@ _GOES_INTO = lazy_re(r"\s*(?:back\s+)?(?:in|into)\s+", re.I)
 """Where the plate goes ("it goes back into the incubator"): a place to wait in follows."""
 
 
+def _object_then_verb(clause: str, at: int) -> int | None:
+    """Where the step's verb starts after a fronted gerund's object of up to three words
+    ("After mixing [column 10] throw away ..."), or None."""
+    for word in itertools.islice(_WORD_START.finditer(clause, at), 1, 4):
+        if is_base_verb_start(clause[word.start():]):
+            return word.start()
+    return None
+
+
+_WORD_START = lazy_re(r"(?<!\S)\S+")
+
+
 class ClauseSteps:
     """The clause part of the sentence reader: a mixin that uses the reader's ``ctx``,
     ``sentence``, ``text`` and the step handlers of the other parts."""
@@ -162,6 +175,10 @@ class ClauseSteps:
             # "With fresh tips for each column, the P300 multi-channel dispenses ...": the
             # robot (or "you") says the step after the fronted phrase
             prefix, clause = sub.group("prefix"), clause[sub.end():]
+        elif sub and "," not in sub.group(0) and (verb_at := _object_then_verb(
+                clause, sub.end())) is not None:
+            # "After mixing column 10 throw away ...": the gerund's object, then the step
+            prefix, clause = clause[:verb_at].strip(), clause[verb_at:]
         label = _LABEL.match(clause) if ":" in clause else None  # (its colon first)
         if label and is_labware(label.group("label")) and not _WASH_LABEL.match(clause):
             # "Left pipette: 100 µL X into columns 1-12", "Heater-Shaker: close latch, 25 °C,

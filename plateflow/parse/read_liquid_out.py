@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 
+from plateflow.model.protocol import TransferStep
 from plateflow.parse.clauses import _mask_parens
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.pickups import is_pickup_before_dispense
@@ -37,12 +38,18 @@ _BY_WASHING = lazy_re(r"\bby\s+(?:washing|rinsing)\b", re.I)
 """An emptying done by washing ("remove the unbound dye by rinsing ... with"): a wash."""
 
 
+_LEFT_IN_TIPS = lazy_re(r"\b(?:left|remaining|that\s+is\s+left)\s+in\s+the\s+tips?\b", re.I)
+"""The liquid a dilution series took up last: "throw away the 100 µL left in the tips"."""
+
+
 class LiquidOutSteps:
     """Clauses that empty the wells: a mixin of the sentence reader; it uses the reader's
     ``ctx``, ``sentence``, ``pickup``, its clause helpers and ``_do_uncover``/``_do_shake``."""
 
     def _do_remove(self, verb, clause, obj, reagent_text, section) -> bool:
         masked = _mask_parens(obj)
+        if _LEFT_IN_TIPS.search(masked) and self._discard_chain_end(clause, masked):
+            return True
         means = _BY_WASHING.search(masked)
         if means and verb in {"remove", "take"}:
             # "Remove unbound dye by rinsing 4 times with 200 µl X": the wash is the step
@@ -128,3 +135,18 @@ class LiquidOutSteps:
                      r"blot|remove|residual", obj, re.I):
             return self._do_remove(verb, clause, obj, reagent_text, section)
         return self._do_shake("tap", clause, obj, reagent_text, section)
+
+    def _discard_chain_end(self, clause: str, masked: str) -> bool:
+        """ "After mixing column 10 throw away the 100 µL left in the tips": the series' last
+        column gives up that volume to waste, as every earlier column gave it to the next
+        (the series' last wells would else hold more than the others)."""
+        last = self.ctx.drafts[-1].step if self.ctx.drafts else None
+        volumes = find_volumes(masked)
+        if not isinstance(last, TransferStep) or not last.targets or not volumes:
+            return False
+        sources = set(last.sources)
+        ends = [well for well in last.targets if well not in sources]
+        step = build_remove(clause)
+        step.target, step.volume_ul = ends, volumes[0].value
+        self._emit(step, clause)
+        return True

@@ -69,7 +69,9 @@ _FOREIGN_SAMPLES = r"échantillons?|extraits?|muestras?|campion[ei]"
 SAMPLE_WORDS = lazy_re(
     r"\b(?:standards?|stds?|samples?|calibra(?:nts?|tors?)|cals?|blanks?|controls?|ctrls?|qcs?\d*|"
     r"specimens?|"
-    r"unknowns?|supernatants?|sera|serum\s+samples?|dilution\s+series|test\s+samples?)\b",
+    r"unknowns?|supernatants?|sera|serum\s+samples?|dilution\s+series|test\s+samples?|"
+    # "each 1:100 serum", "every plasma": one per well or row, so the layout's samples
+    r"(?:each|every|individual)\s+(?:[\w:/.-]+\s+){0,2}?(?:serum|plasma|lysate|extract|urine))\b",
     re.I,
 )
 """Words naming liquids that come from the plate layout (each well its own liquid)."""

@@ -102,6 +102,7 @@ def _volume_warnings(hit: Found | None, hits: list[Found], what: str) -> list[st
 
 _FORMAT_SAMPLE_WORDS = lazy_re(
     r"standard|sample|calibra|blank|control|specimen|unknown", re.I)
+_EACH_LIQUID = lazy_re(r"\b(?:each|every|individual)\s+(?:[\w:/.-]+\s+){0,2}?[a-z]+", re.I)
 _GROUP_NOUN = {"blanks": "blank", "standards": "standard", "samples": "sample",
                "controls": "control", "sample_like": "standards and samples"}
 
@@ -122,6 +123,10 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     if hit is None:
         warnings.append(f"no volume stated for {name}: give the volume per well")
     target = sample_like_target(reagent, destination)
+    liquid_part = clause[:clause.find(destination)] if destination and destination in clause \
+        else clause  # ("... to every lysate and blank well": the wells, not the liquid)
+    if target is None and (each := _EACH_LIQUID.search(liquid_part)) is not None:
+        target = sample_like_target(each.group(0))  # "each serum (1:100)": one per well/row
     added = addition_target(reagent, destination) if target else None
     if added is not None:  # "matrix solution to the standard and control wells": a buffer
         target = None

@@ -68,6 +68,18 @@ def dilution_series(layout: PlateLayout, protocol: StructuredProtocol | None,
             head[target] = head.get(source, source)
         heads = set(head.values())
         roles = {w: layout.get(w) for w in heads | targets}
+        if _sample_titration(roles, head) and all(
+                roles[h].liquid() in _composition(simulation, h, index - 1) for h in heads):
+            # (the heads hold their own samples: one trough of "serum" in them is no titration
+            # of the layout's sera, the coverage check refuses it)
+            # "each serum 1:100 into column 1, then 2-fold across the row": the layout's
+            # samples at their dilutions, made by the chain
+            series.diluents |= {liquid for t in targets for liquid in _before(
+                simulation, t, index)} - {liquid for h in heads for liquid in _composition(
+                    simulation, h, index - 1)}
+            series.calibrant_wells |= heads | targets
+            series.findings += _dilutions(layout, simulation, index, head)
+            continue
         if not all(a is not None and a.role is WellRole.CALIBRANT for a in roles.values()):
             continue  # a chain into non-calibrant wells: the coverage check says so
         diluted = {liquid for t in targets for liquid in _before(simulation, t, index)}
@@ -76,6 +88,53 @@ def dilution_series(layout: PlateLayout, protocol: StructuredProtocol | None,
         series.calibrant_wells |= heads | targets
         series.findings += _levels(layout, simulation, index, head, top - diluted)
     return series
+
+
+def _sample_titration(roles: dict, head: dict[str, str]) -> bool:
+    """Every chain well is a sample or control of its line's head sample, with a dilution."""
+    for target, start in head.items():
+        want, base = roles.get(target), roles.get(start)
+        if want is None or base is None or want.role not in _TITRATED or \
+                base.role is not want.role or want.sample != base.sample or \
+                want.dilution is None or base.dilution is None:
+            return False
+    return bool(head)
+
+
+_TITRATED = frozenset({WellRole.SAMPLE, WellRole.CONTROL})
+
+
+def _dilutions(layout: PlateLayout, simulation: SimulationResult, index: int,
+               head: dict[str, str]) -> list[Finding]:
+    """``layout.dilution_level`` for a titration: a well's share of its line's first
+    liquid against the layout's dilutions (1:200 from 1:100 holds half of it)."""
+    wrong: list[str] = []
+    detail = ""
+    for target, start in head.items():
+        first = set(_composition(simulation, start, index - 1))
+        if not first:
+            continue
+        start_parts, parts = (_composition(simulation, w, index) for w in (start, target))
+        start_share = sum(v for k, v in start_parts.items() if k in first) / (
+            sum(start_parts.values()) or 1)
+        share = sum(v for k, v in parts.items() if k in first) / (sum(parts.values()) or 1)
+        base, want = layout.get(start), layout.get(target)
+        if not start_share or base is None or want is None:
+            continue
+        plate = base.dilution * start_share / share if share else float("inf")
+        if abs(plate - want.dilution) > TOLERANCE * want.dilution:
+            wrong.append(target)
+            detail = detail or (f"{target} will be at 1:{plate:.4g} where the layout says "
+                                f"1:{want.dilution:g} (from {start} at 1:{base.dilution:g})")
+    if not wrong:
+        return []
+    return [Finding(
+        criterion="parameter_accuracy", check="layout.dilution_level", source="layout",
+        location=Location(step=index, wells=wrong),
+        message=f"the serial dilution of step [{index + 1}] leaves {len(wrong)} sample "
+                f"well(s) at another dilution than the layout's: {detail}",
+        fix="check the transfer and diluent volumes and the wells the dilution runs over, or "
+            "correct the layout's dilutions")]
 
 
 def _levels(layout: PlateLayout, simulation: SimulationResult, index: int,

@@ -78,6 +78,11 @@ medium"): one reservoir of it cannot be what a layout of different liquids plans
 assay reagent ("4% formaldehyde", "ATP detection reagent") is the same in every well."""
 
 
+_NOTHING_OF_ITS_OWN = re_compile(r"\b(?:no|without|w/o)\s+\w+|\b(?:buffer|diluent)\s+only\b",
+                                 re.I)
+"""A control the layout names by what it lacks ("control no serum", "diluent only")."""
+
+
 @cache
 def _sample_like(liquid: str) -> bool:
     """A reservoir liquid that is itself a sample ("plasma diluted 1:50")."""
@@ -110,6 +115,7 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
     own_liquid = {w.well: w.liquid() for w in layout.wells if w.role in SAMPLE_LIKE_ROLES}
     layout_liquids = set(own_liquid.values())
     missing: list[str] = []
+    standing_in: dict[str, dict[str, str]] = {}  # sample-like trough liquid -> well -> own
     twice: list[str] = []
     foreign: list[str] = []
     series = dilution_series(layout, protocol, simulation)  # wells a serial chain fills
@@ -122,11 +128,16 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
         # few distinct ones (a 1536-well plan adds ~16 times to each of its wells).
         came = {e.liquid for e in adds}
         other = any(got in layout_liquids and got != liquid for got in came)
-        if liquid == "blank" and series.diluents and not other and not came.isdisjoint(
-                series.diluents):
-            continue  # "Row H is the blank (diluent only)": the liquid that diluted the series
+        if (liquid == "blank" or _NOTHING_OF_ITS_OWN.search(liquid)) and series.diluents and \
+                not other and not came.isdisjoint(series.diluents):
+            continue  # "Row H is the blank (diluent only)", a "no serum" control: the
+            # liquid that diluted the series is all such a well holds
         steps = {e.step for e in adds if e.liquid == liquid}
-        if not steps and not any(_sample_like(got) for got in came):
+        stand_in = next((got for got in sorted(came) if _sample_like(got)), None) \
+            if not steps else None
+        if stand_in is not None:
+            standing_in.setdefault(stand_in, {})[well] = liquid
+        if not steps and stand_in is None:
             missing.append(well)
         elif len(steps) > 1:
             twice.append(well)
@@ -143,6 +154,7 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
                 "these wells empty in the layout"))
     if missing and not samples_added:
         findings += _one_for_many(missing, own_liquid, simulation)
+    findings += _one_trough_for_samples(standing_in)
     if twice:
         findings.append(Finding(
             criterion="completeness", check="layout.twice", source="layout",
@@ -163,6 +175,26 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
         flagged = frozenset(f.location.step for f in findings
                             if f.check in ("layout.excluded", "layout.only"))
         findings += check_destinations(layout, protocol, simulation, flagged)
+    return findings
+
+
+def _one_trough_for_samples(standing_in: dict[str, dict[str, str]]) -> list[Finding]:
+    """A sample-like liquid from one trough ("serum", "diluted plasma") stands for the
+    layout's own liquid of a well only while those wells share one: eight sera in eight rows,
+    or a serum at ten dilutions, are not one trough."""
+    findings = []
+    for trough, wells in standing_in.items():
+        own = set(wells.values())
+        if len(own) < 2:
+            continue
+        findings.append(Finding(
+            criterion="completeness", check="layout.one_for_many", source="layout",
+            location=Location(wells=list(wells)),
+            message=f"{len(wells)} well(s) whose layout gives {len(own)} different samples "
+                    f"all get '{trough}' from one reservoir",
+            fix="say that each well takes its own sample from the layout (e.g. 'add 100 µL of "
+                "each serum to its wells', 'per plate map'), or give those wells one sample "
+                "in the layout"))
     return findings
 
 

@@ -43,3 +43,13 @@ wells:
   - their designated wells
   - their assigned wells
   - respective designated wells
+  # a liquid per row or per well in the text's words: "each serum to column 1 of its row"
+  - its row
+  - its own row
+  - its well
+  - its own well
+  - its column
+  - its own column
+  - their rows
+  - their own rows
+  - their columns
