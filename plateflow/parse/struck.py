@@ -11,7 +11,10 @@ A pasted document's tracked changes (:func:`current_version`) read as the versio
 to: "[deleted: 100 µl] 50 µl" is 50 µl, "fresh[inserted: , enough for all wells]" keeps the
 inserted words, a "[Comment (JK): ...]" is a reviewer's remark and no part of the protocol;
 CriticMarkup ("{--old--}", "{++new++}", "{~~old~>new~~}", "{>>remark<<}") the same. The
-labels are data (``lexicon/revisions.yaml``).
+labels are data (``lexicon/revisions.yaml``).  An online document's comments pasted at its
+end ("[c]Ruth Okafor: 500 is what the insert says") are the thread about the text, not
+steps; they and their markers in the text ("... 500 rpm.[c]") are blanked
+(:func:`blank_doc_comments`).
 """
 
 from __future__ import annotations
@@ -103,10 +106,33 @@ def current_version(text: str) -> str:
     return text
 
 
+_COMMENT_LINE = lazy_re(
+    r"^[ \t]*\[(?P<mark>[a-z]{1,2})\][ \t]*[A-Z][\w.'’-]+(?:[ \t]+[A-Z][\w.'’-]+){0,3}[ \t]*:"
+    r"[^\n]*", re.M)
+"""A pasted comment: its marker, who wrote it, a colon and the remark ("[a]Ruth Okafor: ...")."""
+
+
+def blank_doc_comments(text: str) -> str:
+    """``text`` with the comments of a pasted online document blanked, same length: each
+    comment line whose marker the text also cites, and those citing markers."""
+    if "]" not in text:
+        return text
+    lines = list(_COMMENT_LINE.finditer(text))
+    marks = {m.group("mark") for m in lines
+             if re.search(rf"(?<=\S)\[{m.group('mark')}\]", text[:m.start()])}
+    if not marks:
+        return text  # "[a] Add 100 µL ..." items of a list: no comment thread
+    for match in lines:
+        if match.group("mark") in marks:
+            text = text[:match.start()] + _blank(match.group(0)) + text[match.end():]
+    cited = re.compile(rf"(?<=\S)\[(?:{'|'.join(sorted(marks))})\]")
+    return cited.sub(lambda m: " " * len(m.group(0)), text)
+
+
 def blank_struck(text: str) -> str:
     """``text`` with each crossed-out part blanked to spaces of the same length (tracked
     changes included: :func:`current_version`)."""
-    text = current_version(text)
+    text = blank_doc_comments(current_version(text))
     if "~~" in text:
         text = _TILDES.sub(_spaces, text)
     if "<" in text and re.search(r"<(?:del|s|strike)\b", text, re.I):

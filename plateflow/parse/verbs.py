@@ -50,6 +50,7 @@ ACTIONS: dict[str, str] = {
     "integrate": "record", "count": "record",
     # lid
     "cover": "cover", "seal": "cover", "uncover": "uncover", "unseal": "uncover",
+    "reseal": "cover",  # ("reseal the unused strips in the pouch": bench work, as for seal)
     # robot-centric and lab-note words
     "determine": "record", "throw": "remove", "hold": "incubate", "move": "place",
     "transport": "place", "strike": "tap", "return": "place",
@@ -66,7 +67,7 @@ MANUAL_VERBS = frozenset({
     "freeze", "obtain", "collect", "take", "set", "plot", "analyze", "analyse", "check",
     "ensure", "avoid", "do", "continue", "follow", "see", "refer", "resuspend",
     "adjust", "titrate", "sonicate", "homogenize", "lyse", "harvest", "culture",
-    "count", "integrate", "dry", "reseal", "assign", "select", "choose",
+    "count", "integrate", "dry", "assign", "select", "choose",
     "view", "go",
     "visit", "remember", "note", "contact", "consult", "plan", "design", "generate",
     "compute", "subtract", "average", "construct", "draw", "fit", "multiply", "divide",
