@@ -1,8 +1,8 @@
 """Check that a parser change leaves its output unchanged: dump, then diff, structured JSON.
 
 Parses every ``examples/*.txt``, ``benchmarks/elisa/*.txt``, ``benchmarks/blind16/*.txt``,
-``benchmarks/blind17/*.txt``, ``benchmarks/blind19/*.txt``, ``benchmarks/blind20/*.txt``
-and ``../shared/benchmark/dev/*.txt``
+``benchmarks/blind17/*.txt``, ``benchmarks/blind19/*.txt``, ``benchmarks/blind20/*.txt``,
+``benchmarks/blind21/*.txt`` and ``../shared/benchmark/dev/*.txt``
 (where present) and writes each result's ``model_dump`` (or the refusal's message) as one
 JSON object keyed by file.  Run it once with the code before the change and once after,
 then compare:
@@ -25,7 +25,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 FOLDERS = (REPO / "examples", REPO / "benchmarks/elisa", REPO / "benchmarks/blind16",
            REPO / "benchmarks/blind17", REPO / "benchmarks/blind19", REPO / "benchmarks/blind20",
-           REPO.parent / "shared/benchmark/dev")
+           REPO / "benchmarks/blind21", REPO.parent / "shared/benchmark/dev")
 
 
 def texts() -> list[Path]:
