@@ -167,6 +167,8 @@ _JOINERS = frozenset({
     "within", "about", "approximately", "using", "containing", "onto", "over", "under",
     "between", "via", "without", "while", "during", "when", "if", "where", "which", "so",
     "but", "not", "no", "its", "their", "your", "up", "down", "off", "out",
+    # a verb waiting for its object: "col 12 gets" / "50 µL medium only"
+    "gets", "get", "got", "receives", "receive", "received", "given", "add", "adds", "added",
 })
 
 

@@ -97,8 +97,10 @@ def run_start_line(text: str) -> int | None:
 
 
 _DANGLING = lazy_re(r"(?:[,(/+&-]|\b(?:a|an|the|of|at|in|on|to|for|with|and|or|by|from|"
-                    r"into|per|then|than)\b)\s*$", re.I)
-"""A line that ends in mid-phrase: the line below goes on with it."""
+                    r"into|per|then|than|gets?|got|receives?|received|given|adds?|added)\b)\s*$",
+                    re.I)
+"""A line that ends in mid-phrase (or on a verb waiting for its object: "col 12 gets"): the
+line below goes on with it."""
 
 
 _RECORD_END = lazy_re(r"(?:\d|[)\]%]|\b(?:[µμu]l|ml|min|h|rpm|nm|rt|c|dup|trip)\.?)\s*$", re.I)

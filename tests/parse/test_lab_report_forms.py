@@ -77,3 +77,16 @@ def test_a_loading_verb_with_only_a_time_is_the_wait(sentence):
 ])
 def test_tapping_to_mix_is_a_shake(sentence):
     assert _ops(sentence) == [("shake",)]
+
+
+@pytest.mark.parametrize("verb", ["gets", "receives", "is given"])
+def test_a_run_sheet_line_that_ends_on_its_verb_goes_on_below(verb):
+    """ "08:30 seed ... into columns 1-11; col 12 gets" / "      50 ul medium only": the
+    object is on the next line, under the blanked clock."""
+    text = ("Caspase run\n\n08:30  seed 50 ul of cells into columns 1-11; col 12 " + verb +
+            "\n       50 ul medium only\n08:40  add 50 ul of compound to all wells\n"
+            "09:00  incubate 1 h at 37 C\n")
+    steps = parse_protocol(text).instrument
+    medium = steps[1]
+    assert (medium.volume_ul, sorted(medium.target)) == (
+        50.0, sorted(f"{row}12" for row in "ABCDEFGH"))
