@@ -34,6 +34,7 @@ _VERB_THEN_DESTINATION = lazy_re(
     rf"(?P<rest>(?:(?:an?\s+)?(?:aliquots?\s+of\s+)?){_VOLUME}.*)$", re.I | re.S)
 """(the wells may name their column or row: "Pipette into the empty wells of column 12
 50 µL of X", the word order of a Dutch or German procedure read in English)"""
+_LIST_GOES_ON = lazy_re(r"\s*(?:of\s+|or\s+|and\s+(?!then\b))(?:the\s+)?[a-z]", re.I)
 _LIQUID_END = lazy_re(r"\s*,|\s+(?:and|then|which|that|before|after|followed)\b", re.I)
 
 _INCUBATED_VOLUME = lazy_re(
@@ -90,34 +91,61 @@ def _with_place(rest: str, place: str) -> str:
     """``rest`` (an object, then maybe more) with ``place`` after the object's liquid, before
     a bracketed aside of it ("50 µL of X into the wells (Sigma, 1 µM final), followed by ...":
     the aside stays out of the liquid's name)."""
-    end = _LIQUID_END.search(_mask_parens(rest))
+    masked = _mask_parens(rest)
+    end = _LIQUID_END.search(masked)
+    while end is not None and _LIST_GOES_ON.match(masked, end.end()) and "," in end.group(0):
+        end = _LIQUID_END.search(masked, end.end())  # "of the standards, of the samples or X"
     cut = end.start() if end else len(rest.rstrip(" ."))
     head, tail = rest[:cut].rstrip(), rest[cut:].lstrip(" ")
     place = place[:1].lower() + place[1:]
     return f"{head} {place}{'' if tail[:1] in {'', ',', ';', '.'} else ' '}{tail}"
 
 
-_PLACE_THEN_WHO = lazy_re(
-    r"^(?P<lead>\s*)(?P<place>(?:into|to|in)\s+[^,;:.()]{0,60}?\b(?:wells?|rows?|columns?|cols?)"
-    r"\b[^,;:.()]{0,30}?(?:\s*\([^()]{0,60}\))?)\s*,?\s+"
-    r"(?P<who>(?:we|i|you|they|one)\s+(?:(?:then|next|first|also|now|finally)\s+)*)"
-    r"(?P<verb>[a-z]+)\b(?P<rest>.*)$", re.I | re.S)
+_PLACE_FIRST = lazy_re(
+    r"^(?P<lead>\s*)(?:into|to|in)\s+[^,;:.()]{0,60}?\b(?:wells?|rows?|columns?|cols?)\b", re.I)
+_PLACE_END = lazy_re(r"(?:\s*\([^()]{0,60}\))?(?=\s*,?\s+[a-z])", re.I)
+_WHO_AND_VERB = lazy_re(
+    r"\s*,?\s+(?P<who>(?:(?:we|i|you|they|one)\s+)?(?:(?:then|next|first|also|now|finally)"
+    r"\s+)*)(?P<verb>[a-z]+)\b(?P<rest>.*)$", re.I | re.S)
 
 
 def place_then_who(text: str) -> str:
     """ "Into the reaction wells (columns 1-10) we then added 50 µL of X, ..." -> "we then
-    added 50 µL of X into the reaction wells (columns 1-10), ...": a methods sentence that
-    names the wells before who added what; the readers take the wells from after the liquid."""
+    added 50 µL of X into the reaction wells (columns 1-10), ...", "In column 12 put 100 µL
+    of medium only" -> "put 100 µL of medium only in column 12": a sentence that names the
+    wells before who added what (or before its verb); the readers take the wells from after
+    the liquid."""
     if text[:6].lstrip()[:2].lower() not in {"in", "to"}:
         return text  # (most sentences: no fronted place)
-    match = _PLACE_THEN_WHO.match(text)
-    if match is None or ACTIONS.get(lemma(match.group("verb")) or "") != "dispense":
+    fronted = _PLACE_FIRST.match(text)
+    if fronted is None:
         return text
-    rest = match.group("rest")
-    if not find_volumes(rest[:30]):
-        return text  # "In the wells we added the substrate": the readers' own order serves
-    return (f"{match.group('lead')}{match.group('who')}{match.group('verb')}"
-            f"{_with_place(rest, match.group('place'))}")
+    # the place ends at the first word end after its noun (within 40 characters) where who
+    # and a step verb follow: "In the columns 1 to 11, add ..." (not "... columns 1" + "to")
+    for cut in [fronted.end()] + [m.end() for m in _WORD_END.finditer(
+            text, fronted.end(), min(len(text), fronted.end() + 40))]:
+        place_end = _PLACE_END.match(text, cut)
+        said = _WHO_AND_VERB.match(text, place_end.end()) if place_end else None
+        if said is not None and ACTIONS.get(lemma(said.group("verb")) or "") in _ADDING:
+            rest = said.group("rest")
+            if not find_volumes(rest[:30]):
+                return text  # "In the wells we added the substrate": the readers' order serves
+            place = text[len(fronted.group("lead")):place_end.end()]
+            if not said.group("who").strip() and not _EXPLICIT.search(place):
+                return text  # "To the inhibitor-control wells only, add ...": kept for the
+                # readers of named groups (an imperative moves explicit wells only)
+            if _EXPLICIT.search(place):  # "in columns 1 to 2" said after the liquid: "into"
+                place = re.sub(r"^in\b", "into", place, flags=re.I)
+            return f"{fronted.group('lead')}{said.group('who')}{said.group('verb')}" \
+                   f"{_with_place(rest, place)}"
+        if cut < len(text) and text[cut:cut + 2].lstrip()[:1] in {",", ";", "."}:
+            break  # (the place ends at its comma)
+    return text
+
+
+_EXPLICIT = lazy_re(r"\b(?:rows?|columns?|cols?)\s+[A-P\d]|\b[A-P]\d{1,2}\b", re.I)
+_ADDING = frozenset({"dispense", "place"})  # ("put 100 µL of X": a volume follows, checked)
+_WORD_END = lazy_re(r"(?<=[\w)])(?=[\s,;]|$)")
 
 
 def incubated_liquid(obj: str) -> str | None:

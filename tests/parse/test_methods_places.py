@@ -64,3 +64,29 @@ def test_a_liquid_followed_by_another_in_every_well_names_no_wells():
 ])
 def test_a_semicolon_inside_brackets_ends_neither_the_sentence_nor_the_clause(text):
     assert _steps(text) == [("compound", 50.0, _COLS_1_2)]
+
+
+@pytest.mark.parametrize("sentence", [
+    "In columns 1-2 put 50 µL of inhibitor.",
+    "In columns 1 to 2, add 50 µL of inhibitor per well.",
+    "Into columns 1 and 2 pipette 50 uL of inhibitor.",
+])
+def test_explicit_wells_named_before_an_imperative_are_its_wells(sentence):
+    assert _steps(sentence) == [("inhibitor", 50.0, _COLS_1_2)]
+
+
+def test_a_list_of_liquids_keeps_the_wells_for_all_of_it():
+    steps = _steps("In columns 1 to 2, add 50 µL of the standards, of the samples or of the "
+                   "blank per well, according to the plate map.")
+    assert [(v, sorted(t)) for _, v, t in steps] == [(50.0, sorted(_COLS_1_2))]
+
+
+@pytest.mark.parametrize("text, liquid", [
+    ("Na coluna 12 colocar apenas 100 µL de meio sem células.", "medium"),
+    ("Solubilizar o corante com 100 µL de metanol por poço.", "methanol"),
+    ("Coloque 50 µL de etanol em cada poço.", "ethanol"),
+])
+def test_portuguese_putting_and_dissolving_words_are_read(text, liquid):
+    steps = parse_protocol("Ensaio\n\nAdicione 100 µL de amostra em cada poço.\n" + text +
+                           "\n").instrument
+    assert liquid in steps[1].reagent and steps[1].volume_ul in (100.0, 50.0)

@@ -38,6 +38,20 @@ pt:
     acrescente: add
     juntar: add
     junte: add
+    colocar: put
+    coloque: put
+    coloquem: put
+    solubilizar: dissolve
+    solubilize: dissolve
+    dissolver: dissolve
+    dissolva: dissolve
+    apenas: only
+    somente: only
+    corante: dye
+    corantes: dyes
+    metanol: methanol
+    etanol: ethanol
+    viabilidade: viability
     dispensar: dispense
     dispense: dispense
     distribuir: dispense
