@@ -19,8 +19,8 @@ from functools import cache
 from importlib import resources
 
 from plateflow.model.selection import WellSelection
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _PAREN = lazy_re(r"\([^()]*\)")

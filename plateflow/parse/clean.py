@@ -18,7 +18,7 @@ from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.dehyphen import dehyphenate
 from plateflow.parse.gate import folded, gated
 from plateflow.parse.lazy import LazyPattern, lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.yamlio import safe_load
 
 _MD_LINK = lazy_re(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")

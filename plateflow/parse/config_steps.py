@@ -28,8 +28,8 @@ from functools import cache
 from importlib import resources
 from typing import TYPE_CHECKING
 
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 if TYPE_CHECKING:

@@ -15,9 +15,9 @@ from functools import cache
 from plateflow.model.selection import WellSelection
 from plateflow.parse.gate import folded
 from plateflow.parse.group_targets import _table
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.wells import _WELL_ID, GRIDS, Grid, line_wells
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _LONE_WELL = lazy_re(rf"\s*(?:(?:the\s+)?wells?\s+)?({_WELL_ID})(?![\w/])")
 _FIRST_WORDS = ("except", "excluding", "other", "apart", "save")

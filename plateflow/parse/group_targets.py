@@ -18,8 +18,8 @@ from plateflow.model.selection import WellSelection
 from plateflow.parse.additions import is_blank_qualifier
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import folded
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 Named = tuple[str, tuple[str, ...]]

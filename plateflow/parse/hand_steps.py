@@ -23,8 +23,8 @@ from importlib import resources
 
 from plateflow.model.protocol import HandStep, IncubateStep, LidStep, WashStep
 from plateflow.parse.context import ParseContext
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 __all__ = ["hand_kind", "hand_tail", "instruction_of", "is_hand_clause", "join_hand",

@@ -14,10 +14,9 @@ from collections import Counter
 from functools import cache
 from importlib import resources
 
-from plateflow import regex_cache
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verb_final import verb_first
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _WORD = lazy_re(r"[^\W\d_]+(?:'[^\W\d_]*)?")
@@ -72,7 +71,7 @@ def _by_first_token(phrases: list[str]) -> dict[str, list[tuple[re.Pattern[str],
         first = _TOKEN.match(phrase)
         if first is not None:
             index.setdefault(first.group(0), []).append(
-                (regex_cache.compile(_alternative(phrase), re.I), phrase))  # kept on disk
+                (re_compile(_alternative(phrase), re.I), phrase))  # kept on disk
     return index
 
 

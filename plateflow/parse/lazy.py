@@ -38,7 +38,7 @@ class LazyPattern:
         # does what a first-character lookahead (first_chars.guarded_source) did for a
         # case-insensitive pattern, without the lookahead's test at each place it tries
         # (the program from disk where it can: plateflow.regex_cache)
-        compiled = regex_cache.compile(pattern, flags, start=start_program)
+        compiled = compile_started(pattern, flags)
         self._compiled = compiled
         for name in _METHODS:  # instance attributes: they shadow the methods below from now on
             setattr(self, name, getattr(compiled, name))
@@ -99,3 +99,13 @@ class LazyPattern:
 def lazy_re(pattern: str, flags: int = 0) -> LazyPattern:
     """``re.compile(pattern, flags)``, compiled when it is first used."""
     return LazyPattern(pattern, flags)
+
+
+def compile_started(pattern: str, flags: int = 0) -> re.Pattern[str]:
+    """``re.compile(pattern, flags)`` now, with the set of characters a match can start with
+    in its program (:func:`plateflow.parse.first_chars.start_program`), kept on disk.
+
+    For the patterns the parser builds from its lexicon tables (long case-insensitive
+    alternations, which ``re`` otherwise tries in full at every character): the same matches
+    as ``re.compile``'s, three to seven times faster on a sentence without them."""
+    return regex_cache.compile(pattern, flags, start=start_program)

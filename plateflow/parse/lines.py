@@ -237,25 +237,33 @@ def wrapped_remark_headings(lines: list[_Line]) -> list[_Line]:
     return lines
 
 
+# (the patterns of the two tests below, compiled once: they run on every line of a text)
+_MAP_EQUALS = lazy_re(r"\w\s*=\s*\w")
+_HEADING_QUANTITY = lazy_re(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
+                            r"(?<![A-Za-z])(?:OD|A)\d{3}\b|(?<![\d/])\d{3}\s*/\s*\d{3}(?![\d/])|"
+                            r"\b(?:[Ee][Xx]|[Ee][Mm])[a-z]{0,8}\.?\s*:?\s*\d{3}\b")
+_DIGIT = lazy_re(r"\d")
+_ITEM_START = lazy_re(r"\s*(?:[A-Z0-9(\[*•-])")
+_WRAPPED_WORD = lazy_re(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])")
+
+
 def _is_heading_like(line: str, next_line: str | None) -> bool:
     """A short line with no sentence punctuation that is followed by a break or a list."""
     stripped = line.strip().strip("*_#").strip()
     if not stripped or len(stripped) > 70 or _SENTENCE_PUNCT_END.search(stripped) or \
             _note_label(line.replace("*", "")):
         return False
-    if re.search(r"\w\s*=\s*\w", stripped):
+    if _MAP_EQUALS.search(stripped):
         # "Reservoir 1 = Diluent; Reservoir 2 = Conjugate": a map line, no heading ("Assay
         # (in duplicate; see the map)" with a semicolon still is one)
         return False
     if _PROCEDURE_WITH_REMARK.match(stripped) and clause_verb(stripped.split("(")[0]) is None:
         return True  # "Assay protocol (per well, final 40 µL):": the quantity is the remark's
-    if re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|hr|hours?|°|rpm|nm)\b|"
-                 r"(?<![A-Za-z])(?:OD|A)\d{3}\b|(?<![\d/])\d{3}\s*/\s*\d{3}(?![\d/])|"
-                 r"\b(?:[Ee][Xx]|[Ee][Mm])[a-z]{0,8}\.?\s*:?\s*\d{3}\b", stripped):
+    if _HEADING_QUANTITY.search(stripped):
         # (a quantity, a shorthand wavelength pair "450/620" or a filter "Ex 360/40  Em 450"
         # is no heading's)
         return False
-    if stripped.endswith(":") and len(stripped.split()) <= 5 and not re.search(r"\d", stripped):
+    if stripped.endswith(":") and len(stripped.split()) <= 5 and not _DIGIT.search(stripped):
         return True  # "Coat the plate:" introduces the steps below it
     part = _PART_LABEL.match(stripped)
     if part:
@@ -265,7 +273,7 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
         return hit is None or hit.form == "nominal"
     hit = clause_verb(stripped)
     nominal_title = hit is not None and hit.form == "nominal" and (
-        len(stripped.split()) <= 3 or (len(stripped.split()) <= 6 and not re.search(r"\d", stripped)
+        len(stripped.split()) <= 3 or (len(stripped.split()) <= 6 and not _DIGIT.search(stripped)
                                        and (next_line is None or not next_line.strip())))
     if hit is not None and hit.form == "nominal" and is_section_heading(stripped, next_line):
         return True  # "Incubation with primary antibody" / "Washing (day 2)" above its steps
@@ -275,8 +283,8 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
         return True
     head = _TRAILING_REMARK.sub("", stripped) or stripped  # "Solutions (make fresh)"
     words = head.split()
-    if len(words) <= 4 and head[0].isupper() and not re.search(r"\d", head) and \
-            next_line is not None and re.match(r"\s*(?:[A-Z0-9(\[*•-])", next_line):
+    if len(words) <= 4 and head[0].isupper() and not _DIGIT.search(head) and \
+            next_line is not None and _ITEM_START.match(next_line):
         return True  # "Coating" / "Samples and standards" above the steps they name
     if next_line is None or not next_line.strip():
         return stripped[0].isupper() or stripped.isupper()
@@ -327,7 +335,7 @@ def _should_join(previous: str, current: str) -> bool:
     if not cur[0].islower() and len(prev) >= 45 and (cur[0].isupper() or cur[0].isdigit()) \
             and not _LIST_MARK.match(cur) \
             and not is_verb_start(count_after_verb(cur)) and not _KEY_VALUE.match(cur) \
-            and re.match(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])", cur):
+            and _WRAPPED_WORD.match(cur):
         # a PDF line wrapped mid-sentence: "... 400 µL Wash" / "Buffer per well with ..."
         return True
     if not cur[0].islower():
@@ -335,6 +343,6 @@ def _should_join(previous: str, current: str) -> bool:
     # a lower-case line after a long one is wrapped prose; after a short one it is the next
     # line of a terse note ("wash x3 PBST" / "blk: 200 ul ..."), unless it cannot start one
     if len(prev) < 60 and (is_verb_start(cur) or _KEY_VALUE.match(cur)
-                           or re.match(r"^\d", cur)):
+                           or _DIGIT.match(cur)):
         return False
-    return len(prev) >= 45 or not re.search(r"\d", cur)
+    return len(prev) >= 45 or not _DIGIT.search(cur)

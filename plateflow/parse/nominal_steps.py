@@ -17,7 +17,7 @@ from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import Gated, gated, phrase_needles
-from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 

@@ -21,12 +21,12 @@ from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.clauses import split_clauses
 from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import group_selection
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.read_patterns import PLATE_RE
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.wells import GRIDS, Grid, line_wells
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 MAX_START_UL = 5000.0

@@ -27,8 +27,8 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 MAX_READS = 12

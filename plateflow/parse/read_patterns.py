@@ -15,6 +15,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import (
     find_durations,
@@ -29,7 +30,6 @@ from plateflow.parse.reagents import (
 )
 from plateflow.parse.segment import Sentence
 from plateflow.parse.verbs import clause_verb
-from plateflow.regex_cache import compile as re_compile
 from plateflow.yamlio import safe_load
 
 _IN_THE_PLATE = lazy_re(

@@ -18,6 +18,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.context import Draft
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.mixing import pipette_mixing
 from plateflow.parse.quantities import (
@@ -70,7 +71,6 @@ from plateflow.parse.word_order import (
     incubated_liquid,
     wait_before,
 )
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _TO_DISSOLVE = lazy_re(r"\bto\s+(?:dissolve|solubili[sz]e|resuspend|re-suspend|homogeni[sz]e|"
                        r"disperse|mix\s+(?:the\s+)?(?:contents|wells|solution|reagents?))\b", re.I)

@@ -16,13 +16,13 @@ from functools import cache
 from plateflow.model.selection import WellSelection
 from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import sample_matrices
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.name_conditions import strip_conditions
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.reagent_keys import reagent_key
 from plateflow.parse.wait_steps import DARK, SHAKING
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 __all__ = ["GENERIC_HEADS", "SAMPLE_WORDS", "clean_phrase", "is_assay_reagent", "is_generic",
            "is_reagent_phrase", "reagent_key", "resolve_generic", "sample_like_target"]

@@ -52,9 +52,13 @@ def _with_auxiliary(match: re.Match[str]) -> str:
     return f"{subject}{aux} {verb}{match.group('rest')}"
 
 
+_IRREGULAR = lazy_re(IRREGULAR_PARTICIPLES)
+"""An irregular participle anywhere (compiled once: the test runs on every sentence)."""
+
+
 def reduced_passive_with_auxiliary(text: str) -> str:
     """``text`` with "was"/"were" before the participle of each reduced passive of a step
     verb at a clause's start ("Medium removed" -> "Medium was removed"); other text unchanged."""
-    if "ed" not in text and not re.search(IRREGULAR_PARTICIPLES, text):
+    if "ed" not in text and not _IRREGULAR.search(text):
         return text
     return _REDUCED.sub(_with_auxiliary, text)

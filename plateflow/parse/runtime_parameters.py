@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import re
 
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _NAME = r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)+"
 """A parameter's variable name: words joined by underscores ("num_sample_cols", "NUM_COLS")."""

@@ -21,10 +21,10 @@ from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import Draft
 from plateflow.parse.gate import phrase_needles
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.wells import explicit_wells
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _WELL = r"[A-P](?:[1-9]|1\d|2[0-4])"

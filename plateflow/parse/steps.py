@@ -25,6 +25,7 @@ from plateflow.parse.additions import addition_target
 from plateflow.parse.excluded_wells import aimed_wells
 from plateflow.parse.group_targets import Chosen, chosen_name, group_selection, named_groups
 from plateflow.parse.labware import is_labware
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.quantities import (
@@ -42,7 +43,6 @@ from plateflow.parse.reagents import (
 from plateflow.parse.soak import find_soak, strip_soak
 from plateflow.parse.wait_steps import DARK, NOT_DARK, SHAKING, build_incubate, build_shake
 from plateflow.parse.wells import GRIDS, Grid, line_wells, without_order
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 __all__ = ["DARK", "NOT_DARK", "SHAKING", "build_dispense", "build_incubate", "build_read",
            "build_remove", "build_shake", "build_transfer", "build_wash", "extend_serial",

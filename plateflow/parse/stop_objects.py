@@ -9,9 +9,9 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_volumes
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _WITH_LIQUID = lazy_re(r"\b(?:with|using|by\s+adding|by\s+the\s+addition)\b", re.I)

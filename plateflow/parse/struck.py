@@ -20,8 +20,8 @@ import re
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.yamlio import safe_load
 
 _TILDES = lazy_re(r"~~(?=\S)[^\n~]*?(?<=\S)~~")

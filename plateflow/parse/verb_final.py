@@ -13,8 +13,8 @@ from __future__ import annotations
 import re
 from functools import cache
 
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _CLAUSE_END = r"(?=\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|\s+(?:und|oder|dann|danach|anschließend)\b))"
 """After the verb: the sentence's or clause's end, an optional parenthesis before it

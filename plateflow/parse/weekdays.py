@@ -14,7 +14,7 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
-from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.yamlio import safe_load
 
 
