@@ -14,6 +14,7 @@ from plateflow.model.protocol import DispenseStep, LidStep, RemoveStep, Transfer
 from plateflow.model.quantities import resolve
 from plateflow.parse.clauses import _mask_parens
 from plateflow.parse.gate import gated
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats, find_volumes
 from plateflow.parse.read_patterns import _REPEAT_FOR, _TUBE_RE, PLATE_RE, _short
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
@@ -29,6 +30,11 @@ _CELL_HANDLING = gated(r"\b(?:trypsini[sz]\w*|trypsin\b|harvest\w*|centrifug\w*|
                        ("trypsin", "harvest", "centrifug", "pellet", "spin"), re.I)
 """A sentence that harvests or spins cells: its wash ("harvest by trypsinisation, wash once
 and resuspend") is of the cells in a tube, not of the plate."""
+# (the tests of every wash clause below, compiled once with their first characters)
+_OFF_PLATE_OBJECT = lazy_re(r"\b(?:pellets?|beads|tubes?|columns?|resin|blot|gel|tissue|"
+                            r"embryos?|filters?|slides?|coverslips?)\b", re.I)
+_CELLS = lazy_re(r"\bcells\b", re.I)
+_WASH_BY_FILLING = lazy_re(r"^\s*wash\w*\s+(?:\w+\s+)?by\s+(?:filling|adding|dispensing)", re.I)
 
 
 class WashSteps:
@@ -37,9 +43,8 @@ class WashSteps:
 
     def _do_wash(self, verb, clause, obj, reagent_text, section) -> bool:
         masked = _mask_parens(obj)
-        off_plate = re.search(r"\b(?:pellets?|beads|tubes?|columns?|resin|blot|gel|tissue|embryos?|"
-                              r"filters?|slides?|coverslips?)\b", masked, re.I)
-        cells_off_plate = re.search(r"\bcells\b", masked, re.I) and (
+        off_plate = _OFF_PLATE_OBJECT.search(masked)
+        cells_off_plate = _CELLS.search(masked) and (
             self.ctx.tube_context or _TUBE_RE.search(masked) or not (
                 self.ctx.plate_phase or self.ctx.plate_mentioned))
         sentence = getattr(self, "text", "") or clause
@@ -50,8 +55,7 @@ class WashSteps:
             self._manual_clause(verb, obj, clause)
             return False
         step, info = build_wash(clause)
-        detail = bool(re.match(r"^\s*wash\w*\s+(?:\w+\s+)?by\s+(?:filling|adding|dispensing)",
-                               clause, re.I)) and not find_repeats(clause)
+        detail = bool(_WASH_BY_FILLING.match(clause)) and not find_repeats(clause)
         self._emit(step, clause, inherit=info.get("inherit", False), more=info.get("more", 0),
                    unrolled=info.get("unrolled"), named=info.get("named", True), detail=detail)
         self.ctx.plate_phase = True

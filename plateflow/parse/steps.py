@@ -25,7 +25,6 @@ from plateflow.parse.additions import addition_target
 from plateflow.parse.excluded_wells import aimed_wells
 from plateflow.parse.group_targets import Chosen, chosen_name, group_selection, named_groups
 from plateflow.parse.labware import is_labware
-from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_designated_wells, per_map
 from plateflow.parse.quantities import (
@@ -278,29 +277,34 @@ _DOCUMENT_PART = lazy_re(r"\b(?:section|chapter|instructions?|manual|insert|page
 """"... as listed in the Plate Washing section": a part of the document, not a liquid."""
 
 
+# (compiled once, with their first characters: they run on every wash clause)
+_WASH_LIQUID_AFTER = lazy_re(r"\b(?:with|using|in|by\s+adding)\s+(.+)$", re.I)
+_PREVIOUS_WAY = lazy_re(r"(?:step|section|the\s+previous|previous|above|before|as\s+|(?:the\s+)?"
+                        r"(?:usual|same|normal|standard|customary)\s+(?:way|manner|fashion)\b)",
+                        re.I)
+_WASH_DEVICE = lazy_re(r"(?:a|an|the)?\s*(?:microplate\s+|plate\s+|automatic\s+|"
+                       r"automated\s+)?(?:washer|wash\s+bottle|multichannel|"
+                       r"pipette|manifold|squirt)", re.I)
+_WASH_STATION = lazy_re(r"\b(?:washer|washing\s+station|station|program|machine)\b", re.I)
+
+
 def _wash_reagent_after_preposition(clause: str) -> str:
-    match = re.search(r"\b(?:with|using|in|by\s+adding)\s+(.+)$", clause, re.I)
+    match = _WASH_LIQUID_AFTER.search(clause)
     while match:
         tail = match.group(1)
         for hit in reversed(find_repeats(tail)):
             tail = tail[:hit.start] + " " + tail[hit.end:]
         phrase = clean_phrase(tail)
         phrase = re.sub(r"\s*\((?:\d+\s*/\s*\d+)\)\s*$", "", phrase)
-        if re.match(r"(?:step|section|the\s+previous|previous|above|before|as\s+|(?:the\s+)?"
-                    r"(?:usual|same|normal|standard|customary)\s+(?:way|manner|fashion)\b)",
-                    phrase, re.I):
+        if _PREVIOUS_WAY.match(phrase):
             phrase = ""
-        device = re.match(r"(?:a|an|the)?\s*(?:microplate\s+|plate\s+|automatic\s+|"
-                          r"automated\s+)?(?:washer|wash\s+bottle|multichannel|"
-                          r"pipette|manifold|squirt)", phrase, re.I)
+        device = _WASH_DEVICE.match(phrase)
         wells = re.fullmatch(r"(?:each|every|all)?\s*(?:wells?|plates?)", phrase, re.I)
-        station = re.search(r"\b(?:washer|washing\s+station|station|program|machine)\b", phrase,
-                            re.I) or _DOCUMENT_PART.search(phrase)
+        station = _WASH_STATION.search(phrase) or _DOCUMENT_PART.search(phrase)
         if phrase and not device and not wells and not station and not is_labware(phrase) \
                 and is_reagent_phrase(phrase):  # ("with the left pipette": the instrument)
             return phrase
-        match = re.search(r"\b(?:with|using|in|by\s+adding)\s+(.+)$",
-                          match.group(1)[1:], re.I)
+        match = _WASH_LIQUID_AFTER.search(match.group(1)[1:])
     return ""
 
 
@@ -314,6 +318,12 @@ _COUNT_BEFORE_LIQUID = lazy_re(
 _WASH_INTRO = lazy_re(r"\s*,?\s*(?:(?:each\s+time\s+)?as\s+follows|in\s+the\s+following\s+"
                       r"(?:way|manner)|as\s+below)\b", re.I)
 """The words that introduce a wash's spelled-out cycle: no liquid ("... in the following way:")."""
+
+
+_AS_BEFORE = lazy_re(r"\b(?:as\s+before|again|as\s+above|similarly|as\s+described|"
+                     r"as\s+in\s+step|same\s+way|as\s+previously|"
+                     r"as\s+(?:in|under|at)\s+(?:(?:point|item|section)\s*)?#?\d)\b", re.I)
+"""A wash that says it is the one before ("as before", "again", "as in step 4")."""
 
 
 def build_wash(clause: str) -> tuple[WashStep, dict]:
@@ -341,10 +351,7 @@ def build_wash(clause: str) -> tuple[WashStep, dict]:
     if isinstance(count, Range):
         warnings.append(f"the text gives {count.min:g} to {count.max:g} washes; using "
                         f"{count.min:g}")
-    if re_compile(r"\b(?:as\s+before|again|as\s+above|similarly|as\s+described|"
-                  r"as\s+in\s+step|same\s+way|as\s+previously|"
-                  r"as\s+(?:in|under|at)\s+(?:(?:point|item|section)\s*)?#?\d)\b",
-                  re.I).search(clause) and not repeats:
+    if _AS_BEFORE.search(clause) and not repeats:
         info["inherit"] = True
     volume = _volume(clause)
     reagent = wash_reagent(_WASH_INTRO.sub("", strip_soak(clause)))

@@ -72,9 +72,13 @@ _COLUMN_WORDS = [
 ]
 
 
+_CELL_QUANTITY = lazy_re(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|°)")
+"""A volume or a time in a cell: a row of values, no header (compiled once: every row asks)."""
+
+
 def _column_roles(cells: list[str]) -> dict[int, str] | None:
     """Column roles of a step-table header row, or None when the row is no header."""
-    if any(re.search(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|°)", c) for c in cells):
+    if any(_CELL_QUANTITY.search(c) for c in cells):
         return None
     roles: dict[int, str] = {}
     for index, cell in enumerate(cells):
