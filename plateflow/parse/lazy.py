@@ -107,5 +107,6 @@ def compile_started(pattern: str, flags: int = 0) -> re.Pattern[str]:
 
     For the patterns the parser builds from its lexicon tables (long case-insensitive
     alternations, which ``re`` otherwise tries in full at every character): the same matches
-    as ``re.compile``'s, three to seven times faster on a sentence without them."""
+    as ``re.compile``'s (``tests/parse/test_table_patterns.py``); the combined hand-step search,
+    for one, took about a third of its time over the examples' sentences."""
     return regex_cache.compile(pattern, flags, start=start_program)
