@@ -19,9 +19,9 @@ from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 _CONJUNCTIONS = r"und|oder|dann|danach|anschließend|en|of|daarna|vervolgens"
 """The words that open a next clause (German, Dutch)."""
-_EXTRAPOSED = r"(?:\s+(?:aan|naar|uit|met|bij|op)\s+[^.;:,()]{1,60}?)?"
+_EXTRAPOSED = r"(?P<after>(?:\s+(?:aan|naar|uit|met|bij|op)\s+[^.;:,()]{1,60}?)?)"
 """A Dutch phrase put after the verb ("80 µl reagens toevoegen aan kolom 1 t/m 6"): the verb
-still closes its clause."""
+still closes its clause, and the next clause starts after the phrase."""
 _CLAUSE_END = (rf"(?={_EXTRAPOSED}\s*(?:\([^()]*\)\s*)?(?:[.;:,]|$|"
                rf"\s+(?:{_CONJUNCTIONS})\b))")
 """After the verb: the sentence's or clause's end, an optional parenthesis before it
@@ -140,6 +140,7 @@ def verb_first(sentence: str, verbs: frozenset[str],
                 out.append(f"{body[:after]} {verb} {body[after:].lstrip()}".rstrip())
             else:
                 out.append(f"{verb[:1].upper()}{verb[1:]} {body}")
-        start = match.end()
+        out.append(match.group("after"))
+        start = match.end() + len(match.group("after"))
     out.append(sentence[start:])
     return "".join(out)

@@ -46,7 +46,9 @@ def test_other_languages_keep_theirs(text: str, lang: str) -> None:
     ("40 µl substraat toevoegen.", "Add 40 µl substrate."),
     ("Vijf keer wassen met 250 µl wasbuffer.", "Wash five times with 250 µl wash buffer."),
     ("60 µl reagens toevoegen aan kolom 3 t/m 8.", "Add 60 µl reagent to column 3 to 8."),
-    ("De plaat afdekken met folie.", "Cover the plate with folie."),
+    ("De plaat afdekken met folie.", "Cover the plate with sealing film."),
+    ("De plaat afdekken met folie en 10 min wachten.",
+     "Cover the plate with sealing film and wait 10 min."),
     ("30 µl monster pipetteren naar rij C.", "Pipette 30 µl sample to row C."),
     # decimal commas and ranges between rows
     ("Stop de reactie met 50 µl 0,5 M zwavelzuur.",
@@ -180,3 +182,19 @@ def test_a_methods_section_in_the_passive() -> None:
         ("serum", 30), ("substrate", 100)]
     assert steps[2].repeats == 4
     assert steps[-1].wavelength_nm == 492
+
+
+PRACTICAL = """Werkwijze
+1. Pipetteer 20 µl van elke standaard en elk monster in duplo in de microtiterplaat.
+2. Voeg aan ieder putje 180 µl werkreagens toe.
+3. Dek de plaat af met folie en zet hem 45 min in de incubator (37 °C).
+4. Lees de absorbantie af bij 562 nm.
+"""
+
+
+def test_a_practical_with_a_working_reagent_and_the_incubator() -> None:
+    steps = _ops(PRACTICAL)
+    assert [s.op for s in steps] == ["dispense", "dispense", "incubate", "read"]
+    assert (steps[1].reagent, steps[1].volume_ul) == ("working reagent", 180)
+    assert (steps[2].duration_s, steps[2].temperature_c) == (2700, 37)
+    assert steps[3].wavelength_nm == 562

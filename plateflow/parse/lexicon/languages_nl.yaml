@@ -92,6 +92,12 @@ nl:
     gestopt: stopped
     wacht: wait
     wachten: wait
+    zet: put
+    plaats: place
+    plaatsen: place
+    afkoelen: cool
+    hem: it
+    door: by
     laat: let
     laten: let
     staan: stand
@@ -183,6 +189,12 @@ nl:
     vloeistof: liquid
     inhoud: contents
     reagens: reagent
+    werkreagens: working reagent
+    werkoplossing: working solution
+    verdunningsreeks: dilution series
+    verhouding: ratio
+    folie: sealing film
+    afdekfolie: sealing film
     reagentia: reagents
     zwavelzuur: sulfuric acid
     zoutzuur: hydrochloric acid
