@@ -156,6 +156,10 @@ _SIDE_NOUN = lazy_re(r"\s+(?:[\w-]+\s+)?(?:pipett\w*|mount|arm|side|hand|half|co
                      r"channel|multi\w*|single\w*)\b|\s+[\w-]+\s*:", re.I)
 """After "left": a side of the deck, plate or robot ("Left mount:", "left pipette")."""
 
+_REST_TIME = lazy_re(r"\s+(?:(?:the\s+)?(?:plate|wells?)\s+)?(?:for\s+)?(?:about\s+|~\s*)?\d",
+                     re.I)
+"""After "rest": its time, when it is the plate's wait ("rest 1 min", "rest for 00:01:00")."""
+
 _PLURAL_NOUN_FOLLOWERS = frozenset({"at", "of", "stored", "kept", "frozen", "left", "remaining"})
 """After a verb's -s form, words that show it is a plural noun ("aliquots at -80")."""
 _PIPETTE_NOUN = lazy_re(
@@ -352,8 +356,9 @@ def _clause_verb(clause: str) -> VerbHit | None:
         if low.endswith("ing") and low not in ACTIONS and low not in MANUAL_VERBS:
             break  # a gerund label or a noun, not an instruction
         base = lemma(word) or fuzzy_lemma(word)
-        if base == "top" and (index + 1 >= len(texts) or texts[index + 1].lower() != "up"):
-            base = None  # "top up" adds liquid; "top std" is no verb
+        if base == "top" and (index + 1 >= len(texts) or texts[index + 1].lower() != "up") or \
+                base == "rest" and not _REST_TIME.match(clause, match.end()):
+            base = None  # "top up" adds liquid, "top std" is no verb; "rest 1 min", not "rest of"
         if base is None or (low == "left" and _SIDE_NOUN.match(clause, match.end())) or (
                 low != base and low.endswith("s") and base in ACTIONS
                 and clause.startswith(":", match.end())

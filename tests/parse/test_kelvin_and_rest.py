@@ -33,3 +33,13 @@ def test_rest_after_a_shake_is_a_wait(line):
     steps = parse_protocol(f"run\n- 100 uL substrate -> wells\n- {line}\n").instrument
     assert [s.op for s in steps] == ["dispense", "shake", "incubate", "read"]
     assert resolve(steps[2].duration_s) == 120
+
+
+@pytest.mark.parametrize("line", [
+    "Add 100 µL standards to column 1, rest with samples.",
+    "Add 50 µL to column 1; rest: 50 µL sample",
+    "Add 100 µL buffer to A1-A6; rest of the plate gets 100 µL sample.",
+])
+def test_the_rest_of_the_wells_is_no_wait(line):
+    steps = parse_protocol(f"Procedure\n1. {line}\n2. Read at 450 nm.\n").instrument
+    assert "incubate" not in [s.op for s in steps]
