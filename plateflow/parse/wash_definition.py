@@ -78,8 +78,17 @@ def note_wash_section(ctx: ParseContext, heading: str, start: int, text: str,
         ctx.wash_section.append((start, text[label.end() - 1:], line))
         # "wash = ...": a definition, which every wash of the text takes
         ctx.wash_defined = ctx.wash_defined or "=" in label.group(0)
+    elif "wash" in text.lower() and (every := _EVERY_WASH.search(text)):
+        # "DETAILED PROCEDURE (all washes: 100 uL Wash Buffer per well, aspirate completely)":
+        # said once for every wash of the text, in a heading's aside or a remark
+        ctx.wash_section.append((start, every.group("how"), line))
+        ctx.wash_defined = True
 
 
+_EVERY_WASH = lazy_re(
+    r"\b(?:all|every|each)\s+(?:the\s+)?(?:plate\s+)?wash(?:es|ing|\s+steps?)?\s*[:=]\s*"
+    r"(?P<how>[^()\n]*\d[^()\n]*)", re.I)
+"""How every wash is done, said in passing: "(all washes: 100 µL wash buffer per well)"."""
 _LABEL_STARTS = ("wash", "general", "standard", "plate", "microplate")
 _X_COUNT = lazy_re(r"(?<![\w.])\d{1,2}\s*[x×](?![a-z])(?!\s*(?:wash|buffer|solution|conc))|"
                    r"(?<![a-z])[x×]\s*\d{1,2}\b", re.I)
