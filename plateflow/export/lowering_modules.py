@@ -90,8 +90,10 @@ class ModuleLowering:
                     f"this {plate_size}-well plate")
         if spec.mode != "absorbance":
             return f"the on-deck reader measures absorbance only, not {spec.mode}"
-        settings = settings_text(spec)
-        if settings:  # "gain 80", "25 flashes per well": it has no such setting
+        # "gain 80", "25 flashes per well": it has no such setting (the side a read comes
+        # from means nothing to absorbance, which goes through the plate)
+        settings = [s for s in settings_text(spec) if not s.startswith("from the ")]
+        if settings:
             return f"the on-deck reader cannot be set to {', '.join(settings)}"
         if spec.temperature_c is not None and spec.temperature_c > 25:
             return f"the on-deck reader holds no temperature ({spec.temperature_c:g} °C)"

@@ -74,3 +74,10 @@ def test_the_flex_reader_cannot_set_a_gain_so_the_person_reads():
     plain = build_export(_protocol({"op": "read", "wavelength_nm": 450}), default_layout(),
                          "opentrons-flex")
     assert [a for a in plain.lowered.actions if isinstance(a, act.Read)]
+
+
+def test_a_side_means_nothing_to_the_flex_absorbance_reader():
+    """Absorbance goes through the plate: "read from the top" keeps the read on the deck."""
+    read = {"op": "read", "wavelength_nm": 450, "read_from": "top"}
+    result = build_export(_protocol(read), default_layout(), "opentrons-flex")
+    assert [a for a in result.lowered.actions if isinstance(a, act.Read)]
