@@ -223,6 +223,9 @@ class WellAssignment(BaseModel):
         name = self._liquid()
         if self.dilution is not None and name:
             return f"{name} 1:{self.dilution:g}"
+        if self.concentration is not None and self.role in _BY_CONCENTRATION and name:
+            # "staurosporine" at 2 µM and at 0.67 µM: two tubes a person prepares, never one
+            return f"{name} {self.concentration_text()}"
         return name
 
     def _liquid(self) -> str:
@@ -239,6 +242,11 @@ class WellAssignment(BaseModel):
         if self.role is WellRole.CONTROL:
             return f"control {self.sample}" if self.sample else "control"
         return ""
+
+
+_BY_CONCENTRATION = frozenset({WellRole.SAMPLE, WellRole.CONTROL})
+"""Roles whose wells of one name at another concentration hold another liquid (calibrants
+are named by their level or concentration already)."""
 
 
 class PlateLayout(BaseModel):

@@ -45,7 +45,9 @@ def test_words_after_the_unit_are_the_analyte_and_shown_with_it():
     item = one("A1,sample,1,100 ng/mL EGF,phospho-ERK,1")
     assert (item.concentration, item.unit, item.analyte) == (100, "ng/mL", "EGF")
     assert item.concentration_text() == "100 ng/mL EGF"
-    assert item.liquid() == "sample phospho-ERK"  # the analyte describes, the sample names
+    # the sample names the liquid; its concentration (with what it is of) tells it from the
+    # same sample at another one
+    assert item.liquid() == "sample phospho-ERK 100 ng/mL EGF"
 
 
 @pytest.mark.parametrize("cell, why", [
@@ -79,6 +81,22 @@ def test_each_dilution_of_a_sample_is_its_own_liquid_and_replicates_share_one():
     assert loading_order(layout) == ["sample mouse1", "sample mouse1 1:100",
                                      "sample mouse1 1:200", "sample mouse2 1:100",
                                      "control 1:100"]
+
+
+@pytest.mark.parametrize("rows, liquids", [
+    (["A1,sample,,2 uM,staurosporine,1", "A2,sample,,0.67 uM,staurosporine,1",
+      "B1,sample,,2 uM,staurosporine,2"],
+     {"A1": "sample staurosporine 2 uM", "A2": "sample staurosporine 0.67 uM",
+      "B1": "sample staurosporine 2 uM"}),
+    (["A1,control,,10 ng/mL,EGF,1", "A2,control,,1 ng/mL,EGF,1"],
+     {"A1": "control EGF 10 ng/mL", "A2": "control EGF 1 ng/mL"}),
+    (["A1,sample,,100,drug X,1", "A2,sample,,10,drug X,1"],
+     {"A1": "sample drug X 100", "A2": "sample drug X 10"}),
+])
+def test_a_sample_at_each_concentration_is_its_own_liquid(rows, liquids):
+    """A compound's dose series: each concentration is a tube of its own, replicates share it."""
+    layout = parse_layout_csv(HEADER + "\n".join(rows) + "\n")
+    assert {item.well: item.liquid() for item in layout.wells} == liquids
 
 
 def test_a_dilution_column_reads_too_and_two_dilutions_of_one_well_are_refused():
