@@ -316,6 +316,21 @@ class CompileContext:
         volumes[well] = volumes.get(well, 0.0) + volume
         self.touched.add(well)
 
+    def add_each(self, wells: list[str], volume: float) -> None:
+        """:meth:`add` of ``volume`` to each of ``wells`` (a group, filled together)."""
+        volumes, touched = self.volumes, self.touched
+        for well in wells:
+            volumes[well] = volumes.get(well, 0.0) + volume
+        touched.update(wells)
+
+    def take_each(self, wells: list[str], volume: float) -> None:
+        """:meth:`take` of ``volume`` from each of ``wells`` (a group, emptied together)."""
+        volumes = self.volumes
+        for well in wells:
+            left = volumes.get(well, 0.0) - volume
+            volumes[well] = 0.0 if left < EPSILON else left
+        self.touched.update(wells)
+
     def take(self, well: str, volume: float) -> None:
         volumes = self.volumes
         left = volumes.get(well, 0.0) - volume

@@ -160,8 +160,7 @@ def empty_group(ctx: CompileContext, group: list[str], volume: float, rule: str,
     for part in trips(volume, ctx.active_capacity()):
         ctx.aspirate(rule, plate, part)
         to_waste(ctx, part, len(group), rule)
-    for well in group:
-        ctx.take(well, volume)
+    ctx.take_each(group, volume)
 
 
 def dispense(ctx: CompileContext, step: DispenseStep) -> None:
@@ -203,8 +202,7 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                     draw_from(ctx, position, liquid, part, len(group), rules.DISPENSE)
                     ctx.dispense(rules.DISPENSE, plate, part, above)
                     above = True
-                for well in group:
-                    ctx.add(well, volume)
+                ctx.add_each(group, volume)
                 mix_group(ctx, head, group, step.mix_cycles, step.mix_volume_ul)
             tips.end_block(ctx, head)
 

@@ -120,8 +120,7 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
                 for part in parts:
                     draw_from(ctx, position, step.reagent, part, len(group), rules.WASH)
                     ctx.dispense(rules.WASH, plate, part, True)
-                for well in group:
-                    ctx.add(well, volume)
+                ctx.add_each(group, volume)
         _soak(ctx, soak)
         if handoff is not None and cycle == step.repeats - 1:
             handoff(blocks)  # the wells' last emptying, each chunk refilled at once

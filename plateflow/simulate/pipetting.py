@@ -234,8 +234,10 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
         liquid = _draw(state, source.position, volume * len(tips), fields["liquid"])
         if state.tip_dirt:  # hygiene.check_source, skipped while no tip is dirty
             hygiene.check_source(state, head.tips, source.position, liquid, index)
-        for tip in tips:
-            tip.add_liquid(liquid, volume)
+        for tip in tips:  # tip.add_liquid(liquid, volume), inline: every fill draw
+            parts = tip.parts
+            parts[liquid] = parts.get(liquid, 0.0) + volume
+            tip.volume += volume
     elif kind == "plate":
         wells, vessels = _plate_wells(state, source, head.channels, "aspirate")
         for well, vessel in zip(wells, vessels, strict=True):
@@ -359,7 +361,12 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
     elif kind == "waste":
         hygiene.touch(state, head.tips, "the solution waste", index)
         for tip in tips:
-            tip.drain(volume)
+            held = tip.volume
+            if held > 0 and volume >= held:  # tip.drain(volume) of everything, inline
+                tip.parts.clear()
+                tip.volume = 0.0
+            else:
+                tip.drain(volume)
         state.waste_ul += volume * len(tips)
         capacity = state.waste_capacity
         if state.waste_ul > capacity + TOLERANCE:
