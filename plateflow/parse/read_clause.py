@@ -357,10 +357,11 @@ class ClauseSteps:
             # "Lyse on the orbital shaker at 400 rpm for 15 min", "let the cells lyse for 10
             # min": what the wells do while the plate waits (in a tube it stays bench work)
             return self._do_incubate("incubate", full, obj, reagent_text, section)
-        if ctx.plate_phase and ACTIONS.get(verb) == "dispense" and _TIME_FIRST.match(obj) and \
-                not find_volumes(obj):
+        if ctx.plate_phase and ACTIONS.get(verb) == "dispense" and hit.form != "passive" and \
+                _TIME_FIRST.match(obj) and not find_volumes(obj):
             # "Load 30 min, 37C, 5% CO2", "Load for 45 min at 37 °C": a dye loading's wait in
-            # the wells (the liquid went in before), no new liquid
+            # the wells (the liquid went in before), no new liquid ("TMB (100 µL) was added
+            # for 15 min": a passive's liquid is its subject)
             return self._do_incubate("incubate", full, obj, reagent_text, section)
         if verb in {"culture", "grow"} and ctx.plate_phase and (
                 re.search(r"\bfor\b", obj, re.I) or find_durations(obj)) \
