@@ -40,6 +40,7 @@ from plateflow.parse.reduced_passive import reduced_passive_with_auxiliary
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs, moved_reservoirs
 from plateflow.parse.restated_runs import drop_restated_table, summary_starts
+from plateflow.parse.ruled_columns import split_ruled_columns
 from plateflow.parse.runtime_parameters import with_parameter_defaults
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
@@ -101,6 +102,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
+    text = split_ruled_columns(text)  # "D.1 ... | A.1 ...": two procedures side by side
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     # (before the delimited tables: a flow item "{op: wash, cycles: 4}" has commas too)
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
