@@ -42,11 +42,15 @@ _TO = lazy_re(r"\b(?:to|into|onto)\b", re.I)
 _FROM = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
 _MOVE_VERB = lazy_re(
     r"\b(?:transfer\w*|pipett?e?\w*|aspirat\w*|dispens\w*|add\w*|mov(?:e|ed|es|ing)\s+(?=\d)|"
-    r"load\w*|distribut\w*|plat(?:e|ed|ing)\s+(?=\d)|replica|stamp\w*)\b", re.I)
+    r"load\w*|distribut\w*|plat(?:e|ed|ing)\s+(?=\d)|replica|stamp\w*|tak(?:e|es|ing)\s+(?=\d))\b",
+    re.I)
 _ASSAY_WORK = lazy_re(
     r"\bwash\w*|\bread(?:s|ing)?\b|absorbance|fluorescen\w*|luminescen\w*|\d\s*nm\b|"
     r"substrate|\btmb\b|\bstop(?:ping)?\s+solution|\bdevelop\w*", re.I)
 _DESTINATION = lazy_re(r"\s((?:in|on)?to\s.*?)\.?$", re.I)
+_LABEL_AFTER = lazy_re(r"[ \t]+([A-Z])(?![\w-])")
+"""A plate's name after the noun, one capital letter ("plate D", "PLATE A"; "plate A1" is a
+well)."""
 _WELLS_WORDS = lazy_re(r"\b(?:wells?|columns?|rows?|plates?|contents?)\b", re.I)
 
 
@@ -123,6 +127,9 @@ def mentions(text: str, names: frozenset[str] = frozenset()) -> list[Mention]:
             elif last not in lex["not_a_name"] and (word[0].isupper() or last in names) \
                     and not word[0].isdigit():
                 key = f"name:{last}"
+        label = _LABEL_AFTER.match(masked, noun.end()) if not key else None
+        if label:
+            key = f"label:{label.group(1).lower()}"  # "plate D", "PLATE A": named by a letter
         if not key and fresh_plate(masked[max(0, noun.start() - 60):noun.start()],
                                    lex["fresh"], lex["format"]):
             key = "new"  # "into a new flat-bottom plate": a second plate, not the one in use
@@ -227,6 +234,8 @@ class PlatePlan:
 def _display(key: str) -> str:
     """How the step names the plate: "Greiner plate", "dilution plate", "deep-well block"."""
     word = key.split(":", 1)[-1]
+    if key.startswith("label:"):
+        return f"plate {word.upper()}"
     if key == "role:block":
         return "deep-well block"
     return f"{word.capitalize()} plate" if key.startswith("name:") else f"{word} plate"
@@ -240,12 +249,13 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
     hands its liquid to a plate that is.
     """
     kept = [s for s in sentences if not s.note and _NOUN.search(s.raw)]
-    if len(kept) < 2:
-        return PlatePlan()  # plate words in one sentence at most: one plate
+    if len(kept) < 2 and not any(_NOUN.search(getattr(s, "heading", "")) for s in sentences):
+        return PlatePlan()  # plate words in one sentence at most (and no heading): one plate
     seen = {s.start: mentions(s.raw) for s in kept}
     names = frozenset(m.key[5:] for found in seen.values() for m in found
                       if m.key.startswith("name:"))
-    if not names and not any(m.role for found in seen.values() for m in found):
+    if not names and not any(m.role or m.key.startswith("label:")
+                             for found in seen.values() for m in found):
         return PlatePlan()  # no plate has a name or a role: the text works in one plate
     seen = {start: _named(found, names) for start, found in seen.items()}
     aliases: dict[str, str] = {}
@@ -260,9 +270,14 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
     seen = {start: _aliased(found, aliases) for start, found in seen.items()}
     current = ""
     acting: list[tuple[int, str, Move | None, bool]] = []
+    heading = ""
     for sentence in sentences:
         if sentence.note:
             continue
+        if getattr(sentence, "heading", "") != heading:
+            heading = sentence.heading  # "PLATE D" above its steps: they work in plate D
+            titled = {m.key for m in mentions(heading) if m.key not in ("", "same")}
+            current = titled.pop() if len(titled) == 1 else current
         found = seen.get(sentence.start, [])
         move = _move(sentence.raw, found, current)
         assay_work = bool(_ASSAY_WORK.search(sentence.raw))
