@@ -56,6 +56,7 @@ from plateflow.parse.methods_prose import (
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.negations import after_negation
 from plateflow.parse.nominal_steps import purpose_step, verbal_step
+from plateflow.parse.parallel_work import strip_parallel_work
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
 from plateflow.parse.plate_headings import plate_heading
 from plateflow.parse.plate_start import note_plate_start
@@ -240,7 +241,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         ctx = self.ctx
         sentence = self.sentence
         text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
-            strip_storage_remark(terse_to_prose(text)))))))
+            strip_parallel_work(strip_storage_remark(terse_to_prose(text))))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(for_each_well(robot_prompt(
             purpose_step(verbal_step(text))))))
