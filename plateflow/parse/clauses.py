@@ -315,9 +315,11 @@ _NAMED_VOLUME_NEXT = lazy_re(
     r"\s*(?P<name>[A-Za-z][\w/+-]*(?:\s+[A-Za-z][\w/+-]*)?)\s+\d[\d.,]*\s*(?:[µμu]l|ml)\b",
     re.I)
 """A name, then its volume ("TMB 100ul", "stop soln 50 ul"): a note's addition after "then"."""
-_WORDS_OF_A_CLAUSE = lazy_re(r"\b(?:\w+(?:ed|ing)|with|of|to|in|at|by|for|from|is|are|was|were)\b",
-                             re.I)
-"""Words no liquid's name holds before its volume: "(then) started with 10 µL" is a clause."""
+_WORDS_OF_A_CLAUSE = lazy_re(
+    r"\b(?:\w+(?:ed|ing)|with|of|to|in|at|by|for|from|is|are|was|were|gets?|got|receives?|"
+    r"takes?|gives?|needs?|uses?)\b", re.I)
+"""Words no liquid's name holds before its volume: "(then) started with 10 µL", "(then) get
+50 µL more" are clauses."""
 _AIMED_NEXT = lazy_re(r"[^;.]{0,80}?\b(?:into|to)\s+(?:(?:the|each|every|all)\s+)?"
                       r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
                       re.I)

@@ -46,7 +46,7 @@ def split_ruled_columns(text: str) -> str:
                 _divider(lines[end]) == column or _RULE.fullmatch(lines[end])):
             end += 1
         divided = [ln for ln in lines[index:end] if not _RULE.fullmatch(ln)]
-        if column is None or len(divided) < MIN_LINES:
+        if column is None or len(divided) < MIN_LINES or _one_sided(divided, column):
             out.append(lines[index])
             index += 1
             continue
@@ -55,6 +55,14 @@ def split_ruled_columns(text: str) -> str:
         out.extend(_dedent(lefts) + [""] + _dedent(rights) + [""])  # (a block of its own)
         index = end
     return "\n".join(out)
+
+
+def _one_sided(lines: list[str], column: int) -> bool:
+    """True when one side of the bar is (nearly) empty: a wiki table's "| cell" lines or a
+    quote's bars, not two columns of text."""
+    lefts = sum(1 for line in lines if line[:column].strip())
+    rights = sum(1 for line in lines if line[column + 1:].strip())
+    return lefts < 2 or rights < 2
 
 
 def _dedent(cells: list[str]) -> list[str]:

@@ -40,6 +40,7 @@ def test_the_plate_column_keeps_its_steps() -> None:
     "Add 50 µL | 100 µL to the wells\nwash | rinse\n",  # a stray bar or two
     "| A | B | C |\n| 1 | 2 | 3 |\n| 4 | 5 | 6 |\n| 7 | 8 | 9 |\n",  # a table keeps its bars
     "step one | x\nstep two | y\nstep three | z\n",  # too few lines
+    "|-\n| 1\n| Add standards\n| 40 µL\n| 12 min\n|-\n",  # a wiki table's cell lines
 ])
 def test_no_two_column_run_leaves_the_text(text: str) -> None:
     assert split_ruled_columns(text) == text

@@ -30,7 +30,8 @@ def test_a_named_volume_after_then_is_an_addition(sentence: str, volume: float) 
     "add 50 ul of buffer then 50 ul of sample",
     "mix the standards and samples 1:1, then dilute further in PBS",
     "the cofactor mix is dispensed; the assay is then started with 10 µL of substrate",
+    "the wells then get 50 µL more, plate by plate",
 ])
 def test_no_named_volume_no_cut_of_its_own(sentence: str) -> None:
     pieces = split_clauses(sentence)
-    assert not any(p.lower().startswith(("sample", "pbs", "started")) for p in pieces)
+    assert not any(p.lower().startswith(("sample", "pbs", "started", "get")) for p in pieces)
