@@ -10,6 +10,7 @@ from plateflow.parse.labware import vessel_adjectives
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_repeats, find_volumes
 from plateflow.parse.relative_verbs import RelativeVerbs
+from plateflow.parse.terse import named_volume_first
 from plateflow.parse.verbs import (
     ACTIONS,
     ADVERBS,
@@ -271,8 +272,7 @@ def split_clauses(sentence: str) -> list[str]:
                                                    and _AIMED_NEXT.match(rest)))
                 and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])) or (
-                "then" in joint.lower() and (named := _NAMED_VOLUME_NEXT.match(rest))
-                and not _WORDS_OF_A_CLAUSE.search(named.group("name"))):
+                "then" in joint.lower() and named_volume_first(rest)):
             cuts.append(match.end())  # (", then TMB 100ul, ...": a note's next addition)
     gapped: dict[int, str] = {}
     if first is not None and first.form != "passive" and ACTIONS.get(first.lemma) == "dispense":
@@ -311,15 +311,6 @@ _FOLLOWED_VOLUME = lazy_re(r"\s*followed\s+by\s+(?=\d[\d.,]*\s*(?:µ|μ|u|m|micr
 _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
-_NAMED_VOLUME_NEXT = lazy_re(
-    r"\s*(?P<name>[A-Za-z][\w/+-]*(?:\s+[A-Za-z][\w/+-]*)?)\s+\d[\d.,]*\s*(?:[µμu]l|ml)\b",
-    re.I)
-"""A name, then its volume ("TMB 100ul", "stop soln 50 ul"): a note's addition after "then"."""
-_WORDS_OF_A_CLAUSE = lazy_re(
-    r"\b(?:\w+(?:ed|ing)|with|of|to|in|at|by|for|from|is|are|was|were|gets?|got|receives?|"
-    r"takes?|gives?|needs?|uses?)\b", re.I)
-"""Words no liquid's name holds before its volume: "(then) started with 10 µL", "(then) get
-50 µL more" are clauses."""
 _AIMED_NEXT = lazy_re(r"[^;.]{0,80}?\b(?:into|to)\s+(?:(?:the|each|every|all)\s+)?"
                       r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
                       re.I)

@@ -78,3 +78,21 @@ _BARE_TARGET = lazy_re(
     r"[\w+/.%-]+){1,4})\s+(?P<all>(?:all|every|each)\s+(?:the\s+)?wells?\b)", re.I)
 """A volume, its liquid's name and a bare "all wells" after it (no preposition between)."""
 _SEPARATORS = lazy_re(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")
+
+
+_NAMED_VOLUME_NEXT = lazy_re(
+    r"\s*(?P<name>[A-Za-z][\w/+-]*(?:\s+[A-Za-z][\w/+-]*)?)\s+\d[\d.,]*\s*(?:[µμu]l|ml)\b",
+    re.I)
+"""A name, then its volume ("TMB 100ul", "stop soln 50 ul"): a note's addition after "then"."""
+_WORDS_OF_A_CLAUSE = lazy_re(
+    r"\b(?:\w+(?:ed|ing)|with|of|to|in|at|by|for|from|is|are|was|were|gets?|got|receives?|"
+    r"takes?|gives?|needs?|uses?)\b", re.I)
+"""Words no liquid's name holds before its volume: "(then) started with 10 µL", "(then) get
+50 µL more" are clauses."""
+
+
+def named_volume_first(text: str) -> bool:
+    """True when ``text`` opens with a liquid's name and its volume ("TMB 100ul, 10 min RT"):
+    a note's next addition after "then", not the words of a clause."""
+    named = _NAMED_VOLUME_NEXT.match(text)
+    return named is not None and not _WORDS_OF_A_CLAUSE.search(named.group("name"))
