@@ -11,6 +11,7 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import past_step_start
 from plateflow.parse.quantities import find_durations, find_repeats, find_volumes
 from plateflow.parse.relative_verbs import RelativeVerbs
+from plateflow.parse.terse import named_volume_first
 from plateflow.parse.verbs import (
     ACTIONS,
     ADVERBS,
@@ -277,7 +278,7 @@ def split_clauses(sentence: str) -> list[str]:
                                                    and _aimed_next(masked, match.end())))
                 and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])) or (
-                "then" in joint.lower() and _NAMED_VOLUME_NEXT.match(rest)):
+                "then" in joint.lower() and named_volume_first(rest)):
             cuts.append(match.end())  # (", then TMB 100ul, ...": a note's next addition)
     gapped: dict[int, str] = {}
     if first is not None and first.form != "passive" and ACTIONS.get(first.lemma) == "dispense":
@@ -326,9 +327,6 @@ _OWN_PLACE = lazy_re(r"\b(?:to|into|in)\s+(?:the\s+|each\s+|every\s+|all\s+)?(?:
                      r"(?:wells?|rows?|columns?|cols?|plates?)\b", re.I)
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
-_NAMED_VOLUME_NEXT = lazy_re(
-    r"\s*[A-Za-z][\w/+-]*(?:\s+[A-Za-z][\w/+-]*)?\s+\d[\d.,]*\s*(?:[µμu]l|ml)\b", re.I)
-"""A name, then its volume ("TMB 100ul", "stop soln 50 ul"): a note's addition after "then"."""
 _AIMED_NEXT = lazy_re(r"[^;.]{0,100}?\b(?:into|to|in)\s+(?:(?:the|each|every|all)\s+)?"
                       r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
                       re.I)

@@ -81,7 +81,7 @@ _TABLE_SEP = lazy_re(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")
 _LIST_MARK = lazy_re(
     r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
     r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)](?=\s)|\(\d{1,3}\)|\[\d{1,3}\](?=\s)|#\.(?=\s)|"
-    r"\d{1,3}(?=\s{2,}|\t)|"
+    r"\d{1,3}(?=\s{2,}|\t)|[A-Z]\.\d{1,2}\.?(?=\s)|"  # ("D.1 ...": a lettered part's step)
     r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|vi{0,3}|ix|xi{0,3}|xiv|xvi{0,3}|xix|xx)[.)](?=\s)|"
     # upper-case roman numbers, as an answer key or an SOP counts ("IV.", "XII)")
     r"\(?(?:I{1,3}|IV|VI{0,3}|IX|XI{0,3}|XIV|XVI{0,3}|XIX|XX)[.)](?=\s)|(?:step|STEP|Step)\s*\d{1,3}\s*[.:)-]?)"
