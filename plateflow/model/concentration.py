@@ -26,6 +26,8 @@ UNIT_SPELLINGS: dict[str, str] = {
     "units": "U", "unit": "U", "u": "U", "iu": "IU", "cells": "cell", "mcg": "ug",
     "mcM": "uM", "mcg/mL": "ug/mL", "mcg/ml": "ug/mL",
 }
+_PER_WELL = re_compile(r"\s*(?:/\s*|per\s+)(?:well|w)\s*$", re.I)
+"""An amount written per well ("2 ug/well", "5 pmol per well"): the amount a well holds."""
 """Words people write for a unit that pint reads otherwise or not at all ("units/mL" is
 micro-nits a mL to pint; "U" is its enzyme unit), looked up on each part of a unit."""
 
@@ -95,7 +97,7 @@ def read_dilution(text: str) -> float | None:
 def unit_name(written: str) -> str:
     """The unit pint reads for ``written`` (spaces around '/' dropped, the spellings of
     :data:`UNIT_SPELLINGS` replaced part by part)."""
-    text = re.sub(r"\s*/\s*", "/", written.strip())
+    text = re.sub(r"\s*/\s*", "/", _PER_WELL.sub("", written.strip()) or written.strip())
     if text in UNIT_SPELLINGS:
         return UNIT_SPELLINGS[text]
     return "/".join(UNIT_SPELLINGS.get(part, UNIT_SPELLINGS.get(part.lower(), part))

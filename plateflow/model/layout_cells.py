@@ -8,6 +8,7 @@ the level column of a control a name instead of a number (``NC``, ``LPC``).
 from __future__ import annotations
 
 import math
+import re
 from typing import Any
 
 from plateflow.errors import LayoutError
@@ -66,6 +67,12 @@ def _number(text: str, line: int, column: str, kind: type) -> float | int | None
 
 
 
+_NUMBERED_LEVEL = re.compile(
+    r"(?:s|std|stds|standard|st|c|cal|calibrant|calibrator|l|lvl|level|pt|point|p)\s*[-_#.]?\s*"
+    r"(?P<n>\d{1,4})", re.I)
+"""A calibrant level written with its letters: "S1", "Std 2", "CAL-3", "level 4"."""
+
+
 def _level(text: str, role: WellRole, sample: str | None, line: int
            ) -> tuple[int | None, str | None, str | None]:
     """(level, label, sample) from the level cell: a number is a level; a name on a well
@@ -74,6 +81,10 @@ def _level(text: str, role: WellRole, sample: str | None, line: int
     text = text.strip()
     if _is_number(text):
         return _number(text, line, "level", int), None, sample  # type: ignore[return-value]
+    numbered = _NUMBERED_LEVEL.fullmatch(text)
+    if role is WellRole.CALIBRANT and numbered:
+        # "S1", "Std 2", "STD-3", "C4", "Cal5", "L6", "level 7": the standard's number
+        return _number(numbered.group("n"), line, "level", int), None, sample  # type: ignore[return-value]
     if role is WellRole.CALIBRANT:
         raise LayoutError(
             f"line {line}: level '{text[:40]}' of a calibrant must be a number (1 = the "

@@ -34,6 +34,8 @@ def one(row: str) -> WellAssignment:
     ("50 U/mL", 50, "U/mL"), ("5 µg/mL", 5, "µg/mL"), ("5 ug/ml", 5, "ug/ml"),
     ("5 μg/mL", 5, "μg/mL"), ("7.5ng/mL", 7.5, "ng/mL"), ("1e3 pg / mL", 1000, "pg/mL"),
     ("10 units/mL", 10, "units/mL"), ("2 IU/mL", 2, "IU/mL"), ("0.1 %", 0.1, "%"),
+    ("2 ug/well", 2, "ug/well"), ("0 µg / well", 0, "µg/well"),
+    ("500 cells/well", 500, "cells/well"),
 ])
 def test_a_concentration_keeps_its_unit(cell: str, value: float, unit: str):
     item = one(f"A1,standard,1,{cell},,1")
@@ -181,3 +183,14 @@ def test_the_ot2_tubes_hold_each_dilution_highest_standard_first():
     assert [t for t in tubes if "mouse" in t] == [
         "250 µL sample mouse1 1:100 (position 18)", "150 µL sample mouse1 1:200 (position 19)",
         "150 µL sample mouse2 1:100 (position 20)"]
+
+
+@pytest.mark.parametrize("cell, level", [
+    ("S1", 1), ("Std 2", 2), ("STD-3", 3), ("C4", 4), ("cal5", 5), ("level 6", 6), ("S0", 0)])
+def test_a_calibrants_level_may_carry_its_letters(cell: str, level: int):
+    assert one(f"A1,standard,{cell},100,,1").level == level
+
+
+def test_a_calibrants_level_that_names_no_number_is_still_refused():
+    with pytest.raises(LayoutError, match="must be a number"):
+        one("A1,standard,top,100,,1")
