@@ -126,15 +126,8 @@ def _dilutions(layout: PlateLayout, simulation: SimulationResult, index: int,
             wrong.append(target)
             detail = detail or (f"{target} will be at 1:{plate:.4g} where the layout says "
                                 f"1:{want.dilution:g} (from {start} at 1:{base.dilution:g})")
-    if not wrong:
-        return []
-    return [Finding(
-        criterion="parameter_accuracy", check="layout.dilution_level", source="layout",
-        location=Location(step=index, wells=wrong),
-        message=f"the serial dilution of step [{index + 1}] leaves {len(wrong)} sample "
-                f"well(s) at another dilution than the layout's: {detail}",
-        fix="check the transfer and diluent volumes and the wells the dilution runs over, or "
-            "correct the layout's dilutions")]
+    return _level_finding(index, wrong, detail, "sample", "dilution",
+                          "the wells the dilution runs over, or correct the layout's dilutions")
 
 
 def _levels(layout: PlateLayout, simulation: SimulationResult, index: int,
@@ -168,13 +161,19 @@ def _levels(layout: PlateLayout, simulation: SimulationResult, index: int,
             detail = detail or (f"{target} will hold {plate:.4g}{unit} where the layout says "
                                 f"{want.concentration_text()} (from {start} at "
                                 f"{base.concentration_text()})")
+    return _level_finding(index, wrong, detail, "calibrant", "concentration",
+                          "the rows the dilution runs over (a 2-fold step moves as much as the "
+                          "diluent in the next well), or correct the layout's concentrations")
+
+
+def _level_finding(index: int, wrong: list[str], detail: str, role: str, measure: str,
+                   check_what: str) -> list[Finding]:
+    """``layout.dilution_level`` for the ``wrong`` wells of the chain of step ``index``."""
     if not wrong:
         return []
     return [Finding(
         criterion="parameter_accuracy", check="layout.dilution_level", source="layout",
         location=Location(step=index, wells=wrong),
-        message=f"the serial dilution of step [{index + 1}] leaves {len(wrong)} calibrant "
-                f"well(s) at another concentration than the layout's: {detail}",
-        fix="check the transfer and diluent volumes (a 2-fold step moves as much as the "
-            "diluent in the next well) and the rows the dilution runs over, or correct the "
-            "layout's concentrations")]
+        message=f"the serial dilution of step [{index + 1}] leaves {len(wrong)} {role} "
+                f"well(s) at another {measure} than the layout's: {detail}",
+        fix=f"check the transfer and diluent volumes and {check_what}")]

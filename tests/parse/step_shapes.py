@@ -24,3 +24,18 @@ def shapes(text: str, *, temperature: bool = False, read: str = "wavelength") ->
         else:
             out.append((step.op,))
     return out
+
+
+def shake_ops(*lines: str) -> list[tuple]:
+    """(op, values) per step of the numbered ``lines``: a shake's time and speed, an
+    incubation's time and shaking speed, other ops bare."""
+    body = "\n".join(f"{n}. {line}" for n, line in enumerate(lines, start=1))
+    out: list[tuple] = []
+    for step in parse_protocol(f"Protocol\n\n{body}\n").instrument:
+        if step.op == "shake":
+            out.append(("shake", resolve(step.duration_s), resolve(step.speed_rpm)))
+        elif step.op == "incubate":
+            out.append(("incubate", resolve(step.duration_s), resolve(step.shake_rpm)))
+        else:
+            out.append((step.op,))
+    return out

@@ -6,22 +6,12 @@ a note's "shaker 3 min" after an addition is a shake of its own."""
 from __future__ import annotations
 
 import pytest
+from step_shapes import shake_ops
 
 from plateflow.model.quantities import resolve
 from plateflow.parse import parse_protocol
 
-
-def _ops(*lines: str) -> list[tuple]:
-    body = "\n".join(f"{n}. {line}" for n, line in enumerate(lines, start=1))
-    out = []
-    for step in parse_protocol(f"Protocol\n\n{body}\n").instrument:
-        if step.op == "shake":
-            out.append(("shake", resolve(step.duration_s), resolve(step.speed_rpm)))
-        elif step.op == "incubate":
-            out.append(("incubate", resolve(step.duration_s), resolve(step.shake_rpm)))
-        else:
-            out.append((step.op,))
-    return out
+_ops = shake_ops
 
 
 @pytest.mark.parametrize("shake", [
