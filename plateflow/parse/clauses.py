@@ -6,6 +6,7 @@ import re
 from collections.abc import Callable
 from functools import lru_cache
 
+from plateflow.parse.clause_aims import NAMED_WELLS, OWN_PLACE, aimed_next
 from plateflow.parse.labware import vessel_adjectives
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import past_step_start
@@ -248,7 +249,7 @@ def split_clauses(sentence: str) -> list[str]:
             # "X receives 158 µL of buffer, followed by 2 µL of Y": a second addition (into
             # the wells the first named: "50 µL of X to columns 1-10, followed by 100 µL of Y")
             cuts.append(match.end() + (by_volume.end() if by_volume else 0))
-            if _NAMED_WELLS.search(sentence, cuts[-2] if len(cuts) > 1 else 0, match.end()):
+            if NAMED_WELLS.search(sentence, cuts[-2] if len(cuts) > 1 else 0, match.end()):
                 same[cuts[-1]] = True
             continue
         if match.group(0).strip() == "," and _ADJECTIVE_LABWARE.match(rest) and (
@@ -275,7 +276,7 @@ def split_clauses(sentence: str) -> list[str]:
         if is_base_verb_start(rest) or _subject_clause(rest, joint) or _nominal_step(rest) or (
                 first is not None and first.form == "subject" and past_step_start(rest)) or (
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
-                                                   and _aimed_next(masked, match.end())))
+                                                   and aimed_next(masked, match.end())))
                 and _VOLUME_NEXT.match(rest)
                 and find_volumes(sentence[:match.start()])) or (
                 "then" in joint.lower() and named_volume_first(rest)):
@@ -299,7 +300,7 @@ def split_clauses(sentence: str) -> list[str]:
             piece = _TRAILING_AND.sub("", piece).strip(" ,;")
         if piece and cut in gapped:
             piece = f"{gapped[cut]} {piece}"  # "... and [add] the ladder to the standard wells"
-        if piece and cut in same and not _OWN_PLACE.search(piece):
+        if piece and cut in same and not OWN_PLACE.search(piece):
             piece = f"{piece} to the same wells"
         if piece:
             pieces.append(piece)
@@ -317,22 +318,8 @@ _ADJECTIVE_LABWARE = lazy_re(
 _GERUND = lazy_re(r"\s*(?:followed\s+by\s+)?([a-z]+ing)\b")
 _FOLLOWED_VOLUME = lazy_re(r"\s*followed\s+by\s+(?=\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s)", re.I)
 _THIRD_PERSON = lazy_re(r"\s*(?:and\s+)?([a-z]+s)\b")
-_LINES = r"rows?\s+[A-P]\b|columns?\s+\d|cols?\.?\s*\d"
-_NAMED_WELLS = lazy_re(
-    r"\b(?:to|into|in)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?"
-    rf"(?:wells?\s*\(?\s*(?:[A-P]\d|{_LINES})|{_LINES}|[A-P]\d{{1,2}}\b)", re.I)
-"""A destination that names its wells ("to columns 1-10", "into wells B2-G11", "into the
-reaction wells (columns 1-10)")."""
-_OWN_PLACE = lazy_re(r"\b(?:to|into|in)\s+(?:the\s+|each\s+|every\s+|all\s+)?(?:[\w-]+\s+){0,3}?"
-                     r"(?:wells?|rows?|columns?|cols?|plates?)\b", re.I)
 _THEN_AND = lazy_re(r"\b(?:then|and)\b", re.I)
 _VOLUME_NEXT = lazy_re(r"\s*\d[\d.,]*\s*(?:µ|μ|u|m|micro)\w*\s+(?:of\s+)?[A-Za-z]")
-_AIMED_NEXT = lazy_re(r"[^;.]{0,100}?\b(?:into|to|in)\s+(?:(?:the|each|every|all)\s+)?"
-                      r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|wells?\b|[A-P]\d{1,2}\b)",
-                      re.I)
-""" "...; 100 µL PBS into row H", "..., 50 µL of diluent in each well": after a semicolon
-or a comma, a second liquid aimed at its own wells ("..., 50 µL to columns 7-12": the same
-liquid, read_implicit gives it the first one's name)."""
 _GAPPED_LINES = lazy_re(
     r"(?:\s+and|,|;)\s+(?P<rest>(?:the\s+)?(?:(?:odd|even)\s+)?(?:rows?|columns?|wells?)\s+"
     r"[^,;.]{0,30}?\bwith\s+\d)", re.I)
@@ -409,12 +396,6 @@ _GAPPED = lazy_re(
     r"(?:amounts?|volumes?)\s+of\s+)", re.I)
 """The verb left out of a second object: "add 1 uL of sample to the sample wells and the
 appropriate amount of each ladder to the standard wells"."""
-
-
-def _aimed_next(masked: str, at: int) -> bool:
-    """A liquid aimed at its own wells follows ``at`` (a bracketed aside, blank in ``masked``,
-    counts as one space: "20 µL of X (or buffer for the controls) and 20 µL of Y in each well")."""
-    return _AIMED_NEXT.match(" ".join(masked[at:at + 400].split())) is not None
 
 
 def _quoted_spans(text: str) -> list[tuple[int, int]]:
