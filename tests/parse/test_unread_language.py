@@ -14,7 +14,25 @@ POLISH = """Procedura
 """
 
 
-@pytest.mark.parametrize(("text", "name"), [(POLISH, "Polish")])
+SWEDISH = """Metod
+1. Tillsätt 50 µl standard eller prov till varje brunn.
+2. Inkubera plattan i 60 minuter i rumstemperatur, i mörker.
+3. Tvätta brunnarna 5 gånger med tvättlösning.
+"""
+NORWEGIAN = """Fremgangsmåte
+1. Tilsett 50 µl standard eller prøve i hver brønn.
+2. Inkuber platen i 60 minutter ved romtemperatur, i mørket.
+3. Vask brønnene 5 ganger med vaskeløsning.
+"""
+DANISH = """Fremgangsmåde
+1. Tilsæt 50 µl standard eller prøve til hver brønd.
+2. Inkuber pladen i 60 minutter ved stuetemperatur, i mørke.
+3. Vask brøndene 5 gange med vaskeopløsning.
+"""
+
+
+@pytest.mark.parametrize(("text", "name"), [(POLISH, "Polish"), (SWEDISH, "Swedish"),
+                                            (NORWEGIAN, "Norwegian"), (DANISH, "Danish")])
 def test_an_unread_language_is_named(text, name):
     with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish, "
                                          "Italian, Portuguese and Dutch"):

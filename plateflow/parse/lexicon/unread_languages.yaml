@@ -7,3 +7,18 @@ pl:
   name: Polish
   markers: [dołek, dołków, dołkach, dodać, płytkę, płytki, płukać, razy, minut, każdego,
             roztwór, temperaturze, pokojowej, inkubować, ciemności, w, na, z]
+sv:
+  name: Swedish
+  markers: [brunn, brunnar, brunnarna, tillsätt, tillsätts, inkubera, inkuberas, tvätta,
+            tvättas, plattan, plattor, rumstemperatur, minuter, timmar, varje, och, efter,
+            sedan, mörker, skaka, lösning, lösningen, läs, ska]
+"no":
+  name: Norwegian
+  markers: [brønn, brønner, brønnene, tilsett, tilsettes, inkuber, inkuberes, vask, vaskes,
+            platen, platene, romtemperatur, minutter, timer, hver, og, etter, deretter, mørket,
+            løsning, løsningen, les, skal]
+da:
+  name: Danish
+  markers: [brønd, brønde, brøndene, tilsæt, tilsættes, inkuber, inkuberes, vask, vaskes,
+            pladen, pladerne, stuetemperatur, minutter, timer, hver, og, efter, derefter,
+            mørke, opløsning, opløsningen, aflæs, skal]
