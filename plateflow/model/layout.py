@@ -317,8 +317,8 @@ class PlateLayout(BaseModel):
         if item.level is None:  # 'calibrant 1000' (no level) is named by its value already
             return liquid
         if item.unit is None:
-            if f"{item.concentration:g}" in liquid:  # kept as it was: 'calibrant 5' at 5
-                return liquid
+            # (named by its level, the name never holds the value: "calibrant 5" at 5 is
+            # "calibrant 5 (concentration 5)", as "calibrant 1" at 1000 is)
             return f"{liquid} (concentration {item.concentration:g})"
         return f"{liquid} ({item.concentration_text()})"
 
