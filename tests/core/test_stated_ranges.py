@@ -109,8 +109,10 @@ _BOUND = st.floats(min_value=-50, max_value=200, allow_nan=False, allow_infinity
 @settings(max_examples=80, deadline=None)
 @given(a=_BOUND, b=_BOUND, c=_BOUND, d=_BOUND, nominal=st.floats(0, 1))
 def test_the_chosen_value_satisfies_the_text_and_the_module(a, b, c, d, nominal):
-    stated = Range(min=min(a, b), max=max(a, b),
-                   nominal=min(a, b) + nominal * (max(a, b) - min(a, b)))
+    low, high = min(a, b), max(a, b)
+    # (clamped: in floating point low + 1.0 * (high - low) can land past high, e.g. -1 and a
+    # subnormal below 0)
+    stated = Range(min=low, max=high, nominal=min(high, low + nominal * (high - low)))
     limits = Limits(min(c, d), max(c, d), "the module", "°C")
     value = choose(stated, limits)
     overlap = stated.min <= limits.high and stated.max >= limits.low
