@@ -248,20 +248,9 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
         end = state.time_s + state.took  # state.end_of("ASPIRATE"), inline
         dry, empty_since = state.dry_wells, state.empty_since
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
-            # vessel.pour(tip, volume) and hygiene.emptied, inline: four wells a command,
-            # tens of thousands of commands at 1536 wells, the same arithmetic
-            held = vessel.volume
-            if held > 0 and volume >= held:  # everything goes (a wash empties its wells)
-                parts = vessel.parts
-                vessel.parts = {}
-                vessel.volume = 0.0
-            else:
-                parts = vessel.take(volume)
-            if tip.parts:
-                tip.add(parts, volume)
-            else:
-                tip.parts = parts
-                tip.volume += volume
+            # hygiene.emptied inline: four wells a command, tens of thousands of commands
+            # at 1536 wells, the same arithmetic
+            parts = vessel.pour(tip, volume)
             entries = vessel.entries
             for liquid, amount in parts.items():
                 entries.append(LedgerEntry(index, step, "remove", liquid, amount))
@@ -342,19 +331,7 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
                 since = empty_since.pop(well, None)  # hygiene.refilled, inline (as above)
                 if since is not None and end - since > state.longest_dry[0]:
                     state.longest_dry = (end - since, well, step)
-            # tip.pour(vessel, volume), inline: the tip empties into the well on every trip
-            held = tip.volume
-            if held > 0 and volume >= held:
-                parts = tip.parts
-                tip.parts = {}
-                tip.volume = 0.0
-            else:
-                parts = tip.take(volume)
-            if vessel.parts:
-                vessel.add(parts, volume)
-            else:
-                vessel.parts = parts
-                vessel.volume += volume
+            parts = tip.pour(vessel, volume)  # the tip empties into the well on every trip
             entries = vessel.entries
             for liquid, amount in parts.items():
                 entries.append(LedgerEntry(index, step, "add", liquid, amount))
@@ -391,3 +368,4 @@ def _mix(state: RobotState, command: Any, index: int) -> None:
             raise Rejected(f"well {well} holds {held:g} µL, less than the {command.volume_ul:g} "
                            "µL mix volume: mix at most what the well holds")
     hygiene.touch(state, head.tips, "the contents of well {} (mixing)", index, wells[0])
+
