@@ -59,9 +59,41 @@ def addition_target(reagent: str, destination: str) -> str | WellSelection | Non
     when the liquid is not buffer-like, names a sample-like word, or the destination
     names no role wells (the other rules decide).
     """
-    buffer_like, roles = _words()
+    buffer_like, _ = _words()
     if not reagent or not buffer_like.search(reagent) or _SAMPLE_LIKE.search(reagent):
         return None
+    found = _named_roles(destination)
+    if found is None or found[0] == ["blanks"]:
+        return None
+    return _target(*found)
+
+
+def role_addition(reagent: str, destination: str) -> str | WellSelection | None:
+    """The role wells any reservoir liquid goes to when the text names only those.
+
+    "Add 50 µL of conjugate to the standard and sample wells", "stop solution into the
+    control wells", "substrate to the blank wells only": those wells, not the whole plate
+    (which would put conjugate into the blanks).  None when the liquid names a layout
+    liquid, when the destination is every well ("to each well, including the blank
+    wells") or when it names no role wells.
+    """
+    if not reagent or _SAMPLE_LIKE.search(reagent) or _EVERY_WELL.search(destination):
+        return None
+    found = _named_roles(destination, strict=True)
+    return _target(*found) if found is not None else None
+
+
+_EVERY_WELL = lazy_re(r"\b(?:all|every|each)\s+(?:of\s+the\s+)?(?:used\s+|other\s+|remaining\s+|"
+                      r"plate\s+)?wells?\b", re.I)
+"""A destination that is the whole plate, whatever role wells it also mentions."""
+
+
+def _named_roles(destination: str, strict: bool = False) -> tuple[list[str], str] | None:
+    """The roles of "the standard, sample and control wells" and the phrase, or None when
+    the list names no role.  ``strict``: None as soon as one listed part is not a role
+    ("all experimental samples and to the wells of the dilution series" names more than
+    the samples); otherwise the list ends at the first part that is not one."""
+    _, roles = _words()
     where = _PAREN.sub(" ", destination)
     match = _LIST.search(where)
     if match is None:
@@ -78,13 +110,13 @@ def addition_target(reagent: str, destination: str) -> str | WellSelection | Non
             if role is not None and is_blank_qualifier(qualifier):
                 role = "blanks"  # "the background control wells": a blank, buffer and all
         if role is None:
-            if found:
+            if found and not strict:
                 break
             return None
         if role not in found:
             found.append(role)
-    if not found or found == ["blanks"]:
-        return None
-    if len(found) == 1:
-        return found[0]
-    return WellSelection(include=found, phrase=" ".join(match.group(0).split()))
+    return (found, " ".join(match.group(0).split())) if found else None
+
+
+def _target(found: list[str], phrase: str) -> str | WellSelection:
+    return found[0] if len(found) == 1 else WellSelection(include=found, phrase=phrase)

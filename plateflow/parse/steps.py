@@ -21,7 +21,7 @@ from plateflow.model.protocol import (
 )
 from plateflow.model.quantities import Range, resolve
 from plateflow.model.selection import WellSelection
-from plateflow.parse.additions import addition_target
+from plateflow.parse.additions import addition_target, role_addition
 from plateflow.parse.excluded_wells import aimed_wells
 from plateflow.parse.group_targets import Chosen, chosen_name, group_selection, named_groups
 from plateflow.parse.labware import is_labware
@@ -137,6 +137,8 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     left_out = aimed if isinstance(aimed, WellSelection) else None  # "every well except A1"
     wells = aimed if isinstance(aimed, list) else [] if left_out else \
         _aimed_lines(without_order(destination), grid)
+    if target is None and added is None and not wells and not left_out and destination:
+        added = role_addition(reagent, destination)  # "conjugate to the standard wells only"
     chosen = None if wells or added is not None or left_out else named_groups(
         reagent, destination, target is not None, sample_like_target(reagent) is not None)
     if added is not None and not wells:

@@ -45,6 +45,7 @@ def unread_language(text: str, read_markers: dict[str, frozenset[str]],
     for name, words in _unread().values():
         hits = sum(counts[w] for w in words)
         if hits >= min_hits and hits >= LEAD * max(read, 1):
-            found = sorted((w for w in words if counts[w]), key=lambda w: -counts[w])
+            # by count, then by word: the same line every run (a frozenset has no order)
+            found = sorted((w for w in words if counts[w]), key=lambda w: (-counts[w], w))
             return name, found[:5]
     return "", []
