@@ -77,13 +77,13 @@ def role_addition(reagent: str, destination: str) -> str | WellSelection | None:
     liquid, when the destination is every well ("to each well, including the blank
     wells") or when it names no role wells.
     """
-    if not reagent or _SAMPLE_LIKE.search(reagent) or _EVERY_WELL.search(destination):
+    if not reagent or _SAMPLE_LIKE.search(reagent) or EVERY_WELL.search(destination):
         return None
     found = _named_roles(destination, strict=True)
     return _target(*found) if found is not None else None
 
 
-_EVERY_WELL = lazy_re(r"\b(?:all|every|each)\s+(?:of\s+the\s+)?(?:used\s+|other\s+|remaining\s+|"
+EVERY_WELL = lazy_re(r"\b(?:all|every|each)\s+(?:of\s+the\s+)?(?:used\s+|other\s+|remaining\s+|"
                       r"plate\s+)?wells?\b", re.I)
 """A destination that is the whole plate, whatever role wells it also mentions."""
 

@@ -156,6 +156,29 @@ def _excluded_name(name: str) -> Named | None:
     return " ".join(parts), ()
 
 
+_LAYOUT_NAMED = lazy_re(r"(?:^\s*|\b(?:to|into|in|onto)\s+)(?:the\s+|each\s+of\s+the\s+|each\s+)?"
+                        r"(?P<name>[A-Za-z][\w-]*(?:\s+[A-Za-z][\w-]*)?)\s+wells?\b", re.I)
+
+
+def layout_named(destination: str) -> WellSelection | None:
+    """"to the zebra wells", "into the LPS wells", "to the laminin-1 wells": a name the
+    tables do not know, which only the layout can resolve (a group, else a sample name).
+
+    A selection of that name (the compiler refuses it, naming the phrase and the fix, when
+    the layout has no such wells) instead of every well; None when a word of the name only
+    describes wells ("the coated wells", "the remaining wells": ``not_qualifiers`` and
+    ``not_names`` of ``lexicon/groups.yaml``)."""
+    match = _LAYOUT_NAMED.search(destination)
+    if match is None:
+        return None
+    skip = {str(w).lower() for w in (*_table()["not_qualifiers"], *_table()["not_names"])}
+    parts = match.group("name").split()
+    if any(p.lower() in skip or p.lower().rstrip("s") in skip for p in parts):
+        return None
+    name = " ".join(parts)
+    return WellSelection(include=[name], phrase=f"the {name} wells")
+
+
 _GLOSS = lazy_re(r"\s*\([^()]{1,40}\)(?=\s+wells?\b)")
 """A group name's gloss in brackets, right before "wells"."""
 _WORD_BEFORE = lazy_re(r"([A-Za-z][\w-]*)\s+$")
@@ -277,5 +300,6 @@ def chosen_name(reagent: str, name: str, chosen: Chosen) -> str:
     return name
 
 
-__all__ = ["Chosen", "chosen_name", "group_selection", "named_groups", "qualified_role",
+__all__ = ["Chosen", "chosen_name", "group_selection", "layout_named", "named_groups",
+           "qualified_role",
            "reagent_selection", "sample_matrices"]

@@ -21,9 +21,16 @@ from plateflow.model.protocol import (
 )
 from plateflow.model.quantities import Range, resolve
 from plateflow.model.selection import WellSelection
+from plateflow.parse.additions import EVERY_WELL as _EVERY_WELL
 from plateflow.parse.additions import addition_target, role_addition
 from plateflow.parse.excluded_wells import aimed_wells
-from plateflow.parse.group_targets import Chosen, chosen_name, group_selection, named_groups
+from plateflow.parse.group_targets import (
+    Chosen,
+    chosen_name,
+    group_selection,
+    layout_named,
+    named_groups,
+)
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.per_layout import per_designated_wells, per_map
@@ -150,6 +157,9 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
         name = reagent  # an addition to a group ("lysis buffer"), not that group's own liquid
     if chosen is not None:  # "into the NSB wells", "to every well except the B0 wells"
         name = chosen_name(reagent, name, chosen)
+    if target is None and added is None and chosen is None and not wells and not left_out \
+            and destination and not _EVERY_WELL.search(destination):
+        added = layout_named(destination)  # "to the LPS wells": the layout's, never all
     step = DispenseStep(
         reagent=name, volume_ul=hit.value if hit else None,
         target=left_out or (chosen.selection if chosen else (wells or target or added or "all")),

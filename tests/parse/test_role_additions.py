@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from plateflow.compile.compiler import compile_protocol
+from plateflow.errors import CompileError
 from plateflow.model.commands import Dispense
 from plateflow.model.layout_io import read_layout
 from plateflow.model.platform import load_platform
@@ -87,3 +88,49 @@ def test_compiled_conjugate_skips_the_blanks(tmp_path: Path):
                if isinstance(c, Dispense) and c.step == step and c.dest.kind == "plate"
                for w in c.dest.wells}
     assert reached == {"A1", "B1", "C1"}  # the blank D1 gets no conjugate
+
+
+# A name no table knows ("the LPS wells") is the layout's to resolve, never every well.
+
+@pytest.mark.parametrize("sentence, name", [
+    ("Add 50 µL of stop solution to the zebra wells.", "zebra"),
+    ("Pipette 20 uL of medium into the LPS wells.", "LPS"),
+    ("Dispense 30 µl of lysis reagent to each of the laminin-1 wells.", "laminin-1"),
+    ("Add 20 µL of dye into the high dose wells.", "high dose"),
+])
+def test_a_name_the_tables_do_not_know_is_a_layout_selection(sentence, name):
+    step = _third(sentence)
+    assert isinstance(step.target, WellSelection) and step.target.include == [name]
+    assert not step.from_layout
+
+
+@pytest.mark.parametrize("sentence", [
+    "Add 50 µL of stop solution to the coated wells.",
+    "Add 50 µL of stop solution to the remaining wells.",
+    "Add 50 µL of substrate per well.",
+    "Add 50 µL of substrate to the test wells.",
+])
+def test_words_that_only_describe_wells_name_no_group(sentence):
+    assert _third(sentence).target == "all"
+
+
+def _layout(tmp_path: Path, rows: str):
+    path = tmp_path / "layout.csv"
+    path.write_text("well,role,level,concentration,sample,replicate,group\n" + rows,
+                    encoding="utf-8")
+    return read_layout(path)
+
+
+def test_the_layout_resolves_the_name_or_the_compiler_refuses_it(tmp_path: Path):
+    text = ("1. Add 100 µL of sample to each well.\n2. Incubate 1 h at 37 °C.\n"
+            "3. Add 50 µL of LPS solution to the LPS wells.\n4. Read at 450 nm.\n")
+    protocol = parse_protocol(text)
+    grouped = _layout(tmp_path, "A1,sample,,,S1,1,LPS\nB1,sample,,,S1,1,\n")
+    sequence = compile_protocol(protocol, grouped, load_platform("bioforge"))
+    reached = {w for c in sequence.commands
+               if isinstance(c, Dispense) and c.step == 2 and c.dest.kind == "plate"
+               for w in c.dest.wells}
+    assert reached == {"A1"}
+    plain = _layout(tmp_path, "A1,sample,,,S1,1,\nB1,sample,,,S1,1,\n")
+    with pytest.raises(CompileError, match=r"the LPS wells.*no group LPS.*CSV column 'group'"):
+        compile_protocol(protocol, plain, load_platform("bioforge"))

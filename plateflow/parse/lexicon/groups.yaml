@@ -38,6 +38,21 @@ not_qualifiers:
    following, above, below, indicated, relevant, wells, well, only, and, or, plus, then,
    add, pipette, dispense, transfer, including, include, includes, except, excluding,
    also, with, without, into, plus, but, not, for, from, between, among, over, across]
+# Words before "wells" that describe wells without naming a group of the layout: "the
+# coated wells", "the test wells", "the inner wells".  Any other word there ("the LPS
+# wells", "the laminin-1 wells") is a name the layout must have (its group or sample
+# column), else the compiler refuses the step and says how to fix it.
+not_names:
+  [coated, uncoated, blocked, washed, test, assay, reaction, experimental, cell, plate,
+   microtiter, microplate, matching, any, inner, outer, edge, middle, central, centre, center,
+   corner, filled, occupied, prepared, labelled, labeled, marked, desired, required, selected,
+   chosen, needed, previous, next, first, last, new, fresh, clean, dry, emptied, loaded,
+   seeded, culture, mix, unused, spare, neighbouring, neighboring, adjacent, relevant,
+   specified, respective, applicable, allocated, reserved, intended, given, listed, named,
+   numbered, lettered, appropriate, correct, right, proper, individual, these, those, this,
+   that, your, our, my, its, their, such, many, several, some, few, most, more, remaining,
+   per, a, one, two, three, four, all, every, each, both, other, same, sample-containing,
+   die, alle, den, der, les, des, todos, los, las, tous, tutti, gli, het, de, os, as]
 # Liquids that are a layout well's own liquid when they go to a group of a role ("diluted
 # sera to the high control wells"); any other liquid sent to such a group is an addition
 # from a reservoir ("lysis solution to the maximum-release control wells").
