@@ -57,6 +57,7 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.tables import _column_roles, _row_sentence
 from plateflow.parse.verbs import ACTIONS, lemma
+from plateflow.parse.well_states import contents_warning, states_well_contents
 from plateflow.parse.well_totals import FINAL_AFTER, is_final_volume
 from plateflow.parse.wells import line_wells
 
@@ -320,6 +321,11 @@ class ImplicitSteps:
             self.ctx.warn(f"line {self.sentence.line}: this sentence names a volume and the "
                           f"plate but was not read as a step: '{_short(text)}' (write it as an "
                           "instruction, e.g. 'Add 100 µL of X to each well')")
+            return
+        if states_well_contents(text) and not self.ctx.drafts_at(self.sentence.start):
+            self._add_manual(self.clean(self.sentence.raw))  # as plate setup: what wells hold
+            if warning := contents_warning(self.sentence.line, text, _short(text)):
+                self.ctx.warn(warning)
             return
         if PREPARATION_NOTE.search(text) and not _IN_PLATE.search(text) and \
                 not self.ctx.drafts_at(self.sentence.start):

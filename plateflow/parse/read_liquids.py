@@ -182,6 +182,11 @@ class LiquidSteps:
         elif with_match and _WELLS_OBJECT.match(obj):
             source = with_match.group(1)  # "top up every well with 200 µL", "fill rows 4-11 with X"
             dest = obj[:with_match.start()]  # the wells filled ("... with X to limit evaporation")
+        elif with_match and reagent_text is not obj and _WELLS_OBJECT.match(reagent_text):
+            # the passive: "the outer wells are filled with 200 µL water": the subject is the
+            # wells, the liquid follows "with"
+            source = with_match.group(1)
+            dest = f"{reagent_text.strip()} {obj[:with_match.start()]}".strip()
         if kind in {"develop", "incubate_in"}:
             inside = re.search(r"\b(?:in|with)\s+(.+)$", obj, re.I)
             source = inside.group(1) if inside else ""

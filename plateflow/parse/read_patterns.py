@@ -30,6 +30,7 @@ from plateflow.parse.reagents import (
 )
 from plateflow.parse.segment import Sentence
 from plateflow.parse.verbs import clause_verb
+from plateflow.parse.well_states import states_well_contents
 from plateflow.yamlio import safe_load
 
 _IN_THE_PLATE = lazy_re(
@@ -393,7 +394,7 @@ def _manual_section(text: str, verb: str) -> str:
     low = text.lower()
     if "reservoir" in low or "trough" in low:
         return "reservoir loading"
-    if _PLATE_SETUP.search(low):
+    if _PLATE_SETUP.search(low) or states_well_contents(text):
         return "plate setup"
     if SAMPLE_WORDS.search(low) or _SERIES_WORDS.search(low):
         return "standard and sample preparation"

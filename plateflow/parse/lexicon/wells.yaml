@@ -52,3 +52,10 @@ edge_wells:        # the outer ring of the plate (first and last row and column)
   - wells on the edge
   - wells around the edge
   - the plate edge
+# What a sentence whose subject is wells says they hold, with no volume ("Perimeter wells
+# contain water only", "Column 12 holds medium alone", "Edge wells: PBS only"): listed as
+# plate setup for the person, with a warning (parse/well_states.py).
+content_states:
+  [contain, contains, hold, holds, receive, receives, get, gets, have, has, only, alone,
+   remain, remains, stay, stays, "left empty", "left blank", "filled with", "are for",
+   "is for", "reserved for", "used for"]
