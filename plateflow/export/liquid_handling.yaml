@@ -53,6 +53,12 @@ settings:
   onto_cells: {aspirate_rate: 1.0, dispense_rate: 0.25, blow_out: true, aspirate_height_mm: 1.0,
                wall_offset: 0.75, dispense_top_mm: -2.0, max_dispense_ul_s: 25}
 
+# A dispense of at most this many uL from the top of a well leaves its drop hanging on the
+# tip (surface tension holds up to ~10 uL): the Opentrons script touches the tip on the
+# well's wall after it (touch_tip, 1 mm below the rim, above the liquid, so the tip stays
+# as clean as the dispense from the top left it).
+touch_tip_max_ul: 10
+
 # PyLabRobot takes absolute rates: a fraction above times this (uL/s).
 pylabrobot_flow_ul_s: 100
 

@@ -110,3 +110,8 @@ class LiquidWriter:
                   f"{where})")
         if (a.above or handling.wall_offset is not None) and handling.blow_out:
             self.line(f"{self.pipettes[a.pipette]}.blow_out()")  # no drop left on the tip
+        if a.above and a.labware == PLATE and \
+                a.volume_ul <= handling_table().touch_tip_max_ul:
+            # a drop of a few µL stays on the tip: the wall takes it (1 mm below the rim)
+            self.line(f"{self.pipettes[a.pipette]}.touch_tip("
+                      f"{self.where(a.labware, a.wells, a.pipette)}, v_offset=-1)")

@@ -98,6 +98,10 @@ class HandlingTable(BaseModel):
     kinds: list[KindWords]
     settings: dict[str, Handling]
     pylabrobot_flow_ul_s: float = Field(gt=0)
+    touch_tip_max_ul: float = Field(
+        default=0.0, ge=0, description="A dispense from the top of a well of at most this "
+        "volume is followed by a touch of the tip on the well's wall (Opentrons touch_tip): "
+        "a drop this small stays hanging on the tip otherwise; 0: never.")
     pipette_flow_ul_s: dict[str, tuple[float, float]] = Field(
         default_factory=empty_dict, description="Opentrons pipette name -> its default aspirate "
         "and dispense flow rates (µL/s), which the fractions above scale.")

@@ -69,3 +69,39 @@ def test_the_pylabrobot_script_sets_rates_and_liquid_heights():
 def test_the_settings_run_on_the_robot_simulators_with_agreeing_ledgers(platform_id):
     result = build_export(*_protocol(), platform_id, verify=True)
     assert result.replay is not None and result.replay.differences == []
+
+
+def _small_top_dispense(volume_ul: float) -> str:
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}1", role=WellRole.SAMPLE, sample="s")
+                                for r in "ABCDEFGH"])
+    protocol = StructuredProtocol.model_validate({"kit_title": "small", "instrument": [
+        {"op": "dispense", "reagent": "substrate", "volume_ul": 100},
+        {"op": "dispense", "reagent": "stop solution", "volume_ul": volume_ul}]})
+    return build_export(protocol, layout, "opentrons-ot2").script
+
+
+@pytest.mark.parametrize("volume_ul", [2, 5, 10])
+def test_a_small_dispense_from_the_top_touches_the_tip_on_the_well_wall(volume_ul):
+    # a drop of a few µL hangs on the tip above the liquid: the wall must take it
+    script = _small_top_dispense(volume_ul)
+    touched = re.search(rf"\.dispense\({volume_ul}, (plate\[[^]]+\])\.top\(\)\)\n\s+\w+"
+                        rf"\.touch_tip\(\1, v_offset=-1\)", script)
+    assert touched is not None
+    assert handling_table().touch_tip_max_ul == 10
+
+
+@pytest.mark.parametrize("volume_ul", [11, 50])
+def test_a_larger_dispense_falls_off_the_tip_without_a_touch(volume_ul):
+    assert "touch_tip" not in _small_top_dispense(volume_ul)
+
+
+@pytest.mark.robots
+def test_the_touch_runs_on_the_opentrons_simulator_with_an_agreeing_ledger():
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}1", role=WellRole.SAMPLE, sample="s")
+                                for r in "ABCDEFGH"])
+    protocol = StructuredProtocol.model_validate({"kit_title": "small", "instrument": [
+        {"op": "dispense", "reagent": "substrate", "volume_ul": 100},
+        {"op": "dispense", "reagent": "stop solution", "volume_ul": 5}]})
+    result = build_export(protocol, layout, "opentrons-ot2", verify=True)
+    assert "touch_tip" in result.script
+    assert result.replay is not None and result.replay.differences == []
