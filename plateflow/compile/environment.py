@@ -41,6 +41,7 @@ from plateflow.model.commands import (
     TempPlateOn,
     Wait,
 )
+from plateflow.model.platform_modules import fluorescence_outside
 from plateflow.model.protocol import IncubateStep, LidStep, ReadStep, ShakeStep
 from plateflow.model.quantities import ROOM_TEMPERATURE_RANGE, Range, resolve
 from plateflow.model.reader_settings import settings_of
@@ -297,6 +298,9 @@ def _check_wavelengths(ctx: CompileContext, step: ReadStep) -> float | None:
         raise ctx.fail("a fluorescence read needs its excitation and emission wavelengths: "
                        "state them in the text, e.g. 'read fluorescence at Ex 485 nm / Em "
                        "535 nm'")
+    elif step.mode == "fluorescence" and (problem := fluorescence_outside(
+            reader, step.excitation_nm, [step.emission_nm, *step.extra_emission_nm])):
+        raise ctx.fail(problem)
     return wavelength
 
 

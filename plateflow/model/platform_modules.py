@@ -46,6 +46,9 @@ class Wavelengths(BaseModel):
 class ReaderModule(BaseModel):
     modes: list[str]
     absorbance_nm: Wavelengths
+    fluorescence_nm: Wavelengths | None = Field(
+        default=None, description="The excitation and emission wavelengths (nm, min and max) "
+        "the reader's fluorescence optics reach; None: not stated (any wavelength passes).")
     temperature_c: Wavelengths | None = Field(
         default=None, description="The temperatures (°C, min and max) the reader's chamber "
         "holds while it reads; None: no temperature control, reads at room temperature only.")
@@ -88,3 +91,17 @@ class Modules(BaseModel):
     heating_plate: HeatingPlate
     shaker: ShakerModule
     reader: ReaderModule
+
+
+def fluorescence_outside(reader: ReaderModule, excitation: float | None,
+                         emissions: list[float | None]) -> str | None:
+    """Why a fluorescence read's wavelengths are beyond ``reader``'s optics, or None."""
+    limits = reader.fluorescence_nm
+    if limits is None:
+        return None
+    for role, value in [("excitation", excitation), *(("emission", e) for e in emissions)]:
+        if value is not None and not limits.min <= value <= limits.max:
+            return (f"the {role} wavelength {value:g} nm is outside the reader's fluorescence "
+                    f"range {limits.min:g} to {limits.max:g} nm")
+    return None
+

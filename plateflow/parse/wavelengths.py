@@ -18,7 +18,9 @@ _WAVELENGTH_HINT = lazy_re(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em",
 
 # --- wavelengths ------------------------------------------------------------------------------
 
-_WL = r"\d{3}(?:\.\d+)?"
+_WL = r"\d{3,4}(?:\.\d+)?"
+"""A wavelength in nm: three digits, or four ("1200 nm": beyond most readers, and stated, so
+it reaches the reader's limit that refuses it instead of vanishing)."""
 _WL_LIST_RE = lazy_re(
     rf"(?<![\w.])(?P<list>{_WL}(?:\s*(?:nm)?\s*(?:,|/|and|or|&|\+|-|–)\s*{_WL})*)"
     r"(?:\s*±\s*\d{1,2})?\s*"
@@ -110,7 +112,7 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
             if any(s <= start < e for s, e in seen):
                 continue
             value = float(number.group(0))
-            if 200 <= value <= 1000:
+            if value >= 200:  # with its unit: "150 nm" may be a particle's size, no read
                 hits.append(Found("wavelength", value, start, end, number.group(0), "nm"))
     for match in _WL_OD_RE.finditer(text):
         start, end = match.start("n"), match.end("n")

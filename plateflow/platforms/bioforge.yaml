@@ -99,6 +99,8 @@ modules:
     slot: {deck: analyzer, slot: plate_reader}
     modes: [absorbance, fluorescence, luminescence]
     absorbance_nm: {min: 230, max: 1000}
+    # Monochromator optics of a multimode reader: excitation and emission 230-900 nm.
+    fluorescence_nm: {min: 230, max: 900}
     # The reader's incubator: typical of a microplate reader (ambient + 4 to 45 °C).
     temperature_c: {min: 25, max: 45}
 

@@ -82,6 +82,8 @@ modules:
     slot: {deck: bench, slot: plate_reader}
     modes: [absorbance, fluorescence, luminescence]
     absorbance_nm: {min: 230, max: 1000}
+    # A multimode bench reader: excitation and emission 230-900 nm.
+    fluorescence_nm: {min: 230, max: 900}
     # The user's bench reader (the export pauses for it and says what to set).
     temperature_c: {min: 25, max: 45}
 

@@ -20,6 +20,7 @@ from plateflow.model.commands import (
     SlotRef,
 )
 from plateflow.model.platform import Platform
+from plateflow.model.platform_modules import fluorescence_outside
 from plateflow.simulate import hygiene
 from plateflow.simulate.clock import Clock
 from plateflow.simulate.hygiene import HygieneError
@@ -358,6 +359,10 @@ def _analyzer_start(state: RobotState, command: Any, index: int) -> None:
             if not limits.min <= value <= limits.max:
                 raise Rejected(f"{value:g} nm is outside the reader's absorbance range "
                                f"{limits.min:g} to {limits.max:g} nm")
+    elif command.mode == "fluorescence" and (problem := fluorescence_outside(
+            reader, command.excitation_nm,
+            [command.emission_nm, *command.extra_emission_nm])):
+        raise Rejected(problem)
 
 
 _HANDLERS: dict[str, Callable[[RobotState, Any, int], None]] = {

@@ -160,6 +160,16 @@ CASES = {
         [CapClose(), Get(source=HOME), Put(dest=A_HOME), CapOpen(module="plate_loader"),
          AnalyzerOpen(), Trans(module="plate_loader", source=A_HOME, dest=READER),
          AnalyzerStart(wavelength_nm=1200)], 6, "ANALYZER_START", ["1200 nm", "outside"]),
+    "fluorescence emission beyond the reader's optics": (
+        [CapClose(), Get(source=HOME), Put(dest=A_HOME), CapOpen(module="plate_loader"),
+         AnalyzerOpen(), Trans(module="plate_loader", source=A_HOME, dest=READER),
+         AnalyzerStart(mode="fluorescence", excitation_nm=485, emission_nm=1100)],
+        6, "ANALYZER_START", ["emission", "1100 nm", "fluorescence range"]),
+    "fluorescence excitation below the reader's optics": (
+        [CapClose(), Get(source=HOME), Put(dest=A_HOME), CapOpen(module="plate_loader"),
+         AnalyzerOpen(), Trans(module="plate_loader", source=A_HOME, dest=READER),
+         AnalyzerStart(mode="fluorescence", excitation_nm=200, emission_nm=460)],
+        6, "ANALYZER_START", ["excitation", "200 nm"]),
 }
 
 
