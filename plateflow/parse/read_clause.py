@@ -68,6 +68,7 @@ from plateflow.parse.washer_programs import (
     program_name,
     starts_washer_program,
 )
+from plateflow.parse.well_totals import is_final_volume
 
 _BARE_WAIT = lazy_re(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
                         r"down\b|briefly\b|to\b|(?:in|on)\s+(?:the\s+|a\s+)?(?:thermo\s*cycler|"
@@ -299,7 +300,8 @@ class ClauseSteps:
             if purpose and is_base_verb_start(purpose.group("rest")):
                 # "Use a multichannel pipette to add 100 µL ...": the purpose is the step
                 return self._clause(purpose.group("rest"), section)
-            if any(v.per == "well" for v in find_volumes(obj)) and not _TUBE_RE.search(obj):
+            if any(v.per == "well" and not is_final_volume(obj, v) for v in find_volumes(obj)) \
+                    and not _TUBE_RE.search(obj):  # (not "a plate with a 200 µL working volume")
                 # colloquial "I use pNPP, 100 µl a well": a dispense of what is used
                 return self._do_dispense("add", full, obj, obj, section)
             if find_wavelengths(obj) and re.search(r"wavelength|filter", obj, re.I) and not \

@@ -174,7 +174,7 @@ class ImplicitSteps:
         on_plate = ctx.plate_phase or ctx.plate_mentioned or bool(PLATE_RE.search(masked))
         if volumes and holds_liquid(masked[:volumes[0].start]):
             return False  # "96-well, cells in 100 µL medium": what the wells hold, no addition
-        if volumes and is_final_volume(masked, volumes[0]):
+        if volumes and (is_final_volume(masked, volumes[0]) or is_final_volume(clause, volumes[0])):
             # "clear 96-well plate, 100 µL final; reader ...": the wells' total, a fact of the
             # plate's setup (as read_implicit's FINAL_AFTER), no liquid to add
             self._add_manual(clause)

@@ -32,8 +32,11 @@ _WELL_TOTAL = lazy_re(
 """The remark: an optional linking word, "final/total volume", and a volume in µL."""
 
 
+_CAPACITY = r"max(?:imum)?\b\.?|capacity\b|at\s+most\b|maximal\b|max\.?"
+"""After a volume, what a well holds at most ("25 µL maximum per well", "360 µL capacity")."""
 FINAL_AFTER = lazy_re(
-    r"\s*(?:\(\s*)?(?:final|total|in\s+total)\b(?:\s+(?:assay\s+|reaction\s+)?volume)?"
+    rf"\s*(?:\(\s*)?(?:final\b|total\b|in\s+total\b|{_CAPACITY})"
+    r"(?:\s+(?:assay\s+|reaction\s+|well\s+)?(?:volume|capacity))?"
     r"(?:\s*(?:per\s+well|/\s*well|in\s+each\s+well|each))?\s*\)?\s*[.,;]?\s*$", re.I)
 """Matched right after a volume: nothing else follows but that it is the wells' final or
 total volume ("25 µL final per well", "50 µl (final)")."""
@@ -54,13 +57,44 @@ def without_well_total(text: str) -> str:
     return _WELL_TOTAL.sub(blank, text)
 
 
-_FINAL_VOLUME = lazy_re(r"\s*(?:\(?\s*)?(?:final|total|in\s+total|overall)\b", re.I)
-_FINAL_BEFORE = lazy_re(r"\b(?:final|total)\s+(?:\w+\s+)?volume\s+(?:of\s+|is\s+|=\s*)?$", re.I)
-"""After a volume: it is the wells' total at the end ("100 µL final", "200 µL in total"), or
-before it ("at a final volume of 200 µL")."""
+_FINAL_VOLUME = lazy_re(rf"\s*(?:\(?\s*)?(?:(?:final|total|in\s+total|overall)\b|{_CAPACITY})",
+                        re.I)
+_FINAL_BEFORE = lazy_re(r"(?:\b(?:final|total|working|maximum|max\.?|maximal)\s+(?:\w+\s+)?"
+                        r"(?:volume|capacity|fill)\s+(?:of\s+|is\s+|=\s*|:\s*)?|"
+                        r"\b(?:max\.?|maximum|capacity|holds?)\s*:?\s*)(?:~\s*)?$",
+                        re.I)
+"""After a volume: it is the wells' total at the end ("100 µL final", "200 µL in total") or
+what a well holds at most ("25 µL maximum per well", "360 µL capacity"); before it ("at a
+final volume of 200 µL", "a working volume of 200 µL", "max. 190 µL", "wells hold 360 µL")."""
 
 
 def is_final_volume(text: str, volume: Found) -> bool:
     """True when ``volume`` (found in ``text``) is said to be the final or total volume."""
     return bool(_FINAL_VOLUME.match(text, volume.end)
                 or _FINAL_BEFORE.search(text, 0, volume.start))
+
+
+_CAPACITY_AFTER = lazy_re(rf"\s*(?:\(\s*)?(?:{_CAPACITY})", re.I)
+_CAPACITY_BEFORE = lazy_re(r"(?:\b(?:working|maximum|max\.?|maximal)\s+(?:well\s+)?"
+                           r"(?:volume|capacity|fill)\s+(?:of\s+|is\s+|=\s*|:\s*)?|"
+                           r"\b(?:max\.?|maximum|capacity)\s*:?\s*)(?:~\s*)?$", re.I)
+"""Before a volume, a capacity ("max. 190 µL", "a working volume of 200 µL"); "holds 100 µL"
+alone is what a well holds then ("so that every standard well holds 100 µL"), no limit."""
+_PER_WELL_CONTEXT = lazy_re(r"\bwells?\b|\bplates?\b", re.I)
+
+
+def stated_capacities(text: str) -> list[tuple[float, int, str]]:
+    """Each well capacity the text states: (µL, its line, the words), for "25 µL maximum per
+    well", "max. 190 µL per well", "a working volume of 200 µL", "wells hold 360 µL" (a
+    line that names wells or a plate; "final" and "total" volumes are no capacity)."""
+    found: list[tuple[float, int, str]] = []
+    for number, line in enumerate(text.splitlines(keepends=True), 1):
+        if "µ" in line or "μ" in line or "u" in line.lower():
+            for volume in find_volumes(line):
+                value = resolve(volume.value)
+                if value is None or not _PER_WELL_CONTEXT.search(line):
+                    continue
+                if _CAPACITY_AFTER.match(line, volume.end) or _CAPACITY_BEFORE.search(
+                        line, 0, volume.start):
+                    found.append((value, number, " ".join(line.split())[:80]))
+    return found

@@ -40,6 +40,7 @@ from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
 from plateflow.validate.plate_format import check_plate_format
 from plateflow.validate.reader_conditions import check_reader_temperature
+from plateflow.validate.stated_capacity import check_stated_capacity
 from plateflow.validate.subject import Subject
 from plateflow.validate.time_limits import check_development_pauses, check_time_limits
 
@@ -162,6 +163,8 @@ class SymbolicValidator:
             notes += unused
             findings += AssayChecks(family, subject.text).run(protocol)
         findings += check_plate_format(subject.text, subject.layout)
+        findings += check_stated_capacity(subject.text, subject.layout, platform,
+                                          subject.simulation)
         findings += check_layout(subject.layout, protocol, subject.simulation,
                                  samples_added=family.samples_added,
                                  text_names_samples=_names_samples(subject.text))
