@@ -70,6 +70,12 @@ GENERATORS: dict[str, Callable[[int], str]] = {
     "bracket-notes": lambda size: ("Add 50 uL of X to each well (" + "see note 3 and " * size)[
         : size - 2] + ").",
     "bracket-steps": _repeat("Add 50 µL of X (a note) and 50 µL of Y (another) to wells. "),
+    # one line of lower-case sentence starts: the prefix before each was split again (1.1 s)
+    "lower-starts": _repeat("ab. wash it 3x. "),
+    # a bench card's rows under one label: each row walked up over all rows above it (2 s)
+    "card-rows": lambda size: "Then:      200 uL reagent to every column of the plate\n" + (
+        "           10 min at 37 C on the bench top with the lid kept closed and tight\n"
+        * size)[: size - 56],
 }
 """Hostile texts by name: each returns a text of exactly ``size`` characters (or close)."""
 

@@ -18,8 +18,11 @@ as "of" or "with") still joins it.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lines import _EDGE_PUNCT, _JOINERS, _QUANTITY_LINE
+from plateflow.parse.memo import PER_TEXT
 from plateflow.parse.shorthand_units import count_after_verb
 from plateflow.parse.verbs import is_verb_start
 
@@ -56,16 +59,45 @@ def _value_column(text: str, block_start: int) -> int | None:
         return label.end()  # the block opens on a labelled line
     if column < _MIN_COLUMN or _indent(line) != column:
         return None
+    return _column_above(text, line_start, column)
+
+
+@lru_cache(maxsize=1)
+def _walks(text: str) -> dict[tuple[int, int], int | None]:
+    """The answers of :func:`_column_above` for ``text`` so far (one text's at a time)."""
+    return {}
+
+
+PER_TEXT.append(_walks.cache_clear)  # (the benches parse each text as if it were new)
+
+
+def _column_above(text: str, line_start: int, column: int) -> int | None:
+    """``column`` when the lines above the one at ``line_start`` are set in ``column`` up to a
+    line labelled to end there, else None.
+
+    Each card row asks this of the rows above it: the walk up stops at a line whose answer
+    is known and leaves the answer on every line it passed, so that a card of n rows costs
+    n steps, not n * n / 2 (a run of rows under one label was quadratic: 2 s at 50 kB)."""
+    memo = _walks(text)
+    passed = []
+    found = None
     while line_start > 0:
+        if (line_start, column) in memo:
+            found = memo[(line_start, column)]
+            break
+        passed.append(line_start)
         line_start, line = _line_at(text, line_start - 1)
         if not line.strip():
-            return None
+            break
         label = _LABELLED.match(line)
         if label:
-            return column if label.end() == column else None
+            found = column if label.end() == column else None
+            break
         if _indent(line) != column:
-            return None
-    return None
+            break
+    for start in passed:
+        memo[(start, column)] = found
+    return found
 
 
 def is_card_row(text: str, block_start: int, previous: str, body: str) -> bool:

@@ -64,12 +64,19 @@ _OBJECT_NEXT = lazy_re(
     r"[a-z-]+[ \t]+(?:(?:it|them|the|a|an|each|all|every|this|that|these|those|both|your|"
     r"plates?|wells?)\b|\d)")
 """A word and the start of its object: "wash it", "add 100", "read the plate"."""
+_SECOND_WORD = lazy_re(r"\s*\S+\s+\S")
+"""A text's first word and the first character of its second: a prefix of the text holds two
+words (``len(prefix.split()) >= 2``) exactly when it reaches this match's end."""
 
 
 def _lower_case_starts(raw: str) -> list[int]:
     """Where a sentence written in lower case starts with its verb after a full stop (no
     abbreviation before the stop: "e.g. wash buffer", "approx. add" go on)."""
     cuts = []
+    # where a prefix of ``raw`` first holds two words, found once: splitting the prefix before
+    # each match instead was quadratic on one long line (1.1 s at 50 kB)
+    second = _SECOND_WORD.match(raw)
+    two_words = second.end() if second else len(raw) + 1
     for match in _LOWER_START.finditer(raw):
         word = _trailing_word(raw[max(0, match.start() - _WINDOW):match.start()])
         if word and word.lower().rstrip(".") in _ABBREVIATIONS:
@@ -77,7 +84,7 @@ def _lower_case_starts(raw: str) -> list[int]:
         rest = raw[match.end():match.end() + 60]
         # the verb's object follows it ("wash it 3x", "add 100 ul"); "det. mix to each well",
         # "Det. mix: X + Y" name an abbreviated liquid, they are not two sentences
-        if _OBJECT_NEXT.match(rest) and len(raw[:match.start()].split()) >= 2 and \
+        if _OBJECT_NEXT.match(rest) and match.start() >= two_words and \
                 is_verb_start(rest):
             cuts.append(match.end())
     return cuts

@@ -125,6 +125,28 @@ def test_a_flood_of_tiny_sentences_stays_within_two_seconds_per_50_kb(unit):
     assert _linear(parse_protocol, unit), repr(unit)
 
 
+_CARD_HEAD = "Then:      200 uL reagent to every column of the plate in one go\n"
+_CARD_ROW = "           10 min at 37 C on the bench top with the lid kept closed and tight\n"
+
+
+def _card(size: int) -> str:
+    """A bench card's label line and then rows in its value column, to ``size``."""
+    return _CARD_HEAD + _CARD_ROW * ((size - len(_CARD_HEAD)) // len(_CARD_ROW))
+
+
+@pytest.mark.parametrize("make", [
+    # one line of lower-case sentence starts: the text before each start was split again
+    lambda size: _fill("ab. wash it 3x. ", size),
+    # a card's rows under one label: each row walked up through all the rows above it
+    _card,
+], ids=["lower-case-starts", "card-rows"])
+def test_segment_is_linear_where_each_cut_looked_back_over_the_text(make):
+    small, large = make(SIZE // 10), make(SIZE)
+    t_small = min(_cpu_seconds(segment, small) for _ in range(3))
+    t_large = min(_cpu_seconds(segment, large) for _ in range(2))
+    assert t_large <= max(20 * t_small, 0.05), (t_small, t_large)
+
+
 def test_parse_time_grows_linearly_with_text_length():
     """100 x the text takes at most about 100 x the time (with room for timer noise)."""
     unit = "Add 10 µL to each well. Wash 3 times.\n"
