@@ -45,6 +45,8 @@ def unread_language(text: str, read_markers: dict[str, frozenset[str]],
     for name, words in _unread().values():
         hits = sum(counts[w] for w in words)
         if hits >= min_hits and hits >= LEAD * max(read, 1):
-            found = sorted((w for w in words if counts[w]), key=lambda w: -counts[w])
+            # ties by the word itself: ``words`` is a set, whose order changes from one
+            # process to the next (the refusal named other words run to run)
+            found = sorted((w for w in words if counts[w]), key=lambda w: (-counts[w], w))
             return name, found[:5]
     return "", []

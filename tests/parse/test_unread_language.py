@@ -58,3 +58,24 @@ def test_read_languages_and_a_stray_foreign_word_are_not_refused(text):
 def test_a_short_text_that_reads_as_nothing_names_its_language(text, name):
     with pytest.raises(InputError, match=f"reads as {name}"):
         parse_protocol(text)
+
+
+def test_the_words_named_are_the_same_in_every_process():
+    """The words named as evidence: the most frequent first, ties in alphabetical order (the
+    markers are a set, whose order changes with the process's hash seed)."""
+    import os
+    import re
+    import subprocess
+    import sys
+
+    code = ("from plateflow.parse.unread_language import unread_language\n"
+            f"print(unread_language({SWEDISH!r}, {{}}, min_hits=1))")
+    answers = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              check=True, env={**os.environ, "PYTHONHASHSEED": str(seed)}
+                              ).stdout for seed in range(4)}
+    assert len(answers) == 1, answers
+    name, words = eval(answers.pop())  # noqa: S307 - our own child's repr of a tuple
+    assert name == "Swedish"
+    said = re.findall(r"[^\W\d_]+", SWEDISH.lower())
+    ranked = [(-said.count(w), w) for w in words]
+    assert ranked == sorted(ranked)
