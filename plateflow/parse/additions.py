@@ -16,12 +16,11 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.selection import WellSelection
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 _PAREN = lazy_re(r"\([^()]*\)")
 _SAMPLE_LIKE = lazy_re(r"\b(?:standards?|samples?|calibra\w*|controls?|specimens?|"
@@ -30,9 +29,8 @@ _SAMPLE_LIKE = lazy_re(r"\b(?:standards?|samples?|calibra\w*|controls?|specimens
 
 @cache
 def _words() -> tuple[re.Pattern[str], dict[str, str]]:
-    root = resources.files("plateflow.parse")
-    words = safe_load(root.joinpath("lexicon/additions.yaml").read_text("utf-8"))
-    groups = safe_load(root.joinpath("lexicon/groups.yaml").read_text("utf-8"))
+    words = lexicon("additions.yaml")
+    groups = lexicon("groups.yaml")
     buffer_like = re_compile(r"\b(?:" + "|".join(
         re.escape(str(w)).replace(r"\ ", r"\s+") for w in words["buffer_like"]) + r")\b", re.I)
     roles = {str(w).lower(): role for role, ws in groups["roles"].items() for w in ws}

@@ -10,13 +10,12 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import IncubateStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
+from plateflow.parse.lexicons import lexicon
 
 _PERCENT = r"(?:\d+(?:[.,]\d+)?\s*%\s*(?:\(v/v\)\s*)?)?"
 _LEFT_FROM = lazy_re(r"\b(?:from|out\s+of|off)\s+(?:the\s+|a\s+|an\s+)?(?:\w+\s+)?$", re.I)
@@ -25,8 +24,7 @@ _LEFT_FROM = lazy_re(r"\b(?:from|out\s+of|off)\s+(?:the\s+|a\s+|an\s+)?(?:\w+\s+
 
 @cache
 def _pattern() -> Gated:
-    data = safe_load((resources.files("plateflow.parse.lexicon") / "incubators.yaml")
-                          .read_text("utf-8"))
+    data = lexicon("incubators.yaml")
     phrases = sorted(data["incubator"] + data["atmosphere"] + data.get("bare", []), key=len,
                      reverse=True)
     words = "|".join(r"[\s-]*".join(re.escape(w) for w in re.split(r"[\s-]+", p))

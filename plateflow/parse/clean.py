@@ -12,14 +12,13 @@ import re
 from collections import Counter
 from collections.abc import Callable
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.dehyphen import dehyphenate
 from plateflow.parse.gate import folded, gated
 from plateflow.parse.lazy import LazyPattern, lazy_re
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 _MD_LINK = lazy_re(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
 """A markdown link, its text kept; both parts bounded so that unclosed ones stay linear."""
@@ -101,8 +100,7 @@ _REAL_COMPOUNDS = frozenset({
 
 @cache
 def _spelling() -> tuple[re.Pattern[str], dict[str, str], LazyPattern]:
-    table = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/spelling.yaml").read_text("utf-8"))
+    table = lexicon("spelling.yaml")
     words = {k.lower(): v for k, v in table.items() if v}
     pattern = re_compile(r"(?<![\w-])(?:" + "|".join(map(re.escape, sorted(words, key=len,
                                                                             reverse=True)))

@@ -25,12 +25,11 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator
 from functools import cache
-from importlib import resources
 from typing import TYPE_CHECKING
 
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 if TYPE_CHECKING:
     from yaml import Node, SequenceNode
@@ -51,8 +50,7 @@ def _key(text: str) -> str:
 @cache
 def _lexicon() -> tuple[dict[str, str], frozenset[str], dict[str, tuple[str, str]]]:
     """(op key -> verb, op-naming keys, parameter key -> (parameter, unit))."""
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/config_steps.yaml").read_text("utf-8"))
+    data = lexicon("config_steps.yaml")
     ops = {_key(word): verb for verb, words in data["ops"].items() for word in words}
     params: dict[str, tuple[str, str]] = {}
     for name, keys in data.items():

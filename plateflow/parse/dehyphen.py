@@ -14,18 +14,16 @@ from __future__ import annotations
 import re
 from collections import Counter
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 _BROKEN = lazy_re(r"(?<![\w-])([A-Za-z]{2,})-(?:[ \t]*\r?\n[ \t]*|[ \t]+)([A-Za-z]+)")
 
 
 @cache
 def _keep() -> frozenset[str]:
-    path = resources.files("plateflow.parse").joinpath("lexicon", "hyphen_words.yaml")
-    return frozenset(w.lower() for w in safe_load(path.read_text("utf-8"))["keep"])
+    return frozenset(w.lower() for w in lexicon("hyphen_words.yaml")["keep"])
 
 
 def dehyphenate(text: str, vocab: Counter[str] | None) -> str:

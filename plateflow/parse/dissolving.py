@@ -13,16 +13,14 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 
 @cache
 def _pattern() -> tuple[re.Pattern[str], frozenset[str]]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/dissolving.yaml").read_text("utf-8"))
+    data = lexicon("dissolving.yaml")
     verbs = "|".join(sorted(map(re.escape, data["verbs"]), key=len, reverse=True))
     pattern = re_compile(
         rf"^(?P<lead>\s*(?:(?:then|now|gently|carefully|next)\s+)*)(?P<verb>(?:{verbs})\w*)\s+"

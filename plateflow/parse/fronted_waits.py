@@ -15,15 +15,14 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import IncubateStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_durations, find_temperatures
 from plateflow.parse.verbs import clause_verb
-from plateflow.yamlio import safe_load
 
 _OPENERS = ("after", "following", "upon", "subsequent")
 _FRONTED = lazy_re(
@@ -34,8 +33,7 @@ _WORD = lazy_re(r"[a-z][a-z-]*")
 
 @cache
 def _lexicon() -> tuple[frozenset[str], frozenset[str]]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/fronted_waits.yaml").read_text("utf-8"))
+    data = lexicon("fronted_waits.yaml")
     nouns = frozenset(data["nouns"])
     return nouns, nouns | frozenset(data["words"])
 

@@ -12,7 +12,6 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import cache
-from importlib import resources
 
 from plateflow.model.selection import WellSelection
 from plateflow.parse.additions import is_blank_qualifier
@@ -20,7 +19,7 @@ from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import folded
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 Named = tuple[str, tuple[str, ...]]
 """A selection name ("NSB", "standards") and the roles it falls back to."""
@@ -32,8 +31,7 @@ _FILLER = r"(?:(?:the|each|all|every|of|designated|respective)\s+)"
 
 @cache
 def _table() -> dict:
-    text = resources.files("plateflow.parse").joinpath("lexicon/groups.yaml").read_text("utf-8")
-    return safe_load(text)
+    return lexicon("groups.yaml")
 
 
 @cache

@@ -19,13 +19,12 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import HandStep, IncubateStep, LidStep, WashStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 __all__ = ["hand_kind", "hand_tail", "instruction_of", "is_hand_clause", "join_hand",
            "whole_sentence"]
@@ -44,8 +43,7 @@ def instruction_of(clause: str) -> str:
 
 @cache
 def _table() -> dict:
-    data = safe_load((resources.files("plateflow.parse.lexicon") / "hand_steps.yaml")
-                     .read_text("utf-8"))
+    data = lexicon("hand_steps.yaml")
     patterns = [*data["steps"].values(), data["with_a_hand_step"]]
     return {"steps": {name: re_compile(p, re.I) for name, p in data["steps"].items()},
             **{key: re_compile(data[key], re.I)

@@ -9,18 +9,16 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.verbs import ACTIONS, lemma
-from plateflow.yamlio import safe_load
 
 
 @cache
 def _lexicon() -> dict[str, re.Pattern[str]]:
-    data = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/labware.yaml").read_text("utf-8"))
+    data = lexicon("labware.yaml")
     # longest first, a tie by its text (not the set's order: one pattern, so one cache entry)
     nouns = "|".join(r"[\s-]+".join(map(re.escape, n.split()))
                      for n in sorted(set(data["nouns"]), key=lambda n: (-len(n), n)))
@@ -38,8 +36,7 @@ def _lexicon() -> dict[str, re.Pattern[str]]:
 @cache
 def vessel_adjectives() -> frozenset[str]:
     """Words that describe a vessel ("clean", "dry", "sterile"): ``vessel_adjectives``."""
-    data = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/labware.yaml").read_text("utf-8"))
+    data = lexicon("labware.yaml")
     return frozenset(str(w).lower() for w in data["vessel_adjectives"])
 
 

@@ -15,10 +15,9 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 _MIN_SIGNS = 2
 _SIGNS = lazy_re(r"\\(?:SI|si|num|SIrange|(?:sub)*section|begin|end|cite[pt]?|label|textdegree|"
@@ -40,8 +39,7 @@ _BARE_COMMAND = lazy_re(r"\\(?:begin|end)\{[^{}]*\}|\\item\b|\\[A-Za-z]+\*?")
 
 @cache
 def _lexicon() -> dict:
-    return safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/latex.yaml").read_text("utf-8"))
+    return lexicon("latex.yaml")
 
 
 def _units(code: str) -> str:

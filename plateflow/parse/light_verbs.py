@@ -10,18 +10,16 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 
 @cache
 def _lexicon() -> tuple[re.Pattern[str], dict[str, str]]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/light_verbs.yaml").read_text("utf-8"))
+    data = lexicon("light_verbs.yaml")
     nouns = {" ".join(k.split()): v for k, v in data["nouns"].items()}
     pattern = re_compile(
         rf"^(?P<lead>\s*(?:(?:the|a|an|all|each)\s+)?(?:[\w-]+\s+){{0,2}}?(?:then\s+)?)"

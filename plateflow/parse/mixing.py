@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import DispenseStep, ShakeStep, TransferStep
 from plateflow.model.quantities import resolve
@@ -18,17 +17,16 @@ from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated, phrase_needles
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_repeats
 from plateflow.parse.serial_dilution import mix_volume
-from plateflow.yamlio import safe_load
 
 _GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 
 @cache
 def _lexicon() -> tuple[Gated, int]:
-    data = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/mixing.yaml").read_text("utf-8"))
+    data = lexicon("mixing.yaml")
     verbs, means, alone = (phrase_alternation(data[k], gap=_GAP)
                            for k in ("verbs", "means", "alone"))
     pattern = gated(

@@ -13,18 +13,16 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.gate import Gated, gated, phrase_needles
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
-from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
+from plateflow.parse.lexicons import lexicon
 
 
 @cache
 def _lexicon() -> tuple[re.Pattern[str], dict[str, str], Gated, dict[str, str]]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/nominal_steps.yaml").read_text("utf-8"))
+    data = lexicon("nominal_steps.yaml")
     nouns = {k.lower(): v for k, v in data["nouns"].items()}
     purposes = {k.lower(): v for k, v in data["purpose_nouns"].items()}
     noun_words = trie_alternation(nouns, gap=None)

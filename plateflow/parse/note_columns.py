@@ -16,10 +16,9 @@ lines joined, and the header's "Step" heads them.
 from __future__ import annotations
 
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 _TWO_CELLS = lazy_re(r"^(?P<left>[^|\n]*)\|(?P<right>[^|\n]*)$")
 """A line of two cells: one bar, no more (a Markdown table row has its outer bars too)."""
@@ -27,8 +26,7 @@ _TWO_CELLS = lazy_re(r"^(?P<left>[^|\n]*)\|(?P<right>[^|\n]*)$")
 
 @cache
 def _words() -> tuple[frozenset[str], frozenset[str]]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon", "note_columns.yaml").read_text("utf-8"))
+    data = lexicon("note_columns.yaml")
     return frozenset(data["step_words"]), frozenset(data["note_words"])
 
 

@@ -5,18 +5,16 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_volumes
-from plateflow.yamlio import safe_load
 
 
 @cache
 def _form() -> re.Pattern[str]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/paper_forms.yaml").read_text("utf-8"))
+    data = lexicon("paper_forms.yaml")
     words = trie_alternation(data["objects"], gap=r"[\s-]+")
     return re_compile(
         rf"^\s*(?:in|out)?\s*(?:the\s+|a\s+|an\s+|your\s+|our\s+|their\s+|his\s+|her\s+)?"

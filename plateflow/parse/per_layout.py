@@ -11,19 +11,17 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
-from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
+from plateflow.parse.lexicons import lexicon
 
 _GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 
 @cache
 def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/per_layout.yaml").read_text("utf-8"))
+    data = lexicon("per_layout.yaml")
     lead, noun, alone, wells = (phrase_alternation(data[key], gap=_GAP)
                                 for key in ("map_lead", "map_noun", "standalone", "wells"))
     by_map = re_compile(

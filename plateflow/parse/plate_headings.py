@@ -16,12 +16,11 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.read_patterns import PLATE_RE
-from plateflow.yamlio import safe_load
 
 _FORMAT = lazy_re(r"(?<![\d.,])(?:6|12|24|48|96|384|1536)[\s-]*(?:w|wp|lv|sv|low[\s-]*vol(?:ume)?"
                   r"|small[\s-]*vol(?:ume)?|half[\s-]*area|(?:1/2|½)[\s-]*area)\b"
@@ -33,8 +32,7 @@ _WORD = lazy_re(r"[a-z][\w-]*", re.I)
 @cache
 def _preparation_words() -> frozenset[str]:
     """The role words of a preparation plate (``lexicon/plates.yaml``), single words."""
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/plates.yaml").read_text("utf-8"))
+    data = lexicon("plates.yaml")
     return frozenset(str(w).lower() for w in data["preparation"] if " " not in str(w))
 
 

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.plate_start import PlateStart
 from plateflow.model.quantities import resolve
@@ -23,11 +22,11 @@ from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import group_selection
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.read_patterns import PLATE_RE
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.wells import GRIDS, Grid, line_wells
-from plateflow.yamlio import safe_load
 
 MAX_START_UL = 5000.0
 """A per-well volume above this is no well's content (a flask's, a reservoir's)."""
@@ -35,8 +34,7 @@ MAX_START_UL = 5000.0
 
 @cache
 def _patterns() -> dict[str, re.Pattern[str]]:
-    table = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/plate_start.yaml").read_text("utf-8"))
+    table = lexicon("plate_start.yaml")
 
     def words(key: str) -> re.Pattern[str]:
         words = phrase_alternation(str(p).lower() for p in table[key])

@@ -25,14 +25,13 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import DispenseStep
 from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.reaction_plates import fresh_plate, reaction_sources
-from plateflow.yamlio import safe_load
 
 _PAREN = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
 _NOUN = gated(r"\b(?:micro)?plates?\b|\bblocks?\b", ("plate", "block"), re.I)
@@ -56,8 +55,7 @@ _WELLS_WORDS = lazy_re(r"\b(?:wells?|columns?|rows?|plates?|contents?)\b", re.I)
 
 @cache
 def _lexicon() -> dict[str, frozenset[str]]:
-    data = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/plates.yaml").read_text("utf-8"))
+    data = lexicon("plates.yaml")
     return {key: frozenset(str(w).lower() for w in words) for key, words in data.items()}
 
 

@@ -9,16 +9,14 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 
 @cache
 def _question() -> re.Pattern[str]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/questions.yaml").read_text("utf-8"))
+    data = lexicon("questions.yaml")
     words = sorted({w for group in data["openers"].values() for w in group},
                    key=lambda w: (-len(w), w))
     labels = sorted(data["labels"], key=lambda w: (-len(w), w))

@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_volumes
-from plateflow.yamlio import safe_load
 
 MIN_QUOTED_LINES = 3
 """A shorter quote is a phrase the letter discusses, not a passage of the methods."""
@@ -30,8 +29,7 @@ _CLOSE = lazy_re(r'["”][ \t]*$')
 
 @cache
 def _markers() -> re.Pattern[str]:
-    words = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/quoted_methods.yaml").read_text("utf-8"))["markers"]
+    words = lexicon("quoted_methods.yaml")["markers"]
     return re_compile(r"\b(?:" + "|".join(re.escape(w) for w in words) + r")\b", re.I)
 
 

@@ -25,11 +25,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
+from plateflow.parse.lexicons import lexicon
 
 MAX_READS = 12
 """More time points than this is a kinetic run for the reader, not steps of the protocol."""
@@ -75,8 +74,7 @@ def _seconds(value: str, unit: str) -> float:
 
 @cache
 def _table() -> dict:
-    return safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/read_cycles.yaml").read_text("utf-8"))
+    return lexicon("read_cycles.yaml")
 
 
 @cache

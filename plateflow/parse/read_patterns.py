@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import re
 from functools import cached_property
-from importlib import resources
 from itertools import islice
 
 from plateflow.model.protocol import (
@@ -17,6 +16,7 @@ from plateflow.parse.clauses import (
 from plateflow.parse.gate import gated
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -30,7 +30,6 @@ from plateflow.parse.reagents import (
 )
 from plateflow.parse.segment import Sentence
 from plateflow.parse.verbs import clause_verb
-from plateflow.yamlio import safe_load
 
 _IN_THE_PLATE = lazy_re(
     r"^\s*(?:in|on|into)\s+(?:a|an|the|each|your)\s+[^,;.]{0,40}?\b(?:(?:micro)?plates?|wells?)"
@@ -281,8 +280,7 @@ class _ReaderPattern:
 
     @cached_property
     def _pattern(self) -> re.Pattern[str]:
-        table = safe_load(resources.files("plateflow.parse").joinpath(
-            "lexicon/readers.yaml").read_text("utf-8"))
+        table = lexicon("readers.yaml")
         words = phrase_alternation(str(w) for w in [*table["kinds"], *table["models"]])
         return re_compile(r"^\s*(?:the\s+|your\s+|a\s+)?(?:micro)?plates?\b.{0,40}?"
                           rf"(?<![\w-])(?:{words})(?![\w-])", re.I)

@@ -11,12 +11,11 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import ReadStep
 from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
-from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
+from plateflow.parse.lexicons import lexicon
 
 _GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 _NUMBER = r"\d+(?:[.,]\d+)?"
@@ -31,8 +30,7 @@ _NUMBERED = ("gain", "flashes", "integration_s")
 
 @cache
 def _data() -> dict:
-    return safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/read_settings.yaml").read_text("utf-8"))
+    return lexicon("read_settings.yaml")
 
 
 def _numbered(words: str, name: str) -> str:

@@ -15,7 +15,6 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.model.quantities import resolve
@@ -23,9 +22,9 @@ from plateflow.parse.context import Draft
 from plateflow.parse.gate import phrase_needles
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.wells import explicit_wells
-from plateflow.yamlio import safe_load
 
 _WELL = r"[A-P](?:[1-9]|1\d|2[0-4])"
 _WELLS = rf"{_WELL}(?:\s*(?:-|–|,|/|and|&|to|through)\s*{_WELL})*"
@@ -78,8 +77,7 @@ NOT_SERIES_VERBS = frozenset({"transfer", "continue", "repeat", "discard", "remo
 
 @cache
 def _lexicon() -> dict:
-    return safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/serial.yaml").read_text("utf-8"))
+    return lexicon("serial.yaml")
 
 
 @cache

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import RemoveStep, WashStep
 from plateflow.model.quantities import resolve
@@ -20,9 +19,9 @@ from plateflow.parse.alternation import phrase_alternation
 from plateflow.parse.context import ParseContext
 from plateflow.parse.gate import Gated, gated, phrase_needles
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.quantities import find_durations
-from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 _LONGEST_SOAK_S = 30 * 60.0
 """Longer than this is no soak of a wash but an incubation (wells would wait for it)."""
@@ -32,8 +31,7 @@ _GAP = r"[\s-]+"  # words of a phrase stand apart by spaces or hyphens
 
 @cache
 def _lexicon() -> tuple[Gated, Gated]:
-    data = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/soak.yaml").read_text("utf-8"))
+    data = lexicon("soak.yaml")
     verbs, wash = (phrase_alternation(data[key], gap=_GAP) for key in ("verbs", "wash"))
     return (gated(rf"(?<!\w)(?:{verbs})(?!\w)", phrase_needles(data["verbs"]), re.I),
             gated(rf"(?<!\w)(?:{wash})(?!\w)", phrase_needles(data["wash"]), re.I))

@@ -6,21 +6,19 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_volumes
-from plateflow.yamlio import safe_load
 
 _WITH_LIQUID = lazy_re(r"\b(?:with|using|by\s+adding|by\s+the\s+addition)\b", re.I)
 
 
 @cache
 def _object() -> re.Pattern[str]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/stop_objects.yaml").read_text("utf-8"))
+    data = lexicon("stop_objects.yaml")
     words = trie_alternation(data["objects"], gap=r"[\s-]+")
     moments = trie_alternation(data["moments"], gap=r"\s+")
     return re_compile(rf"^\s*(?:(?:the\s+|all\s+|any\s+)?(?:[\w-]+\s+){{0,2}}?(?:{words})|"

@@ -21,11 +21,10 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 _TILDES = lazy_re(r"~~(?=\S)[^\n~]*?(?<=\S)~~")
 """Markdown strike-through, within a line: "~~add 100 ul TMB~~"."""
@@ -58,8 +57,7 @@ _CRITIC = lazy_re(r"\{(?:--(?P<gone>[^{}]*?)--|\+\+(?P<new>[^{}]*?)\+\+"
 def _revision_mark() -> re.Pattern[str]:
     """'[deleted: ...]', '[Inserted (JK): ...]', '[Comment (MP): ...]': a bracket opened by a
     label of the table, an optional name in parentheses and a colon; it may span lines."""
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/revisions.yaml").read_text("utf-8"))
+    data = lexicon("revisions.yaml")
     groups = []
     for kind in ("deleted", "inserted", "comment"):
         words = sorted(data[kind], key=lambda w: (-len(w), w))

@@ -14,11 +14,10 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.verbs import clause_verb
-from plateflow.yamlio import safe_load
 
 _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
 _RELATIVE = (r"[tT](?:[ \t]*[=+][ \t]*|(?=0\b))\d+(?:[.,]\d+)?[ \t]*"
@@ -62,9 +61,7 @@ def _interval(match: re.Match[str]) -> str:
 
 @cache
 def _lasting_words() -> tuple[str, ...]:
-    text = resources.files("plateflow.parse").joinpath("lexicon/time_stamps.yaml").read_text(
-        "utf-8")
-    return tuple(word.lower() for word in safe_load(text)["lasting_words"])
+    return tuple(word.lower() for word in lexicon("time_stamps.yaml")["lasting_words"])
 
 
 def _blank(match: re.Match[str]) -> str:

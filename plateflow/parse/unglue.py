@@ -12,10 +12,9 @@ from __future__ import annotations
 import re
 import string
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
+from plateflow.parse.lexicons import lexicon
 
 GLUED_SHARE = 0.35
 """A text is glued when this share of its letters stands in runs of 15 letters or more
@@ -42,8 +41,7 @@ _CAMEL = lazy_re(r"(?<=[a-z])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z]{2})")
 
 @cache
 def _costs() -> dict[str, float]:
-    table = safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/words.yaml").read_text("utf-8"))
+    table = lexicon("words.yaml")
     costs: dict[str, float] = {}
     for tier, cost in (("lab", _LAB_COST), ("common", _COMMON_COST)):
         for word in table.get(tier) or []:

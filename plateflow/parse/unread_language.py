@@ -13,10 +13,9 @@ from __future__ import annotations
 
 from collections import Counter
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 _WORD = lazy_re(r"[^\W\d_]+")
 MIN_HITS = 5
@@ -27,8 +26,7 @@ LEAD = 1.5
 
 @cache
 def _unread() -> dict[str, tuple[str, frozenset[str]]]:
-    path = resources.files("plateflow.parse").joinpath("lexicon", "unread_languages.yaml")
-    data = safe_load(path.read_text("utf-8"))
+    data = lexicon("unread_languages.yaml")
     return {code: (item["name"], frozenset(w.lower() for w in item["markers"]))
             for code, item in data.items()}
 

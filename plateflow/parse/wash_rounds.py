@@ -20,15 +20,14 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.model.protocol import DispenseStep, IncubateStep, LidStep, RemoveStep, WashStep
 from plateflow.model.quantities import resolve
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_repeats, find_volumes
 from plateflow.parse.references import _STEP_RANGE, step_range_blocks
-from plateflow.yamlio import safe_load  # cached: a JSON copy read back, not YAML
 
 _ROOM_TEMPERATURE_MAX_C = 25.0
 """A soak stands on the bench: a wait heated above this is an incubation of its own."""
@@ -36,8 +35,7 @@ _ROOM_TEMPERATURE_MAX_C = 25.0
 
 @cache
 def _lexicon() -> tuple[frozenset[str], frozenset[str], float]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/wash_cycles.yaml").read_text("utf-8"))
+    data = lexicon("wash_cycles.yaml")
     return (frozenset(data["liquids"]), frozenset(data.get("counted_liquids") or ()),
             float(data["longest_soak_s"]))
 

@@ -6,11 +6,10 @@ from __future__ import annotations
 
 import re
 from functools import cache, lru_cache
-from importlib import resources
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantity_hits import Found
-from plateflow.yamlio import safe_load
 
 # A cheap test that a clause may name a wavelength; the full patterns are costly.
 _WAVELENGTH_HINT = lazy_re(r"nm|nanomet|OD|(?<![A-Za-z])A\d|Abs|ref|corr|ex|em", re.I)
@@ -31,8 +30,7 @@ _WL_OD_RE = lazy_re(
 @cache
 def _cell_lines() -> frozenset[str]:
     """Cell lines named like an absorbance (``lexicon/cell_lines.yaml``)."""
-    table = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/cell_lines.yaml").read_text("utf-8"))
+    table = lexicon("cell_lines.yaml")
     return frozenset(str(name) for name in table["a_named"])
 
 

@@ -11,17 +11,15 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
-from plateflow.yamlio import safe_load
+from plateflow.parse.lexicons import lexicon
 
 
 @cache
 def _label() -> re.Pattern[str]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/weekdays.yaml").read_text("utf-8"))
+    data = lexicon("weekdays.yaml")
     days = trie_alternation(data["days"], gap=r"\s+")
     parts = trie_alternation(data["parts_of_day"], gap=r"\s+")
     return re_compile(

@@ -12,13 +12,12 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.gate import gated
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.memo import short_text_args_cache
-from plateflow.yamlio import safe_load
 
 _WELL_ID = r"[A-Pa-p](?:[1-9]|1[0-9]|2[0-4])(?![0-9])"
 
@@ -44,8 +43,7 @@ def _name_patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
 
 @cache
 def _wells_table() -> dict:
-    return safe_load(
-        resources.files("plateflow.parse").joinpath("lexicon/wells.yaml").read_text("utf-8"))
+    return lexicon("wells.yaml")
 _SPOKEN_TO = r"(?:all\s+the\s+way\s+(?:across\s+|down\s+)?)?(?:to|through)"
 """A range's "to", also spoken: "columns 2 all the way to 12", "rows A all the way down to H"."""
 _APPOSED = r"\s*[,(]\s*(?={0}\s*(?:-|–|to|through)\s*{0})"
