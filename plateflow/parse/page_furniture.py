@@ -15,25 +15,32 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
+from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.regex_cache import compile as re_compile  # kept on disk
-from plateflow.yamlio import safe_load
 
 _LEADER = r"(?:\.[ \t]?){4,}|…{2,}|_{4,}"
 """A dot leader between a title and its page number ("........", ". . . .", "……")."""
 
 
+_ANY_LEADER = lazy_re(_LEADER)
+
+
 @cache
-def _furniture() -> re.Pattern[str]:
-    data = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/page_furniture.yaml").read_text("utf-8"))
+def _furniture(leaders: bool) -> re.Pattern[str]:
+    """The page furniture's lines; without ``leaders`` only the footers: the contents' entries
+    and heading need a leader, and trying an entry at every line costs a scan of up to 90
+    characters per line (2 % of a parse of a text with none)."""
+    data = lexicon("page_furniture.yaml")
     page = trie_alternation(data["page"], gap=r"\s+")
     of = trie_alternation(data["of"], gap=r"\s+")
     contents = trie_alternation(data["contents"], gap=r"\s+")
     footer = rf"(?:{page})[ \t]*\d{{1,3}}(?:[ \t]*(?:{of})[ \t]*\d{{1,3}})?|-[ \t]*\d{{1,3}}[ \t]*-"
     entry = rf"[^\n]{{1,90}}?[ \t]*(?:{_LEADER})[ \t]*\d{{1,3}}"
+    if not leaders:
+        return re_compile(rf"(?m)^[ \t]*(?:{footer})[ \t]*$", re.I)
     return re_compile(
         rf"(?m)^[ \t]*(?:{footer}|{entry}|(?:{contents})[ \t]*:?(?=[ \t]*\n{entry}))[ \t]*$",
         re.I)
@@ -49,7 +56,8 @@ def blank_page_furniture(text: str) -> str:
     def blank(match: re.Match[str]) -> str:
         return " " * len(match.group(0))
 
-    spans = [m.span() for m in _furniture().finditer(text)]
+    furniture = _furniture(_ANY_LEADER.search(text) is not None)
+    spans = [m.span() for m in furniture.finditer(text)]
     if not spans:
         return text
     out = list(text)
