@@ -11,12 +11,11 @@ from __future__ import annotations
 
 import re
 from functools import cache
-from importlib import resources
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_volumes
-from plateflow.yamlio import safe_load
 
 _SUBJECT = lazy_re(
     r"^\s*(?:the\s+|all\s+)?(?:(?:[\w-]+\s+){0,2}?wells?\b|rows?\s+[A-P]\b|columns?\s+\d{1,2}\b|"
@@ -26,8 +25,7 @@ _SUBJECT = lazy_re(
 
 @cache
 def _state() -> re.Pattern[str]:
-    table = safe_load(resources.files("plateflow.parse").joinpath(
-        "lexicon/wells.yaml").read_text("utf-8"))
+    table = lexicon("wells.yaml")
     return re.compile(rf"\b(?:{trie_alternation(map(str, table['content_states']))})\b", re.I)
 
 
