@@ -89,6 +89,10 @@ class CompileContext:
     step: int = 0
     volumes: dict[str, float] = field(default_factory=dict)
     touched: set[str] = field(default_factory=set)
+    given_own: set[str] = field(default_factory=set)
+    """Blank and control wells an earlier step filled with a reservoir liquid aimed at them
+    ("assay buffer into the NSB and B0 wells"): that was their own liquid, so a later
+    "standard or sample" dispense of the layout's liquids passes them by."""
     preloaded: dict[str, float] = field(default_factory=dict)
     plate_at: SlotRef | None = None
     lid_on: bool = False

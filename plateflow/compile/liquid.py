@@ -40,9 +40,11 @@ from plateflow.model.commands import (
     ReservoirPosition,
     SolutionWaste,
 )
+from plateflow.model.layout import WellRole
 from plateflow.model.platform import Head
 from plateflow.model.protocol import DispenseStep, TransferStep
 from plateflow.model.quantities import Range, resolve
+from plateflow.model.selection import names_wells
 
 _WASTE = SolutionWaste()
 """One shared instance: commands never mutate their locations."""
@@ -172,6 +174,10 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
     volume = required_volume(ctx, step.volume_ul, "dispense volume",
                              f"Add 100 µL of {_short(step.reagent)} to each well")
     wells = ctx.select(step.target)
+    if step.from_layout and step.target == "sample_like" and ctx.given_own:
+        wells = [w for w in wells if w not in ctx.given_own]
+    elif not step.from_layout and names_wells(step.target):
+        _note_given_own(ctx, wells)
     check_fill(ctx, wells, volume)
     if step.from_layout and ctx.samples_by_hand:
         dispense_by_hand(ctx, wells, volume)
@@ -205,6 +211,15 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                 ctx.add_each(group, volume)
                 mix_group(ctx, head, group, step.mix_cycles, step.mix_volume_ul)
             tips.end_block(ctx, head)
+
+
+def _note_given_own(ctx: CompileContext, wells: list[str]) -> None:
+    """Blank and control wells that a reservoir dispense named (not the whole plate, nor
+    "every well except ...") have their liquid: remember them for the layout dispense."""
+    for well in wells:
+        entry = ctx.layout.get(well)
+        if entry is not None and entry.role in (WellRole.BLANK, WellRole.CONTROL):
+            ctx.given_own.add(well)
 
 
 def blocks_by_volume(ctx: CompileContext, wells: list[str], volumes: dict[str, float]

@@ -81,4 +81,15 @@ def _words(names: list[str]) -> str:
     return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
 
 
-__all__ = ["ROLE_TARGETS", "WellSelection", "is_well_like"]
+def names_wells(target: object) -> bool:
+    """A dispense target that names the wells it reaches: explicit wells, groups or the
+    blank or control role ("into the NSB wells", "to wells B1-C2", "to the blank wells");
+    not the whole plate, the standards and samples, nor "every well except ..."."""
+    if isinstance(target, list):
+        return bool(target)
+    if isinstance(target, WellSelection):
+        return bool(target.include)
+    return target in ("blanks", "controls")
+
+
+__all__ = ["ROLE_TARGETS", "WellSelection", "is_well_like", "names_wells"]

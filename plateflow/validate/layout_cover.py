@@ -30,7 +30,8 @@ from functools import cache
 from typing import Any
 
 from plateflow.model.layout import SAMPLE_LIKE_ROLES, PlateLayout, WellRole
-from plateflow.model.protocol import StructuredProtocol
+from plateflow.model.protocol import DispenseStep, StructuredProtocol
+from plateflow.model.selection import names_wells
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.destination_check import check_destinations
@@ -95,6 +96,14 @@ def _short(wells: list[str]) -> list[str]:
     return list(dict.fromkeys(wells))
 
 
+def _named_additions(protocol: StructuredProtocol | None) -> set[int]:
+    """The reservoir dispenses that name the wells they reach (model.selection.names_wells)."""
+    if protocol is None:
+        return set()
+    return {i for i, s in enumerate(protocol.instrument) if isinstance(s, DispenseStep)
+            and not s.from_layout and names_wells(s.target)}
+
+
 def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
                  simulation: SimulationResult, samples_added: bool = True,
                  text_names_samples: bool = True) -> list[Finding]:
@@ -119,6 +128,7 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
     twice: list[str] = []
     foreign: list[str] = []
     series = dilution_series(layout, protocol, simulation)  # wells a serial chain fills
+    named_steps = _named_additions(protocol)
     for well, liquid in own_liquid.items():
         if well in series.calibrant_wells:
             continue  # its calibrant came by the in-plate dilution: checked by its level
@@ -137,7 +147,11 @@ def check_layout(layout: PlateLayout, protocol: StructuredProtocol | None,
             if not steps else None
         if stand_in is not None:
             standing_in.setdefault(stand_in, {})[well] = liquid
-        if not steps and stand_in is None:
+        if not steps and stand_in is None and not (
+                layout.get(well).role in (WellRole.BLANK, WellRole.CONTROL)
+                and any(e.step in named_steps for e in adds)):
+            # (a blank or control filled by a reservoir step that names it, "assay buffer
+            # into the NSB and B0 wells", has that liquid for its own)
             missing.append(well)
         elif len(steps) > 1:
             twice.append(well)
