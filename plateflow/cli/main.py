@@ -10,7 +10,10 @@ from __future__ import annotations
 import functools
 import gc
 import importlib
+import importlib.util
 import os
+import sys
+import types
 from collections.abc import Callable
 from typing import Any, TypeVar
 
@@ -57,6 +60,56 @@ _start_up.pause()
 # importlib.metadata and scanning them: ~50 ms of each CLI start); plateflow uses none.
 # A user who does can say so: an explicit PYDANTIC_DISABLE_PLUGINS is kept.
 os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
+_PLUGINS_OFF = ("__all__", "1", "true")
+"""The values of PYDANTIC_DISABLE_PLUGINS with which pydantic's plugin loader finds none."""
+
+
+class _PluginLoaderStandIn:
+    """Imported in place of pydantic's plugin loader while plugins are off.
+
+    Even with plugins off, that module imports :mod:`importlib.metadata` (and with it
+    email, csv, zipfile: ~25-40 ms of CPU, 5 % of a ``plateflow translate``) only to return
+    no plugins.  This finder gives ``pydantic.plugin._loader`` a module whose
+    ``get_plugins`` returns none while PYDANTIC_DISABLE_PLUGINS says off; once it says
+    otherwise, or anything else of the loader is asked for, the real module is imported
+    and takes its place, so pydantic behaves exactly as without the stand-in.
+    """
+
+    NAME = "pydantic.plugin._loader"
+
+    def find_spec(self, name: str, path: Any = None, target: Any = None) -> Any:
+        if name != self.NAME or os.environ.get("PYDANTIC_DISABLE_PLUGINS") not in _PLUGINS_OFF:
+            return None
+        return importlib.util.spec_from_loader(name, self)
+
+    def create_module(self, spec: Any) -> None:
+        return None  # the usual module object
+
+    def exec_module(self, module: types.ModuleType) -> None:
+        sys.meta_path.remove(self)  # one stand-in; a later import of the name is the real one
+
+        def real() -> types.ModuleType:
+            if sys.modules.get(self.NAME) is module:
+                del sys.modules[self.NAME]
+            return importlib.import_module(self.NAME)
+
+        def get_plugins() -> Any:
+            if os.environ.get("PYDANTIC_DISABLE_PLUGINS") in _PLUGINS_OFF:
+                return ()
+            return real().get_plugins()
+
+        def other(name: str) -> Any:
+            if name.startswith("__"):  # the import system asking (``__path__``: a package?)
+                raise AttributeError(name)
+            return getattr(real(), name)
+
+        module.get_plugins = get_plugins  # type: ignore[attr-defined]
+        module.__getattr__ = other  # type: ignore[attr-defined]
+
+
+if os.environ.get("PYDANTIC_DISABLE_PLUGINS") in _PLUGINS_OFF and \
+        _PluginLoaderStandIn.NAME not in sys.modules:
+    sys.meta_path.insert(0, _PluginLoaderStandIn())
 import typer  # noqa: E402 - after the setting above (typer imports pydantic)
 from typer.core import TyperGroup  # noqa: E402
 

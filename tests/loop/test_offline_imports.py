@@ -186,16 +186,15 @@ def test_the_recorded_version_is_the_packages_own_and_pyprojects():
 
 def test_a_cli_translate_with_settled_caches_loads_no_yaml_toml_or_plugin_scan(tmp_path):
     # the word tables come from their JSON copy and no config file exists: PyYAML and
-    # tomllib stay unloaded, and pydantic looks for no plugins (issue 15, start-up time)
+    # tomllib stay unloaded, and pydantic looks for no plugins: not even importlib.metadata,
+    # which its loader would import only to find none (issue 15, start-up time)
     env = {**os.environ, "PLATEFLOW_HOME": str(tmp_path / "home"), "HOME": str(tmp_path)}
     env.pop("PLATEFLOW_CONFIG", None)
     env.pop("PYDANTIC_DISABLE_PLUGINS", None)
     script = ("import sys, atexit\n"
               "atexit.register(lambda: print('LOADED', sorted(m for m in sys.modules if m in "
-              "('yaml', 'tomllib'))))\n"
+              "('yaml', 'tomllib', 'importlib.metadata'))))\n"
               "from plateflow.cli.main import app\n"
-              "import pydantic.plugin._loader as plugins\n"
-              "atexit.register(lambda: print('PLUGINS', plugins._plugins))\n"
               "app()\n")
     args = [sys.executable, "-c", script, "translate", str(EXAMPLE) + ".txt", "--layout",
             str(EXAMPLE) + "_layout.csv", "--no-store", "-q"]
@@ -203,5 +202,4 @@ def test_a_cli_translate_with_settled_caches_loads_no_yaml_toml_or_plugin_scan(t
                            capture_output=True, text=True, timeout=300) for i in range(2)]
     assert [r.returncode for r in runs] == [0, 0], [r.stderr[-500:] for r in runs]
     lines = runs[1].stdout.splitlines()
-    assert "LOADED []" in lines, lines[-3:]
-    assert "PLUGINS None" in lines, lines[-3:]  # never scanned the entry points
+    assert "LOADED []" in lines, lines[-3:]  # never scanned the entry points
