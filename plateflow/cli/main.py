@@ -17,6 +17,8 @@ import types
 from collections.abc import Callable
 from typing import Any, TypeVar
 
+from plateflow import code_cache
+
 F = TypeVar("F", bound=Callable[..., Any])
 
 
@@ -110,6 +112,7 @@ class _PluginLoaderStandIn:
 if os.environ.get("PYDANTIC_DISABLE_PLUGINS") in _PLUGINS_OFF and \
         _PluginLoaderStandIn.NAME not in sys.modules:
     sys.meta_path.insert(0, _PluginLoaderStandIn())
+code_cache.install()  # before typer, pydantic and plateflow define their dataclasses
 import typer  # noqa: E402 - after the setting above (typer imports pydantic)
 from typer.core import TyperGroup  # noqa: E402
 
