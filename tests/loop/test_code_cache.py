@@ -9,6 +9,7 @@ forgetting everything, as a new process would.  The cache is put in front of
 
 from __future__ import annotations
 
+import builtins
 import dataclasses
 import os
 import subprocess
@@ -46,9 +47,9 @@ def _next_process() -> None:
 
 def _define(cached: bool, monkeypatch) -> tuple[type, type]:
     """A plain and a frozen dataclass, through the cache or through ``exec`` itself."""
-    with monkeypatch.context() as patch:
-        if cached:
-            patch.setattr(dataclasses, "exec", code_cache._exec, raising=False)
+    with monkeypatch.context() as patch:  # (the CLI, imported by another test, installs it)
+        patch.setattr(dataclasses, "exec", code_cache._exec if cached else builtins.exec,
+                      raising=False)
 
         @dataclasses.dataclass
         class Well:
@@ -97,7 +98,6 @@ def test_methods_made_through_the_cache_are_execs_own(home, monkeypatch):
     second = _define(True, monkeypatch)
     assert not code_cache._learned  # every text came back from the file
     _same_classes(second, plain)
-    assert not hasattr(dataclasses, "exec")  # the test's patch is gone
 
 
 def test_the_file_is_written_only_by_a_process_that_learned_something(home, monkeypatch):
