@@ -37,7 +37,7 @@ from plateflow.cache_home import cache_file, write_atomic
 __all__ = ["cache_path", "install"]
 
 FORMAT = "plateflow-code-cache-v1"
-MAX_ENTRIES = 4096
+MAX_ENTRIES = 2048
 """Past this many entries the file keeps only the texts this process compiled or read (a
 translate uses about 360; an edited dataclass writes new texts, the old ones age out so)."""
 _DIGEST = 4  # the file starts with a CRC-32 of the rest
@@ -47,8 +47,11 @@ try:  # the bytecode's version: code objects of another one must never be read b
 except ImportError:  # pragma: no cover - an interpreter without it: no cache
     _MAGIC = None
 
-_disk: dict[str, CodeType] | None = None  # the file's entries; None: not read yet
-_learned: dict[str, CodeType] = {}  # entries this process compiled, written at exit
+Entry = bytes
+"""A code object as ``marshal.dumps`` writes it: read back only when its text is run (the
+file's few hundred entries load in ~1 ms; their code objects together would take ~7)."""
+_disk: dict[str, Entry] | None = None  # the file's entries; None: not read yet
+_learned: dict[str, Entry] = {}  # entries this process compiled, written at exit
 _used: set[str] = set()  # texts this process ran
 _rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
 _installed = False
@@ -76,15 +79,32 @@ def install() -> None:
 def _exec(source: Any, globals: Any = None, locals: Any = None) -> None:  # noqa: A002
     """``exec(source, globals, locals)``, a source text's code object from the cache."""
     if type(source) is str:
-        code = _entries().get(source)
+        code = _from_cache(source)
         if code is None:
             # as exec compiles a text: "<string>", and dataclasses' own (no) future flags
             code = builtins.compile(source, "<string>", "exec", dont_inherit=True)
-            _entries()[source] = _learned[source] = code
+            _entries()[source] = _learned[source] = marshal.dumps(code)
             _register()
         _used.add(source)
         source = code
     builtins.exec(source, globals, locals)
+
+
+def _from_cache(source: str) -> CodeType | None:
+    global _rewrite
+    entry = _entries().get(source)
+    if entry is None:
+        return None
+    try:
+        code = marshal.loads(entry)
+        if type(code) is not CodeType:
+            raise TypeError("not a code object")
+    except Exception:  # noqa: BLE001 - a damaged entry: compile it again, rewrite the file
+        del _entries()[source]
+        _rewrite = True
+        _register()
+        return None
+    return code
 
 
 def _digest(payload: bytes) -> bytes:
@@ -97,7 +117,7 @@ def _trusted(stat: os.stat_result) -> bool:
     return (getuid is None or stat.st_uid == getuid()) and not stat.st_mode & 0o022
 
 
-def _read() -> dict[str, CodeType]:
+def _read() -> dict[str, Entry]:
     """The file's entries; {} where there is none or it is not to be trusted, and {}
     (marked for rewriting) where it is damaged or was written by another interpreter."""
     global _rewrite
@@ -117,7 +137,7 @@ def _read() -> dict[str, CodeType]:
         head, version, magic, entries = marshal.loads(data[_DIGEST:])
         if (head, version, magic) != (FORMAT, sys.hexversion, _MAGIC) or \
                 not isinstance(entries, dict) or \
-                not all(type(code) is CodeType for code in entries.values()):
+                not all(type(entry) is bytes for entry in entries.values()):
             raise ValueError("a foreign cache file")
     except Exception:  # noqa: BLE001 - marshal raises EOFError, ValueError, TypeError ...
         _rewrite = True
@@ -126,7 +146,7 @@ def _read() -> dict[str, CodeType]:
     return entries
 
 
-def _entries() -> dict[str, CodeType]:
+def _entries() -> dict[str, Entry]:
     global _disk
     if _disk is None:
         _disk = _read()

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import builtins
 import dataclasses
+import marshal
 import os
 import subprocess
 import sys
+import zlib
 from pathlib import Path
 
 import pytest
@@ -111,7 +113,7 @@ def test_the_file_is_written_only_by_a_process_that_learned_something(home, monk
     assert path.stat().st_mtime_ns == written
 
 
-@pytest.mark.parametrize("spoil", ["flip", "foreign", "open to others"])
+@pytest.mark.parametrize("spoil", ["flip", "foreign", "not code", "open to others"])
 def test_a_damaged_foreign_or_shared_file_is_not_read(home, monkeypatch, spoil):
     plain = _define(False, monkeypatch)
     _define(True, monkeypatch)
@@ -121,11 +123,11 @@ def test_a_damaged_foreign_or_shared_file_is_not_read(home, monkeypatch, spoil):
     if spoil == "flip":
         data[len(data) // 2] ^= 0x40
         path.write_bytes(bytes(data))
-    elif spoil == "foreign":
-        import marshal
-        import zlib
-
-        payload = marshal.dumps(("plateflow-code-cache-v1", 0, b"????", {}))
+    elif spoil in ("foreign", "not code"):
+        head, version, magic, entries = marshal.loads(bytes(data[4:]))
+        payload = marshal.dumps(("plateflow-code-cache-v1", 0, b"????", {}) if spoil == "foreign"
+                                else (head, version, magic, dict.fromkeys(entries,
+                                                                          marshal.dumps(42))))
         path.write_bytes(zlib.crc32(payload).to_bytes(4, "little") + payload)
     else:
         path.chmod(0o666)  # anyone could have put code in it
