@@ -1,15 +1,18 @@
-"""The methods :mod:`dataclasses` writes, compiled once and kept on disk.
+"""The code :mod:`dataclasses` and :class:`typing.ForwardRef` compile, compiled once and kept
+on disk.
 
 A ``@dataclass`` writes the source of its ``__init__``, ``__repr__``, ``__eq__`` (and, when
 frozen, ``__setattr__``, ``__delattr__``, ``__hash__``) and compiles each with ``exec``:
 ~1 ms of CPU per class, the compiling nearly all of it.  A ``plateflow translate`` creates
 about 90 dataclasses (its own, typer's, pydantic's, annotated_types'), ~50 ms of each run
-(issue 15).  :func:`install` gives the :mod:`dataclasses` module an ``exec`` of its own that
-takes the code object of a source text it has seen before from
-``$PLATEFLOW_HOME/code-cache-v1-<python version>.marshal`` (beside the regex cache, and off
-with the same ``PLATEFLOW_YAML_CACHE=0``) and runs it as ``exec`` runs the text: the same
-code (compiled as ``exec`` compiles it: file name ``<string>``, no inherited ``__future__``
-flags), the same globals and namespace, so the same methods.
+(issue 15).  A pydantic model of a module with postponed annotations compiles each field's
+annotation text (a :class:`typing.ForwardRef`): ~1400 in a translate, ~25 ms.
+:func:`install` gives both modules a ``exec`` / ``compile`` of their own that takes the
+code object of a text seen before from ``$PLATEFLOW_HOME/code-cache-v1-<python
+version>.marshal`` (beside the regex cache, and off with the same ``PLATEFLOW_YAML_CACHE=0``)
+and uses it as the builtin uses the text: the same code (compiled as they compile it: file
+name ``<string>``, no inherited ``__future__`` flags), the same globals and namespace, so
+the same methods and the same annotations.
 
 The file is tied to the interpreter (``sys.hexversion`` and the bytecode magic number, in its
 name and its header), each entry to the exact source text; its first bytes are a checksum
@@ -52,7 +55,7 @@ Entry = bytes
 file's few hundred entries load in ~1 ms; their code objects together would take ~7)."""
 _disk: dict[str, Entry] | None = None  # the file's entries; None: not read yet
 _learned: dict[str, Entry] = {}  # entries this process compiled, written at exit
-_used: set[str] = set()  # texts this process ran
+_memo: dict[str, CodeType] = {}  # this process's code objects, by mode and text
 _rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
 _installed = False
 
@@ -65,34 +68,60 @@ def cache_path() -> Any:
 
 
 def install() -> None:
-    """Let :mod:`dataclasses` compile through the cache (idempotent; nothing where the cache
-    is off or this interpreter's :mod:`dataclasses` is not one this was written for)."""
+    """Let :mod:`dataclasses` and :class:`typing.ForwardRef` compile through the cache
+    (idempotent; nothing where the cache is off, and each only where its module compiles as
+    the one this was written for: by the name ``exec``, ``compile``, looked up globally)."""
     global _installed
     import dataclasses
+    import typing
 
-    if _installed or cache_path() is None or not hasattr(dataclasses, "_create_fn"):
+    if _installed or cache_path() is None:
         return
     _installed = True
-    dataclasses.exec = _exec  # type: ignore[attr-defined] - a module global shadows the builtin
+    create = getattr(dataclasses, "_create_fn", None)
+    if create is not None and "exec" in create.__code__.co_names:
+        dataclasses.exec = _exec  # type: ignore[attr-defined] - shadows the builtin there only
+    if "compile" in typing.ForwardRef.__init__.__code__.co_names:
+        typing.compile = _compile  # type: ignore[attr-defined]
 
 
 def _exec(source: Any, globals: Any = None, locals: Any = None) -> None:  # noqa: A002
-    """``exec(source, globals, locals)``, a source text's code object from the cache."""
+    """``exec(source, globals, locals)`` for :mod:`dataclasses` (which always passes its
+    globals), a source text's code object from the cache."""
     if type(source) is str:
-        code = _from_cache(source)
-        if code is None:
-            # as exec compiles a text: "<string>", and dataclasses' own (no) future flags
-            code = builtins.compile(source, "<string>", "exec", dont_inherit=True)
-            _entries()[source] = _learned[source] = marshal.dumps(code)
-            _register()
-        _used.add(source)
-        source = code
+        source = _code(source, "exec")
     builtins.exec(source, globals, locals)
 
 
-def _from_cache(source: str) -> CodeType | None:
+def _compile(source: Any, filename: Any, mode: str, flags: int = 0,
+             dont_inherit: bool = False, optimize: int = -1) -> Any:
+    """``compile`` for :class:`typing.ForwardRef` (an annotation's text, such as
+    ``"float | None"``: pydantic makes one for every field of every model of a module that
+    postpones its annotations, ~1400 in a translate, 375 different texts)."""
+    if type(source) is str and filename == "<string>" and not flags and optimize == -1:
+        return _code(source, mode)
+    # typing has no __future__ flags to pass on: as if called from there
+    return builtins.compile(source, filename, mode, flags, True, optimize)
+
+
+def _code(source: str, mode: str) -> CodeType:
+    """The code object of ``source`` compiled in ``mode`` as ``exec`` or ``compile`` called
+    from a module without ``__future__`` imports compiles it (file name ``<string>``)."""
+    key = f"{mode}:{source}"
+    code = _memo.get(key)
+    if code is None:
+        code = _from_cache(key)
+        if code is None:  # (a SyntaxError is the caller's, as from compile itself)
+            code = builtins.compile(source, "<string>", mode, dont_inherit=True)
+            _entries()[key] = _learned[key] = marshal.dumps(code)
+            _register()
+        _memo[key] = code
+    return code
+
+
+def _from_cache(key: str) -> CodeType | None:
     global _rewrite
-    entry = _entries().get(source)
+    entry = _entries().get(key)
     if entry is None:
         return None
     try:
@@ -100,7 +129,7 @@ def _from_cache(source: str) -> CodeType | None:
         if type(code) is not CodeType:
             raise TypeError("not a code object")
     except Exception:  # noqa: BLE001 - a damaged entry: compile it again, rewrite the file
-        del _entries()[source]
+        del _entries()[key]
         _rewrite = True
         _register()
         return None
@@ -173,7 +202,7 @@ def _write() -> None:
     _disk = None
     merged = {**_entries(), **_learned}
     if len(merged) > MAX_ENTRIES:
-        merged = {text: code for text, code in merged.items() if text in _used}
+        merged = {key: entry for key, entry in merged.items() if key in _memo}
     payload = marshal.dumps((FORMAT, sys.hexversion, _MAGIC, merged))
     if write_atomic(path, _digest(payload) + payload):
         _learned.clear()

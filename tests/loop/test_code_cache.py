@@ -1,5 +1,6 @@
-"""The on-disk cache of the methods :mod:`dataclasses` compiles (issue 15) gives the methods
-``exec`` would have made, or is not used.
+"""The on-disk cache of the code :mod:`dataclasses` and :class:`typing.ForwardRef` compile
+(issue 15) gives the methods ``exec`` and the annotations ``compile`` would have made, or
+is not used.
 
 Each test has its own ``$PLATEFLOW_HOME`` (where the cache file lives) and a fresh
 in-process state; a "second process" is simulated by writing the file at "exit" and
@@ -15,6 +16,7 @@ import marshal
 import os
 import subprocess
 import sys
+import typing
 import zlib
 from pathlib import Path
 
@@ -29,7 +31,7 @@ def _forget() -> None:
     """What a new process knows: nothing."""
     code_cache._disk = None
     code_cache._learned.clear()
-    code_cache._used.clear()
+    code_cache._memo.clear()
     code_cache._rewrite = False
 
 
@@ -140,9 +142,33 @@ def test_a_damaged_foreign_or_shared_file_is_not_read(home, monkeypatch, spoil):
     assert not code_cache._learned
 
 
+def test_annotations_compiled_through_the_cache_are_compiles_own(home, monkeypatch):
+    texts = ["float | None", "list[tuple[int, str]]", "dict[str, 'Well']", "*tuple[int]"]
+    plain = [typing.ForwardRef(text) for text in texts]
+    for _ in range(2):
+        monkeypatch.setattr(typing, "compile", code_cache._compile, raising=False)
+        cached = [typing.ForwardRef(text) for text in texts]
+        with pytest.raises(SyntaxError, match="Forward reference must be an expression"):
+            typing.ForwardRef("float |")
+        hints = typing.get_type_hints(_Hinted)  # (postponed: its annotations are texts)
+        monkeypatch.undo()
+        for ours, theirs in zip(cached, plain, strict=True):
+            assert ours == theirs and ours.__forward_code__ == theirs.__forward_code__
+        assert hints == {"a": float | None, "b": list[tuple[int, str]]}
+        _next_process()
+    assert not code_cache._learned and code_cache.cache_path().exists()
+
+
+class _Hinted:
+    a: float | None
+    b: list[tuple[int, str]]
+
+
 def _installed(env: dict[str, str]) -> str:
     script = ("import dataclasses\nfrom plateflow.cli.main import app\n"
-              "print(getattr(dataclasses, 'exec', None) is not None)\n")
+              "import typing\n"
+              "print(getattr(dataclasses, 'exec', None) is not None, "
+              "getattr(typing, 'compile', None) is not None)\n")
     done = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True,
                           text=True, timeout=120, env={**os.environ, **env})
     assert done.returncode == 0, done.stderr
@@ -150,6 +176,7 @@ def _installed(env: dict[str, str]) -> str:
 
 
 def test_the_cli_installs_it_unless_the_caches_are_off(tmp_path):
-    assert _installed({"PLATEFLOW_HOME": str(tmp_path), "PLATEFLOW_YAML_CACHE": "1"}) == "True"
+    home = str(tmp_path)
+    assert _installed({"PLATEFLOW_HOME": home, "PLATEFLOW_YAML_CACHE": "1"}) == "True True"
     assert list(tmp_path.glob("code-cache-v1-*.marshal"))  # typer's dataclasses, at exit
-    assert _installed({"PLATEFLOW_HOME": str(tmp_path), "PLATEFLOW_YAML_CACHE": "0"}) == "False"
+    assert _installed({"PLATEFLOW_HOME": home, "PLATEFLOW_YAML_CACHE": "0"}) == "False False"
