@@ -20,7 +20,8 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.wells import _WELL_ID, GRIDS, Grid, line_wells
 
 _LONE_WELL = lazy_re(rf"\s*(?:(?:the\s+)?wells?\s+)?({_WELL_ID})(?![\w/])")
-_FIRST_WORDS = ("except", "excluding", "other", "apart", "save")
+_FIRST_WORDS = ("except", "excluding", "other", "apart", "save", "not", "skip", "omit", "leav",
+                "avoid")
 """The first words of the leaving-out words the split pattern reads (lower-case): a text with
 none of them leaves no wells out."""
 

@@ -114,6 +114,20 @@ _GROUP_NOUN = {"blanks": "blank", "standards": "standard", "samples": "sample",
                "controls": "control", "sample_like": "standards and samples"}
 
 
+_NOT_TO = lazy_re(r"\b(?:but\s+)?not\s+(?:to|into|in|onto)\b", re.I)
+
+
+def _negated(clause: str, destination: str) -> str:
+    """"100 µL per well (B2-G11), NOT to the PBS outer wells": the phrase after "not to" is
+    the wells left out, the wells before it the destination, read as "B2-G11 except the
+    outer wells" (read alone, the destination was the outer wells, exactly the wrong ones)."""
+    negated = _NOT_TO.search(clause)
+    head = destination.split(".")[0].strip()  # (the reader may append " per well")
+    if negated is None or not head or head not in clause[negated.end():]:
+        return destination
+    return f"{clause[:negated.start()]} except {clause[negated.end():]}"
+
+
 def build_dispense(clause: str, reagent: str, destination: str, subject: str = "",
                    grid: Grid = GRIDS[96]) -> DispenseStep:
     """Add a liquid: reagent phrase, per-well volume, layout group or reservoir reagent;
@@ -140,7 +154,8 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
     if target and reagent and not _FORMAT_SAMPLE_WORDS.search(reagent):
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({_GROUP_NOUN[target]})"
-    aimed = aimed_wells(without_order(destination), grid) if destination else None
+    aimed = aimed_wells(without_order(_negated(clause, destination)), grid) \
+        if destination else None
     left_out = aimed if isinstance(aimed, WellSelection) else None  # "every well except A1"
     wells = aimed if isinstance(aimed, list) else [] if left_out else \
         _aimed_lines(without_order(destination), grid)

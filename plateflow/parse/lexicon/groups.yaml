@@ -26,7 +26,8 @@ every:             # "every well except ...": the whole used plate
   [every, all, all the, all of the, each, all other, every other, all used, all remaining]
 except:            # words that leave groups out of "every well"
   [except, except for, excluding, but, but not, other than, apart from, save for, bar,
-   not to, not into, skipping, omitting, leaving out]
+   not to, not into, not in, not, never to, never into, skipping, omitting, leaving out,
+   avoiding]
 # Words before a role word that do not narrow it: "the remaining control wells" are the
 # control wells. Any other word there names a group of that role ("the maximum-release
 # control wells", "the high control wells"): the layout's group of that name, else the
