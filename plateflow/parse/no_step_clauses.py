@@ -28,11 +28,13 @@ _RECIPE = lazy_re(
 plate or run needs ("Per plate 10.5 mL", "for 2 plates: 21 mL"), a make-up written as a sum
 ("10.5 mL = 52.5 µL dye + 10.45 mL buffer"); "for each plate: 100 µL per well" is per well."""
 
-_MANNER = (r"(?:(?:very|extra|more|most)\s+)?(?:gently|slowly|carefully|softly|steadily|smoothly|"
-           r"dropwise|with\s+care|against\s+the\s+(?:well\s+)?walls?|down\s+the\s+(?:side|wall)s?)")
+MANNER = (r"(?:(?:very|extra|more|most)\s+)?(?:gently|slowly|carefully|softly|steadily|smoothly|"
+           r"dropwise|with\s+care|(?:against|along|onto|on|down)\s+the\s+(?:well\s+)?(?:side|wall)s?"
+           r"(?:\s+of\s+the\s+wells?)?)")
 _MANNER_ONLY = lazy_re(
-    rf"^\W*(?:{_MANNER}\b[\s,;]*(?:and\s+)?)+(?:(?:no|without|avoid\w*|(?:taking\s+care\s+)?"
-    r"not\s+to\s+(?:make|create|introduce|form))\s+(?:any\s+)?(?:air\s+)?bubbles?\b[\s\W]*)?$",
+    rf"^\W*(?:{MANNER}\b[\s,;]*(?:and\s+)?)+(?:(?:no|without|avoid\w*|(?:taking\s+care\s+)?"
+    r"not\s+to\s+(?:make|create|introduce|form))\s+(?:any\s+)?(?:air\s+)?bubbles?\b[\s\W]*)?"
+    r"[\s.!]*$",
     re.I)
 """What "pipette" is given when it says how to pipette ("pipette gently, no bubbles", "pipette
 slowly and carefully"), not what: the addition it belongs to is already written."""

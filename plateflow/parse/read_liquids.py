@@ -153,9 +153,11 @@ class LiquidSteps:
     def _do_dispense(self, verb: str, clause: str, obj: str, reagent_text: str,
                      section: str, kind: str = "dispense") -> bool:
         ctx = self.ctx
-        if verb in {"pipette", "pipet"} and (re.match(r"^\s*(?:up\s+and\s+down|it|them)\b", obj,
-                                                       re.I) or only_manner(obj)):
-            return False  # "pipette up and down" mixes, "pipette gently" says how: no new liquid
+        if verb in {"pipette", "pipet"} and re.match(r"^\s*(?:up\s+and\s+down|it|them)\b", obj,
+                                                      re.I) or only_manner(obj):
+            # "pipette up and down" mixes; "pipette gently", "dispense slowly down the wall"
+            # say how the addition already written is done: no new liquid
+            return False
         if verb in {"apply", "add", "attach"} and _LID_WORDS.search(_mask_parens(obj)) and \
                 not find_volumes(obj):
             # "Apply a plate sealer", "add a new adhesive strip": a lid, no liquid

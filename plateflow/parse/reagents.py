@@ -20,6 +20,7 @@ from plateflow.parse.lazy import compile_started as re_compile  # first characte
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.name_conditions import strip_conditions
+from plateflow.parse.no_step_clauses import MANNER
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.reagent_keys import reagent_key
 from plateflow.parse.wait_steps import DARK, SHAKING
@@ -31,7 +32,7 @@ _PAREN = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
 _LEAD_NOISE = lazy_re(
     r"^(?:\s*(?:in\s+(?:duplicate|triplicate|quadruplicate|replicates?)|sequentially|"
     r"immediately|gently|carefully|slowly|quickly|then|also|again|instead|each\s+of|one\s+of|"
-    r"directly|straight|approximately|about|exactly|an?\s+equal\s+volume\s+of|(?:an?\s+|the\s+)?(?:total|final)\s+volumes?\s+of|(?:the\s+)?(?:appropriate\s+|required\s+|"
+    r"(?:straight|right)\s+away|at\s+once|without\s+delay|directly|straight|approximately|about|exactly|an?\s+equal\s+volume\s+of|(?:an?\s+|the\s+)?(?:total|final)\s+volumes?\s+of|(?:the\s+)?(?:appropriate\s+|required\s+|"
     r"corresponding\s+|respective\s+|same\s+|indicated\s+)?(?:amounts?|volumes?)\s+of)\b[\s,]*)+",
     re.I,
 )
@@ -264,11 +265,15 @@ def clean_phrase(text: str) -> str:
     phrase = _COUNTED_NOUN.sub("", phrase)  # "6 standards", "40 samples"
     phrase = _LIST_ARTICLE.sub(r"\1", phrase)
     phrase = strip_conditions(phrase)  # "o/n 4C" names no liquid
+    if " " in phrase:
+        phrase = _MANNER_TAIL.sub("", phrase)  # "medium slowly down the wall": the medium
     if len(phrase) > 80:
         phrase = phrase[:80].rsplit(" ", 1)[0]
     return phrase
 
 
+_MANNER_TAIL = lazy_re(rf"\s+(?:{MANNER}\b[\s,]*(?:and\s+)?)+$", re.I)
+"""How a liquid goes in, after its name: "medium slowly down the wall", "PBS gently"."""
 _VERB_ITEM = lazy_re(
     r"^(?:then\s+)?(?:aspirate|tap|blot|flick|decant|discard|remove|empty|invert|repeat|incubate|"
     r"wash|rinse|mix|shake|add|cover|seal|read|wait|dry|pat|drain|dump|leave)\b", re.I)
