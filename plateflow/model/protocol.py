@@ -83,6 +83,15 @@ class DispenseStep(_Step):
     mix_volume_ul: Amount | None = Field(
         default=None, description="Volume of each mixing cycle (\"mix 5 times with 40 µL\"); "
         "by default what the well holds, at most the tip's capacity.")
+    within_s: Amount | None = Field(
+        default=None, exclude_if=at_default(None),
+        description="The addition must be done within this many seconds of an earlier step "
+        "(\"the conjugate must go in within 10 minutes of the samples\"): from that step's "
+        "first dispense to this one's last.")
+    within_of: str | None = Field(
+        default=None, exclude_if=at_default(None),
+        description="What that time counts from, as the text names it (\"the samples\"); "
+        "None: the addition before this one.")
 
 
 class TransferStep(_Step):

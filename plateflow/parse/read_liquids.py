@@ -69,6 +69,7 @@ from plateflow.parse.steps import (
     build_transfer,
 )
 from plateflow.parse.stop_objects import stops_no_reaction
+from plateflow.parse.time_limit import without_time_limits
 from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.well_totals import without_well_total
@@ -266,7 +267,7 @@ class LiquidSteps:
         timed = bool(find_durations(clause) or find_temperatures(clause))
         wants_wait = kind in {"develop", "incubate_in"} or (
             kind in {"coat", "block"} and timed) or (
-            kind == "dispense" and bool(find_durations(_mask_parens(clause))))
+            kind == "dispense" and bool(find_durations(without_time_limits(_mask_parens(clause)))))
         if wants_wait:
             self._emit(build_incubate(clause), clause)
         return True

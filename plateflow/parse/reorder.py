@@ -123,6 +123,11 @@ def merge_restated(drafts: list[Draft]) -> list[Draft]:
                     out[-1] = draft
                     step.warnings = [w for w in step.warnings if w not in last.warnings] + [
                         w for w in last.warnings if not w.startswith("no volume")]
+                kept, gone = out[-1].step, step if out[-1].step is last else last
+                if kept.within_s is None and gone.within_s is not None:
+                    # "The antibody should be added no later than 5 min after ...": the
+                    # restated addition's limit stays with the one it restates
+                    kept.within_s, kept.within_of = gone.within_s, gone.within_of
                 continue
         out.append(draft)
     return out

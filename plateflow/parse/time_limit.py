@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from plateflow.model.protocol import ReadStep
+from plateflow.model.protocol import DispenseStep, ReadStep
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations
@@ -37,6 +37,14 @@ def find_time_limit(text: str) -> tuple[float, str | None] | None:
     return float(durations[0].value), what
 
 
+def without_time_limits(text: str) -> str:
+    """``text`` with each time limit blanked (same length): "no later than 5 min after the
+    standards" is no wait of 5 min."""
+    if not any(w in text for w in ("within", "later", "more", "most")):
+        return text
+    return _LIMIT.sub(lambda m: " " * len(m.group(0)), text)
+
+
 def time_limit_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
     """Give the read of the sentence at ``start`` the time limit the sentence states.
 
@@ -44,7 +52,18 @@ def time_limit_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None
     the substrate") the limit is the first read's: the others follow it by the cycle.
     """
     reads = [d for d in ctx.drafts_at(start) if isinstance(d.step, ReadStep)]
-    if not reads or reads[0].step.within_s is not None:
+    if not reads:
+        # "Add 50 µL conjugate within 10 min of adding the samples": an addition's limit,
+        # counted from the step it names (an addition's limit always names one)
+        adds = [d for d in ctx.drafts_at(start) if isinstance(d.step, DispenseStep)]
+        if not adds:  # "The antibody should be added no later than ...": restated, merged
+            _addition_limit(ctx, text)
+            return
+        found = find_time_limit(text)
+        if found is not None and found[1] and adds[-1].step.within_s is None:
+            adds[-1].step.within_s, adds[-1].step.within_of = found
+        return
+    if reads[0].step.within_s is not None:
         return
     found = find_time_limit(text)
     if found is not None:
@@ -59,12 +78,39 @@ _ABOUT_THE_READ = lazy_re(
     re.I)
 
 
+_ABOUT_AN_ADDITION = lazy_re(
+    r"^\W*(?:the\s+)?(?P<liquid>[\w -]{2,40}?)\s+(?:must|should|has\s+to|have\s+to|is\s+to|"
+    r"are\s+to|needs?\s+to)\s+(?:go\s+in(?:to\s+the\s+wells?)?|be\s+(?:added|dispensed|"
+    r"pipetted|in\s+the\s+wells?))\b", re.I)
+"""A note that limits an addition: "The conjugate must go in within 10 minutes of the
+samples", "the antibody should be added no later than 5 min after the standards"."""
+
+
+def _addition_limit(ctx: ParseContext, text: str) -> bool:
+    """Keep such a note's limit on the last addition of the liquid it names."""
+    about = _ABOUT_AN_ADDITION.search(text)
+    found = find_time_limit(text) if about else None
+    if found is None or not found[1]:
+        return False
+    words = {w[:5] for w in about.group("liquid").lower().split() if len(w) > 2}
+    for draft in reversed(ctx.drafts):
+        step = draft.step
+        if isinstance(step, DispenseStep) and words & {
+                w[:5] for w in step.reagent.lower().split()}:
+            if step.within_s is not None:
+                return False
+            step.within_s, step.within_of = found
+            return True
+    return False
+
+
 def time_limit_of_a_note(ctx: ParseContext, text: str) -> bool:
     """ "The first read must start within 1 min of substrate addition.": a sentence about
     the read with no step of its own limits the last read before it (the first read of
-    its cycle).  True when the limit was kept."""
+    its cycle); "The conjugate must go in within 10 minutes of the samples" limits the last
+    addition of the conjugate.  True when the limit was kept."""
     if not _ABOUT_THE_READ.search(text):
-        return False
+        return _addition_limit(ctx, text)
     found = find_time_limit(text)
     if found is None:
         return False

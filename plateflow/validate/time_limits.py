@@ -59,8 +59,12 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
     times: list[tuple[float, float]] | None = None
     findings: list[Finding] = []
     for r, read in enumerate(protocol.instrument):
-        limit = resolve(read.within_s) if isinstance(read, ReadStep) else None
+        limit = resolve(read.within_s) if isinstance(read, ReadStep | DispenseStep) else None
         if limit is None:
+            continue
+        if isinstance(read, DispenseStep):
+            findings += _addition_limit(protocol, sequence, platform, r, limit,
+                                        index := index or command_index(sequence))
             continue
         assert isinstance(read, ReadStep)
         origin = limit_origin(protocol, r, read.within_of)
@@ -104,6 +108,52 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
                 fix="move the by-hand work before that step, or acknowledge that the "
                     "person continues at once"))
     return findings
+
+
+def _addition_limit(protocol: StructuredProtocol, sequence: CommandSequence,
+                    platform: Platform, r: int, limit: float,
+                    index: CommandIndex) -> list[Finding]:
+    """"The conjugate must go in within 10 minutes of the samples": from the named step's
+    first dispense to this addition's last well, on the plan's clock."""
+    step = protocol.instrument[r]
+    assert isinstance(step, DispenseStep)
+    said = f"within {_minutes(limit)} of {step.within_of}" if step.within_of else \
+        f"within {_minutes(limit)}"
+    origin = limit_origin(protocol, r, step.within_of)
+    if origin is None:
+        return [Finding(
+            criterion="execution_order", severity="warning", check=CHECK,
+            location=Location(step=r),
+            message=f"step [{r + 1}] ({step.reagent}) is to go in {said}, but no addition "
+                    "before it is that step",
+            fix="name the step the time counts from, e.g. 'within 10 min of the samples'")]
+    first = index.first_of(origin, "DISPENSE", "PAUSE")
+    ends = [k for k in (index.last_of(r, "DISPENSE"), index.last_of(r, "PAUSE")) if k is not None]
+    last = max(ends) if ends else None  # (a by-hand addition is its pause)
+    if first is None or last is None:
+        return []
+    times = command_times(sequence, platform)
+    span = times[last][1] - times[first][0]
+    steps = f"from step [{origin + 1}] to the last well of step [{r + 1}]"
+    if span > limit:
+        return [Finding(
+            criterion="execution_order", check=CHECK, location=Location(step=r),
+            message=f"the text adds {step.reagent} {said}; the plan takes {_minutes(span)} "
+                    f"{steps}",
+            fix="dispense the earlier step with a wider head or fewer tip changes, or give "
+                "the standards and samples by hand (--samples manual); the limit is the "
+                "kit's, not the robot's")]
+    pauses = index.between("PAUSE", first, last)
+    if pauses:
+        return [Finding(
+            criterion="execution_order", severity="warning", check=CHECK,
+            location=Location(step=r, command=pauses[0]),
+            message=f"the text adds {step.reagent} {said}; a pause for a person stands "
+                    f"{steps}, so the plan's {_minutes(span)} does not count the time the "
+                    "person takes",
+            fix="move the by-hand work before that step, or acknowledge that the person "
+                "continues at once")]
+    return []
 
 
 DEVELOPMENT_CHECK = "plan.pause_in_development"
