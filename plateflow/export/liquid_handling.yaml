@@ -41,9 +41,12 @@ settings:
   # it is, so the extra takes what stands above its end, not the film under it.
   # max_aspirate_ul_s: never faster than 20 uL/s, whatever the pipette (a fifth of a Flex
   # 1000 uL channel's 716 uL/s would still be 143 uL/s over the monolayer).
+  # aspirate_wall_offset: the tip stands off the centre, three fifths of the radius toward
+  # the wall, where the medium drains to and the tip is not over the middle of the
+  # monolayer (which a reader or a microscope looks at).
   emptying_cells: {aspirate_rate: 0.2, dispense_rate: 1.0, blow_out: true,
                    aspirate_height_mm: 1.0, over_aspirate: 0.1, over_aspirate_min_ul: 5,
-                   max_aspirate_ul_s: 20}
+                   max_aspirate_ul_s: 20, aspirate_wall_offset: 0.6}
   # Onto adherent cells: a quarter of the pipette's dispense rate, 2 mm below the rim and
   # three quarters of the radius off the centre, so that the liquid runs down the wall
   # instead of a jet striking the monolayer in the middle; the tip stays above the liquid

@@ -19,6 +19,13 @@ WALL_HELPER = (
     '    instead of striking the cell layer in the middle."""',
     "    radius = (well.diameter or well.width) / 2",
     "    return well.top(below_rim).move(types.Point(x=radius * fraction))",
+    "", "",
+    "def off_centre_bottom(well, height, fraction):",
+    '    """A point ``height`` mm above the bottom of ``well``, ``fraction`` of its radius off',
+    "    the centre toward the wall: medium is drawn off cells where it drains, not over the",
+    '    middle of the cell layer."""',
+    "    radius = (well.diameter or well.width) / 2",
+    "    return well.bottom(height).move(types.Point(x=radius * fraction))",
     "", "")
 """The script's helper for a dispense against the well wall (written only where used)."""
 
@@ -61,8 +68,12 @@ class LiquidWriter:
         """Whether a dispense goes against the well wall (onto cells): the script needs
         its ``at_wall`` helper."""
         table = handling_table()
-        return any(isinstance(a, act.Dispense) and a.labware == PLATE
-                   and table.of(a.kind).wall_offset is not None for a in self.lowered.actions)
+        return any(
+            isinstance(a, act.Dispense) and a.labware == PLATE
+            and table.of(a.kind).wall_offset is not None
+            or isinstance(a, act.Aspirate) and a.labware == PLATE
+            and table.of(a.kind).aspirate_wall_offset is not None
+            for a in self.lowered.actions)
 
     def rates(self, pipette: str, kind: str, then: str = "") -> Handling:
         """Set ``pipette``'s flow rates for liquid ``kind`` where they change; its settings.
@@ -89,7 +100,10 @@ class LiquidWriter:
         """From a source, or out of plate wells (emptying: the volume and its margin)."""
         handling = self.rates(a.pipette, a.kind, self.then.get(id(a), ""))
         where = self.where(a.labware, a.wells, a.pipette)
-        if a.labware == PLATE:
+        if a.labware == PLATE and handling.aspirate_wall_offset is not None:
+            where = (f"off_centre_bottom({where}, {number(handling.aspirate_height_mm)}, "
+                     f"{number(handling.aspirate_wall_offset)})")
+        elif a.labware == PLATE:
             where += f".bottom({number(handling.aspirate_height_mm)})"
         air = f"  # {number(a.volume_ul)} µL and {number(a.air_ul)} µL more: " \
             "the last drops, then air" if a.air_ul else ""

@@ -39,7 +39,8 @@ def _channels(count: int) -> str:
 _WALL = (
     "def off_centre(wells, fraction):",
     '    """Offsets from the centres toward the walls, ``fraction`` of each radius: onto cells',
-    '    the liquid runs down the wall instead of striking the cell layer in the middle."""',
+    '    the liquid runs down the wall instead of striking the cell layer in the middle, and',
+    '    off them medium is drawn where it drains."""',
     "    return [Coordinate(w.get_size_x() / 2 * fraction, 0, 0) for w in wells]",
     "", "",
     "def below_rim(wells, mm):",
@@ -73,8 +74,12 @@ class _Writer:
     def walls(self) -> bool:
         """Whether a dispense goes against the well wall (onto cells)."""
         table = handling_table()
-        return any(isinstance(a, act.Dispense) and a.labware == PLATE
-                   and table.of(a.kind).wall_offset is not None for a in self.lowered.actions)
+        return any(
+            isinstance(a, act.Dispense) and a.labware == PLATE
+            and table.of(a.kind).wall_offset is not None
+            or isinstance(a, act.Aspirate) and a.labware == PLATE
+            and table.of(a.kind).aspirate_wall_offset is not None
+            for a in self.lowered.actions)
 
     def out(self, text: str = "", depth: int = 0) -> None:
         self.lines.append(("    " * depth + text) if text else "")
@@ -301,6 +306,9 @@ class _Writer:
             elif isinstance(a, act.Dispense) and a.above:
                 spread += f", liquid_height=tops({wells})"
             elif isinstance(a, act.Aspirate) and a.labware == PLATE:
+                if handling.aspirate_wall_offset is not None:  # off cells: where it drains
+                    spread += (f", offsets=off_centre({wells}, "
+                               f"{number(handling.aspirate_wall_offset)})")
                 spread += (f", liquid_height=[{number(handling.aspirate_height_mm)}] * "
                            f"{count}")
             if a.air_ul:  # over-aspiration: air after the liquid, blown out at the waste

@@ -55,6 +55,10 @@ class Handling(BaseModel):
         default=None, gt=0, lt=1,
         description="Dispense off the well's centre toward its wall, at this fraction of "
         "the well's radius (None: at the centre).")
+    aspirate_wall_offset: float | None = Field(
+        default=None, gt=0, lt=1,
+        description="Aspirate from a plate well off its centre toward its wall, at this "
+        "fraction of the radius (None: at the centre).")
     dispense_top_mm: float = Field(
         default=0.0, le=0, description="With ``wall_offset``: how far below the rim (mm, "
         "negative) the tip dispenses, above what the well holds.")

@@ -117,8 +117,8 @@ def test_the_opentrons_script_aspirates_the_volume_and_its_margin():
     result = _export(MEDIUM_CHANGE, "opentrons-ot2")
     air = handling_table().air_ul(EMPTYING_CELLS, 120, 300)
     assert air > 0
-    assert re.search(rf"\.aspirate\({120 + air:g}, plate\['[A-H]\d+'\]\.bottom\(1\)\)  # 120 µL "
-                     rf"and {air:g} µL more", result.script)
+    assert re.search(rf"\.aspirate\({120 + air:g}, off_centre_bottom\(plate\['[A-H]\d+'\], 1, "
+                     rf"0\.6\)\)  # 120 µL and {air:g} µL more", result.script)
     assert re.search(rf"\.dispense\({120 + air:g}, waste\['A1'\]\.top\(\)\)", result.script)
 
 

@@ -61,7 +61,22 @@ def test_the_resazurin_export_empties_the_seeded_wells_gently():
     layout = read_layout(DATA / "resazurin_layout.csv")
     result = build_export(protocol, layout, "opentrons-ot2")
     assert _removal_kinds(result) == {EMPTYING_CELLS}
-    height = handling_table().of(EMPTYING_CELLS).aspirate_height_mm
-    # rows B-G of column 2 emptied by six nozzles, addressed by the front well G2
-    assert f"plate['G2'].bottom({height:g}))" in result.script
+    gentle = handling_table().of(EMPTYING_CELLS)
+    # rows B-G of column 2 emptied by six nozzles, addressed by the front well G2, off the
+    # centre toward the wall (not over the middle of the monolayer)
+    assert (f"off_centre_bottom(plate['G2'], {gentle.aspirate_height_mm:g}, "
+            f"{gentle.aspirate_wall_offset:g}))") in result.script
+    assert "def off_centre_bottom(well, height, fraction):" in result.script
     assert "# emptying_cells" in result.script
+
+
+def test_the_pylabrobot_export_empties_the_seeded_wells_off_centre():
+    protocol = parse_protocol((DATA / "resazurin.txt").read_text(encoding="utf-8"))
+    layout = read_layout(DATA / "resazurin_layout.csv")
+    script = build_export(protocol, layout, "pylabrobot-starlet").script
+    fraction = handling_table().of(EMPTYING_CELLS).aspirate_wall_offset
+    assert "offsets=off_centre(" in script and f", {fraction:g}), liquid_height=" in script
+
+
+def test_plain_emptying_stays_at_the_centre():
+    assert handling_table().of(EMPTYING).aspirate_wall_offset is None
