@@ -28,6 +28,10 @@ def export_command(
     out: Path = typer.Option(..., "--out", "-o", help="Script to write, e.g. protocol.py."),
     tip_policy: str = typer.Option(
         "per-liquid", "--tip-policy", help="per-liquid, per-well or reuse (as for compile)."),
+    samples: str = typer.Option(
+        "auto", "--samples", help="Who dispenses the layout's standards and samples: robot, "
+        "manual (a pause where the person pipettes them; each takes no tip of the robot's) "
+        "or auto (as for translate)."),
     verify: bool = typer.Option(
         True, "--verify/--no-verify", help="Run the script on the robot software's own "
         "simulator (opentrons.simulate, PyLabRobot) and compare its per-well ledger with "
@@ -71,6 +75,8 @@ def export_command(
 
     if tip_policy not in TIP_POLICIES:
         raise InputError(f"unknown tip policy {tip_policy!r}: use {', '.join(TIP_POLICIES)}")
+    if samples not in ("auto", "robot", "manual"):
+        raise InputError(f"unknown --samples {samples!r}: use robot, manual or auto")
     if plate not in (None, 96, 384):
         raise InputError(f"--plate {plate}: robot scripts are written for 96 or 384 wells")
     if out.exists() and out.is_dir():
@@ -99,7 +105,8 @@ def export_command(
         else:
             plate_layout = read_layout(layout, size=plate)  # type: ignore[arg-type]
         result = build_export(protocol, plate_layout, platform or "opentrons-ot2",
-                              tip_policy=tip_policy, verify=verify, outcome=judged)
+                              tip_policy=tip_policy, verify=verify, outcome=judged,
+                              samples=samples)
     replay = result.replay
     if replay is not None and not replay.agrees:
         from plateflow.errors import SimulationError

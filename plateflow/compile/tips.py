@@ -56,12 +56,22 @@ def select_head(ctx: CompileContext, head: Head) -> None:
     _activate(ctx, head)
 
 
+_THRIFTIER = {"per-well": ("per-liquid", "reuse"), "per-liquid": ("reuse",), "reuse": ()}
+"""Tip policies that take fewer tips than each (never the one in use: review22 F9)."""
+
+
 def _out_of_tips(ctx: CompileContext) -> Exception:
     total = ctx.platform.tips.total
+    other = _THRIFTIER.get(ctx.tip_policy, ())
+    fixes = [f"use tip policy {' or '.join(repr(p) for p in other)}"] if other else []
+    if not ctx.samples_by_hand:
+        fixes.append("give the standards and samples by hand (--samples manual: each "
+                     "liquid of the layout otherwise takes a tip of its own)")
+    fixes.append("split the run")
     return ctx.fail(
         f"the run needs more than the {total} tips platform {ctx.platform.id} holds "
-        f"(reached at this step with tip policy {ctx.tip_policy!r}): use tip policy "
-        "'per-liquid' or 'reuse', or split the run")
+        f"(reached at this step with tip policy {ctx.tip_policy!r}): "
+        + ", ".join(fixes[:-1]) + (", or " if len(fixes) > 1 else "") + fixes[-1])
 
 
 def _partial_tips(ctx: CompileContext, nozzles: int) -> list[int]:

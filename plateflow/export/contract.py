@@ -108,19 +108,20 @@ def backend_for(kind: str) -> RobotBackend:
 
 def build_export(protocol: StructuredProtocol, layout: PlateLayout, platform: str | Path, *,
                  tip_policy: str = "per-liquid", verify: bool = False,
-                 sequence: CommandSequence | None = None,
+                 sequence: CommandSequence | None = None, samples: str = "auto",
                  outcome: str | Callable[[Plan], str] = "") -> ExportResult:
     """Compile, simulate, lower and render for a robot; with ``verify``, also replay.
 
     With ``sequence`` (a stored run's reviewed commands) nothing is re-planned: that
-    sequence is lowered, so the script carries its digest.  ``outcome`` is the
+    sequence is lowered, so the script carries its digest.  ``samples``: who dispenses the
+    layout's standards and samples ("auto", "robot" or "manual").  ``outcome`` is the
     verification outcome the header states, or a function of the plan that gives it
     (and may raise to refuse the plan before anything is rendered).  Raises a
     PlateflowError (naming the step or command) when plateflow's simulator, the robot's
     limits, or, with ``verify``, the robot's own simulator refuse the run.
     """
     plan = (plan_from_sequence(protocol, layout, platform, sequence) if sequence is not None
-            else prepare(protocol, layout, platform, tip_policy=tip_policy))
+            else prepare(protocol, layout, platform, tip_policy=tip_policy, samples=samples))
     plan.outcome = outcome(plan) if callable(outcome) else outcome
     lowered, levels = lower(plan)
     writer = backend_for(plan.backend.kind)

@@ -136,13 +136,13 @@ def _minutes(seconds: float) -> str:
 
 
 def prepare(protocol: StructuredProtocol, layout: PlateLayout, platform_spec: str | Path,
-            *, tip_policy: str = "per-liquid") -> Plan:
+            *, tip_policy: str = "per-liquid", samples: str = "auto") -> Plan:
     """Compile and simulate for the robot; raise a PlateflowError naming what cannot run.
 
     Nothing is written: a rejected protocol never gets as far as a script.
     """
     return prepare_on(protocol, layout, load_export_platform(platform_spec),
-                      tip_policy=tip_policy)
+                      tip_policy=tip_policy, samples=samples)
 
 
 def prepare_on(protocol: StructuredProtocol, layout: PlateLayout, base: Platform, *,
