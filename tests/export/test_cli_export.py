@@ -119,3 +119,26 @@ def test_a_reagent_name_that_would_break_out_of_the_script_is_refused_before_exp
     assert "one line of printable text" in result.output
     assert "step 1" in result.output or "instrument" in result.output
     assert not out.exists() and not marker.exists()
+
+
+def test_samples_by_hand_at_the_plate_start_takes_no_robot_tips(tmp_path, repo):
+    structured = write_protocol(
+        tmp_path / "s.json",
+        {"op": "dispense", "reagent": "standard or sample", "volume_ul": 50,
+         "target": "sample_like", "from_layout": True}, DISPENSE)
+    layout = repo / "examples" / "fig5_layout.csv"
+    by_robot = tmp_path / "robot.py"
+    by_hand = tmp_path / "hand.py"
+    for out, who in ((by_robot, "robot"), (by_hand, "manual")):
+        result = runner.invoke(app, ["export", str(structured), "-l", str(layout),
+                                     "--samples", who, "--no-verify", "-o", str(out)])
+        assert result.exit_code == 0, result.output
+    # the person pipettes the layout's liquids: the script picks up fewer tips
+    assert by_hand.read_text().count("pick_up_tip(") < by_robot.read_text().count("pick_up_tip(")
+
+
+def test_an_unknown_samples_mode_is_one_line(tmp_path):
+    structured = write_protocol(tmp_path / "s.json", DISPENSE)
+    result = runner.invoke(app, ["export", str(structured), "--samples", "robots",
+                                 "-o", str(tmp_path / "p.py")])
+    assert result.exit_code == 2 and "unknown --samples 'robots'" in result.output
