@@ -43,6 +43,7 @@ from plateflow.validate.reader_conditions import check_reader_temperature
 from plateflow.validate.stated_capacity import check_stated_capacity
 from plateflow.validate.subject import Subject
 from plateflow.validate.time_limits import check_development_pauses, check_time_limits
+from plateflow.validate.wells_dry import check_wells_dry
 
 
 def simulation_findings(simulation: SimulationResult) -> list[Finding]:
@@ -165,6 +166,7 @@ class SymbolicValidator:
         findings += check_plate_format(subject.text, subject.layout)
         findings += check_stated_capacity(subject.text, subject.layout, platform,
                                           subject.simulation)
+        findings += check_wells_dry(subject.text, subject.simulation)
         findings += check_layout(subject.layout, protocol, subject.simulation,
                                  samples_added=family.samples_added,
                                  text_names_samples=_names_samples(subject.text))
