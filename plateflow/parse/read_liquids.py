@@ -14,6 +14,7 @@ from plateflow.model.quantities import resolve
 from plateflow.parse.clauses import (
     _mask_parens,
 )
+from plateflow.parse.culture_plates import names_culture_plate
 from plateflow.parse.fragments import (
     FROM_SOURCE,
     OFF_PLATE_SOURCE,
@@ -117,6 +118,8 @@ class LiquidSteps:
     def _is_plate_dispense(self, kind: str, clause: str, dest: str) -> bool:
         ctx = self.ctx
         masked = _mask_parens(clause)
+        if names_culture_plate(masked):
+            return False  # "200 µL lysis buffer per well of the 24-well culture plate"
         # "a NEST 12 Well Reservoir" is a reservoir, whatever its name says about wells
         dest_masked = _RESERVOIR_NAME.sub(" reservoir", _mask_parens(dest))
         plate = bool(PLATE_RE.search(dest_masked) or _PER_WELL.search(clause)

@@ -226,3 +226,7 @@ own_material:
   - tc
   - treatment
   - stimulation
+# Plate formats that hold cell cultures, never the assay plate (plateflow runs 96, 384 and
+# 1536 wells): work "per well of the 24-well culture plate" (lysing the cells, seeding,
+# a medium change) is bench work before the assay, listed as MANUAL.
+culture_formats: [4, 6, 8, 12, 24, 48]
