@@ -247,13 +247,25 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
         step = fields["step"]
         end = state.time_s + state.took  # state.end_of("ASPIRATE"), inline
         dry, empty_since = state.dry_wells, state.empty_since
+        # The wells of one command mostly move the same amount of one liquid (a wash cycle:
+        # 10 µL of wash buffer from each of four wells), and a ledger entry is a value
+        # nobody changes once made: such wells share one entry instead of each making its
+        # own (~49,000 entries at 1536 wells); only a positive float amount is shared.
+        made: LedgerEntry | None = None
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             # hygiene.emptied inline: four wells a command, tens of thousands of commands
             # at 1536 wells, the same arithmetic
             parts = vessel.pour(tip, volume)
             entries = vessel.entries
             for liquid, amount in parts.items():
-                entries.append(LedgerEntry(index, step, "remove", liquid, amount))
+                if made is not None and made.volume_ul == amount and made.liquid == liquid \
+                        and type(amount) is float:
+                    entries.append(made)  # the well before moved the same: one entry
+                    continue
+                made = LedgerEntry(index, step, "remove", liquid, amount)
+                entries.append(made)
+                if type(amount) is not float or not amount > 0:
+                    made = None  # 4 and 4.0, 0.0 and -0.0: equal, not the same JSON
             if vessel.volume <= TOLERANCE and (dry is None or well in dry):
                 empty_since[well] = end
         hygiene.touch(state, head.tips, "the contents of well {}", index, wells[0])
@@ -326,6 +338,7 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
         elif not above:
             hygiene.touch_residue(state, head.tips, tips, wells, vessels, index)
         empty_since = state.empty_since
+        made: LedgerEntry | None = None  # as in _aspirate: wells that got the same share it
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             if empty_since:  # a dry interval to close (hygiene.refilled) only while one is open
                 since = empty_since.pop(well, None)  # hygiene.refilled, inline (as above)
@@ -334,7 +347,14 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
             parts = tip.pour(vessel, volume)  # the tip empties into the well on every trip
             entries = vessel.entries
             for liquid, amount in parts.items():
-                entries.append(LedgerEntry(index, step, "add", liquid, amount))
+                if made is not None and made.volume_ul == amount and made.liquid == liquid \
+                        and type(amount) is float:
+                    entries.append(made)  # the well before moved the same: one entry
+                    continue
+                made = LedgerEntry(index, step, "add", liquid, amount)
+                entries.append(made)
+                if type(amount) is not float or not amount > 0:
+                    made = None  # 4 and 4.0, 0.0 and -0.0: equal, not the same JSON
     elif kind == "waste":
         hygiene.touch(state, head.tips, "the solution waste", index)
         for tip in tips:

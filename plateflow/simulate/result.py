@@ -47,6 +47,9 @@ class LedgerEntry:
     A slots dataclass rather than a pydantic model because a run makes thousands
     of them (a pydantic model costs ten times as much to create); pydantic still
     validates and serializes it like a model inside :class:`WellLedger`.
+
+    A value: nothing changes an entry once made, so the wells of one command that moved
+    the same amount of the same liquid share one (:mod:`plateflow.simulate.pipetting`).
     """
 
     index: int
