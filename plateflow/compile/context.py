@@ -157,6 +157,9 @@ class CompileContext:
     """Head name -> µL one of its tips holds (:meth:`active_capacity`, asked once)."""
     interleaved: set[int] = field(default_factory=set)
     """Removal steps compiled chunk by chunk with the addition after them (over cells)."""
+    transfers: dict[tuple[Any, ...], Any] = field(default_factory=dict)
+    """(op, id of the location, volume, liquid or above, step, rule) -> the ASPIRATE or
+    DISPENSE made for them (:meth:`aspirate`); the command holds its location alive."""
 
     def __post_init__(self) -> None:
         if self.plate_at is None:
@@ -202,20 +205,43 @@ class CompileContext:
     def aspirate(self, rule: str, source: Any, volume: float, liquid: str | None = None
                  ) -> None:
         """``emit(Aspirate, rule, source=..., volume_ul=..., liquid=...)`` (``liquid`` only
-        when given) without the keyword packing and look-up: every trip emits one."""
-        values = {"source": source, "volume_ul": volume, "step": self.step, "rule": rule}
-        if liquid is not None:
-            values["liquid"] = liquid
-        self.commands.append(_BUILD_ASPIRATE(values))
+        when given) without the keyword packing and look-up: every trip emits one.
+
+        The same ASPIRATE again (every fill draw of a wash cycle from its position, every
+        cycle's emptying of a group) is the same command object: nothing changes a
+        command once emitted, and a 1536-well ELISA emits each of its transfers ~4 times
+        over.  Only a positive float volume is shared (4 and 4.0 are equal keys with
+        another JSON).
+        """
+        step = self.step
+        key = ("ASPIRATE", id(source), volume, liquid, step, rule)
+        command = self.transfers.get(key)
+        if command is None:
+            values = {"source": source, "volume_ul": volume, "step": step, "rule": rule}
+            if liquid is not None:
+                values["liquid"] = liquid
+            command = _BUILD_ASPIRATE(values)
+            if type(volume) is float and volume > 0 and (liquid is None or
+                                                         type(liquid) is str):
+                self.transfers[key] = command
+        self.commands.append(command)
 
     def dispense(self, rule: str, dest: Any, volume: float, above: bool | None = None
                  ) -> None:
         """``emit(Dispense, rule, dest=..., volume_ul=..., above=...)`` (``above`` only when
-        given), as :meth:`aspirate`."""
-        values = {"dest": dest, "volume_ul": volume, "step": self.step, "rule": rule}
-        if above is not None:
-            values["above"] = above
-        self.commands.append(_BUILD_DISPENSE(values))
+        given), shared as :meth:`aspirate` shares."""
+        step = self.step
+        key = ("DISPENSE", id(dest), volume, above, step, rule)
+        command = self.transfers.get(key)
+        if command is None:
+            values = {"dest": dest, "volume_ul": volume, "step": step, "rule": rule}
+            if above is not None:
+                values["above"] = above
+            command = _BUILD_DISPENSE(values)
+            if type(volume) is float and volume > 0 and (above is None or
+                                                         type(above) is bool):
+                self.transfers[key] = command
+        self.commands.append(command)
 
     def fail(self, reason: str) -> CompileError:
         """A CompileError naming the current step (1-based in the text, 0-based in ``step``)."""
