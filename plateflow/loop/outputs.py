@@ -119,17 +119,23 @@ def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -
         except (ImportError, NotImplementedError):
             pass
     parts.append(f"Commands ({len(sequence.commands)}; #, step, rule, command)")
-    # The step and rule columns repeat over thousands of lines: formatted once per pair.
+    # The step and rule columns repeat over thousands of lines: formatted once per pair;
+    # and a command the compiler emitted again (one object: compile/context.py) has its
+    # whole line after the number made once.
     middle: dict[tuple[int | None, str], str] = {}
+    lines: dict[int, str] = {}
     labels = command_labels(sequence.commands)
     for index, (command, label) in enumerate(zip(sequence.commands, labels, strict=True), 1):
-        fields = command.__dict__  # the fields themselves: a model's getattr costs more
-        key = (fields["step"], fields["rule"])
-        columns = middle.get(key)
-        if columns is None:
-            step = f"[{key[0] + 1}]" if key[0] is not None else "[-]"
-            columns = middle[key] = f"  {step:>5}  {key[1] or '-':<14} "
-        parts.append(f"{index:>5}{columns}{label}")
+        line = lines.get(id(command))
+        if line is None:
+            fields = command.__dict__  # the fields themselves: a model's getattr costs more
+            key = (fields["step"], fields["rule"])
+            columns = middle.get(key)
+            if columns is None:
+                step = f"[{key[0] + 1}]" if key[0] is not None else "[-]"
+                columns = middle[key] = f"  {step:>5}  {key[1] or '-':<14} "
+            line = lines[id(command)] = columns + label
+        parts.append(f"{index:>5}{line}")
     return "\n".join(parts) + "\n"
 
 

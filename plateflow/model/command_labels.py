@@ -121,8 +121,15 @@ def command_labels(commands: Iterable[BaseModel]) -> list[str]:
     commands hold them alive meanwhile) and the values its label shows.
     """
     seen: dict[tuple, str] = {}
+    # The compiler emits a repeated transfer as one command object (compile/context.py):
+    # such a command is labelled once, by its identity (the list holds it alive).
+    known: dict[int, str] = {}
     labels = []
     for command in commands:
+        label = known.get(id(command))
+        if label is not None:
+            labels.append(label)
+            continue
         kind = type(command)
         if kind is Aspirate or kind is Dispense:
             fields = command.__dict__
@@ -133,6 +140,7 @@ def command_labels(commands: Iterable[BaseModel]) -> list[str]:
             label = seen.get(key)
             if label is None:
                 label = seen[key] = command_label(command)
+            known[id(command)] = label
             labels.append(label)
         else:
             labels.append(command_label(command))
