@@ -255,7 +255,16 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             # hygiene.emptied inline: four wells a command, tens of thousands of commands
             # at 1536 wells, the same arithmetic
-            parts = vessel.pour(tip, volume)
+            if volume >= vessel.volume > 0 and not tip.parts:
+                # vessel.pour(tip, volume) where all of it goes into an empty tip (every
+                # emptying of a wash): the tip adopts the well's dict, as pour does
+                parts = vessel.parts
+                vessel.parts = {}
+                vessel.volume = 0.0
+                tip.parts = parts
+                tip.volume += volume
+            else:
+                parts = vessel.pour(tip, volume)
             entries = vessel.entries
             for liquid, amount in parts.items():
                 if made is not None and made.volume_ul == amount and made.liquid == liquid \
@@ -344,7 +353,16 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
                 since = empty_since.pop(well, None)  # hygiene.refilled, inline (as above)
                 if since is not None and end - since > state.longest_dry[0]:
                     state.longest_dry = (end - since, well, step)
-            parts = tip.pour(vessel, volume)  # the tip empties into the well on every trip
+            if volume >= tip.volume > 0 and not vessel.parts:
+                # tip.pour(vessel, volume) where all of it goes into an empty well (every
+                # fill of a wash): the well adopts the tip's dict, as pour does
+                parts = tip.parts
+                tip.parts = {}
+                tip.volume = 0.0
+                vessel.parts = parts
+                vessel.volume += volume
+            else:
+                parts = tip.pour(vessel, volume)  # the tip empties into the well every trip
             entries = vessel.entries
             for liquid, amount in parts.items():
                 if made is not None and made.volume_ul == amount and made.liquid == liquid \
