@@ -19,11 +19,13 @@ def mix_group(ctx: CompileContext, head: Head, group: list[str], cycles: int,
               stated: Amount | None = None) -> None:
     """Mix ``cycles`` times in ``group`` with the tips on ``head`` (at most what the wells hold;
     ``stated``: the text's mixing volume, "mix 5 times with 40 µL")."""
+    if cycles <= 0:  # most dispenses mix nowhere: no volume to work out per group
+        return
     held = min(ctx.volume(w) for w in group)
     if stated is not None and resolve(stated):
         held = min(held, float(resolve(stated)))
     volume = min(held, ctx.capacity(head))
-    if cycles <= 0 or volume <= EPSILON:
+    if volume <= EPSILON:
         return
     ctx.emit(Mix, rules.DISPENSE, location=ctx.plate(group), volume_ul=volume,
              cycles=cycles)

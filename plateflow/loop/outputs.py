@@ -27,6 +27,7 @@ from plateflow.model.layout import PlateLayout
 from plateflow.model.loading_order import fill_note
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
+from plateflow.model.shared_json import sequence_json
 from plateflow.simulate.result import SimulationResult
 from plateflow.simulate.summary import dry_line
 
@@ -275,7 +276,8 @@ def _write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None
             put("structured.txt", banner + "\n" + tagged.rstrip() + "\n\n"
                 + review_text(record))
     if final is not None and final.sequence is not None:
-        put("commands.json", _json_bytes(final.sequence))
+        # as _json_bytes writes it, each repeated command object once (model/shared_json)
+        put("commands.json", sequence_json(final.sequence, indent=2) + b"\n")
         put("commands.txt", banner + "\n" + rule_trace(final.protocol, final.sequence))
     if final is not None and final.simulation is not None:
         sim = final.simulation

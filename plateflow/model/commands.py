@@ -389,8 +389,11 @@ class CommandSequence(BaseModel):
         starting state, so the review, the bill of materials and every script exported
         from this sequence can be matched (12 hex digits of SHA-256 over its JSON)."""
         # The JSON's UTF-8 bytes as pydantic writes them (model_dump_json's str, encoded
-        # again, is the same bytes: a 1536-well plan's 3.6 MB decoded and encoded for nothing).
-        data = type(self).__pydantic_serializer__.to_json(self, exclude={"assumptions"})
+        # again, is the same bytes: a 1536-well plan's 3.6 MB decoded and encoded for
+        # nothing), each repeated command object written once (plateflow.model.shared_json).
+        from plateflow.model.shared_json import sequence_json
+
+        data = sequence_json(self, exclude={"assumptions"})
         return hashlib.sha256(data).hexdigest()[:12]
 
     def preloaded_liquid(self, well: str) -> str:

@@ -26,6 +26,7 @@ from typing import Any, Literal
 from plateflow.errors import InputError
 from plateflow.gcpause import gc_paused
 from plateflow.loop.record import AttemptRecord, RunRecord, now_iso
+from plateflow.model.shared_json import sequence_json, with_field_json
 from plateflow.store import liveness, migrations, queue
 from plateflow.store.backend import (
     Connection,
@@ -214,9 +215,8 @@ class RunStore:
                  usage_in, usage_out, attempt.cost_usd,
                  # compressed: it grows with the plan; its JSON bytes as pydantic writes
                  # them (model_dump_json's str would be decoded and encoded again: 8 MB
-                 # each way at 1536 wells)
-                 pack(AttemptRecord.__pydantic_serializer__.to_json(attempt),
-                      binary=self._binary)),
+                 # each way at 1536 wells), each repeated command object written once
+                 pack(_attempt_json(attempt), binary=self._binary)),
             )
 
     def _resolve_id(self, db: Connection, run_id: str) -> str:
@@ -377,3 +377,11 @@ def _first_line(exc: BaseException) -> str:
     """A database error's message, first line only (psycopg adds context lines)."""
     text = str(exc).strip()
     return text.splitlines()[0] if text else type(exc).__name__
+
+
+def _attempt_json(attempt: AttemptRecord) -> bytes:
+    """``AttemptRecord``'s ``to_json`` of ``attempt``: the same bytes, with its sequence's
+    repeated command objects written once (:mod:`plateflow.model.shared_json`)."""
+    if attempt.sequence is None or type(attempt) is not AttemptRecord:
+        return AttemptRecord.__pydantic_serializer__.to_json(attempt)
+    return with_field_json(attempt, "sequence", sequence_json(attempt.sequence))
