@@ -119,24 +119,24 @@ def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -
             parts += ["Rule assignment", format_rule_table(rule_table(protocol, sequence)), ""]
         except (ImportError, NotImplementedError):
             pass
-    parts.append(f"Commands ({len(sequence.commands)}; #, step, rule, command)")
-    # The step and rule columns repeat over thousands of lines: formatted once per pair;
-    # and a command the compiler emitted again (one object: compile/context.py) has its
-    # whole line after the number made once.
+    commands = sequence.commands
+    parts.append(f"Commands ({len(commands)}; #, step, rule, command)")
+    # A command the compiler emitted again is one object (compile/context.py): each
+    # distinct one has its line after the number made once (the list holds them alive),
+    # and the step and rule columns, repeated over thousands of lines, once per pair.
+    distinct = {id(command): command for command in commands}
     middle: dict[tuple[int | None, str], str] = {}
     lines: dict[int, str] = {}
-    labels = command_labels(sequence.commands)
-    for index, (command, label) in enumerate(zip(sequence.commands, labels, strict=True), 1):
-        line = lines.get(id(command))
-        if line is None:
-            fields = command.__dict__  # the fields themselves: a model's getattr costs more
-            key = (fields["step"], fields["rule"])
-            columns = middle.get(key)
-            if columns is None:
-                step = f"[{key[0] + 1}]" if key[0] is not None else "[-]"
-                columns = middle[key] = f"  {step:>5}  {key[1] or '-':<14} "
-            line = lines[id(command)] = columns + label
-        parts.append(f"{index:>5}{line}")
+    for key_id, command, label in zip(distinct, distinct.values(),
+                                      command_labels(distinct.values()), strict=True):
+        fields = command.__dict__  # the fields themselves: a model's getattr costs more
+        key = (fields["step"], fields["rule"])
+        columns = middle.get(key)
+        if columns is None:
+            step = f"[{key[0] + 1}]" if key[0] is not None else "[-]"
+            columns = middle[key] = f"  {step:>5}  {key[1] or '-':<14} "
+        lines[key_id] = columns + label
+    parts += [f"{index:>5}{lines[id(command)]}" for index, command in enumerate(commands, 1)]
     return "\n".join(parts) + "\n"
 
 

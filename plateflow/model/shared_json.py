@@ -32,6 +32,8 @@ def with_field_json(model: BaseModel, name: str, value: bytes, indent: int | Non
     order, as a whole dump writes them) and the three joined as one object.
     """
     serializer = type(model).__pydantic_serializer__
+    if type(model).model_computed_fields:  # written after the fields: pydantic's own way
+        return serializer.to_json(model, indent=indent, exclude=set(exclude) or None)
     names = list(type(model).model_fields)
     at = names.index(name)
     members = []
