@@ -72,19 +72,16 @@ def sequence_json(sequence: CommandSequence, indent: int | None = None,
 def commands_json(commands: list, indent: int | None = None) -> bytes:
     """The JSON list of ``commands`` as a dump of them writes it (each command by its own
     class's serializer, as ``SerializeAsAny`` on the list has it), each object once."""
-    pieces: dict[int, bytes] = {}
-    listed = []
-    pad = None if indent is None else b"\n" + b" " * indent
-    for command in commands:
-        piece = pieces.get(id(command))  # the list holds every command alive meanwhile
-        if piece is None:
-            piece = type(command).__pydantic_serializer__.to_json(command, indent=indent)
-            if pad is not None:
-                piece = pad[1:] + piece.replace(b"\n", pad)
-            pieces[id(command)] = piece
-        listed.append(piece)
-    if not listed:
+    if not commands:
         return b"[]"
+    # by identity: the list holds every command alive meanwhile
+    distinct = {id(command): command for command in commands}
+    pieces = {key: type(command).__pydantic_serializer__.to_json(command, indent=indent)
+              for key, command in distinct.items()}
+    pad = None if indent is None else b"\n" + b" " * indent
+    if pad is not None:
+        pieces = {key: pad[1:] + piece.replace(b"\n", pad) for key, piece in pieces.items()}
+    listed = [pieces[id(command)] for command in commands]
     if pad is None:
         return b"[" + b",".join(listed) + b"]"
     return b"[\n" + b",\n".join(listed) + b"\n]"
