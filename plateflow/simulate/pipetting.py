@@ -13,15 +13,12 @@ from typing import Any
 from plateflow.model.commands import PlateWells
 from plateflow.model.layout import PlateFormat
 from plateflow.simulate import hygiene
+from plateflow.simulate.partial_tips import Rejected, check_partial_tips
 from plateflow.simulate.result import LedgerEntry
 from plateflow.simulate.state import TOLERANCE, HeadState, RobotState, Vessel
 
 _CANONICAL: dict[tuple[int, str], str] = {}
 """(plate size, well name as written) -> canonical name; names repeat across commands."""
-
-
-class Rejected(Exception):
-    """A command's precondition failed; the message says why and how to fix it."""
 
 
 def _well_name(plate: PlateFormat, name: str) -> str:
@@ -113,7 +110,7 @@ def _install(state: RobotState, command: Any, index: int) -> None:
     if len(set(command.tips)) != len(command.tips):
         raise Rejected("INSTALL names the same tip twice")
     if head.head.partial_of is not None:
-        _check_partial_tips(state, command.tips)
+        check_partial_tips(state, command.tips)
     state.used_tips.update(command.tips)
     size = head.head.tip_capacity_ul or state.platform.tips.capacity_ul
     for tip in command.tips:  # a p20 beside a p300: two tip types to load
@@ -121,28 +118,6 @@ def _install(state: RobotState, command: Any, index: int) -> None:
     state.parked.difference_update(command.tips)
     head.tips = list(command.tips)
     head.contents = [Vessel() for _ in command.tips]
-
-
-def _check_partial_tips(state: RobotState, tips: list[int]) -> None:
-    """A partial pickup takes neighbouring tips of one rack column from the back row forward.
-
-    Tip ``i`` sits in column ``i // rows``, row ``i % rows`` (A first).  The nozzles not
-    used hang over the rows above (the back of the rack, behind the H1 nozzle that leads),
-    so the rows above must be empty already: tips are taken from row A forward, and a
-    later full-column pickup of a started column is refused (its tips are used).
-    """
-    rows = state.platform.tips.rows
-    ordered = sorted(tips)
-    column = ordered[0] // rows
-    if ordered[-1] // rows != column or ordered != list(range(ordered[0], ordered[-1] + 1)):
-        raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} must take "
-                       "neighbouring tips of one rack column")
-    above = range(column * rows, ordered[0])
-    left = [t for t in above if t not in state.used_tips]
-    if left:
-        raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} leaves "
-                       f"unused tips {', '.join(map(str, left))} under the idle nozzles: take "
-                       "the tips of a column from the back row (A) forward")
 
 
 def _eject(state: RobotState, command: Any, index: int) -> None:
