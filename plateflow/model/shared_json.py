@@ -32,26 +32,30 @@ def with_field_json(model: BaseModel, name: str, value: bytes, indent: int | Non
     order, as a whole dump writes them) and the three joined as one object.
     """
     serializer = type(model).__pydantic_serializer__
-    if type(model).model_computed_fields:  # written after the fields: pydantic's own way
+    fields = type(model).model_fields
+    if type(model).model_computed_fields or name in exclude or fields[name].exclude:
+        # computed fields come after the fields; an excluded field is not written at all
         return serializer.to_json(model, indent=indent, exclude=set(exclude) or None)
-    names = list(type(model).model_fields)
+    names = list(fields)
     at = names.index(name)
-    members = []
     before = {n for n in names[:at] if n not in exclude}
     after = {n for n in names[at + 1:] if n not in exclude}
+    # b'{"a":1}' -> b'"a":1'; indented, b'{\n  "a": 1\n}' -> b'  "a": 1' (b'{}': nothing)
+    cut = 1 if indent is None else 2
+
+    def written(part: set[str]) -> list[bytes]:
+        if not part:
+            return []
+        piece = serializer.to_json(model, include=part, indent=indent)[cut:-cut]
+        return [piece] if piece else []
+
+    key = b'"' + name.encode() + b'":'
     if indent is None:
-        if before:
-            members.append(serializer.to_json(model, include=before)[1:-1])
-        members.append(b'"' + name.encode() + b'":' + value)
-        if after:
-            members.append(serializer.to_json(model, include=after)[1:-1])
+        members = [*written(before), key + value, *written(after)]
         return b"{" + b",".join(members) + b"}"
     pad = b"\n" + b" " * indent
-    if before:  # b'{\n  "a": 1\n}' -> b'  "a": 1'
-        members.append(serializer.to_json(model, include=before, indent=indent)[2:-2])
-    members.append(b" " * indent + b'"' + name.encode() + b'": ' + value.replace(b"\n", pad))
-    if after:
-        members.append(serializer.to_json(model, include=after, indent=indent)[2:-2])
+    member = b" " * indent + key + b" " + value.replace(b"\n", pad)
+    members = [*written(before), member, *written(after)]
     return b"{\n" + b",\n".join(members) + b"\n}"
 
 

@@ -14,6 +14,7 @@ import hashlib
 from pathlib import Path
 
 import pytest
+from pydantic import BaseModel, Field, computed_field
 
 from plateflow.compile import compile_protocol
 from plateflow.loop.record import AttemptRecord
@@ -85,3 +86,29 @@ def test_commands_json_of_short_and_empty_lists(indent: int | None) -> None:
             source=ReservoirPosition(position=3), volume_ul=5, liquid='a "quoted"\nname')]):
         assert commands_json(commands, indent) == COMMAND_ADAPTER.dump_json(
             commands, indent=indent)
+
+
+class _Toy(BaseModel):
+    hidden: int = Field(default=1, exclude=True)
+    before: str = 'a "b"'
+    middle: list[int] = Field(default_factory=lambda: [1, 2])
+    after: dict[str, float] = Field(default_factory=lambda: {"x": 1.5})
+
+
+class _Computed(_Toy):
+    @computed_field  # type: ignore[prop-decorator]
+    @property
+    def total(self) -> int:
+        return sum(self.middle)
+
+
+@pytest.mark.parametrize("model", [_Toy(), _Computed()])
+@pytest.mark.parametrize("indent", [None, 2])
+@pytest.mark.parametrize("exclude", [frozenset(), frozenset({"before"}),
+                                     frozenset({"before", "after"}), frozenset({"middle"})])
+def test_with_field_json_is_pydantics_around_any_field(model: BaseModel, indent: int | None,
+                                                       exclude: frozenset[str]) -> None:
+    serializer = type(model).__pydantic_serializer__
+    value = b"[1,2]" if indent is None else b"[\n  1,\n  2\n]"  # the list as its own document
+    assert with_field_json(model, "middle", value, indent, exclude) == serializer.to_json(
+        model, indent=indent, exclude=set(exclude) or None)
