@@ -27,6 +27,7 @@ from plateflow.model.layout import PlateLayout
 from plateflow.model.loading_order import fill_note
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
+from plateflow.model.shared_json import sequence_json
 from plateflow.simulate.result import SimulationResult
 from plateflow.simulate.summary import dry_line
 
@@ -118,18 +119,24 @@ def rule_trace(protocol: StructuredProtocol | None, sequence: CommandSequence) -
             parts += ["Rule assignment", format_rule_table(rule_table(protocol, sequence)), ""]
         except (ImportError, NotImplementedError):
             pass
-    parts.append(f"Commands ({len(sequence.commands)}; #, step, rule, command)")
-    # The step and rule columns repeat over thousands of lines: formatted once per pair.
+    commands = sequence.commands
+    parts.append(f"Commands ({len(commands)}; #, step, rule, command)")
+    # A command the compiler emitted again is one object (compile/context.py): each
+    # distinct one has its line after the number made once (the list holds them alive),
+    # and the step and rule columns, repeated over thousands of lines, once per pair.
+    distinct = {id(command): command for command in commands}
     middle: dict[tuple[int | None, str], str] = {}
-    labels = command_labels(sequence.commands)
-    for index, (command, label) in enumerate(zip(sequence.commands, labels, strict=True), 1):
+    lines: dict[int, str] = {}
+    for key_id, command, label in zip(distinct, distinct.values(),
+                                      command_labels(distinct.values()), strict=True):
         fields = command.__dict__  # the fields themselves: a model's getattr costs more
         key = (fields["step"], fields["rule"])
         columns = middle.get(key)
         if columns is None:
             step = f"[{key[0] + 1}]" if key[0] is not None else "[-]"
             columns = middle[key] = f"  {step:>5}  {key[1] or '-':<14} "
-        parts.append(f"{index:>5}{columns}{label}")
+        lines[key_id] = columns + label
+    parts += [f"{index:>5}{lines[id(command)]}" for index, command in enumerate(commands, 1)]
     return "\n".join(parts) + "\n"
 
 
@@ -269,7 +276,8 @@ def _write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None
             put("structured.txt", banner + "\n" + tagged.rstrip() + "\n\n"
                 + review_text(record))
     if final is not None and final.sequence is not None:
-        put("commands.json", _json_bytes(final.sequence))
+        # as _json_bytes writes it, each repeated command object once (model/shared_json)
+        put("commands.json", sequence_json(final.sequence, indent=2) + b"\n")
         put("commands.txt", banner + "\n" + rule_trace(final.protocol, final.sequence))
     if final is not None and final.simulation is not None:
         sim = final.simulation

@@ -13,15 +13,12 @@ from typing import Any
 from plateflow.model.commands import PlateWells
 from plateflow.model.layout import PlateFormat
 from plateflow.simulate import hygiene
+from plateflow.simulate.partial_tips import Rejected, check_partial_tips
 from plateflow.simulate.result import LedgerEntry
 from plateflow.simulate.state import TOLERANCE, HeadState, RobotState, Vessel
 
 _CANONICAL: dict[tuple[int, str], str] = {}
 """(plate size, well name as written) -> canonical name; names repeat across commands."""
-
-
-class Rejected(Exception):
-    """A command's precondition failed; the message says why and how to fix it."""
 
 
 def _well_name(plate: PlateFormat, name: str) -> str:
@@ -113,7 +110,7 @@ def _install(state: RobotState, command: Any, index: int) -> None:
     if len(set(command.tips)) != len(command.tips):
         raise Rejected("INSTALL names the same tip twice")
     if head.head.partial_of is not None:
-        _check_partial_tips(state, command.tips)
+        check_partial_tips(state, command.tips)
     state.used_tips.update(command.tips)
     size = head.head.tip_capacity_ul or state.platform.tips.capacity_ul
     for tip in command.tips:  # a p20 beside a p300: two tip types to load
@@ -121,28 +118,6 @@ def _install(state: RobotState, command: Any, index: int) -> None:
     state.parked.difference_update(command.tips)
     head.tips = list(command.tips)
     head.contents = [Vessel() for _ in command.tips]
-
-
-def _check_partial_tips(state: RobotState, tips: list[int]) -> None:
-    """A partial pickup takes neighbouring tips of one rack column from the back row forward.
-
-    Tip ``i`` sits in column ``i // rows``, row ``i % rows`` (A first).  The nozzles not
-    used hang over the rows above (the back of the rack, behind the H1 nozzle that leads),
-    so the rows above must be empty already: tips are taken from row A forward, and a
-    later full-column pickup of a started column is refused (its tips are used).
-    """
-    rows = state.platform.tips.rows
-    ordered = sorted(tips)
-    column = ordered[0] // rows
-    if ordered[-1] // rows != column or ordered != list(range(ordered[0], ordered[-1] + 1)):
-        raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} must take "
-                       "neighbouring tips of one rack column")
-    above = range(column * rows, ordered[0])
-    left = [t for t in above if t not in state.used_tips]
-    if left:
-        raise Rejected(f"a partial tip pickup of tips {', '.join(map(str, tips))} leaves "
-                       f"unused tips {', '.join(map(str, left))} under the idle nozzles: take "
-                       "the tips of a column from the back row (A) forward")
 
 
 def _eject(state: RobotState, command: Any, index: int) -> None:
@@ -247,13 +222,34 @@ def _aspirate(state: RobotState, command: Any, index: int) -> None:
         step = fields["step"]
         end = state.time_s + state.took  # state.end_of("ASPIRATE"), inline
         dry, empty_since = state.dry_wells, state.empty_since
+        # The wells of one command mostly move the same amount of one liquid (a wash cycle:
+        # 10 µL of wash buffer from each of four wells), and a ledger entry is a value
+        # nobody changes once made: such wells share one entry instead of each making its
+        # own (~49,000 entries at 1536 wells); only a positive float amount is shared.
+        made: LedgerEntry | None = None
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             # hygiene.emptied inline: four wells a command, tens of thousands of commands
             # at 1536 wells, the same arithmetic
-            parts = vessel.pour(tip, volume)
+            if volume >= vessel.volume > 0 and not tip.parts:
+                # vessel.pour(tip, volume) where all of it goes into an empty tip (every
+                # emptying of a wash): the tip adopts the well's dict, as pour does
+                parts = vessel.parts
+                vessel.parts = {}
+                vessel.volume = 0.0
+                tip.parts = parts
+                tip.volume += volume
+            else:
+                parts = vessel.pour(tip, volume)
             entries = vessel.entries
             for liquid, amount in parts.items():
-                entries.append(LedgerEntry(index, step, "remove", liquid, amount))
+                if made is not None and made.volume_ul == amount and made.liquid == liquid \
+                        and type(amount) is float:
+                    entries.append(made)  # the well before moved the same: one entry
+                    continue
+                made = LedgerEntry(index, step, "remove", liquid, amount)
+                entries.append(made)
+                if type(amount) is not float or not amount > 0:
+                    made = None  # 4 and 4.0, 0.0 and -0.0: equal, not the same JSON
             if vessel.volume <= TOLERANCE and (dry is None or well in dry):
                 empty_since[well] = end
         hygiene.touch(state, head.tips, "the contents of well {}", index, wells[0])
@@ -326,15 +322,32 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
         elif not above:
             hygiene.touch_residue(state, head.tips, tips, wells, vessels, index)
         empty_since = state.empty_since
+        made: LedgerEntry | None = None  # as in _aspirate: wells that got the same share it
         for well, vessel, tip in zip(wells, vessels, tips, strict=True):
             if empty_since:  # a dry interval to close (hygiene.refilled) only while one is open
                 since = empty_since.pop(well, None)  # hygiene.refilled, inline (as above)
                 if since is not None and end - since > state.longest_dry[0]:
                     state.longest_dry = (end - since, well, step)
-            parts = tip.pour(vessel, volume)  # the tip empties into the well on every trip
+            if volume >= tip.volume > 0 and not vessel.parts:
+                # tip.pour(vessel, volume) where all of it goes into an empty well (every
+                # fill of a wash): the well adopts the tip's dict, as pour does
+                parts = tip.parts
+                tip.parts = {}
+                tip.volume = 0.0
+                vessel.parts = parts
+                vessel.volume += volume
+            else:
+                parts = tip.pour(vessel, volume)  # the tip empties into the well every trip
             entries = vessel.entries
             for liquid, amount in parts.items():
-                entries.append(LedgerEntry(index, step, "add", liquid, amount))
+                if made is not None and made.volume_ul == amount and made.liquid == liquid \
+                        and type(amount) is float:
+                    entries.append(made)  # the well before moved the same: one entry
+                    continue
+                made = LedgerEntry(index, step, "add", liquid, amount)
+                entries.append(made)
+                if type(amount) is not float or not amount > 0:
+                    made = None  # 4 and 4.0, 0.0 and -0.0: equal, not the same JSON
     elif kind == "waste":
         hygiene.touch(state, head.tips, "the solution waste", index)
         for tip in tips:
