@@ -80,7 +80,7 @@ _TABLE_SEP = lazy_re(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")
 
 _LIST_MARK = lazy_re(
     r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
-    r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)](?=\s)|\(\d{1,3}\)|\[\d{1,3}\](?=\s)|#\.(?=\s)|"
+    r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)|](?=\s)|\(\d{1,3}\)|\[\d{1,3}\](?=\s)|#\.(?=\s)|"
     r"\d{1,3}(?=\s{2,}|\t)|[A-Z]\.\d{1,2}\.?(?=\s)|"  # ("D.1 ...": a lettered part's step)
     r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|vi{0,3}|ix|xi{0,3}|xiv|xvi{0,3}|xix|xx)[.)](?=\s)|"
     # upper-case roman numbers, as an answer key or an SOP counts ("IV.", "XII)")
@@ -140,7 +140,9 @@ _NOTE_LABEL = lazy_re(
 )
 
 
-_CAPS_LABEL = lazy_re(r"^\s*(?:NOTES?|N\.?B\.?|TIPS?|CAUTION|WARNING|IMPORTANT|HINT|REMARKS?)\s+"
+_CAPS_LABEL = lazy_re(r"^\s*(?:NOTES?|N\.?B\.?|TIPS?|CAUTION|WARNING|IMPORTANT|HINT|REMARKS?|"
+                         # a Nature Protocols call-out: "CRITICAL", "PAUSE POINT", its fixes
+                         r"CRITICAL(?:\s+STEP)?|PAUSE\s+POINT|TROUBLESHOOTING)\s+"
                          r"(?=[A-Z(\"'‘“])")
 """A label in capitals with no punctuation: "NOTES This is your blank." (case matters)."""
 

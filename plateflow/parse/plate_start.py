@@ -45,6 +45,7 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     seed = phrase_alternation(str(p).lower() for p in table["seed_verbs"])
     arrives = phrase_alternation(str(p).lower() for p in table["arrives"])
     passive = phrase_alternation(str(p).lower() for p in table["past_passive"])
+    labels = phrase_alternation(str(p).lower() for p in table["cell_labels"])
     return {
         "cells": words("cells"), "prior": words("prior"), "state": words("state_verbs"),
         "media": words("media"), "coated": words("coated"), "coated_past": words("coated_past"),
@@ -53,6 +54,8 @@ def _patterns() -> dict[str, re.Pattern[str]]:
         # "arrives with 100 µL ...": the verb, then the volume the plate comes with
         "arrives": re_compile(rf"(?<![\w-])(?:{arrives})\s+with\s+(?:about\s+|~\s*)?\d", re.I),
         "before_run": words("before_run"),
+        # "Cells: HeLa in a 96-well plate": the label that opens a materials-list line
+        "labelled": re_compile(rf"^\W*(?:{labels})\s*:\s*\S", re.I),
         "owner": words("owner_states"),
         "seed": re_compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
         # "were seeded", "have been plated", "had previously been grown": done already
@@ -125,13 +128,15 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
     if coated and (plate or re.search(r"\bcoated\s+with\b", text, re.I)):
         coat = _COATED_WITH.search(text) or _COATED_NOUN.search(text)
         what = " ".join(coat.group("what").split()) if coat else ""
-        if re.search(r"\d+-?\s?wells?\b|\bwells?\b|\bstrips?\b|\bplates?\b", what, re.I):
+        if re.search(r"\d+-?\s?wells?\b|\bwells?\b|\bstrips?\b|\bplates?\b", what, re.I) or \
+                re.match(r"(?:onto|on|into|in|to)\b", what, re.I):  # "pre-coated onto the strips"
             what = ""  # "pre-coated 96-well strip plate": the plate's kind, not its coat
         return PlateStart(on=what or "coating", how="coated",
                           target=_target(text, grid), text=text)
     cells = bool(pat["cells"].search(text))
     volume = _volume(text)
     seeded = cells and (bool(pat["passive"].search(text)) or (
+        plate and bool(pat["labelled"].match(text))) or (
         prior and bool(pat["seed"].search(text))) or (
         plate and bool(_CELLS_SEEDED.search(text))))
     # "the plate already contains ...": a state before the run needs its cue ("wells

@@ -101,7 +101,7 @@ class NoteSteps:
             return section
         if self.released_heading is not None and sentence.heading == self.released_heading:
             return "normal"
-        if (sentence.kind == "list" and re.fullmatch(r"(?:step\s*)?1[.):]?", sentence.mark, re.I)
+        if (sentence.kind == "list" and re.fullmatch(r"(?:step\s*)?1[.):|]?", sentence.mark, re.I)
                 and _SECTION_MATERIALS.search(sentence.heading or "")
                 and is_base_verb_start(self.clean(sentence.raw))):
             self.released_heading = sentence.heading

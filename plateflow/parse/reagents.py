@@ -274,6 +274,11 @@ _VERB_ITEM = lazy_re(
     r"wash|rinse|mix|shake|add|cover|seal|read|wait|dry|pat|drain|dump|leave)\b", re.I)
 
 
+_LEAD_ADJECTIVE = lazy_re(
+    r"[A-Za-z-]+(?:ed|ated|al|ive|ous|ic|-free)|warm|fresh|cold|ice-cold|sterile", re.I)
+"""An adjective the liquid's own noun follows after a comma ("warm, fresh medium")."""
+
+
 def _list_or_cut(text: str) -> str:
     """Keep "standard, control, and sample" whole; cut "X, diluted in Y" at the comma."""
     if "," not in text:
@@ -294,9 +299,9 @@ def _list_or_cut(text: str) -> str:
         re.search(r"\s(?:and|or|&)\s|/", text + " ") or len([p for p in parts if p]) >= 3)
     if listy:
         return text
-    if len(parts) >= 2 and re.fullmatch(r"[A-Za-z-]+(?:ed|ated|al|ive|ous|ic)", parts[0]) and \
-            words(parts[1]) <= 5:
-        return f"{parts[0]}, {parts[1]}"  # "biotinylated, affinity-purified rabbit IgG"
+    if len(parts) >= 2 and _LEAD_ADJECTIVE.fullmatch(parts[0]) and words(parts[1]) <= 5:
+        # "biotinylated, affinity-purified rabbit IgG", "serum-free, glucose-free DMEM"
+        return f"{parts[0]}, {parts[1]}"
     return parts[0]
 
 

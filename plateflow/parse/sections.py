@@ -49,7 +49,7 @@ _SECTION_OFF_PLATE = lazy_re(
 )
 """Sections whose work never touches the assay plate: planning advice, cell counting."""
 _SECTION_MATERIALS = lazy_re(
-    r"materials|equipment|requirements|reagents|components|kit\s+contents|you\s+(?:will\s+)?need|"
+    r"materials|equipment|requirements|reagents?|components|kit\s+contents|you\s+(?:will\s+)?need|"
     r"needed|consumables|supplies|labware|solutions", re.I)
 _SECTION_MANUAL = lazy_re(
     r"(?:\b(?:reagent|standard|sample|buffer|solution|antibody|substrate|control)s?\s+"

@@ -201,6 +201,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             if sentence.note and section != "none":
                 self._order_note(self.clean(sentence.raw), sentence)
                 name_role(ctx, self.clean(sentence.raw))
+            if section == "none" and not sentence.note:
+                # "Cells: HeLa in a black 96-well plate" among the materials: the plate holds them
+                note_plate_start(ctx, self.clean(sentence.raw), sentence.line)
             if sentence.note or section == "none":
                 return
             if sentence.kind == "kv":

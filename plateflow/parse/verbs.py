@@ -40,6 +40,7 @@ ACTIONS: dict[str, str] = {
     "incubate": "incubate", "pre-incubate": "incubate", "preincubate": "incubate",
     "leave": "incubate", "stand": "incubate", "wait": "incubate", "air-dry": "incubate",
     "rest": "incubate",  # "shake 1 min -> rest 1 min -> read": the plate waits
+    "starve": "incubate",  # "starve 2 h in serum-free medium": the cells wait in their wells
     "allow": "allow", "let": "allow", "keep": "keep", "agitate": "agitate",
     # mix
     "shake": "shake", "mix": "mix", "rotate": "mix", "swirl": "mix", "rock": "mix",

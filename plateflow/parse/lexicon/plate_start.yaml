@@ -8,6 +8,10 @@ cells: [cells, cell, monolayers, monolayer, spheroids, organoids, cell culture, 
 # Seeding verbs: "cells were seeded / plated / grown".
 seed_verbs: [seeded, plated, grown, cultured, cultivated, sown, seed, plate, grow, culture]
 
+# A materials list's label for what the plate holds: "Cells: HeLa, 80 % confluent, in a black
+# 96-well plate" (a start only where the same line names the plate).
+cell_labels: [cells, cell, cell line, cell lines, cell type, culture, cultures, monolayers]
+
 # Work done before this protocol starts.
 prior: [the day before, the previous day, the night before, the previous night, the day prior,
         one day before, a day before, a day earlier, the evening before, the week before,
