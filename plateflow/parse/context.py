@@ -51,6 +51,7 @@ class ParseContext:
     table_dispense: bool = False  # rows of the next table are pipetting volumes
     table_heading: str = ""
     table_columns: dict[int, str] | None = None  # column index -> role of a step table
+    table_units: dict[int, str] | None = None  # column index -> its header's unit ("VOL_UL")
     explicit_reservoirs: dict[int, str] = field(default_factory=dict)
     volume_hints: dict[str, tuple[float, int]] = field(default_factory=dict)  # key -> (µL, line)
     order_notes: list[tuple] = field(default_factory=list)  # (incubation, before what, span)

@@ -63,6 +63,11 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     }
 
 
+_DATED_PAST = lazy_re(
+    r"\b(?:seeded|plated|grown|coated|blocked)\s*(?:on\s+)?[:(]?\s*"
+    r"(?:\d{4}-\d{1,2}-\d{1,2}|\d{1,2}[./]\d{1,2}[./]\d{2,4})\b", re.I)
+"""A participle with its date ("SEEDED 2026-11-03", "plated on 3.11.26"): done on another day,
+as a LIMS status or a notebook records it."""
 _TIME_WORDS = lazy_re(r"\b(?:overnight|o/n|for\s+\d)", re.I)
 """A coating with its time ("overnight") is a step being told, not the plate's state."""
 _CELLS_SEEDED = lazy_re(r"\bcells\s+(?:seeded|plated|grown|cultured)\b", re.I)
@@ -91,7 +96,8 @@ def _cells(text: str) -> str:
     if match is None:
         return "cells"
     name = match.group("name") or ""
-    if name and name.lower() not in _NOT_A_NAME and re.search(r"[A-Z0-9]", name):
+    if name and name.lower() not in _NOT_A_NAME and re.search(r"[A-Z0-9]", name) and \
+            not re.fullmatch(r"[\d.,]+", name):  # "20 000 cells/well": a count, no name
         return f"{name} cells"
     return "cells"
 
@@ -121,7 +127,7 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
     if is_vessel_work(text):
         return None  # "cells were grown in T75 flasks": bench work, not the plate
     plate = bool(PLATE_RE.search(text))
-    prior = bool(pat["prior"].search(text))
+    prior = bool(pat["prior"].search(text)) or bool(_DATED_PAST.search(text))
     coated = pat["coated"].search(text) or (prior and pat["coated_past"].search(text)) or (
         pat["coated_present"].search(text) and _volume(text) is None
         and not find_durations(text) and not _TIME_WORDS.search(text))

@@ -16,6 +16,7 @@ from plateflow.parse.abbreviations import expand_abbreviation
 from plateflow.parse.clauses import (
     _mask_parens,
 )
+from plateflow.parse.header_units import header_units, with_units
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.no_step_clauses import denies_a_wait, holds_liquid, states_a_recipe
@@ -378,10 +379,10 @@ class ImplicitSteps:
             return None
         roles = _column_roles(cells)
         if roles is not None:
-            ctx.table_columns = roles
+            ctx.table_columns, ctx.table_units = roles, header_units(cells)
             return None
         if ctx.table_columns and "action" in ctx.table_columns.values():
-            return _row_sentence(cells, ctx.table_columns)
+            return _row_sentence(with_units(cells, ctx.table_units), ctx.table_columns)
         if self._scheme_row(cells):
             return None  # a pipetting scheme's row: its additions come when the table ends
         label = cells[0]

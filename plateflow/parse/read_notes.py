@@ -42,6 +42,7 @@ from plateflow.parse.segment import Sentence
 from plateflow.parse.steps import (
     build_incubate,
 )
+from plateflow.parse.tables import _column_roles
 
 _BARE_SPIN = lazy_re(r"^\W*(?:centrifuge|spin)(?:\s+(?:down|briefly|it))?\s*(?:at\s+|for\s+)?\d",
                      re.I)
@@ -59,6 +60,13 @@ _REFERENCE_WORDS = gated(r"\b(?:reference|correction|corrected|background)\b",
 _READ_WORDS = lazy_re(r"\b(?:read(?!ings?\b)|measur(?!ements?\b)|record|determin|scan|detect|"
                      r"quantif)\w*", re.I)
 """A sentence that says a read (not the noun: "a reference reading at 630 nm")."""
+
+
+def _is_plate_step_header(cells: list[str]) -> bool:
+    """A step table's header that names an action, its volume and its time: the plate run
+    written as a table, which ends a materials or preparation list above it."""
+    roles = _column_roles(cells)
+    return roles is not None and {"action", "volume", "time"} <= set(roles.values())
 
 
 class NoteSteps:
@@ -95,12 +103,20 @@ class NoteSteps:
 
         "Solutions needed" followed (after a blank line) by "1. Dilute ... 2. Add 100 µL
         ..." is a procedure: from the item numbered 1 whose text is an instruction, the
-        sentences under that heading are read as steps again.
+        sentences under that heading are read as steps again.  A step table's header (an
+        action, a volume and a time column) ends a materials or a preparation list the same way.
         """
-        if section != "none":
+        if section not in ("none", "manual"):
             return section
         if self.released_heading is not None and sentence.heading == self.released_heading:
             return "normal"
+        if sentence.kind == "table" and _is_plate_step_header(sentence.cells) and (
+                section == "manual" or _SECTION_MATERIALS.search(sentence.heading or "")):
+            # "PREP ..." then "STEP | ACTION | VOL | TIME | TEMP": the run's own step table
+            self.released_heading = sentence.heading
+            return "normal"
+        if section != "none":
+            return section
         if (sentence.kind == "list" and re.fullmatch(r"(?:step\s*)?1[.):|]?", sentence.mark, re.I)
                 and _SECTION_MATERIALS.search(sentence.heading or "")
                 and is_base_verb_start(self.clean(sentence.raw))):

@@ -184,6 +184,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         self.span = Span(line=sentence.line, start=sentence.start, end=sentence.end,
                          text=sentence.raw)
         if sentence.kind == "table":
+            section = self._released(sentence, section)
             text = self._table_row(sentence, section)
             if not text:
                 return
@@ -191,7 +192,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             self.flush_scheme()  # a pipetting scheme ends with its table
             self.table_header = None
             ctx.table_dispense = False
-            ctx.table_columns = None
+            ctx.table_columns = ctx.table_units = None
             section = self._released(sentence, section)
             if self._overview(sentence):
                 return

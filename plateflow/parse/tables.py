@@ -67,6 +67,7 @@ _COLUMN_WORDS = [
                       re.I)),
     ("time", lazy_re(r"time|duration|incubation|period|wait", re.I)),
     ("temperature", lazy_re(r"temp|°c|\bdeg", re.I)),
+    ("speed", lazy_re(r"shak\w*[\s_(\[]*rpm|^rpm$|^speed\b", re.I)),  # "SHAKE_RPM", "rpm"
     ("other", lazy_re(r"other|note|condition|comment|remark|detail|shak|repeat|cycle|"
                          r"wavelength|mix", re.I)),
 ]
@@ -127,6 +128,12 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
 
     action, volume, wells = cell("action"), cell("volume"), cell("wells")
     time, temperature, other = cell("time"), cell("temperature"), cell("other")
+    reagent, speed = cell("reagent"), cell("speed")
+    verb = clause_verb(action) if action else None
+    if reagent and verb is not None:
+        # "DISPENSE | INDUCTION BUFFER | 10": the action column's verb, the reagent column's
+        # liquid ("WASH | PBS-T": a wash with it)
+        action += f" with {reagent}" if ACTIONS.get(verb.lemma) == "wash" else f" {reagent}"
     cycles = _CYCLES_VOLUME.match(volume)
     if action and cycles and _WASH_WORD.search(action) and clause_verb(action) is None:
         # "Wash buffer | 4 x 400 µL": four washes of 400 µL, not an addition of the buffer
@@ -169,6 +176,12 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
         first += f" ({volume} per well)"
     wait = ""
     own = clause_verb(action) if action and (time or temperature) else None
+    if speed and not re.search(r"\d", speed):
+        other = ", ".join(x for x in (speed, other) if x)  # "orbital", "yes": a remark
+    elif speed and verb is not None and ACTIONS.get(verb.lemma) in {"shake", "mix", "agitate"}:
+        first += f" at {speed}"  # "SHAKE | 1 MIN | 600 rpm": the shake's own speed
+    elif speed:
+        other = ", ".join(x for x in (f"shaking at {speed}", other) if x)  # a shaken wait
     if own is not None and ACTIONS.get(own.lemma) in _TIMED_ACTIONS:
         # "incubate, lid on | - | 30 min | 37C", "mix on plate shaker | - | 30 s": the row's
         # own verb takes the time, no second wait after it
