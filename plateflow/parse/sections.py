@@ -9,7 +9,7 @@ from plateflow.parse.lazy import lazy_re
 
 _SECTION_NONE = lazy_re(
     r"\b(?:background|introduction|summary|principle|data\s+analysis|calculations?|"
-    r"results|interpretation|troubleshooting|storage|precautions|safety|limitations|"
+    r"calcs?|results|interpretation|troubleshooting|storage|precautions|safety|limitations|"
     r"performance|specificity|sensitivity|expected\s+values|warranty|disclaimer|kit\s+contents|"
     r"materials|equipment|requirements|reagents\s+provided|components|abstract|intended\s+use|"
     r"typical\s+data|standard\s+curve\s+example|technical\s+hints|you\s+(?:will\s+)?need|"

@@ -82,8 +82,9 @@ _ASIDE_HEADING = lazy_re(
 """A heading that is only an aside's label: it covers its paragraph, not the rest."""
 
 
-_WIKI_HEADING = lazy_re(r"^\s*(={1,6})\s*([^=].*?)\s*\1\s*$")
-"""A wiki heading: "== Procedure ==" (one to six "=" on each side)."""
+_WIKI_HEADING = lazy_re(r"^\s*(={1,6})\s*([^=].*?)\s*\1(?:\s+(?=[^\s=])|\s*$)")
+"""A wiki heading: "== Procedure ==" (one to six "=" on each side); a remark may follow it on
+its line ("== plate == clear 96-well, triplicates"), which is the section's first text."""
 
 
 def _is_wiki_item(text: str) -> bool:
@@ -212,6 +213,10 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
             if not title and not seen_text:
                 title, title_line = heading, line.number
             close()
+            if wiki.end() < len(body.rstrip()):  # its remark: a paragraph of the section
+                current, current_kind = [(line.start + wiki.end(), line.end)], "para"
+                blocks.append(("para", current, heading, []))
+                seen_text = True
             continue
         if md:
             text_, level = md.group(2).strip("*_ "), len(md.group(1))

@@ -143,12 +143,26 @@ def count_after_verb(text: str) -> str:
     return text
 
 
+_SECOND_MARK = lazy_re(r'(?<=\d)["″](?![\w"])')
+"""A double prime after a number: seconds ('shake 5"', 'every 30"'), as "'" is minutes."""
+
+
+def seconds_marks(text: str) -> str:
+    """``text`` with each double prime after a number written as seconds ('5"' -> "5 s"),
+    where every '"' of the text stands after a number: a quote mark opens or closes a word."""
+    if "″" not in text and text.count('"') != len(_SECOND_MARK.findall(text)):
+        return text  # 'the "Tube 5" rack': quotes, not seconds
+    return _SECOND_MARK.sub(" s", text)
+
+
 def unitless_shorthand(text: str) -> str:
     """``text`` with a fronted wash count moved after the verb and bare wash volumes, read
     wavelengths and wait temperatures given their units (each rewrite only where its cue word
     is in the text)."""
     if not _DIGIT.search(text):  # (one C search, not a Python step per character)
         return text
+    if '"' in text or "″" in text:
+        text = seconds_marks(text)
     low = text.lower()
     if ("x" in low or "×" in text) and any(map(low.__contains__, _liquid_needles())):
         text = _COUNT_LIQUID.sub(_count_liquid, text)  # "3x PBST 300 ul"

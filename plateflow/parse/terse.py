@@ -17,6 +17,8 @@ def terse_to_prose(text: str) -> str:
     count before the wash verb and bare numbers whose unit the step fixes."""
     if text.lstrip().startswith("["):
         text = re.sub(r"^\s*\[[ xX✓✔-]?\]\s*", "", text)
+    if "->" in text or "→" in text or "=>" in text:
+        text = _ARROW_TO.sub(" to ", text)  # "20 ul lysate -> wells": where the liquid goes
     for mark in _SEPARATOR_MARKS:  # (a loop of "in": cheaper than any() of a generator)
         if mark in text:
             text = _SEPARATORS.sub(", ", text)
@@ -53,6 +55,11 @@ def terse_to_prose(text: str) -> str:
     return text.strip(" ,")
 
 
+_ARROW_TO = lazy_re(
+    r"(?<![A-Pa-p]\d)(?<![A-Pa-p]\d\d)(?<!\s)\s*(?:->|→|=>)\s*(?=(?:(?:all|each|every|the|its|their)\s+)?"
+    r"(?:wells?|plates?|cols?\.?|columns?|rows?|[A-P]\d{1,2}|all)\b)", re.I)
+"""An arrow before where the liquid goes ("20 ul lysate -> wells", "160 ul buffer -> all",
+"-> cols 3-12"), the word "to"; an arrow between wells ("A1 -> B1") is a move of its own."""
 _EACH_WELL = lazy_re(r"\b[eE]a\.?(?=\s+wells?\b)")
 _EACH_END = lazy_re(r"(?<=[A-Za-z)]\s)[eE]a\.(?=\s*(?:[,;)]|$|->|→|\n))")
 """A notebook's "ea." after the liquid: per well ("125ul CV ea.", "50 µl stop ea.,")."""
