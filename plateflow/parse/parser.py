@@ -35,6 +35,7 @@ from plateflow.parse.note_columns import note_columns_as_text
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.page_furniture import blank_page_furniture
 from plateflow.parse.plates import plate_plan
+from plateflow.parse.questions import answer_body, has_labelled_questions
 from plateflow.parse.quoted_methods import quoted_methods_only
 from plateflow.parse.read_wavelength import fill_read_wavelengths
 from plateflow.parse.reader_chamber import reader_chamber_waits
@@ -131,13 +132,15 @@ def parse_protocol(text: str) -> StructuredProtocol:
                        map_roles=label_roles(text, labels))
     cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
     lang = text_language(text, counts)
+    answers = has_labelled_questions(text)  # "Q: ...?" / "A: Right, 10 µL each": the answer
 
     def clean(raw: str) -> str:
         text = cleaned.get(raw)
         if text is None:
             text = cleaned[raw] = dissolving_as_addition(arrow_map_as_range(take_then_transfer(
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
-                    join_slashed_verbs(to_english(clean_inline(raw, vocab), lang))))))))
+                    join_slashed_verbs(to_english(clean_inline(
+                        answer_body(raw) if answers else raw, vocab), lang))))))))
         return text
 
     reader = SentenceReader(ctx, clean)

@@ -42,6 +42,11 @@ _LEFT_IN_TIPS = lazy_re(r"\b(?:left|remaining|that\s+is\s+left)\s+in\s+the\s+tip
 """The liquid a dilution series took up last: "throw away the 100 µL left in the tips"."""
 
 
+_TAP_TO_MIX = lazy_re(
+    r"\bto\s+mix\b|\bfor\s+mixing\b|\bso\s+(?:that\s+)?(?:it|they|the\s+\w+)\s+mix(?:es)?\b|"
+    r"\b(?:on|against)\s+(?:the|its|both)\s+sides?\b", re.I)
+"""A tap that mixes: its purpose, or the plate's sides as where it is tapped."""
+
 class LiquidOutSteps:
     """Clauses that empty the wells: a mixin of the sentence reader; it uses the reader's
     ``ctx``, ``sentence``, ``pickup``, its clause helpers and ``_do_uncover``/``_do_shake``."""
@@ -127,9 +132,10 @@ class LiquidOutSteps:
         return False
 
     def _do_tap(self, verb, clause, obj, reagent_text, section) -> bool:
-        if re.search(r"\bto\s+mix\b", obj, re.I) and not re.search(
+        if _TAP_TO_MIX.search(obj) and not re.search(
                 r"\bout\b|\bdry\b|towel|paper|tissue|blot|upside|invert", obj, re.I):
-            # "Tap the plate on the sides a few times to mix": the purpose says it is a mix
+            # "Tap the plate on the sides a few times to mix", "tap the frame so it mixes":
+            # the purpose (or the plate's sides) says it is a mix
             return self._do_shake("tap", clause, obj, reagent_text, section)
         if re.search(r"\bout\b|\bdry\b|\bon(?:to)?\b|against|upside|invert|towel|paper|tissue|"
                      r"blot|remove|residual", obj, re.I):

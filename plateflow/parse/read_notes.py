@@ -23,6 +23,7 @@ from plateflow.parse.quantities import (
     find_volumes,
     find_wavelengths,
 )
+from plateflow.parse.questions import question_topic
 from plateflow.parse.read_patterns import (
     _ORDER_NOTE,
     _OVERVIEW_INTRO,
@@ -125,7 +126,9 @@ class NoteSteps:
         return section
 
     def _order_note(self, text: str, sentence: Sentence) -> None:
-        """A note that orders a wait before an addition ("incubate 15 min before adding stop")."""
+        """A note that orders a wait before an addition ("incubate 15 min before adding stop");
+        a labelled question's topic ("Q: Then the standards?"), the liquid its answer adds."""
+        self.ctx.subject = question_topic(sentence.raw) or self.ctx.subject
         match = _ORDER_NOTE.search(text)
         if match and find_durations(match.group("wait")):
             self.ctx.order_notes.append((build_incubate(match.group("wait")),

@@ -13,3 +13,12 @@ openers:
        quel, quelle, quels, quelles, où, combien]
   es: [puedo, puede, debo, debe, es, hay, por, cómo, cuándo, cuál, qué, dónde, cuánto]
   it: [posso, può, devo, deve, è, perché, come, quando, quale, quali, dove, quanto]
+# The label of an answer to a labelled question ("Q: Then the standards?" / "A: 10 µL each"),
+# and the reply words an answer may open with before its instruction ("Yes, dilute them ...",
+# "Right, 10 µL each"): neither is the instruction. Lower case.
+answer_labels: ["a", "answer", "antwort", "respuesta", "risposta", "réponse"]
+replies: ["yes", "no", "right", "ok", "okay", "sure", "exactly", "correct", "yep", "yeah",
+          "good question", "ja", "oui", "sí", "si"]
+# Words that open a labelled question before what it asks about ("Q: And the substrate?",
+# "Q: Then standards and samples?", "Q: What about the blanks?").
+topic_openers: ["and then", "and", "then", "so", "what about", "how about", "and the", "the"]
