@@ -50,7 +50,8 @@ _CUT = lazy_re(
     r"\s+(?:to|into|onto|per|at|for|in|until|using|within|before|after|from|so|then|"
     r"immediately|again|instead|prior|which|that|as|freshly|followed|while|by|"
     r"if|over|across|on|via|according|with\s+(?:gentle|a|the\s+multichannel|multichannel|either|"
-    r"repeat|repeated|vigorous|thorough))\b"
+    # ("CaCl2 with 8-ch pipette": the tool, no part of the liquid)
+    r"(?:the\s+)?\d{1,2}-?ch(?:annel)?|repeat|repeated|vigorous|thorough))\b"
     r"|(?<!,)(?<!\bthe)(?<!\band)(?<!\bor)(?<!\beach)(?<!\bevery)(?<!\ball)"
     r"\s+(?:diluted|prepared|made)\b"
     r"|/\s*well\b|\s*;|\s*:\s|\s+-\s|\s+and\s+(?=(?:incubate|mix|shake|tap|cover|seal|read|"

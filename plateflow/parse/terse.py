@@ -49,6 +49,9 @@ def terse_to_prose(text: str) -> str:
             # "200 µL TMB all wells", "50 µl stop every well": a note's target without its "to"
             text = _BARE_TARGET.sub(_to_target, text)
             break
+    if "," in text:
+        # "50 ul plasma per well, A-H x cols 1-3": the liquid's wells after a comma, no "to"
+        text = _BARE_BLOCK.sub(_to_block, text)
     if " + " in text:
         # "flick + wash 3x": two actions joined by "+" ("std + smp" stays one liquid)
         text = _PLUS_VERB.sub(_plus_verb, text)
@@ -79,11 +82,25 @@ def _to_target(match: re.Match[str]) -> str:
     return f"{match.group('lead')} to {match.group('all')}"
 
 
+def _to_block(match: re.Match[str]) -> str:
+    block = match.group("block")
+    if block[:1].isupper() and not block[1:2].isdigit():
+        block = f"rows {block}"  # "A-D x cols 1-6": the letters are rows, as "rows A-D"
+    return f"{match.group('lead')} to {block}"
+
+
 _BARE_TARGET_WORDS = (" all well", " every well", " each well", " all the well")
 _BARE_TARGET = lazy_re(
     r"(?P<lead>\d\s*(?:[µμu]l|ml)\b(?:\s+(?!(?:to|into|in|of|per|from|on|and|or|with|at)\b)"
     r"[\w+/.%-]+){1,4})\s+(?P<all>(?:all|every|each)\s+(?:the\s+)?wells?\b)", re.I)
 """A volume, its liquid's name and a bare "all wells" after it (no preposition between)."""
+_BARE_BLOCK = lazy_re(
+    r"(?P<lead>\d\s*(?:[µμu]l|ml)\b(?:\s+(?!(?:to|into|in|of|from|on|and|or|with|at)\b)"
+    r"[\w+/.%-]+){1,4})\s*,\s*(?P<block>(?:rows?\s+)?[A-P]\s*[-–]\s*[A-P]\s*[x×,]\s*"
+    r"(?:cols?\.?|columns?)\s*\d|[A-P]\d{1,2}\s*[-–:]\s*[A-P]\d{1,2}\b|"
+    r"(?:cols?\.?|columns?|rows?)\s+(?:[A-P]|\d{1,2})\b)")
+"""A volume and its liquid, then after a comma the block of wells it goes to ("50 ul PPP
+per well, A-H x cols 1-3", "20 ul std, A1-B12", "10 ul blank, cols 11-12")."""
 _SEPARATORS = lazy_re(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")
 
 
