@@ -1,5 +1,5 @@
-"""Kit procedures in German, French, Spanish, Italian, Portuguese or Dutch, read by the same
-grammar as English.
+"""Kit procedures in German, French, Spanish, Italian, Portuguese, Dutch or Swedish, read by the
+same grammar as English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
 rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,
@@ -170,8 +170,8 @@ def head_counts(text: str) -> Counter[str]:
 
 
 def text_language(text: str, counts: Counter[str] | None = None) -> str:
-    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"``, ``"nl"`` when the text is mostly in
-    that language, else ``"en"``.
+    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"``, ``"nl"``, ``"sv"`` when the text is
+    mostly in that language, else ``"en"``.
 
     ``counts`` are :func:`head_counts` of ``text`` when the caller has them already."""
     counts = head_counts(text) if counts is None else counts

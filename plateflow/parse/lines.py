@@ -255,6 +255,11 @@ _ITEM_START = lazy_re(r"\s*(?:[A-Z0-9(\[*•-])")
 _WRAPPED_WORD = lazy_re(r"[A-Za-z0-9][A-Za-z0-9-]*(?:\s+[a-z]|\s+times\b|\s*[,.)])")
 
 
+_DAY_LABEL = lazy_re(r"(?:day|dag|tag|jour|d[ií]a|giorno)\s*\d{1,2}(?:\s*[-–—:(,].{0,40})?",
+                     re.I)
+"""A day's label in the languages read ("Day 2", "Dag 1", "Tag 2", "Jour 1", "Día 3")."""
+
+
 def _is_heading_like(line: str, next_line: str | None) -> bool:
     """A short line with no sentence punctuation that is followed by a break or a list."""
     stripped = line.strip().strip("*_#").strip()
@@ -267,6 +272,9 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
         return False
     if _PROCEDURE_WITH_REMARK.match(stripped) and clause_verb(stripped.split("(")[0]) is None:
         return True  # "Assay protocol (per well, final 40 µL):": the quantity is the remark's
+    if _DAY_LABEL.fullmatch(stripped) and (next_line is None or not next_line.strip()
+                                          or _ITEM_START.match(next_line)):
+        return True  # "Day 1" / "Dag 2 (after 24 h)" above the steps of that day
     if _HEADING_QUANTITY.search(stripped):
         # (a quantity, a shorthand wavelength pair "450/620" or a filter "Ex 360/40  Em 450"
         # is no heading's)

@@ -1,7 +1,7 @@
 """A text in a language the rules parser does not read is refused, not half read.
 
-The rules parser reads English, German, French, Spanish, Italian, Portuguese and Dutch
-(``lexicon/languages_*.yaml``). A Polish procedure shares enough words (units, "minut",
+The rules parser reads English, German, French, Spanish, Italian, Portuguese, Dutch and
+Swedish (``lexicon/languages_*.yaml``). A Polish procedure shares enough words (units, "minut",
 "buffer", reagent names) with the read ones that parts of it would be read and the rest would
 become liquid names, giving a run that looks plausible and is not the text.  So the text's
 words are counted against the markers of the languages it does not read
@@ -45,6 +45,7 @@ def unread_language(text: str, read_markers: dict[str, frozenset[str]],
     for name, words in _unread().values():
         hits = sum(counts[w] for w in words)
         if hits >= min_hits and hits >= LEAD * max(read, 1):
-            found = sorted((w for w in words if counts[w]), key=lambda w: -counts[w])
+            # (ties by the word: a set's order changes from run to run)
+            found = sorted((w for w in words if counts[w]), key=lambda w: (-counts[w], w))
             return name, found[:5]
     return "", []

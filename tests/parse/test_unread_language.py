@@ -14,11 +14,6 @@ POLISH = """Procedura
 """
 
 
-SWEDISH = """Metod
-1. Tillsätt 50 µl standard eller prov till varje brunn.
-2. Inkubera plattan i 60 minuter i rumstemperatur, i mörker.
-3. Tvätta brunnarna 5 gånger med tvättlösning.
-"""
 NORWEGIAN = """Fremgangsmåte
 1. Tilsett 50 µl standard eller prøve i hver brønn.
 2. Inkuber platen i 60 minutter ved romtemperatur, i mørket.
@@ -31,11 +26,11 @@ DANISH = """Fremgangsmåde
 """
 
 
-@pytest.mark.parametrize(("text", "name"), [(POLISH, "Polish"), (SWEDISH, "Swedish"),
-                                            (NORWEGIAN, "Norwegian"), (DANISH, "Danish")])
+@pytest.mark.parametrize(("text", "name"), [(POLISH, "Polish"), (NORWEGIAN, "Norwegian"),
+                                            (DANISH, "Danish")])
 def test_an_unread_language_is_named(text, name):
     with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish, "
-                                         "Italian, Portuguese and Dutch"):
+                                         "Italian, Portuguese, Dutch and Swedish"):
         parse_protocol(text)
 
 
