@@ -43,6 +43,7 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     seed = phrase_alternation(str(p).lower() for p in table["seed_verbs"])
     arrives = phrase_alternation(str(p).lower() for p in table["arrives"])
     passive = phrase_alternation(str(p).lower() for p in table["past_passive"])
+    labels = phrase_alternation(str(p).lower() for p in table["cell_labels"])
     return {
         "cells": words("cells"), "prior": words("prior"), "state": words("state_verbs"),
         "media": words("media"), "coated": words("coated"), "coated_past": words("coated_past"),
@@ -51,6 +52,8 @@ def _patterns() -> dict[str, re.Pattern[str]]:
         # "arrives with 100 µL ...": the verb, then the volume the plate comes with
         "arrives": re_compile(rf"(?<![\w-])(?:{arrives})\s+with\s+(?:about\s+|~\s*)?\d", re.I),
         "before_run": words("before_run"),
+        # "Cells: HeLa in a 96-well plate": the label that opens a materials-list line
+        "labelled": re_compile(rf"^\W*(?:{labels})\s*:\s*\S", re.I),
         "owner": words("owner_states"),
         "seed": re_compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
         # "were seeded", "have been plated", "had previously been grown": done already
@@ -58,6 +61,11 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     }
 
 
+_DATED_PAST = lazy_re(
+    r"\b(?:seeded|plated|grown|coated|blocked)\s*(?:on\s+)?[:(]?\s*"
+    r"(?:\d{4}-\d{1,2}-\d{1,2}|\d{1,2}[./]\d{1,2}[./]\d{2,4})\b", re.I)
+"""A participle with its date ("SEEDED 2026-11-03", "plated on 3.11.26"): done on another day,
+as a LIMS status or a notebook records it."""
 _TIME_WORDS = lazy_re(r"\b(?:overnight|o/n|for\s+\d)", re.I)
 """A coating with its time ("overnight") is a step being told, not the plate's state."""
 _CELLS_SEEDED = lazy_re(r"\bcells\s+(?:seeded|plated|grown|cultured)\b", re.I)
@@ -86,7 +94,8 @@ def _cells(text: str) -> str:
     if match is None:
         return "cells"
     name = match.group("name") or ""
-    if name and name.lower() not in _NOT_A_NAME and re.search(r"[A-Z0-9]", name):
+    if name and name.lower() not in _NOT_A_NAME and re.search(r"[A-Z0-9]", name) and \
+            not re.fullmatch(r"[\d.,]+", name):  # "20 000 cells/well": a count, no name
         return f"{name} cells"
     return "cells"
 
@@ -116,20 +125,22 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
     if is_vessel_work(text):
         return None  # "cells were grown in T75 flasks": bench work, not the plate
     plate = bool(PLATE_RE.search(text))
-    prior = bool(pat["prior"].search(text))
+    prior = bool(pat["prior"].search(text)) or bool(_DATED_PAST.search(text))
     coated = pat["coated"].search(text) or (prior and pat["coated_past"].search(text)) or (
         pat["coated_present"].search(text) and _volume(text) is None
         and not find_durations(text) and not _TIME_WORDS.search(text))
     if coated and (plate or re.search(r"\bcoated\s+with\b", text, re.I)):
         coat = _COATED_WITH.search(text) or _COATED_NOUN.search(text)
         what = " ".join(coat.group("what").split()) if coat else ""
-        if re.search(r"\d+-?\s?wells?\b|\bwells?\b|\bstrips?\b|\bplates?\b", what, re.I):
+        if re.search(r"\d+-?\s?wells?\b|\bwells?\b|\bstrips?\b|\bplates?\b", what, re.I) or \
+                re.match(r"(?:onto|on|into|in|to)\b", what, re.I):  # "pre-coated onto the strips"
             what = ""  # "pre-coated 96-well strip plate": the plate's kind, not its coat
         return PlateStart(on=what or "coating", how="coated",
                           target=_target(text, grid), text=text)
     cells = bool(pat["cells"].search(text))
     volume = _volume(text)
     seeded = cells and (bool(pat["passive"].search(text)) or (
+        plate and bool(pat["labelled"].match(text))) or (
         prior and bool(pat["seed"].search(text))) or (
         plate and bool(_CELLS_SEEDED.search(text))))
     # "the plate already contains ...": a state before the run needs its cue ("wells

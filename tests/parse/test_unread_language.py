@@ -14,11 +14,6 @@ POLISH = """Procedura
 """
 
 
-SWEDISH = """Metod
-1. Tillsätt 50 µl standard eller prov till varje brunn.
-2. Inkubera plattan i 60 minuter i rumstemperatur, i mörker.
-3. Tvätta brunnarna 5 gånger med tvättlösning.
-"""
 NORWEGIAN = """Fremgangsmåte
 1. Tilsett 50 µl standard eller prøve i hver brønn.
 2. Inkuber platen i 60 minutter ved romtemperatur, i mørket.
@@ -31,11 +26,11 @@ DANISH = """Fremgangsmåde
 """
 
 
-@pytest.mark.parametrize(("text", "name"), [(POLISH, "Polish"), (SWEDISH, "Swedish"),
-                                            (NORWEGIAN, "Norwegian"), (DANISH, "Danish")])
+@pytest.mark.parametrize(("text", "name"), [(POLISH, "Polish"), (NORWEGIAN, "Norwegian"),
+                                            (DANISH, "Danish")])
 def test_an_unread_language_is_named(text, name):
     with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish, "
-                                         "Italian, Portuguese and Dutch"):
+                                         "Italian, Portuguese, Dutch and Swedish"):
         parse_protocol(text)
 
 
@@ -69,13 +64,13 @@ def test_the_words_named_are_the_same_in_every_process():
     import sys
 
     code = ("from plateflow.parse.unread_language import unread_language\n"
-            f"print(unread_language({SWEDISH!r}, {{}}, min_hits=1))")
+            f"print(unread_language({NORWEGIAN!r}, {{}}, min_hits=1))")
     answers = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                               check=True, env={**os.environ, "PYTHONHASHSEED": str(seed)}
                               ).stdout for seed in range(4)}
     assert len(answers) == 1, answers
     name, words = eval(answers.pop())  # noqa: S307 - our own child's repr of a tuple
-    assert name == "Swedish"
-    said = re.findall(r"[^\W\d_]+", SWEDISH.lower())
+    assert name == "Norwegian"
+    said = re.findall(r"[^\W\d_]+", NORWEGIAN.lower())
     ranked = [(-said.count(w), w) for w in words]
     assert ranked == sorted(ranked)
