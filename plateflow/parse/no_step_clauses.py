@@ -15,6 +15,10 @@ _DENIED = lazy_re(r"(?:^|[:;])\W*(?:no|not|never)\s+(?:wait\w*|longer|more|later
 """A denied wait opening a verbless clause (or what follows its colon) is a limit: "no wait
 more than 5 min", "the signal decays: not longer than 10 min"; "30 min RT, no shaking" is
 still the wait it states."""
+_CAPPED = lazy_re(r"(?:^|[:;])\W*(?:max(?:imum)?\.?|at\s+most)\s+(?:hold\w*|wait\w*|delay\w*|"
+                  r"standing|rest\w*|stand(?:ing)?\s+time)\b", re.I)
+"""A capped wait opening a verbless clause is a limit, too: "max hold 60 min", "maximum wait
+20 min before reading", "at most waiting 5 min": how long the plate may stand, not a step."""
 _HELD_IN = lazy_re(r"\b(?:in|sitting\s+in|kept\s+in)\s+(?:about\s+|approx\.?\s+|~\s*)?$", re.I)
 """A volume right after "in" in a clause with no verb is the liquid something is in ("cells
 in 100 µL medium", "samples in ~50 µL buffer"), a description of the wells, not a step."""
@@ -23,10 +27,13 @@ _RECIPE = lazy_re(
     r"^\W*(?:(?:a\s+|the\s+)?total\b|(?:per|for)\s+(?:one\s+|each\s+|a\s+|\d+\s+|"
     r"(?:a\s+|the\s+)?whole\s+|full\s+)?(?:\d+[- ]?well\s+)?(?:plates?|runs?|assays?)\b"
     r"(?!.*(?:per|/|each|every|all)\s*wells?\b))|"
-    rf"{_VOLUME}\s*=\s*{_VOLUME}[^+]*\+\s*{_VOLUME}", re.I)
+    rf"{_VOLUME}\s*=\s*{_VOLUME}[^+]*\+\s*{_VOLUME}|"
+    # a well's contents as a sum ("50+5 uL in a 384 well splashes"): what it holds by then
+    rf"(?<![\d.,])\d+(?:[.,]\d+)?\s*\+\s*{_VOLUME}", re.I)
 """Amounts made up for the plate, not put in each well: a total ("total 10 mL"), what one
 plate or run needs ("Per plate 10.5 mL", "for 2 plates: 21 mL"), a make-up written as a sum
-("10.5 mL = 52.5 µL dye + 10.45 mL buffer"); "for each plate: 100 µL per well" is per well."""
+("10.5 mL = 52.5 µL dye + 10.45 mL buffer") or a well's volume as a sum ("50+5 µL in a well");
+"for each plate: 100 µL per well" is per well."""
 
 _MANNER = (r"(?:(?:very|extra|more|most)\s+)?(?:gently|slowly|carefully|softly|steadily|smoothly|"
            r"dropwise|with\s+care|against\s+the\s+(?:well\s+)?walls?|down\s+the\s+(?:side|wall)s?)")
@@ -40,7 +47,7 @@ slowly and carefully"), not what: the addition it belongs to is already written.
 
 def denies_a_wait(clause: str) -> bool:
     """"No wait more than 5 min", "the signal decays: not longer than 10 min": a limit."""
-    return bool(_DENIED.search(clause))
+    return bool(_DENIED.search(clause) or _CAPPED.search(clause))
 
 
 def holds_liquid(before_volume: str) -> bool:
