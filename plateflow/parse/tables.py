@@ -3,10 +3,15 @@
 from __future__ import annotations
 
 import re
+from functools import cache
+from importlib import resources
 
+from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.clauses import is_base_verb_start
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.sentences import _split_sentences
 from plateflow.parse.verbs import ACTIONS, clause_verb, lemma
+from plateflow.yamlio import safe_load
 
 _TIMED_ACTIONS = frozenset({"incubate", "shake", "mix", "agitate", "keep", "allow", "develop"})
 """Actions whose row's time and temperature are their own (a wait, a shake), not a new wait."""
@@ -67,6 +72,7 @@ _COLUMN_WORDS = [
                       re.I)),
     ("time", lazy_re(r"time|duration|incubation|period|wait", re.I)),
     ("temperature", lazy_re(r"temp|°c|\bdeg", re.I)),
+    ("note", lazy_re(r"^(?:notes?|comments?|remarks?)$", re.I)),
     ("other", lazy_re(r"other|note|condition|comment|remark|detail|shak|repeat|cycle|"
                          r"wavelength|mix", re.I)),
 ]
@@ -109,6 +115,23 @@ _ARROW_PAIRS = lazy_re(r"\s*[,;]\s*(?=[^,;]*->)")
 """Between the "liquid -> wells" pairs of one cell."""
 _DEADLINE_CELL = lazy_re(r"^\s*(?:within|no\s+later\s+than|before|at\s+most|max(?:imum)?\.?)\b",
                          re.I)
+
+
+@cache
+def _when_cell() -> re.Pattern[str]:
+    """A time cell that says when the row is done ("Day 2, 09:00", "Day 1 → Day 2", "Mon
+    morning", "~16:00 (day 1)"): a day label, a weekday (``lexicon/weekdays.yaml``) or a part
+    of the day, perhaps with a clock, and no length of time at all."""
+    data = safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon/weekdays.yaml").read_text("utf-8"))
+    days = trie_alternation(data["days"] + data["parts_of_day"], gap=r"\s+")
+    label = rf"(?:(?:day|d)\s*\d{{1,2}}|(?:{days})\b\.?)"
+    clock = r"(?:[~≈]\s*)?(?:[01]?\d|2[0-3])[:.h][0-5]\d(?:\s*(?:am|pm|h)\b)?"
+    piece = rf"(?:{label}|{clock})"
+    return re.compile(rf"\W*(?:{piece}[\s,;/()~]*(?:(?:→|->|[-–—]|\bto\b|\buntil\b)[\s(]*)?)*"
+                      rf"{label}[\s\W]*(?:{piece}[\s\W]*)*", re.I)
+
+
 _COUNT_CELL = lazy_re(r"\s*(?:(?P<n>\d{1,2})\s*(?:[x×]|times|cycles|washes|rounds)"
                       r"|[x×]\s*(?P<m>\d{1,2}))\s*\.?", re.I)
 """A time cell that counts ("3x", "x 4", "2 cycles"): how often the row's action runs."""
@@ -127,11 +150,20 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
 
     action, volume, wells = cell("action"), cell("volume"), cell("wells")
     time, temperature, other = cell("time"), cell("temperature"), cell("other")
+    note = cell("note")
+    if note:
+        # a "Notes" cell: its first sentence may say how ("orbital shaker, 450 rpm"); the
+        # sentences after it are the writer's remarks ("If they are clumpy, check ...")
+        first_end = _split_sentences(note)[0][1]
+        other = ", ".join(t for t in (other, note[:first_end].strip().rstrip(".")) if t)
     cycles = _CYCLES_VOLUME.match(volume)
     if action and cycles and _WASH_WORD.search(action) and clause_verb(action) is None:
         # "Wash buffer | 4 x 400 µL": four washes of 400 µL, not an addition of the buffer
         action = f"Wash {cycles.group('n')} times with {cycles.group('v')} {action}"
         volume = ""
+    if time and _when_cell().fullmatch(time):
+        # "Day 2, 09:00 | Medium change: aspirate": a schedule's column of when, not a wait
+        time = ""
     if _DEADLINE_CELL.match(time):
         # "Read 450 nm | - | within 30 min of step 9": a limit of the row's step, no wait
         other, time = ", ".join(t for t in (time, other) if t), ""
