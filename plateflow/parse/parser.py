@@ -28,6 +28,7 @@ from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.dissolving import dissolving_as_addition
 from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
 from plateflow.parse.future_passive import present_passive
+from plateflow.parse.heading_scope import end_indented_preparation
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.mojibake import repair_mojibake
@@ -125,6 +126,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     counts = head_counts(text)  # one count of the words serves both language tests
     refuse_unread_language(text, counts)
     segmented = segment(text, run_start)
+    end_indented_preparation(segmented, text)  # "Buffers:" over indented lines, then "1. Load"
     vocab = vocabulary(text)
     labels = text_plate_map(text)  # "S1 S1 S1 U1 ..." under "1 2 3 ...": the text's plate map
     ctx = ParseContext(grid=plate_grid(text), words=vocab, map_labels=labels,
