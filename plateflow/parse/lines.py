@@ -131,6 +131,9 @@ _NOTE_LABEL = lazy_re(
     r"observations?|results?|comments?|"
     # a step's reason after it ("Why: DTNB degrades in light"): an explanation, not a step
     r"why|reasons?|rationale|purpose|explanation|"
+    # a worked example between the steps ("Example calculation. A well rises by 0.2 A550
+    # in 30 min ..."): how a result is computed, not what to do
+    r"(?:example|sample|worked)\s+calculations?|calculation\s+example|worked\s+example|"
     # a notebook's plans for another day ("TODO next time: try 4 h ..."): not today's run
     r"to-?do(?:\s+(?:next\s+time|later))?|next\s+time|for\s+next\s+time|"
     # the same labels in a Dutch procedure ("Let op: ...", "Opmerking: ...")
