@@ -15,6 +15,7 @@ from collections import Counter
 from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.abbreviations import spell_out_acronyms
+from plateflow.parse.amendments import apply_amendments
 from plateflow.parse.api_calls import calls_as_words, comment_block_as_text
 from plateflow.parse.arrow_maps import arrow_map_as_range
 from plateflow.parse.asides import blank_leading_notes
@@ -118,6 +119,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
+    text = apply_amendments(text)  # "50 ul(a)" + "(a) use 20 ul"; "Step 2: 4 washes, not 3"
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
     text = blank_weekday_labels(text)  # "Mon: I seeded ...": when, not what
