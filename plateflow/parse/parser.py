@@ -48,6 +48,7 @@ from plateflow.parse.ruled_columns import split_ruled_columns
 from plateflow.parse.runtime_parameters import with_parameter_defaults
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
+from plateflow.parse.slide_titles import slide_titles_as_headings
 from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
 from plateflow.parse.step_titles import blank_step_titles
@@ -104,6 +105,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = repair_ocr_confusions(text)  # 'l00 µl', 'the p1ate': a scanned page's OCR swaps
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
+    text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other

@@ -56,7 +56,7 @@ ACTIONS: dict[str, str] = {
     "transport": "place", "strike": "tap", "return": "place",
     "knock": "tap", "bang": "tap", "slap": "tap", "top": "dispense", "blk": "block",
     "inc": "incubate", "incub": "incubate", "asp": "remove", "take": "take", "pause": "pause",
-    "pull": "remove",
+    "pull": "remove", "vacuum": "remove",  # a filter plate emptied on its manifold
 }
 """Lemma -> action for verbs that can name plate work (whether they do depends on context)."""
 
