@@ -48,8 +48,8 @@ from plateflow.parse.ruled_columns import split_ruled_columns
 from plateflow.parse.runtime_parameters import with_parameter_defaults
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
-from plateflow.parse.slide_titles import slide_titles_as_headings
 from plateflow.parse.slashed_verbs import join_slashed_verbs
+from plateflow.parse.slide_titles import slide_titles_as_headings
 from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
 from plateflow.parse.step_titles import blank_step_titles
 from plateflow.parse.step_volume_tables import apply_step_volume_tables
