@@ -142,9 +142,12 @@ _WHEN = lazy_re(r"^\s*(?:after|once|when|following|upon|subsequently|next|then|f
                 r"(?:still\s+)?(?:protected|shielded|kept\s+away)\s+from|(?:kept\s+)?in\s+the\s+dark|"
                 r"(?:still\s+)?covered|"
                 r"(?:for|in|during)\s+(?:the|each|this)\s+(?:assay|experiment|measurement|"
-                r"reaction|readout|test|run))\b", re.I)
+                r"reaction|readout|test|run)|"
+                r"for\s+(?:the\s+)?(?:colou?r\s+)?(?:development|detection|staining|quantification|"
+                r"read-?out|blocking|coating|lysis|labell?ing|substrate\s+reaction))\b", re.I)
 """(a kept condition too: "Protected from light, fluorescence was read ..."; and a frame of
-purpose: "For the assay, 5 µL of cell suspension was dispensed ...")"""
+purpose: "For the assay, 5 µL of cell suspension was dispensed ...", "For colour
+development, 100 µL of reagent was added per well": the stage the step serves)"""
 
 
 def passive_main(prefix: str, text: str) -> bool:
