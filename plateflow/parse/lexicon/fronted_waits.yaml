@@ -30,6 +30,10 @@ nouns:
   - reaction
   - binding
   - standing
+  - cooling
+  - cool-down
+  - resting
+  - sitting
   - waiting
   - wait
 words:
@@ -77,3 +81,5 @@ words:
   - co
   - incubator
   - static
+  - bench
+  - benchtop
