@@ -27,6 +27,7 @@ from plateflow.parse.context import ParseContext
 from plateflow.parse.corrections import apply_corrections
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.dissolving import dissolving_as_addition
+from plateflow.parse.elided_units import elided_units_as_microlitres
 from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
@@ -116,6 +117,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
+    text = elided_units_as_microlitres(text)  # dictated: "wash twice with 100 of PBS"
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
