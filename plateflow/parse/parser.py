@@ -15,6 +15,7 @@ from collections import Counter
 from plateflow.errors import InputError
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.abbreviations import spell_out_acronyms
+from plateflow.parse.amendments import apply_amendments
 from plateflow.parse.api_calls import calls_as_words, comment_block_as_text
 from plateflow.parse.arrow_maps import arrow_map_as_range
 from plateflow.parse.asides import blank_leading_notes
@@ -26,8 +27,10 @@ from plateflow.parse.context import ParseContext
 from plateflow.parse.corrections import apply_corrections
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.dissolving import dissolving_as_addition
+from plateflow.parse.elided_units import elided_units_as_microlitres
 from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
 from plateflow.parse.future_passive import present_passive
+from plateflow.parse.heading_scope import end_indented_preparation
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.mojibake import repair_mojibake
@@ -48,6 +51,7 @@ from plateflow.parse.runtime_parameters import with_parameter_defaults
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
+from plateflow.parse.slide_titles import slide_titles_as_headings
 from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
 from plateflow.parse.step_titles import blank_step_titles
 from plateflow.parse.step_volume_tables import apply_step_volume_tables
@@ -104,6 +108,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = repair_ocr_confusions(text)  # 'l00 µl', 'the p1ate': a scanned page's OCR swaps
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
+    text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
@@ -114,11 +119,13 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
+    text = elided_units_as_microlitres(text)  # dictated: "wash twice with 100 of PBS"
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
+    text = apply_amendments(text)  # "50 ul(a)" + "(a) use 20 ul"; "Step 2: 4 washes, not 3"
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
     text = blank_weekday_labels(text)  # "Mon: I seeded ...": when, not what
@@ -127,6 +134,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     counts = head_counts(text)  # one count of the words serves both language tests
     refuse_unread_language(text, counts)
     segmented = segment(text, run_start)
+    end_indented_preparation(segmented, text)  # "Buffers:" over indented lines, then "1. Load"
     vocab = vocabulary(text)
     labels = text_plate_map(text)  # "S1 S1 S1 U1 ..." under "1 2 3 ...": the text's plate map
     ctx = ParseContext(grid=plate_grid(text), words=vocab, map_labels=labels,
