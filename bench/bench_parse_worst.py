@@ -72,6 +72,9 @@ GENERATORS: dict[str, Callable[[int], str]] = {
     "bracket-steps": _repeat("Add 50 µL of X (a note) and 50 µL of Y (another) to wells. "),
     # one line of lower-case sentence starts: the prefix before each was split again (1.1 s)
     "lower-starts": _repeat("ab. wash it 3x. "),
+    # lines that each hold one bar: the two-column test tried again from each line (14 s
+    # for 8 kB)
+    "lone-bars": _repeat("|\n"),
     # a bench card's rows under one label: each row walked up over all rows above it (2 s)
     "card-rows": lambda size: "Then:      200 uL reagent to every column of the plate\n" + (
         "           10 min at 37 C on the bench top with the lid kept closed and tight\n"

@@ -47,8 +47,12 @@ def split_ruled_columns(text: str) -> str:
             end += 1
         divided = [ln for ln in lines[index:end] if not _RULE.fullmatch(ln)]
         if column is None or len(divided) < MIN_LINES or _one_sided(divided, column):
-            out.append(lines[index])
-            index += 1
+            # every later start inside this run finds the same bar and a part of the same
+            # run, as short or as one-sided: skip it whole (one line at a time made a text
+            # of lone bars quadratic: 14 s for 8 kB)
+            stop = max(end, index + 1)
+            out.extend(lines[index:stop])
+            index = stop
             continue
         lefts = [ln[:column].rstrip() for ln in divided]
         rights = [ln[column + 1:].rstrip() for ln in divided]

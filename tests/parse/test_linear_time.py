@@ -134,6 +134,18 @@ def _card(size: int) -> str:
     return _CARD_HEAD + _CARD_ROW * ((size - len(_CARD_HEAD)) // len(_CARD_ROW))
 
 
+def test_lines_of_lone_bars_are_read_in_linear_time():
+    """A run of lines that each hold one bar (a quote, a wiki table's edge) is no two-column
+    layout; it was tried again from each of its lines (8 kB of "|" lines: 14 s)."""
+    from plateflow.parse.ruled_columns import split_ruled_columns
+
+    small, large = "|\n" * (SIZE // 20), "|\n" * (SIZE // 2)
+    t_small = min(_cpu_seconds(split_ruled_columns, small) for _ in range(3))
+    t_large = min(_cpu_seconds(split_ruled_columns, large) for _ in range(2))
+    assert t_large <= max(20 * t_small, 0.05), (t_small, t_large)
+    assert split_ruled_columns(large) == large
+
+
 @pytest.mark.parametrize("make", [
     # one line of lower-case sentence starts: the text before each start was split again
     lambda size: _fill("ab. wash it 3x. ", size),
