@@ -55,6 +55,7 @@ from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.table_citations import merge_table_citations
 from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
+from plateflow.parse.transposed_tables import transposed_tables_as_rows
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
 from plateflow.parse.weekdays import blank_weekday_labels
@@ -110,6 +111,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     # (before the delimited tables: a flow item "{op: wash, cycles: 4}" has commas too)
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
+    text = transposed_tables_as_rows(text)  # "| Step 1 | Step 2" over "What | ...": on its side
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
