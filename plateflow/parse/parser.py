@@ -54,6 +54,7 @@ from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.table_citations import merge_table_citations
 from plateflow.parse.text_map import label_roles, text_plate_map
+from plateflow.parse.thread_posts import blank_post_numbers
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.transposed_tables import transposed_tables_as_rows
 from plateflow.parse.unglue import unglue
@@ -116,6 +117,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
+    text = blank_post_numbers(text)  # "5/ Then 5 µL of standard": a thread's post, numbered
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name

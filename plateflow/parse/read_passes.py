@@ -13,6 +13,7 @@ from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.read_settings import merge_settings
 from plateflow.parse.steps import read_mode
+from plateflow.parse.wavelengths import find_wavelengths
 from plateflow.parse.word_order import reader_placement
 
 
@@ -46,6 +47,16 @@ def drop_placements(drafts: list[Draft]) -> list[Draft]:
     return keep
 
 
+def _reference_only(draft: Draft) -> bool:
+    """The read's sentence names wavelengths, every one of them a reference ("We also read
+    680 nm as a reference and subtract it"): a second filter of the read before it."""
+    step = draft.step
+    if not isinstance(step, ReadStep) or step.excitation_nm or step.emission_nm:
+        return False
+    hits = find_wavelengths(draft.span.text)
+    return bool(hits) and all(hit.role == "reference" for hit in hits)
+
+
 def merge_reads(drafts: list[Draft]) -> list[Draft]:
     """Consecutive reads where one adds nothing new ("Read plate. TMB dual read 450/650")."""
     out: list[Draft] = []
@@ -56,6 +67,13 @@ def merge_reads(drafts: list[Draft]) -> list[Draft]:
             # the same read in two steps of the text is two reads: only a read that adds
             # nothing, or one restated in the same step, merges (issue 15: nothing merged)
             waves = (last.wavelength_nm, last.excitation_nm, last.emission_nm)
+            if last.wavelength_nm is not None and not last.excitation_nm and \
+                    _reference_only(draft):
+                for ref in [step.wavelength_nm, *step.reference_nm]:
+                    if ref is not None and ref != last.wavelength_nm and \
+                            ref not in last.reference_nm:
+                        last.reference_nm.append(ref)
+                continue
             if out[-1].block == draft.block and step.wavelength_nm is not None and \
                     step.wavelength_nm in last.reference_nm and not step.reference_nm and \
                     step.excitation_nm is None and step.emission_nm is None:

@@ -53,9 +53,11 @@ _ROLE_BEFORE = [
         r"differential|second(?:ary)?\s+wavelength|dual\s+wavelength\s+of\s+\d+\s*(?:nm)?\s*and)"
         r"[\w\s]{0,18}?(?:at|of|=|:|with|to)?\s*(?:\(|\s)*$", re.I)),
 ]
-_ROLE_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:as\s+)?(?:reference|ref\b|correction|background)"
+_ROLE_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:as\s+(?:an?\s+|the\s+|our\s+)?)?"
+                     r"(?:reference|ref\b|correction|background)"
                      r"(?![^\d()]{0,25}\d)", re.I)
-"""A role word right after the number ("620 nm (reference)", "630 nm as background") - not
+"""A role word right after the number ("620 nm (reference)", "630 nm as background", "680 nm as
+a reference") - not
 one that goes on to a number of its own ("450 nm (reference wavelength 620-650 nm)")."""
 _EMISSION_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:emission|em\b)", re.I)
 """An emission filter named after its number: "450 nm emission", "610 nm (emission)"."""
