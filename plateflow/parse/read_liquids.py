@@ -68,7 +68,7 @@ from plateflow.parse.steps import (
     build_incubate,
     build_transfer,
 )
-from plateflow.parse.stop_objects import stops_no_reaction
+from plateflow.parse.stop_objects import restates_stop, stops_no_reaction
 from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.well_totals import without_well_total
@@ -291,6 +291,8 @@ class LiquidSteps:
     def _do_stop(self, verb, clause, obj, reagent_text, section) -> bool:
         if stops_no_reaction(obj):
             return False  # "Stop shaking.", "stop the timer": the end of the wait before
+        if restates_stop(obj, self.span.start, self.ctx.drafts):
+            return True  # "Add 50 µL stop liquid, the reaction is terminated": its effect
         if not self.ctx.plate_phase:
             self._manual_clause(verb, obj, clause)
             return False
@@ -334,7 +336,8 @@ class LiquidSteps:
         if _LIQUID_INTO_PLATE.match(_mask_parens(obj)):
             # "Place the diluted samples in the reaction plate": a liquid goes into the wells
             return self._do_dispense(verb, clause, obj, reagent_text, section)
-        put_in = re.match(r"^\s*in\s+(?P<liquid>[^,;]+?)\s*[.,;]?\s*$", obj, re.I)
+        put_in = re.match(r"^\s*in\s+(?!\d[\d.,]*\s*(?:°|℃|º|deg))(?P<liquid>[^,;]+?)\s*[.,;]?\s*$",
+                          obj, re.I)  # ("put in 25 ℃ ...": a place at a temperature, no liquid)
         if verb == "put" and put_in and self.ctx.plate_phase and is_reagent_phrase(
                 clean_phrase(put_in.group("liquid"))):
             # "Put in secondary antibody": the wells are the place already in use

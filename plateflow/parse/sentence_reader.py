@@ -139,6 +139,7 @@ _CONTAINER = r"(?:reservoir|trough|basin|boat)"
 """The words of a numbered reservoir on a deck map (a run sheet's "trough 2 = Conjugate")."""
 _RESERVOIR_WORD = gated(rf"\b(?:{_CONTAINER}|rack)", ("reservoir", "trough", "basin", "boat",
                                                      "rack"), re.I)
+_NEXT_SENTENCE = lazy_re(r"(?<=\.)\s+(?=[A-Z])")  # between two sentences of one cell or field
 _RESERVOIR_LINE = lazy_re(rf"^\s*{_CONTAINER}\s+(\d{{1,2}})\s*[:=–-]\s*(.+?)\s*$", re.I)
 """A line of the deck layout: "Reservoir 3: TMB substrate", "trough 1 = Assay Diluent"."""
 _MAP_ENTRY = lazy_re(rf"\b{_CONTAINER}\s+(\d{{1,2}})\s*[:=]\s*(.+?)" + NEXT_ENTRY, re.I)
@@ -205,7 +206,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
                 return
             if sentence.kind == "kv":
                 for text in key_value_sentences(sentence.cells):
-                    self._process(self.clean(text), section)
+                    # ("Std wells: add 10 µL std. Sample wells: ...": one sentence at a time)
+                    for piece in _NEXT_SENTENCE.split(self.clean(text)):
+                        self._process(piece, section)
                 return
             text = self.clean(sentence.raw)
             if self.plates and read_in_plates(self, text, section):
@@ -213,7 +216,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             if darkness_after_incubation(ctx, text, sentence.block):
                 return  # "Incubate 20 min at RT. Protect from light."
         if sentence.kind == "table":
-            for piece in re.split(r"(?<=\.)\s+(?=[A-Z])", text):
+            for piece in _NEXT_SENTENCE.split(text):
                 self._process(piece, section)
             # "| TMB (in the dark) | 100 µL | 20 min |": a condition in any cell of the row
             # holds for the row's incubation, which its own piece of the row does not name

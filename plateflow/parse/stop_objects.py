@@ -34,3 +34,17 @@ def stops_no_reaction(obj: str) -> bool:
     if find_volumes(obj) or _WITH_LIQUID.search(obj):
         return False
     return bool(_object().match(obj))
+
+
+def restates_stop(obj: str, sentence_start: int, drafts: list) -> bool:
+    """True when a stop clause that adds no liquid (no volume, no "with"/"by adding") follows
+    a stop solution added in the same sentence: "Add 50 µL stop liquid to every well, the
+    reaction is terminated" says what the addition does, not a second addition.
+
+    ``drafts``: the steps read so far (:class:`~plateflow.parse.context.Draft`)."""
+    if find_volumes(obj) or _WITH_LIQUID.search(obj) or not drafts:
+        return False
+    last = drafts[-1]
+    reagent = getattr(last.step, "reagent", "") or ""
+    return last.span.start == sentence_start and last.step.op == "dispense" and \
+        "stop" in reagent.lower()

@@ -43,6 +43,7 @@ ACTIONS: dict[str, str] = {
     "allow": "allow", "let": "allow", "keep": "keep", "agitate": "agitate",
     # mix
     "shake": "shake", "mix": "mix", "rotate": "mix", "swirl": "mix", "rock": "mix",
+    "oscillate": "shake", "vibrate": "shake",  # ("oscillate the plate 30 s": a translated shake)
     # read
     "read": "read", "measure": "read", "record": "record", "scan": "read", "detect": "read",
     "quantify": "record", "monitor": "record",
