@@ -11,6 +11,8 @@ its own.
 from __future__ import annotations
 
 import re
+from functools import cache
+from importlib import resources
 
 from plateflow.model.protocol import IncubateStep, ShakeStep
 from plateflow.parse.context import ParseContext
@@ -18,8 +20,18 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_speeds
 from plateflow.parse.steps import DARK, NOT_DARK, SHAKING
 from plateflow.parse.wait_steps import says_shaking
+from plateflow.yamlio import safe_load
 
 _NO_SHAKING = lazy_re(r"\b(?:no|without|not)\s+(?:\w+\s+)?(?:shak|agitat|mixing)", re.I)
+
+
+@cache
+def _brief() -> re.Pattern[str]:
+    """A shake's words that say it is short (``lexicon/brief_shakes.yaml``)."""
+    data = safe_load(resources.files("plateflow.parse").joinpath(
+        "lexicon", "brief_shakes.yaml").read_text("utf-8"))
+    words = "|".join(r"\s+".join(map(re.escape, w.split())) for w in data["words"])
+    return re.compile(rf"\b(?:{words})\b", re.I)
 
 
 def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
@@ -34,12 +46,15 @@ def shaking_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
         # "mixed on a shaker at 400 rpm for 2 min and left 3 min at RT": the shaking words
         # are that timed shake's; the wait after it stands still
         return
+    loose = [d for d in drafts if isinstance(d.step, ShakeStep) and d.step.duration_s is None]
+    if loose and all(_brief().search(d.clause) and not SHAKING.search(i.clause)
+                     for d in loose for i in incubations):
+        return  # "shake briefly, incubate 15 min": a short mix, then a wait standing still
     if len(incubations) > 1:
         _shake_all(incubations, text)
         return
     step = incubations[0].step
     speeds = find_speeds(text)
-    loose = [d for d in drafts if isinstance(d.step, ShakeStep) and d.step.duration_s is None]
     if step.shake_rpm is None:
         speed = speeds[0].value if speeds else next(
             (d.step.speed_rpm for d in loose if d.step.speed_rpm is not None), None)
