@@ -170,7 +170,8 @@ class ImplicitSteps:
         if not volumes and "(" in clause:  # "Anti-IgG-HRP 1/4000 (100 µL per well) 1 h"
             volumes = [v for v in find_volumes(clause) if v.per == "well"
                        and (resolve(v.value) or 0) <= 1000][:1]
-        on_plate = ctx.plate_phase or ctx.plate_mentioned or bool(PLATE_RE.search(masked))
+        on_plate = ctx.plate_phase or ctx.plate_mentioned or bool(PLATE_RE.search(masked)) or (
+            bool(volumes) and bool(line_wells(masked)))  # "20 µL culture into B2-G10": wells
         if volumes and holds_liquid(masked[:volumes[0].start]):
             return False  # "96-well, cells in 100 µL medium": what the wells hold, no addition
         if volumes and is_final_volume(masked, volumes[0]):
