@@ -55,15 +55,15 @@ _APPOSED_COLUMNS = _APPOSED.format(r"\d{1,2}")
 _APPOSED_ROWS = _APPOSED.format(r"[A-P]\b")
 _LINE = lazy_re(
     rf"\b(?:(?P<col>columns?|cols?\.?)(?:\s+|{_APPOSED_COLUMNS})(?P<c>\d{{1,2}})"
-    rf"(?:\s*(?P<cj>-|–|{_SPOKEN_TO}|and|&)\s*(?P<c2>\d{{1,2}}))?|"
+    rf"(?:\s*(?P<cj>-|–|{_SPOKEN_TO}|and|&|\+)\s*(?P<c2>\d{{1,2}}))?|"
     rf"(?P<row>rows?)(?:\s+|{_APPOSED_ROWS})(?P<r>[A-P])\b"
-    rf"(?:\s*(?P<rj>-|–|{_SPOKEN_TO}|and|&)\s*(?P<r2>[A-P])\b)?)", re.I)
+    rf"(?:\s*(?P<rj>-|–|{_SPOKEN_TO}|and|&|\+)\s*(?P<r2>[A-P])\b)?)", re.I)
 _LINE_LIST = lazy_re(
     r"\b(?:(?P<col>columns|cols\.?)\s+(?P<cs>\d{1,2}(?:\s*(?:,\s*(?:and\s+|&\s*)?|and\s+|&\s*)"
     r"\d{1,2}\b){2,})|(?P<row>rows)\s+(?P<rs>[A-P](?:\s*(?:,\s*(?:and\s+|&\s*)?|and\s+|&\s*)"
     r"[A-P]\b){2,}))", re.I)
 """Three or more lines listed: "columns 3, 5, 7, 9, and 11", "rows A, C and E"."""
-_PAIR = frozenset({"and", "&"})
+_PAIR = frozenset({"and", "&", "+"})  # ("rows A+H", "columns 1+12": two lines, no range)
 """Joiners of two lines, not a range: "columns 1 and 12" is the two edge columns."""
 PLATE_SIZE = lazy_re(r"\b(96|384|1536)[\s-]?(?:well|wells)\b(?!\s+(?:reader|format\s+reader))",
                      re.I)
