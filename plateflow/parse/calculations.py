@@ -36,8 +36,14 @@ def is_calculation(text: str) -> bool:
     # ("S0 = 0 ng/mL, S1 = 1 ng/mL" is a list of names; "A = B × C = D" is a chain)
     # an operator inside a remark ("columns in pairs (3+4, 5+6)") pairs things; it computes
     # only where the bracket is itself an operand ("(2 mg/mL * 10 mL) / 800")
-    return bool(re.search(r"=[^=,;]*=", masked) or _ARITHMETIC.search(_REMARKS.sub(_hollow, text))
+    joined = _JOINED_LINES.sub(" ", text) if "+" in text else text  # ("rows A+H = 200 µL")
+    return bool(re.search(r"=[^=,;]*=", masked) or _ARITHMETIC.search(_REMARKS.sub(_hollow, joined))
                 or _DEFINITION.search(masked))
+
+
+_JOINED_LINES = lazy_re(r"\b(?:columns?|cols?\.?|rows?)\s+[A-P\d]{1,2}(?:\s*\+\s*[A-P\d]{1,2})+\b",
+                        re.I)
+"""Plate lines joined by "+" ("columns 1+12", "rows A + H"): two lines named, no sum."""
 
 
 _REMARKS = lazy_re(r"\(([^()]*)\)")

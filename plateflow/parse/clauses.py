@@ -31,7 +31,7 @@ _SPLIT = lazy_re(
     # matches from its start, and trying every place of a long run was quadratic: the blanked
     # brackets of _mask_parens make such runs)
     r"(?=[\s;,?])(?<!\s)(?:"
-    r"\s*;\s*|\s*,\s*(?:and\s+then\s+|and\s+|then\s+|&\s+|but\s+)?|\s+(?:and\s+then|and|then|&|"
+    r"\s*;\s*(?:then\s+)?|\s*,\s*(?:and\s+then\s+|and\s+|then\s+|&\s+|but\s+)?|\s+(?:and\s+then|and|then|&|"
     r"followed\s+by)\s+|(?<=['\"])\s+|\s+(?=[A-Z][a-z]+\s+(?:the|all|each|plate|wells)\b)|"
     r"\s+-\s+|\?\s+(?:no\s*)?[-,]?\s*)"
 )
@@ -326,8 +326,10 @@ _GAPPED_LINES = lazy_re(
 """The verb left out before a second target: "coat rows A-G with 100 µL of X and row H with
 100 µL PBS", "fill column 1 with 50 µL buffer, column 2 with 50 µL water"."""
 _LABELLED_NEXT = lazy_re(
-    r"(?:the\s+)?(?:rows?|columns?|cols?\.?|wells?)\s+[A-P0-9][^:;,.]{0,24}:\s*\d", re.I)
-""" "...; columns 11-12: 100 µL diluent": the next piece labels its own wells and volume."""
+    r"(?:(?:the\s+)?(?:rows?|columns?|cols?\.?|wells?)\s+[A-P0-9][^:;,.=]{0,24}|"
+    r"[A-P]\d{1,2}(?:\s*[-–]\s*[A-P]\d{1,2})?)\s*[:=]\s*\d", re.I)
+""" "...; columns 11-12: 100 µL diluent", "...; B2-G11 = 180 µL LB": the next piece labels its
+own wells and volume."""
 _FILLING = frozenset({"coat", "dispense", "block"})
 _TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&|but)$")
 _QUOTED = lazy_re(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")

@@ -46,7 +46,12 @@ _HALF_RE = gated(
     r"\b(?P<n>an?|one|\d+)\s+(?:hours?\s+and\s+a\s+half|and\s+a\s+half\s+hours?)\b", ("half",),
     re.I)
 _OVERNIGHT_RE = gated(r"\bover[\s-]?night\b|(?<![\w/])o/n(?![\w/])", ("over", "o/n"), re.I)
-_ON_RE = lazy_re(r"(?<![A-Za-z])ON(?=\s+at\b|\s*[,.;)]|\s*$|\s+\d{1,2}(?:[.,]\d)?\s*[°º˚]?\s*C\b)")
+_SWITCHED = ("lid", "lids", "cover", "heater", "shaker", "shaking", "light", "lamp", "gas",
+             "power", "fan", "pump")
+"""What is switched or put "ON" ("lid ON", "heater ON"): its state, not overnight."""
+_NOT_A_STATE = "".join(rf"(?<!(?i:{w}) )(?<!(?i:{w}): )(?<!(?i:{w})=)" for w in _SWITCHED)
+_ON_RE = lazy_re(rf"(?<![A-Za-z]){_NOT_A_STATE}ON(?=\s+at\b|\s*[,.;)]|\s*$|"
+                 r"\s+\d{1,2}(?:[.,]\d)?\s*[°º˚]?\s*C\b)")
 """Overnight in capitals: "ON at 4 °C", "seal, ON.", "ON 4C" (a bench card's shorthand)."""
 _DEADLINE_RE = lazy_re(r"(?:within|after|every|before|of\s+use|prior\s+to)\s*$", re.I)
 
