@@ -19,11 +19,14 @@ import re
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.tables import _column_roles
 from plateflow.yamlio import safe_load
 
 _MIN_EVENTS = 2
 _RULE = re.compile(r"^[\s|:+=-]*-[\s|:+=-]*$")  # "-----+-----", a row of dashes
-_STAMP = re.compile(r"\d")  # a time stamp has digits; a continuation's stamp cell is empty
+_STAMP = re.compile(r"\d{1,2}:\d{2}|\d{4}-\d{2}-\d{2}")
+"""A time stamp's clock or date ("08:56:10", "2026-05-04"); a continuation's stamp is empty,
+and a step table's "30 min" in its time column is none."""
 
 
 @cache
@@ -69,6 +72,9 @@ def _columns(line: str) -> tuple[int, int, int] | None:
     time, event, details = find("time_columns"), find("event_columns"), find("detail_columns")
     if time is None or event is None or details is None or len({time, event, details}) < 3:
         return None
+    roles = _column_roles(cells) or {}
+    if "volume" in roles.values():
+        return None  # "Time | Action | Volume | Comment": a run sheet's step table, no log
     return time, event, details
 
 

@@ -82,3 +82,12 @@ def test_a_table_that_is_no_log_is_unchanged() -> None:
 | 2 | Incubate | - | 1 h |
 """
     assert event_logs_as_text(table) == table
+
+
+def test_a_run_sheet_with_clock_times_and_volumes_is_no_log() -> None:
+    sheet = """| Time | Action | Volume | Comment |
+|---|---|---|---|
+| 09:00 | Add cells | 100 µL | all wells |
+| 09:30 | Add drug | 10 µL | columns 2-11 |
+"""
+    assert event_logs_as_text(sheet) == sheet
