@@ -19,12 +19,13 @@ import re
 from functools import cache
 from importlib import resources
 
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.tables import _column_roles
 from plateflow.yamlio import safe_load
 
 _MIN_EVENTS = 2
-_RULE = re.compile(r"^[\s|:+=-]*-[\s|:+=-]*$")  # "-----+-----", a row of dashes
-_STAMP = re.compile(r"\d{1,2}:\d{2}|\d{4}-\d{2}-\d{2}")
+_RULE = lazy_re(r"^[\s|:+=-]*-[\s|:+=-]*$")  # "-----+-----", a row of dashes
+_STAMP = lazy_re(r"\d{1,2}:\d{2}|\d{4}-\d{2}-\d{2}")
 """A time stamp's clock or date ("08:56:10", "2026-05-04"); a continuation's stamp is empty,
 and a step table's "30 min" in its time column is none."""
 

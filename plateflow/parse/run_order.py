@@ -16,11 +16,12 @@ from functools import cache
 from importlib import resources
 
 from plateflow.parse.context import ParseContext
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.sentences import Sentence
 from plateflow.yamlio import safe_load
 
 _MIN_ITEMS = 3
-_ITEM_NUMBER = re.compile(r"\(?(\d{1,2})[.)]?")
+_ITEM_NUMBER = lazy_re(r"\(?(\d{1,2})[.)]?")
 
 
 @cache
