@@ -29,6 +29,7 @@ from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.dissolving import dissolving_as_addition
 from plateflow.parse.elided_units import elided_units_as_microlitres
 from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
+from plateflow.parse.event_logs import event_logs_as_text
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
@@ -47,6 +48,7 @@ from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs, moved_reservoirs
 from plateflow.parse.restated_runs import drop_restated_table, summary_starts
 from plateflow.parse.ruled_columns import split_ruled_columns
+from plateflow.parse.run_order import apply_run_order
 from plateflow.parse.runtime_parameters import with_parameter_defaults
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
@@ -59,7 +61,9 @@ from plateflow.parse.struck import blank_struck
 from plateflow.parse.summary_sections import summary_lines
 from plateflow.parse.table_citations import merge_table_citations
 from plateflow.parse.text_map import label_roles, text_plate_map
+from plateflow.parse.thread_posts import blank_post_numbers
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
+from plateflow.parse.transposed_tables import transposed_tables_as_rows
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
 from plateflow.parse.weekdays import blank_weekday_labels
@@ -109,6 +113,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
     text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
+    text = event_logs_as_text(text)  # "08:56:10 | jdoe | RUN_START | Kinetic: ...": its events
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
@@ -117,11 +122,13 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     # (before the delimited tables: a flow item "{op: wash, cycles: 4}" has commas too)
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
+    text = transposed_tables_as_rows(text)  # "| Step 1 | Step 2" over "What | ...": on its side
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
     text = elided_units_as_microlitres(text)  # dictated: "wash twice with 100 of PBS"
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
+    text = blank_post_numbers(text)  # "5/ Then 5 µL of standard": a thread's post, numbered
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
@@ -166,6 +173,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
     merge_table_citations(ctx, text)  # 'Add 100 µL ... as in Table 2': the table's row again
     apply_step_volume_tables(ctx, text)  # "b   blocking buffer   200 µL": step b's volume
+    apply_run_order(ctx, segmented.sentences, text)  # "Run order = 1, 2, 4, 3": as stated
     drafts = finalize(ctx, text)
     apply_corrections(drafts, text)  # "the incubation is 45 min, not 30": the last word
     fill_read_wavelengths(drafts, text)
