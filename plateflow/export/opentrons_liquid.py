@@ -10,7 +10,7 @@ from __future__ import annotations
 from plateflow.export import actions as act
 from plateflow.export.actions import PLATE
 from plateflow.export.emit import comment, literal, number
-from plateflow.export.handling import Handling, handling_table
+from plateflow.export.handling import Handling, handling_table, off_centre
 
 WALL_HELPER = (
     "def at_wall(well, below_rim, fraction):",
@@ -65,15 +65,9 @@ class LiquidWriter:
         raise NotImplementedError  # pragma: no cover - the writer's
 
     def walls(self) -> bool:
-        """Whether a dispense goes against the well wall (onto cells): the script needs
-        its ``at_wall`` helper."""
-        table = handling_table()
-        return any(
-            isinstance(a, act.Dispense) and a.labware == PLATE
-            and table.of(a.kind).wall_offset is not None
-            or isinstance(a, act.Aspirate) and a.labware == PLATE
-            and table.of(a.kind).aspirate_wall_offset is not None
-            for a in self.lowered.actions)
+        """Whether a well is dispensed into or emptied off its centre (onto or off cells):
+        the script needs its ``at_wall`` and ``off_centre_bottom`` helpers."""
+        return off_centre(self.lowered.actions)
 
     def rates(self, pipette: str, kind: str, then: str = "") -> Handling:
         """Set ``pipette``'s flow rates for liquid ``kind`` where they change; its settings.

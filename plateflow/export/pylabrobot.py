@@ -17,7 +17,7 @@ from plateflow.export import actions as act
 from plateflow.export.actions import PLATE, Lowered
 from plateflow.export.contract import Replay, RobotBackend, register
 from plateflow.export.emit import comment, docstring, integer, literal, number, symbol
-from plateflow.export.handling import handling_table
+from plateflow.export.handling import handling_table, off_centre
 from plateflow.export.plan import Plan
 from plateflow.export.plate_colour import plate_labware
 from plateflow.export.pylabrobot_replay import (  # noqa: F401 - the sandbox child calls them here
@@ -72,14 +72,8 @@ class _Writer:
                                 "backend.gripper to false")
 
     def walls(self) -> bool:
-        """Whether a dispense goes against the well wall (onto cells)."""
-        table = handling_table()
-        return any(
-            isinstance(a, act.Dispense) and a.labware == PLATE
-            and table.of(a.kind).wall_offset is not None
-            or isinstance(a, act.Aspirate) and a.labware == PLATE
-            and table.of(a.kind).aspirate_wall_offset is not None
-            for a in self.lowered.actions)
+        """Whether a well is dispensed into or emptied off its centre (onto or off cells)."""
+        return off_centre(self.lowered.actions)
 
     def out(self, text: str = "", depth: int = 0) -> None:
         self.lines.append(("    " * depth + text) if text else "")

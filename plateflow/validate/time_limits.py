@@ -99,14 +99,7 @@ def check_time_limits(protocol: StructuredProtocol | None, sequence: CommandSequ
                 fix="dispense the earlier step with a wider head or fewer trips, or read "
                     "sooner; the limit is the kit's, not the robot's"))
         elif pauses:
-            findings.append(Finding(
-                criterion="execution_order", severity="warning", check=CHECK,
-                location=Location(step=r, command=pauses[0]),
-                message=f"the text reads {said}; a pause for a person stands {steps}, so "
-                        f"the plan's {_minutes(span)} does not count the time the person "
-                        "takes",
-                fix="move the by-hand work before that step, or acknowledge that the "
-                    "person continues at once"))
+            findings.append(_pause_warning(f"reads {said}", steps, span, r, pauses[0]))
     return findings
 
 
@@ -145,15 +138,19 @@ def _addition_limit(protocol: StructuredProtocol, sequence: CommandSequence,
                 "kit's, not the robot's")]
     pauses = index.between("PAUSE", first, last)
     if pauses:
-        return [Finding(
-            criterion="execution_order", severity="warning", check=CHECK,
-            location=Location(step=r, command=pauses[0]),
-            message=f"the text adds {step.reagent} {said}; a pause for a person stands "
-                    f"{steps}, so the plan's {_minutes(span)} does not count the time the "
-                    "person takes",
-            fix="move the by-hand work before that step, or acknowledge that the person "
-                "continues at once")]
+        return [_pause_warning(f"adds {step.reagent} {said}", steps, span, r, pauses[0])]
     return []
+
+
+def _pause_warning(limited: str, steps: str, span: float, r: int, pause: int) -> Finding:
+    """A limit that a pause for a person stands inside: the plan cannot time the person."""
+    return Finding(
+        criterion="execution_order", severity="warning", check=CHECK,
+        location=Location(step=r, command=pause),
+        message=f"the text {limited}; a pause for a person stands {steps}, so the plan's "
+                f"{_minutes(span)} does not count the time the person takes",
+        fix="move the by-hand work before that step, or acknowledge that the person "
+            "continues at once")
 
 
 DEVELOPMENT_CHECK = "plan.pause_in_development"
