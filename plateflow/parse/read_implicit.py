@@ -105,6 +105,10 @@ _PLATE_WITH = lazy_re(r"^\s*(?:the\s+)?(?:plates?|wells?)?\s*(?:with|in|to)?\s*$
 
 
 
+_STAGE_WORDS = (" step", " stage", " phase", " part")
+"""The last word of what stands before a volume that names a part of the assay, no liquid."""
+
+
 def _without_participles(name: str) -> str:
     """A notebook's verbless liquid with the participle of its addition taken off: "TMB
     added" -> "TMB", "coated plate with" -> "" (the liquid follows the volume)."""
@@ -227,6 +231,10 @@ class ImplicitSteps:
         before = _without_participles(before)  # "12:55 Goat anti-mouse IgG-HRP added, 100 µL"
         if before and is_labware(before.rstrip(" -–—:=")):
             before = ""  # "Right pipette - 100 µL X into B1-H1": the instrument, not the liquid
+        if before.lower().rstrip(" :=-").endswith(_STAGE_WORDS):
+            # "Enzymatic step 15 µL, final volume 20 µL": the size of a part of the assay
+            self._add_manual(clause)
+            return True
         # "Blanks: 100 µL PBS", "outer wells (row A, col 1) = 200 µL PBS": the left side names
         # the wells, the liquid follows the volume
         if FINAL_AFTER.match(clause, volume.end) and (

@@ -63,3 +63,14 @@ def test_a_passive_fill_of_wells_dispenses_its_with_liquid(sentence, liquid, wel
     step = parse_protocol(_TEXT.format(sentence)).instrument[1]
     assert isinstance(step, DispenseStep) and step.reagent == liquid
     assert isinstance(step.target, list) and len(step.target) == wells
+
+
+@pytest.mark.parametrize("sentence", [
+    "Enzymatic step 15 µL, final volume 20 µL.",
+    "Detection stage 10 µL per well.",
+    "Binding phase: 25 µL per well.",
+])
+def test_the_size_of_a_part_of_the_assay_is_no_dispense(sentence):
+    protocol = parse_protocol(_TEXT.format(sentence))
+    assert len(protocol.instrument) == 2  # the sample and the read, no liquid 'Enzymatic step'
+    assert any(sentence[:12] in m.text for m in protocol.manual)
