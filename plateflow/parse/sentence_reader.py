@@ -96,6 +96,7 @@ from plateflow.parse.read_patterns import (
 )
 from plateflow.parse.read_plate_ops import PlateSteps
 from plateflow.parse.read_settings import is_settings_label
+from plateflow.parse.read_tables import TableRows
 from plateflow.parse.read_washes import WashSteps
 from plateflow.parse.reagents import (
     clean_phrase,
@@ -154,7 +155,7 @@ _MAP_NOTE = lazy_re(r"(?:\s*\((?:wash|reagent|as stated:[^()]*|[\d.,]+\s*(?:ml|Â
 
 
 class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOutSteps, PlateSteps,
-                     WashSteps, ImplicitSteps):
+                     WashSteps, ImplicitSteps, TableRows):
     """Reads sentences one by one into ``ctx`` (drafts, manual steps, warnings)."""
 
     def __init__(self, ctx: ParseContext, vocab_clean) -> None:
