@@ -16,6 +16,7 @@ from functools import lru_cache
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
+from plateflow.parse.verb_typos import one_edit_verb
 
 ACTIONS: dict[str, str] = {
     # liquid into the wells
@@ -103,37 +104,11 @@ _NOMINAL_NOUNS = frozenset({
     "reader", "filter", "range", "limit", "signal", "unit", "units", "increase",
 })
 
-_FUZZY_TARGETS = ("dispense", "pipette", "incubate", "aspirate", "transfer", "measure",
-                  "remove", "decant", "discard", "shake", "rinse", "dilute", "prepare",
-                  "reconstitute", "incubation", "absorbance")
-_FUZZY_DENY = frozenset({"plates", "plated", "planes", "blanks", "blacks", "waters", "washer",
-                         "washers", "reader", "readers", "places", "sample", "simple",
-                         "ample", "samples", "shaker", "shakers", "remote", "measures",
-                         "distance", "dispenser", "pipettes", "pipettor", "incubator"})
-
-
-def _damerau1(a: str, b: str) -> bool:
-    """True when ``a`` and ``b`` differ by one edit (insert, delete, swap, transpose)."""
-    if a == b or abs(len(a) - len(b)) > 1:
-        return a == b
-    if len(a) == len(b):
-        diff = [i for i in range(len(a)) if a[i] != b[i]]
-        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1
-                                  and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
-    short, long_ = (a, b) if len(a) < len(b) else (b, a)
-    return any(long_[:i] + long_[i + 1:] == short for i in range(len(long_)))
-
-
 @lru_cache(maxsize=4096)
 def fuzzy_lemma(word: str) -> str | None:
     """A verb misspelled by one letter ("Dispence", "Incubte"), for words of 6+ letters."""
-    low = word.lower()
-    if len(low) < 6 or low in _FUZZY_DENY or not low.isalpha():
-        return None
-    for target in _FUZZY_TARGETS:
-        if target[0] == low[0] and abs(len(target) - len(low)) <= 1 and _damerau1(low, target):
-            return NOMINALS.get(target, target)
-    return None
+    target = one_edit_verb(word)
+    return NOMINALS.get(target, target) if target else None
 
 
 _IRREGULAR = {
