@@ -16,6 +16,7 @@ from plateflow.parse.clauses import (
 )
 from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.manual_sections import _manual_section, _quantities
 from plateflow.parse.quantities import (
     find_durations,
     find_repeats,
@@ -30,8 +31,6 @@ from plateflow.parse.read_patterns import (
     _TUBE_CUES,
     _TUBE_RE,
     PLATE_RE,
-    _manual_section,
-    _quantities,
 )
 from plateflow.parse.reagents import (
     clean_phrase,
