@@ -78,7 +78,26 @@ def role_addition(reagent: str, destination: str) -> str | WellSelection | None:
     if not reagent or _SAMPLE_LIKE.search(reagent) or EVERY_WELL.search(destination):
         return None
     found = _named_roles(destination, strict=True)
-    return _target(*found) if found is not None else None
+    if found is None:
+        return None
+    roles, phrase = found
+    rest = destination[destination.find(phrase.split()[-1]) + len(phrase.split()[-1]):] \
+        if phrase else ""
+    while rest and (more := _named_roles(rest, strict=True)) is not None:
+        # "to the sample and standard wells, and to the blank wells": every list counts
+        roles += [r for r in more[0] if r not in roles]
+        joined = _LEAD_JOINT.sub("", more[1])
+        phrase = f"{phrase} and {joined}"
+        last = more[1].split()[-1]
+        rest = rest[rest.find(more[1].split()[0]):]
+        rest = rest[rest.find(last) + len(last):]
+    if rest and _WELLS_WORD.search(rest):
+        return None  # a later "... wells" that names no role: more than roles
+    return _target(roles, phrase)
+
+
+_WELLS_WORD = lazy_re(r"\bwells?\b", re.I)
+_LEAD_JOINT = lazy_re(r"^(?:and|or|then)\s+", re.I)
 
 
 EVERY_WELL = lazy_re(r"\b(?:all|every|each)\s+(?:of\s+the\s+)?(?:used\s+|other\s+|remaining\s+|"

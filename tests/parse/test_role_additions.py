@@ -134,3 +134,15 @@ def test_the_layout_resolves_the_name_or_the_compiler_refuses_it(tmp_path: Path)
     plain = _layout(tmp_path, "A1,sample,,,S1,1,\nB1,sample,,,S1,1,\n")
     with pytest.raises(CompileError, match=r"the LPS wells.*no group LPS.*CSV column 'group'"):
         compile_protocol(protocol, plain, load_platform("bioforge"))
+
+
+@pytest.mark.parametrize("sentence, roles", [
+    ("Add 100 µL of conjugate to the sample and standard wells, and to the blank wells.",
+     ["samples", "standards", "blanks"]),
+    ("Pipette 50 µL detection antibody into the standard wells and into the control wells.",
+     ["standards", "controls"]),
+    ("Dispense 25 µl substrate to the calibrator wells, then to the sample wells.",
+     ["standards", "samples"]),
+])
+def test_every_list_of_role_wells_counts(sentence, roles):
+    assert _roles(_third(sentence)) == roles
