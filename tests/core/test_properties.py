@@ -28,6 +28,7 @@ from plateflow.model.protocol import (
     WashStep,
 )
 from plateflow.model.quantities import room_temperature
+from plateflow.model.selection import names_wells
 from plateflow.simulate import simulate
 
 PLATFORM = load_platform("bioforge")
@@ -149,9 +150,16 @@ def expected_additions(protocol: StructuredProtocol, layout: PlateLayout):
     added: dict[tuple[str, int, str], float] = defaultdict(float)
     volume: dict[str, float] = defaultdict(float)
     touched: set[str] = set()
+    given_own: set[str] = set()  # blank/control wells a reservoir step named: their liquid
     for index, step in enumerate(protocol.instrument):
         if isinstance(step, DispenseStep):
-            for well in dict.fromkeys(layout.select(step.target)):
+            wells = list(dict.fromkeys(layout.select(step.target)))
+            if step.from_layout and step.target == "sample_like":
+                wells = [w for w in wells if w not in given_own]
+            elif not step.from_layout and names_wells(step.target):
+                given_own.update(w for w in wells if layout.get(w).role in (
+                    WellRole.BLANK, WellRole.CONTROL))
+            for well in wells:
                 liquid = layout.get(well).liquid() if step.from_layout else step.reagent
                 added[(well, index, liquid)] += step.volume_ul
                 volume[well] += step.volume_ul
