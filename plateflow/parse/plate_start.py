@@ -199,13 +199,33 @@ def note_plate_start(ctx, text: str, line: int) -> list[str]:
         if start is None:
             continue
         start.line = line
-        if not any(known.text == start.text for known in ctx.plate_start):
+        same = next((k for k in ctx.plate_start if _same_state(k, start)), None)
+        if same is None:
             ctx.plate_start.append(start)
+        elif len(start.on) > len(same.on):
+            # "Pre-coated 96-well plate", then "the wells are coated with a capture
+            # antibody": one start, said the second time more fully
+            ctx.plate_start[ctx.plate_start.index(same)] = start
         found.append(clause)
     if found:
         ctx.plate_phase = True  # the wells hold something: emptying them is plate work
         ctx.plate_mentioned, ctx.tube_context = True, False
     return found
+
+
+def _same_state(known, start) -> bool:  # noqa: ANN001 - two PlateStart
+    """The same sentence, or the same wells in the same state said again ("coated" and
+    "capture antibody (coated)": one names what the other only says)."""
+    if known.text == start.text:
+        return True
+    return (known.liquid, known.volume_ul, known.from_layout, known.how, known.target) == (
+        start.liquid, start.volume_ul, start.from_layout, start.how, start.target) and (
+        known.on in start.on or start.on in known.on
+        or known.on in _GENERIC_ON or start.on in _GENERIC_ON)
+
+
+_GENERIC_ON = frozenset({"", "coating", "coated", "coat"})
+"""What a start that only says the plate is coated leaves in the wells: any coating."""
 
 
 _CUE = gated(r"cell|coated|blocked|by\s+hand|manually|already|contain|hold|arriv|"

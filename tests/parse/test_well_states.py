@@ -74,3 +74,15 @@ def test_the_size_of_a_part_of_the_assay_is_no_dispense(sentence):
     protocol = parse_protocol(_TEXT.format(sentence))
     assert len(protocol.instrument) == 2  # the sample and the read, no liquid 'Enzymatic step'
     assert any(sentence[:12] in m.text for m in protocol.manual)
+
+
+@pytest.mark.parametrize("first, second", [
+    ("Pre-coated 96-well strip plate.", "The wells are coated with a capture antibody."),
+    ("The plate comes coated.", "Wells are pre-coated with streptavidin."),
+    ("The wells are coated with a capture antibody.", "Pre-coated plate: do not wash before use."),
+])
+def test_one_plate_start_said_twice_is_one_start(first, second):
+    protocol = parse_protocol(f"Kit\n{first}\n{second}\n1. Add 100 µL of sample to each well."
+                              "\n2. Read at 450 nm.\n")
+    assert len(protocol.plate_start) == 1
+    assert protocol.plate_start[0].on not in ("", "coating", "coated")  # the fuller one
