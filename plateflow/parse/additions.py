@@ -63,7 +63,7 @@ def addition_target(reagent: str, destination: str) -> str | WellSelection | Non
     found = _named_roles(destination)
     if found is None or found[0] == ["blanks"]:
         return None
-    return _target(*found)
+    return _target(found[0], found[1])
 
 
 def role_addition(reagent: str, destination: str) -> str | WellSelection | None:
@@ -77,21 +77,18 @@ def role_addition(reagent: str, destination: str) -> str | WellSelection | None:
     """
     if not reagent or _SAMPLE_LIKE.search(reagent) or EVERY_WELL.search(destination):
         return None
-    found = _named_roles(destination, strict=True)
+    where = _PAREN.sub(" ", destination)
+    found = _named_roles(where, strict=True)
     if found is None:
         return None
-    roles, phrase = found
-    rest = destination[destination.find(phrase.split()[-1]) + len(phrase.split()[-1]):] \
-        if phrase else ""
-    while rest and (more := _named_roles(rest, strict=True)) is not None:
+    roles, phrase, end = found
+    rest = where[end:]
+    while (more := _named_roles(rest, strict=True)) is not None:
         # "to the sample and standard wells, and to the blank wells": every list counts
         roles += [r for r in more[0] if r not in roles]
-        joined = _LEAD_JOINT.sub("", more[1])
-        phrase = f"{phrase} and {joined}"
-        last = more[1].split()[-1]
-        rest = rest[rest.find(more[1].split()[0]):]
-        rest = rest[rest.find(last) + len(last):]
-    if rest and _WELLS_WORD.search(rest):
+        phrase = f"{phrase} and {_LEAD_JOINT.sub('', more[1])}"
+        rest = rest[more[2]:]
+    if _WELLS_WORD.search(rest):
         return None  # a later "... wells" that names no role: more than roles
     return _target(roles, phrase)
 
@@ -105,8 +102,10 @@ EVERY_WELL = lazy_re(r"\b(?:all|every|each)\s+(?:of\s+the\s+)?(?:used\s+|other\s
 """A destination that is the whole plate, whatever role wells it also mentions."""
 
 
-def _named_roles(destination: str, strict: bool = False) -> tuple[list[str], str] | None:
-    """The roles of "the standard, sample and control wells" and the phrase, or None when
+def _named_roles(destination: str, strict: bool = False
+                 ) -> tuple[list[str], str, int] | None:
+    """The roles of "the standard, sample and control wells", the phrase and where it ends
+    (in ``destination`` with its brackets blanked), or None when
     the list names no role.  ``strict``: None as soon as one listed part is not a role
     ("all experimental samples and to the wells of the dilution series" names more than
     the samples); otherwise the list ends at the first part that is not one."""
@@ -132,7 +131,7 @@ def _named_roles(destination: str, strict: bool = False) -> tuple[list[str], str
             return None
         if role not in found:
             found.append(role)
-    return (found, " ".join(match.group(0).split())) if found else None
+    return (found, " ".join(match.group(0).split()), match.end()) if found else None
 
 
 def _target(found: list[str], phrase: str) -> str | WellSelection:
