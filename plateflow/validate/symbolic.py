@@ -38,6 +38,7 @@ from plateflow.validate.findings import Finding, Location, Verdict
 from plateflow.validate.layout_cover import check_layout
 from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
+from plateflow.validate.outside_wells import check_outside_wells
 from plateflow.validate.plate_format import check_plate_format
 from plateflow.validate.reader_conditions import check_reader_temperature
 from plateflow.validate.stated_capacity import check_stated_capacity
@@ -167,6 +168,7 @@ class SymbolicValidator:
         findings += check_stated_capacity(subject.text, subject.layout, platform,
                                           subject.simulation)
         findings += check_wells_dry(subject.text, subject.simulation)
+        findings += check_outside_wells(subject.layout, protocol, subject.simulation)
         findings += check_layout(subject.layout, protocol, subject.simulation,
                                  samples_added=family.samples_added,
                                  text_names_samples=_names_samples(subject.text))
