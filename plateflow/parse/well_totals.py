@@ -85,8 +85,9 @@ _PER_WELL_CONTEXT = lazy_re(r"\bwells?\b|\bplates?\b", re.I)
 
 def stated_capacities(text: str) -> list[tuple[float, int, str]]:
     """Each well capacity the text states: (µL, its line, the words), for "25 µL maximum per
-    well", "max. 190 µL per well", "a working volume of 200 µL", "wells hold 360 µL" (a
-    line that names wells or a plate; "final" and "total" volumes are no capacity)."""
+    well", "max. 190 µL per well", "a working volume of 200 µL", "wells hold 25 µL at most"
+    (a line that names wells or a plate; "final" and "total" volumes, and "holds 100 µL"
+    alone, are no capacity)."""
     found: list[tuple[float, int, str]] = []
     for number, line in enumerate(text.splitlines(keepends=True), 1):
         if "µ" in line or "μ" in line or "u" in line.lower():
