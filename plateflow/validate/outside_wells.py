@@ -15,10 +15,11 @@ from plateflow.compile.barrier import barrier_steps
 from plateflow.model.layout import PlateLayout
 from plateflow.model.protocol import DispenseStep, StructuredProtocol
 from plateflow.model.well_ranges import wells_text
-from plateflow.simulate.result import SimulationResult
+from plateflow.simulate.result import SimulationResult, WellLedger
 from plateflow.validate.findings import Finding, Location
 
 CHECK = "layout.outside"
+_DRY_UL = 0.05  # what an emptied well may keep in the ledger's arithmetic
 
 
 def check_outside_wells(layout: PlateLayout, protocol: StructuredProtocol | None,
@@ -28,21 +29,19 @@ def check_outside_wells(layout: PlateLayout, protocol: StructuredProtocol | None
         return []
     used = set(layout.used_wells())
     barrier = {w for wells in barrier_steps(protocol, layout).values() for w in wells}
-    filled: dict[str, int] = {}  # well outside the layout -> first step that filled it
-    for well, ledger in simulation.wells.items():
-        if well in used or well in barrier:
-            continue
-        steps = [e.step for e in ledger.entries if e.kind == "add" and e.step is not None]
-        if steps:
-            filled[well] = min(steps)
-    if not filled:
+    outside = [ledger for well, ledger in simulation.wells.items()
+               if well not in used and well not in barrier]
+    if not outside:
         return []
     for index, step in enumerate(protocol.instrument):
         if not (isinstance(step, DispenseStep) and step.target == "all"
                 and not step.from_layout):
             continue
-        missed = sorted((w for w, first in filled.items() if first < index),
-                        key=lambda w: layout.plate.position(w)[::-1])  # column by column
+        # Only wells that still hold liquid when the step runs: a multi-channel wash fills
+        # and empties the unused wells of its columns, which end dry and need nothing.
+        filled = {ledger.well: first for ledger in outside
+                  if (first := _holding_since(ledger, index)) is not None}
+        missed = sorted(filled, key=lambda w: layout.plate.position(w)[::-1])  # by column
         if not missed:
             continue
         firsts = sorted({filled[w] + 1 for w in missed})
@@ -55,3 +54,16 @@ def check_outside_wells(layout: PlateLayout, protocol: StructuredProtocol | None
             fix="add those wells to the layout (a role such as control or blank) so that "
                 "'all wells' includes them, or name the wells the step goes to")]
     return []
+
+
+def _holding_since(ledger: WellLedger, index: int) -> int | None:
+    """The first step that filled a well still holding liquid before step ``index``."""
+    held = 0.0
+    first: int | None = None
+    for entry in ledger.entries:
+        if entry.step is None or entry.step >= index:
+            continue
+        held += entry.volume_ul if entry.kind == "add" else -entry.volume_ul
+        if entry.kind == "add" and first is None:
+            first = entry.step
+    return first if held > _DRY_UL else None

@@ -22,11 +22,11 @@ def _layout(tmp_path: Path, columns: range) -> Path:
     return path
 
 
-def _outside(tmp_path: Path, first: str, columns: range) -> list:
+def _outside(tmp_path: Path, first: str, columns: range, platform: str = "bioforge") -> list:
     text = (f"1. {first}\n2. Add 50 µL of each sample to its wells.\n"
             "3. Add 50 µL of substrate to wells B2-G11.\n4. Incubate 15 min.\n"
             "5. Add 50 µL of stop solution to all wells.\n6. Read at 450 nm.\n")
-    record = translate(text, read_layout(_layout(tmp_path, columns)))
+    record = translate(text, read_layout(_layout(tmp_path, columns)), platform)
     return [f for a in record.attempts for f in a.verdict.findings
             if f.check == "layout.outside"]
 
@@ -45,3 +45,15 @@ def test_an_evaporation_barrier_outside_the_layout_is_no_such_well(tmp_path: Pat
 
 def test_a_layout_that_holds_every_filled_well_gives_nothing(tmp_path: Path):
     assert _outside(tmp_path, "Add 50 µL of assay buffer to wells B10-G11.", range(2, 12)) == []
+
+
+def test_wells_a_multichannel_wash_fills_and_empties_are_no_such_wells(tmp_path: Path):
+    # The layout holds rows B-G; an 8-channel wash on the OT-2 takes whole columns, so rows A
+    # and H are filled and emptied every cycle: dry when the stop solution comes, owed nothing.
+    found = _outside(tmp_path, "Wash the plate 3 times with 300 µL of wash buffer.",
+                     range(2, 12), "opentrons-ot2")
+    assert found == []
+    # The same wells, left holding buffer, are named on the same platform.
+    found = _outside(tmp_path, "Add 50 µL of assay buffer to wells A2-A11.", range(2, 12),
+                     "opentrons-ot2")
+    assert len(found) == 1 and "A2-A11" in found[0].message
