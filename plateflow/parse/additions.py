@@ -77,7 +77,7 @@ def role_addition(reagent: str, destination: str) -> str | WellSelection | None:
     """
     if not reagent or _SAMPLE_LIKE.search(reagent) or EVERY_WELL.search(destination):
         return None
-    where = _PAREN.sub(" ", destination)
+    where = _AS_WELL_AS.sub(_same_length_and, _PAREN.sub(" ", destination))
     found = _named_roles(where, strict=True)
     if found is None:
         return None
@@ -94,6 +94,12 @@ def role_addition(reagent: str, destination: str) -> str | WellSelection | None:
 
 
 _WELLS_WORD = lazy_re(r"\bwells?\b", re.I)
+_AS_WELL_AS = lazy_re(r"\bas\s+well\s+as\b", re.I)
+
+
+def _same_length_and(match: re.Match[str]) -> str:
+    """"as well as" read as "and", padded so that positions in the text stay put."""
+    return "and".ljust(len(match.group(0)))
 _LEAD_JOINT = lazy_re(r"^(?:and|or|then)\s+", re.I)
 
 

@@ -350,15 +350,20 @@ def sample_like_target(reagent: str, destination: str = "") -> str | WellSelecti
     roles = {"blank": "blanks", "standard": "standards", "calibrator": "standards",
              "calibrant": "standards", "sample": "samples", "unknown": "samples",
              "control": "controls", "qc": "controls"}
-    if dest and not dest.group("group2"):
-        return roles[dest.group("group").lower()]
-    if dest and dest.group("group2"):
-        named = {roles[dest.group("group").lower()], roles[dest.group("group2").lower()]}
+    if dest:
+        # "to the standard and sample wells", "to the standard wells and to the sample
+        # wells", "standard wells as well as sample wells": every list names its roles
+        found = list(_DEST_GROUP.finditer(destination, dest.start()))
+        named = {roles[m.group(g).lower()] for m in found for g in ("group", "group2")
+                 if m.group(g)}
+        if len(named) == 1:
+            return named.pop()
         if named == {"standards", "samples"}:
             return "sample_like"
         # "calibrator or blank to the standard and blank wells": those two roles' wells,
         # not every layout well (the samples got a second addition)
-        return WellSelection(include=sorted(named), phrase=" ".join(dest.group(0).split()))
+        phrase = destination[dest.start():found[-1].end()]
+        return WellSelection(include=sorted(named), phrase=" ".join(phrase.split()))
     text = _SAMPLE_NOT.sub(" ", reagent)
     if not SAMPLE_WORDS.search(text) and not _foreign_sample(text):
         return None
@@ -368,3 +373,15 @@ def sample_like_target(reagent: str, destination: str = "") -> str | WellSelecti
     if len(groups) == 1:
         return groups[0]
     return "sample_like"
+
+
+_GROUP_NOUN = {"blanks": "blank", "standards": "standard", "samples": "sample",
+               "controls": "control", "sample_like": "standards and samples"}
+
+
+def group_noun(target: str | WellSelection) -> str:
+    """The layout liquid a dispense names: "standard", or "standards and controls" for
+    a selection of two roles ("LPS to the standard and control wells")."""
+    if isinstance(target, WellSelection):
+        return " and ".join(target.include)
+    return _GROUP_NOUN[target]

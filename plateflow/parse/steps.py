@@ -42,6 +42,7 @@ from plateflow.parse.quantities import (
 from plateflow.parse.read_steps import build_read, read_mode
 from plateflow.parse.reagents import (
     clean_phrase,
+    group_noun,
     is_assay_reagent,
     is_reagent_phrase,
     sample_like_target,
@@ -110,10 +111,6 @@ def _volume_warnings(hit: Found | None, hits: list[Found], what: str) -> list[st
 _FORMAT_SAMPLE_WORDS = lazy_re(
     r"standard|sample|calibra|blank|control|specimen|unknown", re.I)
 _EACH_LIQUID = lazy_re(r"\b(?:each|every|individual)\s+(?:[\w:/.-]+\s+){0,2}?[a-z]+", re.I)
-_GROUP_NOUN = {"blanks": "blank", "standards": "standard", "samples": "sample",
-               "controls": "control", "sample_like": "standards and samples"}
-
-
 _NOT_TO = lazy_re(r"\b(?:but\s+)?not\s+(?:to|into|in|onto)\b", re.I)
 
 
@@ -153,7 +150,7 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
         target = None
     if target and reagent and not _FORMAT_SAMPLE_WORDS.search(reagent):
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
-        name = f"{name} ({_GROUP_NOUN[target]})"
+        name = f"{name} ({group_noun(target)})"
     aimed = aimed_wells(without_order(_negated(clause, destination)), grid) \
         if destination else None
     left_out = aimed if isinstance(aimed, WellSelection) else None  # "every well except A1"
