@@ -18,6 +18,7 @@ from plateflow.parse.lazy import compile_started as re_compile  # first characte
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
 from plateflow.parse.memo import short_text_args_cache
+from plateflow.parse.row_legends import row_legend
 
 _WELL_ID = r"[A-Pa-p](?:[1-9]|1[0-9]|2[0-4])(?![0-9])"
 
@@ -143,7 +144,7 @@ def _read_line_wells(text: str, grid: Grid) -> list[str]:
     if wells:
         return wells
     letters = grid.row_letters()
-    legend = _row_legend(text) if "(" in text and "row" in text.lower() else None
+    legend = row_legend(text) if "(" in text and "row" in text.lower() else None
     if legend is not None:
         legend_rows, text = legend
     lines: list[tuple[str, int, int, list]] = []  # (kind, start, end, rows or columns)
@@ -157,6 +158,12 @@ def _read_line_wells(text: str, grid: Grid) -> list[str]:
                               re.findall(r"[A-P]", listed.group("rs").upper())))
         if lines:  # the listed lines; a single or ranged line elsewhere is read below
             text = _LINE_LIST.sub(lambda m: " " * len(m.group(0)), text)
+    if "x" in text.lower() or "×" in text:
+        for match in _CROSSED_ROWS.finditer(text):  # "A-D x cols 1-6": rows by their letters
+            side = "r" if match.group("rows") else "a"
+            first, last = sorted((match.group(side).upper(), match.group(side + "2").upper()))
+            lines.append(("row", *match.span("rows" if side == "r" else "after"),
+                          [chr(r) for r in range(ord(first), ord(last) + 1)]))
     for match in _LINE.finditer(text):
         if match.group("col"):
             first, last = int(match.group("c")), int(match.group("c2") or match.group("c"))
@@ -199,6 +206,12 @@ def _read_line_wells(text: str, grid: Grid) -> list[str]:
     return _unique(out)
 
 
+_CROSSED_ROWS = lazy_re(
+    r"(?<![\w/-])(?P<rows>(?P<r>[A-P])\s*(?:-|–)\s*(?P<r2>[A-P]))(?![\w/-])"
+    r"(?=\s*(?:x|×)\s*(?:columns?|cols?\.?)\s*\d)|"
+    r"(?<=\d)\s*(?:x|×)\s*(?P<after>(?P<a>[A-P])\s*(?:-|–)\s*(?P<a2>[A-P]))(?![\w/-])")
+"""A range of row letters without the word "rows", crossed with a column phrase by "x":
+"A-D x cols 1-6", "rows" being plain from the cross ("columns 1-6 x A-D" the other way)."""
 _COUNT_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
                 "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
 _FIRST_LAST = gated(
@@ -208,33 +221,6 @@ _FIRST_LAST = gated(
 _PARITY = gated(r"\b(?P<parity>odd|even)(?:[\s-]?numbered)?\s+(?P<kind>columns|rows)\b",
                 ("odd", "even"), re.I)
 """Every other line: "the odd columns" (1, 3, 5 ...), "even-numbered rows" (B, D, F ...)."""
-_LEGEND_ENTRY = lazy_re(r"\brows?\s+(?P<r>[A-P])\s*[:=]", re.I)
-"""One entry of a legend of rows: "row A: liver", "row H = blank"."""
-_LEGEND = lazy_re(r"\((?=\s*rows?\s+[A-P]\s*[:=])[^()]*\)", re.I)
-"""A bracket that opens with a legend entry: what each row of the named columns holds."""
-
-
-def _row_legend(text: str) -> tuple[list[str], str] | None:
-    """The rows a bracketed legend names ("(row A: liver, row B: muscle)"; "row A = 2000
-    ... row H = blank" is rows A to H) and ``text`` with the legend blanked, or None."""
-    legend = _LEGEND.search(text)
-    if legend is None:
-        return None
-    rows: list[str] = []
-    previous_end = None
-    for entry in _LEGEND_ENTRY.finditer(legend.group(0)):
-        row = entry.group("r").upper()
-        gap = legend.group(0)[previous_end:entry.start()] if previous_end is not None else ""
-        if rows and ("..." in gap or "…" in gap) and row > rows[-1]:
-            rows += [chr(r) for r in range(ord(rows[-1]) + 1, ord(row))]  # "A ... H": a range
-        rows.append(row)
-        previous_end = entry.end()
-    if len(rows) < 2:
-        return None
-    blanked = text[:legend.start()] + " " * len(legend.group(0)) + text[legend.end():]
-    return rows, blanked
-
-
 _MORE_RANGE = lazy_re(r"\s*(?:\([^()]{0,30}\)\s*)?(?:,\s*(?:and\s+)?|and\s+|&\s*)"
                       r"(?P<a>\d{1,2}|[A-P])\s*"
                       r"(?:-|–|to|through)\s*(?P<b>\d{1,2}|[A-P])\b", re.I)
@@ -259,7 +245,7 @@ def _more_ranges(text: str, end: int, lines: list[tuple[str, int, int, list]]) -
         end = more.end()
 
 
-_CROSS_GAP = lazy_re(r"[\s,;:(]*(?:(?:in|of|within|across|for|x|×|only)\b[\s,]*)?"
+_CROSS_GAP = lazy_re(r"[\s,;:(]*(?:(?:(?:in|of|within|across|for|x|only)\b|×)[\s,]*)?"
                      r"(?:(?:the|all)\s+)?(?:wells\s+(?:of|in)\s+)?", re.I)
 """What stands between a row and a column that cross: "rows B-H in columns 1-3",
 "columns 10 and 11, rows B-G", "row A of columns 1-6"; an "and" between them is a union."""
