@@ -9,6 +9,8 @@ both groups (it crashed the reader once: a selection where one role was expected
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from plateflow.model.protocol import DispenseStep
 from plateflow.model.selection import WellSelection
@@ -55,3 +57,24 @@ def test_as_well_as_joins_role_lists_of_a_reservoir_reagent(sentence: str):
     step = _dispense(sentence)
     assert isinstance(step.target, WellSelection) and len(step.target.include) == 2
     assert not step.from_layout
+
+
+_ROLES = ["standard", "sample", "blank", "control", "calibrator", "QC", "unknown"]
+_LIQUIDS = ["LPS", "lysate", "conjugate", "assay buffer", "diluent", "stop solution",
+            "substrate", "serum", "each standard", "matrix"]
+_JOINS = [" and ", " and to the ", ", and to the ", " as well as ", " as well as to the ", None]
+
+
+@given(liquid=st.sampled_from(_LIQUIDS), first=st.sampled_from(_ROLES),
+       second=st.sampled_from(_ROLES), join=st.sampled_from(_JOINS),
+       plural=st.booleans())
+@settings(max_examples=60, deadline=None)
+def test_any_two_role_destination_reads_to_a_dispense(liquid, first, second, join, plural):
+    # Whatever the liquid and the roles, the reader gives one dispense (it raised a
+    # TypeError for a liquid of its own to two roles), aimed at role wells or a layout liquid.
+    wells = "wells" if plural else "well"
+    sentence = f"Add 50 µL of {liquid} to the {first} and {second} {wells}." if join is None \
+        else f"Add 50 µL of {liquid} to the {first} {wells}{join}{second} {wells}."
+    step = _dispense(sentence)
+    assert step.volume_ul == 50.0
+    assert step.target != [] and step.reagent
