@@ -43,6 +43,24 @@ class SimulationError(PlateflowError):
         self.index = index
 
 
+class ParserDefect(PlateflowError):
+    """The rules parser itself failed on a sentence: a plateflow bug, not a fault of the
+    text.  The message names the line and the failure, so that the user can reword the
+    line (or use a model parser) today and report it; the original exception is chained."""
+
+    exit_code = 70  # EX_SOFTWARE: an internal error
+
+    @classmethod
+    def at(cls, line: int, text: str, exc: Exception) -> ParserDefect:
+        """The error for ``exc`` raised while reading source line ``line`` (``text``)."""
+        shown = " ".join(text.split())
+        shown = shown if len(shown) <= 80 else shown[:77] + "..."
+        return cls(f"the rules parser failed on line {line} ('{shown}'): "
+                   f"{type(exc).__name__}: {exc}. This is a plateflow defect, not a fault "
+                   "of your text: please report it with that line; meanwhile reword the "
+                   "line, or parse with a model ('--parser openai:MODEL' or another provider)")
+
+
 class ProviderError(PlateflowError):
     """A model provider failed (timeout, HTTP error, refused or malformed reply)."""
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections import Counter
 
-from plateflow.errors import InputError
+from plateflow.errors import InputError, ParserDefect, PlateflowError
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.parse.abbreviations import spell_out_acronyms
 from plateflow.parse.amendments import apply_amendments
@@ -168,7 +168,12 @@ def parse_protocol(text: str) -> StructuredProtocol:
     retold = summary_starts(segmented.sentences)  # "Summary of the procedure": told again
     reader.plates = plate_plan([s for s in segmented.sentences if s.start not in retold])
     for sentence in segmented.sentences:
-        reader.read(sentence)
+        try:
+            reader.read(sentence)
+        except (PlateflowError, RecursionError, MemoryError):
+            raise
+        except Exception as exc:  # a defect of the rules: one line that names the line
+            raise ParserDefect.at(sentence.line, sentence.raw, exc) from exc
     reader.flush_scheme()  # a pipetting scheme that ends the text
     drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
     merge_table_citations(ctx, text)  # 'Add 100 µL ... as in Table 2': the table's row again
