@@ -2,7 +2,8 @@
 
 Parses every ``examples/*.txt``, ``benchmarks/elisa/*.txt``, ``benchmarks/blind16/*.txt``,
 ``benchmarks/blind17/*.txt``, ``benchmarks/blind19/*.txt``, ``benchmarks/blind20/*.txt``,
-``benchmarks/blind21/*.txt`` and ``../shared/benchmark/dev/*.txt``
+``benchmarks/blind21/*.txt``, ``benchmarks/blind22/*.txt`` and ``../shared/benchmark/dev/*.txt``
+(not the newest blind set, which stays unread until the next stop)
 (where present) and writes each result's ``model_dump`` (or the refusal's message) as one
 JSON object keyed by file.  Run it once with the code before the change and once after,
 then compare:
@@ -25,7 +26,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 FOLDERS = (REPO / "examples", REPO / "benchmarks/elisa", REPO / "benchmarks/blind16",
            REPO / "benchmarks/blind17", REPO / "benchmarks/blind19", REPO / "benchmarks/blind20",
-           REPO / "benchmarks/blind21", REPO.parent / "shared/benchmark/dev")
+           REPO / "benchmarks/blind21", REPO / "benchmarks/blind22",
+           REPO.parent / "shared/benchmark/dev")
 
 
 def texts() -> list[Path]:
