@@ -32,6 +32,7 @@ from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
 from plateflow.parse.event_logs import event_logs_as_text
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
+from plateflow.parse.json_exports import json_export_as_text
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.mojibake import repair_mojibake
@@ -108,6 +109,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "(pass the protocol section only)")
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
+    text = json_export_as_text(text)  # an ELN's JSON export: its strings (and their HTML) as lines
     text = repair_mojibake(text)  # 'Âµl', 'Â°C': UTF-8 read through Windows-1252, undone
     text = repair_ocr_confusions(text)  # 'l00 µl', 'the p1ate': a scanned page's OCR swaps
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints

@@ -44,12 +44,13 @@ _BIBLIOGRAPHY = lazy_re(
 _COMPOSITION = lazy_re(r"\b(?:contains?|consists?\s+of|is\s+made\s+(?:up\s+)?of)\b", re.I)
 """A lead-in that describes what a reaction holds, not what to do."""
 _SECTION_OFF_PLATE = lazy_re(
-    r"\bbefore\s+you\s+(?:start|begin)\b|\boff[-\s]?deck\b|\bbefore\s+the\s+(?:run|robot)\b|\bcell\s+count|\bcounting\b|\btrypsin|\bpassag|"
+    r"\bbefore\s+you\s+(?:start|begin)\b|\boff[-\s]?(?:deck|plate)\b|\bbefore\s+the\s+(?:run|robot)\b|\bcell\s+count|\bcounting\b|\btrypsin|\bpassag|"
     r"\bharvest(?:ing)?\s+(?:the\s+)?cells\b|\bthaw(?:ing)?\s+(?:the\s+)?cells\b",
     re.I,
 )
 """Sections whose work never touches the assay plate: planning advice, cell counting, what a
-liquid-handler method leaves to a person ("Off-deck, before the run (human):")."""
+liquid-handler method leaves to a person ("Off-deck, before the run (human):"), the
+reaction run in tubes before the plate ("Off-plate (screw-cap tubes)")."""
 _SECTION_MATERIALS = lazy_re(
     r"materials|equipment|requirements|reagents?|components|kit\s+contents|you\s+(?:will\s+)?need|"
     r"needed|consumables|supplies|labware|solutions", re.I)
