@@ -92,6 +92,13 @@ def _data() -> dict[str, dict]:
 
 
 @cache
+def table_words() -> frozenset[str]:
+    """Every phrase of every language's word table, lower case (the sentence splitter's
+    abbreviations are those that end in a full stop)."""
+    return frozenset(str(word).lower() for table in _data().values() for word in table["words"])
+
+
+@cache
 def _markers() -> dict[str, frozenset[str]]:
     """Each table language's marker words: all that deciding a text's language needs (an
     English text never builds the phrase patterns of :func:`_table`)."""

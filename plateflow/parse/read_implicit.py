@@ -276,6 +276,11 @@ class ImplicitSteps:
         reagent = _without_participles(reagent) or reagent  # "100 µl sera added per well"
         reagent = resolve_generic(reagent, ctx.subject)
         where = before if described else destination(clause) or clause
+        if not described and before and where != clause and not line_wells(where) and \
+                line_wells(before):
+            # "standards: columns 1-2, 50 µL per well": the wells stand before the volume, and
+            # the "per well" after it names no wells of its own
+            where = before
         step = build_dispense(clause, reagent, where, ctx.subject, ctx.grid)
         if reservoir and not step.from_layout:
             step.reservoir = int(reservoir.group(1))

@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 import string
 from dataclasses import dataclass, field
+from functools import cache
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.verbs import is_verb_start
@@ -28,6 +29,23 @@ _ABBREVIATIONS = frozenset({
     "es", "ecc",  # Italian "(es. 25 ml + 475 ml)", "ecc."
     "ex", "obs",  # Portuguese "(ex. 1:10)", "Obs. Não ..."
 })
+
+
+@cache
+def _table_abbreviations() -> frozenset[str]:
+    """The abbreviations the language tables spell out with their full stop ("incub.",
+    "centrif.", "éch."; ``lexicon/languages_*.yaml``), lower case without that stop: a
+    notebook's "incub. 20 min TA" is one sentence (the tables are read for every text's
+    language already)."""
+    from plateflow.parse.language import table_words  # here: language imports the readers
+
+    return frozenset(word[:-1] for word in table_words() if word.endswith(".") and
+                     word[:-1].replace(".", "").isalpha())
+
+
+def _is_abbreviation(word: str) -> bool:
+    word = word.lower().rstrip(".")
+    return word in _ABBREVIATIONS or word in _table_abbreviations()
 
 
 _SENTENCE_END = lazy_re(
@@ -79,7 +97,7 @@ def _lower_case_starts(raw: str) -> list[int]:
     two_words = second.end() if second else len(raw) + 1
     for match in _LOWER_START.finditer(raw):
         word = _trailing_word(raw[max(0, match.start() - _WINDOW):match.start()])
-        if word and word.lower().rstrip(".") in _ABBREVIATIONS:
+        if word and _is_abbreviation(word):
             continue
         rest = raw[match.end():match.end() + 60]
         # the verb's object follows it ("wash it 3x", "add 100 ul"); "det. mix to each well",
@@ -145,13 +163,15 @@ _WINDOW = 80
 def _trailing_word(before: str) -> str:
     """The abbreviation candidate ending ``before``: ``"e.g"`` of ``"... e.g."``, else ''.
 
-    The longest tail of ASCII letters and dots that starts with a letter and ends with a
-    dot, without that final dot (what ``([A-Za-z][A-Za-z.]*)\\.$`` finds, in one backward scan).
+    The longest tail of letters and dots that starts with a letter and ends with a dot,
+    without that final dot, found in one backward scan; accented letters count (a French
+    notebook's "éch.").
     """
     if not before.endswith("."):
         return ""
     k = len(before) - 1
-    while k > 0 and (before[k - 1] == "." or before[k - 1] in string.ascii_letters):
+    while k > 0 and (before[k - 1] == "." or before[k - 1] in string.ascii_letters or
+                     (before[k - 1] > "\x7f" and before[k - 1].isalpha())):
         k -= 1
     while k < len(before) - 1 and before[k] == ".":
         k += 1
@@ -173,7 +193,7 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
         window_start = max(0, position - _WINDOW)
         before = raw[window_start:position].rstrip("\"')] ")
         word = _trailing_word(before)
-        if word and word.lower().rstrip(".") in _ABBREVIATIONS:
+        if word and _is_abbreviation(word):
             continue
         if before.endswith("..") and before.rstrip(". ")[-1:].isdigit() and _RANGE_END.match(
                 raw, match.end()):

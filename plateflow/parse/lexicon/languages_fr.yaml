@@ -14,6 +14,8 @@ fr:
   # a verb's object pronoun after a hyphen ("incubez-la", "lavez-les", "agitez-la"): the
   # plate or its wells, said by the verb's object already; it goes before the words are read
   enclitics: [la, le, les, en, y, lui, leur]
+  # a range's middle word between two numbers, wells or rows ("colonnes 3 à 8", "2 à 8 °C")
+  range_words: [à]
   words:
     # how long a colour or signal lasts ("la coloration reste stable 1 h"): a remark
     est: is
