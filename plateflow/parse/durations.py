@@ -53,7 +53,9 @@ _NOT_A_STATE = "".join(rf"(?<!(?i:{w}) )(?<!(?i:{w}): )(?<!(?i:{w})=)" for w in 
 _ON_RE = lazy_re(rf"(?<![A-Za-z]){_NOT_A_STATE}ON(?=\s+at\b|\s*[,.;)]|\s*$|"
                  r"\s+\d{1,2}(?:[.,]\d)?\s*[°º˚]?\s*C\b)")
 """Overnight in capitals: "ON at 4 °C", "seal, ON.", "ON 4C" (a bench card's shorthand)."""
-_DEADLINE_RE = lazy_re(r"(?:within|after|every|before|of\s+use|prior\s+to)\s*$", re.I)
+_DEADLINE_RE = lazy_re(r"(?:within|after|every|before|of\s+use|prior\s+to|took)\s*$", re.I)
+"""Words before a time that is no wait: a deadline, an interval, how long an action took
+("190 µl with the 8-channel, took ~25 s": the record of a run)."""
 
 
 def _duration_unit(raw: str) -> str:

@@ -20,6 +20,7 @@ from plateflow.parse.api_calls import calls_as_words, comment_block_as_text
 from plateflow.parse.arrow_maps import arrow_map_as_range
 from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.boxed_text import unframe_boxes
+from plateflow.parse.bracket_remarks import blank_declared_remarks
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.config_steps import config_steps_as_sentences
@@ -135,6 +136,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = blank_post_numbers(text)  # "5/ Then 5 µL of standard": a thread's post, numbered
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
+    text = blank_declared_remarks(text)  # "[brackets] = deviation from the plan": remarks
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     text = apply_amendments(text)  # "50 ul(a)" + "(a) use 20 ul"; "Step 2: 4 washes, not 3"
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line

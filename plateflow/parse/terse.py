@@ -18,6 +18,7 @@ def terse_to_prose(text: str) -> str:
     if text.lstrip().startswith("["):
         text = re.sub(r"^\s*\[[ xX✓✔-]?\]\s*", "", text)
     if "->" in text or "→" in text or "=>" in text:
+        text = _LINE_ARROW.sub(r"\g<lines> \g<a>-\g<b>", text)
         text = _ARROW_TO.sub(" to ", text)  # "20 ul lysate -> wells": where the liquid goes
     for mark in _SEPARATOR_MARKS:  # (a loop of "in": cheaper than any() of a generator)
         if mark in text:
@@ -102,6 +103,9 @@ _BARE_BLOCK = lazy_re(
 """A volume and its liquid, then after a comma the block of wells it goes to ("50 ul PPP
 per well, A-H x cols 1-3", "20 ul std, A1-B12", "10 ul blank, cols 11-12")."""
 _SEPARATORS = lazy_re(r"\s+(?:·|•|\||->|→|=>|--)\s*|(?<!\d)\s+[—–]\s+(?!\d)")
+_LINE_ARROW = lazy_re(r"\b(?P<lines>columns?|cols?\.?|rows?)\s+(?P<a>\d{1,2}|[A-P])\s*(?:->|→)\s*"
+                      r"(?P<b>\d{1,2}|[A-P])\b")
+"""A range of lines written with an arrow ("columns 1 -> 7", "rows A → D"): no separator."""
 
 
 _NAMED_VOLUME_NEXT = lazy_re(
