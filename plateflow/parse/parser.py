@@ -25,6 +25,7 @@ from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.config_steps import config_steps_as_sentences
 from plateflow.parse.context import ParseContext
+from plateflow.parse.contrasts import contrast_as_clauses
 from plateflow.parse.corrections import apply_corrections
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.dissolving import dissolving_as_addition
@@ -161,8 +162,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
         if text is None:
             text = cleaned[raw] = dissolving_as_addition(arrow_map_as_range(take_then_transfer(
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
-                    join_slashed_verbs(to_english(clean_inline(
-                        answer_body(raw) if answers else raw, vocab), lang))))))))
+                    join_slashed_verbs(contrast_as_clauses(to_english(clean_inline(
+                        answer_body(raw) if answers else raw, vocab), lang)))))))))
         return text
 
     reader = SentenceReader(ctx, clean)

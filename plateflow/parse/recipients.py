@@ -6,8 +6,10 @@ assay diluent to the NSB wells": the wells receive, the liquid is the object.
 from __future__ import annotations
 
 import re
+from functools import cache
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.verbs import ADVERBS
 from plateflow.parse.volume_subjects import volume_subject_first
@@ -21,6 +23,33 @@ _RECIPIENT = lazy_re(
     r"(?:get|gets|got|receive|receives|received|(?:are|is|were|was)\s+given|take|takes)\s+"
     r"(?P<what>(?:\d[\d.,]*|an?\s+)\s*[^;]*?)\s*(?P<end>[.;]?)\s*$", re.I)
 """The receiving wells, the verb of receiving, and what they get (a quantity first)."""
+
+
+_ADVERB = rf"(?:(?:{'|'.join(sorted(a for a in ADVERBS if a.isalpha()))}|only|instead)\s+)?"
+
+
+@cache
+def _role_recipient() -> re.Pattern[str]:
+    """A layout role as the subject ("the standards then received 50 µL of X"): its wells
+    receive (the role words of ``lexicon/groups.yaml``)."""
+    words = sorted({w for names in lexicon("groups.yaml")["roles"].values() for w in names
+                    if " " not in w}, key=len, reverse=True)
+    return re.compile(
+        rf"^(?:the\s+|all\s+)?(?P<role>{'|'.join(map(re.escape, words))})\s+{_ADVERB}"
+        r"(?:received|receive|got|get|were\s+given|are\s+given)\s+"
+        r"(?P<what>\d[\d.,]*\s*[^;]*?)\s*(?P<end>[.;]?)\s*$", re.I)
+
+
+def _role_first(text: str) -> str | None:
+    """"The standards then received 50 µL of X" as "Add 50 µL of X to the standard wells", or
+    None: a role's wells are its subject."""
+    match = _role_recipient().match(text.strip())
+    if match is None or not find_volumes(match.group("what")):
+        return None
+    role = match.group("role").lower()
+    singular = next(names[0] for names in lexicon("groups.yaml")["roles"].values()
+                    if role in names)
+    return f"Add {match.group('what')} to the {singular} wells{match.group('end') or '.'}"
 
 
 _COMMA = lazy_re(r",\s+")
@@ -58,6 +87,8 @@ def recipient_first(text: str) -> str:
     else:
         return text
     lower = text.lower()
+    if ";" not in text and (role := _role_first(text)) is not None:
+        return role
     if "well" not in lower and "row" not in lower and "column" not in lower and \
             ", th" not in lower:  # (", those get": wells said by their names before)
         return text

@@ -61,6 +61,8 @@ a reference") - not
 one that goes on to a number of its own ("450 nm (reference wavelength 620-650 nm)")."""
 _EMISSION_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:emission|em\b)", re.I)
 """An emission filter named after its number: "450 nm emission", "610 nm (emission)"."""
+_EXCITATION_AFTER = lazy_re(r"^\s*(?:nm)?\s*\(?\s*(?:excitation|exc?\b)", re.I)
+"""An excitation named after its number: "365 nm excitation", "485 nm (ex)"."""
 _BARE_REF_RE = lazy_re(r"\b(?:ref(?:erence)?|correction|corr\.?)\s*(?:at\s*|:\s*|=\s*)?"
                           r"(?P<n>\d{3})"
                           r"(?!\d|\.\d)|"  # (a sentence's full stop may follow)
@@ -143,6 +145,8 @@ def _find_wavelengths(text: str) -> tuple[Found, ...]:
             hit.role = "reference"
         elif not hit.role and _EMISSION_AFTER.match(text[hit.end:hit.end + 20]):
             hit.role = "emission"
+        elif not hit.role and _EXCITATION_AFTER.match(text[hit.end:hit.end + 20]):
+            hit.role = "excitation"
     joined: list[Found] = []
     for hit in hits:
         first = joined[-1] if joined else None

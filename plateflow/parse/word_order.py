@@ -162,9 +162,12 @@ def incubated_liquid(obj: str) -> str | None:
 
 _STARTED_BY = lazy_re(
     r"^\s*(?:the\s+)?(?:enzyme\s+|colou?r\s+)?(?:reactions?|assays?)\s+(?:was|were|is|are)\s+"
-    r"(?:then\s+)?(?:started|initiated|begun|triggered)\s+(?:by\s+(?:adding|dispensing|"
-    r"pipetting)|by\s+(?:the\s+)?addition\s+of|with)\s+(?P<rest>.+)$", re.I | re.S)
-"""The same in a methods section's passive: "Reactions were started by adding 25 µL of X"."""
+    r"(?:then\s+)?(?:started|initiated|begun|triggered)\s+"
+    r"(?:(?P<place>(?:in|into|to)\s+(?:the\s+)?(?:wells?|columns?|rows?)\b[^,;]{0,40}?)\s+)?"
+    r"(?:by\s+(?:adding|dispensing|pipetting)|by\s+(?:the\s+)?addition\s+of|with)\s+"
+    r"(?P<rest>.+)$", re.I | re.S)
+"""The same in a methods section's passive: "Reactions were started by adding 25 µL of X",
+"the reaction was started in columns 3-12 by adding 50 µL of X" (its wells before "by")."""
 
 
 _STARTS = gated(r"start|initiat|begin|begun|trigger|develop|kick",
@@ -187,7 +190,13 @@ def by_adding(text: str) -> str:
             return f"{fronted.group('verb')} {items} {fronted.group('dest')}."
     if not _STARTS.search(text):
         return text  # (most clauses: no word that starts anything)
+    if "; " in text:  # "Add X to the standard wells; the reaction was started ... by adding Y"
+        head, _, tail = text.rpartition("; ")
+        if _STARTED_BY.match(tail):
+            return f"{head}; {by_adding(tail)}"
     match = _BY_ADDING.match(text) or _STARTED_BY.match(text)
+    if match and "place" in match.groupdict() and match.group("place"):
+        return f"Add {match.group('rest').rstrip(' .')} {match.group('place')}."
     return f"Add {match.group('rest')}" if match else text
 
 
