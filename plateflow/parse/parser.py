@@ -20,18 +20,22 @@ from plateflow.parse.api_calls import calls_as_words, comment_block_as_text
 from plateflow.parse.arrow_maps import arrow_map_as_range
 from plateflow.parse.asides import blank_leading_notes
 from plateflow.parse.boxed_text import unframe_boxes
+from plateflow.parse.bracket_remarks import blank_declared_remarks
 from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.config_steps import config_steps_as_sentences
 from plateflow.parse.context import ParseContext
+from plateflow.parse.contrasts import contrast_as_clauses
 from plateflow.parse.corrections import apply_corrections
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
 from plateflow.parse.dissolving import dissolving_as_addition
 from plateflow.parse.elided_units import elided_units_as_microlitres
 from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
 from plateflow.parse.event_logs import event_logs_as_text
+from plateflow.parse.faq_answers import faq_answers_with_verbs
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
+from plateflow.parse.json_exports import json_export_as_text
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.mojibake import repair_mojibake
@@ -108,6 +112,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
             "(pass the protocol section only)")
     if "\x00" in text[:8192]:
         raise InputError("the protocol text contains NUL bytes: it is binary, not text")
+    text = json_export_as_text(text)  # an ELN's JSON export: its strings (and their HTML) as lines
     text = repair_mojibake(text)  # 'Âµl', 'Â°C': UTF-8 read through Windows-1252, undone
     text = repair_ocr_confusions(text)  # 'l00 µl', 'the p1ate': a scanned page's OCR swaps
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
@@ -126,11 +131,13 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
     text = elided_units_as_microlitres(text)  # dictated: "wash twice with 100 of PBS"
+    text = faq_answers_with_verbs(text)  # "How do I wash?" / "3 times with 300 µl": "Wash 3 ..."
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_post_numbers(text)  # "5/ Then 5 µL of standard": a thread's post, numbered
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
+    text = blank_declared_remarks(text)  # "[brackets] = deviation from the plan": remarks
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     text = apply_amendments(text)  # "50 ul(a)" + "(a) use 20 ul"; "Step 2: 4 washes, not 3"
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
@@ -155,8 +162,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
         if text is None:
             text = cleaned[raw] = dissolving_as_addition(arrow_map_as_range(take_then_transfer(
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
-                    join_slashed_verbs(to_english(clean_inline(
-                        answer_body(raw) if answers else raw, vocab), lang))))))))
+                    join_slashed_verbs(contrast_as_clauses(to_english(clean_inline(
+                        answer_body(raw) if answers else raw, vocab), lang)))))))))
         return text
 
     reader = SentenceReader(ctx, clean)
