@@ -34,6 +34,7 @@ from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.latex_source import latex_as_text
+from plateflow.parse.message_threads import blank_message_heads
 from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.note_columns import note_columns_as_text
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
@@ -129,6 +130,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_post_numbers(text)  # "5/ Then 5 µL of standard": a thread's post, numbered
+    text = blank_message_heads(text)  # "Dana 07:51   wash 4x 80ul": a chat message's head
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
