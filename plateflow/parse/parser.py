@@ -51,6 +51,7 @@ from plateflow.parse.restated_runs import drop_restated_table, summary_starts
 from plateflow.parse.ruled_columns import split_ruled_columns
 from plateflow.parse.run_order import apply_run_order
 from plateflow.parse.runtime_parameters import with_parameter_defaults
+from plateflow.parse.script_docstrings import docstrings_only
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
@@ -114,6 +115,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
     text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
+    text = docstrings_only(text)  # a reader script's docstring holds the protocol, not its code
     text = event_logs_as_text(text)  # "08:56:10 | jdoe | RUN_START | Kinetic: ...": its events
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
