@@ -7,8 +7,12 @@ one with a time as a wait; these ways of saying things are neither.
 from __future__ import annotations
 
 import re
+from functools import cache
 
+from plateflow.parse.alternation import trie_alternation
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
 
 _DENIED = lazy_re(r"(?:^|[:;])\W*(?:no|not|never)\s+(?:wait\w*|longer|more|later|delay\w*)\b",
                   re.I)
@@ -65,3 +69,31 @@ def states_a_recipe(clause: str) -> bool:
 def only_manner(obj: str) -> bool:
     """The verb's object is only how it is done ("gently, no bubbles"): no liquid, no step."""
     return bool(_MANNER_ONLY.match(obj))
+
+
+@cache
+def _hurry() -> re.Pattern[str]:
+    data = lexicon("no_step_phrases.yaml")
+    speeds = trie_alternation(data["hurry_speeds"], gap=r"\s+")
+    tails = trie_alternation(data["hurry_tails"], gap=r"\s+")
+    return re_compile(rf"[,;]?\s*\b(?:as|so)\s+(?:{speeds})\s+as\s+(?:{tails})\b", re.I)
+
+
+def without_hurry(clause: str) -> str:
+    """``clause`` without a hurry said as a comparison ("as fast as you can", "as quickly as
+    possible", ``lexicon/no_step_phrases.yaml``): its "can" is no modal statement."""
+    if " as " not in clause.lower():
+        return clause
+    return _hurry().sub(" ", clause)
+
+
+@cache
+def _analysis() -> re.Pattern[str]:
+    words = trie_alternation(lexicon("no_step_phrases.yaml")["analysis_words"], gap=r"\s+")
+    return re_compile(rf"\b(?:{words})", re.I)
+
+
+def bounds_an_analysis(clause: str) -> bool:
+    """A verbless clause whose time bounds the data of an analysis ("slope from 5-25 min",
+    "rate from the first 10 min", ``lexicon/no_step_phrases.yaml``): no wait."""
+    return bool(_analysis().search(clause))

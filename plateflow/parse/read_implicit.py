@@ -16,7 +16,13 @@ from plateflow.parse.clauses import (
 )
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.no_step_clauses import denies_a_wait, holds_liquid, states_a_recipe
+from plateflow.parse.no_step_clauses import (
+    bounds_an_analysis,
+    denies_a_wait,
+    holds_liquid,
+    states_a_recipe,
+    without_hurry,
+)
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -157,6 +163,7 @@ class ImplicitSteps:
         # a run sheet's source ("5 µL X from tube rack A1 into A1") is no tube work
         placed = _FROM_VESSEL.sub(" ", masked) if "from" in masked else masked
         said = _END_POINT.sub(" ", masked) if "until" in masked else masked  # ("are": no remark)
+        said = without_hurry(said)  # "..., as fast as you can": a manner, no modal remark
         if (_MODAL.search(said) and (
                 "efore" not in said or _MODAL.search(MODAL_BEFORE_READ.sub(" ", said)))) \
                 or _TUBE_CUES.search(masked) or (
@@ -196,8 +203,8 @@ class ImplicitSteps:
                     self._emit(step, clause, mode_named=named)
                 return True
             return False
-        if denies_a_wait(clause):
-            return False  # "No wait more than 5 min", "not longer than 10 min": a limit, no wait
+        if denies_a_wait(clause) or bounds_an_analysis(masked):
+            return False  # "No wait more than 5 min": a limit; "slope from 5-25 min": the data
         durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800
                      and not _TIME_LABEL.match(masked, d.end)]
         temperatures = find_temperatures(masked)

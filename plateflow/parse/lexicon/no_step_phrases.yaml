@@ -1,0 +1,17 @@
+# Verbless clauses whose words say something other than a step (plateflow/parse/
+# no_step_clauses.py). Lower case.
+
+# A hurry said as a comparison ("200 uL buffer into all wells, as fast as you can", "as
+# quickly as possible"): how the step is done, with a "can" that is no modal statement. The
+# phrase is "as <speed> as <tail>".
+hurry_speeds: [fast, quick, quickly, rapidly, swiftly, soon, promptly, fast and evenly]
+hurry_tails: [you can, we can, one can, possible, you are able, practical, practicable]
+
+# A time that bounds the data of an analysis ("slope from 5-25 min, linear part only", "rate
+# from the first 10 min", "fit over 3-12 min"): which reads are used, no wait of the plate.
+# Word beginnings.
+analysis_words: [
+  slope, linear part, linear range, linear portion, linear phase, linear region, fit,
+  regression, initial rate, rate from, rate over, rate between, vmax, v0, auc,
+  area under, integrat, analy, evaluat, calculat, comput,
+]
