@@ -74,8 +74,11 @@ class StepEmitter:
                 if wells and isinstance(step, DispenseStep):
                     step.reagent = with_map_role(step.reagent, where, ctx.map_labels,
                                                  ctx.map_roles)
-            if not wells and isinstance(step, DispenseStep) and "(" in clause:
-                wells = bracketed_wells(clause, ctx.grid)  # "standard (A1-E2), blank (F1-F2)"
+            if not wells and isinstance(step, DispenseStep) and "(" in clause and not (
+                    isinstance(step.target, WellSelection) and step.target.exclude):
+                # "standard (A1-E2), blank (F1-F2)"; not "every well except the blanks (col
+                # 12)": the builder read that bracket as the wells left out
+                wells = bracketed_wells(clause, ctx.grid)
             if not wells and isinstance(step, RemoveStep | WashStep) and "(" in clause and (
                     named := _WELLS_NAMED.search(clause)):
                 # "from the wells with cells (columns 1-10)": the bracket names those wells
