@@ -38,6 +38,7 @@ from plateflow.parse.message_threads import blank_message_heads
 from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.note_columns import note_columns_as_text
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
+from plateflow.parse.org_mode import org_as_text
 from plateflow.parse.page_furniture import blank_page_furniture
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.questions import answer_body, has_labelled_questions
@@ -114,6 +115,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = repair_ocr_confusions(text)  # 'l00 µl', 'the p1ate': a scanned page's OCR swaps
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
+    text = org_as_text(text)  # "** TODO 1) 40 ul enzyme ...": an Org heading's state is no word
     text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
     text = docstrings_only(text)  # a reader script's docstring holds the protocol, not its code
     text = event_logs_as_text(text)  # "08:56:10 | jdoe | RUN_START | Kinetic: ...": its events
