@@ -67,6 +67,7 @@ from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.thread_posts import blank_post_numbers
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.transposed_tables import transposed_tables_as_rows
+from plateflow.parse.tube_strips import tube_strips_as_tubes
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
 from plateflow.parse.weekdays import blank_weekday_labels
@@ -129,6 +130,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = transposed_tables_as_rows(text)  # "| Step 1 | Step 2" over "What | ...": on its side
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
+    text = tube_strips_as_tubes(text)  # "in a PCR strip": a row of tubes, no plate strip
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
     text = elided_units_as_microlitres(text)  # dictated: "wash twice with 100 of PBS"
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
