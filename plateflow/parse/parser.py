@@ -32,6 +32,7 @@ from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
 from plateflow.parse.event_logs import event_logs_as_text
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
+from plateflow.parse.labelled_lines import split_labelled_lines
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.message_threads import blank_message_heads
@@ -137,6 +138,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_post_numbers(text)  # "5/ Then 5 µL of standard": a thread's post, numbered
     text = blank_message_heads(text)  # "Dana 07:51   wash 4x 80ul": a chat message's head
+    text = split_labelled_lines(text)  # "   rows A-D: 100 uL X" / "   rows E-H: 100 uL Y": two adds
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
