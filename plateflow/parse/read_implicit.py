@@ -95,6 +95,12 @@ _FROM_VESSEL = lazy_re(
 _IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
 """Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
 
+_MADE_UP = lazy_re(
+    r"^\W*(?P<name>[A-Za-z][\w+/.-]*(?:\s+[A-Za-z(][\w+/.()-]*){0,4}?)\s*,?\s+"
+    r"\d+(?:[.,]\d+)?\s*(?:pg|ng|[µμu]g|mg|[mµμun]M|%|m?U|IU)(?:\s*/\s*m[lL])?\s+in\s+\w", re.I)
+"""A verbless liquid made up at a strength in a buffer: "RSV pre-F protein 2 ug/mL in 50 mM
+carbonate -- 11 mL", "capture Ab 4 µg/mL in PBS" (a bench card's preparation line)."""
+
 _DILUTION_AFTER = lazy_re(r"[\s,]*\(?\s*1\s*[:/]\s*\d[\d,.]*\s*\)?\s*(?:dilution|dil\.?)?[\s,]*$",
                           re.I)
 """A dilution ratio after the liquid of a verbless note: "2nd Ab 1:5000", "HRP (1/4000)"."""
@@ -340,13 +346,14 @@ class ImplicitSteps:
             if warning := contents_warning(self.sentence.line, text, _short(text)):
                 self.ctx.warn(warning)
             return
-        if PREPARATION_NOTE.search(text) and not _IN_PLATE.search(text) and \
+        made_up = _MADE_UP.match(text)
+        if (PREPARATION_NOTE.search(text) or made_up) and not _IN_PLATE.search(text) and \
                 not self.ctx.drafts_at(self.sentence.start):
             # "Std: 7 pts, 600 -> 9.4 pg/ml (1:2 in RD)", "Samples 1:2 in diluent": a bench
             # card's preparation, said without a verb; listed as MANUAL work, not dropped,
             # in the words of the text (the reader's copy has "->" as a comma)
             self._add_manual(self.clean(self.sentence.raw))
-            prepared = _PREPARED_LIQUID.match(text)
+            prepared = _PREPARED_LIQUID.match(text) or made_up
             name = clean_phrase(prepared.group("name")) if prepared else ""
             if name and is_reagent_phrase(name) and sample_like_target(name) is None:
                 # "cap Ab 1:180 in PBS -> 4 ug/ml": the liquid a next step that names none uses
