@@ -12,6 +12,8 @@ import re
 
 from plateflow.parse.lazy import lazy_re
 
+_ROLE_WELLS = r"(?:blanks|standards|controls|NSBs?|backgrounds)\b"
+"""A layout role's wells named by its plural alone ("in the blanks", "to the standards")."""
 _LINES = r"rows?\s+[A-P]\b|columns?\s+\d|cols?\.?\s*\d"
 NAMED_WELLS = lazy_re(
     r"\b(?:to|into|in)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?"
@@ -24,10 +26,11 @@ OWN_PLACE = lazy_re(r"\b(?:to|into|in)\s+(?:the\s+|each\s+|every\s+|all\s+)?(?:[
 _AIMED_NEXT = lazy_re(
     r"[^;.]{0,100}?\b(?:into|to|in)\s+(?:(?:the|each|every|all)\s+)?"
     r"(?:(?:wells?|of|odd|even|odd-numbered|even-numbered)\s+)*(?:rows?|columns?|cols?\.?|"
-    r"wells?\b|[A-P]\d{1,2}\b)", re.I)
-""" "...; 100 µL PBS into row H", "..., 50 µL of diluent in each well": after a semicolon
-or a comma, a second liquid aimed at its own wells ("..., 50 µL to columns 7-12": the same
-liquid, read_implicit gives it the first one's name)."""
+    r"wells?\b|[A-P]\d{1,2}\b|(?:[\w-]+\s+){1,2}?wells\b|" + _ROLE_WELLS + ")", re.I)
+""" "...; 100 µL PBS into row H", "..., 50 µL of diluent in each well", "...; 10 µL buffer
+in the blank wells" or "in the BLANKS": after a semicolon or a comma, a second liquid aimed
+at its own wells ("..., 50 µL to columns 7-12": the same liquid, read_implicit gives it the
+first one's name)."""
 
 
 def aimed_next(masked: str, at: int) -> bool:

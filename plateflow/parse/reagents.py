@@ -127,6 +127,14 @@ _DEST_GROUP = lazy_re(
     re.I,
 )
 
+_DEST_PLURAL = lazy_re(
+    r"^\s*(?:(?:to|into|in)\s+)?the\s+(?P<group>blank|standard|calibrator|control)s"
+    r"(?P<group2>(?!))?"
+    r"(?=\s*(?:\(|[.,;:]|$))", re.I)
+"""A destination that is a layout role's plural alone: "(in) the BLANKS (H10, H11, H12)",
+"(to) the blanks." (at the destination's start only: "standards (250 to 3.9 pg/mL), blank
+and samples" is the liquid; no second group, in ``_DEST_GROUP``'s shape)."""
+
 _ALL_WELLS = lazy_re(
     r"\b(?:all|every|each)\s+(?:the\s+)?(?:used\s+)?wells?\b|\b(?:including|incl\.?|except|"
     r"excluding|but\s+not|other\s+than)\b", re.I)
@@ -338,7 +346,8 @@ def sample_like_target(reagent: str, destination: str = "") -> str | WellSelecti
     ``standard or sample`` -> ``sample_like``; ``each standard`` -> ``standards``;
     a dispense "to the blank wells" -> ``blanks`` whatever the liquid is called.
     """
-    dest = _DEST_GROUP.search(destination)
+    dest = _DEST_GROUP.search(destination) or (
+        _DEST_PLURAL.match(destination) if "the" in destination[:12] else None)
     if dest and _ALL_WELLS.search(destination[:dest.start()]):
         dest = None  # "to all wells, including the blank wells": every well, one reservoir
     if dest and (_ASSAY_REAGENT.search(_SAMPLE_NOT.sub(" ", reagent))
