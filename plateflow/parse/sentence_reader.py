@@ -25,15 +25,15 @@ import re
 from plateflow.model.protocol import ReadStep, Span
 from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
-    _colon_list,
     _fold_wash_details,
     _mask_parens,
     _share_wash_object,
     cycle_count_to_wash,
-    fronted_context,
     plate_pronouns,
     split_clauses,
 )
+from plateflow.parse.colon_lists import colon_list as _colon_list
+from plateflow.parse.colon_lists import fronted_context
 from plateflow.parse.context import ParseContext
 from plateflow.parse.fragments import (
     one_action,
