@@ -13,6 +13,7 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import past_step_start
 from plateflow.parse.quantities import find_durations, find_repeats, find_volumes
 from plateflow.parse.relative_verbs import RelativeVerbs
+from plateflow.parse.started_steps import starts_a_step
 from plateflow.parse.terse import named_volume_first
 from plateflow.parse.verbs import (
     ACTIONS,
@@ -220,7 +221,8 @@ def split_clauses(sentence: str) -> list[str]:
         if ";" in joint and _LABELLED_NEXT.match(rest) and find_volumes(sentence[:match.start()]):
             cuts.append(match.end())  # "Columns 1-10: 100 µL X; columns 11-12: 100 µL Y"
             continue
-        if is_base_verb_start(rest) or _subject_clause(rest, joint) or _nominal_step(rest) or (
+        if is_base_verb_start(rest) or _subject_clause(rest, joint) or _nominal_step(rest) or \
+                starts_a_step(rest) or (
                 first is not None and first.form == "subject" and past_step_start(rest)) or (
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
                                                    and aimed_next(masked, match.end())))
