@@ -36,11 +36,14 @@ from plateflow.parse.faq_answers import faq_answers_with_verbs
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
 from plateflow.parse.json_exports import json_export_as_text
+from plateflow.parse.labelled_lines import split_labelled_lines
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
 from plateflow.parse.latex_source import latex_as_text
+from plateflow.parse.message_threads import blank_message_heads
 from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.note_columns import note_columns_as_text
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
+from plateflow.parse.org_mode import org_as_text
 from plateflow.parse.page_furniture import blank_page_furniture
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.questions import answer_body, has_labelled_questions
@@ -54,6 +57,7 @@ from plateflow.parse.restated_runs import drop_restated_table, summary_starts
 from plateflow.parse.ruled_columns import split_ruled_columns
 from plateflow.parse.run_order import apply_run_order
 from plateflow.parse.runtime_parameters import with_parameter_defaults
+from plateflow.parse.script_docstrings import docstrings_only
 from plateflow.parse.segment import segment
 from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
@@ -68,6 +72,7 @@ from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.thread_posts import blank_post_numbers
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
 from plateflow.parse.transposed_tables import transposed_tables_as_rows
+from plateflow.parse.tube_strips import tube_strips_as_tubes
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
 from plateflow.parse.weekdays import blank_weekday_labels
@@ -117,7 +122,9 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = repair_ocr_confusions(text)  # 'l00 µl', 'the p1ate': a scanned page's OCR swaps
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
+    text = org_as_text(text)  # "** TODO 1) 40 ul enzyme ...": an Org heading's state is no word
     text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
+    text = docstrings_only(text)  # a reader script's docstring holds the protocol, not its code
     text = event_logs_as_text(text)  # "08:56:10 | jdoe | RUN_START | Kinetic: ...": its events
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
@@ -129,12 +136,15 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = transposed_tables_as_rows(text)  # "| Step 1 | Step 2" over "What | ...": on its side
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
+    text = tube_strips_as_tubes(text)  # "in a PCR strip": a row of tubes, no plate strip
     text = spoken_numbers_as_digits(text)  # "a hundred microliters", "read at four-fifty"
     text = elided_units_as_microlitres(text)  # dictated: "wash twice with 100 of PBS"
     text = faq_answers_with_verbs(text)  # "How do I wash?" / "3 times with 300 µl": "Wash 3 ..."
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_post_numbers(text)  # "5/ Then 5 µL of standard": a thread's post, numbered
+    text = blank_message_heads(text)  # "Dana 07:51   wash 4x 80ul": a chat message's head
+    text = split_labelled_lines(text)  # "   rows A-D: 100 uL X" / "   rows E-H: 100 uL Y": two adds
     text = blank_leading_notes(text)  # "3. (Note: work fast) Add ...": the step is the instruction
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
     text = blank_declared_remarks(text)  # "[brackets] = deviation from the plan": remarks

@@ -16,7 +16,13 @@ from plateflow.parse.clauses import (
 )
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.no_step_clauses import denies_a_wait, holds_liquid, states_a_recipe
+from plateflow.parse.no_step_clauses import (
+    bounds_an_analysis,
+    denies_a_wait,
+    holds_liquid,
+    states_a_recipe,
+    without_hurry,
+)
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
@@ -89,6 +95,12 @@ _FROM_VESSEL = lazy_re(
 _IN_PLATE = lazy_re(r"\b(?:rows?|columns?|wells?|plate)\b", re.I)
 """Work in the plate's own wells ("continue the 2-fold dilution down to row G"): no tube prep."""
 
+_MADE_UP = lazy_re(
+    r"^\W*(?P<name>[A-Za-z][\w+/.-]*(?:\s+[A-Za-z(][\w+/.()-]*){0,4}?)\s*,?\s+"
+    r"\d+(?:[.,]\d+)?\s*(?:pg|ng|[µμu]g|mg|[mµμun]M|%|m?U|IU)(?:\s*/\s*m[lL])?\s+in\s+\w", re.I)
+"""A verbless liquid made up at a strength in a buffer: "RSV pre-F protein 2 ug/mL in 50 mM
+carbonate -- 11 mL", "capture Ab 4 µg/mL in PBS" (a bench card's preparation line)."""
+
 _DILUTION_AFTER = lazy_re(r"[\s,]*\(?\s*1\s*[:/]\s*\d[\d,.]*\s*\)?\s*(?:dilution|dil\.?)?[\s,]*$",
                           re.I)
 """A dilution ratio after the liquid of a verbless note: "2nd Ab 1:5000", "HRP (1/4000)"."""
@@ -157,6 +169,7 @@ class ImplicitSteps:
         # a run sheet's source ("5 µL X from tube rack A1 into A1") is no tube work
         placed = _FROM_VESSEL.sub(" ", masked) if "from" in masked else masked
         said = _END_POINT.sub(" ", masked) if "until" in masked else masked  # ("are": no remark)
+        said = without_hurry(said)  # "..., as fast as you can": a manner, no modal remark
         if (_MODAL.search(said) and (
                 "efore" not in said or _MODAL.search(MODAL_BEFORE_READ.sub(" ", said)))) \
                 or _TUBE_CUES.search(masked) or (
@@ -196,8 +209,8 @@ class ImplicitSteps:
                     self._emit(step, clause, mode_named=named)
                 return True
             return False
-        if denies_a_wait(clause):
-            return False  # "No wait more than 5 min", "not longer than 10 min": a limit, no wait
+        if denies_a_wait(clause) or bounds_an_analysis(masked):
+            return False  # "No wait more than 5 min": a limit; "slope from 5-25 min": the data
         durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800
                      and not _TIME_LABEL.match(masked, d.end)]
         temperatures = find_temperatures(masked)
@@ -338,13 +351,14 @@ class ImplicitSteps:
             if warning := contents_warning(self.sentence.line, text, _short(text)):
                 self.ctx.warn(warning)
             return
-        if PREPARATION_NOTE.search(text) and not _IN_PLATE.search(text) and \
+        made_up = _MADE_UP.match(text)
+        if (PREPARATION_NOTE.search(text) or made_up) and not _IN_PLATE.search(text) and \
                 not self.ctx.drafts_at(self.sentence.start):
             # "Std: 7 pts, 600 -> 9.4 pg/ml (1:2 in RD)", "Samples 1:2 in diluent": a bench
             # card's preparation, said without a verb; listed as MANUAL work, not dropped,
             # in the words of the text (the reader's copy has "->" as a comma)
             self._add_manual(self.clean(self.sentence.raw))
-            prepared = _PREPARED_LIQUID.match(text)
+            prepared = _PREPARED_LIQUID.match(text) or made_up
             name = clean_phrase(prepared.group("name")) if prepared else ""
             if name and is_reagent_phrase(name) and sample_like_target(name) is None:
                 # "cap Ab 1:180 in PBS -> 4 ug/ml": the liquid a next step that names none uses
