@@ -70,6 +70,12 @@ _SECTION_MANUAL = lazy_re(
 )
 
 
+_REMARK = lazy_re(r"\s*\([^()]*\)")
+"""A heading's bracketed remark ("At the plate (UV plate, half-area not needed)"): it says how,
+not what the section is, so its words ("needed", "notes") do not make the section one without
+steps; a heading that is all remark ("(Notes)") is read whole."""
+
+
 _PART_LABEL = lazy_re(r"^(?:part|section|stage|phase|session|module|exercise|activity|task|"
                       r"experiment)\s+(?:[A-Z]|\d{1,2}|[IVX]{1,4})\s*[-–—:.)]\s*(?=\w)", re.I)
 """The label of a labelled part ("Part A - ", "Section 2: "): the words after it name it."""
@@ -96,7 +102,7 @@ def section_kind(heading: str) -> str:
         return "none"  # "Each reaction contains (per well):" lists what is in a well
     if _BIBLIOGRAPHY.search(head):
         return "none"
-    if _SECTION_NONE.search(head) and not re.search(
+    if _SECTION_NONE.search(_REMARK.sub(" ", head).strip() or head) and not re.search(
             r"procedure|protocol|steps|method|workflow", head, re.I):
         return "none"
     return "normal"
