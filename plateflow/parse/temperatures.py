@@ -15,9 +15,9 @@ from plateflow.parse.quantity_hits import _HEDGE, Found, _value, hedged
 
 # A cheap test that a clause may hold a temperature; the full patterns are costly.
 _TEMPERATURE_HINT = gated(
-    r"(?=[°º˚℃'′dra\di])(?:[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|"
-    r"ambient|\bice\b)",
-    ("°", "º", "˚", "℃", "deg", "r.t.", "room", "ambient"), re.I,
+    r"(?=[°º˚℃'′drac\di])(?:[°º˚℃]|['′]\s?C|deg|\d\s?o?C(?![a-z])|\bRT\b|r\.t\.|\brt\b|room|"
+    r"ambient|\bice\b|centigrade|celsius)",
+    ("°", "º", "˚", "℃", "deg", "r.t.", "room", "ambient", "centigrade", "celsius"), re.I,
     # "rt" and "ice" as whole words ("start", "twice" do not pass): the literal first, then
     # the look-behind, so that the search skips to each "rt" / "ice"
     probes=(r"['′]\s?c", r"\d\s?o?c", r"rt(?<=\brt)\b", r"ice(?<=\bice)\b"))
@@ -27,7 +27,8 @@ _TEMPERATURE_HINT = gated(
 
 _TEMP_UNIT = (
     r"(?:[°º˚]\s?[CF]|℃|['′]\s?C|(?<=\d)oC|(?<=\d\s)oC|\s?deg(?:rees?)?\.?(?:\s?(?:C|F|celsius|"
-    r"centigrade|fahrenheit))?|[°º˚]|\s?C(?![A-Za-z0-9]))"
+    r"centigrade|fahrenheit))?|[°º˚]|\s?C(?![A-Za-z0-9])|"
+    r"\s(?:[Cc]entigrade|[Cc]elsius)\b)"  # the scale alone: a translated kit's "25 centigrade"
 )
 # gated: a unit right after a number's last digit (the probe), "rt", "degree", "ice"
 _TEMP_RE = gated(
@@ -41,8 +42,9 @@ _RT_RE = gated(
     re.I,
 )
 _WORD_TEMP_RE = gated(
-    rf"(?<![\w-])(?P<a>{NUMBER})\s+degrees?(?:\s+(?:C\b|celsius|centigrade))?", ("degree",),
-    re.I)
+    # (the scale's name alone too: a translated kit's "25 centigrade", "37 Celsius")
+    rf"(?<![\w-])(?P<a>{NUMBER})\s+(?:degrees?(?:\s+(?:C\b|celsius|centigrade))?|"
+    r"centigrade\b|celsius\b)", ("degree", "centigrade", "celsius"), re.I)
 _KELVIN_RE = lazy_re(
     r"(?<![\w.#/:,])(?P<a>[23]\d\d(?:[.,]\d{1,2})?)\s?(?:K(?![\w/])"
     r"(?!\s+(?:cells?|events?|counts?|reads?|rpm|x|×)\b)|[Kk]elvin\b)")
