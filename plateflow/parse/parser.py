@@ -63,6 +63,7 @@ from plateflow.parse.table_citations import merge_table_citations
 from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.thread_posts import blank_post_numbers
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
+from plateflow.parse.topic_wells import topic_wells_last
 from plateflow.parse.transposed_tables import transposed_tables_as_rows
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
@@ -155,8 +156,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
         if text is None:
             text = cleaned[raw] = dissolving_as_addition(arrow_map_as_range(take_then_transfer(
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
-                    join_slashed_verbs(to_english(clean_inline(
-                        answer_body(raw) if answers else raw, vocab), lang))))))))
+                    topic_wells_last(join_slashed_verbs(to_english(clean_inline(
+                        answer_body(raw) if answers else raw, vocab), lang)))))))))
         return text
 
     reader = SentenceReader(ctx, clean)
