@@ -47,10 +47,10 @@ from plateflow.parse.read_patterns import (
     _PLATE_INTO_READER,
     _PRIOR_WORK,
     _TUBE_RE,
-    _USE_TO,
     _WASH_DETAIL,
     _WASH_LABEL,
     PLATE_RE,
+    use_purpose,
 )
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
 from plateflow.parse.serial_dilution import (
@@ -296,10 +296,10 @@ class ClauseSteps:
             # "Draw 100 µL from row F and discard it": an aspiration to waste
             return self._do_remove("aspirate", full, obj, reagent_text, section)
         if verb == "use":
-            purpose = _USE_TO.match(obj)
-            if purpose and is_base_verb_start(purpose.group("rest")):
+            purpose = use_purpose(obj)
+            if purpose and is_base_verb_start(purpose):
                 # "Use a multichannel pipette to add 100 µL ...": the purpose is the step
-                return self._clause(purpose.group("rest"), section)
+                return self._clause(purpose, section)
             if any(v.per == "well" and not is_final_volume(obj, v) for v in find_volumes(obj)) \
                     and not _TUBE_RE.search(obj):  # (not "a plate with a 200 µL working volume")
                 # colloquial "I use pNPP, 100 µl a well": a dispense of what is used

@@ -270,6 +270,21 @@ wells / wells A1-A12 / rows 4-11 / B2-G10 / a black 96-well plate with 200 µL X
 liquid follows "with")."""
 _READER_PROGRAM = lazy_re(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures|reads)|$)", re.I)
 _USE_TO = lazy_re(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)
+
+
+def use_purpose(obj: str) -> str | None:
+    """The step of "use <tool> to <step>" (``obj``: what follows "use"), or None, with the
+    tool's wavelength when only the tool names one ("Use microplate reader in 290nm to measure
+    the absorbance value": the read is at 290 nm, not a read with no wavelength)."""
+    purpose = _USE_TO.match(obj)
+    if purpose is None:
+        return None
+    rest = purpose.group("rest")
+    tool = obj[:purpose.start("rest")]
+    tool = tool[:tool.lower().rstrip().rfind("to")].strip(" ,")
+    if tool and find_wavelengths(tool) and not find_wavelengths(rest):
+        return f"{rest.rstrip(' .')} with {tool}"
+    return rest
 class _ReaderPattern:
     """The plate put into a reader: "the plate into the reader / GloMax / Synergy H1" (the
     reader words of ``lexicon/readers.yaml``), built on first use."""
