@@ -10,7 +10,8 @@ as emphasis finds no 60-minute wait to change.
 
 A wash count is corrected the same way, on the washes of the old count; "the wash after the
 X step" (or "the last wash") picks one of them: the first such wash after the addition of
-X.  When none fits, nothing changes.
+X.  When none fits, nothing changes.  A wash volume too: "our washer only does 300 ul per
+cycle, so it's 6 x 300 uL, not 350" gives the washes of 350 µL 300 µL.
 """
 
 from __future__ import annotations
@@ -54,6 +55,28 @@ _WASH_CORRECTION = lazy_re(
 "not" and the old one."""
 
 
+_WASH_VOLUME_CORRECTION = lazy_re(
+    r"\b(?P<new>\d{2,4}(?:[.,]\d+)?)\s*(?:µl|μl|ul|microlit(?:er|re)s?)\b(?:\s*(?:per|/|a|each)\s*"
+    r"(?:well|cycle|wash))?,?\s+not\s+(?P<old>\d{2,4}(?:[.,]\d+)?)(?:\s*(?:µl|μl|ul)\b)?", re.I)
+"""A volume, "not" and the old one ("it's 6 x 300 uL, not 350"): in a sentence about the wash
+(:data:`_WASH_WORDS`), the washes' new volume."""
+_WASH_WORDS = lazy_re(r"\bwash(?:es|ing|er)?\b|\bcycles?\b", re.I)
+
+
+def corrected_wash_volumes(text: str) -> list[tuple[float, float]]:
+    """(old µL, new µL) of each wash volume correction the text states: a sentence that
+    names the wash (or its washer, its cycles) and says "<new> µL, not <old>"."""
+    pairs = []
+    for match in _WASH_VOLUME_CORRECTION.finditer(text):
+        start = max(text.rfind(".", 0, match.start()), text.rfind("\n\n", 0, match.start()))
+        if not _WASH_WORDS.search(text, start + 1, match.end()):
+            continue  # "add 50 µL, not 100" alone: emphasis of an addition, not a wash's
+        new, old = (float(match.group(g).replace(",", ".")) for g in ("new", "old"))
+        if new != old:
+            pairs.append((old, new))
+    return pairs
+
+
 def _fold(text: str) -> str:
     return " ".join(re.sub(r"[-\s]+", " ", text.lower()).split())
 
@@ -87,6 +110,11 @@ def apply_corrections(drafts, text: str) -> None:
         for step in _corrected_washes(drafts, match):
             step.repeats = int(match.group("new"))
             step.warnings.append(f"the text corrects this wash to {step.repeats} cycles")
+    for old, new in corrected_wash_volumes(text):
+        for draft in drafts:
+            if isinstance(draft.step, WashStep) and draft.step.volume_ul == old:
+                draft.step.volume_ul = new
+                draft.step.warnings.append(f"the text corrects this wash to {new:g} µL")
     for old, new in corrected_waits(text):
         for draft in drafts:
             step = draft.step
@@ -96,4 +124,4 @@ def apply_corrections(drafts, text: str) -> None:
                 step.warnings.append(f"the text corrects this wait to {new:g} s")
 
 
-__all__ = ["apply_corrections", "corrected_waits"]
+__all__ = ["apply_corrections", "corrected_wash_volumes", "corrected_waits"]
