@@ -266,12 +266,14 @@ _DAY_LABEL = lazy_re(r"(?:day|dag|tag|jour|d[ií]a|giorno)\s*\d{1,2}(?:\s*[-–�
 def _is_heading_like(line: str, next_line: str | None) -> bool:
     """A short line with no sentence punctuation that is followed by a break or a list."""
     stripped = line.strip().strip("*_#").strip()
-    if not stripped or len(stripped) > 70 or _SENTENCE_PUNCT_END.search(stripped) or \
+    if not stripped or len(_TRAILING_REMARK.sub("", stripped) or stripped) > 70 or \
+            len(stripped) > 120 or _SENTENCE_PUNCT_END.search(stripped) or \
             _note_label(line.replace("*", "")):
         return False
-    if _MAP_EQUALS.search(stripped):
+    if _MAP_EQUALS.search(_TRAILING_REMARK.sub("", stripped) or stripped):
         # "Reservoir 1 = Diluent; Reservoir 2 = Conjugate": a map line, no heading ("Assay
-        # (in duplicate; see the map)" with a semicolon still is one)
+        # (in duplicate; see the map)" with a semicolon still is one, and so is "Plate
+        # (columns 1-3 = triplicates)": the equation is its remark's)
         return False
     if _PROCEDURE_WITH_REMARK.match(stripped) and clause_verb(stripped.split("(")[0]) is None:
         return True  # "Assay protocol (per well, final 40 µL):": the quantity is the remark's

@@ -38,6 +38,7 @@ from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.note_columns import note_columns_as_text
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.page_furniture import blank_page_furniture
+from plateflow.parse.parallel_translations import blank_parallel_translations
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.questions import answer_body, has_labelled_questions
 from plateflow.parse.quoted_methods import quoted_methods_only
@@ -134,6 +135,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = blank_step_titles(text)  # "**Add reagent** — pipette 100 µL ...": the instruction
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     text = apply_amendments(text)  # "50 ul(a)" + "(a) use 20 ul"; "Step 2: 4 washes, not 3"
+    text = blank_parallel_translations(text)  # a bilingual insert: each step's translation
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
     text = blank_weekday_labels(text)  # "Mon: I seeded ...": when, not what
