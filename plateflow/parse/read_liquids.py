@@ -334,7 +334,7 @@ class LiquidSteps:
             return self._do_wash("wash", clause, obj, reagent_text, section)  # automated wash
         if "reader" in low or "spectrophotometer" in low or "luminometer" in low:
             return self._placed_read(clause, obj, reagent_text, section)
-        if re.search(r"\bin(?:to)?\s+(?:the\s+)?(?:each\s+|all\s+)?wells?\b", low) or (
+        if re.search(r"\bin(?:to)?\s+(?:the\s+)?(?:(?:each\s|all\s)?wells?|[a-p]\d\d?)\b", low) or (
                 find_volumes(clause) and PLATE_RE.search(low)) or (
                 find_volumes(clause) and self.ctx.plate_phase
                 and into_named_wells(self.text, clause)):
