@@ -36,6 +36,7 @@ from plateflow.parse.language import head_counts, read_markers, text_language, t
 from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.note_columns import note_columns_as_text
+from plateflow.parse.noun_final_washes import noun_final_washes_verb_first
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.page_furniture import blank_page_furniture
 from plateflow.parse.parallel_translations import blank_parallel_translations
@@ -158,8 +159,9 @@ def parse_protocol(text: str) -> StructuredProtocol:
         if text is None:
             text = cleaned[raw] = dissolving_as_addition(arrow_map_as_range(take_then_transfer(
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
-                    topic_wells_last(join_slashed_verbs(to_english(clean_inline(
-                        answer_body(raw) if answers else raw, vocab), lang)))))))))
+                    noun_final_washes_verb_first(topic_wells_last(join_slashed_verbs(
+                        to_english(clean_inline(answer_body(raw) if answers else raw, vocab),
+                                   lang))))))))))
         return text
 
     reader = SentenceReader(ctx, clean)
