@@ -358,15 +358,15 @@ def well_reference(text: str) -> str | None:
     return None
 
 
-_IN_ORDER = lazy_re(r"\b(?:(?:column|row|strip)\s+by\s+(?:column|row|strip)|"
+_IN_ORDER = lazy_re(r"\b(?:(?:column|row|strip)\s+by\s+(?:column|row|strip)|including|"
                        r"(?:column|row)[- ]?wise|one\s+(?:column|row|strip)\s+at\s+a\s+time)\b",
                        re.I)
 _EVERY_WELL = lazy_re(r"\b(?:all|every|each)\s+(?:of\s+)?(?:the\s+)?wells?\b", re.I)
 
 
 def without_order(where: str) -> str:
-    """ "to all wells, column by column (start with column 1, then column 2 ...)": the
-    lines after the order words tell the order the robot goes in, not more targets."""
+    """ "to all wells, column by column (start with column 1, then column 2 ...)": the lines
+    after the order words tell the robot's order, not more targets ("including": a part)."""
     order = _IN_ORDER.search(where)
     if order and _EVERY_WELL.search(where, 0, order.start()):
         return where[:order.start()]
