@@ -171,6 +171,7 @@ _SUBJECTS = lazy_re(
     r"^(?:(?:here|now|then|so|usually|normally|typically|generally|today|first|finally|next|"
     r"lastly|afterwards|after\s+th(?:at|is)|at\s+this\s+(?:point|stage)),?\s+)?"
     r"(?:(?:for|in|during|after|at)\s+(?:the\s+|this\s+)?[\w-]+(?:\s+[\w-]+)?,?\s+(?=(?:i|we)\s))?"
+    r"(?:(?:let|have)\s+(?=the\s+(?:reader|robot|washer|shaker)\s))?"  # "let the reader mix it"
     # "the reader's injector adds ...": before "reader", which would end the subject early
     r"(?:the\s+)?(?:(?:plate\s+)?reader(?:['’]s)?\s+injectors?(?:\s+\d)?|"
     r"robot|instrument|system|liquid\s+handler|pipettor|platform|arm|washer|"
@@ -186,7 +187,7 @@ _SUBJECTS = lazy_re(
     r"(?<=the\s)(?:(?:opentrons\s+)?(?:ot-?2|flex)|opentrons|hamilton(?:\s+star(?:let)?)?|"
     r"biomek(?:\s+i\d)?|epmotion|tecan(?:\s+(?:evo|fluent))?|protocol)))(?:['’](?:ll|re))?\s+"
     r"(?:will\s+|then\s+|now\s+|next\s+|first\s+|should\s+|must\s+|can\s+|usually\s+|"
-    r"always\s+|normally\s+|typically\s+|just\s+|generally\s+|also\s+|"
+    r"always\s+|normally\s+|typically\s+|just\s+|generally\s+|also\s+|let\s+the\s+reader\s+|"
     # "you need to add", "you are going to read" (a practical), "I like to read it" (a video)
     r"(?:need|have|has|needs|like|likes|prefer|prefers|want|wants|got|are\s+going|is\s+going|"
     r"going|are|is)\s+to\s+)*",
