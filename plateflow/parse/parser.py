@@ -42,9 +42,11 @@ from plateflow.parse.latex_source import latex_as_text
 from plateflow.parse.message_threads import blank_message_heads
 from plateflow.parse.mojibake import repair_mojibake
 from plateflow.parse.note_columns import note_columns_as_text
+from plateflow.parse.noun_final_washes import noun_final_washes_verb_first
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.org_mode import org_as_text
 from plateflow.parse.page_furniture import blank_page_furniture
+from plateflow.parse.parallel_translations import blank_parallel_translations
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.questions import answer_body, has_labelled_questions
 from plateflow.parse.quoted_methods import quoted_methods_only
@@ -71,6 +73,7 @@ from plateflow.parse.table_citations import merge_table_citations
 from plateflow.parse.text_map import label_roles, text_plate_map
 from plateflow.parse.thread_posts import blank_post_numbers
 from plateflow.parse.time_stamps import blank_time_stamps, run_start_line, timers_into_steps
+from plateflow.parse.topic_wells import topic_wells_last
 from plateflow.parse.transposed_tables import transposed_tables_as_rows
 from plateflow.parse.tube_strips import tube_strips_as_tubes
 from plateflow.parse.unglue import unglue
@@ -150,6 +153,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = blank_declared_remarks(text)  # "[brackets] = deviation from the plan": remarks
     text = blank_struck(text)  # "~~add 100 µL TMB~~": crossed out, no step and no name
     text = apply_amendments(text)  # "50 ul(a)" + "(a) use 20 ul"; "Step 2: 4 washes, not 3"
+    text = blank_parallel_translations(text)  # a bilingual insert: each step's translation
     run_start = run_start_line(text)  # "t=0 ...": a notebook's timed run starts on that line
     text = blank_time_stamps(text)  # "12:55 Goat anti-mouse IgG-HRP added": when, not what
     text = blank_weekday_labels(text)  # "Mon: I seeded ...": when, not what
@@ -172,8 +176,9 @@ def parse_protocol(text: str) -> StructuredProtocol:
         if text is None:
             text = cleaned[raw] = dissolving_as_addition(arrow_map_as_range(take_then_transfer(
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
-                    join_slashed_verbs(contrast_as_clauses(to_english(clean_inline(
-                        answer_body(raw) if answers else raw, vocab), lang)))))))))
+                    noun_final_washes_verb_first(topic_wells_last(join_slashed_verbs(
+                        contrast_as_clauses(to_english(clean_inline(
+                            answer_body(raw) if answers else raw, vocab), lang)))))))))))
         return text
 
     reader = SentenceReader(ctx, clean)
