@@ -77,6 +77,11 @@ class DispenseStep(_Step):
     reservoir: int | None = Field(default=None, ge=1)
     target: Target = "all"
     from_layout: bool = False
+    per_well_from: str | None = Field(
+        default=None, exclude_if=at_default(None),
+        description="The plate whose wells each give their own liquid to the same well of "
+        "this plate (\"the supernatant of the cell plate to the same wells\"): a transfer "
+        "between plates, well to well, which the run does not hold on its deck.")
     mix_cycles: int = Field(
         default=0, ge=0,
         description="Pipette-mix cycles in each well right after dispensing, with the same tip.")

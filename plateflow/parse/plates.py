@@ -394,10 +394,6 @@ def read_in_plates(reader, text: str, section: str) -> bool:
                 # "the supernatant of every well into the matching wells": every layout well,
                 # whatever the liquid's name says ("supernatant" alone reads as samples)
                 draft.step.target = "all"
-            if source.rsplit(" ", 1)[0].lower() in _lexicon()["own_material"]:
-                draft.step.warnings.append(
-                    f"moved well by well from the {source}: the run takes each layout liquid "
-                    "from one source, so replicate wells of one sample share it; give each "
-                    "replicate its own sample name in the layout to keep them apart, or move "
-                    "the plate's liquid by hand")
+            # (a move out of a plate of cells is one well to its twin: parse.per_well_moves
+            # marks it, and the validator says that the run cannot hold it)
     return True

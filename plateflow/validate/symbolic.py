@@ -40,6 +40,7 @@ from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
 from plateflow.validate.outside_wells import check_outside_wells
 from plateflow.validate.plate_format import check_plate_format
+from plateflow.validate.plate_transfer import check_plate_transfers
 from plateflow.validate.reader_conditions import check_reader_temperature
 from plateflow.validate.stated_capacity import check_stated_capacity
 from plateflow.validate.subject import Subject
@@ -169,6 +170,7 @@ class SymbolicValidator:
                                           subject.simulation)
         findings += check_wells_dry(subject.text, subject.simulation)
         findings += check_outside_wells(subject.layout, protocol, subject.simulation)
+        findings += check_plate_transfers(protocol, subject.layout)
         findings += check_layout(subject.layout, protocol, subject.simulation,
                                  samples_added=family.samples_added,
                                  text_names_samples=_names_samples(subject.text))

@@ -230,3 +230,33 @@ own_material:
 # 1536 wells): work "per well of the 24-well culture plate" (lysing the cells, seeding,
 # a medium change) is bench work before the assay, listed as MANUAL.
 culture_formats: [4, 6, 8, 12, 24, 48]
+
+# A move between plates that keeps each well's liquid apart: every source well goes to its
+# twin ("to the same wells of the assay plate", "into the corresponding wells", "well to
+# well", "stamp the compound plate"). Matched as words in the move's sentence
+# (parse/per_well_moves.py); the source plate's wells are the liquids, one per well.
+per_well:
+  - same well
+  - same wells
+  - same position
+  - same positions
+  - corresponding well
+  - corresponding wells
+  - matching well
+  - matching wells
+  - respective well
+  - respective wells
+  - equivalent wells
+  - identical wells
+  - well to well
+  - well-to-well
+  - well for well
+  - well-for-well
+  - one to one
+  - one-to-one
+  - replica
+  - replicate the plate
+  - stamp
+  - stamps
+  - stamped
+  - stamping
