@@ -68,11 +68,18 @@ def _pin(protocol: StructuredProtocol, sequence: CommandSequence, backend: Backe
     movable = [n for n in troughs if sequence.reservoirs.get(n) not in multichannel]
     choice = (free or spares or movable or [None])[0]
     if choice is None:
+        # A dose series down whole columns (11 points of a compound on a 384-well plate) is
+        # no reagent list to shorten: a person would draw it by column from a source plate.
         raise CompileError(
             f"step {step + 1}: the 8-channel pipette draws {liquid!r}, but every trough "
             f"position of platform {platform_id} holds a liquid the 8-channel pipette also "
-            "draws, and eight tips do not fit a tube: use fewer reagents, or a layout whose "
-            "wells of one liquid do not fill whole columns", step=step)
+            f"draws ({len(multichannel)} such liquids for {len(troughs)} troughs), and eight "
+            "tips do not fit a tube: liquids laid out in whole columns (a dose series, one "
+            "concentration per column) are drawn column by column from a source plate (a 96- "
+            "or 384-well compound plate), which this export does not load, so put them into "
+            "the plate by hand before the run and state what its wells hold at the start, use "
+            "a layout whose wells of one liquid do not fill whole columns, or use fewer "
+            "reagents", step=step)
     copy = protocol.model_copy(deep=True)
     copy.reservoirs.append(ReservoirAssignment(reservoir=choice, reagent=liquid))
     labware, well = backend.position(choice)
