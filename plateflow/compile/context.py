@@ -164,6 +164,9 @@ class CompileContext:
     transfers: dict[tuple[Any, ...], Any] = field(default_factory=dict)
     """(op, id of the location, volume, liquid or above, step, rule) -> the ASPIRATE or
     DISPENSE made for them (:meth:`aspirate`); the command holds its location alive."""
+    twins: dict[int, dict[str, int]] = field(default_factory=dict)
+    """Step -> plate well -> the source-plate position of the same well, for a transfer well
+    to well from another plate (:mod:`plateflow.compile.source_plates`)."""
 
     def __post_init__(self) -> None:
         if self.plate_at is None:

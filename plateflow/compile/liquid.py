@@ -179,19 +179,26 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
     elif not step.from_layout and names_wells(step.target):
         _note_given_own(ctx, wells)
     check_fill(ctx, wells, volume)
-    if step.from_layout and ctx.samples_by_hand:
+    twins = ctx.twins.get(ctx.step)  # each well from the same well of a source plate
+    if step.from_layout and ctx.samples_by_hand and twins is None:
         dispense_by_hand(ctx, wells, volume)
         return
     liquids = layout_liquids(ctx, wells) if step.from_layout else {step.reagent: wells}
     ready_to_pipette(ctx)
     load_before(ctx, step)  # a reagent kept cold or dark comes onto the deck only now
-    for liquid, targets in liquids.items():
-        position = ctx.positions[liquid_key(liquid)]
+    if twins is None:
+        sources = [(liquid, targets, ctx.positions[liquid_key(liquid)])
+                   for liquid, targets in liquids.items()]
+    else:  # one well at a time, in plate order, never two wells from one source
+        of = {w: liquid for liquid, targets in liquids.items() for w in targets}
+        sources = [(of[w], [w], twins[w]) for w in wells if w in of]
+    for liquid, targets, position in sources:
         blocks = head_blocks(ctx, targets, volume)
         if ctx.platform.reservoir.is_sample_well(position):  # tube or source well
             blocks = one_tip_blocks(ctx, blocks)
         for head, groups in blocks:
-            tips.begin_block(ctx, head, liquid)
+            # (a source well of its own is a liquid of its own: never one tip for two)
+            tips.begin_block(ctx, head, liquid if twins is None else f"{liquid} @{position}")
             for index, group in enumerate(groups):
                 if index:
                     tips.between_groups(ctx, head, liquid)

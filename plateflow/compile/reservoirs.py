@@ -29,6 +29,7 @@ from __future__ import annotations
 
 from plateflow.compile import channel_spacing, channels
 from plateflow.compile.context import CompileContext
+from plateflow.compile.source_plates import hold_source_plates
 from plateflow.errors import CompileError, InputError
 from plateflow.model.concentration import in_base_units
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
@@ -162,15 +163,18 @@ def allocate(ctx: CompileContext) -> None:
                     f"position; draw {step.reagent!r} from another position", step=index)
             place(step.reagent, step.reservoir, index)
 
+    # A transfer well to well from another plate holds that plate's wells first, each the
+    # twin of its plate well, so that no layout liquid takes one of them.
+    held = hold_source_plates(ctx, _liquids_of)
     wanted: list[tuple[str, int, bool]] = []  # (liquid, step, sample-like)
     for index, step in enumerate(steps):
         reagent_step = isinstance(step, DispenseStep) and not step.from_layout
-        if isinstance(step, WashStep) or reagent_step:
+        if isinstance(step, WashStep) or (reagent_step and index not in held):
             wanted.append((step.reagent, index, False))
     trough_only: set[str] = set()  # layout liquids a rack well cannot serve
     needs: dict[str, float] = {}    # µL each layout liquid gives to wells
     for index, step in enumerate(steps):
-        if isinstance(step, DispenseStep) and step.from_layout:
+        if isinstance(step, DispenseStep) and step.from_layout and index not in held:
             ctx.step = index
             liquids = layout_liquids(ctx, ctx.select(step.target))
             for liquid in sample_order(ctx, liquids):
@@ -230,6 +234,12 @@ def allocate(ctx: CompileContext) -> None:
         ctx.positions[key] = position
         if not sample_like:
             spare -= channels.reserve(ctx, position, name, troughs, spare, wanted)
+
+
+def _liquids_of(ctx: CompileContext, step: DispenseStep, wells: list[str]
+                ) -> dict[str, list[str]]:
+    """Liquid -> wells of a dispense: each well's layout liquid, or its one reagent."""
+    return layout_liquids(ctx, wells) if step.from_layout else {step.reagent: wells}
 
 
 def _rack_needs(ctx: CompileContext, step: DispenseStep, liquids: dict[str, list[str]],

@@ -170,7 +170,7 @@ class SymbolicValidator:
                                           subject.simulation)
         findings += check_wells_dry(subject.text, subject.simulation)
         findings += check_outside_wells(subject.layout, protocol, subject.simulation)
-        findings += check_plate_transfers(protocol, subject.layout)
+        findings += check_plate_transfers(protocol, subject.layout, subject.sequence, platform)
         findings += check_layout(subject.layout, protocol, subject.simulation,
                                  samples_added=family.samples_added,
                                  text_names_samples=_names_samples(subject.text))
