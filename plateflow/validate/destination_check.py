@@ -27,7 +27,7 @@ from plateflow.model.layout import PlateLayout
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.selection import WellSelection
 from plateflow.parse.group_targets import group_selection
-from plateflow.parse.wells import line_wells
+from plateflow.parse.wells import GRIDS, line_wells
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.findings import Finding, Location
@@ -76,7 +76,10 @@ def _named(text: str, layout: PlateLayout) -> tuple[str, list[str] | None, bool]
     """(phrase, wells it names or None when unknown, whether only roles name them)."""
     lines = _LINES.search(text)
     if lines:
-        wells = [w for w in line_wells(lines.group(0)) if layout.get(w)]
+        # the rows and columns of the run's plate: "columns 3-24" of a 384-well layout is
+        # 16 rows x 22 columns, not the 96-well reading's 8 x 10
+        wells = [w for w in line_wells(lines.group(0), GRIDS[layout.plate.size])
+                 if layout.get(w)]
         return " ".join(lines.group(0).split()), wells, False
     chosen = group_selection(text)
     if isinstance(chosen, str):

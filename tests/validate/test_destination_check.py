@@ -9,7 +9,7 @@ import pytest
 from verify_cases import run
 
 from plateflow.agents.parser_agent import ParseOutcome, RulesParser
-from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
+from plateflow.model.layout import PlateFormat, PlateLayout, WellAssignment, WellRole
 from plateflow.model.layout_io import parse_layout_csv
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import DispenseStep, StructuredProtocol
@@ -149,3 +149,40 @@ def test_a_name_the_layout_has_is_a_destination(sentence):
         found = [f for f in record.final.findings
                  if f.check in ("layout.destination", "layout.only")]  # ("... wells only")
         assert found and found[0].location.step == 1 and "vehicle" in found[0].message
+
+
+def _layout_384(columns: range) -> PlateLayout:
+    """Samples in every row A-P of ``columns`` of a 384-well plate (16 rows x 24)."""
+    return PlateLayout(plate=PlateFormat(size=384), wells=[
+        WellAssignment(well=f"{row}{column}", role=WellRole.SAMPLE, sample=f"S{column}")
+        for row in "ABCDEFGHIJKLMNOP" for column in columns])
+
+
+TEXT_384 = ("Enzyme assay in a 384-well black plate.\n"
+            "1. Add 10 µL of sample to each well as in the layout.\n"
+            "2. Add 10 µL of detection reagent {where}.\n"
+            "3. Incubate for 30 minutes at room temperature.\n"
+            "4. Read fluorescence (excitation 485 nm, emission 535 nm).\n")
+
+
+def test_columns_of_a_384_well_plate_are_read_on_that_plate():
+    """'columns 3-24' of a 384-well layout is 352 wells (16 rows x 22), not the 96-well
+    reading's 80: a step that reaches exactly them is what the sentence says (it was
+    refused as naming 80 wells)."""
+    layout = _layout_384(range(3, 25))
+    outcome, checks, record = run(TEXT_384.format(where="to columns 3-24"), layout)
+    assert len(_added(record, 1)) == 352
+    assert "layout.destination" not in checks, record.final.findings
+    assert outcome is Outcome.VERIFIED, checks
+
+
+def test_columns_of_a_384_well_plate_still_restrict_a_step_that_reaches_more():
+    """The other side of the same reading: 'columns 3-12' of that plate is 160 wells, and a
+    step widened to every used well (columns 3-24) is refused, naming the 160."""
+    layout = _layout_384(range(3, 25))
+    outcome, _, record = run(TEXT_384.format(where="to columns 3-12"), layout,
+                             parser=CarelessParser())
+    finding = next(f for f in record.final.findings
+                   if f.check == "layout.destination" and f.location.step == 1)
+    assert outcome is Outcome.REFUSED and finding.severity == "error"
+    assert "(160 well(s))" in finding.message and "P13" in finding.location.wells
