@@ -92,6 +92,15 @@ class DispenseStep(_Step):
         default=None, exclude_if=at_default(None),
         description="What that time counts from, as the text names it (\"the samples\"); "
         "None: the addition before this one.")
+    spread_s: Amount | None = Field(
+        default=None, exclude_if=at_default(None),
+        description="The addition must go from its first well to its last within this many "
+        "seconds (\"within 60 s across the plate\"): a reaction every well starts at once, "
+        "timed on the plan's clock (check plan.reaction_start).")
+    promptly: bool = Field(
+        default=False, exclude_if=at_default(False),
+        description="The text asks for the addition as fast as it can be done (\"as fast as "
+        "possible\"): a reaction start whose spread over the wells the validator weighs.")
 
 
 class TransferStep(_Step):

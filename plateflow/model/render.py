@@ -118,7 +118,11 @@ def step_text(step) -> str:
         mix = (f", then mix by pipetting {step.mix_cycles} times" if step.mix_cycles else "")
         if mix and step.mix_volume_ul is not None:
             mix += f" with {amount(step.mix_volume_ul, 'volume')}"
-        return f"Add {volume}{step.reagent} to {_target(step.target)}{where}{mix}."
+        # a reaction's start, as the text asks it (read back by parse/time_limit.py)
+        pace = (f", within {amount(step.spread_s, 'duration')} across the plate"
+                if step.spread_s is not None else "")
+        pace += ", as fast as possible" if step.promptly else ""
+        return f"Add {volume}{step.reagent} to {_target(step.target)}{where}{mix}{pace}."
     if isinstance(step, TransferStep):
         volume = f"{amount(step.volume_ul, 'volume')} " if step.volume_ul is not None else ""
         mix = f", mixing {step.mix_cycles} times" if step.mix_cycles else ""

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 
 from plateflow.model.protocol import DispenseStep, ReadStep
-from plateflow.parse.context import ParseContext
+from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations
 
@@ -45,17 +45,54 @@ def without_time_limits(text: str) -> str:
     return _LIMIT.sub(lambda m: " " * len(m.group(0)), text)
 
 
+_ACROSS = lazy_re(r"\s*(?:across|over|throughout)\s+(?:the\s+)?(?:whole\s+|entire\s+|full\s+)?"
+                  r"(?:plate|wells|columns)\b", re.I)
+"""What makes a limit the spread of the addition itself: "within 60 s across the plate"."""
+PROMPTLY = lazy_re(r"\bas\s+(?:fast|quickly|rapidly)\s+as\s+(?:possible|you\s+can)\b", re.I)
+"""An addition asked for as fast as it can be done: "add the substrate as fast as possible"."""
+
+
+def find_spread(text: str) -> float | None:
+    """Seconds of "within 60 s across the plate" (first well to last of one addition)."""
+    match = _LIMIT.search(text)
+    if match is None or match.group("what") or not _ACROSS.match(text, match.end()):
+        return None
+    found = find_time_limit(match.group(0))
+    return found[0] if found else None
+
+
+def _start_of_the_sentence(drafts: list[Draft], text: str) -> bool:
+    """Keep the sentence's spread limit or its "as fast as possible" on its last addition
+    (a reaction started at once in every well); True when a spread limit was kept."""
+    adds = [d for d in drafts if isinstance(d.step, DispenseStep)]
+    if not adds:
+        return False
+    step = adds[-1].step
+    if PROMPTLY.search(text):
+        step.promptly = True
+    spread = find_spread(text) if "within" in text.lower() else None
+    if spread is None:
+        return False
+    if step.spread_s is None:
+        step.spread_s = spread
+    return True
+
+
 def time_limit_of_the_sentence(ctx: ParseContext, text: str, start: int) -> None:
     """Give the read of the sentence at ``start`` the time limit the sentence states.
 
     Of a cycle of reads ("every 5 min for 30 min, the first read within 1 min of adding
     the substrate") the limit is the first read's: the others follow it by the cycle.
+    A limit across the plate ("within 60 s across the plate") is its addition's spread.
     """
-    reads = [d for d in ctx.drafts_at(start) if isinstance(d.step, ReadStep)]
+    drafts = ctx.drafts_at(start)
+    if _start_of_the_sentence(drafts, text):
+        return
+    reads = [d for d in drafts if isinstance(d.step, ReadStep)]
     if not reads:
         # "Add 50 µL conjugate within 10 min of adding the samples": an addition's limit,
         # counted from the step it names (an addition's limit always names one)
-        adds = [d for d in ctx.drafts_at(start) if isinstance(d.step, DispenseStep)]
+        adds = [d for d in drafts if isinstance(d.step, DispenseStep)]
         if not adds:  # "The antibody should be added no later than ...": restated, merged
             _addition_limit(ctx, text)
             return

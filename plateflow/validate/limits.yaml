@@ -9,3 +9,8 @@ min_volume_ul: 1
 # The longest single step of a plate protocol: cell-based assays culture for days, nothing
 # on a plate robot runs for weeks.  Beyond this a time is a wrong unit or a typo.
 max_duration_s: 1209600   # 14 days
+
+# An addition the text asks for "as fast as possible" that takes longer than this from its
+# first well to its last (plateflow/validate/reaction_start.py): a person with a multichannel
+# pipette fills a 96- or 384-well plate in about a minute.
+prompt_addition_s: 60

@@ -40,6 +40,7 @@ from plateflow.validate.limits import check_limits
 from plateflow.validate.order import check_command_order, check_step_order
 from plateflow.validate.outside_wells import check_outside_wells
 from plateflow.validate.plate_format import check_plate_format
+from plateflow.validate.reaction_start import check_reaction_start
 from plateflow.validate.reader_conditions import check_reader_temperature
 from plateflow.validate.stated_capacity import check_stated_capacity
 from plateflow.validate.subject import Subject
@@ -154,6 +155,7 @@ class SymbolicValidator:
         findings += check_limits(protocol, subject.sequence, platform)
         findings += check_time_limits(protocol, subject.sequence, platform, index)
         findings += check_development_pauses(protocol, subject.sequence, index)
+        findings += check_reaction_start(protocol, subject.sequence, platform, index)
         findings += check_reader_temperature(subject.sequence, platform, index)
         findings += simulation_findings(subject.simulation)
         family = self.family(subject.text)
