@@ -105,7 +105,8 @@ def export_command(
         else:
             plate_layout = read_layout(layout, size=plate)  # type: ignore[arg-type]
         result = build_export(protocol, plate_layout, platform or "opentrons-ot2",
-                              tip_policy=tip_policy, verify=verify, outcome=judged,
+                              tip_policy=tip_policy, verify=verify,
+                              outcome=lambda plan: judged(plan, structured),
                               samples=samples)
     replay = result.replay
     if replay is not None and not replay.agrees:

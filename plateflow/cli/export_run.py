@@ -44,8 +44,41 @@ def stored_plan(run_id: str, store: Path | None, platform: str | None
     return final.protocol, record.layout, final.sequence, record.platform, line
 
 
-def judged(plan: Plan) -> str:
-    """The outcome line of a plan from a structured protocol; refuses a REFUSED plan."""
+def source_run(structured: Path) -> tuple[bool | None, str, str]:
+    """Whether the translate run that wrote ``structured`` was released (VERIFIED, or its
+    warnings acknowledged), from the ``run.json`` beside it, how to name that run and its id
+    ("ID" when unknown).
+
+    (None, ...) when no run's manifest lists the file: the file says nothing of a run.  A
+    file in a run's ``unverified/`` folder (or beside a NOT_VERIFIED.txt) is not released
+    whatever else is known: that folder only holds runs that are not."""
+    import json
+
+    from plateflow.loop.outputs import UNVERIFIED_DIR
+    from plateflow.model.outcome import Outcome
+
+    folder = structured.parent
+    flagged = folder.name == UNVERIFIED_DIR or (folder / "NOT_VERIFIED.txt").exists()
+    try:
+        manifest = json.loads((folder / "run.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        manifest = None
+    if not isinstance(manifest, dict) or structured.name not in (manifest.get("files") or ()):
+        return (False, f"the run that wrote {folder.name}/ (NOT_VERIFIED.txt beside it)",
+                "ID") if flagged else (None, "", "ID")
+    label = getattr(Outcome.parse(str(manifest.get("verification"))), "label", "of unknown "
+                    "outcome")
+    released = manifest.get("verified") is True and not flagged
+    run_id = str(manifest.get("run_id") or "ID")
+    return released, f"run {run_id} ({label}, run.json beside the file)", run_id
+
+
+def judged(plan: Plan, structured: Path | None = None) -> str:
+    """The outcome line of a plan from a structured protocol; refuses a REFUSED plan.
+
+    The checks here are the ones that need no source text: the line says so, and names
+    the source run's own outcome where ``structured`` sits in a run's folder (a file from
+    ``unverified/`` is NOT VERIFIED whatever these checks find), else that it is unknown."""
     from plateflow.errors import SimulationError
     from plateflow.export.verdict import judge, outcome_line
     from plateflow.model.outcome import Outcome
@@ -54,4 +87,22 @@ def judged(plan: Plan) -> str:
     if outcome is Outcome.REFUSED:
         raise SimulationError(f"plateflow's checks refuse this plan, so no script is written: "
                               f"{line}")
+    released, source, run_id = source_run(structured) if structured is not None else \
+        (None, "", "ID")
+    found = "no error or warning" if outcome is Outcome.VERIFIED else line
+    if released is False:
+        return (f"NOT VERIFIED: the source is {source}, which was not released; plateflow's "
+                f"checks without the source text find {found}, which does not verify it: "
+                f"a NEEDS REVIEW run is released by acknowledging its warnings ('plateflow runs "
+                f"approve {run_id} --by NAME --acknowledge-warnings') and exported with --run "
+                f"{run_id}; a REFUSED one needs its text corrected and translated again")
+    if released is True:
+        checked = line if outcome is not Outcome.VERIFIED else \
+            f"{outcome.label} (plateflow's checks without the source text)"
+        return f"{checked}; the source is {source}"
+    if outcome is Outcome.VERIFIED:
+        return ("source run unknown, so NOT known to be verified: plateflow's checks without "
+                "the source text find no error or warning (a structured file carries no run's "
+                "outcome or its warnings to acknowledge: 'plateflow export --run ID' states a "
+                "run's own)")
     return line

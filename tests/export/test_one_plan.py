@@ -83,10 +83,61 @@ def test_a_structured_export_states_its_outcome_and_pauses(tmp_path):
                                  "--no-verify"])
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
-    assert "Outcome: VERIFIED (plateflow's checks without the source text; a translate run's " \
-        "warnings still to acknowledge are not in a structured file: 'plateflow export --run " \
-        "ID' states that run's own outcome)." in text
+    # a hand-made structured file carries no run's outcome: the header says it is unknown
+    # rather than "VERIFIED" (review23 F11 read that as the run's own)
+    outcome = next(line for line in text.splitlines() if "Outcome:" in line)
+    assert "Outcome: source run unknown, so NOT known to be verified: plateflow's checks " \
+        "without the source text find no error or warning" in outcome
+    assert "VERIFIED" not in outcome.replace("NOT known to be verified", "")
     assert re.search(r"The run pauses \d+ time\(s\) for the user \(.*lid at \d+ of them", text)
+
+
+# A kinetic assay of our own whose start, on the OT-2, is longer than the read interval:
+# NEEDS REVIEW, so translate writes it to out/unverified/.
+KINETIC = ("Kinetic enzyme assay.\n1. Add 20 uL of enzyme to each well as in the layout.\n"
+           "2. Incubate 10 min at 25 C.\n3. Add 10 uL of substrate to all wells as fast as "
+           "possible.\n4. Immediately read fluorescence (excitation 358 nm, emission 455 nm) "
+           "every 30 s for 10 min at 25 C.\n")
+
+
+def _outcome_line(home: Path, structured: Path) -> str:
+    out = home / "s.py"
+    result = runner.invoke(app, ["export", str(structured), "-l", str(home / "layout.csv"),
+                                 "-o", str(out), "--no-verify"])
+    assert result.exit_code == 0, result.output
+    return next(line for line in out.read_text(encoding="utf-8").splitlines()
+                if "Outcome:" in line)
+
+
+def test_a_structured_file_of_an_unverified_run_exports_as_not_verified(home):
+    layout = home / "layout.csv"
+    layout.write_text("well,role,sample\n" + "".join(
+        f"{r}{c},sample,s{r}{c}\n" for r in "ABCDEFGH" for c in range(1, 13)), "utf-8")
+    run_id = translate(home, KINETIC, layout)
+    structured = home / "out" / "unverified" / "structured.json"
+    assert structured.exists() and not (home / "out" / "structured.json").exists()
+    line = _outcome_line(home, structured)
+    assert f"Outcome: NOT VERIFIED: the source is run {run_id} (NEEDS REVIEW, run.json " \
+        "beside the file), which was not released" in line
+    assert f"plateflow runs approve {run_id}" in line
+    # the same file moved out of its run's folder: the plan's own checks speak (its start
+    # is longer than the read interval on this robot too), never VERIFIED
+    alone = home / "alone.json"
+    alone.write_text(structured.read_text("utf-8"), "utf-8")
+    assert "Outcome: NEEDS REVIEW (1 warning; first: warning [plan.reaction_start]" in \
+        _outcome_line(home, alone)
+
+
+def test_a_structured_file_of_a_verified_run_names_that_run(home):
+    layout = home / "layout.csv"
+    layout.write_text((DATA / "fig5_layout.csv").read_text("utf-8"), "utf-8")
+    run_id = translate(home, (DATA / "fig5_protocol.txt").read_text(encoding="utf-8"), layout)
+    structured = home / "out" / "structured.json"
+    if not structured.exists():
+        pytest.skip("fig5 is not VERIFIED on the OT-2 at this commit")
+    line = _outcome_line(home, structured)
+    assert f"VERIFIED (plateflow's checks without the source text); the source is run " \
+        f"{run_id} (VERIFIED, run.json beside the file)" in line
 
 
 def test_a_structured_export_of_a_refused_plan_writes_nothing(tmp_path):
