@@ -20,7 +20,9 @@ def export_command(
         None, "--layout", "-l", help="Plate layout (.csv or .json). Without it every well of "
         "the plate is one pooled sample (see --plate)."),
     plate: int | None = typer.Option(
-        None, "--plate", help="Plate size without a layout: 96 or 384 (default 96)."),
+        None, "--plate", help="Plate size: 96 or 384. By default the structured file's own "
+        "(its translate run's commands.json beside it, or the wells its steps name), else the "
+        "layout's '# plate:' line, else 96; without a layout every well of it is one sample."),
     platform: str | None = typer.Option(
         None, "--platform", "-p", help="Robot: opentrons-ot2 (default), opentrons-flex, "
         "pylabrobot-starlet, or a platform YAML file with a backend section; with --run the "
@@ -95,9 +97,13 @@ def export_command(
         if structured is None:
             raise InputError("give a structured protocol JSON (from 'plateflow parse') or "
                              "--run ID")
-        from plateflow.cli.export_run import judged
+        from plateflow.cli.export_run import judged, structured_plate
 
         protocol = load_structured(structured)
+        if plate is None:  # a 384-well run's file needs no --plate (review23 F10)
+            plate, why = structured_plate(structured, protocol)
+            if plate is not None:
+                typer.echo(f"plate: {plate} wells, from {why}", err=True)
         if layout is None:
             plate_layout = default_layout(plate or 96)  # type: ignore[arg-type]
             typer.echo(f"no --layout given: every well of a {plate or 96}-well plate is one "

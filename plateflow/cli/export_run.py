@@ -106,3 +106,37 @@ def judged(plan: Plan, structured: Path | None = None) -> str:
                 "outcome or its warnings to acknowledge: 'plateflow export --run ID' states a "
                 "run's own)")
     return line
+
+
+_WELL_LISTS = ("target", "sources", "targets")
+"""The fields of a step or plate start that may list wells by name."""
+
+
+def structured_plate(structured: Path, protocol: StructuredProtocol) -> tuple[int | None, str]:
+    """The plate a structured file is for when it says more than 96 wells, and how it says
+    so: the ``commands.json`` its translate run wrote beside it (``plate_size``), else the
+    smallest plate holding the wells its steps name ("P24": 384).  (None, "") when neither
+    does: the layout's own ``# plate:`` line, else 96 wells."""
+    import json
+
+    from plateflow.errors import LayoutError
+    from plateflow.model.layout import PlateFormat
+
+    try:
+        beside = json.loads((structured.parent / "commands.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        beside = None
+    size = beside.get("plate_size") if isinstance(beside, dict) else None
+    if size in (384, 1536):
+        return size, f"the plate of the run that wrote {structured.name} (commands.json beside it)"
+    named = {w for item in (*protocol.instrument, *protocol.plate_start) for key in _WELL_LISTS
+             for w in (getattr(item, key, None) if isinstance(getattr(item, key, None), list)
+                       else ())}
+    for size in (96, 384, 1536):
+        try:
+            for well in named:
+                PlateFormat(size=size).position(well)  # type: ignore[arg-type]
+        except LayoutError:
+            continue
+        return (None, "") if size == 96 else (size, f"the wells {structured.name} names")
+    return None, ""

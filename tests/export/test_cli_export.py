@@ -142,3 +142,34 @@ def test_an_unknown_samples_mode_is_one_line(tmp_path):
     result = runner.invoke(app, ["export", str(structured), "--samples", "robots",
                                  "-o", str(tmp_path / "p.py")])
     assert result.exit_code == 2 and "unknown --samples 'robots'" in result.output
+
+
+LAYOUT_384 = "well,role,sample\nA1,sample,s1\nI3,sample,s2\nP24,sample,s3\n"
+"""A 384-well layout with no '# plate:' line: 'I3' is no well of a 96-well plate."""
+
+
+@pytest.mark.parametrize("source", ["wells", "commands.json"])
+def test_a_384_well_structured_file_needs_no_plate_option(tmp_path, source):
+    """The plate is the structured file's own: the wells its steps name, or the plate of
+    the translate run that wrote commands.json beside it (it failed: 'unknown well I3 on a
+    96-well plate', review23 F10)."""
+    target = ["A1", "I3", "P24"] if source == "wells" else "all"
+    structured = write_protocol(tmp_path / "structured.json", {**DISPENSE, "volume_ul": 50,
+                                                                "target": target})
+    if source == "commands.json":
+        (tmp_path / "commands.json").write_text('{"platform": "bioforge", "plate_size": 384, '
+                                                '"commands": []}')
+    layout = tmp_path / "layout.csv"
+    layout.write_text(LAYOUT_384)
+    out = tmp_path / "p.py"
+    args = ["export", str(structured), "-l", str(layout), "-o", str(out), "--no-verify"]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 0, result.output
+    assert "plate: 384 wells, from" in result.output
+    assert "384_wellplate" in out.read_text()  # the script loads a 384-well plate
+    # without that evidence the layout's wells are still refused on a 96-well plate
+    (tmp_path / "other").mkdir()
+    bare = write_protocol(tmp_path / "other" / "s.json", DISPENSE)
+    refused = runner.invoke(app, ["export", str(bare), "-l", str(layout), "-o",
+                                  str(tmp_path / "q.py"), "--no-verify"])
+    assert refused.exit_code != 0 and "unknown well I3 on a 96-well plate" in refused.output
