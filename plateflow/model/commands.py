@@ -10,7 +10,8 @@ printed from any sequence.  ``docs/commands.md`` documents preconditions and
 effects.
 
 Locations are explicit: a liquid location is the sample plate (a list of wells,
-one per active channel), a reservoir position, or the solution waste.
+one per active channel), a reservoir position, or the solution waste
+(:mod:`plateflow.model.locations`, re-exported here).
 """
 
 from __future__ import annotations
@@ -22,50 +23,15 @@ from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, TypeAdapter
 
 from plateflow.model.compat import at_default
 from plateflow.model.empty import empty_dict, empty_list
+from plateflow.model.locations import LiquidLocation, PlateWells, SlotRef
+from plateflow.model.locations import ReservoirPosition as ReservoirPosition
+from plateflow.model.locations import SolutionWaste as SolutionWaste
 from plateflow.model.reader_settings import ExtraEmissions, Flashes, Gain, IntegrationS, ReadFrom
 
 Module = Literal[
     "liquid_handler", "plate_transporter", "plate_loader", "heating_plate", "shaker",
     "reader", "system",
 ]
-
-
-class PlateWells(BaseModel):
-    """Wells of the sample plate, one per active channel, in channel order."""
-
-    model_config = ConfigDict(extra="forbid")
-    kind: Literal["plate"] = "plate"
-    wells: list[str]
-
-
-class ReservoirPosition(BaseModel):
-    """One position of the reagent reservoir grid (1-based)."""
-
-    model_config = ConfigDict(extra="forbid")
-    kind: Literal["reservoir"] = "reservoir"
-    position: int = Field(ge=1)
-
-
-class SolutionWaste(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-    kind: Literal["waste"] = "waste"
-
-
-# SerializeAsAny (here and on Command): a dump serializes each location and command with
-# its own class's serializer instead of matching it against the union's members first,
-# which cost about as much again (a 1536-well plan's JSON: 0.12 s -> 0.07 s).  Every
-# instance is one of the members (validation and the compiler's trusted build make no
-# other), so the JSON is the same.
-LiquidLocation = Annotated[PlateWells | ReservoirPosition | SolutionWaste,
-                           Field(discriminator="kind"), SerializeAsAny()]
-
-
-class SlotRef(BaseModel):
-    """A slot on a deck, by the names in the platform file (e.g. main / heating_plate)."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-    deck: str
-    slot: str
 
 
 class _Command(BaseModel):
