@@ -21,7 +21,8 @@ from functools import cache
 from plateflow.model.protocol import DispenseStep
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
-from plateflow.parse.plates import _display, _move, mentions
+from plateflow.parse.plate_moves import plate_move
+from plateflow.parse.plates import _display, mentions
 
 _FROM = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
 _TO = lazy_re(r"\b(?:to|into|onto)\b", re.I)
@@ -42,7 +43,7 @@ def per_well_source(sentence: str) -> str | None:
     one into another plate, or None when it moves no liquid between plates that way."""
     found = mentions(sentence)
     words, own = _words()
-    move = _move(sentence, found, "")
+    move = plate_move(sentence, found, "")
     if move is None or not move.source:
         # "from every well into the corresponding well of a new plate": only the plate the
         # liquid goes to is named; the one it comes from is the plate in use

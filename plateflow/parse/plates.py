@@ -30,6 +30,7 @@ from plateflow.model.protocol import DispenseStep
 from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
+from plateflow.parse.plate_moves import TO_WORDS, Move, plate_move
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.reaction_plates import fresh_plate, reaction_sources
 
@@ -37,12 +38,6 @@ _PAREN = lazy_re(r"\([^()]*\)|\[[^\[\]]*\]")
 _NOUN = gated(r"\b(?:micro)?plates?\b|\bblocks?\b", ("plate", "block"), re.I)
 _CLAUSE_EDGE = lazy_re(r"[,;:.!?]\s|\b(?:and|then|while|before|after)\b", re.I)
 _WORD = lazy_re(r"[A-Za-z][\w-]*|\d[\w-]*")
-_TO = lazy_re(r"\b(?:to|into|onto)\b", re.I)
-_FROM = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
-_MOVE_VERB = lazy_re(
-    r"\b(?:transfer\w*|pipett?e?\w*|aspirat\w*|dispens\w*|add\w*|mov(?:e|ed|es|ing)\s+(?=\d)|"
-    r"load\w*|distribut\w*|plat(?:e|ed|ing)\s+(?=\d)|replica|stamp\w*|tak(?:e|es|ing)\s+(?=\d))\b",
-    re.I)
 _ASSAY_WORK = lazy_re(
     r"\bwash\w*|\bread(?:s|ing)?\b|absorbance|fluorescen\w*|luminescen\w*|\d\s*nm\b|"
     r"substrate|\btmb\b|\bstop(?:ping)?\s+solution|\bdevelop\w*", re.I)
@@ -182,40 +177,6 @@ def capital_names(texts: Sequence[str]) -> frozenset[str]:
                      if m.key.startswith("name:"))
 
 
-@dataclass(frozen=True)
-class Move:
-    """Liquid moved from one plate into another in one sentence."""
-
-    source: str
-    target: str
-
-
-def _move(text: str, found: list[Mention], current: str) -> Move | None:
-    """The plate-to-plate move a sentence states, if any."""
-    if not _MOVE_VERB.search(text):
-        return None
-    keyed = [m for m in found if m.key not in ("", "same")]
-    if len(keyed) >= 2:
-        first, last = keyed[0], keyed[-1]
-        if first.key != last.key and _TO.search(text, first.end, last.start):
-            if _FROM.search(text, first.end, last.start) and not _FROM.search(
-                    text, 0, first.start):
-                return Move(last.key, first.key)  # "to the assay plate ... from the dilution"
-            return Move(first.key, last.key)
-        return None
-    if len(keyed) == 1:
-        only = keyed[0]
-        window = " ".join(text[max(0, only.start - 90):only.start].split())[-60:]  # (a wrap)
-        froms, tos = list(_FROM.finditer(window)), list(_TO.finditer(window))
-        last_from = froms[-1].start() if froms else -1
-        last_to = tos[-1].start() if tos else -1
-        if last_from > last_to and only.key != current:
-            return Move(only.key, current or "")  # "from the dilution plate into the wells"
-        if last_to > last_from and only.key != current and current:
-            return Move(current, only.key)  # "transfer 100 µL into the Costar plate"
-    return None
-
-
 @dataclass
 class PlatePlan:
     """Per sentence (by source offset): prepared in another plate, or moved from it."""
@@ -277,7 +238,7 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
             titled = {m.key for m in mentions(heading) if m.key not in ("", "same")}
             current = titled.pop() if len(titled) == 1 else current
         found = seen.get(sentence.start, [])
-        move = _move(sentence.raw, found, current)
+        move = plate_move(sentence.raw, found, current)
         assay_work = bool(_ASSAY_WORK.search(sentence.raw))
         if move:
             current = move.target
@@ -333,7 +294,8 @@ def into_assay_plate(text: str, source: str, names: frozenset[str],
     found = mentions(masked, names)
     src = next((m for m in found if _display(m.key) == source), None)
     after = src.end if src else 0
-    tos = [m for m in _TO.finditer(masked) if m.start() >= after] or list(_TO.finditer(masked))
+    every = list(TO_WORDS.finditer(masked))
+    tos = [m for m in every if m.start() >= after] or every
     if not tos:
         return text
     to = tos[0] if src else tos[-1]
