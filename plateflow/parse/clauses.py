@@ -222,7 +222,7 @@ def split_clauses(sentence: str) -> list[str]:
             cuts.append(match.end())  # "Columns 1-10: 100 µL X; columns 11-12: 100 µL Y"
             continue
         if is_base_verb_start(rest) or _subject_clause(rest, joint) or _nominal_step(rest) or \
-                starts_a_step(rest) or (
+                (starts_a_step(rest) and not _placing(sentence[cuts[-1]:match.start()])) or (
                 first is not None and first.form == "subject" and past_step_start(rest)) or (
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
                                                    and aimed_next(masked, match.end())))
@@ -302,6 +302,13 @@ def _is_own_step(own: re.Match[str]) -> bool:
 
 
 _NOMINAL_STEP = lazy_re(r"\s*([a-z]+)\s*:?\s*\d", re.I)
+
+
+def _placing(piece: str) -> bool:
+    """``piece`` puts the plate somewhere ("Return the plate", "put the plate back"): a start
+    after it is that plate's read, one step (read_liquids' placed read), not a clause apart."""
+    verb = clause_verb(piece)
+    return verb is not None and ACTIONS.get(verb.lemma) == "place"
 
 
 def _nominal_step(rest: str) -> bool:
