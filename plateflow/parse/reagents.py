@@ -363,6 +363,8 @@ def sample_like_target(reagent: str, destination: str = "") -> str | WellSelecti
         # "to the standard and sample wells", "to the standard wells and to the sample
         # wells", "standard wells as well as sample wells": every list names its roles
         found = list(_DEST_GROUP.finditer(destination, dest.start()))
+        if not found or found[0].start() != dest.start():
+            found.insert(0, dest)  # "the blanks (G11, G12)": a role's plural alone first
         named = {roles[m.group(g).lower()] for m in found for g in ("group", "group2")
                  if m.group(g)}
         if len(named) == 1:
