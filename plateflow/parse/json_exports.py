@@ -9,7 +9,8 @@ protocol it holds: each heading string as a heading line, each other string as i
 HTML turned into lines (a numbered list's items numbered from its ``start``, a bulleted
 list's items as "- " lines), the record's values left out (``lexicon/json_exports.yaml``).
 The rewritten text is the document read as a person reads the entry on screen; a text that
-is not one JSON value is returned unchanged.
+is not one JSON value, or whose steps are parameter records (``config_steps`` reads those),
+is returned unchanged.
 """
 
 from __future__ import annotations
@@ -113,6 +114,10 @@ def json_export_as_text(text: str) -> str:
         return text
     if not isinstance(data, (dict, list)):
         return text
+    from plateflow.parse.config_steps import config_steps_as_sentences
+
+    if config_steps_as_sentences(text) != text:
+        return text  # '{"action": "dispense", "volume": 20}' steps: a config, read as one
     out: list[str] = []
     _lines(data, "", out)
     if not any(line.strip() for line in out):
