@@ -40,6 +40,24 @@ def _tables() -> tuple[dict[str, str], tuple[str, ...], dict[str, str], re.Patte
             re.compile(rf"^(?:{refusal})\b", re.I))
 
 
+@cache
+def _noun_phrase_words() -> tuple[frozenset[str], frozenset[str]]:
+    data = lexicon("faq_answers.yaml")["compound_nouns"]
+    return frozenset(data["determiners"]), frozenset(data["modifiers"])
+
+
+def _question_verbs(question: str) -> list[str]:
+    """The actions ``question`` asks about, in its order. An action word that ends a
+    compound noun ("the luciferase mix", "a master mix": a determiner, then a noun before
+    it) names a liquid, not the action ("the final wash", "the second read" still do)."""
+    actions = _tables()[0]
+    determiners, modifiers = _noun_phrase_words()
+    words = _WORD.findall(question.lower())
+    return [actions[w] for i, w in enumerate(words) if w in actions and not (
+        i >= 2 and words[i - 2] in determiners and words[i - 1] not in actions
+        and words[i - 1] not in modifiers and len(words[i - 1]) > 2)]
+
+
 def _count_word(body: str) -> re.Match[str] | None:
     """The number an answer opens with ("5", "Five", "twelve"), its match."""
     match = re.match(r"(\d{1,2}|[A-Za-z]+(?:-[a-z]+)?)(?=\s*(?:[,.;:]|$|\s+(?!times\b|x\b)))",
@@ -52,8 +70,8 @@ def _count_word(body: str) -> re.Match[str] | None:
 
 def _answer(question: str, answer: str) -> str:
     """``answer`` with the verb of ``question``'s action, or as it is (see the module)."""
-    actions, count_openers, references, refusal = _tables()
-    verbs = [actions[w] for w in _WORD.findall(question.lower()) if w in actions]
+    _, count_openers, references, refusal = _tables()
+    verbs = _question_verbs(question)
     if not verbs:
         return answer
     label = _ANSWER_LABEL.match(answer)

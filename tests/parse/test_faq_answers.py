@@ -74,3 +74,16 @@ def test_labelled_answers_keep_their_label() -> None:
 def test_a_refusal_or_an_answer_with_its_own_verb_is_left_as_written() -> None:
     assert faq_answers_with_verbs(REFUSED) == REFUSED
     assert "shake" not in [s["op"] for s in _ops(REFUSED)]
+
+
+def test_an_action_word_ending_a_liquid_name_lends_no_verb() -> None:
+    # "mix" in "the luciferase mix" names a liquid: the answer is an addition, no shake
+    for question in ("And the detection reagent - the luciferase mix?",
+                     "What about a master mix?", "Q: Then the reaction mix?"):
+        text = f"Q: {question.removeprefix('Q: ')}\nA: 50 ul per well, with the multichannel.\n"
+        assert "Shake" not in faq_answers_with_verbs(text), question
+    # a modifier before the action word keeps it the question's action
+    for question, verb in (("How do I do the final wash?", "Wash"),
+                           ("And the second read?", "Read"), ("What about the 2nd wash?", "Wash")):
+        text = f"Q: {question}\nA: 3 times with 300 ul.\n"
+        assert f"A: {verb} 3 times" in faq_answers_with_verbs(text), question

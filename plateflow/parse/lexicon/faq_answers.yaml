@@ -22,3 +22,11 @@ references:
   like question: as in step
 # replies that refuse the step the question asks about: the answer lends it no verb
 refusals: ["no", "don't", "do not", "never", "not needed", "not necessary", "nope"]
+# an action word that ends a compound noun names a liquid, not the action the question asks
+# about: "And the detection reagent - the luciferase mix?" (a determiner, then a noun, then
+# the word). Modifiers between the determiner and the word keep it an action ("the final
+# wash", "the second read"); a number's suffix ("the 2nd wash") is no noun either.
+compound_nouns:
+  determiners: [the, a, an, this, that, these, those, my, your, our, their, its, his, her]
+  modifiers: [first, second, third, fourth, fifth, last, final, next, other, same,
+    previous, initial, extra, additional, later, early, kinetic, plate, each, every]
