@@ -3,8 +3,9 @@
 Parses every ``examples/*.txt``, ``benchmarks/elisa/*.txt``, ``benchmarks/blind16/*.txt``,
 ``benchmarks/blind17/*.txt``, ``benchmarks/blind19/*.txt``, ``benchmarks/blind20/*.txt``,
 ``benchmarks/blind21/*.txt``, ``benchmarks/blind22/*.txt`` and ``../shared/benchmark/dev/*.txt``
-(where present; not the newest blind set, which stays unread until the next stop) and writes each result's ``model_dump`` (or the refusal's message) as one
-JSON object keyed by file.  Run it once with the code before the change and once after,
+(where present; not the newest blind set, which stays unread until the next stop) and
+writes each result's ``model_dump`` (or the refusal's message) as one JSON object keyed by
+file.  Run it once with the code before the change and once after,
 then compare:
 
     PYTHONPATH=/path/to/baseline python bench/bench_parse_diff.py dump /tmp/before.json
