@@ -47,7 +47,7 @@ from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.org_mode import org_as_text
 from plateflow.parse.page_furniture import blank_page_furniture
 from plateflow.parse.parallel_translations import blank_parallel_translations
-from plateflow.parse.per_well_moves import mark_per_well_moves
+from plateflow.parse.per_well_moves import mark_per_well_moves, source_plate_starts
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.questions import answer_body, has_labelled_questions
 from plateflow.parse.quoted_methods import quoted_methods_only
@@ -208,6 +208,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
     reader_chamber_waits(drafts, text)  # "chamber 37 °C" set once: "into reader, wait 10 min"
     spell_out_acronyms(drafts, text)  # "Add 200 µL WR": the working reagent the text defines
     mark_per_well_moves(drafts)  # "to the same wells of the assay plate": well by well
+    ctx.plate_start, moved_starts = source_plate_starts(drafts, ctx.plate_start)
+    ctx.warnings.extend(moved_starts)  # (the cell plate's medium: not the assay plate's)
     instrument = [draft.step for draft in drafts]
     if not instrument and not ctx.manual:
         name, words = unread_language(text, read_markers(), min_hits=3, counts=counts)

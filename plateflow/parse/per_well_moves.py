@@ -11,6 +11,9 @@ wells come from, so that the validator can say the run does not hold that plate
 A move is one to one when its sentence says so (``per_well`` words of
 ``lexicon/plates.yaml``) or when its source is a plate of cells (``own_material``): a
 culture's supernatant exists only in its own well.
+
+The start such a source plate has ("plate seeded yesterday, cells in all 96 wells") is that
+plate's, not the run plate's: :func:`source_plate_starts` leaves it out with a warning.
 """
 
 from __future__ import annotations
@@ -18,10 +21,11 @@ from __future__ import annotations
 import re
 from functools import cache
 
+from plateflow.model.plate_start import PlateStart
 from plateflow.model.protocol import DispenseStep
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
-from plateflow.parse.plates import _display, _move, mentions
+from plateflow.parse.plates import _display, _move, mentions, plate_aliases
 
 _FROM = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
 _TO = lazy_re(r"\b(?:to|into|onto)\b", re.I)
@@ -41,7 +45,7 @@ def per_well_source(sentence: str) -> str | None:
     """The plate (as a step names it: "cell plate") whose wells ``sentence`` moves one to
     one into another plate, or None when it moves no liquid between plates that way."""
     found = mentions(sentence)
-    words, own = _words()
+    words = _words()[0]
     move = _move(sentence, found, "")
     if move is None or not move.source:
         # "from every well into the corresponding well of a new plate": only the plate the
@@ -53,8 +57,8 @@ def per_well_source(sentence: str) -> str | None:
         return None
     if move.source == move.target:
         return None
-    name = re.sub(r"-\s+", " ", _display(move.source))  # ("PP-plate": "Pp plate")
-    if words.search(sentence) or name.rsplit(" ", 1)[0].lower() in own:
+    name = _name(move.source)
+    if words.search(sentence) or _own(name):
         return name
     return None
 
@@ -71,3 +75,44 @@ def mark_per_well_moves(drafts: list) -> None:
         source = per_well_source(text)
         if source is not None:
             step.per_well_from = source
+
+
+def _name(key: str) -> str:
+    """The plate as a step names it ("PP-plate": "Pp plate")."""
+    return re.sub(r"-\s+", " ", _display(key))
+
+
+def _own(name: str) -> bool:
+    """The plate holds its own material (cells): each well's liquid exists only there."""
+    return name.rsplit(" ", 1)[0].lower() in _words()[1]
+
+
+def source_plate_starts(drafts: list, starts: list[PlateStart]
+                        ) -> tuple[list[PlateStart], list[str]]:
+    """The plate starts that stay the run plate's, and a warning for each one left out.
+
+    A start that names the source plate of a move well to well ("plate seeded yesterday ...,
+    96w TC plate (cell plate)"), or that has cells on the bottom when that source is a plate
+    of cells, is that plate's: the plate the liquid goes to starts empty.
+    """
+    sources = {d.step.per_well_from for d in drafts
+               if isinstance(d.step, DispenseStep) and d.step.per_well_from}
+    if not sources or not starts:
+        return starts, []
+    kept: list[PlateStart] = []
+    notes: list[str] = []
+    for start in starts:
+        aliases = plate_aliases(start.text)
+        named = {_name(aliases.get(m.key, m.key)) for m in mentions(start.text)
+                 if m.key not in ("", "same")}
+        # what stays on the bottom of a start that is no coating: its cells
+        cells = bool(start.on) and start.how != "coated"
+        source = next((s for s in sorted(sources) if s in named or (cells and _own(s))), None)
+        if source is None:
+            kept.append(start)
+            continue
+        where = f"line {start.line}: " if start.line else ""
+        notes.append(f"{where}the plate start '{' '.join(start.text.split())[:80]}' is the "
+                     f"{source}'s, the source of a transfer well to well: the plate the "
+                     "liquid goes to starts empty")
+    return kept, notes
