@@ -25,7 +25,8 @@ from plateflow.model.plate_start import PlateStart
 from plateflow.model.protocol import DispenseStep
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
-from plateflow.parse.plates import _display, _move, mentions, plate_aliases
+from plateflow.parse.plate_moves import plate_move
+from plateflow.parse.plates import _display, mentions, plate_aliases
 
 _FROM = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
 _TO = lazy_re(r"\b(?:to|into|onto)\b", re.I)
@@ -46,7 +47,7 @@ def per_well_source(sentence: str) -> str | None:
     one into another plate, or None when it moves no liquid between plates that way."""
     found = mentions(sentence)
     words = _words()[0]
-    move = _move(sentence, found, "")
+    move = plate_move(sentence, found, "")
     if move is None or not move.source:
         # "from every well into the corresponding well of a new plate": only the plate the
         # liquid goes to is named; the one it comes from is the plate in use
