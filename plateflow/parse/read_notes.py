@@ -49,6 +49,7 @@ _BARE_SPIN = lazy_re(r"^\W*(?:centrifuge|spin)(?:\s+(?:down|briefly|it))?\s*(?:a
 """ "Centrifuge 1 min, 1000 x g", "spin at 200 x g": a spin that names no vessel."""
 _SPIN = lazy_re(r"^\W*(?:centrifuge|spin)\b", re.I)
 _STRENGTH_LEAD = lazy_re(r"^\s*(?:up\s+)?(?:/\s*[a-z]+\s+)?(?:\d+(?:\.\d+)?\s*%\s*)?")
+_EACH = lazy_re(r"^\s*(?:each|every|individual)\b", re.I)
 _MANNER_WORDS = lazy_re(r"\b(?:well|thoroughly|gently|it|them|for\s+use)\b", re.I)
 _NOT_A_LIQUID = lazy_re(
     r"^(?:\d|the\s+plate|plates?$|wells?$|all\b|reagents?$|kit\b|plus\b|and\b|or\b|"
@@ -186,7 +187,11 @@ class NoteSteps:
             phrase = _MANNER_WORDS.sub("", phrase).strip(" ,")
             if phrase and is_reagent_phrase(phrase) and not is_generic(phrase) and \
                     not _NOT_A_LIQUID.match(phrase) and "%" not in phrase[:3]:
-                ctx.subject = phrase
+                each = _EACH.match(obj)
+                # "Dilute each lysate 1:50 ..., then put 100 µL per well": one liquid per
+                # layout sample, so the next addition keeps the "each" that says so
+                ctx.subject = f"{each.group(0).strip()} {phrase}" if each and not \
+                    _EACH.match(phrase) else phrase
 
     def _add_manual(self, text: str) -> None:
         key = f"{self.sentence.start}"

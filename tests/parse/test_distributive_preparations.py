@@ -1,0 +1,30 @@
+"""A preparation said of each layout sample ("Dilute each lysate 1:50 ..., then put 100 µL
+per well") hands the next addition that names no liquid one liquid per sample: the wells
+take their own liquid from the layout, not one reservoir's (parse/read_notes.py)."""
+
+from __future__ import annotations
+
+import pytest
+
+from plateflow.parse import parse_protocol
+
+
+def first_step(line: str):
+    return parse_protocol(f"Assay\n\n1. {line}\n2. Incubate 1 h at room temperature.\n"
+                          ).instrument[0]
+
+
+@pytest.mark.parametrize("line", [
+    "Dilute each lysate 1:50 in 50 mM carbonate pH 9.6 (tubes), then put 100 µl per well.",
+    "Thaw each extract on ice and add 100 µL per well.",
+    "Dilute every supernatant 1:4 in assay diluent; then pipette 50 uL into each well.",
+])
+def test_each_samples_preparation_gives_the_next_addition_the_layouts_samples(line):
+    step = first_step(line)
+    assert step.op == "dispense" and step.from_layout
+    assert step.target in ("samples", "sample_like")
+
+
+def test_one_liquid_prepared_for_all_wells_stays_one_reservoir_liquid():
+    step = first_step("Dilute the lysate 1:50 in PBS, then put 100 µl per well.")
+    assert step.op == "dispense" and not step.from_layout and step.target == "all"
