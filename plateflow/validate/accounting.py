@@ -35,6 +35,7 @@ from typing import Any
 from plateflow.assays import mentions, mentions_any
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
+from plateflow.parse.json_exports import json_export_as_text
 from plateflow.parse.questions import is_question
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.validate.findings import Finding, Location
@@ -261,6 +262,9 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
     """Findings for unused quantities of procedure sentences, and notes for the others."""
     findings: list[Finding] = []
     notes: list[str] = []
+    # an ELN's JSON export is read as the entry its strings show (the lines the steps'
+    # spans count); its braces and escapes are no sentences of the procedure
+    text = json_export_as_text(text)
     manual = _manual_lines(protocol)
     values = {kind: _values(protocol, kind) for kind in KIND_FIELDS}
     steps = list(protocol.instrument)
