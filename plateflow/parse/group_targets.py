@@ -281,6 +281,21 @@ def sample_matrices() -> tuple[str, ...]:
     return tuple(str(w) for w in _table()["sample_matrices"])
 
 
+@cache
+def _each_container() -> re.Pattern[str]:
+    words = "|".join(sorted(map(re.escape, (str(w) for w in _table()["sample_containers"])),
+                            key=len, reverse=True))
+    return re.compile(rf"\b(?:each|every|individual)\s+(?:[\w-]+\s+){{0,2}}?(?:{words})\b",
+                      re.I)
+
+
+def each_sample_container(reagent: str) -> bool:
+    """``reagent`` is drawn from each of the run's own containers ("200 µL of each cooled
+    tube", "every reaction vial"): after a reaction off the plate, one per layout well
+    (``sample_containers`` in ``lexicon/groups.yaml``)."""
+    return _each_container().search(reagent) is not None
+
+
 def _own_liquid(reagent: str) -> bool:
     """The liquid's name says it is a layout well's own: a role word or a sample matrix."""
     words = {w.lower() for w in re.findall(r"[A-Za-z]+", reagent)}

@@ -15,7 +15,7 @@ from functools import cache
 
 from plateflow.model.selection import WellSelection
 from plateflow.parse.gate import gated
-from plateflow.parse.group_targets import sample_matrices
+from plateflow.parse.group_targets import each_sample_container, sample_matrices
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
@@ -376,7 +376,8 @@ def sample_like_target(reagent: str, destination: str = "") -> str | WellSelecti
         phrase = destination[dest.start():found[-1].end()]
         return WellSelection(include=sorted(named), phrase=" ".join(phrase.split()))
     text = _SAMPLE_NOT.sub(" ", reagent)
-    if not SAMPLE_WORDS.search(text) and not _foreign_sample(text):
+    if not SAMPLE_WORDS.search(text) and not _foreign_sample(text) and \
+            not each_sample_container(text):
         return None
     groups = [name for name, regex in _GROUPS if regex.search(text)]
     if groups and "samples" not in groups and _listed_matrix().search(text):

@@ -27,6 +27,7 @@ from plateflow.parse.excluded_wells import aimed_wells
 from plateflow.parse.group_targets import (
     Chosen,
     chosen_name,
+    each_sample_container,
     group_selection,
     layout_named,
     named_groups,
@@ -145,6 +146,8 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
         else clause  # ("... to every lysate and blank well": the wells, not the liquid)
     if target is None and (each := _EACH_LIQUID.search(liquid_part)) is not None:
         target = sample_like_target(each.group(0))  # "each serum (1:100)": one per well/row
+    if target is None and each_sample_container(liquid_part):
+        target = "sample_like"  # "200 µL of each cooled tube": a reaction made off the plate
     added = addition_target(reagent, destination) if target else None
     if added is not None:  # "matrix solution to the standard and control wells": a buffer
         target = None

@@ -28,3 +28,19 @@ def test_each_samples_preparation_gives_the_next_addition_the_layouts_samples(li
 def test_one_liquid_prepared_for_all_wells_stays_one_reservoir_liquid():
     step = first_step("Dilute the lysate 1:50 in PBS, then put 100 µl per well.")
     assert step.op == "dispense" and not step.from_layout and step.target == "all"
+
+
+@pytest.mark.parametrize("line", [
+    "Pipette 200 µL of each cooled tube into the plate, duplicate wells.",
+    "Add 150 uL of each individual mixture to its wells.",
+    "Load 100 µL from each reaction vial into the wells.",
+])
+def test_each_off_plate_reactions_container_is_the_layouts_liquid(line):
+    # a reaction made in tubes off the plate: one container per standard or sample
+    step = first_step(line)
+    assert step.op == "dispense" and step.from_layout and step.target == "sample_like"
+
+
+def test_one_reaction_mixture_for_every_well_is_a_reservoir_liquid():
+    step = first_step("Add 100 µL of the reaction mixture to each well.")
+    assert not step.from_layout and step.target == "all"

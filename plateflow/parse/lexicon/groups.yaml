@@ -62,3 +62,9 @@ not_names:
 sample_matrices:
   [serum, sera, plasma, plasmas, supernatant, supernatants, lysate, lysates, urine, saliva,
    csf, extract, extracts, specimen, specimens, dilution, dilutions, cell, cells]
+# What a reaction made off the plate sits in, one per standard or sample: "pipette 200 µL of
+# each cooled tube into the plate", "100 µL from every reaction vial" is the layout wells' own
+# liquid, each from its own container (after 'each', 'every' or 'individual' only).
+sample_containers:
+  [tube, tubes, vial, vials, reaction, reactions, mixture, mixtures, digest, digests,
+   cuvette, cuvettes, eppendorf, eppendorfs, microtube, microtubes, aliquot, aliquots]
