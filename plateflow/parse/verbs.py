@@ -16,6 +16,7 @@ from functools import lru_cache
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
+from plateflow.parse.subordinates import subordinate_opener
 from plateflow.parse.verb_typos import one_edit_verb
 
 ACTIONS: dict[str, str] = {
@@ -259,13 +260,6 @@ class VerbHit:
     subject: str = ""  # passive: the text before "is/are ..."
 
 
-_SUBORDINATE_BEFORE = lazy_re(
-    r"\b(?:when|whenever|if|once|while|because|since|until|whereas|although|though|"
-    r"(?:after|before)(?!\s+(?:a\s+|an\s+)?(?:further\s+|another\s+)?\d[\d.,]*\s*"
-    r"(?:s|secs?|seconds?|min|mins|minutes?|h|hrs?|hours?)\b(?:\s+(?:delay|wait|pause|lag|"
-    r"interval|incubation))?\s*,?\s+(?:the|a|an)\b)|as\s+soon\s+as|unless)\b", re.I)
-"""A subordinating word opens a condition ("when the antibody is added"); "after a 2 s delay
-the signal is integrated", "after 5 min the plate is read" open with a time phrase, no clause."""
 _RELATIVE_BEFORE = lazy_re(r"\b(?:that|which|who)\s+$", re.I)
 _OF_THE_PLATE = lazy_re(
     r"\s+of\s+(?:the\s+)?(?:elisa\s+|micro)?(?:plates?|wells?|strips?)\b", re.I)
@@ -367,7 +361,7 @@ def _clause_verb(clause: str) -> VerbHit | None:
         return VerbHit(base, offset + match.start(), offset + match.end(), form)
     first = None
     # one search for a subordinating word, not one per passive over the text before it
-    subordinate = _SUBORDINATE_BEFORE.search(clause)
+    subordinate = subordinate_opener(clause)
     for passive in _PASSIVE.finditer(clause):
         if subordinate is not None and subordinate.end() <= passive.start() and \
                 "," not in clause[subordinate.end():passive.start()]:
