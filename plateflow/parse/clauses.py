@@ -280,7 +280,7 @@ _LABELLED_NEXT = lazy_re(
 """ "...; columns 11-12: 100 µL diluent", "...; B2-G11 = 180 µL LB": the next piece labels its
 own wells and volume."""
 _FILLING = frozenset({"coat", "dispense", "block"})
-_TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?:and(?:\s+then)?|then|&|but)$")
+_TRAILING_AND = lazy_re(r"(?:,|;)?\s*(?<![A-Za-z])(?:and(?:\s+then)?|then|&|but)$")
 _QUOTED = lazy_re(r"(?<![A-Za-z])'[^']{1,60}'(?![A-Za-z])|\"[^\"]{1,60}\"")
 _OWN_PASSIVE = lazy_re(
     r"\s*(?:(?:the|this|that|these|those|each|all)\s+)?(?:[\w%()-]+\s+){0,8}?(?:is|are|was|were)"

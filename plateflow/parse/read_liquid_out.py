@@ -31,9 +31,10 @@ _WASTE_PLACE = lazy_re(
 """Where an emptying goes: "to the waste reservoir", "into the trash trough"."""
 
 
-_WHOLE_PLATE = lazy_re(r"^\s*(?:the\s+|your\s+|this\s+)?(?:used\s+|assay\s+|cell\s+)?"
-                      r"(?:micro)?plates?\b(?!\s+contents)(?!['’]s)", re.I)
-""""Discard the plate (into bleach)": the object is the plate itself, not what it holds."""
+_WHOLE_PLATE = lazy_re(r"^\s*(?:the\s+|your\s+|this\s+)?(?:(?!(?:of|from|in|on|off|out|and|or)\b)"
+                      r"[A-Za-z0-9-]+\s+){0,2}?(?:micro)?plates?\b(?!\s+contents)(?!['’]s)", re.I)
+""""Discard the plate (into bleach)", "discard the source plate": the object is the plate
+itself (whatever its name), not what it holds."""
 _BY_WASHING = lazy_re(r"\bby\s+(?:washing|rinsing)\b", re.I)
 """An emptying done by washing ("remove the unbound dye by rinsing ... with"): a wash."""
 

@@ -46,6 +46,7 @@ from plateflow.parse.incubation import (
     darkness_of_the_sentence,
     shaking_of_the_sentence,
 )
+from plateflow.parse.label_objects import plate_label_as_object
 from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.light_verbs import plain_step
@@ -316,6 +317,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             for piece in listed:
                 self._process(piece, section)
             return
+        text = plate_label_as_object(text) or text  # "cell plate: discard": the plate's fate
         context = fronted_context(text)
         if context is not None:
             # "We usually set this up in a clear plate at RT: put ...": the preface is context
