@@ -13,6 +13,7 @@ import re
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
+from plateflow.parse.restated_counts import restates
 
 _STEP_RANGE = lazy_re(
     r"\bsteps?\s*#?\s*(?P<a>\d{1,3})(?P<ad>\.\d{1,2})?(?:\s*(?:-|–|to|through|and|&)\s*"
@@ -114,8 +115,11 @@ def repeated_drafts(ctx: ParseContext, clause: str, current_block: int) -> list[
     if not chosen:
         return None
     # "repeat steps 2-3 twice", "for 2 more washes, steps 7 and 8 are repeated"
+    # ("(4 washes of 300 uL)" restates the named wash's own count: one copy, not four)
+    washing = any(d.step.op == "wash" for d in chosen)
     counts = [h for h in find_repeats(clause) if h.role in {"plain", "more"}
-              and not (match.start() <= h.start < match.end())]
+              and not (match.start() <= h.start < match.end())
+              and not restates(clause, h, washing)]
     times = int(counts[0].value) if counts and isinstance(counts[0].value, float) else 1
     rounds = _MORE_ROUNDS.search(clause)
     if not counts and rounds:
