@@ -16,6 +16,7 @@ import re
 
 from plateflow.model.protocol import DispenseStep, HandStep, TransferStep
 from plateflow.parse.clauses import _mask_parens, is_base_verb_start, split_clauses
+from plateflow.parse.fronted_places import without_fronted_place
 from plateflow.parse.hand_steps import (
     hand_tail,
     instruction_of,
@@ -247,8 +248,9 @@ class ClauseSteps:
         reagent_text = hit.subject if hit.form == "passive" else obj
         if hit.form == "passive":
             # "Next the conjugate is added": the sequence word is no part of the liquid's name
-            reagent_text = re.sub(r"^\s*(?:next|then|afterwards|finally|subsequently|now|"
-                                  r"after\s+that)\s*,?\s+", "", reagent_text, flags=re.I)
+            reagent_text = without_fronted_place(re.sub(  # ("Into columns 3-24, 10 uL X was ...")
+                r"^\s*(?:next|then|afterwards|finally|subsequently|now|after\s+that)\s*,?\s+",
+                "", reagent_text, flags=re.I))
         if hit.form == "passive" and _PRIOR_WORK.search(clause):
             # "The cells were seeded ... the day before": work done before this protocol
             self._manual_clause(verb, obj, clause)

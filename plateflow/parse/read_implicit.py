@@ -14,8 +14,10 @@ from plateflow.model.quantities import resolve
 from plateflow.parse.clauses import (
     _mask_parens,
 )
+from plateflow.parse.fronted_places import fronts_a_place, is_fronted_place
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lead_times import without_lead_time
 from plateflow.parse.no_step_clauses import (
     bounds_an_analysis,
     denies_a_wait,
@@ -153,6 +155,7 @@ class ImplicitSteps:
         preparation sections, and never for descriptive text (modal verbs, storage).
         """
         ctx = self.ctx
+        clause = without_lead_time(clause)  # "45 min before harvest: 10 uL X into E2-G2"
         heading = self.sentence.heading or ""
         plate_wait = section == "manual" and ctx.drafts and not find_volumes(clause) and \
             ctx.drafts[-1].block == self.sentence.block  # "Seed ... plate. Overnight, 37C."
@@ -175,7 +178,8 @@ class ImplicitSteps:
                 or _TUBE_CUES.search(masked) or (
                 _TUBE_RE.search(placed) and not PLATE_RE.search(placed)):
             return False
-        if states_a_recipe(clause) or _SUBORDINATE.match(clause):
+        if states_a_recipe(clause) or (_SUBORDINATE.match(clause) and not fronts_a_place(clause)):
+            # ("To the blank wells, 100 uL PBS": a place, no purpose)
             return False
         first_volume = find_volumes(masked)
         if _PERSONAL_PROSE.search(masked[:first_volume[0].start] if first_volume else masked):
@@ -257,7 +261,8 @@ class ImplicitSteps:
         if re.match(r"^\s*(?:the|this|these|those|it|they|we|you|i|there|he|she|our|my)\b",
                     clause, re.I) and not described:
             return False  # prose without an instruction verb: reported, not guessed
-        if before and not label and re.search(r"[A-Za-z]{2}", before):
+        if before and not label and re.search(r"[A-Za-z]{2}", before) and \
+                not is_fronted_place(before):  # ("Into E2-G2 (max release), 10 uL X": the place)
             # "2nd Ab 1:5000, 100 ul": the liquid; its dilution is the bench's preparation
             reagent = clean_phrase(_DILUTION_AFTER.sub("", before) or before)
         else:
