@@ -61,6 +61,7 @@ from plateflow.parse.serial_dilution import (
     serial_frame,
 )
 from plateflow.parse.soak import soak_of_last_wash
+from plateflow.parse.started_steps import started_read
 from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
 from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.washer_programs import RUN_VERBS as WASHER_RUN_VERBS
@@ -230,6 +231,8 @@ class ClauseSteps:
                     ) or starts_washer_program(clause):
                 # "HydroFlex program "W4x300"" again; "Start the washer program WASH4"
                 return self._washer_run(clause, section)
+            if (started := started_read(clause, last)) is not None:
+                return self._clause(started, section)  # "Start the read within 2 min of X"
             if self._implicit(clause, section):
                 return True
             bench = passive_bench_verb(clause)

@@ -104,8 +104,9 @@ def merge_reads(drafts: list[Draft]) -> list[Draft]:
                 if last.temperature_c is None:
                     last.temperature_c = step.temperature_c
                 merge_settings(last, step)  # "Read plate. Bottom read, gain 80": kept
-                last.warnings = [w for w in last.warnings if not (
-                    w.startswith("no read wavelength") and last.wavelength_nm is not None)]
+                last.warnings = [w for w in last.warnings if not (  # (or its fluorescence pair)
+                    w.startswith("no read wavelength") and (
+                        last.wavelength_nm is not None or last.excitation_nm is not None))]
                 continue
         out.append(draft)
     return out
