@@ -218,7 +218,7 @@ def _summary(record, folder: Path, released: list[Path], store: str | None) -> N
                      f"{kinds} (bom.txt)")
         if sim.longest_empty_well:  # wells that must not dry (washes, cells): how long
             from plateflow.simulate.summary import dry_line
-            lines.append(f"  {dry_line(sim)}")
+            lines.append(f"  {dry_line(sim, final.sequence)}")
     usage = record.usage()
     if usage.input_tokens or usage.output_tokens:
         cost = record.cost_usd()

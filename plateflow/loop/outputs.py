@@ -149,10 +149,12 @@ def _wells(wells: list[str]) -> str:
 
 def bom_text(simulation: SimulationResult, digest: str = "",
              layout: PlateLayout | None = None,
-             protocol: StructuredProtocol | None = None) -> str:
+             protocol: StructuredProtocol | None = None,
+             sequence: CommandSequence | None = None) -> str:
     """The bill of materials as a table: what to load where, calibrants with their
     concentrations from ``layout`` (highest first, as the compiler placed them), reagents
-    with the strength the text makes them to (``protocol``'s reservoir map)."""
+    with the strength the text makes them to (``protocol``'s reservoir map); ``sequence``
+    names the pauses the empty-well time does not count."""
     bom = simulation.bill_of_materials
     lines = ["Bill of materials", ""]
     if digest:  # the same digest as the review and every robot script of this plan
@@ -186,7 +188,7 @@ def bom_text(simulation: SimulationResult, digest: str = "",
     lines.append(f"Solution waste: {bom.solution_waste_ul:.0f} µL")
     lines.append(f"Estimated run time: {simulation.estimated_time_s / 60:.1f} min")
     if simulation.longest_empty_well:  # what the scientist checks for washes and cells
-        lines.append(dry_line(simulation))
+        lines.append(dry_line(simulation, sequence))
     return "\n".join(lines) + "\n"
 
 
@@ -288,7 +290,7 @@ def _write_outputs(record: RunRecord, out_dir: Path, store_path: Path | None
         }, indent=2, ensure_ascii=False) + "\n")
         put("bom.txt", banner + "\n" + bom_text(
             sim, final.sequence.digest() if final.sequence is not None else "", record.layout,
-            final.protocol))
+            final.protocol, final.sequence))
     put("validation.json", json.dumps(validation_report(record), indent=2,
                                       ensure_ascii=False) + "\n")
     manifest = {

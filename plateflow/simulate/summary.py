@@ -39,14 +39,35 @@ def format_bill_of_materials(result: SimulationResult) -> str:
     return "\n".join(lines)
 
 
-def dry_line(result: SimulationResult) -> str:
-    """``Longest empty-well time: 2 min 34 s (A1, until step 4)`` or that no well dried."""
+def dry_line(result: SimulationResult, sequence: CommandSequence | None = None) -> str:
+    """``Longest empty-well time: 2 min 34 s (A1, until step 4)`` or that no well dried.
+
+    The plan's clock counts the robot's commands only: where ``sequence`` pauses for a
+    person while the wells are empty (a blot after a wash: compile/hand.py's EMPTY_NOTE),
+    the line says that those pauses are not counted."""
     if not result.longest_empty_well:
         return "Longest empty-well time: 0 s (no well stands empty between additions)"
     until = (f", until step {result.longest_empty_step + 1}"
              if result.longest_empty_step is not None else "")
-    return (f"Longest empty-well time: {format_duration(result.longest_empty_s)} "
+    line = (f"Longest empty-well time: {format_duration(result.longest_empty_s)} "
             f"({result.longest_empty_well}{until})")
+    steps = _empty_hand_steps(sequence) if sequence is not None else []
+    if steps:
+        line += (f"; not counted: the person's time at the hand step(s) {_listed(steps)}, "
+                 "with the wells empty")
+    return line
+
+
+def _empty_hand_steps(sequence: CommandSequence) -> list[int]:
+    """The 1-based steps whose pause for a person stands while the wells are empty."""
+    from plateflow.compile.hand import EMPTY_NOTE
+
+    return sorted({c.step + 1 for c in sequence.commands if c.op == "PAUSE"
+                   and c.step is not None and EMPTY_NOTE in (getattr(c, "message", "") or "")})
+
+
+def _listed(steps: list[int]) -> str:
+    return ", ".join(map(str, steps[:6])) + (f" (+{len(steps) - 6})" if len(steps) > 6 else "")
 
 
 def format_summary(result: SimulationResult, sequence: CommandSequence) -> str:
@@ -60,7 +81,7 @@ def format_summary(result: SimulationResult, sequence: CommandSequence) -> str:
         f"OK: all {result.commands_run} commands are possible on platform {sequence.platform}",
         f"Wells touched: {len(result.wells)} of a {sequence.plate_size}-well plate ({span})",
         f"Estimated run time: {format_duration(result.estimated_time_s)}",
-        dry_line(result),
+        dry_line(result, sequence),
         f"Plate ends at {result.plate_location}, lid {'on' if result.lid_on else 'off'}",
         f"Plan digest: {sequence.digest()}",
         "",

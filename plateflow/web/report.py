@@ -71,7 +71,8 @@ def report_markdown(record: RunRecord, approvals: list[Approval],
     if final is not None and final.simulation is not None:
         digest = final.sequence.digest() if final.sequence is not None else ""
         lines += ["## Bill of materials", "", "```",
-                  bom_text(final.simulation, digest, record.layout, final.protocol).rstrip(),
+                  bom_text(final.simulation, digest, record.layout, final.protocol,
+                           final.sequence).rstrip(),
                   "```", ""]
     if final is not None and final.sequence is not None:
         lines += ["## Commands", "", "```", rule_trace(final.protocol, final.sequence).rstrip(),

@@ -9,14 +9,17 @@ from __future__ import annotations
 import pytest
 
 from plateflow.compile import compile_protocol
+from plateflow.compile.hand import EMPTY_NOTE
 from plateflow.compile.rules import HAND
 from plateflow.export import build_export
+from plateflow.loop.outputs import bom_text
 from plateflow.model.layout import PlateLayout, WellAssignment, WellRole
 from plateflow.model.platform import load_platform
 from plateflow.model.protocol import HandStep, StructuredProtocol, WashStep
 from plateflow.model.render import render_tagged
 from plateflow.parse import parse_protocol
 from plateflow.simulate import simulate
+from plateflow.simulate.summary import dry_line, format_summary
 
 _HEAD = """Simple ELISA
 
@@ -131,3 +134,52 @@ def test_the_exports_pause_for_it_opening_the_heater_shakers_latch():
     assert "step by hand at 1 of them" in ot2
     plr = build_export(protocol, _layout(), "pylabrobot-starlet").script
     assert "await pause('By hand (step 4): Centrifuge the plate briefly" in plr
+
+
+@pytest.mark.parametrize(("hand", "after"), [w[:2] for w in WORDINGS[:2] + WORDINGS[5:]])
+def test_a_hand_step_on_empty_wells_says_the_refill_follows_and_the_dry_time_names_it(
+        hand, after):
+    """A blot between the wash's emptying and the next addition: the wells stand dry as long
+    as the person takes, which the plan's clock cannot count (review23 F13: 'Longest
+    empty-well time: 1 min 46 s' with nine blots uncounted).  The pause says to continue at
+    once; the figure says which pauses it leaves out, in the summary and the bill too."""
+    bioforge = load_platform("bioforge")
+    sequence = compile_protocol(parse_protocol(_text(hand, after)), _layout(), bioforge)
+    pause = next(c for c in sequence.commands if c.rule == HAND)
+    assert pause.message.endswith(f"{EMPTY_NOTE} Put the plate back where it was, then continue")
+    result = simulate(sequence, bioforge)
+    assert result.longest_empty_well
+    named = "; not counted: the person's time at the hand step(s) 4, with the wells empty"
+    line = dry_line(result, sequence)
+    assert line.startswith("Longest empty-well time: ") and line.endswith(named)
+    assert "not counted" not in dry_line(result)  # (no plan given: nothing to name)
+    assert named in bom_text(result, sequence=sequence)
+    assert named in format_summary(result, sequence)
+
+
+def _steps(*steps: dict) -> StructuredProtocol:
+    return StructuredProtocol.model_validate({"instrument": list(steps)})
+
+
+_WASH = {"op": "wash", "repeats": 3, "volume_ul": 300}
+_BLOT = {"op": "hand", "instruction": "Invert the plate and blot it"}
+_FILL = {"op": "dispense", "reagent": "reagent", "volume_ul": 50}
+_READ = {"op": "read", "wavelength_nm": 450}
+_SAMPLE = {"op": "dispense", "reagent": "sample", "volume_ul": 100}
+
+
+@pytest.mark.parametrize(("steps", "empty"), [
+    # steps that change no liquid (a lid, a shake, another hand step) lie between
+    ((_SAMPLE, _WASH, {"op": "lid", "action": "off"}, _BLOT, _FILL, _READ), True),
+    ((_SAMPLE, _WASH, _BLOT, {"op": "hand", "instruction": "Remove the seal"}, _FILL, _READ),
+     True),
+    ((_SAMPLE, {"op": "remove"}, _BLOT, {"op": "shake", "duration_s": 5}, _FILL, _READ), True),
+    # full wells: after an addition, after a partial removal; no refill after the pause
+    ((_SAMPLE, _BLOT, _FILL, _READ), False),
+    ((_SAMPLE, {"op": "remove", "volume_ul": 50}, _BLOT, _FILL, _READ), False),
+    ((_SAMPLE, _WASH, _BLOT, _READ), False),
+])
+def test_the_empty_note_goes_where_the_wells_stand_empty_until_a_refill(steps, empty):
+    sequence = compile_protocol(_steps(*steps), _layout(), load_platform("bioforge"))
+    pauses = [c for c in sequence.commands if c.rule == HAND]
+    assert pauses and all((EMPTY_NOTE in p.message) == empty for p in pauses)
