@@ -14,7 +14,8 @@ rest are findings:
 * ``source.unused_quantity`` (warning): no step uses the value;
 * ``source.shaking_ignored`` / ``source.heating_ignored`` (warnings): the sentence says
   the plate is shaken or heated, with no speed or temperature read, and its incubation
-  is static or at room temperature;
+  is static or at room temperature (shaking and hand steps' quantities:
+  :mod:`plateflow.validate.accounting_steps`);
 * ``source.sentence_dropped`` (warning): a procedure sentence with quantities that no
   step comes from (by the steps' source lines) and that is no MANUAL item: its values
   are not matched against other steps, where they could agree by chance.
@@ -37,6 +38,7 @@ from plateflow.model.protocol import StructuredProtocol
 from plateflow.model.quantities import Range, resolve
 from plateflow.parse.questions import is_question
 from plateflow.regex_cache import compile as re_compile  # kept on disk
+from plateflow.validate.accounting_steps import hand_quantity, shaking_ignored
 from plateflow.validate.findings import Finding, Location
 from plateflow.yamlio import safe_load
 
@@ -271,7 +273,8 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
         own = [(i, s) for i, s in enumerate(steps)
                if s.span is not None and sentence.covers(s.span.line)]
         if procedure and not any(h.kind == "speed" for h in hits):
-            findings += _shaking_ignored(sentence, own)  # a stated speed is checked below
+            # (a stated speed is checked below)
+            findings += shaking_ignored(sentence.text, sentence.first_line, own)
         if procedure and not any(h.kind == "temperature" for h in hits):
             findings += _heating_ignored(sentence, own)
         if not hits:
@@ -299,7 +302,10 @@ def check_accounting(text: str, protocol: StructuredProtocol) -> tuple[list[Find
                       and all(getattr(s, f, None) in (None, [])
                               for f in KIND_FIELDS[found.kind][s.op])]
             quote = sentence.text if len(sentence.text) <= 90 else sentence.text[:87] + "..."
-            if takers:
+            told = hand_quantity(found.text, shown, quote, sentence.first_line, own)
+            if told is not None:  # the person reads it in the pause: say so, not "no step"
+                findings.append(told)
+            elif takers:
                 index, step = takers[0]
                 findings.append(Finding(
                     criterion="parameter_accuracy", check="source.qualifier_ignored",
@@ -368,28 +374,3 @@ def _heating_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Fin
                 f"[{index + 1}] has no temperature above room temperature",
         fix="write the temperature with its unit in the sentence, e.g. 'incubate 20 min at "
             "37 °C'")]
-
-
-_SHAKING = re_compile(r"\b(shak(er|ing|en)|orbital)\b")
-_NOT_SHAKING = re_compile(r"\b(without|no|do not|don't|not)\s+(shak|agitat)")
-
-
-def _shaking_ignored(sentence: Sentence, own: list[tuple[int, Any]]) -> list[Finding]:
-    low = sentence.text.lower()
-    if not _SHAKING.search(low) or _NOT_SHAKING.search(low):
-        return []
-    incubations = [(i, s) for i, s in own if s.op == "incubate"]
-    if not incubations or any(s.op == "shake" for _, s in own):
-        return []
-    if any(s.shake_rpm is not None for _, s in incubations):
-        return []
-    index, _ = incubations[0]
-    # No speed in the text: the user must say how fast (a warning); a stated speed the
-    # step lacks is an error of the quantity check above.
-    return [Finding(
-        criterion="parameter_accuracy", check="source.shaking_ignored", severity="warning",
-        source="accounting", location=Location(step=index, line=sentence.first_line),
-        message=f"the text says the plate is shaken, but step [{index + 1}] is a static "
-                "incubation",
-        fix="give the shaking speed in the sentence, e.g. 'incubate 2 h at room temperature "
-            "on a shaker at 500 rpm'")]
