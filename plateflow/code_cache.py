@@ -14,28 +14,27 @@ and uses it as the builtin uses the text: the same code (compiled as they compil
 name ``<string>``, no inherited ``__future__`` flags), the same globals and namespace, so
 the same methods and the same annotations.
 
-The file is tied to the interpreter (``sys.hexversion`` and the bytecode magic number, in its
-name and its header), each entry to the exact source text; its first bytes are a checksum
-of the rest.  Since code objects run, the file is read only when it belongs to this user
-and no one else may write it (as written: mode 0600); any other file, a damaged or foreign
-one, means compiling as usual (and a damaged file is replaced at exit).  The file is written
-once, when the process ends and only if it learned something, through a temporary file and
-a rename.  Only the CLI installs this (:mod:`plateflow.cli.main`, before anything that
-defines a dataclass is imported); a library user's process is left as it is.
+The file (:class:`plateflow.disk_cache.MarshalCache`, as the regex cache's) is tied to the
+interpreter (``sys.hexversion`` and the bytecode magic number, in its name and its header),
+each entry to the exact source text; its first bytes are a checksum of the rest.  Since code
+objects run, the file is read only when it belongs to this user and no one else may write
+it (as written: mode 0600); any other file, a damaged or foreign one, means compiling as
+usual (and a damaged file is replaced at exit).  The file is written once, when the process
+ends and only if it learned something.  Only the CLI installs this
+(:mod:`plateflow.cli.main`, before anything that defines a dataclass is imported); a library
+user's process is left as it is.
 """
 
 from __future__ import annotations
 
-import atexit
 import builtins
 import marshal
-import os
 import sys
-import zlib
 from types import CodeType
 from typing import Any
 
-from plateflow.cache_home import cache_file, write_atomic
+from plateflow.cache_home import cache_file
+from plateflow.disk_cache import MarshalCache
 
 __all__ = ["cache_path", "install"]
 
@@ -43,7 +42,6 @@ FORMAT = "plateflow-code-cache-v1"
 MAX_ENTRIES = 2048
 """Past this many entries the file keeps only the texts this process compiled or read (a
 translate uses about 360; an edited dataclass writes new texts, the old ones age out so)."""
-_DIGEST = 4  # the file starts with a CRC-32 of the rest
 
 try:  # the bytecode's version: code objects of another one must never be read back
     from importlib.util import MAGIC_NUMBER as _MAGIC
@@ -53,10 +51,7 @@ except ImportError:  # pragma: no cover - an interpreter without it: no cache
 Entry = bytes
 """A code object as ``marshal.dumps`` writes it: read back only when its text is run (the
 file's few hundred entries load in ~1 ms; their code objects together would take ~7)."""
-_disk: dict[str, Entry] | None = None  # the file's entries; None: not read yet
-_learned: dict[str, Entry] = {}  # entries this process compiled, written at exit
 _memo: dict[str, CodeType] = {}  # this process's code objects, by mode and text
-_rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
 _installed = False
 
 
@@ -65,6 +60,20 @@ def cache_path() -> Any:
     if _MAGIC is None or sys.implementation.name != "cpython":
         return None
     return cache_file(f"code-cache-v1-{sys.hexversion:x}.marshal")
+
+
+def _valid(entries: Any) -> bool:
+    return isinstance(entries, dict) and all(type(entry) is bytes for entry in entries.values())
+
+
+def _prune(merged: dict[str, Entry], extra: tuple[Any, ...]) -> tuple[dict[str, Entry], tuple]:
+    if len(merged) > MAX_ENTRIES:
+        merged = {key: entry for key, entry in merged.items() if key in _memo}
+    return merged, ()
+
+
+_cache = MarshalCache(cache_path, FORMAT, _MAGIC, valid=_valid, prune=_prune, owner_only=True)
+"""The file's entries (by mode and text) and what this process learned, written at exit."""
 
 
 def install() -> None:
@@ -113,15 +122,13 @@ def _code(source: str, mode: str) -> CodeType:
         code = _from_cache(key)
         if code is None:  # (a SyntaxError is the caller's, as from compile itself)
             code = builtins.compile(source, "<string>", mode, dont_inherit=True)
-            _entries()[key] = _learned[key] = marshal.dumps(code)
-            _register()
+            _cache.learn(key, marshal.dumps(code))
         _memo[key] = code
     return code
 
 
 def _from_cache(key: str) -> CodeType | None:
-    global _rewrite
-    entry = _entries().get(key)
+    entry = _cache.entries().get(key)
     if entry is None:
         return None
     try:
@@ -129,81 +136,11 @@ def _from_cache(key: str) -> CodeType | None:
         if type(code) is not CodeType:
             raise TypeError("not a code object")
     except Exception:  # noqa: BLE001 - a damaged entry: compile it again, rewrite the file
-        del _entries()[key]
-        _rewrite = True
-        _register()
+        _cache.drop(key)
         return None
     return code
 
 
-def _digest(payload: bytes) -> bytes:
-    return zlib.crc32(payload).to_bytes(_DIGEST, "little")
-
-
-def _trusted(stat: os.stat_result) -> bool:
-    """The file is this user's and only this user may write it (it holds code that runs)."""
-    getuid = getattr(os, "getuid", None)
-    return (getuid is None or stat.st_uid == getuid()) and not stat.st_mode & 0o022
-
-
-def _read() -> dict[str, Entry]:
-    """The file's entries; {} where there is none or it is not to be trusted, and {}
-    (marked for rewriting) where it is damaged or was written by another interpreter."""
-    global _rewrite
-    path = cache_path()
-    if path is None:
-        return {}
-    try:
-        with open(path, "rb") as handle:
-            if not _trusted(os.fstat(handle.fileno())):
-                return {}
-            data = handle.read()
-    except OSError:
-        return {}  # none yet, or unreadable
-    try:
-        if data[:_DIGEST] != _digest(data[_DIGEST:]):
-            raise ValueError("a damaged cache file")
-        head, version, magic, entries = marshal.loads(data[_DIGEST:])
-        if (head, version, magic) != (FORMAT, sys.hexversion, _MAGIC) or \
-                not isinstance(entries, dict) or \
-                not all(type(entry) is bytes for entry in entries.values()):
-            raise ValueError("a foreign cache file")
-    except Exception:  # noqa: BLE001 - marshal raises EOFError, ValueError, TypeError ...
-        _rewrite = True
-        _register()
-        return {}
-    return entries
-
-
-def _entries() -> dict[str, Entry]:
-    global _disk
-    if _disk is None:
-        _disk = _read()
-    return _disk
-
-
-_registered = False
-
-
-def _register() -> None:
-    global _registered
-    if not _registered:
-        _registered = True
-        atexit.register(_write)
-
-
 def _write() -> None:
-    """Merge what this process learned into the file as it is now (another process may
-    have written it meanwhile) and replace it whole."""
-    global _rewrite, _disk
-    path = cache_path()
-    if path is None or not (_learned or _rewrite):
-        return
-    _disk = None
-    merged = {**_entries(), **_learned}
-    if len(merged) > MAX_ENTRIES:
-        merged = {key: entry for key, entry in merged.items() if key in _memo}
-    payload = marshal.dumps((FORMAT, sys.hexversion, _MAGIC, merged))
-    if write_atomic(path, _digest(payload) + payload):
-        _learned.clear()
-        _rewrite = False
+    """What the process does at exit (:meth:`MarshalCache.write`)."""
+    _cache.write()

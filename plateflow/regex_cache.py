@@ -28,17 +28,15 @@ put in ``re``'s cache: ``re.compile`` of the same text still gives ``re``'s prog
 
 from __future__ import annotations
 
-import atexit
 import contextlib
-import marshal
 import re
 import sys
-import zlib
 from array import array
 from collections.abc import Callable
 from typing import Any
 
-from plateflow.cache_home import cache_file, write_atomic
+from plateflow.cache_home import cache_file
+from plateflow.disk_cache import MarshalCache
 
 __all__ = ["compile", "cache_path"]
 
@@ -64,8 +62,6 @@ KEEP_WRITES = 64
 does not grow with patterns nobody compiles any more (each write counts one generation;
 a process that learned nothing writes nothing, so a settled cache keeps everything)."""
 
-_DIGEST = 4  # the file starts with a CRC-32 of the rest: a flipped bit must not become a
-# different program that _sre.compile would accept (it checks a program's form, not its sense)
 _WORD = "I"  # a program is kept as the bytes of an array of unsigned 32-bit words (_sre's
 # CODESIZE): marshal reads one bytes object far faster than a list of ints
 _BYPASS = re.DEBUG | re.TEMPLATE  # flags whose side effects (printing, warnings) re keeps
@@ -81,11 +77,6 @@ StartHook = Callable[[str, int, Any, list[int]], "list[int] | None"]
 """``hook(pattern, flags, parsed, program)``: the rewritten program, or None to keep it; its
 ``version`` attribute (0 to 1023) is part of the key, so a hook that changes is given a new
 number and the programs of its old version are not read back."""
-_disk: dict[tuple[str, int], Entry] | None = None  # the file's entries; None: not read yet
-_learned: dict[tuple[str, int], Entry] = {}  # entries this process added, written at exit
-_rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
-_generation = 0  # the file's count of writes
-_stamps: dict[tuple[str, int], int] = {}  # the generation that last used each entry
 
 
 def cache_path() -> Any:
@@ -145,8 +136,7 @@ def _share(pattern: str, flags: int, compiled: re.Pattern[str]) -> None:
 
 
 def _from_cache(key: tuple[str, int]) -> re.Pattern[str] | None:
-    global _rewrite
-    entry = _entries().get(key)
+    entry = _cache.entries().get(key)
     if entry is None:
         return None
     try:
@@ -154,9 +144,7 @@ def _from_cache(key: tuple[str, int]) -> re.Pattern[str] | None:
         return _sre.compile(key[0], flags, array(_WORD, program).tolist(), groups,
                             groupindex, indexgroup)
     except Exception:  # noqa: BLE001 - a damaged entry: compile it again, rewrite the file
-        del _entries()[key]
-        _rewrite = True
-        _register()
+        _cache.drop(key)
         return None
 
 
@@ -182,82 +170,36 @@ def _fresh(key: tuple[str, int], flags: int | None = None,
     except Exception:  # noqa: BLE001 - re.compile raises the error the user should see
         return re.compile(pattern, flags)
     if cache_path() is not None:
-        _entries()[key] = entry
-        _learned[key] = entry
-        _register()
+        _cache.learn(key, entry)
     return compiled
 
 
-def _digest(payload: bytes) -> bytes:
-    return zlib.crc32(payload).to_bytes(_DIGEST, "little")
+def _valid(entries: Any, generation: Any, stamps: Any) -> bool:
+    """A file's entries, count of writes and stamps have this cache's form."""
+    return isinstance(entries, dict) and type(generation) is int and isinstance(stamps, dict)
 
 
-def _read() -> dict[tuple[str, int], Entry]:
-    """The file's entries; {} where there is none, and {} (marked for rewriting) where it
-    is damaged or was written by another interpreter."""
-    global _rewrite, _generation, _stamps
-    _generation, _stamps = 0, {}
-    path = cache_path()
-    if path is None:
-        return {}
-    try:
-        data = path.read_bytes()
-    except OSError:
-        return {}  # none yet, or unreadable
-    try:
-        if data[:_DIGEST] != _digest(data[_DIGEST:]):
-            raise ValueError("a damaged cache file")
-        head, version, magic, entries, generation, stamps = marshal.loads(data[_DIGEST:])
-        if (head, version, magic) != (FORMAT, sys.hexversion, _MAGIC) or \
-                not isinstance(entries, dict) or not isinstance(stamps, dict):
-            raise ValueError("a foreign cache file")
-    except Exception:  # noqa: BLE001 - marshal raises EOFError, ValueError, TypeError ...
-        _rewrite = True
-        _register()
-        return {}
-    _generation, _stamps = int(generation), stamps
-    return entries
-
-
-def _entries() -> dict[tuple[str, int], Entry]:
-    global _disk
-    if _disk is None:
-        _disk = _read()
-    return _disk
-
-
-_registered = False
-
-
-def _register() -> None:
-    global _registered
-    if not _registered:
-        _registered = True
-        atexit.register(_write)
-
-
-def _write() -> None:
-    """Merge what this process learned into the file as it is now (another process may
-    have written it meanwhile) and replace it whole."""
-    global _rewrite, _disk
-    path = cache_path()
-    if path is None or not (_learned or _rewrite):
-        return
-    _disk = None
-    merged = {**_entries(), **_learned}
-    generation = _generation + 1
-    stamps = {key: _stamps.get(key, generation) for key in merged}
+def _prune(merged: dict[tuple[str, int], Entry], extra: tuple[Any, ...]
+           ) -> tuple[dict[tuple[str, int], Entry], tuple[Any, ...]]:
+    """The entries used by one of the last KEEP_WRITES writing processes (this one counts
+    as the next), at most MAX_ENTRIES of them; with the file's count of writes and stamps."""
+    written, old_stamps = extra
+    generation = int(written) + 1
+    stamps = {key: old_stamps.get(key, generation) for key in merged}
     used = [*_memo, *_started]
     stamps.update((key, generation) for key in used if key in merged)  # used now
     merged = {key: entry for key, entry in merged.items()
               if stamps[key] > generation - KEEP_WRITES}
     if len(merged) > MAX_ENTRIES:
         merged = {key: merged[key] for key in used if key in merged}
-    stamps = {key: stamps[key] for key in merged}
-    try:
-        payload = marshal.dumps((FORMAT, sys.hexversion, _MAGIC, merged, generation, stamps))
-    except ValueError:  # pragma: no cover - a value marshal cannot write: no cache
-        return
-    if write_atomic(path, _digest(payload) + payload):
-        _learned.clear()
-        _rewrite = False
+    return merged, (generation, {key: stamps[key] for key in merged})
+
+
+_cache = MarshalCache(cache_path, FORMAT, _MAGIC, valid=_valid, prune=_prune, extra=(0, {}))
+"""The file's entries, its count of writes (``extra[0]``) and the generation that last used
+each entry (``extra[1]``), and what this process learned, written at exit."""
+
+
+def _write() -> None:
+    """What the process does at exit (:meth:`MarshalCache.write`)."""
+    _cache.write()

@@ -2,9 +2,8 @@
 (issue 15) gives the methods ``exec`` and the annotations ``compile`` would have made, or
 is not used.
 
-Each test has its own ``$PLATEFLOW_HOME`` (where the cache file lives) and a fresh
-in-process state; a "second process" is simulated by writing the file at "exit" and
-forgetting everything, as a new process would.  The cache is put in front of
+Each test has its own ``$PLATEFLOW_HOME`` and a fresh in-process state
+(:mod:`tests.loop.cache_state`).  The cache is put in front of
 :mod:`dataclasses` only for the test (the CLI installs it for good).
 """
 
@@ -23,30 +22,15 @@ from pathlib import Path
 import pytest
 
 from plateflow import code_cache
+from tests.loop.cache_state import next_process as _next_process
 
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _forget() -> None:
-    """What a new process knows: nothing."""
-    code_cache._disk = None
-    code_cache._learned.clear()
-    code_cache._memo.clear()
-    code_cache._rewrite = False
-
-
 @pytest.fixture
-def home(tmp_path, monkeypatch):
-    monkeypatch.setenv("PLATEFLOW_HOME", str(tmp_path))
-    monkeypatch.delenv("PLATEFLOW_YAML_CACHE", raising=False)
-    _forget()
-    yield tmp_path
-    _forget()
-
-
-def _next_process() -> None:
-    code_cache._write()  # what the process does at exit
-    _forget()
+def home(cache_home):
+    """A home of the test's own (tests/loop/conftest.py)."""
+    return cache_home
 
 
 def _define(cached: bool, monkeypatch) -> tuple[type, type]:
@@ -96,11 +80,11 @@ def _same_classes(cached: tuple[type, type], plain: tuple[type, type]) -> None:
 def test_methods_made_through_the_cache_are_execs_own(home, monkeypatch):
     plain = _define(False, monkeypatch)
     first = _define(True, monkeypatch)
-    assert code_cache._learned  # compiled, to be written at exit
+    assert code_cache._cache.learned  # compiled, to be written at exit
     _same_classes(first, plain)
     _next_process()
     second = _define(True, monkeypatch)
-    assert not code_cache._learned  # every text came back from the file
+    assert not code_cache._cache.learned  # every text came back from the file
     _same_classes(second, plain)
 
 
@@ -134,12 +118,12 @@ def test_a_damaged_foreign_or_shared_file_is_not_read(home, monkeypatch, spoil):
     else:
         path.chmod(0o666)  # anyone could have put code in it
     again = _define(True, monkeypatch)
-    assert code_cache._learned  # compiled as usual
+    assert code_cache._cache.learned  # compiled as usual
     _same_classes(again, plain)
     _next_process()  # the file is replaced by a good one, this user's alone
     assert path.stat().st_mode & 0o777 == 0o600
     _define(True, monkeypatch)
-    assert not code_cache._learned
+    assert not code_cache._cache.learned
 
 
 def test_annotations_compiled_through_the_cache_are_compiles_own(home, monkeypatch):
@@ -156,7 +140,7 @@ def test_annotations_compiled_through_the_cache_are_compiles_own(home, monkeypat
             assert ours == theirs and ours.__forward_code__ == theirs.__forward_code__
         assert hints == {"a": float | None, "b": list[tuple[int, str]]}
         _next_process()
-    assert not code_cache._learned and code_cache.cache_path().exists()
+    assert not code_cache._cache.learned and code_cache.cache_path().exists()
 
 
 class _Hinted:

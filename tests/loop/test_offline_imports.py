@@ -94,9 +94,11 @@ def _under(modules: set[str], *packages: str) -> list[str]:
 def test_help_loads_no_command_code_and_no_model_library(tmp_path):
     output, modules = _cli_modules(tmp_path, "--help")
     assert "translate" in output and "runs" in output  # the same help, every command listed
-    # (and the cache of dataclass methods, which the CLI installs before typer defines any)
+    # (and the cache of dataclass methods, which the CLI installs before typer defines any,
+    # with the file form it shares with the pattern cache)
     assert _under(modules, "plateflow") == ["plateflow", "plateflow.cache_home", "plateflow.cli",
-                                            "plateflow.cli.main", "plateflow.code_cache"]
+                                            "plateflow.cli.main", "plateflow.code_cache",
+                                            "plateflow.disk_cache"]
     assert _under(modules, "pydantic", "pint", "yaml", "sqlite3", "numpy", "httpx") == []
 
 

@@ -1,9 +1,8 @@
 """The on-disk cache of compiled regular expressions (issue 15) gives ``re.compile``'s
 pattern, or is not used.
 
-Each test has its own ``$PLATEFLOW_HOME`` (where the cache file lives) and a fresh
-in-process state, so a "second process" is simulated by writing the file at "exit" and
-forgetting everything, as a new process would.
+Each test has its own ``$PLATEFLOW_HOME`` and a fresh in-process state
+(:mod:`tests.loop.cache_state`).
 """
 
 from __future__ import annotations
@@ -25,31 +24,18 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from plateflow import regex_cache  # noqa: E402
+from plateflow.disk_cache import digest  # noqa: E402
 from plateflow.parse.lazy import LazyPattern  # noqa: E402
+from tests.loop.cache_state import forget as _forget  # noqa: E402
+from tests.loop.cache_state import next_process as _next_process  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _forget() -> None:
-    """What a new process knows: nothing."""
-    regex_cache._memo.clear()
-    regex_cache._disk = None
-    regex_cache._learned.clear()
-    regex_cache._rewrite = False
-
-
 @pytest.fixture
-def home(tmp_path, monkeypatch):
-    monkeypatch.setenv("PLATEFLOW_HOME", str(tmp_path))
-    monkeypatch.delenv("PLATEFLOW_YAML_CACHE", raising=False)
-    _forget()
-    yield tmp_path
-    _forget()
-
-
-def _next_process() -> None:
-    regex_cache._write()  # what the process does at exit
-    _forget()
+def home(cache_home):
+    """A home of the test's own (tests/loop/conftest.py)."""
+    return cache_home
 
 
 def _same(cached: re.Pattern[str], pattern: str, flags: int) -> None:
@@ -84,7 +70,7 @@ def test_every_project_pattern_comes_back_from_the_file_equal_to_re_compile(home
     assert _cache_file(home).stat().st_size > 0
     for pattern, flags in patterns:
         _same(regex_cache.compile(pattern, flags), pattern, flags)
-    assert not regex_cache._learned  # every one was read from the file, none compiled anew
+    assert not regex_cache._cache.learned  # every one was read from the file, none compiled anew
 
 
 GERMAN = ("Durchführung:\n1. 50 µl Probe in jede Kavität pipettieren.\n2. Die Platte 1 Stunde "
@@ -99,7 +85,7 @@ def test_a_translation_leaves_its_patterns_in_the_file_and_reads_them_back(tmp_p
     env.pop("PLATEFLOW_YAML_CACHE", None)
     script = ("import sys; from plateflow.parse import parse_protocol; from plateflow import "
               "regex_cache as r; parse_protocol(open(sys.argv[1]).read()); "
-              f"parse_protocol({GERMAN!r}); print(len(r._learned), len(r._memo))")
+              f"parse_protocol({GERMAN!r}); print(len(r._cache.learned), len(r._memo))")
     example = str(REPO / "examples" / "elisa_kit_manual.txt")
     runs = [subprocess.run([sys.executable, "-c", script, example], text=True,
                            env={**env, "PYTHONHASHSEED": seed}, capture_output=True,
@@ -128,29 +114,29 @@ def test_a_damaged_or_foreign_file_is_ignored_and_written_again(home, damage):
     elif damage == "foreign":  # a whole, well-formed file from another interpreter
         payload = marshal.dumps((regex_cache.FORMAT, sys.hexversion + 1, regex_cache._MAGIC,
                                  *marshal.loads(data[4:])[3:]))
-        path.write_bytes(regex_cache._digest(payload) + payload)
+        path.write_bytes(digest(payload) + payload)
     else:
         path.write_bytes(b"")
     for pattern, flags in patterns:
         _same(regex_cache.compile(pattern, flags), pattern, flags)
-    assert len(regex_cache._learned) == len(patterns)  # compiled anew, not read
+    assert len(regex_cache._cache.learned) == len(patterns)  # compiled anew, not read
     _next_process()
     again = path.read_bytes()
-    assert again[:4] == regex_cache._digest(again[4:])  # the file is whole again ...
+    assert again[:4] == digest(again[4:])  # the file is whole again ...
     assert marshal.loads(again[4:]) == marshal.loads(data[4:])  # ... with the same entries
     for pattern, flags in patterns:
         _same(regex_cache.compile(pattern, flags), pattern, flags)
-    assert not regex_cache._learned
+    assert not regex_cache._cache.learned
 
 
 def test_an_entry_sre_refuses_is_compiled_again(home):
     regex_cache.compile(r"a(b|c)+d")
     _next_process()
-    entries = regex_cache._entries()
+    entries = regex_cache._cache.entries()
     flags, program, groups, index, names = entries[(r"a(b|c)+d", 0)]
     entries[(r"a(b|c)+d", 0)] = (flags, program[:8], groups, index, names)  # no longer a program
     _same(regex_cache.compile(r"a(b|c)+d"), r"a(b|c)+d", 0)
-    assert (r"a(b|c)+d", 0) in regex_cache._learned
+    assert (r"a(b|c)+d", 0) in regex_cache._cache.learned
 
 
 def test_a_full_file_keeps_what_this_process_used(home, monkeypatch):
@@ -161,7 +147,7 @@ def test_a_full_file_keeps_what_this_process_used(home, monkeypatch):
     regex_cache.compile(r"old0")  # read from the file
     regex_cache.compile(r"new")  # learned: six entries now
     _next_process()
-    assert sorted(regex_cache._entries()) == [("new", 0), ("old0", 0)]
+    assert sorted(regex_cache._cache.entries()) == [("new", 0), ("old0", 0)]
 
 
 def test_an_entry_no_writing_process_used_for_long_is_dropped(home, monkeypatch):
@@ -173,7 +159,7 @@ def test_an_entry_no_writing_process_used_for_long_is_dropped(home, monkeypatch)
         regex_cache.compile(r"kept")
         regex_cache.compile(rf"new{n}")
         _next_process()
-    keys = sorted(regex_cache._entries())
+    keys = sorted(regex_cache._cache.entries())
     assert ("kept", 0) in keys and ("forgotten", 0) not in keys
     assert ("new0", 0) not in keys and ("new3", 0) in keys  # new0: used 4 writes ago
     regex_cache.compile(r"kept")  # a process that learns nothing writes nothing
@@ -209,7 +195,7 @@ def test_errors_and_other_kinds_are_re_compiles_own(home):
     assert regex_cache.compile(r"a", re.I) is regex_cache.compile(r"a", re.IGNORECASE)
     shared = regex_cache.compile(r"\bplate(s?)\b")  # re's own cache holds it, as re.compile's
     assert re.compile(r"\bplate(s?)\b") is shared
-    assert not any(key[0] == rb"\d+" for key in regex_cache._learned)
+    assert not any(key[0] == rb"\d+" for key in regex_cache._cache.learned)
 
 
 _ATOM = st.sampled_from([r"a", r"B", r"\d", r"\w", r"\s", r"\b", r".", r"[a-f]", r"[^xyz]",
@@ -253,7 +239,7 @@ def test_random_patterns_read_back_equal_and_match_alike(tmp_path_factory, patte
         regex_cache.compile(pattern, flags)
         _next_process()
         cached = regex_cache.compile(pattern, flags)
-        assert not regex_cache._learned
+        assert not regex_cache._cache.learned
     finally:
         _forget()
         if saved is None:
@@ -283,12 +269,12 @@ def test_processes_writing_at_once_leave_one_whole_file(tmp_path):
         assert [w.wait(timeout=120) for w in writers] == [0, 0, 0, 0]
         assert [p.name for p in tmp_path.iterdir() if p.suffix == ".tmp"] == []
         data = _cache_file(tmp_path).read_bytes()
-        assert data[:4] == regex_cache._digest(data[4:])
+        assert data[:4] == digest(data[4:])
         entries = marshal.loads(data[4:])[3]
         assert len(entries) >= 60  # at least the last writer's patterns
         for pattern, flags in entries:
             _forget()
-            regex_cache._disk = entries
+            regex_cache._cache.disk = entries
             _same(regex_cache.compile(pattern, flags), pattern, flags)
     _forget()
 
@@ -298,4 +284,5 @@ def test_the_cache_module_imports_nothing_of_plateflow_but_its_folder():
             "print(sorted(m for m in sys.modules if m.startswith('plateflow')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, env={**os.environ, "PYTHONPATH": str(REPO)}).stdout
-    assert out.strip() == "['plateflow', 'plateflow.cache_home', 'plateflow.regex_cache']"
+    assert out.strip() == ("['plateflow', 'plateflow.cache_home', 'plateflow.disk_cache', "
+                           "'plateflow.regex_cache']")

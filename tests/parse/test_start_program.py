@@ -113,8 +113,8 @@ def test_a_hook_of_another_version_writes_its_own_program(tmp_path, monkeypatch)
     for a newer one (each is compiled by its own hook)."""
     monkeypatch.setenv("PLATEFLOW_HOME", str(tmp_path))
     monkeypatch.setattr(regex_cache, "_started", {})
-    monkeypatch.setattr(regex_cache, "_disk", None)
-    monkeypatch.setattr(regex_cache, "_learned", {})
+    monkeypatch.setattr(regex_cache._cache, "disk", None)  # the file is read again
+    monkeypatch.setattr(regex_cache._cache, "learned", {})
     seen: list[int] = []
 
     def hook(version: int):
