@@ -1,14 +1,15 @@
 """Benchmark: start-up of the ``plateflow`` command, against ``python -c pass`` in the same run.
 
 Each round runs, in a fresh interpreter: ``python -c pass`` (the floor any Python command
-pays), ``plateflow --help``, and ``plateflow translate`` of the bundled kit-manual example
-with its layout (offline parser and validator, a throw-away run store and output folder).
-Rounds interleave the three so that load on a shared machine hits them alike; the figures
+pays), ``plateflow --help``, ``plateflow parse`` of the bundled kit-manual example (the
+offline parser's start-up: its imports, models and patterns) and ``plateflow translate`` of
+it with its layout (offline parser and validator, a throw-away run store and output folder).
+Rounds interleave them so that load on a shared machine hits them alike; the figures
 are medians of wall-clock seconds, with the same figure minus the ``python -c pass`` floor,
 and the median CPU seconds (user + system) of the child process, which swings far less
 than wall time when other work shares the CPUs (wall time then includes waiting for a CPU).
 
-Targets (issue 15): ``--help`` <= 0.15 s and ``translate`` <= 0.3 s.
+Targets (issue 15): ``--help`` <= 0.15 s, ``parse`` and ``translate`` <= 0.3 s.
 
 Bytecode: an installed plateflow has its ``.pyc`` files, so the children may write and
 read them, in a throw-away cache folder (``PYTHONPYCACHEPREFIX``) even where the shell
@@ -77,6 +78,7 @@ def main() -> None:
         commands = {
             "python -c pass": [sys.executable, "-c", "pass"],
             "plateflow --help": [sys.executable, "-c", CLI, "--help"],
+            "plateflow parse": [sys.executable, "-c", CLI, "parse", str(EXAMPLE)],
             "plateflow translate": [sys.executable, "-c", CLI, "translate", str(EXAMPLE),
                                     "-l", str(LAYOUT), "-o", str(Path(tmp) / "out"), "-q",
                                     "--store", str(Path(tmp) / "runs.sqlite")],
@@ -107,7 +109,7 @@ def main() -> None:
                 cpus[name].append(cpu)
     floor = statistics.median(times["python -c pass"])
     cpu_floor = statistics.median(cpus["python -c pass"])
-    targets = {"plateflow --help": 0.15, "plateflow translate": 0.30}
+    targets = {"plateflow --help": 0.15, "plateflow parse": 0.30, "plateflow translate": 0.30}
     print(f"{rounds} rounds, medians (s); python {sys.version.split()[0]}, "
           f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}, "
           f"{'no bytecode cache' if options.no_bytecode else 'bytecode cached'}")

@@ -38,7 +38,7 @@ from typing import Any
 from plateflow.cache_home import cache_file
 from plateflow.disk_cache import MarshalCache
 
-__all__ = ["compile", "cache_path"]
+__all__ = ["compile", "cache_path", "install"]
 
 try:  # CPython's internals (3.11+); without them this module is just re.compile
     import _sre
@@ -46,6 +46,7 @@ try:  # CPython's internals (3.11+); without them this module is just re.compile
 
     _MAGIC: int | None = int(_sre.MAGIC)
     _code = _compiler._code
+    _plain = _compiler.compile  # re's own compiler, which install() puts this cache in front of
     _parse = _parser.parse
     if array("I").itemsize != _sre.CODESIZE:
         raise ImportError("the program's word size is not 32 bits")
@@ -109,6 +110,35 @@ def compile(pattern: str, flags: int = 0,  # noqa: A001 - re's name
     return compiled
 
 
+_hooked = 0  # start hooks running now (they compile probes of their own)
+
+
+def install() -> None:
+    """Put the cache in front of ``re``'s own compiler, for every pattern the process compiles
+    from then on: the standard library's and pydantic's at import, the parser's inline
+    ``re.search``/``re.sub`` texts (~110 patterns of a CLI translate, ~27 ms, were compiled in
+    every process).  ``re`` still keeps each pattern in its own cache; a pattern whose text
+    or flags this cache does not take (bytes, DEBUG), a start hook's probes and every
+    pattern past MAX_ENTRIES in one process (a server building patterns from what it is
+    sent) are compiled by ``re`` as usual.  Idempotent; only the CLI installs it, when it
+    loads a command (:func:`plateflow.cli.main._load`)."""
+    if _MAGIC is not None and cache_path() is not None and _compiler.compile is _plain:
+        _compiler.compile = _through_cache
+
+
+def _through_cache(pattern: Any, flags: int = 0) -> re.Pattern[Any]:
+    """``re._compiler.compile(pattern, flags)``, as ``re`` calls it (flags an int; ``re``
+    keeps what this returns in its own cache)."""
+    if type(pattern) is not str or flags & _BYPASS or len(_memo) >= MAX_ENTRIES or _hooked:
+        # (a start hook's own probes are made once per program it rewrites: not worth keeping)
+        return _plain(pattern, flags)
+    key = (pattern, flags)
+    found = _memo.get(key)
+    if found is None:
+        found = _memo[key] = _from_cache(key) or _fresh(key)
+    return found
+
+
 def _compile_started(pattern: str, flags: int, start: StartHook) -> re.Pattern[str]:
     # the hook's version is in the key too: a program a changed hook wrote is not read back
     key = (pattern, flags | _START_KEY | (int(getattr(start, "version", 0)) % 1024) << 20)
@@ -159,7 +189,12 @@ def _fresh(key: tuple[str, int], flags: int | None = None,
         state = parsed.state
         program = list(map(int, _code(parsed, flags)))  # opcodes are int subclasses
         if start is not None:
-            program = start(pattern, flags, parsed, program) or program
+            global _hooked
+            _hooked += 1
+            try:
+                program = start(pattern, flags, parsed, program) or program
+            finally:
+                _hooked -= 1
         indexgroup: list[Any] = [None] * state.groups
         for name, index in state.groupdict.items():
             indexgroup[index] = name
@@ -167,8 +202,8 @@ def _fresh(key: tuple[str, int], flags: int | None = None,
                                 state.groupdict, tuple(indexgroup))
         entry: Entry = (flags | state.flags, array(_WORD, program).tobytes(),
                         state.groups - 1, dict(state.groupdict), tuple(indexgroup))
-    except Exception:  # noqa: BLE001 - re.compile raises the error the user should see
-        return re.compile(pattern, flags)
+    except Exception:  # noqa: BLE001 - re's compiler raises the error the user should see
+        return _plain(pattern, flags)  # (not re.compile: install() routes that back here)
     if cache_path() is not None:
         _cache.learn(key, entry)
     return compiled

@@ -215,6 +215,12 @@ def _load(name: str) -> Any:
     """Import the module of command ``name`` and build its click command."""
     from typer.main import get_command_from_info, get_group_from_info
 
+    from plateflow import regex_cache
+
+    # re's own compiles through the on-disk cache from here on: the command's modules and
+    # its work (the parser's inline patterns: ~12 ms of a translate's CPU).  Not for the top
+    # level's --help, which compiles a few patterns only and would read the whole file.
+    regex_cache.install()
     module, _ = COMMANDS[name]
     importlib.import_module(f"plateflow.cli.cmd_{module}")
     for info in app.registered_commands:

@@ -2,11 +2,14 @@
 pattern, or is not used.
 
 Each test has its own ``$PLATEFLOW_HOME`` and a fresh in-process state
-(:mod:`tests.loop.cache_state`).
+(:mod:`tests.loop.cache_state`).  The reference is ``re``'s own compiler
+(``regex_cache._plain``): once the CLI is imported, ``re.compile`` itself goes through the
+cache.
 """
 
 from __future__ import annotations
 
+import ast
 import gc
 import importlib
 import marshal
@@ -39,7 +42,7 @@ def home(cache_home):
 
 
 def _same(cached: re.Pattern[str], pattern: str, flags: int) -> None:
-    fresh = re.compile(pattern, flags)
+    fresh = regex_cache._plain(pattern, int(flags))  # re's own compiler
     assert cached == fresh  # CPython compares pattern text, flags and program
     assert (cached.groups, dict(cached.groupindex)) == (fresh.groups, dict(fresh.groupindex))
 
@@ -198,6 +201,81 @@ def test_errors_and_other_kinds_are_re_compiles_own(home):
     assert not any(key[0] == rb"\d+" for key in regex_cache._cache.learned)
 
 
+def test_re_itself_compiles_through_the_file_once_installed(home, monkeypatch):
+    from plateflow.parse.first_chars import first_char_class, start_program
+
+    monkeypatch.setattr(re._compiler, "compile", regex_cache._plain)  # as before install
+    regex_cache.install()
+    regex_cache.install()  # idempotent: one layer
+    assert re._compiler.compile is regex_cache._through_cache
+    patterns = [(r"(?P<n>\d+)\s*(µl|ml)\b", int(re.I)), (r"^wash\s+(\d)x?$", int(re.M))]
+    learned = []
+    for _ in range(2):
+        re.purge()  # re's own cache: empty, as in a new process
+        for pattern, flags in patterns:
+            _same(re.compile(pattern, flags), pattern, flags)
+        assert [m.group("n") for m in re.finditer(patterns[0][0], "5 µl, 50 ML", re.I)] == \
+            ["5", "50"]
+        with pytest.raises(re.error) as error:  # re's error, not a recursion
+            re.compile(r"(unclosed")
+        assert "missing )" in str(error.value)
+        assert re.compile(rb"\d+") == regex_cache._plain(rb"\d+", 0)  # bytes: re's own
+        regex_cache.compile(r"\bshak(?:e|ing)\b", re.I, start=start_program)
+        learned.append(sorted(regex_cache._cache.learned))
+        _next_process()
+    first, second = learned
+    assert set(patterns) <= set(first)
+    probe = first_char_class(r"\bshak(?:e|ing)\b", re.I)  # what the start hook compiles
+    assert probe and not any(key[0] == probe for key in first)  # made once, not kept
+    assert second == []  # all of them read back from the file
+
+
+_CLI_REPORT = ("import atexit, re, sys\n"
+               "from plateflow import regex_cache as r\n"
+               "through, seen = r._through_cache, set()\n"
+               "def counted(pattern, flags=0):\n"
+               "    if not r._hooked:  # (a start hook's probes are re's alone)\n"
+               "        seen.add((pattern, flags))\n"
+               "    return through(pattern, flags)\n"
+               "r._through_cache = counted  # what install() puts in front of re\n"
+               "atexit.register(lambda: print('CACHE', re._compiler.compile is counted,"
+               " len(r._cache.learned), repr(sorted(seen, key=repr))))\n"  # last: after the write
+               "from plateflow.cli.main import app\n"
+               "sys.argv = ['plateflow'] + sys.argv[1:]\n"
+               "app()\n")
+
+
+def _cli_cache(home: Path, *args: str) -> tuple[bool, int, list[tuple[str, int]]]:
+    """(installed, entries left unwritten, patterns re compiled through the cache) of one
+    CLI call in a fresh interpreter."""
+    env = {**os.environ, "PLATEFLOW_HOME": str(home), "PYTHONPATH": str(REPO)}
+    env.pop("PLATEFLOW_YAML_CACHE", None)
+    done = subprocess.run([sys.executable, "-c", _CLI_REPORT, *args], cwd=home, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    head, installed, left, seen = done.stdout.rstrip("\n").rsplit("\n", 1)[-1].split(" ", 3)
+    assert head == "CACHE", done.stdout
+    return installed == "True", int(left), ast.literal_eval(seen)
+
+
+def test_a_command_compiles_res_own_patterns_through_the_file_and_help_does_not(tmp_path):
+    example = str(REPO / "examples" / "elisa_kit_manual.txt")
+    assert _cli_cache(tmp_path, "--help") == (False, 0, [])  # top-level help: re as it is
+    installed, left, seen = _cli_cache(tmp_path, "parse", example)
+    assert installed and left == 0 and len(seen) > 20  # the parser's re.search texts ...
+    data = _cache_file(tmp_path).read_bytes()
+    entries = marshal.loads(data[4:])[3]
+    assert set(_kept(seen)) <= set(entries)  # ... are in the file
+    installed, left, seen = _cli_cache(tmp_path, "parse", example)  # (the YAML cache is warm
+    assert installed and left == 0 and _kept(seen)  # now: yaml's own patterns are not made)
+    assert _cache_file(tmp_path).read_bytes() == data  # all read back: nothing new to write
+
+
+def _kept(keys: list[tuple[str, int]]) -> list[tuple[str, int]]:
+    """The keys the file is to keep: a text's (not bytes) without re's DEBUG and TEMPLATE."""
+    return [key for key in keys if type(key[0]) is str and not key[1] & (re.DEBUG | re.TEMPLATE)]
+
+
 _ATOM = st.sampled_from([r"a", r"B", r"\d", r"\w", r"\s", r"\b", r".", r"[a-f]", r"[^xyz]",
                          r"é", r"µ", r"\.", r"[\d,]", r"ß", r"K", r"İ"])
 
@@ -228,7 +306,7 @@ def _numbered(pattern: str) -> str:
 def test_random_patterns_read_back_equal_and_match_alike(tmp_path_factory, pattern, flags,
                                                           texts):
     try:
-        fresh = re.compile(pattern, flags)
+        fresh = regex_cache._plain(pattern, flags)
     except re.error:
         return  # e.g. a lookbehind of variable width: not a pattern for either
     home = tmp_path_factory.mktemp("home")
