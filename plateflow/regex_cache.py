@@ -28,19 +28,17 @@ put in ``re``'s cache: ``re.compile`` of the same text still gives ``re``'s prog
 
 from __future__ import annotations
 
-import atexit
 import contextlib
-import marshal
 import re
 import sys
-import zlib
 from array import array
 from collections.abc import Callable
 from typing import Any
 
-from plateflow.cache_home import cache_file, write_atomic
+from plateflow.cache_home import cache_file
+from plateflow.disk_cache import MarshalCache
 
-__all__ = ["compile", "cache_path"]
+__all__ = ["compile", "cache_path", "install"]
 
 try:  # CPython's internals (3.11+); without them this module is just re.compile
     import _sre
@@ -48,6 +46,7 @@ try:  # CPython's internals (3.11+); without them this module is just re.compile
 
     _MAGIC: int | None = int(_sre.MAGIC)
     _code = _compiler._code
+    _plain = _compiler.compile  # re's own compiler, which install() puts this cache in front of
     _parse = _parser.parse
     if array("I").itemsize != _sre.CODESIZE:
         raise ImportError("the program's word size is not 32 bits")
@@ -64,8 +63,6 @@ KEEP_WRITES = 64
 does not grow with patterns nobody compiles any more (each write counts one generation;
 a process that learned nothing writes nothing, so a settled cache keeps everything)."""
 
-_DIGEST = 4  # the file starts with a CRC-32 of the rest: a flipped bit must not become a
-# different program that _sre.compile would accept (it checks a program's form, not its sense)
 _WORD = "I"  # a program is kept as the bytes of an array of unsigned 32-bit words (_sre's
 # CODESIZE): marshal reads one bytes object far faster than a list of ints
 _BYPASS = re.DEBUG | re.TEMPLATE  # flags whose side effects (printing, warnings) re keeps
@@ -81,11 +78,6 @@ StartHook = Callable[[str, int, Any, list[int]], "list[int] | None"]
 """``hook(pattern, flags, parsed, program)``: the rewritten program, or None to keep it; its
 ``version`` attribute (0 to 1023) is part of the key, so a hook that changes is given a new
 number and the programs of its old version are not read back."""
-_disk: dict[tuple[str, int], Entry] | None = None  # the file's entries; None: not read yet
-_learned: dict[tuple[str, int], Entry] = {}  # entries this process added, written at exit
-_rewrite = False  # the file was damaged or foreign: write it even if nothing was learned
-_generation = 0  # the file's count of writes
-_stamps: dict[tuple[str, int], int] = {}  # the generation that last used each entry
 
 
 def cache_path() -> Any:
@@ -118,6 +110,35 @@ def compile(pattern: str, flags: int = 0,  # noqa: A001 - re's name
     return compiled
 
 
+_hooked = 0  # start hooks running now (they compile probes of their own)
+
+
+def install() -> None:
+    """Put the cache in front of ``re``'s own compiler, for every pattern the process compiles
+    from then on: the standard library's and pydantic's at import, the parser's inline
+    ``re.search``/``re.sub`` texts (~110 patterns of a CLI translate, ~27 ms, were compiled in
+    every process).  ``re`` still keeps each pattern in its own cache; a pattern whose text
+    or flags this cache does not take (bytes, DEBUG), a start hook's probes and every
+    pattern past MAX_ENTRIES in one process (a server building patterns from what it is
+    sent) are compiled by ``re`` as usual.  Idempotent; only the CLI installs it, when it
+    loads a command (:func:`plateflow.cli.main._load`)."""
+    if _MAGIC is not None and cache_path() is not None and _compiler.compile is _plain:
+        _compiler.compile = _through_cache
+
+
+def _through_cache(pattern: Any, flags: int = 0) -> re.Pattern[Any]:
+    """``re._compiler.compile(pattern, flags)``, as ``re`` calls it (flags an int; ``re``
+    keeps what this returns in its own cache)."""
+    if type(pattern) is not str or flags & _BYPASS or len(_memo) >= MAX_ENTRIES or _hooked:
+        # (a start hook's own probes are made once per program it rewrites: not worth keeping)
+        return _plain(pattern, flags)
+    key = (pattern, flags)
+    found = _memo.get(key)
+    if found is None:
+        found = _memo[key] = _from_cache(key) or _fresh(key)
+    return found
+
+
 def _compile_started(pattern: str, flags: int, start: StartHook) -> re.Pattern[str]:
     # the hook's version is in the key too: a program a changed hook wrote is not read back
     key = (pattern, flags | _START_KEY | (int(getattr(start, "version", 0)) % 1024) << 20)
@@ -145,8 +166,7 @@ def _share(pattern: str, flags: int, compiled: re.Pattern[str]) -> None:
 
 
 def _from_cache(key: tuple[str, int]) -> re.Pattern[str] | None:
-    global _rewrite
-    entry = _entries().get(key)
+    entry = _cache.entries().get(key)
     if entry is None:
         return None
     try:
@@ -154,9 +174,7 @@ def _from_cache(key: tuple[str, int]) -> re.Pattern[str] | None:
         return _sre.compile(key[0], flags, array(_WORD, program).tolist(), groups,
                             groupindex, indexgroup)
     except Exception:  # noqa: BLE001 - a damaged entry: compile it again, rewrite the file
-        del _entries()[key]
-        _rewrite = True
-        _register()
+        _cache.drop(key)
         return None
 
 
@@ -171,7 +189,12 @@ def _fresh(key: tuple[str, int], flags: int | None = None,
         state = parsed.state
         program = list(map(int, _code(parsed, flags)))  # opcodes are int subclasses
         if start is not None:
-            program = start(pattern, flags, parsed, program) or program
+            global _hooked
+            _hooked += 1
+            try:
+                program = start(pattern, flags, parsed, program) or program
+            finally:
+                _hooked -= 1
         indexgroup: list[Any] = [None] * state.groups
         for name, index in state.groupdict.items():
             indexgroup[index] = name
@@ -179,85 +202,39 @@ def _fresh(key: tuple[str, int], flags: int | None = None,
                                 state.groupdict, tuple(indexgroup))
         entry: Entry = (flags | state.flags, array(_WORD, program).tobytes(),
                         state.groups - 1, dict(state.groupdict), tuple(indexgroup))
-    except Exception:  # noqa: BLE001 - re.compile raises the error the user should see
-        return re.compile(pattern, flags)
+    except Exception:  # noqa: BLE001 - re's compiler raises the error the user should see
+        return _plain(pattern, flags)  # (not re.compile: install() routes that back here)
     if cache_path() is not None:
-        _entries()[key] = entry
-        _learned[key] = entry
-        _register()
+        _cache.learn(key, entry)
     return compiled
 
 
-def _digest(payload: bytes) -> bytes:
-    return zlib.crc32(payload).to_bytes(_DIGEST, "little")
+def _valid(entries: Any, generation: Any, stamps: Any) -> bool:
+    """A file's entries, count of writes and stamps have this cache's form."""
+    return isinstance(entries, dict) and type(generation) is int and isinstance(stamps, dict)
 
 
-def _read() -> dict[tuple[str, int], Entry]:
-    """The file's entries; {} where there is none, and {} (marked for rewriting) where it
-    is damaged or was written by another interpreter."""
-    global _rewrite, _generation, _stamps
-    _generation, _stamps = 0, {}
-    path = cache_path()
-    if path is None:
-        return {}
-    try:
-        data = path.read_bytes()
-    except OSError:
-        return {}  # none yet, or unreadable
-    try:
-        if data[:_DIGEST] != _digest(data[_DIGEST:]):
-            raise ValueError("a damaged cache file")
-        head, version, magic, entries, generation, stamps = marshal.loads(data[_DIGEST:])
-        if (head, version, magic) != (FORMAT, sys.hexversion, _MAGIC) or \
-                not isinstance(entries, dict) or not isinstance(stamps, dict):
-            raise ValueError("a foreign cache file")
-    except Exception:  # noqa: BLE001 - marshal raises EOFError, ValueError, TypeError ...
-        _rewrite = True
-        _register()
-        return {}
-    _generation, _stamps = int(generation), stamps
-    return entries
-
-
-def _entries() -> dict[tuple[str, int], Entry]:
-    global _disk
-    if _disk is None:
-        _disk = _read()
-    return _disk
-
-
-_registered = False
-
-
-def _register() -> None:
-    global _registered
-    if not _registered:
-        _registered = True
-        atexit.register(_write)
-
-
-def _write() -> None:
-    """Merge what this process learned into the file as it is now (another process may
-    have written it meanwhile) and replace it whole."""
-    global _rewrite, _disk
-    path = cache_path()
-    if path is None or not (_learned or _rewrite):
-        return
-    _disk = None
-    merged = {**_entries(), **_learned}
-    generation = _generation + 1
-    stamps = {key: _stamps.get(key, generation) for key in merged}
+def _prune(merged: dict[tuple[str, int], Entry], extra: tuple[Any, ...]
+           ) -> tuple[dict[tuple[str, int], Entry], tuple[Any, ...]]:
+    """The entries used by one of the last KEEP_WRITES writing processes (this one counts
+    as the next), at most MAX_ENTRIES of them; with the file's count of writes and stamps."""
+    written, old_stamps = extra
+    generation = int(written) + 1
+    stamps = {key: old_stamps.get(key, generation) for key in merged}
     used = [*_memo, *_started]
     stamps.update((key, generation) for key in used if key in merged)  # used now
     merged = {key: entry for key, entry in merged.items()
               if stamps[key] > generation - KEEP_WRITES}
     if len(merged) > MAX_ENTRIES:
         merged = {key: merged[key] for key in used if key in merged}
-    stamps = {key: stamps[key] for key in merged}
-    try:
-        payload = marshal.dumps((FORMAT, sys.hexversion, _MAGIC, merged, generation, stamps))
-    except ValueError:  # pragma: no cover - a value marshal cannot write: no cache
-        return
-    if write_atomic(path, _digest(payload) + payload):
-        _learned.clear()
-        _rewrite = False
+    return merged, (generation, {key: stamps[key] for key in merged})
+
+
+_cache = MarshalCache(cache_path, FORMAT, _MAGIC, valid=_valid, prune=_prune, extra=(0, {}))
+"""The file's entries, its count of writes (``extra[0]``) and the generation that last used
+each entry (``extra[1]``), and what this process learned, written at exit."""
+
+
+def _write() -> None:
+    """What the process does at exit (:meth:`MarshalCache.write`)."""
+    _cache.write()

@@ -1,13 +1,15 @@
 """The on-disk cache of compiled regular expressions (issue 15) gives ``re.compile``'s
 pattern, or is not used.
 
-Each test has its own ``$PLATEFLOW_HOME`` (where the cache file lives) and a fresh
-in-process state, so a "second process" is simulated by writing the file at "exit" and
-forgetting everything, as a new process would.
+Each test has its own ``$PLATEFLOW_HOME`` and a fresh in-process state
+(:mod:`tests.loop.cache_state`).  The reference is ``re``'s own compiler
+(``regex_cache._plain``): once the CLI is imported, ``re.compile`` itself goes through the
+cache.
 """
 
 from __future__ import annotations
 
+import ast
 import gc
 import importlib
 import marshal
@@ -25,35 +27,22 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from plateflow import regex_cache  # noqa: E402
+from plateflow.disk_cache import digest  # noqa: E402
 from plateflow.parse.lazy import LazyPattern  # noqa: E402
+from tests.loop.cache_state import forget as _forget  # noqa: E402
+from tests.loop.cache_state import next_process as _next_process  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _forget() -> None:
-    """What a new process knows: nothing."""
-    regex_cache._memo.clear()
-    regex_cache._disk = None
-    regex_cache._learned.clear()
-    regex_cache._rewrite = False
-
-
 @pytest.fixture
-def home(tmp_path, monkeypatch):
-    monkeypatch.setenv("PLATEFLOW_HOME", str(tmp_path))
-    monkeypatch.delenv("PLATEFLOW_YAML_CACHE", raising=False)
-    _forget()
-    yield tmp_path
-    _forget()
-
-
-def _next_process() -> None:
-    regex_cache._write()  # what the process does at exit
-    _forget()
+def home(cache_home):
+    """A home of the test's own (tests/loop/conftest.py)."""
+    return cache_home
 
 
 def _same(cached: re.Pattern[str], pattern: str, flags: int) -> None:
-    fresh = re.compile(pattern, flags)
+    fresh = regex_cache._plain(pattern, int(flags))  # re's own compiler
     assert cached == fresh  # CPython compares pattern text, flags and program
     assert (cached.groups, dict(cached.groupindex)) == (fresh.groups, dict(fresh.groupindex))
 
@@ -84,7 +73,7 @@ def test_every_project_pattern_comes_back_from_the_file_equal_to_re_compile(home
     assert _cache_file(home).stat().st_size > 0
     for pattern, flags in patterns:
         _same(regex_cache.compile(pattern, flags), pattern, flags)
-    assert not regex_cache._learned  # every one was read from the file, none compiled anew
+    assert not regex_cache._cache.learned  # every one was read from the file, none compiled anew
 
 
 GERMAN = ("Durchführung:\n1. 50 µl Probe in jede Kavität pipettieren.\n2. Die Platte 1 Stunde "
@@ -99,7 +88,7 @@ def test_a_translation_leaves_its_patterns_in_the_file_and_reads_them_back(tmp_p
     env.pop("PLATEFLOW_YAML_CACHE", None)
     script = ("import sys; from plateflow.parse import parse_protocol; from plateflow import "
               "regex_cache as r; parse_protocol(open(sys.argv[1]).read()); "
-              f"parse_protocol({GERMAN!r}); print(len(r._learned), len(r._memo))")
+              f"parse_protocol({GERMAN!r}); print(len(r._cache.learned), len(r._memo))")
     example = str(REPO / "examples" / "elisa_kit_manual.txt")
     runs = [subprocess.run([sys.executable, "-c", script, example], text=True,
                            env={**env, "PYTHONHASHSEED": seed}, capture_output=True,
@@ -128,29 +117,29 @@ def test_a_damaged_or_foreign_file_is_ignored_and_written_again(home, damage):
     elif damage == "foreign":  # a whole, well-formed file from another interpreter
         payload = marshal.dumps((regex_cache.FORMAT, sys.hexversion + 1, regex_cache._MAGIC,
                                  *marshal.loads(data[4:])[3:]))
-        path.write_bytes(regex_cache._digest(payload) + payload)
+        path.write_bytes(digest(payload) + payload)
     else:
         path.write_bytes(b"")
     for pattern, flags in patterns:
         _same(regex_cache.compile(pattern, flags), pattern, flags)
-    assert len(regex_cache._learned) == len(patterns)  # compiled anew, not read
+    assert len(regex_cache._cache.learned) == len(patterns)  # compiled anew, not read
     _next_process()
     again = path.read_bytes()
-    assert again[:4] == regex_cache._digest(again[4:])  # the file is whole again ...
+    assert again[:4] == digest(again[4:])  # the file is whole again ...
     assert marshal.loads(again[4:]) == marshal.loads(data[4:])  # ... with the same entries
     for pattern, flags in patterns:
         _same(regex_cache.compile(pattern, flags), pattern, flags)
-    assert not regex_cache._learned
+    assert not regex_cache._cache.learned
 
 
 def test_an_entry_sre_refuses_is_compiled_again(home):
     regex_cache.compile(r"a(b|c)+d")
     _next_process()
-    entries = regex_cache._entries()
+    entries = regex_cache._cache.entries()
     flags, program, groups, index, names = entries[(r"a(b|c)+d", 0)]
     entries[(r"a(b|c)+d", 0)] = (flags, program[:8], groups, index, names)  # no longer a program
     _same(regex_cache.compile(r"a(b|c)+d"), r"a(b|c)+d", 0)
-    assert (r"a(b|c)+d", 0) in regex_cache._learned
+    assert (r"a(b|c)+d", 0) in regex_cache._cache.learned
 
 
 def test_a_full_file_keeps_what_this_process_used(home, monkeypatch):
@@ -161,7 +150,7 @@ def test_a_full_file_keeps_what_this_process_used(home, monkeypatch):
     regex_cache.compile(r"old0")  # read from the file
     regex_cache.compile(r"new")  # learned: six entries now
     _next_process()
-    assert sorted(regex_cache._entries()) == [("new", 0), ("old0", 0)]
+    assert sorted(regex_cache._cache.entries()) == [("new", 0), ("old0", 0)]
 
 
 def test_an_entry_no_writing_process_used_for_long_is_dropped(home, monkeypatch):
@@ -173,7 +162,7 @@ def test_an_entry_no_writing_process_used_for_long_is_dropped(home, monkeypatch)
         regex_cache.compile(r"kept")
         regex_cache.compile(rf"new{n}")
         _next_process()
-    keys = sorted(regex_cache._entries())
+    keys = sorted(regex_cache._cache.entries())
     assert ("kept", 0) in keys and ("forgotten", 0) not in keys
     assert ("new0", 0) not in keys and ("new3", 0) in keys  # new0: used 4 writes ago
     regex_cache.compile(r"kept")  # a process that learns nothing writes nothing
@@ -209,7 +198,82 @@ def test_errors_and_other_kinds_are_re_compiles_own(home):
     assert regex_cache.compile(r"a", re.I) is regex_cache.compile(r"a", re.IGNORECASE)
     shared = regex_cache.compile(r"\bplate(s?)\b")  # re's own cache holds it, as re.compile's
     assert re.compile(r"\bplate(s?)\b") is shared
-    assert not any(key[0] == rb"\d+" for key in regex_cache._learned)
+    assert not any(key[0] == rb"\d+" for key in regex_cache._cache.learned)
+
+
+def test_re_itself_compiles_through_the_file_once_installed(home, monkeypatch):
+    from plateflow.parse.first_chars import first_char_class, start_program
+
+    monkeypatch.setattr(re._compiler, "compile", regex_cache._plain)  # as before install
+    regex_cache.install()
+    regex_cache.install()  # idempotent: one layer
+    assert re._compiler.compile is regex_cache._through_cache
+    patterns = [(r"(?P<n>\d+)\s*(µl|ml)\b", int(re.I)), (r"^wash\s+(\d)x?$", int(re.M))]
+    learned = []
+    for _ in range(2):
+        re.purge()  # re's own cache: empty, as in a new process
+        for pattern, flags in patterns:
+            _same(re.compile(pattern, flags), pattern, flags)
+        assert [m.group("n") for m in re.finditer(patterns[0][0], "5 µl, 50 ML", re.I)] == \
+            ["5", "50"]
+        with pytest.raises(re.error) as error:  # re's error, not a recursion
+            re.compile(r"(unclosed")
+        assert "missing )" in str(error.value)
+        assert re.compile(rb"\d+") == regex_cache._plain(rb"\d+", 0)  # bytes: re's own
+        regex_cache.compile(r"\bshak(?:e|ing)\b", re.I, start=start_program)
+        learned.append(sorted(regex_cache._cache.learned))
+        _next_process()
+    first, second = learned
+    assert set(patterns) <= set(first)
+    probe = first_char_class(r"\bshak(?:e|ing)\b", re.I)  # what the start hook compiles
+    assert probe and not any(key[0] == probe for key in first)  # made once, not kept
+    assert second == []  # all of them read back from the file
+
+
+_CLI_REPORT = ("import atexit, re, sys\n"
+               "from plateflow import regex_cache as r\n"
+               "through, seen = r._through_cache, set()\n"
+               "def counted(pattern, flags=0):\n"
+               "    if not r._hooked:  # (a start hook's probes are re's alone)\n"
+               "        seen.add((pattern, flags))\n"
+               "    return through(pattern, flags)\n"
+               "r._through_cache = counted  # what install() puts in front of re\n"
+               "atexit.register(lambda: print('CACHE', re._compiler.compile is counted,"
+               " len(r._cache.learned), repr(sorted(seen, key=repr))))\n"  # last: after the write
+               "from plateflow.cli.main import app\n"
+               "sys.argv = ['plateflow'] + sys.argv[1:]\n"
+               "app()\n")
+
+
+def _cli_cache(home: Path, *args: str) -> tuple[bool, int, list[tuple[str, int]]]:
+    """(installed, entries left unwritten, patterns re compiled through the cache) of one
+    CLI call in a fresh interpreter."""
+    env = {**os.environ, "PLATEFLOW_HOME": str(home), "PYTHONPATH": str(REPO)}
+    env.pop("PLATEFLOW_YAML_CACHE", None)
+    done = subprocess.run([sys.executable, "-c", _CLI_REPORT, *args], cwd=home, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    head, installed, left, seen = done.stdout.rstrip("\n").rsplit("\n", 1)[-1].split(" ", 3)
+    assert head == "CACHE", done.stdout
+    return installed == "True", int(left), ast.literal_eval(seen)
+
+
+def test_a_command_compiles_res_own_patterns_through_the_file_and_help_does_not(tmp_path):
+    example = str(REPO / "examples" / "elisa_kit_manual.txt")
+    assert _cli_cache(tmp_path, "--help") == (False, 0, [])  # top-level help: re as it is
+    installed, left, seen = _cli_cache(tmp_path, "parse", example)
+    assert installed and left == 0 and len(seen) > 20  # the parser's re.search texts ...
+    data = _cache_file(tmp_path).read_bytes()
+    entries = marshal.loads(data[4:])[3]
+    assert set(_kept(seen)) <= set(entries)  # ... are in the file
+    installed, left, seen = _cli_cache(tmp_path, "parse", example)  # (the YAML cache is warm
+    assert installed and left == 0 and _kept(seen)  # now: yaml's own patterns are not made)
+    assert _cache_file(tmp_path).read_bytes() == data  # all read back: nothing new to write
+
+
+def _kept(keys: list[tuple[str, int]]) -> list[tuple[str, int]]:
+    """The keys the file is to keep: a text's (not bytes) without re's DEBUG and TEMPLATE."""
+    return [key for key in keys if type(key[0]) is str and not key[1] & (re.DEBUG | re.TEMPLATE)]
 
 
 _ATOM = st.sampled_from([r"a", r"B", r"\d", r"\w", r"\s", r"\b", r".", r"[a-f]", r"[^xyz]",
@@ -242,7 +306,7 @@ def _numbered(pattern: str) -> str:
 def test_random_patterns_read_back_equal_and_match_alike(tmp_path_factory, pattern, flags,
                                                           texts):
     try:
-        fresh = re.compile(pattern, flags)
+        fresh = regex_cache._plain(pattern, flags)
     except re.error:
         return  # e.g. a lookbehind of variable width: not a pattern for either
     home = tmp_path_factory.mktemp("home")
@@ -253,7 +317,7 @@ def test_random_patterns_read_back_equal_and_match_alike(tmp_path_factory, patte
         regex_cache.compile(pattern, flags)
         _next_process()
         cached = regex_cache.compile(pattern, flags)
-        assert not regex_cache._learned
+        assert not regex_cache._cache.learned
     finally:
         _forget()
         if saved is None:
@@ -283,12 +347,12 @@ def test_processes_writing_at_once_leave_one_whole_file(tmp_path):
         assert [w.wait(timeout=120) for w in writers] == [0, 0, 0, 0]
         assert [p.name for p in tmp_path.iterdir() if p.suffix == ".tmp"] == []
         data = _cache_file(tmp_path).read_bytes()
-        assert data[:4] == regex_cache._digest(data[4:])
+        assert data[:4] == digest(data[4:])
         entries = marshal.loads(data[4:])[3]
         assert len(entries) >= 60  # at least the last writer's patterns
         for pattern, flags in entries:
             _forget()
-            regex_cache._disk = entries
+            regex_cache._cache.disk = entries
             _same(regex_cache.compile(pattern, flags), pattern, flags)
     _forget()
 
@@ -298,4 +362,5 @@ def test_the_cache_module_imports_nothing_of_plateflow_but_its_folder():
             "print(sorted(m for m in sys.modules if m.startswith('plateflow')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, env={**os.environ, "PYTHONPATH": str(REPO)}).stdout
-    assert out.strip() == "['plateflow', 'plateflow.cache_home', 'plateflow.regex_cache']"
+    assert out.strip() == ("['plateflow', 'plateflow.cache_home', 'plateflow.disk_cache', "
+                           "'plateflow.regex_cache']")
