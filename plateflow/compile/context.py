@@ -233,17 +233,19 @@ class CompileContext:
                 self.transfers[key] = command
         self.commands.append(command)
 
-    def dispense(self, rule: str, dest: Any, volume: float, above: bool | None = None
-                 ) -> None:
+    def dispense(self, rule: str, dest: Any, volume: float, above: bool | None = None,
+                 touch_off: bool = False) -> None:
         """``emit(Dispense, rule, dest=..., volume_ul=..., above=...)`` (``above`` only when
-        given), shared as :meth:`aspirate` shares."""
+        given, ``touch_off`` only when set), shared as :meth:`aspirate` shares."""
         step = self.step
-        key = ("DISPENSE", id(dest), volume, above, step, rule)
+        key = ("DISPENSE", id(dest), volume, above, step, rule, touch_off)
         command = self.transfers.get(key)
         if command is None:
             values = {"dest": dest, "volume_ul": volume, "step": step, "rule": rule}
             if above is not None:
                 values["above"] = above
+            if touch_off:
+                values["touch_off"] = True
             command = _BUILD_DISPENSE(values)
             if type(volume) is float and volume > 0 and (above is None or
                                                          type(above) is bool):

@@ -19,6 +19,7 @@ from plateflow.compile import rules, tips
 from plateflow.compile.care import load_before
 from plateflow.compile.channels import pick
 from plateflow.compile.context import EPSILON, CompileContext
+from plateflow.compile.drops import placement
 from plateflow.compile.grouping import (
     group_wells,
     head_axis,
@@ -199,11 +200,13 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
         for head, groups in blocks:
             # (a source well of its own is a liquid of its own: never one tip for two)
             tips.begin_block(ctx, head, liquid if twins is None else f"{liquid} @{position}")
+            contact = False  # the tips touched a well's contents: fresh ones to draw again
             for index, group in enumerate(groups):
                 if index:
                     tips.between_groups(ctx, head, liquid)
-                    if step.mix_cycles:
-                        fresh_tips(ctx, head, liquid)  # never back to the reservoir after a mix
+                    if step.mix_cycles or contact:  # never back to the reservoir after
+                        fresh_tips(ctx, head, liquid)  # a mix or a contact dispense
+                        contact = False
                 # Into liquid the tip goes no lower than the top of the well, so that it
                 # comes back to the source clean (a later trip lands on the first one);
                 # so into emptied (washed) wells too: they keep a film of what they held.
@@ -212,8 +215,16 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                     tips.dirty(ctx, head)  # 'reuse' keeps only tips that met empty wells
                 plate = ctx.plate(group)
                 for part in trips(volume, ctx.capacity(head)):
+                    if contact:  # a trip after a contact dispense (tips of a few µL)
+                        fresh_tips(ctx, head, liquid)
+                        tips.dirty(ctx, head)
                     draw_from(ctx, position, liquid, part, len(group), rules.DISPENSE)
-                    ctx.dispense(rules.DISPENSE, plate, part, above)
+                    # A drop too small to fall off the tip: touched off, or in contact.
+                    top, touch_off = placement(ctx, head, group, part, above)
+                    ctx.dispense(rules.DISPENSE, plate, part, top, touch_off)
+                    contact = above and not top
+                    if contact:
+                        tips.dirty(ctx, head)
                     above = True
                 ctx.add_each(group, volume)
                 mix_group(ctx, head, group, step.mix_cycles, step.mix_volume_ul)

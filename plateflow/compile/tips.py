@@ -14,7 +14,7 @@ A different liquid always takes fresh tips, whatever the policy.
 
 from __future__ import annotations
 
-from plateflow.compile import rules
+from plateflow.compile import drops, rules
 from plateflow.compile.context import CompileContext, HeldTips
 from plateflow.model.commands import Eject, Install, Select1Channel, Select4Channel, SelectChannels
 from plateflow.model.platform import Head
@@ -62,6 +62,14 @@ _THRIFTIER = {"per-well": ("per-liquid", "reuse"), "per-liquid": ("reuse",), "re
 
 def _out_of_tips(ctx: CompileContext) -> Exception:
     total = ctx.platform.tips.total
+    if any(a.step == ctx.step and a.parameter == drops.NOTE and a.value == "contact"
+           for a in ctx.assumptions):  # compile/drops.py: no policy shares those tips
+        return ctx.fail(
+            f"the run needs more than the {total} tips platform {ctx.platform.id} holds "
+            "(reached at this step): its volume is a drop that stays on the tip dispensed "
+            "from the top of a well, so each group of wells takes fresh tips that dispense "
+            "in contact with what the wells hold; use a platform that touches tips off on "
+            "the wall (an Opentrons export), add this liquid by hand, or split the run")
     other = _THRIFTIER.get(ctx.tip_policy, ())
     fixes = [f"use tip policy {' or '.join(repr(p) for p in other)}"] if other else []
     if not ctx.samples_by_hand:

@@ -28,6 +28,7 @@ from collections.abc import Callable
 
 from plateflow.compile import rules, tips
 from plateflow.compile.context import EPSILON, CompileContext
+from plateflow.compile.drops import placement
 from plateflow.compile.liquid import (
     blocks_by_volume,
     draw_from,
@@ -118,8 +119,16 @@ def _hygienic(ctx: CompileContext, step: WashStep, wells: list[str], held: dict[
             for group in groups:
                 plate = ctx.plate(group)
                 for part in parts:
+                    if head.name not in ctx.held:  # dropped after a contact dispense
+                        tips.use_set(ctx, head, fill, step.reagent)
                     draw_from(ctx, position, step.reagent, part, len(group), rules.WASH)
-                    ctx.dispense(rules.WASH, plate, part, True)
+                    # From above; a drop too small to fall off the tip: touched off, or
+                    # in contact with the emptied well (those tips are dropped at once:
+                    # they never go back to the wash liquid nor into the rack)
+                    top, touch_off = placement(ctx, head, group, part, True)
+                    ctx.dispense(rules.WASH, plate, part, top, touch_off)
+                    if not top:
+                        tips.eject(ctx, head)
                 ctx.add_each(group, volume)
         _soak(ctx, soak)
         if handoff is not None and cycle == step.repeats - 1:

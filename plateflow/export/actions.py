@@ -73,6 +73,12 @@ class Dispense(Action):
     ``onto_cells`` into wells that hold cells (slow, at the wall)."""
     air_ul: float = 0.0
     """Per channel, the over-aspirated air let out with ``volume_ul`` (into the waste)."""
+    touch_off: bool = False
+    """With ``above``: then touch the tip on the well's wall, above the liquid (a drop too
+    small to fall off the tip: the compiled ``DISPENSE touch_off``)."""
+    contact: bool = False
+    """Not ``above``, and a volume that would hang on the tip from higher up: the tip goes
+    to the handling table's ``contact_bottom_mm``, so the drop meets the well."""
 
 
 @dataclass(frozen=True)

@@ -56,11 +56,33 @@ settings:
   onto_cells: {aspirate_rate: 1.0, dispense_rate: 0.25, blow_out: true, aspirate_height_mm: 1.0,
                wall_offset: 0.75, dispense_top_mm: -2.0, max_dispense_ul_s: 25}
 
-# A dispense of at most this many uL from the top of a well leaves its drop hanging on the
-# tip (surface tension holds up to ~10 uL): the Opentrons script touches the tip on the
-# well's wall after it (touch_tip, 1 mm below the rim, above the liquid, so the tip stays
-# as clean as the dispense from the top left it).
-touch_tip_max_ul: 10
+# A dispense from the top of a well of at most this many uL leaves its drop hanging on the
+# tip: the well gets nothing. Surface tension holds a pendant drop of up to about
+# 2*pi*r*gamma/(rho*g) at the tip's end (Tate's law), some 60 % of which falls off:
+# about 8 uL from a 20-50 uL tip's end (r ~0.3 mm), 10 uL from a 200-300 uL tip's
+# (r ~0.4 mm), 15 uL from a 1000 uL tip's (r ~0.6 mm); rounded up to 10 for the small
+# tips, since a touch costs seconds and a drop left on the tip the well's whole addition
+# (a foaming or viscous liquid hangs more). Keys: the largest tip capacity
+# (uL) a row covers; a larger tip takes the last row. Such a dispense is either followed by
+# a touch of the tip on the well's wall, 1 mm below the rim, above the liquid (where the
+# platform's head can: liquid_handler.touch_off, Opentrons touch_tip; the tip stays as
+# clean as the dispense from the top left it), or goes in contact with the well's bottom
+# or contents (the tip then carries the well's contents: fresh tips before the source).
+hanging_drop_ul: {50: 10, 300: 10, 1000: 15}
+# A drop wider than the well's opening meets the well's walls as it forms at the tip's end
+# (at the rim), and the well takes it: no drop hangs there. Plate size (wells) -> the
+# widest opening of its wells (mm; ANSI/SLAS plates: 96 round ~6.9, 384 square ~3.7, 1536
+# square ~1.5-1.7, the larger end, so that a drop counts as held by the well only when it
+# surely is). A drop of V uL is (6 V / pi)^(1/3) mm across: in a 1536-well plate up to about
+# 2.5 uL hangs, in the others every volume of the rows above does.
+well_opening_mm: {96: 7.0, 384: 3.8, 1536: 1.7}
+# Where those two go: the touch 1 mm below the rim (into the well's wall, still above a
+# well's contents of a few uL); the contact dispense (into a dry or nearly empty well, or
+# on a platform that cannot touch off) 0.5 mm above the bottom, so that the drop meets the
+# bottom or what the well holds even at 1 uL (a 1 uL drop is 1.2 mm across; Opentrons'
+# default 1 mm clearance would leave a smaller one hanging).
+touch_off_below_rim_mm: 1.0
+contact_bottom_mm: 0.5
 
 # PyLabRobot takes absolute rates: a fraction above times this (uL/s).
 pylabrobot_flow_ul_s: 100

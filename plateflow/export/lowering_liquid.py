@@ -22,7 +22,7 @@ from plateflow.export import actions as act
 from plateflow.export.actions import PLATE
 from plateflow.export.handling import DEFAULT_KIND, EMPTYING, EMPTYING_CELLS
 from plateflow.model import commands as cmd
-from plateflow.model.handling import PlateLevels
+from plateflow.model.handling import ONTO_CELLS, PlateLevels, drop_hangs
 
 
 class LiquidLowering:
@@ -79,9 +79,13 @@ class LiquidLowering:
             raise self.fail(c, index, "dispensing into a reservoir would contaminate it")
         # Into the waste from its top too: emptying tips stay out of what it collects.
         above = c.above or isinstance(c.dest, cmd.SolutionWaste)
+        # A drop too small to fall off the tip, dispensed in contact: at the bottom.
+        contact = (labware == PLATE and not above and kind != ONTO_CELLS
+                   and drop_hangs(c.volume_ul, self._tip_room(spec.name),
+                                  self.plan.layout.plate.size))
         self.emit(act.Dispense(step=c.step, rule=c.rule, pipette=spec.name, labware=labware,
                                wells=wells, volume_ul=c.volume_ul, above=above, kind=kind,
-                               air_ul=air))
+                               air_ul=air, touch_off=c.touch_off, contact=contact))
 
     def _mix(self, c: cmd.Mix, index: int, channels: int) -> None:
         spec = self.pipette(channels, index)

@@ -114,12 +114,14 @@ class LiquidWriter:
                      f"{number(handling.wall_offset)})")
         elif a.above:
             where += ".top()"
+        elif a.contact:  # a drop that hangs from higher up: to the bottom, in contact
+            where += f".bottom({number(handling_table().contact_bottom_mm)})"
         self.line(f"{self.pipettes[a.pipette]}.dispense({number(a.volume_ul + a.air_ul)}, "
                   f"{where})")
         if (a.above or handling.wall_offset is not None) and handling.blow_out:
             self.line(f"{self.pipettes[a.pipette]}.blow_out()")  # no drop left on the tip
-        if a.above and a.labware == PLATE and \
-                a.volume_ul <= handling_table().touch_tip_max_ul:
-            # a drop of a few µL stays on the tip: the wall takes it (1 mm below the rim)
+        if a.touch_off:
+            # a drop of a few µL stays on the tip: the wall takes it, below the rim
+            below = handling_table().touch_off_below_rim_mm
             self.line(f"{self.pipettes[a.pipette]}.touch_tip("
-                      f"{self.where(a.labware, a.wells, a.pipette)}, v_offset=-1)")
+                      f"{self.where(a.labware, a.wells, a.pipette)}, v_offset={number(-below)})")

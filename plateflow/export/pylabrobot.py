@@ -278,6 +278,9 @@ class _Writer:
             self.other(a)
 
     def liquid(self, a: act.Aspirate | act.Dispense | act.Mix) -> None:
+        if isinstance(a, act.Dispense) and a.touch_off:
+            raise PlatformError("PyLabRobot's front end has no touch_tip: compile for a "
+                                "platform without touch_off (the drop goes in contact)")
         if isinstance(a, act.Aspirate | act.Dispense):
             verb = "aspirate" if isinstance(a, act.Aspirate) else "dispense"
             count = len(a.wells)
@@ -299,6 +302,8 @@ class _Writer:
                            f"{number(handling.dispense_top_mm)})")
             elif isinstance(a, act.Dispense) and a.above:
                 spread += f", liquid_height=tops({wells})"
+            elif isinstance(a, act.Dispense) and a.contact:  # a small drop: at the bottom
+                spread += f", liquid_height=[{number(table.contact_bottom_mm)}] * {count}"
             elif isinstance(a, act.Aspirate) and a.labware == PLATE:
                 if handling.aspirate_wall_offset is not None:  # off cells: where it drains
                     spread += (f", offsets=off_centre({wells}, "

@@ -16,6 +16,9 @@ from plateflow.model.commands import (
     SolutionWaste,
 )
 
+_FLAGS = {"above": "from above", "park": "park", "touch_off": "touch off on the wall"}
+"""Boolean fields a listing shows as words where they are set."""
+
 _LABEL_FIELDS: dict[type, tuple[str, ...]] = {}
 """Per command type, the fields a listing shows, in declaration order."""
 
@@ -42,7 +45,7 @@ def _transfer_label(kind: type, fields: dict) -> str | None:
         tail = f", liquid={tail}" if tail else ""
         return f"ASPIRATE({where}, {fields['volume_ul']:g} µL{tail})"
     where, above = _where(fields["dest"]), fields["above"]
-    if where is None or type(above) is not bool:
+    if where is None or type(above) is not bool or fields["touch_off"] is not False:
         return None
     return f"DISPENSE({where}, {fields['volume_ul']:g} µL{', from above' if above else ''})"
 
@@ -99,8 +102,8 @@ def command_label(command: BaseModel) -> str:
                 continue
         if key == "volume_ul":
             parts.append(f"{value:g} µL")
-        elif value is True and key in ("above", "park"):
-            parts.append("from above" if key == "above" else "park")
+        elif value is True and key in _FLAGS:
+            parts.append(_FLAGS[key])
         elif value is False or (key == "reads" and value == 1):
             continue
         elif key == "adds" and value:
@@ -134,7 +137,8 @@ def command_labels(commands: Iterable[BaseModel]) -> list[str]:
         if kind is Aspirate or kind is Dispense:
             fields = command.__dict__
             where, tail = ((fields["source"], fields["liquid"]) if kind is Aspirate
-                           else (fields["dest"], fields["above"]))
+                           else (fields["dest"], (fields["above"], type(fields["above"]),
+                                              fields["touch_off"])))
             volume = fields["volume_ul"]
             key = (kind, id(where), volume, type(volume), tail, type(tail))
             label = seen.get(key)

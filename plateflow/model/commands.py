@@ -90,6 +90,13 @@ class Dispense(_Command):
         default=False,
         description="Dispense from the top of the well, above what it holds: the tip does "
         "not touch the well's contents (and may go back to a shared source).")
+    # Dumped only when set (see at_default), so plans stored before it, and their digests,
+    # stay the same.
+    touch_off: bool = Field(
+        default=False, exclude_if=at_default(False),
+        description="With ``above``: then touch the tip on the well's wall, 1 mm below the "
+        "rim and above the liquid, so that a drop too small to fall off the tip goes into "
+        "the well (a platform whose head can: liquid_handler.touch_off).")
 
 
 class Mix(_Command):

@@ -11,6 +11,7 @@ lives here, not in ``export``, because the simulator reads it too.
 
 from __future__ import annotations
 
+import math
 import re
 from functools import lru_cache
 from pathlib import Path
@@ -102,13 +103,33 @@ class HandlingTable(BaseModel):
     kinds: list[KindWords]
     settings: dict[str, Handling]
     pylabrobot_flow_ul_s: float = Field(gt=0)
-    touch_tip_max_ul: float = Field(
-        default=0.0, ge=0, description="A dispense from the top of a well of at most this "
-        "volume is followed by a touch of the tip on the well's wall (Opentrons touch_tip): "
-        "a drop this small stays hanging on the tip otherwise; 0: never.")
+    hanging_drop_ul: dict[float, float] = Field(
+        default_factory=empty_dict, description="Largest tip capacity (µL) a row covers -> "
+        "the most µL a dispense from the top of a well leaves hanging on such a tip (the "
+        "well gets nothing: the dispense touches the tip off on the wall, or goes in contact "
+        "with the well's contents); empty: no drop ever hangs.")
+    well_opening_mm: dict[int, float] = Field(
+        default_factory=empty_dict, description="Plate size (wells) -> the widest opening "
+        "of its wells (mm): a drop wider than that meets the well's walls and goes in.")
+    touch_off_below_rim_mm: float = Field(
+        default=1.0, ge=0, description="How far below the rim the tip touches the well's "
+        "wall after a dispense from the top whose drop would hang (DISPENSE touch_off).")
+    contact_bottom_mm: float = Field(
+        default=0.5, ge=0, description="Height above the well bottom of a dispense in "
+        "contact whose volume would hang on the tip from higher up (the drop meets the "
+        "bottom or what the well holds).")
     pipette_flow_ul_s: dict[str, tuple[float, float]] = Field(
         default_factory=empty_dict, description="Opentrons pipette name -> its default aspirate "
         "and dispense flow rates (µL/s), which the fractions above scale.")
+
+    def hanging_drop(self, tip_capacity_ul: float) -> float:
+        """The most µL a dispense from the top of a well leaves hanging on a tip of this
+        capacity: the row of the smallest capacity that covers it, else the last row."""
+        rows = sorted(self.hanging_drop_ul.items())
+        for capacity, drop in rows:
+            if tip_capacity_ul <= capacity + EPSILON_UL:
+                return drop
+        return rows[-1][1] if rows else 0.0
 
     def kind_of(self, liquid: str) -> str:
         """The kind of a liquid named ``liquid``: the first kind one of whose words it has."""
@@ -181,10 +202,48 @@ class PlateLevels:
 
 
 @lru_cache(maxsize=1)
+def _table_data() -> dict:
+    """The bundled table's YAML, read once (the handling table and the drops share it)."""
+    return safe_load(TABLE.read_text(encoding="utf-8"))
+
+
+@lru_cache(maxsize=1)
+def _hanging_drops() -> tuple[tuple[float, float], ...]:
+    """``hanging_drop_ul`` of the bundled table as (tip capacity, µL) rows, smallest tip
+    first, read without building :class:`HandlingTable` (an offline translate never
+    validates it: issue 15); the table's validation checks the same rows."""
+    rows = _table_data().get("hanging_drop_ul") or {}
+    return tuple(sorted((float(tip), float(drop)) for tip, drop in rows.items()))
+
+
+@lru_cache(maxsize=1)
+def _openings() -> dict[int, float]:
+    """``well_opening_mm`` of the bundled table (read as :func:`_hanging_drops` is)."""
+    rows = _table_data().get("well_opening_mm") or {}
+    return {int(size): float(mm) for size, mm in rows.items()}
+
+
+def drop_hangs(volume_ul: float, tip_capacity_ul: float, plate_size: int | None = None
+               ) -> bool:
+    """Whether a dispense of ``volume_ul`` from the top of a well stays on a tip of this
+    capacity (``hanging_drop_ul``: the row of the smallest capacity that covers it, else
+    the last row; no rows: never), unless the drop is wider than the opening of a
+    ``plate_size``-well plate's wells (``well_opening_mm``): then the well takes it."""
+    rows = _hanging_drops()
+    drop = next((d for tip, d in rows if tip_capacity_ul <= tip + EPSILON_UL),
+                rows[-1][1] if rows else 0.0)
+    if volume_ul > drop + EPSILON_UL:
+        return False
+    opening = _openings().get(plate_size) if plate_size is not None else None
+    # a sphere of the volume: its diameter against the well's opening
+    return opening is None or (6 * volume_ul / math.pi) ** (1 / 3) <= opening
+
+
+@lru_cache(maxsize=1)
 def handling_table() -> HandlingTable:
     """The bundled table (``export/liquid_handling.yaml``), validated once."""
     path = TABLE
-    table = HandlingTable.model_validate(safe_load(path.read_text(encoding="utf-8")))
+    table = HandlingTable.model_validate(_table_data())
     missing = {e.kind for e in table.kinds} - set(table.settings) | (
         {DEFAULT_KIND, EMPTYING, EMPTYING_CELLS, ONTO_CELLS} - set(table.settings))
     if missing:

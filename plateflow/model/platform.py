@@ -136,6 +136,12 @@ class LiquidHandler(BaseModel):
     deck: str
     lid_holder: str
     heads: list[Head] = Field(min_length=1)
+    touch_off: bool = Field(
+        default=False,
+        description="The head can touch a tip on a well's wall after a dispense from its top "
+        "(Opentrons touch_tip): a drop too small to fall off the tip goes to the wall, the tip "
+        "staying above the liquid.  False: such a dispense goes in contact with the well's "
+        "bottom or contents instead, and the tip is fresh before it draws again.")
 
     def head_named(self, name: str) -> Head:
         """The head called ``name``, or the partial configuration of one of that name."""

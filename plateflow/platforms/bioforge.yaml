@@ -49,6 +49,10 @@ handlers:
     label: Liquid Handler (gantry)
     deck: main            # its plate gripper works within this deck
     lid_holder: lid_holder
+    # touch_off: false, its command language has no touch-off: a DISPENSE of a drop too small
+    # to fall off the tip (liquid_handling.yaml hanging_drop_ul) goes in contact with the
+    # well's bottom or contents, and the tip is fresh before it draws again.
+    touch_off: false
     heads:
       - {name: 4-channel, channels: 4, select: SELECT_4_CHANNEL, spacing_mm: 9.0}
       - {name: 1-channel, channels: 1, select: SELECT_1_CHANNEL}

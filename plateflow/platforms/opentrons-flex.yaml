@@ -41,6 +41,9 @@ handlers:
     label: Flex gantry with gripper
     deck: main
     lid_holder: lid_holder
+    # touch_tip: a drop of a few uL dispensed from a well's top goes to its wall
+    # (liquid_handling.yaml hanging_drop_ul), the tip staying out of the liquid.
+    touch_off: true
     heads:
       - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column, partial_min: 2}
       - {name: 1-channel, channels: 1, select: SELECT_1_CHANNEL}
@@ -106,6 +109,9 @@ durations_s:
   INSTALL: 6
   ASPIRATE: 3
   DISPENSE: 3
+  # A touch of the tip on the well's wall after a small dispense (DISPENSE touch_off):
+  # touch_tip's four sides at its 60 mm/s, 1 mm below the rim, about 2 s.
+  TOUCH_OFF: 2
   MIX: 6
   EJECT: 5
   TRANS: 20

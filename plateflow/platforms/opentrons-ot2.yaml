@@ -46,6 +46,9 @@ handlers:
     label: OT-2 gantry with two pipette mounts
     deck: main
     lid_holder: lid_holder
+    # touch_tip: a drop of a few uL dispensed from a well's top goes to its wall
+    # (liquid_handling.yaml hanging_drop_ul), the tip staying out of the liquid.
+    touch_off: true
     heads:
       # Partial tip pickup (PARTIAL_COLUMN from H1, API 2.20+; opentrons 8.8 accepts it
       # on this deck for 2-7 nozzles of the p300 multi, see the slots' comment).
@@ -117,6 +120,9 @@ durations_s:
   INSTALL: 8
   ASPIRATE: 2.5
   DISPENSE: 2.5
+  # A touch of the tip on the well's wall after a small dispense (DISPENSE touch_off):
+  # touch_tip's four sides at its 60 mm/s, 1 mm below the rim, about 2 s.
+  TOUCH_OFF: 2
   MIX: 8
   EJECT: 6
   TRANS: 30

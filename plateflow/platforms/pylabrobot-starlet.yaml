@@ -38,6 +38,10 @@ handlers:
     label: STARlet pipetting arm (8 independent channels)
     deck: main
     lid_holder: lid_holder
+    # touch_off: false, PyLabRobot's front end has no touch_tip: a dispense of a drop too small to
+    # fall off the tip (liquid_handling.yaml hanging_drop_ul) goes in contact with the
+    # well's bottom or contents, and the tip is fresh before it draws again.
+    touch_off: false
     heads:
       - {name: 8-channel, channels: 8, select: SELECT_HEAD, spacing_mm: 9.0, axis: column, partial_min: 2}
       - {name: 1-channel, channels: 1, select: SELECT_1_CHANNEL}

@@ -76,6 +76,8 @@ class Clock:
         """
         op = command.op
         base = self.durations.get(op, 0.0)
+        if op == "DISPENSE" and command.touch_off:  # then the touch on the well's wall
+            base += self.durations.get("TOUCH_OFF", 0.0)
         if not self.timed:
             return base
         if op in _SELECTS or op == "SELECT_HEAD":

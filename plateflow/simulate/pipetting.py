@@ -13,6 +13,7 @@ from typing import Any
 from plateflow.model.commands import PlateWells
 from plateflow.model.layout import PlateFormat
 from plateflow.simulate import hygiene
+from plateflow.simulate.drops import check_drop
 from plateflow.simulate.partial_tips import Rejected, check_partial_tips
 from plateflow.simulate.result import LedgerEntry
 from plateflow.simulate.state import TOLERANCE, HeadState, RobotState, Vessel
@@ -315,6 +316,9 @@ def _dispense(state: RobotState, command: Any, index: int) -> None:
         step = fields["step"]
         end = state.time_s + state.took  # state.end_of("DISPENSE"), inline
         above = fields["above"]
+        if above or fields["touch_off"]:  # a drop that stays on the tip, or a touch-off
+            check_drop(state, head.tip_ul or state.tip_capacity, volume, above,
+                       fields["touch_off"], wells)
         if not above and any(v.volume > TOLERANCE for v in vessels):
             into = next(w for w, v in zip(wells, vessels, strict=True) if v.volume > TOLERANCE)
             hygiene.touch(state, head.tips, "the liquid in well {} (dispensed from below its "

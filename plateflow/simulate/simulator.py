@@ -68,6 +68,7 @@ def _fold(sequence: CommandSequence, platform: Platform) -> SimulationResult:
         state.wash_policy = (sequence.wash_policy if "wash_policy" in sequence.model_fields_set
                              else platform.wash_policy)
         state.dry_wells = frozenset(sequence.wells) if sequence.wells else None
+        state.over_cells = frozenset(sequence.over_cells)
         _preload(state, sequence)
     except (PlatformError, Rejected) as exc:
         first = commands[0] if commands else None

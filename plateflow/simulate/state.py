@@ -186,6 +186,9 @@ class RobotState:
     dry_wells: frozenset[str] | None = None
     """The wells whose dry time counts (the layout's used wells); None: every well.  A
     free well a wash takes with its column (compile/wash_columns.py) holds no assay."""
+    over_cells: frozenset[str] = frozenset()
+    """Wells that hold cells on their bottom (``CommandSequence.over_cells``): a dispense
+    into them runs down the wall, which takes a small drop (simulate/drops.py)."""
     took: float = 0.0
     """Seconds the command being run takes (the run clock's, set before its handler)."""
 

@@ -65,7 +65,8 @@ def test_a_wash_without_volume_uses_the_plate_sizes_default(bioforge, size, well
     fills = [c for c in sequence.commands if c.step == 1 and c.op == "DISPENSE"
              and c.dest.kind == "plate"]
     assert fills and all(c.volume_ul == expected for c in fills)
-    [assumption] = sequence.assumptions
+    # (a 10 µL fill stays on the tip from above: dispensed in contact, a note of its own)
+    [assumption] = [a for a in sequence.assumptions if a.parameter != "small_drop"]
     assert (assumption.step, assumption.parameter, assumption.value, assumption.unit,
             assumption.source) == (1, "volume_ul", expected, "µL", "platform default")
     assert assumption.message == (
@@ -141,7 +142,8 @@ def test_stated_values_are_never_replaced_by_defaults(volume, rpm, seconds, cels
              duration_s=seconds), IncubateStep(duration_s=seconds, temperature_c=celsius,
                                                covered=True)]
     sequence = run(steps, layout_of("A1", "A2", "A3", "A4"), bioforge)
-    assert sequence.assumptions == []
+    # (a fill of a few µL is dispensed in contact: a note on how, no value replaced)
+    assert [a for a in sequence.assumptions if a.parameter != "small_drop"] == []
     fills = {c.volume_ul for c in sequence.commands if c.op == "DISPENSE" and c.dest.kind ==
              "plate"}
     assert fills == {volume}

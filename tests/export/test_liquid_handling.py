@@ -87,12 +87,43 @@ def test_a_small_dispense_from_the_top_touches_the_tip_on_the_well_wall(volume_u
     touched = re.search(rf"\.dispense\({volume_ul}, (plate\[[^]]+\])\.top\(\)\)\n\s+\w+"
                         rf"\.touch_tip\(\1, v_offset=-1\)", script)
     assert touched is not None
-    assert handling_table().touch_tip_max_ul == 10
+    assert handling_table().hanging_drop(300) == 10
 
 
 @pytest.mark.parametrize("volume_ul", [11, 50])
 def test_a_larger_dispense_falls_off_the_tip_without_a_touch(volume_ul):
     assert "touch_tip" not in _small_top_dispense(volume_ul)
+
+
+def test_pylabrobot_has_no_touch_so_a_small_drop_goes_in_contact_with_fresh_tips():
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
+                                               sample="s") for c in (1, 2) for r in "ABCDEFGH"])
+    protocol = StructuredProtocol.model_validate({"kit_title": "small", "instrument": [
+        {"op": "dispense", "reagent": "substrate", "volume_ul": 100},
+        {"op": "dispense", "reagent": "stop solution", "volume_ul": 3}]})
+    script = build_export(protocol, layout, "pylabrobot-starlet").script
+    small = script[script.index("Step 2"):]
+    dispenses = re.findall(r"await lh\.dispense\(.*vols=\[3\].*", small)
+    # at the bottom, in the substrate (not from the well's top)
+    assert len(dispenses) == 2 and all("liquid_height=[0.5] * 8" in d for d in dispenses)
+    assert handling_table().contact_bottom_mm == 0.5
+    # a fresh set of tips for each column: none goes back to the stop solution
+    assert small.count("pick_up_tips") == small.count("discard_tips") == 2
+
+
+@pytest.mark.parametrize(("volume_ul", "contact"), [(1, True), (4, True), (10, True),
+                                                 (11, False), (60, False)])
+def test_a_small_dispense_into_dry_wells_goes_to_the_bottom(volume_ul, contact):
+    # into dry wells the tip goes in (no touch): a drop of a few µL must meet the bottom,
+    # lower than Opentrons' default 1 mm clearance leaves a 1 µL drop hanging
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}1", role=WellRole.SAMPLE, sample="s")
+                                for r in "ABCDEFGH"])
+    protocol = StructuredProtocol.model_validate({"kit_title": "dry", "instrument": [
+        {"op": "dispense", "reagent": "inhibitor", "volume_ul": volume_ul}]})
+    script = build_export(protocol, layout, "opentrons-ot2").script
+    [line] = re.findall(rf".*\.dispense\({volume_ul}, plate\[.*", script)
+    assert line.endswith(".bottom(0.5))") == contact and "top()" not in line
+    assert "touch_tip" not in script
 
 
 @pytest.mark.robots

@@ -41,19 +41,21 @@ def test_volumes_that_are_no_capacity(line):
 
 @pytest.mark.parametrize("line", _CAPACITY_LINES[:3])
 def test_a_plan_beyond_the_stated_capacity_is_refused(line):
+    # (12 µL: a volume that falls off a 300 µL tip; 10 µL would be dispensed in contact, a
+    # fresh tip per group, more tips than the deck holds for 384 wells: compile/drops.py)
     text = (f"Caspase\n\n{line}\n1. Add 20 µL of sample to each well.\n"
-            "2. Add 10 µL of substrate to each well.\n"
+            "2. Add 12 µL of substrate to each well.\n"
             "3. Read fluorescence at Ex 380 nm / Em 460 nm.\n")
     record = translate(text, default_layout(384))
     assert not record.passed
     messages = [f.message for a in record.attempts for f in a.verdict.findings
                 if f.check == "plate.stated_capacity"]
-    assert messages and "at most 25 µL" in messages[0] and "30 µL" in messages[0]
+    assert messages and "at most 25 µL" in messages[0] and "32 µL" in messages[0]
 
 
 def test_a_plan_within_the_stated_capacity_passes_that_check():
     text = (f"Caspase\n\n{_CAPACITY_LINES[0]}\n1. Add 10 µL of sample to each well.\n"
-            "2. Add 10 µL of substrate to each well.\n"
+            "2. Add 12 µL of substrate to each well.\n"
             "3. Read fluorescence at Ex 380 nm / Em 460 nm.\n")
     record = translate(text, default_layout(384))
     assert not [f for a in record.attempts for f in a.verdict.findings
