@@ -136,3 +136,24 @@ def test_the_touch_runs_on_the_opentrons_simulator_with_an_agreeing_ledger():
     result = build_export(protocol, layout, "opentrons-ot2", verify=True)
     assert "touch_tip" in result.script
     assert result.replay is not None and result.replay.differences == []
+
+
+@pytest.mark.robots
+@pytest.mark.parametrize("platform_id", ["opentrons-ot2", "opentrons-flex",
+                                         "pylabrobot-starlet"])
+def test_contact_and_touched_off_drops_run_on_the_robot_simulators(platform_id):
+    # 1 µL into dry wells (in contact, at the bottom), then 3 µL onto 50 µL (touched off
+    # where the head can, else in contact with fresh tips): the ledgers agree
+    layout = PlateLayout(wells=[WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
+                                               sample="s") for c in (1, 2) for r in "ABCDEFGH"])
+    protocol = StructuredProtocol.model_validate({"kit_title": "drops", "instrument": [
+        {"op": "dispense", "reagent": "inhibitor", "volume_ul": 1},
+        {"op": "dispense", "reagent": "assay buffer", "volume_ul": 50},
+        {"op": "dispense", "reagent": "ATP", "volume_ul": 3}]})
+    result = build_export(protocol, layout, platform_id, verify=True)
+    assert result.replay is not None and result.replay.differences == []
+    script = result.script
+    if platform_id == "pylabrobot-starlet":  # both small steps at the bottom, no touch
+        assert script.count("liquid_height=[0.5] * 8") == 4 and "touch_tip" not in script
+    else:  # the dry step at the bottom, the other touched off (a column at a time)
+        assert script.count(".bottom(0.5))") == script.count("touch_tip(") == 2
