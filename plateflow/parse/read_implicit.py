@@ -339,7 +339,7 @@ class ImplicitSteps:
                     step.warnings.append(f"volume taken from the next sentence: {per_well[0].text}")
                 return
 
-    def _verbless(self, text: str) -> None:
+    def _verbless(self, text: str, section: str = "normal") -> None:
         masked = _mask_parens(text)
         volumes = find_volumes(masked)
         if volumes and PLATE_RE.search(masked) and not re.match(
@@ -368,3 +368,9 @@ class ImplicitSteps:
             if name and is_reagent_phrase(name) and sample_like_target(name) is None:
                 # "cap Ab 1:180 in PBS -> 4 ug/ml": the liquid a next step that names none uses
                 self.ctx.subject = name
+            return
+        if section in {"manual", "manual_tag"} and not self.ctx.drafts_at(
+                self.sentence.start) and (find_durations(masked) or find_temperatures(masked)):
+            # "Boiling water bath 15 min", "Ice, 5 min": a step of the bench work an
+            # off-plate or preparation section lists, said without a verb: MANUAL, in its words
+            self._add_manual(self.clean(self.sentence.raw))

@@ -412,7 +412,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
         if not produced and not self.start_clauses:  # a start's volume is the plate's own
             self._late_volume(text, sentence)
         if not produced and not self.manual_here and not self.start_clauses:
-            self._verbless(text)
+            self._verbless(text, section)
         temps = find_temperatures(text)
         if temps:  # "The heat block is set to 37 °C." holds for the waits of the same item
             self.block_temperature = (sentence.block, temps[0].value)
