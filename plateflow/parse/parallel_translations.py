@@ -32,13 +32,26 @@ _MIN_WORDS = 4
 
 
 @cache
+def _english_words() -> frozenset[str]:
+    """Every word of the tables' English sides: a word spelled the same in English ("in",
+    "of", "medium", "is") says nothing of which language a sentence is in."""
+    words: set[str] = set()
+    for table in _data().values():
+        entries = table["words"]
+        for value in entries.values() if isinstance(entries, dict) else ():
+            words.update(str(value).lower().split())
+    return frozenset(words)
+
+
+@cache
 def _vocabulary(lang: str) -> frozenset[str]:
-    """The one-word entries and marker words of ``lang``'s table ("pipettieren", "reihe")."""
+    """The one-word entries and marker words of ``lang``'s table ("pipettieren", "reihe"),
+    less the words English spells the same way."""
     if lang == "en":
         return _ENGLISH
     table = _data()[lang]
     words = {str(k).lower() for k in table["words"] if " " not in str(k)}
-    return frozenset(words | {str(m).lower() for m in table["markers"]})
+    return frozenset((words | {str(m).lower() for m in table["markers"]}) - _english_words())
 
 
 def _numbers(text: str) -> Counter[str]:

@@ -74,3 +74,16 @@ def test_a_heading_with_an_equation_in_its_remark_ends_the_preparation(heading):
             f"{heading}\n1. Add 100 µL of buffer to each well.\n2. Incubate 10 min at 25 °C.\n"
             "3. Read at 405 nm.\n")
     assert ops(text) == ["dispense", "incubate", "read"]
+
+
+@pytest.mark.parametrize("text", [
+    "Medium exchange\nHeLa cells already grow in 100 µL DMEM in wells A1-B12 (plated "
+    "yesterday).\nAspirate the medium from wells A1-B12, then add 100 µL of fresh medium to "
+    "them.\n",
+    "Wash\nThe cells sit in 200 µL medium in B2-G11.\nRemove the medium in B2-G11 and add "
+    "200 µL of PBS.\n",
+    "Feed\nOrganoids in 50 µL medium in row A.\nAdd 50 µL of medium in row A.\n",
+])
+def test_english_sentences_with_words_other_languages_share_are_not_translations(text):
+    # "in", "of", "medium" are Dutch words too: they say nothing of a second language
+    assert blank_parallel_translations(text) == text
