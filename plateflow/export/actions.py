@@ -201,6 +201,8 @@ def join_requests(first: str, second: str) -> str:
     """One message for two requests the user does in one stop ("..., then continue" is the
     last request's closing, not the first's: it moves to the end)."""
     first = first.removesuffix(", then continue").removesuffix(" then continue")
+    if not first.endswith((".", "!", "?", ":")):
+        first += "."  # "... where it was" ends its sentence before "Then:"
     return f"{first}{THEN}{second}"
 
 

@@ -250,7 +250,7 @@ def test_a_trip_with_robot_work_after_it_still_brings_the_plate_back():
 
 def test_a_closing_then_continue_moves_to_the_end_of_a_joined_message():
     assert act.join_requests("Load the TMB now, then continue", "Cover the plate.") == \
-        "Load the TMB now Then: Cover the plate."
+        "Load the TMB now. Then: Cover the plate."
 
 
 @pytest.mark.parametrize("atmosphere", ["5% CO2", "CO2 incubator, 5% CO2, humidified"])
