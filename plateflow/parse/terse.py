@@ -27,7 +27,8 @@ def terse_to_prose(text: str) -> str:
     if "@" in text:
         text = re.sub(r"\s+@\s*", " at ", text)
     if "w/" in text:
-        text = re.sub(r"\bw/\s*", "with ", text)
+        # ("1 % w/v", "w/w", "v/w": a strength's basis, no "with")
+        text = re.sub(r"(?<![/\w])w/(?![vw]\b)\s*", "with ", text)
     if text.lstrip().startswith("+"):
         text = re.sub(r"^\s*\+\s*(?=\d)", "add ", text)
     if "/w" in text:
