@@ -50,20 +50,36 @@ _LIST = lazy_re(r"(?P<list>(?:[\w-]+(?:\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\
                    r"\s+))*?[\w-]+)\s+wells?\b", re.I)
 
 
-def addition_target(reagent: str, destination: str) -> str | WellSelection | None:
+def addition_target(reagent: str, destination: str, clause: str = ""
+                    ) -> str | WellSelection | None:
     """The role wells a buffer-like liquid is added to, when that is not the blanks alone.
 
     One role gives that role's target ("standards"), several a selection of them; None
     when the liquid is not buffer-like, names a sample-like word, or the destination
-    names no role wells (the other rules decide).
+    names no role wells (the other rules decide).  The blanks alone count too when
+    ``clause`` says the liquid comes on top of what they hold ("Blank well add additional
+    30 uL buffer": ``top_up`` of ``lexicon/additions.yaml``).
     """
     buffer_like, _ = _words()
     if not reagent or not buffer_like.search(reagent) or _SAMPLE_LIKE.search(reagent):
         return None
     found = _named_roles(destination)
-    if found is None or found[0] == ["blanks"]:
+    if found is None or (found[0] == ["blanks"] and not _top_up().search(clause)):
         return None
     return _target(found[0], found[1])
+
+
+@cache
+def _top_up() -> re.Pattern[str]:
+    words = "|".join(re.escape(str(w)) for w in lexicon("additions.yaml")["top_up"])
+    return re.compile(rf"\b(?:{words})\b", re.I)
+
+
+def without_top_up(name: str) -> str:
+    """``name`` without a leading top-up word ("additional buffer working liquid" is the
+    buffer working liquid, one reservoir with the first addition's)."""
+    match = _top_up().match(name)
+    return name[match.end():].lstrip() or name if match else name
 
 
 def role_addition(reagent: str, destination: str) -> str | WellSelection | None:

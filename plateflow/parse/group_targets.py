@@ -296,6 +296,31 @@ def each_sample_container(reagent: str) -> bool:
     return _each_container().search(reagent) is not None
 
 
+_TO_WORD = lazy_re(r"\b(?:to|into|onto)\s", re.I)
+
+
+@cache
+def _role_bracket() -> re.Pattern[str]:
+    words = "|".join(sorted({re.escape(str(w)) for ws in _table()["roles"].values()
+                             for w in ws}, key=len, reverse=True))
+    role = rf"(?:(?:the|all|each)\s+)?(?:{words})"
+    return re.compile(rf"\(\s*{role}(?:\s*(?:,|;|/|&|\+|\band\b|\bor\b)\s*{role})+\s*\)",
+                      re.I)
+
+
+def role_list_bracket(clause: str, liquid: str) -> str | None:
+    """The layout roles a bracket lists, and nothing else, between ``liquid``'s name and the
+    destination of ``clause`` ("the cooled reaction mixture from the strips (standards,
+    blanks, samples)"): the liquid is each of those wells' own; None when no bracket there is
+    such a list ("(diluted in sample buffer)", "to the wells (standards and samples)")."""
+    at = clause.find(liquid)
+    if at < 0:
+        return None
+    after = _TO_WORD.split(clause[at + len(liquid):], maxsplit=1)[0]
+    match = _role_bracket().search(after)
+    return match.group(0).strip("() ") if match else None
+
+
 def _own_liquid(reagent: str) -> bool:
     """The liquid's name says it is a layout well's own: a role word or a sample matrix."""
     words = {w.lower() for w in re.findall(r"[A-Za-z]+", reagent)}

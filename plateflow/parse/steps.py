@@ -22,7 +22,7 @@ from plateflow.model.protocol import (
 from plateflow.model.quantities import Range, resolve
 from plateflow.model.selection import WellSelection
 from plateflow.parse.additions import EVERY_WELL as _EVERY_WELL
-from plateflow.parse.additions import addition_target, role_addition
+from plateflow.parse.additions import addition_target, role_addition, without_top_up
 from plateflow.parse.excluded_wells import aimed_wells
 from plateflow.parse.group_targets import (
     Chosen,
@@ -31,6 +31,7 @@ from plateflow.parse.group_targets import (
     group_selection,
     layout_named,
     named_groups,
+    role_list_bracket,
 )
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
@@ -148,9 +149,11 @@ def build_dispense(clause: str, reagent: str, destination: str, subject: str = "
         target = sample_like_target(each.group(0))  # "each serum (1:100)": one per well/row
     if target is None and each_sample_container(liquid_part):
         target = "sample_like"  # "200 µL of each cooled tube": a reaction made off the plate
-    added = addition_target(reagent, destination) if target else None
+    if target is None and reagent and (roles := role_list_bracket(clause, reagent)):
+        target = sample_like_target(roles)  # "... from the strips (standards, blanks, samples)"
+    added = addition_target(reagent, destination, clause) if target else None
     if added is not None:  # "matrix solution to the standard and control wells": a buffer
-        target = None
+        target, name = None, without_top_up(name)  # ("additional buffer": the buffer)
     if target and reagent and not _FORMAT_SAMPLE_WORDS.search(reagent):
         # "20 µL assay buffer to the blank wells", "QC1": say which layout liquid it is
         name = f"{name} ({group_noun(target)})"

@@ -44,3 +44,24 @@ def test_each_off_plate_reactions_container_is_the_layouts_liquid(line):
 def test_one_reaction_mixture_for_every_well_is_a_reservoir_liquid():
     step = first_step("Add 100 µL of the reaction mixture to each well.")
     assert not step.from_layout and step.target == "all"
+
+
+@pytest.mark.parametrize("line", [
+    "Add 100 uL of the cooled reaction mixture from the strips (standards, blanks, samples) "
+    "and pipette up and down twice.",
+    "Pipette 80 µL of the heated tubes' contents (standards and samples) into the wells.",
+    "Transfer 50 uL of the boiled mix from the deep-well block (blanks / calibrators / "
+    "unknowns) into the plate.",
+])
+def test_a_bracket_listing_roles_after_the_liquid_makes_it_the_wells_own(line):
+    step = first_step(line)
+    assert step.op == "dispense" and step.from_layout and step.target == "sample_like"
+
+
+@pytest.mark.parametrize("line", [
+    "Add 100 µL of detection antibody (diluted in sample diluent) to each well.",
+    "Add 100 µL of conjugate to the wells (standards and samples).",
+])
+def test_a_bracket_that_is_no_role_list_of_the_liquid_leaves_it_a_reservoirs(line):
+    step = first_step(line)
+    assert not step.from_layout

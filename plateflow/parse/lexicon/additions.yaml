@@ -22,3 +22,7 @@ blank_words:
   - backgrounds
   - zero standard
   - "0 standard"
+# Words that put a buffer on top of what role wells already hold ("Blank well add additional
+# 30 uL buffer", "a further 50 µL diluent to the blank wells"): even for the blanks alone the
+# buffer is then an addition from a reservoir, not the blanks' own liquid a second time.
+top_up: [additional, extra, further, another, more, top up, topped up, top-up]
