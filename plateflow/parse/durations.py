@@ -119,10 +119,11 @@ def _clock_durations(text: str, hits: list[Found]) -> list[Found]:
 
 _HOURS_MINUTES = lazy_re(
     r"(?<![\d:.,/])(?P<h>\d{1,2})\s*(?:h|hrs?|hours?)\s*(?P<m>[0-5]\d)"
-    r"(?!\d|[.,]\d|\s*(?:[°º˚'’′%]|(?:min|mins|minutes?|s|secs?|seconds?|c|rpm|nm|[µu]l|ml|"
+    r"(?!\d|[.,:]\d|\s*(?:[°º˚'’′%]|(?:min|mins|minutes?|s|secs?|seconds?|c|rpm|nm|[µu]l|ml|"
     r"[µu]m|mm|x|g|h|hrs?|hours?)\b))", re.I)
 """Hours with their minutes after the unit, no minute unit: "1h30" (1 h 30 min), "2 h 15",
-as European lab notes write them ("1 h 30 min" is two hits, summed)."""
+as European lab notes write them ("1 h 30 min" is two hits, summed); "1 h 11:00" is an hour
+and the clock time after it."""
 
 
 def _hours_and_minutes(text: str, hits: list[Found]) -> list[Found]:

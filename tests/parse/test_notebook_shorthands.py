@@ -52,3 +52,14 @@ def test_a_seeding_without_a_liquid_seeds_cells(text):
 def test_a_seeded_liquid_named_is_kept():
     text = "Seed 100 µL of HeLa suspension per well into a 96-well plate.\nIncubate 1 h.\n"
     assert parse_protocol(text).instrument[0].reagent == "HeLa suspension"
+
+
+@pytest.mark.parametrize(("text", "seconds"), [
+    ("10:00-11:00  incubator 37C, 1 h 11:00-11:15 reader", [3600.0]),
+    ("incubate 2 h 15:00 read the plate", [7200.0]),
+    ("shaker, 1 hr 09:30 next slot", [3600.0]),
+])
+def test_hours_before_a_clock_time_take_no_minutes_from_it(text, seconds):
+    # a calendar's next slot ("11:00") is a time of day, not the minutes of "1 h"
+    from plateflow.parse.quantities import find_durations
+    assert [d.value for d in find_durations(text)] == seconds
