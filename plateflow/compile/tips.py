@@ -62,8 +62,9 @@ _THRIFTIER = {"per-well": ("per-liquid", "reuse"), "per-liquid": ("reuse",), "re
 
 def _out_of_tips(ctx: CompileContext) -> Exception:
     total = ctx.platform.tips.total
-    if any(a.step == ctx.step and a.parameter == drops.NOTE and a.value == "contact"
+    if any(a.step <= ctx.step and a.parameter == drops.NOTE and a.value == "contact"
            for a in ctx.assumptions):  # compile/drops.py: no policy shares those tips
+        # (an earlier step's contact dispenses may have taken the tips this step lacks)
         return ctx.fail(
             f"the run needs more than the {total} tips platform {ctx.platform.id} holds "
             "(reached at this step): its volume is a drop that stays on the tip dispensed "

@@ -168,3 +168,23 @@ def test_more_contact_tips_than_the_deck_holds_is_refused_with_the_reason():
     message = str(error.value)
     assert "step 2" in message and "drop that stays on the tip" in message
     assert "by hand" in message and "smaller tips" not in message
+
+
+
+def test_tips_spent_by_earlier_contact_steps_are_refused_with_the_drop_reason():
+    # our blind set's 384-well FRET screen (5 µL compounds per column, 10 µL enzyme, 5 µL
+    # substrate): the deck's tips run out at the substrate's first pickup, before its own
+    # drop is placed; the reason is still the drops, never a tip policy that cannot help
+    from pathlib import Path
+
+    from plateflow.model.layout_io import read_layout
+    from plateflow.parse import parse_protocol
+
+    case = Path(__file__).parents[2] / "benchmarks" / "blind21" / "blind21o_09"
+    protocol = parse_protocol(case.with_suffix(".txt").read_text(encoding="utf-8"))
+    layout = read_layout(f"{case}_layout.csv")
+    with pytest.raises(CompileError) as error:
+        compile_protocol(protocol, layout, load_platform("bioforge"))
+    message = str(error.value)
+    assert "drop that stays on the tip" in message and "tip policy" not in message
+    assert compile_protocol(protocol, layout, load_platform("opentrons-ot2")).commands
