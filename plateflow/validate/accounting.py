@@ -348,7 +348,17 @@ def _must_own(sentence: Sentence, hits: list[Any], protocol: StructuredProtocol)
         most = max((s.repeats for s in protocol.instrument if s.op == "wash"), default=0)
         if most >= max(int(resolve(h.value) or 0) for h in unrolled):
             return False
-    return any(h.kind in ("volume", "duration") for h in hits)
+    return any(h.kind in ("volume", "duration") and not _named_before(sentence.text, h)
+               for h in hits)
+
+
+_BACK_REFERENCE = re.compile(r"\b(?:after|during|for|within|in|of)\s+the\s*$", re.I)
+
+
+def _named_before(text: str, found: Any) -> bool:
+    """``found`` is said as a value named before ("read straight away after the 30 min",
+    "during the 2 h"): it refers to an earlier step's value, so needs no step of its own."""
+    return found.kind == "duration" and bool(_BACK_REFERENCE.search(text[:found.start]))
 
 
 def _dropped(sentence: Sentence, hits: list[Any]) -> Finding:
