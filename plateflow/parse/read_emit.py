@@ -8,6 +8,7 @@ import re
 
 from plateflow.model.protocol import (
     DispenseStep,
+    IncubateStep,
     RemoveStep,
     TransferStep,
     WashStep,
@@ -23,6 +24,7 @@ from plateflow.parse.read_patterns import (
     PLATE_RE,
     destination,
 )
+from plateflow.parse.same_wait import is_the_same_wait
 from plateflow.parse.same_wells import previous_target
 from plateflow.parse.text_map import map_wells, with_map_role
 from plateflow.parse.wells import bracketed_wells, line_wells, well_reference, without_order
@@ -39,6 +41,8 @@ class StepEmitter:
     """
 
     def _emit(self, step, clause: str, **flags) -> Draft:
+        if isinstance(step, IncubateStep) and is_the_same_wait(self.ctx.drafts, step, clause):
+            return self.ctx.drafts[-1]  # "Leave the lid on for the 30 min": that incubation
         step.span = self.span
         if isinstance(step, DispenseStep | RemoveStep | WashStep):
             self._aim(step, clause)
