@@ -62,7 +62,7 @@ from plateflow.parse.steps import (
     build_wash,
 )
 from plateflow.parse.verbs import ACTIONS, lemma
-from plateflow.parse.well_states import contents_warning, states_well_contents
+from plateflow.parse.well_states import contents_warning, places_a_liquid, states_well_contents
 from plateflow.parse.well_totals import FINAL_AFTER, is_final_volume
 from plateflow.parse.wells import line_wells
 
@@ -355,6 +355,9 @@ class ImplicitSteps:
             self._add_manual(self.clean(self.sentence.raw))  # as plate setup: what wells hold
             if warning := contents_warning(self.sentence.line, text, _short(text)):
                 self.ctx.warn(warning)
+            return
+        if places_a_liquid(text) and not self.ctx.drafts_at(self.sentence.start):
+            self._add_manual(self.clean(self.sentence.raw))  # "X goes in column 1": the layout
             return
         made_up = _MADE_UP.match(text)
         if (PREPARATION_NOTE.search(text) or made_up) and not _IN_PLATE.search(text) and \

@@ -51,3 +51,18 @@ def contents_warning(line: int, text: str, short: str) -> str | None:
     return (f"line {line}: '{short}' says what wells hold but gives no volume: listed as plate "
             "setup for the person; for the robot to fill them, write the step with its volume "
             "(e.g. 'Add 200 µL of water to the perimeter wells')")
+
+
+@cache
+def _placed() -> re.Pattern[str]:
+    verbs = trie_alternation(map(str, lexicon("wells.yaml")["placing_verbs"]), gap=r"\s+")
+    return re.compile(
+        rf"\b(?:{verbs})\s+(?:in|into|to)\s+(?:the\s+)?(?:wells?\s+|rows?\s+|columns?\s+|"
+        r"cols?\.?\s+)?(?:[A-P]\d{1,2}\b|[A-P]\b|\d{1,2}\b)", re.I)
+
+
+def places_a_liquid(text: str) -> bool:
+    """True for a sentence that says where a liquid sits on the plate, naming the wells, with
+    no volume ("Purified His-GFP (0-500 ng/ml) goes in column 1 as the standard"): a
+    statement of the layout for the person, not a step."""
+    return not find_volumes(text) and _placed().search(text) is not None

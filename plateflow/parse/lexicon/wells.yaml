@@ -59,3 +59,8 @@ content_states:
   [contain, contains, hold, holds, receive, receives, get, gets, have, has, only, alone,
    remain, remains, stay, stays, "left empty", "left blank", "filled with", "are for",
    "is for", "reserved for", "used for"]
+# Verbs that say where a liquid sits on the plate, the liquid first ("Purified His-GFP goes in
+# column 1 as the standard", "Standards go in row A", "the blank belongs in H12"): with no volume
+# a statement of the layout for the person, listed as plate setup (parse/well_states.py).
+placing_verbs: [goes, go, went, belongs, belong, sits, sit, "is placed", "are placed", "is put",
+  "are put", "is loaded", "are loaded"]
