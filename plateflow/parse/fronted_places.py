@@ -62,3 +62,22 @@ def is_fronted_place(before: str) -> bool:
     E2-G2 (max release),", "In columns 3-4,"): no liquid is named there."""
     found = _place(f"{before.rstrip(' ,')}, x")
     return found is not None and found.end() == len(before.rstrip(" ,")) + 2
+
+
+@cache
+def _condition() -> re.Pattern[str]:
+    words = trie_alternation(lexicon("fronted_places.yaml")["fronted_conditions"], gap=r"\s+")
+    return re.compile(rf"^\s*(?:then\s+)?(?:{words})\s*[,:;]?\s*$", re.I)
+
+
+def is_fronted_condition(before: str) -> bool:
+    """Whether the words before a verbless line's volume are only a condition ("In the dark,",
+    "On ice,", "At 37 °C,"): no liquid is named there; the condition holds for the line's wait."""
+    from plateflow.parse.quantities import find_temperatures
+
+    if _condition().match(before):
+        return True
+    text = before.strip(" ,:;")
+    temps = find_temperatures(text)
+    return len(temps) == 1 and not re.sub(r"^(?:at|@)\s*", "", text[:temps[0].start].strip(),
+                                          flags=re.I) and temps[0].end >= len(text)

@@ -14,7 +14,7 @@ from plateflow.model.quantities import resolve
 from plateflow.parse.clauses import (
     _mask_parens,
 )
-from plateflow.parse.fronted_places import fronts_a_place, is_fronted_place
+from plateflow.parse.fronted_places import fronts_a_place, is_fronted_condition, is_fronted_place
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lead_times import without_lead_time
@@ -261,7 +261,8 @@ class ImplicitSteps:
         if re.match(r"^\s*(?:the|this|these|those|it|they|we|you|i|there|he|she|our|my)\b",
                     clause, re.I) and not described:
             return False  # prose without an instruction verb: reported, not guessed
-        if before and not label and re.search(r"[A-Za-z]{2}", before) and \
+        condition = before if before and is_fronted_condition(before) else ""
+        if before and not label and re.search(r"[A-Za-z]{2}", before) and not condition and \
                 not is_fronted_place(before):  # ("Into E2-G2 (max release), 10 uL X": the place)
             # "2nd Ab 1:5000, 100 ul": the liquid; its dilution is the bench's preparation
             reagent = clean_phrase(_DILUTION_AFTER.sub("", before) or before)
@@ -305,7 +306,7 @@ class ImplicitSteps:
         self._emit(step, clause)
         ctx.plate_phase = True
         self.plate_dispense_here = True
-        rest = clause[volume.end:]
+        rest = f"{clause[volume.end:]} {condition}".rstrip()  # ("In the dark, ...": its wait's)
         if find_durations(_mask_parens(rest)) or (
                 find_temperatures(rest) and re.search(r"incubat|shak|rpm|dark", rest, re.I)):
             self._emit(build_incubate(rest), rest)

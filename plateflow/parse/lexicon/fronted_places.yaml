@@ -18,3 +18,11 @@ place_nouns: [well, wells, column, columns, col, cols, row, rows, plate, plates,
 lead_words: [before, prior to, ahead of, in advance of]
 # lead_approximations: a word that may stand before the time ("about 30 min before ...").
 lead_approximations: [about, approx, approx., approximately, ca., "~", roughly, around]
+
+# A condition said before a verbless line's volume: "In the dark, 100 uL TMB per well, 15 min",
+# "On ice, 20 uL lysis buffer per well" (a temperature alone counts too: "At 37 °C, ..."). It
+# names no liquid; it holds for the wait the line gives (plateflow/parse/fronted_places.py).
+fronted_conditions: [in the dark, in darkness, in the dark room, protected from light,
+  away from light, shielded from light, under foil, covered, on ice, on the bench,
+  at room temperature, at room temp, at rt, at ambient temperature, in the cold room,
+  in the hood, working quickly, quickly, fast]
