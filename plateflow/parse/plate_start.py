@@ -84,7 +84,7 @@ _COATED_NOUN = lazy_re(
     re.I)
 """"pre-coated anti-IL-8 strips": what the strips are coated with."""
 _LIQUID_OF = lazy_re(
-    r"\bµL(?:\s*/\s*well|\s+per\s+well|\s+each)?\s+(?:of\s+)?(?P<what>[^,;.()]+?)"
+    r"(?:\b|(?<=\d))[µuμ]L(?:\s*/\s*well|\s+per\s+well|\s+each)?\s+(?:of\s+)?(?P<what>[^,;.()]+?)"
     r"(?=\s+(?:over|on|in|into|at|with|per|to|for|before|by|the\s+day)\b|\s*[,;.(]|$)", re.I)
 
 

@@ -154,3 +154,15 @@ def test_a_methods_section_coating_in_the_past_tense_is_a_step(sentence):
     assert read_start(sentence) is None
     steps = parse_protocol("Methods\n\n" + sentence).instrument
     assert any(isinstance(s, DispenseStep) for s in steps)
+
+
+@pytest.mark.parametrize(("line", "liquid", "volume"), [
+    ("The assay plate already contains 50 uL of assay buffer per well.", "assay buffer", 50.0),
+    ("The plate already holds 25ul kinase buffer per well.", "kinase buffer", 25.0),
+    ("The plate already contains 40 μL of substrate mix in every well.", "substrate mix", 40.0),
+])
+def test_a_start_names_its_liquid_whatever_the_micro_sign(line, liquid, volume):
+    # "uL", "ul" and the Greek mu are the micro sign too: the liquid was '' for "50 uL of"
+    protocol = parse_protocol(f"Assay\n\n1. {line}\n2. Add 10 µL compound to each well.\n"
+                              "3. Read at 450 nm.\n")
+    assert [(s.liquid, s.volume_ul) for s in protocol.plate_start] == [(liquid, volume)]
