@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from plateflow.parse.fronted_places import fronts_a_place
+from plateflow.parse.fronted_places import fronts_a_place, is_fronted_condition
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.verbs import clause_verb
@@ -51,3 +51,25 @@ def fronted_purpose_last(sentence: str) -> str:
     end = body[-1] if body[-1] in ".;!" else ""
     body = body[:-1].rstrip() if end else body
     return f"{found.group('lead')}{body} ({word.lower()} {what.strip()}){end}"
+
+
+_CONDITION = lazy_re(r"^(?P<lead>\s*)(?P<what>[^,;:()]{2,40}?)\s*,\s*(?P<rest>\S.*)$", re.S)
+
+
+def fronted_condition_last(sentence: str) -> str:
+    """``sentence`` with a fronted condition after the clauses it holds for: "At 37 °C, seal
+    the plate and incubate 30 min." -> "Seal the plate and incubate 30 min, at 37 °C." (the
+    first clause alone had kept it, and the wait ran at room temperature).  Only a condition
+    of ``fronted_places.is_fronted_condition`` before a clause with its own verb moves."""
+    found = _CONDITION.match(sentence) if "," in sentence else None
+    if found is None or not is_fronted_condition(found.group("what")):
+        return sentence
+    rest = found.group("rest")
+    verb = clause_verb(rest)
+    if verb is None or verb.start > 0 or verb.form == "passive":
+        return sentence  # "In the dark, 100 uL TMB per well": a verbless line reads it
+    body = rest.rstrip()
+    end = body[-1] if body[-1] in ".;!" else ""
+    body = body[:-1].rstrip() if end else body
+    what = found.group("what").strip()
+    return f"{found.group('lead')}{body[:1].upper()}{body[1:]}, {what[:1].lower()}{what[1:]}{end}"

@@ -33,7 +33,7 @@ from plateflow.parse.elided_units import elided_units_as_microlitres
 from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
 from plateflow.parse.event_logs import event_logs_as_text
 from plateflow.parse.faq_answers import faq_answers_with_verbs
-from plateflow.parse.fronted_purposes import fronted_purpose_last
+from plateflow.parse.fronted_purposes import fronted_condition_last, fronted_purpose_last
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
 from plateflow.parse.json_exports import json_export_as_text
@@ -179,8 +179,9 @@ def parse_protocol(text: str) -> StructuredProtocol:
             text = cleaned[raw] = dissolving_as_addition(arrow_map_as_range(take_then_transfer(
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
                     noun_final_washes_verb_first(topic_wells_last(join_slashed_verbs(
-                        contrast_as_clauses(fronted_purpose_last(to_english(clean_inline(
-                            answer_body(raw) if answers else raw, vocab), lang))))))))))))
+                        contrast_as_clauses(fronted_condition_last(fronted_purpose_last(
+                            to_english(clean_inline(answer_body(raw) if answers else raw,
+                                                    vocab), lang)))))))))))))
         return text
 
     reader = SentenceReader(ctx, clean)

@@ -33,3 +33,13 @@ def test_the_condition_holds_for_the_lines_wait():
 
 def test_a_liquid_before_the_volume_is_still_the_liquid():
     assert steps("Anti-mouse HRP, 100 uL per well, 1 h.")[0].reagent == "Anti-mouse HRP"
+
+
+@pytest.mark.parametrize(("line", "temperature", "dark"), [
+    ("At 37 °C, seal the plate and incubate 30 min.", 37.0, False),
+    ("In the dark, add 100 µL TMB per well and incubate 15 min.", None, True),
+    ("At 4 °C, cover the plate and leave it overnight.", 4.0, False),
+])
+def test_a_condition_before_clauses_holds_for_their_wait(line, temperature, dark):
+    wait = [s for s in steps(line) if s.op == "incubate"][0]
+    assert (wait.temperature_c, wait.dark) == (temperature, dark)
