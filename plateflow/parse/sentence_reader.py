@@ -50,6 +50,7 @@ from plateflow.parse.label_objects import plate_label_as_object
 from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.light_verbs import plain_step
+from plateflow.parse.materials_preparations import states_a_preparation
 from plateflow.parse.methods_prose import (
     after_which,
     fronted_washes,
@@ -208,6 +209,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             if section == "none" and not sentence.note:
                 # "Cells: HeLa in a black 96-well plate" among the materials: the plate holds them
                 note_plate_start(ctx, self.clean(sentence.raw), sentence.line)
+                if states_a_preparation(sentence.heading, sentence.raw):
+                    self._add_manual(self.clean(sentence.raw))  # "WR: A + B, made fresh"
             if sentence.note or section == "none":
                 return
             if sentence.kind == "kv":
