@@ -35,11 +35,11 @@ from plateflow.parse.clauses import (
 from plateflow.parse.colon_lists import colon_list as _colon_list
 from plateflow.parse.colon_lists import fronted_context
 from plateflow.parse.context import ParseContext
+from plateflow.parse.deck_map_lines import RESERVOIR_WORD, read_deck_map_line
 from plateflow.parse.fragments import (
     one_action,
 )
 from plateflow.parse.fronted_waits import fronted_wait
-from plateflow.parse.gate import gated
 from plateflow.parse.hand_steps import hand_kind
 from plateflow.parse.incubation import (
     darkness_after_incubation,
@@ -68,7 +68,6 @@ from plateflow.parse.quantities import (
     find_volumes,
     find_wavelengths,
 )
-from plateflow.parse.racks import NEXT_ENTRY, rack_entries
 from plateflow.parse.read_clause import ClauseSteps
 from plateflow.parse.read_emit import StepEmitter
 from plateflow.parse.read_implicit import PREPARATION_NOTE, ImplicitSteps
@@ -138,22 +137,7 @@ _PAST_START = lazy_re(r"^\s*(?:then\s+|and\s+)?(?:incubated|grown|cultured|kept|
                       r"allowed|maintained|stored|placed|returned)\b", re.I)
 """A verbless past participle after a plate start in the same item: what the plate went through
 before the run, not a step of it."""
-_CONTAINER = r"(?:reservoir|trough|basin|boat)"
-"""The words of a numbered reservoir on a deck map (a run sheet's "trough 2 = Conjugate")."""
-_RESERVOIR_WORD = gated(rf"\b(?:{_CONTAINER}|rack)", ("reservoir", "trough", "basin", "boat",
-                                                     "rack"), re.I)
 _NEXT_SENTENCE = lazy_re(r"(?<=\.)\s+(?=[A-Z])")  # between two sentences of one cell or field
-_RESERVOIR_LINE = lazy_re(rf"^\s*{_CONTAINER}\s+(\d{{1,2}})\s*[:=–-]\s*(.+?)\s*$", re.I)
-"""A line of the deck layout: "Reservoir 3: TMB substrate", "trough 1 = Assay Diluent"."""
-_MAP_ENTRY = lazy_re(rf"\b{_CONTAINER}\s+(\d{{1,2}})\s*[:=]\s*(.+?)" + NEXT_ENTRY, re.I)
-"""One entry of a deck map line that holds several: "trough 1 = X (25 ml)  trough 2 = Y"; the
-next entry of any kind ("tube rack 1 = ...", "; ...") ends it."""
-_RACK_LINE = lazy_re(r"^\s*(?:tube\s+|sample\s+|standard\s+)?racks?\s+\d{1,2}(?:\s*-\s*\d{1,2})?"
-                     r"\s*[:=]", re.I)
-"""A map line that starts with a rack: "tube rack 1 = STD1-STD7 + zero standard"."""
-_MAP_NOTE = lazy_re(r"(?:\s*\((?:wash|reagent|as stated:[^()]*|[\d.,]+\s*(?:ml|µl|ul|l))\))+"
-                    r"\s*$", re.I)
-"""The map's own notes after a name: "(wash)", "(as stated: 1:200)", its fill "(25 ml)"."""
 
 
 class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOutSteps, PlateSteps,
@@ -200,8 +184,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             section = self._released(sentence, section)
             if self._overview(sentence):
                 return
-            if _RESERVOIR_WORD.search(sentence.raw) and \
-                    self._reservoir_map(self.clean(sentence.raw)):
+            if RESERVOIR_WORD.search(sentence.raw) and \
+                    read_deck_map_line(ctx, self.clean(sentence.raw)):
                 return  # a deck map line, in any section: what each reservoir holds
             if sentence.note and section != "none":
                 self._order_note(self.clean(sentence.raw), sentence)
@@ -232,23 +216,6 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             darkness_of_the_sentence(ctx, text, sentence.start, [])
             return
         self._process(text, section)
-
-    def _reservoir_map(self, text: str) -> bool:
-        """A line of the deck map ("Reservoir 4: X (wash)", "X (as stated: 1:200)": the map's
-        own notes; a run sheet's line may hold several: "trough 1 = X (25 ml)  trough 2 = Y"),
-        read in any section: True when ``text`` is one."""
-        reservoir_line = _RESERVOIR_LINE.match(text)
-        racks = rack_entries(text) if "rack" in text.lower() else {}
-        if racks and (reservoir_line or _RACK_LINE.match(text)):
-            self.ctx.racks.update(racks)  # "tube rack 1 = STD1-STD7; tube racks 2-5 = samples"
-        if not reservoir_line:
-            return bool(racks) and bool(_RACK_LINE.match(text))
-        entries = list(_MAP_ENTRY.finditer(text)) if "=" in text or len(
-            _RESERVOIR_WORD.regex.findall(text)) > 1 else []  # ("Reservoir 4: X - 1:200" whole)
-        for entry in entries or [reservoir_line]:
-            name = _MAP_NOTE.sub("", entry.group(2))
-            self.ctx.explicit_reservoirs[int(entry.group(1))] = name.strip(" .")
-        return True
 
     def _process(self, text: str, section: str) -> None:
         ctx = self.ctx
@@ -288,8 +255,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOut
             if name and is_reagent_phrase(name):
                 ctx.volume_hints.setdefault(reagent_key(name), (float(hint.group("v")),
                                                                 sentence.line))
-        if _RESERVOIR_WORD.search(text):  # (a reservoir line names it too)
-            if self._reservoir_map(text):
+        if RESERVOIR_WORD.search(text):  # (a reservoir line names it too)
+            if read_deck_map_line(self.ctx, text):
                 return
             for match in _RESERVOIR_ITEM.finditer(text):
                 ctx.explicit_reservoirs.setdefault(int(match.group(1)), match.group(2).strip())
