@@ -301,8 +301,10 @@ _TO_WORD = lazy_re(r"\b(?:to|into|onto)\s", re.I)
 
 @cache
 def _role_bracket() -> re.Pattern[str]:
+    # (longest first, then by text: a set's order changes between processes, and the
+    # pattern's text keys the on-disk regex cache)
     words = "|".join(sorted({re.escape(str(w)) for ws in _table()["roles"].values()
-                             for w in ws}, key=len, reverse=True))
+                             for w in ws}, key=lambda w: (-len(w), w)))
     role = rf"(?:(?:the|all|each)\s+)?(?:{words})"
     return re.compile(rf"\(\s*{role}(?:\s*(?:,|;|/|&|\+|\band\b|\bor\b)\s*{role})+\s*\)",
                       re.I)

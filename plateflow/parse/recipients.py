@@ -33,7 +33,7 @@ def _role_recipient() -> re.Pattern[str]:
     """A layout role as the subject ("the standards then received 50 µL of X"): its wells
     receive (the role words of ``lexicon/groups.yaml``)."""
     words = sorted({w for names in lexicon("groups.yaml")["roles"].values() for w in names
-                    if " " not in w}, key=len, reverse=True)
+                    if " " not in w}, key=lambda w: (-len(w), w))  # (a set: fix the order)
     return re.compile(
         rf"^(?:the\s+|all\s+)?(?P<role>{'|'.join(map(re.escape, words))})\s+{_ADVERB}"
         r"(?:received|receive|got|get|were\s+given|are\s+given)\s+"
