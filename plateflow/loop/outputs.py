@@ -87,7 +87,25 @@ def review_text(record: RunRecord) -> str:
     if unused:
         lines.append("Quantities of notes and MANUAL items no step uses:")
         lines += [f"  - {n}" for n in unused]
+    lines += _reservoir_places(final)
     return "\n".join(lines) + "\n"
+
+
+def _reservoir_places(final: AttemptRecord) -> list[str]:
+    """Where each reservoir of the mapping stands on this platform's deck: "Reservoir 2" is a
+    position number, which an OT-2 script fills as "reagent reservoir A1" (bom.txt, the script
+    and the App say the place; a person who reads only this file must find it too)."""
+    sim, protocol = final.simulation, final.protocol
+    if sim is None or protocol is None or not protocol.reservoirs:
+        return []
+    places = [(r.reservoir, load.place, r.reagent) for r in protocol.reservoirs
+              if (load := sim.bill_of_materials.load_for(r.reservoir)) is not None
+              and load.place and not load.sample_well]
+    if not places:
+        return []
+    platform = final.sequence.platform if final.sequence is not None else "this platform"
+    return [f"Where the reservoirs stand on the deck ({platform}; volumes in bom.txt):"] + [
+        f"  - Reservoir {n}: {place} ({reagent})" for n, place, reagent in places]
 
 
 def _tagged(protocol: StructuredProtocol) -> str | None:
