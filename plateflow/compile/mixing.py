@@ -11,19 +11,23 @@ from __future__ import annotations
 from plateflow.compile import rules, tips
 from plateflow.compile.context import EPSILON, CompileContext
 from plateflow.model.commands import Mix
+from plateflow.model.handling import mix_fraction
 from plateflow.model.platform import Head
 from plateflow.model.quantities import Amount, resolve
 
 
 def mix_group(ctx: CompileContext, head: Head, group: list[str], cycles: int,
               stated: Amount | None = None) -> None:
-    """Mix ``cycles`` times in ``group`` with the tips on ``head`` (at most what the wells hold;
-    ``stated``: the text's mixing volume, "mix 5 times with 40 µL")."""
+    """Mix ``cycles`` times in ``group`` with the tips on ``head``: ``stated``, the text's
+    mixing volume ("mix 5 times with 40 µL"), at most what the wells hold; else the table's
+    ``mix_fraction`` of what they hold (model/handling.py)."""
     if cycles <= 0:  # most dispenses mix nowhere: no volume to work out per group
         return
     held = min(ctx.volume(w) for w in group)
     if stated is not None and resolve(stated):
         held = min(held, float(resolve(stated)))
+    else:  # part of what the wells hold: drawing all of it pulls air and foams
+        held *= mix_fraction()
     volume = min(held, ctx.capacity(head))
     if volume <= EPSILON:
         return

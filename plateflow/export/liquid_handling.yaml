@@ -83,6 +83,10 @@ well_opening_mm: {96: 7.0, 384: 3.8, 1536: 1.7}
 # default 1 mm clearance would leave a smaller one hanging).
 touch_off_below_rim_mm: 1.0
 contact_bottom_mm: 0.5
+# A pipette mix whose volume the text leaves out ("mix by pipetting 3 times") draws this
+# part of what the wells hold (and no more than the tip holds): drawing all of it pulls air
+# at the end of each stroke, which foams and leaves bubbles that skew the read.
+mix_fraction: 0.6
 
 # PyLabRobot takes absolute rates: a fraction above times this (uL/s).
 pylabrobot_flow_ul_s: 100

@@ -118,6 +118,9 @@ class HandlingTable(BaseModel):
         default=0.5, ge=0, description="Height above the well bottom of a dispense in "
         "contact whose volume would hang on the tip from higher up (the drop meets the "
         "bottom or what the well holds).")
+    mix_fraction: float = Field(
+        default=0.6, gt=0, le=1, description="The part of what the wells hold that a "
+        "pipette mix of no stated volume draws (all of it pulls air and foams).")
     pipette_flow_ul_s: dict[str, tuple[float, float]] = Field(
         default_factory=empty_dict, description="Opentrons pipette name -> its default aspirate "
         "and dispense flow rates (µL/s), which the fractions above scale.")
@@ -221,6 +224,12 @@ def _openings() -> dict[int, float]:
     """``well_opening_mm`` of the bundled table (read as :func:`_hanging_drops` is)."""
     rows = _table_data().get("well_opening_mm") or {}
     return {int(size): float(mm) for size, mm in rows.items()}
+
+
+@lru_cache(maxsize=1)
+def mix_fraction() -> float:
+    """``mix_fraction`` of the bundled table (read as :func:`_hanging_drops` is)."""
+    return float(_table_data().get("mix_fraction", 0.6))
 
 
 def drop_hangs(volume_ul: float, tip_capacity_ul: float, plate_size: int | None = None
