@@ -27,12 +27,10 @@ from plateflow.parse.no_step_clauses import only_manner
 from plateflow.parse.paper_forms import fills_a_form
 from plateflow.parse.per_layout import per_map
 from plateflow.parse.pickups import reservoir_liquid
-from plateflow.parse.pronoun_wells import into_named_wells
 from plateflow.parse.quantities import (
     find_durations,
     find_temperatures,
     find_volumes,
-    find_wavelengths,
 )
 from plateflow.parse.racks import rack_liquid
 from plateflow.parse.read_patterns import (
@@ -40,7 +38,6 @@ from plateflow.parse.read_patterns import (
     _INTO_VOLUME_OF,
     _LID_WORDS,
     _LIQUID_DESTINATION,
-    _LIQUID_INTO_PLATE,
     _MIX_RATIO,
     _NOT_WELL_VOLUME,
     _PER_WELL,
@@ -71,7 +68,6 @@ from plateflow.parse.steps import (
 )
 from plateflow.parse.stop_objects import restates_stop, stops_no_reaction
 from plateflow.parse.time_limit import without_time_limits
-from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_replicate_note
 from plateflow.parse.well_totals import without_well_total
 from plateflow.parse.wells import line_wells
@@ -79,15 +75,8 @@ from plateflow.parse.wells import line_wells
 _SEEDING = frozenset({"seed", "plate_out"})
 """Verbs that put cells into wells: a seeding that names no liquid seeds cells."""
 _FROM_LAYOUT = lazy_re(r"\(from the layout\)", re.I)
-_STARTS_A_READ = lazy_re(r"\bstart\w*\s+(?:the\s+|a\s+)?(?:kinetic\s+)?(?:run|read(?:ing)?|"
-                         r"measurements?)\b", re.I)
-""" "... and start the kinetic run": the read of a placed plate, said by its start."""
 _TO_STOP = lazy_re(r"\bto\s+stop\b|\bstop\s+the\s+reaction\b", re.I)
 _WITH_TAIL = lazy_re(r"\b(?:with|using)\s+(.+)$", re.I)
-_FROM_WELLS = lazy_re(r"\bfrom\s+(?:the\s+)?(?:wells?\s+|rows?\s+|columns?\s+)?"
-                      r"(?:[A-P]\d{1,2}\b|(?<=row\s)[A-P]\b|(?<=rows\s)[A-P]\b|"
-                      r"(?<=column\s)\d{1,2}\b|(?<=columns\s)\d{1,2}\b)", re.I)
-"""A source that is a well, row or column of the plate ("from row A", "from B3", "column 1")."""
 _WASTE = lazy_re(r"\b(?:waste|trash|garbage|discard)\b", re.I)
 _PRONOUN_SOURCE = lazy_re(r"^\s*(?:it|them|this)\b", re.I)
 _WELLS_PHRASE = lazy_re(
@@ -321,61 +310,6 @@ class LiquidSteps:
             return self._do_dispense(verb, clause, obj, reagent_text, section, kind="develop")
         self._emit(build_incubate(clause), clause)
         return True
-
-    def _do_place(self, verb, clause, obj, reagent_text, section) -> bool:
-        low = clause.lower()
-        if _FROM_WELLS.search(clause) and find_volumes(clause):
-            # "move 50 µL from row A to row B": liquid goes from wells to wells
-            return self._do_transfer("transfer", clause, obj, reagent_text, section)
-        if re.search(r"\blid\b|\bseal", low):
-            return self._do_cover(verb, clause, obj, reagent_text, section)
-        if re.search(r"\b(?:plate\s+)?washer\b|\bwash(?:ing)?\s+station\b", low) and \
-                self.ctx.plate_phase:
-            return self._do_wash("wash", clause, obj, reagent_text, section)  # automated wash
-        if "reader" in low or "spectrophotometer" in low or "luminometer" in low:
-            return self._placed_read(clause, obj, reagent_text, section)
-        if re.search(r"\bin(?:to)?\s+(?:the\s+)?(?:(?:each\s|all\s)?wells?|[a-p]\d\d?)\b", low) or (
-                find_volumes(clause) and PLATE_RE.search(low)) or (
-                find_volumes(clause) and self.ctx.plate_phase
-                and into_named_wells(self.text, clause)):
-            # ("put 100 µL medium in them": the wells the sentence named before)
-            if re.search(r"following\s*:?\s*$", low):
-                self.ctx.table_dispense = True
-                self.ctx.plate_phase = True
-                return True
-            return self._do_dispense(verb, clause, obj, reagent_text, section)
-        if _LIQUID_INTO_PLATE.match(_mask_parens(obj)):
-            # "Place the diluted samples in the reaction plate": a liquid goes into the wells
-            return self._do_dispense(verb, clause, obj, reagent_text, section)
-        put_in = re.match(r"^\s*in\s+(?!\d[\d.,]*\s*(?:°|℃|º|deg))(?P<liquid>[^,;]+?)\s*[.,;]?\s*$",
-                          obj, re.I)  # ("put in 25 ℃ ...": a place at a temperature, no liquid)
-        if verb == "put" and put_in and self.ctx.plate_phase and is_reagent_phrase(
-                clean_phrase(put_in.group("liquid"))):
-            # "Put in secondary antibody": the wells are the place already in use
-            return self._do_dispense(verb, clause, obj, put_in.group("liquid"), section)
-        if re.search(r"following\s*:?\s*$", low) and PLATE_RE.search(low):
-            self.ctx.table_dispense = True
-            self.ctx.plate_phase = True
-            return True
-        if "shaker" in low or "rotator" in low or "rocker" in low:
-            if any(not c.endswith(clause) and (hit := clause_verb(c)) is not None
-                   and ACTIONS.get(hit.lemma) in {"shake", "mix", "agitate", "incubate"}
-                   for c in getattr(self, "clauses", [])):
-                return False  # "Place ... on a shaker and shake for 1 hr": one step (not this
-                # clause itself after its label, "Mix: put the plate on a shaker for 2 min")
-            return self._do_shake("shake", clause, obj, reagent_text, section)
-        if _STARTS_A_READ.search(clause) and find_wavelengths(clause):
-            # "Return the plate and start the kinetic run at once: absorbance 405 nm, ...":
-            # the plate goes back for its read, whatever settings follow
-            return self._placed_read(clause, obj, reagent_text, section)
-        if re.search(r"incubator|oven|water\s*bath", low) or (
-                find_durations(clause) and find_temperatures(clause) and (
-                    PLATE_RE.search(low) or (self.ctx.plate_phase and not _TUBE_RE.search(low)
-                                             and not self.ctx.tube_context))):
-            # "cover, and place at 4 °C overnight" after a plate step: the plate waits there
-            return self._do_incubate("incubate", clause, obj, reagent_text, section)
-        self._manual_clause(verb, obj, clause)
-        return False
 
     def _do_transfer(self, verb, clause, obj, reagent_text, section) -> bool:
         low = clause.lower()

@@ -95,6 +95,7 @@ from plateflow.parse.read_patterns import (
     _short,
     _volume_hints,
 )
+from plateflow.parse.read_placing import PlacingSteps
 from plateflow.parse.read_plate_ops import PlateSteps
 from plateflow.parse.read_settings import is_settings_label
 from plateflow.parse.read_tables import TableRows
@@ -140,8 +141,8 @@ before the run, not a step of it."""
 _NEXT_SENTENCE = lazy_re(r"(?<=\.)\s+(?=[A-Z])")  # between two sentences of one cell or field
 
 
-class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, LiquidOutSteps, PlateSteps,
-                     WashSteps, ImplicitSteps, TableRows):
+class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSteps,
+                     LiquidOutSteps, PlateSteps, WashSteps, ImplicitSteps, TableRows):
     """Reads sentences one by one into ``ctx`` (drafts, manual steps, warnings)."""
 
     def __init__(self, ctx: ParseContext, vocab_clean) -> None:
