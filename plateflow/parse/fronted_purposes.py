@@ -47,10 +47,7 @@ def fronted_purpose_last(sentence: str) -> str:
     if word.lower() == "for" and (find_volumes(what) or find_durations(what) or
                                   re.match(r"\d", what)):
         return sentence  # "For 2 more washes, ...": the frame counts or times something
-    body = rest.rstrip()
-    end = body[-1] if body[-1] in ".;!" else ""
-    body = body[:-1].rstrip() if end else body
-    return f"{found.group('lead')}{body} ({word.lower()} {what.strip()}){end}"
+    return _with_tail(found.group("lead"), rest, f" ({word.lower()} {what.strip()})")
 
 
 _CONDITION = lazy_re(r"^(?P<lead>\s*)(?P<what>[^,;:()]{2,40}?)\s*,\s*(?P<rest>\S.*)$", re.S)
@@ -68,8 +65,13 @@ def fronted_condition_last(sentence: str) -> str:
     verb = clause_verb(rest)
     if verb is None or verb.start > 0 or verb.form == "passive":
         return sentence  # "In the dark, 100 uL TMB per well": a verbless line reads it
-    body = rest.rstrip()
-    end = body[-1] if body[-1] in ".;!" else ""
-    body = body[:-1].rstrip() if end else body
     what = found.group("what").strip()
-    return f"{found.group('lead')}{body[:1].upper()}{body[1:]}, {what[:1].lower()}{what[1:]}{end}"
+    rest = rest[:1].upper() + rest[1:]
+    return _with_tail(found.group("lead"), rest, f", {what[:1].lower()}{what[1:]}")
+
+
+def _with_tail(lead: str, body: str, tail: str) -> str:
+    """``body`` with ``tail`` before its closing full stop (or at its end)."""
+    body = body.rstrip()
+    end = body[-1] if body[-1] in ".;!" else ""
+    return f"{lead}{body[:-1].rstrip() if end else body}{tail}{end}"

@@ -20,6 +20,7 @@ from plateflow.parse.gate import folded
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
+from plateflow.parse.plate_moves import TO_WORDS
 
 Named = tuple[str, tuple[str, ...]]
 """A selection name ("NSB", "standards") and the roles it falls back to."""
@@ -296,9 +297,6 @@ def each_sample_container(reagent: str) -> bool:
     return _each_container().search(reagent) is not None
 
 
-_TO_WORD = lazy_re(r"\b(?:to|into|onto)\s", re.I)
-
-
 @cache
 def _role_bracket() -> re.Pattern[str]:
     # (longest first, then by text: a set's order changes between processes, and the
@@ -318,7 +316,7 @@ def role_list_bracket(clause: str, liquid: str) -> str | None:
     at = clause.find(liquid)
     if at < 0:
         return None
-    after = _TO_WORD.split(clause[at + len(liquid):], maxsplit=1)[0]
+    after = TO_WORDS.split(clause[at + len(liquid):], maxsplit=1)[0]
     match = _role_bracket().search(after)
     return match.group(0).strip("() ") if match else None
 

@@ -23,13 +23,9 @@ from functools import cache
 
 from plateflow.model.plate_start import PlateStart
 from plateflow.model.protocol import DispenseStep
-from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
-from plateflow.parse.plate_moves import plate_move
+from plateflow.parse.plate_moves import FROM_WORDS, TO_WORDS, plate_move
 from plateflow.parse.plates import _display, mentions, plate_aliases
-
-_FROM = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
-_TO = lazy_re(r"\b(?:to|into|onto)\b", re.I)
 
 
 @cache
@@ -52,8 +48,8 @@ def per_well_source(sentence: str) -> str | None:
         # "from every well into the corresponding well of a new plate": only the plate the
         # liquid goes to is named; the one it comes from is the plate in use
         named = [m for m in found if m.key != "same"]
-        if len(named) == 1 and words.search(sentence) and _FROM.search(
-                sentence, 0, named[0].start) and _TO.search(sentence, 0, named[0].start):
+        if len(named) == 1 and words.search(sentence) and FROM_WORDS.search(
+                sentence, 0, named[0].start) and TO_WORDS.search(sentence, 0, named[0].start):
             return "plate in use"
         return None
     if move.source == move.target:
@@ -71,7 +67,7 @@ def mark_per_well_moves(drafts: list) -> None:
         if not isinstance(step, DispenseStep) or step.span is None or step.per_well_from:
             continue
         text = step.span.text
-        if not _FROM.search(text) and not _words()[0].search(text):
+        if not FROM_WORDS.search(text) and not _words()[0].search(text):
             continue  # (cheap: a move names its source, or says it is one to one)
         source = per_well_source(text)
         if source is not None:

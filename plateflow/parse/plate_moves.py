@@ -14,7 +14,7 @@ if TYPE_CHECKING:
     from plateflow.parse.plates import Mention
 
 TO_WORDS = lazy_re(r"\b(?:to|into|onto)\b", re.I)
-_FROM = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
+FROM_WORDS = lazy_re(r"\b(?:from|out\s+of)\b", re.I)
 _MOVE_VERB = lazy_re(
     r"\b(?:transfer\w*|pipett?e?\w*|aspirat\w*|dispens\w*|add\w*|mov(?:e|ed|es|ing)\s+(?=\d)|"
     r"load\w*|distribut\w*|plat(?:e|ed|ing)\s+(?=\d)|replica|stamp\w*|tak(?:e|es|ing)\s+(?=\d))\b",
@@ -37,7 +37,7 @@ def plate_move(text: str, found: list[Mention], current: str) -> Move | None:
     if len(keyed) >= 2:
         first, last = keyed[0], keyed[-1]
         if first.key != last.key and TO_WORDS.search(text, first.end, last.start):
-            if _FROM.search(text, first.end, last.start) and not _FROM.search(
+            if FROM_WORDS.search(text, first.end, last.start) and not FROM_WORDS.search(
                     text, 0, first.start):
                 return Move(last.key, first.key)  # "to the assay plate ... from the dilution"
             return Move(first.key, last.key)
@@ -45,7 +45,7 @@ def plate_move(text: str, found: list[Mention], current: str) -> Move | None:
     if len(keyed) == 1:
         only = keyed[0]
         window = " ".join(text[max(0, only.start - 90):only.start].split())[-60:]  # (a wrap)
-        froms, tos = list(_FROM.finditer(window)), list(TO_WORDS.finditer(window))
+        froms, tos = list(FROM_WORDS.finditer(window)), list(TO_WORDS.finditer(window))
         last_from = froms[-1].start() if froms else -1
         last_to = tos[-1].start() if tos else -1
         if last_from > last_to and only.key != current:
