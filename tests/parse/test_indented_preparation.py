@@ -38,3 +38,31 @@ def test_a_preparation_without_indentation_keeps_its_lines():
     protocol = parse_protocol(text)
     assert protocol.instrument == []
     assert any("Keep the buffer" in step.text for step in protocol.manual)
+
+
+@pytest.mark.parametrize("preparation", [
+    # a before-the-run heading over an indented list
+    "Before you start, make these up on the bench:\n - Assay buffer: 50 mM Tris pH 8.0,\n"
+    "   kept on ice\n - Stop: 1 M Na2CO3\n\n",
+    # a preparation heading over a list at its own margin, then a blank line
+    "Reagent preparation:\n- Dilute the substrate to 5 mM in assay buffer.\n"
+    "- Keep the stop solution at room temperature.\n\n",
+    "Before you begin:\n* thaw the lysates on ice\n* warm the buffer to 37 C for 20 min\n\n",
+    "Solutions to make first:\n1) Substrate 5 mM in water\n2) Stop 0.2 M NaOH, 10 mL\n\n",
+])
+def test_the_paragraphs_after_a_preparation_list_are_read(preparation):
+    procedure = ("Take the medium off and add 40 ul sample to each well. Then leave the plate "
+                 "10 min at 37 C.\n\nAfter that add 60 ul stop solution to each well and read "
+                 "at 410 nm.\n")
+    steps = parse_protocol("Phosphatase activity in lysates\n\n" + preparation
+                           + procedure).instrument
+    assert [type(s) for s in steps] == [DispenseStep, IncubateStep, DispenseStep, ReadStep]
+    assert steps[1].duration_s == 600
+
+
+def test_a_preparation_list_that_goes_on_after_a_blank_line_stays_preparation():
+    text = ("Phosphatase activity in lysates\n\nBefore you begin:\n"
+            "- Warm the buffer 20 min at 37 C.\n\n- Keep the substrate 30 min at 4 C.\n")
+    protocol = parse_protocol(text)
+    assert protocol.instrument == []
+    assert any("Keep the substrate" in step.text for step in protocol.manual)
