@@ -46,6 +46,7 @@ from plateflow.parse.note_columns import note_columns_as_text
 from plateflow.parse.noun_final_washes import noun_final_washes_verb_first
 from plateflow.parse.ocr_confusions import repair_ocr_confusions
 from plateflow.parse.org_mode import org_as_text
+from plateflow.parse.outlines import outline_as_list
 from plateflow.parse.page_furniture import blank_page_furniture
 from plateflow.parse.parallel_translations import blank_parallel_translations
 from plateflow.parse.per_well_moves import mark_per_well_moves, source_plate_starts
@@ -129,6 +130,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
     text = org_as_text(text)  # "** TODO 1) 40 ul enzyme ...": an Org heading's state is no word
     text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
+    text = outline_as_list(text)  # an outline's tab-indented items: bullets under titles
     text = docstrings_only(text)  # a reader script's docstring holds the protocol, not its code
     text = event_logs_as_text(text)  # "08:56:10 | jdoe | RUN_START | Kinetic: ...": its events
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
