@@ -33,6 +33,7 @@ from plateflow.parse.elided_units import elided_units_as_microlitres
 from plateflow.parse.enclosed_numbers import enclosed_numbers_as_marks
 from plateflow.parse.event_logs import event_logs_as_text
 from plateflow.parse.faq_answers import faq_answers_with_verbs
+from plateflow.parse.final_versions import drafts_before_final_list
 from plateflow.parse.fronted_purposes import fronted_condition_last, fronted_purpose_last
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
@@ -148,6 +149,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = elided_units_as_microlitres(text)  # dictated: "wash twice with 100 of PBS"
     text = faq_answers_with_verbs(text)  # "How do I wash?" / "3 times with 300 µl": "Wash 3 ..."
     text = quoted_methods_only(text)  # a reply to reviewers: the methods it quotes, only
+    text = drafts_before_final_list(text)  # a thread's drafts above "the agreed steps:"
     text = with_parameter_defaults(text)  # "columns 3 to 2 + num_sample_cols": at the default
     text = blank_post_numbers(text)  # "5/ Then 5 µL of standard": a thread's post, numbered
     text = blank_message_heads(text)  # "Dana 07:51   wash 4x 80ul": a chat message's head
