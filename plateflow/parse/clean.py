@@ -19,6 +19,7 @@ from plateflow.parse.gate import folded, gated
 from plateflow.parse.lazy import LazyPattern, lazy_re
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lexicons import lexicon
+from plateflow.parse.wells import series_as_ranges
 
 _MD_LINK = lazy_re(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
 """A markdown link, its text kept; both parts bounded so that unclosed ones stay linear."""
@@ -284,6 +285,8 @@ def clean_inline(text: str, vocab: Counter[str] | None = None) -> str:
         text = _split_long_words(text, vocab)
     if "-" in text:
         text = dehyphenate(text, vocab)  # "incu-" + "bate": a PDF's line-end hyphen
+    if "..." in text or "…" in text:
+        text = series_as_ranges(text)  # "columns 2, 3, ... 11": one range, no commas
     if "\n" in text and ">" in text:
         text = _QUOTED_LINE.sub("\n", text)  # a quoted e-mail's sentence over two lines
     if "\n" in text and ":" in text:

@@ -33,6 +33,25 @@ FROM_SOURCE = lazy_re(r"\bfrom\b(.{0,120}?)(?:\bto\b|\binto\b|\bonto\b|$)", re.I
 OFF_PLATE_SOURCE = lazy_re(r"\b(?:reservoirs?|troughs?|tubes?|tube\s*racks?|racks?|bottles?|"
                                r"vials?|falcons?|eppendorfs?|stock)\b", re.I)
 """Where a transfer draws from when it is a dispense: labware off the assay plate."""
+_HOLDER_WORDS = lazy_re(
+    r"^(?:(?:the|a|an|each|every|all|both|its|their|fresh|[\d]+|eight|four|twelve)\s+)+|"
+    r"\s*\b(?:reservoirs?|troughs?|tubes?|tube\s*racks?|racks?|bottles?|vials?|falcons?|"
+    r"eppendorfs?|strip)\b.*$", re.I)
+_POSITION = lazy_re(r"\b(?:columns?|rows?|slots?|positions?|wells?|[A-P]\d{1,2}|P\d+|matching|"
+                    r"corresponding|respective|appropriate|same|correct|designated|assigned|"
+                    r"source|own|first|second|next|last|other)\b", re.I)
+"""A source named by its place or its match to the well ("the matching reservoir position"),
+not by what it holds."""
+
+
+def held_liquid(source: str) -> str:
+    """The liquid an off-plate source is named for ("the 8 culture tubes" -> "culture", "the
+    lysate tubes" -> "lysate"), or "" where it names a place only ("column 1 of the
+    reservoir", "the tubes in rack 2")."""
+    name = _HOLDER_WORDS.sub("", source.strip()).strip(" ,.")
+    if len(name) < 2 or _POSITION.search(name) or not re.search(r"[A-Za-z]{2}", name):
+        return ""
+    return name
 _VERB_PAIR = lazy_re(r"^(\s*)([A-Za-z]+)\s+(?:and|or|&|/)\s+([A-Za-z]+)\b")
 
 

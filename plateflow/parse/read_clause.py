@@ -11,11 +11,11 @@ manual step.
 
 from __future__ import annotations
 
-import itertools
 import re
 
 from plateflow.model.protocol import DispenseStep, HandStep, TransferStep
 from plateflow.parse.clauses import _mask_parens, is_base_verb_start, split_clauses
+from plateflow.parse.fronted_clauses import split_fronted
 from plateflow.parse.fronted_places import without_fronted_place
 from plateflow.parse.hand_steps import (
     hand_tail,
@@ -26,7 +26,6 @@ from plateflow.parse.hand_steps import (
 )
 from plateflow.parse.labware import is_labware, strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.methods_prose import passive_main, when_prefix
 from plateflow.parse.nominal_steps import names_a_step
 from plateflow.parse.plate_start import read_start
 from plateflow.parse.prepared_subject import note_prepared_subject, passive_bench_verb
@@ -43,8 +42,6 @@ from plateflow.parse.read_patterns import (
     _DOWN_THE_PLATE,
     _INCUBATE_PLACE,
     _LABEL,
-    _LEADING_SUB,
-    _LEADING_SUB_BARE,
     _PLATE_INTO_READER,
     _PRIOR_WORK,
     _TUBE_RE,
@@ -116,18 +113,6 @@ _GOES_INTO = lazy_re(r"\s*(?:back\s+)?(?:in|into)\s+", re.I)
 """Where the plate goes ("it goes back into the incubator"): a place to wait in follows."""
 
 
-def _object_then_verb(clause: str, at: int) -> int | None:
-    """Where the step's verb starts after a fronted gerund's object of up to three words
-    ("After mixing [column 10] throw away ..."), or None."""
-    for word in itertools.islice(_WORD_START.finditer(clause, at), 1, 4):
-        if is_base_verb_start(clause[word.start():]):
-            return word.start()
-    return None
-
-
-_WORD_START = lazy_re(r"(?<!\S)\S+")
-
-
 class ClauseSteps:
     """The clause part of the sentence reader: a mixin that uses the reader's ``ctx``,
     ``sentence``, ``text`` and the step handlers of the other parts."""
@@ -164,24 +149,7 @@ class ClauseSteps:
             return True
         if _WASH_DETAIL.match(clause) or soak_of_last_wash(ctx, clause):
             return False
-        prefix = ""
-        # (a fronted phrase with its comma: the comma test first, the pattern needs one)
-        sub = (_LEADING_SUB.match(clause) if "," in clause else None) or \
-            _LEADING_SUB_BARE.match(clause)
-        if sub and is_base_verb_start(clause[sub.end():]):
-            prefix, clause = sub.group("prefix"), clause[sub.end():]
-        elif sub and passive_main(sub.group("prefix"), clause[sub.end():]):
-            # "After blocking, plates were washed": the step is the passive main clause
-            prefix, clause = when_prefix(sub.group("prefix")), clause[sub.end():]
-        elif sub and (said := clause_verb(clause[sub.end():])) is not None and \
-                said.form == "subject":
-            # "With fresh tips for each column, the P300 multi-channel dispenses ...": the
-            # robot (or "you") says the step after the fronted phrase
-            prefix, clause = sub.group("prefix"), clause[sub.end():]
-        elif sub and "," not in sub.group(0) and (verb_at := _object_then_verb(
-                clause, sub.end())) is not None:
-            # "After mixing column 10 throw away ...": the gerund's object, then the step
-            prefix, clause = clause[:verb_at].strip(), clause[verb_at:]
+        prefix, clause = split_fronted(clause)
         label = _LABEL.match(clause) if ":" in clause else None  # (its colon first)
         if label and is_labware(label.group("label")) and not _WASH_LABEL.match(clause):
             # "Left pipette: 100 µL X into columns 1-12", "Heater-Shaker: close latch, 25 °C,
@@ -204,6 +172,9 @@ class ClauseSteps:
                     r"(?:step|part|day|stage|phase)\b", name, re.I) and not names_a_step(name):
                 ctx.subject = name  # ("Serial dilution: take ..." names the step, no liquid)
             clause = after
+        elif label and (said := clause_verb(after := clause[label.end():])) is not None and \
+                said.form == "subject" and said.start < 40:
+            clause = after  # "Column 12 is the blank: the pod adds 20 µL ...": the pod's step
         hit = clause_verb(clause)
         last = ctx.drafts[-1] if ctx.drafts else None
         if last is not None and isinstance(last.step, TransferStep) and (

@@ -18,6 +18,7 @@ from plateflow.parse.culture_plates import names_culture_plate
 from plateflow.parse.fragments import (
     FROM_SOURCE,
     OFF_PLATE_SOURCE,
+    held_liquid,
     without_tool,
 )
 from plateflow.parse.fronted_waits import wait_before_stop
@@ -326,7 +327,11 @@ class LiquidSteps:
         # ("the supernatant in each well is transferred to the final plate": well to well)
         source = FROM_SOURCE.search(clause)
         if source and OFF_PLATE_SOURCE.search(source.group(1)):
-            # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense
+            # "Transfer 50 µL of X from column 1 of the reservoir to A1": a dispense; with no
+            # liquid named, of what the source holds ("20 µL from the culture tubes")
+            if not re.sub(r"[\d.,]+\s*(?:µl|ul|ml)\b", "", clean_phrase(reagent_text) or "",
+                          flags=re.I).strip():
+                reagent_text = held_liquid(source.group(1)) or reagent_text
             return self._do_dispense(verb, clause, obj, reagent_text, section)
         before = self.text[:self.text.find(clause)] if clause in self.text else ""
         named_wells = bool(line_wells(destination(obj))) and bool(line_wells(before))

@@ -1,7 +1,8 @@
 """A repeat that names steps but is not one more round of them.
 
 Robot texts write plate work column by column: "Aspirate 100 µL from the wells of column
-1. Repeat step 29 for all columns." is one emptying of every column, not a second
+1. Repeat step 29 for all columns." (or, naming no step, "it repeats that for columns 2, 3,
+... 11": the last addition) is one emptying of every column, not a second
 emptying of column 1; "Repeat step 5 for rows B-H" moves the same work to other wells.
 And "Repeat steps 31-34 for a total of 4 washes" sets how many washes those steps make,
 it does not add one more round to a count the text already gave.
@@ -15,7 +16,7 @@ from __future__ import annotations
 
 import re
 
-from plateflow.model.protocol import DispenseStep, RemoveStep, WashStep
+from plateflow.model.protocol import DispenseStep, RemoveStep, TransferStep, WashStep
 from plateflow.parse.context import Draft, ParseContext
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
@@ -42,6 +43,25 @@ def _named_drafts(ctx: ParseContext, clause: str, block: int) -> list[Draft]:
     return [d for d in ctx.drafts if d.block in blocks]
 
 
+_SAME_ELSEWHERE = lazy_re(
+    r"\b(?:repeat(?:s|ed)?|do(?:es)?\s+the\s+same|same\s+again)\b(?:\s+(?:that|this|it|the\s+same|"
+    r"the\s+(?:step|transfer|dispense|addition)))?\s+(?:for|with|in|across)\s+(?:the\s+)?"
+    r"(?:columns?|rows?)\b", re.I)
+"""A repeat that names no step but other lines of the plate: "it repeats that for columns 2,
+3, ... 11", "Repeat for rows B-H", "this is repeated for columns 7 to 12": the last addition again,
+well by well, in those lines."""
+
+
+def _last_addition(ctx: ParseContext, clause: str) -> list[Draft]:
+    if _STEPS.search(clause) or not _SAME_ELSEWHERE.search(clause):
+        return []
+    last = next((d for d in reversed(ctx.drafts) if not isinstance(d.step, RemoveStep)), None)
+    if last is None or not isinstance(last.step, DispenseStep | TransferStep) or \
+            not isinstance(getattr(last.step, "target", None), list):
+        return []
+    return [last]
+
+
 def _is_wash(drafts: list[Draft]) -> bool:
     steps = [d.step for d in drafts]
     return any(isinstance(s, WashStep) for s in steps) or any(
@@ -54,7 +74,7 @@ def repeat_in_place(ctx: ParseContext, clause: str, block: int) -> bool:
 
     True when ``clause`` was one of them (it then adds no step of its own).
     """
-    drafts = _named_drafts(ctx, clause, block)
+    drafts = _named_drafts(ctx, clause, block) or _last_addition(ctx, clause)
     if not drafts:
         return False
     every = _EVERY_LINE.search(clause)

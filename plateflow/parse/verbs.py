@@ -183,6 +183,9 @@ _SUBJECTS = lazy_re(
     # a robot part named with its model and volume: "the Flex 8-Channel 1000 µL pipette"
     r"(?<=the\s)(?:[\w.-]+\s+){1,5}?pipett(?:es?|ors?)(?:\s*\([^()]{1,30}\))?|"
     r"(?:multi|single|8|12)-?\s?channel|injectors?(?:\s+\d)?|dispensers?|gripper|"
+    # a liquid handler's head or pod, with its model or channel count: "the 96-channel head",
+    # "the Span-8 pod", "the MCA96 head", "the left pod"
+    r"(?<=the\s)(?:[\w.-]+\s+){0,2}?(?:head|pod)|liha|mca(?:96|384)?|"
     # a robot by its name, after "the" ("OT-2 run sheet" is a title, "the OT-2 adds" a step;
     # last, so that "the Flex 8-Channel 50 µL pipette" is the pipette)
     r"(?<=the\s)(?:(?:opentrons\s+)?(?:ot-?2|flex)|opentrons|hamilton(?:\s+star(?:let)?)?|"

@@ -302,13 +302,20 @@ def for_each_well(text: str) -> str:
 
 
 _TAKE_THEN_IT = lazy_re(
-    r"\b(?:take|remove|withdraw|aspirate|draw(?:\s+up)?|pick\s+up|pipette)\s+"
+    # the verbs as an instruction gives them and as a robot's run summary tells them ("the
+    # pod aspirates 20 µL ... and dispenses it"; "we took 50 µL ... and put it")
+    r"\b(?:take|takes|took|remove[sd]?|withdr[ae]ws?|withdrawn|aspirate[sd]?|draw(?:s|n)?"
+    r"(?:\s+up)?|drew(?:\s+up)?|pick(?:s|ed)?\s+up|pipette[sd]?)\s+"
     rf"(?P<volume>{_VOLUME}|\d[\d.,]*\s*microlit\w*)\s+"
+    # "20 µL of LB from the reservoir": the liquid, then where it is drawn from
+    r"(?:of\s+(?P<liquid>[^,;]{1,40}?)\s+(?=from\s|out\s+of\s))?"
     r"(?:out\s+)?(?:of|from)\s+(?P<source>[^,;]{1,60}?)\s*(?:,\s*(?:and\s+)?|\s+and\s+)"
-    r"(?:then\s+)?(?:transfer|put|move|add|dispense|place|pipette|expel|deliver|release)\s+"
-    r"(?:it|them|this|that)\s+(?:in|into|to|onto)\b", re.I)
+    r"(?:then\s+)?(?:transfer(?:s|red)?|puts?|move[sd]?|add(?:s|ed)?|dispense[sd]?|place[sd]?|"
+    r"pipette[sd]?|expel(?:s|led)?|deliver(?:s|ed)?|release[sd]?)\s+"
+    r"(?:it|them|this|that)\s+(?:all\s+|both\s+)?(?:in|into|to|onto)\b", re.I)
 """A volume taken up and then moved by a pronoun, in one clause or two ("take 100 µL out of
-column 1, put it into column 2"): the pronoun's volume is the transfer's."""
+column 1, put it into column 2"): the pronoun's volume is the transfer's, and a liquid named
+with it ("20 µL of LB from the reservoir") is what the transfer moves."""
 
 
 def take_then_transfer(text: str) -> str:
@@ -318,8 +325,15 @@ def take_then_transfer(text: str) -> str:
     if " it " not in text and " them " not in text and " this " not in text \
             and " that " not in text:
         return text
-    return _TAKE_THEN_IT.sub(
-        lambda m: f"transfer {m.group('volume')} from {m.group('source')} to", text)
+    def transfer(m: re.Match[str]) -> str:
+        what = f"{m.group('volume')} of {m.group('liquid')}" if m.group("liquid") else \
+            m.group("volume")
+        taken = m.group(0).split()[0].lower()  # the first verb's person and tense, kept
+        verb = "transferred" if taken.endswith("ed") or taken in {"took", "drew", "withdrew"} \
+            else "transfers" if taken.endswith("s") else "transfer"
+        return f"{verb} {what} from {m.group('source')} to"
+
+    return _TAKE_THEN_IT.sub(transfer, text)
 
 
 _CONTINUED = lazy_re(
