@@ -39,6 +39,7 @@ from plateflow.model.layout import (
     WellRole,
 )
 from plateflow.model.layout_cells import well_fields
+from plateflow.model.plate_map import is_plate_map, map_records
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 
 CSV_COLUMNS = ("well", "role", "level", "concentration", "sample", "replicate", "group",
@@ -113,33 +114,14 @@ def _fits_bigger(well: str) -> bool:
     return False
 
 
-def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -> PlateLayout:
-    """Parse the CSV layout format.
-
-    The plate is ``size`` when given, else the one a comment line declares (``# plate:
-    384``), else 96.  A well off that plate is an error naming its line: a stray ``A13``
-    never turns a 96-well layout into a 384-well one.  Other ``#`` lines are comments;
-    ``;`` or tab may replace the comma (as the header line shows).
-    """
-    text = text.lstrip("\ufeff")
-    if not text.strip():
-        raise LayoutError(
-            "the layout is empty: expected a header 'well,role,...' and one row a well"
-        )
-    delimiter = _delimiter(_header_line(text))
-    all_rows = _rows(text, delimiter)
-    declared = _declared_size(all_rows, delimiter)
-    if size is not None and declared is not None and size != declared:
-        raise LayoutError(f"the layout declares a {declared}-well plate but a {size}-well "
-                          "plate was asked for: make them agree")
-    rows = [(line, row) for line, row in all_rows if not row[0].lstrip().startswith("#")]
-    if not rows:
-        raise LayoutError("the layout has no header: expected 'well,role,...' on its first line")
+def _list_records(rows: list[tuple[int, list[str]]]) -> list[tuple[int, dict[str, str]]]:
+    """The rows of a list layout (a header ``well,role,...`` and a row a well) as cells."""
     header = [cell.strip().lower() for cell in rows[0][1]]
     if "well" not in header or "role" not in header:
         raise LayoutError(
             f"line {rows[0][0]}: the header must name at least 'well' and 'role' columns "
-            f"(found {', '.join(h[:40] for h in header) or 'nothing'})"
+            f"(found {', '.join(h[:40] for h in header) or 'nothing'}); a plate map drawn as "
+            "a grid starts with its column numbers instead (',1,2,...,12')"
         )
     unknown = [h for h in header if h not in CSV_COLUMNS]
     if unknown:
@@ -159,6 +141,34 @@ def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -
         if not cells["well"]:
             raise LayoutError(f"line {line}: the well cell is empty")
         records.append((line, cells))
+    return records
+
+
+def parse_layout_csv(text: str, size: PlateSize | None = None, name: str = "") -> PlateLayout:
+    """Parse the CSV layout format.
+
+    The plate is ``size`` when given, else the one a comment line declares (``# plate:
+    384``), else 96.  A well off that plate is an error naming its line: a stray ``A13``
+    never turns a 96-well layout into a 384-well one.  Other ``#`` lines are comments;
+    ``;`` or tab may replace the comma (as the header line shows).  A plate map drawn as a
+    grid (a header ``,1,2,...,12``, then a row per plate row) is read as well
+    (:mod:`plateflow.model.plate_map`).
+    """
+    text = text.lstrip("\ufeff")
+    if not text.strip():
+        raise LayoutError(
+            "the layout is empty: expected a header 'well,role,...' and one row a well"
+        )
+    delimiter = _delimiter(_header_line(text))
+    all_rows = _rows(text, delimiter)
+    declared = _declared_size(all_rows, delimiter)
+    if size is not None and declared is not None and size != declared:
+        raise LayoutError(f"the layout declares a {declared}-well plate but a {size}-well "
+                          "plate was asked for: make them agree")
+    rows = [(line, row) for line, row in all_rows if not row[0].lstrip().startswith("#")]
+    if not rows:
+        raise LayoutError("the layout has no header: expected 'well,role,...' on its first line")
+    records = map_records(rows) if is_plate_map(rows[0][1]) else _list_records(rows)
     if not records:
         # An empty layout would compile every step into nothing: say so instead.
         raise LayoutError(
