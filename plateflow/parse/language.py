@@ -1,5 +1,5 @@
-"""Kit procedures in German, French, Spanish, Italian, Portuguese, Dutch or Swedish, read by the
-same grammar as English.
+"""Kit procedures in German, French, Spanish, Italian, Portuguese, Dutch, Swedish or Polish, read
+by the same grammar as English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
 rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,
@@ -16,6 +16,7 @@ from importlib import resources
 
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.object_first import object_first_pattern, verb_before_object
 from plateflow.parse.verb_final import verb_first
 from plateflow.yamlio import safe_load
 
@@ -39,8 +40,8 @@ _NUMBER_SUFFIX = lazy_re(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 
 
 _BEFORE_DURATION = (r"(?=\s*\d+(?:[.,]\d+)?\s*(?:[-–]\s*\d+(?:[.,]\d+)?\s*)?"
-                    r"(?:min|h\b|hours?|heures?|horas?|std|stunden?|s\b|sec|sek|seg))")
-"""A number and a time unit next: "30 minutes", "1-2 h", "15 Min.", "10 segundos"."""
+                    r"(?:min|h\b|hours?|heures?|horas?|std|stunden?|godz|s\b|sec|sek|seg))")
+"""A number and a time unit next: "30 minutes", "1-2 h", "15 Min.", "10 segundos", "2 godziny"."""
 
 
 def _alternative(phrase: str) -> str:
@@ -84,11 +85,23 @@ def _data() -> dict[str, dict]:
                        key=lambda p: p.name):
         if path.name.startswith("languages_") and path.name.endswith(".yaml"):
             for lang, table in safe_load(path.read_text("utf-8")).items():
+                words = _with_forms(table)
                 if lang in data:  # a language's words spread over two files
-                    data[lang]["words"] = data[lang]["words"] | table["words"]
+                    data[lang]["words"] = data[lang]["words"] | words
+                    data[lang]["verbs"] = data[lang].get("verbs", {}) | table.get("verbs", {})
                 else:
-                    data[lang] = table
+                    data[lang] = table | {"words": words}
     return data
+
+
+def _with_forms(table: dict) -> dict:
+    """A table's ``words`` with its ``forms`` and ``verbs`` spelled out: under those each
+    English word lists the words that read as it, the forms an inflected noun or verb takes
+    by its case or person (Polish "dołek", "dołka", "dołku": "well"), one line instead of one
+    per form.  A word of ``words`` wins over a form."""
+    forms = {form: english for key in ("verbs", "forms")
+             for english, spelled in (table.get(key) or {}).items() for form in spelled}
+    return forms | (table.get("words") or {})
 
 
 @cache
@@ -127,6 +140,10 @@ def _table(lang: str) -> dict | None:
         "auxiliaries": frozenset(v.lower() for v in table.get("auxiliaries", ())),
         "enclitics": _enclitics(table.get("enclitics", ())),
         "ranges": _range_words(table.get("range_words", ())),
+        "objects": object_first_pattern(
+            table.get("fronted_objects", ()),
+            (form for spelled in (table.get("verbs") or {}).values() for form in spelled),
+            table.get("openers", ())),
         "words": words,
         "first": _by_first_token(phrases),
     }
@@ -177,8 +194,8 @@ def head_counts(text: str) -> Counter[str]:
 
 
 def text_language(text: str, counts: Counter[str] | None = None) -> str:
-    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"``, ``"nl"``, ``"sv"`` when the text is
-    mostly in that language, else ``"en"``.
+    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"``, ``"nl"``, ``"sv"``, ``"pl"`` when the
+    text is mostly in that language, else ``"en"``.
 
     ``counts`` are :func:`head_counts` of ``text`` when the caller has them already."""
     counts = head_counts(text) if counts is None else counts
@@ -210,6 +227,7 @@ def to_english(sentence: str, lang: str) -> str:
         sentence = table["ranges"].sub(" to ", sentence)  # "de 2 a 8 °C": "de 2 to 8 °C"
     if table["enclitics"] is not None and "-" in sentence:
         sentence = table["enclitics"].sub("", sentence)  # "lavez-les 4 fois": "lavez 4 fois"
+    sentence = verb_before_object(sentence, table["objects"])  # "Płytkę przemyć": wash it
     sentence = verb_first(sentence, table["final_verbs"], table["openers"], table["fronted"],
                           table["auxiliaries"])
     return " ".join(_rewrite(sentence, table["words"], table["first"]).split())

@@ -12,6 +12,7 @@ POLISH = """Procedura
 2. Inkubować 60 minut w temperaturze pokojowej, w ciemności.
 3. Płukać dołki 5 razy roztworem płuczącym.
 """
+"""Polish was refused until its word tables (lexicon/languages_pl*.yaml); now it is read."""
 
 
 NORWEGIAN = """Fremgangsmåte
@@ -26,12 +27,15 @@ DANISH = """Fremgangsmåde
 """
 
 
-@pytest.mark.parametrize(("text", "name"), [(POLISH, "Polish"), (NORWEGIAN, "Norwegian"),
-                                            (DANISH, "Danish")])
+@pytest.mark.parametrize(("text", "name"), [(NORWEGIAN, "Norwegian"), (DANISH, "Danish")])
 def test_an_unread_language_is_named(text, name):
     with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish, "
-                                         "Italian, Portuguese, Dutch and Swedish"):
+                                         "Italian, Portuguese, Dutch, Swedish and Polish"):
         parse_protocol(text)
+
+
+def test_polish_is_read_now():
+    assert [s.op for s in parse_protocol(POLISH).instrument] == ["dispense", "incubate", "wash"]
 
 
 @pytest.mark.parametrize("text", [
@@ -47,8 +51,8 @@ def test_read_languages_and_a_stray_foreign_word_are_not_refused(text):
 
 
 @pytest.mark.parametrize(("text", "name"), [
-    ("1. Dodać 10 µL próbki do dołków.\n2. Inkubować 10 minut w temperaturze pokojowej.\n",
-     "Polish"),
+    ("1. Tilsett 10 µl prøve i brønnene.\n2. Inkuber 10 minutter ved romtemperatur.\n",
+     "Norwegian"),
 ])
 def test_a_short_text_that_reads_as_nothing_names_its_language(text, name):
     with pytest.raises(InputError, match=f"reads as {name}"):

@@ -1,13 +1,9 @@
 # Languages the rules parser does NOT read, each with words that are common in a kit
-# procedure and rare in English, German, French, Spanish, Italian, Portuguese, Dutch and
-# Swedish (the languages it reads, whose markers are in languages_*.yaml; Swedish's leave out
+# procedure and rare in English, German, French, Spanish, Italian, Portuguese, Dutch, Swedish
+# and Polish (the languages it reads, whose markers are in languages_*.yaml; Swedish's leave out
 # the words it shares with Norwegian and Danish).  A text whose words are mostly of one of these is
 # refused with one line that names the language, instead of being half read through the
 # Spanish or French tables (parse/unread_language.py).
-pl:
-  name: Polish
-  markers: [dołek, dołków, dołkach, dodać, płytkę, płytki, płukać, razy, minut, każdego,
-            roztwór, temperaturze, pokojowej, inkubować, ciemności, w, na, z]
 "no":
   name: Norwegian
   markers: [brønn, brønner, brønnene, tilsett, tilsettes, inkuber, inkuberes, vask, vaskes,
