@@ -60,6 +60,7 @@ from plateflow.parse.reduced_passive import reduced_passive_with_auxiliary
 from plateflow.parse.reorder import finalize
 from plateflow.parse.reservoirs import assign_reservoirs, moved_reservoirs
 from plateflow.parse.restated_runs import drop_restated_table, summary_starts
+from plateflow.parse.row_citations import apply_row_citations
 from plateflow.parse.ruled_columns import split_ruled_columns
 from plateflow.parse.run_order import apply_run_order
 from plateflow.parse.runtime_parameters import with_parameter_defaults
@@ -207,6 +208,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     drop_restated_table(ctx, segmented.sentences)  # a quick-reference table of the same run
     merge_table_citations(ctx, text)  # 'Add 100 µL ... as in Table 2': the table's row again
     apply_step_volume_tables(ctx, text)  # "b   blocking buffer   200 µL": step b's volume
+    apply_row_citations(ctx, text)  # "(Table 2, line A)" / "Line A - medium ... 80 ul"
     apply_run_order(ctx, segmented.sentences, text)  # "Run order = 1, 2, 4, 3": as stated
     drafts = finalize(ctx, text)
     apply_corrections(drafts, text)  # "the incubation is 45 min, not 30": the last word

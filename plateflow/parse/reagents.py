@@ -14,6 +14,7 @@ import re
 from functools import cache
 
 from plateflow.model.selection import WellSelection
+from plateflow.parse.cell_counts import without_cell_count
 from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import each_sample_container, sample_matrices
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
@@ -229,6 +230,7 @@ def _strip_quotes(text: str, also: str = "") -> str:
 def clean_phrase(text: str) -> str:
     """A reagent phrase without leading volumes, determiners, concentrations or tails."""
     text = _strip_quotes(text.strip().lstrip(":;,.->→ ").strip())
+    text = without_cell_count(text) if "cells" in text else text
     masked, saved = _mask(text)
     masked = _LEAD_NOISE.sub("", masked)
     for _ in range(2):
