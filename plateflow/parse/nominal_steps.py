@@ -36,6 +36,30 @@ def _lexicon() -> tuple[re.Pattern[str], dict[str, str], Gated, dict[str, str]]:
     return lead, nouns, purpose, purposes
 
 
+@cache
+def _nominal_washes() -> tuple[re.Pattern[str], re.Pattern[str]]:
+    data = lexicon("nominal_steps.yaml")
+    nouns = trie_alternation(map(str, data["wash_nouns"]))
+    counts = trie_alternation(map(str, data["count_nouns"]))
+    count = rf"(?P<n>\d{{1,2}})\s*(?:{counts})\b"
+    noun_first = re_compile(
+        rf"^(?P<lead>\s*)(?:the\s+)?(?:{nouns})\s*[:,]\s*{count}\s*(?:,\s*)?", re.I)
+    count_first = re_compile(rf"^(?P<lead>\s*){count}\s+of\s+(?:{nouns})\b\s*", re.I)
+    return noun_first, count_first
+
+
+def nominal_wash(text: str) -> str:
+    """"plate wash, 4 cycles with PBS-T" / "4 cycles of plate washing with X" -> "Wash 4 times
+    with ..." (else unchanged): the wash noun and its count, with no verb."""
+    if "ash" not in text and "ins" not in text:
+        return text
+    for pattern in _nominal_washes():
+        match = pattern.match(text)
+        if match:
+            return f"{match.group('lead')}Wash {match.group('n')} times {text[match.end():]}"
+    return text
+
+
 def verbal_step(text: str) -> str:
     """``text`` with a leading "<action noun> of ..." rewritten to the verb (else unchanged)."""
     lead, nouns, _, _ = _lexicon()

@@ -57,7 +57,7 @@ from plateflow.parse.methods_prose import (
 )
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.negations import after_negation
-from plateflow.parse.nominal_steps import purpose_step, verbal_step
+from plateflow.parse.nominal_steps import nominal_wash, purpose_step, verbal_step
 from plateflow.parse.parallel_work import strip_parallel_work
 from plateflow.parse.plan_cues import plan_cues_of_the_sentence
 from plateflow.parse.plate_headings import plate_heading
@@ -225,7 +225,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
             strip_parallel_work(strip_storage_remark(terse_to_prose(text))))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
         text = by_adding(verb_then_destination(place_then_who(for_each_well(robot_prompt(
-            purpose_step(verbal_step(text)))))))
+            purpose_step(verbal_step(nominal_wash(text))))))))
         text = continued_action(take_then_transfer(text))  # "continue to incubate", "... it"
         if not text or _inert(text):
             return

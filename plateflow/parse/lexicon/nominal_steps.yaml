@@ -24,3 +24,9 @@ purpose_nouns:
   dispensing: dispense
   removal: remove
   aspiration: aspirate
+# A wash said by its noun and its count, with no verb: "plate wash, 4 cycles with PBS-T",
+# "Plate wash: 3 rounds, 300 uL", "4 cycles of plate washing" (a notebook's shorthand, a
+# glossary's entry written out) is "Wash 4 times ...".
+wash_nouns: [wash, washes, washing, plate wash, plate washing, rinse, rinses, rinsing,
+  plate rinse]
+count_nouns: [cycles, cycle, rounds, round, times, washes, passes, x]
