@@ -17,6 +17,7 @@ import re
 from functools import cache
 
 from plateflow.parse.alternation import trie_alternation
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
 
@@ -30,9 +31,9 @@ def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     data = lexicon("final_versions.yaml")
     adjectives = trie_alternation(map(str, data["adjectives"]))
     nouns = trie_alternation(map(str, data["nouns"]))
-    lead = re.compile(rf"\b(?:{adjectives})\s+(?:[\w-]+\s+)?(?:of\s+(?:the\s+)?)?(?:{nouns})\b",
+    lead = re_compile(rf"\b(?:{adjectives})\s+(?:[\w-]+\s+)?(?:of\s+(?:the\s+)?)?(?:{nouns})\b",
                       re.I)
-    not_lead = re.compile(rf"\b(?:{trie_alternation(map(str, data['not_leads']))})\b", re.I)
+    not_lead = re_compile(rf"\b(?:{trie_alternation(map(str, data['not_leads']))})\b", re.I)
     return lead, not_lead
 
 

@@ -22,20 +22,22 @@ from __future__ import annotations
 import re
 from functools import cache
 
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
+from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
-from plateflow.parse.quantities import find_durations
+from plateflow.parse.quantities import find_durations, find_volumes
 
-_ENTRY = re.compile(r"^[ \t]*(?P<term>[A-Za-z][\w/+.-]{0,11}(?:[ \t]+[xX×]?[Nn#])?)"
+_ENTRY = lazy_re(r"^[ \t]*(?P<term>[A-Za-z][\w/+.-]{0,11}(?:[ \t]+[xX×]?[Nn#])?)"
                     r"(?:[ \t]{2,}|\t|[ \t]*(?:=|:|[-–—])[ \t]+)(?P<definition>\S.*)$")
-_COUNTED = re.compile(r"^(?P<stem>.+?)[ \t]+(?P<x>[xX×]?)[Nn#]$")
-_NAME_END = re.compile(r"\s*(?:[,;=(]|\.\s|\.$|\s[-–—]\s)")
+_COUNTED = lazy_re(r"^(?P<stem>.+?)[ \t]+(?P<x>[xX×]?)[Nn#]$")
+_NAME_END = lazy_re(r"\s*(?:[,;=(]|\.\s|\.$|\s[-–—]\s)")
 _MIN_ENTRIES = 3
 
 
 @cache
 def _headings() -> re.Pattern[str]:
     words = "|".join(re.escape(str(w)) for w in lexicon("glossaries.yaml")["headings"])
-    return re.compile(rf"^[ \t#*_]*(?:{words})[ \t]*:?[ \t*_]*$", re.I)
+    return re_compile(rf"^[ \t#*_]*(?:{words})[ \t]*:?[ \t*_]*$", re.I)
 
 
 def _column(lines: list[str]) -> int | None:
@@ -125,4 +127,51 @@ def apply_glossary(text: str) -> str:
     return text
 
 
-__all__ = ["apply_glossary"]
+_CODE_DEFINITION = lazy_re(
+    r"^[ \t]*(?:[-*•][ \t]+)?(?P<q>[`\"'“]?)(?P<name>[A-Za-z][\w.-]*(?:\d|_)[\w.-]*)"
+    r"(?P=q)[ \t]*(?:=|:|[-–—])[ \t]+(?P<definition>\S*\d.*)$", re.M)
+"""A named program or recipe defined on a line of its own: "`W384_3X80` = 3 cycles, 80 uL/well
+PBS-T", "WASH-4: 4 x 300 µL": a name with a digit or an underscore, a definition that counts."""
+
+
+_NO_PROGRAM = lazy_re(r"->|→|\binto\b|\bto\s+(?:all\s+|each\s+|the\s+)?(?:wells?|columns?|rows?)\b|"
+                      r"^step\b", re.I)
+"""A line that names a step and says what goes where ("`step_4` : 25 uL beads -> all
+wells") is that step, not the definition of a program."""
+
+
+def apply_named_definitions(text: str) -> str:
+    """``text`` with each use of a program defined on a line of its own followed by its
+    definition in brackets ("run `W384_3X80`" -> "run `W384_3X80` (3 cycles, 80 uL/well
+    PBS-T)"), and the defining lines blanked: they are materials, not steps."""
+    if "=" not in text and ":" not in text:
+        return text
+    found = {m.group("name"): (m.start(), m.end(), m.group("definition").strip().rstrip("."))
+             for m in _CODE_DEFINITION.finditer(text)
+             if not _NO_PROGRAM.search(m.group("definition")) and not _NO_PROGRAM.search(
+                 m.group("name")) and find_volumes(m.group("definition"))}
+    if not found:
+        return text
+    lines = set()
+    for name, (start, end, _definition) in found.items():
+        uses = [m for m in re.finditer(rf"[`\"'“]?(?<![\w.-]){re.escape(name)}(?![\w-])[`\"'”]?",
+                                       text) if not start <= m.start() < end]
+        if uses:
+            lines.add((start, end))
+    if not lines:
+        return text
+    kept = {n: f for n, f in found.items() if (f[0], f[1]) in lines}
+    out, at = [], 0
+    for start, end in sorted(lines):
+        out.append(text[at:start])
+        out.append(re.sub(r"[^\n]", " ", text[start:end]))
+        at = end
+    out.append(text[at:])
+    text = "".join(out)
+    for name, (_start, _end, definition) in kept.items():
+        text = re.sub(rf"(?P<use>[`\"'“]?(?<![\w.-]){re.escape(name)}(?![\w-])[`\"'”]?)",
+                      lambda m, d=definition: f"{m.group('use')} ({d})", text)
+    return text
+
+
+__all__ = ["apply_glossary", "apply_named_definitions"]

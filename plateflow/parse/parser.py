@@ -36,7 +36,7 @@ from plateflow.parse.faq_answers import faq_answers_with_verbs
 from plateflow.parse.final_versions import drafts_before_final_list
 from plateflow.parse.fronted_purposes import fronted_condition_last, fronted_purpose_last
 from plateflow.parse.future_passive import present_passive
-from plateflow.parse.glossaries import apply_glossary
+from plateflow.parse.glossaries import apply_glossary, apply_named_definitions
 from plateflow.parse.heading_scope import end_indented_preparation
 from plateflow.parse.json_exports import json_export_as_text
 from plateflow.parse.labelled_lines import split_labelled_lines
@@ -132,6 +132,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
     text = apply_glossary(text)  # "WB x3" with "Glossary / WB xN  wash N times with ..."
+    text = apply_named_definitions(text)  # "run W3X80" with "W3X80 = 3 cycles, 80 uL/well"
     text = org_as_text(text)  # "** TODO 1) 40 ul enzyme ...": an Org heading's state is no word
     text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
     text = outline_as_list(text)  # an outline's tab-indented items: bullets under titles

@@ -184,7 +184,7 @@ class LiquidSteps:
             source = with_match.group(1)
             dest = f"{reagent_text.strip()} {obj[:with_match.start()]}".strip()
         if kind in {"develop", "incubate_in"}:
-            inside = re.search(r"\b(?:in|with)\s+(.+)$", obj, re.I)
+            inside = re.search(r"\b(?:in|with|using)\s+(.+)$", obj, re.I)
             source = inside.group(1) if inside else ""
         if kind == "dispense" and _PRONOUN_SOURCE.match(source):
             source = ""
@@ -306,7 +306,7 @@ class LiquidSteps:
         if not self.ctx.plate_phase and not PLATE_RE.search(clause):
             self._manual_clause(verb, obj, clause)
             return False
-        if re.match(r"^\s*(?:in|with)\s+", obj, re.I) and _REAGENT_HEAD.search(obj) or \
+        if re.match(r"^\s*(?:in|with|using)\s+", obj, re.I) and _REAGENT_HEAD.search(obj) or \
                 find_volumes(obj):
             return self._do_dispense(verb, clause, obj, reagent_text, section, kind="develop")
         self._emit(build_incubate(clause), clause)

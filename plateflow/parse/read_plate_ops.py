@@ -72,6 +72,8 @@ from plateflow.parse.word_order import (
     wait_before,
 )
 
+_WITH_VOLUME = lazy_re(r"^\s*(?:with|using|by\s+adding)\s+", re.I)
+"""A detection verb's liquid ("detected with 20 µL substrate"): added and waited, as develop."""
 _TO_DISSOLVE = lazy_re(r"\bto\s+(?:dissolve|solubili[sz]e|resuspend|re-suspend|homogeni[sz]e|"
                        r"disperse|mix\s+(?:the\s+)?(?:contents|wells|solution|reagents?))\b", re.I)
 """A shake whose purpose is to dissolve or mix: a mix of the wells, not an incubation."""
@@ -294,6 +296,8 @@ class PlateSteps:
     # --- read, lid ---------------------------------------------------------------------------
 
     def _do_read(self, verb, clause, obj, reagent_text, section) -> bool:
+        if verb != "read" and _WITH_VOLUME.match(obj) and find_volumes(obj):  # "detected with
+            return self._do_develop(verb, clause, obj, reagent_text, section)  # 20 µL X, 20 min"
         low = clause.lower()
         if re.search(r"\b(?:instructions?|manual|certificate|protocol|datasheet|insert|label|"
                      r"section|sds|msds)\b", low) and not find_wavelengths(clause):

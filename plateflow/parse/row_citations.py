@@ -17,6 +17,7 @@ from functools import cache
 
 from plateflow.model.protocol import DispenseStep, WashStep
 from plateflow.parse.context import ParseContext
+from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_volumes
 
@@ -27,9 +28,9 @@ _MIN_CITATIONS = 2
 def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
     words = "|".join(sorted(map(re.escape, map(str, lexicon("row_citations.yaml")["row_words"])),
                             key=len, reverse=True))
-    row = re.compile(rf"^(?P<indent>[ \t]*)(?:{words})[ \t]+(?P<label>[A-Z]|\d{{1,2}})\b[ \t]*"
+    row = re_compile(rf"^(?P<indent>[ \t]*)(?:{words})[ \t]+(?P<label>[A-Z]|\d{{1,2}})\b[ \t]*"
                      r"(?:[-–—:.)][ \t]*)?(?P<rest>\S.*)$", re.I)
-    cite = re.compile(rf"\b(?:{words})\s+(?P<label>[A-Z]|\d{{1,2}})\b(?!\s*[-–—:]\s)", re.I)
+    cite = re_compile(rf"\b(?:{words})\s+(?P<label>[A-Z]|\d{{1,2}})\b(?!\s*[-–—:]\s)", re.I)
     return row, cite
 
 

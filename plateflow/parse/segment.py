@@ -61,6 +61,7 @@ _UNDERLINE_CHARS = frozenset("=-~^*#+`'\"._")
 """The characters an underline (_UNDERLINE) is made of."""
 _INLINE_TAG = lazy_re(r"<[^>]{0,80}>")
 _CAPS_ITEM = lazy_re(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}")
+_LABELLED_ITEM = lazy_re(r"^[^:]{1,40}:\s+\S")  # "- Detection: goat anti-IgG-HRP": an item
 _LETTERED_HEADING = lazy_re(r"\s*[A-H][.)]\s+[A-Za-z][\w /&+-]{0,40}")  # "C. Wash + read"
 
 
@@ -273,8 +274,8 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
                       and not re.search(r"[.;:]$", body))
                      or (_CAPS_ITEM.fullmatch(item)
                          and not is_verb_start(item.lower()) and not states_quantity(item))
-                     or (len(item) <= 70 and is_section_heading(item, following, True,
-                                                              mark.group("mark")))
+                     or (len(item) <= 70 and not _LABELLED_ITEM.match(item)
+                         and is_section_heading(item, following, True, mark.group("mark")))
                      or SUMMARY_HEADING.match(item)):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())

@@ -7,7 +7,7 @@ import pytest
 
 from plateflow.model.protocol import DispenseStep, IncubateStep, ReadStep, WashStep
 from plateflow.parse import parse_protocol
-from plateflow.parse.glossaries import apply_glossary
+from plateflow.parse.glossaries import apply_glossary, apply_named_definitions
 
 _STEPS = ("1. CA 100 uL/well, o/n at 4 C.\n2. PW x4, 300 uL.\n3. DA 100 uL/well, 1 h RT.\n"
           "4. PW x4, 300 uL.\n5. SUB 100 uL, 15 min RT.\n6. STP 50 uL.\n7. Read 450 nm.\n")
@@ -58,3 +58,22 @@ def test_a_wash_said_by_its_noun_and_its_count_is_a_wash(note):
     steps = parse_protocol(f"ELISA\n\n1. Add 100 uL X to each well.\n2. {note}\n").instrument
     assert isinstance(steps[1], WashStep)
     assert (steps[1].repeats, steps[1].volume_ul) == (4, 300)
+
+
+@pytest.mark.parametrize("materials", [
+    "- Washer programs:\n  - `WP3` = 3 cycles, 300 uL/well PBS-T\n  - `WP5` = 5 cycles, 300 uL/well PBS-T\n",
+    "Washer: ELx405\n  WP3: 3 x 300 uL PBS-T\n  WP5: 5 x 300 uL PBS-T\n",
+    "Programs on the washer\nWP3 - 3 cycles of 300 uL PBS-T\nWP5 - 5 cycles of 300 uL PBS-T\n",
+])
+def test_a_program_named_once_and_run_by_its_name_is_its_definition(materials):
+    text = ("IgG ELISA\n\n## Materials\n" + materials + "\n## Procedure\n"
+            "1. Coat: 25 uL capture antibody per well, o/n at 4 C.\n2. Wash: run `WP3`.\n"
+            "3. Block: 50 uL block buffer, 1 h.\n4. Wash: WP5.\n5. Read at 450 nm.\n")
+    washes = [s for s in parse_protocol(text).instrument if isinstance(s, WashStep)]
+    assert [(w.repeats, w.volume_ul) for w in washes] == [(3, 300), (5, 300)]
+
+
+def test_a_step_line_or_a_code_list_is_no_program_definition():
+    text = ("- `step_1` : 25 uL beads -> all wells\n- `step_2` : read\nafter step_1 wait\n"
+            "std_pg = [300, 100, 30]\nfit(std_pg)\n")
+    assert apply_named_definitions(text) == text
