@@ -13,6 +13,10 @@ roles:
               # soluble tetrazolium dyes (MTT is no substrate here: its formazan stays in the
               # cells while the medium is removed, which a substrate forbids)
               "xtt", "mts", "wst-", "cck-8",
+              # chromogenic and fluorogenic enzyme substrates named by their compound
+              # (beta-galactosidase, phosphatase, beta-lactamase, caspase, glucuronidase)
+              "cprg", "onpg", "x-gal", "4-mug", "methylumbelliferyl", "nitrophenyl",
+              "nitrocefin", "bcip", "quantablu", "chromogenic", "fluorogenic", "devd-",
               # kits' names for the mix that develops the signal (LDH, glucose, NAD(P)H kits)
               "reaction mixture", "reaction mix", "developer", "colour reagent",
               "color reagent"]

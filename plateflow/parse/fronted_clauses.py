@@ -1,19 +1,25 @@
-"""A fronted phrase before a clause's step: "After blocking, wash ...", "With fresh tips
-for each column, the P300 dispenses ...", "After mixing column 10 throw away ...".
+"""What stands before a clause's step: a fronted phrase ("After blocking, wash ...", "With
+fresh tips for each column, the P300 dispenses ...", "After mixing column 10 throw away ...")
+or a step's title over a verbless note ("Detect: 20 uL anti-IgG-HRP, 1 h RT").
 
-The phrase says when or how; the step is the clause after it.  :func:`split_fronted` cuts
-the phrase off (the sentence reader keeps it as the step's prefix: a "when" it may need).
+A fronted phrase says when or how; the step is the clause after it.  :func:`split_fronted`
+cuts the phrase off (the sentence reader keeps it as the step's prefix: a "when" it may
+need).  :func:`titled_note` writes a titled note as the addition it is.
 """
 
 from __future__ import annotations
 
 import itertools
+import re
 
 from plateflow.parse.clauses import is_base_verb_start
+from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import passive_main, when_prefix
+from plateflow.parse.quantities import find_volumes
 from plateflow.parse.read_patterns import _LEADING_SUB, _LEADING_SUB_BARE
-from plateflow.parse.verbs import clause_verb
+from plateflow.parse.verbs import ACTIONS, clause_verb, lemma
+from plateflow.parse.wells import line_wells
 
 _WORD_START = lazy_re(r"(?<!\S)\S+")
 
@@ -51,4 +57,37 @@ def split_fronted(clause: str) -> tuple[str, str]:
     return "", clause
 
 
-__all__ = ["split_fronted"]
+_TITLE_ONLY = frozenset({"read", "develop", "incubate", "wait", "shake", "mix"})
+"""Kinds of a step's title verb that add no liquid themselves ("Detect:", "Develop:", "Mix:");
+"Coat:", "Block:", "Stop:" keep their own kinds."""
+
+
+def titled_note(clause: str, label: re.Match[str], sentence: str) -> str | None:
+    """The addition a step's one-word title over a verbless note stands for, or None.
+
+    "Detect: 20 uL anti-IgG-HRP, 1 h RT" -> "Add 20 uL anti-IgG-HRP, 1 h RT"; "Samples: 20 uL
+    standards, blanks and samples" -> "Add 20 uL standards, blanks and samples" (read as the
+    two clauses its comma made, the list lost its samples); a noun title names the liquid a
+    note does not ("Conjugate: 100 uL, 1 h RT" -> "Add 100 uL Conjugate, 1 h RT").  Only the
+    sentence's own title (not one a split made), never a labware's ("Washer:") or a wash's.
+    """
+    title = label.group("label").strip()
+    low = title.lower()
+    kind = ACTIONS.get(lemma(low) or "", "") if low.isalpha() else "-"
+    if not (kind in _TITLE_ONLY or not kind and not is_labware(low) and "wash" not in low
+            and "rins" not in low):
+        return None
+    rest = clause[label.end():]
+    volumes = find_volumes(rest)
+    if not volumes or rest[:volumes[0].start].strip() or not re.match(
+            rf"[\W\d]*{re.escape(low)}\W*:", sentence.lower()):
+        return None
+    tail = rest[volumes[0].end:]
+    if not kind and (not tail.strip() or tail.lstrip()[:1] in ",;(."):
+        if line_wells(tail):
+            return None  # "Calibrators: 15 µL, A1-B6": the reader's own name-volume-wells
+        return f"Add {rest[:volumes[0].end]} {title}{tail}"  # the title is the liquid
+    return f"Add {rest}"
+
+
+__all__ = ["split_fronted", "titled_note"]

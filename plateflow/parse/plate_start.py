@@ -44,6 +44,7 @@ def _patterns() -> dict[str, re.Pattern[str]]:
     arrives = phrase_alternation(str(p).lower() for p in table["arrives"])
     passive = phrase_alternation(str(p).lower() for p in table["past_passive"])
     labels = phrase_alternation(str(p).lower() for p in table["cell_labels"])
+    states = phrase_alternation(str(p).lower() for p in table["cell_states"])
     return {
         "cells": words("cells"), "prior": words("prior"), "state": words("state_verbs"),
         "media": words("media"), "coated": words("coated"), "coated_past": words("coated_past"),
@@ -55,6 +56,9 @@ def _patterns() -> dict[str, re.Pattern[str]]:
         # "Cells: HeLa in a 96-well plate": the label that opens a materials-list line
         "labelled": re_compile(rf"^\W*(?:{labels})\s*:\s*\S", re.I),
         "owner": words("owner_states"),
+        # "cells are in 100 µL medium per well": the cells, a state verb, then the volume
+        "cells_in": re_compile(rf"\bcells?\b(?:\s+\w+){{0,2}}?\s+(?:{states})\s+"
+                               r"(?:about\s+|~\s*)?\d", re.I),
         "seed": re_compile(rf"(?<![\w-])(?:{seed})(?![\w-])", re.I),
         # "were seeded", "have been plated", "had previously been grown": done already
         "passive": re_compile(rf"\b(?:{passive})\s+(?:\w+\s+){{0,2}}?(?:{seed})\b", re.I),
@@ -74,7 +78,8 @@ _CELL_NAME = lazy_re(r"(?:(?P<name>[A-Za-z0-9][\w-]*)\s+)?(?P<cells>cells?)\b", 
 _NOT_A_NAME = frozenset({"the", "these", "those", "all", "each", "our", "of", "seeded",
                          "plated", "grown", "were", "are", "with", "in", "at", "and", "no"})
 _FINITE_STATE = lazy_re(
-    r"^\W*(?:the\s+|all\s+)?(?:wells?|plates?)\b[^.;:]{0,40}?\b(?:contains?|holds?)\b", re.I)
+    r"^\W*(?:the\s+|all\s+|each\s+|every\s+)?(?:wells?|plates?)\b[^.;:]{0,40}?"
+    r"\b(?:contains?|holds?)\b", re.I)
 """The wells or the plate as the subject of a present state ("Wells B1-C12 hold cells")."""
 _COATED_WITH = lazy_re(
     r"\b(?:pre-?\s?)?coated\s+(?:\w+\s+){0,2}?with\s+(?:\d[\d.,]*\s*\S+\s+(?:of\s+)?)?(?P<what>[^,;.()]+?)"
@@ -156,7 +161,8 @@ def read_start(text: str, grid: Grid = GRIDS[96]) -> PlateStart | None:
     arrives = bool(pat["arrives"].search(text)) and plate and volume is not None
     # "you have cells in 100 µL medium per well in a white plate": the reader's plate, as is
     owned = cells and plate and volume is not None and bool(pat["owner"].search(text))
-    if not (seeded or state or by_hand or arrives or owned):
+    standing = cells and volume is not None and bool(pat["cells_in"].search(text))
+    if not (seeded or state or by_hand or arrives or owned or standing):
         return None
     media = pat["media"].search(text)
     liquid = " ".join(media.group(0).split()) if media else ""

@@ -15,7 +15,7 @@ import re
 
 from plateflow.model.protocol import DispenseStep, HandStep, TransferStep
 from plateflow.parse.clauses import _mask_parens, is_base_verb_start, split_clauses
-from plateflow.parse.fronted_clauses import split_fronted
+from plateflow.parse.fronted_clauses import split_fronted, titled_note
 from plateflow.parse.fronted_places import without_fronted_place
 from plateflow.parse.hand_steps import (
     hand_tail,
@@ -60,7 +60,7 @@ from plateflow.parse.serial_dilution import (
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.started_steps import started_read
 from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
-from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb, lemma
+from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.washer_programs import RUN_VERBS as WASHER_RUN_VERBS
 from plateflow.parse.washer_programs import (
     names_washer_program,
@@ -109,13 +109,6 @@ _JUMP_BACK = lazy_re(r"^\s*(?:back\s+)?to\s+steps?\s*#?\s*\d", re.I)
 loops back runs those steps again (the protocols.io way of writing a repeated wash)."""
 
 
-def _volume_first(text: str) -> bool:
-    volumes = find_volumes(text)
-    return bool(volumes) and not text[:volumes[0].start].strip()
-
-
-_TITLE_ONLY = frozenset({"read", "develop", "incubate", "wait", "shake", "mix"})
-"""Verbs of a step's title that add no liquid themselves ("Detect:", "Develop:", "Mix:")."""
 _GOES_INTO = lazy_re(r"\s*(?:back\s+)?(?:in|into)\s+", re.I)
 """Where the plate goes ("it goes back into the incubator"): a place to wait in follows."""
 
@@ -158,13 +151,9 @@ class ClauseSteps:
             return False
         prefix, clause = split_fronted(clause)
         label = _LABEL.match(clause) if ":" in clause else None  # (its colon first)
-        title = label.group("label").strip().lower() if label else ""
-        if title.isalpha() and ACTIONS.get(lemma(title) or "") in _TITLE_ONLY and \
-                _volume_first(clause[label.end():]) and re.match(
-                    rf"[\W\d]*{title}\W*:", self.sentence.raw.lower()):  # (the sentence's own)
-            # "Detect: 20 uL anti-IgG-HRP, 1 h RT", "Develop: 25 uL TMB": the step's title
-            # is a verb, the note after it an addition (a titled read or wait adds no liquid)
-            clause, label = f"Add {clause[label.end():]}", None
+        note = titled_note(clause, label, self.sentence.raw) if label else None
+        if note is not None:
+            clause, label = note, None  # "Detect: 20 uL X, 1 h RT", "Samples: 20 uL ..."
         if label and is_labware(label.group("label")) and not _WASH_LABEL.match(clause):
             # "Left pipette: 100 µL X into columns 1-12", "Heater-Shaker: close latch, 25 °C,
             # 500 rpm, 90 min": the instrument that does it is context, the rest is the step

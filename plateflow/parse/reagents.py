@@ -24,6 +24,7 @@ from plateflow.parse.name_conditions import strip_conditions
 from plateflow.parse.no_step_clauses import MANNER
 from plateflow.parse.quantities import find_volumes
 from plateflow.parse.reagent_keys import reagent_key
+from plateflow.parse.reagent_lists import list_or_cut
 from plateflow.parse.reagent_names import (  # re-exported: the names' own tests
     GENERIC_HEADS,
     is_generic,
@@ -257,7 +258,7 @@ def clean_phrase(text: str) -> str:
         cut = _CUT.search(padded, cut.end())
     if cut:
         masked = padded[:cut.start()]
-    masked = _list_or_cut(masked)
+    masked = list_or_cut(masked)
     phrase = _unmask(masked, saved)
     # drop volumes left inside a list ("QC1 and 20 µl QC2")
     for volume in reversed(find_volumes(phrase)):
@@ -291,42 +292,6 @@ def clean_phrase(text: str) -> str:
 
 _MANNER_TAIL = lazy_re(rf"\s+(?:{MANNER}\b[\s,]*(?:and\s+)?)+$", re.I)
 """How a liquid goes in, after its name: "medium slowly down the wall", "PBS gently"."""
-_VERB_ITEM = lazy_re(
-    r"^(?:then\s+)?(?:aspirate|tap|blot|flick|decant|discard|remove|empty|invert|repeat|incubate|"
-    r"wash|rinse|mix|shake|add|cover|seal|read|wait|dry|pat|drain|dump|leave)\b", re.I)
-
-
-_LEAD_ADJECTIVE = lazy_re(
-    r"[A-Za-z-]+(?:ed|ated|al|ive|ous|ic|-free)|warm|fresh|cold|ice-cold|sterile", re.I)
-"""An adjective the liquid's own noun follows after a comma ("warm, fresh medium")."""
-
-
-def _list_or_cut(text: str) -> str:
-    """Keep "standard, control, and sample" whole; cut "X, diluted in Y" at the comma."""
-    if "," not in text:
-        return text
-    parts = [p.strip() for p in text.split(",")]
-    for index, part in enumerate(parts[1:], start=1):
-        if _VERB_ITEM.match(part):
-            # "Wash Buffer, aspirate, tap dry": the list of actions is not part of the name
-            return ", ".join(parts[:index]) if index > 1 else parts[0]
-
-    def words(part: str) -> int:
-        return len([w for w in part.split() if w.lower() not in {"the", "a", "an", "each", "all"}])
-
-    listy = all(words(p) <= 5 and not re.match(r"[~≈]?\d", p)
-                and not re.search(r"\d\s*(?:h|hr|min|s|rpm|°)\b|\bRT\b|\b(?:hours?|minutes?|"
-                                  r"overnight|room\s+temp\w*|washes|again)\b", p, re.I)
-                for p in parts if p) and (
-        re.search(r"\s(?:and|or|&)\s|/", text + " ") or len([p for p in parts if p]) >= 3)
-    if listy:
-        return text
-    if len(parts) >= 2 and _LEAD_ADJECTIVE.fullmatch(parts[0]) and words(parts[1]) <= 5:
-        # "biotinylated, affinity-purified rabbit IgG", "serum-free, glucose-free DMEM"
-        return f"{parts[0]}, {parts[1]}"
-    return parts[0]
-
-
 _ASSAY_REAGENT = lazy_re(r"\b(?:reagents?|substrates?|conjugates?|antibod(?:y|ies)|detection|"
                             r"stop|dyes?|developer|chromogen|tmb)\b", re.I)
 """Names of assay liquids that come from a reservoir, whichever wells they go to."""

@@ -17,6 +17,7 @@ import re
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
+from plateflow.parse.reagent_lists import list_or_cut
 
 _TOPIC = lazy_re(
     r"(?P<lead>^\s*|[,;]\s+)"
@@ -29,6 +30,7 @@ _TOPIC = lazy_re(
 _LIQUID_END = lazy_re(r"\s*(?:[,;(]|\.(?:\s|$)|\s(?:and|then|to|into|for|in)\s)")
 """Where the liquid's name ends: a comma, a bracketed aside ("(because it has no enzyme)"), the
 sentence's end or the next clause's word."""
+_CLAUSE_END = lazy_re(r"\s*(?:;|\.(?:\s|$)|\s(?:then|into|for)\s|\s(?:to|in)\s+(?:the|each|all)\s)")
 _VERBS = frozenset({"add", "dispense", "pipette", "pipet", "load", "put"})
 _NOT_A_PLACE = frozenset({"well", "wells"})
 """A destination that is the bare noun ("Wells add 50 µL") keeps it: no article, no group."""
@@ -39,6 +41,11 @@ def _said_in_order(text: str, match: re.Match[str]) -> tuple[str, int]:
     rest_start = match.end("volume")
     cut = _LIQUID_END.search(text, rest_start)
     end = cut.start() if cut else len(text.rstrip(" ."))
+    if cut and text[end] == ",":  # "100 µl calibrators, positive and negative controls and
+        stop = _CLAUSE_END.search(text, rest_start)  # diluted samples": the list is the liquid
+        whole = stop.start() if stop else len(text.rstrip(" ."))
+        if list_or_cut(text[rest_start:whole].strip()) == text[rest_start:whole].strip():
+            end = whole
     liquid = text[rest_start:end].rstrip()
     dest = match.group("dest").strip()
     dest = dest[:1].lower() + dest[1:]  # ("Every well add ...": no longer the first word)

@@ -34,6 +34,12 @@ TAIL = ("1. Aspirate the medium from the wells.\n2. Add 100 µL of test medium t
      100),
     ("At the start each well of the plate contains Jurkat cells in 100 µL medium.",
      "medium", "Jurkat cells", 100),
+    # the cells said to stand in their volume, no verb of seeding
+    ("This starts 48 h after transfection (cells are in 100 ul medium per well).", "medium",
+     "cells", 100),
+    ("The HeLa cells sit in 90 uL of DMEM per well.", "DMEM", "HeLa cells", 90),
+    ("Cells are growing in 100 uL per well.", "medium", "cells", 100),
+    ("Each well holds 100 uL of culture medium with cells.", "culture medium", "cells", 100),
 ])
 def test_seeded_cells_are_the_plate_start(sentence, liquid, on, volume):
     protocol = parse_protocol("Viability assay\n\n" + sentence + "\n" + TAIL)

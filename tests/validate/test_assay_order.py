@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 from verify_cases import GOOD, run
 
-from plateflow.assays import family, order_rules
+from plateflow.assays import family, order_rules, reagent_role
 from plateflow.model.layout_io import parse_layout_csv
 from plateflow.model.outcome import Outcome
 from plateflow.model.protocol import StructuredProtocol
@@ -88,3 +88,11 @@ def test_the_conjugate_rule_is_for_elisa_families_only():
     protocol = _protocol(TMB, WAIT, STOP, READ)
     assert check_role_order(family("colorimetric"), protocol.instrument, role_of) == []
     assert check_role_order(family("sandwich_elisa"), protocol.instrument, role_of)
+
+
+@pytest.mark.parametrize("name", [
+    "CPRG working solution", "ONPG in Z buffer", "4-MUG substrate mix",
+    "p-nitrophenyl phosphate (pNPP)", "nitrocefin 100 uM", "Ac-DEVD-AMC",
+])
+def test_an_enzyme_substrate_named_by_its_compound_is_a_substrate(name):
+    assert reagent_role(name) == "substrate"

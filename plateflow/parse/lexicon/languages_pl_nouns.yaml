@@ -72,6 +72,9 @@ pl:
     controls: [kontroli, kontrolami, kontrole]
     positive control: [kontrola dodatnia, kontroli dodatniej, kontrolę dodatnią]
     negative control: [kontrola ujemna, kontroli ujemnej, kontrolę ujemną]
+    # one noun, two adjectives: "kontroli dodatniej i ujemnej" is both controls
+    positive and negative controls: [kontroli dodatniej i ujemnej, kontrola dodatnia i ujemna,
+                                     kontrolę dodatnią i ujemną, kontrole dodatnie i ujemne]
     blank: [ślepa próba, ślepej próby, ślepą próbę]
     antibody: [przeciwciało, przeciwciała]
     antibodies: [przeciwciał, przeciwciałami]

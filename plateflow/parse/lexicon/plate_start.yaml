@@ -22,6 +22,12 @@ prior: [the day before, the previous day, the night before, the previous night, 
 # Past passive: "were seeded", "have been plated" is work already done.
 past_passive: [were, was, have been, has been, had been]
 
+# Cells said to stand in a volume ("cells are in 100 µL medium per well", "the HeLa sit in
+# 90 µL of DMEM", "cells are growing in 100 µL per well"): what each well holds before the
+# run, with the cells, a state verb and its volume.
+cell_states: [are in, is in, sit in, sits in, are sitting in, are growing in, grow in,
+              stand in, are kept in, are already in, remain in, are covered by, are under]
+
 # A sentence that describes what the plate holds ("the plate already contains cells").
 state_verbs: [contains, contain, containing, holds, hold, holding]
 
