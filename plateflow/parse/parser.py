@@ -36,6 +36,7 @@ from plateflow.parse.faq_answers import faq_answers_with_verbs
 from plateflow.parse.fronted_purposes import fronted_condition_last, fronted_purpose_last
 from plateflow.parse.future_passive import present_passive
 from plateflow.parse.heading_scope import end_indented_preparation
+from plateflow.parse.ini_methods import ini_methods_as_sentences
 from plateflow.parse.json_exports import json_export_as_text
 from plateflow.parse.labelled_lines import split_labelled_lines
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
@@ -138,6 +139,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = split_ruled_columns(text)  # "D.1 ... | A.1 ...": two procedures side by side
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     # (before the delimited tables: a flow item "{op: wash, cycles: 4}" has commas too)
+    text = ini_methods_as_sentences(text)  # "[Step1]" / "Action=Dispense" / "Volume=50"
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = transposed_tables_as_rows(text)  # "| Step 1 | Step 2" over "What | ...": on its side
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)

@@ -112,3 +112,18 @@ def test_action_blocks_stay_with_the_key_value_reader() -> None:
               "    wavelength: 405 nm\n")
     assert config_steps_as_sentences(blocks) == blocks
     assert [s["op"] for s in _bench(blocks)] == ["wash", "read"]
+
+
+NOTED = """\
+steps:
+  - dispense: {what: detection antibody, vol: 50, wells: A1:H12}
+  - hold: {minutes: 10, temp: 37, note: lets the antibody bind and warms the plate}
+  - wash: {cycles: 3, vol: 300}
+  - read: {wl: 450}
+"""
+
+
+def test_a_note_is_a_remark_of_its_step_not_a_step() -> None:
+    steps = _bench(NOTED)
+    assert [s["op"] for s in steps] == ["dispense", "incubate", "wash", "read"]
+    assert (steps[1]["duration_s"], steps[1]["temperature_c"]) == (600, 37)

@@ -1,0 +1,187 @@
+"""An INI-style method file ("[Step1]" over "Action=Dispense", "Volume=50"), written as the
+sentences its step sections mean.
+
+A plate method saved by a reader's or a robot's software is a Windows INI file::
+
+    ; units: Volume in uL, Time in min unless a unit is written
+    [Prep]
+    Buffer=2X reaction buffer, add DTT right before use
+    [Step1]
+    Action=Dispense
+    Reagent=Lysate
+    Volume=50
+    [Read1]
+    Mode=Fluorescence
+    Excitation=380
+
+Read as prose, "Volume=50" was no volume, the ";" comment lines (a commented-out
+";[Read2]" section among them) were read as steps and the [Prep] lines as plate work.
+:func:`ini_methods_as_sentences` writes each step section (one whose "Action=" key, or whose
+own name, "[Read1]", names a step kind) as its sentence through the config step writer
+(:mod:`.step_sentences`, with ``lexicon/config_steps.yaml``'s keys), a bare number in the
+unit the header comment declares ("Time in min"); a run of step sections goes under one
+heading of plate steps, a bench section ([Prep], ``lexicon/ini_methods.yaml``) under a
+preparation heading with its "Key=value" lines as "Key: value", any other section ([General])
+under its own name; every comment line is blanked.  Every line break is kept, so every line
+number of the text stays valid.  A text with fewer than two step sections is unchanged; so
+is a section with a line that is no "Key=value" line (prose under a "[Note]").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from functools import cache
+
+from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lexicons import lexicon
+from plateflow.parse.step_sentences import (
+    padded,
+    step_key,
+    step_parameters,
+    step_sentence,
+    step_tables,
+    step_verb,
+)
+
+_HEADER = lazy_re(r"^[ \t]*\[(?P<name>[A-Za-z][^\]\n]*)\][ \t]*$")
+_COMMENT = lazy_re(r"^[ \t]*[;#]")
+_PAIR = lazy_re(r"^(?P<lead>[ \t]*)(?P<key>[A-Za-z][\w .()/-]*?)[ \t]*=[ \t]*(?P<value>.*?)"
+                r"[ \t]*$")
+_INLINE_COMMENT = lazy_re(r"[ \t]+;.*$")  # "Volume=50   ; per well"
+_NUMBERED = lazy_re(r"[\s_-]*\d+$")  # "[Read1]", "[Wash_2]": the kind is the name's words
+
+
+@dataclass
+class _Section:
+    """One "[Name]" section: its header line and the lines under it (indices of lines)."""
+
+    name: str
+    header: int
+    body: list[int] = field(default_factory=list)
+    ini: bool = True  # every line under it is blank, a comment or a "Key=value" line
+
+
+@cache
+def _tables() -> tuple[frozenset[str], str, str, re.Pattern[str], dict[str, str],
+                       frozenset[str]]:
+    """(bench section names, bench heading, steps heading, unit declaration pattern, unit
+    word -> unit, unit words)."""
+    data = lexicon("ini_methods.yaml")
+    units = {word.lower(): unit for unit, words in data["units"].items() for word in words}
+    params = step_tables()[2]
+    # a parameter with units ("volume", "duration") by any of its keys but those that are a
+    # unit themselves ("secs": its numbers are in it anyway)
+    measured = {name for name, unit in params.values() if unit}
+    keys = [re.escape(key).replace("_", "[ _-]") for key, (name, _) in params.items()
+            if name in measured and key not in units]
+    declared = re.compile(
+        rf"(?i)\b(?P<key>{'|'.join(sorted(keys, key=len, reverse=True))})s?\s+in\s+"
+        rf"(?P<unit>{'|'.join(sorted(map(re.escape, units), key=len, reverse=True))})\b")
+    prep = frozenset(step_key(name) for name in data["prep_sections"])
+    return (prep, data["bench_heading"], data["steps_heading"], declared, units,
+            frozenset(units))
+
+
+def _declared_units(lines: list[str]) -> dict[str, str]:
+    """The unit each parameter's bare numbers are in, as the comment lines declare it."""
+    _, _, _, pattern, units, _ = _tables()
+    params = step_tables()[2]
+    found: dict[str, str] = {}
+    for line in lines:
+        if _COMMENT.match(line):
+            for match in pattern.finditer(line):
+                name = params[step_key(match.group("key"))][0]
+                found.setdefault(name, units[match.group("unit").lower()])
+    return found
+
+
+def _sections(lines: list[str]) -> list[_Section]:
+    sections: list[_Section] = []
+    for index, line in enumerate(lines):
+        header = _HEADER.match(line.rstrip("\n"))
+        if header:
+            sections.append(_Section(header.group("name").strip(), index))
+        elif sections:
+            sections[-1].body.append(index)
+            if line.strip() and not _COMMENT.match(line) and not _PAIR.match(line.rstrip("\n")):
+                sections[-1].ini = False
+    return sections
+
+
+def _pairs(section: _Section, lines: list[str]) -> list[tuple[str, str]]:
+    found = []
+    for index in section.body:
+        pair = _PAIR.match(lines[index].rstrip("\n"))
+        if pair and not _COMMENT.match(lines[index]):
+            found.append((pair.group("key"), _INLINE_COMMENT.sub("", pair.group("value"))))
+    return found
+
+
+def _step(section: _Section, lines: list[str]) -> tuple[str, list[tuple[str, str]]] | None:
+    """(verb, parameter pairs) of a step section, or None when it names no step kind."""
+    if not section.ini:
+        return None
+    pairs = _pairs(section, lines)
+    op_keys = step_tables()[1]
+    for key, value in pairs:
+        if step_key(key) in op_keys:
+            verb = step_verb(value)
+            return (verb, [p for p in pairs if p[0] != key]) if verb else None
+    verb = step_verb(_NUMBERED.sub("", section.name))
+    return (verb, pairs) if verb and pairs else None
+
+
+def _as(words: str, line: str) -> str:
+    """``words`` in place of ``line``, with the line's own ending."""
+    return words + ("\n" if line.endswith("\n") else "")
+
+
+def _blank(line: str) -> str:
+    return _as(" " * len(line.rstrip("\n")), line)
+
+
+def ini_methods_as_sentences(text: str) -> str:
+    """``text`` with each step section of an INI method file written as its sentence, its
+    bench sections as preparation and its comments blank (module doc); ``text`` itself when
+    it is no such file."""
+    if "[" not in text or "=" not in text:
+        return text
+    lines = text.splitlines(keepends=True)
+    sections = _sections(lines)
+    steps = [(section, _step(section, lines)) for section in sections]
+    if sum(step is not None for _, step in steps) < 2:
+        return text
+    declared = _declared_units(lines)
+    prep, bench_heading, steps_heading, _, _, unit_words = _tables()
+    out = [_blank(line) if _COMMENT.match(line) else line for line in lines]
+    after_step = False
+    for section, step in steps:
+        if not section.ini:
+            after_step = False
+            continue
+        bench = step is None and step_key(_NUMBERED.sub("", section.name)) in prep
+        # a section that opens a run of steps, and each other section, gets a Markdown
+        # heading: it ends the section above it (a bench section's scope ends at the first
+        # step; a heading per step, "Shake1", was read as a step of its own)
+        first = section.header
+        if step is None or not after_step:
+            name = bench_heading.format(name=section.name) if bench else (
+                steps_heading if step is not None else section.name)
+            out[section.header] = _as(f"## {name}", lines[section.header])
+            first += 1
+        after_step = step is not None
+        if step is not None:
+            verb, pairs = step
+            sentence = step_sentence(verb, step_parameters(pairs, declared, unit_words))
+            last = max(i for i in section.body if lines[i].strip())
+            source = "".join(lines[first:last + 1]).rstrip("\n")
+            for offset, part in enumerate(padded(sentence, source).split("\n")):
+                out[first + offset] = _as(part, lines[first + offset])  # the breaks stay
+        elif bench:
+            for index in section.body:
+                pair = _PAIR.match(lines[index].rstrip("\n"))
+                if pair and not _COMMENT.match(lines[index]):
+                    out[index] = _as(f"{pair.group('lead')}{pair.group('key')}: "
+                                     f"{pair.group('value')}", lines[index])
+    return "".join(out)
