@@ -35,6 +35,7 @@ from plateflow.parse.event_logs import event_logs_as_text
 from plateflow.parse.faq_answers import faq_answers_with_verbs
 from plateflow.parse.fronted_purposes import fronted_condition_last, fronted_purpose_last
 from plateflow.parse.future_passive import present_passive
+from plateflow.parse.gherkin import gherkin_as_text
 from plateflow.parse.heading_scope import end_indented_preparation
 from plateflow.parse.ini_methods import ini_methods_as_sentences
 from plateflow.parse.json_exports import json_export_as_text
@@ -129,6 +130,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = latex_as_text(text)  # '\\SI{20}{\\micro\\litre}': a LaTeX source as the text it prints
     text = blank_page_furniture(text)  # a PDF's "Page 3 of 4" and its contents' "Scope .... 1"
     text = org_as_text(text)  # "** TODO 1) 40 ul enzyme ...": an Org heading's state is no word
+    text = gherkin_as_text(text)  # "When I dispense 180 uL ...": a feature file's steps
     text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
     text = docstrings_only(text)  # a reader script's docstring holds the protocol, not its code
     text = event_logs_as_text(text)  # "08:56:10 | jdoe | RUN_START | Kinetic: ...": its events
