@@ -62,11 +62,20 @@ class _Section:
     ini: bool = True  # every line under it is blank, a comment or a "Key=value" line
 
 
+@dataclass(frozen=True)
+class _Tables:
+    """``lexicon/ini_methods.yaml``, built for reading."""
+
+    bench: frozenset[str]  # names of bench sections ("prep")
+    units_sections: frozenset[str]  # names of a section that declares units ("units")
+    bench_heading: str
+    steps_heading: str
+    declared: re.Pattern[str]  # "Time in min" in a comment line
+    units: dict[str, str]  # a unit's word (lower case) -> the unit the writer spells
+
+
 @cache
-def _tables() -> tuple[frozenset[str], str, str, re.Pattern[str], dict[str, str],
-                       frozenset[str]]:
-    """(bench section names, bench heading, steps heading, unit declaration pattern, unit
-    word -> unit, unit words)."""
+def _tables() -> _Tables:
     data = lexicon("ini_methods.yaml")
     units = {word.lower(): unit for unit, words in data["units"].items() for word in words}
     params = step_tables()[2]
@@ -78,21 +87,33 @@ def _tables() -> tuple[frozenset[str], str, str, re.Pattern[str], dict[str, str]
     declared = re.compile(
         rf"(?i)\b(?P<key>{'|'.join(sorted(keys, key=len, reverse=True))})s?\s+in\s+"
         rf"(?P<unit>{'|'.join(sorted(map(re.escape, units), key=len, reverse=True))})\b")
-    prep = frozenset(step_key(name) for name in data["prep_sections"])
-    return (prep, data["bench_heading"], data["steps_heading"], declared, units,
-            frozenset(units))
+    return _Tables(frozenset(step_key(name) for name in data["bench_sections"]),
+                   frozenset(step_key(name) for name in data["units_sections"]),
+                   data["bench_heading"], data["steps_heading"], declared, units)
 
 
-def _declared_units(lines: list[str]) -> dict[str, str]:
-    """The unit each parameter's bare numbers are in, as the comment lines declare it."""
-    _, _, _, pattern, units, _ = _tables()
+def _kind_name(section: _Section) -> str:
+    """The section's name as the tables spell it, without its number ("Read1" -> "read")."""
+    return step_key(_NUMBERED.sub("", section.name))
+
+
+def _declared_units(lines: list[str], sections: list[_Section]) -> dict[str, str]:
+    """The unit each parameter's bare numbers are in, as the comment lines ("Volume in uL")
+    or a units section ("[Units]" over "Time=min") declare it."""
+    tables = _tables()
     params = step_tables()[2]
     found: dict[str, str] = {}
     for line in lines:
         if _COMMENT.match(line):
-            for match in pattern.finditer(line):
+            for match in tables.declared.finditer(line):
                 name = params[step_key(match.group("key"))][0]
-                found.setdefault(name, units[match.group("unit").lower()])
+                found.setdefault(name, tables.units[match.group("unit").lower()])
+    for section in sections:
+        if section.ini and _kind_name(section) in tables.units_sections:
+            for key, value in _pairs(section, lines):
+                entry, unit = params.get(step_key(key)), tables.units.get(value.lower())
+                if entry and unit:
+                    found.setdefault(entry[0], unit)
     return found
 
 
@@ -128,8 +149,16 @@ def _step(section: _Section, lines: list[str]) -> tuple[str, list[tuple[str, str
         if step_key(key) in op_keys:
             verb = step_verb(value)
             return (verb, [p for p in pairs if p[0] != key]) if verb else None
-    verb = step_verb(_NUMBERED.sub("", section.name))
+    verb = step_verb(_kind_name(section))
     return (verb, pairs) if verb and pairs else None
+
+
+def _comment_lines(lines: list[str], sections: list[_Section]) -> list[int]:
+    """The comment lines above the first section and in the method's own sections (a "#"
+    line of a section of prose may be its Markdown heading)."""
+    first = sections[0].header if sections else len(lines)
+    own = [i for section in sections if section.ini for i in section.body]
+    return [i for i in [*range(first), *own] if _COMMENT.match(lines[i])]
 
 
 def _as(words: str, line: str) -> str:
@@ -152,22 +181,25 @@ def ini_methods_as_sentences(text: str) -> str:
     steps = [(section, _step(section, lines)) for section in sections]
     if sum(step is not None for _, step in steps) < 2:
         return text
-    declared = _declared_units(lines)
-    prep, bench_heading, steps_heading, _, _, unit_words = _tables()
-    out = [_blank(line) if _COMMENT.match(line) else line for line in lines]
+    declared = _declared_units(lines, sections)
+    tables = _tables()
+    unit_words = frozenset(tables.units)
+    out = list(lines)
+    for index in _comment_lines(lines, sections):
+        out[index] = _blank(lines[index])
     after_step = False
     for section, step in steps:
         if not section.ini:
             after_step = False
             continue
-        bench = step is None and step_key(_NUMBERED.sub("", section.name)) in prep
+        bench = step is None and _kind_name(section) in tables.bench
         # a section that opens a run of steps, and each other section, gets a Markdown
         # heading: it ends the section above it (a bench section's scope ends at the first
         # step; a heading per step, "Shake1", was read as a step of its own)
         first = section.header
         if step is None or not after_step:
-            name = bench_heading.format(name=section.name) if bench else (
-                steps_heading if step is not None else section.name)
+            name = tables.bench_heading.format(name=section.name) if bench else (
+                tables.steps_heading if step is not None else section.name)
             out[section.header] = _as(f"## {name}", lines[section.header])
             first += 1
         after_step = step is not None

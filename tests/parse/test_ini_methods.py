@@ -141,7 +141,8 @@ def test_every_line_break_is_kept() -> None:
         assert written != text
         assert written.count("\n") == text.count("\n")
     written = ini_methods_as_sentences(BCA).splitlines()
-    assert written[7].startswith("Add 25 µL of BSA standard or sample")  # on "[Step1]"'s line
+    assert written[6] == "## Plate steps"  # "[Step1]" heads the run of steps
+    assert written[7].startswith("Add 25 µL of BSA standard or sample")  # on its first line
 
 
 def test_a_bare_time_in_no_declared_unit_is_not_guessed() -> None:
@@ -150,6 +151,45 @@ def test_a_bare_time_in_no_declared_unit_is_not_guessed() -> None:
     incubate = parse_protocol(text).instrument[2]
     assert incubate.op == "incubate" and incubate.duration_s is None
     assert incubate.warnings  # the step says that its time is missing
+
+
+NITRITE = """\
+[Units]
+Volume=mL
+Time=s
+
+[Griess]
+Sulfanilamide=1% in 5% phosphoric acid, keep dark
+
+[Dispense_1]
+Reagent=sulfanilamide solution
+Volume=0.05
+
+[Incubate_1]
+Time=600
+
+[Dispense_2]
+Reagent=NED solution
+Volume=0.05
+
+[Read_1]
+Wavelength=540
+"""
+
+
+def test_a_units_section_declares_the_units_of_bare_numbers() -> None:
+    steps = _bench(NITRITE)["instrument"]
+    assert [s["op"] for s in steps] == ["dispense", "incubate", "dispense", "read"]
+    assert [steps[0]["volume_ul"], steps[2]["volume_ul"]] == [50, 50]
+    assert steps[1]["duration_s"] == 600
+    assert steps[3]["wavelength_nm"] == 540
+
+
+def test_a_section_of_prose_keeps_its_markdown_heading() -> None:
+    text = ELISA + "\n[Notes]\n# Troubleshooting\nA blue blank means the TMB went off.\n"
+    written = ini_methods_as_sentences(text).splitlines()
+    assert written[-2] == "# Troubleshooting"
+    assert not written[1].strip()  # the method's own "#" comment lines are blank
 
 
 def test_texts_that_are_no_method_file_are_unchanged() -> None:

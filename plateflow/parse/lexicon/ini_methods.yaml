@@ -3,14 +3,18 @@
 # the config step writer, so a step's kind and parameter keys are config_steps.yaml's.
 #
 # sections of bench work, not of the deck (lower case; a trailing number is ignored): their
-# "Key=value" lines are written as "Key: value" under the heading bench_heading, words the
-# section reader takes for work before the run (parse/sections.py); the first step section
-# after other sections gets the heading steps_heading
-prep_sections: [prep, preparation, preparations, bench, bench work, bench prep, manual,
+# "Key=value" lines are written as "Key: value" under the heading bench_heading, a heading
+# the section reader takes for preparation (parse/sections.py). The first step section after
+# other sections gets the heading steps_heading: one that names the plate (under one that
+# named none, after a preparation, the steps were read as bench work too)
+bench_sections: [prep, preparation, preparations, bench, bench work, bench prep, manual,
                 reagents, reagent prep, reagent preparation, solutions, buffers, setup,
                 before run, pre run, sample prep, sample preparation, offline]
 bench_heading: "Preparation ({name})"
 steps_heading: "Plate steps"
+# a section that declares the unit of each parameter's bare numbers ("[Units]" over
+# "Volume=uL", "Time=min")
+units_sections: [units, unit, settings units, default units]
 # the words of a unit a header comment declares for bare numbers ("; units: Volume in uL,
 # Time in min unless a unit is written"): the unit the config writer spells, then its words
 units:
