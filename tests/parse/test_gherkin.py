@@ -132,3 +132,66 @@ def test_texts_that_are_no_feature_file_are_unchanged() -> None:
     scenario_words = "Scenario: the plate is short of wells\nAdd 50 uL to the rest.\n"
     for text in (prose, scenario_words):
         assert gherkin_as_text(text) == text
+
+
+OUTLINE = """\
+Feature: Serum and plasma on one plate
+
+  Scenario: Coat
+    When I add 100 uL of capture antibody to every well of the plate
+    And I incubate the plate overnight at 4 C
+
+  Scenario Outline: Samples
+    When I add <volume> uL of <sample> to column <column>
+    And I shake the plate for <shake> s
+    Then column <column> should look clear
+
+    Examples:
+      | volume | sample | column | shake |
+      | 50     | serum  | 1      | 10    |
+      | 25     | plasma | 2      | 20    |
+
+  Scenario: Read
+    When I read absorbance at 450 nm
+"""
+
+TEMPLATE = """\
+Feature: Substrate titration
+  Scenario Template: one substrate per row
+    * the robot dispenses <vol> uL of <substrate>
+      into row <row> of the plate
+    * the reader reads absorbance at <nm> nm
+
+    Scenarios: chromogenic
+      | substrate | vol | row | nm  |
+      | pNPP      | 100 | A   | 405 |
+    Scenarios: the other one
+      | substrate | vol | row | nm  |
+      | TMB       | 80  | B   | 450 |
+"""
+
+
+def test_an_outline_runs_once_for_each_row_of_its_examples() -> None:
+    steps = _steps(OUTLINE)
+    assert [s["op"] for s in steps] == ["dispense", "incubate", "dispense", "shake",
+                                        "dispense", "shake", "read"]
+    assert (steps[2]["reagent"], steps[2]["volume_ul"]) == ("serum", 50)
+    assert sorted(steps[2]["wells"]) == sorted(f"{r}1" for r in "ABCDEFGH")
+    assert (steps[4]["reagent"], steps[4]["volume_ul"]) == ("plasma", 25)
+    assert [steps[3]["duration_s"], steps[5]["duration_s"]] == [10, 20]
+    written = gherkin_as_text(OUTLINE)
+    assert "<" not in written and "| serum" not in written
+    assert written.count("\n") == OUTLINE.count("\n")
+
+
+def test_a_template_with_two_tables_and_a_step_over_two_lines() -> None:
+    steps = _steps(TEMPLATE)
+    assert [s["op"] for s in steps] == ["dispense", "read", "dispense", "read"]
+    assert (steps[0]["reagent"], steps[0]["volume_ul"]) == ("pNPP", 100)
+    assert "A1" in steps[0]["wells"] and "B1" in steps[2]["wells"]
+    assert [steps[1]["wavelength_nm"], steps[3]["wavelength_nm"]] == [405, 450]
+
+
+def test_an_outline_with_no_table_keeps_its_words() -> None:
+    text = OUTLINE[:OUTLINE.index("    Examples:")]
+    assert "<volume> uL of <sample>" in gherkin_as_text(text)

@@ -5,7 +5,10 @@
 # a line "<keyword>: <name>" that opens a part of the file
 feature: [Feature, Business Need, Ability]
 background: [Background]
-scenario: [Scenario Outline, Scenario Template, Scenario, Example, Rule, Examples, Scenarios]
+scenario: [Scenario, Example, Rule]
+# an outline's steps are run once for each row of its Examples table ("<volume>": the row's)
+outline: [Scenario Outline, Scenario Template]
+examples: [Examples, Scenarios]
 # the part a text must have (one of these, with a "When" line) to be read as a feature file
 gate: [Scenario Outline, Scenario Template, Scenario]
 # step keywords: a precondition, an action, an expected result; "And" and "But" go on with
