@@ -17,12 +17,14 @@ A plate method saved by a reader's or a robot's software is a Windows INI file::
 Read as prose, "Volume=50" was no volume, the ";" comment lines (a commented-out
 ";[Read2]" section among them) were read as steps and the [Prep] lines as plate work.
 :func:`ini_methods_as_sentences` writes each step section (one whose "Action=" key, or whose
-own name, "[Read1]", names a step kind) as its sentence through the config step writer
-(:mod:`.step_sentences`, with ``lexicon/config_steps.yaml``'s keys), a bare number in the
-unit the header comment declares ("Time in min"); a run of step sections goes under one
-heading of plate steps, a bench section ([Prep], ``lexicon/ini_methods.yaml``) under a
-preparation heading with its "Key=value" lines as "Key: value", any other section ([General])
-under its own name; every comment line is blanked.  Every line break is kept, so every line
+own name, "[Read1]", names a step kind; "Action=Read Absorbance" names the mode too) as its
+sentence through the config step writer (:mod:`.step_sentences`, with
+``lexicon/config_steps.yaml``'s keys), a bare number in the unit its key names ("Volume
+(uL)=50") or else the one the header comment or a [Units] section declares ("Time in min");
+a run of step sections goes under one heading of plate steps, a bench section ([Prep],
+``lexicon/ini_methods.yaml``) under a preparation heading with its "Key=value" lines as "Key:
+value", any other section ([General]) under its own name; the method's comment lines are
+blanked.  Every line break is kept, so every line
 number of the text stays valid.  A text with fewer than two step sections is unchanged; so
 is a section with a line that is no "Key=value" line (prose under a "[Note]").
 """
@@ -42,13 +44,15 @@ from plateflow.parse.step_sentences import (
     step_sentence,
     step_tables,
     step_verb,
+    with_unit,
 )
 
 _HEADER = lazy_re(r"^[ \t]*\[(?P<name>[A-Za-z][^\]\n]*)\][ \t]*$")
 _COMMENT = lazy_re(r"^[ \t]*[;#]")
-_PAIR = lazy_re(r"^(?P<lead>[ \t]*)(?P<key>[A-Za-z][\w .()/-]*?)[ \t]*=[ \t]*(?P<value>.*?)"
+_PAIR = lazy_re(r"^(?P<lead>[ \t]*)(?P<key>[A-Za-z][\w .()\[\]/°µ-]*?)[ \t]*=[ \t]*(?P<value>.*?)"
                 r"[ \t]*$")
 _INLINE_COMMENT = lazy_re(r"[ \t]+;.*$")  # "Volume=50   ; per well"
+_KEY_UNIT = lazy_re(r"^(?P<key>.*?)[ \t]*[(\[](?P<unit>[^()\[\]]{1,12})[)\]]$")  # "Volume (uL)"
 _NUMBERED = lazy_re(r"[\s_-]*\d+$")  # "[Read1]", "[Wash_2]": the kind is the name's words
 
 
@@ -131,12 +135,30 @@ def _sections(lines: list[str]) -> list[_Section]:
 
 
 def _pairs(section: _Section, lines: list[str]) -> list[tuple[str, str]]:
+    """The section's (key, value) pairs; a unit in the key ("Volume (uL)=50", "Time [min]")
+    goes onto a bare number of its value ("50 µL"), the key is the words before it."""
+    units = _tables().units
     found = []
     for index in section.body:
         pair = _PAIR.match(lines[index].rstrip("\n"))
         if pair and not _COMMENT.match(lines[index]):
-            found.append((pair.group("key"), _INLINE_COMMENT.sub("", pair.group("value"))))
+            key, value = pair.group("key"), _INLINE_COMMENT.sub("", pair.group("value"))
+            unit = _KEY_UNIT.match(key)
+            if unit:
+                key = unit.group("key")
+                value = with_unit(value, units.get(unit.group("unit").strip().lower(), ""))
+            found.append((key, value))
     return found
+
+
+def _op(value: str) -> tuple[str, str] | None:
+    """(verb, the words after it) of an op key's value: "Dispense", "Read Absorbance"."""
+    verb = step_verb(value)
+    if verb:
+        return verb, ""
+    first, _, rest = value.strip().partition(" ")
+    verb = step_verb(first) if first else None
+    return (verb, rest.strip()) if verb else None
 
 
 def _step(section: _Section, lines: list[str]) -> tuple[str, list[tuple[str, str]]] | None:
@@ -144,11 +166,16 @@ def _step(section: _Section, lines: list[str]) -> tuple[str, list[tuple[str, str
     if not section.ini:
         return None
     pairs = _pairs(section, lines)
-    op_keys = step_tables()[1]
+    _, op_keys, params = step_tables()
     for key, value in pairs:
-        if step_key(key) in op_keys:
-            verb = step_verb(value)
-            return (verb, [p for p in pairs if p[0] != key]) if verb else None
+        found = _op(value) if step_key(key) in op_keys else None  # (not "Step=1")
+        if found:
+            verb, rest = found
+            others = [p for p in pairs if p[0] != key]
+            if rest and verb == "Read" and not any(
+                    params.get(step_key(k), ("",))[0] == "mode" for k, _ in others):
+                others.append(("mode", rest))  # "Action=Read Absorbance"
+            return verb, others
     verb = step_verb(_kind_name(section))
     return (verb, pairs) if verb and pairs else None
 

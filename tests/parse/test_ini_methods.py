@@ -199,3 +199,34 @@ def test_texts_that_are_no_method_file_are_unchanged() -> None:
     listed = "Steps:\n1. Add 50 uL buffer (Volume=50) [Step1]\n2. Wash [Step2]\n"
     for text in (one_step, prose, listed):
         assert ini_methods_as_sentences(text) == text
+
+
+KEYED_UNITS = """\
+[Method]
+Title=Alkaline phosphatase, endpoint
+
+[Step 1]
+Step=1
+Action=Add Substrate
+Reagent=pNPP substrate
+Volume (uL)=100
+
+[Step 2]
+Step=2
+Action=Incubate
+Time [min]=30
+Temperature (°C)=37
+
+[Step 3]
+Step=3
+Action=Read Absorbance
+Wavelength (nm)=405
+"""
+
+
+def test_units_in_the_keys_and_an_op_with_its_object() -> None:
+    steps = _bench(KEYED_UNITS)["instrument"]
+    assert [s["op"] for s in steps] == ["dispense", "incubate", "read"]
+    assert steps[0]["volume_ul"] == 100 and "pNPP" in steps[0]["reagent"]
+    assert (steps[1]["duration_s"], steps[1]["temperature_c"]) == (1800, 37)
+    assert (steps[2]["mode"], steps[2]["wavelength_nm"]) == ("absorbance", 405)
