@@ -171,7 +171,7 @@ def gherkin_as_text(text: str) -> str:
                 part = said
                 outlines[-1].examples.append([index])
                 continue
-            part = said
+            part = "scenario" if said == "examples" else said  # (one of no outline: a part)
             kind = "given"  # (an "And" first in a part goes on with no step above it)
             lead, rest = head.group("lead"), head.group("rest").strip()
             if part == "outline":

@@ -124,12 +124,12 @@ def _declared_units(lines: list[str], sections: list[_Section]) -> dict[str, str
 def _sections(lines: list[str]) -> list[_Section]:
     sections: list[_Section] = []
     for index, line in enumerate(lines):
-        header = _HEADER.match(line.rstrip("\n"))
+        header = _HEADER.match(_body(line))
         if header:
             sections.append(_Section(header.group("name").strip(), index))
         elif sections:
             sections[-1].body.append(index)
-            if line.strip() and not _COMMENT.match(line) and not _PAIR.match(line.rstrip("\n")):
+            if line.strip() and not _COMMENT.match(line) and not _PAIR.match(_body(line)):
                 sections[-1].ini = False
     return sections
 
@@ -140,7 +140,7 @@ def _pairs(section: _Section, lines: list[str]) -> list[tuple[str, str]]:
     units = _tables().units
     found = []
     for index in section.body:
-        pair = _PAIR.match(lines[index].rstrip("\n"))
+        pair = _PAIR.match(_body(lines[index]))
         if pair and not _COMMENT.match(lines[index]):
             key, value = pair.group("key"), _INLINE_COMMENT.sub("", pair.group("value"))
             unit = _KEY_UNIT.match(key)
@@ -188,13 +188,18 @@ def _comment_lines(lines: list[str], sections: list[_Section]) -> list[int]:
     return [i for i in [*range(first), *own] if _COMMENT.match(lines[i])]
 
 
+def _body(line: str) -> str:
+    """The line without its ending ("\n", or a Windows file's "\r\n")."""
+    return line.rstrip("\r\n")
+
+
 def _as(words: str, line: str) -> str:
     """``words`` in place of ``line``, with the line's own ending."""
-    return words + ("\n" if line.endswith("\n") else "")
+    return words + line[len(_body(line)):]
 
 
 def _blank(line: str) -> str:
-    return _as(" " * len(line.rstrip("\n")), line)
+    return _as(" " * len(_body(line)), line)
 
 
 def ini_methods_as_sentences(text: str) -> str:
@@ -234,12 +239,12 @@ def ini_methods_as_sentences(text: str) -> str:
             verb, pairs = step
             sentence = step_sentence(verb, step_parameters(pairs, declared, unit_words))
             last = max(i for i in section.body if lines[i].strip())
-            source = "".join(lines[first:last + 1]).rstrip("\n")
+            source = "".join(lines[first:last + 1]).rstrip("\r\n")
             for offset, part in enumerate(padded(sentence, source).split("\n")):
                 out[first + offset] = _as(part, lines[first + offset])  # the breaks stay
         elif bench:
             for index in section.body:
-                pair = _PAIR.match(lines[index].rstrip("\n"))
+                pair = _PAIR.match(_body(lines[index]))
                 if pair and not _COMMENT.match(lines[index]):
                     out[index] = _as(f"{pair.group('lead')}{pair.group('key')}: "
                                      f"{pair.group('value')}", lines[index])

@@ -195,3 +195,9 @@ def test_a_template_with_two_tables_and_a_step_over_two_lines() -> None:
 def test_an_outline_with_no_table_keeps_its_words() -> None:
     text = OUTLINE[:OUTLINE.index("    Examples:")]
     assert "<volume> uL of <sample>" in gherkin_as_text(text)
+
+
+def test_examples_of_no_outline_are_a_part_of_their_own() -> None:
+    text = ("Feature: wash check\n  Examples:\n    | a |\n    | 1 |\n  Scenario: wash\n"
+            "    When the washer washes the plate 3 times with 300 uL of PBS\n")
+    assert [s["op"] for s in _steps(text)] == ["wash"]

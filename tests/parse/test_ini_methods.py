@@ -230,3 +230,12 @@ def test_units_in_the_keys_and_an_op_with_its_object() -> None:
     assert steps[0]["volume_ul"] == 100 and "pNPP" in steps[0]["reagent"]
     assert (steps[1]["duration_s"], steps[1]["temperature_c"]) == (1800, 37)
     assert (steps[2]["mode"], steps[2]["wavelength_nm"]) == ("absorbance", 405)
+
+
+def test_a_method_file_saved_with_windows_line_ends() -> None:
+    text = LUCIFERASE.replace("\n", "\r\n")
+    assert [s["op"] for s in _bench(text)["instrument"]] == ["dispense", "shake", "incubate",
+                                                            "read"]
+    written = ini_methods_as_sentences(text)
+    assert written.count("\r\n") == text.count("\r\n") and "\n" not in written.replace(
+        "\r\n", "")
