@@ -76,6 +76,7 @@ class _Tables:
     steps_heading: str
     declared: re.Pattern[str]  # "Time in min" in a comment line
     units: dict[str, str]  # a unit's word (lower case) -> the unit the writer spells
+    title_keys: frozenset[str]  # "Name=": the method's name
 
 
 @cache
@@ -93,7 +94,8 @@ def _tables() -> _Tables:
         rf"(?P<unit>{'|'.join(sorted(map(re.escape, units), key=len, reverse=True))})\b")
     return _Tables(frozenset(step_key(name) for name in data["bench_sections"]),
                    frozenset(step_key(name) for name in data["units_sections"]),
-                   data["bench_heading"], data["steps_heading"], declared, units)
+                   data["bench_heading"], data["steps_heading"], declared, units,
+                   frozenset(step_key(key) for key in data["title_keys"]))
 
 
 def _kind_name(section: _Section) -> str:
@@ -180,6 +182,14 @@ def _step(section: _Section, lines: list[str]) -> tuple[str, list[tuple[str, str
     return (verb, pairs) if verb and pairs else None
 
 
+def _title(section: _Section, lines: list[str]) -> str:
+    """A section's heading: the name it gives the method ("Name=Caspase-3 assay" under
+    [General]: the text's title) or else its own."""
+    keys = _tables().title_keys
+    return next((value for key, value in _pairs(section, lines)
+                 if step_key(key) in keys and value), section.name)
+
+
 def _comment_lines(lines: list[str], sections: list[_Section]) -> list[int]:
     """The comment lines above the first section and in the method's own sections (a "#"
     line of a section of prose may be its Markdown heading)."""
@@ -231,7 +241,7 @@ def ini_methods_as_sentences(text: str) -> str:
         first = section.header
         if step is None or not after_step:
             name = tables.bench_heading.format(name=section.name) if bench else (
-                tables.steps_heading if step is not None else section.name)
+                tables.steps_heading if step is not None else _title(section, lines))
             out[section.header] = _as(f"## {name}", lines[section.header])
             first += 1
         after_step = step is not None

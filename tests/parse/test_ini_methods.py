@@ -239,3 +239,9 @@ def test_a_method_file_saved_with_windows_line_ends() -> None:
     written = ini_methods_as_sentences(text)
     assert written.count("\r\n") == text.count("\r\n") and "\n" not in written.replace(
         "\r\n", "")
+
+
+def test_the_method_s_name_is_the_title() -> None:
+    assert parse_protocol(KEYED_UNITS).kit_title == "Alkaline phosphatase, endpoint"
+    named = ELISA.replace("[Plate]\n", "[Info]\nAssay=IL-8 ELISA, TMB development\n")
+    assert parse_protocol(named).kit_title == "IL-8 ELISA, TMB development"

@@ -23,3 +23,6 @@ units:
   s: [s, sec, secs, second, seconds]
   min: [min, mins, minute, minutes]
   h: [h, hr, hrs, hour, hours]
+# the keys of an other section ([General], [Method]) that name the method: its heading, and so
+# the text's title, is the name ("Name=Caspase-3 fluorogenic assay"), not the section's
+title_keys: [name, title, method name, assay, assay name, protocol, protocol name]
