@@ -36,8 +36,10 @@ from plateflow.parse.faq_answers import faq_answers_with_verbs
 from plateflow.parse.final_versions import drafts_before_final_list
 from plateflow.parse.fronted_purposes import fronted_condition_last, fronted_purpose_last
 from plateflow.parse.future_passive import present_passive
+from plateflow.parse.gherkin import gherkin_as_text
 from plateflow.parse.glossaries import apply_glossary, apply_named_definitions
 from plateflow.parse.heading_scope import end_indented_preparation
+from plateflow.parse.ini_methods import ini_methods_as_sentences
 from plateflow.parse.json_exports import json_export_as_text
 from plateflow.parse.labelled_lines import split_labelled_lines
 from plateflow.parse.language import head_counts, read_markers, text_language, to_english
@@ -134,6 +136,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = apply_glossary(text)  # "WB x3" with "Glossary / WB xN  wash N times with ..."
     text = apply_named_definitions(text)  # "run W3X80" with "W3X80 = 3 cycles, 80 uL/well"
     text = org_as_text(text)  # "** TODO 1) 40 ul enzyme ...": an Org heading's state is no word
+    text = gherkin_as_text(text)  # "When I dispense 180 uL ...": a feature file's steps
     text = slide_titles_as_headings(text)  # a pasted deck's "Slide 7 - Antigen + block"
     text = outline_as_list(text)  # an outline's tab-indented items: bullets under titles
     text = docstrings_only(text)  # a reader script's docstring holds the protocol, not its code
@@ -145,6 +148,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = split_ruled_columns(text)  # "D.1 ... | A.1 ...": two procedures side by side
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
     # (before the delimited tables: a flow item "{op: wash, cycles: 4}" has commas too)
+    text = ini_methods_as_sentences(text)  # "[Step1]" / "Action=Dispense" / "Volume=50"
     text = delimited_tables_as_pipes(text)  # 'step;action;volume': a spreadsheet's step table
     text = transposed_tables_as_rows(text)  # "| Step 1 | Step 2" over "What | ...": on its side
     text = unglue(text)  # a paste that lost its spaces: words first (spans point at this text)
