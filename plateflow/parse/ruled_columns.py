@@ -46,7 +46,8 @@ def split_ruled_columns(text: str) -> str:
                 _divider(lines[end]) == column or _RULE.fullmatch(lines[end])):
             end += 1
         divided = [ln for ln in lines[index:end] if not _RULE.fullmatch(ln)]
-        if column is None or len(divided) < MIN_LINES or _one_sided(divided, column):
+        if column is None or len(divided) < MIN_LINES or _one_sided(divided, column) or \
+                _labelled_rows(divided, column):
             # every later start inside this run finds the same bar and a part of the same
             # run, as short or as one-sided: skip it whole (one line at a time made a text
             # of lone bars quadratic: 14 s for 8 kB)
@@ -67,6 +68,22 @@ def _one_sided(lines: list[str], column: int) -> bool:
     lefts = sum(1 for line in lines if line[:column].strip())
     rights = sum(1 for line in lines if line[column + 1:].strip())
     return lefts < 2 or rights < 2
+
+
+LABEL_WIDTH = 16
+"""A left cell no longer than this on every row is a row's label ("T+5", "Day 2, 09:00")."""
+
+
+def _labelled_rows(lines: list[str], column: int) -> bool:
+    """True when the left side only labels the rows ("T+5   | Move 50 uL supernatant ...",
+    "Time | What happens"): a table read row by row, not two procedures side by side."""
+    lefts = [line[:column].strip() for line in lines]
+    rights = [line[column + 1:].strip() for line in lines]
+    labels = [cell for cell in lefts if cell]
+    if not labels or max(map(len, labels)) > LABEL_WIDTH:
+        return False
+    said = sum(map(len, rights)) / max(1, sum(1 for cell in rights if cell))
+    return said > 2 * sum(map(len, labels)) / len(labels)
 
 
 def _dedent(cells: list[str]) -> list[str]:

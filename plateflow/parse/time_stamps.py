@@ -20,9 +20,13 @@ from plateflow.parse.lexicons import lexicon
 from plateflow.parse.verbs import clause_verb
 
 _CLOCK = r"(?:(?:[01]\d|2[0-3]):[0-5]\d(?:\s*(?:am|pm|h)\b)?|\d:[0-5]\d\s*(?:am|pm|h)\b)"
-_RELATIVE = (r"[tT](?:[ \t]*[=+][ \t]*|(?=0\b))\d+(?:[.,]\d+)?[ \t]*"
+_RELATIVE = (r"(?:[tT](?:[ \t]*[=+][ \t]*|(?=0\b))\d+(?:[.,]\d+)?[ \t]*"
              r"(?:(?:hours?|hrs?|h)(?:[ \t]*\d{1,2}(?:'|′|min\b|m\b)?)?(?![A-Za-z])|'|′|"
-             r"(?:min|mins|minutes|s|sec)\b)?(?![\d.,]|[ \t]*(?:°|º|℃))")
+             r"(?:min|mins|minutes|s|sec)\b)?(?![\d.,]|[ \t]*(?:°|º|℃))"
+             # before the start ("T-45 min", "T-45 -> T+0"): with its unit or its range, so
+             # that a "T-75 flask" stays a flask
+             r"|[tT][ \t]*[-−–][ \t]*\d+(?:[.,]\d+)?[ \t]*(?:(?:hours?|hrs?|h|min|mins|minutes)\b"
+             r"|'|′|(?=[ \t]*(?:->|→))))")
 """A time relative to the run's start: "t=0", "t+15'", "T+2 h", "t+3h05", "t0" (a notebook's
 clock of the run: when a step was done, never how long it lasted)."""
 _STAMP_PARTS = (
@@ -79,7 +83,18 @@ def _blank(match: re.Match[str]) -> str:
     return match.group("lead") + "-" + " " * (width - 1)
 
 
-_RUN_MARKS = ("t=", "t+", "T=", "T+", "t =", "t +", "T =", "T +", "t0", "T0")
+_CELL_BORDER = lazy_re(r"^(?P<lead>[ \t]*-?[ \t]*)\|")
+"""The border after a time cell ("T+5      | Move ..."), or a row's wrapped line ("  | same
+position ..."): a table of times and what happens, whose stamp is blanked."""
+
+
+def _spaces(match: re.Match[str]) -> str:
+    return match.group("lead") + " "
+
+
+_BEFORE_START = lazy_re(r"[ \t]*[tT][ \t]*[-−–][ \t]*\d")
+"""A line that opens with a time before the run's start ("T-45 min | ...")."""
+_RUN_MARKS = ("t=", "t+", "T=", "T+", "t =", "t +", "T =", "T +", "t0", "T0", "T-", "t-")
 _RUN_CLOCK = lazy_re(r"(?m)^[ \t]*(?:[-*•][ \t]+)?[\[(]?" + _RELATIVE)
 
 
@@ -142,7 +157,7 @@ def blank_time_stamps(text: str) -> str:
     if "✓" in text or "✔" in text or "☑" in text or "✅" in text:
         text = text.translate(_TICKS)
     if ":" in text or "=" in text or "t+" in text or "T+" in text or "t +" in text \
-            or "T +" in text:
+            or "T +" in text or "T-" in text or "t-" in text:
         lines = text.split("\n")
         stamp = _LOOSE_STAMP if _clock_heads(text) else _STAMP
         stamped = False  # the line above opened with a stamp (or is a record under one)
@@ -152,10 +167,15 @@ def blank_time_stamps(text: str) -> str:
             head = line[:16]
             colon = head.find(":")
             if "=" in head or "+" in head or (colon > 0 and head[colon - 1].isdigit()
-                                              and head[colon + 1:colon + 3].isdigit()):
+                                              and head[colon + 1:colon + 3].isdigit()) or (
+                    _BEFORE_START.match(head)):
                 blanked = stamp.sub(_blank, line, count=1)
                 stamped = blanked != line
+                if stamped:  # "T+5  | Move 50 uL ...": the stamp's cell border goes with it
+                    blanked = _CELL_BORDER.sub(_spaces, blanked, count=1)
                 lines[index] = blanked
+            elif stamped and _CELL_BORDER.match(line):
+                lines[index] = _CELL_BORDER.sub(_spaces, line, count=1)  # the row's next line
             elif stamped:
                 lines[index], stamped = _record_under_stamp(line, lines[index - 1])
         text = "\n".join(lines)
