@@ -132,11 +132,21 @@ def well_fields(cells: dict[str, str], line: int) -> dict[str, Any]:
     """The :class:`~plateflow.model.layout.WellAssignment` fields of one row's cells
     (``well`` aside); LayoutError names the line and how to write the cell."""
     role = _role(cells["role"], line)
-    level, label, sample = _level(cells.get("level", ""), role, cells.get("sample") or None,
-                                  line)
+    written = cells.get("level", "")
+    concentration = _concentration(cells, line)
+    if role is not WellRole.CALIBRANT and written.strip() and concentration["dilution"] is None:
+        # "A3,sample,1:1000,,SN01": a sample's dilution in the level column is its dilution
+        # (each dilution of a sample its own liquid), not a label beside one liquid
+        try:
+            factor = read_dilution(written)
+        except ConcentrationError as exc:
+            raise LayoutError(f"line {line}: level {exc}") from None
+        if factor is not None:
+            concentration["dilution"], written = factor, ""
+    level, label, sample = _level(written, role, cells.get("sample") or None, line)
     return {
         "role": role, "level": level, "label": label, "sample": sample,
-        **_concentration(cells, line),
+        **concentration,
         "replicate": _number(cells.get("replicate", ""), line, "replicate", int),
         "group": cells.get("group") or _ROLE_GROUPS.get(
             cells["role"].strip().lower(), (None, None))[1],
