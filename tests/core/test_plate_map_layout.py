@@ -27,7 +27,8 @@ def test_a_grid_names_each_well_by_its_row_and_column():
     assert wells["A4"].role is WellRole.SAMPLE and wells["A4"].sample == "SAMPLE_01"
     assert wells["A4"].replicate == 2
     assert wells["B3"].role is WellRole.BLANK
-    assert wells["C1"].role is WellRole.CONTROL and "LOW" in (wells["C1"].label or wells["C1"].sample or "")
+    control = wells["C1"]
+    assert control.role is WellRole.CONTROL and "LOW" in (control.label or control.sample or "")
 
 
 @pytest.mark.parametrize("cells", [

@@ -13,8 +13,10 @@ from plateflow.parse.reagents import clean_phrase
 @pytest.mark.parametrize(("phrase", "name"), [
     ("100 µl calibrators, positive and negative controls and diluted samples",
      "calibrators, positive and negative controls and diluted samples"),
-    ("standards, high and low controls and samples", "standards, high and low controls and samples"),
-    ("blanks, standards and undiluted or diluted sera", "blanks, standards and undiluted or diluted sera"),
+    ("standards, high and low controls and samples",
+     "standards, high and low controls and samples"),
+    ("blanks, standards and undiluted or diluted sera",
+     "blanks, standards and undiluted or diluted sera"),
     ("Samples, columns 3-12, duplicates", "Samples"),
 ])
 def test_a_list_of_liquids_keeps_its_coordinated_items(phrase, name):

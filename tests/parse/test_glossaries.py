@@ -61,7 +61,8 @@ def test_a_wash_said_by_its_noun_and_its_count_is_a_wash(note):
 
 
 @pytest.mark.parametrize("materials", [
-    "- Washer programs:\n  - `WP3` = 3 cycles, 300 uL/well PBS-T\n  - `WP5` = 5 cycles, 300 uL/well PBS-T\n",
+    "- Washer programs:\n  - `WP3` = 3 cycles, 300 uL/well PBS-T\n"
+    "  - `WP5` = 5 cycles, 300 uL/well PBS-T\n",
     "Washer: ELx405\n  WP3: 3 x 300 uL PBS-T\n  WP5: 5 x 300 uL PBS-T\n",
     "Programs on the washer\nWP3 - 3 cycles of 300 uL PBS-T\nWP5 - 5 cycles of 300 uL PBS-T\n",
 ])

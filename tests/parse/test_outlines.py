@@ -16,12 +16,14 @@ _OUTLINES = [
      "\t\tPipette up and down\n\tRead A570\nPitfalls\n\tPhenol red in the medium\n",
      [DispenseStep, IncubateStep, DispenseStep, ReadStep]),
     ("BCA in 96 wells\nMaking the WR\n\t50 parts A + 1 part B\n\t\tGreen, not turbid\n"
-     "Plate\n\tClear flat-bottom 96-well plate (any brand)\n\t25 ul standard or sample per well\n\t\tDuplicates\n\t200 ul working reagent\n"
+     "Plate\n\tClear flat-bottom 96-well plate (any brand)\n"
+     "\t25 ul standard or sample per well\n\t\tDuplicates\n\t200 ul working reagent\n"
      "\tShake 30 s\n\tIncubate 30 min 37 C\n\tRead at 562 nm\n",
      [DispenseStep, DispenseStep, ShakeStep, IncubateStep, ReadStep]),
     ("Sandwich ELISA outline\nCoating\n\t100 ul capture antibody per well\n"
      "\tOvernight 4 C\nBlocking\n\tWash 3x 300 ul PBST\n\t200 ul blocking buffer\n\t1 h RT\n"
-     "Detection\n\tHalf-area plate, keep it covered\n\t100 ul TMB\n\t15 min RT dark\n\tRead 450 nm\n",
+     "Detection\n\tHalf-area plate, keep it covered\n\t100 ul TMB\n\t15 min RT dark\n"
+     "\tRead 450 nm\n",
      [DispenseStep, IncubateStep, WashStep, DispenseStep, IncubateStep, DispenseStep,
       IncubateStep, ReadStep]),
 ]
