@@ -39,6 +39,39 @@ def _header_mark(line: str) -> str | None:
     return None
 
 
+_SUB_UNIT = lazy_re(r"[/%]|^\(?\s*(?:[µμu]l|ml|min|s|h|°?c|rpm|nm)\s*\)?$", re.I)
+"""A sub-header cell that is its header's unit ("uL/well", "(min)"), not a column's name."""
+
+
+def merged_header(line: str, below: str, mark: str) -> tuple[str, str] | None:
+    """A spreadsheet's header whose merged cells left empty cells beside their title
+    ("Step<tab>Action<tab><tab>Volume<tab><tab>Conditions<tab><tab><tab>Check"), with the row
+    under it naming the merged cells' parts ("<tab><tab><tab>uL/well<tab><tab>time<tab>temp"):
+    the two rows as one header (a part its own name, a unit after its title: "Volume
+    uL", the rest of a merged cell "-") on the sub-header's line, the header's line
+    blanked (the two lines keep their joint length where the header fits).  None where
+    the row is no such header."""
+    cells = line.split(mark)
+    subs = below.split(mark)
+    if len(subs) != len(cells) or sum(1 for c in cells if c.strip()) < 2 or \
+            not any(c.strip() for c in subs) or subs[0].strip() or \
+            any(re.search(r"\d", c) and not _SUB_UNIT.search(c) for c in subs):
+        return None
+    names, title = [], ""
+    for cell, sub in zip(cells, subs, strict=True):
+        title = cell.strip() or title
+        part = re.sub(r"\s*/\s*well\b", "", sub.strip(), flags=re.I)  # "uL/well": µL
+        if part and _SUB_UNIT.search(sub.strip()):
+            names.append(f"{title} {part}")
+        else:  # a part's own name, the title, or "-" for a merged cell's rest (no column)
+            names.append(part or cell.strip() or "-")
+    if any(len(n) > 40 for n in names) or _column_roles(names) is None:
+        return None
+    head = "|".join(names)
+    room = len(line) + len(below) + 1  # (a longer header moves the offsets after it a little)
+    return " " * max(0, room - len(head) - 1), head  # (the header right above its rows)
+
+
 def wiki_header_as_pipes(line: str) -> str:
     """``line`` with its "||" marks as " |" where it is a wiki table's header row: it opens and
     closes with "||" and every mark in it is doubled; any other line unchanged."""
@@ -102,16 +135,26 @@ def delimited_tables_as_pipes(text: str) -> str:
     changed = False
     while index < len(lines):
         mark = _header_mark(lines[index])
+        merged = None
+        if mark is None and index + 1 < len(lines) and "\t" in lines[index]:
+            merged = merged_header(lines[index], lines[index + 1], "\t")
+            mark = "\t" if merged else None
         if mark is None:
             index += 1
             continue
         count = lines[index].count(mark)
+        if merged:  # the two header rows as one; the rows under them keep their marks
+            lines[index], lines[index + 1] = merged
+            index += 1
+            changed = True
         end = index + 1
         while end < len(lines) and lines[end].count(mark) == count and "|" not in lines[end]:
             end += 1
         if end - index - 1 >= _MIN_ROWS:
             for row in range(index, end):
                 lines[row] = lines[row].replace(mark, "|")
+                if mark != ";":  # "multichannel; fresh tips" in a note cell: no sentence end
+                    lines[row] = lines[row].replace(";", ",")
             changed = True
         index = end
     return "\n".join(lines) if changed else text

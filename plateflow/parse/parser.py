@@ -86,6 +86,7 @@ from plateflow.parse.transposed_tables import transposed_tables_as_rows
 from plateflow.parse.tube_strips import tube_strips_as_tubes
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
+from plateflow.parse.volume_corrections import apply_volume_corrections
 from plateflow.parse.weekdays import blank_weekday_labels
 from plateflow.parse.wells import plate_grid
 from plateflow.parse.word_order import move_fronted_inserts, take_then_transfer
@@ -219,6 +220,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     apply_run_order(ctx, segmented.sentences, text)  # "Run order = 1, 2, 4, 3": as stated
     drafts = finalize(ctx, text)
     apply_corrections(drafts, text)  # "the incubation is 45 min, not 30": the last word
+    drafts = apply_volume_corrections(drafts, ctx.warnings, text)  # "CORRECTION: use 20 uL X ..."
     fill_read_wavelengths(drafts, text)
     reader_chamber_waits(drafts, text)  # "chamber 37 °C" set once: "into reader, wait 10 min"
     spell_out_acronyms(drafts, text)  # "Add 200 µL WR": the working reagent the text defines

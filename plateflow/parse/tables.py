@@ -69,7 +69,7 @@ _COLUMN_WORDS = [
     ("wells", lazy_re(r"^(?:wells?|well\s*\(s\)|(?:target|destination)(?:\s+wells?)?|where|into|"
                       r"to|(?:plate\s+)?(?:positions?|locations?|area)|columns?\s*/\s*rows?)$",
                       re.I)),
-    ("time", lazy_re(r"time|duration|incubation|period|wait", re.I)),
+    ("time", lazy_re(r"time|timing|duration|incubation|period|wait", re.I)),
     ("temperature", lazy_re(r"temp|°c|\bdeg", re.I)),
     ("speed", lazy_re(r"shak\w*[\s_(\[]*rpm|^rpm$|^speed\b", re.I)),  # "SHAKE_RPM", "rpm"
     ("note", lazy_re(r"^(?:notes?|comments?|remarks?)$", re.I)),
@@ -82,10 +82,16 @@ _CELL_QUANTITY = lazy_re(r"\d\s*(?:µ|μ|u)?[lL]\b|\d\s*(?:min|h|°)")
 """A volume or a time in a cell: a row of values, no header (compiled once: every row asks)."""
 
 
+_SUM_CELL = lazy_re(r"\s*(?:total|sum|subtotal|gesamt|somme)\b", re.I)
+_BARE_NUMBER = lazy_re(r"\d+(?:[.,]\d+)?")
+"""A cell that is a number alone (a step's number, a volume in the header's unit)."""
+
+
 def _column_roles(cells: list[str]) -> dict[int, str] | None:
     """Column roles of a step-table header row, or None when the row is no header."""
-    if any(_CELL_QUANTITY.search(c) for c in cells):
-        return None
+    if any(_CELL_QUANTITY.search(c) for c in cells) or any(_BARE_NUMBER.fullmatch(c.strip())
+                                                           for c in cells):
+        return None  # a row of values ("2 | FRAP reagent | 300 | ..."): no header
     roles: dict[int, str] = {}
     for index, cell in enumerate(cells):
         for role, regex in _COLUMN_WORDS:
@@ -147,6 +153,8 @@ def _row_sentence(cells: list[str], roles: dict[int, str]) -> str:
                     return value
         return ""
 
+    if any(_SUM_CELL.match(c) for c in cells):
+        return ""  # "| Total vol | 310 |": the table's sum, no step of its own
     action, volume, wells = cell("action"), cell("volume"), cell("wells")
     time, temperature, other = cell("time"), cell("temperature"), cell("other")
     reagent, speed = cell("reagent"), cell("speed")
