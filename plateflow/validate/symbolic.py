@@ -34,6 +34,7 @@ from plateflow.validate.accounting import check_accounting
 from plateflow.validate.assay import AssayChecks
 from plateflow.validate.command_index import CommandIndex, command_index
 from plateflow.validate.coverage import check_command_coverage, check_coverage
+from plateflow.validate.development_times import check_development_times
 from plateflow.validate.findings import Finding, Location, Verdict
 from plateflow.validate.layout_cover import check_layout
 from plateflow.validate.limits import check_limits
@@ -156,6 +157,7 @@ class SymbolicValidator:
         findings += check_limits(protocol, subject.sequence, platform)
         findings += check_time_limits(protocol, subject.sequence, platform, index)
         findings += check_development_pauses(protocol, subject.sequence, index)
+        findings += check_development_times(protocol, subject.sequence, platform)
         findings += check_reaction_start(protocol, subject.sequence, platform, index)
         findings += check_reader_temperature(subject.sequence, platform, index)
         findings += simulation_findings(subject.simulation)
