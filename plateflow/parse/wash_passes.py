@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-from plateflow.model.protocol import DispenseStep, RemoveStep, WashStep
+from plateflow.model.protocol import DispenseStep, HandStep, RemoveStep, WashStep
 from plateflow.parse.context import Draft, next_draft, previous_draft
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.quantities import find_repeats
@@ -54,8 +54,12 @@ def apply_wash_counts(drafts: list[Draft]) -> list[Draft]:
     """"repeat ... for a total of N", "N more times", "as before"/"again"."""
     out: list[Draft] = []
     last_wash: WashStep | None = None
-    for draft in drafts:
+    tap: Draft | None = None  # the hand step after the last wash that had one ("tap dry")
+    for number, draft in enumerate(drafts):
         step = draft.step
+        if isinstance(step, HandStep) and out and last_wash is not None and \
+                out[-1].step is last_wash:
+            tap = draft
         if isinstance(step, RemoveStep) and (draft.total or draft.extra_repeats) and last_wash:
             # "dump out ... repeat 3 more times" attached to the emptying after a wash
             if draft.total:
@@ -81,6 +85,12 @@ def apply_wash_counts(drafts: list[Draft]) -> list[Draft]:
             last_wash.repeats += draft.more
             continue
         out.append(draft)
+        if draft.inherit and tap is not None and not (
+                number + 1 < len(drafts) and isinstance(drafts[number + 1].step, HandStep)):
+            # "wash as in step 3", whose wash ends by tapping the plate dry: that too (the
+            # tap of the last wash that had one: a wash named by its step may lie further back)
+            copy = tap.step.model_copy(deep=True, update={"span": draft.span})
+            out.append(Draft(step=copy, span=draft.span, clause=draft.clause, plate_cue=True))
         if draft.detail and last_wash is not None and out[-2:-1] and out[-2].step is last_wash:
             # "Wash by filling each well with 400 µL" tells how the wash before it is done
             # (merge_washes joins them): a later "wash as in step 4" copies that wash, its
