@@ -31,6 +31,7 @@ from plateflow.model.platform import Platform
 from plateflow.model.protocol import StructuredProtocol
 from plateflow.simulate.result import SimulationResult
 from plateflow.validate.accounting import check_accounting
+from plateflow.validate.amounts_made import check_amounts_made
 from plateflow.validate.assay import AssayChecks
 from plateflow.validate.command_index import CommandIndex, command_index
 from plateflow.validate.coverage import check_command_coverage, check_coverage
@@ -161,6 +162,7 @@ class SymbolicValidator:
         findings += check_reaction_start(protocol, subject.sequence, platform, index)
         findings += check_reader_temperature(subject.sequence, platform, index)
         findings += simulation_findings(subject.simulation)
+        findings += check_amounts_made(protocol, subject.simulation)
         family = self.family(subject.text)
         notes.append(f"assay family: {family.name}"
                      + (" (given)" if self.assay else " (recognised from the text)"))
