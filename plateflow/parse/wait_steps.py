@@ -32,6 +32,10 @@ DARK = lazy_re(r"\bdark\b|(?:protect|shield)\w*\s+(?:(?:the|your|it|them)\s+"
                   r"away\s+from\s+light|"
                   r"\bin\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil\b|foil[- ]?(?:wrapped|covered)|"
                   r"(?:wrapped|covered)\s+(?:in|with)\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil|"
+                  # "cover the plate with foil", "wrap it in aluminium foil" (a sealing foil
+                  # is a lid: its word comes between)
+                  r"\b(?:cover|wrap)\w*\s+(?:(?:the|your|it|them)\s+)?(?:(?:micro)?plates?\s+)?"
+                  r"(?:in|with)\s+(?:aluminium\s+|aluminum\s+|tin\s+)?foil\b|"
                   r"light[- ](?:protected|tight|proof)|"
                   r"\bno\s+light\b|\blight\s+excluded\b|\bexclud\w*\s+(?:the\s+)?light\b|"
                   r"\bavoid\w*\s+(?:exposure\s+to\s+)?(?:the\s+)?light\b|\bout\s+of\s+"
