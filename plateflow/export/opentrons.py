@@ -59,13 +59,23 @@ class _Writer(LiquidWriter):
 
     # --- header and deck ------------------------------------------------------------------
 
+    def pipette_line(self) -> str:
+        """The pipettes the script loads (those the run uses), of the platform's set: a
+        header that named the set's pair over a script loading one of them misled."""
+        used = [p for p in self.plan.pipettes.pipettes if self.lowered.racks.get(p.name)]
+        said = ", ".join(f"{p.name} on the {p.mount} mount ({p.min_ul:g}-{p.max_ul:g} uL)"
+                         for p in used) or "none"
+        idle = [p.name for p in self.plan.pipettes.pipettes if p not in used]
+        return f"Pipettes: {said}" + (f"; the set's {', '.join(idle)} is not needed by this "
+                                      "run." if idle else ".")
+
     def header(self) -> None:
         plan, backend = self.plan, self.backend
         title = plan.protocol.kit_title or "plateflow protocol"
         doc = [f"{title}: Opentrons {backend.robot} protocol written by plateflow.", "",
                "Deck:", *(f"  {line}" for line in deck_lines(plan, self.lowered)), "",
                "Load before the run:", *(f"  {line}" for line in load_lines(plan, self.levels)),
-               "", f"Pipettes: {plan.pipettes.label}.",
+               "", self.pipette_line(),
                *plan_lines(plan, self.lowered)]
         if self.lowered.warnings:
             doc += ["", "Warnings:", *(f"  {w}" for w in self.lowered.warnings)]
