@@ -19,7 +19,7 @@ from plateflow.parse.gate import folded, gated
 from plateflow.parse.lazy import LazyPattern, lazy_re
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lexicons import lexicon
-from plateflow.parse.wells import series_as_ranges
+from plateflow.parse.line_series import series_as_ranges
 
 _MD_LINK = lazy_re(r"\[([^\]]{0,300})\]\([^)\s]{0,500}\)")
 """A markdown link, its text kept; both parts bounded so that unclosed ones stay linear."""
