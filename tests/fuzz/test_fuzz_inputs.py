@@ -196,6 +196,60 @@ def test_a_refused_layout_writes_nothing(text):
             assert not out.exists()
 
 
+map_cells = st.one_of(st.just(""), st.sampled_from(
+    ["STD 300 pg/mL", "Std_1", "S1", "S01", "Blank", "NSB", "B0", "Ctrl_LOW", "no enzyme blank",
+     "SAMPLE_07", "1:1000", "STD_0", "std 1e400", "S nan", "-", "empty", "S1_x" * 30]),
+    st.text(st.characters(blacklist_characters=',;\t\r\n"',
+                          blacklist_categories=("Cs", "Cc", "Zl", "Zp")),
+            max_size=8))
+"""A grid cell: no delimiter, quote or line break inside (those are the list reader's
+fuzzing), so that each filled cell is one well."""
+
+
+@st.composite
+def plate_maps(draw):
+    """A plate map drawn as a grid: a header of column numbers, a row per plate row, a cell
+    per well (words of the label table, numbers, odd text, a stray cell past the columns)."""
+    delimiter = draw(st.sampled_from([",", ";", "\t"]))
+    columns = draw(st.sampled_from([4, 12, 24]))
+    letters = "ABCDEFGHIJKLMNOP"[:draw(st.integers(0, 16))]
+    rows = [delimiter.join(["", *map(str, range(1, columns + 1))])]
+    for letter in letters:
+        cells = [draw(map_cells) for _ in range(columns + draw(st.sampled_from([0, 0, 1])))]
+        rows.append(delimiter.join([letter, *cells]))
+    head = draw(st.sampled_from(["", "# plate: 384\n"]))
+    return head + "\n".join(rows) + "\n"
+
+
+def check_plate_map(text: str, size) -> None:
+    try:
+        layout = parse_layout_csv(text, size=size)
+    except LayoutError as exc:
+        message = str(exc)
+        assert message and "\n" not in message and "Traceback" not in message
+        return
+    # Accepted: each filled cell of a lettered row is a well, and no other well is.
+    lines = [line for line in text.splitlines() if line and not line.startswith("#")]
+    mark = lines[0][0]  # the header opens with its empty corner cell and the delimiter
+    filled = sum(1 for line in lines[1:]
+                 for cell in line.split(mark)[1:] if cell.strip())
+    assert len(layout.wells) == filled
+    assert len({w.well for w in layout.wells}) == len(layout.wells)
+
+
+@QUICK
+@given(plate_maps(), st.sampled_from([None, 384]))
+def test_any_plate_map_is_read_whole_or_refused_naming_the_line(text, size):
+    check_plate_map(text, size)
+
+
+@pytest.mark.long
+@LONG
+@given(plate_maps(), st.sampled_from([None, 96, 384]))
+def test_long_plate_maps(text, size):
+    check_plate_map(text, size)
+
+
 @pytest.mark.long
 @LONG
 @given(layouts(), st.sampled_from([None, 96, 384, 1536]))
