@@ -121,10 +121,16 @@ class SymbolicValidator:
         return self._cache[text]
 
     def family(self, text: str):  # noqa: ANN201 - plateflow.assays.Family
-        """The assay family: the one given, else the one recognised in ``text``."""
+        """The assay family: the one given, else the one recognised in ``text`` (a text in
+        another language read with its English words too: the family tables are English,
+        and a Polish indirect ELISA tied four ways on "ELISA" alone)."""
         from plateflow.assays import family, recognise
+        from plateflow.parse.language import text_language, to_english
 
-        return family(self.assay) if self.assay else recognise(text)[0]
+        if self.assay:
+            return family(self.assay)
+        lang = text_language(text)
+        return recognise(text if lang == "en" else f"{text}\n{to_english(text, lang)}")[0]
 
     def validate(self, subject: Subject) -> Verdict:
         # The checks walk every command and well of the plan, allocating no cycles: the

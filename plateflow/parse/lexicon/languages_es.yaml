@@ -100,6 +100,8 @@ es:
     veces: times
     muestras: samples
     muestra: sample
+    sueros: sera
+    suero: serum
     estándares: standards
     estándar: standard
     patrones: standards

@@ -144,6 +144,8 @@ fr:
     fois: times
     échantillons: samples
     échantillon: sample
+    sérums: sera
+    sérum: serum
     étalons: standards
     étalon: standard
     tampon de lavage: wash buffer
