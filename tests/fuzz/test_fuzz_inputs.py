@@ -156,12 +156,19 @@ def layouts(draw):
     return bom + text
 
 
-def check_layout(text: str, size) -> None:
+def read_or_refused(text: str, size):  # noqa: ANN201 - a PlateLayout or None
+    """The layout ``text`` reads as, or None when it is refused in one clear line."""
     try:
-        layout = parse_layout_csv(text, size=size)
+        return parse_layout_csv(text, size=size)
     except LayoutError as exc:
         message = str(exc)
         assert message and "\n" not in message and "Traceback" not in message
+        return None
+
+
+def check_layout(text: str, size) -> None:
+    layout = read_or_refused(text, size)
+    if layout is None:
         return
     # Accepted: every data row became a well on the plate, none dropped or merged.
     data_rows = [ln for ln in text.lstrip("\ufeff").splitlines()
@@ -222,11 +229,8 @@ def plate_maps(draw):
 
 
 def check_plate_map(text: str, size) -> None:
-    try:
-        layout = parse_layout_csv(text, size=size)
-    except LayoutError as exc:
-        message = str(exc)
-        assert message and "\n" not in message and "Traceback" not in message
+    layout = read_or_refused(text, size)
+    if layout is None:
         return
     # Accepted: each filled cell of a lettered row is a well, and no other well is.
     lines = [line for line in text.splitlines() if line and not line.startswith("#")]
