@@ -16,6 +16,7 @@ from __future__ import annotations
 import bisect
 import re
 
+from plateflow.parse.aside_blocks import aside_blocks
 from plateflow.parse.card_rows import is_card_row
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lines import (
@@ -325,7 +326,7 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
         blocks.append(("para", current, preparation_label(body) or heading, []))  # "Bench prep:"
         aside_text = aside_of is not None
 
-    asides = _aside_blocks(text, blocks)
+    asides = aside_blocks(text, blocks)
     sentences: list[Sentence] = []
     for block_index, (kind, parts, block_heading, cells) in enumerate(blocks):
         begin, finish = parts[0][0], parts[-1][1]
@@ -382,33 +383,3 @@ def _end_preparation(run_start: int, sentences: list[Sentence],
             sentence.heading = ""
     headings.append((run_start, ""))
     headings.sort(key=lambda pair: pair[0])
-
-
-def _aside_blocks(text: str, blocks: list) -> set[int]:
-    """Blocks inside a parenthetical aside: "(For treatment, seed ... )" over several items.
-
-    An aside opens with "(" at the start of a block and runs until its ")" closes,
-    possibly several list items later; what it says is an alternative or a remark,
-    not the protocol's main line.
-    """
-    inside: set[int] = set()
-    depth = 0
-    for index, (kind, parts, _heading, _cells) in enumerate(blocks):
-        if kind == "table":
-            continue
-        raw = text[parts[0][0]:parts[-1][1]]
-        if depth == 0:
-            if not raw.lstrip().startswith("("):
-                continue
-            depth = raw.count("(") - raw.count(")")
-            closed_early = depth <= 0 and raw.rstrip().rstrip(".;,").endswith(")")
-            if depth > 0 or (closed_early and len(raw) > 40):
-                inside.add(index)
-            depth = max(depth, 0)
-            continue
-        inside.add(index)
-        depth += raw.count("(") - raw.count(")")
-        depth = max(depth, 0)
-    return inside
-
-
