@@ -18,11 +18,9 @@ from functools import cache
 
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
-from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
+from plateflow.parse.lines import ITEM_LINE
 
-_ITEM = lazy_re(r"^[ \t]*(?:[-*•–·]|\(?(?:\d{1,2}|[a-zA-Z])[.)])[ \t]+\S")
-"""A list item's first line: a bullet, or a number or letter with its dot or bracket."""
 _MIN_ITEMS = 2
 
 
@@ -38,7 +36,7 @@ def _patterns() -> tuple[re.Pattern[str], re.Pattern[str]]:
 
 
 def _items(lines: list[str], start: int, stop: int) -> list[int]:
-    return [n for n in range(start, stop) if _ITEM.match(lines[n])]
+    return [n for n in range(start, stop) if ITEM_LINE.match(lines[n])]
 
 
 def _announcement(lines: list[str]) -> int | None:
@@ -46,10 +44,10 @@ def _announcement(lines: list[str]) -> int | None:
     lead, not_lead = _patterns()
     for n in range(len(lines) - 1, 0, -1):
         line = lines[n]
-        if not lead.search(line) or not_lead.search(line) or _ITEM.match(line):
+        if not lead.search(line) or not_lead.search(line) or ITEM_LINE.match(line):
             continue
         after = next((m for m in range(n + 1, len(lines)) if lines[m].strip()), None)
-        if after is not None and (line.rstrip().endswith(":") or _ITEM.match(lines[after])):
+        if after is not None and (line.rstrip().endswith(":") or ITEM_LINE.match(lines[after])):
             return n
     return None
 

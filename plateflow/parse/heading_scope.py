@@ -20,12 +20,9 @@ heading ends where it always did (at the next heading).
 
 from __future__ import annotations
 
-from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lines import ITEM_LINE
 from plateflow.parse.sections import section_kind
 from plateflow.parse.sentences import Segmented
-
-_ITEM = lazy_re(r"^[ \t]*(?:[-*•–·+]|\(?(?:\d{1,2}|[a-zA-Z])[.)])[ \t]+\S")
-"""A list item's first line: a bullet, or a number or letter with its dot or bracket."""
 
 
 def _margin(line: str) -> int:
@@ -53,9 +50,9 @@ def end_indented_preparation(segmented: Segmented, text: str) -> None:
         margin = _margin(own)
         if _margin(lines[body[0]]) > margin:  # indented lines: the first back at the margin
             end = next((n + 1 for n in body if _margin(lines[n]) <= margin), None)
-        elif _ITEM.match(lines[body[0]]):  # a list: the first paragraph that is no item
+        elif ITEM_LINE.match(lines[body[0]]):  # a list: the first paragraph that is no item
             end = next((n + 1 for n in body if _margin(lines[n]) <= margin
-                        and not _ITEM.match(lines[n]) and not lines[n - 1].strip()), None)
+                        and not ITEM_LINE.match(lines[n]) and not lines[n - 1].strip()), None)
         else:
             continue  # plain lines under the heading: nothing shows where it ends
         if end is None:

@@ -89,6 +89,11 @@ _LIST_MARK = lazy_re(
 )
 
 
+ITEM_LINE = lazy_re(r"^[ \t]*(?:[-*•–·+]|\(?(?:\d{1,2}|[a-zA-Z])[.)])[ \t]+\S")
+"""A plain list item's first line (a bullet, or a number or letter with its dot or bracket),
+for the whole-text passes that look at lists before the segmenter's finer ``_LIST_MARK``:
+where a preparation list ends, an outline's items, the drafts above an agreed list."""
+
 _OUTLINE_MARK = lazy_re(r"\d{1,3}(?:\.\d{1,3})+\.?")
 
 

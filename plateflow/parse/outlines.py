@@ -23,10 +23,9 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.lines import ITEM_LINE
 
 _TABBED = lazy_re(r"^(?P<tabs>\t+)(?P<body>\S.*)$")
-_ITEM = lazy_re(r"^(?:[-*•–·]|\(?(?:\d{1,2}|[a-zA-Z])[.)])\s")
-"""An item that already has its bullet or its number."""
 _MIN_ITEMS = 4
 _MIN_TITLES = 2
 _SHORT = 60
@@ -66,8 +65,10 @@ def outline_as_list(text: str) -> str:
         if match is None:
             continue
         body = match.group("body")
-        if _ITEM.match(body) or body[0].islower():
-            continue  # a bullet of its own, or the wrapped end of the item above
+        if ITEM_LINE.match(body) and body[0] != "+" or body[0].islower():
+            # a bullet of its own, or the wrapped end of the item above ("+ 75 ul dye" is an
+            # item of the outline: the segmenter reads a "+" before a number as a sum going on)
+            continue
         lines[n] = f"{match.group('tabs')}- {body}"
     return "\n".join(lines)
 
