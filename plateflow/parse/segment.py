@@ -55,7 +55,7 @@ from plateflow.parse.section_headings import (
 )
 from plateflow.parse.sections import preparation_label, section_kind
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
-from plateflow.parse.verbs import is_verb_start
+from plateflow.parse.verbs import clause_verb, is_verb_start
 
 _ALNUM = lazy_re(r"[A-Za-z0-9]")
 _UNDERLINE_CHARS = frozenset("=-~^*#+`'\"._")
@@ -95,13 +95,29 @@ def _is_wiki_item(text: str) -> bool:
     return any(c.isdigit() for c in text) and is_verb_start(text.strip("*_ ").lower())
 
 
+def _next_text(lines: list, index: int) -> str | None:
+    """The next line with text after ``lines[index]``: a numbered sub-section title
+    ("8.1 Summary of the procedure") often stands a blank line above its own list."""
+    for line in lines[index + 1:index + 3]:
+        if line.text.strip():
+            return line.text
+    return None
+
+
 def _prose_line(body: str, following: str | None) -> bool:
     """A first line that is prose, not a title: its sentence runs on into the next line, which
     goes on in lower case ("Cells were kept in plate T. 20 µL of medium were" / "removed
-    from each well ...")."""
+    from each well ..."); a line ending in a bracket is prose only when it says what was
+    done ("Glucose was measured by the GOD-POD method (Trinder)" / "with ..."), for a title
+    too may end in one ("IL-6 ELISA (96 tests)")."""
     stripped = body.strip()
     nxt = (following or "").strip()
-    return bool(nxt) and nxt[:1].islower() and not stripped.endswith((".", ":", "!", "?", ")"))
+    if not nxt or not nxt[:1].islower() or stripped.endswith((".", ":", "!", "?")):
+        return False
+    if stripped.endswith(")"):
+        hit = clause_verb(stripped)
+        return hit is not None and hit.form in ("passive", "subject")
+    return True
 
 
 def segment(text: str, run_start: int | None = None) -> Segmented:
@@ -276,7 +292,8 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
                      or (_CAPS_ITEM.fullmatch(item)
                          and not is_verb_start(item.lower()) and not states_quantity(item))
                      or (len(item) <= 70 and not _LABELLED_ITEM.match(item)
-                         and is_section_heading(item, following, True, mark.group("mark")))
+                         and is_section_heading(item, _next_text(lines, index), True,
+                                                mark.group("mark")))
                      or SUMMARY_HEADING.match(item)):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())
