@@ -25,6 +25,7 @@ from plateflow.parse.clean import clean_inline, vocabulary
 from plateflow.parse.columns import split_columns
 from plateflow.parse.config_steps import config_steps_as_sentences
 from plateflow.parse.context import ParseContext
+from plateflow.parse.continued_waits import continued_wait_temperatures
 from plateflow.parse.contrasts import contrast_as_clauses
 from plateflow.parse.corrections import apply_corrections
 from plateflow.parse.delimited_tables import delimited_tables_as_pipes
@@ -222,6 +223,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     apply_corrections(drafts, text)  # "the incubation is 45 min, not 30": the last word
     drafts = apply_volume_corrections(drafts, ctx.warnings, text)  # "CORRECTION: use 20 uL X ..."
     fill_read_wavelengths(drafts, text)
+    continued_wait_temperatures(drafts)  # "incubated for a further 48 h": at the last one's
     reader_chamber_waits(drafts, text)  # "chamber 37 °C" set once: "into reader, wait 10 min"
     spell_out_acronyms(drafts, text)  # "Add 200 µL WR": the working reagent the text defines
     mark_per_well_moves(drafts)  # "to the same wells of the assay plate": well by well

@@ -25,6 +25,7 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
 from plateflow.parse.quantities import find_durations, find_volumes
 from plateflow.parse.read_patterns import PLATE_RE
+from plateflow.parse.verbs import ACTIONS, clause_verb
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.wells import GRIDS, Grid, line_wells
 
@@ -194,15 +195,31 @@ def said_before_the_run(text: str) -> bool:
     return bool(_patterns()["prior"].search(text))
 
 
-def note_plate_start(ctx, text: str, line: int) -> list[str]:
+def told_seeding(start: PlateStart) -> bool:
+    """A seeding the procedure tells as its own work ("HepG2 cells were seeded into the
+    plates at 8,000 per well in 100 µL medium and left to attach overnight"): cells, a
+    per-well volume, the passive seed verb, and no word dating it before the run.  Said in
+    the plate work, it is the run's first dispense, not a start."""
+    text = start.text
+    said = clause_verb(text)  # (the verb the step reader reads as a dispense: "seeded")
+    return start.how == "seeded" and start.volume_ul is not None and bool(start.on) and \
+        said is not None and said.form == "passive" and ACTIONS.get(said.lemma) == "dispense" \
+        and not said_before_the_run(text) and not _DATED_PAST.search(text) \
+        and not _patterns()["labelled"].match(text)
+
+
+def note_plate_start(ctx, text: str, line: int, told: bool = False) -> list[str]:
     """Record the plate start ``text`` states in ``ctx.plate_start``; the clauses that
-    state it (to be listed as manual work, not plate steps); [] when it states none."""
+    state it (to be listed as manual work, not plate steps); [] when it states none.
+
+    ``told``: ``text`` is a sentence of the plate work, where a seeding the text tells
+    (:func:`told_seeding`) is a step and no start."""
     if not _CUE.search(text):
         return []  # most sentences: one cheap test
     found: list[str] = []
     for clause in split_clauses(text) or [text]:
         start = read_start(clause, ctx.grid)
-        if start is None:
+        if start is None or (told and told_seeding(start)):
             continue
         start.line = line
         same = next((k for k in ctx.plate_start if _same_state(k, start)), None)

@@ -60,7 +60,7 @@ from plateflow.parse.serial_dilution import (
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.started_steps import started_read
 from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
-from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
+from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb, strip_leading_adverbs
 from plateflow.parse.washer_programs import RUN_VERBS as WASHER_RUN_VERBS
 from plateflow.parse.washer_programs import (
     names_washer_program,
@@ -225,9 +225,9 @@ class ClauseSteps:
         reagent_text = hit.subject if hit.form == "passive" else obj
         if hit.form == "passive":
             # "Next the conjugate is added": the sequence word is no part of the liquid's name
-            reagent_text = without_fronted_place(re.sub(  # ("Into columns 3-24, 10 uL X was ...")
-                r"^\s*(?:next|then|afterwards|finally|subsequently|now|after\s+that)\s*,?\s+",
-                "", reagent_text, flags=re.I))
+            reagent_text = without_fronted_place(strip_leading_adverbs(re.sub(
+                r"^\s*after\s+that\s*,?\s+", "", reagent_text, flags=re.I)))
+            # ("Into columns 3-24, 10 uL X was ...": the place is no part of the name either)
         if hit.form == "passive" and _PRIOR_WORK.search(clause):
             # "The cells were seeded ... the day before": work done before this protocol
             self._manual_clause(verb, obj, clause)

@@ -91,8 +91,10 @@ class LiquidOutSteps:
             self._manual_clause(verb, obj, clause)
             return False
         if verb in {"discard", "remove"} and re.match(r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj,
-                                                     re.I):
+                                                     re.I) and not _PASSIVE_SUBJECT(
+                                                         reagent_text, obj):
             return False  # "... and discard (it)": the liquid just drawn, not the wells
+            # ("The medium was removed." names what leaves in its subject: it is a step)
         if verb == "discard" and (re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
                                             r"(?:reagent|solution)", masked, re.I)
                                   or _WHOLE_PLATE.match(masked)):
@@ -157,3 +159,11 @@ class LiquidOutSteps:
         step.target, step.volume_ul = ends, volumes[0].value
         self._emit(step, clause)
         return True
+
+
+def _PASSIVE_SUBJECT(reagent_text: str, obj: str) -> bool:  # noqa: N802 - reads as a test
+    """A passive clause names what leaves in its subject ("The medium was discarded"),
+    where an imperative's empty object is the liquid just drawn ("... and discard")."""
+    subject = (reagent_text or "").strip()
+    return bool(subject) and subject != obj.strip() and not re.fullmatch(
+        r"(?:it|they|them|this|that)", subject, re.I)

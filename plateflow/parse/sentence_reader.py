@@ -51,6 +51,7 @@ from plateflow.parse.labware import strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.materials_preparations import states_a_preparation
+from plateflow.parse.medium_changes import medium_change_as_steps
 from plateflow.parse.methods_prose import (
     after_which,
     fronted_washes,
@@ -236,7 +237,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
                 self._add_manual(text)
             return
         # "cells were seeded ... the day before": what the plate holds when the run starts
-        self.start_clauses = note_plate_start(ctx, text, sentence.line)
+        self.start_clauses = note_plate_start(ctx, text, sentence.line,
+                                               told=section == "normal")
         if self.start_clauses:
             self.start_block = sentence.block
         elif getattr(self, "start_block", None) == sentence.block and _PAST_START.match(text):
@@ -323,6 +325,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
             text = f"{fronted.group('verb')} {fronted.group('rest').rstrip(' .')} to " \
                    f"{fronted.group('dest').strip()}."
         text = wells_as_subject(text)  # "Rows A-D receive 100 µL X": "Add 100 µL X to rows A-D"
+        text = medium_change_as_steps(text)  # "Replace the medium with 100 µL ..."
         changed = _CHANGE_MEDIUM.match(text)
         if changed:
             # "Change media in the plated cells, adding 100 µL media": empty, then refill

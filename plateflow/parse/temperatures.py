@@ -53,10 +53,13 @@ or "100k x g" are counts and forces, not temperatures."""
 _ICE_RE = gated(r"\bon\s+(?:melting\s+|wet\s+)?ice\b", ("ice",), re.I)
 _BARE_AT_RE = lazy_re(
     # (a number word too: a voice memo's "two hours at thirty-seven")
-    rf"\bat\s+(\d{{1,3}}(?:\.\d)?|(?!an?\b){NUMBER})(?=\s*(?:$|[,;)]|\.(?!\d)|for\b|during\b|"
+    # (never the first of a list of numbers: "at 0.1, 0.3, 1 and 3 µM" are concentrations)
+    rf"\bat\s+(\d{{1,3}}(?:\.\d)?|(?!an?\b){NUMBER})(?!\s*,\s*\d[\d.]*\s*(?:,|and\b|or\b))"
+    r"(?=\s*(?:$|[,;)]|\.(?!\d)|for\b|during\b|"
     r"until\b|overnight\b|with\b|in\b|and\b|on\b|while\b))"
-    # or a number that stands alone between commas: "back in the incubator, 37, overnight"
-    rf"|(?<=,)\s*(\d{{1,2}}(?:\.\d)?|(?!an?\b){NUMBER})\s*(?=,)"
+    # or a number that stands alone between commas: "back in the incubator, 37, overnight",
+    # with words on both sides (in "0.1, 0.3, 1, 3" each number is one of a list)
+    rf"|(?<=[^\d\s.],)\s*(\d{{1,2}}(?:\.\d)?|(?!an?\b){NUMBER})\s*(?=,(?!\s*\d))"
 )
 
 
