@@ -4,11 +4,12 @@ topic, then the verb and its liquid, the word order of a kit translated from Chi
 clause is said in their order: "add 35 uL buffer to every well".
 
 Only a clause (at the sentence's start or after a comma or semicolon) whose first words are a
-destination that ends in "well(s)", then an adding verb right before a volume, is rewritten; a
-fronted "Except blank well," goes with the destination it narrows ("to each well except blank
-well"), and "add additional 30 uL" keeps its word. "The wells add up to 96", "Wells: add 50 µL"
-(a label the readers know) and "to the wells, add 50 µL" (the comma order the readers read
-already) are left alone.
+destination that ends in "well(s)" (and may narrow them: "To all wells except the blank add
+...", "Into all wells including A1 pipette ...", the order a Czech kit says them in), then an
+adding verb right before a volume, is rewritten; a fronted "Except blank well," goes with the
+destination it narrows ("to each well except blank well"), and "add additional 30 uL" keeps
+its word. "The wells add up to 96", "Wells: add 50 µL" (a label the readers know) and "to the
+wells, add 50 µL" (the comma order the readers read already) are left alone.
 """
 
 from __future__ import annotations
@@ -24,6 +25,8 @@ _TOPIC = lazy_re(
     r"(?P<except>(?:except|excluding|apart\s+from|besides)\s+(?:the\s+)?[^,;:.]{1,40}?,\s*)?"
     r"(?:(?:to|into|in)\s+)?"
     r"(?P<dest>(?:(?:each|every|all|the|all\s+the)\s+)?(?:[\w()-]+\s+){0,6}?wells?)\s+"
+    r"(?P<narrow>(?:except|excluding|including|but\s+not)\s+(?:the\s+)?"
+    r"(?:[A-Za-z][\w()-]*|[A-P]\d{1,2}(?:\s*(?:and|,)\s*[A-P]\d{1,2})*)(?:\s+wells?)?\s+)?"
     r"(?P<verb>add|dispense|pipette|pipet|load|put)\s+"
     r"(?P<more>(?:an?\s+)?(?:additional|extra|another|further)\s+)?"
     rf"(?P<volume>{NUMBER}\s*(?:µ|μ|u|m)[lL]\b)", re.I)
@@ -50,6 +53,8 @@ def _said_in_order(text: str, match: re.Match[str]) -> tuple[str, int]:
     dest = match.group("dest").strip()
     dest = dest[:1].lower() + dest[1:]  # ("Every well add ...": no longer the first word)
     place = "to " + (dest if re.match(r"(?:each|every|all|the)\b", dest, re.I) else f"the {dest}")
+    if match.group("narrow"):  # "To all wells except the blank add ...": the wells narrowed
+        place += " " + " ".join(match.group("narrow").split())
     narrowed = match.group("except")
     if narrowed:
         place += " " + narrowed.strip(" ,").lower()

@@ -44,6 +44,13 @@ def test_topic_first_additions_are_read(text, expected):
      "Add additional 30uL buffer to the blank well (no enzyme)."),
     ("Take the plate, to sample well add 50uL sample.",
      "Take the plate, add 50uL sample to the sample well."),
+    # the wells narrowed after them (a Czech kit's order: "Do všech jamek kromě blanku ...")
+    ("To all wells except the blank add 100 µL TMB.",
+     "Add 100 µL TMB to all wells except the blank."),
+    ("Into all wells including blank pipette 50 ul stop solution.",
+     "Pipette 50 ul stop solution to all wells including blank."),
+    ("To all wells excluding A1 and B1 dispense 100 µl conjugate.",
+     "Dispense 100 µl conjugate to all wells excluding A1 and B1."),
 ])
 def test_the_clause_is_said_verb_first(text, said):
     assert topic_wells_last(text) == said
