@@ -1,5 +1,5 @@
-"""Kit procedures in German, French, Spanish, Italian, Portuguese, Dutch, Swedish or Polish, read
-by the same grammar as English.
+"""Kit procedures in German, French, Spanish, Italian, Portuguese, Dutch, Swedish, Polish or
+Czech, read by the same grammar as English.
 
 :func:`text_language` decides a text's language from its marker words; :func:`to_english`
 rewrites one sentence word by word with the tables of ``lexicon/languages_*.yaml`` (verbs,
@@ -40,8 +40,9 @@ _NUMBER_SUFFIX = lazy_re(r"(\d)\s*-\s*(?=[a-zäöüßéèàç])")
 
 
 _BEFORE_DURATION = (r"(?=\s*\d+(?:[.,]\d+)?\s*(?:[-–]\s*\d+(?:[.,]\d+)?\s*)?"
-                    r"(?:min|h\b|hours?|heures?|horas?|std|stunden?|godz|s\b|sec|sek|seg))")
-"""A number and a time unit next: "30 minutes", "1-2 h", "15 Min.", "10 segundos", "2 godziny"."""
+                    r"(?:min|h\b|hours?|heures?|horas?|std|stunden?|godz|hod|s\b|sec|sek|seg))")
+"""A number and a time unit next: "30 minutes", "1-2 h", "15 Min.", "10 segundos", "2 godziny",
+"1 hodinu"."""
 
 
 def _alternative(phrase: str) -> str:
@@ -194,8 +195,8 @@ def head_counts(text: str) -> Counter[str]:
 
 
 def text_language(text: str, counts: Counter[str] | None = None) -> str:
-    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"``, ``"nl"``, ``"sv"``, ``"pl"`` when the
-    text is mostly in that language, else ``"en"``.
+    """``"de"``, ``"fr"``, ``"es"``, ``"it"``, ``"pt"``, ``"nl"``, ``"sv"``, ``"pl"``, ``"cs"``
+    when the text is mostly in that language, else ``"en"``.
 
     ``counts`` are :func:`head_counts` of ``text`` when the caller has them already."""
     counts = head_counts(text) if counts is None else counts

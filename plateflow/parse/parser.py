@@ -106,8 +106,8 @@ def refuse_unread_language_named(name: str, words: list[str]) -> None:
     """The one line that refuses a text in language ``name`` (``words``: what showed it)."""
     raise InputError(
         f"the text reads as {name} ({', '.join(words)}): the offline parser reads English, "
-        "German, French, Spanish, Italian, Portuguese, Dutch, Swedish and Polish; translate "
-        "the procedure into "
+        "German, French, Spanish, Italian, Portuguese, Dutch, Swedish, Polish and Czech; "
+        "translate the procedure into "
         "one of them, or parse it with a model (--parser, see 'plateflow translate --help')")
 
 

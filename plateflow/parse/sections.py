@@ -18,8 +18,8 @@ _SECTION_NONE = lazy_re(
     r"^(?:deck|robot|instrument)\s+(?:slots?|positions?|configuration)|"
     r"stability|explanation|\brequire[sd]?\b|recommended\s+controls|^controls?$|"
     r"acknowledge?ments?|remarks?|warnings?|"
-    # the same headings in German, French, Spanish, Italian, Portuguese, Dutch, Swedish and
-    # Polish kit texts
+    # the same headings in German, French, Spanish, Italian, Portuguese, Dutch, Swedish,
+    # Polish and Czech kit texts
     r"zweck|hintergrund|prinzip|materialien|material|literatur|auswertung|ergebnisse|"
     r"hinweise|lagerung|principe|matériel|résultats|calculs?|conservation|"
     r"compte[\s-]rendu|exploitation|informe|análisis|relazione|analisi|"
@@ -30,6 +30,8 @@ _SECTION_NONE = lazy_re(
     r"bakgrund|princip|resultat|beräkning(?:ar)?|förvaring|säkerhet|anmärkningar|"
     r"wyniki|zasada|obliczenia|interpretacja|przechowywanie|ostrzeżenia|uwagi|materiały|"
     r"środki\s+ostrożności|piśmiennictwo|"
+    r"vyhodnocení|výsledky|výpočty?|interpretace|skladování|uchovávání|"
+    r"upozornění|poznámky|varování|bezpečnostní\s+opatření|materiály?|literatura|"
     # a document's history and a FAQ: what changed and what people ask, not the run
     r"revision\s+history|revisions|(?:document|version|change|amendment)\s+(?:history|log|record)|"
     r"changelog|faqs?|frequently\s+asked|questions\s+(?:and|&)\s+answers|q\s*&\s*a|"
@@ -66,7 +68,7 @@ _SECTION_MANUAL = lazy_re(
     r"\brecipes?\b|\bratios\b|\bmixing\s+table\b|"
     r"^(?:vorbereitung(?:en)?|probenvorbereitung|préparations?|preparaci[oó]n(?:es)?|"
     r"preparazion[ei]|preparo|prepara(?:ção|ções)|voorbereiding(?:en)?|bereiding|"
-    r"förberedelser?|beredning|przygotowanie)\b|"
+    r"förberedelser?|beredning|przygotowanie|příprava)\b|"
     # a heading that only names liquids to make: "Solutions (make fresh)", "Working buffers:"
     r"^(?:(?:working|stock|reagent)\s+)?(?:solutions?|buffers?)(?:\s+(?:and|&)\s+"
     r"(?:solutions?|buffers?|reagents?))?\s*(?:\(|:|$))",

@@ -61,7 +61,9 @@ _ALNUM = lazy_re(r"[A-Za-z0-9]")
 _UNDERLINE_CHARS = frozenset("=-~^*#+`'\"._")
 """The characters an underline (_UNDERLINE) is made of."""
 _INLINE_TAG = lazy_re(r"<[^>]{0,80}>")
-_CAPS_ITEM = lazy_re(r"[A-Z][A-Z0-9 ,/&()'-]{2,60}")
+_CAPS_ITEM = lazy_re(r"[^\W\d_](?:[^\W_]|[ ,/&()'-]){2,60}")
+"""A list item in capitals ("7. REAGENT PREPARATION", "8. PRACOVNÍ POSTUP": any alphabet's
+capitals, with ``str.isupper``): a section heading."""
 _LABELLED_ITEM = lazy_re(r"^[^:]{1,40}:\s+\S")  # "- Detection: goat anti-IgG-HRP": an item
 _LETTERED_HEADING = lazy_re(r"\s*[A-H][.)]\s+[A-Za-z][\w /&+-]{0,40}")  # "C. Wash + read"
 
@@ -273,7 +275,7 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
         if mark and ((_LETTERED_HEADING.fullmatch(body)
                       and following is not None and following.strip()
                       and not re.search(r"[.;:]$", body))
-                     or (_CAPS_ITEM.fullmatch(item)
+                     or (_CAPS_ITEM.fullmatch(item) and item.isupper()
                          and not is_verb_start(item.lower()) and not states_quantity(item))
                      or (len(item) <= 70 and not _LABELLED_ITEM.match(item)
                          and is_section_heading(item, following, True, mark.group("mark")))

@@ -27,15 +27,40 @@ DANISH = """Fremgangsmåde
 """
 
 
-@pytest.mark.parametrize(("text", "name"), [(NORWEGIAN, "Norwegian"), (DANISH, "Danish")])
+SLOVAK = """Postup
+1. Pridajte 50 µl štandardu alebo vzorky do každej jamky.
+2. Inkubujte 60 minút pri izbovej teplote v tme.
+3. Jamky premyte 5-krát premývacím roztokom.
+"""
+SLOVAK_KIT = """Pracovný postup
+1. Do jamiek napipetujte po 100 µl vzoriek a kalibrátorov podľa schémy.
+2. Doštičku zakryte fóliou a inkubujte 30 minút pri izbovej teplote.
+3. Obsah jamiek odsajte a jamky premyte 3-krát premývacím roztokom.
+4. Zmerajte absorbanciu pri 450 nm.
+"""
+CZECH = """Postup
+1. Přidejte 50 µl standardu nebo vzorku do každé jamky.
+2. Inkubujte 60 minut při pokojové teplotě ve tmě.
+3. Jamky promyjte 5krát promývacím roztokem.
+"""
+
+
+@pytest.mark.parametrize(("text", "name"), [(NORWEGIAN, "Norwegian"), (DANISH, "Danish"),
+                                            (SLOVAK, "Slovak"), (SLOVAK_KIT, "Slovak")])
 def test_an_unread_language_is_named(text, name):
     with pytest.raises(InputError, match=f"reads as {name}.*English, German, French, Spanish, "
-                                         "Italian, Portuguese, Dutch, Swedish and Polish"):
+                                         "Italian, Portuguese, Dutch, Swedish, Polish and "
+                                         "Czech"):
         parse_protocol(text)
 
 
 def test_polish_is_read_now():
     assert [s.op for s in parse_protocol(POLISH).instrument] == ["dispense", "incubate", "wash"]
+
+
+def test_czech_is_read_not_refused_as_slovak():
+    """Czech and Slovak share "jamky", "inkubujte", "roztoku": a Czech text is read."""
+    assert [s.op for s in parse_protocol(CZECH).instrument] == ["dispense", "incubate", "wash"]
 
 
 @pytest.mark.parametrize("text", [
