@@ -1,13 +1,13 @@
 """A text in a language the rules parser does not read is refused, not half read.
 
-The rules parser reads English, German, French, Spanish, Italian, Portuguese, Dutch, Swedish
-and Polish (``lexicon/languages_*.yaml``). A Norwegian or Danish procedure shares enough words
-(units, "minutter", "buffer", reagent names) with the read ones that parts of it would be read
-and the rest would become liquid names, giving a run that looks plausible and is not the
-text.  So the text's
-words are counted against the markers of the languages it does not read
-(``lexicon/unread_languages.yaml``) and of those it does; where an unread language
-clearly leads, the parser stops with one line that names it.
+The rules parser reads English, German, French, Spanish, Italian, Portuguese, Dutch, Swedish,
+Polish and Czech (``lexicon/languages_*.yaml``). A Norwegian, Danish or Slovak procedure shares
+enough words (units, "minutter", "buffer", reagent names; Slovak "jamky", "inkubujte" with
+Czech) with the read ones that parts of it would be read and the rest would become liquid
+names, giving a run that looks plausible and is not the text.  So the text's words are counted
+against the markers of the languages it does not read (``lexicon/unread_languages.yaml``) and
+of those it does; where an unread language clearly leads, the parser stops with one line that
+names it.
 """
 
 from __future__ import annotations

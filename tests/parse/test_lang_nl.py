@@ -3,7 +3,7 @@
 with its separable particle ("Voeg ... toe aan"), the infinitive that closes a recipe's clause
 ("Twee keer wassen met ..."), units, decimal commas, "t/m" ranges, incubation, plate and well
 words, remark labels.  Dutch must not take German, English or Romance texts, nor they a Dutch
-one; Norwegian and Danish are still refused (test_unread_language.py).  Our own sentences,
+one; Norwegian, Danish and Slovak are still refused (test_unread_language.py).  Our own sentences,
 several wordings per class."""
 
 from __future__ import annotations
