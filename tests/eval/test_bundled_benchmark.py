@@ -127,9 +127,9 @@ BENCHMARKS = Path(__file__).resolve().parents[2] / "benchmarks"
 
 @pytest.mark.parametrize("folder, count", [("blind16", 38), ("blind17", 24), ("blind19", 24),
                                            ("blind20", 24), ("blind21", 48),
-                                           ("blind22", 24)])
+                                           ("blind22", 24), ("blind23", 24), ("blind24", 24)])
 def test_the_blind_sets_are_in_the_case_format(folder: str, count: int):
-    """benchmarks/blind16 to blind22: every case is in the format and has a layout that
+    """benchmarks/blind16 to blind24: every case is in the format and has a layout that
     reads (blind21's set n as its writer wrote it: units, dilutions, named levels)."""
     from plateflow.model.layout_io import read_layout
 
