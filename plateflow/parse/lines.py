@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.section_headings import is_section_heading
+from plateflow.parse.sections import section_kind
 from plateflow.parse.shorthand_units import count_after_verb
 from plateflow.parse.verbs import clause_verb, is_verb_start
 
@@ -53,6 +54,13 @@ _QUANTITY_START = lazy_re(
     r"nm\b|min\b|h\b)")
 
 
+_AIMED_VOLUME = lazy_re(
+    r"(?:^\s*|\b)\d+(?:[.,]\d+)?\s*(?:[µμu][lL]|m[lL])\b(?:[^.;:]|(?<=\d)\.(?=\d)){0,50}?"
+    r"(?:->|→|=>|\binto\b)\s*"
+    r"(?:(?:the\s+)?(?:wells?|rows?|cols?\.?|columns?)\s+)?[A-P]?\d", re.I)
+"""A volume sent to its wells by an arrow or "into" ("100 µL buffer -> A11-C12", "50 µL PBS into
+column 12"): a line that opens with one is a step of its own when the line above sends its
+own volume so, not the wrapped end of that line's sentence."""
 _QUANTITY_LINE = lazy_re(
     r"^\s*\d+(?:[.,]\d+)?\s*(?:[°º˚]\s*C\b|C\b|%|[µμu][lL]\b|m[lL]\b|[µμunp]g(?:/m[lL])?\b|mM\b|"
     r"x\s?g\b|rpm\b|nm\b|min(?:utes?|s)?\b|h(?:ours?|rs?)?\b|sec(?:onds?)?\b)")
@@ -218,6 +226,10 @@ _TRAILING_REMARK = lazy_re(r"\s*\([^()]*\)\s*$|\s+[-–—]\s+[^-–—()]+$")
 after a spaced dash ("Troubleshooting - the things that go wrong", "Storage — keep cold")."""
 
 
+_NAMED_WITH_REMARK = lazy_re(r"^(?P<head>[A-Za-z][A-Za-z /&-]{1,40}?)\s*\([^()]*\)\s*:$")
+"""A section's name with a bracketed remark that may hold numbers ("Results (slopes 0-5
+min, mOD/min):", "Notes (run of 14.5.):"): a heading when the name is one of a section with
+no steps (``sections.section_kind``)."""
 _PROCEDURE_WITH_REMARK = lazy_re(
     r"^(?:[A-Za-z][A-Za-z /&-]{0,40}\s)?(?:procedure|protocol|steps|method|workflow)\s*"
     r"\([^()]*\)\s*:$", re.I)
@@ -275,6 +287,10 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
             len(stripped) > 120 or _SENTENCE_PUNCT_END.search(stripped) or \
             _note_label(line.replace("*", "")):
         return False
+    if (remarked := _NAMED_WITH_REMARK.match(stripped)) and \
+            section_kind(remarked.group("head")) == "none" and \
+            clause_verb(remarked.group("head")) is None:
+        return True  # "Results (slopes 0-5 min, mean of 3):": no steps under it, numbers aside
     if _MAP_EQUALS.search(_TRAILING_REMARK.sub("", stripped) or stripped):
         # "Reservoir 1 = Diluent; Reservoir 2 = Conjugate": a map line, no heading ("Assay
         # (in duplicate; see the map)" with a semicolon still is one, and so is "Plate
@@ -327,6 +343,12 @@ _PROCEDURE_HEADING = lazy_re(
 """A line that is only the heading of the procedure: never the end of the line above."""
 
 
+def starts_own_step(previous: str, current: str) -> bool:
+    """``current`` sends a volume to its wells (``_AIMED_VOLUME``) and so does the line above:
+    a step of its own, also as an indented line under a list item."""
+    return bool(_AIMED_VOLUME.match(current)) and bool(_AIMED_VOLUME.search(previous))
+
+
 def _should_join(previous: str, current: str) -> bool:
     """PDF-style wrapping: the previous line stops mid-sentence, or this one starts lower-case."""
     prev = previous.rstrip()
@@ -342,6 +364,8 @@ def _should_join(previous: str, current: str) -> bool:
     if len(prev) < 60 and _QUANTITY_LINE.match(prev) and _QUANTITY_LINE.match(cur) and \
             _EDGE_PUNCT.sub("", prev.split()[-1].lower()) not in _JOINERS:
         return False  # a card's terse lines: "25 ul std per well, duplicates" / "200 ul WR ..."
+    if starts_own_step(prev, cur):
+        return False  # "100 µL ALP -> A1-C10, fast" / "100 µL buffer -> A11-C12": two steps
     if len(prev) >= 30 and _QUANTITY_LINE.match(cur):
         return True  # "... incubate the plate on the bench" / "2.5 hours at room temperature"
     last = _EDGE_PUNCT.sub("", prev.split()[-1].lower())

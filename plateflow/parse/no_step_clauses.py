@@ -89,11 +89,13 @@ def without_hurry(clause: str) -> str:
 
 @cache
 def _analysis() -> re.Pattern[str]:
-    words = trie_alternation(lexicon("no_step_phrases.yaml")["analysis_words"], gap=r"\s+")
+    table = lexicon("no_step_phrases.yaml")
+    words = trie_alternation([*table["analysis_words"], *table["observed_words"]], gap=r"\s+")
     return re_compile(rf"\b(?:{words})", re.I)
 
 
 def bounds_an_analysis(clause: str) -> bool:
     """A verbless clause whose time bounds the data of an analysis ("slope from 5-25 min",
-    "rate from the first 10 min", ``lexicon/no_step_phrases.yaml``): no wait."""
+    "rate from the first 10 min") or is one seen in the data ("lag ~1 min in all wells"),
+    ``lexicon/no_step_phrases.yaml``: no wait."""
     return bool(_analysis().search(clause))

@@ -87,6 +87,7 @@ from plateflow.parse.transposed_tables import transposed_tables_as_rows
 from plateflow.parse.tube_strips import tube_strips_as_tubes
 from plateflow.parse.unglue import unglue
 from plateflow.parse.unread_language import unread_language
+from plateflow.parse.value_maps import value_map_off
 from plateflow.parse.volume_corrections import apply_volume_corrections
 from plateflow.parse.weekdays import blank_weekday_labels
 from plateflow.parse.wells import plate_grid
@@ -194,8 +195,8 @@ def parse_protocol(text: str) -> StructuredProtocol:
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
                     noun_final_washes_verb_first(topic_wells_last(join_slashed_verbs(
                         contrast_as_clauses(fronted_condition_last(fronted_purpose_last(
-                            to_english(clean_inline(answer_body(raw) if answers else raw,
-                                                    vocab), lang)))))))))))))
+                            value_map_off(to_english(clean_inline(
+                                answer_body(raw) if answers else raw, vocab), lang))))))))))))))
         return text
 
     reader = SentenceReader(ctx, clean)

@@ -113,6 +113,11 @@ _GOES_INTO = lazy_re(r"\s*(?:back\s+)?(?:in|into)\s+", re.I)
 """Where the plate goes ("it goes back into the incubator"): a place to wait in follows."""
 
 
+_FRONTED_AIM = lazy_re(r"^\s*(?:for|as)\s+[^,;]{2,60},\s+(?=\d|the\b|an?\b)", re.I)
+"""A purpose before a passive subject ("For specificity controls, 1 µL of X was added"): what
+the liquid is for, no part of its name."""
+
+
 class ClauseSteps:
     """The clause part of the sentence reader: a mixin that uses the reader's ``ctx``,
     ``sentence``, ``text`` and the step handlers of the other parts."""
@@ -225,8 +230,8 @@ class ClauseSteps:
         reagent_text = hit.subject if hit.form == "passive" else obj
         if hit.form == "passive":
             # "Next the conjugate is added": the sequence word is no part of the liquid's name
-            reagent_text = without_fronted_place(strip_leading_adverbs(re.sub(
-                r"^\s*after\s+that\s*,?\s+", "", reagent_text, flags=re.I)))
+            reagent_text = without_fronted_place(strip_leading_adverbs(_FRONTED_AIM.sub(
+                "", re.sub(r"^\s*after\s+that\s*,?\s+", "", reagent_text, flags=re.I))))
             # ("Into columns 3-24, 10 uL X was ...": the place is no part of the name either)
         if hit.form == "passive" and _PRIOR_WORK.search(clause):
             # "The cells were seeded ... the day before": work done before this protocol

@@ -63,6 +63,8 @@ _CUT = lazy_re(
     r"(?:the\s+)?\d{1,2}-?ch(?:annel)?|repeat|repeated|vigorous|thorough))\b"
     r"|(?<!,)(?<!\bthe)(?<!\band)(?<!\bor)(?<!\beach)(?<!\bevery)(?<!\ball)"
     r"\s+(?:diluted|prepared|made)\b"
+    # ("lysate corresponding to 20 µg protein", "serum equivalent to 5 µL": the amount's words)
+    r"|\s+(?:corresponding|equivalent|equal|adjusted|normali[sz]ed|made\s+up)\s+to\b"
     r"|/\s*well\b|\s*;|\s*:\s|\s+-\s|\s+and\s+(?=(?:incubate|mix|shake|tap|cover|seal|read|"
     r"wash|leave|allow|place|add|pipette|aspirate|discard|remove)\b)",
     re.I,

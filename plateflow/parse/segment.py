@@ -42,6 +42,7 @@ from plateflow.parse.lines import (
     _note_label,
     _should_join,
     late_letter_mark,
+    starts_own_step,
     wrapped_mark,
     wrapped_remark_headings,
 )
@@ -336,7 +337,8 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
             kv_line = current_kind == "list" and indented and _KEY_VALUE.match(body) and \
                 _KEY_VALUE.match(text[current[0][0]:current[0][1]])
             if (_should_join(previous, body) or kv_line or (
-                    current_kind == "list" and indented and not _note_label(body))) and \
+                    current_kind == "list" and indented and not _note_label(body)
+                    and not starts_own_step(previous, body))) and \
                     not is_card_row(text, current[0][0], previous, body):
                 current.append((line.start, line.end))
                 continue

@@ -15,3 +15,11 @@ analysis_words: [
   regression, initial rate, rate from, rate over, rate between, vmax, v0, auc,
   area under, integrat, analy, evaluat, calculat, comput,
 ]
+
+# A time the text saw in its data ("lag ~1 min in all wells", "plateau after 8 min", "signal
+# half-life about 2 h", "rates nonlinear after 2 min"): an observation of the run, no wait.
+# Word beginnings, as above.
+observed_words: [
+  lag, onset, plateau, half-life, half life, t1/2, t½, peak, peaked, saturat, nonlinear,
+  non-linear, went flat, levelled off, leveled off,
+]
