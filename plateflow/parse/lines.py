@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from plateflow.parse.aimed_lines import starts_own_step
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.section_headings import is_section_heading
@@ -54,13 +55,6 @@ _QUANTITY_START = lazy_re(
     r"nm\b|min\b|h\b)")
 
 
-_AIMED_VOLUME = lazy_re(
-    r"(?:^\s*|\b)\d+(?:[.,]\d+)?\s*(?:[µμu][lL]|m[lL])\b(?:[^.;:]|(?<=\d)\.(?=\d)){0,50}?"
-    r"(?:->|→|=>|\binto\b)\s*"
-    r"(?:(?:the\s+)?(?:wells?|rows?|cols?\.?|columns?)\s+)?[A-P]?\d", re.I)
-"""A volume sent to its wells by an arrow or "into" ("100 µL buffer -> A11-C12", "50 µL PBS into
-column 12"): a line that opens with one is a step of its own when the line above sends its
-own volume so, not the wrapped end of that line's sentence."""
 _QUANTITY_LINE = lazy_re(
     r"^\s*\d+(?:[.,]\d+)?\s*(?:[°º˚]\s*C\b|C\b|%|[µμu][lL]\b|m[lL]\b|[µμunp]g(?:/m[lL])?\b|mM\b|"
     r"x\s?g\b|rpm\b|nm\b|min(?:utes?|s)?\b|h(?:ours?|rs?)?\b|sec(?:onds?)?\b)")
@@ -90,6 +84,9 @@ _LIST_MARK = lazy_re(
     r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
     r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)|](?=\s)|\(\d{1,3}\)|\[\d{1,3}\](?=\s)|#\.(?=\s)|"
     r"\d{1,3}(?=\s{2,}|\t)|[A-Z]\.\d{1,2}\.?(?=\s)|"  # ("D.1 ...": a lettered part's step)
+    # ("B3. With the multichannel ...": a worksheet's part letter and step number; a sentence
+    # follows, as no well's label does)
+    r"[A-Z]\d{1,2}\.(?=[ \t]+(?:[A-Z][a-z]|[(\[]))|"
     r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|vi{0,3}|ix|xi{0,3}|xiv|xvi{0,3}|xix|xx)[.)](?=\s)|"
     # upper-case roman numbers, as an answer key or an SOP counts ("IV.", "XII)")
     r"\(?(?:I{1,3}|IV|VI{0,3}|IX|XI{0,3}|XIV|XVI{0,3}|XIX|XX)[.)](?=\s)|(?:step|STEP|Step)\s*\d{1,3}\s*[.:)-]?)"
@@ -313,6 +310,9 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
         # the words after the label are an instruction ("Stage 2: wash the wells")
         hit = clause_verb(stripped[part.end():])
         return hit is None or hit.form == "nominal"
+    if len(stripped.split()) <= 3 and section_kind(stripped) == "none" and not \
+            _DIGIT.search(stripped) and next_line is not None and _LIST_MARK.match(next_line):
+        return True  # "Notes" / "Technical hints" over bullets: a section with no steps
     hit = clause_verb(stripped)
     nominal_title = hit is not None and hit.form == "nominal" and (
         len(stripped.split()) <= 3 or (len(stripped.split()) <= 6 and not _DIGIT.search(stripped)
@@ -341,12 +341,6 @@ _PROCEDURE_HEADING = lazy_re(
     r"workflow|worklist|durchführung|mode\s+opératoire|procédure|procedimiento|procedura|"
     r"procedimento|uitvoering|werkwijze)\s*:?\s*$", re.I)
 """A line that is only the heading of the procedure: never the end of the line above."""
-
-
-def starts_own_step(previous: str, current: str) -> bool:
-    """``current`` sends a volume to its wells (``_AIMED_VOLUME``) and so does the line above:
-    a step of its own, also as an indented line under a list item."""
-    return bool(_AIMED_VOLUME.match(current)) and bool(_AIMED_VOLUME.search(previous))
 
 
 def _should_join(previous: str, current: str) -> bool:

@@ -74,6 +74,7 @@ from plateflow.parse.sentence_reader import SentenceReader
 from plateflow.parse.slashed_verbs import join_slashed_verbs
 from plateflow.parse.slide_titles import slide_titles_as_headings
 from plateflow.parse.spoken_numbers import spoken_numbers_as_digits
+from plateflow.parse.step_labels import cite_step_labels, step_labels
 from plateflow.parse.step_titles import blank_step_titles
 from plateflow.parse.step_volume_tables import apply_step_volume_tables
 from plateflow.parse.struck import blank_struck
@@ -185,6 +186,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     ctx = ParseContext(grid=plate_grid(text), words=vocab, map_labels=labels,
                        map_roles=label_roles(text, labels))
     cleaned: dict[str, str] = {}  # the reader cleans a sentence more than once; this text only
+    labels_cited = step_labels([s.mark for s in segmented.sentences])  # "A1." ... "B7."
     lang = text_language(text, counts)
     answers = has_labelled_questions(text)  # "Q: ...?" / "A: Right, 10 µL each": the answer
 
@@ -195,8 +197,9 @@ def parse_protocol(text: str) -> StructuredProtocol:
                 present_passive(reduced_passive_with_auxiliary(move_fronted_inserts(
                     noun_final_washes_verb_first(topic_wells_last(join_slashed_verbs(
                         contrast_as_clauses(fronted_condition_last(fronted_purpose_last(
-                            value_map_off(to_english(clean_inline(
-                                answer_body(raw) if answers else raw, vocab), lang))))))))))))))
+                            value_map_off(cite_step_labels(to_english(clean_inline(
+                                answer_body(raw) if answers else raw, vocab), lang),
+                                labels_cited))))))))))))))
         return text
 
     reader = SentenceReader(ctx, clean)

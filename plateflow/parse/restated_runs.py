@@ -30,9 +30,15 @@ _SUMMARY = lazy_re(r"\b(?:summary|at\s+a\s+glance|quick\s+(?:guide|reference|pro
 
 def _signature(drafts: list[Draft], ops_only: bool = False) -> list[tuple[str, float | None]]:
     """(op, volume) per draft; the op alone for a summary, whose short lines ("wash x2 ->
-    100 uL from plate A") often lose or garble a volume that the procedure states."""
+    100 uL from plate A") often lose or garble a volume that the procedure states, and
+    leave out the auxiliary steps (:data:`_AUXILIARY`)."""
     return [(d.step.op, None if ops_only else getattr(d.step, "volume_ul", None))
-            for d in drafts]
+            for d in drafts if not (ops_only and d.step.op in _AUXILIARY)]
+
+
+_AUXILIARY = frozenset({"lid", "hand", "remove", "shake", "pause", "mix"})
+"""Steps a summary leaves out (a cover, a blot, the emptying before a wash, a tap): compared
+op by op, only the steps that carry the run are matched."""
 
 
 def summary_starts(sentences: list[Sentence]) -> frozenset[int]:

@@ -48,6 +48,12 @@ SUMMARY_HEADING = lazy_re(
 users; ...)", "At a glance:": the steps under it are told again in full further on."""
 
 
+_SUMMARY_WORD = lazy_re(r"\b(?:summary|at\s+a\s+glance|in\s+brief|overview|quick\s+guide)\b",
+                        re.I)
+"""A title over the run told in short lines ("100 µL sample -> 2 h, RT"): a step's own name
+over its details ("Blocking" / "200 µL, 1 h") is no such title."""
+
+
 _NEXT_ITEM = lazy_re(r"^\s*(?:step\s*)?\d{1,3}[.):]?\s", re.I)
 """The next item of a numbered list ("6. Add ..."): a sibling of the line, not under it."""
 
@@ -100,6 +106,8 @@ def is_section_heading(line: str, following: str | None, numbered: bool = False,
     hit = clause_verb(bare)
     if hit is not None and hit.form != "nominal":
         return False
+    if _SUMMARY_WORD.search(bare) and following is not None and is_step_shorthand(following):
+        return True  # "9.3 Procedure summary" over "100 µL sample -> 2 h, RT": its short lines
     return day_note or _is_step_line(following, numbered, mark)
 
 

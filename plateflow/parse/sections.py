@@ -35,6 +35,8 @@ _SECTION_NONE = lazy_re(
     # a document's history and a FAQ: what changed and what people ask, not the run
     r"revision\s+history|revisions|(?:document|version|change|amendment)\s+(?:history|log|record)|"
     r"changelog|faqs?|frequently\s+asked|questions\s+(?:and|&)\s+answers|q\s*&\s*a|"
+    # a worksheet's questions to the student ("Part C - Questions", "Pre-lab questions")
+    r"^(?:study\s+|review\s+|pre-?lab\s+|post-?lab\s+|discussion\s+)?questions$|"
     r"bibliography|literature\s+cited|further\s+reading)\b",
     re.I,
 )
@@ -58,7 +60,7 @@ liquid-handler method leaves to a person ("Off-deck, before the run (human):"), 
 reaction run in tubes before the plate ("Off-plate (screw-cap tubes)")."""
 _SECTION_MATERIALS = lazy_re(
     r"materials|equipment|requirements|reagents?|components|kit\s+contents|you\s+(?:will\s+)?need|"
-    r"needed|consumables|supplies|labware|solutions", re.I)
+    r"needed|consumables|supplies|labware|solutions|pipettes?|instruments?|hardware", re.I)
 _SECTION_MANUAL = lazy_re(
     r"(?:\b(?:reagent|standard|sample|buffer|solution|antibody|substrate|control)s?\s+"
     r"(?:and\s+\w+\s+)?prep|\bprep\w*\s+of\s+(?:the\s+)?(?:reagents?|standards?|samples?|buffers?|"
@@ -112,6 +114,16 @@ def section_kind(heading: str) -> str:
             r"procedure|protocol|steps|method|workflow", head, re.I):
         return "none"
     return "normal"
+
+
+_NOTES = lazy_re(r"^\W*(?:(?:general|technical|important|practical)\s+)?"
+                 r"(?:notes?|tips?|hints?|remarks?|comments?)\W*$", re.I)
+
+
+def is_notes_heading(heading: str) -> bool:
+    """A heading over the person's notes ("Notes", "Technical hints"): no plate steps under
+    it, but each line is listed for the person, so that nothing it says is dropped."""
+    return bool(heading) and bool(_NOTES.match(heading))
 
 
 _LEAD_LABEL = lazy_re(r"^[\s>]*(?P<label>[A-Za-z][\w ()/,-]{2,40}?)\s*:\s+(?=\S)")

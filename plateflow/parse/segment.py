@@ -16,8 +16,11 @@ from __future__ import annotations
 import bisect
 import re
 
+from plateflow.parse.aimed_lines import starts_own_step
 from plateflow.parse.aside_blocks import aside_blocks
 from plateflow.parse.card_rows import is_card_row
+from plateflow.parse.first_lines import next_text as _next_text
+from plateflow.parse.first_lines import prose_line as _prose_line
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lines import (
     _BOLD_LINE,
@@ -42,7 +45,6 @@ from plateflow.parse.lines import (
     _note_label,
     _should_join,
     late_letter_mark,
-    starts_own_step,
     wrapped_mark,
     wrapped_remark_headings,
 )
@@ -56,7 +58,7 @@ from plateflow.parse.section_headings import (
 )
 from plateflow.parse.sections import preparation_label, section_kind
 from plateflow.parse.sentences import Segmented, Sentence, _split_sentences
-from plateflow.parse.verbs import clause_verb, is_verb_start
+from plateflow.parse.verbs import is_verb_start
 
 _ALNUM = lazy_re(r"[A-Za-z0-9]")
 _UNDERLINE_CHARS = frozenset("=-~^*#+`'\"._")
@@ -96,31 +98,6 @@ def _is_wiki_item(text: str) -> bool:
     """A "#" line that is an instruction with a quantity ("# Add 80 µL substrate to all
     wells"): a wiki's numbered list item; a markdown heading names, it does not instruct."""
     return any(c.isdigit() for c in text) and is_verb_start(text.strip("*_ ").lower())
-
-
-def _next_text(lines: list, index: int) -> str | None:
-    """The next line with text after ``lines[index]``: a numbered sub-section title
-    ("8.1 Summary of the procedure") often stands a blank line above its own list."""
-    for line in lines[index + 1:index + 3]:
-        if line.text.strip():
-            return line.text
-    return None
-
-
-def _prose_line(body: str, following: str | None) -> bool:
-    """A first line that is prose, not a title: its sentence runs on into the next line, which
-    goes on in lower case ("Cells were kept in plate T. 20 µL of medium were" / "removed
-    from each well ..."); a line ending in a bracket is prose only when it says what was
-    done ("Glucose was measured by the GOD-POD method (Trinder)" / "with ..."), for a title
-    too may end in one ("IL-6 ELISA (96 tests)")."""
-    stripped = body.strip()
-    nxt = (following or "").strip()
-    if not nxt or not nxt[:1].islower() or stripped.endswith((".", ":", "!", "?")):
-        return False
-    if stripped.endswith(")"):
-        hit = clause_verb(stripped)
-        return hit is not None and hit.form in ("passive", "subject")
-    return True
 
 
 def segment(text: str, run_start: int | None = None) -> Segmented:

@@ -23,6 +23,7 @@ from __future__ import annotations
 import re
 
 from plateflow.model.protocol import ReadStep, Span
+from plateflow.parse import trailing_conditions as conditions
 from plateflow.parse.calculations import is_calculation
 from plateflow.parse.clauses import (
     _fold_wash_details,
@@ -36,9 +37,7 @@ from plateflow.parse.colon_lists import colon_list as _colon_list
 from plateflow.parse.colon_lists import fronted_context
 from plateflow.parse.context import ParseContext
 from plateflow.parse.deck_map_lines import RESERVOIR_WORD, read_deck_map_line
-from plateflow.parse.fragments import (
-    one_action,
-)
+from plateflow.parse.fragments import one_action
 from plateflow.parse.fronted_waits import fronted_wait
 from plateflow.parse.hand_steps import hand_kind
 from plateflow.parse.incubation import (
@@ -52,10 +51,7 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.light_verbs import plain_step
 from plateflow.parse.materials_preparations import states_a_preparation
 from plateflow.parse.medium_changes import medium_change_as_steps
-from plateflow.parse.methods_prose import (
-    after_which,
-    fronted_washes,
-)
+from plateflow.parse.methods_prose import after_which, fronted_washes
 from plateflow.parse.mixing import mix_after_dispense
 from plateflow.parse.negations import after_negation
 from plateflow.parse.nominal_steps import nominal_wash, purpose_step, verbal_step
@@ -64,11 +60,7 @@ from plateflow.parse.plan_cues import plan_cues_of_the_sentence
 from plateflow.parse.plate_headings import plate_heading
 from plateflow.parse.plate_start import note_plate_start
 from plateflow.parse.plates import PlatePlan, read_in_plates
-from plateflow.parse.quantities import (
-    find_temperatures,
-    find_volumes,
-    find_wavelengths,
-)
+from plateflow.parse.quantities import find_temperatures, find_volumes, find_wavelengths
 from plateflow.parse.read_clause import ClauseSteps
 from plateflow.parse.read_emit import StepEmitter
 from plateflow.parse.read_implicit import PREPARATION_NOTE, ImplicitSteps
@@ -101,21 +93,15 @@ from plateflow.parse.read_plate_ops import PlateSteps
 from plateflow.parse.read_settings import is_settings_label
 from plateflow.parse.read_tables import TableRows
 from plateflow.parse.read_washes import WashSteps
-from plateflow.parse.reagents import (
-    clean_phrase,
-    is_reagent_phrase,
-    reagent_key,
-)
+from plateflow.parse.reagents import clean_phrase, is_reagent_phrase, reagent_key
 from plateflow.parse.receiving_wells import wells_as_subject
 from plateflow.parse.recipients import recipient_first
 from plateflow.parse.references import note_step_number, repeat_by_step, substituted_repeat
 from plateflow.parse.roles import name_role
-from plateflow.parse.sections import section_kind
+from plateflow.parse.sections import is_notes_heading, section_kind
 from plateflow.parse.segment import Sentence
 from plateflow.parse.soak import soak_of_last_wash
-from plateflow.parse.steps import (
-    build_read,
-)
+from plateflow.parse.steps import build_read
 from plateflow.parse.storage_remarks import strip_storage_remark
 from plateflow.parse.substitutions import substitution_pieces
 from plateflow.parse.tables import key_value_sentences
@@ -124,6 +110,7 @@ from plateflow.parse.time_limit import time_limit_of_a_note
 from plateflow.parse.verbs import clause_verb
 from plateflow.parse.vessels import is_vessel_work
 from plateflow.parse.wash_definition import note_wash_section
+from plateflow.parse.wash_fills import fill_of_last_wash
 from plateflow.parse.wells import lines_only
 from plateflow.parse.word_order import (
     by_adding,
@@ -164,6 +151,9 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
         if summary and summary[0] <= sentence.line < summary[1] and section == "normal":
             section = "none"  # "Description" above the "Process" list tells the same run
         self.sentence = sentence
+        if conditions.marks_optional(sentence.raw):
+            self.optional_block = sentence.block  # "B7. (optional)" / "Read again ...": its item
+            return
         if self.run_start is not None and sentence.line >= self.run_start:
             # "t=0 25 µL std into wells": a notebook's timed run is on the plate
             ctx.plate_mentioned, ctx.tube_context, self.run_start = True, False, None
@@ -195,8 +185,10 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
             if section == "none" and not sentence.note:
                 # "Cells: HeLa in a black 96-well plate" among the materials: the plate holds them
                 note_plate_start(ctx, self.clean(sentence.raw), sentence.line)
-                if states_a_preparation(sentence.heading, sentence.raw):
-                    self._add_manual(self.clean(sentence.raw))  # "WR: A + B, made fresh"
+                if states_a_preparation(sentence.heading, sentence.raw) or \
+                        is_notes_heading(sentence.heading):
+                    # "WR: A + B, made fresh"; under "Notes", what the person should know
+                    self._add_manual(self.clean(sentence.raw))
             if sentence.note or section == "none":
                 return
             if sentence.kind == "kv":
@@ -263,12 +255,14 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
                 return
             for match in _RESERVOIR_ITEM.finditer(text):
                 ctx.explicit_reservoirs.setdefault(int(match.group(1)), match.group(2).strip())
-        if soak_of_last_wash(ctx, text):
-            return  # "Let the wash buffer stand 1 min": the soak of the wash before
-        if _WASH_DETAIL.match(text) and not hand_kind(text):  # ("..., blot it": hand step)
-            return  # "After the last wash, let it stand 1 min": part of the wash
+        if soak_of_last_wash(ctx, text) or fill_of_last_wash(ctx, text, sentence.block) or (
+                _WASH_DETAIL.match(text) and not hand_kind(text)):  # ("..., blot it": by hand)
+            return  # "Let it stand 1 min", "Fill each well with 300 µL": the last wash's
         if _DESCRIPTIVE.match(text):
             return  # "This is the step where the dye is added": a description of a step
+        text = conditions.optional_item(self, sentence.block, sentence.line,  # "(optional)" /
+                                        conditions.without_trailing_condition(  # "...; if ..."
+                                            ctx, text, sentence.line))
         if positive := after_negation(text):
             text = positive  # "Do not pipette up and down; tap the plate side gently"
         elif _CONDITIONAL.match(text) or _NEGATION.match(text):

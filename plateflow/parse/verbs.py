@@ -148,6 +148,8 @@ _PIPETTE_NOUN = lazy_re(
 _LIQUID_HANDLING_VERBS = frozenset({
     "add", "dispense", "pipette", "pipet", "aspirate", "remove", "discard", "transfer", "decant",
     "dump", "withdraw", "apply", "distribute", "empty", "drain", "aliquot", "inject", "flick",
+    # bench verbs that name no liquid either ("Prepare reagents, standards and samples")
+    "prepare", "reconstitute", "equilibrate", "incubate",
 })
 """Verbs never used as the first word of a reagent name ("Wash Buffer", "Stop Solution" are)."""
 
