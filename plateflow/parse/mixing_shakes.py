@@ -29,8 +29,9 @@ def mixing_shakes(drafts: list[Draft]) -> list[Draft]:
     read as a shake (in place)."""
     for index, draft in enumerate(drafts[:-1]):
         step = draft.step
-        if type(step) is not IncubateStep or step.shake_rpm is None:
-            continue  # (most steps: one test)
+        if type(step) is not IncubateStep or (step.shake_rpm is None and not (
+                step.duration_s is not None and _SHAKE_WORDS.search(draft.clause.lower()))):
+            continue  # (most steps: one test; "on an orbital shaker for 10 min": no speed said)
         if step.temperature_c is not None or not isinstance(drafts[index + 1].step,
                                                                (IncubateStep, ReadStep)):
             continue

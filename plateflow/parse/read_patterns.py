@@ -266,11 +266,12 @@ _OVERVIEW_INTRO = gated(
     r"\b(?:involves?|consists?\s+of|includes?|comprises?)\b[^.]*\b(?:following\s+)?steps\s*:?\s*$",
     ("steps",), re.I)
 _WELLS_OBJECT = lazy_re(
-    r"^\s*(?:up\s+)?(?:(?:every|each|all|the)\s+(?:[\w-]+\s+){0,2}?wells?\b|"
+    r"^\s*(?:up\s+)?(?:(?:every|each|all|the)(?:\s+of\s+the)?\s+(?:[\w-]+\s+){0,3}?wells?\b|"
     r"(?:the\s+)?(?:rows?|columns?|lines?)\s+[\dA-P]|wells?\s+[A-P]\d|[A-P]\d{1,2}\b|"
     r"(?:an?|the|each|every)\s+(?:[\w-]+\s+){0,3}?(?:micro)?plates?\b)", re.I)
 """The wells a fill names before its liquid: "fill every well / the outer wells / the edge
-wells / wells A1-A12 / rows 4-11 / B2-G10 / a black 96-well plate with 200 µL X" (the
+wells / each of the 36 perimeter wells / wells A1-A12 / rows 4-11 / B2-G10 / a black 96-well
+plate with 200 µL X" (the
 liquid follows "with")."""
 _READER_PROGRAM = lazy_re(r"\bincubat\w*\b[^.;]*?(?=\s*,?\s*and\s+(?:measures|reads)|$)", re.I)
 _USE_TO = lazy_re(r"^.{0,80}?\bto\s+(?P<rest>[a-z].*)$", re.I | re.S)

@@ -139,3 +139,38 @@ def test_a_passive_removal_is_a_step(sentence: str) -> None:
     steps = _ops("Add 10 µL MTT to each well. Incubate 3 h at 37 °C. " + sentence
                  + " Add 150 µL DMSO to each well.")
     assert [s.op for s in steps] == ["dispense", "incubate", "remove", "dispense"]
+
+
+@pytest.mark.parametrize("sentence", [
+    "After overnight attachment at 37 °C in a humidified atmosphere containing 5% CO2, the "
+    "medium was aspirated.",
+    "After 24 h adhesion at 37 °C, the medium was aspirated.",
+    "Following overnight recovery at 37 °C, the medium was aspirated.",
+])
+def test_a_fronted_attachment_is_a_wait_before_the_main_clause(sentence: str) -> None:
+    steps = _ops("Add 100 µL of cells to each well. " + sentence + _AFTER)
+    assert [s.op for s in steps[:3]] == ["dispense", "incubate", "remove"]
+    assert steps[1].temperature_c == 37
+
+
+@pytest.mark.parametrize(("sentence", "liquid"), [
+    ("Each of the 36 perimeter wells (rows A and H, columns 1 and 12) was filled with 200 µL "
+     "of sterile PBS.", "sterile PBS"),
+    ("Fill each of the 36 edge wells with 200 µL water.", "water"),
+    ("All 36 outer wells were filled with 200 µL of PBS.", "PBS"),
+])
+def test_wells_filled_with_a_liquid_get_that_liquid(sentence: str, liquid: str) -> None:
+    steps = _ops("Add 100 µL of cells to wells B2-G11. " + sentence)
+    assert steps[1].reagent == liquid and steps[1].volume_ul == 200
+    assert len(steps[1].target) == 36
+
+
+@pytest.mark.parametrize("sentence", [
+    "Add 100 µL DMSO per well; shake on an orbital shaker for 10 min in the dark.",
+    "The formazan was dissolved in 100 µL DMSO per well on an orbital shaker for 10 min.",
+    "Add 100 µL DMSO per well, then 5 min on the plate shaker.",
+])
+def test_a_short_shake_without_a_speed_before_the_read_is_a_shake(sentence: str) -> None:
+    steps = _ops("Add 10 µL MTT to each well. Incubate 3 h at 37 °C. Remove the medium. "
+                 + sentence + " Read at 570 nm.")
+    assert [s.op for s in steps][-2:] == ["shake", "read"]

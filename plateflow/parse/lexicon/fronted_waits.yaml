@@ -36,6 +36,12 @@ nouns:
   - sitting
   - waiting
   - wait
+  # cells left to settle after seeding: "After overnight attachment at 37 °C, ..."
+  - attachment
+  - adhesion
+  - adherence
+  - recovery
+  - settling
 words:
   - a
   - an
@@ -78,6 +84,7 @@ words:
   - humidified
   - humidity
   - atmosphere
+  - containing
   - co
   - incubator
   - static
