@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 from plateflow.agents.config import AgentConfig
 from plateflow.errors import InputError, ModelServerError, PlateflowError, ProviderError
+from plateflow.loop.compile_fixes import compile_fix
 from plateflow.loop.members import build_members
 from plateflow.loop.outcome import record_outcome
 from plateflow.loop.overrides import UserValue
@@ -227,8 +228,7 @@ class _Loop:
                 attempt.findings.append(Finding(
                     criterion="physical", source="compiler", location=Location(step=step),
                     message=f"the compiler rejects the structured protocol: {exc}",
-                    fix=f"correct step [{step + 1}] as the reason says" if step is not None
-                    else "correct the protocol as the reason says"))
+                    fix=compile_fix(str(exc), step)))
                 attempt.latency.compile_s = time.perf_counter() - started
                 self.say(n, "compile", f"rejected: {exc}")
                 self._price(attempt)

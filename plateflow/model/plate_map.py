@@ -137,8 +137,10 @@ def map_records(rows: list[tuple[int, list[str]]]) -> list[tuple[int, dict[str, 
             record["level"] = levels[amount[0]]
             if not are_levels:
                 record["concentration"] = amount[1]  # "STD 300 pg/mL", "STD_300"
-        elif role == "control" and rest:
-            record["level"] = rest[:40]
+        elif role == "control":
+            # "Ctrl_LOW" is the low control; "PC" beside "NC" is each its own liquid: a
+            # control named by its role word alone keeps that word, so no two share a tube
+            record["level"] = (rest or text)[:40]
         elif role == "sample":
             record["sample"] = text[:80]
         records.append((line, record))

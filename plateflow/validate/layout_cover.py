@@ -231,7 +231,9 @@ def _one_for_many(missing: list[str], own_liquid: dict[str, str],
         return []
     from plateflow.assays import mentions_any
 
-    per_well = [k for k in shared if mentions_any(k, PER_WELL_WORDS)]
+    stems = _varied_stems(liquids)
+    per_well = [k for k in shared if mentions_any(k, PER_WELL_WORDS)
+                or stems & set(re.findall(r"[\w.-]+", k.lower()))]
     if not per_well:
         return []  # an assay reagent for every well; the layout's liquids came before the run
     liquid = min(per_well, key=shared.__getitem__)
@@ -243,6 +245,19 @@ def _one_for_many(missing: list[str], own_liquid: dict[str, str],
         fix="say that each well takes its own liquid from the layout (e.g. 'add 100 µL of "
             "the compound dilutions per plate map'), or give those wells one liquid in the "
             "layout")]
+
+
+def _varied_stems(liquids: set[str]) -> set[str]:
+    """The names the layout gives in several versions: "7b" of "sample 7b_0.1uM", "sample
+    7b_0.3uM" ...  A reservoir liquid named with one ("fresh medium containing 7b") is that
+    compound in one version for every well, where the layout plans each well its own."""
+    counts: dict[str, int] = {}
+    for liquid in liquids:
+        words = re.split(r"[\s_]+", liquid.lower().strip())
+        if len(words) >= 2 and words[0] in ("sample", "control", "calibrant"):
+            counts[words[1]] = counts.get(words[1], 0) + 1
+    return {stem for stem, n in counts.items() if n >= 2 and re.search(r"[a-z]", stem)
+            and len(stem) >= 2}
 
 
 def _reached(simulation: SimulationResult, step: int) -> list[str]:

@@ -74,3 +74,14 @@ def test_a_list_layout_is_no_grid():
     assert not is_plate_map(["well", "role", "level"])
     assert not is_plate_map(["", "1", "3", "4"])
     assert is_plate_map(["", "1", "2", "3", ""])
+
+
+@pytest.mark.parametrize(("first", "second"), [("PC", "NC"), ("POS", "NEG"),
+                                                ("Positive", "Negative")])
+def test_controls_named_by_their_role_word_alone_are_two_liquids(first: str, second: str):
+    """A positive and a negative control are two tubes: were both read as a bare
+    "control", one tube filled both and the kit's validity check could not be made."""
+    wells = _wells(_grid([f"A,{first},{first},S01,S01", f"B,{second},{second},S02,S02"]))
+    assert wells["A1"].role is WellRole.CONTROL and wells["B1"].role is WellRole.CONTROL
+    assert wells["A1"].liquid() != wells["B1"].liquid()
+    assert wells["A1"].liquid() == wells["A2"].liquid()

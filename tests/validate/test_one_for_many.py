@@ -45,3 +45,30 @@ def test_one_reservoir_for_a_layout_of_different_liquids_is_not_verified(line):
 def test_the_layouts_liquids_or_one_assay_reagent_raise_no_such_finding(line):
     _, checks = _checks(START + line + END)
     assert "layout.one_for_many" not in checks
+
+
+def _named_layout(names: list[str]) -> PlateLayout:
+    wells = [WellAssignment(well=f"{r}{c}", role=WellRole.SAMPLE,
+                            sample=f"{names[(c - 2) % len(names)]}_{10 / c:g}uM")
+             for r in "BC" for c in range(2, 8)]
+    return PlateLayout(wells=wells, name="named doses")
+
+
+@pytest.mark.parametrize(("names", "line"), [
+    (["7b"], "2. Add 100 µL of fresh medium containing 7b to wells B2-C7.\n"),
+    (["cisplatin"], "2. Add 100 µL of medium with cisplatin to wells B2-C7.\n"),
+    (["RX-3"], "2. Pipette 100 µL of RX-3 in medium into wells B2-C7.\n"),
+])
+def test_one_reservoir_named_for_a_compound_the_layout_doses_is_not_verified(names, line):
+    """The liquid is named for the compound the layout gives at six doses ("7b_0.1uM" ...):
+    one reservoir of it is one dose for every well."""
+    record = translate(START + line + END, _named_layout(names))
+    checks = {f.check for f in (record.final.findings if record.final else [])}
+    assert "layout.one_for_many" in checks and record.verification is not Outcome.VERIFIED
+
+
+def test_a_reagent_named_for_no_dosed_compound_raises_no_such_finding():
+    record = translate(START + "2. Add 100 µL of MTT in medium to wells B2-C7.\n" + END,
+                       _named_layout(["7b"]))
+    checks = {f.check for f in (record.final.findings if record.final else [])}
+    assert "layout.one_for_many" not in checks
