@@ -33,6 +33,7 @@ from plateflow.simulate.result import SimulationResult
 from plateflow.validate.accounting import check_accounting
 from plateflow.validate.amounts_made import check_amounts_made
 from plateflow.validate.assay import AssayChecks
+from plateflow.validate.cell_free_wells import check_cell_free_wells
 from plateflow.validate.command_index import CommandIndex, command_index
 from plateflow.validate.coverage import check_command_coverage, check_coverage
 from plateflow.validate.development_times import check_development_times
@@ -181,6 +182,7 @@ class SymbolicValidator:
         findings += check_stated_capacity(subject.text, subject.layout, platform,
                                           subject.simulation)
         findings += check_wells_dry(subject.text, subject.simulation)
+        findings += check_cell_free_wells(subject.text, subject.layout, subject.simulation)
         findings += check_outside_wells(subject.layout, protocol, subject.simulation)
         findings += check_plate_transfers(protocol, subject.layout, subject.sequence, platform)
         findings += check_layout(subject.layout, protocol, subject.simulation,
