@@ -19,6 +19,8 @@ list and stays one; so does "Blocking" followed by its details ("200 µL, 1 h").
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Sequence
+from typing import Any
 
 from plateflow.parse.labware import is_labware, strip_fronted_instrument
 from plateflow.parse.lazy import lazy_re
@@ -87,20 +89,70 @@ def is_section_heading(line: str, following: str | None, numbered: bool = False,
     list item's text, so that the next numbered item is its sibling - unless ``mark``, the
     item's own number, is a sub-section's ("5.2") and the next one a plain step's ("4.")."""
     text = line.strip().strip("*_#").strip()
-    if not text or len(text) > 70 or text[-1] in ".;!?" or "=" in text:
+    bare = _title_words(text, is_labware)
+    if bare is None:
         return False
+    day_note = bare != text.rstrip(":").strip()
+    return day_note or _is_step_line(following, numbered, mark)
+
+
+def _title_words(text: str, drop_remark: Callable[[str], bool]) -> str | None:
+    """The words of ``text`` when they can title a section (short, no quantity, no sentence
+    end, noun form), its day note and a closing remark ``drop_remark`` accepts taken off;
+    None when they cannot."""
+    if not text or len(text) > 70 or text[-1] in ".;!?" or "=" in text:
+        return None
     bare = _DAY_NOTE.sub(" ", text).strip().rstrip(":").strip()
     remark = _LABWARE_REMARK.search(bare)
-    if remark and is_labware(remark.group(1)):
+    if remark and drop_remark(remark.group(1)):
         bare = bare[:remark.start()].strip()  # "Plate procedure (96-well plate)": the vessel
-    day_note = bare != text.rstrip(":").strip()
     words = bare.split()
     if not words or len(words) > _MAX_WORDS or re.search(r"\d", bare) or not bare[0].isalpha():
-        return False
+        return None
     hit = clause_verb(bare)
-    if hit is not None and hit.form != "nominal":
+    return None if hit is not None and hit.form != "nominal" else bare
+
+
+def next_text(lines: Sequence[Any], index: int) -> str | None:
+    """The next line with text after ``lines[index]`` (lines with a ``text``): a numbered
+    sub-section title ("8.1 Summary of the procedure") often stands a blank line above its
+    own list."""
+    for line in lines[index + 1:index + 3]:
+        if line.text.strip():
+            return line.text
+    return None
+
+
+_HEADING_NUMBER = lazy_re(r"^\s*(\d{1,3}(?:\.\d{1,3})*)\.?\s")
+
+
+def outline_number(line: str) -> str:
+    """The outline number a line starts with ("11.6.1" of "11.6.1 Principle"), or ""."""
+    number = _HEADING_NUMBER.match(line)
+    return number.group(1) if number else ""
+
+
+def is_outline_title(item: str, mark: str, following: str | None,
+                     heading_marks: set[str]) -> bool:
+    """True when the numbered item ``item`` ("Specimens" of "11.6.2 Specimens") titles a
+    sub-section because the outline says so: a sibling ("11.6.1") or the parent ("11.6") of
+    its number already numbers a heading (``heading_marks``), its words can title a section
+    (a closing remark, "(performed in tubes, on ice)", says how), and the line under it is
+    no sibling item ("11.6.3 Add ..." below "11.6.2 Washing" is a terse step list).
+
+    A study plan or an SOP numbers all its sections alike, so its "11.6.2 Specimens" over
+    a paragraph is the next section, not a step of the section "11.6.1 Principle" - read as
+    a step, every section below stayed under the first one's heading."""
+    number = mark.strip().rstrip(".")
+    if not _DOTTED_PREFIX.match(number) or "." not in number:
         return False
-    return day_note or _is_step_line(following, numbered, mark)
+    parent = number.rsplit(".", 1)[0]
+    if not any(m == parent or m.rsplit(".", 1)[0] == parent for m in heading_marks):
+        return False
+    child = _OUTLINE_NUMBER.match(following or "")
+    if child and child.group(1).rsplit(".", 1)[0] == parent:
+        return False
+    return _title_words(item.strip().strip("*_#").strip(), lambda remark: True) is not None
 
 
 def states_quantity(line: str) -> bool:

@@ -49,8 +49,11 @@ from plateflow.parse.pipe_records import pipe_record
 from plateflow.parse.questions import is_question
 from plateflow.parse.section_headings import (
     SUMMARY_HEADING,
+    is_outline_title,
     is_section_heading,
     is_step_shorthand,
+    next_text,
+    outline_number,
     states_quantity,
 )
 from plateflow.parse.sections import preparation_label, section_kind
@@ -93,15 +96,6 @@ def _is_wiki_item(text: str) -> bool:
     """A "#" line that is an instruction with a quantity ("# Add 80 µL substrate to all
     wells"): a wiki's numbered list item; a markdown heading names, it does not instruct."""
     return any(c.isdigit() for c in text) and is_verb_start(text.strip("*_ ").lower())
-
-
-def _next_text(lines: list, index: int) -> str | None:
-    """The next line with text after ``lines[index]``: a numbered sub-section title
-    ("8.1 Summary of the procedure") often stands a blank line above its own list."""
-    for line in lines[index + 1:index + 3]:
-        if line.text.strip():
-            return line.text
-    return None
 
 
 def _prose_line(body: str, following: str | None) -> bool:
@@ -159,6 +153,7 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
             bold_parent = ""
         heading = f"{tag}: {text_}" if tag else text_
         headings.append((line.number, heading))
+        heading_marks.add(outline_number(line.text))  # "11.6.1 Principle": the outline's titles
 
     def close() -> None:
         nonlocal current
@@ -166,6 +161,7 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
 
     skipping_directive = False
     marks: dict[int, str] = {}
+    heading_marks: set[str] = set()
     for index, line in enumerate(lines):
         body = line.text
         following = lines[index + 1].text if index + 1 < len(lines) else None
@@ -292,8 +288,9 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
                      or (_CAPS_ITEM.fullmatch(item)
                          and not is_verb_start(item.lower()) and not states_quantity(item))
                      or (len(item) <= 70 and not _LABELLED_ITEM.match(item)
-                         and is_section_heading(item, _next_text(lines, index), True,
+                         and is_section_heading(item, next_text(lines, index), True,
                                                 mark.group("mark")))
+                     or is_outline_title(item, mark.group("mark"), following, heading_marks)
                      or SUMMARY_HEADING.match(item)):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())
