@@ -38,6 +38,18 @@ def _lexicon() -> tuple[frozenset[str], frozenset[str]]:
     return nouns, nouns | frozenset(data["words"])
 
 
+@cache
+def _long_wait() -> re.Pattern[str]:
+    nouns = lexicon("fronted_waits.yaml")["long_wait_nouns"]
+    return re.compile(r"\b(?:" + "|".join(map(re.escape, nouns)) + r")\b", re.I)
+
+
+def longest_verbless_wait(text: str) -> float:
+    """The longest time (s) a verbless clause may wait: a week when it names its wait by a
+    treatment's noun ("Drug exposure, 37 °C, 72 h"), else two days ("stable for 3 days")."""
+    return 604800.0 if _long_wait().search(text) else 172800.0
+
+
 _BARE = lazy_re(r"^\s*(?:after|following|upon|subsequent\s+to)\s+(?P<wait>[^,;:.]{1,90})", re.I)
 _SUBJECT_ARTICLES = frozenset({"the", "a", "an"})
 _SPACED_WORD = lazy_re(r"(\S+)")

@@ -15,6 +15,7 @@ from plateflow.parse.clauses import (
     _mask_parens,
 )
 from plateflow.parse.fronted_places import fronts_a_place, is_fronted_condition, is_fronted_place
+from plateflow.parse.fronted_waits import longest_verbless_wait
 from plateflow.parse.labware import is_labware
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lead_times import without_lead_time
@@ -215,7 +216,8 @@ class ImplicitSteps:
             return False
         if denies_a_wait(clause) or bounds_an_analysis(masked):
             return False  # "No wait more than 5 min": a limit; "slope from 5-25 min": the data
-        durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= 172800
+        longest = longest_verbless_wait(masked)  # "Drug exposure, 37 °C, 72 h": a week at most
+        durations = [d for d in find_durations(masked) if (resolve(d.value) or 0) <= longest
                      and not _TIME_LABEL.match(masked, d.end)]
         temperatures = find_temperatures(masked)
         if durations or temperatures:

@@ -83,3 +83,8 @@ words:
   - static
   - bench
   - benchtop
+# A verbless clause that names its wait by one of these nouns ("Drug exposure, 37 °C, 72 h",
+# "Treatment: 96 h at 37 °C") is a wait of up to a week (parse/read_implicit.py); another
+# verbless time over two days is no wait ("stable for 3 days"). Lower case, whole words.
+long_wait_nouns: [exposure, exposures, treatment, treatments, pre-treatment, pretreatment,
+  stimulation, incubation, incubations, culture, culturing, growth]
