@@ -54,6 +54,7 @@ from plateflow.parse.outlines import outline_as_list
 from plateflow.parse.page_furniture import blank_page_furniture
 from plateflow.parse.parallel_translations import blank_parallel_translations
 from plateflow.parse.per_well_moves import mark_per_well_moves, source_plate_starts
+from plateflow.parse.plan_tables import plan_tables_as_items
 from plateflow.parse.plates import plate_plan
 from plateflow.parse.questions import answer_body, has_labelled_questions
 from plateflow.parse.quoted_methods import quoted_methods_only
@@ -145,6 +146,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = unframe_boxes(text)  # a poster's methods box: "| 75 µL std per well |", no table
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
+    text = plan_tables_as_items(text)  # "T4  Drug exposure  Tue 10:30  72 h  ███": a plan's task
     text = note_columns_as_text(text)  # "Step | Note" rows: the instruction, not its remark
     text = split_ruled_columns(text)  # "D.1 ... | A.1 ...": two procedures side by side
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
