@@ -91,6 +91,7 @@ from plateflow.parse.volume_corrections import apply_volume_corrections
 from plateflow.parse.weekdays import blank_weekday_labels
 from plateflow.parse.wells import plate_grid
 from plateflow.parse.word_order import move_fronted_inserts, take_then_transfer
+from plateflow.parse.worksheet_tables import worksheet_tables_as_items
 
 MAX_TEXT_CHARS = 1_000_000
 """Texts above this are refused: a protocol is a few kB (the CLI refuses 1 MB files too)."""
@@ -147,6 +148,7 @@ def parse_protocol(text: str) -> StructuredProtocol:
     text = enclosed_numbers_as_marks(text)  # a quick card's "① 16 µL lysate": item "1."
     text = split_columns(text)  # two PDF columns merged line by line: one column, then the other
     text = plan_tables_as_items(text)  # "T4  Drug exposure  Tue 10:30  72 h  ███": a plan's task
+    text = worksheet_tables_as_items(text)  # "S060 [x] EQP=INC-05; T=24h  Incubate 24 h": words
     text = note_columns_as_text(text)  # "Step | Note" rows: the instruction, not its remark
     text = split_ruled_columns(text)  # "D.1 ... | A.1 ...": two procedures side by side
     text = config_steps_as_sentences(text)  # "- dispense: {what: X, vol: 40}": its sentence
