@@ -54,9 +54,11 @@ _DIGIT_GLUE = gated(
     probes=(r"\d[x×]",))
 """Glue after a count: "3xPBS", and "4x200ul" (four times 200 µL: the count, then the volume)."""
 _TOLERANCE = lazy_re(
-    r"(?<![\d.,])(\d+(?:[.,]\d+)?)\s*(?:±|\+\s?/\s?-|\+-)\s*\d+(?:[.,]\d+)?(?![\d.,])")
+    r"(?<![\d.,])(\d+(?:[.,]\d+)?)\s*(?:±|\+\s?/\s?-|\+-)\s*\d+(?:[.,]\d+)?(?![\d.,])"
+    r"(?!\s*(?:seconds?|secs?|s|minutes?|mins?|min|hours?|hrs?|h|days?)\b)")
 """A value with its tolerance, "500 ± 50 rpm", "37 +/- 1 °C": the value is what is meant.
-(Entered only at the start of a number, so a long run of digits is scanned once.)"""
+(Entered only at the start of a number, so a long run of digits is scanned once.)  A time's
+tolerance stays ("25 ± 5 min"): the time is the range it allows (parse/durations.py)."""
 _QUOTED_LINE = lazy_re(r"\n[ \t]*(?:>[ \t]*)+")
 """The quote marks that open each line of a quoted e-mail ("... A1 -> E1,\n>   B1 -> F1"):
 no part of the sentence that goes on there."""

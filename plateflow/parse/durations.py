@@ -7,6 +7,7 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
+from plateflow.model.quantities import Range
 from plateflow.parse.gate import gated
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.numbers import NUMBER
@@ -150,6 +151,9 @@ _BEFORE_WORD = lazy_re(r"\s*(?:before|earlier|ago|prior|in\s+advance)\b", re.I)
 def _find_durations(text: str) -> tuple[Found, ...]:
     if not _DURATION_HINT.search(text) and not (":" in text and _TIMER.search(text)):
         return ()
+    source = text  # (the hits of a tolerance keep the text's own words)
+    if "+" in text:  # "6 h +/- 30 min": a tolerance, not "6 h or more" (same offsets)
+        text = _PLUS_MINUS.sub(lambda m: "±" + " " * (len(m.group()) - 1), text)
     hits: list[Found] = []
     for match in _DURATION_RE.finditer(text):
         a = _value(match.group("a"))
@@ -182,6 +186,8 @@ def _find_durations(text: str) -> tuple[Found, ...]:
         hits.append(Found("duration", (whole + 0.5) * 3600, match.start(), match.end(),
                           match.group(0), "h"))
     hits = _sum_compound(text, hits)
+    if "±" in text:
+        hits = _tolerances(text, hits, source)
     if ":" in text:
         hits = _clock_durations(text, hits)
     if "h" in text or "H" in text:
@@ -194,6 +200,39 @@ def _find_durations(text: str) -> tuple[Found, ...]:
                               "overnight"))
     hits.sort(key=lambda h: h.start)
     return tuple(hits)
+
+
+_PLUS_MINUS = lazy_re(r"\+\s?/\s?-|\+-")
+_TOLERANCE_AFTER = lazy_re(r"\s*[(,;]?\s*(?:(?:tol(?:erance)?\.?|allowed)\s*:?\s*)?±\s*$|"
+                           r"\s*[,;]?[^;±]{0,20}?\b(?:tol(?:erance)?\.?)\s*:?\s*\(?±?\s*$", re.I)
+"""What joins a time and its tolerance: "6 h ± 30 min", "30 min (± 2 min)", "6 h, 37 C TOL
+± 30 min", "60 min (tolerance ± 5 min)"."""
+_BARE_NOMINAL = lazy_re(rf"(?P<a>{NUMBER})\s*±\s*$")
+"""A time whose unit is its tolerance's: "60 ± 5 min"."""
+
+
+def _tolerances(text: str, hits: list[Found], source: str) -> list[Found]:
+    """A time with its tolerance ("6 h ± 30 min", "60 ± 5 min") is one range around it
+    (5.5-6.5 h), not two waits; a LIMS writes its limits so.  ``text`` has each "+/-" as
+    "±" (``source``, the words as written, gives the hits' text)."""
+    out: list[Found] = []
+    for hit in hits:
+        last = out[-1] if out else None
+        if last is not None and isinstance(last.value, float) and isinstance(hit.value, float) \
+                and hit.value < last.value and _TOLERANCE_AFTER.match(text[last.end:hit.start]):
+            out[-1] = Found("duration", Range(min=last.value - hit.value,
+                                              max=last.value + hit.value, nominal=last.value),
+                            last.start, hit.end, source[last.start:hit.end], last.unit)
+            continue
+        bare = _BARE_NOMINAL.search(text, 0, hit.start) if isinstance(hit.value, float) else None
+        nominal = _value(bare.group("a")) if bare else None
+        if bare and nominal is not None and hit.value < nominal * _factor(hit.unit, "time"):
+            centre = nominal * _factor(hit.unit, "time")
+            hit = Found("duration", Range(min=centre - hit.value, max=centre + hit.value,
+                                          nominal=centre), bare.start(), hit.end,
+                        source[bare.start():hit.end], hit.unit)
+        out.append(hit)
+    return out
 
 
 def _sum_compound(text: str, hits: list[Found]) -> list[Found]:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 
 from plateflow.model.protocol import DispenseStep, IncubateStep, ShakeStep
+from plateflow.model.quantities import Range
 from plateflow.parse import parse_protocol
 from plateflow.parse.labware import is_labware
 
@@ -58,7 +59,9 @@ def test_labware_names_come_from_the_word_table(phrase, labware):
 ])
 def test_a_tolerance_is_not_the_value(text, field, value):
     incubation = next(s for s in _steps(FIRST + text) if isinstance(s, IncubateStep))
-    assert getattr(incubation, field) == value
+    found = getattr(incubation, field)
+    # a time's tolerance makes the range it allows, around the value (test_time_tolerances)
+    assert (found.nominal if isinstance(found, Range) else found) == value
 
 
 def test_a_volume_with_a_tolerance_keeps_its_liquid():
