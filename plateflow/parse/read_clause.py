@@ -72,9 +72,10 @@ from plateflow.parse.well_totals import is_final_volume
 _BARE_WAIT = lazy_re(r"^\s*(?:(?:for\s+)?(?:about\s+|approx\.?\s+|~\s*)?\d|for\b|at\b|"
                         r"down\b|briefly\b|to\b|(?:in|on)\s+(?:the\s+|a\s+)?(?:thermo\s*cycler|"
                         r"pcr\s+(?:machine|cycler)|heat(?:ing)?\s+block|thermo\s*mixer|"
-                        r"heater[\s-]shaker|incubator|oven)\b)", re.I)
+                        r"heater[\s-]shaker|incubator|oven|(?:lab\s+)?bench(?:top)?)\b)", re.I)
 """A cool/warm verb followed straight by its time, place or goal ("heat in the thermocycler
-at 95 °C for 5 min", "equilibrate to room temperature, 15 min"): the plate, named by no one."""
+at 95 °C for 5 min", "equilibrate to room temperature, 15 min", "equilibrate on bench, RT,
+15 min"): the plate, named by no one."""
 
 
 _PLATE_WAIT_VERBS = frozenset({"cool", "warm", "prewarm", "pre-warm", "equilibrate", "heat"})
