@@ -91,10 +91,19 @@ class Grid:
 GRIDS = {96: Grid(8, 12), 384: Grid(16, 24), 1536: Grid(32, 48)}
 
 
+_WIDE_COLUMN = lazy_re(r"\bcol(?:umn)?s?\.?\s+(?:\d{1,2}\s*(?:-|–|to|and|&|,)\s*)*"
+                       r"(?:1[3-9]|2[0-4])\b(?!\s*(?:-|–|to)\s*(?:2[5-9]|[3-9]\d))", re.I)
+"""A plate column past 12 ("columns 3-24", "column 23"): a 384-well plate's, when the text
+names no format (a LIMS worklist says "PL-384-BLK" and "columns 23-24" only)."""
+
+
 def plate_grid(text: str) -> Grid:
-    """The plate a protocol text names first ("in a 384-well plate"); 96 wells if none."""
+    """The plate a protocol text names first ("in a 384-well plate"); else 384 wells when
+    it works in a column past 12; 96 wells if none."""
     match = PLATE_SIZE.search(text)
-    return GRIDS[int(match.group(1))] if match else GRIDS[96]
+    if match:
+        return GRIDS[int(match.group(1))]
+    return GRIDS[384] if _WIDE_COLUMN.search(text) else GRIDS[96]
 
 
 def _unique(wells: list[str]) -> list[str]:
