@@ -327,8 +327,9 @@ def _clause_verb(clause: str) -> VerbHit | None:
             continue
         low = word.lower()
         if low in NOMINALS:
-            follower = texts[index + 1].lower() if index + 1 < len(texts) else ""
-            after = clause[offset + match.end():offset + match.end() + 2]
+            nxt = index + 2 if clause.startswith("/", offset + match.end()) else index + 1
+            follower = texts[nxt].lower() if nxt < len(texts) else ""  # ("Blocking/assay
+            after = clause[offset + match.end():offset + match.end() + 2]  # buffer": its noun)
             plate_object = _OF_THE_PLATE.match(clause, match.end())
             if follower in _NOMINAL_NOUNS and not after.startswith(":") and not plate_object:
                 break  # "Absorbance is read ...": a noun; the passive search below decides
