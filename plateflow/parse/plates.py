@@ -41,6 +41,9 @@ _WORD = lazy_re(r"[A-Za-z][\w-]*|\d[\w-]*")
 _ASSAY_WORK = lazy_re(
     r"\bwash\w*|\bread(?:s|ing)?\b|absorbance|fluorescen\w*|luminescen\w*|\d\s*nm\b|"
     r"substrate|\btmb\b|\bstop(?:ping)?\s+solution|\bdevelop\w*", re.I)
+_DENIED_WORK = lazy_re(r"\b(?:never|not)\s+(?:be\s+|been\s+)?(?:wash\w*|read\w*|develop\w*)",
+                       re.I)
+"""Assay work a sentence denies ("This plate is never washed"): the plate is not worked."""
 _DESTINATION = lazy_re(r"\s((?:in|on)?to\s.*?)\.?$", re.I)
 _LABEL_AFTER = lazy_re(r"[ \t]+([A-Z])(?![\w-])")
 """A plate's name after the noun, one capital letter ("plate D", "PLATE A"; "plate A1" is a
@@ -227,7 +230,9 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
             else:
                 aliases[old] = new
     seen = {start: _aliased(found, aliases) for start, found in seen.items()}
-    current = ""
+    current = before = ""  # the plate worked in, and the one worked in before it
+    named_roles = {m.key: m.role for found in seen.values() for m in found}
+    handed: set[str] = set()  # the plates whose liquid went into another plate
     acting: list[tuple[int, str, Move | None, bool]] = []
     heading = ""
     for sentence in sentences:
@@ -239,13 +244,23 @@ def plate_plan(sentences: Sequence) -> PlatePlan:
             current = titled.pop() if len(titled) == 1 else current
         found = seen.get(sentence.start, [])
         move = plate_move(sentence.raw, found, current)
-        assay_work = bool(_ASSAY_WORK.search(sentence.raw))
+        if move is None and before and before != current and not handed and \
+                named_roles.get(before) == "preparation":
+            # "Wash the assay plate." / "Transfer the mixtures to the assay plate": the
+            # liquid comes from the preparation plate worked in before the assay plate's
+            # wash (before any move: once liquid was handed over, "Add X to the assay
+            # plate" is no move)
+            back = plate_move(sentence.raw, found, before)
+            move = back if back and back.target == current else None
+        handed |= {move.source} if move else set()
+        assay_work = bool(_ASSAY_WORK.search(_DENIED_WORK.sub(" ", sentence.raw)))
         if move:
-            current = move.target
+            before, current = (current if current != move.target else before), move.target
             acting.append((sentence.start, move.source, move, assay_work))
             continue
         keyed = [m.key for m in found if m.key not in ("", "same")]
         if keyed and len(set(keyed)) == 1:
+            before = current if current and current != keyed[0] else before
             current = keyed[0]
         acting.append((sentence.start, current, None, assay_work))
     roles = {m.key: m.role for found in seen.values() for m in found}
