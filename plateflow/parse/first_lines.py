@@ -1,22 +1,9 @@
-"""Two questions the segmenter asks of a line and the lines after it.
-
-A numbered sub-section title often stands a blank line above its own list ("8.1 Summary of
-the procedure", blank, "1. Add ..."): :func:`next_text` is the next line with text.  A first
-line may be the text's title or the first line of its prose: :func:`prose_line` tells.
-"""
+"""A text's first line is its title or the first line of its prose: :func:`prose_line`
+tells, from the line and the one after it."""
 
 from __future__ import annotations
 
 from plateflow.parse.verbs import clause_verb
-
-
-def next_text(lines: list, index: int) -> str | None:
-    """The next line with text after ``lines[index]``: a numbered sub-section title
-    ("8.1 Summary of the procedure") often stands a blank line above its own list."""
-    for line in lines[index + 1:index + 3]:
-        if line.text.strip():
-            return line.text
-    return None
 
 
 def prose_line(body: str, following: str | None) -> bool:

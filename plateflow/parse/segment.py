@@ -19,7 +19,6 @@ import re
 from plateflow.parse.aimed_lines import starts_own_step
 from plateflow.parse.aside_blocks import aside_blocks
 from plateflow.parse.card_rows import is_card_row
-from plateflow.parse.first_lines import next_text as _next_text
 from plateflow.parse.first_lines import prose_line as _prose_line
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lines import (
@@ -52,8 +51,11 @@ from plateflow.parse.pipe_records import pipe_record
 from plateflow.parse.questions import is_question
 from plateflow.parse.section_headings import (
     SUMMARY_HEADING,
+    is_outline_title,
     is_section_heading,
     is_step_shorthand,
+    next_text,
+    outline_number,
     states_quantity,
 )
 from plateflow.parse.sections import preparation_label, section_kind
@@ -139,6 +141,7 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
             bold_parent = ""
         heading = f"{tag}: {text_}" if tag else text_
         headings.append((line.number, heading))
+        heading_marks.add(outline_number(line.text))  # "11.6.1 Principle": the outline's titles
 
     def close() -> None:
         nonlocal current
@@ -146,6 +149,7 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
 
     skipping_directive = False
     marks: dict[int, str] = {}
+    heading_marks: set[str] = set()
     for index, line in enumerate(lines):
         body = line.text
         following = lines[index + 1].text if index + 1 < len(lines) else None
@@ -272,8 +276,9 @@ def segment(text: str, run_start: int | None = None) -> Segmented:
                      or (_CAPS_ITEM.fullmatch(item) and item.isupper()
                          and not is_verb_start(item.lower()) and not states_quantity(item))
                      or (len(item) <= 70 and not _LABELLED_ITEM.match(item)
-                         and is_section_heading(item, _next_text(lines, index), True,
+                         and is_section_heading(item, next_text(lines, index), True,
                                                 mark.group("mark")))
+                     or is_outline_title(item, mark.group("mark"), following, heading_marks)
                      or SUMMARY_HEADING.match(item)):
             close()  # "B. Wash": a lettered section heading, not a step
             set_heading(body[mark.end():].strip())
