@@ -268,6 +268,23 @@ _DAY_LABEL = lazy_re(r"(?:day|dag|tag|jour|d[ií]a|giorno)\s*\d{1,2}(?:\s*[-–�
 """A day's label in the languages read ("Day 2", "Dag 1", "Tag 2", "Jour 1", "Día 3")."""
 
 
+def _heads_indented_block(line: str, next_line: str | None) -> bool:
+    """A short title nearer the margin than the line under it ("Labware / deck" over
+    "  Slot 1: ...", "Steps the robot should do" over " 1. 8-ch: ..."): the indent says the
+    lines below belong to it, so it is their heading and ends the section above, even with
+    five or six words or a remark in brackets that has numbers ("(columns 1-13 used)")."""
+    if next_line is None or not next_line.strip():
+        return False
+    if len(next_line) - len(next_line.lstrip()) <= len(line) - len(line.lstrip()):
+        return False
+    head = _TRAILING_REMARK.sub("", line.strip()).strip() or line.strip()
+    words = head.split()
+    if not words or len(words) > 6 or not head[0].isupper() or _DIGIT.search(head):
+        return False
+    hit = clause_verb(head)
+    return hit is None or hit.form == "nominal"
+
+
 def _is_heading_like(line: str, next_line: str | None) -> bool:
     """A short line with no sentence punctuation that is followed by a break or a list."""
     stripped = line.strip().strip("*_#").strip()
@@ -291,6 +308,8 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
         return False
     if stripped.endswith(":") and len(stripped.split()) <= 5 and not _DIGIT.search(stripped):
         return True  # "Coat the plate:" introduces the steps below it
+    if _heads_indented_block(line, next_line):
+        return True  # "Labware / deck" at the margin over its indented "  Slot 1: ..." lines
     part = _PART_LABEL.match(stripped)
     if part:
         # "Part B - the plate", "Section 3: Detection": a labelled part of the text, unless
