@@ -92,3 +92,27 @@ def names_only_labware(phrase: str) -> bool:
     """"Nunc plates overnight, in usual manner": the object of "coat" is the labware, with
     when and how; the liquid is not named."""
     return is_labware(_TRAILING_MANNER.sub("", phrase.strip().rstrip(".;,")))
+
+
+_POSITION = lazy_re(
+    r"^(?P<holder>.*?)\.?\s+(?:(?:well|pos(?:ition)?\.?|no\.?|#)\s*)?(?:[A-Pa-p]\d{1,2}|\d{1,2})$",
+    re.I)
+"""A holder and a position at the end of a remark: "res. A1", "tube rack A2", "well 1"."""
+
+
+@cache
+def _source_abbreviations() -> frozenset[str]:
+    return frozenset(str(w).lower() for w in lexicon("labware.yaml")["source_abbreviations"])
+
+
+def is_source_remark(body: str) -> bool:
+    """True when a bracket's ``body`` says where the liquid is drawn from: a labware name or
+    its short form and a position ("res. A1", "rack A2", "tube rack B3", "reservoir well 1",
+    "from trough 2"), no part of the liquid's name ("assay buffer (res. A1)")."""
+    match = _POSITION.match(body.strip())
+    if not match:
+        return False
+    holder = re.sub(r"^(?:from|in)\s+|^(?:the\s+)", "", match.group("holder").strip(), flags=re.I)
+    holder = re.sub(r"^the\s+", "", holder, flags=re.I)
+    return bool(holder) and (holder.lower().rstrip(".") in _source_abbreviations()
+                             or is_labware(holder))

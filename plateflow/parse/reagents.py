@@ -17,6 +17,7 @@ from plateflow.model.selection import WellSelection
 from plateflow.parse.cell_counts import without_cell_count
 from plateflow.parse.gate import gated
 from plateflow.parse.group_targets import each_sample_container, sample_matrices
+from plateflow.parse.labware import is_source_remark
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.memo import short_text_cache
@@ -177,7 +178,7 @@ def _unmask(text: str, saved: list[str], keep_short: bool = True) -> str:
         body = inner[1:-1].strip()
         if (keep_short and inner.startswith("(") and 0 < len(body) <= 32
                 and re.search(r"[A-Za-z]", body) and not _PAREN_DROP.search(body)
-                and not _is_condition(body)
+                and not _is_condition(body) and not is_source_remark(body)
                 and not re.search(r"\d\s*(?:µ|μ|u|m)?[lL]\b|/\s*well", body)):
             return inner
         return ""

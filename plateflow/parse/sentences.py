@@ -178,6 +178,28 @@ def _trailing_word(before: str) -> str:
     return before[k:-1] if k < len(before) - 1 else ""
 
 
+_BRACKET_TAIL = 24
+"""Characters after a full stop within which a bracket opened before it must close for the
+stop to be an abbreviation's ("(res. A1)", "(tube rack pos. B2)")."""
+
+
+def _inside_short_bracket(raw: str, window_start: int, position: int, after: int) -> bool:
+    """A full stop inside a bracket that opened shortly before it (after a short word) and
+    closes a few characters after it, with no other stop between: "(res. A1)", "(rack
+    pos. 4)", "(col. 12)" abbreviate a word of a source remark, they end no sentence (the
+    remark split off left "buffer (res" as a reagent and "A1) into ..." as a step)."""
+    opened = raw.rfind("(", window_start, position)
+    if opened < 0 or ")" in raw[opened:position]:
+        return False
+    word = raw[:position].rstrip(".")
+    word = word[len(word.rstrip(string.ascii_letters)):]
+    if not word or len(word) > 6 or not word.islower():
+        return False
+    tail = raw[after:after + _BRACKET_TAIL]
+    closing = tail.find(")")
+    return closing >= 0 and not any(mark in tail[:closing] for mark in "(.!?")
+
+
 def _split_sentences(raw: str) -> list[tuple[int, int]]:
     """Sentence boundaries inside one block, respecting abbreviations and decimals."""
     cuts = [0]
@@ -195,6 +217,8 @@ def _split_sentences(raw: str) -> list[tuple[int, int]]:
         word = _trailing_word(before)
         if word and _is_abbreviation(word):
             continue
+        if _inside_short_bracket(raw, window_start, position, match.end()):
+            continue  # "(res. A1)", "(pos. 3)": an abbreviation in a remark that closes soon
         if before.endswith("..") and before.rstrip(". ")[-1:].isdigit() and _RANGE_END.match(
                 raw, match.end()):
             continue  # "1000 ... 15.6 ng/mL", "A1 .. H1": an ellipsis between two ends

@@ -97,3 +97,6 @@ vessel_adjectives: [clean, dry, new, fresh, sterile, empty, clear, black, white,
                     transparent, flat, flat-bottom, flat-bottomed, round-bottom, u-bottom,
                     v-bottom, low-binding, untreated, treated, polystyrene, polypropylene,
                     non-binding, non-sterile, second, separate, labelled, labeled]
+# Short forms of a source's labware in a step's remark: "(res. A1)", "(resv 2)" - where
+# the liquid is drawn from (parse/labware.py, is_source_remark), no part of its name.
+source_abbreviations: [res, resv, rsv, trgh, rk]
