@@ -14,6 +14,14 @@ _ARITHMETIC = lazy_re(
 "x5" is a dilution or a count, not arithmetic."""
 
 
+_TALLY = lazy_re(
+    r"\b\d+\s*[x×*]\s*\d+(?:[.,]\d+)?\s*[µμu][lL]\b[^;.]{0,40}?(?:->|→|=>|⇒|=|,)\s*~?\s*"
+    r"\d+(?:[.,]\d+)?\s*(?:[µμu]|m)?[lL]\b")
+"""A count of wells times a volume, carried to a total ("192 x 10 µL -> 3 mL", "96 × 50 µl =
+4.8 ml"; the reader's cleaning may have made the arrow a comma): the author sums what a
+reservoir must hold; a wash "3 x 300 µL" has no total."""
+
+
 _DEFINITION = lazy_re(
     r"=\s*(?:the\s+)?(?:slope|mean|average|median|ratio|difference|sum|rate|change|"
     r"percentage|fraction|log|quotient|increase|decrease)\b", re.I)
@@ -27,6 +35,8 @@ def is_calculation(text: str) -> bool:
     the sentence must not open with a verb, and it must compute (a chain of two "=" outside
     brackets, or an operator between numbers).
     """
+    if _TALLY.search(text) and not is_base_verb_start(text.lstrip("-•*> \t")):
+        return True  # "enzyme 192 x 10 µL -> 3 mL": wells times a volume, to a total
     if "=" not in text:
         return False
     masked = _mask_parens(text)
