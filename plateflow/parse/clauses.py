@@ -13,6 +13,7 @@ from plateflow.parse.lazy import lazy_re
 from plateflow.parse.methods_prose import past_step_start
 from plateflow.parse.quantities import find_durations, find_repeats, find_volumes
 from plateflow.parse.relative_verbs import RelativeVerbs
+from plateflow.parse.robot_waits import opens_timed_wait
 from plateflow.parse.started_steps import starts_a_step
 from plateflow.parse.terse import named_volume_first
 from plateflow.parse.verbs import (
@@ -35,7 +36,7 @@ _SPLIT = lazy_re(
     r"(?=[\s;,?])(?<!\s)(?:"
     r"\s*;\s*(?:then\s+)?|\s*,\s*(?:and\s+then\s+|and\s+|then\s+|&\s+|but\s+)?|\s+(?:and\s+then|and|then|&|"
     r"followed\s+by)\s+|(?<=['\"])\s+|\s+(?=[A-Z][a-z]+\s+(?:the|all|each|plate|wells)\b)|"
-    r"\s+-\s+|\?\s+(?:no\s*)?[-,]?\s*)"
+    r"\s+[-–—]\s+|\?\s+(?:no\s*)?[-,]?\s*)"
 )
 def _share_wash_object(clauses: list[str]) -> list[str]:
     """ "Rinse and flick the wells 5 times with water": both verbs share one object.
@@ -222,6 +223,7 @@ def split_clauses(sentence: str) -> list[str]:
             cuts.append(match.end())  # "Columns 1-10: 100 µL X; columns 11-12: 100 µL Y"
             continue
         if is_base_verb_start(rest) or _subject_clause(rest, joint) or _nominal_step(rest) or \
+                opens_timed_wait(rest) or \
                 (starts_a_step(rest) and not _placing(sentence[cuts[-1]:match.start()])) or (
                 first is not None and first.form == "subject" and past_step_start(rest)) or (
                 (_THEN_AND.search(joint + " ") or ((";" in joint or "," in joint)
@@ -244,7 +246,7 @@ def split_clauses(sentence: str) -> list[str]:
     pieces = []
     for index, cut in enumerate(cuts):
         end = cuts[index + 1] if index + 1 < len(cuts) else len(sentence)
-        piece = sentence[cut:end].strip(" ,;")
+        piece = sentence[cut:end].strip(" ,;–—")  # (a spaced dash's: "stays on slot 1 —")
         if piece.endswith(("and", "then", "&", "but", "\n")):  # the only ends the pattern cuts
             piece = _TRAILING_AND.sub("", piece).strip(" ,;")
         if piece and cut in gapped:
