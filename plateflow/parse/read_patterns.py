@@ -99,10 +99,14 @@ _LEADING_SUB_BARE = lazy_re(
 the plate ...", "Dopo l'incubazione lavare" as read from Italian or Spanish; and a lead time
 before it ("30 min before staining add ...", "1 h prior to the reading add ..."): when, not
 a wait of its own (a time "after" an event is one: fronted_waits)."""
-_LABEL = lazy_re(r"^\s*(?P<label>(?:\d{1,2}\s*-?\s*(?:fold|x|st|nd|rd|th)\b[\s-]*)?"
-                 r"[A-Za-z][\w/+ -]{0,30}?)\s*:\s+(?=\S)")
+_LABEL = lazy_re(r"^\s*(?P<label>(?:\d{1,2}\s*-?\s*(?:fold|x|st|nd|rd|th|ch(?:annel)?)\b[\s-]*)?"
+                 r"[A-Za-z][\w/+ -]{0,30}?"
+                 r"(?:,\s*(?:in\s+)?(?:columns?|rows?|wells?|plates?)\s+[\w-]{1,6}"
+                 r"|\s+(?:across|along|down|over)\s+[\w ]{1,20}?)?)\s*:\s+(?=\S)")
 """A step's label before its instruction ("Detection: add ...", "Left pipette: ..."), which may
-open with a factor or an ordinal ("2-fold serial dilution: take ...", "2nd antibody: ...")."""
+open with a factor, an ordinal or a pipette's channels ("2-fold serial dilution: take ...",
+"2nd antibody: ...", "8-ch serial dilution: ..."), and end in a place after a comma or a
+direction ("Serial dilution, column 1: ...", "Serial dilution across the plate: ...")."""
 _RESERVOIR = lazy_re(
     r"(?:(?i:\b(?:reservoir|trough|basin|boat)\s*(?:#|no\.?|position|pos\.?)?\s*)|"
     r"(?<![\w-])R(?=\d))(\d{1,2})\b")

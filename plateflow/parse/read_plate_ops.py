@@ -218,8 +218,8 @@ class PlateSteps:
         hits = find_repeats(clause)
         times = int(resolve(hits[0].value) or 0) if hits else 0
         goal = re.search(
-            r"\b(?:to|through|until)\s+(?P<line>(?:the\s+)?(?:columns?|rows?|wells?)\b.*)", clause,
-            re.I)
+            r"\b(?:to|through|until)\s+(?P<line>(?:the\s+)?(?:columns?|rows?|wells?)\b.*|"
+            r"[A-P]\d{1,2}\b)", clause, re.I)  # ("and so on down to G1": the last well)
         through = line_wells(goal.group("line")) if goal else []
         pairs = _LETTER_STEPS.findall(clause)
         if not goal and pairs:

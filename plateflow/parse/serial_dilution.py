@@ -56,12 +56,13 @@ ONWARD = lazy_re(
     r"\b(?:and\s+so\s+(?:on|forth)|etc\b|(?:row|column|well)\s+by\s+(?:row|column|well)|"
     r"in\s+the\s+same\s+way|keep\s+going|carry\s+on|all\s+the\s+way\s+(?:across|down|along))"
     r"[^.;]*?\b(?:to|through|thru|until|till)\s+(?:the\s+)?"
-    r"(?:last\s+)?(?:rows?|columns?|wells?)\s+\w+|"
+    r"(?:(?:last\s+)?(?:rows?|columns?|wells?)\s+\w+|[A-P]\d{1,2}\b)|"
     r"^\s*(?:and\s+)?(?:then\s+)?from\s+(?:rows?\s+)?[A-P]\s+(?:to|into|->|→)\s+"
     r"(?:rows?\s+)?[A-P]\b(?!\d)", re.I)
 """A serial dilution carried on in words after its first transfer: "and so on down to row
-G", "row by row down to row G", "then from B to C" (a later pair, the next rows); spoken, "keep
-going ... all the way across until you get to column 10"."""
+G" (or to a well: "and so on down to G1"), "row by row down to row G", "then from B to C" (a
+later pair, the next rows); spoken, "keep going ... all the way across until you get to
+column 10"."""
 
 
 WELL_TO_WELL = lazy_re(
