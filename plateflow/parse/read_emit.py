@@ -32,6 +32,10 @@ from plateflow.parse.wells import bracketed_wells, line_wells, well_reference, w
 _WELLS_NAMED = lazy_re(r"\bwells?\b[^()]{0,30}?\((\s*(?:columns?|rows?|wells?)\s[^()]{1,40})\)",
                        re.I)
 """The wells a bracket names after them: "the wells with cells (column 1 to 10)"."""
+_DRAWN_FROM = lazy_re(
+    r"\bfrom\s+(?:the\s+)?(?:wells?\s+)?(?P<wells>[A-P]\d{1,2}(?:\s*(?:,|and|&)\s*[A-P]\d{1,2})*)"
+    r"(?![\w-])")
+"""The wells a liquid is drawn from: "aspirated from G1", "from wells G1 and G2"."""
 
 
 class StepEmitter:
@@ -87,6 +91,10 @@ class StepEmitter:
                     named := _WELLS_NAMED.search(clause)):
                 # "from the wells with cells (columns 1-10)": the bracket names those wells
                 wells = line_wells(named.group(1), ctx.grid)
+            if not wells and isinstance(step, RemoveStep) and (drawn := _DRAWN_FROM.search(where)):
+                # "100 µL is aspirated from G1 and discarded": a single well a liquid is taken
+                # from is a transfer's source elsewhere; emptied to waste, it is the target
+                wells = line_wells(drawn.group("wells"), ctx.grid)
             reference = well_reference(where) if not wells else None
             if reference == "same":
                 before = previous_target(ctx)  # the wells, role or groups of the step before

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 
-from plateflow.model.protocol import TransferStep
+from plateflow.model.protocol import RemoveStep, TransferStep
 from plateflow.parse.clauses import _mask_parens
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.pickups import is_pickup_before_dispense
@@ -35,6 +35,8 @@ _WHOLE_PLATE = lazy_re(r"^\s*(?:the\s+|your\s+|this\s+)?(?:(?!(?:of|from|in|on|o
                       r"[A-Za-z0-9-]+\s+){0,2}?(?:micro)?plates?\b(?!\s+contents)(?!['’]s)", re.I)
 """"Discard the plate (into bleach)", "discard the source plate": the object is the plate
 itself (whatever its name), not what it holds."""
+_INTO_WASTE = lazy_re(r"^\s*(?:(?:in|into|to)\s+(?:the\s+)?(?:trash|waste|bin)\b)", re.I)
+"""Where a liquid just drawn goes: "(discarded) into the trash", "to waste"."""
 _BY_WASHING = lazy_re(r"\bby\s+(?:washing|rinsing)\b", re.I)
 """An emptying done by washing ("remove the unbound dye by rinsing ... with"): a wash."""
 
@@ -93,6 +95,10 @@ class LiquidOutSteps:
         if verb in {"discard", "remove"} and re.match(r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj,
                                                      re.I):
             return False  # "... and discard (it)": the liquid just drawn, not the wells
+        last = self.ctx.drafts[-1] if self.ctx.drafts else None
+        if verb in {"discard", "drop"} and _INTO_WASTE.match(obj) and last is not None and \
+                isinstance(last.step, RemoveStep) and last.span is self.span:
+            return True  # "50 µL is aspirated from G1 and discarded into the trash": that one
         if verb == "discard" and (re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
                                             r"(?:reagent|solution)", masked, re.I)
                                   or _WHOLE_PLATE.match(masked)):

@@ -205,7 +205,11 @@ def target_serial_discards(drafts: list[Draft]) -> list[Draft]:
                 and before is not None and isinstance(drafts[before].step, TransferStep)):
             continue
         transfer = drafts[before].step
-        named = [w for w in explicit_wells(draft.clause) if w in transfer.targets]
+        told = explicit_wells(draft.clause)
+        # wells named outside the chain ("aspirated from wells A7 and B7", whose clause the
+        # splitter ended at "A7"; the sentence names both) are still the wells emptied
+        named = [w for w in told if w in transfer.targets] or (
+            explicit_wells(draft.span.text) if told and draft.span else [])
         width = _chain_width(transfer)
         last = named or (transfer.targets[-width:] if width else [])
         if last:
