@@ -37,6 +37,11 @@ _WHOLE_PLATE = lazy_re(r"^\s*(?:the\s+|your\s+|this\s+)?(?:(?!(?:of|from|in|on|o
 itself (whatever its name), not what it holds."""
 _INTO_WASTE = lazy_re(r"^\s*(?:(?:in|into|to)\s+(?:the\s+)?(?:trash|waste|bin)\b)", re.I)
 """Where a liquid just drawn goes: "(discarded) into the trash", "to waste"."""
+_THEN_TO_WASTE = lazy_re(
+    r"\band\s+(?:then\s+)?(?:drops?|throws?|dumps?|puts?|discards?|empt(?:y|ies))\s+(?:it|them)\s+"
+    r"(?:in|into|to)\s+(?:the\s+)?(?:trash|waste|bin)\b", re.I)
+"""The liquid just drawn sent to waste in the next clause: "aspirate 5 µL ... and drop it in
+the trash" (a verb the reader has no action for: the draw itself is the emptying)."""
 _BY_WASHING = lazy_re(r"\bby\s+(?:washing|rinsing)\b", re.I)
 """An emptying done by washing ("remove the unbound dye by rinsing ... with"): a wash."""
 
@@ -70,7 +75,8 @@ class LiquidOutSteps:
             self.pickup = None
             self._emit(build_remove(drawn), drawn)
             return True
-        to_waste = re.search(r"\b(?:waste|trash)\b", masked, re.I)
+        to_waste = re.search(r"\b(?:waste|trash)\b", masked, re.I) or (
+            "and " in self.text and _THEN_TO_WASTE.search(self.text))
         if verb in {"aspirate", "remove", "withdraw", "asp", "take", "draw"} and not to_waste \
                 and (_PICKUP.search(masked) and verb not in {"take", "draw"}
                      or is_pickup_before_dispense(clause, getattr(self, "clauses", []))):
@@ -82,7 +88,9 @@ class LiquidOutSteps:
             return self._do_uncover(verb, clause, obj, reagent_text, section)
         # the object before a remark ("remove medium with a multichannel, tips at the edge"):
         # the tips of a manner note are not what is removed ("remove the tips, ..." is)
-        if _NOT_LIQUID.search(re.split(r"[,;]", masked, maxsplit=1)[0]) and not re.search(
+        sent = _THEN_TO_WASTE.search(masked)  # ("... and drop it in the trash with the tips")
+        head = masked[:sent.start()] if sent else masked
+        if _NOT_LIQUID.search(re.split(r"[,;]", head, maxsplit=1)[0]) and not re.search(
                 r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen",
                 masked, re.I):
             self._manual_clause(verb, obj, clause)
@@ -92,12 +100,12 @@ class LiquidOutSteps:
                                               r"over|sink|waste|\band\s+tap", clause, re.I):
             self._manual_clause(verb, obj, clause)
             return False
-        if verb in {"discard", "remove"} and re.match(r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj,
-                                                     re.I):
+        if verb in {"discard", "remove", "throw"} and re.match(
+                r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj, re.I):
             return False  # "... and discard (it)": the liquid just drawn, not the wells
         last = self.ctx.drafts[-1] if self.ctx.drafts else None
-        if verb in {"discard", "drop"} and _INTO_WASTE.match(obj) and last is not None and \
-                isinstance(last.step, RemoveStep) and last.span is self.span:
+        if verb in {"discard", "drop", "throw"} and _INTO_WASTE.match(obj) and \
+                last is not None and isinstance(last.step, RemoveStep) and last.span is self.span:
             return True  # "50 µL is aspirated from G1 and discarded into the trash": that one
         if verb == "discard" and (re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
                                             r"(?:reagent|solution)", masked, re.I)

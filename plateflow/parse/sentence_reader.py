@@ -128,6 +128,7 @@ from plateflow.parse.word_order import (
     by_adding,
     continued_action,
     for_each_well,
+    fronted_source_last,
     place_then_who,
     robot_prompt,
     take_then_transfer,
@@ -224,8 +225,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
         text = after_which(plain_step(one_action(strip_fronted_instrument(recipient_first(
             strip_parallel_work(strip_storage_remark(terse_to_prose(text))))))))
         # nominal steps ("Removal of X ..."), robot prompts, fronted destinations
-        text = by_adding(verb_then_destination(place_then_who(for_each_well(robot_prompt(
-            purpose_step(verbal_step(nominal_wash(text))))))))
+        text = by_adding(verb_then_destination(fronted_source_last(place_then_who(
+            for_each_well(robot_prompt(purpose_step(verbal_step(nominal_wash(text)))))))))
         text = continued_action(take_then_transfer(text))  # "continue to incubate", "... it"
         if not text or _inert(text):
             return

@@ -87,6 +87,25 @@ def verb_then_destination(text: str) -> str:
     return f"{match.group('verb')} {_with_place(rest, match.group('dest'))}"
 
 
+_FRONTED_SOURCE = lazy_re(
+    r"^\s*(?P<src>from\s+(?:the\s+)?(?:(?:wells?|columns?|cols?\.?|rows?)\s+)?"
+    r"(?:[A-P]\d{1,2}|\d{1,2}|[A-P])(?:\s*(?:-|–|to|and|,)\s*(?:[A-P]\d{1,2}|\d{1,2}|[A-P]))*)"
+    r"\s*,?\s+(?P<verb>[A-Za-z]+)\s+(?P<rest>\S.*)$", re.I | re.S)
+"""A source fronted before its verb: "From column 11 aspirate the extra 5 µL ..."."""
+
+
+def fronted_source_last(text: str) -> str:
+    """"From column 11 aspirate the extra 5 µL and drop it in the trash" -> "aspirate the
+    extra 5 µL from column 11 and drop it ...": read with the place first, the wells were
+    the destination of a dispense of an unnamed liquid; after the object they are the wells
+    the liquid leaves."""
+    match = _FRONTED_SOURCE.match(text) if text[:5].lower() == "from " else None
+    if match is None or ACTIONS.get(lemma(match.group("verb").lower()) or "") not in {
+            "remove", "take", "transfer"}:
+        return text
+    return f"{match.group('verb')} {_with_place(match.group('rest'), match.group('src'))}"
+
+
 def _with_place(rest: str, place: str) -> str:
     """``rest`` (an object, then maybe more) with ``place`` after the object's liquid, before
     a bracketed aside of it ("50 µL of X into the wells (Sigma, 1 µM final), followed by ...":
