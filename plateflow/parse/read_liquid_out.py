@@ -83,6 +83,12 @@ class LiquidOutSteps:
             self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
             self.block_pickup = (self.sentence.block, clause)
             return False
+        whole = _WHOLE_PLATE.match(masked) if verb in {"remove", "take"} else None
+        if whole and not masked[whole.end():].strip(" .,;!"):
+            # "Remove the plate and read it", "End of run. Remove the plate.": the plate itself
+            # leaves the deck (as "remove the plate from the deck" does), no liquid leaves it
+            self._manual_clause(verb, obj, clause)
+            return False
         if verb in {"remove", "take"} and _LID_WORDS.search(masked) and not re.search(
                 r"residual|liquid|solution|contents|fluid|supernatant", masked, re.I):
             return self._do_uncover(verb, clause, obj, reagent_text, section)
