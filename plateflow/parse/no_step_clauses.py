@@ -66,9 +66,16 @@ def states_a_recipe(clause: str) -> bool:
     return bool(_RECIPE.search(clause))
 
 
+@cache
+def _tip_positions() -> re.Pattern[str]:
+    words = trie_alternation(lexicon("no_step_phrases.yaml")["tip_positions"], gap=r"\s+")
+    return re_compile(rf"^\W*(?:(?:{MANNER}|{words})\b[\s,;]*(?:and\s+)?)+[\s.!]*$", re.I)
+
+
 def only_manner(obj: str) -> bool:
-    """The verb's object is only how it is done ("gently, no bubbles"): no liquid, no step."""
-    return bool(_MANNER_ONLY.match(obj))
+    """The verb's object is only how it is done ("gently, no bubbles", "without touching the
+    liquid", "slowly at the top of the well"): no liquid, no step."""
+    return bool(_MANNER_ONLY.match(obj)) or bool(_tip_positions().match(obj))
 
 
 @cache

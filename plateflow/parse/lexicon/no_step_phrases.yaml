@@ -15,3 +15,16 @@ analysis_words: [
   regression, initial rate, rate from, rate over, rate between, vmax, v0, auc,
   area under, integrat, analy, evaluat, calculat, comput,
 ]
+
+# How a tip dispenses, said with the verb and no liquid ("dispense without touching the
+# liquid", "dispense at the top of the well", "pipette above the meniscus"): the technique of
+# the addition already written, no step (no_step_clauses.py, only_manner; besides the
+# manner words there: "gently", "down the well wall").
+tip_positions: [
+  without touching the liquid, without touching the liquid surface, without touching the
+  meniscus, without touching the well contents, without touching the wells, above the liquid,
+  above the liquid surface, above the meniscus, at the top of the well, at the top of the
+  wells, near the top of the well, at the well top, into the air gap, from the top,
+  as a free jet, contact-free, non-contact, without contact, with a touch-off, with touch-off,
+  then touch off, touching off on the well wall,
+]
