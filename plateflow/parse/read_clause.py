@@ -317,7 +317,8 @@ class ClauseSteps:
             last = next((d.step.reagent for d in reversed(ctx.drafts)
                          if isinstance(d.step, DispenseStep)), "")
             name = clean_phrase(_DOWN_THE_PLATE.split(obj)[0])
-            step = build_transfer(full, name if name and is_reagent_phrase(name) else last)
+            step = build_transfer(full, name if name and is_reagent_phrase(name) else last,
+                                  grid=ctx.grid)
             self._emit(step, full)
             return True
         if verb == "resuspend" and ctx.plate_phase and SHAKING.search(obj) and not re.search(

@@ -344,7 +344,7 @@ class LiquidSteps:
                 last = next((d.step.reagent for d in reversed(self.ctx.drafts)
                              if isinstance(d.step, DispenseStep)), "")
                 reagent = self.ctx.subject or last
-            step = build_transfer(clause, reagent, before)
+            step = build_transfer(clause, reagent, before, self.ctx.grid)
             restrict_to_filled(step, self.ctx.drafts, clause)  # "from row A": its filled wells
             held = source_liquid(step, self.ctx.drafts) if unnamed else ""
             if held:

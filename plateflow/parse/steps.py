@@ -231,20 +231,22 @@ def extend_serial(step: TransferStep, times: int) -> bool:
     return True
 
 
-def build_transfer(clause: str, reagent: str, context: str = "") -> TransferStep:
+def build_transfer(clause: str, reagent: str, context: str = "",
+                   grid: Grid = GRIDS[96]) -> TransferStep:
     """Move liquid between wells of the plate: ``from A1-A12 to B1-B12``.
 
     Without a "from", the wells the sentence named before (``context``, e.g. "mix the
     contents of wells A1 and A2 ... and transfer 100 µL to wells B1 and B2") are the
-    sources; "column 1"/"row B" name whole lines of a 96-well plate.
+    sources; "column 1"/"row B" name whole lines of the text's plate (``grid``: on a
+    384-well plate column 1 is A1-P1).
     """
     hit = _volume(clause)
     source = re.search(r"\bfrom\b(.*?)(?:\bto\b|\binto\b|$)", clause, re.I)
     target = re.search(r"\b(?:to|into)\b(.*)$", clause, re.I)
-    sources = line_wells(source.group(1)) if source else []
-    targets = line_wells(target.group(1)) if target else []
+    sources = line_wells(source.group(1), grid) if source else []
+    targets = line_wells(target.group(1), grid) if target else []
     if not sources and context:
-        sources = line_wells(context)
+        sources = line_wells(context, grid)
     if sources and targets and len(targets) == 1 and len(sources) > 1:
         targets = []  # one target for many sources is no pairwise list
     mix = re.search(r"\bmix(?:ing)?\b[^.]*?(\d+)\s*(?:times|x\b|cycles)", clause, re.I)
