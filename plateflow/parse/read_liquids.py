@@ -62,6 +62,7 @@ from plateflow.parse.reagents import (
     resolve_generic,
 )
 from plateflow.parse.serial_dilution import restrict_to_filled, source_liquid
+from plateflow.parse.source_plate_lines import without_source_lines
 from plateflow.parse.steps import (
     build_dispense,
     build_incubate,
@@ -246,7 +247,8 @@ class LiquidSteps:
             self._emit(build_dispense(already.group(0), first, "each well", ctx.subject, ctx.grid),
                        already.group(0))
             clause = clause.replace(already.group(0), "the wells")
-        step = build_dispense(clause, reagent, dest or obj, ctx.subject, ctx.grid)
+        step = build_dispense(clause, reagent, without_source_lines(dest or obj, clause),
+                              ctx.subject, ctx.grid)  # ("sample column 1 -> assay columns 3")
         if kind == "block" and not source.strip():
             step.warnings.append("the blocking liquid is not named; loading 'blocking buffer'")
         if reservoir and not step.from_layout:
