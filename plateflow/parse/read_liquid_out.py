@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 
-from plateflow.model.protocol import TransferStep
+from plateflow.model.protocol import RemoveStep, TransferStep
 from plateflow.parse.clauses import _mask_parens
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.pickups import is_pickup_before_dispense
@@ -35,6 +35,13 @@ _WHOLE_PLATE = lazy_re(r"^\s*(?:the\s+|your\s+|this\s+)?(?:(?!(?:of|from|in|on|o
                       r"[A-Za-z0-9-]+\s+){0,2}?(?:micro)?plates?\b(?!\s+contents)(?!['’]s)", re.I)
 """"Discard the plate (into bleach)", "discard the source plate": the object is the plate
 itself (whatever its name), not what it holds."""
+_INTO_WASTE = lazy_re(r"^\s*(?:(?:in|into|to)\s+(?:the\s+)?(?:trash|waste|bin)\b)", re.I)
+"""Where a liquid just drawn goes: "(discarded) into the trash", "to waste"."""
+_THEN_TO_WASTE = lazy_re(
+    r"\band\s+(?:then\s+)?(?:drops?|throws?|dumps?|puts?|discards?|empt(?:y|ies))\s+(?:it|them)\s+"
+    r"(?:in|into|to)\s+(?:the\s+)?(?:trash|waste|bin)\b", re.I)
+"""The liquid just drawn sent to waste in the next clause: "aspirate 5 µL ... and drop it in
+the trash" (a verb the reader has no action for: the draw itself is the emptying)."""
 _BY_WASHING = lazy_re(r"\bby\s+(?:washing|rinsing)\b", re.I)
 """An emptying done by washing ("remove the unbound dye by rinsing ... with"): a wash."""
 
@@ -68,19 +75,28 @@ class LiquidOutSteps:
             self.pickup = None
             self._emit(build_remove(drawn), drawn)
             return True
-        to_waste = re.search(r"\b(?:waste|trash)\b", masked, re.I)
+        to_waste = re.search(r"\b(?:waste|trash)\b", masked, re.I) or (
+            "and " in self.text and _THEN_TO_WASTE.search(self.text))
         if verb in {"aspirate", "remove", "withdraw", "asp", "take", "draw"} and not to_waste \
                 and (_PICKUP.search(masked) and verb not in {"take", "draw"}
                      or is_pickup_before_dispense(clause, getattr(self, "clauses", []))):
             self.pickup = clause  # a pick-up for the dispense that follows, not an emptying
             self.block_pickup = (self.sentence.block, clause)
             return False
+        whole = _WHOLE_PLATE.match(masked) if verb in {"remove", "take"} else None
+        if whole and not masked[whole.end():].strip(" .,;!"):
+            # "Remove the plate and read it", "End of run. Remove the plate.": the plate itself
+            # leaves the deck (as "remove the plate from the deck" does), no liquid leaves it
+            self._manual_clause(verb, obj, clause)
+            return False
         if verb in {"remove", "take"} and _LID_WORDS.search(masked) and not re.search(
                 r"residual|liquid|solution|contents|fluid|supernatant", masked, re.I):
             return self._do_uncover(verb, clause, obj, reagent_text, section)
         # the object before a remark ("remove medium with a multichannel, tips at the edge"):
         # the tips of a manner note are not what is removed ("remove the tips, ..." is)
-        if _NOT_LIQUID.search(re.split(r"[,;]", masked, maxsplit=1)[0]) and not re.search(
+        sent = _THEN_TO_WASTE.search(masked)  # ("... and drop it in the trash with the tips")
+        head = masked[:sent.start()] if sent else masked
+        if _NOT_LIQUID.search(re.split(r"[,;]", head, maxsplit=1)[0]) and not re.search(
                 r"residual|liquid|solution|buffer|contents|fluid|supernatant|antibod|antigen",
                 masked, re.I):
             self._manual_clause(verb, obj, clause)
@@ -90,11 +106,15 @@ class LiquidOutSteps:
                                               r"over|sink|waste|\band\s+tap", clause, re.I):
             self._manual_clause(verb, obj, clause)
             return False
-        if verb in {"discard", "remove"} and re.match(r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj,
-                                                     re.I) and not _PASSIVE_SUBJECT(
-                                                         reagent_text, obj):
+        if verb in {"discard", "remove", "throw"} and re.match(
+                r"^\s*(?:(?:it|them)\b|[.;,!]?\s*$)", obj, re.I) and not _PASSIVE_SUBJECT(
+                    reagent_text, obj):
             return False  # "... and discard (it)": the liquid just drawn, not the wells
             # ("The medium was removed." names what leaves in its subject: it is a step)
+        last = self.ctx.drafts[-1] if self.ctx.drafts else None
+        if verb in {"discard", "drop", "throw"} and _INTO_WASTE.match(obj) and \
+                last is not None and isinstance(last.step, RemoveStep) and last.span is self.span:
+            return True  # "50 µL is aspirated from G1 and discarded into the trash": that one
         if verb == "discard" and (re.search(r"\btips?\b|\btubes?\b|\bunused\b|\bremaining\s+"
                                             r"(?:reagent|solution)", masked, re.I)
                                   or _WHOLE_PLATE.match(masked)):
