@@ -19,7 +19,7 @@ from functools import cache
 from plateflow.parse.alternation import trie_alternation
 from plateflow.parse.lazy import compile_started as re_compile  # first characters, on disk
 from plateflow.parse.lexicons import lexicon
-from plateflow.parse.lines import ITEM_LINE
+from plateflow.parse.list_marks import ITEM_LINE
 
 _MIN_ITEMS = 2
 

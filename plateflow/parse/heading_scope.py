@@ -20,7 +20,7 @@ heading ends where it always did (at the next heading).
 
 from __future__ import annotations
 
-from plateflow.parse.lines import ITEM_LINE
+from plateflow.parse.list_marks import ITEM_LINE
 from plateflow.parse.sections import section_kind
 from plateflow.parse.sentences import Segmented
 

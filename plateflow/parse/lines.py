@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from plateflow.parse.aimed_lines import starts_own_step
 from plateflow.parse.lazy import lazy_re
+from plateflow.parse.list_marks import _LIST_MARK
 from plateflow.parse.memo import short_text_cache
 from plateflow.parse.section_headings import is_section_heading
 from plateflow.parse.sections import section_kind
@@ -80,24 +81,6 @@ is none."""
 _TABLE_SEP = lazy_re(r"^\s*\|?[\s:|+-]*-[\s:|+-]*\|?\s*$")
 
 
-_LIST_MARK = lazy_re(
-    r"^(?P<indent>\s*)(?P<mark>[-*•·▪◦‣–+](?=\s|\d)|\d{1,3}(?:\.\d{1,3})*[.)]?(?=\s{2,}|\t)|"
-    r"\d{1,3}(?:\.\d{1,3})+\.?(?=\s)|\d{1,3}[.)|](?=\s)|\(\d{1,3}\)|\[\d{1,3}\](?=\s)|#\.(?=\s)|"
-    r"\d{1,3}(?=\s{2,}|\t)|[A-Z]\.\d{1,2}\.?(?=\s)|"  # ("D.1 ...": a lettered part's step)
-    # ("B3. With the multichannel ...": a worksheet's part letter and step number; a sentence
-    # follows, as no well's label does)
-    r"[A-Z]\d{1,2}\.(?=[ \t]+(?:[A-Z][a-z]|[(\[]))|"
-    r"\(?[a-hA-H][.)](?=\s)|\(?(?:i{1,3}|iv|vi{0,3}|ix|xi{0,3}|xiv|xvi{0,3}|xix|xx)[.)](?=\s)|"
-    # upper-case roman numbers, as an answer key or an SOP counts ("IV.", "XII)")
-    r"\(?(?:I{1,3}|IV|VI{0,3}|IX|XI{0,3}|XIV|XVI{0,3}|XIX|XX)[.)](?=\s)|(?:step|STEP|Step)\s*\d{1,3}\s*[.:)-]?)"
-    r"\s*"
-)
-
-
-ITEM_LINE = lazy_re(r"^[ \t]*(?:[-*•–·+]|\(?(?:\d{1,2}|[a-zA-Z])[.)])[ \t]+\S")
-"""A plain list item's first line (a bullet, or a number or letter with its dot or bracket),
-for the whole-text passes that look at lists before the segmenter's finer ``_LIST_MARK``:
-where a preparation list ends, an outline's items, the drafts above an agreed list."""
 
 _OUTLINE_MARK = lazy_re(r"\d{1,3}(?:\.\d{1,3})+\.?")
 
@@ -347,6 +330,8 @@ def _is_heading_like(line: str, next_line: str | None) -> bool:
     if len(words) <= 4 and head[0].isupper() and not _DIGIT.search(head) and \
             next_line is not None and _ITEM_START.match(next_line):
         return True  # "Coating" / "Samples and standards" above the steps they name
+    if sum(c.isdigit() for c in stripped) > sum(c.isalpha() for c in stripped):
+        return False  # "S0   0   __0__   __200__": a table's row of numbers, no title
     if next_line is None or not next_line.strip():
         return stripped[0].isupper() or stripped.isupper()
     return stripped.isupper() and len(stripped) > 3

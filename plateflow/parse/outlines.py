@@ -23,7 +23,7 @@ from __future__ import annotations
 import re
 
 from plateflow.parse.lazy import lazy_re
-from plateflow.parse.lines import ITEM_LINE
+from plateflow.parse.list_marks import ITEM_LINE
 
 _TABBED = lazy_re(r"^(?P<tabs>\t+)(?P<body>\S.*)$")
 _MIN_ITEMS = 4

@@ -51,6 +51,7 @@ from plateflow.parse.read_patterns import (
     use_purpose,
 )
 from plateflow.parse.reagents import clean_phrase, is_reagent_phrase
+from plateflow.parse.sequence_words import strip_leading_adverbs
 from plateflow.parse.serial_dilution import (
     NOT_SERIES_VERBS,
     ONWARD,
@@ -60,7 +61,7 @@ from plateflow.parse.serial_dilution import (
 from plateflow.parse.soak import soak_of_last_wash
 from plateflow.parse.started_steps import started_read
 from plateflow.parse.steps import SHAKING, build_incubate, build_shake, build_transfer
-from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb, strip_leading_adverbs
+from plateflow.parse.verbs import ACTIONS, MANUAL_VERBS, clause_verb
 from plateflow.parse.washer_programs import RUN_VERBS as WASHER_RUN_VERBS
 from plateflow.parse.washer_programs import (
     names_washer_program,

@@ -28,7 +28,6 @@ from plateflow.parse.lines import (
     _DIRECTIVE,
     _GENERIC_HEADING,
     _KEY_VALUE,
-    _LIST_MARK,
     _MD_HEADING,
     _NOTE_DIRECTIVE,
     _QUANTITY_LINE,
@@ -47,6 +46,7 @@ from plateflow.parse.lines import (
     wrapped_mark,
     wrapped_remark_headings,
 )
+from plateflow.parse.list_marks import _LIST_MARK
 from plateflow.parse.pipe_records import pipe_record
 from plateflow.parse.questions import is_question
 from plateflow.parse.section_headings import (

@@ -272,6 +272,8 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
             if PLATE_RE.search(text) and find_volumes(text) and not _NEGATION.match(text):
                 ctx.warn(f"line {sentence.line}: conditional or optional remark not executed: "
                          f"'{_short(text)}'")
+            elif _NEGATION.match(text) and section in ("manual", "manual_tag"):
+                self._add_manual(text)  # "Do not shake (foam!)": a caution for the bench work
             return
         if self._reference_remark(text, sentence):
             return  # "Set the wavelength correction to 540 nm": the reference of the read

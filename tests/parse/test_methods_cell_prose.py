@@ -7,7 +7,7 @@ import pytest
 
 from plateflow.parse.parser import parse_protocol
 from plateflow.parse.quantities import find_temperatures
-from plateflow.parse.verbs import strip_leading_adverbs
+from plateflow.parse.sequence_words import strip_leading_adverbs
 
 _AFTER = " Add 10 µL MTT to each well. Incubate 3 h at 37 °C. Read at 570 nm."
 

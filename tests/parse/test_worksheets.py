@@ -66,3 +66,24 @@ def test_only_the_texts_own_labels_are_cited() -> None:
     assert cite_step_labels("into wells B1 and B2", labels) == "into wells B1 and B2"
     assert cite_step_labels("as in B1 and H7", labels) == "as in B1 and H7"
     assert step_labels(["A1.", "1.", "2."]) == frozenset()
+
+
+@pytest.mark.parametrize("row", [
+    "S0          0               __0__           __200__",
+    "S1        125             12.5        187.5",
+    "Q2   50   25   75",
+])
+def test_a_table_row_of_numbers_is_no_heading(row: str) -> None:
+    from plateflow.parse.lines import _is_heading_like
+
+    assert not _is_heading_like("    " + row, "    S2   250   25   175")
+
+
+@pytest.mark.parametrize("caution", ["Do not shake (foam!).", "Do not vortex the reagent.",
+                                     "Never freeze the conjugate."])
+def test_a_caution_in_the_preparation_is_listed_for_the_person(caution: str) -> None:
+    text = ("Lowry assay\nPART A - Preparation\nA1. Warm the reagent to room temperature. "
+            f"{caution}\n\nPART B - The plate\nB1. Add 10 µL of sample to each well.\n"
+            "B2. Read the absorbance at 750 nm.\n")
+    listed = " ".join(m.text for m in parse_protocol(text).manual)
+    assert caution.rstrip(".") in listed
