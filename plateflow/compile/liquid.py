@@ -13,6 +13,7 @@ or transfer without a volume is an error.
 from __future__ import annotations
 
 import math
+import re
 from collections import defaultdict
 
 from plateflow.compile import rules, tips
@@ -229,6 +230,13 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                 ctx.add_each(group, volume)
                 mix_group(ctx, head, group, step.mix_cycles, step.mix_volume_ul)
             tips.end_block(ctx, head)
+    if not step.from_layout and _CELLS.search(step.reagent or ""):
+        ctx.over_cells.update(wells)  # the run seeded them: emptied gently from now on
+
+
+_CELLS = re.compile(r"\bcells?\b(?![\s-]*(?:free|lysates?|lysis|extracts?|debris))", re.I)
+"""A liquid of cells ("HepG2 cells", "cell suspension"): seeded by the run, they settle on
+the wells' bottom, as a seeded start's do ("cell lysate", "cell-free medium" are no cells)."""
 
 
 def _note_given_own(ctx: CompileContext, wells: list[str]) -> None:

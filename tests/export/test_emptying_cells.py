@@ -80,3 +80,29 @@ def test_the_pylabrobot_export_empties_the_seeded_wells_off_centre():
 
 def test_plain_emptying_stays_at_the_centre():
     assert handling_table().of(EMPTYING).aspirate_wall_offset is None
+
+
+SEEDED_BY_THE_RUN = [
+    "Viability assay\nAdd 100 µL of HepG2 cells to wells A1-B12 and incubate overnight at "
+    "37 °C.\nRemove the medium from wells A1-B12. Add 100 µL of drug dilution to wells A1-B12.",
+    "MTT\nHeLa cells were seeded into wells A1-B12 at 5,000 per well in 100 µL of medium and "
+    "left to attach overnight at 37 °C.\nThe medium was removed from wells A1-B12.",
+    "Reporter assay\nDispense 100 µL of cell suspension into wells A1-B12. Incubate 24 h at "
+    "37 °C.\nAspirate the medium from wells A1-B12.",
+]
+
+
+@pytest.mark.parametrize("text", SEEDED_BY_THE_RUN)
+def test_wells_the_run_seeds_with_cells_are_over_cells(text):
+    """Cells the run itself dispenses settle on the bottom as a seeded start's do: the
+    emptying after them is a gentle one."""
+    protocol = parse_protocol(text)
+    sequence = compile_protocol(protocol, default_layout(), load_platform("bioforge"))
+    assert set(sequence.over_cells) >= {"A1", "B12"}
+
+
+def test_a_cell_lysate_marks_no_well_over_cells():
+    protocol = parse_protocol("Caspase assay\nAdd 50 µL of cell lysate to wells A1-B12. "
+                              "Incubate 10 min at 37 °C. Read at 460 nm.")
+    sequence = compile_protocol(protocol, default_layout(), load_platform("bioforge"))
+    assert not sequence.over_cells
