@@ -69,6 +69,17 @@ def _temperature(stated: float | Range | None) -> str:
     return f" at {stated:g} °C"
 
 
+def _said_time(step: IncubateStep, seconds: float) -> str:
+    """The incubator time as the text gives it: the person, not the robot, keeps it, so a
+    range stays a range ("8 h to 24 h (overnight)", "3 h to 4 h"), not its shortest end."""
+    said = step.duration_s
+    if not isinstance(said, Range) or said.max is None or said.min is None or \
+            said.max <= said.min:
+        return _span(seconds)
+    span = f"{_span(said.min)} to {_span(said.max)}"
+    return f"{span} ({said.label})" if said.label else span
+
+
 def in_the_incubator(ctx: CompileContext, step: IncubateStep, seconds: float,
                      stated: float | Range | None) -> None:
     """The plate goes to the cell-culture incubator at a pause for ``seconds``."""
@@ -77,7 +88,7 @@ def in_the_incubator(ctx: CompileContext, step: IncubateStep, seconds: float,
     kind = next((p for p in parts if "incubator" in p.lower()), "CO2 incubator")
     rest = [p for p in parts if p != kind]
     where = f"{kind} ({', '.join(rest)})" if rest else kind
-    time = _span(seconds)
+    time = _said_time(step, seconds)
     if stated is None and cell_assay(ctx):
         stated = CELL_CULTURE_C
         ctx.assume("temperature_c", CELL_CULTURE_C, "°C",

@@ -66,3 +66,23 @@ def test_a_plain_warm_incubation_stays_on_the_heating_plate(bioforge, sentence):
 ])
 def test_the_incubator_words(text, named):
     assert incubator_named(text) == named
+
+
+@pytest.mark.parametrize(("said", "shown"), [
+    ("incubate overnight at 37 °C in 5% CO2", "8 h to 24 h (overnight)"),
+    ("incubate for 3-4 h at 37 °C in 5% CO2", "3 h to 4 h"),
+    ("incubate for 16-20 h at 37 °C in 5% CO2", "16 h to 20 h"),
+])
+def test_the_incubator_pause_gives_the_texts_range(said: str, shown: str) -> None:
+    """The person keeps an incubator's time, so its pause says the text's range, not the
+    range's shortest end (an 8 h pause for "overnight")."""
+    from plateflow.compile import compile_protocol
+    from plateflow.model.layout import default_layout
+    from plateflow.model.platform import load_platform
+    from plateflow.parse import parse_protocol
+
+    protocol = parse_protocol(f"Cell assay\nAdd 100 µL of cells to each well and {said}. "
+                              "Read at 570 nm.")
+    sequence = compile_protocol(protocol, default_layout(), load_platform("bioforge"))
+    messages = [c.message for c in sequence.commands if getattr(c, "plate_away", False)]
+    assert any(shown in m for m in messages)

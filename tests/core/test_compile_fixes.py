@@ -22,3 +22,4 @@ def test_another_refusal_keeps_the_plain_fix() -> None:
     assert compile_fix("step 2 (dispense): no tips left", 1) == \
         "correct step [2] as the reason says"
     assert compile_fix("no layout wells", None) == "correct the protocol as the reason says"
+
