@@ -230,13 +230,16 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                 ctx.add_each(group, volume)
                 mix_group(ctx, head, group, step.mix_cycles, step.mix_volume_ul)
             tips.end_block(ctx, head)
-    if not step.from_layout and _CELLS.search(step.reagent or ""):
+    if not step.from_layout and _CELLS.search(step.reagent or "") and \
+            not _NO_CELLS.search(step.reagent or ""):
         ctx.over_cells.update(wells)  # the run seeded them: emptied gently from now on
 
 
 _CELLS = re.compile(r"\bcells?\b(?![\s-]*(?:free|lysates?|lysis|extracts?|debris))", re.I)
 """A liquid of cells ("HepG2 cells", "cell suspension"): seeded by the run, they settle on
 the wells' bottom, as a seeded start's do ("cell lysate", "cell-free medium" are no cells)."""
+_NO_CELLS = re.compile(r"\b(?:without|no|free\s+of)\s+(?:\w+\s+)?cells?\b", re.I)
+"""A liquid said to hold no cells ("complete medium without cells")."""
 
 
 def _note_given_own(ctx: CompileContext, wells: list[str]) -> None:

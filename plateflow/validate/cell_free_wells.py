@@ -44,6 +44,7 @@ def check_cell_free_wells(text: str, layout: PlateLayout,
     for well in layout.wells_with_role(WellRole.BLANK):
         ledger = simulation.wells.get(well)
         if ledger and any(e.kind == "add" and e.index >= 0 and _CELL_LIQUID.search(e.liquid)
+                          and not _CELL_FREE.search(e.liquid)  # "medium without cells"
                           for e in ledger.entries):
             seeded.append(well)
     if not seeded:

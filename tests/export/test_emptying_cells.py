@@ -106,3 +106,10 @@ def test_a_cell_lysate_marks_no_well_over_cells():
                               "Incubate 10 min at 37 °C. Read at 460 nm.")
     sequence = compile_protocol(protocol, default_layout(), load_platform("bioforge"))
     assert not sequence.over_cells
+
+
+def test_medium_without_cells_marks_no_well_over_cells():
+    protocol = parse_protocol("Background\nPipette 90 µL of complete medium without cells "
+                              "into wells A1-B12. Incubate 1 h at 37 °C. Read at 570 nm.")
+    sequence = compile_protocol(protocol, default_layout(), load_platform("bioforge"))
+    assert not sequence.over_cells

@@ -40,3 +40,9 @@ def test_cells_seeded_into_cell_free_blanks_are_an_error(said: str) -> None:
 ])
 def test_seeding_that_spares_the_blanks_or_a_text_silent_on_them_is_no_error(text: str):
     assert "layout.cells_in_blank" not in _checks(text + _END)
+
+
+def test_medium_without_cells_into_the_blanks_is_no_error() -> None:
+    text = ("Column 1: medium without cells (background, blank). Seed 100 µL of cells into "
+            "wells A2-C4. Pipette 100 µL of complete medium without cells into wells A1-C1. ")
+    assert "layout.cells_in_blank" not in _checks(text + _END)
