@@ -296,8 +296,10 @@ def clean_phrase(text: str) -> str:
 _MANNER_TAIL = lazy_re(rf"\s+(?:{MANNER}\b[\s,]*(?:and\s+)?)+$", re.I)
 """How a liquid goes in, after its name: "medium slowly down the wall", "PBS gently"."""
 _ASSAY_REAGENT = lazy_re(r"\b(?:reagents?|substrates?|conjugates?|antibod(?:y|ies)|detection|"
-                            r"stop|dyes?|developer|chromogen|tmb)\b", re.I)
-"""Names of assay liquids that come from a reservoir, whichever wells they go to."""
+                            r"stop|dyes?|developer|chromogen|tmb|cells?|suspension)\b", re.I)
+"""Names of assay liquids that come from a reservoir, whichever wells they go to (cells too:
+"seed 100 µL of cells into the sample and control wells" seeds them all from one
+suspension, it does not give each well its sample)."""
 
 
 def is_assay_reagent(reagent: str) -> bool:

@@ -174,3 +174,16 @@ def test_a_short_shake_without_a_speed_before_the_read_is_a_shake(sentence: str)
     steps = _ops("Add 10 µL MTT to each well. Incubate 3 h at 37 °C. Remove the medium. "
                  + sentence + " Read at 570 nm.")
     assert [s.op for s in steps][-2:] == ["shake", "read"]
+
+
+@pytest.mark.parametrize("sentence", [
+    "Seed 100 µL of cells into the sample and control wells.",
+    "Add 100 µL of cell suspension to the sample wells.",
+    "Dispense 90 µL of HeLa cells into the control and sample wells.",
+])
+def test_cells_into_role_wells_come_from_one_suspension(sentence: str) -> None:
+    """Cells seeded into the sample wells are one suspension from a reservoir, not each
+    well's own sample from the layout."""
+    step = parse_protocol("Assay\n" + sentence + " Read at 570 nm.").instrument[0]
+    assert step.op == "dispense" and not step.from_layout
+    assert "cell" in step.reagent.lower()
