@@ -9,6 +9,7 @@ execute (with a warning that says so); this does the same for the clause after a
 from __future__ import annotations
 
 import re
+from typing import Any
 
 from plateflow.parse.context import ParseContext
 from plateflow.parse.lazy import lazy_re
@@ -48,7 +49,7 @@ def marks_optional(raw: str) -> bool:
     return stripped[:1] in ("(", "[") and bool(_OPTIONAL_BRACKET.fullmatch(stripped))
 
 
-def optional_item(state: object, block: int, line: int, text: str) -> str:
+def optional_item(state: Any, block: int, line: int, text: str) -> str:
     """``text`` marked "Optional:" when a bracket alone before it in the same list item made
     the item optional ("B7. (Only if time permits) Read the plate again ..."), so that it is
     not executed, with a warning; ``state`` (the reader) remembers the bracket's block
