@@ -13,9 +13,9 @@ or transfer without a volume is an error.
 from __future__ import annotations
 
 import math
-import re
 from collections import defaultdict
 
+from plateflow.assays.cell_liquids import is_cell_liquid
 from plateflow.compile import rules, tips
 from plateflow.compile.care import load_before
 from plateflow.compile.channels import pick
@@ -230,16 +230,8 @@ def dispense(ctx: CompileContext, step: DispenseStep) -> None:
                 ctx.add_each(group, volume)
                 mix_group(ctx, head, group, step.mix_cycles, step.mix_volume_ul)
             tips.end_block(ctx, head)
-    if not step.from_layout and _CELLS.search(step.reagent or "") and \
-            not _NO_CELLS.search(step.reagent or ""):
+    if not step.from_layout and is_cell_liquid(step.reagent or ""):
         ctx.over_cells.update(wells)  # the run seeded them: emptied gently from now on
-
-
-_CELLS = re.compile(r"\bcells?\b(?![\s-]*(?:free|lysates?|lysis|extracts?|debris))", re.I)
-"""A liquid of cells ("HepG2 cells", "cell suspension"): seeded by the run, they settle on
-the wells' bottom, as a seeded start's do ("cell lysate", "cell-free medium" are no cells)."""
-_NO_CELLS = re.compile(r"\b(?:without|no|free\s+of)\s+(?:\w+\s+)?cells?\b", re.I)
-"""A liquid said to hold no cells ("complete medium without cells")."""
 
 
 def _note_given_own(ctx: CompileContext, wells: list[str]) -> None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 
+from plateflow.assays.cell_liquids import NO_CELLS, is_cell_liquid
 from plateflow.model.layout import PlateLayout, WellRole
 from plateflow.regex_cache import compile as re_compile  # kept on disk
 from plateflow.simulate.result import SimulationResult
@@ -18,18 +19,13 @@ from plateflow.validate.findings import Finding, Location
 
 CHECK = "layout.cells_in_blank"
 
-_CELL_FREE = re_compile(
-    r"\b(?:without|no|free\s+of|lacking)\s+(?:\w+\s+)?cells?\b|\bcell[\s-]?free\b|"
-    r"\bno[\s-]cells?\b", re.I)
-"""Words that say wells hold no cells ("medium without cells", "cell-free", "no-cell")."""
 _BLANK_WORDS = re_compile(r"\b(?:blanks?|background|no[\s-]cell\s+controls?)\b", re.I)
-_CELL_LIQUID = re_compile(r"\bcells?\b|\bsuspension\b", re.I)
 
 
 def _says_cell_free_blanks(text: str) -> bool:
     """A sentence of ``text`` names the blanks (or background wells) as holding no cells."""
     for sentence in re.split(r"(?<=[.;\n])\s+", text):
-        if _CELL_FREE.search(sentence) and _BLANK_WORDS.search(sentence):
+        if NO_CELLS.search(sentence) and _BLANK_WORDS.search(sentence):
             return True
     return False
 
@@ -43,8 +39,7 @@ def check_cell_free_wells(text: str, layout: PlateLayout,
     seeded = []
     for well in layout.wells_with_role(WellRole.BLANK):
         ledger = simulation.wells.get(well)
-        if ledger and any(e.kind == "add" and e.index >= 0 and _CELL_LIQUID.search(e.liquid)
-                          and not _CELL_FREE.search(e.liquid)  # "medium without cells"
+        if ledger and any(e.kind == "add" and e.index >= 0 and is_cell_liquid(e.liquid)
                           for e in ledger.entries):
             seeded.append(well)
     if not seeded:
