@@ -63,10 +63,6 @@ FINAL_CONCENTRATION = lazy_re(r"\bfinal\s+concentration\b", re.I)
 the plate work has begun ("5 µL of TNF was added to give a final concentration of 10 ng/mL")."""
 _CONDITIONAL = lazy_re(
     r"^\s*(?:if\b|in\s+case\b|alternatively\b|optional(?:ly)?\b|\(optional\)|\[optional\]|"
-    # "(Only if time permits - optional) Read again ...": a bracket that makes it optional
-    # (never one that says to do it anyway: "(optional - but always do it)", "(recommended)")
-    r"[(\[](?![^()\[\]]*\b(?:always|recommended|advised|strongly)\b)"
-    r"[^()\[\]]{0,40}\b(?:optional|if\s+time\s+permits|only\s+if)\b[^()\[\]]{0,40}[)\]]|"
     r"should\s+you\b|unless\b|when\s+using\b|for\s+(?:best|optimal)\b|otherwise\b|"
     r"it\s+is\s+(?:also\s+)?possible\b|you\s+(?:may|can|could)\b|one\s+(?:may|can)\b|"
     r"instead\b|or\b(?=\s)|for\s+(?:example|instance)\b|e\.\s?g\.|"
