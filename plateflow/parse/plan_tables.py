@@ -26,8 +26,9 @@ from plateflow.parse.quantities import find_durations, find_volumes
 _CELL = lazy_re(r"\S+(?: \S+)*")
 """A header cell: words one space apart (two or more spaces end the cell)."""
 
-_RULER = lazy_re(r"^[\s\-=─━_+|]*$")
-"""A ruler line of the table, "---  ------  ----" (or a blank line)."""
+RULER = lazy_re(r"^[\s\-=─━_+|]*$")
+"""A ruler line of a text table, "---  ------  ----" (or a blank line); the worksheet
+tables' too."""
 
 _REMARK = lazy_re(r"\([^()]*\)")
 
@@ -114,7 +115,7 @@ def plan_tables_as_items(text: str) -> str:
             out.append("" if header else line)
             seen = False
             continue
-        if _RULER.match(line):
+        if RULER.match(line):
             close()
             if seen or not line.strip():
                 header = None

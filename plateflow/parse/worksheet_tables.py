@@ -25,11 +25,11 @@ from functools import cache
 
 from plateflow.parse.lazy import lazy_re
 from plateflow.parse.lexicons import lexicon
+from plateflow.parse.plan_tables import RULER
 
 _CELL = lazy_re(r"\S+(?: \S+)*")
 """A header cell: words one space apart (two or more spaces end the cell)."""
 
-_RULER = lazy_re(r"^[\s\-=─━_+|]*$")
 _STEP_ID = lazy_re(r"^(?P<indent>\s*)(?P<id>[A-Z]{0,3}[.-]?\d{1,4}[a-z]?)(?=\s|$)")
 _BOX = lazy_re(r"^\s*\[[^\]\n]{0,8}\]")
 _BOXES = lazy_re(r"^(?:\s*\[[^\]\n]{0,8}\])+\s*$")
@@ -148,7 +148,7 @@ def worksheet_tables_as_items(text: str) -> str:
             out.append(line[header.instruction:].split("  ")[0].strip() if header else line)
             seen = False
             continue
-        if _RULER.match(line):
+        if RULER.match(line):
             close()
             if seen or not line.strip():
                 header = None
