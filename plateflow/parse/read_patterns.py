@@ -199,11 +199,6 @@ _FRONTED_DESTINATION = lazy_re(
     r"(?P<verb>add|dispense|pipette|pipet|load|apply)\s+(?P<rest>[^;]+)$", re.I)
 """A destination written before the verb ("To the wells of the coloured samples add ...",
 "In each blank well, pipette ...")."""
-_CHANGE_MEDIUM = lazy_re(
-    r"^\s*(?:change|replace|refresh|exchange)\s+(?:the\s+)?(?P<m>(?:culture\s+)?medi(?:a|um))"
-    r"(?P<where>\s+(?:in|of|from|on)\s+(?:the\s+)?[^,;]{0,30}?\bcells)?\s*,?\s*"
-    r"(?:by\s+)?adding\s+", re.I)
-"""A medium change written as one verb: the old medium goes out, the stated volume goes in."""
 _LIQUID_INTO_PLATE = lazy_re(
     r"^\s*(?:the\s+|all\s+|your\s+)?(?:[\w-]+\s+){0,3}?(?:samples?|standards?|controls?|"
     r"antibod(?:y|ies)|conjugates?|substrates?|reagents?|solutions?|buffers?|calibrators?)\s+"

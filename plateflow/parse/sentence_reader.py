@@ -68,7 +68,6 @@ from plateflow.parse.read_liquid_out import LiquidOutSteps
 from plateflow.parse.read_liquids import LiquidSteps
 from plateflow.parse.read_notes import NoteSteps
 from plateflow.parse.read_patterns import (
-    _CHANGE_MEDIUM,
     _CONDITIONAL,
     _DESCRIPTIVE,
     _FOR_EACH_WELL,
@@ -322,12 +321,7 @@ class SentenceReader(ClauseSteps, StepEmitter, NoteSteps, LiquidSteps, PlacingSt
             text = f"{fronted.group('verb')} {fronted.group('rest').rstrip(' .')} to " \
                    f"{fronted.group('dest').strip()}."
         text = wells_as_subject(text)  # "Rows A-D receive 100 µL X": "Add 100 µL X to rows A-D"
-        text = medium_change_as_steps(text)  # "Replace the medium with 100 µL ..."
-        changed = _CHANGE_MEDIUM.match(text)
-        if changed:
-            # "Change media in the plated cells, adding 100 µL media": empty, then refill
-            where = re.sub(r"^\s*\w+", " from", changed.group("where") or "")
-            text = f"Remove the {changed.group('m')}{where}, then add {text[changed.end():]}"
+        text = medium_change_as_steps(text)  # "Replace the medium with 100 µL ...", "adding"
         if _IN_THE_PLATE.match(_mask_parens(text)):
             # "In a clear 96-well plate, add 10 µL ...": what follows happens in the wells
             ctx.plate_mentioned = True
