@@ -12,20 +12,16 @@ glance", often drawn in a box) that tells the run again in short lines is such a
 
 from __future__ import annotations
 
-import re
 from difflib import SequenceMatcher
 
 from plateflow.parse.context import Draft, ParseContext
-from plateflow.parse.lazy import lazy_re
+from plateflow.parse.section_headings import SUMMARY_WORDS
 from plateflow.parse.segment import Sentence
 
 _SAME_RUN = 0.6
 """How alike the two step lists must be (difflib ratio of their (op, volume) signatures)."""
 _FEWEST = 3
 """Fewer steps than this on either side is no run told twice."""
-_SUMMARY = lazy_re(r"\b(?:summary|at\s+a\s+glance|quick\s+(?:guide|reference|protocol)|"
-                   r"in\s+brief|brief\s+protocol|short\s+protocol)\b", re.I)
-"""A heading over a short retelling of the run: "Summary of assay procedure", "At a glance"."""
 
 
 def _signature(drafts: list[Draft], ops_only: bool = False) -> list[tuple[str, float | None]]:
@@ -44,7 +40,7 @@ op by op, only the steps that carry the run are matched."""
 def summary_starts(sentences: list[Sentence]) -> frozenset[int]:
     """Where the sentences under a summary heading start: a retelling of the run, which no
     plan of the text's plates (``plates.plate_plan``) reads either."""
-    return frozenset(s.start for s in sentences if s.heading and _SUMMARY.search(s.heading))
+    return frozenset(s.start for s in sentences if s.heading and SUMMARY_WORDS.search(s.heading))
 
 
 def drop_restated_table(ctx: ParseContext, sentences: list[Sentence]) -> None:

@@ -50,10 +50,11 @@ SUMMARY_HEADING = lazy_re(
 users; ...)", "At a glance:": the steps under it are told again in full further on."""
 
 
-_SUMMARY_WORD = lazy_re(r"\b(?:summary|at\s+a\s+glance|in\s+brief|overview|quick\s+guide)\b",
-                        re.I)
-"""A title over the run told in short lines ("100 µL sample -> 2 h, RT"): a step's own name
-over its details ("Blocking" / "200 µL, 1 h") is no such title."""
+SUMMARY_WORDS = lazy_re(r"\b(?:summary|at\s+a\s+glance|quick\s+(?:guide|reference|protocol)|"
+                        r"in\s+brief|brief\s+protocol|short\s+protocol|overview)\b", re.I)
+"""A title over the run told again in short lines ("Summary of assay procedure", "At a
+glance", "100 µL sample -> 2 h, RT" under it); a step's own name over its details
+("Blocking" / "200 µL, 1 h") is no such title."""
 
 
 _NEXT_ITEM = lazy_re(r"^\s*(?:step\s*)?\d{1,3}[.):]?\s", re.I)
@@ -99,7 +100,7 @@ def is_section_heading(line: str, following: str | None, numbered: bool = False,
     if bare is None:
         return False
     day_note = bare != text.rstrip(":").strip()
-    if _SUMMARY_WORD.search(bare) and following is not None and is_step_shorthand(following):
+    if SUMMARY_WORDS.search(bare) and following is not None and is_step_shorthand(following):
         return True  # "9.3 Procedure summary" over "100 µL sample -> 2 h, RT": its short lines
     return day_note or _is_step_line(following, numbered, mark)
 
